@@ -1,0 +1,1 @@
+"""Benchmarks: MDI-BT, speed, the world's real-time factor, the TUI."""

@@ -1,0 +1,1 @@
+"""The behavior-tree core: the spec (pure data), its file formats, and the engine."""

@@ -1,0 +1,98 @@
+"""The canonical dict form of a tree: what YAML and JSON files hold, and `--json` prints.
+
+    type: sequence
+    children:
+      - {type: action, name: go_to, args: {target: bedroom}}
+      - type: repeat
+        times: 2
+        children: [{type: subtree, name: find, args: {object: keys}}]
+
+Reading accepts sugar (`selector`, a `tree:` wrapper, `child:` for a decorator);
+writing always gives the form above with default fields left out.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from diagbt_tui.bt.spec import Node, NodeType, node_type
+from diagbt_tui.errors import TreeSpecError
+
+_PARAMS = ("success_threshold", "times", "attempts", "seconds")
+_KNOWN_KEYS = frozenset({"type", "name", "args", "children", "child", *_PARAMS})
+
+
+def to_dict(node: Node) -> dict[str, Any]:
+    """The canonical form of `node`, fields at their defaults left out."""
+    out: dict[str, Any] = {"type": node.type.value}
+    if node.name:
+        out["name"] = node.name
+    if node.args:
+        out["args"] = dict(node.args)
+    for param in _PARAMS:
+        value = getattr(node, param)
+        if value is not None:
+            out[param] = value
+    if node.children:
+        out["children"] = [to_dict(c) for c in node.children]
+    return out
+
+
+def from_dict(data: Any, where: str = "tree") -> Node:
+    """Build a validated Node from the canonical form (or its sugar).
+
+    Errors name the offending node by its place in the document, e.g.
+    `tree.children[1]: a condition is a leaf and cannot have children`.
+    """
+    if isinstance(data, Mapping) and set(data) == {"tree"}:
+        return from_dict(data["tree"], where)
+    if not isinstance(data, Mapping):
+        raise TreeSpecError(f"expected a node (a mapping with a type), got {_kind(data)}", where)
+    if "type" not in data:
+        raise TreeSpecError("a node needs a type", where)
+    unknown = sorted(set(map(str, data)) - _KNOWN_KEYS)
+    if unknown:
+        raise TreeSpecError(f"unknown field(s): {', '.join(unknown)}", where)
+    try:
+        kind = node_type(str(data["type"]))
+    except TreeSpecError as err:
+        raise TreeSpecError(err.message, where) from None
+    children = _children(data, where)
+    args = data.get("args") or {}
+    if not isinstance(args, Mapping):
+        raise TreeSpecError(f"args must be a mapping, got {_kind(args)}", where)
+    params = {p: data[p] for p in _PARAMS if data.get(p) is not None}
+    if kind is NodeType.REPEAT and "times" not in params:
+        params["times"] = 1
+    name = data.get("name", "")
+    try:
+        return Node(
+            kind,
+            name="" if name is None else str(name) if kind in (
+                NodeType.ACTION, NodeType.CONDITION, NodeType.SUBTREE) else "",
+            args=tuple((str(k), v) for k, v in args.items()),
+            children=tuple(children),
+            **params,
+        )
+    except TreeSpecError as err:
+        raise TreeSpecError(err.message, where) from None
+
+
+def _children(data: Mapping[str, Any], where: str) -> list[Node]:
+    if "child" in data:
+        if "children" in data:
+            raise TreeSpecError("give either child or children, not both", where)
+        return [from_dict(data["child"], f"{where}.child")]
+    raw = data.get("children") or []
+    if not isinstance(raw, list):
+        raise TreeSpecError(f"children must be a list, got {_kind(raw)}", where)
+    return [from_dict(c, f"{where}.children[{i}]") for i, c in enumerate(raw)]
+
+
+def _kind(value: Any) -> str:
+    if value is None:
+        return "nothing"
+    return {str: "text", int: "a number", float: "a number", list: "a list", bool: "true/false"}.get(
+        type(value), type(value).__name__
+    )

@@ -1,0 +1,1 @@
+"""The sub-commands of `diagbt`, one module each (see `diagbt_tui.cli`)."""

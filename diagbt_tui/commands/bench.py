@@ -1,0 +1,16 @@
+"""`diagbt bench` (not built yet)."""
+
+from __future__ import annotations
+
+import argparse
+
+HELP = "bench (not built yet)"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("rest", nargs="*")
+
+
+def run(args: argparse.Namespace) -> int:
+    print("diagbt bench is not built yet")
+    return 0

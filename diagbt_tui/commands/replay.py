@@ -1,0 +1,16 @@
+"""`diagbt replay` (not built yet)."""
+
+from __future__ import annotations
+
+import argparse
+
+HELP = "replay (not built yet)"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("rest", nargs="*")
+
+
+def run(args: argparse.Namespace) -> int:
+    print("diagbt replay is not built yet")
+    return 0

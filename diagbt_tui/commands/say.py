@@ -1,0 +1,16 @@
+"""`diagbt say` (not built yet)."""
+
+from __future__ import annotations
+
+import argparse
+
+HELP = "say (not built yet)"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("rest", nargs="*")
+
+
+def run(args: argparse.Namespace) -> int:
+    print("diagbt say is not built yet")
+    return 0

@@ -1,0 +1,1 @@
+"""The session turn loop: questions, teaching, live edits, transcripts."""

@@ -1,0 +1,60 @@
+"""Every error diagbt raises on purpose, in one tree.
+
+Each carries what a person needs to fix the problem (which file, which line, which
+node, which word). The CLI and the TUI turn any of them into one line of text; none
+of them should ever reach a user as a traceback.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+class DiagbtError(Exception):
+    """Base of every error diagbt raises on purpose."""
+
+
+class TreeSpecError(DiagbtError):
+    """A behavior-tree spec is not valid (a leaf with children, an empty composite...).
+
+    `where` names the offending node: a node id ("0.1"), a path in a document
+    ("tree.children[1]"), or a short description of the node.
+    """
+
+    def __init__(self, message: str, where: str = "") -> None:
+        self.message = message
+        self.where = where
+        super().__init__(f"{where}: {message}" if where else message)
+
+
+class FileFormatError(DiagbtError):
+    """A file could not be read: missing, unreadable, or malformed.
+
+    The message is one line: path, line (when known) and what is wrong.
+    """
+
+    def __init__(self, path: str | Path, message: str, line: int | None = None) -> None:
+        self.path = str(path)
+        self.line = line
+        self.message = message
+        location = f"{self.path}:{line}" if line is not None else self.path
+        super().__init__(f"{location}: {message}")
+
+
+class UnknownNodeError(DiagbtError):
+    """A tree names actions, conditions or subtrees nobody registered."""
+
+    def __init__(self, names: list[str], where: str = "") -> None:
+        self.names = sorted(set(names))
+        self.where = where
+        listed = ", ".join(self.names)
+        prefix = f"{where}: " if where else ""
+        super().__init__(f"{prefix}unknown node(s): {listed}")
+
+
+class SkillStoreError(DiagbtError):
+    """The skill memory refused an operation (a duplicate, a write that failed...)."""
+
+
+class WorldError(DiagbtError):
+    """A world file or a world query is wrong (an unknown entity id, a bad layout)."""

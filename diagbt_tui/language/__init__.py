@@ -1,0 +1,1 @@
+"""From an instruction to a behavior tree: parser, grounding, combiner, merger."""

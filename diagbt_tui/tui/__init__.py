@@ -1,0 +1,1 @@
+"""The Textual app: it presents the session; it adds no logic of its own."""

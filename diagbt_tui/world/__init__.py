@@ -1,0 +1,1 @@
+"""The simulated apartment (pymunk), the robot, and its primitive behaviours."""
