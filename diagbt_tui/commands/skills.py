@@ -1,16 +1,37 @@
-"""`diagbt skills` (not built yet)."""
+"""`diagbt skills ACTION`: each action is a module of diagbt_tui.commands.skill_cmds with
+`HELP`, `add_arguments(parser)` and `run(args) -> int`."""
 
 from __future__ import annotations
 
 import argparse
+import importlib
 
-HELP = "skills (not built yet)"
+HELP = "the skill memory: list, show, rm, import, export, graph, import-diagbt"
+
+#: action -> module (under diagbt_tui) that implements it
+ACTIONS = {
+    "list": "memory.cli",
+    "show": "memory.cli",
+    "rm": "memory.cli",
+    "import": "memory.cli",
+    "export": "memory.cli",
+    "graph": "memory.cli",
+    "import-diagbt": "bench.diagbt_import",
+}
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("rest", nargs="*")
+    parser.add_argument("--skills", metavar="DIR", help="the learned-skill folder to use")
+    sub = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
+    for name, module_name in ACTIONS.items():
+        try:
+            module = importlib.import_module(f"diagbt_tui.{module_name}")
+        except ModuleNotFoundError:
+            continue  # not built yet
+        command = sub.add_parser(name, help=module.help_for(name), description=module.help_for(name))
+        module.add_arguments(name, command)
+        command.set_defaults(_action=module.run)
 
 
 def run(args: argparse.Namespace) -> int:
-    print("diagbt skills is not built yet")
-    return 0
+    return int(args._action(args) or 0)
