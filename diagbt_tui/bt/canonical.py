@@ -93,6 +93,5 @@ def _children(data: Mapping[str, Any], where: str) -> list[Node]:
 def _kind(value: Any) -> str:
     if value is None:
         return "nothing"
-    return {str: "text", int: "a number", float: "a number", list: "a list", bool: "true/false"}.get(
-        type(value), type(value).__name__
-    )
+    names = {str: "text", int: "a number", float: "a number", list: "a list", bool: "true/false"}
+    return names.get(type(value), type(value).__name__)

@@ -28,7 +28,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
             module = importlib.import_module(f"diagbt_tui.{module_name}")
         except ModuleNotFoundError:
             continue  # not built yet
-        command = sub.add_parser(name, help=module.help_for(name), description=module.help_for(name))
+        text = module.help_for(name)
+        command = sub.add_parser(name, help=text, description=text)
         module.add_arguments(name, command)
         command.set_defaults(_action=module.run)
 
