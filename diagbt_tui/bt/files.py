@@ -1,0 +1,254 @@
+"""Tree files: reading YAML / JSON / BT.CPP XML and writing every format.
+
+Every problem a user can cause becomes one FileFormatError with the path, the line
+(when there is one) and what is wrong, e.g.
+
+    tree.yaml:7: tree.children[1]: a condition is a leaf and cannot have children
+
+A spec error names its node by document path (`tree.children[1]`); we map that
+path back to a line through the YAML node marks (`yaml.compose`). JSON is parsed
+with `json` and, since JSON is YAML, mapped to lines the same way.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from diagbt_tui.bt.btcpp import read_main_tree, tree_to_btcpp
+from diagbt_tui.bt.canonical import from_dict, to_dict
+from diagbt_tui.bt.render import render_text, to_dot, to_mermaid
+from diagbt_tui.bt.spec import DECORATORS, Node, NodeType
+from diagbt_tui.errors import FileFormatError, TreeSpecError
+
+#: Formats `dump_tree` writes, in the order `--help` lists them.
+FORMATS = ("yaml", "json", "btcpp", "dot", "mermaid", "text")
+#: Formats `load_tree` reads, by file suffix (anything else is read as YAML).
+READ_SUFFIXES = {".yaml": "yaml", ".yml": "yaml", ".json": "json", ".xml": "btcpp"}
+#: The format a file suffix suggests for writing.
+WRITE_SUFFIXES = {**READ_SUFFIXES, ".dot": "dot", ".gv": "dot", ".mmd": "mermaid",
+                  ".mermaid": "mermaid", ".txt": "text"}
+
+
+# --- reading -------------------------------------------------------------------
+
+
+def load_tree(path: str | Path) -> Node:
+    """The tree in `path` (format by suffix); FileFormatError for any problem."""
+    text = read_text(path)
+    return loads_tree(text, READ_SUFFIXES.get(Path(path).suffix.lower(), "yaml"), str(path))
+
+
+def read_text(path: str | Path) -> str:
+    """A text file's contents; one clear FileFormatError if it is not readable text."""
+    p = Path(path)
+    try:
+        data = p.read_bytes()
+    except FileNotFoundError:
+        raise FileFormatError(path, "no such file") from None
+    except IsADirectoryError:
+        raise FileFormatError(path, "is a directory, not a file") from None
+    except PermissionError:
+        raise FileFormatError(path, "permission denied") from None
+    except OSError as err:
+        raise FileFormatError(path, f"cannot read: {err.strerror or err}") from None
+    if b"\0" in data:
+        raise FileFormatError(path, "is a binary file, not text")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as err:
+        line = data[: err.start].count(b"\n") + 1
+        raise FileFormatError(path, f"is not UTF-8 text (byte {err.start})", line) from None
+
+
+def loads_tree(text: str, fmt: str = "yaml", path: str = "<string>") -> Node:
+    """The tree in `text` written in `fmt` (yaml, json or btcpp)."""
+    if fmt == "btcpp":
+        if not text.strip():
+            raise FileFormatError(path, "the file is empty; expected a BT.CPP <root> document")
+        return read_main_tree(text, path)
+    data = _parse_json(text, path) if fmt == "json" else _parse_yaml(text, path)
+    if data is None:
+        raise FileFormatError(path, "the file is empty; expected a tree (a mapping with a type)")
+    try:
+        return from_dict(data)
+    except TreeSpecError as err:
+        line = node_line(text, err.where) if err.where else None
+        raise FileFormatError(path, str(err), line) from None
+
+
+def _parse_yaml(text: str, path: str) -> Any:
+    try:
+        return yaml.safe_load(text)
+    except yaml.MarkedYAMLError as err:
+        mark = err.problem_mark or err.context_mark
+        what = err.problem or err.context or "malformed"
+        raise FileFormatError(path, f"YAML syntax error: {what}",
+                              mark.line + 1 if mark else None) from None
+    except yaml.YAMLError as err:
+        raise FileFormatError(path, f"YAML syntax error: {err}") from None
+
+
+def _parse_json(text: str, path: str) -> Any:
+    if not text.strip():
+        return None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as err:
+        raise FileFormatError(path, f"JSON syntax error: {err.msg}", err.lineno) from None
+    except RecursionError:
+        raise FileFormatError(path, "JSON nested too deeply") from None
+
+
+_STEP = re.compile(r"\.(\w+)|\[(\d+)\]")
+
+
+def node_line(text: str, where: str) -> int | None:
+    """The 1-based line of the node a document path (`tree.children[1].child`) names."""
+    head, _, rest = where.partition(".")
+    if head != "tree" and not head.startswith("tree["):
+        return None
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError:
+        return None
+    node = _unwrap(node)
+    for match in _STEP.finditer(where[len("tree"):]):
+        key, index = match.groups()
+        node = _mapping_value(node, key) if key else _sequence_item(node, int(index))
+        if node is None:
+            return None
+    return node.start_mark.line + 1 if node is not None else None
+
+
+def _unwrap(node: yaml.Node | None) -> yaml.Node | None:
+    """Step into a `tree:` wrapper, as `from_dict` does."""
+    if isinstance(node, yaml.MappingNode) and len(node.value) == 1:
+        key, value = node.value[0]
+        if isinstance(key, yaml.ScalarNode) and key.value == "tree":
+            return _unwrap(value)
+    return node
+
+
+def _mapping_value(node: yaml.Node | None, key: str) -> yaml.Node | None:
+    if isinstance(node, yaml.MappingNode):
+        for k, v in node.value:
+            if isinstance(k, yaml.ScalarNode) and k.value == key:
+                return v
+    return None
+
+
+def _sequence_item(node: yaml.Node | None, index: int) -> yaml.Node | None:
+    if isinstance(node, yaml.SequenceNode) and index < len(node.value):
+        return node.value[index]
+    return None
+
+
+# --- writing -------------------------------------------------------------------
+
+
+class _Flow(dict):  # type: ignore[type-arg]
+    """A mapping the YAML dumper writes on one line: `{type: action, name: go_to}`."""
+
+
+class _FlowList(list):  # type: ignore[type-arg]
+    """A list the YAML dumper writes on one line: a decorator's single leaf child."""
+
+
+class _TreeDumper(yaml.SafeDumper):
+    """Block style for composites and decorators, flow style for leaves, lists indented."""
+
+    def increase_indent(self, flow: bool = False, indentless: bool = False) -> None:
+        super().increase_indent(flow, False)
+
+
+def _represent_flow(dumper: yaml.SafeDumper, data: _Flow) -> yaml.Node:
+    return dumper.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=True)
+
+
+def _represent_flow_list(dumper: yaml.SafeDumper, data: _FlowList) -> yaml.Node:
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=True)
+
+
+_TreeDumper.add_representer(_Flow, _represent_flow)
+_TreeDumper.add_representer(_FlowList, _represent_flow_list)
+
+
+def _is_decorator(data: dict[str, Any]) -> bool:
+    return NodeType(data["type"]) in DECORATORS
+
+
+def _flow_leaves(data: dict[str, Any]) -> dict[str, Any]:
+    if "children" not in data:
+        return _Flow(data)
+    children = [_flow_leaves(c) for c in data["children"]]
+    if len(children) == 1 and isinstance(children[0], _Flow) and _is_decorator(data):
+        return {**data, "children": _FlowList(children)}
+    return {**data, "children": children}
+
+
+def tree_to_yaml(node: Node) -> str:
+    """The canonical YAML form: block style, one leaf a line."""
+    return yaml.dump(_flow_leaves(to_dict(node)), Dumper=_TreeDumper, sort_keys=False,
+                     default_flow_style=False, allow_unicode=True, width=120)
+
+
+def tree_to_json(node: Node) -> str:
+    return json.dumps(to_dict(node), indent=2, ensure_ascii=False) + "\n"
+
+
+_WRITERS: dict[str, Callable[[Node], str]] = {
+    "yaml": tree_to_yaml,
+    "json": tree_to_json,
+    "btcpp": tree_to_btcpp,
+    "dot": to_dot,
+    "mermaid": to_mermaid,
+    "text": render_text,
+}
+
+
+def dump_tree(node: Node, fmt: str = "yaml") -> str:
+    """`node` written in `fmt`, one of FORMATS."""
+    try:
+        writer = _WRITERS[fmt]
+    except KeyError:
+        raise TreeSpecError(f"unknown format {fmt!r} (known: {', '.join(FORMATS)})") from None
+    return writer(node)
+
+
+def write_text_atomic(path: str | Path, text: str) -> None:
+    """Write `text` to `path` so that readers see the old file or the new, never half.
+
+    A temporary file in the same folder, fsynced, then `os.replace`d over the target.
+    """
+    target = Path(path)
+    folder = target.parent if str(target.parent) else Path(".")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=".tmp")
+    except OSError as err:
+        raise FileFormatError(path, f"cannot write: {err.strerror or err}") from None
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.chmod(tmp, _file_mode(target))
+        os.replace(tmp, target)
+    except OSError as err:
+        Path(tmp).unlink(missing_ok=True)
+        raise FileFormatError(path, f"cannot write: {err.strerror or err}") from None
+
+
+def _file_mode(target: Path) -> int:
+    """Keep an existing file's mode; a new file gets 0644 (mkstemp's 0600 is too private)."""
+    try:
+        return target.stat().st_mode & 0o7777
+    except OSError:
+        return 0o644

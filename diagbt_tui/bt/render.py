@@ -1,0 +1,172 @@
+"""Drawings of a tree: Graphviz DOT, Mermaid flowchart and a unicode text tree.
+
+All three are write-only views of a spec. Node ids are the spec ids of
+`iter_nodes` ("0", "0.1", ...), so a status keyed by id lands on the right line.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from diagbt_tui.bt.snapshot import Status
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, iter_nodes
+
+#: The glyph a composite or decorator is drawn with.
+SYMBOLS: Mapping[NodeType, str] = {
+    NodeType.SEQUENCE: "→",
+    NodeType.FALLBACK: "?",
+    NodeType.PARALLEL: "⇉",
+    NodeType.INVERTER: "¬",
+    NodeType.REPEAT: "↻",
+    NodeType.RETRY: "⟲",
+    NodeType.TIMEOUT: "⏱",
+    NodeType.FORCE_SUCCESS: "✓",
+}
+
+#: The mark a status puts in front of a line of the text tree.
+STATUS_MARKS: Mapping[Status, str] = {
+    Status.INVALID: "·",
+    Status.RUNNING: "▶",
+    Status.SUCCESS: "✔",
+    Status.FAILURE: "✘",
+}
+
+
+def _value(value: ArgValue) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return str(value)
+
+
+def label(node: Node) -> str:
+    """A short label: `go_to(kitchen)`, `→`, `⇉ 1/2`, `↻ x2`, `⏱ 5s`."""
+    if node.is_leaf:
+        return f"{node.name}({', '.join(_value(v) for _, v in node.args)})"
+    symbol = SYMBOLS[node.type]
+    if node.type is NodeType.PARALLEL:
+        return f"{symbol} {node.threshold}/{len(node.children)}"
+    if node.type is NodeType.REPEAT:
+        return f"{symbol} x{node.times}"
+    if node.type is NodeType.RETRY:
+        return f"{symbol} x{node.attempts}"
+    if node.type is NodeType.TIMEOUT:
+        return f"{symbol} {node.seconds:g}s"
+    return symbol
+
+
+def long_label(node: Node) -> str:
+    """The label for the terminal, type spelled out: `→ sequence`, `is_open(door)?`."""
+    if node.type is NodeType.CONDITION:
+        return f"{label(node)}?"
+    if node.type is NodeType.SUBTREE:
+        return f"⤷ {label(node)}"
+    if node.is_leaf:
+        return label(node)
+    return f"{SYMBOLS[node.type]} {node.describe()}"
+
+
+# --- text ------------------------------------------------------------------------
+
+
+def render_text(
+    node: Node,
+    statuses: Mapping[str, Status] | None = None,
+    feedback: Mapping[str, str] | None = None,
+) -> str:
+    """A unicode tree (├── └── │), one node a line, with optional status marks.
+
+    `statuses` and `feedback` are keyed by node id; a node without a status gets
+    the INVALID mark when any status is given, no mark otherwise.
+    """
+    lines: list[str] = []
+    _text_lines(node, "0", "", "", lines, statuses, feedback or {})
+    return "\n".join(lines) + "\n"
+
+
+def _text_lines(
+    node: Node,
+    node_id: str,
+    lead: str,
+    branch: str,
+    lines: list[str],
+    statuses: Mapping[str, Status] | None,
+    feedback: Mapping[str, str],
+) -> None:
+    mark = ""
+    if statuses is not None:
+        mark = STATUS_MARKS[statuses.get(node_id, Status.INVALID)] + " "
+    note = feedback.get(node_id, "")
+    text = f"{lead}{branch}{mark}{long_label(node)}" + (f"  — {note}" if note else "")
+    lines.append(text)
+    child_lead = lead + {"├── ": "│   ", "└── ": "    "}.get(branch, "")
+    for index, child in enumerate(node.children):
+        last = index == len(node.children) - 1
+        _text_lines(child, f"{node_id}.{index}", child_lead, "└── " if last else "├── ",
+                    lines, statuses, feedback)
+
+
+# --- Graphviz DOT ------------------------------------------------------------------
+
+_DOT_SHAPES: Mapping[NodeType, str] = {
+    NodeType.ACTION: 'shape=box, style="rounded"',
+    NodeType.CONDITION: "shape=ellipse",
+    NodeType.SUBTREE: "shape=box, peripheries=2",
+    NodeType.SEQUENCE: "shape=box",
+    NodeType.FALLBACK: "shape=box",
+    NodeType.PARALLEL: "shape=box",
+}
+
+
+def dot_id(node_id: str) -> str:
+    """The DOT node name for a spec id: "0.1" -> "n0_1"."""
+    return "n" + node_id.replace(".", "_")
+
+
+def _dot_quote(text: str) -> str:
+    escaped = text.replace("\\", "\\\\").replace('"', '\\"')
+    return '"' + escaped.replace("\n", "\\n").replace("\r", "") + '"'
+
+
+def to_dot(node: Node, graph_name: str = "behavior_tree") -> str:
+    """A Graphviz digraph: actions boxes, conditions ellipses, decorators diamonds."""
+    lines = [f"digraph {_dot_quote(graph_name)} {{", "  rankdir=TB;",
+             '  node [fontname="Helvetica"];']
+    for node_id, item in iter_nodes(node):
+        shape = _DOT_SHAPES.get(item.type, "shape=diamond")
+        lines.append(f"  {dot_id(node_id)} [label={_dot_quote(label(item))}, {shape}];")
+    for node_id, item in iter_nodes(node):
+        for index in range(len(item.children)):
+            lines.append(f"  {dot_id(node_id)} -> {dot_id(f'{node_id}.{index}')};")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+# --- Mermaid -------------------------------------------------------------------------
+
+_MERMAID_ENTITIES = {'"': "#quot;", "#": "#35;", "<": "#lt;", ">": "#gt;", "`": "#96;",
+                     "\n": " ", "\r": " "}
+_MERMAID_SHAPES: Mapping[NodeType, tuple[str, str]] = {
+    NodeType.ACTION: ("[", "]"),
+    NodeType.CONDITION: ("([", "])"),
+    NodeType.SUBTREE: ("[[", "]]"),
+    NodeType.SEQUENCE: ("[", "]"),
+    NodeType.FALLBACK: ("[", "]"),
+    NodeType.PARALLEL: ("[", "]"),
+}
+
+
+def mermaid_label(text: str) -> str:
+    """A quoted Mermaid label; quotes, brackets, `#` and `<>` cannot break out of it."""
+    return '"' + "".join(_MERMAID_ENTITIES.get(ch, ch) for ch in text) + '"'
+
+
+def to_mermaid(node: Node) -> str:
+    """A Mermaid `flowchart TD`: actions boxes, conditions stadiums, decorators rhombi."""
+    lines = ["flowchart TD"]
+    for node_id, item in iter_nodes(node):
+        opening, closing = _MERMAID_SHAPES.get(item.type, ("{", "}"))
+        lines.append(f"  {dot_id(node_id)}{opening}{mermaid_label(label(item))}{closing}")
+    for node_id, item in iter_nodes(node):
+        for index in range(len(item.children)):
+            lines.append(f"  {dot_id(node_id)} --> {dot_id(f'{node_id}.{index}')}")
+    return "\n".join(lines) + "\n"
