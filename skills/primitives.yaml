@@ -1,0 +1,200 @@
+# The robot's primitive skills: what the world's behaviours can do (diagbt_tui/world/behaviours.py).
+# Format: a `skills:` key holding a list of skills in the memory/skill.py form.
+#
+# Preconditions are small expressions the disambiguator checks against the world
+# (World.check(expression, args) in diagbt_tui/world/world.py), each naming a parameter:
+#   known(x)            the robot knows where x is (rooms, furniture, doors, the user always)
+#   reachable(x)        a way to x exists with every door on it open
+#   near(x)             the robot is at x (in the room, for a room)
+#   visible(x)          the robot can see object x now
+#   holding(x)          x is in the gripper
+#   gripper_empty       nothing is in the gripper
+#   openable(x)         x is a door or a container
+#   closed(x) / open(x) x (a door or container) is closed / open
+#   device(x)           x can be switched on and off
+#   at_dock             the robot is at the charging dock
+#   battery_ok          the battery is not empty
+skills:
+  # --- actions -------------------------------------------------------------------
+  - name: go_to
+    kind: action
+    params: [{name: target, type: place}]
+    description: drive to a room, a piece of furniture, an object it knows, a door or the user
+    synonyms: [go to, head to, move to, walk over to, walk to, drive to, navigate to, get to,
+               go over to, come to, go into, enter, travel to, make your way to, proceed to,
+               return to, go back to, run to, roll to, approach, visit, head over to]
+    examples: [go to the kitchen, head to the couch, drive over to the fridge,
+               come to me, go into the bedroom, walk over to the table]
+    preconditions: ["known(target)", "reachable(target)", battery_ok]
+  - name: pick
+    kind: action
+    params: [{name: object, type: object}]
+    description: pick up an object within reach with the gripper
+    synonyms: [pick up, pick, grab, take, get, fetch, grasp, lift, collect, seize, hold,
+               pick it up, take hold of, snatch]
+    examples: [pick up the red mug, grab the keys, take the book, get the apple]
+    preconditions: [gripper_empty, "visible(object)", "near(object)"]
+  - name: place
+    kind: action
+    params: [{name: object, type: object}, {name: target, type: place}]
+    description: put the held object on or in something, or down in a room
+    synonyms: [put, place, put down, set down, put on, put in, leave, drop off, lay,
+               put it on, put it in, set on, store, stow, deposit]
+    examples: [put the mug on the counter, place the apple in the fridge,
+               leave the book on the desk, put the cup down in the kitchen]
+    preconditions: ["holding(object)", "near(target)"]
+  - name: give
+    kind: action
+    params: [{name: object, type: object}]
+    description: hand the held object to the user
+    synonyms: [give, hand, hand over, give me, bring me, pass, deliver, hand it to me,
+               give it to me, bring it to me]
+    examples: [give me the remote, hand me the keys, pass me the cup]
+    preconditions: ["holding(object)", "near(user)"]
+  - name: open
+    kind: action
+    params: [{name: target, type: any}]
+    description: open a door or a container such as the fridge
+    synonyms: [open, open up, unlock, pull open, swing open]
+    examples: [open the fridge, open the bedroom door, open the wardrobe]
+    preconditions: ["openable(target)", "closed(target)", "near(target)"]
+  - name: close
+    kind: action
+    params: [{name: target, type: any}]
+    description: close a door or a container
+    synonyms: [close, shut, close up, push shut, slam]
+    examples: [close the fridge, shut the bathroom door, close the microwave]
+    preconditions: ["openable(target)", "open(target)", "near(target)"]
+  - name: switch_on
+    kind: action
+    params: [{name: target, type: device}]
+    description: switch a device on
+    synonyms: [turn on, switch on, power on, start, activate, put on, fire up, boot up,
+               light, enable]
+    examples: [turn on the tv, switch on the stove, start the microwave]
+    preconditions: ["device(target)", "near(target)"]
+  - name: switch_off
+    kind: action
+    params: [{name: target, type: device}]
+    description: switch a device off
+    synonyms: [turn off, switch off, power off, stop, deactivate, shut off, shut down,
+               kill, disable]
+    examples: [turn off the tv, switch off the stove, shut off the microwave]
+    preconditions: ["device(target)", "near(target)"]
+  - name: look_for
+    kind: action
+    params: [{name: object, type: object}]
+    description: turn around in the current room until the object is in sight
+    synonyms: [look for, search for, find, locate, look around for, seek, hunt for,
+               spot, check for, scan for, try to find]
+    examples: [look for the phone, find my keys, search for the remote]
+    preconditions: []
+  - name: say
+    kind: action
+    params: [{name: text, type: text}]
+    description: say something out loud
+    synonyms: [say, tell, speak, announce, report, tell me, let me know, notify, inform, shout]
+    examples: [say hello, tell me when you are done, announce dinner is ready]
+    preconditions: []
+  - name: wait
+    kind: action
+    params: [{name: seconds, type: number}]
+    description: wait for a number of seconds
+    synonyms: [wait, pause, hold on, stay, sleep, wait for, hang on, stand by, idle]
+    examples: [wait 5 seconds, pause for a moment, wait for ten seconds]
+    preconditions: []
+  - name: charge
+    kind: action
+    params: []
+    description: charge the battery at the charging dock until full
+    synonyms: [charge, recharge, charge up, charge yourself, top up the battery, refuel,
+               plug in, dock]
+    examples: [charge your battery, go and recharge, charge up at the dock]
+    preconditions: [at_dock]
+  - name: avoid_obstacle
+    kind: action
+    params: []
+    description: back away from what blocks the way and plan a way around it
+    synonyms: [avoid obstacle, avoid the obstacle, go around, drive around, steer around,
+               avoid obstacles, get around, work around, detour, bypass, avoid it,
+               avoid obstacles if you encounter them]
+    examples: [avoid obstacles, go around the box, drive around it]
+    preconditions: []
+  # --- conditions ----------------------------------------------------------------
+  - name: in_room
+    kind: condition
+    params: [{name: room, type: room}]
+    description: whether the robot is in a room
+    synonyms: [in, is in, are in, you are in, inside, if you are in, while in, already in,
+               when in, is in the room]
+    examples: [if you are in the kitchen, when you are in the bedroom]
+    preconditions: []
+  - name: near
+    kind: condition
+    params: [{name: target, type: place}]
+    description: whether the robot is at a place, next to furniture, an object or the user
+    synonyms: [near, next to, close to, at, beside, by, is near, are near, you are at,
+               in front of]
+    examples: [if you are near the fridge, when you are next to me, if you are at the couch]
+    preconditions: []
+  - name: holding
+    kind: condition
+    params: [{name: object, type: object}]
+    description: whether the robot holds an object in its gripper
+    synonyms: [holding, hold, have, carrying, has, got, are holding, you have, you hold,
+               in your gripper]
+    examples: [if you are holding the cup, when you have the keys]
+    preconditions: []
+  - name: is_visible
+    kind: condition
+    params: [{name: object, type: object}]
+    description: whether the robot can see an object right now
+    synonyms: [see, can see, visible, is visible, in sight, spot, you see, you can see]
+    examples: [if you can see the phone, when the remote is in sight]
+    preconditions: []
+  - name: knows_location
+    kind: condition
+    params: [{name: object, type: object}]
+    description: whether the robot knows where an object is
+    synonyms: [know where, knows where, you know where, location is known, is known,
+               remember where, you know the location of]
+    examples: [if you know where the phone is, unless you know where the keys are]
+    preconditions: []
+  - name: is_open
+    kind: condition
+    params: [{name: target, type: any}]
+    description: whether a door or a container is open
+    synonyms: [is open, are open, open, the X is open, opened, is not closed, left open]
+    examples: [if the fridge is open, when the bedroom door is open]
+    preconditions: ["openable(target)"]
+  - name: is_on
+    kind: condition
+    params: [{name: target, type: device}]
+    description: whether a device is switched on
+    synonyms: [is on, are on, switched on, turned on, running, the X is on, powered on]
+    examples: [if the tv is on, when the stove is on]
+    preconditions: ["device(target)"]
+  - name: object_on
+    kind: condition
+    params: [{name: object, type: object}, {name: target, type: place}]
+    description: whether an object is on or in something, in a room, or with the user
+    synonyms: [is on, lies on, is in, sits on, is inside, on top of, is at, is lying on]
+    examples: [if the book is on the shelf, when the apple is in the fridge]
+    preconditions: []
+  - name: battery_low
+    kind: condition
+    params: []
+    description: whether the battery is below 20 percent
+    synonyms: [battery low, battery is low, low battery, running low, battery is running out,
+               need charging, low on power, battery is weak]
+    examples: [if your battery is low, when the battery runs low]
+    preconditions: []
+  - name: obstacle_ahead
+    kind: condition
+    params: []
+    description: whether something blocks the robot's way right now
+    synonyms: [obstacle ahead, blocked, something in the way, way is blocked,
+               path is blocked, you are blocked, there is an obstacle, encounter an obstacle,
+               you encounter them, stuck]
+    examples: [if something is in the way, when you encounter an obstacle, if you are blocked]
+    preconditions: []
