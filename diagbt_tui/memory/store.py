@@ -10,6 +10,7 @@ reported (path and line), skipped, and never overwritten, moved or deleted.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import datetime as _dt
 import logging
@@ -309,7 +310,7 @@ class SkillStore:
         could not be read, or to store a tree that calls itself.
         """
         self._check_savable(skill)
-        with folder_lock(self.user_dir):
+        with self._lock():
             path = self._learned_path(skill.name)
             on_disk = self._read_for_update(path, skill.name)
             version = on_disk.version + 1 if on_disk else max(1, skill.version)
@@ -319,7 +320,7 @@ class SkillStore:
             stored = dataclasses.replace(skill, version=version, provenance=provenance)
             text = dump_skill(stored)
             _check_round_trip(text, stored, path)
-            atomic_write_text(path, text)
+            _write(path, text)
         self._skills[stored.name] = LoadedSkill(stored, path, 1)
         log.info("saved skill %s v%d to %s", stored.name, stored.version, path)
         return stored
@@ -335,13 +336,12 @@ class SkillStore:
         if name not in self._shipped:
             return self.save(_with_synonyms(skill, (phrase,)))
         path = self.user_dir / OVERLAY_NAME
-        with folder_lock(self.user_dir):
+        with self._lock():
             if path in self._bad_files:
                 raise SkillStoreError(f"{path} could not be read; fix it before adding synonyms")
             table = self._read_overlay(path) if path.exists() else {}
             table[name] = (*table.get(name, ()), phrase)
-            text = _overlay_text(table)
-            atomic_write_text(path, text)
+            _write(path, _overlay_text(table))
         self._overlay = table
         updated = _with_synonyms(skill, (phrase,))
         self._skills[name] = dataclasses.replace(self._skills[name], skill=updated)
@@ -357,14 +357,27 @@ class SkillStore:
         users = self.users_of(name)
         if users and not force:
             raise SkillInUseError(name, users)
-        with folder_lock(self.user_dir):
+        with self._lock():
             if loaded.path.exists():
                 on_disk = self._read_for_update(loaded.path, name)
                 if on_disk is not None:
-                    remove_file(loaded.path)
+                    try:
+                        remove_file(loaded.path)
+                    except OSError as err:
+                        raise SkillStoreError(f"cannot remove {loaded.path}: {err}") from None
         del self._skills[name]
 
     # --- helpers -------------------------------------------------------------------------
+    @contextlib.contextmanager
+    def _lock(self) -> Iterator[None]:
+        """The memory folder's lock; an OS error (read-only disk...) becomes one clear line."""
+        try:
+            with folder_lock(self.user_dir):
+                yield
+        except OSError as err:
+            reason = err.strerror or err
+            raise SkillStoreError(f"cannot write to {self.user_dir}: {reason}") from None
+
     def _check_savable(self, skill: Skill) -> None:
         if not NAME_RE.match(skill.name):
             raise SkillStoreError(f"{skill.name!r} cannot be a skill name (letters, digits, _ -)")
@@ -470,6 +483,13 @@ def _check_round_trip(text: str, skill: Skill, path: Path) -> None:
     result = skills_from_document(data, root, path, single=True)
     if result.problems or not result.skills or result.skills[0].skill != skill:
         raise SkillStoreError(f"{skill.name}: could not be written faithfully; nothing saved")
+
+
+def _write(path: Path, text: str) -> None:
+    try:
+        atomic_write_text(path, text)
+    except OSError as err:
+        raise SkillStoreError(f"cannot write {path}: {err.strerror or err}") from None
 
 
 def _overlay_text(table: Mapping[str, Sequence[str]]) -> str:

@@ -1,0 +1,356 @@
+"""`diagbt skills list | show | rm | import | export | graph`: the skill memory from a shell.
+
+Every action takes `--skills DIR` (the learned-skill folder; the parent `diagbt
+skills --skills DIR` works too) and `--pack NAME` (shipped packs to load; default
+primitives). Errors are DiagbtErrors, which the CLI prints as one line, exit 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
+from diagbt_tui.errors import FileFormatError, SkillStoreError
+from diagbt_tui.memory.skill import Param, Skill
+from diagbt_tui.memory.store import SkillInUseError, SkillStore, imported_provenance
+
+HELPS = {
+    "list": "list every skill: name, kind, parameters, source",
+    "show": "show one skill: its YAML and its tree",
+    "rm": "remove a learned skill (asks first if other skills use it)",
+    "import": "import skills from a skill YAML file or a BT.CPP XML file",
+    "export": "export the learned skills (btcpp for Groot2, yaml, dot, mermaid)",
+    "graph": "print the knowledge graph: skills, parameters, who uses whom",
+}
+EXPORT_FORMATS = ("btcpp", "yaml", "dot", "mermaid")
+
+
+def help_for(action: str) -> str:
+    return HELPS[action]
+
+
+def add_arguments(action: str, parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--skills", metavar="DIR", default=argparse.SUPPRESS,
+                        help="the learned-skill folder (default: DIAGBT_SKILLS, else the "
+                        "user data dir)")
+    parser.add_argument("--pack", metavar="NAME", action="append", default=None,
+                        help="a shipped skill pack to load (repeatable; default: primitives)")
+    if action == "list":
+        parser.add_argument("--json", action="store_true", help="print JSON")
+    elif action == "show":
+        parser.add_argument("name", help="the skill's name")
+        parser.add_argument("--json", action="store_true", help="print the skill as JSON")
+    elif action == "rm":
+        parser.add_argument("name", help="the learned skill to remove")
+        parser.add_argument("-y", "--yes", action="store_true",
+                            help="do not ask, even if other skills use it")
+    elif action == "import":
+        parser.add_argument("file", help="a skill YAML file or a BT.CPP XML file")
+        parser.add_argument("--replace", action="store_true",
+                            help="replace learned skills of the same name (a new version)")
+    elif action == "export":
+        parser.add_argument("--format", choices=EXPORT_FORMATS, default="btcpp")
+        parser.add_argument("--out", metavar="FILE", help="write here instead of printing")
+    elif action == "graph":
+        parser.add_argument("--format", choices=("text", "dot", "mermaid", "json"),
+                            default="text")
+
+
+def run(args: argparse.Namespace) -> int:
+    store = open_store(args)
+    return _ACTIONS[args.action](store, args)
+
+
+def open_store(args: argparse.Namespace) -> SkillStore:
+    """The store the arguments ask for; its corrupt files are reported on stderr."""
+    folder = getattr(args, "skills", None)
+    store = SkillStore(shipped=getattr(args, "pack", None) or None, user_dir=folder)
+    for problem in store.problems:
+        print(f"diagbt: warning: skipped {problem}", file=sys.stderr)
+    return store
+
+
+# --- list / show -------------------------------------------------------------------------
+
+
+def _source(skill: Skill) -> str:
+    prov = skill.provenance
+    source = prov.get("source", "shipped")
+    if source == "taught":
+        bits = [f"on {prov['date']}" if "date" in prov else "", prov.get("transcript", "")]
+        return " ".join(["taught", *[b for b in bits if b]])
+    if source == "imported" and "file" in prov:
+        return f"imported from {Path(prov['file']).name}"
+    return source
+
+
+def _params(skill: Skill) -> str:
+    return ", ".join(f"{p.name}: {p.type}" for p in skill.params)
+
+
+def do_list(store: SkillStore, args: argparse.Namespace) -> int:
+    skills = store.all()
+    if args.json:
+        rows = [{"name": s.name, "kind": s.kind, "params": [p.__dict__ for p in s.params],
+                 "source": s.provenance.get("source", "shipped"), "version": s.version,
+                 "path": str(store.path_of(s.name))} for s in skills]
+        print(json.dumps(rows, indent=2))
+        return 0
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=f"{len(skills)} skills (learned in {store.user_dir})", title_justify="left")
+    for column in ("name", "kind", "params", "source", "v"):
+        table.add_column(column, overflow="fold")
+    for skill in skills:
+        table.add_row(skill.name, skill.kind, _params(skill), _source(skill), str(skill.version))
+    Console(soft_wrap=True).print(table)
+    return 0
+
+
+def do_show(store: SkillStore, args: argparse.Namespace) -> int:
+    from diagbt_tui.memory.skillfile import dump_skill
+
+    skill = store[args.name]
+    if args.json:
+        print(json.dumps(skill.to_dict(), indent=2))
+        return 0
+    print(f"# {store.path_of(skill.name)}")
+    print(dump_skill(skill), end="")
+    if skill.tree is not None:
+        print()
+        print(_text_tree(skill.tree), end="")
+    return 0
+
+
+def _text_tree(tree: Node) -> str:
+    try:
+        from diagbt_tui.bt.render import render_text
+    except ImportError:  # the renderer is optional; the YAML above says it all
+        return ""
+    return render_text(tree)
+
+
+# --- rm --------------------------------------------------------------------------------
+
+
+def do_rm(store: SkillStore, args: argparse.Namespace) -> int:
+    try:
+        store.remove(args.name, force=args.yes)
+    except SkillInUseError as err:
+        if not _confirm(f"{err.name} is used by {', '.join(err.users)}. Remove it anyway? [y/N] "):
+            print(f"kept {err.name}")
+            return 1
+        store.remove(args.name, force=True)
+    print(f"removed {args.name}")
+    return 0
+
+
+def _confirm(question: str) -> bool:
+    print(question, end="", flush=True)
+    try:
+        answer = input()
+    except EOFError:
+        print()
+        return False
+    return answer.strip().lower() in ("y", "yes")
+
+
+# --- import ----------------------------------------------------------------------------
+
+
+def do_import(store: SkillStore, args: argparse.Namespace) -> int:
+    path = Path(args.file)
+    if not path.is_file():
+        raise FileFormatError(path, "no such file")
+    if path.suffix.lower() == ".xml":
+        skills = skills_from_btcpp(path, store)
+    else:
+        skills = skills_from_yaml(path)
+    for skill in skills:
+        if store.is_shipped(skill.name):
+            raise SkillStoreError(f"{path}: {skill.name} is a shipped skill; rename the tree")
+        if skill.name in store and not args.replace:
+            raise SkillStoreError(f"{path}: {skill.name} already exists; use --replace")
+    for skill in skills:
+        stored = store.save(skill)
+        print(f"imported {stored.name}({_params(stored)}) v{stored.version}")
+    return 0
+
+
+def skills_from_yaml(path: Path) -> list[Skill]:
+    """Every skill in a YAML file (one, or a `skills:` list), provenance set to imported."""
+    from diagbt_tui.memory.skillfile import read_skill_file
+
+    result = read_skill_file(path)
+    if result.problems:
+        raise result.problems[0]
+    if not result.skills:
+        raise FileFormatError(path, "no skill in this file (expected name/kind/tree or skills:)", 1)
+    skills = []
+    for loaded in result.skills:
+        if loaded.skill.tree is None:
+            raise FileFormatError(path, f"{loaded.skill.name} has no tree; only skills with "
+                                  "a tree can be imported", loaded.line)
+        skills.append(_imported(loaded.skill, path))
+    return skills
+
+
+def _imported(skill: Skill, path: Path) -> Skill:
+    import dataclasses
+
+    return dataclasses.replace(skill, kind="skill", provenance=imported_provenance(path.name),
+                               version=1)
+
+
+def skills_from_btcpp(path: Path, store: SkillStore) -> list[Skill]:
+    """Each `<BehaviorTree ID=...>` becomes a learned skill; "{x}" ports become parameters."""
+    from diagbt_tui.bt.btcpp import read_btcpp
+
+    known = {s.name: s.kind for s in store.all() if s.kind in ("action", "condition")}
+    trees = read_btcpp(path.read_text(encoding="utf-8"), str(path), known)
+    return [
+        Skill(name=tree_id, kind="skill", params=infer_params(tree, store), tree=tree,
+              provenance=imported_provenance(path.name))
+        for tree_id, tree in trees.items()
+    ]
+
+
+_PLACEHOLDER = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)\}")
+
+
+def infer_params(tree: Node, store: SkillStore) -> tuple[Param, ...]:
+    """The "{name}" placeholders of a tree, in order, typed by the ports they fill."""
+    types: dict[str, str] = {}
+    for _, node in iter_nodes(tree):
+        callee = store.get(node.name) if node.is_leaf else None
+        port_types = {p.name: p.type for p in callee.params} if callee else {}
+        for key, value in node.args:
+            if not isinstance(value, str):
+                continue
+            for name in _PLACEHOLDER.findall(value):
+                found = port_types.get(key, "any") if _PLACEHOLDER.fullmatch(value) else "text"
+                if types.get(name, "any") == "any":
+                    types[name] = found
+    return tuple(Param(name, kind) for name, kind in types.items())
+
+
+# --- export ----------------------------------------------------------------------------
+
+
+def do_export(store: SkillStore, args: argparse.Namespace) -> int:
+    learned = store.learned()
+    if not learned:
+        raise SkillStoreError(f"no learned skills to export in {store.user_dir}")
+    writer: Callable[[SkillStore, list[Skill]], str] = _WRITERS[args.format]
+    text = writer(store, learned)
+    if args.out:
+        from diagbt_tui.memory.atomic import atomic_write_text
+
+        try:
+            atomic_write_text(Path(args.out), text)
+        except OSError as err:
+            raise FileFormatError(args.out, f"cannot write: {err.strerror or err}") from None
+        print(f"wrote {len(learned)} skills to {args.out}")
+    else:
+        print(text, end="")
+    return 0
+
+
+def export_btcpp(store: SkillStore, learned: list[Skill]) -> str:
+    """One Groot2-ready file: a BehaviorTree per learned skill, every node in the model."""
+    from diagbt_tui.bt.btcpp import NodeModel, write_btcpp
+
+    kinds = {"action": NodeType.ACTION, "condition": NodeType.CONDITION, "skill": NodeType.SUBTREE}
+    models = [NodeModel(kinds[s.kind], s.name, s.param_names) for s in store.all()]
+    trees = {s.name: s.tree for s in learned if s.tree is not None}
+    return write_btcpp(trees, learned[0].name, models)
+
+
+def export_yaml(store: SkillStore, learned: list[Skill]) -> str:
+    from diagbt_tui.memory.skillfile import dump_skills
+
+    return dump_skills(learned)
+
+
+def export_dot(store: SkillStore, learned: list[Skill]) -> str:
+    """One digraph, one cluster per learned skill's tree."""
+    from diagbt_tui.bt.render import label
+
+    out = ["digraph skills {", "  rankdir=TB;", '  node [fontname="Helvetica"];']
+    for index, skill in enumerate(learned):
+        assert skill.tree is not None
+        out.append(f"  subgraph cluster_{index} {{")
+        out.append(f"    label={_dq(f'{skill.name}({_params(skill)})')};")
+        for node_id, node in iter_nodes(skill.tree):
+            shape = {NodeType.CONDITION: "ellipse", NodeType.SUBTREE: "component"}.get(
+                node.type, "box")
+            out.append(f"    {_dot_node(index, node_id)} [label={_dq(label(node))}, "
+                       f"shape={shape}];")
+        for node_id, node in iter_nodes(skill.tree):
+            for child in range(len(node.children)):
+                out.append(f"    {_dot_node(index, node_id)} -> "
+                           f"{_dot_node(index, f'{node_id}.{child}')};")
+        out.append("  }")
+    out.append("}")
+    return "\n".join(out) + "\n"
+
+
+def export_mermaid(store: SkillStore, learned: list[Skill]) -> str:
+    """One flowchart, one subgraph per learned skill's tree."""
+    from diagbt_tui.bt.render import label, mermaid_label
+
+    out = ["flowchart TD"]
+    for index, skill in enumerate(learned):
+        assert skill.tree is not None
+        out.append(f"  subgraph skill{index}[{mermaid_label(f'{skill.name}({_params(skill)})')}]")
+        for node_id, node in iter_nodes(skill.tree):
+            opening, closing = {NodeType.CONDITION: ("([", "])"),
+                                NodeType.SUBTREE: ("[[", "]]")}.get(node.type, ("[", "]"))
+            out.append(f"    {_dot_node(index, node_id)}{opening}"
+                       f"{mermaid_label(label(node))}{closing}")
+        for node_id, node in iter_nodes(skill.tree):
+            for child in range(len(node.children)):
+                out.append(f"    {_dot_node(index, node_id)} --> "
+                           f"{_dot_node(index, f'{node_id}.{child}')}")
+        out.append("  end")
+    return "\n".join(out) + "\n"
+
+
+def _dot_node(index: int, node_id: str) -> str:
+    return f"s{index}_n{node_id.replace('.', '_')}"
+
+
+def _dq(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+
+
+_WRITERS: dict[str, Callable[[SkillStore, list[Skill]], str]] = {
+    "btcpp": export_btcpp, "yaml": export_yaml, "dot": export_dot, "mermaid": export_mermaid,
+}
+
+
+# --- graph -----------------------------------------------------------------------------
+
+
+def do_graph(store: SkillStore, args: argparse.Namespace) -> int:
+    from diagbt_tui.memory.graph import KnowledgeGraph
+
+    graph = KnowledgeGraph.from_store(store)
+    if args.format == "json":
+        print(json.dumps(graph.to_json(), indent=2))
+    else:
+        print({"text": graph.to_text, "dot": graph.to_dot, "mermaid": graph.to_mermaid}[
+            args.format](), end="")
+    return 0
+
+
+_ACTIONS: dict[str, Callable[[SkillStore, argparse.Namespace], int]] = {
+    "list": do_list, "show": do_show, "rm": do_rm, "import": do_import,
+    "export": do_export, "graph": do_graph,
+}
