@@ -254,7 +254,8 @@ def _parse_xml(text: str, path: str) -> _El:
         stack.append(element)
 
     def refuse_entities(*_: object) -> None:
-        raise FileFormatError(path, "entity declarations are not allowed", parser.CurrentLineNumber)
+        raise FileFormatError(path, "entity declarations are not allowed",
+                              parser.CurrentLineNumber)
 
     parser.StartElementHandler = start
     parser.EndElementHandler = lambda _tag: stack.pop()
@@ -420,8 +421,7 @@ class _Reader:
             return Node(kind, children=children, attempts=self._positive(el, "num_attempts"))
         if kind is NodeType.TIMEOUT:
             msec = self._positive(el, "msec")
-            seconds = msec // 1000 if msec % 1000 == 0 else msec / 1000
-            return Node(kind, children=children, seconds=seconds)
+            return Node(kind, children=children, seconds=msec / 1000)
         node = Node(kind, children=children)
         return Node(NodeType.INVERTER, children=(node,)) if el.tag == "ForceFailure" else node
 

@@ -1,16 +1,49 @@
-"""`diagbt export` (not built yet)."""
+"""`diagbt export TREE_FILE --format F [--out FILE]`: a tree file in another format.
+
+Reads YAML, JSON or BT.CPP XML (by suffix), writes any of `FORMATS`. Without
+`--format` the format follows `--out`'s suffix, else YAML. The output file is
+written atomically; any problem is a FileFormatError (one line, exit status 2).
+"""
 
 from __future__ import annotations
 
 import argparse
+import sys
+from pathlib import Path
 
-HELP = "export (not built yet)"
+from diagbt_tui.bt.files import FORMATS, WRITE_SUFFIXES, dump_tree, load_tree, write_text_atomic
+from diagbt_tui.errors import FileFormatError, TreeSpecError
+
+HELP = "convert a tree file to yaml, json, btcpp (Groot2 XML), dot, mermaid or text"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("rest", nargs="*")
+    parser.add_argument("tree_file", metavar="TREE_FILE",
+                        help="a tree in YAML, JSON or BT.CPP XML (.yaml/.yml/.json/.xml)")
+    parser.add_argument("--format", "-f", choices=FORMATS, default=None,
+                        help="output format (default: from --out's suffix, else yaml)")
+    parser.add_argument("--out", "-o", metavar="FILE", default=None,
+                        help="write here (atomically) instead of to standard output")
+
+
+def output_format(fmt: str | None, out: str | None) -> str:
+    """The format asked for, or the one `out`'s suffix suggests, or yaml."""
+    if fmt:
+        return fmt
+    if out:
+        return WRITE_SUFFIXES.get(Path(out).suffix.lower(), "yaml")
+    return "yaml"
 
 
 def run(args: argparse.Namespace) -> int:
-    print("diagbt export is not built yet")
+    tree = load_tree(args.tree_file)
+    fmt = output_format(args.format, args.out)
+    try:
+        text = dump_tree(tree, fmt)
+    except TreeSpecError as err:  # e.g. an argument name BT.CPP cannot hold as a port
+        raise FileFormatError(args.tree_file, f"cannot write as {fmt}: {err}") from None
+    if args.out:
+        write_text_atomic(args.out, text)
+    else:
+        sys.stdout.write(text)
     return 0
