@@ -1,16 +1,48 @@
-"""`diagbt tui` (not built yet)."""
+"""`diagbt [tui]`: the app; `--headless --transcript F --screenshot OUT.svg` for docs."""
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
-HELP = "tui (not built yet)"
+HELP = "the app: chat with the robot, watch its behavior tree and the apartment"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("rest", nargs="*")
+    parser.add_argument("--world", default="apartment", help="world name or file")
+    parser.add_argument("--skills", type=Path, default=None, metavar="DIR",
+                        help="learned-skill folder (default: DIAGBT_SKILLS or the user folder)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--headless", action="store_true",
+                        help="no terminal: play --transcript and save --screenshot")
+    parser.add_argument("--transcript", type=Path, default=None, metavar="FILE",
+                        help="a transcript to play (with --headless)")
+    parser.add_argument("--screenshot", type=Path, default=None, metavar="OUT.svg",
+                        help="where to save the final screen as SVG (with --headless)")
+    parser.add_argument("--size", default="160x45", metavar="WxH",
+                        help="terminal size in headless mode")
 
 
 def run(args: argparse.Namespace) -> int:
-    print("diagbt tui is not built yet")
-    return 0
+    from diagbt_tui.errors import DiagbtError
+
+    if args.headless:
+        from diagbt_tui.tui.replay import run_headless
+
+        if args.screenshot is None:
+            raise DiagbtError("--headless needs --screenshot OUT.svg")
+        return run_headless(args.transcript, args.screenshot, _size(args.size),
+                            world=args.world, skills_dir=args.skills, seed=args.seed)
+    from diagbt_tui.tui.app import DiagbtApp
+
+    app = DiagbtApp(world=args.world, skills_dir=args.skills, seed=args.seed)
+    return int(app.run() or 0)
+
+
+def _size(text: str) -> tuple[int, int]:
+    from diagbt_tui.errors import DiagbtError
+
+    width, sep, height = text.lower().partition("x")
+    if not sep or not width.isdigit() or not height.isdigit():
+        raise DiagbtError(f"--size must look like 160x45, got {text!r}")
+    return int(width), int(height)

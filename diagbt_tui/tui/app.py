@@ -1,0 +1,372 @@
+"""The diagbt app: chat, live behavior tree and apartment side by side.
+
+It presents one dialogue `Session` and adds no logic of its own: text goes to
+`session.say` (in a thread worker), the world steps through `session.step` on the
+UI thread at 60 Hz, the tree pane reads `session.snapshot()` at 10 Hz, the map
+redraws from `world.view()` at up to 30 fps. With `manual_clock=True` no timer runs
+and tests call `advance(sim_seconds)`.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections import deque
+from pathlib import Path
+from typing import Any
+
+from textual import work
+from textual.app import App, ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal
+
+from diagbt_tui.errors import DiagbtError
+from diagbt_tui.tui import session_port as port
+from diagbt_tui.tui.chat import ChatPane
+from diagbt_tui.tui.clock import MAP_FPS, SIM_HZ, TREE_HZ, SimClock
+from diagbt_tui.tui.help_screen import HelpScreen, QuitScreen
+from diagbt_tui.tui.messages import (
+    ModelLoadCompleted,
+    ModelLoadFailed,
+    ModelLoadStarted,
+    NodeChosen,
+    OptionChosen,
+    SayCompleted,
+    SayFailed,
+    SpeedChange,
+    Submitted,
+)
+from diagbt_tui.tui.slash import COMMANDS, parse_slash, unknown_message
+from diagbt_tui.tui.status_bar import StatusBar, StatusInfo
+from diagbt_tui.tui.tree_pane import TreePane
+from diagbt_tui.tui.world_map import WorldMap
+
+log = logging.getLogger(__name__)
+
+
+class DiagbtApp(App[int]):
+    """The product: a person talks, the tree shows the plan, the map shows it happen."""
+
+    CSS_PATH = "app.tcss"
+    TITLE = "diagbt"
+    ENABLE_COMMAND_PALETTE = False
+    BINDINGS = [
+        Binding("ctrl+p", "pause", "pause", priority=True),
+        Binding("plus,equals_sign", "faster", "faster", show=False),
+        Binding("minus", "slower", "slower", show=False),
+        Binding("ctrl+s", "save", "save", priority=True),
+        Binding("ctrl+e", "export", "export", priority=True),
+        Binding("ctrl+z", "undo", "undo", priority=True),
+        Binding("f1", "help", "help", priority=True),
+        Binding("ctrl+q", "quit_app", "quit", priority=True),
+    ]
+
+    def __init__(
+        self,
+        world: str = "apartment",
+        skills_dir: Path | None = None,
+        seed: int = 0,
+        *,
+        manual_clock: bool = False,
+        transcript_path: Path | None = None,
+    ) -> None:
+        super().__init__()
+        self.world_name, self.skills_dir, self.seed = world, skills_dir, seed
+        self.clock = SimClock(manual=manual_clock)
+        self.transcript_path = transcript_path
+        self.world: Any = None
+        self.session: Any = None
+        self.model_state = "loading"
+        self.unsaved = False
+        self._pending: deque[str] = deque()
+        self._busy = False
+        self.mount_seconds: float | None = None
+        self._started = time.perf_counter()
+
+    # --- layout ------------------------------------------------------------------
+    def compose(self) -> ComposeResult:
+        with Horizontal(id="panes"):
+            yield ChatPane(id="chat")
+            yield TreePane(id="tree")
+            yield WorldMap(id="map")
+        yield StatusBar(id="status")
+
+    def on_mount(self) -> None:
+        chat = self.query_one(ChatPane)
+        chat.border_title = "chat"
+        self.query_one(TreePane).border_title = "plan"
+        self.query_one(WorldMap).border_title = self.world_name
+        if self.clock.manual:
+            chat.prompt.cursor_blink = False
+        chat.prompt.focus()
+        try:
+            self.world = port.load_world(self.world_name, self.seed)
+        except (DiagbtError, ImportError) as err:
+            chat.add_robot(f"could not load the world: {err}", "error")
+        self._load_session()
+        if not self.clock.manual:
+            self.set_interval(1 / SIM_HZ, self._sim_frame)
+            self.set_interval(1 / TREE_HZ, self.refresh_tree)
+            self.set_interval(1 / MAP_FPS, self.refresh_map)
+        self.refresh_map()
+        self.refresh_tree()
+        self.call_after_refresh(self._first_frame)
+
+    def _first_frame(self) -> None:
+        self.mount_seconds = time.perf_counter() - self._started
+
+    # --- the session, loaded in a worker -----------------------------------------
+    @work(thread=True, exclusive=True, group="load")
+    def _load_session(self) -> None:
+        self.post_message(ModelLoadStarted())
+        started = time.perf_counter()
+        try:
+            session = port.build_session(self.world, self.skills_dir, self.seed)
+        except (DiagbtError, ImportError) as err:
+            self.post_message(ModelLoadFailed(str(err)))
+            return
+        except Exception as err:  # a bug: logged, shown as one line
+            log.exception("loading the session failed")
+            self.post_message(ModelLoadFailed(f"internal error: {err!r}"))
+            return
+        self.post_message(ModelLoadCompleted(session, time.perf_counter() - started))
+
+    def on_model_load_completed(self, message: ModelLoadCompleted) -> None:
+        self.session = message.session
+        self.model_state = "ready"
+        self.query_one(ChatPane).set_ready(True)
+        for line in port.startup_notes(self.session):
+            self.query_one(ChatPane).add_robot(line, "error")
+        self.refresh_tree()
+        self._next_instruction()
+
+    def on_model_load_failed(self, message: ModelLoadFailed) -> None:
+        self.model_state = "failed"
+        self.query_one(ChatPane).add_robot(message.error, "error")
+        self.refresh_tree()
+
+    # --- talking -----------------------------------------------------------------
+    def on_submitted(self, message: Submitted) -> None:
+        self.submit(message.text)
+
+    def on_option_chosen(self, message: OptionChosen) -> None:
+        self.submit(str(message.number))
+
+    def submit(self, text: str) -> None:
+        """What the user typed: a slash command, or words for the robot."""
+        command = parse_slash(text)
+        if command is not None:
+            self.run_slash(command.name, command.argument)
+            return
+        self.query_one(ChatPane).add_user(text)
+        self._pending.append(text)
+        if self.session is None and self.model_state == "loading":
+            self.query_one(ChatPane).add_note("(waiting for the language model...)")
+        self._next_instruction()
+
+    def _next_instruction(self) -> None:
+        if self._busy or self.session is None or not self._pending:
+            return
+        self._busy = True
+        self._say(self._pending.popleft())
+
+    @work(thread=True, exclusive=True, group="say")
+    def _say(self, text: str) -> None:
+        """The session parses in this thread; the world waits (no step meanwhile)."""
+        try:
+            replies = list(self.session.say(text))
+        except DiagbtError as err:
+            self.post_message(SayFailed(text, str(err)))
+            return
+        except Exception as err:  # a bug: logged, shown as one line
+            log.exception("session.say failed")
+            self.post_message(SayFailed(text, f"internal error: {err!r}"))
+            return
+        self.post_message(SayCompleted(text, replies))
+
+    def on_say_completed(self, message: SayCompleted) -> None:
+        self._busy = False
+        self.unsaved = True
+        self.show_replies(message.replies)
+        self.refresh_tree()
+        self.refresh_map()
+        self._next_instruction()
+
+    def on_say_failed(self, message: SayFailed) -> None:
+        self._busy = False
+        self.query_one(ChatPane).add_robot(message.error, "error")
+        self._next_instruction()
+
+    def show_replies(self, replies: Any) -> None:
+        chat = self.query_one(ChatPane)
+        for reply in replies or ():
+            view = port.read_reply(reply)
+            chat.add_robot(view.text, view.kind, view.options)
+
+    @property
+    def busy(self) -> bool:
+        """An instruction is being parsed or waits for the model."""
+        return self._busy or bool(self._pending)
+
+    # --- the clock ---------------------------------------------------------------
+    def _sim_frame(self) -> None:
+        dt = self.clock.per_frame()
+        if dt > 0 and self.session is not None and not self._busy:
+            self.session.step(dt)
+            self.clock.sim_seconds += dt
+
+    def advance(self, sim_seconds: float) -> None:
+        """Manual clock: run the session `sim_seconds` and redraw every pane."""
+        if self.session is None:
+            return
+        self.session.step(sim_seconds)
+        self.clock.sim_seconds += sim_seconds
+        self.refresh_tree()
+        self.refresh_map()
+
+    def refresh_tree(self) -> None:
+        session = self.session
+        if session is not None:
+            self.query_one(TreePane).show(
+                session.tree, session.snapshot(), port.last_edit_ids(session)
+            )
+        self.query_one(StatusBar).show(self._status())
+
+    def refresh_map(self) -> None:
+        if self.world is not None:
+            self.query_one(WorldMap).show(self.world.view())
+
+    def _status(self) -> StatusInfo:
+        facts = port.world_facts(self.world)
+        return StatusInfo(
+            sim_seconds=port.sim_seconds(self.world, self.clock.sim_seconds),
+            speed=self.clock.speed,
+            paused=self.clock.paused,
+            battery=facts.get("battery"),
+            holding=facts.get("holding"),
+            skills=port.skill_count(self.session),
+            model=self.model_state,
+        )
+
+    # --- keys and commands -------------------------------------------------------
+    def on_node_chosen(self, message: NodeChosen) -> None:
+        if self.session is not None:
+            self.query_one(TreePane).explain(port.explain(self.session, message.node_id))
+
+    def on_speed_change(self, message: SpeedChange) -> None:
+        self.action_faster() if message.direction > 0 else self.action_slower()
+
+    def action_pause(self) -> None:
+        self.clock.paused = not self.clock.paused
+        self.note("paused" if self.clock.paused else f"running at {self.clock.speed:g}x")
+        self.refresh_tree()
+
+    def action_faster(self) -> None:
+        self.clock.faster()
+        self.refresh_tree()
+
+    def action_slower(self) -> None:
+        self.clock.slower()
+        self.refresh_tree()
+
+    def action_save(self, path: str = "") -> None:
+        if self.session is None:
+            self.note("nothing to save yet", "error")
+            return
+        target = Path(path) if path else self.transcript_path or port.default_transcript_path()
+        try:
+            port.save_transcript(self.session, target)
+        except (DiagbtError, OSError) as err:
+            self.note(f"could not save the transcript: {err}", "error")
+            return
+        self.transcript_path, self.unsaved = target, False
+        self.note(f"transcript saved to {target}")
+
+    def action_export(self, path: str = "") -> None:
+        if self.session is None:
+            self.note("the skills are still loading", "error")
+            return
+        target = Path(path) if path else port.default_export_path()
+        try:
+            count = port.export_skills(self.session, target)
+        except (DiagbtError, OSError) as err:
+            self.note(f"could not export: {err}", "error")
+            return
+        self.note(f"{count} learned skill(s) exported to {target} (BT.CPP XML for Groot2)")
+
+    def action_undo(self) -> None:
+        if self.session is not None and not self._busy:
+            self.unsaved = True
+            self.show_replies(self.session.undo())
+            self.refresh_tree()
+
+    def action_help(self) -> None:
+        if not isinstance(self.screen, HelpScreen):
+            self.push_screen(HelpScreen())
+
+    def action_quit_app(self) -> None:
+        if not self.unsaved:
+            self.exit(0)
+            return
+
+        def answered(quit_: bool | None) -> None:
+            if quit_:
+                self.exit(0)
+
+        self.push_screen(QuitScreen(), answered)
+
+    def run_slash(self, name: str, argument: str) -> None:
+        """The slash commands: the same actions as the keys, plus a few look-ups."""
+        simple = {"help": self.action_help, "pause": self.action_pause,
+                  "undo": self.action_undo, "quit": self.action_quit_app}
+        if name in simple:
+            simple[name]()
+        elif name == "save":
+            self.action_save(argument)
+        elif name == "export":
+            self.action_export(argument)
+        elif name == "speed":
+            self._slash_speed(argument)
+        elif name == "reset":
+            self.reset()
+        elif name in ("skills", "show"):
+            self.note(port.describe_skills(self.session, argument or None, name == "show"))
+        elif name in COMMANDS:
+            self.note(f"/{name} is not available here", "error")
+        else:
+            self.note(unknown_message(name), "error")
+
+    def _slash_speed(self, argument: str) -> None:
+        try:
+            speed = float(argument)
+        except ValueError:
+            speed = 0.0
+        if speed <= 0:
+            self.note("/speed needs a positive number, e.g. /speed 2", "error")
+            return
+        self.note(f"speed {self.clock.set_speed(speed):g}x")
+        self.refresh_tree()
+
+    def reset(self) -> None:
+        """A fresh world and conversation (learned skills stay: they are saved)."""
+        self.workers.cancel_group(self, "say")
+        self._pending.clear()
+        self._busy = False
+        self.session, self.model_state = None, "loading"
+        self.clock.sim_seconds = 0.0
+        self.world = port.load_world(self.world_name, self.seed)
+        self.query_one(WorldMap).replan()
+        self.query_one(TreePane).show(None, None)
+        self.query_one(ChatPane).set_ready(False)
+        self.note("the world and the conversation start again")
+        self.refresh_map()
+        self._load_session()
+
+    def note(self, text: str, kind: str = "note") -> None:
+        self.query_one(ChatPane).add_note(text, kind)
+
+
+def make_app(**kwargs: Any) -> DiagbtApp:
+    """The app as tests build it: manual clock, no blinking cursor."""
+    kwargs.setdefault("manual_clock", True)
+    return DiagbtApp(**kwargs)

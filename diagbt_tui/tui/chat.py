@@ -1,0 +1,90 @@
+"""The chat pane: the conversation and the input line.
+
+It shows turns the app hands it and reports what the user sends (`Submitted`) or
+clicks (`OptionChosen`); it never talks to the session itself.
+"""
+
+from __future__ import annotations
+
+from rich.text import Text
+from textual import events
+from textual.app import ComposeResult
+from textual.containers import Vertical, VerticalScroll
+from textual.widgets import Input, Static
+
+from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
+
+LOADING_HINT = "loading the language model..."
+READY_HINT = "Tell the robot what to do  (F1: help, /help: commands)"
+
+
+class OptionLine(Static):
+    """One numbered option of a question; clicking it answers with its number."""
+
+    def __init__(self, number: int, text: str) -> None:
+        super().__init__(Text(f"  {number}. {text}"), classes="option")
+        self.number = number
+        self.option_text = text
+
+    def on_click(self, event: events.Click) -> None:
+        event.stop()
+        self.post_message(OptionChosen(self.number, self.option_text))
+
+
+class PromptInput(Input):
+    """The input line; on an empty line `+` and `-` change the sim speed instead."""
+
+    async def _on_key(self, event: events.Key) -> None:
+        if not self.value and event.character in ("+", "-"):
+            event.stop()
+            event.prevent_default()
+            self.post_message(SpeedChange(1 if event.character == "+" else -1))
+            return
+        await super()._on_key(event)
+
+
+class ChatPane(Vertical):
+    """The conversation above, the input line below (focused from the start)."""
+
+    def compose(self) -> ComposeResult:
+        yield VerticalScroll(id="turns")
+        yield PromptInput(placeholder=LOADING_HINT, id="prompt")
+
+    @property
+    def prompt(self) -> Input:
+        return self.query_one("#prompt", Input)
+
+    def set_ready(self, ready: bool) -> None:
+        self.prompt.placeholder = READY_HINT if ready else LOADING_HINT
+
+    def add_user(self, text: str) -> None:
+        self._add(Static(Text.assemble(("you › ", "bold"), text), classes="turn user"))
+
+    def add_robot(self, text: str, kind: str = "info", options: tuple[str, ...] = ()) -> None:
+        """A robot turn; a question's options become a clickable numbered list."""
+        css = f"turn robot {kind}"
+        body = Text.assemble(("robot › ", "bold"), text)
+        if options:
+            box = Vertical(classes=css)
+            self._add(box)
+            box.mount(Static(body))
+            for number, option in enumerate(options, start=1):
+                box.mount(OptionLine(number, option))
+        else:
+            self._add(Static(body, classes=css))
+
+    def add_note(self, text: str, kind: str = "note") -> None:
+        """A line from the app itself (saved to..., speed 2x): not a dialogue turn."""
+        self._add(Static(Text(text), classes=f"turn {kind}"))
+
+    def _add(self, widget: Static | Vertical) -> None:
+        turns = self.query_one("#turns", VerticalScroll)
+        turns.mount(widget)
+        turns.scroll_end(animate=False)
+
+    def on_input_submitted(self, event: Input.Submitted) -> None:
+        event.stop()
+        text = event.value.strip()
+        event.input.clear()
+        if text:
+            self.post_message(Submitted(text))

@@ -1,0 +1,320 @@
+"""Draw a world view as half-block text: two square pixels per terminal cell.
+
+Pure drawing (no Textual): `MapPainter` turns the world's plain `view()` snapshot into
+one `Strip` per terminal row. The static floor plan (floor, walls, furniture, labels)
+is painted once per size and its rows cached; each frame paints only the moving parts
+(doors, objects, obstacles, robot, path, sight) and rebuilds only the rows they touch.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from rich.segment import Segment
+from rich.style import Style
+from textual.strip import Strip
+
+#: Palette index -> colour. Pixels hold indexes so rows compare and hash cheaply.
+PALETTE = (
+    "#101418",  # 0 outside
+    "#2b2f36",  # 1 floor
+    "#c8ccd4",  # 2 wall
+    "#6b4f3a",  # 3 furniture
+    "#3d5a80",  # 4 container
+    "#2e7d32",  # 5 door open
+    "#c62828",  # 6 door closed
+    "#e0b040",  # 7 object (known)
+    "#ffee58",  # 8 object in sight
+    "#8d6e63",  # 9 obstacle
+    "#26c6da",  # 10 path
+    "#00e5ff",  # 11 robot
+    "#37474f",  # 12 sight (floor the robot sees)
+    "#7e57c2",  # 13 user
+)
+OUTSIDE, FLOOR, WALL, FURNITURE, CONTAINER = 0, 1, 2, 3, 4
+DOOR_OPEN, DOOR_CLOSED, OBJECT, OBJECT_SEEN, OBSTACLE, PATH, ROBOT, SIGHT, USER = range(5, 14)
+LABEL_FG = "#f0f0f0"
+ARROWS = "→↗↑↖←↙↓↘"
+
+
+def _get(obj: Any, key: str, default: Any = None) -> Any:
+    """A field of a view part, whether the world hands dicts or objects."""
+    if isinstance(obj, Mapping):
+        return obj.get(key, default)
+    return getattr(obj, key, default)
+
+
+@dataclass
+class Cell:
+    """What a cell shows over its two pixels: a glyph with its own colours."""
+
+    char: str
+    fg: str
+    bg: str
+
+
+@dataclass
+class Frame:
+    """The moving parts of one frame: pixel overrides and glyphs, by cell row."""
+
+    pixels: dict[int, dict[int, int]] = field(default_factory=dict)  # pixel row -> col -> idx
+    glyphs: dict[int, dict[int, Cell]] = field(default_factory=dict)  # cell row -> col -> glyph
+
+    def row_key(self, row: int) -> tuple[Any, ...]:
+        """Everything that decides cell row `row` beyond the static plan."""
+        top = self.pixels.get(2 * row, {})
+        bottom = self.pixels.get(2 * row + 1, {})
+        glyphs = self.glyphs.get(row, {})
+        return (
+            tuple(sorted(top.items())),
+            tuple(sorted(bottom.items())),
+            tuple(sorted((c, g.char, g.fg, g.bg) for c, g in glyphs.items())),
+        )
+
+
+class MapPainter:
+    """Half-block renderer of one world view at one terminal size."""
+
+    def __init__(self, view: Any, cols: int, rows: int) -> None:
+        self.cols, self.rows = max(cols, 1), max(rows, 1)
+        self._styles: dict[tuple[str | None, str | None], Style] = {}
+        self._fit(_get(view, "bounds") or (0.0, 0.0, 1.0, 1.0))
+        self._static = [[OUTSIDE] * self.cols for _ in range(self.rows * 2)]
+        self._labels: dict[int, dict[int, Cell]] = {}
+        self._paint_static(view)
+        self._static_strips = [self._build_row(r, Frame()) for r in range(self.rows)]
+        self._frame_keys: list[tuple[Any, ...] | None] = [None] * self.rows
+        self._strips = list(self._static_strips)
+
+    # --- geometry --------------------------------------------------------------
+    def _fit(self, bounds: Any) -> None:
+        x0, y0, x1, y1 = (float(v) for v in bounds)
+        width, height = max(x1 - x0, 1e-6), max(y1 - y0, 1e-6)
+        self.scale = min(self.cols / width, self.rows * 2 / height)
+        self.x0, self.y1 = x0, y1
+        self.ox = (self.cols - width * self.scale) / 2
+        self.oy = (self.rows * 2 - height * self.scale) / 2
+
+    def px(self, x: float, y: float) -> tuple[int, int]:
+        """Pixel (col, pixel row) of world point (x, y); y grows up in the world."""
+        return (
+            int(math.floor(self.ox + (x - self.x0) * self.scale)),
+            int(math.floor(self.oy + (self.y1 - y) * self.scale)),
+        )
+
+    def _inside(self, col: int, prow: int) -> bool:
+        return 0 <= col < self.cols and 0 <= prow < self.rows * 2
+
+    # --- the static plan -------------------------------------------------------
+    def _paint_static(self, view: Any) -> None:
+        for room in _get(view, "rooms", ()) or ():
+            self._fill_rect(self._static, _get(room, "rect"), FLOOR)
+        if not _get(view, "rooms"):
+            self._fill_rect(self._static, _get(view, "bounds"), FLOOR)
+        for wall in _get(view, "walls", ()) or ():
+            self._line(self._static, wall, WALL)
+        for item in _get(view, "furniture", ()) or ():
+            colour = CONTAINER if _get(item, "container") else FURNITURE
+            self._fill_rect(self._static, _get(item, "rect"), colour)
+            self._label(item, colour)
+
+    def _label(self, item: Any, colour: int) -> None:
+        rect, text = _get(item, "rect"), str(_get(item, "label", "") or "")
+        if not rect or not text:
+            return
+        x0, y0, x1, y1 = rect
+        c0, _ = self.px(x0, (y0 + y1) / 2)
+        c1, prow = self.px(x1, (y0 + y1) / 2)
+        room = max(c1 - c0, 1)
+        text = text[:room]
+        start = c0 + max((room - len(text)) // 2, 0)
+        row = prow // 2
+        for i, char in enumerate(text):
+            if self._inside(start + i, prow):
+                self._labels.setdefault(row, {})[start + i] = Cell(
+                    char, LABEL_FG, PALETTE[colour]
+                )
+
+    def _fill_rect(self, grid: list[list[int]], rect: Any, idx: int) -> None:
+        if not rect:
+            return
+        x0, y0, x1, y1 = rect
+        c0, r0 = self.px(min(x0, x1), max(y0, y1))
+        c1, r1 = self.px(max(x0, x1), min(y0, y1))
+        for prow in range(max(r0, 0), min(max(r1, r0 + 1), self.rows * 2)):
+            line = grid[prow]
+            for col in range(max(c0, 0), min(max(c1, c0 + 1), self.cols)):
+                line[col] = idx
+
+    def _line(self, grid: list[list[int]] | None, seg: Any, idx: int,
+              frame: Frame | None = None) -> None:
+        (xa, ya), (xb, yb) = seg
+        ca, ra = self.px(xa, ya)
+        cb, rb = self.px(xb, yb)
+        steps = max(abs(cb - ca), abs(rb - ra), 1)
+        for i in range(steps + 1):
+            col = round(ca + (cb - ca) * i / steps)
+            prow = round(ra + (rb - ra) * i / steps)
+            if not self._inside(col, prow):
+                continue
+            if grid is not None:
+                grid[prow][col] = idx
+            elif frame is not None:
+                frame.pixels.setdefault(prow, {})[col] = idx
+
+    # --- one frame -------------------------------------------------------------
+    def frame(self, view: Any) -> Frame:
+        """The moving parts of `view` as pixel overrides and glyphs."""
+        frame = Frame()
+        for door in _get(view, "doors", ()) or ():
+            idx = DOOR_OPEN if _get(door, "open") else DOOR_CLOSED
+            self._line(None, _get(door, "segment"), idx, frame)
+        visible = set(_get(view, "visible", ()) or ())
+        robot = _get(view, "robot")
+        if robot is not None and visible:
+            self._sight(frame, robot, view, visible)
+        path = list(_get(view, "path", ()) or ())
+        for a, b in zip(path, path[1:], strict=False):
+            self._dotted(frame, a, b)
+        for obstacle in _get(view, "obstacles", ()) or ():
+            self._fill_frame_rect(frame, _get(obstacle, "rect"), OBSTACLE)
+        for obj in _get(view, "objects", ()) or ():
+            self._object(frame, obj, visible)
+        user = _get(view, "user")
+        if user is not None:
+            self._dot(frame, _get(user, "position", user), USER)
+        if robot is not None:
+            self._robot(frame, robot)
+        return frame
+
+    def _dot(self, frame: Frame, pos: Any, idx: int) -> tuple[int, int] | None:
+        if pos is None:
+            return None
+        col, prow = self.px(*pos)
+        if self._inside(col, prow):
+            frame.pixels.setdefault(prow, {})[col] = idx
+            return col, prow
+        return None
+
+    def _object(self, frame: Frame, obj: Any, visible: set[str]) -> None:
+        pos = _get(obj, "position")
+        if pos is None or _get(obj, "held") or _get(obj, "hidden"):
+            return
+        self._dot(frame, pos, OBJECT_SEEN if _get(obj, "id") in visible else OBJECT)
+
+    def _fill_frame_rect(self, frame: Frame, rect: Any, idx: int) -> None:
+        if not rect:
+            return
+        x0, y0, x1, y1 = rect
+        c0, r0 = self.px(min(x0, x1), max(y0, y1))
+        c1, r1 = self.px(max(x0, x1), min(y0, y1))
+        for prow in range(max(r0, 0), min(max(r1, r0 + 1), self.rows * 2)):
+            row = frame.pixels.setdefault(prow, {})
+            for col in range(max(c0, 0), min(max(c1, c0 + 1), self.cols)):
+                row[col] = idx
+
+    def _dotted(self, frame: Frame, a: Any, b: Any) -> None:
+        ca, ra = self.px(*a)
+        cb, rb = self.px(*b)
+        steps = max(abs(cb - ca), abs(rb - ra), 1)
+        for i in range(0, steps + 1, 2):
+            col = round(ca + (cb - ca) * i / steps)
+            prow = round(ra + (rb - ra) * i / steps)
+            if self._inside(col, prow) and self._static[prow][col] in (FLOOR, OUTSIDE):
+                frame.pixels.setdefault(prow, {})[col] = PATH
+
+    def _sight(self, frame: Frame, robot: Any, view: Any, visible: set[str]) -> None:
+        """A faint line from the robot to each thing it sees right now."""
+        start = _get(robot, "position")
+        for obj in _get(view, "objects", ()) or ():
+            if _get(obj, "id") in visible and _get(obj, "position") is not None:
+                (xa, ya), (xb, yb) = start, _get(obj, "position")
+                ca, ra = self.px(xa, ya)
+                cb, rb = self.px(xb, yb)
+                steps = max(abs(cb - ca), abs(rb - ra), 1)
+                for i in range(1, steps):
+                    col = round(ca + (cb - ca) * i / steps)
+                    prow = round(ra + (rb - ra) * i / steps)
+                    if self._inside(col, prow) and self._static[prow][col] == FLOOR:
+                        frame.pixels.setdefault(prow, {}).setdefault(col, SIGHT)
+
+    def _robot(self, frame: Frame, robot: Any) -> None:
+        x, y = _get(robot, "position")
+        radius = float(_get(robot, "radius", 0.25) or 0.25)
+        r_px = max(radius * self.scale, 0.8)
+        col, prow = self.px(x, y)
+        span = int(math.ceil(r_px))
+        for dr in range(-span, span + 1):
+            for dc in range(-span, span + 1):
+                if dc * dc + dr * dr <= r_px * r_px + 0.5:
+                    c, r = col + dc, prow + dr
+                    if self._inside(c, r):
+                        frame.pixels.setdefault(r, {})[c] = ROBOT
+        heading = float(_get(robot, "heading", 0.0) or 0.0)
+        arrow = ARROWS[int(round(heading / (math.pi / 4))) % 8]
+        if self._inside(col, prow):
+            frame.glyphs.setdefault(prow // 2, {})[col] = Cell(arrow, "#000000", PALETTE[ROBOT])
+
+    # --- rows ------------------------------------------------------------------
+    def update(self, view: Any) -> list[int]:
+        """Paint `view`'s moving parts; return the cell rows that changed."""
+        frame = self.frame(view)
+        changed: list[int] = []
+        for row in range(self.rows):
+            key = frame.row_key(row)
+            if key == self._frame_keys[row]:
+                continue
+            self._frame_keys[row] = key
+            empty = not (key[0] or key[1] or key[2])
+            self._strips[row] = self._static_strips[row] if empty else self._build_row(row, frame)
+            changed.append(row)
+        return changed
+
+    def strip(self, row: int) -> Strip:
+        return self._strips[row] if 0 <= row < self.rows else Strip.blank(self.cols)
+
+    def _style(self, fg: str | None, bg: str | None) -> Style:
+        key = (fg, bg)
+        style = self._styles.get(key)
+        if style is None:
+            style = self._styles[key] = Style(color=fg, bgcolor=bg)
+        return style
+
+    def _build_row(self, row: int, frame: Frame) -> Strip:
+        top = self._static[2 * row]
+        bottom = self._static[2 * row + 1]
+        top_over = frame.pixels.get(2 * row, {})
+        bottom_over = frame.pixels.get(2 * row + 1, {})
+        glyphs = {**self._labels.get(row, {}), **frame.glyphs.get(row, {})}
+        cells: list[tuple[str, str | None, str | None]] = []
+        for col in range(self.cols):
+            glyph = glyphs.get(col)
+            if glyph is not None:
+                cells.append((glyph.char, glyph.fg, glyph.bg))
+                continue
+            t = top_over.get(col, top[col])
+            b = bottom_over.get(col, bottom[col])
+            if t == b:
+                cells.append((" ", None, PALETTE[t]))
+            else:
+                cells.append(("▀", PALETTE[t], PALETTE[b]))
+        return Strip(_segments(cells, self._style), self.cols)
+
+
+def _segments(cells: Iterable[tuple[str, str | None, str | None]], style_of: Any) -> list[Segment]:
+    """Merge runs of cells with one style into one segment each."""
+    out: list[Segment] = []
+    run: list[str] = []
+    current: tuple[str | None, str | None] | None = None
+    for char, fg, bg in cells:
+        if (fg, bg) != current and run:
+            out.append(Segment("".join(run), style_of(*current)))
+            run = []
+        current = (fg, bg)
+        run.append(char)
+    if run and current is not None:
+        out.append(Segment("".join(run), style_of(*current)))
+    return out

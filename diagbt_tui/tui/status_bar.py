@@ -1,0 +1,58 @@
+"""The status bar: sim time and speed, battery, gripper, skills, model state, keys."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rich.text import Text
+from textual.widgets import Static
+
+KEY_HINTS = "^p pause  +/- speed  ^s save  ^e export  ^z undo  F1 help  ^q quit"
+
+
+@dataclass(frozen=True)
+class StatusInfo:
+    """Everything the bar shows; the app builds one per tree tick."""
+
+    sim_seconds: float = 0.0
+    speed: float = 1.0
+    paused: bool = False
+    battery: float | None = None
+    holding: str | None = None
+    skills: int | None = None
+    model: str = "loading"
+
+
+class StatusBar(Static):
+    """One line; it re-renders only when what it shows changed."""
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self._info: StatusInfo | None = None
+
+    def show(self, info: StatusInfo) -> None:
+        if info == self._info:
+            return
+        self._info = info
+        self.update(render_status(info, self.size.width))
+
+
+def render_status(info: StatusInfo, width: int = 160) -> Text:
+    """The bar's text; key hints are dropped first when the terminal is narrow."""
+    minutes, seconds = divmod(info.sim_seconds, 60.0)
+    clock = f"{int(minutes):02d}:{seconds:04.1f}"
+    speed = "paused" if info.paused else f"{info.speed:g}x"
+    battery = "?" if info.battery is None else f"{info.battery:.0f}%"
+    skills = "?" if info.skills is None else str(info.skills)
+    text = Text()
+    text.append(f" sim {clock} {speed}", style="bold")
+    text.append(f"  battery {battery}")
+    text.append(f"  holding {info.holding or 'nothing'}")
+    text.append(f"  skills {skills}")
+    model_style = "green" if info.model == "ready" else "yellow"
+    if info.model.startswith("failed"):
+        model_style = "bold red"
+    text.append(f"  model {info.model}", style=model_style)
+    if width == 0 or text.cell_len + len(KEY_HINTS) + 4 <= width:
+        text.append(f"   {KEY_HINTS}", style="dim")
+    return text

@@ -1,0 +1,151 @@
+"""The tree pane: the tree the robot runs, lit node by node from engine snapshots.
+
+It reads `Snapshot`s only (it never pokes py_trees). When the tree itself changes it
+is rebuilt; otherwise only the nodes whose status, feedback or edit mark changed get
+a new label. Labels are `rich.text.Text` (a name like `pick[cup]` must stay literal).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from rich.text import Text
+from textual.app import ComposeResult
+from textual.containers import Vertical
+from textual.widgets import Static, Tree
+from textual.widgets.tree import TreeNode
+
+from diagbt_tui.bt.snapshot import Snapshot, Status
+from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
+from diagbt_tui.tui.messages import NodeChosen
+
+KIND_MARK = {
+    NodeType.SEQUENCE: "→",
+    NodeType.FALLBACK: "?",
+    NodeType.PARALLEL: "⇉",
+    NodeType.INVERTER: "¬",
+    NodeType.REPEAT: "↻",
+    NodeType.RETRY: "↺",
+    NodeType.TIMEOUT: "⏱",
+    NodeType.FORCE_SUCCESS: "✓",
+    NodeType.ACTION: "●",
+    NodeType.CONDITION: "◇",
+    NodeType.SUBTREE: "◈",
+}
+STATUS_MARK = {
+    Status.INVALID: ("·", "grey50"),
+    Status.RUNNING: ("▶", "bold yellow"),
+    Status.SUCCESS: ("✔", "green"),
+    Status.FAILURE: ("✘", "bold red"),
+}
+EDIT_MARK = " ✎"
+
+NodeKey = tuple[Status, str, bool]
+
+
+def node_title(node: Node) -> str:
+    """`go_to(kitchen)`: a leaf's name and argument values; a composite's kind."""
+    if node.is_leaf:
+        return f"{node.name}({', '.join(str(v) for _, v in node.args)})"
+    return node.describe()
+
+
+def node_label(node: Node, status: Status, feedback: str, edited: bool) -> Text:
+    """One tree row: status mark, kind mark, title, feedback when it says something."""
+    mark, style = STATUS_MARK.get(status, STATUS_MARK[Status.INVALID])
+    label = Text()
+    label.append(f"{mark} ", style=style)
+    label.append(f"{KIND_MARK.get(node.type, '')} ", style="dim")
+    title_style = style if status is not Status.INVALID else ""
+    if node.type is NodeType.CONDITION:
+        title_style += " italic"
+    label.append(node_title(node), style=title_style.strip())
+    if edited:
+        label.append(EDIT_MARK, style="bold magenta")
+    if feedback and node.is_leaf and status in (Status.RUNNING, Status.FAILURE):
+        label.append(f"  {feedback}", style="italic grey70")
+    return label
+
+
+class TreePane(Vertical):
+    """A `Tree` of the current plan and, below it, why the selected node is there."""
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self._root_spec: Node | None = None
+        self._node_keys: dict[str, NodeKey] = {}
+        self._tree_nodes: dict[str, TreeNode[str]] = {}
+        self._node_specs: dict[str, Node] = {}
+        self.relabelled = 0  # how many labels the last update rewrote (tests read it)
+
+    def compose(self) -> ComposeResult:
+        tree: Tree[str] = Tree(Text("no task yet", style="dim"), id="bt-tree")
+        tree.show_root = True
+        tree.guide_depth = 3
+        yield tree
+        yield Static(Text("Select a node to see why it is there.", style="dim"), id="why")
+
+    @property
+    def tree(self) -> Tree[str]:
+        return self.query_one("#bt-tree", Tree)
+
+    def show(self, spec: Node | None, snapshot: Snapshot | None,
+             edited: Iterable[str] = ()) -> None:
+        """Present `spec` with the statuses of `snapshot` and the last edit's marks."""
+        edited_ids = frozenset(edited)
+        if spec is None:
+            if self._root_spec is not None:
+                self._root_spec = None
+                self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
+                self.tree.reset(Text("no task yet", style="dim"))
+            self.relabelled = 0
+            return
+        if spec != self._root_spec:
+            self._rebuild(spec)
+        states = snapshot.by_id() if snapshot is not None else {}
+        count = 0
+        for node_id, tnode in self._tree_nodes.items():
+            state = states.get(node_id)
+            status = state.status if state is not None else Status.INVALID
+            feedback = state.feedback if state is not None else ""
+            key = (status, feedback, node_id in edited_ids)
+            if self._node_keys.get(node_id) == key:
+                continue
+            self._node_keys[node_id] = key
+            tnode.set_label(node_label(self._node_specs[node_id], *key))
+            count += 1
+        self.relabelled = count
+
+    def _rebuild(self, spec: Node) -> None:
+        self._root_spec = spec
+        self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
+        tree = self.tree
+        tree.reset(node_label(spec, Status.INVALID, "", False), data="0")
+        self._tree_nodes["0"] = tree.root
+        self._node_specs["0"] = spec
+        for node_id, node in iter_nodes(spec):
+            if node_id == "0":
+                continue
+            parent = self._tree_nodes[node_id.rpartition(".")[0]]
+            label = node_label(node, Status.INVALID, "", False)
+            if node.children:
+                child = parent.add(label, data=node_id, expand=True)
+            else:
+                child = parent.add_leaf(label, data=node_id)
+            self._tree_nodes[node_id] = child
+            self._node_specs[node_id] = node
+        tree.root.expand_all()
+
+    def explain(self, text: str) -> None:
+        """Show why the selected node is there (the app asks the session)."""
+        self.query_one("#why", Static).update(Text(text))
+
+    def on_tree_node_highlighted(self, event: Tree.NodeHighlighted[str]) -> None:
+        event.stop()
+        if event.node.data is not None and self._root_spec is not None:
+            self.post_message(NodeChosen(event.node.data))
+
+    def on_tree_node_selected(self, event: Tree.NodeSelected[str]) -> None:
+        event.stop()
+        if event.node.data is not None and self._root_spec is not None:
+            self.post_message(NodeChosen(event.node.data))

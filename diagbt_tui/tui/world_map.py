@@ -1,0 +1,61 @@
+"""The world pane: the apartment from above, redrawn only where something moved."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from textual.geometry import Region, Size
+from textual.strip import Strip
+from textual.widget import Widget
+
+from diagbt_tui.tui.map_render import MapPainter
+
+
+class WorldMap(Widget):
+    """Draws the world's `view()`; the app sets `view` (attributes down)."""
+
+    can_focus = False
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self._view: Any = None
+        self._painter: MapPainter | None = None
+        self._painted_size = Size(0, 0)
+
+    def show(self, view: Any) -> None:
+        """Take a new world view; refresh only the rows that changed."""
+        self._view = view
+        if view is None:
+            return
+        if self._painter is None or self._painted_size != self.size:
+            self._ensure_painter()
+            self.refresh()
+            return
+        for row in self._painter.update(view):
+            self.refresh(Region(0, row, self.size.width, 1))
+
+    def replan(self) -> None:
+        """The world was rebuilt: paint the static plan again."""
+        self._painter = None
+        self.refresh()
+
+    def _ensure_painter(self) -> None:
+        """Paint the static plan for the current size (once per size)."""
+        width, height = self.size
+        if self._view is None or width <= 0 or height <= 0:
+            return
+        if self._painter is None or self._painted_size != self.size:
+            self._painter = MapPainter(self._view, width, height)
+            self._painted_size = self.size
+        self._painter.update(self._view)
+
+    def on_resize(self) -> None:
+        self._ensure_painter()
+        self.refresh()
+
+    def render_line(self, y: int) -> Strip:
+        if self._painter is None or self._painted_size != self.size:
+            self._ensure_painter()
+        if self._painter is None:
+            return Strip.blank(self.size.width)
+        return self._painter.strip(y)
