@@ -1,0 +1,377 @@
+"""Runs a tree spec on py_trees: compile once, tick, snapshot, and edit while running.
+
+    engine = Engine(registry, resolve_subtree=store.expand, clock=world.clock)
+    run = engine.load(spec)          # every leaf bound, or UnknownNodeError listing all
+    snap = run.tick()                # Snapshot: id, status, feedback for every node
+    run.insert("0", 1, action("say", text="hi"))   # the rest keeps its state
+
+Semantics (the paper's, section II-A; behaviours.py holds the composites):
+- Sequences and fallbacks have memory: a RUNNING child is resumed, not restarted, and
+  earlier children are not re-checked. A sequence ticks, in order, each child that has
+  not succeeded in this run; a fallback each child that has not failed.
+- Parallel M of N: SUCCESS when M children succeeded, FAILURE when more than N - M
+  failed (default M = N). Finished children are not ticked again in that run; when the
+  parallel finishes, children still running are stopped.
+- Decorators: inverter; repeat(times) fails as soon as its child fails; retry(attempts)
+  fails on the attempts-th failure; timeout(seconds) on the injected `clock`;
+  force_success turns FAILURE into SUCCESS (RUNNING stays RUNNING).
+- A subtree node calls a learned skill: `resolve_subtree(name, args)` returns its
+  expanded tree, inlined under the subtree node (ids "<subtree id>.0..."), nested at
+  most `max_depth` deep.
+- Snapshots list every spec node (plus inlined ones) with py_trees' status: INVALID
+  until ticked in this run; a finished node shows SUCCESS/FAILURE until its parent
+  starts a new run (or the tree is halted); a node stopped while running is INVALID.
+- Once the root has finished, tick() does nothing: halt() then tick() runs it afresh.
+- halt() stops every running behaviour (terminate() cancels motion) and resets the
+  whole tree to INVALID.
+
+Edits (replace / insert / remove by spec id) keep the state of everything untouched:
+finished children stay finished, a running behaviour that is not removed keeps running
+(same instance, no terminate/initialise). A replaced or removed running node is
+stopped first. The new children are INVALID, so by the resume rules above:
+- inserting at or before the running child of a sequence runs the inserted child
+  next; the interrupted child is stopped and restarts (initialise) after it;
+- replacing a finished child of a running sequence runs the replacement next.
+A finished ancestor of the edit re-opens (RUNNING again, so only the new work runs)
+when, given its children's statuses after the edit, it has work left: e.g. a failed
+sequence whose failed step was replaced, or a finished sequence with a step appended.
+A finished timeout that re-opens gets a fresh deadline; repeat/retry keep their counts.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+import py_trees
+from py_trees.behaviour import Behaviour
+from py_trees.common import Status as PtStatus
+
+from diagbt_tui.bt import edit
+from diagbt_tui.bt.behaviours import (
+    ClockTimeout,
+    Fallback,
+    ParallelMofN,
+    Repeat,
+    ResumingComposite,
+    Sequence,
+    SubtreeCall,
+)
+from diagbt_tui.bt.registry import Registry
+from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
+from diagbt_tui.bt.spec import ROOT_ID, ArgValue, Node, NodeType, parent_id
+from diagbt_tui.errors import TreeSpecError, UnknownNodeError
+
+#: Expands a learned skill's call: (skill name, call arguments) -> its tree with the
+#: arguments substituted. Raise UnknownNodeError / LookupError (or return None) if unknown.
+SubtreeResolver = Callable[[str, Mapping[str, ArgValue]], Node | None]
+
+_FINISHED = (PtStatus.SUCCESS, PtStatus.FAILURE)
+
+
+@dataclass
+class _Plan:
+    """A spec node with its subtree calls resolved, before any behaviour exists."""
+
+    node: Node
+    children: list[_Plan] = field(default_factory=list)
+
+
+@dataclass
+class _Part:
+    """A compiled node: its spec node, its behaviour, and its parts (inlined for subtrees)."""
+
+    node: Node
+    behaviour: Behaviour
+    children: list[_Part] = field(default_factory=list)
+
+
+class Engine:
+    """Compiles specs against a registry of leaves and a resolver of learned skills."""
+
+    def __init__(
+        self,
+        registry: Registry,
+        resolve_subtree: SubtreeResolver | None = None,
+        clock: Callable[[], float] = time.monotonic,
+        max_depth: int = 8,
+    ) -> None:
+        self.registry = registry
+        self.resolve_subtree = resolve_subtree
+        self.clock = clock
+        self.max_depth = max_depth
+
+    def unbound(self, spec: Node) -> list[str]:
+        """Names in `spec` (and the skills it calls) that nothing binds, sorted."""
+        unknown: list[str] = []
+        self._plan(spec, ROOT_ID, 0, unknown)
+        return sorted(set(unknown))
+
+    def load(self, spec: Node) -> RunningTree:
+        """Validate and compile `spec` once; UnknownNodeError before anything runs."""
+        return RunningTree(self, spec, self.compile(spec))
+
+    def compile(self, spec: Node, where: str = ROOT_ID) -> _Part:
+        """The compiled parts of `spec`, or UnknownNodeError listing every unbound name."""
+        unknown: list[str] = []
+        plan = self._plan(spec, where, 0, unknown)
+        if unknown:
+            raise UnknownNodeError(unknown)
+        return self._build(plan)
+
+    # --- resolving ------------------------------------------------------------
+    def _plan(self, node: Node, node_id: str, depth: int, unknown: list[str]) -> _Plan:
+        if node.type in (NodeType.ACTION, NodeType.CONDITION):
+            if node.name not in self.registry:
+                unknown.append(node.name)
+            return _Plan(node)
+        if node.type is NodeType.SUBTREE:
+            expanded = self._resolve(node, node_id, depth, unknown)
+            if expanded is None:
+                return _Plan(node)
+            return _Plan(node, [self._plan(expanded, f"{node_id}.0", depth + 1, unknown)])
+        kids = [
+            self._plan(c, f"{node_id}.{i}", depth, unknown) for i, c in enumerate(node.children)
+        ]
+        return _Plan(node, kids)
+
+    def _resolve(self, node: Node, node_id: str, depth: int, unknown: list[str]) -> Node | None:
+        if depth >= self.max_depth:
+            raise TreeSpecError(
+                f"skill {node.name!r} nests subtrees more than {self.max_depth} deep "
+                "(does a skill call itself?)",
+                node_id,
+            )
+        if self.resolve_subtree is None:
+            unknown.append(node.name)
+            return None
+        try:
+            expanded = self.resolve_subtree(node.name, node.arg_map)
+        except UnknownNodeError as error:
+            unknown.extend(error.names or [node.name])
+            return None
+        except LookupError:
+            unknown.append(node.name)
+            return None
+        if expanded is None:
+            unknown.append(node.name)
+        return expanded
+
+    # --- building -------------------------------------------------------------
+    def _build(self, plan: _Plan) -> _Part:
+        kids = [self._build(c) for c in plan.children]
+        return _Part(plan.node, self._behaviour(plan.node, [k.behaviour for k in kids]), kids)
+
+    def _behaviour(self, node: Node, kids: list[Behaviour]) -> Behaviour:
+        label = node.describe()
+        t = node.type
+        if t in (NodeType.ACTION, NodeType.CONDITION):
+            binding = self.registry.get(node.name)
+            assert binding is not None  # checked by _plan
+            return binding.factory(label, node.arg_map)
+        if t is NodeType.SUBTREE:
+            return SubtreeCall(label, kids[0])
+        if t is NodeType.SEQUENCE:
+            return Sequence(label, kids)
+        if t is NodeType.FALLBACK:
+            return Fallback(label, kids)
+        if t is NodeType.PARALLEL:
+            return ParallelMofN(label, node.success_threshold, kids)
+        return self._decorator(node, label, kids[0])
+
+    def _decorator(self, node: Node, label: str, child: Behaviour) -> Behaviour:
+        t = node.type
+        if t is NodeType.INVERTER:
+            return py_trees.decorators.Inverter(label, child)
+        if t is NodeType.REPEAT:
+            return Repeat(label, child, num_success=int(node.times or 1))
+        if t is NodeType.RETRY:
+            return py_trees.decorators.Retry(label, child, num_failures=int(node.attempts or 1))
+        if t is NodeType.TIMEOUT:
+            return ClockTimeout(label, child, float(node.seconds or 0.0), self.clock)
+        if t is NodeType.FORCE_SUCCESS:
+            return py_trees.decorators.FailureIsSuccess(label, child)
+        raise TreeSpecError(f"the engine cannot run a {t.value}", label)  # pragma: no cover
+
+
+class RunningTree:
+    """One loaded tree: tick it, read snapshots, edit it by spec id while it runs."""
+
+    def __init__(self, engine: Engine, spec: Node, root: _Part) -> None:
+        self._engine = engine
+        self._spec = spec
+        self._root = root
+        self.tick_count = 0
+
+    @property
+    def spec(self) -> Node:
+        """The current spec (edits change it)."""
+        return self._spec
+
+    @property
+    def status(self) -> Status:
+        return Status(self._root.behaviour.status.value)
+
+    @property
+    def done(self) -> bool:
+        """True once the root finished with SUCCESS or FAILURE."""
+        return self._root.behaviour.status in _FINISHED
+
+    def tick(self) -> Snapshot:
+        """Tick the tree once (nothing happens once it is done) and return the snapshot."""
+        if not self.done:
+            self._root.behaviour.tick_once()
+            self.tick_count += 1
+        return self.snapshot()
+
+    def snapshot(self) -> Snapshot:
+        """Every node's id, status and feedback, parents before children."""
+        states: list[NodeState] = []
+        stack = [(ROOT_ID, self._root)]
+        while stack:
+            node_id, part = stack.pop()
+            b = part.behaviour
+            states.append(NodeState(node_id, part.node, Status(b.status.value), b.feedback_message))
+            for index in range(len(part.children) - 1, -1, -1):
+                stack.append((f"{node_id}.{index}", part.children[index]))
+        return Snapshot(self.tick_count, self.status, tuple(states))
+
+    def halt(self) -> None:
+        """Stop every running behaviour (cancelling its work) and reset the tree to INVALID."""
+        self._root.behaviour.stop(PtStatus.INVALID)
+
+    # --- edits ----------------------------------------------------------------
+    def replace(self, node_id: str, new: Node) -> Node:
+        """Put `new` in place of the subtree at `node_id`; returns the new spec."""
+        new_spec = edit.replace(self._spec, node_id, new)
+        part = self._engine.compile(new, node_id)
+        chain = self._chain(node_id)
+        _stop_if_running(chain[-1].behaviour)
+        if len(chain) == 1:
+            self._root = part
+        else:
+            index = _last_index(node_id)
+            chain[-2].children[index] = part
+            _set_child(chain[-2].behaviour, index, part.behaviour)
+        return self._commit(new_spec, parent_id(node_id), chain[:-1])
+
+    def insert(self, parent: str, index: int, new: Node) -> Node:
+        """Insert `new` as child `index` of the composite `parent`; returns the new spec."""
+        new_spec = edit.insert(self._spec, parent, index, new)
+        part = self._engine.compile(new, f"{parent}.{index}")
+        chain = self._chain(parent)
+        chain[-1].children.insert(index, part)
+        owner = chain[-1].behaviour
+        owner.children.insert(index, part.behaviour)
+        part.behaviour.parent = owner
+        return self._commit(new_spec, parent, chain)
+
+    def remove(self, node_id: str) -> Node:
+        """Remove the subtree at `node_id` (see edit.remove); returns the new spec."""
+        new_spec = edit.remove(self._spec, node_id)
+        gone = edit.removed_id(self._spec, node_id)
+        chain = self._chain(gone)
+        old = chain[-1].behaviour
+        _stop_if_running(old)
+        owner = chain[-2].behaviour
+        index = _last_index(gone)
+        del chain[-2].children[index]
+        del owner.children[index]
+        old.parent = None
+        if getattr(owner, "current_child", None) is old:
+            owner.current_child = None  # type: ignore[attr-defined]
+        return self._commit(new_spec, parent_id(gone), chain[:-1])
+
+    def _chain(self, node_id: str) -> list[_Part]:
+        """The parts from the root down to `node_id` (a spec id, validated by edit)."""
+        chain = [self._root]
+        for part in node_id.split(".")[1:]:
+            chain.append(chain[-1].children[int(part)])
+        return chain
+
+    def _commit(self, new_spec: Node, edited: str | None, ancestors: list[_Part]) -> Node:
+        self._spec = new_spec
+        _resync(self._root, new_spec)
+        if edited is not None:
+            for part in reversed(ancestors):
+                _reopen_or_settle(part.behaviour)
+        return new_spec
+
+
+def tick_until(
+    run: RunningTree,
+    until: Callable[[Snapshot], bool] | None = None,
+    max_ticks: int = 10_000,
+    on_tick: Callable[[Snapshot], None] | None = None,
+) -> Snapshot:
+    """Tick until `until(snapshot)` holds (default: the tree is done) or `max_ticks` ticks.
+
+    `on_tick` runs after every tick (a world test steps its simulation there). Returns
+    the last snapshot; the caller checks whether the condition was reached.
+    """
+    snap = run.snapshot()
+    for _ in range(max_ticks):
+        if (until(snap) if until is not None else run.done) or run.done:
+            return snap
+        snap = run.tick()
+        if on_tick is not None:
+            on_tick(snap)
+    return snap
+
+
+# --- helpers for edits ------------------------------------------------------------
+
+
+def _last_index(node_id: str) -> int:
+    return int(node_id.rsplit(".", 1)[1])
+
+
+def _stop_if_running(behaviour: Behaviour) -> None:
+    if behaviour.status == PtStatus.RUNNING:
+        behaviour.stop(PtStatus.INVALID)
+
+
+def _set_child(owner: Behaviour, index: int, child: Behaviour) -> None:
+    old = owner.children[index]
+    old.parent = None
+    owner.children[index] = child
+    child.parent = owner
+    if isinstance(owner, py_trees.decorators.Decorator):
+        owner.decorated = child
+    if getattr(owner, "current_child", None) is old:
+        owner.current_child = None  # type: ignore[attr-defined]
+
+
+def _resync(part: _Part, node: Node) -> None:
+    """Point the parts at the new spec's nodes (their behaviours stay)."""
+    part.node = node
+    if isinstance(part.behaviour, ParallelMofN):
+        part.behaviour.success_threshold = node.success_threshold
+    if node.type is NodeType.SUBTREE:
+        return  # its parts are the inlined skill, not spec children
+    assert len(part.children) == len(node.children)
+    for child_part, child_node in zip(part.children, node.children, strict=True):
+        _resync(child_part, child_node)
+
+
+def _has_work_left(behaviour: Behaviour) -> bool:
+    """Would this (finished) node do more, given its children's statuses now?"""
+    if isinstance(behaviour, ResumingComposite):
+        child = behaviour.resume_child()
+        blocked = PtStatus.FAILURE if behaviour.passed == PtStatus.SUCCESS else PtStatus.SUCCESS
+        return child is not None and child.status != blocked
+    if isinstance(behaviour, ParallelMofN):
+        return behaviour.verdict() == PtStatus.RUNNING
+    return bool(behaviour.children) and behaviour.children[0].status not in _FINISHED
+
+
+def _reopen_or_settle(behaviour: Behaviour) -> None:
+    """After an edit below it: re-open a finished node with work left; settle a running one."""
+    if behaviour.status in _FINISHED and _has_work_left(behaviour):
+        behaviour.status = PtStatus.RUNNING
+        reopen = getattr(behaviour, "reopen", None)
+        if callable(reopen):
+            reopen()
+    if isinstance(behaviour, ResumingComposite) and behaviour.status == PtStatus.RUNNING:
+        behaviour.settle()
