@@ -1,0 +1,116 @@
+"""`diagbt export`, end to end: the issue's YAML becomes BT.CPP XML Groot2 can open,
+the XML reads back to the same tree, and a bad file is one line with exit status 2."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from diagbt_tui.bt.btcpp import read_main_tree
+from diagbt_tui.bt.files import load_tree
+from diagbt_tui.cli import main
+
+ISSUE_EXAMPLE = """\
+type: sequence
+children:
+  - type: fallback
+    children:
+      - {type: condition, name: is_open, args: {target: bedroom_door}}
+      - {type: action, name: open, args: {target: bedroom_door}}
+  - {type: action, name: go_to, args: {target: bedroom}}
+  - type: parallel
+    success_threshold: 1
+    children:
+      - {type: action, name: look_for, args: {object: phone}}
+      - {type: action, name: say, args: {text: searching}}
+  - type: repeat
+    times: 2
+    children: [{type: subtree, name: find, args: {object: keys}}]
+"""
+
+DIAGBT = Path(sys.executable).with_name("diagbt")
+
+
+@pytest.fixture
+def tree_file(tmp_path: Path) -> Path:
+    path = tmp_path / "tree.yaml"
+    path.write_text(ISSUE_EXAMPLE, encoding="utf-8")
+    return path
+
+
+def test_the_issue_example_exports_to_btcpp_that_reads_back_equal(
+    tree_file: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["export", str(tree_file), "--format", "btcpp"]) == 0
+    xml = capsys.readouterr().out
+    root = ET.fromstring(xml)
+    assert root.tag == "root" and root.get("BTCPP_format") == "4"
+    assert root.get("main_tree_to_execute") == "MainTree"
+    model = root.find("TreeNodesModel")
+    assert model is not None
+    listed = {(entry.tag, entry.get("ID")) for entry in model}
+    assert listed == {("Action", "go_to"), ("Action", "open"), ("Action", "look_for"),
+                      ("Action", "say"), ("Condition", "is_open"), ("SubTree", "find")}
+    assert read_main_tree(xml) == load_tree(tree_file)
+
+
+def test_out_writes_the_file_and_its_suffix_picks_the_format(
+    tree_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "tree.xml"
+    assert main(["export", str(tree_file), "--out", str(out)]) == 0
+    assert capsys.readouterr().out == ""
+    assert load_tree(out) == load_tree(tree_file)
+    back = tmp_path / "back.yaml"
+    assert main(["export", str(out), "-o", str(back)]) == 0
+    assert back.read_text(encoding="utf-8") == ISSUE_EXAMPLE
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["back.yaml", "tree.xml", "tree.yaml"]
+
+
+@pytest.mark.parametrize(("fmt", "start"), [
+    ("yaml", "type: sequence\n"), ("json", '{\n  "type": "sequence"'),
+    ("dot", 'digraph "behavior_tree" {'), ("mermaid", "flowchart TD\n"),
+    ("text", "→ sequence\n├── ? fallback\n│   ├── is_open(bedroom_door)?\n"),
+])
+def test_every_format_is_written_to_stdout(
+    tree_file: Path, capsys: pytest.CaptureFixture[str], fmt: str, start: str
+) -> None:
+    assert main(["export", str(tree_file), "-f", fmt]) == 0
+    assert capsys.readouterr().out.startswith(start)
+
+
+def test_a_malformed_file_is_one_line_with_path_and_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(ISSUE_EXAMPLE.replace("{type: action, name: go_to, args: {target: bedroom}}",
+                                         "{type: action, name: go_to, children: [{type: x}]}"))
+    assert main(["export", str(bad), "--format", "btcpp"]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err == f"diagbt: {bad}:7: tree.children[1].children[0]: unknown node type " \
+                           "'x' (known: sequence, fallback, parallel, inverter, repeat, retry, " \
+                           "timeout, force_success, action, condition, subtree)\n"
+
+
+def test_a_tree_btcpp_cannot_hold_is_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "t.json"
+    path.write_text('{"type": "action", "name": "go", "args": {"name": "kitchen"}}')
+    assert main(["export", str(path), "-f", "btcpp"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "cannot write as btcpp" in err and "'name'" in err
+
+
+@pytest.mark.skipif(not DIAGBT.exists(), reason="the console script is not installed")
+def test_the_installed_command_reports_a_missing_file_without_a_traceback(tmp_path: Path) -> None:
+    missing = tmp_path / "nope.yaml"
+    done = subprocess.run([str(DIAGBT), "export", str(missing)], capture_output=True,
+                          text=True, timeout=120, check=False)
+    assert done.returncode == 2
+    assert done.stderr == f"diagbt: {missing}: no such file\n" and done.stdout == ""
