@@ -76,6 +76,8 @@ def parse_yaml(text: str, path: Path | str) -> tuple[Any, yaml.Node | None]:
         mark = err.problem_mark or err.context_mark
         what = " ".join(str(p) for p in (err.context, err.problem) if p) or "syntax error"
         line = mark.line + 1 if mark else None
+        if err.context_mark is not None and line is not None and err.context_mark.line + 1 != line:
+            what += f" (opened on line {err.context_mark.line + 1})"
         raise FileFormatError(path, f"not valid YAML: {what}", line) from None
     except yaml.YAMLError as err:
         raise FileFormatError(path, f"not valid YAML: {err}") from None

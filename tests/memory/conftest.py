@@ -6,8 +6,6 @@ from pathlib import Path
 
 import pytest
 
-from diagbt_tui.bt.spec import action, condition, fallback, sequence, subtree
-from diagbt_tui.memory.skill import Param, Skill
 from diagbt_tui.memory.store import SkillStore
 
 PRIMITIVES = """\
@@ -55,22 +53,3 @@ def user_dir(tmp_path: Path) -> Path:
 @pytest.fixture
 def store(shipped_dir: Path, user_dir: Path) -> SkillStore:
     return SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
-
-
-def find_skill(name: str = "find") -> Skill:
-    """find(object): look where you are, else go to the kitchen and look there."""
-    tree = fallback(
-        condition("is_visible", object="{object}"),
-        sequence(action("go_to", target="kitchen"), action("look_for", object="{object}")),
-    )
-    return Skill(
-        name=name, kind="skill", params=(Param("object", "object"),),
-        description="find something", synonyms=("find", "locate"), tree=tree,
-    )
-
-
-def fetch_skill() -> Skill:
-    """fetch(object): find it, then pick it up (uses the learned skill find)."""
-    tree = sequence(subtree("find", object="{object}"), action("pick", object="{object}"))
-    return Skill(name="fetch", kind="skill", params=(Param("object", "object"),), tree=tree,
-                 synonyms=("fetch", "bring me"))

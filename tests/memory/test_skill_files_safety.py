@@ -1,0 +1,172 @@
+"""A broken file is reported with path and line, skipped, and never touched; writes are
+atomic; two processes saving at once lose nothing."""
+
+from __future__ import annotations
+
+import multiprocessing
+from pathlib import Path
+
+import pytest
+from memory_samples import find_skill
+
+from diagbt_tui.errors import SkillStoreError
+from diagbt_tui.memory import atomic
+from diagbt_tui.memory.skillfile import read_skill_file
+from diagbt_tui.memory.store import OVERLAY_NAME, SkillStore
+
+BROKEN = {
+    "syntax.yaml": ("name: syntax\nkind: skill\ntree: {type: sequence, children: [\n", 4,
+                    "not valid YAML"),
+    "field.yaml": ("name: field\nkind: skill\nparams: []\ncolour: red\n"
+                   "tree: {type: action, name: go_to}\n", 4, "unknown field 'colour'"),
+    "ptype.yaml": ("name: ptype\nkind: skill\nparams:\n  - {name: x, type: banana}\n"
+                   "tree: {type: action, name: go_to}\n", 3, "type must be one of"),
+    "tree.yaml": ("name: tree\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+                  "    - {type: action, name: go_to, args: {target: x}}\n"
+                  "    - {type: condition, name: is_visible,\n"
+                  "       children: [{type: action, name: a}]}\n",
+                  7, "bad tree: a condition is a leaf"),
+    "placeholder.yaml": ("name: placeholder\nkind: skill\nparams: [{name: a, type: any}]\n"
+                         "tree:\n  type: sequence\n  children:\n"
+                         "    - {type: action, name: go_to, args: {target: '{a}'}}\n"
+                         "    - {type: action, name: pick, args: {object: '{b}'}}\n",
+                         8, "has no parameter 'b'"),
+    "find.yaml": ("name: find\nkind: skill\ntree: [oops\n", 4, "(opened on line 3)"),
+}
+
+
+@pytest.fixture
+def broken_dir(user_dir: Path) -> Path:
+    user_dir.mkdir(parents=True)
+    for name, (text, _, _) in BROKEN.items():
+        (user_dir / name).write_text(text, encoding="utf-8")
+    return user_dir
+
+
+def _bytes(folder: Path) -> dict[str, bytes]:
+    return {name: (folder / name).read_bytes() for name in BROKEN}
+
+
+def test_each_broken_file_is_reported_with_its_path_and_line(
+    shipped_dir: Path, broken_dir: Path
+) -> None:
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=broken_dir)
+    found = {Path(p.path).name: p for p in store.problems}
+    assert set(found) == set(BROKEN)
+    for name, (_, line, words) in BROKEN.items():
+        assert found[name].line == line, (name, str(found[name]))
+        assert words in str(found[name]), str(found[name])
+        assert str(found[name]).startswith(f"{broken_dir / name}:{line}: ")
+    assert store.learned() == []  # all skipped, the shipped ones still work
+    assert "go_to" in store
+
+
+def test_broken_files_stay_byte_identical(shipped_dir: Path, broken_dir: Path) -> None:
+    before = _bytes(broken_dir)
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=broken_dir)
+    store.save(find_skill("other"))
+    store.add_synonym("go_to", "zip to")
+    store.reload()
+    with pytest.raises(SkillStoreError, match=r"find.yaml"):
+        store.save(find_skill("find"))  # same name as the corrupt find.yaml: refused
+    with pytest.raises(SkillStoreError, match=r"could not be read"):
+        store.remove("find")
+    assert _bytes(broken_dir) == before
+    assert "other" in SkillStore(shipped_dir=shipped_dir, user_dir=broken_dir)
+
+
+def test_a_file_broken_after_loading_is_not_overwritten(store: SkillStore, user_dir: Path) -> None:
+    store.save(find_skill())
+    path = user_dir / "find.yaml"
+    path.write_text("name: find\n  broken: [\n", encoding="utf-8")  # a hand edit meanwhile
+    before = path.read_bytes()
+    with pytest.raises(SkillStoreError, match=r"refusing to overwrite.*find.yaml:2"):
+        store.save(find_skill())
+    assert path.read_bytes() == before
+
+
+def test_a_hand_edited_file_that_names_another_skill_is_not_clobbered(
+    store: SkillStore, user_dir: Path
+) -> None:
+    store.save(find_skill("locate"))
+    (user_dir / "locate.yaml").rename(user_dir / "find.yaml")  # holds "locate" now
+    store.reload()
+    with pytest.raises(SkillStoreError, match="holds skill 'locate', not 'find'"):
+        store.save(find_skill("find"))
+
+
+def test_a_broken_overlay_is_reported_and_kept(store: SkillStore, user_dir: Path,
+                                               shipped_dir: Path) -> None:
+    user_dir.mkdir(parents=True)
+    (user_dir / OVERLAY_NAME).write_text("synonyms: {go_to: [a, [b]]}\n", encoding="utf-8")
+    before = (user_dir / OVERLAY_NAME).read_bytes()
+    fresh = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert [Path(p.path).name for p in fresh.problems] == [OVERLAY_NAME]
+    with pytest.raises(SkillStoreError, match="could not be read"):
+        fresh.add_synonym("go_to", "zoom")
+    assert (user_dir / OVERLAY_NAME).read_bytes() == before
+
+
+def test_a_write_that_crashes_midway_leaves_the_old_file(
+    store: SkillStore, user_dir: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    store.save(find_skill())
+    path = user_dir / "find.yaml"
+    before = path.read_bytes()
+
+    def crash(fd: int) -> None:
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(atomic.os, "fsync", crash)  # the crash hits after half a write
+    with pytest.raises(SkillStoreError, match="No space left on device"):
+        store.save(find_skill())
+    monkeypatch.undo()
+    assert path.read_bytes() == before
+    assert [p.name for p in user_dir.iterdir() if p.name.endswith(".tmp")] == []
+    assert read_skill_file(path, single=True).skills[0].skill.version == 1
+
+
+def test_an_interrupted_write_leaves_the_old_file(
+    store: SkillStore, user_dir: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    store.save(find_skill())
+    path = user_dir / "find.yaml"
+    before = path.read_bytes()
+
+    def interrupted(src: object, dst: object) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(atomic.os, "replace", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        store.save(find_skill())
+    monkeypatch.undo()
+    assert path.read_bytes() == before
+    assert not [p for p in user_dir.iterdir() if p.name.endswith(".tmp")]
+
+
+def _save_many(shipped_dir: str, user_dir: str, prefix: str, count: int) -> None:
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    for index in range(count):
+        store.save(find_skill(f"{prefix}{index}"))
+        store.add_synonym("go_to", f"{prefix} way {index}")
+
+
+def test_two_processes_saving_at_once_lose_nothing(shipped_dir: Path, user_dir: Path) -> None:
+    ctx = multiprocessing.get_context("fork")
+    workers = [
+        ctx.Process(target=_save_many, args=(str(shipped_dir), str(user_dir), prefix, 20))
+        for prefix in ("a", "b")
+    ]
+    for worker in workers:
+        worker.start()
+    for worker in workers:
+        worker.join(60)
+        assert worker.exitcode == 0
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert not store.problems
+    assert sorted(s.name for s in store.learned()) == sorted(
+        f"{p}{i}" for p in "ab" for i in range(20)
+    )
+    # the shared overlay was read-modified-written by both under the lock: nothing lost
+    said = set(store["go_to"].synonyms)
+    assert {f"{p} way {i}" for p in "ab" for i in range(20)} <= said
