@@ -26,6 +26,10 @@ The reader turns back exactly those spellings into typed values; any other text
 stays text. So a str argument that *is* such a spelling (`"true"`, `"42"`, `"0.5"`)
 reads back as a bool or number: the one case where a round trip is not exact.
 Timeouts are written in whole milliseconds (BT.CPP's `msec` is an integer).
+
+A learned skill's `{param}` argument is also BT.CPP's spelling of a blackboard
+port, so `write_btcpp({"MainTree": tree, "find": find_skill.tree}, "MainTree")`
+gives Groot2 a file whose SubTree calls pass their arguments the BT.CPP way.
 """
 
 from __future__ import annotations
@@ -343,6 +347,8 @@ def _leaf_kinds(models: list[NodeModel], known: Collection[str] | None) -> dict[
     kinds: dict[str, NodeType] = {}
     for name in known or ():
         kind = known.get(name, "action") if isinstance(known, Mapping) else "action"
+        if kind not in ("action", "condition"):
+            raise TreeSpecError(f"a known leaf is an action or a condition, not {kind!r}", name)
         kinds[name] = NodeType(kind)
     for model in models:
         if model.kind is not NodeType.SUBTREE:

@@ -16,7 +16,7 @@ import json
 import os
 import re
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from pathlib import Path
 from typing import Any
 
@@ -40,10 +40,14 @@ WRITE_SUFFIXES = {**READ_SUFFIXES, ".dot": "dot", ".gv": "dot", ".mmd": "mermaid
 # --- reading -------------------------------------------------------------------
 
 
-def load_tree(path: str | Path) -> Node:
-    """The tree in `path` (format by suffix); FileFormatError for any problem."""
+def load_tree(path: str | Path, known: Collection[str] | None = None) -> Node:
+    """The tree in `path` (format by suffix); FileFormatError for any problem.
+
+    `known` names leaves a BT.CPP file may use without declaring them (see `read_btcpp`).
+    """
     text = read_text(path)
-    return loads_tree(text, READ_SUFFIXES.get(Path(path).suffix.lower(), "yaml"), str(path))
+    fmt = READ_SUFFIXES.get(Path(path).suffix.lower(), "yaml")
+    return loads_tree(text, fmt, str(path), known)
 
 
 def read_text(path: str | Path) -> str:
@@ -68,12 +72,14 @@ def read_text(path: str | Path) -> str:
         raise FileFormatError(path, f"is not UTF-8 text (byte {err.start})", line) from None
 
 
-def loads_tree(text: str, fmt: str = "yaml", path: str = "<string>") -> Node:
+def loads_tree(
+    text: str, fmt: str = "yaml", path: str = "<string>", known: Collection[str] | None = None
+) -> Node:
     """The tree in `text` written in `fmt` (yaml, json or btcpp)."""
     if fmt == "btcpp":
         if not text.strip():
             raise FileFormatError(path, "the file is empty; expected a BT.CPP <root> document")
-        return read_main_tree(text, path)
+        return read_main_tree(text, path, known)
     data = _parse_json(text, path) if fmt == "json" else _parse_yaml(text, path)
     if data is None:
         raise FileFormatError(path, "the file is empty; expected a tree (a mapping with a type)")
@@ -86,7 +92,7 @@ def loads_tree(text: str, fmt: str = "yaml", path: str = "<string>") -> Node:
 
 def _parse_yaml(text: str, path: str) -> Any:
     try:
-        return yaml.safe_load(text)
+        data = yaml.safe_load(text)
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         what = err.problem or err.context or "malformed"
@@ -94,17 +100,54 @@ def _parse_yaml(text: str, path: str) -> Any:
                               mark.line + 1 if mark else None) from None
     except yaml.YAMLError as err:
         raise FileFormatError(path, f"YAML syntax error: {err}") from None
+    _refuse_duplicate_keys(text, path)
+    return data
+
+
+def _refuse_duplicate_keys(text: str, path: str) -> None:
+    """safe_load keeps the last of two equal keys silently; a hand-written file means one."""
+    try:
+        stack = [yaml.compose(text, Loader=yaml.SafeLoader)]
+    except yaml.YAMLError:
+        return
+    while stack:
+        node = stack.pop()
+        if isinstance(node, yaml.MappingNode):
+            seen: set[str] = set()
+            for key, value in node.value:
+                if isinstance(key, yaml.ScalarNode):
+                    if key.value in seen:
+                        raise FileFormatError(path, f"duplicate key {key.value!r}",
+                                              key.start_mark.line + 1)
+                    seen.add(key.value)
+                stack.append(value)
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend(node.value)
 
 
 def _parse_json(text: str, path: str) -> Any:
     if not text.strip():
         return None
     try:
-        return json.loads(text)
+        return json.loads(text, object_pairs_hook=_no_duplicates)
+    except _DuplicateKey:
+        _refuse_duplicate_keys(text, path)  # finds the line (JSON is YAML)
+        raise FileFormatError(path, "duplicate key") from None
     except json.JSONDecodeError as err:
         raise FileFormatError(path, f"JSON syntax error: {err.msg}", err.lineno) from None
     except RecursionError:
         raise FileFormatError(path, "JSON nested too deeply") from None
+
+
+class _DuplicateKey(Exception):
+    pass
+
+
+def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    keys = [key for key, _ in pairs]
+    if len(set(keys)) != len(keys):
+        raise _DuplicateKey()
+    return dict(pairs)
 
 
 _STEP = re.compile(r"\.(\w+)|\[(\d+)\]")

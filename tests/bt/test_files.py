@@ -178,3 +178,20 @@ def test_atomic_writes_replace_whole_files_and_leave_no_temporaries(tmp_path: Pa
     assert [p.name for p in tmp_path.iterdir()] == ["out.yaml"]
     with pytest.raises(FileFormatError, match="cannot write"):
         write_text_atomic(tmp_path / "no" / "such" / "dir.yaml", "x")
+
+
+@pytest.mark.parametrize(("name", "content", "line"), [
+    ("dup.yaml", "type: action\nname: a\nargs: {x: 1}\nname: b\n", 4),
+    ("dup.json", '{"type": "action",\n "name": "a",\n "args": {"x": 1, "x": 2}}', 3),
+])
+def test_duplicate_keys_are_refused_not_silently_dropped(
+    tmp_path: Path, name: str, content: str, line: int
+) -> None:
+    err = _error(_write(tmp_path, name, content))
+    assert err.line == line and err.message.startswith("duplicate key")
+
+
+def test_a_btcpp_file_may_lean_on_known_leaves(tmp_path: Path) -> None:
+    path = _write(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
+                  '<is_on device="tv"/></BehaviorTree></root>')
+    assert load_tree(path, known={"is_on": "condition"}) == s.condition("is_on", device="tv")
