@@ -80,6 +80,7 @@ class DiagbtApp(App[int]):
         self.unsaved = False
         self._pending: deque[str] = deque()
         self._busy = False
+        self.player: Any = None  # a replay.TranscriptPlayer when replaying visibly
         self.mount_seconds: float | None = None
         self._started = time.perf_counter()
 
@@ -106,7 +107,7 @@ class DiagbtApp(App[int]):
         self._load_session()
         if not self.clock.manual:
             self.set_interval(1 / SIM_HZ, self._sim_frame)
-            self.set_interval(1 / TREE_HZ, self.refresh_tree)
+            self.set_interval(1 / TREE_HZ, self._tree_tick)
             self.set_interval(1 / MAP_FPS, self.refresh_map)
         self.refresh_map()
         self.refresh_tree()
@@ -224,6 +225,16 @@ class DiagbtApp(App[int]):
         self.refresh_tree()
         self.refresh_map()
 
+    @property
+    def sim_time(self) -> float:
+        """Sim seconds so far (the world's clock when it has one)."""
+        return port.sim_seconds(self.world, self.clock.sim_seconds)
+
+    def _tree_tick(self) -> None:
+        if self.player is not None and not self.player.done:
+            self.player.tick(self)
+        self.refresh_tree()
+
     def refresh_tree(self) -> None:
         session = self.session
         if session is not None:
@@ -239,7 +250,7 @@ class DiagbtApp(App[int]):
     def _status(self) -> StatusInfo:
         facts = port.world_facts(self.world)
         return StatusInfo(
-            sim_seconds=port.sim_seconds(self.world, self.clock.sim_seconds),
+            sim_seconds=self.sim_time,
             speed=self.clock.speed,
             paused=self.clock.paused,
             battery=facts.get("battery"),

@@ -30,7 +30,7 @@ PALETTE = (
     "#ffee58",  # 8 object in sight
     "#8d6e63",  # 9 obstacle
     "#26c6da",  # 10 path
-    "#00e5ff",  # 11 robot
+    "#ff8f00",  # 11 robot
     "#37474f",  # 12 sight (floor the robot sees)
     "#7e57c2",  # 13 user
 )
@@ -45,6 +45,29 @@ def _get(obj: Any, key: str, default: Any = None) -> Any:
     if isinstance(obj, Mapping):
         return obj.get(key, default)
     return getattr(obj, key, default)
+
+
+def _rect(rect: Any) -> tuple[float, float, float, float] | None:
+    """[x0, y0, x1, y1] from a sequence or an object with x0..y1."""
+    if rect is None:
+        return None
+    if hasattr(rect, "x0"):
+        return (rect.x0, rect.y0, rect.x1, rect.y1)
+    x0, y0, x1, y1 = rect
+    return (float(x0), float(y0), float(x1), float(y1))
+
+
+def _segment(seg: Any) -> tuple[tuple[float, float], tuple[float, float]] | None:
+    """((xa, ya), (xb, yb)) from that form or a flat [xa, ya, xb, yb]."""
+    if seg is None:
+        return None
+    if hasattr(seg, "x0"):
+        return ((seg.x0, seg.y0), (seg.x1, seg.y1))
+    values = list(seg)
+    if len(values) == 4:
+        return ((values[0], values[1]), (values[2], values[3]))
+    (xa, ya), (xb, yb) = values
+    return ((xa, ya), (xb, yb))
 
 
 @dataclass
@@ -81,7 +104,7 @@ class MapPainter:
     def __init__(self, view: Any, cols: int, rows: int) -> None:
         self.cols, self.rows = max(cols, 1), max(rows, 1)
         self._styles: dict[tuple[str | None, str | None], Style] = {}
-        self._fit(_get(view, "bounds") or (0.0, 0.0, 1.0, 1.0))
+        self._fit(_rect(_get(view, "bounds")) or (0.0, 0.0, 1.0, 1.0))
         self._static = [[OUTSIDE] * self.cols for _ in range(self.rows * 2)]
         self._labels: dict[int, dict[int, Cell]] = {}
         self._paint_static(view)
@@ -122,7 +145,7 @@ class MapPainter:
             self._label(item, colour)
 
     def _label(self, item: Any, colour: int) -> None:
-        rect, text = _get(item, "rect"), str(_get(item, "label", "") or "")
+        rect, text = _rect(_get(item, "rect")), str(_get(item, "label", "") or "")
         if not rect or not text:
             return
         x0, y0, x1, y1 = rect
@@ -139,6 +162,7 @@ class MapPainter:
                 )
 
     def _fill_rect(self, grid: list[list[int]], rect: Any, idx: int) -> None:
+        rect = _rect(rect)
         if not rect:
             return
         x0, y0, x1, y1 = rect
@@ -151,7 +175,10 @@ class MapPainter:
 
     def _line(self, grid: list[list[int]] | None, seg: Any, idx: int,
               frame: Frame | None = None) -> None:
-        (xa, ya), (xb, yb) = seg
+        points = _segment(seg)
+        if points is None:
+            return
+        (xa, ya), (xb, yb) = points
         ca, ra = self.px(xa, ya)
         cb, rb = self.px(xb, yb)
         steps = max(abs(cb - ca), abs(rb - ra), 1)
@@ -206,6 +233,7 @@ class MapPainter:
         self._dot(frame, pos, OBJECT_SEEN if _get(obj, "id") in visible else OBJECT)
 
     def _fill_frame_rect(self, frame: Frame, rect: Any, idx: int) -> None:
+        rect = _rect(rect)
         if not rect:
             return
         x0, y0, x1, y1 = rect

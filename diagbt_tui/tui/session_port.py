@@ -106,15 +106,15 @@ def save_transcript(session: Any, path: Path) -> None:
 
 def export_skills(session: Any, path: Path) -> int:
     """Write every learned skill as one BT.CPP XML file; return how many."""
-    from diagbt_tui.bt.btcpp import write_btcpp
     from diagbt_tui.errors import DiagbtError
     from diagbt_tui.memory.atomic import atomic_write_text
+    from diagbt_tui.memory.cli import export_btcpp
 
-    trees = {s.name: s.tree for s in session.store.learned() if s.tree is not None}
-    if not trees:
+    learned = list(session.store.learned())
+    if not learned:
         raise DiagbtError("no learned skills yet: teach the robot one first")
-    atomic_write_text(path, write_btcpp(trees, main=next(iter(trees))))
-    return len(trees)
+    atomic_write_text(path, export_btcpp(session.store, learned))
+    return len(learned)
 
 
 def describe_skills(session: Any, name: str | None, show: bool) -> str:
@@ -140,3 +140,14 @@ def describe_skills(session: Any, name: str | None, show: bool) -> str:
     if learned:
         text += f"\n{len(learned)} learned: {', '.join(sorted(learned))}"
     return text
+
+
+def is_idle(session: Any) -> bool:
+    """No tree running and no question waiting: a `wait: idle` turn is over."""
+    idle = getattr(session, "idle", None)
+    if callable(idle):
+        idle = idle()
+    if idle is not None:
+        return bool(idle)
+    snapshot = session.snapshot()
+    return snapshot is None or snapshot.status.value != "RUNNING"

@@ -1,0 +1,158 @@
+"""`diagbt bench tui`: how fast the app starts and how little it costs while running.
+
+Measured in this process, headless (no terminal), at 160x45:
+- first frame: from building the app (imports done: warm caches) to its first paint;
+- model ready: from building the app to the session being ready (encoder loaded in
+  the worker);
+- CPU: process CPU time over wall time for a few seconds of the real clock (60 Hz
+  sim, 10 Hz tree, 30 fps map) while the robot drives, as % of one core;
+- one map frame: `MapPainter.update` + the rows it rebuilds, robot moving each frame;
+- relabel: a 40-node tree whose every status changes, `TreePane.show`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import statistics
+import time
+from typing import Any
+
+HELP = "the app: first frame, model ready, CPU at 30 fps, map frame, tree relabel"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--seconds", type=float, default=5.0,
+                        help="wall seconds of running for the CPU measure")
+    parser.add_argument("--instruction", default="go to the bedroom",
+                        help="what the robot is told to do while CPU is measured")
+    parser.add_argument("--json", action="store_true")
+
+
+def run(args: argparse.Namespace) -> int:
+    results = asyncio.run(_measure(args.seconds, args.instruction))
+    results.update(_map_frame())
+    results.update(asyncio.run(_relabel()))
+    if args.json:
+        print(json.dumps(results, indent=2))
+    else:
+        for key, value in results.items():
+            print(f"{key:28s} {value}")
+    return 0
+
+
+async def _measure(seconds: float, instruction: str) -> dict[str, Any]:
+    from diagbt_tui.tui.app import DiagbtApp
+
+    started = time.perf_counter()
+    app = DiagbtApp()
+    ready: list[float] = []
+    async with app.run_test(size=(160, 45)) as pilot:
+        while app.mount_seconds is None:
+            await pilot.pause(0.01)
+        first_frame = app.mount_seconds
+        while app.session is None and app.model_state == "loading":
+            await asyncio.sleep(0.05)
+        ready.append(time.perf_counter() - started)
+        app.submit(instruction)
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        wall0, cpu0, sim0 = time.perf_counter(), time.process_time(), app.sim_time
+        await asyncio.sleep(seconds)
+        wall = time.perf_counter() - wall0
+        cpu = time.process_time() - cpu0
+        sim = app.sim_time - sim0
+    return {
+        "first_frame_ms": round(first_frame * 1000, 1),
+        "model_ready_s": round(ready[0], 2),
+        "model_state": app.model_state,
+        "cpu_percent_one_core": round(100 * cpu / wall, 1),
+        "sim_seconds_per_wall_second": round(sim / wall, 2),
+    }
+
+
+def _map_frame() -> dict[str, Any]:
+    import math
+
+    from diagbt_tui.tui import session_port as port
+    from diagbt_tui.tui.map_render import MapPainter
+
+    world = port.load_world("apartment", 0)
+    view = world.view()
+    painter = MapPainter(view, 62, 42)
+    times = []
+    base = _get_robot(view)
+    for i in range(300):
+        moved = _move_robot(view, base, 0.05 * i, math.radians(3 * i))
+        t0 = time.perf_counter()
+        painter.update(moved)
+        for row in range(painter.rows):
+            painter.strip(row)
+        times.append(time.perf_counter() - t0)
+    return {
+        "map_frame_ms_median": round(statistics.median(times) * 1000, 3),
+        "map_frame_ms_p95": round(sorted(times)[int(len(times) * 0.95)] * 1000, 3),
+    }
+
+
+def _get_robot(view: Any) -> tuple[float, float]:
+    from diagbt_tui.tui.map_render import _get
+
+    return tuple(_get(_get(view, "robot"), "position"))  # type: ignore[return-value]
+
+
+def _move_robot(view: Any, base: tuple[float, float], dx: float, heading: float) -> Any:
+    """The same view with the robot shifted east by `dx` (wrapping) and turned."""
+    import dataclasses
+
+    from diagbt_tui.tui.map_render import _get
+
+    robot = _get(view, "robot")
+    position = (base[0] + (dx % 6.0) - 3.0, base[1])
+    if isinstance(view, dict):
+        return {**view, "robot": {**dict(robot), "position": position, "heading": heading}}
+    new_robot = dataclasses.replace(robot, position=position, heading=heading)
+    return dataclasses.replace(view, robot=new_robot)
+
+
+async def _relabel() -> dict[str, Any]:
+    from textual.app import App, ComposeResult
+
+    from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
+    from diagbt_tui.bt.spec import action, condition, fallback, iter_nodes, sequence
+    from diagbt_tui.tui.tree_pane import TreePane
+
+    rooms = ["kitchen", "bedroom", "bathroom", "hallway", "living_room"]
+    branches = [
+        fallback(condition("in_room", room=r), sequence(action("go_to", target=r),
+                 action("look_for", object="phone"), action("say", text=f"in the {r}")))
+        for r in rooms * 2
+    ]
+    spec = sequence(*branches[:6], action("give", object="phone"),
+                    action("say", text="done"), action("charge"))
+    ids = [node_id for node_id, _ in iter_nodes(spec)]
+    nodes = dict(iter_nodes(spec))
+
+    class Host(App[None]):
+        def compose(self) -> ComposeResult:
+            yield TreePane(id="tree")
+
+    times = []
+    async with Host().run_test(size=(160, 45)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        pane.show(spec, None)
+        cycle = [Status.RUNNING, Status.SUCCESS, Status.FAILURE, Status.INVALID]
+        for i in range(40):
+            status = cycle[i % len(cycle)]
+            snap = Snapshot(i, status, tuple(
+                NodeState(n, nodes[n], status, f"step {i}") for n in ids))
+            t0 = time.perf_counter()
+            pane.show(spec, snap)
+            times.append(time.perf_counter() - t0)
+            await pilot.pause()
+    return {
+        "tree_nodes": len(ids),
+        "relabel_all_ms_median": round(statistics.median(times) * 1000, 3),
+        "relabel_all_ms_max": round(max(times) * 1000, 3),
+    }

@@ -1,0 +1,67 @@
+"""The tree pane: labels say what a node does and how it is doing; only changed
+nodes are relabelled."""
+
+from __future__ import annotations
+
+from textual.app import App, ComposeResult
+
+from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
+from diagbt_tui.bt.spec import action, condition, fallback, iter_nodes, sequence
+from diagbt_tui.tui.tree_pane import TreePane, node_label, node_title
+
+SPEC = sequence(
+    fallback(condition("in_room", room="kitchen"), action("go_to", target="kitchen")),
+    action("pick", object="pick[cup]"),
+)
+
+
+class Host(App[None]):
+    def compose(self) -> ComposeResult:
+        yield TreePane(id="tree")
+
+
+def _snapshot(statuses: dict[str, Status], feedback: dict[str, str] | None = None) -> Snapshot:
+    nodes = dict(iter_nodes(SPEC))
+    return Snapshot(1, statuses.get("0", Status.RUNNING), tuple(
+        NodeState(i, n, statuses.get(i, Status.INVALID), (feedback or {}).get(i, ""))
+        for i, n in nodes.items()
+    ))
+
+
+def test_a_leaf_is_titled_by_name_and_argument_values() -> None:
+    assert node_title(action("go_to", target="kitchen")) == "go_to(kitchen)"
+    assert node_title(SPEC) == "sequence"
+
+
+def test_a_label_keeps_brackets_literal_and_shows_running_feedback() -> None:
+    label = node_label(action("pick", object="pick[cup]"), Status.RUNNING, "reaching", False)
+    assert "pick(pick[cup])" in label.plain
+    assert "reaching" in label.plain
+    assert "✎" in node_label(SPEC, Status.INVALID, "", True).plain
+
+
+async def test_only_nodes_whose_status_changed_are_relabelled() -> None:
+    async with Host().run_test(size=(80, 24)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        pane.show(SPEC, _snapshot({"0": Status.RUNNING, "0.0": Status.RUNNING,
+                                   "0.0.1": Status.RUNNING}))
+        assert pane.relabelled == 5
+        pane.show(SPEC, _snapshot({"0": Status.RUNNING, "0.0": Status.RUNNING,
+                                   "0.0.1": Status.RUNNING}))
+        assert pane.relabelled == 0
+        pane.show(SPEC, _snapshot({"0": Status.RUNNING, "0.0": Status.SUCCESS,
+                                   "0.0.1": Status.SUCCESS}))
+        assert pane.relabelled == 2
+        running = pane.tree.root.children[0].children[1]
+        assert running.label.plain.startswith("✔")
+        await pilot.pause()
+
+
+async def test_the_last_edit_is_marked_and_no_tree_says_so() -> None:
+    async with Host().run_test(size=(80, 24)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        pane.show(SPEC, None, edited={"0.1"})
+        assert "✎" in pane.tree.root.children[1].label.plain
+        pane.show(None, None)
+        assert "no task" in pane.tree.root.label.plain
+        await pilot.pause()
