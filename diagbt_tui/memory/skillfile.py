@@ -74,7 +74,7 @@ def parse_yaml(text: str, path: Path | str) -> tuple[Any, yaml.Node | None]:
         data = loader.construct_document(node) if node is not None else None
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
-        what = " ".join(str(p) for p in (err.context, err.problem) if p) or "syntax error"
+        what = ": ".join(str(p) for p in (err.context, err.problem) if p) or "syntax error"
         line = mark.line + 1 if mark else None
         if err.context_mark is not None and line is not None and err.context_mark.line + 1 != line:
             what += f" (opened on line {err.context_mark.line + 1})"

@@ -9,6 +9,8 @@ import stat
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from memory_samples import fetch_skill, find_skill
 
 from diagbt_tui.bt.spec import action, sequence, subtree
@@ -216,3 +218,25 @@ def test_writes_leave_no_temporary_files(store: SkillStore, user_dir: Path) -> N
     store.add_synonym("go_to", "scoot to")
     assert sorted(p.name for p in user_dir.iterdir()) == [".lock", OVERLAY_NAME, "find.yaml"]
     assert oct(os.stat(user_dir / "find.yaml").st_mode & 0o777) == oct(0o644)
+
+
+_texts = st.text(st.characters(codec="utf-8", exclude_categories=("Cs", "Cc")), max_size=12)
+_values = st.one_of(_texts, st.integers(-10**6, 10**6), st.booleans(),
+                    st.floats(allow_nan=False, allow_infinity=False, width=32))
+
+
+@settings(max_examples=40, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(description=_texts, synonyms=st.lists(_texts, max_size=3),
+       values=st.lists(_values, min_size=1, max_size=4))
+def test_any_text_and_values_survive_a_save_and_a_reload(
+    tmp_path_factory: pytest.TempPathFactory, description: str, synonyms: list[str],
+    values: list[object],
+) -> None:
+    folder = tmp_path_factory.mktemp("prop")
+    store = SkillStore([], folder)
+    tree = sequence(*(action("say", text=v) for v in values))  # type: ignore[arg-type]
+    skill = Skill("odd", "skill", description=description, synonyms=tuple(synonyms), tree=tree)
+    saved = store.save(skill)
+    assert SkillStore([], folder).get("odd") == saved
+    assert saved.tree == tree and saved.description == description
