@@ -200,7 +200,7 @@ def _decorator_tag(node: Node) -> tuple[str, dict[str, str]]:
     if t is NodeType.RETRY:
         return "RetryUntilSuccessful", {"num_attempts": str(node.attempts)}
     if t is NodeType.TIMEOUT:
-        return "Timeout", {"msec": str(round((node.seconds or 0) * 1000))}
+        return "Timeout", {"msec": str(max(1, round((node.seconds or 0) * 1000)))}
     return "ForceSuccess", {}
 
 

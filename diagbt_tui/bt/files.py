@@ -76,6 +76,13 @@ def loads_tree(
     text: str, fmt: str = "yaml", path: str = "<string>", known: Collection[str] | None = None
 ) -> Node:
     """The tree in `text` written in `fmt` (yaml, json or btcpp)."""
+    try:
+        return _loads_tree(text, fmt, path, known)
+    except RecursionError:
+        raise FileFormatError(path, "the tree is nested too deeply") from None
+
+
+def _loads_tree(text: str, fmt: str, path: str, known: Collection[str] | None) -> Node:
     if fmt == "btcpp":
         if not text.strip():
             raise FileFormatError(path, "the file is empty; expected a BT.CPP <root> document")
@@ -135,8 +142,6 @@ def _parse_json(text: str, path: str) -> Any:
         raise FileFormatError(path, "duplicate key") from None
     except json.JSONDecodeError as err:
         raise FileFormatError(path, f"JSON syntax error: {err.msg}", err.lineno) from None
-    except RecursionError:
-        raise FileFormatError(path, "JSON nested too deeply") from None
 
 
 class _DuplicateKey(Exception):

@@ -6,6 +6,7 @@ All three are write-only views of a spec. Node ids are the spec ids of
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 
 from diagbt_tui.bt.snapshot import Status
@@ -32,16 +33,24 @@ STATUS_MARKS: Mapping[Status, str] = {
 }
 
 
+_CONTROL = re.compile("[\x00-\x1f\x7f-\x9f]")
+
+
+def one_line(text: str) -> str:
+    """`text` with control characters (newlines, tabs, ESC) as spaces: safe on one line."""
+    return _CONTROL.sub(" ", text)
+
+
 def _value(value: ArgValue) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
-    return str(value)
+    return one_line(str(value))
 
 
 def label(node: Node) -> str:
-    """A short label: `go_to(kitchen)`, `→`, `⇉ 1/2`, `↻ x2`, `⏱ 5s`."""
+    """A short one-line label: `go_to(kitchen)`, `→`, `⇉ 1/2`, `↻ x2`, `⏱ 5s`."""
     if node.is_leaf:
-        return f"{node.name}({', '.join(_value(v) for _, v in node.args)})"
+        return f"{one_line(node.name)}({', '.join(_value(v) for _, v in node.args)})"
     symbol = SYMBOLS[node.type]
     if node.type is NodeType.PARALLEL:
         return f"{symbol} {node.threshold}/{len(node.children)}"
@@ -95,7 +104,7 @@ def _text_lines(
     mark = ""
     if statuses is not None:
         mark = STATUS_MARKS[statuses.get(node_id, Status.INVALID)] + " "
-    note = feedback.get(node_id, "")
+    note = one_line(feedback.get(node_id, ""))
     text = f"{lead}{branch}{mark}{long_label(node)}" + (f"  — {note}" if note else "")
     lines.append(text)
     child_lead = lead + {"├── ": "│   ", "└── ": "    "}.get(branch, "")

@@ -195,3 +195,15 @@ def test_a_btcpp_file_may_lean_on_known_leaves(tmp_path: Path) -> None:
     path = _write(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
                   '<is_on device="tv"/></BehaviorTree></root>')
     assert load_tree(path, known={"is_on": "condition"}) == s.condition("is_on", device="tv")
+
+
+@pytest.mark.parametrize("name", ["deep.json", "deep.yaml", "deep.xml"])
+def test_absurdly_deep_trees_are_one_line_not_a_crash(tmp_path: Path, name: str) -> None:
+    depth = 3000
+    if name.endswith(".xml"):
+        text = '<root BTCPP_format="4"><BehaviorTree ID="T">' + "<Inverter>" * depth + \
+               '<Action ID="a"/>' + "</Inverter>" * depth + "</BehaviorTree></root>"
+    else:
+        text = '{"type": "inverter", "children": [' * depth + '{"type": "action", "name": "a"}' \
+               + "]}" * depth
+    assert _error(_write(tmp_path, name, text)).message == "the tree is nested too deeply"

@@ -28,7 +28,9 @@ from diagbt_tui.errors import FileFormatError, TreeSpecError, UnknownNodeError
 
 # --- strategies ----------------------------------------------------------------------
 
-_TEXT = st.text(st.characters(blacklist_categories=("Cs", "Cc")), min_size=1, max_size=10)
+# Control characters included: XML, YAML and JSON must escape them, drawings flatten them.
+_CHARS = st.characters(exclude_categories=("Cs", "Cc"), include_characters="\n\t\r")
+_TEXT = st.text(_CHARS, min_size=1, max_size=10)
 
 names = st.one_of(
     st.from_regex(r"[a-z_][a-z0-9_]{0,8}", fullmatch=True),
@@ -38,7 +40,7 @@ names = st.one_of(
 arg_names = st.from_regex(r"[a-z][a-z0-9_]{0,6}", fullmatch=True).filter(lambda k: k != "name")
 # BT.CPP ports are text: a str that is the exact spelling of a bool or number
 # ("true", "42", "0.5") reads back typed, so the str strategy leaves those out.
-str_values = st.text(st.characters(blacklist_categories=("Cs", "Cc")), max_size=12).filter(
+str_values = st.text(_CHARS, max_size=12).filter(
     lambda v: isinstance(parse_port_value(v), str)
 )
 arg_values = st.one_of(
@@ -343,3 +345,10 @@ def test_text_tree_draws_branches_marks_and_feedback() -> None:
         "    └── · ⤷ find(keys)  — looking in the hall\n"
     )
     assert render_text(tree).splitlines()[2] == "│   ├── is_open(door)?"
+
+
+def test_control_characters_never_reach_the_terminal_and_xml_refuses_them() -> None:
+    tree = s.action("say\x1b[2J", text="one\ntwo")
+    assert render_text(tree) == "say [2J(one two)\n"
+    with pytest.raises(TreeSpecError, match="character XML cannot store"):
+        tree_to_btcpp(tree)
