@@ -83,7 +83,31 @@ def parse_yaml(text: str, path: Path | str) -> tuple[Any, yaml.Node | None]:
         raise FileFormatError(path, f"not valid YAML: {err}") from None
     finally:
         loader.dispose()
+    _refuse_duplicate_keys(node, path)
     return data, node
+
+
+def _refuse_duplicate_keys(root: yaml.Node | None, path: Path | str) -> None:
+    """A key given twice (YAML silently keeps the last) is a mistake worth its line."""
+    stack = [root] if root is not None else []
+    seen: set[int] = set()
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            keys: set[str] = set()
+            for key, value in node.value:
+                if isinstance(key, yaml.ScalarNode):
+                    if key.value in keys:
+                        raise FileFormatError(
+                            path, f"{key.value!r} is given twice", key.start_mark.line + 1
+                        )
+                    keys.add(key.value)
+                stack += [key, value]
+        elif isinstance(node, yaml.SequenceNode):
+            stack += node.value
 
 
 def skills_from_document(

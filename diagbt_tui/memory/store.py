@@ -43,6 +43,15 @@ OVERLAY_NAME = "_synonyms.yaml"
 _SUFFIXES = (".yaml", ".yml")
 
 
+class UnknownSkillError(SkillStoreError, LookupError):
+    """No skill of that name (a LookupError too, so the engine lists it as unknown)."""
+
+    def __init__(self, name: str, message: str) -> None:
+        self.name = name
+        self.names = [name]
+        super().__init__(message)
+
+
 class SkillInUseError(SkillStoreError):
     """Removing a skill that other skills call; `users` names them."""
 
@@ -79,7 +88,8 @@ def available_packs(shipped_dir: Path | None = None) -> list[str]:
     names: list[str] = []
     for entry in sorted(root.iterdir()):
         if entry.is_file() and entry.suffix in _SUFFIXES:
-            names.append(entry.stem)
+            if read_skill_file(entry).is_skill_file:  # not the templates or grammar
+                names.append(entry.stem)
         elif entry.is_dir() and not entry.name.startswith((".", "_")):
             names.append(entry.name)
             names += [f"{entry.name}/{sub.name}" for sub in sorted(entry.iterdir()) if sub.is_dir()]
@@ -246,7 +256,7 @@ class SkillStore:
     def __getitem__(self, name: str) -> Skill:
         loaded = self._skills.get(name)
         if loaded is None:
-            raise SkillStoreError(self._unknown_message(name))
+            raise UnknownSkillError(name, self._unknown_message(name))
         return loaded.skill
 
     def __contains__(self, name: object) -> bool:
@@ -353,7 +363,7 @@ class SkillStore:
             raise SkillStoreError(f"{name} is a shipped skill and cannot be removed")
         loaded = self._skills.get(name)
         if loaded is None:
-            raise SkillStoreError(self._unknown_message(name))
+            raise UnknownSkillError(name, self._unknown_message(name))
         users = self.users_of(name)
         if users and not force:
             raise SkillInUseError(name, users)

@@ -170,3 +170,12 @@ def test_two_processes_saving_at_once_lose_nothing(shipped_dir: Path, user_dir: 
     # the shared overlay was read-modified-written by both under the lock: nothing lost
     said = set(store["go_to"].synonyms)
     assert {f"{p} way {i}" for p in "ab" for i in range(20)} <= said
+
+
+def test_a_key_given_twice_is_reported_with_its_line(shipped_dir: Path, user_dir: Path) -> None:
+    user_dir.mkdir(parents=True)
+    path = user_dir / "twice.yaml"
+    path.write_text("name: twice\nkind: skill\ntree: {type: action, name: go_to}\n"
+                    "name: other\n", encoding="utf-8")
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert [str(p) for p in store.problems] == [f"{path}:4: 'name' is given twice"]

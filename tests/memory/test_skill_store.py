@@ -240,3 +240,43 @@ def test_any_text_and_values_survive_a_save_and_a_reload(
     saved = store.save(skill)
     assert SkillStore([], folder).get("odd") == saved
     assert saved.tree == tree and saved.description == description
+
+
+def test_a_learned_skill_runs_on_the_engine_with_its_arguments(store: SkillStore) -> None:
+    import py_trees
+
+    from diagbt_tui.bt.engine import Engine
+    from diagbt_tui.bt.registry import Registry
+    from diagbt_tui.bt.snapshot import Status
+
+    calls: list[tuple[str, dict[str, object]]] = []
+
+    def leaf(registered: str, succeeds: bool):  # type: ignore[no-untyped-def]
+        def factory(name: str, args: dict[str, object]) -> py_trees.behaviour.Behaviour:
+            calls.append((registered, dict(args)))
+            cls = py_trees.behaviours.Success if succeeds else py_trees.behaviours.Failure
+            return cls(name=name)
+        return factory
+
+    registry = Registry()
+    registry.condition("is_visible", leaf("is_visible", False))
+    for name in ("go_to", "look_for", "pick"):
+        registry.action(name, leaf(name, True))
+    store.save(find_skill())
+    store.save(fetch_skill())
+    engine = Engine(registry, resolve_subtree=store.expand)
+    run = engine.load(subtree("fetch", object="keys"))
+    snapshot = run.tick()
+    assert snapshot.status is Status.SUCCESS
+    assert calls == [("is_visible", {"object": "keys"}), ("go_to", {"target": "kitchen"}),
+                     ("look_for", {"object": "keys"}), ("pick", {"object": "keys"})]
+
+
+def test_an_unknown_skill_is_a_lookup_error_for_the_engine(store: SkillStore) -> None:
+    from diagbt_tui.bt.engine import Engine
+    from diagbt_tui.bt.registry import Registry
+
+    with pytest.raises(LookupError):
+        store.expand("nothing", {})
+    engine = Engine(Registry(), resolve_subtree=store.expand)
+    assert engine.unbound(subtree("nothing", object="x")) == ["nothing"]
