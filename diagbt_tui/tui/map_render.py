@@ -37,6 +37,7 @@ PALETTE = (
 OUTSIDE, FLOOR, WALL, FURNITURE, CONTAINER = 0, 1, 2, 3, 4
 DOOR_OPEN, DOOR_CLOSED, OBJECT, OBJECT_SEEN, OBSTACLE, PATH, ROBOT, SIGHT, USER = range(5, 14)
 LABEL_FG = "#f0f0f0"
+LABEL_ON = "#ffd54f"  # a device that is switched on
 ARROWS = "→↗↑↖←↙↓↘"
 
 
@@ -68,6 +69,43 @@ def _segment(seg: Any) -> tuple[tuple[float, float], tuple[float, float]] | None
         return ((values[0], values[1]), (values[2], values[3]))
     (xa, ya), (xb, yb) = values
     return ((xa, ya), (xb, yb))
+
+
+def plain_view(view: Any) -> dict[str, Any]:
+    """The world's `WorldView` (tuples) as the dict this painter reads.
+
+    Objects inside a closed container or held by the robot are left out (the robot
+    shows what it holds in the status bar); obstacles stay polygons.
+    """
+    if isinstance(view, Mapping):
+        return dict(view)
+    closed = {fid for fid, _, _, state in view.furniture if state == "closed"}
+    width, height = view.bounds[-2], view.bounds[-1]
+    robot = view.robot
+    return {
+        "bounds": (0.0, 0.0, float(width), float(height)),
+        "rooms": [{"id": rid, "rect": rect} for rid, _, rect in view.rooms],
+        "walls": list(view.walls),
+        "doors": [{"id": did, "segment": seg, "open": is_open}
+                  for did, seg, is_open in view.doors],
+        "furniture": [{"id": fid, "rect": rect, "label": label,
+                       "container": state in ("open", "closed"), "state": state}
+                      for fid, label, rect, state in view.furniture],
+        "objects": [{"id": oid, "position": pos, "held": where == "robot",
+                     "hidden": where in closed or where == "user"}
+                    for oid, _, pos, where in view.objects],
+        "obstacles": [{"id": oid, "polygon": poly} for oid, poly in view.obstacles],
+        "user": {"position": view.user},
+        "robot": {"position": (robot.x, robot.y), "heading": robot.heading,
+                  "radius": robot.radius},
+        "path": list(view.path),
+        "visible": set(view.visible),
+    }
+
+
+def static_key(view: Mapping[str, Any]) -> tuple[Any, ...]:
+    """What the cached floor plan depends on besides size (devices on, containers open)."""
+    return tuple(_get(f, "state", "") for f in view.get("furniture", ()) or ())
 
 
 @dataclass
@@ -116,7 +154,8 @@ class MapPainter:
     def _fit(self, bounds: Any) -> None:
         x0, y0, x1, y1 = (float(v) for v in bounds)
         width, height = max(x1 - x0, 1e-6), max(y1 - y0, 1e-6)
-        self.scale = min(self.cols / width, self.rows * 2 / height)
+        # one pixel to spare, so a wall on the far edge stays on the map
+        self.scale = max(min((self.cols - 1) / width, (self.rows * 2 - 1) / height), 1e-6)
         self.x0, self.y1 = x0, y1
         self.ox = (self.cols - width * self.scale) / 2
         self.oy = (self.rows * 2 - height * self.scale) / 2
@@ -127,6 +166,10 @@ class MapPainter:
             int(math.floor(self.ox + (x - self.x0) * self.scale)),
             int(math.floor(self.oy + (self.y1 - y) * self.scale)),
         )
+
+    def px_f(self, x: float, y: float) -> tuple[float, float]:
+        """Pixel coordinates of a world point, unrounded."""
+        return (self.ox + (x - self.x0) * self.scale, self.oy + (self.y1 - y) * self.scale)
 
     def _inside(self, col: int, prow: int) -> bool:
         return 0 <= col < self.cols and 0 <= prow < self.rows * 2
@@ -142,9 +185,9 @@ class MapPainter:
         for item in _get(view, "furniture", ()) or ():
             colour = CONTAINER if _get(item, "container") else FURNITURE
             self._fill_rect(self._static, _get(item, "rect"), colour)
-            self._label(item, colour)
+            self._label(item, colour, LABEL_ON if _get(item, "state") == "on" else LABEL_FG)
 
-    def _label(self, item: Any, colour: int) -> None:
+    def _label(self, item: Any, colour: int, fg: str = LABEL_FG) -> None:
         rect, text = _rect(_get(item, "rect")), str(_get(item, "label", "") or "")
         if not rect or not text:
             return
@@ -157,9 +200,7 @@ class MapPainter:
         row = prow // 2
         for i, char in enumerate(text):
             if self._inside(start + i, prow):
-                self._labels.setdefault(row, {})[start + i] = Cell(
-                    char, LABEL_FG, PALETTE[colour]
-                )
+                self._labels.setdefault(row, {})[start + i] = Cell(char, fg, PALETTE[colour])
 
     def _fill_rect(self, grid: list[list[int]], rect: Any, idx: int) -> None:
         rect = _rect(rect)
@@ -207,7 +248,10 @@ class MapPainter:
         for a, b in zip(path, path[1:], strict=False):
             self._dotted(frame, a, b)
         for obstacle in _get(view, "obstacles", ()) or ():
-            self._fill_frame_rect(frame, _get(obstacle, "rect"), OBSTACLE)
+            if _get(obstacle, "polygon"):
+                self._fill_polygon(frame, _get(obstacle, "polygon"), OBSTACLE)
+            else:
+                self._fill_frame_rect(frame, _get(obstacle, "rect"), OBSTACLE)
         for obj in _get(view, "objects", ()) or ():
             self._object(frame, obj, visible)
         user = _get(view, "user")
@@ -243,6 +287,16 @@ class MapPainter:
             row = frame.pixels.setdefault(prow, {})
             for col in range(max(c0, 0), min(max(c1, c0 + 1), self.cols)):
                 row[col] = idx
+
+    def _fill_polygon(self, frame: Frame, points: Any, idx: int) -> None:
+        """Fill the pixels whose centres lie inside a (convex or not) polygon."""
+        poly = [self.px_f(x, y) for x, y in points]
+        cols = [p[0] for p in poly]
+        rows = [p[1] for p in poly]
+        for prow in range(max(int(min(rows)), 0), min(int(max(rows)) + 1, self.rows * 2)):
+            for col in range(max(int(min(cols)), 0), min(int(max(cols)) + 1, self.cols)):
+                if _inside_polygon(col + 0.5, prow + 0.5, poly):
+                    frame.pixels.setdefault(prow, {})[col] = idx
 
     def _dotted(self, frame: Frame, a: Any, b: Any) -> None:
         ca, ra = self.px(*a)
@@ -330,6 +384,18 @@ class MapPainter:
             else:
                 cells.append(("▀", PALETTE[t], PALETTE[b]))
         return Strip(_segments(cells, self._style), self.cols)
+
+
+def _inside_polygon(x: float, y: float, poly: list[tuple[float, float]]) -> bool:
+    """Even-odd rule."""
+    inside = False
+    j = len(poly) - 1
+    for i, (xi, yi) in enumerate(poly):
+        xj, yj = poly[j]
+        if (yi > y) != (yj > y) and x < (xj - xi) * (y - yi) / (yj - yi) + xi:
+            inside = not inside
+        j = i
+    return inside
 
 
 def _segments(cells: Iterable[tuple[str, str | None, str | None]], style_of: Any) -> list[Segment]:

@@ -35,7 +35,7 @@ def read_reply(reply: Any) -> ReplyView:
 
 def load_world(name: str, seed: int) -> Any:
     """The world the map draws (built on the UI thread: it is fast)."""
-    from diagbt_tui.world import World
+    from diagbt_tui.world.world import World
 
     return World.load(name, seed)
 

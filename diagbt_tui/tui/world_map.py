@@ -8,7 +8,7 @@ from textual.geometry import Region, Size
 from textual.strip import Strip
 from textual.widget import Widget
 
-from diagbt_tui.tui.map_render import MapPainter
+from diagbt_tui.tui.map_render import MapPainter, plain_view, static_key
 
 
 class WorldMap(Widget):
@@ -21,12 +21,15 @@ class WorldMap(Widget):
         self._view: Any = None
         self._painter: MapPainter | None = None
         self._painted_size = Size(0, 0)
+        self._static_key: tuple[object, ...] | None = None
 
     def show(self, view: Any) -> None:
         """Take a new world view; refresh only the rows that changed."""
-        self._view = view
         if view is None:
             return
+        self._view = view = plain_view(view)
+        if static_key(view) != self._static_key:
+            self._painter = None
         if self._painter is None or self._painted_size != self.size:
             self._ensure_painter()
             self.refresh()
@@ -47,6 +50,7 @@ class WorldMap(Widget):
         if self._painter is None or self._painted_size != self.size:
             self._painter = MapPainter(self._view, width, height)
             self._painted_size = self.size
+            self._static_key = static_key(self._view)
         self._painter.update(self._view)
 
     def on_resize(self) -> None:
