@@ -10,10 +10,11 @@ child "0.1", that child's first child "0.1.0". `iter_nodes` yields them.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from enum import Enum
-from typing import Union
+from typing import Any, Union
 
 from diagbt_tui.errors import TreeSpecError
 
@@ -168,19 +169,8 @@ class Node:
         return _replace(self, args=tuple(merged.items()))
 
 
-def _replace(node: Node, **changes: object) -> Node:
-    fields = {
-        "type": node.type,
-        "name": node.name,
-        "args": node.args,
-        "children": node.children,
-        "success_threshold": node.success_threshold,
-        "times": node.times,
-        "attempts": node.attempts,
-        "seconds": node.seconds,
-    }
-    fields.update(changes)
-    return Node(**fields)  # type: ignore[arg-type]
+def _replace(node: Node, **changes: Any) -> Node:
+    return dataclasses.replace(node, **changes)
 
 
 def _check(node: Node) -> None:
@@ -189,9 +179,9 @@ def _check(node: Node) -> None:
     label = node.name or t.value
     if t in LEAVES:
         if node.children:
-            raise TreeSpecError(f"a {t.value} is a leaf and cannot have children", label)
+            raise TreeSpecError(f"{_a(t)} is a leaf and cannot have children", label)
         if not node.name or not isinstance(node.name, str):
-            raise TreeSpecError(f"a {t.value} needs a name", t.value)
+            raise TreeSpecError(f"{_a(t)} needs a name", t.value)
         for key, value in node.args:
             if not isinstance(key, str) or not key:
                 raise TreeSpecError(f"argument names must be non-empty text, got {key!r}", label)
@@ -200,14 +190,19 @@ def _check(node: Node) -> None:
                     f"argument {key!r} must be text, a number or true/false, got {value!r}", label
                 )
     elif node.args:
-        raise TreeSpecError(f"a {t.value} takes no arguments", label)
+        raise TreeSpecError(f"{_a(t)} takes no arguments", label)
     if t in COMPOSITES and not node.children:
-        raise TreeSpecError(f"a {t.value} needs at least one child", label)
+        raise TreeSpecError(f"{_a(t)} needs at least one child", label)
     if t in DECORATORS and len(node.children) != 1:
         raise TreeSpecError(
-            f"a {t.value} decorates exactly one child, it has {len(node.children)}", label
+            f"{_a(t)} decorates exactly one child, it has {len(node.children)}", label
         )
     _check_params(node)
+
+
+def _a(t: NodeType) -> str:
+    """'a sequence', 'an action': node kinds named in messages."""
+    return f"an {t.value}" if t.value[0] in "aeiou" else f"a {t.value}"
 
 
 def _check_params(node: Node) -> None:
@@ -223,7 +218,7 @@ def _check_params(node: Node) -> None:
         if value is None:
             continue
         if param != expected:
-            raise TreeSpecError(f"a {t.value} has no {param}", node.name or t.value)
+            raise TreeSpecError(f"{_a(t)} has no {param}", node.name or t.value)
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise TreeSpecError(f"{param} must be a number, got {value!r}", t.value)
         if param != "seconds" and int(value) != value:
@@ -238,7 +233,7 @@ def _check_params(node: Node) -> None:
     if t in (NodeType.REPEAT, NodeType.RETRY):
         value = node.times if t is NodeType.REPEAT else node.attempts
         if value is None or value < 1:
-            raise TreeSpecError(f"a {t.value} needs a count of at least 1", t.value)
+            raise TreeSpecError(f"{_a(t)} needs a count of at least 1", t.value)
     if t is NodeType.TIMEOUT and (node.seconds is None or node.seconds <= 0):
         raise TreeSpecError("a timeout needs a positive number of seconds", t.value)
 
