@@ -142,7 +142,7 @@ furniture:
     aliases: [microwave oven, micro]
     categories: [container, device]
     room: kitchen
-    rect: [0.1, 7.6, 0.7, 8.4]
+    rect: [0.1, 7.0, 0.7, 7.8]
     front: east
     open: false
     "on": false
@@ -302,8 +302,8 @@ obstacles:  # dynamic and heavy: the robot cannot push them, only drive around t
     name: box
     aliases: [cardboard box, carton, package, parcel, crate]
     room: hallway
-    centre: [7.6, 4.75]   # across the straight way from the dock to the bedroom door
-    size: [0.8, 1.0]
+    centre: [6.7, 4.6]    # across the straight way from the dock to the bedroom door
+    size: [0.8, 0.7]
     mass: 60
   - id: chair
     name: chair

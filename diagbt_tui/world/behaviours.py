@@ -1,0 +1,530 @@
+"""The robot's primitive skills as py_trees behaviours over a World.
+
+Each follows py_trees' lifecycle: `__init__` only configures (a tree can be built and
+drawn with no motion started), `initialise` starts the work, `update` never blocks and
+returns a Status, `terminate` cancels the motion it started, and `feedback_message`
+says in plain words what is happening or why it failed. Actions take simulated time
+(the world's clock), so a tree shows them RUNNING for a while.
+
+`register_primitives(world, registry)` binds every name of skills/primitives.yaml.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+
+import py_trees
+from py_trees.common import Status
+
+from diagbt_tui.bt.registry import Registry
+from diagbt_tui.bt.spec import ArgValue
+from diagbt_tui.errors import WorldError
+from diagbt_tui.world.world import World
+
+#: Seconds a blocked drive keeps RUNNING (obstacle_ahead true) before it fails.
+BLOCKED_GIVE_UP = 3.0
+PICK_SECONDS = 1.0
+PLACE_SECONDS = 1.0
+OPEN_SECONDS = 1.0
+SWITCH_SECONDS = 0.5
+BACK_OFF = 0.5
+BACK_OFF_SECONDS = 2.5
+
+
+class WorldBehaviour(py_trees.behaviour.Behaviour):
+    """A behaviour bound to a world and to the (entity id) arguments of its leaf."""
+
+    def __init__(self, name: str, world: World, **args: ArgValue) -> None:
+        super().__init__(name)
+        self.world = world
+        self.args = args
+
+    def entity(self, key: str) -> str:
+        """The argument `key` as an entity id ("me" -> user); WorldError if unknown."""
+        return self.world.resolve(str(self.args[key]))
+
+    def done(self, status: Status, message: str) -> Status:
+        self.feedback_message = message
+        return status
+
+    def fail(self, message: str) -> Status:
+        return self.done(Status.FAILURE, message)
+
+
+# --- actions ---------------------------------------------------------------------
+
+
+class GoTo(WorldBehaviour):
+    """Drive to a room, furniture, a known object, a door or the user."""
+
+    def initialise(self) -> None:
+        self._reason: str | None = None
+        self._motion = None
+        try:
+            target = self.entity("target")
+        except WorldError as err:
+            self._reason = str(err)
+            return
+        self._name = self.world.name(target)
+        self._reason = self.world.start_go_to(target)
+        self._motion = self.world.motion
+        self.feedback_message = f"driving to {self._name}"
+
+    def update(self) -> Status:
+        if self._reason:
+            return self.fail(self._reason)
+        m = self.world.motion
+        if m is None or m is not self._motion:
+            return self.fail("my drive was stopped")
+        if m.state == "arrived":
+            return self.done(Status.SUCCESS, f"arrived at {self._name}")
+        if m.state == "flat":
+            return self.fail("my battery is empty")
+        if m.state == "blocked" and m.blocked_since is not None:
+            blocker = _plain(self.world, m.blocker)
+            waited = self.world.time - m.blocked_since
+            if waited >= BLOCKED_GIVE_UP:
+                self.world.stop()
+                return self.fail(f"blocked by {blocker}")
+            return self.done(Status.RUNNING, f"blocked by {blocker}, waiting ({waited:.0f} s)")
+        left = self.world.remaining()
+        return self.done(Status.RUNNING, f"driving to {self._name} ({left:.1f} m left)")
+
+    def terminate(self, new_status: Status) -> None:
+        if self._motion is not None and self.world.motion is self._motion:
+            self.world.stop()
+
+
+class Timed(WorldBehaviour):
+    """An action that checks, takes `seconds` of sim time, then acts (checking again)."""
+
+    seconds = 1.0
+
+    def check(self) -> str | None:  # why it cannot be done, or None
+        return None
+
+    def act(self) -> str:  # do it; the feedback to show afterwards
+        return "done"
+
+    def doing(self) -> str:
+        return "working"
+
+    def initialise(self) -> None:
+        self._start = self.world.time
+        try:
+            self._reason = self.check()
+        except (WorldError, KeyError) as err:
+            self._reason = str(err).strip("'")
+        if not self._reason:
+            self.begin()
+
+    def begin(self) -> None:
+        """Start anything visible at once (speech)."""
+
+    def update(self) -> Status:
+        if self._reason:
+            return self.fail(self._reason)
+        if self.world.time - self._start < self.seconds - 1e-9:
+            return self.done(Status.RUNNING, self.doing())
+        try:
+            reason = self.check()
+            if reason:
+                return self.fail(reason)
+            return self.done(Status.SUCCESS, self.act())
+        except WorldError as err:
+            return self.fail(str(err))
+
+
+class Pick(Timed):
+    seconds = PICK_SECONDS
+
+    def check(self) -> str | None:
+        return self.world.can_pick(self.entity("object"))
+
+    def doing(self) -> str:
+        return f"picking up {self.world.name(self.entity('object'))}"
+
+    def act(self) -> str:
+        obj = self.entity("object")
+        self.world.pick(obj)
+        return f"picked up {self.world.name(obj)}"
+
+
+class Place(Timed):
+    seconds = PLACE_SECONDS
+
+    def check(self) -> str | None:
+        return self.world.can_place(self.entity("object"), self.entity("target"))
+
+    def doing(self) -> str:
+        return f"putting {self.world.name(self.entity('object'))} on {self._target()}"
+
+    def _target(self) -> str:
+        return self.world.name(self.entity("target"))
+
+    def act(self) -> str:
+        obj, target = self.entity("object"), self.entity("target")
+        self.world.place(obj, target)
+        where = "in" if self.world.container_of(obj) else "on"
+        if self.world.kind(target) == "user":
+            return f"gave {self.world.name(obj)} to you"
+        if self.world.kind(target) == "room":
+            where = "down in"
+        return f"put {self.world.name(obj)} {where} {self._target()}"
+
+
+class Give(Timed):
+    seconds = PLACE_SECONDS
+
+    def check(self) -> str | None:
+        return self.world.can_give(self.entity("object"))
+
+    def doing(self) -> str:
+        return f"handing {self.world.name(self.entity('object'))} to you"
+
+    def act(self) -> str:
+        obj = self.entity("object")
+        self.world.give(obj)
+        return f"gave {self.world.name(obj)} to you"
+
+
+class OpenClose(Timed):
+    seconds = OPEN_SECONDS
+    want_open = True
+
+    def _verb(self) -> str:
+        return "open" if self.want_open else "close"
+
+    def check(self) -> str | None:
+        return self.world.can_open(self.entity("target"), self.want_open)
+
+    def doing(self) -> str:
+        verb = "opening" if self.want_open else "closing"
+        return f"{verb} {self.world.name(self.entity('target'))}"
+
+    def act(self) -> str:
+        target = self.entity("target")
+        self.world.set_open(target, self.want_open)
+        return f"{'opened' if self.want_open else 'closed'} {self.world.name(target)}"
+
+
+class Open(OpenClose):
+    want_open = True
+
+
+class Close(OpenClose):
+    want_open = False
+
+
+class Switch(Timed):
+    seconds = SWITCH_SECONDS
+    want_on = True
+
+    def check(self) -> str | None:
+        return self.world.can_switch(self.entity("target"), self.want_on)
+
+    def doing(self) -> str:
+        state = "on" if self.want_on else "off"
+        return f"switching {state} {self.world.name(self.entity('target'))}"
+
+    def act(self) -> str:
+        target = self.entity("target")
+        self.world.switch(target, self.want_on)
+        return f"switched {'on' if self.want_on else 'off'} {self.world.name(target)}"
+
+
+class SwitchOn(Switch):
+    want_on = True
+
+
+class SwitchOff(Switch):
+    want_on = False
+
+
+class Say(Timed):
+    """Say a text; takes about a second (longer texts a little longer)."""
+
+    def initialise(self) -> None:
+        self.seconds = min(3.0, 0.6 + 0.04 * len(str(self.args.get("text", ""))))
+        super().initialise()
+
+    def begin(self) -> None:
+        self.world.say(str(self.args.get("text", "")))
+
+    def doing(self) -> str:
+        return f'saying "{self.args.get("text", "")}"'
+
+    def act(self) -> str:
+        return f'said "{self.args.get("text", "")}"'
+
+
+class Wait(Timed):
+    def initialise(self) -> None:
+        try:
+            self.seconds = float(self.args.get("seconds", 1.0))
+            bad = self.seconds < 0 or math.isnan(self.seconds)
+        except (TypeError, ValueError):
+            bad = True
+        super().initialise()
+        if bad:
+            self._reason = f"I can't wait {self.args.get('seconds')!r} seconds"
+
+    def doing(self) -> str:
+        left = self.seconds - (self.world.time - self._start)
+        return f"waiting ({left:.1f} s left)"
+
+    def act(self) -> str:
+        return f"waited {self.seconds:g} s"
+
+
+class LookFor(WorldBehaviour):
+    """Turn around on the spot until the object is in sight."""
+
+    def initialise(self) -> None:
+        self._reason: str | None = None
+        self._motion = None
+        try:
+            self._obj = self.entity("object")
+            if self.world.kind(self._obj) != "object":
+                self._reason = f"{self.world.name(self._obj)} is not something I look for"
+        except WorldError as err:
+            self._reason = str(err)
+            return
+        if not self._reason and not self.world.is_visible(self._obj):
+            self.world.start_spin()
+            self._motion = self.world.motion
+
+    def update(self) -> Status:
+        if self._reason:
+            return self.fail(self._reason)
+        name = self.world.name(self._obj)
+        if self.world.is_visible(self._obj):
+            if self._motion is not None and self.world.motion is self._motion:
+                self.world.stop()
+            return self.done(Status.SUCCESS, f"I see {name} {self._where()}")
+        m = self.world.motion
+        if m is None or m is not self._motion or m.state == "arrived":
+            room = self.world.robot_room
+            here = self.world.name(room) if room else "here"
+            return self.fail(f"I looked around {here} but can't see {name}")
+        return self.done(Status.RUNNING, f"looking around for {name}")
+
+    def _where(self) -> str:
+        where = self.world.location(self._obj)
+        if where == "robot":
+            return "in my gripper"
+        if self.world.kind(where) == "room":
+            return f"in {self.world.name(where)}"
+        inside = self.world.container_of(self._obj) is not None
+        return f"{'in' if inside else 'on'} {self.world.name(where)}"
+
+    def terminate(self, new_status: Status) -> None:
+        if self._motion is not None and self.world.motion is self._motion:
+            self.world.stop()
+
+
+class Charge(WorldBehaviour):
+    """Charge at the dock until the battery is full."""
+
+    def initialise(self) -> None:
+        self._last = self.world.time
+
+    def update(self) -> Status:
+        if not self.world.at_dock():
+            return self.fail("I am not at the charging dock")
+        now = self.world.time
+        self.world.charge(now - self._last)
+        self._last = now
+        if self.world.battery >= 100.0:
+            return self.done(Status.SUCCESS, "the battery is full")
+        return self.done(Status.RUNNING, f"charging ({self.world.battery:.0f} %)")
+
+
+class AvoidObstacle(WorldBehaviour):
+    """Back away from what blocks the way and remember it, so the next plan goes around."""
+
+    def initialise(self) -> None:
+        self._motion = None
+        self._start = self.world.time
+        self._blocker = self.world.blocked_by
+        if self._blocker is None:
+            return
+        if self._blocker in self.world.bodies.obstacles:
+            self.world.learn_obstacle(self._blocker)
+        else:
+            self.world.state.blocked_by = None
+        self.world.start_back_off(BACK_OFF)
+        self._motion = self.world.motion
+
+    def update(self) -> Status:
+        if self._blocker is None:
+            return self.done(Status.SUCCESS, "nothing is in my way")
+        name = _plain(self.world, self._blocker)
+        m = self.world.motion
+        finished = m is None or m is not self._motion or m.state in ("arrived", "blocked")
+        if finished or self.world.time - self._start >= BACK_OFF_SECONDS:
+            if self.world.motion is self._motion:
+                self.world.stop()
+            return self.done(Status.SUCCESS, f"I will drive around {name}")
+        return self.done(Status.RUNNING, f"backing away from {name}")
+
+    def terminate(self, new_status: Status) -> None:
+        if self._motion is not None and self.world.motion is self._motion:
+            self.world.stop()
+
+
+# --- conditions ------------------------------------------------------------------
+
+
+class Condition(WorldBehaviour):
+    """A check that never changes the world: SUCCESS or FAILURE at once, with why."""
+
+    def holds(self) -> tuple[bool, str]:
+        raise NotImplementedError
+
+    def update(self) -> Status:
+        try:
+            ok, message = self.holds()
+        except (WorldError, KeyError) as err:
+            return self.fail(str(err).strip("'"))
+        return self.done(Status.SUCCESS if ok else Status.FAILURE, message)
+
+
+def _condition(test: Callable[[World, Mapping[str, str]], tuple[bool, str]],
+               params: tuple[str, ...]) -> type[Condition]:
+    class _Check(Condition):
+        def holds(self) -> tuple[bool, str]:
+            ids = {p: self.entity(p) for p in params}
+            return test(self.world, ids)
+
+    return _Check
+
+
+def _in_room(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    room = a["room"]
+    if w.kind(room) != "room":
+        return False, f"{w.name(room)} is not a room"
+    ok = w.robot_room == room
+    return ok, f"I am {'' if ok else 'not '}in {w.name(room)}"
+
+
+def _near(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    ok = w.near(a["target"])
+    return ok, f"I am {'' if ok else 'not '}at {w.name(a['target'])}"
+
+
+def _holding(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    ok = w.holding == a["object"]
+    return ok, f"I am {'' if ok else 'not '}holding {w.name(a['object'])}"
+
+
+def _visible(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    ok = w.is_visible(a["object"])
+    return ok, f"I {'can' if ok else 'cannot'} see {w.name(a['object'])}"
+
+
+def _knows(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    ok = w.knows(a["object"])
+    return ok, f"I {'know' if ok else 'do not know'} where {w.name(a['object'])} is"
+
+
+def _is_open(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    ok = w.is_open(a["target"])
+    return ok, f"{w.name(a['target'])} is {'open' if ok else 'closed'}"
+
+
+def _is_on(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    ok = w.is_on(a["target"])
+    return ok, f"{w.name(a['target'])} is {'on' if ok else 'off'}"
+
+
+def _object_on(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    obj, target = a["object"], a["target"]
+    if w.kind(obj) != "object":
+        return False, f"{w.name(obj)} is not an object"
+    ok = w.object_on(obj, target)
+    return ok, f"{w.name(obj)} is {'' if ok else 'not '}on {w.name(target)}"
+
+
+def _battery_low(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    from diagbt_tui.world.world import BATTERY_LOW
+
+    ok = w.battery < BATTERY_LOW
+    return ok, f"the battery is {'low' if ok else 'fine'} ({w.battery:.0f} %)"
+
+
+def _obstacle_ahead(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    blocker = w.blocked_by
+    if blocker is None:
+        return False, "nothing is in my way"
+    return True, f"{_plain(w, blocker)} is in my way"
+
+
+def _plain(world: World, eid: str | None) -> str:
+    """An obstacle's bare name, as in "blocked by box"."""
+    if eid is None or eid not in world.bodies.obstacles:
+        return "something"
+    return next(o.name for o in world.layout.obstacles if o.id == eid)
+
+
+# --- registering -----------------------------------------------------------------
+
+ACTIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {
+    "go_to": (GoTo, ("target",)),
+    "pick": (Pick, ("object",)),
+    "place": (Place, ("object", "target")),
+    "give": (Give, ("object",)),
+    "open": (Open, ("target",)),
+    "close": (Close, ("target",)),
+    "switch_on": (SwitchOn, ("target",)),
+    "switch_off": (SwitchOff, ("target",)),
+    "look_for": (LookFor, ("object",)),
+    "say": (Say, ("text",)),
+    "wait": (Wait, ("seconds",)),
+    "charge": (Charge, ()),
+    "avoid_obstacle": (AvoidObstacle, ()),
+}
+
+CONDITIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {
+    "in_room": (_condition(_in_room, ("room",)), ("room",)),
+    "near": (_condition(_near, ("target",)), ("target",)),
+    "holding": (_condition(_holding, ("object",)), ("object",)),
+    "is_visible": (_condition(_visible, ("object",)), ("object",)),
+    "knows_location": (_condition(_knows, ("object",)), ("object",)),
+    "is_open": (_condition(_is_open, ("target",)), ("target",)),
+    "is_on": (_condition(_is_on, ("target",)), ("target",)),
+    "object_on": (_condition(_object_on, ("object", "target")), ("object", "target")),
+    "battery_low": (_condition(_battery_low, ()), ()),
+    "obstacle_ahead": (_condition(_obstacle_ahead, ()), ()),
+}
+
+
+def _factory(
+    leaf: str, cls: type[WorldBehaviour], params: tuple[str, ...], world: World
+) -> Callable[[str, Mapping[str, ArgValue]], py_trees.behaviour.Behaviour]:
+    def make(node_name: str, args: Mapping[str, ArgValue]) -> py_trees.behaviour.Behaviour:
+        return cls(node_name, world, **_arguments(leaf, params, args))
+
+    return make
+
+
+def _arguments(leaf: str, params: tuple[str, ...], args: Mapping[str, ArgValue]) -> dict:  # type: ignore[type-arg]
+    """The leaf's arguments by parameter name; a lone unnamed-looking value fills a lone param."""
+    out = dict(args)
+    missing = [p for p in params if p not in out]
+    if missing and len(params) == 1 and len(args) == 1:
+        out = {params[0]: next(iter(args.values()))}
+        missing = []
+    if missing and not (leaf == "wait" and missing == ["seconds"]) and leaf != "say":
+        raise WorldError(f"{leaf} needs {', '.join(missing)}")
+    return out
+
+
+def register_primitives(world: World, registry: Registry) -> Registry:
+    """Bind every primitive action and condition to behaviours over `world`."""
+    for leaf, (cls, params) in ACTIONS.items():
+        registry.action(leaf, _factory(leaf, cls, params, world))
+    for leaf, (cls, params) in CONDITIONS.items():
+        registry.condition(leaf, _factory(leaf, cls, params, world))
+    return registry
