@@ -347,9 +347,13 @@ class SkillStore:
             return self.save(_with_synonyms(skill, (phrase,)))
         path = self.user_dir / OVERLAY_NAME
         with self._lock():
-            if path in self._bad_files:
-                raise SkillStoreError(f"{path} could not be read; fix it before adding synonyms")
-            table = self._read_overlay(path) if path.exists() else {}
+            try:
+                table = self._read_overlay(path) if path.exists() else {}
+            except FileFormatError as err:
+                raise SkillStoreError(
+                    f"refusing to overwrite a file that could not be read: {err}"
+                ) from None
+            self._bad_files.discard(path)
             table[name] = (*table.get(name, ()), phrase)
             _write(path, _overlay_text(table))
         self._overlay = table
@@ -430,9 +434,10 @@ class SkillStore:
         return self.user_dir / f"{name}.yaml"
 
     def _read_for_update(self, path: Path, name: str) -> Skill | None:
-        """The skill now in `path` (re-read under the lock); refuse a file we cannot read."""
-        if path in self._bad_files:
-            raise SkillStoreError(f"{path} could not be read; fix or remove it by hand first")
+        """The skill now in `path`, re-read under the lock; refuse a file we cannot read.
+
+        A file reported broken stays refused until it reads cleanly again (fixed by hand).
+        """
         if not path.exists():
             return None
         result = read_skill_file(path, single=True)
@@ -443,6 +448,9 @@ class SkillStore:
         on_disk = result.skills[0].skill
         if on_disk.name != name:
             raise SkillStoreError(f"{path} holds skill {on_disk.name!r}, not {name!r}")
+        if on_disk.tree is None:
+            raise SkillStoreError(f"refusing to overwrite {path}: it holds no tree")
+        self._bad_files.discard(path)
         return on_disk
 
     def _is_shipped_path(self, path: Path) -> bool:

@@ -179,3 +179,16 @@ def test_a_key_given_twice_is_reported_with_its_line(shipped_dir: Path, user_dir
                     "name: other\n", encoding="utf-8")
     store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
     assert [str(p) for p in store.problems] == [f"{path}:4: 'name' is given twice"]
+
+
+def test_a_file_fixed_by_hand_can_be_saved_again(store: SkillStore, user_dir: Path) -> None:
+    store.save(find_skill())
+    path = user_dir / "find.yaml"
+    good = path.read_text(encoding="utf-8")
+    path.write_text(good.replace("kind: skill", "kind: skill\n  oops: ["), encoding="utf-8")
+    store.reload()
+    assert [Path(p.path).name for p in store.problems] == ["find.yaml"]
+    with pytest.raises(SkillStoreError, match="could not be read"):
+        store.save(find_skill())
+    path.write_text(good, encoding="utf-8")  # the user repaired it
+    assert store.save(find_skill()).version == 2
