@@ -31,7 +31,11 @@ finished children stay finished, a running behaviour that is not removed keeps r
 stopped first. The new children are INVALID, so by the resume rules above:
 - inserting at or before the running child of a sequence runs the inserted child
   next; the interrupted child is stopped and restarts (initialise) after it;
-- replacing a finished child of a running sequence runs the replacement next.
+- replacing a finished child of a running sequence runs the replacement next;
+- a replacement that contains a node of the replaced subtree unchanged (the running
+  step wrapped in a timeout, a parallel, a fallback, a sequence; or such a wrap undone)
+  takes that node over with its state: a running action goes on running (in a new
+  sequence behind a new first step it is paused, and restarts when its turn comes).
 A finished ancestor of the edit re-opens (RUNNING again, so only the new work runs)
 when, given its children's statuses after the edit, it has work left: e.g. a failed
 sequence whose failed step was replaced, or a finished sequence with a step appended.
@@ -41,7 +45,7 @@ A finished timeout that re-opens gets a fresh deadline; repeat/retry keep their 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 
 import py_trees
@@ -76,6 +80,7 @@ class _Plan:
 
     node: Node
     children: list[_Plan] = field(default_factory=list)
+    reused: _Part | None = None  # an already running part taken over unchanged
 
 
 @dataclass
@@ -85,6 +90,45 @@ class _Part:
     node: Node
     behaviour: Behaviour
     children: list[_Part] = field(default_factory=list)
+
+
+def _walk(part: _Part) -> Iterator[_Part]:
+    yield part
+    for child in part.children:
+        yield from _walk(child)
+
+
+class _Reuse:
+    """The parts of a replaced subtree that its replacement may take over unchanged.
+
+    A replacement that contains a node of the old subtree (wrapping the running step
+    in a timeout, a parallel, a fallback; undoing such a wrap) keeps that node's
+    behaviours, so a running action goes on running instead of restarting.
+    """
+
+    def __init__(self, root: _Part) -> None:
+        self._parts = list(self._spec_parts(root))
+        self._used: set[int] = set()
+        self.taken: list[_Part] = []
+
+    @staticmethod
+    def _spec_parts(part: _Part) -> Iterator[_Part]:
+        yield part
+        if part.node.type is not NodeType.SUBTREE:
+            for child in part.children:
+                yield from _Reuse._spec_parts(child)
+
+    def take(self, node: Node) -> _Part | None:
+        for part in self._parts:
+            inside = [id(p) for p in _walk(part)]
+            if part.node == node and not self._used.intersection(inside):
+                self._used.update(inside)
+                self.taken.append(part)
+                return part
+        return None
+
+    def kept(self) -> set[int]:
+        return set(self._used)
 
 
 class Engine:
@@ -112,16 +156,24 @@ class Engine:
         """Validate and compile `spec` once; UnknownNodeError before anything runs."""
         return RunningTree(self, spec, self.compile(spec))
 
-    def compile(self, spec: Node, where: str = ROOT_ID) -> _Part:
+    def compile(self, spec: Node, where: str = ROOT_ID, reuse: _Reuse | None = None) -> _Part:
         """The compiled parts of `spec`, or UnknownNodeError listing every unbound name."""
+        return self._build(self._checked_plan(spec, where, reuse))
+
+    def _checked_plan(self, spec: Node, where: str, reuse: _Reuse | None = None) -> _Plan:
         unknown: list[str] = []
-        plan = self._plan(spec, where, 0, unknown)
+        plan = self._plan(spec, where, 0, unknown, reuse)
         if unknown:
             raise UnknownNodeError(unknown)
-        return self._build(plan)
+        return plan
 
     # --- resolving ------------------------------------------------------------
-    def _plan(self, node: Node, node_id: str, depth: int, unknown: list[str]) -> _Plan:
+    def _plan(
+        self, node: Node, node_id: str, depth: int, unknown: list[str], reuse: _Reuse | None = None
+    ) -> _Plan:
+        taken = reuse.take(node) if reuse is not None else None
+        if taken is not None:
+            return _Plan(node, reused=taken)
         if node.type in (NodeType.ACTION, NodeType.CONDITION):
             if node.name not in self.registry:
                 unknown.append(node.name)
@@ -132,7 +184,8 @@ class Engine:
                 return _Plan(node)
             return _Plan(node, [self._plan(expanded, f"{node_id}.0", depth + 1, unknown)])
         kids = [
-            self._plan(c, f"{node_id}.{i}", depth, unknown) for i, c in enumerate(node.children)
+            self._plan(c, f"{node_id}.{i}", depth, unknown, reuse)
+            for i, c in enumerate(node.children)
         ]
         return _Plan(node, kids)
 
@@ -160,6 +213,8 @@ class Engine:
 
     # --- building -------------------------------------------------------------
     def _build(self, plan: _Plan) -> _Part:
+        if plan.reused is not None:
+            return plan.reused
         kids = [self._build(c) for c in plan.children]
         return _Part(plan.node, self._behaviour(plan.node, [k.behaviour for k in kids]), kids)
 
@@ -243,17 +298,28 @@ class RunningTree:
 
     # --- edits ----------------------------------------------------------------
     def replace(self, node_id: str, new: Node) -> Node:
-        """Put `new` in place of the subtree at `node_id`; returns the new spec."""
+        """Put `new` in place of the subtree at `node_id`; returns the new spec.
+
+        Parts of the old subtree that reappear unchanged in `new` keep their behaviours
+        (and state); everything else of the old subtree that was running is stopped.
+        """
         new_spec = edit.replace(self._spec, node_id, new)
-        part = self._engine.compile(new, node_id)
         chain = self._chain(node_id)
-        _stop_if_running(chain[-1].behaviour)
+        reuse = _Reuse(chain[-1])
+        plan = self._engine._checked_plan(new, node_id, reuse)  # nothing changed before this
+        _stop_parts(chain[-1], reuse.kept())
+        for taken in reuse.taken:
+            taken.behaviour.parent = None
+        part = self._engine._build(plan)
         if len(chain) == 1:
             self._root = part
         else:
             index = _last_index(node_id)
             chain[-2].children[index] = part
             _set_child(chain[-2].behaviour, index, part.behaviour)
+        for taken in reuse.taken:
+            for wrapper in reversed(_path(part, taken)[:-1]):
+                _wake(wrapper.behaviour)
         return self._commit(new_spec, parent_id(node_id), chain[:-1])
 
     def insert(self, parent: str, index: int, new: Node) -> Node:
@@ -334,13 +400,49 @@ def _stop_if_running(behaviour: Behaviour) -> None:
 
 def _set_child(owner: Behaviour, index: int, child: Behaviour) -> None:
     old = owner.children[index]
-    old.parent = None
+    if old is not child and old.parent is owner:
+        old.parent = None
     owner.children[index] = child
     child.parent = owner
     if isinstance(owner, py_trees.decorators.Decorator):
         owner.decorated = child
     if getattr(owner, "current_child", None) is old:
         owner.current_child = None  # type: ignore[attr-defined]
+
+
+def _stop_parts(part: _Part, kept: set[int]) -> None:
+    """Stop what runs in a discarded subtree, except the parts kept (no cascading stop)."""
+    if id(part) in kept:
+        return
+    for child in part.children:
+        _stop_parts(child, kept)
+    behaviour = part.behaviour
+    if behaviour.status == PtStatus.RUNNING:
+        if part.children:
+            behaviour.terminate(PtStatus.INVALID)
+            behaviour.status = PtStatus.INVALID
+        else:
+            behaviour.stop(PtStatus.INVALID)
+
+
+def _path(root: _Part, target: _Part) -> list[_Part]:
+    """The parts from `root` down to `target`, both included (empty if not inside)."""
+    if root is target:
+        return [root]
+    for child in root.children:
+        below = _path(child, target)
+        if below:
+            return [root, *below]
+    return []
+
+
+def _wake(behaviour: Behaviour) -> None:
+    """A new node around a kept running (or finished) part: start it as if it had run."""
+    if behaviour.status == PtStatus.INVALID and _has_work_left(behaviour):
+        behaviour.initialise()
+        behaviour.status = PtStatus.RUNNING
+    if isinstance(behaviour, ResumingComposite) and behaviour.status == PtStatus.RUNNING:
+        behaviour.settle()
 
 
 def _resync(part: _Part, node: Node) -> None:

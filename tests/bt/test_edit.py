@@ -106,7 +106,8 @@ class Rig:
 
     def __init__(self, tree: s.Node) -> None:
         registry, self.made = scripted_registry(*NAMES)
-        self.run: RunningTree = Engine(registry).load(tree)
+        self.now = 0.0
+        self.run: RunningTree = Engine(registry, clock=lambda: self.now).load(tree)
 
     def one(self, name: str) -> ScriptedLeaf:
         (only,) = self.made[name]
@@ -272,3 +273,52 @@ def test_replacing_under_a_repeat_keeps_its_count() -> None:
     rig.run.replace("0.0", leaf("x", "S"))
     assert marks(rig.run.tick()) == {"0": "S", "0.0": "S"}
     assert rig.initialised() == {"a": [2], "x": [1]}
+
+
+# --- wrapping the running step: its behaviour is kept, not restarted ------------------------
+
+
+def test_wrapping_the_running_step_in_a_timeout_keeps_it_running(midway: Rig) -> None:
+    run, c = midway.run, midway.one("c")
+    midway.now = 100.0
+    run.replace("0.2", s.timeout(leaf("c", "R"), seconds=5))
+    assert marks(run.snapshot())["0.2"] == "R" and marks(run.snapshot())["0.2.0"] == "R"
+    midway.now = 104.0
+    assert marks(run.tick())["0.2"] == "R"  # the deadline counts from the wrap
+    assert (c.initialised, c.terminated, midway.made["c"]) == (1, [], [c])
+    midway.now = 106.0
+    assert marks(run.tick())["0.2"] == "F" and c.terminated == [Pt.INVALID]
+    assert_ids_match(run)
+
+
+def test_a_step_put_in_parallel_goes_on_and_undo_keeps_it_going(midway: Rig) -> None:
+    run, c = midway.run, midway.one("c")
+    original = s.get_node(run.spec, "0.2")
+    run.replace("0.2", s.parallel(original, leaf("x", "R")))
+    snap = run.tick()
+    assert marks(snap) == {"0": "R", "0.0": "S", "0.1": "S", "0.2": "R", "0.2.0": "R",
+                           "0.2.1": "R", "0.3": "I"}
+    run.replace("0.2", original)  # undo
+    assert midway.one("x").terminated == [Pt.INVALID]
+    assert marks(run.tick())["0.2"] == "R"
+    assert (c.initialised, c.terminated, c.ticks) == (1, [], 4)
+
+
+def test_a_fallback_around_the_running_step_catches_its_failure() -> None:
+    rig = Rig(s.sequence(leaf("a"), leaf("b", "RRF")))
+    rig.run.tick()
+    rig.run.replace("0.1", s.fallback(leaf("b", "RRF"), leaf("x")))
+    snap = tick_until(rig.run)
+    assert marks(snap) == {"0": "S", "0.0": "S", "0.1": "S", "0.1.0": "F", "0.1.1": "S"}
+    assert rig.initialised() == {"a": [1], "b": [1], "x": [1]}
+
+
+def test_doing_something_first_pauses_the_running_step_and_resumes_it_after(
+    midway: Rig,
+) -> None:
+    run, c = midway.run, midway.one("c")
+    run.replace("0.2", s.sequence(leaf("x", "RS"), leaf("c", "R")))
+    assert c.terminated == [Pt.INVALID]  # paused: its motion stops now
+    assert marks(run.tick())["0.2.0"] == "R"
+    assert marks(run.tick())["0.2.1"] == "R"
+    assert midway.made["c"] == [c] and c.initialised == 2
