@@ -1,0 +1,208 @@
+"""The three MDI-BT protocols: zero, sep and inc (prequential: score first, then learn).
+
+A scenario is a skill pack (`skills/mdi-bt/<scenario>/`), read with the same
+`SkillStore` as the apartment's skills. Each instruction goes to the learned-rule
+memory first, then to the shared `Understander` (the apartment's parser, grounding
+and combiner) when it is available, then to the rule memory's clause-by-clause
+fallback. After scoring, in `sep` and `inc`, a wrong or missing tree is handed with
+the correct one to the learner, as a teacher would in the dialogue.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from diagbt_tui import paths
+from diagbt_tui.bench import metrics
+from diagbt_tui.bench.mdibt_data import SCENARIOS, Pair, Scenario, load_scenario
+from diagbt_tui.bt.spec import Node
+from diagbt_tui.errors import DiagbtError
+from diagbt_tui.language.rules import RuleMemory
+from diagbt_tui.memory.skill import Skill
+
+log = logging.getLogger(__name__)
+MODES = ("zero", "sep", "inc")
+
+
+def pack_dir(scenario: str) -> Path:
+    return paths.shipped_skills_dir() / "mdi-bt" / scenario
+
+
+def pack_skills(scenario: str) -> list[Skill]:
+    """The scenario's skills, through the same store the apartment uses."""
+    from diagbt_tui.memory.store import SkillStore
+
+    folder = pack_dir(scenario)
+    if not folder.is_dir():
+        raise DiagbtError(f"no skill pack {folder} (run: diagbt skills import-diagbt ...)")
+    store = SkillStore(shipped=[folder], user_dir=folder / "_no_learned_skills")
+    return [s for s in store.all() if s.kind in ("action", "condition")]
+
+
+def pack_rules(scenario: str) -> dict[str, Any]:
+    path = pack_dir(scenario) / "rules.yaml"
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    except (OSError, yaml.YAMLError) as err:
+        raise DiagbtError(f"{path}: cannot read the pack's rules: {err}") from None
+
+
+_UNDERSTANDER: list[Any] = []
+
+
+def _understander_class() -> Any:
+    """The shared parser's class, or None if this checkout has none (looked up once)."""
+    if not _UNDERSTANDER:
+        try:
+            from diagbt_tui.language.understand import Understander
+        except ImportError as err:  # no shared parser: rules and fallback only
+            log.warning("Understander not available (%s)", err)
+            Understander = None  # noqa: N806
+        _UNDERSTANDER.append(Understander)
+    return _UNDERSTANDER[0]
+
+
+@dataclass
+class Pipeline:
+    """Rules, then the shared parser, then the fallback: one instruction -> one tree."""
+
+    base_skills: list[Skill]
+    memory: RuleMemory
+    encoder: Any
+    use_understander: bool = True
+    _understander: Any = None
+    _understander_version: int = -1
+    _skills: list[Skill] = field(default_factory=list)
+    _skills_version: int = -1
+
+    def skills(self) -> list[Skill]:
+        if self._skills_version != self.memory.version:
+            self._skills = self.memory.extend_skills(self.base_skills)
+            self._skills_version = self.memory.version
+        return self._skills
+
+    def capabilities(self) -> set[str]:
+        return {s.name for s in self.skills()}
+
+    def answer(self, text: str) -> tuple[Node | None, str]:
+        skills = self.skills()
+        found = self.memory.explain(text, skills)
+        if found is not None:
+            return found.tree, found.rule.kind
+        tree = self._understand(text, skills)
+        if tree is not None:
+            return tree, "understander"
+        tree = self.memory.fallback(text, skills)
+        return tree, "fallback" if tree is not None else "none"
+
+    def _understand(self, text: str, skills: list[Skill]) -> Node | None:
+        if not self.use_understander:
+            return None
+        cls = _understander_class()
+        if cls is None:
+            return None
+        if self._understander is None or self._understander_version != self.memory.version:
+            self._understander = cls(skills, [], self.encoder)
+            self._understander_version = self.memory.version
+        try:
+            result = self._understander.understand(text, None)
+        except DiagbtError:
+            return None
+        tree = getattr(result, "tree", None)
+        return tree if isinstance(tree, Node) else None
+
+
+@dataclass
+class ScenarioRun:
+    """One scenario's outcomes with the rule counts before and after."""
+
+    scenario: Scenario
+    outcomes: list[metrics.Outcome]
+    rules_start: int
+    rules_end: int
+    rules_by_kind: dict[str, int]
+    hits: dict[str, int]
+
+
+Progress = Callable[[int], None]
+
+
+def run_scenario(
+    scenario: Scenario, pipeline: Pipeline, learn: bool, limit: int | None = None,
+    progress: Progress | None = None,
+) -> ScenarioRun:
+    """Prequential run over one scenario: answer, score, then (if `learn`) teach."""
+    rules_start = pipeline.memory.count()
+    hits_before = dict(pipeline.memory.hits)
+    outcomes = []
+    pairs: Sequence[Pair] = scenario.pairs[:limit] if limit else scenario.pairs
+    for pair in pairs:
+        caps = pipeline.capabilities()
+        start = time.perf_counter()
+        ours, source = pipeline.answer(pair.text)
+        latency = (time.perf_counter() - start) * 1000.0
+        is_exact = metrics.exact(ours, pair.tree)
+        if learn and not is_exact and pair.tree is not None:
+            pipeline.memory.learn(pair.text, pair.tree, pipeline.skills())
+        outcomes.append(metrics.Outcome(
+            scenario=scenario.name, index=pair.index, level=pair.level, text=pair.text,
+            truth=pair.tree, ours=ours, source=source,
+            parsed=metrics.is_parsed(ours, caps), exact=is_exact,
+            similarity=metrics.tree_similarity(ours, pair.tree),
+            latency_ms=latency, rules_after=pipeline.memory.count(),
+        ))
+        if progress:
+            progress(1)
+    _score_plausible(outcomes, pairs, pipeline.encoder)
+    hits = {k: v - hits_before.get(k, 0) for k, v in pipeline.memory.hits.items()}
+    return ScenarioRun(scenario, outcomes, rules_start, pipeline.memory.count(),
+                       pipeline.memory.count_by_kind(), hits)
+
+
+def _score_plausible(outcomes: list[metrics.Outcome], pairs: Sequence[Pair], encoder: Any) -> None:
+    """The paper's measure, in one encoder batch: both trees rendered the same way."""
+    ours = [metrics.to_xml(o.ours) for o in outcomes]
+    truth = [metrics.to_xml(p.tree) for p in pairs]
+    for outcome, cosine in zip(outcomes, metrics.plausibility(encoder, ours, truth), strict=True):
+        outcome.cosine = float(cosine)
+
+
+def run_protocol(
+    mode: str, scenarios: Iterable[str] = SCENARIOS, limit: int | None = None,
+    encoder: Any = None, progress: Progress | None = None, data_root: Path | None = None,
+    use_understander: bool = True,
+) -> list[ScenarioRun]:
+    """Run `mode` over `scenarios` (in the given order; `inc` carries memory over)."""
+    if mode not in MODES:
+        raise DiagbtError(f"unknown mode {mode!r} (known: {', '.join(MODES)})")
+    if encoder is None:
+        from diagbt_tui.language.encoder import shared_encoder
+
+        encoder = shared_encoder()
+    runs: list[ScenarioRun] = []
+    memory: RuleMemory | None = None
+    for name in scenarios:
+        scenario = load_scenario(name, data_root)
+        rules = pack_rules(name)
+        if memory is None or mode != "inc":
+            memory = RuleMemory.from_pack_rules(rules, encoder)
+        else:
+            _add_missing_initial(memory, rules)
+        pipeline = Pipeline(pack_skills(name), memory, encoder, use_understander)
+        runs.append(run_scenario(scenario, pipeline, learn=mode != "zero", limit=limit,
+                                 progress=progress))
+    return runs
+
+
+def _add_missing_initial(memory: RuleMemory, rules: dict[str, Any]) -> None:
+    """inc: a new scenario's initial rules join the memory unless already there."""
+    fresh = RuleMemory.from_pack_rules(rules)
+    have = {(r.kind, r.key) for r in memory.rules}
+    memory.rules.extend(r for r in fresh.rules if (r.kind, r.key) not in have)

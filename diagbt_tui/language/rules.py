@@ -1,0 +1,632 @@
+"""Learned rules: instructions abstracted into templates that give trees.
+
+A teacher's correction (an instruction and the tree it should have given) is turned
+into a rule that generalises, not a memorised sentence where that can be helped:
+
+- `structure`: an explicit description ("create a selector node and add child nodes
+  a_b and c_d") becomes a key of slot kinds (`C N N`: a controller word, two node
+  names) and a tree template over the slots (`$c0($n0, $n1)`); any sentence with the
+  same key gives the template filled with its own names.
+- `clauses`: an imperative ("grab the parts, position them, and then assemble them")
+  becomes its connectors with the clauses as slots (`P , P , and then P`) and a tree
+  template over the clauses; each clause is grounded to the nearest node, and the
+  taught clause texts become new synonyms of their nodes.
+- `goal`: a task goal whose steps are not named ("perform the task: cook dinner")
+  maps to its taught tree by nearest meaning (the paper's ambiguous rules).
+- `sentence`: what cannot be abstracted (a tree with nodes no clause names) is
+  memorised, matched only by the same words.
+- `split` and `steps`: the initial rules of a DiaGBT pack (a regex with one group per
+  clause; a goal with its step list).
+
+Learning adds at most one rule per correction, plus synonyms and new node names; a
+correction that an existing rule already covers only adds a vote. Nothing here runs
+an instruction before it is scored: the caller calls `match` first, then `learn`.
+"""
+
+from __future__ import annotations
+
+import logging
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from diagbt_tui.bt.spec import Node, NodeType
+from diagbt_tui.errors import FileFormatError
+from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.memory.skill import Skill
+
+log = logging.getLogger(__name__)
+
+#: Words that name a controller, and the node type each stands for.
+CONTROLLER_WORDS = {
+    "sequence": "sequence",
+    "selector": "fallback",
+    "fallback": "fallback",
+    "parallel": "parallel",
+}
+#: Modifiers that say how clauses combine; kept in a clause key as markers.
+MODIFIERS = (
+    (r"\bat the same time( if necessary)?\b|\bsimultaneously\b|\bin parallel\b|\bconcurrently\b",
+     "~par"),
+    (r"\bif necessary\b|\bif needed\b", "~ifnec"),
+    (r"\bstep by step\b|\bone by one\b|\bin order\b|\bin sequence\b", "~seq"),
+)
+#: Clause connectors, longest first.
+CONNECTORS = (
+    r",?\s*and then\s+|,\s*then\s+|,\s*and\s+|,\s*or\s+|,\s*|;\s*|\.\s+|\s+then\s+|\s+and\s+"
+    r"|\s+before\s+|\s+after\s+|\s+while\s+|\s+if\s+|\s+when\s+|\s+otherwise\s+|\s+or\s+"
+    r"|\s+until\s+|\s+unless\s+"
+)
+_SPLIT_RE = re.compile(f"({CONNECTORS})")
+_GOAL_RE = re.compile(
+    r"^(?:(?:execution|execute|perform|performing)\s+(?:the\s+)?task(?:\s+of)?|"
+    r"task\s+execution|execution\s+task)\s*:?\s*"
+)
+_WORD_RE = re.compile(r"[a-z0-9_]+")
+NEAR_SPELLING = 90  # rapidfuzz ratio above which a named node is a misspelling of a known one
+#: Words that never name a node in an explicit description (they name node kinds).
+GENERIC_WORDS = frozenset({"node", "nodes", "controller", "condition", "action", "task", "child"})
+GOAL_MATCH = 0.85  # cosine above which a taught goal is reused
+GOAL_SAME = 0.95  # cosine above which a new goal replaces an old one instead of adding
+
+
+def norm_text(text: str) -> str:
+    """Lower case, one space, no quotes or final punctuation: the form rules see."""
+    text = re.sub(r"[\"'`]", "", text.lower())
+    text = re.sub(r"\s+", " ", text).strip()
+    return text.rstrip(" .!?;,")
+
+
+def goal_of(text: str) -> str | None:
+    """The goal of a type-B instruction ("perform the task: X" -> "x"), else None."""
+    m = _GOAL_RE.match(norm_text(text))
+    return norm_text(text)[m.end():] if m else None
+
+
+@dataclass
+class Rule:
+    """One rule: its kind, its key (what it matches), its tree template and its votes."""
+
+    kind: str
+    key: str
+    tree: Any = None
+    source: str = "learned"
+    votes: int = 1
+    steps: tuple[str, ...] = ()
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"kind": self.kind, "key": self.key, "source": self.source}
+        if self.tree is not None:
+            out["tree"] = self.tree
+        if self.votes != 1:
+            out["votes"] = self.votes
+        if self.steps:
+            out["steps"] = list(self.steps)
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Rule:
+        return cls(
+            kind=str(data["kind"]),
+            key=str(data["key"]),
+            tree=data.get("tree"),
+            source=str(data.get("source", "learned")),
+            votes=int(data.get("votes", 1)),
+            steps=tuple(str(s) for s in data.get("steps") or ()),
+        )
+
+
+@dataclass
+class Match:
+    """What `RuleMemory.explain` found: the tree and the rule that gave it."""
+
+    tree: Node
+    rule: Rule
+
+
+@dataclass
+class _Vocab:
+    """The nodes the rules can name, with their texts embedded once."""
+
+    kinds: dict[str, NodeType]
+    initial: frozenset[str]  # the pack's own node names (single words count as names)
+    texts: list[str]
+    owners: list[str]
+    vectors: np.ndarray
+
+
+@dataclass
+class RuleMemory:
+    """The learned-rule memory: `match` before the parser, `learn` after scoring."""
+
+    encoder: Encoder | None = None
+    rules: list[Rule] = field(default_factory=list)
+    aliases: dict[str, str] = field(default_factory=dict)  # phrase or token -> node name
+    taught: dict[str, str] = field(default_factory=dict)  # new node name -> action|condition
+    hits: dict[str, int] = field(default_factory=dict)  # rule kind -> times it answered
+    version: int = 0  # bumped by every learn(), so cached vocabularies are rebuilt
+    _vocab: _Vocab | None = field(default=None, repr=False)
+    _vocab_key: tuple[Any, ...] = field(default=(), repr=False)
+    _goals: tuple[list[int], np.ndarray] | None = field(default=None, repr=False)
+
+    # --- building -------------------------------------------------------------------
+    @classmethod
+    def from_pack_rules(cls, data: Mapping[str, Any], encoder: Encoder | None = None) -> RuleMemory:
+        """Start from a pack's `rules.yaml` (unambiguous + ambiguous initial rules)."""
+        memory = cls(encoder=encoder)
+        memory.add_initial(data)
+        return memory
+
+    def add_initial(self, data: Mapping[str, Any]) -> None:
+        for entry in data.get("unambiguous") or ():
+            tree = _split_template(str(entry.get("intent", "")), str(entry.get("demo", "")))
+            self.rules.append(Rule("split", str(entry.get("pattern", "")), tree, "initial"))
+        for entry in data.get("ambiguous") or ():
+            steps = tuple(str(s) for s in entry.get("steps") or ())
+            goal = goal_of(str(entry.get("instruction", ""))) or norm_text(
+                str(entry.get("instruction", ""))
+            )
+            self.rules.append(Rule("steps", goal, None, "initial", steps=steps))
+        self._goals = None
+
+    def count(self) -> int:
+        """Rules in memory (the paper's Fig. 7 measure); synonyms are not rules."""
+        return len(self.rules)
+
+    def count_by_kind(self) -> dict[str, int]:
+        out: dict[str, int] = {}
+        for rule in self.rules:
+            out[rule.kind] = out.get(rule.kind, 0) + 1
+        return out
+
+    # --- persistence ----------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "rules": [r.to_dict() for r in self.rules],
+            "aliases": dict(self.aliases),
+            "taught": dict(self.taught),
+        }
+
+    def save(self, path: Path) -> None:
+        import yaml
+
+        from diagbt_tui.memory.atomic import atomic_write_text
+
+        atomic_write_text(Path(path), yaml.safe_dump(self.to_dict(), sort_keys=False))
+
+    @classmethod
+    def load(cls, path: Path, encoder: Encoder | None = None) -> RuleMemory:
+        import yaml
+
+        try:
+            data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
+            return cls(
+                encoder=encoder,
+                rules=[Rule.from_dict(r) for r in data.get("rules") or ()],
+                aliases={str(k): str(v) for k, v in (data.get("aliases") or {}).items()},
+                taught={str(k): str(v) for k, v in (data.get("taught") or {}).items()},
+            )
+        except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
+            raise FileFormatError(path, f"not a rule memory: {err}") from None
+
+    # --- the skills as the rest of diagbt sees them ------------------------------------
+    def extend_skills(self, skills: Sequence[Skill]) -> list[Skill]:
+        """`skills` with the learned synonyms added, plus the node names a teacher taught."""
+        by_name: dict[str, list[str]] = {}
+        for phrase, name in self.aliases.items():
+            if " " in phrase:
+                by_name.setdefault(name, []).append(phrase)
+        out = []
+        for skill in skills:
+            extra = [p for p in by_name.get(skill.name, []) if p not in skill.synonyms]
+            out.append(replace(skill, synonyms=(*skill.synonyms, *extra)) if extra else skill)
+        known = {s.name for s in skills}
+        for name, kind in self.taught.items():
+            if name not in known:
+                out.append(Skill(
+                    name=name, kind=kind, description=name.replace("_", " "),
+                    synonyms=tuple(by_name.get(name, [])), provenance={"source": "taught"},
+                ))
+        return out
+
+    # --- matching -------------------------------------------------------------------
+    def match(self, text: str, skills: Sequence[Skill]) -> Node | None:
+        """The tree a rule gives for `text`, or None (then the parser is asked)."""
+        found = self.explain(text, skills)
+        return found.tree if found else None
+
+    def explain(self, text: str, skills: Sequence[Skill]) -> Match | None:
+        vocab = self._vocabulary(skills)
+        t = norm_text(text)
+        for finder in (self._by_sentence, self._by_structure, self._by_goal,
+                       self._by_clauses, self._by_split):
+            found = finder(t, vocab)
+            if found is not None:
+                self.hits[found.rule.kind] = self.hits.get(found.rule.kind, 0) + 1
+                return found
+        return None
+
+    def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
+        """Last resort: every clause grounded to its nearest node, in a sequence."""
+        vocab = self._vocabulary(skills)
+        clauses = [c for c in _clauses(goal_of(text) or norm_text(text))[0] if c]
+        if not clauses:
+            return None
+        leaves = [self._leaf(n, vocab) for n in self._ground_phrases(clauses, vocab)]
+        return leaves[0] if len(leaves) == 1 else Node(NodeType.SEQUENCE, children=tuple(leaves))
+
+    def _by_sentence(self, t: str, vocab: _Vocab) -> Match | None:
+        for rule in self.rules:
+            if rule.kind == "sentence" and rule.key == t:
+                tree = self._fill(rule.tree, [], [], [], vocab)
+                if tree is not None:
+                    return Match(tree, rule)
+        return None
+
+    def _by_structure(self, t: str, vocab: _Vocab) -> Match | None:
+        key, names, controllers = self._structure(t, vocab)
+        if not names:
+            return None
+        best = self._best(self.rules, "structure", key)
+        if best is None:
+            return None
+        grounded = [self._ground_name(n, vocab) for n in names]
+        tree = self._fill(best.tree, grounded, controllers, [], vocab)
+        return Match(tree, best) if tree is not None else None
+
+    def _by_goal(self, t: str, vocab: _Vocab) -> Match | None:
+        goal = goal_of(t)
+        if goal is None or self.encoder is None:
+            return None
+        index, vectors = self._goal_index()
+        if not index:
+            return None
+        sims = vectors @ self.encoder.encode([goal])[0]
+        order = np.argsort(-sims)
+        for i in order:
+            rule = self.rules[index[int(i)]]
+            if rule.kind == "goal" and sims[i] >= GOAL_MATCH:
+                tree = self._fill(rule.tree, [], [], [], vocab)
+                if tree is not None:
+                    return Match(tree, rule)
+            if rule.kind == "steps" and sims[i] >= GOAL_MATCH and rule.steps:
+                leaves = [self._leaf(n, vocab)
+                          for n in self._ground_phrases([norm_text(s) for s in rule.steps], vocab)]
+                return Match(Node(NodeType.SEQUENCE, children=tuple(leaves)), rule)
+        return None
+
+    def _by_clauses(self, t: str, vocab: _Vocab) -> Match | None:
+        clauses, key = _clauses(t)
+        best = self._best(self.rules, "clauses", key)
+        if best is None:
+            return None
+        tree = self._fill(best.tree, [], [], self._ground_phrases(clauses, vocab), vocab)
+        return Match(tree, best) if tree is not None else None
+
+    def _by_split(self, t: str, vocab: _Vocab) -> Match | None:
+        for rule in self.rules:
+            if rule.kind != "split" or rule.tree is None:
+                continue
+            m = _search(rule.key, t)
+            if m is None:
+                continue
+            groups = [norm_text(g) for g in m.groups() if g and not _is_modifier(g)]
+            tree = self._fill(rule.tree, [], [], self._ground_phrases(groups, vocab), vocab)
+            if tree is not None:
+                return Match(tree, rule)
+        return None
+
+    @staticmethod
+    def _best(rules: Sequence[Rule], kind: str, key: str) -> Rule | None:
+        best: Rule | None = None
+        for rule in rules:
+            if rule.kind == kind and rule.key == key and (best is None or rule.votes > best.votes):
+                best = rule
+        return best
+
+    # --- learning -------------------------------------------------------------------
+    def learn(self, text: str, tree: Node | None, skills: Sequence[Skill] = ()) -> str:
+        """Learn from a taught (text, tree) pair; returns what was learned, for a log."""
+        if tree is None:
+            return "nothing (no tree)"
+        self.version += 1
+        for leaf in tree.leaves():
+            if leaf.name not in {s.name for s in skills} and leaf.name not in self.taught:
+                self.taught[leaf.name] = leaf.type.value
+        vocab = self._vocabulary(skills)
+        t = norm_text(text)
+        goal = goal_of(t)
+        self.version += 1
+        if goal is not None:
+            return self._learn_goal(goal, tree)
+        key, names, controllers = self._structure(t, vocab)
+        if names:
+            template = self._structure_template(tree, names, controllers, vocab)
+            if template is not None:
+                return self._add_vote("structure", key, template)
+        clauses, ckey = _clauses(t)
+        template = self._clause_template(tree, clauses, vocab)
+        if template is not None:
+            return self._add_vote("clauses", ckey, template)
+        self.rules.append(Rule("sentence", t, _literal(tree)))
+        return "sentence"
+
+    def _add_vote(self, kind: str, key: str, template: Any) -> str:
+        for rule in self.rules:
+            if rule.kind == kind and rule.key == key and rule.tree == template:
+                rule.votes += 1
+                return f"{kind} vote"
+        self.rules.append(Rule(kind, key, template))
+        return kind
+
+    def _learn_goal(self, goal: str, tree: Node) -> str:
+        if self.encoder is not None:
+            index, vectors = self._goal_index()
+            if index:
+                sims = vectors @ self.encoder.encode([goal])[0]
+                i = int(np.argmax(sims))
+                rule = self.rules[index[i]]
+                if rule.kind == "goal" and sims[i] >= GOAL_SAME:
+                    rule.tree = _literal(tree)
+                    rule.votes += 1
+                    return "goal update"
+        self.rules.append(Rule("goal", goal, _literal(tree)))
+        self._goals = None
+        return "goal"
+
+    def _structure_template(
+        self, tree: Node, names: list[str], controllers: list[str], vocab: _Vocab
+    ) -> Any:
+        grounded = [self._ground_name(n, vocab) for n in names]
+        leaves = list(tree.leaves())
+        slot_of: dict[int, int] = {}
+        used: set[int] = set()
+        for li, leaf in enumerate(leaves):
+            for j, (raw, g) in enumerate(zip(names, grounded, strict=True)):
+                if j not in used and leaf.name in (raw, g):
+                    slot_of[li] = j
+                    used.add(j)
+                    break
+        free_leaves = [li for li in range(len(leaves)) if li not in slot_of]
+        free_slots = [j for j in range(len(names)) if j not in used]
+        if free_leaves and len(free_leaves) == len(free_slots):
+            for li, j in zip(free_leaves, free_slots, strict=True):
+                slot_of[li] = j
+                self.aliases[names[j]] = leaves[li].name  # e.g. position_parts -> positioning_parts
+        if len(slot_of) != len(leaves):
+            return None  # a node no name in the sentence stands for: memorise instead
+        counter = iter(range(len(leaves)))
+        used_c: set[int] = set()
+
+        def build(node: Node) -> Any:
+            if node.is_leaf:
+                li = next(counter)
+                return f"$n{slot_of[li]}" if li in slot_of else _literal(node)
+            kind: str = node.type.value
+            for j, c in enumerate(controllers):
+                if j not in used_c and c == kind:
+                    used_c.add(j)
+                    kind = f"$c{j}"
+                    break
+            return {"type": kind, "children": [build(c) for c in node.children]}
+
+        return build(tree)
+
+    def _clause_template(self, tree: Node, clauses: list[str], vocab: _Vocab) -> Any:
+        leaves = list(tree.leaves())
+        if not clauses or not leaves or self.encoder is None or len(leaves) > len(clauses):
+            return None
+        if len(leaves) < len(clauses) and len(clauses) > 1 and len(leaves) == 1:
+            return None
+        from scipy.optimize import linear_sum_assignment
+
+        sims = self._encode(clauses) @ self._leaf_matrix([lf.name for lf in leaves], vocab).T
+        rows, cols = linear_sum_assignment(-sims)
+        clause_of = {int(c): int(r) for r, c in zip(rows, cols, strict=True)}
+        if len(clause_of) != len(leaves):
+            return None
+        for li, leaf in enumerate(leaves):
+            self.aliases[clauses[clause_of[li]]] = leaf.name
+        counter = iter(range(len(leaves)))
+
+        def build(node: Node) -> Any:
+            if node.is_leaf:
+                return f"$p{clause_of[next(counter)]}"
+            return {"type": node.type.value, "children": [build(c) for c in node.children]}
+
+        return build(tree)
+
+    # --- grounding ------------------------------------------------------------------
+    def _structure(self, t: str, vocab: _Vocab) -> tuple[str, list[str], list[str]]:
+        """The slot key of an explicit description, its node names and controllers."""
+        if not re.search(r"\bnodes?\b|_|\bbt\b", t):
+            return "", [], []
+        key: list[str] = []
+        names: list[str] = []
+        controllers: list[str] = []
+        for word in _WORD_RE.findall(t):
+            if word in CONTROLLER_WORDS:
+                key.append("C")
+                controllers.append(CONTROLLER_WORDS[word])
+            elif ("_" in word or word in vocab.initial) and word not in GENERIC_WORDS:
+                key.append("N")
+                names.append(word)
+            elif word == "it" and controllers:
+                key.append("it")
+        return " ".join(key), names, controllers
+
+    def _ground_name(self, token: str, vocab: _Vocab) -> str:
+        if token in vocab.kinds:
+            return token
+        if token in self.aliases and self.aliases[token] in vocab.kinds:
+            return self.aliases[token]
+        from rapidfuzz import process
+        from rapidfuzz.fuzz import ratio
+
+        best = process.extractOne(
+            token, list(vocab.kinds), scorer=ratio, score_cutoff=NEAR_SPELLING
+        )
+        if best is not None:
+            return str(best[0])
+        return token  # a node the instruction names and the robot does not have (yet)
+
+    def _ground_phrases(self, phrases: list[str], vocab: _Vocab) -> list[str]:
+        out: list[str | None] = [self.aliases.get(p) for p in phrases]
+        out = [n if n in vocab.kinds else None for n in out]
+        todo = [i for i, n in enumerate(out) if n is None]
+        if todo:
+            if self.encoder is None or not vocab.texts:
+                names = list(vocab.kinds)
+                for i in todo:
+                    out[i] = names[0] if names else None
+            else:
+                sims = self._encode([phrases[i] for i in todo]) @ vocab.vectors.T
+                for row, i in enumerate(todo):
+                    out[i] = vocab.owners[int(np.argmax(sims[row]))]
+        return [n or "" for n in out]
+
+    def _leaf_matrix(self, names: list[str], vocab: _Vocab) -> np.ndarray:
+        """One row per node name: the best-matching of its texts is what counts, so we
+        use the mean of its text vectors (cheap, and robust to one odd synonym)."""
+        rows = []
+        for name in names:
+            idx = [i for i, o in enumerate(vocab.owners) if o == name]
+            if idx:
+                v = vocab.vectors[idx].mean(axis=0)
+            else:
+                v = self._encode([name.replace("_", " ")])[0]
+            rows.append(v / (np.linalg.norm(v) or 1.0))
+        return np.asarray(rows, dtype=np.float32)
+
+    def _leaf(self, name: str, vocab: _Vocab) -> Node:
+        return Node(vocab.kinds.get(name, NodeType.ACTION), name=name)
+
+    def _fill(
+        self, template: Any, names: list[str], controllers: list[str], phrases: list[str],
+        vocab: _Vocab,
+    ) -> Node | None:
+        try:
+            return self._build(template, names, controllers, phrases, vocab)
+        except (IndexError, KeyError, ValueError, TypeError):
+            return None
+
+    def _build(
+        self, t: Any, names: list[str], controllers: list[str], phrases: list[str],
+        vocab: _Vocab,
+    ) -> Node:
+        if isinstance(t, str):
+            pool = names if t.startswith("$n") else phrases
+            name = pool[int(t[2:])]
+            if not name:
+                raise ValueError("empty slot")
+            return self._leaf(name, vocab)
+        if "leaf" in t:
+            return Node(NodeType(t.get("kind", "action")), name=str(t["leaf"]))
+        kind = str(t["type"])
+        if kind.startswith("$c"):
+            kind = controllers[int(kind[2:])]
+        kids = tuple(self._build(c, names, controllers, phrases, vocab) for c in t["children"])
+        return Node(NodeType(kind), children=kids)
+
+    def _vocabulary(self, skills: Sequence[Skill]) -> _Vocab:
+        key = (tuple(s.name for s in skills), self.version, len(self.aliases))
+        if self._vocab is not None and key == self._vocab_key:
+            return self._vocab
+        kinds = {s.name: s.node_type for s in skills if s.kind in ("action", "condition")}
+        for name, kind in self.taught.items():
+            kinds.setdefault(name, NodeType(kind))
+        texts: list[str] = []
+        owners: list[str] = []
+        for skill in skills:
+            if skill.name in kinds:
+                for text in (skill.name.replace("_", " "), skill.description, *skill.synonyms):
+                    if text:
+                        texts.append(norm_text(text))
+                        owners.append(skill.name)
+        for name in self.taught:
+            texts.append(name.replace("_", " "))
+            owners.append(name)
+        for phrase, name in self.aliases.items():
+            if name in kinds:
+                texts.append(phrase.replace("_", " "))
+                owners.append(name)
+        vectors = (self._encode(texts) if self.encoder is not None and texts
+                   else np.zeros((len(texts), 1), dtype=np.float32))
+        initial = frozenset(s.name for s in skills if s.name not in self.taught)
+        self._vocab = _Vocab(kinds, initial, texts, owners, vectors)
+        self._vocab_key = key
+        return self._vocab
+
+    def _goal_index(self) -> tuple[list[int], np.ndarray]:
+        index = [i for i, r in enumerate(self.rules) if r.kind in ("goal", "steps")]
+        if self._goals is None or self._goals[0] != index:
+            vectors = (self._encode([self.rules[i].key for i in index]) if index
+                       else np.zeros((0, 1), dtype=np.float32))
+            self._goals = (index, vectors)
+        return self._goals
+
+    def _encode(self, texts: Sequence[str]) -> np.ndarray:
+        assert self.encoder is not None
+        return np.asarray(self.encoder.encode(list(texts)), dtype=np.float32)
+
+
+# --- helpers ---------------------------------------------------------------------------
+
+
+def _clauses(t: str) -> tuple[list[str], str]:
+    """A sentence's clauses and its key (connectors and modifiers, clauses as P)."""
+    markers: list[str] = []
+    for pattern, marker in MODIFIERS:
+        if re.search(pattern, t):
+            markers.append(marker)
+            t = re.sub(pattern, " ", t)
+    t = re.sub(r"\s+", " ", t).strip(" ,.")
+    parts = _SPLIT_RE.split(t)
+    clauses: list[str] = []
+    key: list[str] = []
+    for i, part in enumerate(parts):
+        if i % 2 == 0:
+            part = part.strip(" ,.")
+            if part:
+                clauses.append(part)
+                key.append("P")
+        else:
+            key.append(re.sub(r"\s+", " ", part.strip()) or ",")
+    while key and key[-1] != "P":
+        key.pop()
+    while key and key[0] != "P":
+        key.pop(0)
+    return clauses, " ".join(key + markers)
+
+
+def _is_modifier(group: str) -> bool:
+    g = group.strip().lower()
+    return g.startswith(("if ", "when ", "at the same", "step by step", "assembly")) or not g
+
+
+def _search(pattern: str, text: str) -> re.Match[str] | None:
+    try:
+        return re.search(pattern, text)
+    except re.error:
+        return None
+
+
+def _split_template(intent: str, demo: str) -> Any:
+    """The tree template of an initial DiaGBT rule: its clause groups in a sequence
+    (a parallel when the rule says "at the same time")."""
+    groups = [g for g in re.findall(r"\(([^()]*)\)", intent) if not _is_modifier(g)]
+    if not groups:
+        return None
+    kind = "parallel" if "same time" in (intent + demo) else "sequence"
+    slots = [f"$p{i}" for i in range(len(groups))]
+    return slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
+
+
+def _literal(node: Node) -> Any:
+    if node.is_leaf:
+        return {"leaf": node.name, "kind": node.type.value}
+    return {"type": node.type.value, "children": [_literal(c) for c in node.children]}
