@@ -27,6 +27,8 @@ FIELDS = (
     "preconditions", "tree", "provenance", "version",
 )
 _TEXT_LISTS = ("synonyms", "examples", "patterns", "preconditions")
+#: libyaml's loader when PyYAML has it (several times faster; it keeps line marks too)
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _PLACEHOLDER = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)\}")
 
 
@@ -68,7 +70,7 @@ def read_skill_file(path: Path, *, single: bool = False) -> FileResult:
 
 def parse_yaml(text: str, path: Path | str) -> tuple[Any, yaml.Node | None]:
     """The data and the node graph (which keeps line marks) of one YAML document."""
-    loader = yaml.SafeLoader(text)
+    loader = _Loader(text)
     try:
         node = loader.get_single_node()
         data = loader.construct_document(node) if node is not None else None
@@ -315,7 +317,7 @@ class _Flow(dict):  # type: ignore[type-arg]
     """A mapping written on one line: `{type: action, name: go_to, args: {...}}`."""
 
 
-class _Dumper(yaml.SafeDumper):
+class _Dumper(getattr(yaml, "CSafeDumper", yaml.SafeDumper)):  # type: ignore[misc]
     pass
 
 
