@@ -307,10 +307,16 @@ class RunningTree:
         chain = self._chain(node_id)
         reuse = _Reuse(chain[-1])
         plan = self._engine._checked_plan(new, node_id, reuse)  # nothing changed before this
-        _stop_parts(chain[-1], reuse.kept())
+        parents = [taken.behaviour.parent for taken in reuse.taken]
         for taken in reuse.taken:
-            taken.behaviour.parent = None
-        part = self._engine._build(plan)
+            taken.behaviour.parent = None  # py_trees refuses a child that has a parent
+        try:
+            part = self._engine._build(plan)
+        except BaseException:
+            for taken, parent in zip(reuse.taken, parents, strict=True):
+                taken.behaviour.parent = parent
+            raise
+        _stop_parts(chain[-1], reuse.kept())
         if len(chain) == 1:
             self._root = part
         else:
@@ -371,7 +377,7 @@ def tick_until(
     max_ticks: int = 10_000,
     on_tick: Callable[[Snapshot], None] | None = None,
 ) -> Snapshot:
-    """Tick until `until(snapshot)` holds (default: the tree is done) or `max_ticks` ticks.
+    """Tick until `until(snapshot)` holds or the tree is done, at most `max_ticks` ticks.
 
     `on_tick` runs after every tick (a world test steps its simulation there). Returns
     the last snapshot; the caller checks whether the condition was reached.

@@ -14,7 +14,7 @@ from diagbt_tui.bt import spec as s
 from diagbt_tui.bt.behaviours import ScriptedLeaf, scripted_registry
 from diagbt_tui.bt.engine import Engine, RunningTree, tick_until
 from diagbt_tui.bt.snapshot import Snapshot, Status
-from diagbt_tui.errors import TreeSpecError, UnknownNodeError
+from diagbt_tui.errors import TreeSpecError, UnknownNodeError, WorldError
 
 TREE = s.sequence(
     s.fallback(s.condition("is_open", target="door"), s.action("open", target="door")),
@@ -106,6 +106,7 @@ class Rig:
 
     def __init__(self, tree: s.Node) -> None:
         registry, self.made = scripted_registry(*NAMES)
+        self.registry = registry
         self.now = 0.0
         self.run: RunningTree = Engine(registry, clock=lambda: self.now).load(tree)
 
@@ -322,3 +323,16 @@ def test_doing_something_first_pauses_the_running_step_and_resumes_it_after(
     assert marks(run.tick())["0.2.0"] == "R"
     assert marks(run.tick())["0.2.1"] == "R"
     assert midway.made["c"] == [c] and c.initialised == 2
+
+
+def test_a_replacement_whose_behaviour_cannot_be_built_changes_nothing(midway: Rig) -> None:
+    def refuse(label: str, args: object) -> ScriptedLeaf:
+        raise WorldError("no such place: moon")
+
+    run, c = midway.run, midway.one("c")
+    midway.registry.action("go_to", refuse)
+    before = run.spec
+    with pytest.raises(WorldError, match="moon"):
+        run.replace("0.2", s.parallel(leaf("c", "R"), s.action("go_to", target="moon")))
+    assert run.spec == before and c.terminated == [] and c.parent is not None
+    assert marks(run.tick())["0.2"] == "R" and c.ticks == 3
