@@ -82,8 +82,9 @@ def _source(skill: Skill) -> str:
     prov = skill.provenance
     source = prov.get("source", "shipped")
     if source == "taught":
-        bits = [f"on {prov['date']}" if "date" in prov else "", prov.get("transcript", "")]
-        return " ".join(["taught", *[b for b in bits if b]])
+        when = f" on {prov['date']}" if "date" in prov else ""
+        where = f" in {Path(prov['transcript']).name}" if prov.get("transcript") else ""
+        return f"taught{when}{where}"
     if source == "imported" and "file" in prov:
         return f"imported from {Path(prov['file']).name}"
     return source
@@ -180,6 +181,12 @@ def do_import(store: SkillStore, args: argparse.Namespace) -> int:
     for skill in skills:
         stored = store.save(skill)
         print(f"imported {stored.name}({_params(stored)}) v{stored.version}")
+    from diagbt_tui.memory.graph import KnowledgeGraph
+
+    graph = KnowledgeGraph.from_store(store)
+    for name in graph.missing():
+        users = ", ".join(graph.used_by(name))
+        print(f"diagbt: warning: {users} calls {name}, which no skill provides", file=sys.stderr)
     return 0
 
 

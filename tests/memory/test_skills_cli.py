@@ -218,3 +218,30 @@ def test_a_corrupt_file_is_reported_and_left_alone(
     assert f"skipped {broken}:3: skill 'broken': bad tree: a sequence needs at least one" in err
     run(capsys, "rm", "find", "--yes", "--skills", str(memory))
     assert broken.read_bytes() == before
+
+
+def test_import_warns_about_calls_nobody_provides(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    source = tmp_path / "fly.xml"
+    source.write_text('<root BTCPP_format="4"><BehaviorTree ID="soar"><Sequence>'
+                      '<fly height="{h}"/><say text="wheee"/></Sequence></BehaviorTree>'
+                      '<TreeNodesModel><Action ID="fly"><input_port name="height"/></Action>'
+                      "</TreeNodesModel></root>", encoding="utf-8")
+    code, out, err = run(capsys, "import", str(source), "--skills", str(tmp_path / "m"))
+    assert code == 0 and "imported soar(h: any) v1" in out
+    assert "warning: soar calls fly, which no skill provides" in err
+
+
+def test_list_says_when_and_where_a_skill_was_taught(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    import dataclasses
+
+    from diagbt_tui.memory.store import taught_provenance
+
+    folder = tmp_path / "m"
+    skill = dataclasses.replace(find_skill(), provenance=taught_provenance("/x/fig6.yaml"))
+    SkillStore(user_dir=folder).save(skill)
+    _, out, _ = run(capsys, "list", "--skills", str(folder))
+    assert "in fig6.yaml" in out and "taught on" in out
