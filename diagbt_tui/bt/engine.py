@@ -72,6 +72,7 @@ from diagbt_tui.errors import TreeSpecError, UnknownNodeError
 SubtreeResolver = Callable[[str, Mapping[str, ArgValue]], Node | None]
 
 _FINISHED = (PtStatus.SUCCESS, PtStatus.FAILURE)
+_STATUS = {pt: Status(pt.value) for pt in PtStatus}
 
 
 @dataclass
@@ -266,7 +267,7 @@ class RunningTree:
 
     @property
     def status(self) -> Status:
-        return Status(self._root.behaviour.status.value)
+        return _STATUS[self._root.behaviour.status]
 
     @property
     def done(self) -> bool:
@@ -287,7 +288,7 @@ class RunningTree:
         while stack:
             node_id, part = stack.pop()
             b = part.behaviour
-            states.append(NodeState(node_id, part.node, Status(b.status.value), b.feedback_message))
+            states.append(NodeState(node_id, part.node, _STATUS[b.status], b.feedback_message))
             for index in range(len(part.children) - 1, -1, -1):
                 stack.append((f"{node_id}.{index}", part.children[index]))
         return Snapshot(self.tick_count, self.status, tuple(states))
