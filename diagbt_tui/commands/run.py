@@ -1,16 +1,69 @@
-"""`diagbt run` (not built yet)."""
+"""`diagbt run TREE_FILE`: run a tree file in the simulated apartment, headless.
+
+Exit status: 0 when the tree succeeds, 1 when it fails, 3 when the time limit passes
+with it still running, 2 for a bad file or argument (one line on stderr).
+"""
 
 from __future__ import annotations
 
 import argparse
+import json
 
-HELP = "run (not built yet)"
+HELP = "run a tree file in the simulated world headless and report how it went"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("rest", nargs="*")
+    parser.add_argument("tree_file", metavar="TREE_FILE",
+                        help="a tree file (canonical YAML or JSON, or BT.CPP XML)")
+    parser.add_argument("--world", default="apartment",
+                        help="a world name or world file (default: apartment)")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
+    parser.add_argument("--max-sim-seconds", type=float, default=600.0, metavar="S",
+                        help="stop after this much simulated time (default: 600)")
+    parser.add_argument("--json", action="store_true", help="print one JSON document")
 
 
 def run(args: argparse.Namespace) -> int:
-    print("diagbt run is not built yet")
-    return 0
+    from diagbt_tui.bt.files import load_tree
+    from diagbt_tui.bt.spec import NodeType
+    from diagbt_tui.errors import DiagbtError
+    from diagbt_tui.world.runner import run_tree
+    from diagbt_tui.world.world import World
+
+    if args.max_sim_seconds <= 0:
+        raise DiagbtError("--max-sim-seconds must be a positive number")
+    spec = load_tree(args.tree_file)
+    world = World.load(args.world, seed=args.seed)
+    resolve = None
+    if any(node.type is NodeType.SUBTREE for node in spec.leaves()):
+        from diagbt_tui.memory.store import SkillStore
+
+        resolve = SkillStore().expand
+    result = run_tree(world, spec, args.max_sim_seconds, resolve_subtree=resolve)
+    if args.json:
+        print(json.dumps(result.to_json(world)))
+    else:
+        _print_report(result.to_json(world))
+    return {"SUCCESS": 0, "FAILURE": 1}.get(result.status.value, 3)
+
+
+def _print_report(doc: dict) -> None:  # type: ignore[type-arg]
+    status = doc["status"] if doc["status"] != "RUNNING" else "RUNNING (time limit reached)"
+    print(f"status: {status} after {doc['sim_seconds']:g} simulated seconds")
+    failed = doc["failed"]
+    if failed:
+        print(f"failed: {failed['node']} [{failed['id']}]: {failed['feedback']}")
+    w = doc["world"]
+    near = f", near the {w['robot_near'].replace('_', ' ')}" if w["robot_near"] else ""
+    holding = w["holding"] or "nothing"
+    print(f"robot: in the {str(w['robot_room']).replace('_', ' ')}{near}, holding {holding}, "
+          f"battery {w['battery']:g} %")
+    for key in ("objects", "doors", "devices", "containers", "known"):
+        items = ", ".join(f"{k}={_word(v)}" for k, v in w[key].items())
+        print(f"{key}: {items}")
+
+
+def _word(value: object) -> str:
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    return str(value)

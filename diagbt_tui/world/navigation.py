@@ -49,6 +49,7 @@ class Navigator:
     #: door id -> the waypoints on each side of it and in its middle
     door_nodes: dict[str, tuple[Point, Point, Point]] = field(default_factory=dict)
     known_obstacles: dict[str, pymunk.Shape] = field(default_factory=dict)
+    _blocked_cache: tuple[tuple, set[frozenset[Point]]] | None = None  # type: ignore[type-arg]
 
     def build(self) -> Navigator:
         points = list(self._waypoints())
@@ -128,6 +129,10 @@ class Navigator:
             for p in added:
                 self._connect(p)
             blocked = self._blocked_edges()
+            for p in added:
+                for q in g.neighbors(p):
+                    if self.known_obstacles and self._crosses_obstacle(p, q):
+                        blocked.add(frozenset((p, q)))
 
             def weight(u: Point, v: Point, data: dict) -> float | None:  # type: ignore[type-arg]
                 if frozenset((u, v)) in blocked:
@@ -175,15 +180,29 @@ class Navigator:
                 linked += 1
 
     def _blocked_edges(self) -> set[frozenset[Point]]:
+        """Graph edges across a known obstacle (cached until an obstacle moves)."""
         if not self.known_obstacles:
             return set()
-        out: set[frozenset[Point]] = set()
-        for u, v in self.graph.edges:
-            for shape in self.known_obstacles.values():
-                if shape.segment_query(u, v, self.radius + MARGIN + 0.05) is not None:
-                    out.add(frozenset((u, v)))
-                    break
+        key = tuple(
+            (oid, round(s.body.position.x, 2), round(s.body.position.y, 2),
+             round(s.body.angle, 2))
+            for oid, s in sorted(self.known_obstacles.items())
+            if s.body is not None
+        )
+        if self._blocked_cache is not None and self._blocked_cache[0] == key:
+            cached = self._blocked_cache[1]
+        else:
+            cached = set()
+            for u, v in self.graph.edges:
+                if self._crosses_obstacle(u, v):
+                    cached.add(frozenset((u, v)))
+            self._blocked_cache = (key, cached)
+        out = set(cached)
         return out
+
+    def _crosses_obstacle(self, u: Point, v: Point) -> bool:
+        r = self.radius + MARGIN + 0.05
+        return any(s.segment_query(u, v, r) is not None for s in self.known_obstacles.values())
 
     def _smooth(self, nodes: list[Point]) -> list[Point]:
         """String pulling: skip waypoints while the straight way stays clear."""

@@ -457,12 +457,17 @@ class World:
         return point, pos, self.name(obj)
 
     def _door_side(self, door: str) -> Point:
+        """The side of a doorway the robot can reach soonest (through open doors if it can)."""
         side_a, _, side_b = self.nav.door_nodes[door]
         here = self.robot_position
-        room = self.robot_room
-        for side in (side_a, side_b):
-            if room is not None and self.layout.room_at(*side) == room:
-                return side
+        best: tuple[float, Point] | None = None
+        for allow_closed in (False, True):
+            for side in (side_a, side_b):
+                plan = self.nav.plan(here, side, self._closed, allow_closed=allow_closed)
+                if plan is not None and (best is None or plan.length < best[0]):
+                    best = (plan.length, side)
+            if best is not None:
+                return best[1]
         return min((side_a, side_b), key=lambda s: math.dist(here, s))
 
     def can_go_to(self, target: str) -> str | None:
