@@ -1,0 +1,224 @@
+"""Step 3 of Algorithm 1: candidate trees, said back in English, nearest one kept.
+
+The parsed structure and each clause's readings allow a small set of trees (every
+reading of every clause, combined by the connectives' ops). They are pruned (a check
+slot only takes checks, leaves stay leaves, enumeration only up to `max_elements`
+leaves, at most `max_candidates` trees), back-translated with the templates, embedded
+in ONE batch together with the instruction, and the nearest wins; a reading's prior
+(how much weaker its lexical evidence was) is added to its similarity. With a single
+candidate there is nothing to compare and no encoder call at all.
+
+Every node carries a note: which words produced it and by which rule or synonym.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from diagbt_tui.bt import spec
+from diagbt_tui.bt.spec import Node, NodeType
+from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.language.grammar import Grammar
+from diagbt_tui.language.grounding import Grounding
+from diagbt_tui.language.parser import Struct
+from diagbt_tui.language.templates import Names, Templates
+
+Path = tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class Note:
+    """Why a node is there: the words and the rule, synonym or similarity behind it."""
+
+    path: Path
+    words: str
+    by: str
+    score: float
+
+
+@dataclass(frozen=True)
+class Candidate:
+    tree: Node
+    prior: float = 0.0
+    notes: tuple[Note, ...] = ()
+    text: str = ""
+    score: float = 0.0
+
+
+@dataclass
+class Combination:
+    best: Candidate
+    candidates: list[Candidate] = field(default_factory=list)
+    margin: float | None = None
+    encoder_calls: int = 0
+
+
+def _shift(notes: Sequence[Note], prefix: Path) -> list[Note]:
+    return [Note(prefix + n.path, n.words, n.by, n.score) for n in notes]
+
+
+def _is_check(node: Node) -> bool:
+    if node.type is NodeType.CONDITION:
+        return True
+    if node.type in (NodeType.INVERTER, NodeType.SEQUENCE, NodeType.FALLBACK):
+        return all(_is_check(c) for c in node.children)
+    return False
+
+
+class Combiner:
+    """Builds and scores the candidate trees of one parsed instruction."""
+
+    def __init__(self, grammar: Grammar, templates: Templates,
+                 encoder_factory: Callable[[], Encoder] | None = None,
+                 names: Names | None = None, naive: bool = False) -> None:
+        self.grammar = grammar
+        self.templates = templates
+        self.encoder_factory = encoder_factory
+        self.names = names or {}
+        self.naive = naive
+        self.max_candidates = grammar.limit("max_candidates", 24)
+        self.max_elements = grammar.limit("max_elements", 8)
+        self.until_attempts = grammar.limit("until_attempts", 10)
+
+    def combine(self, instruction: str, structure: Struct,
+                groundings: Mapping[int, list[Grounding]]) -> Combination:
+        """The candidate nearest `instruction` (every grounding must be ok)."""
+        single = len(groundings) > self.max_elements
+        self._readings = {k: (v[:1] if single else v) for k, v in groundings.items()}
+        candidates = self.variants(structure, "do")
+        unique: dict[Node, Candidate] = {}
+        for c in sorted(candidates, key=lambda c: -c.prior):
+            unique.setdefault(c.tree, c)
+        candidates = list(unique.values())[: self.max_candidates]
+        if not candidates:
+            raise ValueError("no candidate tree")
+        if len(candidates) == 1 or self.encoder_factory is None:
+            best = candidates[0]
+            return Combination(best, candidates, None, 0)
+        return self._score(instruction, candidates)
+
+    # --- scoring -------------------------------------------------------------------
+    def _score(self, instruction: str, candidates: list[Candidate]) -> Combination:
+        assert self.encoder_factory is not None
+        encoder = self.encoder_factory()
+        texts = [self.templates.back_translate(c.tree, self.names) for c in candidates]
+        if self.naive:
+            rows = [encoder.encode([t])[0] for t in [instruction, *texts]]
+            vectors = np.asarray(rows)
+            calls = len(rows)
+        else:
+            vectors = encoder.encode([instruction, *texts])
+            calls = 1
+        sims = vectors[1:] @ vectors[0]
+        scored = [Candidate(c.tree, c.prior, c.notes, t, float(s) + c.prior)
+                  for c, t, s in zip(candidates, texts, sims, strict=True)]
+        scored.sort(key=lambda c: -c.score)
+        margin = round(scored[0].score - scored[1].score, 4)
+        return Combination(scored[0], scored, margin, calls)
+
+    # --- enumeration -------------------------------------------------------------------
+    def variants(self, s: Struct, slot: str) -> list[Candidate]:
+        if s.op == "clause":
+            assert s.clause is not None
+            out = [self._leaf(g) for g in self._readings.get(s.clause.index, []) if g.ok]
+            if slot == "check":
+                checks = [c for c in out if _is_check(c.tree)]
+                out = checks or out
+            return out
+        if s.op == "check":
+            return self.variants(s.children[0], "check")
+        slots = _slots(s.op, len(s.children))
+        per_child = [self.variants(c, slot if sl == "same" else sl)
+                     for c, sl in zip(s.children, slots, strict=True)]
+        out = []
+        for combo in itertools.islice(itertools.product(*per_child), self.max_candidates * 4):
+            built = self._build(s, list(combo))
+            if built is not None:
+                out.append(built)
+        return out
+
+    def _leaf(self, g: Grounding) -> Candidate:
+        assert g.skill is not None
+        node = Node(g.skill.node_type, name=g.skill.name, args=g.args)
+        notes = [Note((), g.clause.text, g.by, g.score)]
+        prior = g.score - 1.0 if g.score <= 1.0 else 0.0
+        if g.negated:
+            node = spec.inverter(node)
+            notes = [Note((), g.negation, f"negation '{g.negation}'", 1.0), *_shift(notes, (0,))]
+        return Candidate(node, prior, tuple(notes))
+
+    def _build(self, s: Struct, kids: list[Candidate]) -> Candidate | None:
+        prior = sum(k.prior for k in kids)
+        op = s.op
+        note = Note((), s.words, f"rule '{s.rule}' ({op})", 1.0)
+        if op in ("sequence", "fallback", "parallel", "explicit"):
+            kind = NodeType(s.node_type) if op == "explicit" else NodeType(op)
+            return _compose(kind, kids, note, prior)
+        if op in ("if", "unless"):
+            cond = kids[0] if op == "if" else _negate(kids[0])
+            return _compose(NodeType.SEQUENCE, [cond, *_spread(kids[1], s.children[1])],
+                            note, prior)
+        if op == "if_else":
+            guard = _compose(NodeType.SEQUENCE, [kids[0], *_spread(kids[1], s.children[1])],
+                             Note((), s.words, f"rule '{s.rule}' (if)", 1.0), 0.0)
+            return _compose(NodeType.FALLBACK, [guard, kids[2]], note, prior)
+        if op == "until":
+            body = _compose(NodeType.SEQUENCE, [*_spread(kids[0], s.children[0]), kids[1]],
+                            Note((), s.words, f"rule '{s.rule}' (until)", 1.0), 0.0)
+            return _decorate(spec.retry(body.tree, self.until_attempts), body, note, prior)
+        if op in ("repeat", "retry", "timeout"):
+            n = s.count or 1
+            child = kids[0]
+            node = {"repeat": lambda: spec.repeat(child.tree, n),
+                    "retry": lambda: spec.retry(child.tree, n),
+                    "timeout": lambda: spec.timeout(child.tree, float(n))}[op]()
+            return _decorate(node, child, note, prior)
+        return None
+
+
+def _slots(op: str, n: int) -> list[str]:
+    """Which children of an op are checks: an if's first part, an until's last."""
+    if op in ("if", "unless", "if_else"):
+        return ["check"] + ["do"] * (n - 1)
+    if op == "until":
+        return ["do", "check"]
+    return ["same"] * n
+
+
+def _spread(kid: Candidate, struct: Struct) -> list[Candidate]:
+    """A step list said as one part ("if X, Y and Z") joins its parent's children."""
+    if struct.op != "sequence" or kid.tree.type is not NodeType.SEQUENCE:
+        return [kid]
+    out = []
+    for i, child in enumerate(kid.tree.children):
+        notes = [Note(n.path[1:], n.words, n.by, n.score) for n in kid.notes
+                 if n.path[:1] == (i,)]
+        out.append(Candidate(child, 0.0, tuple(notes)))
+    if out:
+        out[0] = Candidate(out[0].tree, kid.prior, out[0].notes)
+    return out
+
+
+def _compose(kind: NodeType, kids: list[Candidate], note: Note, prior: float) -> Candidate:
+    notes = [note]
+    for i, k in enumerate(kids):
+        notes.extend(_shift(k.notes, (i,)))
+    node = Node(kind, children=tuple(k.tree for k in kids))
+    return Candidate(node, prior, tuple(notes))
+
+
+def _decorate(node: Node, child: Candidate, note: Note, prior: float) -> Candidate:
+    return Candidate(node, prior, (note, *_shift(child.notes, (0,))))
+
+
+def _negate(c: Candidate) -> Candidate:
+    """not X; not (not X) is X again."""
+    if c.tree.type is NodeType.INVERTER:
+        notes = [Note(n.path[1:], n.words, n.by, n.score) for n in c.notes if n.path[:1] == (0,)]
+        return Candidate(c.tree.child, c.prior, tuple(notes))
+    return Candidate(spec.inverter(c.tree), c.prior,
+                     (Note((), "unless", "negation 'unless'", 1.0), *_shift(c.notes, (0,))))

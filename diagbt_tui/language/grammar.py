@@ -1,0 +1,134 @@
+"""The connective grammar as data: `skills/grammar.yaml` read into compiled rules.
+
+Kept apart from the parser so a user can extend the grammar without code, and so
+the parser, the grounding and the benchmark share one loaded copy.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from diagbt_tui import paths
+from diagbt_tui.errors import FileFormatError
+
+OPS = frozenset(
+    {"same", "sequence", "fallback", "parallel", "if", "unless", "if_else", "until",
+     "repeat", "retry", "timeout", "check", "explicit"}
+)
+
+
+@dataclass(frozen=True)
+class Rule:
+    """One connective pattern: a regex with named groups and the op it builds."""
+
+    name: str
+    pattern: re.Pattern[str]
+    op: str
+    parts: tuple[str, ...] = ("a", "b")
+    roles: frozenset[str] = frozenset({"do"})
+
+
+@dataclass(frozen=True)
+class Grammar:
+    """Everything `skills/grammar.yaml` holds, compiled."""
+
+    rules: tuple[Rule, ...]
+    sentence_split: re.Pattern[str]
+    sentence_joiners: tuple[str, ...]
+    rewrites: tuple[tuple[re.Pattern[str], str], ...]
+    numbers: Mapping[str, int]
+    negations: tuple[str, ...]
+    antonyms: Mapping[str, str]
+    check_fillers: tuple[str, ...]
+    explicit_fillers: tuple[re.Pattern[str], ...]
+    explicit_split: re.Pattern[str]
+    explicit_types: Mapping[str, str]
+    words: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    limits: Mapping[str, int] = field(default_factory=dict)
+    grounding: Mapping[str, float] = field(default_factory=dict)
+
+    def limit(self, key: str, default: int) -> int:
+        return int(self.limits.get(key, default))
+
+    def word_set(self, key: str) -> frozenset[str]:
+        return frozenset(self.words.get(key, ()))
+
+    def number(self, word: str) -> int | None:
+        """A count from a digit string or a number word, None if it is neither."""
+        if word.isdigit():
+            return int(word)
+        return self.numbers.get(word)
+
+
+def default_grammar_path() -> Path:
+    return paths.shipped_skills_dir() / "grammar.yaml"
+
+
+@lru_cache(maxsize=8)
+def load_grammar(path: str | None = None) -> Grammar:
+    """Read and compile a grammar file (the shipped one by default); cached per path."""
+    where = Path(path) if path else default_grammar_path()
+    try:
+        data = yaml.safe_load(where.read_text(encoding="utf-8"))
+    except OSError as err:
+        raise FileFormatError(where, f"cannot read: {err.strerror}") from None
+    except yaml.YAMLError as err:
+        line = getattr(getattr(err, "problem_mark", None), "line", None)
+        raise FileFormatError(where, "not valid YAML", None if line is None else line + 1) from None
+    if not isinstance(data, Mapping):
+        raise FileFormatError(where, "a grammar file is a mapping with a `rules` list")
+    return _compile(data, where)
+
+
+def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
+    rules = []
+    for i, raw in enumerate(data.get("rules") or []):
+        try:
+            op = str(raw["op"])
+            if op not in OPS:
+                raise ValueError(f"unknown op {op!r}")
+            rules.append(
+                Rule(
+                    name=str(raw.get("name", f"rule{i}")),
+                    pattern=re.compile(str(raw["match"])),
+                    op=op,
+                    parts=tuple(raw.get("parts") or ("a", "b")),
+                    roles=frozenset(raw.get("roles") or ("do",)),
+                )
+            )
+        except (KeyError, TypeError, ValueError, re.error) as err:
+            raise FileFormatError(where, f"rule {i + 1}: {err}") from None
+    rewrites = tuple(
+        (re.compile(_word_pattern(str(k))), str(v)) for k, v in (data.get("rewrites") or {}).items()
+    )
+    return Grammar(
+        rules=tuple(rules),
+        sentence_split=re.compile(str(data.get("sentence_split", r"(?<=[.!?;])\s+"))),
+        sentence_joiners=tuple(data.get("sentence_joiners") or ()),
+        rewrites=rewrites,
+        numbers={str(k): int(v) for k, v in (data.get("numbers") or {}).items()},
+        negations=tuple(data.get("negations") or ()),
+        antonyms={str(k): str(v) for k, v in (data.get("antonyms") or {}).items()},
+        check_fillers=tuple(data.get("check_fillers") or ()),
+        explicit_fillers=tuple(re.compile(p) for p in data.get("explicit_fillers") or ()),
+        explicit_split=re.compile(str(data.get("explicit_split", r"\s*(?:,|\band\b)\s*"))),
+        explicit_types={str(k): str(v) for k, v in (data.get("explicit_types") or {}).items()},
+        words={str(k): tuple(str(w) for w in v) for k, v in (data.get("words") or {}).items()},
+        limits={str(k): int(v) for k, v in (data.get("limits") or {}).items()},
+        grounding={str(k): float(v) for k, v in (data.get("grounding") or {}).items()},
+    )
+
+
+def _word_pattern(word: str) -> str:
+    """A rewrite key as a regex: whole word when it starts/ends with a letter."""
+    escaped = re.escape(word)
+    head = r"\b" if word[:1].isalnum() else ""
+    tail = r"\b" if word[-1:].isalnum() else ""
+    return head + escaped + tail

@@ -1,0 +1,506 @@
+"""Step 2 of Algorithm 1: ground each clause to a skill and fill its arguments.
+
+Cheap evidence first: a skill's regex patterns, then its name and synonyms as word
+sequences (verbs at the start of a step, condition phrases anywhere in a check; a
+phrasal verb may be split: "turn the tv on"). Only when none matches is the clause
+embedded (one encoder call) and compared with every skill's description, synonyms and
+examples; below the threshold it is not understood (type B) instead of being mapped
+to the nearest skill.
+
+Arguments come from the entities the clause names: names and aliases, with articles
+and possessives, or a head noun ("the mug" fits red_mug and blue_mug); a parameter's
+type picks the kind of entity; "it"/"them" take the last entity named that fits. A
+reference that fits several entities, or none, is never guessed: it becomes a
+`Problem` the caller turns into a question.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from diagbt_tui.bt.spec import ArgValue
+from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.language.entities import Entity, fits
+from diagbt_tui.language.grammar import Grammar
+from diagbt_tui.language.parser import Clause
+from diagbt_tui.memory.skill import Param, Skill
+
+_TOKEN = re.compile(r"[a-z0-9]+")
+ENTITY_TYPES = frozenset({"room", "place", "object", "device", "container", "door", "any"})
+
+
+def tokens(text: str) -> list[str]:
+    return _TOKEN.findall(text.lower())
+
+
+@dataclass(frozen=True)
+class Problem:
+    """Why a clause cannot become a node yet: what to ask the user."""
+
+    kind: str  # "ambiguous" | "unknown_entity" | "missing_argument" | "not_understood"
+    about: str  # the words concerned: "the mug", "find my phone"
+    options: tuple[str, ...] = ()  # entity ids that fit (ambiguous) or come close
+    skill: str = ""
+    param: str = ""
+    param_type: str = ""
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """One reading of one clause: a skill with arguments, or a problem."""
+
+    clause: Clause
+    skill: Skill | None
+    args: tuple[tuple[str, ArgValue], ...] = ()
+    by: str = ""
+    score: float = 0.0
+    negated: bool = False
+    negation: str = ""  # the words that negated a check ("not", "closed")
+    problem: Problem | None = None
+    mentioned: tuple[str, ...] = ()  # entity ids named, in order
+
+    @property
+    def ok(self) -> bool:
+        return self.skill is not None and self.problem is None
+
+
+@dataclass
+class References:
+    """Who "it" is: the entities named so far in this instruction, and the dialogue's."""
+
+    history: list[str] = field(default_factory=list)
+    last_object: str | None = None
+    resolved: Mapping[str, str] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Mention:
+    start: int
+    end: int
+    ids: tuple[str, ...]
+    words: str  # with its determiner: "the mug"
+    pronoun: bool = False
+
+
+@dataclass(frozen=True)
+class _Match:
+    skill: Skill
+    phrase: str
+    used: frozenset[int]
+    rank: tuple[float, ...]
+    by: str
+
+
+class EntityIndex:
+    """Every way the world's entities can be named, as token sequences."""
+
+    def __init__(self, entities: Sequence[Entity], grammar: Grammar) -> None:
+        self.entities = {e.id: e for e in entities}
+        self._order = {e.id: i for i, e in enumerate(entities)}
+        self.determiners = grammar.word_set("determiners")
+        self.pronouns = {tuple(p.split()) for p in grammar.word_set("pronouns")}
+        self.full: dict[tuple[str, ...], set[str]] = {}
+        self.head: dict[str, set[str]] = {}
+        for e in entities:
+            for phrase in (*e.words(), e.id):
+                toks = tokens(phrase)
+                while len(toks) > 1 and toks[0] in self.determiners:
+                    toks = toks[1:]
+                if not toks:
+                    continue
+                self.full.setdefault(tuple(toks), set()).add(e.id)
+                if len(toks) > 1:
+                    self.head.setdefault(toks[-1], set()).add(e.id)
+        self.max_len = max((len(k) for k in self.full), default=1)
+
+    def display(self, entity_id: str) -> str:
+        e = self.entities.get(entity_id)
+        if e is None:
+            return entity_id.replace("_", " ")
+        return e.name if e.kind == "user" else f"the {e.name}"
+
+    def mentions(self, toks: Sequence[str], used: frozenset[int]) -> list[Mention]:
+        """The entity references in `toks`, skipping the positions in `used`."""
+        out: list[Mention] = []
+        i = 0
+        while i < len(toks):
+            if i in used:
+                i += 1
+                continue
+            j = i
+            while j < len(toks) - 1 and toks[j] in self.determiners and j + 1 not in used:
+                j += 1
+            m = self._at(toks, j, used, i) if j != i else None
+            if m is None:
+                m = self._at(toks, i, used, i)
+            if m is None:
+                i += 1
+                continue
+            out.append(m)
+            i = m.end
+        return out
+
+    def _at(self, toks: Sequence[str], i: int, used: frozenset[int], det: int) -> Mention | None:
+        for length in range(min(self.max_len, len(toks) - i), 0, -1):
+            span = tuple(toks[i:i + length])
+            if any(j in used for j in range(i, i + length)):
+                continue
+            words = " ".join(toks[det:i + length])
+            if span in self.full:
+                return Mention(det, i + length, self._sorted(self.full[span]), words)
+            if span in self.pronouns and (i + length == len(toks) or length > 1
+                                          or toks[i] not in ("this", "that")
+                                          or toks[i + length] not in self.head):
+                return Mention(det, i + length, (), words, pronoun=True)
+            if length == 1 and span[0] in self.head:
+                return Mention(det, i + 1, self._sorted(self.head[span[0]]), words)
+        return None
+
+    def _sorted(self, ids: set[str]) -> tuple[str, ...]:
+        return tuple(sorted(ids, key=lambda e: self._order.get(e, 0)))
+
+    def near_names(self, word: str, limit: int = 3) -> tuple[str, ...]:
+        """Entities whose names are spelled like `word` (for "did you mean ...?")."""
+        from rapidfuzz import fuzz, process
+
+        choices = {" ".join(k): ids for k, ids in self.full.items()}
+        found = process.extract(word, list(choices), scorer=fuzz.ratio, limit=limit * 2)
+        out: list[str] = []
+        for name, score, _ in found:
+            for eid in sorted(choices[name]):
+                if score >= 70 and eid not in out:
+                    out.append(eid)
+        return tuple(out[:limit])
+
+
+class Grounder:
+    """Maps clauses to skills over one skill list and one entity list."""
+
+    def __init__(self, skills: Sequence[Skill], entities: Sequence[Entity], grammar: Grammar,
+                 encoder: Encoder | None = None, naive: bool = False) -> None:
+        self.skills = list(skills)
+        self.grammar = grammar
+        self.encoder = encoder
+        self.naive = naive
+        self.index = EntityIndex(entities, grammar)
+        self.threshold = float(grammar.grounding.get("similarity_threshold", 0.62))
+        self.alt_margin = float(grammar.grounding.get("alternative_margin", 0.04))
+        self.particles = grammar.word_set("particles")
+        self.stop = grammar.word_set("stop") | self.index.determiners
+        self._phrases = [(s, p, tokens(p)) for s in self.skills for p in _phrases(s)]
+        self._patterns = [(s, re.compile(p, re.I)) for s in self.skills for p in s.patterns
+                          if _compiles(p)]
+        self._texts: list[str] = []
+        self._owners: list[int] = []
+        for i, s in enumerate(self.skills):
+            for t in s.texts() or [s.name.replace("_", " ")]:
+                self._texts.append(t)
+                self._owners.append(i)
+        self._matrix: np.ndarray | None = None
+        self.encoder_calls = 0
+
+    # --- the entry point ---------------------------------------------------------------
+    def ground_clause(self, clause: Clause, refs: References | None = None) -> list[Grounding]:
+        """Readings of `clause`, best first; each either ok or carrying a problem.
+
+        `refs` is updated with the entities the best reading names.
+        """
+        refs = refs if refs is not None else References()
+        toks = tokens(clause.text)
+        negated, negation = False, ""
+        if clause.role == "check":
+            toks, negated, negation = self._negation(toks)
+        matches = self._lexical(toks, clause)
+        if matches:
+            best = max(m.rank for m in matches)
+            per_skill: dict[str, _Match] = {}
+            for m in sorted(matches, key=lambda m: m.rank, reverse=True):
+                if m.rank[:3] == best[:3]:
+                    per_skill.setdefault(m.skill.name, m)
+            readings = [self._fill(clause, toks, m.skill, m.used, m.by,
+                                   1.0 if m.rank == best else 0.98, refs, negated, negation)
+                        for m in per_skill.values()]
+        else:
+            readings = self._by_similarity(clause, toks, refs, negated, negation)
+        ok = [r for r in readings if r.ok]
+        chosen = ok or _best_problems(readings)
+        if chosen and chosen[0].mentioned:
+            refs.history.extend(chosen[0].mentioned)
+        return chosen
+
+    # --- lexical evidence --------------------------------------------------------------
+    def _lexical(self, toks: list[str], clause: Clause) -> list[_Match]:
+        out: list[_Match] = []
+        text = " ".join(toks)
+        for skill, pattern in self._patterns:
+            m = pattern.search(clause.text) or pattern.search(text)
+            if m and (clause.role != "check" or skill.kind == "condition"):
+                used = _positions_of(text, m.span())
+                rank = (1.5, 1.0, _kind_fit(skill, clause.role), _learned(skill))
+                out.append(_Match(skill, m.group(0), used, rank, f"pattern '{pattern.pattern}' "
+                                  f"of {skill.name}"))
+        for skill, phrase, ptoks in self._phrases:
+            if not ptoks:
+                continue
+            found = self._find(toks, ptoks, skill, clause.role)
+            if found is None:
+                continue
+            used, at_start = found
+            rank = (float(len(ptoks)), 1.0 if at_start else 0.0, _kind_fit(skill, clause.role),
+                    _learned(skill))
+            what = "synonym" if phrase in _lower(skill.synonyms) else "name"
+            out.append(_Match(skill, phrase, used, rank, f"{what} '{phrase}' of {skill.name}"))
+        if clause.role == "check":
+            conditions = [m for m in out if m.skill.kind == "condition"]
+            out = conditions or out
+        return out
+
+    def _find(self, toks: list[str], ptoks: list[str], skill: Skill,
+              role: str) -> tuple[frozenset[int], bool] | None:
+        n = len(ptoks)
+        anywhere = skill.kind == "condition" or role == "check"
+        starts = range(len(toks) - n + 1) if anywhere else range(min(1, len(toks) - n + 1))
+        for i in starts:
+            if _verb_eq(toks[i], ptoks[0]) and toks[i + 1:i + n] == ptoks[1:]:
+                return frozenset(range(i, i + n)), i == 0
+        if not anywhere and n >= 2 and ptoks[-1] in self.particles and len(toks) > n:
+            # a split phrasal verb: "turn the tv on"
+            if _verb_eq(toks[0], ptoks[0]) and toks[1:n - 1] == ptoks[1:-1]:
+                for j in range(n - 1, len(toks)):
+                    if toks[j] == ptoks[-1]:
+                        return frozenset([*range(n - 1), j]), True
+        return None
+
+    def _negation(self, toks: list[str]) -> tuple[list[str], bool, str]:
+        negated, words = False, []
+        text = " " + " ".join(toks) + " "
+        for neg in self.grammar.negations:
+            if f" {neg} " in text:
+                text = text.replace(f" {neg} ", " ", 1)
+                negated, words = not negated, [*words, neg]
+        out = []
+        for t in text.split():
+            if t in self.grammar.antonyms:
+                negated, words = not negated, [*words, t]
+                out.append(self.grammar.antonyms[t])
+            else:
+                out.append(t)
+        return out, negated, " ".join(words)
+
+    # --- similarity ----------------------------------------------------------------------
+    def _by_similarity(self, clause: Clause, toks: list[str], refs: References, negated: bool,
+                       negation: str) -> list[Grounding]:
+        not_understood = Grounding(clause, None, problem=Problem("not_understood", clause.text))
+        if self.encoder is None or not self._texts or not toks:
+            return [not_understood]
+        matrix = self._skill_matrix()
+        vec = self.encoder.encode([" ".join(toks)])[0]
+        self.encoder_calls += 1
+        sims = matrix @ vec
+        best: dict[int, tuple[float, int]] = {}
+        for row, owner in enumerate(self._owners):
+            skill = self.skills[owner]
+            if clause.role == "check" and skill.kind != "condition":
+                continue
+            if sims[row] > best.get(owner, (-2.0, 0))[0]:
+                best[owner] = (float(sims[row]), row)
+        ranked = sorted(best.items(), key=lambda kv: -kv[1][0])
+        if not ranked or ranked[0][1][0] < self.threshold:
+            score = ranked[0][1][0] if ranked else 0.0
+            return [Grounding(clause, None, score=score,
+                              problem=Problem("not_understood", clause.text))]
+        top = ranked[0][1][0]
+        out = []
+        for owner, (score, row) in ranked[:3]:
+            if score < max(self.threshold, top - self.alt_margin):
+                break
+            skill = self.skills[owner]
+            by = f"similar to '{self._texts[row]}' ({skill.name})"
+            out.append(self._fill(clause, toks, skill, frozenset(), by, round(score, 3), refs,
+                                  negated, negation))
+        return out
+
+    def _skill_matrix(self) -> np.ndarray:
+        assert self.encoder is not None
+        if self._matrix is None or self.naive:
+            self._matrix = self.encoder.encode(self._texts)
+            self.encoder_calls += 1
+        return self._matrix
+
+    def warm(self) -> None:
+        """Embed the skill texts now (a UI calls this while the user types)."""
+        if self.encoder is not None and self._texts:
+            self._skill_matrix()
+
+    # --- arguments -----------------------------------------------------------------------
+    def _fill(self, clause: Clause, toks: list[str], skill: Skill, used: frozenset[int], by: str,
+              score: float, refs: References, negated: bool, negation: str) -> Grounding:
+        mentions = self.index.mentions(toks, used)
+        taken: set[int] = set()
+        args: dict[str, ArgValue] = {}
+        named: list[str] = []
+        base = dict(clause=clause, skill=skill, by=by, score=score, negated=negated,
+                    negation=negation)
+        for param in skill.params:
+            if param.type == "text":
+                rest = [t for i, t in enumerate(toks) if i not in used]
+                if not rest:
+                    return Grounding(**base, problem=_missing(skill, param, clause))  # type: ignore[arg-type]
+                args[param.name] = " ".join(rest)
+                continue
+            if param.type == "number":
+                value = self._number(toks, used)
+                if value is None:
+                    return Grounding(**base, problem=_missing(skill, param, clause))  # type: ignore[arg-type]
+                args[param.name] = value
+                continue
+            got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
+            if isinstance(got, Problem):
+                return Grounding(**base, problem=got)  # type: ignore[arg-type]
+            args[param.name] = got
+            named.append(got)
+        return Grounding(**base, args=tuple(args.items()), mentioned=tuple(named))  # type: ignore[arg-type]
+
+    def _entity_for(self, param: Param, mentions: list[Mention], taken: set[int],
+                    refs: References, named: list[str], skill: Skill,
+                    clause: Clause) -> str | Problem:
+        ptype = param.type if param.type in ENTITY_TYPES else "any"
+        for k, m in enumerate(mentions):
+            if k in taken:
+                continue
+            if m.pronoun:
+                target = self._antecedent(ptype, refs, named)
+                if target is not None:
+                    taken.add(k)
+                    return target
+                continue
+            fitting = [e for e in m.ids if fits(self.index.entities[e], ptype)]
+            if not fitting:
+                continue
+            taken.add(k)
+            if len(fitting) == 1:
+                return fitting[0]
+            chosen = _resolved(refs.resolved, m.words, fitting)
+            if chosen is not None:
+                return chosen
+            return Problem("ambiguous", m.words, tuple(fitting), skill.name, param.name, ptype)
+        unknown = self._unknown_phrase(clause, mentions, taken)
+        if unknown:
+            chosen = refs.resolved.get(unknown) or refs.resolved.get(_strip_det(unknown, self))
+            if chosen in self.index.entities:
+                return chosen
+            return Problem("unknown_entity", unknown,
+                           self.index.near_names(_strip_det(unknown, self)), skill.name,
+                           param.name, ptype)
+        return _missing(skill, param, clause)
+
+    def _antecedent(self, ptype: str, refs: References, named: list[str]) -> str | None:
+        for eid in reversed([*refs.history, *named]):
+            e = self.index.entities.get(eid)
+            if e is not None and e.kind != "user" and fits(e, ptype):
+                return eid
+        last = refs.last_object
+        if last and last in self.index.entities and fits(self.index.entities[last], ptype):
+            return last
+        return None
+
+    def _unknown_phrase(self, clause: Clause, mentions: list[Mention], taken: set[int]) -> str:
+        """Content words no entity claims, with their determiner: "the unicorn"."""
+        toks = tokens(clause.text)
+        covered = {i for m in mentions for i in range(m.start, m.end)}
+        for i, t in enumerate(toks):
+            if t in self.index.determiners and i + 1 < len(toks):
+                words: list[str] = []
+                for j in range(i + 1, len(toks)):
+                    if j in covered or toks[j] in self.stop:
+                        break
+                    words.append(toks[j])
+                if words:
+                    return " ".join([t, *words])
+        return ""
+
+    def _number(self, toks: list[str], used: frozenset[int]) -> int | None:
+        minutes = self.grammar.word_set("minutes")
+        for i, t in enumerate(toks):
+            if i in used:
+                continue
+            value = self.grammar.number(t) if t not in ("a", "an") else None
+            if value is not None:
+                unit = toks[i + 1] if i + 1 < len(toks) else ""
+                return value * 60 if unit in minutes else value
+        return None
+
+
+def _phrases(skill: Skill) -> list[str]:
+    out = dict.fromkeys([skill.name, skill.name.replace("_", " "), *skill.synonyms])
+    return [p.lower() for p in out if p and "X" not in p.split()]
+
+
+def _lower(words: Sequence[str]) -> set[str]:
+    return {w.lower() for w in words}
+
+
+def _compiles(pattern: str) -> bool:
+    try:
+        re.compile(pattern)
+    except re.error:
+        return False
+    return True
+
+
+def _verb_eq(token: str, word: str) -> bool:
+    """`looking` = `look`, `gets` = `get`, `moving` = `move`, `getting` = `get`."""
+    if token == word:
+        return True
+    if len(word) < 2:
+        return False
+    return token in (word + "s", word + "es", word + "ing", word[:-1] + "ing",
+                     word + word[-1] + "ing")
+
+
+def _kind_fit(skill: Skill, role: str) -> float:
+    is_condition = skill.kind == "condition"
+    return 1.0 if is_condition == (role == "check") else 0.0
+
+
+def _learned(skill: Skill) -> float:
+    return 1.0 if skill.kind == "skill" else 0.0
+
+
+def _positions_of(text: str, span: tuple[int, int]) -> frozenset[int]:
+    """Token positions of `text` inside a character span."""
+    out, pos = set(), 0
+    for i, m in enumerate(_TOKEN.finditer(text)):
+        pos = m.start()
+        if span[0] <= pos < span[1]:
+            out.add(i)
+    return frozenset(out)
+
+
+def _resolved(resolved: Mapping[str, str], words: str, fitting: list[str]) -> str | None:
+    for key in (words, " ".join(words.split()[1:])):
+        value = resolved.get(key)
+        if value in fitting:
+            return value
+    return None
+
+
+def _strip_det(words: str, grounder: Grounder) -> str:
+    parts = words.split()
+    while parts and parts[0] in grounder.index.determiners:
+        parts = parts[1:]
+    return " ".join(parts)
+
+
+def _missing(skill: Skill, param: Param, clause: Clause) -> Problem:
+    return Problem("missing_argument", clause.text, (), skill.name, param.name, param.type)
+
+
+def _best_problems(readings: list[Grounding]) -> list[Grounding]:
+    """When no reading is clean, the most useful problem first (ask before giving up)."""
+    order = {"ambiguous": 0, "unknown_entity": 1, "missing_argument": 2, "not_understood": 3}
+    return sorted(readings, key=lambda r: order.get(r.problem.kind if r.problem else "", 9))[:1]

@@ -1,0 +1,202 @@
+"""Step 1 of Algorithm 1: split an instruction into clauses and connectives.
+
+The connectives are data (`skills/grammar.yaml`); this module only normalises the text
+and applies the rules top-down: sentences first, then the first rule whose pattern
+matches a span, recursively on its groups. The result is a small structure tree
+(`Struct`) whose leaves are `Clause`s; grounding maps the clauses to skills and the
+combiner turns the structure into candidate behavior trees.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass, field
+
+from diagbt_tui.language.grammar import Grammar, Rule, load_grammar
+
+_KEEP = re.compile(r"[^a-z0-9_ ,;:.!?']+")
+_PUNCT_SPACE = re.compile(r"\s*([,;:.!?])(?:\s*[,;:.!?])*\s*")
+_SPACES = re.compile(r"\s+")
+_MAX_DEPTH = 40
+
+
+@dataclass(frozen=True)
+class Clause:
+    """One step or check of the instruction, in normalised words."""
+
+    text: str
+    start: int
+    role: str = "do"  # "do": a step to perform; "check": a condition to test
+    index: int = -1  # position among the clauses, in the order they were written
+
+
+@dataclass(frozen=True)
+class Struct:
+    """A node of the parsed structure: a clause, or an op over parts."""
+
+    op: str  # "clause" or one of grammar.OPS
+    children: tuple[Struct, ...] = ()
+    clause: Clause | None = None
+    count: int | None = None  # repeat times, retry attempts, timeout seconds
+    rule: str = ""  # the grammar rule that built it
+    words: str = ""  # the span of text it covers
+    node_type: str = ""  # explicit descriptions: sequence | fallback | parallel
+
+    def clauses(self) -> list[Clause]:
+        if self.clause is not None:
+            return [self.clause]
+        return [c for child in self.children for c in child.clauses()]
+
+
+@dataclass(frozen=True)
+class ParsedInstruction:
+    """What the parser makes of one instruction."""
+
+    text: str
+    normalised: str
+    clauses: list[Clause] = field(default_factory=list)
+    structure: Struct | None = None
+    problem: str = ""  # "", "empty", "no_words", "too_long", "too_many_clauses"
+
+
+def normalise(text: str, grammar: Grammar) -> str:
+    """Lower case, ASCII words and sentence punctuation only, contractions expanded."""
+    text = unicodedata.normalize("NFKC", text).replace("\u2019", "'").replace("\u2018", "'")
+    text = "".join(" " if unicodedata.category(ch)[0] == "C" else ch for ch in text).lower()
+    for pattern, replacement in grammar.rewrites:
+        text = pattern.sub(replacement, text)
+    text = _KEEP.sub(" ", text).replace("'", " ")
+    text = _PUNCT_SPACE.sub(lambda m: m.group(1) + " ", text)
+    return _SPACES.sub(" ", text).strip(" ,;:")
+
+
+class Parser:
+    """Applies a grammar to instructions."""
+
+    def __init__(self, grammar: Grammar | None = None) -> None:
+        self.grammar = grammar or load_grammar()
+
+    def parse(self, text: str) -> ParsedInstruction:
+        g = self.grammar
+        if not text or not text.strip():
+            return ParsedInstruction(text, "", problem="empty")
+        if len(text) > g.limit("max_chars", 2000):
+            return ParsedInstruction(text, "", problem="too_long")
+        norm = normalise(text, g)
+        if not re.search(r"[a-z]", norm):
+            return ParsedInstruction(text, norm, problem="no_words")
+        sentences = self._sentences(norm)
+        parts = [self._span(s, start, "do", 0) for s, start in sentences]
+        structure = parts[0] if len(parts) == 1 else _make("sequence", parts, "sentences", norm)
+        clauses = sorted(structure.clauses(), key=lambda c: c.start)
+        if len(clauses) > g.limit("max_clauses", 12):
+            return ParsedInstruction(text, norm, problem="too_many_clauses")
+        order = {id(c): i for i, c in enumerate(clauses)}
+        structure = _number(structure, order)
+        return ParsedInstruction(text, norm, sorted(structure.clauses(), key=lambda c: c.index),
+                                 structure)
+
+    # --- sentences -----------------------------------------------------------------
+    def _sentences(self, norm: str) -> list[tuple[str, int]]:
+        out: list[tuple[str, int]] = []
+        pos = 0
+        for piece in self.grammar.sentence_split.split(norm):
+            start = norm.find(piece, pos)
+            pos = start + len(piece)
+            body = piece.strip().rstrip(".!?;: ").strip()
+            if not body:
+                continue
+            joiners = self.grammar.sentence_joiners
+            if out and any(re.match(rf"{re.escape(j)}\b", body) for j in joiners):
+                prev, prev_start = out[-1]
+                out[-1] = (f"{prev}, {body}", prev_start)
+                continue
+            out.append((body, start))
+        return out or [(norm, 0)]
+
+    # --- spans ---------------------------------------------------------------------
+    def _span(self, text: str, start: int, role: str, depth: int) -> Struct:
+        text = text.strip(" ,;:")
+        if depth < _MAX_DEPTH:
+            for rule in self.grammar.rules:
+                if role not in rule.roles:
+                    continue
+                built = self._apply(rule, text, start, role, depth)
+                if built is not None:
+                    return built
+        return Struct("clause", clause=Clause(text, start, role), words=text)
+
+    def _apply(self, rule: Rule, text: str, start: int, role: str, depth: int) -> Struct | None:
+        m = rule.pattern.match(text)
+        if m is None:
+            return None
+        groups = {k: v.strip(" ,;:") for k, v in m.groupdict().items() if v is not None}
+        if any(not groups.get(k) for k in groups if k != "rest"):
+            return None
+        count = None
+        if "n" in groups:
+            count = self.grammar.number(groups["n"])
+            if count is None or count < 1:
+                return None
+
+        def sub(name: str, sub_role: str = role) -> Struct:
+            return self._span(groups[name], start + m.start(name), sub_role, depth + 1)
+
+        op = rule.op
+        if op == "same":
+            return sub("a")
+        if op == "explicit":
+            return self._explicit(rule, groups, start + m.start("rest"), depth, text)
+        if op == "check":
+            return _make("check", [sub("cond", "check")], rule.name, text)
+        if op in ("if", "unless"):
+            return _make(op, [sub("cond", "check"), sub("a")], rule.name, text)
+        if op == "if_else":
+            return _make(op, [sub("cond", "check"), sub("a"), sub("b")], rule.name, text)
+        if op == "until":
+            return _make(op, [sub("a"), sub("cond", "check")], rule.name, text)
+        if op in ("repeat", "retry", "timeout"):
+            return _make(op, [sub("a")], rule.name, text, count=count)
+        parts = [sub(p) for p in rule.parts if p in groups]
+        return _make(op, parts, rule.name, text)
+
+    def _explicit(self, rule: Rule, groups: dict[str, str], start: int, depth: int,
+                  text: str) -> Struct | None:
+        node_type = self.grammar.explicit_types.get(groups.get("type", ""))
+        if node_type is None:
+            return None
+        original = rest = groups.get("rest", "")
+        for filler in self.grammar.explicit_fillers:
+            rest = filler.sub(" ", rest)
+        pieces = [p.strip(" ,;:") for p in self.grammar.explicit_split.split(rest)]
+        children = []
+        pos = 0
+        for piece in pieces:
+            if piece:
+                at = original.find(piece, pos)
+                at = pos if at < 0 else at
+                pos = at + len(piece)
+                children.append(self._span(piece, start + at, "do", depth + 1))
+        if not children:
+            return None
+        return Struct("explicit", tuple(children), rule=rule.name, words=text, node_type=node_type)
+
+
+def _make(op: str, parts: list[Struct], rule: str, words: str, count: int | None = None) -> Struct:
+    """A struct over parts; nested sequences (fallbacks, parallels) are flattened."""
+    if op in ("sequence", "fallback", "parallel"):
+        flat: list[Struct] = []
+        for p in parts:
+            flat.extend(p.children if p.op == op else (p,))
+        parts = flat
+    return Struct(op, tuple(parts), rule=rule, words=words, count=count)
+
+
+def _number(s: Struct, order: dict[int, int]) -> Struct:
+    """Give each clause its index in written order (the order references resolve in)."""
+    if s.clause is not None:
+        c = s.clause
+        return Struct("clause", clause=Clause(c.text, c.start, c.role, order[id(c)]), words=s.words)
+    return Struct(s.op, tuple(_number(ch, order) for ch in s.children), None, s.count, s.rule,
+                  s.words, s.node_type)

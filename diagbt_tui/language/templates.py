@@ -1,0 +1,217 @@
+"""Back-translation: a tree said in plain English, from templates kept as data.
+
+The combiner embeds these sentences to pick the candidate nearest the instruction,
+and the robot says them ("I'll go to the kitchen and pick up the bowl."). Templates
+live in `skills/templates.yaml`; a skill with no template is said by its name's words.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from diagbt_tui import paths
+from diagbt_tui.bt.spec import Node, NodeType
+from diagbt_tui.errors import FileFormatError
+
+Names = Mapping[str, str]
+
+
+class Templates:
+    """The loaded template file, with the functions that use it."""
+
+    def __init__(self, data: Mapping[str, Any]) -> None:
+        self.leaves: dict[str, str] = dict(data.get("leaves") or {})
+        self.conditions: dict[str, list[str]] = {
+            k: list(v) for k, v in (data.get("conditions") or {}).items()}
+        self.defaults: dict[str, Any] = dict(data.get("defaults") or {})
+        self.shapes: dict[str, str] = dict(data.get("shapes") or {})
+        self.phrases: dict[str, str] = dict(data.get("phrases") or {})
+        self.perspective: dict[str, str] = {
+            str(k): str(v) for k, v in (data.get("perspective") or {}).items()}
+
+    # --- robot phrases ------------------------------------------------------------------
+    def phrase(self, key: str, **values: object) -> str:
+        return _format(self.phrases.get(key, key), values)
+
+    def options(self, displays: list[str]) -> str:
+        """"the red mug or the blue mug"; "a, b or c"."""
+        if len(displays) <= 1:
+            return "".join(displays)
+        join = self.phrases.get("options_join", ", ")
+        return join.join(displays[:-1]) + self.phrases.get("options_or", " or ") + displays[-1]
+
+    def user_view(self, words: str) -> str:
+        """The user's words as the robot says them back: "my phone" -> "your phone"."""
+        return " ".join(self.perspective.get(w, w) for w in words.split())
+
+    # --- trees --------------------------------------------------------------------------
+    def back_translate(self, node: Node, names: Names | None = None) -> str:
+        """`node` in plain English, entities by their display names."""
+        return _Say(self, names or {}).node(node)
+
+
+class _Say:
+    def __init__(self, t: Templates, names: Names) -> None:
+        self.t = t
+        self.names = names
+
+    def entity(self, value: object) -> str:
+        text = str(value)
+        if text in self.names:
+            return self.names[text]
+        if isinstance(value, str) and ("_" in text or (text.isidentifier() and text.islower())):
+            return _format(self.t.defaults.get("entity", "the {name}"),
+                           {"name": text.replace("_", " ")})
+        return text
+
+    def leaf(self, node: Node, negated: bool = False) -> str:
+        values: dict[str, object] = {k: self._arg(k, v) for k, v in node.args}
+        words = node.name.replace("_", " ")
+        args = self.t.defaults.get("args_join", " and ").join(str(v) for v in values.values())
+        values.update(words=words, args=args, name=node.name)
+        if node.type is NodeType.CONDITION:
+            forms = self.t.conditions.get(node.name) or self.t.defaults.get(
+                "condition", ["{words} {args}", "not {words} {args}"])
+            return _format(forms[1 if negated else 0], values).strip()
+        if negated:
+            return _format(self.t.shapes.get("inverter", "not {child}"),
+                           {"child": self.leaf(node)})
+        template = self.t.leaves.get(node.name) or self.t.defaults.get("action", "{words} {args}")
+        return _format(template, values).strip()
+
+    def _arg(self, key: str, value: object) -> str:
+        if key in ("text", "seconds") or not isinstance(value, str):
+            return str(value)
+        return self.entity(value)
+
+    def cond(self, node: Node) -> str:
+        """A check: a condition, its negation, or checks joined by and / or."""
+        if node.type is NodeType.CONDITION:
+            return self.leaf(node)
+        if node.type is NodeType.INVERTER and node.child.type is NodeType.CONDITION:
+            return self.leaf(node.child, negated=True)
+        if node.type is NodeType.SEQUENCE and all(_is_check(c) for c in node.children):
+            return self.s("cond_join", " and ").join(self.cond(c) for c in node.children)
+        if node.type is NodeType.FALLBACK and all(_is_check(c) for c in node.children):
+            return self.s("cond_or", " or ").join(self.cond(c) for c in node.children)
+        return self.node(node)
+
+    def s(self, key: str, default: str) -> str:
+        return self.t.shapes.get(key, default)
+
+    def node(self, node: Node) -> str:
+        t = node.type
+        if node.is_leaf:
+            return self.leaf(node)
+        if t is NodeType.INVERTER:
+            if node.child.type is NodeType.CONDITION:
+                return self.leaf(node.child, negated=True)
+            return _format(self.s("inverter", "not {child}"), {"child": self.node(node.child)})
+        if t is NodeType.SEQUENCE:
+            return self.sequence(node)
+        if t is NodeType.FALLBACK:
+            return self.fallback(node)
+        if t is NodeType.PARALLEL:
+            parts = [self.node(c) for c in node.children]
+            if len(parts) == 2:
+                return _format(self.s("parallel", "{first} while {rest}"),
+                               {"first": parts[0], "rest": parts[1]})
+            return _format(self.s("parallel_long", "at the same time {all}"),
+                           {"all": self.join(parts)})
+        return self.decorator(node)
+
+    def decorator(self, node: Node) -> str:
+        t = node.type
+        child = node.child
+        if t is NodeType.RETRY and child.type is NodeType.SEQUENCE and len(child.children) > 1 \
+                and _is_check(child.children[-1]):
+            body = self.node(child.with_children(child.children[:-1])) \
+                if len(child.children) > 2 else self.node(child.children[0])
+            return _format(self.s("until", "keep trying to {child} until {cond}"),
+                           {"child": body, "cond": self.cond(child.children[-1])})
+        values = {"child": self.node(child), "times": node.times, "attempts": node.attempts,
+                  "seconds": f"{node.seconds:g}" if node.seconds is not None else ""}
+        key = {NodeType.REPEAT: "repeat", NodeType.RETRY: "retry", NodeType.TIMEOUT: "timeout",
+               NodeType.FORCE_SUCCESS: "force_success"}[t]
+        if t is NodeType.REPEAT and node.times == 1:
+            key = "repeat_once"
+        return _format(self.s(key, "{child}"), values)
+
+    def sequence(self, node: Node) -> str:
+        kids = list(node.children)
+        if len(kids) > 1 and _is_check(kids[0]):
+            checks = []
+            while len(kids) > 1 and _is_check(kids[0]):
+                checks.append(self.cond(kids.pop(0)))
+            then = self.join([self.node(c) for c in kids])
+            return _format(self.s("guard", "if {cond}, {then}"),
+                           {"cond": self.s("cond_join", " and ").join(checks), "then": then})
+        return self.join([self.node(c) for c in kids])
+
+    def fallback(self, node: Node) -> str:
+        kids = list(node.children)
+        first = kids[0]
+        if len(kids) == 2 and _is_check(first) and not _is_check(kids[1]):
+            return _format(self.s("unless", "{then} unless {cond}"),
+                           {"then": self.node(kids[1]), "cond": self.cond(first)})
+        parts = [self.node(c) for c in kids]
+        return self.s("fallback_join", ", otherwise ").join(parts)
+
+    def join(self, parts: list[str]) -> str:
+        if len(parts) == 1:
+            return parts[0]
+        last = self.s("sequence_last", " and ") if len(parts) == 2 else self.s(
+            "sequence_last_long", ", and then ")
+        return self.s("sequence_join", ", ").join(parts[:-1]) + last + parts[-1]
+
+
+def _is_check(node: Node) -> bool:
+    if node.type is NodeType.CONDITION:
+        return True
+    if node.type is NodeType.INVERTER:
+        return _is_check(node.child)
+    if node.type in (NodeType.SEQUENCE, NodeType.FALLBACK):
+        return all(_is_check(c) for c in node.children)
+    return False
+
+
+class _Default(dict):  # type: ignore[type-arg]
+    def __missing__(self, key: str) -> str:
+        return ""
+
+
+def _format(template: str, values: Mapping[str, object]) -> str:
+    try:
+        return " ".join(template.format_map(_Default(values)).split())
+    except (ValueError, IndexError, KeyError):
+        return template
+
+
+def default_templates_path() -> Path:
+    return paths.shipped_skills_dir() / "templates.yaml"
+
+
+@lru_cache(maxsize=8)
+def load_templates(path: str | None = None) -> Templates:
+    """Read a template file (the shipped one by default); cached per path."""
+    where = Path(path) if path else default_templates_path()
+    try:
+        data = yaml.safe_load(where.read_text(encoding="utf-8"))
+    except OSError as err:
+        raise FileFormatError(where, f"cannot read: {err.strerror}") from None
+    except yaml.YAMLError:
+        raise FileFormatError(where, "not valid YAML") from None
+    if not isinstance(data, Mapping):
+        raise FileFormatError(where, "a template file is a mapping")
+    return Templates(data)
+
+
+def back_translate(node: Node, names: Names | None = None,
+                   templates: Templates | None = None) -> str:
+    """`node` in plain English with the shipped templates: "open the bedroom door and ..."."""
+    return (templates or load_templates()).back_translate(node, names)

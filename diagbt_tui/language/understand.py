@@ -1,0 +1,246 @@
+"""From an instruction to a behavior tree, offline: the paper's Algorithm 1.
+
+    u = Understander(skills, entities)          # encoder: shared all-MiniLM-L6-v2
+    r = u.understand("go to the kitchen and get a bowl")
+    r.kind, r.text, r.tree, r.explain           # "tree", "I'll go to the kitchen and ..."
+
+Parse (parser.py, connectives as data in skills/grammar.yaml), ground each clause
+(grounding.py: patterns and synonyms first, embeddings only when those fail), combine
+(combiner.py: candidates said back with skills/templates.yaml, one embedding batch),
+explain (every node: the words, the rule or synonym, the score; the margin over the
+runner-up). A problem in any clause stops before combining and becomes the answer: a
+question (an ambiguous or unknown reference, a missing argument) or "unknown" (a step
+no skill covers: type B, the dialogue's teaching flow).
+
+Tree conventions (the regression table in tests/language/ follows them):
+- "X and Y", "X, then Y", "X. Y.", "first X then Y", "X before Y", "after X, Y",
+  "Y after X": sequence(X, Y); nested step lists are flattened.
+- "if/when X, Y", "Y if X", "Y only if X": sequence(X, Y) -- the check guards the
+  steps; "if X, Y and Z" is sequence(X, Y, Z). A negated check ("is not open", "is
+  closed", "you don't see") is inverter(condition).
+- "Y unless X" / "unless X, Y": sequence(inverter(X), Y), the same as "if not X, Y".
+- "X, otherwise Y" / "X, if that fails Y": fallback(X, Y);
+  "if X then Y else Z": fallback(sequence(X, Y), Z).
+- "X while Y", "X and Y at the same time": parallel(X, Y) (all must succeed).
+- "repeat X 3 times", "X twice": repeat(X, times=3); "try X up to 3 times":
+  retry(X, attempts=3); "keep X until Y": retry(sequence(X, Y), attempts=10);
+  "X within 30 seconds": timeout(X, 30).
+- In a check, "X or Y" is fallback(X, Y) and "X and Y" sequence(X, Y).
+- Explicit descriptions ("create a selector with A and B"): that node with those
+  children, each child grounded like any clause (snake_case names are names).
+- "it"/"them"/"that" refer to the last entity named (in this instruction, else the
+  dialogue's `Context.last_object`) that fits the parameter's type.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from diagbt_tui.bt.canonical import to_dict
+from diagbt_tui.bt.spec import Node
+from diagbt_tui.language.combiner import Combination, Combiner
+from diagbt_tui.language.encoder import Encoder, shared_encoder
+from diagbt_tui.language.entities import Entity
+from diagbt_tui.language.grammar import Grammar, load_grammar
+from diagbt_tui.language.grounding import Grounder, Grounding, Problem, References
+from diagbt_tui.language.parser import ParsedInstruction, Parser
+from diagbt_tui.language.templates import Templates, load_templates
+from diagbt_tui.memory.skill import Skill
+
+KINDS = ("tree", "question", "unknown", "error")
+
+
+@dataclass(frozen=True)
+class Context:
+    """Dialogue state the session passes in: who "it" is, answers already given."""
+
+    last_object: str | None = None
+    resolved: Mapping[str, str] = field(default_factory=dict)  # "the mug" -> "red_mug"
+
+
+@dataclass(frozen=True)
+class Explanation:
+    """Why node `node_id` is in the tree."""
+
+    node_id: str
+    words: str
+    by: str
+    score: float
+
+    def to_json(self) -> dict[str, Any]:
+        return {"node": self.node_id, "words": self.words, "by": self.by,
+                "score": round(self.score, 3)}
+
+
+@dataclass
+class Understanding:
+    """The answer to one instruction."""
+
+    kind: str  # tree | question | unknown | error
+    text: str  # what the robot says
+    tree: Node | None = None
+    explain: list[Explanation] = field(default_factory=list)
+    runner_up_margin: float | None = None
+    parse_ms: float = 0.0
+    options: list[str] = field(default_factory=list)  # questions: entity ids
+    about: str = ""  # questions: the words asked about
+    question_type: str = ""  # ambiguous | unknown_entity | missing_argument
+    clause: str = ""  # unknown: the words no skill covers
+    problem: Problem | None = None
+    parsed: ParsedInstruction | None = None
+    groundings: list[list[Grounding]] = field(default_factory=list)
+    candidates: list[tuple[str, float]] = field(default_factory=list)
+    last_object: str | None = None  # the last entity named, for the next turn's "it"
+    encoder_calls: int = 0
+
+    def to_json(self) -> dict[str, Any]:
+        """The `diagbt say --json` contract."""
+        out: dict[str, Any] = {"kind": self.kind, "text": self.text}
+        if self.kind == "tree" and self.tree is not None:
+            out["tree"] = to_dict(self.tree)
+            out["parse_ms"] = round(self.parse_ms, 2)
+            out["explain"] = [e.to_json() for e in self.explain]
+            out["runner_up_margin"] = self.runner_up_margin
+            return out
+        if self.kind == "question":
+            out.update(options=list(self.options), about=self.about,
+                       question_type=self.question_type)
+        elif self.kind == "unknown":
+            out["clause"] = self.clause
+        out["parse_ms"] = round(self.parse_ms, 2)
+        return out
+
+
+class Understander:
+    """Instructions to trees over one skill list and one world's entities."""
+
+    def __init__(self, skills: Sequence[Skill], entities: Sequence[Entity],
+                 encoder: Encoder | None = None, grammar: Grammar | None = None,
+                 templates: Templates | None = None, naive: bool = False) -> None:
+        """`naive`: the benchmark's baseline (no skill-text cache, one call per text)."""
+        self.grammar = grammar or load_grammar()
+        self.templates = templates or load_templates()
+        self._encoder = encoder
+        self.parser = Parser(self.grammar)
+        self.grounder = Grounder(skills, entities, self.grammar, None, naive=naive)
+        self.grounder.encoder = _Lazy(self)
+        names = {eid: self.grounder.index.display(eid) for eid in self.grounder.index.entities}
+        self.names = names
+        self.combiner = Combiner(self.grammar, self.templates, self.encoder, names, naive)
+
+    @property
+    def skills(self) -> list[Skill]:
+        return self.grounder.skills
+
+    def encoder(self) -> Encoder:
+        if self._encoder is None:
+            self._encoder = shared_encoder()
+        return self._encoder
+
+    def warm(self) -> None:
+        """Load the model and embed the skill texts now, not at the first odd clause."""
+        self.grounder.warm()
+
+    def understand(self, text: str, context: Context | None = None) -> Understanding:
+        """Never raises on any text: bad input gives kind "error" or "unknown"."""
+        started = time.perf_counter()
+        try:
+            result = self._understand(text if isinstance(text, str) else str(text),
+                                      context or Context())
+        except RecursionError:
+            result = Understanding("error", self.templates.phrase("too_long", limit=len(text)))
+        result.parse_ms = (time.perf_counter() - started) * 1000
+        return result
+
+    def _understand(self, text: str, context: Context) -> Understanding:
+        parsed = self.parser.parse(text)
+        if parsed.problem:
+            limit = {"too_long": self.grammar.limit("max_chars", 2000),
+                     "too_many_clauses": self.grammar.limit("max_clauses", 12)}
+            return Understanding("error", self.templates.phrase(
+                parsed.problem, limit=limit.get(parsed.problem, 0)), parsed=parsed)
+        assert parsed.structure is not None
+        refs = References(last_object=context.last_object,
+                          resolved={k.lower(): v for k, v in context.resolved.items()})
+        calls_before = self.grounder.encoder_calls
+        groundings = [self.grounder.ground_clause(c, refs) for c in parsed.clauses]
+        calls = self.grounder.encoder_calls - calls_before
+        last = refs.history[-1] if refs.history else context.last_object
+        for readings in groundings:
+            if not readings[0].ok:
+                answer = self._problem(readings[0])
+                answer.parsed, answer.groundings, answer.last_object = parsed, groundings, last
+                answer.encoder_calls = calls
+                return answer
+        by_index = {c.index: g for c, g in zip(parsed.clauses, groundings, strict=True)}
+        combination = self.combiner.combine(parsed.normalised, parsed.structure, by_index)
+        answer = self._tree(combination)
+        answer.parsed, answer.groundings, answer.last_object = parsed, groundings, last
+        answer.encoder_calls = calls + combination.encoder_calls
+        return answer
+
+    def _tree(self, c: Combination) -> Understanding:
+        best = c.best
+        plan = self.templates.back_translate(best.tree, self.names)
+        explain = [Explanation(_node_id(n.path), n.words, n.by, n.score) for n in best.notes]
+        if c.margin is not None:
+            explain = [Explanation(e.node_id, e.words, e.by, best.score)
+                       if e.node_id == "0" and e.by.startswith("rule") else e for e in explain]
+        explain.sort(key=lambda e: [int(p) for p in e.node_id.split(".")])
+        said = self.templates.phrase("tree", plan=plan)
+        cond, comma, rest = plan.partition(", ")
+        if plan.startswith("if ") and comma and not rest.startswith("otherwise"):
+            said = self.templates.phrase("tree_guarded", cond=cond, plan=rest)
+        return Understanding(
+            "tree", _sentence(said), best.tree, explain,
+            c.margin, candidates=[(x.text, round(x.score, 4)) for x in c.candidates if x.text])
+
+    def _problem(self, g: Grounding) -> Understanding:
+        p = g.problem
+        assert p is not None
+        t = self.templates
+        if p.kind == "not_understood":
+            said = t.phrase("not_understood", clause=t.user_view(p.about))
+            return Understanding("unknown", said, clause=p.about, problem=p)
+        displays = [self.names.get(o, o) for o in p.options]
+        word = _strip(p.about, self.grounder.index.determiners)
+        if p.kind == "ambiguous":
+            noun = word.split()[-1] if word else "one"
+            said = t.phrase("ambiguous", noun=noun, options=t.options(displays))
+        elif p.kind == "unknown_entity":
+            key = "unknown_entity_near" if displays else "unknown_entity"
+            said = t.phrase(key, word=word, options=t.options(displays))
+        else:
+            kind = p.param_type if p.param_type not in ("any", "place") else "thing or place"
+            said = t.phrase("missing_argument", words=t.user_view(p.about), type=kind)
+            said = said.replace(" a o", " an o").replace(" a a", " an a")
+        return Understanding("question", said, options=list(p.options), about=p.about,
+                             question_type=p.kind, problem=p)
+
+
+class _Lazy:
+    """The encoder, created on first use (bad input never loads the model)."""
+
+    def __init__(self, owner: Understander) -> None:
+        self.owner = owner
+
+    def encode(self, texts: Sequence[str]) -> Any:
+        return self.owner.encoder().encode(texts)
+
+
+def _node_id(path: tuple[int, ...]) -> str:
+    return ".".join(["0", *map(str, path)])
+
+
+def _sentence(text: str) -> str:
+    return text[:1].upper() + text[1:] if text else text
+
+
+def _strip(words: str, determiners: frozenset[str]) -> str:
+    parts = words.split()
+    while parts and parts[0] in determiners:
+        parts = parts[1:]
+    return " ".join(parts)

@@ -1,0 +1,204 @@
+# How instructions are split into clauses and connectives (diagbt_tui/language/parser.py).
+#
+# Extend this file, not the code: every rule is a regular expression over the normalised
+# instruction (lower case, contractions expanded, one space after each , ; : . ! ?) with
+# named groups. Rules are tried IN ORDER on a span; the first one that matches builds its
+# `op` from its groups, and each group is parsed again with the same rules.
+#
+#   groups: a, b = steps; cond = a check (parsed in the "check" role); n = a count or
+#           seconds; type = a node type (explicit descriptions); rest = children text.
+#   parts:  the order of the steps in the tree (default: a, b).
+#   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
+#   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
+#           until, repeat, retry, timeout, check, explicit (see understand.py docstring).
+
+limits:
+  max_chars: 2000          # longer input is refused with a message saying so
+  max_clauses: 12          # more steps than this in one instruction are refused
+  max_elements: 8          # candidate enumeration only on trees with at most 8 leaves
+  max_candidates: 24       # cap on the trees the combiner compares
+  until_attempts: 10       # "keep X until Y" = retry(sequence(X, Y), attempts=10)
+
+grounding:
+  similarity_threshold: 0.62   # below this a clause is "not understood" (type B)
+  alternative_margin: 0.04     # embedding runners-up within this margin become candidates
+
+# Sentences are split here; each sentence is a step of the top sequence.
+sentence_split: '(?<=[.!?;])\s+'
+# A sentence starting with one of these continues the previous one (". Otherwise, ...").
+sentence_joiners: ['otherwise', 'or else', 'else', 'if not', 'if that fails', 'if it fails']
+
+# Words replaced before parsing (whole words, in order).
+rewrites:
+  "can't": "can not"
+  "cannot": "can not"
+  "won't": "will not"
+  "n't": " not"
+  "'re": " are"
+  "'m": " am"
+  "'ll": " will"
+  "'ve": " have"
+  "'s": ""
+  "&": " and "
+  "afterwards": "after that"
+
+numbers: {one: 1, once: 1, two: 2, twice: 2, three: 3, thrice: 3, four: 4, five: 5, six: 6,
+          seven: 7, eight: 8, nine: 9, ten: 10, eleven: 11, twelve: 12, fifteen: 15,
+          twenty: 20, thirty: 30, sixty: 60, a: 1, an: 1}
+
+# Negation inside a check: removed, and the condition is inverted.
+negations: ['not', 'no longer', 'never']
+# Words that mean the opposite of a condition's word: "the door is closed" = not open.
+antonyms: {closed: open, shut: open, off: 'on', invisible: visible, unknown: known}
+
+# Words the grounding treats specially when it looks for the things a clause names.
+words:
+  determiners: [the, a, an, my, your, our, his, her, their, this, that, these, those, some, any]
+  pronouns: [it, them, this, that, this one, that one, one]
+  particles: ['on', 'off', 'up', 'down', 'out', 'in', 'over', 'away', 'back', 'around']
+  minutes: [minute, minutes, min, mins]
+  # Not content: left-over words that never make a thing unknown.
+  stop: [to, on, in, into, onto, at, of, for, from, with, by, up, down, off, over, under, and,
+         please, now, again, then, there, here, yourself, you, is, are, be, am, was, can, do,
+         does, will, should, would, could, if, when, back, out, around, away, all, way,
+         somewhere, thing, something, room, seconds, second, minute, minutes, moment, times,
+         time, more, some, very, just, also, too, its, it, top, inside, front, next, near]
+
+# Words that say "this is a check", stripped when a check starts with them.
+check_fillers: ['you can', 'you are', 'you', 'there is', 'there are', 'it is']
+
+# Explicit tree descriptions: words removed from the children text before splitting it.
+explicit_fillers:
+  - '^\s*node\b'
+  - '\b(?:that|which) (?:contains|has|holds|includes)\b'
+  - '\b(?:with|containing|including|contains)\b'
+  - '\b(?:and |then |, )*(?:add|insert|put|attach|append)(?: the| its)?\b'
+  - '\b(?:two|three|four|five|\d+) (?:children|child nodes|nodes|steps)\b'
+  - '\b(?:child nodes|children|child node|child|nodes)\b'
+  - '\b(?:actions?|conditions?)(?: nodes?)?\b'
+  - '\ba (?:condition|action) node\b'
+  - '\bas (?:its )?(?:child(?:ren)?|child nodes|nodes)\b'
+  - '\bin (?:this |that )?order\b'
+  - '\bat the same time\b'
+  - '\bunder it\b'
+  - '^\s*(?:then|and|,|:)+'
+explicit_split: '\s*(?:,\s*and then|,\s*then|,\s*and|,|\band then\b|\band\b|\bthen\b)\s*'
+explicit_types: {sequence: sequence, selector: fallback, fallback: fallback, parallel: parallel}
+
+rules:
+  # --- words around the instruction ---------------------------------------------------
+  - name: lead_words
+    match: '^(?:please|ok|okay|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and)[,:]? (?P<a>.+)$'
+    op: same
+    roles: [do, check]
+  - name: trailing_words
+    match: '^(?P<a>.+?),? (?:please|now|for me|after that|then|right now|thanks|thank you)$'
+    op: same
+    roles: [do, check]
+  - name: polite_request
+    match: '^(?:can you|could you|would you|will you|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
+    op: same
+  # --- explicit tree descriptions (the paper's level 1) --------------------------------
+  - name: explicit_node
+    match: '^(?:create|generate|make|build|add|construct|insert|execute|use|start with|set up|design)(?: a| an| the| one)? (?P<type>sequence|selector|fallback|parallel)(?P<rest>\b.*)$'
+    op: explicit
+  # --- frames anchored at the start -----------------------------------------------------
+  - name: if_then_else
+    match: '^(?:if|when|in case) (?P<cond>.+?),? then (?P<a>.+?),? (?:else|otherwise|or else|if not,)(?:,)? (?P<b>.+)$'
+    op: if_else
+  - name: if_comma_else
+    match: '^(?:if|when|in case) (?P<cond>[^,]+?), (?P<a>.+?),? (?:else|otherwise|or else|if not,)(?:,)? (?P<b>.+)$'
+    op: if_else
+  - name: check_prefix
+    match: '^(?:check|see|verify|make sure|test)(?: if| whether| that)? (?P<cond>.+)$'
+    op: check
+  - name: if_then
+    match: '^(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'
+    op: if
+  - name: only_if_front
+    match: '^only if (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'
+    op: if
+  - name: unless_front
+    match: '^unless (?P<cond>[^,]+), (?P<a>.+)$'
+    op: unless
+  - name: after_front
+    match: '^after (?P<a>[^,]+), (?P<b>.+)$'
+    op: sequence
+  - name: before_front
+    match: '^before (?P<b>[^,]+), (?P<a>.+)$'
+    op: sequence
+  - name: while_front
+    match: '^while (?P<b>[^,]+), (?P<a>.+)$'
+    op: parallel
+  - name: first_then
+    match: '^first,? (?P<a>.+?),?(?: and)? then,? (?P<b>.+)$'
+    op: sequence
+  - name: repeat_times
+    match: '^repeat (?P<a>.+?) (?P<n>\w+) times$'
+    op: repeat
+  - name: repeat_twice
+    match: '^repeat (?P<a>.+?) (?P<n>once|twice|thrice)$'
+    op: repeat
+  - name: repeat_until
+    match: '^(?:keep|keep on|repeat|continue) (?P<a>.+?) until (?P<cond>.+)$'
+    op: until
+  - name: try_up_to
+    match: '^try(?: to)? (?P<a>.+?),? (?:up to|at most|no more than) (?P<n>\w+) times$'
+    op: retry
+  - name: try_times
+    match: '^try(?: to)? (?P<a>.+?) (?P<n>\w+) times$'
+    op: retry
+  - name: at_same_time_front
+    match: '^(?:at the same time|simultaneously|in parallel),? (?P<a>.+?),? and (?P<b>.+)$'
+    op: parallel
+  # --- contrast: lowest precedence inside a sentence ------------------------------------
+  - name: otherwise
+    match: '^(?P<a>.+?),? (?:otherwise|or else|else|if (?:that|it|this) fails|and if (?:that|it|this) fails|if not,)(?:,)? (?P<b>.+)$'
+    op: fallback
+  # --- parallel spelled out --------------------------------------------------------------
+  - name: and_at_same_time
+    match: '^(?P<a>.+?),? and (?:at the same time,? )?(?P<b>.+?),? (?:at the same time|simultaneously|in parallel)$'
+    op: parallel
+  # --- sequence --------------------------------------------------------------------------
+  - name: check_or
+    match: '^(?P<a>.+?),? or (?P<b>.+)$'
+    op: fallback
+    roles: [check]
+  - name: sequence
+    match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also| and|,)(?:,)? (?P<b>.+)$'
+    op: sequence
+    roles: [do, check]
+  # --- frames that end a step ------------------------------------------------------------
+  - name: only_if
+    match: '^(?P<a>.+?),? only if (?P<cond>.+)$'
+    op: if
+  - name: unless
+    match: '^(?P<a>.+?),? unless (?P<cond>.+)$'
+    op: unless
+  - name: if_after
+    match: '^(?P<a>.+?),? (?:if|when|whenever|in case|as soon as) (?P<cond>.+)$'
+    op: if
+  - name: before
+    match: '^(?P<a>.+?),? before (?P<b>.+)$'
+    op: sequence
+  - name: after
+    match: '^(?P<b>.+?),? after (?P<a>.+)$'
+    op: sequence
+  - name: while
+    match: '^(?P<a>.+?),? while (?P<b>.+)$'
+    op: parallel
+  - name: until
+    match: '^(?P<a>.+?) until (?P<cond>.+)$'
+    op: until
+  - name: up_to_times
+    match: '^(?P<a>.+?),? (?:and )?(?:try|retry|attempt)?(?: again)? up to (?P<n>\w+) times$'
+    op: retry
+  - name: times
+    match: '^(?P<a>.+?) (?P<n>\w+) times$'
+    op: repeat
+  - name: twice
+    match: '^(?P<a>.+?) (?P<n>twice|thrice)$'
+    op: repeat
+  - name: within
+    match: '^(?P<a>.+?),? (?:within|in at most|for at most|for up to|in under|in less than) (?P<n>\w+) seconds$'
+    op: timeout

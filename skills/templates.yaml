@@ -1,0 +1,78 @@
+# How trees are said back in English (diagbt_tui/language/templates.py), and what the
+# robot says about an instruction. Extend this file, not the code.
+#
+# {param} in a leaf template is the argument's display name ("the red mug", "you").
+# A skill without a leaf template is said as its name's words and its arguments.
+
+leaves:
+  go_to: "go to {target}"
+  pick: "pick up {object}"
+  place: "put {object} on {target}"
+  give: "give {object} to you"
+  open: "open {target}"
+  close: "close {target}"
+  switch_on: "switch on {target}"
+  switch_off: "switch off {target}"
+  look_for: "look for {object}"
+  say: "say \"{text}\""
+  wait: "wait {seconds} seconds"
+  charge: "charge my battery"
+  avoid_obstacle: "avoid the obstacle"
+
+# Conditions: [as it holds, as it does not hold]
+conditions:
+  in_room: ["I am in {room}", "I am not in {room}"]
+  near: ["I am near {target}", "I am not near {target}"]
+  holding: ["I am holding {object}", "I am not holding {object}"]
+  is_visible: ["I can see {object}", "I cannot see {object}"]
+  knows_location: ["I know where {object} is", "I do not know where {object} is"]
+  is_open: ["{target} is open", "{target} is not open"]
+  is_on: ["{target} is on", "{target} is off"]
+  object_on: ["{object} is on {target}", "{object} is not on {target}"]
+  battery_low: ["my battery is low", "my battery is not low"]
+  obstacle_ahead: ["something is in my way", "nothing is in my way"]
+
+defaults:
+  action: "{words} {args}"
+  condition: ["{words} {args}", "not {words} {args}"]
+  args_join: " and "
+  entity: "the {name}"
+
+shapes:
+  sequence_join: ", "
+  sequence_last: " and "
+  sequence_last_long: ", and then "
+  guard: "if {cond}, {then}"
+  guard_else: "if {cond}, {then}, otherwise {else}"
+  fallback_join: ", otherwise "
+  unless: "{then} unless {cond}"
+  parallel: "{first} while {rest}"
+  parallel_long: "at the same time {all}"
+  repeat: "{child} {times} times"
+  repeat_once: "{child} once"
+  retry: "try to {child} up to {attempts} times"
+  until: "keep trying to {child} until {cond}"
+  timeout: "{child} within {seconds} seconds"
+  force_success: "try to {child}"
+  inverter: "make sure not to {child}"
+  cond_join: " and "
+  cond_or: " or "
+
+# What the robot says. {plan} is the back-translated tree.
+phrases:
+  tree: "I'll {plan}."
+  tree_guarded: "{cond}, I'll {plan}."
+  ambiguous: "Which {noun} do you mean: {options}?"
+  unknown_entity: "I don't know anything called '{word}'."
+  unknown_entity_near: "I don't know anything called '{word}'. Did you mean {options}?"
+  missing_argument: "What should I use for '{words}'? I need a {type}."
+  not_understood: "I don't know how to {clause} yet."
+  empty: "I can only follow instructions; that was empty."
+  too_long: "That is too long for me: I read at most {limit} characters at a time."
+  no_words: "I can only follow instructions in English words; I found none in that."
+  too_many_clauses: "That has too many steps for one instruction (at most {limit}); please split it."
+  options_or: " or "
+  options_join: ", "
+
+# Said back from the user's words: "find my phone" -> "find your phone".
+perspective: {my: your, me: you, i: you, mine: yours, myself: yourself, our: your, am: are}
