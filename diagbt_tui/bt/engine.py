@@ -369,6 +369,7 @@ class RunningTree:
         if edited is not None:
             for part in reversed(ancestors):
                 _reopen_or_settle(part.behaviour)
+        _stop_orphans(self._root, parent_running=True)
         return new_spec
 
 
@@ -450,6 +451,16 @@ def _wake(behaviour: Behaviour) -> None:
         behaviour.status = PtStatus.RUNNING
     if isinstance(behaviour, ResumingComposite) and behaviour.status == PtStatus.RUNNING:
         behaviour.settle()
+
+
+def _stop_orphans(part: _Part, parent_running: bool) -> None:
+    """Stop anything left running under a node that is not running (it would dangle)."""
+    behaviour = part.behaviour
+    if behaviour.status == PtStatus.RUNNING and not parent_running:
+        behaviour.stop(PtStatus.INVALID)
+    running = behaviour.status == PtStatus.RUNNING
+    for child in part.children:
+        _stop_orphans(child, running)
 
 
 def _resync(part: _Part, node: Node) -> None:

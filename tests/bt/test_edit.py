@@ -7,6 +7,8 @@ are not redone (their initialise() count stays), a running step keeps running.
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from py_trees.common import Status as Pt
 
 from diagbt_tui.bt import edit
@@ -336,3 +338,92 @@ def test_a_replacement_whose_behaviour_cannot_be_built_changes_nothing(midway: R
         run.replace("0.2", s.parallel(leaf("c", "R"), s.action("go_to", target="moon")))
     assert run.spec == before and c.terminated == [] and c.parent is not None
     assert marks(run.tick())["0.2"] == "R" and c.ticks == 3
+
+
+# --- any sequence of edits and ticks keeps the running tree consistent ----------------------
+
+SCRIPTS = ("S", "F", "RS", "RRF", "RRRS")
+START = s.sequence(
+    s.fallback(leaf("a", "RF"), leaf("b", "RRS")),
+    s.parallel(leaf("c", "RRS"), leaf("d", "RF"), success_threshold=1),
+    s.retry(s.sequence(leaf("a", "F"), leaf("b")), attempts=2),
+    s.repeat(leaf("c", "RS"), times=2),
+)
+
+
+def _new_node(data: st.DataObject, old: s.Node) -> s.Node:
+    fresh = leaf(data.draw(st.sampled_from(NAMES)), data.draw(st.sampled_from(SCRIPTS)))
+    shapes = [
+        fresh,
+        s.timeout(old, seconds=50),
+        s.parallel(old, fresh, success_threshold=1),
+        s.fallback(old, fresh),
+        s.sequence(fresh, old),
+        s.sequence(old, fresh),
+        s.inverter(old),
+    ]
+    return data.draw(st.sampled_from(shapes))
+
+
+def _edit_once(data: st.DataObject, run: RunningTree, expected: s.Node) -> s.Node:
+    ids = [node_id for node_id, _ in s.iter_nodes(expected)]
+    kind = data.draw(st.sampled_from(["replace", "insert", "remove"]))
+    if kind == "replace":
+        node_id = data.draw(st.sampled_from(ids))
+        new = _new_node(data, s.get_node(expected, node_id))
+        run.replace(node_id, new)
+        return edit.replace(expected, node_id, new)
+    if kind == "insert":
+        parents = [i for i in ids if s.get_node(expected, i).is_composite]
+        if not parents:
+            return expected
+        parent = data.draw(st.sampled_from(parents))
+        index = data.draw(st.integers(0, len(s.get_node(expected, parent).children)))
+        new = leaf(data.draw(st.sampled_from(NAMES)), data.draw(st.sampled_from(SCRIPTS)))
+        run.insert(parent, index, new)
+        return edit.insert(expected, parent, index, new)
+    removable = [i for i in ids if _removable(expected, i)]
+    if not removable:
+        return expected
+    node_id = data.draw(st.sampled_from(removable))
+    run.remove(node_id)
+    return edit.remove(expected, node_id)
+
+
+def _removable(tree: s.Node, node_id: str) -> bool:
+    try:
+        edit.removed_id(tree, node_id)
+    except TreeSpecError:
+        return False
+    return True
+
+
+def _assert_consistent(rig: Rig) -> None:
+    run = rig.run
+    snap = run.snapshot()
+    assert [x.id for x in snap.nodes] == [node_id for node_id, _ in s.iter_nodes(run.spec)]
+    by_id = snap.by_id()
+    for state in snap.nodes:
+        up = s.parent_id(state.id)
+        if state.status is Status.RUNNING and up is not None:
+            assert by_id[up].status is Status.RUNNING, f"{state.id} runs under a stopped parent"
+    running_leaves = sum(x.status is Status.RUNNING and x.node.is_leaf for x in snap.nodes)
+    running_made = sum(one.status is Pt.RUNNING for leaves in rig.made.values() for one in leaves)
+    assert running_made == running_leaves, "a behaviour outside the tree was left running"
+
+
+@settings(max_examples=120, deadline=None)
+@given(st.data())
+def test_any_edits_between_ticks_keep_the_running_tree_consistent(data: st.DataObject) -> None:
+    rig = Rig(START)
+    expected = START
+    for _ in range(data.draw(st.integers(1, 5))):
+        for _ in range(data.draw(st.integers(0, 3))):
+            rig.run.tick()
+            _assert_consistent(rig)
+        expected = _edit_once(data, rig.run, expected)
+        assert rig.run.spec == expected
+        _assert_consistent(rig)
+    tick_until(rig.run, max_ticks=300, on_tick=lambda _snap: _assert_consistent(rig))
+    assert rig.run.done
+    assert not rig.run.snapshot().running()
