@@ -6,7 +6,8 @@ Measured in this process, headless (no terminal), at 160x45:
   the worker);
 - CPU: process CPU time over wall time for a few seconds of the real clock (60 Hz
   sim, 10 Hz tree, 30 fps map) while the robot drives, as % of one core;
-- one map frame: `MapPainter.update` + the rows it rebuilds, robot moving each frame;
+- one map frame: `MapPainter.update` + the rows it rebuilds, robot moving each frame
+  (and, for comparison, a full repaint: static plan and every row, as after a resize);
 - relabel: a 40-node tree whose every status changes, `TreePane.show`.
 """
 
@@ -76,10 +77,10 @@ def _map_frame() -> dict[str, Any]:
     import math
 
     from diagbt_tui.tui import session_port as port
-    from diagbt_tui.tui.map_render import MapPainter
+    from diagbt_tui.tui.map_render import MapPainter, plain_view
 
     world = port.load_world("apartment", 0)
-    view = world.view()
+    view = plain_view(world.view())
     painter = MapPainter(view, 62, 42)
     times = []
     base = _get_robot(view)
@@ -90,7 +91,14 @@ def _map_frame() -> dict[str, Any]:
         for row in range(painter.rows):
             painter.strip(row)
         times.append(time.perf_counter() - t0)
+    full = []
+    for _ in range(20):
+        t0 = time.perf_counter()
+        fresh = MapPainter(view, 62, 42)
+        fresh.update(view)
+        full.append(time.perf_counter() - t0)
     return {
+        "map_full_repaint_ms_median": round(statistics.median(full) * 1000, 3),
         "map_frame_ms_median": round(statistics.median(times) * 1000, 3),
         "map_frame_ms_p95": round(sorted(times)[int(len(times) * 0.95)] * 1000, 3),
     }

@@ -18,7 +18,8 @@ from typing import Any
 from textual import work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
-from textual.containers import Horizontal
+from textual.containers import Horizontal, Vertical
+from textual.widgets import Static
 
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
@@ -39,7 +40,7 @@ from diagbt_tui.tui.messages import (
 from diagbt_tui.tui.slash import COMMANDS, parse_slash, unknown_message
 from diagbt_tui.tui.status_bar import StatusBar, StatusInfo
 from diagbt_tui.tui.tree_pane import TreePane
-from diagbt_tui.tui.world_map import WorldMap
+from diagbt_tui.tui.world_map import WorldMap, legend
 
 log = logging.getLogger(__name__)
 
@@ -71,6 +72,7 @@ class DiagbtApp(App[int]):
         transcript_path: Path | None = None,
     ) -> None:
         super().__init__()
+        port.preload()
         self.world_name, self.skills_dir, self.seed = world, skills_dir, seed
         self.clock = SimClock(manual=manual_clock)
         self.transcript_path = transcript_path
@@ -89,14 +91,16 @@ class DiagbtApp(App[int]):
         with Horizontal(id="panes"):
             yield ChatPane(id="chat")
             yield TreePane(id="tree")
-            yield WorldMap(id="map")
+            with Vertical(id="world"):
+                yield WorldMap(id="map")
+                yield Static(legend(), id="legend")
         yield StatusBar(id="status")
 
     def on_mount(self) -> None:
         chat = self.query_one(ChatPane)
         chat.border_title = "chat"
         self.query_one(TreePane).border_title = "plan"
-        self.query_one(WorldMap).border_title = self.world_name
+        self.query_one("#world").border_title = self.world_name
         if self.clock.manual:
             chat.prompt.cursor_blink = False
         chat.prompt.focus()
@@ -122,7 +126,8 @@ class DiagbtApp(App[int]):
         self.post_message(ModelLoadStarted())
         started = time.perf_counter()
         try:
-            session = port.build_session(self.world, self.skills_dir, self.seed)
+            session = port.build_session(self.world, self.skills_dir, self.seed,
+                                         self.world_name)
         except (DiagbtError, ImportError) as err:
             self.post_message(ModelLoadFailed(str(err)))
             return
@@ -136,8 +141,7 @@ class DiagbtApp(App[int]):
         self.session = message.session
         self.model_state = "ready"
         self.query_one(ChatPane).set_ready(True)
-        for line in port.startup_notes(self.session):
-            self.query_one(ChatPane).add_robot(line, "error")
+        self.show_replies(port.startup_replies(self.session))
         self.refresh_tree()
         self._next_instruction()
 
@@ -211,10 +215,15 @@ class DiagbtApp(App[int]):
 
     # --- the clock ---------------------------------------------------------------
     def _sim_frame(self) -> None:
-        dt = self.clock.per_frame()
-        if dt > 0 and self.session is not None and not self._busy:
-            self.session.step(dt)
-            self.clock.sim_seconds += dt
+        """60 Hz: whole world frames only, so slow speeds still move (owed time carries)."""
+        if self.session is None or self._busy:
+            return
+        self._owed += self.clock.per_frame()
+        frames = int(self._owed * SIM_HZ + 1e-9)
+        if frames:
+            self._owed -= frames / SIM_HZ
+            self.session.step(frames / SIM_HZ)
+            self.clock.sim_seconds += frames / SIM_HZ
 
     def advance(self, sim_seconds: float) -> None:
         """Manual clock: run the session `sim_seconds` and redraw every pane."""
@@ -228,7 +237,7 @@ class DiagbtApp(App[int]):
     @property
     def sim_time(self) -> float:
         """Sim seconds so far (the world's clock when it has one)."""
-        return port.sim_seconds(self.world, self.clock.sim_seconds)
+        return port.sim_seconds(self.session, self.clock.sim_seconds)
 
     def _tree_tick(self) -> None:
         if self.player is not None and not self.player.done:
@@ -237,6 +246,8 @@ class DiagbtApp(App[int]):
 
     def refresh_tree(self) -> None:
         session = self.session
+        if session is not None and not self._busy:
+            self.show_replies(port.pop_events(session))
         if session is not None:
             self.query_one(TreePane).show(
                 session.tree, session.snapshot(), port.last_edit_ids(session)
@@ -306,10 +317,8 @@ class DiagbtApp(App[int]):
         self.note(f"{count} learned skill(s) exported to {target} (BT.CPP XML for Groot2)")
 
     def action_undo(self) -> None:
-        if self.session is not None and not self._busy:
-            self.unsaved = True
-            self.show_replies(self.session.undo())
-            self.refresh_tree()
+        """The same as saying "undo": the session reverts its last edit."""
+        self.submit("undo")
 
     def action_help(self) -> None:
         if not isinstance(self.screen, HelpScreen):
@@ -381,3 +390,11 @@ def make_app(**kwargs: Any) -> DiagbtApp:
     """The app as tests build it: manual clock, no blinking cursor."""
     kwargs.setdefault("manual_clock", True)
     return DiagbtApp(**kwargs)
+
+
+def run_replay(path: Path, speed: float = 4.0, skills_dir: Path | None = None, *,
+               skills: Path | None = None) -> int:
+    """`diagbt replay FILE --tui`: play a transcript visibly at `speed`x; exit status."""
+    from diagbt_tui.tui.replay import run_replay as play
+
+    return play(Path(path), speed, skills_dir or skills)

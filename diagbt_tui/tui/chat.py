@@ -15,7 +15,7 @@ from textual.widgets import Input, Static
 from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
 
 LOADING_HINT = "loading the language model..."
-READY_HINT = "Tell the robot what to do  (F1: help, /help: commands)"
+READY_HINT = "Tell the robot what to do"
 
 
 class OptionLine(Static):

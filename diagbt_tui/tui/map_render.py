@@ -140,6 +140,7 @@ class MapPainter:
     """Half-block renderer of one world view at one terminal size."""
 
     def __init__(self, view: Any, cols: int, rows: int) -> None:
+        view = plain_view(view)
         self.cols, self.rows = max(cols, 1), max(rows, 1)
         self._styles: dict[tuple[str | None, str | None], Style] = {}
         self._fit(_rect(_get(view, "bounds")) or (0.0, 0.0, 1.0, 1.0))
@@ -343,7 +344,7 @@ class MapPainter:
     # --- rows ------------------------------------------------------------------
     def update(self, view: Any) -> list[int]:
         """Paint `view`'s moving parts; return the cell rows that changed."""
-        frame = self.frame(view)
+        frame = self.frame(view if isinstance(view, dict) else plain_view(view))
         changed: list[int] = []
         for row in range(self.rows):
             key = frame.row_key(row)
@@ -370,10 +371,14 @@ class MapPainter:
         bottom = self._static[2 * row + 1]
         top_over = frame.pixels.get(2 * row, {})
         bottom_over = frame.pixels.get(2 * row + 1, {})
-        glyphs = {**self._labels.get(row, {}), **frame.glyphs.get(row, {})}
+        labels = self._labels.get(row, {})
+        moving = frame.glyphs.get(row, {})
         cells: list[tuple[str, str | None, str | None]] = []
         for col in range(self.cols):
-            glyph = glyphs.get(col)
+            # moving glyphs, then moving pixels, then the static labels
+            glyph = moving.get(col)
+            if glyph is None and col not in top_over and col not in bottom_over:
+                glyph = labels.get(col)
             if glyph is not None:
                 cells.append((glyph.char, glyph.fg, glyph.bg))
                 continue

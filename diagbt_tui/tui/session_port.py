@@ -33,6 +33,11 @@ def read_reply(reply: Any) -> ReplyView:
     return ReplyView(str(kind), str(getattr(reply, "text", reply)), options)
 
 
+def preload() -> None:
+    """Import what reads `sys.stdout` at import time (py_trees) before Textual captures it."""
+    import py_trees  # noqa: F401
+
+
 def load_world(name: str, seed: int) -> Any:
     """The world the map draws (built on the UI thread: it is fast)."""
     from diagbt_tui.world.world import World
@@ -40,24 +45,38 @@ def load_world(name: str, seed: int) -> Any:
     return World.load(name, seed)
 
 
-def build_session(world: Any, skills_dir: Path | None, seed: int) -> Any:
+def build_session(world: Any, skills_dir: Path | None, seed: int,
+                  world_name: str = "apartment") -> Any:
     """Load the encoder and build the dialogue session (slow: call from a worker)."""
+    from diagbt_tui.bt.registry import Registry
     from diagbt_tui.dialogue.session import Session
     from diagbt_tui.language.encoder import shared_encoder
+    from diagbt_tui.world.behaviours import register_primitives
 
     encoder = shared_encoder()
     load = getattr(encoder, "load", None)
     if load is not None:
         load()
-    return Session.create(world=world, skills_dir=skills_dir, encoder=encoder, seed=seed)
+    registry = register_primitives(world, Registry())
+    return Session.create(world, skills_dir, encoder, seed, registry=registry,
+                          world_name=world_name, skills_source=_skills_source(skills_dir))
 
 
-def startup_notes(session: Any) -> list[str]:
-    """Problems the session met while starting (a corrupt skill file, say)."""
-    notes = getattr(session, "startup_notes", None)
-    if callable(notes):
-        notes = notes()
-    return [str(n) for n in (notes or ())]
+def _skills_source(skills_dir: Path | None) -> str:
+    """What a saved transcript starts from: "shipped", or the folder if it holds skills."""
+    if skills_dir is not None and any(Path(skills_dir).glob("*.yaml")):
+        return str(skills_dir)
+    return "shipped"
+
+
+def startup_replies(session: Any) -> list[Any]:
+    """What the session says on starting (a corrupt skill file, say)."""
+    return list(getattr(session, "startup", ()) or ())
+
+
+def pop_events(session: Any) -> list[Any]:
+    """What the robot said on its own since the last look (task done or failed)."""
+    return list(session.pop_events()) if session is not None else []
 
 
 def last_edit_ids(session: Any) -> frozenset[str]:
@@ -73,9 +92,9 @@ def world_facts(world: Any) -> dict[str, Any]:
         return {}
 
 
-def sim_seconds(world: Any, fallback: float) -> float:
-    """The world's own clock when it has one (it is the one transcripts use)."""
-    value = getattr(world, "time", None)
+def sim_seconds(session: Any, fallback: float) -> float:
+    """The session's clock (the one transcripts use), else the app's own count."""
+    value = getattr(session, "sim_time", None)
     return float(value) if isinstance(value, (int, float)) else fallback
 
 
@@ -85,9 +104,17 @@ def skill_count(session: Any) -> int | None:
 
 
 def explain(session: Any, node_id: str) -> str:
-    """Why the node is in the tree, in the session's words."""
-    text = session.explain(node_id)
-    return str(text) if text else f"node {node_id}: no explanation recorded"
+    """Why the node is in the tree: the words and the rule the session recorded."""
+    for item in getattr(session, "explain", ()) or ():
+        if getattr(item, "node_id", None) == node_id:
+            words, by = getattr(item, "words", ""), getattr(item, "by", "")
+            score = getattr(item, "score", None)
+            text = f'from "{words}"' if words else "no words of yours"
+            text += f", by {by}" if by else ""
+            if isinstance(score, (int, float)):
+                text += f" (score {score:.2f})"
+            return text
+    return "not from your words: the robot added it (a repair, a habit or an edit)"
 
 
 def default_transcript_path() -> Path:
@@ -101,7 +128,19 @@ def default_export_path() -> Path:
 
 
 def save_transcript(session: Any, path: Path) -> None:
-    session.save_transcript(path)
+    """The session's transcript, plus the sim time the user let pass since the last turn
+    (the app steps the world itself, so that wait is the one thing only it saw)."""
+    import dataclasses
+
+    from diagbt_tui.dialogue.transcript import UserTurn, WaitTurn
+    from diagbt_tui.dialogue.transcript import save_transcript as save
+
+    document = session.transcript_document()
+    turns = list(document.turns)
+    last_at = next((t.at for t in reversed(turns) if isinstance(t, UserTurn)), None)
+    if last_at is not None and session.sim_time - last_at > 1e-6:
+        turns.append(WaitTurn(round(session.sim_time - last_at, 3)))
+    save(dataclasses.replace(document, turns=tuple(turns)), path)
 
 
 def export_skills(session: Any, path: Path) -> int:
@@ -144,10 +183,4 @@ def describe_skills(session: Any, name: str | None, show: bool) -> str:
 
 def is_idle(session: Any) -> bool:
     """No tree running and no question waiting: a `wait: idle` turn is over."""
-    idle = getattr(session, "idle", None)
-    if callable(idle):
-        idle = idle()
-    if idle is not None:
-        return bool(idle)
-    snapshot = session.snapshot()
-    return snapshot is None or snapshot.status.value != "RUNNING"
+    return session is not None and bool(session.idle)

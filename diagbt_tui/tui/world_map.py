@@ -4,11 +4,25 @@ from __future__ import annotations
 
 from typing import Any
 
+from rich.text import Text
 from textual.geometry import Region, Size
 from textual.strip import Strip
 from textual.widget import Widget
 
-from diagbt_tui.tui.map_render import MapPainter, plain_view, static_key
+from diagbt_tui.tui.map_render import (
+    DOOR_CLOSED,
+    DOOR_OPEN,
+    OBJECT,
+    OBJECT_SEEN,
+    OBSTACLE,
+    PALETTE,
+    PATH,
+    ROBOT,
+    USER,
+    MapPainter,
+    plain_view,
+    static_key,
+)
 
 
 class WorldMap(Widget):
@@ -63,3 +77,15 @@ class WorldMap(Widget):
         if self._painter is None:
             return Strip.blank(self.size.width)
         return self._painter.strip(y)
+
+
+def legend() -> Text:
+    """One line saying what each colour on the map is."""
+    items = [(ROBOT, "robot"), (PATH, "path"), (OBJECT, "object"), (OBJECT_SEEN, "in sight"),
+             (OBSTACLE, "obstacle"), (DOOR_OPEN, "open door"), (DOOR_CLOSED, "closed door"),
+             (USER, "you")]
+    text = Text()
+    for idx, name in items:
+        text.append("■", style=PALETTE[idx])
+        text.append(f" {name}  ")
+    return text

@@ -1,0 +1,59 @@
+"""Shared fixtures for the app tests: the real encoder loaded once, a fresh skill
+folder per test, and helpers that drive the manual clock."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from diagbt_tui.tui.app import DiagbtApp, make_app
+
+SIZE = (160, 45)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def warm_encoder() -> Any:
+    """Load all-MiniLM once: each app's loading worker then finishes at once."""
+    from diagbt_tui.language.encoder import shared_encoder
+
+    encoder = shared_encoder()
+    encoder.load()
+    return encoder
+
+
+@pytest.fixture
+def app(tmp_path: Path) -> DiagbtApp:
+    return make_app(skills_dir=tmp_path / "skills", transcript_path=tmp_path / "t.yaml")
+
+
+async def settle(pilot: Any) -> None:
+    """Wait until every worker (model load, parsing) is done and its messages shown."""
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+
+
+async def say(pilot: Any, text: str) -> None:
+    """Type `text` into the prompt and press enter, as a person would."""
+    await settle(pilot)
+    await pilot.press(*text)
+    await pilot.press("enter")
+    await settle(pilot)
+
+
+async def run_until_idle(pilot: Any, limit: float = 300.0, step: float = 0.5) -> float:
+    """Advance the manual clock until the session is idle; the sim seconds it took."""
+    from diagbt_tui.tui import session_port as port
+
+    app = pilot.app
+    waited = 0.0
+    while waited < limit:
+        app.advance(step)
+        waited += step
+        if port.is_idle(app.session):
+            break
+    await pilot.pause()
+    return waited

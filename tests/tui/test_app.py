@@ -1,0 +1,130 @@
+"""The app driven as a person would (Pilot, manual clock), on the real session,
+world, encoder and engine."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from diagbt_tui.bt.snapshot import Status
+from diagbt_tui.tui.app import DiagbtApp
+from diagbt_tui.tui.chat import ChatPane, OptionLine
+from diagbt_tui.tui.tree_pane import TreePane
+from diagbt_tui.tui.world_map import WorldMap
+from tests.tui.conftest import SIZE, run_until_idle, say, settle
+
+
+def _chat_text(app: DiagbtApp) -> str:
+    return "\n".join(str(w.render()) for w in app.query(".turn").results())
+
+
+async def test_the_prompt_has_focus_and_accepts_text_from_the_start(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        assert app.focused is app.query_one(ChatPane).prompt
+        await pilot.press("h", "i")
+        assert app.query_one(ChatPane).prompt.value == "hi"
+        await settle(pilot)
+        assert app.model_state == "ready"
+
+
+async def test_go_to_the_kitchen_shows_a_tree_and_the_robot_gets_there(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        pane = app.query_one(TreePane)
+        labels = [n.label.plain for n in _tree_nodes(pane)]
+        assert any("go_to(kitchen)" in label for label in labels), labels
+        await run_until_idle(pilot)
+        assert app.world.facts()["robot_room"] == "kitchen"
+        snapshot = app.session.snapshot()
+        assert snapshot is not None and snapshot.status is Status.SUCCESS
+        assert pane.tree.root.label.plain.startswith("✔")
+        leaves = [n for n in _tree_nodes(pane) if not n.children]
+        assert any(n.label.plain.startswith("✔") for n in leaves)
+
+
+async def test_a_question_is_answered_by_the_number_of_an_option(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "pick up the mug")
+        options = list(app.query(OptionLine).results())
+        assert len(options) >= 2, _chat_text(app)
+        chosen = options[1].option_text
+        await say(pilot, "2")
+        labels = " ".join(n.label.plain for n in _tree_nodes(app.query_one(TreePane)))
+        chosen_id = chosen.replace("the ", "").replace(" ", "_")
+        assert chosen_id in labels, (chosen, labels)
+
+
+async def test_ctrl_s_writes_a_transcript_that_replays_green(
+    app: DiagbtApp, tmp_path: Path
+) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        await run_until_idle(pilot)
+        assert app.unsaved
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert not app.unsaved
+    path = tmp_path / "t.yaml"
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    assert data["turns"][0]["user"] == "go to the kitchen"
+    data["turns"].append({"expect": {"world": {"robot_room": "kitchen"}}})
+    path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    from diagbt_tui.cli import main
+
+    assert main(["replay", str(path), "--check", "--skills", str(tmp_path / "replay")]) == 0
+
+
+async def test_at_80x24_every_pane_stays_usable(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await pilot.resize_terminal(80, 24)
+        await pilot.pause()
+        for widget in (app.query_one(ChatPane), app.query_one(TreePane),
+                       app.query_one(WorldMap), app.query_one(ChatPane).prompt):
+            region = widget.region
+            assert region.width >= 10 and region.height >= 3, (widget, region)
+            assert region.right <= 80 and region.bottom <= 24
+        world_map = app.query_one(WorldMap)
+        assert world_map._painter is not None
+        assert world_map._painter.cols == world_map.size.width
+        await say(pilot, "go to the kitchen")
+        assert any("go_to" in n.label.plain for n in _tree_nodes(app.query_one(TreePane)))
+
+
+async def test_slash_commands_and_keys_change_the_clock(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await say(pilot, "/speed 4")
+        assert app.clock.speed == 4
+        await pilot.press("-")
+        assert app.clock.speed == 2
+        await pilot.press("ctrl+p")
+        assert app.clock.paused
+        await say(pilot, "/speed zero")
+        assert "positive number" in _chat_text(app)
+        await say(pilot, "/fly")
+        assert "unknown command /fly" in _chat_text(app)
+
+
+async def test_quitting_unsaved_asks_once(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        await pilot.press("ctrl+q")
+        await pilot.pause()
+        assert type(app.screen).__name__ == "QuitScreen"
+        await pilot.press("n")
+        await pilot.pause()
+        assert type(app.screen).__name__ != "QuitScreen"
+        await pilot.press("ctrl+q", "y")
+        await pilot.pause()
+    assert app.return_value == 0
+
+
+def _tree_nodes(pane: TreePane) -> list:
+    out, stack = [], [pane.tree.root]
+    while stack:
+        node = stack.pop()
+        out.append(node)
+        stack.extend(node.children)
+    return out
