@@ -1,16 +1,142 @@
-"""`diagbt replay` (not built yet)."""
+"""`diagbt replay FILE [--check] [--strict] [--json] [--skills DIR] [--tui]`.
+
+Plays a transcript headless on a real world and session, printing each turn. Learned
+skills go to a temporary memory (a copy of the transcript's `skills:` folder, if it
+names one) unless `--skills DIR` says where. With `--check` the exit status is 0 only
+if every `expect:` held; `--strict` also compares the robot's lines with the recorded ones.
+"""
 
 from __future__ import annotations
 
 import argparse
+import json
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
 
-HELP = "replay (not built yet)"
+HELP = "play a recorded conversation (transcript) headless, and check its expectations"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("rest", nargs="*")
+    parser.add_argument("file", metavar="FILE", help="the transcript (YAML)")
+    parser.add_argument("--check", action="store_true",
+                        help="exit 1 unless every expect: holds")
+    parser.add_argument("--strict", action="store_true",
+                        help="also compare what the robot says with the recorded lines")
+    parser.add_argument("--json", action="store_true", help="one JSON object per turn")
+    parser.add_argument("--skills", metavar="DIR",
+                        help="the learned-skill folder to use (default: a temporary one)")
+    parser.add_argument("--tui", action="store_true", help="play it visibly in the app")
+    parser.add_argument("--speed", type=float, default=4.0,
+                        help="with --tui: simulation speed (default 4x)")
+
+
+def open_session(world_name: str, seed: int, skills_dir: Path, encoder: Any = None,
+                 transcript_name: str | None = None, skills_source: str = "shipped") -> Any:
+    """A real world, its primitives, the skill memory in `skills_dir`, and a Session."""
+    from diagbt_tui.bt.registry import Registry
+    from diagbt_tui.dialogue.session import Session
+    from diagbt_tui.language.encoder import shared_encoder
+    from diagbt_tui.memory.store import SkillStore
+    from diagbt_tui.world.behaviours import register_primitives
+    from diagbt_tui.world.world import World
+
+    world = World.load(world_name, seed)
+    registry = register_primitives(world, Registry())
+    store = SkillStore(user_dir=skills_dir)
+    return Session(world, registry, store, encoder or shared_encoder(), seed,
+                   transcript_name=transcript_name, world_name=world_name,
+                   skills_source=skills_source)
 
 
 def run(args: argparse.Namespace) -> int:
-    print("diagbt replay is not built yet")
-    return 0
+    from diagbt_tui.dialogue.transcript import load_transcript
+
+    transcript = load_transcript(args.file)
+    if args.tui:
+        return _tui(args)
+    with tempfile.TemporaryDirectory(prefix="diagbt-replay-") as tmp:
+        skills_dir = Path(args.skills) if args.skills else _temp_memory(transcript, tmp,
+                                                                         Path(args.file))
+        session = open_session(transcript.world, transcript.seed, skills_dir,
+                               transcript_name=Path(args.file).name,
+                               skills_source=transcript.skills)
+        return _play(session, transcript, args)
+
+
+def _temp_memory(transcript: Any, tmp: str, path: Path) -> Path:
+    """A fresh memory folder, seeded from the transcript's `skills:` folder if it has one."""
+    target = Path(tmp) / "skills"
+    source = transcript.skills
+    if source and source != "shipped":
+        folder = Path(source)
+        if not folder.is_absolute():
+            folder = path.parent / folder
+        if not folder.is_dir():
+            from diagbt_tui.errors import FileFormatError
+
+            raise FileFormatError(path, f"skills: {source} is not a folder")
+        shutil.copytree(folder, target)
+    else:
+        target.mkdir()
+    return target
+
+
+def _play(session: Any, transcript: Any, args: argparse.Namespace) -> int:
+    from diagbt_tui.dialogue.replay import play
+
+    failed = 0
+    out = sys.stdout
+    if not args.json:
+        for reply in session.startup:
+            print(f"robot: {reply.text}", file=out)
+    for result in play(session, transcript, strict=args.strict):
+        failed += len(result.failures)
+        if args.json:
+            print(json.dumps(result.to_dict()), file=out)
+        else:
+            _print(result, out)
+        out.flush()
+    if not args.json:
+        verdict = "all expectations hold" if not failed else f"{failed} expectation(s) failed"
+        print(f"-- {len(transcript.turns)} turns, {session.sim_time:.1f} sim s, "
+              f"status {session.status}: {verdict}", file=out)
+    return 1 if (args.check or args.strict) and failed else 0
+
+
+def _print(result: Any, out: Any) -> None:
+    from diagbt_tui.dialogue.transcript import ExpectTurn, UserTurn
+
+    turn = result.turn
+    if isinstance(turn, UserTurn):
+        print(f"[{result.sim_time:7.1f}s] you: {turn.text}", file=out)
+        for reply in result.replies:
+            print(f"{'':11}robot ({reply.kind}): {reply.text}", file=out)
+    elif isinstance(turn, ExpectTurn):
+        mark = "ok" if result.ok else "FAILED"
+        print(f"{'':11}expect {mark}", file=out)
+        for failure in result.failures:
+            print(f"{'':13}- {failure}", file=out)
+    else:
+        what = "until idle" if turn.idle else f"{turn.seconds:g} s"
+        print(f"[{result.sim_time:7.1f}s] (waited {what}; status {result.status})", file=out)
+        for reply in result.replies:
+            print(f"{'':11}robot ({reply.kind}): {reply.text}", file=out)
+    for failure in result.failures if not isinstance(turn, ExpectTurn) else ():
+        print(f"{'':13}- {failure}", file=out)
+
+
+def _tui(args: argparse.Namespace) -> int:
+    try:
+        from diagbt_tui.tui import app
+    except ImportError:
+        print("diagbt replay --tui: the app is not available in this build", file=sys.stderr)
+        return 2
+    runner = getattr(app, "run_replay", None)
+    if runner is None:
+        print("diagbt replay --tui: this build's app cannot play transcripts yet",
+              file=sys.stderr)
+        return 2
+    return int(runner(Path(args.file), speed=args.speed, skills=args.skills) or 0)

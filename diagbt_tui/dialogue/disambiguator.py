@@ -1,0 +1,235 @@
+"""Checks a tree before it runs, against the skills and the world; repairs or asks.
+
+The walk follows the tree in execution order and keeps a small model of what the
+plan changes (what the gripper holds, which doors and containers it opens, which
+objects it will have seen). Standard repairs are made with no question: a closed
+door on the way gets `go_to(door), open(door)` before the step, a closed container
+holding the target gets `open(container)`, a pick of what is already held is dropped.
+Anything else that cannot hold becomes one `Conflict` at a time, which the session
+turns into a question (templates in skills/dialogue.yaml) and repairs with the answer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from diagbt_tui.bt.spec import Node, NodeType, action, fallback, sequence
+from diagbt_tui.language.entities import Entity
+from diagbt_tui.memory.skill import Skill
+
+#: Actions whose target the robot drives to (a closed door on the way is a repair).
+DRIVES = frozenset({"go_to"})
+#: Actions that need the object within reach and seen.
+HANDLES = frozenset({"pick"})
+#: Actions done at their target: the robot goes there first if the plan has not.
+NEEDS_NEAR = frozenset({"open", "close", "switch_on", "switch_off"})
+
+
+@dataclass(frozen=True)
+class Conflict:
+    """Something that cannot hold: `kind`, the node (its id in the checked tree), the thing."""
+
+    kind: str  # holding_other | unknown_place | teach
+    node_id: str
+    subject: str  # the entity id the question is about
+    held: str = ""  # holding_other: what the gripper holds
+
+
+@dataclass
+class CheckResult:
+    """The tree with standard repairs, what to say about them, and the first conflict."""
+
+    tree: Node | None
+    notes: list[str] = field(default_factory=list)
+    repairs: int = 0
+    conflict: Conflict | None = None
+
+
+@dataclass
+class _State:
+    holding: str | None
+    opened: set[str]
+    seen: set[str]
+    at: str | None = None  # where the plan has brought the robot so far
+
+
+class _Stop(Exception):
+    def __init__(self, conflict: Conflict) -> None:
+        self.conflict = conflict
+
+
+class Disambiguator:
+    """Runs the checks; knows the entities by id and the skills by name."""
+
+    def __init__(
+        self,
+        entities: Iterable[Entity],
+        skills: Callable[[], Sequence[Skill]],
+        facts: Callable[[], Mapping[str, Any]],
+        closed_doors_on_way: Callable[[str], list[str]],
+        near: Callable[[str], bool] = lambda target: False,
+    ) -> None:
+        self.entities = {e.id: e for e in entities}
+        self._skills = skills
+        self._facts = facts
+        self._doors = closed_doors_on_way
+        self._near = near
+
+    # --- checking --------------------------------------------------------------------
+    def check(self, tree: Node, answered: Iterable[tuple[str, str]] = ()) -> CheckResult:
+        """Repair what a standard step fixes; stop at the first conflict not yet answered."""
+        facts = self._facts()
+        self._answered = answered if isinstance(answered, set) else set(answered)
+        self._notes: list[str] = []
+        self._repairs = 0
+        self._facts_now = facts
+        state = _State(facts.get("holding") or None, set(), set())
+        try:
+            out = self._walk(tree, "0", state)
+        except _Stop as stop:
+            return CheckResult(tree, self._notes, self._repairs, stop.conflict)
+        new = _single(out, tree)
+        return CheckResult(new, self._notes, self._repairs)
+
+    def _walk(self, node: Node, node_id: str, state: _State) -> list[Node]:
+        if node.type in (NodeType.ACTION, NodeType.CONDITION):
+            return self._leaf(node, node_id, state)
+        if node.type is NodeType.SUBTREE:
+            return [node]
+        kids: list[Node] = []
+        changed = False
+        for index, child in enumerate(node.children):
+            out = self._walk(child, f"{node_id}.{index}", state)
+            if out != [child]:
+                changed = True
+            if node.type is NodeType.SEQUENCE:
+                kids += out
+            elif out:
+                kids.append(_single(out, child) or child)
+            else:
+                kids.append(child)
+        if not changed:
+            return [node]
+        if not kids:
+            return []
+        return [node.with_children(kids)]
+
+    def _leaf(self, node: Node, node_id: str, state: _State) -> list[Node]:
+        args = node.arg_map
+        name = node.name
+        before: list[Node] = []
+        if name in DRIVES:
+            target = str(args.get("target", ""))
+            if target and target == state.holding:
+                self._note("already_holding", target)
+                return []
+            self._need_place(target, node_id, state)
+            before += self._open_doors(target, state)
+            before += self._open_container_of(target, state)
+            state.at = target
+        elif name in HANDLES:
+            obj = str(args.get("object", ""))
+            if obj and obj == state.holding:
+                self._note("already_holding", obj)
+                return []
+            if state.holding and ("holding_other", obj) not in self._answered:
+                raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
+            self._need_place(obj, node_id, state)
+            before += self._approach(obj, state)
+            before += self._open_container_of(obj, state)
+            state.holding = obj
+        elif name in ("place", "give"):
+            before += self._approach(str(args.get("target", "user")), state)
+            state.holding = None
+        elif name in NEEDS_NEAR:
+            before += self._approach(str(args.get("target", "")), state)
+            if name == "open":
+                state.opened.add(str(args.get("target", "")))
+        elif name == "look_for":
+            obj = str(args.get("object", ""))
+            if not self._known(obj) and obj not in state.seen and not self._locator():
+                if ("teach", obj) not in self._answered:
+                    raise _Stop(Conflict("teach", node_id, obj))
+            state.seen.add(obj)
+        if before:
+            self._repairs += 1
+        return [*before, node]
+
+    # --- the checks themselves ---------------------------------------------------------
+    def _need_place(self, thing: str, node_id: str, state: _State) -> None:
+        entity = self.entities.get(thing)
+        if entity is None or entity.kind != "object":
+            return
+        if self._known(thing) or thing in state.seen:
+            return
+        if ("unknown_place", thing) not in self._answered:
+            raise _Stop(Conflict("unknown_place", node_id, thing))
+
+    def _approach(self, target: str, state: _State) -> list[Node]:
+        """`go_to(target)` (with its doors) unless the plan or the robot is there already."""
+        if not target or state.at == target or (state.at is None and self._near(target)):
+            return []
+        steps = self._open_doors(target, state)
+        state.at = target
+        return [*steps, action("go_to", target=target)]
+
+    def _open_doors(self, target: str, state: _State) -> list[Node]:
+        steps: list[Node] = []
+        for door in self._doors(target):
+            if door in state.opened:
+                continue
+            state.opened.add(door)
+            steps += [action("go_to", target=door), action("open", target=door)]
+            state.at = door
+        return steps
+
+    def _open_container_of(self, thing: str, state: _State) -> list[Node]:
+        container = self._facts_now.get("objects", {}).get(thing)
+        closed = self._facts_now.get("containers", {}).get(container)
+        if container and closed == "closed" and container not in state.opened:
+            state.opened.add(container)
+            return [action("open", target=container)]
+        return []
+
+    def _known(self, thing: str) -> bool:
+        return bool(self._facts_now.get("known", {}).get(thing, True))
+
+    def _note(self, key: str, thing: str) -> None:
+        self._notes.append(f"{key}:{thing}")
+
+    # --- repairs from answers -------------------------------------------------------------
+    def _locator(self) -> Skill | None:
+        """A learned skill that finds an object (its tree looks for "{param}")."""
+        for skill in self._skills():
+            if skill.tree is None or len(skill.params) != 1 or skill.params[0].type != "object":
+                continue
+            placeholder = "{" + skill.params[0].name + "}"
+            if any(leaf.name == "look_for" and placeholder in leaf.arg_map.values()
+                   for leaf in skill.tree.leaves()):
+                return skill
+        return None
+
+    def search_plan(self, obj: str, rooms: Sequence[str]) -> Node:
+        """How to find `obj`: the learned skill that finds things, or each room in turn."""
+        locator = self._locator()
+        if locator is not None:
+            from diagbt_tui.bt.spec import subtree
+
+            return subtree(locator.name, **{locator.params[0].name: obj})
+        return fallback(*[sequence(action("go_to", target=r), action("look_for", object=obj))
+                          for r in rooms])
+
+    def put_down_spot(self) -> str:
+        """Where to put the held thing down: what the robot is at, else its room."""
+        facts = self._facts()
+        return str(facts.get("robot_near") or facts.get("robot_room") or "")
+
+
+def _single(out: list[Node], original: Node) -> Node | None:
+    if not out:
+        return None
+    if len(out) == 1:
+        return out[0]
+    return sequence(*out)

@@ -1,0 +1,100 @@
+"""Everything the robot says, from `skills/dialogue.yaml` (data, not code).
+
+A phrase is a `str.format` template filled with display names. Missing phrases or
+placeholders are a file error at load time, so a typo never reaches a user mid-task.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from diagbt_tui import paths
+from diagbt_tui.errors import FileFormatError
+
+_PUNCT = re.compile(r"[^\w' ]+")
+
+
+class WordsLoader(yaml.SafeLoader):
+    """A SafeLoader for conversation data: "yes", "no", "on", "off" stay words."""
+
+
+WordsLoader.yaml_implicit_resolvers = {
+    key: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for key, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+WordsLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+    list("tTfF"))
+
+
+def normalise(text: str) -> str:
+    """Lower case, punctuation dropped, single spaces: how answers are compared."""
+    return " ".join(_PUNCT.sub(" ", text.lower().replace("’", "'")).split())
+
+
+@dataclass(frozen=True)
+class Phrases:
+    """The robot's phrase book: templates, ability list, and answer words."""
+
+    templates: Mapping[str, str]
+    abilities: tuple[str, ...] = ()
+    words: Mapping[str, frozenset[str]] = field(default_factory=dict)
+    steps: Mapping[str, str] = field(default_factory=dict)
+    learn_first: tuple[str, ...] = ()
+
+    def say(self, key: str, **values: Any) -> str:
+        """The phrase `key` with its placeholders filled."""
+        try:
+            return self.templates[key].format(**values)
+        except KeyError as err:
+            raise FileFormatError("skills/dialogue.yaml", f"phrase {key!r} needs {err}") from None
+
+    def is_word(self, kind: str, text: str) -> bool:
+        """Whether `text` is one of the answer words of `kind` (yes, no, done, ...)."""
+        return normalise(text) in self.words.get(kind, frozenset())
+
+    def starts_with_word(self, kind: str, text: str) -> bool:
+        """Whether `text` starts with an answer word of `kind` ("no, the blue one")."""
+        said = normalise(text)
+        return any(said == w or said.startswith(w + " ") for w in self.words.get(kind, ()))
+
+
+def load_phrases(path: Path | None = None) -> Phrases:
+    """Read the phrase book; FileFormatError with the path if it is broken."""
+    path = path or paths.shipped_skills_dir() / "dialogue.yaml"
+    try:
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=WordsLoader)  # noqa: S506
+    except (OSError, yaml.YAMLError) as err:
+        raise FileFormatError(path, f"cannot read the phrase book: {err}") from None
+    if not isinstance(data, Mapping) or not isinstance(data.get("phrases"), Mapping):
+        raise FileFormatError(path, "expected a mapping with 'phrases'")
+    words = {str(k): frozenset(normalise(str(w)) for w in v) for k, v in
+             (data.get("words") or {}).items()}
+    return Phrases(
+        templates={str(k): str(v) for k, v in data["phrases"].items()},
+        abilities=tuple(str(a) for a in data.get("abilities") or ()),
+        words=words,
+        steps={str(k): str(v) for k, v in (data.get("steps") or {}).items()},
+        learn_first=tuple(normalise(str(v)) for v in data.get("learn_first") or ()),
+    )
+
+
+def join_words(items: Sequence[str], last: str = "and") -> str:
+    """"a", "a and b", "a, b and c"."""
+    items = list(items)
+    if not items:
+        return ""
+    if len(items) == 1:
+        return items[0]
+    return f"{', '.join(items[:-1])} {last} {items[-1]}"
+
+
+def numbered(items: Iterable[str]) -> str:
+    """"1. go to the kitchen 2. pick up the bowl"."""
+    return " ".join(f"{i}. {text}" for i, text in enumerate(items, start=1))

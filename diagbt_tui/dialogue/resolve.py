@@ -1,0 +1,220 @@
+"""Small pure helpers the session uses to read answers and expand quantifiers.
+
+- `choose`: which option an answer means ("the red one", "red", "1", "the one on the table").
+- `nearest_entities`: names close to an unknown word, by spelling (rapidfuzz) and meaning.
+- `substitute` / `drop_clause`: rewrite the instruction with the answer, or without a step.
+- `correction`: which argument "no, the blue one" / "I meant the bedroom" replaces.
+- `expand_each_room` / `rooms_in_order`: "each room" at run time, current room first.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType
+from diagbt_tui.dialogue.phrases import Phrases, normalise
+from diagbt_tui.dialogue.worldview import distance_to
+from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.language.entities import Entity
+
+EACH_ROOM = "{each:room}"
+_ARTICLES = ("the ", "a ", "an ", "my ", "your ", "some ")
+_FILLER = frozenset({"the", "a", "an", "one", "ones", "i", "mean", "meant", "no", "please",
+                     "that", "this", "it", "is", "my", "want", "said", "oh", "sorry", "thing"})
+_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "last": -1,
+             "one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
+_WHERE = re.compile(r"\b(?:on|in|at|by|near|from|inside|under)\b\s+(?P<place>.+)$")
+
+
+def strip_article(words: str) -> str:
+    said = words.strip().strip("'\"").lower()
+    for article in _ARTICLES:
+        if said.startswith(article):
+            return said[len(article):]
+    return said
+
+
+def choose(
+    answer: str,
+    options: Sequence[str],
+    entities: Iterable[Entity],
+    facts: Mapping[str, Any],
+    phrases: Phrases | None = None,
+    strict: bool = False,
+) -> str | None:
+    """The option `answer` picks, or None if it picks none (or several)."""
+    said = normalise(answer)
+    by_id = {e.id: e for e in entities}
+    words = said.split()
+    for word in words:
+        if word.isdigit() and 1 <= int(word) <= len(options):
+            return options[int(word) - 1]
+    if len(words) <= 3:
+        for word in words:
+            if word in _ORDINALS and word != "one":
+                index = _ORDINALS[word]
+                return options[index - 1] if index > 0 else options[-1]
+    place = _WHERE.search(said)
+    if place:
+        picked = _by_place(strip_article(place.group("place")), options, by_id, facts)
+        if picked is not None:
+            return picked
+    tokens = [w for w in words if w not in _FILLER]
+    if not tokens:
+        return None
+    scored = []
+    for option in options:
+        entity = by_id.get(option)
+        names = " ".join(entity.words()) if entity else option.replace("_", " ")
+        have = set(names.split())
+        hits = sum(1 for t in tokens if t in have)
+        scored.append((hits, option))
+    best = max(h for h, _ in scored)
+    winners = [o for h, o in scored if h == best]
+    if best == 0 or len(winners) != 1:
+        return None
+    if strict and best < len(tokens):
+        return None
+    return winners[0]
+
+
+def _by_place(place: str, options: Sequence[str], by_id: Mapping[str, Entity],
+              facts: Mapping[str, Any]) -> str | None:
+    where = facts.get("objects", {})
+    hits = []
+    for option in options:
+        spot = where.get(option)
+        entity = by_id.get(str(spot)) if spot else None
+        names = entity.words() if entity else (str(spot).replace("_", " "),) if spot else ()
+        if any(place == n or place in n.split() or n.endswith(place) for n in names):
+            hits.append(option)
+    return hits[0] if len(hits) == 1 else None
+
+
+def nearest_entities(word: str, entities: Sequence[Entity], encoder: Encoder | None,
+                     limit: int = 2) -> list[str]:
+    """Entity ids whose names are nearest `word`: one by spelling, one by meaning."""
+    from rapidfuzz import fuzz, process
+
+    names = [(w, e.id) for e in entities if e.kind != "obstacle" for w in e.words()]
+    if not names or not word:
+        return []
+    out: list[str] = []
+    spelled = process.extractOne(word, [n for n, _ in names], scorer=fuzz.WRatio)
+    if spelled is not None and spelled[1] >= 60:
+        out.append(names[spelled[2]][1])
+    if encoder is not None:
+        vectors = np.asarray(encoder.encode([word] + [n for n, _ in names]))
+        scores = vectors[1:] @ vectors[0]
+        for index in np.argsort(-scores):
+            entity_id = names[int(index)][1]
+            if entity_id not in out:
+                out.append(entity_id)
+                break
+    return out[:limit]
+
+
+def substitute(request: str, about: str, replacement: str) -> str:
+    """`request` with the words `about` replaced (the answer to a question about them)."""
+    if about:
+        found = re.search(re.escape(about), request, flags=re.IGNORECASE)
+        if found:
+            return request[: found.start()] + replacement + request[found.end():]
+        bare = strip_article(about)
+        found = re.search(rf"\b(?:the |a |an |my |your )?{re.escape(bare)}\b", request,
+                          flags=re.IGNORECASE)
+        if found:
+            return request[: found.start()] + replacement + request[found.end():]
+    return request
+
+
+_CLAUSE_SPLIT = re.compile(r"\s*(?:,\s*(?:and\s+)?(?:then\s+)?|\band then\b|\bthen\b|\band\b|;)\s*")
+
+
+def clauses(request: str) -> list[str]:
+    """The clauses of an instruction, split at "and", "then" and commas."""
+    return [p.strip() for p in _CLAUSE_SPLIT.split(request) if p and p.strip()]
+
+
+def drop_clause(request: str, about: str) -> str:
+    """`request` without the clause that names `about` ("no" to an unknown thing)."""
+    parts = [p for p in _CLAUSE_SPLIT.split(request) if p and p.strip()]
+    bare = strip_article(about)
+    kept = [p for p in parts if bare not in p.lower()]
+    return " and then ".join(kept)
+
+
+def correction(rest: str, tree: Node, done: Iterable[str], entities: Sequence[Entity]
+               ) -> tuple[ArgValue, str] | None:
+    """(old value, new entity id) for "the blue one" / "the bedroom" in this tree."""
+    finished = set(done)
+    by_id = {e.id: e for e in entities}
+    used: list[str] = []
+    from diagbt_tui.bt.spec import iter_nodes
+
+    for node_id, node in iter_nodes(tree):
+        if node.is_leaf and node_id not in finished:
+            for value in node.arg_map.values():
+                if isinstance(value, str) and value in by_id and value not in used:
+                    used.append(value)
+    tokens = [w for w in normalise(rest).split() if w not in _FILLER]
+    if not tokens or not used:
+        return None
+    best: tuple[int, str, str] | None = None
+    for old in used:
+        old_entity = by_id[old]
+        for entity in entities:
+            if entity.id == old or entity.kind != old_entity.kind:
+                continue
+            names = set(" ".join(entity.words()).split())
+            hits = sum(1 for t in tokens if t in names)
+            if hits < len(tokens):
+                continue
+            shared = len(names & set(" ".join(old_entity.words()).split()))
+            score = hits * 10 + shared
+            if best is None or score > best[0]:
+                best = (score, old, entity.id)
+    return (best[1], best[2]) if best else None
+
+
+def expand_each_room(tree: Node, rooms: Sequence[str]) -> Node:
+    """Every one-branch fallback over "{each:room}" becomes one branch per room."""
+    if tree.is_leaf:
+        return tree
+    if (tree.type is NodeType.FALLBACK and len(tree.children) == 1
+            and any(EACH_ROOM in leaf.arg_map.values() for leaf in tree.children[0].leaves())):
+        branch = tree.children[0]
+        return tree.with_children([_fill_room(branch, room) for room in rooms] or [branch])
+    return tree.with_children([expand_each_room(c, rooms) for c in tree.children])
+
+
+def _fill_room(node: Node, room: str) -> Node:
+    if node.is_leaf:
+        return node.with_args(**{k: (room if v == EACH_ROOM else v) for k, v in node.args})
+    return node.with_children([_fill_room(c, room) for c in node.children])
+
+
+def rooms_in_order(rooms: Sequence[str], current: str | None, world: Any) -> list[str]:
+    """The robot's room first, then the others nearest first (by path when the world can say)."""
+    rest = [r for r in rooms if r != current]
+    far = float("inf")
+
+    def key(room: str) -> tuple[float, str]:
+        distance = distance_to(world, room)
+        return (distance if distance is not None else far, room)
+
+    ordered = sorted(rest, key=key)
+    first = [current] if current is not None and current in rooms else []
+    return first + ordered
+
+
+_PRONOUN = re.compile(r"\b(?:it|them)\b", flags=re.IGNORECASE)
+
+
+def name_pronoun(text: str, name: str) -> str:
+    """"pick it up" -> "pick the phone up": "it" said as the thing it stands for."""
+    return _PRONOUN.sub(name, text)

@@ -1,0 +1,839 @@
+"""The conversation: one world, one skill memory, a turn loop, no UI.
+
+The TUI, `diagbt replay` and the tests all drive this one object:
+
+    session = Session(world, registry, store, encoder, seed=0)
+    replies = session.say("go to the bedroom")   # [Reply(kind="tree", text="I'll ...")]
+    session.run_until_idle()                      # world at 60 Hz, tree at 10 Hz
+    session.snapshot()                            # statuses for the tree pane
+
+What the user says is, in order: "never mind" (drop the question and the task), the
+answer to a pending question, an edit of the running tree (merge rules), or a new task.
+A new task is understood, checked and repaired (disambiguator), guarded by the habits in
+force, and run. Everything the robot says comes from skills/dialogue.yaml.
+"""
+
+from __future__ import annotations
+
+import logging
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from diagbt_tui.bt.engine import Engine, RunningTree
+from diagbt_tui.bt.registry import Registry
+from diagbt_tui.bt.snapshot import Snapshot, Status
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, iter_nodes, sequence
+from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
+from diagbt_tui.dialogue.phrases import Phrases, join_words, load_phrases, normalise
+from diagbt_tui.dialogue.speech import PlanSpeaker
+from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
+from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
+from diagbt_tui.dialogue.worldview import WorldView, closed_doors_on_way, facts_of, near_now
+from diagbt_tui.errors import DiagbtError
+from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.language.entities import Entity
+from diagbt_tui.language.merger import Edit, EditOp, MergeMatch, Merger
+from diagbt_tui.memory.skill import Skill
+
+log = logging.getLogger(__name__)
+
+WORLD_HZ = 60
+TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
+MAX_TEXT = 2000
+EDIT_KINDS = frozenset({"append", "insert", "contrast", "parallel", "correct"})
+
+
+@dataclass(frozen=True)
+class Reply:
+    """One thing the robot says: a plan, a question, a confirmation, news, or an error."""
+
+    kind: str  # tree | question | confirm | info | error
+    text: str
+    options: tuple[str, ...] = ()  # a question's choices, as display names
+    option_ids: tuple[str, ...] = ()  # the same choices as entity ids
+    tree: Node | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"kind": self.kind, "text": self.text}
+        if self.options:
+            out["options"] = list(self.option_ids or self.options)
+        return out
+
+
+@dataclass
+class Pending:
+    """The question waiting for an answer, and what it needs to go on."""
+
+    kind: str  # which | unknown_entity | conflict | offer_teach | teach
+    request: str  # the instruction the question is about
+    about: str = ""
+    options: tuple[str, ...] = ()
+    conflict: Conflict | None = None
+    tree: Node | None = None
+    answered: set[tuple[str, str]] = field(default_factory=set)
+
+
+@dataclass
+class _Undo:
+    what: str
+    inverse: tuple[EditOp, ...] = ()
+    habit: str | None = None
+    habit_was_on: bool = False
+
+
+class Session:
+    """A conversation with the robot over one world and one skill memory."""
+
+    def __init__(
+        self,
+        world: WorldView,
+        registry: Registry,
+        store: Any,
+        encoder: Encoder,
+        seed: int = 0,
+        *,
+        phrases: Phrases | None = None,
+        merger: Merger | None = None,
+        transcript_name: str | None = None,
+        world_name: str = "apartment",
+        skills_source: str = "shipped",
+    ) -> None:
+        self.world = world
+        self.registry = registry
+        self.store = store
+        self.encoder = encoder
+        self.seed = seed
+        self.phrases = phrases or load_phrases()
+        self.merger = merger or Merger.load()
+        self.transcript_name = transcript_name
+        self.world_name = world_name
+        self.skills_source = skills_source
+        self.entities: list[Entity] = list(world.entities())
+        self.names = {e.id: e.name for e in self.entities}
+        self.speaker = PlanSpeaker(self.phrases, self.names, self._is_guard)
+        self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time)
+        self.disambiguator = Disambiguator(
+            self.entities, self._skills, lambda: facts_of(self.world),
+            lambda target: closed_doors_on_way(self.world, target),
+            near=lambda target: near_now(self.world, target),
+        )
+        self.teacher = Teacher(
+            self.phrases, self.entities, self._parse_step, self._skills, encoder,
+            save=self._save_skill, add_synonym=self._add_synonym,
+            provenance=self._provenance,
+        )
+        self.running: RunningTree | None = None
+        self.tree: Node | None = None
+        self.explain: list[Any] = []
+        self.last_edit_ids: tuple[str, ...] = ()
+        self.pending: Pending | None = None
+        self.habits: list[str] = []
+        self.transcript: list[Turn] = []
+        self.events: list[Reply] = []
+        self.last_replies: list[Reply] = []
+        self.frames = 0
+        self._undo: list[_Undo] = []
+        self._snapshot: Snapshot | None = None
+        self._reported = True
+        self._last_object: str | None = None
+        self._understander: Any = None
+        self._build_understander()
+        self.startup: list[Reply] = self._startup_report()
+
+    @classmethod
+    def create(
+        cls,
+        world: WorldView,
+        skills_dir: str | Path | None,
+        encoder: Encoder,
+        seed: int = 0,
+        registry: Registry | None = None,
+        **options: Any,
+    ) -> Session:
+        """A session over `world` with the shipped skills and `skills_dir` as memory.
+
+        `registry` binds the world's primitives; when omitted the world must offer a
+        `registry()` method (the core never imports the world package).
+        """
+        from diagbt_tui.memory.store import SkillStore
+
+        if registry is None:
+            make = getattr(world, "registry", None)
+            if make is None:
+                raise DiagbtError("Session.create needs the world's primitive registry")
+            registry = make() if callable(make) else make
+        store = SkillStore(user_dir=skills_dir)
+        return cls(world, registry, store, encoder, seed, **options)
+
+    # --- time ---------------------------------------------------------------------------
+    @property
+    def sim_time(self) -> float:
+        return self.frames / WORLD_HZ
+
+    @property
+    def busy(self) -> bool:
+        """True while a tree runs (not finished, not halted)."""
+        return self.running is not None and not self._reported
+
+    @property
+    def idle(self) -> bool:
+        """Nothing to run: no task in progress, or a question waits for the user."""
+        return not self.busy or self.pending is not None
+
+    def step(self, sim_seconds: float) -> None:
+        """Advance the world by `sim_seconds` (60 Hz), ticking the tree at 10 Hz."""
+        for _ in range(max(0, round(sim_seconds * WORLD_HZ))):
+            self._frame()
+
+    def run_until_idle(self, max_sim_seconds: float = 300.0) -> bool:
+        """Step until the task ends or the robot asks; False if the limit came first."""
+        limit = self.frames + round(max_sim_seconds * WORLD_HZ)
+        while not self.idle and self.frames < limit:
+            self._frame()
+        self.transcript.append(WaitTurn(None))
+        return self.idle
+
+    def _frame(self) -> None:
+        if self.frames % TICKS_PER_FRAME == 0 and self.busy and self.running is not None:
+            self._snapshot = self.running.tick()
+            if self.running.done:
+                self._finish()
+        self.world.step(1.0 / WORLD_HZ)
+        self.frames += 1
+
+    def _finish(self) -> None:
+        self._reported = True
+        assert self.running is not None
+        snap = self._snapshot or self.running.snapshot()
+        if snap.status is Status.SUCCESS:
+            self.events.append(Reply("info", self.phrases.say("done")))
+            return
+        failed = snap.failed_leaf()
+        reason = (failed.feedback if failed and failed.feedback else
+                  self.speaker.step(failed.node) if failed else "something went wrong")
+        self.events.append(Reply("error", self.phrases.say("failed", reason=reason)))
+
+    def pop_events(self) -> list[Reply]:
+        """What the robot said on its own since the last call (task done or failed)."""
+        out, self.events = self.events, []
+        return out
+
+    # --- reading -------------------------------------------------------------------------
+    def snapshot(self) -> Snapshot | None:
+        """The running tree's statuses (None before any tree)."""
+        if self.running is None:
+            return None
+        return self.running.snapshot()
+
+    @property
+    def status(self) -> str:
+        """The task's root status, "NONE" before any task."""
+        if self.running is None:
+            return "NONE"
+        return self.running.status.value
+
+    def facts(self) -> dict[str, Any]:
+        return facts_of(self.world)
+
+    def transcript_document(self) -> Transcript:
+        """The conversation so far in the transcript format (ctrl+s in the TUI)."""
+        return Transcript(self.world_name, self.seed, self.skills_source, tuple(self.transcript))
+
+    # --- the turn loop ---------------------------------------------------------------------
+    def say(self, text: str) -> list[Reply]:
+        """Answer one user message."""
+        at = self.sim_time
+        try:
+            replies = self._say(text if isinstance(text, str) else str(text))
+        except DiagbtError as err:
+            replies = [Reply("error", str(err))]
+        self.last_replies = replies
+        self.transcript.append(UserTurn(text, round(at, 3), " ".join(r.text for r in replies)))
+        return replies
+
+    def _say(self, text: str) -> list[Reply]:
+        said = text.strip()
+        if not said:
+            return [Reply("error", self.phrases.say("empty"))]
+        if len(said) > MAX_TEXT:
+            return [Reply("error", f"That is too long for me ({len(said)} characters; "
+                                   f"at most {MAX_TEXT}).")]
+        if self.phrases.is_word("nevermind", said):
+            return self._never_mind()
+        if self.pending is not None:
+            return self._answer(said)
+        match = self.merger.classify(said)
+        if match is not None:
+            edited = self._edit(match)
+            if edited is not None:
+                return edited
+        return self._new_task(said)
+
+    def _never_mind(self) -> list[Reply]:
+        had = self.pending is not None or self.busy
+        self.pending = None
+        self.teacher.cancel()
+        if self.busy and self.running is not None:
+            self.running.halt()
+            self._reported = True
+        return [Reply("info", self.phrases.say("nevermind" if had else "nothing_to_cancel"))]
+
+    # --- new tasks -------------------------------------------------------------------------
+    def _new_task(self, text: str, answered: set[tuple[str, str]] | None = None) -> list[Reply]:
+        replies: list[Reply] = []
+        rest, habits = self.merger.split_habits(text)
+        for name in habits:
+            replies += self._habit_on(name, say=not rest)
+        if not rest:
+            return replies
+        lesson = self._learn_first(rest)
+        if lesson is not None:
+            self.pending = Pending("teach", rest)
+            return replies + [Reply("question", self.teacher.start(rest, lesson).text)]
+        understood = self._understand(rest)
+        kind = understood.kind
+        if kind == "tree" and understood.tree is not None:
+            self.explain = list(getattr(understood, "explain", []) or [])
+            return replies + self._plan(understood.tree, rest, answered or set())
+        if kind == "question":
+            return replies + self._ask_which(rest, understood)
+        if kind == "unknown":
+            return replies + self._unknown(rest, understood)
+        return replies + [Reply("error", understood.text or self.phrases.say(
+            "not_understood", text=rest))]
+
+    def _plan(self, tree: Node, request: str, answered: set[tuple[str, str]]) -> list[Reply]:
+        """Check, repair, guard and run `tree`; or ask about its first conflict."""
+        if tree.type is not NodeType.SEQUENCE:
+            tree = sequence(tree)
+        result = self.disambiguator.check(tree, answered)
+        if result.conflict is not None:
+            return self._ask_conflict(result.conflict, tree, request, answered)
+        if result.tree is None:
+            return [Reply("info", self.phrases.say("nothing_left"))]
+        notes = [self._note_text(n) for n in result.notes]
+        planned = self._guard_all(result.tree)
+        self._remember_objects(planned)
+        started = self._start(planned)
+        if started is not None:
+            return [started]
+        text = self.phrases.say("will_do", plan=self.speaker.plan(result.tree))
+        return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
+
+    def _start(self, tree: Node) -> Reply | None:
+        """Load and start `tree` (stopping any task in progress); an error reply if it fails."""
+        try:
+            running = self.engine.load(tree)
+        except DiagbtError as err:
+            return Reply("error", f"I can't run that: {err}")
+        if self.running is not None and self.busy:
+            self.running.halt()
+        self.running, self.tree = running, tree
+        self._snapshot = running.snapshot()
+        self._reported = False
+        self.last_edit_ids = ()
+        self._undo.clear()
+        return None
+
+    def _guard_all(self, tree: Node, done: Sequence[str] = ()) -> Node:
+        for name in self.habits:
+            tree = self.merger.guard(tree, self.merger.habits[name], done).tree
+        return tree
+
+    def _is_guard(self, node: Node) -> bool:
+        return any(h.is_guard(node) for h in self.merger.habits.values())
+
+    def _note_text(self, note: str) -> str:
+        key, _, thing = note.partition(":")
+        return self.phrases.say(key, thing=self.speaker.the(thing))
+
+    # --- questions ---------------------------------------------------------------------------
+    def _ask_which(self, request: str, understood: Any) -> list[Reply]:
+        options = tuple(getattr(understood, "options", ()) or ())
+        about = str(getattr(understood, "about", "") or "")
+        if not options or getattr(understood, "problem", "") == "unknown_entity" or (
+                not any(o in self.names for o in options)):
+            return self._ask_unknown_entity(request, about, options)
+        self.pending = Pending("which", request, about, options)
+        labels = tuple(self.speaker.the(o) for o in options)
+        noun = normalise(about).split()[-1] if about else "one"
+        text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
+        return [Reply("question", text, labels, options)]
+
+    def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str]) -> list[Reply]:
+        word = resolve.strip_article(about) or about
+        near = tuple(o for o in options if o in self.names) or tuple(
+            resolve.nearest_entities(word, self.entities, self.encoder))
+        self.pending = Pending("unknown_entity", request, about, near)
+        labels = tuple(self.speaker.the(o) for o in near)
+        if near:
+            text = self.phrases.say("unknown_entity", word=word,
+                                    choices=join_words(list(labels), "or"))
+        else:
+            text = self.phrases.say("unknown_entity_none", word=word)
+        return [Reply("question", text, labels, near)]
+
+    def _ask_conflict(self, conflict: Conflict, tree: Node, request: str,
+                      answered: set[tuple[str, str]]) -> list[Reply]:
+        if conflict.kind == "teach":
+            self.pending = Pending("teach", request)
+            reply = self.teacher.start(request, self._teach_clause(request))
+            return [Reply("question", reply.text)]
+        self.pending = Pending("conflict", request, conflict=conflict, tree=tree,
+                               answered=set(answered))
+        thing = self.speaker.the(conflict.subject)
+        if conflict.kind == "holding_other":
+            text = self.phrases.say("holding_other", held=self.speaker.the(conflict.held))
+        else:
+            text = self.phrases.say("unknown_place", thing=thing)
+        return [Reply("question", text, ("yes", "no"), ("yes", "no"))]
+
+    def _unknown(self, request: str, understood: Any) -> list[Reply]:
+        clause = str(getattr(understood, "clause", "") or request)
+        if mentions(clause, self.entities):
+            self.pending = Pending("teach", request)
+            reply = self.teacher.start(request, clause)
+            return [Reply("question", reply.text)]
+        self.pending = Pending("offer_teach", request, about=clause)
+        text = self.phrases.say("cant_do", what=you_form(clause),
+                                abilities=join_words(list(self.phrases.abilities)))
+        return [Reply("question", text, ("yes", "no"), ("yes", "no"))]
+
+    def _teach_clause(self, request: str) -> str:
+        return request
+
+    def _learn_first(self, request: str) -> str | None:
+        """The clause of `request` whose verb must be taught first (see dialogue.yaml)."""
+        if not self.phrases.learn_first:
+            return None
+        said: set[str] = set()
+        for skill in self._skills():
+            if skill.kind == "skill":
+                said.update(normalise(s) for s in (skill.name.replace("_", " "), *skill.synonyms))
+        for clause in resolve.clauses(request):
+            words = normalise(clause)
+            for verb in self.phrases.learn_first:
+                if (words == verb or words.startswith(verb + " ")) and verb not in said:
+                    return clause
+        return None
+
+    # --- answers -------------------------------------------------------------------------------
+    def _answer(self, text: str) -> list[Reply]:
+        pending = self.pending
+        assert pending is not None
+        if pending.kind == "teach":
+            return self._teach_answer(text)
+        if pending.kind == "which":
+            return self._which_answer(pending, text)
+        if pending.kind == "unknown_entity":
+            return self._unknown_entity_answer(pending, text)
+        if pending.kind == "offer_teach":
+            return self._offer_answer(pending, text)
+        return self._conflict_answer(pending, text)
+
+    def _which_answer(self, pending: Pending, text: str) -> list[Reply]:
+        choice = resolve.choose(text, pending.options, self.entities, self.facts(),
+                                self.phrases)
+        if choice is None:
+            labels = [self.speaker.the(o) for o in pending.options]
+            return [Reply("question", self.phrases.say("which_again", choices=join_words(
+                labels, "or")), tuple(labels), pending.options)]
+        self.pending = None
+        return self._new_task(resolve.substitute(pending.request, pending.about,
+                                                 self._name_of(choice)))
+
+    def _unknown_entity_answer(self, pending: Pending, text: str) -> list[Reply]:
+        if self.phrases.starts_with_word("no", text) and not resolve.choose(
+                text, pending.options, self.entities, self.facts(), self.phrases, strict=True):
+            self.pending = None
+            rest = resolve.drop_clause(pending.request, pending.about)
+            if not rest:
+                return [Reply("info", self.phrases.say("nothing_left"))]
+            return [Reply("info", self.phrases.say("dropped_step"))] + self._new_task(rest)
+        if self.phrases.is_word("yes", text) and pending.options:
+            choice: str | None = pending.options[0]
+        else:
+            choice = resolve.choose(text, pending.options, self.entities, self.facts(),
+                                    self.phrases)
+            if choice is None:
+                found = mentions(text, self.entities)
+                choice = found[0][2].id if found else None
+        if choice is None:
+            return self._ask_unknown_entity(pending.request, pending.about, pending.options)
+        self.pending = None
+        return self._new_task(resolve.substitute(pending.request, pending.about,
+                                                 self._name_of(choice)))
+
+    def _offer_answer(self, pending: Pending, text: str) -> list[Reply]:
+        if self.phrases.starts_with_word("yes", text):
+            self.pending = Pending("teach", pending.request)
+            reply = self.teacher.start(pending.request, pending.about)
+            return [Reply("question", reply.text)]
+        self.pending = None
+        if self.phrases.starts_with_word("no", text):
+            return [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
+        return self._say(text)
+
+    def _conflict_answer(self, pending: Pending, text: str) -> list[Reply]:
+        conflict, tree = pending.conflict, pending.tree
+        assert conflict is not None and tree is not None
+        yes = self.phrases.starts_with_word("yes", text)
+        no = self.phrases.starts_with_word("no", text)
+        if not (yes or no):
+            return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
+        self.pending = None
+        answered = pending.answered | {(conflict.kind, conflict.subject)}
+        node = _get(tree, conflict.node_id)
+        if no:
+            what = self.speaker.step(node)
+            new = _remove(tree, conflict.node_id)
+            said = [Reply("info", self.phrases.say("wont_then", what=what))]
+            if new is None:
+                return said
+            return said + self._plan(new, pending.request, answered)
+        if conflict.kind == "holding_other":
+            spot = self.disambiguator.put_down_spot()
+            before = [action("place", object=conflict.held, target=spot)]
+        else:
+            before = [self.disambiguator.search_plan(conflict.subject, self._rooms_in_order())]
+        new_tree = _replace(tree, conflict.node_id, sequence(*before, node))
+        return self._plan(new_tree, pending.request, answered)
+
+    def _teach_answer(self, text: str) -> list[Reply]:
+        reply = self.teacher.answer(text)
+        if reply.kind == "question":
+            return [Reply("question", reply.text)]
+        self.pending = None
+        if reply.kind == "cancelled" or reply.run is None:
+            return [Reply("info", reply.text)]
+        self._build_understander()
+        return [Reply("confirm", reply.text)] + self._new_task(reply.run)
+
+    # --- edits of the running tree -------------------------------------------------------------
+    def _edit(self, match: MergeMatch) -> list[Reply] | None:
+        """Apply an edit; None when the sentence should be read as a new task instead."""
+        kind = match.kind
+        if kind == "cancel":
+            return self._cancel()
+        if kind == "undo":
+            return self._do_undo()
+        if kind == "habit" and match.rule.habit:
+            return self._habit_on(match.rule.habit, say=True)
+        if kind == "habit_off" and match.rule.habit:
+            return self._habit_off(match.rule.habit)
+        if kind not in EDIT_KINDS or self.running is None or self.tree is None:
+            return None
+        if kind == "correct":
+            return self._correct(match.rest)
+        if not self.busy and kind in ("contrast", "parallel", "insert"):
+            return None
+        if kind == "append" and not self.busy:
+            return None
+        new = self._edit_piece(match)
+        if isinstance(new, list):
+            return new
+        current = self._current_step()
+        if kind == "append":
+            edit = self.merger.append(self.tree, new)
+            key = "edit_append"
+        elif kind == "insert":
+            edit = self._insert_edit(current, new)
+            key = "edit_insert"
+        elif kind == "contrast":
+            edit = self.merger.contrast(self.tree, current, new)
+            key = "edit_contrast"
+        else:
+            edit = self.merger.parallel(self.tree, current, new)
+            key = "edit_parallel"
+        text = self.phrases.say(key, plan=self.speaker.plan(new))
+        return self._apply(edit, text)
+
+    def _edit_piece(self, match: MergeMatch) -> Node | list[Reply]:
+        """The tree an edit brings ("tell me" in a contrast says that it failed)."""
+        rest = match.rest
+        if match.kind == "contrast" and normalise(rest) in ("tell me", "let me know", "tell me so"):
+            thing = self.speaker.the(self._last_object) if self._last_object else "it"
+            return action("say", text=f"I couldn't find {thing}")
+        understood = self._understand(rest)
+        if understood.kind != "tree" or understood.tree is None:
+            if understood.kind == "question":
+                return [Reply("question", understood.text or self.phrases.say(
+                    "not_understood", text=rest))]
+            return [Reply("error", self.phrases.say("not_understood", text=rest))]
+        piece: Node = understood.tree
+        checked = self.disambiguator.check(piece, {("holding_other", ""), })
+        if checked.tree is not None and checked.conflict is None:
+            piece = checked.tree
+        self._remember_objects(piece)
+        return self._guard_all(piece)
+
+    def _insert_edit(self, current: str, new: Node) -> Edit:
+        assert self.tree is not None
+        parent, _, index = current.rpartition(".")
+        if parent and _get(self.tree, parent).type is NodeType.SEQUENCE:
+            ops = [EditOp("insert", parent, step, int(index) + i)
+                   for i, step in enumerate(_steps(new))]
+            inverse = [EditOp("remove", f"{parent}.{int(index) + i}")
+                       for i in reversed(range(len(ops)))]
+            from diagbt_tui.language.merger import _changed_ids, apply_ops
+
+            return Edit(apply_ops(self.tree, ops), tuple(ops), tuple(inverse),
+                        tuple(_changed_ids(ops)), "insert")
+        return self.merger.insert_before(self.tree, current, new)
+
+    def _correct(self, rest: str) -> list[Reply]:
+        assert self.tree is not None
+        done = self._done_ids()
+        change = resolve.correction(rest, self.tree, done, self.entities)
+        if change is None:
+            return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
+        old, new = change
+        edit = self.merger.correct(self.tree, old, new, done)
+        if edit.empty:
+            return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
+        text = self.phrases.say("edit_correct", new=self.speaker.the(new),
+                                old=self.speaker.the(old))
+        return self._apply(edit, text)
+
+    def _apply(self, edit: Edit, text: str, record: bool = True) -> list[Reply]:
+        """Apply an edit to the running tree (or the idle spec) and remember its inverse."""
+        try:
+            self._apply_ops(edit.ops)
+        except DiagbtError as err:
+            return [Reply("error", f"I can't change the plan that way: {err}")]
+        self.last_edit_ids = edit.changed
+        if record:
+            self._undo.append(_Undo(text, edit.inverse))
+        return [Reply("confirm", text, tree=self.tree)]
+
+    def _apply_ops(self, ops: Sequence[EditOp]) -> None:
+        from diagbt_tui.language.merger import apply_ops
+
+        if self.running is None:
+            if self.tree is not None:
+                self.tree = apply_ops(self.tree, ops)
+            return
+        for op in ops:
+            if op.op == "replace":
+                assert op.node is not None
+                self.running.replace(op.node_id, op.node)
+            elif op.op == "insert":
+                assert op.node is not None and op.index is not None
+                self.running.insert(op.node_id, op.index, op.node)
+            else:
+                self.running.remove(op.node_id)
+        self.tree = self.running.spec
+        self._snapshot = self.running.snapshot()
+        if not self.running.done and self._reported and self.running.status is not Status.INVALID:
+            self._reported = False  # a finished task re-opened by the edit
+
+    def _cancel(self) -> list[Reply]:
+        if not self.busy or self.running is None:
+            return [Reply("info", self.phrases.say("nothing_to_stop"))]
+        self.running.halt()
+        self._reported = True
+        self._snapshot = self.running.snapshot()
+        return [Reply("confirm", self.phrases.say("stopped"))]
+
+    def _do_undo(self) -> list[Reply]:
+        if not self._undo:
+            return [Reply("info", self.phrases.say("nothing_to_undo"))]
+        entry = self._undo.pop()
+        if entry.habit is not None:
+            if entry.habit_was_on:
+                self.habits.append(entry.habit)
+            elif entry.habit in self.habits:
+                self.habits.remove(entry.habit)
+        try:
+            self._apply_ops(entry.inverse)
+        except DiagbtError as err:
+            return [Reply("error", f"I can't undo that: {err}")]
+        self.last_edit_ids = tuple(i for op in entry.inverse if op.node is not None
+                                   for i, _ in iter_nodes(op.node, op.node_id))
+        return [Reply("confirm", self.phrases.say("undo", what=entry.what.rstrip(".")),
+                      tree=self.tree)]
+
+    def _habit_on(self, name: str, say: bool) -> list[Reply]:
+        habit = self.merger.habits[name]
+        if name not in self.habits:
+            self.habits.append(name)
+        if self.busy and self.tree is not None:
+            edit = self.merger.guard(self.tree, habit, self._done_ids())
+            text = self.phrases.say("habit_on_running", habit=habit.says)
+            replies = self._apply(edit, text, record=False)
+            self._undo.append(_Undo(text, edit.inverse, habit=name, habit_was_on=False))
+            return replies
+        text = self.phrases.say("habit_on", habit=habit.says)
+        self._undo.append(_Undo(text, (), habit=name, habit_was_on=False))
+        return [Reply("confirm", text)] if say else [Reply("info", text)]
+
+    def _habit_off(self, name: str) -> list[Reply]:
+        habit = self.merger.habits[name]
+        if name not in self.habits:
+            return [Reply("info", self.phrases.say("habit_not_on", habit_ing=habit.says_ing))]
+        self.habits.remove(name)
+        text = self.phrases.say("habit_off", habit_ing=habit.says_ing)
+        if self.tree is not None and self.busy:
+            edit = self.merger.unguard(self.tree, habit, self._done_ids())
+            replies = self._apply(edit, text, record=False)
+            self._undo.append(_Undo(text, edit.inverse, habit=name, habit_was_on=True))
+            return replies
+        self._undo.append(_Undo(text, (), habit=name, habit_was_on=True))
+        return [Reply("confirm", text)]
+
+    def _current_step(self) -> str:
+        """The top-level step running now (else the next to run, else the last)."""
+        assert self.tree is not None
+        if self.tree.type is not NodeType.SEQUENCE:
+            return "0"
+        states = self.snapshot()
+        by_id = states.by_id() if states else {}
+        ids = [f"0.{i}" for i in range(len(self.tree.children))]
+        for wanted in (Status.RUNNING, Status.INVALID):
+            for node_id in ids:
+                state = by_id.get(node_id)
+                if state is not None and state.status is wanted:
+                    return node_id
+        return ids[-1]
+
+    def _done_ids(self) -> list[str]:
+        states = self.snapshot()
+        if states is None:
+            return []
+        return [s.id for s in states.nodes if s.status in (Status.SUCCESS, Status.FAILURE)]
+
+    # --- skills and language -------------------------------------------------------------------
+    def _skills(self) -> list[Skill]:
+        return list(self.store.all())
+
+    def _build_understander(self) -> None:
+        from diagbt_tui.language.understand import Understander
+
+        self._understander = Understander(self._skills(), self.entities, self.encoder)
+
+    def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+        from diagbt_tui.language.understand import Context
+
+        context = Context(last_object=self._last_object, resolved=dict(resolved or {}))
+        if self._last_object is not None:
+            text = resolve.name_pronoun(text, self._name_of(self._last_object))
+        try:
+            understood = self._understander.understand(text, context)
+        except DiagbtError as err:
+            return Parsed("error", None, str(err))
+        return understood
+
+    def _parse_step(self, text: str, it: str | None) -> Parsed:
+        saved = self._last_object
+        self._last_object = it or saved
+        try:
+            understood = self._understand(text)
+        finally:
+            self._last_object = saved
+        kind = understood.kind
+        if kind == "tree":
+            return Parsed("tree", understood.tree, understood.text)
+        if kind == "unknown":
+            return Parsed("unknown", None, str(getattr(understood, "clause", "") or text))
+        return Parsed(kind, None, understood.text)
+
+    def _remember_objects(self, tree: Node) -> None:
+        for leaf in tree.leaves():
+            for value in leaf.arg_map.values():
+                entity = next((e for e in self.entities if e.id == value), None)
+                if entity is not None and entity.kind == "object":
+                    self._last_object = entity.id
+
+    def _save_skill(self, skill: Skill) -> Skill:
+        saved: Skill = self.store.save(skill)
+        return saved
+
+    def _add_synonym(self, name: str, phrase: str) -> Skill:
+        added: Skill = self.store.add_synonym(name, phrase)
+        return added
+
+    def _provenance(self) -> dict[str, str]:
+        try:
+            from diagbt_tui.memory.store import taught_provenance
+
+            return dict(taught_provenance(self.transcript_name))
+        except ImportError:
+            return {"source": "taught"}
+
+    def _startup_report(self) -> list[Reply]:
+        problems = list(getattr(self.store, "problems", []) or [])
+        if not problems:
+            return []
+        details = "; ".join(str(p) for p in problems)
+        return [Reply("error", self.phrases.say("startup_problems", count=len(problems),
+                                                details=details))]
+
+    def _name_of(self, entity_id: str) -> str:
+        return f"the {self.names.get(entity_id, entity_id)}"
+
+    # --- learned skills at run time -----------------------------------------------------------
+    def _resolve_subtree(self, name: str, args: Mapping[str, ArgValue]) -> Node:
+        """Expand a learned skill now: its tree, "each room" over the rooms, repairs, habits."""
+        tree = self.store.expand(name, args)
+        tree = resolve.expand_each_room(tree, self._rooms_in_order())
+        checked = self.disambiguator.check(tree, _ALL_ANSWERED)
+        if checked.tree is not None and checked.conflict is None:
+            tree = checked.tree
+        return self._guard_all(tree)
+
+    def _rooms_in_order(self) -> list[str]:
+        rooms = [e.id for e in self.entities if e.kind == "room"]
+        return resolve.rooms_in_order(rooms, self.facts().get("robot_room"), self.world)
+
+
+class _Everything(set):  # type: ignore[type-arg]
+    """An `answered` set that holds every question: checks only repair, never ask."""
+
+    def __contains__(self, item: object) -> bool:
+        return True
+
+
+_ALL_ANSWERED = _Everything()
+
+
+def _get(tree: Node, node_id: str) -> Node:
+    from diagbt_tui.bt.spec import get_node
+
+    return get_node(tree, node_id)
+
+
+def _replace(tree: Node, node_id: str, new: Node) -> Node:
+    from diagbt_tui.language.merger import apply_op
+
+    return apply_op(tree, EditOp("replace", node_id, new))
+
+
+def _remove(tree: Node, node_id: str) -> Node | None:
+    from diagbt_tui.language.merger import apply_op
+
+    if node_id == "0":
+        return None
+    new = apply_op(tree, EditOp("remove", node_id))
+    return _prune(new)
+
+
+def _prune(node: Node) -> Node | None:
+    if node.is_leaf:
+        return node
+    kids = [k for k in (_prune(c) for c in node.children) if k is not None]
+    if not kids:
+        return None
+    if node.is_decorator and len(kids) != 1:
+        return None
+    return node.with_children(kids)
+
+
+def _steps(node: Node) -> list[Node]:
+    return list(node.children) if node.type is NodeType.SEQUENCE else [node]
+
+
+_ = re

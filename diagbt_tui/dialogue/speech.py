@@ -1,0 +1,112 @@
+"""Saying a plan back in a few words: "open the bedroom door and go to the bedroom".
+
+Leaf phrases come from the `steps` section of skills/dialogue.yaml and name things by
+their display names. A `go_to` a door straight before opening it is left unsaid, and a
+habit's guard is said as its call, so the line stays short.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+
+from diagbt_tui.bt.spec import Node, NodeType
+from diagbt_tui.dialogue.phrases import Phrases, join_words
+
+EACH_ROOM = "{each:room}"
+
+
+class PlanSpeaker:
+    """Turns trees into short English using the phrase book and the entities' names."""
+
+    def __init__(
+        self,
+        phrases: Phrases,
+        names: Mapping[str, str],
+        is_guard: Callable[[Node], bool] = lambda node: False,
+    ) -> None:
+        self.phrases = phrases
+        self.names = names
+        self.is_guard = is_guard
+
+    def the(self, value: object) -> str:
+        """"the red mug" for red_mug, "you" for the user, the value itself otherwise."""
+        text = str(value)
+        if text in ("user", "me"):
+            return "you"
+        if text == EACH_ROOM:
+            return "each room"
+        name = self.names.get(text)
+        if name is None:
+            return text.replace("_", " ")
+        return f"the {name}"
+
+    def plan(self, node: Node) -> str:
+        """The whole plan as one clause list."""
+        return join_words(self._parts(node))
+
+    def step(self, node: Node) -> str:
+        return join_words(self._parts(node))
+
+    def _parts(self, node: Node) -> list[str]:
+        if node.is_leaf:
+            return [self._leaf(node)]
+        if self.is_guard(node):
+            return self._parts(node.children[0])
+        if node.type is NodeType.SEQUENCE:
+            return self._sequence(list(node.children))
+        if node.type is NodeType.FALLBACK:
+            if _is_each_room(node):
+                body = self._sequence(list(node.children[0].children)[1:]) if \
+                    node.children[0].type is NodeType.SEQUENCE else []
+                head = self.phrases.steps.get("_each_room", "go to each room")
+                return [join_words([head, *body])]
+            first = self.step(node.children[0])
+            rest = join_words([self.step(c) for c in node.children[1:]], "or")
+            if len(node.children) == 1:
+                return [first]
+            return [self._fmt("_fallback", "{first}, or else {rest}", first=first, rest=rest)]
+        if node.type is NodeType.PARALLEL:
+            first = self.step(node.children[0])
+            rest = join_words([self.step(c) for c in node.children[1:]])
+            return [self._fmt("_parallel", "{first} while {rest}", first=first, rest=rest)]
+        if node.type is NodeType.REPEAT:
+            return [self._fmt("_repeat", "{step} {times} times", step=self.step(node.child),
+                              times=node.times)]
+        if node.type is NodeType.RETRY:
+            return [self._fmt("_retry", "{step}", step=self.step(node.child),
+                              attempts=node.attempts)]
+        if node.type is NodeType.INVERTER and node.child.type is NodeType.CONDITION:
+            return [f"unless I {self.step(node.child)}"]
+        return self._parts(node.children[0])
+
+    def _sequence(self, kids: list[Node]) -> list[str]:
+        out: list[str] = []
+        for index, kid in enumerate(kids):
+            after = kids[index + 1] if index + 1 < len(kids) else None
+            if (kid.name == "go_to" and after is not None and after.name == "open"
+                    and after.arg("target") == kid.arg("target")):
+                continue  # "go to the door, open the door" is said "open the door"
+            out += self._parts(kid)
+        return out
+
+    def _leaf(self, node: Node) -> str:
+        template = self.phrases.steps.get(node.name)
+        values = {k: (v if k in ("text", "seconds") else self.the(v)) for k, v in node.args}
+        if template is not None:
+            try:
+                return template.format(**values)
+            except (KeyError, IndexError):
+                pass
+        args = " ".join(str(v) for v in values.values())
+        return f"{node.name.replace('_', ' ')} {args}".strip()
+
+    def _fmt(self, key: str, default: str, **values: object) -> str:
+        try:
+            return self.phrases.steps.get(key, default).format(**values)
+        except (KeyError, IndexError):
+            return default.format(**values)
+
+
+def _is_each_room(node: Node) -> bool:
+    return len(node.children) == 1 and any(
+        EACH_ROOM in leaf.arg_map.values() for leaf in node.children[0].leaves())

@@ -1,0 +1,381 @@
+"""Teaching a new skill by dialogue (the paper's Algorithm 2), as a state machine.
+
+A lesson starts from an instruction that grounds to no skill ("find my phone"). The
+robot asks for the steps; each answer is split into steps and each step parsed as an
+ordinary instruction. A step that is itself unknown starts a nested lesson (up to
+`max_depth` deep). "done" ends the list; the robot reads the steps back, numbered,
+and the user confirms or fixes one ("no, step 2 is go to the bedroom"). Before saving,
+the new skill is compared by meaning with the learned ones: a near-duplicate is offered
+as a synonym instead. The things the instruction named become parameters ("my phone"
+-> `{object}`), and "each room" becomes a quantifier the session expands at run time.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, fallback, sequence
+from diagbt_tui.dialogue.phrases import Phrases, normalise, numbered
+from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.language.entities import Entity
+from diagbt_tui.memory.skill import Param, Skill
+
+#: The quantifier placeholder: one copy of its branch per room, expanded at run time.
+EACH_ROOM = "{each:room}"
+SIMILAR = 0.86
+_STOP_WORDS = frozenset({"the", "my", "a", "an", "your", "our", "this", "that", "please", "some"})
+_QUANTIFIED = [
+    re.compile(r"^(?:go to|go into|visit|check|search|go through|look in|search in|drive to)\s+"
+               r"(?:each|every|all(?: of)?(?: the)?)\s+rooms?"
+               r"(?:\s*(?:,|and)\s*(?:then\s+)?(?P<body>.+))?$"),
+    re.compile(r"^(?P<body>.+?)\s+in\s+(?:each|every|all(?: of)?(?: the)?)\s+rooms?$"),
+]
+_STEP_SPLIT = re.compile(
+    r"(?:[.;!?]+\s*|\s*,?\s*\b(?:and then|then|after that|afterwards|next|finally|first)\b,?\s*)"
+)
+_FIX = re.compile(r"^(?:no,?\s*)?step\s+(?P<n>\d+)\s+(?:is|should be|=|:)\s*(?P<text>.+)$")
+_PRONOUNS = {"my": "your", "me": "you", "i": "you", "mine": "yours", "myself": "yourself"}
+
+
+@dataclass(frozen=True)
+class Parsed:
+    """A step as the language layer read it."""
+
+    kind: str  # tree | question | unknown | error
+    tree: Node | None = None
+    text: str = ""
+
+
+#: Parses one instruction; the second argument is the entity "it" refers to.
+ParseFn = Callable[[str, "str | None"], Parsed]
+
+
+@dataclass
+class Lesson:
+    """One skill being taught (a stack of them when a step needs its own lesson)."""
+
+    request: str
+    clause: str
+    name: str
+    params: list[Param]
+    binding: dict[str, str]  # entity id -> parameter name
+    depth: int = 0
+    steps: list[Node] = field(default_factory=list)
+    texts: list[str] = field(default_factory=list)
+    state: str = "steps"  # steps | confirm | similar
+    similar_to: str | None = None
+    waiting_step: str | None = None  # the parent step a nested lesson is for
+
+    @property
+    def what(self) -> str:
+        return you_form(self.clause)
+
+
+@dataclass(frozen=True)
+class TeachReply:
+    """What the teacher says, and what the session should do next."""
+
+    text: str
+    kind: str = "question"  # question | saved | cancelled
+    skill: Skill | None = None
+    run: str | None = None  # the request to run now that the skill exists
+    synonym_of: str | None = None
+
+
+class Teacher:
+    """The lesson stack and its transitions."""
+
+    def __init__(
+        self,
+        phrases: Phrases,
+        entities: Sequence[Entity],
+        parse: ParseFn,
+        skills: Callable[[], Sequence[Skill]],
+        encoder: Encoder,
+        save: Callable[[Skill], Skill],
+        add_synonym: Callable[[str, str], Skill],
+        max_depth: int = 2,
+        provenance: Callable[[], dict[str, str]] | None = None,
+    ) -> None:
+        self.phrases = phrases
+        self.entities = list(entities)
+        self.parse = parse
+        self.skills = skills
+        self.encoder = encoder
+        self.save = save
+        self.add_synonym = add_synonym
+        self.max_depth = max_depth
+        self.provenance = provenance or (lambda: {"source": "taught"})
+        self.stack: list[Lesson] = []
+
+    @property
+    def active(self) -> bool:
+        return bool(self.stack)
+
+    @property
+    def lesson(self) -> Lesson:
+        return self.stack[-1]
+
+    def cancel(self) -> None:
+        self.stack.clear()
+
+    # --- starting ----------------------------------------------------------------------
+    def start(self, request: str, clause: str) -> TeachReply:
+        """Begin a lesson for `clause` (the part of `request` no skill covers)."""
+        self.stack = [self._lesson(request, clause, 0)]
+        return TeachReply(self.phrases.say("teach_start", what=self.lesson.what))
+
+    def _lesson(self, request: str, clause: str, depth: int) -> Lesson:
+        name, params, binding = abstract(clause, self.entities)
+        taken = {s.name for s in self.skills()}
+        base, n = name, 2
+        while name in taken:
+            name, n = f"{base}_{n}", n + 1
+        return Lesson(request, clause, name, params, binding, depth)
+
+    # --- answers -----------------------------------------------------------------------
+    def answer(self, text: str) -> TeachReply:
+        """Move the lesson on with the user's answer."""
+        lesson = self.lesson
+        if lesson.state == "confirm":
+            return self._confirm(text)
+        if lesson.state == "similar":
+            return self._similar(text)
+        return self._steps(text)
+
+    def _steps(self, text: str) -> TeachReply:
+        lesson = self.lesson
+        if self.phrases.is_word("done", text):
+            if not lesson.steps:
+                return TeachReply(self.phrases.say("teach_need_step"))
+            lesson.state = "confirm"
+            return TeachReply(self._readback())
+        if self.phrases.is_word("skip", text):
+            return TeachReply(self.phrases.say("teach_more"))
+        for step in split_steps(text):
+            problem = self._add_step(step)
+            if problem is not None:
+                return problem
+        return TeachReply(self.phrases.say("teach_more"))
+
+    def _add_step(self, text: str, at: int | None = None) -> TeachReply | None:
+        """Parse one step into the lesson; a question back if it cannot be used."""
+        lesson = self.lesson
+        node, problem = self._parse_step(text)
+        if node is None:
+            return problem
+        if at is None:
+            lesson.steps.append(node)
+            lesson.texts.append(text)
+        else:
+            lesson.steps[at] = node
+            lesson.texts[at] = text
+        return None
+
+    def _parse_step(self, text: str) -> tuple[Node | None, TeachReply | None]:
+        lesson = self.lesson
+        it = next(iter(lesson.binding), None)
+        body_text, quantified = quantifier(text)
+        parsed = self.parse(body_text, it) if body_text else Parsed("tree", None)
+        if parsed.kind == "unknown":
+            return None, self._nested(text, parsed.text or body_text)
+        if parsed.kind == "question":
+            return None, TeachReply(self.phrases.say("teach_step_ambiguous", text=text,
+                                                     question=parsed.text))
+        if parsed.kind != "tree":
+            return None, TeachReply(self.phrases.say("teach_step_unclear", text=text))
+        steps = _steps(parsed.tree) if parsed.tree is not None else []
+        if quantified:
+            steps = [fallback(sequence(action("go_to", target=EACH_ROOM), *steps))]
+        abstracted = [abstract_node(s, lesson.binding) for s in steps]
+        node = abstracted[0] if len(abstracted) == 1 else sequence(*abstracted)
+        return node, None
+
+    def _nested(self, step: str, clause: str) -> TeachReply:
+        lesson = self.lesson
+        if lesson.depth + 1 > self.max_depth:
+            return TeachReply(self.phrases.say("teach_too_deep"))
+        child = self._lesson(step, clause, lesson.depth + 1)
+        child.waiting_step = step
+        self.stack.append(child)
+        return TeachReply(self.phrases.say("teach_nested", what=child.what))
+
+    # --- confirming ----------------------------------------------------------------------
+    def _readback(self) -> str:
+        lesson = self.lesson
+        return self.phrases.say("teach_readback", what=lesson.what, steps=numbered(lesson.texts))
+
+    def _confirm(self, text: str) -> TeachReply:
+        lesson = self.lesson
+        fix = _FIX.match(normalise(text).replace("step ", "step ", 1)) or _FIX.match(
+            text.strip().lower().rstrip(".!"))
+        if fix:
+            number = int(fix.group("n"))
+            if not 1 <= number <= len(lesson.steps):
+                return TeachReply(self.phrases.say("teach_no_such_step", number=number,
+                                                   count=len(lesson.steps)))
+            problem = self._add_step(fix.group("text").strip(), at=number - 1)
+            return problem or TeachReply(self._readback())
+        if self.phrases.is_word("yes", text):
+            return self._check_novelty()
+        if self.phrases.starts_with_word("no", text):
+            return TeachReply(self.phrases.say("teach_which_step"))
+        return TeachReply(self.phrases.say("yes_no"))
+
+    def _check_novelty(self) -> TeachReply:
+        lesson = self.lesson
+        other = self._nearest(lesson)
+        if other is not None:
+            lesson.state, lesson.similar_to = "similar", other
+            return TeachReply(self.phrases.say("teach_similar", other=other.replace("_", " "),
+                                               phrase=lesson.name.replace("_", " ")))
+        return self._save()
+
+    def _nearest(self, lesson: Lesson) -> str | None:
+        """A learned skill that means the same (same tree, or words above SIMILAR)."""
+        tree = self._tree(lesson)
+        learned = [s for s in self.skills() if s.kind == "skill" and s.tree is not None]
+        for skill in learned:
+            if skill.tree == tree:
+                return skill.name
+        if not learned:
+            return None
+        mine = describe_lesson(lesson)
+        texts = [mine] + [skill_text(s) for s in learned]
+        vectors = np.asarray(self.encoder.encode(texts))
+        scores = vectors[1:] @ vectors[0]
+        best = int(np.argmax(scores))
+        return learned[best].name if float(scores[best]) >= SIMILAR else None
+
+    def _similar(self, text: str) -> TeachReply:
+        lesson = self.lesson
+        other = lesson.similar_to or ""
+        if self.phrases.is_word("yes", text):
+            phrase = lesson.name.replace("_", " ")
+            self.add_synonym(other, phrase)
+            said = self.phrases.say("teach_synonym_saved", phrase=phrase,
+                                    other=other.replace("_", " "))
+            return self._finish(None, said, synonym_of=other)
+        if self.phrases.starts_with_word("no", text):
+            return self._save()
+        return TeachReply(self.phrases.say("yes_no"))
+
+    # --- saving -----------------------------------------------------------------------------
+    def _tree(self, lesson: Lesson) -> Node:
+        return lesson.steps[0] if len(lesson.steps) == 1 else sequence(*lesson.steps)
+
+    def _save(self) -> TeachReply:
+        lesson = self.lesson
+        verb = lesson.name.replace("_", " ")
+        skill = Skill(
+            name=lesson.name,
+            kind="skill",
+            params=tuple(lesson.params),
+            description=describe_lesson(lesson),
+            synonyms=(verb,),
+            examples=(lesson.clause,),
+            tree=self._tree(lesson),
+            provenance=self.provenance(),
+        )
+        try:
+            saved = self.save(skill)
+        except Exception as err:  # noqa: BLE001 - a store error is said, not raised
+            self.stack.clear()
+            return TeachReply(self.phrases.say("teach_save_failed", reason=str(err)), "cancelled")
+        return self._finish(saved, self.phrases.say("teach_saved", what=lesson.what))
+
+    def _finish(self, skill: Skill | None, said: str, synonym_of: str | None = None) -> TeachReply:
+        done = self.stack.pop()
+        if not self.stack:
+            return TeachReply(said, "saved", skill, run=done.request, synonym_of=synonym_of)
+        parent = self.lesson
+        step = done.waiting_step or done.clause
+        problem = self._add_step(step)
+        if problem is not None:
+            return TeachReply(f"{said} {problem.text}", skill=skill)
+        back = self.phrases.say("teach_back_in", what=done.what, parent=parent.what)
+        return TeachReply(back, skill=skill)
+
+
+# --- pure helpers ----------------------------------------------------------------------
+
+
+def you_form(text: str) -> str:
+    """"find my phone" as the robot says it back: "find your phone"."""
+    return " ".join(_PRONOUNS.get(w, w) for w in text.strip().rstrip(".!?").split())
+
+
+def split_steps(text: str) -> list[str]:
+    """"first go to each room and look for it, then pick it up" -> two steps."""
+    parts = [p.strip(" ,") for p in _STEP_SPLIT.split(text.strip())]
+    return [p for p in parts if p]
+
+
+def quantifier(text: str) -> tuple[str, bool]:
+    """The step without its "each room" quantifier, and whether it had one."""
+    said = text.strip().lower().rstrip(".!")
+    for pattern in _QUANTIFIED:
+        found = pattern.fullmatch(said)
+        if found:
+            return (found.group("body") or "").strip(), True
+    return text, False
+
+
+def mentions(text: str, entities: Sequence[Entity]) -> list[tuple[int, int, Entity]]:
+    """Entities named in `text` (longest names first, no overlaps), as (start, end, entity)."""
+    said = text.lower()
+    found: list[tuple[int, int, Entity]] = []
+    words = sorted(((w, e) for e in entities for w in e.words()), key=lambda p: -len(p[0]))
+    for word, entity in words:
+        for m in re.finditer(rf"\b{re.escape(word)}\b", said):
+            if all(m.end() <= s or m.start() >= e for s, e, _ in found):
+                found.append((m.start(), m.end(), entity))
+    return sorted(found, key=lambda t: t[0])
+
+
+def abstract(clause: str, entities: Sequence[Entity]) -> tuple[str, list[Param], dict[str, str]]:
+    """Name, parameters and entity -> parameter binding of the skill `clause` teaches."""
+    found = mentions(clause, entities)
+    params: list[Param] = []
+    binding: dict[str, str] = {}
+    text = clause.lower()
+    for start, end, _entity in reversed(found):
+        text = text[:start] + " " + text[end:]
+    for _, _, entity in found:
+        kind = entity.kind if entity.kind in ("room", "object", "door") else "place"
+        name = kind if kind not in {p.name for p in params} else f"{kind}{len(params) + 1}"
+        if entity.id not in binding:
+            binding[entity.id] = name
+            params.append(Param(name, kind))
+    words = [w for w in re.findall(r"[a-z]+", text) if w not in _STOP_WORDS]
+    return "_".join(words[:4]) or "task", params, binding
+
+
+def abstract_node(node: Node, binding: dict[str, str]) -> Node:
+    """`node` with every argument naming a bound entity replaced by "{param}"."""
+    if node.is_leaf:
+        args: dict[str, ArgValue] = {
+            k: ("{" + binding[v] + "}" if isinstance(v, str) and v in binding else v)
+            for k, v in node.args
+        }
+        return node.with_args(**args)
+    return node.with_children([abstract_node(c, binding) for c in node.children])
+
+
+def describe_lesson(lesson: Lesson) -> str:
+    """One line saying what the skill does: "find an object"."""
+    verb = lesson.name.replace("_", " ")
+    nouns = " ".join(f"a {p.type}" if p.type != "object" else "an object" for p in lesson.params)
+    return f"{verb} {nouns}".strip()
+
+
+def skill_text(skill: Skill) -> str:
+    return skill.description or skill.name.replace("_", " ")
+
+
+def _steps(node: Node) -> list[Node]:
+    return list(node.children) if node.type is NodeType.SEQUENCE else [node]

@@ -1,0 +1,123 @@
+# What the robot says in a conversation: every line is a template, filled with display
+# names ("the red mug"), never ids. Edit freely; {placeholders} must stay.
+diagbt_dialogue: 1
+
+phrases:
+  # --- tasks ---------------------------------------------------------------------------
+  will_do: "I'll {plan}."
+  repaired: "I'll {plan}."
+  done: "Done."
+  failed: "I couldn't finish: {reason}."
+  stopped: "Stopped."
+  nothing_to_stop: "I'm not doing anything."
+  nevermind: "OK, never mind."
+  nothing_to_cancel: "There is nothing to cancel."
+  busy_new_task: "I stopped what I was doing. I'll {plan}."
+  startup_problems: "I skipped {count} skill file(s) I could not read: {details}"
+  empty: "I can only follow instructions; that was empty."
+  not_understood: "Sorry, I didn't understand '{text}'."
+
+  # --- questions (Q&A templates) ---------------------------------------------------------
+  which: "Which {about} do you mean: {choices}?"
+  which_again: "I still don't know which one. Say {choices}, or a number."
+  unknown_entity: "I don't know anything called '{word}'. Did you mean {choices}?"
+  unknown_entity_none: "I don't know anything called '{word}'. Say another name, or 'no' to skip that step."
+  dropped_step: "OK, I'll leave that step out."
+  nothing_left: "OK. That leaves nothing to do."
+  cant_do: "I can't {what}. I can {abilities}. Shall I learn it? (say yes and teach me, or no)"
+  holding_other: "I'm holding {held}. Shall I put it down first?"
+  unknown_place: "I don't know where {thing} is. Shall I look for it?"
+  yes_no: "Please say yes or no (or 'never mind')."
+  wont_then: "OK, I won't {what}."
+
+  # --- repairs said with no question ----------------------------------------------------
+  already_holding: "I already have {thing}."
+
+  # --- teaching (Algorithm 2) -------------------------------------------------------------
+  teach_start: "I don't know how to {what} yet. What should I do first? (tell me the steps; say 'done' when finished)"
+  teach_nested: "I don't know how to {what} either. What are its steps? (say 'done' when finished)"
+  teach_more: "OK. What next? (say 'done' when that's all)"
+  teach_need_step: "I need at least one step. Tell me what to do first, or say 'never mind'."
+  teach_too_deep: "That's too many new things at once. Say that step another way, 'skip' it, or 'never mind'."
+  teach_step_unclear: "I didn't understand the step '{text}'. Say it another way, or 'skip'."
+  teach_step_ambiguous: "In '{text}': {question} Say the step again with the one you mean."
+  teach_readback: "To {what}, I'll: {steps}. Is that right?"
+  teach_which_step: "Which step is wrong? Say 'step N is ...', or 'never mind'."
+  teach_no_such_step: "There is no step {number}; I have {count}."
+  teach_back_in: "Now I know how to {what}. Back to {parent}: what next? (say 'done' when that's all)"
+  teach_similar: "That sounds like {other}, which I already know. Shall I remember '{phrase}' as another way to say it?"
+  teach_synonym_saved: "OK, '{phrase}' now means {other}."
+  teach_saved: "Thanks, now I know how to {what}."
+  teach_cancelled: "OK, I won't learn that now."
+  teach_save_failed: "I couldn't save that skill: {reason}"
+
+  # --- live edits (the merger) ----------------------------------------------------------
+  edit_append: "OK, after that I'll {plan}."
+  edit_insert: "OK, first I'll {plan}."
+  edit_contrast: "OK, if that fails I'll {plan}."
+  edit_parallel: "OK, I'll {plan} at the same time."
+  edit_correct: "OK, {new} instead of {old}."
+  edit_correct_none: "I don't see what to change to {new}."
+  edit_nothing_running: "I'm not doing anything to change."
+  habit_on: "OK, I'll {habit} from now on."
+  habit_on_running: "OK, I'll {habit} from now on, starting with this trip."
+  habit_off: "OK, I'll stop {habit_ing}."
+  habit_not_on: "I wasn't {habit_ing}."
+  undo: "Undone: {what}."
+  nothing_to_undo: "There is nothing to undo."
+
+# How the robot lists what it can do (for "I can't fly. I can ...").
+abilities:
+  - go to places
+  - pick up and put down things
+  - open and close doors
+  - switch things on and off
+  - look for things
+  - say things
+  - charge myself
+
+words:
+  yes: [yes, y, yeah, yep, sure, ok, okay, please, please do, right, correct, "that's right", do it, go ahead, yes please]
+  no: [no, n, nope, "no thanks", "don't", wrong, "not that"]
+  done: [done, "that's it", "thats it", "that is it", "that's all", "that is all", no, nothing, "no more", finished, "i'm done", end, "nothing else", "no, that's it"]
+  skip: [skip, skip it, skip that, leave it out]
+  nevermind: ["never mind", nevermind, cancel, "forget it", "forget about it", abort, "cancel that"]
+
+# How a plan is said back ("I'll open the bedroom door and go to the bedroom."). One
+# template per leaf; {arg} is the display name of the argument's entity (or its text).
+steps:
+  go_to: "go to {target}"
+  pick: "pick up {object}"
+  place: "put {object} on {target}"
+  give: "give you {object}"
+  open: "open {target}"
+  close: "close {target}"
+  switch_on: "switch on {target}"
+  switch_off: "switch off {target}"
+  look_for: "look for {object}"
+  say: "say '{text}'"
+  wait: "wait {seconds} seconds"
+  charge: "charge my battery"
+  avoid_obstacle: "get round the obstacle"
+  in_room: "check I'm in {room}"
+  near: "check I'm at {target}"
+  holding: "check I'm holding {object}"
+  is_visible: "check I can see {object}"
+  knows_location: "check I know where {object} is"
+  is_open: "check {target} is open"
+  is_on: "check {target} is on"
+  object_on: "check {object} is on {target}"
+  battery_low: "check the battery"
+  obstacle_ahead: "check for an obstacle"
+  _skill: "{name} {args}"
+  _guarded: "{step} (avoiding obstacles)"
+  _fallback: "{first}, or else {rest}"
+  _parallel: "{first} while {rest}"
+  _each_room: "go to each room"
+  _repeat: "{step} {times} times"
+  _retry: "{step} (up to {attempts} tries)"
+
+# Verbs the robot must be taught before it acts on them, even when a primitive lists the
+# word as a synonym: `look_for` only turns around in the current room, while "find X" means
+# searching the home. Once a learned skill says the verb, it is used with no question.
+learn_first: [find]

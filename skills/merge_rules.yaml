@@ -1,0 +1,76 @@
+# How a follow-up said while a tree runs edits it (the merger). Rules are tried in order;
+# the first whose pattern matches the whole (lower-cased, trimmed) sentence wins. A pattern's
+# named group `rest` is the new instruction the edit brings, parsed like any instruction.
+# Kinds: cancel, undo, habit_off, habit, contrast, parallel, correct, insert, append.
+diagbt_merge_rules: 1
+
+rules:
+  - name: cancel
+    kind: cancel
+    patterns:
+      - "^(?:stop|halt|freeze|stop it|stop moving|stop now|stop that|wait stop)$"
+  - name: undo
+    kind: undo
+    patterns:
+      - "^(?:undo|undo that|undo it|undo the last (?:change|edit)|revert that|take that back)$"
+  - name: revoke_avoid_obstacles
+    kind: habit_off
+    habit: avoid_obstacles
+    patterns:
+      - "^(?:stop|quit|no longer|don't bother|do not bother) (?:avoiding|avoid) (?:the )?obstacles?$"
+      - "^(?:don't|do not) avoid (?:the )?obstacles?(?: any ?more)?$"
+  - name: avoid_obstacles
+    kind: habit
+    habit: avoid_obstacles
+    patterns:
+      - "^(?:and |also |please )?avoid (?:the |any )?obstacles?(?: if you (?:encounter|meet|see|hit|find) (?:them|any|one))?$"
+      - "^(?:if you (?:encounter|meet|see|hit) (?:an |any )?obstacles?),? (?:avoid|go round|go around) (?:it|them)$"
+  - name: contrast
+    kind: contrast
+    patterns:
+      - "^(?:and )?if you (?:can't|cannot|can not|don't|do not|couldn't) (?:find|see|reach|get|do) (?:it|that|them|the \\w+)?,? ?(?:then )?(?P<rest>.+)$"
+      - "^(?:otherwise|or else|if that fails|if it fails),? (?P<rest>.+)$"
+  - name: parallel
+    kind: parallel
+    patterns:
+      - "^(?:and )?(?:also )?(?P<rest>.+?) while you (?:drive|go|move|walk|work|search|look|do (?:it|that)|are (?:driving|going|moving|walking|working|at it))$"
+      - "^(?:and )?(?P<rest>.+?) at the same time$"
+  - name: correct
+    kind: correct
+    patterns:
+      - "^(?:no,? |sorry,? |oops,? )?i (?:meant|mean) (?P<rest>.+)$"
+      - "^(?:no,? |not that,? )(?:i want |i said )?(?P<rest>(?:the |my |a )?.+)$"
+      - "^(?:make it|change it to) (?P<rest>.+)$"
+  - name: insert
+    kind: insert
+    patterns:
+      - "^(?:but |and )?first,? (?P<rest>.+)$"
+      - "^before (?:that|you do that|going),? (?P<rest>.+)$"
+  - name: append
+    kind: append
+    patterns:
+      - "^(?:and )?then,? (?P<rest>.+)$"
+      - "^(?:and )?after (?:that|this|you're done|you are done),? (?P<rest>.+)$"
+      - "^(?:also|and also|next|afterwards|when you're done|when you are done),? (?P<rest>.+)$"
+      - "^and (?P<rest>.+)$"
+
+# Habits: conditions said once that stay in force for the session until revoked. `guards`
+# names the action every one of whose calls still to run gets wrapped in `tree`, where
+# "{target}" stands for that call's argument. `within` finds the habit inside a longer
+# instruction ("go to the bedroom and avoid obstacles if you encounter them").
+habits:
+  avoid_obstacles:
+    says: avoid obstacles
+    says_ing: avoiding obstacles
+    guards: go_to
+    within:
+      - ",? ?(?:and |but |also )?(?:please )?avoid (?:the |any )?obstacles?(?: if you (?:encounter|meet|see|hit|find) (?:them|any|one))?"
+    tree:
+      type: fallback
+      children:
+        - {type: action, name: go_to, args: {target: "{target}"}}
+        - type: sequence
+          children:
+            - {type: condition, name: obstacle_ahead}
+            - {type: action, name: avoid_obstacle}
+            - {type: action, name: go_to, args: {target: "{target}"}}
