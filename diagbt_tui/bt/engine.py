@@ -325,6 +325,8 @@ class RunningTree:
             chain[-2].children[index] = part
             _set_child(chain[-2].behaviour, index, part.behaviour)
         for taken in reuse.taken:
+            if taken.behaviour.status == PtStatus.INVALID:
+                continue  # not started: its new wrappers start with it
             for wrapper in reversed(_path(part, taken)[:-1]):
                 _wake(wrapper.behaviour)
         return self._commit(new_spec, parent_id(node_id), chain[:-1])
