@@ -192,3 +192,17 @@ def test_a_skill_calling_itself_is_stopped_at_the_depth_limit() -> None:
     registry, _ = scripted_registry("a")
     with pytest.raises(TreeSpecError, match="more than 8 deep"):
         Engine(registry, resolve_subtree=resolve).load(s.subtree("loop"))
+
+
+def test_inlined_ids_follow_their_subtree_when_an_edit_moves_it() -> None:
+    registry, made = scripted_registry("sees", "search", "take")
+    run = Engine(registry, resolve_subtree=resolve).load(
+        s.sequence(s.action("take", object="cup", script="RS"), s.subtree("find", object="keys"))
+    )
+    run.tick()
+    run.insert("0", 0, s.action("take", object="mug"))
+    ids = [state.id for state in run.snapshot().nodes]
+    assert ids == ["0", "0.0", "0.1", "0.2", "0.2.0", "0.2.0.0", "0.2.0.1"]
+    assert run.snapshot().by_id()["0.2.0.0"].node == s.condition("sees", object="keys")
+    assert tick_until(run).status is Status.SUCCESS
+    assert marks(run.snapshot())["0.2.0.0"] == "S"
