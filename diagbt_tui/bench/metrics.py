@@ -13,6 +13,7 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, Union
@@ -92,6 +93,14 @@ def is_parsed(ours: Node | None, capabilities: Iterable[str]) -> bool:
     return all(leaf.name in known for leaf in ours.leaves())
 
 
+def is_parsed_named(ours: Node | None, capabilities: Iterable[str], text: str) -> bool:
+    """`is_parsed`, also accepting a leaf whose name the instruction spells out."""
+    if ours is None:
+        return False
+    known = set(capabilities) | set(re.findall(r"[a-z0-9_]+", text.lower()))
+    return all(leaf.name in known for leaf in ours.leaves())
+
+
 def to_xml(node: Node | None) -> str:
     """A tree in MDI-BT's own XML style (how the paper embedded trees for 'plausible')."""
     if node is None:
@@ -133,6 +142,8 @@ class Outcome:
     latency_ms: float
     rules_after: int
     cosine: float = 0.0
+    parsed_named: bool = False  # parsed, if node names spelled out in the text count
+
 
     @property
     def plausible(self) -> bool:

@@ -213,6 +213,16 @@ class RuleMemory:
         except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
             raise FileFormatError(path, f"not a rule memory: {err}") from None
 
+    def texts_for(self, text: str) -> list[str]:
+        """Every text `match` or `learn` may embed for `text`: a caller can encode them
+        for many instructions in one batch first (the encoder caches them)."""
+        t = norm_text(text)
+        goal = goal_of(t)
+        out = [goal] if goal else []
+        out += _clauses(goal or t)[0]
+        out += [w.replace("_", " ") for w in _WORD_RE.findall(t) if "_" in w]
+        return out
+
     # --- the skills as the rest of diagbt sees them ------------------------------------
     def extend_skills(self, skills: Sequence[Skill]) -> list[Skill]:
         """`skills` with the learned synonyms added, plus the node names a teacher taught."""

@@ -1,0 +1,171 @@
+"""Turn protocol runs into the figures: results.json (the issue's shape), report.md, plots."""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from diagbt_tui.bench import metrics
+from diagbt_tui.bench.mdibt_data import PAPER_NAMES
+from diagbt_tui.bench.protocols import ScenarioRun
+from diagbt_tui.bt.spec import Node
+from diagbt_tui.memory.atomic import atomic_write_text
+
+#: The paper's Table I (parsed, plausible), our scenario names; inc cooking = sep cooking.
+PAPER = {
+    "sep": {"cooking": (0.980, 0.784), "logistics": (0.988, 0.827),
+            "assembly": (0.981, 0.914), "cleaning": (0.997, 0.874)},
+    "inc": {"cooking": (0.980, 0.784), "logistics": (0.960, 0.792),
+            "assembly": (0.915, 0.880), "cleaning": (0.967, 0.857)},
+}
+PAPER_RULES_END = 512
+LLM_NOTE = (
+    "No LLM is used in any of these runs (the paper's runs kept ChatGPT connected). "
+    "'plausible' uses our encoder (all-MiniLM-L6-v2), not the paper's BERT model, "
+    "which cannot be loaded here."
+)
+
+
+def results(mode: str, runs: Sequence[ScenarioRun], wall_seconds: float) -> dict[str, Any]:
+    """Every figure in exactly the issue's JSON shape (fractions 0..1, "llm": false)."""
+    scenarios = {}
+    for run in runs:
+        latencies = np.array([o.latency_ms for o in run.outcomes] or [0.0])
+        scenarios[run.scenario.name] = {
+            "overall": metrics.summarise(run.outcomes),
+            "levels": {str(lv): metrics.summarise([o for o in run.outcomes if o.level == lv])
+                       for lv in (1, 2, 3)},
+            "rules_start": run.rules_start,
+            "rules_end": run.rules_end,
+            "latency_ms": {"p50": round(float(np.percentile(latencies, 50)), 2),
+                           "p95": round(float(np.percentile(latencies, 95)), 2)},
+        }
+    every = [o for run in runs for o in run.outcomes]
+    return {"mode": mode, "llm": False, "scenarios": scenarios,
+            "overall": metrics.summarise(every), "wall_seconds": round(wall_seconds, 1)}
+
+
+def details(runs: Sequence[ScenarioRun]) -> dict[str, Any]:
+    """What results.json leaves out: rule curves, rule kinds, answer sources, noise fixed."""
+    return {
+        run.scenario.name: {
+            "rules_after_each": [o.rules_after for o in run.outcomes],
+            "rules_by_kind_end": run.rules_by_kind,
+            "answers_by_rule_kind": run.hits,
+            "answers_by_source": dict(Counter(o.source for o in run.outcomes)),
+            "exact_by_source": dict(Counter(o.source for o in run.outcomes if o.exact)),
+            "normalised_on_load": dict(run.scenario.normalised),
+            "parsed_if_named_nodes_count": _parsed_with_named(run),
+        }
+        for run in runs
+    }
+
+
+def _parsed_with_named(run: ScenarioRun) -> float:
+    """parsed, counting as capabilities the node names the instruction itself spells out."""
+    return round(sum(o.parsed_named for o in run.outcomes) / max(1, len(run.outcomes)), 4)
+
+
+def pct(x: float) -> str:
+    return f"{100 * x:.1f}"
+
+
+def table_i(mode: str, res: dict[str, Any]) -> list[str]:
+    """The paper's Table I layout: one column per scenario, the paper's row beside ours."""
+    names = list(res["scenarios"])
+    head = "| | " + " | ".join(f"{n} ({PAPER_NAMES[n]})" for n in names) + " |"
+    lines = [head, "|---" * (len(names) + 1) + "|"]
+    paper = PAPER.get(mode, {})
+    if paper:
+        lines.append("| paper parsed (LLM on) | " + " | ".join(
+            pct(paper[n][0]) if n in paper else "-" for n in names) + " |")
+        lines.append("| paper plausible (LLM on) | " + " | ".join(
+            pct(paper[n][1]) if n in paper else "-" for n in names) + " |")
+    for key in ("parsed", "plausible", "exact", "tree_similarity"):
+        lines.append(f"| ours {key} | " + " | ".join(
+            pct(res["scenarios"][n]["overall"][key]) for n in names) + " |")
+    lines.append("| ours rules start -> end | " + " | ".join(
+        f"{res['scenarios'][n]['rules_start']} -> {res['scenarios'][n]['rules_end']}"
+        for n in names) + " |")
+    lines.append("| ours latency p50 / p95 ms | " + " | ".join(
+        f"{res['scenarios'][n]['latency_ms']['p50']:.1f} / "
+        f"{res['scenarios'][n]['latency_ms']['p95']:.1f}" for n in names) + " |")
+    return lines
+
+
+def level_table(res: dict[str, Any]) -> list[str]:
+    lines = ["| scenario | level | n | parsed | plausible | exact | tree similarity |",
+             "|---|---|---|---|---|---|---|"]
+    for name, sc in res["scenarios"].items():
+        for level, m in [*sc["levels"].items(), ("all", sc["overall"])]:
+            lines.append(f"| {name} | {level} | {m['n']} | {pct(m['parsed'])} | "
+                         f"{pct(m['plausible'])} | {pct(m['exact'])} | "
+                         f"{pct(m['tree_similarity'])} |")
+    m = res["overall"]
+    lines.append(f"| all | all | {m['n']} | {pct(m['parsed'])} | {pct(m['plausible'])} | "
+                 f"{pct(m['exact'])} | {pct(m['tree_similarity'])} |")
+    return lines
+
+
+def show(node: Node | None) -> str:
+    """A one-line tree: `fallback(a, sequence(b, c))`."""
+    if node is None:
+        return "(none)"
+    if node.is_leaf:
+        return node.name
+    return f"{node.type.value}({', '.join(show(c) for c in node.children)})"
+
+
+def misses(runs: Sequence[ScenarioRun], per_level: int = 4) -> list[str]:
+    """The kinds of instruction we get wrong most often, with a sample of each."""
+    lines = ["| scenario | level | instruction | ours | truth |", "|---|---|---|---|---|"]
+    for run in runs:
+        for level in (1, 2, 3):
+            wrong = [o for o in run.outcomes if o.level == level and not o.exact]
+            wrong.sort(key=lambda o: o.similarity)
+            step = max(1, len(wrong) // per_level)
+            for o in wrong[::step][:per_level]:
+                text = o.text.replace("|", "/")
+                text = text if len(text) <= 110 else text[:107] + "..."
+                lines.append(f"| {run.scenario.name} | {level} | {text} | `{show(o.ours)}` | "
+                             f"`{show(o.truth)}` |")
+    return lines
+
+
+def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence[ScenarioRun],
+             plots: Sequence[str], command: str) -> str:
+    out = [f"# MDI-BT, mode `{mode}`", "", LLM_NOTE, "", f"Command: `{command}`  ",
+           f"Wall time: {res['wall_seconds']:.0f} s.", "", "## Table I (the paper's layout)", ""]
+    out += table_i(mode, res)
+    out += ["", "## Per level", ""] + level_table(res)
+    out += ["", "## Rules", ""]
+    for name, d in det.items():
+        out.append(f"- {name}: by kind at the end {d['rules_by_kind_end']}; answers by source "
+                   f"{d['answers_by_source']}, exact by source {d['exact_by_source']}; "
+                   f"noise fixed on load {d['normalised_on_load']}; parsed if node names the "
+                   f"instruction spells out count as capabilities: "
+                   f"{pct(d['parsed_if_named_nodes_count'])} %.")
+    out += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots]
+    out += ["", "## What we get wrong (a sample, lowest tree similarity first)", ""]
+    out += misses(runs)
+    return "\n".join(out) + "\n"
+
+
+def write(folder: Path, mode: str, runs: Sequence[ScenarioRun], wall_seconds: float,
+          command: str) -> dict[str, Any]:
+    """results.json, details.json, report.md and the PNGs in `folder`; returns results."""
+    from diagbt_tui.bench import plots
+
+    folder.mkdir(parents=True, exist_ok=True)
+    res = results(mode, runs, wall_seconds)
+    det = details(runs)
+    atomic_write_text(folder / "results.json", json.dumps(res, indent=2) + "\n")
+    atomic_write_text(folder / "details.json", json.dumps(det, indent=1) + "\n")
+    names = plots.write_plots(folder, mode, res, det)
+    atomic_write_text(folder / "report.md", markdown(mode, res, det, runs, names, command))
+    return res
