@@ -26,9 +26,10 @@ Semantics (the paper's, section II-A; behaviours.py holds the composites):
   whole tree to INVALID.
 
 Edits (replace / insert / remove by spec id) keep the state of everything untouched:
-finished children stay finished, a running behaviour that is not removed keeps running
-(same instance, no terminate/initialise). A replaced or removed running node is
-stopped first. The new children are INVALID, so by the resume rules above:
+finished children stay finished, a running behaviour keeps running (same instance, no
+terminate/initialise) unless the edit removes it or puts new work before it. A
+replaced or removed running node is stopped first; nothing is ever left running under
+a node that is not. The new children are INVALID, so by the resume rules above:
 - inserting at or before the running child of a sequence runs the inserted child
   next; the interrupted child is stopped and restarts (initialise) after it;
 - replacing a finished child of a running sequence runs the replacement next;
@@ -121,8 +122,10 @@ class _Reuse:
 
     def take(self, node: Node) -> _Part | None:
         for part in self._parts:
+            if part.node != node:
+                continue
             inside = [id(p) for p in _walk(part)]
-            if part.node == node and not self._used.intersection(inside):
+            if not self._used.intersection(inside):
                 self._used.update(inside)
                 self.taken.append(part)
                 return part
@@ -157,9 +160,12 @@ class Engine:
         """Validate and compile `spec` once; UnknownNodeError before anything runs."""
         return RunningTree(self, spec, self.compile(spec))
 
-    def compile(self, spec: Node, where: str = ROOT_ID, reuse: _Reuse | None = None) -> _Part:
-        """The compiled parts of `spec`, or UnknownNodeError listing every unbound name."""
-        return self._build(self._checked_plan(spec, where, reuse))
+    def compile(self, spec: Node, where: str = ROOT_ID) -> _Part:
+        """The compiled parts of `spec`, or UnknownNodeError listing every unbound name.
+
+        A leaf is looked up by name whatever its kind (action or condition).
+        """
+        return self._build(self._checked_plan(spec, where))
 
     def _checked_plan(self, spec: Node, where: str, reuse: _Reuse | None = None) -> _Plan:
         unknown: list[str] = []
