@@ -57,6 +57,7 @@ def build_space(layout: Layout, start: tuple[float, float]) -> Bodies:
     """A fresh space for `layout` with the robot at `start`; doors as the file says."""
     space = pymunk.Space()
     space.gravity = (0, 0)
+    space.collision_slop = 0.005  # metres: pymunk's default (0.1) is meant for pixels
     static = space.static_body
     for x0, y0, x1, y1 in layout.walls:
         seg = pymunk.Segment(static, (x0, y0), (x1, y1), WALL_RADIUS)

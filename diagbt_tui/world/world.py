@@ -207,6 +207,14 @@ class World:
         self.bodies.space.reindex_shapes_for_body(self.bodies.robot)
         self._perceive()
 
+    def force_door(self, door: str, is_open: bool) -> None:
+        """Open or close a door without the robot (scenario set-up and tests only)."""
+        if door not in self.state.doors:
+            raise WorldError(f"{self.name(door)} is not a door")
+        self.state.doors[door] = is_open
+        physics.set_door(self.bodies, door, is_open)
+        self._perceive()
+
     # --- entities and names -----------------------------------------------------
     def entities(self) -> list[Entity]:
         """Every nameable thing, as the language layer grounds words against."""
@@ -507,7 +515,10 @@ class World:
             return plan
         _, face, name = self.goal_point(self.resolve(target))
         self.state.blocked_by = None
-        self.motion = Motion(name, list(plan.points), face=face, last_progress=self.time)
+        points = list(plan.points)
+        if len(points) < 2:  # already there
+            points = [self.robot_position, points[-1] if points else self.robot_position]
+        self.motion = Motion(name, points, face=face, last_progress=self.time)
         return None
 
     def start_spin(self, radians: float = 2 * math.pi) -> None:
@@ -834,20 +845,17 @@ class World:
             said=s.said[-1] if s.said else None,
         )
 
-    def overlaps_solid(self) -> list[str]:
-        """What the robot's body overlaps among walls, closed doors and furniture (ids)."""
-        hits = self.bodies.space.shape_query(self.bodies.robot_shape)
-        out = []
+    def overlaps_solid(self, tolerance: float = 0.02) -> list[str]:
+        """What the robot's body overlaps, deeper than `tolerance` metres, among walls,
+        closed doors and furniture: ids ("wall" for a wall). Empty when it is clear."""
+        shape = self.bodies.robot_shape
+        here = self.robot_position
         names = {id(s): fid for fid, s in self.bodies.furniture.items()}
         names.update({id(s): did for did, s in self.bodies.doors.items()})
-        for h in hits:
-            if h.shape is None or h.shape.filter.categories & (
-                physics.WALL | physics.DOOR | physics.FURNITURE
-            ) == 0:
-                continue
-            depth = -min((p.distance for p in h.contact_point_set.points), default=0.0)
-            if depth > 0.02:
-                out.append(names.get(id(h.shape), "wall"))
+        out = []
+        for hit in self.bodies.space.bb_query(shape.bb, physics.SOLID_FILTER):
+            if hit.point_query(here).distance < shape.radius - tolerance:
+                out.append(names.get(id(hit), "wall"))
         return out
 
 

@@ -1,0 +1,100 @@
+"""The world file: the ids issue 3 fixes, names for the language layer, clear errors."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+from diagbt_tui.errors import FileFormatError
+from diagbt_tui.language.entities import fits
+from diagbt_tui.world.layout import entities, load_layout
+
+ROOMS = {"kitchen", "living_room", "bedroom", "bathroom", "hallway"}
+DOORS = {"bedroom_door": False, "bathroom_door": False, "living_room_door": True,
+         "kitchen_door": True}
+FURNITURE = {
+    "kitchen": {"fridge", "stove", "sink", "counter", "kitchen_table", "microwave"},
+    "living_room": {"couch", "coffee_table", "tv", "shelf", "desk"},
+    "bedroom": {"bed", "nightstand", "wardrobe"},
+    "bathroom": {"bathtub", "bathroom_sink", "bathroom_cabinet"},
+    "hallway": {"shoe_rack", "charging_dock"},
+}
+OBJECTS = {"red_mug": "counter", "cup": "counter", "bowl": "counter", "blue_mug": "kitchen_table",
+           "spoon": "kitchen_table", "plate": "kitchen_table", "pot": "stove", "apple": "fridge",
+           "book": "shelf", "remote": "couch", "pillow": "couch", "keys": "shoe_rack",
+           "towel": None, "phone": "bed"}
+
+
+def test_the_apartment_has_every_room_door_furniture_and_object_of_the_issue() -> None:
+    lay = load_layout("apartment")
+    assert {r.id for r in lay.rooms} == ROOMS
+    assert {d.id: d.open for d in lay.doors} == DOORS
+    for room, ids in FURNITURE.items():
+        assert {f.id for f in lay.furniture if f.room == room} == ids
+    assert {o.id: o.on for o in lay.objects} == OBJECTS
+    assert next(o for o in lay.objects if o.id == "apple").inside
+    assert next(o for o in lay.objects if o.id == "towel").room == "bathroom"
+    assert {o.id for o in lay.obstacles} == {"box", "chair"}
+    assert lay.user.on == "couch" and lay.robot.start == "charging_dock"
+    assert [o.id for o in lay.objects if not o.known] == ["phone"]
+
+
+def test_categories_say_which_furniture_opens_and_which_switches_on() -> None:
+    lay = load_layout("apartment")
+    containers = {f.id for f in lay.furniture if "container" in f.categories}
+    devices = {f.id for f in lay.furniture if "device" in f.categories}
+    assert containers == {"fridge", "microwave", "wardrobe", "bathroom_cabinet"}
+    assert devices == {"stove", "microwave", "tv"}
+
+
+def test_entities_carry_names_aliases_kinds_for_grounding() -> None:
+    ents = {e.id: e for e in entities(load_layout("apartment"))}
+    assert ents["red_mug"].name == "red mug" and "mug" in ents["red_mug"].aliases
+    assert {"television", "telly"} <= set(ents["tv"].aliases)
+    assert {"cell phone", "my phone"} <= set(ents["phone"].aliases)
+    assert ents["phone"].room is None  # lost: the robot does not know where it is
+    assert ents["kitchen"].kind == "room" and ents["bedroom_door"].kind == "door"
+    assert ents["box"].kind == "obstacle" and ents["user"].kind == "user"
+    assert "me" in ents["user"].aliases
+    assert fits(ents["microwave"], "device") and fits(ents["microwave"], "container")
+    assert fits(ents["couch"], "place") and not fits(ents["couch"], "object")
+
+
+def test_the_layout_module_does_not_import_pymunk() -> None:
+    path = Path(__file__).resolve().parents[2] / "diagbt_tui" / "world" / "layout.py"
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    names = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    names |= {n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+    assert not any(n.split(".")[0] == "pymunk" for n in names)
+    assert "diagbt_tui.world.physics" not in names
+
+
+@pytest.mark.parametrize(
+    ("text", "line", "words"),
+    [
+        ("size: [14, 10]\nrooms:\n  - id: a\n    rect: [0, 0, 1]\n", 3, "4 numbers"),
+        ("size: [14, 10]\nrooms:\n  - {id: a, rect: [0, 0, 5, 5]}\nfurniture:\n"
+         "  - {id: f, room: nowhere, rect: [0, 0, 1, 1]}\nuser: {id: u, 'on': f}\n", 5,
+         "unknown room"),
+        ("size: [14, 10\n", None, "not valid YAML"),
+    ],
+)
+def test_a_bad_world_file_is_one_error_with_path_and_line(
+    tmp_path: Path, text: str, line: int | None, words: str
+) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(FileFormatError) as info:
+        load_layout(path)
+    assert info.value.path == str(path)
+    assert words in info.value.message
+    if line is not None:
+        assert info.value.line == line
+    assert "\n" not in str(info.value)
+
+
+def test_a_missing_world_names_the_file(tmp_path: Path) -> None:
+    with pytest.raises(FileFormatError, match="cannot read"):
+        load_layout(tmp_path / "nope.yaml")
