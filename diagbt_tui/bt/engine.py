@@ -21,6 +21,7 @@ Semantics (the paper's, section II-A; behaviours.py holds the composites):
 - Snapshots list every spec node (plus inlined ones) with py_trees' status: INVALID
   until ticked in this run; a finished node shows SUCCESS/FAILURE until its parent
   starts a new run (or the tree is halted); a node stopped while running is INVALID.
+  Feedback is the behaviour's feedback_message, left out ("") for INVALID nodes.
 - Once the root has finished, tick() does nothing: halt() then tick() runs it afresh.
 - halt() stops every running behaviour (terminate() cancels motion) and resets the
   whole tree to INVALID.
@@ -294,7 +295,9 @@ class RunningTree:
         while stack:
             node_id, part = stack.pop()
             b = part.behaviour
-            states.append(NodeState(node_id, part.node, _STATUS[b.status], b.feedback_message))
+            status = _STATUS[b.status]
+            feedback = b.feedback_message if status is not Status.INVALID else ""
+            states.append(NodeState(node_id, part.node, status, feedback))
             for index in range(len(part.children) - 1, -1, -1):
                 stack.append((f"{node_id}.{index}", part.children[index]))
         return Snapshot(self.tick_count, self.status, tuple(states))

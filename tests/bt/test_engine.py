@@ -206,3 +206,11 @@ def test_inlined_ids_follow_their_subtree_when_an_edit_moves_it() -> None:
     assert run.snapshot().by_id()["0.2.0.0"].node == s.condition("sees", object="keys")
     assert tick_until(run).status is Status.SUCCESS
     assert marks(run.snapshot())["0.2.0.0"] == "S"
+
+
+def test_a_stopped_node_shows_no_stale_feedback(engine: Engine) -> None:
+    run = engine.load(s.parallel(a("RS"), a("R"), success_threshold=1))
+    assert run.tick().by_id()["0.1"].feedback == "tick 1"
+    snap = run.tick()
+    assert snap.by_id()["0.1"].status is Status.INVALID and snap.by_id()["0.1"].feedback == ""
+    assert snap.by_id()["0.0"].feedback == "tick 2"
