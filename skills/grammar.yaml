@@ -57,6 +57,8 @@ words:
   pronouns: [it, them, this, that, this one, that one, one]
   particles: ['on', 'off', 'up', 'down', 'out', 'in', 'over', 'away', 'back', 'around']
   minutes: [minute, minutes, min, mins]
+  # The robot itself, as the user calls it: never an entity of the world.
+  robot: [you, yourself, your, robot]
   # Not content: left-over words that never make a thing unknown.
   stop: [to, on, in, into, onto, at, of, for, from, with, by, up, down, off, over, under, and,
          please, now, again, then, there, here, yourself, you, is, are, be, am, was, can, do,
@@ -88,7 +90,7 @@ explicit_types: {sequence: sequence, selector: fallback, fallback: fallback, par
 rules:
   # --- words around the instruction ---------------------------------------------------
   - name: lead_words
-    match: '^(?:please|ok|okay|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and)[,:]? (?P<a>.+)$'
+    match: '^(?:please|ok|okay|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|you)[,:]? (?P<a>.+)$'
     op: same
     roles: [do, check]
   - name: trailing_words

@@ -103,6 +103,7 @@ class EntityIndex:
         self._order = {e.id: i for i, e in enumerate(entities)}
         self.determiners = grammar.word_set("determiners")
         self.pronouns = {tuple(p.split()) for p in grammar.word_set("pronouns")}
+        self.robot_words = grammar.word_set("robot")
         self.full: dict[tuple[str, ...], set[str]] = {}
         self.head: dict[str, set[str]] = {}
         for e in entities:
@@ -110,7 +111,7 @@ class EntityIndex:
                 toks = tokens(phrase)
                 while len(toks) > 1 and toks[0] in self.determiners:
                     toks = toks[1:]
-                if not toks:
+                if not toks or toks == ["you"] or set(toks) <= self.robot_words:
                     continue
                 self.full.setdefault(tuple(toks), set()).add(e.id)
                 if len(toks) > 1:
@@ -215,22 +216,35 @@ class Grounder:
         if clause.role == "check":
             toks, negated, negation = self._negation(toks)
         matches = self._lexical(toks, clause)
-        if matches:
-            best = max(m.rank for m in matches)
-            per_skill: dict[str, _Match] = {}
-            for m in sorted(matches, key=lambda m: m.rank, reverse=True):
-                if m.rank[:3] == best[:3]:
-                    per_skill.setdefault(m.skill.name, m)
-            readings = [self._fill(clause, toks, m.skill, m.used, m.by,
-                                   1.0 if m.rank == best else 0.98, refs, negated, negation)
-                        for m in per_skill.values()]
-        else:
-            readings = self._by_similarity(clause, toks, refs, negated, negation)
+        readings = self._by_tiers(clause, toks, matches, refs, negated, negation)
+        if not readings or all(_only_missing(r) for r in readings):
+            similar = self._by_similarity(clause, toks, refs, negated, negation)
+            if any(r.ok for r in similar) or not readings:
+                readings = similar
         ok = [r for r in readings if r.ok]
         chosen = ok or _best_problems(readings)
         if chosen and chosen[0].mentioned:
             refs.history.extend(chosen[0].mentioned)
         return chosen
+
+    def _by_tiers(self, clause: Clause, toks: list[str], matches: list[_Match],
+                  refs: References, negated: bool, negation: str) -> list[Grounding]:
+        """Readings of the strongest tier of matches that names fitting things.
+
+        A tier whose readings only miss an argument (no entity of the right type at
+        all) gives way to the next tier; an ambiguous or unknown reference does not.
+        """
+        tiers: dict[tuple[float, ...], dict[str, _Match]] = {}
+        for m in sorted(matches, key=lambda m: m.rank, reverse=True):
+            tiers.setdefault(m.rank[:3], {}).setdefault(m.skill.name, m)
+        first: list[Grounding] = []
+        for per_skill in tiers.values():
+            readings = [self._fill(clause, toks, m.skill, m.used, m.by, 1.0, refs, negated,
+                                   negation) for m in per_skill.values()]
+            first = first or readings
+            if not all(_only_missing(r) for r in readings):
+                return readings
+        return first
 
     # --- lexical evidence --------------------------------------------------------------
     def _lexical(self, toks: list[str], clause: Clause) -> list[_Match]:
@@ -240,7 +254,7 @@ class Grounder:
             m = pattern.search(clause.text) or pattern.search(text)
             if m and (clause.role != "check" or skill.kind == "condition"):
                 used = _positions_of(text, m.span())
-                rank = (1.5, 1.0, _kind_fit(skill, clause.role), _learned(skill))
+                rank = (1.0, 1.5, _kind_fit(skill, clause.role), _learned(skill))
                 out.append(_Match(skill, m.group(0), used, rank, f"pattern '{pattern.pattern}' "
                                   f"of {skill.name}"))
         for skill, phrase, ptoks in self._phrases:
@@ -250,8 +264,11 @@ class Grounder:
             if found is None:
                 continue
             used, at_start = found
-            rank = (float(len(ptoks)), 1.0 if at_start else 0.0, _kind_fit(skill, clause.role),
-                    _learned(skill))
+            used = frozenset(i for i in used if (toks[i],) not in self.index.pronouns)
+            start = 1.0 if at_start else 0.0
+            fit = _kind_fit(skill, clause.role)
+            rank = ((float(len(ptoks)), start, fit, _learned(skill)) if clause.role == "check"
+                    else (start, float(len(ptoks)), fit, _learned(skill)))
             what = "synonym" if phrase in _lower(skill.synonyms) else "name"
             out.append(_Match(skill, phrase, used, rank, f"{what} '{phrase}' of {skill.name}"))
         if clause.role == "check":
@@ -276,7 +293,8 @@ class Grounder:
         return None
 
     def _negation(self, toks: list[str]) -> tuple[list[str], bool, str]:
-        negated, words = False, []
+        negated = False
+        words: list[str] = []
         text = " " + " ".join(toks) + " "
         for neg in self.grammar.negations:
             if f" {neg} " in text:
@@ -436,7 +454,7 @@ class Grounder:
 
 
 def _phrases(skill: Skill) -> list[str]:
-    out = dict.fromkeys([skill.name, skill.name.replace("_", " "), *skill.synonyms])
+    out = dict.fromkeys([*skill.synonyms, skill.name.replace("_", " "), skill.name])
     return [p.lower() for p in out if p and "X" not in p.split()]
 
 
@@ -498,6 +516,10 @@ def _strip_det(words: str, grounder: Grounder) -> str:
 
 def _missing(skill: Skill, param: Param, clause: Clause) -> Problem:
     return Problem("missing_argument", clause.text, (), skill.name, param.name, param.type)
+
+
+def _only_missing(g: Grounding) -> bool:
+    return g.problem is not None and g.problem.kind == "missing_argument"
 
 
 def _best_problems(readings: list[Grounding]) -> list[Grounding]:

@@ -1,0 +1,235 @@
+# Apartment instructions and the trees they must give (conventions: the docstring of
+# diagbt_tui/language/understand.py). Shipped primitives, worlds/apartment.yaml entities.
+#
+# Tree notation: composites `sequence(...)`, `fallback(...)`, `parallel(...)`,
+# `inverter(x)`, `repeat[3](x)`, `retry[3](x)`, `timeout[30](x)`; a leaf is
+# `name(param=value, ...)` (action, condition or subtree by the skill's kind).
+# `question: [type, option, ...]`; `unknown: clause words`; `error: true`.
+
+# --- single steps, synonyms, aliases, articles, possessives, colours -------------------
+- say: go to the kitchen
+  tree: go_to(target=kitchen)
+- say: head to the couch
+  tree: go_to(target=couch)
+- say: drive over to the fridge
+  tree: go_to(target=fridge)
+- say: Go into the lounge please.
+  tree: go_to(target=living_room)
+- say: come to me
+  tree: go_to(target=user)
+- say: pick up the red mug
+  tree: pick(object=red_mug)
+- say: grab the blue mug
+  tree: pick(object=blue_mug)
+- say: take my keys
+  tree: pick(object=keys)
+- say: get the remote control
+  tree: pick(object=remote)
+- say: put the red mug on the coffee table
+  tree: place(object=red_mug, target=coffee_table)
+- say: place the apple in the fridge
+  tree: place(object=apple, target=fridge)
+- say: turn on the telly
+  tree: switch_on(target=tv)
+- say: switch the television off
+  tree: switch_off(target=tv)
+- say: turn the stove on
+  tree: switch_on(target=stove)
+- say: open the bedroom door
+  tree: open(target=bedroom_door)
+- say: shut the fridge
+  tree: close(target=fridge)
+- say: open the wardrobe
+  tree: open(target=wardrobe)
+- say: give me the remote
+  tree: give(object=remote)
+- say: hand me the keys
+  tree: give(object=keys)
+- say: look for my phone
+  tree: look_for(object=phone)
+- say: search for the remote
+  tree: look_for(object=remote)
+- say: say hello
+  tree: say(text=hello)
+- say: wait 5 seconds
+  tree: wait(seconds=5)
+- say: wait for ten seconds
+  tree: wait(seconds=10)
+- say: charge yourself
+  tree: charge()
+- say: recharge your battery
+  tree: charge()
+- say: avoid the obstacle
+  tree: avoid_obstacle()
+- say: Could you please open the microwave?
+  tree: open(target=microwave)
+- say: check if the fridge is open
+  tree: is_open(target=fridge)
+
+# --- sequence connectives ---------------------------------------------------------------
+- say: go to the kitchen and get a bowl
+  tree: sequence(go_to(target=kitchen), pick(object=bowl))
+- say: open the bedroom door, then go to the bedroom
+  tree: sequence(open(target=bedroom_door), go_to(target=bedroom))
+- say: go to the shelf and then pick up the book
+  tree: sequence(go_to(target=shelf), pick(object=book))
+- say: go to the counter, pick up the cup, after that come to me
+  tree: sequence(go_to(target=counter), pick(object=cup), go_to(target=user))
+- say: first go to the hallway, then open the bathroom door
+  tree: sequence(go_to(target=hallway), open(target=bathroom_door))
+- say: open the fridge before you pick up the apple
+  tree: sequence(open(target=fridge), pick(object=apple))
+- say: after going to the couch, pick up the pillow
+  tree: sequence(go_to(target=couch), pick(object=pillow))
+- say: pick up the towel after going to the bathroom
+  tree: sequence(go_to(target=bathroom), pick(object=towel))
+- say: Go to the kitchen. Pick up the spoon. Bring it to me.
+  tree: sequence(go_to(target=kitchen), pick(object=spoon), give(object=spoon))
+- say: go to the kitchen table, grab the plate, go to the sink and put it on the sink
+  tree: sequence(go_to(target=kitchen_table), pick(object=plate), go_to(target=sink), place(object=plate, target=sink))
+- say: go to the shoe rack and take the keys and then give them to me
+  tree: sequence(go_to(target=shoe_rack), pick(object=keys), give(object=keys))
+- say: walk over to the desk; afterwards say done
+  tree: sequence(go_to(target=desk), say(text=done))
+
+# --- conditions, negation ---------------------------------------------------------------
+- say: if the tv is on, switch it off
+  tree: sequence(is_on(target=tv), switch_off(target=tv))
+- say: when the fridge is open, close it
+  tree: sequence(is_open(target=fridge), close(target=fridge))
+- say: if the bedroom door is not open, open it
+  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+- say: if the bathroom door is closed then open it
+  tree: sequence(inverter(is_open(target=bathroom_door)), open(target=bathroom_door))
+- say: switch off the stove if it is on
+  tree: sequence(is_on(target=stove), switch_off(target=stove))
+- say: charge yourself if your battery is low
+  tree: sequence(battery_low(), charge())
+- say: pick up the remote only if you can see it
+  tree: sequence(is_visible(object=remote), pick(object=remote))
+- say: go to the bedroom unless the bedroom door is closed
+  tree: sequence(is_open(target=bedroom_door), go_to(target=bedroom))
+- say: open the fridge unless it is open
+  tree: sequence(inverter(is_open(target=fridge)), open(target=fridge))
+- say: unless you are holding the cup, pick it up
+  tree: sequence(inverter(holding(object=cup)), pick(object=cup))
+- say: if you don't see the phone, say I can't find it
+  tree: sequence(inverter(is_visible(object=phone)), say(text=i can not find it))
+- say: if you are in the kitchen, open the fridge and take the apple
+  tree: sequence(in_room(room=kitchen), open(target=fridge), pick(object=apple))
+- say: if the book is on the shelf, go to the shelf and pick it up
+  tree: sequence(object_on(object=book, target=shelf), go_to(target=shelf), pick(object=book))
+- say: if the tv is on and the remote is on the couch, turn the tv off
+  tree: sequence(sequence(is_on(target=tv), object_on(object=remote, target=couch)), switch_off(target=tv))
+- say: if you are holding the bowl or you are near the counter, say ready
+  tree: sequence(fallback(holding(object=bowl), near(target=counter)), say(text=ready))
+- say: go to the kitchen, then if the fridge is open, close it
+  tree: sequence(go_to(target=kitchen), sequence(is_open(target=fridge), close(target=fridge)))
+- say: when something is in the way, avoid the obstacle
+  tree: sequence(obstacle_ahead(), avoid_obstacle())
+
+# --- contrast --------------------------------------------------------------------------
+- say: look for the phone, otherwise say I can't find it
+  tree: fallback(look_for(object=phone), say(text=i can not find it))
+- say: open the bathroom door, if that fails say help
+  tree: fallback(open(target=bathroom_door), say(text=help))
+- say: if the fridge is open then take the apple else open the fridge
+  tree: fallback(sequence(is_open(target=fridge), pick(object=apple)), open(target=fridge))
+- say: if the tv is on, turn it off, otherwise turn it on
+  tree: fallback(sequence(is_on(target=tv), switch_off(target=tv)), switch_on(target=tv))
+- say: Go to the bedroom. Otherwise, say the way is blocked.
+  tree: fallback(go_to(target=bedroom), say(text=the way is blocked))
+
+# --- parallel --------------------------------------------------------------------------
+- say: look for the phone while saying searching
+  tree: parallel(look_for(object=phone), say(text=searching))
+- say: go to the kitchen while you say hello
+  tree: parallel(go_to(target=kitchen), say(text=hello))
+- say: turn on the tv and open the fridge at the same time
+  tree: parallel(switch_on(target=tv), open(target=fridge))
+- say: at the same time, say hello and go to the couch
+  tree: parallel(say(text=hello), go_to(target=couch))
+- say: while you go to the bedroom, say coming
+  tree: parallel(say(text=coming), go_to(target=bedroom))
+
+# --- loops -----------------------------------------------------------------------------
+- say: repeat say hello 3 times
+  tree: repeat[3](say(text=hello))
+- say: say hello twice
+  tree: repeat[2](say(text=hello))
+- say: try to open the fridge up to 3 times
+  tree: retry[3](open(target=fridge))
+- say: keep looking for the phone until you see it
+  tree: retry[10](sequence(look_for(object=phone), is_visible(object=phone)))
+- say: keep waiting 2 seconds until the tv is on
+  tree: retry[10](sequence(wait(seconds=2), is_on(target=tv)))
+- say: go to the couch within 60 seconds
+  tree: timeout[60](go_to(target=couch))
+- say: try to pick up the cup up to five times
+  tree: retry[5](pick(object=cup))
+
+# --- explicit tree descriptions (level 1) -----------------------------------------------
+- say: create a parallel node with two children, look for the phone and say searching
+  tree: parallel(look_for(object=phone), say(text=searching))
+- say: add a selector with is_open bedroom_door and open bedroom_door
+  tree: fallback(is_open(target=bedroom_door), open(target=bedroom_door))
+- say: create a sequence node and add child nodes go_to kitchen and pick bowl
+  tree: sequence(go_to(target=kitchen), pick(object=bowl))
+- say: Create a fallback node with children is_on tv and switch_on tv.
+  tree: fallback(is_on(target=tv), switch_on(target=tv))
+- say: make a sequence with open fridge, pick apple, close fridge
+  tree: sequence(open(target=fridge), pick(object=apple), close(target=fridge))
+
+# --- pronouns and references --------------------------------------------------------------
+- say: pick up the bowl and bring it to me
+  tree: sequence(pick(object=bowl), give(object=bowl))
+- say: go to the wardrobe, open it and close it again
+  tree: sequence(go_to(target=wardrobe), open(target=wardrobe), close(target=wardrobe))
+- say: take the red one
+  tree: pick(object=red_mug)
+- say: go to the couch and grab the pillow, then put it on the bed
+  tree: sequence(go_to(target=couch), pick(object=pillow), place(object=pillow, target=bed))
+- say: bring me the mug
+  context: {resolved: {the mug: blue_mug}}
+  tree: give(object=blue_mug)
+- say: pick it up
+  context: {last_object: book}
+  tree: pick(object=book)
+
+# --- questions ---------------------------------------------------------------------------
+- say: bring me the mug
+  question: [ambiguous, red_mug, blue_mug]
+- say: pick up the mug
+  question: [ambiguous, red_mug, blue_mug]
+- say: go to the table
+  question: [ambiguous, kitchen_table, coffee_table]
+- say: put the cup on the table
+  question: [ambiguous, kitchen_table, coffee_table]
+- say: bring me the unicorn
+  question: [unknown_entity]
+- say: go to the garage
+  question: [unknown_entity]
+- say: pick it up
+  question: [missing_argument]
+- say: go to the kitchen and pick up the dish
+  question: [ambiguous, bowl, plate]
+
+# --- not understood (type B) --------------------------------------------------------------
+- say: fly to the moon
+  unknown: fly to the moon
+- say: go to the kitchen and cook dinner
+  unknown: cook dinner
+- say: do a backflip
+  unknown: do a backflip
+
+# --- bad input ---------------------------------------------------------------------------
+- say: ""
+  error: true
+- say: "   "
+  error: true
+- say: "42"
+  error: true
+- say: "\U0001F600\U0001F600"
+  error: true
+- say: "{type: sequence, children: []}"
+  unknown: true
