@@ -11,8 +11,12 @@ import argparse
 import json
 import statistics
 import time
+from typing import TYPE_CHECKING
 
 from diagbt_tui.bt.spec import Node, action, fallback, sequence
+
+if TYPE_CHECKING:
+    from diagbt_tui.world.world import World
 
 HELP = "headless real-time factor of the world on a tour of the apartment"
 
@@ -45,6 +49,20 @@ def tour() -> Node:
     )
 
 
+def _time_world(world: World) -> list[float]:
+    """Accumulate the wall time spent inside `world.advance` (the physics side)."""
+    spent = [0.0]
+    advance = world.advance
+
+    def timed(sim_seconds: float) -> None:
+        t = time.perf_counter()
+        advance(sim_seconds)
+        spent[0] += time.perf_counter() - t
+
+    world.advance = timed  # type: ignore[method-assign]
+    return spent
+
+
 def run(args: argparse.Namespace) -> int:
     from diagbt_tui.errors import DiagbtError
     from diagbt_tui.world.runner import run_tree
@@ -55,17 +73,20 @@ def run(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     base = World.load(args.world)
     load_s = time.perf_counter() - t0
-    factors, sims, walls = [], [], []
+    factors, cpu_factors, world_factors, sims, walls = [], [], [], [], []
     status = "SUCCESS"
     for _ in range(args.repeat):
         world = base.copy()
-        start = time.perf_counter()
+        in_world = _time_world(world)
+        start, cpu = time.perf_counter(), time.process_time()
         result = run_tree(world, tour(), max_sim_seconds=1800)
-        wall = time.perf_counter() - start
+        wall, cpu = time.perf_counter() - start, time.process_time() - cpu
         status = result.status.value
         sims.append(result.sim_seconds)
         walls.append(wall)
         factors.append(result.sim_seconds / wall)
+        cpu_factors.append(result.sim_seconds / cpu)
+        world_factors.append(result.sim_seconds / in_world[0])
     doc = {
         "benchmark": "world real-time factor (tour of every room and piece of furniture)",
         "status": status,
@@ -73,6 +94,8 @@ def run(args: argparse.Namespace) -> int:
         "wall_seconds": [round(w, 3) for w in walls],
         "real_time_factor_median": round(statistics.median(factors), 1),
         "real_time_factor_min": round(min(factors), 1),
+        "cpu_time_factor_median": round(statistics.median(cpu_factors), 1),
+        "world_only_factor_median": round(statistics.median(world_factors), 1),
         "world_load_seconds": round(load_s, 3),
         "distance_battery_used": round(100 - world.battery, 1),
     }
@@ -84,5 +107,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"wall seconds per tour: {', '.join(f'{w:.3f}' for w in walls)}")
         print(f"real-time factor: median {doc['real_time_factor_median']:g}x, "
               f"worst {doc['real_time_factor_min']:g}x (sim seconds per wall second)")
+        print(f"sim seconds per CPU second: median {doc['cpu_time_factor_median']:g}x; "
+              f"physics + controller alone (engine ticks excluded): "
+              f"{doc['world_only_factor_median']:g}x")
         print(f"world load: {load_s:.3f} s")
     return 0 if status == "SUCCESS" else 1
