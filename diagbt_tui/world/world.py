@@ -395,6 +395,22 @@ class World:
             return []
         return [d for d in plan.doors if not self.state.doors[d]]
 
+    def path_length(self, target: str) -> float:
+        """Metres of the way to `target` (through closed doors if there is no other way)."""
+        goal = self.goal_point(target)[0]
+        for allow_closed in (False, True):
+            plan = self.nav.plan(self.robot_position, goal, self._closed, allow_closed)
+            if plan is not None:
+                return plan.length
+        raise WorldError(f"I can't find a way to {self.name(self.resolve(target))}")
+
+    def registry(self) -> Any:
+        """A fresh `diagbt_tui.bt.registry.Registry` with every primitive bound to this world."""
+        from diagbt_tui.bt.registry import Registry
+        from diagbt_tui.world.behaviours import register_primitives
+
+        return register_primitives(self, Registry())
+
     def _closed(self, door: str) -> bool:
         return not self.state.doors[door]
 
@@ -424,6 +440,7 @@ class World:
     # --- motion -----------------------------------------------------------------
     def goal_point(self, eid: str) -> tuple[Point, Point | None, str]:
         """Where to drive for `eid`: (point, what to face, its name); WorldError if none."""
+        eid = self.resolve(eid)
         kind = self.kind(eid)
         if kind == "room":
             return self._rooms[eid].centre, None, self.name(eid)
