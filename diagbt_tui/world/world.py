@@ -24,8 +24,12 @@ from diagbt_tui.errors import WorldError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.world import physics
 from diagbt_tui.world.layout import Layout, Point, Rect, Thing, entities, front_point, load_layout
+
+__all__ = ["World", "WorldView", "RobotView", "Motion", "State"]
 from diagbt_tui.world.navigation import Navigator, Plan
 from diagbt_tui.world.physics import DT, SUBSTEPS, Bodies
+from diagbt_tui.world.preconditions import evaluate
+from diagbt_tui.world.view import RobotView, WorldView, snapshot
 
 #: Metres within which the robot reaches an object from its centre.
 REACH = 0.9
@@ -77,35 +81,6 @@ class State:
     visible: frozenset[str] = frozenset()
     said: list[str] = field(default_factory=list)
     blocked_by: str | None = None
-
-
-@dataclass(frozen=True)
-class RobotView:
-    x: float
-    y: float
-    heading: float
-    radius: float
-    holding: str | None
-    battery: float
-
-
-@dataclass(frozen=True)
-class WorldView:
-    """A plain snapshot for drawing; no pymunk objects inside."""
-
-    bounds: tuple[float, float]
-    time: float
-    rooms: tuple[tuple[str, str, Rect], ...]  # id, name, rect
-    walls: tuple[tuple[float, float, float, float], ...]
-    doors: tuple[tuple[str, tuple[float, float, float, float], bool], ...]  # id, seg, open
-    furniture: tuple[tuple[str, str, Rect, str], ...]  # id, label, rect, state ("", open, on)
-    objects: tuple[tuple[str, str, Point, str], ...]  # id, name, position, where
-    obstacles: tuple[tuple[str, tuple[Point, ...]], ...]  # id, polygon
-    user: Point
-    robot: RobotView
-    path: tuple[Point, ...]
-    visible: frozenset[str]
-    said: str | None
 
 
 class World:
@@ -806,7 +781,7 @@ class World:
         value = args.get(param) if param else None
         try:
             target = self.resolve(str(value)) if value is not None else None
-            return _check(self, name, target)
+            return evaluate(self, name, target)
         except WorldError as err:
             return False, str(err)
 
@@ -827,40 +802,8 @@ class World:
         }
 
     def view(self) -> WorldView:
-        """A plain snapshot for drawing."""
-        s = self.state
-        x, y = self.robot_position
-        furniture = []
-        for f in self.layout.furniture:
-            status = ""
-            if f.id in s.containers:
-                status = "open" if s.containers[f.id] else "closed"
-            if s.devices.get(f.id):
-                status = "on"
-            furniture.append((f.id, f.label, f.rect, status))
-        obstacles = []
-        for oid, poly in self.bodies.obstacles.items():
-            assert poly.body is not None
-            pts = tuple((float(v.x), float(v.y)) for v in
-                        (poly.body.local_to_world(p) for p in poly.get_vertices()))
-            obstacles.append((oid, pts))
-        return WorldView(
-            bounds=self.layout.size,
-            time=self.time,
-            rooms=tuple((r.id, r.name, r.rect) for r in self.layout.rooms),
-            walls=self.layout.walls,
-            doors=tuple((d.id, d.segment, s.doors[d.id]) for d in self.layout.doors),
-            furniture=tuple(furniture),
-            objects=tuple((o, self._objects[o].name, s.positions[o], s.location[o])
-                          for o in s.location),
-            obstacles=tuple(obstacles),
-            user=self.layout.user.pos,
-            robot=RobotView(x, y, self.robot_heading, self.layout.robot.radius,
-                            s.holding, s.battery),
-            path=self.planned_path(),
-            visible=s.visible,
-            said=s.said[-1] if s.said else None,
-        )
+        """A plain snapshot for drawing (see `view.WorldView`)."""
+        return snapshot(self)
 
     def overlaps_solid(self, tolerance: float = 0.02) -> list[str]:
         """What the robot's body overlaps, deeper than `tolerance` metres, among walls,
@@ -894,46 +837,3 @@ def _edge_point(rect: Rect, near: Point) -> Point:
     x = min(max(near[0], rect.x0 + 0.15), rect.x1 - 0.15)
     y = min(max(near[1], rect.y0 + 0.15), rect.y1 - 0.15)
     return (x, y)
-
-
-def _check(world: World, name: str, target: str | None) -> tuple[bool, str]:
-    """One named precondition on one (resolved) argument."""
-    def need() -> str:
-        if target is None:
-            raise WorldError(f"{name} needs an argument")
-        return target
-
-    if name == "gripper_empty":
-        held = world.holding
-        return held is None, "" if held is None else f"I am holding {world.name(held)}"
-    if name == "battery_ok":
-        return world.battery > 0, "" if world.battery > 0 else "my battery is empty"
-    if name == "at_dock":
-        return world.at_dock(), "" if world.at_dock() else "I am not at the charging dock"
-    t = need()
-    if name == "known":
-        ok = world.knows(t)
-        return ok, "" if ok else f"I don't know where {world.name(t)} is"
-    if name == "reachable":
-        reason = world.can_go_to(t)
-        return reason is None, reason or ""
-    if name == "near":
-        ok = world.near(t)
-        return ok, "" if ok else f"I am not at {world.name(t)}"
-    if name == "visible":
-        ok = world.is_visible(t)
-        return ok, "" if ok else f"I can't see {world.name(t)}"
-    if name == "holding":
-        ok = world.holding == t
-        return ok, "" if ok else f"I am not holding {world.name(t)}"
-    if name == "openable":
-        ok = t in world.state.doors or t in world.state.containers
-        return ok, "" if ok else f"{world.name(t)} does not open"
-    if name in ("closed", "open"):
-        ok = world.is_open(t) == (name == "open")
-        state = "closed" if name == "open" else "open"
-        return ok, "" if ok else f"{world.name(t)} is already {state}"
-    if name == "device":
-        ok = t in world.state.devices
-        return ok, "" if ok else f"{world.name(t)} does not switch on or off"
-    raise WorldError(f"unknown precondition {name!r}")
