@@ -10,8 +10,8 @@ from textual.screen import ModalScreen
 from textual.widgets import Button, Static
 
 HELP_TEXT = """\
-Talk to the robot in plain English in the chat on the left. The tree it will run
-appears in the middle; the apartment on the right shows it driving.
+Talk to the robot in plain English in the chat on the left. The tree it
+will run appears in the middle; the apartment on the right shows it driving.
 
 Examples
   go to the kitchen and get a bowl

@@ -366,6 +366,20 @@ class MapPainter:
             style = self._styles[key] = Style(color=fg, bgcolor=bg)
         return style
 
+    @staticmethod
+    def _label_cell(label: Cell | None, top: int | None, bottom: int | None) -> Cell | None:
+        """A label letter stays readable under small things: an object, the user or the
+        sight tints it; the robot or an obstacle covers it (None: draw the pixels)."""
+        if label is None:
+            return None
+        over = [p for p in (top, bottom) if p is not None]
+        if not over:
+            return label
+        if any(p in (ROBOT, OBSTACLE, DOOR_OPEN, DOOR_CLOSED) for p in over):
+            return None
+        tint = next((p for p in over if p in (OBJECT_SEEN, OBJECT, USER)), None)
+        return label if tint is None else Cell(label.char, PALETTE[tint], label.bg)
+
     def _build_row(self, row: int, frame: Frame) -> Strip:
         top = self._static[2 * row]
         bottom = self._static[2 * row + 1]
@@ -375,10 +389,8 @@ class MapPainter:
         moving = frame.glyphs.get(row, {})
         cells: list[tuple[str, str | None, str | None]] = []
         for col in range(self.cols):
-            # moving glyphs, then moving pixels, then the static labels
-            glyph = moving.get(col)
-            if glyph is None and col not in top_over and col not in bottom_over:
-                glyph = labels.get(col)
+            glyph = moving.get(col) or self._label_cell(labels.get(col), top_over.get(col),
+                                                        bottom_over.get(col))
             if glyph is not None:
                 cells.append((glyph.char, glyph.fg, glyph.bg))
                 continue

@@ -77,12 +77,14 @@ class TreePane(Vertical):
         self._tree_nodes: dict[str, TreeNode[str]] = {}
         self._node_specs: dict[str, Node] = {}
         self.relabelled = 0  # how many labels the last update rewrote (tests read it)
+        self._now = ""
 
     def compose(self) -> ComposeResult:
         tree: Tree[str] = Tree(Text("no task yet", style="dim"), id="bt-tree")
         tree.show_root = True
         tree.guide_depth = 3
         yield tree
+        yield Static(Text(""), id="now")
         yield Static(Text("Select a node to see why it is there.", style="dim"), id="why")
 
     @property
@@ -99,6 +101,7 @@ class TreePane(Vertical):
                 self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
                 self.tree.reset(Text("no task yet", style="dim"))
             self.relabelled = 0
+            self._show_now(None)
             return
         if spec != self._root_spec:
             self._rebuild(spec)
@@ -115,6 +118,21 @@ class TreePane(Vertical):
             tnode.set_label(node_label(self._node_specs[node_id], *key))
             count += 1
         self.relabelled = count
+        self._show_now(snapshot)
+
+    def _show_now(self, snapshot: Snapshot | None) -> None:
+        """The running leaf's feedback in full (a tree row may be too narrow for it)."""
+        now = ""
+        if snapshot is not None:
+            running = [s for s in snapshot.running() if s.node.is_leaf and s.feedback]
+            if running:
+                now = f"▶ {running[-1].feedback}"
+            elif snapshot.status is Status.FAILURE and snapshot.failed_leaf() is not None:
+                failed = snapshot.failed_leaf()
+                now = f"✘ {failed.feedback}" if failed and failed.feedback else ""
+        if now != self._now:
+            self._now = now
+            self.query_one("#now", Static).update(Text(now, style="italic"))
 
     def _rebuild(self, spec: Node) -> None:
         self._root_spec = spec

@@ -1,0 +1,68 @@
+"""What the app looks like (pytest-textual-snapshot): manual clock, no blinking
+cursor, so each screen is the same on every run. Update with `--snapshot-update`
+only after looking at the report."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from diagbt_tui.tui.app import make_app
+from tests.tui.conftest import SIZE, run_until_idle, say, settle
+
+
+def _app(tmp_path: Path) -> Any:
+    return make_app(skills_dir=tmp_path / "skills", transcript_path=tmp_path / "t.yaml")
+
+
+def test_the_first_screen(snap_compare: Any, tmp_path: Path) -> None:
+    """Three panes, the model ready, the prompt focused and empty."""
+
+    async def ready(pilot: Any) -> None:
+        await settle(pilot)
+
+    assert snap_compare(_app(tmp_path), terminal_size=SIZE, run_before=ready)
+
+
+def test_a_running_task(snap_compare: Any, tmp_path: Path) -> None:
+    """Mid-way to the kitchen: go_to running with its feedback, the path on the map."""
+
+    async def running(pilot: Any) -> None:
+        await say(pilot, "go to the kitchen and open the fridge")
+        pilot.app.advance(4.0)
+        await pilot.pause()
+
+    assert snap_compare(_app(tmp_path), terminal_size=SIZE, run_before=running)
+
+
+def test_a_teaching_question(snap_compare: Any, tmp_path: Path) -> None:
+    """The robot does not know how to find things, so it asks for the steps."""
+
+    async def teaching(pilot: Any) -> None:
+        await say(pilot, "find my phone")
+        await say(pilot, "go to each room and look for it")
+        await say(pilot, "done")
+
+    assert snap_compare(_app(tmp_path), terminal_size=SIZE, run_before=teaching)
+
+
+def test_an_error_message(snap_compare: Any, tmp_path: Path) -> None:
+    """A task that fails says why, in red, and the failed node is marked."""
+
+    async def failing(pilot: Any) -> None:
+        await say(pilot, "open the couch")
+        await run_until_idle(pilot, limit=120.0)
+        await settle(pilot)
+
+    assert snap_compare(_app(tmp_path), terminal_size=SIZE, run_before=failing)
+
+
+def test_the_help_screen(snap_compare: Any, tmp_path: Path) -> None:
+    """F1 opens the keys, commands and examples over the app."""
+
+    async def helped(pilot: Any) -> None:
+        await settle(pilot)
+        await pilot.press("f1")
+        await pilot.pause()
+
+    assert snap_compare(_app(tmp_path), terminal_size=SIZE, run_before=helped)
