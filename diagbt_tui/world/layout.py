@@ -341,7 +341,34 @@ def _parse(r: _Reader, doc: Mapping[str, Any]) -> Layout:
         user=user,
     )
     _check_unique(r, doc, layout)
+    _check_placement(r, doc, layout)
     return layout
+
+
+def _check_placement(r: _Reader, doc: Mapping[str, Any], layout: Layout) -> None:
+    """Furniture inside its room, objects and obstacles where they say they are."""
+    w, h = layout.size
+    for room in layout.rooms:
+        if room.rect.x0 < 0 or room.rect.y0 < 0 or room.rect.x1 > w or room.rect.y1 > h:
+            raise r.fail(_item(doc, "rooms", room.id), f"room {room.id!r} lies outside the size")
+    rooms = {room.id: room for room in layout.rooms}
+    for f in layout.furniture:
+        if not all(rooms[f.room].rect.contains(x, y) for x, y in f.rect.corners()):
+            raise r.fail(_item(doc, "furniture", f.id),
+                         f"furniture {f.id!r} does not lie inside room {f.room!r}")
+    for o in layout.objects:
+        if not rooms[o.room].rect.contains(*o.pos):
+            raise r.fail(_item(doc, "objects", o.id),
+                         f"object {o.id!r} does not lie inside room {o.room!r}")
+    for ob in layout.obstacles:
+        if not rooms[ob.room].rect.contains(*ob.centre):
+            raise r.fail(_item(doc, "obstacles", ob.id),
+                         f"obstacle {ob.id!r} does not lie inside room {ob.room!r}")
+
+
+def _item(doc: Mapping[str, Any], key: str, item_id: str) -> Any:
+    """The mapping of `doc[key]` with this id (for its line number)."""
+    return next((d for d in doc.get(key) or [] if d.get("id") == item_id), doc)
 
 
 def _room(r: _Reader, d: Mapping[str, Any]) -> Room:

@@ -99,6 +99,7 @@ class World:
         start = self._furniture[layout.robot.start].approach
         self.bodies: Bodies = physics.build_space(layout, start)
         self.nav = Navigator(layout, self.bodies.space, layout.robot.radius).build()
+        self._check_fit()
         self.state = _initial_state(layout)
         self.motion: Motion | None = None
         self._last_pos: Point = start
@@ -108,6 +109,15 @@ class World:
         self._perceive()
 
     # --- construction -----------------------------------------------------------
+    def _check_fit(self) -> None:
+        """Every room centre and furniture approach must have room for the robot."""
+        places = [(f"the centre of room {r.id!r}", r.centre) for r in self.layout.rooms]
+        places += [(f"the front of {f.id!r}", f.approach) for f in self.layout.furniture]
+        for what, point in places:
+            if not self.nav.fits(point):
+                raise WorldError(f"{self.layout.path}: the robot does not fit at {what} "
+                                 f"({point[0]:g}, {point[1]:g})")
+
     @classmethod
     def load(cls, name_or_path: str | Path = "apartment", seed: int = 0) -> World:
         """The world of a world file (by name or path), at time 0."""

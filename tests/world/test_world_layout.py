@@ -79,6 +79,9 @@ def test_the_layout_module_does_not_import_pymunk() -> None:
          "  - {id: f, room: nowhere, rect: [0, 0, 1, 1]}\nuser: {id: u, 'on': f}\n", 5,
          "unknown room"),
         ("size: [14, 10\n", None, "not valid YAML"),
+        ("size: [14, 10]\nrooms:\n  - {id: a, rect: [0, 0, 5, 5]}\nfurniture:\n"
+         "  - {id: f, room: a, rect: [4, 4, 6, 6]}\nuser: {id: u, 'on': f}\nrobot: {start: f}\n", 5,
+         "does not lie inside room"),
     ],
 )
 def test_a_bad_world_file_is_one_error_with_path_and_line(
