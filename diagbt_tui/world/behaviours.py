@@ -35,6 +35,11 @@ BACK_OFF_SECONDS = 2.5
 class WorldBehaviour(py_trees.behaviour.Behaviour):
     """A behaviour bound to a world and to the (entity id) arguments of its leaf."""
 
+    # what initialise() starts; None until then, so terminate() before a tick is safe
+    _motion: object | None = None
+    _reason: str | None = None
+    _start: float = 0.0
+
     def __init__(self, name: str, world: World, **args: ArgValue) -> None:
         super().__init__(name)
         self.world = world

@@ -254,3 +254,16 @@ def test_diagbt_run_reports_the_failed_node_and_exits_1(
     assert "status: FAILURE" in out and "I don't know where the phone is" in out
     assert main(["run", str(tree), "--world", str(tmp_path / "none.yaml")]) == 2
     assert "cannot read the world file" in capsys.readouterr().err
+
+
+def test_every_behaviour_can_be_stopped_before_it_ever_ran(world: World) -> None:
+    args = {"target": "kitchen", "object": "cup", "room": "kitchen", "text": "hi",
+            "seconds": "1"}
+    registry = register_primitives(world, Registry())
+    for name in registry.names():
+        binding = registry.get(name)
+        assert binding is not None
+        b = binding.factory(name, args)
+        b.stop(Pt.INVALID)
+        assert b.status is Pt.INVALID
+    assert world.motion is None and world.time == 0
