@@ -114,6 +114,7 @@ steps:
   _fallback: "{first}, or else {rest}"
   _parallel: "{first} while {rest}"
   _each_room: "go to each room"
+  _search: "look for {object} in every room"
   _repeat: "{step} {times} times"
   _retry: "{step} (up to {attempts} tries)"
 

@@ -141,6 +141,9 @@ class Disambiguator:
             before += self._open_container_of(obj, state)
             state.holding = obj
         elif name in ("place", "give"):
+            obj = str(args.get("object", ""))
+            if obj and state.holding != obj:
+                before += self._fetch(obj, node_id, state)
             before += self._approach(str(args.get("target", "user")), state)
             state.holding = None
         elif name in NEEDS_NEAR:
@@ -166,6 +169,16 @@ class Disambiguator:
             return
         if ("unknown_place", thing) not in self._answered:
             raise _Stop(Conflict("unknown_place", node_id, thing))
+
+    def _fetch(self, obj: str, node_id: str, state: _State) -> list[Node]:
+        """Go and pick up `obj` first (giving or placing needs it in the gripper)."""
+        if state.holding and ("holding_other", obj) not in self._answered:
+            raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
+        self._need_place(obj, node_id, state)
+        steps = self._approach(obj, state)
+        steps += self._open_container_of(obj, state)
+        state.holding = obj
+        return [*steps, action("pick", object=obj)]
 
     def _approach(self, target: str, state: _State) -> list[Node]:
         """`go_to(target)` (with its doors) unless the plan or the robot is there already."""

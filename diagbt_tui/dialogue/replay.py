@@ -129,6 +129,8 @@ def _check_reply(want: Any, heard: Sequence[Reply], where: str = "") -> list[str
 
 
 def _subset(path: str, want: Any, have: Any) -> list[str]:
+    if isinstance(want, Mapping) and set(want) == {"not"}:
+        return [f"{path} is {have!r}, expected anything else"] if have == want["not"] else []
     if isinstance(want, Mapping):
         if not isinstance(have, Mapping):
             return [f"{path} is {have!r}, expected {dict(want)!r}"]

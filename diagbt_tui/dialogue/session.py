@@ -355,7 +355,7 @@ class Session:
     def _ask_which(self, request: str, understood: Any) -> list[Reply]:
         options = tuple(getattr(understood, "options", ()) or ())
         about = str(getattr(understood, "about", "") or "")
-        if not options or getattr(understood, "problem", "") == "unknown_entity" or (
+        if not options or getattr(understood, "question_type", "") == "unknown_entity" or (
                 not any(o in self.names for o in options)):
             return self._ask_unknown_entity(request, about, options)
         self.pending = Pending("which", request, about, options)
@@ -486,7 +486,8 @@ class Session:
         if not (yes or no):
             return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
         self.pending = None
-        answered = pending.answered | {(conflict.kind, conflict.subject)}
+        answered = pending.answered | {(conflict.kind, conflict.subject),
+                                       ("teach", conflict.subject)}
         node = _get(tree, conflict.node_id)
         if no:
             what = self.speaker.step(node)
@@ -544,7 +545,7 @@ class Session:
             edit = self._insert_edit(current, new)
             key = "edit_insert"
         elif kind == "contrast":
-            edit = self.merger.contrast(self.tree, current, new)
+            edit = self.merger.contrast(self.tree, self._searching_step(current), new)
             key = "edit_contrast"
         else:
             edit = self.merger.parallel(self.tree, current, new)
@@ -592,12 +593,27 @@ class Session:
         if change is None:
             return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
         old, new = change
-        edit = self.merger.correct(self.tree, old, new, done)
+        edit = self._repaired(self.merger.correct(self.tree, old, new, done))
         if edit.empty:
             return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
         text = self.phrases.say("edit_correct", new=self.speaker.the(new),
                                 old=self.speaker.the(old))
         return self._apply(edit, text)
+
+    def _repaired(self, edit: Edit) -> Edit:
+        """The edit with standard repairs on each node it puts in (a closed door on the way)."""
+        from diagbt_tui.language.merger import _changed_ids, apply_ops
+
+        assert self.tree is not None
+        ops = []
+        for op in edit.ops:
+            if op.op == "replace" and op.node is not None and op.node.is_leaf:
+                checked = self.disambiguator.check(op.node, _ALL_ANSWERED)
+                if checked.tree is not None and checked.tree != op.node:
+                    op = EditOp("replace", op.node_id, checked.tree)
+            ops.append(op)
+        return Edit(apply_ops(self.tree, ops), tuple(ops), edit.inverse,
+                    tuple(_changed_ids(ops)), edit.kind)
 
     def _apply(self, edit: Edit, text: str, record: bool = True) -> list[Reply]:
         """Apply an edit to the running tree (or the idle spec) and remember its inverse."""
@@ -699,6 +715,19 @@ class Session:
                 if state is not None and state.status is wanted:
                     return node_id
         return ids[-1]
+
+    def _searching_step(self, current: str) -> str:
+        """The step "if you can't find it" is about: the next one that looks for something."""
+        assert self.tree is not None
+        if self.tree.type is not NodeType.SEQUENCE:
+            return current
+        start = int(current.rpartition(".")[2]) if "." in current else 0
+        for index in range(start, len(self.tree.children)):
+            step = self.tree.children[index]
+            if any(leaf.name == "look_for" or leaf.type is NodeType.SUBTREE
+                   for leaf in step.leaves()):
+                return f"0.{index}"
+        return current
 
     def _done_ids(self) -> list[str]:
         states = self.snapshot()
@@ -813,21 +842,18 @@ def _replace(tree: Node, node_id: str, new: Node) -> Node:
 
 
 def _remove(tree: Node, node_id: str) -> Node | None:
-    from diagbt_tui.language.merger import apply_op
+    """`tree` without the node at `node_id`; parents left empty go too (None: nothing left)."""
+    return _without(tree, "0", node_id)
 
-    if node_id == "0":
+
+def _without(node: Node, here: str, gone: str) -> Node | None:
+    if here == gone:
         return None
-    new = apply_op(tree, EditOp("remove", node_id))
-    return _prune(new)
-
-
-def _prune(node: Node) -> Node | None:
-    if node.is_leaf:
+    if not gone.startswith(here + "."):
         return node
-    kids = [k for k in (_prune(c) for c in node.children) if k is not None]
-    if not kids:
-        return None
-    if node.is_decorator and len(kids) != 1:
+    kids = [k for k in (_without(c, f"{here}.{i}", gone) for i, c in enumerate(node.children))
+            if k is not None]
+    if not kids or (node.is_decorator and len(kids) != 1):
         return None
     return node.with_children(kids)
 

@@ -55,6 +55,10 @@ class PlanSpeaker:
         if node.type is NodeType.SEQUENCE:
             return self._sequence(list(node.children))
         if node.type is NodeType.FALLBACK:
+            searched = _room_search(node)
+            if searched is not None:
+                return [self._fmt("_search", "look for {object} in every room",
+                                  object=self.the(searched))]
             if _is_each_room(node):
                 body = self._sequence(list(node.children[0].children)[1:]) if \
                     node.children[0].type is NodeType.SEQUENCE else []
@@ -83,8 +87,7 @@ class PlanSpeaker:
         out: list[str] = []
         for index, kid in enumerate(kids):
             after = kids[index + 1] if index + 1 < len(kids) else None
-            if (kid.name == "go_to" and after is not None and after.name == "open"
-                    and after.arg("target") == kid.arg("target")):
+            if kid.name == "go_to" and after is not None and _acts_on(after, kid.arg("target")):
                 continue  # "go to the door, open the door" is said "open the door"
             out += self._parts(kid)
         return out
@@ -105,6 +108,32 @@ class PlanSpeaker:
             return self.phrases.steps.get(key, default).format(**values)
         except (KeyError, IndexError):
             return default.format(**values)
+
+
+def _acts_on(node: Node, target: object) -> bool:
+    """Whether `node` is done at `target` (so going there first need not be said)."""
+    if node.name in ("open", "close", "switch_on", "switch_off"):
+        return node.arg("target") == target
+    if node.name == "pick":
+        return node.arg("object") == target
+    if node.name == "give":
+        return target == "user"
+    if node.name == "place":
+        return node.arg("target") == target
+    return False
+
+
+def _room_search(node: Node) -> object | None:
+    """The object a fallback of "go to a room, look for X" branches searches for."""
+    found: set[object] = set()
+    for branch in node.children:
+        leaves = list(branch.leaves())
+        if not leaves or leaves[-1].name != "look_for" or len(node.children) < 2:
+            return None
+        if any(leaf.name not in ("go_to", "open", "look_for") for leaf in leaves):
+            return None
+        found.add(leaves[-1].arg("object"))
+    return found.pop() if len(found) == 1 else None
 
 
 def _is_each_room(node: Node) -> bool:

@@ -205,7 +205,7 @@ class Merger:
             ops = [EditOp("insert", "0", step, len(tree.children) + i) for i, step in
                    enumerate(steps)]
             inverse = [EditOp("remove", f"0.{len(tree.children) + i}") for i in
-                       reversed(range(len(steps)))]
+                       range(len(steps))]
             return _edit(tree, ops, inverse, "append")
         return self._replace(tree, "0", sequence(tree, *_steps(new)), "append")
 

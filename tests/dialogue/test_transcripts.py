@@ -7,6 +7,7 @@ new process, as a user coming back the next day would.
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -20,11 +21,26 @@ ALONE = sorted(p for p in TRANSCRIPTS.glob("*.yaml") if not p.name.startswith("f
 
 
 @pytest.mark.parametrize("path", ALONE, ids=lambda p: p.stem)
-def test_the_transcript_replays_green(path: Path, tmp_path: Path,
-                                      capsys: pytest.CaptureFixture[str]) -> None:
-    code = main(["replay", str(path), "--check", "--skills", str(tmp_path / "skills")])
+def test_the_transcript_replays_green(path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(["replay", str(path), "--check"])  # learned skills go to a temporary memory
     out = capsys.readouterr().out
     assert code == 0, out
+    assert "all expectations hold" in out
+
+
+def test_a_corrupt_skill_file_is_reported_and_left_byte_identical(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    memory = tmp_path / "skills"
+    shutil.copytree(TRANSCRIPTS / "memory_corrupt", memory)
+    broken = memory / "tidy_up.yaml"
+    before = broken.read_bytes()
+    code = main(["replay", str(TRANSCRIPTS / "corrupt_memory.yaml"), "--check",
+                 "--skills", str(memory)])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    assert f"{broken}:" in out  # reported with its path and line
+    assert (memory / "dance.yaml").is_file()  # the memory still learns
+    assert broken.read_bytes() == before
 
 
 def test_the_fig6_story_is_learned_once_and_used_in_a_new_process(

@@ -1,0 +1,44 @@
+# An ambiguous reference, answered four ways: "the red one", "blue", "1", "the one on the table".
+diagbt_transcript: 1
+world: apartment
+seed: 0
+skills: shipped
+turns:
+  - user: bring me the mug
+  - expect:
+      reply: {kind: question, contains: ["which mug", "the red mug", "the blue mug"]}
+      asked: true
+  - user: the red one
+  - expect:
+      reply: {kind: tree, contains: red mug}
+      tree: {has: ["pick(object=red_mug)", "give(object=red_mug)"]}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {objects: {red_mug: user}}
+  - user: go to the mug
+  - user: blue
+  - expect:
+      tree: {has: ["go_to(target=blue_mug)"]}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {robot_near: kitchen_table}
+  - user: pick up the mug
+  - expect:
+      reply: {kind: question, contains: which mug}
+  - user: "2"
+  - expect:
+      tree: {has: ["pick(object=blue_mug)"]}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {holding: blue_mug}
+  - user: put the blue mug on the counter
+  - wait: idle
+  - expect:
+      world: {objects: {blue_mug: counter}}
+  - user: go to the mug
+  - user: the one on the counter
+  - expect:
+      tree: {has: ["go_to(target=blue_mug)"]}
