@@ -267,3 +267,26 @@ def test_every_behaviour_can_be_stopped_before_it_ever_ran(world: World) -> None
         b.stop(Pt.INVALID)
         assert b.status is Pt.INVALID
     assert world.motion is None and world.time == 0
+
+
+def test_give_needs_the_user_near_and_place_in_a_room_puts_it_on_the_floor(
+    world: World,
+) -> None:
+    got = run_tree(world, sequence(action("go_to", target="counter"),
+                                   action("pick", object="bowl")), 60)
+    assert got.status is Status.SUCCESS
+    far = run_tree(world, action("give", object="bowl"), 5)
+    assert far.failed is not None and far.failed.feedback == "I am not near you"
+    floor = run_tree(world, action("place", object="bowl", target="kitchen"), 5)
+    assert floor.status is Status.SUCCESS
+    assert world.facts()["objects"]["bowl"] == "kitchen" and world.holding is None
+    again = sequence(action("pick", object="bowl"), action("go_to", target="me"),
+                     action("give", object="bowl"),
+                     condition("object_on", object="bowl", target="user"))
+    assert run_tree(world, again, 90).status is Status.SUCCESS
+    assert world.facts()["objects"]["bowl"] == "user"
+
+
+def test_wait_refuses_a_number_that_is_not_one(world: World) -> None:
+    result = run_tree(world, action("wait", seconds="soon"), 5)
+    assert result.failed is not None and result.failed.feedback == "I can't wait 'soon' seconds"
