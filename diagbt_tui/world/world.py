@@ -566,6 +566,7 @@ class World:
         self.state.blocked_by = None
 
     def _control(self) -> None:
+        """Before each physics step: set the control body the robot's joints follow."""
         m = self.motion
         body, control = self.bodies.robot, self.bodies.control
         control.position = body.position
@@ -591,7 +592,8 @@ class World:
             m.state = "arrived"
 
     def _follow(self, m: Motion) -> None:
-        body, control = self.bodies.robot, self.bodies.control
+        """Head for the next point of the path at cruising speed, slowing at the last."""
+        control = self.bodies.control
         here = self.robot_position
         while m.index < len(m.points) - 1 and math.dist(here, m.points[m.index]) < 0.15:
             m.index += 1
@@ -613,7 +615,6 @@ class World:
         if m.speed_scale >= 1.0:
             self._face((here[0] + dx, here[1] + dy))
         self._track_progress(m)
-        del body
 
     def _track_progress(self, m: Motion) -> None:
         left = self.remaining()
