@@ -83,6 +83,7 @@ class Combiner:
         self.max_candidates = grammar.limit("max_candidates", 24)
         self.max_elements = grammar.limit("max_elements", 8)
         self.until_attempts = grammar.limit("until_attempts", 10)
+        self.encoder_calls = 0  # encode() calls made, for encoders that count nothing
 
     def combine(self, instruction: str, structure: Struct,
                 groundings: Mapping[int, list[Grounding]]) -> Combination:
@@ -113,6 +114,7 @@ class Combiner:
         else:
             vectors = encoder.encode([instruction, *texts])
             calls = 1
+        self.encoder_calls += calls
         sims = vectors[1:] @ vectors[0]
         scored = [Candidate(c.tree, c.prior, c.notes, t, float(s) + c.prior)
                   for c, t, s in zip(candidates, texts, sims, strict=True)]

@@ -316,7 +316,7 @@ class Grounder:
         if self.encoder is None or not self._texts or not toks:
             return [not_understood]
         matrix = self._skill_matrix()
-        vec = self.encoder.encode([" ".join(toks)])[0]
+        vec = self.encoder.encode([_embed_text(toks)])[0]
         self.encoder_calls += 1
         sims = matrix @ vec
         best: dict[int, tuple[float, int]] = {}
@@ -341,6 +341,25 @@ class Grounder:
             out.append(self._fill(clause, toks, skill, frozenset(), by, round(score, 3), refs,
                                   negated, negation))
         return out
+
+    def prefetch(self, clauses: Sequence[Clause]) -> None:
+        """Embed, in one batch, every clause that no pattern or synonym covers.
+
+        The caching encoder then answers `_by_similarity` from memory: one forward
+        pass per instruction however many clauses need similarity.
+        """
+        if self.encoder is None or self.naive or not self._texts:
+            return
+        texts = []
+        for clause in clauses:
+            toks = tokens(clause.text)
+            if clause.role == "check":
+                toks = self._negation(toks)[0]
+            if toks and not self._lexical(toks, clause):
+                texts.append(_embed_text(toks))
+        if texts:
+            self._skill_matrix()
+            self.encoder.encode(texts)
 
     def _skill_matrix(self) -> np.ndarray:
         assert self.encoder is not None
@@ -456,6 +475,11 @@ class Grounder:
 def _phrases(skill: Skill) -> list[str]:
     out = dict.fromkeys([*skill.synonyms, skill.name.replace("_", " "), skill.name])
     return [p.lower() for p in out if p and "X" not in p.split()]
+
+
+def _embed_text(toks: Sequence[str], limit: int = 32) -> str:
+    """What a clause is embedded as: its words, at most `limit` of them."""
+    return " ".join(toks[:limit])
 
 
 def _lower(words: Sequence[str]) -> set[str]:

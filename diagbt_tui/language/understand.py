@@ -140,6 +140,13 @@ class Understander:
             self._encoder = shared_encoder()
         return self._encoder
 
+    def _forwards(self) -> int:
+        """Model forward passes so far (the benchmark's measure of encoder cost)."""
+        count = getattr(self._encoder, "forward_calls", None)
+        if isinstance(count, int):
+            return count
+        return self.grounder.encoder_calls + self.combiner.encoder_calls
+
     def warm(self) -> None:
         """Load the model and embed the skill texts now, not at the first odd clause."""
         self.grounder.warm()
@@ -165,21 +172,24 @@ class Understander:
         assert parsed.structure is not None
         refs = References(last_object=context.last_object,
                           resolved={k.lower(): v for k, v in context.resolved.items()})
-        calls_before = self.grounder.encoder_calls
-        groundings = [self.grounder.ground_clause(c, refs) for c in parsed.clauses]
-        calls = self.grounder.encoder_calls - calls_before
-        last = refs.history[-1] if refs.history else context.last_object
-        for readings in groundings:
-            if not readings[0].ok:
+        forwards = self._forwards()
+        self.grounder.prefetch(parsed.clauses)
+        groundings: list[list[Grounding]] = []
+        last = context.last_object
+        for clause in parsed.clauses:
+            readings = self.grounder.ground_clause(clause, refs)
+            groundings.append(readings)
+            last = refs.history[-1] if refs.history else context.last_object
+            if not readings[0].ok:  # the first problem is the answer; stop here
                 answer = self._problem(readings[0])
                 answer.parsed, answer.groundings, answer.last_object = parsed, groundings, last
-                answer.encoder_calls = calls
+                answer.encoder_calls = self._forwards() - forwards
                 return answer
         by_index = {c.index: g for c, g in zip(parsed.clauses, groundings, strict=True)}
         combination = self.combiner.combine(parsed.normalised, parsed.structure, by_index)
         answer = self._tree(combination)
         answer.parsed, answer.groundings, answer.last_object = parsed, groundings, last
-        answer.encoder_calls = calls + combination.encoder_calls
+        answer.encoder_calls = self._forwards() - forwards
         return answer
 
     def _tree(self, c: Combination) -> Understanding:

@@ -1,0 +1,169 @@
+"""The Understander's contract: JSON shapes, explanations, learned skills, dialogue
+context, skill packs without a world, and bad input of every kind."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from diagbt_tui.bt.spec import NodeType, action, iter_nodes, sequence, subtree
+from diagbt_tui.language.encoder import MiniLMEncoder
+from diagbt_tui.language.entities import Entity
+from diagbt_tui.language.understand import KINDS, Context, Understander
+from diagbt_tui.memory.skill import Skill
+
+
+def _find_skill() -> Skill:
+    return Skill.from_dict({
+        "name": "find", "kind": "skill", "params": [{"name": "object", "type": "object"}],
+        "description": "go to each room and look for something", "synonyms": ["find"],
+        "examples": ["find my phone"],
+        "tree": {"type": "sequence", "children": [
+            {"type": "action", "name": "go_to", "args": {"target": "bedroom"}},
+            {"type": "action", "name": "look_for", "args": {"object": "{object}"}}]},
+        "provenance": {"source": "taught"},
+    })
+
+
+def test_a_tree_answer_has_the_contract_keys_and_explains_every_node(
+        understander: Understander) -> None:
+    result = understander.understand("go to the kitchen and get a bowl")
+    doc = json.loads(json.dumps(result.to_json()))
+    assert doc["kind"] == "tree"
+    assert doc["text"] == "I'll go to the kitchen and pick up the bowl."
+    assert doc["tree"] == {"type": "sequence", "children": [
+        {"type": "action", "name": "go_to", "args": {"target": "kitchen"}},
+        {"type": "action", "name": "pick", "args": {"object": "bowl"}}]}
+    assert set(doc) == {"kind", "text", "tree", "parse_ms", "explain", "runner_up_margin"}
+    by_node = {e["node"]: e for e in doc["explain"]}
+    assert set(by_node) == {"0", "0.0", "0.1"}
+    assert by_node["0.1"] == {"node": "0.1", "words": "get a bowl",
+                              "by": "synonym 'get' of pick", "score": 1.0}
+
+
+def test_an_ambiguous_reference_is_a_question_not_a_guess(understander: Understander) -> None:
+    doc = understander.understand("bring me the mug").to_json()
+    assert doc["kind"] == "question"
+    assert doc["text"] == "Which mug do you mean: the red mug or the blue mug?"
+    assert doc["options"] == ["red_mug", "blue_mug"]
+    assert doc["about"] == "the mug"
+
+
+def test_the_answer_to_a_question_comes_back_as_resolved(understander: Understander) -> None:
+    result = understander.understand("bring me the mug", Context(resolved={"the mug": "red_mug"}))
+    assert result.tree == action("give", object="red_mug")
+
+
+def test_an_unknown_thing_is_asked_about(understander: Understander) -> None:
+    result = understander.understand("bring me the unicorn")
+    assert (result.kind, result.question_type, result.about) == (
+        "question", "unknown_entity", "the unicorn")
+    assert "unicorn" in result.text
+
+
+def test_a_step_no_skill_covers_is_unknown_with_its_words(understander: Understander) -> None:
+    doc = understander.understand("fly to the moon").to_json()
+    assert doc == {"kind": "unknown", "text": "I don't know how to fly to the moon yet.",
+                   "clause": "fly to the moon", "parse_ms": doc["parse_ms"]}
+
+
+def test_it_refers_to_the_dialogue_s_last_object(understander: Understander) -> None:
+    result = understander.understand("give it to me", Context(last_object="keys"))
+    assert result.tree == action("give", object="keys")
+    assert result.last_object == "keys"
+
+
+def test_a_learned_skill_grounds_with_other_arguments(
+        primitives: list[Skill], apartment_entities: list[Entity],
+        encoder: MiniLMEncoder) -> None:
+    u = Understander([*primitives, _find_skill()], apartment_entities, encoder)
+    result = u.understand("find the keys")
+    assert result.tree == subtree("find", object="keys")
+    # look_for also has the synonym "find": both were candidates, said back, embedded
+    assert len(result.candidates) == 2 and result.runner_up_margin is not None
+    assert result.candidates[0][0] == "find the keys"
+
+
+def test_several_candidates_cost_one_encoder_batch(
+        primitives: list[Skill], apartment_entities: list[Entity],
+        encoder: MiniLMEncoder) -> None:
+    u = Understander([*primitives, _find_skill()], apartment_entities, encoder)
+    result = u.understand("go to the kitchen, find the cup and give it to me")
+    assert result.tree == sequence(action("go_to", target="kitchen"),
+                                   subtree("find", object="cup"), action("give", object="cup"))
+    assert result.encoder_calls == 1
+
+
+def test_a_paraphrase_no_synonym_covers_grounds_by_similarity(
+        understander: Understander) -> None:
+    result = understander.understand("drive over to the couch")
+    assert result.tree == action("go_to", target="couch")
+    assert result.explain[0].by.startswith("similar to")
+    assert 0.62 <= result.explain[0].score <= 1.0
+
+
+def test_a_domain_pack_without_a_world_uses_the_same_code(encoder: MiniLMEncoder) -> None:
+    pack = [Skill.from_dict(d) for d in (
+        {"name": "cooking_utensils", "kind": "action", "description": "position the utensils",
+         "synonyms": ["position cooking utensils"]},
+        {"name": "envs_safety", "kind": "condition", "description": "the environment is safe",
+         "synonyms": ["environment is safe"]},
+        {"name": "prepare_food", "kind": "action", "description": "prepare the food",
+         "patterns": [r"prepar\w* (?:the )?food"]},
+    )]
+    u = Understander(pack, [], encoder)
+    result = u.understand("Create a selector node and add child nodes cooking_utensils and "
+                          "envs_safety.")
+    assert [n.name for n in result.tree.children] == ["cooking_utensils", "envs_safety"]
+    assert result.tree.type is NodeType.FALLBACK
+    result = u.understand("if the environment is safe, prepare the food")
+    assert [leaf.name for leaf in result.tree.leaves()] == ["envs_safety", "prepare_food"]
+
+
+def test_back_translation_is_plain_english(understander: Understander) -> None:
+    result = understander.understand("if the bedroom door is closed, open it and go to the bedroom")
+    assert result.text == ("If the bedroom door is not open, I'll open the bedroom door "
+                           "and go to the bedroom.")
+    assert all(node_id for node_id, _ in iter_nodes(result.tree))
+
+
+BAD = ["", "   ", "\n\t", "42", "3.14", "😀😀😀", "打开门", "Откройте дверь", "\x00\x07\x1b[2J",
+       "{type: sequence, children: []}", "<root><Sequence/></root>", "- - -\n: :",
+       "a" * 50_000, "go to the kitchen and " * 3000, "((((((((((", "if if if if then else",
+       ", , , and and then then", "it", "the"]
+
+
+@pytest.mark.parametrize("text", BAD, ids=range(len(BAD)))
+def test_bad_input_gives_error_or_unknown(text: str, understander: Understander) -> None:
+    result = understander.understand(text)
+    assert result.kind in ("error", "unknown", "question"), result.text
+    assert result.text and len(result.text) < 300
+    json.dumps(result.to_json())
+
+
+def test_too_long_input_says_so(understander: Understander) -> None:
+    result = understander.understand("go to the kitchen " * 3000)
+    assert result.kind == "error" and "2000 characters" in result.text
+
+
+@settings(max_examples=1000, deadline=None, suppress_health_check=list(HealthCheck),
+          database=None, derandomize=True)
+@given(st.text(max_size=200))
+def test_any_text_gives_an_answer_never_an_exception(text: str) -> None:
+    result = _LEXICAL.understand(text)
+    assert result.kind in KINDS
+    assert isinstance(result.text, str) and result.text
+    json.dumps(result.to_json())
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _lexical_understander(primitives: list[Skill], apartment_entities: list[Entity],
+                          encoder: MiniLMEncoder) -> None:
+    global _LEXICAL
+    _LEXICAL = Understander(primitives, apartment_entities, encoder)
+
+
+_LEXICAL: Understander
