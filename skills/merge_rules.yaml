@@ -29,6 +29,7 @@ rules:
     kind: contrast
     patterns:
       - "^(?:and )?if you (?:can't|cannot|can not|don't|do not|couldn't) (?:find|see|reach|get|do) (?:it|that|them|the \\w+)?,? ?(?:then )?(?P<rest>.+)$"
+      - "^(?:and )?if (?:it's|it is|they are|they're) not there,? ?(?:then )?(?P<rest>.+)$"
       - "^(?:otherwise|or else|if that fails|if it fails),? (?P<rest>.+)$"
   - name: parallel
     kind: parallel

@@ -185,7 +185,7 @@ def expand_each_room(tree: Node, rooms: Sequence[str]) -> Node:
     """Every one-branch fallback over "{each:room}" becomes one branch per room."""
     if tree.is_leaf:
         return tree
-    if (tree.type is NodeType.FALLBACK and len(tree.children) == 1
+    if (tree.type in (NodeType.FALLBACK, NodeType.SEQUENCE) and len(tree.children) == 1
             and any(EACH_ROOM in leaf.arg_map.values() for leaf in tree.children[0].leaves())):
         branch = tree.children[0]
         return tree.with_children([_fill_room(branch, room) for room in rooms] or [branch])

@@ -114,7 +114,7 @@ class Session:
         self.skills_source = skills_source
         self.entities: list[Entity] = list(world.entities())
         self.names = {e.id: e.name for e in self.entities}
-        self.speaker = PlanSpeaker(self.phrases, self.names, self._is_guard)
+        self.speaker = PlanSpeaker(self.phrases, self.names, self._is_guard, self._example_of)
         self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time)
         self.disambiguator = Disambiguator(
             self.entities, self._skills, lambda: facts_of(self.world),
@@ -124,7 +124,7 @@ class Session:
         self.teacher = Teacher(
             self.phrases, self.entities, self._parse_step, self._skills, encoder,
             save=self._save_skill, add_synonym=self._add_synonym,
-            provenance=self._provenance,
+            provenance=self._provenance, contrast=self._contrast_rest,
         )
         self.running: RunningTree | None = None
         self.tree: Node | None = None
@@ -216,6 +216,12 @@ class Session:
         reason = (failed.feedback if failed and failed.feedback else
                   self.speaker.step(failed.node) if failed else "something went wrong")
         self.events.append(Reply("error", self.phrases.say("failed", reason=reason)))
+
+    def undo(self) -> list[Reply]:
+        """Revert the last edit of the plan (ctrl+z in the TUI, "undo" in words)."""
+        replies = self._do_undo()
+        self.last_replies = replies
+        return replies
 
     def pop_events(self) -> list[Reply]:
         """What the robot said on its own since the last call (task done or failed)."""
@@ -344,6 +350,10 @@ class Session:
             tree = self.merger.guard(tree, self.merger.habits[name], done).tree
         return tree
 
+    def _example_of(self, name: str) -> str | None:
+        skill = self.store.get(name)
+        return you_form(skill.examples[0]) if skill is not None and skill.examples else None
+
     def _is_guard(self, node: Node) -> bool:
         return any(h.is_guard(node) for h in self.merger.habits.values())
 
@@ -405,6 +415,11 @@ class Session:
 
     def _teach_clause(self, request: str) -> str:
         return request
+
+    def _contrast_rest(self, text: str) -> str | None:
+        """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
+        match = self.merger.classify(text)
+        return match.rest if match is not None and match.kind == "contrast" else None
 
     def _learn_first(self, request: str) -> str | None:
         """The clause of `request` whose verb must be taught first (see dialogue.yaml)."""
@@ -779,10 +794,12 @@ class Session:
 
     def _save_skill(self, skill: Skill) -> Skill:
         saved: Skill = self.store.save(skill)
+        self._build_understander()
         return saved
 
     def _add_synonym(self, name: str, phrase: str) -> Skill:
         added: Skill = self.store.add_synonym(name, phrase)
+        self._build_understander()
         return added
 
     def _provenance(self) -> dict[str, str]:

@@ -23,10 +23,12 @@ class PlanSpeaker:
         phrases: Phrases,
         names: Mapping[str, str],
         is_guard: Callable[[Node], bool] = lambda node: False,
+        example_of: Callable[[str], str | None] = lambda name: None,
     ) -> None:
         self.phrases = phrases
         self.names = names
         self.is_guard = is_guard
+        self.example_of = example_of
 
     def the(self, value: object) -> str:
         """"the red mug" for red_mug, "you" for the user, the value itself otherwise."""
@@ -52,6 +54,10 @@ class PlanSpeaker:
             return [self._leaf(node)]
         if self.is_guard(node):
             return self._parts(node.children[0])
+        if node.type is NodeType.SEQUENCE and _is_each_room(node):
+            body = self._sequence(list(node.children[0].children)[1:])
+            head = self.phrases.steps.get("_each_room", "go to each room")
+            return [join_words([head, *body])]
         if node.type is NodeType.SEQUENCE:
             return self._sequence(list(node.children))
         if node.type is NodeType.FALLBACK:
@@ -93,6 +99,10 @@ class PlanSpeaker:
         return out
 
     def _leaf(self, node: Node) -> str:
+        if node.type is NodeType.SUBTREE and not node.args:
+            example = self.example_of(node.name)
+            if example:
+                return example  # a learned skill with no parameters: the words that taught it
         template = self.phrases.steps.get(node.name)
         values = {k: (v if k in ("text", "seconds") else self.the(v)) for k, v in node.args}
         if template is not None:

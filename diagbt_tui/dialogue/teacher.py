@@ -69,6 +69,7 @@ class Lesson:
     state: str = "steps"  # steps | confirm | similar
     similar_to: str | None = None
     waiting_step: str | None = None  # the parent step a nested lesson is for
+    after: list[str] = field(default_factory=list)  # the parent's steps said after that one
 
     @property
     def what(self) -> str:
@@ -100,6 +101,7 @@ class Teacher:
         add_synonym: Callable[[str, str], Skill],
         max_depth: int = 2,
         provenance: Callable[[], dict[str, str]] | None = None,
+        contrast: Callable[[str], str | None] | None = None,
     ) -> None:
         self.phrases = phrases
         self.entities = list(entities)
@@ -110,6 +112,7 @@ class Teacher:
         self.add_synonym = add_synonym
         self.max_depth = max_depth
         self.provenance = provenance or (lambda: {"source": "taught"})
+        self.contrast = contrast or (lambda text: None)
         self.stack: list[Lesson] = []
 
     @property
@@ -156,15 +159,26 @@ class Teacher:
             return TeachReply(self._readback())
         if self.phrases.is_word("skip", text):
             return TeachReply(self.phrases.say("teach_more"))
-        for step in split_steps(text):
+        return self._add_steps(split_steps(text)) or TeachReply(self.phrases.say("teach_more"))
+
+    def _add_steps(self, steps: list[str]) -> TeachReply | None:
+        """Add steps in order; stop at the first that needs a question (a nested lesson
+        keeps the rest to add once it is learned)."""
+        for index, step in enumerate(steps):
+            depth = len(self.stack)
             problem = self._add_step(step)
             if problem is not None:
+                if len(self.stack) > depth:
+                    self.lesson.after = steps[index + 1:]
                 return problem
-        return TeachReply(self.phrases.say("teach_more"))
+        return None
 
     def _add_step(self, text: str, at: int | None = None) -> TeachReply | None:
         """Parse one step into the lesson; a question back if it cannot be used."""
         lesson = self.lesson
+        otherwise = self.contrast(text)
+        if otherwise is not None and lesson.steps and at is None:
+            return self._add_otherwise(text, otherwise)
         node, problem = self._parse_step(text)
         if node is None:
             return problem
@@ -174,6 +188,20 @@ class Teacher:
         else:
             lesson.steps[at] = node
             lesson.texts[at] = text
+        return None
+
+    def _add_otherwise(self, text: str, rest: str) -> TeachReply | None:
+        """"if you don't see it, tell me": a fallback round the step before."""
+        lesson = self.lesson
+        if normalise(rest) in ("tell me", "let me know", "tell me so"):
+            node: Node | None = action("say", text="I couldn't find it")
+        else:
+            node, problem = self._parse_step(rest)
+            if node is None:
+                return problem
+        assert node is not None
+        lesson.steps[-1] = fallback(lesson.steps[-1], node)
+        lesson.texts[-1] = f"{lesson.texts[-1]}; {text}"
         return None
 
     def _parse_step(self, text: str) -> tuple[Node | None, TeachReply | None]:
@@ -190,7 +218,11 @@ class Teacher:
             return None, TeachReply(self.phrases.say("teach_step_unclear", text=text))
         steps = _steps(parsed.tree) if parsed.tree is not None else []
         if quantified:
-            steps = [fallback(sequence(action("go_to", target=EACH_ROOM), *steps))]
+            # "look for it in each room" searches (stops at the room where it is found);
+            # "say hello in each room" visits every room.
+            searching = any(leaf.name == "look_for" for s in steps for leaf in s.leaves())
+            visit = sequence(action("go_to", target=EACH_ROOM), *steps)
+            steps = [fallback(visit) if searching else sequence(visit)]
         abstracted = [abstract_node(s, lesson.binding) for s in steps]
         node = abstracted[0] if len(abstracted) == 1 else sequence(*abstracted)
         return node, None
@@ -207,7 +239,8 @@ class Teacher:
     # --- confirming ----------------------------------------------------------------------
     def _readback(self) -> str:
         lesson = self.lesson
-        return self.phrases.say("teach_readback", what=lesson.what, steps=numbered(lesson.texts))
+        said = [you_form(t) for t in lesson.texts]
+        return self.phrases.say("teach_readback", what=lesson.what, steps=numbered(said))
 
     def _confirm(self, text: str) -> TeachReply:
         lesson = self.lesson
@@ -232,7 +265,7 @@ class Teacher:
         if other is not None:
             lesson.state, lesson.similar_to = "similar", other
             return TeachReply(self.phrases.say("teach_similar", other=other.replace("_", " "),
-                                               phrase=lesson.name.replace("_", " ")))
+                                               phrase=_synonym_phrase(lesson)))
         return self._save()
 
     def _nearest(self, lesson: Lesson) -> str | None:
@@ -255,7 +288,7 @@ class Teacher:
         lesson = self.lesson
         other = lesson.similar_to or ""
         if self.phrases.is_word("yes", text):
-            phrase = lesson.name.replace("_", " ")
+            phrase = _synonym_phrase(lesson)
             self.add_synonym(other, phrase)
             said = self.phrases.say("teach_synonym_saved", phrase=phrase,
                                     other=other.replace("_", " "))
@@ -294,7 +327,7 @@ class Teacher:
             return TeachReply(said, "saved", skill, run=done.request, synonym_of=synonym_of)
         parent = self.lesson
         step = done.waiting_step or done.clause
-        problem = self._add_step(step)
+        problem = self._add_steps([step, *done.after])
         if problem is not None:
             return TeachReply(f"{said} {problem.text}", skill=skill)
         back = self.phrases.say("teach_back_in", what=done.what, parent=parent.what)
@@ -371,6 +404,11 @@ def describe_lesson(lesson: Lesson) -> str:
     verb = lesson.name.replace("_", " ")
     nouns = " ".join(f"a {p.type}" if p.type != "object" else "an object" for p in lesson.params)
     return f"{verb} {nouns}".strip()
+
+
+def _synonym_phrase(lesson: Lesson) -> str:
+    """The words to record for an existing skill: the whole clause when it names nothing."""
+    return lesson.clause.strip().lower() if not lesson.params else lesson.name.replace("_", " ")
 
 
 def skill_text(skill: Skill) -> str:
