@@ -4,7 +4,8 @@
 - exact: the normalised trees are equal. Normalising unifies controller synonyms
   (selector = fallback), names leaves by tag only, and removes what does not change
   behaviour: a composite with one child is that child, and a composite directly under
-  one of the same type is merged into it (sequence(a, sequence(b, c)) = sequence(a, b, c)).
+  one of the same type is merged into it (sequence(a, sequence(b, c)) = sequence(a, b, c)),
+  and a parallel's children are compared as a set (it ticks them all, order aside).
 - tree similarity: 1 - TED / size of the larger normalised tree, TED by APTED
   (unit costs), the `apted` library.
 - plausible (the paper's measure): cosine > 0.6 between sentence embeddings of the two
@@ -44,6 +45,8 @@ def normalise(node: Node) -> Norm:
             kids.append(norm)
     if len(kids) == 1:
         return kids[0]
+    if node.type is NodeType.PARALLEL:  # a parallel ticks every child: order is no matter
+        kids.sort(key=repr)
     return (node.type.value, tuple(kids))
 
 

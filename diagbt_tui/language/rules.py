@@ -266,8 +266,9 @@ class RuleMemory:
         clauses = [c for c in _clauses(goal_of(text) or norm_text(text))[0] if c]
         if not clauses:
             return None
-        leaves = [self._leaf(n, vocab) for n in self._ground_phrases(clauses, vocab)]
-        return leaves[0] if len(leaves) == 1 else Node(NodeType.SEQUENCE, children=tuple(leaves))
+        slots = [f"$p{i}" for i in range(len(clauses))]
+        template = slots[0] if len(slots) == 1 else {"type": "sequence", "children": slots}
+        return self._fill(template, [], [], self._ground_phrases(clauses, vocab), vocab)
 
     def _by_sentence(self, t: str, vocab: _Vocab) -> Match | None:
         for rule in self.rules:
@@ -458,8 +459,13 @@ class RuleMemory:
         key: list[str] = []
         names: list[str] = []
         controllers: list[str] = []
+        t = re.sub(r"\b([a-z]+) bt\b", r"\1_bt", t)
+        listed = _listed_words(t)
         for word in _WORD_RE.findall(t):
-            if word in CONTROLLER_WORDS:
+            if word in listed:
+                key.append("N")
+                names.append(word)
+            elif word in CONTROLLER_WORDS:
                 key.append("C")
                 controllers.append(CONTROLLER_WORDS[word])
             elif ("_" in word or word in vocab.initial) and word not in GENERIC_WORDS:
@@ -539,8 +545,12 @@ class RuleMemory:
         kind = str(t["type"])
         if kind.startswith("$c"):
             kind = controllers[int(kind[2:])]
-        kids = tuple(self._build(c, names, controllers, phrases, vocab) for c in t["children"])
-        return Node(NodeType(kind), children=kids)
+        kids: list[Node] = []
+        for child in t["children"]:
+            node = self._build(child, names, controllers, phrases, vocab)
+            if not (kids and node.is_leaf and kids[-1] == node):  # two clauses, one step
+                kids.append(node)
+        return Node(NodeType(kind), children=tuple(kids))
 
     def _vocabulary(self, skills: Sequence[Skill]) -> _Vocab:
         key = (tuple(s.name for s in skills), self.version, len(self.aliases))
@@ -611,6 +621,30 @@ def _clauses(t: str) -> tuple[list[str], str]:
     while key and key[0] != "P":
         key.pop(0)
     return clauses, " ".join(key + markers)
+
+
+_LIST_RE = re.compile(
+    r"\b(?:child nodes?|nodes)\s+(\w+(?:(?:,\s*|,?\s+and\s+|,?\s+or\s+)\w+)+)"
+    r"(?=\s+as\b|\s+to\b|\s*,|\s*$|\s+then\b|\s+and\s+(?:a|an|then)\b)"
+)
+_LIST_BEFORE_RE = re.compile(
+    r"\b(?:add|set|with|contains?|containing|include|includes)\s+"
+    r"(\w+(?:(?:,\s*|,?\s+and\s+|,?\s+or\s+)\w+)*)\s+as\s+(?:its\s+|the\s+)?(?:only\s+)?"
+    r"(?:child|children)\b"
+)
+_NOT_NAMES = frozenset({"the", "a", "an", "to", "for", "that", "which", "of", "with", "two",
+                        "three", "as", "its", "their", "them", "it", "is", "are", "node", "nodes"})
+
+
+def _listed_words(t: str) -> set[str]:
+    """Plain words listed as child nodes ("child nodes cutting and boiling", "condition
+    and execution_steps"): in an explicit description they are node names too."""
+    out: set[str] = set()
+    for m in [*_LIST_RE.finditer(t), *_LIST_BEFORE_RE.finditer(t)]:
+        items = re.split(r",\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+", m.group(1))
+        if all(i and i not in _NOT_NAMES and i not in CONTROLLER_WORDS for i in items):
+            out.update(i for i in items if "_" not in i)
+    return out
 
 
 def _is_modifier(group: str) -> bool:
