@@ -24,10 +24,10 @@ turns:
       skills: {has: [make_toast], lacks: [serve_breakfast]}
   - user: done
   - expect:
-      reply: {kind: question, contains: ["1. make toast", "2. bring me the plate"]}
+      reply: {kind: question, contains: ["1. make toast", "2. bring you the plate"]}
   - user: no, step 2 is bring me the bowl
   - expect:
-      reply: {kind: question, contains: ["1. make toast", "2. bring me the bowl"]}
+      reply: {kind: question, contains: ["1. make toast", "2. bring you the bowl"]}
   - user: yes
   - expect:
       skills: {has: [serve_breakfast, make_toast]}
