@@ -180,8 +180,7 @@ class Merger:
         for node_id, node in iter_nodes(tree):
             if node.name != habit.guards or not node.is_leaf or node_id in finished:
                 continue
-            parent = _parent(tree, node_id)
-            if parent is not None and habit.is_guard(get_node(tree, parent)):
+            if _inside_guard(tree, node_id, habit):
                 continue
             ops.append(EditOp("replace", node_id, habit.wrap(node)))
             inverse.append(EditOp("replace", node_id, node))
@@ -315,9 +314,14 @@ def _outermost(ops: list[EditOp]) -> list[EditOp]:
     return [op for op in ops if not any(op.node_id.startswith(o + ".") for o in ids)]
 
 
-def _parent(tree: Node, node_id: str) -> str | None:
+def _inside_guard(tree: Node, node_id: str, habit: Habit) -> bool:
+    """Whether some ancestor of `node_id` is already this habit's guard."""
     head, sep, _ = node_id.rpartition(".")
-    return head if sep else None
+    while sep:
+        if habit.is_guard(get_node(tree, head)):
+            return True
+        head, sep, _ = head.rpartition(".")
+    return False
 
 
 def _steps(node: Node) -> list[Node]:

@@ -1,0 +1,119 @@
+"""The Session on a real world, real skills and the real encoder: the turn loop's edges
+that the transcripts do not reach, and record -> replay --strict determinism."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from diagbt_tui.cli import main
+from diagbt_tui.commands.replay import open_session
+from diagbt_tui.dialogue.session import Session
+from diagbt_tui.dialogue.transcript import save_transcript
+from diagbt_tui.language.encoder import shared_encoder
+
+
+@pytest.fixture(scope="module")
+def encoder():  # type: ignore[no-untyped-def]
+    return shared_encoder()
+
+
+@pytest.fixture
+def session(tmp_path: Path, encoder) -> Session:  # type: ignore[no-untyped-def]
+    return open_session("apartment", 0, tmp_path / "skills", encoder)
+
+
+def kinds(replies: list) -> list[str]:  # type: ignore[type-arg]
+    return [r.kind for r in replies]
+
+
+@pytest.mark.parametrize("text", ["", "   ", "x" * 50_000, "🤖🤖", "{a: [1, 2]}", "42", "\x00\x07"])
+def test_bad_input_gets_one_error_or_unknown_answer(session: Session, text: str) -> None:
+    replies = session.say(text)
+    assert replies and replies[-1].kind in ("error", "question", "info")
+    assert session.running is None
+
+
+def test_a_recorded_session_replays_strictly_the_same(session: Session, tmp_path: Path,
+                                                      capsys: pytest.CaptureFixture[str]) -> None:
+    session.say("go to the kitchen")
+    session.step(2.0)
+    session.say("then switch on the tv")
+    session.run_until_idle()
+    session.say("bring me the mug")
+    session.say("the blue one")
+    session.run_until_idle()
+    assert session.facts()["objects"]["blue_mug"] == "user"
+    path = tmp_path / "recorded.yaml"
+    save_transcript(session.transcript_document(), path)
+    code = main(["replay", str(path), "--strict", "--skills", str(tmp_path / "other")])
+    assert code == 0, capsys.readouterr().out
+
+
+def test_the_last_edit_marks_nodes_of_the_running_tree_and_undo_restores_it(
+        session: Session) -> None:
+    session.say("go to the living room")
+    session.step(1.0)
+    before = session.tree
+    assert kinds(session.say("also switch on the tv")) == ["confirm"]
+    snapshot = session.snapshot()
+    assert snapshot is not None
+    ids = {s.id for s in snapshot.nodes}
+    assert session.last_edit_ids and set(session.last_edit_ids) <= ids
+    assert any(s.node.name == "switch_on" for s in snapshot.nodes
+               if s.id in session.last_edit_ids)
+    assert kinds(session.undo()) == ["confirm"]
+    assert session.tree == before
+    assert kinds(session.undo()) == ["info"]  # nothing left to undo
+
+
+def test_a_lesson_nests_only_so_deep_and_skip_is_a_way_out(session: Session) -> None:
+    session.say("serve breakfast")
+    session.say("yes")
+    assert "make toast either" in session.say("make toast")[0].text
+    assert "bake bread either" in session.say("bake bread")[0].text
+    assert "too many new things" in session.say("knead the dough")[0].text
+    assert "What next" in session.say("skip")[0].text
+    session.say("switch on the stove")
+    assert "1. switch on the stove" in session.say("done")[0].text
+    assert "Now I know how to bake bread" in session.say("yes")[0].text
+    assert "make toast" in session.say("done")[0].text
+    assert "Now I know how to make toast" in session.say("yes")[0].text
+    session.say("done")
+    replies = session.say("yes")
+    assert kinds(replies)[:2] == ["confirm", "tree"]
+    assert {"serve_breakfast", "make_toast", "bake_bread"} <= set(session.store.names())
+
+
+def test_replay_json_prints_one_object_per_turn(tmp_path: Path,
+                                                capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "t.yaml"
+    path.write_text("diagbt_transcript: 1\nturns:\n  - user: go to the kitchen\n"
+                    "  - wait: idle\n  - expect: {status: SUCCESS}\n", encoding="utf-8")
+    assert main(["replay", str(path), "--json", "--check"]) == 0
+    lines = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert [sorted(x)[0] for x in lines] and lines[0]["user"] == "go to the kitchen"
+    assert lines[0]["robot"][0]["kind"] == "tree"
+    assert lines[2]["ok"] is True
+
+
+def test_a_failing_expectation_fails_the_check(tmp_path: Path,
+                                               capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "t.yaml"
+    path.write_text("diagbt_transcript: 1\nturns:\n  - user: go to the kitchen\n"
+                    "  - wait: idle\n  - expect: {world: {robot_room: bathroom}}\n",
+                    encoding="utf-8")
+    assert main(["replay", str(path), "--check"]) == 1
+    assert "world.robot_room is 'kitchen', expected 'bathroom'" in capsys.readouterr().out
+    assert main(["replay", str(path)]) == 0  # without --check it only reports
+
+
+def test_a_broken_transcript_is_one_line_and_exit_2(tmp_path: Path,
+                                                    capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "t.yaml"
+    path.write_text("diagbt_transcript: 2\nturns: []\n", encoding="utf-8")
+    assert main(["replay", str(path), "--check"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "diagbt_transcript: 1" in err
