@@ -32,7 +32,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    results = asyncio.run(_measure(args.seconds, args.instruction))
+    results = _measure_in_terminal(args.seconds, args.instruction)
+    results.update(asyncio.run(_measure(args.seconds, args.instruction)))
     results.update(_map_frame())
     results.update(asyncio.run(_relabel()))
     if args.json:
@@ -41,6 +42,90 @@ def run(args: argparse.Namespace) -> int:
         for key, value in results.items():
             print(f"{key:28s} {value}")
     return 0
+
+
+def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
+    """The real thing: `diagbt` in a 160x45 pseudo-terminal, its output drained, its
+    CPU time read from /proc while the robot drives."""
+    import os
+    import pty
+    import signal
+    import struct
+    import sys
+    import tempfile
+    import termios
+    import threading
+    from fcntl import ioctl
+
+    skills = tempfile.mkdtemp(prefix="diagbt-bench-")
+    started = time.perf_counter()
+    pid, fd = pty.fork()
+    if pid == 0:  # the child: the app, as `make run` starts it
+        os.environ["TERM"] = "xterm-256color"
+        os.execv(sys.executable, [sys.executable, "-m", "diagbt_tui", "tui", "--skills", skills])
+    ioctl(fd, termios.TIOCSWINSZ, struct.pack("HHHH", 45, 160, 0, 0))
+    seen = bytearray()
+    marks: dict[str, float] = {}
+
+    def drain() -> None:
+        while True:
+            try:
+                chunk = os.read(fd, 65536)
+            except OSError:
+                return
+            if not chunk:
+                return
+            seen.extend(chunk[-4096:] if len(seen) > 1 << 20 else chunk)
+            for key, needle in (("frame", b"plan"), ("ready", b"model ready"),
+                                ("driving", b"driving")):
+                if key not in marks and needle in seen:
+                    marks[key] = time.perf_counter() - started
+
+    reader = threading.Thread(target=drain, daemon=True)
+    reader.start()
+    try:
+        _wait_for(lambda: "ready" in marks, 90.0)
+        os.write(fd, instruction.encode() + b"\r")
+        time.sleep(1.0)
+        cpu0, wall0 = _cpu_seconds(pid), time.perf_counter()
+        time.sleep(seconds)
+        cpu, wall = _cpu_seconds(pid) - cpu0, time.perf_counter() - wall0
+        os.write(fd, b"\x11")  # ctrl+q, then "y": quit without saving
+        time.sleep(0.5)
+        os.write(fd, b"y")
+        _wait_for(lambda: os.waitpid(pid, os.WNOHANG)[0] != 0, 10.0)
+    finally:
+        try:
+            os.kill(pid, signal.SIGTERM)
+            os.waitpid(pid, 0)
+        except (ProcessLookupError, ChildProcessError):
+            pass
+        os.close(fd)
+    return {
+        "terminal_first_frame_s": round(marks.get("frame", float("nan")), 2),
+        "terminal_model_ready_s": round(marks.get("ready", float("nan")), 2),
+        "terminal_cpu_percent_one_core": round(100 * cpu / wall, 1),
+        "terminal_robot_was_driving": "driving" in marks,
+    }
+
+
+def _wait_for(done: Any, limit: float) -> None:
+    end = time.perf_counter() + limit
+    while time.perf_counter() < end:
+        try:
+            if done():
+                return
+        except ChildProcessError:
+            return
+        time.sleep(0.05)
+
+
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU seconds of process `pid` (Linux /proc)."""
+    import os
+
+    fields = open(f"/proc/{pid}/stat", encoding="ascii").read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 async def _measure(seconds: float, instruction: str) -> dict[str, Any]:

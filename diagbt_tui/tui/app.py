@@ -82,24 +82,28 @@ class DiagbtApp(App[int]):
         self.unsaved = False
         self._pending: deque[str] = deque()
         self._busy = False
+        self._owed = 0.0  # sim seconds the 60 Hz timer still owes the world
+        self._last_frame = time.perf_counter()
         self.player: Any = None  # a replay.TranscriptPlayer when replaying visibly
         self.mount_seconds: float | None = None
         self._started = time.perf_counter()
 
     # --- layout ------------------------------------------------------------------
     def compose(self) -> ComposeResult:
+        self.chat, self.tree_pane = ChatPane(id="chat"), TreePane(id="tree")
+        self.world_map, self.status_bar = WorldMap(id="map"), StatusBar(id="status")
         with Horizontal(id="panes"):
-            yield ChatPane(id="chat")
-            yield TreePane(id="tree")
+            yield self.chat
+            yield self.tree_pane
             with Vertical(id="world"):
-                yield WorldMap(id="map")
+                yield self.world_map
                 yield Static(legend(), id="legend")
-        yield StatusBar(id="status")
+        yield self.status_bar
 
     def on_mount(self) -> None:
-        chat = self.query_one(ChatPane)
+        chat = self.chat
         chat.border_title = "chat"
-        self.query_one(TreePane).border_title = "plan"
+        self.tree_pane.border_title = "plan"
         self.query_one("#world").border_title = self.world_name
         if self.clock.manual:
             chat.prompt.cursor_blink = False
@@ -140,14 +144,14 @@ class DiagbtApp(App[int]):
     def on_model_load_completed(self, message: ModelLoadCompleted) -> None:
         self.session = message.session
         self.model_state = "ready"
-        self.query_one(ChatPane).set_ready(True)
+        self.chat.set_ready(True)
         self.show_replies(port.startup_replies(self.session))
         self.refresh_tree()
         self._next_instruction()
 
     def on_model_load_failed(self, message: ModelLoadFailed) -> None:
         self.model_state = "failed"
-        self.query_one(ChatPane).add_robot(message.error, "error")
+        self.chat.add_robot(message.error, "error")
         self.refresh_tree()
 
     # --- talking -----------------------------------------------------------------
@@ -163,10 +167,10 @@ class DiagbtApp(App[int]):
         if command is not None:
             self.run_slash(command.name, command.argument)
             return
-        self.query_one(ChatPane).add_user(text)
+        self.chat.add_user(text)
         self._pending.append(text)
         if self.session is None and self.model_state == "loading":
-            self.query_one(ChatPane).add_note("(waiting for the language model...)")
+            self.chat.add_note("(waiting for the language model...)")
         self._next_instruction()
 
     def _next_instruction(self) -> None:
@@ -199,11 +203,11 @@ class DiagbtApp(App[int]):
 
     def on_say_failed(self, message: SayFailed) -> None:
         self._busy = False
-        self.query_one(ChatPane).add_robot(message.error, "error")
+        self.chat.add_robot(message.error, "error")
         self._next_instruction()
 
     def show_replies(self, replies: Any) -> None:
-        chat = self.query_one(ChatPane)
+        chat = self.chat
         for reply in replies or ():
             view = port.read_reply(reply)
             chat.add_robot(view.text, view.kind, view.options)
@@ -215,10 +219,13 @@ class DiagbtApp(App[int]):
 
     # --- the clock ---------------------------------------------------------------
     def _sim_frame(self) -> None:
-        """60 Hz: whole world frames only, so slow speeds still move (owed time carries)."""
-        if self.session is None or self._busy:
+        """60 Hz: the wall time since the last frame, at the clock's speed, in whole
+        1/60 s world frames (a late timer catches up; owed time carries over)."""
+        now = time.perf_counter()
+        wall, self._last_frame = min(now - self._last_frame, 0.25), now
+        if self.session is None or self._busy or self.clock.paused:
             return
-        self._owed += self.clock.per_frame()
+        self._owed += wall * self.clock.speed
         frames = int(self._owed * SIM_HZ + 1e-9)
         if frames:
             self._owed -= frames / SIM_HZ
@@ -249,14 +256,14 @@ class DiagbtApp(App[int]):
         if session is not None and not self._busy:
             self.show_replies(port.pop_events(session))
         if session is not None:
-            self.query_one(TreePane).show(
+            self.tree_pane.show(
                 session.tree, session.snapshot(), port.last_edit_ids(session)
             )
-        self.query_one(StatusBar).show(self._status())
+        self.status_bar.show(self._status())
 
     def refresh_map(self) -> None:
         if self.world is not None:
-            self.query_one(WorldMap).show(self.world.view())
+            self.world_map.show(self.world.view())
 
     def _status(self) -> StatusInfo:
         facts = port.world_facts(self.world)
@@ -273,7 +280,7 @@ class DiagbtApp(App[int]):
     # --- keys and commands -------------------------------------------------------
     def on_node_chosen(self, message: NodeChosen) -> None:
         if self.session is not None:
-            self.query_one(TreePane).explain(port.explain(self.session, message.node_id))
+            self.tree_pane.explain(port.explain(self.session, message.node_id))
 
     def on_speed_change(self, message: SpeedChange) -> None:
         self.action_faster() if message.direction > 0 else self.action_slower()
@@ -375,15 +382,15 @@ class DiagbtApp(App[int]):
         self.session, self.model_state = None, "loading"
         self.clock.sim_seconds = 0.0
         self.world = port.load_world(self.world_name, self.seed)
-        self.query_one(WorldMap).replan()
-        self.query_one(TreePane).show(None, None)
-        self.query_one(ChatPane).set_ready(False)
+        self.world_map.replan()
+        self.tree_pane.show(None, None)
+        self.chat.set_ready(False)
         self.note("the world and the conversation start again")
         self.refresh_map()
         self._load_session()
 
     def note(self, text: str, kind: str = "note") -> None:
-        self.query_one(ChatPane).add_note(text, kind)
+        self.chat.add_note(text, kind)
 
 
 def make_app(**kwargs: Any) -> DiagbtApp:

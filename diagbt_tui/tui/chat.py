@@ -46,13 +46,14 @@ class PromptInput(Input):
 class ChatPane(Vertical):
     """The conversation above, the input line below (focused from the start)."""
 
-    def compose(self) -> ComposeResult:
-        yield VerticalScroll(id="turns")
-        yield PromptInput(placeholder=LOADING_HINT, id="prompt")
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self.turns = VerticalScroll(id="turns")
+        self.prompt: Input = PromptInput(placeholder=LOADING_HINT, id="prompt")
 
-    @property
-    def prompt(self) -> Input:
-        return self.query_one("#prompt", Input)
+    def compose(self) -> ComposeResult:
+        yield self.turns
+        yield self.prompt
 
     def set_ready(self, ready: bool) -> None:
         self.prompt.placeholder = READY_HINT if ready else LOADING_HINT
@@ -78,9 +79,8 @@ class ChatPane(Vertical):
         self._add(Static(Text(text), classes=f"turn {kind}"))
 
     def _add(self, widget: Static | Vertical) -> None:
-        turns = self.query_one("#turns", VerticalScroll)
-        turns.mount(widget)
-        turns.scroll_end(animate=False)
+        self.turns.mount(widget)
+        self.turns.scroll_end(animate=False)
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         event.stop()

@@ -78,18 +78,16 @@ class TreePane(Vertical):
         self._node_specs: dict[str, Node] = {}
         self.relabelled = 0  # how many labels the last update rewrote (tests read it)
         self._now = ""
+        self.bt_tree: Tree[str] = Tree(Text("no task yet", style="dim"), id="bt-tree")
+        self.bt_tree.show_root = True
+        self.bt_tree.guide_depth = 3
+        self._now_line = Static(Text(""), id="now")
+        self._why = Static(Text("Select a node to see why it is there.", style="dim"), id="why")
 
     def compose(self) -> ComposeResult:
-        tree: Tree[str] = Tree(Text("no task yet", style="dim"), id="bt-tree")
-        tree.show_root = True
-        tree.guide_depth = 3
-        yield tree
-        yield Static(Text(""), id="now")
-        yield Static(Text("Select a node to see why it is there.", style="dim"), id="why")
-
-    @property
-    def tree(self) -> Tree[str]:
-        return self.query_one("#bt-tree", Tree)
+        yield self.bt_tree
+        yield self._now_line
+        yield self._why
 
     def show(self, spec: Node | None, snapshot: Snapshot | None,
              edited: Iterable[str] = ()) -> None:
@@ -99,7 +97,7 @@ class TreePane(Vertical):
             if self._root_spec is not None:
                 self._root_spec = None
                 self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
-                self.tree.reset(Text("no task yet", style="dim"))
+                self.bt_tree.reset(Text("no task yet", style="dim"))
             self.relabelled = 0
             self._show_now(None)
             return
@@ -132,12 +130,12 @@ class TreePane(Vertical):
                 now = f"✘ {failed.feedback}" if failed and failed.feedback else ""
         if now != self._now:
             self._now = now
-            self.query_one("#now", Static).update(Text(now, style="italic"))
+            self._now_line.update(Text(now, style="italic"))
 
     def _rebuild(self, spec: Node) -> None:
         self._root_spec = spec
         self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
-        tree = self.tree
+        tree = self.bt_tree
         tree.reset(node_label(spec, Status.INVALID, "", False), data="0")
         self._tree_nodes["0"] = tree.root
         self._node_specs["0"] = spec
@@ -156,7 +154,7 @@ class TreePane(Vertical):
 
     def explain(self, text: str) -> None:
         """Show why the selected node is there (the app asks the session)."""
-        self.query_one("#why", Static).update(Text(text))
+        self._why.update(Text(text))
 
     def on_tree_node_highlighted(self, event: Tree.NodeHighlighted[str]) -> None:
         event.stop()

@@ -38,7 +38,7 @@ async def test_go_to_the_kitchen_shows_a_tree_and_the_robot_gets_there(app: Diag
         assert app.world.facts()["robot_room"] == "kitchen"
         snapshot = app.session.snapshot()
         assert snapshot is not None and snapshot.status is Status.SUCCESS
-        assert pane.tree.root.label.plain.startswith("✔")
+        assert pane.bt_tree.root.label.plain.startswith("✔")
         leaves = [n for n in _tree_nodes(pane) if not n.children]
         assert any(n.label.plain.startswith("✔") for n in leaves)
 
@@ -122,9 +122,22 @@ async def test_quitting_unsaved_asks_once(app: DiagbtApp) -> None:
 
 
 def _tree_nodes(pane: TreePane) -> list:
-    out, stack = [], [pane.tree.root]
+    out, stack = [], [pane.bt_tree.root]
     while stack:
         node = stack.pop()
         out.append(node)
         stack.extend(node.children)
     return out
+
+
+async def test_with_the_real_clock_the_world_moves_on_its_own(tmp_path: Path) -> None:
+    app = DiagbtApp(skills_dir=tmp_path / "skills", transcript_path=tmp_path / "t.yaml")
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "/speed 4")
+        await say(pilot, "go to the kitchen")
+        start, t0 = app.world.robot_position, app.sim_time
+        while app.sim_time < t0 + 1.0:
+            await pilot.pause(0.05)
+        await pilot.press("ctrl+p")
+        assert app.clock.paused
+        assert app.world.robot_position != start

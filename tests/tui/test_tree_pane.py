@@ -52,7 +52,7 @@ async def test_only_nodes_whose_status_changed_are_relabelled() -> None:
         pane.show(SPEC, _snapshot({"0": Status.RUNNING, "0.0": Status.SUCCESS,
                                    "0.0.1": Status.SUCCESS}))
         assert pane.relabelled == 2
-        running = pane.tree.root.children[0].children[1]
+        running = pane.bt_tree.root.children[0].children[1]
         assert running.label.plain.startswith("✔")
         await pilot.pause()
 
@@ -61,7 +61,7 @@ async def test_the_last_edit_is_marked_and_no_tree_says_so() -> None:
     async with Host().run_test(size=(80, 24)) as pilot:
         pane = pilot.app.query_one(TreePane)
         pane.show(SPEC, None, edited={"0.1"})
-        assert "✎" in pane.tree.root.children[1].label.plain
+        assert "✎" in pane.bt_tree.root.children[1].label.plain
         pane.show(None, None)
-        assert "no task" in pane.tree.root.label.plain
+        assert "no task" in pane.bt_tree.root.label.plain
         await pilot.pause()
