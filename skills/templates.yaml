@@ -46,7 +46,7 @@ shapes:
   guard_else: "if {cond}, {then}, otherwise {else}"
   fallback_join: ", otherwise "
   unless: "{then} unless {cond}"
-  parallel: "{first} while {rest}"
+  parallel: "{first} and at the same time {rest}"
   parallel_long: "at the same time {all}"
   repeat: "{child} {times} times"
   repeat_once: "{child} once"

@@ -316,7 +316,7 @@ class Grounder:
         if self.encoder is None or not self._texts or not toks:
             return [not_understood]
         matrix = self._skill_matrix()
-        vec = self.encoder.encode([_embed_text(toks)])[0]
+        vec = self.encoder.encode([self.similarity_text(toks)])[0]
         self.encoder_calls += 1
         sims = matrix @ vec
         best: dict[int, tuple[float, int]] = {}
@@ -356,10 +356,22 @@ class Grounder:
             if clause.role == "check":
                 toks = self._negation(toks)[0]
             if toks and not self._lexical(toks, clause):
-                texts.append(_embed_text(toks))
+                texts.append(self.similarity_text(toks))
         if texts:
             self._skill_matrix()
             self.encoder.encode(texts)
+
+    def similarity_text(self, toks: Sequence[str]) -> str:
+        """The clause as it is embedded: its words without the things it names.
+
+        "stroll over to the bathroom" is compared as "stroll over to": the entity
+        words otherwise dominate the similarity ("clean the kitchen" scores 0.74 with
+        go_to's "go to the kitchen", "clean" only 0.53; measured, see the tests).
+        """
+        covered = {i for m in self.index.mentions(toks, frozenset())
+                   for i in range(m.start, m.end)}
+        kept = [t for i, t in enumerate(toks) if i not in covered]
+        return _embed_text(kept if kept else list(toks))
 
     def _skill_matrix(self) -> np.ndarray:
         assert self.encoder is not None

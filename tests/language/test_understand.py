@@ -167,3 +167,24 @@ def _lexical_understander(primitives: list[Skill], apartment_entities: list[Enti
 
 
 _LEXICAL: Understander
+
+
+PARAPHRASES = {"stroll over to the bathroom": "go_to", "fetch me the book": "pick",
+               "snatch up the towel": "pick", "power up the telly": "switch_on",
+               "grab hold of the remote": "pick", "shout hello": "say"}
+NOT_SKILLS = ["clean the kitchen", "eat the apple", "paint the bedroom", "cook dinner",
+              "break the cup", "fold the towel", "wash the dishes", "fly to the moon"]
+
+
+@pytest.mark.parametrize("text", list(PARAPHRASES))
+def test_a_paraphrase_grounds_to_its_skill(text: str, understander: Understander) -> None:
+    result = understander.understand(text)
+    assert result.kind == "tree" and result.tree is not None, result.text
+    assert result.tree.name == PARAPHRASES[text]
+
+
+@pytest.mark.parametrize("text", NOT_SKILLS)
+def test_a_verb_no_skill_has_is_not_mapped_to_the_nearest(
+        text: str, understander: Understander) -> None:
+    # without masking the things named, "clean the kitchen" is 0.74 close to go_to
+    assert understander.understand(text).kind == "unknown"
