@@ -139,4 +139,5 @@ def _tui(args: argparse.Namespace) -> int:
         print("diagbt replay --tui: this build's app cannot play transcripts yet",
               file=sys.stderr)
         return 2
-    return int(runner(Path(args.file), speed=args.speed, skills=args.skills) or 0)
+    skills = Path(args.skills) if args.skills else None
+    return int(runner(Path(args.file), speed=args.speed, skills=skills) or 0)

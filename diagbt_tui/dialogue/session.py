@@ -28,6 +28,7 @@ from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
+from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.phrases import Phrases, join_words, load_phrases, normalise
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
@@ -128,7 +129,8 @@ class Session:
         )
         self.running: RunningTree | None = None
         self.tree: Node | None = None
-        self.explain: list[Any] = []
+        self.explain: list[Why] = []
+        self._understood: tuple[Node | None, list[Any]] = (None, [])
         self.last_edit_ids: tuple[str, ...] = ()
         self.pending: Pending | None = None
         self.habits: list[str] = []
@@ -303,7 +305,7 @@ class Session:
         understood = self._understand(rest)
         kind = understood.kind
         if kind == "tree" and understood.tree is not None:
-            self.explain = list(getattr(understood, "explain", []) or [])
+            self._understood = (understood.tree, list(getattr(understood, "explain", []) or []))
             return replies + self._plan(understood.tree, rest, answered or set())
         if kind == "question":
             return replies + self._ask_which(rest, understood)
@@ -324,10 +326,14 @@ class Session:
         notes = [self._note_text(n) for n in result.notes]
         planned = self._guard_all(result.tree)
         self._remember_objects(planned)
+        was_busy = self.busy
         started = self._start(planned)
         if started is not None:
             return [started]
-        text = self.phrases.say("will_do", plan=self.speaker.plan(result.tree))
+        original, why = self._understood
+        self.explain = explain_tree(original, why, planned, self._is_guard)
+        key = "busy_new_task" if was_busy else "will_do"
+        text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
 
     def _start(self, tree: Node) -> Reply | None:
@@ -637,6 +643,8 @@ class Session:
         except DiagbtError as err:
             return [Reply("error", f"I can't change the plan that way: {err}")]
         self.last_edit_ids = edit.changed
+        if self.tree is not None:
+            self.explain = self._explain_after_edit(edit, text)
         if record:
             self._undo.append(_Undo(text, edit.inverse))
         return [Reply("confirm", text, tree=self.tree)]
@@ -661,6 +669,19 @@ class Session:
         self._snapshot = self.running.snapshot()
         if not self.running.done and self._reported and self.running.status is not Status.INVALID:
             self._reported = False  # a finished task re-opened by the edit
+
+    def _explain_after_edit(self, edit: Edit, said: str) -> list[Why]:
+        """Reasons after an edit: the edit's own nodes say which follow-up made them."""
+        assert self.tree is not None
+        changed = set(edit.changed)
+        kept = {w.node_id: w for w in self.explain if w.node_id not in changed}
+        out = []
+        for node_id, _ in iter_nodes(self.tree):
+            if node_id in changed:
+                out.append(Why(node_id, said, f"edit: {edit.kind or 'change'}"))
+            elif node_id in kept:
+                out.append(kept[node_id])
+        return out
 
     def _cancel(self) -> list[Reply]:
         if not self.busy or self.running is None:

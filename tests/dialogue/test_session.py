@@ -117,3 +117,19 @@ def test_a_broken_transcript_is_one_line_and_exit_2(tmp_path: Path,
     assert main(["replay", str(path), "--check"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "diagbt_transcript: 1" in err
+
+
+def test_every_node_of_the_running_tree_says_why_it_is_there(session: Session) -> None:
+    session.say("go to the bedroom and avoid obstacles if you encounter them")
+    assert session.tree is not None and session.explain
+    reasons = {w.node_id: w for w in session.explain}
+    from diagbt_tui.bt.spec import iter_nodes
+
+    for node_id, node in iter_nodes(session.tree):
+        if node.is_leaf:
+            assert node_id in reasons, node_id
+    by = [reasons[i].by for i, n in iter_nodes(session.tree)
+          if n.name == "go_to" and n.arg("target") == "bedroom" and i in reasons]
+    assert any("go to" in b for b in by)  # the user's words, through the synonym
+    assert any(w.by.startswith("repair") for w in session.explain)  # the door
+    assert any(w.by.startswith("habit") for w in session.explain)  # the guard
