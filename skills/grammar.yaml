@@ -71,7 +71,9 @@ check_fillers: ['you can', 'you are', 'you', 'there is', 'there are', 'it is']
 
 # Explicit tree descriptions: words removed from the children text before splitting it.
 explicit_fillers:
-  - '^\s*node\b'
+  - '^\s*(?:controller )?node\b'
+  - '\bthe choose\b'
+  - '\bas (?:its |the )?(?:child(?:ren)?|child nodes|nodes|sub ?nodes)\b'
   - '\b(?:that|which) (?:contains|has|holds|includes)\b'
   - '\b(?:with|containing|including|contains)\b'
   - '\b(?:and |then |, )*(?:add|insert|put|attach|append)(?: the| its)?\b'
@@ -79,7 +81,6 @@ explicit_fillers:
   - '\b(?:child nodes|children|child node|child|nodes)\b'
   - '\b(?:actions?|conditions?)(?: nodes?)?\b'
   - '\ba (?:condition|action) node\b'
-  - '\bas (?:its )?(?:child(?:ren)?|child nodes|nodes)\b'
   - '\bin (?:this |that )?order\b'
   - '\bat the same time\b'
   - '\bunder it\b'
@@ -102,7 +103,10 @@ rules:
     op: same
   # --- explicit tree descriptions (the paper's level 1) --------------------------------
   - name: explicit_node
-    match: '^(?:create|generate|make|build|add|construct|insert|execute|use|start with|set up|design)(?: a| an| the| one)? (?P<type>sequence|selector|fallback|parallel)(?P<rest>\b.*)$'
+    match: '^(?:(?:create|generate|make|build) and (?:execute|run) |)(?:create|generate|make|build|add|construct|insert|execute|use|start with|set up|design)(?: a| an| the| one)? (?P<type>sequence|selector|fallback|parallel)(?P<rest>\b.*)$'
+    op: explicit
+  - name: explicit_add_to
+    match: '^(?:add|put|attach|insert|place)(?: the)?(?: child)?(?: nodes?)? (?P<rest>.+?) (?:to|under|into|in|as children of)(?: a| an| the)?(?: existing| new)? (?P<type>sequence|selector|fallback|parallel)(?: node)?(?: in order)?$'
     op: explicit
   # --- frames anchored at the start -----------------------------------------------------
   - name: if_then_else

@@ -124,27 +124,30 @@ def measure(world: str = "apartment", naive: bool = True) -> dict[str, Any]:
         fast.understand(text)
     report: dict[str, Any] = {
         "instructions": len(INSTRUCTIONS), "warm_up": len(WARM_UP),
-        "optimised": _run_set(fast, INSTRUCTIONS),
+        "optimised": _run_set(fast, INSTRUCTIONS, encoder),
     }
     if naive:
         slow = Understander(skills, things, UncachedEncoder(encoder), naive=True)
-        report["naive"] = _run_set(slow, INSTRUCTIONS)
+        report["naive"] = _run_set(slow, INSTRUCTIONS, encoder)
         report["ratio"] = {k: round(report["naive"][k] / max(report["optimised"][k], 1e-9), 1)
                            for k in ("p50_ms", "p95_ms", "max_ms")}
     return report
 
 
-def _run_set(u: Any, texts: Sequence[str]) -> dict[str, Any]:
+def _run_set(u: Any, texts: Sequence[str], encoder: Any) -> dict[str, Any]:
+    """Each text once; `encoder.forward_calls` counts model forward passes (the naive
+    run's UncachedEncoder adds its passes to the same counter)."""
     times: list[float] = []
     kinds: dict[str, int] = {}
     calls: list[int] = []
     started = time.perf_counter()
     for text in texts:
+        before = encoder.forward_calls
         t0 = time.perf_counter()
         result = u.understand(text)
         times.append((time.perf_counter() - t0) * 1000)
         kinds[result.kind] = kinds.get(result.kind, 0) + 1
-        calls.append(result.encoder_calls)
+        calls.append(encoder.forward_calls - before)
     wall = time.perf_counter() - started
     ordered = sorted(times)
     return {
@@ -152,7 +155,7 @@ def _run_set(u: Any, texts: Sequence[str]) -> dict[str, Any]:
         "p95_ms": round(ordered[min(len(ordered) - 1, int(0.95 * len(ordered)))], 2),
         "max_ms": round(ordered[-1], 2),
         "instructions_per_second": round(len(texts) / wall, 1),
-        "encoder_calls_mean": round(sum(calls) / len(calls), 2),
+        "forward_passes_mean": round(sum(calls) / len(calls), 2),
         "no_encoder_share": round(sum(1 for c in calls if c == 0) / len(calls), 2),
         "kinds": kinds,
     }
@@ -162,13 +165,13 @@ def format_report(r: dict[str, Any]) -> str:
     lines = [f"diagbt bench speed: {r['instructions']} apartment instructions (1-4 clauses), "
              f"after a warm-up of {r['warm_up']}",
              "",
-             "| run | p50 ms | p95 ms | max ms | instr/s | encoder calls/instr | no encoder |",
+             "| run | p50 ms | p95 ms | max ms | instr/s | forward passes/instr | no encoder |",
              "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for name in ("optimised", "naive"):
         if name in r:
             x = r[name]
             lines.append(f"| {name} | {x['p50_ms']:.1f} | {x['p95_ms']:.1f} | {x['max_ms']:.1f} "
-                         f"| {x['instructions_per_second']:.1f} | {x['encoder_calls_mean']:.2f} "
+                         f"| {x['instructions_per_second']:.1f} | {x['forward_passes_mean']:.2f} "
                          f"| {x['no_encoder_share']:.0%} |")
     if "ratio" in r:
         q = r["ratio"]

@@ -193,6 +193,10 @@ class Grounder:
         self.particles = grammar.word_set("particles")
         self.stop = grammar.word_set("stop") | self.index.determiners
         self._phrases = [(s, p, tokens(p)) for s in self.skills for p in _phrases(s)]
+        self._by_name: dict[str, list[Skill]] = {}
+        for s in self.skills:
+            if "_" in s.name:  # a snake_case id written as such is the strongest evidence
+                self._by_name.setdefault(s.name.lower(), []).append(s)
         self._patterns = [(s, re.compile(p, re.I)) for s in self.skills for p in s.patterns
                           if _compiles(p)]
         self._texts: list[str] = []
@@ -202,6 +206,7 @@ class Grounder:
                 self._texts.append(t)
                 self._owners.append(i)
         self._matrix: np.ndarray | None = None
+        self._memo: dict[tuple[str, str], list[_Match]] = {}  # prefetch's lexical matches
         self.encoder_calls = 0
 
     # --- the entry point ---------------------------------------------------------------
@@ -215,7 +220,9 @@ class Grounder:
         negated, negation = False, ""
         if clause.role == "check":
             toks, negated, negation = self._negation(toks)
-        matches = self._lexical(toks, clause)
+        matches = self._memo.pop((clause.text, clause.role), None)
+        if matches is None:
+            matches = self._lexical(toks, clause)
         readings = self._by_tiers(clause, toks, matches, refs, negated, negation)
         if not readings or all(_only_missing(r) for r in readings):
             similar = self._by_similarity(clause, toks, refs, negated, negation)
@@ -257,6 +264,12 @@ class Grounder:
                 rank = (1.0, 1.5, _kind_fit(skill, clause.role), _learned(skill))
                 out.append(_Match(skill, m.group(0), used, rank, f"pattern '{pattern.pattern}' "
                                   f"of {skill.name}"))
+        head = clause.text.split(" ", 1)[0].strip(",.;:")
+        for skill in self._by_name.get(head, ()):
+            if clause.role != "check" or skill.kind == "condition":
+                rank = (2.0, 99.0, _kind_fit(skill, clause.role), _learned(skill))
+                out.append(_Match(skill, head, frozenset(range(len(tokens(head)))), rank,
+                                  f"name {skill.name}"))
         for skill, phrase, ptoks in self._phrases:
             if not ptoks:
                 continue
@@ -350,12 +363,15 @@ class Grounder:
         """
         if self.encoder is None or self.naive or not self._texts:
             return
-        texts = []
+        texts: list[str] = []
+        self._memo.clear()
         for clause in clauses:
             toks = tokens(clause.text)
             if clause.role == "check":
                 toks = self._negation(toks)[0]
-            if toks and not self._lexical(toks, clause):
+            matches = self._lexical(toks, clause)
+            self._memo[(clause.text, clause.role)] = matches
+            if toks and not matches:
                 texts.append(self.similarity_text(toks))
         if texts:
             self._skill_matrix()
