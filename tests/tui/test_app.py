@@ -141,3 +141,26 @@ async def test_with_the_real_clock_the_world_moves_on_its_own(tmp_path: Path) ->
         await pilot.press("ctrl+p")
         assert app.clock.paused
         assert app.world.robot_position != start
+
+
+def test_headless_mode_plays_a_transcript_and_saves_a_screenshot(tmp_path: Path) -> None:
+    transcript = tmp_path / "kitchen.yaml"
+    transcript.write_text(
+        "diagbt_transcript: 1\nworld: apartment\nseed: 0\nskills: shipped\nturns:\n"
+        "  - user: go to the kitchen\n  - wait: idle\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "shot.svg"
+    from diagbt_tui.cli import main
+
+    assert main(["tui", "--headless", "--transcript", str(transcript),
+                 "--screenshot", str(out), "--skills", str(tmp_path / "skills")]) == 0
+    svg = out.read_text(encoding="utf-8")
+    assert svg.startswith("<svg") and "go_to(kitchen)" in svg
+    assert "Done." in svg
+
+
+def test_headless_mode_needs_a_screenshot_path() -> None:
+    from diagbt_tui.cli import main
+
+    assert main(["tui", "--headless"]) == 2
