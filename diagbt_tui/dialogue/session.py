@@ -131,6 +131,7 @@ class Session:
         self.tree: Node | None = None
         self.explain: list[Why] = []
         self._understood: tuple[Node | None, list[Any]] = (None, [])
+        self._request = ""
         self.last_edit_ids: tuple[str, ...] = ()
         self.pending: Pending | None = None
         self.habits: list[str] = []
@@ -332,6 +333,7 @@ class Session:
             return [started]
         original, why = self._understood
         self.explain = explain_tree(original, why, planned, self._is_guard)
+        self._request = request
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
@@ -550,11 +552,9 @@ class Session:
         if kind not in EDIT_KINDS or self.running is None or self.tree is None:
             return None
         if kind == "correct":
-            return self._correct(match.rest)
-        if not self.busy and kind in ("contrast", "parallel", "insert"):
-            return None
-        if kind == "append" and not self.busy:
-            return None
+            return self._correct(match.rest) if self.busy else self._correct_idle(match.rest)
+        if not self.busy:
+            return self._new_task(match.rest) if kind in ("append", "insert") else None
         new = self._edit_piece(match)
         if isinstance(new, list):
             return new
@@ -620,6 +620,21 @@ class Session:
         text = self.phrases.say("edit_correct", new=self.speaker.the(new),
                                 old=self.speaker.the(old))
         return self._apply(edit, text)
+
+    def _correct_idle(self, rest: str) -> list[Reply] | None:
+        """"I meant the bedroom" after the task ended: the same request, corrected, again."""
+        assert self.tree is not None
+        change = resolve.correction(rest, self.tree, (), self.entities)
+        if change is None or not self._request:
+            return None
+        old, new = change
+        name = self.names.get(str(old), str(old))
+        text = resolve.substitute(self._request, name, self._name_of(new))
+        if text == self._request:
+            return None
+        said = self.phrases.say("edit_correct", new=self.speaker.the(new),
+                                old=self.speaker.the(old))
+        return [Reply("confirm", said)] + self._new_task(text)
 
     def _repaired(self, edit: Edit) -> Edit:
         """The edit with standard repairs on each node it puts in (a closed door on the way)."""

@@ -133,3 +133,22 @@ def test_every_node_of_the_running_tree_says_why_it_is_there(session: Session) -
     assert any("go to" in b for b in by)  # the user's words, through the synonym
     assert any(w.by.startswith("repair") for w in session.explain)  # the door
     assert any(w.by.startswith("habit") for w in session.explain)  # the guard
+
+
+def test_a_correction_after_the_task_ended_runs_the_request_again_corrected(
+        session: Session) -> None:
+    session.say("go to the kitchen")
+    session.run_until_idle()
+    replies = session.say("I meant the living room")
+    assert kinds(replies) == ["confirm", "tree"]
+    session.run_until_idle()
+    assert session.facts()["robot_room"] == "living_room"
+    assert session.status == "SUCCESS"
+
+
+def test_then_after_the_task_ended_is_a_new_task(session: Session) -> None:
+    session.say("go to the kitchen")
+    session.run_until_idle()
+    assert kinds(session.say("then switch on the tv")) == ["tree"]
+    session.run_until_idle()
+    assert session.facts()["devices"]["tv"] == "on"
