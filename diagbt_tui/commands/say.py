@@ -27,7 +27,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--skills", metavar="DIR",
                         help="the learned-skill folder (default: DIAGBT_SKILLS or user data)")
     parser.add_argument("--json", action="store_true", help="one JSON object per instruction")
-    parser.add_argument("--run", action="store_true", help="run the tree in the world")
+    parser.add_argument("--run", action="store_true",
+                        help="run it in the world as one turn of a conversation (checks and "
+                             "repairs included) and report the status and the world")
     parser.add_argument("--seed", type=int, default=0, help="world seed for --run (default: 0)")
     parser.add_argument("--max-sim-seconds", type=float, default=600.0, metavar="S",
                         help="time limit for --run (default: 600)")
@@ -63,9 +65,9 @@ def run(args: argparse.Namespace) -> int:
         result = understander.understand(text)
         doc: dict[str, Any] = result.to_json()
         if args.run and result.kind == "tree" and result.tree is not None:
-            doc.update(_run(args, result.tree, store))
-            ok = ok and doc["status"] == "SUCCESS"
-        ok = ok and result.kind == "tree"
+            doc.update(_run(args, text))
+            ok = ok and doc.get("status") == "SUCCESS"
+        ok = ok and doc["kind"] == "tree"
         if args.json:
             print(json.dumps(doc))
         else:
@@ -73,14 +75,38 @@ def run(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
-def _run(args: argparse.Namespace, tree: Any, store: Any) -> dict[str, Any]:
-    from diagbt_tui.world.runner import run_tree
+def _run(args: argparse.Namespace, text: str) -> dict[str, Any]:
+    """One turn of a dialogue session: the same checks and repairs as a conversation
+    (a closed door on the way gets opened), then the tree runs until it ends."""
+    from diagbt_tui.dialogue.session import Session
+    from diagbt_tui.language.encoder import shared_encoder
     from diagbt_tui.world.world import World
 
     world = World.load(args.world, seed=args.seed)
-    result = run_tree(world, tree, args.max_sim_seconds, resolve_subtree=store.expand)
-    doc = result.to_json(world)
-    return {"status": doc["status"], "failed": doc["failed"], "world": doc["world"]}
+    session = Session.create(world, args.skills, shared_encoder(), args.seed,
+                             world_name=args.world)
+    replies = session.say(text)
+    first = replies[0] if replies else None
+    doc: dict[str, Any] = {}
+    if first is not None:
+        doc["text"] = " ".join(r.text for r in replies)
+    if first is None or first.kind != "tree" or session.tree is None:
+        if first is not None:
+            doc.update(first.to_dict())
+        return doc
+    session.run_until_idle(args.max_sim_seconds)
+    from diagbt_tui.bt.canonical import to_dict
+
+    doc["tree"] = to_dict(session.tree)
+    doc["explain"] = [{"node": w.node_id, "words": w.words, "by": w.by,
+                       "score": round(w.score, 3)} for w in session.explain]
+    snap = session.snapshot()
+    failed = snap.failed_leaf() if snap is not None else None
+    doc["status"] = session.status
+    doc["failed"] = None if failed is None else {
+        "id": failed.id, "node": failed.node.describe(), "feedback": failed.feedback}
+    doc["world"] = session.facts()
+    return doc
 
 
 def _print(doc: dict[str, Any]) -> None:
