@@ -65,7 +65,9 @@ def run(args: argparse.Namespace) -> int:
         result = understander.understand(text)
         doc: dict[str, Any] = result.to_json()
         if args.run and result.kind == "tree" and result.tree is not None:
-            doc.update(_run(args, text))
+            turn = _run(args, text)  # the session's answer: repaired tree, or its question
+            extras = {k: doc[k] for k in ("parse_ms", "runner_up_margin") if k in doc}
+            doc = {**turn, **extras} if turn.get("kind") == doc["kind"] else turn
             ok = ok and doc.get("status") == "SUCCESS"
         ok = ok and doc["kind"] == "tree"
         if args.json:
@@ -76,8 +78,9 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace, text: str) -> dict[str, Any]:
-    """One turn of a dialogue session: the same checks and repairs as a conversation
-    (a closed door on the way gets opened), then the tree runs until it ends."""
+    """One turn of a dialogue session (dialogue/oneturn.py): the same checks and repairs
+    as a conversation (a closed door on the way gets opened), then the tree runs."""
+    from diagbt_tui.dialogue.oneturn import one_turn
     from diagbt_tui.dialogue.session import Session
     from diagbt_tui.language.encoder import shared_encoder
     from diagbt_tui.world.world import World
@@ -85,28 +88,7 @@ def _run(args: argparse.Namespace, text: str) -> dict[str, Any]:
     world = World.load(args.world, seed=args.seed)
     session = Session.create(world, args.skills, shared_encoder(), args.seed,
                              world_name=args.world)
-    replies = session.say(text)
-    first = replies[0] if replies else None
-    doc: dict[str, Any] = {}
-    if first is not None:
-        doc["text"] = " ".join(r.text for r in replies)
-    if first is None or first.kind != "tree" or session.tree is None:
-        if first is not None:
-            doc.update(first.to_dict())
-        return doc
-    session.run_until_idle(args.max_sim_seconds)
-    from diagbt_tui.bt.canonical import to_dict
-
-    doc["tree"] = to_dict(session.tree)
-    doc["explain"] = [{"node": w.node_id, "words": w.words, "by": w.by,
-                       "score": round(w.score, 3)} for w in session.explain]
-    snap = session.snapshot()
-    failed = snap.failed_leaf() if snap is not None else None
-    doc["status"] = session.status
-    doc["failed"] = None if failed is None else {
-        "id": failed.id, "node": failed.node.describe(), "feedback": failed.feedback}
-    doc["world"] = session.facts()
-    return doc
+    return one_turn(session, text, run=True, max_sim_seconds=args.max_sim_seconds)
 
 
 def _print(doc: dict[str, Any]) -> None:
