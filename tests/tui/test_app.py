@@ -164,3 +164,60 @@ def test_headless_mode_needs_a_screenshot_path() -> None:
     from diagbt_tui.cli import main
 
     assert main(["tui", "--headless"]) == 2
+
+
+async def test_an_option_is_answered_by_clicking_it(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "pick up the mug")
+        options = list(app.query(OptionLine).results())
+        assert len(options) >= 2, _chat_text(app)
+        assert await pilot.click(options[0])
+        await settle(pilot)
+        labels = " ".join(n.label.plain for n in _tree_nodes(app.query_one(TreePane)))
+        chosen = options[0].option_text.replace("the ", "").replace(" ", "_")
+        assert chosen in labels, (chosen, labels)
+
+
+async def test_an_edit_while_running_is_marked_and_ctrl_z_undoes_it(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the bedroom")
+        app.advance(2.0)
+        await say(pilot, "also switch on the tv")
+        pane = app.query_one(TreePane)
+        marked = [n.label.plain for n in _tree_nodes(pane) if "✎" in n.label.plain]
+        assert any("switch_on(tv)" in label for label in marked), marked
+        await pilot.press("ctrl+z")
+        await settle(pilot)
+        labels = [n.label.plain for n in _tree_nodes(pane)]
+        assert not any("switch_on" in label or "✎" in label for label in labels), labels
+
+
+async def test_selecting_a_node_says_why_it_is_there(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        pane = app.query_one(TreePane)
+        leaf = next(n for n in _tree_nodes(pane) if "go_to(kitchen)" in n.label.plain)
+        pane.bt_tree.move_cursor(leaf)
+        await pilot.pause()
+        why = str(pane._why.render())
+        assert "go to the kitchen" in why, why
+
+
+async def test_skills_can_be_listed_shown_and_learned_ones_exported(
+    app: DiagbtApp, tmp_path: Path
+) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "/skills")
+        assert "go_to" in _chat_text(app)
+        await say(pilot, "/show go_to")
+        await say(pilot, "/show unicorn")
+        assert "no skill called 'unicorn'" in _chat_text(app)
+        await pilot.press("ctrl+e")
+        await pilot.pause()
+        assert "no learned skills yet" in _chat_text(app)
+        for text in ("find my phone", "go to each room and look for it", "done", "yes"):
+            await say(pilot, text)
+        out = tmp_path / "skills.xml"
+        await say(pilot, f"/export {out}")
+        xml = out.read_text(encoding="utf-8")
+        assert '<BehaviorTree ID="find"' in xml and "TreeNodesModel" in xml
