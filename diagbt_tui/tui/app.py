@@ -84,6 +84,7 @@ class DiagbtApp(App[int]):
         self._busy = False
         self._owed = 0.0  # sim seconds the 60 Hz timer still owes the world
         self._last_frame = time.perf_counter()
+        self._last_said: str | None = None  # the world's last utterance already shown
         self.player: Any = None  # a replay.TranscriptPlayer when replaying visibly
         self.mount_seconds: float | None = None
         self._started = time.perf_counter()
@@ -262,8 +263,14 @@ class DiagbtApp(App[int]):
         self.status_bar.show(self._status())
 
     def refresh_map(self) -> None:
-        if self.world is not None:
-            self.world_map.show(self.world.view())
+        if self.world is None:
+            return
+        view = self.world.view()
+        self.world_map.show(view)
+        said = getattr(view, "said", None)
+        if said and said != self._last_said:
+            self.chat.add_robot(f'(says aloud) "{said}"', "speech")
+        self._last_said = said
 
     def _status(self) -> StatusInfo:
         facts = port.world_facts(self.world)

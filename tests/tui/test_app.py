@@ -221,3 +221,22 @@ async def test_skills_can_be_listed_shown_and_learned_ones_exported(
         await say(pilot, f"/export {out}")
         xml = out.read_text(encoding="utf-8")
         assert '<BehaviorTree ID="find"' in xml and "TreeNodesModel" in xml
+
+
+async def test_what_the_robot_says_aloud_appears_in_the_chat(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "say hello")
+        await run_until_idle(pilot, limit=30.0)
+        assert '(says aloud) "hello"' in _chat_text(app), _chat_text(app)
+
+
+async def test_reset_starts_the_world_and_the_conversation_again(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        app.advance(5.0)
+        moved = app.world.robot_position
+        await say(pilot, "/reset")
+        await settle(pilot)
+        assert app.model_state == "ready" and app.session is not None
+        assert app.world.robot_position != moved
+        assert app.session.tree is None
