@@ -97,6 +97,7 @@ class Disambiguator:
         if node.type in (NodeType.ACTION, NodeType.CONDITION):
             return self._leaf(node, node_id, state)
         if node.type is NodeType.SUBTREE:
+            self._subtree_effects(node, state)
             return [node]
         kids: list[Node] = []
         changed = False
@@ -159,6 +160,29 @@ class Disambiguator:
         if before:
             self._repairs += 1
         return [*before, node]
+
+    def _subtree_effects(self, node: Node, state: _State, depth: int = 0) -> None:
+        """What a learned skill's call leaves behind: held thing, place, things seen."""
+        skill = next((s for s in self._skills() if s.name == node.name), None)
+        if skill is None or skill.tree is None or depth > 8:
+            return
+        args = node.arg_map
+        for leaf in skill.tree.leaves():
+            values = {k: args.get(v[1:-1], v) if isinstance(v, str) and v.startswith("{")
+                      else v for k, v in leaf.args}
+            if leaf.type is NodeType.SUBTREE:
+                self._subtree_effects(leaf.with_args(**values), state, depth + 1)
+            elif leaf.name == "pick":
+                state.holding = str(values.get("object", ""))
+            elif leaf.name in ("place", "give"):
+                state.holding = None
+            elif leaf.name == "look_for":
+                state.seen.add(str(values.get("object", "")))
+            elif leaf.name == "go_to":
+                target = str(values.get("target", ""))
+                state.at = target if not target.startswith("{") else None
+            elif leaf.name == "open":
+                state.opened.add(str(values.get("target", "")))
 
     # --- the checks themselves ---------------------------------------------------------
     def _need_place(self, thing: str, node_id: str, state: _State) -> None:

@@ -260,6 +260,12 @@ class Session:
             replies = self._say(text if isinstance(text, str) else str(text))
         except DiagbtError as err:
             replies = [Reply("error", str(err))]
+        except Exception as err:  # a bug: say so in one line, keep the session usable
+            log.exception("session.say(%r) failed", text)
+            self.pending = None
+            self.teacher.cancel()
+            replies = [Reply("error", f"Something went wrong inside me ({type(err).__name__}); "
+                                      "the details are in the log.")]
         self.last_replies = replies
         self.transcript.append(UserTurn(text, round(at, 3), " ".join(r.text for r in replies)))
         return replies

@@ -7,6 +7,8 @@ import json
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from diagbt_tui.cli import main
 from diagbt_tui.commands.replay import open_session
@@ -152,3 +154,12 @@ def test_then_after_the_task_ended_is_a_new_task(session: Session) -> None:
     assert kinds(session.say("then switch on the tv")) == ["tree"]
     session.run_until_idle()
     assert session.facts()["devices"]["tv"] == "on"
+
+
+@settings(max_examples=40, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.text(max_size=80))
+def test_any_text_gets_an_answer_and_never_an_exception(session: Session, text: str) -> None:
+    replies = session.say(text)
+    assert replies and all(r.text for r in replies)
+    session.say("never mind")

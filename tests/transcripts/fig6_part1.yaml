@@ -26,7 +26,7 @@ turns:
   - wait: idle
   - expect:
       status: SUCCESS
-      world: {robot_room: bedroom, holding: phone, known: {phone: true}}
+      world: {robot_room: bedroom, robot_near: bed, holding: phone, known: {phone: true}}
   - user: bring it to me
   - wait: idle
   - expect:
