@@ -36,7 +36,8 @@ _QUANTIFIED = [
 ]
 _STEP_SPLIT = re.compile(
     r"(?:[.;!?]+\s*|\s*,?\s*\b(?:and then|then|after that|afterwards|next|finally|first)\b,?\s*"
-    r"|\s*,\s*(?=(?:and )?(?:if you (?:don't|do not|can't|cannot|couldn't)|otherwise|if it's not)\b))"
+    r"|\s*,\s*(?=(?:and )?(?:if you (?:don't|do not|can't|cannot|couldn't)"
+    r"|otherwise|if it's not)\b))"
 )
 _FIX = re.compile(r"^(?:no,?\s*)?step\s+(?P<n>\d+)\s+(?:is|should be|=|:)\s*(?P<text>.+)$")
 _PRONOUNS = {"my": "your", "me": "you", "i": "you", "mine": "yours", "myself": "yourself"}
