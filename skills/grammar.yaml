@@ -85,7 +85,7 @@ explicit_fillers:
   - '\bat the same time\b'
   - '\bunder it\b'
   - '^\s*(?:then|and|,|:)+'
-explicit_split: '\s*(?:,\s*and then|,\s*then|,\s*and|,|\band then\b|\band\b|\bthen\b)\s*'
+explicit_split: '\s*(?:,\s*and then|,\s*then|,\s*and|,\s*or|,|\band then\b|\band\b|\bthen\b|\bor\b)\s*'
 explicit_types: {sequence: sequence, selector: fallback, fallback: fallback, parallel: parallel}
 
 rules:

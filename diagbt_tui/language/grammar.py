@@ -129,8 +129,8 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
 def _word_pattern(word: str) -> str:
     """A rewrite key as a regex: whole word when it starts/ends with a letter."""
     escaped = re.escape(word)
-    if "'" in word:
-        return escaped
+    if word.startswith("'") or word.startswith("n'"):
+        return r"(?<=[a-z])" + escaped + r"\b"  # a contraction's tail: "they're", "don't"
     head = r"\b" if word[:1].isalnum() else ""
     tail = r"\b" if word[-1:].isalnum() else ""
     return head + escaped + tail
