@@ -78,14 +78,22 @@ class Disambiguator:
         self._near = near
 
     # --- checking --------------------------------------------------------------------
-    def check(self, tree: Node, answered: Iterable[tuple[str, str]] = ()) -> CheckResult:
-        """Repair what a standard step fixes; stop at the first conflict not yet answered."""
+    def check(self, tree: Node, answered: Iterable[tuple[str, str]] = (),
+              after: Node | None = None) -> CheckResult:
+        """Repair what a standard step fixes; stop at the first conflict not yet answered.
+
+        `after`: a plan that runs first (an appended step is checked against the state
+        that plan leaves, not the world as it is now).
+        """
         facts = self._facts()
+        self._facts_now = facts
+        state = _State(facts.get("holding") or None, set(), set())
+        if after is not None:
+            self._answered = _EVERYTHING
+            self._walk(after, "0", state)
         self._answered = answered if isinstance(answered, set) else set(answered)
         self._notes: list[str] = []
         self._repairs = 0
-        self._facts_now = facts
-        state = _State(facts.get("holding") or None, set(), set())
         try:
             out = self._walk(tree, "0", state)
         except _Stop as stop:
@@ -262,6 +270,16 @@ class Disambiguator:
         """Where to put the held thing down: what the robot is at, else its room."""
         facts = self._facts()
         return str(facts.get("robot_near") or facts.get("robot_room") or "")
+
+
+class _Everything(set):  # type: ignore[type-arg]
+    """An `answered` set holding every question: the walk only repairs, never stops."""
+
+    def __contains__(self, item: object) -> bool:
+        return True
+
+
+_EVERYTHING = _Everything()
 
 
 def _single(out: list[Node], original: Node) -> Node | None:

@@ -281,6 +281,10 @@ class Session:
             return self._never_mind()
         if self.pending is not None:
             return self._answer(said)
+        return self._dispatch(said)
+
+    def _dispatch(self, said: str) -> list[Reply]:
+        """An edit of the running tree if the merge rules say so, else a new task."""
         match = self.merger.classify(said)
         if match is not None:
             edited = self._edit(match)
@@ -472,7 +476,7 @@ class Session:
             return [Reply("question", self.phrases.say("which_again", choices=join_words(
                 labels, "or")), tuple(labels), pending.options)]
         self.pending = None
-        return self._new_task(resolve.substitute(pending.request, pending.about,
+        return self._dispatch(resolve.substitute(pending.request, pending.about,
                                                  self._name_of(choice)))
 
     def _unknown_entity_answer(self, pending: Pending, text: str) -> list[Reply]:
@@ -494,7 +498,7 @@ class Session:
         if choice is None:
             return self._ask_unknown_entity(pending.request, pending.about, pending.options)
         self.pending = None
-        return self._new_task(resolve.substitute(pending.request, pending.about,
+        return self._dispatch(resolve.substitute(pending.request, pending.about,
                                                  self._name_of(choice)))
 
     def _offer_answer(self, pending: Pending, text: str) -> list[Reply]:
@@ -589,11 +593,11 @@ class Session:
         understood = self._understand(rest)
         if understood.kind != "tree" or understood.tree is None:
             if understood.kind == "question":
-                return [Reply("question", understood.text or self.phrases.say(
-                    "not_understood", text=rest))]
+                return self._ask_which(match.text, understood)
             return [Reply("error", self.phrases.say("not_understood", text=rest))]
         piece: Node = understood.tree
-        checked = self.disambiguator.check(piece, {("holding_other", ""), })
+        after = self.tree if match.kind == "append" else None
+        checked = self.disambiguator.check(piece, _ALL_ANSWERED, after=after)
         if checked.tree is not None and checked.conflict is None:
             piece = checked.tree
         self._remember_objects(piece)
@@ -805,7 +809,10 @@ class Session:
         from diagbt_tui.language.understand import Context
 
         context = Context(last_object=self._last_object, resolved=dict(resolved or {}))
-        if self._last_object is not None:
+        pronoun = resolve.first_pronoun(text)
+        if self._last_object is not None and pronoun is not None and not any(
+                start < pronoun for start, _, _ in mentions(text, self.entities)):
+            # "it" before anything is named means the dialogue's last object
             text = resolve.name_pronoun(text, self._name_of(self._last_object))
         try:
             understood = self._understander.understand(text, context)
