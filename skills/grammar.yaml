@@ -115,9 +115,6 @@ rules:
   - name: if_comma_else
     match: '^(?:if|when|in case) (?P<cond>[^,]+?), (?P<a>.+?),? (?:else|otherwise|or else|if not,)(?:,)? (?P<b>.+)$'
     op: if_else
-  - name: check_prefix
-    match: '^(?:check|see|verify|make sure|test)(?: if| whether| that)? (?P<cond>.+)$'
-    op: check
   - name: if_then
     match: '^(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'
     op: if
@@ -174,7 +171,10 @@ rules:
     match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also| and|,)(?:,)? (?P<b>.+)$'
     op: sequence
     roles: [do, check]
-  # --- frames that end a step ------------------------------------------------------------
+  # --- frames that end a step (a check prefix only takes one step) ---------------------
+  - name: check_prefix
+    match: '^(?:check|see|verify|make sure|test)(?: if| whether| that)? (?P<cond>.+)$'
+    op: check
   - name: only_if
     match: '^(?P<a>.+?),? only if (?P<cond>.+)$'
     op: if
