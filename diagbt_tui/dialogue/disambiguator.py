@@ -76,6 +76,7 @@ class Disambiguator:
         self._facts = facts
         self._doors = closed_doors_on_way
         self._near = near
+        self._notes: list[str] = []
 
     # --- checking --------------------------------------------------------------------
     def check(self, tree: Node, answered: Iterable[tuple[str, str]] = (),
@@ -88,11 +89,11 @@ class Disambiguator:
         facts = self._facts()
         self._facts_now = facts
         state = _State(facts.get("holding") or None, set(), set())
+        self._answered: set[tuple[str, str]] = _EVERYTHING
         if after is not None:
-            self._answered = _EVERYTHING
             self._walk(after, "0", state)
         self._answered = answered if isinstance(answered, set) else set(answered)
-        self._notes: list[str] = []
+        self._notes = []
         self._repairs = 0
         try:
             out = self._walk(tree, "0", state)
