@@ -163,3 +163,28 @@ def test_any_text_gets_an_answer_and_never_an_exception(session: Session, text: 
     replies = session.say(text)
     assert replies and all(r.text for r in replies)
     session.say("never mind")
+
+
+def test_each_room_expands_when_the_skill_runs_current_room_first_then_nearest(
+        session: Session) -> None:
+    from diagbt_tui.bt.spec import action, fallback, sequence
+    from diagbt_tui.memory.skill import Param, Skill
+
+    body = sequence(action("go_to", target="{each:room}"), action("look_for", object="{object}"))
+    session.store.save(Skill("search", "skill", (Param("object", "object"),), "search a thing",
+                             ("search",), ("search my keys",), (), (), fallback(body),
+                             {"source": "taught"}))
+
+    def rooms() -> list[str]:
+        tree = session._resolve_subtree("search", {"object": "keys"})
+        return [leaf.arg("target") for leaf in tree.leaves()
+                if leaf.name == "go_to" and leaf.arg("target") in session.names
+                and not str(leaf.arg("target")).endswith("door")]
+
+    assert rooms()[0] == "hallway"  # the robot starts at the dock, in the hallway
+    assert sorted(rooms()) == ["bathroom", "bedroom", "hallway", "kitchen", "living_room"]
+    session.say("go to the kitchen")
+    session.run_until_idle()
+    order = rooms()
+    assert order[:2] == ["kitchen", "hallway"]  # where it is, then the nearest
+    assert order[-1] == "bathroom"  # the far corner last
