@@ -132,6 +132,7 @@ class Session:
         self.explain: list[Why] = []
         self._understood: tuple[Node | None, list[Any]] = (None, [])
         self._request = ""
+        self._heard = ""
         self.last_edit_ids: tuple[str, ...] = ()
         self.pending: Pending | None = None
         self.habits: list[str] = []
@@ -256,6 +257,7 @@ class Session:
     def say(self, text: str) -> list[Reply]:
         """Answer one user message."""
         at = self.sim_time
+        self._heard = text if isinstance(text, str) else str(text)
         try:
             replies = self._say(text if isinstance(text, str) else str(text))
         except DiagbtError as err:
@@ -669,7 +671,7 @@ class Session:
             return [Reply("error", f"I can't change the plan that way: {err}")]
         self.last_edit_ids = edit.changed
         if self.tree is not None:
-            self.explain = self._explain_after_edit(edit, text)
+            self.explain = self._explain_after_edit(edit, self._heard.strip() or text)
         if record:
             self._undo.append(_Undo(text, edit.inverse))
         return [Reply("confirm", text, tree=self.tree)]
