@@ -14,7 +14,8 @@ into a rule that generalises, not a memorised sentence where that can be helped:
 - `goal`: a task goal whose steps are not named ("perform the task: cook dinner")
   maps to its taught tree by nearest meaning (the paper's ambiguous rules).
 - `sentence`: what cannot be abstracted (a tree with nodes no clause names) is
-  memorised, matched only by the same words.
+  memorised, matched only by the same words -- only with `memorise=True`: on MDI-BT
+  such rules almost never match again and would only inflate the memory.
 - `split` and `steps`: the initial rules of a DiaGBT pack (a regex with one group per
   clause; a goal with its step list).
 
@@ -71,7 +72,7 @@ NEAR_SPELLING = 90  # rapidfuzz ratio above which a named node is a misspelling 
 #: Words that never name a node in an explicit description (they name node kinds).
 GENERIC_WORDS = frozenset({"node", "nodes", "controller", "condition", "action", "task", "child"})
 GOAL_MATCH = 0.85  # cosine above which a taught goal is reused
-GOAL_SAME = 0.95  # cosine above which a new goal replaces an old one instead of adding
+GOAL_SAME = 0.75  # cosine above which a taught goal updates the nearest one instead of adding
 
 
 def norm_text(text: str) -> str:
@@ -97,6 +98,23 @@ class Rule:
     source: str = "learned"
     votes: int = 1
     steps: tuple[str, ...] = ()
+    #: other trees taught for the same key, with their votes; the most voted is `tree`
+    others: list[tuple[Any, int]] = field(default_factory=list)
+
+    def vote(self, template: Any) -> None:
+        """One more teaching of `template` for this key; the majority becomes `tree`."""
+        if template == self.tree:
+            self.votes += 1
+            return
+        for i, (other, votes) in enumerate(self.others):
+            if other == template:
+                if votes + 1 > self.votes:
+                    self.others[i] = (self.tree, self.votes)
+                    self.tree, self.votes = template, votes + 1
+                else:
+                    self.others[i] = (other, votes + 1)
+                return
+        self.others.append((template, 1))
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"kind": self.kind, "key": self.key, "source": self.source}
@@ -106,6 +124,8 @@ class Rule:
             out["votes"] = self.votes
         if self.steps:
             out["steps"] = list(self.steps)
+        if self.others:
+            out["others"] = [{"tree": t, "votes": v} for t, v in self.others]
         return out
 
     @classmethod
@@ -117,6 +137,7 @@ class Rule:
             source=str(data.get("source", "learned")),
             votes=int(data.get("votes", 1)),
             steps=tuple(str(s) for s in data.get("steps") or ()),
+            others=[(o["tree"], int(o.get("votes", 1))) for o in data.get("others") or ()],
         )
 
 
@@ -148,6 +169,7 @@ class RuleMemory:
     aliases: dict[str, str] = field(default_factory=dict)  # phrase or token -> node name
     taught: dict[str, str] = field(default_factory=dict)  # new node name -> action|condition
     hits: dict[str, int] = field(default_factory=dict)  # rule kind -> times it answered
+    memorise: bool = False  # keep `sentence` rules (they only ever match their own words)
     version: int = 0  # bumped by every learn(), so cached vocabularies are rebuilt
     _vocab: _Vocab | None = field(default=None, repr=False)
     _vocab_key: tuple[Any, ...] = field(default=(), repr=False)
@@ -363,13 +385,16 @@ class RuleMemory:
         template = self._clause_template(tree, clauses, vocab)
         if template is not None:
             return self._add_vote("clauses", ckey, template)
-        self.rules.append(Rule("sentence", t, _literal(tree)))
-        return "sentence"
+        if self.memorise:
+            self.rules.append(Rule("sentence", t, _literal(tree)))
+            return "sentence"
+        return "no rule (nothing in the sentence names its nodes)"
 
     def _add_vote(self, kind: str, key: str, template: Any) -> str:
+        """One rule per sentence shape: a new tree for a known shape is a vote in it."""
         for rule in self.rules:
-            if rule.kind == kind and rule.key == key and rule.tree == template:
-                rule.votes += 1
+            if rule.kind == kind and rule.key == key:
+                rule.vote(template)
                 return f"{kind} vote"
         self.rules.append(Rule(kind, key, template))
         return kind
@@ -615,7 +640,7 @@ def _clauses(t: str) -> tuple[list[str], str]:
                 clauses.append(part)
                 key.append("P")
         else:
-            key.append(re.sub(r"\s+", " ", part.strip()) or ",")
+            key.append(_connector_class(part))
     while key and key[-1] != "P":
         key.pop()
     while key and key[0] != "P":
@@ -645,6 +670,22 @@ def _listed_words(t: str) -> set[str]:
         if all(i and i not in _NOT_NAMES and i not in CONTROLLER_WORDS for i in items):
             out.update(i for i in items if "_" not in i)
     return out
+
+
+#: Connectors that mean the same for a tree's shape, in one class each.
+_CONNECTOR_CLASSES = (
+    ("&", frozenset({",", ", and", ", and then", "and then", "then", ", then", "and", ";", "."})),
+    ("or", frozenset({"or", ", or", "otherwise"})),
+    ("if", frozenset({"if", "when", "unless", "until"})),
+)
+
+
+def _connector_class(part: str) -> str:
+    word = re.sub(r"\s+", " ", part.strip()) or ","
+    for name, members in _CONNECTOR_CLASSES:
+        if word in members:
+            return name
+    return word  # before, after, while: they change the order or the shape
 
 
 def _is_modifier(group: str) -> bool:

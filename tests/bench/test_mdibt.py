@@ -157,12 +157,15 @@ def test_a_structure_rule_generalises_to_other_names_and_survives_saving(encoder
 
 
 def test_a_sentence_no_rule_abstracts_is_memorised_only(encoder):
-    memory = RuleMemory(encoder=encoder)
+    memory = RuleMemory(encoder=encoder, memorise=True)
     tree = sequence(action("envs_safety"), action("grab_parts"), action("assembly"))
     memory.learn("Complete the job.", tree)
     assert memory.count_by_kind() == {"sentence": 1}
     assert memory.match("complete the job", []) == tree
     assert memory.match("Complete the other job.", []) is None
+    plain = RuleMemory(encoder=encoder)
+    plain.learn("Complete the job.", tree)
+    assert plain.count() == 0 and plain.match("complete the job", []) is None
 
 
 def test_a_goal_is_reused_for_the_same_task_in_other_words(encoder):
