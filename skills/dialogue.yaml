@@ -16,6 +16,12 @@ phrases:
   startup_problems: "I skipped {count} skill file(s) I could not read: {details}"
   empty: "I can only follow instructions; that was empty."
   not_understood: "Sorry, I didn't understand '{text}'."
+  too_long: "That is too long for me ({count} characters; at most {limit})."
+  cant_run: "I can't run that: {reason}"
+  cant_edit: "I can't change the plan that way: {reason}"
+  cant_undo: "I can't undo that: {reason}"
+  internal: "Something went wrong inside me ({what}); the details are in the log."
+  tell_not_found: "I couldn't find {thing}"
 
   # --- questions (Q&A templates) ---------------------------------------------------------
   which: "Which {about} do you mean: {choices}?"

@@ -266,8 +266,7 @@ class Session:
             log.exception("session.say(%r) failed", text)
             self.pending = None
             self.teacher.cancel()
-            replies = [Reply("error", f"Something went wrong inside me ({type(err).__name__}); "
-                                      "the details are in the log.")]
+            replies = [Reply("error", self.phrases.say("internal", what=type(err).__name__))]
         self.last_replies = replies
         self.transcript.append(UserTurn(text, round(at, 3), " ".join(r.text for r in replies)))
         return replies
@@ -277,8 +276,7 @@ class Session:
         if not said:
             return [Reply("error", self.phrases.say("empty"))]
         if len(said) > MAX_TEXT:
-            return [Reply("error", f"That is too long for me ({len(said)} characters; "
-                                   f"at most {MAX_TEXT}).")]
+            return [Reply("error", self.phrases.say("too_long", count=len(said), limit=MAX_TEXT))]
         if self.phrases.is_word("nevermind", said):
             return self._never_mind()
         if self.pending is not None:
@@ -355,7 +353,7 @@ class Session:
         try:
             running = self.engine.load(tree)
         except DiagbtError as err:
-            return Reply("error", f"I can't run that: {err}")
+            return Reply("error", self.phrases.say("cant_run", reason=err))
         if self.running is not None and self.busy:
             self.running.halt()
         self.running, self.tree = running, tree
@@ -591,7 +589,7 @@ class Session:
         rest = match.rest
         if match.kind == "contrast" and normalise(rest) in ("tell me", "let me know", "tell me so"):
             thing = self.speaker.the(self._last_object) if self._last_object else "it"
-            return action("say", text=f"I couldn't find {thing}")
+            return action("say", text=self.phrases.say("tell_not_found", thing=thing))
         understood = self._understand(rest)
         if understood.kind != "tree" or understood.tree is None:
             if understood.kind == "question":
@@ -668,7 +666,7 @@ class Session:
         try:
             self._apply_ops(edit.ops)
         except DiagbtError as err:
-            return [Reply("error", f"I can't change the plan that way: {err}")]
+            return [Reply("error", self.phrases.say("cant_edit", reason=err))]
         self.last_edit_ids = edit.changed
         if self.tree is not None:
             self.explain = self._explain_after_edit(edit, self._heard.strip() or text)
@@ -730,7 +728,7 @@ class Session:
         try:
             self._apply_ops(entry.inverse)
         except DiagbtError as err:
-            return [Reply("error", f"I can't undo that: {err}")]
+            return [Reply("error", self.phrases.say("cant_undo", reason=err))]
         self.last_edit_ids = tuple(i for op in entry.inverse if op.node is not None
                                    for i, _ in iter_nodes(op.node, op.node_id))
         return [Reply("confirm", self.phrases.say("undo", what=entry.what.rstrip(".")),

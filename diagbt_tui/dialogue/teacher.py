@@ -196,7 +196,8 @@ class Teacher:
         """"if you don't see it, tell me": a fallback round the step before."""
         lesson = self.lesson
         if normalise(rest) in ("tell me", "let me know", "tell me so"):
-            node: Node | None = action("say", text="I couldn't find it")
+            node: Node | None = action("say", text=self.phrases.say("tell_not_found",
+                                                                    thing="it"))
         else:
             node, problem = self._parse_step(rest)
             if node is None:
