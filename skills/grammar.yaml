@@ -49,7 +49,7 @@ numbers: {one: 1, once: 1, two: 2, twice: 2, three: 3, thrice: 3, four: 4, five:
 # Negation inside a check: removed, and the condition is inverted.
 negations: ['not', 'no longer', 'never']
 # Words that mean the opposite of a condition's word: "the door is closed" = not open.
-antonyms: {closed: open, shut: open, off: 'on', invisible: visible, unknown: known}
+antonyms: {closed: open, shut: open, 'off': 'on', invisible: visible, unknown: known}
 
 # Words the grounding treats specially when it looks for the things a clause names.
 words:
@@ -60,7 +60,7 @@ words:
   # The robot itself, as the user calls it: never an entity of the world.
   robot: [you, yourself, your, robot]
   # Not content: left-over words that never make a thing unknown.
-  stop: [to, on, in, into, onto, at, of, for, from, with, by, up, down, off, over, under, and,
+  stop: [to, 'on', in, into, onto, at, of, for, from, with, by, up, down, 'off', over, under, and,
          please, now, again, then, there, here, yourself, you, is, are, be, am, was, can, do,
          does, will, should, would, could, if, when, back, out, around, away, all, way,
          somewhere, thing, something, room, seconds, second, minute, minutes, moment, times,

@@ -87,6 +87,15 @@ def load_grammar(path: str | None = None) -> Grammar:
     return _compile(data, where)
 
 
+def _yaml_words(value: Any) -> str:
+    """YAML 1.1 reads a bare on/off/yes/no as a boolean; give the word back."""
+    if value is True:
+        return "on"
+    if value is False:
+        return "off"
+    return str(value)
+
+
 def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
     rules = []
     for i, raw in enumerate(data.get("rules") or []):
@@ -115,12 +124,14 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
         rewrites=rewrites,
         numbers={str(k): int(v) for k, v in (data.get("numbers") or {}).items()},
         negations=tuple(data.get("negations") or ()),
-        antonyms={str(k): str(v) for k, v in (data.get("antonyms") or {}).items()},
+        antonyms={_yaml_words(k): _yaml_words(v)
+                  for k, v in (data.get("antonyms") or {}).items()},
         check_fillers=tuple(data.get("check_fillers") or ()),
         explicit_fillers=tuple(re.compile(p) for p in data.get("explicit_fillers") or ()),
         explicit_split=re.compile(str(data.get("explicit_split", r"\s*(?:,|\band\b)\s*"))),
         explicit_types={str(k): str(v) for k, v in (data.get("explicit_types") or {}).items()},
-        words={str(k): tuple(str(w) for w in v) for k, v in (data.get("words") or {}).items()},
+        words={str(k): tuple(_yaml_words(w) for w in v)
+               for k, v in (data.get("words") or {}).items()},
         limits={str(k): int(v) for k, v in (data.get("limits") or {}).items()},
         grounding={str(k): float(v) for k, v in (data.get("grounding") or {}).items()},
     )

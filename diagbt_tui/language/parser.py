@@ -140,6 +140,8 @@ class Parser:
             if count is None or count < 1:
                 return None
 
+        connective = _connective(text, m)
+
         def sub(name: str, sub_role: str = role) -> Struct:
             return self._span(groups[name], start + m.start(name), sub_role, depth + 1)
 
@@ -149,17 +151,17 @@ class Parser:
         if op == "explicit":
             return self._explicit(rule, groups, start + m.start("rest"), depth, text)
         if op == "check":
-            return _make("check", [sub("cond", "check")], rule.name, text)
+            return _make("check", [sub("cond", "check")], rule.name, connective)
         if op in ("if", "unless"):
-            return _make(op, [sub("cond", "check"), sub("a")], rule.name, text)
+            return _make(op, [sub("cond", "check"), sub("a")], rule.name, connective)
         if op == "if_else":
-            return _make(op, [sub("cond", "check"), sub("a"), sub("b")], rule.name, text)
+            return _make(op, [sub("cond", "check"), sub("a"), sub("b")], rule.name, connective)
         if op == "until":
-            return _make(op, [sub("a"), sub("cond", "check")], rule.name, text)
+            return _make(op, [sub("a"), sub("cond", "check")], rule.name, connective)
         if op in ("repeat", "retry", "timeout"):
-            return _make(op, [sub("a")], rule.name, text, count=count)
+            return _make(op, [sub("a")], rule.name, connective, count=count)
         parts = [sub(p) for p in rule.parts if p in groups]
-        return _make(op, parts, rule.name, text)
+        return _make(op, parts, rule.name, connective)
 
     def _explicit(self, rule: Rule, groups: dict[str, str], start: int, depth: int,
                   text: str) -> Struct | None:
@@ -180,16 +182,36 @@ class Parser:
                 children.append(self._span(piece, start + at, "do", depth + 1))
         if not children:
             return None
-        return Struct("explicit", tuple(children), rule=rule.name, words=text, node_type=node_type)
+        words = text[: len(text) - len(original)].strip(" ,;:") if original else text
+        return Struct("explicit", tuple(children), rule=rule.name, words=words,
+                      node_type=node_type)
+
+
+def _connective(text: str, m: re.Match[str]) -> str:
+    """The words of a span that no group took: "and", "if , then", "unless"."""
+    keep = [True] * len(text)
+    for name, value in m.groupdict().items():
+        if value is not None and name not in ("n", "type"):
+            for i in range(m.start(name), m.end(name)):
+                keep[i] = False
+    words = " ".join("".join(ch if k else " " for ch, k in zip(text, keep, strict=True)).split())
+    return words or text
 
 
 def _make(op: str, parts: list[Struct], rule: str, words: str, count: int | None = None) -> Struct:
-    """A struct over parts; nested sequences (fallbacks, parallels) are flattened."""
+    """A struct over parts; nested sequences (fallbacks, parallels) are flattened, and
+    their connectives joined: "go, get and bring" says ", and"."""
     if op in ("sequence", "fallback", "parallel"):
         flat: list[Struct] = []
+        joined = [words]
         for p in parts:
-            flat.extend(p.children if p.op == op else (p,))
+            if p.op == op:
+                flat.extend(p.children)
+                joined.append(p.words)
+            else:
+                flat.append(p)
         parts = flat
+        words = " / ".join(dict.fromkeys(w for w in joined if w))
     return Struct(op, tuple(parts), rule=rule, words=words, count=count)
 
 

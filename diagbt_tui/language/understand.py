@@ -110,7 +110,6 @@ class Understanding:
                        question_type=self.question_type)
         elif self.kind == "unknown":
             out["clause"] = self.clause
-        out["parse_ms"] = round(self.parse_ms, 2)
         return out
 
 

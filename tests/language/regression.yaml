@@ -66,6 +66,11 @@
 - say: check if the fridge is open
   tree: is_open(target=fridge)
 
+- say: stroll over to the bathroom
+  tree: go_to(target=bathroom)
+- say: power up the telly
+  tree: switch_on(target=tv)
+
 # --- sequence connectives ---------------------------------------------------------------
 - say: go to the kitchen and get a bowl
   tree: sequence(go_to(target=kitchen), pick(object=bowl))
@@ -128,6 +133,15 @@
 - say: when something is in the way, avoid the obstacle
   tree: sequence(obstacle_ahead(), avoid_obstacle())
 
+- say: if the tv is off, turn it on
+  tree: sequence(inverter(is_on(target=tv)), switch_on(target=tv))
+- say: turn off the stove unless it is off
+  tree: sequence(is_on(target=stove), switch_off(target=stove))
+- say: check whether the wardrobe is shut
+  tree: inverter(is_open(target=wardrobe))
+- say: if you know where the phone is, go to it
+  tree: sequence(knows_location(object=phone), go_to(target=phone))
+
 # --- contrast --------------------------------------------------------------------------
 - say: look for the phone, otherwise say I can't find it
   tree: fallback(look_for(object=phone), say(text=i can not find it))
@@ -179,6 +193,9 @@
   tree: fallback(is_on(target=tv), switch_on(target=tv))
 - say: make a sequence with open fridge, pick apple, close fridge
   tree: sequence(open(target=fridge), pick(object=apple), close(target=fridge))
+
+- say: add child nodes go_to kitchen and pick bowl to a sequence node
+  tree: sequence(go_to(target=kitchen), pick(object=bowl))
 
 # --- pronouns and references --------------------------------------------------------------
 - say: pick up the bowl and bring it to me

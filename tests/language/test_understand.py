@@ -67,7 +67,7 @@ def test_an_unknown_thing_is_asked_about(understander: Understander) -> None:
 def test_a_step_no_skill_covers_is_unknown_with_its_words(understander: Understander) -> None:
     doc = understander.understand("fly to the moon").to_json()
     assert doc == {"kind": "unknown", "text": "I don't know how to fly to the moon yet.",
-                   "clause": "fly to the moon", "parse_ms": doc["parse_ms"]}
+                   "clause": "fly to the moon"}
 
 
 def test_it_refers_to_the_dialogue_s_last_object(understander: Understander) -> None:
