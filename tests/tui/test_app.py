@@ -240,3 +240,28 @@ async def test_reset_starts_the_world_and_the_conversation_again(app: DiagbtApp)
         assert app.model_state == "ready" and app.session is not None
         assert app.world.robot_position != moved
         assert app.session.tree is None
+
+
+async def test_text_typed_while_the_model_loads_is_answered_when_it_is_ready(
+    app: DiagbtApp, warm_encoder: object
+) -> None:
+    lock = warm_encoder._lock  # holding the encoder's own lock keeps the worker loading
+    lock.acquire()
+    try:
+        async with app.run_test(size=SIZE) as pilot:
+            await pilot.pause()
+            chat = app.query_one(ChatPane)
+            assert app.model_state == "loading"
+            assert chat.prompt.placeholder == "loading the language model..."
+            await pilot.press(*"go to the kitchen")
+            await pilot.press("enter")
+            await pilot.pause()
+            assert "waiting for the language model" in _chat_text(app)
+            assert app.session is None
+            lock.release()
+            await settle(pilot)
+            assert app.model_state == "ready"
+            assert "I'll go to the kitchen" in _chat_text(app), _chat_text(app)
+    finally:
+        if lock.locked():
+            lock.release()
