@@ -31,7 +31,7 @@ NEEDS_NEAR = frozenset({"open", "close", "switch_on", "switch_off"})
 class Conflict:
     """Something that cannot hold: `kind`, the node (its id in the checked tree), the thing."""
 
-    kind: str  # holding_other | unknown_place | teach
+    kind: str  # holding_other | unknown_place
     node_id: str
     subject: str  # the entity id the question is about
     held: str = ""  # holding_other: what the gripper holds
@@ -161,11 +161,7 @@ class Disambiguator:
             if name == "open":
                 state.opened.add(str(args.get("target", "")))
         elif name == "look_for":
-            obj = str(args.get("object", ""))
-            if not self._known(obj) and obj not in state.seen and not self._locator():
-                if ("teach", obj) not in self._answered:
-                    raise _Stop(Conflict("teach", node_id, obj))
-            state.seen.add(obj)
+            state.seen.add(str(args.get("object", "")))
         if before:
             self._repairs += 1
         return [*before, node]

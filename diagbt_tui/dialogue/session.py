@@ -407,10 +407,6 @@ class Session:
 
     def _ask_conflict(self, conflict: Conflict, tree: Node, request: str,
                       answered: set[tuple[str, str]]) -> list[Reply]:
-        if conflict.kind == "teach":
-            self.pending = Pending("teach", request)
-            reply = self.teacher.start(request, self._teach_clause(request))
-            return [Reply("question", reply.text)]
         self.pending = Pending("conflict", request, conflict=conflict, tree=tree,
                                answered=set(answered))
         thing = self.speaker.the(conflict.subject)
@@ -430,9 +426,6 @@ class Session:
         text = self.phrases.say("cant_do", what=you_form(clause),
                                 abilities=join_words(list(self.phrases.abilities)))
         return [Reply("question", text, ("yes", "no"), ("yes", "no"))]
-
-    def _teach_clause(self, request: str) -> str:
-        return request
 
     def _contrast_rest(self, text: str) -> str | None:
         """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
@@ -519,8 +512,7 @@ class Session:
         if not (yes or no):
             return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
         self.pending = None
-        answered = pending.answered | {(conflict.kind, conflict.subject),
-                                       ("teach", conflict.subject)}
+        answered = pending.answered | {(conflict.kind, conflict.subject)}
         node = _get(tree, conflict.node_id)
         if no:
             what = self.speaker.step(node)
