@@ -4,8 +4,19 @@ from __future__ import annotations
 
 import pytest
 
-from diagbt_tui.bt.spec import (action, condition, fallback, force_success, inverter, parallel,
-                                repeat, retry, sequence, subtree, timeout)
+from diagbt_tui.bt.spec import (
+    action,
+    condition,
+    fallback,
+    force_success,
+    inverter,
+    parallel,
+    repeat,
+    retry,
+    sequence,
+    subtree,
+    timeout,
+)
 from diagbt_tui.language.templates import back_translate
 
 NAMES = {"kitchen": "the kitchen", "bowl": "the bowl", "tv": "the tv", "user": "you"}
