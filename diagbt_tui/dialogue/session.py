@@ -16,7 +16,6 @@ force, and run. Everything the robot says comes from skills/dialogue.yaml.
 from __future__ import annotations
 
 import logging
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -920,4 +919,4 @@ def _steps(node: Node) -> list[Node]:
     return list(node.children) if node.type is NodeType.SEQUENCE else [node]
 
 
-_ = re
+

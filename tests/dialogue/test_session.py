@@ -188,3 +188,17 @@ def test_each_room_expands_when_the_skill_runs_current_room_first_then_nearest(
     order = rooms()
     assert order[:2] == ["kitchen", "hallway"]  # where it is, then the nearest
     assert order[-1] == "bathroom"  # the far corner last
+
+
+def test_a_habit_said_while_idle_guards_later_tasks_until_undone(session: Session) -> None:
+    assert "from now on" in session.say("avoid obstacles if you encounter them")[0].text
+    session.say("go to the kitchen")
+    assert session.tree is not None
+    assert any(n.name == "avoid_obstacle" for n in session.tree.leaves())
+    session.say("never mind")
+    session.say("stop avoiding obstacles")
+    session.say("avoid obstacles if you encounter them")
+    assert kinds(session.undo()) == ["confirm"]  # "undo" right after it takes it back
+    session.say("go to the kitchen")
+    assert not any(n.name == "avoid_obstacle" for n in session.tree.leaves())
+    assert "wasn't avoiding obstacles" in session.say("stop avoiding obstacles")[0].text
