@@ -89,7 +89,9 @@ def _play(session: Any, transcript: Any, args: argparse.Namespace) -> int:
 
     failed = 0
     out = sys.stdout
-    if not args.json:
+    if args.json and session.startup:
+        print(json.dumps({"startup": [r.to_dict() for r in session.startup]}), file=out)
+    elif session.startup:
         for reply in session.startup:
             print(f"robot: {reply.text}", file=out)
     for result in play(session, transcript, strict=args.strict):
