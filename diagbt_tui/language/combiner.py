@@ -224,3 +224,15 @@ def _negate(c: Candidate) -> Candidate:
         return Candidate(c.tree.child, c.prior, tuple(notes))
     return Candidate(spec.inverter(c.tree), c.prior,
                      (Note((), "unless", "negation 'unless'", 1.0), *_shift(c.notes, (0,))))
+
+
+def combine(instruction: str, structure: Struct, groundings: Mapping[int, list[Grounding]],
+            grammar: Grammar | None = None, templates: Templates | None = None,
+            encoder: Encoder | None = None, names: Names | None = None) -> Combination:
+    """Candidates of one parsed, grounded instruction, nearest first (see Combiner)."""
+    from diagbt_tui.language.grammar import load_grammar
+    from diagbt_tui.language.templates import load_templates
+
+    factory = (lambda: encoder) if encoder is not None else None
+    combiner = Combiner(grammar or load_grammar(), templates or load_templates(), factory, names)
+    return combiner.combine(instruction, structure, groundings)

@@ -438,7 +438,7 @@ class Grounder:
             if k in taken:
                 continue
             if m.pronoun:
-                target = self._antecedent(ptype, refs, named)
+                target = refs.resolved.get(m.words) or self._antecedent(ptype, refs, named)
                 if target is not None:
                     taken.add(k)
                     return target
@@ -578,3 +578,14 @@ def _best_problems(readings: list[Grounding]) -> list[Grounding]:
     """When no reading is clean, the most useful problem first (ask before giving up)."""
     order = {"ambiguous": 0, "unknown_entity": 1, "missing_argument": 2, "not_understood": 3}
     return sorted(readings, key=lambda r: order.get(r.problem.kind if r.problem else "", 9))[:1]
+
+
+def ground_clause(clause: Clause, skills: Sequence[Skill], entities: Sequence[Entity],
+                  encoder: Encoder | None = None, refs: References | None = None,
+                  grammar: Grammar | None = None) -> list[Grounding]:
+    """One clause grounded without keeping a Grounder (tests, one-off tools); an
+    Understander keeps its Grounder so the skill texts are embedded once."""
+    from diagbt_tui.language.grammar import load_grammar
+
+    grounder = Grounder(skills, entities, grammar or load_grammar(), encoder)
+    return grounder.ground_clause(clause, refs)

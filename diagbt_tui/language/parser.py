@@ -222,3 +222,8 @@ def _number(s: Struct, order: dict[int, int]) -> Struct:
         return Struct("clause", clause=Clause(c.text, c.start, c.role, order[id(c)]), words=s.words)
     return Struct(s.op, tuple(_number(ch, order) for ch in s.children), None, s.count, s.rule,
                   s.words, s.node_type)
+
+
+def parse(text: str, grammar: Grammar | None = None) -> ParsedInstruction:
+    """Parse one instruction with `grammar` (the shipped one by default)."""
+    return Parser(grammar).parse(text)

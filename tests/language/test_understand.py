@@ -188,3 +188,11 @@ def test_a_verb_no_skill_has_is_not_mapped_to_the_nearest(
         text: str, understander: Understander) -> None:
     # without masking the things named, "clean the kitchen" is 0.74 close to go_to
     assert understander.understand(text).kind == "unknown"
+
+
+def test_answers_resolve_unknown_words_and_pronouns(understander: Understander) -> None:
+    assert understander.understand(
+        "bring me the unicorn", Context(resolved={"the unicorn": "keys"})).tree == action(
+        "give", object="keys")
+    assert understander.understand("pick it up", Context(resolved={"it": "book"})).tree == action(
+        "pick", object="book")
