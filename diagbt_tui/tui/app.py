@@ -23,21 +23,19 @@ from textual.widgets import Static
 
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
+from diagbt_tui.tui.actions import ActionsMixin
 from diagbt_tui.tui.chat import ChatPane
 from diagbt_tui.tui.clock import MAP_FPS, SIM_HZ, TREE_HZ, SimClock
-from diagbt_tui.tui.help_screen import HelpScreen, QuitScreen
 from diagbt_tui.tui.messages import (
     ModelLoadCompleted,
     ModelLoadFailed,
     ModelLoadStarted,
-    NodeChosen,
     OptionChosen,
     SayCompleted,
     SayFailed,
-    SpeedChange,
     Submitted,
 )
-from diagbt_tui.tui.slash import COMMANDS, parse_slash, unknown_message
+from diagbt_tui.tui.slash import parse_slash
 from diagbt_tui.tui.status_bar import StatusBar, StatusInfo
 from diagbt_tui.tui.tree_pane import TreePane
 from diagbt_tui.tui.world_map import WorldMap, legend
@@ -45,7 +43,7 @@ from diagbt_tui.tui.world_map import WorldMap, legend
 log = logging.getLogger(__name__)
 
 
-class DiagbtApp(App[int]):
+class DiagbtApp(ActionsMixin, App[int]):
     """The product: a person talks, the tree shows the plan, the map shows it happen."""
 
     CSS_PATH = "app.tcss"
@@ -283,103 +281,6 @@ class DiagbtApp(App[int]):
             skills=port.skill_count(self.session),
             model=self.model_state,
         )
-
-    # --- keys and commands -------------------------------------------------------
-    def on_node_chosen(self, message: NodeChosen) -> None:
-        if self.session is not None:
-            self.tree_pane.explain(port.explain(self.session, message.node_id))
-
-    def on_speed_change(self, message: SpeedChange) -> None:
-        self.action_faster() if message.direction > 0 else self.action_slower()
-
-    def action_pause(self) -> None:
-        self.clock.paused = not self.clock.paused
-        self.note("paused" if self.clock.paused else f"running at {self.clock.speed:g}x")
-        self.refresh_tree()
-
-    def action_faster(self) -> None:
-        self.clock.faster()
-        self.refresh_tree()
-
-    def action_slower(self) -> None:
-        self.clock.slower()
-        self.refresh_tree()
-
-    def action_save(self, path: str = "") -> None:
-        if self.session is None:
-            self.note("nothing to save yet", "error")
-            return
-        target = Path(path) if path else self.transcript_path or port.default_transcript_path()
-        try:
-            port.save_transcript(self.session, target)
-        except (DiagbtError, OSError) as err:
-            self.note(f"could not save the transcript: {err}", "error")
-            return
-        self.transcript_path, self.unsaved = target, False
-        self.note(f"transcript saved to {target}")
-
-    def action_export(self, path: str = "") -> None:
-        if self.session is None:
-            self.note("the skills are still loading", "error")
-            return
-        target = Path(path) if path else port.default_export_path()
-        try:
-            count = port.export_skills(self.session, target)
-        except (DiagbtError, OSError) as err:
-            self.note(f"could not export: {err}", "error")
-            return
-        self.note(f"{count} learned skill(s) exported to {target} (BT.CPP XML for Groot2)")
-
-    def action_undo(self) -> None:
-        """The same as saying "undo": the session reverts its last edit."""
-        self.submit("undo")
-
-    def action_help(self) -> None:
-        if not isinstance(self.screen, HelpScreen):
-            self.push_screen(HelpScreen())
-
-    def action_quit_app(self) -> None:
-        if not self.unsaved:
-            self.exit(0)
-            return
-
-        def answered(quit_: bool | None) -> None:
-            if quit_:
-                self.exit(0)
-
-        self.push_screen(QuitScreen(), answered)
-
-    def run_slash(self, name: str, argument: str) -> None:
-        """The slash commands: the same actions as the keys, plus a few look-ups."""
-        simple = {"help": self.action_help, "pause": self.action_pause,
-                  "undo": self.action_undo, "quit": self.action_quit_app}
-        if name in simple:
-            simple[name]()
-        elif name == "save":
-            self.action_save(argument)
-        elif name == "export":
-            self.action_export(argument)
-        elif name == "speed":
-            self._slash_speed(argument)
-        elif name == "reset":
-            self.reset()
-        elif name in ("skills", "show"):
-            self.note(port.describe_skills(self.session, argument or None, name == "show"))
-        elif name in COMMANDS:
-            self.note(f"/{name} is not available here", "error")
-        else:
-            self.note(unknown_message(name), "error")
-
-    def _slash_speed(self, argument: str) -> None:
-        try:
-            speed = float(argument)
-        except ValueError:
-            speed = 0.0
-        if speed <= 0:
-            self.note("/speed needs a positive number, e.g. /speed 2", "error")
-            return
-        self.note(f"speed {self.clock.set_speed(speed):g}x")
-        self.refresh_tree()
 
     def reset(self) -> None:
         """A fresh world and conversation (learned skills stay: they are saved)."""
