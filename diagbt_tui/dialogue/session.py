@@ -426,6 +426,12 @@ class Session:
                                 abilities=join_words(list(self.phrases.abilities)))
         return [Reply("question", text, ("yes", "no"), ("yes", "no"))]
 
+    def _is_instruction(self, text: str) -> bool:
+        """Whether an answer is rather a new instruction (it reads as a whole tree)."""
+        if len(normalise(text).split()) < 3:
+            return False
+        return bool(self._understand(text).kind == "tree")
+
     def _contrast_rest(self, text: str) -> str | None:
         """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
         match = self.merger.classify(text)
@@ -463,6 +469,9 @@ class Session:
     def _which_answer(self, pending: Pending, text: str) -> list[Reply]:
         choice = resolve.choose(text, pending.options, self.entities, self.facts(),
                                 self.phrases)
+        if choice is None and self._is_instruction(text):
+            self.pending = None  # not an answer: a new instruction
+            return self._dispatch(text)
         if choice is None:
             labels = [self.speaker.the(o) for o in pending.options]
             return [Reply("question", self.phrases.say("which_again", choices=join_words(
@@ -508,6 +517,9 @@ class Session:
         assert conflict is not None and tree is not None
         yes = self.phrases.starts_with_word("yes", text)
         no = self.phrases.starts_with_word("no", text)
+        if not (yes or no) and self._is_instruction(text):
+            self.pending = None  # not an answer: a new instruction
+            return self._dispatch(text)
         if not (yes or no):
             return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
         self.pending = None

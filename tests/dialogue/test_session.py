@@ -202,3 +202,13 @@ def test_a_habit_said_while_idle_guards_later_tasks_until_undone(session: Sessio
     session.say("go to the kitchen")
     assert not any(n.name == "avoid_obstacle" for n in session.tree.leaves())
     assert "wasn't avoiding obstacles" in session.say("stop avoiding obstacles")[0].text
+
+
+def test_a_new_instruction_instead_of_an_answer_drops_the_question(session: Session) -> None:
+    assert kinds(session.say("bring me the mug")) == ["question"]
+    assert kinds(session.say("go to the kitchen")) == ["tree"]
+    assert session.pending is None
+    assert kinds(session.say("pick up the bowl")) == ["tree"]
+    session.run_until_idle()
+    assert kinds(session.say("pick up the cup")) == ["question"]  # the gripper is full
+    assert kinds(session.say("go to the living room now")) == ["tree"]
