@@ -78,7 +78,7 @@ WARM_UP: tuple[str, ...] = (
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON document")
     parser.add_argument("--no-naive", action="store_true",
-                        help="skip the naive baseline (it takes a few minutes)")
+                        help="skip the naive baseline (it re-embeds the skill texts; ~10 s)")
     parser.add_argument("--world", default="apartment", help="world for the entities")
 
 

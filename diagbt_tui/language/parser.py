@@ -18,6 +18,7 @@ from diagbt_tui.language.grammar import Grammar, Rule, load_grammar
 _KEEP = re.compile(r"[^a-z0-9_ ,;:.!?']+")
 _PUNCT_SPACE = re.compile(r"\s*([,;:.!?])(?:\s*[,;:.!?])*\s*")
 _SPACES = re.compile(r"\s+")
+_INNER_PUNCT = re.compile(r"\s*[:;.!?]\s*")
 _MAX_DEPTH = 40
 
 
@@ -125,6 +126,7 @@ class Parser:
                 built = self._apply(rule, text, start, role, depth)
                 if built is not None:
                     return built
+        text = _INNER_PUNCT.sub(" ", text).strip()
         return Struct("clause", clause=Clause(text, start, role), words=text)
 
     def _apply(self, rule: Rule, text: str, start: int, role: str, depth: int) -> Struct | None:
