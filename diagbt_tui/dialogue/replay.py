@@ -199,6 +199,14 @@ def _check_tree(session: Session, want: Any) -> list[str]:
     for item in want.get("edited", []) or []:
         if not found(str(item), edited):
             out.append(f"no {item} among the nodes the last edit changed")
+    snap = session.snapshot()
+    for status in ("succeeded", "failed"):
+        wanted = "SUCCESS" if status == "succeeded" else "FAILURE"
+        states = [(s.id, s.node.describe()) for s in snap.nodes
+                  if s.status.value == wanted] if snap is not None else []
+        for item in want.get(status, []) or []:
+            if not found(str(item), states):
+                out.append(f"no {item} {status} in the tree")
     if "count" in want:
         name = str(want["count"].get("name"))
         n = sum(1 for _, label in labels if label.startswith(name + "("))

@@ -212,3 +212,11 @@ def test_a_new_instruction_instead_of_an_answer_drops_the_question(session: Sess
     session.run_until_idle()
     assert kinds(session.say("pick up the cup")) == ["question"]  # the gripper is full
     assert kinds(session.say("go to the living room now")) == ["tree"]
+
+
+def test_without_the_habit_the_box_stops_the_robot_on_the_way_to_the_bedroom(
+        session: Session) -> None:
+    session.say("go to the bedroom")
+    session.run_until_idle()
+    assert session.status == "FAILURE"
+    assert any("blocked by box" in r.text for r in session.pop_events())

@@ -11,6 +11,7 @@ turns:
   - expect:
       status: SUCCESS
       world: {robot_room: bedroom, doors: {bedroom_door: open}}
+      tree: {succeeded: [obstacle_ahead, avoid_obstacle, "go_to(target=bedroom)"]}
   - user: find my phone
   - expect:
       reply: {kind: question, contains: "how to find your phone"}
