@@ -78,7 +78,16 @@ def _temp_memory(transcript: Any, tmp: str, path: Path) -> Path:
             from diagbt_tui.errors import FileFormatError
 
             raise FileFormatError(path, f"skills: {source} is not a folder")
-        shutil.copytree(folder, target)
+        keep = transcript.meta.get("learned_at_start")
+        if isinstance(keep, list):
+            # a recorded session: start from the skills it had, not those it learned since
+            target.mkdir()
+            for name in keep:
+                for suffix in (".yaml", ".yml"):
+                    if (folder / f"{name}{suffix}").is_file():
+                        shutil.copy2(folder / f"{name}{suffix}", target / f"{name}{suffix}")
+        else:
+            shutil.copytree(folder, target)
     else:
         target.mkdir()
     return target

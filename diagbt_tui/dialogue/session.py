@@ -146,6 +146,7 @@ class Session:
         self._understander: Any = None
         self._build_understander()
         self.startup: list[Reply] = self._startup_report()
+        self._learned_at_start = sorted(s.name for s in self._skills() if s.is_learned)
 
     @classmethod
     def create(
@@ -250,7 +251,9 @@ class Session:
 
     def transcript_document(self) -> Transcript:
         """The conversation so far in the transcript format (ctrl+s in the TUI)."""
-        return Transcript(self.world_name, self.seed, self.skills_source, tuple(self.transcript))
+        meta = {"learned_at_start": list(self._learned_at_start)}
+        return Transcript(self.world_name, self.seed, self.skills_source, tuple(self.transcript),
+                          meta=meta)
 
     # --- the turn loop ---------------------------------------------------------------------
     def say(self, text: str) -> list[Reply]:

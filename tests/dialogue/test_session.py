@@ -220,3 +220,18 @@ def test_without_the_habit_the_box_stops_the_robot_on_the_way_to_the_bedroom(
     session.run_until_idle()
     assert session.status == "FAILURE"
     assert any("blocked by box" in r.text for r in session.pop_events())
+
+
+def test_a_recording_that_taught_a_skill_replays_from_the_memory_it_started_with(
+        tmp_path: Path, encoder, capsys: pytest.CaptureFixture[str]) -> None:  # type: ignore[no-untyped-def]
+    memory = tmp_path / "memory"
+    session = open_session("apartment", 0, memory, encoder, skills_source=str(memory))
+    session.say("dance")
+    session.say("yes")
+    session.say("say la la la")
+    session.say("done")
+    session.say("yes")
+    assert (memory / "dance.yaml").is_file()
+    path = tmp_path / "recorded.yaml"
+    save_transcript(session.transcript_document(), path)
+    assert main(["replay", str(path), "--strict"]) == 0, capsys.readouterr().out
