@@ -25,6 +25,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from diagbt_tui.errors import DiagbtError
+    from diagbt_tui.paths import world_file
+
+    if not world_file(args.world).is_file():
+        raise DiagbtError(f"no world called {args.world!r} (looked for {world_file(args.world)})")
 
     if args.headless:
         from diagbt_tui.tui.replay import run_headless

@@ -111,7 +111,9 @@ class DiagbtApp(ActionsMixin, App[int]):
             self.world = port.load_world(self.world_name, self.seed)
         except (DiagbtError, ImportError) as err:
             chat.add_robot(f"could not load the world: {err}", "error")
-        self._load_session()
+            self.model_state = "failed"
+        if self.world is not None:
+            self._load_session()
         if not self.clock.manual:
             self.set_interval(1 / SIM_HZ, self._sim_frame)
             self.set_interval(1 / TREE_HZ, self._tree_tick)
@@ -248,6 +250,8 @@ class DiagbtApp(ActionsMixin, App[int]):
     def _tree_tick(self) -> None:
         if self.player is not None and not self.player.done:
             self.player.tick(self)
+            if self.player.done:
+                self.note("the transcript is over: keep talking, or ctrl+q to quit")
         self.refresh_tree()
 
     def refresh_tree(self) -> None:
