@@ -75,6 +75,7 @@ class References:
     history: list[str] = field(default_factory=list)
     last_object: str | None = None
     resolved: Mapping[str, str] = field(default_factory=dict)
+    last_step: tuple[Skill, str] | None = None  # the previous step's skill and words
 
 
 @dataclass(frozen=True)
@@ -224,6 +225,11 @@ class Grounder:
         if matches is None:
             matches = self._lexical(toks, clause)
         readings = self._by_tiers(clause, toks, matches, refs, negated, negation)
+        if not readings and refs.last_step is not None and self._bare_reference(toks, clause):
+            # ellipsis: "open the bathroom door and the bedroom door"
+            skill, words = refs.last_step
+            readings = [self._fill(clause, toks, skill, frozenset(),
+                                   f"the verb of '{words}' ({skill.name})", 1.0, refs, False, "")]
         if not readings or all(_only_missing(r) for r in readings):
             similar = self._by_similarity(clause, toks, refs, negated, negation)
             if any(r.ok for r in similar) or not readings:
@@ -232,7 +238,20 @@ class Grounder:
         chosen = ok or _best_problems(readings)
         if chosen and chosen[0].mentioned:
             refs.history.extend(chosen[0].mentioned)
+        if chosen and chosen[0].ok and clause.role == "do" and chosen[0].skill is not None:
+            refs.last_step = (chosen[0].skill, clause.text)
         return chosen
+
+    def _bare_reference(self, toks: Sequence[str], clause: Clause) -> bool:
+        """A step that only names things: it borrows the previous step's verb."""
+        if clause.role != "do" or not toks:
+            return False
+        mentions = self.index.mentions(toks, frozenset())
+        covered = {i for m in mentions for i in range(m.start, m.end)}
+        rest = [t for i, t in enumerate(toks) if i not in covered and t not in self.stop]
+        if toks[0] in self.index.determiners and toks[0] not in ("this", "that"):
+            return True  # "..., and the unicorn": a thing, named or not
+        return bool(mentions) and not rest and not all(m.pronoun for m in mentions)
 
     def _by_tiers(self, clause: Clause, toks: list[str], matches: list[_Match],
                   refs: References, negated: bool, negation: str) -> list[Grounding]:
@@ -371,7 +390,7 @@ class Grounder:
                 toks = self._negation(toks)[0]
             matches = self._lexical(toks, clause)
             self._memo[(clause.text, clause.role)] = matches
-            if toks and not matches:
+            if toks and not matches and not self._bare_reference(toks, clause):
                 texts.append(self.similarity_text(toks))
         if texts:
             self._skill_matrix()

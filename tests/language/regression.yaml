@@ -94,6 +94,10 @@
   tree: sequence(go_to(target=kitchen_table), pick(object=plate), go_to(target=sink), place(object=plate, target=sink))
 - say: go to the shoe rack and take the keys and then give them to me
   tree: sequence(go_to(target=shoe_rack), pick(object=keys), give(object=keys))
+- say: open the bathroom door and the bedroom door
+  tree: sequence(open(target=bathroom_door), open(target=bedroom_door))
+- say: pick up the towel, then the book
+  tree: sequence(pick(object=towel), pick(object=book))
 - say: walk over to the desk; afterwards say done
   tree: sequence(go_to(target=desk), say(text=done))
 
