@@ -9,7 +9,6 @@ says; what happens is the session's business. Checking `expect` turns is
 from __future__ import annotations
 
 import asyncio
-import shutil
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -65,17 +64,16 @@ class TranscriptPlayer:
         return False
 
 
-def _skills_folder(transcript: Transcript, skills_dir: Path | None) -> tuple[Path, Any]:
-    """The transcript's starting skills in a temporary folder, unless `skills_dir`."""
+def _skills_folder(transcript: Transcript, skills_dir: Path | None,
+                   path: Path | None) -> tuple[Path, Any]:
+    """The memory to play in: `skills_dir`, else a temporary folder seeded exactly as
+    `diagbt replay` seeds it (the transcript's `skills:` and `learned_at_start`)."""
     if skills_dir is not None:
         return skills_dir, None
+    from diagbt_tui.commands.replay import _temp_memory
+
     temp = tempfile.TemporaryDirectory(prefix="diagbt-replay-")
-    folder = Path(temp.name)
-    source = Path(transcript.skills)
-    if transcript.skills != "shipped" and source.is_dir():
-        for path in source.glob("*.yaml"):
-            shutil.copy2(path, folder / path.name)
-    return folder, temp
+    return _temp_memory(transcript, temp.name, path or Path.cwd() / "transcript.yaml"), temp
 
 
 def run_replay(path: Path, speed: float = 1.0, skills_dir: Path | None = None) -> int:
@@ -83,7 +81,7 @@ def run_replay(path: Path, speed: float = 1.0, skills_dir: Path | None = None) -
     from diagbt_tui.tui.app import DiagbtApp
 
     transcript = load_transcript(path)
-    folder, temp = _skills_folder(transcript, skills_dir)
+    folder, temp = _skills_folder(transcript, skills_dir, path)
     try:
         app = DiagbtApp(world=transcript.world, skills_dir=folder, seed=transcript.seed)
         app.clock.set_speed(speed)
@@ -108,7 +106,7 @@ def run_headless(
     from diagbt_tui.tui.app import DiagbtApp
 
     transcript = load_transcript(transcript_path) if transcript_path else Transcript(world, seed)
-    folder, temp = _skills_folder(transcript, skills_dir)
+    folder, temp = _skills_folder(transcript, skills_dir, transcript_path)
     app = DiagbtApp(world=transcript.world, skills_dir=folder, seed=transcript.seed,
                     manual_clock=True)
     player = TranscriptPlayer(transcript)
