@@ -28,6 +28,7 @@ turns:
   - expect:
       status: SUCCESS
       world: {robot_room: bedroom, robot_near: bed, holding: phone, known: {phone: true}}
+      tree: {succeeded: ["look_for(object=phone)", "pick(object=phone)"]}
   - user: bring it to me
   - wait: idle
   - expect:
