@@ -48,6 +48,8 @@ numbers: {one: 1, once: 1, two: 2, twice: 2, three: 3, thrice: 3, four: 4, five:
 
 # Negation inside a check: removed, and the condition is inverted.
 negations: ['not', 'no longer', 'never']
+# A step that starts with these is a prohibition: never turned into its opposite.
+prohibitions: ['do not', 'not', 'never', 'dont']
 # Words that mean the opposite of a condition's word: "the door is closed" = not open.
 antonyms: {closed: open, shut: open, 'off': 'on', invisible: visible, unknown: known}
 
@@ -133,6 +135,12 @@ rules:
   - name: while_front
     match: '^while (?P<b>[^,]+), (?P<a>.+)$'
     op: parallel
+  - name: either_or
+    match: '^either (?P<a>.+?),? or (?P<b>.+)$'
+    op: fallback
+  - name: but_first
+    match: '^(?P<b>.+?),? (?:but|and|though) first,? (?P<a>.+)$'
+    op: sequence
   - name: first_then
     match: '^first,? (?P<a>.+?),?(?: and)? then,? (?P<b>.+)$'
     op: sequence
@@ -168,7 +176,7 @@ rules:
     op: fallback
     roles: [check]
   - name: sequence
-    match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also| and|,)(?:,)? (?P<b>.+)$'
+    match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also|,? but| and|,)(?:,)? (?P<b>.+)$'
     op: sequence
     roles: [do, check]
   # --- frames that end a step (a check prefix only takes one step) ---------------------

@@ -67,6 +67,7 @@ phrases:
   unknown_entity_near: "I don't know anything called '{word}'. Did you mean {options}?"
   missing_argument: "What should I use for '{words}'? I need a {type}."
   not_understood: "I don't know how to {clause} yet."
+  prohibition: "I can only do things, not leave them undone: '{clause}'. Tell me what to do instead."
   empty: "I can only follow instructions; that was empty."
   too_long: "That is too long for me: I read at most {limit} characters at a time."
   no_words: "I can only follow instructions in English words; I found none in that."

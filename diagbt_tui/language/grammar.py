@@ -45,6 +45,7 @@ class Grammar:
     rewrites: tuple[tuple[re.Pattern[str], str], ...]
     numbers: Mapping[str, int]
     negations: tuple[str, ...]
+    prohibitions: tuple[str, ...]
     antonyms: Mapping[str, str]
     check_fillers: tuple[str, ...]
     explicit_fillers: tuple[re.Pattern[str], ...]
@@ -124,6 +125,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
         rewrites=rewrites,
         numbers={str(k): int(v) for k, v in (data.get("numbers") or {}).items()},
         negations=tuple(data.get("negations") or ()),
+        prohibitions=tuple(str(p) for p in data.get("prohibitions") or ()),
         antonyms={_yaml_words(k): _yaml_words(v)
                   for k, v in (data.get("antonyms") or {}).items()},
         check_fillers=tuple(data.get("check_fillers") or ()),

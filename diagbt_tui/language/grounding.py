@@ -41,7 +41,7 @@ def tokens(text: str) -> list[str]:
 class Problem:
     """Why a clause cannot become a node yet: what to ask the user."""
 
-    kind: str  # "ambiguous" | "unknown_entity" | "missing_argument" | "not_understood"
+    kind: str  # ambiguous | unknown_entity | missing_argument | not_understood | prohibition
     about: str  # the words concerned: "the mug", "find my phone"
     options: tuple[str, ...] = ()  # entity ids that fit (ambiguous) or come close
     skill: str = ""
@@ -221,6 +221,8 @@ class Grounder:
         negated, negation = False, ""
         if clause.role == "check":
             toks, negated, negation = self._negation(toks)
+        if clause.role == "do" and self._prohibition(toks):
+            return [Grounding(clause, None, problem=Problem("prohibition", clause.text))]
         matches = self._memo.pop((clause.text, clause.role), None)
         if matches is None:
             matches = self._lexical(toks, clause)
@@ -241,6 +243,11 @@ class Grounder:
         if chosen and chosen[0].ok and clause.role == "do" and chosen[0].skill is not None:
             refs.last_step = (chosen[0].skill, clause.text)
         return chosen
+
+    def _prohibition(self, toks: Sequence[str]) -> bool:
+        """"do not go to the kitchen": a step must not become its opposite (or itself)."""
+        text = " ".join(toks) + " "
+        return any(text.startswith(p + " ") for p in self.grammar.prohibitions)
 
     def _bare_reference(self, toks: Sequence[str], clause: Clause) -> bool:
         """A step that only names things: it borrows the previous step's verb."""
@@ -388,6 +395,8 @@ class Grounder:
             toks = tokens(clause.text)
             if clause.role == "check":
                 toks = self._negation(toks)[0]
+            if clause.role == "do" and self._prohibition(toks):
+                continue
             matches = self._lexical(toks, clause)
             self._memo[(clause.text, clause.role)] = matches
             if toks and not matches and not self._bare_reference(toks, clause):
@@ -595,7 +604,8 @@ def _only_missing(g: Grounding) -> bool:
 
 def _best_problems(readings: list[Grounding]) -> list[Grounding]:
     """When no reading is clean, the most useful problem first (ask before giving up)."""
-    order = {"ambiguous": 0, "unknown_entity": 1, "missing_argument": 2, "not_understood": 3}
+    order = {"ambiguous": 0, "unknown_entity": 1, "missing_argument": 2, "not_understood": 3,
+             "prohibition": 4}
     return sorted(readings, key=lambda r: order.get(r.problem.kind if r.problem else "", 9))[:1]
 
 

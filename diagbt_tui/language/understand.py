@@ -28,6 +28,11 @@ Tree conventions (the regression table in tests/language/ follows them):
 - In a check, "X or Y" is fallback(X, Y) and "X and Y" sequence(X, Y).
 - Explicit descriptions ("create a selector with A and B"): that node with those
   children, each child grounded like any clause (snake_case names are names).
+- "X but first Y": sequence(Y, X); "either X or Y": fallback(X, Y).
+- A step that only names things borrows the previous step's verb: "open the bathroom
+  door and the bedroom door" opens both.
+- A prohibition ("do not go to the kitchen") is never turned into a tree: kind
+  "unknown" with a message (a tree can only say what to do).
 - "it"/"them"/"that" refer to the last entity named (in this instruction, else the
   dialogue's `Context.last_object`) that fits the parameter's type.
 """
@@ -211,6 +216,10 @@ class Understander:
         p = g.problem
         assert p is not None
         t = self.templates
+        if p.kind == "prohibition":
+            said = t.phrase("prohibition", clause=t.user_view(p.about))
+            return Understanding("unknown", said, clause=p.about, problem=p,
+                                 question_type="prohibition")
         if p.kind == "not_understood":
             said = t.phrase("not_understood", clause=t.user_view(p.about))
             return Understanding("unknown", said, clause=p.about, problem=p)

@@ -98,6 +98,8 @@
   tree: sequence(open(target=bathroom_door), open(target=bedroom_door))
 - say: pick up the towel, then the book
   tree: sequence(pick(object=towel), pick(object=book))
+- say: go to the kitchen but first open the kitchen door
+  tree: sequence(open(target=kitchen_door), go_to(target=kitchen))
 - say: walk over to the desk; afterwards say done
   tree: sequence(go_to(target=desk), say(text=done))
 
@@ -157,6 +159,9 @@
   tree: fallback(sequence(is_on(target=tv), switch_off(target=tv)), switch_on(target=tv))
 - say: Go to the bedroom. Otherwise, say the way is blocked.
   tree: fallback(go_to(target=bedroom), say(text=the way is blocked))
+
+- say: either open the fridge or say it is stuck
+  tree: fallback(open(target=fridge), say(text=it is stuck))
 
 # --- parallel --------------------------------------------------------------------------
 - say: look for the phone while saying searching
@@ -242,6 +247,8 @@
   unknown: cook dinner
 - say: do a backflip
   unknown: do a backflip
+- say: don't go to the kitchen
+  unknown: do not go to the kitchen
 
 # --- bad input ---------------------------------------------------------------------------
 - say: ""
