@@ -36,6 +36,10 @@ class StatusBar(Static):
         self._info = info
         self.update(render_status(info, self.size.width))
 
+    def on_resize(self) -> None:
+        if self._info is not None:
+            self.update(render_status(self._info, self.size.width))
+
 
 def render_status(info: StatusInfo, width: int = 160) -> Text:
     """The bar's text; key hints are dropped first when the terminal is narrow."""
