@@ -132,6 +132,7 @@ class Session:
         self._understood: tuple[Node | None, list[Any]] = (None, [])
         self._request = ""
         self._heard = ""
+        self._knowledge: Any = None
         self.last_edit_ids: tuple[str, ...] = ()
         self.pending: Pending | None = None
         self.habits: list[str] = []
@@ -441,19 +442,32 @@ class Session:
         return match.rest if match is not None and match.kind == "contrast" else None
 
     def _learn_first(self, request: str) -> str | None:
-        """The clause of `request` whose verb must be taught first (see dialogue.yaml)."""
+        """The clause of `request` whose verb must be taught first (see dialogue.yaml).
+
+        The type-B decision asks the knowledge graph: a verb that names a learned skill
+        is known; one that only names a primitive by synonym is still to be taught.
+        """
         if not self.phrases.learn_first:
             return None
-        said: set[str] = set()
-        for skill in self._skills():
-            if skill.kind == "skill":
-                said.update(normalise(s) for s in (skill.name.replace("_", " "), *skill.synonyms))
+        graph = self._graph()
         for clause in resolve.clauses(request):
             words = normalise(clause)
             for verb in self.phrases.learn_first:
-                if (words == verb or words.startswith(verb + " ")) and verb not in said:
+                if not (words == verb or words.startswith(verb + " ")):
+                    continue
+                learned = [n for n in graph.lookup(verb)
+                           if (s := self.store.get(n)) is not None and s.kind == "skill"]
+                if not learned:
                     return clause
         return None
+
+    def _graph(self) -> Any:
+        """The knowledge graph of the skill memory (rebuilt after the memory changes)."""
+        from diagbt_tui.memory.graph import KnowledgeGraph
+
+        if self._knowledge is None:
+            self._knowledge = KnowledgeGraph.from_store(self.store)
+        return self._knowledge
 
     # --- answers -------------------------------------------------------------------------------
     def _answer(self, text: str) -> list[Reply]:
@@ -809,6 +823,7 @@ class Session:
     def _build_understander(self) -> None:
         from diagbt_tui.language.understand import Understander
 
+        self._knowledge = None  # the memory changed: the graph is rebuilt on next use
         self._understander = Understander(self._skills(), self.entities, self.encoder)
 
     def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
