@@ -194,6 +194,12 @@ class Grounder:
         self.particles = grammar.word_set("particles")
         self.stop = grammar.word_set("stop") | self.index.determiners
         self._phrases = [(s, p, tokens(p)) for s in self.skills for p in _phrases(s)]
+        # phrases by their first word, so a clause only tries the phrases it could hold
+        self._by_first: dict[str, list[tuple[Skill, str, list[str]]]] = {}
+        for entry in self._phrases:
+            if entry[2]:
+                self._by_first.setdefault(entry[2][0], []).append(entry)
+        self._order = {id(e): i for i, e in enumerate(self._phrases)}
         self._by_name: dict[str, list[Skill]] = {}
         for s in self.skills:
             if "_" in s.name:  # a snake_case id written as such is the strongest evidence
@@ -296,9 +302,7 @@ class Grounder:
                 rank = (2.0, 99.0, _kind_fit(skill, clause.role), _learned(skill))
                 out.append(_Match(skill, head, frozenset(range(len(tokens(head)))), rank,
                                   f"name {skill.name}"))
-        for skill, phrase, ptoks in self._phrases:
-            if not ptoks:
-                continue
+        for skill, phrase, ptoks in self._candidates(toks):
             found = self._find(toks, ptoks, skill, clause.role)
             if found is None:
                 continue
@@ -313,6 +317,19 @@ class Grounder:
         if clause.role == "check":
             conditions = [m for m in out if m.skill.kind == "condition"]
             out = conditions or out
+        return out
+
+    def _candidates(self, toks: Sequence[str]) -> list[tuple[Skill, str, list[str]]]:
+        """The phrases whose first word (or its base form) occurs in the clause."""
+        seen: set[int] = set()
+        out = []
+        for tok in dict.fromkeys(toks):
+            for base in _bases(tok):
+                for entry in self._by_first.get(base, ()):
+                    if id(entry) not in seen:
+                        seen.add(id(entry))
+                        out.append(entry)
+        out.sort(key=lambda e: self._order[id(e)])
         return out
 
     def _find(self, toks: list[str], ptoks: list[str], skill: Skill,
@@ -548,6 +565,16 @@ def _compiles(pattern: str) -> bool:
     except re.error:
         return False
     return True
+
+
+def _bases(token: str) -> set[str]:
+    """The words `token` may inflect (the inverse of `_verb_eq`)."""
+    out = {token}
+    if token.endswith("s"):
+        out |= {token[:-1], token[:-2]}
+    if token.endswith("ing") and len(token) > 4:
+        out |= {token[:-3], token[:-3] + "e", token[:-4]}
+    return out
 
 
 def _verb_eq(token: str, word: str) -> bool:
