@@ -211,16 +211,3 @@ def rooms_in_order(rooms: Sequence[str], current: str | None, world: Any) -> lis
     first = [current] if current is not None and current in rooms else []
     return first + ordered
 
-
-_PRONOUN = re.compile(r"\b(?:it|them)\b", flags=re.IGNORECASE)
-
-
-def first_pronoun(text: str) -> int | None:
-    """Where the first "it" / "them" starts, or None."""
-    found = _PRONOUN.search(text)
-    return found.start() if found else None
-
-
-def name_pronoun(text: str, name: str) -> str:
-    """"pick it up" -> "pick the phone up": "it" said as the thing it stands for."""
-    return _PRONOUN.sub(name, text)

@@ -830,11 +830,6 @@ class Session:
         from diagbt_tui.language.understand import Context
 
         context = Context(last_object=self._last_object, resolved=dict(resolved or {}))
-        pronoun = resolve.first_pronoun(text)
-        if self._last_object is not None and pronoun is not None and not any(
-                start < pronoun for start, _, _ in mentions(text, self.entities)):
-            # "it" before anything is named means the dialogue's last object
-            text = resolve.name_pronoun(text, self._name_of(self._last_object))
         try:
             understood = self._understander.understand(text, context)
         except DiagbtError as err:
