@@ -7,7 +7,7 @@ calls the session or the clock and reports in the chat.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
@@ -15,8 +15,15 @@ from diagbt_tui.tui.help_screen import HelpScreen, QuitScreen
 from diagbt_tui.tui.messages import NodeChosen, SpeedChange
 from diagbt_tui.tui.slash import COMMANDS, unknown_message
 
+if TYPE_CHECKING:
+    from textual.app import App
 
-class ActionsMixin:
+    _AppBase = App[int]
+else:
+    _AppBase = object
+
+
+class ActionsMixin(_AppBase):
     """Keys (BINDINGS in the app) and `/commands`, for `DiagbtApp`."""
 
     session: Any
@@ -25,6 +32,13 @@ class ActionsMixin:
     tree_pane: Any
     transcript_path: Path | None
     unsaved: bool
+
+    if TYPE_CHECKING:  # provided by DiagbtApp
+
+        def note(self, text: str, kind: str = "note") -> None: ...
+        def refresh_tree(self) -> None: ...
+        def submit(self, text: str) -> None: ...
+        def reset(self) -> None: ...
 
     def on_node_chosen(self, message: NodeChosen) -> None:
         if self.session is not None:

@@ -421,7 +421,7 @@ def _segments(cells: Iterable[tuple[str, str | None, str | None]], style_of: Any
     run: list[str] = []
     current: tuple[str | None, str | None] | None = None
     for char, fg, bg in cells:
-        if (fg, bg) != current and run:
+        if (fg, bg) != current and run and current is not None:
             out.append(Segment("".join(run), style_of(*current)))
             run = []
         current = (fg, bg)
