@@ -147,8 +147,8 @@ class Disambiguator:
             if state.holding and ("holding_other", obj) not in self._answered:
                 raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
             self._need_place(obj, node_id, state)
-            before += self._approach(obj, state)
             before += self._open_container_of(obj, state)
+            before += self._approach(obj, state)
             state.holding = obj
         elif name in ("place", "give"):
             obj = str(args.get("object", ""))
@@ -204,8 +204,8 @@ class Disambiguator:
         if state.holding and ("holding_other", obj) not in self._answered:
             raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
         self._need_place(obj, node_id, state)
-        steps = self._approach(obj, state)
-        steps += self._open_container_of(obj, state)
+        steps = self._open_container_of(obj, state)
+        steps += self._approach(obj, state)
         state.holding = obj
         return [*steps, action("pick", object=obj)]
 
@@ -232,7 +232,9 @@ class Disambiguator:
         closed = self._facts_now.get("containers", {}).get(container)
         if container and closed == "closed" and container not in state.opened:
             state.opened.add(container)
-            return [action("open", target=container)]
+            steps = [*self._approach(str(container), state), action("open", target=container)]
+            state.at = thing  # at the container is at what is in it
+            return steps
         return []
 
     def _known(self, thing: str) -> bool:
