@@ -38,7 +38,7 @@ from diagbt_tui.tui.messages import (
 from diagbt_tui.tui.slash import parse_slash
 from diagbt_tui.tui.status_bar import StatusBar, StatusInfo
 from diagbt_tui.tui.tree_pane import TreePane
-from diagbt_tui.tui.world_map import WorldMap, legend
+from diagbt_tui.tui.world_map import SightLine, WorldMap, legend
 
 log = logging.getLogger(__name__)
 
@@ -91,11 +91,13 @@ class DiagbtApp(ActionsMixin, App[int]):
     def compose(self) -> ComposeResult:
         self.chat, self.tree_pane = ChatPane(id="chat"), TreePane(id="tree")
         self.world_map, self.status_bar = WorldMap(id="map"), StatusBar(id="status")
+        self.seen = SightLine(id="seen")
         with Horizontal(id="panes"):
             yield self.chat
             yield self.tree_pane
             with Vertical(id="world"):
                 yield self.world_map
+                yield self.seen
                 yield Static(legend(), id="legend")
         yield self.status_bar
 
@@ -269,6 +271,7 @@ class DiagbtApp(ActionsMixin, App[int]):
             return
         view = self.world.view()
         self.world_map.show(view)
+        self.seen.show(view)
         said = getattr(view, "said", None)
         if said and said != self._last_said:
             self.chat.add_robot(f'(says aloud) "{said}"', "speech")

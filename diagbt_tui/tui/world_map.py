@@ -8,6 +8,7 @@ from rich.text import Text
 from textual.geometry import Region, Size
 from textual.strip import Strip
 from textual.widget import Widget
+from textual.widgets import Static
 
 from diagbt_tui.tui.map_render import (
     DOOR_CLOSED,
@@ -89,3 +90,22 @@ def legend() -> Text:
         text.append("■", style=PALETTE[idx])
         text.append(f" {name}  ")
     return text
+
+
+class SightLine(Static):
+    """What the robot sees right now, by name (the map marks it too, but names read)."""
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self._names: tuple[str, ...] | None = None
+
+    def show(self, view: Any) -> None:
+        visible = set(getattr(view, "visible", ()) or ())
+        names = tuple(sorted(name for oid, name, _, _ in getattr(view, "objects", ())
+                             if oid in visible))
+        if names == self._names:
+            return
+        self._names = names
+        text = Text("in sight: ", style="bold")
+        text.append(", ".join(names) if names else "nothing")
+        self.update(text)
