@@ -24,7 +24,7 @@ from diagbt_tui.bench import metrics
 from diagbt_tui.bench.mdibt_data import SCENARIOS, Pair, Scenario, load_scenario
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.errors import DiagbtError
-from diagbt_tui.language.rules import RuleMemory
+from diagbt_tui.language.rules import Match, RuleMemory
 from diagbt_tui.memory.skill import Skill
 
 log = logging.getLogger(__name__)
@@ -91,9 +91,11 @@ class Pipeline:
     def capabilities(self) -> set[str]:
         return {s.name for s in self.skills()}
 
+    last_match: Match | None = None
+
     def answer(self, text: str) -> tuple[Node | None, str]:
         skills = self.skills()
-        found = self.memory.explain(text, skills)
+        found = self.last_match = self.memory.explain(text, skills)
         if found is not None:
             return found.tree, found.rule.kind
         tree = self._understand(text, skills)
@@ -152,6 +154,8 @@ def run_scenario(
         is_exact = metrics.exact(ours, pair.tree)
         if learn and not is_exact and pair.tree is not None:
             pipeline.memory.learn(pair.text, pair.tree, pipeline.skills())
+        elif learn and is_exact and pipeline.last_match is not None:
+            pipeline.memory.confirm(pipeline.last_match)  # the answer stood: one more vote
         outcomes.append(metrics.Outcome(
             scenario=scenario.name, index=pair.index, level=pair.level, text=pair.text,
             truth=pair.tree, ours=ours, source=source,

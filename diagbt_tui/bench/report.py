@@ -61,6 +61,10 @@ def details(runs: Sequence[ScenarioRun]) -> dict[str, Any]:
             "exact_by_source": dict(Counter(o.source for o in run.outcomes if o.exact)),
             "normalised_on_load": dict(run.scenario.normalised),
             "parsed_if_named_nodes_count": _parsed_with_named(run),
+            "wrong": [{"index": o.index, "level": o.level, "source": o.source, "text": o.text,
+                       "ours": show(o.ours), "truth": show(o.truth),
+                       "similarity": round(o.similarity, 3)}
+                      for o in run.outcomes if not o.exact],
         }
         for run in runs
     }

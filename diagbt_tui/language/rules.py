@@ -116,6 +116,11 @@ class Rule:
                 return
         self.others.append((template, 1))
 
+    def trees(self) -> list[Any]:
+        """The taught trees for this key, most voted first."""
+        others = sorted(self.others, key=lambda tv: -tv[1])
+        return [self.tree, *(t for t, _ in others)]
+
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"kind": self.kind, "key": self.key, "source": self.source}
         if self.tree is not None:
@@ -308,8 +313,11 @@ class RuleMemory:
         if best is None:
             return None
         grounded = [self._ground_name(n, vocab) for n in names]
-        tree = self._fill(best.tree, grounded, controllers, [], vocab)
-        return Match(tree, best) if tree is not None else None
+        for template in best.trees():
+            tree = self._fill(template, grounded, controllers, [], vocab)
+            if tree is not None:
+                return Match(tree, best)
+        return None
 
     def _by_goal(self, t: str, vocab: _Vocab) -> Match | None:
         goal = goal_of(t)
@@ -337,8 +345,12 @@ class RuleMemory:
         best = self._best(self.rules, "clauses", key)
         if best is None:
             return None
-        tree = self._fill(best.tree, [], [], self._ground_phrases(clauses, vocab), vocab)
-        return Match(tree, best) if tree is not None else None
+        grounded = self._ground_phrases(clauses, vocab)
+        for template in best.trees():
+            tree = self._fill(template, [], [], grounded, vocab)
+            if tree is not None:
+                return Match(tree, best)
+        return None
 
     def _by_split(self, t: str, vocab: _Vocab) -> Match | None:
         for rule in self.rules:
@@ -362,6 +374,13 @@ class RuleMemory:
         return best
 
     # --- learning -------------------------------------------------------------------
+    def confirm(self, found: Match) -> None:
+        """The answer a rule gave stood (nobody corrected it): one more vote for the tree
+        template it used, so corrections from noisy data cannot outvote what works."""
+        rule = found.rule
+        if rule.kind in ("structure", "clauses") and rule.source == "learned":
+            rule.votes += 1
+
     def learn(self, text: str, tree: Node | None, skills: Sequence[Skill] = ()) -> str:
         """Learn from a taught (text, tree) pair; returns what was learned, for a log."""
         if tree is None:
@@ -667,7 +686,8 @@ def _listed_words(t: str) -> set[str]:
     out: set[str] = set()
     for m in [*_LIST_RE.finditer(t), *_LIST_BEFORE_RE.finditer(t)]:
         items = re.split(r",\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+", m.group(1))
-        if all(i and i not in _NOT_NAMES and i not in CONTROLLER_WORDS for i in items):
+        if all(i and i not in _NOT_NAMES and i not in CONTROLLER_WORDS and not i.endswith("ly")
+               for i in items):
             out.update(i for i in items if "_" not in i)
     return out
 

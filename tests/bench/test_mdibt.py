@@ -227,3 +227,15 @@ def test_each_protocol_scores_a_slice(mode, slice_root, encoder):
     assert res["llm"] is False and res["overall"]["n"] == 8
     assert set(res["scenarios"]["cooking"]["levels"]) == {"1", "2", "3"}
     assert 0.0 <= res["overall"]["exact"] <= 1.0
+
+
+def test_one_rule_per_shape_and_the_majority_tree_wins(encoder):
+    memory = RuleMemory(encoder=encoder)
+    text = "Create a sequence node and add child nodes {} and {}."
+    memory.learn(text.format("a_a", "b_b"), sequence(action("b_b"), action("a_a")))
+    memory.learn(text.format("c_c", "d_d"), sequence(action("c_c"), action("d_d")))
+    assert memory.count() == 1  # the second taught order is a vote, not a new rule
+    assert memory.match(text.format("e_e", "f_f"), []) == sequence(action("f_f"), action("e_e"))
+    memory.learn(text.format("g_g", "h_h"), sequence(action("g_g"), action("h_h")))
+    assert memory.count() == 1
+    assert memory.match(text.format("e_e", "f_f"), []) == sequence(action("e_e"), action("f_f"))
