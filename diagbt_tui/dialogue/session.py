@@ -24,11 +24,13 @@ from typing import Any
 from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.snapshot import Snapshot, Status
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, iter_nodes, sequence
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
+from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo
 from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.phrases import Phrases, join_words, load_phrases, normalise
+from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
@@ -36,7 +38,7 @@ from diagbt_tui.dialogue.worldview import WorldView, closed_doors_on_way, facts_
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
-from diagbt_tui.language.merger import Edit, EditOp, MergeMatch, Merger
+from diagbt_tui.language.merger import EditOp, Merger
 from diagbt_tui.memory.skill import Skill
 
 log = logging.getLogger(__name__)
@@ -44,24 +46,6 @@ log = logging.getLogger(__name__)
 WORLD_HZ = 60
 TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
 MAX_TEXT = 2000
-EDIT_KINDS = frozenset({"append", "insert", "contrast", "parallel", "correct"})
-
-
-@dataclass(frozen=True)
-class Reply:
-    """One thing the robot says: a plan, a question, a confirmation, news, or an error."""
-
-    kind: str  # tree | question | confirm | info | error
-    text: str
-    options: tuple[str, ...] = ()  # a question's choices, as display names
-    option_ids: tuple[str, ...] = ()  # the same choices as entity ids
-    tree: Node | None = None
-
-    def to_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {"kind": self.kind, "text": self.text}
-        if self.options:
-            out["options"] = list(self.option_ids or self.options)
-        return out
 
 
 @dataclass
@@ -77,15 +61,7 @@ class Pending:
     answered: set[tuple[str, str]] = field(default_factory=set)
 
 
-@dataclass
-class _Undo:
-    what: str
-    inverse: tuple[EditOp, ...] = ()
-    habit: str | None = None
-    habit_was_on: bool = False
-
-
-class Session:
+class Session(LiveEdits):
     """A conversation with the robot over one world and one skill memory."""
 
     def __init__(
@@ -140,7 +116,7 @@ class Session:
         self.events: list[Reply] = []
         self.last_replies: list[Reply] = []
         self.frames = 0
-        self._undo: list[_Undo] = []
+        self._undo: list[Undo] = []
         self._snapshot: Snapshot | None = None
         self._reported = True
         self._last_object: str | None = None
@@ -567,255 +543,6 @@ class Session:
         self._build_understander()
         return [Reply("confirm", reply.text)] + self._new_task(reply.run)
 
-    # --- edits of the running tree -------------------------------------------------------------
-    def _edit(self, match: MergeMatch) -> list[Reply] | None:
-        """Apply an edit; None when the sentence should be read as a new task instead."""
-        kind = match.kind
-        if kind == "cancel":
-            return self._cancel()
-        if kind == "undo":
-            return self._do_undo()
-        if kind == "habit" and match.rule.habit:
-            return self._habit_on(match.rule.habit, say=True)
-        if kind == "habit_off" and match.rule.habit:
-            return self._habit_off(match.rule.habit)
-        if kind not in EDIT_KINDS or self.running is None or self.tree is None:
-            return None
-        if kind == "correct":
-            return self._correct(match.rest) if self.busy else self._correct_idle(match.rest)
-        if not self.busy:
-            return self._new_task(match.rest) if kind in ("append", "insert") else None
-        new = self._edit_piece(match)
-        if isinstance(new, list):
-            return new
-        current = self._current_step()
-        if kind == "append":
-            edit = self.merger.append(self.tree, new)
-            key = "edit_append"
-        elif kind == "insert":
-            edit = self._insert_edit(current, new)
-            key = "edit_insert"
-        elif kind == "contrast":
-            edit = self.merger.contrast(self.tree, self._searching_step(current), new)
-            key = "edit_contrast"
-        else:
-            edit = self.merger.parallel(self.tree, current, new)
-            key = "edit_parallel"
-        text = self.phrases.say(key, plan=self.speaker.plan(new))
-        return self._apply(edit, text)
-
-    def _edit_piece(self, match: MergeMatch) -> Node | list[Reply]:
-        """The tree an edit brings ("tell me" in a contrast says that it failed)."""
-        rest = match.rest
-        if match.kind == "contrast" and normalise(rest) in ("tell me", "let me know", "tell me so"):
-            thing = self.speaker.the(self._last_object) if self._last_object else "it"
-            return action("say", text=self.phrases.say("tell_not_found", thing=thing))
-        understood = self._understand(rest)
-        if understood.kind != "tree" or understood.tree is None:
-            if understood.kind == "question":
-                return self._ask_which(match.text, understood)
-            return [Reply("error", self.phrases.say("not_understood", text=rest))]
-        piece: Node = understood.tree
-        after = self.tree if match.kind == "append" else None
-        checked = self.disambiguator.check(piece, _ALL_ANSWERED, after=after)
-        if checked.tree is not None and checked.conflict is None:
-            piece = checked.tree
-        self._remember_objects(piece)
-        return self._guard_all(piece)
-
-    def _insert_edit(self, current: str, new: Node) -> Edit:
-        assert self.tree is not None
-        parent, _, index = current.rpartition(".")
-        if parent and _get(self.tree, parent).type is NodeType.SEQUENCE:
-            ops = [EditOp("insert", parent, step, int(index) + i)
-                   for i, step in enumerate(_steps(new))]
-            inverse = [EditOp("remove", f"{parent}.{int(index) + i}")
-                       for i in reversed(range(len(ops)))]
-            from diagbt_tui.language.merger import _changed_ids, apply_ops
-
-            return Edit(apply_ops(self.tree, ops), tuple(ops), tuple(inverse),
-                        tuple(_changed_ids(ops)), "insert")
-        return self.merger.insert_before(self.tree, current, new)
-
-    def _correct(self, rest: str) -> list[Reply]:
-        assert self.tree is not None
-        done = self._done_ids()
-        change = resolve.correction(rest, self.tree, done, self.entities)
-        if change is None:
-            return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
-        old, new = change
-        edit = self._repaired(self.merger.correct(self.tree, old, new, done))
-        if edit.empty:
-            return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
-        text = self.phrases.say("edit_correct", new=self.speaker.the(new),
-                                old=self.speaker.the(old))
-        return self._apply(edit, text)
-
-    def _correct_idle(self, rest: str) -> list[Reply] | None:
-        """"I meant the bedroom" after the task ended: the same request, corrected, again."""
-        assert self.tree is not None
-        change = resolve.correction(rest, self.tree, (), self.entities)
-        if change is None or not self._request:
-            return None
-        old, new = change
-        name = self.names.get(str(old), str(old))
-        text = resolve.substitute(self._request, name, self._name_of(new))
-        if text == self._request:
-            return None
-        said = self.phrases.say("edit_correct", new=self.speaker.the(new),
-                                old=self.speaker.the(old))
-        return [Reply("confirm", said)] + self._new_task(text)
-
-    def _repaired(self, edit: Edit) -> Edit:
-        """The edit with standard repairs on each node it puts in (a closed door on the way)."""
-        from diagbt_tui.language.merger import _changed_ids, apply_ops
-
-        assert self.tree is not None
-        ops = []
-        for op in edit.ops:
-            if op.op == "replace" and op.node is not None and op.node.is_leaf:
-                checked = self.disambiguator.check(op.node, _ALL_ANSWERED)
-                if checked.tree is not None and checked.tree != op.node:
-                    op = EditOp("replace", op.node_id, checked.tree)
-            ops.append(op)
-        return Edit(apply_ops(self.tree, ops), tuple(ops), edit.inverse,
-                    tuple(_changed_ids(ops)), edit.kind)
-
-    def _apply(self, edit: Edit, text: str, record: bool = True) -> list[Reply]:
-        """Apply an edit to the running tree (or the idle spec) and remember its inverse."""
-        try:
-            self._apply_ops(edit.ops)
-        except DiagbtError as err:
-            return [Reply("error", self.phrases.say("cant_edit", reason=err))]
-        self.last_edit_ids = edit.changed
-        if self.tree is not None:
-            self.explain = self._explain_after_edit(edit, self._heard.strip() or text)
-        if record:
-            self._undo.append(_Undo(text, edit.inverse))
-        return [Reply("confirm", text, tree=self.tree)]
-
-    def _apply_ops(self, ops: Sequence[EditOp]) -> None:
-        from diagbt_tui.language.merger import apply_ops
-
-        if self.running is None:
-            if self.tree is not None:
-                self.tree = apply_ops(self.tree, ops)
-            return
-        for op in ops:
-            if op.op == "replace":
-                assert op.node is not None
-                self.running.replace(op.node_id, op.node)
-            elif op.op == "insert":
-                assert op.node is not None and op.index is not None
-                self.running.insert(op.node_id, op.index, op.node)
-            else:
-                self.running.remove(op.node_id)
-        self.tree = self.running.spec
-        self._snapshot = self.running.snapshot()
-        if not self.running.done and self._reported and self.running.status is not Status.INVALID:
-            self._reported = False  # a finished task re-opened by the edit
-
-    def _explain_after_edit(self, edit: Edit, said: str) -> list[Why]:
-        """Reasons after an edit: the edit's own nodes say which follow-up made them."""
-        assert self.tree is not None
-        changed = set(edit.changed)
-        kept = {w.node_id: w for w in self.explain if w.node_id not in changed}
-        out = []
-        for node_id, _ in iter_nodes(self.tree):
-            if node_id in changed:
-                out.append(Why(node_id, said, f"edit: {edit.kind or 'change'}"))
-            elif node_id in kept:
-                out.append(kept[node_id])
-        return out
-
-    def _cancel(self) -> list[Reply]:
-        if not self.busy or self.running is None:
-            return [Reply("info", self.phrases.say("nothing_to_stop"))]
-        self.running.halt()
-        self._reported = True
-        self._snapshot = self.running.snapshot()
-        return [Reply("confirm", self.phrases.say("stopped"))]
-
-    def _do_undo(self) -> list[Reply]:
-        if not self._undo:
-            return [Reply("info", self.phrases.say("nothing_to_undo"))]
-        entry = self._undo.pop()
-        if entry.habit is not None:
-            if entry.habit_was_on:
-                self.habits.append(entry.habit)
-            elif entry.habit in self.habits:
-                self.habits.remove(entry.habit)
-        try:
-            self._apply_ops(entry.inverse)
-        except DiagbtError as err:
-            return [Reply("error", self.phrases.say("cant_undo", reason=err))]
-        self.last_edit_ids = tuple(i for op in entry.inverse if op.node is not None
-                                   for i, _ in iter_nodes(op.node, op.node_id))
-        return [Reply("confirm", self.phrases.say("undo", what=entry.what.rstrip(".")),
-                      tree=self.tree)]
-
-    def _habit_on(self, name: str, say: bool) -> list[Reply]:
-        habit = self.merger.habits[name]
-        if name not in self.habits:
-            self.habits.append(name)
-        if self.busy and self.tree is not None:
-            edit = self.merger.guard(self.tree, habit, self._done_ids())
-            text = self.phrases.say("habit_on_running", habit=habit.says)
-            replies = self._apply(edit, text, record=False)
-            self._undo.append(_Undo(text, edit.inverse, habit=name, habit_was_on=False))
-            return replies
-        text = self.phrases.say("habit_on", habit=habit.says)
-        self._undo.append(_Undo(text, (), habit=name, habit_was_on=False))
-        return [Reply("confirm", text)] if say else [Reply("info", text)]
-
-    def _habit_off(self, name: str) -> list[Reply]:
-        habit = self.merger.habits[name]
-        if name not in self.habits:
-            return [Reply("info", self.phrases.say("habit_not_on", habit_ing=habit.says_ing))]
-        self.habits.remove(name)
-        text = self.phrases.say("habit_off", habit_ing=habit.says_ing)
-        if self.tree is not None and self.busy:
-            edit = self.merger.unguard(self.tree, habit, self._done_ids())
-            replies = self._apply(edit, text, record=False)
-            self._undo.append(_Undo(text, edit.inverse, habit=name, habit_was_on=True))
-            return replies
-        self._undo.append(_Undo(text, (), habit=name, habit_was_on=True))
-        return [Reply("confirm", text)]
-
-    def _current_step(self) -> str:
-        """The top-level step running now (else the next to run, else the last)."""
-        assert self.tree is not None
-        if self.tree.type is not NodeType.SEQUENCE:
-            return "0"
-        states = self.snapshot()
-        by_id = states.by_id() if states else {}
-        ids = [f"0.{i}" for i in range(len(self.tree.children))]
-        for wanted in (Status.RUNNING, Status.INVALID):
-            for node_id in ids:
-                state = by_id.get(node_id)
-                if state is not None and state.status is wanted:
-                    return node_id
-        return ids[-1]
-
-    def _searching_step(self, current: str) -> str:
-        """The step "if you can't find it" is about: the next one that looks for something."""
-        assert self.tree is not None
-        if self.tree.type is not NodeType.SEQUENCE:
-            return current
-        start = int(current.rpartition(".")[2]) if "." in current else 0
-        for index in range(start, len(self.tree.children)):
-            step = self.tree.children[index]
-            if any(leaf.name == "look_for" or leaf.type is NodeType.SUBTREE
-                   for leaf in step.leaves()):
-                return f"0.{index}"
-        return current
-
-    def _done_ids(self) -> list[str]:
-        states = self.snapshot()
-        if states is None:
-            return []
-        return [s.id for s in states.nodes if s.status in (Status.SUCCESS, Status.FAILURE)]
-
     # --- skills and language -------------------------------------------------------------------
     def _skills(self) -> list[Skill]:
         return list(self.store.all())
@@ -891,7 +618,7 @@ class Session:
         """Expand a learned skill now: its tree, "each room" over the rooms, repairs, habits."""
         tree = self.store.expand(name, args)
         tree = resolve.expand_each_room(tree, self._rooms_in_order())
-        checked = self.disambiguator.check(tree, _ALL_ANSWERED)
+        checked = self.disambiguator.check(tree, ALL_ANSWERED)
         if checked.tree is not None and checked.conflict is None:
             tree = checked.tree
         return self._guard_all(tree)
@@ -899,16 +626,6 @@ class Session:
     def _rooms_in_order(self) -> list[str]:
         rooms = [e.id for e in self.entities if e.kind == "room"]
         return resolve.rooms_in_order(rooms, self.facts().get("robot_room"), self.world)
-
-
-class _Everything(set):  # type: ignore[type-arg]
-    """An `answered` set that holds every question: checks only repair, never ask."""
-
-    def __contains__(self, item: object) -> bool:
-        return True
-
-
-_ALL_ANSWERED = _Everything()
 
 
 def _get(tree: Node, node_id: str) -> Node:
@@ -938,10 +655,3 @@ def _without(node: Node, here: str, gone: str) -> Node | None:
     if not kids or (node.is_decorator and len(kids) != 1):
         return None
     return node.with_children(kids)
-
-
-def _steps(node: Node) -> list[Node]:
-    return list(node.children) if node.type is NodeType.SEQUENCE else [node]
-
-
-
