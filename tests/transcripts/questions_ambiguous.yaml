@@ -1,4 +1,5 @@
-# An ambiguous reference, answered four ways: "the red one", "blue", "1", "the one on the table".
+# An ambiguous reference, answered every way: "the red one", "the one on the table", "2",
+# "blue", "red".
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -17,7 +18,7 @@ turns:
       status: SUCCESS
       world: {objects: {red_mug: user}}
   - user: go to the mug
-  - user: blue
+  - user: the one on the table
   - expect:
       tree: {has: ["go_to(target=blue_mug)"]}
   - wait: idle
@@ -39,6 +40,11 @@ turns:
   - expect:
       world: {objects: {blue_mug: counter}}
   - user: go to the mug
-  - user: the one on the counter
+  - user: blue
   - expect:
-      tree: {has: ["go_to(target=blue_mug)"]}
+      tree: {has: ["go_to(target=blue_mug)"], lacks: ["go_to(target=red_mug)"]}
+  - user: go to the mug
+  - user: red
+  - expect:
+      reply: {kind: tree}
+      tree: {has: ["go_to(target=red_mug)"], lacks: ["go_to(target=blue_mug)"]}
