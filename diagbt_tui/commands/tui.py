@@ -39,6 +39,7 @@ def run(args: argparse.Namespace) -> int:
                             world=args.world, skills_dir=args.skills, seed=args.seed)
     from diagbt_tui.tui.app import DiagbtApp
 
+    _log_to_file()
     app = DiagbtApp(world=args.world, skills_dir=args.skills, seed=args.seed)
     return int(app.run() or 0)
 
@@ -50,3 +51,15 @@ def _size(text: str) -> tuple[int, int]:
     if not sep or not width.isdigit() or not height.isdigit():
         raise DiagbtError(f"--size must look like 160x45, got {text!r}")
     return int(width), int(height)
+
+
+def _log_to_file() -> None:
+    """The app owns the terminal: log records go to the user log folder instead."""
+    import logging
+
+    from platformdirs import user_log_dir
+
+    folder = Path(user_log_dir("diagbt", appauthor=False))
+    folder.mkdir(parents=True, exist_ok=True)
+    logging.basicConfig(filename=folder / "diagbt.log", level=logging.INFO,
+                        format="%(asctime)s %(name)s %(levelname)s %(message)s")

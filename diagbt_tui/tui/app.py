@@ -232,17 +232,26 @@ class DiagbtApp(ActionsMixin, App[int]):
         frames = int(self._owed * SIM_HZ + 1e-9)
         if frames:
             self._owed -= frames / SIM_HZ
-            self.session.step(frames / SIM_HZ)
-            self.clock.sim_seconds += frames / SIM_HZ
+            self._step(frames / SIM_HZ)
 
     def advance(self, sim_seconds: float) -> None:
         """Manual clock: run the session `sim_seconds` and redraw every pane."""
         if self.session is None:
             return
-        self.session.step(sim_seconds)
-        self.clock.sim_seconds += sim_seconds
+        self._step(sim_seconds)
         self.refresh_tree()
         self.refresh_map()
+
+    def _step(self, sim_seconds: float) -> None:
+        """Step the session; a bug in a behaviour pauses the world instead of the app."""
+        try:
+            self.session.step(sim_seconds)
+        except Exception as err:  # a bug: logged, shown once, the clock paused
+            log.exception("session.step failed")
+            self.clock.paused = True
+            self.note(f"the simulation stopped on an internal error: {err!r} (paused)", "error")
+            return
+        self.clock.sim_seconds += sim_seconds
 
     @property
     def sim_time(self) -> float:
