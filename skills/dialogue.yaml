@@ -16,6 +16,7 @@ phrases:
   startup_problems: "I skipped {count} skill file(s) I could not read: {details}"
   empty: "I can only follow instructions; that was empty."
   not_understood: "Sorry, I didn't understand '{text}'."
+  no_question: "I haven't asked anything. Tell me what to do."
   too_long: "That is too long for me ({count} characters; at most {limit})."
   cant_run: "I can't run that: {reason}"
   cant_edit: "I can't change the plan that way: {reason}"

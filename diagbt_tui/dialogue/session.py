@@ -260,6 +260,8 @@ class Session(LiveEdits):
             return self._never_mind()
         if self.pending is not None:
             return self._answer(said)
+        if any(self.phrases.is_word(k, said) for k in ("yes", "no", "done", "skip")):
+            return [Reply("info", self.phrases.say("no_question"))]
         return self._dispatch(said)
 
     def _dispatch(self, said: str) -> list[Reply]:
