@@ -78,7 +78,7 @@ explicit_fillers:
   - '\bas (?:its |the )?(?:child(?:ren)?|child nodes|nodes|sub ?nodes)\b'
   - '\b(?:that|which) (?:contains|has|holds|includes)\b'
   - '\b(?:with|containing|including|contains)\b'
-  - '\b(?:and |then |, )*(?:add|insert|put|attach|append)(?: the| its)?\b'
+  - '\b(?:add|insert|put|attach|append)(?: the| its)?\b'
   - '\b(?:two|three|four|five|\d+) (?:children|child nodes|nodes|steps)\b'
   - '\b(?:child nodes|children|child node|child|nodes)\b'
   - '\b(?:actions?|conditions?)(?: nodes?)?\b'
@@ -86,8 +86,16 @@ explicit_fillers:
   - '\bin (?:this |that )?order\b'
   - '\bat the same time\b'
   - '\bunder it\b'
-  - '^\s*(?:then|and|,|:)+'
+  - '\b(?:simultaneously|in parallel|concurrently)\b'
+  - '\b(?:called|named)\b'
+  - '\b(?:an?|the|both|of)\b'
+  - '\bnodes?\b'
+  - '^(?:\s*(?:then|and|,|:))+'
 explicit_split: '\s*(?:,\s*and then|,\s*then|,\s*and|,\s*or|,|\band then\b|\band\b|\bthen\b|\bor\b)\s*'
+# A node described inside another's children: "..., and a sequence node with A and B".
+explicit_nested: '(?:,\s*|\b)(?:and |then |, )*(?:add |create |with |containing )?(?:a |an |the |one )?(?P<type>sequence|selector|fallback|parallel) node\b'
+# Words at the end that only say where the children go: "... to the selector node".
+explicit_tail: '\s*\b(?:to|under|into|in|of) (?:the |a |an )?(?:existing |new |same )?(?:sequence|selector|fallback|parallel|controller|root)(?: node)?\s*$'
 explicit_types: {sequence: sequence, selector: fallback, fallback: fallback, parallel: parallel}
 
 rules:
@@ -105,7 +113,7 @@ rules:
     op: same
   # --- explicit tree descriptions (the paper's level 1) --------------------------------
   - name: explicit_node
-    match: '^(?:(?:create|generate|make|build) and (?:execute|run) |)(?:create|generate|make|build|add|construct|insert|execute|use|start with|set up|design)(?: a| an| the| one)? (?P<type>sequence|selector|fallback|parallel)(?P<rest>\b.*)$'
+    match: '^(?:(?:create|generate|make|build) and (?:execute|run) |)(?:create|generate|make|build|add|construct|insert|execute|use|start with|set up|design)(?: a| an| the| one)?(?: controller| control| composite)?(?: node)?(?: called| named)? (?P<type>sequence|selector|fallback|parallel)(?P<rest>\b.*)$'
     op: explicit
   - name: explicit_add_to
     match: '^(?:add|put|attach|insert|place)(?: the)?(?: child)?(?: nodes?)? (?P<rest>.+?) (?:to|under|into|in|as children of)(?: a| an| the)?(?: existing| new)? (?P<type>sequence|selector|fallback|parallel)(?: node)?(?: in order)?$'

@@ -69,6 +69,7 @@ phrases:
   not_understood: "I don't know how to {clause} yet."
   prohibition: "I can only do things, not leave them undone: '{clause}'. Tell me what to do instead."
   empty: "I can only follow instructions; that was empty."
+  no_tree: "I could not make a plan out of that; please say it another way."
   too_long: "That is too long for me: I read at most {limit} characters at a time."
   no_words: "I can only follow instructions in English words; I found none in that."
   too_many_clauses: "That has too many steps for one instruction (at most {limit}); please split it."

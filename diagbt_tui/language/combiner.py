@@ -154,6 +154,8 @@ class Combiner:
         return Candidate(node, prior, tuple(notes))
 
     def _build(self, s: Struct, kids: list[Candidate]) -> Candidate | None:
+        if not kids:
+            return None
         prior = sum(k.prior for k in kids)
         op = s.op
         note = Note((), s.words, f"rule '{s.rule}' ({op})", 1.0)

@@ -51,6 +51,8 @@ class Grammar:
     explicit_fillers: tuple[re.Pattern[str], ...]
     explicit_split: re.Pattern[str]
     explicit_types: Mapping[str, str]
+    explicit_nested: re.Pattern[str] | None = None
+    explicit_tail: re.Pattern[str] | None = None
     words: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     limits: Mapping[str, int] = field(default_factory=dict)
     grounding: Mapping[str, float] = field(default_factory=dict)
@@ -132,11 +134,17 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
         explicit_fillers=tuple(re.compile(p) for p in data.get("explicit_fillers") or ()),
         explicit_split=re.compile(str(data.get("explicit_split", r"\s*(?:,|\band\b)\s*"))),
         explicit_types={str(k): str(v) for k, v in (data.get("explicit_types") or {}).items()},
+        explicit_nested=_optional_pattern(data.get("explicit_nested")),
+        explicit_tail=_optional_pattern(data.get("explicit_tail")),
         words={str(k): tuple(_yaml_words(w) for w in v)
                for k, v in (data.get("words") or {}).items()},
         limits={str(k): int(v) for k, v in (data.get("limits") or {}).items()},
         grounding={str(k): float(v) for k, v in (data.get("grounding") or {}).items()},
     )
+
+
+def _optional_pattern(value: Any) -> re.Pattern[str] | None:
+    return re.compile(str(value)) if value else None
 
 
 def _word_pattern(word: str) -> str:

@@ -89,6 +89,14 @@ class Parser:
             return ParsedInstruction(text, norm, problem="no_words")
         sentences = self._sentences(norm)
         parts = [self._span(s, start, "do", 0) for s, start in sentences]
+        for k in range(len(parts) - 2, -1, -1):
+            if parts[k].op == "explicit" and not parts[k].children:
+                # "Generate a parallel node. Add child nodes A and B."
+                joined = f"{sentences[k][0]} {sentences[k + 1][0]}"
+                sentences[k] = (joined, sentences[k][1])
+                del sentences[k + 1]
+                parts[k:k + 2] = [self._span(joined, sentences[k][1], "do", 0)]
+        parts = [_no_empty(p) for p in parts]
         structure = parts[0] if len(parts) == 1 else _make("sequence", parts, "sentences", norm)
         clauses = sorted(structure.clauses(), key=lambda c: c.start)
         if len(clauses) > g.limit("max_clauses", 12):
@@ -170,23 +178,54 @@ class Parser:
         node_type = self.grammar.explicit_types.get(groups.get("type", ""))
         if node_type is None:
             return None
-        original = rest = groups.get("rest", "")
+        original = groups.get("rest", "")
+        children = self._explicit_children(original, start, depth)
+        words = text[: len(text) - len(original)].strip(" ,;:") if original else text
+        return Struct("explicit", tuple(children), rule=rule.name, words=words,
+                      node_type=node_type)
+
+    def _explicit_children(self, rest: str, start: int, depth: int) -> list[Struct]:
+        """The children of a described node; "..., and a sequence node with A and B"
+        inside them is a nested node of its own."""
+        g = self.grammar
+        if g.explicit_tail is not None:
+            rest = g.explicit_tail.sub("", rest)
+        nested = list(g.explicit_nested.finditer(rest)) if g.explicit_nested else []
+        nested = [m for m in nested if g.explicit_types.get(m.group("type"))]
+        head = rest[: nested[0].start()] if nested else rest
+        children = self._explicit_leaves(head, start, depth)
+        for k, m in enumerate(nested):
+            end = nested[k + 1].start() if k + 1 < len(nested) else len(rest)
+            inner = self._explicit_children(rest[m.end():end], start + m.end(), depth + 1)
+            if inner and depth < _MAX_DEPTH:
+                children.append(Struct("explicit", tuple(inner), rule="explicit_nested",
+                                       words=m.group(0).strip(" ,"),
+                                       node_type=g.explicit_types[m.group("type")]))
+        return children
+
+    def _explicit_leaves(self, original: str, start: int, depth: int) -> list[Struct]:
+        rest = original
         for filler in self.grammar.explicit_fillers:
             rest = filler.sub(" ", rest)
-        pieces = [p.strip(" ,;:") for p in self.grammar.explicit_split.split(rest)]
         children = []
         pos = 0
-        for piece in pieces:
+        for piece in (p.strip(" ,;:") for p in self.grammar.explicit_split.split(rest)):
             if piece:
                 at = original.find(piece, pos)
                 at = pos if at < 0 else at
                 pos = at + len(piece)
                 children.append(self._span(piece, start + at, "do", depth + 1))
-        if not children:
-            return None
-        words = text[: len(text) - len(original)].strip(" ,;:") if original else text
-        return Struct("explicit", tuple(children), rule=rule.name, words=words,
-                      node_type=node_type)
+        return children
+
+
+def _no_empty(s: Struct) -> Struct:
+    """A described node with no children left is just words (grounding says so)."""
+    if s.op == "explicit" and not s.children:
+        return Struct("clause", clause=Clause(s.words, 0, "do"), words=s.words)
+    if not s.children:
+        return s
+    return Struct(s.op, tuple(_no_empty(c) for c in s.children), s.clause, s.count, s.rule,
+                  s.words, s.node_type)
 
 
 def _connective(text: str, m: re.Match[str]) -> str:

@@ -39,6 +39,7 @@ Tree conventions (the regression table in tests/language/ follows them):
 
 from __future__ import annotations
 
+import logging
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -46,6 +47,7 @@ from typing import Any
 
 from diagbt_tui.bt.canonical import to_dict
 from diagbt_tui.bt.spec import Node
+from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.combiner import Combination, Combiner
 from diagbt_tui.language.encoder import Encoder, shared_encoder
 from diagbt_tui.language.entities import Entity
@@ -56,6 +58,7 @@ from diagbt_tui.language.templates import Templates, load_templates
 from diagbt_tui.memory.skill import Skill
 
 KINDS = ("tree", "question", "unknown", "error")
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -163,6 +166,9 @@ class Understander:
                                       context or Context())
         except RecursionError:
             result = Understanding("error", self.templates.phrase("too_long", limit=len(text)))
+        except (DiagbtError, ValueError) as err:  # a tree the parts could not make
+            log.warning("no tree for %r: %s", text[:200], err)
+            result = Understanding("error", self.templates.phrase("no_tree"))
         result.parse_ms = (time.perf_counter() - started) * 1000
         return result
 
