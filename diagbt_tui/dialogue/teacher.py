@@ -247,8 +247,7 @@ class Teacher:
 
     def _confirm(self, text: str) -> TeachReply:
         lesson = self.lesson
-        fix = _FIX.match(normalise(text).replace("step ", "step ", 1)) or _FIX.match(
-            text.strip().lower().rstrip(".!"))
+        fix = _FIX.match(text.strip().lower().rstrip(".!")) or _FIX.match(normalise(text))
         if fix:
             number = int(fix.group("n"))
             if not 1 <= number <= len(lesson.steps):
