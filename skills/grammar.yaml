@@ -113,7 +113,7 @@ rules:
     op: same
   # --- explicit tree descriptions (the paper's level 1) --------------------------------
   - name: explicit_node
-    match: '^(?:(?:create|generate|make|build) and (?:execute|run) |)(?:create|generate|make|build|add|construct|insert|execute|use|start with|set up|design)(?: a| an| the| one)?(?: controller| control| composite)?(?: node)?(?: called| named)? (?P<type>sequence|selector|fallback|parallel)(?P<rest>\b.*)$'
+    match: '^(?:(?:create|generate|make|build) and (?:execute|run) |)(?:create|generate|make|build|add|construct|insert|execute|use|start with|set up|design|perform|initiate|start|begin|establish|define|run|implement|form)(?: a| an| the| one)?(?: controller| control| composite)?(?: node)?(?: called| named)? (?P<type>sequence|selector|fallback|parallel)(?P<rest>\b.*)$'
     op: explicit
   - name: explicit_add_to
     match: '^(?:add|put|attach|insert|place)(?: the)?(?: child)?(?: nodes?)? (?P<rest>.+?) (?:to|under|into|in|as children of)(?: a| an| the)?(?: existing| new)? (?P<type>sequence|selector|fallback|parallel)(?: node)?(?: in order)?$'

@@ -9,7 +9,15 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from diagbt_tui.bt.spec import NodeType, action, iter_nodes, sequence, subtree
+from diagbt_tui.bt.spec import (
+    NodeType,
+    action,
+    fallback,
+    iter_nodes,
+    parallel,
+    sequence,
+    subtree,
+)
 from diagbt_tui.language.encoder import MiniLMEncoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.understand import KINDS, Context, Understander
@@ -123,6 +131,18 @@ def test_a_domain_pack_without_a_world_uses_the_same_code(encoder: MiniLMEncoder
     assert [leaf.name for leaf in result.tree.leaves()] == ["envs_safety", "prepare_food"]
 
 
+def test_a_node_described_inside_another_is_nested(encoder: MiniLMEncoder) -> None:
+    pack = [Skill.from_dict({"name": n, "kind": "action"}) for n in ("grab_parts", "assemble",
+                                                                      "check_parts", "help_me")]
+    u = Understander(pack, [], encoder)
+    result = u.understand("Create a sequence node with grab_parts and assemble as child nodes, "
+                          "and a selector node with check_parts and help_me as the child nodes.")
+    assert result.tree == sequence(action("grab_parts"), action("assemble"),
+                                   fallback(action("check_parts"), action("help_me")))
+    result = u.understand("Generate a parallel node. Add child nodes grab_parts and help_me.")
+    assert result.tree == parallel(action("grab_parts"), action("help_me"))
+
+
 def test_back_translation_is_plain_english(understander: Understander) -> None:
     result = understander.understand("if the bedroom door is closed, open it and go to the bedroom")
     assert result.text == ("If the bedroom door is not open, I'll open the bedroom door "
@@ -133,7 +153,9 @@ def test_back_translation_is_plain_english(understander: Understander) -> None:
 BAD = ["", "   ", "\n\t", "42", "3.14", "😀😀😀", "打开门", "Откройте дверь", "\x00\x07\x1b[2J",
        "{type: sequence, children: []}", "<root><Sequence/></root>", "- - -\n: :",
        "a" * 50_000, "go to the kitchen and " * 3000, "((((((((((", "if if if if then else",
-       ", , , and and then then", "it", "the"]
+       ", , , and and then then", "it", "the", "create a selector node",
+       "Generate a parallel node.", "add a sequence with", "if", "unless, otherwise",
+       "repeat 3 times", "keep until"]
 
 
 @pytest.mark.parametrize("text", BAD, ids=range(len(BAD)))
