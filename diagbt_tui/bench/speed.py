@@ -75,6 +75,18 @@ WARM_UP: tuple[str, ...] = (
 )
 
 
+#: Paraphrases no synonym covers (and the skill they mean), and verbs no skill has.
+PARAPHRASES = {
+    "stroll over to the bathroom": "go_to", "wander into the hallway": "go_to",
+    "drive over to the couch": "go_to", "hurry to the kitchen": "go_to",
+    "fetch me the book": "pick", "snatch up the towel": "pick", "power up the telly": "switch_on",
+    "kill the stove": "switch_off", "shout hello": "say", "grab hold of the remote": "pick",
+}
+NOT_SKILLS = ("clean the kitchen", "eat the apple", "paint the bedroom", "cook dinner",
+              "break the cup", "fold the towel", "wash the dishes", "fly to the moon",
+              "water the plants", "iron my shirt", "feed the cat", "sing a song")
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON document")
     parser.add_argument("--no-naive", action="store_true",
@@ -126,12 +138,34 @@ def measure(world: str = "apartment", naive: bool = True) -> dict[str, Any]:
         "instructions": len(INSTRUCTIONS), "warm_up": len(WARM_UP),
         "optimised": _run_set(fast, INSTRUCTIONS, encoder),
     }
+    report["similarity"] = similarity_ablation(fast)
     if naive:
         slow = Understander(skills, things, UncachedEncoder(encoder), naive=True)
         report["naive"] = _run_set(slow, INSTRUCTIONS, encoder)
         report["ratio"] = {k: round(report["naive"][k] / max(report["optimised"][k], 1e-9), 1)
                            for k in ("p50_ms", "p95_ms", "max_ms")}
     return report
+
+
+def similarity_ablation(u: Any) -> dict[str, Any]:
+    """Grounding by similarity on the whole clause vs the clause without the things it
+    names (what the grounding does), at the grammar's threshold."""
+    from diagbt_tui.language.grounding import tokens
+
+    g = u.grounder
+    out: dict[str, Any] = {"threshold": g.threshold}
+    for mode in ("whole_clause", "without_entities"):
+        masked = mode == "without_entities"
+
+        def text(t: str, masked: bool = masked) -> str:
+            return g.similarity_text(tokens(t)) if masked else t
+
+        hits = sum(1 for t, want in PARAPHRASES.items()
+                   if (found := g.nearest_skill(text(t)))[0] == want and found[1] >= g.threshold)
+        false = sum(1 for t in NOT_SKILLS if g.nearest_skill(text(t))[1] >= g.threshold)
+        out[mode] = {"paraphrases_grounded": hits, "paraphrases": len(PARAPHRASES),
+                     "unknown_verbs_grounded": false, "unknown_verbs": len(NOT_SKILLS)}
+    return out
 
 
 def _run_set(u: Any, texts: Sequence[str], encoder: Any) -> dict[str, Any]:
@@ -178,4 +212,14 @@ def format_report(r: dict[str, Any]) -> str:
         lines += ["", f"naive / optimised: p50 x{q['p50_ms']}, p95 x{q['p95_ms']}, "
                       f"max x{q['max_ms']}"]
     lines += ["", f"answers (optimised): {r['optimised']['kinds']}"]
+    if "similarity" in r:
+        sim = r["similarity"]
+        lines += ["", f"similarity grounding at threshold {sim['threshold']}:",
+                  "| embedded text | paraphrases grounded | verbs no skill has, grounded anyway |",
+                  "| --- | ---: | ---: |"]
+        for mode, label in (("whole_clause", "whole clause"),
+                            ("without_entities", "clause without the things it names")):
+            x = sim[mode]
+            lines.append(f"| {label} | {x['paraphrases_grounded']}/{x['paraphrases']} | "
+                         f"{x['unknown_verbs_grounded']}/{x['unknown_verbs']} |")
     return "\n".join(lines)

@@ -422,6 +422,14 @@ class Grounder:
             self._skill_matrix()
             self.encoder.encode(texts)
 
+    def nearest_skill(self, text: str) -> tuple[str, float]:
+        """The skill whose texts are most similar to `text` as given, and the cosine."""
+        if self.encoder is None or not self._texts:
+            return "", 0.0
+        sims = self._skill_matrix() @ self.encoder.encode([text])[0]
+        row = int(np.argmax(sims))
+        return self.skills[self._owners[row]].name, float(sims[row])
+
     def similarity_text(self, toks: Sequence[str]) -> str:
         """The clause as it is embedded: its words without the things it names.
 
