@@ -279,8 +279,10 @@ class RuleMemory:
     def explain(self, text: str, skills: Sequence[Skill]) -> Match | None:
         vocab = self._vocabulary(skills)
         t = norm_text(text)
-        for finder in (self._by_sentence, self._by_structure, self._by_goal,
-                       self._by_clauses, self._by_split):
+        explicit = bool(self._structure(t, vocab)[1])
+        finders = ((self._by_sentence, self._by_structure) if explicit else
+                   (self._by_sentence, self._by_goal, self._by_clauses, self._by_split))
+        for finder in finders:
             found = finder(t, vocab)
             if found is not None:
                 self.hits[found.rule.kind] = self.hits.get(found.rule.kind, 0) + 1
@@ -290,6 +292,12 @@ class RuleMemory:
     def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
         """Last resort: every clause grounded to its nearest node, in a sequence."""
         vocab = self._vocabulary(skills)
+        _, names, controllers = self._structure(norm_text(text), vocab)
+        if names:  # an explicit description: its first controller over the nodes it names
+            slots = [f"$n{i}" for i in range(len(names))]
+            kind = controllers[0] if controllers else "sequence"
+            grounded = [self._ground_name(n, vocab) for n in names]
+            return self._fill({"type": kind, "children": slots}, grounded, [], [], vocab)
         clauses = [c for c in _clauses(goal_of(text) or norm_text(text))[0] if c]
         if not clauses:
             return None
