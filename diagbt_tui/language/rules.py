@@ -513,6 +513,8 @@ class RuleMemory:
         controllers: list[str] = []
         t = re.sub(r"\b([a-z]+) bt\b", r"\1_bt", t)
         listed = _listed_words(t)
+        if len(re.findall(r"\w+_\w+", t)) > 1:  # "a selector node named cook_rice": a label
+            t = re.sub(r"\b(?:named|called|with the name(?: of)?)\s+\w+", " ", t)
         for word in _WORD_RE.findall(t):
             if word in listed:
                 key.append("N")
