@@ -61,6 +61,8 @@ words:
   minutes: [minute, minutes, min, mins]
   # The robot itself, as the user calls it: never an entity of the world.
   robot: [you, yourself, your, robot]
+  # A name's head noun comes before these: "door to the living room" is a door.
+  prepositions: [to, of, in, on, for, with, from, at, by]
   # Not content: left-over words that never make a thing unknown.
   stop: [to, 'on', in, into, onto, at, of, for, from, with, by, up, down, 'off', over, under, and,
          please, now, again, then, there, here, yourself, you, is, are, be, am, was, can, do,
@@ -101,9 +103,12 @@ explicit_types: {sequence: sequence, selector: fallback, fallback: fallback, par
 rules:
   # --- words around the instruction ---------------------------------------------------
   - name: lead_words
-    match: '^(?:please|ok|okay|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|you)[,:]? (?P<a>.+)$'
+    match: '^(?:please|ok|okay|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and)[,:]? (?P<a>.+)$'
     op: same
     roles: [do, check]
+  - name: you_do
+    match: '^you (?P<a>.+)$'
+    op: same
   - name: trailing_words
     match: '^(?P<a>.+?),? (?:please|now|for me|after that|then|right now|thanks|thank you)$'
     op: same

@@ -107,6 +107,7 @@ class EntityIndex:
         self.robot_words = grammar.word_set("robot")
         self.full: dict[tuple[str, ...], set[str]] = {}
         self.head: dict[str, set[str]] = {}
+        preps = grammar.word_set("prepositions")
         for e in entities:
             for phrase in (*e.words(), e.id):
                 toks = tokens(phrase)
@@ -115,8 +116,9 @@ class EntityIndex:
                 if not toks or toks == ["you"] or set(toks) <= self.robot_words:
                     continue
                 self.full.setdefault(tuple(toks), set()).add(e.id)
-                if len(toks) > 1:
-                    self.head.setdefault(toks[-1], set()).add(e.id)
+                head = _head_noun(toks, preps)
+                if head is not None:
+                    self.head.setdefault(head, set()).add(e.id)
         self.max_len = max((len(k) for k in self.full), default=1)
 
     def display(self, entity_id: str) -> str:
@@ -573,6 +575,16 @@ def _compiles(pattern: str) -> bool:
     except re.error:
         return False
     return True
+
+
+def _head_noun(toks: list[str], prepositions: frozenset[str]) -> str | None:
+    """The noun a multi-word name is about: "coffee table" -> table, "door to the
+    kitchen" -> door; None for a one-word name (it is its own full match)."""
+    for i, t in enumerate(toks):
+        if i > 0 and t in prepositions:
+            toks = toks[:i]
+            break
+    return toks[-1] if len(toks) > 1 else None
 
 
 def _bases(token: str) -> set[str]:

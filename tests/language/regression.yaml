@@ -136,6 +136,8 @@
   tree: sequence(fallback(holding(object=bowl), near(target=counter)), say(text=ready))
 - say: go to the kitchen, then if the fridge is open, close it
   tree: sequence(go_to(target=kitchen), sequence(is_open(target=fridge), close(target=fridge)))
+- say: go to the bedroom and avoid obstacles if you encounter them
+  tree: sequence(go_to(target=bedroom), sequence(obstacle_ahead(), avoid_obstacle()))
 - say: when something is in the way, avoid the obstacle
   tree: sequence(obstacle_ahead(), avoid_obstacle())
 
@@ -229,6 +231,8 @@
   question: [ambiguous, red_mug, blue_mug]
 - say: go to the table
   question: [ambiguous, kitchen_table, coffee_table]
+- say: go to the room
+  question: [ambiguous, living_room, bedroom, bathroom]
 - say: put the cup on the table
   question: [ambiguous, kitchen_table, coffee_table]
 - say: bring me the unicorn

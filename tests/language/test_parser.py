@@ -49,7 +49,7 @@ CASES = {
     "repeat say hi 3 times": ("repeat3", ("do", "say hi")),
     "try to open it up to 4 times": ("retry4", ("do", "open it")),
     "keep looking until you see it":
-        ("until", ("do", "looking"), ("check", "see it")),
+        ("until", ("do", "looking"), ("check", "you see it")),
     "if a or b, c": ("if", ("fallback", ("check", "a"), ("check", "b")), ("do", "c")),
     "Go. Then stop!": ("sequence", ("do", "go"), ("do", "stop")),
     "add a selector with is_open door and open door":
