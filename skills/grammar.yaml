@@ -59,6 +59,7 @@ words:
   pronouns: [it, them, this, that, this one, that one, one]
   particles: ['on', 'off', 'up', 'down', 'out', 'in', 'over', 'away', 'back', 'around']
   minutes: [minute, minutes, min, mins]
+  seconds: [second, seconds, sec, secs]
   # The robot itself, as the user calls it: never an entity of the world.
   robot: [you, yourself, your, robot]
   # A name's head noun comes before these: "door to the living room" is a door.

@@ -548,9 +548,11 @@ class Grounder:
         for i, t in enumerate(toks):
             if i in used:
                 continue
-            value = self.grammar.number(t) if t not in ("a", "an") else None
+            unit = toks[i + 1] if i + 1 < len(toks) else ""
+            units = minutes | self.grammar.word_set("seconds")
+            # "a" is a number only before a unit: "wait a minute", not "wait a bit"
+            value = self.grammar.number(t) if t not in ("a", "an") or unit in units else None
             if value is not None:
-                unit = toks[i + 1] if i + 1 < len(toks) else ""
                 return value * 60 if unit in minutes else value
         return None
 

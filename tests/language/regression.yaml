@@ -55,6 +55,8 @@
   tree: wait(seconds=5)
 - say: wait for ten seconds
   tree: wait(seconds=10)
+- say: wait a minute
+  tree: wait(seconds=60)
 - say: charge yourself
   tree: charge()
 - say: recharge your battery
