@@ -40,6 +40,7 @@ Tree conventions (the regression table in tests/language/ follows them):
 from __future__ import annotations
 
 import logging
+import threading
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -137,6 +138,7 @@ class Understander:
         names = {eid: self.grounder.index.display(eid) for eid in self.grounder.index.entities}
         self.names = names
         self.combiner = Combiner(self.grammar, self.templates, self.encoder, names, naive)
+        self._lock = threading.Lock()  # one instruction at a time (a UI worker, a replay)
 
     @property
     def skills(self) -> list[Skill]:
@@ -162,8 +164,9 @@ class Understander:
         """Never raises on any text: bad input gives kind "error" or "unknown"."""
         started = time.perf_counter()
         try:
-            result = self._understand(text if isinstance(text, str) else str(text),
-                                      context or Context())
+            with self._lock:
+                result = self._understand(text if isinstance(text, str) else str(text),
+                                          context or Context())
         except RecursionError:
             result = Understanding("error", self.templates.phrase("too_long", limit=len(text)))
         except (DiagbtError, ValueError) as err:  # a tree the parts could not make
