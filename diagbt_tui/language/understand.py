@@ -21,7 +21,10 @@ Tree conventions (the regression table in tests/language/ follows them):
 - "Y unless X" / "unless X, Y": sequence(inverter(X), Y), the same as "if not X, Y".
 - "X, otherwise Y" / "X, if that fails Y": fallback(X, Y);
   "if X then Y else Z": fallback(sequence(X, Y), Z).
-- "X while Y", "X and Y at the same time": parallel(X, Y) (all must succeed).
+- "X while Y", "X and Y at the same time": parallel(X, Y) (all must succeed);
+  "while Y, X": parallel(X, Y) too (the main step first).
+- A trailing condition binds to its own step: "go to X and pick Y if Z" is
+  sequence(go_to X, sequence(Z, pick Y)).
 - "repeat X 3 times", "X twice": repeat(X, times=3); "try X up to 3 times":
   retry(X, attempts=3); "keep X until Y": retry(sequence(X, Y), attempts=10);
   "X within 30 seconds": timeout(X, 30).
@@ -35,6 +38,10 @@ Tree conventions (the regression table in tests/language/ follows them):
   "unknown" with a message (a tree can only say what to do).
 - "it"/"them"/"that" refer to the last entity named (in this instruction, else the
   dialogue's `Context.last_object`) that fits the parameter's type.
+
+`runner_up_margin` is None when the instruction allowed a single tree (nothing was
+compared, no encoder call); `Context.resolved` carries answers to earlier questions
+("the mug" -> "red_mug", "the unicorn" -> "keys", "it" -> "book").
 """
 
 from __future__ import annotations
