@@ -1,0 +1,142 @@
+"""What a clause names: the world's entities as words, and who "it" is.
+
+`EntityIndex` knows every way an entity can be called (names, aliases, the id spelled
+out, and a multi-word name's head noun: "the mug" fits red_mug and blue_mug);
+`References` carries, through one instruction, the entities named so far, the
+dialogue's last object and the answers to earlier questions. Pure data over
+`Entity` records: the world itself is never imported.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from diagbt_tui.language.entities import Entity
+from diagbt_tui.language.grammar import Grammar
+
+if TYPE_CHECKING:
+    from diagbt_tui.memory.skill import Skill
+
+_TOKEN = re.compile(r"[a-z0-9]+")
+ENTITY_TYPES = frozenset({"room", "place", "object", "device", "container", "door", "any"})
+
+
+def tokens(text: str) -> list[str]:
+    return _TOKEN.findall(text.lower())
+
+
+@dataclass
+class References:
+    """Who "it" is: the entities named so far in this instruction, and the dialogue's."""
+
+    history: list[str] = field(default_factory=list)
+    last_object: str | None = None
+    resolved: Mapping[str, str] = field(default_factory=dict)
+    last_step: tuple[Skill, str] | None = None  # the previous step's skill and words
+
+
+@dataclass(frozen=True)
+class Mention:
+    start: int
+    end: int
+    ids: tuple[str, ...]
+    words: str  # with its determiner: "the mug"
+    pronoun: bool = False
+
+
+class EntityIndex:
+    """Every way the world's entities can be named, as token sequences."""
+
+    def __init__(self, entities: Sequence[Entity], grammar: Grammar) -> None:
+        self.entities = {e.id: e for e in entities}
+        self._order = {e.id: i for i, e in enumerate(entities)}
+        self.determiners = grammar.word_set("determiners")
+        self.pronouns = {tuple(p.split()) for p in grammar.word_set("pronouns")}
+        self.robot_words = grammar.word_set("robot")
+        self.full: dict[tuple[str, ...], set[str]] = {}
+        self.head: dict[str, set[str]] = {}
+        preps = grammar.word_set("prepositions")
+        for e in entities:
+            for phrase in (*e.words(), e.id):
+                toks = tokens(phrase)
+                while len(toks) > 1 and toks[0] in self.determiners:
+                    toks = toks[1:]
+                if not toks or toks == ["you"] or set(toks) <= self.robot_words:
+                    continue
+                self.full.setdefault(tuple(toks), set()).add(e.id)
+                head = _head_noun(toks, preps)
+                if head is not None:
+                    self.head.setdefault(head, set()).add(e.id)
+        self.max_len = max((len(k) for k in self.full), default=1)
+
+    def display(self, entity_id: str) -> str:
+        e = self.entities.get(entity_id)
+        if e is None:
+            return entity_id.replace("_", " ")
+        return e.name if e.kind == "user" else f"the {e.name}"
+
+    def mentions(self, toks: Sequence[str], used: frozenset[int]) -> list[Mention]:
+        """The entity references in `toks`, skipping the positions in `used`."""
+        out: list[Mention] = []
+        i = 0
+        while i < len(toks):
+            if i in used:
+                i += 1
+                continue
+            j = i
+            while j < len(toks) - 1 and toks[j] in self.determiners and j + 1 not in used:
+                j += 1
+            m = self._at(toks, j, used, i) if j != i else None
+            if m is None:
+                m = self._at(toks, i, used, i)
+            if m is None:
+                i += 1
+                continue
+            out.append(m)
+            i = m.end
+        return out
+
+    def _at(self, toks: Sequence[str], i: int, used: frozenset[int], det: int) -> Mention | None:
+        for length in range(min(self.max_len, len(toks) - i), 0, -1):
+            span = tuple(toks[i:i + length])
+            if any(j in used for j in range(i, i + length)):
+                continue
+            words = " ".join(toks[det:i + length])
+            if span in self.full:
+                return Mention(det, i + length, self._sorted(self.full[span]), words)
+            if span in self.pronouns and (i + length == len(toks) or length > 1
+                                          or toks[i] not in ("this", "that")
+                                          or toks[i + length] not in self.head):
+                return Mention(det, i + length, (), words, pronoun=True)
+            if length == 1 and span[0] in self.head:
+                return Mention(det, i + 1, self._sorted(self.head[span[0]]), words)
+        return None
+
+    def _sorted(self, ids: set[str]) -> tuple[str, ...]:
+        return tuple(sorted(ids, key=lambda e: self._order.get(e, 0)))
+
+    def near_names(self, word: str, limit: int = 3) -> tuple[str, ...]:
+        """Entities whose names are spelled like `word` (for "did you mean ...?")."""
+        from rapidfuzz import fuzz, process
+
+        choices = {" ".join(k): ids for k, ids in self.full.items()}
+        found = process.extract(word, list(choices), scorer=fuzz.ratio, limit=limit * 2)
+        out: list[str] = []
+        for name, score, _ in found:
+            for eid in sorted(choices[name]):
+                if score >= 70 and eid not in out:
+                    out.append(eid)
+        return tuple(out[:limit])
+
+
+def _head_noun(toks: list[str], prepositions: frozenset[str]) -> str | None:
+    """The noun a multi-word name is about: "coffee table" -> table, "door to the
+    kitchen" -> door; None for a one-word name (it is its own full match)."""
+    for i, t in enumerate(toks):
+        if i > 0 and t in prepositions:
+            toks = toks[:i]
+            break
+    return toks[-1] if len(toks) > 1 else None
