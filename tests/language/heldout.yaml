@@ -61,3 +61,44 @@
   tree: switch_off(target=tv)
 - say: go to the front room within 45 seconds
   tree: timeout[45](go_to(target=living_room))
+# --- second batch, harder (written 05:05, before any run) ---------------------------------
+- say: please make your way to the bathroom and then grab the bath towel
+  tree: sequence(go_to(target=bathroom), pick(object=towel))
+- say: if the oven is on, turn it off and tell me it was on
+  tree: sequence(is_on(target=stove), switch_off(target=stove), say(text=it was on))
+- say: return to the charging station and charge up
+  tree: sequence(go_to(target=charging_dock), charge())
+- say: set the saucepan down on the hob
+  tree: place(object=pot, target=stove)
+- say: unless the lounge door is open, open it
+  tree: sequence(inverter(is_open(target=living_room_door)), open(target=living_room_door))
+- say: look for the cellphone, and if that fails say I lost it
+  tree: fallback(look_for(object=phone), say(text=i lost it))
+- say: while saying on my way, go to the bedroom
+  tree: parallel(go_to(target=bedroom), say(text=on my way))
+- say: repeat go to the hallway 2 times
+  tree: repeat[2](go_to(target=hallway))
+- say: try to open the toilet door up to three times
+  tree: retry[3](open(target=bathroom_door))
+- say: keep waiting 5 seconds until you are near the couch
+  tree: retry[10](sequence(wait(seconds=5), near(target=couch)))
+- say: grab the tea mug
+  tree: pick(object=blue_mug)
+- say: move to the bookcase, take the novel, and put it on the nightstand
+  tree: sequence(go_to(target=shelf), pick(object=book), place(object=book, target=nightstand))
+- say: if you are holding the pillow, put it on the bed, otherwise pick it up
+  tree: fallback(sequence(holding(object=pillow), place(object=pillow, target=bed)), pick(object=pillow))
+- say: create a selector node with children is_open fridge and open fridge
+  tree: fallback(is_open(target=fridge), open(target=fridge))
+- say: go to the cupboard
+  question: [ambiguous, wardrobe, bathroom_cabinet]
+- say: pick up the glass of water
+  question: [unknown_entity]
+- say: take out the trash
+  question: [unknown_entity]
+- say: teleport to the kitchen
+  unknown: teleport to the kitchen
+- say: go to the kitchen and fry an egg
+  unknown: fry an egg
+- say: Go to the bedroom! Look for my keys!
+  tree: sequence(go_to(target=bedroom), look_for(object=keys))
