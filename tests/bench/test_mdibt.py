@@ -239,3 +239,20 @@ def test_one_rule_per_shape_and_the_majority_tree_wins(encoder):
     memory.learn(text.format("g_g", "h_h"), sequence(action("g_g"), action("h_h")))
     assert memory.count() == 1
     assert memory.match(text.format("e_e", "f_f"), []) == sequence(action("e_e"), action("f_f"))
+
+
+def test_the_report_folder_holds_the_issues_json_and_the_plots(slice_root, encoder, tmp_path):
+    import json
+
+    runs = run_protocol("sep", ["cooking"], encoder=encoder, data_root=slice_root)
+    report.write(tmp_path, "sep", runs, 2.5, "diagbt bench mdi-bt --scenario cooking")
+    res = json.loads((tmp_path / "results.json").read_text())
+    assert set(res) == {"mode", "llm", "scenarios", "overall", "wall_seconds"}
+    cooking = res["scenarios"]["cooking"]
+    assert set(cooking) == {"overall", "levels", "rules_start", "rules_end", "latency_ms"}
+    assert set(cooking["overall"]) == {"n", "parsed", "plausible", "exact", "tree_similarity"}
+    assert cooking["rules_start"] == 29 and set(cooking["latency_ms"]) == {"p50", "p95"}
+    text = (tmp_path / "report.md").read_text()
+    assert "No LLM is used" in text and "| paper parsed (LLM on) | 98.0 |" in text
+    for png in ("rules_sep.png", "levels_sep.png"):
+        assert (tmp_path / png).read_bytes()[:4] == b"\x89PNG"
