@@ -21,6 +21,7 @@ import yaml
 
 from diagbt_tui import paths
 from diagbt_tui.bench import metrics
+from diagbt_tui.bench.context import DialogueContext
 from diagbt_tui.bench.mdibt_data import SCENARIOS, Pair, Scenario, load_scenario
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.errors import DiagbtError
@@ -81,6 +82,8 @@ class Pipeline:
     _understander_version: int = -1
     _skills: list[Skill] = field(default_factory=list)
     _skills_version: int = -1
+    context: DialogueContext = field(default_factory=DialogueContext)
+    use_context: bool = True
 
     def skills(self) -> list[Skill]:
         if self._skills_version != self.memory.version:
@@ -94,6 +97,12 @@ class Pipeline:
     last_match: Match | None = None
 
     def answer(self, text: str) -> tuple[Node | None, str]:
+        tree, source = self._answer(text)
+        if self.use_context:
+            tree = self.context.apply(text, tree)
+        return tree, source
+
+    def _answer(self, text: str) -> tuple[Node | None, str]:
         skills = self.skills()
         found = self.last_match = self.memory.explain(text, skills)
         if found is not None:
@@ -156,6 +165,8 @@ def run_scenario(
             pipeline.memory.learn(pair.text, pair.tree, pipeline.skills())
         elif learn and is_exact and pipeline.last_match is not None:
             pipeline.memory.confirm(pipeline.last_match)  # the answer stood: one more vote
+        # the turn ends with the teacher's tree where one was given, else with ours
+        pipeline.context.push(pair.tree if learn and pair.tree is not None else ours)
         outcomes.append(metrics.Outcome(
             scenario=scenario.name, index=pair.index, level=pair.level, text=pair.text,
             truth=pair.tree, ours=ours, source=source,

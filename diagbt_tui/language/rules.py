@@ -71,6 +71,12 @@ _WORD_RE = re.compile(r"[a-z0-9_]+")
 NEAR_SPELLING = 90  # rapidfuzz ratio above which a named node is a misspelling of a known one
 #: Words that never name a node in an explicit description (they name node kinds).
 GENERIC_WORDS = frozenset({"node", "nodes", "controller", "condition", "action", "task", "child"})
+#: Words kept in a structure rule's fine key: they say where a node goes ("under the
+#: selector", "and a parallel node", "followed by"), which the slot kinds alone do not.
+RELATION_WORDS = frozenset({"under", "to", "into", "followed", "then", "previous", "and",
+                            "with", "containing", "contains", "as", "its", "of", "add", "in"})
+IN_ORDER_SLACK = 0.1  # mean cosine an in-order clause->leaf reading may lose to the best one
+FINE_VOTES = 1  # votes a fine structure rule needs to answer before its coarse one
 GOAL_MATCH = 0.85  # cosine above which a taught goal is reused
 GOAL_SAME = 0.75  # cosine above which a taught goal updates the nearest one instead of adding
 
@@ -98,6 +104,8 @@ class Rule:
     source: str = "learned"
     votes: int = 1
     steps: tuple[str, ...] = ()
+    #: the fine keys (see `RuleMemory._refine`) this rule was taught under
+    shapes: tuple[str, ...] = ()
     #: other trees taught for the same key, with their votes; the most voted is `tree`
     others: list[tuple[Any, int]] = field(default_factory=list)
 
@@ -129,6 +137,8 @@ class Rule:
             out["votes"] = self.votes
         if self.steps:
             out["steps"] = list(self.steps)
+        if self.shapes:
+            out["shapes"] = list(self.shapes)
         if self.others:
             out["others"] = [{"tree": t, "votes": v} for t, v in self.others]
         return out
@@ -142,6 +152,7 @@ class Rule:
             source=str(data.get("source", "learned")),
             votes=int(data.get("votes", 1)),
             steps=tuple(str(s) for s in data.get("steps") or ()),
+            shapes=tuple(str(s) for s in data.get("shapes") or ()),
             others=[(o["tree"], int(o.get("votes", 1))) for o in data.get("others") or ()],
         )
 
@@ -173,6 +184,8 @@ class RuleMemory:
     rules: list[Rule] = field(default_factory=list)
     aliases: dict[str, str] = field(default_factory=dict)  # phrase or token -> node name
     taught: dict[str, str] = field(default_factory=dict)  # new node name -> action|condition
+    #: a named token -> the leaf names teachers wrote for it, with counts (misspellings)
+    spellings: dict[str, dict[str, int]] = field(default_factory=dict)
     hits: dict[str, int] = field(default_factory=dict)  # rule kind -> times it answered
     memorise: bool = False  # keep `sentence` rules (they only ever match their own words)
     version: int = 0  # bumped by every learn(), so cached vocabularies are rebuilt
@@ -216,6 +229,7 @@ class RuleMemory:
             "rules": [r.to_dict() for r in self.rules],
             "aliases": dict(self.aliases),
             "taught": dict(self.taught),
+            "spellings": {k: dict(v) for k, v in self.spellings.items()},
         }
 
     def save(self, path: Path) -> None:
@@ -236,6 +250,8 @@ class RuleMemory:
                 rules=[Rule.from_dict(r) for r in data.get("rules") or ()],
                 aliases={str(k): str(v) for k, v in (data.get("aliases") or {}).items()},
                 taught={str(k): str(v) for k, v in (data.get("taught") or {}).items()},
+                spellings={str(k): {str(n): int(c) for n, c in v.items()}
+                           for k, v in (data.get("spellings") or {}).items()},
             )
         except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
             raise FileFormatError(path, f"not a rule memory: {err}") from None
@@ -292,12 +308,10 @@ class RuleMemory:
     def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
         """Last resort: every clause grounded to its nearest node, in a sequence."""
         vocab = self._vocabulary(skills)
-        _, names, controllers = self._structure(norm_text(text), vocab)
-        if names:  # an explicit description: its first controller over the nodes it names
-            slots = [f"$n{i}" for i in range(len(names))]
-            kind = controllers[0] if controllers else "sequence"
+        key, names, controllers = self._structure(norm_text(text), vocab)
+        if names:  # an explicit description: each controller over the nodes named after it
             grounded = [self._ground_name(n, vocab) for n in names]
-            return self._fill({"type": kind, "children": slots}, grounded, [], [], vocab)
+            return self._fill(_segments_template(key), grounded, controllers, [], vocab)
         clauses = [c for c in _clauses(goal_of(text) or norm_text(text))[0] if c]
         if not clauses:
             return None
@@ -317,7 +331,10 @@ class RuleMemory:
         key, names, controllers = self._structure(t, vocab)
         if not names:
             return None
-        best = self._best(self.rules, "structure", key)
+        coarse = self._best(self.rules, "structure", key)
+        best = self._best(self.rules, "structure", self._structure(t, vocab, fine=True)[0])
+        if best is None or (coarse is not None and best.votes < FINE_VOTES):
+            best = coarse  # one teaching of a finer shape does not outvote the coarse one
         if best is None:
             return None
         grounded = [self._ground_name(n, vocab) for n in names]
@@ -407,7 +424,13 @@ class RuleMemory:
         if names:
             template = self._structure_template(tree, names, controllers, vocab)
             if template is not None:
-                return self._add_vote("structure", key, template)
+                fine = self._structure(t, vocab, fine=True)[0]
+                self._refine(key, fine, template)
+                learned = self._add_vote("structure", key, template)
+                coarse = self._best(self.rules, "structure", key)
+                if coarse is not None and fine != key and fine not in coarse.shapes:
+                    coarse.shapes = (*coarse.shapes, fine)
+                return learned
         clauses, ckey = _clauses(t)
         template = self._clause_template(tree, clauses, vocab)
         if template is not None:
@@ -416,6 +439,17 @@ class RuleMemory:
             self.rules.append(Rule("sentence", t, _literal(tree)))
             return "sentence"
         return "no rule (nothing in the sentence names its nodes)"
+
+    def _refine(self, key: str, fine: str, template: Any) -> None:
+        """A finer shape (the coarse key with its relation words) becomes a rule of its
+        own only once its coarse rule gives another tree; after that it keeps voting."""
+        coarse = self._best(self.rules, "structure", key)
+        if fine == key or coarse is None:
+            return
+        known = self._best(self.rules, "structure", fine) is not None
+        wider = bool(set(coarse.shapes) - {fine})  # the coarse rule covers other shapes too
+        if known or (wider and coarse.tree != template):
+            self._add_vote("structure", fine, template)
 
     def _add_vote(self, kind: str, key: str, template: Any) -> str:
         """One rule per sentence shape: a new tree for a known shape is a vote in it."""
@@ -460,6 +494,9 @@ class RuleMemory:
             for li, j in zip(free_leaves, free_slots, strict=True):
                 slot_of[li] = j
                 self.aliases[names[j]] = leaves[li].name  # e.g. position_parts -> positioning_parts
+        for li, j in slot_of.items():
+            votes = self.spellings.setdefault(names[j], {})
+            votes[leaves[li].name] = votes.get(leaves[li].name, 0) + 1
         if len(slot_of) != len(leaves):
             return None  # a node no name in the sentence stands for: memorise instead
         counter = iter(range(len(leaves)))
@@ -490,6 +527,9 @@ class RuleMemory:
         sims = self._encode(clauses) @ self._leaf_matrix([lf.name for lf in leaves], vocab).T
         rows, cols = linear_sum_assignment(-sims)
         clause_of = {int(c): int(r) for r, c in zip(rows, cols, strict=True)}
+        n = len(leaves)
+        if n == len(clauses) and np.trace(sims) >= sims[rows, cols].sum() - IN_ORDER_SLACK * n:
+            clause_of = {i: i for i in range(n)}  # steps are written in the order they run
         if len(clause_of) != len(leaves):
             return None
         for li, leaf in enumerate(leaves):
@@ -504,8 +544,11 @@ class RuleMemory:
         return build(tree)
 
     # --- grounding ------------------------------------------------------------------
-    def _structure(self, t: str, vocab: _Vocab) -> tuple[str, list[str], list[str]]:
-        """The slot key of an explicit description, its node names and controllers."""
+    def _structure(
+        self, t: str, vocab: _Vocab, fine: bool = False
+    ) -> tuple[str, list[str], list[str]]:
+        """The slot key of an explicit description, its node names and controllers
+        (with `fine`, the key keeps the relation words between the slots too)."""
         if not re.search(r"\bnodes?\b|_|\bbt\b", t):
             return "", [], []
         key: list[str] = []
@@ -527,9 +570,16 @@ class RuleMemory:
                 names.append(word)
             elif word == "it" and controllers:
                 key.append("it")
+            elif fine and word in RELATION_WORDS and key:
+                key.append(word)
         return " ".join(key), names, controllers
 
     def _ground_name(self, token: str, vocab: _Vocab) -> str:
+        votes = None if token in vocab.initial else self.spellings.get(token)
+        if votes:  # what teachers wrote for this name before (a pack's own name stays)
+            written = max(votes.items(), key=lambda nv: (nv[1], nv[0] == token))[0]
+            if written in vocab.kinds:
+                return written
         if token in vocab.kinds:
             return token
         if token in self.aliases and self.aliases[token] in vocab.kinds:
@@ -688,6 +738,29 @@ _LIST_BEFORE_RE = re.compile(
 )
 _NOT_NAMES = frozenset({"the", "a", "an", "to", "for", "that", "which", "of", "with", "two",
                         "three", "as", "its", "their", "them", "it", "is", "are", "node", "nodes"})
+
+
+def _segments_template(key: str) -> Any:
+    """The fallback reading of an explicit description's slot key ("C N N C N N"): the
+    first controller over the nodes named after it, each later controller a child of it
+    over the nodes named after that one (a sequence when no controller comes first)."""
+    groups: list[tuple[str, list[str]]] = []
+    n = c = 0
+    for tok in key.split():
+        if tok == "C":
+            groups.append((f"$c{c}", []))
+            c += 1
+        elif tok == "N":
+            if not groups:
+                groups.append(("sequence", []))
+            groups[-1][1].append(f"$n{n}")
+            n += 1
+    if not groups:
+        return None
+    root_kind, root_kids = groups[0]
+    kids: list[Any] = list(root_kids)
+    kids += [{"type": kind, "children": slots} for kind, slots in groups[1:] if slots]
+    return {"type": root_kind, "children": kids} if kids else None
 
 
 def _listed_words(t: str) -> set[str]:

@@ -1,0 +1,109 @@
+"""MDI-BT learning mechanisms: dialogue context, taught spellings, finer shapes, fallback."""
+
+from __future__ import annotations
+
+import pytest
+
+from diagbt_tui.bench.context import DialogueContext
+from diagbt_tui.bt.spec import action, fallback, parallel, sequence
+from diagbt_tui.language.encoder import shared_encoder
+from diagbt_tui.language.rules import RuleMemory
+from diagbt_tui.memory.skill import Skill
+
+
+@pytest.fixture(scope="session")
+def encoder():
+    return shared_encoder()
+
+
+def _skills(*names: str) -> list[Skill]:
+    return [Skill(name=n, kind="action", description=n.replace("_", " ")) for n in names]
+
+
+# --- dialogue context ------------------------------------------------------------------
+
+
+def test_adding_to_the_existing_sequence_extends_the_last_sequence_built():
+    context = DialogueContext()
+    context.push(sequence(action("a_a"), action("b_b")))
+    context.push(fallback(action("c_c"), action("d_d")))
+    text = "Add child node e_e to the existing sequence node."
+    got = context.apply(text, sequence(action("e_e")))
+    assert got == sequence(action("a_a"), action("b_b"), action("e_e"))
+
+
+def test_reusing_the_previous_parallel_node_drops_the_word_reuse():
+    context = DialogueContext()
+    context.push(parallel(action("a_a"), action("b_b")))
+    answer = sequence(action("reuse"), action("c_c"))
+    got = context.apply("Reuse the previous parallel node and add child node c_c.", answer)
+    assert got == parallel(action("a_a"), action("b_b"), action("c_c"))
+
+
+def test_a_controller_listed_as_a_child_is_the_subtree_built_before():
+    context = DialogueContext()
+    context.push(sequence(action("x_x"), sequence(action("a_a"), action("b_b"))))
+    got = context.apply("Create a parallel node and add child nodes p_p and sequence",
+                        parallel(action("p_p")))
+    assert got == parallel(action("p_p"), sequence(action("a_a"), action("b_b")))
+
+
+def test_without_a_reference_or_a_history_the_answer_stands():
+    context = DialogueContext()
+    answer = sequence(action("e_e"))
+    assert context.apply("Add child node e_e to the existing sequence node.", answer) is answer
+    context.push(fallback(action("a_a"), action("b_b")))
+    assert context.apply("Add child node e_e to the existing sequence node.", answer) is answer
+    assert context.apply("Create a sequence node with e_e.", answer) is answer
+    assert context.applied == 0
+
+
+# --- the rule memory ---------------------------------------------------------------------
+
+
+def test_a_misspelling_teachers_corrected_is_corrected_next_time(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "positioning_parts")
+    text = "Create a sequence node with child nodes grab_parts and {}."
+    memory.learn(text.format("posit_parts"), sequence(action("grab_parts"),
+                                                      action("positioning_parts")), skills)
+    got = memory.match("Create a parallel node with child nodes posit_parts and grab_parts.",
+                       memory.extend_skills(skills))
+    assert got is None or "positioning_parts" in [lf.name for lf in got.leaves()]
+    assert memory.spellings["posit_parts"] == {"positioning_parts": 1}
+
+
+def test_a_packs_own_name_is_never_respelled(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("clean_area", "clean_area_detection", "mop_floor")
+    memory.spellings["clean_area"] = {"clean_area_detection": 5}
+    got = memory.fallback("Create a sequence node with clean_area and mop_floor as child nodes",
+                          skills)
+    assert got == sequence(action("clean_area"), action("mop_floor"))
+
+
+def test_a_finer_shape_is_learned_only_where_the_coarse_rule_is_wrong(encoder):
+    memory = RuleMemory(encoder=encoder)
+    two = ("Create a {} node with child nodes a_a and b_b, and a {} node with child nodes "
+           "c_c and d_d.")
+    under = ("Create a {} node with child nodes a_a and b_b, and add a {} node with child "
+             "nodes c_c and d_d under it.")
+    nested = parallel(action("a_a"), action("b_b"), fallback(action("c_c"), action("d_d")))
+    flat = sequence(parallel(action("a_a"), action("b_b")), fallback(action("c_c"),
+                                                                      action("d_d")))
+    memory.learn(under.format("parallel", "selector"), nested)
+    memory.learn(two.format("parallel", "selector"), flat)
+    assert memory.count() == 2  # the coarse rule and one finer shape
+    assert memory.match(under.format("sequence", "parallel"), []) == sequence(
+        action("a_a"), action("b_b"), parallel(action("c_c"), action("d_d")))
+    assert memory.match(two.format("parallel", "sequence"), []) == sequence(
+        parallel(action("a_a"), action("b_b")), sequence(action("c_c"), action("d_d")))
+
+
+def test_the_fallback_puts_each_controller_over_the_nodes_named_after_it(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("a_a", "b_b", "c_c")
+    got = memory.fallback("Create a parallel node with a_a and b_b, then add a selector node "
+                          "with c_c and d_d.", skills)
+    assert got == parallel(action("a_a"), action("b_b"), fallback(action("c_c"),
+                                                                  action("d_d")))
