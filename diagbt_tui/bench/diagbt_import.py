@@ -22,8 +22,8 @@ from typing import Any
 
 import yaml
 
+from diagbt_tui.atomic import atomic_write_text
 from diagbt_tui.errors import DiagbtError, FileFormatError
-from diagbt_tui.memory.atomic import atomic_write_text
 from diagbt_tui.memory.skill import Skill
 
 HELP = "turn a DiaGBT memory folder (actions/, conditions/, rules) into a skill pack"

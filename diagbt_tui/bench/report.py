@@ -10,11 +10,11 @@ from typing import Any
 
 import numpy as np
 
+from diagbt_tui.atomic import atomic_write_text
 from diagbt_tui.bench import metrics
 from diagbt_tui.bench.mdibt_data import PAPER_NAMES
 from diagbt_tui.bench.protocols import ScenarioRun
 from diagbt_tui.bt.spec import Node
-from diagbt_tui.memory.atomic import atomic_write_text
 
 #: The paper's Table I (parsed, plausible), our scenario names; inc cooking = sep cooking.
 PAPER = {

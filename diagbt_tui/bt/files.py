@@ -13,15 +13,14 @@ with `json` and, since JSON is YAML, mapped to lines the same way.
 from __future__ import annotations
 
 import json
-import os
 import re
-import tempfile
 from collections.abc import Callable, Collection
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from diagbt_tui.atomic import atomic_write_text
 from diagbt_tui.bt.btcpp import read_main_tree, tree_to_btcpp
 from diagbt_tui.bt.canonical import from_dict, to_dict
 from diagbt_tui.bt.render import render_text, to_dot, to_mermaid
@@ -272,31 +271,11 @@ def dump_tree(node: Node, fmt: str = "yaml") -> str:
 
 
 def write_text_atomic(path: str | Path, text: str) -> None:
-    """Write `text` to `path` so that readers see the old file or the new, never half.
+    """Write `text` to `path` atomically (see `diagbt_tui.atomic`), as a user-facing error.
 
-    A temporary file in the same folder, fsynced, then `os.replace`d over the target.
+    Any OSError becomes one FileFormatError naming the path, so the CLI prints one line.
     """
-    target = Path(path)
-    folder = target.parent if str(target.parent) else Path(".")
     try:
-        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=".tmp")
+        atomic_write_text(Path(path), text)
     except OSError as err:
         raise FileFormatError(path, f"cannot write: {err.strerror or err}") from None
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.chmod(tmp, _file_mode(target))
-        os.replace(tmp, target)
-    except OSError as err:
-        Path(tmp).unlink(missing_ok=True)
-        raise FileFormatError(path, f"cannot write: {err.strerror or err}") from None
-
-
-def _file_mode(target: Path) -> int:
-    """Keep an existing file's mode; a new file gets 0644 (mkstemp's 0600 is too private)."""
-    try:
-        return target.stat().st_mode & 0o7777
-    except OSError:
-        return 0o644

@@ -231,6 +231,6 @@ def dump_transcript(transcript: Transcript) -> str:
 
 def save_transcript(transcript: Transcript, path: str | Path) -> None:
     """Write a transcript atomically."""
-    from diagbt_tui.memory.atomic import atomic_write_text
+    from diagbt_tui.atomic import atomic_write_text
 
     atomic_write_text(Path(path), dump_transcript(transcript))

@@ -235,7 +235,7 @@ class RuleMemory:
     def save(self, path: Path) -> None:
         import yaml
 
-        from diagbt_tui.memory.atomic import atomic_write_text
+        from diagbt_tui.atomic import atomic_write_text
 
         atomic_write_text(Path(path), yaml.safe_dump(self.to_dict(), sort_keys=False))
 

@@ -257,7 +257,7 @@ def do_export(store: SkillStore, args: argparse.Namespace) -> int:
     writer: Callable[[SkillStore, list[Skill]], str] = _WRITERS[args.format]
     text = writer(store, learned)
     if args.out:
-        from diagbt_tui.memory.atomic import atomic_write_text
+        from diagbt_tui.atomic import atomic_write_text
 
         try:
             atomic_write_text(Path(args.out), text)

@@ -19,9 +19,9 @@ from pathlib import Path
 from typing import Any
 
 from diagbt_tui import paths
+from diagbt_tui.atomic import atomic_write_text, folder_lock, remove_file
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, iter_nodes
 from diagbt_tui.errors import FileFormatError, SkillStoreError
-from diagbt_tui.memory.atomic import atomic_write_text, folder_lock, remove_file
 from diagbt_tui.memory.skill import Skill
 from diagbt_tui.memory.skillfile import (
     NAME_RE,

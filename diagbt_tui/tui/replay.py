@@ -102,7 +102,7 @@ def run_headless(
     seed: int = 0,
 ) -> int:
     """Play a transcript (if any) with no terminal and save the last screen as SVG."""
-    from diagbt_tui.memory.atomic import atomic_write_text
+    from diagbt_tui.atomic import atomic_write_text
     from diagbt_tui.tui.app import DiagbtApp
 
     transcript = load_transcript(transcript_path) if transcript_path else Transcript(world, seed)

@@ -177,7 +177,7 @@ def test_atomic_writes_replace_whole_files_and_leave_no_temporaries(tmp_path: Pa
     assert stat.S_IMODE(target.stat().st_mode) == 0o600
     assert [p.name for p in tmp_path.iterdir()] == ["out.yaml"]
     with pytest.raises(FileFormatError, match="cannot write"):
-        write_text_atomic(tmp_path / "no" / "such" / "dir.yaml", "x")
+        write_text_atomic(target / "under_a_file.yaml", "x")
 
 
 @pytest.mark.parametrize(("name", "content", "line"), [

@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 from memory_samples import find_skill
 
+from diagbt_tui import atomic
 from diagbt_tui.errors import SkillStoreError
-from diagbt_tui.memory import atomic
 from diagbt_tui.memory.skillfile import read_skill_file
 from diagbt_tui.memory.store import OVERLAY_NAME, SkillStore
 

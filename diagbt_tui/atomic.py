@@ -1,10 +1,11 @@
-"""Crash-safe file writes and a folder lock, for the skill memory.
+"""Crash-safe file writes and a folder lock, shared by every package that saves files.
 
 A file is either its old content or its new content, never half of each: the new
 text goes to a temporary file in the same folder, is flushed and fsynced, then
 renamed over the target (`os.replace` is atomic on POSIX), and the folder itself is
 fsynced so the rename survives a power cut. A lock file serialises
-read-modify-write between processes that share one memory folder.
+read-modify-write between processes that share one folder (the skill memory).
+Core and edge packages alike import this one module; it depends on nothing of ours.
 """
 
 from __future__ import annotations
