@@ -30,6 +30,8 @@ phrases:
   unknown_entity: "I don't know anything called '{word}'. Did you mean {choices}?"
   unknown_entity_none: "I don't know anything called '{word}'. Say another name, or 'no' to skip that step."
   dropped_step: "OK, I'll leave that step out."
+  question_dropped: "OK, forget my question."
+  wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
   nothing_left: "OK. That leaves nothing to do."
   cant_do: "I can't {what}. I can {abilities}. Shall I learn it? (say yes and teach me, or no)"
   holding_other: "I'm holding {held}. Shall I put it down first?"
@@ -125,7 +127,7 @@ steps:
   _repeat: "{step} {times} times"
   _retry: "{step} (up to {attempts} tries)"
 
-# Verbs the robot must be taught before it acts on them, even when a primitive lists the
-# word as a synonym: `look_for` only turns around in the current room, while "find X" means
-# searching the home. Once a learned skill says the verb, it is used with no question.
-learn_first: [find]
+# Verbs the robot must be taught before it acts on them, even when a primitive's texts
+# are near them in meaning (e.g. [find]). None today: "find" is no longer a synonym of
+# `look_for` (skills/primitives.yaml), so the language layer already calls it type B.
+learn_first: []

@@ -46,6 +46,9 @@ log = logging.getLogger(__name__)
 WORLD_HZ = 60
 TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
 MAX_TEXT = 2000
+# An answer that starts with one of these is about the question, not a new instruction.
+NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
+                        "yes", "not", "which", "on", "in", "from", "with", "at"})
 
 
 @dataclass
@@ -259,7 +262,7 @@ class Session(LiveEdits):
         if self.phrases.is_word("nevermind", said):
             return self._never_mind()
         if self.pending is not None:
-            return self._answer(said)
+            return self._escape(said) or self._answer(said)
         if any(self.phrases.is_word(k, said) for k in ("yes", "no", "done", "skip")):
             return [Reply("info", self.phrases.say("no_question"))]
         return self._dispatch(said)
@@ -272,6 +275,17 @@ class Session(LiveEdits):
             if edited is not None:
                 return edited
         return self._new_task(said)
+
+    def _escape(self, said: str) -> list[Reply] | None:
+        """"stop" or "undo" while a question waits: drop the question (stop also halts)."""
+        match = self.merger.classify(said)
+        if match is None or match.kind not in ("cancel", "undo"):
+            return None
+        if match.kind == "cancel":
+            return self._never_mind()
+        self.pending = None
+        self.teacher.cancel()
+        return [Reply("info", self.phrases.say("question_dropped"))]
 
     def _never_mind(self) -> list[Reply]:
         had = self.pending is not None or self.busy
@@ -364,6 +378,8 @@ class Session(LiveEdits):
     def _ask_which(self, request: str, understood: Any) -> list[Reply]:
         options = tuple(getattr(understood, "options", ()) or ())
         about = str(getattr(understood, "about", "") or "")
+        if getattr(understood, "question_type", "") == "missing_argument":
+            return [self._wrong_thing(request, understood)]
         if not options or getattr(understood, "question_type", "") == "unknown_entity" or (
                 not any(o in self.names for o in options)):
             return self._ask_unknown_entity(request, about, options)
@@ -372,6 +388,14 @@ class Session(LiveEdits):
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
+
+    def _wrong_thing(self, request: str, understood: Any) -> Reply:
+        """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""
+        problem = getattr(understood, "problem", None)
+        kind = str(getattr(problem, "param_type", "") or "")
+        need = {"any": "a thing or a place", "place": "a thing or a place"}.get(
+            kind, f"an {kind}" if kind[:1] in "aeiou" and kind else f"a {kind or 'thing'}")
+        return Reply("error", self.phrases.say("wrong_thing", what=you_form(request), need=need))
 
     def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str]) -> list[Reply]:
         word = resolve.strip_article(about) or about
@@ -410,9 +434,10 @@ class Session(LiveEdits):
 
     def _is_instruction(self, text: str) -> bool:
         """Whether an answer is rather a new instruction (it reads as a whole tree)."""
-        if len(normalise(text).split()) < 3:
+        words = normalise(text).split()
+        if len(words) < 3 or words[0] in NOT_A_VERB:
             return False
-        return bool(self._understand(text).kind == "tree")
+        return bool(self._understand(text).kind in ("tree", "question", "unknown"))
 
     def _contrast_rest(self, text: str) -> str | None:
         """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
@@ -488,6 +513,9 @@ class Session(LiveEdits):
         else:
             choice = resolve.choose(text, pending.options, self.entities, self.facts(),
                                     self.phrases)
+            if choice is None and self._is_instruction(text):
+                self.pending = None  # not an answer: a new instruction
+                return self._dispatch(text)
             if choice is None:
                 found = mentions(text, self.entities)
                 choice = found[0][2].id if found else None

@@ -235,3 +235,31 @@ def test_a_recording_that_taught_a_skill_replays_from_the_memory_it_started_with
     path = tmp_path / "recorded.yaml"
     save_transcript(session.transcript_document(), path)
     assert main(["replay", str(path), "--strict"]) == 0, capsys.readouterr().out
+
+
+def test_a_thing_of_the_wrong_kind_is_said_once_and_leaves_no_question(
+        session: Session) -> None:
+    replies = session.say("switch on the bed")
+    assert kinds(replies) == ["error"] and "needs a device" in replies[0].text
+    assert session.pending is None
+    assert session.say("go to the kitchen")[-1].kind == "tree"
+
+
+@pytest.mark.parametrize("request_text", ["pick up the unicorn", "bring me the mug",
+                                          "find my phone"])
+def test_stop_and_undo_always_escape_a_pending_question(session: Session,
+                                                        request_text: str) -> None:
+    session.say(request_text)
+    assert session.pending is not None
+    assert kinds(session.say("stop")) == ["info"] and session.pending is None
+    session.say(request_text)
+    assert kinds(session.say("undo")) == ["info"] and session.pending is None
+
+
+def test_a_new_task_instead_of_an_answer_drops_any_pending_question(session: Session) -> None:
+    first = session.say("pick up the unicorn")[-1].text
+    second = session.say("bring me the mug")[-1]
+    assert second.kind == "question" and second.text != first and "mug" in second.text
+    third = session.say("fly to the moon")[-1]
+    assert third.kind == "question" and "fly" in third.text
+    assert session.say("go to the kitchen")[-1].kind == "tree" and session.pending is None
