@@ -13,6 +13,8 @@ HELP = "run a tree file in the simulated world headless and report how it went"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.epilog = ("exit status: 0 the tree succeeded, 1 it failed, 3 still running when "
+                     "the time limit passed, 2 a bad file or argument")
     parser.add_argument("tree_file", metavar="TREE_FILE",
                         help="a tree file (canonical YAML or JSON, or BT.CPP XML)")
     parser.add_argument("--world", default="apartment",

@@ -56,6 +56,15 @@ class WorldBehaviour(py_trees.behaviour.Behaviour):
     def fail(self, message: str) -> Status:
         return self.done(Status.FAILURE, message)
 
+    def stop_own_motion(self) -> None:
+        """Stop the motion this behaviour started, if it is still the world's motion."""
+        if self._motion is not None and self.world.motion is self._motion:
+            self.world.stop()
+
+    def terminate(self, new_status: Status) -> None:
+        """Cancel what `initialise` started (a drive, a spin, a back-off)."""
+        self.stop_own_motion()
+
 
 # --- actions ---------------------------------------------------------------------
 
@@ -95,10 +104,6 @@ class GoTo(WorldBehaviour):
             return self.done(Status.RUNNING, f"blocked by {blocker}, waiting ({waited:.0f} s)")
         left = self.world.remaining()
         return self.done(Status.RUNNING, f"driving to {self._name} ({left:.1f} m left)")
-
-    def terminate(self, new_status: Status) -> None:
-        if self._motion is not None and self.world.motion is self._motion:
-            self.world.stop()
 
 
 class Timed(WorldBehaviour):
@@ -194,57 +199,65 @@ class Give(Timed):
         return f"gave {self.world.name(obj)} to you"
 
 
-class OpenClose(Timed):
-    seconds = OPEN_SECONDS
-    want_open = True
+class ChangeState(Timed):
+    """Open / close a door or container, switch a device on / off: one check, one act."""
 
-    def _verb(self) -> str:
-        return "open" if self.want_open else "close"
+    want = True
+    doing_word = "changing"
+    done_word = "changed"
+
+    def refusal(self, target: str) -> str | None:  # why the world refuses, or None
+        raise NotImplementedError
+
+    def apply(self, target: str) -> None:
+        raise NotImplementedError
 
     def check(self) -> str | None:
-        return self.world.can_open(self.entity("target"), self.want_open)
+        return self.refusal(self.entity("target"))
 
     def doing(self) -> str:
-        verb = "opening" if self.want_open else "closing"
-        return f"{verb} {self.world.name(self.entity('target'))}"
+        return f"{self.doing_word} {self.world.name(self.entity('target'))}"
 
     def act(self) -> str:
         target = self.entity("target")
-        self.world.set_open(target, self.want_open)
-        return f"{'opened' if self.want_open else 'closed'} {self.world.name(target)}"
+        self.apply(target)
+        return f"{self.done_word} {self.world.name(target)}"
+
+
+class OpenClose(ChangeState):
+    seconds = OPEN_SECONDS
+
+    def refusal(self, target: str) -> str | None:
+        return self.world.can_open(target, self.want)
+
+    def apply(self, target: str) -> None:
+        self.world.set_open(target, self.want)
 
 
 class Open(OpenClose):
-    want_open = True
+    want, doing_word, done_word = True, "opening", "opened"
 
 
 class Close(OpenClose):
-    want_open = False
+    want, doing_word, done_word = False, "closing", "closed"
 
 
-class Switch(Timed):
+class Switch(ChangeState):
     seconds = SWITCH_SECONDS
-    want_on = True
 
-    def check(self) -> str | None:
-        return self.world.can_switch(self.entity("target"), self.want_on)
+    def refusal(self, target: str) -> str | None:
+        return self.world.can_switch(target, self.want)
 
-    def doing(self) -> str:
-        state = "on" if self.want_on else "off"
-        return f"switching {state} {self.world.name(self.entity('target'))}"
-
-    def act(self) -> str:
-        target = self.entity("target")
-        self.world.switch(target, self.want_on)
-        return f"switched {'on' if self.want_on else 'off'} {self.world.name(target)}"
+    def apply(self, target: str) -> None:
+        self.world.switch(target, self.want)
 
 
 class SwitchOn(Switch):
-    want_on = True
+    want, doing_word, done_word = True, "switching on", "switched on"
 
 
 class SwitchOff(Switch):
-    want_on = False
+    want, doing_word, done_word = False, "switching off", "switched off"
 
 
 class Say(Timed):
@@ -305,8 +318,7 @@ class LookFor(WorldBehaviour):
             return self.fail(self._reason)
         name = self.world.name(self._obj)
         if self.world.is_visible(self._obj):
-            if self._motion is not None and self.world.motion is self._motion:
-                self.world.stop()
+            self.stop_own_motion()
             return self.done(Status.SUCCESS, f"I see {name} {self._where()}")
         m = self.world.motion
         if m is None or m is not self._motion or m.state == "arrived":
@@ -323,10 +335,6 @@ class LookFor(WorldBehaviour):
             return f"in {self.world.name(where)}"
         inside = self.world.container_of(self._obj) is not None
         return f"{'in' if inside else 'on'} {self.world.name(where)}"
-
-    def terminate(self, new_status: Status) -> None:
-        if self._motion is not None and self.world.motion is self._motion:
-            self.world.stop()
 
 
 class Charge(WorldBehaviour):
@@ -369,14 +377,9 @@ class AvoidObstacle(WorldBehaviour):
         m = self.world.motion
         finished = m is None or m is not self._motion or m.state in ("arrived", "blocked")
         if finished or self.world.time - self._start >= BACK_OFF_SECONDS:
-            if self.world.motion is self._motion:
-                self.world.stop()
+            self.stop_own_motion()
             return self.done(Status.SUCCESS, f"I will drive around {name}")
         return self.done(Status.RUNNING, f"backing away from {name}")
-
-    def terminate(self, new_status: Status) -> None:
-        if self._motion is not None and self.world.motion is self._motion:
-            self.world.stop()
 
 
 # --- conditions ------------------------------------------------------------------

@@ -62,6 +62,12 @@ Segment = tuple[float, float, float, float]
 Point = tuple[float, float]
 
 
+def segment_centre(segment: Segment) -> Point:
+    """The middle of a door's or an opening's segment (where the robot passes through)."""
+    x0, y0, x1, y1 = segment
+    return ((x0 + x1) / 2, (y0 + y1) / 2)
+
+
 @dataclass(frozen=True)
 class Room:
     id: str
@@ -82,8 +88,7 @@ class Door:
 
     @property
     def centre(self) -> Point:
-        x0, y0, x1, y1 = self.segment
-        return ((x0 + x1) / 2, (y0 + y1) / 2)
+        return segment_centre(self.segment)
 
 
 @dataclass(frozen=True)
@@ -96,8 +101,7 @@ class Opening:
 
     @property
     def centre(self) -> Point:
-        x0, y0, x1, y1 = self.segment
-        return ((x0 + x1) / 2, (y0 + y1) / 2)
+        return segment_centre(self.segment)
 
 
 @dataclass(frozen=True)

@@ -738,10 +738,10 @@ class World:
         verb = "open" if want_open else "close"
         if target not in self.state.doors and target not in self.state.containers:
             return f"{self.name(target)} is not something I can {verb}"
-        if self.is_open(target) == want_open:
-            return f"{self.name(target)} is already {'open' if want_open else 'closed'}"
-        if not self.near(target):
-            return f"I am not at {self.name(target)}"
+        refusal = self._already_or_far(target, self.is_open(target) == want_open,
+                                       "open" if want_open else "closed")
+        if refusal:
+            return refusal
         if target in self.state.doors and not want_open:
             seg = self.bodies.doors[target]
             if seg.shapes_collide(self.bodies.robot_shape).points:
@@ -762,8 +762,13 @@ class World:
     def can_switch(self, target: str, want_on: bool) -> str | None:
         if target not in self.state.devices:
             return f"{self.name(target)} is not something I can switch {'on' if want_on else 'off'}"
-        if self.state.devices[target] == want_on:
-            return f"{self.name(target)} is already {'on' if want_on else 'off'}"
+        return self._already_or_far(target, self.state.devices[target] == want_on,
+                                    "on" if want_on else "off")
+
+    def _already_or_far(self, target: str, already: bool, state: str) -> str | None:
+        """Why a change of `target` to `state` is refused: it is so already, or it is far."""
+        if already:
+            return f"{self.name(target)} is already {state}"
         if not self.near(target):
             return f"I am not at {self.name(target)}"
         return None

@@ -10,15 +10,16 @@ import pytest
 import yaml
 from py_trees.common import Status as Pt
 
+from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.snapshot import Status
-from diagbt_tui.bt.spec import action, condition, sequence
+from diagbt_tui.bt.spec import Node, action, condition, sequence, timeout
 from diagbt_tui.cli import main
 from diagbt_tui.errors import WorldError
 from diagbt_tui.memory.skill import Skill
 from diagbt_tui.paths import shipped_skills_dir
 from diagbt_tui.world.behaviours import ACTIONS, CONDITIONS, register_primitives
-from diagbt_tui.world.runner import run_tree
+from diagbt_tui.world.runner import TICK, primitives_registry, run_tree
 from diagbt_tui.world.world import World
 
 
@@ -64,6 +65,43 @@ def test_go_to_runs_with_feedback_and_terminate_cancels_the_motion(world: World)
     here = world.robot_position
     world.advance(2.0)
     assert abs(world.robot_position[0] - here[0]) < 0.15  # it brakes, not coasts on
+
+
+def drive_a_while(world: World, spec: Node, ticks: int) -> RunningTree:
+    run = Engine(primitives_registry(world), clock=world.clock).load(spec)
+    for _ in range(ticks):
+        assert run.tick().status is Status.RUNNING
+        world.advance(TICK)
+    return run
+
+
+def assert_standing_still(world: World) -> None:
+    here = world.robot_position
+    world.advance(2.0)
+    assert world.motion is None
+    assert abs(world.robot_position[0] - here[0]) < 0.15
+    assert abs(world.robot_position[1] - here[1]) < 0.15
+
+
+def test_halting_the_engine_while_go_to_runs_stops_the_robot(world: World) -> None:
+    start = world.robot_position
+    run = drive_a_while(world, sequence(action("go_to", target="kitchen")), 15)
+    assert world.motion is not None and world.robot_position != start
+    run.halt()  # the engine alone: no world.stop() behind its back
+    assert run.status is Status.INVALID
+    assert_standing_still(world)
+
+
+def test_a_timeout_that_cuts_go_to_short_stops_the_robot(world: World) -> None:
+    run = drive_a_while(world, timeout(action("go_to", target="couch"), seconds=2), 15)
+    snap = run.tick()
+    while snap.status is Status.RUNNING and world.time < 3.0:
+        world.advance(TICK)
+        snap = run.tick()
+    assert snap.status is Status.FAILURE and snap.by_id()["0.0"].status is Status.INVALID
+    assert 2.0 <= world.time < 2.5
+    assert_standing_still(world)
+    assert not world.near("couch")
 
 
 def test_pick_refuses_an_unseen_object_a_far_one_and_a_second_one(world: World) -> None:

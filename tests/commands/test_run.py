@@ -1,0 +1,113 @@
+"""`diagbt run TREE_FILE`: the JSON of issue 3, its exit codes, the time limit, and the
+same facts byte for byte from two separate processes with the same seed."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from diagbt_tui.cli import main
+
+WORLD_KEYS = {"robot_room", "robot_near", "holding", "battery", "objects", "doors",
+              "devices", "containers", "known"}
+OBJECTS = {"red_mug", "cup", "bowl", "blue_mug", "spoon", "plate", "pot", "apple", "book",
+           "remote", "pillow", "keys", "towel", "phone"}
+
+SERVE = """type: sequence
+children:
+  - {type: action, name: go_to, args: {target: counter}}
+  - {type: action, name: pick, args: {object: bowl}}
+  - {type: action, name: go_to, args: {target: me}}
+  - {type: action, name: give, args: {object: bowl}}
+  - {type: action, name: go_to, args: {target: kitchen_table}}
+  - {type: action, name: pick, args: {object: spoon}}
+  - {type: action, name: go_to, args: {target: living_room}}
+  - {type: action, name: place, args: {object: spoon, target: living_room}}
+  - {type: action, name: go_to, args: {target: shelf}}
+  - {type: action, name: pick, args: {object: book}}
+"""
+
+
+def write(tmp_path: Path, text: str, name: str = "tree.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def run_json(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, dict]:  # type: ignore[type-arg]
+    code = main(["run", *argv, "--json"])
+    return code, json.loads(capsys.readouterr().out)
+
+
+def test_the_json_has_exactly_the_keys_of_the_issue_and_says_where_each_object_is(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, doc = run_json(capsys, str(write(tmp_path, SERVE)))
+    assert code == 0
+    assert list(doc) == ["status", "sim_seconds", "failed", "world"]
+    assert doc["status"] == "SUCCESS" and doc["failed"] is None
+    world = doc["world"]
+    assert set(world) == WORLD_KEYS and set(world["objects"]) == OBJECTS
+    assert world["holding"] == "book" and world["robot_near"] == "shelf"
+    assert world["robot_room"] == "living_room" and 0 < world["battery"] < 100
+    where = world["objects"]
+    assert where["book"] == "robot"  # held
+    assert where["bowl"] == "user"  # given
+    assert where["spoon"] == "living_room"  # on the floor of a room
+    assert where["apple"] == "fridge" and where["phone"] == "bed" and where["cup"] == "counter"
+    assert world["doors"] == {"kitchen_door": "open", "living_room_door": "open",
+                              "bedroom_door": "closed", "bathroom_door": "closed"}
+    assert world["devices"] == {"stove": "off", "microwave": "off", "tv": "off"}
+    assert world["containers"] == {"fridge": "closed", "microwave": "closed",
+                                   "wardrobe": "closed", "bathroom_cabinet": "closed"}
+    assert world["known"]["phone"] is False
+    assert all(world["known"][o] for o in OBJECTS - {"phone"})
+
+
+def test_a_failure_names_the_failed_node_and_its_feedback_and_exits_1(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    tree = write(tmp_path, "{type: action, name: go_to, args: {target: phone}}\n")
+    code, doc = run_json(capsys, str(tree))
+    assert code == 1 and doc["status"] == "FAILURE"
+    assert doc["failed"] == {"id": "0", "node": "go_to(target=phone)",
+                             "feedback": "I don't know where the phone is"}
+
+
+def test_the_time_limit_stops_a_running_tree_and_exits_3(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    tree = write(tmp_path, "{type: action, name: wait, args: {seconds: 100}}\n")
+    code, doc = run_json(capsys, str(tree), "--max-sim-seconds", "5")
+    assert code == 3 and doc["status"] == "RUNNING" and doc["sim_seconds"] == 5.0
+
+
+@pytest.mark.parametrize(("text", "argv", "message"), [
+    ("{type: action, name: fly, args: {to: moon}}\n", [], "unknown node(s): fly"),
+    ("{type: action, name: go_to\n", [], "tree.yaml:2: YAML syntax error"),
+    ("{type: action, name: wait}\n", ["--max-sim-seconds", "0"], "must be a positive number"),
+])
+def test_bad_input_is_one_line_and_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str, argv: list[str],
+    message: str,
+) -> None:
+    assert main(["run", str(write(tmp_path, text)), *argv]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and message in captured.err
+    assert len(captured.err.strip().splitlines()) == 1 and "Traceback" not in captured.err
+
+
+def test_the_same_seed_gives_byte_identical_facts_in_two_processes(tmp_path: Path) -> None:
+    tree = write(tmp_path, SERVE)
+    env = {**os.environ, "PYTHONHASHSEED": "random"}
+    outs = [
+        subprocess.run([sys.executable, "-m", "diagbt_tui", "run", str(tree), "--json",
+                        "--seed", "7"], capture_output=True, check=True, env=env).stdout
+        for _ in range(2)
+    ]
+    assert outs[0] == outs[1] and json.loads(outs[0])["status"] == "SUCCESS"
