@@ -263,6 +263,7 @@ class RuleMemory:
         goal = goal_of(t)
         out = [goal] if goal else []
         out += _clauses(goal or t)[0]
+        out += _clauses(declared_controller(goal or t)[1])[0]
         out += [w.replace("_", " ") for w in _WORD_RE.findall(t) if "_" in w]
         return out
 
@@ -296,12 +297,15 @@ class RuleMemory:
         vocab = self._vocabulary(skills)
         t = norm_text(text)
         explicit = bool(self._structure(t, vocab)[1])
+        declared, body = (None, t) if explicit else declared_controller(t)
         finders = ((self._by_sentence, self._by_structure) if explicit else
                    (self._by_sentence, self._by_goal, self._by_clauses, self._by_split))
         for finder in finders:
-            found = finder(t, vocab)
+            found = finder(t if finder in (self._by_sentence, self._by_clauses) else body, vocab)
             if found is not None:
                 self.hits[found.rule.kind] = self.hits.get(found.rule.kind, 0) + 1
+                if declared:
+                    found = Match(_with_root(found.tree, declared), found.rule)
                 return found
         return None
 
@@ -312,11 +316,13 @@ class RuleMemory:
         if names:  # an explicit description: each controller over the nodes named after it
             grounded = [self._ground_name(n, vocab) for n in names]
             return self._fill(_segments_template(key), grounded, controllers, [], vocab)
-        clauses = [c for c in _clauses(goal_of(text) or norm_text(text))[0] if c]
+        declared, body = declared_controller(goal_of(text) or norm_text(text))
+        clauses = [c for c in _clauses(body)[0] if c]
         if not clauses:
             return None
         slots = [f"$p{i}" for i in range(len(clauses))]
-        template = slots[0] if len(slots) == 1 else {"type": "sequence", "children": slots}
+        kind = declared or "sequence"
+        template = slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
         return self._fill(template, [], [], self._ground_phrases(clauses, vocab), vocab)
 
     def _by_sentence(self, t: str, vocab: _Vocab) -> Match | None:
@@ -366,7 +372,9 @@ class RuleMemory:
         return None
 
     def _by_clauses(self, t: str, vocab: _Vocab) -> Match | None:
-        clauses, key = _clauses(t)
+        declared, body = declared_controller(t)
+        clauses, key = _clauses(body)
+        key += " ~decl" if declared else ""
         best = self._best(self.rules, "clauses", key)
         if best is None:
             return None
@@ -431,7 +439,9 @@ class RuleMemory:
                 if coarse is not None and fine != key and fine not in coarse.shapes:
                     coarse.shapes = (*coarse.shapes, fine)
                 return learned
-        clauses, ckey = _clauses(t)
+        declared, body = declared_controller(t)
+        clauses, ckey = _clauses(body)
+        ckey += " ~decl" if declared else ""
         template = self._clause_template(tree, clauses, vocab)
         if template is not None:
             return self._add_vote("clauses", ckey, template)
@@ -699,6 +709,40 @@ class RuleMemory:
 
 
 # --- helpers ---------------------------------------------------------------------------
+
+
+_DECLARED_RE = re.compile(
+    r"^(?:please\s+)?(?:create|generate|build|add|use|execute|make|construct|insert)\s+"
+    r"(?:a|an|one)\s+(sequence|selector|fallback|parallel)(?:\s+controller)?\s+node\b"
+)
+#: Words between a declared controller and the steps it runs ("with child nodes for").
+_FILLER = frozenset({"with", "coordinating", "multiple", "two", "three", "four", "child",
+                     "nodes", "node", "for", "to", "that", "which", "includes", "include",
+                     "contains", "containing", "chooses", "choose", "between", "either",
+                     "the", "following", "of", "as", "its", "children"})
+
+
+def declared_controller(t: str) -> tuple[str | None, str]:
+    """A sentence that opens by naming its controller ("create a selector node with
+    child nodes for X and Y"): that controller, and the steps part of the sentence."""
+    m = _DECLARED_RE.match(t)
+    if m is None:
+        return None, t
+    rest = t[m.end():]
+    if ":" in rest:
+        rest = rest.split(":", 1)[1]
+    words = rest.replace(",", " , ").split()
+    while words and (words[0] in _FILLER or words[0] == ","):
+        words.pop(0)
+    body = " ".join(words).replace(" , ", ", ")
+    return (CONTROLLER_WORDS[m.group(1)], body) if body else (None, t)
+
+
+def _with_root(tree: Node, kind: str) -> Node:
+    """`tree` under the controller the sentence declared (its root replaced)."""
+    if tree.is_composite:
+        return Node(NodeType(kind), children=tree.children)
+    return tree
 
 
 def _clauses(t: str) -> tuple[list[str], str]:

@@ -107,3 +107,14 @@ def test_the_fallback_puts_each_controller_over_the_nodes_named_after_it(encoder
                           "with c_c and d_d.", skills)
     assert got == parallel(action("a_a"), action("b_b"), fallback(action("c_c"),
                                                                   action("d_d")))
+
+
+def test_a_sentence_that_declares_its_controller_keeps_it_over_the_learned_one(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("prepare_food", "use_cooking_tools")
+    memory.learn("Create a sequence node with child nodes for preparing the food and using "
+                 "cooking tools.", sequence(action("prepare_food"), action("use_cooking_tools")),
+                 skills)
+    got = memory.match("Create a parallel controller node, with child nodes for preparing the "
+                       "food and using cooking tools.", memory.extend_skills(skills))
+    assert got == parallel(action("prepare_food"), action("use_cooking_tools"))
