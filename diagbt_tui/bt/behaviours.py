@@ -29,6 +29,14 @@ from diagbt_tui.bt.registry import BehaviourFactory, Registry
 from diagbt_tui.bt.spec import ArgValue
 
 
+def start_new_run(composite: py_trees.composites.Composite) -> None:
+    """A composite ticked afresh forgets its children's results from the last run."""
+    for child in composite.children:
+        if child.status != Status.INVALID:
+            child.stop(Status.INVALID)
+    composite.initialise()
+
+
 class ResumingComposite(py_trees.composites.Composite):
     """Shared tick for Sequence and Fallback: resume at the first child not yet `passed`."""
 
@@ -47,10 +55,7 @@ class ResumingComposite(py_trees.composites.Composite):
 
     def tick(self) -> Iterator[Behaviour]:
         if self.status != Status.RUNNING:
-            for child in self.children:
-                if child.status != Status.INVALID:
-                    child.stop(Status.INVALID)
-            self.initialise()
+            start_new_run(self)
         while True:
             nxt = self.resume_child()
             if nxt is None:
@@ -114,10 +119,7 @@ class ParallelMofN(py_trees.composites.Composite):
 
     def tick(self) -> Iterator[Behaviour]:
         if self.status != Status.RUNNING:
-            for child in self.children:
-                if child.status != Status.INVALID:
-                    child.stop(Status.INVALID)
-            self.initialise()
+            start_new_run(self)
         for child in self.children:
             if child.status not in (Status.SUCCESS, Status.FAILURE):
                 yield from child.tick()

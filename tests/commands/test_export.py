@@ -14,23 +14,8 @@ from diagbt_tui.bt.btcpp import read_main_tree
 from diagbt_tui.bt.files import load_tree
 from diagbt_tui.cli import main
 
-ISSUE_EXAMPLE = """\
-type: sequence
-children:
-  - type: fallback
-    children:
-      - {type: condition, name: is_open, args: {target: bedroom_door}}
-      - {type: action, name: open, args: {target: bedroom_door}}
-  - {type: action, name: go_to, args: {target: bedroom}}
-  - type: parallel
-    success_threshold: 1
-    children:
-      - {type: action, name: look_for, args: {object: phone}}
-      - {type: action, name: say, args: {text: searching}}
-  - type: repeat
-    times: 2
-    children: [{type: subtree, name: find, args: {object: keys}}]
-"""
+#: The tree of issue 2, exactly as the issue writes it (one copy, shared by the tests).
+ISSUE_EXAMPLE = (Path(__file__).parents[1] / "bt" / "issue_tree.yaml").read_text(encoding="utf-8")
 
 DIAGBT = Path(sys.executable).with_name("diagbt")
 
