@@ -84,10 +84,15 @@ skills:
   - name: look_for
     kind: action
     params: [{name: object, type: object}]
+    # Searching only the room the robot is in: "find X" (searching the home) is not a
+    # synonym; it is taught as a skill of its own (issue 5), so the language layer says
+    # it does not know how yet instead of mapping it here ("search for" is left out too:
+    # "find" is 0.63 similar to it, over the grounding threshold).
     description: turn around in the current room until the object is in sight
-    synonyms: [look for, search for, find, locate, look around for, seek, hunt for,
-               spot, check for, scan for, try to find]
-    examples: [look for the phone, find my keys, search for the remote]
+    synonyms: [look for, look around for, search the room for, look around the room for,
+               scan the room for, seek, hunt for, spot, check for, scan for]
+    examples: [look for the phone, look around the room for the remote,
+               look for my keys here]
     preconditions: []
   - name: say
     kind: action

@@ -50,26 +50,12 @@ def _instructions(args: argparse.Namespace) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from diagbt_tui.language.understand import Understander
-    from diagbt_tui.memory.store import SkillStore
-    from diagbt_tui.world.layout import entities, load_layout
-
     texts = _instructions(args)
-    store = SkillStore(None, user_dir=args.skills)
-    for problem in store.problems:
-        print(f"warning: {problem}", file=sys.stderr)
-    layout = load_layout(args.world)
-    understander = Understander(store.all(), entities(layout))
+    turns = _one_turn(args)
     ok = True
     for text in texts:
-        result = understander.understand(text)
-        doc: dict[str, Any] = result.to_json()
-        if args.run and result.kind == "tree" and result.tree is not None:
-            turn = _run(args, text)  # the session's answer: repaired tree, or its question
-            extras = {k: doc[k] for k in ("parse_ms", "runner_up_margin") if k in doc}
-            doc = {**turn, **extras} if turn.get("kind") == doc["kind"] else turn
-            ok = ok and doc.get("status") == "SUCCESS"
-        ok = ok and doc["kind"] == "tree"
+        doc = turns.answer(text, run=args.run, max_sim_seconds=args.max_sim_seconds)
+        ok = ok and doc["kind"] == "tree" and (not args.run or doc.get("status") == "SUCCESS")
         if args.json:
             print(json.dumps(doc))
         else:
@@ -77,18 +63,21 @@ def run(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
-def _run(args: argparse.Namespace, text: str) -> dict[str, Any]:
-    """One turn of a dialogue session (dialogue/oneturn.py): the same checks and repairs
-    as a conversation (a closed door on the way gets opened), then the tree runs."""
-    from diagbt_tui.dialogue.oneturn import one_turn
-    from diagbt_tui.dialogue.session import Session
+def _one_turn(args: argparse.Namespace) -> Any:
+    """The world, memory and encoder, built once; each instruction is a one-turn session
+    (dialogue/oneturn.py) over a fresh copy of the world: the same checks and repairs as a
+    conversation (a closed door on the way gets opened), run only with --run."""
+    from diagbt_tui.dialogue.oneturn import OneTurn
     from diagbt_tui.language.encoder import shared_encoder
+    from diagbt_tui.memory.store import SkillStore
     from diagbt_tui.world.world import World
 
+    store = SkillStore(user_dir=args.skills)
+    for problem in store.problems:
+        print(f"warning: {problem}", file=sys.stderr)
     world = World.load(args.world, seed=args.seed)
-    session = Session.create(world, args.skills, shared_encoder(), args.seed,
-                             world_name=args.world)
-    return one_turn(session, text, run=True, max_sim_seconds=args.max_sim_seconds)
+    return OneTurn(world, World.copy, store, shared_encoder(), args.seed,
+                   world_name=args.world)
 
 
 def _print(doc: dict[str, Any]) -> None:

@@ -3,38 +3,110 @@
 A closed door on the way gets opened, an object in a closed container gets its container
 opened, a give fetches the thing first; only a question stops the tree from running.
 The result is the `diagbt say --json` contract (kind tree | question | unknown | error).
+
+`OneTurn` builds the slow parts once per command (skill memory, phrases, merge rules,
+encoder, the world at its start) and gives every instruction a fresh session over a copy
+of that world, so a file of instructions is answered independently and deterministically.
 """
 
 from __future__ import annotations
 
+import time
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from diagbt_tui.bt.canonical import to_dict
+from diagbt_tui.bt.spec import Node, iter_nodes
+from diagbt_tui.dialogue.explain import Why
+from diagbt_tui.dialogue.phrases import Phrases, load_phrases
 from diagbt_tui.dialogue.session import Session
+from diagbt_tui.dialogue.worldview import WorldView
+from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.language.merger import Merger
+
+
+class OneTurn:
+    """Answers instructions one at a time, each as the only turn of a fresh session."""
+
+    def __init__(
+        self,
+        world: WorldView,
+        copy_world: Callable[[WorldView], WorldView],
+        store: Any,
+        encoder: Encoder,
+        seed: int = 0,
+        world_name: str = "apartment",
+        phrases: Phrases | None = None,
+        merger: Merger | None = None,
+    ) -> None:
+        """`world` is never stepped: each instruction runs on `copy_world(world)`."""
+        self.world = world
+        self.copy_world = copy_world
+        self.store = store
+        self.encoder = encoder
+        self.seed = seed
+        self.world_name = world_name
+        self.phrases = phrases or load_phrases()
+        self.merger = merger or Merger.load()
+
+    def session(self) -> Session:
+        """A new session over a fresh copy of the starting world (about 10 ms)."""
+        world = self.copy_world(self.world)
+        make = getattr(world, "registry")  # noqa: B009 - the core never imports the world
+        return Session(world, make(), self.store, self.encoder, self.seed,
+                       phrases=self.phrases, merger=self.merger, world_name=self.world_name)
+
+    def answer(self, text: str, run: bool = False,
+               max_sim_seconds: float = 600.0) -> dict[str, Any]:
+        """The `diagbt say --json` object for `text` (with `run`, how running it ended)."""
+        return one_turn(self.session(), text, run, max_sim_seconds)
 
 
 def one_turn(session: Session, text: str, run: bool = False,
              max_sim_seconds: float = 600.0) -> dict[str, Any]:
     """What the robot makes of `text` (and, with `run`, how running it ended)."""
+    recorder = _record_understanding(session)
+    started = time.perf_counter()
     replies = session.say(text)
+    elapsed_ms = (time.perf_counter() - started) * 1000
     said = " ".join(r.text for r in replies)
     pending = session.pending
     doc: dict[str, Any]
+    understood = recorder.last if recorder is not None else None
     if pending is not None and pending.kind in ("teach", "offer_teach"):
-        doc = {"kind": "unknown", "text": said, "clause": pending.about or pending.request}
+        # One turn has no second: not the teaching prompt, just what the robot cannot do.
+        known = getattr(understood, "kind", "") == "unknown"
+        doc = {"kind": "unknown", "text": str(getattr(understood, "text", said)) if known else said,
+               "clause": pending.about or pending.request}
     elif pending is not None:
         last = replies[-1]
         doc = {"kind": "question", "text": said, "options": list(last.option_ids),
                "about": pending.about}
     elif replies and replies[-1].kind == "tree" and session.tree is not None:
         doc = {"kind": "tree", "text": said, "tree": to_dict(session.tree),
-               "explain": [w.to_json() for w in session.explain]}
+               "parse_ms": round(getattr(understood, "parse_ms", elapsed_ms), 2),
+               "explain": _explain(session.tree, session.explain),
+               "runner_up_margin": getattr(understood, "runner_up_margin", None)}
     else:
         kind = "error" if not replies or replies[-1].kind == "error" else replies[-1].kind
         doc = {"kind": kind, "text": said}
     if run and doc["kind"] == "tree":
         doc.update(run_to_end(session, max_sim_seconds))
     return doc
+
+
+def _explain(tree: Node, explain: Sequence[Why]) -> list[dict[str, Any]]:
+    """The session's reasons, one per node: a composite the dialogue put in itself (the
+    sequence around a single step it repaired) is said to be the plan's order."""
+    given = {w.node_id: w for w in explain}
+    out = []
+    for node_id, node in iter_nodes(tree):
+        why = given.get(node_id)
+        if why is None and not node.is_leaf:
+            why = Why(node_id, "", "plan: the steps in order, repairs included")
+        if why is not None:
+            out.append(why.to_json())
+    return out
 
 
 def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:
@@ -49,3 +121,30 @@ def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:
         "failed": {"node": failed.id, "feedback": failed.feedback} if failed else None,
         "world": session.facts(),
     }
+
+
+class _Recorder:
+    """The session's understander, keeping its last answer (parse time, runner-up margin)."""
+
+    def __init__(self, inner: Any) -> None:
+        self.inner = inner
+        self.last: Any = None
+
+    def understand(self, *args: Any, **kwargs: Any) -> Any:
+        self.last = self.inner.understand(*args, **kwargs)
+        return self.last
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.inner, name)
+
+
+def _record_understanding(session: Session) -> _Recorder | None:
+    """Wrap the session's understander so the contract's `parse_ms` and `runner_up_margin`
+    are those of the parse the session used (the session keeps only tree and explanations).
+    None if the session has no understander to wrap: `parse_ms` is then the turn's time."""
+    inner = getattr(session, "_understander", None)
+    if inner is None or not hasattr(inner, "understand"):
+        return None
+    recorder = _Recorder(inner)
+    session._understander = recorder
+    return recorder

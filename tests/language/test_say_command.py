@@ -32,7 +32,52 @@ def test_a_file_gives_one_json_object_a_line(capsys: pytest.CaptureFixture[str],
     main(["say", "--file", str(lines), "--json", "--skills", str(tmp_path)])
     docs = _lines(capsys)
     assert [d["kind"] for d in docs] == ["tree", "unknown", "error", "tree"]
-    assert docs[3]["tree"] == {"type": "action", "name": "switch_on", "args": {"target": "tv"}}
+    assert docs[1] == {"kind": "unknown", "text": "I don't know how to fly to the moon yet.",
+                       "clause": "fly to the moon"}
+    # the session's checks: switching the tv on is done at the tv, so the robot goes there
+    assert docs[3]["tree"] == {"type": "sequence", "children": [
+        {"type": "action", "name": "go_to", "args": {"target": "tv"}},
+        {"type": "action", "name": "switch_on", "args": {"target": "tv"}}]}
+    assert "status" not in docs[3]
+
+
+def test_without_run_the_tree_is_repaired_and_explained(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code = main(["say", "go to the bedroom", "--json", "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert code == 0 and doc["kind"] == "tree" and "status" not in doc
+    assert doc["text"] == "I'll open the bedroom door and go to the bedroom."
+    steps = [(c["name"], c["args"]["target"]) for c in doc["tree"]["children"]]
+    assert steps == [("go_to", "bedroom_door"), ("open", "bedroom_door"), ("go_to", "bedroom")]
+    why = {e["node"]: e for e in doc["explain"]}
+    assert sorted(why) == ["0", "0.0", "0.1", "0.2"]
+    assert why["0.1"]["by"].startswith("repair") and why["0.2"]["words"] == "go to the bedroom"
+    assert isinstance(doc["parse_ms"], float) and "runner_up_margin" in doc
+
+
+def test_find_is_not_look_for_but_a_skill_to_teach(capsys: pytest.CaptureFixture[str],
+                                                   tmp_path: Path) -> None:
+    code = main(["say", "find my phone", "--json", "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert code == 1
+    assert doc == {"kind": "unknown", "text": "I don't know how to find your phone yet.",
+                   "clause": "find my phone"}
+
+
+def test_each_line_of_a_file_starts_from_the_same_world(capsys: pytest.CaptureFixture[str],
+                                                        tmp_path: Path) -> None:
+    lines = tmp_path / "say.txt"
+    lines.write_text("go to the kitchen and get a bowl\npick up the bowl\n"
+                     "go to the kitchen and get a bowl\n", encoding="utf-8")
+    code = main(["say", "--file", str(lines), "--json", "--run", "--skills", str(tmp_path)])
+    first, second, third = _lines(capsys)
+    assert code == 0
+    del first["parse_ms"], third["parse_ms"]
+    assert first == third  # no state carried over: same world, same answer
+    assert first["world"]["holding"] == "bowl" and second["world"]["holding"] == "bowl"
+    # the robot was not left in the kitchen by the first line: it drives to the bowl again
+    assert second["tree"]["children"][0] == {"type": "action", "name": "go_to",
+                                             "args": {"target": "bowl"}}
 
 
 def test_run_gets_the_bowl(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:

@@ -90,9 +90,8 @@ def test_a_learned_skill_grounds_with_other_arguments(
     u = Understander([*primitives, _find_skill()], apartment_entities, encoder)
     result = u.understand("find the keys")
     assert result.tree == subtree("find", object="keys")
-    # look_for also has the synonym "find": both were candidates, said back, embedded
-    assert len(result.candidates) == 2 and result.runner_up_margin is not None
-    assert result.candidates[0][0] == "find the keys"
+    # only the learned skill says "find" (look_for searches the current room only)
+    assert result.explain[0].by == "synonym 'find' of find"
 
 
 def test_several_candidates_cost_one_encoder_batch(
