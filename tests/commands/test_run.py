@@ -111,3 +111,14 @@ def test_the_same_seed_gives_byte_identical_facts_in_two_processes(tmp_path: Pat
         for _ in range(2)
     ]
     assert outs[0] == outs[1] and json.loads(outs[0])["status"] == "SUCCESS"
+
+
+def test_the_readme_tree_goes_around_the_box_into_the_bedroom(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    readme = (Path(__file__).parents[2] / "README.md").read_text(encoding="utf-8")
+    block = readme.split("```yaml\n", 1)[1].split("```", 1)[0]
+    code, doc = run_json(capsys, str(write(tmp_path, block)))
+    assert code == 0 and doc["world"]["robot_room"] == "bedroom"
+    assert doc["world"]["doors"]["bedroom_door"] == "open"
+    assert f"SUCCESS after {doc['sim_seconds']:g} simulated seconds" in readme

@@ -51,6 +51,7 @@ def test_categories_say_which_furniture_opens_and_which_switches_on() -> None:
 
 def test_entities_carry_names_aliases_kinds_for_grounding() -> None:
     ents = {e.id: e for e in entities(load_layout("apartment"))}
+    assert len(ents) == 45 and all(e.id and e.name and e.aliases for e in ents.values())
     assert ents["red_mug"].name == "red mug" and "mug" in ents["red_mug"].aliases
     assert {"television", "telly"} <= set(ents["tv"].aliases)
     assert {"cell phone", "my phone"} <= set(ents["phone"].aliases)
