@@ -68,7 +68,7 @@ class ActionsMixin(_AppBase):
         try:
             port.save_transcript(self.session, target)
         except (DiagbtError, OSError) as err:
-            self.note(f"could not save the transcript: {err}", "error")
+            self.note(f"could not save the transcript to {target}: {_reason(err)}", "error")
             return
         self.transcript_path, self.unsaved = target, False
         self.note(f"transcript saved to {target}")
@@ -81,7 +81,7 @@ class ActionsMixin(_AppBase):
         try:
             count = port.export_skills(self.session, target)
         except (DiagbtError, OSError) as err:
-            self.note(f"could not export: {err}", "error")
+            self.note(f"could not export to {target}: {_reason(err)}", "error")
             return
         self.note(f"{count} learned skill(s) exported to {target} (BT.CPP XML for Groot2)")
 
@@ -94,7 +94,8 @@ class ActionsMixin(_AppBase):
             self.push_screen(HelpScreen())
 
     def action_quit_app(self) -> None:
-        if not self.unsaved:
+        """Quit; with an unsaved transcript ask once (ctrl+q again while asked quits)."""
+        if not self.unsaved or isinstance(self.screen, QuitScreen):
             self.exit(0)
             return
 
@@ -135,3 +136,10 @@ class ActionsMixin(_AppBase):
             return
         self.note(f"speed {self.clock.set_speed(speed):g}x")
         self.refresh_tree()
+
+
+def _reason(err: Exception) -> str:
+    """An error in a few words for the chat: "No such file or directory", no temp-file names."""
+    if isinstance(err, OSError) and err.strerror:
+        return err.strerror
+    return str(err)

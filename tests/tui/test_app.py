@@ -287,3 +287,25 @@ async def test_a_transcript_plays_visibly_on_the_real_clock(tmp_path: Path) -> N
         assert app.player.done
         assert app.world.facts()["robot_room"] == "kitchen"
         assert "say done" in _chat_text(app)
+
+
+async def test_ctrl_q_again_while_asked_quits(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        await pilot.press("ctrl+q")
+        await pilot.pause()
+        assert type(app.screen).__name__ == "QuitScreen"
+        await pilot.press("ctrl+q")
+        await pilot.pause()
+    assert app.return_value == 0
+
+
+async def test_saving_where_one_cannot_says_why_in_words(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        await say(pilot, "/save /proc/x")
+        await say(pilot, "/export /proc/x/skills.xml")
+        text = _chat_text(app)
+    assert "could not save the transcript to /proc/x: No such file" in text
+    assert "could not export to /proc/x/skills.xml: no learned skills yet" in text
+    assert "Errno" not in text and ".tmp" not in text and app.unsaved
