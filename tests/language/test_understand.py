@@ -97,10 +97,21 @@ def test_a_learned_skill_grounds_with_other_arguments(
 def test_several_candidates_cost_one_encoder_batch(
         primitives: list[Skill], apartment_entities: list[Entity],
         encoder: MiniLMEncoder) -> None:
-    u = Understander([*primitives, _find_skill()], apartment_entities, encoder)
-    result = u.understand("go to the kitchen, find the cup and give it to me")
+    # a learned skill saying a primitive's synonym ("fetch" is also pick's): two readings
+    fetch = Skill.from_dict({
+        "name": "fetch", "kind": "skill", "params": [{"name": "object", "type": "object"}],
+        "description": "go to something and pick it up", "synonyms": ["fetch"],
+        "examples": ["fetch the cup"],
+        "tree": {"type": "sequence", "children": [
+            {"type": "action", "name": "go_to", "args": {"target": "{object}"}},
+            {"type": "action", "name": "pick", "args": {"object": "{object}"}}]},
+        "provenance": {"source": "taught"},
+    })
+    u = Understander([*primitives, fetch], apartment_entities, encoder)
+    result = u.understand("go to the kitchen, fetch the cup and give it to me")
     assert result.tree == sequence(action("go_to", target="kitchen"),
-                                   subtree("find", object="cup"), action("give", object="cup"))
+                                   subtree("fetch", object="cup"), action("give", object="cup"))
+    assert len(result.candidates) == 2 and result.runner_up_margin is not None
     assert result.encoder_calls == 1
 
 
