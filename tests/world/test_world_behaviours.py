@@ -328,3 +328,15 @@ def test_give_needs_the_user_near_and_place_in_a_room_puts_it_on_the_floor(
 def test_wait_refuses_a_number_that_is_not_one(world: World) -> None:
     result = run_tree(world, action("wait", seconds="soon"), 5)
     assert result.failed is not None and result.failed.feedback == "I can't wait 'soon' seconds"
+
+
+def test_sight_needs_a_clear_line_the_chair_hides_the_book(world: World) -> None:
+    spot = (9.0, 9.45)  # in the living room, 3.2 m from the shelf, the chair in between
+    world.teleport(spot)
+    assert world.robot_room == "living_room" and world.overlaps_solid() == []
+    assert not world.is_visible("book")
+    chair = world.bodies.obstacles["chair"].body
+    chair.position = (chair.position.x, 7.2)  # pushed out of the line of sight
+    world.bodies.space.reindex_shapes_for_body(chair)
+    world.teleport(spot)
+    assert world.is_visible("book") and world.knows("book")

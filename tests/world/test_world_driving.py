@@ -6,8 +6,9 @@ import math
 
 import pytest
 
-from diagbt_tui.bt.snapshot import Status
+from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node, action, condition, fallback, sequence
+from diagbt_tui.world.behaviours import BLOCKED_GIVE_UP
 from diagbt_tui.world.layout import load_layout
 from diagbt_tui.world.runner import run_tree
 from diagbt_tui.world.world import World
@@ -71,14 +72,23 @@ def test_a_closed_door_is_solid_even_when_the_robot_is_pushed_at_it(world: World
 def test_the_box_blocks_the_way_to_the_bedroom_until_avoid_obstacle(world: World) -> None:
     box_at = world.obstacle_position("box")
     seen_ahead: list[bool] = []
+    ticks: list[tuple[float, Status, str]] = []
 
-    def watch(_snap: object) -> None:
+    def watch(snap: Snapshot) -> None:
         seen_ahead.append(world.obstacle_ahead())
+        ticks.append((world.time, snap.status, snap.nodes[0].feedback))
 
     blocked = run_tree(world, action("go_to", target="bedroom_door"), 60, on_tick=watch)
     assert blocked.status is Status.FAILURE
     assert blocked.failed is not None and blocked.failed.feedback == "blocked by box"
     assert any(seen_ahead) and not seen_ahead[0]
+    # RUNNING all along, "blocked by box, waiting" for a bounded time, then FAILURE
+    assert all(status is Status.RUNNING for _, status, _ in ticks[:-1])
+    waiting = [when for when, _, feedback in ticks if feedback.startswith("blocked by box,")]
+    assert waiting and ticks[-1][0] - waiting[0] <= BLOCKED_GIVE_UP + 0.2
+    assert ticks[-1][0] - waiting[0] >= BLOCKED_GIVE_UP - 0.2
+    assert all(ahead for ahead, (_, _, feedback) in zip(seen_ahead, ticks, strict=True)
+               if feedback.startswith("blocked by box,"))
     ahead = run_tree(world, condition("obstacle_ahead"), 1)
     assert ahead.status is Status.SUCCESS
     # the robot cannot simply bulldoze the heavy box
