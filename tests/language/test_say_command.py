@@ -93,3 +93,16 @@ def test_a_missing_file_is_one_line_and_status_2(capsys: pytest.CaptureFixture[s
     code = main(["say", "--file", "/nonexistent/x.txt"])
     err = capsys.readouterr().err
     assert code == 2 and "/nonexistent/x.txt" in err and "Traceback" not in err
+
+
+def test_bad_lines_each_get_an_error_or_unknown(capsys: pytest.CaptureFixture[str],
+                                                tmp_path: Path) -> None:
+    bad = ["x" * 50_000, "🤖🔥", "打开门", "- {a: [b]}", "<b>hi</b>", "42", "\u200b\u202e"]
+    lines = tmp_path / "bad.txt"
+    lines.write_text("\n".join(bad) + "\n", encoding="utf-8")
+    code = main(["say", "--file", str(lines), "--json", "--run", "--skills", str(tmp_path)])
+    docs = _lines(capsys)
+    assert code == 1 and len(docs) == len(bad)
+    assert {d["kind"] for d in docs} <= {"error", "unknown"}
+    assert all(d["text"] and "Traceback" not in d["text"] for d in docs)
+    assert "2000" in docs[0]["text"]  # the cap is said
