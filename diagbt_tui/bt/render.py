@@ -52,15 +52,8 @@ def label(node: Node) -> str:
     if node.is_leaf:
         return f"{one_line(node.name)}({', '.join(_value(v) for _, v in node.args)})"
     symbol = SYMBOLS[node.type]
-    if node.type is NodeType.PARALLEL:
-        return f"{symbol} {node.threshold}/{len(node.children)}"
-    if node.type is NodeType.REPEAT:
-        return f"{symbol} x{node.times}"
-    if node.type is NodeType.RETRY:
-        return f"{symbol} x{node.attempts}"
-    if node.type is NodeType.TIMEOUT:
-        return f"{symbol} {node.seconds:g}s"
-    return symbol
+    count = node.count_text()
+    return f"{symbol} {count}" if count else symbol
 
 
 def long_label(node: Node) -> str:

@@ -135,15 +135,21 @@ class Node:
         if self.is_leaf:
             inner = ", ".join(f"{k}={v}" for k, v in self.args)
             return f"{self.name}({inner})"
+        count = self.count_text()
+        return f"{self.type.value} {count}" if count else self.type.value
+
+    def count_text(self) -> str:
+        """The number a composite or decorator carries, as labels show it: `1/2` (M of N),
+        `x3` (repeat times, retry attempts), `5s` (timeout); "" when it has none."""
         if self.type is NodeType.PARALLEL:
-            return f"parallel {self.threshold}/{len(self.children)}"
+            return f"{self.threshold}/{len(self.children)}"
         if self.type is NodeType.REPEAT:
-            return f"repeat x{self.times}"
+            return f"x{self.times}"
         if self.type is NodeType.RETRY:
-            return f"retry x{self.attempts}"
+            return f"x{self.attempts}"
         if self.type is NodeType.TIMEOUT:
-            return f"timeout {self.seconds:g}s"
-        return self.type.value
+            return f"{self.seconds:g}s"
+        return ""
 
     @property
     def threshold(self) -> int:

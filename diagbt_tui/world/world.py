@@ -672,9 +672,7 @@ class World:
         return None
 
     def pick(self, obj: str) -> None:
-        reason = self.can_pick(obj)
-        if reason:
-            raise WorldError(reason)
+        _refuse_if(self.can_pick(obj))
         self.state.holding = obj
         self.state.location[obj] = "robot"
         self.state.inside[obj] = False
@@ -702,9 +700,7 @@ class World:
         return None
 
     def place(self, obj: str, target: str) -> None:
-        reason = self.can_place(obj, target)
-        if reason:
-            raise WorldError(reason)
+        _refuse_if(self.can_place(obj, target))
         kind = self.kind(target)
         if kind == "object":
             target = self.state.location[target]
@@ -749,9 +745,7 @@ class World:
         return None
 
     def set_open(self, target: str, want_open: bool) -> None:
-        reason = self.can_open(target, want_open)
-        if reason:
-            raise WorldError(reason)
+        _refuse_if(self.can_open(target, want_open))
         if target in self.state.doors:
             self.state.doors[target] = want_open
             physics.set_door(self.bodies, target, want_open)
@@ -774,9 +768,7 @@ class World:
         return None
 
     def switch(self, target: str, want_on: bool) -> None:
-        reason = self.can_switch(target, want_on)
-        if reason:
-            raise WorldError(reason)
+        _refuse_if(self.can_switch(target, want_on))
         self.state.devices[target] = want_on
 
     def at_dock(self) -> bool:
@@ -853,3 +845,9 @@ def _edge_point(rect: Rect, near: Point) -> Point:
     x = min(max(near[0], rect.x0 + 0.15), rect.x1 - 0.15)
     y = min(max(near[1], rect.y0 + 0.15), rect.y1 - 0.15)
     return (x, y)
+
+
+def _refuse_if(reason: str | None) -> None:
+    """Act only when the matching `can_...` check passes; otherwise say why, as an error."""
+    if reason:
+        raise WorldError(reason)
