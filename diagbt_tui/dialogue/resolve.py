@@ -96,11 +96,20 @@ def _by_place(place: str, options: Sequence[str], by_id: Mapping[str, Entity],
 
 
 def nearest_entities(word: str, entities: Sequence[Entity], encoder: Encoder | None,
-                     limit: int = 2) -> list[str]:
-    """Entity ids whose names are nearest `word`: one by spelling, one by meaning."""
+                     limit: int = 2, arg_type: str = "") -> list[str]:
+    """Entity ids whose names are nearest `word`: one by spelling, one by meaning.
+
+    With `arg_type` only the things that fit it are offered ("switch off the lamp" offers
+    devices, not the cup), unless none does.
+    """
     from rapidfuzz import fuzz, process
 
-    names = [(w, e.id) for e in entities if e.kind != "obstacle" for w in e.words()]
+    from diagbt_tui.language.entities import fits
+
+    pool = [e for e in entities if e.kind != "obstacle"]
+    if arg_type and arg_type != "any":
+        pool = [e for e in pool if fits(e, arg_type)] or pool
+    names = [(w, e.id) for e in pool for w in e.words()]
     if not names or not word:
         return []
     out: list[str] = []

@@ -382,7 +382,9 @@ class Session(LiveEdits):
             return [self._wrong_thing(request, understood)]
         if not options or getattr(understood, "question_type", "") == "unknown_entity" or (
                 not any(o in self.names for o in options)):
-            return self._ask_unknown_entity(request, about, options)
+            problem = getattr(understood, "problem", None)
+            return self._ask_unknown_entity(request, about, options,
+                                            str(getattr(problem, "param_type", "") or ""))
         self.pending = Pending("which", request, about, options)
         labels = tuple(self.speaker.the(o) for o in options)
         noun = normalise(about).split()[-1] if about else "one"
@@ -397,10 +399,11 @@ class Session(LiveEdits):
             kind, f"an {kind}" if kind[:1] in "aeiou" and kind else f"a {kind or 'thing'}")
         return Reply("error", self.phrases.say("wrong_thing", what=you_form(request), need=need))
 
-    def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str]) -> list[Reply]:
+    def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],
+                            arg_type: str = "") -> list[Reply]:
         word = resolve.strip_article(about) or about
         near = tuple(o for o in options if o in self.names) or tuple(
-            resolve.nearest_entities(word, self.entities, self.encoder))
+            resolve.nearest_entities(word, self.entities, self.encoder, arg_type=arg_type))
         self.pending = Pending("unknown_entity", request, about, near)
         labels = tuple(self.speaker.the(o) for o in near)
         if near:
@@ -476,6 +479,8 @@ class Session(LiveEdits):
     def _answer(self, text: str) -> list[Reply]:
         pending = self.pending
         assert pending is not None
+        if pending.kind in ("conflict", "offer_teach"):  # options 1. yes 2. no
+            text = {"1": "yes", "2": "no"}.get(normalise(text), text)
         if pending.kind == "teach":
             return self._teach_answer(text)
         if pending.kind == "which":

@@ -263,3 +263,18 @@ def test_a_new_task_instead_of_an_answer_drops_any_pending_question(session: Ses
     third = session.say("fly to the moon")[-1]
     assert third.kind == "question" and "fly" in third.text
     assert session.say("go to the kitchen")[-1].kind == "tree" and session.pending is None
+
+
+def test_a_yes_no_question_is_answered_by_its_option_number(session: Session) -> None:
+    session.say("pick up the red mug")
+    session.run_until_idle()
+    question = session.say("pick up the bowl")[-1]
+    assert question.kind == "question" and question.options == ("yes", "no")
+    assert session.say("1")[-1].kind == "tree" and session.pending is None
+
+
+def test_an_unknown_name_is_offered_only_things_that_fit_the_step(session: Session) -> None:
+    question = session.say("switch off the lamp")[-1]
+    assert question.kind == "question" and question.option_ids
+    devices = {e.id for e in session.entities if "device" in e.categories}
+    assert set(question.option_ids) <= devices
