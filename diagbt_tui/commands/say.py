@@ -76,7 +76,7 @@ def _one_turn(args: argparse.Namespace) -> Any:
     for problem in store.problems:
         print(f"warning: {problem}", file=sys.stderr)
     world = World.load(args.world, seed=args.seed)
-    return OneTurn(world, World.copy, store, shared_encoder(), args.seed,
+    return OneTurn(world.copy, store, shared_encoder(), args.seed,
                    world_name=args.world)
 
 

@@ -30,8 +30,7 @@ class OneTurn:
 
     def __init__(
         self,
-        world: WorldView,
-        copy_world: Callable[[WorldView], WorldView],
+        fresh_world: Callable[[], WorldView],
         store: Any,
         encoder: Encoder,
         seed: int = 0,
@@ -39,9 +38,9 @@ class OneTurn:
         phrases: Phrases | None = None,
         merger: Merger | None = None,
     ) -> None:
-        """`world` is never stepped: each instruction runs on `copy_world(world)`."""
-        self.world = world
-        self.copy_world = copy_world
+        """`fresh_world()` gives the world at its start, anew for each instruction (say
+        passes a loaded world's `copy`: 5 ms against 40-60 ms for loading the file)."""
+        self.fresh_world = fresh_world
         self.store = store
         self.encoder = encoder
         self.seed = seed
@@ -51,7 +50,7 @@ class OneTurn:
 
     def session(self) -> Session:
         """A new session over a fresh copy of the starting world (about 10 ms)."""
-        world = self.copy_world(self.world)
+        world = self.fresh_world()
         make = getattr(world, "registry")  # noqa: B009 - the core never imports the world
         return Session(world, make(), self.store, self.encoder, self.seed,
                        phrases=self.phrases, merger=self.merger, world_name=self.world_name)
@@ -81,7 +80,7 @@ def one_turn(session: Session, text: str, run: bool = False,
     elif pending is not None:
         last = replies[-1]
         doc = {"kind": "question", "text": said, "options": list(last.option_ids),
-               "about": pending.about}
+               "about": pending.about or _subject(session, pending.conflict)}
     elif replies and replies[-1].kind == "tree" and session.tree is not None:
         doc = {"kind": "tree", "text": said, "tree": to_dict(session.tree),
                "parse_ms": round(getattr(understood, "parse_ms", elapsed_ms), 2),
@@ -107,6 +106,12 @@ def _explain(tree: Node, explain: Sequence[Why]) -> list[dict[str, Any]]:
         if why is not None:
             out.append(why.to_json())
     return out
+
+
+def _subject(session: Session, conflict: Any) -> str:
+    """What a yes/no question about a conflict is about ("the cup"), in the user's words."""
+    subject = getattr(conflict, "subject", "")
+    return str(session.speaker.the(subject)) if subject else ""
 
 
 def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:

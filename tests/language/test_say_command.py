@@ -106,3 +106,13 @@ def test_bad_lines_each_get_an_error_or_unknown(capsys: pytest.CaptureFixture[st
     assert {d["kind"] for d in docs} <= {"error", "unknown"}
     assert all(d["text"] and "Traceback" not in d["text"] for d in docs)
     assert "2000" in docs[0]["text"]  # the cap is said
+
+
+def test_a_precondition_question_stops_it_from_running(capsys: pytest.CaptureFixture[str],
+                                                       tmp_path: Path) -> None:
+    code = main(["say", "pick up the bowl and pick up the cup", "--run", "--json",
+                 "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert code == 1 and "status" not in doc
+    assert doc == {"kind": "question", "text": "I'm holding the bowl. Shall I put it down first?",
+                   "options": ["yes", "no"], "about": "the cup"}
