@@ -72,7 +72,7 @@ phrases:
   habit_on_running: "OK, I'll {habit} from now on, starting with this trip."
   habit_off: "OK, I'll stop {habit_ing}."
   habit_not_on: "I wasn't {habit_ing}."
-  undo: "Undone: {what}."
+  undo: "Undone (it was: {what})."
   nothing_to_undo: "There is nothing to undo."
 
 # How the robot lists what it can do (for "I can't fly. I can ...").

@@ -280,7 +280,9 @@ class LiveEdits:
             return [Reply("error", self.phrases.say("cant_undo", reason=err))]
         self.last_edit_ids = tuple(i for op in entry.inverse if op.node is not None
                                    for i, _ in iter_nodes(op.node, op.node_id))
-        return [Reply("confirm", self.phrases.say("undo", what=entry.what.rstrip(".")),
+        what = entry.what.rstrip(".")
+        what = what[4:] if what.startswith("OK, ") else what
+        return [Reply("confirm", self.phrases.say("undo", what=what),
                       tree=self.tree)]
 
     def _habit_on(self, name: str, say: bool) -> list[Reply]:

@@ -278,3 +278,11 @@ def test_an_unknown_name_is_offered_only_things_that_fit_the_step(session: Sessi
     assert question.kind == "question" and question.option_ids
     devices = {e.id for e in session.entities if "device" in e.categories}
     assert set(question.option_ids) <= devices
+
+
+def test_undo_says_what_it_took_back_in_one_plain_line(session: Session) -> None:
+    session.say("go to the kitchen")
+    session.step(1.0)
+    session.say("say hello while you drive")
+    undone = session.say("undo")[-1].text
+    assert undone == "Undone (it was: I'll say 'hello' at the same time)."
