@@ -87,10 +87,11 @@ skills:
     # Searching only the room the robot is in: "find X" (searching the home) is not a
     # synonym; it is taught as a skill of its own (issue 5), so the language layer says
     # it does not know how yet instead of mapping it here ("search for" is left out too:
-    # "find" is 0.63 similar to it, over the grounding threshold).
+    # "find" is 0.63 similar to it, over the grounding threshold; "search the room for"
+    # would draw "search the house for" at 0.64).
     description: turn around in the current room until the object is in sight
-    synonyms: [look for, look around for, search the room for, look around the room for,
-               scan the room for, seek, hunt for, spot, check for, scan for]
+    synonyms: [look for, look around for, look around the room for, scan the room for, seek,
+               hunt for, spot, check for, scan for]
     examples: [look for the phone, look around the room for the remote,
                look for my keys here]
     preconditions: []
