@@ -16,6 +16,7 @@ from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
 
 LOADING_HINT = "loading the language model..."
 READY_HINT = "Tell the robot what to do"
+ECHO_LIMIT = 300  # characters of a user turn shown in the chat
 
 
 class OptionLine(Static):
@@ -59,6 +60,9 @@ class ChatPane(Vertical):
         self.prompt.placeholder = READY_HINT if ready else LOADING_HINT
 
     def add_user(self, text: str) -> None:
+        """The user's turn; a huge paste is shown cut short (the robot answers the whole)."""
+        if len(text) > ECHO_LIMIT:
+            text = f"{text[:ECHO_LIMIT]}… ({len(text)} characters)"
         self._add(Static(Text.assemble(("you › ", "bold"), text), classes="turn user"))
 
     def add_robot(self, text: str, kind: str = "info", options: tuple[str, ...] = ()) -> None:

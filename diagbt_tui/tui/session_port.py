@@ -168,7 +168,7 @@ def describe_skills(session: Any, name: str | None, show: bool) -> str:
             return "/show needs a skill name, e.g. /show go_to"
         skill = store.get(name)
         if skill is None:
-            return f"no skill called {name!r} (see /skills)"
+            return f"no skill called '{name}' (see /skills)"
         lines = [f"{skill.name}: {skill.description}"]
         if skill.tree is not None:
             lines.append(render_text(skill.tree).rstrip())

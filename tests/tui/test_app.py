@@ -309,3 +309,15 @@ async def test_saving_where_one_cannot_says_why_in_words(app: DiagbtApp) -> None
     assert "could not save the transcript to /proc/x: No such file" in text
     assert "could not export to /proc/x/skills.xml: no learned skills yet" in text
     assert "Errno" not in text and ".tmp" not in text and app.unsaved
+
+
+async def test_a_huge_paste_is_echoed_short_and_answered_in_one_line(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        app.chat.query_one("Input").value = "go to the kitchen and " * 200
+        await pilot.press("enter")
+        await settle(pilot)
+        await say(pilot, "/show nonexistent")
+        text = _chat_text(app)
+    assert "(4399 characters)" in text and "That is too long for me" in text
+    assert "no skill called 'nonexistent' (see /skills)" in text
