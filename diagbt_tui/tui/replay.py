@@ -59,9 +59,20 @@ class TranscriptPlayer:
                     return True
                 self._wait_started = None
             elif isinstance(turn, ExpectTurn):
-                app.note(f"expected: {dict(turn.checks)}")
+                app.note(f"expect: {describe_checks(turn.checks)}")
             self.index += 1
         return False
+
+
+def describe_checks(checks: Any, top: bool = True) -> str:
+    """An `expect` turn in words for the chat: `tree has go_to(kitchen); status SUCCESS`."""
+    if isinstance(checks, dict):
+        parts = [f"{key} ({describe_checks(value, False)})" if isinstance(value, dict) and not top
+                 else f"{key} {describe_checks(value, False)}" for key, value in checks.items()]
+        return ("; " if top else ", ").join(parts)
+    if isinstance(checks, (list, tuple)):
+        return ", ".join(describe_checks(item, False) for item in checks)
+    return str(checks)
 
 
 def _skills_folder(transcript: Transcript, skills_dir: Path | None,

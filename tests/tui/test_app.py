@@ -321,3 +321,24 @@ async def test_a_huge_paste_is_echoed_short_and_answered_in_one_line(app: Diagbt
         text = _chat_text(app)
     assert "(4399 characters)" in text and "That is too long for me" in text
     assert "no skill called 'nonexistent' (see /skills)" in text
+
+
+def test_a_played_expectation_is_shown_in_words_not_as_a_python_dict(tmp_path: Path) -> None:
+    transcript = tmp_path / "kitchen.yaml"
+    transcript.write_text(
+        "diagbt_transcript: 1\nworld: apartment\nseed: 0\nskills: shipped\nturns:\n"
+        "  - user: go to the kitchen\n  - wait: idle\n"
+        "  - expect: {status: SUCCESS, world: {robot_room: kitchen}}\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "shot.svg"
+    from diagbt_tui.cli import main
+
+    assert main(["tui", "--headless", "--transcript", str(transcript),
+                 "--screenshot", str(out), "--skills", str(tmp_path / "skills")]) == 0
+    svg = out.read_text(encoding="utf-8")
+    assert "SUCCESS" in svg and "&#x27;status&#x27;" not in svg and "{&#x27;" not in svg
+    from diagbt_tui.tui.replay import describe_checks
+
+    assert describe_checks({"status": "SUCCESS", "world": {"robot_room": "kitchen", "devices": {
+        "tv": "on"}}}) == "status SUCCESS; world robot_room kitchen, devices (tv on)"
