@@ -161,7 +161,23 @@ class Teacher:
             return TeachReply(self._readback())
         if self.phrases.is_word("skip", text):
             return TeachReply(self.phrases.say("teach_more"))
+        if self.phrases.is_word("yes", text):  # "ok" is not a step to learn
+            key = "teach_more" if lesson.steps else "teach_need_step"
+            return TeachReply(self.phrases.say(key))
+        fix = _FIX.match(text.strip().lower().rstrip(".!")) or _FIX.match(normalise(text))
+        if fix:  # "no, step 2 is ..." before the list is read back
+            return self._fix_step(int(fix.group("n")), fix.group("text").strip(), False)
         return self._add_steps(split_steps(text)) or TeachReply(self.phrases.say("teach_more"))
+
+    def _fix_step(self, number: int, text: str, read_back: bool) -> TeachReply:
+        """Replace step `number` (1-based) with `text`; then read the list back or ask for more."""
+        count = len(self.lesson.steps)
+        if not 1 <= number <= count:
+            return TeachReply(self.phrases.say("teach_no_such_step", number=number, count=count))
+        problem = self._add_step(text, at=number - 1)
+        if problem is not None:
+            return problem
+        return TeachReply(self._readback() if read_back else self.phrases.say("teach_more"))
 
     def _add_steps(self, steps: list[str]) -> TeachReply | None:
         """Add steps in order; stop at the first that needs a question (a nested lesson
@@ -246,15 +262,9 @@ class Teacher:
         return self.phrases.say("teach_readback", what=lesson.what, steps=numbered(said))
 
     def _confirm(self, text: str) -> TeachReply:
-        lesson = self.lesson
         fix = _FIX.match(text.strip().lower().rstrip(".!")) or _FIX.match(normalise(text))
         if fix:
-            number = int(fix.group("n"))
-            if not 1 <= number <= len(lesson.steps):
-                return TeachReply(self.phrases.say("teach_no_such_step", number=number,
-                                                   count=len(lesson.steps)))
-            problem = self._add_step(fix.group("text").strip(), at=number - 1)
-            return problem or TeachReply(self._readback())
+            return self._fix_step(int(fix.group("n")), fix.group("text").strip(), True)
         if self.phrases.is_word("yes", text):
             return self._check_novelty()
         if self.phrases.starts_with_word("no", text):

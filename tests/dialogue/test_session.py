@@ -286,3 +286,16 @@ def test_undo_says_what_it_took_back_in_one_plain_line(session: Session) -> None
     session.say("say hello while you drive")
     undone = session.say("undo")[-1].text
     assert undone == "Undone (it was: I'll say 'hello' at the same time)."
+
+
+def test_yes_and_a_step_fix_while_teaching_are_not_steps_to_learn(session: Session) -> None:
+    session.say("tidy up the kitchen")
+    assert "need at least one step" in session.say("yes")[-1].text
+    session.say("go to the kitchen")
+    session.say("pick up the bowl")
+    assert "What next" in session.say("no, step 2 is pick up the cup")[-1].text
+    readback = session.say("done")[-1].text
+    assert "2. pick up the cup" in readback and "bowl" not in readback
+    replies = session.say("yes")
+    assert kinds(replies) == ["confirm", "tree"]
+    assert {s.name for s in session.store.learned()} == {"tidy_up"}
