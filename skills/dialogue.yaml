@@ -31,6 +31,9 @@ phrases:
   unknown_entity_none: "I don't know anything called '{word}'. Say another name, or 'no' to skip that step."
   dropped_step: "OK, I'll leave that step out."
   question_dropped: "OK, forget my question."
+  abilities: "I can {abilities}. Tell me what to do, or teach me something new."
+  thanks: "You're welcome."
+  needs_thing: "{verb} what? Say it again with the {kind} you mean."
   wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
   nothing_left: "OK. That leaves nothing to do."
   cant_do: "I can't {what}. I can {abilities}. Shall I learn it? (say yes and teach me, or no)"
@@ -91,6 +94,10 @@ words:
   done: [done, "that's it", "thats it", "that is it", "that's all", "that is all", no, nothing, "no more", finished, "i'm done", end, "nothing else", "no, that's it"]
   skip: [skip, skip it, skip that, leave it out]
   nevermind: ["never mind", nevermind, cancel, "forget it", "forget about it", abort, "cancel that"]
+  abilities: ["what can you do", "what do you know", "what can you do for me", help, "help me",
+              "what are you able to do", "what do you do"]
+  thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",
+           "well done", nice, cool, perfect]
 
 # How a plan is said back ("I'll open the bedroom door and go to the bedroom."). One
 # template per leaf; {arg} is the display name of the argument's entity (or its text).

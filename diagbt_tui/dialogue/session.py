@@ -265,6 +265,10 @@ class Session(LiveEdits):
             return self._escape(said) or self._answer(said)
         if any(self.phrases.is_word(k, said) for k in ("yes", "no", "done", "skip")):
             return [Reply("info", self.phrases.say("no_question"))]
+        for kind in ("abilities", "thanks"):  # small talk, not a task to learn
+            if self.phrases.is_word(kind, said):
+                return [Reply("info", self.phrases.say(
+                    kind, abilities=join_words(list(self.phrases.abilities))))]
         return self._dispatch(said)
 
     def _dispatch(self, said: str) -> list[Reply]:
@@ -395,8 +399,12 @@ class Session(LiveEdits):
         """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""
         problem = getattr(understood, "problem", None)
         kind = str(getattr(problem, "param_type", "") or "")
-        need = {"any": "a thing or a place", "place": "a thing or a place"}.get(
-            kind, f"an {kind}" if kind[:1] in "aeiou" and kind else f"a {kind or 'thing'}")
+        kind = "thing or place" if kind in ("", "any", "place") else kind
+        if not mentions(request, self.entities):  # "switch on": nothing named at all
+            verb = you_form(request).strip()
+            return Reply("error", self.phrases.say("needs_thing", verb=verb[:1].upper() + verb[1:],
+                                                   kind=kind))
+        need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"
         return Reply("error", self.phrases.say("wrong_thing", what=you_form(request), need=need))
 
     def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],

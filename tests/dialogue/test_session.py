@@ -299,3 +299,15 @@ def test_yes_and_a_step_fix_while_teaching_are_not_steps_to_learn(session: Sessi
     replies = session.say("yes")
     assert kinds(replies) == ["confirm", "tree"]
     assert {s.name for s in session.store.learned()} == {"tidy_up"}
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("switch on", "Switch on what? Say it again with the device you mean."),
+    ("what can you do", "I can go to places"),
+    ("thanks", "You're welcome."),
+])
+def test_small_talk_and_a_bare_verb_get_a_short_answer_and_no_lesson(
+        session: Session, text: str, expected: str) -> None:
+    replies = session.say(text)
+    assert len(replies) == 1 and replies[0].text.startswith(expected)
+    assert session.pending is None and not session.teacher.active
