@@ -434,6 +434,10 @@ class Session(LiveEdits):
 
     def _unknown(self, request: str, understood: Any) -> list[Reply]:
         clause = str(getattr(understood, "clause", "") or request)
+        words = normalise(clause).split()
+        if not words or words[0] in NOT_A_VERB or not words[0].isalpha():
+            # "the green one", "{a: [1]}": no verb to learn
+            return [Reply("error", self.phrases.say("not_understood", text=request))]
         if mentions(clause, self.entities):
             self.pending = Pending("teach", request)
             reply = self.teacher.start(request, clause)

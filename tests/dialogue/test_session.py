@@ -311,3 +311,11 @@ def test_small_talk_and_a_bare_verb_get_a_short_answer_and_no_lesson(
     replies = session.say(text)
     assert len(replies) == 1 and replies[0].text.startswith(expected)
     assert session.pending is None and not session.teacher.active
+
+
+@pytest.mark.parametrize("text", ["the green one", "{a: [1]}"])
+def test_words_with_no_verb_are_not_offered_as_a_skill_to_learn(session: Session,
+                                                                text: str) -> None:
+    replies = session.say(text)
+    assert kinds(replies) == ["error"] and "didn't understand" in replies[0].text
+    assert session.pending is None
