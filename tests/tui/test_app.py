@@ -342,3 +342,16 @@ def test_a_played_expectation_is_shown_in_words_not_as_a_python_dict(tmp_path: P
 
     assert describe_checks({"status": "SUCCESS", "world": {"robot_room": "kitchen", "devices": {
         "tv": "on"}}}) == "status SUCCESS; world robot_room kitchen, devices (tv on)"
+
+
+async def test_a_pending_question_never_traps_the_user(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        for text in ("switch on the bed", "pick up the unicorn", "stop", "bring me the mug",
+                     "undo", "go to the kitchen"):
+            await say(pilot, text)
+        text = _chat_text(app)
+        said = " ".join(getattr(t, "robot", "") or "" for t in app.session.transcript)
+    assert "that needs a device" in text and "called 'unicorn'" in said
+    assert "OK, never mind." in text and "OK, forget my question." in text
+    assert text.count("switch on the bed") == 1  # said once, never asked again
+    assert text.rstrip().endswith("I'll go to the kitchen.")
