@@ -353,5 +353,5 @@ async def test_a_pending_question_never_traps_the_user(app: DiagbtApp) -> None:
         said = " ".join(getattr(t, "robot", "") or "" for t in app.session.transcript)
     assert "that needs a device" in text and "called 'unicorn'" in said
     assert "OK, never mind." in text and "OK, forget my question." in text
-    assert text.count("switch on the bed") == 1  # said once, never asked again
+    assert said.count("switch on the bed") == 1  # said once, never asked again
     assert text.rstrip().endswith("I'll go to the kitchen.")
