@@ -450,9 +450,20 @@ class Session(LiveEdits):
     def _is_instruction(self, text: str) -> bool:
         """Whether an answer is rather a new instruction (it reads as a whole tree)."""
         words = normalise(text).split()
-        if len(words) < 3 or words[0] in NOT_A_VERB:
+        if not words or words[0] in NOT_A_VERB:
             return False
+        if len(words) < 3:  # "charge", "say hello": only if it starts with a skill's verb
+            return words[0] in self._verbs() and self._understand(text).kind == "tree"
         return bool(self._understand(text).kind in ("tree", "question", "unknown"))
+
+    def _verbs(self) -> set[str]:
+        """The first words of every skill's name and synonyms ("go", "pick", "charge")."""
+        verbs = set()
+        for skill in self._skills():
+            for phrase in (skill.name.replace("_", " "), *skill.synonyms):
+                first = normalise(phrase).split()[:1]
+                verbs.update(first)
+        return verbs
 
     def _contrast_rest(self, text: str) -> str | None:
         """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""

@@ -319,3 +319,10 @@ def test_words_with_no_verb_are_not_offered_as_a_skill_to_learn(session: Session
     replies = session.say(text)
     assert kinds(replies) == ["error"] and "didn't understand" in replies[0].text
     assert session.pending is None
+
+
+def test_a_short_new_task_instead_of_a_yes_or_no_is_done(session: Session) -> None:
+    session.say("pick up the red mug")
+    session.run_until_idle()
+    assert session.say("pick up the bowl")[-1].options == ("yes", "no")
+    assert session.say("charge")[-1].kind == "tree" and session.pending is None
