@@ -20,10 +20,7 @@ BENCHMARKS = {
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     sub = parser.add_subparsers(dest="benchmark", metavar="BENCHMARK", required=True)
     for name, module_name in BENCHMARKS.items():
-        try:
-            module = importlib.import_module(f"diagbt_tui.bench.{module_name}")
-        except ModuleNotFoundError:
-            continue  # not built yet
+        module = importlib.import_module(f"diagbt_tui.bench.{module_name}")
         command = sub.add_parser(name, help=module.HELP, description=module.HELP)
         module.add_arguments(command)
         command.set_defaults(_bench=module.run)

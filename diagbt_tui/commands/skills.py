@@ -1,5 +1,5 @@
-"""`diagbt skills ACTION`: each action is a module of diagbt_tui.commands.skill_cmds with
-`HELP`, `add_arguments(parser)` and `run(args) -> int`."""
+"""`diagbt skills ACTION`: each action is implemented by a module (see ACTIONS) with
+`help_for(action)`, `add_arguments(action, parser)` and `run(args) -> int`."""
 
 from __future__ import annotations
 
@@ -24,10 +24,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--skills", metavar="DIR", help="the learned-skill folder to use")
     sub = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
     for name, module_name in ACTIONS.items():
-        try:
-            module = importlib.import_module(f"diagbt_tui.{module_name}")
-        except ModuleNotFoundError:
-            continue  # not built yet
+        module = importlib.import_module(f"diagbt_tui.{module_name}")
         text = module.help_for(name)
         command = sub.add_parser(name, help=text, description=text)
         module.add_arguments(name, command)

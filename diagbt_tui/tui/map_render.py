@@ -9,7 +9,7 @@ is painted once per size and its rows cached; each frame paints only the moving 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -203,7 +203,8 @@ class MapPainter:
             if self._inside(start + i, prow):
                 self._labels.setdefault(row, {})[start + i] = Cell(char, fg, PALETTE[colour])
 
-    def _fill_rect(self, grid: list[list[int]], rect: Any, idx: int) -> None:
+    def _rect_pixels(self, rect: Any) -> Iterator[tuple[int, int]]:
+        """The (pixel row, column) pairs a world rectangle covers, clipped to the map."""
         rect = _rect(rect)
         if not rect:
             return
@@ -211,9 +212,12 @@ class MapPainter:
         c0, r0 = self.px(min(x0, x1), max(y0, y1))
         c1, r1 = self.px(max(x0, x1), min(y0, y1))
         for prow in range(max(r0, 0), min(max(r1, r0 + 1), self.rows * 2)):
-            line = grid[prow]
             for col in range(max(c0, 0), min(max(c1, c0 + 1), self.cols)):
-                line[col] = idx
+                yield prow, col
+
+    def _fill_rect(self, grid: list[list[int]], rect: Any, idx: int) -> None:
+        for prow, col in self._rect_pixels(rect):
+            grid[prow][col] = idx
 
     def _line(self, grid: list[list[int]] | None, seg: Any, idx: int,
               frame: Frame | None = None) -> None:
@@ -278,16 +282,8 @@ class MapPainter:
         self._dot(frame, pos, OBJECT_SEEN if _get(obj, "id") in visible else OBJECT)
 
     def _fill_frame_rect(self, frame: Frame, rect: Any, idx: int) -> None:
-        rect = _rect(rect)
-        if not rect:
-            return
-        x0, y0, x1, y1 = rect
-        c0, r0 = self.px(min(x0, x1), max(y0, y1))
-        c1, r1 = self.px(max(x0, x1), min(y0, y1))
-        for prow in range(max(r0, 0), min(max(r1, r0 + 1), self.rows * 2)):
-            row = frame.pixels.setdefault(prow, {})
-            for col in range(max(c0, 0), min(max(c1, c0 + 1), self.cols)):
-                row[col] = idx
+        for prow, col in self._rect_pixels(rect):
+            frame.pixels.setdefault(prow, {})[col] = idx
 
     def _fill_polygon(self, frame: Frame, points: Any, idx: int) -> None:
         """Fill the pixels whose centres lie inside a (convex or not) polygon."""
