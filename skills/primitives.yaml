@@ -53,14 +53,14 @@ skills:
     preconditions: ["holding(object)", "near(user)"]
   - name: open
     kind: action
-    params: [{name: target, type: any}]
+    params: [{name: target, type: door|container}]
     description: open a door or a container such as the fridge
     synonyms: [open, open up, unlock, pull open, swing open]
     examples: [open the fridge, open the bedroom door, open the wardrobe]
     preconditions: ["openable(target)", "closed(target)", "near(target)"]
   - name: close
     kind: action
-    params: [{name: target, type: any}]
+    params: [{name: target, type: door|container}]
     description: close a door or a container
     synonyms: [close, shut, close up, push shut, slam]
     examples: [close the fridge, shut the bathroom door, close the microwave]
@@ -168,7 +168,7 @@ skills:
     preconditions: []
   - name: is_open
     kind: condition
-    params: [{name: target, type: any}]
+    params: [{name: target, type: door|container}]
     description: whether a door or a container is open
     synonyms: [is open, are open, open, the X is open, opened, is not closed, left open]
     examples: [if the fridge is open, when the bedroom door is open]

@@ -6,6 +6,7 @@ The world builds these from its file; the language layer grounds "the red mug" o
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 #: Entity kinds. A `place` argument takes a room, furniture, an object or the user.
@@ -31,8 +32,23 @@ class Entity:
         return tuple(seen)
 
 
+def kinds_of(arg_type: str) -> tuple[str, ...]:
+    """The single types of a union: "door or container" (or "door|container") -> both."""
+    return tuple(t for t in re.split(r"\s*\|\s*|\s+or\s+", arg_type.strip()) if t)
+
+
 def fits(entity: Entity, arg_type: str) -> bool:
-    """Whether `entity` can fill a parameter of `arg_type` (see memory.skill.ARG_TYPES)."""
+    """Whether `entity` can fill a parameter of `arg_type` (see memory.skill.ARG_TYPES).
+
+    A union such as "door or container" takes what any of its types takes.
+    """
+    kinds = kinds_of(arg_type)
+    if len(kinds) > 1:
+        return any(_fits_one(entity, k) for k in kinds)
+    return _fits_one(entity, arg_type)
+
+
+def _fits_one(entity: Entity, arg_type: str) -> bool:
     if arg_type in ("any", "place"):
         return arg_type == "any" or entity.kind in ("room", "furniture", "object", "user", "door")
     if arg_type in ("room", "object", "door"):

@@ -24,7 +24,7 @@ import numpy as np
 
 from diagbt_tui.bt.spec import ArgValue
 from diagbt_tui.language.encoder import Encoder
-from diagbt_tui.language.entities import Entity, fits
+from diagbt_tui.language.entities import Entity, fits, kinds_of
 from diagbt_tui.language.grammar import Grammar
 from diagbt_tui.language.parser import Clause
 from diagbt_tui.language.references import (
@@ -387,7 +387,7 @@ class Grounder:
     def _entity_for(self, param: Param, mentions: list[Mention], taken: set[int],
                     refs: References, named: list[str], skill: Skill,
                     clause: Clause) -> str | Problem:
-        ptype = param.type if param.type in ENTITY_TYPES else "any"
+        ptype = self._param_type(param)
         for k, m in enumerate(mentions):
             if k in taken:
                 continue
@@ -415,7 +415,13 @@ class Grounder:
             return Problem("unknown_entity", unknown,
                            self.index.near_names(_strip_det(unknown, self)), skill.name,
                            param.name, ptype)
-        return _missing(skill, param, clause)
+        return _missing(skill, param, clause, ptype)
+
+    @staticmethod
+    def _param_type(param: Param) -> str:
+        """The kinds a parameter takes: its type, or a union ("door|container")."""
+        kinds = kinds_of(param.type)
+        return param.type if kinds and all(k in ENTITY_TYPES for k in kinds) else "any"
 
     def _antecedent(self, ptype: str, refs: References, named: list[str]) -> str | None:
         for eid in reversed([*refs.history, *named]):
@@ -532,8 +538,10 @@ def _strip_det(words: str, grounder: Grounder) -> str:
     return " ".join(parts)
 
 
-def _missing(skill: Skill, param: Param, clause: Clause) -> Problem:
-    return Problem("missing_argument", clause.text, (), skill.name, param.name, param.type)
+def _missing(skill: Skill, param: Param, clause: Clause, ptype: str = "") -> Problem:
+    """A parameter no named thing can fill; its type is said in words ("door or container")."""
+    return Problem("missing_argument", clause.text, (), skill.name, param.name,
+                   " or ".join(kinds_of(ptype or param.type)))
 
 
 def _only_missing(g: Grounding) -> bool:

@@ -35,6 +35,11 @@ ARG_TYPES = frozenset(
 SKILL_KINDS = frozenset({"action", "condition", "skill"})
 
 
+def is_arg_type(text: str) -> bool:
+    """A type, or a union of types written "door|container" (either one fits)."""
+    return all(part.strip() in ARG_TYPES for part in text.split("|"))
+
+
 @dataclass(frozen=True)
 class Param:
     """One parameter of a skill: its name and the type of thing it takes."""
@@ -65,7 +70,7 @@ class Skill:
         if self.kind == "skill" and self.tree is None:
             raise DiagbtError(f"skill {self.name!r}: a learned skill needs a tree")
         for p in self.params:
-            if p.type not in ARG_TYPES:
+            if not is_arg_type(p.type):
                 raise DiagbtError(f"skill {self.name!r}: unknown parameter type {p.type!r}")
 
     @property

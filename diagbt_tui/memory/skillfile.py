@@ -18,7 +18,7 @@ import yaml
 
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
-from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill
+from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
 
 #: A skill name: also its file name in the memory folder, so no slashes or spaces.
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
@@ -226,8 +226,9 @@ def _check_params(params: Any) -> str | None:
         if set(p) - {"name", "type"}:
             return f"parameter {p['name']!r}: unknown field(s) {sorted(set(p) - {'name', 'type'})}"
         ptype = p.get("type", "any")
-        if ptype not in ARG_TYPES:
-            return f"parameter {p['name']!r}: type must be one of {', '.join(sorted(ARG_TYPES))}"
+        if not isinstance(ptype, str) or not is_arg_type(ptype):
+            return (f"parameter {p['name']!r}: type must be one of {', '.join(sorted(ARG_TYPES))}"
+                    " (or a union such as door|container)")
         if p["name"] in seen:
             return f"parameter {p['name']!r} appears twice"
         seen.add(p["name"])
