@@ -26,6 +26,7 @@ from diagbt_tui.bt.canonical import from_dict, to_dict
 from diagbt_tui.bt.render import render_text, to_dot, to_mermaid
 from diagbt_tui.bt.spec import DECORATORS, Node, NodeType
 from diagbt_tui.errors import FileFormatError, TreeSpecError
+from diagbt_tui.yamlfile import yaml_error
 
 #: Formats `dump_tree` writes, in the order `--help` lists them.
 FORMATS = ("yaml", "json", "btcpp", "dot", "mermaid", "text")
@@ -99,13 +100,8 @@ def _loads_tree(text: str, fmt: str, path: str, known: Collection[str] | None) -
 def _parse_yaml(text: str, path: str) -> Any:
     try:
         data = yaml.safe_load(text)
-    except yaml.MarkedYAMLError as err:
-        mark = err.problem_mark or err.context_mark
-        what = err.problem or err.context or "malformed"
-        raise FileFormatError(path, f"YAML syntax error: {what}",
-                              mark.line + 1 if mark else None) from None
     except yaml.YAMLError as err:
-        raise FileFormatError(path, f"YAML syntax error: {err}") from None
+        raise yaml_error(path, err) from None
     _refuse_duplicate_keys(text, path)
     return data
 

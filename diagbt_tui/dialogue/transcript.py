@@ -32,6 +32,7 @@ import yaml
 
 from diagbt_tui.dialogue.phrases import WordsLoader
 from diagbt_tui.errors import FileFormatError
+from diagbt_tui.yamlfile import yaml_error
 
 FORMAT_VERSION = 1
 EXPECT_KEYS = frozenset({"reply", "status", "world", "skills", "tree", "asked", "startup"})
@@ -123,10 +124,7 @@ def parse_transcript(text: str, path: str | Path = "<transcript>") -> Transcript
     try:
         data = yaml.load(text, Loader=_LineLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        line = mark.line + 1 if mark is not None else None
-        problem = getattr(err, "problem", err)
-        raise FileFormatError(path, f"not valid YAML: {problem}", line) from None
+        raise yaml_error(path, err) from None
     if not isinstance(data, dict):
         raise FileFormatError(path, "a transcript is a mapping with diagbt_transcript, turns", 1)
     version = data.get("diagbt_transcript")

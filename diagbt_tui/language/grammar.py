@@ -17,6 +17,7 @@ import yaml
 
 from diagbt_tui import paths
 from diagbt_tui.errors import FileFormatError
+from diagbt_tui.yamlfile import yaml_error
 
 OPS = frozenset(
     {"same", "sequence", "fallback", "parallel", "if", "unless", "if_else", "until",
@@ -83,8 +84,7 @@ def load_grammar(path: str | None = None) -> Grammar:
     except OSError as err:
         raise FileFormatError(where, f"cannot read: {err.strerror}") from None
     except yaml.YAMLError as err:
-        line = getattr(getattr(err, "problem_mark", None), "line", None)
-        raise FileFormatError(where, "not valid YAML", None if line is None else line + 1) from None
+        raise yaml_error(where, err) from None
     if not isinstance(data, Mapping):
         raise FileFormatError(where, "a grammar file is a mapping with a `rules` list")
     return _compile(data, where)

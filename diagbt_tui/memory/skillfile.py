@@ -19,6 +19,7 @@ import yaml
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
+from diagbt_tui.yamlfile import yaml_error
 
 #: A skill name: also its file name in the memory folder, so no slashes or spaces.
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
@@ -74,15 +75,8 @@ def parse_yaml(text: str, path: Path | str) -> tuple[Any, yaml.Node | None]:
     try:
         node = loader.get_single_node()
         data = loader.construct_document(node) if node is not None else None
-    except yaml.MarkedYAMLError as err:
-        mark = err.problem_mark or err.context_mark
-        what = ": ".join(str(p) for p in (err.context, err.problem) if p) or "syntax error"
-        line = mark.line + 1 if mark else None
-        if err.context_mark is not None and line is not None and err.context_mark.line + 1 != line:
-            what += f" (opened on line {err.context_mark.line + 1})"
-        raise FileFormatError(path, f"not valid YAML: {what}", line) from None
     except yaml.YAMLError as err:
-        raise FileFormatError(path, f"not valid YAML: {err}") from None
+        raise yaml_error(path, err) from None
     finally:
         loader.dispose()
     _refuse_duplicate_keys(node, path)

@@ -18,6 +18,7 @@ import yaml
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.paths import world_file
+from diagbt_tui.yamlfile import yaml_error
 
 SIDES = ("north", "south", "east", "west")
 #: How far in front of a piece of furniture the robot stops (centre to edge, metres).
@@ -299,10 +300,7 @@ def load_layout(name_or_path: str | Path = "apartment") -> Layout:
     try:
         doc = yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
     except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        line = mark.line + 1 if mark is not None else None
-        problem = getattr(err, "problem", err)
-        raise FileFormatError(path, f"not valid YAML ({problem})", line) from None
+        raise yaml_error(path, err) from None
     if not isinstance(doc, Mapping):
         raise FileFormatError(path, "a world file must be a mapping (rooms, walls, doors, ...)")
     return _parse(_Reader(path), doc)

@@ -101,8 +101,8 @@ def test_json_spec_errors_get_a_line_too(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize(("name", "content", "message", "line"), [
-    ("bad.yaml", "type: sequence\nchildren: [\n  {type: action\n", "YAML syntax error", 4),
-    ("bad.yaml", "type: action\n\tname: x\n", "YAML syntax error", 2),
+    ("bad.yaml", "type: sequence\nchildren: [\n  {type: action\n", "not valid YAML", 4),
+    ("bad.yaml", "type: action\n\tname: x\n", "not valid YAML", 2),
     ("bad.json", '{"type": "action",\n "name": }', "JSON syntax error: Expecting value", 2),
     ("empty.yaml", "", "the file is empty", None),
     ("comments.yaml", "# nothing here\n\n", "the file is empty", None),

@@ -89,7 +89,7 @@ def test_the_time_limit_stops_a_running_tree_and_exits_3(
 
 @pytest.mark.parametrize(("text", "argv", "message"), [
     ("{type: action, name: fly, args: {to: moon}}\n", [], "unknown node(s): fly"),
-    ("{type: action, name: go_to\n", [], "tree.yaml:2: YAML syntax error"),
+    ("{type: action, name: go_to\n", [], "tree.yaml:2: not valid YAML"),
     ("{type: action, name: wait}\n", ["--max-sim-seconds", "0"], "must be a positive number"),
 ])
 def test_bad_input_is_one_line_and_exit_2(

@@ -1,0 +1,25 @@
+"""A YAML syntax error as one line a person can act on: path, line, what is wrong.
+
+Every file diagbt reads by hand (trees, skills, worlds, grammars, transcripts) reports
+its syntax errors through `yaml_error`, so they all read the same.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from diagbt_tui.errors import FileFormatError
+
+
+def yaml_error(path: str | Path, err: yaml.YAMLError) -> FileFormatError:
+    """The FileFormatError for `err`, with the line of the problem (and where it opened)."""
+    if not isinstance(err, yaml.MarkedYAMLError):
+        return FileFormatError(path, f"not valid YAML: {err}")
+    mark = err.problem_mark or err.context_mark
+    what = ": ".join(str(p) for p in (err.context, err.problem) if p) or "syntax error"
+    line = mark.line + 1 if mark else None
+    if err.context_mark is not None and line is not None and err.context_mark.line + 1 != line:
+        what += f" (opened on line {err.context_mark.line + 1})"
+    return FileFormatError(path, f"not valid YAML: {what}", line)
