@@ -456,6 +456,11 @@ class Session(LiveEdits):
             return words[0] in self._verbs() and self._understand(text).kind == "tree"
         return bool(self._understand(text).kind in ("tree", "question", "unknown"))
 
+    def _take_as_new_task(self, text: str) -> list[Reply]:
+        """Not an answer but a new instruction: drop the question and do that instead."""
+        self.pending = None
+        return self._dispatch(text)
+
     def _verbs(self) -> set[str]:
         """The first words of every skill's name and synonyms ("go", "pick", "charge")."""
         verbs = set()
@@ -518,8 +523,7 @@ class Session(LiveEdits):
         choice = resolve.choose(text, pending.options, self.entities, self.facts(),
                                 self.phrases)
         if choice is None and self._is_instruction(text):
-            self.pending = None  # not an answer: a new instruction
-            return self._dispatch(text)
+            return self._take_as_new_task(text)
         if choice is None:
             labels = [self.speaker.the(o) for o in pending.options]
             return [Reply("question", self.phrases.say("which_again", choices=join_words(
@@ -542,8 +546,7 @@ class Session(LiveEdits):
             choice = resolve.choose(text, pending.options, self.entities, self.facts(),
                                     self.phrases)
             if choice is None and self._is_instruction(text):
-                self.pending = None  # not an answer: a new instruction
-                return self._dispatch(text)
+                return self._take_as_new_task(text)
             if choice is None:
                 found = mentions(text, self.entities)
                 choice = found[0][2].id if found else None
@@ -569,8 +572,7 @@ class Session(LiveEdits):
         yes = self.phrases.starts_with_word("yes", text)
         no = self.phrases.starts_with_word("no", text)
         if not (yes or no) and self._is_instruction(text):
-            self.pending = None  # not an answer: a new instruction
-            return self._dispatch(text)
+            return self._take_as_new_task(text)
         if not (yes or no):
             return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
         self.pending = None
