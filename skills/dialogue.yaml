@@ -77,6 +77,7 @@ phrases:
   habit_not_on: "I wasn't {habit_ing}."
   undo: "Undone (it was: {what})."
   nothing_to_undo: "There is nothing to undo."
+  resumed: "OK, carrying on: I'll {plan}."
 
 # How the robot lists what it can do (for "I can't fly. I can ...").
 abilities:

@@ -9,11 +9,12 @@ answers with one line. Habits (standing conditions) and "stop" live here too.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from diagbt_tui.bt.engine import RunningTree
+from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, action, iter_nodes
 from diagbt_tui.dialogue import resolve
@@ -33,12 +34,18 @@ EDIT_KINDS = frozenset({"append", "insert", "contrast", "parallel", "correct"})
 
 @dataclass
 class Undo:
-    """How to take back one edit: its inverse ops, and the habit it switched."""
+    """How to take back one edit: its inverse ops, the habit it switched, or the stop.
+
+    A stop cannot be taken back by ops (halting resets the whole tree), so it keeps the
+    tree it halted and how many top-level steps had finished: undo runs the rest.
+    """
 
     what: str
     inverse: tuple[EditOp, ...] = ()
     habit: str | None = None
     habit_was_on: bool = False
+    halted: RunningTree | None = None
+    steps_done: int = 0
 
 
 class _Everything(set):  # type: ignore[type-arg]
@@ -55,6 +62,7 @@ class LiveEdits:
     """The session's edits; `Session` provides the state and the helpers declared here."""
 
     merger: Merger
+    engine: Engine
     phrases: Phrases
     speaker: PlanSpeaker
     disambiguator: Disambiguator
@@ -260,15 +268,54 @@ class LiveEdits:
     def _cancel(self) -> list[Reply]:
         if not self.busy or self.running is None:
             return [Reply("info", self.phrases.say("nothing_to_stop"))]
+        steps_done = self._steps_done()
         self.running.halt()
         self._reported = True
         self._snapshot = self.running.snapshot()
-        return [Reply("confirm", self.phrases.say("stopped"))]
+        text = self.phrases.say("stopped")
+        self._undo.append(Undo(text, halted=self.running, steps_done=steps_done))
+        return [Reply("confirm", text)]
+
+    def _steps_done(self) -> int:
+        """How many top-level steps of the running sequence have succeeded (a prefix)."""
+        states = self.snapshot()
+        if states is None or self.tree is None or self.tree.type is not NodeType.SEQUENCE:
+            return 0
+        by_id = states.by_id()
+        count = 0
+        while count < len(self.tree.children):
+            state = by_id.get(f"0.{count}")
+            if state is None or state.status is not Status.SUCCESS:
+                break
+            count += 1
+        return count
+
+    def _resume(self, entry: Undo) -> list[Reply]:
+        """Undo a stop: run what was left, from the step it halted (done steps stay done)."""
+        if entry.halted is not self.running or self.busy or self.tree is None:
+            return [Reply("info", self.phrases.say("nothing_to_undo"))]
+        rest = self.tree
+        if entry.steps_done and rest.type is NodeType.SEQUENCE:
+            rest = dataclasses.replace(rest, children=rest.children[entry.steps_done:])
+        try:
+            running = self.engine.load(rest)
+        except DiagbtError as err:
+            return [Reply("error", self.phrases.say("cant_undo", reason=err))]
+        self.running, self.tree = running, rest
+        self._snapshot = running.snapshot()
+        self._reported = False
+        self.last_edit_ids = ()
+        self._undo.clear()  # the ids of earlier edits no longer hold in the shorter tree
+        self.explain = _shifted(self.explain, entry.steps_done)
+        text = self.phrases.say("resumed", plan=self.speaker.plan(rest))
+        return [Reply("confirm", text, tree=rest)]
 
     def _do_undo(self) -> list[Reply]:
         if not self._undo:
             return [Reply("info", self.phrases.say("nothing_to_undo"))]
         entry = self._undo.pop()
+        if entry.halted is not None:
+            return self._resume(entry)
         if entry.habit is not None:
             if entry.habit_was_on:
                 self.habits.append(entry.habit)
@@ -352,6 +399,21 @@ def _get(tree: Node, node_id: str) -> Node:
     from diagbt_tui.bt.spec import get_node
 
     return get_node(tree, node_id)
+
+
+def _shifted(explain: Sequence[Why], dropped: int) -> list[Why]:
+    """Reasons for a tree whose first `dropped` top-level steps were taken off."""
+    if not dropped:
+        return list(explain)
+    out = []
+    for why in explain:
+        parts = why.node_id.split(".")
+        if len(parts) < 2:
+            out.append(why)
+        elif int(parts[1]) >= dropped:
+            node_id = ".".join([parts[0], str(int(parts[1]) - dropped), *parts[2:]])
+            out.append(dataclasses.replace(why, node_id=node_id))
+    return out
 
 
 def _steps(node: Node) -> list[Node]:

@@ -4,6 +4,7 @@ that the transcripts do not reach, and record -> replay --strict determinism."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -326,3 +327,29 @@ def test_a_short_new_task_instead_of_a_yes_or_no_is_done(session: Session) -> No
     session.run_until_idle()
     assert session.say("pick up the bowl")[-1].options == ("yes", "no")
     assert session.say("charge")[-1].kind == "tree" and session.pending is None
+
+
+def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session) -> None:
+    session.say("go to the kitchen and then go to the bedroom")
+    for _ in range(600):  # until the first step is done and the robot drives on
+        session.step(0.5)
+        snap = session.snapshot()
+        assert snap is not None and session.busy
+        if snap.by_id()["0.0"].status.value == "SUCCESS":
+            break
+    session.step(1.0)
+    assert session.world.facts()["robot_room"] != "bedroom"
+    assert kinds(session.say("stop")) == ["confirm"]
+    session.step(1.0)  # it brakes (the body coasts a few millimetres)
+    here = session.world.robot_position  # type: ignore[attr-defined]
+    session.step(5.0)
+    assert math.dist(session.world.robot_position, here) < 0.01  # type: ignore[attr-defined]
+    assert session.status == "INVALID"
+    replies = session.say("undo")
+    assert kinds(replies) == ["confirm"] and replies[0].text.startswith("OK, carrying on: I'll")
+    assert "kitchen" not in replies[0].text and "bedroom" in replies[0].text
+    session.step(2.0)
+    assert math.dist(session.world.robot_position, here) > 0.2  # type: ignore[attr-defined]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_room"] == "bedroom"
+    assert kinds(session.say("undo")) == ["info"]
