@@ -70,6 +70,15 @@ words:
          does, will, should, would, could, if, when, back, out, around, away, all, way,
          somewhere, thing, something, room, seconds, second, minute, minutes, moment, times,
          time, more, some, very, just, also, too, its, it, top, inside, front, next, near]
+  # A step naming one of these reaches beyond the room the robot is in ("look everywhere
+  # for the keys", "search the whole house for the remote"): it never grounds to a skill
+  # listed in room_only (skills that act in the current room only); with no other
+  # reading it is not understood, so the robot asks to be taught.
+  beyond_room: [everywhere, all over, throughout the house, whole house, whole home,
+                whole apartment, whole flat, whole place, entire house, entire home,
+                entire apartment, entire flat, every room, each room, all rooms,
+                all the rooms, other rooms, every corner, all around the house]
+  room_only: [look_for]
 
 # Words that say "this is a check", stripped when a check starts with them.
 check_fillers: ['you can', 'you are', 'you', 'there is', 'there are', 'it is']
@@ -173,6 +182,11 @@ rules:
   - name: try_times
     match: '^try(?: to)? (?P<a>.+?) (?P<n>\w+) times$'
     op: retry
+  # "try to find the phone" asks for the same step as "find the phone" (after the retry
+  # frames above, so "try to open it up to 3 times" stays a retry).
+  - name: attempt_prefix
+    match: '^(?:try to|try and|attempt to|do try to)[,]? (?P<a>.+)$'
+    op: same
   - name: at_same_time_front
     match: '^(?:at the same time|simultaneously|in parallel),? (?P<a>.+?),? and (?P<b>.+)$'
     op: parallel

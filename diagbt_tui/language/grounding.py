@@ -143,6 +143,7 @@ class Grounder:
             similar = self._by_similarity(clause, toks, refs, negated, negation)
             if any(r.ok for r in similar) or not readings:
                 readings = similar
+        readings = self._in_scope(clause, toks, readings)
         ok = [r for r in readings if r.ok]
         chosen = ok or _best_problems(readings)
         if chosen and chosen[0].mentioned:
@@ -150,6 +151,23 @@ class Grounder:
         if chosen and chosen[0].ok and clause.role == "do" and chosen[0].skill is not None:
             refs.last_step = (chosen[0].skill, clause.text)
         return chosen
+
+    def _in_scope(self, clause: Clause, toks: Sequence[str],
+                  readings: list[Grounding]) -> list[Grounding]:
+        """Drop readings by a room-only skill when the step searches beyond the room.
+
+        "look everywhere for the keys" is not "look for the keys" (turn around here):
+        read that way the robot would silently do less than asked; with no other
+        reading the step is not understood and the robot asks to be taught.
+        """
+        text = " " + " ".join(toks) + " "
+        if not any(f" {w} " in text for w in self.grammar.words.get("beyond_room", ())):
+            return readings
+        room_only = self.grammar.word_set("room_only")
+        kept = [r for r in readings if r.skill is None or r.skill.name not in room_only]
+        if len(kept) == len(readings):
+            return readings
+        return kept or [Grounding(clause, None, problem=Problem("not_understood", clause.text))]
 
     def _prohibition(self, toks: Sequence[str]) -> bool:
         """"do not go to the kitchen": a step must not become its opposite (or itself)."""
