@@ -119,28 +119,35 @@ _DOT_SHAPES: Mapping[NodeType, str] = {
 }
 
 
-def dot_id(node_id: str) -> str:
-    """The DOT node name for a spec id: "0.1" -> "n0_1"."""
-    return "n" + node_id.replace(".", "_")
+def dot_id(node_id: str, prefix: str = "") -> str:
+    """The DOT/Mermaid node name for a spec id: "0.1" -> "n0_1" (prefix "s2_": "s2_n0_1")."""
+    return prefix + "n" + node_id.replace(".", "_")
 
 
-def _dot_quote(text: str) -> str:
+def dot_quote(text: str) -> str:
     escaped = text.replace("\\", "\\\\").replace('"', '\\"')
     return '"' + escaped.replace("\n", "\\n").replace("\r", "") + '"'
 
 
 def to_dot(node: Node, graph_name: str = "behavior_tree") -> str:
     """A Graphviz digraph: actions boxes, conditions ellipses, decorators diamonds."""
-    lines = [f"digraph {_dot_quote(graph_name)} {{", "  rankdir=TB;",
-             '  node [fontname="Helvetica"];']
+    lines = [f"digraph {dot_quote(graph_name)} {{", "  rankdir=TB;",
+             '  node [fontname="Helvetica"];', *dot_body(node), "}"]
+    return "\n".join(lines) + "\n"
+
+
+def dot_body(node: Node, prefix: str = "", indent: str = "  ") -> list[str]:
+    """The node and edge statements of one tree (ids prefixed, for several in one graph)."""
+    lines = []
     for node_id, item in iter_nodes(node):
         shape = _DOT_SHAPES.get(item.type, "shape=diamond")
-        lines.append(f"  {dot_id(node_id)} [label={_dot_quote(label(item))}, {shape}];")
+        lines.append(f"{indent}{dot_id(node_id, prefix)} [label={dot_quote(label(item))}, "
+                     f"{shape}];")
     for node_id, item in iter_nodes(node):
         for index in range(len(item.children)):
-            lines.append(f"  {dot_id(node_id)} -> {dot_id(f'{node_id}.{index}')};")
-    lines.append("}")
-    return "\n".join(lines) + "\n"
+            lines.append(f"{indent}{dot_id(node_id, prefix)} -> "
+                         f"{dot_id(f'{node_id}.{index}', prefix)};")
+    return lines
 
 
 # --- Mermaid -------------------------------------------------------------------------
@@ -164,11 +171,18 @@ def mermaid_label(text: str) -> str:
 
 def to_mermaid(node: Node) -> str:
     """A Mermaid `flowchart TD`: actions boxes, conditions stadiums, decorators rhombi."""
-    lines = ["flowchart TD"]
+    return "\n".join(["flowchart TD", *mermaid_body(node)]) + "\n"
+
+
+def mermaid_body(node: Node, prefix: str = "", indent: str = "  ") -> list[str]:
+    """The node and link lines of one tree (ids prefixed, for several in one chart)."""
+    lines = []
     for node_id, item in iter_nodes(node):
         opening, closing = _MERMAID_SHAPES.get(item.type, ("{", "}"))
-        lines.append(f"  {dot_id(node_id)}{opening}{mermaid_label(label(item))}{closing}")
+        lines.append(f"{indent}{dot_id(node_id, prefix)}{opening}"
+                     f"{mermaid_label(label(item))}{closing}")
     for node_id, item in iter_nodes(node):
         for index in range(len(item.children)):
-            lines.append(f"  {dot_id(node_id)} --> {dot_id(f'{node_id}.{index}')}")
-    return "\n".join(lines) + "\n"
+            lines.append(f"{indent}{dot_id(node_id, prefix)} --> "
+                         f"{dot_id(f'{node_id}.{index}', prefix)}")
+    return lines

@@ -287,22 +287,14 @@ def export_yaml(store: SkillStore, learned: list[Skill]) -> str:
 
 def export_dot(store: SkillStore, learned: list[Skill]) -> str:
     """One digraph, one cluster per learned skill's tree."""
-    from diagbt_tui.bt.render import label
+    from diagbt_tui.bt.render import dot_body, dot_quote
 
     out = ["digraph skills {", "  rankdir=TB;", '  node [fontname="Helvetica"];']
     for index, skill in enumerate(learned):
         assert skill.tree is not None
         out.append(f"  subgraph cluster_{index} {{")
-        out.append(f"    label={_dq(f'{skill.name}({_params(skill)})')};")
-        for node_id, node in iter_nodes(skill.tree):
-            shape = {NodeType.CONDITION: "ellipse", NodeType.SUBTREE: "component"}.get(
-                node.type, "box")
-            out.append(f"    {_dot_node(index, node_id)} [label={_dq(label(node))}, "
-                       f"shape={shape}];")
-        for node_id, node in iter_nodes(skill.tree):
-            for child in range(len(node.children)):
-                out.append(f"    {_dot_node(index, node_id)} -> "
-                           f"{_dot_node(index, f'{node_id}.{child}')};")
+        out.append(f"    label={dot_quote(f'{skill.name}({_params(skill)})')};")
+        out.extend(dot_body(skill.tree, prefix=f"s{index}_", indent="    "))
         out.append("  }")
     out.append("}")
     return "\n".join(out) + "\n"
@@ -310,31 +302,15 @@ def export_dot(store: SkillStore, learned: list[Skill]) -> str:
 
 def export_mermaid(store: SkillStore, learned: list[Skill]) -> str:
     """One flowchart, one subgraph per learned skill's tree."""
-    from diagbt_tui.bt.render import label, mermaid_label
+    from diagbt_tui.bt.render import mermaid_body, mermaid_label
 
     out = ["flowchart TD"]
     for index, skill in enumerate(learned):
         assert skill.tree is not None
         out.append(f"  subgraph skill{index}[{mermaid_label(f'{skill.name}({_params(skill)})')}]")
-        for node_id, node in iter_nodes(skill.tree):
-            opening, closing = {NodeType.CONDITION: ("([", "])"),
-                                NodeType.SUBTREE: ("[[", "]]")}.get(node.type, ("[", "]"))
-            out.append(f"    {_dot_node(index, node_id)}{opening}"
-                       f"{mermaid_label(label(node))}{closing}")
-        for node_id, node in iter_nodes(skill.tree):
-            for child in range(len(node.children)):
-                out.append(f"    {_dot_node(index, node_id)} --> "
-                           f"{_dot_node(index, f'{node_id}.{child}')}")
+        out.extend(mermaid_body(skill.tree, prefix=f"s{index}_", indent="    "))
         out.append("  end")
     return "\n".join(out) + "\n"
-
-
-def _dot_node(index: int, node_id: str) -> str:
-    return f"s{index}_n{node_id.replace('.', '_')}"
-
-
-def _dq(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
 
 
 _WRITERS: dict[str, Callable[[SkillStore, list[Skill]], str]] = {
