@@ -72,13 +72,12 @@ words:
          time, more, some, very, just, also, too, its, it, top, inside, front, next, near]
   # A step naming one of these reaches beyond the room the robot is in ("look everywhere
   # for the keys", "search the whole house for the remote"): it never grounds to a skill
-  # listed in room_only (skills that act in the current room only); with no other
-  # reading it is not understood, so the robot asks to be taught.
+  # with `scope: room` (one that acts in the current room only, like look_for); with no
+  # other reading it is not understood, so the robot asks to be taught.
   beyond_room: [everywhere, all over, throughout the house, whole house, whole home,
                 whole apartment, whole flat, whole place, entire house, entire home,
                 entire apartment, entire flat, every room, each room, all rooms,
                 all the rooms, other rooms, every corner, all around the house]
-  room_only: [look_for]
 
 # Words that say "this is a check", stripped when a check starts with them.
 check_fillers: ['you can', 'you are', 'you', 'there is', 'there are', 'it is']

@@ -95,6 +95,7 @@ skills:
     examples: [look for the phone, look around the room for the remote,
                look for my keys here]
     preconditions: []
+    scope: room
   - name: say
     kind: action
     params: [{name: text, type: text}]

@@ -154,7 +154,7 @@ class Grounder:
 
     def _in_scope(self, clause: Clause, toks: Sequence[str],
                   readings: list[Grounding]) -> list[Grounding]:
-        """Drop readings by a room-only skill when the step searches beyond the room.
+        """Drop readings by a room-only skill (`scope: room`) when the step reaches beyond.
 
         "look everywhere for the keys" is not "look for the keys" (turn around here):
         read that way the robot would silently do less than asked; with no other
@@ -163,8 +163,7 @@ class Grounder:
         text = " " + " ".join(toks) + " "
         if not any(f" {w} " in text for w in self.grammar.words.get("beyond_room", ())):
             return readings
-        room_only = self.grammar.word_set("room_only")
-        kept = [r for r in readings if r.skill is None or r.skill.name not in room_only]
+        kept = [r for r in readings if r.skill is None or r.skill.scope != "room"]
         if len(kept) == len(readings):
             return readings
         return kept or [Grounding(clause, None, problem=Problem("not_understood", clause.text))]

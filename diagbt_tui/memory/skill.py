@@ -14,6 +14,7 @@ YAML form of one skill (the same in `skills/*.yaml` lists and in one-skill files
     examples: [go to the kitchen]
     patterns: []            # optional regular expressions over a clause
     preconditions: []       # checks for the disambiguator, e.g. "door_open_on_path(target)"
+    scope: room             # optional: acts in the robot's current room only
     tree: ...               # kind: skill only, canonical tree; "{object}" = a parameter
     provenance: {source: shipped}
     version: 1
@@ -63,6 +64,7 @@ class Skill:
     tree: Node | None = None
     provenance: Mapping[str, str] = field(default_factory=lambda: {"source": "shipped"})
     version: int = 1
+    scope: str = ""  # "room": acts in the current room only, so never "everywhere"
 
     def __post_init__(self) -> None:
         if self.kind not in SKILL_KINDS:
@@ -101,7 +103,7 @@ class Skill:
         out: dict[str, Any] = {"name": self.name, "kind": self.kind}
         if self.params:
             out["params"] = [{"name": p.name, "type": p.type} for p in self.params]
-        for key in ("description",):
+        for key in ("description", "scope"):
             if getattr(self, key):
                 out[key] = getattr(self, key)
         for key in ("synonyms", "examples", "patterns", "preconditions"):
@@ -140,6 +142,7 @@ class Skill:
             kind=str(data.get("kind", "skill" if tree is not None else "action")),
             params=parsed,
             description=str(data.get("description", "")),
+            scope=str(data.get("scope") or ""),
             synonyms=_strings(data, "synonyms"),
             examples=_strings(data, "examples"),
             patterns=_strings(data, "patterns"),

@@ -25,7 +25,7 @@ from diagbt_tui.yamlfile import yaml_error
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
 FIELDS = (
     "name", "kind", "params", "description", "synonyms", "examples", "patterns",
-    "preconditions", "tree", "provenance", "version",
+    "preconditions", "scope", "tree", "provenance", "version",
 )
 _TEXT_LISTS = ("synonyms", "examples", "patterns", "preconditions")
 #: libyaml's loader when PyYAML has it (several times faster; it keeps line marks too)
@@ -186,7 +186,7 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
     message = _check_params(data.get("params"))
     if message:
         return "params", message
-    for key in ("description",):
+    for key in ("description", "scope"):
         if key in data and not isinstance(data[key], str | None):
             return key, f"{key} must be text"
     for key in _TEXT_LISTS:
