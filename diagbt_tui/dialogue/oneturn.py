@@ -64,14 +64,14 @@ class OneTurn:
 def one_turn(session: Session, text: str, run: bool = False,
              max_sim_seconds: float = 600.0) -> dict[str, Any]:
     """What the robot makes of `text` (and, with `run`, how running it ended)."""
-    recorder = _record_understanding(session)
+    session.last_understanding = None
     started = time.perf_counter()
     replies = session.say(text)
     elapsed_ms = (time.perf_counter() - started) * 1000
     said = " ".join(r.text for r in replies)
     pending = session.pending
     doc: dict[str, Any]
-    understood = recorder.last if recorder is not None else None
+    understood = session.last_understanding
     if pending is not None and pending.kind in ("teach", "offer_teach"):
         # One turn has no second: not the teaching prompt, just what the robot cannot do.
         known = getattr(understood, "kind", "") == "unknown"
@@ -126,30 +126,3 @@ def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:
         "failed": {"node": failed.id, "feedback": failed.feedback} if failed else None,
         "world": session.facts(),
     }
-
-
-class _Recorder:
-    """The session's understander, keeping its last answer (parse time, runner-up margin)."""
-
-    def __init__(self, inner: Any) -> None:
-        self.inner = inner
-        self.last: Any = None
-
-    def understand(self, *args: Any, **kwargs: Any) -> Any:
-        self.last = self.inner.understand(*args, **kwargs)
-        return self.last
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self.inner, name)
-
-
-def _record_understanding(session: Session) -> _Recorder | None:
-    """Wrap the session's understander so the contract's `parse_ms` and `runner_up_margin`
-    are those of the parse the session used (the session keeps only tree and explanations).
-    None if the session has no understander to wrap: `parse_ms` is then the turn's time."""
-    inner = getattr(session, "_understander", None)
-    if inner is None or not hasattr(inner, "understand"):
-        return None
-    recorder = _Recorder(inner)
-    session._understander = recorder
-    return recorder

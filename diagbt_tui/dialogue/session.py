@@ -124,6 +124,7 @@ class Session(LiveEdits):
         self._reported = True
         self._last_object: str | None = None
         self._understander: Any = None
+        self.last_understanding: Any = None  # the last parse (parse_ms, runner-up margin)
         self._build_understander()
         self.startup: list[Reply] = self._startup_report()
         self._learned_at_start = sorted(s.name for s in self._skills() if s.is_learned)
@@ -621,6 +622,7 @@ class Session(LiveEdits):
             understood = self._understander.understand(text, context)
         except DiagbtError as err:
             return Parsed("error", None, str(err))
+        self.last_understanding = understood
         return understood
 
     def _parse_step(self, text: str, it: str | None) -> Parsed:
