@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import shutil
 import sys
 import tempfile
 from pathlib import Path
@@ -58,39 +57,14 @@ def run(args: argparse.Namespace) -> int:
     if args.tui:
         return _tui(args)
     with tempfile.TemporaryDirectory(prefix="diagbt-replay-") as tmp:
-        skills_dir = Path(args.skills) if args.skills else _temp_memory(transcript, tmp,
+        from diagbt_tui.dialogue.replay import seed_memory
+
+        skills_dir = Path(args.skills) if args.skills else seed_memory(transcript, tmp,
                                                                          Path(args.file))
         session = open_session(transcript.world, transcript.seed, skills_dir,
                                transcript_name=Path(args.file).name,
                                skills_source=transcript.skills)
         return _play(session, transcript, args)
-
-
-def _temp_memory(transcript: Any, tmp: str, path: Path) -> Path:
-    """A fresh memory folder, seeded from the transcript's `skills:` folder if it has one."""
-    target = Path(tmp) / "skills"
-    source = transcript.skills
-    if source and source != "shipped":
-        folder = Path(source)
-        if not folder.is_absolute():
-            folder = path.parent / folder
-        if not folder.is_dir():
-            from diagbt_tui.errors import FileFormatError
-
-            raise FileFormatError(path, f"skills: {source} is not a folder")
-        keep = transcript.meta.get("learned_at_start")
-        if isinstance(keep, list):
-            # a recorded session: start from the skills it had, not those it learned since
-            target.mkdir()
-            for name in keep:
-                for suffix in (".yaml", ".yml"):
-                    if (folder / f"{name}{suffix}").is_file():
-                        shutil.copy2(folder / f"{name}{suffix}", target / f"{name}{suffix}")
-        else:
-            shutil.copytree(folder, target)
-    else:
-        target.mkdir()
-    return target
 
 
 def _play(session: Any, transcript: Any, args: argparse.Namespace) -> int:

@@ -7,8 +7,10 @@ the command can print as it goes; `check_expect` is the whole meaning of `expect
 
 from __future__ import annotations
 
+import shutil
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from diagbt_tui.dialogue.session import Reply, Session
@@ -20,6 +22,7 @@ from diagbt_tui.dialogue.transcript import (
     UserTurn,
     WaitTurn,
 )
+from diagbt_tui.errors import FileFormatError
 
 
 @dataclass
@@ -213,3 +216,28 @@ def _check_tree(session: Session, want: Any) -> list[str]:
         if n != int(want["count"].get("is", 0)):
             out.append(f"the tree has {n} {name} node(s), expected {want['count'].get('is')}")
     return out
+
+
+def seed_memory(transcript: Any, tmp: str, path: Path) -> Path:
+    """A fresh memory folder, seeded from the transcript's `skills:` folder if it has one."""
+    target = Path(tmp) / "skills"
+    source = transcript.skills
+    if source and source != "shipped":
+        folder = Path(source)
+        if not folder.is_absolute():
+            folder = path.parent / folder
+        if not folder.is_dir():
+            raise FileFormatError(path, f"skills: {source} is not a folder")
+        keep = transcript.meta.get("learned_at_start")
+        if isinstance(keep, list):
+            # a recorded session: start from the skills it had, not those it learned since
+            target.mkdir()
+            for name in keep:
+                for suffix in (".yaml", ".yml"):
+                    if (folder / f"{name}{suffix}").is_file():
+                        shutil.copy2(folder / f"{name}{suffix}", target / f"{name}{suffix}")
+        else:
+            shutil.copytree(folder, target)
+    else:
+        target.mkdir()
+    return target

@@ -81,10 +81,10 @@ def _skills_folder(transcript: Transcript, skills_dir: Path | None,
     `diagbt replay` seeds it (the transcript's `skills:` and `learned_at_start`)."""
     if skills_dir is not None:
         return skills_dir, None
-    from diagbt_tui.commands.replay import _temp_memory
+    from diagbt_tui.dialogue.replay import seed_memory
 
     temp = tempfile.TemporaryDirectory(prefix="diagbt-replay-")
-    return _temp_memory(transcript, temp.name, path or Path.cwd() / "transcript.yaml"), temp
+    return seed_memory(transcript, temp.name, path or Path.cwd() / "transcript.yaml"), temp
 
 
 def run_replay(path: Path, speed: float = 1.0, skills_dir: Path | None = None) -> int:
