@@ -70,6 +70,31 @@ def details(runs: Sequence[ScenarioRun]) -> dict[str, Any]:
     }
 
 
+def data_ceiling(runs: Sequence[ScenarioRun]) -> dict[str, Any]:
+    """What the labels themselves allow, per scenario and level (see bench/ceiling.py)."""
+    from diagbt_tui.bench import ceiling
+    from diagbt_tui.bench.protocols import pack_skills
+
+    return {run.scenario.name: ceiling.scenario_ceiling(
+                run.scenario.pairs[:len(run.outcomes)],
+                [s.name for s in pack_skills(run.scenario.name)])
+            for run in runs}
+
+
+def ceiling_table(ceilings: dict[str, Any]) -> list[str]:
+    lines = ["| scenario | level | n | truth would be parsed | truth reachable | "
+             "same text, same tree | truth renames a spelled node |",
+             "|---|---|---|---|---|---|---|"]
+    for name, levels in ceilings.items():
+        for level, m in levels.items():
+            agree = m["repeat_agreement"]
+            shown = f"{pct(agree)} ({m['repeat_pairs']} pairs)" if agree is not None else "-"
+            lines.append(f"| {name} | {level} | {m['n']} | {pct(m['truth_parsed'])} | "
+                         f"{pct(m['reachable'])} | {shown} | "
+                         f"{m['renamed'] if level in ('1', 'all') else '-'} |")
+    return lines
+
+
 def _parsed_with_named(run: ScenarioRun) -> float:
     """parsed, counting as capabilities the node names the instruction itself spells out."""
     return round(sum(o.parsed_named for o in run.outcomes) / max(1, len(run.outcomes)), 4)
@@ -142,7 +167,7 @@ def misses(runs: Sequence[ScenarioRun], per_level: int = 4) -> list[str]:
 
 
 def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence[ScenarioRun],
-             plots: Sequence[str], command: str) -> str:
+             plots: Sequence[str], command: str, ceilings: dict[str, Any]) -> str:
     out = [f"# MDI-BT, mode `{mode}`", "", LLM_NOTE, "", f"Command: `{command}`  ",
            f"Wall time: {res['wall_seconds']:.0f} s.", "", "## Table I (the paper's layout)", ""]
     out += table_i(mode, res)
@@ -154,6 +179,14 @@ def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence
                    f"noise fixed on load {d['normalised_on_load']}; parsed if node names the "
                    f"instruction spells out count as capabilities: "
                    f"{pct(d['parsed_if_named_nodes_count'])} %.")
+    out += ["", "## What the data allows (the labels alone, no system)", "",
+            "`truth would be parsed`: the truth's own leaves are capabilities at its turn "
+            "(the pack plus every earlier truth). `truth reachable`: the same, also "
+            "counting names the instruction spells. `same text, same tree`: of the pairs "
+            "of instructions with identical words, how many have equal trees. "
+            "`renames`: level-1 truths that drop a node name the instruction spells and "
+            "use one it does not.", ""]
+    out += ceiling_table(ceilings)
     out += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots]
     out += ["", "## What we get wrong (a sample, lowest tree similarity first)", ""]
     out += misses(runs)
@@ -168,8 +201,11 @@ def write(folder: Path, mode: str, runs: Sequence[ScenarioRun], wall_seconds: fl
     folder.mkdir(parents=True, exist_ok=True)
     res = results(mode, runs, wall_seconds)
     det = details(runs)
+    ceilings = data_ceiling(runs)
     atomic_write_text(folder / "results.json", json.dumps(res, indent=2) + "\n")
-    atomic_write_text(folder / "details.json", json.dumps(det, indent=1) + "\n")
+    atomic_write_text(folder / "details.json",
+                      json.dumps({**det, "data_ceiling": ceilings}, indent=1) + "\n")
     names = plots.write_plots(folder, mode, res, det)
-    atomic_write_text(folder / "report.md", markdown(mode, res, det, runs, names, command))
+    text = markdown(mode, res, det, runs, names, command, ceilings)
+    atomic_write_text(folder / "report.md", text)
     return res

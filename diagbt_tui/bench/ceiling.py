@@ -1,0 +1,87 @@
+"""What MDI-BT's own labels allow, measured on the data alone (no system involved).
+
+A target is only worth chasing below what the ground truth permits. Three measures,
+per scenario and level, each computed prequentially (in the data's order, as the
+protocols see it):
+
+- `truth_parsed`: the truth's leaves are all capabilities at its turn (the pack's
+  nodes plus every node of an earlier truth, all of which a `sep` learner is taught).
+  This is the `parsed` score that answering with the truth itself would get.
+- `reachable`: the same, also counting node names the instruction spells out. A tree
+  with a leaf outside this set cannot be produced by any system that does not guess
+  names it has never seen or read.
+- `repeat_agreement`: over every pair of instructions with the same normalised text
+  (same level), the fraction whose normalised trees are equal: how often the labels
+  agree with themselves.
+- `renamed` (level 1): instructions that spell node names, whose truth drops one of
+  those names and uses a name the instruction does not spell: the truth contradicts
+  the words (e.g. "child nodes execute_steps and finish_cooking" with the truth
+  `sequence(execution_steps, finish_cooking)`).
+"""
+
+from __future__ import annotations
+
+import re
+from collections import Counter
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+from diagbt_tui.bench import metrics
+from diagbt_tui.bench.mdibt_data import Pair
+
+_NAME_RE = re.compile(r"[a-z0-9_]+")
+LEVELS = (1, 2, 3)
+
+
+def spelled(text: str) -> set[str]:
+    """Every word of the instruction that could be a node name."""
+    return set(_NAME_RE.findall(text.lower()))
+
+
+def _same_text(text: str) -> str:
+    return " ".join(_NAME_RE.findall(text.lower()))
+
+
+def scenario_ceiling(pairs: Sequence[Pair], pack: Iterable[str]) -> dict[str, dict[str, Any]]:
+    """The measures of the module doc for one scenario, per level and "all"."""
+    known = set(pack)
+    rows: list[tuple[int, bool, bool, bool]] = []  # level, truth_parsed, reachable, renamed
+    by_text: dict[tuple[int, str], list[Any]] = {}
+    for pair in pairs:
+        if pair.tree is None:
+            continue
+        leaves = {leaf.name for leaf in pair.tree.leaves()}
+        words = spelled(pair.text)
+        rows.append((pair.level, leaves <= known, leaves <= known | words,
+                     pair.level == 1 and _renamed(words, leaves)))
+        by_text.setdefault((pair.level, _same_text(pair.text)), []).append(
+            metrics.normalise(pair.tree))
+        known |= leaves
+    out: dict[str, dict[str, Any]] = {}
+    for level in (*LEVELS, "all"):
+        picked = [r for r in rows if level == "all" or r[0] == level]
+        groups = [g for (lv, _), g in by_text.items() if level == "all" or lv == level]
+        out[str(level)] = _summary(picked, groups)
+    return out
+
+
+def _renamed(words: set[str], leaves: set[str]) -> bool:
+    named = {w for w in words if "_" in w}
+    return bool(named) and bool(named - leaves) and bool({n for n in leaves if "_" in n} - words)
+
+
+def _summary(rows: list[tuple[int, bool, bool, bool]], groups: list[list[Any]]) -> dict[str, Any]:
+    n = len(rows)
+    same = agree = 0
+    for trees in groups:
+        counts = Counter(repr(t) for t in trees)
+        same += len(trees) * (len(trees) - 1) // 2
+        agree += sum(c * (c - 1) // 2 for c in counts.values())
+    return {
+        "n": n,
+        "truth_parsed": round(sum(r[1] for r in rows) / max(1, n), 4),
+        "reachable": round(sum(r[2] for r in rows) / max(1, n), 4),
+        "renamed": sum(r[3] for r in rows),
+        "repeat_pairs": same,
+        "repeat_agreement": round(agree / same, 4) if same else None,
+    }
