@@ -82,7 +82,7 @@ class DialogueContext:
             return None
         word = next(g for g in m.groups() if g)
         ref = self._latest_subtree(_KIND[word])
-        if ref is None:
+        if ref is None or ref in answer.children:
             return None
         kids = [c for c in answer.children if not (c.is_leaf and c.name in _REFERENCE_LEAVES)]
         first = re.search(rf"\b{word}\s+and\b", m.group(0)) is not None

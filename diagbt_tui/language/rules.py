@@ -339,8 +339,8 @@ class RuleMemory:
             return None
         coarse = self._best(self.rules, "structure", key)
         best = self._best(self.rules, "structure", self._structure(t, vocab, fine=True)[0])
-        if best is None or (coarse is not None and best.votes < FINE_VOTES):
-            best = coarse  # one teaching of a finer shape does not outvote the coarse one
+        if best is None or (coarse is not None and not _decided(best)):
+            best = coarse  # a finer shape whose teachings disagree does not outvote the coarse one
         if best is None:
             return None
         grounded = [self._ground_name(n, vocab) for n in names]
@@ -738,6 +738,13 @@ def declared_controller(t: str) -> tuple[str | None, str]:
     return (CONTROLLER_WORDS[m.group(1)], body) if body else (None, t)
 
 
+def _decided(rule: Rule) -> bool:
+    """The rule's most voted tree has more votes than any other taught for its key
+    (and at least FINE_VOTES): a tie between teachings is no evidence."""
+    runner_up = max((v for _, v in rule.others), default=0)
+    return rule.votes >= FINE_VOTES and rule.votes > runner_up
+
+
 def _with_root(tree: Node, kind: str) -> Node:
     """`tree` under the controller the sentence declared (its root replaced)."""
     if tree.is_composite:
@@ -780,8 +787,9 @@ _LIST_BEFORE_RE = re.compile(
     r"(\w+(?:(?:,\s*|,?\s+and\s+|,?\s+or\s+)\w+)*)\s+as\s+(?:its\s+|the\s+)?(?:only\s+)?"
     r"(?:child|children)\b"
 )
-_NOT_NAMES = frozenset({"the", "a", "an", "to", "for", "that", "which", "of", "with", "two",
-                        "three", "as", "its", "their", "them", "it", "is", "are", "node", "nodes"})
+_NOT_NAMES = frozenset({"and", "or", "then", "the", "a", "an", "to", "for", "that", "which",
+                        "of", "with", "two", "three", "as", "its", "their", "them", "it", "is",
+                        "are", "node", "nodes"})
 
 
 def _segments_template(key: str) -> Any:

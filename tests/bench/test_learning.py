@@ -48,6 +48,15 @@ def test_a_controller_listed_as_a_child_is_the_subtree_built_before():
     assert got == parallel(action("p_p"), sequence(action("a_a"), action("b_b")))
 
 
+def test_a_subtree_the_answer_already_holds_is_not_added_twice():
+    context = DialogueContext()
+    built = sequence(action("a_a"), action("b_b"))
+    context.push(built)
+    answer = fallback(action("p_p"), built)
+    text = "Create a selector node and add child nodes p_p and sequence, which holds a_a, b_b."
+    assert context.apply(text, answer) == fallback(action("p_p"), built)
+
+
 def test_without_a_reference_or_a_history_the_answer_stands():
     context = DialogueContext()
     answer = sequence(action("e_e"))
@@ -98,6 +107,28 @@ def test_a_finer_shape_is_learned_only_where_the_coarse_rule_is_wrong(encoder):
         action("a_a"), action("b_b"), parallel(action("c_c"), action("d_d")))
     assert memory.match(two.format("parallel", "sequence"), []) == sequence(
         parallel(action("a_a"), action("b_b")), sequence(action("c_c"), action("d_d")))
+
+
+def test_a_tie_between_teachings_of_a_finer_shape_leaves_the_coarse_rule_in_charge(encoder):
+    memory = RuleMemory(encoder=encoder)
+    coarse = "Generate a sequence node with child nodes {} and {}."
+    fine = "Generate a sequence node, add action {} and {} as its child nodes."
+    for a, b in (("a_a", "b_b"), ("c_c", "d_d")):  # the coarse shape, in reading order
+        memory.learn(coarse.format(a, b), sequence(action(a), action(b)))
+    memory.learn(fine.format("e_e", "f_f"), sequence(action("f_f"), action("e_e")))  # reversed
+    memory.learn(fine.format("g_g", "h_h"), sequence(action("g_g"), action("h_h")))  # in order
+    # one teaching each way: no evidence for the finer shape, the coarse rule answers
+    assert memory.match(fine.format("x_x", "y_y"), []) == sequence(action("x_x"), action("y_y"))
+
+
+def test_and_after_a_list_of_child_nodes_is_never_a_node(encoder):
+    memory = RuleMemory(encoder=encoder)
+    three = "Create a parallel node with child nodes a_a, b_b and c_c."
+    memory.learn(three, parallel(action("a_a"), action("b_b"), action("c_c")))
+    text = "Execute a parallel node with child nodes x_x and b_b, and then add a child node c_c."
+    got = memory.match(text, [])
+    assert got is not None and "and" not in {leaf.name for leaf in got.leaves()}
+    assert got == parallel(action("x_x"), action("b_b"), action("c_c"))
 
 
 def test_the_fallback_puts_each_controller_over_the_nodes_named_after_it(encoder):
