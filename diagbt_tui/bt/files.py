@@ -153,6 +153,28 @@ def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
 _STEP = re.compile(r"\.(\w+)|\[(\d+)\]")
 
 
+def name_lines(text: str, names: Collection[str]) -> dict[str, int]:
+    """The first line on which each of `names` appears as a whole word (YAML, JSON and
+    BT.CPP alike), for errors that are found after loading, such as unknown nodes."""
+    found: dict[str, int] = {}
+    for number, line in enumerate(text.splitlines(), start=1):
+        for name in names:
+            if name not in found and re.search(rf"(?<![\w-]){re.escape(name)}(?![\w-])", line):
+                found[name] = number
+    return found
+
+
+def unknown_nodes_error(path: str | Path, names: Collection[str]) -> FileFormatError:
+    """An unknown-node error for a tree file, pointing at the line of the first one."""
+    try:
+        lines = name_lines(read_text(path), names)
+    except FileFormatError:
+        lines = {}
+    listed = ", ".join(f"{n} (line {lines[n]})" if n in lines else n for n in sorted(names))
+    first = min(lines.values(), default=None)
+    return FileFormatError(path, f"unknown node(s): {listed}", first)
+
+
 def node_line(text: str, where: str) -> int | None:
     """The 1-based line of the node a document path (`tree.children[1].child`) names."""
     head, _, rest = where.partition(".")

@@ -26,9 +26,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from diagbt_tui.bt.files import load_tree
+    from diagbt_tui.bt.files import load_tree, unknown_nodes_error
     from diagbt_tui.bt.spec import NodeType
-    from diagbt_tui.errors import DiagbtError
+    from diagbt_tui.errors import DiagbtError, UnknownNodeError
     from diagbt_tui.world.runner import run_tree
     from diagbt_tui.world.world import World
 
@@ -41,7 +41,10 @@ def run(args: argparse.Namespace) -> int:
         from diagbt_tui.memory.store import SkillStore
 
         resolve = SkillStore().expand
-    result = run_tree(world, spec, args.max_sim_seconds, resolve_subtree=resolve)
+    try:
+        result = run_tree(world, spec, args.max_sim_seconds, resolve_subtree=resolve)
+    except UnknownNodeError as err:  # say where in the file, as for any other mistake in it
+        raise unknown_nodes_error(args.tree_file, err.names) from None
     if args.json:
         print(json.dumps(result.to_json(world)))
     else:

@@ -88,7 +88,9 @@ def test_the_time_limit_stops_a_running_tree_and_exits_3(
 
 
 @pytest.mark.parametrize(("text", "argv", "message"), [
-    ("{type: action, name: fly, args: {to: moon}}\n", [], "unknown node(s): fly"),
+    ("{type: action, name: fly, args: {to: moon}}\n", [], "tree.yaml:1: unknown node(s): fly"),
+    ("type: sequence\nchildren:\n  - {type: action, name: wait}\n  - {type: action, name: fly}\n",
+     [], "tree.yaml:4: unknown node(s): fly (line 4)"),
     ("{type: action, name: go_to\n", [], "tree.yaml:2: not valid YAML"),
     ("{type: action, name: wait}\n", ["--max-sim-seconds", "0"], "must be a positive number"),
 ])
