@@ -78,6 +78,9 @@ words:
                 whole apartment, whole flat, whole place, entire house, entire home,
                 entire apartment, entire flat, every room, each room, all rooms,
                 all the rooms, other rooms, every corner, all around the house]
+  # A room-only step that names a room besides its arguments ("look for the keys in the
+  # kitchen") goes there first with this skill and parameter: go_to(target: kitchen).
+  room_step: [go_to, target]
 
 # Words that say "this is a check", stripped when a check starts with them.
 check_fillers: ['you can', 'you are', 'you', 'there is', 'there are', 'it is']

@@ -65,6 +65,9 @@ class Grounding:
     negation: str = ""  # the words that negated a check ("not", "closed")
     problem: Problem | None = None
     mentioned: tuple[str, ...] = ()  # entity ids named, in order
+    #: a room a room-only step names besides its arguments ("look for the keys in the
+    #: kitchen"): the robot goes there first (see Combiner and `room_step` in the grammar)
+    place: str = ""
 
     @property
     def ok(self) -> bool:
@@ -399,7 +402,18 @@ class Grounder:
                 return Grounding(**base, problem=got)  # type: ignore[arg-type]
             args[param.name] = got
             named.append(got)
-        return Grounding(**base, args=tuple(args.items()), mentioned=tuple(named))  # type: ignore[arg-type]
+        place = self._place(skill, mentions, taken)
+        return Grounding(**base, args=tuple(args.items()),  # type: ignore[arg-type]
+                         mentioned=tuple(named) + ((place,) if place else ()), place=place)
+
+    def _place(self, skill: Skill, mentions: list[Mention], taken: set[int]) -> str:
+        """The one room a room-only skill's step names and no argument took: that skill
+        acts where the robot is, so read the room as where to go first."""
+        if skill.scope != "room" or len(self.grammar.words.get("room_step", ())) != 2:
+            return ""
+        rooms = {e for k, m in enumerate(mentions) if k not in taken and not m.pronoun
+                 for e in m.ids if self.index.entities[e].kind == "room"}
+        return rooms.pop() if len(rooms) == 1 else ""
 
     def _entity_for(self, param: Param, mentions: list[Mention], taken: set[int],
                     refs: References, named: list[str], skill: Skill,

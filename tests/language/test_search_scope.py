@@ -81,3 +81,21 @@ def test_try_to_find_grounds_to_a_learned_find(
 
 def _walk(tree: dict) -> list[dict]:  # type: ignore[type-arg]
     return [tree] + [n for child in tree.get("children", []) for n in _walk(child)]
+
+
+@pytest.mark.parametrize(("text", "room"), [
+    ("look for the keys in the kitchen", "kitchen"),
+    ("look for the remote in the bedroom", "bedroom"),
+    ("scan the bathroom for the towel", "bathroom"),
+])
+def test_a_room_only_search_in_a_named_room_goes_there_first(
+        text: str, room: str, capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    doc = _say(text, capsys, tmp_path)
+    assert doc["kind"] == "tree", doc
+    calls = _calls(doc["tree"])
+    assert calls[-1] == "look_for" and "go_to" in calls
+    gos = [n for n in _walk(doc["tree"]) if n.get("name") == "go_to"]
+    assert gos[-1]["args"]["target"] == room
+    # the search itself is for the thing, not the room
+    (look,) = [n for n in _walk(doc["tree"]) if n.get("name") == "look_for"]
+    assert room not in look["args"].values()
