@@ -135,6 +135,21 @@ steps:
   _repeat: "{step} {times} times"
   _retry: "{step} (up to {attempts} tries)"
 
+# A check said as a state, [when it holds, when it does not]: a plan that starts with
+# checks is said "open the fridge if the fridge is not open", a parallel one "look for
+# the keys while my battery is not low".
+states:
+  in_room: ["I'm in {room}", "I'm not in {room}"]
+  near: ["I'm at {target}", "I'm not at {target}"]
+  holding: ["I'm holding {object}", "I'm not holding {object}"]
+  is_visible: ["I can see {object}", "I can't see {object}"]
+  knows_location: ["I know where {object} is", "I don't know where {object} is"]
+  is_open: ["{target} is open", "{target} is not open"]
+  is_on: ["{target} is on", "{target} is off"]
+  object_on: ["{object} is on {target}", "{object} is not on {target}"]
+  battery_low: ["my battery is low", "my battery is not low"]
+  obstacle_ahead: ["something is in my way", "nothing is in my way"]
+
 # Verbs the robot must be taught before it acts on them, even when a primitive's texts
 # are near them in meaning (e.g. [find]). None today: "find" is no longer a synonym of
 # `look_for` (skills/primitives.yaml), so the language layer already calls it type B.

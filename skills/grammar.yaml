@@ -142,6 +142,19 @@ rules:
   - name: if_comma_else
     match: '^(?:if|when|in case) (?P<cond>[^,]+?), (?P<a>.+?),? (?:else|otherwise|or else|if not,)(?:,)? (?P<b>.+)$'
     op: if_else
+  # Without a comma ("if the fridge is closed open it", "when the battery is low charge
+  # yourself") the check ends at its state word, when a step follows: not at "is on"
+  # in "is on the table", nor before "then" or "and" (the rules below take those).
+  - name: if_state
+    match: '^(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
+    op: if
+  - name: unless_state
+    match: '^unless (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
+    op: unless
+  - name: while_state
+    match: '^while (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
+    op: parallel
+    parts: [a, cond]
   - name: if_then
     match: '^(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'
     op: if
@@ -158,8 +171,9 @@ rules:
     match: '^before (?P<b>[^,]+), (?P<a>.+)$'
     op: sequence
   - name: while_front
-    match: '^while (?P<b>[^,]+), (?P<a>.+)$'
+    match: '^while (?P<cond>[^,]+), (?P<a>.+)$'
     op: parallel
+    parts: [a, cond]
   - name: either_or
     match: '^either (?P<a>.+?),? or (?P<b>.+)$'
     op: fallback

@@ -47,6 +47,8 @@ class Phrases:
     words: Mapping[str, frozenset[str]] = field(default_factory=dict)
     steps: Mapping[str, str] = field(default_factory=dict)
     learn_first: tuple[str, ...] = ()
+    #: a condition said as a state: (when it holds, when it does not)
+    states: Mapping[str, tuple[str, str]] = field(default_factory=dict)
 
     def say(self, key: str, **values: Any) -> str:
         """The phrase `key` with its placeholders filled."""
@@ -82,6 +84,8 @@ def load_phrases(path: Path | None = None) -> Phrases:
         words=words,
         steps={str(k): str(v) for k, v in (data.get("steps") or {}).items()},
         learn_first=tuple(normalise(str(v)) for v in data.get("learn_first") or ()),
+        states={str(k): (str(v[0]), str(v[1])) for k, v in (data.get("states") or {}).items()
+                if isinstance(v, list) and len(v) == 2},
     )
 
 

@@ -77,7 +77,7 @@ class PlanSpeaker:
             return [self._fmt("_fallback", "{first}, or else {rest}", first=first, rest=rest)]
         if node.type is NodeType.PARALLEL:
             first = self.step(node.children[0])
-            rest = join_words([self.step(c) for c in node.children[1:]])
+            rest = join_words([self.state(c) or self.step(c) for c in node.children[1:]])
             return [self._fmt("_parallel", "{first} while {rest}", first=first, rest=rest)]
         if node.type is NodeType.REPEAT:
             return [self._fmt("_repeat", "{step} {times} times", step=self.step(node.child),
@@ -86,10 +86,30 @@ class PlanSpeaker:
             return [self._fmt("_retry", "{step}", step=self.step(node.child),
                               attempts=node.attempts)]
         if node.type is NodeType.INVERTER and node.child.type is NodeType.CONDITION:
-            return [f"unless I {self.step(node.child)}"]
+            state = self.state(node)
+            return [f"check {state}" if state else f"unless I {self.step(node.child)}"]
         return self._parts(node.children[0])
 
+    def state(self, node: Node) -> str | None:
+        """A check as a state ("the fridge is not open"), None if it is no check or the
+        phrase book has no state for it."""
+        negated = node.type is NodeType.INVERTER
+        leaf = node.child if negated else node
+        if leaf.type is not NodeType.CONDITION or leaf.name not in self.phrases.states:
+            return None
+        values = {k: self.the(v) for k, v in leaf.args}
+        try:
+            return self.phrases.states[leaf.name][1 if negated else 0].format(**values)
+        except (KeyError, IndexError):
+            return None
+
     def _sequence(self, kids: list[Node]) -> list[str]:
+        conds: list[str] = []
+        while len(kids) - len(conds) > 1 and (state := self.state(kids[len(conds)])):
+            conds.append(state)  # checks in front of steps are what the steps wait on
+        if conds:
+            rest = self._sequence(kids[len(conds):])
+            return [f"{join_words(rest)} if {join_words(conds)}"]
         out: list[str] = []
         for index, kid in enumerate(kids):
             after = kids[index + 1] if index + 1 < len(kids) else None

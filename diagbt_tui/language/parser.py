@@ -170,7 +170,8 @@ class Parser:
             return _make(op, [sub("a"), sub("cond", "check")], rule.name, connective)
         if op in ("repeat", "retry", "timeout"):
             return _make(op, [sub("a")], rule.name, connective, count=count)
-        parts = [sub(p) for p in rule.parts if p in groups]
+        # a `cond` group is a check wherever it stands ("while the battery is not low")
+        parts = [sub(p, "check" if p == "cond" else role) for p in rule.parts if p in groups]
         return _make(op, parts, rule.name, connective)
 
     def _explicit(self, rule: Rule, groups: dict[str, str], start: int, depth: int,

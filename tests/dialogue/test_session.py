@@ -353,3 +353,17 @@ def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session)
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["robot_room"] == "bedroom"
     assert kinds(session.say("undo")) == ["info"]
+
+
+@pytest.mark.parametrize(("text", "said"), [
+    ("if the bedroom door is closed open it",
+     "I'll open the bedroom door if the bedroom door is not open."),
+    ("when the battery is low charge yourself", "I'll charge my battery if my battery is low."),
+    ("while the battery is not low, look for the keys",
+     "I'll look for the keys while my battery is not low."),
+    ("check whether the wardrobe is shut", "I'll check the wardrobe is not open."),
+])
+def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str,
+                                                     said: str) -> None:
+    replies = session.say(text)
+    assert replies[0].text == said

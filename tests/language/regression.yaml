@@ -152,6 +152,24 @@
 - say: if you know where the phone is, go to it
   tree: sequence(knows_location(object=phone), go_to(target=phone))
 
+# without a comma: the check ends at its state word when a step follows
+- say: if the bedroom door is closed open it
+  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+- say: go to the kitchen and if the fridge is closed open it
+  tree: sequence(go_to(target=kitchen), sequence(inverter(is_open(target=fridge)), open(target=fridge)))
+- say: if the tv is on switch it off and then go to the bedroom
+  tree: sequence(is_on(target=tv), switch_off(target=tv), go_to(target=bedroom))
+- say: when the battery is low charge yourself
+  tree: sequence(battery_low(), charge())
+- say: unless the fridge is open open it
+  tree: sequence(inverter(is_open(target=fridge)), open(target=fridge))
+- say: while the battery is not low look for the keys
+  tree: parallel(look_for(object=keys), inverter(battery_low()))
+- say: if the tv is on then switch it off
+  tree: sequence(is_on(target=tv), switch_off(target=tv))
+- say: while the battery is not low, look for the keys
+  tree: parallel(look_for(object=keys), inverter(battery_low()))
+
 # --- contrast --------------------------------------------------------------------------
 - say: look for the phone, otherwise say I can't find it
   tree: fallback(look_for(object=phone), say(text=i can not find it))
