@@ -406,7 +406,8 @@ class Session(LiveEdits):
             return Reply("error", self.phrases.say("needs_thing", verb=verb[:1].upper() + verb[1:],
                                                    kind=kind))
         need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"
-        return Reply("error", self.phrases.say("wrong_thing", what=you_form(request), need=need))
+        step = str(getattr(problem, "about", "") or request)  # the step, not the whole request
+        return Reply("error", self.phrases.say("wrong_thing", what=you_form(step), need=need))
 
     def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],
                             arg_type: str = "") -> list[Reply]:

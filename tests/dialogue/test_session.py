@@ -246,6 +246,12 @@ def test_a_thing_of_the_wrong_kind_is_said_once_and_leaves_no_question(
     assert session.say("go to the kitchen")[-1].kind == "tree"
 
 
+def test_the_wrong_kind_of_thing_names_the_step_not_the_whole_request(
+        session: Session) -> None:
+    (reply,) = session.say("go to the kitchen and then switch on the bed")
+    assert reply.text.startswith("I can't switch on the bed: that needs a device.")
+
+
 @pytest.mark.parametrize("request_text", ["pick up the unicorn", "bring me the mug",
                                           "find my phone"])
 def test_stop_and_undo_always_escape_a_pending_question(session: Session,
