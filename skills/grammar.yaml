@@ -78,6 +78,11 @@ words:
                 whole apartment, whole flat, whole place, entire house, entire home,
                 entire apartment, entire flat, every room, each room, all rooms,
                 all the rooms, other rooms, every corner, all around the house]
+  # Words a step starts with (rules use them as {words:verbs}).
+  verbs: [go, come, head, drive, move, walk, return, pick, take, grab, get, fetch, bring,
+          carry, put, place, set, leave, drop, give, hand, open, close, shut, switch, turn,
+          look, search, scan, say, tell, announce, wait, charge, avoid, stop, find, clean,
+          check, make, keep, try]
   # A room-only step that names a room besides its arguments ("look for the keys in the
   # kitchen") goes there first with this skill and parameter: go_to(target: kitchen).
   room_step: [go_to, target]
@@ -155,6 +160,11 @@ rules:
     match: '^while (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
     op: parallel
     parts: [a, cond]
+  # Still no comma ("if you see the phone pick it up", "if the mug is on the table take
+  # it"): the check is what comes before the first step, and a step starts with a verb.
+  - name: if_verb
+    match: '^(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are|can|have|has|see|hold|know) [^,]+?)(?<! the)(?<! a)(?<! an)(?<! my)(?<! your)(?<! then)(?<! and)(?<! to)(?<! not)(?<! no)(?<! is)(?<! are) (?P<a>{words:verbs} [^,].*)$'
+    op: if
   - name: if_then
     match: '^(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'
     op: if

@@ -109,7 +109,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
             rules.append(
                 Rule(
                     name=str(raw.get("name", f"rule{i}")),
-                    pattern=re.compile(str(raw["match"])),
+                    pattern=re.compile(_expand_words(str(raw["match"]), data)),
                     op=op,
                     parts=tuple(raw.get("parts") or ("a", "b")),
                     roles=frozenset(raw.get("roles") or ("do",)),
@@ -141,6 +141,20 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
         limits={str(k): int(v) for k, v in (data.get("limits") or {}).items()},
         grounding={str(k): float(v) for k, v in (data.get("grounding") or {}).items()},
     )
+
+
+def _expand_words(pattern: str, data: Mapping[str, Any]) -> str:
+    """`{words:verbs}` in a rule's pattern: the alternation of that word list, so a rule
+    can say "a step starts with a verb" while the verbs stay a list in the same file."""
+
+    def alternation(m: re.Match[str]) -> str:
+        listed = (data.get("words") or {}).get(m.group(1))
+        if not listed:
+            raise ValueError(f"no word list {m.group(1)!r} for {m.group(0)}")
+        words = sorted((_yaml_words(w) for w in listed), key=len, reverse=True)
+        return "(?:" + "|".join(re.escape(w) for w in words) + ")"
+
+    return re.sub(r"\{words:(\w+)\}", alternation, pattern)
 
 
 def _optional_pattern(value: Any) -> re.Pattern[str] | None:

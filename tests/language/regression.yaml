@@ -169,6 +169,12 @@
   tree: sequence(is_on(target=tv), switch_off(target=tv))
 - say: while the battery is not low, look for the keys
   tree: parallel(look_for(object=keys), inverter(battery_low()))
+- say: if you see the remote pick it up
+  tree: sequence(is_visible(object=remote), pick(object=remote))
+- say: if you are in the kitchen open the fridge
+  tree: sequence(in_room(room=kitchen), open(target=fridge))
+- say: if the red mug is on the kitchen table pick it up and then go to the couch
+  tree: sequence(object_on(object=red_mug, target=kitchen_table), pick(object=red_mug), go_to(target=couch))
 
 # --- contrast --------------------------------------------------------------------------
 - say: look for the phone, otherwise say I can't find it

@@ -93,3 +93,18 @@ def test_a_new_rule_in_data_is_a_new_connective(tmp_path: Path) -> None:
     extended.write_text(text, encoding="utf-8")
     parsed = Parser(load_grammar(str(extended))).parse("look meanwhile say hi")
     assert parsed.structure is not None and parsed.structure.op == "parallel"
+
+
+def test_a_rule_names_a_word_list_of_the_same_file(tmp_path: Path) -> None:
+    grammar = tmp_path / "grammar.yaml"
+    grammar.write_text("words:\n  verbs: [wave, hop]\nrules:\n"
+                       "  - {match: '^(?P<a>.+?) (?P<b>{words:verbs} .+)$', op: sequence}\n",
+                       encoding="utf-8")
+    parsed = Parser(load_grammar(str(grammar))).parse("sing loud hop twice")
+    assert parsed.structure is not None and parsed.structure.op == "sequence"
+    assert [c.text for c in parsed.clauses] == ["sing loud", "hop twice"]
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("rules:\n  - {match: '^(?P<a>{words:nothing})$', op: same}\n",
+                      encoding="utf-8")
+    with pytest.raises(FileFormatError, match="broken.yaml: rule 1: no word list 'nothing'"):
+        load_grammar(str(broken))
