@@ -368,6 +368,10 @@ def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session)
     ("while the battery is not low, look for the keys",
      "I'll look for the keys while my battery is not low."),
     ("check whether the wardrobe is shut", "I'll check the wardrobe is not open."),
+    ("put the red mug on the coffee table",
+     "I'll pick up the red mug and put the red mug on the coffee table."),
+    ("put the apple in the fridge and close it",
+     "I'll open the fridge, pick up the apple, put the apple in the fridge and close the fridge."),
 ])
 def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str,
                                                      said: str) -> None:
