@@ -47,7 +47,7 @@ A finished timeout that re-opens gets a fresh deadline; repeat/retry keep their 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Collection, Iterator, Mapping
 from dataclasses import dataclass, field
 
 import py_trees
@@ -93,6 +93,27 @@ class _Part:
     node: Node
     behaviour: Behaviour
     children: list[_Part] = field(default_factory=list)
+
+
+def _mark_done(root: _Part, node_id: str) -> None:
+    """Put an always-succeeding stand-in where the subtree `node_id` was ticked; the
+    subtree's own parts stay for display, marked succeeded (nothing ticks them)."""
+    path = [int(i) for i in node_id.split(".")[1:]]
+    if not path:
+        return
+    parent = root
+    for index in path[:-1]:
+        parent = parent.children[index]
+    part = parent.children[path[-1]]
+    stand_in = py_trees.behaviours.Success(part.behaviour.name)
+    stand_in.status = PtStatus.SUCCESS
+    composite = parent.behaviour
+    if not isinstance(composite, py_trees.composites.Composite):
+        raise TreeSpecError("only a step of a composite can be marked done", node_id)
+    composite.replace_child(part.behaviour, stand_in)
+    for inner in _walk(part):
+        inner.behaviour.status = PtStatus.SUCCESS
+    part.behaviour = stand_in
 
 
 def _walk(part: _Part) -> Iterator[_Part]:
@@ -157,9 +178,16 @@ class Engine:
         self._plan(spec, ROOT_ID, 0, unknown)
         return sorted(set(unknown))
 
-    def load(self, spec: Node) -> RunningTree:
-        """Validate and compile `spec` once; UnknownNodeError before anything runs."""
-        return RunningTree(self, spec, self.compile(spec))
+    def load(self, spec: Node, done: Collection[str] = ()) -> RunningTree:
+        """Validate and compile `spec` once; UnknownNodeError before anything runs.
+
+        `done` names subtrees (by id) that already succeeded, such as the steps finished
+        before a stop that the user undoes: they show as succeeded and do not run again.
+        """
+        root = self.compile(spec)
+        for node_id in done:
+            _mark_done(root, node_id)
+        return RunningTree(self, spec, root)
 
     def compile(self, spec: Node, where: str = ROOT_ID) -> _Part:
         """The compiled parts of `spec`, or UnknownNodeError listing every unbound name.

@@ -294,21 +294,22 @@ class LiveEdits:
         """Undo a stop: run what was left, from the step it halted (done steps stay done)."""
         if entry.halted is not self.running or self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("nothing_to_undo"))]
-        rest = self.tree
-        if entry.steps_done and rest.type is NodeType.SEQUENCE:
-            rest = dataclasses.replace(rest, children=rest.children[entry.steps_done:])
+        tree, rest = self.tree, self.tree
+        done = [f"0.{i}" for i in range(entry.steps_done)] if tree.type is NodeType.SEQUENCE \
+            else []
+        if done:
+            rest = dataclasses.replace(tree, children=tree.children[entry.steps_done:])
         try:
-            running = self.engine.load(rest)
+            running = self.engine.load(tree, done=done)  # the whole plan, finished steps ✔
         except DiagbtError as err:
             return [Reply("error", self.phrases.say("cant_undo", reason=err))]
-        self.running, self.tree = running, rest
+        self.running = running
         self._snapshot = running.snapshot()
         self._reported = False
         self.last_edit_ids = ()
-        self._undo.clear()  # the ids of earlier edits no longer hold in the shorter tree
-        self.explain = _shifted(self.explain, entry.steps_done)
+        self._undo.clear()  # what earlier edits undo was before the world moved on
         text = self.phrases.say("resumed", plan=self.speaker.plan(rest))
-        return [Reply("confirm", text, tree=rest)]
+        return [Reply("confirm", text, tree=tree)]
 
     def _do_undo(self) -> list[Reply]:
         if not self._undo:
@@ -399,21 +400,6 @@ def _get(tree: Node, node_id: str) -> Node:
     from diagbt_tui.bt.spec import get_node
 
     return get_node(tree, node_id)
-
-
-def _shifted(explain: Sequence[Why], dropped: int) -> list[Why]:
-    """Reasons for a tree whose first `dropped` top-level steps were taken off."""
-    if not dropped:
-        return list(explain)
-    out = []
-    for why in explain:
-        parts = why.node_id.split(".")
-        if len(parts) < 2:
-            out.append(why)
-        elif int(parts[1]) >= dropped:
-            node_id = ".".join([parts[0], str(int(parts[1]) - dropped), *parts[2:]])
-            out.append(dataclasses.replace(why, node_id=node_id))
-    return out
 
 
 def _steps(node: Node) -> list[Node]:

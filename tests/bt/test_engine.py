@@ -214,3 +214,15 @@ def test_a_stopped_node_shows_no_stale_feedback(engine: Engine) -> None:
     snap = run.tick()
     assert snap.by_id()["0.1"].status is Status.INVALID and snap.by_id()["0.1"].feedback == ""
     assert snap.by_id()["0.0"].feedback == "tick 2"
+
+
+def test_steps_loaded_as_done_show_succeeded_and_never_run(engine: Engine) -> None:
+    # a failing script would fail the sequence if the done steps were ticked
+    tree = s.sequence(a("F"), s.sequence(a("F"), a("F")), a("RS"))
+    run = engine.load(tree, done=["0.0", "0.1"])
+    assert marks(run.snapshot()) == {"0": "I", "0.0": "S", "0.1": "S", "0.1.0": "S",
+                                     "0.1.1": "S", "0.2": "I"}
+    assert marks(run.tick())["0.2"] == "R"
+    assert marks(run.tick()) == {"0": "S", "0.0": "S", "0.1": "S", "0.1.0": "S",
+                                 "0.1.1": "S", "0.2": "S"}
+    assert run.spec == tree

@@ -354,7 +354,12 @@ def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session)
     replies = session.say("undo")
     assert kinds(replies) == ["confirm"] and replies[0].text.startswith("OK, carrying on: I'll")
     assert "kitchen" not in replies[0].text and "bedroom" in replies[0].text
+    # the plan pane still shows the whole plan, the finished step ticked off
+    tree = session.snapshot()
+    assert tree is not None and tree.by_id()["0.0"].node.arg("target") == "kitchen"
+    assert tree.by_id()["0.0"].status.value == "SUCCESS"
     session.step(2.0)
+    assert session.snapshot().by_id()["0.0"].status.value == "SUCCESS"  # type: ignore[union-attr]
     assert math.dist(session.world.robot_position, here) > 0.2  # type: ignore[attr-defined]
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["robot_room"] == "bedroom"
