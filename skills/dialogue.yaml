@@ -106,7 +106,7 @@ steps:
   go_to: "go to {target}"
   pick: "pick up {object}"
   place: "put {object} on {target}"
-  place_into: "put {object} in {target}"  # a container target (the fridge, the drawer)
+  place_into: "put {object} in {target}"  # a container or a room (the fridge, the kitchen)
   give: "give you {object}"
   open: "open {target}"
   close: "close {target}"

@@ -36,10 +36,12 @@ skills:
     preconditions: [gripper_empty, "visible(object)", "near(object)"]
   - name: place
     kind: action
-    params: [{name: object, type: object}, {name: target, type: place}]
+    # a thing is put on furniture, in a room or on another thing; never "on you" (that
+    # is give: "bring the remote to me")
+    params: [{name: object, type: object}, {name: target, type: room|furniture|object}]
     description: put the held object on or in something, or down in a room
     synonyms: [put, place, put down, set down, put on, put in, leave, drop off, lay,
-               put it on, put it in, set on, store, stow, deposit]
+               put it on, put it in, set on, store, stow, deposit, bring, carry]
     examples: [put the mug on the counter, place the apple in the fridge,
                leave the book on the desk, put the cup down in the kitchen]
     preconditions: ["holding(object)", "near(target)"]
@@ -48,7 +50,7 @@ skills:
     params: [{name: object, type: object}]
     description: hand the held object to the user
     synonyms: [give, hand, hand over, give me, bring me, pass, deliver, hand it to me,
-               give it to me, bring it to me]
+               give it to me, bring it to me, bring]
     examples: [give me the remote, hand me the keys, pass me the cup]
     preconditions: ["holding(object)", "near(user)"]
   - name: open

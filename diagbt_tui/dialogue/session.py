@@ -93,10 +93,10 @@ class Session(LiveEdits):
         self.skills_source = skills_source
         self.entities: list[Entity] = list(world.entities())
         self.names = {e.id: e.name for e in self.entities}
-        containers = frozenset(e.id for e in self.entities
-                               if e.kind == "container" or "container" in e.categories)
+        into = frozenset(e.id for e in self.entities
+                         if e.kind == "room" or "container" in e.categories)
         self.speaker = PlanSpeaker(self.phrases, self.names, self._is_guard, self._example_of,
-                                   containers)
+                                   into)
         self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time)
         self.disambiguator = Disambiguator(
             self.entities, self._skills, lambda: facts_of(self.world),

@@ -24,11 +24,11 @@ class PlanSpeaker:
         names: Mapping[str, str],
         is_guard: Callable[[Node], bool] = lambda node: False,
         example_of: Callable[[str], str | None] = lambda name: None,
-        containers: frozenset[str] = frozenset(),
+        into: frozenset[str] = frozenset(),
     ) -> None:
         self.phrases = phrases
         self.names = names
-        self.containers = containers  # things one puts something *in* (the fridge)
+        self.into = into  # what one puts things *in*: containers and rooms
         self.is_guard = is_guard
         self.example_of = example_of
 
@@ -126,7 +126,7 @@ class PlanSpeaker:
             if example:
                 return example  # a learned skill with no parameters: the words that taught it
         template = self.phrases.steps.get(node.name)
-        if node.arg("target") in self.containers:  # "put the apple in the fridge"
+        if node.arg("target") in self.into:  # "put the apple in the fridge"
             template = self.phrases.steps.get(f"{node.name}_into", template)
         values = {k: (v if k in ("text", "seconds") else self.the(v)) for k, v in node.args}
         if template is not None:

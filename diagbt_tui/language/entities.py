@@ -51,7 +51,7 @@ def fits(entity: Entity, arg_type: str) -> bool:
 def _fits_one(entity: Entity, arg_type: str) -> bool:
     if arg_type in ("any", "place"):
         return arg_type == "any" or entity.kind in ("room", "furniture", "object", "user", "door")
-    if arg_type in ("room", "object", "door"):
+    if arg_type in ("room", "object", "door", "furniture"):
         return entity.kind == arg_type
     if arg_type in ("device", "container"):
         return arg_type in entity.categories

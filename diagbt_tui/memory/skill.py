@@ -31,7 +31,8 @@ from diagbt_tui.errors import DiagbtError
 
 #: The argument types a parameter can have.
 ARG_TYPES = frozenset(
-    {"room", "place", "object", "device", "container", "door", "text", "number", "any"}
+    {"room", "place", "furniture", "object", "device", "container", "door", "text", "number",
+     "any"}
 )
 SKILL_KINDS = frozenset({"action", "condition", "skill"})
 

@@ -73,6 +73,16 @@
 - say: power up the telly
   tree: switch_on(target=tv)
 
+# bring: to a place it is put there, to you (or to no one said) it is handed over
+- say: bring the blue mug to the kitchen table
+  tree: place(object=blue_mug, target=kitchen_table)
+- say: carry the book to the desk
+  tree: place(object=book, target=desk)
+- say: bring the remote to me
+  tree: give(object=remote)
+- say: bring the blue mug
+  tree: give(object=blue_mug)
+
 # --- sequence connectives ---------------------------------------------------------------
 - say: go to the kitchen and get a bowl
   tree: sequence(go_to(target=kitchen), pick(object=bowl))
