@@ -50,7 +50,8 @@ skills:
     params: [{name: object, type: object}]
     description: hand the held object to the user
     synonyms: [give, hand, hand over, give me, bring me, pass, deliver, hand it to me,
-               give it to me, bring it to me, bring]
+               give it to me, bring it to me, bring, fetch me, get me, grab me, fetch it for me,
+               get it for me]
     examples: [give me the remote, hand me the keys, pass me the cup]
     preconditions: ["holding(object)", "near(user)"]
   - name: open

@@ -82,6 +82,10 @@
   tree: give(object=remote)
 - say: bring the blue mug
   tree: give(object=blue_mug)
+- say: fetch me the remote
+  tree: give(object=remote)
+- say: get me the keys
+  tree: give(object=keys)
 
 # --- sequence connectives ---------------------------------------------------------------
 - say: go to the kitchen and get a bowl
