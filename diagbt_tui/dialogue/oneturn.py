@@ -120,6 +120,8 @@ def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:
     session.run_until_idle(max_sim_seconds)
     snapshot = session.snapshot()
     failed = snapshot.failed_leaf() if snapshot is not None else None
+    if session.status == "SUCCESS":
+        failed = None  # a check that failed under an inverter or a fallback is no failure
     return {
         "status": session.status,
         "sim_seconds": round(session.sim_time - started, 1),

@@ -89,6 +89,15 @@ def test_run_gets_the_bowl(capsys: pytest.CaptureFixture[str], tmp_path: Path) -
     assert doc["text"] == "I'll go to the kitchen and pick up the bowl."
 
 
+def test_a_check_that_fails_under_an_inverter_is_no_failure_of_the_run(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code = main(["say", "if the tv is off turn it on", "--run", "--json",
+                 "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert code == 0 and doc["status"] == "SUCCESS" and doc["failed"] is None
+    assert doc["world"]["devices"]["tv"] == "on"
+
+
 def test_a_missing_file_is_one_line_and_status_2(capsys: pytest.CaptureFixture[str]) -> None:
     code = main(["say", "--file", "/nonexistent/x.txt"])
     err = capsys.readouterr().err
