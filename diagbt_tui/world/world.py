@@ -3,7 +3,9 @@
 Everyone else talks to this class only: the behaviours start and watch motions and
 actions through it, the dialogue checks preconditions with `check`, the TUI draws
 `view()`, `diagbt run` prints `facts()`. Time advances only through `step`/`advance`
-(fixed 1/60 s physics steps with substeps), so a run is deterministic.
+(fixed 1/60 s physics steps with substeps), so a run is deterministic. Driving lives in
+`driving.py` and actions on things in `handling.py` (mixins of `World`); the state it
+keeps is in `state.py`.
 
     world = World.load("apartment", seed=0)
     world.start_go_to("kitchen")      # or None + a reason via can_go_to
@@ -16,23 +18,23 @@ from __future__ import annotations
 import copy
 import math
 import random
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from diagbt_tui.errors import WorldError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.world import physics
-from diagbt_tui.world.layout import Layout, Point, Rect, Thing, entities, front_point, load_layout
+from diagbt_tui.world.driving import Driving
+from diagbt_tui.world.handling import REACH, Handling
+from diagbt_tui.world.layout import Layout, Point, Thing, entities, load_layout
 
 __all__ = ["World", "WorldView", "RobotView", "Motion", "State"]
-from diagbt_tui.world.navigation import Navigator, Plan
+from diagbt_tui.world.navigation import Navigator
 from diagbt_tui.world.physics import DT, SUBSTEPS, Bodies
 from diagbt_tui.world.preconditions import evaluate
+from diagbt_tui.world.state import Motion, State, _initial_state
 from diagbt_tui.world.view import RobotView, WorldView, snapshot
 
-#: Metres within which the robot reaches an object from its centre.
-REACH = 0.9
 #: Metres from a piece of furniture's edge (or a door's middle) that count as "near".
 NEAR_FURNITURE = 0.62
 NEAR_DOOR = 1.0
@@ -40,50 +42,11 @@ SIGHT_RANGE = 8.0
 #: Battery percent used per metre driven; below LOW the battery is low.
 DRAIN_PER_METRE = 0.2
 BATTERY_LOW = 20.0
-CHARGE_RATE = 10.0  # percent per second
-#: Seconds without progress before a drive counts as blocked.
-BLOCKED_AFTER = 1.5
-ARRIVED = 0.08
 PERCEIVE_EVERY = 0.1
 USER_WORDS = ("user", "me", "to me", "you")
 
 
-@dataclass
-class Motion:
-    """What the robot's drive is doing: following points, or turning on the spot."""
-
-    goal: str  # a person's name for where it goes ("the kitchen")
-    points: list[Point]
-    face: Point | None = None
-    spin: float = 0.0  # radians still to turn on the spot (look_for)
-    index: int = 1
-    state: str = "driving"  # driving | arrived | blocked | flat
-    best: float = math.inf
-    last_progress: float = 0.0
-    blocked_since: float | None = None
-    blocker: str | None = None
-    speed_scale: float = 1.0
-
-
-@dataclass
-class State:
-    """Everything that changes apart from the physics."""
-
-    doors: dict[str, bool]  # open?
-    containers: dict[str, bool]  # open?
-    devices: dict[str, bool]  # on?
-    location: dict[str, str]  # object -> furniture id, room id, "robot" or "user"
-    inside: dict[str, bool]  # object -> in (a container) rather than on
-    positions: dict[str, Point]
-    known: dict[str, bool]
-    holding: str | None = None
-    battery: float = 100.0
-    visible: frozenset[str] = frozenset()
-    said: list[str] = field(default_factory=list)
-    blocked_by: str | None = None
-
-
-class World:
+class World(Driving, Handling):
     """The apartment, the robot in it, and what the robot knows."""
 
     def __init__(self, layout: Layout, seed: int = 0) -> None:
@@ -313,13 +276,6 @@ class World:
     def object_position(self, obj: str) -> Point:
         return self.state.positions[obj]
 
-    def obstacle_ahead(self) -> bool:
-        """Whether something blocks the robot's way now."""
-        return self.state.blocked_by is not None
-
-    @property
-    def blocked_by(self) -> str | None:
-        return self.state.blocked_by
 
     def near(self, eid: str) -> bool:
         """Whether the robot is at `eid`: in the room, next to furniture, within reach..."""
@@ -372,23 +328,6 @@ class World:
             return where == self.state.location[target] and where not in ("robot", "user")
         return where == target
 
-    def path_doors(self, target: str) -> list[str]:
-        """The closed doors on the robot's way to `target` ([] when the way is open)."""
-        goal = self.goal_point(self.resolve(target))
-        plan = self.nav.plan(self.robot_position, goal[0], self._closed, allow_closed=True)
-        if plan is None:
-            return []
-        return [d for d in plan.doors if not self.state.doors[d]]
-
-    def path_length(self, target: str) -> float:
-        """Metres of the way to `target` (through closed doors if there is no other way)."""
-        goal = self.goal_point(target)[0]
-        for allow_closed in (False, True):
-            plan = self.nav.plan(self.robot_position, goal, self._closed, allow_closed)
-            if plan is not None:
-                return plan.length
-        raise WorldError(f"I can't find a way to {self.name(self.resolve(target))}")
-
     def registry(self) -> Any:
         """A fresh `diagbt_tui.bt.registry.Registry` with every primitive bound to this world."""
         from diagbt_tui.bt.registry import Registry
@@ -396,8 +335,6 @@ class World:
 
         return register_primitives(self, Registry())
 
-    def _closed(self, door: str) -> bool:
-        return not self.state.doors[door]
 
     # --- perception -------------------------------------------------------------
     def _perceive(self) -> None:
@@ -421,364 +358,6 @@ class World:
         self.state.visible = frozenset(seen)
         for oid in seen:
             self.state.known[oid] = True
-
-    # --- motion -----------------------------------------------------------------
-    def goal_point(self, eid: str) -> tuple[Point, Point | None, str]:
-        """Where to drive for `eid`: (point, what to face, its name); WorldError if none."""
-        eid = self.resolve(eid)
-        kind = self.kind(eid)
-        if kind == "room":
-            return self._rooms[eid].centre, None, self.name(eid)
-        if kind == "furniture":
-            f = self._furniture[eid]
-            return f.approach, f.rect.centre, self.name(eid)
-        if kind == "user":
-            f = self._furniture[self.layout.user.on]
-            return f.approach, self.layout.user.pos, "you"
-        if kind == "door":
-            return self._door_side(eid), self._doors[eid].centre, self.name(eid)
-        if kind == "obstacle":
-            raise WorldError(f"{self.name(eid)} is an obstacle, not a place to go to")
-        if not self.knows(eid):
-            raise WorldError(f"I don't know where {self.name(eid)} is")
-        return self._object_goal(eid)
-
-    def _object_goal(self, obj: str) -> tuple[Point, Point | None, str]:
-        where = self.state.location[obj]
-        pos = self.state.positions[obj]
-        if where == "robot":
-            return self.robot_position, None, self.name(obj)
-        if where == "user":
-            return self.goal_point(self.layout.user.id)[0], None, "you"
-        if where in self._furniture:
-            f = self._furniture[where]
-            along = pos[0] if f.front in ("north", "south") else pos[1]
-            point = front_point(f.rect, f.front, along)
-            if not self.nav.fits(point):
-                point = f.approach
-            return point, pos, self.name(obj)
-        point = pos
-        centre = self._rooms[where].centre
-        for _ in range(10):
-            if self.nav.fits(point):
-                break
-            point = (point[0] + (centre[0] - point[0]) * 0.2,
-                     point[1] + (centre[1] - point[1]) * 0.2)
-        return point, pos, self.name(obj)
-
-    def _door_side(self, door: str) -> Point:
-        """The side of a doorway the robot can reach soonest (through open doors if it can)."""
-        side_a, _, side_b = self.nav.door_nodes[door]
-        here = self.robot_position
-        best: tuple[float, Point] | None = None
-        for allow_closed in (False, True):
-            for side in (side_a, side_b):
-                plan = self.nav.plan(here, side, self._closed, allow_closed=allow_closed)
-                if plan is not None and (best is None or plan.length < best[0]):
-                    best = (plan.length, side)
-            if best is not None:
-                return best[1]
-        return min((side_a, side_b), key=lambda s: math.dist(here, s))
-
-    def can_go_to(self, target: str) -> str | None:
-        """Why the robot cannot drive to `target` now, or None when it can."""
-        try:
-            plan = self._plan_to(target)
-        except WorldError as err:
-            return str(err)
-        return None if isinstance(plan, Plan) else plan
-
-    def _plan_to(self, target: str) -> Plan | str:
-        eid = self.resolve(target)
-        point, _, name = self.goal_point(eid)
-        if self.state.battery <= 0:
-            return "my battery is empty"
-        start = self.robot_position
-        plan = self.nav.plan(start, point, self._closed, allow_closed=False)
-        if plan is not None:
-            return plan
-        blocked = self.nav.plan(start, point, self._closed, allow_closed=True)
-        if blocked is not None:
-            closed = [d for d in blocked.doors if not self.state.doors[d]]
-            if closed:
-                return f"{self.name(closed[0])} is closed"
-        if self.nav.known_obstacles:
-            names = " or ".join(self.name(o) for o in self.nav.known_obstacles)
-            return f"I can't find a way to {name} around {names}"
-        return f"I can't find a way to {name}"
-
-    def start_go_to(self, target: str) -> str | None:
-        """Start driving to `target`; returns the reason when it cannot (nothing starts)."""
-        try:
-            plan = self._plan_to(target)
-        except WorldError as err:
-            return str(err)
-        if isinstance(plan, str):
-            return plan
-        _, face, name = self.goal_point(self.resolve(target))
-        self.state.blocked_by = None
-        points = list(plan.points)
-        if len(points) < 2:  # already there
-            points = [self.robot_position, points[-1] if points else self.robot_position]
-        self.motion = Motion(name, points, face=face, last_progress=self.time)
-        return None
-
-    def start_spin(self, radians: float = 2 * math.pi) -> None:
-        """Turn on the spot (look around)."""
-        here = self.robot_position
-        self.motion = Motion("around", [here, here], spin=radians, last_progress=self.time)
-
-    def start_back_off(self, distance: float = 0.4) -> None:
-        """Back away from whatever blocks the way, along the way it came."""
-        here = self.robot_position
-        h = self.robot_heading
-        target = (here[0] - math.cos(h) * distance, here[1] - math.sin(h) * distance)
-        if not self.nav.clear(here, target, obstacles=False):
-            target = here
-        self.motion = Motion("back", [here, target], last_progress=self.time, speed_scale=0.5)
-
-    def stop(self) -> None:
-        """Cancel any motion; the robot brakes."""
-        self.motion = None
-        self.bodies.control.velocity = (0, 0)
-        self.bodies.control.angular_velocity = 0
-
-    def remaining(self) -> float:
-        """Metres left on the current drive (0 without one)."""
-        m = self.motion
-        if m is None or m.state == "arrived":
-            return 0.0
-        pts = m.points
-        total = math.dist(self.robot_position, pts[m.index]) if m.index < len(pts) else 0.0
-        for a, b in zip(pts[m.index:], pts[m.index + 1:], strict=False):
-            total += math.dist(a, b)
-        return total
-
-    def planned_path(self) -> tuple[Point, ...]:
-        m = self.motion
-        if m is None or m.state == "arrived":
-            return ()
-        return (self.robot_position, *m.points[m.index:])
-
-    def learn_obstacle(self, oid: str) -> None:
-        """Remember an obstacle on the map, so that plans go around it."""
-        self.nav.known_obstacles[oid] = self.bodies.obstacles[oid]
-        self.state.blocked_by = None
-
-    def _control(self) -> None:
-        """Before each physics step: set the control body the robot's joints follow."""
-        m = self.motion
-        body, control = self.bodies.robot, self.bodies.control
-        control.position = body.position
-        if m is None or m.state in ("arrived", "flat"):
-            control.velocity = (0, 0)
-            return
-        if self.state.battery <= 0:
-            m.state = "flat"
-            control.velocity = (0, 0)
-            return
-        if m.spin > 0:
-            self._spin(m)
-            return
-        self._follow(m)
-
-    def _spin(self, m: Motion) -> None:
-        control = self.bodies.control
-        control.velocity = (0, 0)
-        turn = min(m.spin, 2.0 * DT)
-        m.spin -= turn
-        control.angle = self.bodies.robot.angle + turn * 1.5
-        if m.spin <= 0:
-            m.state = "arrived"
-
-    def _follow(self, m: Motion) -> None:
-        """Head for the next point of the path at cruising speed, slowing at the last."""
-        control = self.bodies.control
-        here = self.robot_position
-        while m.index < len(m.points) - 1 and math.dist(here, m.points[m.index]) < 0.15:
-            m.index += 1
-        target = m.points[m.index]
-        dist = math.dist(here, target)
-        last = m.index == len(m.points) - 1
-        if last and dist < ARRIVED:
-            m.state = "arrived"
-            control.velocity = (0, 0)
-            if m.face is not None:
-                self._face(m.face)
-            self.state.blocked_by = None
-            return
-        speed = self.layout.robot.speed * m.speed_scale
-        if last:
-            speed = min(speed, 1.5 * dist + 0.05)
-        dx, dy = (target[0] - here[0]) / dist, (target[1] - here[1]) / dist
-        control.velocity = (dx * speed, dy * speed)
-        if m.speed_scale >= 1.0:
-            self._face((here[0] + dx, here[1] + dy))
-        self._track_progress(m)
-
-    def _track_progress(self, m: Motion) -> None:
-        left = self.remaining()
-        if left < m.best - 0.05:
-            m.best = left
-            m.last_progress = self.time
-            if m.state == "blocked":
-                m.state, m.blocked_since, m.blocker = "driving", None, None
-                self.state.blocked_by = None
-            return
-        if m.state == "driving" and self.time - m.last_progress > BLOCKED_AFTER:
-            m.state = "blocked"
-            m.blocked_since = self.time
-            m.blocker = self._blocker()
-            self.state.blocked_by = m.blocker
-
-    def _blocker(self) -> str:
-        here = self.robot_position
-        hits = self.bodies.space.point_query(
-            here, self.layout.robot.radius + 0.2, physics.OBSTACLE_FILTER
-        )
-        for oid, shape in self.bodies.obstacles.items():
-            if any(h.shape is shape for h in hits):
-                return oid
-        return "something"
-
-    def _face(self, point: Point, instant: bool = False) -> None:
-        here = self.robot_position
-        if math.dist(here, point) < 1e-6:
-            return
-        want = math.atan2(point[1] - here[1], point[0] - here[0])
-        current = self.bodies.robot.angle
-        diff = (want - current + math.pi) % (2 * math.pi) - math.pi
-        self.bodies.control.angle = current + diff
-        if instant:
-            self.bodies.robot.angle = current + diff
-
-    # --- manipulation -----------------------------------------------------------
-    def can_pick(self, obj: str) -> str | None:
-        """Why the robot cannot pick `obj` up now, or None."""
-        if self.kind(obj) != "object":
-            return f"{self.name(obj)} is not something I can pick up"
-        held = self.state.holding
-        if held == obj:
-            return f"I am already holding {self.name(obj)}"
-        if held is not None:
-            return f"my gripper is full: I am holding {self.name(held)}"
-        if self.state.location[obj] == "user":
-            return f"you have {self.name(obj)}"
-        if not self.is_visible(obj):
-            return f"I can't see {self.name(obj)}"
-        d = math.dist(self.robot_position, self.state.positions[obj])
-        if d > REACH:
-            return f"{self.name(obj)} is out of reach ({d:.1f} m away)"
-        return None
-
-    def pick(self, obj: str) -> None:
-        _refuse_if(self.can_pick(obj))
-        self.state.holding = obj
-        self.state.location[obj] = "robot"
-        self.state.inside[obj] = False
-        self.state.positions[obj] = self.robot_position
-
-    def can_place(self, obj: str, target: str) -> str | None:
-        """Why the robot cannot put `obj` on/in `target` now, or None."""
-        if self.state.holding != obj:
-            return f"I am not holding {self.name(obj)}"
-        kind = self.kind(target)
-        if kind == "obstacle":
-            return f"I can't put things on {self.name(target)}"
-        if kind == "object":
-            where = self.state.location[target]
-            if where in ("robot", "user"):
-                return f"I can't put {self.name(obj)} on {self.name(target)}"
-            return self.can_place(obj, where)
-        if kind == "user":
-            return None if self.near(target) else "I am not near you"
-        if kind == "furniture" and "container" in self._furniture[target].categories:
-            if not self.state.containers[target]:
-                return f"{self.name(target)} is closed"
-        if not self.near(target):
-            return f"I am not at {self.name(target)}"
-        return None
-
-    def place(self, obj: str, target: str) -> None:
-        _refuse_if(self.can_place(obj, target))
-        kind = self.kind(target)
-        if kind == "object":
-            target = self.state.location[target]
-            kind = self.kind(target)
-        self.state.holding = None
-        if kind == "user":
-            self.state.location[obj] = "user"
-            self.state.positions[obj] = self.layout.user.pos
-            return
-        if kind == "furniture":
-            f = self._furniture[target]
-            inside = "container" in f.categories
-            self.state.location[obj] = target
-            self.state.inside[obj] = inside
-            self.state.positions[obj] = f.rect.centre if inside else _edge_point(
-                f.rect, self.robot_position)
-            return
-        room = target if kind == "room" else (self.robot_room or self.room_of(target) or "")
-        self.state.location[obj] = room
-        self.state.inside[obj] = False
-        self.state.positions[obj] = self.robot_position
-
-    def can_give(self, obj: str) -> str | None:
-        return self.can_place(obj, self.layout.user.id)
-
-    def give(self, obj: str) -> None:
-        self.place(obj, self.layout.user.id)
-
-    def can_open(self, target: str, want_open: bool = True) -> str | None:
-        """Why the robot cannot open (or close) `target` now, or None."""
-        verb = "open" if want_open else "close"
-        if target not in self.state.doors and target not in self.state.containers:
-            return f"{self.name(target)} is not something I can {verb}"
-        refusal = self._already_or_far(target, self.is_open(target) == want_open,
-                                       "open" if want_open else "closed")
-        if refusal:
-            return refusal
-        if target in self.state.doors and not want_open:
-            seg = self.bodies.doors[target]
-            if seg.shapes_collide(self.bodies.robot_shape).points:
-                return f"I am in the way of {self.name(target)}"
-        return None
-
-    def set_open(self, target: str, want_open: bool) -> None:
-        _refuse_if(self.can_open(target, want_open))
-        if target in self.state.doors:
-            self.state.doors[target] = want_open
-            physics.set_door(self.bodies, target, want_open)
-        else:
-            self.state.containers[target] = want_open
-        self._perceive()
-
-    def can_switch(self, target: str, want_on: bool) -> str | None:
-        if target not in self.state.devices:
-            return f"{self.name(target)} is not something I can switch {'on' if want_on else 'off'}"
-        return self._already_or_far(target, self.state.devices[target] == want_on,
-                                    "on" if want_on else "off")
-
-    def _already_or_far(self, target: str, already: bool, state: str) -> str | None:
-        """Why a change of `target` to `state` is refused: it is so already, or it is far."""
-        if already:
-            return f"{self.name(target)} is already {state}"
-        if not self.near(target):
-            return f"I am not at {self.name(target)}"
-        return None
-
-    def switch(self, target: str, want_on: bool) -> None:
-        _refuse_if(self.can_switch(target, want_on))
-        self.state.devices[target] = want_on
-
-    def at_dock(self) -> bool:
-        return self.near("charging_dock") if "charging_dock" in self._furniture else False
-
-    def charge(self, seconds: float) -> None:
-        self.state.battery = min(100.0, self.state.battery + CHARGE_RATE * seconds)
-
-    def say(self, text: str) -> None:
-        self.state.said.append(text)
 
     # --- preconditions (for the dialogue) ---------------------------------------
     def check(self, expression: str, args: dict[str, Any]) -> tuple[bool, str]:
@@ -825,29 +404,3 @@ class World:
             if hit.point_query(here).distance < shape.radius - tolerance:
                 out.append(names.get(id(hit), "wall"))
         return out
-
-
-def _initial_state(layout: Layout) -> State:
-    return State(
-        doors={d.id: d.open for d in layout.doors},
-        containers={f.id: bool(f.open) for f in layout.furniture if "container" in f.categories},
-        devices={f.id: bool(f.on) for f in layout.furniture if "device" in f.categories},
-        location={o.id: o.on if o.on is not None else o.room for o in layout.objects},
-        inside={o.id: o.inside for o in layout.objects},
-        positions={o.id: o.pos for o in layout.objects},
-        known={o.id: o.known for o in layout.objects},
-        battery=layout.robot.battery,
-    )
-
-
-def _edge_point(rect: Rect, near: Point) -> Point:
-    """A spot on `rect`, 0.15 m inside the edge nearest to `near`."""
-    x = min(max(near[0], rect.x0 + 0.15), rect.x1 - 0.15)
-    y = min(max(near[1], rect.y0 + 0.15), rect.y1 - 0.15)
-    return (x, y)
-
-
-def _refuse_if(reason: str | None) -> None:
-    """Act only when the matching `can_...` check passes; otherwise say why, as an error."""
-    if reason:
-        raise WorldError(reason)

@@ -1,0 +1,282 @@
+"""How the robot drives: plans to a goal, the motions it starts (drive, spin, back off),
+and the controller that follows them each physics step and notices when it is blocked.
+
+A mixin of `World` (see `members.py` for what it uses of it)."""
+
+from __future__ import annotations
+
+import math
+
+from diagbt_tui.errors import WorldError
+from diagbt_tui.world import physics
+from diagbt_tui.world.layout import Point, front_point
+from diagbt_tui.world.members import WorldMembers
+from diagbt_tui.world.navigation import Plan
+from diagbt_tui.world.physics import DT
+from diagbt_tui.world.state import Motion
+
+#: Seconds without progress before a drive counts as blocked.
+BLOCKED_AFTER = 1.5
+ARRIVED = 0.08
+
+
+class Driving(WorldMembers):
+    """The robot's motions: where to go, the way there, and driving it."""
+
+    def path_doors(self, target: str) -> list[str]:
+        """The closed doors on the robot's way to `target` ([] when the way is open)."""
+        goal = self.goal_point(self.resolve(target))
+        plan = self.nav.plan(self.robot_position, goal[0], self._closed, allow_closed=True)
+        if plan is None:
+            return []
+        return [d for d in plan.doors if not self.state.doors[d]]
+
+    def path_length(self, target: str) -> float:
+        """Metres of the way to `target` (through closed doors if there is no other way)."""
+        goal = self.goal_point(target)[0]
+        for allow_closed in (False, True):
+            plan = self.nav.plan(self.robot_position, goal, self._closed, allow_closed)
+            if plan is not None:
+                return plan.length
+        raise WorldError(f"I can't find a way to {self.name(self.resolve(target))}")
+
+    def _closed(self, door: str) -> bool:
+        return not self.state.doors[door]
+
+    def obstacle_ahead(self) -> bool:
+        """Whether something blocks the robot's way now."""
+        return self.state.blocked_by is not None
+
+    @property
+    def blocked_by(self) -> str | None:
+        return self.state.blocked_by
+
+    # --- motion -----------------------------------------------------------------
+    def goal_point(self, eid: str) -> tuple[Point, Point | None, str]:
+        """Where to drive for `eid`: (point, what to face, its name); WorldError if none."""
+        eid = self.resolve(eid)
+        kind = self.kind(eid)
+        if kind == "room":
+            return self._rooms[eid].centre, None, self.name(eid)
+        if kind == "furniture":
+            f = self._furniture[eid]
+            return f.approach, f.rect.centre, self.name(eid)
+        if kind == "user":
+            f = self._furniture[self.layout.user.on]
+            return f.approach, self.layout.user.pos, "you"
+        if kind == "door":
+            return self._door_side(eid), self._doors[eid].centre, self.name(eid)
+        if kind == "obstacle":
+            raise WorldError(f"{self.name(eid)} is an obstacle, not a place to go to")
+        if not self.knows(eid):
+            raise WorldError(f"I don't know where {self.name(eid)} is")
+        return self._object_goal(eid)
+
+    def _object_goal(self, obj: str) -> tuple[Point, Point | None, str]:
+        where = self.state.location[obj]
+        pos = self.state.positions[obj]
+        if where == "robot":
+            return self.robot_position, None, self.name(obj)
+        if where == "user":
+            return self.goal_point(self.layout.user.id)[0], None, "you"
+        if where in self._furniture:
+            f = self._furniture[where]
+            along = pos[0] if f.front in ("north", "south") else pos[1]
+            point = front_point(f.rect, f.front, along)
+            if not self.nav.fits(point):
+                point = f.approach
+            return point, pos, self.name(obj)
+        point = pos
+        centre = self._rooms[where].centre
+        for _ in range(10):
+            if self.nav.fits(point):
+                break
+            point = (point[0] + (centre[0] - point[0]) * 0.2,
+                     point[1] + (centre[1] - point[1]) * 0.2)
+        return point, pos, self.name(obj)
+
+    def _door_side(self, door: str) -> Point:
+        """The side of a doorway the robot can reach soonest (through open doors if it can)."""
+        side_a, _, side_b = self.nav.door_nodes[door]
+        here = self.robot_position
+        best: tuple[float, Point] | None = None
+        for allow_closed in (False, True):
+            for side in (side_a, side_b):
+                plan = self.nav.plan(here, side, self._closed, allow_closed=allow_closed)
+                if plan is not None and (best is None or plan.length < best[0]):
+                    best = (plan.length, side)
+            if best is not None:
+                return best[1]
+        return min((side_a, side_b), key=lambda s: math.dist(here, s))
+
+    def can_go_to(self, target: str) -> str | None:
+        """Why the robot cannot drive to `target` now, or None when it can."""
+        try:
+            plan = self._plan_to(target)
+        except WorldError as err:
+            return str(err)
+        return None if isinstance(plan, Plan) else plan
+
+    def _plan_to(self, target: str) -> Plan | str:
+        eid = self.resolve(target)
+        point, _, name = self.goal_point(eid)
+        if self.state.battery <= 0:
+            return "my battery is empty"
+        start = self.robot_position
+        plan = self.nav.plan(start, point, self._closed, allow_closed=False)
+        if plan is not None:
+            return plan
+        blocked = self.nav.plan(start, point, self._closed, allow_closed=True)
+        if blocked is not None:
+            closed = [d for d in blocked.doors if not self.state.doors[d]]
+            if closed:
+                return f"{self.name(closed[0])} is closed"
+        if self.nav.known_obstacles:
+            names = " or ".join(self.name(o) for o in self.nav.known_obstacles)
+            return f"I can't find a way to {name} around {names}"
+        return f"I can't find a way to {name}"
+
+    def start_go_to(self, target: str) -> str | None:
+        """Start driving to `target`; returns the reason when it cannot (nothing starts)."""
+        try:
+            plan = self._plan_to(target)
+        except WorldError as err:
+            return str(err)
+        if isinstance(plan, str):
+            return plan
+        _, face, name = self.goal_point(self.resolve(target))
+        self.state.blocked_by = None
+        points = list(plan.points)
+        if len(points) < 2:  # already there
+            points = [self.robot_position, points[-1] if points else self.robot_position]
+        self.motion = Motion(name, points, face=face, last_progress=self.time)
+        return None
+
+    def start_spin(self, radians: float = 2 * math.pi) -> None:
+        """Turn on the spot (look around)."""
+        here = self.robot_position
+        self.motion = Motion("around", [here, here], spin=radians, last_progress=self.time)
+
+    def start_back_off(self, distance: float = 0.4) -> None:
+        """Back away from whatever blocks the way, along the way it came."""
+        here = self.robot_position
+        h = self.robot_heading
+        target = (here[0] - math.cos(h) * distance, here[1] - math.sin(h) * distance)
+        if not self.nav.clear(here, target, obstacles=False):
+            target = here
+        self.motion = Motion("back", [here, target], last_progress=self.time, speed_scale=0.5)
+
+    def stop(self) -> None:
+        """Cancel any motion; the robot brakes."""
+        self.motion = None
+        self.bodies.control.velocity = (0, 0)
+        self.bodies.control.angular_velocity = 0
+
+    def remaining(self) -> float:
+        """Metres left on the current drive (0 without one)."""
+        m = self.motion
+        if m is None or m.state == "arrived":
+            return 0.0
+        pts = m.points
+        total = math.dist(self.robot_position, pts[m.index]) if m.index < len(pts) else 0.0
+        for a, b in zip(pts[m.index:], pts[m.index + 1:], strict=False):
+            total += math.dist(a, b)
+        return total
+
+    def planned_path(self) -> tuple[Point, ...]:
+        m = self.motion
+        if m is None or m.state == "arrived":
+            return ()
+        return (self.robot_position, *m.points[m.index:])
+
+    def learn_obstacle(self, oid: str) -> None:
+        """Remember an obstacle on the map, so that plans go around it."""
+        self.nav.known_obstacles[oid] = self.bodies.obstacles[oid]
+        self.state.blocked_by = None
+
+    def _control(self) -> None:
+        """Before each physics step: set the control body the robot's joints follow."""
+        m = self.motion
+        body, control = self.bodies.robot, self.bodies.control
+        control.position = body.position
+        if m is None or m.state in ("arrived", "flat"):
+            control.velocity = (0, 0)
+            return
+        if self.state.battery <= 0:
+            m.state = "flat"
+            control.velocity = (0, 0)
+            return
+        if m.spin > 0:
+            self._spin(m)
+            return
+        self._follow(m)
+
+    def _spin(self, m: Motion) -> None:
+        control = self.bodies.control
+        control.velocity = (0, 0)
+        turn = min(m.spin, 2.0 * DT)
+        m.spin -= turn
+        control.angle = self.bodies.robot.angle + turn * 1.5
+        if m.spin <= 0:
+            m.state = "arrived"
+
+    def _follow(self, m: Motion) -> None:
+        """Head for the next point of the path at cruising speed, slowing at the last."""
+        control = self.bodies.control
+        here = self.robot_position
+        while m.index < len(m.points) - 1 and math.dist(here, m.points[m.index]) < 0.15:
+            m.index += 1
+        target = m.points[m.index]
+        dist = math.dist(here, target)
+        last = m.index == len(m.points) - 1
+        if last and dist < ARRIVED:
+            m.state = "arrived"
+            control.velocity = (0, 0)
+            if m.face is not None:
+                self._face(m.face)
+            self.state.blocked_by = None
+            return
+        speed = self.layout.robot.speed * m.speed_scale
+        if last:
+            speed = min(speed, 1.5 * dist + 0.05)
+        dx, dy = (target[0] - here[0]) / dist, (target[1] - here[1]) / dist
+        control.velocity = (dx * speed, dy * speed)
+        if m.speed_scale >= 1.0:
+            self._face((here[0] + dx, here[1] + dy))
+        self._track_progress(m)
+
+    def _track_progress(self, m: Motion) -> None:
+        left = self.remaining()
+        if left < m.best - 0.05:
+            m.best = left
+            m.last_progress = self.time
+            if m.state == "blocked":
+                m.state, m.blocked_since, m.blocker = "driving", None, None
+                self.state.blocked_by = None
+            return
+        if m.state == "driving" and self.time - m.last_progress > BLOCKED_AFTER:
+            m.state = "blocked"
+            m.blocked_since = self.time
+            m.blocker = self._blocker()
+            self.state.blocked_by = m.blocker
+
+    def _blocker(self) -> str:
+        here = self.robot_position
+        hits = self.bodies.space.point_query(
+            here, self.layout.robot.radius + 0.2, physics.OBSTACLE_FILTER
+        )
+        for oid, shape in self.bodies.obstacles.items():
+            if any(h.shape is shape for h in hits):
+                return oid
+        return "something"
+
+    def _face(self, point: Point, instant: bool = False) -> None:
+        here = self.robot_position
+        if math.dist(here, point) < 1e-6:
+            return
+        want = math.atan2(point[1] - here[1], point[0] - here[0])
+        current = self.bodies.robot.angle
+        diff = (want - current + math.pi) % (2 * math.pi) - math.pi
+        self.bodies.control.angle = current + diff
+        if instant:
+            self.bodies.robot.angle = current + diff
