@@ -139,9 +139,7 @@ class Grounder:
         readings = self._by_tiers(clause, toks, matches, refs, negated, negation)
         if not readings and refs.last_step is not None and self._bare_reference(toks, clause):
             # ellipsis: "open the bathroom door and the bedroom door"
-            skill, words = refs.last_step
-            readings = [self._fill(clause, toks, skill, frozenset(),
-                                   f"the verb of '{words}' ({skill.name})", 1.0, refs, False, "")]
+            readings = self._ellipsis(clause, toks, refs)
         if not readings or all(_only_missing(r) for r in readings):
             similar = self._by_similarity(clause, toks, refs, negated, negation)
             if any(r.ok for r in similar) or not readings:
@@ -154,6 +152,23 @@ class Grounder:
         if chosen and chosen[0].ok and clause.role == "do" and chosen[0].skill is not None:
             refs.last_step = (chosen[0].skill, clause.text)
         return chosen
+
+    def _ellipsis(self, clause: Clause, toks: list[str], refs: References) -> list[Grounding]:
+        """A step that only names things takes the previous step's verb; with a particle
+        of its own ("switch the stove off and the tv on") the verb is read with it."""
+        assert refs.last_step is not None
+        skill, words = refs.last_step
+        verb = tokens(words)[:1]
+        if verb and any(t in self.particles for t in toks):
+            said = [*verb, *toks]
+            for m in sorted(self._lexical(said, clause), key=lambda m: m.rank, reverse=True):
+                reading = self._fill(clause, said, m.skill, m.used,
+                                     f"the verb of '{words}' with '{toks[-1]}' ({m.skill.name})",
+                                     1.0, refs, False, "")
+                if reading.ok:
+                    return [reading]
+        return [self._fill(clause, toks, skill, frozenset(),
+                           f"the verb of '{words}' ({skill.name})", 1.0, refs, False, "")]
 
     def _in_scope(self, clause: Clause, toks: Sequence[str],
                   readings: list[Grounding]) -> list[Grounding]:

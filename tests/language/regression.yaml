@@ -119,6 +119,12 @@
 - say: walk over to the desk; afterwards say done
   tree: sequence(go_to(target=desk), say(text=done))
 
+# a step that only names things takes the verb before it, with its own particle
+- say: switch the stove off and the tv on
+  tree: sequence(switch_off(target=stove), switch_on(target=tv))
+- say: turn the tv on and the stove off
+  tree: sequence(switch_on(target=tv), switch_off(target=stove))
+
 # --- conditions, negation ---------------------------------------------------------------
 - say: if the tv is on, switch it off
   tree: sequence(is_on(target=tv), switch_off(target=tv))
