@@ -135,6 +135,8 @@ steps:
   _search: "look for {object} in every room"
   _repeat: "{step} {times} times"
   _retry: "{step} (up to {attempts} tries)"
+  _until: "{step} until {state} (up to {attempts} tries)"
+  _timeout: "{step} within {seconds} seconds"
 
 # A check said as a state, [when it holds, when it does not]: a plan that starts with
 # checks is said "open the fridge if the fridge is not open", a parallel one "look for

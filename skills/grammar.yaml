@@ -210,6 +210,9 @@ rules:
     op: retry
   # "try to find the phone" asks for the same step as "find the phone" (after the retry
   # frames above, so "try to open it up to 3 times" stays a retry).
+  - name: within_front
+    match: '^(?:within|in at most|in under|in less than|in no more than) (?P<n>\w+) seconds?,? (?P<a>.+)$'
+    op: timeout
   - name: attempt_prefix
     match: '^(?:try to|try and|attempt to|do try to)[,]? (?P<a>.+)$'
     op: same

@@ -85,8 +85,17 @@ class PlanSpeaker:
             return [self._fmt("_repeat", "{step} {times} times", step=self.step(node.child),
                               times=node.times)]
         if node.type is NodeType.RETRY:
+            kids = list(node.child.children) if node.child.type is NodeType.SEQUENCE else []
+            state = self.state(kids[-1]) if len(kids) > 1 else None
+            if state:  # "keep X until Y": retry(sequence(X, Y))
+                return [self._fmt("_until", "{step} until {state}",
+                                  step=join_words(self._sequence(kids[:-1])), state=state,
+                                  attempts=node.attempts)]
             return [self._fmt("_retry", "{step}", step=self.step(node.child),
                               attempts=node.attempts)]
+        if node.type is NodeType.TIMEOUT:
+            return [self._fmt("_timeout", "{step} within {seconds} seconds",
+                              step=self.step(node.child), seconds=f"{node.seconds or 0:g}")]
         if node.type is NodeType.INVERTER and node.child.type is NodeType.CONDITION:
             state = self.state(node)
             return [f"check {state}" if state else f"unless I {self.step(node.child)}"]

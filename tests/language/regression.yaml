@@ -236,6 +236,8 @@
   tree: retry[10](sequence(wait(seconds=2), is_on(target=tv)))
 - say: go to the couch within 60 seconds
   tree: timeout[60](go_to(target=couch))
+- say: within 20 seconds go to the couch
+  tree: timeout[20](go_to(target=couch))
 - say: try to pick up the cup up to five times
   tree: retry[5](pick(object=cup))
 
