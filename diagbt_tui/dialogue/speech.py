@@ -79,8 +79,13 @@ class PlanSpeaker:
             return [self._fmt("_fallback", "{first}, or else {rest}", first=first, rest=rest)]
         if node.type is NodeType.PARALLEL:
             first = self.step(node.children[0])
-            rest = join_words([self.state(c) or self.step(c) for c in node.children[1:]])
-            return [self._fmt("_parallel", "{first} while {rest}", first=first, rest=rest)]
+            states = [self.state(c) for c in node.children[1:]]
+            if all(states):  # "look for the keys while my battery is not low"
+                return [self._fmt("_while", "{first} while {rest}", first=first,
+                                  rest=join_words([s for s in states if s]))]
+            rest = join_words([self.step(c) for c in node.children[1:]])
+            return [self._fmt("_parallel", "{first} and at the same time {rest}", first=first,
+                              rest=rest)]
         if node.type is NodeType.REPEAT:
             return [self._fmt("_repeat", "{step} {times} times", step=self.step(node.child),
                               times=node.times)]

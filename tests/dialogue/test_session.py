@@ -376,6 +376,8 @@ def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session)
     ("keep saying hello until the battery is low",
      "I'll say 'hello' until my battery is low (up to 10 tries)."),
     ("within 20 seconds go to the couch", "I'll go to the couch within 20 seconds."),
+    ("look for the phone while saying searching",
+     "I'll look for the phone and at the same time say 'searching'."),
     ("put the red mug on the coffee table",
      "I'll pick up the red mug and put the red mug on the coffee table."),
     ("put the apple in the fridge and close it",
