@@ -79,7 +79,8 @@ WARM_UP: tuple[str, ...] = (
 PARAPHRASES = {
     "stroll over to the bathroom": "go_to", "wander into the hallway": "go_to",
     "drive over to the couch": "go_to", "hurry to the kitchen": "go_to",
-    "fetch me the book": "pick", "snatch up the towel": "pick", "power up the telly": "switch_on",
+    "power down the stove": "switch_off", "snatch up the towel": "pick",
+    "power up the telly": "switch_on",
     "kill the stove": "switch_off", "shout hello": "say", "grab hold of the remote": "pick",
 }
 NOT_SKILLS = ("clean the kitchen", "eat the apple", "paint the bedroom", "cook dinner",

@@ -201,7 +201,7 @@ def _lexical_understander(primitives: list[Skill], apartment_entities: list[Enti
 _LEXICAL: Understander
 
 
-PARAPHRASES = {"stroll over to the bathroom": "go_to", "fetch me the book": "give",
+PARAPHRASES = {"stroll over to the bathroom": "go_to", "power down the stove": "switch_off",
                "snatch up the towel": "pick", "power up the telly": "switch_on",
                "grab hold of the remote": "pick", "shout hello": "say"}
 NOT_SKILLS = ["clean the kitchen", "eat the apple", "paint the bedroom", "cook dinner",
