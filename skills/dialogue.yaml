@@ -46,6 +46,9 @@ phrases:
   already_holding: "I already have {thing}."
 
   # --- teaching (Algorithm 2) -------------------------------------------------------------
+  teach_again: "OK. How should I {what}? Tell me the steps; say 'done' when finished."
+  relearn_offer: "That was part of '{skill}', which you taught me. Shall I learn another way to {what}? (yes or no)"
+  relearn_declined: "OK, I'll keep it as it is."
   teach_start: "I don't know how to {what} yet. What should I do first? (tell me the steps; say 'done' when finished)"
   teach_nested: "I don't know how to {what} either. What are its steps? (say 'done' when finished)"
   teach_more: "OK. What next? (say 'done' when that's all)"

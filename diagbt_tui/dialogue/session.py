@@ -24,7 +24,7 @@ from typing import Any
 from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.snapshot import Snapshot, Status
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, sequence
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, parent_id, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
 from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo
@@ -55,7 +55,7 @@ NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "yo
 class Pending:
     """The question waiting for an answer, and what it needs to go on."""
 
-    kind: str  # which | unknown_entity | conflict | offer_teach | teach
+    kind: str  # which | unknown_entity | conflict | offer_teach | teach | relearn
     request: str  # the instruction the question is about
     about: str = ""
     options: tuple[str, ...] = ()
@@ -203,7 +203,27 @@ class Session(LiveEdits):
         failed = snap.failed_leaf()
         reason = (failed.feedback if failed and failed.feedback else
                   self.speaker.step(failed.node) if failed else "something went wrong")
-        self.events.append(Reply("error", self.phrases.say("failed", reason=reason)))
+        said = self.phrases.say("failed", reason=reason)
+        taught = self._taught_skill_around(snap, failed.id) if failed else None
+        if taught is None:
+            self.events.append(Reply("error", said))
+            return
+        name, what = taught  # a skill the user taught failed: offer to learn it anew
+        self.pending = Pending("relearn", what, about=name)
+        offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
+        self.events.append(Reply("question", f"{said} {offer}", ("yes", "no"), ("yes", "no")))
+
+    def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
+        """The innermost learned skill whose call holds `node_id`, and its call in words."""
+        by_id = snap.by_id()
+        while node_id:
+            state = by_id.get(node_id)
+            skill = self.store.get(state.node.name) if state is not None else None
+            if (state is not None and state.node.type is NodeType.SUBTREE
+                    and skill is not None and not self.store.is_shipped(skill.name)):
+                return skill.name, self.speaker.step(state.node)
+            node_id = parent_id(node_id) or ""
+        return None
 
     def undo(self) -> list[Reply]:
         """Revert the last edit of the plan (ctrl+z in the TUI, "undo" in words)."""
@@ -512,8 +532,10 @@ class Session(LiveEdits):
     def _answer(self, text: str) -> list[Reply]:
         pending = self.pending
         assert pending is not None
-        if pending.kind in ("conflict", "offer_teach"):  # options 1. yes 2. no
+        if pending.kind in ("conflict", "offer_teach", "relearn"):  # options 1. yes 2. no
             text = {"1": "yes", "2": "no"}.get(normalise(text), text)
+        if pending.kind == "relearn":
+            return self._relearn_answer(pending, text)
         if pending.kind == "teach":
             return self._teach_answer(text)
         if pending.kind == "which":
@@ -569,6 +591,18 @@ class Session(LiveEdits):
         self.pending = None
         if self.phrases.starts_with_word("no", text):
             return [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
+        return self._say(text)
+
+    def _relearn_answer(self, pending: Pending, text: str) -> list[Reply]:
+        """After a taught skill failed: "yes" teaches it anew (a new version of the same
+        skill), "no" leaves it, anything else is the next instruction."""
+        if self.phrases.starts_with_word("yes", text):
+            self.pending = Pending("teach", pending.request)
+            reply = self.teacher.start(pending.request, pending.request, replace=pending.about)
+            return [Reply("question", reply.text)]
+        self.pending = None
+        if self.phrases.starts_with_word("no", text):
+            return [Reply("info", self.phrases.say("relearn_declined"))]
         return self._say(text)
 
     def _conflict_answer(self, pending: Pending, text: str) -> list[Reply]:

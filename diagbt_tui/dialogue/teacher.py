@@ -72,6 +72,7 @@ class Lesson:
     similar_to: str | None = None
     waiting_step: str | None = None  # the parent step a nested lesson is for
     after: list[str] = field(default_factory=list)  # the parent's steps said after that one
+    replaces: bool = False  # a new version of the learned skill `name` (the old one failed)
 
     @property
     def what(self) -> str:
@@ -129,13 +130,18 @@ class Teacher:
         self.stack.clear()
 
     # --- starting ----------------------------------------------------------------------
-    def start(self, request: str, clause: str) -> TeachReply:
-        """Begin a lesson for `clause` (the part of `request` no skill covers)."""
-        self.stack = [self._lesson(request, clause, 0)]
-        return TeachReply(self.phrases.say("teach_start", what=self.lesson.what))
+    def start(self, request: str, clause: str, replace: str | None = None) -> TeachReply:
+        """Begin a lesson for `clause` (the part of `request` no skill covers); with
+        `replace`, the lesson is a new version of that learned skill (it failed)."""
+        self.stack = [self._lesson(request, clause, 0, replace)]
+        key = "teach_again" if replace else "teach_start"
+        return TeachReply(self.phrases.say(key, what=self.lesson.what))
 
-    def _lesson(self, request: str, clause: str, depth: int) -> Lesson:
+    def _lesson(self, request: str, clause: str, depth: int,
+                replace: str | None = None) -> Lesson:
         name, params, binding = abstract(clause, self.entities)
+        if replace is not None:
+            return Lesson(request, clause, replace, params, binding, depth, replaces=True)
         taken = {s.name for s in self.skills()}
         base, n = name, 2
         while name in taken:
@@ -273,6 +279,8 @@ class Teacher:
 
     def _check_novelty(self) -> TeachReply:
         lesson = self.lesson
+        if lesson.replaces:  # it is meant to be that skill, better
+            return self._save()
         other = self._nearest(lesson)
         if other is not None:
             lesson.state, lesson.similar_to = "similar", other

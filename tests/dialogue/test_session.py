@@ -387,3 +387,43 @@ def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str
                                                      said: str) -> None:
     replies = session.say(text)
     assert replies[0].text == said
+
+
+def test_a_taught_skill_that_fails_offers_to_be_taught_anew(session: Session) -> None:
+    for text in ("find my phone", "go to each room and look for it", "then pick it up",
+                 "done", "yes"):
+        session.say(text)
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    session.say("put it on the bed")
+    session.run_until_idle()
+    session.pop_events()
+    # the apple is in the closed fridge: looking around every room cannot see it
+    session.say("find the apple")
+    session.run_until_idle()
+    (offer,) = session.pop_events()
+    assert session.status == "FAILURE" and offer.kind == "question"
+    assert "That was part of 'find', which you taught me." in offer.text
+    assert offer.text.endswith("Shall I learn another way to find the apple? (yes or no)")
+    assert session.say("yes")[0].text.startswith("OK. How should I find the apple?")
+    for text in ("go to the kitchen", "open the fridge", "look for it", "pick it up", "done"):
+        session.say(text)
+    replies = session.say("yes")
+    assert [r.kind for r in replies] == ["confirm", "tree"]
+    find = session.store.get("find")
+    assert find is not None and find.version == 2 and "open" in {n.name for n in find.tree.leaves()}  # type: ignore[union-attr]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["holding"] == "apple"
+
+
+def test_a_failed_taught_skill_is_kept_when_the_user_says_no(session: Session) -> None:
+    for text in ("find my phone", "go to each room and look for it", "then pick it up",
+                 "done", "yes"):
+        session.say(text)
+    session.run_until_idle()
+    session.say("put it on the bed")
+    session.run_until_idle()
+    session.say("find the apple")
+    session.run_until_idle()
+    assert session.pending is not None and session.pending.kind == "relearn"
+    assert session.say("no")[0].text == "OK, I'll keep it as it is."
+    assert session.pending is None and session.store.get("find").version == 1  # type: ignore[union-attr]
