@@ -95,6 +95,57 @@ def ceiling_table(ceilings: dict[str, Any]) -> list[str]:
     return lines
 
 
+def _pooled(rows: Sequence[dict[str, Any]], key: str) -> float:
+    """A rate over several groups, weighted by their sizes."""
+    n = sum(r["n"] for r in rows)
+    return sum(r[key] * r["n"] for r in rows) / max(1, n)
+
+
+def targets_table(mode: str, res: dict[str, Any], ceilings: dict[str, Any]) -> list[str]:
+    """The issue's targets beside ours and, where the labels bound them, what the truth
+    itself allows (see bench/ceiling.py)."""
+    lines = ["| target | ours | met | what the labels allow |", "|---|---|---|---|"]
+    sc = res["scenarios"]
+
+    def row(what: str, ours: float | str, met: bool, allow: str = "") -> None:
+        shown = pct(ours) if isinstance(ours, float) else ours
+        lines.append(f"| {what} | {shown} | {'yes' if met else 'no'} | {allow} |")
+
+    for name, m in sc.items():
+        truth = ceilings.get(name, {}).get("all", {}).get("truth_parsed")
+        row(f"parsed >= 99 % ({name})", m["overall"]["parsed"], m["overall"]["parsed"] >= 0.99,
+            f"the truth itself would score {pct(truth)} %" if truth is not None else "")
+    for name, m in sc.items():
+        row(f"plausible >= 95 % ({name})", m["overall"]["plausible"],
+            m["overall"]["plausible"] >= 0.95)
+    if mode == "sep":
+        def reachable(level: str) -> str:
+            rows = [c[level] for c in ceilings.values()]
+            if not rows:
+                return ""
+            said = ("truth reachable (every node known or spelled): "
+                    f"{pct(_pooled(rows, 'reachable'))} %")
+            pairs = [{"n": r["repeat_pairs"], "a": r["repeat_agreement"] or 0.0} for r in rows]
+            if sum(p["n"] for p in pairs):
+                said += (f"; identical instructions, same tree: {pct(_pooled(pairs, 'a'))} % "
+                         f"of {sum(p['n'] for p in pairs)} pairs")
+            return said
+
+        row("exact >= 80 % overall", res["overall"]["exact"], res["overall"]["exact"] >= 0.8,
+            reachable("all"))
+        for level, goal in (("1", 0.98), ("2", 0.60)):
+            exact = _pooled([m["levels"][level] for m in sc.values()], "exact")
+            row(f"exact >= {goal:.0%} on level {level}".replace("%", " %"), exact, exact >= goal,
+                reachable(level))
+    if mode == "inc":
+        last = list(sc.values())[-1]
+        row("fewer than 512 rules at the end", str(last["rules_end"]), last["rules_end"] < 512)
+    if mode == "sep" and len(sc) == 4:
+        row("full sep run within 10 minutes", f"{res['wall_seconds']:.0f} s",
+            res["wall_seconds"] <= 600)
+    return lines
+
+
 def _parsed_with_named(run: ScenarioRun) -> float:
     """parsed, counting as capabilities the node names the instruction itself spells out."""
     return round(sum(o.parsed_named for o in run.outcomes) / max(1, len(run.outcomes)), 4)
@@ -172,6 +223,7 @@ def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence
            f"Wall time: {res['wall_seconds']:.0f} s.", "", "## Table I (the paper's layout)", ""]
     out += table_i(mode, res)
     out += ["", "## Per level", ""] + level_table(res)
+    out += ["", "## The issue's targets", ""] + targets_table(mode, res, ceilings)
     out += ["", "## Rules", ""]
     for name, d in det.items():
         out.append(f"- {name}: by kind at the end {d['rules_by_kind_end']}; answers by source "

@@ -39,3 +39,24 @@ def test_each_measure_by_hand():
     assert two["repeat_pairs"] == 3 and abs(two["repeat_agreement"] - 1 / 3) < 1e-4
     assert c["3"]["n"] == 0 and c["3"]["repeat_agreement"] is None
     assert c["all"]["n"] == 5 and c["all"]["repeat_pairs"] == 4
+
+
+def test_the_targets_table_says_met_or_not_and_what_the_labels_allow():
+    from diagbt_tui.bench.report import targets_table
+
+    level = {"n": 10, "parsed": 1.0, "plausible": 0.9, "exact": 0.5, "tree_similarity": 0.7}
+    res = {"wall_seconds": 90.0, "overall": {**level, "exact": 0.85},
+           "scenarios": {"cooking": {"overall": {**level, "parsed": 0.995, "plausible": 0.96},
+                                     "levels": {"1": {**level, "exact": 0.99}, "2": level,
+                                                "3": level},
+                                     "rules_end": 40}}}
+    ceilings = {"cooking": scenario_ceiling(PAIRS, ["grab_it", "go"])}
+    rows = "\n".join(targets_table("sep", res, ceilings))
+    assert "| parsed >= 99 % (cooking) | 99.5 | yes | the truth itself would score 60.0 % |" in rows
+    assert "| plausible >= 95 % (cooking) | 96.0 | yes |  |" in rows
+    assert "| exact >= 80 % overall | 85.0 | yes |" in rows
+    assert "| exact >= 98 % on level 1 | 99.0 | yes | truth reachable (every node known or " \
+           "spelled): 50.0 %; identical instructions, same tree: 0.0 % of 1 pairs |" in rows
+    assert "| exact >= 60 % on level 2 | 50.0 | no |" in rows
+    inc = "\n".join(targets_table("inc", res, ceilings))
+    assert "| fewer than 512 rules at the end | 40 | yes |" in inc and "exact" not in inc
