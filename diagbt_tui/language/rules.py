@@ -530,8 +530,6 @@ class RuleMemory:
         leaves = list(tree.leaves())
         if not clauses or not leaves or self.encoder is None or len(leaves) > len(clauses):
             return None
-        if len(leaves) < len(clauses) and len(clauses) > 1 and len(leaves) == 1:
-            return None
         from scipy.optimize import linear_sum_assignment
 
         sims = self._encode(clauses) @ self._leaf_matrix([lf.name for lf in leaves], vocab).T
@@ -542,8 +540,12 @@ class RuleMemory:
             clause_of = {i: i for i in range(n)}  # steps are written in the order they run
         if len(clause_of) != len(leaves):
             return None
-        for li, leaf in enumerate(leaves):
-            self.aliases[clauses[clause_of[li]]] = leaf.name
+        # one step taught for several clauses ("interrupt the operation when encountering
+        # obstacles"): the template keeps the clause nearest the step; the clause is no
+        # synonym of it (the rest of the sentence said more than the step)
+        if n > 1 or len(clauses) == 1:
+            for li, leaf in enumerate(leaves):
+                self.aliases[clauses[clause_of[li]]] = leaf.name
         counter = iter(range(len(leaves)))
 
         def build(node: Node) -> Any:

@@ -118,3 +118,14 @@ def test_a_sentence_that_declares_its_controller_keeps_it_over_the_learned_one(e
     got = memory.match("Create a parallel controller node, with child nodes for preparing the "
                        "food and using cooking tools.", memory.extend_skills(skills))
     assert got == parallel(action("prepare_food"), action("use_cooking_tools"))
+
+
+def test_a_one_step_tree_taught_for_several_clauses_keeps_the_clause_that_names_it(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("interrupt_operation", "envs_safety", "grab_package")
+    memory.learn("Interrupt the operation when encountering obstacles or dangerous situations.",
+                 action("interrupt_operation"), skills)
+    got = memory.match("Interrupt the task if there are obstacles or unsafe conditions.",
+                       memory.extend_skills(skills))
+    assert got == action("interrupt_operation")
+    assert "interrupt the operation" not in memory.aliases  # one leaf: no clause synonym
