@@ -163,6 +163,8 @@ class Match:
 
     tree: Node
     rule: Rule
+    #: the clauses the tree's leaves were grounded from, with their leaves (clause rules)
+    grounded: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass
@@ -186,6 +188,9 @@ class RuleMemory:
     taught: dict[str, str] = field(default_factory=dict)  # new node name -> action|condition
     #: a named token -> the leaf names teachers wrote for it, with counts (misspellings)
     spellings: dict[str, dict[str, int]] = field(default_factory=dict)
+    #: a taught clause -> the leaves teachers gave it, with counts; its alias is the most
+    #: voted one (noisy teachers give one clause several leaves)
+    clause_votes: dict[str, dict[str, int]] = field(default_factory=dict)
     hits: dict[str, int] = field(default_factory=dict)  # rule kind -> times it answered
     memorise: bool = False  # keep `sentence` rules (they only ever match their own words)
     version: int = 0  # bumped by every learn(), so cached vocabularies are rebuilt
@@ -230,6 +235,7 @@ class RuleMemory:
             "aliases": dict(self.aliases),
             "taught": dict(self.taught),
             "spellings": {k: dict(v) for k, v in self.spellings.items()},
+            "clause_votes": {k: dict(v) for k, v in self.clause_votes.items()},
         }
 
     def save(self, path: Path) -> None:
@@ -252,6 +258,8 @@ class RuleMemory:
                 taught={str(k): str(v) for k, v in (data.get("taught") or {}).items()},
                 spellings={str(k): {str(n): int(c) for n, c in v.items()}
                            for k, v in (data.get("spellings") or {}).items()},
+                clause_votes={str(k): {str(n): int(c) for n, c in v.items()}
+                              for k, v in (data.get("clause_votes") or {}).items()},
             )
         except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
             raise FileFormatError(path, f"not a rule memory: {err}") from None
@@ -382,7 +390,8 @@ class RuleMemory:
         for template in best.trees():
             tree = self._fill(template, [], [], grounded, vocab)
             if tree is not None:
-                return Match(tree, best)
+                used = sorted(_phrase_slots(template))
+                return Match(tree, best, tuple((clauses[i], grounded[i]) for i in used))
         return None
 
     def _by_split(self, t: str, vocab: _Vocab) -> Match | None:
@@ -413,6 +422,8 @@ class RuleMemory:
         rule = found.rule
         if rule.kind in ("structure", "clauses") and rule.source == "learned":
             rule.votes += 1
+        for clause, leaf in found.grounded:  # and for each clause's leaf
+            self._vote_clause(clause, leaf)
 
     def learn(self, text: str, tree: Node | None, skills: Sequence[Skill] = ()) -> str:
         """Learn from a taught (text, tree) pair; returns what was learned, for a log."""
@@ -545,7 +556,7 @@ class RuleMemory:
         # synonym of it (the rest of the sentence said more than the step)
         if n > 1 or len(clauses) == 1:
             for li, leaf in enumerate(leaves):
-                self.aliases[clauses[clause_of[li]]] = leaf.name
+                self._vote_clause(clauses[clause_of[li]], leaf.name)
         counter = iter(range(len(leaves)))
 
         def build(node: Node) -> Any:
@@ -554,6 +565,15 @@ class RuleMemory:
             return {"type": node.type.value, "children": [build(c) for c in node.children]}
 
         return build(tree)
+
+    def _vote_clause(self, clause: str, leaf: str) -> None:
+        """One more teaching of `leaf` for `clause`; the clause's synonym is the leaf
+        taught most often for it (the latest one on a tie)."""
+        votes = self.clause_votes.setdefault(clause, {})
+        votes[leaf] = votes.get(leaf, 0) + 1
+        current = self.aliases.get(clause)
+        if current is None or votes[leaf] >= votes.get(current, 0):
+            self.aliases[clause] = leaf
 
     # --- grounding ------------------------------------------------------------------
     def _structure(
@@ -858,6 +878,15 @@ def _split_template(intent: str, demo: str) -> Any:
     kind = "parallel" if "same time" in (intent + demo) else "sequence"
     slots = [f"$p{i}" for i in range(len(groups))]
     return slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
+
+
+def _phrase_slots(template: Any) -> set[int]:
+    """The clause slots (`$p<i>`) a tree template uses."""
+    if isinstance(template, str):
+        return {int(template[2:])} if template.startswith("$p") else set()
+    if isinstance(template, dict) and "children" in template:
+        return set().union(*(_phrase_slots(c) for c in template["children"]))
+    return set()
 
 
 def _literal(node: Node) -> Any:

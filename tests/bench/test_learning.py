@@ -129,3 +129,33 @@ def test_a_one_step_tree_taught_for_several_clauses_keeps_the_clause_that_names_
                        memory.extend_skills(skills))
     assert got == action("interrupt_operation")
     assert "interrupt the operation" not in memory.aliases  # one leaf: no clause synonym
+
+
+def test_a_clause_keeps_the_leaf_teachers_gave_it_most_often(encoder, tmp_path):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "positioning_parts", "correct_positioning", "assembly")
+    text = "Grab the parts, position them correctly, and then assemble them."
+    right = sequence(action("grab_parts"), action("positioning_parts"), action("assembly"))
+    odd = sequence(action("grab_parts"), action("correct_positioning"), action("assembly"))
+    for tree in (right, right, odd):
+        memory.learn(text, tree, skills)
+    assert memory.aliases["position them correctly"] == "positioning_parts"
+    assert memory.match(text, memory.extend_skills(skills)) == right
+    memory.save(tmp_path / "rules.yaml")
+    again = RuleMemory.load(tmp_path / "rules.yaml", encoder)
+    assert again.clause_votes["position them correctly"] == {"positioning_parts": 2,
+                                                             "correct_positioning": 1}
+
+
+def test_a_confirmed_answer_votes_for_the_leaves_its_clauses_got(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "positioning_parts", "correct_positioning", "assembly")
+    text = "Grab the parts, position them correctly, and then assemble them."
+    right = sequence(action("grab_parts"), action("positioning_parts"), action("assembly"))
+    memory.learn(text, right, skills)
+    found = memory.explain(text, memory.extend_skills(skills))
+    assert found is not None and found.tree == right
+    memory.confirm(found)  # nobody corrected it
+    memory.learn(text, sequence(action("grab_parts"), action("correct_positioning"),
+                                action("assembly")), skills)
+    assert memory.aliases["position them correctly"] == "positioning_parts"
