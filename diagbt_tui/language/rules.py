@@ -53,7 +53,7 @@ CONTROLLER_WORDS = {
 MODIFIERS = (
     (r"\bat the same time( if necessary)?\b|\bsimultaneously\b|\bin parallel\b|\bconcurrently\b",
      "~par"),
-    (r"\bif necessary\b|\bif needed\b", "~ifnec"),
+    (r"\b(?:if|when|as) (?:necessary|needed|required)\b", "~ifnec"),
     (r"\bstep by step\b|\bone by one\b|\bin order\b|\bin sequence\b", "~seq"),
 )
 #: Clause connectors, longest first.

@@ -159,3 +159,13 @@ def test_a_confirmed_answer_votes_for_the_leaves_its_clauses_got(encoder):
     memory.learn(text, sequence(action("grab_parts"), action("correct_positioning"),
                                 action("assembly")), skills)
     assert memory.aliases["position them correctly"] == "positioning_parts"
+
+
+def test_when_necessary_is_the_same_modifier_as_if_necessary(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help", "assembly")
+    memory.learn("Grab the parts and request help if necessary.",
+                 fallback(action("grab_parts"), action("request_help")), skills)
+    got = memory.match("Grab the parts and request help when needed.",
+                       memory.extend_skills(skills))
+    assert got == fallback(action("grab_parts"), action("request_help"))
