@@ -5,7 +5,9 @@ A scenario is a skill pack (`skills/mdi-bt/<scenario>/`), read with the same
 memory first, then to the shared `Understander` (the apartment's parser, grounding
 and combiner) when it is available, then to the rule memory's clause-by-clause
 fallback. After scoring, in `sep` and `inc`, a wrong or missing tree is handed with
-the correct one to the learner, as a teacher would in the dialogue.
+the correct one to the learner, as a teacher would in the dialogue; a right one counts
+as a vote for the rule that gave it, or, when the parser or the fallback gave it, is
+learned as a rule itself (`RuleMemory.adopt`): nobody corrected it.
 """
 
 from __future__ import annotations
@@ -165,6 +167,8 @@ def run_scenario(
             pipeline.memory.learn(pair.text, pair.tree, pipeline.skills())
         elif learn and is_exact and pipeline.last_match is not None:
             pipeline.memory.confirm(pipeline.last_match)  # the answer stood: one more vote
+        elif learn and is_exact and ours is not None:
+            pipeline.memory.adopt(pair.text, ours, pipeline.skills())  # the parser's answer stood
         # the turn ends with the teacher's tree where one was given, else with ours
         pipeline.context.push(pair.tree if learn and pair.tree is not None else ours)
         outcomes.append(metrics.Outcome(

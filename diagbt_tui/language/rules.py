@@ -425,6 +425,15 @@ class RuleMemory:
         for clause, leaf in found.grounded:  # and for each clause's leaf
             self._vote_clause(clause, leaf)
 
+    def adopt(self, text: str, tree: Node, skills: Sequence[Skill] = ()) -> str:
+        """A tree no rule gave (the parser's, the fallback's) stood: an imperative or a
+        goal learns it as a rule, as if taught; an explicit description learns nothing
+        (its answer came from the names it spells out)."""
+        if goal_of(text) is None and self._structure(norm_text(text),
+                                                     self._vocabulary(skills))[1]:
+            return "nothing (an explicit description)"
+        return self.learn(text, tree, skills)
+
     def learn(self, text: str, tree: Node | None, skills: Sequence[Skill] = ()) -> str:
         """Learn from a taught (text, tree) pair; returns what was learned, for a log."""
         if tree is None:

@@ -169,3 +169,21 @@ def test_when_necessary_is_the_same_modifier_as_if_necessary(encoder):
     got = memory.match("Grab the parts and request help when needed.",
                        memory.extend_skills(skills))
     assert got == fallback(action("grab_parts"), action("request_help"))
+
+
+def test_an_imperative_whose_parsed_tree_stood_is_learned_as_a_clause_rule(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help", "assembly")
+    assert memory.match("Grab the parts, then ask for help.", skills) is None
+    memory.adopt("Grab the parts, then ask for help.",
+                 fallback(action("grab_parts"), action("request_help")), skills)
+    got = memory.match("Assemble the parts, then ask for help.", memory.extend_skills(skills))
+    assert got == fallback(action("assembly"), action("request_help"))
+
+
+def test_an_explicit_description_whose_parsed_tree_stood_learns_nothing(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help")
+    memory.adopt("Create a selector node with child nodes grab_parts and request_help.",
+                 fallback(action("grab_parts"), action("request_help")), skills)
+    assert memory.count() == 0
