@@ -380,7 +380,7 @@ class RuleMemory:
         return None
 
     def _by_clauses(self, t: str, vocab: _Vocab) -> Match | None:
-        declared, body = declared_controller(t)
+        declared, body = declared_controller(goal_of(t) or t)  # a goal: its words, as fallback
         clauses, key = _clauses(body)
         key += " ~decl" if declared else ""
         best = self._best(self.rules, "clauses", key)

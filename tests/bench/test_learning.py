@@ -187,3 +187,11 @@ def test_an_explicit_description_whose_parsed_tree_stood_learns_nothing(encoder)
     memory.adopt("Create a selector node with child nodes grab_parts and request_help.",
                  fallback(action("grab_parts"), action("request_help")), skills)
     assert memory.count() == 0
+
+
+def test_a_goal_no_taught_goal_matches_is_grounded_without_its_task_prefix(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("perform_task", "prepare_food", "serve_food")
+    memory.learn("Serve the food.", action("serve_food"), skills)
+    assert memory.match("Perform task: cook", memory.extend_skills(skills)) == action(
+        "prepare_food")
