@@ -79,6 +79,9 @@ IN_ORDER_SLACK = 0.1  # mean cosine an in-order clause->leaf reading may lose to
 FINE_VOTES = 1  # votes a fine structure rule needs to answer before its coarse one
 GOAL_MATCH = 0.85  # cosine above which a taught goal is reused
 GOAL_SAME = 0.75  # cosine above which a taught goal updates the nearest one instead of adding
+#: weight of a leaf's log share of the taught trees' leaves when a clause is grounded by
+#: meaning: between two near texts, the step teachers use more often wins
+LEAF_PRIOR = 0.05
 
 
 def norm_text(text: str) -> str:
@@ -191,6 +194,8 @@ class RuleMemory:
     #: a taught clause -> the leaves teachers gave it, with counts; its alias is the most
     #: voted one (noisy teachers give one clause several leaves)
     clause_votes: dict[str, dict[str, int]] = field(default_factory=dict)
+    #: a leaf name -> how many taught or confirmed trees used it
+    leaf_counts: dict[str, int] = field(default_factory=dict)
     hits: dict[str, int] = field(default_factory=dict)  # rule kind -> times it answered
     memorise: bool = False  # keep `sentence` rules (they only ever match their own words)
     version: int = 0  # bumped by every learn(), so cached vocabularies are rebuilt
@@ -236,6 +241,7 @@ class RuleMemory:
             "taught": dict(self.taught),
             "spellings": {k: dict(v) for k, v in self.spellings.items()},
             "clause_votes": {k: dict(v) for k, v in self.clause_votes.items()},
+            "leaf_counts": dict(self.leaf_counts),
         }
 
     def save(self, path: Path) -> None:
@@ -260,6 +266,7 @@ class RuleMemory:
                            for k, v in (data.get("spellings") or {}).items()},
                 clause_votes={str(k): {str(n): int(c) for n, c in v.items()}
                               for k, v in (data.get("clause_votes") or {}).items()},
+                leaf_counts={str(k): int(v) for k, v in (data.get("leaf_counts") or {}).items()},
             )
         except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
             raise FileFormatError(path, f"not a rule memory: {err}") from None
@@ -424,6 +431,7 @@ class RuleMemory:
             rule.votes += 1
         for clause, leaf in found.grounded:  # and for each clause's leaf
             self._vote_clause(clause, leaf)
+        self._count_leaves(found.tree)
 
     def adopt(self, text: str, tree: Node, skills: Sequence[Skill] = ()) -> str:
         """A tree no rule gave (the parser's, the fallback's) stood: an imperative or a
@@ -439,6 +447,7 @@ class RuleMemory:
         if tree is None:
             return "nothing (no tree)"
         self.version += 1
+        self._count_leaves(tree)
         for leaf in tree.leaves():
             if leaf.name not in {s.name for s in skills} and leaf.name not in self.taught:
                 self.taught[leaf.name] = leaf.type.value
@@ -575,6 +584,17 @@ class RuleMemory:
 
         return build(tree)
 
+    def _count_leaves(self, tree: Node) -> None:
+        for leaf in tree.leaves():
+            self.leaf_counts[leaf.name] = self.leaf_counts.get(leaf.name, 0) + 1
+
+    def _leaf_prior(self, vocab: _Vocab) -> np.ndarray:
+        """Per vocabulary text: LEAF_PRIOR times the log share of its leaf among the taught
+        trees' leaves (add-one, so a leaf nobody taught yet still has a share)."""
+        total = sum(self.leaf_counts.get(n, 0) for n in vocab.kinds) + len(vocab.kinds)
+        shares = np.array([(self.leaf_counts.get(o, 0) + 1) / total for o in vocab.owners])
+        return (LEAF_PRIOR * np.log(shares)).astype(np.float32)
+
     def _vote_clause(self, clause: str, leaf: str) -> None:
         """One more teaching of `leaf` for `clause`; the clause's synonym is the leaf
         taught most often for it (the latest one on a tie)."""
@@ -646,6 +666,7 @@ class RuleMemory:
                     out[i] = names[0] if names else None
             else:
                 sims = self._encode([phrases[i] for i in todo]) @ vocab.vectors.T
+                sims = sims + self._leaf_prior(vocab)
                 for row, i in enumerate(todo):
                     out[i] = vocab.owners[int(np.argmax(sims[row]))]
         return [n or "" for n in out]

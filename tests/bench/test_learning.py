@@ -192,6 +192,22 @@ def test_an_explicit_description_whose_parsed_tree_stood_learns_nothing(encoder)
 def test_a_goal_no_taught_goal_matches_is_grounded_without_its_task_prefix(encoder):
     memory = RuleMemory(encoder=encoder)
     skills = _skills("perform_task", "prepare_food", "serve_food")
-    memory.learn("Serve the food.", action("serve_food"), skills)
+    memory.learn("Wash the dishes.", action("wash_dishes"), skills)  # a one-clause rule
     assert memory.match("Perform task: cook", memory.extend_skills(skills)) == action(
         "prepare_food")
+
+
+def test_between_two_near_steps_a_clause_gets_the_one_teachers_use_more(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("wipe_table", "clean_surface", "mop_floor")
+    memory.learn("Mop the floor.", action("mop_floor"), skills)
+    known = memory.extend_skills(skills)
+    assert memory.match("Clean the table surface.", known) == action("wipe_table")
+    for _ in range(5):
+        memory.learn("Create a sequence node with child nodes clean_surface and mop_floor.",
+                     sequence(action("clean_surface"), action("mop_floor")), skills)
+    assert memory.leaf_counts == {"mop_floor": 6, "clean_surface": 5}
+    got = memory.match("Clean the table surface.", memory.extend_skills(skills))
+    assert got == action("clean_surface")
+    assert memory.match("Wipe down the table top.", memory.extend_skills(skills)) == action(
+        "wipe_table")  # a clearly nearer step still wins
