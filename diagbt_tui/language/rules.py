@@ -584,6 +584,15 @@ class RuleMemory:
 
         return build(tree)
 
+    def _gist_votes(self) -> dict[str, dict[str, int]]:
+        """The clause votes summed over clauses with the same gist (see `_gist`)."""
+        out: dict[str, dict[str, int]] = {}
+        for clause, votes in self.clause_votes.items():
+            merged = out.setdefault(_gist(clause), {})
+            for leaf, n in votes.items():
+                merged[leaf] = merged.get(leaf, 0) + n
+        return out
+
     def _count_leaves(self, tree: Node) -> None:
         for leaf in tree.leaves():
             self.leaf_counts[leaf.name] = self.leaf_counts.get(leaf.name, 0) + 1
@@ -657,6 +666,12 @@ class RuleMemory:
 
     def _ground_phrases(self, phrases: list[str], vocab: _Vocab) -> list[str]:
         out: list[str | None] = [self.aliases.get(p) for p in phrases]
+        if self.clause_votes and None in out:
+            gist = self._gist_votes()
+            for i, p in enumerate(phrases):
+                votes = gist.get(_gist(p)) if out[i] is None else None
+                if votes:
+                    out[i] = max(votes.items(), key=lambda nv: nv[1])[0]
         out = [n if n in vocab.kinds else None for n in out]
         todo = [i for i, n in enumerate(out) if n is None]
         if todo:
@@ -908,6 +923,18 @@ def _split_template(intent: str, demo: str) -> Any:
     kind = "parallel" if "same time" in (intent + demo) else "sequence"
     slots = [f"$p{i}" for i in range(len(groups))]
     return slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
+
+
+#: Words a clause can lose without saying another step ("first grab the required parts").
+_GIST_DROP = frozenset({"the", "a", "an", "all", "any", "necessary", "required", "needed",
+                        "first", "finally", "then", "next", "also", "please", "each", "every",
+                        "them", "it", "they", "their", "its"})
+
+
+def _gist(clause: str) -> str:
+    """A clause without articles, quantifiers and sequence adverbs: the key under which
+    differently worded clauses share their taught leaves."""
+    return " ".join(w for w in clause.split() if w not in _GIST_DROP)
 
 
 def _phrase_slots(template: Any) -> set[int]:

@@ -211,3 +211,13 @@ def test_between_two_near_steps_a_clause_gets_the_one_teachers_use_more(encoder)
     assert got == action("clean_surface")
     assert memory.match("Wipe down the table top.", memory.extend_skills(skills)) == action(
         "wipe_table")  # a clearly nearer step still wins
+
+
+def test_a_clause_worded_with_other_articles_gets_the_leaf_taught_for_its_gist(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("fetch_bolts", "collect_items", "assembly")
+    memory.learn("Fetch the required bolts, then assemble them.",
+                 sequence(action("collect_items"), action("assembly")), skills)
+    got = memory.match("Fetch all bolts, then assemble them.",
+                       memory.extend_skills(skills))
+    assert got == sequence(action("collect_items"), action("assembly"))
