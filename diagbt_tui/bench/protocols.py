@@ -63,12 +63,14 @@ _UNDERSTANDER: list[Any] = []
 def _understander_class() -> Any:
     """The shared parser's class, or None if this checkout has none (looked up once)."""
     if not _UNDERSTANDER:
+        found: Any = None
         try:
             from diagbt_tui.language.understand import Understander
+
+            found = Understander
         except ImportError as err:  # no shared parser: rules and fallback only
             log.warning("Understander not available (%s)", err)
-            Understander = None  # noqa: N806
-        _UNDERSTANDER.append(Understander)
+        _UNDERSTANDER.append(found)
     return _UNDERSTANDER[0]
 
 
