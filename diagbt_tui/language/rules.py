@@ -666,10 +666,11 @@ class RuleMemory:
 
     def _ground_phrases(self, phrases: list[str], vocab: _Vocab) -> list[str]:
         out: list[str | None] = [self.aliases.get(p) for p in phrases]
-        if self.clause_votes and None in out:
+        if self.clause_votes:
             gist = self._gist_votes()
             for i, p in enumerate(phrases):
-                votes = gist.get(_gist(p)) if out[i] is None else None
+                # a taught clause or an untaught one: the majority over its gist decides
+                votes = gist.get(_gist(p)) if p in self.clause_votes or out[i] is None else None
                 if votes:
                     out[i] = max(votes.items(), key=lambda nv: nv[1])[0]
         out = [n if n in vocab.kinds else None for n in out]

@@ -221,3 +221,16 @@ def test_a_clause_worded_with_other_articles_gets_the_leaf_taught_for_its_gist(e
     got = memory.match("Fetch all bolts, then assemble them.",
                        memory.extend_skills(skills))
     assert got == sequence(action("collect_items"), action("assembly"))
+
+
+def test_a_clause_taught_once_follows_the_majority_of_clauses_with_its_gist(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("fetch_bolts", "collect_items", "assembly")
+    for text in ("Fetch the required bolts, then assemble them.",
+                 "Fetch all the bolts, then assemble them."):
+        memory.learn(text, sequence(action("collect_items"), action("assembly")), skills)
+    memory.learn("Fetch bolts, then assemble them.",
+                 sequence(action("fetch_bolts"), action("assembly")), skills)
+    assert memory.aliases["fetch bolts"] == "fetch_bolts"
+    got = memory.match("Fetch bolts, then assemble them.", memory.extend_skills(skills))
+    assert got == sequence(action("collect_items"), action("assembly"))
