@@ -53,7 +53,7 @@ CONTROLLER_WORDS = {
 MODIFIERS = (
     (r"\bat the same time( if necessary)?\b|\bsimultaneously\b|\bin parallel\b|\bconcurrently\b",
      "~par"),
-    (r"\bif necessary\b|\bif needed\b", "~ifnec"),
+    (r"\b(?:if|when|as) (?:necessary|needed|required)\b", "~ifnec"),
     (r"\bstep by step\b|\bone by one\b|\bin order\b|\bin sequence\b", "~seq"),
 )
 #: Clause connectors, longest first.
@@ -79,6 +79,9 @@ IN_ORDER_SLACK = 0.1  # mean cosine an in-order clause->leaf reading may lose to
 FINE_VOTES = 1  # votes a fine structure rule needs to answer before its coarse one
 GOAL_MATCH = 0.85  # cosine above which a taught goal is reused
 GOAL_SAME = 0.75  # cosine above which a taught goal updates the nearest one instead of adding
+#: weight of a leaf's log share of the taught trees' leaves when a clause is grounded by
+#: meaning: between two near texts, the step teachers use more often wins
+LEAF_PRIOR = 0.05
 
 
 def norm_text(text: str) -> str:
@@ -163,6 +166,8 @@ class Match:
 
     tree: Node
     rule: Rule
+    #: the clauses the tree's leaves were grounded from, with their leaves (clause rules)
+    grounded: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass
@@ -186,6 +191,11 @@ class RuleMemory:
     taught: dict[str, str] = field(default_factory=dict)  # new node name -> action|condition
     #: a named token -> the leaf names teachers wrote for it, with counts (misspellings)
     spellings: dict[str, dict[str, int]] = field(default_factory=dict)
+    #: a taught clause -> the leaves teachers gave it, with counts; its alias is the most
+    #: voted one (noisy teachers give one clause several leaves)
+    clause_votes: dict[str, dict[str, int]] = field(default_factory=dict)
+    #: a leaf name -> how many taught or confirmed trees used it
+    leaf_counts: dict[str, int] = field(default_factory=dict)
     hits: dict[str, int] = field(default_factory=dict)  # rule kind -> times it answered
     memorise: bool = False  # keep `sentence` rules (they only ever match their own words)
     version: int = 0  # bumped by every learn(), so cached vocabularies are rebuilt
@@ -230,6 +240,8 @@ class RuleMemory:
             "aliases": dict(self.aliases),
             "taught": dict(self.taught),
             "spellings": {k: dict(v) for k, v in self.spellings.items()},
+            "clause_votes": {k: dict(v) for k, v in self.clause_votes.items()},
+            "leaf_counts": dict(self.leaf_counts),
         }
 
     def save(self, path: Path) -> None:
@@ -252,6 +264,9 @@ class RuleMemory:
                 taught={str(k): str(v) for k, v in (data.get("taught") or {}).items()},
                 spellings={str(k): {str(n): int(c) for n, c in v.items()}
                            for k, v in (data.get("spellings") or {}).items()},
+                clause_votes={str(k): {str(n): int(c) for n, c in v.items()}
+                              for k, v in (data.get("clause_votes") or {}).items()},
+                leaf_counts={str(k): int(v) for k, v in (data.get("leaf_counts") or {}).items()},
             )
         except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
             raise FileFormatError(path, f"not a rule memory: {err}") from None
@@ -372,7 +387,7 @@ class RuleMemory:
         return None
 
     def _by_clauses(self, t: str, vocab: _Vocab) -> Match | None:
-        declared, body = declared_controller(t)
+        declared, body = declared_controller(goal_of(t) or t)  # a goal: its words, as fallback
         clauses, key = _clauses(body)
         key += " ~decl" if declared else ""
         best = self._best(self.rules, "clauses", key)
@@ -382,7 +397,8 @@ class RuleMemory:
         for template in best.trees():
             tree = self._fill(template, [], [], grounded, vocab)
             if tree is not None:
-                return Match(tree, best)
+                used = sorted(_phrase_slots(template))
+                return Match(tree, best, tuple((clauses[i], grounded[i]) for i in used))
         return None
 
     def _by_split(self, t: str, vocab: _Vocab) -> Match | None:
@@ -413,12 +429,25 @@ class RuleMemory:
         rule = found.rule
         if rule.kind in ("structure", "clauses") and rule.source == "learned":
             rule.votes += 1
+        for clause, leaf in found.grounded:  # and for each clause's leaf
+            self._vote_clause(clause, leaf)
+        self._count_leaves(found.tree)
+
+    def adopt(self, text: str, tree: Node, skills: Sequence[Skill] = ()) -> str:
+        """A tree no rule gave (the parser's, the fallback's) stood: an imperative or a
+        goal learns it as a rule, as if taught; an explicit description learns nothing
+        (its answer came from the names it spells out)."""
+        if goal_of(text) is None and self._structure(norm_text(text),
+                                                     self._vocabulary(skills))[1]:
+            return "nothing (an explicit description)"
+        return self.learn(text, tree, skills)
 
     def learn(self, text: str, tree: Node | None, skills: Sequence[Skill] = ()) -> str:
         """Learn from a taught (text, tree) pair; returns what was learned, for a log."""
         if tree is None:
             return "nothing (no tree)"
         self.version += 1
+        self._count_leaves(tree)
         for leaf in tree.leaves():
             if leaf.name not in {s.name for s in skills} and leaf.name not in self.taught:
                 self.taught[leaf.name] = leaf.type.value
@@ -530,8 +559,6 @@ class RuleMemory:
         leaves = list(tree.leaves())
         if not clauses or not leaves or self.encoder is None or len(leaves) > len(clauses):
             return None
-        if len(leaves) < len(clauses) and len(clauses) > 1 and len(leaves) == 1:
-            return None
         from scipy.optimize import linear_sum_assignment
 
         sims = self._encode(clauses) @ self._leaf_matrix([lf.name for lf in leaves], vocab).T
@@ -542,8 +569,12 @@ class RuleMemory:
             clause_of = {i: i for i in range(n)}  # steps are written in the order they run
         if len(clause_of) != len(leaves):
             return None
-        for li, leaf in enumerate(leaves):
-            self.aliases[clauses[clause_of[li]]] = leaf.name
+        # one step taught for several clauses ("interrupt the operation when encountering
+        # obstacles"): the template keeps the clause nearest the step; the clause is no
+        # synonym of it (the rest of the sentence said more than the step)
+        if n > 1 or len(clauses) == 1:
+            for li, leaf in enumerate(leaves):
+                self._vote_clause(clauses[clause_of[li]], leaf.name)
         counter = iter(range(len(leaves)))
 
         def build(node: Node) -> Any:
@@ -552,6 +583,35 @@ class RuleMemory:
             return {"type": node.type.value, "children": [build(c) for c in node.children]}
 
         return build(tree)
+
+    def _gist_votes(self) -> dict[str, dict[str, int]]:
+        """The clause votes summed over clauses with the same gist (see `_gist`)."""
+        out: dict[str, dict[str, int]] = {}
+        for clause, votes in self.clause_votes.items():
+            merged = out.setdefault(_gist(clause), {})
+            for leaf, n in votes.items():
+                merged[leaf] = merged.get(leaf, 0) + n
+        return out
+
+    def _count_leaves(self, tree: Node) -> None:
+        for leaf in tree.leaves():
+            self.leaf_counts[leaf.name] = self.leaf_counts.get(leaf.name, 0) + 1
+
+    def _leaf_prior(self, vocab: _Vocab) -> np.ndarray:
+        """Per vocabulary text: LEAF_PRIOR times the log share of its leaf among the taught
+        trees' leaves (add-one, so a leaf nobody taught yet still has a share)."""
+        total = sum(self.leaf_counts.get(n, 0) for n in vocab.kinds) + len(vocab.kinds)
+        shares = np.array([(self.leaf_counts.get(o, 0) + 1) / total for o in vocab.owners])
+        return (LEAF_PRIOR * np.log(shares)).astype(np.float32)
+
+    def _vote_clause(self, clause: str, leaf: str) -> None:
+        """One more teaching of `leaf` for `clause`; the clause's synonym is the leaf
+        taught most often for it (the latest one on a tie)."""
+        votes = self.clause_votes.setdefault(clause, {})
+        votes[leaf] = votes.get(leaf, 0) + 1
+        current = self.aliases.get(clause)
+        if current is None or votes[leaf] >= votes.get(current, 0):
+            self.aliases[clause] = leaf
 
     # --- grounding ------------------------------------------------------------------
     def _structure(
@@ -606,6 +666,13 @@ class RuleMemory:
 
     def _ground_phrases(self, phrases: list[str], vocab: _Vocab) -> list[str]:
         out: list[str | None] = [self.aliases.get(p) for p in phrases]
+        if self.clause_votes:
+            gist = self._gist_votes()
+            for i, p in enumerate(phrases):
+                # a taught clause or an untaught one: the majority over its gist decides
+                votes = gist.get(_gist(p)) if p in self.clause_votes or out[i] is None else None
+                if votes:
+                    out[i] = max(votes.items(), key=lambda nv: nv[1])[0]
         out = [n if n in vocab.kinds else None for n in out]
         todo = [i for i, n in enumerate(out) if n is None]
         if todo:
@@ -615,6 +682,7 @@ class RuleMemory:
                     out[i] = names[0] if names else None
             else:
                 sims = self._encode([phrases[i] for i in todo]) @ vocab.vectors.T
+                sims = sims + self._leaf_prior(vocab)
                 for row, i in enumerate(todo):
                     out[i] = vocab.owners[int(np.argmax(sims[row]))]
         return [n or "" for n in out]
@@ -864,6 +932,27 @@ def _split_template(intent: str, demo: str) -> Any:
     kind = "parallel" if "same time" in (intent + demo) else "sequence"
     slots = [f"$p{i}" for i in range(len(groups))]
     return slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
+
+
+#: Words a clause can lose without saying another step ("first grab the required parts").
+_GIST_DROP = frozenset({"the", "a", "an", "all", "any", "necessary", "required", "needed",
+                        "first", "finally", "then", "next", "also", "please", "each", "every",
+                        "them", "it", "they", "their", "its"})
+
+
+def _gist(clause: str) -> str:
+    """A clause without articles, quantifiers and sequence adverbs: the key under which
+    differently worded clauses share their taught leaves."""
+    return " ".join(w for w in clause.split() if w not in _GIST_DROP)
+
+
+def _phrase_slots(template: Any) -> set[int]:
+    """The clause slots (`$p<i>`) a tree template uses."""
+    if isinstance(template, str):
+        return {int(template[2:])} if template.startswith("$p") else set()
+    if isinstance(template, dict) and "children" in template:
+        return set().union(*(_phrase_slots(c) for c in template["children"]))
+    return set()
 
 
 def _literal(node: Node) -> Any:

@@ -149,3 +149,119 @@ def test_a_sentence_that_declares_its_controller_keeps_it_over_the_learned_one(e
     got = memory.match("Create a parallel controller node, with child nodes for preparing the "
                        "food and using cooking tools.", memory.extend_skills(skills))
     assert got == parallel(action("prepare_food"), action("use_cooking_tools"))
+
+
+def test_a_one_step_tree_taught_for_several_clauses_keeps_the_clause_that_names_it(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("interrupt_operation", "envs_safety", "grab_package")
+    memory.learn("Interrupt the operation when encountering obstacles or dangerous situations.",
+                 action("interrupt_operation"), skills)
+    got = memory.match("Interrupt the task if there are obstacles or unsafe conditions.",
+                       memory.extend_skills(skills))
+    assert got == action("interrupt_operation")
+    assert "interrupt the operation" not in memory.aliases  # one leaf: no clause synonym
+
+
+def test_a_clause_keeps_the_leaf_teachers_gave_it_most_often(encoder, tmp_path):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "positioning_parts", "correct_positioning", "assembly")
+    text = "Grab the parts, position them correctly, and then assemble them."
+    right = sequence(action("grab_parts"), action("positioning_parts"), action("assembly"))
+    odd = sequence(action("grab_parts"), action("correct_positioning"), action("assembly"))
+    for tree in (right, right, odd):
+        memory.learn(text, tree, skills)
+    assert memory.aliases["position them correctly"] == "positioning_parts"
+    assert memory.match(text, memory.extend_skills(skills)) == right
+    memory.save(tmp_path / "rules.yaml")
+    again = RuleMemory.load(tmp_path / "rules.yaml", encoder)
+    assert again.clause_votes["position them correctly"] == {"positioning_parts": 2,
+                                                             "correct_positioning": 1}
+
+
+def test_a_confirmed_answer_votes_for_the_leaves_its_clauses_got(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "positioning_parts", "correct_positioning", "assembly")
+    text = "Grab the parts, position them correctly, and then assemble them."
+    right = sequence(action("grab_parts"), action("positioning_parts"), action("assembly"))
+    memory.learn(text, right, skills)
+    found = memory.explain(text, memory.extend_skills(skills))
+    assert found is not None and found.tree == right
+    memory.confirm(found)  # nobody corrected it
+    memory.learn(text, sequence(action("grab_parts"), action("correct_positioning"),
+                                action("assembly")), skills)
+    assert memory.aliases["position them correctly"] == "positioning_parts"
+
+
+def test_when_necessary_is_the_same_modifier_as_if_necessary(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help", "assembly")
+    memory.learn("Grab the parts and request help if necessary.",
+                 fallback(action("grab_parts"), action("request_help")), skills)
+    got = memory.match("Grab the parts and request help when needed.",
+                       memory.extend_skills(skills))
+    assert got == fallback(action("grab_parts"), action("request_help"))
+
+
+def test_an_imperative_whose_parsed_tree_stood_is_learned_as_a_clause_rule(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help", "assembly")
+    assert memory.match("Grab the parts, then ask for help.", skills) is None
+    memory.adopt("Grab the parts, then ask for help.",
+                 fallback(action("grab_parts"), action("request_help")), skills)
+    got = memory.match("Assemble the parts, then ask for help.", memory.extend_skills(skills))
+    assert got == fallback(action("assembly"), action("request_help"))
+
+
+def test_an_explicit_description_whose_parsed_tree_stood_learns_nothing(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help")
+    memory.adopt("Create a selector node with child nodes grab_parts and request_help.",
+                 fallback(action("grab_parts"), action("request_help")), skills)
+    assert memory.count() == 0
+
+
+def test_a_goal_no_taught_goal_matches_is_grounded_without_its_task_prefix(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("perform_task", "prepare_food", "serve_food")
+    memory.learn("Wash the dishes.", action("wash_dishes"), skills)  # a one-clause rule
+    assert memory.match("Perform task: cook", memory.extend_skills(skills)) == action(
+        "prepare_food")
+
+
+def test_between_two_near_steps_a_clause_gets_the_one_teachers_use_more(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("wipe_table", "clean_surface", "mop_floor")
+    memory.learn("Mop the floor.", action("mop_floor"), skills)
+    known = memory.extend_skills(skills)
+    assert memory.match("Clean the table surface.", known) == action("wipe_table")
+    for _ in range(5):
+        memory.learn("Create a sequence node with child nodes clean_surface and mop_floor.",
+                     sequence(action("clean_surface"), action("mop_floor")), skills)
+    assert memory.leaf_counts == {"mop_floor": 6, "clean_surface": 5}
+    got = memory.match("Clean the table surface.", memory.extend_skills(skills))
+    assert got == action("clean_surface")
+    assert memory.match("Wipe down the table top.", memory.extend_skills(skills)) == action(
+        "wipe_table")  # a clearly nearer step still wins
+
+
+def test_a_clause_worded_with_other_articles_gets_the_leaf_taught_for_its_gist(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("fetch_bolts", "collect_items", "assembly")
+    memory.learn("Fetch the required bolts, then assemble them.",
+                 sequence(action("collect_items"), action("assembly")), skills)
+    got = memory.match("Fetch all bolts, then assemble them.",
+                       memory.extend_skills(skills))
+    assert got == sequence(action("collect_items"), action("assembly"))
+
+
+def test_a_clause_taught_once_follows_the_majority_of_clauses_with_its_gist(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("fetch_bolts", "collect_items", "assembly")
+    for text in ("Fetch the required bolts, then assemble them.",
+                 "Fetch all the bolts, then assemble them."):
+        memory.learn(text, sequence(action("collect_items"), action("assembly")), skills)
+    memory.learn("Fetch bolts, then assemble them.",
+                 sequence(action("fetch_bolts"), action("assembly")), skills)
+    assert memory.aliases["fetch bolts"] == "fetch_bolts"
+    got = memory.match("Fetch bolts, then assemble them.", memory.extend_skills(skills))
+    assert got == sequence(action("collect_items"), action("assembly"))
