@@ -434,12 +434,9 @@ class RuleMemory:
         self._count_leaves(found.tree)
 
     def adopt(self, text: str, tree: Node, skills: Sequence[Skill] = ()) -> str:
-        """A tree no rule gave (the parser's, the fallback's) stood: an imperative or a
-        goal learns it as a rule, as if taught; an explicit description learns nothing
-        (its answer came from the names it spells out)."""
-        if goal_of(text) is None and self._structure(norm_text(text),
-                                                     self._vocabulary(skills))[1]:
-            return "nothing (an explicit description)"
+        """A tree no rule gave (the parser's, the fallback's) stood: it is learned as a
+        rule, as if taught (measured on MDI-BT sep: explicit descriptions too, +11 right
+        answers over learning only imperatives and goals)."""
         return self.learn(text, tree, skills)
 
     def learn(self, text: str, tree: Node | None, skills: Sequence[Skill] = ()) -> str:

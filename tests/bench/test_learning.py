@@ -212,12 +212,16 @@ def test_an_imperative_whose_parsed_tree_stood_is_learned_as_a_clause_rule(encod
     assert got == fallback(action("assembly"), action("request_help"))
 
 
-def test_an_explicit_description_whose_parsed_tree_stood_learns_nothing(encoder):
+def test_an_explicit_description_whose_parsed_tree_stood_is_learned_as_its_shape(encoder):
     memory = RuleMemory(encoder=encoder)
     skills = _skills("grab_parts", "request_help")
-    memory.adopt("Create a selector node with child nodes grab_parts and request_help.",
+    text = "Create a selector node with child nodes {} and {}."
+    assert memory.match(text.format("a_a", "b_b"), skills) is None
+    memory.adopt(text.format("grab_parts", "request_help"),
                  fallback(action("grab_parts"), action("request_help")), skills)
-    assert memory.count() == 0
+    assert memory.count() == 1
+    assert memory.match(text.format("a_a", "b_b"), skills) == fallback(action("a_a"),
+                                                                       action("b_b"))
 
 
 def test_a_goal_no_taught_goal_matches_is_grounded_without_its_task_prefix(encoder):
