@@ -61,6 +61,8 @@ def details(runs: Sequence[ScenarioRun]) -> dict[str, Any]:
             "exact_by_source": dict(Counter(o.source for o in run.outcomes if o.exact)),
             "normalised_on_load": dict(run.scenario.normalised),
             "parsed_if_named_nodes_count": _parsed_with_named(run),
+            "a_tree_at_all": round(sum(o.ours is not None for o in run.outcomes)
+                                   / max(1, len(run.outcomes)), 4),
             "wrong": [{"index": o.index, "level": o.level, "source": o.source, "text": o.text,
                        "ours": show(o.ours), "truth": show(o.truth),
                        "similarity": round(o.similarity, 3)}
@@ -222,6 +224,8 @@ def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence
     out = [f"# MDI-BT, mode `{mode}`", "", LLM_NOTE, "", f"Command: `{command}`  ",
            f"Wall time: {res['wall_seconds']:.0f} s.", "", "## Table I (the paper's layout)", ""]
     out += table_i(mode, res)
+    out += ["", "parsed as the paper counted it (a tree came out at all): " + ", ".join(
+        f"{name} {pct(d['a_tree_at_all'])} %" for name, d in det.items()) + "."]
     out += ["", "## Per level", ""] + level_table(res)
     out += ["", "## The issue's targets", ""] + targets_table(mode, res, ceilings)
     out += ["", "## Rules", ""]

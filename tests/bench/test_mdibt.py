@@ -255,6 +255,7 @@ def test_the_report_folder_holds_the_issues_json_and_the_plots(slice_root, encod
     text = (tmp_path / "report.md").read_text()
     assert "No LLM is used" in text and "| paper parsed (LLM on) | 98.0 |" in text
     assert "## What the data allows" in text and "## The issue's targets" in text
+    assert "parsed as the paper counted it (a tree came out at all): cooking " in text
     ceilings = json.loads((tmp_path / "details.json").read_text())["data_ceiling"]
     assert set(ceilings["cooking"]) == {"1", "2", "3", "all"}
     for png in ("rules_sep.png", "levels_sep.png"):
