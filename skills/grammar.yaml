@@ -151,22 +151,24 @@ rules:
   # yourself") the check ends at its state word, when a step follows: not at "is on"
   # in "is on the table", nor before "then" or "and" (the rules below take those).
   - name: if_state
-    match: '^(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
+    match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
     op: if
   - name: unless_state
-    match: '^unless (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
+    match: '^(?!.*\b(?:otherwise|else)\b)unless (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
     op: unless
   - name: while_state
-    match: '^while (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
+    match: '^(?!.*\b(?:otherwise|else)\b)while (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
     op: parallel
     parts: [a, cond]
   # Still no comma ("if you see the phone pick it up", "if the mug is on the table take
   # it"): the check is what comes before the first step, and a step starts with a verb.
+  # None of these takes an 'otherwise' ("if the fridge is closed open it otherwise close
+  # it"): the contrast rule below splits there first.
   - name: if_verb
-    match: '^(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are|can|have|has|see|hold|know) [^,]+?)(?<! the)(?<! a)(?<! an)(?<! my)(?<! your)(?<! then)(?<! and)(?<! to)(?<! not)(?<! no)(?<! is)(?<! are) (?P<a>{words:verbs} [^,].*)$'
+    match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are|can|have|has|see|hold|know) [^,]+?)(?<! the)(?<! a)(?<! an)(?<! my)(?<! your)(?<! then)(?<! and)(?<! to)(?<! not)(?<! no)(?<! is)(?<! are) (?P<a>{words:verbs} [^,].*)$'
     op: if
   - name: if_then
-    match: '^(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'
+    match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'
     op: if
   - name: only_if_front
     match: '^only if (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'
@@ -226,6 +228,10 @@ rules:
   # --- parallel spelled out --------------------------------------------------------------
   - name: and_at_same_time
     match: '^(?P<a>.+?),? and (?:at the same time,? )?(?P<b>.+?),? (?:at the same time|simultaneously|in parallel)$'
+    op: parallel
+  # the way plans are said back: "look for the phone and at the same time say 'searching'"
+  - name: and_at_same_time_middle
+    match: '^(?P<a>.+?),? and (?:at the same time|simultaneously|in parallel),? (?P<b>.+)$'
     op: parallel
   # --- sequence --------------------------------------------------------------------------
   - name: check_or

@@ -207,11 +207,19 @@
   tree: fallback(sequence(is_on(target=tv), switch_off(target=tv)), switch_on(target=tv))
 - say: Go to the bedroom. Otherwise, say the way is blocked.
   tree: fallback(go_to(target=bedroom), say(text=the way is blocked))
+- say: if the fridge is closed open it otherwise close it
+  tree: fallback(sequence(inverter(is_open(target=fridge)), open(target=fridge)), close(target=fridge))
+- say: if the fridge is closed open it, otherwise close it
+  tree: fallback(sequence(inverter(is_open(target=fridge)), open(target=fridge)), close(target=fridge))
+- say: if you see the remote pick it up otherwise say not found
+  tree: fallback(sequence(is_visible(object=remote), pick(object=remote)), say(text=not found))
 
 - say: either open the fridge or say it is stuck
   tree: fallback(open(target=fridge), say(text=it is stuck))
 
 # --- parallel --------------------------------------------------------------------------
+- say: look for the keys and at the same time say searching
+  tree: parallel(look_for(object=keys), say(text=searching))
 - say: look for the phone while saying searching
   tree: parallel(look_for(object=phone), say(text=searching))
 - say: go to the kitchen while you say hello
