@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -62,6 +62,7 @@ class Pending:
     conflict: Conflict | None = None
     tree: Node | None = None
     answered: set[tuple[str, str]] = field(default_factory=set)
+    steps_done: int = 0  # relearn: the top-level steps of `tree` that ran before it failed
 
 
 class Session(LiveEdits):
@@ -209,7 +210,8 @@ class Session(LiveEdits):
             self.events.append(Reply("error", said))
             return
         name, what = taught  # a skill the user taught failed: offer to learn it anew
-        self.pending = Pending("relearn", what, about=name)
+        self.pending = Pending("relearn", what, about=name, tree=self.tree,
+                               steps_done=self._steps_done())
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
         self.events.append(Reply("question", f"{said} {offer}", ("yes", "no"), ("yes", "no")))
 
@@ -371,10 +373,11 @@ class Session(LiveEdits):
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
 
-    def _start(self, tree: Node) -> Reply | None:
-        """Load and start `tree` (stopping any task in progress); an error reply if it fails."""
+    def _start(self, tree: Node, done: Sequence[str] = ()) -> Reply | None:
+        """Load and start `tree` (stopping any task in progress); an error reply if it fails.
+        `done`: ids of steps that already succeeded (they show done and do not run)."""
         try:
-            running = self.engine.load(tree)
+            running = self.engine.load(tree, done=done)
         except DiagbtError as err:
             return Reply("error", self.phrases.say("cant_run", reason=err))
         if self.running is not None and self.busy:
@@ -597,7 +600,8 @@ class Session(LiveEdits):
         """After a taught skill failed: "yes" teaches it anew (a new version of the same
         skill), "no" leaves it, anything else is the next instruction."""
         if self.phrases.starts_with_word("yes", text):
-            self.pending = Pending("teach", pending.request)
+            self.pending = Pending("teach", pending.request, tree=pending.tree,
+                                   steps_done=pending.steps_done)
             reply = self.teacher.start(pending.request, pending.request, replace=pending.about)
             return [Reply("question", reply.text)]
         self.pending = None
@@ -633,6 +637,7 @@ class Session(LiveEdits):
         return self._plan(new_tree, pending.request, answered)
 
     def _teach_answer(self, text: str) -> list[Reply]:
+        pending = self.pending
         reply = self.teacher.answer(text)
         if reply.kind == "question":
             return [Reply("question", reply.text)]
@@ -640,7 +645,21 @@ class Session(LiveEdits):
         if reply.kind == "cancelled" or reply.run is None:
             return [Reply("info", reply.text)]
         self._build_understander()
+        if pending is not None and pending.tree is not None:  # taught anew after it failed
+            return [Reply("confirm", reply.text)] + self._carry_on(
+                pending.tree, pending.steps_done, reply.run)
         return [Reply("confirm", reply.text)] + self._new_task(reply.run)
+
+    def _carry_on(self, tree: Node, steps_done: int, request: str) -> list[Reply]:
+        """Run the plan a relearned skill failed in again, from that skill's step (the
+        steps before it stay done; the skill is expanded anew, so its new version runs);
+        if that plan no longer loads, the relearned `request` alone."""
+        done = [f"0.{i}" for i in range(steps_done)] if tree.type is NodeType.SEQUENCE else []
+        if self._start(tree, done) is not None:
+            return self._new_task(request)
+        rest = replace(tree, children=tree.children[len(done):]) if done else tree
+        return [Reply("tree", self.phrases.say("will_do", plan=self.speaker.plan(rest)),
+                      tree=tree)]
 
     # --- skills and language -------------------------------------------------------------------
     def _skills(self) -> list[Skill]:

@@ -427,3 +427,25 @@ def test_a_failed_taught_skill_is_kept_when_the_user_says_no(session: Session) -
     assert session.pending is not None and session.pending.kind == "relearn"
     assert session.say("no")[0].text == "OK, I'll keep it as it is."
     assert session.pending is None and session.store.get("find").version == 1  # type: ignore[union-attr]
+
+
+def test_a_skill_taught_anew_carries_on_with_the_plan_it_failed_in(session: Session) -> None:
+    for text in ("find my phone", "go to each room and look for it", "then pick it up",
+                 "done", "yes"):
+        session.say(text)
+    session.run_until_idle()
+    session.say("put it on the bed")
+    session.run_until_idle()
+    session.say("say hello and then find the apple and then go to the couch")
+    session.run_until_idle()
+    assert session.pending is not None and session.pending.kind == "relearn"
+    session.say("yes")
+    for text in ("go to the kitchen", "open the fridge", "look for it", "pick it up", "done"):
+        session.say(text)
+    replies = session.say("yes")
+    assert [r.kind for r in replies] == ["confirm", "tree"]
+    assert replies[1].text == "I'll find the apple and go to the couch."
+    assert session.snapshot().by_id()["0.0"].status.value == "SUCCESS"  # type: ignore[union-attr]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    facts = session.facts()
+    assert facts["holding"] == "apple" and facts["robot_room"] == "living_room"
