@@ -242,6 +242,16 @@ rules:
     match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also|,? but| and|,)(?:,)? (?P<b>.+)$'
     op: sequence
     roles: [do, check]
+  # "bring the remote from the couch", "take the apple out of the fridge": where a thing
+  # is taken from is not where it goes (bring and take also put things somewhere)
+  - name: taken_from
+    match: '^(?P<a>(?:bring|take|get|fetch|grab|carry|collect) (?:(?! (?:to|into|onto|over to) ).)+?) (?:from|off|off of|out of) (?:(?! (?:to|into|onto|over to) ).)+$'
+    op: same
+  # "bring the book on the shelf" is the book that is on the shelf: bring puts a thing
+  # somewhere only with "to" ("bring the book to the shelf"), else it hands it over
+  - name: brought_from_where_it_is
+    match: '^(?P<a>(?:bring|carry) (?:(?! (?:to|into|onto|over to) ).)+?) (?:on|in|at|inside) (?:(?! (?:to|into|onto|over to) ).)+$'
+    op: same
   # --- frames that end a step (a check prefix only takes one step) ---------------------
   - name: check_prefix
     match: '^(?:check|see|verify|make sure|test)(?: if| whether| that)? (?P<cond>.+)$'

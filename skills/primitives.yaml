@@ -188,7 +188,8 @@ skills:
     kind: condition
     params: [{name: object, type: object}, {name: target, type: place}]
     description: whether an object is on or in something, in a room, or with the user
-    synonyms: [is on, lies on, is in, sits on, is inside, on top of, is at, is lying on]
+    synonyms: [is on, lies on, is in, sits on, is inside, on top of, is at, is lying on,
+               are on, lie on, are in, sit on, are inside, are at, are lying on]
     examples: [if the book is on the shelf, when the apple is in the fridge]
     preconditions: []
   - name: battery_low

@@ -86,6 +86,14 @@
   tree: give(object=remote)
 - say: get me the keys
   tree: give(object=keys)
+- say: bring the remote from the couch
+  tree: give(object=remote)
+- say: bring the book on the shelf
+  tree: give(object=book)
+- say: take the keys from the shoe rack
+  tree: pick(object=keys)
+- say: fetch the apple out of the fridge and put it on the couch
+  tree: sequence(pick(object=apple), place(object=apple, target=couch))
 
 # --- sequence connectives ---------------------------------------------------------------
 - say: go to the kitchen and get a bowl
@@ -193,6 +201,8 @@
   tree: sequence(is_visible(object=remote), pick(object=remote))
 - say: if you are in the kitchen open the fridge
   tree: sequence(in_room(room=kitchen), open(target=fridge))
+- say: if the keys are on the shoe rack bring them to me
+  tree: sequence(object_on(object=keys, target=shoe_rack), give(object=keys))
 - say: if the red mug is on the kitchen table pick it up and then go to the couch
   tree: sequence(object_on(object=red_mug, target=kitchen_table), pick(object=red_mug), go_to(target=couch))
 
