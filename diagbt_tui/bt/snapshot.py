@@ -8,7 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import Enum
 
-from diagbt_tui.bt.spec import Node
+from diagbt_tui.bt.spec import Node, parent_id
 
 
 class Status(str, Enum):
@@ -47,6 +47,20 @@ class Snapshot:
         return [s for s in self.nodes if s.status is Status.RUNNING]
 
     def failed_leaf(self) -> NodeState | None:
-        """The deepest leaf that failed, to say why a tree failed."""
+        """The deepest leaf that failed, to say why a tree failed: one whose failure no
+        inverter or fallback above it turned into a success (in "look for the keys while
+        the battery is not low" the battery check fails, and that is fine)."""
         failed = [s for s in self.nodes if s.status is Status.FAILURE and s.node.is_leaf]
-        return failed[-1] if failed else None
+        by_id = self.by_id()
+
+        def absorbed(state: NodeState) -> bool:
+            node_id = parent_id(state.id)
+            while node_id is not None:
+                above = by_id.get(node_id)
+                if above is not None and above.status is Status.SUCCESS:
+                    return True
+                node_id = parent_id(node_id)
+            return False
+
+        meant = [s for s in failed if not absorbed(s)]
+        return (meant or failed)[-1] if failed else None

@@ -449,3 +449,12 @@ def test_a_skill_taught_anew_carries_on_with_the_plan_it_failed_in(session: Sess
     assert session.run_until_idle() and session.status == "SUCCESS"
     facts = session.facts()
     assert facts["holding"] == "apple" and facts["robot_room"] == "living_room"
+
+
+def test_a_check_that_holds_is_not_said_as_why_a_parallel_failed(session: Session) -> None:
+    # the battery check fails under its inverter (the battery is fine): the search failed
+    session.say("while the battery is not low look for the red mug")
+    session.run_until_idle()
+    (failed,) = session.pop_events()
+    assert session.status == "FAILURE" and failed.kind == "error"
+    assert "can't see the red mug" in failed.text and "battery" not in failed.text
