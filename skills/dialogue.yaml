@@ -141,6 +141,7 @@ steps:
   _retry: "{step} (up to {attempts} tries)"
   _until: "{step} until {state} (up to {attempts} tries)"
   _timeout: "{step} within {seconds} seconds"
+  _timeout_one: "{step} within 1 second"
 
 # A check said as a state, [when it holds, when it does not]: a plan that starts with
 # checks is said "open the fridge if the fridge is not open", a parallel one "look for

@@ -213,7 +213,7 @@ rules:
   # "try to find the phone" asks for the same step as "find the phone" (after the retry
   # frames above, so "try to open it up to 3 times" stays a retry).
   - name: within_front
-    match: '^(?:within|in at most|in under|in less than|in no more than) (?P<n>\w+) seconds?,? (?P<a>.+)$'
+    match: '^(?:within|in at most|in under|in less than|in no more than) (?P<n>\d+(?= ?s\b)|\w+(?= secs?\b| seconds?\b))(?: ?s| secs?| seconds?),? (?P<a>.+)$'
     op: timeout
   - name: attempt_prefix
     match: '^(?:try to|try and|attempt to|do try to)[,]? (?P<a>.+)$'
@@ -287,5 +287,5 @@ rules:
     match: '^(?P<a>.+?) (?P<n>twice|thrice)$'
     op: repeat
   - name: within
-    match: '^(?P<a>.+?),? (?:within|in at most|for at most|for up to|in under|in less than) (?P<n>\w+) seconds$'
+    match: '^(?P<a>.+?),? (?:within|in at most|for at most|for up to|in under|in less than) (?P<n>\d+(?= ?s\b)|\w+(?= secs?\b| seconds?\b))(?: ?s| secs?| seconds?)$'
     op: timeout

@@ -99,8 +99,10 @@ class PlanSpeaker:
             return [self._fmt("_retry", "{step}", step=self.step(node.child),
                               attempts=node.attempts)]
         if node.type is NodeType.TIMEOUT:
-            return [self._fmt("_timeout", "{step} within {seconds} seconds",
-                              step=self.step(node.child), seconds=f"{node.seconds or 0:g}")]
+            seconds = f"{node.seconds or 0:g}"
+            key, said = (("_timeout_one", "{step} within 1 second") if seconds == "1" else
+                         ("_timeout", "{step} within {seconds} seconds"))
+            return [self._fmt(key, said, step=self.step(node.child), seconds=seconds)]
         if node.type is NodeType.INVERTER and node.child.type is NodeType.CONDITION:
             state = self.state(node)
             return [f"check {state}" if state else f"unless I {self.step(node.child)}"]

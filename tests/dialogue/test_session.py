@@ -376,6 +376,7 @@ def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session)
     ("keep saying hello until the battery is low",
      "I'll say 'hello' until my battery is low (up to 10 tries)."),
     ("within 20 seconds go to the couch", "I'll go to the couch within 20 seconds."),
+    ("within 1 second go to the couch", "I'll go to the couch within 1 second."),
     ("look for the phone while saying searching",
      "I'll look for the phone and at the same time say 'searching'."),
     ("put the red mug on the coffee table",

@@ -256,6 +256,10 @@
   tree: timeout[60](go_to(target=couch))
 - say: within 20 seconds go to the couch
   tree: timeout[20](go_to(target=couch))
+- say: within 30s go to the couch
+  tree: timeout[30](go_to(target=couch))
+- say: go to the couch within 1 second
+  tree: timeout[1](go_to(target=couch))
 - say: try to pick up the cup up to five times
   tree: retry[5](pick(object=cup))
 
