@@ -126,8 +126,9 @@ rules:
   - name: you_do
     match: '^you (?P<a>.+)$'
     op: same
+  # ("fetch it for me" keeps its "for me": it hands the thing over, a give synonym)
   - name: trailing_words
-    match: '^(?P<a>.+?),? (?:please|now|for me|after that|then|right now|thanks|thank you)$'
+    match: '^(?!.*\b(?:fetch|get|grab|bring) (?:it|them|that|this) for me$)(?P<a>.+?),? (?:please|now|for me|after that|then|right now|thanks|thank you)$'
     op: same
     roles: [do, check]
   - name: polite_request

@@ -86,6 +86,8 @@
   tree: give(object=remote)
 - say: get me the keys
   tree: give(object=keys)
+- say: look for the remote and fetch it for me
+  tree: sequence(look_for(object=remote), give(object=remote))
 - say: bring the remote from the couch
   tree: give(object=remote)
 - say: bring the book on the shelf
