@@ -203,7 +203,7 @@ class Session(LiveEdits):
             return
         failed = snap.failed_leaf()
         reason = (failed.feedback if failed and failed.feedback else
-                  self.speaker.step(failed.node) if failed else "something went wrong")
+                  self.speaker.step(failed.node) if failed else _held_check(snap))
         said = self.phrases.say("failed", reason=reason)
         taught = self._taught_skill_around(snap, failed.id) if failed else None
         if taught is None:
@@ -751,6 +751,18 @@ def _get(tree: Node, node_id: str) -> Node:
     from diagbt_tui.bt.spec import get_node
 
     return get_node(tree, node_id)
+
+
+def _held_check(snap: Snapshot) -> str:
+    """Why a tree failed with no failed leaf: a check under an inverter held ("if the
+    door is closed open it" when it is open): what the check found, "the door is open"."""
+    by_id = snap.by_id()
+    for state in reversed(snap.nodes):
+        child = by_id.get(f"{state.id}.0")
+        if (state.status is Status.FAILURE and state.node.type is NodeType.INVERTER
+                and child is not None and child.feedback):
+            return child.feedback
+    return "something went wrong"
 
 
 def _replace(tree: Node, node_id: str, new: Node) -> Node:

@@ -459,3 +459,12 @@ def test_a_check_that_holds_is_not_said_as_why_a_parallel_failed(session: Sessio
     (failed,) = session.pop_events()
     assert session.status == "FAILURE" and failed.kind == "error"
     assert "can't see the red mug" in failed.text and "battery" not in failed.text
+
+
+def test_a_negated_check_that_stops_a_plan_says_what_it_found(session: Session) -> None:
+    # the living room door is open already: "is closed" does not hold, and that is why
+    session.say("if the living room door is closed open it")
+    session.run_until_idle()
+    (failed,) = session.pop_events()
+    assert session.status == "FAILURE"
+    assert failed.text == "I couldn't finish: the living room door is open."
