@@ -390,13 +390,18 @@ def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str
     assert replies[0].text == said
 
 
-def test_a_taught_skill_that_fails_offers_to_be_taught_anew(session: Session) -> None:
+def _teach_find_and_free_the_gripper(session: Session) -> None:
+    """find(object) taught as in Fig. 6 (it looks around every room), the phone put down."""
     for text in ("find my phone", "go to each room and look for it", "then pick it up",
                  "done", "yes"):
         session.say(text)
     assert session.run_until_idle() and session.status == "SUCCESS"
     session.say("put it on the bed")
     session.run_until_idle()
+
+
+def test_a_taught_skill_that_fails_offers_to_be_taught_anew(session: Session) -> None:
+    _teach_find_and_free_the_gripper(session)
     session.pop_events()
     # the apple is in the closed fridge: looking around every room cannot see it
     session.say("find the apple")
@@ -417,12 +422,7 @@ def test_a_taught_skill_that_fails_offers_to_be_taught_anew(session: Session) ->
 
 
 def test_a_failed_taught_skill_is_kept_when_the_user_says_no(session: Session) -> None:
-    for text in ("find my phone", "go to each room and look for it", "then pick it up",
-                 "done", "yes"):
-        session.say(text)
-    session.run_until_idle()
-    session.say("put it on the bed")
-    session.run_until_idle()
+    _teach_find_and_free_the_gripper(session)
     session.say("find the apple")
     session.run_until_idle()
     assert session.pending is not None and session.pending.kind == "relearn"
@@ -431,12 +431,7 @@ def test_a_failed_taught_skill_is_kept_when_the_user_says_no(session: Session) -
 
 
 def test_a_skill_taught_anew_carries_on_with_the_plan_it_failed_in(session: Session) -> None:
-    for text in ("find my phone", "go to each room and look for it", "then pick it up",
-                 "done", "yes"):
-        session.say(text)
-    session.run_until_idle()
-    session.say("put it on the bed")
-    session.run_until_idle()
+    _teach_find_and_free_the_gripper(session)
     session.say("say hello and then find the apple and then go to the couch")
     session.run_until_idle()
     assert session.pending is not None and session.pending.kind == "relearn"
