@@ -38,6 +38,13 @@ rewrites:
   "'m": " am"
   "'ll": " will"
   "'ve": " have"
+  # "the door's closed" is "the door is closed" (before the possessive 's goes)
+  "'s closed": " is closed"
+  "'s open": " is open"
+  "'s shut": " is shut"
+  "'s on": " is on"
+  "'s off": " is off"
+  "'s low": " is low"
   "'s": ""
   "&": " and "
   "afterwards": "after that"

@@ -197,6 +197,10 @@
   tree: parallel(look_for(object=keys), inverter(battery_low()))
 - say: if the tv is on then switch it off
   tree: sequence(is_on(target=tv), switch_off(target=tv))
+- say: if the bedroom door's closed open it
+  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+- say: when the battery's low charge yourself
+  tree: sequence(battery_low(), charge())
 - say: while the battery is not low, look for the keys
   tree: parallel(look_for(object=keys), inverter(battery_low()))
 - say: if you see the remote pick it up
