@@ -137,7 +137,11 @@ class Grounder:
         if matches is None:
             matches = self._lexical(toks, clause)
         readings = self._by_tiers(clause, toks, matches, refs, negated, negation)
-        if not readings and refs.last_step is not None and self._bare_reference(toks, clause):
+        # "switch the tv on and then off (again)": the step before, the other way
+        bare = self._only_particles(toks) and refs.last_step is not None and any(
+            t in self.particles for t in tokens(refs.last_step[1]))
+        if not readings and refs.last_step is not None and (
+                bare or self._bare_reference(toks, clause)):
             # ellipsis: "open the bathroom door and the bedroom door"
             readings = self._ellipsis(clause, toks, refs)
         if not readings or all(_only_missing(r) for r in readings):
@@ -158,9 +162,13 @@ class Grounder:
         of its own ("switch the stove off and the tv on") the verb is read with it."""
         assert refs.last_step is not None
         skill, words = refs.last_step
-        verb = tokens(words)[:1]
+        before = tokens(words)
+        verb = before[:1]
         if verb and any(t in self.particles for t in toks):
             said = [*verb, *toks]
+            if self._only_particles(toks):  # the same thing, the other way
+                said = [t for t in before if t not in self.particles] + [
+                    t for t in toks if t in self.particles]
             for m in sorted(self._lexical(said, clause), key=lambda m: m.rank, reverse=True):
                 reading = self._fill(clause, said, m.skill, m.used,
                                      f"the verb of '{words}' with '{toks[-1]}' ({m.skill.name})",
@@ -169,6 +177,11 @@ class Grounder:
                     return [reading]
         return [self._fill(clause, toks, skill, frozenset(),
                            f"the verb of '{words}' ({skill.name})", 1.0, refs, False, "")]
+
+    def _only_particles(self, toks: Sequence[str]) -> bool:
+        """"off", "off again": a particle and nothing of content."""
+        return any(t in self.particles for t in toks) and all(
+            t in self.particles or t in self.stop for t in toks)
 
     def _in_scope(self, clause: Clause, toks: Sequence[str],
                   readings: list[Grounding]) -> list[Grounding]:

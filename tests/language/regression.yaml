@@ -134,6 +134,8 @@
   tree: sequence(switch_off(target=stove), switch_on(target=tv))
 - say: turn the tv on and the stove off
   tree: sequence(switch_on(target=tv), switch_off(target=stove))
+- say: switch the tv on and then off again
+  tree: sequence(switch_on(target=tv), switch_off(target=tv))
 
 # --- conditions, negation ---------------------------------------------------------------
 - say: if the tv is on, switch it off
