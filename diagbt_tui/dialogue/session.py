@@ -484,6 +484,13 @@ class Session(LiveEdits):
             return words[0] in self._verbs() and self._understand(text).kind == "tree"
         return bool(self._understand(text).kind in ("tree", "question", "unknown"))
 
+    def _is_whole_task(self, text: str) -> bool:
+        """An answer that starts with a verb and is understood on its own as a task: the
+        user moved on ("pick the red one" still answers: alone it asks which one)."""
+        words = normalise(text).split()
+        return (len(words) >= 3 and words[0] in self._verbs()
+                and self._understand(text).kind == "tree")
+
     def _take_as_new_task(self, text: str) -> list[Reply]:
         """Not an answer but a new instruction: drop the question and do that instead."""
         self.pending = None
@@ -550,6 +557,8 @@ class Session(LiveEdits):
         return self._conflict_answer(pending, text)
 
     def _which_answer(self, pending: Pending, text: str) -> list[Reply]:
+        if self._is_whole_task(text):  # "go to the kitchen", not "the kitchen one"
+            return self._take_as_new_task(text)
         choice = resolve.choose(text, pending.options, self.entities, self.facts(),
                                 self.phrases)
         if choice is None and self._is_instruction(text):

@@ -463,3 +463,20 @@ def test_a_negated_check_that_stops_a_plan_says_what_it_found(session: Session) 
     (failed,) = session.pop_events()
     assert session.status == "FAILURE"
     assert failed.text == "I couldn't finish: the living room door is open."
+
+
+@pytest.mark.parametrize(("answer", "said"), [
+    ("go to the kitchen", "I'll go to the kitchen."),  # the user moved on
+    ("the kitchen one", "I'll open the kitchen door."),
+    ("open the kitchen door", "I'll open the kitchen door."),
+])
+def test_a_whole_new_task_as_the_answer_to_which_is_done_instead(
+        session: Session, answer: str, said: str) -> None:
+    assert session.say("open the door")[0].kind == "question"
+    assert session.say(answer)[-1].text == said
+    assert session.pending is None
+
+
+def test_pick_the_red_one_still_answers_which_mug(session: Session) -> None:
+    assert session.say("pick up the mug")[0].kind == "question"
+    assert session.say("pick the red one")[-1].text == "I'll pick up the red mug."
