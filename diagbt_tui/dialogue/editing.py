@@ -294,11 +294,8 @@ class LiveEdits:
         """Undo a stop: run what was left, from the step it halted (done steps stay done)."""
         if entry.halted is not self.running or self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("nothing_to_undo"))]
-        tree, rest = self.tree, self.tree
-        done = [f"0.{i}" for i in range(entry.steps_done)] if tree.type is NodeType.SEQUENCE \
-            else []
-        if done:
-            rest = dataclasses.replace(tree, children=tree.children[entry.steps_done:])
+        tree = self.tree
+        done, rest = finished_steps(tree, entry.steps_done)
         try:
             running = self.engine.load(tree, done=done)  # the whole plan, finished steps ✔
         except DiagbtError as err:
@@ -400,6 +397,15 @@ def _get(tree: Node, node_id: str) -> Node:
     from diagbt_tui.bt.spec import get_node
 
     return get_node(tree, node_id)
+
+
+def finished_steps(tree: Node, steps_done: int) -> tuple[list[str], Node]:
+    """The ids of a plan's first `steps_done` top-level steps (to load them as done) and
+    the plan without them (what is left to say); a plan that is no sequence has none."""
+    if not steps_done or tree.type is not NodeType.SEQUENCE:
+        return [], tree
+    rest = dataclasses.replace(tree, children=tree.children[steps_done:])
+    return [f"0.{i}" for i in range(steps_done)], rest
 
 
 def _steps(node: Node) -> list[Node]:

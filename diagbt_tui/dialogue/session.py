@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +27,7 @@ from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, parent_id, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
-from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo
+from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo, finished_steps
 from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.phrases import Phrases, join_words, load_phrases, normalise
 from diagbt_tui.dialogue.reply import Reply
@@ -663,10 +663,9 @@ class Session(LiveEdits):
         """Run the plan a relearned skill failed in again, from that skill's step (the
         steps before it stay done; the skill is expanded anew, so its new version runs);
         if that plan no longer loads, the relearned `request` alone."""
-        done = [f"0.{i}" for i in range(steps_done)] if tree.type is NodeType.SEQUENCE else []
+        done, rest = finished_steps(tree, steps_done)
         if self._start(tree, done) is not None:
             return self._new_task(request)
-        rest = replace(tree, children=tree.children[len(done):]) if done else tree
         return [Reply("tree", self.phrases.say("will_do", plan=self.speaker.plan(rest)),
                       tree=tree)]
 
