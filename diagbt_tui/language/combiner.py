@@ -151,8 +151,9 @@ class Combiner:
         if g.negated:
             node = spec.inverter(node)
             notes = [Note((), g.negation, f"negation '{g.negation}'", 1.0), *_shift(notes, (0,))]
-        if g.place and len(self.grammar.words.get("room_step", ())) == 2:
-            skill, param = self.grammar.words["room_step"]
+        room_step = self.grammar.room_step()
+        if g.place and room_step is not None:
+            skill, param = room_step
             go = Node(NodeType.ACTION, name=skill, args=((param, g.place),))
             why = f"{g.skill.name} acts in the robot's room only (scope: room): go there first"
             notes = [Note((), g.clause.text, why, 1.0), Note((0,), g.clause.text, why, 1.0),

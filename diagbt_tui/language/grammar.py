@@ -64,6 +64,12 @@ class Grammar:
     def word_set(self, key: str) -> frozenset[str]:
         return frozenset(self.words.get(key, ()))
 
+    def room_step(self) -> tuple[str, str] | None:
+        """The skill and parameter a room-only step uses to go to the room it names first
+        (`words: room_step: [go_to, target]`), or None if the grammar gives none."""
+        step = self.words.get("room_step", ())
+        return (step[0], step[1]) if len(step) == 2 else None
+
     def number(self, word: str) -> int | None:
         """A count from a digit string or a number word, None if it is neither."""
         if word.isdigit():

@@ -437,7 +437,7 @@ class Grounder:
     def _place(self, skill: Skill, mentions: list[Mention], taken: set[int]) -> str:
         """The one room a room-only skill's step names and no argument took: that skill
         acts where the robot is, so read the room as where to go first."""
-        if skill.scope != "room" or len(self.grammar.words.get("room_step", ())) != 2:
+        if skill.scope != "room" or self.grammar.room_step() is None:
             return ""
         rooms = {e for k, m in enumerate(mentions) if k not in taken and not m.pronoun
                  for e in m.ids if self.index.entities[e].kind == "room"}
