@@ -7,7 +7,7 @@ and combiner) when it is available, then to the rule memory's clause-by-clause
 fallback. After scoring, in `sep` and `inc`, a wrong or missing tree is handed with
 the correct one to the learner, as a teacher would in the dialogue; a right one counts
 as a vote for the rule that gave it, or, when the parser or the fallback gave it, is
-learned as a rule itself (`RuleMemory.adopt`): nobody corrected it.
+learned as a rule itself (`RuleMemory.learn` on our tree): nobody corrected it.
 """
 
 from __future__ import annotations
@@ -170,7 +170,9 @@ def run_scenario(
         elif learn and is_exact and pipeline.last_match is not None:
             pipeline.memory.confirm(pipeline.last_match)  # the answer stood: one more vote
         elif learn and is_exact and ours is not None:
-            pipeline.memory.adopt(pair.text, ours, pipeline.skills())  # the parser's answer stood
+            # the parser's or the fallback's answer stood: learned as if taught (explicit
+            # descriptions too: +11 right answers in sep over imperatives and goals only)
+            pipeline.memory.learn(pair.text, ours, pipeline.skills())
         # the turn ends with the teacher's tree where one was given, else with ours
         pipeline.context.push(pair.tree if learn and pair.tree is not None else ours)
         outcomes.append(metrics.Outcome(

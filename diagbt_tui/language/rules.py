@@ -433,12 +433,6 @@ class RuleMemory:
             self._vote_clause(clause, leaf)
         self._count_leaves(found.tree)
 
-    def adopt(self, text: str, tree: Node, skills: Sequence[Skill] = ()) -> str:
-        """A tree no rule gave (the parser's, the fallback's) stood: it is learned as a
-        rule, as if taught (measured on MDI-BT sep: explicit descriptions too, +11 right
-        answers over learning only imperatives and goals)."""
-        return self.learn(text, tree, skills)
-
     def learn(self, text: str, tree: Node | None, skills: Sequence[Skill] = ()) -> str:
         """Learn from a taught (text, tree) pair; returns what was learned, for a log."""
         if tree is None:

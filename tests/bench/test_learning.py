@@ -206,7 +206,7 @@ def test_an_imperative_whose_parsed_tree_stood_is_learned_as_a_clause_rule(encod
     memory = RuleMemory(encoder=encoder)
     skills = _skills("grab_parts", "request_help", "assembly")
     assert memory.match("Grab the parts, then ask for help.", skills) is None
-    memory.adopt("Grab the parts, then ask for help.",
+    memory.learn("Grab the parts, then ask for help.",
                  fallback(action("grab_parts"), action("request_help")), skills)
     got = memory.match("Assemble the parts, then ask for help.", memory.extend_skills(skills))
     assert got == fallback(action("assembly"), action("request_help"))
@@ -217,7 +217,7 @@ def test_an_explicit_description_whose_parsed_tree_stood_is_learned_as_its_shape
     skills = _skills("grab_parts", "request_help")
     text = "Create a selector node with child nodes {} and {}."
     assert memory.match(text.format("a_a", "b_b"), skills) is None
-    memory.adopt(text.format("grab_parts", "request_help"),
+    memory.learn(text.format("grab_parts", "request_help"),
                  fallback(action("grab_parts"), action("request_help")), skills)
     assert memory.count() == 1
     assert memory.match(text.format("a_a", "b_b"), skills) == fallback(action("a_a"),
