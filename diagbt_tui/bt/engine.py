@@ -98,19 +98,15 @@ class _Part:
 def _mark_done(root: _Part, node_id: str) -> None:
     """Put an always-succeeding stand-in where the subtree `node_id` was ticked; the
     subtree's own parts stay for display, marked succeeded (nothing ticks them)."""
-    path = [int(i) for i in node_id.split(".")[1:]]
-    if not path:
+    chain = _chain(root, node_id)
+    if len(chain) < 2:
         return
-    parent = root
-    for index in path[:-1]:
-        parent = parent.children[index]
-    part = parent.children[path[-1]]
+    parent, part = chain[-2], chain[-1]
+    if not isinstance(parent.behaviour, py_trees.composites.Composite):
+        raise TreeSpecError("only a step of a composite can be marked done", node_id)
     stand_in = py_trees.behaviours.Success(part.behaviour.name)
     stand_in.status = PtStatus.SUCCESS
-    composite = parent.behaviour
-    if not isinstance(composite, py_trees.composites.Composite):
-        raise TreeSpecError("only a step of a composite can be marked done", node_id)
-    composite.replace_child(part.behaviour, stand_in)
+    _set_child(parent.behaviour, _last_index(node_id), stand_in)
     for inner in _walk(part):
         inner.behaviour.status = PtStatus.SUCCESS
     part.behaviour = stand_in
@@ -342,7 +338,7 @@ class RunningTree:
         (and state); everything else of the old subtree that was running is stopped.
         """
         new_spec = edit.replace(self._spec, node_id, new)
-        chain = self._chain(node_id)
+        chain = _chain(self._root, node_id)
         reuse = _Reuse(chain[-1])
         plan = self._engine._checked_plan(new, node_id, reuse)  # nothing changed before this
         parents = [taken.behaviour.parent for taken in reuse.taken]
@@ -372,7 +368,7 @@ class RunningTree:
         """Insert `new` as child `index` of the composite `parent`; returns the new spec."""
         new_spec = edit.insert(self._spec, parent, index, new)
         part = self._engine.compile(new, f"{parent}.{index}")
-        chain = self._chain(parent)
+        chain = _chain(self._root, parent)
         chain[-1].children.insert(index, part)
         owner = chain[-1].behaviour
         owner.children.insert(index, part.behaviour)
@@ -383,7 +379,7 @@ class RunningTree:
         """Remove the subtree at `node_id` (see edit.remove); returns the new spec."""
         new_spec = edit.remove(self._spec, node_id)
         gone = edit.removed_id(self._spec, node_id)
-        chain = self._chain(gone)
+        chain = _chain(self._root, gone)
         old = chain[-1].behaviour
         _stop_if_running(old)
         owner = chain[-2].behaviour
@@ -394,13 +390,6 @@ class RunningTree:
         if getattr(owner, "current_child", None) is old:
             owner.current_child = None  # type: ignore[attr-defined]
         return self._commit(new_spec, parent_id(gone), chain[:-1])
-
-    def _chain(self, node_id: str) -> list[_Part]:
-        """The parts from the root down to `node_id` (a spec id, validated by edit)."""
-        chain = [self._root]
-        for part in node_id.split(".")[1:]:
-            chain.append(chain[-1].children[int(part)])
-        return chain
 
     def _commit(self, new_spec: Node, edited: str | None, ancestors: list[_Part]) -> Node:
         self._spec = new_spec
@@ -434,6 +423,14 @@ def tick_until(
 
 
 # --- helpers for edits ------------------------------------------------------------
+
+
+def _chain(root: _Part, node_id: str) -> list[_Part]:
+    """The parts from `root` down to `node_id` (a spec id, validated by the caller)."""
+    chain = [root]
+    for part in node_id.split(".")[1:]:
+        chain.append(chain[-1].children[int(part)])
+    return chain
 
 
 def _last_index(node_id: str) -> int:
