@@ -140,6 +140,7 @@ steps:
   _repeat: "{step} {times} times"
   _retry: "{step} (up to {attempts} tries)"
   _until: "{step} until {state} (up to {attempts} tries)"
+  _wait_until: "wait until {state}"  # retry(sequence(wait, check)): {seconds}, {attempts}
   _timeout: "{step} within {seconds} seconds"
   _timeout_one: "{step} within 1 second"
 

@@ -6,11 +6,14 @@
 # `op` from its groups, and each group is parsed again with the same rules.
 #
 #   groups: a, b = steps; cond = a check (parsed in the "check" role); n = a count or
-#           seconds; type = a node type (explicit descriptions); rest = children text.
+#           seconds; unit = the time word after n (minutes and hours become seconds, see
+#           the words lists `seconds`, `minutes`, `hours`); type = a node type (explicit
+#           descriptions); rest = children text.
 #   parts:  the order of the steps in the tree (default: a, b).
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
-#           until, repeat, retry, timeout, check, explicit (see understand.py docstring).
+#           until, wait_until, repeat, retry, timeout, check, explicit (see understand.py
+#           docstring).
 
 limits:
   max_chars: 2000          # longer input is refused with a message saying so
@@ -18,6 +21,7 @@ limits:
   max_elements: 8          # candidate enumeration only on trees with at most 8 leaves
   max_candidates: 24       # cap on the trees the combiner compares
   until_attempts: 10       # "keep X until Y" = retry(sequence(X, Y), attempts=10)
+  until_wait_seconds: 3    # "wait until Y" = retry(sequence(wait 3 s, Y), attempts=10)
 
 grounding:
   similarity_threshold: 0.62   # below this a clause is "not understood" (type B)
@@ -48,6 +52,9 @@ rewrites:
   "'s": ""
   "&": " and "
   "afterwards": "after that"
+  # halves of a time unit, before numbers are read ("within half a minute")
+  "half a minute": "30 seconds"
+  "half an hour": "30 minutes"
 
 numbers: {one: 1, once: 1, two: 2, twice: 2, three: 3, thrice: 3, four: 4, five: 5, six: 6,
           seven: 7, eight: 8, nine: 9, ten: 10, eleven: 11, twelve: 12, fifteen: 15,
@@ -67,6 +74,10 @@ words:
   particles: ['on', 'off', 'up', 'down', 'out', 'in', 'over', 'away', 'back', 'around']
   minutes: [minute, minutes, min, mins]
   seconds: [second, seconds, sec, secs]
+  hours: [hour, hours, hr, hrs]
+  # A place no thing fills is the user's when the step says one of these ("come back",
+  # "come here"); a parameter that cannot take the user stays a question ("put it back").
+  user_place: [back, here]
   # The robot itself, as the user calls it: never an entity of the world.
   robot: [you, yourself, your, robot]
   # A name's head noun comes before these: "door to the living room" is a door.
@@ -93,6 +104,9 @@ words:
   # A room-only step that names a room besides its arguments ("look for the keys in the
   # kitchen") goes there first with this skill and parameter: go_to(target: kitchen).
   room_step: [go_to, target]
+  # "wait until the tv is on" waits with this skill and parameter, `until_wait_seconds` at
+  # a time, and checks again: retry(sequence(wait(seconds: 3), is_on(tv)), attempts=10).
+  wait_step: [wait, seconds]
 
 # Words that say "this is a check", stripped when a check starts with them.
 check_fillers: ['you can', 'you are', 'you', 'there is', 'there are', 'it is']
@@ -209,6 +223,11 @@ rules:
   - name: repeat_twice
     match: '^repeat (?P<a>.+?) (?P<n>once|twice|thrice)$'
     op: repeat
+  # "keep waiting until the tv is on" is "wait until ..." (below), not a wait step
+  # with no seconds kept until
+  - name: keep_waiting_until
+    match: '^(?:keep|keep on) waiting,? (?:until|till) (?P<cond>.+)$'
+    op: wait_until
   - name: repeat_until
     match: '^(?:keep|keep on|repeat|continue) (?P<a>.+?) until (?P<cond>.+)$'
     op: until
@@ -221,7 +240,7 @@ rules:
   # "try to find the phone" asks for the same step as "find the phone" (after the retry
   # frames above, so "try to open it up to 3 times" stays a retry).
   - name: within_front
-    match: '^(?:within|in at most|in under|in less than|in no more than) (?P<n>\d+(?= ?s\b)|\w+(?= secs?\b| seconds?\b))(?: ?s| secs?| seconds?),? (?P<a>.+)$'
+    match: '^(?:within|in at most|in under|in less than|in no more than) (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b,? (?P<a>.+)$'
     op: timeout
   - name: attempt_prefix
     match: '^(?:try to|try and|attempt to|do try to)[,]? (?P<a>.+)$'
@@ -282,6 +301,15 @@ rules:
   - name: while
     match: '^(?P<a>.+?),? while (?P<b>.+)$'
     op: parallel
+  # "wait until the tv is on", "wait for the tv to be on": no step of its own, the robot
+  # waits and checks again, bounded like the other until forms (`wait_step` above);
+  # after the step lists, so "wait until the tv is on, then say hello" is two steps
+  - name: wait_until
+    match: '^(?:wait|hold on|hang on|stand by|stay|stay here|wait here|pause|sit tight),? (?:until|till) (?P<cond>.+)$'
+    op: wait_until
+  - name: wait_for_state
+    match: '^(?:wait|hold on|hang on|stand by|stay|pause),? for (?P<cond>.+? to be .+)$'
+    op: wait_until
   - name: until
     match: '^(?P<a>.+?) until (?P<cond>.+)$'
     op: until
@@ -295,5 +323,5 @@ rules:
     match: '^(?P<a>.+?) (?P<n>twice|thrice)$'
     op: repeat
   - name: within
-    match: '^(?P<a>.+?),? (?:within|in at most|for at most|for up to|in under|in less than) (?P<n>\d+(?= ?s\b)|\w+(?= secs?\b| seconds?\b))(?: ?s| secs?| seconds?)$'
+    match: '^(?P<a>.+?),? (?:within|in at most|for at most|for up to|in under|in less than) (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: timeout

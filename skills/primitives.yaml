@@ -22,9 +22,12 @@ skills:
     description: drive to a room, a piece of furniture, an object it knows, a door or the user
     synonyms: [go to, head to, move to, walk over to, walk to, drive to, navigate to, get to,
                go over to, come to, go into, enter, travel to, make your way to, proceed to,
-               return to, go back to, run to, roll to, approach, visit, head over to]
+               return to, go back to, run to, roll to, approach, visit, head over to,
+               come back, come here, come over here, come back here, lead the way to]
     examples: [go to the kitchen, head to the couch, drive over to the fridge,
                come to me, go into the bedroom, walk over to the table]
+    # the robot cannot carry a person: "take me to the kitchen" is going there
+    patterns: ['^(?:take|lead|guide|walk|show|escort) (?:me|us)(?: the way)? (?:to|into|over to)\b']
     preconditions: ["known(target)", "reachable(target)", battery_ok]
   - name: pick
     kind: action
@@ -44,6 +47,9 @@ skills:
                put it on, put it in, set on, store, stow, deposit, bring, carry]
     examples: [put the mug on the counter, place the apple in the fridge,
                leave the book on the desk, put the cup down in the kitchen]
+    # "take the book to the bedroom" puts it there ("take the book" alone is pick; to me
+    # or to us it is give)
+    patterns: ['^take(?! (?:me|us)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))']
     preconditions: ["holding(object)", "near(target)"]
   - name: give
     kind: action
@@ -53,6 +59,7 @@ skills:
                give it to me, bring it to me, bring, fetch me, get me, grab me, fetch it for me,
                get it for me]
     examples: [give me the remote, hand me the keys, pass me the cup]
+    patterns: ['^take(?= .+ (?:to|over to) (?:me|us)$)']
     preconditions: ["holding(object)", "near(user)"]
   - name: open
     kind: action
@@ -181,7 +188,8 @@ skills:
     kind: condition
     params: [{name: target, type: device}]
     description: whether a device is switched on
-    synonyms: [is on, are on, switched on, turned on, running, the X is on, powered on]
+    synonyms: [is on, are on, switched on, turned on, running, the X is on, powered on,
+               be on]
     examples: [if the tv is on, when the stove is on]
     preconditions: ["device(target)"]
   - name: object_on
@@ -189,7 +197,7 @@ skills:
     params: [{name: object, type: object}, {name: target, type: place}]
     description: whether an object is on or in something, in a room, or with the user
     synonyms: [is on, lies on, is in, sits on, is inside, on top of, is at, is lying on,
-               are on, lie on, are in, sit on, are inside, are at, are lying on]
+               are on, lie on, are in, sit on, are inside, are at, are lying on, be on, be in]
     examples: [if the book is on the shelf, when the apple is in the fridge]
     preconditions: []
   - name: battery_low

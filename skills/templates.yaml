@@ -52,6 +52,7 @@ shapes:
   repeat_once: "{child} once"
   retry: "try to {child} up to {attempts} times"
   until: "keep trying to {child} until {cond}"
+  wait_until: "wait until {cond}"
   timeout: "{child} within {seconds} seconds"
   force_success: "try to {child}"
   inverter: "make sure not to {child}"

@@ -92,6 +92,9 @@ class PlanSpeaker:
         if node.type is NodeType.RETRY:
             kids = list(node.child.children) if node.child.type is NodeType.SEQUENCE else []
             state = self.state(kids[-1]) if len(kids) > 1 else None
+            if state and len(kids) == 2 and kids[0].name == "wait":  # "wait until Y"
+                return [self._fmt("_wait_until", "wait until {state}", state=state,
+                                  attempts=node.attempts, seconds=kids[0].arg("seconds"))]
             if state:  # "keep X until Y": retry(sequence(X, Y))
                 return [self._fmt("_until", "{step} until {state}",
                                   step=join_words(self._sequence(kids[:-1])), state=state,

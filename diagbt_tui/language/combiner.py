@@ -83,6 +83,7 @@ class Combiner:
         self.max_candidates = grammar.limit("max_candidates", 24)
         self.max_elements = grammar.limit("max_elements", 8)
         self.until_attempts = grammar.limit("until_attempts", 10)
+        self.until_wait = grammar.limit("until_wait_seconds", 3)
         self.encoder_calls = 0  # encode() calls made, for encoders that count nothing
 
     def combine(self, instruction: str, structure: Struct,
@@ -182,6 +183,8 @@ class Combiner:
             body = _compose(NodeType.SEQUENCE, [*_spread(kids[0], s.children[0]), kids[1]],
                             Note((), s.words, f"rule '{s.rule}' (until)", 1.0), 0.0)
             return _decorate(spec.retry(body.tree, self.until_attempts), body, note, prior)
+        if op == "wait_until":
+            return self._wait_until(s, kids[0], note, prior)
         if op in ("repeat", "retry", "timeout"):
             n = s.count or 1
             child = kids[0]
@@ -191,6 +194,20 @@ class Combiner:
             return _decorate(node, child, note, prior)
         return None
 
+    def _wait_until(self, s: Struct, cond: Candidate, note: Note, prior: float) -> Candidate:
+        """"wait until Y": "keep waiting a few seconds until Y", as bounded as the other
+        until forms (the wait step and its seconds are the grammar's)."""
+        step = self.grammar.wait_step()
+        if step is None:
+            raise ValueError("the grammar has no wait_step for 'wait until'")
+        name, param = step
+        wait = Candidate(Node(NodeType.ACTION, name=name, args=((param, self.until_wait),)),
+                         0.0, (Note((), s.words, f"rule '{s.rule}' (wait {self.until_wait} s)",
+                                    1.0),))
+        body = _compose(NodeType.SEQUENCE, [wait, cond],
+                        Note((), s.words, f"rule '{s.rule}' (until)", 1.0), 0.0)
+        return _decorate(spec.retry(body.tree, self.until_attempts), body, note, prior)
+
 
 def _slots(op: str, n: int) -> list[str]:
     """Which children of an op are checks: an if's first part, an until's last."""
@@ -198,6 +215,8 @@ def _slots(op: str, n: int) -> list[str]:
         return ["check"] + ["do"] * (n - 1)
     if op == "until":
         return ["do", "check"]
+    if op == "wait_until":
+        return ["check"]
     return ["same"] * n
 
 

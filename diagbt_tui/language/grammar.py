@@ -21,7 +21,7 @@ from diagbt_tui.yamlfile import yaml_error
 
 OPS = frozenset(
     {"same", "sequence", "fallback", "parallel", "if", "unless", "if_else", "until",
-     "repeat", "retry", "timeout", "check", "explicit"}
+     "wait_until", "repeat", "retry", "timeout", "check", "explicit"}
 )
 
 
@@ -69,6 +69,20 @@ class Grammar:
         (`words: room_step: [go_to, target]`), or None if the grammar gives none."""
         step = self.words.get("room_step", ())
         return (step[0], step[1]) if len(step) == 2 else None
+
+    def wait_step(self) -> tuple[str, str] | None:
+        """The skill and parameter "wait until ..." waits with (`words: wait_step: [wait,
+        seconds]`), or None if the grammar gives none."""
+        step = self.words.get("wait_step", ())
+        return (step[0], step[1]) if len(step) == 2 else None
+
+    def unit_seconds(self, word: str) -> int | None:
+        """Seconds in one `word` of time ("s", "minute", "hrs"), None if it is no unit:
+        the word lists `seconds`, `minutes` and `hours` say which word is which."""
+        for key, seconds in (("seconds", 1), ("minutes", 60), ("hours", 3600)):
+            if word in self.word_set(key):
+                return seconds
+        return 1 if word == "s" else None
 
     def number(self, word: str) -> int | None:
         """A count from a digit string or a number word, None if it is neither."""

@@ -467,6 +467,8 @@ class Grounder:
                 return chosen
             return Problem("ambiguous", m.words, tuple(fitting), skill.name, param.name, ptype)
         unknown = self._unknown_phrase(clause, mentions, taken)
+        if not unknown and (user := self._user_place(clause, ptype)):
+            return user
         if unknown:
             chosen = refs.resolved.get(unknown) or refs.resolved.get(_strip_det(unknown, self))
             if chosen in self.index.entities:
@@ -475,6 +477,14 @@ class Grounder:
                            self.index.near_names(_strip_det(unknown, self)), skill.name,
                            param.name, ptype)
         return _missing(skill, param, clause, ptype)
+
+    def _user_place(self, clause: Clause, ptype: str) -> str | None:
+        """The user, for a place the step leaves unsaid but says is theirs: "come back",
+        "come here" (the grammar's `user_place` words); None if the type cannot take them."""
+        if not self.grammar.word_set("user_place") & set(tokens(clause.text)):
+            return None
+        users = [e for e in self.index.entities.values() if e.kind == "user" and fits(e, ptype)]
+        return users[0].id if len(users) == 1 else None
 
     @staticmethod
     def _param_type(param: Param) -> str:
@@ -508,16 +518,15 @@ class Grounder:
         return ""
 
     def _number(self, toks: list[str], used: frozenset[int]) -> int | None:
-        minutes = self.grammar.word_set("minutes")
         for i, t in enumerate(toks):
             if i in used:
                 continue
             unit = toks[i + 1] if i + 1 < len(toks) else ""
-            units = minutes | self.grammar.word_set("seconds")
+            per = self.grammar.unit_seconds(unit) if unit != "s" else None
             # "a" is a number only before a unit: "wait a minute", not "wait a bit"
-            value = self.grammar.number(t) if t not in ("a", "an") or unit in units else None
+            value = self.grammar.number(t) if t not in ("a", "an") or per else None
             if value is not None:
-                return value * 60 if unit in minutes else value
+                return value * (per or 1)
         return None
 
 

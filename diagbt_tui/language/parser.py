@@ -146,7 +146,7 @@ class Parser:
             return None
         count = None
         if "n" in groups:
-            count = self.grammar.number(groups["n"])
+            count = self._count(groups["n"], groups.get("unit"))
             if count is None or count < 1:
                 return None
 
@@ -168,11 +168,21 @@ class Parser:
             return _make(op, [sub("cond", "check"), sub("a"), sub("b")], rule.name, connective)
         if op == "until":
             return _make(op, [sub("a"), sub("cond", "check")], rule.name, connective)
+        if op == "wait_until":
+            return _make(op, [sub("cond", "check")], rule.name, connective)
         if op in ("repeat", "retry", "timeout"):
             return _make(op, [sub("a")], rule.name, connective, count=count)
         # a `cond` group is a check wherever it stands ("while the battery is not low")
         parts = [sub(p, "check" if p == "cond" else role) for p in rule.parts if p in groups]
         return _make(op, parts, rule.name, connective)
+
+    def _count(self, n: str, unit: str | None) -> int | None:
+        """A count, or seconds when a time unit follows ("2 minutes" is 120)."""
+        count = self.grammar.number(n)
+        if count is None or unit is None:
+            return count
+        per = self.grammar.unit_seconds(unit)
+        return None if per is None else count * per
 
     def _explicit(self, rule: Rule, groups: dict[str, str], start: int, depth: int,
                   text: str) -> Struct | None:
@@ -233,7 +243,7 @@ def _connective(text: str, m: re.Match[str]) -> str:
     """The words of a span that no group took: "and", "if , then", "unless"."""
     keep = [True] * len(text)
     for name, value in m.groupdict().items():
-        if value is not None and name not in ("n", "type"):
+        if value is not None and name not in ("n", "unit", "type"):
             for i in range(m.start(name), m.end(name)):
                 keep[i] = False
     words = " ".join("".join(ch if k else " " for ch, k in zip(text, keep, strict=True)).split())

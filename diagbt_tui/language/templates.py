@@ -130,10 +130,13 @@ class _Say:
         child = node.child
         if t is NodeType.RETRY and child.type is NodeType.SEQUENCE and len(child.children) > 1 \
                 and _is_check(child.children[-1]):
+            cond = self.cond(child.children[-1])
+            if len(child.children) == 2 and child.children[0].name == "wait":
+                return _format(self.s("wait_until", "wait until {cond}"), {"cond": cond})
             body = self.node(child.with_children(child.children[:-1])) \
                 if len(child.children) > 2 else self.node(child.children[0])
             return _format(self.s("until", "keep trying to {child} until {cond}"),
-                           {"child": body, "cond": self.cond(child.children[-1])})
+                           {"child": body, "cond": cond})
         values = {"child": self.node(child), "times": node.times, "attempts": node.attempts,
                   "seconds": f"{node.seconds:g}" if node.seconds is not None else ""}
         key = {NodeType.REPEAT: "repeat", NodeType.RETRY: "retry", NodeType.TIMEOUT: "timeout",

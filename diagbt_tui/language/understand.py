@@ -27,7 +27,10 @@ Tree conventions (the regression table in tests/language/ follows them):
   sequence(go_to X, sequence(Z, pick Y)).
 - "repeat X 3 times", "X twice": repeat(X, times=3); "try X up to 3 times":
   retry(X, attempts=3); "keep X until Y": retry(sequence(X, Y), attempts=10);
-  "X within 30 seconds": timeout(X, 30).
+  "wait until Y", "wait for Y to be on": retry(sequence(wait(3), Y), attempts=10);
+  "X within 30 seconds": timeout(X, 30), "within 2 minutes": timeout(X, 120).
+- "take X to <place>" puts X there (place), "take X to me" hands it over (give);
+  "take me to / lead me to X" goes to X; "come back", "come here" go to the user.
 - In a check, "X or Y" is fallback(X, Y) and "X and Y" sequence(X, Y).
 - Explicit descriptions ("create a selector with A and B"): that node with those
   children, each child grounded like any clause (snake_case names are names).

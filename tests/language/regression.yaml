@@ -96,6 +96,29 @@
   tree: pick(object=keys)
 - say: fetch the apple out of the fridge and put it on the couch
   tree: sequence(pick(object=apple), place(object=apple, target=couch))
+# take: alone it picks up, to a place it puts there, to you it hands over
+- say: take the book to the bedroom
+  tree: place(object=book, target=bedroom)
+- say: take the blue mug to the kitchen table
+  tree: place(object=blue_mug, target=kitchen_table)
+- say: take the red mug to me
+  tree: give(object=red_mug)
+# a person is not carried: "take me to X" goes to X
+- say: take me to the kitchen
+  tree: go_to(target=kitchen)
+- say: lead me to the bathroom
+  tree: go_to(target=bathroom)
+- say: show me the way to the kitchen
+  tree: go_to(target=kitchen)
+# coming back, coming here: to the user
+- say: come back
+  tree: go_to(target=user)
+- say: come here
+  tree: go_to(target=user)
+- say: go to the kitchen and come back
+  tree: sequence(go_to(target=kitchen), go_to(target=user))
+- say: come back to the kitchen
+  tree: go_to(target=kitchen)
 
 # --- sequence connectives ---------------------------------------------------------------
 - say: go to the kitchen and get a bowl
@@ -260,6 +283,15 @@
   tree: retry[10](sequence(look_for(object=phone), is_visible(object=phone)))
 - say: keep waiting 2 seconds until the tv is on
   tree: retry[10](sequence(wait(seconds=2), is_on(target=tv)))
+# waiting until: wait a few seconds and check again, as bounded as "keep X until Y"
+- say: wait until the tv is on
+  tree: retry[10](sequence(wait(seconds=3), is_on(target=tv)))
+- say: wait for the tv to be on
+  tree: retry[10](sequence(wait(seconds=3), is_on(target=tv)))
+- say: keep waiting until the fridge is open
+  tree: retry[10](sequence(wait(seconds=3), is_open(target=fridge)))
+- say: wait until the tv is on, then say hello
+  tree: sequence(retry[10](sequence(wait(seconds=3), is_on(target=tv))), say(text=hello))
 - say: go to the couch within 60 seconds
   tree: timeout[60](go_to(target=couch))
 - say: within 20 seconds go to the couch
@@ -268,6 +300,17 @@
   tree: timeout[30](go_to(target=couch))
 - say: go to the couch within 1 second
   tree: timeout[1](go_to(target=couch))
+# minutes and hours are said in seconds
+- say: within a minute go to the couch
+  tree: timeout[60](go_to(target=couch))
+- say: go to the couch within 2 minutes
+  tree: timeout[120](go_to(target=couch))
+- say: within half a minute go to the couch
+  tree: timeout[30](go_to(target=couch))
+- say: go to the bedroom in less than an hour
+  tree: timeout[3600](go_to(target=bedroom))
+- say: wait half a minute
+  tree: wait(seconds=30)
 - say: try to pick up the cup up to five times
   tree: retry[5](pick(object=cup))
 

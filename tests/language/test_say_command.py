@@ -125,3 +125,39 @@ def test_a_precondition_question_stops_it_from_running(capsys: pytest.CaptureFix
     assert code == 1 and "status" not in doc
     assert doc == {"kind": "question", "text": "I'm holding the bowl. Shall I put it down first?",
                    "options": ["yes", "no"], "about": "the cup"}
+
+
+def test_run_takes_the_book_to_the_bedroom_and_puts_it_down(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code = main(["say", "take the book to the bedroom", "--run", "--json",
+                 "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert code == 0 and doc["status"] == "SUCCESS"
+    assert doc["text"] == ("I'll pick up the book, open the bedroom door and put the book "
+                           "in the bedroom.")
+    assert doc["world"]["objects"]["book"] == "bedroom" and doc["world"]["holding"] is None
+
+
+def test_run_waits_until_the_tv_is_on_and_gives_up_in_bounded_time(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    lines = tmp_path / "say.txt"
+    lines.write_text("switch on the tv and wait until it is on\nwait until the tv is on\n",
+                     encoding="utf-8")
+    main(["say", "--file", str(lines), "--json", "--run", "--skills", str(tmp_path)])
+    switched, waited = _lines(capsys)
+    assert switched["text"] == "I'll switch on the tv and wait until the tv is on."
+    assert switched["status"] == "SUCCESS" and switched["world"]["devices"]["tv"] == "on"
+    # nobody switches the tv on: 10 checks 3 seconds apart, then it says why it stopped
+    assert waited["text"] == "I'll wait until the tv is on."
+    assert waited["status"] == "FAILURE" and waited["failed"]["feedback"] == "the tv is off"
+    assert 30 <= waited["sim_seconds"] < 40
+
+
+def test_run_goes_to_the_kitchen_and_comes_back_to_the_user(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code = main(["say", "go to the kitchen and come back", "--run", "--json",
+                 "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert code == 0 and doc["status"] == "SUCCESS"
+    assert doc["text"] == "I'll go to the kitchen and go to you."
+    assert doc["world"]["robot_room"] == "living_room"  # the user is on the couch
