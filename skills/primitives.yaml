@@ -59,7 +59,8 @@ skills:
                give it to me, bring it to me, bring, fetch me, get me, grab me, fetch it for me,
                get it for me]
     examples: [give me the remote, hand me the keys, pass me the cup]
-    patterns: ['^take(?= .+ (?:to|over to) (?:me|us)$)']
+    # "take (carry) the mug to me": to the user a thing is handed over, never put down
+    patterns: ['^(?:take|carry)(?= .+ (?:to|over to) (?:me|us)$)']
     preconditions: ["holding(object)", "near(user)"]
   - name: open
     kind: action

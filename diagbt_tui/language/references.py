@@ -21,7 +21,8 @@ if TYPE_CHECKING:
     from diagbt_tui.memory.skill import Skill
 
 _TOKEN = re.compile(r"[a-z0-9]+")
-ENTITY_TYPES = frozenset({"room", "place", "object", "device", "container", "door", "any"})
+ENTITY_TYPES = frozenset({"room", "place", "furniture", "object", "device", "container", "door",
+                          "any"})
 
 
 def tokens(text: str) -> list[str]:

@@ -103,6 +103,8 @@
   tree: place(object=blue_mug, target=kitchen_table)
 - say: take the red mug to me
   tree: give(object=red_mug)
+- say: carry the book to me
+  tree: give(object=book)
 # a person is not carried: "take me to X" goes to X
 - say: take me to the kitchen
   tree: go_to(target=kitchen)
