@@ -117,7 +117,7 @@ steps:
   switch_off: "switch off {target}"
   look_for: "look for {object}"
   say: "say '{text}'"
-  wait: "wait {seconds} seconds"
+  wait: "wait {duration}"
   charge: "charge my battery"
   avoid_obstacle: "get round the obstacle"
   in_room: "check I'm in {room}"
@@ -141,8 +141,7 @@ steps:
   _retry: "{step} (up to {attempts} tries)"
   _until: "{step} until {state} (up to {attempts} tries)"
   _wait_until: "wait until {state}"  # retry(sequence(wait, check)): {seconds}, {attempts}
-  _timeout: "{step} within {seconds} seconds"
-  _timeout_one: "{step} within 1 second"
+  _timeout: "{step} within {duration}"  # {seconds}: the number alone
 
 # A check said as a state, [when it holds, when it does not]: a plan that starts with
 # checks is said "open the fridge if the fridge is not open", a parallel one "look for

@@ -15,7 +15,7 @@ leaves:
   switch_off: "switch off {target}"
   look_for: "look for {object}"
   say: "say \"{text}\""
-  wait: "wait {seconds} seconds"
+  wait: "wait {duration}"
   charge: "charge my battery"
   avoid_obstacle: "avoid the obstacle"
 
@@ -53,7 +53,7 @@ shapes:
   retry: "try to {child} up to {attempts} times"
   until: "keep trying to {child} until {cond}"
   wait_until: "wait until {cond}"
-  timeout: "{child} within {seconds} seconds"
+  timeout: "{child} within {duration}"
   force_success: "try to {child}"
   inverter: "make sure not to {child}"
   cond_join: " and "

@@ -11,6 +11,7 @@ from collections.abc import Callable, Mapping
 
 from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.dialogue.phrases import Phrases, join_words
+from diagbt_tui.language.templates import duration
 
 EACH_ROOM = "{each:room}"
 
@@ -103,9 +104,8 @@ class PlanSpeaker:
                               attempts=node.attempts)]
         if node.type is NodeType.TIMEOUT:
             seconds = f"{node.seconds or 0:g}"
-            key, said = (("_timeout_one", "{step} within 1 second") if seconds == "1" else
-                         ("_timeout", "{step} within {seconds} seconds"))
-            return [self._fmt(key, said, step=self.step(node.child), seconds=seconds)]
+            return [self._fmt("_timeout", "{step} within {duration}", step=self.step(node.child),
+                              seconds=seconds, duration=duration(seconds))]
         if node.type is NodeType.INVERTER and node.child.type is NodeType.CONDITION:
             state = self.state(node)
             return [f"check {state}" if state else f"unless I {self.step(node.child)}"]
@@ -148,6 +148,8 @@ class PlanSpeaker:
         if node.arg("target") in self.into:  # "put the apple in the fridge"
             template = self.phrases.steps.get(f"{node.name}_into", template)
         values = {k: (v if k in ("text", "seconds") else self.the(v)) for k, v in node.args}
+        if "seconds" in values:
+            values["duration"] = duration(values["seconds"])
         if template is not None:
             try:
                 return template.format(**values)

@@ -71,6 +71,8 @@ class _Say:
 
     def leaf(self, node: Node, negated: bool = False) -> str:
         values: dict[str, object] = {k: self._arg(k, v) for k, v in node.args}
+        if "seconds" in values:
+            values["duration"] = duration(values["seconds"])
         words = node.name.replace("_", " ")
         args = self.t.defaults.get("args_join", " and ").join(str(v) for v in values.values())
         values.update(words=words, args=args, name=node.name)
@@ -138,7 +140,8 @@ class _Say:
             return _format(self.s("until", "keep trying to {child} until {cond}"),
                            {"child": body, "cond": cond})
         values = {"child": self.node(child), "times": node.times, "attempts": node.attempts,
-                  "seconds": f"{node.seconds:g}" if node.seconds is not None else ""}
+                  "seconds": f"{node.seconds:g}" if node.seconds is not None else "",
+                  "duration": duration(node.seconds) if node.seconds is not None else ""}
         key = {NodeType.REPEAT: "repeat", NodeType.RETRY: "retry", NodeType.TIMEOUT: "timeout",
                NodeType.FORCE_SUCCESS: "force_success"}[t]
         if t is NodeType.REPEAT and node.times == 1:
@@ -187,6 +190,20 @@ class _Default(dict):  # type: ignore[type-arg]
     def __missing__(self, key: str) -> str:
         return ""
 
+
+
+def duration(seconds: object) -> str:
+    """A length of time as a person says it: "1 second", "20 seconds", "2 minutes",
+    "1 hour" (whole minutes and hours only; "90 seconds" stays in seconds)."""
+    try:
+        value = float(str(seconds))
+    except ValueError:
+        return f"{seconds} seconds"
+    for size, unit in ((3600, "hour"), (60, "minute"), (1, "second")):
+        if value >= size and value % size == 0:
+            n = int(value // size)
+            return f"{n} {unit}" if n == 1 else f"{n} {unit}s"
+    return f"{value:g} seconds"
 
 def _format(template: str, values: Mapping[str, object]) -> str:
     try:

@@ -17,7 +17,7 @@ from diagbt_tui.bt.spec import (
     subtree,
     timeout,
 )
-from diagbt_tui.language.templates import back_translate
+from diagbt_tui.language.templates import back_translate, duration
 
 NAMES = {"kitchen": "the kitchen", "bowl": "the bowl", "tv": "the tv", "user": "you"}
 GO = action("go_to", target="kitchen")
@@ -48,3 +48,11 @@ CASES = [
 @pytest.mark.parametrize("tree,said", CASES, ids=[c[1][:40] for c in CASES])
 def test_every_shape_is_said_plainly(tree, said) -> None:  # type: ignore[no-untyped-def]
     assert back_translate(tree, NAMES) == said
+
+
+@pytest.mark.parametrize(("seconds", "said"), [
+    (1, "1 second"), (20, "20 seconds"), (60, "1 minute"), (90, "90 seconds"),
+    (120, "2 minutes"), (3600, "1 hour"), (1.5, "1.5 seconds"), ("7", "7 seconds"),
+])
+def test_a_length_of_time_is_said_in_the_largest_whole_unit(seconds: object, said: str) -> None:
+    assert duration(seconds) == said
