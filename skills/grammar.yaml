@@ -31,6 +31,9 @@ grounding:
 sentence_split: '(?<=[.!?;])\s+'
 # A sentence starting with one of these continues the previous one (". Otherwise, ...").
 sentence_joiners: ['otherwise', 'or else', 'else', 'if not', 'if that fails', 'if it fails']
+# A sentence starting with one of these that is only a check waits for its step: the next
+# sentence continues it ("If the door is closed. Open it." reads "if the door is closed, open it").
+sentence_conditions: ['if', 'when', 'whenever', 'in case', 'as soon as', 'unless', 'only if']
 
 # Words replaced before parsing (whole words, in order).
 rewrites:
@@ -325,3 +328,8 @@ rules:
   - name: within
     match: '^(?P<a>.+?),? (?:within|in at most|for at most|for up to|in under|in less than) (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: timeout
+  # A condition with no step ("if the door is closed", a sentence of its own) is a check:
+  # read as a step it would be matched by similarity, its negation ("closed") lost.
+  - name: bare_condition
+    match: '^(?:if|when|whenever|in case|as soon as|only if) (?P<cond>.+)$'
+    op: check

@@ -55,6 +55,7 @@ class Grammar:
     explicit_nested: re.Pattern[str] | None = None
     explicit_tail: re.Pattern[str] | None = None
     words: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    sentence_conditions: tuple[str, ...] = ()
     limits: Mapping[str, int] = field(default_factory=dict)
     grounding: Mapping[str, float] = field(default_factory=dict)
 
@@ -144,6 +145,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
         rules=tuple(rules),
         sentence_split=re.compile(str(data.get("sentence_split", r"(?<=[.!?;])\s+"))),
         sentence_joiners=tuple(data.get("sentence_joiners") or ()),
+        sentence_conditions=tuple(data.get("sentence_conditions") or ()),
         rewrites=rewrites,
         numbers={str(k): int(v) for k, v in (data.get("numbers") or {}).items()},
         negations=tuple(data.get("negations") or ()),

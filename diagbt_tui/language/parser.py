@@ -88,15 +88,7 @@ class Parser:
         if not re.search(r"[a-z]", norm):
             return ParsedInstruction(text, norm, problem="no_words")
         sentences = self._sentences(norm)
-        parts = [self._span(s, start, "do", 0) for s, start in sentences]
-        for k in range(len(parts) - 2, -1, -1):
-            if parts[k].op == "explicit" and not parts[k].children:
-                # "Generate a parallel node. Add child nodes A and B."
-                joined = f"{sentences[k][0]} {sentences[k + 1][0]}"
-                sentences[k] = (joined, sentences[k][1])
-                del sentences[k + 1]
-                parts[k:k + 2] = [self._span(joined, sentences[k][1], "do", 0)]
-        parts = [_no_empty(p) for p in parts]
+        parts = [_no_empty(p) for p in self._join_sentences(sentences)]
         structure = parts[0] if len(parts) == 1 else _make("sequence", parts, "sentences", norm)
         clauses = sorted(structure.clauses(), key=lambda c: c.start)
         if len(clauses) > g.limit("max_clauses", 12):
@@ -123,6 +115,30 @@ class Parser:
                 continue
             out.append((body, start))
         return out or [(norm, 0)]
+
+    def _join_sentences(self, sentences: list[tuple[str, int]]) -> list[Struct]:
+        """Each sentence parsed; one that only begins something continues into the next:
+        "Generate a parallel node. Add child nodes A and B.", "If the door is closed. Open
+        it." (a check alone would be a step of its own, not the guard of the next one)."""
+        parts = [self._span(s, start, "do", 0) for s, start in sentences]
+        for k in range(len(parts) - 2, -1, -1):
+            (text, start), (following, _) = sentences[k], sentences[k + 1]
+            if parts[k].op == "explicit" and not parts[k].children:
+                joined = f"{text} {following}"
+            elif self._waits_for_step(parts[k], text):
+                joined = f"{text}, {following}"
+            else:
+                continue
+            sentences[k:k + 2] = [(joined, start)]
+            parts[k:k + 2] = [self._span(joined, start, "do", 0)]
+        return parts
+
+    def _waits_for_step(self, part: Struct, text: str) -> bool:
+        """A sentence that opens a condition ("if the door is closed") and holds no step."""
+        openers = self.grammar.sentence_conditions
+        if part.op not in ("check", "clause") or not openers:
+            return False
+        return re.match(rf"(?:{'|'.join(map(re.escape, openers))})\b", text) is not None
 
     # --- spans ---------------------------------------------------------------------
     def _span(self, text: str, start: int, role: str, depth: int) -> Struct:

@@ -238,6 +238,13 @@
   tree: sequence(object_on(object=keys, target=shoe_rack), give(object=keys))
 - say: if the red mug is on the kitchen table pick it up and then go to the couch
   tree: sequence(object_on(object=red_mug, target=kitchen_table), pick(object=red_mug), go_to(target=couch))
+# a sentence that is only a condition waits for its step: "if X. Y" reads "if X, Y"
+- say: if the bedroom door is closed. open it
+  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+- say: If the bedroom door is closed; open it.
+  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+- say: if the bedroom door is closed
+  tree: inverter(is_open(target=bedroom_door))
 
 # --- contrast --------------------------------------------------------------------------
 - say: look for the phone, otherwise say I can't find it

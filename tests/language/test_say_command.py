@@ -161,3 +161,18 @@ def test_run_goes_to_the_kitchen_and_comes_back_to_the_user(
     assert code == 0 and doc["status"] == "SUCCESS"
     assert doc["text"] == "I'll go to the kitchen and go to you."
     assert doc["world"]["robot_room"] == "living_room"  # the user is on the couch
+
+
+def _say_and_run(capsys: pytest.CaptureFixture[str], tmp_path: Path,
+                 text: str) -> dict:  # type: ignore[type-arg]
+    code = main(["say", text, "--run", "--json", "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert code == 0 and doc["status"] == "SUCCESS" and doc["failed"] is None, doc
+    return doc
+
+
+def test_a_condition_said_as_its_own_sentence_keeps_its_meaning(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    doc = _say_and_run(capsys, tmp_path, "if the bathroom door is closed. open it")
+    assert doc["text"] == "I'll open the bathroom door if the bathroom door is not open."
+    assert doc["world"]["doors"]["bathroom_door"] == "open"
