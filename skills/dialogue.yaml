@@ -156,6 +156,7 @@ states:
   is_open: ["{target} is open", "{target} is not open"]
   is_on: ["{target} is on", "{target} is off"]
   object_on: ["{object} is on {target}", "{object} is not on {target}"]
+  object_on_into: ["{object} is in {target}", "{object} is not in {target}"]
   battery_low: ["my battery is low", "my battery is not low"]
   obstacle_ahead: ["something is in my way", "nothing is in my way"]
 

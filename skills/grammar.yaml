@@ -9,6 +9,7 @@
 #           seconds; unit = the time word after n (minutes and hours become seconds, see
 #           the words lists `seconds`, `minutes`, `hours`); type = a node type (explicit
 #           descriptions); rest = children text.
+#           In an if or unless rule, b is the rest of the plan after the guarded step.
 #   parts:  the order of the steps in the tree (default: a, b).
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
@@ -175,11 +176,13 @@ rules:
   # Without a comma ("if the fridge is closed open it", "when the battery is low charge
   # yourself") the check ends at its state word, when a step follows: not at "is on"
   # in "is on the table", nor before "then" or "and" (the rules below take those).
+  # The guarded step ends at a comma or before another conditional ("..., then go to the
+  # kitchen", "... and if the kitchen door is closed open it"): the plan goes on after it.
   - name: if_state
-    match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
+    match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,]+?)(?:(?:,|(?= (?:and|then|and then) (?:if|when|whenever|unless|in case|as soon as) )) (?P<b>.+))?$'
     op: if
   - name: unless_state
-    match: '^(?!.*\b(?:otherwise|else)\b)unless (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
+    match: '^(?!.*\b(?:otherwise|else)\b)unless (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,]+?)(?:(?:,|(?= (?:and|then|and then) (?:if|when|whenever|unless|in case|as soon as) )) (?P<b>.+))?$'
     op: unless
   - name: while_state
     match: '^(?!.*\b(?:otherwise|else)\b)while (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
@@ -190,10 +193,11 @@ rules:
   # None of these takes an 'otherwise' ("if the fridge is closed open it otherwise close
   # it"): the contrast rule below splits there first.
   - name: if_verb
-    match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are|can|have|has|see|hold|know) [^,]+?)(?<! the)(?<! a)(?<! an)(?<! my)(?<! your)(?<! then)(?<! and)(?<! to)(?<! not)(?<! no)(?<! is)(?<! are) (?P<a>{words:verbs} [^,].*)$'
+    match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are|can|have|has|see|hold|know) [^,]+?)(?<! the)(?<! a)(?<! an)(?<! my)(?<! your)(?<! then)(?<! and)(?<! to)(?<! not)(?<! no)(?<! is)(?<! are) (?P<a>{words:verbs} [^,]+?)(?:(?:,|(?= (?:and|then|and then) (?:if|when|whenever|unless|in case|as soon as) )) (?P<b>.+))?$'
     op: if
+  # "if X, Y and Z" guards both steps; ", then Z" after them goes on whatever X is
   - name: if_then
-    match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'
+    match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+?)(?:,(?: and)? then,? (?P<b>.+))?$'
     op: if
   - name: only_if_front
     match: '^only if (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+)$'

@@ -46,6 +46,7 @@ shapes:
   guard_else: "if {cond}, {then}, otherwise {else}"
   fallback_join: ", otherwise "
   unless: "{then} unless {cond}"
+  if_step: "{then} if {cond}"   # fallback(not X, Y): Y is done only if X, else skipped
   parallel: "{first} and at the same time {rest}"
   parallel_long: "at the same time {all}"
   repeat: "{child} {times} times"

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from diagbt_tui.bt.spec import Node, NodeType
+from diagbt_tui.bt.spec import Node, NodeType, inverter
 from diagbt_tui.dialogue.phrases import Phrases, join_words
 
 EACH_ROOM = "{each:room}"
@@ -46,10 +46,10 @@ class PlanSpeaker:
 
     def plan(self, node: Node) -> str:
         """The whole plan as one clause list."""
-        return join_words(self._parts(node))
+        return _join(self._parts(node))
 
     def step(self, node: Node) -> str:
-        return join_words(self._parts(node))
+        return _join(self._parts(node))
 
     def _parts(self, node: Node) -> list[str]:
         if node.is_leaf:
@@ -72,6 +72,9 @@ class PlanSpeaker:
                     node.children[0].type is NodeType.SEQUENCE else []
                 head = self.phrases.steps.get("_each_room", "go to each room")
                 return [join_words([head, *body])]
+            skipped = self._skippable(node)
+            if skipped is not None:
+                return skipped
             first = self.step(node.children[0])
             rest = join_words([self.step(c) for c in node.children[1:]], "or")
             if len(node.children) == 1:
@@ -111,6 +114,16 @@ class PlanSpeaker:
             return [f"check {state}" if state else f"unless I {self.step(node.child)}"]
         return self._parts(node.children[0])
 
+    def _skippable(self, node: Node) -> list[str] | None:
+        """fallback(not X, Y), a step done only if X, said the way sequence(X, Y) is:
+        "open the fridge if the fridge is not open"."""
+        check, *steps = node.children
+        if len(steps) != 1 or self.state(check) is None or self.state(steps[0]) is not None:
+            return None
+        holds = check.child if check.type is NodeType.INVERTER else inverter(check)
+        body = list(steps[0].children) if steps[0].type is NodeType.SEQUENCE else steps
+        return self._sequence([holds, *body]) if self.state(holds) else None
+
     def state(self, node: Node) -> str | None:
         """A check as a state ("the fridge is not open"), None if it is no check or the
         phrase book has no state for it."""
@@ -119,8 +132,11 @@ class PlanSpeaker:
         if leaf.type is not NodeType.CONDITION or leaf.name not in self.phrases.states:
             return None
         values = {k: self.the(v) for k, v in leaf.args}
+        forms = self.phrases.states[leaf.name]
+        if leaf.arg("target") in self.into:  # "the apple is in the fridge"
+            forms = self.phrases.states.get(f"{leaf.name}_into", forms)
         try:
-            return self.phrases.states[leaf.name][1 if negated else 0].format(**values)
+            return forms[1 if negated else 0].format(**values)
         except (KeyError, IndexError):
             return None
 
@@ -161,6 +177,14 @@ class PlanSpeaker:
             return self.phrases.steps.get(key, default).format(**values)
         except (KeyError, IndexError):
             return default.format(**values)
+
+
+def _join(parts: list[str]) -> str:
+    """"a, b and c"; after a step said with its condition a comma keeps the condition its
+    own: "open the fridge if it is closed, and go to the kitchen"."""
+    if len(parts) > 1 and " if " in f" {parts[-2]} ":
+        return f"{', '.join(parts[:-1])}, and {parts[-1]}"
+    return join_words(parts)
 
 
 def _acts_on(node: Node, target: object) -> bool:

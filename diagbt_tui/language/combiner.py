@@ -134,12 +134,12 @@ class Combiner:
             return out
         if s.op == "check":
             return self.variants(s.children[0], "check")
-        slots = _slots(s.op, len(s.children))
+        slots = _slots(s.op, s.children)
         per_child = [self.variants(c, slot if sl == "same" else sl)
                      for c, sl in zip(s.children, slots, strict=True)]
         out = []
         for combo in itertools.islice(itertools.product(*per_child), self.max_candidates * 4):
-            built = self._build(s, list(combo))
+            built = self._build(s, list(combo), slot)
             if built is not None:
                 out.append(built)
         return out
@@ -162,7 +162,7 @@ class Combiner:
             node = Node(NodeType.SEQUENCE, children=(go, node))
         return Candidate(node, prior, tuple(notes))
 
-    def _build(self, s: Struct, kids: list[Candidate]) -> Candidate | None:
+    def _build(self, s: Struct, kids: list[Candidate], slot: str = "do") -> Candidate | None:
         if not kids:
             return None
         prior = sum(k.prior for k in kids)
@@ -173,8 +173,10 @@ class Combiner:
             return _compose(kind, kids, note, prior)
         if op in ("if", "unless"):
             cond = kids[0] if op == "if" else _negate(kids[0])
-            return _compose(NodeType.SEQUENCE, [cond, *_spread(kids[1], s.children[1])],
-                            note, prior)
+            steps = _spread(kids[1], s.children[1])
+            if slot == "step":
+                return _skippable(s, cond, steps, prior)
+            return _compose(NodeType.SEQUENCE, [cond, *steps], note, prior)
         if op == "if_else":
             guard = _compose(NodeType.SEQUENCE, [kids[0], *_spread(kids[1], s.children[1])],
                              Note((), s.words, f"rule '{s.rule}' (if)", 1.0), 0.0)
@@ -209,14 +211,18 @@ class Combiner:
         return _decorate(spec.retry(body.tree, self.until_attempts), body, note, prior)
 
 
-def _slots(op: str, n: int) -> list[str]:
-    """Which children of an op are checks: an if's first part, an until's last."""
+def _slots(op: str, children: Sequence[Struct]) -> list[str]:
+    """Which children of an op are checks (an if's first part, an until's last), and which
+    are conditional steps of a longer plan (an if among a sequence's steps)."""
+    n = len(children)
     if op in ("if", "unless", "if_else"):
         return ["check"] + ["do"] * (n - 1)
     if op == "until":
         return ["do", "check"]
     if op == "wait_until":
         return ["check"]
+    if op == "sequence" and n > 1:
+        return ["step" if c.op in ("if", "unless") else "same" for c in children]
     return ["same"] * n
 
 
@@ -234,6 +240,19 @@ def _spread(kid: Candidate, struct: Struct) -> list[Candidate]:
     return out
 
 
+def _skippable(s: Struct, cond: Candidate, steps: list[Candidate], prior: float) -> Candidate:
+    """fallback(not X, Y): a conditional step of a longer plan. When X does not hold the
+    step is skipped (it succeeds) and the plan goes on; a failure of Y still fails it.
+    A lone "if X, Y" stays sequence(X, Y), whose failed check is the plan's answer."""
+    why = f"rule '{s.rule}' ({s.op}: skipped when the check fails)"
+    body = steps[0] if len(steps) == 1 else _compose(
+        NodeType.SEQUENCE, steps, Note((), s.words, f"rule '{s.rule}' (the guarded steps)", 1.0),
+        0.0)
+    skip = Note((), s.words, "skip: the check does not hold", 1.0)
+    return _compose(NodeType.FALLBACK, [_negate(cond, skip), body], Note((), s.words, why, 1.0),
+                    prior)
+
+
 def _compose(kind: NodeType, kids: list[Candidate], note: Note, prior: float) -> Candidate:
     notes = [note]
     for i, k in enumerate(kids):
@@ -246,13 +265,13 @@ def _decorate(node: Node, child: Candidate, note: Note, prior: float) -> Candida
     return Candidate(node, prior, (note, *_shift(child.notes, (0,))))
 
 
-def _negate(c: Candidate) -> Candidate:
-    """not X; not (not X) is X again."""
+def _negate(c: Candidate, why: Note | None = None) -> Candidate:
+    """not X; not (not X) is X again. `why`: the inverter's note (default: 'unless')."""
     if c.tree.type is NodeType.INVERTER:
         notes = [Note(n.path[1:], n.words, n.by, n.score) for n in c.notes if n.path[:1] == (0,)]
         return Candidate(c.tree.child, c.prior, tuple(notes))
-    return Candidate(spec.inverter(c.tree), c.prior,
-                     (Note((), "unless", "negation 'unless'", 1.0), *_shift(c.notes, (0,))))
+    why = why or Note((), "unless", "negation 'unless'", 1.0)
+    return Candidate(spec.inverter(c.tree), c.prior, (why, *_shift(c.notes, (0,))))
 
 
 def combine(instruction: str, structure: Struct, groundings: Mapping[int, list[Grounding]],

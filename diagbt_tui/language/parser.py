@@ -179,7 +179,11 @@ class Parser:
         if op == "check":
             return _make("check", [sub("cond", "check")], rule.name, connective)
         if op in ("if", "unless"):
-            return _make(op, [sub("cond", "check"), sub("a")], rule.name, connective)
+            guarded = _make(op, [sub("cond", "check"), sub("a")], rule.name, connective)
+            if "b" not in groups:
+                return guarded
+            # "if the tv is on turn it off, then go to the kitchen": the plan goes on
+            return _make("sequence", [guarded, sub("b")], rule.name, connective)
         if op == "if_else":
             return _make(op, [sub("cond", "check"), sub("a"), sub("b")], rule.name, connective)
         if op == "until":

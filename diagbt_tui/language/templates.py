@@ -160,6 +160,9 @@ class _Say:
         kids = list(node.children)
         first = kids[0]
         if len(kids) == 2 and _is_check(first) and not _is_check(kids[1]):
+            if first.type is NodeType.INVERTER:  # a step done only if a check holds
+                return _format(self.s("if_step", "{then} if {cond}"),
+                               {"then": self.node(kids[1]), "cond": self.cond(first.child)})
             return _format(self.s("unless", "{then} unless {cond}"),
                            {"then": self.node(kids[1]), "cond": self.cond(first)})
         parts = [self.node(c) for c in kids]

@@ -23,8 +23,11 @@ Tree conventions (the regression table in tests/language/ follows them):
   "if X then Y else Z": fallback(sequence(X, Y), Z).
 - "X while Y", "X and Y at the same time": parallel(X, Y) (all must succeed);
   "while Y, X": parallel(X, Y) too (the main step first).
-- A trailing condition binds to its own step: "go to X and pick Y if Z" is
-  sequence(go_to X, sequence(Z, pick Y)).
+- A conditional step of a longer plan is skipped when its check fails, and the plan
+  goes on: "go to X and pick Y if Z" is sequence(go_to X, fallback(not Z, pick Y)) (a
+  lone "if Z, Y" stays sequence(Z, Y): its failed check is the answer). Without a comma
+  ("if X Y, then Z", "if X Y and if W V") the guarded step ends at a comma or before the
+  next "and if"; "If X. Y." reads "if X, Y"; a condition with no step is a check.
 - "repeat X 3 times", "X twice": repeat(X, times=3); "try X up to 3 times":
   retry(X, attempts=3); "keep X until Y": retry(sequence(X, Y), attempts=10);
   "wait until Y", "wait for Y to be on": retry(sequence(wait(3), Y), attempts=10);

@@ -193,10 +193,11 @@
   tree: sequence(sequence(is_on(target=tv), object_on(object=remote, target=couch)), switch_off(target=tv))
 - say: if you are holding the bowl or you are near the counter, say ready
   tree: sequence(fallback(holding(object=bowl), near(target=counter)), say(text=ready))
+# a conditional step of a longer plan is skipped when its check fails: fallback(not X, Y)
 - say: go to the kitchen, then if the fridge is open, close it
-  tree: sequence(go_to(target=kitchen), sequence(is_open(target=fridge), close(target=fridge)))
+  tree: sequence(go_to(target=kitchen), fallback(inverter(is_open(target=fridge)), close(target=fridge)))
 - say: go to the bedroom and avoid obstacles if you encounter them
-  tree: sequence(go_to(target=bedroom), sequence(obstacle_ahead(), avoid_obstacle()))
+  tree: sequence(go_to(target=bedroom), fallback(inverter(obstacle_ahead()), avoid_obstacle()))
 - say: when something is in the way, avoid the obstacle
   tree: sequence(obstacle_ahead(), avoid_obstacle())
 
@@ -213,7 +214,7 @@
 - say: if the bedroom door is closed open it
   tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
 - say: go to the kitchen and if the fridge is closed open it
-  tree: sequence(go_to(target=kitchen), sequence(inverter(is_open(target=fridge)), open(target=fridge)))
+  tree: sequence(go_to(target=kitchen), fallback(is_open(target=fridge), open(target=fridge)))
 - say: if the tv is on switch it off and then go to the bedroom
   tree: sequence(is_on(target=tv), switch_off(target=tv), go_to(target=bedroom))
 - say: when the battery is low charge yourself
@@ -238,11 +239,26 @@
   tree: sequence(object_on(object=keys, target=shoe_rack), give(object=keys))
 - say: if the red mug is on the kitchen table pick it up and then go to the couch
   tree: sequence(object_on(object=red_mug, target=kitchen_table), pick(object=red_mug), go_to(target=couch))
+# a comma ends the step of a comma-less conditional: the plan goes on after it
+- say: if the tv is on turn it off, then go to the kitchen
+  tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
+- say: if the tv is on, turn it off, then go to the kitchen
+  tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
+- say: if the bedroom door is closed open it and if the kitchen door is closed open it
+  tree: sequence(fallback(is_open(target=bedroom_door), open(target=bedroom_door)), fallback(is_open(target=kitchen_door), open(target=kitchen_door)))
+- say: if the bedroom door is closed open it, and if the kitchen door is closed, open it
+  tree: sequence(fallback(is_open(target=bedroom_door), open(target=bedroom_door)), fallback(is_open(target=kitchen_door), open(target=kitchen_door)))
+- say: open the fridge and if the apple is in the fridge pick it up
+  tree: sequence(open(target=fridge), fallback(inverter(object_on(object=apple, target=fridge)), pick(object=apple)))
+- say: go to the kitchen and open the fridge unless it is open
+  tree: sequence(go_to(target=kitchen), fallback(is_open(target=fridge), open(target=fridge)))
 # a sentence that is only a condition waits for its step: "if X. Y" reads "if X, Y"
 - say: if the bedroom door is closed. open it
   tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
 - say: If the bedroom door is closed; open it.
   tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+- say: When the tv is on. Turn it off. Then go to the kitchen.
+  tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
 - say: if the bedroom door is closed
   tree: inverter(is_open(target=bedroom_door))
 

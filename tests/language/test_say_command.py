@@ -171,8 +171,44 @@ def _say_and_run(capsys: pytest.CaptureFixture[str], tmp_path: Path,
     return doc
 
 
+def test_two_conditional_steps_are_each_skipped_or_done(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    # the kitchen door is open at the start (its step is skipped), the bathroom door closed
+    doc = _say_and_run(capsys, tmp_path, "if the kitchen door is closed open it "
+                       "and if the bathroom door is closed open it")
+    assert doc["text"] == ("I'll open the kitchen door if the kitchen door is not open, "
+                           "and open the bathroom door if the bathroom door is not open.")
+    assert doc["world"]["doors"]["bathroom_door"] == "open"
+
+
+def test_a_conditional_step_that_does_not_apply_lets_the_plan_go_on(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    doc = _say_and_run(capsys, tmp_path, "if the tv is on turn it off, then go to the kitchen")
+    assert doc["text"] == "I'll switch off the tv if the tv is on, and go to the kitchen."
+    assert doc["world"]["robot_room"] == "kitchen" and doc["world"]["devices"]["tv"] == "off"
+
+
+def test_a_conditional_step_after_another_step_is_done_when_it_applies(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    doc = _say_and_run(capsys, tmp_path,
+                       "open the fridge and if the apple is in the fridge pick it up")
+    assert doc["text"] == ("I'll open the fridge and pick up the apple "
+                           "if the apple is in the fridge.")
+    assert doc["world"]["holding"] == "apple"
+
+
 def test_a_condition_said_as_its_own_sentence_keeps_its_meaning(
         capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     doc = _say_and_run(capsys, tmp_path, "if the bathroom door is closed. open it")
     assert doc["text"] == "I'll open the bathroom door if the bathroom door is not open."
     assert doc["world"]["doors"]["bathroom_door"] == "open"
+
+
+def test_a_lone_conditional_whose_check_fails_still_says_so(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code = main(["say", "if the kitchen door is closed open it", "--run", "--json",
+                 "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert code == 1 and doc["status"] == "FAILURE"
+    assert doc["text"] == "I'll open the kitchen door if the kitchen door is not open."
+    assert doc["tree"]["type"] == "sequence" and doc["tree"]["children"][0]["type"] == "inverter"

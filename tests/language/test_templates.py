@@ -33,6 +33,8 @@ CASES = [
      "if the tv is off, switch on the tv"),
     (fallback(GO, action("say", text="help")), "go to the kitchen, otherwise say \"help\""),
     (fallback(ON, action("switch_on", target="tv")), "switch on the tv unless the tv is on"),
+    (fallback(inverter(ON), action("switch_off", target="tv")),
+     "switch off the tv if the tv is on"),
     (parallel(GO, action("say", text="hi")), "go to the kitchen and at the same time say \"hi\""),
     (repeat(PICK, 3), "pick up the bowl 3 times"),
     (retry(PICK, 2), "try to pick up the bowl up to 2 times"),
