@@ -107,8 +107,9 @@ class Handling(WorldMembers):
         if refusal:
             return refusal
         if target in self.state.doors and not want_open:
-            seg = self.bodies.doors[target]
-            if seg.shapes_collide(self.bodies.robot_shape).points:
+            # a distance, not shapes_collide: pymunk 7 asserts on a pair that does not touch
+            robot = self.bodies.robot_shape
+            if self.bodies.doors[target].point_query(self.robot_position).distance < robot.radius:
                 return f"I am in the way of {self.name(target)}"
         return None
 

@@ -340,3 +340,18 @@ def test_sight_needs_a_clear_line_the_chair_hides_the_book(world: World) -> None
     world.bodies.space.reindex_shapes_for_body(chair)
     world.teleport(spot)
     assert world.is_visible("book") and world.knows("book")
+
+
+def test_closing_a_door_the_robot_stands_beside_works_and_one_it_stands_in_is_refused(
+    world: World,
+) -> None:
+    run_tree(world, action("go_to", target="kitchen_door"), 60)
+    assert world.facts()["doors"]["kitchen_door"] == "open"
+    closed = run_tree(world, action("close", target="kitchen_door"), 10)
+    assert closed.status is Status.SUCCESS
+    assert world.facts()["doors"]["kitchen_door"] == "closed"
+    run_tree(world, action("open", target="kitchen_door"), 10)
+    world.bodies.robot.position = world.nav.door_nodes["kitchen_door"][1]  # in the doorway
+    refused = run_tree(world, action("close", target="kitchen_door"), 10)
+    assert refused.failed is not None
+    assert refused.failed.feedback == "I am in the way of the kitchen door"
