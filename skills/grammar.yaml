@@ -71,10 +71,19 @@ prohibitions: ['do not', 'not', 'never', 'dont']
 # Words that mean the opposite of a condition's word: "the door is closed" = not open.
 antonyms: {closed: open, shut: open, 'off': 'on', invisible: visible, unknown: known}
 
+# A state said before a name ("the open door", "the switched-on tv"): never part of the
+# thing's name; the state it asks for (as the world reports it: a door or container is
+# open or closed, a device on or off) lets the dialogue pick among several that fit.
+state_words: {open: open, opened: open, closed: closed, shut: closed, switched on: 'on',
+              turned on: 'on', running: 'on', switched off: 'off', turned off: 'off'}
+
 # Words the grounding treats specially when it looks for the things a clause names.
 words:
   determiners: [the, a, an, my, your, our, his, her, their, this, that, these, those, some, any]
   pronouns: [it, them, this, that, this one, that one, one]
+  # Before a name these mean all that fit ("close all the doors", "every door"), as a
+  # plural does ("the doors"): one step for each ("every room": each room of the world).
+  quantifiers: [all, every, each, both]
   particles: ['on', 'off', 'up', 'down', 'out', 'in', 'over', 'away', 'back', 'around']
   minutes: [minute, minutes, min, mins]
   seconds: [second, seconds, sec, secs]
@@ -156,6 +165,12 @@ rules:
     match: '^(?!.*\b(?:fetch|get|grab|bring) (?:it|them|that|this) for me$)(?P<a>.+?),? (?:please|now|for me|after that|then|right now|thanks|thank you)$'
     op: same
     roles: [do, check]
+  # A yes/no question about what the robot sees or knows is a check (the session answers
+  # it once it ran): "can you see the keys?", "do you know where the phone is?"; before
+  # the polite request below, which would read "can you" as "please".
+  - name: question_see
+    match: '^(?:can|could|do) (?P<cond>you (?:see|know where|remember where) [^,]+?)\s*\??$'
+    op: check
   - name: polite_request
     match: '^(?:can you|could you|would you|will you|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
     op: same
@@ -287,6 +302,11 @@ rules:
     match: '^(?P<a>(?:bring|carry) (?:(?! (?:to|into|onto|over to) ).)+?) (?:on|in|at|inside) (?:(?! (?:to|into|onto|over to) ).)+$'
     op: same
   # --- frames that end a step (a check prefix only takes one step) ---------------------
+  # "is the fridge closed?", "are the keys on the shoe rack?": a question is a check (the
+  # session answers it once it ran), so its state word keeps its meaning ("closed" = not open)
+  - name: question_state
+    match: '^(?P<cond>(?:is|are) (?:the|a|an|my|your|this|that|these|those|all|both|each|every) [^,]+?)\s*\??$'
+    op: check
   - name: check_prefix
     match: '^(?:check|see|verify|make sure|test)(?: if| whether| that)? (?P<cond>.+)$'
     op: check

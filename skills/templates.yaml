@@ -64,6 +64,7 @@ shapes:
 phrases:
   tree: "I'll {plan}."
   tree_guarded: "{cond}, I'll {plan}."
+  tree_checks: "I'll check {plan}."   # a plan of checks only: "I'll check the tv is on."
   ambiguous: "Which {noun} do you mean: {options}?"
   unknown_entity: "I don't know anything called '{word}'."
   unknown_entity_near: "I don't know anything called '{word}'. Did you mean {options}?"
@@ -80,3 +81,11 @@ phrases:
 
 # Said back from the user's words: "find my phone" -> "find your phone".
 perspective: {my: your, me: you, i: you, mine: yours, myself: yourself, our: your, am: are}
+
+# Number agreement: a verb right after {a placeholder} that names a plural thing takes
+# the plural form ("the keys are on the shoe rack"). A name is plural when its last word
+# ends in one of `plural_endings` and in none of `singular_endings` ("keys", not "glass").
+agreement:
+  verbs: {is: are, was: were}
+  plural_endings: [s]
+  singular_endings: [ss, us, is]

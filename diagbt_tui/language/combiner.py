@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from diagbt_tui.bt import spec
-from diagbt_tui.bt.spec import Node, NodeType
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.grammar import Grammar
 from diagbt_tui.language.grounding import Grounding
@@ -146,12 +146,13 @@ class Combiner:
 
     def _leaf(self, g: Grounding) -> Candidate:
         assert g.skill is not None
-        node = Node(g.skill.node_type, name=g.skill.name, args=g.args)
-        notes = [Note((), g.clause.text, g.by, g.score)]
         prior = g.score - 1.0 if g.score <= 1.0 else 0.0
-        if g.negated:
-            node = spec.inverter(node)
-            notes = [Note((), g.negation, f"negation '{g.negation}'", 1.0), *_shift(notes, (0,))]
+        node, notes = self._one(g, g.args)
+        if g.each:  # "close all the doors": the step for each door, in order
+            kids = [self._one(g, args) for args in g.each]
+            node = Node(NodeType.SEQUENCE, children=tuple(n for n, _ in kids))
+            notes = [Note((), g.clause.text, f"{g.by}, for each", g.score),
+                     *(n for k, (_, ns) in enumerate(kids) for n in _shift(ns, (k,)))]
         room_step = self.grammar.room_step()
         if g.place and room_step is not None:
             skill, param = room_step
@@ -161,6 +162,17 @@ class Combiner:
                      *_shift(notes, (1,))]
             node = Node(NodeType.SEQUENCE, children=(go, node))
         return Candidate(node, prior, tuple(notes))
+
+    @staticmethod
+    def _one(g: Grounding, args: tuple[tuple[str, ArgValue], ...]) -> tuple[Node, list[Note]]:
+        """The grounded step with `args`, inverted when its check was negated."""
+        assert g.skill is not None
+        node = Node(g.skill.node_type, name=g.skill.name, args=args)
+        notes = [Note((), g.clause.text, g.by, g.score)]
+        if g.negated:
+            node = spec.inverter(node)
+            notes = [Note((), g.negation, f"negation '{g.negation}'", 1.0), *_shift(notes, (0,))]
+        return node, notes
 
     def _build(self, s: Struct, kids: list[Candidate], slot: str = "do") -> Candidate | None:
         if not kids:

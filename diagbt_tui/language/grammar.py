@@ -58,6 +58,8 @@ class Grammar:
     sentence_conditions: tuple[str, ...] = ()
     limits: Mapping[str, int] = field(default_factory=dict)
     grounding: Mapping[str, float] = field(default_factory=dict)
+    #: "open", "switched on" before a name -> the state asked for ("open", "on")
+    state_words: Mapping[str, str] = field(default_factory=dict)
 
     def limit(self, key: str, default: int) -> int:
         return int(self.limits.get(key, default))
@@ -162,6 +164,8 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
                for k, v in (data.get("words") or {}).items()},
         limits={str(k): int(v) for k, v in (data.get("limits") or {}).items()},
         grounding={str(k): float(v) for k, v in (data.get("grounding") or {}).items()},
+        state_words={_yaml_words(k): _yaml_words(v)
+                     for k, v in (data.get("state_words") or {}).items()},
     )
 
 

@@ -10,8 +10,10 @@ to the nearest skill.
 Arguments come from the entities the clause names: names and aliases, with articles
 and possessives, or a head noun ("the mug" fits red_mug and blue_mug); a parameter's
 type picks the kind of entity; "it"/"them" take the last entity named that fits. A
-reference that fits several entities, or none, is never guessed: it becomes a
-`Problem` the caller turns into a question.
+plural or quantified reference ("the doors", "all the doors") takes every entity that
+fits: one step for each. A reference that fits several entities, or none, is never
+guessed: it becomes a `Problem` the caller turns into a question (with the states it
+asked for, "the open door", so the dialogue can pick by what the world shows).
 """
 
 from __future__ import annotations
@@ -50,6 +52,7 @@ class Problem:
     skill: str = ""
     param: str = ""
     param_type: str = ""
+    states: tuple[str, ...] = ()  # asked for with the words: "the open door" -> ("open",)
 
 
 @dataclass(frozen=True)
@@ -68,6 +71,9 @@ class Grounding:
     #: a room a room-only step names besides its arguments ("look for the keys in the
     #: kitchen"): the robot goes there first (see Combiner and `room_step` in the grammar)
     place: str = ""
+    #: one argument list per thing when a step is about several ("close all the doors"):
+    #: the step is done for each, in order; empty for a step about one thing
+    each: tuple[tuple[tuple[str, ArgValue], ...], ...] = ()
 
     @property
     def ok(self) -> bool:
@@ -290,8 +296,10 @@ class Grounder:
             if _verb_eq(toks[i], ptoks[0]) and toks[i + 1:i + n] == ptoks[1:]:
                 return frozenset(range(i, i + n)), i == 0
         if not anywhere and n >= 2 and ptoks[-1] in self.particles and len(toks) > n:
-            # a split phrasal verb: "turn the tv on"
-            if _verb_eq(toks[0], ptoks[0]) and toks[1:n - 1] == ptoks[1:-1]:
+            # a split phrasal verb: "turn the tv on"; not when the verb already has its
+            # particle ("switch off the switched on tv" does not switch it on)
+            if _verb_eq(toks[0], ptoks[0]) and toks[1:n - 1] == ptoks[1:-1] and \
+                    toks[n - 1] not in self.particles:
                 for j in range(n - 1, len(toks)):
                     if toks[j] == ptoks[-1]:
                         return frozenset([*range(n - 1), j]), True
@@ -410,6 +418,7 @@ class Grounder:
         taken: set[int] = set()
         args: dict[str, ArgValue] = {}
         named: list[str] = []
+        several: tuple[str, tuple[str, ...]] | None = None  # the parameter, all it takes
         base = dict(clause=clause, skill=skill, by=by, score=score, negated=negated,
                     negation=negation)
         for param in skill.params:
@@ -428,11 +437,18 @@ class Grounder:
             got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
             if isinstance(got, Problem):
                 return Grounding(**base, problem=got)  # type: ignore[arg-type]
+            if isinstance(got, tuple):
+                several = several or (param.name, got)
+                got = got[-1]
             args[param.name] = got
             named.append(got)
         place = self._place(skill, mentions, taken)
+        each = () if several is None else tuple(
+            tuple((k, one if k == several[0] else v) for k, v in args.items())
+            for one in several[1])
         return Grounding(**base, args=tuple(args.items()),  # type: ignore[arg-type]
-                         mentioned=tuple(named) + ((place,) if place else ()), place=place)
+                         mentioned=tuple(named) + ((place,) if place else ()), place=place,
+                         each=each)
 
     def _place(self, skill: Skill, mentions: list[Mention], taken: set[int]) -> str:
         """The one room a room-only skill's step names and no argument took: that skill
@@ -445,7 +461,8 @@ class Grounder:
 
     def _entity_for(self, param: Param, mentions: list[Mention], taken: set[int],
                     refs: References, named: list[str], skill: Skill,
-                    clause: Clause) -> str | Problem:
+                    clause: Clause) -> str | tuple[str, ...] | Problem:
+        """The entity (or, for "all the doors", the entities) `param` takes, or why not."""
         ptype = self._param_type(param)
         for k, m in enumerate(mentions):
             if k in taken:
@@ -465,7 +482,10 @@ class Grounder:
             chosen = _resolved(refs.resolved, m.words, fitting)
             if chosen is not None:
                 return chosen
-            return Problem("ambiguous", m.words, tuple(fitting), skill.name, param.name, ptype)
+            if m.every:
+                return tuple(fitting)
+            return Problem("ambiguous", m.words, tuple(fitting), skill.name, param.name, ptype,
+                           m.states)
         unknown = self._unknown_phrase(clause, mentions, taken)
         if not unknown and (user := self._user_place(clause, ptype)):
             return user

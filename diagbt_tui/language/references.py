@@ -1,7 +1,9 @@
 """What a clause names: the world's entities as words, and who "it" is.
 
 `EntityIndex` knows every way an entity can be called (names, aliases, the id spelled
-out, and a multi-word name's head noun: "the mug" fits red_mug and blue_mug);
+out, and a multi-word name's head noun: "the mug" fits red_mug and blue_mug; its plural
+or a quantifier means all of them: "the doors", "every door"; a state word before a name
+is not part of it: "the open door" is a door, asked for open);
 `References` carries, through one instruction, the entities named so far, the
 dialogue's last object and the answers to earlier questions. Pure data over
 `Entity` records: the world itself is never imported.
@@ -11,7 +13,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 from diagbt_tui.language.entities import Entity
@@ -46,6 +48,8 @@ class Mention:
     ids: tuple[str, ...]
     words: str  # with its determiner: "the mug"
     pronoun: bool = False
+    states: tuple[str, ...] = ()  # asked-for states: "the open door" -> ("open",)
+    every: bool = False  # all that fit: "the doors", "all the mugs", "every door"
 
 
 class EntityIndex:
@@ -57,6 +61,8 @@ class EntityIndex:
         self.determiners = grammar.word_set("determiners")
         self.pronouns = {tuple(p.split()) for p in grammar.word_set("pronouns")}
         self.robot_words = grammar.word_set("robot")
+        self.quantifiers = grammar.word_set("quantifiers")
+        self.states = {tuple(tokens(w)): state for w, state in grammar.state_words.items()}
         self.full: dict[tuple[str, ...], set[str]] = {}
         self.head: dict[str, set[str]] = {}
         preps = grammar.word_set("prepositions")
@@ -71,7 +77,26 @@ class EntityIndex:
                 head = _head_noun(toks, preps)
                 if head is not None:
                     self.head.setdefault(head, set()).add(e.id)
+        # "every room" is every room, not only those whose names end in "room"
+        self.kinds: dict[str, set[str]] = {}
+        for e in entities:
+            for kind in (e.kind, *e.categories):  # "all the devices" too
+                if kind not in ("user", "object"):
+                    self.kinds.setdefault(kind, set()).add(e.id)
+        self.plural = self._plurals()
         self.max_len = max((len(k) for k in self.full), default=1)
+
+    def _plurals(self) -> dict[str, set[str]]:
+        """"doors" -> every door, "mugs" -> every mug: the plural of a head noun or of a
+        one-word name, unless that plural is itself a name ("keys")."""
+        out: dict[str, set[str]] = {}
+        nouns = {**{k[0]: ids for k, ids in self.full.items() if len(k) == 1}, **self.head,
+                 **self.kinds}
+        for noun, ids in nouns.items():
+            many = plural_of(noun)
+            if (many,) not in self.full and many not in self.head:
+                out.setdefault(many, set()).update(ids)
+        return out
 
     def display(self, entity_id: str) -> str:
         e = self.entities.get(entity_id)
@@ -88,17 +113,40 @@ class EntityIndex:
                 i += 1
                 continue
             j = i
-            while j < len(toks) - 1 and toks[j] in self.determiners and j + 1 not in used:
+            while j < len(toks) - 1 and j + 1 not in used and (
+                    toks[j] in self.determiners or toks[j] in self.quantifiers):
                 j += 1
-            m = self._at(toks, j, used, i) if j != i else None
+            k, states = self._states_at(toks, j, used) if j != i else (j, ())
+            m = self._at(toks, k, used, i) if j != i else None
             if m is None:
+                states = ()
                 m = self._at(toks, i, used, i)
             if m is None:
                 i += 1
                 continue
-            out.append(m)
+            every = m.every or any(t in self.quantifiers for t in toks[m.start:m.end])
+            kind = self.kinds.get(toks[m.end - 1]) if every and m.end - m.start > 1 else None
+            if kind and (toks[m.end - 1],) not in self.full:
+                m = replace(m, ids=self._sorted(kind))
+            out.append(replace(m, states=states, every=every and not m.pronoun))
             i = m.end
         return out
+
+    def _states_at(self, toks: Sequence[str], i: int,
+                   used: frozenset[int]) -> tuple[int, tuple[str, ...]]:
+        """Past the state words at `i` ("the switched on tv"): where the name starts, and
+        the states asked for; only when a name follows (else they are no adjectives)."""
+        states: list[str] = []
+        while True:
+            for words, state in self.states.items():
+                n = len(words)
+                if tuple(toks[i:i + n]) == words and i + n < len(toks) and not any(
+                        p in used for p in range(i, i + n + 1)):
+                    states.append(state)
+                    i += n
+                    break
+            else:
+                return i, tuple(states)
 
     def _at(self, toks: Sequence[str], i: int, used: frozenset[int], det: int) -> Mention | None:
         for length in range(min(self.max_len, len(toks) - i), 0, -1):
@@ -114,6 +162,9 @@ class EntityIndex:
                 return Mention(det, i + length, (), words, pronoun=True)
             if length == 1 and span[0] in self.head:
                 return Mention(det, i + 1, self._sorted(self.head[span[0]]), words)
+            if length == 1 and span[0] in self.plural:
+                return Mention(det, i + 1, self._sorted(self.plural[span[0]]), words,
+                               every=True)
         return None
 
     def _sorted(self, ids: set[str]) -> tuple[str, ...]:
@@ -131,6 +182,16 @@ class EntityIndex:
                 if score >= 70 and eid not in out:
                     out.append(eid)
         return tuple(out[:limit])
+
+
+def plural_of(noun: str) -> str:
+    """The regular plural ("door" -> "doors", "glass" -> "glasses"): enough for the
+    nouns a world names things by; an irregular one ("shelves") is an alias there."""
+    if noun.endswith(("s", "x", "z", "ch", "sh")):
+        return noun + "es"
+    if noun.endswith("y") and noun[-2:-1] not in "aeiou":
+        return noun[:-1] + "ies"
+    return noun + "s"
 
 
 def _head_noun(toks: list[str], prepositions: frozenset[str]) -> str | None:

@@ -7,7 +7,9 @@ live in `skills/templates.yaml`; a skill with no template is said by its name's 
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -19,6 +21,44 @@ from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.errors import FileFormatError
 
 Names = Mapping[str, str]
+
+
+@dataclass(frozen=True)
+class Agreement:
+    """Number agreement: "the keys are on the shoe rack", not "the keys is".
+
+    A name is plural when its last word ends in one of `plural` and in none of
+    `singular` ("keys", not "glass" or "bus"); a verb right after a placeholder that
+    names a plural thing takes its plural form (`verbs`). Data from a phrase file's
+    `agreement` section, so a world with "scissors" or "glasses" needs no code.
+    """
+
+    verbs: Mapping[str, str]
+    plural: tuple[str, ...] = ("s",)
+    singular: tuple[str, ...] = ("ss", "us", "is")
+
+    @classmethod
+    def from_data(cls, data: object) -> Agreement:
+        section = data if isinstance(data, Mapping) else {}
+        return cls({str(k): str(v) for k, v in (section.get("verbs") or {}).items()},
+                   tuple(str(e) for e in section.get("plural_endings") or ("s",)),
+                   tuple(str(e) for e in section.get("singular_endings") or ("ss", "us", "is")))
+
+    def is_plural(self, name: str) -> bool:
+        words = name.lower().split()
+        last = words[-1] if words else ""
+        return (len(last) > 2 and last.endswith(self.plural)
+                and not last.endswith(self.singular))
+
+    def apply(self, template: str, values: Mapping[str, object]) -> str:
+        """`template` with the verbs after plural placeholders made plural."""
+        for key, value in values.items():
+            if not isinstance(value, str) or not self.is_plural(value):
+                continue
+            for one, many in self.verbs.items():
+                template = re.sub(rf"\{{{re.escape(key)}\}} {re.escape(one)}\b",
+                                  f"{{{key}}} {many}", template)
+        return template
 
 
 class Templates:
@@ -33,6 +73,7 @@ class Templates:
         self.phrases: dict[str, str] = dict(data.get("phrases") or {})
         self.perspective: dict[str, str] = {
             str(k): str(v) for k, v in (data.get("perspective") or {}).items()}
+        self.agreement = Agreement.from_data(data.get("agreement"))
 
     # --- robot phrases ------------------------------------------------------------------
     def phrase(self, key: str, **values: object) -> str:
@@ -79,12 +120,13 @@ class _Say:
         if node.type is NodeType.CONDITION:
             forms = self.t.conditions.get(node.name) or self.t.defaults.get(
                 "condition", ["{words} {args}", "not {words} {args}"])
-            return _format(forms[1 if negated else 0], values).strip()
+            form = self.t.agreement.apply(forms[1 if negated else 0], values)
+            return _format(form, values).strip()
         if negated:
             return _format(self.t.shapes.get("inverter", "not {child}"),
                            {"child": self.leaf(node)})
         template = self.t.leaves.get(node.name) or self.t.defaults.get("action", "{words} {args}")
-        return _format(template, values).strip()
+        return _format(self.t.agreement.apply(template, values), values).strip()
 
     def _arg(self, key: str, value: object) -> str:
         if key in ("text", "seconds") or not isinstance(value, str):
@@ -150,6 +192,8 @@ class _Say:
 
     def sequence(self, node: Node) -> str:
         kids = list(node.children)
+        if kids and all(_is_check(c) for c in kids):  # checks only: "X and Y", not "if X, Y"
+            return self.cond(node)
         if len(kids) > 1 and _is_check(kids[0]):
             checks = []
             while len(kids) > 1 and _is_check(kids[0]):

@@ -42,6 +42,13 @@ Tree conventions (the regression table in tests/language/ follows them):
   door and the bedroom door" opens both.
 - A prohibition ("do not go to the kitchen") is never turned into a tree: kind
   "unknown" with a message (a tree can only say what to do).
+- A plural or a quantifier means each thing that fits: "close all the doors", "close the
+  doors", "close every door" is sequence(close(d) for each door); a check over them holds
+  when it holds for each. A state before a name is no name: "the open door" is a door
+  (when several fit, the question carries the state and the dialogue asks among those
+  the world shows open).
+- A yes/no question is a check: "is the fridge closed?" is inverter(is_open(fridge)),
+  "can you see the keys?" is_visible(keys) (the session answers once it ran).
 - "it"/"them"/"that" refer to the last entity named (in this instruction, else the
   dialogue's `Context.last_object`) that fits the parameter's type.
 
@@ -60,7 +67,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from diagbt_tui.bt.canonical import to_dict
-from diagbt_tui.bt.spec import Node
+from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.combiner import Combination, Combiner
 from diagbt_tui.language.encoder import Encoder, shared_encoder
@@ -228,7 +235,9 @@ class Understander:
         explain.sort(key=lambda e: [int(p) for p in e.node_id.split(".")])
         said = self.templates.phrase("tree", plan=plan)
         cond, comma, rest = plan.partition(", ")
-        if plan.startswith("if ") and comma and not rest.startswith("otherwise"):
+        if _only_checks(best.tree):  # "is the tv on?": "I'll check the tv is on."
+            said = self.templates.phrase("tree_checks", plan=plan)
+        elif plan.startswith("if ") and comma and not rest.startswith("otherwise"):
             said = self.templates.phrase("tree_guarded", cond=cond, plan=rest)
         return Understanding(
             "tree", _sentence(said), best.tree, explain,
@@ -269,6 +278,15 @@ class _Lazy:
 
     def encode(self, texts: Sequence[str]) -> Any:
         return self.owner.encoder().encode(texts)
+
+
+def _only_checks(node: Node) -> bool:
+    """A plan that only checks: conditions, negated or in a sequence (a question)."""
+    if node.type is NodeType.CONDITION:
+        return True
+    if node.type is NodeType.INVERTER:
+        return node.child.type is NodeType.CONDITION
+    return node.type is NodeType.SEQUENCE and all(_only_checks(c) for c in node.children)
 
 
 def _node_id(path: tuple[int, ...]) -> str:

@@ -389,6 +389,50 @@
   question: [missing_argument]
 - say: go to the kitchen and pick up the dish
   question: [ambiguous, bowl, plate]
+# a state said before a name is no name of its own: "the open door" is a door (the
+# dialogue then asks among the doors that are open now)
+- say: close the open door
+  question: [ambiguous, kitchen_door, living_room_door, bedroom_door, bathroom_door]
+- say: if you see the open door close it
+  question: [ambiguous, kitchen_door, living_room_door, bedroom_door, bathroom_door]
+- say: open the closed fridge
+  tree: open(target=fridge)
+- say: switch off the switched-on tv
+  tree: switch_off(target=tv)
+
+# --- plurals and quantifiers: one step for each thing that fits --------------------------
+- say: close all the doors
+  tree: sequence(close(target=kitchen_door), close(target=living_room_door), close(target=bedroom_door), close(target=bathroom_door))
+- say: close every door
+  tree: sequence(close(target=kitchen_door), close(target=living_room_door), close(target=bedroom_door), close(target=bathroom_door))
+- say: open the doors
+  tree: sequence(open(target=kitchen_door), open(target=living_room_door), open(target=bedroom_door), open(target=bathroom_door))
+- say: turn off all the devices
+  tree: sequence(switch_off(target=stove), switch_off(target=microwave), switch_off(target=tv))
+- say: go to every room
+  tree: sequence(go_to(target=kitchen), go_to(target=living_room), go_to(target=hallway), go_to(target=bedroom), go_to(target=bathroom))
+- say: switch off the tv and the stove
+  tree: sequence(switch_off(target=tv), switch_off(target=stove))
+- say: open the fridge and the wardrobe
+  tree: sequence(open(target=fridge), open(target=wardrobe))
+- say: if all the doors are closed say hello
+  tree: sequence(sequence(inverter(is_open(target=kitchen_door)), inverter(is_open(target=living_room_door)), inverter(is_open(target=bedroom_door)), inverter(is_open(target=bathroom_door))), say(text=hello))
+- say: pick up the keys and put them on the coffee table
+  tree: sequence(pick(object=keys), place(object=keys, target=coffee_table))
+- say: bring me the keys
+  tree: give(object=keys)
+
+# --- yes/no questions are checks (the session answers them once they ran) ---------------
+- say: is the tv on?
+  tree: is_on(target=tv)
+- say: is the fridge closed?
+  tree: inverter(is_open(target=fridge))
+- say: are the keys on the shoe rack?
+  tree: object_on(object=keys, target=shoe_rack)
+- say: can you see the keys?
+  tree: is_visible(object=keys)
+- say: are all the doors closed?
+  tree: sequence(inverter(is_open(target=kitchen_door)), inverter(is_open(target=living_room_door)), inverter(is_open(target=bedroom_door)), inverter(is_open(target=bathroom_door)))
 
 # --- not understood (type B) --------------------------------------------------------------
 - say: fly to the moon

@@ -160,6 +160,28 @@ def test_back_translation_is_plain_english(understander: Understander) -> None:
     assert all(node_id for node_id, _ in iter_nodes(result.tree))
 
 
+
+@pytest.mark.parametrize(("text", "said"), [
+    ("are the keys on the shoe rack?", "I'll check the keys are on the shoe rack."),
+    ("if the keys are on the shoe rack, pick them up",
+     "If the keys are on the shoe rack, I'll pick up the keys."),
+    ("check whether the wardrobe is shut", "I'll check the wardrobe is not open."),
+    ("is the tv on and is the fridge open?", "I'll check the tv is on and the fridge is open."),
+])
+def test_a_plural_thing_agrees_and_checks_are_said_as_checks(
+        understander: Understander, text: str, said: str) -> None:
+    assert understander.understand(text).text == said
+
+
+def test_a_state_before_a_name_is_asked_for_not_read_as_a_name(
+        understander: Understander) -> None:
+    result = understander.understand("close the open door")
+    assert result.kind == "question" and result.about == "the open door"
+    assert result.problem is not None and result.problem.states == ("open",)
+    result = understander.understand("switch off the switched-on tv")
+    assert result.kind == "tree" and result.text == "I'll switch off the tv."
+
+
 BAD = ["", "   ", "\n\t", "42", "3.14", "😀😀😀", "打开门", "Откройте дверь", "\x00\x07\x1b[2J",
        "{type: sequence, children: []}", "<root><Sequence/></root>", "- - -\n: :",
        "a" * 50_000, "go to the kitchen and " * 3000, "((((((((((", "if if if if then else",
