@@ -23,6 +23,13 @@ phrases:
   cant_undo: "I can't undo that: {reason}"
   internal: "Something went wrong inside me ({what}); the details are in the log."
   tell_not_found: "I couldn't find {thing}"
+  # a plan of checks only is a question ("is the tv on?"): its answer, a state from `states`
+  answer_yes: "Yes, {state}."
+  answer_no: "No, {state}."
+  # "where are the keys?" ({state} from `states`: "the keys are on the shoe rack")
+  where: "{state}."
+  where_user: "you have {thing}"
+  where_what: "I can tell you where a thing is: name one, like 'where are the keys?'"
 
   # --- questions (Q&A templates) ---------------------------------------------------------
   which: "Which {about} do you mean: {choices}?"
@@ -100,6 +107,9 @@ words:
   nevermind: ["never mind", nevermind, cancel, "forget it", "forget about it", abort, "cancel that"]
   abilities: ["what can you do", "what do you know", "what can you do for me", help, "help me",
               "what are you able to do", "what do you do"]
+  # a question about where a thing is: answered from what the robot knows, not a task
+  where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
+          "where did i leave", "where did i put"]
   thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",
            "well done", nice, cool, perfect]
 
@@ -163,3 +173,11 @@ states:
 # are near them in meaning (e.g. [find]). None today: "find" is no longer a synonym of
 # `look_for` (skills/primitives.yaml), so the language layer already calls it type B.
 learn_first: []
+
+# Number agreement in `steps` and `states` (as in templates.yaml): a verb right after
+# {a placeholder} that names a plural thing takes the plural form ("the keys are on the
+# shoe rack", "I know where the keys are").
+agreement:
+  verbs: {is: are, was: were}
+  plural_endings: [s]
+  singular_endings: [ss, us, is]

@@ -16,6 +16,7 @@ import yaml
 
 from diagbt_tui import paths
 from diagbt_tui.errors import FileFormatError
+from diagbt_tui.language.templates import Agreement
 
 _PUNCT = re.compile(r"[^\w' ]+")
 
@@ -49,6 +50,8 @@ class Phrases:
     learn_first: tuple[str, ...] = ()
     #: a condition said as a state: (when it holds, when it does not)
     states: Mapping[str, tuple[str, str]] = field(default_factory=dict)
+    #: "the keys are", not "the keys is" (the `agreement` section)
+    agreement: Agreement = field(default_factory=lambda: Agreement({"is": "are"}))
 
     def say(self, key: str, **values: Any) -> str:
         """The phrase `key` with its placeholders filled."""
@@ -86,6 +89,7 @@ def load_phrases(path: Path | None = None) -> Phrases:
         learn_first=tuple(normalise(str(v)) for v in data.get("learn_first") or ()),
         states={str(k): (str(v[0]), str(v[1])) for k, v in (data.get("states") or {}).items()
                 if isinstance(v, list) and len(v) == 2},
+        agreement=Agreement.from_data(data.get("agreement")),
     )
 
 

@@ -1,6 +1,7 @@
 """Small pure helpers the session uses to read answers and expand quantifiers.
 
 - `choose`: which option an answer means ("the red one", "red", "1", "the one on the table").
+- `in_states`: the options in the state a question's words asked for ("the open door").
 - `nearest_entities`: names close to an unknown word, by spelling (rapidfuzz) and meaning.
 - `substitute` / `drop_clause`: rewrite the instruction with the answer, or without a step.
 - `correction`: which argument "no, the blue one" / "I meant the bedroom" replaces.
@@ -27,6 +28,7 @@ _FILLER = frozenset({"the", "a", "an", "one", "ones", "i", "mean", "meant", "no"
                      "that", "this", "it", "is", "my", "want", "said", "oh", "sorry", "thing"})
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "last": -1,
              "one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
+_IN_PHRASE = re.compile(r"\b(?:the|a|an|my|your)\s+(?:\w+[\s-]+){0,2}$", re.IGNORECASE)
 _WHERE = re.compile(r"\b(?:on|in|at|by|near|from|inside|under)\b\s+(?P<place>.+)$")
 
 
@@ -127,11 +129,30 @@ def nearest_entities(word: str, entities: Sequence[Entity], encoder: Encoder | N
     return out[:limit]
 
 
+def in_states(options: Sequence[str], states: Sequence[str],
+              facts: Mapping[str, Any]) -> tuple[str, ...]:
+    """The options the world shows in every state asked for ("the open door": the doors
+    open now); all of them when none is, or when nothing was asked for."""
+    def shows(option: str, state: str) -> bool:
+        return any((facts.get(section) or {}).get(option) == state
+                   for section in ("doors", "containers", "devices"))
+
+    fitting = tuple(o for o in options if all(shows(o, s) for s in states))
+    return fitting if states and fitting else tuple(options)
+
+
 def substitute(request: str, about: str, replacement: str) -> str:
-    """`request` with the words `about` replaced (the answer to a question about them)."""
+    """`request` with the words `about` replaced (the answer to a question about them).
+
+    A bare noun inside a noun phrase takes the name without its article: "door" in "the
+    open door" -> "the open kitchen door", not "the open the kitchen door".
+    """
     if about:
         found = re.search(re.escape(about), request, flags=re.IGNORECASE)
         if found:
+            if strip_article(about) == about.strip().lower() and _IN_PHRASE.search(
+                    request[: found.start()]):
+                replacement = strip_article(replacement)
             return request[: found.start()] + replacement + request[found.end():]
         bare = strip_article(about)
         found = re.search(rf"\b(?:the |a |an |my |your )?{re.escape(bare)}\b", request,

@@ -126,7 +126,14 @@ class PlanSpeaker:
 
     def state(self, node: Node) -> str | None:
         """A check as a state ("the fridge is not open"), None if it is no check or the
-        phrase book has no state for it."""
+        phrase book has no state for it. Checks joined by a sequence or a fallback are
+        said joined: "the tv is on and the remote is on the couch"."""
+        if node.type in (NodeType.SEQUENCE, NodeType.FALLBACK) and len(node.children) > 1:
+            states = [self.state(c) for c in node.children]
+            if not all(states):
+                return None
+            return join_words([s for s in states if s],
+                              "and" if node.type is NodeType.SEQUENCE else "or")
         negated = node.type is NodeType.INVERTER
         leaf = node.child if negated else node
         if leaf.type is not NodeType.CONDITION or leaf.name not in self.phrases.states:
@@ -136,11 +143,15 @@ class PlanSpeaker:
         if leaf.arg("target") in self.into:  # "the apple is in the fridge"
             forms = self.phrases.states.get(f"{leaf.name}_into", forms)
         try:
-            return forms[1 if negated else 0].format(**values)
+            return self.phrases.agreement.apply(forms[1 if negated else 0], values).format(
+                **values)
         except (KeyError, IndexError):
             return None
 
     def _sequence(self, kids: list[Node]) -> list[str]:
+        states = [self.state(k) for k in kids]
+        if len(kids) > 1 and all(states):  # checks only: "check X and Y", not "check Y if X"
+            return [f"check {join_words([s for s in states if s])}"]
         conds: list[str] = []
         while len(kids) - len(conds) > 1 and (state := self.state(kids[len(conds)])):
             conds.append(state)  # checks in front of steps are what the steps wait on
@@ -168,7 +179,7 @@ class PlanSpeaker:
             values["duration"] = duration(values["seconds"])
         if template is not None:
             try:
-                return template.format(**values)
+                return self.phrases.agreement.apply(template, values).format(**values)
             except (KeyError, IndexError):
                 pass
         args = " ".join(str(v) for v in values.values())

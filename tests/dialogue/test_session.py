@@ -392,11 +392,77 @@ def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session)
      "I'll pick up the red mug and put the red mug on the coffee table."),
     ("put the apple in the fridge and close it",
      "I'll open the fridge, pick up the apple, put the apple in the fridge and close the fridge."),
+    # a plural thing takes a plural verb
+    ("if the keys are on the shoe rack pick them up",
+     "I'll pick up the keys if the keys are on the shoe rack."),
+    ("are the keys on the shoe rack?", "I'll check the keys are on the shoe rack."),
+    # checks joined by "and" are said joined, not one as the other's condition
+    ("if the tv is on and the remote is on the couch, turn the tv off",
+     "I'll switch off the tv if the tv is on and the remote is on the couch."),
+    ("if all the doors are closed say hello",
+     "I'll say 'hello' if the kitchen door is not open, the living room door is not open, "
+     "the bedroom door is not open and the bathroom door is not open."),
+    ("close all the doors", "I'll close the kitchen door, close the living room door, "
+     "close the bedroom door and close the bathroom door."),
+    ("switch off the tv and the stove", "I'll switch off the tv and switch off the stove."),
+    ("switch off the switched-on tv", "I'll switch off the tv."),
 ])
 def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str,
                                                      said: str) -> None:
     replies = session.say(text)
     assert replies[0].text == said
+
+
+@pytest.mark.parametrize(("text", "answer"), [
+    ("is the tv on?", "No, the tv is off."),
+    ("are the keys on the shoe rack?", "Yes, the keys are on the shoe rack."),
+    ("is the fridge closed?", "Yes, the fridge is not open."),
+    ("can you see the keys?", "No, I can't see the keys."),
+    ("are all the doors closed?", "No, the kitchen door is open."),
+])
+def test_a_yes_no_question_is_checked_and_answered(session: Session, text: str,
+                                                   answer: str) -> None:
+    assert kinds(session.say(text)) == ["tree"]
+    assert session.run_until_idle()
+    assert [r.text for r in session.pop_events()] == [answer]
+
+
+@pytest.mark.parametrize(("text", "answer"), [
+    ("where are the keys?", "The keys are on the shoe rack."),
+    ("where's the apple", "The apple is in the fridge."),
+    ("where is my phone?", "I don't know where the phone is."),
+    ("where is the mug?", "The red mug is on the counter and the blue mug is on the kitchen "
+                          "table."),
+    ("where are the mugs?", "The red mug is on the counter and the blue mug is on the kitchen "
+                            "table."),
+    ("where is the kitchen?", "I can tell you where a thing is: name one, like 'where are "
+                              "the keys?'"),
+])
+def test_where_a_thing_is_is_answered_not_learned(session: Session, text: str,
+                                                 answer: str) -> None:
+    replies = session.say(text)
+    assert [(r.kind, r.text) for r in replies] == [("info", answer)]
+    assert session.pending is None and not session.busy
+
+
+def test_the_open_door_is_one_open_now(session: Session) -> None:
+    """A state before a name picks among the things the world shows in that state."""
+    (reply,) = session.say("close the open door")  # the kitchen and living room doors
+    assert reply.kind == "question"
+    assert reply.text == "Which door do you mean: the kitchen door or the living room door?"
+    session.say("never mind")
+    session.world.force_door("living_room_door", False)  # type: ignore[attr-defined]
+    (reply,) = session.say("close the open door")
+    assert (reply.kind, reply.text) == ("tree", "I'll close the kitchen door.")
+
+
+def test_the_answer_to_which_door_keeps_the_state_word(session: Session) -> None:
+    """"if you see the open door close it", "the kitchen door": the open kitchen door."""
+    (reply,) = session.say("if you see the open door close it")
+    assert reply.kind == "question" and reply.text.startswith("Which door do you mean")
+    (reply,) = session.say("the kitchen door")
+    assert (reply.kind, reply.text) == (
+        "tree", "I'll close the kitchen door if the kitchen door is open.")
 
 
 def _teach_find_and_free_the_gripper(session: Session) -> None:
