@@ -84,6 +84,8 @@ words:
   # Before a name these mean all that fit ("close all the doors", "every door"), as a
   # plural does ("the doors"): one step for each ("every room": each room of the world).
   quantifiers: [all, every, each, both]
+  # A pronoun that takes all the things the step before was about ("close them").
+  plural_pronouns: [them]
   particles: ['on', 'off', 'up', 'down', 'out', 'in', 'over', 'away', 'back', 'around']
   minutes: [minute, minutes, min, mins]
   seconds: [second, seconds, sec, secs]

@@ -74,6 +74,7 @@ class Grounding:
     #: one argument list per thing when a step is about several ("close all the doors"):
     #: the step is done for each, in order; empty for a step about one thing
     each: tuple[tuple[tuple[str, ArgValue], ...], ...] = ()
+    group: tuple[str, ...] = ()  # the things of `each`, for a "them" that follows
 
     @property
     def ok(self) -> bool:
@@ -159,6 +160,7 @@ class Grounder:
         chosen = ok or _best_problems(readings)
         if chosen and chosen[0].mentioned:
             refs.history.extend(chosen[0].mentioned)
+            refs.group = chosen[0].group  # "close the doors and lock them": each door
         if chosen and chosen[0].ok and clause.role == "do" and chosen[0].skill is not None:
             refs.last_step = (chosen[0].skill, clause.text)
         return chosen
@@ -443,12 +445,13 @@ class Grounder:
             args[param.name] = got
             named.append(got)
         place = self._place(skill, mentions, taken)
+        group = several[1] if several is not None else ()
         each = () if several is None else tuple(
             tuple((k, one if k == several[0] else v) for k, v in args.items())
             for one in several[1])
         return Grounding(**base, args=tuple(args.items()),  # type: ignore[arg-type]
                          mentioned=tuple(named) + ((place,) if place else ()), place=place,
-                         each=each)
+                         each=each, group=group)
 
     def _place(self, skill: Skill, mentions: list[Mention], taken: set[int]) -> str:
         """The one room a room-only skill's step names and no argument took: that skill
@@ -468,6 +471,10 @@ class Grounder:
             if k in taken:
                 continue
             if m.pronoun:
+                group = self._group(m, ptype, refs)
+                if group:
+                    taken.add(k)
+                    return group
                 target = refs.resolved.get(m.words) or self._antecedent(ptype, refs, named)
                 if target is not None:
                     taken.add(k)
@@ -497,6 +504,14 @@ class Grounder:
                            self.index.near_names(_strip_det(unknown, self)), skill.name,
                            param.name, ptype)
         return _missing(skill, param, clause, ptype)
+
+    def _group(self, m: Mention, ptype: str, refs: References) -> tuple[str, ...]:
+        """"them" after a step about several things ("if the doors are open close them"):
+        all of those that fit; empty for any other pronoun or none."""
+        if m.words not in self.grammar.word_set("plural_pronouns") or m.words in refs.resolved:
+            return ()
+        fitting = tuple(e for e in refs.group if fits(self.index.entities[e], ptype))
+        return fitting if len(fitting) > 1 else ()
 
     def _user_place(self, clause: Clause, ptype: str) -> str | None:
         """The user, for a place the step leaves unsaid but says is theirs: "come back",

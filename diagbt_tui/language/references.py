@@ -39,6 +39,7 @@ class References:
     last_object: str | None = None
     resolved: Mapping[str, str] = field(default_factory=dict)
     last_step: tuple[Skill, str] | None = None  # the previous step's skill and words
+    group: tuple[str, ...] = ()  # the things the last step was about, when several
 
 
 @dataclass(frozen=True)

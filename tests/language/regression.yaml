@@ -417,6 +417,10 @@
   tree: sequence(open(target=fridge), open(target=wardrobe))
 - say: if all the doors are closed say hello
   tree: sequence(sequence(inverter(is_open(target=kitchen_door)), inverter(is_open(target=living_room_door)), inverter(is_open(target=bedroom_door)), inverter(is_open(target=bathroom_door))), say(text=hello))
+- say: if the doors are open close them
+  tree: sequence(sequence(is_open(target=kitchen_door), is_open(target=living_room_door), is_open(target=bedroom_door), is_open(target=bathroom_door)), sequence(close(target=kitchen_door), close(target=living_room_door), close(target=bedroom_door), close(target=bathroom_door)))
+- say: open the doors, take the keys and put them on the coffee table
+  tree: sequence(sequence(open(target=kitchen_door), open(target=living_room_door), open(target=bedroom_door), open(target=bathroom_door)), pick(object=keys), place(object=keys, target=coffee_table))
 - say: pick up the keys and put them on the coffee table
   tree: sequence(pick(object=keys), place(object=keys, target=coffee_table))
 - say: bring me the keys
