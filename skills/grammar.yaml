@@ -77,6 +77,14 @@ antonyms: {closed: open, shut: open, 'off': 'on', invisible: visible, unknown: k
 state_words: {open: open, opened: open, closed: closed, shut: closed, switched on: 'on',
               turned on: 'on', running: 'on', switched off: 'off', turned off: 'off'}
 
+# The check a state word stands for when it picks among several things: "close the open
+# doors" closes each door only if it is open. [condition, its parameter, holds when true]
+state_checks:
+  open: [is_open, target, true]
+  closed: [is_open, target, false]
+  'on': [is_on, target, true]
+  'off': [is_on, target, false]
+
 # Words the grounding treats specially when it looks for the things a clause names.
 words:
   determiners: [the, a, an, my, your, our, his, her, their, this, that, these, those, some, any]

@@ -149,7 +149,8 @@ class Combiner:
         prior = g.score - 1.0 if g.score <= 1.0 else 0.0
         node, notes = self._one(g, g.args)
         if g.each:  # "close all the doors": the step for each door, in order
-            kids = [self._one(g, args) for args in g.each]
+            kids = [self._only_if(g, thing, *self._one(g, args))
+                    for thing, args in zip(g.group, g.each, strict=True)]
             node = Node(NodeType.SEQUENCE, children=tuple(n for n, _ in kids))
             notes = [Note((), g.clause.text, f"{g.by}, for each", g.score),
                      *(n for k, (_, ns) in enumerate(kids) for n in _shift(ns, (k,)))]
@@ -172,6 +173,23 @@ class Combiner:
         if g.negated:
             node = spec.inverter(node)
             notes = [Note((), g.negation, f"negation '{g.negation}'", 1.0), *_shift(notes, (0,))]
+        return node, notes
+
+    def _only_if(self, g: Grounding, thing: str, node: Node,
+                 notes: list[Note]) -> tuple[Node, list[Note]]:
+        """A step for one of several things asked for in a state ("close the open doors"),
+        done only if that thing is in it: fallback(not is_open(door), close(door))."""
+        checks = [self.grammar.state_checks[s] for s in g.only if s in self.grammar.state_checks]
+        if not checks or g.skill is None or g.skill.kind == "condition":
+            return node, notes
+        for name, param, holds in checks:
+            check = Node(NodeType.CONDITION, name=name, args=((param, thing),))
+            skip = spec.inverter(check) if holds else check
+            why = f"only if it is {' and '.join(g.only)} ('{g.clause.text}')"
+            checked = [Note(path, g.clause.text, why, 1.0)
+                       for path in ((0,), (0, 0))[:2 if holds else 1]]
+            notes = [Note((), g.clause.text, why, 1.0), *checked, *_shift(notes, (1,))]
+            node = Node(NodeType.FALLBACK, children=(skip, node))
         return node, notes
 
     def _build(self, s: Struct, kids: list[Candidate], slot: str = "do") -> Candidate | None:

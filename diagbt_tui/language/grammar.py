@@ -60,6 +60,8 @@ class Grammar:
     grounding: Mapping[str, float] = field(default_factory=dict)
     #: "open", "switched on" before a name -> the state asked for ("open", "on")
     state_words: Mapping[str, str] = field(default_factory=dict)
+    #: a state -> the check that holds in it: "open" -> ("is_open", "target", True)
+    state_checks: Mapping[str, tuple[str, str, bool]] = field(default_factory=dict)
 
     def limit(self, key: str, default: int) -> int:
         return int(self.limits.get(key, default))
@@ -166,6 +168,9 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
         grounding={str(k): float(v) for k, v in (data.get("grounding") or {}).items()},
         state_words={_yaml_words(k): _yaml_words(v)
                      for k, v in (data.get("state_words") or {}).items()},
+        state_checks={_yaml_words(k): (str(v[0]), str(v[1]), bool(v[2]))
+                      for k, v in (data.get("state_checks") or {}).items()
+                      if isinstance(v, list) and len(v) == 3},
     )
 
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -75,10 +75,22 @@ class Grounding:
     #: the step is done for each, in order; empty for a step about one thing
     each: tuple[tuple[tuple[str, ArgValue], ...], ...] = ()
     group: tuple[str, ...] = ()  # the things of `each`, for a "them" that follows
+    #: the states the things of `each` were asked in ("the open doors"): a step is done
+    #: only for a thing in them (see `state_checks` in the grammar)
+    only: tuple[str, ...] = ()
 
     @property
     def ok(self) -> bool:
         return self.skill is not None and self.problem is None
+
+
+@dataclass(frozen=True)
+class _Several:
+    """What "all the (open) doors" names: every thing that fits, and the states asked."""
+
+    ids: tuple[str, ...]
+    states: tuple[str, ...] = ()
+    param: str = ""
 
 
 @dataclass(frozen=True)
@@ -420,7 +432,7 @@ class Grounder:
         taken: set[int] = set()
         args: dict[str, ArgValue] = {}
         named: list[str] = []
-        several: tuple[str, tuple[str, ...]] | None = None  # the parameter, all it takes
+        several: _Several | None = None  # "all the doors": the first such parameter
         base = dict(clause=clause, skill=skill, by=by, score=score, negated=negated,
                     negation=negation)
         for param in skill.params:
@@ -439,19 +451,20 @@ class Grounder:
             got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
             if isinstance(got, Problem):
                 return Grounding(**base, problem=got)  # type: ignore[arg-type]
-            if isinstance(got, tuple):
-                several = several or (param.name, got)
-                got = got[-1]
+            if isinstance(got, _Several):
+                several = several or replace(got, param=param.name)
+                got = got.ids[-1]
             args[param.name] = got
             named.append(got)
         place = self._place(skill, mentions, taken)
-        group = several[1] if several is not None else ()
+        group = several.ids if several is not None else ()
         each = () if several is None else tuple(
-            tuple((k, one if k == several[0] else v) for k, v in args.items())
-            for one in several[1])
+            tuple((k, one if k == several.param else v) for k, v in args.items())
+            for one in several.ids)
         return Grounding(**base, args=tuple(args.items()),  # type: ignore[arg-type]
                          mentioned=tuple(named) + ((place,) if place else ()), place=place,
-                         each=each, group=group)
+                         each=each, group=group,
+                         only=several.states if several is not None else ())
 
     def _place(self, skill: Skill, mentions: list[Mention], taken: set[int]) -> str:
         """The one room a room-only skill's step names and no argument took: that skill
@@ -464,7 +477,7 @@ class Grounder:
 
     def _entity_for(self, param: Param, mentions: list[Mention], taken: set[int],
                     refs: References, named: list[str], skill: Skill,
-                    clause: Clause) -> str | tuple[str, ...] | Problem:
+                    clause: Clause) -> str | _Several | Problem:
         """The entity (or, for "all the doors", the entities) `param` takes, or why not."""
         ptype = self._param_type(param)
         for k, m in enumerate(mentions):
@@ -474,7 +487,7 @@ class Grounder:
                 group = self._group(m, ptype, refs)
                 if group:
                     taken.add(k)
-                    return group
+                    return _Several(group)
                 target = refs.resolved.get(m.words) or self._antecedent(ptype, refs, named)
                 if target is not None:
                     taken.add(k)
@@ -490,7 +503,7 @@ class Grounder:
             if chosen is not None:
                 return chosen
             if m.every:
-                return tuple(fitting)
+                return _Several(tuple(fitting), m.states)
             return Problem("ambiguous", m.words, tuple(fitting), skill.name, param.name, ptype,
                            m.states)
         unknown = self._unknown_phrase(clause, mentions, taken)

@@ -44,9 +44,11 @@ Tree conventions (the regression table in tests/language/ follows them):
   "unknown" with a message (a tree can only say what to do).
 - A plural or a quantifier means each thing that fits: "close all the doors", "close the
   doors", "close every door" is sequence(close(d) for each door); a check over them holds
-  when it holds for each. A state before a name is no name: "the open door" is a door
-  (when several fit, the question carries the state and the dialogue asks among those
-  the world shows open).
+  when it holds for each; "them" after it is each of them too. A state before a name is
+  no name: "the open door" is a door (when several fit, the question carries the state
+  and the dialogue asks among those the world shows open); with a plural the state is
+  checked at run time: "close the open doors" is sequence(fallback(not is_open(d),
+  close(d)) for each door) (the grammar's `state_checks`).
 - A yes/no question is a check: "is the fridge closed?" is inverter(is_open(fridge)),
   "can you see the keys?" is_visible(keys) (the session answers once it ran).
 - "it"/"them"/"that" refer to the last entity named (in this instruction, else the

@@ -406,6 +406,8 @@ def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session)
      "close the bedroom door and close the bathroom door."),
     ("switch off the tv and the stove", "I'll switch off the tv and switch off the stove."),
     ("switch off the switched-on tv", "I'll switch off the tv."),
+    ("switch off the switched-on devices", "I'll switch off the stove if the stove is on, "
+     "switch off the microwave if the microwave is on, and switch off the tv if the tv is on."),
 ])
 def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str,
                                                      said: str) -> None:

@@ -417,6 +417,11 @@
   tree: sequence(open(target=fridge), open(target=wardrobe))
 - say: if all the doors are closed say hello
   tree: sequence(sequence(inverter(is_open(target=kitchen_door)), inverter(is_open(target=living_room_door)), inverter(is_open(target=bedroom_door)), inverter(is_open(target=bathroom_door))), say(text=hello))
+# a state picks among several at run time: each step only for a thing in that state
+- say: close the open doors
+  tree: sequence(fallback(inverter(is_open(target=kitchen_door)), close(target=kitchen_door)), fallback(inverter(is_open(target=living_room_door)), close(target=living_room_door)), fallback(inverter(is_open(target=bedroom_door)), close(target=bedroom_door)), fallback(inverter(is_open(target=bathroom_door)), close(target=bathroom_door)))
+- say: switch off the switched-on devices
+  tree: sequence(fallback(inverter(is_on(target=stove)), switch_off(target=stove)), fallback(inverter(is_on(target=microwave)), switch_off(target=microwave)), fallback(inverter(is_on(target=tv)), switch_off(target=tv)))
 - say: if the doors are open close them
   tree: sequence(sequence(is_open(target=kitchen_door), is_open(target=living_room_door), is_open(target=bedroom_door), is_open(target=bathroom_door)), sequence(close(target=kitchen_door), close(target=living_room_door), close(target=bedroom_door), close(target=bathroom_door)))
 - say: open the doors, take the keys and put them on the coffee table
