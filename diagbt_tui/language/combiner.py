@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from diagbt_tui.bt import spec
-from diagbt_tui.bt.spec import Node, NodeType
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.grammar import Grammar
 from diagbt_tui.language.grounding import Grounding
@@ -146,12 +146,14 @@ class Combiner:
 
     def _leaf(self, g: Grounding) -> Candidate:
         assert g.skill is not None
-        node = Node(g.skill.node_type, name=g.skill.name, args=g.args)
-        notes = [Note((), g.clause.text, g.by, g.score)]
         prior = g.score - 1.0 if g.score <= 1.0 else 0.0
-        if g.negated:
-            node = spec.inverter(node)
-            notes = [Note((), g.negation, f"negation '{g.negation}'", 1.0), *_shift(notes, (0,))]
+        node, notes = self._one(g, g.args)
+        if g.each:  # "close all the doors": the step for each door, in order
+            kids = [self._only_if(g, thing, *self._one(g, args))
+                    for thing, args in zip(g.group, g.each, strict=True)]
+            node = Node(NodeType.SEQUENCE, children=tuple(n for n, _ in kids))
+            notes = [Note((), g.clause.text, f"{g.by}, for each", g.score),
+                     *(n for k, (_, ns) in enumerate(kids) for n in _shift(ns, (k,)))]
         room_step = self.grammar.room_step()
         if g.place and room_step is not None:
             skill, param = room_step
@@ -161,6 +163,34 @@ class Combiner:
                      *_shift(notes, (1,))]
             node = Node(NodeType.SEQUENCE, children=(go, node))
         return Candidate(node, prior, tuple(notes))
+
+    @staticmethod
+    def _one(g: Grounding, args: tuple[tuple[str, ArgValue], ...]) -> tuple[Node, list[Note]]:
+        """The grounded step with `args`, inverted when its check was negated."""
+        assert g.skill is not None
+        node = Node(g.skill.node_type, name=g.skill.name, args=args)
+        notes = [Note((), g.clause.text, g.by, g.score)]
+        if g.negated:
+            node = spec.inverter(node)
+            notes = [Note((), g.negation, f"negation '{g.negation}'", 1.0), *_shift(notes, (0,))]
+        return node, notes
+
+    def _only_if(self, g: Grounding, thing: str, node: Node,
+                 notes: list[Note]) -> tuple[Node, list[Note]]:
+        """A step for one of several things asked for in a state ("close the open doors"),
+        done only if that thing is in it: fallback(not is_open(door), close(door))."""
+        checks = [self.grammar.state_checks[s] for s in g.only if s in self.grammar.state_checks]
+        if not checks or g.skill is None or g.skill.kind == "condition":
+            return node, notes
+        for name, param, holds in checks:
+            check = Node(NodeType.CONDITION, name=name, args=((param, thing),))
+            skip = spec.inverter(check) if holds else check
+            why = f"only if it is {' and '.join(g.only)} ('{g.clause.text}')"
+            checked = [Note(path, g.clause.text, why, 1.0)
+                       for path in ((0,), (0, 0))[:2 if holds else 1]]
+            notes = [Note((), g.clause.text, why, 1.0), *checked, *_shift(notes, (1,))]
+            node = Node(NodeType.FALLBACK, children=(skip, node))
+        return node, notes
 
     def _build(self, s: Struct, kids: list[Candidate], slot: str = "do") -> Candidate | None:
         if not kids:

@@ -10,15 +10,17 @@ to the nearest skill.
 Arguments come from the entities the clause names: names and aliases, with articles
 and possessives, or a head noun ("the mug" fits red_mug and blue_mug); a parameter's
 type picks the kind of entity; "it"/"them" take the last entity named that fits. A
-reference that fits several entities, or none, is never guessed: it becomes a
-`Problem` the caller turns into a question.
+plural or quantified reference ("the doors", "all the doors") takes every entity that
+fits: one step for each. A reference that fits several entities, or none, is never
+guessed: it becomes a `Problem` the caller turns into a question (with the states it
+asked for, "the open door", so the dialogue can pick by what the world shows).
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -50,6 +52,7 @@ class Problem:
     skill: str = ""
     param: str = ""
     param_type: str = ""
+    states: tuple[str, ...] = ()  # asked for with the words: "the open door" -> ("open",)
 
 
 @dataclass(frozen=True)
@@ -68,10 +71,26 @@ class Grounding:
     #: a room a room-only step names besides its arguments ("look for the keys in the
     #: kitchen"): the robot goes there first (see Combiner and `room_step` in the grammar)
     place: str = ""
+    #: one argument list per thing when a step is about several ("close all the doors"):
+    #: the step is done for each, in order; empty for a step about one thing
+    each: tuple[tuple[tuple[str, ArgValue], ...], ...] = ()
+    group: tuple[str, ...] = ()  # the things of `each`, for a "them" that follows
+    #: the states the things of `each` were asked in ("the open doors"): a step is done
+    #: only for a thing in them (see `state_checks` in the grammar)
+    only: tuple[str, ...] = ()
 
     @property
     def ok(self) -> bool:
         return self.skill is not None and self.problem is None
+
+
+@dataclass(frozen=True)
+class _Several:
+    """What "all the (open) doors" names: every thing that fits, and the states asked."""
+
+    ids: tuple[str, ...]
+    states: tuple[str, ...] = ()
+    param: str = ""
 
 
 @dataclass(frozen=True)
@@ -153,6 +172,7 @@ class Grounder:
         chosen = ok or _best_problems(readings)
         if chosen and chosen[0].mentioned:
             refs.history.extend(chosen[0].mentioned)
+            refs.group = chosen[0].group  # "close the doors and lock them": each door
         if chosen and chosen[0].ok and clause.role == "do" and chosen[0].skill is not None:
             refs.last_step = (chosen[0].skill, clause.text)
         return chosen
@@ -290,8 +310,10 @@ class Grounder:
             if _verb_eq(toks[i], ptoks[0]) and toks[i + 1:i + n] == ptoks[1:]:
                 return frozenset(range(i, i + n)), i == 0
         if not anywhere and n >= 2 and ptoks[-1] in self.particles and len(toks) > n:
-            # a split phrasal verb: "turn the tv on"
-            if _verb_eq(toks[0], ptoks[0]) and toks[1:n - 1] == ptoks[1:-1]:
+            # a split phrasal verb: "turn the tv on"; not when the verb already has its
+            # particle ("switch off the switched on tv" does not switch it on)
+            if _verb_eq(toks[0], ptoks[0]) and toks[1:n - 1] == ptoks[1:-1] and \
+                    toks[n - 1] not in self.particles:
                 for j in range(n - 1, len(toks)):
                     if toks[j] == ptoks[-1]:
                         return frozenset([*range(n - 1), j]), True
@@ -410,6 +432,7 @@ class Grounder:
         taken: set[int] = set()
         args: dict[str, ArgValue] = {}
         named: list[str] = []
+        several: _Several | None = None  # "all the doors": the first such parameter
         base = dict(clause=clause, skill=skill, by=by, score=score, negated=negated,
                     negation=negation)
         for param in skill.params:
@@ -428,11 +451,20 @@ class Grounder:
             got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
             if isinstance(got, Problem):
                 return Grounding(**base, problem=got)  # type: ignore[arg-type]
+            if isinstance(got, _Several):
+                several = several or replace(got, param=param.name)
+                got = got.ids[-1]
             args[param.name] = got
             named.append(got)
         place = self._place(skill, mentions, taken)
+        group = several.ids if several is not None else ()
+        each = () if several is None else tuple(
+            tuple((k, one if k == several.param else v) for k, v in args.items())
+            for one in several.ids)
         return Grounding(**base, args=tuple(args.items()),  # type: ignore[arg-type]
-                         mentioned=tuple(named) + ((place,) if place else ()), place=place)
+                         mentioned=tuple(named) + ((place,) if place else ()), place=place,
+                         each=each, group=group,
+                         only=several.states if several is not None else ())
 
     def _place(self, skill: Skill, mentions: list[Mention], taken: set[int]) -> str:
         """The one room a room-only skill's step names and no argument took: that skill
@@ -445,12 +477,17 @@ class Grounder:
 
     def _entity_for(self, param: Param, mentions: list[Mention], taken: set[int],
                     refs: References, named: list[str], skill: Skill,
-                    clause: Clause) -> str | Problem:
+                    clause: Clause) -> str | _Several | Problem:
+        """The entity (or, for "all the doors", the entities) `param` takes, or why not."""
         ptype = self._param_type(param)
         for k, m in enumerate(mentions):
             if k in taken:
                 continue
             if m.pronoun:
+                group = self._group(m, ptype, refs)
+                if group:
+                    taken.add(k)
+                    return _Several(group)
                 target = refs.resolved.get(m.words) or self._antecedent(ptype, refs, named)
                 if target is not None:
                     taken.add(k)
@@ -465,7 +502,10 @@ class Grounder:
             chosen = _resolved(refs.resolved, m.words, fitting)
             if chosen is not None:
                 return chosen
-            return Problem("ambiguous", m.words, tuple(fitting), skill.name, param.name, ptype)
+            if m.every:
+                return _Several(tuple(fitting), m.states)
+            return Problem("ambiguous", m.words, tuple(fitting), skill.name, param.name, ptype,
+                           m.states)
         unknown = self._unknown_phrase(clause, mentions, taken)
         if not unknown and (user := self._user_place(clause, ptype)):
             return user
@@ -477,6 +517,14 @@ class Grounder:
                            self.index.near_names(_strip_det(unknown, self)), skill.name,
                            param.name, ptype)
         return _missing(skill, param, clause, ptype)
+
+    def _group(self, m: Mention, ptype: str, refs: References) -> tuple[str, ...]:
+        """"them" after a step about several things ("if the doors are open close them"):
+        all of those that fit; empty for any other pronoun or none."""
+        if m.words not in self.grammar.word_set("plural_pronouns") or m.words in refs.resolved:
+            return ()
+        fitting = tuple(e for e in refs.group if fits(self.index.entities[e], ptype))
+        return fitting if len(fitting) > 1 else ()
 
     def _user_place(self, clause: Clause, ptype: str) -> str | None:
         """The user, for a place the step leaves unsaid but says is theirs: "come back",
