@@ -29,12 +29,11 @@ from diagbt_tui.bt.spec import (
     Node,
     NodeType,
     action,
-    condition,
-    inverter,
     parent_id,
     sequence,
 )
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.answers import Answers
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
 from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo, finished_steps
 from diagbt_tui.dialogue.explain import Why, explain_tree
@@ -48,7 +47,6 @@ from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import EditOp, Merger
-from diagbt_tui.language.references import plural_of
 from diagbt_tui.memory.skill import Skill
 
 log = logging.getLogger(__name__)
@@ -108,6 +106,7 @@ class Session(LiveEdits):
                          if e.kind == "room" or "container" in e.categories)
         self.speaker = PlanSpeaker(self.phrases, self.names, self._is_guard, self._example_of,
                                    into)
+        self.answers = Answers(self.phrases, self.speaker)
         self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time)
         self.disambiguator = Disambiguator(
             self.entities, self._skills, lambda: facts_of(self.world),
@@ -208,7 +207,7 @@ class Session(LiveEdits):
         self._reported = True
         assert self.running is not None
         snap = self._snapshot or self.running.snapshot()
-        answer = self._yes_or_no(snap)
+        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
         if answer is not None:  # "is the tv on?": "No, the tv is off."
             self.events.append(Reply("info", answer))
             return
@@ -228,25 +227,6 @@ class Session(LiveEdits):
                                steps_done=self._steps_done())
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
         self.events.append(Reply("question", f"{said} {offer}", ("yes", "no"), ("yes", "no")))
-
-    def _yes_or_no(self, snap: Snapshot) -> str | None:
-        """A plan of checks only ("is the tv on?", "are the keys on the shoe rack?") is a
-        question: its answer is the state found, not "Done". None for any other plan."""
-        if self.tree is None:
-            return None
-        checks = list(_checks(self.tree, "0"))
-        if not checks or any(self.speaker.state(c) is None for c, _ in checks):
-            return None
-        by_id = snap.by_id()
-        for check, node_id in checks:
-            state = by_id.get(node_id)
-            if state is not None and state.status is Status.FAILURE:
-                other = check.child if check.type is NodeType.INVERTER else inverter(check)
-                return self.phrases.say("answer_no", state=self.speaker.state(other))
-        if snap.status is not Status.SUCCESS:
-            return None
-        said = join_words([self.speaker.state(c) or "" for c, _ in checks])
-        return self.phrases.say("answer_yes", state=said)
 
     def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
         """The innermost learned skill whose call holds `node_id`, and its call in words."""
@@ -328,44 +308,10 @@ class Session(LiveEdits):
             if self.phrases.is_word(kind, said):
                 return [Reply("info", self.phrases.say(
                     kind, abilities=join_words(list(self.phrases.abilities))))]
-        where = self._where(said)
+        where = self.answers.where(said, self.entities, self.facts())
         if where is not None:
             return [Reply("info", where)]
         return self._dispatch(said)
-
-    def _where(self, said: str) -> str | None:
-        """"where are the keys?": where the robot knows the thing named to be (no task to
-        run or learn; "the mug": each mug); None if `said` is no such question."""
-        if not self.phrases.starts_with_word("where", said):
-            return None
-        text = normalise(said)
-        found = mentions(text, self.entities)
-        if len(found) > 1:
-            return self.phrases.say("where_what")
-        said_words = set(text.split())  # "where are the mugs?": each mug
-        words = text[found[0][0]:found[0][1]] if found else ""
-        things = [e for e in self.entities
-                  if (words in e.words() if found else
-                      any(plural_of(w) in said_words for w in e.words() if " " not in w))
-                  and (e.kind == "object" or (e.kind == "furniture" and e.room))]
-        states = [self._where_one(e) for e in things]
-        if not states or not all(states):  # "where is the kitchen?", "where are they?"
-            return self.phrases.say("where_what")
-        answer = self.phrases.say("where", state=join_words([s for s in states if s]))
-        return answer[:1].upper() + answer[1:]
-
-    def _where_one(self, entity: Entity) -> str | None:
-        """"the keys are on the shoe rack", "I'm holding the keys", "I don't know where the
-        phone is": a state from the phrase book."""
-        facts = self.facts()
-        place = facts["objects"].get(entity.id) if entity.kind == "object" else entity.room
-        if not facts["known"].get(entity.id, True) or place is None:
-            return self.speaker.state(inverter(condition("knows_location", object=entity.id)))
-        if place == "robot":
-            return self.speaker.state(condition("holding", object=entity.id))
-        if place == "user":
-            return self.phrases.say("where_user", thing=self.speaker.the(entity.id))
-        return self.speaker.state(condition("object_on", object=entity.id, target=str(place)))
 
     def _dispatch(self, said: str) -> list[Reply]:
         """An edit of the running tree if the merge rules say so, else a new task."""
@@ -871,20 +817,3 @@ def _without(node: Node, here: str, gone: str) -> Node | None:
         return None
     return node.with_children(kids)
 
-
-def _checks(node: Node, node_id: str) -> list[tuple[Node, str]]:
-    """The checks a plan of checks only is made of, with their node ids: a condition or
-    its negation, through sequences ("the tv is on and the remote is on the couch");
-    empty when the plan does anything else."""
-    if node.type is NodeType.CONDITION or (
-            node.type is NodeType.INVERTER and node.child.type is NodeType.CONDITION):
-        return [(node, node_id)]
-    if node.type is not NodeType.SEQUENCE or not node.children:
-        return []
-    out: list[tuple[Node, str]] = []
-    for i, child in enumerate(node.children):
-        found = _checks(child, f"{node_id}.{i}")
-        if not found:
-            return []
-        out += found
-    return out

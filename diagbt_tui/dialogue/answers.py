@@ -1,0 +1,99 @@
+"""Questions the robot answers from what it knows, with no task to run or learn.
+
+- `yes_or_no`: a plan made of checks only ("is the tv on?", "are the keys on the shoe
+  rack?") is answered with the state found ("No, the tv is off."), not "Done".
+- `where`: "where are the keys?" is answered from the world's facts.
+
+Every word comes from the phrase book (skills/dialogue.yaml) through the plan speaker.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from diagbt_tui.bt.snapshot import Snapshot, Status
+from diagbt_tui.bt.spec import Node, NodeType, condition, inverter
+from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
+from diagbt_tui.dialogue.speech import PlanSpeaker
+from diagbt_tui.dialogue.teacher import mentions
+from diagbt_tui.language.entities import Entity
+from diagbt_tui.language.references import plural_of
+
+
+@dataclass
+class Answers:
+    """Answers in the phrase book's words; the session asks them before anything else."""
+
+    phrases: Phrases
+    speaker: PlanSpeaker
+
+    def yes_or_no(self, tree: Node, snap: Snapshot) -> str | None:
+        """The answer to a plan of checks only, from the statuses in `snap`; None for any
+        other plan (or one still running)."""
+        checks = _checks(tree, "0")
+        if not checks or any(self.speaker.state(c) is None for c, _ in checks):
+            return None
+        by_id = snap.by_id()
+        for check, node_id in checks:
+            state = by_id.get(node_id)
+            if state is not None and state.status is Status.FAILURE:
+                other = check.child if check.type is NodeType.INVERTER else inverter(check)
+                return self.phrases.say("answer_no", state=self.speaker.state(other))
+        if snap.status is not Status.SUCCESS:
+            return None
+        said = join_words([self.speaker.state(c) or "" for c, _ in checks])
+        return self.phrases.say("answer_yes", state=said)
+
+    def where(self, said: str, entities: Sequence[Entity],
+              facts: Mapping[str, Any]) -> str | None:
+        """Where the robot knows the thing named to be ("the mug": each mug); None if
+        `said` is no "where" question."""
+        if not self.phrases.starts_with_word("where", said):
+            return None
+        text = normalise(said)
+        found = mentions(text, entities)
+        if len(found) > 1:
+            return self.phrases.say("where_what")
+        said_words = set(text.split())  # "where are the mugs?": each mug
+        words = text[found[0][0]:found[0][1]] if found else ""
+        things = [e for e in entities
+                  if (words in e.words() if found else
+                      any(plural_of(w) in said_words for w in e.words() if " " not in w))
+                  and (e.kind == "object" or (e.kind == "furniture" and e.room))]
+        states = [self._where_one(e, facts) for e in things]
+        if not states or not all(states):  # "where is the kitchen?", "where are they?"
+            return self.phrases.say("where_what")
+        answer = self.phrases.say("where", state=join_words([s for s in states if s]))
+        return answer[:1].upper() + answer[1:]
+
+    def _where_one(self, entity: Entity, facts: Mapping[str, Any]) -> str | None:
+        """"the keys are on the shoe rack", "I'm holding the keys", "I don't know where the
+        phone is"."""
+        place = facts["objects"].get(entity.id) if entity.kind == "object" else entity.room
+        if not facts["known"].get(entity.id, True) or place is None:
+            return self.speaker.state(inverter(condition("knows_location", object=entity.id)))
+        if place == "robot":
+            return self.speaker.state(condition("holding", object=entity.id))
+        if place == "user":
+            return self.phrases.say("where_user", thing=self.speaker.the(entity.id))
+        return self.speaker.state(condition("object_on", object=entity.id, target=str(place)))
+
+
+def _checks(node: Node, node_id: str) -> list[tuple[Node, str]]:
+    """The checks a plan of checks only is made of, with their node ids: a condition or
+    its negation, through sequences ("the tv is on and the remote is on the couch");
+    empty when the plan does anything else."""
+    if node.type is NodeType.CONDITION or (
+            node.type is NodeType.INVERTER and node.child.type is NodeType.CONDITION):
+        return [(node, node_id)]
+    if node.type is not NodeType.SEQUENCE or not node.children:
+        return []
+    out: list[tuple[Node, str]] = []
+    for i, child in enumerate(node.children):
+        found = _checks(child, f"{node_id}.{i}")
+        if not found:
+            return []
+        out += found
+    return out
