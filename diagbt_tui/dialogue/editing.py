@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import Snapshot, Status
-from diagbt_tui.bt.spec import Node, NodeType, action, iter_nodes
+from diagbt_tui.bt.spec import Node, NodeType, action, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -181,7 +181,7 @@ class LiveEdits:
         if change is None:
             return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
         old, new = change
-        edit = self._repaired(self.merger.correct(self.tree, old, new, done))
+        edit = self._repaired(self.merger.correct(self.tree, old, new, done), done)
         if edit.empty:
             return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
         text = self.phrases.say("edit_correct", new=self.speaker.the(new),
@@ -203,15 +203,21 @@ class LiveEdits:
                                 old=self.speaker.the(old))
         return [Reply("confirm", said)] + self._new_task(text)
 
-    def _repaired(self, edit: Edit) -> Edit:
-        """The edit with standard repairs on each node it puts in (a closed door on the way)."""
+    def _repaired(self, edit: Edit, done: Sequence[str] = ()) -> Edit:
+        """The edit with standard repairs on each node it puts in (a closed door on the way).
+
+        Each node is checked against the state the steps still to run before it leave:
+        alone, "pick the blue mug" would get a trip to the mug the step before already
+        drives to, and "give the blue mug" a whole second fetch of what is held by then.
+        """
         from diagbt_tui.language.merger import _changed_ids, apply_ops
 
         assert self.tree is not None
         ops = []
         for op in edit.ops:
             if op.op == "replace" and op.node is not None and op.node.is_leaf:
-                checked = self.disambiguator.check(op.node, ALL_ANSWERED)
+                before = _leaves_before(edit.tree, op.node_id, set(done))
+                checked = self.disambiguator.check(op.node, ALL_ANSWERED, after=before)
                 if checked.tree is not None and checked.tree != op.node:
                     op = EditOp("replace", op.node_id, checked.tree)
             ops.append(op)
@@ -397,6 +403,18 @@ def _get(tree: Node, node_id: str) -> Node:
     from diagbt_tui.bt.spec import get_node
 
     return get_node(tree, node_id)
+
+
+def _leaves_before(tree: Node, node_id: str, done: set[str]) -> Node | None:
+    """The leaves still to run before `node_id`, in execution order, as one sequence (the
+    plan whose effects that node is checked after); None when there are none."""
+    leaves = []
+    for other_id, node in iter_nodes(tree):
+        if other_id == node_id:
+            break
+        if node.is_leaf and other_id not in done:
+            leaves.append(node)
+    return sequence(*leaves) if leaves else None
 
 
 def finished_steps(tree: Node, steps_done: int) -> tuple[list[str], Node]:

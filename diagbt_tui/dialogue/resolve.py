@@ -173,6 +173,7 @@ def correction(rest: str, tree: Node, done: Iterable[str], entities: Sequence[En
     tokens = [w for w in normalise(rest).split() if w not in _FILLER]
     if not tokens or not used:
         return None
+    said = " ".join(tokens)
     best: tuple[int, str, str] | None = None
     for old in used:
         old_entity = by_id[old]
@@ -184,7 +185,9 @@ def correction(rest: str, tree: Node, done: Iterable[str], entities: Sequence[En
             if hits < len(tokens):
                 continue
             shared = len(names & set(" ".join(old_entity.words()).split()))
-            score = hits * 10 + shared
+            # "the cup" is the cup, not the red mug whose alias "red cup" also has "cup"
+            exact = 5 if said in entity.words() else 0
+            score = hits * 10 + exact + shared
             if best is None or score > best[0]:
                 best = (score, old, entity.id)
     return (best[1], best[2]) if best else None
