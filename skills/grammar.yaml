@@ -268,6 +268,11 @@ rules:
     match: '^(?P<a>.+?),? and (?:at the same time|simultaneously|in parallel),? (?P<b>.+)$'
     op: parallel
   # --- sequence --------------------------------------------------------------------------
+  # "X but only if Y", "X, and only if Y": the condition guards all that comes before it
+  # (before the sequence rule, which would split at "but" and leave "only" as a step)
+  - name: but_only_if
+    match: '^(?P<a>.+?),? (?:but|and) only if (?P<cond>.+)$'
+    op: if
   - name: check_or
     match: '^(?P<a>.+?),? or (?P<b>.+)$'
     op: fallback
@@ -297,7 +302,7 @@ rules:
     match: '^(?P<a>.+?),? unless (?P<cond>.+)$'
     op: unless
   - name: if_after
-    match: '^(?P<a>.+?),? (?:if|when|whenever|in case|as soon as) (?P<cond>.+)$'
+    match: '^(?!only if )(?P<a>.+?),? (?:if|when|whenever|in case|as soon as) (?P<cond>.+)$'
     op: if
   - name: before
     match: '^(?P<a>.+?),? before (?P<b>.+)$'

@@ -16,7 +16,8 @@ Tree conventions (the regression table in tests/language/ follows them):
 - "X and Y", "X, then Y", "X. Y.", "first X then Y", "X before Y", "after X, Y",
   "Y after X": sequence(X, Y); nested step lists are flattened.
 - "if/when X, Y", "Y if X", "Y only if X": sequence(X, Y) -- the check guards the
-  steps; "if X, Y and Z" is sequence(X, Y, Z). A negated check ("is not open", "is
+  steps; "if X, Y and Z" is sequence(X, Y, Z); "Y and Z but only if X" guards both
+  (sequence(X, Y, Z)); "only if X" alone is a check. A negated check ("is not open", "is
   closed", "you don't see") is inverter(condition).
 - "Y unless X" / "unless X, Y": sequence(inverter(X), Y), the same as "if not X, Y".
 - "X, otherwise Y" / "X, if that fails Y": fallback(X, Y);

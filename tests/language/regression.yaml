@@ -177,6 +177,12 @@
   tree: sequence(battery_low(), charge())
 - say: pick up the remote only if you can see it
   tree: sequence(is_visible(object=remote), pick(object=remote))
+- say: pick up the remote but only if you can see it
+  tree: sequence(is_visible(object=remote), pick(object=remote))
+- say: switch on the tv, but only if the stove is off
+  tree: sequence(inverter(is_on(target=stove)), switch_on(target=tv))
+- say: go to the kitchen and pick up the cup but only if the tv is on
+  tree: sequence(is_on(target=tv), go_to(target=kitchen), pick(object=cup))
 - say: go to the bedroom unless the bedroom door is closed
   tree: sequence(is_open(target=bedroom_door), go_to(target=bedroom))
 - say: open the fridge unless it is open
@@ -260,6 +266,8 @@
 - say: When the tv is on. Turn it off. Then go to the kitchen.
   tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
 - say: if the bedroom door is closed
+  tree: inverter(is_open(target=bedroom_door))
+- say: only if the bedroom door is closed
   tree: inverter(is_open(target=bedroom_door))
 
 # --- contrast --------------------------------------------------------------------------
