@@ -497,13 +497,17 @@ class Session(LiveEdits):
         return self._dispatch(text)
 
     def _verbs(self) -> set[str]:
-        """The first words of every skill's name and synonyms ("go", "pick", "charge")."""
+        """The first words of every action's and skill's name and synonyms ("go", "pick",
+        "charge"). A check's words are states ("the X is open"), not verbs: with them
+        "the bedroom door", an answer, would read as a task of its own."""
         verbs = set()
         for skill in self._skills():
+            if skill.kind == "condition":
+                continue
             for phrase in (skill.name.replace("_", " "), *skill.synonyms):
                 first = normalise(phrase).split()[:1]
                 verbs.update(first)
-        return verbs
+        return verbs - NOT_A_VERB
 
     def _contrast_rest(self, text: str) -> str | None:
         """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""

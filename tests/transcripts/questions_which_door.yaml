@@ -1,0 +1,26 @@
+# Answering "which door?" with a door's name: the answer fills the question, it is not a
+# new task ("the bedroom door" once read as "open the bedroom door", since a check's
+# synonym "the X is open" made "the" count as a verb).
+diagbt_transcript: 1
+world: apartment
+seed: 0
+skills: shipped
+turns:
+  - user: go to the door
+  - expect:
+      reply: {kind: question, contains: Which door}
+  - user: the bedroom door
+  - expect:
+      reply: {kind: tree, contains: go to the bedroom door}
+      tree: {has: ["go_to(target=bedroom_door)"], lacks: ["open(target=bedroom_door)"]}
+  - user: stop
+  - user: go to the bedroom but only if the door is open
+  - expect:
+      reply: {kind: question, contains: Which door}
+  - user: the bedroom door
+  - expect:
+      tree: {has: ["is_open(target=bedroom_door)", "go_to(target=bedroom)"]}
+  - wait: idle
+  - expect:
+      status: FAILURE
+      world: {robot_room: {not: bedroom}}
