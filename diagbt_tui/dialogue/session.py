@@ -600,14 +600,18 @@ class Session(LiveEdits):
                                                  self._name_of(choice)))
 
     def _offer_answer(self, pending: Pending, text: str) -> list[Reply]:
+        """"Shall I learn it?": yes teaches, no drops it, a new instruction is done instead;
+        anything else ("maybe") asks again rather than being a thing to learn."""
         if self.phrases.starts_with_word("yes", text):
             self.pending = Pending("teach", pending.request)
             reply = self.teacher.start(pending.request, pending.about)
             return [Reply("question", reply.text)]
-        self.pending = None
         if self.phrases.starts_with_word("no", text):
+            self.pending = None
             return [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
-        return self._say(text)
+        if self._is_instruction(text):
+            return self._take_as_new_task(text)
+        return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
 
     def _relearn_answer(self, pending: Pending, text: str) -> list[Reply]:
         """After a taught skill failed: "yes" teaches it anew (a new version of the same
