@@ -40,6 +40,7 @@ _STEP_SPLIT = re.compile(
     r"|otherwise|if it's not)\b))"
 )
 _FIX = re.compile(r"^(?:no,?\s*)?step\s+(?P<n>\d+)\s+(?:is|should be|=|:)\s*(?P<text>.+)$")
+_IT = re.compile(r"\b(?:it|them|that one)\b")
 _PRONOUNS = {"my": "your", "me": "you", "i": "you", "mine": "yours", "myself": "yourself"}
 
 
@@ -258,6 +259,7 @@ class Teacher:
             return TeachReply(self.phrases.say("teach_too_deep"))
         child = self._lesson(step, clause, lesson.depth + 1)
         child.waiting_step = step
+        _inherit_it(child, lesson)
         self.stack.append(child)
         return TeachReply(self.phrases.say("teach_nested", what=child.what))
 
@@ -417,6 +419,18 @@ def abstract_node(node: Node, binding: dict[str, str]) -> Node:
         }
         return node.with_args(**args)
     return node.with_children([abstract_node(c, binding) for c in node.children])
+
+
+def _inherit_it(child: Lesson, parent: Lesson) -> None:
+    """A nested lesson whose step says "it" ("search the whole house for it") and names
+    nothing is about the parent's thing: it takes the parent's parameter, so its own
+    steps can say "it" too and the parent calls it with that thing."""
+    if child.binding or not _IT.search(child.clause.lower()) or not parent.binding:
+        return
+    entity, name = next(iter(parent.binding.items()))
+    kind = next((p.type for p in parent.params if p.name == name), "object")
+    child.binding[entity] = name
+    child.params.append(Param(name, kind))
 
 
 def describe_lesson(lesson: Lesson) -> str:
