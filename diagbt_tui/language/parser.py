@@ -62,8 +62,14 @@ class ParsedInstruction:
 
 
 def normalise(text: str, grammar: Grammar) -> str:
-    """Lower case, ASCII words and sentence punctuation only, contractions expanded."""
+    """Lower case, ASCII words and sentence punctuation only, contractions expanded.
+
+    Accents are taken off, not the letters they sit on: "say héllo to José" says "hello
+    to jose" (dropping the letter said "h llo to jos").
+    """
     text = unicodedata.normalize("NFKC", text).replace("\u2019", "'").replace("\u2018", "'")
+    text = "".join(ch for ch in unicodedata.normalize("NFKD", text)
+                   if not unicodedata.combining(ch))
     text = "".join(" " if unicodedata.category(ch)[0] == "C" else ch for ch in text).lower()
     for pattern, replacement in grammar.rewrites:
         text = pattern.sub(replacement, text)

@@ -51,6 +51,10 @@
   tree: look_for(object=remote)
 - say: say hello
   tree: say(text=hello)
+- say: say héllo to José
+  tree: say(text=hello to jose)
+- say: go to the kitchen ☕ and say bonjour ça va
+  tree: sequence(go_to(target=kitchen), say(text=bonjour ca va))
 - say: wait 5 seconds
   tree: wait(seconds=5)
 - say: wait for ten seconds
