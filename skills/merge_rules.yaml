@@ -42,6 +42,12 @@ rules:
       - "^(?:no,? |sorry,? |oops,? )?i (?:meant|mean) (?P<rest>.+)$"
       - "^(?:no,? |not that,? )(?:i want |i said )?(?P<rest>(?:the |my |a )?.+)$"
       - "^(?:make it|change it to) (?P<rest>.+)$"
+  # "but only if the tv is on" while a task runs: that check before the step running now
+  # (the same as "first check if the tv is on"); `rest` keeps the "if" so it reads as a check
+  - name: condition
+    kind: insert
+    patterns:
+      - "^(?:but |and )?only (?P<rest>(?:if|when) .+)$"
   - name: insert
     kind: insert
     patterns:
