@@ -116,6 +116,7 @@ class Disambiguator:
                 changed = True
             if node.type is NodeType.SEQUENCE:
                 kids += out
+                _holds_after(child, state)
             elif out:
                 kids.append(_single(out, child) or child)
             else:
@@ -269,6 +270,13 @@ class Disambiguator:
         """Where to put the held thing down: what the robot is at, else its room."""
         facts = self._facts()
         return str(facts.get("robot_near") or facts.get("robot_room") or "")
+
+
+def _holds_after(step: Node, state: _State) -> None:
+    """A check that is a step of a sequence holds for the steps after it (they run only
+    if it does): after "if the bedroom door is open" no repair opens that door."""
+    if step.type is NodeType.CONDITION and step.name == "is_open":
+        state.opened.add(str(step.arg_map.get("target", "")))
 
 
 class _Everything(set):  # type: ignore[type-arg]

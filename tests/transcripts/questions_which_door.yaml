@@ -1,6 +1,8 @@
 # Answering "which door?" with a door's name: the answer fills the question, it is not a
 # new task ("the bedroom door" once read as "open the bedroom door", since a check's
-# synonym "the X is open" made "the" count as a verb).
+# synonym "the X is open" made "the" count as a verb). A plan that goes on only if a door
+# is open does not open it on the way (it said "I'll open the bedroom door and go to the
+# bedroom if the bedroom door is open").
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -19,7 +21,9 @@ turns:
       reply: {kind: question, contains: Which door}
   - user: the bedroom door
   - expect:
-      tree: {has: ["is_open(target=bedroom_door)", "go_to(target=bedroom)"]}
+      reply: {kind: tree, contains: "I'll go to the bedroom if the bedroom door is open"}
+      tree: {has: ["is_open(target=bedroom_door)", "go_to(target=bedroom)"],
+             count: {name: open, is: 0}}
   - wait: idle
   - expect:
       status: FAILURE
