@@ -59,6 +59,7 @@ phrases:
   teach_readback: "To {what}, I'll: {steps}. Is that right?"
   teach_which_step: "Which step is wrong? Say 'step N is ...', or 'never mind'."
   teach_no_such_step: "There is no step {number}; I have {count}."
+  teach_skipped: "OK, I'll leave out '{step}'. Back to {parent}: what next? (say 'done' when that's all)"
   teach_back_in: "Now I know how to {what}. Back to {parent}: what next? (say 'done' when that's all)"
   teach_similar: "That sounds like {other}, which I already know. Shall I remember '{phrase}' as another way to say it?"
   teach_synonym_saved: "OK, '{phrase}' now means {other}."

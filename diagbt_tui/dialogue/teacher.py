@@ -74,6 +74,7 @@ class Lesson:
     waiting_step: str | None = None  # the parent step a nested lesson is for
     after: list[str] = field(default_factory=list)  # the parent's steps said after that one
     replaces: bool = False  # a new version of the learned skill `name` (the old one failed)
+    refused: bool = False  # the last step said was not taken ("skip" leaves just it out)
 
     @property
     def what(self) -> str:
@@ -167,7 +168,7 @@ class Teacher:
             lesson.state = "confirm"
             return TeachReply(self._readback())
         if self.phrases.is_word("skip", text):
-            return TeachReply(self.phrases.say("teach_more"))
+            return self._skip()
         if self.phrases.is_word("yes", text):  # "ok" is not a step to learn
             key = "teach_more" if lesson.steps else "teach_need_step"
             return TeachReply(self.phrases.say(key))
@@ -175,6 +176,21 @@ class Teacher:
         if fix:  # "no, step 2 is ..." before the list is read back
             return self._fix_step(int(fix.group("n")), fix.group("text").strip(), False)
         return self._add_steps(split_steps(text)) or TeachReply(self.phrases.say("teach_more"))
+
+    def _skip(self) -> TeachReply:
+        """"skip" leaves out the step just refused; in a nested lesson with none refused
+        and no steps yet, it leaves out the step that lesson is for, so the lesson above
+        goes on (the way out of a nested lesson the docs promise)."""
+        lesson = self.lesson
+        if lesson.refused or lesson.depth == 0 or lesson.steps:
+            lesson.refused = False
+            return TeachReply(self.phrases.say("teach_more"))
+        self.stack.pop()
+        problem = self._add_steps(lesson.after)
+        if problem is not None:
+            return problem
+        return TeachReply(self.phrases.say("teach_skipped", step=you_form(lesson.clause),
+                                           parent=self.lesson.what))
 
     def _fix_step(self, number: int, text: str, read_back: bool) -> TeachReply:
         """Replace step `number` (1-based) with `text`; then read the list back or ask for more."""
@@ -192,6 +208,7 @@ class Teacher:
         for index, step in enumerate(steps):
             depth = len(self.stack)
             problem = self._add_step(step)
+            self.lesson.refused = problem is not None and len(self.stack) == depth
             if problem is not None:
                 if len(self.stack) > depth:
                     self.lesson.after = steps[index + 1:]

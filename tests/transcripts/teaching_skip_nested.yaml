@@ -1,0 +1,41 @@
+# "skip" is a way out of a nested lesson: said in one that has no steps yet, the step it
+# was for is left out and the lesson above goes on (it only said "OK. What next?" and
+# kept the robot in the nested lesson, where "done" got "I need at least one step").
+# After "too many new things at once", "skip" leaves out just that step.
+diagbt_transcript: 1
+world: apartment
+seed: 0
+skills: shipped
+turns:
+  - user: tidy up the kitchen
+  - user: go to the kitchen
+  - user: clean the counter
+  - expect:
+      reply: {kind: question, contains: "how to clean the counter either"}
+  - user: wipe the counter
+  - expect:
+      reply: {kind: question, contains: "how to wipe the counter either"}
+  - user: polish the shine
+  - expect:
+      reply: {kind: question, contains: "too many new things"}
+  - user: skip
+  - expect:
+      reply: {kind: question, contains: "What next"}
+  - user: skip
+  - expect:
+      reply: {kind: question, contains: ["leave out 'wipe the counter'", "Back to clean the counter"]}
+  - user: skip
+  - expect:
+      reply: {kind: question, contains: ["leave out 'clean the counter'", "Back to tidy up the kitchen"]}
+  - user: switch on the stove
+  - user: done
+  - expect:
+      reply: {kind: question, contains: ["1. go to the kitchen", "2. switch on the stove. Is that right?"]}
+  - user: yes
+  - expect:
+      skills: {has: [tidy_up], lacks: [clean, wipe]}
+      reply: {kind: tree}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {robot_room: kitchen, devices: {stove: "on"}}
