@@ -120,7 +120,9 @@ class LiveEdits:
             return None
         if kind == "correct":
             return self._correct(match.rest) if self.busy else self._correct_idle(match.rest)
-        if not self.busy:
+        if not self.busy:  # nothing runs to go after, before or alongside: just do it
+            if kind == "parallel" and self._understand(match.text).kind != "tree":
+                return self._new_task(match.rest)  # "say hello while you drive", done driving
             return self._new_task(match.rest) if kind in ("append", "insert") else None
         new = self._edit_piece(match)
         if isinstance(new, list):
