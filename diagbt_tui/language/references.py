@@ -1,7 +1,8 @@
 """What a clause names: the world's entities as words, and who "it" is.
 
 `EntityIndex` knows every way an entity can be called (names, aliases, the id spelled
-out, and a multi-word name's head noun: "the mug" fits red_mug and blue_mug);
+out, and a multi-word name's head noun: "the mug" fits red_mug and blue_mug, unless
+that noun is a verb: "set" alone is no "tv set");
 `References` carries, through one instruction, the entities named so far, the
 dialogue's last object and the answers to earlier questions. Pure data over
 `Entity` records: the world itself is never imported.
@@ -60,6 +61,7 @@ class EntityIndex:
         self.full: dict[tuple[str, ...], set[str]] = {}
         self.head: dict[str, set[str]] = {}
         preps = grammar.word_set("prepositions")
+        verbs = grammar.word_set("verbs")  # "tv set": "set the cup down" names no tv
         for e in entities:
             for phrase in (*e.words(), e.id):
                 toks = tokens(phrase)
@@ -69,7 +71,7 @@ class EntityIndex:
                     continue
                 self.full.setdefault(tuple(toks), set()).add(e.id)
                 head = _head_noun(toks, preps)
-                if head is not None:
+                if head is not None and head not in verbs:
                     self.head.setdefault(head, set()).add(e.id)
         self.max_len = max((len(k) for k in self.full), default=1)
 

@@ -399,6 +399,13 @@
   question: [unknown_entity]
 - say: pick it up
   question: [missing_argument]
+# "set" is a verb here, not the head noun of the tv's alias "tv set" (it put the cup on the tv)
+- say: set down the cup
+  question: [missing_argument]
+- say: set the cup on the desk
+  tree: place(object=cup, target=desk)
+- say: switch on the tv set
+  tree: switch_on(target=tv)
 - say: go to the kitchen and pick up the dish
   question: [ambiguous, bowl, plate]
 
