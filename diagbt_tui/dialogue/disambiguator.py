@@ -106,6 +106,7 @@ class Disambiguator:
         if node.type in (NodeType.ACTION, NodeType.CONDITION):
             return self._leaf(node, node_id, state)
         if node.type is NodeType.SUBTREE:
+            self._subtree_grip(node, node_id, state)
             self._subtree_effects(node, state)
             return [node]
         kids: list[Node] = []
@@ -166,6 +167,33 @@ class Disambiguator:
         if before:
             self._repairs += 1
         return [*before, node]
+
+    def _subtree_grip(self, node: Node, node_id: str, state: _State) -> None:
+        """A learned skill that picks something up needs the gripper free, as a pick does:
+        ask to put down what is held (else it fails inside the skill, "gripper is full")."""
+        obj = self._first_pick(node)
+        if (obj and state.holding and state.holding != obj
+                and ("holding_other", obj) not in self._answered):
+            raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
+
+    def _first_pick(self, node: Node, depth: int = 0) -> str | None:
+        """The object a learned skill's call picks up first (through the skills it calls)."""
+        skill = next((s for s in self._skills() if s.name == node.name), None)
+        if skill is None or skill.tree is None or depth > 8:
+            return None
+        args = node.arg_map
+        for leaf in skill.tree.leaves():
+            values = {k: args.get(v[1:-1], v) if isinstance(v, str) and v.startswith("{")
+                      else v for k, v in leaf.args}
+            if leaf.type is NodeType.SUBTREE:
+                found = self._first_pick(leaf.with_args(**values), depth + 1)
+                if found:
+                    return found
+            elif leaf.name in ("place", "give"):
+                return None  # it puts something down first: the gripper may well be free
+            elif leaf.name == "pick":
+                return str(values.get("object", "")) or None
+        return None
 
     def _subtree_effects(self, node: Node, state: _State, depth: int = 0) -> None:
         """What a learned skill's call leaves behind: held thing, place, things seen."""
