@@ -80,6 +80,7 @@ phrases:
   habit_off: "OK, I'll stop {habit_ing}."
   habit_not_on: "I wasn't {habit_ing}."
   undo: "Undone (it was: {what})."
+  edit_nothing_running: "There's nothing running for that to change. Tell me the whole task, like 'look for the keys; if you can't find them, tell me'."
   nothing_to_undo: "There is nothing to undo."
   resumed: "OK, carrying on: I'll {plan}."
 
