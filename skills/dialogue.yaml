@@ -33,6 +33,7 @@ phrases:
   question_dropped: "OK, forget my question."
   abilities: "I can {abilities}. Tell me what to do, or teach me something new."
   thanks: "You're welcome."
+  greeting: "Hello! Tell me what to do, or ask 'what can you do'."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
   wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
   nothing_left: "OK. That leaves nothing to do."
@@ -102,6 +103,8 @@ words:
   nevermind: ["never mind", nevermind, cancel, "forget it", "forget about it", abort, "cancel that"]
   abilities: ["what can you do", "what do you know", "what can you do for me", help, "help me",
               "what are you able to do", "what do you do"]
+  greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
+             "hey robot", "good morning", "good afternoon", "good evening"]
   thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",
            "well done", nice, cool, perfect]
 

@@ -47,8 +47,11 @@ WORLD_HZ = 60
 TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
 MAX_TEXT = 2000
 # An answer that starts with one of these is about the question, not a new instruction.
+#: A question to the robot ("what are you doing", "how do you open the fridge") is neither
+#: a task to run nor one to learn.
+QUESTION_WORDS = frozenset({"what", "where", "who", "why", "how"})
 NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
-                        "yes", "not", "which", "on", "in", "from", "with", "at"})
+                        "yes", "not", "which", "on", "in", "from", "with", "at"}) | QUESTION_WORDS
 
 
 @dataclass
@@ -291,7 +294,7 @@ class Session(LiveEdits):
             return self._escape(said) or self._answer(said)
         if any(self.phrases.is_word(k, said) for k in ("yes", "no", "done", "skip")):
             return [Reply("info", self.phrases.say("no_question"))]
-        for kind in ("abilities", "thanks"):  # small talk, not a task to learn
+        for kind in ("abilities", "thanks", "greeting"):  # small talk, not a task to learn
             if self.phrases.is_word(kind, said):
                 return [Reply("info", self.phrases.say(
                     kind, abilities=join_words(list(self.phrases.abilities))))]
@@ -334,6 +337,8 @@ class Session(LiveEdits):
             replies += self._habit_on(name, say=not rest)
         if not rest:
             return replies
+        if set(normalise(rest).split()[:1]) & QUESTION_WORDS:
+            return replies + [Reply("error", self.phrases.say("not_understood", text=rest))]
         lesson = self._learn_first(rest)
         if lesson is not None:
             self.pending = Pending("teach", rest)

@@ -1,0 +1,37 @@
+# Small talk is answered, never taught: a greeting gets a greeting (it was "I can't hi.
+# Shall I learn it?"), and a question to the robot is not a skill to learn ("what are you
+# doing?" started a lesson, and the instructions after it became its steps; "how do you
+# open the fridge" ran a check).
+diagbt_transcript: 1
+world: apartment
+seed: 0
+skills: shipped
+turns:
+  - user: hi
+  - expect:
+      reply: {kind: info, contains: Hello}
+      asked: false
+  - user: hello robot
+  - expect:
+      reply: {kind: info, contains: Hello}
+      asked: false
+  - user: what are you doing?
+  - expect:
+      reply: {kind: error}
+      asked: false
+  - user: where are you
+  - expect:
+      reply: {kind: error}
+      asked: false
+  - user: how do you open the fridge
+  - expect:
+      reply: {kind: error}
+      asked: false
+      status: NONE
+  - user: turn the tv on
+  - expect:
+      reply: {kind: tree, contains: switch on the tv}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {devices: {tv: "on"}}
