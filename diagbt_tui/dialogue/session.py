@@ -130,6 +130,7 @@ class Session(LiveEdits):
         self._snapshot: Snapshot | None = None
         self._reported = True
         self._last_object: str | None = None
+        self._earlier: list[str] = []  # things the plans named, most recent first
         self._understander: Any = None
         self.last_understanding: Any = None  # the last parse (parse_ms, runner-up margin)
         self._build_understander()
@@ -695,7 +696,8 @@ class Session(LiveEdits):
     def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
         from diagbt_tui.language.understand import Context
 
-        context = Context(last_object=self._last_object, resolved=dict(resolved or {}))
+        context = Context(last_object=self._last_object, resolved=dict(resolved or {}),
+                          earlier=tuple(self._earlier))
         try:
             understood = self._understander.understand(text, context)
         except DiagbtError as err:
@@ -704,12 +706,13 @@ class Session(LiveEdits):
         return understood
 
     def _parse_step(self, text: str, it: str | None) -> Parsed:
-        saved = self._last_object
+        saved, earlier = self._last_object, self._earlier
         self._last_object = it or saved
+        self._earlier = []  # a lesson's "it" is its own thing, never the tv of a turn before
         try:
             understood = self._understand(text)
         finally:
-            self._last_object = saved
+            self._last_object, self._earlier = saved, earlier
         kind = understood.kind
         if kind == "tree":
             return Parsed("tree", understood.tree, understood.text)
@@ -718,11 +721,16 @@ class Session(LiveEdits):
         return Parsed(kind, None, understood.text)
 
     def _remember_objects(self, tree: Node) -> None:
+        """Who "it" is next turn: the last object the plan handles, and every thing it
+        names (a device, door or container fits "turn it off", "close it")."""
         for leaf in tree.leaves():
             for value in leaf.arg_map.values():
                 entity = next((e for e in self.entities if e.id == value), None)
-                if entity is not None and entity.kind == "object":
+                if entity is None or entity.kind in ("room", "user"):
+                    continue
+                if entity.kind == "object":
                     self._last_object = entity.id
+                self._earlier = [entity.id] + [e for e in self._earlier if e != entity.id][:7]
 
     def _save_skill(self, skill: Skill) -> Skill:
         saved: Skill = self.store.save(skill)

@@ -500,6 +500,10 @@ class Grounder:
         last = refs.last_object
         if last and last in self.index.entities and fits(self.index.entities[last], ptype):
             return last
+        for eid in refs.earlier:  # "turn it off": the tv of the turn before
+            e = self.index.entities.get(eid)
+            if e is not None and e.kind != "user" and fits(e, ptype):
+                return eid
         return None
 
     def _unknown_phrase(self, clause: Clause, mentions: list[Mention], taken: set[int]) -> str:

@@ -37,6 +37,7 @@ class References:
     history: list[str] = field(default_factory=list)
     last_object: str | None = None
     resolved: Mapping[str, str] = field(default_factory=dict)
+    earlier: tuple[str, ...] = ()  # things of earlier turns, most recent first
     last_step: tuple[Skill, str] | None = None  # the previous step's skill and words
 
 

@@ -44,7 +44,8 @@ Tree conventions (the regression table in tests/language/ follows them):
 - A prohibition ("do not go to the kitchen") is never turned into a tree: kind
   "unknown" with a message (a tree can only say what to do).
 - "it"/"them"/"that" refer to the last entity named (in this instruction, else the
-  dialogue's `Context.last_object`) that fits the parameter's type.
+  dialogue's `Context.last_object`, else its `Context.earlier` things, most recent
+  first) that fits the parameter's type.
 
 `runner_up_margin` is None when the instruction allowed a single tree (nothing was
 compared, no encoder call); `Context.resolved` carries answers to earlier questions
@@ -82,6 +83,9 @@ class Context:
 
     last_object: str | None = None
     resolved: Mapping[str, str] = field(default_factory=dict)  # "the mug" -> "red_mug"
+    # things of earlier turns, most recent first: "it" when last_object does not fit the
+    # step ("turn it off" after "turn the tv on", the last object being the apple)
+    earlier: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -197,7 +201,7 @@ class Understander:
             return Understanding("error", self.templates.phrase(
                 parsed.problem, limit=limit.get(parsed.problem, 0)), parsed=parsed)
         assert parsed.structure is not None
-        refs = References(last_object=context.last_object,
+        refs = References(last_object=context.last_object, earlier=context.earlier,
                           resolved={k.lower(): v for k, v in context.resolved.items()})
         forwards = self._forwards()
         self.grounder.prefetch(parsed.clauses)
