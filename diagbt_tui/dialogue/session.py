@@ -350,7 +350,8 @@ class Session(LiveEdits):
             self._understood = (understood.tree, list(getattr(understood, "explain", []) or []))
             return replies + self._plan(understood.tree, rest, answered or set())
         if kind == "question":
-            return replies + self._ask_which(rest, understood)
+            here = self._put_down_here(rest, understood)
+            return replies + (here if here is not None else self._ask_which(rest, understood))
         if kind == "unknown":
             return replies + self._unknown(rest, understood)
         return replies + [Reply("error", understood.text or self.phrases.say(
@@ -427,6 +428,28 @@ class Session(LiveEdits):
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
+
+    def _put_down_here(self, request: str, understood: Any) -> list[Reply] | None:
+        """"put down the keys", "put it down": a request that is only that step, for the
+        thing the robot holds, puts it down where the robot is (the spot a full gripper is
+        emptied at); None for anything else (a place still to reach cannot be known here)."""
+        problem = getattr(understood, "problem", None)
+        if (getattr(problem, "skill", "") != "place" or getattr(problem, "param", "") != "target"
+                or normalise(str(getattr(problem, "about", ""))) != normalise(request)):
+            return None
+        facts = self.facts()
+        held = facts.get("holding")
+        named = [e.id for _, _, e in mentions(request, self.entities)]
+        if not held or (named and named != [held]):
+            return None
+        spot = self.disambiguator.put_down_spot()
+        kind = next((e.kind for e in self.entities if e.id == spot), "")
+        if kind not in ("furniture", "room"):
+            spot, kind = str(facts.get("robot_room") or ""), "room"
+        if not spot:
+            return None
+        where = "in" if kind == "room" else "on"
+        return self._new_task(f"put the {self.names.get(held, held)} {where} {self._name_of(spot)}")
 
     def _wrong_thing(self, request: str, understood: Any) -> Reply:
         """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""

@@ -1,0 +1,31 @@
+# "put down the keys" names no place: the robot puts what it holds down where it is, as
+# it does before picking up something else (it said "I can't put down the keys: that
+# needs a room or furniture or object"). A thing it does not hold is still asked about.
+diagbt_transcript: 1
+world: apartment
+seed: 0
+skills: shipped
+turns:
+  - user: pick up the keys
+  - wait: idle
+  - expect:
+      world: {holding: keys}
+  - user: put down the bowl
+  - expect:
+      reply: {kind: error}
+  - user: put down the keys
+  - expect:
+      reply: {kind: tree, contains: put the keys on the shoe rack}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {holding: null, objects: {keys: shoe_rack}}
+  - user: pick up the remote
+  - wait: idle
+  - user: put it down
+  - expect:
+      reply: {kind: tree, contains: put the remote on the couch}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {holding: null, objects: {remote: couch}}
