@@ -21,8 +21,8 @@ turns:
       asked: false
   - user: where are you
   - expect:
-      reply: {kind: error}
       asked: false
+      status: NONE
   - user: how do you open the fridge
   - expect:
       reply: {kind: error}
