@@ -40,6 +40,7 @@ phrases:
   question_dropped: "OK, forget my question."
   abilities: "I can {abilities}. Tell me what to do, or teach me something new."
   thanks: "You're welcome."
+  greeting: "Hello! Tell me what to do, or ask 'what can you do'."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
   wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
   nothing_left: "OK. That leaves nothing to do."
@@ -66,6 +67,7 @@ phrases:
   teach_readback: "To {what}, I'll: {steps}. Is that right?"
   teach_which_step: "Which step is wrong? Say 'step N is ...', or 'never mind'."
   teach_no_such_step: "There is no step {number}; I have {count}."
+  teach_skipped: "OK, I'll leave out '{step}'. Back to {parent}: what next? (say 'done' when that's all)"
   teach_back_in: "Now I know how to {what}. Back to {parent}: what next? (say 'done' when that's all)"
   teach_similar: "That sounds like {other}, which I already know. Shall I remember '{phrase}' as another way to say it?"
   teach_synonym_saved: "OK, '{phrase}' now means {other}."
@@ -86,6 +88,7 @@ phrases:
   habit_off: "OK, I'll stop {habit_ing}."
   habit_not_on: "I wasn't {habit_ing}."
   undo: "Undone (it was: {what})."
+  edit_nothing_running: "There's nothing running for that to change. Tell me the whole task, like 'look for the keys; if you can't find them, tell me'."
   nothing_to_undo: "There is nothing to undo."
   resumed: "OK, carrying on: I'll {plan}."
 
@@ -110,6 +113,8 @@ words:
   # a question about where a thing is: answered from what the robot knows, not a task
   where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
           "where did i leave", "where did i put"]
+  greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
+             "hey robot", "good morning", "good afternoon", "good evening"]
   thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",
            "well done", nice, cool, perfect]
 

@@ -55,8 +55,11 @@ WORLD_HZ = 60
 TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
 MAX_TEXT = 2000
 # An answer that starts with one of these is about the question, not a new instruction.
+#: A question to the robot ("what are you doing", "how do you open the fridge") is neither
+#: a task to run nor one to learn.
+QUESTION_WORDS = frozenset({"what", "where", "who", "why", "how"})
 NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
-                        "yes", "not", "which", "on", "in", "from", "with", "at"})
+                        "yes", "not", "which", "on", "in", "from", "with", "at"}) | QUESTION_WORDS
 
 
 @dataclass
@@ -136,6 +139,7 @@ class Session(LiveEdits):
         self._snapshot: Snapshot | None = None
         self._reported = True
         self._last_object: str | None = None
+        self._earlier: list[str] = []  # things the plans named, most recent first
         self._understander: Any = None
         self.last_understanding: Any = None  # the last parse (parse_ms, runner-up margin)
         self._build_understander()
@@ -304,7 +308,7 @@ class Session(LiveEdits):
             return self._escape(said) or self._answer(said)
         if any(self.phrases.is_word(k, said) for k in ("yes", "no", "done", "skip")):
             return [Reply("info", self.phrases.say("no_question"))]
-        for kind in ("abilities", "thanks"):  # small talk, not a task to learn
+        for kind in ("abilities", "thanks", "greeting"):  # small talk, not a task to learn
             if self.phrases.is_word(kind, said):
                 return [Reply("info", self.phrases.say(
                     kind, abilities=join_words(list(self.phrases.abilities))))]
@@ -350,6 +354,8 @@ class Session(LiveEdits):
             replies += self._habit_on(name, say=not rest)
         if not rest:
             return replies
+        if set(normalise(rest).split()[:1]) & QUESTION_WORDS:
+            return replies + [Reply("error", self.phrases.say("not_understood", text=rest))]
         lesson = self._learn_first(rest)
         if lesson is not None:
             self.pending = Pending("teach", rest)
@@ -360,7 +366,8 @@ class Session(LiveEdits):
             self._understood = (understood.tree, list(getattr(understood, "explain", []) or []))
             return replies + self._plan(understood.tree, rest, answered or set())
         if kind == "question":
-            return replies + self._ask_which(rest, understood)
+            here = self._put_down_here(rest, understood)
+            return replies + (here if here is not None else self._ask_which(rest, understood))
         if kind == "unknown":
             return replies + self._unknown(rest, understood)
         return replies + [Reply("error", understood.text or self.phrases.say(
@@ -444,6 +451,28 @@ class Session(LiveEdits):
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
 
+    def _put_down_here(self, request: str, understood: Any) -> list[Reply] | None:
+        """"put down the keys", "put it down": a request that is only that step, for the
+        thing the robot holds, puts it down where the robot is (the spot a full gripper is
+        emptied at); None for anything else (a place still to reach cannot be known here)."""
+        problem = getattr(understood, "problem", None)
+        if (getattr(problem, "skill", "") != "place" or getattr(problem, "param", "") != "target"
+                or normalise(str(getattr(problem, "about", ""))) != normalise(request)):
+            return None
+        facts = self.facts()
+        held = facts.get("holding")
+        named = [e.id for _, _, e in mentions(request, self.entities)]
+        if not held or (named and named != [held]):
+            return None
+        spot = self.disambiguator.put_down_spot()
+        kind = next((e.kind for e in self.entities if e.id == spot), "")
+        if kind not in ("furniture", "room"):
+            spot, kind = str(facts.get("robot_room") or ""), "room"
+        if not spot:
+            return None
+        where = "in" if kind == "room" else "on"
+        return self._new_task(f"put the {self.names.get(held, held)} {where} {self._name_of(spot)}")
+
     def _wrong_thing(self, request: str, understood: Any) -> Reply:
         """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""
         problem = getattr(understood, "problem", None)
@@ -519,13 +548,17 @@ class Session(LiveEdits):
         return self._dispatch(text)
 
     def _verbs(self) -> set[str]:
-        """The first words of every skill's name and synonyms ("go", "pick", "charge")."""
+        """The first words of every action's and skill's name and synonyms ("go", "pick",
+        "charge"). A check's words are states ("the X is open"), not verbs: with them
+        "the bedroom door", an answer, would read as a task of its own."""
         verbs = set()
         for skill in self._skills():
+            if skill.kind == "condition":
+                continue
             for phrase in (skill.name.replace("_", " "), *skill.synonyms):
                 first = normalise(phrase).split()[:1]
                 verbs.update(first)
-        return verbs
+        return verbs - NOT_A_VERB
 
     def _contrast_rest(self, text: str) -> str | None:
         """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
@@ -618,14 +651,18 @@ class Session(LiveEdits):
                                                  self._name_of(choice)))
 
     def _offer_answer(self, pending: Pending, text: str) -> list[Reply]:
+        """"Shall I learn it?": yes teaches, no drops it, a new instruction is done instead;
+        anything else ("maybe") asks again rather than being a thing to learn."""
         if self.phrases.starts_with_word("yes", text):
             self.pending = Pending("teach", pending.request)
             reply = self.teacher.start(pending.request, pending.about)
             return [Reply("question", reply.text)]
-        self.pending = None
         if self.phrases.starts_with_word("no", text):
+            self.pending = None
             return [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
-        return self._say(text)
+        if self._is_instruction(text):
+            return self._take_as_new_task(text)
+        return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
 
     def _relearn_answer(self, pending: Pending, text: str) -> list[Reply]:
         """After a taught skill failed: "yes" teaches it anew (a new version of the same
@@ -704,7 +741,8 @@ class Session(LiveEdits):
     def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
         from diagbt_tui.language.understand import Context
 
-        context = Context(last_object=self._last_object, resolved=dict(resolved or {}))
+        context = Context(last_object=self._last_object, resolved=dict(resolved or {}),
+                          earlier=tuple(self._earlier))
         try:
             understood = self._understander.understand(text, context)
         except DiagbtError as err:
@@ -713,12 +751,13 @@ class Session(LiveEdits):
         return understood
 
     def _parse_step(self, text: str, it: str | None) -> Parsed:
-        saved = self._last_object
+        saved, earlier = self._last_object, self._earlier
         self._last_object = it or saved
+        self._earlier = []  # a lesson's "it" is its own thing, never the tv of a turn before
         try:
             understood = self._understand(text)
         finally:
-            self._last_object = saved
+            self._last_object, self._earlier = saved, earlier
         kind = understood.kind
         if kind == "tree":
             return Parsed("tree", understood.tree, understood.text)
@@ -727,11 +766,16 @@ class Session(LiveEdits):
         return Parsed(kind, None, understood.text)
 
     def _remember_objects(self, tree: Node) -> None:
+        """Who "it" is next turn: the last object the plan handles, and every thing it
+        names (a device, door or container fits "turn it off", "close it")."""
         for leaf in tree.leaves():
             for value in leaf.arg_map.values():
                 entity = next((e for e in self.entities if e.id == value), None)
-                if entity is not None and entity.kind == "object":
+                if entity is None or entity.kind in ("room", "user"):
+                    continue
+                if entity.kind == "object":
                     self._last_object = entity.id
+                self._earlier = [entity.id] + [e for e in self._earlier if e != entity.id][:7]
 
     def _save_skill(self, skill: Skill) -> Skill:
         saved: Skill = self.store.save(skill)

@@ -1,9 +1,10 @@
 """What a clause names: the world's entities as words, and who "it" is.
 
 `EntityIndex` knows every way an entity can be called (names, aliases, the id spelled
-out, and a multi-word name's head noun: "the mug" fits red_mug and blue_mug; its plural
-or a quantifier means all of them: "the doors", "every door"; a state word before a name
-is not part of it: "the open door" is a door, asked for open);
+out, and a multi-word name's head noun: "the mug" fits red_mug and blue_mug, unless
+that noun is a verb: "set" alone is no "tv set"; its plural or a quantifier means all of
+them: "the doors", "every door"; a state word before a name is not part of it: "the open
+door" is a door, asked for open);
 `References` carries, through one instruction, the entities named so far, the
 dialogue's last object and the answers to earlier questions. Pure data over
 `Entity` records: the world itself is never imported.
@@ -38,6 +39,7 @@ class References:
     history: list[str] = field(default_factory=list)
     last_object: str | None = None
     resolved: Mapping[str, str] = field(default_factory=dict)
+    earlier: tuple[str, ...] = ()  # things of earlier turns, most recent first
     last_step: tuple[Skill, str] | None = None  # the previous step's skill and words
     group: tuple[str, ...] = ()  # the things the last step was about, when several
 
@@ -67,6 +69,7 @@ class EntityIndex:
         self.full: dict[tuple[str, ...], set[str]] = {}
         self.head: dict[str, set[str]] = {}
         preps = grammar.word_set("prepositions")
+        verbs = grammar.word_set("verbs")  # "tv set": "set the cup down" names no tv
         for e in entities:
             for phrase in (*e.words(), e.id):
                 toks = tokens(phrase)
@@ -76,7 +79,7 @@ class EntityIndex:
                     continue
                 self.full.setdefault(tuple(toks), set()).add(e.id)
                 head = _head_noun(toks, preps)
-                if head is not None:
+                if head is not None and head not in verbs:
                     self.head.setdefault(head, set()).add(e.id)
         # "every room" is every room, not only those whose names end in "room"
         self.kinds: dict[str, set[str]] = {}

@@ -16,7 +16,8 @@ Tree conventions (the regression table in tests/language/ follows them):
 - "X and Y", "X, then Y", "X. Y.", "first X then Y", "X before Y", "after X, Y",
   "Y after X": sequence(X, Y); nested step lists are flattened.
 - "if/when X, Y", "Y if X", "Y only if X": sequence(X, Y) -- the check guards the
-  steps; "if X, Y and Z" is sequence(X, Y, Z). A negated check ("is not open", "is
+  steps; "if X, Y and Z" is sequence(X, Y, Z); "Y and Z but only if X" guards both
+  (sequence(X, Y, Z)); "only if X" alone is a check. A negated check ("is not open", "is
   closed", "you don't see") is inverter(condition).
 - "Y unless X" / "unless X, Y": sequence(inverter(X), Y), the same as "if not X, Y".
 - "X, otherwise Y" / "X, if that fails Y": fallback(X, Y);
@@ -52,7 +53,8 @@ Tree conventions (the regression table in tests/language/ follows them):
 - A yes/no question is a check: "is the fridge closed?" is inverter(is_open(fridge)),
   "can you see the keys?" is_visible(keys) (the session answers once it ran).
 - "it"/"them"/"that" refer to the last entity named (in this instruction, else the
-  dialogue's `Context.last_object`) that fits the parameter's type.
+  dialogue's `Context.last_object`, else its `Context.earlier` things, most recent
+  first) that fits the parameter's type.
 
 `runner_up_margin` is None when the instruction allowed a single tree (nothing was
 compared, no encoder call); `Context.resolved` carries answers to earlier questions
@@ -90,6 +92,9 @@ class Context:
 
     last_object: str | None = None
     resolved: Mapping[str, str] = field(default_factory=dict)  # "the mug" -> "red_mug"
+    # things of earlier turns, most recent first: "it" when last_object does not fit the
+    # step ("turn it off" after "turn the tv on", the last object being the apple)
+    earlier: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -205,7 +210,7 @@ class Understander:
             return Understanding("error", self.templates.phrase(
                 parsed.problem, limit=limit.get(parsed.problem, 0)), parsed=parsed)
         assert parsed.structure is not None
-        refs = References(last_object=context.last_object,
+        refs = References(last_object=context.last_object, earlier=context.earlier,
                           resolved={k.lower(): v for k, v in context.resolved.items()})
         forwards = self._forwards()
         self.grounder.prefetch(parsed.clauses)

@@ -51,6 +51,10 @@
   tree: look_for(object=remote)
 - say: say hello
   tree: say(text=hello)
+- say: say héllo to José
+  tree: say(text=hello to jose)
+- say: go to the kitchen ☕ and say bonjour ça va
+  tree: sequence(go_to(target=kitchen), say(text=bonjour ca va))
 - say: wait 5 seconds
   tree: wait(seconds=5)
 - say: wait for ten seconds
@@ -177,6 +181,12 @@
   tree: sequence(battery_low(), charge())
 - say: pick up the remote only if you can see it
   tree: sequence(is_visible(object=remote), pick(object=remote))
+- say: pick up the remote but only if you can see it
+  tree: sequence(is_visible(object=remote), pick(object=remote))
+- say: switch on the tv, but only if the stove is off
+  tree: sequence(inverter(is_on(target=stove)), switch_on(target=tv))
+- say: go to the kitchen and pick up the cup but only if the tv is on
+  tree: sequence(is_on(target=tv), go_to(target=kitchen), pick(object=cup))
 - say: go to the bedroom unless the bedroom door is closed
   tree: sequence(is_open(target=bedroom_door), go_to(target=bedroom))
 - say: open the fridge unless it is open
@@ -260,6 +270,8 @@
 - say: When the tv is on. Turn it off. Then go to the kitchen.
   tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
 - say: if the bedroom door is closed
+  tree: inverter(is_open(target=bedroom_door))
+- say: only if the bedroom door is closed
   tree: inverter(is_open(target=bedroom_door))
 
 # --- contrast --------------------------------------------------------------------------
@@ -387,6 +399,13 @@
   question: [unknown_entity]
 - say: pick it up
   question: [missing_argument]
+# "set" is a verb here, not the head noun of the tv's alias "tv set" (it put the cup on the tv)
+- say: set down the cup
+  question: [missing_argument]
+- say: set the cup on the desk
+  tree: place(object=cup, target=desk)
+- say: switch on the tv set
+  tree: switch_on(target=tv)
 - say: go to the kitchen and pick up the dish
   question: [ambiguous, bowl, plate]
 # a state said before a name is no name of its own: "the open door" is a door (the
