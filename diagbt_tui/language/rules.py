@@ -37,6 +37,7 @@ import numpy as np
 
 from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.errors import FileFormatError
+from diagbt_tui.language.clause_model import ClauseModel, training_set
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.memory.skill import Skill
 
@@ -82,6 +83,12 @@ GOAL_SAME = 0.75  # cosine above which a taught goal updates the nearest one ins
 #: weight of a leaf's log share of the taught trees' leaves when a clause is grounded by
 #: meaning: between two near texts, the step teachers use more often wins
 LEAF_PRIOR = 0.05
+#: an untaught clause's leaf: the cosine of the leaf's nearest text, plus MODEL_WEIGHT times
+#: the clause model's score, plus MODEL_PRIOR times the leaf's log share (sep, all 4,521:
+#: 68.52 % exact with the nearest text alone; 69.03 % so; 69.17 % with the model alone,
+#: which then reads "assemble the parts" as grab_parts once "grab the parts" is taught)
+MODEL_WEIGHT = 0.3
+MODEL_PRIOR = 0.1
 
 
 def norm_text(text: str) -> str:
@@ -197,6 +204,8 @@ class RuleMemory:
     #: a leaf name -> how many taught or confirmed trees used it
     leaf_counts: dict[str, int] = field(default_factory=dict)
     hits: dict[str, int] = field(default_factory=dict)  # rule kind -> times it answered
+    #: an untaught clause's leaf, by a model of all teachings (see clause_model.py)
+    clause_model: ClauseModel = field(default_factory=ClauseModel, repr=False)
     memorise: bool = False  # keep `sentence` rules (they only ever match their own words)
     version: int = 0  # bumped by every learn(), so cached vocabularies are rebuilt
     _vocab: _Vocab | None = field(default=None, repr=False)
@@ -589,11 +598,9 @@ class RuleMemory:
             self.leaf_counts[leaf.name] = self.leaf_counts.get(leaf.name, 0) + 1
 
     def _leaf_prior(self, vocab: _Vocab) -> np.ndarray:
-        """Per vocabulary text: LEAF_PRIOR times the log share of its leaf among the taught
-        trees' leaves (add-one, so a leaf nobody taught yet still has a share)."""
-        total = sum(self.leaf_counts.get(n, 0) for n in vocab.kinds) + len(vocab.kinds)
-        shares = np.array([(self.leaf_counts.get(o, 0) + 1) / total for o in vocab.owners])
-        return (LEAF_PRIOR * np.log(shares)).astype(np.float32)
+        """Per vocabulary text: the prior of its leaf (add-one, so a leaf nobody taught
+        yet still has a share)."""
+        return self._prior_of(vocab.owners, vocab)
 
     def _vote_clause(self, clause: str, leaf: str) -> None:
         """One more teaching of `leaf` for `clause`; the clause's synonym is the leaf
@@ -666,6 +673,11 @@ class RuleMemory:
                     out[i] = max(votes.items(), key=lambda nv: nv[1])[0]
         out = [n if n in vocab.kinds else None for n in out]
         todo = [i for i, n in enumerate(out) if n is None]
+        if todo and self.encoder is not None and vocab.texts:
+            for i, leaf in zip(todo, self._classify([phrases[i] for i in todo], vocab),
+                               strict=True):
+                out[i] = leaf if leaf in vocab.kinds else None
+            todo = [i for i, n in enumerate(out) if n is None]
         if todo:
             if self.encoder is None or not vocab.texts:
                 names = list(vocab.kinds)
@@ -677,6 +689,39 @@ class RuleMemory:
                 for row, i in enumerate(todo):
                     out[i] = vocab.owners[int(np.argmax(sims[row]))]
         return [n or "" for n in out]
+
+    def _classify(self, phrases: list[str], vocab: _Vocab) -> list[str | None]:
+        """The leaf for each untaught phrase by the nearest text, the clause model and the
+        leaf prior together (None each while the model has too little to go on)."""
+        leaves = frozenset(vocab.kinds)
+        teachings = sum(sum(v.values()) for v in self.clause_votes.values())
+        found = self.clause_model.scores(
+            self._encode(phrases), teachings, leaves,
+            lambda: training_set(vocab.vectors, vocab.owners, self.clause_votes, self._encode,
+                                 leaves))
+        if found is None:
+            return [None] * len(phrases)
+        classes, scores = found
+        scores = scores.reshape(len(phrases), -1)
+        if scores.shape[1] == 1:  # two leaves: one column, positive for the second
+            scores = np.hstack([-scores, scores])
+        scores = MODEL_WEIGHT * scores + self._nearest_text(phrases, classes, vocab)
+        prior = self._prior_of(classes, vocab, MODEL_PRIOR)
+        return [classes[int(np.argmax(row + prior))] for row in scores]
+
+    def _nearest_text(self, phrases: list[str], names: list[str], vocab: _Vocab) -> np.ndarray:
+        """Per phrase and leaf, the cosine of the leaf's text nearest the phrase."""
+        sims = self._encode(phrases) @ vocab.vectors.T
+        owners = np.array(vocab.owners)
+        return np.stack([sims[:, owners == n].max(axis=1) if (owners == n).any()
+                         else np.full(len(phrases), -1.0) for n in names], axis=1)
+
+    def _prior_of(self, names: Sequence[str], vocab: _Vocab,
+                  weight: float = LEAF_PRIOR) -> np.ndarray:
+        """`weight` times the log share of each leaf among the taught trees' leaves."""
+        total = sum(self.leaf_counts.get(n, 0) for n in vocab.kinds) + len(vocab.kinds)
+        shares = np.array([(self.leaf_counts.get(n, 0) + 1) / total for n in names])
+        return (weight * np.log(shares)).astype(np.float32)
 
     def _leaf_matrix(self, names: list[str], vocab: _Vocab) -> np.ndarray:
         """One row per node name: the best-matching of its texts is what counts, so we

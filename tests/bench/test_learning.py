@@ -269,3 +269,18 @@ def test_a_clause_taught_once_follows_the_majority_of_clauses_with_its_gist(enco
     assert memory.aliases["fetch bolts"] == "fetch_bolts"
     got = memory.match("Fetch bolts, then assemble them.", memory.extend_skills(skills))
     assert got == sequence(action("collect_items"), action("assembly"))
+
+
+def test_an_untaught_clause_follows_many_teachings_not_the_one_nearest_text(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("prepare_food", "execution_steps", "request_help")
+    for text in ("Cook the rice in the pot.", "Fry the vegetables in the pan.", "Boil the pasta.",
+                 "Bake the bread in the oven.", "Grill the fish."):
+        memory.learn(text, action("execution_steps"), skills)
+    memory.learn("Stir the soup.", action("prepare_food"), skills)  # one stray teaching
+    known = memory.extend_skills(skills)
+    vocab = memory._vocabulary(known)
+    nearest = int((memory._encode(["simmer the stew"]) @ vocab.vectors.T).argmax())
+    assert vocab.texts[nearest] == "stir the soup"  # by the nearest text alone: prepare_food
+    assert memory.match("Simmer the stew.", known) == action("execution_steps")
+    assert memory.match("Ask a person for help.", known) == action("request_help")
