@@ -6,8 +6,8 @@ leaf at once, so one odd synonym or one noisy teaching does not decide. The rule
 adds its scores to the nearest-text cosines (`rules.MODEL_WEIGHT`). Measured on the
 MDI-BT `sep` run (docs/benchmarks.md): +0.5 points exact overall, mostly on level 2.
 The model is refitted once `refit_every` new clause teachings have come in, or when the
-vocabulary changes (a fit takes about 0.1 s); an answer only uses teachings given
-before it.
+vocabulary changes (a fit takes about 0.1 s), after a lesson rather than while an answer
+waits; an answer only uses teachings given before it.
 """
 
 from __future__ import annotations
@@ -33,16 +33,18 @@ class ClauseModel:
     _model: Any = field(default=None, repr=False)
     _fitted: tuple[int, frozenset[str]] = (-1, frozenset())
 
-    def scores(self, vectors: np.ndarray, teachings: int, leaves: frozenset[str],
-               train: Callable[[], Training]) -> tuple[list[str], np.ndarray] | None:
-        """The leaves the model knows and, per row of `vectors`, a score for each; None
-        when fewer than two leaves are known. `teachings` counts the clause teachings so
-        far and `leaves` is the current vocabulary; `train` gives the training set,
-        called only when a refit is due."""
+    def refresh(self, teachings: int, leaves: frozenset[str],
+                train: Callable[[], Training]) -> None:
+        """Refit if due: `teachings` counts the clause teachings so far, `leaves` is the
+        current vocabulary, `train` gives the training set (called only to refit)."""
         count, known = self._fitted
         if self._model is None or known != leaves or teachings - count >= self.refit_every:
             self._fit(*train())
             self._fitted = (teachings, leaves)
+
+    def scores(self, vectors: np.ndarray) -> tuple[list[str], np.ndarray] | None:
+        """The leaves the model knows and, per row of `vectors`, a score for each; None
+        while fewer than two leaves are known."""
         if self._model is None:
             return None
         return [str(c) for c in self._model.classes_], self._model.decision_function(vectors)

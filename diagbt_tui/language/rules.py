@@ -443,7 +443,13 @@ class RuleMemory:
         self._count_leaves(found.tree)
 
     def learn(self, text: str, tree: Node | None, skills: Sequence[Skill] = ()) -> str:
-        """Learn from a taught (text, tree) pair; returns what was learned, for a log."""
+        """Learn from a taught (text, tree) pair; returns what was learned, for a log.
+        The clause model is brought up to date here, after the lesson, not in an answer."""
+        learned = self._learn(text, tree, skills)
+        self._refresh_model(self._vocabulary(self.extend_skills(skills)))
+        return learned
+
+    def _learn(self, text: str, tree: Node | None, skills: Sequence[Skill]) -> str:
         if tree is None:
             return "nothing (no tree)"
         self.version += 1
@@ -693,12 +699,8 @@ class RuleMemory:
     def _classify(self, phrases: list[str], vocab: _Vocab) -> list[str | None]:
         """The leaf for each untaught phrase by the nearest text, the clause model and the
         leaf prior together (None each while the model has too little to go on)."""
-        leaves = frozenset(vocab.kinds)
-        teachings = sum(sum(v.values()) for v in self.clause_votes.values())
-        found = self.clause_model.scores(
-            self._encode(phrases), teachings, leaves,
-            lambda: training_set(vocab.vectors, vocab.owners, self.clause_votes, self._encode,
-                                 leaves))
+        self._refresh_model(vocab)
+        found = self.clause_model.scores(self._encode(phrases))
         if found is None:
             return [None] * len(phrases)
         classes, scores = found
@@ -708,6 +710,14 @@ class RuleMemory:
         scores = MODEL_WEIGHT * scores + self._nearest_text(phrases, classes, vocab)
         prior = self._prior_of(classes, vocab, MODEL_PRIOR)
         return [classes[int(np.argmax(row + prior))] for row in scores]
+
+    def _refresh_model(self, vocab: _Vocab) -> None:
+        if self.encoder is None or not vocab.texts:
+            return
+        leaves = frozenset(vocab.kinds)
+        teachings = sum(sum(v.values()) for v in self.clause_votes.values())
+        self.clause_model.refresh(teachings, leaves, lambda: training_set(
+            vocab.vectors, vocab.owners, self.clause_votes, self._encode, leaves))
 
     def _nearest_text(self, phrases: list[str], names: list[str], vocab: _Vocab) -> np.ndarray:
         """Per phrase and leaf, the cosine of the leaf's text nearest the phrase."""
