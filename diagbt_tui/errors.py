@@ -56,5 +56,10 @@ class SkillStoreError(DiagbtError):
     """The skill memory refused an operation (a duplicate, a write that failed...)."""
 
 
+class UnreadableSkillFileError(SkillStoreError):
+    """A save refused because the skill's file is there but cannot be read: the file is
+    left as it is, so the skill can only be kept under another name."""
+
+
 class WorldError(DiagbtError):
     """A world file or a world query is wrong (an unknown entity id, a bad layout)."""

@@ -74,6 +74,7 @@ phrases:
   teach_saved: "Thanks, now I know how to {what}."
   teach_cancelled: "OK, I won't learn that now."
   teach_save_failed: "I couldn't save that skill: {reason}"
+  teach_saved_as: "Thanks, now I know how to {what}. I kept it as '{name}': {reason}. I left that file as it is."
 
   # --- live edits (the merger) ----------------------------------------------------------
   edit_append: "OK, after that I'll {plan}."

@@ -12,6 +12,7 @@ as a synonym instead. The things the instruction named become parameters ("my ph
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -20,6 +21,7 @@ import numpy as np
 
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, fallback, sequence
 from diagbt_tui.dialogue.phrases import Phrases, normalise, numbered
+from diagbt_tui.errors import UnreadableSkillFileError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.skill import Param, Skill
@@ -355,10 +357,33 @@ class Teacher:
         )
         try:
             saved = self.save(skill)
+        except UnreadableSkillFileError as err:  # a broken file of that name: keep the lesson
+            return self._save_as_other(skill, str(err))
         except Exception as err:  # noqa: BLE001 - a store error is said, not raised
             self.stack.clear()
             return TeachReply(self.phrases.say("teach_save_failed", reason=str(err)), "cancelled")
         return self._finish(saved, self.phrases.say("teach_saved", what=lesson.what))
+
+    def _save_as_other(self, skill: Skill, reason: str) -> TeachReply:
+        """Save a lesson whose name's file cannot be read under the next free name (the
+        broken file stays as it is; the words that called it still do: its synonyms)."""
+        taken = {s.name for s in self.skills()}
+        for n in range(2, 10):
+            name = f"{skill.name}_{n}"
+            if name in taken:
+                continue
+            try:
+                saved = self.save(dataclasses.replace(skill, name=name))
+            except UnreadableSkillFileError:
+                continue
+            except Exception as err:  # noqa: BLE001 - a store error is said, not raised
+                reason = str(err)
+                break
+            said = self.phrases.say("teach_saved_as", what=self.lesson.what, reason=reason,
+                                    name=name)
+            return self._finish(saved, said)
+        self.stack.clear()
+        return TeachReply(self.phrases.say("teach_save_failed", reason=reason), "cancelled")
 
     def _finish(self, skill: Skill | None, said: str, synonym_of: str | None = None) -> TeachReply:
         done = self.stack.pop()

@@ -21,7 +21,7 @@ from typing import Any
 from diagbt_tui import paths
 from diagbt_tui.atomic import atomic_write_text, folder_lock, remove_file
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, iter_nodes
-from diagbt_tui.errors import FileFormatError, SkillStoreError
+from diagbt_tui.errors import FileFormatError, SkillStoreError, UnreadableSkillFileError
 from diagbt_tui.memory.skill import Skill
 from diagbt_tui.memory.skillfile import (
     NAME_RE,
@@ -444,7 +444,8 @@ class SkillStore:
         if result.problems or not result.skills:
             self._bad_files.add(path)
             first = result.problems[0] if result.problems else f"{path}: not a skill"
-            raise SkillStoreError(f"refusing to overwrite a file that could not be read: {first}")
+            raise UnreadableSkillFileError(
+                f"refusing to overwrite a file that could not be read: {first}")
         on_disk = result.skills[0].skill
         if on_disk.name != name:
             raise SkillStoreError(f"{path} holds skill {on_disk.name!r}, not {name!r}")
