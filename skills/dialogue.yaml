@@ -49,6 +49,7 @@ phrases:
   unknown_place: "I don't know where {thing} is. Shall I look for it?"
   yes_no: "Please say yes or no (or 'never mind')."
   wont_then: "OK, I won't {what}."
+  did_you_mean_verb: "Did you mean '{text}'? (yes or no)"
 
   # --- repairs said with no question ----------------------------------------------------
   already_holding: "I already have {thing}."

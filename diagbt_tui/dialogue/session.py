@@ -16,6 +16,7 @@ force, and run. Everything the robot says comes from skills/dialogue.yaml.
 from __future__ import annotations
 
 import logging
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -58,6 +59,8 @@ MAX_TEXT = 2000
 #: A question to the robot ("what are you doing", "how do you open the fridge") is neither
 #: a task to run nor one to learn.
 QUESTION_WORDS = frozenset({"what", "where", "who", "why", "how"})
+#: rapidfuzz ratio above which an unknown first word is a misspelled verb ("swich", "opne")
+RESPELL_SCORE = 75
 NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
                         "yes", "not", "which", "on", "in", "from", "with", "at"}) | QUESTION_WORDS
 
@@ -66,7 +69,7 @@ NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "yo
 class Pending:
     """The question waiting for an answer, and what it needs to go on."""
 
-    kind: str  # which | unknown_entity | conflict | offer_teach | teach | relearn
+    kind: str  # which | unknown_entity | conflict | offer_teach | teach | relearn | respell
     request: str  # the instruction the question is about
     about: str = ""
     options: tuple[str, ...] = ()
@@ -517,6 +520,15 @@ class Session(LiveEdits):
         if not words or words[0] in NOT_A_VERB or not words[0].isalpha():
             # "the green one", "{a: [1]}": no verb to learn
             return [Reply("error", self.phrases.say("not_understood", text=request))]
+        respelled = self._respelled(request, words[0])
+        if respelled is not None:  # "swich on the tv": a known verb misspelled, not a lesson
+            self.pending = Pending("respell", request, about=respelled, options=(clause,))
+            return [Reply("question", self.phrases.say("did_you_mean_verb", text=respelled),
+                          ("yes", "no"), ("yes", "no"))]
+        return self._offer_to_learn(request, clause)
+
+    def _offer_to_learn(self, request: str, clause: str) -> list[Reply]:
+        """A clause no skill covers: teach it at once when it names things, else ask."""
         if mentions(clause, self.entities):
             self.pending = Pending("teach", request)
             reply = self.teacher.start(request, clause)
@@ -541,6 +553,33 @@ class Session(LiveEdits):
         words = normalise(text).split()
         return (len(words) >= 3 and words[0] in self._verbs()
                 and self._understand(text).kind == "tree")
+
+    def _respelled(self, request: str, first: str) -> str | None:
+        """`request` with its unknown first verb respelled as the nearest known one, if
+        that reads as a plan ("swich on the tv" -> "switch on the tv"); else None."""
+        from rapidfuzz import fuzz, process
+
+        verbs = self._verbs()
+        if first in verbs or len(first) < 3:
+            return None
+        best = process.extractOne(first, sorted(verbs), scorer=fuzz.ratio,
+                                  score_cutoff=RESPELL_SCORE)
+        if best is None:
+            return None
+        fixed = re.sub(rf"\b{re.escape(first)}\b", str(best[0]), request, count=1,
+                       flags=re.IGNORECASE)
+        return fixed if self._understand(fixed).kind == "tree" else None
+
+    def _respell_answer(self, pending: Pending, text: str) -> list[Reply]:
+        """"Did you mean 'switch on the tv'?": yes does that, no offers to learn the words
+        as said, a new instruction is done instead."""
+        if self.phrases.starts_with_word("yes", text):
+            return self._take_as_new_task(pending.about)
+        if self.phrases.starts_with_word("no", text):
+            return self._offer_to_learn(pending.request, pending.options[0])
+        if self._is_instruction(text):
+            return self._take_as_new_task(text)
+        return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
 
     def _take_as_new_task(self, text: str) -> list[Reply]:
         """Not an answer but a new instruction: drop the question and do that instead."""
@@ -597,8 +636,10 @@ class Session(LiveEdits):
     def _answer(self, text: str) -> list[Reply]:
         pending = self.pending
         assert pending is not None
-        if pending.kind in ("conflict", "offer_teach", "relearn"):  # options 1. yes 2. no
+        if pending.kind in ("conflict", "offer_teach", "relearn", "respell"):  # 1. yes 2. no
             text = {"1": "yes", "2": "no"}.get(normalise(text), text)
+        if pending.kind == "respell":
+            return self._respell_answer(pending, text)
         if pending.kind == "relearn":
             return self._relearn_answer(pending, text)
         if pending.kind == "teach":
