@@ -233,7 +233,7 @@ class Session(LiveEdits):
         self.pending = Pending("relearn", what, about=name, tree=self.tree,
                                steps_done=self._steps_done())
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
-        self.events.append(Reply("question", f"{said} {offer}", ("yes", "no"), ("yes", "no")))
+        self.events.append(_yes_no(f"{said} {offer}"))
 
     def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
         """The innermost learned skill whose call holds `node_id`, and its call in words."""
@@ -512,7 +512,7 @@ class Session(LiveEdits):
             text = self.phrases.say("holding_other", held=self.speaker.the(conflict.held))
         else:
             text = self.phrases.say("unknown_place", thing=thing)
-        return [Reply("question", text, ("yes", "no"), ("yes", "no"))]
+        return [_yes_no(text)]
 
     def _unknown(self, request: str, understood: Any) -> list[Reply]:
         clause = str(getattr(understood, "clause", "") or request)
@@ -523,8 +523,7 @@ class Session(LiveEdits):
         respelled = self._respelled(request, words[0])
         if respelled is not None:  # "swich on the tv": a known verb misspelled, not a lesson
             self.pending = Pending("respell", request, about=respelled, options=(clause,))
-            return [Reply("question", self.phrases.say("did_you_mean_verb", text=respelled),
-                          ("yes", "no"), ("yes", "no"))]
+            return [_yes_no(self.phrases.say("did_you_mean_verb", text=respelled))]
         return self._offer_to_learn(request, clause)
 
     def _offer_to_learn(self, request: str, clause: str) -> list[Reply]:
@@ -536,7 +535,7 @@ class Session(LiveEdits):
         self.pending = Pending("offer_teach", request, about=clause)
         text = self.phrases.say("cant_do", what=you_form(clause),
                                 abilities=join_words(list(self.phrases.abilities)))
-        return [Reply("question", text, ("yes", "no"), ("yes", "no"))]
+        return [_yes_no(text)]
 
     def _is_instruction(self, text: str) -> bool:
         """Whether an answer is rather a new instruction (it reads as a whole tree)."""
@@ -579,7 +578,7 @@ class Session(LiveEdits):
             return self._offer_to_learn(pending.request, pending.options[0])
         if self._is_instruction(text):
             return self._take_as_new_task(text)
-        return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
+        return [_yes_no(self.phrases.say("yes_no"))]
 
     def _take_as_new_task(self, text: str) -> list[Reply]:
         """Not an answer but a new instruction: drop the question and do that instead."""
@@ -703,7 +702,7 @@ class Session(LiveEdits):
             return [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
         if self._is_instruction(text):
             return self._take_as_new_task(text)
-        return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
+        return [_yes_no(self.phrases.say("yes_no"))]
 
     def _relearn_answer(self, pending: Pending, text: str) -> list[Reply]:
         """After a taught skill failed: "yes" teaches it anew (a new version of the same
@@ -726,7 +725,7 @@ class Session(LiveEdits):
         if not (yes or no) and self._is_instruction(text):
             return self._take_as_new_task(text)
         if not (yes or no):
-            return [Reply("question", self.phrases.say("yes_no"), ("yes", "no"), ("yes", "no"))]
+            return [_yes_no(self.phrases.say("yes_no"))]
         self.pending = None
         answered = pending.answered | {(conflict.kind, conflict.subject)}
         node = _get(tree, conflict.node_id)
@@ -902,3 +901,7 @@ def _without(node: Node, here: str, gone: str) -> Node | None:
         return None
     return node.with_children(kids)
 
+
+def _yes_no(text: str) -> Reply:
+    """A question answered yes or no (the chat offers both; "1" and "2" are read too)."""
+    return Reply("question", text, ("yes", "no"), ("yes", "no"))
