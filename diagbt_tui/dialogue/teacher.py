@@ -13,8 +13,9 @@ as a synonym instead. The things the instruction named become parameters ("my ph
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import re
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -147,9 +148,8 @@ class Teacher:
         if replace is not None:
             return Lesson(request, clause, replace, params, binding, depth, replaces=True)
         taken = {s.name for s in self.skills()}
-        base, n = name, 2
-        while name in taken:
-            name, n = f"{base}_{n}", n + 1
+        if name in taken:
+            name = next(_free_names(name, taken))
         return Lesson(request, clause, name, params, binding, depth)
 
     # --- answers -----------------------------------------------------------------------
@@ -367,11 +367,7 @@ class Teacher:
     def _save_as_other(self, skill: Skill, reason: str) -> TeachReply:
         """Save a lesson whose name's file cannot be read under the next free name (the
         broken file stays as it is; the words that called it still do: its synonyms)."""
-        taken = {s.name for s in self.skills()}
-        for n in range(2, 10):
-            name = f"{skill.name}_{n}"
-            if name in taken:
-                continue
+        for name in itertools.islice(_free_names(skill.name, {s.name for s in self.skills()}), 8):
             try:
                 saved = self.save(dataclasses.replace(skill, name=name))
             except UnreadableSkillFileError:
@@ -461,6 +457,15 @@ def abstract_node(node: Node, binding: dict[str, str]) -> Node:
         }
         return node.with_args(**args)
     return node.with_children([abstract_node(c, binding) for c in node.children])
+
+
+def _free_names(base: str, taken: set[str]) -> Iterator[str]:
+    """base_2, base_3, ...: the names after `base` that no skill has yet."""
+    n = 2
+    while True:
+        if f"{base}_{n}" not in taken:
+            yield f"{base}_{n}"
+        n += 1
 
 
 def _inherit_it(child: Lesson, parent: Lesson) -> None:
