@@ -85,7 +85,7 @@ GOAL_SAME = 0.75  # cosine above which a taught goal updates the nearest one ins
 LEAF_PRIOR = 0.05
 #: an untaught clause's leaf: the cosine of the leaf's nearest text, plus MODEL_WEIGHT times
 #: the clause model's score, plus MODEL_PRIOR times the leaf's log share (sep, all 4,521:
-#: 68.52 % exact with the nearest text alone; 69.03 % so; 69.17 % with the model alone,
+#: 68.52 % exact with the nearest text alone; 69.01 % so; 69.17 % with the model alone,
 #: which then reads "assemble the parts" as grab_parts once "grab the parts" is taught)
 MODEL_WEIGHT = 0.3
 MODEL_PRIOR = 0.1
