@@ -42,6 +42,7 @@ phrases:
   thanks: "You're welcome."
   greeting: "Hello! Tell me what to do, or ask 'what can you do'."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
+  needs_number: "How long should I {verb}? Say it again with a time, like '{verb} 5 seconds'."
   wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
   nothing_left: "OK. That leaves nothing to do."
   cant_do: "I can't {what}. I can {abilities}. Shall I learn it? (say yes and teach me, or no)"

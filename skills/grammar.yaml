@@ -59,6 +59,13 @@ rewrites:
   # halves of a time unit, before numbers are read ("within half a minute")
   "half a minute": "30 seconds"
   "half an hour": "30 minutes"
+  # a length of time said without a number ("pause for a moment", "wait a bit")
+  "a moment": "2 seconds"
+  "a few seconds": "5 seconds"
+  "a few minutes": "3 minutes"
+  "a bit": "5 seconds"
+  "a little while": "10 seconds"
+  "a while": "30 seconds"
 
 numbers: {one: 1, once: 1, two: 2, twice: 2, three: 3, thrice: 3, four: 4, five: 5, six: 6,
           seven: 7, eight: 8, nine: 9, ten: 10, eleven: 11, twelve: 12, fifteen: 15,

@@ -483,6 +483,9 @@ class Session(LiveEdits):
         kind = "thing or place" if kind in ("", "any", "place") else kind
         if not mentions(request, self.entities):  # "switch on": nothing named at all
             verb = you_form(request).strip()
+            if kind == "number":  # "wait": a length of time is missing, not a thing
+                skill = str(getattr(problem, "skill", "") or verb).replace("_", " ")
+                return Reply("error", self.phrases.say("needs_number", verb=skill))
             return Reply("error", self.phrases.say("needs_thing", verb=verb[:1].upper() + verb[1:],
                                                    kind=kind))
         need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"

@@ -310,6 +310,8 @@ def test_yes_and_a_step_fix_while_teaching_are_not_steps_to_learn(session: Sessi
 
 @pytest.mark.parametrize(("text", "expected"), [
     ("switch on", "Switch on what? Say it again with the device you mean."),
+    ("wait", "How long should I wait? Say it again with a time, like 'wait 5 seconds'."),
+    ("please pause", "How long should I wait?"),
     ("what can you do", "I can go to places"),
     ("thanks", "You're welcome."),
 ])

@@ -348,6 +348,12 @@
   tree: timeout[3600](go_to(target=bedroom))
 - say: wait half a minute
   tree: wait(seconds=30)
+- say: pause for a moment
+  tree: wait(seconds=2)
+- say: wait a bit, then turn on the tv
+  tree: sequence(wait(seconds=5), switch_on(target=tv))
+- say: wait for a while
+  tree: wait(seconds=30)
 - say: try to pick up the cup up to five times
   tree: retry[5](pick(object=cup))
 
