@@ -55,6 +55,19 @@ class _State:
     at: str | None = None  # where the plan has brought the robot so far
 
 
+#: `_State.at` after branches that end in different places: every later step goes there.
+UNKNOWN_PLACE = "?"
+
+
+def _copy(state: _State) -> _State:
+    return _State(state.holding, set(state.opened), set(state.seen), state.at)
+
+
+def _restore(state: _State, saved: _State) -> None:
+    state.holding, state.opened, state.seen, state.at = (
+        saved.holding, set(saved.opened), set(saved.seen), saved.at)
+
+
 class _Stop(Exception):
     def __init__(self, conflict: Conflict) -> None:
         self.conflict = conflict
@@ -111,8 +124,12 @@ class Disambiguator:
             return [node]
         kids: list[Node] = []
         changed = False
+        entry, ends = _copy(state), []
         for index, child in enumerate(node.children):
+            if node.type is NodeType.FALLBACK and index:
+                _restore(state, entry)  # a later branch runs only when the ones before failed
             out = self._walk(child, f"{node_id}.{index}", state)
+            ends.append(_copy(state))
             if out != [child]:
                 changed = True
             if node.type is NodeType.SEQUENCE:
@@ -122,6 +139,12 @@ class Disambiguator:
                 kids.append(_single(out, child) or child)
             else:
                 kids.append(child)
+        if node.type is NodeType.FALLBACK and len(ends) > 1:
+            # the plan goes on as the first branch leaves it; where the robot is depends
+            # on which branch ran
+            _restore(state, ends[0])
+            if len({end.at for end in ends}) > 1:
+                state.at = UNKNOWN_PLACE
         if not changed:
             return [node]
         if not kids:

@@ -559,3 +559,15 @@ def test_a_whole_new_task_as_the_answer_to_which_is_done_instead(
 def test_pick_the_red_one_still_answers_which_mug(session: Session) -> None:
     assert session.say("pick up the mug")[0].kind == "question"
     assert session.say("pick the red one")[-1].text == "I'll pick up the red mug."
+
+
+def test_an_otherwise_branch_gets_its_own_way_to_the_thing(session: Session) -> None:
+    """The else step runs only when the if branch failed before it moved: it needs its
+    own go_to (it used to fail with "I am not at the tv")."""
+    session.say("switch on the tv")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    session.say("go to the fridge")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    session.say("if the tv is off turn it on, otherwise turn it off")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["devices"]["tv"] == "off"
