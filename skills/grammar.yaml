@@ -13,7 +13,8 @@
 #   parts:  the order of the steps in the tree (default: a, b).
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
-#           until, wait_until, repeat, retry, timeout, check, explicit (see understand.py
+#           until, wait_until, repeat, retry, timeout, check, explicit, ensure,
+#           shared_state (see understand.py
 #           docstring).
 
 limits:
@@ -92,6 +93,14 @@ state_checks:
   'on': [is_on, target, true]
   'off': [is_on, target, false]
 
+# "make sure the fridge is closed": closed already, or close it -- fallback(check, step).
+# The state after "is"/"are" picks the step ({thing}: the words before it); a state not
+# listed here stays a plain check ("make sure the battery is ok").
+ensure_steps: {open: 'open {thing}', opened: 'open {thing}', closed: 'close {thing}',
+               shut: 'close {thing}', 'on': 'switch on {thing}', 'off': 'switch off {thing}',
+               switched on: 'switch on {thing}', turned on: 'switch on {thing}',
+               switched off: 'switch off {thing}', turned off: 'switch off {thing}'}
+
 # Words the grounding treats specially when it looks for the things a clause names.
 words:
   determiners: [the, a, an, my, your, our, his, her, their, this, that, these, those, some, any]
@@ -99,6 +108,8 @@ words:
   # Before a name these mean all that fit ("close all the doors", "every door"), as a
   # plural does ("the doors"): one step for each ("every room": each room of the world).
   quantifiers: [all, every, each, both]
+  # All the things a step can take: "switch everything off" is each device.
+  everything: [everything]
   # A pronoun that takes all the things the step before was about ("close them").
   plural_pronouns: [them]
   particles: ['on', 'off', 'up', 'down', 'out', 'in', 'over', 'away', 'back', 'around']
@@ -305,10 +316,26 @@ rules:
   - name: but_only_if
     match: '^(?P<a>.+?),? (?:but|and) only if (?P<cond>.+)$'
     op: if
+  # "the tv and the stove are off": each of them is (the state is said once, after the
+  # last one)
+  - name: shared_state
+    match: '^(?P<a>(?:(?! (?:is|are|and|or) )[^,])+?)(?:,| and)(?: and)? (?P<b>(?:(?! (?:is|are) ).)+?) are (?P<state>.+)$'
+    op: shared_state
+    roles: [check]
+  # "check that the tv and the stove are off" is one check (before the sequence rule)
+  - name: check_shared_state
+    match: '^(?:check|see|verify|test)(?: if| whether| that)? (?P<cond>[^,]+?(?:,| and) [^,]+? are [^,]+)$'
+    op: check
   - name: check_or
     match: '^(?P<a>.+?),? or (?P<b>.+)$'
     op: fallback
     roles: [check]
+  # "make sure the fridge is closed", "ensure that the tv and the stove are off, then
+  # ...": ensure_steps above (before the sequence rule, which would split at "and"); b is
+  # the rest of the plan
+  - name: ensure
+    match: '^(?:make sure|ensure|be sure|see to it)(?: that)? (?P<cond>(?P<thing>(?:(?! (?:is|are) ).)+?) (?:is|are)(?: still)? (?P<state>\w+(?: on| off)?))(?:(?:,? and then|,? then|,? and|,) (?P<b>.+))?$'
+    op: ensure
   - name: sequence
     match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also|,? but| and|,)(?:,)? (?P<b>.+)$'
     op: sequence

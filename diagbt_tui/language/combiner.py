@@ -198,6 +198,9 @@ class Combiner:
         prior = sum(k.prior for k in kids)
         op = s.op
         note = Note((), s.words, f"rule '{s.rule}' ({op})", 1.0)
+        if op == "sequence":  # "make sure the doors are closed, then ...": one step list
+            kids = [k for kid, part in zip(kids, s.children, strict=True)
+                    for k in (_spread(kid, part) if part.op == "ensure" else [kid])]
         if op in ("sequence", "fallback", "parallel", "explicit"):
             kind = NodeType(s.node_type) if op == "explicit" else NodeType(op)
             return _compose(kind, kids, note, prior)
@@ -217,6 +220,8 @@ class Combiner:
             return _decorate(spec.retry(body.tree, self.until_attempts), body, note, prior)
         if op == "wait_until":
             return self._wait_until(s, kids[0], note, prior)
+        if op == "ensure":  # holds already, or the step brings it about
+            return _ensure(kids[0], kids[1], note, prior)
         if op in ("repeat", "retry", "timeout"):
             n = s.count or 1
             child = kids[0]
@@ -245,7 +250,7 @@ def _slots(op: str, children: Sequence[Struct]) -> list[str]:
     """Which children of an op are checks (an if's first part, an until's last), and which
     are conditional steps of a longer plan (an if among a sequence's steps)."""
     n = len(children)
-    if op in ("if", "unless", "if_else"):
+    if op in ("if", "unless", "if_else", "ensure"):
         return ["check"] + ["do"] * (n - 1)
     if op == "until":
         return ["do", "check"]
@@ -258,16 +263,32 @@ def _slots(op: str, children: Sequence[Struct]) -> list[str]:
 
 def _spread(kid: Candidate, struct: Struct) -> list[Candidate]:
     """A step list said as one part ("if X, Y and Z") joins its parent's children."""
-    if struct.op != "sequence" or kid.tree.type is not NodeType.SEQUENCE:
+    if struct.op not in ("sequence", "ensure") or kid.tree.type is not NodeType.SEQUENCE:
         return [kid]
-    out = []
-    for i, child in enumerate(kid.tree.children):
-        notes = [Note(n.path[1:], n.words, n.by, n.score) for n in kid.notes
-                 if n.path[:1] == (i,)]
-        out.append(Candidate(child, 0.0, tuple(notes)))
+    out = [_part(kid, i) for i in range(len(kid.tree.children))]
     if out:
         out[0] = Candidate(out[0].tree, kid.prior, out[0].notes)
     return out
+
+
+def _ensure(check: Candidate, step: Candidate, note: Note, prior: float) -> Candidate:
+    """fallback(X, Y) for "make sure X"; with a plural ("make sure the doors are closed")
+    the check and the step are one per thing, and each thing is seen to on its own."""
+    checks, steps = check.tree.children, step.tree.children
+    paired = (check.tree.type is step.tree.type is NodeType.SEQUENCE
+              and len(checks) == len(steps) > 1)
+    if not paired:
+        return _compose(NodeType.FALLBACK, [check, step], note, prior)
+    each = [_compose(NodeType.FALLBACK, [_part(check, i), _part(step, i)], note, 0.0)
+            for i in range(len(checks))]
+    return _compose(NodeType.SEQUENCE, each, note, prior)
+
+
+def _part(whole: Candidate, i: int) -> Candidate:
+    """Child `i` of a candidate's tree, with the notes about it."""
+    notes = tuple(Note(n.path[1:], n.words, n.by, n.score) for n in whole.notes
+                  if n.path[:1] == (i,))
+    return Candidate(whole.tree.children[i], 0.0, notes)
 
 
 def _skippable(s: Struct, cond: Candidate, steps: list[Candidate], prior: float) -> Candidate:

@@ -21,7 +21,8 @@ from diagbt_tui.yamlfile import yaml_error
 
 OPS = frozenset(
     {"same", "sequence", "fallback", "parallel", "if", "unless", "if_else", "until",
-     "wait_until", "repeat", "retry", "timeout", "check", "explicit"}
+     "wait_until", "repeat", "retry", "timeout", "check", "explicit", "ensure",
+     "shared_state"}
 )
 
 
@@ -62,6 +63,8 @@ class Grammar:
     state_words: Mapping[str, str] = field(default_factory=dict)
     #: a state -> the check that holds in it: "open" -> ("is_open", "target", True)
     state_checks: Mapping[str, tuple[str, str, bool]] = field(default_factory=dict)
+    #: "make sure X is <state>": the step that brings <state> about ({thing} is X)
+    ensure_steps: Mapping[str, str] = field(default_factory=dict)
 
     def limit(self, key: str, default: int) -> int:
         return int(self.limits.get(key, default))
@@ -171,6 +174,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
         state_checks={_yaml_words(k): (str(v[0]), str(v[1]), bool(v[2]))
                       for k, v in (data.get("state_checks") or {}).items()
                       if isinstance(v, list) and len(v) == 3},
+        ensure_steps={_yaml_words(k): str(v) for k, v in (data.get("ensure_steps") or {}).items()},
     )
 
 

@@ -184,6 +184,22 @@ class Parser:
             return self._explicit(rule, groups, start + m.start("rest"), depth, text)
         if op == "check":
             return _make("check", [sub("cond", "check")], rule.name, connective)
+        if op == "shared_state":  # "the tv and the stove are off": each of them is
+            first = self._span(f"{groups['a']} is {groups['state']}", start + m.start("a"),
+                               role, depth + 1)
+            rest = self._span(f"{groups['b']} are {groups['state']}", start + m.start("b"),
+                              role, depth + 1)
+            return _make("sequence", [first, rest], rule.name, connective)
+        if op == "ensure":  # "make sure the fridge is closed": the check, else the step
+            step = self.grammar.ensure_steps.get(groups["state"])
+            if step is None:
+                return None
+            do = self._span(step.format(thing=groups["thing"]), start + m.start("thing"), role,
+                            depth + 1)
+            ensured = _make("ensure", [sub("cond", "check"), do], rule.name, connective)
+            if "b" not in groups:
+                return ensured
+            return _make("sequence", [ensured, sub("b")], rule.name, connective)
         if op in ("if", "unless"):
             guarded = _make(op, [sub("cond", "check"), sub("a")], rule.name, connective)
             if "b" not in groups:

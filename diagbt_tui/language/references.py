@@ -65,6 +65,7 @@ class EntityIndex:
         self.pronouns = {tuple(p.split()) for p in grammar.word_set("pronouns")}
         self.robot_words = grammar.word_set("robot")
         self.quantifiers = grammar.word_set("quantifiers")
+        self.everything = grammar.word_set("everything")
         self.states = {tuple(tokens(w)): state for w, state in grammar.state_words.items()}
         self.full: dict[tuple[str, ...], set[str]] = {}
         self.head: dict[str, set[str]] = {}
@@ -166,6 +167,9 @@ class EntityIndex:
                 return Mention(det, i + length, (), words, pronoun=True)
             if length == 1 and span[0] in self.head:
                 return Mention(det, i + 1, self._sorted(self.head[span[0]]), words)
+            if length == 1 and span[0] in self.everything:  # each thing the step fits
+                ids = {e.id for e in self.entities.values() if e.kind != "user"}
+                return Mention(det, i + 1, self._sorted(ids), words, every=True)
             if length == 1 and span[0] in self.plural:
                 return Mention(det, i + 1, self._sorted(self.plural[span[0]]), words,
                                every=True)

@@ -35,7 +35,12 @@ Tree conventions (the regression table in tests/language/ follows them):
   "X within 30 seconds": timeout(X, 30), "within 2 minutes": timeout(X, 120).
 - "take X to <place>" puts X there (place), "take X to me" hands it over (give);
   "take me to / lead me to X" goes to X; "come back", "come here" go to the user.
-- In a check, "X or Y" is fallback(X, Y) and "X and Y" sequence(X, Y).
+- In a check, "X or Y" is fallback(X, Y) and "X and Y" sequence(X, Y); a state said once
+  for several things holds for each: "the tv and the stove are off".
+- "make sure X is <state>" is fallback(X, the step that brings it about): "make sure the
+  fridge is closed" is fallback(not is_open(fridge), close(fridge)), one such fallback per
+  thing for "make sure the doors are closed" (the grammar's `ensure_steps`); a state with
+  no step there stays a check.
 - Explicit descriptions ("create a selector with A and B"): that node with those
   children, each child grounded like any clause (snake_case names are names).
 - "X but first Y": sequence(Y, X); "either X or Y": fallback(X, Y).

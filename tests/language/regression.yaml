@@ -489,3 +489,21 @@
   error: true
 - say: "{type: sequence, children: []}"
   unknown: true
+
+# --- "make sure X is <state>": the check, else the step that brings it about ------------
+- say: make sure the fridge is closed
+  tree: fallback(inverter(is_open(target=fridge)), close(target=fridge))
+- say: ensure that the kitchen door is open
+  tree: fallback(is_open(target=kitchen_door), open(target=kitchen_door))
+- say: make sure the tv and the stove are off, then go to the couch
+  tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), fallback(inverter(is_on(target=stove)), switch_off(target=stove)), go_to(target=couch))
+- say: make sure to close the fridge
+  tree: close(target=fridge)
+# a state said once for several things holds for each of them
+- say: check that the tv and the stove are off
+  tree: sequence(inverter(is_on(target=tv)), inverter(is_on(target=stove)))
+- say: if the tv and the stove are off, go to the couch
+  tree: sequence(sequence(inverter(is_on(target=tv)), inverter(is_on(target=stove))), go_to(target=couch))
+# "everything" is each thing the step can take
+- say: switch everything off
+  tree: sequence(switch_off(target=stove), switch_off(target=microwave), switch_off(target=tv))
