@@ -40,6 +40,8 @@ phrases:
   question_dropped: "OK, forget my question."
   abilities: "I can {abilities}. Tell me what to do, or teach me something new."
   thanks: "You're welcome."
+  doing: "I'm working on this: {plan}."
+  doing_nothing: "Nothing: I'm waiting for you to tell me what to do."
   greeting: "Hello! Tell me what to do, or ask 'what can you do'."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
   needs_number: "How long should I {verb}? Say it again with a time, like '{verb} 5 seconds'."
@@ -120,6 +122,8 @@ words:
              "hey robot", "good morning", "good afternoon", "good evening"]
   thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",
            "well done", nice, cool, perfect]
+  doing: ["what are you doing", "what are you up to", "what are you working on",
+          "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 
 # How a plan is said back ("I'll open the bedroom door and go to the bedroom."). One
 # template per leaf; {arg} is the display name of the argument's entity (or its text).

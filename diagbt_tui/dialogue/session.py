@@ -315,6 +315,11 @@ class Session(LiveEdits):
             if self.phrases.is_word(kind, said):
                 return [Reply("info", self.phrases.say(
                     kind, abilities=join_words(list(self.phrases.abilities))))]
+        if self.phrases.is_word("doing", said):
+            if self.busy and self.running is not None:
+                plan = self.speaker.plan(self.running.spec)
+                return [Reply("info", self.phrases.say("doing", plan=plan))]
+            return [Reply("info", self.phrases.say("doing_nothing"))]
         where = self.answers.where(said, self.entities, self.facts())
         if where is not None:
             return [Reply("info", where)]

@@ -571,3 +571,25 @@ def test_an_otherwise_branch_gets_its_own_way_to_the_thing(session: Session) -> 
     session.say("if the tv is off turn it on, otherwise turn it off")
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["devices"]["tv"] == "off"
+
+
+def test_make_sure_closes_only_what_is_open(session: Session) -> None:
+    """"make sure the fridge is closed": close it if it is open, and do nothing (and
+    succeed) when it is closed already."""
+    session.say("open the fridge")
+    assert session.run_until_idle() and session.facts()["containers"]["fridge"] == "open"
+    (reply,) = session.say("make sure the fridge is closed")
+    assert reply.text == "I'll close the fridge if the fridge is open."
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["containers"]["fridge"] == "closed"
+    session.say("make sure the fridge is closed")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+
+
+def test_what_are_you_doing_says_the_running_plan(session: Session) -> None:
+    assert session.say("what are you doing?")[-1].text.startswith("Nothing")
+    session.say("go to the fridge")
+    (reply,) = session.say("what are you doing")
+    assert (reply.kind, reply.text) == ("info", "I'm working on this: go to the fridge.")
+    assert session.busy  # a question, not an edit: the task goes on
+    assert session.run_until_idle() and session.status == "SUCCESS"
