@@ -59,6 +59,11 @@ MAX_TEXT = 2000
 #: A question to the robot ("what are you doing", "how do you open the fridge") is neither
 #: a task to run nor one to learn.
 QUESTION_WORDS = frozenset({"what", "where", "who", "why", "how"})
+#: "put the keys back", "put it back where it was", "return the keys": back where the
+#: thing was before the robot picked it up
+PUT_BACK = re.compile(
+    r"^(?:put|place|bring|take|set) (?P<thing>.+?) back(?: where (?:it|they) (?:was|were|belongs?)"
+    r"| where you found (?:it|them)| in its place)?$|^return (?!to )(?P<other>.+?)$")
 #: rapidfuzz ratio above which an unknown first word is a misspelled verb ("swich", "opne")
 RESPELL_SCORE = 75
 NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
@@ -143,6 +148,7 @@ class Session(LiveEdits):
         self._reported = True
         self._last_object: str | None = None
         self._earlier: list[str] = []  # things the plans named, most recent first
+        self._was_at: dict[str, str] = {}  # where each object last lay, before a pick
         self._understander: Any = None
         self.last_understanding: Any = None  # the last parse (parse_ms, runner-up margin)
         self._build_understander()
@@ -303,6 +309,7 @@ class Session(LiveEdits):
         said = text.strip()
         if not said:
             return [Reply("error", self.phrases.say("empty"))]
+        self._note_places()
         if len(said) > MAX_TEXT:
             return [Reply("error", self.phrases.say("too_long", count=len(said), limit=MAX_TEXT))]
         if self.phrases.is_word("nevermind", said):
@@ -364,6 +371,9 @@ class Session(LiveEdits):
             return replies
         if set(normalise(rest).split()[:1]) & QUESTION_WORDS:
             return replies + [Reply("error", self.phrases.say("not_understood", text=rest))]
+        back = self._put_back(rest)
+        if back is not None:
+            return replies + back
         lesson = self._learn_first(rest)
         if lesson is not None:
             self.pending = Pending("teach", rest)
@@ -458,6 +468,29 @@ class Session(LiveEdits):
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
+
+    def _note_places(self) -> None:
+        for obj, where in self.facts()["objects"].items():
+            if where and where != "robot":
+                self._was_at[str(obj)] = str(where)
+
+    def _put_back(self, request: str) -> list[Reply] | None:
+        """"put the keys back": where the keys lay before the robot picked them up; None
+        when the request is no such thing, or the thing is there already or never moved."""
+        m = PUT_BACK.match(normalise(request))
+        if m is None:
+            return None
+        named = [e.id for _, _, e in mentions(request, self.entities) if e.kind == "object"]
+        facts = self.facts()
+        thing = named[0] if named else (facts.get("holding") or self._last_object)
+        place = self._was_at.get(str(thing or ""))
+        if not thing or not place or facts["objects"].get(thing) == place:
+            return None
+        entity = next((e for e in self.entities if e.id == place), None)
+        where = "in" if entity is not None and (
+            entity.kind == "room" or "container" in entity.categories) else "on"
+        return self._new_task(f"put the {self.names.get(thing, thing)} {where} "
+                              f"{self._name_of(place)}")
 
     def _put_down_here(self, request: str, understood: Any) -> list[Reply] | None:
         """"put down the keys", "put it down": a request that is only that step, for the

@@ -593,3 +593,14 @@ def test_what_are_you_doing_says_the_running_plan(session: Session) -> None:
     assert (reply.kind, reply.text) == ("info", "I'm working on this: go to the fridge.")
     assert session.busy  # a question, not an edit: the task goes on
     assert session.run_until_idle() and session.status == "SUCCESS"
+
+
+def test_put_it_back_puts_it_where_it_was_picked_up(session: Session) -> None:
+    session.say("pick up the keys")
+    assert session.run_until_idle() and session.facts()["objects"]["keys"] == "robot"
+    session.say("go to the fridge")
+    session.run_until_idle()
+    (reply,) = session.say("put them back")
+    assert reply.text == "I'll put the keys on the shoe rack."
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["keys"] == "shoe_rack"
