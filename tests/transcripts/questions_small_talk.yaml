@@ -17,7 +17,7 @@ turns:
       asked: false
   - user: what are you doing?
   - expect:
-      reply: {kind: error}
+      reply: {kind: info, contains: "Nothing: I'm waiting"}
       asked: false
   - user: where are you
   - expect:
