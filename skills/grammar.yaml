@@ -10,6 +10,9 @@
 #           the words lists `seconds`, `minutes`, `hours`); type = a node type (explicit
 #           descriptions); rest = children text.
 #           In an if or unless rule, b is the rest of the plan after the guarded step.
+#           verb, tail = words said with each of a and b ("take the keys and the remote to
+#           the couch": take the keys to the couch, take the remote to the couch); c = the
+#           rest of the plan after them.
 #   parts:  the order of the steps in the tree (default: a, b).
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
@@ -119,6 +122,10 @@ words:
                 whole apartment, whole flat, whole place, entire house, entire home,
                 entire apartment, entire flat, every room, each room, all rooms,
                 all the rooms, other rooms, every corner, all around the house]
+  # Verbs that carry a thing to a place, and the words that place starts with: "take
+  # the keys and the remote to the couch" takes each of them there (things_to_one_place).
+  carry_verbs: [take, bring, carry, put, place, set, move, leave, drop, lay, get, fetch]
+  destinations: [to, into, onto, 'on', in, inside, over to, on top of]
   # Words a step starts with (rules use them as {words:verbs}).
   verbs: [go, come, head, drive, move, walk, return, pick, take, grab, get, fetch, bring,
           carry, put, place, set, leave, drop, give, hand, open, close, shut, switch, turn,
@@ -302,6 +309,13 @@ rules:
     match: '^(?P<a>.+?),? or (?P<b>.+)$'
     op: fallback
     roles: [check]
+  # "take the keys and the remote to the couch", "put the cup and the plate on the table":
+  # the place goes with each thing, not only the last (before the sequence rule, which
+  # would leave "take the keys" a step of its own); the plan may go on after it (c)
+  - name: things_to_one_place
+    match: '^(?P<verb>{words:carry_verbs}(?: (?:up|down|away|back|over))?) (?P<a>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?)(?:,? and|,) (?P<b>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?(?:(?:,? and|,) {words:determiners} (?:(?!,| and | {words:destinations} ).)+?)*) (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: sequence
+    parts: [a, b, c]
   - name: sequence
     match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also|,? but| and|,)(?:,)? (?P<b>.+)$'
     op: sequence

@@ -175,7 +175,14 @@ class Parser:
         connective = _connective(text, m)
 
         def sub(name: str, sub_role: str = role) -> Struct:
-            return self._span(groups[name], start + m.start(name), sub_role, depth + 1)
+            words, at = groups[name], start + m.start(name)
+            if name in ("a", "b") and ("verb" in groups or "tail" in groups):
+                # "take the keys and the remote to the couch": each thing with the verb
+                # and the place ("take the remote to the couch")
+                verb = groups.get("verb", "")
+                words = " ".join(w for w in (verb, words, groups.get("tail", "")) if w)
+                at -= len(verb) + 1 if verb else 0
+            return self._span(words, at, sub_role, depth + 1)
 
         op = rule.op
         if op == "same":

@@ -34,6 +34,7 @@ Tree conventions (the regression table in tests/language/ follows them):
   "wait until Y", "wait for Y to be on": retry(sequence(wait(3), Y), attempts=10);
   "X within 30 seconds": timeout(X, 30), "within 2 minutes": timeout(X, 120).
 - "take X to <place>" puts X there (place), "take X to me" hands it over (give);
+  "take X and Y to <place>" takes each there (the verb and the place go with each thing);
   "take me to / lead me to X" goes to X; "come back", "come here" go to the user.
 - In a check, "X or Y" is fallback(X, Y) and "X and Y" sequence(X, Y).
 - Explicit descriptions ("create a selector with A and B"): that node with those

@@ -557,3 +557,11 @@ def test_a_whole_new_task_as_the_answer_to_which_is_done_instead(
 def test_pick_the_red_one_still_answers_which_mug(session: Session) -> None:
     assert session.say("pick up the mug")[0].kind == "question"
     assert session.say("pick the red one")[-1].text == "I'll pick up the red mug."
+
+
+def test_things_taken_to_one_place_all_end_up_there(session: Session) -> None:
+    assert kinds(session.say("take the keys and the book to the couch")) == ["tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    facts = session.facts()
+    assert facts["objects"]["keys"] == facts["objects"]["book"] == "couch"
+    assert facts["holding"] is None

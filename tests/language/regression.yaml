@@ -109,6 +109,17 @@
   tree: give(object=red_mug)
 - say: carry the book to me
   tree: give(object=book)
+# several things to one place: the place goes with each of them
+- say: take the keys and the remote to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
+- say: put the cup and the plate on the kitchen table
+  tree: sequence(place(object=cup, target=kitchen_table), place(object=plate, target=kitchen_table))
+- say: take the keys, the book and the remote to the couch and then come back
+  tree: sequence(place(object=keys, target=couch), place(object=book, target=couch), place(object=remote, target=couch), go_to(target=user))
+- say: bring the keys and the remote to me
+  tree: sequence(give(object=keys), give(object=remote))
+- say: take the keys and the remote and go to the couch
+  tree: sequence(pick(object=keys), pick(object=remote), go_to(target=couch))
 # a person is not carried: "take me to X" goes to X
 - say: take me to the kitchen
   tree: go_to(target=kitchen)
