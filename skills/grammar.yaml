@@ -97,6 +97,10 @@ words:
   quantifiers: [all, every, each, both]
   # A pronoun that takes all the things the step before was about ("close them").
   plural_pronouns: [them]
+  # After a guarded step, the steps that say one of these are about what it handled and
+  # are guarded with it: "if you see the remote pick it up, then give it to me" gives it
+  # only if it saw it ("..., then go to the kitchen" goes on either way).
+  back_references: [it, them, this one, that one]
   particles: ['on', 'off', 'up', 'down', 'out', 'in', 'over', 'away', 'back', 'around']
   minutes: [minute, minutes, min, mins]
   seconds: [second, seconds, sec, secs]
@@ -209,7 +213,8 @@ rules:
   # yourself") the check ends at its state word, when a step follows: not at "is on"
   # in "is on the table", nor before "then" or "and" (the rules below take those).
   # The guarded step ends at a comma or before another conditional ("..., then go to the
-  # kitchen", "... and if the kitchen door is closed open it"): the plan goes on after it.
+  # kitchen", "... and if the kitchen door is closed open it"): the plan goes on after it,
+  # from the first step that is not about what the guarded step handled (back_references).
   - name: if_state
     match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,]+?)(?:(?:,|(?= (?:and|then|and then) (?:if|when|whenever|unless|in case|as soon as) )) (?P<b>.+))?$'
     op: if
@@ -227,7 +232,8 @@ rules:
   - name: if_verb
     match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are|can|have|has|see|hold|know) [^,]+?)(?<! the)(?<! a)(?<! an)(?<! my)(?<! your)(?<! then)(?<! and)(?<! to)(?<! not)(?<! no)(?<! is)(?<! are) (?P<a>{words:verbs} [^,]+?)(?:(?:,|(?= (?:and|then|and then) (?:if|when|whenever|unless|in case|as soon as) )) (?P<b>.+))?$'
     op: if
-  # "if X, Y and Z" guards both steps; ", then Z" after them goes on whatever X is
+  # "if X, Y and Z" guards both steps; ", then Z" after them goes on whatever X is (unless
+  # Z says "it" of what they handled: back_references)
   - name: if_then
     match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+?)(?:,(?: and)? then,? (?P<b>.+))?$'
     op: if

@@ -95,7 +95,7 @@ class Parser:
             return ParsedInstruction(text, norm, problem="no_words")
         sentences = self._sentences(norm)
         parts = [_no_empty(p) for p in self._join_sentences(sentences)]
-        structure = parts[0] if len(parts) == 1 else _make("sequence", parts, "sentences", norm)
+        structure = parts[0] if len(parts) == 1 else self._sequence(parts, "sentences", norm)
         clauses = sorted(structure.clauses(), key=lambda c: c.start)
         if len(clauses) > g.limit("max_clauses", 12):
             return ParsedInstruction(text, norm, problem="too_many_clauses")
@@ -196,7 +196,7 @@ class Parser:
             if "b" not in groups:
                 return guarded
             # "if the tv is on turn it off, then go to the kitchen": the plan goes on
-            return _make("sequence", [guarded, sub("b")], rule.name, connective)
+            return self._sequence([guarded, sub("b")], rule.name, connective)
         if op == "if_else":
             return _make(op, [sub("cond", "check"), sub("a"), sub("b")], rule.name, connective)
         if op == "until":
@@ -207,7 +207,36 @@ class Parser:
             return _make(op, [sub("a")], rule.name, connective, count=count)
         # a `cond` group is a check wherever it stands ("while the battery is not low")
         parts = [sub(p, "check" if p == "cond" else role) for p in rule.parts if p in groups]
+        if op == "sequence":
+            return self._sequence(parts, rule.name, connective)
         return _make(op, parts, rule.name, connective)
+
+    def _sequence(self, parts: list[Struct], rule: str, words: str) -> Struct:
+        """The steps in order; a step after a guarded one that is about what it handled
+        ("if you see the remote pick it up, then give it to me": words `back_references`)
+        is guarded with it: the thing it says "it" of was only handled if the check held.
+        The plan goes on, unguarded, from the first step that says none of them."""
+        flat = _make("sequence", parts, rule, words)
+        steps: list[Struct] = []
+        for step in flat.children:
+            guarded = steps[-1] if steps else None
+            if guarded is not None and guarded.op == "if" and self._refers_back(step):
+                cond, body = guarded.children
+                body = _make("sequence", [body, step], guarded.rule, guarded.words)
+                steps[-1] = Struct("if", (cond, body), rule=guarded.rule, words=guarded.words)
+            else:
+                steps.append(step)
+        if len(steps) == len(flat.children):
+            return flat
+        return steps[0] if len(steps) == 1 else Struct("sequence", tuple(steps), rule=flat.rule,
+                                                       words=flat.words)
+
+    def _refers_back(self, step: Struct) -> bool:
+        words = self.grammar.words.get("back_references", ())
+        if step.clause is None or step.clause.role != "do" or not words:
+            return False
+        return re.search(rf"\b(?:{'|'.join(map(re.escape, words))})\b",
+                         step.clause.text) is not None
 
     def _count(self, n: str, unit: str | None) -> int | None:
         """A count, or seconds when a time unit follows ("2 minutes" is 120)."""

@@ -28,7 +28,10 @@ Tree conventions (the regression table in tests/language/ follows them):
   goes on: "go to X and pick Y if Z" is sequence(go_to X, fallback(not Z, pick Y)) (a
   lone "if Z, Y" stays sequence(Z, Y): its failed check is the answer). Without a comma
   ("if X Y, then Z", "if X Y and if W V") the guarded step ends at a comma or before the
-  next "and if"; "If X. Y." reads "if X, Y"; a condition with no step is a check.
+  next "and if"; "If X. Y." reads "if X, Y"; a condition with no step is a check. A
+  step after the guarded one that says "it" of what it handled is guarded with it: "if
+  you see the remote pick it up, then give it to me" is sequence(X, pick, give) (the
+  grammar's `back_references`); the plan goes on from the first step that does not.
 - "repeat X 3 times", "X twice": repeat(X, times=3); "try X up to 3 times":
   retry(X, attempts=3); "keep X until Y": retry(sequence(X, Y), attempts=10);
   "wait until Y", "wait for Y to be on": retry(sequence(wait(3), Y), attempts=10);

@@ -565,3 +565,14 @@ def test_things_taken_to_one_place_all_end_up_there(session: Session) -> None:
     facts = session.facts()
     assert facts["objects"]["keys"] == facts["objects"]["book"] == "couch"
     assert facts["holding"] is None
+
+
+def test_a_step_about_what_a_guarded_step_handled_is_skipped_with_it(session: Session) -> None:
+    """The remote is in the living room: from the kitchen the robot does not see it, so it
+    neither picks it up nor tries to give it (that step failed, unguarded)."""
+    replies = session.say("go to the kitchen, then if you see the remote pick it up, "
+                          "then bring it to me")
+    assert kinds(replies) == ["tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    facts = session.facts()
+    assert facts["robot_room"] == "kitchen" and facts["objects"]["remote"] == "couch"

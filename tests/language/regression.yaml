@@ -265,6 +265,17 @@
   tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
 - say: if the tv is on, turn it off, then go to the kitchen
   tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
+# ... unless the step after it is about what the guarded step handled: it is guarded too
+- say: if you see the remote pick it up, then give it to me
+  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+- say: if you see the remote, pick it up, then give it to me
+  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+- say: If you see the remote, pick it up. Then give it to me.
+  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+- say: pick up the remote if you see it, then give it to me
+  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+- say: if you see the remote pick it up, then give it to me and go to the kitchen
+  tree: sequence(fallback(inverter(is_visible(object=remote)), sequence(pick(object=remote), give(object=remote))), go_to(target=kitchen))
 - say: if the bedroom door is closed open it and if the kitchen door is closed open it
   tree: sequence(fallback(is_open(target=bedroom_door), open(target=bedroom_door)), fallback(is_open(target=kitchen_door), open(target=kitchen_door)))
 - say: if the bedroom door is closed open it, and if the kitchen door is closed, open it
