@@ -299,6 +299,20 @@ class Disambiguator:
         facts = self._facts()
         return str(facts.get("robot_near") or facts.get("robot_room") or "")
 
+    def after(self, steps: Sequence[Node]) -> tuple[str | None, str]:
+        """What the gripper holds and where the robot is once `steps` have run, by the walk
+        `check` makes (its repairs included, no question asked): "go to the kitchen and put
+        down the keys" puts them down in the kitchen. At a thing is at what it is on;
+        with no step that moves it the robot is where it is now (`put_down_spot`)."""
+        facts = self._facts()
+        self._facts_now = facts
+        state = _State(facts.get("holding") or None, set(), set())
+        self._answered, self._notes, self._repairs = _EVERYTHING, [], 0
+        for index, step in enumerate(steps):
+            self._walk(step, str(index), state)
+        where = state.at or self.put_down_spot()
+        return state.holding, str((facts.get("objects") or {}).get(where) or where)
+
 
 def _holds_after(step: Node, state: _State) -> None:
     """A check that is a step of a sequence holds for the steps after it (they run only

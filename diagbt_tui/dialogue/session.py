@@ -455,26 +455,31 @@ class Session(LiveEdits):
         return [Reply("question", text, labels, options)]
 
     def _put_down_here(self, request: str, understood: Any) -> list[Reply] | None:
-        """"put down the keys", "put it down": a request that is only that step, for the
-        thing the robot holds, puts it down where the robot is (the spot a full gripper is
-        emptied at); None for anything else (a place still to reach cannot be known here)."""
+        """"put down the keys", "put it down": a step that names no place, for the thing
+        the robot holds then, puts it down where the robot is then (the spot a full
+        gripper is emptied at, or where the steps before it take the robot: "go to the
+        kitchen and put down the keys"); None for anything else, and when a step said
+        after it runs before it ("... after going to the kitchen": not grounded yet)."""
         problem = getattr(understood, "problem", None)
-        if (getattr(problem, "skill", "") != "place" or getattr(problem, "param", "") != "target"
-                or normalise(str(getattr(problem, "about", ""))) != normalise(request)):
+        if getattr(problem, "skill", "") != "place" or getattr(problem, "param", "") != "target":
             return None
-        facts = self.facts()
-        held = facts.get("holding")
-        named = [e.id for _, _, e in mentions(request, self.entities)]
+        before = _steps_before(understood)
+        if before is None:
+            return None
+        held, spot = self.disambiguator.after(before)
+        about = str(getattr(problem, "about", ""))
+        named = [e.id for _, _, e in mentions(about, self.entities)]
         if not held or (named and named != [held]):
             return None
-        spot = self.disambiguator.put_down_spot()
-        kind = next((e.kind for e in self.entities if e.id == spot), "")
-        if kind not in ("furniture", "room"):
-            spot, kind = str(facts.get("robot_room") or ""), "room"
-        if not spot:
+        entity = next((e for e in self.entities if e.id == spot), None)
+        if entity is not None and entity.kind not in ("furniture", "room"):
+            room = entity.room or (None if before else self.facts().get("robot_room"))
+            entity = next((e for e in self.entities if e.id == room), None)
+        if entity is None:
             return None
-        where = "in" if kind == "room" else "on"
-        return self._new_task(f"put the {self.names.get(held, held)} {where} {self._name_of(spot)}")
+        where = "in" if entity.kind == "room" else "on"
+        said = resolve.substitute(request, about, f"{about} {where} {self._name_of(entity.id)}")
+        return None if said == request else self._new_task(said)
 
     def _wrong_thing(self, request: str, understood: Any) -> Reply:
         """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""
@@ -905,3 +910,24 @@ def _without(node: Node, here: str, gone: str) -> Node | None:
 def _yes_no(text: str) -> Reply:
     """A question answered yes or no (the chat offers both; "1" and "2" are read too)."""
     return Reply("question", text, ("yes", "no"), ("yes", "no"))
+
+
+def _steps_before(understood: Any) -> list[Node] | None:
+    """The steps that run before the step `understood` stopped at, as leaves in the order
+    they run (the structure's order; grounded, so said before it too); None when one of
+    them was said after it ("put down the keys after going to the kitchen")."""
+    parsed, groundings = getattr(understood, "parsed", None), getattr(understood, "groundings", [])
+    if parsed is None or parsed.structure is None or not groundings:
+        return None
+    stopped = len(groundings) - 1  # the clause index of the step with the problem
+    order = [c.index for c in parsed.structure.clauses()]
+    if stopped not in order or sorted(order[:order.index(stopped)]) != list(range(stopped)):
+        return None
+    steps: list[Node] = []
+    for index in order[:order.index(stopped)]:
+        g = groundings[index][0]
+        if g.skill is None:
+            return None
+        steps += [Node(g.skill.node_type, name=g.skill.name, args=args)
+                  for args in (g.each or (g.args,))]
+    return steps

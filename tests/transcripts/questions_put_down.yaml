@@ -1,6 +1,7 @@
-# "put down the keys" names no place: the robot puts what it holds down where it is, as
-# it does before picking up something else (it said "I can't put down the keys: that
-# needs a room or furniture or object"). A thing it does not hold is still asked about.
+# "put down the keys" names no place: the robot puts what it holds down where it is (or
+# where the steps before it take it), as it does before picking up something else (it
+# said "I can't put down the keys: that needs a room or furniture or object"). A thing it
+# does not hold is still asked about.
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -29,3 +30,22 @@ turns:
   - expect:
       status: SUCCESS
       world: {holding: null, objects: {remote: couch}}
+  # a step that names no place after steps that take the robot somewhere puts the thing
+  # down there (it asked "What should I use for 'put down the keys'?"), what the robot
+  # holds then included (the cup it picks up first)
+  - user: pick up the keys
+  - wait: idle
+  - user: go to the kitchen and put down the keys
+  - expect:
+      reply: {kind: tree, contains: put the keys in the kitchen}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {holding: null, robot_room: kitchen, objects: {keys: kitchen}}
+  - user: pick up the cup, go to the living room and put it down
+  - expect:
+      reply: {kind: tree, contains: put the cup in the living room}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {holding: null, robot_room: living_room, objects: {cup: living_room}}
