@@ -159,9 +159,9 @@ class Grounder:
         # "switch the tv on and then off (again)": the step before, the other way
         bare = self._only_particles(toks) and refs.last_step is not None and any(
             t in self.particles for t in tokens(refs.last_step[1]))
-        if not readings and refs.last_step is not None and (
-                bare or self._bare_reference(toks, clause)):
-            # ellipsis: "open the bathroom door and the bedroom door"
+        elided = not readings and refs.last_step is not None and (
+            bare or self._bare_reference(toks, clause))
+        if elided:  # ellipsis: "open the bathroom door and the bedroom door"
             readings = self._ellipsis(clause, toks, refs)
         if not readings or all(_only_missing(r) for r in readings):
             similar = self._by_similarity(clause, toks, refs, negated, negation)
@@ -174,12 +174,16 @@ class Grounder:
             refs.history.extend(chosen[0].mentioned)
             refs.group = chosen[0].group  # "close the doors and lock them": each door
         if chosen and chosen[0].ok and clause.role == "do" and chosen[0].skill is not None:
-            refs.last_step = (chosen[0].skill, clause.text)
+            # a step that borrowed the verb passes on the words that have it
+            words = refs.last_step[1] if elided and refs.last_step is not None else clause.text
+            refs.last_step, refs.last_args = (chosen[0].skill, words), chosen[0].args
         return chosen
 
     def _ellipsis(self, clause: Clause, toks: list[str], refs: References) -> list[Grounding]:
         """A step that only names things takes the previous step's verb; with a particle
-        of its own ("switch the stove off and the tv on") the verb is read with it."""
+        of its own ("switch the stove off and the tv on") the verb is read with it. What it
+        does not name it takes from the previous step too ("take the keys to the couch and
+        the remote": to the couch), once each thing it names has its place in the step."""
         assert refs.last_step is not None
         skill, words = refs.last_step
         before = tokens(words)
@@ -195,8 +199,15 @@ class Grounder:
                                      1.0, refs, False, "")
                 if reading.ok:
                     return [reading]
-        return [self._fill(clause, toks, skill, frozenset(),
-                           f"the verb of '{words}' ({skill.name})", 1.0, refs, False, "")]
+        reading = self._fill(clause, toks, skill, frozenset(), f"the verb of '{words}' "
+                             f"({skill.name})", 1.0, refs, False, "", dict(refs.last_args))
+        if reading.problem is not None and reading.problem.kind == "missing_argument":
+            # said with its verb: "I can't open the bed", not "I can't the bed"
+            first = min((m.start for m in self.index.mentions(before, frozenset())),
+                        default=len(before))
+            about = " ".join([*before[:first], *toks])
+            reading = replace(reading, problem=replace(reading.problem, about=about))
+        return [reading]
 
     def _only_particles(self, toks: Sequence[str]) -> bool:
         """"off", "off again": a particle and nothing of content."""
@@ -427,7 +438,10 @@ class Grounder:
 
     # --- arguments -----------------------------------------------------------------------
     def _fill(self, clause: Clause, toks: list[str], skill: Skill, used: frozenset[int], by: str,
-              score: float, refs: References, negated: bool, negation: str) -> Grounding:
+              score: float, refs: References, negated: bool, negation: str,
+              defaults: Mapping[str, ArgValue] | None = None) -> Grounding:
+        """The reading of `clause` by `skill`; a parameter nothing fills takes its value
+        from `defaults` when every thing the clause names has found its parameter."""
         mentions = self.index.mentions(toks, used)
         taken: set[int] = set()
         args: dict[str, ArgValue] = {}
@@ -449,6 +463,9 @@ class Grounder:
                 args[param.name] = value
                 continue
             got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
+            if (isinstance(got, Problem) and got.kind == "missing_argument" and defaults
+                    and param.name in defaults and len(taken) == len(mentions)):
+                got = str(defaults[param.name])
             if isinstance(got, Problem):
                 return Grounding(**base, problem=got)  # type: ignore[arg-type]
             if isinstance(got, _Several):

@@ -21,6 +21,7 @@ from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.grammar import Grammar
 
 if TYPE_CHECKING:
+    from diagbt_tui.bt.spec import ArgValue
     from diagbt_tui.memory.skill import Skill
 
 _TOKEN = re.compile(r"[a-z0-9]+")
@@ -41,6 +42,7 @@ class References:
     resolved: Mapping[str, str] = field(default_factory=dict)
     earlier: tuple[str, ...] = ()  # things of earlier turns, most recent first
     last_step: tuple[Skill, str] | None = None  # the previous step's skill and words
+    last_args: tuple[tuple[str, ArgValue], ...] = ()  # and its arguments
     group: tuple[str, ...] = ()  # the things the last step was about, when several
 
 

@@ -44,7 +44,8 @@ Tree conventions (the regression table in tests/language/ follows them):
   children, each child grounded like any clause (snake_case names are names).
 - "X but first Y": sequence(Y, X); "either X or Y": fallback(X, Y).
 - A step that only names things borrows the previous step's verb: "open the bathroom
-  door and the bedroom door" opens both.
+  door and the bedroom door" opens both; and what it does not name: "put the cup on the
+  kitchen table and the plate" puts both there.
 - A prohibition ("do not go to the kitchen") is never turned into a tree: kind
   "unknown" with a message (a tree can only say what to do).
 - A plural or a quantifier means each thing that fits: "close all the doors", "close the

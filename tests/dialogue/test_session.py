@@ -246,9 +246,11 @@ def test_a_thing_of_the_wrong_kind_is_said_once_and_leaves_no_question(
     assert session.say("go to the kitchen")[-1].kind == "tree"
 
 
+@pytest.mark.parametrize("text", ["go to the kitchen and then switch on the bed",
+                                  "switch on the tv and the bed"])  # the verb it borrowed
 def test_the_wrong_kind_of_thing_names_the_step_not_the_whole_request(
-        session: Session) -> None:
-    (reply,) = session.say("go to the kitchen and then switch on the bed")
+        session: Session, text: str) -> None:
+    (reply,) = session.say(text)
     assert reply.text.startswith("I can't switch on the bed: that needs a device.")
 
 

@@ -162,6 +162,11 @@
   tree: sequence(go_to(target=shoe_rack), pick(object=keys), give(object=keys))
 - say: open the bathroom door and the bedroom door
   tree: sequence(open(target=bathroom_door), open(target=bedroom_door))
+# ... and what it does not name: "and the plate" goes on the kitchen table too
+- say: put the cup on the kitchen table and the plate
+  tree: sequence(place(object=cup, target=kitchen_table), place(object=plate, target=kitchen_table))
+- say: take the keys to the couch, the remote and the book
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch), place(object=book, target=couch))
 - say: pick up the towel, then the book
   tree: sequence(pick(object=towel), pick(object=book))
 - say: go to the kitchen but first open the kitchen door
