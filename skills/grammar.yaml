@@ -315,11 +315,11 @@ rules:
     match: '^(?P<a>.+?),? or (?P<b>.+)$'
     op: fallback
     roles: [check]
-  # "take the keys and the remote to the couch", "put the cup and the plate on the table":
-  # the place goes with each thing, not only the last (before the sequence rule, which
-  # would leave "take the keys" a step of its own); the plan may go on after it (c)
+  # "take (both) the keys and the remote to the couch", "put the cup and the plate on the
+  # table": the place goes with each thing, not only the last (before the sequence rule,
+  # which would leave "take the keys" a step of its own); the plan may go on after it (c)
   - name: things_to_one_place
-    match: '^(?P<verb>{words:carry_verbs}(?: (?:up|down|away|back|over))?) (?P<a>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?)(?:,? and|,) (?P<b>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?(?:(?:,? and|,) {words:determiners} (?:(?!,| and | {words:destinations} ).)+?)*) (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    match: '^(?P<verb>{words:carry_verbs}(?: (?:up|down|away|back|over))?) (?:both )?(?P<a>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?)(?:,? and|,) (?P<b>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?(?:(?:,? and|,) {words:determiners} (?:(?!,| and | {words:destinations} ).)+?)*) (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
     op: sequence
     parts: [a, b, c]
   - name: sequence

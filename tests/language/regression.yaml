@@ -118,6 +118,8 @@
   tree: sequence(place(object=keys, target=couch), place(object=book, target=couch), place(object=remote, target=couch), go_to(target=user))
 - say: bring the keys and the remote to me
   tree: sequence(give(object=keys), give(object=remote))
+- say: take both the keys and the remote to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
 - say: take the keys and the remote and go to the couch
   tree: sequence(pick(object=keys), pick(object=remote), go_to(target=couch))
 # a person is not carried: "take me to X" goes to X
