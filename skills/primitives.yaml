@@ -43,7 +43,7 @@ skills:
     # is give: "bring the remote to me")
     params: [{name: object, type: object}, {name: target, type: room|furniture|object}]
     description: put the held object on or in something, or down in a room
-    synonyms: [put, place, put down, set down, put on, put in, leave, drop off, lay,
+    synonyms: [put, place, put down, set down, put on, put in, leave, drop, drop off, lay,
                put it on, put it in, set on, store, stow, deposit, bring, carry]
     examples: [put the mug on the counter, place the apple in the fridge,
                leave the book on the desk, put the cup down in the kitchen]

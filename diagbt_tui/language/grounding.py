@@ -258,6 +258,11 @@ class Grounder:
             tiers.setdefault(m.rank[:3], {}).setdefault(m.skill.name, m)
         first: list[Grounding] = []
         for per_skill in tiers.values():
+            if first and clause.role == "do" and all(
+                    m.skill.kind == "condition" for m in per_skill.values()):
+                # "put them down in the kitchen" with no "them" yet: a step that starts
+                # as an action is asked about, not read as the check "in the kitchen"
+                continue
             readings = [self._fill(clause, toks, m.skill, m.used, m.by, 1.0, refs, negated,
                                    negation) for m in per_skill.values()]
             first = first or readings

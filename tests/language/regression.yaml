@@ -433,6 +433,11 @@
   question: [missing_argument]
 - say: set the cup on the desk
   tree: place(object=cup, target=desk)
+# a step that starts as an action is that action: "in the kitchen" is where, not a check
+- say: drop the keys in the kitchen
+  tree: place(object=keys, target=kitchen)
+- say: put them down in the kitchen
+  question: [missing_argument]
 - say: switch on the tv set
   tree: switch_on(target=tv)
 - say: go to the kitchen and pick up the dish
