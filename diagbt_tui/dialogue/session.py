@@ -477,8 +477,12 @@ class Session(LiveEdits):
             entity = next((e for e in self.entities if e.id == room), None)
         if entity is None:
             return None
+        # in plain words ("drop the keys in the kitchen" would read as the check "in the
+        # kitchen"), with the user's "it" (a step after an if that says it is guarded too)
+        thing = self._name_of(held) if named else next(
+            (w for w in ("them", "it") if re.search(rf"\b{w}\b", about)), self._name_of(held))
         where = "in" if entity.kind == "room" else "on"
-        said = resolve.substitute(request, about, f"{about} {where} {self._name_of(entity.id)}")
+        said = resolve.substitute(request, about, f"put {thing} {where} {self._name_of(entity.id)}")
         return None if said == request else self._new_task(said)
 
     def _wrong_thing(self, request: str, understood: Any) -> Reply:

@@ -578,3 +578,11 @@ def test_a_step_about_what_a_guarded_step_handled_is_skipped_with_it(session: Se
     assert session.run_until_idle() and session.status == "SUCCESS"
     facts = session.facts()
     assert facts["robot_room"] == "kitchen" and facts["objects"]["remote"] == "couch"
+
+
+def test_drop_them_after_going_somewhere_puts_them_down_there(session: Session) -> None:
+    session.say("pick up the keys")
+    session.run_until_idle()
+    assert kinds(session.say("go to the kitchen and drop them")) == ["tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["keys"] == "kitchen"
