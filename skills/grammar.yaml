@@ -10,6 +10,9 @@
 #           the words lists `seconds`, `minutes`, `hours`); type = a node type (explicit
 #           descriptions); rest = children text.
 #           In an if or unless rule, b is the rest of the plan after the guarded step.
+#           verb, tail = words said with each of a and b ("take the keys and the remote to
+#           the couch": take the keys to the couch, take the remote to the couch); c = the
+#           rest of the plan after them.
 #   parts:  the order of the steps in the tree (default: a, b).
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
@@ -112,6 +115,10 @@ words:
   everything: [everything]
   # A pronoun that takes all the things the step before was about ("close them").
   plural_pronouns: [them]
+  # After a guarded step, the steps that say one of these are about what it handled and
+  # are guarded with it: "if you see the remote pick it up, then give it to me" gives it
+  # only if it saw it ("..., then go to the kitchen" goes on either way).
+  back_references: [it, them, this one, that one]
   particles: ['on', 'off', 'up', 'down', 'out', 'in', 'over', 'away', 'back', 'around']
   minutes: [minute, minutes, min, mins]
   seconds: [second, seconds, sec, secs]
@@ -137,6 +144,10 @@ words:
                 whole apartment, whole flat, whole place, entire house, entire home,
                 entire apartment, entire flat, every room, each room, all rooms,
                 all the rooms, other rooms, every corner, all around the house]
+  # Verbs that carry a thing to a place, and the words that place starts with: "take
+  # the keys and the remote to the couch" takes each of them there (things_to_one_place).
+  carry_verbs: [take, bring, carry, put, place, set, move, leave, drop, lay, get, fetch]
+  destinations: [to, into, onto, 'on', in, inside, over to, on top of]
   # Words a step starts with (rules use them as {words:verbs}).
   verbs: [go, come, head, drive, move, walk, return, pick, take, grab, get, fetch, bring,
           carry, put, place, set, leave, drop, give, hand, open, close, shut, switch, turn,
@@ -220,7 +231,8 @@ rules:
   # yourself") the check ends at its state word, when a step follows: not at "is on"
   # in "is on the table", nor before "then" or "and" (the rules below take those).
   # The guarded step ends at a comma or before another conditional ("..., then go to the
-  # kitchen", "... and if the kitchen door is closed open it"): the plan goes on after it.
+  # kitchen", "... and if the kitchen door is closed open it"): the plan goes on after it,
+  # from the first step that is not about what the guarded step handled (back_references).
   - name: if_state
     match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,]+?)(?:(?:,|(?= (?:and|then|and then) (?:if|when|whenever|unless|in case|as soon as) )) (?P<b>.+))?$'
     op: if
@@ -238,7 +250,8 @@ rules:
   - name: if_verb
     match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>[^,]+? (?:is|are|can|have|has|see|hold|know) [^,]+?)(?<! the)(?<! a)(?<! an)(?<! my)(?<! your)(?<! then)(?<! and)(?<! to)(?<! not)(?<! no)(?<! is)(?<! are) (?P<a>{words:verbs} [^,]+?)(?:(?:,|(?= (?:and|then|and then) (?:if|when|whenever|unless|in case|as soon as) )) (?P<b>.+))?$'
     op: if
-  # "if X, Y and Z" guards both steps; ", then Z" after them goes on whatever X is
+  # "if X, Y and Z" guards both steps; ", then Z" after them goes on whatever X is (unless
+  # Z says "it" of what they handled: back_references)
   - name: if_then
     match: '^(?!.*\b(?:otherwise|else)\b)(?:if|when|whenever|in case|as soon as) (?P<cond>.+?)(?:,? then,?|,) (?P<a>.+?)(?:,(?: and)? then,? (?P<b>.+))?$'
     op: if
@@ -336,6 +349,13 @@ rules:
   - name: ensure
     match: '^(?:make sure|ensure|be sure|see to it)(?: that)? (?P<cond>(?P<thing>(?:(?! (?:is|are) ).)+?) (?:is|are)(?: still)? (?P<state>\w+(?: on| off)?))(?:(?:,? and then|,? then|,? and|,) (?P<b>.+))?$'
     op: ensure
+  # "take (both) the keys and the remote to the couch", "put the cup and the plate on the
+  # table": the place goes with each thing, not only the last (before the sequence rule,
+  # which would leave "take the keys" a step of its own); the plan may go on after it (c)
+  - name: things_to_one_place
+    match: '^(?P<verb>{words:carry_verbs}(?: (?:up|down|away|back|over))?) (?:both )?(?P<a>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?)(?:,? and|,) (?P<b>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?(?:(?:,? and|,) {words:determiners} (?:(?!,| and | {words:destinations} ).)+?)*) (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: sequence
+    parts: [a, b, c]
   - name: sequence
     match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also|,? but| and|,)(?:,)? (?P<b>.+)$'
     op: sequence

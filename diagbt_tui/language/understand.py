@@ -28,12 +28,16 @@ Tree conventions (the regression table in tests/language/ follows them):
   goes on: "go to X and pick Y if Z" is sequence(go_to X, fallback(not Z, pick Y)) (a
   lone "if Z, Y" stays sequence(Z, Y): its failed check is the answer). Without a comma
   ("if X Y, then Z", "if X Y and if W V") the guarded step ends at a comma or before the
-  next "and if"; "If X. Y." reads "if X, Y"; a condition with no step is a check.
+  next "and if"; "If X. Y." reads "if X, Y"; a condition with no step is a check. A
+  step after the guarded one that says "it" of what it handled is guarded with it: "if
+  you see the remote pick it up, then give it to me" is sequence(X, pick, give) (the
+  grammar's `back_references`); the plan goes on from the first step that does not.
 - "repeat X 3 times", "X twice": repeat(X, times=3); "try X up to 3 times":
   retry(X, attempts=3); "keep X until Y": retry(sequence(X, Y), attempts=10);
   "wait until Y", "wait for Y to be on": retry(sequence(wait(3), Y), attempts=10);
   "X within 30 seconds": timeout(X, 30), "within 2 minutes": timeout(X, 120).
 - "take X to <place>" puts X there (place), "take X to me" hands it over (give);
+  "take X and Y to <place>" takes each there (the verb and the place go with each thing);
   "take me to / lead me to X" goes to X; "come back", "come here" go to the user.
 - In a check, "X or Y" is fallback(X, Y) and "X and Y" sequence(X, Y); a state said once
   for several things holds for each: "the tv and the stove are off".
@@ -45,7 +49,8 @@ Tree conventions (the regression table in tests/language/ follows them):
   children, each child grounded like any clause (snake_case names are names).
 - "X but first Y": sequence(Y, X); "either X or Y": fallback(X, Y).
 - A step that only names things borrows the previous step's verb: "open the bathroom
-  door and the bedroom door" opens both.
+  door and the bedroom door" opens both; and what it does not name: "put the cup on the
+  kitchen table and the plate" puts both there.
 - A prohibition ("do not go to the kitchen") is never turned into a tree: kind
   "unknown" with a message (a tree can only say what to do).
 - A plural or a quantifier means each thing that fits: "close all the doors", "close the

@@ -246,9 +246,11 @@ def test_a_thing_of_the_wrong_kind_is_said_once_and_leaves_no_question(
     assert session.say("go to the kitchen")[-1].kind == "tree"
 
 
+@pytest.mark.parametrize("text", ["go to the kitchen and then switch on the bed",
+                                  "switch on the tv and the bed"])  # the verb it borrowed
 def test_the_wrong_kind_of_thing_names_the_step_not_the_whole_request(
-        session: Session) -> None:
-    (reply,) = session.say("go to the kitchen and then switch on the bed")
+        session: Session, text: str) -> None:
+    (reply,) = session.say(text)
     assert reply.text.startswith("I can't switch on the bed: that needs a device.")
 
 
@@ -604,3 +606,28 @@ def test_put_it_back_puts_it_where_it_was_picked_up(session: Session) -> None:
     assert reply.text == "I'll put the keys on the shoe rack."
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["keys"] == "shoe_rack"
+def test_things_taken_to_one_place_all_end_up_there(session: Session) -> None:
+    assert kinds(session.say("take the keys and the book to the couch")) == ["tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    facts = session.facts()
+    assert facts["objects"]["keys"] == facts["objects"]["book"] == "couch"
+    assert facts["holding"] is None
+
+
+def test_a_step_about_what_a_guarded_step_handled_is_skipped_with_it(session: Session) -> None:
+    """The remote is in the living room: from the kitchen the robot does not see it, so it
+    neither picks it up nor tries to give it (that step failed, unguarded)."""
+    replies = session.say("go to the kitchen, then if you see the remote pick it up, "
+                          "then bring it to me")
+    assert kinds(replies) == ["tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    facts = session.facts()
+    assert facts["robot_room"] == "kitchen" and facts["objects"]["remote"] == "couch"
+
+
+def test_drop_them_after_going_somewhere_puts_them_down_there(session: Session) -> None:
+    session.say("pick up the keys")
+    session.run_until_idle()
+    assert kinds(session.say("go to the kitchen and drop them")) == ["tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["keys"] == "kitchen"

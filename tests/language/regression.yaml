@@ -109,6 +109,19 @@
   tree: give(object=red_mug)
 - say: carry the book to me
   tree: give(object=book)
+# several things to one place: the place goes with each of them
+- say: take the keys and the remote to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
+- say: put the cup and the plate on the kitchen table
+  tree: sequence(place(object=cup, target=kitchen_table), place(object=plate, target=kitchen_table))
+- say: take the keys, the book and the remote to the couch and then come back
+  tree: sequence(place(object=keys, target=couch), place(object=book, target=couch), place(object=remote, target=couch), go_to(target=user))
+- say: bring the keys and the remote to me
+  tree: sequence(give(object=keys), give(object=remote))
+- say: take both the keys and the remote to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
+- say: take the keys and the remote and go to the couch
+  tree: sequence(pick(object=keys), pick(object=remote), go_to(target=couch))
 # a person is not carried: "take me to X" goes to X
 - say: take me to the kitchen
   tree: go_to(target=kitchen)
@@ -151,6 +164,11 @@
   tree: sequence(go_to(target=shoe_rack), pick(object=keys), give(object=keys))
 - say: open the bathroom door and the bedroom door
   tree: sequence(open(target=bathroom_door), open(target=bedroom_door))
+# ... and what it does not name: "and the plate" goes on the kitchen table too
+- say: put the cup on the kitchen table and the plate
+  tree: sequence(place(object=cup, target=kitchen_table), place(object=plate, target=kitchen_table))
+- say: take the keys to the couch, the remote and the book
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch), place(object=book, target=couch))
 - say: pick up the towel, then the book
   tree: sequence(pick(object=towel), pick(object=book))
 - say: go to the kitchen but first open the kitchen door
@@ -254,6 +272,17 @@
   tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
 - say: if the tv is on, turn it off, then go to the kitchen
   tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
+# ... unless the step after it is about what the guarded step handled: it is guarded too
+- say: if you see the remote pick it up, then give it to me
+  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+- say: if you see the remote, pick it up, then give it to me
+  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+- say: If you see the remote, pick it up. Then give it to me.
+  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+- say: pick up the remote if you see it, then give it to me
+  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+- say: if you see the remote pick it up, then give it to me and go to the kitchen
+  tree: sequence(fallback(inverter(is_visible(object=remote)), sequence(pick(object=remote), give(object=remote))), go_to(target=kitchen))
 - say: if the bedroom door is closed open it and if the kitchen door is closed open it
   tree: sequence(fallback(is_open(target=bedroom_door), open(target=bedroom_door)), fallback(is_open(target=kitchen_door), open(target=kitchen_door)))
 - say: if the bedroom door is closed open it, and if the kitchen door is closed, open it
@@ -410,6 +439,11 @@
   question: [missing_argument]
 - say: set the cup on the desk
   tree: place(object=cup, target=desk)
+# a step that starts as an action is that action: "in the kitchen" is where, not a check
+- say: drop the keys in the kitchen
+  tree: place(object=keys, target=kitchen)
+- say: put them down in the kitchen
+  question: [missing_argument]
 - say: switch on the tv set
   tree: switch_on(target=tv)
 - say: go to the kitchen and pick up the dish
