@@ -4,7 +4,8 @@ The walk follows the tree in execution order and keeps a small model of what the
 plan changes (what the gripper holds, which doors and containers it opens, which
 objects it will have seen). Standard repairs are made with no question: a closed
 door on the way gets `go_to(door), open(door)` before the step, a closed container
-holding the target gets `open(container)`, a pick of what is already held is dropped.
+holding the target gets `open(container)`, and so does one a thing is put into; a pick
+of what is already held is dropped.
 Anything else that cannot hold becomes one `Conflict` at a time, which the session
 turns into a question (templates in skills/dialogue.yaml) and repairs with the answer.
 """
@@ -179,7 +180,10 @@ class Disambiguator:
             obj = str(args.get("object", ""))
             if obj and state.holding != obj:
                 before += self._fetch(obj, node_id, state)
-            before += self._approach(str(args.get("target", "user")), state)
+            target = str(args.get("target", "user"))
+            before += self._approach(target, state)
+            if name == "place":
+                before += self._open_to_put_in(target, state)
             state.holding = None
         elif name in NEEDS_NEAR:
             before += self._approach(str(args.get("target", "")), state)
@@ -288,6 +292,14 @@ class Disambiguator:
             state.at = thing  # at the container is at what is in it
             return steps
         return []
+
+    def _open_to_put_in(self, container: str, state: _State) -> list[Node]:
+        """`open(container)` before putting a thing into it while it is closed."""
+        closed = self._facts_now.get("containers", {}).get(container) == "closed"
+        if not closed or container in state.opened:
+            return []
+        state.opened.add(container)
+        return [action("open", target=container)]
 
     def _known(self, thing: str) -> bool:
         return bool(self._facts_now.get("known", {}).get(thing, True))

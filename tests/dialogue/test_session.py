@@ -631,3 +631,11 @@ def test_drop_them_after_going_somewhere_puts_them_down_there(session: Session) 
     assert kinds(session.say("go to the kitchen and drop them")) == ["tree"]
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["keys"] == "kitchen"
+
+
+def test_putting_a_thing_into_a_closed_container_opens_it_first(session: Session) -> None:
+    assert session.facts()["containers"]["fridge"] == "closed"
+    (reply,) = session.say("get the cup and put it in the fridge")
+    assert "open the fridge" in reply.text
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["cup"] == "fridge"
