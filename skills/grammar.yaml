@@ -63,6 +63,13 @@ rewrites:
   # halves of a time unit, before numbers are read ("within half a minute")
   "half a minute": "30 seconds"
   "half an hour": "30 minutes"
+  # "..., and tell me when you are done": a last step that says so
+  "tell me when you are done": "say i am done"
+  "tell me when you are finished": "say i am done"
+  "tell me when you have finished": "say i am done"
+  "let me know when you are done": "say i am done"
+  "let me know when you are finished": "say i am done"
+  "let me know when you have finished": "say i am done"
   # a length of time said without a number ("pause for a moment", "wait a bit")
   "a moment": "2 seconds"
   "a few seconds": "5 seconds"

@@ -60,6 +60,8 @@ rules:
       - "^(?:and )?after (?:that|this|you're done|you are done),? (?P<rest>.+)$"
       - "^(?:also|and also|next|afterwards|when you're done|when you are done),? (?P<rest>.+)$"
       - "^and (?P<rest>.+)$"
+      # "tell me when you're done": the grammar reads it as a step that says so, at the end
+      - "^(?P<rest>(?:and )?(?:tell me|let me know) when you(?:'re| are| have) (?:done|finished))$"
 
 # Habits: conditions said once that stay in force for the session until revoked. `guards`
 # names the action every one of whose calls still to run gets wrapped in `tree`, where

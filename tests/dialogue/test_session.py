@@ -639,3 +639,11 @@ def test_putting_a_thing_into_a_closed_container_opens_it_first(session: Session
     assert "open the fridge" in reply.text
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["cup"] == "fridge"
+
+
+def test_tell_me_when_you_are_done_is_added_to_the_running_task(session: Session) -> None:
+    session.say("go to the fridge")
+    (reply,) = session.say("tell me when you're done")
+    assert (reply.kind, reply.text) == ("confirm", "OK, after that I'll say 'i am done'.")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_near"] == "fridge"

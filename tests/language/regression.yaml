@@ -541,3 +541,6 @@
 # "everything" is each thing the step can take
 - say: switch everything off
   tree: sequence(switch_off(target=stove), switch_off(target=microwave), switch_off(target=tv))
+# "tell me when you are done" is a last step that says so
+- say: go to the couch and let me know when you're finished
+  tree: sequence(go_to(target=couch), say(text=i am done))
