@@ -233,13 +233,22 @@ class Session(LiveEdits):
         said = self.phrases.say("failed", reason=reason)
         taught = self._taught_skill_around(snap, failed.id) if failed else None
         if taught is None:
-            self.events.append(Reply("error", said))
+            self.events.append(Reply("error", " ".join([said, *self._habit_hints(failed)])))
             return
         name, what = taught  # a skill the user taught failed: offer to learn it anew
         self.pending = Pending("relearn", what, about=name, tree=self.tree,
                                steps_done=self._steps_done())
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
         self.events.append(_yes_no(f"{said} {offer}"))
+
+    def _habit_hints(self, failed: Any) -> list[str]:
+        """"blocked by box": the habits not on that would guard the failed step ("avoid
+        obstacles" guards every go_to), as something the user can say."""
+        if failed is None:
+            return []
+        return [self.phrases.say("habit_hint", habit=habit.says)
+                for name, habit in self.merger.habits.items()
+                if name not in self.habits and habit.guards == failed.node.name]
 
     def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
         """The innermost learned skill whose call holds `node_id`, and its call in words."""

@@ -647,3 +647,14 @@ def test_tell_me_when_you_are_done_is_added_to_the_running_task(session: Session
     assert (reply.kind, reply.text) == ("confirm", "OK, after that I'll say 'i am done'.")
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["robot_near"] == "fridge"
+
+
+def test_a_blocked_drive_says_how_to_get_round_it(session: Session) -> None:
+    session.say("go to the bedroom")  # the hallway box is in the way
+    assert session.run_until_idle() and session.status == "FAILURE"
+    (event,) = session.pop_events()
+    assert event.text == ("I couldn't finish: blocked by box. "
+                          "You can say 'avoid obstacles' and ask me again.")
+    session.say("avoid obstacles")
+    session.say("go to the bedroom")
+    assert session.run_until_idle() and session.status == "SUCCESS"
