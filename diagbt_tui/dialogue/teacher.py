@@ -165,10 +165,7 @@ class Teacher:
     def _steps(self, text: str) -> TeachReply:
         lesson = self.lesson
         if self.phrases.is_word("done", text):
-            if not lesson.steps:
-                return TeachReply(self.phrases.say("teach_need_step"))
-            lesson.state = "confirm"
-            return TeachReply(self._readback())
+            return self._done()
         if self.phrases.is_word("skip", text):
             return self._skip()
         if self.phrases.is_word("yes", text):  # "ok" is not a step to learn
@@ -178,6 +175,14 @@ class Teacher:
         if fix:  # "no, step 2 is ..." before the list is read back
             return self._fix_step(int(fix.group("n")), fix.group("text").strip(), False)
         return self._add_steps(split_steps(text)) or TeachReply(self.phrases.say("teach_more"))
+
+    def _done(self) -> TeachReply:
+        """The list is complete: read it back (or ask for a first step)."""
+        lesson = self.lesson
+        if not lesson.steps:
+            return TeachReply(self.phrases.say("teach_need_step"))
+        lesson.state = "confirm"
+        return TeachReply(self._readback())
 
     def _skip(self) -> TeachReply:
         """"skip" leaves out the step just refused; in a nested lesson with none refused
@@ -206,15 +211,31 @@ class Teacher:
 
     def _add_steps(self, steps: list[str]) -> TeachReply | None:
         """Add steps in order; stop at the first that needs a question (a nested lesson
-        keeps the rest to add once it is learned)."""
+        keeps the rest to add once it is learned). "ok" between steps is no step, and a
+        list that ends in "done" ("..., then pick it up, done") is read back."""
+        steps = [s for s in steps if not self.phrases.is_word("yes", s)]
+        finished = False
+        if steps and self.phrases.is_word("done", steps[-1]):
+            steps, finished = steps[:-1], True
+        elif steps and (head := self._without_done(steps[-1])) is not None:
+            steps, finished = [*steps[:-1], head], True
         for index, step in enumerate(steps):
             depth = len(self.stack)
             problem = self._add_step(step)
             self.lesson.refused = problem is not None and len(self.stack) == depth
             if problem is not None:
                 if len(self.stack) > depth:
-                    self.lesson.after = steps[index + 1:]
+                    self.lesson.after = steps[index + 1:] + (["done"] if finished else [])
                 return problem
+        return self._done() if finished else None
+
+    def _without_done(self, step: str) -> str | None:
+        """"pick it up, done" -> "pick it up"; None if `step` does not end in a done word."""
+        said = step.strip().rstrip(".!")
+        for sep in (",", " and "):
+            head, found, tail = said.rpartition(sep)
+            if found and head.strip(" ,") and self.phrases.is_word("done", tail):
+                return head.strip(" ,")
         return None
 
     def _add_step(self, text: str, at: int | None = None) -> TeachReply | None:
