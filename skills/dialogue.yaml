@@ -74,6 +74,8 @@ phrases:
   teach_synonym_saved: "OK, '{phrase}' now means {other}."
   teach_saved: "Thanks, now I know how to {what}."
   teach_cancelled: "OK, I won't learn that now."
+  teach_dont_know: "That's all right. Say 'done' if the steps so far are all, tell me another one, or say 'never mind'."
+  teach_abilities: "I can {abilities}. Tell me the steps with those; say 'done' when that's all."
   teach_save_failed: "I couldn't save that skill: {reason}"
   teach_saved_as: "Thanks, now I know how to {what}. I kept it as '{name}': {reason}. I left that file as it is."
 
@@ -109,6 +111,10 @@ words:
   no: [no, n, nope, "no thanks", "don't", wrong, "not that"]
   done: [done, "that's it", "thats it", "that is it", "that's all", "that is all", no, nothing, "no more", finished, "i'm done", end, "nothing else", "no, that's it"]
   skip: [skip, skip it, skip that, leave it out]
+  # while teaching: no step, and no skill to learn either
+  dont_know: ["i don't know", "i do not know", "don't know", "dont know", "i dont know", "no idea",
+              "i have no idea", "not sure", "i'm not sure", "im not sure", "i am not sure", dunno,
+              "i dunno", "no clue", "i have no clue"]
   nevermind: ["never mind", nevermind, cancel, "forget it", "forget about it", abort, "cancel that"]
   abilities: ["what can you do", "what do you know", "what can you do for me", help, "help me",
               "what are you able to do", "what do you do"]

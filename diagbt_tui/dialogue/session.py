@@ -63,6 +63,9 @@ QUESTION_WORDS = frozenset({"what", "where", "who", "why", "how"})
 RESPELL_SCORE = 75
 NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
                         "yes", "not", "which", "on", "in", "from", "with", "at"}) | QUESTION_WORDS
+#: First words of a clause no skill covers that is still nothing to learn ("I don't know",
+#: "maybe", "the green one"): no verb.
+NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
 
 
 @dataclass
@@ -309,7 +312,7 @@ class Session(LiveEdits):
             return self._never_mind()
         if self.pending is not None:
             return self._escape(said) or self._answer(said)
-        if any(self.phrases.is_word(k, said) for k in ("yes", "no", "done", "skip")):
+        if any(self.phrases.is_word(k, said) for k in ("yes", "no", "done", "skip", "dont_know")):
             return [Reply("info", self.phrases.say("no_question"))]
         for kind in ("abilities", "thanks", "greeting"):  # small talk, not a task to learn
             if self.phrases.is_word(kind, said):
@@ -517,8 +520,7 @@ class Session(LiveEdits):
     def _unknown(self, request: str, understood: Any) -> list[Reply]:
         clause = str(getattr(understood, "clause", "") or request)
         words = normalise(clause).split()
-        if not words or words[0] in NOT_A_VERB or not words[0].isalpha():
-            # "the green one", "{a: [1]}": no verb to learn
+        if not _has_verb(clause):  # "the green one", "{a: [1]}": no verb to learn
             return [Reply("error", self.phrases.say("not_understood", text=request))]
         respelled = self._respelled(request, words[0])
         if respelled is not None:  # "swich on the tv": a known verb misspelled, not a lesson
@@ -802,7 +804,10 @@ class Session(LiveEdits):
         if kind == "tree":
             return Parsed("tree", understood.tree, understood.text)
         if kind == "unknown":
-            return Parsed("unknown", None, str(getattr(understood, "clause", "") or text))
+            clause = str(getattr(understood, "clause", "") or text)
+            if not _has_verb(clause):  # "maybe", "the red one": no step to teach
+                return Parsed("error", None, text)
+            return Parsed("unknown", None, clause)
         return Parsed(kind, None, understood.text)
 
     def _remember_objects(self, tree: Node) -> None:
@@ -859,6 +864,13 @@ class Session(LiveEdits):
     def _rooms_in_order(self) -> list[str]:
         rooms = [e.id for e in self.entities if e.kind == "room"]
         return resolve.rooms_in_order(rooms, self.facts().get("robot_room"), self.world)
+
+
+def _has_verb(clause: str) -> bool:
+    """Whether an unknown clause starts like an action one could teach ("dance", not
+    "the green one" or "I don't know")."""
+    words = normalise(clause).split()
+    return bool(words) and words[0] not in NOT_TO_LEARN and words[0].isalpha()
 
 
 def _get(tree: Node, node_id: str) -> Node:

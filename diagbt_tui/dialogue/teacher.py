@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, fallback, sequence
-from diagbt_tui.dialogue.phrases import Phrases, normalise, numbered
+from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise, numbered
 from diagbt_tui.errors import UnreadableSkillFileError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
@@ -168,6 +168,11 @@ class Teacher:
             return self._done()
         if self.phrases.is_word("skip", text):
             return self._skip()
+        if self.phrases.is_word("dont_know", text):
+            return self._dont_know()
+        if self.phrases.is_word("abilities", text):  # "what can you do": what steps can be
+            return TeachReply(self.phrases.say(
+                "teach_abilities", abilities=join_words(list(self.phrases.abilities))))
         if self.phrases.is_word("yes", text):  # "ok" is not a step to learn
             key = "teach_more" if lesson.steps else "teach_need_step"
             return TeachReply(self.phrases.say(key))
@@ -198,6 +203,18 @@ class Teacher:
             return problem
         return TeachReply(self.phrases.say("teach_skipped", step=you_form(lesson.clause),
                                            parent=self.lesson.what))
+
+    def _dont_know(self) -> TeachReply:
+        """"I don't know": with no step yet there is nothing to learn (a nested lesson
+        leaves out the step it is for, as "skip" does); after some, they are kept."""
+        lesson = self.lesson
+        if lesson.steps:
+            return TeachReply(self.phrases.say("teach_dont_know"))
+        if lesson.depth > 0:
+            lesson.refused = False
+            return self._skip()
+        self.stack.clear()
+        return TeachReply(self.phrases.say("teach_cancelled"), "cancelled")
 
     def _fix_step(self, number: int, text: str, read_back: bool) -> TeachReply:
         """Replace step `number` (1-based) with `text`; then read the list back or ask for more."""

@@ -47,3 +47,52 @@ def test_done_after_a_nested_lesson_reads_the_list_back_once_it_is_learned(
     assert reply.text.startswith("Thanks, now I know how to make toast.")
     assert "To serve breakfast, I'll: 1. make toast 2. bring you the plate" in reply.text
     assert learned(session) == {"make_toast"}
+
+
+@pytest.mark.parametrize("text", ["I don't know", "no idea", "i'm not sure"])
+def test_i_dont_know_as_the_first_answer_is_no_lesson_of_its_own(session: Session,
+                                                                 text: str) -> None:
+    session.say("find my phone")
+    (reply,) = session.say(text)
+    assert reply.kind == "info" and reply.text == "OK, I won't learn that now."
+    assert session.pending is None and not session.teacher.active
+    assert learned(session) == set()
+
+
+def test_i_dont_know_after_some_steps_keeps_them(session: Session) -> None:
+    session.say("find my phone")
+    session.say("go to each room and look for it")
+    (reply,) = session.say("I don't know")
+    assert reply.kind == "question" and "done" in reply.text
+    assert len(session.teacher.stack) == 1 and len(session.teacher.lesson.steps) == 1
+    assert "1. go to each room and look for it" in session.say("done")[0].text
+
+
+def test_i_dont_know_in_a_nested_lesson_leaves_that_step_out(session: Session) -> None:
+    session.say("serve breakfast")
+    session.say("yes")
+    session.say("make toast")
+    (reply,) = session.say("I don't know")
+    assert "leave out 'make toast'" in reply.text and "Back to serve breakfast" in reply.text
+    assert len(session.teacher.stack) == 1
+
+
+@pytest.mark.parametrize("text", ["the red one", "maybe", "where is the phone"])
+def test_words_with_no_verb_are_not_a_step_to_learn(session: Session, text: str) -> None:
+    session.say("find my phone")
+    (reply,) = session.say(text)
+    assert reply.text.startswith(f"I didn't understand the step '{text}'")
+    assert len(session.teacher.stack) == 1
+
+
+def test_what_can_you_do_while_teaching_says_the_steps_it_knows(session: Session) -> None:
+    session.say("find my phone")
+    (reply,) = session.say("what can you do")
+    assert reply.kind == "question" and reply.text.startswith("I can go to places")
+    assert len(session.teacher.stack) == 1 and not session.teacher.lesson.steps
+
+
+def test_i_dont_know_with_no_question_is_not_a_task(session: Session) -> None:
+    (reply,) = session.say("I don't know")
+    assert reply.text == "I haven't asked anything. Tell me what to do."
+    assert session.pending is None
