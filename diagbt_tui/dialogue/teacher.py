@@ -44,6 +44,7 @@ _STEP_SPLIT = re.compile(
 )
 _FIX = re.compile(r"^(?:no,?\s*)?step\s+(?P<n>\d+)\s+(?:is|should be|=|:)\s*(?P<text>.+)$")
 _IT = re.compile(r"\b(?:it|them|that one)\b")
+_PRONOUN_WORDS = frozenset({"it", "them", "one"})
 _PRONOUNS = {"my": "your", "me": "you", "i": "you", "mine": "yours", "myself": "yourself"}
 
 
@@ -292,6 +293,8 @@ class Teacher:
         it = next(iter(lesson.binding), None)
         body_text, quantified = quantifier(text)
         parsed = self.parse(body_text, it) if body_text else Parsed("tree", None)
+        if parsed.kind == "unknown" and self._is_own(parsed.text or body_text, None):
+            return None, TeachReply(self.phrases.say("teach_self_step", text=text))
         if parsed.kind == "unknown":
             return None, self._nested(text, parsed.text or body_text)
         if parsed.kind == "question":
@@ -299,6 +302,8 @@ class Teacher:
                                                      question=parsed.text))
         if parsed.kind != "tree":
             return None, TeachReply(self.phrases.say("teach_step_unclear", text=text))
+        if parsed.tree is not None and self._is_own("", parsed.tree):
+            return None, TeachReply(self.phrases.say("teach_self_step", text=text))
         steps = _steps(parsed.tree) if parsed.tree is not None else []
         if quantified:
             # "look for it in each room" searches (stops at the room where it is found);
@@ -309,6 +314,30 @@ class Teacher:
         abstracted = [abstract_node(s, lesson.binding) for s in steps]
         node = abstracted[0] if len(abstracted) == 1 else sequence(*abstracted)
         return node, None
+
+    def _is_own(self, clause: str, tree: Node | None) -> bool:
+        """Whether a step is a skill being taught (the lesson's own, or one it is a step
+        of): an unknown `clause` with its name ("find it" in the lesson of "find my
+        phone"), or a `tree` that calls it (relearning "find": "find it")."""
+        own = {lesson.name for lesson in self.stack}
+        own |= {abstract(lesson.clause, self.entities)[0] for lesson in self.stack}
+        if tree is None:
+            name = abstract(clause, self.entities)[0]
+            bare = "_".join(w for w in name.split("_") if w not in _PRONOUN_WORDS)
+            return name in own or bare in own
+        by_name = {s.name: s for s in self.skills()}
+        calls = [leaf.name for leaf in tree.leaves() if leaf.type is NodeType.SUBTREE]
+        seen: set[str] = set()
+        while calls:
+            name = calls.pop()
+            if name in own:
+                return True
+            skill = by_name.get(name)
+            if name in seen or skill is None or skill.tree is None:
+                continue
+            seen.add(name)
+            calls += [leaf.name for leaf in skill.tree.leaves() if leaf.type is NodeType.SUBTREE]
+        return False
 
     def _nested(self, step: str, clause: str) -> TeachReply:
         lesson = self.lesson

@@ -96,3 +96,49 @@ def test_i_dont_know_with_no_question_is_not_a_task(session: Session) -> None:
     (reply,) = session.say("I don't know")
     assert reply.text == "I haven't asked anything. Tell me what to do."
     assert session.pending is None
+
+
+def test_a_step_that_is_the_skill_being_taught_is_refused(session: Session) -> None:
+    session.say("find my phone")
+    session.say("go to each room and look for it")
+    (reply,) = session.say("find it")
+    assert reply.text.startswith("'find it' is what you are teaching me")
+    assert len(session.teacher.stack) == 1 and len(session.teacher.lesson.steps) == 1
+
+
+def test_a_nested_step_that_is_the_outer_skill_is_refused(session: Session) -> None:
+    session.say("make breakfast")
+    session.say("yes")
+    session.say("make coffee")
+    (reply,) = session.say("make breakfast")
+    assert reply.text.startswith("'make breakfast' is what you are teaching me")
+    assert len(session.teacher.stack) == 2
+    session.say("switch on the microwave")
+    session.say("done")
+    assert "Back to make breakfast" in session.say("yes")[0].text
+    session.say("done")
+    assert [r.kind for r in session.say("yes")][:1] == ["confirm"]
+    assert learned(session) == {"make_breakfast", "make_coffee"}
+
+
+def test_relearning_refuses_a_step_that_calls_the_skill_itself(session: Session) -> None:
+    for text in ("find my phone", "go to each room and look for it", "then pick it up",
+                 "done", "yes"):
+        session.say(text)
+    session.run_until_idle()
+    session.say("put it on the bed")
+    session.run_until_idle()
+    session.say("find the apple")
+    session.run_until_idle()
+    assert session.pending is not None and session.pending.kind == "relearn"
+    session.say("yes")
+    session.say("go to the kitchen")
+    session.say("open the fridge")
+    (reply,) = session.say("find it")
+    assert reply.text.startswith("'find it' is what you are teaching me")
+    session.say("look for it")
+    session.say("pick it up")
+    session.say("done")
+    assert [r.kind for r in session.say("yes")] == ["confirm", "tree"]
+    find = session.store.get("find")
+    assert find is not None and find.version == 2
