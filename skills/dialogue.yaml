@@ -64,6 +64,7 @@ phrases:
   teach_need_step: "I need at least one step. Tell me what to do first, or say 'never mind'."
   teach_too_deep: "That's too many new things at once. Say that step another way, 'skip' it, or 'never mind'."
   teach_step_unclear: "I didn't understand the step '{text}'. Say it another way, or 'skip'."
+  teach_took_back: "OK, I took back '{step}'. What next? (say 'done' when that's all)"
   teach_self_step: "'{text}' is what you are teaching me, so it can't be one of its own steps. Tell me what to do instead, or 'skip' it."
   teach_step_ambiguous: "In '{text}': {question} Say the step again with the one you mean."
   teach_readback: "To {what}, I'll: {steps}. Is that right?"

@@ -251,8 +251,9 @@ class Session(LiveEdits):
         return None
 
     def undo(self) -> list[Reply]:
-        """Revert the last edit of the plan (ctrl+z in the TUI, "undo" in words)."""
-        replies = self._do_undo()
+        """Revert the last edit of the plan (ctrl+z in the TUI, "undo" in words); while
+        a question waits, take back the last step taught or drop the question."""
+        replies = self._undo_answer() if self.pending is not None else self._do_undo()
         self.last_replies = replies
         return replies
 
@@ -339,6 +340,15 @@ class Session(LiveEdits):
             return None
         if match.kind == "cancel":
             return self._never_mind()
+        return self._undo_answer()
+
+    def _undo_answer(self) -> list[Reply]:
+        """"undo" while a question waits: in a lesson the last step told is taken back;
+        otherwise (or with no step yet) the question is dropped."""
+        if self.pending is not None and self.pending.kind == "teach" and self.teacher.active:
+            took = self.teacher.take_back()
+            if took is not None:
+                return [Reply("question", took.text)]
         self.pending = None
         self.teacher.cancel()
         return [Reply("info", self.phrases.say("question_dropped"))]

@@ -205,6 +205,22 @@ class Teacher:
         return TeachReply(self.phrases.say("teach_skipped", step=you_form(lesson.clause),
                                            parent=self.lesson.what))
 
+    def take_back(self) -> TeachReply | None:
+        """"undo" in a lesson: the last step told is taken back (at the read-back too),
+        and a nested lesson with no step yet goes with the step it was for; None when
+        there is nothing to take back."""
+        lesson = self.lesson
+        if lesson.steps:
+            lesson.steps.pop()
+            step = lesson.texts.pop()
+        elif lesson.depth > 0:
+            self.stack.pop()
+            step = lesson.waiting_step or lesson.clause
+        else:
+            return None
+        self.lesson.state, self.lesson.refused = "steps", False
+        return TeachReply(self.phrases.say("teach_took_back", step=you_form(step)))
+
     def _dont_know(self) -> TeachReply:
         """"I don't know": with no step yet there is nothing to learn (a nested lesson
         leaves out the step it is for, as "skip" does); after some, they are kept."""

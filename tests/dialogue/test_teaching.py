@@ -142,3 +142,44 @@ def test_relearning_refuses_a_step_that_calls_the_skill_itself(session: Session)
     assert [r.kind for r in session.say("yes")] == ["confirm", "tree"]
     find = session.store.get("find")
     assert find is not None and find.version == 2
+
+
+def test_undo_while_teaching_takes_back_only_the_last_step(session: Session) -> None:
+    session.say("find my phone")
+    session.say("go to each room and look for it")
+    session.say("switch on the tv")
+    (reply,) = session.say("undo")
+    assert reply.kind == "question"
+    assert reply.text.startswith("OK, I took back 'switch on the tv'.")
+    assert session.pending is not None and session.pending.kind == "teach"
+    session.say("pick it up")
+    readback = session.say("done")[0].text
+    assert "1. go to each room and look for it 2. pick it up" in readback
+    assert "tv" not in readback
+
+
+def test_undo_at_the_read_back_takes_back_the_last_step(session: Session) -> None:
+    session.say("find my phone")
+    session.say("go to each room and look for it")
+    session.say("switch on the tv")
+    session.say("done")
+    (reply,) = session.say("undo")
+    assert reply.text.startswith("OK, I took back 'switch on the tv'.")
+    assert "1. go to each room and look for it." in session.say("done")[0].text
+
+
+def test_undo_in_a_nested_lesson_takes_back_the_step_it_was_for(session: Session) -> None:
+    session.say("serve breakfast")
+    session.say("yes")
+    session.say("switch on the stove")
+    assert "make toast either" in session.say("make toast")[0].text
+    assert session.say("undo")[0].text.startswith("OK, I took back 'make toast'.")
+    assert len(session.teacher.stack) == 1
+    assert "To serve breakfast, I'll: 1. switch on the stove." in session.say("done")[0].text
+
+
+
+def test_undo_with_no_step_yet_still_drops_the_question(session: Session) -> None:
+    session.say("find my phone")
+    assert session.say("undo")[0].text == "OK, forget my question."
+    assert session.pending is None and not session.teacher.active

@@ -355,3 +355,15 @@ async def test_a_pending_question_never_traps_the_user(app: DiagbtApp) -> None:
     assert "OK, never mind." in text and "OK, forget my question." in text
     assert said.count("switch on the bed") == 1  # said once, never asked again
     assert text.rstrip().endswith("I'll go to the kitchen.")
+
+
+async def test_ctrl_z_while_teaching_takes_back_the_last_step_only(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        for text in ("find my phone", "go to each room and look for it", "switch on the tv"):
+            await say(pilot, text)
+        await pilot.press("ctrl+z")
+        await settle(pilot)
+        assert "I took back 'switch on the tv'" in _chat_text(app)
+        for text in ("pick it up", "done"):
+            await say(pilot, text)
+        assert "1. go to each room and look for it 2. pick it up. Is that right?" in _chat_text(app)
