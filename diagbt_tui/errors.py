@@ -57,8 +57,9 @@ class SkillStoreError(DiagbtError):
 
 
 class UnreadableSkillFileError(SkillStoreError):
-    """A save refused because the skill's file is there but cannot be read: the file is
-    left as it is, so the skill can only be kept under another name."""
+    """A save refused because the skill's file is there but cannot be used for it (it
+    cannot be read, holds another skill or no tree): the file is left as it is, so the
+    skill can only be kept under another name."""
 
 
 class WorldError(DiagbtError):

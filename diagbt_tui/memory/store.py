@@ -447,10 +447,10 @@ class SkillStore:
             raise UnreadableSkillFileError(
                 f"refusing to overwrite a file that could not be read: {first}")
         on_disk = result.skills[0].skill
-        if on_disk.name != name:
-            raise SkillStoreError(f"{path} holds skill {on_disk.name!r}, not {name!r}")
+        if on_disk.name != name:  # renamed or written by hand: not ours to overwrite
+            raise UnreadableSkillFileError(f"{path} holds skill {on_disk.name!r}, not {name!r}")
         if on_disk.tree is None:
-            raise SkillStoreError(f"refusing to overwrite {path}: it holds no tree")
+            raise UnreadableSkillFileError(f"refusing to overwrite {path}: it holds no tree")
         self._bad_files.discard(path)
         return on_disk
 

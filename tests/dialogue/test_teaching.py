@@ -183,3 +183,21 @@ def test_undo_with_no_step_yet_still_drops_the_question(session: Session) -> Non
     session.say("find my phone")
     assert session.say("undo")[0].text == "OK, forget my question."
     assert session.pending is None and not session.teacher.active
+
+
+def test_a_lesson_whose_file_holds_another_skill_is_kept_under_the_next_name(
+        tmp_path: Path, encoder) -> None:  # type: ignore[no-untyped-def]
+    memory = tmp_path / "skills"
+    memory.mkdir()
+    other = memory / "dance.yaml"
+    other.write_text("name: wiggle\nkind: skill\n"
+                     "tree: {type: action, name: say, args: {text: wiggle}}\n", encoding="utf-8")
+    before = other.read_bytes()
+    session = open_session("apartment", 0, memory, encoder)
+    for text in ("dance", "yes", "say I am dancing", "done"):
+        session.say(text)
+    (reply, *_) = session.say("yes")
+    assert reply.kind == "confirm" and "I kept it as 'dance_2'" in reply.text
+    assert "holds skill 'wiggle'" in reply.text
+    assert learned(session) == {"wiggle", "dance_2"}
+    assert other.read_bytes() == before
