@@ -178,8 +178,7 @@ def do_import(store: SkillStore, args: argparse.Namespace) -> int:
             raise SkillStoreError(f"{path}: {skill.name} is a shipped skill; rename the tree")
         if skill.name in store and not args.replace:
             raise SkillStoreError(f"{path}: {skill.name} already exists; use --replace")
-    for skill in skills:
-        stored = store.save(skill)
+    for stored in store.save_all(skills):  # all or nothing
         print(f"imported {stored.name}({_params(stored)}) v{stored.version}")
     from diagbt_tui.memory.graph import KnowledgeGraph
 

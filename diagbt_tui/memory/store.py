@@ -335,6 +335,18 @@ class SkillStore:
         log.info("saved skill %s v%d to %s", stored.name, stored.version, path)
         return stored
 
+    def save_all(self, skills: Sequence[Skill]) -> list[Skill]:
+        """Save several skills, or none when one of them would be refused (a call cycle
+        through the others, a file of its name that cannot be used, ...): each is checked,
+        with the others in view, before any is written."""
+        batch = {s.name: s for s in skills}
+        for skill in skills:
+            self._check_savable(skill, batch)
+            path = self._learned_path(skill.name)
+            if path.exists():
+                self._read_for_update(path, skill.name)
+        return [self.save(skill) for skill in skills]
+
     def add_synonym(self, name: str, phrase: str) -> Skill:
         """Record `phrase` as another way to say skill `name` (the novelty flow)."""
         skill = self[name]
@@ -392,7 +404,7 @@ class SkillStore:
             reason = err.strerror or err
             raise SkillStoreError(f"cannot write to {self.user_dir}: {reason}") from None
 
-    def _check_savable(self, skill: Skill) -> None:
+    def _check_savable(self, skill: Skill, batch: Mapping[str, Skill] | None = None) -> None:
         if not NAME_RE.match(skill.name):
             raise SkillStoreError(f"{skill.name!r} cannot be a skill name (letters, digits, _ -)")
         if skill.name in self._shipped:
@@ -407,12 +419,13 @@ class SkillStore:
             raise SkillStoreError(
                 f"{skill.name}: the tree uses {{{unknown[1]}}}, which is not a parameter"
             )
-        cycle = self._cycle_through(skill)
+        cycle = self._cycle_through(skill, batch or {})
         if cycle:
             raise SkillStoreError(f"{skill.name} would call itself: {' -> '.join(cycle)}")
 
-    def _cycle_through(self, skill: Skill) -> list[str] | None:
-        """A call chain from `skill` back to itself, if saving it would make one."""
+    def _cycle_through(self, skill: Skill, batch: Mapping[str, Skill]) -> list[str] | None:
+        """A call chain from `skill` back to itself, if saving it (with `batch`, the
+        skills saved together with it) would make one."""
         stack: list[tuple[str, list[str]]] = [(c, [skill.name, c]) for c in called_names(skill)]
         seen: set[str] = set()
         while stack:
@@ -422,7 +435,7 @@ class SkillStore:
             if current in seen:
                 continue
             seen.add(current)
-            other = self.get(current)
+            other = batch.get(current) or self.get(current)
             if other is not None:
                 stack += [(c, [*chain, c]) for c in called_names(other)]
         return None

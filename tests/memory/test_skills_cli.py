@@ -245,3 +245,34 @@ def test_list_says_when_and_where_a_skill_was_taught(
     SkillStore(user_dir=folder).save(skill)
     _, out, _ = run(capsys, "list", "--skills", str(folder))
     assert "in fig6.yaml" in out and "taught on" in out
+
+
+def test_an_import_that_cannot_be_saved_whole_saves_nothing(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    source = tmp_path / "loop.yaml"
+    source.write_text("skills:\n"
+                      "  - {name: ping, kind: skill, tree: {type: subtree, name: pong}}\n"
+                      "  - {name: pong, kind: skill, tree: {type: subtree, name: ping}}\n",
+                      encoding="utf-8")
+    memory = tmp_path / "m"
+    code, out, err = run(capsys, "import", str(source), "--skills", str(memory))
+    assert code == 2 and "would call itself" in err
+    assert "imported" not in out
+    assert not list(memory.glob("*.yaml"))
+
+
+def test_an_import_beside_an_unreadable_file_of_that_name_saves_nothing(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    memory = tmp_path / "m"
+    memory.mkdir()
+    broken = memory / "pong.yaml"
+    broken.write_text("name: pong\n  tree: [\n", encoding="utf-8")
+    source = tmp_path / "two.yaml"
+    say = "tree: {type: action, name: say, args: {text: hi}}"
+    source.write_text(f"skills:\n  - {{name: ping, kind: skill, {say}}}\n"
+                      f"  - {{name: pong, kind: skill, {say}}}\n", encoding="utf-8")
+    code, _, err = run(capsys, "import", str(source), "--skills", str(memory))
+    assert code == 2 and f"{broken}:2" in err
+    assert sorted(p.name for p in memory.glob("*.yaml")) == ["pong.yaml"]
