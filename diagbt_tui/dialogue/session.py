@@ -44,7 +44,7 @@ from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
 from diagbt_tui.dialogue.worldview import WorldView, closed_doors_on_way, facts_of, near_now
-from diagbt_tui.errors import DiagbtError
+from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import EditOp, Merger
@@ -418,7 +418,7 @@ class Session(LiveEdits):
         try:
             running = self.engine.load(tree, done=done)
         except DiagbtError as err:
-            return Reply("error", self.phrases.say("cant_run", reason=err))
+            return Reply("error", self.phrases.say("cant_run", reason=self._callers(err)))
         if self.running is not None and self.busy:
             self.running.halt()
         self.running, self.tree = running, tree
@@ -427,6 +427,18 @@ class Session(LiveEdits):
         self.last_edit_ids = ()
         self._undo.clear()
         return None
+
+    def _callers(self, err: DiagbtError) -> str:
+        """`err`, and for a step nothing provides, the learned skills (and their files)
+        that call it: a file edited by hand is found without a search."""
+        if not isinstance(err, UnknownNodeError):
+            return str(err)
+        callers = sorted({user for name in err.names for user in self.store.users_of(name)
+                          if not self.store.is_shipped(user)})
+        if not callers:
+            return str(err)
+        where = join_words([f"{c} in {self.store.path_of(c)}" for c in callers])
+        return f"{err} (called by {where})"
 
     def _guard_all(self, tree: Node, done: Sequence[str] = ()) -> Node:
         for name in self.habits:

@@ -201,3 +201,19 @@ def test_a_lesson_whose_file_holds_another_skill_is_kept_under_the_next_name(
     assert "holds skill 'wiggle'" in reply.text
     assert learned(session) == {"wiggle", "dance_2"}
     assert other.read_bytes() == before
+
+
+def test_a_learned_skill_broken_by_hand_to_call_a_missing_step_names_its_file(
+        tmp_path: Path, encoder) -> None:  # type: ignore[no-untyped-def]
+    memory = tmp_path / "skills"
+    session = open_session("apartment", 0, memory, encoder)
+    for text in ("find my phone", "go to each room and look for it, then pick it up, done",
+                 "yes"):
+        session.say(text)
+    path = memory / "find.yaml"
+    path.write_text(path.read_text(encoding="utf-8").replace("look_for", "look_fr"),
+                    encoding="utf-8")
+    again = open_session("apartment", 0, memory, encoder)
+    (reply,) = again.say("find the keys")
+    assert reply.kind == "error" and "unknown node(s): look_fr" in reply.text
+    assert f"called by find in {path}" in reply.text
