@@ -79,6 +79,7 @@ class Lesson:
     after: list[str] = field(default_factory=list)  # the parent's steps said after that one
     replaces: bool = False  # a new version of the learned skill `name` (the old one failed)
     refused: bool = False  # the last step said was not taken ("skip" leaves just it out)
+    it: str | None = None  # the last thing a step named: what "it" is in the next one
 
     @property
     def what(self) -> str:
@@ -306,7 +307,7 @@ class Teacher:
 
     def _parse_step(self, text: str) -> tuple[Node | None, TeachReply | None]:
         lesson = self.lesson
-        it = next(iter(lesson.binding), None)
+        it = lesson.it or next(iter(lesson.binding), None)
         body_text, quantified = quantifier(text)
         parsed = self.parse(body_text, it) if body_text else Parsed("tree", None)
         if parsed.kind == "unknown" and self._is_own(parsed.text or body_text, None):
@@ -321,6 +322,11 @@ class Teacher:
         if parsed.tree is not None and self._is_own("", parsed.tree):
             return None, TeachReply(self.phrases.say("teach_self_step", text=text))
         steps = _steps(parsed.tree) if parsed.tree is not None else []
+        things = {e.id for e in self.entities if e.kind == "object"}
+        named = [v for s in steps for leaf in s.leaves() for v in leaf.arg_map.values()
+                 if isinstance(v, str) and v in things]
+        if named:  # "pick up the pillow", then "put it on the bed": the pillow
+            lesson.it = named[-1]
         if quantified:
             # "look for it in each room" searches (stops at the room where it is found);
             # "say hello in each room" visits every room.

@@ -217,3 +217,31 @@ def test_a_learned_skill_broken_by_hand_to_call_a_missing_step_names_its_file(
     (reply,) = again.say("find the keys")
     assert reply.kind == "error" and "unknown node(s): look_fr" in reply.text
     assert f"called by find in {path}" in reply.text
+
+
+def test_it_in_a_step_is_the_thing_the_step_before_named(session: Session) -> None:
+    for text in ("hide my phone", "go to the bedroom", "pick up the pillow",
+                 "put it on the bed", "done", "yes"):
+        session.say(text)
+    hide = session.store.get("hide")
+    assert hide is not None and hide.tree is not None
+    places = [leaf.arg_map for leaf in hide.tree.leaves() if leaf.name == "place"]
+    assert places == [{"object": "pillow", "target": "bed"}]
+
+
+def test_it_in_a_step_is_the_thing_even_when_the_skill_is_about_a_place(
+        session: Session) -> None:
+    session.say("clear the kitchen table")
+    session.say("pick up the plate")
+    assert session.say("put it on the counter")[0].text.startswith("OK. What next?")
+    assert "2. put it on the counter" in session.say("done")[0].text
+
+
+def test_it_is_still_the_skills_thing_when_no_step_named_another(session: Session) -> None:
+    for text in ("find my phone", "go to the bedroom", "open the wardrobe", "look for it",
+                 "pick it up", "done", "yes"):
+        session.say(text)
+    find = session.store.get("find")
+    assert find is not None and find.tree is not None
+    assert [leaf.arg_map for leaf in find.tree.leaves() if leaf.name == "pick"] == [
+        {"object": "{object}"}]
