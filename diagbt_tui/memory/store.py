@@ -3,8 +3,9 @@
 Shipped skills come from `skills/` beside the package -- `primitives.yaml` by default,
 other packs (such as `mdi-bt/cooking`) when asked for -- and are never written.
 Learned skills live in the user's memory folder, one YAML file per skill, so two
-processes teaching different skills never touch the same file. Every write is atomic
-and done under a folder lock (see `atomic.py`). A file a person broke by hand is
+processes teaching different skills never touch the same file, and one never replaces
+a skill the other saved since it read the folder. Every write is atomic and done under a
+folder lock (see `atomic.py`). A file a person broke by hand is
 reported (path and line), skipped, and never overwritten, moved or deleted.
 """
 
@@ -450,9 +451,12 @@ class SkillStore:
         """The skill now in `path`, re-read under the lock; refuse a file we cannot read.
 
         A file reported broken stays refused until it reads cleanly again (fixed by hand).
+        A skill this store never read (another process saved it since) is not replaced
+        either: the lesson that would replace it was not meant to.
         """
         if not path.exists():
             return None
+        known = name in self._skills or path in self._bad_files
         result = read_skill_file(path, single=True)
         if result.problems or not result.skills:
             self._bad_files.add(path)
@@ -464,6 +468,10 @@ class SkillStore:
             raise UnreadableSkillFileError(f"{path} holds skill {on_disk.name!r}, not {name!r}")
         if on_disk.tree is None:
             raise UnreadableSkillFileError(f"refusing to overwrite {path}: it holds no tree")
+        if not known:
+            raise UnreadableSkillFileError(
+                f"{path} holds skill {name!r} (v{on_disk.version}), saved since this memory "
+                "was read")
         self._bad_files.discard(path)
         return on_disk
 

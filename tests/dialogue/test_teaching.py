@@ -245,3 +245,20 @@ def test_it_is_still_the_skills_thing_when_no_step_named_another(session: Sessio
     assert find is not None and find.tree is not None
     assert [leaf.arg_map for leaf in find.tree.leaves() if leaf.name == "pick"] == [
         {"object": "{object}"}]
+
+
+def test_two_sessions_teaching_the_same_skill_keep_both(tmp_path: Path,
+                                                        encoder) -> None:  # type: ignore[no-untyped-def]
+    memory = tmp_path / "skills"
+    first = open_session("apartment", 0, memory, encoder)
+    second = open_session("apartment", 0, memory, encoder)  # another window, same memory
+    for text in ("find my phone", "go to each room and look for it, then pick it up, done",
+                 "yes"):
+        first.say(text)
+    for text in ("find my keys", "go to the hallway, then look for it, done"):
+        second.say(text)
+    (reply, *_) = second.say("yes")
+    assert "I kept it as 'find_2'" in reply.text
+    again = open_session("apartment", 0, memory, encoder)
+    assert {s.name for s in again.store.learned()} == {"find", "find_2"}
+    assert again.store.get("find").version == 1  # type: ignore[union-attr]

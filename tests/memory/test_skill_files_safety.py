@@ -10,7 +10,7 @@ import pytest
 from memory_samples import find_skill
 
 from diagbt_tui import atomic
-from diagbt_tui.errors import SkillStoreError
+from diagbt_tui.errors import SkillStoreError, UnreadableSkillFileError
 from diagbt_tui.memory.skillfile import read_skill_file
 from diagbt_tui.memory.store import OVERLAY_NAME, SkillStore
 
@@ -192,3 +192,17 @@ def test_a_file_fixed_by_hand_can_be_saved_again(store: SkillStore, user_dir: Pa
         store.save(find_skill())
     path.write_text(good, encoding="utf-8")  # the user repaired it
     assert store.save(find_skill()).version == 2
+
+
+def test_a_skill_another_process_saved_meanwhile_is_not_replaced(
+        shipped_dir: Path, user_dir: Path) -> None:
+    mine = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)  # started before
+    theirs = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    theirs.save(find_skill())
+    path = user_dir / "find.yaml"
+    before = path.read_bytes()
+    with pytest.raises(UnreadableSkillFileError, match="find.yaml.*since this memory was read"):
+        mine.save(find_skill())
+    assert path.read_bytes() == before
+    mine.reload()  # once read, a new version is a new version
+    assert mine.save(find_skill()).version == 2
