@@ -770,9 +770,12 @@ class Session(LiveEdits):
 
     def _teach_answer(self, text: str) -> list[Reply]:
         pending = self.pending
+        if self._teach_asks_yes_no():  # "Is that right?" 1. yes 2. no
+            text = {"1": "yes", "2": "no"}.get(normalise(text), text)
         reply = self.teacher.answer(text)
         if reply.kind == "question":
-            return [Reply("question", reply.text)]
+            return [_yes_no(reply.text) if self._teach_asks_yes_no()
+                    else Reply("question", reply.text)]
         self.pending = None
         if reply.kind == "cancelled" or reply.run is None:
             return [Reply("info", reply.text)]
@@ -781,6 +784,10 @@ class Session(LiveEdits):
             return [Reply("confirm", reply.text)] + self._carry_on(
                 pending.tree, pending.steps_done, reply.run)
         return [Reply("confirm", reply.text)] + self._new_task(reply.run)
+
+    def _teach_asks_yes_no(self) -> bool:
+        """Whether the lesson waits for a yes or no (the read-back, "sounds like ...")."""
+        return self.teacher.active and self.teacher.lesson.state in ("confirm", "similar")
 
     def _carry_on(self, tree: Node, steps_done: int, request: str) -> list[Reply]:
         """Run the plan a relearned skill failed in again, from that skill's step (the

@@ -262,3 +262,21 @@ def test_two_sessions_teaching_the_same_skill_keep_both(tmp_path: Path,
     again = open_session("apartment", 0, memory, encoder)
     assert {s.name for s in again.store.learned()} == {"find", "find_2"}
     assert again.store.get("find").version == 1  # type: ignore[union-attr]
+
+
+def test_the_read_back_is_a_yes_no_question_answered_by_number_too(session: Session) -> None:
+    session.say("tidy up")
+    session.say("yes")
+    session.say("say tidying")
+    (readback,) = session.say("done")
+    assert readback.options == ("yes", "no")
+    assert [r.kind for r in session.say("1")] == ["confirm", "tree"]
+    assert learned(session) == {"tidy_up"}
+    session.say("make the place neat")
+    session.say("yes")
+    session.say("say tidying")
+    session.say("done")
+    (similar,) = session.say("yes")
+    assert similar.text.startswith("That sounds like tidy up") and similar.options == ("yes", "no")
+    assert session.say("2")[0].kind == "confirm"  # no: a skill of its own
+    assert learned(session) == {"tidy_up", "make_place_neat"}

@@ -366,4 +366,8 @@ async def test_ctrl_z_while_teaching_takes_back_the_last_step_only(app: DiagbtAp
         assert "I took back 'switch on the tv'" in _chat_text(app)
         for text in ("pick it up", "done"):
             await say(pilot, text)
-        assert "1. go to each room and look for it 2. pick it up. Is that right?" in _chat_text(app)
+        assert app.session is not None
+        (readback,) = app.session.last_replies
+        assert readback.text.endswith("1. go to each room and look for it 2. pick it up. "
+                                      "Is that right?")
+        assert [o.option_text for o in app.query(OptionLine).results()][-2:] == ["yes", "no"]
