@@ -37,6 +37,10 @@ _QUANTIFIED = [
                r"(?:\s*(?:,|and)\s*(?:then\s+)?(?P<body>.+))?$"),
     re.compile(r"^(?P<body>.+?)\s+in\s+(?:each|every|all(?: of)?(?: the)?)\s+rooms?$"),
 ]
+#: "search every room for it": the each-room search for that thing.
+_SEARCH_EACH = re.compile(
+    r"^(?:search|check|look in|look through|look around|search in|go through)\s+"
+    r"(?:each|every|all(?: of)?(?: the)?)\s+rooms?\s+for\s+(?P<thing>.+)$")
 _STEP_SPLIT = re.compile(
     r"(?:[.;!?]+\s*|\s*,?\s*\b(?:and then|then|after that|afterwards|next|finally|first)\b,?\s*"
     r"|\s*,\s*(?=(?:and )?(?:if you (?:don't|do not|can't|cannot|couldn't)"
@@ -500,6 +504,9 @@ def split_steps(text: str) -> list[str]:
 def quantifier(text: str) -> tuple[str, bool]:
     """The step without its "each room" quantifier, and whether it had one."""
     said = text.strip().lower().rstrip(".!")
+    search = _SEARCH_EACH.fullmatch(said)
+    if search:
+        return f"look for {search.group('thing')}", True
     for pattern in _QUANTIFIED:
         found = pattern.fullmatch(said)
         if found:

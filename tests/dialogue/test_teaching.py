@@ -280,3 +280,18 @@ def test_the_read_back_is_a_yes_no_question_answered_by_number_too(session: Sess
     assert similar.text.startswith("That sounds like tidy up") and similar.options == ("yes", "no")
     assert session.say("2")[0].kind == "confirm"  # no: a skill of its own
     assert learned(session) == {"tidy_up", "make_place_neat"}
+
+
+@pytest.mark.parametrize("step", ["search every room for it", "check each room for it",
+                                  "look in all the rooms for it"])
+def test_searching_every_room_for_it_is_the_each_room_search(session: Session,
+                                                             step: str) -> None:
+    session.say("find my phone")
+    assert session.say(step)[0].text.startswith("OK. What next?")
+    session.say("pick it up, done")
+    session.say("yes")
+    find = session.store.get("find")
+    assert find is not None and find.tree is not None
+    assert [(leaf.name, leaf.arg_map) for leaf in find.tree.leaves()] == [
+        ("go_to", {"target": "{each:room}"}), ("look_for", {"object": "{object}"}),
+        ("pick", {"object": "{object}"})]
