@@ -66,6 +66,8 @@ NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "yo
 #: First words of a clause no skill covers that is still nothing to learn ("I don't know",
 #: "maybe", "the green one"): no verb.
 NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
+#: The answer words of skills/dialogue.yaml: a clause that is one is never a skill's name.
+DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
 
 
 @dataclass
@@ -313,7 +315,7 @@ class Session(LiveEdits):
             return self._never_mind()
         if self.pending is not None:
             return self._escape(said) or self._answer(said)
-        if any(self.phrases.is_word(k, said) for k in ("yes", "no", "done", "skip", "dont_know")):
+        if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
             return [Reply("info", self.phrases.say("no_question"))]
         for kind in ("abilities", "thanks", "greeting"):  # small talk, not a task to learn
             if self.phrases.is_word(kind, said):
@@ -542,7 +544,7 @@ class Session(LiveEdits):
     def _unknown(self, request: str, understood: Any) -> list[Reply]:
         clause = str(getattr(understood, "clause", "") or request)
         words = normalise(clause).split()
-        if not _has_verb(clause):  # "the green one", "{a: [1]}": no verb to learn
+        if not self._learnable(clause):  # "the green one", "{a: [1]}", "done": no verb
             return [Reply("error", self.phrases.say("not_understood", text=request))]
         respelled = self._respelled(request, words[0])
         if respelled is not None:  # "swich on the tv": a known verb misspelled, not a lesson
@@ -560,6 +562,12 @@ class Session(LiveEdits):
         text = self.phrases.say("cant_do", what=you_form(clause),
                                 abilities=join_words(list(self.phrases.abilities)))
         return [_yes_no(text)]
+
+    def _learnable(self, clause: str) -> bool:
+        """Whether a clause no skill covers could be taught: it starts with a verb and is
+        no word of the dialogue itself ("done", "skip", "never mind")."""
+        return _has_verb(clause) and not any(self.phrases.is_word(kind, clause)
+                                             for kind in DIALOGUE_WORDS)
 
     def _is_instruction(self, text: str) -> bool:
         """Whether an answer is rather a new instruction (it reads as a whole tree)."""
@@ -834,7 +842,7 @@ class Session(LiveEdits):
             return Parsed("tree", understood.tree, understood.text)
         if kind == "unknown":
             clause = str(getattr(understood, "clause", "") or text)
-            if not _has_verb(clause):  # "maybe", "the red one": no step to teach
+            if not self._learnable(clause):  # "maybe", "the red one": no step to teach
                 return Parsed("error", None, text)
             return Parsed("unknown", None, clause)
         return Parsed(kind, None, understood.text)

@@ -295,3 +295,12 @@ def test_searching_every_room_for_it_is_the_each_room_search(session: Session,
     assert [(leaf.name, leaf.arg_map) for leaf in find.tree.leaves()] == [
         ("go_to", {"target": "{each:room}"}), ("look_for", {"object": "{object}"}),
         ("pick", {"object": "{object}"})]
+
+
+@pytest.mark.parametrize("text", ["switch on the stove, done", "go to the kitchen and skip"])
+def test_a_word_for_the_dialogue_is_never_offered_as_a_skill_to_learn(session: Session,
+                                                                      text: str) -> None:
+    replies = session.say(text)
+    assert not session.teacher.active
+    assert session.pending is None or session.pending.kind != "offer_teach", replies
+    assert not any("Shall I learn it?" in r.text for r in replies)
