@@ -723,15 +723,18 @@ class Session(LiveEdits):
                                                  self._name_of(choice)))
 
     def _offer_answer(self, pending: Pending, text: str) -> list[Reply]:
-        """"Shall I learn it?": yes teaches, no drops it, a new instruction is done instead;
+        """"Shall I learn it?": yes teaches, no leaves that step out (the rest of the request
+        is done), a new instruction is done instead;
         anything else ("maybe") asks again rather than being a thing to learn."""
         if self.phrases.starts_with_word("yes", text):
             self.pending = Pending("teach", pending.request)
             reply = self.teacher.start(pending.request, pending.about)
             return [Reply("question", reply.text)]
-        if self.phrases.starts_with_word("no", text):
+        if self.phrases.starts_with_word("no", text):  # the rest of the request is done
             self.pending = None
-            return [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
+            said = [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
+            rest = resolve.drop_clause(pending.request, pending.about)
+            return said + self._new_task(rest) if rest else said
         if self._is_instruction(text):
             return self._take_as_new_task(text)
         return [_yes_no(self.phrases.say("yes_no"))]

@@ -304,3 +304,18 @@ def test_a_word_for_the_dialogue_is_never_offered_as_a_skill_to_learn(session: S
     assert not session.teacher.active
     assert session.pending is None or session.pending.kind != "offer_teach", replies
     assert not any("Shall I learn it?" in r.text for r in replies)
+
+
+def test_no_to_learning_one_step_of_a_longer_request_does_the_rest(session: Session) -> None:
+    session.say("say hello and then dance and then go to the kitchen")
+    replies = session.say("no")
+    assert [r.text for r in replies] == ["OK, I won't dance.",
+                                         "I'll say 'hello' and go to the kitchen."]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_room"] == "kitchen"
+
+
+def test_no_to_learning_the_whole_request_leaves_nothing_to_do(session: Session) -> None:
+    session.say("dance")
+    assert [r.text for r in session.say("no")] == ["OK, I won't dance."]
+    assert session.pending is None and session.running is None
