@@ -44,7 +44,7 @@ from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
 from diagbt_tui.dialogue.worldview import WorldView, closed_doors_on_way, facts_of, near_now
-from diagbt_tui.errors import DiagbtError
+from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import EditOp, Merger
@@ -68,6 +68,11 @@ PUT_BACK = re.compile(
 RESPELL_SCORE = 75
 NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
                         "yes", "not", "which", "on", "in", "from", "with", "at"}) | QUESTION_WORDS
+#: First words of a clause no skill covers that is still nothing to learn ("I don't know",
+#: "maybe", "the green one"): no verb.
+NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
+#: The answer words of skills/dialogue.yaml: a clause that is one is never a skill's name.
+DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
 
 
 @dataclass
@@ -263,8 +268,9 @@ class Session(LiveEdits):
         return None
 
     def undo(self) -> list[Reply]:
-        """Revert the last edit of the plan (ctrl+z in the TUI, "undo" in words)."""
-        replies = self._do_undo()
+        """Revert the last edit of the plan (ctrl+z in the TUI, "undo" in words); while
+        a question waits, take back the last step taught or drop the question."""
+        replies = self._undo_answer() if self.pending is not None else self._do_undo()
         self.last_replies = replies
         return replies
 
@@ -325,7 +331,7 @@ class Session(LiveEdits):
             return self._never_mind()
         if self.pending is not None:
             return self._escape(said) or self._answer(said)
-        if any(self.phrases.is_word(k, said) for k in ("yes", "no", "done", "skip")):
+        if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
             return [Reply("info", self.phrases.say("no_question"))]
         for kind in ("abilities", "thanks", "greeting"):  # small talk, not a task to learn
             if self.phrases.is_word(kind, said):
@@ -357,6 +363,15 @@ class Session(LiveEdits):
             return None
         if match.kind == "cancel":
             return self._never_mind()
+        return self._undo_answer()
+
+    def _undo_answer(self) -> list[Reply]:
+        """"undo" while a question waits: in a lesson the last step told is taken back;
+        otherwise (or with no step yet) the question is dropped."""
+        if self.pending is not None and self.pending.kind == "teach" and self.teacher.active:
+            took = self.teacher.take_back()
+            if took is not None:
+                return [Reply("question", took.text)]
         self.pending = None
         self.teacher.cancel()
         return [Reply("info", self.phrases.say("question_dropped"))]
@@ -429,7 +444,7 @@ class Session(LiveEdits):
         try:
             running = self.engine.load(tree, done=done)
         except DiagbtError as err:
-            return Reply("error", self.phrases.say("cant_run", reason=err))
+            return Reply("error", self.phrases.say("cant_run", reason=self._callers(err)))
         if self.running is not None and self.busy:
             self.running.halt()
         self.running, self.tree = running, tree
@@ -438,6 +453,18 @@ class Session(LiveEdits):
         self.last_edit_ids = ()
         self._undo.clear()
         return None
+
+    def _callers(self, err: DiagbtError) -> str:
+        """`err`, and for a step nothing provides, the learned skills (and their files)
+        that call it: a file edited by hand is found without a search."""
+        if not isinstance(err, UnknownNodeError):
+            return str(err)
+        callers = sorted({user for name in err.names for user in self.store.users_of(name)
+                          if not self.store.is_shipped(user)})
+        if not callers:
+            return str(err)
+        where = join_words([f"{c} in {self.store.path_of(c)}" for c in callers])
+        return f"{err} (called by {where})"
 
     def _guard_all(self, tree: Node, done: Sequence[str] = ()) -> Node:
         for name in self.habits:
@@ -576,8 +603,7 @@ class Session(LiveEdits):
     def _unknown(self, request: str, understood: Any) -> list[Reply]:
         clause = str(getattr(understood, "clause", "") or request)
         words = normalise(clause).split()
-        if not words or words[0] in NOT_A_VERB or not words[0].isalpha():
-            # "the green one", "{a: [1]}": no verb to learn
+        if not self._learnable(clause):  # "the green one", "{a: [1]}", "done": no verb
             return [Reply("error", self.phrases.say("not_understood", text=request))]
         respelled = self._respelled(request, words[0])
         if respelled is not None:  # "swich on the tv": a known verb misspelled, not a lesson
@@ -595,6 +621,12 @@ class Session(LiveEdits):
         text = self.phrases.say("cant_do", what=you_form(clause),
                                 abilities=join_words(list(self.phrases.abilities)))
         return [_yes_no(text)]
+
+    def _learnable(self, clause: str) -> bool:
+        """Whether a clause no skill covers could be taught: it starts with a verb and is
+        no word of the dialogue itself ("done", "skip", "never mind")."""
+        return _has_verb(clause) and not any(self.phrases.is_word(kind, clause)
+                                             for kind in DIALOGUE_WORDS)
 
     def _is_instruction(self, text: str) -> bool:
         """Whether an answer is rather a new instruction (it reads as a whole tree)."""
@@ -750,15 +782,18 @@ class Session(LiveEdits):
                                                  self._name_of(choice)))
 
     def _offer_answer(self, pending: Pending, text: str) -> list[Reply]:
-        """"Shall I learn it?": yes teaches, no drops it, a new instruction is done instead;
+        """"Shall I learn it?": yes teaches, no leaves that step out (the rest of the request
+        is done), a new instruction is done instead;
         anything else ("maybe") asks again rather than being a thing to learn."""
         if self.phrases.starts_with_word("yes", text):
             self.pending = Pending("teach", pending.request)
             reply = self.teacher.start(pending.request, pending.about)
             return [Reply("question", reply.text)]
-        if self.phrases.starts_with_word("no", text):
+        if self.phrases.starts_with_word("no", text):  # the rest of the request is done
             self.pending = None
-            return [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
+            said = [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
+            rest = resolve.drop_clause(pending.request, pending.about)
+            return said + self._new_task(rest) if rest else said
         if self._is_instruction(text):
             return self._take_as_new_task(text)
         return [_yes_no(self.phrases.say("yes_no"))]
@@ -805,9 +840,12 @@ class Session(LiveEdits):
 
     def _teach_answer(self, text: str) -> list[Reply]:
         pending = self.pending
+        if self._teach_asks_yes_no():  # "Is that right?" 1. yes 2. no
+            text = {"1": "yes", "2": "no"}.get(normalise(text), text)
         reply = self.teacher.answer(text)
         if reply.kind == "question":
-            return [Reply("question", reply.text)]
+            return [_yes_no(reply.text) if self._teach_asks_yes_no()
+                    else Reply("question", reply.text)]
         self.pending = None
         if reply.kind == "cancelled" or reply.run is None:
             return [Reply("info", reply.text)]
@@ -816,6 +854,10 @@ class Session(LiveEdits):
             return [Reply("confirm", reply.text)] + self._carry_on(
                 pending.tree, pending.steps_done, reply.run)
         return [Reply("confirm", reply.text)] + self._new_task(reply.run)
+
+    def _teach_asks_yes_no(self) -> bool:
+        """Whether the lesson waits for a yes or no (the read-back, "sounds like ...")."""
+        return self.teacher.active and self.teacher.lesson.state in ("confirm", "similar")
 
     def _carry_on(self, tree: Node, steps_done: int, request: str) -> list[Reply]:
         """Run the plan a relearned skill failed in again, from that skill's step (the
@@ -861,7 +903,10 @@ class Session(LiveEdits):
         if kind == "tree":
             return Parsed("tree", understood.tree, understood.text)
         if kind == "unknown":
-            return Parsed("unknown", None, str(getattr(understood, "clause", "") or text))
+            clause = str(getattr(understood, "clause", "") or text)
+            if not self._learnable(clause):  # "maybe", "the red one": no step to teach
+                return Parsed("error", None, text)
+            return Parsed("unknown", None, clause)
         return Parsed(kind, None, understood.text)
 
     def _remember_objects(self, tree: Node) -> None:
@@ -918,6 +963,13 @@ class Session(LiveEdits):
     def _rooms_in_order(self) -> list[str]:
         rooms = [e.id for e in self.entities if e.kind == "room"]
         return resolve.rooms_in_order(rooms, self.facts().get("robot_room"), self.world)
+
+
+def _has_verb(clause: str) -> bool:
+    """Whether an unknown clause starts like an action one could teach ("dance", not
+    "the green one" or "I don't know")."""
+    words = normalise(clause).split()
+    return bool(words) and words[0] not in NOT_TO_LEARN and words[0].isalpha()
 
 
 def _get(tree: Node, node_id: str) -> Node:

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, fallback, sequence
-from diagbt_tui.dialogue.phrases import Phrases, normalise, numbered
+from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise, numbered
 from diagbt_tui.errors import UnreadableSkillFileError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
@@ -37,6 +37,10 @@ _QUANTIFIED = [
                r"(?:\s*(?:,|and)\s*(?:then\s+)?(?P<body>.+))?$"),
     re.compile(r"^(?P<body>.+?)\s+in\s+(?:each|every|all(?: of)?(?: the)?)\s+rooms?$"),
 ]
+#: "search every room for it": the each-room search for that thing.
+_SEARCH_EACH = re.compile(
+    r"^(?:search|check|look in|look through|look around|search in|go through)\s+"
+    r"(?:each|every|all(?: of)?(?: the)?)\s+rooms?\s+for\s+(?P<thing>.+)$")
 _STEP_SPLIT = re.compile(
     r"(?:[.;!?]+\s*|\s*,?\s*\b(?:and then|then|after that|afterwards|next|finally|first)\b,?\s*"
     r"|\s*,\s*(?=(?:and )?(?:if you (?:don't|do not|can't|cannot|couldn't)"
@@ -44,6 +48,7 @@ _STEP_SPLIT = re.compile(
 )
 _FIX = re.compile(r"^(?:no,?\s*)?step\s+(?P<n>\d+)\s+(?:is|should be|=|:)\s*(?P<text>.+)$")
 _IT = re.compile(r"\b(?:it|them|that one)\b")
+_PRONOUN_WORDS = frozenset({"it", "them", "one"})
 _PRONOUNS = {"my": "your", "me": "you", "i": "you", "mine": "yours", "myself": "yourself"}
 
 
@@ -78,6 +83,7 @@ class Lesson:
     after: list[str] = field(default_factory=list)  # the parent's steps said after that one
     replaces: bool = False  # a new version of the learned skill `name` (the old one failed)
     refused: bool = False  # the last step said was not taken ("skip" leaves just it out)
+    it: str | None = None  # the last thing a step named: what "it" is in the next one
 
     @property
     def what(self) -> str:
@@ -165,12 +171,14 @@ class Teacher:
     def _steps(self, text: str) -> TeachReply:
         lesson = self.lesson
         if self.phrases.is_word("done", text):
-            if not lesson.steps:
-                return TeachReply(self.phrases.say("teach_need_step"))
-            lesson.state = "confirm"
-            return TeachReply(self._readback())
+            return self._done()
         if self.phrases.is_word("skip", text):
             return self._skip()
+        if self.phrases.is_word("dont_know", text):
+            return self._dont_know()
+        if self.phrases.is_word("abilities", text):  # "what can you do": what steps can be
+            return TeachReply(self.phrases.say(
+                "teach_abilities", abilities=join_words(list(self.phrases.abilities))))
         if self.phrases.is_word("yes", text):  # "ok" is not a step to learn
             key = "teach_more" if lesson.steps else "teach_need_step"
             return TeachReply(self.phrases.say(key))
@@ -178,6 +186,14 @@ class Teacher:
         if fix:  # "no, step 2 is ..." before the list is read back
             return self._fix_step(int(fix.group("n")), fix.group("text").strip(), False)
         return self._add_steps(split_steps(text)) or TeachReply(self.phrases.say("teach_more"))
+
+    def _done(self) -> TeachReply:
+        """The list is complete: read it back (or ask for a first step)."""
+        lesson = self.lesson
+        if not lesson.steps:
+            return TeachReply(self.phrases.say("teach_need_step"))
+        lesson.state = "confirm"
+        return TeachReply(self._readback())
 
     def _skip(self) -> TeachReply:
         """"skip" leaves out the step just refused; in a nested lesson with none refused
@@ -194,6 +210,34 @@ class Teacher:
         return TeachReply(self.phrases.say("teach_skipped", step=you_form(lesson.clause),
                                            parent=self.lesson.what))
 
+    def take_back(self) -> TeachReply | None:
+        """"undo" in a lesson: the last step told is taken back (at the read-back too),
+        and a nested lesson with no step yet goes with the step it was for; None when
+        there is nothing to take back."""
+        lesson = self.lesson
+        if lesson.steps:
+            lesson.steps.pop()
+            step = lesson.texts.pop()
+        elif lesson.depth > 0:
+            self.stack.pop()
+            step = lesson.waiting_step or lesson.clause
+        else:
+            return None
+        self.lesson.state, self.lesson.refused = "steps", False
+        return TeachReply(self.phrases.say("teach_took_back", step=you_form(step)))
+
+    def _dont_know(self) -> TeachReply:
+        """"I don't know": with no step yet there is nothing to learn (a nested lesson
+        leaves out the step it is for, as "skip" does); after some, they are kept."""
+        lesson = self.lesson
+        if lesson.steps:
+            return TeachReply(self.phrases.say("teach_dont_know"))
+        if lesson.depth > 0:
+            lesson.refused = False
+            return self._skip()
+        self.stack.clear()
+        return TeachReply(self.phrases.say("teach_cancelled"), "cancelled")
+
     def _fix_step(self, number: int, text: str, read_back: bool) -> TeachReply:
         """Replace step `number` (1-based) with `text`; then read the list back or ask for more."""
         count = len(self.lesson.steps)
@@ -206,15 +250,31 @@ class Teacher:
 
     def _add_steps(self, steps: list[str]) -> TeachReply | None:
         """Add steps in order; stop at the first that needs a question (a nested lesson
-        keeps the rest to add once it is learned)."""
+        keeps the rest to add once it is learned). "ok" between steps is no step, and a
+        list that ends in "done" ("..., then pick it up, done") is read back."""
+        steps = [s for s in steps if not self.phrases.is_word("yes", s)]
+        finished = False
+        if steps and self.phrases.is_word("done", steps[-1]):
+            steps, finished = steps[:-1], True
+        elif steps and (head := self._without_done(steps[-1])) is not None:
+            steps, finished = [*steps[:-1], head], True
         for index, step in enumerate(steps):
             depth = len(self.stack)
             problem = self._add_step(step)
             self.lesson.refused = problem is not None and len(self.stack) == depth
             if problem is not None:
                 if len(self.stack) > depth:
-                    self.lesson.after = steps[index + 1:]
+                    self.lesson.after = steps[index + 1:] + (["done"] if finished else [])
                 return problem
+        return self._done() if finished else None
+
+    def _without_done(self, step: str) -> str | None:
+        """"pick it up, done" -> "pick it up"; None if `step` does not end in a done word."""
+        said = step.strip().rstrip(".!")
+        for sep in (",", " and "):
+            head, found, tail = said.rpartition(sep)
+            if found and head.strip(" ,") and self.phrases.is_word("done", tail):
+                return head.strip(" ,")
         return None
 
     def _add_step(self, text: str, at: int | None = None) -> TeachReply | None:
@@ -251,9 +311,11 @@ class Teacher:
 
     def _parse_step(self, text: str) -> tuple[Node | None, TeachReply | None]:
         lesson = self.lesson
-        it = next(iter(lesson.binding), None)
+        it = lesson.it or next(iter(lesson.binding), None)
         body_text, quantified = quantifier(text)
         parsed = self.parse(body_text, it) if body_text else Parsed("tree", None)
+        if parsed.kind == "unknown" and self._is_own(parsed.text or body_text, None):
+            return None, TeachReply(self.phrases.say("teach_self_step", text=text))
         if parsed.kind == "unknown":
             return None, self._nested(text, parsed.text or body_text)
         if parsed.kind == "question":
@@ -261,7 +323,14 @@ class Teacher:
                                                      question=parsed.text))
         if parsed.kind != "tree":
             return None, TeachReply(self.phrases.say("teach_step_unclear", text=text))
+        if parsed.tree is not None and self._is_own("", parsed.tree):
+            return None, TeachReply(self.phrases.say("teach_self_step", text=text))
         steps = _steps(parsed.tree) if parsed.tree is not None else []
+        things = {e.id for e in self.entities if e.kind == "object"}
+        named = [v for s in steps for leaf in s.leaves() for v in leaf.arg_map.values()
+                 if isinstance(v, str) and v in things]
+        if named:  # "pick up the pillow", then "put it on the bed": the pillow
+            lesson.it = named[-1]
         if quantified:
             # "look for it in each room" searches (stops at the room where it is found);
             # "say hello in each room" visits every room.
@@ -271,6 +340,30 @@ class Teacher:
         abstracted = [abstract_node(s, lesson.binding) for s in steps]
         node = abstracted[0] if len(abstracted) == 1 else sequence(*abstracted)
         return node, None
+
+    def _is_own(self, clause: str, tree: Node | None) -> bool:
+        """Whether a step is a skill being taught (the lesson's own, or one it is a step
+        of): an unknown `clause` with its name ("find it" in the lesson of "find my
+        phone"), or a `tree` that calls it (relearning "find": "find it")."""
+        own = {lesson.name for lesson in self.stack}
+        own |= {abstract(lesson.clause, self.entities)[0] for lesson in self.stack}
+        if tree is None:
+            name = abstract(clause, self.entities)[0]
+            bare = "_".join(w for w in name.split("_") if w not in _PRONOUN_WORDS)
+            return name in own or bare in own
+        by_name = {s.name: s for s in self.skills()}
+        calls = [leaf.name for leaf in tree.leaves() if leaf.type is NodeType.SUBTREE]
+        seen: set[str] = set()
+        while calls:
+            name = calls.pop()
+            if name in own:
+                return True
+            skill = by_name.get(name)
+            if name in seen or skill is None or skill.tree is None:
+                continue
+            seen.add(name)
+            calls += [leaf.name for leaf in skill.tree.leaves() if leaf.type is NodeType.SUBTREE]
+        return False
 
     def _nested(self, step: str, clause: str) -> TeachReply:
         lesson = self.lesson
@@ -411,6 +504,9 @@ def split_steps(text: str) -> list[str]:
 def quantifier(text: str) -> tuple[str, bool]:
     """The step without its "each room" quantifier, and whether it had one."""
     said = text.strip().lower().rstrip(".!")
+    search = _SEARCH_EACH.fullmatch(said)
+    if search:
+        return f"look for {search.group('thing')}", True
     for pattern in _QUANTIFIED:
         found = pattern.fullmatch(said)
         if found:

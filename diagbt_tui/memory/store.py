@@ -3,8 +3,9 @@
 Shipped skills come from `skills/` beside the package -- `primitives.yaml` by default,
 other packs (such as `mdi-bt/cooking`) when asked for -- and are never written.
 Learned skills live in the user's memory folder, one YAML file per skill, so two
-processes teaching different skills never touch the same file. Every write is atomic
-and done under a folder lock (see `atomic.py`). A file a person broke by hand is
+processes teaching different skills never touch the same file, and one never replaces
+a skill the other saved since it read the folder. Every write is atomic and done under a
+folder lock (see `atomic.py`). A file a person broke by hand is
 reported (path and line), skipped, and never overwritten, moved or deleted.
 """
 
@@ -335,6 +336,18 @@ class SkillStore:
         log.info("saved skill %s v%d to %s", stored.name, stored.version, path)
         return stored
 
+    def save_all(self, skills: Sequence[Skill]) -> list[Skill]:
+        """Save several skills, or none when one of them would be refused (a call cycle
+        through the others, a file of its name that cannot be used, ...): each is checked,
+        with the others in view, before any is written."""
+        batch = {s.name: s for s in skills}
+        for skill in skills:
+            self._check_savable(skill, batch)
+            path = self._learned_path(skill.name)
+            if path.exists():
+                self._read_for_update(path, skill.name)
+        return [self.save(skill) for skill in skills]
+
     def add_synonym(self, name: str, phrase: str) -> Skill:
         """Record `phrase` as another way to say skill `name` (the novelty flow)."""
         skill = self[name]
@@ -392,7 +405,7 @@ class SkillStore:
             reason = err.strerror or err
             raise SkillStoreError(f"cannot write to {self.user_dir}: {reason}") from None
 
-    def _check_savable(self, skill: Skill) -> None:
+    def _check_savable(self, skill: Skill, batch: Mapping[str, Skill] | None = None) -> None:
         if not NAME_RE.match(skill.name):
             raise SkillStoreError(f"{skill.name!r} cannot be a skill name (letters, digits, _ -)")
         if skill.name in self._shipped:
@@ -407,12 +420,13 @@ class SkillStore:
             raise SkillStoreError(
                 f"{skill.name}: the tree uses {{{unknown[1]}}}, which is not a parameter"
             )
-        cycle = self._cycle_through(skill)
+        cycle = self._cycle_through(skill, batch or {})
         if cycle:
             raise SkillStoreError(f"{skill.name} would call itself: {' -> '.join(cycle)}")
 
-    def _cycle_through(self, skill: Skill) -> list[str] | None:
-        """A call chain from `skill` back to itself, if saving it would make one."""
+    def _cycle_through(self, skill: Skill, batch: Mapping[str, Skill]) -> list[str] | None:
+        """A call chain from `skill` back to itself, if saving it (with `batch`, the
+        skills saved together with it) would make one."""
         stack: list[tuple[str, list[str]]] = [(c, [skill.name, c]) for c in called_names(skill)]
         seen: set[str] = set()
         while stack:
@@ -422,7 +436,7 @@ class SkillStore:
             if current in seen:
                 continue
             seen.add(current)
-            other = self.get(current)
+            other = batch.get(current) or self.get(current)
             if other is not None:
                 stack += [(c, [*chain, c]) for c in called_names(other)]
         return None
@@ -437,9 +451,12 @@ class SkillStore:
         """The skill now in `path`, re-read under the lock; refuse a file we cannot read.
 
         A file reported broken stays refused until it reads cleanly again (fixed by hand).
+        A skill this store never read (another process saved it since) is not replaced
+        either: the lesson that would replace it was not meant to.
         """
         if not path.exists():
             return None
+        known = name in self._skills or path in self._bad_files
         result = read_skill_file(path, single=True)
         if result.problems or not result.skills:
             self._bad_files.add(path)
@@ -447,10 +464,14 @@ class SkillStore:
             raise UnreadableSkillFileError(
                 f"refusing to overwrite a file that could not be read: {first}")
         on_disk = result.skills[0].skill
-        if on_disk.name != name:
-            raise SkillStoreError(f"{path} holds skill {on_disk.name!r}, not {name!r}")
+        if on_disk.name != name:  # renamed or written by hand: not ours to overwrite
+            raise UnreadableSkillFileError(f"{path} holds skill {on_disk.name!r}, not {name!r}")
         if on_disk.tree is None:
-            raise SkillStoreError(f"refusing to overwrite {path}: it holds no tree")
+            raise UnreadableSkillFileError(f"refusing to overwrite {path}: it holds no tree")
+        if not known:
+            raise UnreadableSkillFileError(
+                f"{path} holds skill {name!r} (v{on_disk.version}), saved since this memory "
+                "was read")
         self._bad_files.discard(path)
         return on_disk
 
