@@ -633,6 +633,8 @@ class RuleMemory:
         if len(re.findall(r"\w+_\w+", t)) > 1:  # "a selector node named cook_rice": a label
             t = re.sub(r"\b(?:named|called|with the name(?: of)?)\s+\w+", " ", t)
         for word in _WORD_RE.findall(t):
+            if word in names:  # "if target_location succeeds": the node named before
+                continue
             if word in listed:
                 key.append("N")
                 names.append(word)
