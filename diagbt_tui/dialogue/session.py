@@ -39,6 +39,7 @@ from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
 from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo, finished_steps
 from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.phrases import Phrases, join_words, load_phrases, normalise
+from diagbt_tui.dialogue.putting import PutRequests
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
@@ -59,11 +60,6 @@ MAX_TEXT = 2000
 #: A question to the robot ("what are you doing", "how do you open the fridge") is neither
 #: a task to run nor one to learn.
 QUESTION_WORDS = frozenset({"what", "where", "who", "why", "how"})
-#: "put the keys back", "put it back where it was", "return the keys": back where the
-#: thing was before the robot picked it up
-PUT_BACK = re.compile(
-    r"^(?:put|place|bring|take|set) (?P<thing>.+?) back(?: where (?:it|they) (?:was|were|belongs?)"
-    r"| where you found (?:it|them)| in its place)?$|^return (?!to )(?P<other>.+?)$")
 #: rapidfuzz ratio above which an unknown first word is a misspelled verb ("swich", "opne")
 RESPELL_SCORE = 75
 NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
@@ -89,7 +85,7 @@ class Pending:
     steps_done: int = 0  # relearn: the top-level steps of `tree` that ran before it failed
 
 
-class Session(LiveEdits):
+class Session(LiveEdits, PutRequests):
     """A conversation with the robot over one world and one skill memory."""
 
     def __init__(
@@ -504,60 +500,6 @@ class Session(LiveEdits):
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
-
-    def _note_places(self) -> None:
-        for obj, where in self.facts()["objects"].items():
-            if where and where != "robot":
-                self._was_at[str(obj)] = str(where)
-
-    def _put_back(self, request: str) -> list[Reply] | None:
-        """"put the keys back": where the keys lay before the robot picked them up; None
-        when the request is no such thing, or the thing is there already or never moved."""
-        m = PUT_BACK.match(normalise(request))
-        if m is None:
-            return None
-        named = [e.id for _, _, e in mentions(request, self.entities) if e.kind == "object"]
-        facts = self.facts()
-        thing = named[0] if named else (facts.get("holding") or self._last_object)
-        place = self._was_at.get(str(thing or ""))
-        if not thing or not place or facts["objects"].get(thing) == place:
-            return None
-        entity = next((e for e in self.entities if e.id == place), None)
-        where = "in" if entity is not None and (
-            entity.kind == "room" or "container" in entity.categories) else "on"
-        return self._new_task(f"put the {self.names.get(thing, thing)} {where} "
-                              f"{self._name_of(place)}")
-
-    def _put_down_here(self, request: str, understood: Any) -> list[Reply] | None:
-        """"put down the keys", "put it down": a step that names no place, for the thing
-        the robot holds then, puts it down where the robot is then (the spot a full
-        gripper is emptied at, or where the steps before it take the robot: "go to the
-        kitchen and put down the keys"); None for anything else, and when a step said
-        after it runs before it ("... after going to the kitchen": not grounded yet)."""
-        problem = getattr(understood, "problem", None)
-        if getattr(problem, "skill", "") != "place" or getattr(problem, "param", "") != "target":
-            return None
-        before = _steps_before(understood)
-        if before is None:
-            return None
-        held, spot = self.disambiguator.after(before)
-        about = str(getattr(problem, "about", ""))
-        named = [e.id for _, _, e in mentions(about, self.entities)]
-        if not held or (named and named != [held]):
-            return None
-        entity = next((e for e in self.entities if e.id == spot), None)
-        if entity is not None and entity.kind not in ("furniture", "room"):
-            room = entity.room or (None if before else self.facts().get("robot_room"))
-            entity = next((e for e in self.entities if e.id == room), None)
-        if entity is None:
-            return None
-        # in plain words ("drop the keys in the kitchen" would read as the check "in the
-        # kitchen"), with the user's "it" (a step after an if that says it is guarded too)
-        thing = self._name_of(held) if named else next(
-            (w for w in ("them", "it") if re.search(rf"\b{w}\b", about)), self._name_of(held))
-        where = "in" if entity.kind == "room" else "on"
-        said = resolve.substitute(request, about, f"put {thing} {where} {self._name_of(entity.id)}")
-        return None if said == request else self._new_task(said)
 
     def _wrong_thing(self, request: str, understood: Any) -> Reply:
         """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""
@@ -1016,24 +958,3 @@ def _without(node: Node, here: str, gone: str) -> Node | None:
 def _yes_no(text: str) -> Reply:
     """A question answered yes or no (the chat offers both; "1" and "2" are read too)."""
     return Reply("question", text, ("yes", "no"), ("yes", "no"))
-
-
-def _steps_before(understood: Any) -> list[Node] | None:
-    """The steps that run before the step `understood` stopped at, as leaves in the order
-    they run (the structure's order; grounded, so said before it too); None when one of
-    them was said after it ("put down the keys after going to the kitchen")."""
-    parsed, groundings = getattr(understood, "parsed", None), getattr(understood, "groundings", [])
-    if parsed is None or parsed.structure is None or not groundings:
-        return None
-    stopped = len(groundings) - 1  # the clause index of the step with the problem
-    order = [c.index for c in parsed.structure.clauses()]
-    if stopped not in order or sorted(order[:order.index(stopped)]) != list(range(stopped)):
-        return None
-    steps: list[Node] = []
-    for index in order[:order.index(stopped)]:
-        g = groundings[index][0]
-        if g.skill is None:
-            return None
-        steps += [Node(g.skill.node_type, name=g.skill.name, args=args)
-                  for args in (g.each or (g.args,))]
-    return steps
