@@ -75,7 +75,8 @@ GENERIC_WORDS = frozenset({"node", "nodes", "controller", "condition", "action",
 #: Words kept in a structure rule's fine key: they say where a node goes ("under the
 #: selector", "and a parallel node", "followed by"), which the slot kinds alone do not.
 RELATION_WORDS = frozenset({"under", "to", "into", "followed", "then", "previous", "and",
-                            "with", "containing", "contains", "as", "its", "of", "add", "in"})
+                            "with", "containing", "contains", "as", "its", "of", "add", "in",
+                            "action", "condition", "actions", "conditions"})
 IN_ORDER_SLACK = 0.1  # mean cosine an in-order clause->leaf reading may lose to the best one
 FINE_VOTES = 1  # votes a fine structure rule needs to answer before its coarse one
 GOAL_MATCH = 0.85  # cosine above which a taught goal is reused
