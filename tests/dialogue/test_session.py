@@ -15,17 +15,6 @@ from diagbt_tui.cli import main
 from diagbt_tui.commands.replay import open_session
 from diagbt_tui.dialogue.session import Session
 from diagbt_tui.dialogue.transcript import save_transcript
-from diagbt_tui.language.encoder import shared_encoder
-
-
-@pytest.fixture(scope="module")
-def encoder():  # type: ignore[no-untyped-def]
-    return shared_encoder()
-
-
-@pytest.fixture
-def session(tmp_path: Path, encoder) -> Session:  # type: ignore[no-untyped-def]
-    return open_session("apartment", 0, tmp_path / "skills", encoder)
 
 
 def kinds(replies: list) -> list[str]:  # type: ignore[type-arg]
