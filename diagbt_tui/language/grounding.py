@@ -140,10 +140,13 @@ class Grounder:
         self.encoder_calls = 0
 
     # --- the entry point ---------------------------------------------------------------
-    def ground_clause(self, clause: Clause, refs: References | None = None) -> list[Grounding]:
+    def ground_clause(self, clause: Clause, refs: References | None = None,
+                      following: Sequence[Clause] = ()) -> list[Grounding]:
         """Readings of `clause`, best first; each either ok or carrying a problem.
 
-        `refs` is updated with the entities the best reading names.
+        `refs` is updated with the entities the best reading names. `following` are the
+        steps said after it in the same sequence: a step that is only its verb takes the
+        thing they name ("open and close the fridge", see `_shared_object`).
         """
         refs = refs if refs is not None else References()
         toks = tokens(clause.text)
@@ -170,6 +173,9 @@ class Grounder:
         readings = self._in_scope(clause, toks, readings)
         ok = [r for r in readings if r.ok]
         chosen = ok or _best_problems(readings)
+        if following and chosen and _only_missing(chosen[0]):
+            shared = self._shared_object(clause, toks, chosen[0], following, refs)
+            chosen = [shared] if shared is not None else chosen
         if chosen and chosen[0].mentioned:
             refs.history.extend(chosen[0].mentioned)
             refs.group = chosen[0].group  # "close the doors and lock them": each door
@@ -208,6 +214,45 @@ class Grounder:
             about = " ".join([*before[:first], *toks])
             reading = replace(reading, problem=replace(reading.problem, about=about))
         return [reading]
+
+    def _shared_object(self, clause: Clause, toks: list[str], reading: Grounding,
+                       following: Sequence[Clause], refs: References) -> Grounding | None:
+        """"open and close the fridge", "pick up and bring me the keys": a step that is
+        only its verb takes the first thing the next step names that fits the parameter it
+        lacks (passing over steps that are only verbs too: "open, close and open the
+        fridge"). None when the step is more than its verb, or nothing there fits ("open
+        and go to the kitchen" still asks what to open)."""
+        p, skill = reading.problem, reading.skill
+        if clause.role != "do" or p is None or skill is None:
+            return None
+        param = next((q for q in skill.params if q.name == p.param), None)
+        verb = self._verb_only(clause, toks, skill)
+        if param is None or param.type in ("text", "number") or verb is None:
+            return None
+        ptype = self._param_type(param)
+        for step in following:
+            after = tokens(step.text)
+            if step.role != "do" or self._verb_only(step, after) is not None:
+                continue
+            thing = next((m for m in self.index.mentions(after, frozenset()) if m.pronoun or any(
+                fits(self.index.entities[e], ptype) for e in m.ids)), None)
+            if thing is None:
+                return None
+            shared = self._fill(clause, [*toks, *after[thing.start:thing.end]], skill, verb.used,
+                                f"{verb.by}, the thing from '{step.text}'", 1.0, refs, False, "")
+            return None if _only_missing(shared) else shared
+        return None
+
+    def _verb_only(self, clause: Clause, toks: list[str], skill: Skill | None = None
+                   ) -> _Match | None:
+        """The verb (of `skill`) a step is all of, but for particles and stop words
+        ("pick up", "opening", "switch on"); None if the step names anything, "it" too."""
+        for m in sorted(self._lexical(toks, clause), key=lambda m: m.rank, reverse=True):
+            if (skill is None or m.skill is skill) and not self.index.mentions(toks, m.used) \
+                    and all(i in m.used or t in self.stop or t in self.particles
+                            for i, t in enumerate(toks)):
+                return m
+        return None
 
     def _only_particles(self, toks: Sequence[str]) -> bool:
         """"off", "off again": a particle and nothing of content."""

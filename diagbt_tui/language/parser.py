@@ -49,6 +49,24 @@ class Struct:
             return [self.clause]
         return [c for child in self.children for c in child.clauses()]
 
+    def next_steps(self) -> dict[int, tuple[Clause, ...]]:
+        """The steps after each step in one sequence, as long as they come next in the
+        words too: "open and close the fridge" gives {0: ("close the fridge",)} (a step that
+        is only a verb takes its thing from them, see Grounder.ground_clause); "close the
+        fridge after opening" gives nothing, its steps being in the other order."""
+        out: dict[int, tuple[Clause, ...]] = {}
+        if self.op == "sequence":
+            run: list[Clause] = []
+            for c in (*(c.clause for c in self.children), None):
+                if c is None or c.role != "do" or (run and c.index != run[-1].index + 1):
+                    out.update({a.index: tuple(run[k + 1:]) for k, a in enumerate(run[:-1])})
+                    run = []
+                if c is not None and c.role == "do":
+                    run.append(c)
+        for child in self.children:
+            out.update(child.next_steps())
+        return out
+
 
 @dataclass(frozen=True)
 class ParsedInstruction:

@@ -51,6 +51,12 @@ Tree conventions (the regression table in tests/language/ follows them):
 - A step that only names things borrows the previous step's verb: "open the bathroom
   door and the bedroom door" opens both; and what it does not name: "put the cup on the
   kitchen table and the plate" puts both there.
+- A step that is only its verb takes the first thing a step after it names that fits
+  what it lacks: "open and (then) close the fridge" is sequence(open(fridge),
+  close(fridge)), "pick up and bring me the keys" picks them up and hands them over,
+  "repeat opening and closing the fridge 2 times" repeats both; only in a sequence, in
+  written order ("close the fridge after opening" asks what to open), and nothing is
+  taken that does not fit ("open and go to the kitchen" asks what to open).
 - A prohibition ("do not go to the kitchen") is never turned into a tree: kind
   "unknown" with a message (a tree can only say what to do).
 - A plural or a quantifier means each thing that fits: "close all the doors", "close the
@@ -226,8 +232,9 @@ class Understander:
         self.grounder.prefetch(parsed.clauses)
         groundings: list[list[Grounding]] = []
         last = context.last_object
+        following = parsed.structure.next_steps()
         for clause in parsed.clauses:
-            readings = self.grounder.ground_clause(clause, refs)
+            readings = self.grounder.ground_clause(clause, refs, following.get(clause.index, ()))
             groundings.append(readings)
             last = refs.history[-1] if refs.history else context.last_object
             if not readings[0].ok:  # the first problem is the answer; stop here

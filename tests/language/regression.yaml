@@ -183,6 +183,26 @@
   tree: sequence(switch_on(target=tv), switch_off(target=stove))
 - say: switch the tv on and then off again
   tree: sequence(switch_on(target=tv), switch_off(target=tv))
+# a step that is only its verb takes the thing the next step names, if that thing fits it
+- say: open and close the fridge
+  tree: sequence(open(target=fridge), close(target=fridge))
+- say: open and then close the fridge
+  tree: sequence(open(target=fridge), close(target=fridge))
+- say: pick up and bring me the keys
+  tree: sequence(pick(object=keys), give(object=keys))
+- say: switch on and off the tv
+  tree: sequence(switch_on(target=tv), switch_off(target=tv))
+- say: first open, then shut the wardrobe
+  tree: sequence(open(target=wardrobe), close(target=wardrobe))
+- say: open, close and open the fridge
+  tree: sequence(open(target=fridge), close(target=fridge), open(target=fridge))
+- say: open and put the apple in the fridge
+  tree: sequence(open(target=fridge), place(object=apple, target=fridge))
+- say: pick up and bring me the mug
+  question: [ambiguous, red_mug, blue_mug]
+# ... and nothing when no thing there fits: the kitchen is no door or container
+- say: open and go to the kitchen
+  question: [missing_argument]
 
 # --- conditions, negation ---------------------------------------------------------------
 - say: if the tv is on, switch it off
@@ -343,6 +363,11 @@
   tree: repeat[3](say(text=hello))
 - say: say hello twice
   tree: repeat[2](say(text=hello))
+# gerunds are the steps they name, coordinated like any others
+- say: repeat opening and closing the fridge 2 times
+  tree: repeat[2](sequence(open(target=fridge), close(target=fridge)))
+- say: keep switching on and off the tv until the battery is low
+  tree: retry[10](sequence(switch_on(target=tv), switch_off(target=tv), battery_low()))
 - say: try to open the fridge up to 3 times
   tree: retry[3](open(target=fridge))
 - say: keep looking for the phone until you see it

@@ -69,6 +69,24 @@ def test_clauses_are_numbered_in_written_order(parser: Parser) -> None:
     assert [(c.index, c.text) for c in parsed.clauses] == [(0, "say hi"), (1, "arrive")]
 
 
+@pytest.mark.parametrize("text,steps", [
+    ("open and close the fridge", {0: ["close the fridge"]}),
+    ("go, pick up and bring me the keys", {0: ["pick up", "bring me the keys"],
+                                           1: ["bring me the keys"]}),
+    ("repeat opening and closing the fridge 2 times", {0: ["closing the fridge"]}),
+    ("close the fridge after opening", {}),  # the steps are in the other order
+    ("open the fridge, otherwise close it", {}),  # no sequence
+    ("if the tv is on, open", {}),  # a check is no step
+    ("open, then if the tv is on close it", {}),  # a guarded step is no step of the list
+])
+def test_the_steps_after_a_step_follow_it_in_the_sequence_and_in_the_words(
+        parser: Parser, text: str, steps: dict[int, list[str]]) -> None:
+    parsed = parser.parse(text)
+    assert parsed.structure is not None
+    after = parsed.structure.next_steps()
+    assert {i: [c.text for c in cs] for i, cs in after.items()} == steps
+
+
 @pytest.mark.parametrize("text,problem", [("", "empty"), ("  \n", "empty"), ("1234", "no_words"),
                                           ("x" * 2001, "too_long"),
                                           ("a, " * 20, "too_many_clauses")])
