@@ -50,6 +50,7 @@ rewrites:
   "'m": " am"
   "'ll": " will"
   "'ve": " have"
+  "'d like": " would like"
   # "the door's closed" is "the door is closed" (before the possessive 's goes)
   "'s closed": " is closed"
   "'s open": " is open"
@@ -70,6 +71,21 @@ rewrites:
   "let me know when you are done": "say i am done"
   "let me know when you are finished": "say i am done"
   "let me know when you have finished": "say i am done"
+  # "tell me if the tv is on" asks a question: a check the session answers once it ran
+  # ("No, the tv is off."); "let me know when the tv is on" waits for it (then "Done.")
+  "tell me if": "check if"
+  "tell me whether": "check whether"
+  "let me know if": "check if"
+  "let me know whether": "check whether"
+  "tell me when the": "wait until the"
+  "let me know when the": "wait until the"
+  # common slips that are words themselves (a misspelled verb gets "Did you mean"):
+  # "turn of the tv" was not understood, "switch of the tv" switched it ON
+  "goto": "go to"
+  "turn of": "turn off"
+  "switch of": "switch off"
+  "shut of": "shut off"
+  "power of": "power off"
   # a length of time said without a number ("pause for a moment", "wait a bit")
   "a moment": "2 seconds"
   "a few seconds": "5 seconds"
@@ -159,7 +175,7 @@ words:
   verbs: [go, come, head, drive, move, walk, return, pick, take, grab, get, fetch, bring,
           carry, put, place, set, leave, drop, give, hand, open, close, shut, switch, turn,
           look, search, scan, say, tell, announce, wait, charge, avoid, stop, find, clean,
-          check, make, keep, try]
+          check, make, keep, try, sit, park]
   # A room-only step that names a room besides its arguments ("look for the keys in the
   # kitchen") goes there first with this skill and parameter: go_to(target: kitchen).
   room_step: [go_to, target]
@@ -200,15 +216,22 @@ explicit_types: {sequence: sequence, selector: fallback, fallback: fallback, par
 rules:
   # --- words around the instruction ---------------------------------------------------
   - name: lead_words
-    match: '^(?:please|ok|okay|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and)[,:]? (?P<a>.+)$'
+    match: '^(?:please|ok|okay|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|kindly|quickly|quick|carefully|gently|hurry up and|hurry and|do me a favou?r and|be a dear and|be so kind as to)[,:]? (?P<a>.+)$'
     op: same
     roles: [do, check]
+  # "go open the fridge", "come get the cup", "run and fetch the keys": going there is
+  # part of the step (a step starts with a verb: "go to ..." and "come back" stay as they are)
+  - name: go_and_do
+    match: '^(?:go|come|run|pop)(?: and)? (?P<a>(?!(?:go|come|head|drive|move|walk|return) )(?:{words:verbs}) .+)$'
+    op: same
   - name: you_do
     match: '^you (?P<a>.+)$'
     op: same
   # ("fetch it for me" keeps its "for me": it hands the thing over, a give synonym)
+  # ("get the remote for me" too: with no place said, getting a thing for someone is
+  # handing it over; "bring the book to the desk for me" still drops "for me")
   - name: trailing_words
-    match: '^(?!.*\b(?:fetch|get|grab|bring) (?:it|them|that|this) for me$)(?P<a>.+?),? (?:please|now|for me|after that|then|right now|thanks|thank you)$'
+    match: '^(?!.*\b(?:fetch|get|grab|bring) (?:(?! (?:to|into|onto|and|then) |,).)+ for me$)(?P<a>.+?),? (?:please|pls|plz|now|for me|after that|then|right now|thanks|thank you|cheers|real quick|quickly|asap|as soon as possible|when you can|when you get a chance|if you can|if you could|if possible|if you do not mind)$'
     op: same
     roles: [do, check]
   # A yes/no question about what the robot sees or knows is a check (the session answers
@@ -218,7 +241,7 @@ rules:
     match: '^(?:can|could|do) (?P<cond>you (?:see|know where|remember where) [^,]+?)\s*\??$'
     op: check
   - name: polite_request
-    match: '^(?:can you|could you|would you|will you|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
+    match: '^(?:would you mind|do you mind|can you|could you|would you|will you|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
     op: same
   # --- explicit tree descriptions (the paper's level 1) --------------------------------
   - name: explicit_node

@@ -23,7 +23,9 @@ skills:
     synonyms: [go to, head to, move to, walk over to, walk to, drive to, navigate to, get to,
                go over to, come to, go into, enter, travel to, make your way to, proceed to,
                return to, go back to, run to, roll to, approach, visit, head over to,
-               come back, come here, come over here, come back here, lead the way to]
+               come back, come here, come over here, come back here, lead the way to,
+               pop over to, pop into, pop round to, nip to, nip over to, swing by,
+               sit by, sit next to, sit on, sit at, park by, park next to, park at]
     examples: [go to the kitchen, head to the couch, drive over to the fridge,
                come to me, go into the bedroom, walk over to the table]
     # the robot cannot carry a person: "take me to the kitchen" is going there
@@ -44,12 +46,16 @@ skills:
     params: [{name: object, type: object}, {name: target, type: room|furniture|object}]
     description: put the held object on or in something, or down in a room
     synonyms: [put, place, put down, set down, put on, put in, leave, drop, drop off, lay,
-               put it on, put it in, set on, store, stow, deposit, bring, carry]
+               put it on, put it in, set on, store, stow, deposit, bring, carry,
+               pop, stick, chuck, toss, throw, plonk, shove]
     examples: [put the mug on the counter, place the apple in the fridge,
                leave the book on the desk, put the cup down in the kitchen]
     # "take the book to the bedroom" puts it there ("take the book" alone is pick; to me
     # or to us it is give)
-    patterns: ['^take(?! (?:me|us)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))']
+    # "move the remote to the coffee table" moves the thing there ("move to the table",
+    # "move over to it" are go_to)
+    patterns: ['^take(?! (?:me|us)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))',
+               '^move(?! (?:to|into|onto|over|towards|back|forward|away|on|along)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))']
     preconditions: ["holding(object)", "near(target)"]
   - name: give
     kind: action
@@ -60,7 +66,12 @@ skills:
                get it for me]
     examples: [give me the remote, hand me the keys, pass me the cup]
     # "take (carry) the mug to me": to the user a thing is handed over, never put down
-    patterns: ['^(?:take|carry)(?= .+ (?:to|over to) (?:me|us)$)']
+    # "get the remote for me" (no place said: "for me" is kept by the grammar's
+    # trailing_words only then); "i want the remote", "can i have the keys": a thing the
+    # user asks to have is handed over ("i want you to ..." is a polite request)
+    patterns: ['^(?:take|carry|move)(?= .+ (?:to|over to) (?:me|us)$)',
+               '^(?:get|fetch|grab|bring)(?= (?:(?! (?:to|into|onto) ).)+ for (?:me|us)$)',
+               '^(?:i want|i need|i would like|i would love|can i have|could i have|may i have|can i get|could i get|may i get|can i please have|could i please have|may i please have)\b(?! (?:you|to)\b)']
     preconditions: ["holding(object)", "near(user)"]
   - name: open
     kind: action

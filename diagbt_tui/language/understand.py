@@ -39,6 +39,8 @@ Tree conventions (the regression table in tests/language/ follows them):
 - "take X to <place>" puts X there (place), "take X to me" hands it over (give);
   "take X and Y to <place>" takes each there (the verb and the place go with each thing);
   "take me to / lead me to X" goes to X; "come back", "come here" go to the user.
+  A thing the user asks to have is handed over: "get the remote for me" (no place said),
+  "i want the remote", "can i have the keys" are give (the give skill's `patterns`).
 - In a check, "X or Y" is fallback(X, Y) and "X and Y" sequence(X, Y); a state said once
   for several things holds for each: "the tv and the stove are off".
 - "make sure X is <state>" is fallback(X, the step that brings it about): "make sure the

@@ -647,3 +647,20 @@ def test_a_blocked_drive_says_how_to_get_round_it(session: Session) -> None:
     session.say("avoid obstacles")
     session.say("go to the bedroom")
     assert session.run_until_idle() and session.status == "SUCCESS"
+
+
+@pytest.mark.parametrize("text", ["i want the remote", "can i have the remote please",
+                                  "get the remote for me", "could you grab me the remote"])
+def test_a_thing_the_user_asks_to_have_ends_up_with_the_user(session: Session,
+                                                             text: str) -> None:
+    assert kinds(session.say(text)) == ["tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["remote"] == "user"
+
+
+def test_a_casual_put_moves_the_thing_there(session: Session) -> None:
+    (reply,) = session.say("pop the cup in the microwave")
+    assert reply.text == ("I'll pick up the cup, open the microwave and put the cup in the "
+                          "microwave.")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["cup"] == "microwave"

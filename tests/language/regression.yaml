@@ -569,3 +569,69 @@
 # "tell me when you are done" is a last step that says so
 - say: go to the couch and let me know when you're finished
   tree: sequence(go_to(target=couch), say(text=i am done))
+
+# --- household phrasing (QA as a user talks): a thing the user asks to have is handed
+# over; slips, fillers, colloquial verbs ----------------------------------------------
+- say: i want the remote
+  tree: give(object=remote)
+- say: can i have the keys please
+  tree: give(object=keys)
+- say: could i get a cup
+  tree: give(object=cup)
+- say: I'd like the book
+  tree: give(object=book)
+- say: i want you to open the fridge
+  tree: open(target=fridge)
+# "get X for me" hands it over; with a place said, it goes there
+- say: get the remote for me please
+  tree: give(object=remote)
+- say: go and get the book for me
+  tree: give(object=book)
+- say: get the book on the shelf for me
+  tree: give(object=book)
+- say: bring the book to the desk for me
+  tree: place(object=book, target=desk)
+# slips that are words themselves ("switch of the tv" switched it on)
+- say: goto the couch
+  tree: go_to(target=couch)
+- say: turn of the tv
+  tree: switch_off(target=tv)
+- say: switch of the tv
+  tree: switch_off(target=tv)
+# putting things somewhere, casually
+- say: pop the apple in the fridge
+  tree: place(object=apple, target=fridge)
+- say: chuck the keys on the couch
+  tree: place(object=keys, target=couch)
+- say: toss the remote on the couch
+  tree: place(object=remote, target=couch)
+- say: move the remote to the coffee table
+  tree: place(object=remote, target=coffee_table)
+- say: move the keys to me
+  tree: give(object=keys)
+- say: move to the coffee table
+  tree: go_to(target=coffee_table)
+# words around a step: "go open" is not the check "is open"
+- say: go open the fridge
+  tree: open(target=fridge)
+- say: kindly open the fridge
+  tree: open(target=fridge)
+- say: would you mind opening the fridge
+  tree: open(target=fridge)
+- say: do me a favour and close the fridge
+  tree: close(target=fridge)
+- say: quickly go to the kitchen
+  tree: go_to(target=kitchen)
+- say: open the fridge if you can
+  tree: open(target=fridge)
+- say: go sit on the couch
+  tree: go_to(target=couch)
+- say: go to the living room, turn on the tv and sit by the couch
+  tree: sequence(go_to(target=living_room), switch_on(target=tv), go_to(target=couch))
+# "tell me if X" asks; "let me know when X" waits for it
+- say: tell me if the tv is on
+  tree: is_on(target=tv)
+- say: tell me if you see the keys
+  tree: is_visible(object=keys)
+- say: let me know when the tv is on
+  tree: retry[10](sequence(wait(seconds=3), is_on(target=tv)))
