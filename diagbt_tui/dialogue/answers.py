@@ -53,7 +53,8 @@ class Answers:
         if not self.phrases.starts_with_word("where", said):
             return None
         text = normalise(said)
-        found = mentions(text, entities)
+        # "where did you put the keys?": "you" is the robot here, not the user
+        found = [m for m in mentions(text, entities) if m[2].kind != "user"]
         if len(found) > 1:
             return self.phrases.say("where_what")
         said_words = set(text.split())  # "where are the mugs?": each mug

@@ -432,6 +432,8 @@ def test_a_yes_no_question_is_checked_and_answered(session: Session, text: str,
                             "table."),
     ("where is the kitchen?", "I can tell you where a thing is: name one, like 'where are "
                               "the keys?'"),
+    # "you" is the robot here, not the user (it used to count as a second thing named)
+    ("where did you put the keys?", "The keys are on the shoe rack."),
 ])
 def test_where_a_thing_is_is_answered_not_learned(session: Session, text: str,
                                                  answer: str) -> None:
