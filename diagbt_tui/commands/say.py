@@ -95,3 +95,5 @@ def _print(doc: dict[str, Any]) -> None:
         failed = doc.get("failed")
         why = f": {failed['node']}: {failed['feedback']}" if failed else ""
         print(f"status: {doc['status']}{why}; holding {doc['world'].get('holding') or 'nothing'}")
+        if doc.get("said"):
+            print(f"robot: {doc['said']}")

@@ -115,9 +115,11 @@ def _subject(session: Session, conflict: Any) -> str:
 
 
 def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:
-    """Run the session's task until it ends (or the limit): status, failure, world facts."""
+    """Run the session's task until it ends (or the limit): status, failure, what the robot
+    said when it ended ("Done.", "No, the tv is off."), world facts."""
     started = session.sim_time
     session.run_until_idle(max_sim_seconds)
+    said = " ".join(r.text for r in session.pop_events())
     snapshot = session.snapshot()
     failed = snapshot.failed_leaf() if snapshot is not None else None
     if session.status == "SUCCESS":
@@ -126,5 +128,6 @@ def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:
         "status": session.status,
         "sim_seconds": round(session.sim_time - started, 1),
         "failed": {"node": failed.id, "feedback": failed.feedback} if failed else None,
+        "said": said,
         "world": session.facts(),
     }

@@ -212,3 +212,13 @@ def test_a_lone_conditional_whose_check_fails_still_says_so(
     assert code == 1 and doc["status"] == "FAILURE"
     assert doc["text"] == "I'll open the kitchen door if the kitchen door is not open."
     assert doc["tree"]["type"] == "sequence" and doc["tree"]["children"][0]["type"] == "inverter"
+
+
+def test_run_says_what_the_robot_answered_when_it_ended(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    """A question's run "fails" when the answer is no: the robot's words say which."""
+    main(["say", "is the tv on?", "--run", "--json", "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert doc["status"] == "FAILURE" and doc["said"] == "No, the tv is off."
+    main(["say", "go to the kitchen", "--run", "--skills", str(tmp_path)])
+    assert capsys.readouterr().out.splitlines()[-1] == "robot: Done."
