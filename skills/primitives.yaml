@@ -79,14 +79,14 @@ skills:
     description: open a door or a container such as the fridge
     synonyms: [open, open up, unlock, pull open, swing open]
     examples: [open the fridge, open the bedroom door, open the wardrobe]
-    preconditions: ["openable(target)", "closed(target)", "near(target)"]
+    preconditions: ["openable(target)", "near(target)"]  # one open already: done at once
   - name: close
     kind: action
     params: [{name: target, type: door|container}]
     description: close a door or a container
     synonyms: [close, shut, close up, push shut, slam]
     examples: [close the fridge, shut the bathroom door, close the microwave]
-    preconditions: ["openable(target)", "open(target)", "near(target)"]
+    preconditions: ["openable(target)", "near(target)"]  # one closed already: done at once
   - name: switch_on
     kind: action
     params: [{name: target, type: device}]

@@ -200,17 +200,37 @@ class Give(Timed):
 
 
 class ChangeState(Timed):
-    """Open / close a door or container, switch a device on / off: one check, one act."""
+    """Open / close a door or container, switch a device on / off: one check, one act.
+
+    A thing already in the state asked for is a success at once ("the tv was already
+    off"): the step's goal holds, so "switch off everything" goes on past it."""
 
     want = True
     doing_word = "changing"
     done_word = "changed"
+    state_word = "changed"
 
     def refusal(self, target: str) -> str | None:  # why the world refuses, or None
         raise NotImplementedError
 
     def apply(self, target: str) -> None:
         raise NotImplementedError
+
+    def holds(self, target: str) -> bool:  # the state asked for holds already
+        raise NotImplementedError
+
+    def initialise(self) -> None:
+        try:
+            self._held = self.holds(self.entity("target"))
+        except (WorldError, KeyError):
+            self._held = False
+        super().initialise()
+
+    def update(self) -> Status:
+        if self._held:
+            name = self.world.name(self.entity("target"))
+            return self.done(Status.SUCCESS, f"{name} was already {self.state_word}")
+        return super().update()
 
     def check(self) -> str | None:
         return self.refusal(self.entity("target"))
@@ -233,13 +253,17 @@ class OpenClose(ChangeState):
     def apply(self, target: str) -> None:
         self.world.set_open(target, self.want)
 
+    def holds(self, target: str) -> bool:
+        known = target in self.world.state.doors or target in self.world.state.containers
+        return known and self.world.is_open(target) == self.want
+
 
 class Open(OpenClose):
-    want, doing_word, done_word = True, "opening", "opened"
+    want, doing_word, done_word, state_word = True, "opening", "opened", "open"
 
 
 class Close(OpenClose):
-    want, doing_word, done_word = False, "closing", "closed"
+    want, doing_word, done_word, state_word = False, "closing", "closed", "closed"
 
 
 class Switch(ChangeState):
@@ -251,13 +275,16 @@ class Switch(ChangeState):
     def apply(self, target: str) -> None:
         self.world.switch(target, self.want)
 
+    def holds(self, target: str) -> bool:
+        return self.world.state.devices.get(target) == self.want
+
 
 class SwitchOn(Switch):
-    want, doing_word, done_word = True, "switching on", "switched on"
+    want, doing_word, done_word, state_word = True, "switching on", "switched on", "on"
 
 
 class SwitchOff(Switch):
-    want, doing_word, done_word = False, "switching off", "switched off"
+    want, doing_word, done_word, state_word = False, "switching off", "switched off", "off"
 
 
 class Say(Timed):

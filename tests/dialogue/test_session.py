@@ -666,3 +666,17 @@ def test_a_casual_put_moves_the_thing_there(session: Session) -> None:
                           "microwave.")
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["cup"] == "microwave"
+
+
+def test_a_thing_already_in_the_state_asked_for_is_done_not_failed(session: Session) -> None:
+    """"switch off everything" with only the tv on: the stove and the microwave are off
+    already, which is the step's goal; the plan goes on and switches off the tv."""
+    session.say("switch on the tv")
+    assert session.run_until_idle() and session.facts()["devices"]["tv"] == "on"
+    session.say("switch off everything")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert set(session.facts()["devices"].values()) == {"off"}
+    session.say("close the fridge")  # closed from the start
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    leaf = session.snapshot().by_id()["0.1"]  # type: ignore[union-attr]
+    assert leaf.feedback == "the fridge was already closed"
