@@ -31,6 +31,9 @@ phrases:
   where: "{state}."
   where_user: "you have {thing}"
   where_what: "I can tell you where a thing is: name one, like 'where are the keys?'"
+  holding_nothing: "Nothing: my gripper is empty."
+  things_there: "{things} {be} {where} {place}."
+  nothing_there: "I don't know of anything {where} {place}."
 
   # --- questions (Q&A templates) ---------------------------------------------------------
   which: "Which {about} do you mean: {choices}?"
@@ -127,6 +130,12 @@ words:
   # a question about where a thing is: answered from what the robot knows, not a task
   where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
           "where did i leave", "where did i put"]
+  # what the robot holds, and what lies on or in a place (answered, not tasks)
+  holding_question: ["what are you holding", "what do you have", "what have you got",
+                     "are you holding anything", "what's in your hand", "what is in your hand",
+                     "what are you carrying", "what's in your gripper", "what is in your gripper"]
+  what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
+               "what's inside", "what lies on", "what is there on", "what do you see on"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening"]
   thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",

@@ -3,6 +3,7 @@
 - `yes_or_no`: a plan made of checks only ("is the tv on?", "are the keys on the shoe
   rack?") is answered with the state found ("No, the tv is off."), not "Done".
 - `where`: "where are the keys?" is answered from the world's facts.
+- `holding`, `on_place`: "what are you holding?", "what is on the kitchen table?".
 
 Every word comes from the phrase book (skills/dialogue.yaml) through the plan speaker.
 """
@@ -67,6 +68,40 @@ class Answers:
         if not states or not all(states):  # "where is the kitchen?", "where are they?"
             return self.phrases.say("where_what")
         answer = self.phrases.say("where", state=join_words([s for s in states if s]))
+        return answer[:1].upper() + answer[1:]
+
+    def holding(self, said: str, facts: Mapping[str, Any]) -> str | None:
+        """"what are you holding?": what is in the gripper; None for any other words."""
+        if not self.phrases.is_word("holding_question", said):
+            return None
+        held = facts.get("holding")
+        if not held:
+            return self.phrases.say("holding_nothing")
+        answer = str(self.speaker.state(condition("holding", object=str(held))))
+        return answer[:1].upper() + answer[1:] + "."
+
+    def on_place(self, said: str, entities: Sequence[Entity],
+                 facts: Mapping[str, Any]) -> str | None:
+        """"what is on the kitchen table?", "what's in the fridge?": the objects the robot
+        knows to be there; None if `said` is no such question or names no one place."""
+        if not self.phrases.starts_with_word("what_is_on", said):
+            return None
+        places = [e for _, _, e in mentions(normalise(said), entities)
+                  if e.kind in ("furniture", "room")]
+        if len(places) != 1:
+            return None
+        place = places[0]
+        there = [e for e in entities if e.kind == "object"
+                 and facts["known"].get(e.id, True)
+                 and (facts["objects"].get(e.id) == place.id
+                      or (place.kind == "room" and e.room == place.id
+                          and facts["objects"].get(e.id) not in ("robot", "user")))]
+        where = "in" if place.kind == "room" or "container" in place.categories else "on"
+        if not there:
+            return self.phrases.say("nothing_there", where=where, place=self.speaker.the(place.id))
+        things = join_words([self.speaker.the(e.id) for e in there])
+        answer = self.phrases.say("things_there", things=things, place=self.speaker.the(place.id),
+                                  be="is" if len(there) == 1 else "are", where=where)
         return answer[:1].upper() + answer[1:]
 
     def _where_one(self, entity: Entity, facts: Mapping[str, Any]) -> str | None:

@@ -338,9 +338,12 @@ class Session(LiveEdits, PutRequests):
                 plan = self.speaker.plan(self.running.spec)
                 return [Reply("info", self.phrases.say("doing", plan=plan))]
             return [Reply("info", self.phrases.say("doing_nothing"))]
-        where = self.answers.where(said, self.entities, self.facts())
-        if where is not None:
-            return [Reply("info", where)]
+        facts = self.facts()
+        for answer in (self.answers.where(said, self.entities, facts),
+                       self.answers.holding(said, facts),
+                       self.answers.on_place(said, self.entities, facts)):
+            if answer is not None:
+                return [Reply("info", answer)]
         return self._dispatch(said)
 
     def _dispatch(self, said: str) -> list[Reply]:

@@ -680,3 +680,23 @@ def test_a_thing_already_in_the_state_asked_for_is_done_not_failed(session: Sess
     assert session.run_until_idle() and session.status == "SUCCESS"
     leaf = session.snapshot().by_id()["0.1"]  # type: ignore[union-attr]
     assert leaf.feedback == "the fridge was already closed"
+
+
+@pytest.mark.parametrize(("said", "answer"), [
+    ("what are you holding?", "Nothing: my gripper is empty."),
+    ("what is on the kitchen table?",
+     "The blue mug, the spoon and the plate are on the kitchen table."),
+    ("what's in the fridge", "The apple is in the fridge."),
+])
+def test_questions_about_the_gripper_and_a_place_are_answered(
+        session: Session, said: str, answer: str) -> None:
+    assert [(r.kind, r.text) for r in session.say(said)] == [("info", answer)]
+    assert session.running is None
+
+
+def test_what_are_you_holding_after_a_pick_and_a_place_emptied(session: Session) -> None:
+    session.say("pick up the keys")
+    assert session.run_until_idle()
+    assert session.say("what are you holding")[-1].text == "I'm holding the keys."
+    assert session.say("what is on the shoe rack")[-1].text == (
+        "I don't know of anything on the shoe rack.")
