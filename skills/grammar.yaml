@@ -17,7 +17,7 @@
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
 #           until, wait_until, repeat, retry, timeout, check, explicit, ensure,
-#           shared_state (see understand.py
+#           shared_state, for_time (see understand.py
 #           docstring).
 
 limits:
@@ -126,6 +126,16 @@ ensure_steps: {open: 'open {thing}', opened: 'open {thing}', closed: 'close {thi
                shut: 'close {thing}', 'on': 'switch on {thing}', 'off': 'switch off {thing}',
                switched on: 'switch on {thing}', turned on: 'switch on {thing}',
                switched off: 'switch off {thing}', turned off: 'switch off {thing}'}
+
+# The step that undoes one, for "X for 10 seconds" (a regex over the step, its
+# replacement): the first that matches is used; a step none matches has no undo.
+undo_steps:
+  - ['^(switch|turn|put) on\b', '\1 off']
+  - ['^(switch|turn|put) off\b', '\1 on']
+  - ['^(switch|turn) (.+) on$', '\1 \2 off']
+  - ['^(switch|turn) (.+) off$', '\1 \2 on']
+  - ['^open\b', 'close']
+  - ['^close\b', 'open']
 
 # Words the grounding treats specially when it looks for the things a clause names.
 words:
@@ -448,6 +458,11 @@ rules:
   - name: twice
     match: '^(?P<a>.+?) (?P<n>twice|thrice)$'
     op: repeat
+  # "turn on the tv for 10 seconds", "open the fridge for a minute": do it, wait, undo it
+  # (`undo_steps` above); a step with nothing to undo keeps its words ("wait for 10 s")
+  - name: for_a_time
+    match: '^(?P<a>.+?),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
+    op: for_time
   - name: within
     match: '^(?P<a>.+?),? (?:within|in at most|for at most|for up to|in under|in less than) (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: timeout

@@ -22,7 +22,7 @@ from diagbt_tui.yamlfile import yaml_error
 OPS = frozenset(
     {"same", "sequence", "fallback", "parallel", "if", "unless", "if_else", "until",
      "wait_until", "repeat", "retry", "timeout", "check", "explicit", "ensure",
-     "shared_state"}
+     "shared_state", "for_time"}
 )
 
 
@@ -65,6 +65,8 @@ class Grammar:
     state_checks: Mapping[str, tuple[str, str, bool]] = field(default_factory=dict)
     #: "make sure X is <state>": the step that brings <state> about ({thing} is X)
     ensure_steps: Mapping[str, str] = field(default_factory=dict)
+    #: "X for 10 seconds": (pattern, replacement) that turn a step into its undoing
+    undo_steps: tuple[tuple[re.Pattern[str], str], ...] = ()
 
     def limit(self, key: str, default: int) -> int:
         return int(self.limits.get(key, default))
@@ -91,6 +93,13 @@ class Grammar:
             if word in self.word_set(key):
                 return seconds
         return 1 if word == "s" else None
+
+    def undo_of(self, step: str) -> str | None:
+        """The step that undoes `step` ("switch on the tv" -> "switch off the tv"), or None."""
+        for pattern, replacement in self.undo_steps:
+            if pattern.search(step):
+                return pattern.sub(replacement, step, count=1)
+        return None
 
     def number(self, word: str) -> int | None:
         """A count from a digit string or a number word, None if it is neither."""
@@ -175,6 +184,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
                       for k, v in (data.get("state_checks") or {}).items()
                       if isinstance(v, list) and len(v) == 3},
         ensure_steps={_yaml_words(k): str(v) for k, v in (data.get("ensure_steps") or {}).items()},
+        undo_steps=tuple((re.compile(str(p)), str(r)) for p, r in data.get("undo_steps") or ()),
     )
 
 

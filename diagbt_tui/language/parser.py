@@ -215,6 +215,14 @@ class Parser:
             rest = self._span(f"{groups['b']} are {groups['state']}", start + m.start("b"),
                               role, depth + 1)
             return _make("sequence", [first, rest], rule.name, connective)
+        if op == "for_time":  # "turn on the tv for 10 seconds": do it, wait, undo it
+            undo = self.grammar.undo_of(groups["a"])
+            if undo is None:
+                return None
+            at = start + m.start("n")
+            wait = self._span(f"wait {groups['n']} {groups['unit']}", at, role, depth + 1)
+            return _make("sequence", [sub("a"), wait, self._span(undo, at, role, depth + 1)],
+                         rule.name, connective)
         if op == "ensure":  # "make sure the fridge is closed": the check, else the step
             step = self.grammar.ensure_steps.get(groups["state"])
             if step is None:

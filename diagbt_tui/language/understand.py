@@ -36,6 +36,9 @@ Tree conventions (the regression table in tests/language/ follows them):
   retry(X, attempts=3); "keep X until Y": retry(sequence(X, Y), attempts=10);
   "wait until Y", "wait for Y to be on": retry(sequence(wait(3), Y), attempts=10);
   "X within 30 seconds": timeout(X, 30), "within 2 minutes": timeout(X, 120).
+  "turn on the tv for 10 seconds": sequence(switch_on, wait(10), switch_off) (the
+  grammar's `undo_steps`; a step with nothing to undo keeps no wait: "go to the couch
+  for 5 minutes" goes there).
 - "take X to <place>" puts X there (place), "take X to me" hands it over (give);
   "take X and Y to <place>" takes each there (the verb and the place go with each thing);
   "take me to / lead me to X" goes to X; "come back", "come here" go to the user.

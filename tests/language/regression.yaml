@@ -635,3 +635,10 @@
   tree: is_visible(object=keys)
 - say: let me know when the tv is on
   tree: retry[10](sequence(wait(seconds=3), is_on(target=tv)))
+# "X for a time": do it, wait, undo it (the grammar's undo_steps); nothing to undo, no wait
+- say: turn on the tv for 10 seconds
+  tree: sequence(switch_on(target=tv), wait(seconds=10), switch_off(target=tv))
+- say: open the fridge for a minute, then go to the couch
+  tree: sequence(open(target=fridge), wait(seconds=60), close(target=fridge), go_to(target=couch))
+- say: wait for 10 seconds
+  tree: wait(seconds=10)
