@@ -162,6 +162,9 @@ class DiagbtApp(ActionsMixin, App[int]):
         self.submit(message.text)
 
     def on_option_chosen(self, message: OptionChosen) -> None:
+        if not message.live:
+            self.note("that question was already answered: say what you want instead")
+            return
         self.submit(str(message.number))
 
     def submit(self, text: str) -> None:

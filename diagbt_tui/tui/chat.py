@@ -20,16 +20,24 @@ ECHO_LIMIT = 300  # characters of a user turn shown in the chat
 
 
 class OptionLine(Static):
-    """One numbered option of a question; clicking it answers with its number."""
+    """One numbered option of a question; clicking it answers with its number.
+
+    Once the user has said anything after the question, the option is `answered`:
+    a click then reports that instead of sending a bare number as a new instruction.
+    """
 
     def __init__(self, number: int, text: str) -> None:
         super().__init__(Text(f"  {number}. {text}"), classes="option")
         self.number = number
         self.option_text = text
 
+    @property
+    def answered(self) -> bool:
+        return self.has_class("answered")
+
     def on_click(self, event: events.Click) -> None:
         event.stop()
-        self.post_message(OptionChosen(self.number, self.option_text))
+        self.post_message(OptionChosen(self.number, self.option_text, live=not self.answered))
 
 
 class PromptInput(Input):
@@ -63,6 +71,8 @@ class ChatPane(Vertical):
         """The user's turn; a huge paste is shown cut short (the robot answers the whole)."""
         if len(text) > ECHO_LIMIT:
             text = f"{text[:ECHO_LIMIT]}… ({len(text)} characters)"
+        for line in self.query(OptionLine).results():
+            line.add_class("answered")  # the user spoke: earlier questions are over
         self._add(Static(Text.assemble(("you › ", "bold"), text), classes="turn user"))
 
     def add_robot(self, text: str, kind: str = "info", options: tuple[str, ...] = ()) -> None:

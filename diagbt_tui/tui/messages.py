@@ -41,10 +41,12 @@ class Submitted(Message):
 
 @dataclass
 class OptionChosen(Message):
-    """The user clicked option `number` (1-based) of the robot's last question."""
+    """The user clicked option `number` (1-based) of a question; `live` is False when
+    the user has spoken since it was asked (the question is over)."""
 
     number: int
     text: str
+    live: bool = True
 
 
 @dataclass

@@ -371,3 +371,19 @@ async def test_ctrl_z_while_teaching_takes_back_the_last_step_only(app: DiagbtAp
         assert readback.text.endswith("1. go to each room and look for it 2. pick it up. "
                                       "Is that right?")
         assert [o.option_text for o in app.query(OptionLine).results()][-2:] == ["yes", "no"]
+
+
+async def test_an_option_of_a_question_already_answered_is_not_sent_as_an_instruction(
+    app: DiagbtApp,
+) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "pick up the mug")
+        first = next(iter(app.query(OptionLine).results()))
+        await say(pilot, "the blue one")
+        assert await pilot.click(first)
+        await settle(pilot)
+        text = _chat_text(app)
+    assert "you › 1" not in text
+    assert "English words" not in text
+    assert "already answered" in text
+
