@@ -40,8 +40,32 @@ class OptionLine(Static):
         self.post_message(OptionChosen(self.number, self.option_text, live=not self.answered))
 
 
+def join_pasted(text: str) -> str:
+    """Pasted lines as one message: "go to the kitchen, open the fridge" (a line that
+    ends a sentence is followed by a space only); blank lines are dropped."""
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
+    joined = ""
+    for line in lines:
+        if joined:
+            joined += " " if joined[-1] in ".,;:!?" else ", "
+        joined += line
+    return joined
+
+
 class PromptInput(Input):
-    """The input line; on an empty line `+` and `-` change the sim speed instead."""
+    """The input line; on an empty line `+` and `-` change the sim speed instead.
+    A multi-line paste is kept whole (Input alone keeps only its first line)."""
+
+    def _on_paste(self, event: events.Paste) -> None:
+        event.stop()
+        event.prevent_default()  # Input's own handler would insert the first line again
+        text = join_pasted(event.text)
+        if not text:
+            return
+        if self.selection.is_empty:
+            self.insert_text_at_cursor(text)
+        else:
+            self.replace(text, *self.selection)
 
     async def _on_key(self, event: events.Key) -> None:
         if not self.value and event.character in ("+", "-"):

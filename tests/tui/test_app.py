@@ -387,3 +387,16 @@ async def test_an_option_of_a_question_already_answered_is_not_sent_as_an_instru
     assert "English words" not in text
     assert "already answered" in text
 
+async def test_pasted_lines_become_one_instruction(app: DiagbtApp) -> None:
+    from textual import events
+
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        prompt = app.chat.prompt
+        prompt.post_message(events.Paste("go to the kitchen\n\nopen the fridge.\nsay hi\n"))
+        await pilot.pause()
+        assert prompt.value == "go to the kitchen, open the fridge. say hi"
+        await pilot.press("enter")
+        await settle(pilot)
+        assert "I'll go to the kitchen, open the fridge and say 'hi'." in _chat_text(app)
+
