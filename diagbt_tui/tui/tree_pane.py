@@ -77,6 +77,7 @@ class TreePane(Vertical):
         self._tree_nodes: dict[str, TreeNode[str]] = {}
         self._node_specs: dict[str, Node] = {}
         self.relabelled = 0  # how many labels the last update rewrote (tests read it)
+        self._followed: str | None = None  # the running leaf the pane last scrolled to
         self._now = ""
         self.bt_tree: Tree[str] = Tree(Text("no task yet", style="dim"), id="bt-tree")
         self.bt_tree.show_root = True
@@ -116,7 +117,22 @@ class TreePane(Vertical):
             tnode.set_label(node_label(self._node_specs[node_id], *key))
             count += 1
         self.relabelled = count
+        self._follow(snapshot)
         self._show_now(snapshot)
+
+    def _follow(self, snapshot: Snapshot | None) -> None:
+        """Scroll a step into view when it starts running (a long tree is taller than
+        the pane); between steps the user may scroll freely."""
+        running = None
+        if snapshot is not None:
+            leaves = [s.id for s in snapshot.running() if s.node.is_leaf]
+            running = leaves[-1] if leaves else None
+        if running == self._followed:
+            return
+        self._followed = running
+        tnode = self._tree_nodes.get(running) if running is not None else None
+        if tnode is not None:  # after the refresh: a rebuilt tree has no lines yet
+            self.call_after_refresh(self.bt_tree.scroll_to_node, tnode, False)
 
     def _show_now(self, snapshot: Snapshot | None) -> None:
         """The running leaf's feedback in full (a tree row may be too narrow for it)."""
@@ -134,6 +150,7 @@ class TreePane(Vertical):
 
     def _rebuild(self, spec: Node) -> None:
         self._root_spec = spec
+        self._followed = None
         self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
         tree = self.bt_tree
         tree.reset(node_label(spec, Status.INVALID, "", False), data="0")

@@ -400,3 +400,22 @@ async def test_pasted_lines_become_one_instruction(app: DiagbtApp) -> None:
         await settle(pilot)
         assert "I'll go to the kitchen, open the fridge and say 'hi'." in _chat_text(app)
 
+async def test_the_plan_scrolls_to_the_running_step_of_a_long_tree(app: DiagbtApp) -> None:
+    async with app.run_test(size=(80, 24)) as pilot:
+        await say(pilot, "go to the kitchen, open the fridge, pick up the apple, close the fridge, "
+                         "go to the living room, switch on the tv, then come back and say hello")
+        await say(pilot, "avoid obstacles if you encounter them")
+        pane = app.query_one(TreePane)
+        tree = pane.bt_tree
+        for _ in range(200):
+            app.advance(0.5)
+            await pilot.pause()
+            snapshot = app.session.snapshot()
+            running = [s.id for s in snapshot.running() if s.node.is_leaf] if snapshot else []
+            if running and pane._tree_nodes[running[-1]].line >= tree.size.height:
+                break
+        else:
+            raise AssertionError("the running step never got below the first screen")
+        line = pane._tree_nodes[running[-1]].line
+        assert tree.scroll_y <= line < tree.scroll_y + tree.size.height, (line, tree.scroll_y)
+
