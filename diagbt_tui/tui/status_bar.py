@@ -8,6 +8,7 @@ from rich.text import Text
 from textual.widgets import Static
 
 KEY_HINTS = "^p pause  +/- speed  ^s save  ^e export  ^z undo  F1 help  ^q quit"
+SHORT_HINTS = ("F1 help  ^q quit", "F1 help")
 
 
 @dataclass(frozen=True)
@@ -42,7 +43,19 @@ class StatusBar(Static):
 
 
 def render_status(info: StatusInfo, width: int = 160) -> Text:
-    """The bar's text; key hints are dropped first when the terminal is narrow."""
+    """The bar's text. When the terminal is narrow the key hints shrink to the help and
+    quit keys, then to the help key, and "model ready" goes first: F1 always shows."""
+    if width == 0:
+        return _facts(info, True).append(f"   {KEY_HINTS}", style="dim")
+    for with_model in (True, info.model != "ready"):
+        text = _facts(info, with_model)
+        for hints in (KEY_HINTS, *SHORT_HINTS):
+            if text.cell_len + 3 + len(hints) <= width:
+                return text.append(f"   {hints}", style="dim")
+    return text
+
+
+def _facts(info: StatusInfo, with_model: bool) -> Text:
     minutes, seconds = divmod(info.sim_seconds, 60.0)
     clock = f"{int(minutes):02d}:{seconds:04.1f}"
     speed = "paused" if info.paused else f"{info.speed:g}x"
@@ -53,10 +66,9 @@ def render_status(info: StatusInfo, width: int = 160) -> Text:
     text.append(f"  battery {battery}")
     text.append(f"  holding {info.holding or 'nothing'}")
     text.append(f"  skills {skills}")
-    model_style = "green" if info.model == "ready" else "yellow"
-    if info.model.startswith("failed"):
-        model_style = "bold red"
-    text.append(f"  model {info.model}", style=model_style)
-    if width == 0 or text.cell_len + len(KEY_HINTS) + 4 <= width:
-        text.append(f"   {KEY_HINTS}", style="dim")
+    if with_model:
+        model_style = "green" if info.model == "ready" else "yellow"
+        if info.model.startswith("failed"):
+            model_style = "bold red"
+        text.append(f"  model {info.model}", style=model_style)
     return text

@@ -419,3 +419,15 @@ async def test_the_plan_scrolls_to_the_running_step_of_a_long_tree(app: DiagbtAp
         line = pane._tree_nodes[running[-1]].line
         assert tree.scroll_y <= line < tree.scroll_y + tree.size.height, (line, tree.scroll_y)
 
+async def test_the_status_bar_names_the_help_and_quit_keys_at_120_columns(
+    app: DiagbtApp,
+) -> None:
+    async with app.run_test(size=(120, 36)) as pilot:
+        await settle(pilot)
+        bar = str(app.status_bar.render())
+        assert "F1 help" in bar and "^q quit" in bar, bar
+        await pilot.resize_terminal(80, 24)
+        await pilot.pause()
+        bar = str(app.status_bar.render())
+        assert "F1 help" in bar, bar
+
