@@ -296,7 +296,7 @@ class DiagbtApp(ActionsMixin, App[int]):
             speed=self.clock.speed,
             paused=self.clock.paused,
             battery=facts.get("battery"),
-            holding=facts.get("holding"),
+            holding=port.holding_name(self.world, facts),
             skills=port.skill_count(self.session),
             model=self.model_state,
         )

@@ -92,6 +92,19 @@ def world_facts(world: Any) -> dict[str, Any]:
         return {}
 
 
+def holding_name(world: Any, facts: dict[str, Any]) -> str | None:
+    """What the robot holds as a person calls it ("blue mug", not the id "blue_mug")."""
+    held = facts.get("holding")
+    if not held:
+        return None
+    from diagbt_tui.errors import DiagbtError
+
+    try:
+        return str(world.name(held)).removeprefix("the ")
+    except (AttributeError, DiagbtError):
+        return str(held)
+
+
 def sim_seconds(session: Any, fallback: float) -> float:
     """The session's clock (the one transcripts use), else the app's own count."""
     value = getattr(session, "sim_time", None)

@@ -431,3 +431,10 @@ async def test_the_status_bar_names_the_help_and_quit_keys_at_120_columns(
         bar = str(app.status_bar.render())
         assert "F1 help" in bar, bar
 
+async def test_the_status_bar_names_what_the_robot_holds_in_words(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "pick up the blue mug")
+        await run_until_idle(pilot)
+        await settle(pilot)
+        bar = str(app.status_bar.render())
+    assert "holding blue mug" in bar, bar
