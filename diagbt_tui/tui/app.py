@@ -24,7 +24,7 @@ from textual.widgets import Static
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
 from diagbt_tui.tui.actions import ActionsMixin
-from diagbt_tui.tui.chat import ChatPane
+from diagbt_tui.tui.chat import WELCOME, ChatPane
 from diagbt_tui.tui.clock import MAP_FPS, SIM_HZ, TREE_HZ, SimClock
 from diagbt_tui.tui.messages import (
     ModelLoadCompleted,
@@ -85,6 +85,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         self._last_said: str | None = None  # the world's last utterance already shown
         self.player: Any = None  # a replay.TranscriptPlayer when replaying visibly
         self.mount_seconds: float | None = None
+        self._welcomed = False
         self._started = time.perf_counter()
 
     # --- layout ------------------------------------------------------------------
@@ -148,6 +149,9 @@ class DiagbtApp(ActionsMixin, App[int]):
         self.session = message.session
         self.model_state = "ready"
         self.chat.set_ready(True)
+        if not self._welcomed:
+            self._welcomed = True
+            self.note(WELCOME)
         self.show_replies(port.startup_replies(self.session))
         self.refresh_tree()
         self._next_instruction()

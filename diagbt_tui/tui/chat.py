@@ -14,8 +14,11 @@ from textual.widgets import Input, Static
 
 from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
 
-LOADING_HINT = "loading the language model..."
-READY_HINT = "Tell the robot what to do"
+# Both fit the prompt of a 120-column terminal (23 cells).
+LOADING_HINT = "loading the model..."
+READY_HINT = "What should I do?"
+WELCOME = ('Type what the robot should do, e.g. "go to the kitchen and get a bowl". '
+           'Not sure? Ask "what can you do", or press F1 for help.')
 ECHO_LIMIT = 300  # characters of a user turn shown in the chat
 
 

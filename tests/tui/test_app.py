@@ -252,7 +252,7 @@ async def test_text_typed_while_the_model_loads_is_answered_when_it_is_ready(
             await pilot.pause()
             chat = app.query_one(ChatPane)
             assert app.model_state == "loading"
-            assert chat.prompt.placeholder == "loading the language model..."
+            assert chat.prompt.placeholder == "loading the model..."
             await pilot.press(*"go to the kitchen")
             await pilot.press("enter")
             await pilot.pause()
@@ -438,3 +438,16 @@ async def test_the_status_bar_names_what_the_robot_holds_in_words(app: DiagbtApp
         await settle(pilot)
         bar = str(app.status_bar.render())
     assert "holding blue mug" in bar, bar
+
+
+async def test_the_first_screen_says_what_to_type_and_its_hints_fit_at_120_columns(
+    app: DiagbtApp,
+) -> None:
+    async with app.run_test(size=(120, 36)) as pilot:
+        await pilot.pause()
+        prompt = app.query_one(ChatPane).prompt
+        assert len(prompt.placeholder) <= prompt.content_size.width, prompt.placeholder
+        await settle(pilot)
+        assert len(prompt.placeholder) <= prompt.content_size.width, prompt.placeholder
+        text = _chat_text(app)
+    assert "go to the kitchen and get a bowl" in text and "F1" in text, text
