@@ -15,7 +15,7 @@ from collections import deque
 from pathlib import Path
 from typing import Any
 
-from textual import work
+from textual import events, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -162,6 +162,16 @@ class DiagbtApp(ActionsMixin, App[int]):
         self.refresh_tree()
 
     # --- talking -----------------------------------------------------------------
+    def on_key(self, event: events.Key) -> None:
+        """A letter typed while the plan or the chat history has focus (after a click on
+        a node, say) goes to the prompt instead of being lost."""
+        prompt = self.chat.prompt
+        if (event.is_printable and event.character and self.screen is self.screen_stack[0]
+                and self.focused is not prompt):
+            event.stop()
+            prompt.focus()
+            prompt.insert_text_at_cursor(event.character)
+
     def on_submitted(self, message: Submitted) -> None:
         self.submit(message.text)
 

@@ -85,7 +85,9 @@ class ChatPane(Vertical):
     def __init__(self, *, id: str | None = None) -> None:
         super().__init__(id=id)
         self.turns = VerticalScroll(id="turns")
-        self.prompt: Input = PromptInput(placeholder=LOADING_HINT, id="prompt")
+        # No select-all on focus: coming back to a half-typed line, a key must not erase it.
+        self.prompt: Input = PromptInput(placeholder=LOADING_HINT, id="prompt",
+                                         select_on_focus=False)
 
     def compose(self) -> ComposeResult:
         yield self.turns

@@ -451,3 +451,13 @@ async def test_the_first_screen_says_what_to_type_and_its_hints_fit_at_120_colum
         assert len(prompt.placeholder) <= prompt.content_size.width, prompt.placeholder
         text = _chat_text(app)
     assert "go to the kitchen and get a bowl" in text and "F1" in text, text
+
+
+async def test_typing_while_the_plan_has_focus_goes_to_the_prompt(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        await pilot.press("tab")
+        assert app.focused is app.query_one(TreePane).bt_tree
+        await pilot.press(*"stop")
+        prompt = app.query_one(ChatPane).prompt
+        assert app.focused is prompt and prompt.value == "stop"
