@@ -15,7 +15,7 @@ from collections import deque
 from pathlib import Path
 from typing import Any
 
-from textual import work
+from textual import events, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -24,7 +24,7 @@ from textual.widgets import Static
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
 from diagbt_tui.tui.actions import ActionsMixin
-from diagbt_tui.tui.chat import ChatPane
+from diagbt_tui.tui.chat import WELCOME, ChatPane
 from diagbt_tui.tui.clock import MAP_FPS, SIM_HZ, TREE_HZ, SimClock
 from diagbt_tui.tui.messages import (
     ModelLoadCompleted,
@@ -85,6 +85,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         self._last_said: str | None = None  # the world's last utterance already shown
         self.player: Any = None  # a replay.TranscriptPlayer when replaying visibly
         self.mount_seconds: float | None = None
+        self._welcomed = False
         self._started = time.perf_counter()
 
     # --- layout ------------------------------------------------------------------
@@ -148,6 +149,9 @@ class DiagbtApp(ActionsMixin, App[int]):
         self.session = message.session
         self.model_state = "ready"
         self.chat.set_ready(True)
+        if not self._welcomed:
+            self._welcomed = True
+            self.note(WELCOME)
         self.show_replies(port.startup_replies(self.session))
         self.refresh_tree()
         self._next_instruction()
@@ -158,10 +162,23 @@ class DiagbtApp(ActionsMixin, App[int]):
         self.refresh_tree()
 
     # --- talking -----------------------------------------------------------------
+    def on_key(self, event: events.Key) -> None:
+        """A letter typed while the plan or the chat history has focus (after a click on
+        a node, say) goes to the prompt instead of being lost."""
+        prompt = self.chat.prompt
+        if (event.is_printable and event.character and self.screen is self.screen_stack[0]
+                and self.focused is not prompt):
+            event.stop()
+            prompt.focus()
+            prompt.insert_text_at_cursor(event.character)
+
     def on_submitted(self, message: Submitted) -> None:
         self.submit(message.text)
 
     def on_option_chosen(self, message: OptionChosen) -> None:
+        if not message.live:
+            self.note("that question was already answered: say what you want instead")
+            return
         self.submit(str(message.number))
 
     def submit(self, text: str) -> None:
@@ -293,7 +310,7 @@ class DiagbtApp(ActionsMixin, App[int]):
             speed=self.clock.speed,
             paused=self.clock.paused,
             battery=facts.get("battery"),
-            holding=facts.get("holding"),
+            holding=port.holding_name(self.world, facts),
             skills=port.skill_count(self.session),
             model=self.model_state,
         )

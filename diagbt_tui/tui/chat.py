@@ -14,26 +14,61 @@ from textual.widgets import Input, Static
 
 from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
 
-LOADING_HINT = "loading the language model..."
-READY_HINT = "Tell the robot what to do"
+# Both fit the prompt of a 120-column terminal (23 cells).
+LOADING_HINT = "loading the model..."
+READY_HINT = "What should I do?"
+WELCOME = ('Type what the robot should do, e.g. "go to the kitchen and get a bowl". '
+           'Not sure? Ask "what can you do", or press F1 for help.')
 ECHO_LIMIT = 300  # characters of a user turn shown in the chat
 
 
 class OptionLine(Static):
-    """One numbered option of a question; clicking it answers with its number."""
+    """One numbered option of a question; clicking it answers with its number.
+
+    Once the user has said anything after the question, the option is `answered`:
+    a click then reports that instead of sending a bare number as a new instruction.
+    """
 
     def __init__(self, number: int, text: str) -> None:
         super().__init__(Text(f"  {number}. {text}"), classes="option")
         self.number = number
         self.option_text = text
 
+    @property
+    def answered(self) -> bool:
+        return self.has_class("answered")
+
     def on_click(self, event: events.Click) -> None:
         event.stop()
-        self.post_message(OptionChosen(self.number, self.option_text))
+        self.post_message(OptionChosen(self.number, self.option_text, live=not self.answered))
+
+
+def join_pasted(text: str) -> str:
+    """Pasted lines as one message: "go to the kitchen, open the fridge" (a line that
+    ends a sentence is followed by a space only); blank lines are dropped."""
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
+    joined = ""
+    for line in lines:
+        if joined:
+            joined += " " if joined[-1] in ".,;:!?" else ", "
+        joined += line
+    return joined
 
 
 class PromptInput(Input):
-    """The input line; on an empty line `+` and `-` change the sim speed instead."""
+    """The input line; on an empty line `+` and `-` change the sim speed instead.
+    A multi-line paste is kept whole (Input alone keeps only its first line)."""
+
+    def _on_paste(self, event: events.Paste) -> None:
+        event.stop()
+        event.prevent_default()  # Input's own handler would insert the first line again
+        text = join_pasted(event.text)
+        if not text:
+            return
+        if self.selection.is_empty:
+            self.insert_text_at_cursor(text)
+        else:
+            self.replace(text, *self.selection)
 
     async def _on_key(self, event: events.Key) -> None:
         if not self.value and event.character in ("+", "-"):
@@ -50,7 +85,9 @@ class ChatPane(Vertical):
     def __init__(self, *, id: str | None = None) -> None:
         super().__init__(id=id)
         self.turns = VerticalScroll(id="turns")
-        self.prompt: Input = PromptInput(placeholder=LOADING_HINT, id="prompt")
+        # No select-all on focus: coming back to a half-typed line, a key must not erase it.
+        self.prompt: Input = PromptInput(placeholder=LOADING_HINT, id="prompt",
+                                         select_on_focus=False)
 
     def compose(self) -> ComposeResult:
         yield self.turns
@@ -63,6 +100,8 @@ class ChatPane(Vertical):
         """The user's turn; a huge paste is shown cut short (the robot answers the whole)."""
         if len(text) > ECHO_LIMIT:
             text = f"{text[:ECHO_LIMIT]}… ({len(text)} characters)"
+        for line in self.query(OptionLine).results():
+            line.add_class("answered")  # the user spoke: earlier questions are over
         self._add(Static(Text.assemble(("you › ", "bold"), text), classes="turn user"))
 
     def add_robot(self, text: str, kind: str = "info", options: tuple[str, ...] = ()) -> None:

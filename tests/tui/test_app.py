@@ -252,7 +252,7 @@ async def test_text_typed_while_the_model_loads_is_answered_when_it_is_ready(
             await pilot.pause()
             chat = app.query_one(ChatPane)
             assert app.model_state == "loading"
-            assert chat.prompt.placeholder == "loading the language model..."
+            assert chat.prompt.placeholder == "loading the model..."
             await pilot.press(*"go to the kitchen")
             await pilot.press("enter")
             await pilot.pause()
@@ -371,3 +371,93 @@ async def test_ctrl_z_while_teaching_takes_back_the_last_step_only(app: DiagbtAp
         assert readback.text.endswith("1. go to each room and look for it 2. pick it up. "
                                       "Is that right?")
         assert [o.option_text for o in app.query(OptionLine).results()][-2:] == ["yes", "no"]
+
+
+async def test_an_option_of_a_question_already_answered_is_not_sent_as_an_instruction(
+    app: DiagbtApp,
+) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "pick up the mug")
+        first = next(iter(app.query(OptionLine).results()))
+        await say(pilot, "the blue one")
+        assert await pilot.click(first)
+        await settle(pilot)
+        text = _chat_text(app)
+    assert "you › 1" not in text
+    assert "English words" not in text
+    assert "already answered" in text
+
+async def test_pasted_lines_become_one_instruction(app: DiagbtApp) -> None:
+    from textual import events
+
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        prompt = app.chat.prompt
+        prompt.post_message(events.Paste("go to the kitchen\n\nopen the fridge.\nsay hi\n"))
+        await pilot.pause()
+        assert prompt.value == "go to the kitchen, open the fridge. say hi"
+        await pilot.press("enter")
+        await settle(pilot)
+        assert "I'll go to the kitchen, open the fridge and say 'hi'." in _chat_text(app)
+
+async def test_the_plan_scrolls_to_the_running_step_of_a_long_tree(app: DiagbtApp) -> None:
+    async with app.run_test(size=(80, 24)) as pilot:
+        await say(pilot, "go to the kitchen, open the fridge, pick up the apple, close the fridge, "
+                         "go to the living room, switch on the tv, then come back and say hello")
+        await say(pilot, "avoid obstacles if you encounter them")
+        pane = app.query_one(TreePane)
+        tree = pane.bt_tree
+        for _ in range(200):
+            app.advance(0.5)
+            await pilot.pause()
+            snapshot = app.session.snapshot()
+            running = [s.id for s in snapshot.running() if s.node.is_leaf] if snapshot else []
+            if running and pane._tree_nodes[running[-1]].line >= tree.size.height:
+                break
+        else:
+            raise AssertionError("the running step never got below the first screen")
+        line = pane._tree_nodes[running[-1]].line
+        assert tree.scroll_y <= line < tree.scroll_y + tree.size.height, (line, tree.scroll_y)
+
+async def test_the_status_bar_names_the_help_and_quit_keys_at_120_columns(
+    app: DiagbtApp,
+) -> None:
+    async with app.run_test(size=(120, 36)) as pilot:
+        await settle(pilot)
+        bar = str(app.status_bar.render())
+        assert "F1 help" in bar and "^q quit" in bar, bar
+        await pilot.resize_terminal(80, 24)
+        await pilot.pause()
+        bar = str(app.status_bar.render())
+        assert "F1 help" in bar, bar
+
+async def test_the_status_bar_names_what_the_robot_holds_in_words(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "pick up the blue mug")
+        await run_until_idle(pilot)
+        await settle(pilot)
+        bar = str(app.status_bar.render())
+    assert "holding blue mug" in bar, bar
+
+
+async def test_the_first_screen_says_what_to_type_and_its_hints_fit_at_120_columns(
+    app: DiagbtApp,
+) -> None:
+    async with app.run_test(size=(120, 36)) as pilot:
+        await pilot.pause()
+        prompt = app.query_one(ChatPane).prompt
+        assert len(prompt.placeholder) <= prompt.content_size.width, prompt.placeholder
+        await settle(pilot)
+        assert len(prompt.placeholder) <= prompt.content_size.width, prompt.placeholder
+        text = _chat_text(app)
+    assert "go to the kitchen and get a bowl" in text and "F1" in text, text
+
+
+async def test_typing_while_the_plan_has_focus_goes_to_the_prompt(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        await pilot.press("tab")
+        assert app.focused is app.query_one(TreePane).bt_tree
+        await pilot.press(*"stop")
+        prompt = app.query_one(ChatPane).prompt
+        assert app.focused is prompt and prompt.value == "stop"
