@@ -117,6 +117,11 @@ class Answers:
         return self.speaker.state(condition("object_on", object=entity.id, target=str(place)))
 
 
+def only_checks(tree: Node) -> bool:
+    """Whether `tree` only checks (reads the world, changes nothing)."""
+    return bool(_checks(tree, "0"))
+
+
 def _checks(node: Node, node_id: str) -> list[tuple[Node, str]]:
     """The checks a plan of checks only is made of, with their node ids: a condition or
     its negation, through sequences ("the tv is on and the remote is on the couch");

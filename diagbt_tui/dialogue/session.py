@@ -34,7 +34,7 @@ from diagbt_tui.bt.spec import (
     sequence,
 )
 from diagbt_tui.dialogue import resolve
-from diagbt_tui.dialogue.answers import Answers
+from diagbt_tui.dialogue.answers import Answers, only_checks
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
 from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo, finished_steps
 from diagbt_tui.dialogue.explain import Why, explain_tree
@@ -427,6 +427,9 @@ class Session(LiveEdits, PutRequests):
         planned = self._guard_all(result.tree)
         self._remember_objects(planned)
         was_busy = self.busy
+        aside = self._answer_aside(planned) if was_busy else None
+        if aside is not None:
+            return [Reply("info", aside)]
         started = self._start(planned)
         if started is not None:
             return [started]
@@ -436,6 +439,18 @@ class Session(LiveEdits, PutRequests):
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
+
+    def _answer_aside(self, tree: Node) -> str | None:
+        """"is the tv on?" while a task runs: the checks ticked once in a tree of their
+        own (they only read the world), answered, and the task left running; None for a
+        plan that does anything but check, or checks that do not finish in one tick."""
+        if not only_checks(tree):
+            return None
+        try:
+            snap = self.engine.load(tree).tick()
+        except DiagbtError:
+            return None
+        return self.answers.yes_or_no(tree, snap) if snap.status is not Status.RUNNING else None
 
     def _start(self, tree: Node, done: Sequence[str] = ()) -> Reply | None:
         """Load and start `tree` (stopping any task in progress); an error reply if it fails.

@@ -700,3 +700,16 @@ def test_what_are_you_holding_after_a_pick_and_a_place_emptied(session: Session)
     assert session.say("what are you holding")[-1].text == "I'm holding the keys."
     assert session.say("what is on the shoe rack")[-1].text == (
         "I don't know of anything on the shoe rack.")
+
+
+def test_a_question_while_a_task_runs_is_answered_and_the_task_goes_on(
+        session: Session) -> None:
+    session.say("go to the fridge")
+    assert [(r.kind, r.text) for r in session.say("is the tv on?")] == [
+        ("info", "No, the tv is off.")]
+    assert session.busy and session.tree is not None
+    assert [leaf.name for leaf in session.tree.leaves()] == ["go_to"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_near"] == "fridge"
+    (reply,) = session.say("go to the couch and then check whether the tv is on")
+    assert reply.kind == "tree"  # a plan with a step in it is a task, not a question
