@@ -371,10 +371,20 @@ rules:
     op: if
   # "the tv and the stove are off": each of them is (the state is said once, after the
   # last one)
+  # asked: "are the kitchen door and the bedroom door open?"
+  - name: shared_state_asked
+    match: '^are (?P<a>(?:(?! (?:is|are|and|or) )[^,])+?)(?:,| and)(?: and)? (?P<b>(?:(?! (?:is|are) ).)+?) (?P<state>open|closed|shut|on|off|switched on|switched off|turned on|turned off|(?:on|in|at|inside|under) .+)$'
+    op: shared_state
+    roles: [check]
   - name: shared_state
     match: '^(?P<a>(?:(?! (?:is|are|and|or) )[^,])+?)(?:,| and)(?: and)? (?P<b>(?:(?! (?:is|are) ).)+?) are (?P<state>.+)$'
     op: shared_state
     roles: [check]
+  # "are the tv and the stove off?", "is the tv on and the fridge closed?": one question
+  # (before the sequence rule, which would split it at "and")
+  - name: question_and
+    match: '^(?P<cond>(?:is|are) (?:the|a|an|my|your|this|that|these|those|all|both|each|every) [^,]+? and [^,]+?)\s*\??$'
+    op: check
   # "check that the tv and the stove are off" is one check (before the sequence rule)
   - name: check_shared_state
     match: '^(?:check|see|verify|test)(?: if| whether| that)? (?P<cond>[^,]+?(?:,| and) [^,]+? are [^,]+)$'

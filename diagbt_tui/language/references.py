@@ -105,6 +105,43 @@ class EntityIndex:
                 out.setdefault(many, set()).update(ids)
         return out
 
+    def distribute(self, text: str) -> str:
+        """"the kitchen and bedroom doors" -> "the kitchen door and the bedroom door": a
+        head noun said once after two names that each need it (both must name things);
+        `text` unchanged when nothing in it is such a pair. Done before parsing, which
+        would split at the "and"."""
+        toks = tokens(text)
+        for k, word in enumerate(toks):
+            if word != "and":
+                continue
+            for la in (1, 2):
+                for lb in (1, 2):
+                    found = self._shared_head(toks, k, la, lb)
+                    if found is not None:
+                        a, b, noun, end = found
+                        start = k - la
+                        said = [*toks[:start], *a, noun, "and", "the", *b, noun, *toks[end:]]
+                        return self.distribute(" ".join(said))
+        return text
+
+    def _shared_head(self, toks: Sequence[str], k: int, la: int,
+                     lb: int) -> tuple[list[str], list[str], str, int] | None:
+        """Around the "and" at `k`: `la` words before it and `lb` after it (past a
+        "the"), then a head noun or its plural, each pair naming a thing."""
+        a = list(toks[max(0, k - la):k])
+        after = k + 1 + (toks[k + 1:k + 2] == ["the"])
+        b = list(toks[after:after + lb])
+        if len(a) < la or len(b) < lb or after + lb >= len(toks):
+            return None
+        if any(w in self.determiners or w == "and" for w in (*a, *b)):
+            return None
+        said = toks[after + lb]
+        for noun in self.head:
+            if said in (noun, plural_of(noun)) and (*a, noun) in self.full \
+                    and (*b, noun) in self.full:
+                return a, b, noun, after + lb + 1
+        return None
+
     def display(self, entity_id: str) -> str:
         e = self.entities.get(entity_id)
         if e is None:

@@ -642,3 +642,15 @@
   tree: sequence(open(target=fridge), wait(seconds=60), close(target=fridge), go_to(target=couch))
 - say: wait for 10 seconds
   tree: wait(seconds=10)
+# a head noun said once for two names: "the kitchen and bedroom doors" is both doors
+- say: close the kitchen and bedroom doors
+  tree: sequence(close(target=kitchen_door), close(target=bedroom_door))
+- say: close the kitchen and the bedroom door
+  tree: sequence(close(target=kitchen_door), close(target=bedroom_door))
+# a question about two things is one question
+- say: are the kitchen and living room doors open?
+  tree: sequence(is_open(target=kitchen_door), is_open(target=living_room_door))
+- say: are the tv and the stove off?
+  tree: sequence(inverter(is_on(target=tv)), inverter(is_on(target=stove)))
+- say: is the tv on and the fridge closed?
+  tree: sequence(is_on(target=tv), inverter(is_open(target=fridge)))
