@@ -31,6 +31,7 @@ phrases:
   where: "{state}."
   where_user: "you have {thing}"
   where_what: "I can tell you where a thing is: name one, like 'where are the keys?'"
+  already_back: "{thing} is already {where} {place}."
   holding_nothing: "Nothing: my gripper is empty."
   things_there: "{things} {be} {where} {place}."
   nothing_there: "I don't know of anything {where} {place}."

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
-from diagbt_tui.dialogue.phrases import normalise
+from diagbt_tui.dialogue.phrases import Phrases, normalise
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.language.entities import Entity
@@ -23,10 +23,10 @@ from diagbt_tui.language.entities import Entity
 if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
 
-#: "put the keys back", "put it back where it was", "return the keys": back where the
-#: thing was before the robot picked it up
+#: "put the keys back", "put it back where it was", "put the cup away", "return the keys":
+#: back where the thing was before the robot picked it up
 PUT_BACK = re.compile(
-    r"^(?:put|place|bring|take|set) (?P<thing>.+?) back(?: where (?:it|they) (?:was|were|belongs?)"
+    r"^(?:put|place|bring|take|set) (?P<thing>.+?) (?:back|away)(?: where (?:it|they) (?:was|were|belongs?)"
     r"| where you found (?:it|them)| in its place)?$|^return (?!to )(?P<other>.+?)$")
 
 
@@ -34,6 +34,7 @@ class PutRequests:
     """Put-down and put-back requests; `Session` provides the state declared here."""
 
     disambiguator: Disambiguator
+    phrases: Phrases
     entities: list[Entity]
     names: dict[str, str]
     _last_object: str | None
@@ -54,8 +55,9 @@ class PutRequests:
                 self._was_at[str(obj)] = str(where)
 
     def _put_back(self, request: str) -> list[Reply] | None:
-        """"put the keys back": where the keys lay before the robot picked them up; None
-        when the request is no such thing, or the thing is there already or never moved."""
+        """"put the keys back": where the keys lay before the robot picked them up (said
+        so when they are there already); None when the request is no such thing, or the
+        thing never moved."""
         m = PUT_BACK.match(normalise(request))
         if m is None:
             return None
@@ -63,11 +65,15 @@ class PutRequests:
         facts = self.facts()
         thing = named[0] if named else (facts.get("holding") or self._last_object)
         place = self._was_at.get(str(thing or ""))
-        if not thing or not place or facts["objects"].get(thing) == place:
+        if not thing or not place:
             return None
         entity = next((e for e in self.entities if e.id == place), None)
         where = "in" if entity is not None and (
             entity.kind == "room" or "container" in entity.categories) else "on"
+        if facts["objects"].get(thing) == place:  # "put it away" once it is back
+            said = self.phrases.say("already_back", thing=self._name_of(thing), where=where,
+                                    place=self._name_of(place))
+            return [Reply("info", said[:1].upper() + said[1:])]
         return self._new_task(f"put the {self.names.get(thing, thing)} {where} "
                               f"{self._name_of(place)}")
 

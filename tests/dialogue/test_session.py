@@ -713,3 +713,12 @@ def test_a_question_while_a_task_runs_is_answered_and_the_task_goes_on(
     assert session.facts()["robot_near"] == "fridge"
     (reply,) = session.say("go to the couch and then check whether the tv is on")
     assert reply.kind == "tree"  # a plan with a step in it is a task, not a question
+
+
+def test_put_the_cup_away_puts_it_back_and_then_says_it_is_there(session: Session) -> None:
+    session.say("pick up the cup")
+    assert session.run_until_idle() and session.facts()["holding"] == "cup"
+    assert session.say("put the cup away")[-1].text == "I'll put the cup on the counter."
+    assert session.run_until_idle() and session.facts()["objects"]["cup"] == "counter"
+    assert [(r.kind, r.text) for r in session.say("put it away")] == [
+        ("info", "The cup is already on the counter.")]
