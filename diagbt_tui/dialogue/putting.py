@@ -26,8 +26,9 @@ if TYPE_CHECKING:
 #: "put the keys back", "put it back where it was", "put the cup away", "return the keys":
 #: back where the thing was before the robot picked it up
 PUT_BACK = re.compile(
-    r"^(?:put|place|bring|take|set) (?P<thing>.+?) (?:back|away)(?: where (?:it|they) (?:was|were|belongs?)"
-    r"| where you found (?:it|them)| in its place)?$|^return (?!to )(?P<other>.+?)$")
+    r"^(?:put|place|bring|take|set) (?P<thing>.+?) (?:back|away)"
+    r"(?: where (?:it|they) (?:was|were|belongs?)| where you found (?:it|them)| in its place)?$"
+    r"|^return (?!to )(?P<other>.+?)$")
 
 
 class PutRequests:
