@@ -794,7 +794,8 @@ class Session(LiveEdits, PutRequests):
             spot = self.disambiguator.put_down_spot()
             before = [action("place", object=conflict.held, target=spot)]
         else:
-            before = [self.disambiguator.search_plan(conflict.subject, self._rooms_in_order())]
+            before = [self.disambiguator.search_plan(
+                conflict.subject, self._rooms_in_order(said_in=pending.request))]
         new_tree = _replace(tree, conflict.node_id, sequence(*before, node))
         return self._plan(new_tree, pending.request, answered)
 
@@ -920,9 +921,13 @@ class Session(LiveEdits, PutRequests):
             tree = checked.tree
         return self._guard_all(tree)
 
-    def _rooms_in_order(self) -> list[str]:
+    def _rooms_in_order(self, said_in: str = "") -> list[str]:
+        """Every room, nearest first; the rooms `said_in` names come first ("fetch my phone
+        from the bedroom": look there before anywhere else)."""
         rooms = [e.id for e in self.entities if e.kind == "room"]
-        return resolve.rooms_in_order(rooms, self.facts().get("robot_room"), self.world)
+        ordered = resolve.rooms_in_order(rooms, self.facts().get("robot_room"), self.world)
+        named = [e.id for _, _, e in mentions(said_in, self.entities) if e.kind == "room"]
+        return [r for r in ordered if r in named] + [r for r in ordered if r not in named]
 
 
 def _has_verb(clause: str) -> bool:

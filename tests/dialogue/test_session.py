@@ -722,3 +722,13 @@ def test_put_the_cup_away_puts_it_back_and_then_says_it_is_there(session: Sessio
     assert session.run_until_idle() and session.facts()["objects"]["cup"] == "counter"
     assert [(r.kind, r.text) for r in session.say("put it away")] == [
         ("info", "The cup is already on the counter.")]
+
+
+def test_a_search_starts_in_the_room_the_request_names(session: Session) -> None:
+    """The phone's place is unknown: "from the bedroom" is where to look first."""
+    assert session.say("bring me my phone from the bedroom")[-1].kind == "question"
+    session.say("yes")
+    assert session.tree is not None
+    goals = [dict(leaf.arg_map)["target"] for leaf in session.tree.leaves()
+             if leaf.name == "go_to"]
+    assert goals[:2] == ["bedroom_door", "bedroom"]
