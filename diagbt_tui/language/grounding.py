@@ -569,8 +569,9 @@ class Grounder:
             chosen = _resolved(refs.resolved, m.words, fitting)
             if chosen is not None:
                 return chosen
-            if m.every:
-                return _Several(tuple(fitting), m.states)
+            if m.every:  # doors last: "close everything" shuts none it must pass again
+                doors_last = sorted(fitting, key=lambda e: self.index.entities[e].kind == "door")
+                return _Several(tuple(doors_last), m.states)
             return Problem("ambiguous", m.words, tuple(fitting), skill.name, param.name, ptype,
                            m.states)
         unknown = self._unknown_phrase(clause, mentions, taken)

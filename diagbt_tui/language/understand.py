@@ -69,7 +69,8 @@ Tree conventions (the regression table in tests/language/ follows them):
 - A prohibition ("do not go to the kitchen") is never turned into a tree: kind
   "unknown" with a message (a tree can only say what to do).
 - A plural or a quantifier means each thing that fits: "close all the doors", "close the
-  doors", "close every door" is sequence(close(d) for each door); a check over them holds
+  doors", "close every door" is sequence(close(d) for each door), doors after the other
+  things ("close everything" shuts no door it must pass again); a check over them holds
   when it holds for each; "them" after it is each of them too. A state before a name is
   no name: "the open door" is a door (when several fit, the question carries the state
   and the dialogue asks among those the world shows open); with a plural the state is

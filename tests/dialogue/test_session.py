@@ -732,3 +732,14 @@ def test_a_search_starts_in_the_room_the_request_names(session: Session) -> None
     goals = [dict(leaf.arg_map)["target"] for leaf in session.tree.leaves()
              if leaf.name == "go_to"]
     assert goals[:2] == ["bedroom_door", "bedroom"]
+
+
+def test_close_everything_leaves_every_door_and_container_closed(session: Session) -> None:
+    """The doors come last: closing them first meant opening two again on the way to the
+    wardrobe and the bathroom cabinet, and leaving them open."""
+    session.say("avoid obstacles")  # the hallway box is in the way of the bedroom
+    session.say("close everything")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    facts = session.facts()
+    assert set(facts["doors"].values()) == {"closed"}
+    assert set(facts["containers"].values()) == {"closed"}
