@@ -40,6 +40,11 @@ from diagbt_tui.tui.status_bar import StatusBar, StatusInfo
 from diagbt_tui.tui.tree_pane import TreePane
 from diagbt_tui.tui.world_map import SightLine, WorldMap, legend
 
+#: Terminal widths below which the map pane, then the plan pane, are hidden (the three
+#: panes' minimum widths add up to about 70 columns).
+NARROW = 72
+TINY = 48
+
 log = logging.getLogger(__name__)
 
 
@@ -101,6 +106,12 @@ class DiagbtApp(ActionsMixin, App[int]):
                 yield self.seen
                 yield Static(legend(), id="legend")
         yield self.status_bar
+
+    def on_resize(self, event: events.Resize) -> None:
+        """Too narrow for three panes: the map goes first, then the plan (the chat, where
+        the user types, always stays)."""
+        self.screen.set_class(event.size.width < NARROW, "-narrow")
+        self.screen.set_class(event.size.width < TINY, "-tiny")
 
     def on_mount(self) -> None:
         chat = self.chat

@@ -461,3 +461,23 @@ async def test_typing_while_the_plan_has_focus_goes_to_the_prompt(app: DiagbtApp
         await pilot.press(*"stop")
         prompt = app.query_one(ChatPane).prompt
         assert app.focused is prompt and prompt.value == "stop"
+
+
+async def test_a_narrow_terminal_hides_the_map_then_the_plan_never_the_chat(
+    app: DiagbtApp,
+) -> None:
+    async with app.run_test(size=(120, 36)) as pilot:
+        await settle(pilot)
+        shown = {p: app.query_one(f"#{p}").display for p in ("chat", "tree", "world")}
+        assert shown == {"chat": True, "tree": True, "world": True}
+        await pilot.resize_terminal(60, 20)
+        await pilot.pause()
+        shown = {p: app.query_one(f"#{p}").display for p in ("chat", "tree", "world")}
+        assert shown == {"chat": True, "tree": True, "world": False}
+        assert app.chat.region.width >= 24 and app.tree_pane.region.right <= 60
+        await pilot.resize_terminal(40, 12)
+        await pilot.pause()
+        assert [app.query_one(f"#{p}").display for p in ("chat", "tree")] == [True, False]
+        await pilot.resize_terminal(120, 36)
+        await pilot.pause()
+        assert app.query_one("#world").display
