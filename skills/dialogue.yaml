@@ -86,7 +86,7 @@ phrases:
   teach_cancelled: "OK, I won't learn that now."
   teach_dont_know: "That's all right. Say 'done' if the steps so far are all, tell me another one, or say 'never mind'."
   teach_abilities: "I can {abilities}. Tell me the steps with those; say 'done' when that's all."
-  teach_save_failed: "I couldn't save that skill: {reason}"
+  teach_save_failed: "I couldn't save that skill: {reason}. Fix that and say yes to try again, or 'never mind' to forget it."
   teach_saved_as: "Thanks, now I know how to {what}. I kept it as '{name}': {reason}. I left that file as it is."
 
   # --- live edits (the merger) ----------------------------------------------------------

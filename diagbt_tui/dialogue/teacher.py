@@ -453,9 +453,14 @@ class Teacher:
         except UnreadableSkillFileError as err:  # a broken file of that name: keep the lesson
             return self._save_as_other(skill, str(err))
         except Exception as err:  # noqa: BLE001 - a store error is said, not raised
-            self.stack.clear()
-            return TeachReply(self.phrases.say("teach_save_failed", reason=str(err)), "cancelled")
+            return self._save_failed(str(err))
         return self._finish(saved, self.phrases.say("teach_saved", what=lesson.what))
+
+    def _save_failed(self, reason: str) -> TeachReply:
+        """The memory could not be written (a full disk, a folder that is a file): the
+        lesson stays read back, so "yes" once that is fixed saves it; nothing is lost."""
+        self.lesson.state = "confirm"
+        return TeachReply(self.phrases.say("teach_save_failed", reason=reason))
 
     def _save_as_other(self, skill: Skill, reason: str) -> TeachReply:
         """Save a lesson whose name's file cannot be read under the next free name (the
@@ -471,8 +476,7 @@ class Teacher:
             said = self.phrases.say("teach_saved_as", what=self.lesson.what, reason=reason,
                                     name=name)
             return self._finish(saved, said)
-        self.stack.clear()
-        return TeachReply(self.phrases.say("teach_save_failed", reason=reason), "cancelled")
+        return self._save_failed(reason)
 
     def _finish(self, skill: Skill | None, said: str, synonym_of: str | None = None) -> TeachReply:
         done = self.stack.pop()

@@ -308,3 +308,22 @@ def test_no_to_learning_the_whole_request_leaves_nothing_to_do(session: Session)
     session.say("dance")
     assert [r.text for r in session.say("no")] == ["OK, I won't dance."]
     assert session.pending is None and session.running is None
+
+
+def test_a_lesson_that_cannot_be_saved_is_kept_until_the_memory_can_be_written(
+        tmp_path: Path, encoder) -> None:  # type: ignore[no-untyped-def]
+    memory = tmp_path / "skills"
+    session = open_session("apartment", 0, memory, encoder)
+    for text in ("find my phone", "go to each room and look for it", "then pick it up",
+                 "done"):
+        session.say(text)
+    if memory.is_dir():
+        memory.rmdir()
+    memory.write_text("not a folder", encoding="utf-8")  # the memory cannot be written
+    (reply,) = session.say("yes")
+    assert reply.text.startswith("I couldn't save that skill: ")
+    assert reply.text.endswith("Fix that and say yes to try again, or 'never mind' to forget it.")
+    assert session.teacher.active and learned(session) == set()
+    memory.unlink()  # fixed
+    assert [r.kind for r in session.say("yes")] == ["confirm", "tree"]
+    assert learned(session) == {"find"} and (memory / "find.yaml").is_file()
