@@ -203,17 +203,24 @@ class Disambiguator:
                 and ("holding_other", obj) not in self._answered):
             raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
 
-    def _first_pick(self, node: Node, depth: int = 0) -> str | None:
-        """The object a learned skill's call picks up first (through the skills it calls)."""
+    def _called_leaves(self, node: Node, depth: int) -> list[Node]:
+        """The leaves of the learned skill `node` calls, its arguments bound ("{object}"
+        -> "phone"); none for an unknown skill or past the nesting bound."""
         skill = next((s for s in self._skills() if s.name == node.name), None)
         if skill is None or skill.tree is None or depth > 8:
-            return None
+            return []
         args = node.arg_map
-        for leaf in skill.tree.leaves():
-            values = {k: args.get(v[1:-1], v) if isinstance(v, str) and v.startswith("{")
-                      else v for k, v in leaf.args}
+        return [leaf.with_args(**{k: args.get(v[1:-1], v)
+                                  if isinstance(v, str) and v.startswith("{") else v
+                                  for k, v in leaf.args})
+                for leaf in skill.tree.leaves()]
+
+    def _first_pick(self, node: Node, depth: int = 0) -> str | None:
+        """The object a learned skill's call picks up first (through the skills it calls)."""
+        for leaf in self._called_leaves(node, depth):
+            values = leaf.arg_map
             if leaf.type is NodeType.SUBTREE:
-                found = self._first_pick(leaf.with_args(**values), depth + 1)
+                found = self._first_pick(leaf, depth + 1)
                 if found:
                     return found
             elif leaf.name in ("place", "give"):
@@ -224,15 +231,10 @@ class Disambiguator:
 
     def _subtree_effects(self, node: Node, state: _State, depth: int = 0) -> None:
         """What a learned skill's call leaves behind: held thing, place, things seen."""
-        skill = next((s for s in self._skills() if s.name == node.name), None)
-        if skill is None or skill.tree is None or depth > 8:
-            return
-        args = node.arg_map
-        for leaf in skill.tree.leaves():
-            values = {k: args.get(v[1:-1], v) if isinstance(v, str) and v.startswith("{")
-                      else v for k, v in leaf.args}
+        for leaf in self._called_leaves(node, depth):
+            values = leaf.arg_map
             if leaf.type is NodeType.SUBTREE:
-                self._subtree_effects(leaf.with_args(**values), state, depth + 1)
+                self._subtree_effects(leaf, state, depth + 1)
             elif leaf.name == "pick":
                 state.holding = str(values.get("object", ""))
             elif leaf.name in ("place", "give"):
