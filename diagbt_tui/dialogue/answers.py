@@ -16,7 +16,7 @@ from typing import Any
 
 from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, condition, inverter
-from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
+from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.language.entities import Entity
@@ -67,8 +67,7 @@ class Answers:
         states = [self._where_one(e, facts) for e in things]
         if not states or not all(states):  # "where is the kitchen?", "where are they?"
             return self.phrases.say("where_what")
-        answer = self.phrases.say("where", state=join_words([s for s in states if s]))
-        return answer[:1].upper() + answer[1:]
+        return capitalised(self.phrases.say("where", state=join_words([s for s in states if s])))
 
     def holding(self, said: str, facts: Mapping[str, Any]) -> str | None:
         """"what are you holding?": what is in the gripper; None for any other words."""
@@ -77,8 +76,7 @@ class Answers:
         held = facts.get("holding")
         if not held:
             return self.phrases.say("holding_nothing")
-        answer = str(self.speaker.state(condition("holding", object=str(held))))
-        return answer[:1].upper() + answer[1:] + "."
+        return capitalised(str(self.speaker.state(condition("holding", object=str(held))))) + "."
 
     def on_place(self, said: str, entities: Sequence[Entity],
                  facts: Mapping[str, Any]) -> str | None:
@@ -96,13 +94,13 @@ class Answers:
                  and (facts["objects"].get(e.id) == place.id
                       or (place.kind == "room" and e.room == place.id
                           and facts["objects"].get(e.id) not in ("robot", "user")))]
-        where = "in" if place.kind == "room" or "container" in place.categories else "on"
+        where = self.speaker.preposition(place.id)
         if not there:
             return self.phrases.say("nothing_there", where=where, place=self.speaker.the(place.id))
         things = join_words([self.speaker.the(e.id) for e in there])
-        answer = self.phrases.say("things_there", things=things, place=self.speaker.the(place.id),
-                                  be="is" if len(there) == 1 else "are", where=where)
-        return answer[:1].upper() + answer[1:]
+        return capitalised(self.phrases.say("things_there", things=things, where=where,
+                                            place=self.speaker.the(place.id),
+                                            be="is" if len(there) == 1 else "are"))
 
     def _where_one(self, entity: Entity, facts: Mapping[str, Any]) -> str | None:
         """"the keys are on the shoe rack", "I'm holding the keys", "I don't know where the

@@ -103,6 +103,11 @@ def join_words(items: Sequence[str], last: str = "and") -> str:
     return f"{', '.join(items[:-1])} {last} {items[-1]}"
 
 
+def capitalised(text: str) -> str:
+    """A phrase as the start of a sentence: "the keys are ..." -> "The keys are ..."."""
+    return text[:1].upper() + text[1:]
+
+
 def numbered(items: Iterable[str]) -> str:
     """"1. go to the kitchen 2. pick up the bowl"."""
     return " ".join(f"{i}. {text}" for i, text in enumerate(items, start=1))

@@ -11,12 +11,14 @@ Each becomes the plain request ("put the keys in the kitchen") and is read as a 
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
-from diagbt_tui.dialogue.phrases import Phrases, normalise
+from diagbt_tui.dialogue.phrases import Phrases, capitalised, normalise
 from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.language.entities import Entity
 
@@ -36,6 +38,7 @@ class PutRequests:
 
     disambiguator: Disambiguator
     phrases: Phrases
+    speaker: PlanSpeaker
     entities: list[Entity]
     names: dict[str, str]
     _last_object: str | None
@@ -50,8 +53,9 @@ class PutRequests:
     def _name_of(self, entity_id: str) -> str:
         raise NotImplementedError
 
-    def _note_places(self) -> None:
-        for obj, where in self.facts()["objects"].items():
+    def _note_places(self, facts: Mapping[str, Any]) -> None:
+        """Where each object lies now, remembered for "put it back" once it is picked up."""
+        for obj, where in facts["objects"].items():
             if where and where != "robot":
                 self._was_at[str(obj)] = str(where)
 
@@ -68,13 +72,11 @@ class PutRequests:
         place = self._was_at.get(str(thing or ""))
         if not thing or not place:
             return None
-        entity = next((e for e in self.entities if e.id == place), None)
-        where = "in" if entity is not None and (
-            entity.kind == "room" or "container" in entity.categories) else "on"
+        where = self.speaker.preposition(place)
         if facts["objects"].get(thing) == place:  # "put it away" once it is back
             said = self.phrases.say("already_back", thing=self._name_of(thing), where=where,
                                     place=self._name_of(place))
-            return [Reply("info", said[:1].upper() + said[1:])]
+            return [Reply("info", capitalised(said))]
         return self._new_task(f"put the {self.names.get(thing, thing)} {where} "
                               f"{self._name_of(place)}")
 

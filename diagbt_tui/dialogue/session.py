@@ -38,7 +38,13 @@ from diagbt_tui.dialogue.answers import Answers, only_checks
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
 from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo, finished_steps
 from diagbt_tui.dialogue.explain import Why, explain_tree
-from diagbt_tui.dialogue.phrases import Phrases, join_words, load_phrases, normalise
+from diagbt_tui.dialogue.phrases import (
+    Phrases,
+    capitalised,
+    join_words,
+    load_phrases,
+    normalise,
+)
 from diagbt_tui.dialogue.putting import PutRequests
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
@@ -320,7 +326,8 @@ class Session(LiveEdits, PutRequests):
         said = text.strip()
         if not said:
             return [Reply("error", self.phrases.say("empty"))]
-        self._note_places()
+        facts = self.facts()
+        self._note_places(facts)
         if len(said) > MAX_TEXT:
             return [Reply("error", self.phrases.say("too_long", count=len(said), limit=MAX_TEXT))]
         if self.phrases.is_word("nevermind", said):
@@ -338,7 +345,6 @@ class Session(LiveEdits, PutRequests):
                 plan = self.speaker.plan(self.running.spec)
                 return [Reply("info", self.phrases.say("doing", plan=plan))]
             return [Reply("info", self.phrases.say("doing_nothing"))]
-        facts = self.facts()
         for answer in (self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts)):
@@ -529,7 +535,7 @@ class Session(LiveEdits, PutRequests):
             if kind == "number":  # "wait": a length of time is missing, not a thing
                 skill = str(getattr(problem, "skill", "") or verb).replace("_", " ")
                 return Reply("error", self.phrases.say("needs_number", verb=skill))
-            return Reply("error", self.phrases.say("needs_thing", verb=verb[:1].upper() + verb[1:],
+            return Reply("error", self.phrases.say("needs_thing", verb=capitalised(verb),
                                                    kind=kind))
         need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"
         step = str(getattr(problem, "about", "") or request)  # the step, not the whole request
@@ -687,7 +693,7 @@ class Session(LiveEdits, PutRequests):
         pending = self.pending
         assert pending is not None
         if pending.kind in ("conflict", "offer_teach", "relearn", "respell"):  # 1. yes 2. no
-            text = {"1": "yes", "2": "no"}.get(normalise(text), text)
+            text = _option_word(text)
         if pending.kind == "respell":
             return self._respell_answer(pending, text)
         if pending.kind == "relearn":
@@ -802,7 +808,7 @@ class Session(LiveEdits, PutRequests):
     def _teach_answer(self, text: str) -> list[Reply]:
         pending = self.pending
         if self._teach_asks_yes_no():  # "Is that right?" 1. yes 2. no
-            text = {"1": "yes", "2": "no"}.get(normalise(text), text)
+            text = _option_word(text)
         reply = self.teacher.answer(text)
         if reply.kind == "question":
             return [_yes_no(reply.text) if self._teach_asks_yes_no()
@@ -981,3 +987,9 @@ def _without(node: Node, here: str, gone: str) -> Node | None:
 def _yes_no(text: str) -> Reply:
     """A question answered yes or no (the chat offers both; "1" and "2" are read too)."""
     return Reply("question", text, ("yes", "no"), ("yes", "no"))
+
+
+def _option_word(text: str) -> str:
+    """The answer to a `_yes_no` question: "1" is yes and "2" is no, as the chat numbers
+    them; any other text as it is."""
+    return {"1": "yes", "2": "no"}.get(normalise(text), text)

@@ -33,6 +33,10 @@ class PlanSpeaker:
         self.is_guard = is_guard
         self.example_of = example_of
 
+    def preposition(self, place: str) -> str:
+        """"in" for what one puts things in (containers, rooms), else "on"."""
+        return "in" if place in self.into else "on"
+
     def the(self, value: object) -> str:
         """"the red mug" for red_mug, "you" for the user, the value itself otherwise."""
         text = str(value)
