@@ -319,8 +319,8 @@ def _decorate(node: Node, child: Candidate, note: Note, prior: float) -> Candida
 def _negate(c: Candidate, why: Note | None = None) -> Candidate:
     """not X; not (not X) is X again. `why`: the inverter's note (default: 'unless')."""
     if c.tree.type is NodeType.INVERTER:
-        notes = [Note(n.path[1:], n.words, n.by, n.score) for n in c.notes if n.path[:1] == (0,)]
-        return Candidate(c.tree.child, c.prior, tuple(notes))
+        inner = _part(c, 0)
+        return Candidate(inner.tree, c.prior, inner.notes)
     why = why or Note((), "unless", "negation 'unless'", 1.0)
     return Candidate(spec.inverter(c.tree), c.prior, (why, *_shift(c.notes, (0,))))
 
