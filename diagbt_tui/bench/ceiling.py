@@ -13,6 +13,13 @@ protocols see it):
 - `repeat_agreement`: over every pair of instructions with the same normalised text
   (same level), the fraction whose normalised trees are equal: how often the labels
   agree with themselves.
+- `near_agreement` (given an encoder; levels 2 and 3, whose instructions do not spell
+  node names, so near-identical words should mean the same tree): the same over every
+  pair whose texts are near-identical (cosine >= `NEAR`: "Grab the package and move it
+  to the target location" and the same ending "at the same time"). If a wording's
+  trees are drawn from one distribution p, two draws agree with probability sum(p^2),
+  and no answer is right more often than max(p) <= sqrt(sum(p^2)): `near_bound`, an
+  estimate of the best exact score any system can reach on such instructions.
 - `renamed` (level 1): instructions that spell node names, whose truth drops one of
   those names and uses a name the instruction does not spell: the truth contradicts
   the words (e.g. "child nodes execute_steps and finish_cooking" with the truth
@@ -26,11 +33,16 @@ from collections import Counter
 from collections.abc import Iterable, Sequence
 from typing import Any
 
+import numpy as np
+
 from diagbt_tui.bench import metrics
 from diagbt_tui.bench.mdibt_data import Pair
+from diagbt_tui.language.encoder import Encoder
 
 _NAME_RE = re.compile(r"[a-z0-9_]+")
 LEVELS = (1, 2, 3)
+NEAR_LEVELS = (2, 3)
+NEAR = 0.95  # cosine between two instructions' texts above which they say the same
 
 
 def spelled(text: str) -> set[str]:
@@ -42,7 +54,8 @@ def _same_text(text: str) -> str:
     return " ".join(_NAME_RE.findall(text.lower()))
 
 
-def scenario_ceiling(pairs: Sequence[Pair], pack: Iterable[str]) -> dict[str, dict[str, Any]]:
+def scenario_ceiling(pairs: Sequence[Pair], pack: Iterable[str],
+                     encoder: Encoder | None = None) -> dict[str, dict[str, Any]]:
     """The measures of the module doc for one scenario, per level and "all"."""
     known = set(pack)
     rows: list[tuple[int, bool, bool, bool]] = []  # level, truth_parsed, reachable, renamed
@@ -62,7 +75,24 @@ def scenario_ceiling(pairs: Sequence[Pair], pack: Iterable[str]) -> dict[str, di
         picked = [r for r in rows if level == "all" or r[0] == level]
         groups = [g for (lv, _), g in by_text.items() if level == "all" or lv == level]
         out[str(level)] = _summary(picked, groups)
+    if encoder is not None:
+        _add_near(out, [p for p in pairs if p.tree is not None], encoder)
     return out
+
+
+def _add_near(out: dict[str, dict[str, Any]], pairs: list[Pair], encoder: Encoder) -> None:
+    """`near_pairs`, `near_agreement` and `near_bound` for levels 2 and 3. At level 1 two
+    near-identical texts often name other nodes, so their trees rightly differ."""
+    for level in NEAR_LEVELS:
+        picked = [p for p in pairs if p.level == level]
+        vectors = encoder.encode([p.text for p in picked])
+        trees = [repr(metrics.normalise(p.tree)) for p in picked]
+        first, second = np.nonzero(np.triu(vectors @ vectors.T >= NEAR, k=1))
+        n, agree = len(first), sum(trees[a] == trees[b] for a, b in zip(first, second, strict=True))
+        rate = agree / n if n else None
+        out[str(level)].update(
+            near_pairs=n, near_agreement=None if rate is None else round(rate, 4),
+            near_bound=None if rate is None else round(float(np.sqrt(rate)), 4))
 
 
 def _renamed(words: set[str], leaves: set[str]) -> bool:

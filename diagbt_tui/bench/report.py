@@ -12,6 +12,7 @@ import numpy as np
 
 from diagbt_tui.atomic import atomic_write_text
 from diagbt_tui.bench import metrics
+from diagbt_tui.bench.ceiling import NEAR
 from diagbt_tui.bench.mdibt_data import PAPER_NAMES
 from diagbt_tui.bench.protocols import ScenarioRun
 from diagbt_tui.bt.spec import Node
@@ -76,25 +77,51 @@ def data_ceiling(runs: Sequence[ScenarioRun]) -> dict[str, Any]:
     """What the labels themselves allow, per scenario and level (see bench/ceiling.py)."""
     from diagbt_tui.bench import ceiling
     from diagbt_tui.bench.protocols import pack_skills
+    from diagbt_tui.language.encoder import shared_encoder
 
     return {run.scenario.name: ceiling.scenario_ceiling(
                 run.scenario.pairs[:len(run.outcomes)],
-                [s.name for s in pack_skills(run.scenario.name)])
+                [s.name for s in pack_skills(run.scenario.name)], shared_encoder())
             for run in runs}
 
 
 def ceiling_table(ceilings: dict[str, Any]) -> list[str]:
     lines = ["| scenario | level | n | truth would be parsed | truth reachable | "
-             "same text, same tree | truth renames a spelled node |",
-             "|---|---|---|---|---|---|---|"]
+             "same text, same tree | near-identical text, same tree | best exact this allows "
+             "(est.) | truth renames a spelled node |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for name, levels in ceilings.items():
         for level, m in levels.items():
-            agree = m["repeat_agreement"]
-            shown = f"{pct(agree)} ({m['repeat_pairs']} pairs)" if agree is not None else "-"
+            best = m.get("near_bound")
             lines.append(f"| {name} | {level} | {m['n']} | {pct(m['truth_parsed'])} | "
-                         f"{pct(m['reachable'])} | {shown} | "
+                         f"{pct(m['reachable'])} | "
+                         f"{_agreement(m['repeat_agreement'], m['repeat_pairs'])} | "
+                         f"{_agreement(m.get('near_agreement'), m.get('near_pairs', 0))} | "
+                         f"{pct(min(best, m['reachable'])) if best is not None else '-'} | "
                          f"{m['renamed'] if level in ('1', 'all') else '-'} |")
     return lines
+
+
+def _agreement(rate: float | None, pairs: int) -> str:
+    return f"{pct(rate)} ({pairs} pairs)" if rate is not None else "-"
+
+
+def estimated_best(ceilings: dict[str, Any], level: str) -> float | None:
+    """The best exact score the labels allow, estimated per scenario and level as the
+    lower of `reachable` and `near_bound` (see bench/ceiling.py), pooled by size. Level 1
+    has no near bound: within "all" it counts as `reachable`, an optimistic reading."""
+    if level == "1":
+        return None
+    rows = [c[lv] for c in ceilings.values()
+            for lv in (("1", "2", "3") if level == "all" else (level,))]
+    if not rows or not any("near_pairs" in r for r in rows):  # no encoder was given
+        return None
+
+    def best(r: dict[str, Any]) -> float:
+        bound = r.get("near_bound")
+        return float(r["reachable"]) if bound is None else min(bound, r["reachable"])
+
+    return sum(best(r) * r["n"] for r in rows) / max(1, sum(r["n"] for r in rows))
 
 
 def _pooled(rows: Sequence[dict[str, Any]], key: str) -> float:
@@ -131,6 +158,9 @@ def targets_table(mode: str, res: dict[str, Any], ceilings: dict[str, Any]) -> l
             if sum(p["n"] for p in pairs):
                 said += (f"; identical instructions, same tree: {pct(_pooled(pairs, 'a'))} % "
                          f"of {sum(p['n'] for p in pairs)} pairs")
+            best = estimated_best(ceilings, level)
+            if best is not None:
+                said += f"; best exact near-identical instructions allow (est.): {pct(best)} %"
             return said
 
         row("exact >= 80 % overall", res["overall"]["exact"], res["overall"]["exact"] >= 0.8,
@@ -240,6 +270,11 @@ def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence
             "(the pack plus every earlier truth). `truth reachable`: the same, also "
             "counting names the instruction spells. `same text, same tree`: of the pairs "
             "of instructions with identical words, how many have equal trees. "
+            "`near-identical text, same tree` (levels 2 and 3): the same over pairs whose "
+            f"texts' embeddings have cosine >= {NEAR}. `best exact this allows (est.)`: if "
+            "a wording's trees are draws from one distribution p, no answer is right more "
+            "often than max(p) <= sqrt(agreement); shown as the lower of that and "
+            "`truth reachable`. "
             "`renames`: level-1 truths that drop a node name the instruction spells and "
             "use one it does not.", ""]
     out += ceiling_table(ceilings)

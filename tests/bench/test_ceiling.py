@@ -60,3 +60,42 @@ def test_the_targets_table_says_met_or_not_and_what_the_labels_allow():
     assert "| exact >= 60 % on level 2 | 50.0 | no |" in rows
     inc = "\n".join(targets_table("inc", res, ceilings))
     assert "| fewer than 512 rules at the end | 40 | yes |" in inc and "exact" not in inc
+
+
+def test_near_identical_instructions_bound_what_any_answer_can_score():
+    from diagbt_tui.language.encoder import shared_encoder
+
+    others = [_pair(5, 2, "Wash every dish in the sink.", sequence(action("wash"))),
+              _pair(7, 2, "Grab it and go", sequence(action("grab_it"), action("go"))),
+              _pair(6, 3, "Perform the task: cook dinner.", sequence(action("go")))]
+    c = scenario_ceiling(PAIRS + others, ["grab_it", "go", "wash"], shared_encoder())
+    two = c["2"]
+    # "Grab it and go." twice and "Grab it and go" are near-identical (cosine 1 and 0.97):
+    # 3 pairs, 1 agrees; "Grab it, and go!" (0.92) and the dishes are not near any of them
+    assert two["near_pairs"] == 3 and abs(two["near_agreement"] - 1 / 3) < 1e-4
+    # the estimated best share of any one answer: sqrt(1/3)
+    assert abs(two["near_bound"] - (1 / 3) ** 0.5) < 1e-4
+    assert c["3"]["near_pairs"] == 0 and c["3"]["near_bound"] is None
+    assert "near_pairs" not in c["1"]
+
+
+def test_the_estimated_best_takes_the_lower_bound_per_scenario_and_pools_by_size():
+    from diagbt_tui.bench.report import estimated_best
+
+    def lv(n, reachable, bound=None, encoded=True):
+        return {"n": n, "reachable": reachable,
+                **({"near_pairs": 1, "near_bound": bound} if encoded else {})}
+
+    ceilings = {
+        "a": {"1": lv(10, 1.0, encoded=False), "2": lv(10, 0.5, 0.8), "3": lv(10, 1.0)},
+        "b": {"1": lv(30, 0.9, encoded=False), "2": lv(30, 1.0, 0.4), "3": lv(10, 0.2, 0.3)},
+    }
+    # level 2: a is bounded by reachable (0.5), b by its near bound (0.4)
+    assert abs(estimated_best(ceilings, "2") - (10 * 0.5 + 30 * 0.4) / 40) < 1e-9
+    # level 3: a has no near pairs, so reachable stands; b takes its reachable 0.2
+    assert abs(estimated_best(ceilings, "3") - (10 * 1.0 + 10 * 0.2) / 20) < 1e-9
+    # all: level 1 counts as reachable
+    assert abs(estimated_best(ceilings, "all") - (10 + 27 + 5 + 12 + 10 + 2) / 100) < 1e-9
+    assert estimated_best(ceilings, "1") is None
+    bare = {"a": {k: lv(5, 1.0, encoded=False) for k in ("1", "2", "3")}}
+    assert estimated_best(bare, "2") is None
