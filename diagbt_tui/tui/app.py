@@ -12,6 +12,7 @@ from __future__ import annotations
 import logging
 import time
 from collections import deque
+from concurrent.futures import TimeoutError as FutureTimeout
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +21,7 @@ from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.widgets import Static
+from textual.worker import get_current_worker
 
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
@@ -44,6 +46,7 @@ from diagbt_tui.tui.world_map import SightLine, WorldMap, legend
 #: panes' minimum widths add up to about 70 columns).
 NARROW = 72
 TINY = 48
+LOAD_POLL_SECONDS = 0.1  # how often the load worker looks whether the app is quitting
 
 log = logging.getLogger(__name__)
 
@@ -142,19 +145,26 @@ class DiagbtApp(ActionsMixin, App[int]):
     # --- the session, loaded in a worker -----------------------------------------
     @work(thread=True, exclusive=True, group="load")
     def _load_session(self) -> None:
+        """Waits on a daemon thread that builds the session; quitting cancels the wait,
+        so the app closes at once instead of after the model has loaded."""
         self.post_message(ModelLoadStarted())
         started = time.perf_counter()
-        try:
-            session = port.build_session(self.world, self.skills_dir, self.seed,
-                                         self.world_name)
-        except (DiagbtError, ImportError) as err:
-            self.post_message(ModelLoadFailed(str(err)))
+        future = port.build_session_in_background(self.world, self.skills_dir, self.seed,
+                                                  self.world_name).future
+        worker = get_current_worker()
+        while not worker.is_cancelled:
+            try:
+                session = future.result(timeout=LOAD_POLL_SECONDS)
+            except FutureTimeout:
+                continue
+            except (DiagbtError, ImportError) as err:
+                self.post_message(ModelLoadFailed(str(err)))
+            except Exception as err:  # a bug: logged, shown as one line
+                log.exception("loading the session failed")
+                self.post_message(ModelLoadFailed(f"internal error: {err!r}"))
+            else:
+                self.post_message(ModelLoadCompleted(session, time.perf_counter() - started))
             return
-        except Exception as err:  # a bug: logged, shown as one line
-            log.exception("loading the session failed")
-            self.post_message(ModelLoadFailed(f"internal error: {err!r}"))
-            return
-        self.post_message(ModelLoadCompleted(session, time.perf_counter() - started))
 
     def on_model_load_completed(self, message: ModelLoadCompleted) -> None:
         self.session = message.session

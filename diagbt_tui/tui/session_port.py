@@ -7,6 +7,8 @@ it and reads the fields of its replies. Nothing here decides anything.
 from __future__ import annotations
 
 import logging
+import threading
+from concurrent.futures import Future
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -60,6 +62,31 @@ def build_session(world: Any, skills_dir: Path | None, seed: int,
     registry = register_primitives(world, Registry())
     return Session.create(world, skills_dir, encoder, seed, registry=registry,
                           world_name=world_name, skills_source=_skills_source(skills_dir))
+
+
+@dataclass(frozen=True)
+class Loading:
+    """A session being built: its future result and the thread building it."""
+
+    future: Future[Any]
+    thread: threading.Thread
+
+
+def build_session_in_background(world: Any, skills_dir: Path | None, seed: int,
+                                world_name: str = "apartment") -> Loading:
+    """`build_session` in a daemon thread: quitting while the model loads then need not
+    wait the seconds it takes (a thread pool's threads are joined at exit)."""
+    future: Future[Any] = Future()
+
+    def run() -> None:
+        try:
+            future.set_result(build_session(world, skills_dir, seed, world_name))
+        except BaseException as err:  # handed to whoever waits on the future
+            future.set_exception(err)
+
+    thread = threading.Thread(target=run, name="diagbt-load", daemon=True)
+    thread.start()
+    return Loading(future, thread)
 
 
 def _skills_source(skills_dir: Path | None) -> str:

@@ -481,3 +481,15 @@ async def test_a_narrow_terminal_hides_the_map_then_the_plan_never_the_chat(
         await pilot.resize_terminal(120, 36)
         await pilot.pause()
         assert app.query_one("#world").display
+
+
+def test_the_session_loads_in_a_daemon_thread_so_quitting_need_not_wait(
+        tmp_path: Path) -> None:
+    """A thread pool's threads are joined at exit: quitting while the model loaded used to
+    wait the whole load (11 s measured). A daemon thread is not waited for."""
+    from diagbt_tui.tui import session_port as port
+
+    world = port.load_world("apartment", 0)
+    loading = port.build_session_in_background(world, tmp_path / "skills", 0)
+    assert loading.thread.daemon
+    assert loading.future.result(timeout=120).world is world
