@@ -12,7 +12,8 @@ into a rule that generalises, not a memorised sentence where that can be helped:
   template over the clauses; each clause is grounded to the nearest node, and the
   taught clause texts become new synonyms of their nodes.
 - `goal`: a task goal whose steps are not named ("perform the task: cook dinner")
-  maps to its taught tree by nearest meaning (the paper's ambiguous rules).
+  maps to its taught tree by nearest meaning (the paper's ambiguous rules); a goal
+  taught again in other words is a vote, and the tree taught most often answers.
 - `sentence`: what cannot be abstracted (a tree with nodes no clause names) is
   memorised, matched only by the same words -- only with `memorise=True`: on MDI-BT
   such rules almost never match again and would only inflate the memory.
@@ -80,7 +81,7 @@ RELATION_WORDS = frozenset({"under", "to", "into", "followed", "then", "previous
 IN_ORDER_SLACK = 0.1  # mean cosine an in-order clause->leaf reading may lose to the best one
 FINE_VOTES = 1  # votes a fine structure rule needs to answer before its coarse one
 GOAL_MATCH = 0.85  # cosine above which a taught goal is reused
-GOAL_SAME = 0.75  # cosine above which a taught goal updates the nearest one instead of adding
+GOAL_SAME = 0.75  # cosine above which a taught goal is a vote in the nearest one, not a new goal
 #: weight of a leaf's log share of the taught trees' leaves when a clause is grounded by
 #: meaning: between two near texts, the step teachers use more often wins
 LEAF_PRIOR = 0.05
@@ -514,9 +515,8 @@ class RuleMemory:
                 i = int(np.argmax(sims))
                 rule = self.rules[index[i]]
                 if rule.kind == "goal" and sims[i] >= GOAL_SAME:
-                    rule.tree = _literal(tree)
-                    rule.votes += 1
-                    return "goal update"
+                    rule.vote(_literal(tree))
+                    return "goal vote"
         self.rules.append(Rule("goal", goal, _literal(tree)))
         self._goals = None
         return "goal"

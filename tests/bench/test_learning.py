@@ -284,3 +284,15 @@ def test_an_untaught_clause_follows_many_teachings_not_the_one_nearest_text(enco
     assert vocab.texts[nearest] == "stir the soup"  # by the nearest text alone: prepare_food
     assert memory.match("Simmer the stew.", known) == action("execution_steps")
     assert memory.match("Ask a person for help.", known) == action("request_help")
+
+
+def test_a_goal_taught_two_ways_gives_the_tree_taught_most_often(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("check_safety", "assemble_parts", "request_help")
+    usual = fallback(action("check_safety"), action("assemble_parts"))
+    memory.learn("Perform the task: assemble the parts safely.", usual, skills)
+    memory.learn("Task execution: assemble the parts safely", usual, skills)
+    memory.learn("Execution task: assemble the parts safely.", action("request_help"), skills)
+    assert len([r for r in memory.rules if r.kind == "goal"]) == 1  # one goal, three votes
+    known = memory.extend_skills(skills)
+    assert memory.match("Perform task: assemble the parts safely.", known) == usual
