@@ -186,8 +186,13 @@ words:
           carry, put, place, set, leave, drop, give, hand, open, close, shut, switch, turn,
           look, search, scan, say, tell, announce, wait, charge, avoid, stop, find, clean,
           check, make, keep, try, sit, park]
-  # A room-only step that names a room besides its arguments ("look for the keys in the
-  # kitchen") goes there first with this skill and parameter: go_to(target: kitchen).
+  # Steps a time said after them belongs to: "wait for 10 seconds" is how long to wait,
+  # "say hello for 10 seconds" what to say (for_a_time leaves them as they are).
+  timed_steps: [wait, pause, hold on, hang on, stand by, stay, sit tight, sleep, idle, remain,
+                say, tell, speak, announce, shout, report, notify, inform]
+  # A step of a skill that acts where the robot is (`scope` room or here) naming a place
+  # besides its arguments ("look for the keys in the kitchen", "wait on the couch for a
+  # minute") goes there first with this skill and parameter: go_to(target: kitchen).
   room_step: [go_to, target]
   # "wait until the tv is on" waits with this skill and parameter, `until_wait_seconds` at
   # a time, and checks again: retry(sequence(wait(seconds: 3), is_on(tv)), attempts=10).
@@ -469,7 +474,8 @@ rules:
     match: '^(?P<a>.+?) (?P<n>twice|thrice)$'
     op: repeat
   # "turn on the tv for 10 seconds", "open the fridge for a minute": do it, wait, undo it
-  # (`undo_steps` above); a step with nothing to undo keeps its words ("wait for 10 s")
+  # (`undo_steps` above); "go to the couch for 5 minutes", nothing to undo: go there and
+  # wait there; a step the time belongs to keeps its words ("wait for 10 s", `timed_steps`)
   - name: for_a_time
     match: '^(?P<a>.+?),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: for_time

@@ -132,6 +132,8 @@ skills:
     synonyms: [wait, pause, hold on, stay, sleep, wait for, hang on, stand by, idle]
     examples: [wait 5 seconds, pause for a moment, wait for ten seconds]
     preconditions: []
+    # it waits where it is: "stay in the kitchen for 10 seconds" goes there first
+    scope: here
   - name: charge
     kind: action
     params: []

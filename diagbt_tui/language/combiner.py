@@ -158,7 +158,8 @@ class Combiner:
         if g.place and room_step is not None:
             skill, param = room_step
             go = Node(NodeType.ACTION, name=skill, args=((param, g.place),))
-            why = f"{g.skill.name} acts in the robot's room only (scope: room): go there first"
+            where = "in the robot's room only" if g.skill.scope == "room" else "where the robot is"
+            why = f"{g.skill.name} acts {where} (scope: {g.skill.scope}): go there first"
             notes = [Note((), g.clause.text, why, 1.0), Note((0,), g.clause.text, why, 1.0),
                      *_shift(notes, (1,))]
             node = Node(NodeType.SEQUENCE, children=(go, node))

@@ -42,6 +42,11 @@ from diagbt_tui.memory.skill import Param, Skill
 __all__ = ["ENTITY_TYPES", "EntityIndex", "Grounder", "Grounding", "Mention", "Problem",
            "References", "ground_clause", "tokens"]
 
+#: A skill's `scope` -> the kinds of place its step goes to first when it names one:
+#: `room` acts in the robot's room (look_for), `here` just where the robot is (wait).
+_GOES_FIRST = {"room": ("room",), "here": ("room", "furniture", "door")}
+
+
 @dataclass(frozen=True)
 class Problem:
     """Why a clause cannot become a node yet: what to ask the user."""
@@ -534,13 +539,16 @@ class Grounder:
                          only=several.states if several is not None else ())
 
     def _place(self, skill: Skill, mentions: list[Mention], taken: set[int]) -> str:
-        """The one room a room-only skill's step names and no argument took: that skill
-        acts where the robot is, so read the room as where to go first."""
-        if skill.scope != "room" or self.grammar.room_step() is None:
+        """The one place a step of a skill that acts where the robot is names and no
+        argument took, read as where to go first: a room for a room-only skill ("look for
+        the keys in the kitchen"), any place the robot stays at for `scope: here` ("wait
+        on the couch for 2 minutes")."""
+        kinds = _GOES_FIRST.get(skill.scope, ())
+        if not kinds or self.grammar.room_step() is None:
             return ""
-        rooms = {e for k, m in enumerate(mentions) if k not in taken and not m.pronoun
-                 for e in m.ids if self.index.entities[e].kind == "room"}
-        return rooms.pop() if len(rooms) == 1 else ""
+        places = {e for k, m in enumerate(mentions) if k not in taken and not m.pronoun
+                  for e in m.ids if self.index.entities[e].kind in kinds}
+        return places.pop() if len(places) == 1 else ""
 
     def _entity_for(self, param: Param, mentions: list[Mention], taken: set[int],
                     refs: References, named: list[str], skill: Skill,

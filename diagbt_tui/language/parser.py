@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from diagbt_tui.language.grammar import Grammar, Rule, load_grammar
@@ -99,8 +100,12 @@ def normalise(text: str, grammar: Grammar) -> str:
 class Parser:
     """Applies a grammar to instructions."""
 
-    def __init__(self, grammar: Grammar | None = None) -> None:
+    def __init__(self, grammar: Grammar | None = None, waits: bool = True) -> None:
+        """`waits`: the skills can wait (the grammar's `wait_step`), so "go to the couch
+        for 5 minutes" waits there; without, the time stays words of the step ("cook for
+        8 minutes" in a kitchen whose skills have no wait)."""
         self.grammar = grammar or load_grammar()
+        self.waits = waits
 
     def parse(self, text: str) -> ParsedInstruction:
         g = self.grammar
@@ -215,14 +220,9 @@ class Parser:
             rest = self._span(f"{groups['b']} are {groups['state']}", start + m.start("b"),
                               role, depth + 1)
             return _make("sequence", [first, rest], rule.name, connective)
-        if op == "for_time":  # "turn on the tv for 10 seconds": do it, wait, undo it
-            undo = self.grammar.undo_of(groups["a"])
-            if undo is None:
-                return None
-            at = start + m.start("n")
-            wait = self._span(f"wait {groups['n']} {groups['unit']}", at, role, depth + 1)
-            return _make("sequence", [sub("a"), wait, self._span(undo, at, role, depth + 1)],
-                         rule.name, connective)
+        if op == "for_time":
+            return self._for_time(groups, sub, start + m.start("n"), role, depth, rule.name,
+                                  connective)
         if op == "ensure":  # "make sure the fridge is closed": the check, else the step
             step = self.grammar.ensure_steps.get(groups["state"])
             if step is None:
@@ -252,6 +252,24 @@ class Parser:
         if op == "sequence":
             return self._sequence(parts, rule.name, connective)
         return _make(op, parts, rule.name, connective)
+
+    def _for_time(self, groups: dict[str, str], sub: Callable[[str], Struct], at: int,
+                  role: str, depth: int, rule: str, words: str) -> Struct | None:
+        """"turn on the tv for 10 seconds": do it, wait, undo it (`undo_steps`); "go to the
+        couch for 5 minutes", with nothing to undo: do it and wait there that long, when
+        the robot can wait at all. None (the step keeps its words) for a step the time
+        belongs to ("wait for 10 seconds", "say hello for 10 seconds": `timed_steps`)."""
+        undo = self.grammar.undo_of(groups["a"])
+        if undo is None and (not self.waits or self._times_itself(groups["a"])):
+            return None
+        wait = self._span(f"wait {groups['n']} {groups['unit']}", at, role, depth + 1)
+        after = [] if undo is None else [self._span(undo, at, role, depth + 1)]
+        return _make("sequence", [sub("a"), wait, *after], rule, words)
+
+    def _times_itself(self, step: str) -> bool:
+        words = self.grammar.words.get("timed_steps", ())
+        return bool(words) and re.match(
+            rf"(?:{'|'.join(map(re.escape, words))})\b", step) is not None
 
     def _sequence(self, parts: list[Struct], rule: str, words: str) -> Struct:
         """The steps in order; a step after a guarded one that is about what it handled

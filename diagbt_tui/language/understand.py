@@ -37,8 +37,10 @@ Tree conventions (the regression table in tests/language/ follows them):
   "wait until Y", "wait for Y to be on": retry(sequence(wait(3), Y), attempts=10);
   "X within 30 seconds": timeout(X, 30), "within 2 minutes": timeout(X, 120).
   "turn on the tv for 10 seconds": sequence(switch_on, wait(10), switch_off) (the
-  grammar's `undo_steps`; a step with nothing to undo keeps no wait: "go to the couch
-  for 5 minutes" goes there).
+  grammar's `undo_steps`); a step with nothing to undo is done and then waited after:
+  "go to the couch for 5 minutes" is sequence(go_to(couch), wait(300)); a step the time
+  belongs to keeps it ("wait for 10 seconds", "say hello for 10 seconds": `timed_steps`),
+  and with no wait skill every such step keeps it ("cook for 8 minutes").
 - "take X to <place>" puts X there (place), "take X to me" hands it over (give);
   "take X and Y to <place>" takes each there (the verb and the place go with each thing);
   "take me to / lead me to X" goes to X; "come back", "come here" go to the user.
@@ -185,7 +187,9 @@ class Understander:
         self.grammar = grammar or load_grammar()
         self.templates = templates or load_templates()
         self._encoder = encoder
-        self.parser = Parser(self.grammar)
+        wait = self.grammar.wait_step()
+        self.parser = Parser(self.grammar, waits=wait is not None and any(
+            s.name == wait[0] for s in skills))
         self.grounder = Grounder(skills, entities, self.grammar, None, naive=naive)
         self.grounder.encoder = _Lazy(self)
         names = {eid: self.grounder.index.display(eid) for eid in self.grounder.index.entities}

@@ -14,7 +14,8 @@ YAML form of one skill (the same in `skills/*.yaml` lists and in one-skill files
     examples: [go to the kitchen]
     patterns: []            # optional regular expressions over a clause
     preconditions: []       # checks for the disambiguator, e.g. "door_open_on_path(target)"
-    scope: room             # optional: acts in the robot's current room only
+    scope: room             # optional: acts in the robot's current room only (room), or
+                            # just where it is (here); a place the step names is gone to first
     tree: ...               # kind: skill only, canonical tree; "{object}" = a parameter
     provenance: {source: shipped}
     version: 1
@@ -65,7 +66,7 @@ class Skill:
     tree: Node | None = None
     provenance: Mapping[str, str] = field(default_factory=lambda: {"source": "shipped"})
     version: int = 1
-    scope: str = ""  # "room": acts in the current room only, so never "everywhere"
+    scope: str = ""  # "room": in the current room only, never "everywhere"; "here": where it is
 
     def __post_init__(self) -> None:
         if self.kind not in SKILL_KINDS:

@@ -635,13 +635,27 @@
   tree: is_visible(object=keys)
 - say: let me know when the tv is on
   tree: retry[10](sequence(wait(seconds=3), is_on(target=tv)))
-# "X for a time": do it, wait, undo it (the grammar's undo_steps); nothing to undo, no wait
+# "X for a time": do it, wait, undo it (the grammar's undo_steps); nothing to undo: do it
+# and wait there; a step the time belongs to keeps it (timed_steps)
 - say: turn on the tv for 10 seconds
   tree: sequence(switch_on(target=tv), wait(seconds=10), switch_off(target=tv))
 - say: open the fridge for a minute, then go to the couch
   tree: sequence(open(target=fridge), wait(seconds=60), close(target=fridge), go_to(target=couch))
 - say: wait for 10 seconds
   tree: wait(seconds=10)
+- say: go to the couch for 5 minutes
+  tree: sequence(go_to(target=couch), wait(seconds=300))
+- say: go to the kitchen for a minute, then come back
+  tree: sequence(go_to(target=kitchen), wait(seconds=60), go_to(target=user))
+- say: sit on the couch for a while
+  tree: sequence(go_to(target=couch), wait(seconds=30))
+- say: say hello for 10 seconds
+  tree: say(text=hello for 10 seconds)
+# waiting is where the robot is: a place the step names is gone to first (scope: here)
+- say: stay in the kitchen for 10 seconds
+  tree: sequence(go_to(target=kitchen), wait(seconds=10))
+- say: wait on the couch for 2 minutes
+  tree: sequence(go_to(target=couch), wait(seconds=120))
 # a head noun said once for two names: "the kitchen and bedroom doors" is both doors
 - say: close the kitchen and bedroom doors
   tree: sequence(close(target=kitchen_door), close(target=bedroom_door))

@@ -126,3 +126,12 @@ def test_a_rule_names_a_word_list_of_the_same_file(tmp_path: Path) -> None:
                       encoding="utf-8")
     with pytest.raises(FileFormatError, match="broken.yaml: rule 1: no word list 'nothing'"):
         load_grammar(str(broken))
+
+
+def test_a_time_after_a_step_is_a_wait_only_for_skills_that_can_wait() -> None:
+    """"go to the couch for 5 minutes" goes there and waits; with no wait skill (an MDI-BT
+    kitchen) "cook for 8 minutes" stays one step with its words."""
+    waits = Parser().parse("go to the couch for 5 minutes")
+    assert [c.text for c in waits.clauses] == ["go to the couch", "wait 5 minutes"]
+    cannot = Parser(waits=False).parse("cook for 8 minutes")
+    assert [c.text for c in cannot.clauses] == ["cook for 8 minutes"]
