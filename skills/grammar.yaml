@@ -10,14 +10,16 @@
 #           the words lists `seconds`, `minutes`, `hours`); type = a node type (explicit
 #           descriptions); rest = children text.
 #           In an if or unless rule, b is the rest of the plan after the guarded step.
-#           verb, tail = words said with each of a and b ("take the keys and the remote to
-#           the couch": take the keys to the couch, take the remote to the couch); c = the
-#           rest of the plan after them.
+#           each_thing: things = a list of things, steps = the steps said before them, each
+#           done to each thing ("switch on and off the tv and the stove"), tail = words of
+#           the last step said after them ("take the keys and the remote to the couch"),
+#           them = a step after them said of them ("... and take them to the couch"); c =
+#           the rest of the plan after them.
 #   parts:  the order of the steps in the tree (default: a, b).
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
 #           until, wait_until, repeat, retry, timeout, check, explicit, ensure,
-#           shared_state, for_time (see understand.py
+#           shared_state, for_time, each_thing (see understand.py
 #           docstring).
 
 limits:
@@ -200,6 +202,10 @@ words:
 
 # Words that say "this is a check", stripped when a check starts with them.
 check_fillers: ['you can', 'you are', 'you', 'there is', 'there are', 'it is']
+
+# Where a list of things or of steps is cut into items (each_thing): "the keys, the book
+# and the remote", "switch on and off".
+list_split: '\s*(?:,\s*and then|,\s*then|\band then\b|\bthen\b|,\s*and also|\band also\b|,\s*as well as|\bas well as\b|,\s*and|\band\b|,)\s*'
 
 # Explicit tree descriptions: words removed from the children text before splitting it.
 explicit_fillers:
@@ -404,13 +410,25 @@ rules:
   - name: ensure
     match: '^(?:make sure|ensure|be sure|see to it)(?: that)? (?P<cond>(?P<thing>(?:(?! (?:is|are) ).)+?) (?:is|are)(?: still)? (?P<state>\w+(?: on| off)?))(?:(?:,? and then|,? then|,? and|,) (?P<b>.+))?$'
     op: ensure
+  # Steps done to each of several things, thing by thing (each_thing: one gripper, so
+  # each thing is handled before the next); before the sequence rule, which would leave
+  # "take the keys" a step of its own. The plan may go on after them (c).
   # "take (both) the keys and the remote to the couch", "put the cup and the plate on the
-  # table": the place goes with each thing, not only the last (before the sequence rule,
-  # which would leave "take the keys" a step of its own); the plan may go on after it (c)
+  # table": the verb and the place go with each thing, not only the last
   - name: things_to_one_place
-    match: '^(?P<verb>{words:carry_verbs}(?: (?:up|down|away|back|over))?) (?:both )?(?P<a>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?)(?:,? and|,) (?P<b>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?(?:(?:,? and|,) {words:determiners} (?:(?!,| and | {words:destinations} ).)+?)*) (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
-    op: sequence
-    parts: [a, b, c]
+    match: '^(?P<steps>{words:carry_verbs}(?: (?:up|down|away|back|over))?) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?)+) (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: each_thing
+  # "switch on and off the tv and the stove": on and off the tv, then the stove; "pick up
+  # and bring me the keys and the remote" (a step that is only particles has the verb
+  # before it: "off" is "switch off"; a place after the things goes with the last step)
+  - name: verbs_for_each_thing
+    match: '^(?P<steps>{words:verbs}(?: (?:{words:particles}|me|us))*(?:(?:,? and then|,? then|,? and|,) (?:{words:verbs}|{words:particles})(?: (?:{words:particles}|me|us))*)+) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?)+)(?: (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?))?(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: each_thing
+  # "pick up the keys and the remote and take them to the couch": the step that says them
+  # is done for each, after the steps before it
+  - name: things_then_them
+    match: '^(?P<steps>{words:verbs}(?: {words:particles})*) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?)+)(?:,? and then|,? then|,? and|,) (?P<them>{words:verbs}(?: (?!them\b)[a-z]+)*? them\b(?:(?!,| and | then ).)*)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: each_thing
   - name: sequence
     match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also|,? but| and|,)(?:,)? (?P<b>.+)$'
     op: sequence

@@ -22,8 +22,10 @@ from diagbt_tui.yamlfile import yaml_error
 OPS = frozenset(
     {"same", "sequence", "fallback", "parallel", "if", "unless", "if_else", "until",
      "wait_until", "repeat", "retry", "timeout", "check", "explicit", "ensure",
-     "shared_state", "for_time"}
+     "shared_state", "for_time", "each_thing"}
 )
+
+_LIST_SPLIT = r"\s*(?:,\s*and|\band\b|,)\s*"
 
 
 @dataclass(frozen=True)
@@ -67,6 +69,9 @@ class Grammar:
     ensure_steps: Mapping[str, str] = field(default_factory=dict)
     #: "X for 10 seconds": (pattern, replacement) that turn a step into its undoing
     undo_steps: tuple[tuple[re.Pattern[str], str], ...] = ()
+    #: where a list of things or of steps is cut into items ("the keys, the book and the
+    #: remote"; "switch on and off")
+    list_split: re.Pattern[str] = re.compile(_LIST_SPLIT)
 
     def limit(self, key: str, default: int) -> int:
         return int(self.limits.get(key, default))
@@ -185,6 +190,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
                       if isinstance(v, list) and len(v) == 3},
         ensure_steps={_yaml_words(k): str(v) for k, v in (data.get("ensure_steps") or {}).items()},
         undo_steps=tuple((re.compile(str(p)), str(r)) for p, r in data.get("undo_steps") or ()),
+        list_split=re.compile(str(data.get("list_split", _LIST_SPLIT))),
     )
 
 

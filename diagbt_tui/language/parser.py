@@ -198,14 +198,7 @@ class Parser:
         connective = _connective(text, m)
 
         def sub(name: str, sub_role: str = role) -> Struct:
-            words, at = groups[name], start + m.start(name)
-            if name in ("a", "b") and ("verb" in groups or "tail" in groups):
-                # "take the keys and the remote to the couch": each thing with the verb
-                # and the place ("take the remote to the couch")
-                verb = groups.get("verb", "")
-                words = " ".join(w for w in (verb, words, groups.get("tail", "")) if w)
-                at -= len(verb) + 1 if verb else 0
-            return self._span(words, at, sub_role, depth + 1)
+            return self._span(groups[name], start + m.start(name), sub_role, depth + 1)
 
         op = rule.op
         if op == "same":
@@ -220,6 +213,9 @@ class Parser:
             rest = self._span(f"{groups['b']} are {groups['state']}", start + m.start("b"),
                               role, depth + 1)
             return _make("sequence", [first, rest], rule.name, connective)
+        if op == "each_thing":
+            return self._each_thing(groups, start + m.start("things"), role, depth, rule.name,
+                                    connective, sub)
         if op == "for_time":
             return self._for_time(groups, sub, start + m.start("n"), role, depth, rule.name,
                                   connective)
@@ -252,6 +248,42 @@ class Parser:
         if op == "sequence":
             return self._sequence(parts, rule.name, connective)
         return _make(op, parts, rule.name, connective)
+
+    def _each_thing(self, groups: dict[str, str], at: int, role: str, depth: int, rule: str,
+                    words: str, sub: Callable[[str], Struct]) -> Struct:
+        """The steps done to each thing in turn, thing by thing (one gripper: "pick up and
+        bring me the keys and the remote" hands over the keys before it picks up the
+        remote): "switch on and off the tv and the stove" is on and off the tv, then the
+        stove; "take the keys and the remote to the couch" takes each there (the `tail`
+        goes with the last step); "pick up the keys and the remote and take them to the
+        couch" takes each there after picking it up (`them`: said of each). The plan goes
+        on with `c`."""
+        split = self.grammar.list_split
+        steps = self._verbs([step for step, _ in _pieces(groups.get("steps", ""), split)])
+        parts: list[Struct] = []
+        for thing, offset in _pieces(groups["things"], split):
+            said = [f"{step} {thing}" for step in steps]
+            if said and "tail" in groups:
+                said[-1] = f"{said[-1]} {groups['tail']}"
+            if "them" in groups:
+                said.append(re.sub(r"\bthem\b", thing, groups["them"]))
+            # in the order said, before the next thing's words: index k of `at + offset + k`
+            parts += [self._span(t, at + offset + k, role, depth + 1) for k, t in enumerate(said)]
+        if "c" in groups:
+            parts.append(sub("c"))
+        return self._sequence(parts, rule, words)
+
+    def _verbs(self, steps: list[str]) -> list[str]:
+        """Each step's words; one that is only particles is said with the verb before it
+        ("switch on and off": "switch off")."""
+        particles = self.grammar.word_set("particles")
+        out: list[str] = []
+        for step in steps:
+            words = step.split()
+            if out and all(w in particles for w in words):
+                words = [w for w in out[-1].split() if w not in particles] + words
+            out.append(" ".join(words))
+        return out
 
     def _for_time(self, groups: dict[str, str], sub: Callable[[str], Struct], at: int,
                   role: str, depth: int, rule: str, words: str) -> Struct | None:
@@ -359,6 +391,19 @@ def _no_empty(s: Struct) -> Struct:
         return s
     return Struct(s.op, tuple(_no_empty(c) for c in s.children), s.clause, s.count, s.rule,
                   s.words, s.node_type)
+
+
+def _pieces(text: str, split: re.Pattern[str]) -> list[tuple[str, int]]:
+    """The items of a list ("the keys, the book and the remote") and where each starts."""
+    out: list[tuple[str, int]] = []
+    pos = 0
+    for m in (*split.finditer(text), None):
+        end = len(text) if m is None else m.start()
+        chunk = text[pos:end]
+        if chunk.strip():
+            out.append((chunk.strip(), pos + len(chunk) - len(chunk.lstrip())))
+        pos = len(text) if m is None else m.end()
+    return out
 
 
 def _connective(text: str, m: re.Match[str]) -> str:

@@ -42,7 +42,9 @@ Tree conventions (the regression table in tests/language/ follows them):
   belongs to keeps it ("wait for 10 seconds", "say hello for 10 seconds": `timed_steps`),
   and with no wait skill every such step keeps it ("cook for 8 minutes").
 - "take X to <place>" puts X there (place), "take X to me" hands it over (give);
-  "take X and Y to <place>" takes each there (the verb and the place go with each thing);
+  "take X and Y to <place>" takes each there (the verb and the place go with each thing),
+  and so does "pick up X and Y and take them to <place>" (the step that says them is done
+  for each, after the steps before it: sequence(pick X, place X, pick Y, place Y));
   "take me to / lead me to X" goes to X; "come back", "come here" go to the user.
   A thing the user asks to have is handed over: "get the remote for me" (no place said),
   "i want the remote", "can i have the keys" are give (the give skill's `patterns`).
@@ -67,7 +69,10 @@ Tree conventions (the regression table in tests/language/ follows them):
   close(fridge)), "pick up and bring me the keys" picks them up and hands them over,
   "repeat opening and closing the fridge 2 times" repeats both; only in a sequence, in
   written order ("close the fridge after opening" asks what to open), and nothing is
-  taken that does not fit ("open and go to the kitchen" asks what to open).
+  taken that does not fit ("open and go to the kitchen" asks what to open). Several
+  verbs for several things are each verb for each thing, thing by thing (one gripper):
+  "switch on and off the tv and the stove" is sequence(switch_on(tv), switch_off(tv),
+  switch_on(stove), switch_off(stove)).
 - A prohibition ("do not go to the kitchen") is never turned into a tree: kind
   "unknown" with a message (a tree can only say what to do).
 - A plural or a quantifier means each thing that fits: "close all the doors", "close the

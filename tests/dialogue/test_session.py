@@ -743,3 +743,14 @@ def test_close_everything_leaves_every_door_and_container_closed(session: Sessio
     facts = session.facts()
     assert set(facts["doors"].values()) == {"closed"}
     assert set(facts["containers"].values()) == {"closed"}
+
+
+def test_things_picked_up_and_taken_there_each_end_up_there(session: Session) -> None:
+    """"pick up A and B and take them to Z": one at a time (it picked up both, asked to put
+    the first down, and took only the last one there)."""
+    said = session.say("pick up the keys and the book and take them to the couch")
+    assert kinds(said) == ["tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    facts = session.facts()
+    assert facts["objects"]["keys"] == facts["objects"]["book"] == "couch"
+    assert facts["holding"] is None

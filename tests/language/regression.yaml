@@ -122,6 +122,24 @@
   tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
 - say: take the keys and the remote and go to the couch
   tree: sequence(pick(object=keys), pick(object=remote), go_to(target=couch))
+- say: take the keys as well as the remote to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
+- say: take the keys and also the remote to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
+# the steps said of them are done for each, thing by thing (one gripper)
+- say: pick up the keys and the remote and take them to the couch
+  tree: sequence(pick(object=keys), place(object=keys, target=couch), pick(object=remote), place(object=remote, target=couch))
+- say: take the cup and the plate and put them on the kitchen table
+  tree: sequence(pick(object=cup), place(object=cup, target=kitchen_table), pick(object=plate), place(object=plate, target=kitchen_table))
+# several verbs for several things: each verb for each thing, thing by thing
+- say: switch on and off the tv and the stove
+  tree: sequence(switch_on(target=tv), switch_off(target=tv), switch_on(target=stove), switch_off(target=stove))
+- say: open and close the fridge and the bedroom door, then go to the couch
+  tree: sequence(open(target=fridge), close(target=fridge), open(target=bedroom_door), close(target=bedroom_door), go_to(target=couch))
+- say: pick up and bring me the keys and the remote
+  tree: sequence(pick(object=keys), give(object=keys), pick(object=remote), give(object=remote))
+- say: pick up and take the keys and the remote to the couch
+  tree: sequence(pick(object=keys), place(object=keys, target=couch), pick(object=remote), place(object=remote, target=couch))
 # a person is not carried: "take me to X" goes to X
 - say: take me to the kitchen
   tree: go_to(target=kitchen)
