@@ -84,8 +84,9 @@ class PutRequests:
         """"put down the keys", "put it down": a step that names no place, for the thing
         the robot holds then, puts it down where the robot is then (the spot a full
         gripper is emptied at, or where the steps before it take the robot: "go to the
-        kitchen and put down the keys"); None for anything else, and when a step said
-        after it runs before it ("... after going to the kitchen": not grounded yet)."""
+        kitchen and put down the keys"; after such steps a thing it does not hold is
+        fetched first); None for anything else, and when a step said after it runs before
+        it ("... after going to the kitchen": not grounded yet)."""
         problem = getattr(understood, "problem", None)
         if getattr(problem, "skill", "") != "place" or getattr(problem, "param", "") != "target":
             return None
@@ -95,6 +96,9 @@ class PutRequests:
         held, spot = self.disambiguator.after(before)
         about = str(getattr(problem, "about", ""))
         named = [e.id for _, _, e in mentions(about, self.entities)]
+        objects = [e for e in named if self._is_object(e)]
+        if before and len(named) == len(objects) == 1:
+            held = objects[0]
         if not held or (named and named != [held]):
             return None
         entity = next((e for e in self.entities if e.id == spot), None)
@@ -110,6 +114,10 @@ class PutRequests:
         where = "in" if entity.kind == "room" else "on"
         said = resolve.substitute(request, about, f"put {thing} {where} {self._name_of(entity.id)}")
         return None if said == request else self._new_task(said)
+
+
+    def _is_object(self, entity_id: str) -> bool:
+        return any(e.id == entity_id and e.kind == "object" for e in self.entities)
 
 
 def _steps_before(understood: Any) -> list[Node] | None:

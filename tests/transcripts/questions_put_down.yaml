@@ -1,7 +1,7 @@
 # "put down the keys" names no place: the robot puts what it holds down where it is (or
 # where the steps before it take it), as it does before picking up something else (it
 # said "I can't put down the keys: that needs a room or furniture or object"). A thing it
-# does not hold is still asked about.
+# does not hold is still asked about, unless steps before take the robot somewhere.
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -49,3 +49,18 @@ turns:
   - expect:
       status: SUCCESS
       world: {holding: null, robot_room: living_room, objects: {cup: living_room}}
+  # a thing the robot does not hold, after steps that take it somewhere, is put down
+  # there too: it is fetched first (it said "I can't put down the book: that needs a room
+  # or furniture or object"); holding something else, it asks about that first
+  - user: go to the bedroom and put down the book
+  - expect:
+      reply: {kind: tree, contains: put the book in the bedroom}
+  - wait: idle
+  - expect:
+      status: SUCCESS
+      world: {holding: null, robot_room: bedroom, objects: {book: bedroom}}
+  - user: pick up the book
+  - wait: idle
+  - user: go to the kitchen and put down the keys
+  - expect:
+      reply: {kind: question, contains: holding the book}
