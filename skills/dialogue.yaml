@@ -205,7 +205,7 @@ states:
 # `look_for` (skills/primitives.yaml), so the language layer already calls it type B.
 learn_first: []
 
-# Number agreement in `steps` and `states` (as in templates.yaml): a verb right after
+# Number agreement in `phrases`, `steps` and `states` (as in templates.yaml): a verb after
 # {a placeholder} that names a plural thing takes the plural form ("the keys are on the
 # shoe rack", "I know where the keys are").
 agreement:

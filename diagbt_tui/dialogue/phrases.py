@@ -54,9 +54,9 @@ class Phrases:
     agreement: Agreement = field(default_factory=lambda: Agreement({"is": "are"}))
 
     def say(self, key: str, **values: Any) -> str:
-        """The phrase `key` with its placeholders filled."""
+        """The phrase `key` with its placeholders filled ("the keys are", not "is")."""
         try:
-            return self.templates[key].format(**values)
+            return self.agreement.apply(self.templates[key], values).format(**values)
         except KeyError as err:
             raise FileFormatError("skills/dialogue.yaml", f"phrase {key!r} needs {err}") from None
 

@@ -26,9 +26,11 @@ if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
 
 #: "put the keys back", "put it back where it was", "put the cup away", "return the keys":
-#: back where the thing was before the robot picked it up
+#: back where the thing was before the robot picked it up (a thing, not a plan that ends
+#: in "back": "take the keys to the couch and come back")
 PUT_BACK = re.compile(
-    r"^(?:put|place|bring|take|set) (?P<thing>.+?) (?:back|away)"
+    r"^(?:put|place|bring|take|set) (?P<thing>(?:(?!,| and | then | to | into | onto | on | in )"
+    r".)+?) (?:back|away)"
     r"(?: where (?:it|they) (?:was|were|belongs?)| where you found (?:it|them)| in its place)?$"
     r"|^return (?!to )(?P<other>.+?)$")
 

@@ -724,6 +724,17 @@ def test_put_the_cup_away_puts_it_back_and_then_says_it_is_there(session: Sessio
         ("info", "The cup is already on the counter.")]
 
 
+def test_a_plan_that_ends_in_back_is_no_put_back(session: Session) -> None:
+    """"take the keys to the couch and come back" was read as "put the keys back" ("The
+    keys is already on the shoe rack.", nothing done); a put-back says "are" of keys."""
+    (reply,) = session.say("take the keys and the remote to the couch, then come back")
+    assert reply.kind == "tree" and reply.text.endswith("and go to you.")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["keys"] == session.facts()["objects"]["remote"] == "couch"
+    assert [(r.kind, r.text) for r in session.say("put the keys back")] == [
+        ("info", "The keys are already on the couch.")]
+
+
 def test_a_search_starts_in_the_room_the_request_names(session: Session) -> None:
     """The phone's place is unknown: "from the bedroom" is where to look first."""
     assert session.say("bring me my phone from the bedroom")[-1].kind == "question"
