@@ -144,6 +144,12 @@ class Grounder:
         self._memo: dict[tuple[str, str], list[_Match]] = {}  # prefetch's lexical matches
         self.encoder_calls = 0
 
+    def distribute(self, text: str) -> str:
+        """`EntityIndex.distribute`, a word a skill's phrase starts with never read as a name
+        ("go to the kitchen and dock": dock is charge)."""
+        return self.index.distribute(text, frozenset(self._by_first) | self.grammar.word_set(
+            "verbs"))
+
     # --- the entry point ---------------------------------------------------------------
     def ground_clause(self, clause: Clause, refs: References | None = None,
                       following: Sequence[Clause] = ()) -> list[Grounding]:

@@ -105,11 +105,14 @@ class EntityIndex:
                 out.setdefault(many, set()).update(ids)
         return out
 
-    def distribute(self, text: str) -> str:
+    def distribute(self, text: str, verbs: frozenset[str] = frozenset()) -> str:
         """"the kitchen and bedroom doors" -> "the kitchen door and the bedroom door": a
         head noun said once after two names that each need it (both must name things);
-        `text` unchanged when nothing in it is such a pair. Done before parsing, which
-        would split at the "and"."""
+        "the keys and remote" -> "the keys and the remote": a determiner said once before
+        two names (the second starting with none of `verbs`, the words a step starts
+        with: "go to the kitchen and dock" docks). `text` unchanged when nothing in it is
+        such a pair. Done before parsing, which would split at the "and"."""
+        text = self._shared_determiners(text, verbs)
         toks = tokens(text)
         for k, word in enumerate(toks):
             if word != "and":
@@ -121,7 +124,29 @@ class EntityIndex:
                         a, b, noun, end = found
                         start = k - la
                         said = [*toks[:start], *a, noun, "and", "the", *b, noun, *toks[end:]]
-                        return self.distribute(" ".join(said))
+                        return self.distribute(" ".join(said), verbs)
+        return text
+
+    def _shared_determiners(self, text: str, verbs: frozenset[str]) -> str:
+        """The determiner of a name said again before a name listed after it (after "and"
+        or a comma) that has none ("take the keys, remote and book to the couch"); the rest
+        of `text` as it was (its commas too)."""
+        spans = list(_TOKEN.finditer(text.lower()))
+        toks = [m.group() for m in spans]
+        named = {m.end: m for m in self.mentions(toks, frozenset())
+                 if not m.pronoun and m.ids and toks[m.start] in self.determiners}
+        skip = verbs | self.determiners | self.quantifiers
+        for i in range(1, len(toks)):
+            comma = "," in text[spans[i - 1].end():spans[i].start()]
+            before = named.get(i if comma else i - 1)
+            if before is None or (not comma and toks[i - 1] != "and") or toks[i] in skip:
+                continue
+            after = self._at(toks, i, frozenset(), i)
+            if after is None or after.pronoun or any(
+                    self.entities[e].kind == "user" for e in after.ids):
+                continue
+            at = spans[i].start()
+            return self._shared_determiners(f"{text[:at]}{toks[before.start]} {text[at:]}", verbs)
         return text
 
     def _shared_head(self, toks: Sequence[str], k: int, la: int,

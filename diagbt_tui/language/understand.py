@@ -52,8 +52,10 @@ Tree conventions (the regression table in tests/language/ follows them):
   for several things holds for each: "the tv and the stove are off".
 - A head noun said once for two names is said for each before parsing: "close the
   kitchen and bedroom doors" is "close the kitchen door and the bedroom door"
-  (`EntityIndex.distribute`, only when both name things). A question about two things
-  is one question: "are the tv and the stove off?".
+  (`EntityIndex.distribute`, only when both name things), and so is a determiner said
+  once: "take the keys and remote to the couch" is "... the keys and the remote ..." (not
+  before a word a step starts with: "go to the kitchen and dock" docks). A question
+  about two things is one question: "are the tv and the stove off?".
 - "make sure X is <state>" is fallback(X, the step that brings it about): "make sure the
   fridge is closed" is fallback(not is_open(fridge), close(fridge)), one such fallback per
   thing for "make sure the doors are closed" (the grammar's `ensure_steps`); a state with
@@ -238,7 +240,7 @@ class Understander:
         return result
 
     def _understand(self, text: str, context: Context) -> Understanding:
-        parsed = self.parser.parse(self.grounder.index.distribute(text))
+        parsed = self.parser.parse(self.grounder.distribute(text))
         if parsed.problem:
             limit = {"too_long": self.grammar.limit("max_chars", 2000),
                      "too_many_clauses": self.grammar.limit("max_clauses", 12)}

@@ -126,6 +126,14 @@
   tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
 - say: take the keys and also the remote to the couch
   tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
+# a determiner said once for several names is said for each (not for a word a step starts
+# with: "go to the kitchen and dock" docks)
+- say: take the keys, remote and book to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch), place(object=book, target=couch))
+- say: take my keys and phone to the couch, then come back
+  tree: sequence(place(object=keys, target=couch), place(object=phone, target=couch), go_to(target=user))
+- say: go to the kitchen and dock
+  tree: sequence(go_to(target=kitchen), charge())
 # the steps said of them are done for each, thing by thing (one gripper)
 - say: pick up the keys and the remote and take them to the couch
   tree: sequence(pick(object=keys), place(object=keys, target=couch), pick(object=remote), place(object=remote, target=couch))
