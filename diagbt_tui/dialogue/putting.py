@@ -26,13 +26,15 @@ if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
 
 #: "put the keys back", "put it back where it was", "put the cup away", "return the keys":
-#: back where the thing was before the robot picked it up (a thing, not a plan that ends
+#: back where the thing was before the robot picked it up (things, not a plan that ends
 #: in "back": "take the keys to the couch and come back")
 PUT_BACK = re.compile(
-    r"^(?:put|place|bring|take|set) (?P<thing>(?:(?!,| and | then | to | into | onto | on | in )"
-    r".)+?) (?:back|away)"
+    r"^(?:put|place|bring|take|set) (?P<thing>(?:(?! then | to | into | onto | on | in ).)+?)"
+    r" (?:back|away)"
     r"(?: where (?:it|they) (?:was|were|belongs?)| where you found (?:it|them)| in its place)?$"
     r"|^return (?!to )(?P<other>.+?)$")
+#: where the things of "put the keys and the remote back" are cut apart
+_THINGS = re.compile(r",? and |, ")
 
 
 class PutRequests:
@@ -62,25 +64,34 @@ class PutRequests:
                 self._was_at[str(obj)] = str(where)
 
     def _put_back(self, request: str) -> list[Reply] | None:
-        """"put the keys back": where the keys lay before the robot picked them up (said
-        so when they are there already); None when the request is no such thing, or the
-        thing never moved."""
+        """"put the keys (and the remote) back": each where it lay before the robot picked
+        it up (said so when it is there already); None when the request is no such thing
+        ("bring me the cup and come right back": not each part names a thing), or a thing
+        never moved."""
         m = PUT_BACK.match(normalise(request))
         if m is None:
             return None
-        named = [e.id for _, _, e in mentions(request, self.entities) if e.kind == "object"]
-        facts = self.facts()
-        thing = named[0] if named else (facts.get("holding") or self._last_object)
-        place = self._was_at.get(str(thing or ""))
-        if not thing or not place:
+        parts = _THINGS.split(m.group("thing") or m.group("other"))
+        named = [[e.id for _, _, e in mentions(p, self.entities) if e.kind == "object"][:1]
+                 for p in parts]
+        if len(parts) > 1 and not all(named):
             return None
-        where = self.speaker.preposition(place)
-        if facts["objects"].get(thing) == place:  # "put it away" once it is back
-            said = self.phrases.say("already_back", thing=self._name_of(thing), where=where,
-                                    place=self._name_of(place))
-            return [Reply("info", capitalised(said))]
-        return self._new_task(f"put the {self.names.get(thing, thing)} {where} "
-                              f"{self._name_of(place)}")
+        facts = self.facts()
+        things = [n[0] for n in named if n] or [facts.get("holding") or self._last_object]
+        steps, there = [], []
+        for thing in things:
+            place = self._was_at.get(str(thing or ""))
+            if not thing or not place:
+                return None
+            where = self.speaker.preposition(place)
+            if facts["objects"].get(thing) == place:  # "put it away" once it is back
+                there.append(Reply("info", capitalised(self.phrases.say(
+                    "already_back", thing=self._name_of(thing), where=where,
+                    place=self._name_of(place)))))
+            else:
+                steps.append(f"put the {self.names.get(thing, thing)} {where} "
+                             f"{self._name_of(place)}")
+        return there + (self._new_task(" and ".join(steps)) if steps else [])
 
     def _put_down_here(self, request: str, understood: Any) -> list[Reply] | None:
         """"put down the keys", "put it down": a step that names no place, for the thing

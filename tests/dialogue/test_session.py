@@ -735,6 +735,16 @@ def test_a_plan_that_ends_in_back_is_no_put_back(session: Session) -> None:
         ("info", "The keys are already on the couch.")]
 
 
+def test_put_the_keys_and_the_remote_back_puts_each_back(session: Session) -> None:
+    """Each thing named is put back (only the first was), or said to be there already."""
+    session.say("pick up the keys")
+    assert session.run_until_idle() and session.facts()["holding"] == "keys"
+    assert [(r.kind, r.text) for r in session.say("put the keys and the remote back")] == [
+        ("info", "The remote is already on the couch."),
+        ("tree", "I'll put the keys on the shoe rack.")]
+    assert session.run_until_idle() and session.facts()["objects"]["keys"] == "shoe_rack"
+
+
 def test_a_search_starts_in_the_room_the_request_names(session: Session) -> None:
     """The phone's place is unknown: "from the bedroom" is where to look first."""
     assert session.say("bring me my phone from the bedroom")[-1].kind == "question"
