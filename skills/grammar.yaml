@@ -13,8 +13,9 @@
 #           each_thing: things = a list of things, steps = the steps said before them, each
 #           done to each thing ("switch on and off the tv and the stove"), tail = words of
 #           the last step said after them ("take the keys and the remote to the couch"),
-#           them = a step after them said of them ("... and take them to the couch"); c =
-#           the rest of the plan after them.
+#           them = a step after them said of them ("... and take them to the couch"),
+#           particles = particles after them, each with the verb of steps ("switch the tv
+#           and the stove on and off"); c = the rest of the plan after them.
 #   parts:  the order of the steps in the tree (default: a, b).
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
@@ -424,11 +425,21 @@ rules:
   - name: verbs_for_each_thing
     match: '^(?P<steps>{words:verbs}(?: (?:{words:particles}|me|us))*(?:(?:,? and then|,? then|,? and|,) (?:{words:verbs}|{words:particles})(?: (?:{words:particles}|me|us))*)+) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?)+)(?: (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?))?(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
     op: each_thing
+  # "turn the tv and the stove off" (it switched the tv on), "switch the tv and the stove
+  # on and off": the particles after the things, each with the verb before them
+  - name: things_then_particles
+    match: '^(?P<steps>{words:verbs}) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} | {words:particles}\b).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} | {words:particles}\b).)+?)+) (?P<particles>{words:particles}(?:(?:,? and then|,? then|,? and|,) {words:particles})*)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: each_thing
   # "pick up the keys and the remote and take them to the couch": the step that says them
   # is done for each, after the steps before it
   - name: things_then_them
     match: '^(?P<steps>{words:verbs}(?: {words:particles})*) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?)+)(?:,? and then|,? then|,? and|,) (?P<them>{words:verbs}(?: (?!them\b)[a-z]+)*? them\b(?:(?!,| and | then ).)*)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
     op: each_thing
+  # "turn on the tv and the stove for 10 seconds": one step over several things for a
+  # time (for_a_time below) is the step for each, the wait, and the undoing for each
+  - name: things_for_a_time
+    match: '^(?P<a>(?:(?!,| and ).)+? {words:determiners} (?:(?!,| and | as well as ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as ).)+?)+),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
+    op: for_time
   - name: sequence
     match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also|,? but| and|,)(?:,)? (?P<b>.+)$'
     op: sequence

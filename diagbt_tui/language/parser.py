@@ -256,10 +256,15 @@ class Parser:
         remote): "switch on and off the tv and the stove" is on and off the tv, then the
         stove; "take the keys and the remote to the couch" takes each there (the `tail`
         goes with the last step); "pick up the keys and the remote and take them to the
-        couch" takes each there after picking it up (`them`: said of each). The plan goes
-        on with `c`."""
+        couch" takes each there after picking it up (`them`: said of each); "switch the tv
+        and the stove on and off" (`particles`: each with the verb). The plan goes on with
+        `c`."""
         split = self.grammar.list_split
-        steps = self._verbs([step for step, _ in _pieces(groups.get("steps", ""), split)])
+        steps = [step for step, _ in _pieces(groups.get("steps", ""), split)]
+        if steps and "particles" in groups:  # "switch the tv and the stove on and off"
+            particles = [p for p, _ in _pieces(groups["particles"], split)]
+            steps = [f"{steps[0]} {particles[0]}", *particles[1:]]
+        steps = self._verbs(steps)
         parts: list[Struct] = []
         for thing, offset in _pieces(groups["things"], split):
             said = [f"{step} {thing}" for step in steps]

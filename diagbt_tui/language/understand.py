@@ -40,7 +40,8 @@ Tree conventions (the regression table in tests/language/ follows them):
   grammar's `undo_steps`); a step with nothing to undo is done and then waited after:
   "go to the couch for 5 minutes" is sequence(go_to(couch), wait(300)); a step the time
   belongs to keeps it ("wait for 10 seconds", "say hello for 10 seconds": `timed_steps`),
-  and with no wait skill every such step keeps it ("cook for 8 minutes").
+  and with no wait skill every such step keeps it ("cook for 8 minutes"). One step over
+  several things for a time is the step for each, the wait, the undoing for each.
 - "take X to <place>" puts X there (place), "take X to me" hands it over (give);
   "take X and Y to <place>" takes each there (the verb and the place go with each thing),
   and so does "pick up X and Y and take them to <place>" (the step that says them is done
@@ -74,7 +75,8 @@ Tree conventions (the regression table in tests/language/ follows them):
   taken that does not fit ("open and go to the kitchen" asks what to open). Several
   verbs for several things are each verb for each thing, thing by thing (one gripper):
   "switch on and off the tv and the stove" is sequence(switch_on(tv), switch_off(tv),
-  switch_on(stove), switch_off(stove)).
+  switch_on(stove), switch_off(stove)); particles after several things go with the verb
+  for each: "turn the tv and the stove off", "switch the tv and the stove on and off".
 - A prohibition ("do not go to the kitchen") is never turned into a tree: kind
   "unknown" with a message (a tree can only say what to do).
 - A plural or a quantifier means each thing that fits: "close all the doors", "close the

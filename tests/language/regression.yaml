@@ -148,6 +148,16 @@
   tree: sequence(pick(object=keys), give(object=keys), pick(object=remote), give(object=remote))
 - say: pick up and take the keys and the remote to the couch
   tree: sequence(pick(object=keys), place(object=keys, target=couch), pick(object=remote), place(object=remote, target=couch))
+# a particle after several things goes with the verb for each (it switched the tv ON)
+- say: turn the tv and the stove off
+  tree: sequence(switch_off(target=tv), switch_off(target=stove))
+- say: switch the tv and the stove on and off
+  tree: sequence(switch_on(target=tv), switch_off(target=tv), switch_on(target=stove), switch_off(target=stove))
+# one step over several things for a time: each, the wait, each undone
+- say: turn on the tv and the stove for 10 seconds
+  tree: sequence(switch_on(target=tv), switch_on(target=stove), wait(seconds=10), switch_off(target=tv), switch_off(target=stove))
+- say: go to the kitchen and turn on the tv for 10 seconds
+  tree: sequence(go_to(target=kitchen), switch_on(target=tv), wait(seconds=10), switch_off(target=tv))
 # a person is not carried: "take me to X" goes to X
 - say: take me to the kitchen
   tree: go_to(target=kitchen)
