@@ -505,6 +505,11 @@ rules:
   # "turn on the tv for 10 seconds", "open the fridge for a minute": do it, wait, undo it
   # (`undo_steps` above); "go to the couch for 5 minutes", nothing to undo: go there and
   # wait there; a step the time belongs to keeps its words ("wait for 10 s", `timed_steps`)
+  # "leave the tv on for 10 minutes", "keep the fridge open for a minute": the step that
+  # brings the state about (`ensure_steps`), for that time
+  - name: kept_for_a_time
+    match: '^(?:keep|leave) (?P<thing>.+?) (?P<state>open|opened|on|switched on|turned on),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
+    op: for_time
   - name: for_a_time
     match: '^(?P<a>.+?),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: for_time

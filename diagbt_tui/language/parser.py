@@ -217,7 +217,8 @@ class Parser:
             return self._each_thing(groups, start + m.start("things"), role, depth, rule.name,
                                     connective, sub)
         if op == "for_time":
-            return self._for_time(groups, sub, start + m.start("n"), role, depth, rule.name,
+            first = start + m.start("a" if "a" in groups else "thing")
+            return self._for_time(groups, first, start + m.start("n"), role, depth, rule.name,
                                   connective)
         if op == "ensure":  # "make sure the fridge is closed": the check, else the step
             step = self.grammar.ensure_steps.get(groups["state"])
@@ -290,18 +291,27 @@ class Parser:
             out.append(" ".join(words))
         return out
 
-    def _for_time(self, groups: dict[str, str], sub: Callable[[str], Struct], at: int,
-                  role: str, depth: int, rule: str, words: str) -> Struct | None:
-        """"turn on the tv for 10 seconds": do it, wait, undo it (`undo_steps`); "go to the
-        couch for 5 minutes", with nothing to undo: do it and wait there that long, when
-        the robot can wait at all. None (the step keeps its words) for a step the time
-        belongs to ("wait for 10 seconds", "say hello for 10 seconds": `timed_steps`)."""
-        undo = self.grammar.undo_of(groups["a"])
-        if undo is None and (not self.waits or self._times_itself(groups["a"])):
+    def _for_time(self, groups: dict[str, str], first: int, at: int, role: str, depth: int,
+                  rule: str, words: str) -> Struct | None:
+        """"turn on the tv for 10 seconds": do it, wait, undo it (`undo_steps`); "leave the
+        tv on for 10 minutes" the same (a `thing` and its `state`: the step of
+        `ensure_steps`); "go to the couch for 5 minutes", with nothing to undo: do it and
+        wait there that long, when the robot can wait at all. None (the step keeps its
+        words) for a step the time belongs to ("wait for 10 seconds", "say hello for 10
+        seconds": `timed_steps`)."""
+        step = groups.get("a")
+        if step is None:
+            state = self.grammar.ensure_steps.get(groups.get("state", ""))
+            step = state.format(thing=groups["thing"]) if state else None
+        if step is None:
+            return None
+        undo = self.grammar.undo_of(step)
+        if undo is None and (not self.waits or self._times_itself(step)):
             return None
         wait = self._span(f"wait {groups['n']} {groups['unit']}", at, role, depth + 1)
         after = [] if undo is None else [self._span(undo, at, role, depth + 1)]
-        return _make("sequence", [sub("a"), wait, *after], rule, words)
+        return _make("sequence", [self._span(step, first, role, depth + 1), wait, *after],
+                     rule, words)
 
     def _times_itself(self, step: str) -> bool:
         words = self.grammar.words.get("timed_steps", ())

@@ -687,6 +687,10 @@
   tree: sequence(go_to(target=couch), wait(seconds=30))
 - say: say hello for 10 seconds
   tree: say(text=hello for 10 seconds)
+- say: leave the tv on for 10 minutes
+  tree: sequence(switch_on(target=tv), wait(seconds=600), switch_off(target=tv))
+- say: keep the fridge open for 10 seconds
+  tree: sequence(open(target=fridge), wait(seconds=10), close(target=fridge))
 # waiting is where the robot is: a place the step names is gone to first (scope: here)
 - say: stay in the kitchen for 10 seconds
   tree: sequence(go_to(target=kitchen), wait(seconds=10))
