@@ -217,8 +217,8 @@ class Parser:
             return self._each_thing(groups, start + m.start("things"), role, depth, rule.name,
                                     connective, sub)
         if op == "for_time":
-            first = start + m.start("a" if "a" in groups else "thing")
-            return self._for_time(groups, first, start + m.start("n"), role, depth, rule.name,
+            step_at = start + m.start("a" if "a" in groups else "thing")
+            return self._for_time(groups, step_at, start + m.start("n"), role, depth, rule.name,
                                   connective)
         if op == "ensure":  # "make sure the fridge is closed": the check, else the step
             step = self.grammar.ensure_steps.get(groups["state"])
