@@ -77,10 +77,12 @@ class PutRequests:
         if len(parts) > 1 and not all(named):
             return None
         facts = self.facts()
-        things = [n[0] for n in named if n] or [facts.get("holding") or self._last_object]
-        steps, there = [], []
+        things = [n[0] for n in named if n] or [str(facts.get("holding") or self._last_object
+                                                    or "")]
+        steps: list[str] = []
+        there: list[Reply] = []
         for thing in things:
-            place = self._was_at.get(str(thing or ""))
+            place = self._was_at.get(thing)
             if not thing or not place:
                 return None
             where = self.speaker.preposition(place)
