@@ -10,14 +10,17 @@
 #           the words lists `seconds`, `minutes`, `hours`); type = a node type (explicit
 #           descriptions); rest = children text.
 #           In an if or unless rule, b is the rest of the plan after the guarded step.
-#           verb, tail = words said with each of a and b ("take the keys and the remote to
-#           the couch": take the keys to the couch, take the remote to the couch); c = the
-#           rest of the plan after them.
+#           each_thing: things = a list of things, steps = the steps said before them, each
+#           done to each thing ("switch on and off the tv and the stove"), tail = words of
+#           the last step said after them ("take the keys and the remote to the couch"),
+#           them = a step after them said of them ("... and take them to the couch"),
+#           particles = particles after them, each with the verb of steps ("switch the tv
+#           and the stove on and off"); c = the rest of the plan after them.
 #   parts:  the order of the steps in the tree (default: a, b).
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
 #           until, wait_until, repeat, retry, timeout, check, explicit, ensure,
-#           shared_state, for_time (see understand.py
+#           shared_state, for_time, each_thing (see understand.py
 #           docstring).
 
 limits:
@@ -186,8 +189,13 @@ words:
           carry, put, place, set, leave, drop, give, hand, open, close, shut, switch, turn,
           look, search, scan, say, tell, announce, wait, charge, avoid, stop, find, clean,
           check, make, keep, try, sit, park]
-  # A room-only step that names a room besides its arguments ("look for the keys in the
-  # kitchen") goes there first with this skill and parameter: go_to(target: kitchen).
+  # Steps a time said after them belongs to: "wait for 10 seconds" is how long to wait,
+  # "say hello for 10 seconds" what to say (for_a_time leaves them as they are).
+  timed_steps: [wait, pause, hold on, hang on, stand by, stay, sit tight, sleep, idle, remain,
+                say, tell, speak, announce, shout, report, notify, inform]
+  # A step of a skill that acts where the robot is (`scope` room or here) naming a place
+  # besides its arguments ("look for the keys in the kitchen", "wait on the couch for a
+  # minute") goes there first with this skill and parameter: go_to(target: kitchen).
   room_step: [go_to, target]
   # "wait until the tv is on" waits with this skill and parameter, `until_wait_seconds` at
   # a time, and checks again: retry(sequence(wait(seconds: 3), is_on(tv)), attempts=10).
@@ -195,6 +203,10 @@ words:
 
 # Words that say "this is a check", stripped when a check starts with them.
 check_fillers: ['you can', 'you are', 'you', 'there is', 'there are', 'it is']
+
+# Where a list of things or of steps is cut into items (each_thing): "the keys, the book
+# and the remote", "switch on and off".
+list_split: '\s*(?:,\s*and then|,\s*then|\band then\b|\bthen\b|,\s*and also|\band also\b|,\s*as well as|\bas well as\b|,\s*and|\band\b|,)\s*'
 
 # Explicit tree descriptions: words removed from the children text before splitting it.
 explicit_fillers:
@@ -399,13 +411,35 @@ rules:
   - name: ensure
     match: '^(?:make sure|ensure|be sure|see to it)(?: that)? (?P<cond>(?P<thing>(?:(?! (?:is|are) ).)+?) (?:is|are)(?: still)? (?P<state>\w+(?: on| off)?))(?:(?:,? and then|,? then|,? and|,) (?P<b>.+))?$'
     op: ensure
+  # Steps done to each of several things, thing by thing (each_thing: one gripper, so
+  # each thing is handled before the next); before the sequence rule, which would leave
+  # "take the keys" a step of its own. The plan may go on after them (c).
   # "take (both) the keys and the remote to the couch", "put the cup and the plate on the
-  # table": the place goes with each thing, not only the last (before the sequence rule,
-  # which would leave "take the keys" a step of its own); the plan may go on after it (c)
+  # table": the verb and the place go with each thing, not only the last
   - name: things_to_one_place
-    match: '^(?P<verb>{words:carry_verbs}(?: (?:up|down|away|back|over))?) (?:both )?(?P<a>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?)(?:,? and|,) (?P<b>{words:determiners} (?:(?!,| and | {words:destinations} ).)+?(?:(?:,? and|,) {words:determiners} (?:(?!,| and | {words:destinations} ).)+?)*) (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
-    op: sequence
-    parts: [a, b, c]
+    match: '^(?P<steps>{words:carry_verbs}(?: (?:up|down|away|back|over))?) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?)+) (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: each_thing
+  # "switch on and off the tv and the stove": on and off the tv, then the stove; "pick up
+  # and bring me the keys and the remote" (a step that is only particles has the verb
+  # before it: "off" is "switch off"; a place after the things goes with the last step)
+  - name: verbs_for_each_thing
+    match: '^(?P<steps>{words:verbs}(?: (?:{words:particles}|me|us))*(?:(?:,? and then|,? then|,? and|,) (?:{words:verbs}|{words:particles})(?: (?:{words:particles}|me|us))*)+) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?)+)(?: (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?))?(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: each_thing
+  # "turn the tv and the stove off" (it switched the tv on), "switch the tv and the stove
+  # on and off": the particles after the things, each with the verb before them
+  - name: things_then_particles
+    match: '^(?P<steps>{words:verbs}) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} | {words:particles}\b).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} | {words:particles}\b).)+?)+) (?P<particles>{words:particles}(?:(?:,? and then|,? then|,? and|,) {words:particles})*)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: each_thing
+  # "pick up the keys and the remote and take them to the couch": the step that says them
+  # is done for each, after the steps before it
+  - name: things_then_them
+    match: '^(?P<steps>{words:verbs}(?: {words:particles})*) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?)+)(?:,? and then|,? then|,? and|,) (?P<them>{words:verbs}(?: (?!them\b)[a-z]+)*? them\b(?:(?!,| and | then ).)*)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
+    op: each_thing
+  # "turn on the tv and the stove for 10 seconds": one step over several things for a
+  # time (for_a_time below) is the step for each, the wait, and the undoing for each
+  - name: things_for_a_time
+    match: '^(?P<a>(?:(?!,| and ).)+? {words:determiners} (?:(?!,| and | as well as ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as ).)+?)+),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
+    op: for_time
   - name: sequence
     match: '^(?P<a>.+?)(?:,? and then|,? then|,? after that|,? and finally|, finally|, next|,? and also|,? but| and|,)(?:,)? (?P<b>.+)$'
     op: sequence
@@ -469,7 +503,13 @@ rules:
     match: '^(?P<a>.+?) (?P<n>twice|thrice)$'
     op: repeat
   # "turn on the tv for 10 seconds", "open the fridge for a minute": do it, wait, undo it
-  # (`undo_steps` above); a step with nothing to undo keeps its words ("wait for 10 s")
+  # (`undo_steps` above); "go to the couch for 5 minutes", nothing to undo: go there and
+  # wait there; a step the time belongs to keeps its words ("wait for 10 s", `timed_steps`)
+  # "leave the tv on for 10 minutes", "keep the fridge open for a minute": the step that
+  # brings the state about (`ensure_steps`), for that time
+  - name: kept_for_a_time
+    match: '^(?:keep|leave) (?P<thing>.+?) (?P<state>open|opened|on|switched on|turned on),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
+    op: for_time
   - name: for_a_time
     match: '^(?P<a>.+?),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: for_time

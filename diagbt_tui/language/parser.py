@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from diagbt_tui.language.grammar import Grammar, Rule, load_grammar
@@ -99,8 +100,12 @@ def normalise(text: str, grammar: Grammar) -> str:
 class Parser:
     """Applies a grammar to instructions."""
 
-    def __init__(self, grammar: Grammar | None = None) -> None:
+    def __init__(self, grammar: Grammar | None = None, waits: bool = True) -> None:
+        """`waits`: the skills can wait (the grammar's `wait_step`), so "go to the couch
+        for 5 minutes" waits there; without, the time stays words of the step ("cook for
+        8 minutes" in a kitchen whose skills have no wait)."""
         self.grammar = grammar or load_grammar()
+        self.waits = waits
 
     def parse(self, text: str) -> ParsedInstruction:
         g = self.grammar
@@ -193,14 +198,7 @@ class Parser:
         connective = _connective(text, m)
 
         def sub(name: str, sub_role: str = role) -> Struct:
-            words, at = groups[name], start + m.start(name)
-            if name in ("a", "b") and ("verb" in groups or "tail" in groups):
-                # "take the keys and the remote to the couch": each thing with the verb
-                # and the place ("take the remote to the couch")
-                verb = groups.get("verb", "")
-                words = " ".join(w for w in (verb, words, groups.get("tail", "")) if w)
-                at -= len(verb) + 1 if verb else 0
-            return self._span(words, at, sub_role, depth + 1)
+            return self._span(groups[name], start + m.start(name), sub_role, depth + 1)
 
         op = rule.op
         if op == "same":
@@ -215,14 +213,13 @@ class Parser:
             rest = self._span(f"{groups['b']} are {groups['state']}", start + m.start("b"),
                               role, depth + 1)
             return _make("sequence", [first, rest], rule.name, connective)
-        if op == "for_time":  # "turn on the tv for 10 seconds": do it, wait, undo it
-            undo = self.grammar.undo_of(groups["a"])
-            if undo is None:
-                return None
-            at = start + m.start("n")
-            wait = self._span(f"wait {groups['n']} {groups['unit']}", at, role, depth + 1)
-            return _make("sequence", [sub("a"), wait, self._span(undo, at, role, depth + 1)],
-                         rule.name, connective)
+        if op == "each_thing":
+            return self._each_thing(groups, start + m.start("things"), role, depth, rule.name,
+                                    connective, sub)
+        if op == "for_time":
+            step_at = start + m.start("a" if "a" in groups else "thing")
+            return self._for_time(groups, step_at, start + m.start("n"), role, depth, rule.name,
+                                  connective)
         if op == "ensure":  # "make sure the fridge is closed": the check, else the step
             step = self.grammar.ensure_steps.get(groups["state"])
             if step is None:
@@ -252,6 +249,74 @@ class Parser:
         if op == "sequence":
             return self._sequence(parts, rule.name, connective)
         return _make(op, parts, rule.name, connective)
+
+    def _each_thing(self, groups: dict[str, str], at: int, role: str, depth: int, rule: str,
+                    words: str, sub: Callable[[str], Struct]) -> Struct:
+        """The steps done to each thing in turn, thing by thing (one gripper: "pick up and
+        bring me the keys and the remote" hands over the keys before it picks up the
+        remote): "switch on and off the tv and the stove" is on and off the tv, then the
+        stove; "take the keys and the remote to the couch" takes each there (the `tail`
+        goes with the last step); "pick up the keys and the remote and take them to the
+        couch" takes each there after picking it up (`them`: said of each); "switch the tv
+        and the stove on and off" (`particles`: each with the verb). The plan goes on with
+        `c`."""
+        split = self.grammar.list_split
+        steps = [step for step, _ in _pieces(groups.get("steps", ""), split)]
+        if steps and "particles" in groups:  # "switch the tv and the stove on and off"
+            particles = [p for p, _ in _pieces(groups["particles"], split)]
+            steps = [f"{steps[0]} {particles[0]}", *particles[1:]]
+        steps = self._verbs(steps)
+        parts: list[Struct] = []
+        for thing, offset in _pieces(groups["things"], split):
+            said = [f"{step} {thing}" for step in steps]
+            if said and "tail" in groups:
+                said[-1] = f"{said[-1]} {groups['tail']}"
+            if "them" in groups:
+                said.append(re.sub(r"\bthem\b", thing, groups["them"]))
+            # in the order said, before the next thing's words: index k of `at + offset + k`
+            parts += [self._span(t, at + offset + k, role, depth + 1) for k, t in enumerate(said)]
+        if "c" in groups:
+            parts.append(sub("c"))
+        return self._sequence(parts, rule, words)
+
+    def _verbs(self, steps: list[str]) -> list[str]:
+        """Each step's words; one that is only particles is said with the verb before it
+        ("switch on and off": "switch off")."""
+        particles = self.grammar.word_set("particles")
+        out: list[str] = []
+        for step in steps:
+            words = step.split()
+            if out and all(w in particles for w in words):
+                words = [w for w in out[-1].split() if w not in particles] + words
+            out.append(" ".join(words))
+        return out
+
+    def _for_time(self, groups: dict[str, str], first: int, at: int, role: str, depth: int,
+                  rule: str, words: str) -> Struct | None:
+        """"turn on the tv for 10 seconds": do it, wait, undo it (`undo_steps`); "leave the
+        tv on for 10 minutes" the same (a `thing` and its `state`: the step of
+        `ensure_steps`); "go to the couch for 5 minutes", with nothing to undo: do it and
+        wait there that long, when the robot can wait at all. None (the step keeps its
+        words) for a step the time belongs to ("wait for 10 seconds", "say hello for 10
+        seconds": `timed_steps`)."""
+        step = groups.get("a")
+        if step is None:
+            state = self.grammar.ensure_steps.get(groups.get("state", ""))
+            step = state.format(thing=groups["thing"]) if state else None
+        if step is None:
+            return None
+        undo = self.grammar.undo_of(step)
+        if undo is None and (not self.waits or self._times_itself(step)):
+            return None
+        wait = self._span(f"wait {groups['n']} {groups['unit']}", at, role, depth + 1)
+        after = [] if undo is None else [self._span(undo, at, role, depth + 1)]
+        return _make("sequence", [self._span(step, first, role, depth + 1), wait, *after],
+                     rule, words)
+
+    def _times_itself(self, step: str) -> bool:
+        words = self.grammar.words.get("timed_steps", ())
+        return bool(words) and re.match(
+            rf"(?:{'|'.join(map(re.escape, words))})\b", step) is not None
 
     def _sequence(self, parts: list[Struct], rule: str, words: str) -> Struct:
         """The steps in order; a step after a guarded one that is about what it handled
@@ -341,6 +406,19 @@ def _no_empty(s: Struct) -> Struct:
         return s
     return Struct(s.op, tuple(_no_empty(c) for c in s.children), s.clause, s.count, s.rule,
                   s.words, s.node_type)
+
+
+def _pieces(text: str, split: re.Pattern[str]) -> list[tuple[str, int]]:
+    """The items of a list ("the keys, the book and the remote") and where each starts."""
+    out: list[tuple[str, int]] = []
+    pos = 0
+    for m in (*split.finditer(text), None):
+        end = len(text) if m is None else m.start()
+        chunk = text[pos:end]
+        if chunk.strip():
+            out.append((chunk.strip(), pos + len(chunk) - len(chunk.lstrip())))
+        pos = len(text) if m is None else m.end()
+    return out
 
 
 def _connective(text: str, m: re.Match[str]) -> str:

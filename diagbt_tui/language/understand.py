@@ -37,10 +37,15 @@ Tree conventions (the regression table in tests/language/ follows them):
   "wait until Y", "wait for Y to be on": retry(sequence(wait(3), Y), attempts=10);
   "X within 30 seconds": timeout(X, 30), "within 2 minutes": timeout(X, 120).
   "turn on the tv for 10 seconds": sequence(switch_on, wait(10), switch_off) (the
-  grammar's `undo_steps`; a step with nothing to undo keeps no wait: "go to the couch
-  for 5 minutes" goes there).
+  grammar's `undo_steps`); a step with nothing to undo is done and then waited after:
+  "go to the couch for 5 minutes" is sequence(go_to(couch), wait(300)); a step the time
+  belongs to keeps it ("wait for 10 seconds", "say hello for 10 seconds": `timed_steps`),
+  and with no wait skill every such step keeps it ("cook for 8 minutes"). One step over
+  several things for a time is the step for each, the wait, the undoing for each.
 - "take X to <place>" puts X there (place), "take X to me" hands it over (give);
-  "take X and Y to <place>" takes each there (the verb and the place go with each thing);
+  "take X and Y to <place>" takes each there (the verb and the place go with each thing),
+  and so does "pick up X and Y and take them to <place>" (the step that says them is done
+  for each, after the steps before it: sequence(pick X, place X, pick Y, place Y));
   "take me to / lead me to X" goes to X; "come back", "come here" go to the user.
   A thing the user asks to have is handed over: "get the remote for me" (no place said),
   "i want the remote", "can i have the keys" are give (the give skill's `patterns`).
@@ -48,8 +53,10 @@ Tree conventions (the regression table in tests/language/ follows them):
   for several things holds for each: "the tv and the stove are off".
 - A head noun said once for two names is said for each before parsing: "close the
   kitchen and bedroom doors" is "close the kitchen door and the bedroom door"
-  (`EntityIndex.distribute`, only when both name things). A question about two things
-  is one question: "are the tv and the stove off?".
+  (`EntityIndex.distribute`, only when both name things), and so is a determiner said
+  once: "take the keys and remote to the couch" is "... the keys and the remote ..." (not
+  before a word a step starts with: "go to the kitchen and dock" docks). A question
+  about two things is one question: "are the tv and the stove off?".
 - "make sure X is <state>" is fallback(X, the step that brings it about): "make sure the
   fridge is closed" is fallback(not is_open(fridge), close(fridge)), one such fallback per
   thing for "make sure the doors are closed" (the grammar's `ensure_steps`); a state with
@@ -65,7 +72,11 @@ Tree conventions (the regression table in tests/language/ follows them):
   close(fridge)), "pick up and bring me the keys" picks them up and hands them over,
   "repeat opening and closing the fridge 2 times" repeats both; only in a sequence, in
   written order ("close the fridge after opening" asks what to open), and nothing is
-  taken that does not fit ("open and go to the kitchen" asks what to open).
+  taken that does not fit ("open and go to the kitchen" asks what to open). Several
+  verbs for several things are each verb for each thing, thing by thing (one gripper):
+  "switch on and off the tv and the stove" is sequence(switch_on(tv), switch_off(tv),
+  switch_on(stove), switch_off(stove)); particles after several things go with the verb
+  for each: "turn the tv and the stove off", "switch the tv and the stove on and off".
 - A prohibition ("do not go to the kitchen") is never turned into a tree: kind
   "unknown" with a message (a tree can only say what to do).
 - A plural or a quantifier means each thing that fits: "close all the doors", "close the
@@ -185,7 +196,9 @@ class Understander:
         self.grammar = grammar or load_grammar()
         self.templates = templates or load_templates()
         self._encoder = encoder
-        self.parser = Parser(self.grammar)
+        wait = self.grammar.wait_step()
+        self.parser = Parser(self.grammar, waits=wait is not None and any(
+            s.name == wait[0] for s in skills))
         self.grounder = Grounder(skills, entities, self.grammar, None, naive=naive)
         self.grounder.encoder = _Lazy(self)
         names = {eid: self.grounder.index.display(eid) for eid in self.grounder.index.entities}
@@ -229,7 +242,7 @@ class Understander:
         return result
 
     def _understand(self, text: str, context: Context) -> Understanding:
-        parsed = self.parser.parse(self.grounder.index.distribute(text))
+        parsed = self.parser.parse(self.grounder.distribute(text))
         if parsed.problem:
             limit = {"too_long": self.grammar.limit("max_chars", 2000),
                      "too_many_clauses": self.grammar.limit("max_clauses", 12)}

@@ -724,6 +724,27 @@ def test_put_the_cup_away_puts_it_back_and_then_says_it_is_there(session: Sessio
         ("info", "The cup is already on the counter.")]
 
 
+def test_a_plan_that_ends_in_back_is_no_put_back(session: Session) -> None:
+    """"take the keys to the couch and come back" was read as "put the keys back" ("The
+    keys is already on the shoe rack.", nothing done); a put-back says "are" of keys."""
+    (reply,) = session.say("take the keys and the remote to the couch, then come back")
+    assert reply.kind == "tree" and reply.text.endswith("and go to you.")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["keys"] == session.facts()["objects"]["remote"] == "couch"
+    assert [(r.kind, r.text) for r in session.say("put the keys back")] == [
+        ("info", "The keys are already on the couch.")]
+
+
+def test_put_the_keys_and_the_remote_back_puts_each_back(session: Session) -> None:
+    """Each thing named is put back (only the first was), or said to be there already."""
+    session.say("pick up the keys")
+    assert session.run_until_idle() and session.facts()["holding"] == "keys"
+    assert [(r.kind, r.text) for r in session.say("put the keys and the remote back")] == [
+        ("info", "The remote is already on the couch."),
+        ("tree", "I'll put the keys on the shoe rack.")]
+    assert session.run_until_idle() and session.facts()["objects"]["keys"] == "shoe_rack"
+
+
 def test_a_search_starts_in_the_room_the_request_names(session: Session) -> None:
     """The phone's place is unknown: "from the bedroom" is where to look first."""
     assert session.say("bring me my phone from the bedroom")[-1].kind == "question"
@@ -743,3 +764,14 @@ def test_close_everything_leaves_every_door_and_container_closed(session: Sessio
     facts = session.facts()
     assert set(facts["doors"].values()) == {"closed"}
     assert set(facts["containers"].values()) == {"closed"}
+
+
+def test_things_picked_up_and_taken_there_each_end_up_there(session: Session) -> None:
+    """"pick up A and B and take them to Z": one at a time (it picked up both, asked to put
+    the first down, and took only the last one there)."""
+    said = session.say("pick up the keys and the book and take them to the couch")
+    assert kinds(said) == ["tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    facts = session.facts()
+    assert facts["objects"]["keys"] == facts["objects"]["book"] == "couch"
+    assert facts["holding"] is None

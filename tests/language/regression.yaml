@@ -122,6 +122,42 @@
   tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
 - say: take the keys and the remote and go to the couch
   tree: sequence(pick(object=keys), pick(object=remote), go_to(target=couch))
+- say: take the keys as well as the remote to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
+- say: take the keys and also the remote to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch))
+# a determiner said once for several names is said for each (not for a word a step starts
+# with: "go to the kitchen and dock" docks)
+- say: take the keys, remote and book to the couch
+  tree: sequence(place(object=keys, target=couch), place(object=remote, target=couch), place(object=book, target=couch))
+- say: take my keys and phone to the couch, then come back
+  tree: sequence(place(object=keys, target=couch), place(object=phone, target=couch), go_to(target=user))
+- say: go to the kitchen and dock
+  tree: sequence(go_to(target=kitchen), charge())
+# the steps said of them are done for each, thing by thing (one gripper)
+- say: pick up the keys and the remote and take them to the couch
+  tree: sequence(pick(object=keys), place(object=keys, target=couch), pick(object=remote), place(object=remote, target=couch))
+- say: take the cup and the plate and put them on the kitchen table
+  tree: sequence(pick(object=cup), place(object=cup, target=kitchen_table), pick(object=plate), place(object=plate, target=kitchen_table))
+# several verbs for several things: each verb for each thing, thing by thing
+- say: switch on and off the tv and the stove
+  tree: sequence(switch_on(target=tv), switch_off(target=tv), switch_on(target=stove), switch_off(target=stove))
+- say: open and close the fridge and the bedroom door, then go to the couch
+  tree: sequence(open(target=fridge), close(target=fridge), open(target=bedroom_door), close(target=bedroom_door), go_to(target=couch))
+- say: pick up and bring me the keys and the remote
+  tree: sequence(pick(object=keys), give(object=keys), pick(object=remote), give(object=remote))
+- say: pick up and take the keys and the remote to the couch
+  tree: sequence(pick(object=keys), place(object=keys, target=couch), pick(object=remote), place(object=remote, target=couch))
+# a particle after several things goes with the verb for each (it switched the tv ON)
+- say: turn the tv and the stove off
+  tree: sequence(switch_off(target=tv), switch_off(target=stove))
+- say: switch the tv and the stove on and off
+  tree: sequence(switch_on(target=tv), switch_off(target=tv), switch_on(target=stove), switch_off(target=stove))
+# one step over several things for a time: each, the wait, each undone
+- say: turn on the tv and the stove for 10 seconds
+  tree: sequence(switch_on(target=tv), switch_on(target=stove), wait(seconds=10), switch_off(target=tv), switch_off(target=stove))
+- say: go to the kitchen and turn on the tv for 10 seconds
+  tree: sequence(go_to(target=kitchen), switch_on(target=tv), wait(seconds=10), switch_off(target=tv))
 # a person is not carried: "take me to X" goes to X
 - say: take me to the kitchen
   tree: go_to(target=kitchen)
@@ -635,13 +671,31 @@
   tree: is_visible(object=keys)
 - say: let me know when the tv is on
   tree: retry[10](sequence(wait(seconds=3), is_on(target=tv)))
-# "X for a time": do it, wait, undo it (the grammar's undo_steps); nothing to undo, no wait
+# "X for a time": do it, wait, undo it (the grammar's undo_steps); nothing to undo: do it
+# and wait there; a step the time belongs to keeps it (timed_steps)
 - say: turn on the tv for 10 seconds
   tree: sequence(switch_on(target=tv), wait(seconds=10), switch_off(target=tv))
 - say: open the fridge for a minute, then go to the couch
   tree: sequence(open(target=fridge), wait(seconds=60), close(target=fridge), go_to(target=couch))
 - say: wait for 10 seconds
   tree: wait(seconds=10)
+- say: go to the couch for 5 minutes
+  tree: sequence(go_to(target=couch), wait(seconds=300))
+- say: go to the kitchen for a minute, then come back
+  tree: sequence(go_to(target=kitchen), wait(seconds=60), go_to(target=user))
+- say: sit on the couch for a while
+  tree: sequence(go_to(target=couch), wait(seconds=30))
+- say: say hello for 10 seconds
+  tree: say(text=hello for 10 seconds)
+- say: leave the tv on for 10 minutes
+  tree: sequence(switch_on(target=tv), wait(seconds=600), switch_off(target=tv))
+- say: keep the fridge open for 10 seconds
+  tree: sequence(open(target=fridge), wait(seconds=10), close(target=fridge))
+# waiting is where the robot is: a place the step names is gone to first (scope: here)
+- say: stay in the kitchen for 10 seconds
+  tree: sequence(go_to(target=kitchen), wait(seconds=10))
+- say: wait on the couch for 2 minutes
+  tree: sequence(go_to(target=couch), wait(seconds=120))
 # a head noun said once for two names: "the kitchen and bedroom doors" is both doors
 - say: close the kitchen and bedroom doors
   tree: sequence(close(target=kitchen_door), close(target=bedroom_door))
