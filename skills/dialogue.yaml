@@ -32,6 +32,7 @@ phrases:
   where_user: "you have {thing}"
   where_what: "I can tell you where a thing is: name one, like 'where are the keys?'"
   already_back: "{thing} is already {where} {place}."
+  back_from_user: "You have {thing}: I can't take things from a person."
   holding_nothing: "Nothing: my gripper is empty."
   things_there: "{things} {be} {where} {place}."
   nothing_there: "I don't know of anything {where} {place}."

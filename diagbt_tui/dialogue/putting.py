@@ -2,8 +2,8 @@
 
 - "put down the keys", "go to the kitchen and put it down": where the robot is when that
   step runs (the spot a full gripper is emptied at, or where the steps before take it).
-- "put the keys back", "put it back where it was": where the thing lay before the robot
-  picked it up (the session notes where each object lies at every turn).
+- "put the keys back", "put it back where it was": where the thing lay before it was
+  last moved (the session notes where each object lies at every turn).
 
 Each becomes the plain request ("put the keys in the kitchen") and is read as a new task.
 """
@@ -26,7 +26,7 @@ if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
 
 #: "put the keys back", "put it back where it was", "put the cup away", "return the keys":
-#: back where the thing was before the robot picked it up (things, not a plan that ends
+#: back where the thing was before it was last moved (things, not a plan that ends
 #: in "back": "take the keys to the couch and come back")
 PUT_BACK = re.compile(
     r"^(?:put|place|bring|take|set) (?P<thing>(?:(?! then | to | into | onto | on | in ).)+?)"
@@ -47,6 +47,7 @@ class PutRequests:
     names: dict[str, str]
     _last_object: str | None
     _was_at: dict[str, str]
+    _lies_at: dict[str, str]
 
     def facts(self) -> dict[str, Any]:
         raise NotImplementedError
@@ -58,10 +59,19 @@ class PutRequests:
         raise NotImplementedError
 
     def _note_places(self, facts: Mapping[str, Any]) -> None:
-        """Where each object lies now, remembered for "put it back" once it is picked up."""
+        """Where each object lies now and where it lay before it was last moved, for "put
+        it back": after "take the keys to the kitchen", back is the shoe rack. A thing
+        moved back where it was keeps that place, so "put it away" again says it is there."""
         for obj, where in facts["objects"].items():
-            if where and where != "robot":
-                self._was_at[str(obj)] = str(where)
+            obj, where = str(obj), str(where or "")
+            if not where or where == "robot":
+                continue
+            before = self._lies_at.get(obj)
+            if before is None:
+                self._was_at[obj] = where
+            elif where != before and where != self._was_at.get(obj):
+                self._was_at[obj] = before
+            self._lies_at[obj] = where
 
     def _put_back(self, request: str) -> list[Reply] | None:
         """"put the keys (and the remote) back": each where it lay before the robot picked
@@ -86,7 +96,10 @@ class PutRequests:
             if not thing or not place:
                 return None
             where = self.speaker.preposition(place)
-            if facts["objects"].get(thing) == place:  # "put it away" once it is back
+            if facts["objects"].get(thing) == "user":  # handed over: out of the robot's reach
+                there.append(Reply("info", self.phrases.say("back_from_user",
+                                                            thing=self._name_of(thing))))
+            elif facts["objects"].get(thing) == place:  # "put it away" once it is back
                 there.append(Reply("info", capitalised(self.phrases.say(
                     "already_back", thing=self._name_of(thing), where=where,
                     place=self._name_of(place)))))

@@ -155,7 +155,8 @@ class Session(LiveEdits, PutRequests):
         self._reported = True
         self._last_object: str | None = None
         self._earlier: list[str] = []  # things the plans named, most recent first
-        self._was_at: dict[str, str] = {}  # where each object last lay, before a pick
+        self._was_at: dict[str, str] = {}  # where each object lay before it was last moved
+        self._lies_at: dict[str, str] = {}  # where each object lay when last seen put down
         self._understander: Any = None
         self.last_understanding: Any = None  # the last parse (parse_ms, runner-up margin)
         self._build_understander()

@@ -726,13 +726,34 @@ def test_put_the_cup_away_puts_it_back_and_then_says_it_is_there(session: Sessio
 
 def test_a_plan_that_ends_in_back_is_no_put_back(session: Session) -> None:
     """"take the keys to the couch and come back" was read as "put the keys back" ("The
-    keys is already on the shoe rack.", nothing done); a put-back says "are" of keys."""
+    keys is already on the shoe rack.", nothing done); "put the keys back" then takes them
+    back to the shoe rack, where they lay before."""
     (reply,) = session.say("take the keys and the remote to the couch, then come back")
     assert reply.kind == "tree" and reply.text.endswith("and go to you.")
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["keys"] == session.facts()["objects"]["remote"] == "couch"
     assert [(r.kind, r.text) for r in session.say("put the keys back")] == [
-        ("info", "The keys are already on the couch.")]
+        ("tree", "I'll pick up the keys and put the keys on the shoe rack.")]
+
+
+def test_back_is_where_a_thing_lay_before_it_was_last_moved(session: Session) -> None:
+    """After "take the keys to the kitchen", back was the kitchen ("already in the
+    kitchen"); it is the shoe rack, and once there "put them away" says so."""
+    session.say("take the keys to the kitchen")
+    assert session.run_until_idle() and session.facts()["objects"]["keys"] == "kitchen"
+    assert session.say("put the keys back")[-1].text == (
+        "I'll pick up the keys and put the keys on the shoe rack.")
+    assert session.run_until_idle() and session.facts()["objects"]["keys"] == "shoe_rack"
+    assert [(r.kind, r.text) for r in session.say("put them away")] == [
+        ("info", "The keys are already on the shoe rack.")]
+
+
+def test_a_thing_handed_over_is_not_put_back(session: Session) -> None:
+    """It planned to pick the cup up from the person and failed ("you have the cup")."""
+    session.say("bring me the cup")
+    assert session.run_until_idle() and session.facts()["objects"]["cup"] == "user"
+    assert [(r.kind, r.text) for r in session.say("put it back")] == [
+        ("info", "You have the cup: I can't take things from a person.")]
 
 
 def test_put_the_keys_and_the_remote_back_puts_each_back(session: Session) -> None:
