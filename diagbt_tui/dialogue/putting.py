@@ -74,8 +74,8 @@ class PutRequests:
             self._lies_at[obj] = where
 
     def _put_back(self, request: str) -> list[Reply] | None:
-        """"put the keys (and the remote) back": each where it lay before the robot picked
-        it up (said so when it is there already); None when the request is no such thing
+        """"put the keys (and the remote) back": each where it lay before it was last moved
+        (said so when it is there already, or handed over); None when the request is no such thing
         ("bring me the cup and come right back": not each part names a thing), or a thing
         never moved."""
         m = PUT_BACK.match(normalise(request))
