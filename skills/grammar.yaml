@@ -184,6 +184,9 @@ words:
   # the keys and the remote to the couch" takes each of them there (things_to_one_place).
   carry_verbs: [take, bring, carry, put, place, set, move, leave, drop, lay, get, fetch]
   destinations: [to, into, onto, 'on', in, inside, over to, on top of]
+  # A word and the same word with one of these before it are opposites, however near
+  # their meanings embed: "lock" never grounds to open by its synonym "unlock".
+  negating_prefixes: [un, dis]
   # Words a step starts with (rules use them as {words:verbs}).
   verbs: [go, come, head, drive, move, walk, return, pick, take, grab, get, fetch, bring,
           carry, put, place, set, leave, drop, give, hand, open, close, shut, switch, turn,

@@ -619,13 +619,20 @@ class Session(LiveEdits, PutRequests):
         verbs = self._verbs()
         if first in verbs or len(first) < 3:
             return None
+        grammar = self._understander.grammar
+        verbs = {v for v in verbs if not grammar.opposite(first, v)}  # "lock" is no "unlock"
         best = process.extractOne(first, sorted(verbs), scorer=fuzz.ratio,
                                   score_cutoff=RESPELL_SCORE)
         if best is None:
             return None
         fixed = re.sub(rf"\b{re.escape(first)}\b", str(best[0]), request, count=1,
                        flags=re.IGNORECASE)
-        return fixed if self._understand(fixed).kind == "tree" else None
+        understood = self._understand(fixed)
+        if understood.kind != "tree" or understood.tree is None:
+            return None
+        used = {str(v) for leaf in understood.tree.leaves() for v in leaf.arg_map.values()}
+        named = {e.id for _, _, e in mentions(fixed, self.entities)}
+        return fixed if named <= used else None  # "dock the bedroom door" drops the door
 
     def _respell_answer(self, pending: Pending, text: str) -> list[Reply]:
         """"Did you mean 'switch on the tv'?": yes does that, no offers to learn the words

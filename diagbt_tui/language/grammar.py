@@ -79,6 +79,12 @@ class Grammar:
     def word_set(self, key: str) -> frozenset[str]:
         return frozenset(self.words.get(key, ()))
 
+    def opposite(self, word: str, other: str) -> bool:
+        """Whether one word is the other negated by a prefix ("lock" and "unlock"):
+        such opposites embed close together and are spelled nearly alike."""
+        return any(other == p + word or word == p + other
+                   for p in self.word_set("negating_prefixes"))
+
     def room_step(self) -> tuple[str, str] | None:
         """The skill and parameter a room-only step uses to go to the room it names first
         (`words: room_step: [go_to, target]`), or None if the grammar gives none."""

@@ -423,6 +423,8 @@ class Grounder:
             skill = self.skills[owner]
             if clause.role == "check" and skill.kind != "condition":
                 continue
+            if self.grammar.opposite(toks[0], self._texts[row].split(" ", 1)[0]):
+                continue  # "lock" is not "unlock", however near they embed
             if sims[row] > best.get(owner, (-2.0, 0))[0]:
                 best[owner] = (float(sims[row]), row)
         ranked = sorted(best.items(), key=lambda kv: -kv[1][0])

@@ -570,6 +570,13 @@
   unknown: cook dinner
 - say: do a backflip
   unknown: do a backflip
+# "lock" embeds next to open's synonym "unlock": it was read as open
+- say: lock the bedroom door
+  unknown: lock the bedroom door
+- say: close the doors and lock them
+  unknown: lock them
+- say: unlock the bedroom door
+  tree: open(target=bedroom_door)
 - say: don't go to the kitchen
   unknown: do not go to the kitchen
 

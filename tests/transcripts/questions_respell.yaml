@@ -1,6 +1,8 @@
 # A misspelled verb ("swich", "opne", "pik") is asked about, not offered as a lesson:
 # "Did you mean 'switch on the tv'?" yes does it, no goes on to the lesson as before.
-# A verb no skill is near ("wash") is still offered as a lesson.
+# A verb no skill is near ("wash") is still offered as a lesson, and so is a real word a
+# letter away from a verb ("lock" is neither "unlock" nor "dock": "dock the bedroom door"
+# would drop the door).
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -33,3 +35,7 @@ turns:
   - user: wash the dishes
   - expect:
       reply: {kind: question, contains: "I can't wash the dishes"}
+  - user: never mind
+  - user: lock the bedroom door
+  - expect:
+      reply: {kind: question, contains: "I don't know how to lock the bedroom door yet"}
