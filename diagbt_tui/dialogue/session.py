@@ -531,11 +531,11 @@ class Session(LiveEdits, PutRequests):
         problem = getattr(understood, "problem", None)
         kind = str(getattr(problem, "param_type", "") or "")
         kind = "thing or place" if kind in ("", "any", "place") else kind
+        if kind == "number":  # "wait", "go to the couch and wait there": a time is missing
+            skill = str(getattr(problem, "skill", "") or you_form(request).strip())
+            return Reply("error", self.phrases.say("needs_number", verb=skill.replace("_", " ")))
         if not mentions(request, self.entities):  # "switch on": nothing named at all
             verb = you_form(request).strip()
-            if kind == "number":  # "wait": a length of time is missing, not a thing
-                skill = str(getattr(problem, "skill", "") or verb).replace("_", " ")
-                return Reply("error", self.phrases.say("needs_number", verb=skill))
             return Reply("error", self.phrases.say("needs_thing", verb=capitalised(verb),
                                                    kind=kind))
         need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"
