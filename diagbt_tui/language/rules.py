@@ -629,13 +629,16 @@ class RuleMemory:
         key: list[str] = []
         names: list[str] = []
         controllers: list[str] = []
-        t = re.sub(r"\b([a-z]+) bt\b", r"\1_bt", t)
+        t = re.sub(r"\b(?!(?:the|a|an|this|that)\b)([a-z]+) bt\b", r"\1_bt", t)
+        t = _REPEAT_RE.sub(lambda m: _repeated(m, vocab.initial), t)
         listed = _listed_words(t)
         if len(re.findall(r"\w+_\w+", t)) > 1:  # "a selector node named cook_rice": a label
             t = re.sub(r"\b(?:named|called|with the name(?: of)?)\s+\w+", " ", t)
+        previous = ""
         for word in _WORD_RE.findall(t):
-            if word in names:  # "if target_location succeeds": the node named before
+            if word in names and word != previous:  # "if x_y succeeds": the node named before
                 continue
+            previous = word
             if word in listed:
                 key.append("N")
                 names.append(word)
@@ -664,9 +667,10 @@ class RuleMemory:
         from rapidfuzz import process
         from rapidfuzz.fuzz import ratio
 
-        best = process.extractOne(
-            token, list(vocab.kinds), scorer=ratio, score_cutoff=NEAR_SPELLING
-        )
+        # only towards the pack's own names: a near name a teacher taught ("grab_ingredients"
+        # for "grab_ingredient") is, in MDI-BT, always another node the truth keeps verbatim
+        own = [name for name in vocab.kinds if name in vocab.initial]
+        best = process.extractOne(token, own, scorer=ratio, score_cutoff=NEAR_SPELLING)
         if best is not None:
             return str(best[0])
         return token  # a node the instruction names and the robot does not have (yet)
@@ -779,7 +783,8 @@ class RuleMemory:
         kids: list[Node] = []
         for child in t["children"]:
             node = self._build(child, names, controllers, phrases, vocab)
-            if not (kids and node.is_leaf and kids[-1] == node):  # two clauses, one step
+            named = isinstance(child, str) and child.startswith("$n")  # "two x_y nodes"
+            if named or not (kids and node.is_leaf and kids[-1] == node):  # two clauses, one step
                 kids.append(node)
         return Node(NodeType(kind), children=tuple(kids))
 
@@ -896,7 +901,7 @@ def _clauses(t: str) -> tuple[list[str], str]:
 
 
 _LIST_RE = re.compile(
-    r"\b(?:child nodes?|nodes)\s+(\w+(?:(?:,\s*|,?\s+and\s+|,?\s+or\s+)\w+)+)"
+    r"\b(?:child nodes?|nodes)[,:]?\s+(\w+(?:(?:,\s*|,?\s+and\s+|,?\s+or\s+)\w+)+)"
     r"(?=\s+as\b|\s+to\b|\s*,|\s*$|\s+then\b|\s+and\s+(?:a|an|then)\b)"
 )
 _LIST_BEFORE_RE = re.compile(
@@ -912,10 +917,25 @@ _NOT_NAMES = frozenset({"and", "or", "then", "the", "a", "an", "to", "for", "tha
 def _segments_template(key: str) -> Any:
     """The fallback reading of an explicit description's slot key ("C N N C N N"): the
     first controller over the nodes named after it, each later controller a child of it
-    over the nodes named after that one (a sequence when no controller comes first)."""
+    over the nodes named after that one (a sequence when no controller comes first).
+    "..., and add it to a C node with N": what was built before "it" goes last under
+    the controller named after it ("it C N N" -> $c1($n2, $n3, <the part before>))."""
+    m = re.search(r"\bit (?=C\b)", key)
+    if m is None:
+        return _segments(key.split(), 0, 0)
+    before, after = key[:m.start()].split(), key[m.end():].split()
+    inner = _segments(before, 0, 0)
+    outer = _segments(after, before.count("N"), before.count("C"))
+    if inner is None or outer is None:
+        return inner or outer
+    return {**outer, "children": [*outer["children"], inner]}
+
+
+def _segments(tokens: list[str], n: int, c: int) -> Any:
+    """`_segments_template` over key tokens whose first name and controller slots are
+    `$n<n>` and `$c<c>`."""
     groups: list[tuple[str, list[str]]] = []
-    n = c = 0
-    for tok in key.split():
+    for tok in tokens:
         if tok == "C":
             groups.append((f"$c{c}", []))
             c += 1
@@ -932,14 +952,27 @@ def _segments_template(key: str) -> Any:
     return {"type": root_kind, "children": kids} if kids else None
 
 
+#: "three parts_detection nodes": one name said for several nodes of the same kind
+_REPEAT_RE = re.compile(r"\b(two|three|four) (\w+) nodes\b")
+_COUNTS = {"two": 2, "three": 3, "four": 4}
+
+
+def _repeated(m: re.Match[str], initial: frozenset[str]) -> str:
+    """The name of a "two x_y nodes" written once per node (the numeral's count)."""
+    word = m.group(2)
+    if ("_" not in word and word not in initial) or word in GENERIC_WORDS:
+        return m.group(0)  # "two child nodes", "two action nodes"
+    return " ".join([word] * _COUNTS[m.group(1)]) + " nodes"
+
+
 def _listed_words(t: str) -> set[str]:
     """Plain words listed as child nodes ("child nodes cutting and boiling", "condition
     and execution_steps"): in an explicit description they are node names too."""
     out: set[str] = set()
     for m in [*_LIST_RE.finditer(t), *_LIST_BEFORE_RE.finditer(t)]:
         items = re.split(r",\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+", m.group(1))
-        if all(i and i not in _NOT_NAMES and i not in CONTROLLER_WORDS and not i.endswith("ly")
-               for i in items):
+        if all(i and i not in _NOT_NAMES and i not in CONTROLLER_WORDS
+               and ("_" in i or not i.endswith("ly")) for i in items):  # not "simultaneously"
             out.update(i for i in items if "_" not in i)
     return out
 

@@ -284,3 +284,71 @@ def test_an_untaught_clause_follows_many_teachings_not_the_one_nearest_text(enco
     assert vocab.texts[nearest] == "stir the soup"  # by the nearest text alone: prepare_food
     assert memory.match("Simmer the stew.", known) == action("execution_steps")
     assert memory.match("Ask a person for help.", known) == action("request_help")
+
+
+# --- names in explicit descriptions ------------------------------------------------------
+
+
+def test_a_plain_word_listed_beside_a_name_ending_in_ly_is_a_node(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a selector node with child nodes a_a, b_b and c_c.",
+                 fallback(action("a_a"), action("b_b"), action("c_c")))
+    got = memory.match("Create a selector node with child nodes condition, grab_parts, and "
+                       "interrupt_assembly.", [])
+    assert got == fallback(action("condition"), action("grab_parts"),
+                           action("interrupt_assembly"))
+
+
+def test_a_plain_word_in_a_child_list_after_a_comma_is_a_node(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a sequence node with two child nodes, a_a and b_b.",
+                 sequence(action("a_a"), action("b_b")))
+    got = memory.match("Create a selector node with two child nodes, prepare_food and reuse", [])
+    assert got == fallback(action("prepare_food"), action("reuse"))
+
+
+def test_a_numeral_before_a_name_repeats_the_node(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a selector node with child nodes a_a, b_b and c_c.",
+                 fallback(action("a_a"), action("b_b"), action("c_c")))
+    got = memory.match("Insert a fallback node, add three parts_detection nodes as child nodes",
+                       [])
+    assert got == fallback(action("parts_detection"), action("parts_detection"),
+                           action("parts_detection"))
+    got = memory.match("Create a selector node with two grab_parts nodes and a "
+                       "positioning_parts node as child nodes", [])
+    assert got == fallback(action("grab_parts"), action("grab_parts"),
+                           action("positioning_parts"))
+
+
+def test_the_bt_is_no_node_name_but_reuse_bt_is(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Add the a_a node.", action("a_a"))
+    assert memory.match("Reuse the bt node notification_exception.", []) == action(
+        "notification_exception")
+    memory.learn("Add child nodes a_a and b_b.", sequence(action("a_a"), action("b_b")))
+    assert memory.match("Add child nodes reuse bt and c_c.", []) == sequence(
+        action("reuse_bt"), action("c_c"))
+
+
+def test_a_near_name_is_respelled_towards_the_packs_names_only(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("positioning_parts", "use_tools")
+    text = "Create a parallel node with {} and use_tools as child nodes."
+    memory.learn(text.format("grab_ingredients"),
+                 parallel(action("grab_ingredients"), action("use_tools")), skills)
+    known = memory.extend_skills(skills)
+    assert memory.match(text.format("grab_ingredient"), known) == parallel(
+        action("grab_ingredient"), action("use_tools"))  # taught, not the pack's: kept
+    assert memory.match(text.format("position_parts"), known) == parallel(
+        action("positioning_parts"), action("use_tools"))
+
+
+def test_the_fallback_puts_what_was_built_before_it_under_the_controller_after_it(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("correct_positioning", "assembly", "request_help")
+    got = memory.fallback("Create a sequence node with correct_positioning and assembly as "
+                          "child nodes, and place it in a selector node with request_help",
+                          skills)
+    assert got == fallback(action("request_help"),
+                           sequence(action("correct_positioning"), action("assembly")))
