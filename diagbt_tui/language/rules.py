@@ -26,6 +26,7 @@ an instruction before it is scored: the caller calls `match` first, then `learn`
 
 from __future__ import annotations
 
+import itertools
 import logging
 import re
 from collections.abc import Mapping, Sequence
@@ -466,7 +467,7 @@ class RuleMemory:
             return self._learn_goal(goal, tree)
         key, names, controllers = self._structure(t, vocab)
         if names:
-            template = self._structure_template(tree, names, controllers, vocab)
+            template = self._structure_template(tree, names, controllers, vocab, key)
             if template is not None:
                 fine = self._structure(t, vocab, fine=True)[0]
                 self._refine(key, fine, template)
@@ -522,7 +523,8 @@ class RuleMemory:
         return "goal"
 
     def _structure_template(
-        self, tree: Node, names: list[str], controllers: list[str], vocab: _Vocab
+        self, tree: Node, names: list[str], controllers: list[str], vocab: _Vocab,
+        key: str = "",
     ) -> Any:
         grounded = [self._ground_name(n, vocab) for n in names]
         leaves = list(tree.leaves())
@@ -545,19 +547,15 @@ class RuleMemory:
             votes[leaves[li].name] = votes.get(leaves[li].name, 0) + 1
         if len(slot_of) != len(leaves):
             return None  # a node no name in the sentence stands for: memorise instead
+        bound = iter(_bind_controllers(tree, slot_of, controllers, key))
         counter = iter(range(len(leaves)))
-        used_c: set[int] = set()
 
         def build(node: Node) -> Any:
             if node.is_leaf:
                 li = next(counter)
                 return f"$n{slot_of[li]}" if li in slot_of else _literal(node)
-            kind: str = node.type.value
-            for j, c in enumerate(controllers):
-                if j not in used_c and c == kind:
-                    used_c.add(j)
-                    kind = f"$c{j}"
-                    break
+            j = next(bound)
+            kind = node.type.value if j is None else f"$c{j}"
             return {"type": kind, "children": [build(c) for c in node.children]}
 
         return build(tree)
@@ -858,6 +856,53 @@ def declared_controller(t: str) -> tuple[str | None, str]:
         words.pop(0)
     body = " ".join(words).replace(" , ", ", ")
     return (CONTROLLER_WORDS[m.group(1)], body) if body else (None, t)
+
+
+def _bind_controllers(
+    tree: Node, slot_of: Mapping[int, int], controllers: Sequence[str], key: str
+) -> list[int | None]:
+    """Per composite of `tree` (depth first), the controller word it stands for, or None.
+    A composite holding names said after a controller word of its kind is that word's
+    ("a selector node with a_b, then a parallel node with c_d" under an unsaid sequence);
+    the others take the first unused word of their kind, in reading order."""
+    said_after: dict[int, set[int]] = {}  # controller word -> the name slots after it
+    c = n = 0
+    for tok in key.split():
+        if tok == "C":
+            said_after[c] = set()
+            c += 1
+        elif tok == "N":
+            if c:
+                said_after[c - 1].add(n)
+            n += 1
+    composites: list[tuple[str, set[int]]] = []  # kind, the name slots of its leaf children
+    leaf_no = itertools.count()
+
+    def scan(node: Node) -> None:
+        held: set[int] = set()
+        composites.append((node.type.value, held))
+        for child in node.children:
+            if child.is_leaf:
+                li = next(leaf_no)
+                if li in slot_of:
+                    held.add(slot_of[li])
+            else:
+                scan(child)
+
+    if not tree.is_leaf:
+        scan(tree)
+    bound: list[int | None] = [None] * len(composites)
+    used: set[int] = set()
+    for greedy in (False, True):
+        for i, (kind, held) in enumerate(composites):
+            if bound[i] is not None:
+                continue
+            for j, word in enumerate(controllers):
+                if word == kind and j not in used and (greedy or held & said_after.get(j, set())):
+                    bound[i] = j
+                    used.add(j)
+                    break
+    return bound
 
 
 def _decided(rule: Rule) -> bool:

@@ -352,3 +352,15 @@ def test_the_fallback_puts_what_was_built_before_it_under_the_controller_after_i
                           skills)
     assert got == fallback(action("request_help"),
                            sequence(action("correct_positioning"), action("assembly")))
+
+
+def test_a_controller_word_is_the_composite_that_holds_the_names_said_after_it(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a sequence node, add child nodes a_a and b_b, and then add a parallel "
+                 "node, add child nodes c_c and d_d.",
+                 sequence(sequence(action("a_a"), action("b_b")),
+                          parallel(action("c_c"), action("d_d"))))
+    got = memory.match("Generate a selector node, add child nodes e_e and f_f, and then add a "
+                       "parallel node, add child nodes g_g and h_h.", [])
+    assert got == sequence(fallback(action("e_e"), action("f_f")),
+                           parallel(action("g_g"), action("h_h")))
