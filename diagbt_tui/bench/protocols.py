@@ -4,10 +4,12 @@ A scenario is a skill pack (`skills/mdi-bt/<scenario>/`), read with the same
 `SkillStore` as the apartment's skills. Each instruction goes to the learned-rule
 memory first, then to the shared `Understander` (the apartment's parser, grounding
 and combiner) when it is available, then to the rule memory's clause-by-clause
-fallback. After scoring, in `sep` and `inc`, a wrong or missing tree is handed with
-the correct one to the learner, as a teacher would in the dialogue; a right one counts
-as a vote for the rule that gave it, or, when the parser or the fallback gave it, is
-learned as a rule itself (`RuleMemory.learn` on our tree): nobody corrected it.
+fallback (which also answers an explicit description whose parse leaves out a node
+name the description spells). After scoring, in `sep` and `inc`, a wrong or missing
+tree is handed with the correct one to the learner, as a teacher would in the
+dialogue; a right one counts as a vote for the rule that gave it, or, when the parser
+or the fallback gave it, is learned as a rule itself (`RuleMemory.learn` on our tree):
+nobody corrected it.
 """
 
 from __future__ import annotations
@@ -112,10 +114,18 @@ class Pipeline:
         if found is not None:
             return found.tree, found.rule.kind
         tree = self._understand(text, skills)
-        if tree is not None:
+        if tree is not None and self._keeps_names(text, tree, skills):
             return tree, "understander"
-        tree = self.memory.fallback(text, skills)
-        return tree, "fallback" if tree is not None else "none"
+        # a parse that leaves out a node the description spells: the fallback keeps them all
+        # (sep: the parser was right for 1 of 14 such level-1 instructions)
+        found = self.memory.fallback(text, skills)
+        if found is not None:
+            return found, "fallback"
+        return (tree, "understander") if tree is not None else (None, "none")
+
+    def _keeps_names(self, text: str, tree: Node, skills: list[Skill]) -> bool:
+        leaves = {leaf.name for leaf in tree.leaves()}
+        return all(name in leaves for name in self.memory.spelled_names(text, skills))
 
     def _understand(self, text: str, skills: list[Skill]) -> Node | None:
         if not self.use_understander:

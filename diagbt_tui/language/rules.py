@@ -335,6 +335,12 @@ class RuleMemory:
                 return found
         return None
 
+    def spelled_names(self, text: str, skills: Sequence[Skill]) -> list[str]:
+        """The node names an explicit description spells, read as the rules read them
+        (respelled where teachers or the pack say so); [] for any other sentence."""
+        vocab = self._vocabulary(skills)
+        return [self._ground_name(n, vocab) for n in self._structure(norm_text(text), vocab)[1]]
+
     def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
         """Last resort: every clause grounded to its nearest node, in a sequence."""
         vocab = self._vocabulary(skills)

@@ -364,3 +364,16 @@ def test_a_controller_word_is_the_composite_that_holds_the_names_said_after_it(e
                        "parallel node, add child nodes g_g and h_h.", [])
     assert got == sequence(fallback(action("e_e"), action("f_f")),
                            parallel(action("g_g"), action("h_h")))
+
+
+def test_a_parse_that_leaves_out_a_spelled_node_gives_way_to_the_fallback(encoder):
+    from diagbt_tui.bench.protocols import Pipeline
+
+    skills = _skills("grab_parts", "request_help")
+    pipeline = Pipeline(skills, RuleMemory(encoder=encoder), encoder)
+    text = "Create a selector node with child nodes condition, grab_parts, and request_help."
+    parsed = pipeline._understand(text, pipeline.skills())
+    assert parsed is None or "condition" not in {leaf.name for leaf in parsed.leaves()}
+    tree, source = pipeline.answer(text)
+    assert (tree, source) == (fallback(action("condition"), action("grab_parts"),
+                                       action("request_help")), "fallback")
