@@ -369,10 +369,14 @@ class RuleMemory:
         key, names, controllers = self._structure(t, vocab)
         if not names:
             return None
-        coarse = self._best(self.rules, "structure", key)
-        best = self._best(self.rules, "structure", self._structure(t, vocab, fine=True)[0])
-        if best is None or (coarse is not None and not _decided(best)):
-            best = coarse  # a finer shape whose teachings disagree does not outvote the coarse one
+        coarse = best = self._best(self.rules, "structure", key)
+        for finer in (self._structure(t, vocab, fine=True)[0],
+                      self._structure(t, vocab, mid=True)[0]):
+            rule = self._best(self.rules, "structure", finer)
+            # a finer shape whose teachings disagree does not outvote the coarse one
+            if rule is not None and (coarse is None or _decided(rule)):
+                best = rule
+                break
         if best is None:
             return None
         grounded = [self._ground_name(n, vocab) for n in names]
@@ -477,6 +481,7 @@ class RuleMemory:
             if template is not None:
                 fine = self._structure(t, vocab, fine=True)[0]
                 self._refine(key, fine, template)
+                self._refine_mid(key, self._structure(t, vocab, mid=True)[0], template)
                 learned = self._add_vote("structure", key, template)
                 coarse = self._best(self.rules, "structure", key)
                 if coarse is not None and fine != key and fine not in coarse.shapes:
@@ -503,6 +508,16 @@ class RuleMemory:
         wider = bool(set(coarse.shapes) - {fine})  # the coarse rule covers other shapes too
         if known or (wider and coarse.tree != template):
             self._add_vote("structure", fine, template)
+
+    def _refine_mid(self, key: str, mid: str, template: Any) -> None:
+        """The coarse key with the words before each later controller ("C N and a C N" /
+        "C N and add a C N": siblings or nested) becomes a rule once its coarse rule
+        gives another tree; after that it keeps voting."""
+        coarse = self._best(self.rules, "structure", key)
+        if mid == key or coarse is None:
+            return
+        if self._best(self.rules, "structure", mid) is not None or coarse.tree != template:
+            self._add_vote("structure", mid, template)
 
     def _add_vote(self, kind: str, key: str, template: Any) -> str:
         """One rule per sentence shape: a new tree for a known shape is a vote in it."""
@@ -624,10 +639,11 @@ class RuleMemory:
 
     # --- grounding ------------------------------------------------------------------
     def _structure(
-        self, t: str, vocab: _Vocab, fine: bool = False
+        self, t: str, vocab: _Vocab, fine: bool = False, mid: bool = False
     ) -> tuple[str, list[str], list[str]]:
         """The slot key of an explicit description, its node names and controllers
-        (with `fine`, the key keeps the relation words between the slots too)."""
+        (with `fine`, the key keeps the relation words between the slots too; with `mid`,
+        the two words before each later controller: "and a C" / "and then add a C")."""
         if not re.search(r"\bnodes?\b|_|\bbt\b", t):
             return "", [], []
         key: list[str] = []
@@ -639,23 +655,28 @@ class RuleMemory:
         if len(re.findall(r"\w+_\w+", t)) > 1:  # "a selector node named cook_rice": a label
             t = re.sub(r"\b(?:named|called|with the name(?: of)?)\s+\w+", " ", t)
         previous = ""
+        recent: list[str] = []  # the words since the last slot
         for word in _WORD_RE.findall(t):
             if word in names and word != previous:  # "if x_y succeeds": the node named before
                 continue
             previous = word
-            if word in listed:
+            if word in listed or (("_" in word or word in vocab.initial)
+                                  and word not in GENERIC_WORDS and word not in CONTROLLER_WORDS):
                 key.append("N")
                 names.append(word)
             elif word in CONTROLLER_WORDS:
+                if mid and key:
+                    key.append(f"[{' '.join(recent[-2:])}]")
                 key.append("C")
                 controllers.append(CONTROLLER_WORDS[word])
-            elif ("_" in word or word in vocab.initial) and word not in GENERIC_WORDS:
-                key.append("N")
-                names.append(word)
             elif word == "it" and controllers:
                 key.append("it")
-            elif fine and word in RELATION_WORDS and key:
-                key.append(word)
+            else:
+                recent.append(word)
+                if fine and word in RELATION_WORDS and key:
+                    key.append(word)
+                continue
+            recent = []
         return " ".join(key), names, controllers
 
     def _ground_name(self, token: str, vocab: _Vocab) -> str:

@@ -366,6 +366,25 @@ def test_a_controller_word_is_the_composite_that_holds_the_names_said_after_it(e
                            parallel(action("g_g"), action("h_h")))
 
 
+def test_the_words_before_a_later_controller_say_nested_or_siblings(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a parallel node with child nodes a_a and b_b, and a selector node with "
+                 "child nodes c_c and d_d.",
+                 parallel(action("a_a"), action("b_b"), fallback(action("c_c"), action("d_d"))))
+    memory.learn("Create a selector node with child nodes e_e and f_f, and add a parallel node "
+                 "with child nodes g_g and h_h.",
+                 sequence(fallback(action("e_e"), action("f_f")),
+                          parallel(action("g_g"), action("h_h"))))
+    got = memory.match("Generate a selector node, add child nodes p_p and q_q, and add a "
+                       "sequence node with child nodes r_r and s_s.", [])
+    assert got == sequence(fallback(action("p_p"), action("q_q")),
+                           sequence(action("r_r"), action("s_s")))
+    got = memory.match("Generate a sequence node, add child nodes p_p and q_q, and a parallel "
+                       "node with child nodes r_r and s_s.", [])
+    assert got == sequence(action("p_p"), action("q_q"),
+                           parallel(action("r_r"), action("s_s")))
+
+
 def test_a_parse_that_leaves_out_a_spelled_node_gives_way_to_the_fallback(encoder):
     from diagbt_tui.bench.protocols import Pipeline
 
