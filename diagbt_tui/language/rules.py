@@ -27,6 +27,7 @@ an instruction before it is scored: the caller calls `match` first, then `learn`
 
 from __future__ import annotations
 
+import itertools
 import logging
 import re
 from collections.abc import Mapping, Sequence
@@ -335,6 +336,12 @@ class RuleMemory:
                 return found
         return None
 
+    def spelled_names(self, text: str, skills: Sequence[Skill]) -> list[str]:
+        """The node names an explicit description spells, read as the rules read them
+        (respelled where teachers or the pack say so); [] for any other sentence."""
+        vocab = self._vocabulary(skills)
+        return [self._ground_name(n, vocab) for n in self._structure(norm_text(text), vocab)[1]]
+
     def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
         """Last resort: every clause grounded to its nearest node, in a sequence."""
         vocab = self._vocabulary(skills)
@@ -363,10 +370,14 @@ class RuleMemory:
         key, names, controllers = self._structure(t, vocab)
         if not names:
             return None
-        coarse = self._best(self.rules, "structure", key)
-        best = self._best(self.rules, "structure", self._structure(t, vocab, fine=True)[0])
-        if best is None or (coarse is not None and not _decided(best)):
-            best = coarse  # a finer shape whose teachings disagree does not outvote the coarse one
+        coarse = best = self._best(self.rules, "structure", key)
+        for finer in (self._structure(t, vocab, fine=True)[0],
+                      self._structure(t, vocab, mid=True)[0]):
+            rule = self._best(self.rules, "structure", finer)
+            # a finer shape whose teachings disagree does not outvote the coarse one
+            if rule is not None and (coarse is None or _decided(rule)):
+                best = rule
+                break
         if best is None:
             return None
         grounded = [self._ground_name(n, vocab) for n in names]
@@ -467,10 +478,11 @@ class RuleMemory:
             return self._learn_goal(goal, tree)
         key, names, controllers = self._structure(t, vocab)
         if names:
-            template = self._structure_template(tree, names, controllers, vocab)
+            template = self._structure_template(tree, names, controllers, vocab, key)
             if template is not None:
                 fine = self._structure(t, vocab, fine=True)[0]
                 self._refine(key, fine, template)
+                self._refine_mid(key, self._structure(t, vocab, mid=True)[0], template)
                 learned = self._add_vote("structure", key, template)
                 coarse = self._best(self.rules, "structure", key)
                 if coarse is not None and fine != key and fine not in coarse.shapes:
@@ -498,6 +510,16 @@ class RuleMemory:
         if known or (wider and coarse.tree != template):
             self._add_vote("structure", fine, template)
 
+    def _refine_mid(self, key: str, mid: str, template: Any) -> None:
+        """The coarse key with the words before each later controller ("C N and a C N" /
+        "C N and add a C N": siblings or nested) becomes a rule once its coarse rule
+        gives another tree; after that it keeps voting."""
+        coarse = self._best(self.rules, "structure", key)
+        if mid == key or coarse is None:
+            return
+        if self._best(self.rules, "structure", mid) is not None or coarse.tree != template:
+            self._add_vote("structure", mid, template)
+
     def _add_vote(self, kind: str, key: str, template: Any) -> str:
         """One rule per sentence shape: a new tree for a known shape is a vote in it."""
         for rule in self.rules:
@@ -522,7 +544,8 @@ class RuleMemory:
         return "goal"
 
     def _structure_template(
-        self, tree: Node, names: list[str], controllers: list[str], vocab: _Vocab
+        self, tree: Node, names: list[str], controllers: list[str], vocab: _Vocab,
+        key: str = "",
     ) -> Any:
         grounded = [self._ground_name(n, vocab) for n in names]
         leaves = list(tree.leaves())
@@ -545,19 +568,15 @@ class RuleMemory:
             votes[leaves[li].name] = votes.get(leaves[li].name, 0) + 1
         if len(slot_of) != len(leaves):
             return None  # a node no name in the sentence stands for: memorise instead
+        bound = iter(_bind_controllers(tree, slot_of, controllers, key))
         counter = iter(range(len(leaves)))
-        used_c: set[int] = set()
 
         def build(node: Node) -> Any:
             if node.is_leaf:
                 li = next(counter)
                 return f"$n{slot_of[li]}" if li in slot_of else _literal(node)
-            kind: str = node.type.value
-            for j, c in enumerate(controllers):
-                if j not in used_c and c == kind:
-                    used_c.add(j)
-                    kind = f"$c{j}"
-                    break
+            j = next(bound)
+            kind = node.type.value if j is None else f"$c{j}"
             return {"type": kind, "children": [build(c) for c in node.children]}
 
         return build(tree)
@@ -620,35 +639,44 @@ class RuleMemory:
 
     # --- grounding ------------------------------------------------------------------
     def _structure(
-        self, t: str, vocab: _Vocab, fine: bool = False
+        self, t: str, vocab: _Vocab, fine: bool = False, mid: bool = False
     ) -> tuple[str, list[str], list[str]]:
         """The slot key of an explicit description, its node names and controllers
-        (with `fine`, the key keeps the relation words between the slots too)."""
+        (with `fine`, the key keeps the relation words between the slots too; with `mid`,
+        the two words before each later controller: "and a C" / "and then add a C")."""
         if not re.search(r"\bnodes?\b|_|\bbt\b", t):
             return "", [], []
         key: list[str] = []
         names: list[str] = []
         controllers: list[str] = []
-        t = re.sub(r"\b([a-z]+) bt\b", r"\1_bt", t)
+        t = re.sub(r"\b(?!(?:the|a|an|this|that)\b)([a-z]+) bt\b", r"\1_bt", t)
+        t = _REPEAT_RE.sub(lambda m: _repeated(m, vocab.initial), t)
         listed = _listed_words(t)
         if len(re.findall(r"\w+_\w+", t)) > 1:  # "a selector node named cook_rice": a label
             t = re.sub(r"\b(?:named|called|with the name(?: of)?)\s+\w+", " ", t)
+        previous = ""
+        recent: list[str] = []  # the words since the last slot
         for word in _WORD_RE.findall(t):
-            if word in names:  # "if target_location succeeds": the node named before
+            if word in names and word != previous:  # "if x_y succeeds": the node named before
                 continue
-            if word in listed:
+            previous = word
+            if word in listed or (("_" in word or word in vocab.initial)
+                                  and word not in GENERIC_WORDS and word not in CONTROLLER_WORDS):
                 key.append("N")
                 names.append(word)
             elif word in CONTROLLER_WORDS:
+                if mid and key:
+                    key.append(f"[{' '.join(recent[-2:])}]")
                 key.append("C")
                 controllers.append(CONTROLLER_WORDS[word])
-            elif ("_" in word or word in vocab.initial) and word not in GENERIC_WORDS:
-                key.append("N")
-                names.append(word)
             elif word == "it" and controllers:
                 key.append("it")
-            elif fine and word in RELATION_WORDS and key:
-                key.append(word)
+            else:
+                recent.append(word)
+                if fine and word in RELATION_WORDS and key:
+                    key.append(word)
+                continue
+            recent = []
         return " ".join(key), names, controllers
 
     def _ground_name(self, token: str, vocab: _Vocab) -> str:
@@ -664,9 +692,10 @@ class RuleMemory:
         from rapidfuzz import process
         from rapidfuzz.fuzz import ratio
 
-        best = process.extractOne(
-            token, list(vocab.kinds), scorer=ratio, score_cutoff=NEAR_SPELLING
-        )
+        # only towards the pack's own names: a near name a teacher taught ("grab_ingredients"
+        # for "grab_ingredient") is, in MDI-BT, always another node the truth keeps verbatim
+        own = [name for name in vocab.kinds if name in vocab.initial]
+        best = process.extractOne(token, own, scorer=ratio, score_cutoff=NEAR_SPELLING)
         if best is not None:
             return str(best[0])
         return token  # a node the instruction names and the robot does not have (yet)
@@ -779,7 +808,8 @@ class RuleMemory:
         kids: list[Node] = []
         for child in t["children"]:
             node = self._build(child, names, controllers, phrases, vocab)
-            if not (kids and node.is_leaf and kids[-1] == node):  # two clauses, one step
+            named = isinstance(child, str) and child.startswith("$n")  # "two x_y nodes"
+            if named or not (kids and node.is_leaf and kids[-1] == node):  # two clauses, one step
                 kids.append(node)
         return Node(NodeType(kind), children=tuple(kids))
 
@@ -855,6 +885,53 @@ def declared_controller(t: str) -> tuple[str | None, str]:
     return (CONTROLLER_WORDS[m.group(1)], body) if body else (None, t)
 
 
+def _bind_controllers(
+    tree: Node, slot_of: Mapping[int, int], controllers: Sequence[str], key: str
+) -> list[int | None]:
+    """Per composite of `tree` (depth first), the controller word it stands for, or None.
+    A composite holding names said after a controller word of its kind is that word's
+    ("a selector node with a_b, then a parallel node with c_d" under an unsaid sequence);
+    the others take the first unused word of their kind, in reading order."""
+    said_after: dict[int, set[int]] = {}  # controller word -> the name slots after it
+    c = n = 0
+    for tok in key.split():
+        if tok == "C":
+            said_after[c] = set()
+            c += 1
+        elif tok == "N":
+            if c:
+                said_after[c - 1].add(n)
+            n += 1
+    composites: list[tuple[str, set[int]]] = []  # kind, the name slots of its leaf children
+    leaf_no = itertools.count()
+
+    def scan(node: Node) -> None:
+        held: set[int] = set()
+        composites.append((node.type.value, held))
+        for child in node.children:
+            if child.is_leaf:
+                li = next(leaf_no)
+                if li in slot_of:
+                    held.add(slot_of[li])
+            else:
+                scan(child)
+
+    if not tree.is_leaf:
+        scan(tree)
+    bound: list[int | None] = [None] * len(composites)
+    used: set[int] = set()
+    for greedy in (False, True):
+        for i, (kind, held) in enumerate(composites):
+            if bound[i] is not None:
+                continue
+            for j, word in enumerate(controllers):
+                if word == kind and j not in used and (greedy or held & said_after.get(j, set())):
+                    bound[i] = j
+                    used.add(j)
+                    break
+    return bound
+
+
 def _decided(rule: Rule) -> bool:
     """The rule's most voted tree has more votes than any other taught for its key
     (and at least FINE_VOTES): a tie between teachings is no evidence."""
@@ -896,7 +973,7 @@ def _clauses(t: str) -> tuple[list[str], str]:
 
 
 _LIST_RE = re.compile(
-    r"\b(?:child nodes?|nodes)\s+(\w+(?:(?:,\s*|,?\s+and\s+|,?\s+or\s+)\w+)+)"
+    r"\b(?:child nodes?|nodes)[,:]?\s+(\w+(?:(?:,\s*|,?\s+and\s+|,?\s+or\s+)\w+)+)"
     r"(?=\s+as\b|\s+to\b|\s*,|\s*$|\s+then\b|\s+and\s+(?:a|an|then)\b)"
 )
 _LIST_BEFORE_RE = re.compile(
@@ -912,10 +989,25 @@ _NOT_NAMES = frozenset({"and", "or", "then", "the", "a", "an", "to", "for", "tha
 def _segments_template(key: str) -> Any:
     """The fallback reading of an explicit description's slot key ("C N N C N N"): the
     first controller over the nodes named after it, each later controller a child of it
-    over the nodes named after that one (a sequence when no controller comes first)."""
+    over the nodes named after that one (a sequence when no controller comes first).
+    "..., and add it to a C node with N": what was built before "it" goes last under
+    the controller named after it ("it C N N" -> $c1($n2, $n3, <the part before>))."""
+    m = re.search(r"\bit (?=C\b)", key)
+    if m is None:
+        return _segments(key.split(), 0, 0)
+    before, after = key[:m.start()].split(), key[m.end():].split()
+    inner = _segments(before, 0, 0)
+    outer = _segments(after, before.count("N"), before.count("C"))
+    if inner is None or outer is None:
+        return inner or outer
+    return {**outer, "children": [*outer["children"], inner]}
+
+
+def _segments(tokens: list[str], n: int, c: int) -> Any:
+    """`_segments_template` over key tokens whose first name and controller slots are
+    `$n<n>` and `$c<c>`."""
     groups: list[tuple[str, list[str]]] = []
-    n = c = 0
-    for tok in key.split():
+    for tok in tokens:
         if tok == "C":
             groups.append((f"$c{c}", []))
             c += 1
@@ -932,14 +1024,27 @@ def _segments_template(key: str) -> Any:
     return {"type": root_kind, "children": kids} if kids else None
 
 
+#: "three parts_detection nodes": one name said for several nodes of the same kind
+_REPEAT_RE = re.compile(r"\b(two|three|four) (\w+) nodes\b")
+_COUNTS = {"two": 2, "three": 3, "four": 4}
+
+
+def _repeated(m: re.Match[str], initial: frozenset[str]) -> str:
+    """The name of a "two x_y nodes" written once per node (the numeral's count)."""
+    word = m.group(2)
+    if ("_" not in word and word not in initial) or word in GENERIC_WORDS:
+        return m.group(0)  # "two child nodes", "two action nodes"
+    return " ".join([word] * _COUNTS[m.group(1)]) + " nodes"
+
+
 def _listed_words(t: str) -> set[str]:
     """Plain words listed as child nodes ("child nodes cutting and boiling", "condition
     and execution_steps"): in an explicit description they are node names too."""
     out: set[str] = set()
     for m in [*_LIST_RE.finditer(t), *_LIST_BEFORE_RE.finditer(t)]:
         items = re.split(r",\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+", m.group(1))
-        if all(i and i not in _NOT_NAMES and i not in CONTROLLER_WORDS and not i.endswith("ly")
-               for i in items):
+        if all(i and i not in _NOT_NAMES and i not in CONTROLLER_WORDS
+               and ("_" in i or not i.endswith("ly")) for i in items):  # not "simultaneously"
             out.update(i for i in items if "_" not in i)
     return out
 

@@ -296,3 +296,115 @@ def test_a_goal_taught_two_ways_gives_the_tree_taught_most_often(encoder):
     assert len([r for r in memory.rules if r.kind == "goal"]) == 1  # one goal, three votes
     known = memory.extend_skills(skills)
     assert memory.match("Perform task: assemble the parts safely.", known) == usual
+
+
+# --- names in explicit descriptions ------------------------------------------------------
+
+
+def test_a_plain_word_listed_beside_a_name_ending_in_ly_is_a_node(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a selector node with child nodes a_a, b_b and c_c.",
+                 fallback(action("a_a"), action("b_b"), action("c_c")))
+    got = memory.match("Create a selector node with child nodes condition, grab_parts, and "
+                       "interrupt_assembly.", [])
+    assert got == fallback(action("condition"), action("grab_parts"),
+                           action("interrupt_assembly"))
+
+
+def test_a_plain_word_in_a_child_list_after_a_comma_is_a_node(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a sequence node with two child nodes, a_a and b_b.",
+                 sequence(action("a_a"), action("b_b")))
+    got = memory.match("Create a selector node with two child nodes, prepare_food and reuse", [])
+    assert got == fallback(action("prepare_food"), action("reuse"))
+
+
+def test_a_numeral_before_a_name_repeats_the_node(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a selector node with child nodes a_a, b_b and c_c.",
+                 fallback(action("a_a"), action("b_b"), action("c_c")))
+    got = memory.match("Insert a fallback node, add three parts_detection nodes as child nodes",
+                       [])
+    assert got == fallback(action("parts_detection"), action("parts_detection"),
+                           action("parts_detection"))
+    got = memory.match("Create a selector node with two grab_parts nodes and a "
+                       "positioning_parts node as child nodes", [])
+    assert got == fallback(action("grab_parts"), action("grab_parts"),
+                           action("positioning_parts"))
+
+
+def test_the_bt_is_no_node_name_but_reuse_bt_is(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Add the a_a node.", action("a_a"))
+    assert memory.match("Reuse the bt node notification_exception.", []) == action(
+        "notification_exception")
+    memory.learn("Add child nodes a_a and b_b.", sequence(action("a_a"), action("b_b")))
+    assert memory.match("Add child nodes reuse bt and c_c.", []) == sequence(
+        action("reuse_bt"), action("c_c"))
+
+
+def test_a_near_name_is_respelled_towards_the_packs_names_only(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("positioning_parts", "use_tools")
+    text = "Create a parallel node with {} and use_tools as child nodes."
+    memory.learn(text.format("grab_ingredients"),
+                 parallel(action("grab_ingredients"), action("use_tools")), skills)
+    known = memory.extend_skills(skills)
+    assert memory.match(text.format("grab_ingredient"), known) == parallel(
+        action("grab_ingredient"), action("use_tools"))  # taught, not the pack's: kept
+    assert memory.match(text.format("position_parts"), known) == parallel(
+        action("positioning_parts"), action("use_tools"))
+
+
+def test_the_fallback_puts_what_was_built_before_it_under_the_controller_after_it(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("correct_positioning", "assembly", "request_help")
+    got = memory.fallback("Create a sequence node with correct_positioning and assembly as "
+                          "child nodes, and place it in a selector node with request_help",
+                          skills)
+    assert got == fallback(action("request_help"),
+                           sequence(action("correct_positioning"), action("assembly")))
+
+
+def test_a_controller_word_is_the_composite_that_holds_the_names_said_after_it(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a sequence node, add child nodes a_a and b_b, and then add a parallel "
+                 "node, add child nodes c_c and d_d.",
+                 sequence(sequence(action("a_a"), action("b_b")),
+                          parallel(action("c_c"), action("d_d"))))
+    got = memory.match("Generate a selector node, add child nodes e_e and f_f, and then add a "
+                       "parallel node, add child nodes g_g and h_h.", [])
+    assert got == sequence(fallback(action("e_e"), action("f_f")),
+                           parallel(action("g_g"), action("h_h")))
+
+
+def test_the_words_before_a_later_controller_say_nested_or_siblings(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a parallel node with child nodes a_a and b_b, and a selector node with "
+                 "child nodes c_c and d_d.",
+                 parallel(action("a_a"), action("b_b"), fallback(action("c_c"), action("d_d"))))
+    memory.learn("Create a selector node with child nodes e_e and f_f, and add a parallel node "
+                 "with child nodes g_g and h_h.",
+                 sequence(fallback(action("e_e"), action("f_f")),
+                          parallel(action("g_g"), action("h_h"))))
+    got = memory.match("Generate a selector node, add child nodes p_p and q_q, and add a "
+                       "sequence node with child nodes r_r and s_s.", [])
+    assert got == sequence(fallback(action("p_p"), action("q_q")),
+                           sequence(action("r_r"), action("s_s")))
+    got = memory.match("Generate a sequence node, add child nodes p_p and q_q, and a parallel "
+                       "node with child nodes r_r and s_s.", [])
+    assert got == sequence(action("p_p"), action("q_q"),
+                           parallel(action("r_r"), action("s_s")))
+
+
+def test_a_parse_that_leaves_out_a_spelled_node_gives_way_to_the_fallback(encoder):
+    from diagbt_tui.bench.protocols import Pipeline
+
+    skills = _skills("grab_parts", "request_help")
+    pipeline = Pipeline(skills, RuleMemory(encoder=encoder), encoder)
+    text = "Create a selector node with child nodes condition, grab_parts, and request_help."
+    parsed = pipeline._understand(text, pipeline.skills())
+    assert parsed is None or "condition" not in {leaf.name for leaf in parsed.leaves()}
+    tree, source = pipeline.answer(text)
+    assert (tree, source) == (fallback(action("condition"), action("grab_parts"),
+                                       action("request_help")), "fallback")
