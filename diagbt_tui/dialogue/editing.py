@@ -9,13 +9,12 @@ answers with one line. Habits (standing conditions) and "stop" live here too.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.engine import Engine, RunningTree
-from diagbt_tui.bt.snapshot import Snapshot, Status
+from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, action, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.explain import Why
@@ -37,7 +36,7 @@ class Undo:
     """How to take back one edit: its inverse ops, the habit it switched, or the stop.
 
     A stop cannot be taken back by ops (halting resets the whole tree), so it keeps the
-    tree it halted and how many top-level steps had finished: undo runs the rest.
+    tree it halted and the ids of the steps that had finished: undo runs the rest.
     """
 
     what: str
@@ -45,7 +44,7 @@ class Undo:
     habit: str | None = None
     habit_was_on: bool = False
     halted: RunningTree | None = None
-    steps_done: int = 0
+    done: tuple[str, ...] = ()
 
 
 class _Everything(set):  # type: ignore[type-arg]
@@ -280,34 +279,27 @@ class LiveEdits:
     def _cancel(self) -> list[Reply]:
         if not self.busy or self.running is None:
             return [Reply("info", self.phrases.say("nothing_to_stop"))]
-        steps_done = self._steps_done()
+        done = self._done_steps()
         self.running.halt()
         self._reported = True
         self._snapshot = self.running.snapshot()
         text = self.phrases.say("stopped")
-        self._undo.append(Undo(text, halted=self.running, steps_done=steps_done))
+        self._undo.append(Undo(text, halted=self.running, done=done))
         return [Reply("confirm", text)]
 
-    def _steps_done(self) -> int:
-        """How many top-level steps of the running sequence have succeeded (a prefix)."""
+    def _done_steps(self) -> tuple[str, ...]:
+        """The ids of the steps of the running plan that have succeeded (`finished_ids`)."""
         states = self.snapshot()
-        if states is None or self.tree is None or self.tree.type is not NodeType.SEQUENCE:
-            return 0
-        by_id = states.by_id()
-        count = 0
-        while count < len(self.tree.children):
-            state = by_id.get(f"0.{count}")
-            if state is None or state.status is not Status.SUCCESS:
-                break
-            count += 1
-        return count
+        if states is None or self.tree is None:
+            return ()
+        return finished_ids(self.tree, states.by_id())
 
     def _resume(self, entry: Undo) -> list[Reply]:
         """Undo a stop: run what was left, from the step it halted (done steps stay done)."""
         if entry.halted is not self.running or self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("nothing_to_undo"))]
         tree = self.tree
-        done, rest = finished_steps(tree, entry.steps_done)
+        done, rest = finished_steps(tree, entry.done)
         try:
             running = self.engine.load(tree, done=done)  # the whole plan, finished steps ✔
         except DiagbtError as err:
@@ -423,13 +415,51 @@ def _leaves_before(tree: Node, node_id: str, done: set[str]) -> Node | None:
     return sequence(*leaves) if leaves else None
 
 
-def finished_steps(tree: Node, steps_done: int) -> tuple[list[str], Node]:
-    """The ids of a plan's first `steps_done` top-level steps (to load them as done) and
-    the plan without them (what is left to say); a plan that is no sequence has none."""
-    if not steps_done or tree.type is not NodeType.SEQUENCE:
-        return [], tree
-    rest = dataclasses.replace(tree, children=tree.children[steps_done:])
-    return [f"0.{i}" for i in range(steps_done)], rest
+def finished_ids(node: Node, states: Mapping[str, NodeState], here: str = "0",
+                 ) -> tuple[str, ...]:
+    """The ids of a plan's steps that have succeeded: a sequence's finished prefix, then
+    the same inside the step it stopped at when that is a sequence too (a step the robot
+    repaired, "put the phone down first", is a sequence of its own)."""
+    if node.type is not NodeType.SEQUENCE:
+        return ()
+    done: list[str] = []
+    for index, child in enumerate(node.children):
+        step = f"{here}.{index}"
+        state = states.get(step)
+        if state is None or state.status is not Status.SUCCESS:
+            return (*done, *finished_ids(child, states, step))
+        done.append(step)
+    return tuple(done)
+
+
+def finished_steps(tree: Node, done: Sequence[str]) -> tuple[list[str], Node]:
+    """The ids of a plan's finished steps `done` (to load them as done) and the plan
+    without them (what is left to say)."""
+    rest: Node | None = tree
+    for node_id in sorted(done, key=_path, reverse=True):  # later ids first: earlier stay
+        rest = prune(rest, node_id) if rest is not None else None
+    return list(done), rest if rest is not None else tree
+
+
+def prune(tree: Node, node_id: str) -> Node | None:
+    """`tree` without the node at `node_id`; parents left empty go too (None: nothing left)."""
+    return _without(tree, "0", node_id)
+
+
+def _without(node: Node, here: str, gone: str) -> Node | None:
+    if here == gone:
+        return None
+    if not gone.startswith(here + "."):
+        return node
+    kids = [k for k in (_without(c, f"{here}.{i}", gone) for i, c in enumerate(node.children))
+            if k is not None]
+    if not kids or (node.is_decorator and len(kids) != 1):
+        return None
+    return node.with_children(kids)
+
+
+def _path(node_id: str) -> tuple[int, ...]:
+    return tuple(int(part) for part in node_id.split("."))
 
 
 def _steps(node: Node) -> list[Node]:

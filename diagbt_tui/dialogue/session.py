@@ -36,7 +36,13 @@ from diagbt_tui.bt.spec import (
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.answers import Answers, only_checks
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
-from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo, finished_steps
+from diagbt_tui.dialogue.editing import (
+    ALL_ANSWERED,
+    LiveEdits,
+    Undo,
+    finished_steps,
+    prune,
+)
 from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.phrases import (
     Phrases,
@@ -88,7 +94,7 @@ class Pending:
     conflict: Conflict | None = None
     tree: Node | None = None
     answered: set[tuple[str, str]] = field(default_factory=set)
-    steps_done: int = 0  # relearn: the top-level steps of `tree` that ran before it failed
+    done: tuple[str, ...] = ()  # relearn: the ids of the steps of `tree` that ran before it failed
 
 
 class Session(LiveEdits, PutRequests):
@@ -244,7 +250,7 @@ class Session(LiveEdits, PutRequests):
             return
         name, what = taught  # a skill the user taught failed: offer to learn it anew
         self.pending = Pending("relearn", what, about=name, tree=self.tree,
-                               steps_done=self._steps_done())
+                               done=self._done_steps())
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
         self.events.append(_yes_no(f"{said} {offer}"))
 
@@ -769,7 +775,7 @@ class Session(LiveEdits, PutRequests):
         skill), "no" leaves it, anything else is the next instruction."""
         if self.phrases.starts_with_word("yes", text):
             self.pending = Pending("teach", pending.request, tree=pending.tree,
-                                   steps_done=pending.steps_done)
+                                   done=pending.done)
             reply = self.teacher.start(pending.request, pending.request, replace=pending.about)
             return [Reply("question", reply.text)]
         self.pending = None
@@ -791,7 +797,7 @@ class Session(LiveEdits, PutRequests):
         node = _get(tree, conflict.node_id)
         if no:
             what = self.speaker.step(node)
-            new = _remove(tree, conflict.node_id)
+            new = prune(tree, conflict.node_id)
             said = [Reply("info", self.phrases.say("wont_then", what=what))]
             if new is None:
                 return said
@@ -819,19 +825,19 @@ class Session(LiveEdits, PutRequests):
         self._build_understander()
         if pending is not None and pending.tree is not None:  # taught anew after it failed
             return [Reply("confirm", reply.text)] + self._carry_on(
-                pending.tree, pending.steps_done, reply.run)
+                pending.tree, pending.done, reply.run)
         return [Reply("confirm", reply.text)] + self._new_task(reply.run)
 
     def _teach_asks_yes_no(self) -> bool:
         """Whether the lesson waits for a yes or no (the read-back, "sounds like ...")."""
         return self.teacher.active and self.teacher.lesson.state in ("confirm", "similar")
 
-    def _carry_on(self, tree: Node, steps_done: int, request: str) -> list[Reply]:
+    def _carry_on(self, tree: Node, done: tuple[str, ...], request: str) -> list[Reply]:
         """Run the plan a relearned skill failed in again, from that skill's step (the
         steps before it stay done; the skill is expanded anew, so its new version runs);
         if that plan no longer loads, the relearned `request` alone."""
-        done, rest = finished_steps(tree, steps_done)
-        if self._start(tree, done) is not None:
+        ids, rest = finished_steps(tree, done)
+        if self._start(tree, ids) is not None:
             return self._new_task(request)
         return [Reply("tree", self.phrases.say("will_do", plan=self.speaker.plan(rest)),
                       tree=tree)]
@@ -965,23 +971,6 @@ def _replace(tree: Node, node_id: str, new: Node) -> Node:
     from diagbt_tui.language.merger import apply_op
 
     return apply_op(tree, EditOp("replace", node_id, new))
-
-
-def _remove(tree: Node, node_id: str) -> Node | None:
-    """`tree` without the node at `node_id`; parents left empty go too (None: nothing left)."""
-    return _without(tree, "0", node_id)
-
-
-def _without(node: Node, here: str, gone: str) -> Node | None:
-    if here == gone:
-        return None
-    if not gone.startswith(here + "."):
-        return node
-    kids = [k for k in (_without(c, f"{here}.{i}", gone) for i, c in enumerate(node.children))
-            if k is not None]
-    if not kids or (node.is_decorator and len(kids) != 1):
-        return None
-    return node.with_children(kids)
 
 
 def _yes_no(text: str) -> Reply:

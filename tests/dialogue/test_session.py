@@ -359,6 +359,22 @@ def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session)
     assert kinds(session.say("undo")) == ["info"]
 
 
+def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Session) -> None:
+    session.say("pick up the cup")
+    session.run_until_idle()
+    session.say("take the bowl to the bedroom")
+    session.say("yes")  # put the cup down first: the plan is one step, a sequence of its own
+    for _ in range(600):
+        session.step(0.5)
+        if session.world.facts()["holding"] == "bowl":
+            break
+    assert kinds(session.say("stop")) == ["confirm"]
+    replies = session.say("undo")
+    assert kinds(replies) == ["confirm"] and "cup" not in replies[0].text, replies[0].text
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["cup"] == "counter"
+
+
 @pytest.mark.parametrize(("text", "said"), [
     ("if the bedroom door is closed open it",
      "I'll open the bedroom door if the bedroom door is not open."),
