@@ -53,8 +53,8 @@ phrases:
   wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
   nothing_left: "OK. That leaves nothing to do."
   cant_do: "I can't {what}. I can {abilities}. Shall I learn it? (say yes and teach me, or no)"
-  holding_other: "I'm holding {held}. Shall I put it down first?"
-  unknown_place: "I don't know where {thing} is. Shall I look for it?"
+  holding_other: "I'm holding {held}. Shall I put {held:it} down first?"
+  unknown_place: "I don't know where {thing} is. Shall I look for {thing:it}?"
   yes_no: "Please say yes or no (or 'never mind')."
   wont_then: "OK, I won't {what}."
   did_you_mean_verb: "Did you mean '{text}'? (yes or no)"
@@ -205,10 +205,12 @@ states:
 # `look_for` (skills/primitives.yaml), so the language layer already calls it type B.
 learn_first: []
 
-# Number agreement in `steps` and `states` (as in templates.yaml): a verb right after
-# {a placeholder} that names a plural thing takes the plural form ("the keys are on the
-# shoe rack", "I know where the keys are").
+# Number agreement in `phrases`, `steps` and `states` (as in templates.yaml): a verb right
+# after {a placeholder} that names a plural thing takes the plural form ("the keys are on
+# the shoe rack", "I know where the keys are"); {a placeholder:it} is the pronoun for it
+# ("Shall I put them down first?").
 agreement:
   verbs: {is: are, was: were}
+  pronouns: {it: them}
   plural_endings: [s]
   singular_endings: [ss, us, is]

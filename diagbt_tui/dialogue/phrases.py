@@ -7,6 +7,7 @@ placeholders are a file error at load time, so a typo never reaches a user mid-t
 from __future__ import annotations
 
 import re
+import string
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -54,9 +55,11 @@ class Phrases:
     agreement: Agreement = field(default_factory=lambda: Agreement({"is": "are"}))
 
     def say(self, key: str, **values: Any) -> str:
-        """The phrase `key` with its placeholders filled."""
+        """The phrase `key` with its placeholders filled, in number with what they name
+        ("the keys are", "put them down")."""
         try:
-            return self.templates[key].format(**values)
+            template = self.agreement.apply(self.templates[key], values)
+            return _Agreeing(self.agreement).vformat(template, (), values)
         except KeyError as err:
             raise FileFormatError("skills/dialogue.yaml", f"phrase {key!r} needs {err}") from None
 
@@ -68,6 +71,18 @@ class Phrases:
         """Whether `text` starts with an answer word of `kind` ("no, the blue one")."""
         said = normalise(text)
         return any(said == w or said.startswith(w + " ") for w in self.words.get(kind, ()))
+
+
+class _Agreeing(string.Formatter):
+    """`{held:it}` is the pronoun for the thing `held` names; other fields as `format`."""
+
+    def __init__(self, agreement: Agreement) -> None:
+        self.agreement = agreement
+
+    def format_field(self, value: Any, format_spec: str) -> str:
+        if format_spec in self.agreement.pronouns and isinstance(value, str):
+            return self.agreement.pronoun(value, format_spec)
+        return str(super().format_field(value, format_spec))
 
 
 def load_phrases(path: Path | None = None) -> Phrases:

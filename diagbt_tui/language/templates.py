@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -29,20 +29,29 @@ class Agreement:
 
     A name is plural when its last word ends in one of `plural` and in none of
     `singular` ("keys", not "glass" or "bus"); a verb right after a placeholder that
-    names a plural thing takes its plural form (`verbs`). Data from a phrase file's
-    `agreement` section, so a world with "scissors" or "glasses" needs no code.
+    names a plural thing takes its plural form (`verbs`), and so does a pronoun written
+    as the placeholder's format spec, `{held:it}` ("it", "them"; `pronouns`). Data from
+    a phrase file's `agreement` section, so a world with "scissors" or "glasses" needs
+    no code.
     """
 
     verbs: Mapping[str, str]
     plural: tuple[str, ...] = ("s",)
     singular: tuple[str, ...] = ("ss", "us", "is")
+    pronouns: Mapping[str, str] = field(default_factory=lambda: {"it": "them"})
 
     @classmethod
     def from_data(cls, data: object) -> Agreement:
         section = data if isinstance(data, Mapping) else {}
         return cls({str(k): str(v) for k, v in (section.get("verbs") or {}).items()},
                    tuple(str(e) for e in section.get("plural_endings") or ("s",)),
-                   tuple(str(e) for e in section.get("singular_endings") or ("ss", "us", "is")))
+                   tuple(str(e) for e in section.get("singular_endings") or ("ss", "us", "is")),
+                   {str(k): str(v) for k, v in
+                    (section.get("pronouns") or {"it": "them"}).items()})
+
+    def pronoun(self, name: str, singular: str) -> str:
+        """The pronoun `singular` ("it") for the thing called `name` ("them" for "the keys")."""
+        return self.pronouns.get(singular, singular) if self.is_plural(name) else singular
 
     def is_plural(self, name: str) -> bool:
         words = name.lower().split()
