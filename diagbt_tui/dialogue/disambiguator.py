@@ -26,6 +26,9 @@ DRIVES = frozenset({"go_to"})
 HANDLES = frozenset({"pick"})
 #: Actions done at their target: the robot goes there first if the plan has not.
 NEEDS_NEAR = frozenset({"open", "close", "switch_on", "switch_off"})
+#: Actions done at the charging dock (precondition `at_dock`), and the dock's fixed id.
+AT_DOCK = frozenset({"charge"})
+DOCK = "charging_dock"
 
 
 @dataclass(frozen=True)
@@ -189,6 +192,8 @@ class Disambiguator:
             before += self._approach(str(args.get("target", "")), state)
             if name == "open":
                 state.opened.add(str(args.get("target", "")))
+        elif name in AT_DOCK and DOCK in self.entities:
+            before += self._approach(DOCK, state)
         elif name == "look_for":
             state.seen.add(str(args.get("object", "")))
         if before:
