@@ -33,6 +33,15 @@ phrases:
   where_what: "I can tell you where a thing is: name one, like 'where are the keys?'"
   already_back: "{thing} is already {where} {place}."
   holding_nothing: "Nothing: my gripper is empty."
+  # questions about the robot itself ("where are you?", "why did you stop?")
+  where_robot: "I'm in {room}."
+  where_robot_at: "I'm in {room}, at {place}."
+  where_robot_unknown: "I'm not sure where I am: I'm between rooms."
+  battery: "My battery is at {percent}%."
+  sees: "I can see {things}."
+  sees_nothing: "I can't see anything I know from here."
+  why_done: "I didn't stop: I finished what you asked ({plan})."
+  why_stopped: "You asked me to stop. Say 'undo' to carry on, or tell me what to do."
   things_there: "{things} {be} {where} {place}."
   nothing_there: "I don't know of anything {where} {place}."
 
@@ -48,6 +57,8 @@ phrases:
   doing: "I'm working on this: {plan}."
   doing_nothing: "Nothing: I'm waiting for you to tell me what to do."
   greeting: "Hello! Tell me what to do, or ask 'what can you do'."
+  wellbeing: "I'm fine, thank you, and ready to help. Tell me what to do."
+  identity: "I'm the robot of this home: you teach me by talking to me. Ask 'what can you do', or tell me what to do."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
   needs_number: "How long should I {verb}? Say it again with a time, like '{verb} 5 seconds'."
   wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
@@ -138,9 +149,30 @@ words:
   what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
                "what's inside", "what lies on", "what is there on", "what do you see on"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
-             "hey robot", "good morning", "good afternoon", "good evening"]
+             "hey robot", "good morning", "good afternoon", "good evening", "are you there",
+             "you there", "anybody there", "anyone there"]
+  wellbeing: ["how are you", "how are you doing", "how's it going", "how is it going",
+              "are you ok", "are you okay", "are you alright", "are you all right", "you ok",
+              "how do you feel"]
+  identity: ["who are you", "what are you", "what is your name", "what's your name",
+             "whats your name", "do you have a name", "what should i call you"]
   thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",
            "well done", nice, cool, perfect]
+  # questions about the robot itself (answered, not tasks)
+  where_robot: ["where are you", "where are you now", "where are you right now", "where're you",
+                "where r u", "where are you at", "which room are you in", "what room are you in"]
+  battery_question: ["how is your battery", "how's your battery", "what is your battery",
+                     "what's your battery", "how much battery", "battery level", "your battery",
+                     "how much charge", "how charged are you", "is your battery low",
+                     "do you need charging", "do you need to charge"]
+  see_question: ["what do you see", "what can you see", "what do you see now",
+                 "what can you see now", "what is in sight", "what's in sight",
+                 "what are you looking at", "do you see anything", "can you see anything"]
+  why_question: ["why did you stop", "why did you fail", "why did that fail", "why did it fail",
+                 "what happened", "what went wrong", "why didn't you finish",
+                 "why did you not finish", "why couldn't you finish", "why couldn't you do it",
+                 "why did you give up", "why are you not moving", "why aren't you moving",
+                 "why did you stop moving", "why", "why not", "what's wrong", "what is wrong"]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 

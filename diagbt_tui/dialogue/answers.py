@@ -4,6 +4,7 @@
   rack?") is answered with the state found ("No, the tv is off."), not "Done".
 - `where`: "where are the keys?" is answered from the world's facts.
 - `holding`, `on_place`: "what are you holding?", "what is on the kitchen table?".
+- `about_me`: "where are you?", "how is your battery?", "what do you see?".
 
 Every word comes from the phrase book (skills/dialogue.yaml) through the plan speaker.
 """
@@ -77,6 +78,27 @@ class Answers:
         if not held:
             return self.phrases.say("holding_nothing")
         return capitalised(str(self.speaker.state(condition("holding", object=str(held))))) + "."
+
+    def about_me(self, said: str, facts: Mapping[str, Any],
+                 seen: Sequence[str]) -> str | None:
+        """Questions about the robot itself, from its facts and what it sees now (`seen`,
+        entity ids); None for any other words."""
+        if self.phrases.is_word("where_robot", said):
+            room, near = facts.get("robot_room"), facts.get("robot_near")
+            if not room:
+                return self.phrases.say("where_robot_unknown")
+            if near and near != room:
+                return self.phrases.say("where_robot_at", room=self.speaker.the(room),
+                                        place=self.speaker.the(near))
+            return self.phrases.say("where_robot", room=self.speaker.the(room))
+        if self.phrases.starts_with_word("battery_question", said):
+            return self.phrases.say("battery", percent=round(float(facts.get("battery", 0))))
+        if self.phrases.is_word("see_question", said):
+            if not seen:
+                return self.phrases.say("sees_nothing")
+            return self.phrases.say("sees", things=join_words([self.speaker.the(e)
+                                                               for e in seen]))
+        return None
 
     def on_place(self, said: str, entities: Sequence[Entity],
                  facts: Mapping[str, Any]) -> str | None:

@@ -81,6 +81,8 @@ NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "yo
 NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
 #: The answer words of skills/dialogue.yaml: a clause that is one is never a skill's name.
 DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
+#: Word lists of skills/dialogue.yaml answered with the phrase of the same name
+SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity")
 
 
 @dataclass
@@ -241,9 +243,7 @@ class Session(LiveEdits, PutRequests):
             self.events.append(Reply("info", self.phrases.say("done")))
             return
         failed = snap.failed_leaf()
-        reason = (failed.feedback if failed and failed.feedback else
-                  self.speaker.step(failed.node) if failed else _held_check(snap))
-        said = self.phrases.say("failed", reason=reason)
+        said = self.phrases.say("failed", reason=self._failure_reason(snap))
         taught = self._taught_skill_around(snap, failed.id) if failed else None
         if taught is None:
             self.events.append(Reply("error", " ".join([said, *self._habit_hints(failed)])))
@@ -254,6 +254,14 @@ class Session(LiveEdits, PutRequests):
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
         self.events.append(_yes_no(f"{said} {offer}"))
 
+    def _failure_reason(self, snap: Snapshot) -> str:
+        """Why a failed tree failed: its failed step's feedback, else the step itself, else
+        the check that held."""
+        failed = snap.failed_leaf()
+        if failed is None:
+            return _held_check(snap)
+        return failed.feedback or self.speaker.step(failed.node)
+
     def _habit_hints(self, failed: Any) -> list[str]:
         """"blocked by box": the habits not on that would guard the failed step ("avoid
         obstacles" guards every go_to), as something the user can say."""
@@ -261,7 +269,21 @@ class Session(LiveEdits, PutRequests):
             return []
         return [self.phrases.say("habit_hint", habit=habit.says)
                 for name, habit in self.merger.habits.items()
-                if name not in self.habits and habit.guards == failed.node.name]
+                if name not in self.habits and habit.guards == failed.node.name
+                and self._holds_now(habit.tree)]
+
+    def _holds_now(self, guard: Node) -> bool:
+        """Whether every check of a habit's guard holds now ("obstacle_ahead" after the box
+        blocked a drive; not after a closed door did), each ticked once on its own."""
+        for check in guard.leaves():
+            if check.type is not NodeType.CONDITION:
+                continue
+            try:
+                if self.engine.load(check).tick().status is not Status.SUCCESS:
+                    return False
+            except DiagbtError:
+                return False
+        return True
 
     def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
         """The innermost learned skill whose call holds `node_id`, and its call in words."""
@@ -342,21 +364,49 @@ class Session(LiveEdits, PutRequests):
             return self._escape(said) or self._answer(said)
         if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
             return [Reply("info", self.phrases.say("no_question"))]
-        for kind in ("abilities", "thanks", "greeting"):  # small talk, not a task to learn
+        for kind in SMALL_TALK:  # not a task to learn
             if self.phrases.is_word(kind, said):
                 return [Reply("info", self.phrases.say(
                     kind, abilities=join_words(list(self.phrases.abilities))))]
         if self.phrases.is_word("doing", said):
-            if self.busy and self.running is not None:
-                plan = self.speaker.plan(self.running.spec)
-                return [Reply("info", self.phrases.say("doing", plan=plan))]
-            return [Reply("info", self.phrases.say("doing_nothing"))]
-        for answer in (self.answers.where(said, self.entities, facts),
+            return [Reply("info", self._doing())]
+        if self.phrases.is_word("why_question", said):
+            return [Reply("info", self._why())]
+        for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
+                       self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts)):
             if answer is not None:
                 return [Reply("info", answer)]
         return self._dispatch(said)
+
+    def _doing(self) -> str:
+        """"what are you doing?": the plan running, or that there is none."""
+        if self.busy and self.running is not None:
+            return self.phrases.say("doing", plan=self.speaker.plan(self.running.spec))
+        return self.phrases.say("doing_nothing")
+
+    def _why(self) -> str:
+        """"why did you stop?": how the last task ended (its failure said again)."""
+        if self.busy or self.running is None:
+            return self._doing()
+        snap = self._snapshot or self.running.snapshot()
+        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
+        if answer is not None:
+            return answer
+        if snap.status is Status.SUCCESS:
+            return self.phrases.say("why_done", plan=self.speaker.plan(self.running.spec))
+        if snap.status is Status.FAILURE:
+            return self.phrases.say("failed", reason=self._failure_reason(snap))
+        return self.phrases.say("why_stopped")
+
+    def _in_sight(self, facts: Mapping[str, Any]) -> list[str]:
+        """The things the robot sees now, not counting what it holds."""
+        visible = getattr(self.world, "is_visible", None)
+        if visible is None:
+            return []
+        return [e.id for e in self.entities if e.kind == "object"
+                and e.id != facts.get("holding") and visible(e.id)]
 
     def _dispatch(self, said: str) -> list[Reply]:
         """An edit of the running tree if the merge rules say so, else a new task."""

@@ -667,6 +667,16 @@ def test_a_blocked_drive_says_how_to_get_round_it(session: Session) -> None:
     assert session.run_until_idle() and session.status == "SUCCESS"
 
 
+def test_a_drive_stopped_by_a_door_it_closed_gives_no_obstacle_hint(session: Session) -> None:
+    session.say("go to the living room")
+    session.run_until_idle()
+    session.pop_events()
+    session.say("close all the doors")  # it shuts itself in the living room (not fixed yet)
+    assert session.run_until_idle() and session.status == "FAILURE"
+    (event,) = session.pop_events()
+    assert event.text == "I couldn't finish: the living room door is closed."
+
+
 @pytest.mark.parametrize("text", ["i want the remote", "can i have the remote please",
                                   "get the remote for me", "could you grab me the remote"])
 def test_a_thing_the_user_asks_to_have_ends_up_with_the_user(session: Session,
