@@ -172,7 +172,11 @@ words:
                  "what happened", "what went wrong", "why didn't you finish",
                  "why did you not finish", "why couldn't you finish", "why couldn't you do it",
                  "why did you give up", "why are you not moving", "why aren't you moving",
-                 "why did you stop moving", "why", "why not", "what's wrong", "what is wrong"]
+                 "why did you stop moving", "why", "what's wrong", "what is wrong"]
+  # how a yes/no question starts: one not understood is not a task to learn ("is it
+  # raining?", "do you like music?")
+  yes_no_question: [is, are, am, was, were, does, did, "do you", "do i", "do we", "do they",
+                    "don't you", "have you", "has", "is there", "are there"]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 

@@ -83,6 +83,9 @@ NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
 DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
 #: Word lists of skills/dialogue.yaml answered with the phrase of the same name
 SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity")
+#: The small talk answered while a question waits ("what can you do" in a lesson is
+#: the lesson's own answer, "ok" / "thanks" may answer the question)
+ASIDE_TALK = ("greeting", "wellbeing", "identity")
 
 
 @dataclass
@@ -360,25 +363,35 @@ class Session(LiveEdits, PutRequests):
             return [Reply("error", self.phrases.say("too_long", count=len(said), limit=MAX_TEXT))]
         if self.phrases.is_word("nevermind", said):
             return self._never_mind()
-        if self.pending is not None:
-            return self._escape(said) or self._answer(said)
+        if self.pending is not None:  # a question to the robot is answered; its own waits
+            escaped = self._escape(said)
+            if escaped is not None:
+                return escaped
+            aside = self._answer_question(said, facts, small_talk=ASIDE_TALK)
+            return [Reply("info", aside)] if aside is not None else self._answer(said)
         if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
             return [Reply("info", self.phrases.say("no_question"))]
-        for kind in SMALL_TALK:  # not a task to learn
+        answer = self._answer_question(said, facts)
+        return [Reply("info", answer)] if answer is not None else self._dispatch(said)
+
+    def _answer_question(self, said: str, facts: Mapping[str, Any],
+                         small_talk: Sequence[str] = SMALL_TALK) -> str | None:
+        """The answer to small talk or a question about the robot or the home (they are
+        never tasks to learn); None for anything else."""
+        for kind in small_talk:
             if self.phrases.is_word(kind, said):
-                return [Reply("info", self.phrases.say(
-                    kind, abilities=join_words(list(self.phrases.abilities))))]
+                return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
         if self.phrases.is_word("doing", said):
-            return [Reply("info", self._doing())]
+            return self._doing()
         if self.phrases.is_word("why_question", said):
-            return [Reply("info", self._why())]
+            return self._why()
         for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
                        self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts)):
             if answer is not None:
-                return [Reply("info", answer)]
-        return self._dispatch(said)
+                return answer
+        return None
 
     def _doing(self) -> str:
         """"what are you doing?": the plan running, or that there is none."""
@@ -647,8 +660,8 @@ class Session(LiveEdits, PutRequests):
     def _learnable(self, clause: str) -> bool:
         """Whether a clause no skill covers could be taught: it starts with a verb and is
         no word of the dialogue itself ("done", "skip", "never mind")."""
-        return _has_verb(clause) and not any(self.phrases.is_word(kind, clause)
-                                             for kind in DIALOGUE_WORDS)
+        return (_has_verb(clause) and not self.phrases.starts_with_word("yes_no_question", clause)
+                and not any(self.phrases.is_word(kind, clause) for kind in DIALOGUE_WORDS))
 
     def _is_instruction(self, text: str) -> bool:
         """Whether an answer is rather a new instruction (it reads as a whole tree)."""

@@ -170,6 +170,8 @@ class Teacher:
 
     def _steps(self, text: str) -> TeachReply:
         lesson = self.lesson
+        if not lesson.steps and self.phrases.is_word("no", text):  # "What first?" "No."
+            return self._dont_know()
         if self.phrases.is_word("done", text):
             return self._done()
         if self.phrases.is_word("skip", text):
@@ -179,7 +181,8 @@ class Teacher:
         if self.phrases.is_word("abilities", text):  # "what can you do": what steps can be
             return TeachReply(self.phrases.say(
                 "teach_abilities", abilities=join_words(list(self.phrases.abilities))))
-        if self.phrases.is_word("yes", text):  # "ok" is not a step to learn
+        if self.phrases.is_word("yes", text) or self.phrases.is_word("thanks", text):
+            # "ok", "thanks" are no steps to learn
             key = "teach_more" if lesson.steps else "teach_need_step"
             return TeachReply(self.phrases.say(key))
         fix = _FIX.match(text.strip().lower().rstrip(".!")) or _FIX.match(normalise(text))
@@ -316,6 +319,8 @@ class Teacher:
         parsed = self.parse(body_text, it) if body_text else Parsed("tree", None)
         if parsed.kind == "unknown" and self._is_own(parsed.text or body_text, None):
             return None, TeachReply(self.phrases.say("teach_self_step", text=text))
+        if parsed.kind == "unknown" and self.phrases.starts_with_word("yes_no_question", text):
+            return None, TeachReply(self.phrases.say("teach_step_unclear", text=text))
         if parsed.kind == "unknown":
             return None, self._nested(text, parsed.text or body_text)
         if parsed.kind == "question":

@@ -66,12 +66,20 @@ def test_i_dont_know_in_a_nested_lesson_leaves_that_step_out(session: Session) -
     assert len(session.teacher.stack) == 1
 
 
-@pytest.mark.parametrize("text", ["the red one", "maybe", "where is the phone"])
+@pytest.mark.parametrize("text", ["the red one", "maybe", "is it raining"])
 def test_words_with_no_verb_are_not_a_step_to_learn(session: Session, text: str) -> None:
     session.say("find my phone")
     (reply,) = session.say(text)
     assert reply.text.startswith(f"I didn't understand the step '{text}'")
     assert len(session.teacher.stack) == 1
+
+
+def test_a_question_in_a_lesson_is_answered_and_the_lesson_goes_on(session: Session) -> None:
+    session.say("find my phone")
+    (reply,) = session.say("where is the phone")
+    assert (reply.kind, reply.text) == ("info", "I don't know where the phone is.")
+    assert len(session.teacher.stack) == 1 and not session.teacher.lesson.steps
+    assert session.pending is not None and session.pending.kind == "teach"
 
 
 def test_what_can_you_do_while_teaching_says_the_steps_it_knows(session: Session) -> None:
