@@ -609,18 +609,18 @@ class Grounder:
         return param.type if kinds and all(k in ENTITY_TYPES for k in kinds) else "any"
 
     def _antecedent(self, ptype: str, refs: References, named: list[str]) -> str | None:
-        for eid in reversed([*refs.history, *named]):
-            e = self.index.entities.get(eid)
-            if e is not None and e.kind != "user" and fits(e, ptype):
+        """Who "it" is: the last thing named that fits, but never a thing the same step
+        already names ("put the apple in it" is not the apple in the apple)."""
+        def fitting(eid: str | None) -> bool:
+            e = self.index.entities.get(eid or "")
+            return e is not None and e.kind != "user" and eid not in named and fits(e, ptype)
+
+        for eid in reversed(refs.history):
+            if fitting(eid):
                 return eid
-        last = refs.last_object
-        if last and last in self.index.entities and fits(self.index.entities[last], ptype):
-            return last
-        for eid in refs.earlier:  # "turn it off": the tv of the turn before
-            e = self.index.entities.get(eid)
-            if e is not None and e.kind != "user" and fits(e, ptype):
-                return eid
-        return None
+        # "turn it off": the tv of the turn before; "go to the fridge", "put the cup in it"
+        earlier = next((eid for eid in refs.earlier if fitting(eid)), None)
+        return earlier or (refs.last_object if fitting(refs.last_object) else None)
 
     def _unknown_phrase(self, clause: Clause, mentions: list[Mention], taken: set[int]) -> str:
         """Content words no entity claims, with their determiner: "the unicorn"."""

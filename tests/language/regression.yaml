@@ -441,6 +441,12 @@
 - say: pick it up
   context: {last_object: book}
   tree: pick(object=book)
+- say: put the apple in it
+  context: {last_object: apple, earlier: [microwave, apple]}
+  tree: place(object=apple, target=microwave)
+- say: put the cup in it
+  context: {last_object: apple, earlier: [fridge, apple]}
+  tree: place(object=cup, target=fridge)
 
 # --- questions ---------------------------------------------------------------------------
 - say: bring me the mug
