@@ -116,6 +116,9 @@ phrases:
   edit_nothing_running: "There's nothing running for that to change. Tell me the whole task, like 'look for the keys; if you can't find them, tell me'."
   nothing_to_undo: "There is nothing to undo."
   resumed: "OK, carrying on: I'll {plan}."
+  still_going: "I haven't stopped: I'm working on this: {plan}."
+  nothing_to_resume: "I haven't stopped anything to carry on with. Tell me what to do."
+  nothing_to_repeat: "There is nothing to try again yet. Tell me what to do."
 
 # How the robot lists what it can do (for "I can't fly. I can ...").
 abilities:

@@ -1,7 +1,8 @@
 # How a follow-up said while a tree runs edits it (the merger). Rules are tried in order;
 # the first whose pattern matches the whole (lower-cased, trimmed) sentence wins. A pattern's
 # named group `rest` is the new instruction the edit brings, parsed like any instruction.
-# Kinds: cancel, undo, habit_off, habit, contrast, parallel, correct, insert, append.
+# Kinds: cancel, undo, resume (after a stop), again (the last request once more), habit_off,
+# habit, contrast, parallel, correct, instead (a correction, else a new task), insert, append.
 diagbt_merge_rules: 1
 
 rules:
@@ -13,6 +14,15 @@ rules:
     kind: undo
     patterns:
       - "^(?:undo|undo that|undo it|undo the last (?:change|edit)|revert that|take that back)$"
+      - "^(?:no,? |wait,? )?(?:don't|do not) do that$"
+  - name: resume
+    kind: resume
+    patterns:
+      - "^(?:ok,? |okay,? |now,? |you can )?(?:continue|resume|carry on|go on|keep going|keep at it|get going again|start again)(?: please| now| what you were doing| with what you were doing| where you stopped| where you left off)?$"
+  - name: again
+    kind: again
+    patterns:
+      - "^(?:ok,? |okay,? |now,? |please )?(?:try again|try it again|try that again|again|retry|do it again|do that again|one more time|have another go|give it another go|give it another try|try once more)(?: please| now)?$"
   - name: revoke_avoid_obstacles
     kind: habit_off
     habit: avoid_obstacles
@@ -42,6 +52,13 @@ rules:
       - "^(?:no,? |sorry,? |oops,? )?i (?:meant|mean) (?P<rest>.+)$"
       - "^(?:no,? |not that,? )(?:i want |i said )?(?P<rest>(?:the |my |a )?.+)$"
       - "^(?:make it|change it to) (?P<rest>.+)$"
+  # "actually, turn on the stove instead": a correction when the plan has a thing of the
+  # same kind (the tv), else the new instruction instead of the plan
+  - name: instead
+    kind: instead
+    patterns:
+      - "^(?:actually,? |no,? |sorry,? )?(?P<rest>.+?),? instead(?: of that)?$"
+      - "^(?:actually,? |no,? )?instead,? (?P<rest>.+)$"
   # "but only if the tv is on" while a task runs: that check before the step running now
   # (the same as "first check if the tv is on"); `rest` keeps the "if" so it reads as a check
   - name: condition

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
-from diagbt_tui.bt.spec import Node, NodeType, action, iter_nodes, sequence
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -28,7 +28,7 @@ from diagbt_tui.language.merger import Edit, EditOp, MergeMatch, Merger
 if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
 
-EDIT_KINDS = frozenset({"append", "insert", "contrast", "parallel", "correct"})
+EDIT_KINDS = frozenset({"append", "insert", "contrast", "parallel", "correct", "instead"})
 
 
 @dataclass
@@ -111,6 +111,10 @@ class LiveEdits:
             return self._cancel()
         if kind == "undo":
             return self._do_undo()
+        if kind == "resume":
+            return self._carry_on_after_stop()
+        if kind == "again":
+            return self._again()
         if kind == "habit" and match.rule.habit:
             return self._habit_on(match.rule.habit, say=True)
         if kind == "habit_off" and match.rule.habit:
@@ -121,6 +125,8 @@ class LiveEdits:
             return [Reply("info", self.phrases.say("edit_nothing_running"))]
         if kind not in EDIT_KINDS or self.running is None or self.tree is None:
             return None
+        if kind == "instead":
+            return self._instead(match.rest)
         if kind == "correct":
             return self._correct(match.rest) if self.busy else self._correct_idle(match.rest)
         if not self.busy:  # nothing runs to go after, before or alongside: just do it
@@ -179,10 +185,45 @@ class LiveEdits:
                         tuple(_changed_ids(ops)), "insert")
         return self.merger.insert_before(self.tree, current, new)
 
-    def _correct(self, rest: str) -> list[Reply]:
+    def _instead(self, rest: str) -> list[Reply]:
+        """"the stove instead", "turn on the stove instead": the plan's thing of that kind
+        (or of that step, switch_on(tv)) corrected; else the new instruction instead of
+        the plan ("switch on the tv instead" of driving)."""
+        assert self.tree is not None
+        done = self._done_ids() if self.busy else []
+        change = (resolve.correction(rest, self.tree, done, self.entities)
+                  or self._same_step_change(rest, done))
+        if change is None:
+            return self._new_task(rest)
+        if self.busy:
+            return self._correct(rest, change)
+        return self._correct_idle(rest, change) or self._new_task(rest)
+
+    def _same_step_change(self, rest: str, done: Sequence[str]) -> tuple[ArgValue, str] | None:
+        """(old, new) when `rest` is one step the plan has with one other argument:
+        "turn on the stove" against switch_on(tv) gives (tv, stove); the last such step."""
+        assert self.tree is not None
+        understood = self._understand(rest)
+        if understood.kind != "tree" or understood.tree is None:
+            return None
+        said = [leaf for leaf in understood.tree.leaves() if leaf.args]
+        if len(said) != 1:
+            return None
+        new = said[0]
+        for node_id, node in reversed(list(iter_nodes(self.tree))):
+            if node_id in done or node.name != new.name or not node.is_leaf:
+                continue
+            old_args, new_args = node.arg_map, new.arg_map
+            changed = [k for k in new_args if old_args.get(k) != new_args[k]]
+            if set(old_args) == set(new_args) and len(changed) == 1:
+                old, value = old_args[changed[0]], new_args[changed[0]]
+                return (old, value) if isinstance(value, str) else None
+        return None
+
+    def _correct(self, rest: str, change: tuple[ArgValue, str] | None = None) -> list[Reply]:
         assert self.tree is not None
         done = self._done_ids()
-        change = resolve.correction(rest, self.tree, done, self.entities)
+        change = change or resolve.correction(rest, self.tree, done, self.entities)
         if change is None:
             return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
         old, new = change
@@ -193,10 +234,11 @@ class LiveEdits:
                                 old=self.speaker.the(old))
         return self._apply(edit, text)
 
-    def _correct_idle(self, rest: str) -> list[Reply] | None:
+    def _correct_idle(self, rest: str, change: tuple[ArgValue, str] | None = None,
+                      ) -> list[Reply] | None:
         """"I meant the bedroom" after the task ended: the same request, corrected, again."""
         assert self.tree is not None
-        change = resolve.correction(rest, self.tree, (), self.entities)
+        change = change or resolve.correction(rest, self.tree, (), self.entities)
         if change is None or not self._request:
             return None
         old, new = change
@@ -298,19 +340,39 @@ class LiveEdits:
         """Undo a stop: run what was left, from the step it halted (done steps stay done)."""
         if entry.halted is not self.running or self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("nothing_to_undo"))]
-        tree = self.tree
-        done, rest = finished_steps(tree, entry.done)
+        done, rest = finished_steps(self.tree, entry.done)
+        tree = self._guard_all(self.tree, done)  # habits said since the stop guard it too
         try:
             running = self.engine.load(tree, done=done)  # the whole plan, finished steps ✔
         except DiagbtError as err:
             return [Reply("error", self.phrases.say("cant_undo", reason=err))]
-        self.running = running
+        self.running, self.tree = running, tree
         self._snapshot = running.snapshot()
         self._reported = False
         self.last_edit_ids = ()
         self._undo.clear()  # what earlier edits undo was before the world moved on
         text = self.phrases.say("resumed", plan=self.speaker.plan(rest))
         return [Reply("confirm", text, tree=tree)]
+
+    def _carry_on_after_stop(self) -> list[Reply]:
+        """"carry on" after "stop" (other words said since, "avoid obstacles", say): the
+        halted plan runs on from its step, as "undo" right after the stop does."""
+        if self.busy and self.running is not None:
+            return [Reply("info", self.phrases.say(
+                "still_going", plan=self.speaker.plan(self.running.spec)))]
+        stop = next((e for e in reversed(self._undo)
+                     if e.halted is not None and e.halted is self.running), None)
+        if stop is None:
+            return [Reply("info", self.phrases.say("nothing_to_resume"))]
+        self._undo.remove(stop)
+        return self._resume(stop)
+
+    def _again(self) -> list[Reply]:
+        """"try again": the last request planned anew for the world as it is now (with the
+        habits said since, "avoid obstacles")."""
+        if not self._request:
+            return [Reply("info", self.phrases.say("nothing_to_repeat"))]
+        return self._new_task(self._request)
 
     def _do_undo(self) -> list[Reply]:
         if not self._undo:
