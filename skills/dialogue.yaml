@@ -8,7 +8,7 @@ phrases:
   repaired: "I'll {plan}."
   done: "Done."
   failed: "I couldn't finish: {reason}."
-  habit_hint: "You can say '{habit}' and ask me again."
+  habit_hint: "You can say '{habit}', then 'try again'."
   stopped: "Stopped."
   nothing_to_stop: "I'm not doing anything."
   nevermind: "OK, never mind."

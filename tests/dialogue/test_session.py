@@ -661,9 +661,9 @@ def test_a_blocked_drive_says_how_to_get_round_it(session: Session) -> None:
     assert session.run_until_idle() and session.status == "FAILURE"
     (event,) = session.pop_events()
     assert event.text == ("I couldn't finish: blocked by box. "
-                          "You can say 'avoid obstacles' and ask me again.")
+                          "You can say 'avoid obstacles', then 'try again'.")
     session.say("avoid obstacles")
-    session.say("go to the bedroom")
+    session.say("try again")
     assert session.run_until_idle() and session.status == "SUCCESS"
 
 
