@@ -45,8 +45,8 @@ def from_dict(data: Any, where: str = "tree") -> Node:
     Errors name the offending node by its place in the document, e.g.
     `tree.children[1]: a condition is a leaf and cannot have children`.
     """
-    if isinstance(data, Mapping) and set(data) == {"tree"}:
-        return from_dict(data["tree"], where)
+    if isinstance(data, Mapping) and "type" not in data and isinstance(data.get("tree"), Mapping):
+        return from_dict(data["tree"], where)  # `tree:`, a skill file, `diagbt say --json`
     if not isinstance(data, Mapping):
         raise TreeSpecError(f"expected a node (a mapping with a type), got {_kind(data)}", where)
     if "type" not in data:

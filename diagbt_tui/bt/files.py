@@ -25,7 +25,7 @@ from diagbt_tui.bt.btcpp import read_main_tree, tree_to_btcpp
 from diagbt_tui.bt.canonical import from_dict, to_dict
 from diagbt_tui.bt.render import render_text, to_dot, to_mermaid
 from diagbt_tui.bt.spec import DECORATORS, Node, NodeType
-from diagbt_tui.errors import FileFormatError, TreeSpecError
+from diagbt_tui.errors import FileFormatError, TreeSpecError, UnknownNodeError
 from diagbt_tui.yamlfile import yaml_error
 
 #: Formats `dump_tree` writes, in the order `--help` lists them.
@@ -86,7 +86,10 @@ def _loads_tree(text: str, fmt: str, path: str, known: Collection[str] | None) -
     if fmt == "btcpp":
         if not text.strip():
             raise FileFormatError(path, "the file is empty; expected a BT.CPP <root> document")
-        return read_main_tree(text, path, known)
+        try:
+            return read_main_tree(text, path, known)
+        except UnknownNodeError as err:  # with the line of each, as for a YAML tree
+            raise _unknown_in(path, text, err.names) from None
     data = _parse_json(text, path) if fmt == "json" else _parse_yaml(text, path)
     if data is None:
         raise FileFormatError(path, "the file is empty; expected a tree (a mapping with a type)")
@@ -167,9 +170,14 @@ def name_lines(text: str, names: Collection[str]) -> dict[str, int]:
 def unknown_nodes_error(path: str | Path, names: Collection[str]) -> FileFormatError:
     """An unknown-node error for a tree file, pointing at the line of the first one."""
     try:
-        lines = name_lines(read_text(path), names)
+        text = read_text(path)
     except FileFormatError:
-        lines = {}
+        text = ""
+    return _unknown_in(path, text, names)
+
+
+def _unknown_in(path: str | Path, text: str, names: Collection[str]) -> FileFormatError:
+    lines = name_lines(text, names)
     listed = ", ".join(f"{n} (line {lines[n]})" if n in lines else n for n in sorted(names))
     first = min(lines.values(), default=None)
     return FileFormatError(path, f"unknown node(s): {listed}", first)
@@ -193,12 +201,27 @@ def node_line(text: str, where: str) -> int | None:
     return node.start_mark.line + 1 if node is not None else None
 
 
+def id_line(text: str, node_id: str) -> int | None:
+    """The 1-based line of the node `node_id` ("0.1.0") in a YAML or JSON tree file."""
+    try:
+        node = _unwrap(yaml.compose(text, Loader=yaml.SafeLoader))
+    except yaml.YAMLError:
+        return None
+    for part in node_id.split(".")[1:]:
+        index = int(part)
+        children = _mapping_value(node, "children")
+        node = (_sequence_item(children, index) if children is not None
+                else _mapping_value(node, "child") if index == 0 else None)
+        if node is None:
+            return None
+    return node.start_mark.line + 1 if node is not None else None
+
+
 def _unwrap(node: yaml.Node | None) -> yaml.Node | None:
-    """Step into a `tree:` wrapper, as `from_dict` does."""
-    if isinstance(node, yaml.MappingNode) and len(node.value) == 1:
-        key, value = node.value[0]
-        if isinstance(key, yaml.ScalarNode) and key.value == "tree":
-            return _unwrap(value)
+    """Step into a `tree:` wrapper (a skill file's, say), as `from_dict` does."""
+    if _mapping_value(node, "type") is None and isinstance(_mapping_value(node, "tree"),
+                                                           yaml.MappingNode):
+        return _unwrap(_mapping_value(node, "tree"))
     return node
 
 

@@ -36,7 +36,10 @@ def output_format(fmt: str | None, out: str | None) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    tree = load_tree(args.tree_file)
+    from diagbt_tui.commands.run import leaf_kinds
+    from diagbt_tui.memory.store import SkillStore
+
+    tree = load_tree(args.tree_file, known=leaf_kinds(SkillStore()))
     fmt = output_format(args.format, args.out)
     try:
         text = dump_tree(tree, fmt)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import Any
 
 HELP = "run a tree file in the simulated world headless and report how it went"
 
@@ -19,6 +20,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="a tree file (canonical YAML or JSON, or BT.CPP XML)")
     parser.add_argument("--world", default="apartment",
                         help="a world name or world file (default: apartment)")
+    parser.add_argument("--skills", metavar="DIR",
+                        help="the learned-skill folder the tree's subtrees come from "
+                             "(default: DIAGBT_SKILLS or user data)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
     parser.add_argument("--max-sim-seconds", type=float, default=600.0, metavar="S",
                         help="stop after this much simulated time (default: 600)")
@@ -27,22 +31,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from diagbt_tui.bt.files import load_tree, unknown_nodes_error
-    from diagbt_tui.bt.spec import NodeType
     from diagbt_tui.errors import DiagbtError, UnknownNodeError
+    from diagbt_tui.memory.store import SkillStore
     from diagbt_tui.world.runner import run_tree
     from diagbt_tui.world.world import World
 
     if args.max_sim_seconds <= 0:
         raise DiagbtError("--max-sim-seconds must be a positive number")
-    spec = load_tree(args.tree_file)
+    store = SkillStore(user_dir=args.skills)
+    spec = load_tree(args.tree_file, known=leaf_kinds(store))
+    _check_calls(args.tree_file, spec, store)
     world = World.load(args.world, seed=args.seed)
-    resolve = None
-    if any(node.type is NodeType.SUBTREE for node in spec.leaves()):
-        from diagbt_tui.memory.store import SkillStore
-
-        resolve = SkillStore().expand
     try:
-        result = run_tree(world, spec, args.max_sim_seconds, resolve_subtree=resolve)
+        result = run_tree(world, spec, args.max_sim_seconds, resolve_subtree=store.expand)
     except UnknownNodeError as err:  # say where in the file, as for any other mistake in it
         raise unknown_nodes_error(args.tree_file, err.names) from None
     if args.json:
@@ -50,6 +51,37 @@ def run(args: argparse.Namespace) -> int:
     else:
         _print_report(result.to_json(world))
     return {"SUCCESS": 0, "FAILURE": 1}.get(result.status.value, 3)
+
+
+def leaf_kinds(store: Any) -> dict[str, str]:
+    """The primitives a BT.CPP file may use without declaring them, by kind."""
+    return {s.name: s.kind for s in store.all() if s.kind in ("action", "condition")}
+
+
+def _check_calls(path: str, spec: Any, store: Any) -> None:
+    """Refuse, with the file's line, a step no skill provides or one whose arguments do
+    not fit the skill it calls (they used to run and fail, or go somewhere, later)."""
+    from diagbt_tui.bt.files import id_line, name_lines, read_text, unknown_nodes_error
+    from diagbt_tui.bt.spec import get_node
+    from diagbt_tui.errors import FileFormatError
+    from diagbt_tui.memory.calls import call_problems
+
+    unknown = sorted({leaf.name for leaf in spec.leaves() if leaf.name not in store})
+    if unknown:
+        error = unknown_nodes_error(path, unknown)
+        raise FileFormatError(path, f"{error.message}; no primitive or learned skill in "
+                                    f"{store.user_dir} has that name (--skills picks the "
+                                    "folder)", error.line)
+    problems = call_problems(spec, store.get)
+    if not problems:
+        return
+    node_id, message = problems[0]
+    text = read_text(path)
+    name = str(get_node(spec, node_id).name)
+    line = (name_lines(text, [name]).get(name) if path.lower().endswith(".xml")
+            else id_line(text, node_id))
+    more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+    raise FileFormatError(path, message + more, line)
 
 
 def _print_report(doc: dict) -> None:  # type: ignore[type-arg]

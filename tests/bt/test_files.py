@@ -18,7 +18,7 @@ from diagbt_tui.bt.files import (
     read_text,
     write_text_atomic,
 )
-from diagbt_tui.errors import FileFormatError, TreeSpecError, UnknownNodeError
+from diagbt_tui.errors import FileFormatError, TreeSpecError
 
 #: The tree of issue 2, exactly as the issue writes it (one copy, shared by the tests).
 ISSUE_EXAMPLE = Path(__file__).with_name("issue_tree.yaml").read_text(encoding="utf-8")
@@ -130,8 +130,16 @@ def test_missing_files_and_folders_are_one_line(tmp_path: Path) -> None:
 def test_unknown_btcpp_nodes_name_the_file(tmp_path: Path) -> None:
     path = _write(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
                   "<Sequence><wave/><jump/></Sequence></BehaviorTree></root>")
-    with pytest.raises(UnknownNodeError, match=r"t.xml: unknown node\(s\): jump, wave"):
+    with pytest.raises(FileFormatError,
+                       match=r"t.xml:1: unknown node\(s\): jump \(line 1\), wave \(line 1\)"):
         load_tree(path)
+
+
+def test_a_btcpp_file_may_use_the_known_primitives_undeclared(tmp_path: Path) -> None:
+    path = _write(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
+                  '<Sequence><go_to target="kitchen"/><fly/></Sequence></BehaviorTree></root>')
+    with pytest.raises(FileFormatError, match=r"unknown node\(s\): fly \(line 1\)$"):
+        load_tree(path, known={"go_to": "action"})
 
 
 def test_node_line_follows_document_paths() -> None:

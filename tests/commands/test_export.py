@@ -99,3 +99,33 @@ def test_the_installed_command_reports_a_missing_file_without_a_traceback(tmp_pa
                           text=True, timeout=120, check=False)
     assert done.returncode == 2
     assert done.stderr == f"diagbt: {missing}: no such file\n" and done.stdout == ""
+
+
+@pytest.mark.parametrize("document", [
+    # a learned skill's file ("tree: a node needs a type" before)
+    "name: hide\nkind: skill\nparams: [{name: object, type: object}]\ntree:\n"
+    "  type: sequence\n  children:\n  - {type: action, name: pick, args: {object: '{object}'}}\n"
+    "  - {type: action, name: go_to, args: {target: bedroom}}\n",
+    # what `diagbt say --json` prints
+    '{"kind": "tree", "text": "I\'ll hide it.", "tree": {"type": "sequence", "children": ['
+    '{"type": "action", "name": "pick", "args": {"object": "{object}"}}, '
+    '{"type": "action", "name": "go_to", "args": {"target": "bedroom"}}]}, "parse_ms": 1.0}',
+])
+def test_a_document_that_holds_a_tree_exports_its_tree(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], document: str
+) -> None:
+    path = tmp_path / "doc.yaml"
+    path.write_text(document, encoding="utf-8")
+    assert main(["export", str(path), "-f", "text"]) == 0
+    assert capsys.readouterr().out == "→ sequence\n├── pick({object})\n└── go_to(bedroom)\n"
+
+
+def test_an_error_in_a_skill_files_tree_names_its_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "hide.yaml"
+    path.write_text("name: hide\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+                    "  - {type: condition, name: x, children: [{type: action, name: y}]}\n",
+                    encoding="utf-8")
+    assert main(["export", str(path)]) == 2
+    assert f"{path}:6: tree.children[0]:" in capsys.readouterr().err

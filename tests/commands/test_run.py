@@ -93,6 +93,19 @@ def test_the_time_limit_stops_a_running_tree_and_exits_3(
      [], "tree.yaml:4: unknown node(s): fly (line 4)"),
     ("{type: action, name: go_to\n", [], "tree.yaml:2: not valid YAML"),
     ("{type: action, name: wait}\n", ["--max-sim-seconds", "0"], "must be a positive number"),
+    # a step whose arguments do not fit its skill is refused before it runs (it ran:
+    # go_to(destination=kitchen) drove to the kitchen, wait(seconds=soon) failed later)
+    ("type: sequence\nchildren:\n  - {type: action, name: go_to, args: {target: kitchen}}\n"
+     "  - {type: action, name: pick}\n", [], "tree.yaml:4: pick needs 'object' (it takes object)"),
+    ("{type: action, name: go_to, args: {destination: kitchen}}\n", [],
+     "tree.yaml:1: go_to has no argument 'destination' (it takes target)"),
+    ("{type: action, name: go_to, args: {target: kitchen, speed: 3}}\n", [],
+     "go_to has no argument 'speed'"),
+    ("type: sequence\nchildren:\n  - {type: action, name: wait, args: {seconds: soon}}\n", [],
+     "tree.yaml:3: wait: seconds must be a number, got 'soon'"),
+    ("name: hide\nkind: skill\nparams: [{name: object, type: object}]\ntree:\n"
+     "  type: sequence\n  children:\n  - {type: action, name: pick, args: {object: '{object}'}}\n",
+     [], "tree.yaml:7: pick: {object} is a skill's parameter, not a value here"),
 ])
 def test_bad_input_is_one_line_and_exit_2(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str, argv: list[str],
@@ -124,3 +137,26 @@ def test_the_readme_tree_goes_around_the_box_into_the_bedroom(
     assert code == 0 and doc["world"]["robot_room"] == "bedroom"
     assert doc["world"]["doors"]["bedroom_door"] == "open"
     assert f"SUCCESS after {doc['sim_seconds']:g} simulated seconds" in readme
+
+
+def test_a_btcpp_file_may_use_the_primitives_without_declaring_them(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    tree = write(tmp_path, '<root BTCPP_format="4"><BehaviorTree ID="MainTree">'
+                 '<go_to target="kitchen"/></BehaviorTree></root>', "tree.xml")
+    code, doc = run_json(capsys, str(tree))  # it said "unknown node(s): go_to"
+    assert code == 0 and doc["world"]["robot_room"] == "kitchen"
+
+
+def test_skills_picks_the_folder_a_subtree_comes_from(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    skills = tmp_path / "skills"
+    skills.mkdir()
+    (skills / "fetch_keys.yaml").write_text(
+        "name: fetch_keys\nkind: skill\ndescription: get the keys\ntree:\n  type: sequence\n"
+        "  children:\n  - {type: action, name: go_to, args: {target: keys}}\n"
+        "  - {type: action, name: pick, args: {object: keys}}\n", encoding="utf-8")
+    tree = write(tmp_path, "{type: subtree, name: fetch_keys}\n")
+    code, doc = run_json(capsys, str(tree), "--skills", str(skills))
+    assert code == 0 and doc["world"]["holding"] == "keys"
