@@ -15,8 +15,12 @@ from diagbt_tui.errors import FileFormatError
 
 def yaml_error(path: str | Path, err: yaml.YAMLError) -> FileFormatError:
     """The FileFormatError for `err`, with the line of the problem (and where it opened)."""
+    if isinstance(err, yaml.reader.ReaderError):  # a control character: say which, where
+        what = f"{err.reason} (character #x{err.character:04x} at position {err.position})" \
+            if isinstance(err.character, int) else err.reason
+        return FileFormatError(path, f"not valid YAML: {what}")
     if not isinstance(err, yaml.MarkedYAMLError):
-        return FileFormatError(path, f"not valid YAML: {err}")
+        return FileFormatError(path, f"not valid YAML: {' '.join(str(err).split())}")
     mark = err.problem_mark or err.context_mark
     what = ": ".join(str(p) for p in (err.context, err.problem) if p) or "syntax error"
     line = mark.line + 1 if mark else None

@@ -16,6 +16,7 @@ from typing import Any
 
 import yaml
 
+from diagbt_tui.bt.files import read_text
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
@@ -59,10 +60,7 @@ def read_skill_file(path: Path, *, single: bool = False) -> FileResult:
     `is_skill_file=False` so a pack folder can hold other data beside its skills.
     """
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as err:
-        return FileResult((), (FileFormatError(path, f"cannot read: {err}"),))
-    try:
+        text = read_text(path)  # one line for a binary or non-UTF-8 file, with its line
         data, root = parse_yaml(text, path)
     except FileFormatError as err:
         return FileResult((), (err,))

@@ -21,8 +21,10 @@ from typing import Any
 
 from diagbt_tui import paths
 from diagbt_tui.atomic import atomic_write_text, folder_lock, remove_file
+from diagbt_tui.bt.files import id_line
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, iter_nodes
 from diagbt_tui.errors import FileFormatError, SkillStoreError, UnreadableSkillFileError
+from diagbt_tui.memory.calls import call_problems
 from diagbt_tui.memory.skill import Skill
 from diagbt_tui.memory.skillfile import (
     NAME_RE,
@@ -186,9 +188,28 @@ class SkillStore:
         if skill.name in self._shipped:
             self._problem(loaded, f"learned skill {skill.name!r} has the name of a shipped one")
             return
+        bad = self._tree_problem(skill)
+        if bad is not None:  # a hand-edited tree the engine would run wrongly
+            node_id, message = bad
+            self._problem(loaded, f"skill {skill.name!r}: {message}", _node_line(loaded, node_id))
+            return
         if not skill.is_learned:  # a hand-written file with no provenance
             skill = dataclasses.replace(skill, provenance={"source": "taught"})
         self._add(dataclasses.replace(loaded, skill=skill))
+
+    def _tree_problem(self, skill: Skill) -> tuple[str, str] | None:
+        """(node id, what is wrong) for a tree that calls itself, or calls a shipped skill
+        with arguments that do not fit it (`go_to(destination=...)`)."""
+        assert skill.tree is not None
+        for node_id, node in iter_nodes(skill.tree):
+            if node.type is NodeType.SUBTREE and node.name == skill.name:
+                return node_id, "the tree calls the skill itself"
+        problems = call_problems(skill.tree, self._shipped_skill, placeholders=True)
+        return problems[0] if problems else None
+
+    def _shipped_skill(self, name: str) -> Skill | None:
+        loaded = self._skills.get(name) if name in self._shipped else None
+        return loaded.skill if loaded is not None else None
 
     def _add(self, loaded: LoadedSkill) -> bool:
         name = loaded.skill.name
@@ -200,8 +221,8 @@ class SkillStore:
         self._skills[name] = loaded
         return True
 
-    def _problem(self, loaded: LoadedSkill, message: str) -> None:
-        self._problems.append(FileFormatError(loaded.path, message, loaded.line))
+    def _problem(self, loaded: LoadedSkill, message: str, line: int | None = None) -> None:
+        self._problems.append(FileFormatError(loaded.path, message, line or loaded.line))
         if not self._is_shipped_path(loaded.path):
             self._bad_files.add(loaded.path)
 
@@ -423,6 +444,9 @@ class SkillStore:
         cycle = self._cycle_through(skill, batch or {})
         if cycle:
             raise SkillStoreError(f"{skill.name} would call itself: {' -> '.join(cycle)}")
+        bad = self._tree_problem(skill)  # what loading it again would skip
+        if bad is not None:
+            raise SkillStoreError(f"{skill.name}: step {bad[0]}: {bad[1]}")
 
     def _cycle_through(self, skill: Skill, batch: Mapping[str, Skill]) -> list[str] | None:
         """A call chain from `skill` back to itself, if saving it (with `batch`, the
@@ -491,6 +515,14 @@ class SkillStore:
         close = get_close_matches(name, list(self._skills), n=3)
         hint = f" (did you mean {', '.join(close)}?)" if close else ""
         return f"no skill called {name!r}{hint}"
+
+
+def _node_line(loaded: LoadedSkill, node_id: str) -> int | None:
+    """The line of node `node_id` of a learned skill's tree in its file."""
+    try:
+        return id_line(loaded.path.read_text(encoding="utf-8"), node_id)
+    except (OSError, UnicodeDecodeError):
+        return None
 
 
 def called_names(skill: Skill) -> list[str]:

@@ -32,6 +32,15 @@ BROKEN = {
                          "    - {type: action, name: pick, args: {object: '{b}'}}\n",
                          8, "has no parameter 'b'"),
     "find.yaml": ("name: find\nkind: skill\ntree: [oops\n", 4, "(opened on line 3)"),
+    # a tree the engine would run wrongly: an argument a primitive does not take, a call
+    # of the skill itself (both were loaded; the first drove without its target)
+    "args.yaml": ("name: args\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+                  "    - {type: action, name: look_for, args: {object: keys}}\n"
+                  "    - {type: action, name: go_to, args: {destination: kitchen}}\n",
+                  7, "go_to has no argument 'destination' (it takes target)"),
+    "loop.yaml": ("name: loop\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+                  "    - {type: action, name: pick, args: {object: keys}}\n"
+                  "    - {type: subtree, name: loop}\n", 7, "the tree calls the skill itself"),
 }
 
 
@@ -59,6 +68,21 @@ def test_each_broken_file_is_reported_with_its_path_and_line(
         assert str(found[name]).startswith(f"{broken_dir / name}:{line}: ")
     assert store.learned() == []  # all skipped, the shipped ones still work
     assert "go_to" in store
+
+
+@pytest.mark.parametrize(("data", "words"), [
+    (b"\x00\x01binary", "is a binary file, not text"),
+    (b"name: caf\xe9\nkind: skill\n", ":1: is not UTF-8 text (byte 9)"),
+    (b"name: ctl\x01\nkind: skill\n", "control characters are not allowed (character #x0001"),
+])
+def test_a_file_that_is_not_yaml_text_is_one_line(
+    shipped_dir: Path, user_dir: Path, data: bytes, words: str
+) -> None:
+    user_dir.mkdir(parents=True)
+    (user_dir / "odd.yaml").write_bytes(data)
+    (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
+    assert words in str(problem) and "\n" not in str(problem), str(problem)
+    assert (user_dir / "odd.yaml").read_bytes() == data
 
 
 def test_broken_files_stay_byte_identical(shipped_dir: Path, broken_dir: Path) -> None:
