@@ -64,6 +64,10 @@ class SkillInUseError(SkillStoreError):
         super().__init__(f"{name} is used by: {', '.join(users)}; remove anyway with force")
 
 
+#: Why a learned-skill folder that is a file cannot be used.
+NOT_A_FOLDER = "is a file, not a folder: the learned skills need a folder (--skills DIR)"
+
+
 def taught_provenance(
     transcript: str | None = None, when: _dt.date | None = None
 ) -> dict[str, str]:
@@ -168,6 +172,8 @@ class SkillStore:
                     self._shipped.add(skill.name)
 
     def _load_learned(self) -> None:
+        if self._not_a_folder():  # `--skills notes.yaml`: said once, not taken as empty
+            self._problems.append(FileFormatError(self.user_dir, NOT_A_FOLDER))
         if not self.user_dir.is_dir():
             return
         for path in sorted(self.user_dir.iterdir()):
@@ -423,8 +429,11 @@ class SkillStore:
             with folder_lock(self.user_dir):
                 yield
         except OSError as err:
-            reason = err.strerror or err
+            reason = NOT_A_FOLDER if self._not_a_folder() else err.strerror or err
             raise SkillStoreError(f"cannot write to {self.user_dir}: {reason}") from None
+
+    def _not_a_folder(self) -> bool:
+        return self.user_dir.exists() and not self.user_dir.is_dir()
 
     def _check_savable(self, skill: Skill, batch: Mapping[str, Skill] | None = None) -> None:
         if not NAME_RE.match(skill.name):

@@ -280,3 +280,17 @@ def test_an_unknown_skill_is_a_lookup_error_for_the_engine(store: SkillStore) ->
         store.expand("nothing", {})
     engine = Engine(Registry(), resolve_subtree=store.expand)
     assert engine.unbound(subtree("nothing", object="x")) == ["nothing"]
+
+
+def test_a_memory_folder_that_is_a_file_is_said_and_never_written(
+    shipped_dir: Path, tmp_path: Path
+) -> None:
+    notes = tmp_path / "notes.yaml"
+    notes.write_text("my notes\n", encoding="utf-8")
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=notes)
+    (problem,) = store.problems  # it read as an empty memory, said nothing
+    assert str(problem) == f"{notes}: is a file, not a folder: the learned skills need a " \
+                           "folder (--skills DIR)"
+    with pytest.raises(SkillStoreError, match=r"notes.yaml: is a file, not a folder"):
+        store.save(find_skill())  # it said "File exists"
+    assert notes.read_text(encoding="utf-8") == "my notes\n"
