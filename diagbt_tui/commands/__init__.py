@@ -1,1 +1,12 @@
 """The sub-commands of `diagbt`, one module each (see `diagbt_tui.cli`)."""
+
+import math
+
+
+def check_positive(value: float, option: str) -> None:
+    """A time limit or speed must be a positive, finite number (nan ran nothing, inf a
+    tree that never ends for ever); DiagbtError otherwise."""
+    from diagbt_tui.errors import DiagbtError
+
+    if not (math.isfinite(value) and value > 0):
+        raise DiagbtError(f"{option} must be a positive number, got {value:g}")

@@ -114,6 +114,9 @@ def _print(result: Any, out: Any) -> None:
 
 
 def _tui(args: argparse.Namespace) -> int:
+    from diagbt_tui.commands import check_positive
+
+    check_positive(args.speed, "--speed")
     try:
         from diagbt_tui.tui import app
     except ImportError:

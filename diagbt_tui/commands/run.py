@@ -31,13 +31,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from diagbt_tui.bt.files import load_tree, unknown_nodes_error
-    from diagbt_tui.errors import DiagbtError, UnknownNodeError
+    from diagbt_tui.commands import check_positive
+    from diagbt_tui.errors import UnknownNodeError
     from diagbt_tui.memory.store import SkillStore
     from diagbt_tui.world.runner import run_tree
     from diagbt_tui.world.world import World
 
-    if args.max_sim_seconds <= 0:
-        raise DiagbtError("--max-sim-seconds must be a positive number")
+    check_positive(args.max_sim_seconds, "--max-sim-seconds")
     store = SkillStore(user_dir=args.skills)
     spec = load_tree(args.tree_file, known=leaf_kinds(store))
     _check_calls(args.tree_file, spec, store)

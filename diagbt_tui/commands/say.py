@@ -50,6 +50,9 @@ def _instructions(args: argparse.Namespace) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
+    from diagbt_tui.commands import check_positive
+
+    check_positive(args.max_sim_seconds, "--max-sim-seconds")
     texts = _instructions(args)
     turns = _one_turn(args)
     ok = True

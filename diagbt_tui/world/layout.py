@@ -15,6 +15,7 @@ from typing import Any
 
 import yaml
 
+from diagbt_tui import paths
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.paths import world_file
@@ -295,6 +296,9 @@ def load_layout(name_or_path: str | Path = "apartment") -> Layout:
     path = world_file(str(name_or_path))
     try:
         text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        known = ", ".join(sorted(p.stem for p in paths.worlds_dir().glob("*.yaml"))) or "none"
+        raise FileFormatError(path, f"no such world file (the worlds: {known})") from None
     except OSError as err:
         raise FileFormatError(path, f"cannot read the world file ({err.strerror})") from None
     try:

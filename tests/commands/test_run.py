@@ -93,6 +93,8 @@ def test_the_time_limit_stops_a_running_tree_and_exits_3(
      [], "tree.yaml:4: unknown node(s): fly (line 4)"),
     ("{type: action, name: go_to\n", [], "tree.yaml:2: not valid YAML"),
     ("{type: action, name: wait}\n", ["--max-sim-seconds", "0"], "must be a positive number"),
+    ("{type: action, name: wait}\n", ["--max-sim-seconds", "nan"], "must be a positive number"),
+    ("{type: action, name: wait}\n", ["--max-sim-seconds", "inf"], "must be a positive number"),
     # a step whose arguments do not fit its skill is refused before it runs (it ran:
     # go_to(destination=kitchen) drove to the kitchen, wait(seconds=soon) failed later)
     ("type: sequence\nchildren:\n  - {type: action, name: go_to, args: {target: kitchen}}\n"
