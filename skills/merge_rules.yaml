@@ -2,7 +2,8 @@
 # the first whose pattern matches the whole (lower-cased, trimmed) sentence wins. A pattern's
 # named group `rest` is the new instruction the edit brings, parsed like any instruction.
 # Kinds: cancel, undo, resume (after a stop), again (the last request once more), habit_off,
-# habit, contrast, parallel, correct, instead (a correction, else a new task), insert, append.
+# habit, contrast, parallel, correct, instead (a correction, else a new task), drop (the
+# steps about a thing), insert, append.
 diagbt_merge_rules: 1
 
 rules:
@@ -23,6 +24,11 @@ rules:
     kind: again
     patterns:
       - "^(?:ok,? |okay,? |now,? |please )?(?:try again|try it again|try that again|again|retry|do it again|do that again|one more time|have another go|give it another go|give it another try|try once more)(?: please| now)?$"
+  # "never mind the cup": the steps still to run about the cup go
+  - name: drop
+    kind: drop
+    patterns:
+      - "^(?:oh,? |ok,? |actually,? )?(?:never mind|forget(?: about)?|skip|no need for|don't bother with|do not bother with) (?P<rest>(?:the |my |your |a |an )?[a-z].*?)(?: then| after all| please)?$"
   - name: revoke_avoid_obstacles
     kind: habit_off
     habit: avoid_obstacles

@@ -115,6 +115,8 @@ class LiveEdits:
             return self._carry_on_after_stop()
         if kind == "again":
             return self._again()
+        if kind == "drop":
+            return self._drop(match.rest)
         if kind == "habit" and match.rule.habit:
             return self._habit_on(match.rule.habit, say=True)
         if kind == "habit_off" and match.rule.habit:
@@ -373,6 +375,25 @@ class LiveEdits:
         if not self._request:
             return [Reply("info", self.phrases.say("nothing_to_repeat"))]
         return self._new_task(self._request)
+
+    def _drop(self, rest: str) -> list[Reply]:
+        """"never mind the cup": the steps still to run about the cup go (undo brings
+        them back); with nothing else left to do, the task stops."""
+        from diagbt_tui.dialogue.dropping import removal, steps_about
+        from diagbt_tui.dialogue.teacher import mentions
+
+        things = {e.id for _, _, e in mentions(rest, self.entities)}
+        if not self.busy or self.tree is None:
+            return [Reply("info", self.phrases.say("drop_idle"))]
+        ids = steps_about(self.tree, things, set(self._done_ids()))
+        if not ids:
+            return [Reply("info", self.phrases.say("drop_none", thing=rest))]
+        plan = self.speaker.plan(sequence(*[_get(self.tree, i) for i in ids]))
+        edit = removal(self.tree, ids)
+        if edit is None:  # the whole plan was about it: stop ("undo" carries on)
+            self._cancel()
+            return [Reply("confirm", self.phrases.say("drop_all", plan=plan))]
+        return self._apply(edit, self.phrases.say("edit_drop", plan=plan))
 
     def _do_undo(self) -> list[Reply]:
         if not self._undo:
