@@ -100,5 +100,5 @@ def test_a_bad_world_file_is_one_error_with_path_and_line(
 
 
 def test_a_missing_world_names_the_file(tmp_path: Path) -> None:
-    with pytest.raises(FileFormatError, match="cannot read"):
+    with pytest.raises(FileFormatError, match="no such world file"):
         load_layout(tmp_path / "nope.yaml")
