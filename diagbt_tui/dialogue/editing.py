@@ -410,8 +410,9 @@ class LiveEdits:
             self._apply_ops(entry.inverse)
         except DiagbtError as err:
             return [Reply("error", self.phrases.say("cant_undo", reason=err))]
-        self.last_edit_ids = tuple(i for op in entry.inverse if op.node is not None
-                                   for i, _ in iter_nodes(op.node, op.node_id))
+        from diagbt_tui.language.merger import _changed_ids
+
+        self.last_edit_ids = tuple(_changed_ids(entry.inverse))  # an insert's node is its own
         what = entry.what.rstrip(".")
         what = what[4:] if what.startswith("OK, ") else what
         return [Reply("confirm", self.phrases.say("undo", what=what),

@@ -1,6 +1,6 @@
 # "never mind the cup" while the plan runs: the steps still to run about the cup go, with
 # the drive to you that only led to giving it (it started a lesson "to never mind the
-# cup"); undo brings them back; a plan that was only about it stops.
+# cup"); undo brings them back (marked as changed); a plan that was only about it stops.
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -15,7 +15,7 @@ turns:
       tree: {has: ["go_to(target=kitchen)"], lacks: ["pick(object=cup)", "go_to(target=user)"]}
   - user: undo
   - expect:
-      tree: {has: ["pick(object=cup)", "give(object=cup)"]}
+      tree: {has: ["pick(object=cup)", "give(object=cup)"], edited: ["pick(object=cup)"]}
   - user: forget about the cup
   - user: never mind the remote
   - expect:
