@@ -185,6 +185,19 @@ class SkillStore:
             self._problems += result.problems
             for loaded in result.skills:
                 self._add_learned(loaded)
+        self._check_learned_calls()
+
+    def _check_learned_calls(self) -> None:
+        """Skip a learned skill that calls another learned one with arguments it does not
+        take (it failed at run time, "hide takes object; got thing", with no file)."""
+        for name, loaded in sorted(self._skills.items()):
+            if name in self._shipped or loaded.skill.tree is None:
+                continue
+            problems = call_problems(loaded.skill.tree, self.get, placeholders=True)
+            if problems:
+                node_id, message = problems[0]
+                del self._skills[name]
+                self._problem(loaded, f"skill {name!r}: {message}", _node_line(loaded, node_id))
 
     def _add_learned(self, loaded: LoadedSkill) -> None:
         skill = loaded.skill
@@ -204,18 +217,14 @@ class SkillStore:
         self._add(dataclasses.replace(loaded, skill=skill))
 
     def _tree_problem(self, skill: Skill) -> tuple[str, str] | None:
-        """(node id, what is wrong) for a tree that calls itself, or calls a shipped skill
-        with arguments that do not fit it (`go_to(destination=...)`)."""
+        """(node id, what is wrong) for a tree that calls itself, or calls a skill known
+        so far with arguments that do not fit it (`go_to(destination=...)`)."""
         assert skill.tree is not None
         for node_id, node in iter_nodes(skill.tree):
             if node.type is NodeType.SUBTREE and node.name == skill.name:
                 return node_id, "the tree calls the skill itself"
-        problems = call_problems(skill.tree, self._shipped_skill, placeholders=True)
+        problems = call_problems(skill.tree, self.get, placeholders=True)
         return problems[0] if problems else None
-
-    def _shipped_skill(self, name: str) -> Skill | None:
-        loaded = self._skills.get(name) if name in self._shipped else None
-        return loaded.skill if loaded is not None else None
 
     def _add(self, loaded: LoadedSkill) -> bool:
         name = loaded.skill.name

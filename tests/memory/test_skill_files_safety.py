@@ -70,6 +70,25 @@ def test_each_broken_file_is_reported_with_its_path_and_line(
     assert "go_to" in store
 
 
+def test_a_call_of_a_learned_skill_with_arguments_it_does_not_take_is_skipped(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    user_dir.mkdir(parents=True)
+    (user_dir / "stash.yaml").write_text(
+        "name: stash\nkind: skill\nparams: [{name: object, type: object}]\n"
+        "tree: {type: action, name: pick, args: {object: '{object}'}}\n", encoding="utf-8")
+    caller = ("name: a_caller\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+              "    - {type: subtree, name: stash, args: {object: keys}}\n"
+              "    - {type: subtree, name: stash, args: {thing: keys}}\n")
+    (user_dir / "a_caller.yaml").write_text(caller, encoding="utf-8")  # read before stash
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    (problem,) = store.problems  # it ran and failed: "stash takes object; got thing"
+    assert str(problem) == (f"{user_dir / 'a_caller.yaml'}:7: skill 'a_caller': stash has no "
+                            "argument 'thing' (it takes object)")
+    assert [s.name for s in store.learned()] == ["stash"]
+    assert (user_dir / "a_caller.yaml").read_text(encoding="utf-8") == caller
+
+
 @pytest.mark.parametrize(("data", "words"), [
     (b"\x00\x01binary", "is a binary file, not text"),
     (b"name: caf\xe9\nkind: skill\n", ":1: is not UTF-8 text (byte 9)"),
