@@ -6,6 +6,7 @@ calls the session or the clock and reports in the chat.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -131,10 +132,12 @@ class ActionsMixin(_AppBase):
             speed = float(argument)
         except ValueError:
             speed = 0.0
-        if speed <= 0:
+        if not (math.isfinite(speed) and speed > 0):  # "nan" set the speed to nan
             self.note("/speed needs a positive number, e.g. /speed 2", "error")
             return
-        self.note(f"speed {self.clock.set_speed(speed):g}x")
+        got = self.clock.set_speed(speed)
+        bound = " (the fastest)" if got < speed else " (the slowest)" if got > speed else ""
+        self.note(f"speed {got:g}x{bound}")
         self.refresh_tree()
 
 

@@ -103,6 +103,10 @@ async def test_slash_commands_and_keys_change_the_clock(app: DiagbtApp) -> None:
         assert app.clock.paused
         await say(pilot, "/speed zero")
         assert "positive number" in _chat_text(app)
+        await say(pilot, "/speed nan")  # it said "speed nanx" and the clock stalled
+        assert app.clock.speed == 2 and "speed nanx" not in _chat_text(app)
+        await say(pilot, "/speed 100")
+        assert app.clock.speed == 16 and "speed 16x (the fastest)" in _chat_text(app)
         await say(pilot, "/fly")
         assert "unknown command /fly" in _chat_text(app)
 
