@@ -33,6 +33,7 @@ phrases:
   where_what: "I can tell you where a thing is: name one, like 'where are the keys?'"
   already_back: "{thing} is already {where} {place}."
   holding_nothing: "Nothing: my gripper is empty."
+  nothing_to_put_down: "I'm not holding anything to put down."
   # questions about the robot itself ("where are you?", "why did you stop?")
   where_robot: "I'm in {room}."
   where_robot_at: "I'm in {room}, at {place}."
@@ -58,6 +59,7 @@ phrases:
   doing_nothing: "Nothing: I'm waiting for you to tell me what to do."
   greeting: "Hello! Tell me what to do, or ask 'what can you do'."
   wellbeing: "I'm fine, thank you, and ready to help. Tell me what to do."
+  farewell: "Goodbye! To close the app, press ctrl+q (or type /quit)."
   identity: "I'm the robot of this home: you teach me by talking to me. Ask 'what can you do', or tell me what to do."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
   needs_number: "How long should I {verb}? Say it again with a time, like '{verb} 5 seconds'."
@@ -160,6 +162,9 @@ words:
   wellbeing: ["how are you", "how are you doing", "how's it going", "how is it going",
               "are you ok", "are you okay", "are you alright", "are you all right", "you ok",
               "how do you feel"]
+  farewell: [bye, goodbye, "good bye", "bye bye", "see you", "see you later", "see ya",
+             "good night", "goodnight", "that's all for now", "that is all for now", quit,
+             exit, "i'm leaving", "i am leaving"]
   identity: ["who are you", "what are you", "what is your name", "what's your name",
              "whats your name", "do you have a name", "what should i call you"]
   thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",

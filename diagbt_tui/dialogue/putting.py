@@ -87,7 +87,8 @@ class PutRequests:
         kitchen and put down the keys"); None for anything else, and when a step said
         after it runs before it ("... after going to the kitchen": not grounded yet)."""
         problem = getattr(understood, "problem", None)
-        if getattr(problem, "skill", "") != "place" or getattr(problem, "param", "") != "target":
+        param = getattr(problem, "param", "")
+        if getattr(problem, "skill", "") != "place" or param not in ("target", "object"):
             return None
         before = _steps_before(understood)
         if before is None:
@@ -95,6 +96,10 @@ class PutRequests:
         held, spot = self.disambiguator.after(before)
         about = str(getattr(problem, "about", ""))
         named = [e.id for _, _, e in mentions(about, self.entities)]
+        if not held and not named:  # "put it down" with the gripper empty
+            return [Reply("info", self.phrases.say("nothing_to_put_down"))]
+        if param != "target":
+            return None
         if not held or (named and named != [held]):
             return None
         entity = next((e for e in self.entities if e.id == spot), None)

@@ -1,0 +1,28 @@
+# "put it down" with nothing in the gripper says so (it said "Put it down what? Say it
+# again with the object you mean."); "bye" and "quit" say how to close the app (they
+# read as steps: "Bye what?", "Quit what? ... the device you mean").
+diagbt_transcript: 1
+world: apartment
+seed: 0
+skills: shipped
+turns:
+  - user: put it down
+  - expect:
+      reply: {kind: info, contains: "I'm not holding anything to put down."}
+      asked: false
+  - user: pick up the cup
+  - wait: idle
+  - user: drop it
+  - wait: idle
+  - expect:
+      world: {holding: null}
+  - user: put it down
+  - expect:
+      reply: {kind: info, contains: "I'm not holding anything to put down."}
+  - user: bye
+  - expect:
+      reply: {kind: info, contains: "press ctrl+q"}
+      asked: false
+  - user: quit
+  - expect:
+      reply: {kind: info, contains: "press ctrl+q"}
