@@ -8,7 +8,7 @@ phrases:
   repaired: "I'll {plan}."
   done: "Done."
   failed: "I couldn't finish: {reason}."
-  habit_hint: "You can say '{habit}' and ask me again."
+  habit_hint: "You can say '{habit}', then 'try again'."
   stopped: "Stopped."
   nothing_to_stop: "I'm not doing anything."
   nevermind: "OK, never mind."
@@ -34,6 +34,16 @@ phrases:
   already_back: "{thing} is already {where} {place}."
   back_from_user: "You have {thing}: I can't take things from a person."
   holding_nothing: "Nothing: my gripper is empty."
+  nothing_to_put_down: "I'm not holding anything to put down."
+  # questions about the robot itself ("where are you?", "why did you stop?")
+  where_robot: "I'm in {room}."
+  where_robot_at: "I'm in {room}, at {place}."
+  where_robot_unknown: "I'm not sure where I am: I'm between rooms."
+  battery: "My battery is at {percent}%."
+  sees: "I can see {things}."
+  sees_nothing: "I can't see anything I know from here."
+  why_done: "I didn't stop: I finished what you asked ({plan})."
+  why_stopped: "You asked me to stop. Say 'undo' to carry on, or tell me what to do."
   things_there: "{things} {be} {where} {place}."
   nothing_there: "I don't know of anything {where} {place}."
 
@@ -49,13 +59,16 @@ phrases:
   doing: "I'm working on this: {plan}."
   doing_nothing: "Nothing: I'm waiting for you to tell me what to do."
   greeting: "Hello! Tell me what to do, or ask 'what can you do'."
+  wellbeing: "I'm fine, thank you, and ready to help. Tell me what to do."
+  farewell: "Goodbye! To close the app, press ctrl+q (or type /quit)."
+  identity: "I'm the robot of this home: you teach me by talking to me. Ask 'what can you do', or tell me what to do."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
   needs_number: "How long should I {verb}? Say it again with a time, like '{verb} 5 seconds'."
   wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
   nothing_left: "OK. That leaves nothing to do."
   cant_do: "I can't {what}. I can {abilities}. Shall I learn it? (say yes and teach me, or no)"
-  holding_other: "I'm holding {held}. Shall I put it down first?"
-  unknown_place: "I don't know where {thing} is. Shall I look for it?"
+  holding_other: "I'm holding {held}. Shall I put {held:it} down first?"
+  unknown_place: "I don't know where {thing} is. Shall I look for {thing:it}?"
   yes_no: "Please say yes or no (or 'never mind')."
   wont_then: "OK, I won't {what}."
   did_you_mean_verb: "Did you mean '{text}'? (yes or no)"
@@ -96,8 +109,11 @@ phrases:
   edit_contrast: "OK, if that fails I'll {plan}."
   edit_parallel: "OK, I'll {plan} at the same time."
   edit_correct: "OK, {new} instead of {old}."
+  edit_drop: "OK, I won't {plan}."
+  drop_none: "My plan has nothing about {thing}."
+  drop_all: "OK, I won't {plan}. That leaves nothing to do, so I stopped."
+  drop_idle: "I'm not doing anything, so there is nothing to leave out."
   edit_correct_none: "I don't see what to change to {new}."
-  edit_nothing_running: "I'm not doing anything to change."
   habit_on: "OK, I'll {habit} from now on."
   habit_on_running: "OK, I'll {habit} from now on, starting with this trip."
   habit_off: "OK, I'll stop {habit_ing}."
@@ -106,6 +122,9 @@ phrases:
   edit_nothing_running: "There's nothing running for that to change. Tell me the whole task, like 'look for the keys; if you can't find them, tell me'."
   nothing_to_undo: "There is nothing to undo."
   resumed: "OK, carrying on: I'll {plan}."
+  still_going: "I haven't stopped: I'm working on this: {plan}."
+  nothing_to_resume: "I haven't stopped anything to carry on with. Tell me what to do."
+  nothing_to_repeat: "There is nothing to try again yet. Tell me what to do."
 
 # How the robot lists what it can do (for "I can't fly. I can ...").
 abilities:
@@ -139,9 +158,37 @@ words:
   what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
                "what's inside", "what lies on", "what is there on", "what do you see on"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
-             "hey robot", "good morning", "good afternoon", "good evening"]
+             "hey robot", "good morning", "good afternoon", "good evening", "are you there",
+             "you there", "anybody there", "anyone there"]
+  wellbeing: ["how are you", "how are you doing", "how's it going", "how is it going",
+              "are you ok", "are you okay", "are you alright", "are you all right", "you ok",
+              "how do you feel"]
+  farewell: [bye, goodbye, "good bye", "bye bye", "see you", "see you later", "see ya",
+             "good night", "goodnight", "that's all for now", "that is all for now", quit,
+             exit, "i'm leaving", "i am leaving"]
+  identity: ["who are you", "what are you", "what is your name", "what's your name",
+             "whats your name", "do you have a name", "what should i call you"]
   thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",
            "well done", nice, cool, perfect]
+  # questions about the robot itself (answered, not tasks)
+  where_robot: ["where are you", "where are you now", "where are you right now", "where're you",
+                "where r u", "where are you at", "which room are you in", "what room are you in"]
+  battery_question: ["how is your battery", "how's your battery", "what is your battery",
+                     "what's your battery", "how much battery", "battery level", "your battery",
+                     "how much charge", "how charged are you", "is your battery low",
+                     "do you need charging", "do you need to charge"]
+  see_question: ["what do you see", "what can you see", "what do you see now",
+                 "what can you see now", "what is in sight", "what's in sight",
+                 "what are you looking at", "do you see anything", "can you see anything"]
+  why_question: ["why did you stop", "why did you fail", "why did that fail", "why did it fail",
+                 "what happened", "what went wrong", "why didn't you finish",
+                 "why did you not finish", "why couldn't you finish", "why couldn't you do it",
+                 "why did you give up", "why are you not moving", "why aren't you moving",
+                 "why did you stop moving", "why", "what's wrong", "what is wrong"]
+  # how a yes/no question starts: one not understood is not a task to learn ("is it
+  # raining?", "do you like music?")
+  yes_no_question: [is, are, am, was, were, does, did, "do you", "do i", "do we", "do they",
+                    "don't you", "have you", "has", "is there", "are there"]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 
@@ -206,10 +253,12 @@ states:
 # `look_for` (skills/primitives.yaml), so the language layer already calls it type B.
 learn_first: []
 
-# Number agreement in `phrases`, `steps` and `states` (as in templates.yaml): a verb after
-# {a placeholder} that names a plural thing takes the plural form ("the keys are on the
-# shoe rack", "I know where the keys are").
+# Number agreement in `phrases`, `steps` and `states` (as in templates.yaml): a verb right
+# after {a placeholder} that names a plural thing takes the plural form ("the keys are on
+# the shoe rack", "I know where the keys are"); {a placeholder:it} is the pronoun for it
+# ("Shall I put them down first?").
 agreement:
   verbs: {is: are, was: were}
+  pronouns: {it: them}
   plural_endings: [s]
   singular_endings: [ss, us, is]

@@ -9,14 +9,13 @@ answers with one line. Habits (standing conditions) and "stop" live here too.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.engine import Engine, RunningTree
-from diagbt_tui.bt.snapshot import Snapshot, Status
-from diagbt_tui.bt.spec import Node, NodeType, action, iter_nodes, sequence
+from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -29,7 +28,7 @@ from diagbt_tui.language.merger import Edit, EditOp, MergeMatch, Merger
 if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
 
-EDIT_KINDS = frozenset({"append", "insert", "contrast", "parallel", "correct"})
+EDIT_KINDS = frozenset({"append", "insert", "contrast", "parallel", "correct", "instead"})
 
 
 @dataclass
@@ -37,7 +36,7 @@ class Undo:
     """How to take back one edit: its inverse ops, the habit it switched, or the stop.
 
     A stop cannot be taken back by ops (halting resets the whole tree), so it keeps the
-    tree it halted and how many top-level steps had finished: undo runs the rest.
+    tree it halted and the ids of the steps that had finished: undo runs the rest.
     """
 
     what: str
@@ -45,7 +44,7 @@ class Undo:
     habit: str | None = None
     habit_was_on: bool = False
     halted: RunningTree | None = None
-    steps_done: int = 0
+    done: tuple[str, ...] = ()
 
 
 class _Everything(set):  # type: ignore[type-arg]
@@ -112,6 +111,12 @@ class LiveEdits:
             return self._cancel()
         if kind == "undo":
             return self._do_undo()
+        if kind == "resume":
+            return self._carry_on_after_stop()
+        if kind == "again":
+            return self._again()
+        if kind == "drop":
+            return self._drop(match.rest)
         if kind == "habit" and match.rule.habit:
             return self._habit_on(match.rule.habit, say=True)
         if kind == "habit_off" and match.rule.habit:
@@ -122,6 +127,8 @@ class LiveEdits:
             return [Reply("info", self.phrases.say("edit_nothing_running"))]
         if kind not in EDIT_KINDS or self.running is None or self.tree is None:
             return None
+        if kind == "instead":
+            return self._instead(match.rest)
         if kind == "correct":
             return self._correct(match.rest) if self.busy else self._correct_idle(match.rest)
         if not self.busy:  # nothing runs to go after, before or alongside: just do it
@@ -180,10 +187,45 @@ class LiveEdits:
                         tuple(_changed_ids(ops)), "insert")
         return self.merger.insert_before(self.tree, current, new)
 
-    def _correct(self, rest: str) -> list[Reply]:
+    def _instead(self, rest: str) -> list[Reply]:
+        """"the stove instead", "turn on the stove instead": the plan's thing of that kind
+        (or of that step, switch_on(tv)) corrected; else the new instruction instead of
+        the plan ("switch on the tv instead" of driving)."""
+        assert self.tree is not None
+        done = self._done_ids() if self.busy else []
+        change = (resolve.correction(rest, self.tree, done, self.entities)
+                  or self._same_step_change(rest, done))
+        if change is None:
+            return self._new_task(rest)
+        if self.busy:
+            return self._correct(rest, change)
+        return self._correct_idle(rest, change) or self._new_task(rest)
+
+    def _same_step_change(self, rest: str, done: Sequence[str]) -> tuple[ArgValue, str] | None:
+        """(old, new) when `rest` is one step the plan has with one other argument:
+        "turn on the stove" against switch_on(tv) gives (tv, stove); the last such step."""
+        assert self.tree is not None
+        understood = self._understand(rest)
+        if understood.kind != "tree" or understood.tree is None:
+            return None
+        said = [leaf for leaf in understood.tree.leaves() if leaf.args]
+        if len(said) != 1:
+            return None
+        new = said[0]
+        for node_id, node in reversed(list(iter_nodes(self.tree))):
+            if node_id in done or node.name != new.name or not node.is_leaf:
+                continue
+            old_args, new_args = node.arg_map, new.arg_map
+            changed = [k for k in new_args if old_args.get(k) != new_args[k]]
+            if set(old_args) == set(new_args) and len(changed) == 1:
+                old, value = old_args[changed[0]], new_args[changed[0]]
+                return (old, value) if isinstance(value, str) else None
+        return None
+
+    def _correct(self, rest: str, change: tuple[ArgValue, str] | None = None) -> list[Reply]:
         assert self.tree is not None
         done = self._done_ids()
-        change = resolve.correction(rest, self.tree, done, self.entities)
+        change = change or resolve.correction(rest, self.tree, done, self.entities)
         if change is None:
             return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
         old, new = change
@@ -194,10 +236,11 @@ class LiveEdits:
                                 old=self.speaker.the(old))
         return self._apply(edit, text)
 
-    def _correct_idle(self, rest: str) -> list[Reply] | None:
+    def _correct_idle(self, rest: str, change: tuple[ArgValue, str] | None = None,
+                      ) -> list[Reply] | None:
         """"I meant the bedroom" after the task ended: the same request, corrected, again."""
         assert self.tree is not None
-        change = resolve.correction(rest, self.tree, (), self.entities)
+        change = change or resolve.correction(rest, self.tree, (), self.entities)
         if change is None or not self._request:
             return None
         old, new = change
@@ -280,45 +323,77 @@ class LiveEdits:
     def _cancel(self) -> list[Reply]:
         if not self.busy or self.running is None:
             return [Reply("info", self.phrases.say("nothing_to_stop"))]
-        steps_done = self._steps_done()
+        done = self._done_steps()
         self.running.halt()
         self._reported = True
         self._snapshot = self.running.snapshot()
         text = self.phrases.say("stopped")
-        self._undo.append(Undo(text, halted=self.running, steps_done=steps_done))
+        self._undo.append(Undo(text, halted=self.running, done=done))
         return [Reply("confirm", text)]
 
-    def _steps_done(self) -> int:
-        """How many top-level steps of the running sequence have succeeded (a prefix)."""
+    def _done_steps(self) -> tuple[str, ...]:
+        """The ids of the steps of the running plan that have succeeded (`finished_ids`)."""
         states = self.snapshot()
-        if states is None or self.tree is None or self.tree.type is not NodeType.SEQUENCE:
-            return 0
-        by_id = states.by_id()
-        count = 0
-        while count < len(self.tree.children):
-            state = by_id.get(f"0.{count}")
-            if state is None or state.status is not Status.SUCCESS:
-                break
-            count += 1
-        return count
+        if states is None or self.tree is None:
+            return ()
+        return finished_ids(self.tree, states.by_id())
 
     def _resume(self, entry: Undo) -> list[Reply]:
         """Undo a stop: run what was left, from the step it halted (done steps stay done)."""
         if entry.halted is not self.running or self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("nothing_to_undo"))]
-        tree = self.tree
-        done, rest = finished_steps(tree, entry.steps_done)
+        done, rest = finished_steps(self.tree, entry.done)
+        tree = self._guard_all(self.tree, done)  # habits said since the stop guard it too
         try:
             running = self.engine.load(tree, done=done)  # the whole plan, finished steps ✔
         except DiagbtError as err:
             return [Reply("error", self.phrases.say("cant_undo", reason=err))]
-        self.running = running
+        self.running, self.tree = running, tree
         self._snapshot = running.snapshot()
         self._reported = False
         self.last_edit_ids = ()
         self._undo.clear()  # what earlier edits undo was before the world moved on
         text = self.phrases.say("resumed", plan=self.speaker.plan(rest))
         return [Reply("confirm", text, tree=tree)]
+
+    def _carry_on_after_stop(self) -> list[Reply]:
+        """"carry on" after "stop" (other words said since, "avoid obstacles", say): the
+        halted plan runs on from its step, as "undo" right after the stop does."""
+        if self.busy and self.running is not None:
+            return [Reply("info", self.phrases.say(
+                "still_going", plan=self.speaker.plan(self.running.spec)))]
+        stop = next((e for e in reversed(self._undo)
+                     if e.halted is not None and e.halted is self.running), None)
+        if stop is None:
+            return [Reply("info", self.phrases.say("nothing_to_resume"))]
+        self._undo.remove(stop)
+        return self._resume(stop)
+
+    def _again(self) -> list[Reply]:
+        """"try again": the last request planned anew for the world as it is now (with the
+        habits said since, "avoid obstacles")."""
+        if not self._request:
+            return [Reply("info", self.phrases.say("nothing_to_repeat"))]
+        return self._new_task(self._request)
+
+    def _drop(self, rest: str) -> list[Reply]:
+        """"never mind the cup": the steps still to run about the cup go (undo brings
+        them back); with nothing else left to do, the task stops."""
+        from diagbt_tui.dialogue.dropping import removal, steps_about
+        from diagbt_tui.dialogue.teacher import mentions
+
+        things = {e.id for _, _, e in mentions(rest, self.entities)}
+        if not self.busy or self.tree is None:
+            return [Reply("info", self.phrases.say("drop_idle"))]
+        ids = steps_about(self.tree, things, set(self._done_ids()))
+        if not ids:
+            return [Reply("info", self.phrases.say("drop_none", thing=rest))]
+        plan = self.speaker.plan(sequence(*[_get(self.tree, i) for i in ids]))
+        edit = removal(self.tree, ids)
+        if edit is None:  # the whole plan was about it: stop ("undo" carries on)
+            self._cancel()
+            return [Reply("confirm", self.phrases.say("drop_all", plan=plan))]
+        return self._apply(edit, self.phrases.say("edit_drop", plan=plan))
 
     def _do_undo(self) -> list[Reply]:
         if not self._undo:
@@ -335,8 +410,9 @@ class LiveEdits:
             self._apply_ops(entry.inverse)
         except DiagbtError as err:
             return [Reply("error", self.phrases.say("cant_undo", reason=err))]
-        self.last_edit_ids = tuple(i for op in entry.inverse if op.node is not None
-                                   for i, _ in iter_nodes(op.node, op.node_id))
+        from diagbt_tui.language.merger import _changed_ids
+
+        self.last_edit_ids = tuple(_changed_ids(entry.inverse))  # an insert's node is its own
         what = entry.what.rstrip(".")
         what = what[4:] if what.startswith("OK, ") else what
         return [Reply("confirm", self.phrases.say("undo", what=what),
@@ -423,13 +499,51 @@ def _leaves_before(tree: Node, node_id: str, done: set[str]) -> Node | None:
     return sequence(*leaves) if leaves else None
 
 
-def finished_steps(tree: Node, steps_done: int) -> tuple[list[str], Node]:
-    """The ids of a plan's first `steps_done` top-level steps (to load them as done) and
-    the plan without them (what is left to say); a plan that is no sequence has none."""
-    if not steps_done or tree.type is not NodeType.SEQUENCE:
-        return [], tree
-    rest = dataclasses.replace(tree, children=tree.children[steps_done:])
-    return [f"0.{i}" for i in range(steps_done)], rest
+def finished_ids(node: Node, states: Mapping[str, NodeState], here: str = "0",
+                 ) -> tuple[str, ...]:
+    """The ids of a plan's steps that have succeeded: a sequence's finished prefix, then
+    the same inside the step it stopped at when that is a sequence too (a step the robot
+    repaired, "put the phone down first", is a sequence of its own)."""
+    if node.type is not NodeType.SEQUENCE:
+        return ()
+    done: list[str] = []
+    for index, child in enumerate(node.children):
+        step = f"{here}.{index}"
+        state = states.get(step)
+        if state is None or state.status is not Status.SUCCESS:
+            return (*done, *finished_ids(child, states, step))
+        done.append(step)
+    return tuple(done)
+
+
+def finished_steps(tree: Node, done: Sequence[str]) -> tuple[list[str], Node]:
+    """The ids of a plan's finished steps `done` (to load them as done) and the plan
+    without them (what is left to say)."""
+    rest: Node | None = tree
+    for node_id in sorted(done, key=_path, reverse=True):  # later ids first: earlier stay
+        rest = prune(rest, node_id) if rest is not None else None
+    return list(done), rest if rest is not None else tree
+
+
+def prune(tree: Node, node_id: str) -> Node | None:
+    """`tree` without the node at `node_id`; parents left empty go too (None: nothing left)."""
+    return _without(tree, "0", node_id)
+
+
+def _without(node: Node, here: str, gone: str) -> Node | None:
+    if here == gone:
+        return None
+    if not gone.startswith(here + "."):
+        return node
+    kids = [k for k in (_without(c, f"{here}.{i}", gone) for i, c in enumerate(node.children))
+            if k is not None]
+    if not kids or (node.is_decorator and len(kids) != 1):
+        return None
+    return node.with_children(kids)
+
+
+def _path(node_id: str) -> tuple[int, ...]:
+    return tuple(int(part) for part in node_id.split("."))
 
 
 def _steps(node: Node) -> list[Node]:

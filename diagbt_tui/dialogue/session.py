@@ -36,7 +36,13 @@ from diagbt_tui.bt.spec import (
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.answers import Answers, only_checks
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
-from diagbt_tui.dialogue.editing import ALL_ANSWERED, LiveEdits, Undo, finished_steps
+from diagbt_tui.dialogue.editing import (
+    ALL_ANSWERED,
+    LiveEdits,
+    Undo,
+    finished_steps,
+    prune,
+)
 from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.phrases import (
     Phrases,
@@ -75,6 +81,11 @@ NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "yo
 NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
 #: The answer words of skills/dialogue.yaml: a clause that is one is never a skill's name.
 DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
+#: Word lists of skills/dialogue.yaml answered with the phrase of the same name
+SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farewell")
+#: The small talk answered while a question waits ("what can you do" in a lesson is
+#: the lesson's own answer, "ok" / "thanks" may answer the question)
+ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")
 
 
 @dataclass
@@ -88,7 +99,7 @@ class Pending:
     conflict: Conflict | None = None
     tree: Node | None = None
     answered: set[tuple[str, str]] = field(default_factory=set)
-    steps_done: int = 0  # relearn: the top-level steps of `tree` that ran before it failed
+    done: tuple[str, ...] = ()  # relearn: the ids of the steps of `tree` that ran before it failed
 
 
 class Session(LiveEdits, PutRequests):
@@ -236,18 +247,24 @@ class Session(LiveEdits, PutRequests):
             self.events.append(Reply("info", self.phrases.say("done")))
             return
         failed = snap.failed_leaf()
-        reason = (failed.feedback if failed and failed.feedback else
-                  self.speaker.step(failed.node) if failed else _held_check(snap))
-        said = self.phrases.say("failed", reason=reason)
+        said = self.phrases.say("failed", reason=self._failure_reason(snap))
         taught = self._taught_skill_around(snap, failed.id) if failed else None
         if taught is None:
             self.events.append(Reply("error", " ".join([said, *self._habit_hints(failed)])))
             return
         name, what = taught  # a skill the user taught failed: offer to learn it anew
         self.pending = Pending("relearn", what, about=name, tree=self.tree,
-                               steps_done=self._steps_done())
+                               done=self._done_steps())
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
         self.events.append(_yes_no(f"{said} {offer}"))
+
+    def _failure_reason(self, snap: Snapshot) -> str:
+        """Why a failed tree failed: its failed step's feedback, else the step itself, else
+        the check that held."""
+        failed = snap.failed_leaf()
+        if failed is None:
+            return _held_check(snap)
+        return failed.feedback or self.speaker.step(failed.node)
 
     def _habit_hints(self, failed: Any) -> list[str]:
         """"blocked by box": the habits not on that would guard the failed step ("avoid
@@ -256,7 +273,21 @@ class Session(LiveEdits, PutRequests):
             return []
         return [self.phrases.say("habit_hint", habit=habit.says)
                 for name, habit in self.merger.habits.items()
-                if name not in self.habits and habit.guards == failed.node.name]
+                if name not in self.habits and habit.guards == failed.node.name
+                and self._holds_now(habit.tree)]
+
+    def _holds_now(self, guard: Node) -> bool:
+        """Whether every check of a habit's guard holds now ("obstacle_ahead" after the box
+        blocked a drive; not after a closed door did), each ticked once on its own."""
+        for check in guard.leaves():
+            if check.type is not NodeType.CONDITION:
+                continue
+            try:
+                if self.engine.load(check).tick().status is not Status.SUCCESS:
+                    return False
+            except DiagbtError:
+                return False
+        return True
 
     def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
         """The innermost learned skill whose call holds `node_id`, and its call in words."""
@@ -333,25 +364,63 @@ class Session(LiveEdits, PutRequests):
             return [Reply("error", self.phrases.say("too_long", count=len(said), limit=MAX_TEXT))]
         if self.phrases.is_word("nevermind", said):
             return self._never_mind()
-        if self.pending is not None:
-            return self._escape(said) or self._answer(said)
+        if self.pending is not None:  # a question to the robot is answered; its own waits
+            escaped = self._escape(said)
+            if escaped is not None:
+                return escaped
+            aside = self._answer_question(said, facts, small_talk=ASIDE_TALK)
+            return [Reply("info", aside)] if aside is not None else self._answer(said)
         if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
             return [Reply("info", self.phrases.say("no_question"))]
-        for kind in ("abilities", "thanks", "greeting"):  # small talk, not a task to learn
+        answer = self._answer_question(said, facts)
+        return [Reply("info", answer)] if answer is not None else self._dispatch(said)
+
+    def _answer_question(self, said: str, facts: Mapping[str, Any],
+                         small_talk: Sequence[str] = SMALL_TALK) -> str | None:
+        """The answer to small talk or a question about the robot or the home (they are
+        never tasks to learn); None for anything else."""
+        for kind in small_talk:
             if self.phrases.is_word(kind, said):
-                return [Reply("info", self.phrases.say(
-                    kind, abilities=join_words(list(self.phrases.abilities))))]
+                return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
         if self.phrases.is_word("doing", said):
-            if self.busy and self.running is not None:
-                plan = self.speaker.plan(self.running.spec)
-                return [Reply("info", self.phrases.say("doing", plan=plan))]
-            return [Reply("info", self.phrases.say("doing_nothing"))]
-        for answer in (self.answers.where(said, self.entities, facts),
+            return self._doing()
+        if self.phrases.is_word("why_question", said):
+            return self._why()
+        for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
+                       self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts)):
             if answer is not None:
-                return [Reply("info", answer)]
-        return self._dispatch(said)
+                return answer
+        return None
+
+    def _doing(self) -> str:
+        """"what are you doing?": the plan running, or that there is none."""
+        if self.busy and self.running is not None:
+            return self.phrases.say("doing", plan=self.speaker.plan(self.running.spec))
+        return self.phrases.say("doing_nothing")
+
+    def _why(self) -> str:
+        """"why did you stop?": how the last task ended (its failure said again)."""
+        if self.busy or self.running is None:
+            return self._doing()
+        snap = self._snapshot or self.running.snapshot()
+        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
+        if answer is not None:
+            return answer
+        if snap.status is Status.SUCCESS:
+            return self.phrases.say("why_done", plan=self.speaker.plan(self.running.spec))
+        if snap.status is Status.FAILURE:
+            return self.phrases.say("failed", reason=self._failure_reason(snap))
+        return self.phrases.say("why_stopped")
+
+    def _in_sight(self, facts: Mapping[str, Any]) -> list[str]:
+        """The things the robot sees now, not counting what it holds."""
+        visible = getattr(self.world, "is_visible", None)
+        if visible is None:
+            return []
+        return [e.id for e in self.entities if e.kind == "object"
+                and e.id != facts.get("holding") and visible(e.id)]
 
     def _dispatch(self, said: str) -> list[Reply]:
         """An edit of the running tree if the merge rules say so, else a new task."""
@@ -592,8 +661,8 @@ class Session(LiveEdits, PutRequests):
     def _learnable(self, clause: str) -> bool:
         """Whether a clause no skill covers could be taught: it starts with a verb and is
         no word of the dialogue itself ("done", "skip", "never mind")."""
-        return _has_verb(clause) and not any(self.phrases.is_word(kind, clause)
-                                             for kind in DIALOGUE_WORDS)
+        return (_has_verb(clause) and not self.phrases.starts_with_word("yes_no_question", clause)
+                and not any(self.phrases.is_word(kind, clause) for kind in DIALOGUE_WORDS))
 
     def _is_instruction(self, text: str) -> bool:
         """Whether an answer is rather a new instruction (it reads as a whole tree)."""
@@ -777,7 +846,7 @@ class Session(LiveEdits, PutRequests):
         skill), "no" leaves it, anything else is the next instruction."""
         if self.phrases.starts_with_word("yes", text):
             self.pending = Pending("teach", pending.request, tree=pending.tree,
-                                   steps_done=pending.steps_done)
+                                   done=pending.done)
             reply = self.teacher.start(pending.request, pending.request, replace=pending.about)
             return [Reply("question", reply.text)]
         self.pending = None
@@ -799,7 +868,7 @@ class Session(LiveEdits, PutRequests):
         node = _get(tree, conflict.node_id)
         if no:
             what = self.speaker.step(node)
-            new = _remove(tree, conflict.node_id)
+            new = prune(tree, conflict.node_id)
             said = [Reply("info", self.phrases.say("wont_then", what=what))]
             if new is None:
                 return said
@@ -827,19 +896,19 @@ class Session(LiveEdits, PutRequests):
         self._build_understander()
         if pending is not None and pending.tree is not None:  # taught anew after it failed
             return [Reply("confirm", reply.text)] + self._carry_on(
-                pending.tree, pending.steps_done, reply.run)
+                pending.tree, pending.done, reply.run)
         return [Reply("confirm", reply.text)] + self._new_task(reply.run)
 
     def _teach_asks_yes_no(self) -> bool:
         """Whether the lesson waits for a yes or no (the read-back, "sounds like ...")."""
         return self.teacher.active and self.teacher.lesson.state in ("confirm", "similar")
 
-    def _carry_on(self, tree: Node, steps_done: int, request: str) -> list[Reply]:
+    def _carry_on(self, tree: Node, done: tuple[str, ...], request: str) -> list[Reply]:
         """Run the plan a relearned skill failed in again, from that skill's step (the
         steps before it stay done; the skill is expanded anew, so its new version runs);
         if that plan no longer loads, the relearned `request` alone."""
-        done, rest = finished_steps(tree, steps_done)
-        if self._start(tree, done) is not None:
+        ids, rest = finished_steps(tree, done)
+        if self._start(tree, ids) is not None:
             return self._new_task(request)
         return [Reply("tree", self.phrases.say("will_do", plan=self.speaker.plan(rest)),
                       tree=tree)]
@@ -973,23 +1042,6 @@ def _replace(tree: Node, node_id: str, new: Node) -> Node:
     from diagbt_tui.language.merger import apply_op
 
     return apply_op(tree, EditOp("replace", node_id, new))
-
-
-def _remove(tree: Node, node_id: str) -> Node | None:
-    """`tree` without the node at `node_id`; parents left empty go too (None: nothing left)."""
-    return _without(tree, "0", node_id)
-
-
-def _without(node: Node, here: str, gone: str) -> Node | None:
-    if here == gone:
-        return None
-    if not gone.startswith(here + "."):
-        return node
-    kids = [k for k in (_without(c, f"{here}.{i}", gone) for i, c in enumerate(node.children))
-            if k is not None]
-    if not kids or (node.is_decorator and len(kids) != 1):
-        return None
-    return node.with_children(kids)
 
 
 def _yes_no(text: str) -> Reply:

@@ -361,6 +361,22 @@ def test_undo_right_after_stop_carries_on_from_the_halted_step(session: Session)
     assert kinds(session.say("undo")) == ["info"]
 
 
+def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Session) -> None:
+    session.say("pick up the cup")
+    session.run_until_idle()
+    session.say("take the bowl to the bedroom")
+    session.say("yes")  # put the cup down first: the plan is one step, a sequence of its own
+    for _ in range(600):
+        session.step(0.5)
+        if session.world.facts()["holding"] == "bowl":
+            break
+    assert kinds(session.say("stop")) == ["confirm"]
+    replies = session.say("undo")
+    assert kinds(replies) == ["confirm"] and "cup" not in replies[0].text, replies[0].text
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["cup"] == "counter"
+
+
 @pytest.mark.parametrize(("text", "said"), [
     ("if the bedroom door is closed open it",
      "I'll open the bedroom door if the bedroom door is not open."),
@@ -647,10 +663,20 @@ def test_a_blocked_drive_says_how_to_get_round_it(session: Session) -> None:
     assert session.run_until_idle() and session.status == "FAILURE"
     (event,) = session.pop_events()
     assert event.text == ("I couldn't finish: blocked by box. "
-                          "You can say 'avoid obstacles' and ask me again.")
+                          "You can say 'avoid obstacles', then 'try again'.")
     session.say("avoid obstacles")
-    session.say("go to the bedroom")
+    session.say("try again")
     assert session.run_until_idle() and session.status == "SUCCESS"
+
+
+def test_a_drive_stopped_by_a_door_it_closed_gives_no_obstacle_hint(session: Session) -> None:
+    session.say("go to the living room")
+    session.run_until_idle()
+    session.pop_events()
+    session.say("close all the doors")  # it shuts itself in the living room (not fixed yet)
+    assert session.run_until_idle() and session.status == "FAILURE"
+    (event,) = session.pop_events()
+    assert event.text == "I couldn't finish: the living room door is closed."
 
 
 @pytest.mark.parametrize("text", ["i want the remote", "can i have the remote please",
