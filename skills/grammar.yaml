@@ -241,7 +241,7 @@ explicit_types: {sequence: sequence, selector: fallback, fallback: fallback, par
 rules:
   # --- words around the instruction ---------------------------------------------------
   - name: lead_words
-    match: '^(?:please|ok|okay|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|kindly|quickly|quick|carefully|gently|hurry up and|hurry and|do me a favou?r and|be a dear and|be so kind as to)[,:]? (?P<a>.+)$'
+    match: '^(?:please|ok|okay|alright|all right|actually|well|oh|um|uh|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|kindly|quickly|quick|carefully|gently|hurry up and|hurry and|do me a favou?r and|be a dear and|be so kind as to)[,:]? (?P<a>.+)$'
     op: same
     roles: [do, check]
   # "go open the fridge", "come get the cup", "run and fetch the keys": going there is

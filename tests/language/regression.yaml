@@ -163,6 +163,13 @@
   tree: go_to(target=kitchen)
 - say: lead me to the bathroom
   tree: go_to(target=bathroom)
+# a word that only leads in ("actually", "well", "alright") was read as the step itself
+- say: actually, go to the bathroom
+  tree: go_to(target=bathroom)
+- say: well, switch on the tv
+  tree: switch_on(target=tv)
+- say: alright, lead me to the bathroom
+  tree: go_to(target=bathroom)
 - say: show me the way to the kitchen
   tree: go_to(target=kitchen)
 # coming back, coming here: to the user
