@@ -89,6 +89,9 @@ rewrites:
   "switch of": "switch off"
   "shut of": "shut off"
   "power of": "power off"
+  # a robot rests at its dock ("Go to sleep what?" before)
+  "go to sleep": "charge"
+  "go and rest": "charge"
   # a length of time said without a number ("pause for a moment", "wait a bit")
   "a moment": "2 seconds"
   "a few seconds": "5 seconds"

@@ -164,6 +164,8 @@
 - say: lead me to the bathroom
   tree: go_to(target=bathroom)
 # a word that only leads in ("actually", "well", "alright") was read as the step itself
+- say: go to sleep
+  tree: charge()
 - say: actually, go to the bathroom
   tree: go_to(target=bathroom)
 - say: well, switch on the tv
