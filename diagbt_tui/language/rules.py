@@ -69,6 +69,7 @@ _GOAL_RE = re.compile(
     r"task\s+execution|execution\s+task)\s*:?\s*"
 )
 _WORD_RE = re.compile(r"[a-z0-9_]+")
+_NODE_WORD_RE = re.compile(r"\bnodes?\b|\bbt\b")
 NEAR_SPELLING = 90  # rapidfuzz ratio above which a named node is a misspelling of a known one
 #: Words that never name a node in an explicit description (they name node kinds).
 GENERIC_WORDS = frozenset({"node", "nodes", "controller", "condition", "action", "task", "child"})
@@ -321,7 +322,7 @@ class RuleMemory:
     def explain(self, text: str, skills: Sequence[Skill]) -> Match | None:
         vocab = self._vocabulary(skills)
         t = norm_text(text)
-        explicit = bool(self._structure(t, vocab)[1])
+        explicit = bool(self._description(t, vocab)[1])
         declared, body = (None, t) if explicit else declared_controller(t)
         finders = ((self._by_sentence, self._by_structure) if explicit else
                    (self._by_sentence, self._by_goal, self._by_clauses, self._by_split))
@@ -337,7 +338,7 @@ class RuleMemory:
     def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
         """Last resort: every clause grounded to its nearest node, in a sequence."""
         vocab = self._vocabulary(skills)
-        key, names, controllers = self._structure(norm_text(text), vocab)
+        key, names, controllers = self._description(norm_text(text), vocab)
         if names:  # an explicit description: each controller over the nodes named after it
             grounded = [self._ground_name(n, vocab) for n in names]
             return self._fill(_segments_template(key), grounded, controllers, [], vocab)
@@ -464,7 +465,7 @@ class RuleMemory:
         self.version += 1
         if goal is not None:
             return self._learn_goal(goal, tree)
-        key, names, controllers = self._structure(t, vocab)
+        key, names, controllers = self._description(t, vocab)
         if names:
             template = self._structure_template(tree, names, controllers, vocab)
             if template is not None:
@@ -651,6 +652,23 @@ class RuleMemory:
                 key.append(word)
         return " ".join(key), names, controllers
 
+    def _description(self, t: str, vocab: _Vocab) -> tuple[str, list[str], list[str]]:
+        """`_structure` of an explicit description; nothing for an imperative that names a
+        node among steps it only describes ("check part_status, grab the parts, and then
+        assemble them"): its clauses are its steps (the named one grounded to its name)."""
+        found = self._structure(t, vocab)
+        if found[1] and not _NODE_WORD_RE.search(t):
+            names = set(found[1])
+            clauses = _clauses(declared_controller(t)[1])[0]
+            if any(not names & set(_WORD_RE.findall(c)) for c in clauses):
+                return "", [], []
+        return found
+
+    def _named_leaf(self, phrase: str, vocab: _Vocab) -> str | None:
+        """The node a clause names by its name ("execute the execution_steps"), if one."""
+        named = [w for w in _WORD_RE.findall(phrase) if "_" in w]
+        return self._ground_name(named[0], vocab) if len(named) == 1 else None
+
     def _ground_name(self, token: str, vocab: _Vocab) -> str:
         votes = None if token in vocab.initial else self.spellings.get(token)
         if votes:  # what teachers wrote for this name before (a pack's own name stays)
@@ -681,6 +699,8 @@ class RuleMemory:
                 if votes:
                     out[i] = max(votes.items(), key=lambda nv: nv[1])[0]
         out = [n if n in vocab.kinds else None for n in out]
+        for i, p in enumerate(phrases):
+            out[i] = self._named_leaf(p, vocab) or out[i]
         todo = [i for i, n in enumerate(out) if n is None]
         if todo and self.encoder is not None and vocab.texts:
             for i, leaf in zip(todo, self._classify([phrases[i] for i in todo], vocab),

@@ -284,3 +284,17 @@ def test_an_untaught_clause_follows_many_teachings_not_the_one_nearest_text(enco
     assert vocab.texts[nearest] == "stir the soup"  # by the nearest text alone: prepare_food
     assert memory.match("Simmer the stew.", known) == action("execution_steps")
     assert memory.match("Ask a person for help.", known) == action("request_help")
+
+
+def test_an_imperative_naming_one_node_among_its_steps_is_read_clause_by_clause(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "prepare_food", "execution_steps")
+    memory.learn("Prepare the food, and then grab the parts.",
+                 sequence(action("prepare_food"), action("grab_parts")), skills)
+    got = memory.match("Grab the parts, and then execute the execution_steps.",
+                       memory.extend_skills(skills))
+    assert got == sequence(action("grab_parts"), action("execution_steps"))
+    # every clause naming its node, or the word "node": still an explicit description
+    assert memory._description("execute a sequence of actions: grab_parts and prepare_food",
+                               memory._vocabulary(skills))[1] == ["grab_parts", "prepare_food"]
+
