@@ -336,18 +336,21 @@ class RuleMemory:
         return None
 
     def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
-        """Last resort: every clause grounded to its nearest node, in a sequence."""
+        """Last resort: every clause grounded to its nearest node, in a sequence (in a
+        parallel when the sentence says they happen at the same time)."""
         vocab = self._vocabulary(skills)
         key, names, controllers = self._description(norm_text(text), vocab)
         if names:  # an explicit description: each controller over the nodes named after it
             grounded = [self._ground_name(n, vocab) for n in names]
             return self._fill(_segments_template(key), grounded, controllers, [], vocab)
         declared, body = declared_controller(goal_of(text) or norm_text(text))
-        clauses = [c for c in _clauses(body)[0] if c]
+        clauses, key = _clauses(body)
+        clauses = [c for c in clauses if c]
         if not clauses:
             return None
         slots = [f"$p{i}" for i in range(len(clauses))]
-        kind = declared or "sequence"
+        # "at the same time": teachers give a parallel (sep: 68 of 70 level-2 truths)
+        kind = declared or ("parallel" if "~par" in key.split() else "sequence")
         template = slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
         return self._fill(template, [], [], self._ground_phrases(clauses, vocab), vocab)
 

@@ -298,3 +298,9 @@ def test_an_imperative_naming_one_node_among_its_steps_is_read_clause_by_clause(
     assert memory._description("execute a sequence of actions: grab_parts and prepare_food",
                                memory._vocabulary(skills))[1] == ["grab_parts", "prepare_food"]
 
+
+def test_the_fallback_runs_steps_said_to_happen_at_the_same_time_in_parallel(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help")
+    got = memory.fallback("Request help and grab the parts at the same time.", skills)
+    assert got == parallel(action("request_help"), action("grab_parts"))
