@@ -64,6 +64,11 @@ CONNECTORS = (
     r"|\s+until\s+|\s+unless\s+"
 )
 _SPLIT_RE = re.compile(f"({CONNECTORS})")
+#: "check if X" asks a question, it sets no condition: one clause, as "check whether X"
+_EMBEDDED_IF_RE = re.compile(
+    r"\b(check|checks|checking|determine|determines|verify|verifies|confirm|confirms|see|"
+    r"detect|detects|inspect|inspects|test|tests|ask)\s+if\b"
+)
 _GOAL_RE = re.compile(
     r"^(?:(?:execution|execute|perform|performing)\s+(?:the\s+)?task(?:\s+of)?|"
     r"task\s+execution|execution\s+task)\s*:?\s*"
@@ -899,6 +904,7 @@ def _clauses(t: str) -> tuple[list[str], str]:
         if re.search(pattern, t):
             markers.append(marker)
             t = re.sub(pattern, " ", t)
+    t = _EMBEDDED_IF_RE.sub(r"\1 whether", t)
     t = re.sub(r"\s+", " ", t).strip(" ,.")
     parts = _SPLIT_RE.split(t)
     clauses: list[str] = []

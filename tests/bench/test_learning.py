@@ -304,3 +304,13 @@ def test_the_fallback_runs_steps_said_to_happen_at_the_same_time_in_parallel(enc
     skills = _skills("grab_parts", "request_help")
     got = memory.fallback("Request help and grab the parts at the same time.", skills)
     assert got == parallel(action("request_help"), action("grab_parts"))
+
+
+def test_check_if_asks_a_question_it_sets_no_condition(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("check_cleanliness", "grab_tools", "door_open")
+    memory.learn("Check whether the area is clean, then grab the tools.",
+                 sequence(action("check_cleanliness"), action("grab_tools")), skills)
+    got = memory.match("Check if the door is open, then grab the tools.",
+                       memory.extend_skills(skills))
+    assert got == sequence(action("door_open"), action("grab_tools"))
