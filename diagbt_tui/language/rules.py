@@ -10,7 +10,8 @@ into a rule that generalises, not a memorised sentence where that can be helped:
 - `clauses`: an imperative ("grab the parts, position them, and then assemble them")
   becomes its connectors with the clauses as slots (`P , P , and then P`) and a tree
   template over the clauses; each clause is grounded to the nearest node, and the
-  taught clause texts become new synonyms of their nodes.
+  taught clause texts become new synonyms of their nodes. A shape whose teachings all
+  disagree (no tree taught more often than another) reads its clauses in the order said.
 - `goal`: a task goal whose steps are not named ("perform the task: cook dinner")
   maps to its taught tree by nearest meaning (the paper's ambiguous rules).
 - `sentence`: what cannot be abstracted (a tree with nodes no clause names) is
@@ -353,10 +354,7 @@ class RuleMemory:
         clauses = [c for c in clauses if c]
         if not clauses:
             return None
-        slots = [f"$p{i}" for i in range(len(clauses))]
-        # "at the same time": teachers give a parallel (sep: 68 of 70 level-2 truths)
-        kind = declared or ("parallel" if "~par" in key.split() else "sequence")
-        template = slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
+        template = _plain_template(len(clauses), key, declared)
         return self._fill(template, [], [], self._ground_phrases(clauses, vocab), vocab)
 
     def _by_sentence(self, t: str, vocab: _Vocab) -> Match | None:
@@ -413,6 +411,11 @@ class RuleMemory:
         if best is None:
             return None
         grounded = self._ground_phrases(clauses, vocab)
+        if not _decided(best):  # its teachings all disagree: the clauses as they are said
+            plain = Rule("clauses", key, _plain_template(len(clauses), key), "plain")
+            tree = self._fill(plain.tree, [], [], grounded, vocab)
+            if tree is not None:
+                return Match(tree, plain, tuple(zip(clauses, grounded, strict=True)))
         for template in best.trees():
             tree = self._fill(template, [], [], grounded, vocab)
             if tree is not None:
@@ -448,6 +451,8 @@ class RuleMemory:
         rule = found.rule
         if rule.kind in ("structure", "clauses") and rule.source == "learned":
             rule.votes += 1
+        elif rule.source == "plain":  # the plain reading of a contested shape stood
+            self._add_vote(rule.kind, rule.key, rule.tree)
         for clause, leaf in found.grounded:  # and for each clause's leaf
             self._vote_clause(clause, leaf)
         self._count_leaves(found.tree)
@@ -881,6 +886,14 @@ def declared_controller(t: str) -> tuple[str | None, str]:
         words.pop(0)
     body = " ".join(words).replace(" , ", ", ")
     return (CONTROLLER_WORDS[m.group(1)], body) if body else (None, t)
+
+
+def _plain_template(n: int, key: str, declared: str | None = None) -> Any:
+    """The clauses in the order said: a sequence, or the declared controller, or a
+    parallel when they happen "at the same time" (sep: 68 of 70 level-2 truths)."""
+    slots = [f"$p{i}" for i in range(n)]
+    kind = declared or ("parallel" if "~par" in key.split() else "sequence")
+    return slots[0] if n == 1 else {"type": kind, "children": slots}
 
 
 def _decided(rule: Rule) -> bool:

@@ -314,3 +314,22 @@ def test_check_if_asks_a_question_it_sets_no_condition(encoder):
     got = memory.match("Check if the door is open, then grab the tools.",
                        memory.extend_skills(skills))
     assert got == sequence(action("door_open"), action("grab_tools"))
+
+
+def test_a_clause_shape_whose_teachings_all_disagree_reads_its_clauses_in_order(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help", "assembly", "check_quality")
+    memory.learn("Grab the parts and request help.",
+                 fallback(action("grab_parts"), action("request_help")), skills)
+    known = memory.extend_skills(skills)
+    assert memory.match("Assemble the parts and check the quality.", known) == fallback(
+        action("assembly"), action("check_quality"))  # one teaching: its shape stands
+    memory.learn("Assemble the parts and check the quality.",
+                 parallel(action("assembly"), action("check_quality")), skills)
+    found = memory.explain("Grab the parts and check the quality.", memory.extend_skills(skills))
+    assert found is not None
+    assert found.tree == sequence(action("grab_parts"), action("check_quality"))
+    for _ in range(2):  # the plain reading stood twice: now it is the shape's majority
+        memory.confirm(found)
+    rule = memory._best(memory.rules, "clauses", "P & P")
+    assert rule is not None and rule.tree == {"type": "sequence", "children": ["$p0", "$p1"]}
