@@ -4,7 +4,8 @@ A scenario is a skill pack (`skills/mdi-bt/<scenario>/`), read with the same
 `SkillStore` as the apartment's skills. Each instruction goes to the learned-rule
 memory first, then to the shared `Understander` (the apartment's parser, grounding
 and combiner) when it is available, then to the rule memory's clause-by-clause
-fallback. After scoring, in `sep` and `inc`, a wrong or missing tree is handed with
+fallback (an imperative that names its steps goes to the fallback before the parser).
+After scoring, in `sep` and `inc`, a wrong or missing tree is handed with
 the correct one to the learner, as a teacher would in the dialogue; a right one counts
 as a vote for the rule that gave it, or, when the parser or the fallback gave it, is
 learned as a rule itself (`RuleMemory.learn` on our tree): nobody corrected it.
@@ -111,6 +112,13 @@ class Pipeline:
         found = self.last_match = self.memory.explain(text, skills)
         if found is not None:
             return found.tree, found.rule.kind
+        if self.memory.is_imperative(text, skills):
+            # no rule for its shape: its clauses in the order said, as teachers mostly
+            # write them (sep: 7 more right answers than the parser's reading, 5 of them
+            # at level 2)
+            tree = self.memory.fallback(text, skills)
+            if tree is not None:
+                return tree, "fallback"
         tree = self._understand(text, skills)
         if tree is not None:
             return tree, "understander"

@@ -341,6 +341,11 @@ class RuleMemory:
                 return found
         return None
 
+    def is_imperative(self, text: str, skills: Sequence[Skill]) -> bool:
+        """`text` names its steps (neither an explicit description nor a task goal)."""
+        t = norm_text(text)
+        return goal_of(t) is None and not self._description(t, self._vocabulary(skills))[1]
+
     def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
         """Last resort: every clause grounded to its nearest node, in a sequence (in a
         parallel when the sentence says they happen at the same time)."""

@@ -333,3 +333,17 @@ def test_a_clause_shape_whose_teachings_all_disagree_reads_its_clauses_in_order(
         memory.confirm(found)
     rule = memory._best(memory.rules, "clauses", "P & P")
     assert rule is not None and rule.tree == {"type": "sequence", "children": ["$p0", "$p1"]}
+
+
+def test_an_imperative_no_rule_matches_is_read_clause_by_clause_before_the_parser(encoder):
+    from diagbt_tui.bench.protocols import Pipeline
+
+    skills = _skills("grab_parts", "request_help", "assembly")
+    pipeline = Pipeline(skills, RuleMemory(encoder=encoder), encoder)
+    tree, source = pipeline.answer("Grab the parts, assemble them, then ask for help.")
+    assert source == "fallback"
+    assert tree == sequence(action("grab_parts"), action("assembly"), action("request_help"))
+    # an explicit description or a task goal still goes to the parser first
+    assert not pipeline.memory.is_imperative(
+        "Create a sequence node with child nodes grab_parts and assembly.", skills)
+    assert not pipeline.memory.is_imperative("Perform the task: assemble a chair.", skills)
