@@ -10,7 +10,8 @@ into a rule that generalises, not a memorised sentence where that can be helped:
 - `clauses`: an imperative ("grab the parts, position them, and then assemble them")
   becomes its connectors with the clauses as slots (`P , P , and then P`) and a tree
   template over the clauses; each clause is grounded to the nearest node, and the
-  taught clause texts become new synonyms of their nodes.
+  taught clause texts become new synonyms of their nodes. A shape whose teachings all
+  disagree (no tree taught more often than another) reads its clauses in the order said.
 - `goal`: a task goal whose steps are not named ("perform the task: cook dinner")
   maps to its taught tree by nearest meaning (the paper's ambiguous rules); a goal
   taught again in other words is a vote, and the tree taught most often answers.
@@ -66,11 +67,17 @@ CONNECTORS = (
     r"|\s+until\s+|\s+unless\s+"
 )
 _SPLIT_RE = re.compile(f"({CONNECTORS})")
+#: "check if X" asks a question, it sets no condition: one clause, as "check whether X"
+_EMBEDDED_IF_RE = re.compile(
+    r"\b(check|checks|checking|determine|determines|verify|verifies|confirm|confirms|see|"
+    r"detect|detects|inspect|inspects|test|tests|ask)\s+if\b"
+)
 _GOAL_RE = re.compile(
     r"^(?:(?:execution|execute|perform|performing)\s+(?:the\s+)?task(?:\s+of)?|"
     r"task\s+execution|execution\s+task)\s*:?\s*"
 )
 _WORD_RE = re.compile(r"[a-z0-9_]+")
+_NODE_WORD_RE = re.compile(r"\bnodes?\b|\bbt\b")
 NEAR_SPELLING = 90  # rapidfuzz ratio above which a named node is a misspelling of a known one
 #: Words that never name a node in an explicit description (they name node kinds).
 GENERIC_WORDS = frozenset({"node", "nodes", "controller", "condition", "action", "task", "child"})
@@ -323,7 +330,7 @@ class RuleMemory:
     def explain(self, text: str, skills: Sequence[Skill]) -> Match | None:
         vocab = self._vocabulary(skills)
         t = norm_text(text)
-        explicit = bool(self._structure(t, vocab)[1])
+        explicit = bool(self._description(t, vocab)[1])
         declared, body = (None, t) if explicit else declared_controller(t)
         finders = ((self._by_sentence, self._by_structure) if explicit else
                    (self._by_sentence, self._by_goal, self._by_clauses, self._by_split))
@@ -340,22 +347,27 @@ class RuleMemory:
         """The node names an explicit description spells, read as the rules read them
         (respelled where teachers or the pack say so); [] for any other sentence."""
         vocab = self._vocabulary(skills)
-        return [self._ground_name(n, vocab) for n in self._structure(norm_text(text), vocab)[1]]
+        return [self._ground_name(n, vocab) for n in self._description(norm_text(text), vocab)[1]]
+
+    def is_imperative(self, text: str, skills: Sequence[Skill]) -> bool:
+        """`text` names its steps (neither an explicit description nor a task goal)."""
+        t = norm_text(text)
+        return goal_of(t) is None and not self._description(t, self._vocabulary(skills))[1]
 
     def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
-        """Last resort: every clause grounded to its nearest node, in a sequence."""
+        """Last resort: every clause grounded to its nearest node, in a sequence (in a
+        parallel when the sentence says they happen at the same time)."""
         vocab = self._vocabulary(skills)
-        key, names, controllers = self._structure(norm_text(text), vocab)
+        key, names, controllers = self._description(norm_text(text), vocab)
         if names:  # an explicit description: each controller over the nodes named after it
             grounded = [self._ground_name(n, vocab) for n in names]
             return self._fill(_segments_template(key), grounded, controllers, [], vocab)
         declared, body = declared_controller(goal_of(text) or norm_text(text))
-        clauses = [c for c in _clauses(body)[0] if c]
+        clauses, key = _clauses(body)
+        clauses = [c for c in clauses if c]
         if not clauses:
             return None
-        slots = [f"$p{i}" for i in range(len(clauses))]
-        kind = declared or "sequence"
-        template = slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
+        template = _plain_template(len(clauses), key, declared)
         return self._fill(template, [], [], self._ground_phrases(clauses, vocab), vocab)
 
     def _by_sentence(self, t: str, vocab: _Vocab) -> Match | None:
@@ -416,6 +428,11 @@ class RuleMemory:
         if best is None:
             return None
         grounded = self._ground_phrases(clauses, vocab)
+        if not _decided(best):  # its teachings all disagree: the clauses as they are said
+            plain = Rule("clauses", key, _plain_template(len(clauses), key), "plain")
+            tree = self._fill(plain.tree, [], [], grounded, vocab)
+            if tree is not None:
+                return Match(tree, plain, tuple(zip(clauses, grounded, strict=True)))
         for template in best.trees():
             tree = self._fill(template, [], [], grounded, vocab)
             if tree is not None:
@@ -451,6 +468,8 @@ class RuleMemory:
         rule = found.rule
         if rule.kind in ("structure", "clauses") and rule.source == "learned":
             rule.votes += 1
+        elif rule.source == "plain":  # the plain reading of a contested shape stood
+            self._add_vote(rule.kind, rule.key, rule.tree)
         for clause, leaf in found.grounded:  # and for each clause's leaf
             self._vote_clause(clause, leaf)
         self._count_leaves(found.tree)
@@ -476,7 +495,7 @@ class RuleMemory:
         self.version += 1
         if goal is not None:
             return self._learn_goal(goal, tree)
-        key, names, controllers = self._structure(t, vocab)
+        key, names, controllers = self._description(t, vocab)
         if names:
             template = self._structure_template(tree, names, controllers, vocab, key)
             if template is not None:
@@ -679,6 +698,23 @@ class RuleMemory:
             recent = []
         return " ".join(key), names, controllers
 
+    def _description(self, t: str, vocab: _Vocab) -> tuple[str, list[str], list[str]]:
+        """`_structure` of an explicit description; nothing for an imperative that names a
+        node among steps it only describes ("check part_status, grab the parts, and then
+        assemble them"): its clauses are its steps (the named one grounded to its name)."""
+        found = self._structure(t, vocab)
+        if found[1] and not _NODE_WORD_RE.search(t):
+            names = set(found[1])
+            clauses = _clauses(declared_controller(t)[1])[0]
+            if any(not names & set(_WORD_RE.findall(c)) for c in clauses):
+                return "", [], []
+        return found
+
+    def _named_leaf(self, phrase: str, vocab: _Vocab) -> str | None:
+        """The node a clause names by its name ("execute the execution_steps"), if one."""
+        named = [w for w in _WORD_RE.findall(phrase) if "_" in w]
+        return self._ground_name(named[0], vocab) if len(named) == 1 else None
+
     def _ground_name(self, token: str, vocab: _Vocab) -> str:
         votes = None if token in vocab.initial else self.spellings.get(token)
         if votes:  # what teachers wrote for this name before (a pack's own name stays)
@@ -710,6 +746,8 @@ class RuleMemory:
                 if votes:
                     out[i] = max(votes.items(), key=lambda nv: nv[1])[0]
         out = [n if n in vocab.kinds else None for n in out]
+        for i, p in enumerate(phrases):
+            out[i] = self._named_leaf(p, vocab) or out[i]
         todo = [i for i, n in enumerate(out) if n is None]
         if todo and self.encoder is not None and vocab.texts:
             for i, leaf in zip(todo, self._classify([phrases[i] for i in todo], vocab),
@@ -932,6 +970,14 @@ def _bind_controllers(
     return bound
 
 
+def _plain_template(n: int, key: str, declared: str | None = None) -> Any:
+    """The clauses in the order said: a sequence, or the declared controller, or a
+    parallel when they happen "at the same time" (sep: 68 of 70 level-2 truths)."""
+    slots = [f"$p{i}" for i in range(n)]
+    kind = declared or ("parallel" if "~par" in key.split() else "sequence")
+    return slots[0] if n == 1 else {"type": kind, "children": slots}
+
+
 def _decided(rule: Rule) -> bool:
     """The rule's most voted tree has more votes than any other taught for its key
     (and at least FINE_VOTES): a tie between teachings is no evidence."""
@@ -953,6 +999,7 @@ def _clauses(t: str) -> tuple[list[str], str]:
         if re.search(pattern, t):
             markers.append(marker)
             t = re.sub(pattern, " ", t)
+    t = _EMBEDDED_IF_RE.sub(r"\1 whether", t)
     t = re.sub(r"\s+", " ", t).strip(" ,.")
     parts = _SPLIT_RE.split(t)
     clauses: list[str] = []

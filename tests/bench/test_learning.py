@@ -408,3 +408,66 @@ def test_a_parse_that_leaves_out_a_spelled_node_gives_way_to_the_fallback(encode
     tree, source = pipeline.answer(text)
     assert (tree, source) == (fallback(action("condition"), action("grab_parts"),
                                        action("request_help")), "fallback")
+
+
+def test_an_imperative_naming_one_node_among_its_steps_is_read_clause_by_clause(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "prepare_food", "execution_steps")
+    memory.learn("Prepare the food, and then grab the parts.",
+                 sequence(action("prepare_food"), action("grab_parts")), skills)
+    got = memory.match("Grab the parts, and then execute the execution_steps.",
+                       memory.extend_skills(skills))
+    assert got == sequence(action("grab_parts"), action("execution_steps"))
+    # every clause naming its node, or the word "node": still an explicit description
+    assert memory._description("execute a sequence of actions: grab_parts and prepare_food",
+                               memory._vocabulary(skills))[1] == ["grab_parts", "prepare_food"]
+
+
+def test_the_fallback_runs_steps_said_to_happen_at_the_same_time_in_parallel(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help")
+    got = memory.fallback("Request help and grab the parts at the same time.", skills)
+    assert got == parallel(action("request_help"), action("grab_parts"))
+
+
+def test_check_if_asks_a_question_it_sets_no_condition(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("check_cleanliness", "grab_tools", "door_open")
+    memory.learn("Check whether the area is clean, then grab the tools.",
+                 sequence(action("check_cleanliness"), action("grab_tools")), skills)
+    got = memory.match("Check if the door is open, then grab the tools.",
+                       memory.extend_skills(skills))
+    assert got == sequence(action("door_open"), action("grab_tools"))
+
+
+def test_a_clause_shape_whose_teachings_all_disagree_reads_its_clauses_in_order(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "request_help", "assembly", "check_quality")
+    memory.learn("Grab the parts and request help.",
+                 fallback(action("grab_parts"), action("request_help")), skills)
+    known = memory.extend_skills(skills)
+    assert memory.match("Assemble the parts and check the quality.", known) == fallback(
+        action("assembly"), action("check_quality"))  # one teaching: its shape stands
+    memory.learn("Assemble the parts and check the quality.",
+                 parallel(action("assembly"), action("check_quality")), skills)
+    found = memory.explain("Grab the parts and check the quality.", memory.extend_skills(skills))
+    assert found is not None
+    assert found.tree == sequence(action("grab_parts"), action("check_quality"))
+    for _ in range(2):  # the plain reading stood twice: now it is the shape's majority
+        memory.confirm(found)
+    rule = memory._best(memory.rules, "clauses", "P & P")
+    assert rule is not None and rule.tree == {"type": "sequence", "children": ["$p0", "$p1"]}
+
+
+def test_an_imperative_no_rule_matches_is_read_clause_by_clause_before_the_parser(encoder):
+    from diagbt_tui.bench.protocols import Pipeline
+
+    skills = _skills("grab_parts", "request_help", "assembly")
+    pipeline = Pipeline(skills, RuleMemory(encoder=encoder), encoder)
+    tree, source = pipeline.answer("Grab the parts, assemble them, then ask for help.")
+    assert source == "fallback"
+    assert tree == sequence(action("grab_parts"), action("assembly"), action("request_help"))
+    # an explicit description or a task goal still goes to the parser first
+    assert not pipeline.memory.is_imperative(
+        "Create a sequence node with child nodes grab_parts and assembly.", skills)
+    assert not pipeline.memory.is_imperative("Perform the task: assemble a chair.", skills)
