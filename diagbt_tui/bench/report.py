@@ -160,7 +160,9 @@ def targets_table(mode: str, res: dict[str, Any], ceilings: dict[str, Any]) -> l
                          f"of {sum(p['n'] for p in pairs)} pairs")
             best = estimated_best(ceilings, level)
             if best is not None:
-                said += f"; best exact near-identical instructions allow (est.): {pct(best)} %"
+                said += (f"; best exact near-identical instructions allow (est."
+                         f"{', level 1 taken as reachable' if level == 'all' else ''}): "
+                         f"{pct(best)} %")
             return said
 
         row("exact >= 80 % overall", res["overall"]["exact"], res["overall"]["exact"] >= 0.8,
