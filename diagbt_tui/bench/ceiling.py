@@ -20,6 +20,11 @@ protocols see it):
   trees are drawn from one distribution p, two draws agree with probability sum(p^2),
   and no answer is right more often than max(p) <= sqrt(sum(p^2)): `near_bound`, an
   estimate of the best exact score any system can reach on such instructions.
+- `shape_pairs` / `shape_agreement` (level 1, given the pack's node kinds): over every
+  pair of instructions whose words are the same once each spelled node name is a slot
+  with its kind ("create a selector node with child nodes N0c and N1a"), the fraction
+  whose trees have the same shape over those slots (other leaves as one wildcard, a
+  parallel's children as a set): how consistently the labels turn a wording into a tree.
 - `renamed` (level 1): instructions that spell node names, whose truth drops one of
   those names and uses a name the instruction does not spell: the truth contradicts
   the words (e.g. "child nodes execute_steps and finish_cooking" with the truth
@@ -30,7 +35,7 @@ from __future__ import annotations
 
 import re
 from collections import Counter
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -55,7 +60,8 @@ def _same_text(text: str) -> str:
 
 
 def scenario_ceiling(pairs: Sequence[Pair], pack: Iterable[str],
-                     encoder: Encoder | None = None) -> dict[str, dict[str, Any]]:
+                     encoder: Encoder | None = None,
+                     kinds: Mapping[str, str] | None = None) -> dict[str, dict[str, Any]]:
     """The measures of the module doc for one scenario, per level and "all"."""
     known = set(pack)
     rows: list[tuple[int, bool, bool, bool]] = []  # level, truth_parsed, reachable, renamed
@@ -77,7 +83,46 @@ def scenario_ceiling(pairs: Sequence[Pair], pack: Iterable[str],
         out[str(level)] = _summary(picked, groups)
     if encoder is not None:
         _add_near(out, [p for p in pairs if p.tree is not None], encoder)
+    if kinds is not None:
+        shapes: dict[str, list[str]] = {}
+        for pair in pairs:
+            if pair.tree is not None and pair.level == 1:
+                wording, shape = _shape(pair, kinds)
+                shapes.setdefault(wording, []).append(shape)
+        n, agree = _agreeing(shapes.values())
+        out["1"].update(shape_pairs=n, shape_agreement=round(agree / n, 4) if n else None)
     return out
+
+
+def _shape(pair: Pair, kinds: Mapping[str, str]) -> tuple[str, str]:
+    """The wording with its spelled names as slots, and the tree over those slots."""
+    assert pair.tree is not None
+    leaves = {leaf.name for leaf in pair.tree.leaves()}
+    slots: dict[str, str] = {}
+    words = []
+    for w in _NAME_RE.findall(pair.text.lower()):
+        if "_" in w or w in leaves:
+            w = slots.setdefault(w, f"N{len(slots)}{kinds.get(w, '?')[:1]}")
+        words.append(w)
+
+    def over_slots(x: Any) -> Any:
+        if isinstance(x, str):
+            return slots.get(x, "?")
+        kind, children = x
+        kids = [over_slots(c) for c in children]
+        return (kind, tuple(sorted(kids, key=repr) if kind == "parallel" else kids))
+
+    return " ".join(words), repr(over_slots(metrics.normalise(pair.tree)))
+
+
+def _agreeing(groups: Iterable[Sequence[Any]]) -> tuple[int, int]:
+    """Pairs within each group, and how many of them are equal."""
+    n = agree = 0
+    for items in groups:
+        counts = Counter(repr(i) for i in items)
+        n += len(items) * (len(items) - 1) // 2
+        agree += sum(c * (c - 1) // 2 for c in counts.values())
+    return n, agree
 
 
 def _add_near(out: dict[str, dict[str, Any]], pairs: list[Pair], encoder: Encoder) -> None:
@@ -102,11 +147,7 @@ def _renamed(words: set[str], leaves: set[str]) -> bool:
 
 def _summary(rows: list[tuple[int, bool, bool, bool]], groups: list[list[Any]]) -> dict[str, Any]:
     n = len(rows)
-    same = agree = 0
-    for trees in groups:
-        counts = Counter(repr(t) for t in trees)
-        same += len(trees) * (len(trees) - 1) // 2
-        agree += sum(c * (c - 1) // 2 for c in counts.values())
+    same, agree = _agreeing(groups)
     return {
         "n": n,
         "truth_parsed": round(sum(r[1] for r in rows) / max(1, n), 4),

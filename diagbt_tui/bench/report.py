@@ -79,23 +79,28 @@ def data_ceiling(runs: Sequence[ScenarioRun]) -> dict[str, Any]:
     from diagbt_tui.bench.protocols import pack_skills
     from diagbt_tui.language.encoder import shared_encoder
 
-    return {run.scenario.name: ceiling.scenario_ceiling(
-                run.scenario.pairs[:len(run.outcomes)],
-                [s.name for s in pack_skills(run.scenario.name)], shared_encoder())
-            for run in runs}
+    out = {}
+    for run in runs:
+        pack = pack_skills(run.scenario.name)
+        out[run.scenario.name] = ceiling.scenario_ceiling(
+            run.scenario.pairs[:len(run.outcomes)], [s.name for s in pack], shared_encoder(),
+            {s.name: str(s.kind) for s in pack})
+    return out
 
 
 def ceiling_table(ceilings: dict[str, Any]) -> list[str]:
     lines = ["| scenario | level | n | truth would be parsed | truth reachable | "
-             "same text, same tree | near-identical text, same tree | best exact this allows "
-             "(est.) | truth renames a spelled node |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "same text, same tree | same wording with names as slots, same shape | "
+             "near-identical text, same tree | best exact this allows (est.) | "
+             "truth renames a spelled node |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for name, levels in ceilings.items():
         for level, m in levels.items():
             best = m.get("near_bound")
             lines.append(f"| {name} | {level} | {m['n']} | {pct(m['truth_parsed'])} | "
                          f"{pct(m['reachable'])} | "
                          f"{_agreement(m['repeat_agreement'], m['repeat_pairs'])} | "
+                         f"{_agreement(m.get('shape_agreement'), m.get('shape_pairs', 0))} | "
                          f"{_agreement(m.get('near_agreement'), m.get('near_pairs', 0))} | "
                          f"{pct(min(best, m['reachable'])) if best is not None else '-'} | "
                          f"{m['renamed'] if level in ('1', 'all') else '-'} |")
@@ -158,6 +163,11 @@ def targets_table(mode: str, res: dict[str, Any], ceilings: dict[str, Any]) -> l
             if sum(p["n"] for p in pairs):
                 said += (f"; identical instructions, same tree: {pct(_pooled(pairs, 'a'))} % "
                          f"of {sum(p['n'] for p in pairs)} pairs")
+            shapes = [{"n": r.get("shape_pairs") or 0, "a": r.get("shape_agreement") or 0.0}
+                      for r in rows]
+            if level == "1" and sum(p["n"] for p in shapes):
+                said += (f"; same wording with names as slots, same shape: "
+                         f"{pct(_pooled(shapes, 'a'))} % of {sum(p['n'] for p in shapes)} pairs")
             best = estimated_best(ceilings, level)
             if best is not None:
                 said += (f"; best exact near-identical instructions allow (est."
@@ -276,7 +286,9 @@ def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence
             f"texts' embeddings have cosine >= {NEAR}. `best exact this allows (est.)`: if "
             "a wording's trees are draws from one distribution p, no answer is right more "
             "often than max(p) <= sqrt(agreement); shown as the lower of that and "
-            "`truth reachable`. "
+            "`truth reachable`. `same wording with names as slots, same shape` (level 1): "
+            "the same over pairs whose words match once each spelled node name is a slot "
+            "with its kind, comparing the trees over those slots. "
             "`renames`: level-1 truths that drop a node name the instruction spells and "
             "use one it does not.", ""]
     out += ceiling_table(ceilings)

@@ -99,3 +99,14 @@ def test_the_estimated_best_takes_the_lower_bound_per_scenario_and_pools_by_size
     assert estimated_best(ceilings, "1") is None
     bare = {"a": {k: lv(5, 1.0, encoded=False) for k in ("1", "2", "3")}}
     assert estimated_best(bare, "2") is None
+
+
+def test_the_same_wording_with_names_as_slots_is_compared_by_shape():
+    other = _pair(8, 1, "Create a sequence node with child nodes grab_it and other_node.",
+                  sequence(action("grab_it"), action("other_node")))
+    c = scenario_ceiling(PAIRS + [other], ["grab_it", "go"], kinds={"grab_it": "action"})
+    one = c["1"]
+    # the three share a wording once names are slots; pairs 0 and 8 give it the same shape
+    # over the slots, pair 1 (newer_node: no name the text spells) another
+    assert one["shape_pairs"] == 3 and abs(one["shape_agreement"] - 1 / 3) < 1e-4
+    assert "shape_pairs" not in scenario_ceiling(PAIRS, ["grab_it", "go"])["1"]
