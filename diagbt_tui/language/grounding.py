@@ -536,7 +536,9 @@ class Grounder:
                 got = got.ids[-1]
             args[param.name] = got
             named.append(got)
-        place = self._place(skill, mentions, taken)
+        place = self._place(skill, mentions, taken, refs)
+        if isinstance(place, Problem):
+            return Grounding(**base, problem=place)  # type: ignore[arg-type]
         group = several.ids if several is not None else ()
         each = () if several is None else tuple(
             tuple((k, one if k == several.param else v) for k, v in args.items())
@@ -546,17 +548,30 @@ class Grounder:
                          each=each, group=group,
                          only=several.states if several is not None else ())
 
-    def _place(self, skill: Skill, mentions: list[Mention], taken: set[int]) -> str:
+    def _place(self, skill: Skill, mentions: list[Mention], taken: set[int],
+               refs: References) -> str | Problem:
         """The one place a step of a skill that acts where the robot is names and no
         argument took, read as where to go first: a room for a room-only skill ("look for
         the keys in the kitchen"), any place the robot stays at for `scope: here` ("wait
-        on the couch for 2 minutes")."""
+        on the couch for 2 minutes"). One mention that fits several places ("wait by the
+        door") is asked about, not dropped: the step would wait in the wrong place."""
         kinds = _GOES_FIRST.get(skill.scope, ())
         if not kinds or self.grammar.room_step() is None:
             return ""
-        places = {e for k, m in enumerate(mentions) if k not in taken and not m.pronoun
-                  for e in m.ids if self.index.entities[e].kind in kinds}
-        return places.pop() if len(places) == 1 else ""
+        fits_each = [(m, [e for e in m.ids if self.index.entities[e].kind in kinds])
+                     for k, m in enumerate(mentions) if k not in taken and not m.pronoun]
+        fits_each = [(m, ids) for m, ids in fits_each if ids]
+        places = {e for _, ids in fits_each for e in ids}
+        if len(places) == 1:
+            return places.pop()
+        if len(fits_each) != 1:
+            return ""
+        mention, ids = fits_each[0]
+        chosen = _resolved(refs.resolved, mention.words, ids)
+        if chosen is not None:
+            return chosen
+        return Problem("ambiguous", mention.words, tuple(ids), skill.name, "place", "place",
+                       mention.states)
 
     def _entity_for(self, param: Param, mentions: list[Mention], taken: set[int],
                     refs: References, named: list[str], skill: Skill,

@@ -61,6 +61,12 @@
   tree: wait(seconds=10)
 - say: wait a minute
   tree: wait(seconds=60)
+# a place to wait at that fits several is asked about (the door was dropped: it waited
+# wherever it was)
+- say: wait by the door for a minute
+  question: [ambiguous, kitchen_door, living_room_door, bedroom_door, bathroom_door]
+- say: wait by the bedroom door for 5 seconds
+  tree: sequence(go_to(target=bedroom_door), wait(seconds=5))
 - say: charge yourself
   tree: charge()
 - say: recharge your battery
