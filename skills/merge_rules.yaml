@@ -76,6 +76,8 @@ rules:
     patterns:
       - "^(?:but |and )?first,? (?P<rest>.+)$"
       - "^before (?:that|you do that|going),? (?P<rest>.+)$"
+      # "open that door first": the same with "first" said last
+      - "^(?:but |and )?(?P<rest>[a-z].*?),? first(?: please)?$"
   - name: append
     kind: append
     patterns:

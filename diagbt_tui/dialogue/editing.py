@@ -104,6 +104,9 @@ class LiveEdits:
     def _name_of(self, entity_id: str) -> str:
         raise NotImplementedError
 
+    def _doors_on_way(self, target: str) -> list[str]:
+        raise NotImplementedError
+
     def _edit(self, match: MergeMatch) -> list[Reply] | None:
         """Apply an edit; None when the sentence should be read as a new task instead."""
         kind = match.kind
@@ -161,6 +164,9 @@ class LiveEdits:
             thing = self.speaker.the(self._last_object) if self._last_object else "it"
             return action("say", text=self.phrases.say("tell_not_found", thing=thing))
         understood = self._understand(rest)
+        clue = self._plan_clue(understood, match.kind)
+        if clue is not None:  # "first open the door": the door of the plan
+            understood = self._understand(rest, {str(understood.about): clue})
         if understood.kind != "tree" or understood.tree is None:
             if understood.kind == "question":
                 return self._ask_which(match.text, understood)
@@ -172,6 +178,26 @@ class LiveEdits:
             piece = checked.tree
         self._remember_objects(piece)
         return self._guard_all(piece)
+
+    def _plan_clue(self, understood: Any, kind: str) -> str | None:
+        """Which of the things an edit's words fit the running plan means ("first open
+        the door" on the way to the bedroom): the first a step still to run names, else
+        the first door on the way to one, else the last any step named; None when
+        the words are not ambiguous or the plan gives no clue (then the user is asked).
+        An object the plan handles is no clue for a step added after it ("also bring me
+        the mug" after the red mug may mean the other one)."""
+        if (self.tree is None or understood.kind != "question"
+                or getattr(understood, "question_type", "") != "ambiguous"):
+            return None
+        options = set(getattr(understood, "options", ()) or ())
+        if kind == "append":
+            options -= {e.id for e in self.entities if e.kind == "object"}
+        done = set(self._done_ids())
+        leaves = [(i, n) for i, n in iter_nodes(self.tree) if n.is_leaf]
+        upcoming = [str(v) for i, n in leaves if i not in done for v in n.arg_map.values()]
+        on_way = [d for v in upcoming if v in self.names for d in self._doors_on_way(v)]
+        named = [str(v) for _, n in reversed(leaves) for v in n.arg_map.values()]
+        return next((v for v in upcoming + on_way + named if v in options), None)
 
     def _insert_edit(self, current: str, new: Node) -> Edit:
         assert self.tree is not None

@@ -56,7 +56,13 @@ from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
-from diagbt_tui.dialogue.worldview import WorldView, closed_doors_on_way, facts_of, near_now
+from diagbt_tui.dialogue.worldview import (
+    WorldView,
+    closed_doors_on_way,
+    doors_on_way,
+    facts_of,
+    near_now,
+)
 from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
@@ -990,6 +996,9 @@ class Session(LiveEdits, PutRequests):
         details = "; ".join(str(p) for p in problems)
         return [Reply("error", self.phrases.say("startup_problems", count=len(problems),
                                                 details=details))]
+
+    def _doors_on_way(self, target: str) -> list[str]:
+        return doors_on_way(self.world, target)
 
     def _name_of(self, entity_id: str) -> str:
         return f"the {self.names.get(entity_id, entity_id)}"

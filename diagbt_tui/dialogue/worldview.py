@@ -2,7 +2,7 @@
 
 The caller (the replay command, the TUI, tests) hands the session a real world; the
 session only steps it, reads its facts and entities, and asks a few questions of it.
-Optional queries (`path_doors`, `distance`) are used when the world has them.
+Optional queries (`path_doors`, `doors_on_way`, `distance`) are used when the world has them.
 """
 
 from __future__ import annotations
@@ -42,6 +42,18 @@ def closed_doors_on_way(world: WorldView, target: str) -> list[str]:
         return []
     state = facts_of(world)["doors"]
     return [d for d in doors if state.get(d) == "closed"]
+
+
+def doors_on_way(world: WorldView, target: str) -> list[str]:
+    """Every door on the way to `target`, open or closed, nearest first (the closed ones
+    when the world cannot say more)."""
+    query = getattr(world, "doors_on_way", None)
+    if query is None:
+        return closed_doors_on_way(world, target)
+    try:
+        return list(query(target))
+    except Exception:  # noqa: BLE001 - an unknown target: no doors
+        return []
 
 
 def distance_to(world: WorldView, target: str) -> float | None:

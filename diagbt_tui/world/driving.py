@@ -25,11 +25,13 @@ class Driving(WorldMembers):
 
     def path_doors(self, target: str) -> list[str]:
         """The closed doors on the robot's way to `target` ([] when the way is open)."""
+        return [d for d in self.doors_on_way(target) if not self.state.doors[d]]
+
+    def doors_on_way(self, target: str) -> list[str]:
+        """Every door, open or closed, the robot's way to `target` passes, in order."""
         goal = self.goal_point(self.resolve(target))
         plan = self.nav.plan(self.robot_position, goal[0], self._closed, allow_closed=True)
-        if plan is None:
-            return []
-        return [d for d in plan.doors if not self.state.doors[d]]
+        return [] if plan is None else list(plan.doors)
 
     def path_length(self, target: str) -> float:
         """Metres of the way to `target` (through closed doors if there is no other way)."""

@@ -59,6 +59,15 @@ def test_a_closed_door_blocks_the_way_until_it_is_opened(world: World) -> None:
     assert then.status is Status.SUCCESS and world.robot_room == "bathroom"
 
 
+def test_the_doors_on_the_way_include_the_open_ones(world: World) -> None:
+    """"first close the door" on the way asks about the door the drive passes, open or not."""
+    assert world.doors_on_way("bathroom") == ["bathroom_door"]
+    run_tree(world, sequence(action("go_to", target="bathroom_door"),
+                             action("open", target="bathroom_door")), 30)
+    assert world.doors_on_way("bathroom") == ["bathroom_door"]
+    assert world.path_doors("bathroom") == []
+
+
 def test_a_closed_door_is_solid_even_when_the_robot_is_pushed_at_it(world: World) -> None:
     world.teleport((5.5, 4.5))  # in front of the closed bedroom door
     world.bodies.control.velocity = (0, -1.0)  # drive straight at it, no planner
