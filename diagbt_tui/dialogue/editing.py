@@ -78,6 +78,9 @@ class LiveEdits:
     _last_object: str | None
     _heard: str
     _request: str
+    _planned: Node | None
+    _again_from: Node | None
+    _understood: tuple[Node | None, list[Any]]
 
     @property
     def busy(self) -> bool:
@@ -93,6 +96,9 @@ class LiveEdits:
         raise NotImplementedError
 
     def _new_task(self, text: str, answered: set[tuple[str, str]] | None = None) -> list[Reply]:
+        raise NotImplementedError
+
+    def _plan(self, tree: Node, request: str, answered: set[tuple[str, str]]) -> list[Reply]:
         raise NotImplementedError
 
     def _remember_objects(self, tree: Node) -> None:
@@ -264,7 +270,8 @@ class LiveEdits:
 
     def _correct_idle(self, rest: str, change: tuple[ArgValue, str] | None = None,
                       ) -> list[Reply] | None:
-        """"I meant the bedroom" after the task ended: the same request, corrected, again."""
+        """"I meant the bedroom" after the task ended: the same request (as edited while it
+        ran), corrected, again."""
         assert self.tree is not None
         change = change or resolve.correction(rest, self.tree, (), self.entities)
         if change is None or not self._request:
@@ -272,10 +279,14 @@ class LiveEdits:
         old, new = change
         name = self.names.get(str(old), str(old))
         text = resolve.substitute(self._request, name, self._name_of(new))
-        if text == self._request:
+        edited = self._edited_plan()
+        fixed = None if edited is None else self.merger.correct(edited, old, new).tree
+        if text == self._request and fixed == edited:
             return None
         said = self.phrases.say("edit_correct", new=self.speaker.the(new),
                                 old=self.speaker.the(old))
+        if fixed is not None:  # the plan as edited while it ran, corrected
+            return [Reply("confirm", said)] + self._plan_again(fixed, text)
         return [Reply("confirm", said)] + self._new_task(text)
 
     def _repaired(self, edit: Edit, done: Sequence[str] = ()) -> Edit:
@@ -397,10 +408,38 @@ class LiveEdits:
 
     def _again(self) -> list[Reply]:
         """"try again": the last request planned anew for the world as it is now (with the
-        habits said since, "avoid obstacles")."""
+        habits said since, "avoid obstacles"); a plan edited while it ran ("also bring me
+        the keys") is planned as edited, not as first asked."""
         if not self._request:
             return [Reply("info", self.phrases.say("nothing_to_repeat"))]
-        return self._new_task(self._request)
+        edited = self._edited_plan()
+        if edited is None:
+            return self._new_task(self._request)
+        return self._plan_again(edited, self._request)
+
+    def _plan_again(self, tree: Node, request: str) -> list[Reply]:
+        """Plan an edited plan `tree` anew for `request`; once it starts, the next "try
+        again" plans it too (its request alone would lose the edits again)."""
+        running = self.running
+        self._understood = (tree, [])
+        replies = self._plan(tree, request, set())
+        if self.running is not running:
+            self._again_from = tree
+        return replies
+
+    def _edited_plan(self) -> Node | None:
+        """The last plan as edited since its request was planned (habit guards off: the
+        habits in force are put back when it is planned); None if it was not edited."""
+        if self.tree is None or self._planned is None:
+            return self._again_from
+        now = self._unguarded(self.tree)
+        return now if now != self._planned else self._again_from
+
+    def _unguarded(self, tree: Node) -> Node:
+        """`tree` with every habit's guard taken off its calls."""
+        for habit in self.merger.habits.values():
+            tree = self.merger.unguard(tree, habit).tree
+        return tree
 
     def _drop(self, rest: str) -> list[Reply]:
         """"never mind the cup": the steps still to run about the cup go (undo brings

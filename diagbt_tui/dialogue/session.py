@@ -158,6 +158,8 @@ class Session(LiveEdits, PutRequests):
         self.explain: list[Why] = []
         self._understood: tuple[Node | None, list[Any]] = (None, [])
         self._request = ""
+        self._planned: Node | None = None  # the plan `_request` became (habit guards off)
+        self._again_from: Node | None = None  # the edited plan "try again" planned last
         self._heard = ""
         self._knowledge: Any = None
         self.last_edit_ids: tuple[str, ...] = ()
@@ -518,6 +520,7 @@ class Session(LiveEdits, PutRequests):
         original, why = self._understood
         self.explain = explain_tree(original, why, planned, self._is_guard)
         self._request = request
+        self._planned, self._again_from = self._unguarded(result.tree), None
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
