@@ -554,7 +554,8 @@ class Grounder:
         argument took, read as where to go first: a room for a room-only skill ("look for
         the keys in the kitchen"), any place the robot stays at for `scope: here` ("wait
         on the couch for 2 minutes"). One mention that fits several places ("wait by the
-        door") is asked about, not dropped: the step would wait in the wrong place."""
+        door") is asked about, not dropped: the step would wait in the wrong place; but
+        several rooms ("in the room", "in this room") mean the one the robot is in."""
         kinds = _GOES_FIRST.get(skill.scope, ())
         if not kinds or self.grammar.room_step() is None:
             return ""
@@ -567,6 +568,8 @@ class Grounder:
         if len(fits_each) != 1:
             return ""
         mention, ids = fits_each[0]
+        if all(self.index.entities[e].kind == "room" for e in ids):
+            return ""
         chosen = _resolved(refs.resolved, mention.words, ids)
         if chosen is not None:
             return chosen

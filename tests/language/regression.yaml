@@ -67,6 +67,11 @@
   question: [ambiguous, kitchen_door, living_room_door, bedroom_door, bathroom_door]
 - say: wait by the bedroom door for 5 seconds
   tree: sequence(go_to(target=bedroom_door), wait(seconds=5))
+# ... but "the room" a step acts in is the robot's own
+- say: wait in this room for 5 seconds
+  tree: wait(seconds=5)
+- say: look for the keys in the room
+  tree: look_for(object=keys)
 - say: charge yourself
   tree: charge()
 - say: recharge your battery
