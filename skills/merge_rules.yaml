@@ -23,7 +23,7 @@ rules:
   - name: again
     kind: again
     patterns:
-      - "^(?:ok,? |okay,? |now,? |please )?(?:try again|try it again|try that again|again|retry|do it again|do that again|one more time|have another go|give it another go|give it another try|try once more)(?: please| now)?$"
+      - "^(?:ok,? |okay,? |now,? |please )?(?:(?:can|could|would|will) you (?:please )?)?(?:try again|try it again|try that again|again|retry|retry it|retry that|do it again|do that again|redo it|redo that|do it over|one more time|have another go|give it another go|give it another try|try once more|try it once more|do it once more|do that once more)(?: please| now| for me)?$"
   # "never mind the cup": the steps still to run about the cup go
   - name: drop
     kind: drop
