@@ -56,7 +56,13 @@ from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
-from diagbt_tui.dialogue.worldview import WorldView, closed_doors_on_way, facts_of, near_now
+from diagbt_tui.dialogue.worldview import (
+    WorldView,
+    closed_doors_on_way,
+    doors_on_way,
+    facts_of,
+    near_now,
+)
 from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
@@ -152,6 +158,8 @@ class Session(LiveEdits, PutRequests):
         self.explain: list[Why] = []
         self._understood: tuple[Node | None, list[Any]] = (None, [])
         self._request = ""
+        self._planned: Node | None = None  # the plan `_request` became (habit guards off)
+        self._again_from: Node | None = None  # the edited plan "try again" planned last
         self._heard = ""
         self._knowledge: Any = None
         self.last_edit_ids: tuple[str, ...] = ()
@@ -512,6 +520,7 @@ class Session(LiveEdits, PutRequests):
         original, why = self._understood
         self.explain = explain_tree(original, why, planned, self._is_guard)
         self._request = request
+        self._planned, self._again_from = self._unguarded(result.tree), None
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
@@ -990,6 +999,9 @@ class Session(LiveEdits, PutRequests):
         details = "; ".join(str(p) for p in problems)
         return [Reply("error", self.phrases.say("startup_problems", count=len(problems),
                                                 details=details))]
+
+    def _doors_on_way(self, target: str) -> list[str]:
+        return doors_on_way(self.world, target)
 
     def _name_of(self, entity_id: str) -> str:
         return f"the {self.names.get(entity_id, entity_id)}"

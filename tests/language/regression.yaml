@@ -61,6 +61,17 @@
   tree: wait(seconds=10)
 - say: wait a minute
   tree: wait(seconds=60)
+# a place to wait at that fits several is asked about (the door was dropped: it waited
+# wherever it was)
+- say: wait by the door for a minute
+  question: [ambiguous, kitchen_door, living_room_door, bedroom_door, bathroom_door]
+- say: wait by the bedroom door for 5 seconds
+  tree: sequence(go_to(target=bedroom_door), wait(seconds=5))
+# ... but "the room" a step acts in is the robot's own
+- say: wait in this room for 5 seconds
+  tree: wait(seconds=5)
+- say: look for the keys in the room
+  tree: look_for(object=keys)
 - say: charge yourself
   tree: charge()
 - say: recharge your battery
