@@ -5,18 +5,20 @@ plan changes (what the gripper holds, which doors and containers it opens, which
 objects it will have seen). Standard repairs are made with no question: a closed
 door on the way gets `go_to(door), open(door)` before the step, a closed container
 holding the target gets `open(container)`, and so does one a thing is put into; a pick
-of what is already held is dropped.
+of what is already held is dropped; a run of door closings ("close all the doors") is put
+in an order, each from a side, that never needs a closed door again (`closing.py`).
 Anything else that cannot hold becomes one `Conflict` at a time, which the session
 turns into a question (templates in skills/dialogue.yaml) and repairs with the answer.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from diagbt_tui.bt.spec import Node, NodeType, action, fallback, sequence
+from diagbt_tui.dialogue.closing import Link, close_order
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.skill import Skill
 
@@ -87,12 +89,14 @@ class Disambiguator:
         facts: Callable[[], Mapping[str, Any]],
         closed_doors_on_way: Callable[[str], list[str]],
         near: Callable[[str], bool] = lambda target: False,
+        links: Callable[[], Sequence[Link]] = lambda: (),
     ) -> None:
         self.entities = {e.id: e for e in entities}
         self._skills = skills
         self._facts = facts
         self._doors = closed_doors_on_way
         self._near = near
+        self._links = links
         self._notes: list[str] = []
 
     # --- checking --------------------------------------------------------------------
@@ -127,15 +131,16 @@ class Disambiguator:
             self._subtree_effects(node, state)
             return [node]
         kids: list[Node] = []
-        changed = False
+        walked: list[Node] = []
         entry, ends = _copy(state), []
-        for index, child in enumerate(node.children):
+        steps = (self._in_order(node.children, state) if node.type is NodeType.SEQUENCE
+                 else enumerate(node.children))
+        for index, child in steps:
+            walked.append(child)
             if node.type is NodeType.FALLBACK and index:
                 _restore(state, entry)  # a later branch runs only when the ones before failed
             out = self._walk(child, f"{node_id}.{index}", state)
             ends.append(_copy(state))
-            if out != [child]:
-                changed = True
             if node.type is NodeType.SEQUENCE:
                 kids += out
                 _holds_after(child, state)
@@ -149,11 +154,64 @@ class Disambiguator:
             _restore(state, ends[0])
             if len({end.at for end in ends}) > 1:
                 state.at = UNKNOWN_PLACE
-        if not changed:
+        if kids == list(node.children) and walked == kids:
             return [node]
         if not kids:
             return []
         return [node.with_children(kids)]
+
+    def _in_order(self, kids: Sequence[Node], state: _State) -> Iterator[tuple[int, Node]]:
+        """A sequence's steps with their indices, but a run of door closings ("close all the
+        doors") in an order that never needs a closed door again, from the state the steps
+        before leave (read lazily, as the walk goes); a drive it adds has the index of the
+        closing it leads to (ids stay those of the checked tree)."""
+        index = 0
+        while index < len(kids):
+            end = index
+            while end < len(kids) and self._closed_door(kids[end]):
+                end += 1
+            if end - index < 2:
+                yield index, kids[index]
+                index += 1
+                continue
+            yield from self._closings(kids, index, end, state)
+            index = end
+
+    def _closings(self, kids: Sequence[Node], start: int, end: int,
+                  state: _State) -> list[tuple[int, Node]]:
+        doors = [self._closed_door(kid) or "" for kid in kids[start:end]]
+        opened = {d: v == "open" or d in state.opened
+                  for d, v in (self._facts_now.get("doors") or {}).items()}
+        goal = self._room_of(_first_target(kids[end:]), state) if end < len(kids) else None
+        plan = close_order(doors, self._links(), self._room_of(state.at, state), opened, goal)
+        if plan is None:
+            return list(enumerate(kids[start:end], start))
+        out: list[tuple[int, Node]] = []
+        for closing in plan:
+            at = start + doors.index(closing.door)
+            if closing.drive:
+                out.append((at, action("go_to", target=closing.side)))
+            out.append((at, kids[at]))
+        return out
+
+    def _closed_door(self, node: Node) -> str | None:
+        """The door a step closes, when the step is just that."""
+        target = str(node.arg_map.get("target", ""))
+        entity = self.entities.get(target)
+        if (node.type is NodeType.ACTION and node.name == "close" and entity is not None
+                and entity.kind == "door"):
+            return target
+        return None
+
+    def _room_of(self, place: str | None, state: _State) -> str | None:
+        """The room the plan has the robot in at `place` (None: where it is now); None when
+        it cannot say (at a door: which side?)."""
+        if place is None:
+            return str(self._facts_now.get("robot_room") or "") or None
+        entity = self.entities.get(place)
+        if entity is None or entity.kind == "door":
+            return None
+        return place if entity.kind == "room" else entity.room
 
     def _leaf(self, node: Node, node_id: str, state: _State) -> list[Node]:
         args = node.arg_map
@@ -379,3 +437,14 @@ def _single(out: list[Node], original: Node) -> Node | None:
     if len(out) == 1:
         return out[0]
     return sequence(*out)
+
+
+def _first_target(steps: Sequence[Node]) -> str | None:
+    """The first place or thing the steps name (where the plan goes after a closing run)."""
+    for step in steps:
+        for leaf in step.leaves():
+            values = leaf.arg_map
+            for key in ("target", "object"):
+                if isinstance(values.get(key), str):
+                    return str(values[key])
+    return None

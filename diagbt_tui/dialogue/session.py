@@ -56,7 +56,13 @@ from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
-from diagbt_tui.dialogue.worldview import WorldView, closed_doors_on_way, facts_of, near_now
+from diagbt_tui.dialogue.worldview import (
+    WorldView,
+    closed_doors_on_way,
+    facts_of,
+    near_now,
+    room_links,
+)
 from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
@@ -141,6 +147,7 @@ class Session(LiveEdits, PutRequests):
             self.entities, self._skills, lambda: facts_of(self.world),
             lambda target: closed_doors_on_way(self.world, target),
             near=lambda target: near_now(self.world, target),
+            links=lambda: room_links(self.world),
         )
         self.teacher = Teacher(
             self.phrases, self.entities, self._parse_step, self._skills, encoder,

@@ -82,3 +82,12 @@ def near_now(world: WorldView, target: str) -> bool:
         return bool(query(target))
     except Exception:  # noqa: BLE001 - an unknown target is not near
         return False
+
+
+def room_links(world: WorldView) -> list[tuple[str, str, str | None]]:
+    """How the rooms join: (room, room, door or None for an opening); empty if the world
+    cannot say (then the plan keeps the order the user gave)."""
+    query = getattr(world, "room_links", None)
+    if query is None:
+        return []
+    return [(str(a), str(b), None if d is None else str(d)) for a, b, d in query()]

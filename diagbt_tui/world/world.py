@@ -238,6 +238,13 @@ class World(Driving, Handling):
             return where
         return self._furniture[where].room
 
+    def room_links(self) -> list[tuple[str, str, str | None]]:
+        """How rooms join: (room, room, door id), the door None for a doorless opening; the
+        dialogue orders "close all the doors" by it (no closed door to pass again)."""
+        links: list[tuple[str, str, str | None]] = [
+            (*d.between, d.id) for d in self.layout.doors]
+        return links + [(*o.between, None) for o in self.layout.openings]
+
     def knows(self, obj: str) -> bool:
         """Whether the robot knows where `obj` is (everything but objects it has not seen)."""
         return self.kind(obj) != "object" or self.state.known[obj]

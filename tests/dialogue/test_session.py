@@ -669,11 +669,15 @@ def test_a_blocked_drive_says_how_to_get_round_it(session: Session) -> None:
     assert session.run_until_idle() and session.status == "SUCCESS"
 
 
-def test_a_drive_stopped_by_a_door_it_closed_gives_no_obstacle_hint(session: Session) -> None:
+def test_a_drive_stopped_by_a_closed_door_gives_no_obstacle_hint(session: Session) -> None:
+    """Shut in the living room (both its doors closed once the plan was made): the drive
+    fails on the door, no obstacle is ahead, so no "avoid obstacles" hint."""
     session.say("go to the living room")
     session.run_until_idle()
     session.pop_events()
-    session.say("close all the doors")  # it shuts itself in the living room (not fixed yet)
+    session.say("go to the hallway")
+    for door in ("kitchen_door", "living_room_door"):
+        session.world.force_door(door, False)  # type: ignore[attr-defined]
     assert session.run_until_idle() and session.status == "FAILURE"
     (event,) = session.pop_events()
     assert event.text == "I couldn't finish: the living room door is closed."
@@ -813,6 +817,24 @@ def test_close_everything_leaves_every_door_and_container_closed(session: Sessio
     facts = session.facts()
     assert set(facts["doors"].values()) == {"closed"}
     assert set(facts["containers"].values()) == {"closed"}
+
+
+@pytest.mark.parametrize(("room", "request_"), [
+    ("living room", "close all the doors"), ("kitchen", "close every door"),
+    ("living room", "close everything"), ("bedroom", "close all the doors")])
+def test_closing_every_door_from_a_room_never_needs_a_closed_one_again(
+        session: Session, room: str, request_: str) -> None:
+    """From the living room (or the kitchen) it closed the kitchen door from the kitchen
+    side, then the living room door, and was shut in: "the living room door is closed"."""
+    session.say("avoid obstacles")  # the hallway box is in the way of the bedroom
+    session.say(f"go to the {room}")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    session.say(request_)
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    facts = session.facts()
+    assert set(facts["doors"].values()) == {"closed"}
+    if request_ == "close everything":
+        assert set(facts["containers"].values()) == {"closed"}
 
 
 def test_things_picked_up_and_taken_there_each_end_up_there(session: Session) -> None:
