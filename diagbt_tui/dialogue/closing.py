@@ -137,3 +137,13 @@ def _closings(order: Sequence[tuple[str, str | None]], rooms: _Rooms, start: str
         out.append(Closing(door, side, drive))
         room, remaining = side, remaining - {door}
     return out
+
+
+def one_side_strands(door: str, links: Sequence[Link], open_now: Mapping[str, bool],
+                     goal: str) -> bool:
+    """Whether closing `door` from one of its sides leaves the robot no way to `goal` ("close
+    the bathroom door and go to the kitchen" from inside the bathroom): then the side
+    matters and the robot is sent to the right one."""
+    rooms = _Rooms(links, [door], open_now)
+    sides = rooms.sides.get(door, ())
+    return any(goal not in rooms.reach(side, frozenset()) for side in sides)

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from diagbt_tui.bt.spec import Node, NodeType, action, fallback, sequence
-from diagbt_tui.dialogue.closing import Link, close_order
+from diagbt_tui.dialogue.closing import Link, close_order, one_side_strands
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.skill import Skill
 
@@ -170,18 +170,29 @@ class Disambiguator:
             end = index
             while end < len(kids) and self._closed_door(kids[end]):
                 end += 1
-            if end - index < 2:
+            if end - index < 2 and not (end > index and self._strands(kids, index, state)):
                 yield index, kids[index]
                 index += 1
                 continue
             yield from self._closings(kids, index, end, state)
             index = end
 
+    def _strands(self, kids: Sequence[Node], at: int, state: _State) -> bool:
+        """Whether the one door `kids[at]` closes could shut the robot away from where the
+        next step goes (then it is closed from the side that does not)."""
+        goal = self._room_of(_first_target(kids[at + 1:]), state) if at + 1 < len(kids) else None
+        return goal is not None and one_side_strands(
+            self._closed_door(kids[at]) or "", self._links(), self._opened(state), goal)
+
+    def _opened(self, state: _State) -> dict[str, bool]:
+        """Each door: open now, or opened by the plan so far."""
+        return {d: v == "open" or d in state.opened
+                for d, v in (self._facts_now.get("doors") or {}).items()}
+
     def _closings(self, kids: Sequence[Node], start: int, end: int,
                   state: _State) -> list[tuple[int, Node]]:
         doors = [self._closed_door(kid) or "" for kid in kids[start:end]]
-        opened = {d: v == "open" or d in state.opened
-                  for d, v in (self._facts_now.get("doors") or {}).items()}
+        opened = self._opened(state)
         goal = self._room_of(_first_target(kids[end:]), state) if end < len(kids) else None
         plan = close_order(doors, self._links(), self._room_of(state.at, state), opened, goal)
         if plan is None:

@@ -7,7 +7,7 @@ from collections import deque
 
 import pytest
 
-from diagbt_tui.dialogue.closing import Closing, Link, close_order
+from diagbt_tui.dialogue.closing import Closing, Link, close_order, one_side_strands
 from diagbt_tui.world.world import World
 
 WORLD = World.load("apartment")
@@ -103,3 +103,8 @@ def walk_in(links: list[Link], plan: list[Closing], start: str) -> bool:
         here = closing.side
         shut.add(closing.door)
     return True
+
+
+def test_one_door_matters_only_when_a_side_leaves_no_way_to_the_next_place() -> None:
+    assert one_side_strands("bathroom_door", LINKS, {d: True for d in DOORS}, "kitchen")
+    assert not one_side_strands("kitchen_door", LINKS, {d: True for d in DOORS}, "living_room")

@@ -837,6 +837,19 @@ def test_closing_every_door_from_a_room_never_needs_a_closed_one_again(
         assert set(facts["containers"].values()) == {"closed"}
 
 
+def test_a_door_closed_before_a_drive_is_closed_from_the_side_the_drive_starts(
+        session: Session) -> None:
+    """From inside the bathroom it closed the bathroom door there and could not leave:
+    "the bathroom door is closed"."""
+    session.say("go to the bathroom")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("close the bathroom door and go to the kitchen")
+    assert reply.text == "I'll go to the hallway, close the bathroom door and go to the kitchen."
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    facts = session.facts()
+    assert facts["doors"]["bathroom_door"] == "closed" and facts["robot_room"] == "kitchen"
+
+
 def test_things_picked_up_and_taken_there_each_end_up_there(session: Session) -> None:
     """"pick up A and B and take them to Z": one at a time (it picked up both, asked to put
     the first down, and took only the last one there)."""
