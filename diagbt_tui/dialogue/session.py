@@ -253,7 +253,7 @@ class Session(LiveEdits, PutRequests):
         if snap.status is Status.SUCCESS:
             self.events.append(Reply("info", self.phrases.say("done")))
             return
-        failed = snap.failed_leaf()
+        failed = self._guarded_step(snap, snap.failed_leaf())
         said = self.phrases.say("failed", reason=self._failure_reason(snap))
         taught = self._taught_skill_around(snap, failed.id) if failed else None
         if taught is None:
@@ -268,10 +268,25 @@ class Session(LiveEdits, PutRequests):
     def _failure_reason(self, snap: Snapshot) -> str:
         """Why a failed tree failed: its failed step's feedback, else the step itself, else
         the check that held."""
-        failed = snap.failed_leaf()
+        failed = self._guarded_step(snap, snap.failed_leaf())
         if failed is None:
             return _held_check(snap)
         return failed.feedback or self.speaker.step(failed.node)
+
+    def _guarded_step(self, snap: Snapshot, failed: Any) -> Any:
+        """The step a habit guards, when the guard failed only because its check did not
+        hold: a closed door stopped the drive, not an obstacle ("nothing is in my way")."""
+        if failed is None or failed.node.type is not NodeType.CONDITION:
+            return failed
+        by_id = snap.by_id()
+        node_id = parent_id(failed.id)
+        while node_id is not None:
+            state = by_id.get(node_id)
+            if state is not None and self._is_guard(state.node):
+                first = by_id.get(f"{node_id}.0")
+                return first if first is not None and first.status is Status.FAILURE else failed
+            node_id = parent_id(node_id)
+        return failed
 
     def _habit_hints(self, failed: Any) -> list[str]:
         """"blocked by box": the habits not on that would guard the failed step ("avoid

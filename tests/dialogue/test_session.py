@@ -683,6 +683,21 @@ def test_a_drive_stopped_by_a_closed_door_gives_no_obstacle_hint(session: Sessio
     assert event.text == "I couldn't finish: the living room door is closed."
 
 
+def test_a_guarded_drive_stopped_by_a_closed_door_says_the_door(session: Session) -> None:
+    """With "avoid obstacles" on it said "nothing is in my way" (the guard's check) instead
+    of the closed door that stopped the drive."""
+    session.say("avoid obstacles")
+    session.say("go to the living room")
+    session.run_until_idle()
+    session.pop_events()
+    session.say("go to the hallway")
+    for door in ("kitchen_door", "living_room_door"):
+        session.world.force_door(door, False)  # type: ignore[attr-defined]
+    assert session.run_until_idle() and session.status == "FAILURE"
+    (event,) = session.pop_events()
+    assert event.text == "I couldn't finish: the living room door is closed."
+
+
 @pytest.mark.parametrize("text", ["i want the remote", "can i have the remote please",
                                   "get the remote for me", "could you grab me the remote"])
 def test_a_thing_the_user_asks_to_have_ends_up_with_the_user(session: Session,
