@@ -180,7 +180,7 @@ class Disambiguator:
     def _strands(self, kids: Sequence[Node], at: int, state: _State) -> bool:
         """Whether the one door `kids[at]` closes could shut the robot away from where the
         next step goes (then it is closed from the side that does not)."""
-        goal = self._room_of(_first_target(kids[at + 1:]), state) if at + 1 < len(kids) else None
+        goal = self._room_of(_first_target(kids[at + 1:])) if at + 1 < len(kids) else None
         return goal is not None and one_side_strands(
             self._closed_door(kids[at]) or "", self._links(), self._opened(state), goal)
 
@@ -193,8 +193,8 @@ class Disambiguator:
                   state: _State) -> list[tuple[int, Node]]:
         doors = [self._closed_door(kid) or "" for kid in kids[start:end]]
         opened = self._opened(state)
-        goal = self._room_of(_first_target(kids[end:]), state) if end < len(kids) else None
-        plan = close_order(doors, self._links(), self._room_of(state.at, state), opened, goal)
+        goal = self._room_of(_first_target(kids[end:])) if end < len(kids) else None
+        plan = close_order(doors, self._links(), self._room_of(state.at), opened, goal)
         if plan is None:
             return list(enumerate(kids[start:end], start))
         out: list[tuple[int, Node]] = []
@@ -214,7 +214,7 @@ class Disambiguator:
             return target
         return None
 
-    def _room_of(self, place: str | None, state: _State) -> str | None:
+    def _room_of(self, place: str | None) -> str | None:
         """The room the plan has the robot in at `place` (None: where it is now); None when
         it cannot say (at a door: which side?)."""
         if place is None:
