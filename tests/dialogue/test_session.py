@@ -669,24 +669,14 @@ def test_a_blocked_drive_says_how_to_get_round_it(session: Session) -> None:
     assert session.run_until_idle() and session.status == "SUCCESS"
 
 
-def test_a_drive_stopped_by_a_closed_door_gives_no_obstacle_hint(session: Session) -> None:
+@pytest.mark.parametrize("habit", [None, "avoid obstacles"])
+def test_a_drive_stopped_by_a_closed_door_says_the_door_and_no_obstacle_hint(
+        session: Session, habit: str | None) -> None:
     """Shut in the living room (both its doors closed once the plan was made): the drive
-    fails on the door, no obstacle is ahead, so no "avoid obstacles" hint."""
-    session.say("go to the living room")
-    session.run_until_idle()
-    session.pop_events()
-    session.say("go to the hallway")
-    for door in ("kitchen_door", "living_room_door"):
-        session.world.force_door(door, False)  # type: ignore[attr-defined]
-    assert session.run_until_idle() and session.status == "FAILURE"
-    (event,) = session.pop_events()
-    assert event.text == "I couldn't finish: the living room door is closed."
-
-
-def test_a_guarded_drive_stopped_by_a_closed_door_says_the_door(session: Session) -> None:
-    """With "avoid obstacles" on it said "nothing is in my way" (the guard's check) instead
-    of the closed door that stopped the drive."""
-    session.say("avoid obstacles")
+    fails on the door, no obstacle is ahead, so no "avoid obstacles" hint. With the habit
+    on it said "nothing is in my way" (the guard's check), not the door."""
+    if habit:
+        session.say(habit)
     session.say("go to the living room")
     session.run_until_idle()
     session.pop_events()
