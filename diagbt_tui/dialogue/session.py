@@ -256,8 +256,8 @@ class Session(LiveEdits, PutRequests):
         if snap.status is Status.SUCCESS:
             self.events.append(Reply("info", self.phrases.say("done")))
             return
-        failed = self._guarded_step(snap, snap.failed_leaf())
-        said = self.phrases.say("failed", reason=self._failure_reason(snap))
+        failed = self._failed_step(snap)
+        said = self.phrases.say("failed", reason=self._failure_reason(snap, failed))
         taught = self._taught_skill_around(snap, failed.id) if failed else None
         if taught is None:
             self.events.append(Reply("error", " ".join([said, *self._habit_hints(failed)])))
@@ -268,17 +268,18 @@ class Session(LiveEdits, PutRequests):
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
         self.events.append(_yes_no(f"{said} {offer}"))
 
-    def _failure_reason(self, snap: Snapshot) -> str:
-        """Why a failed tree failed: its failed step's feedback, else the step itself, else
-        the check that held."""
-        failed = self._guarded_step(snap, snap.failed_leaf())
+    def _failure_reason(self, snap: Snapshot, failed: Any) -> str:
+        """Why a failed tree failed: its failed step's (`_failed_step`) feedback, else the
+        step itself, else the check that held."""
         if failed is None:
             return _held_check(snap)
         return failed.feedback or self.speaker.step(failed.node)
 
-    def _guarded_step(self, snap: Snapshot, failed: Any) -> Any:
-        """The step a habit guards, when the guard failed only because its check did not
-        hold: a closed door stopped the drive, not an obstacle ("nothing is in my way")."""
+    def _failed_step(self, snap: Snapshot) -> Any:
+        """The failed leaf, or the step a habit guards when the guard failed only because
+        its check did not hold: a closed door stopped the drive, not an obstacle ("nothing
+        is in my way")."""
+        failed = snap.failed_leaf()
         if failed is None or failed.node.type is not NodeType.CONDITION:
             return failed
         by_id = snap.by_id()
@@ -436,7 +437,8 @@ class Session(LiveEdits, PutRequests):
         if snap.status is Status.SUCCESS:
             return self.phrases.say("why_done", plan=self.speaker.plan(self.running.spec))
         if snap.status is Status.FAILURE:
-            return self.phrases.say("failed", reason=self._failure_reason(snap))
+            return self.phrases.say("failed",
+                                    reason=self._failure_reason(snap, self._failed_step(snap)))
         return self.phrases.say("why_stopped")
 
     def _in_sight(self, facts: Mapping[str, Any]) -> list[str]:
