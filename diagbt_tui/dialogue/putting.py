@@ -124,12 +124,13 @@ class PutRequests:
             return None
         held, spot = self.disambiguator.after(before)
         about = str(getattr(problem, "about", ""))
-        named = [e.id for _, _, e in mentions(about, self.entities)]
+        found = [e for _, _, e in mentions(about, self.entities)]
+        named = [e.id for e in found]
         if not held and not named:  # "put it down" with the gripper empty
             return [Reply("info", self.phrases.say("nothing_to_put_down"))]
         if param != "target":
             return None
-        objects = [e for e in named if self._is_object(e)]
+        objects = [e.id for e in found if e.kind == "object"]
         if before and len(named) == len(objects) == 1:
             held = objects[0]
         if not held or (named and named != [held]):
@@ -147,10 +148,6 @@ class PutRequests:
         where = "in" if entity.kind == "room" else "on"
         said = resolve.substitute(request, about, f"put {thing} {where} {self._name_of(entity.id)}")
         return None if said == request else self._new_task(said)
-
-
-    def _is_object(self, entity_id: str) -> bool:
-        return any(e.id == entity_id and e.kind == "object" for e in self.entities)
 
 
 def _steps_before(understood: Any) -> list[Node] | None:
