@@ -316,6 +316,12 @@ def parent_id(node_id: str) -> str | None:
     return head if sep else None
 
 
+def id_order(node_id: str) -> tuple[int, ...]:
+    """A sort key for ids in tree order ("0.2" before "0.10", a parent before its children);
+    reversed, later ids come first, so removing in that order leaves the others valid."""
+    return tuple(int(part) for part in node_id.split("."))
+
+
 def get_node(root: Node, node_id: str) -> Node:
     """The node at `node_id`; TreeSpecError if there is none."""
     parts = node_id.split(".")

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Collection
 
 from diagbt_tui.bt import edit
-from diagbt_tui.bt.spec import Node, get_node, iter_nodes, parent_id
+from diagbt_tui.bt.spec import Node, get_node, id_order, iter_nodes, parent_id
 from diagbt_tui.errors import TreeSpecError
 from diagbt_tui.language.merger import Edit, EditOp
 
@@ -37,7 +37,7 @@ def removal(tree: Node, ids: list[str]) -> Edit | None:
     inverse; None when nothing of the plan would be left."""
     ops, inverse = [], []
     current = tree
-    for node_id in sorted(ids, key=_path, reverse=True):
+    for node_id in sorted(ids, key=id_order, reverse=True):
         try:
             gone = edit.removed_id(current, node_id)
         except TreeSpecError:  # the whole tree: nothing would be left
@@ -49,7 +49,3 @@ def removal(tree: Node, ids: list[str]) -> Edit | None:
         ops.append(EditOp("remove", node_id))
         current = edit.remove(current, node_id)
     return Edit(current, tuple(ops), tuple(reversed(inverse)), (), "drop")
-
-
-def _path(node_id: str) -> tuple[int, ...]:
-    return tuple(int(part) for part in node_id.split("."))

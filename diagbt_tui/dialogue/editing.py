@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, iter_nodes, sequence
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, id_order, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -585,7 +585,7 @@ def finished_steps(tree: Node, done: Sequence[str]) -> tuple[list[str], Node]:
     """The ids of a plan's finished steps `done` (to load them as done) and the plan
     without them (what is left to say)."""
     rest: Node | None = tree
-    for node_id in sorted(done, key=_path, reverse=True):  # later ids first: earlier stay
+    for node_id in sorted(done, key=id_order, reverse=True):  # later ids first: earlier stay
         rest = prune(rest, node_id) if rest is not None else None
     return list(done), rest if rest is not None else tree
 
@@ -605,10 +605,6 @@ def _without(node: Node, here: str, gone: str) -> Node | None:
     if not kids or (node.is_decorator and len(kids) != 1):
         return None
     return node.with_children(kids)
-
-
-def _path(node_id: str) -> tuple[int, ...]:
-    return tuple(int(part) for part in node_id.split("."))
 
 
 def _steps(node: Node) -> list[Node]:
