@@ -379,10 +379,10 @@ class LiveEdits:
         """Undo a stop: run what was left, from the step it halted (done steps stay done)."""
         if entry.halted is not self.running or self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("nothing_to_undo"))]
-        done, rest = finished_steps(self.tree, entry.done)
-        tree = self._guard_all(self.tree, done)  # habits said since the stop guard it too
+        rest = left_to_do(self.tree, entry.done)
+        tree = self._guard_all(self.tree, entry.done)  # habits said since the stop guard it too
         try:
-            running = self.engine.load(tree, done=done)  # the whole plan, finished steps ✔
+            running = self.engine.load(tree, done=entry.done)  # the whole plan, finished steps ✔
         except DiagbtError as err:
             return [Reply("error", self.phrases.say("cant_undo", reason=err))]
         self.running, self.tree = running, tree
@@ -581,13 +581,12 @@ def finished_ids(node: Node, states: Mapping[str, NodeState], here: str = "0",
     return tuple(done)
 
 
-def finished_steps(tree: Node, done: Sequence[str]) -> tuple[list[str], Node]:
-    """The ids of a plan's finished steps `done` (to load them as done) and the plan
-    without them (what is left to say)."""
+def left_to_do(tree: Node, done: Sequence[str]) -> Node:
+    """The plan without its finished steps `done` (what is left to say)."""
     rest: Node | None = tree
     for node_id in sorted(done, key=id_order, reverse=True):  # later ids first: earlier stay
         rest = prune(rest, node_id) if rest is not None else None
-    return list(done), rest if rest is not None else tree
+    return rest if rest is not None else tree
 
 
 def prune(tree: Node, node_id: str) -> Node | None:

@@ -40,7 +40,7 @@ from diagbt_tui.dialogue.editing import (
     ALL_ANSWERED,
     LiveEdits,
     Undo,
-    finished_steps,
+    left_to_do,
     prune,
 )
 from diagbt_tui.dialogue.explain import Why, explain_tree
@@ -935,9 +935,9 @@ class Session(LiveEdits, PutRequests):
         """Run the plan a relearned skill failed in again, from that skill's step (the
         steps before it stay done; the skill is expanded anew, so its new version runs);
         if that plan no longer loads, the relearned `request` alone."""
-        ids, rest = finished_steps(tree, done)
-        if self._start(tree, ids) is not None:
+        if self._start(tree, done) is not None:
             return self._new_task(request)
+        rest = left_to_do(tree, done)
         return [Reply("tree", self.phrases.say("will_do", plan=self.speaker.plan(rest)),
                       tree=tree)]
 
