@@ -447,9 +447,9 @@ class LiveEdits:
         from diagbt_tui.dialogue.dropping import removal, steps_about
         from diagbt_tui.dialogue.teacher import mentions
 
-        things = {e.id for _, _, e in mentions(rest, self.entities)}
         if not self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("drop_idle"))]
+        things = {e.id for _, _, e in mentions(rest, self.entities)}
         ids = steps_about(self.tree, things, set(self._done_ids()))
         if not ids:
             return [Reply("info", self.phrases.say("drop_none", thing=rest))]
