@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, iter_nodes, sequence
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, id_order, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -379,10 +379,10 @@ class LiveEdits:
         """Undo a stop: run what was left, from the step it halted (done steps stay done)."""
         if entry.halted is not self.running or self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("nothing_to_undo"))]
-        done, rest = finished_steps(self.tree, entry.done)
-        tree = self._guard_all(self.tree, done)  # habits said since the stop guard it too
+        rest = left_to_do(self.tree, entry.done)
+        tree = self._guard_all(self.tree, entry.done)  # habits said since the stop guard it too
         try:
-            running = self.engine.load(tree, done=done)  # the whole plan, finished steps ✔
+            running = self.engine.load(tree, done=entry.done)  # the whole plan, finished steps ✔
         except DiagbtError as err:
             return [Reply("error", self.phrases.say("cant_undo", reason=err))]
         self.running, self.tree = running, tree
@@ -447,9 +447,9 @@ class LiveEdits:
         from diagbt_tui.dialogue.dropping import removal, steps_about
         from diagbt_tui.dialogue.teacher import mentions
 
-        things = {e.id for _, _, e in mentions(rest, self.entities)}
         if not self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("drop_idle"))]
+        things = {e.id for _, _, e in mentions(rest, self.entities)}
         ids = steps_about(self.tree, things, set(self._done_ids()))
         if not ids:
             return [Reply("info", self.phrases.say("drop_none", thing=rest))]
@@ -581,13 +581,12 @@ def finished_ids(node: Node, states: Mapping[str, NodeState], here: str = "0",
     return tuple(done)
 
 
-def finished_steps(tree: Node, done: Sequence[str]) -> tuple[list[str], Node]:
-    """The ids of a plan's finished steps `done` (to load them as done) and the plan
-    without them (what is left to say)."""
+def left_to_do(tree: Node, done: Sequence[str]) -> Node:
+    """The plan without its finished steps `done` (what is left to say)."""
     rest: Node | None = tree
-    for node_id in sorted(done, key=_path, reverse=True):  # later ids first: earlier stay
+    for node_id in sorted(done, key=id_order, reverse=True):  # later ids first: earlier stay
         rest = prune(rest, node_id) if rest is not None else None
-    return list(done), rest if rest is not None else tree
+    return rest if rest is not None else tree
 
 
 def prune(tree: Node, node_id: str) -> Node | None:
@@ -605,10 +604,6 @@ def _without(node: Node, here: str, gone: str) -> Node | None:
     if not kids or (node.is_decorator and len(kids) != 1):
         return None
     return node.with_children(kids)
-
-
-def _path(node_id: str) -> tuple[int, ...]:
-    return tuple(int(part) for part in node_id.split("."))
 
 
 def _steps(node: Node) -> list[Node]:
