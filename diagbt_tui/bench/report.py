@@ -96,19 +96,26 @@ def ceiling_table(ceilings: dict[str, Any]) -> list[str]:
              "|---|---|---|---|---|---|---|---|---|---|"]
     for name, levels in ceilings.items():
         for level, m in levels.items():
-            best = m.get("near_bound")
+            best = _best_allowed(m)
             lines.append(f"| {name} | {level} | {m['n']} | {pct(m['truth_parsed'])} | "
                          f"{pct(m['reachable'])} | "
                          f"{_agreement(m['repeat_agreement'], m['repeat_pairs'])} | "
                          f"{_agreement(m.get('shape_agreement'), m.get('shape_pairs', 0))} | "
                          f"{_agreement(m.get('near_agreement'), m.get('near_pairs', 0))} | "
-                         f"{pct(min(best, m['reachable'])) if best is not None else '-'} | "
+                         f"{pct(best) if best is not None else '-'} | "
                          f"{m['renamed'] if level in ('1', 'all') else '-'} |")
     return lines
 
 
 def _agreement(rate: float | None, pairs: int) -> str:
     return f"{pct(rate)} ({pairs} pairs)" if rate is not None else "-"
+
+
+def _best_allowed(m: dict[str, Any]) -> float | None:
+    """One level's estimated best exact score: the lower of `near_bound` and
+    `reachable`, or None where no near-identical pairs bound it."""
+    bound = m.get("near_bound")
+    return None if bound is None else min(bound, m["reachable"])
 
 
 def estimated_best(ceilings: dict[str, Any], level: str) -> float | None:
@@ -121,12 +128,9 @@ def estimated_best(ceilings: dict[str, Any], level: str) -> float | None:
             for lv in (("1", "2", "3") if level == "all" else (level,))]
     if not rows or not any("near_pairs" in r for r in rows):  # no encoder was given
         return None
-
-    def best(r: dict[str, Any]) -> float:
-        bound = r.get("near_bound")
-        return float(r["reachable"]) if bound is None else min(bound, r["reachable"])
-
-    return sum(best(r) * r["n"] for r in rows) / max(1, sum(r["n"] for r in rows))
+    best = [_best_allowed(r) for r in rows]
+    return sum((float(r["reachable"]) if b is None else b) * r["n"]
+               for b, r in zip(best, rows, strict=True)) / max(1, sum(r["n"] for r in rows))
 
 
 def _pooled(rows: Sequence[dict[str, Any]], key: str) -> float:
@@ -164,8 +168,8 @@ def targets_table(mode: str, res: dict[str, Any], ceilings: dict[str, Any]) -> l
                 said += (f"; identical instructions, same tree: {pct(_pooled(pairs, 'a'))} % "
                          f"of {sum(p['n'] for p in pairs)} pairs")
             shapes = [{"n": r.get("shape_pairs") or 0, "a": r.get("shape_agreement") or 0.0}
-                      for r in rows]
-            if level == "1" and sum(p["n"] for p in shapes):
+                      for r in rows] if level == "1" else []
+            if sum(p["n"] for p in shapes):
                 said += (f"; same wording with names as slots, same shape: "
                          f"{pct(_pooled(shapes, 'a'))} % of {sum(p['n'] for p in shapes)} pairs")
             best = estimated_best(ceilings, level)
