@@ -249,3 +249,49 @@ def test_a_skill_another_process_saved_meanwhile_is_not_replaced(
     assert path.read_bytes() == before
     mine.reload()  # once read, a new version is a new version
     assert mine.save(find_skill()).version == 2
+
+
+# --- which of two files of one name wins; calls that nothing answers --------------------
+
+STASH = ("name: stash\nkind: skill\nparams: [{name: object, type: object}]\n"
+         "tree: {type: action, name: pick, args: {object: '{object}'}}\n")
+
+
+def _files(folder: Path, files: dict[str, str]) -> dict[str, bytes]:
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, text in files.items():
+        (folder / name).write_text(text, encoding="utf-8")
+    return {name: (folder / name).read_bytes() for name in files}
+
+
+def _hide(call: str) -> str:
+    return f"name: hide\nkind: skill\ntree:\n  type: sequence\n  children:\n    - {call}\n"
+
+
+def test_of_two_files_of_one_name_the_first_by_file_name_wins(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    _files(user_dir, {"a_hide.yaml": _hide("{type: action, name: pick, args: {object: cup}}"),
+                      "hide.yaml": _hide("{type: action, name: pick, args: {object: mug}}")})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert store.path_of("hide") == user_dir / "a_hide.yaml"
+    (problem,) = store.problems
+    assert str(problem) == (f"{user_dir / 'hide.yaml'}:1: skill 'hide' is already defined "
+                            f"in {user_dir / 'a_hide.yaml'}:1; skipped")
+
+
+@pytest.mark.parametrize("bad_call", [
+    "{type: action, name: pick, args: {thing: cup}}",  # a primitive
+])
+def test_a_first_file_that_is_skipped_leaves_the_name_to_the_next(
+    shipped_dir: Path, user_dir: Path, bad_call: str
+) -> None:
+    before = _files(user_dir, {"a_hide.yaml": _hide(bad_call), "stash.yaml": STASH,
+                               "hide.yaml": _hide("{type: subtree, name: stash, "
+                                                  "args: {object: cup}}")})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert sorted(s.name for s in store.learned()) == ["hide", "stash"]
+    assert store.path_of("hide") == user_dir / "hide.yaml"
+    (problem,) = store.problems
+    assert str(problem).startswith(f"{user_dir / 'a_hide.yaml'}:6: skill 'hide': ")
+    assert all((user_dir / n).read_bytes() == b for n, b in before.items())
