@@ -6,12 +6,13 @@ from __future__ import annotations
 import argparse
 import importlib
 
-HELP = "the skill memory: list, show, rm, import, export, graph, import-diagbt"
+HELP = "the skill memory: list, show, check, rm, import, export, graph, import-diagbt"
 
 #: action -> module (under diagbt_tui) that implements it
 ACTIONS = {
     "list": "memory.cli",
     "show": "memory.cli",
+    "check": "memory.cli",
     "rm": "memory.cli",
     "import": "memory.cli",
     "export": "memory.cli",

@@ -15,7 +15,8 @@ from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
 from diagbt_tui.memory.skill import Skill
 
 _PLACEHOLDER = re.compile(r"^\{(\w+)\}$")
-_CALLS = (NodeType.ACTION, NodeType.CONDITION, NodeType.SUBTREE)
+#: The node types that call a skill by name.
+CALLS = (NodeType.ACTION, NodeType.CONDITION, NodeType.SUBTREE)
 
 
 def call_problems(tree: Node, skill: Callable[[str], Skill | None],
@@ -25,29 +26,46 @@ def call_problems(tree: Node, skill: Callable[[str], Skill | None],
     `placeholders`, as in a skill's own tree) a "{param}" that nothing fills."""
     problems = []
     for node_id, node in iter_nodes(tree):
-        known = skill(node.name) if node.type in _CALLS else None
-        if known is not None:
-            problems += [(node_id, p) for p in _problems(node, known, placeholders)]
+        known = skill(node.name) if node.type in CALLS else None
+        problem = call_problem(node, known, placeholders) if known is not None else None
+        if problem is not None:
+            problems.append((node_id, problem))
     return problems
 
 
-def _problems(node: Node, skill: Skill, placeholders: bool) -> list[str]:
+def call_problem(node: Node, skill: Skill, placeholders: bool = False) -> str | None:
+    """What is wrong with `node`'s call of `skill` (see `call_problems`), or None."""
+    wrong_kind = _kind_problem(node, skill)
+    if wrong_kind:
+        return wrong_kind
     names = skill.param_names
     takes = ", ".join(names) if names else "no arguments"
     given = node.arg_map
     extra = [k for k in given if k not in names]
     missing = [p for p in names if p not in given]
     if extra:  # a misspelt name most likely: say it first, with what the skill takes
-        return [f"{node.name} has no argument {extra[0]!r} (it takes {takes})"]
+        return f"{node.name} has no argument {extra[0]!r} (it takes {takes})"
     if missing:
-        return [f"{node.name} needs {missing[0]!r} (it takes {takes})"]
+        return f"{node.name} needs {missing[0]!r} (it takes {takes})"
     for param in skill.params:
         value = given.get(param.name)
         if isinstance(value, str) and _PLACEHOLDER.match(value):
             if not placeholders:
-                return [f"{node.name}: {value} is a skill's parameter, not a value here "
-                        "(call the skill with its arguments instead)"]
+                return (f"{node.name}: {value} is a skill's parameter, not a value here "
+                        "(call the skill with its arguments instead)")
         elif param.type == "number" and (isinstance(value, bool)
                                          or not isinstance(value, (int, float))):
-            return [f"{node.name}: {param.name} must be a number, got {value!r}"]
-    return []
+            return f"{node.name}: {param.name} must be a number, got {value!r}"
+    return None
+
+
+def _kind_problem(node: Node, skill: Skill) -> str | None:
+    """A skill with a tree is called as a subtree, a primitive as a leaf (the engine
+    said "unknown node" for the one and "not a skill with a tree" for the other)."""
+    if node.type is NodeType.SUBTREE and skill.tree is None:
+        return (f"{node.name} is a primitive {skill.kind}, not a skill: call it as "
+                f"{{type: {skill.kind}, name: {node.name}}}")
+    if node.type is not NodeType.SUBTREE and skill.tree is not None:
+        what = "a learned skill" if skill.is_learned else "a skill with a tree"
+        return f"{node.name} is {what}: call it as {{type: subtree, name: {node.name}}}"
+    return None

@@ -1,4 +1,4 @@
-"""`diagbt skills list | show | rm | import | export | graph`: the skill memory from a shell.
+"""`diagbt skills list | show | check | rm | import | export | graph`: the skill memory.
 
 Every action takes `--skills DIR` (the learned-skill folder; the parent `diagbt
 skills --skills DIR` works too) and `--pack NAME` (shipped packs to load; default
@@ -22,6 +22,7 @@ from diagbt_tui.memory.store import SkillInUseError, SkillStore, imported_proven
 HELPS = {
     "list": "list every skill: name, kind, parameters, source",
     "show": "show one skill: its YAML and its tree",
+    "check": "check every skill file: each one skipped, with its path and line (exit 1 if any)",
     "rm": "remove a learned skill (asks first if other skills use it)",
     "import": "import skills from a skill YAML file or a BT.CPP XML file",
     "export": "export the learned skills (btcpp for Groot2, yaml, dot, mermaid)",
@@ -62,15 +63,15 @@ def add_arguments(action: str, parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    store = open_store(args)
+    store = open_store(args, warn=args.action != "check")  # check says them itself
     return _ACTIONS[args.action](store, args)
 
 
-def open_store(args: argparse.Namespace) -> SkillStore:
+def open_store(args: argparse.Namespace, warn: bool = True) -> SkillStore:
     """The store the arguments ask for; its corrupt files are reported on stderr."""
     folder = getattr(args, "skills", None)
     store = SkillStore(shipped=getattr(args, "pack", None) or None, user_dir=folder)
-    for problem in store.problems:
+    for problem in store.problems if warn else ():
         print(f"diagbt: warning: skipped {problem}", file=sys.stderr)
     return store
 
@@ -129,6 +130,17 @@ def do_show(store: SkillStore, args: argparse.Namespace) -> int:
     return 0
 
 
+def do_check(store: SkillStore, args: argparse.Namespace) -> int:
+    """Each skipped file or skill on its own line (path:line: what is wrong), then a count."""
+    problems = store.problems
+    for problem in problems:
+        print(f"skipped {problem}")
+    learned = len(store.learned())
+    print(f"{learned} learned skill{'s' * (learned != 1)} in {store.user_dir}, "
+          f"{len(problems)} skipped")
+    return 1 if problems else 0
+
+
 def _text_tree(tree: Node) -> str:
     try:
         from diagbt_tui.bt.render import render_text
@@ -178,14 +190,8 @@ def do_import(store: SkillStore, args: argparse.Namespace) -> int:
             raise SkillStoreError(f"{path}: {skill.name} is a shipped skill; rename the tree")
         if skill.name in store and not args.replace:
             raise SkillStoreError(f"{path}: {skill.name} already exists; use --replace")
-    for stored in store.save_all(skills):  # all or nothing
+    for stored in store.save_all(skills):  # all or nothing; no call of what nobody has
         print(f"imported {stored.name}({_params(stored)}) v{stored.version}")
-    from diagbt_tui.memory.graph import KnowledgeGraph
-
-    graph = KnowledgeGraph.from_store(store)
-    for name in graph.missing():
-        users = ", ".join(graph.used_by(name))
-        print(f"diagbt: warning: {users} calls {name}, which no skill provides", file=sys.stderr)
     return 0
 
 
@@ -333,6 +339,6 @@ def do_graph(store: SkillStore, args: argparse.Namespace) -> int:
 
 
 _ACTIONS: dict[str, Callable[[SkillStore, argparse.Namespace], int]] = {
-    "list": do_list, "show": do_show, "rm": do_rm, "import": do_import,
+    "list": do_list, "show": do_show, "check": do_check, "rm": do_rm, "import": do_import,
     "export": do_export, "graph": do_graph,
 }

@@ -24,7 +24,7 @@ from diagbt_tui.atomic import atomic_write_text, folder_lock, remove_file
 from diagbt_tui.bt.files import id_line
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, iter_nodes
 from diagbt_tui.errors import FileFormatError, SkillStoreError, UnreadableSkillFileError
-from diagbt_tui.memory.calls import call_problems
+from diagbt_tui.memory.calls import CALLS, call_problem, call_problems
 from diagbt_tui.memory.skill import Skill
 from diagbt_tui.memory.skillfile import (
     NAME_RE,
@@ -135,6 +135,13 @@ class SkillStore:
         self._shipped: set[str] = set()
         self._problems: list[FileFormatError] = []
         self._bad_files: set[Path] = set()
+        #: the first problem of each skill (or learned file, by its stem) that was skipped
+        self._skipped: dict[str, FileFormatError] = {}
+        #: the file of each skill skipped although it reads cleanly (it calls a skill
+        #: that is gone, say): `remove` may still delete it
+        self._skipped_files: dict[str, LoadedSkill] = {}
+        #: stems of the learned files that could not be read as a skill at all
+        self._unreadable: set[str] = set()
         self._overlay: dict[str, tuple[str, ...]] = {}
         for source in self._sources:
             if source is not None:
@@ -176,53 +183,102 @@ class SkillStore:
             self._problems.append(FileFormatError(self.user_dir, NOT_A_FOLDER))
         if not self.user_dir.is_dir():
             return
+        candidates: list[LoadedSkill] = []
         for path in sorted(self.user_dir.iterdir()):
             if path.suffix not in _SUFFIXES or path.name.startswith((".", "_")):
                 continue
             result = read_skill_file(path, single=True)
             if result.problems:
                 self._bad_files.add(path)
+                self._skipped.setdefault(path.stem, result.problems[0])
+                self._unreadable.add(path.stem)
             self._problems += result.problems
-            for loaded in result.skills:
-                self._add_learned(loaded)
-        self._check_learned_calls()
+            candidates += [c for c in map(self._as_learned, result.skills) if c is not None]
+        self._pending: dict[str, list[LoadedSkill]] = {}
+        for loaded in candidates:
+            self._pending.setdefault(loaded.skill.name, []).append(loaded)
+        for name in sorted(self._pending):
+            self._settle(name, [])
 
-    def _check_learned_calls(self) -> None:
-        """Skip a learned skill that calls another learned one with arguments it does not
-        take (it failed at run time, "hide takes object; got thing", with no file)."""
-        for name, loaded in sorted(self._skills.items()):
-            if name in self._shipped or loaded.skill.tree is None:
-                continue
-            problems = call_problems(loaded.skill.tree, self.get, placeholders=True)
-            if problems:
-                node_id, message = problems[0]
-                del self._skills[name]
-                self._problem(loaded, f"skill {name!r}: {message}", _node_line(loaded, node_id))
-
-    def _add_learned(self, loaded: LoadedSkill) -> None:
+    def _as_learned(self, loaded: LoadedSkill) -> LoadedSkill | None:
+        """`loaded` as a learned skill, or None (reported) for what no call makes right."""
         skill = loaded.skill
         if skill.tree is None:
             self._problem(loaded, f"learned skill {skill.name!r} has no tree (kind: skill)")
-            return
+            return None
         if skill.name in self._shipped:
             self._problem(loaded, f"learned skill {skill.name!r} has the name of a shipped one")
-            return
-        bad = self._tree_problem(skill)
-        if bad is not None:  # a hand-edited tree the engine would run wrongly
-            node_id, message = bad
-            self._problem(loaded, f"skill {skill.name!r}: {message}", _node_line(loaded, node_id))
-            return
+            return None
+        itself = _self_call(skill.tree, skill.name)
+        if itself is not None:
+            self._problem(loaded, f"skill {skill.name!r}: the tree calls the skill itself",
+                          _node_line(loaded, itself))
+            return None
         if not skill.is_learned:  # a hand-written file with no provenance
             skill = dataclasses.replace(skill, provenance={"source": "taught"})
-        self._add(dataclasses.replace(loaded, skill=skill))
+        return dataclasses.replace(loaded, skill=skill)
 
-    def _tree_problem(self, skill: Skill) -> tuple[str, str] | None:
-        """(node id, what is wrong) for a tree that calls itself, or calls a skill known
-        so far with arguments that do not fit it (`go_to(destination=...)`)."""
+    def _settle(self, name: str, chain: list[str]) -> None:
+        """Take the first file of skill `name` (by file name) whose calls all fit.
+
+        The skills it calls are settled first, so each tree's calls are checked once,
+        against the files that won; a call of a skill that was skipped skips it too.
+        `chain`: the skills being settled that led here (a ring of calls ends in it).
+        """
+        for loaded in self._pending.pop(name, []):
+            if name in self._skills:  # an earlier file won: this one is reported
+                self._add(loaded)
+                continue
+            bad = self._call_problem(loaded.skill, [*chain, name])
+            if bad is None:
+                self._add(loaded)
+            else:
+                node_id, message = bad
+                self._problem(loaded, f"skill {name!r}: {message}", _node_line(loaded, node_id))
+
+    def _call_problem(self, skill: Skill, chain: list[str]) -> tuple[str, str] | None:
+        """(node id, what is wrong) for the first step of `skill` that calls a skill
+        nobody has, one that was skipped, one that leads back to it, or one with
+        arguments that do not fit."""
         assert skill.tree is not None
         for node_id, node in iter_nodes(skill.tree):
-            if node.type is NodeType.SUBTREE and node.name == skill.name:
-                return node_id, "the tree calls the skill itself"
+            if node.type not in CALLS:
+                continue
+            why = self._callee_problem(node.name, chain)
+            callee = self.get(node.name)
+            if why is None and callee is not None:
+                why = call_problem(node, callee, placeholders=True)
+            if why is not None:
+                return node_id, why
+        return None
+
+    def _callee_problem(self, name: str, chain: list[str]) -> str | None:
+        if name in self._skills:
+            return None
+        if name in chain:
+            ring = chain[chain.index(name):]
+            return f"the tree calls itself: {' -> '.join([chain[-1], *ring])}"
+        if name in self._pending:
+            self._settle(name, chain)
+            if name in self._skills:
+                return None
+        skipped = self._skipped.get(name)
+        if skipped is not None:
+            where = f"{skipped.path}:{skipped.line}" if skipped.line else skipped.path
+            return f"calls {name}, which was skipped ({where})"
+        return f"calls {name}, which no primitive or learned skill provides"
+
+    def _tree_problem(self, skill: Skill, batch: Mapping[str, Skill]) -> tuple[str, str] | None:
+        """(node id, what is wrong) for a tree that loading it again would skip: one that
+        calls itself, calls what nobody provides (here or in `batch`, the skills saved
+        with it), or calls a skill with arguments that do not fit (`go_to(destination=...)`)."""
+        assert skill.tree is not None
+        itself = _self_call(skill.tree, skill.name)
+        if itself is not None:
+            return itself, "the tree calls the skill itself"
+        for node_id, node in iter_nodes(skill.tree):
+            if node.type in CALLS and node.name not in self._skills and node.name not in batch:
+                return node_id, f"calls {node.name}, which no primitive or learned skill provides"
         problems = call_problems(skill.tree, self.get, placeholders=True)
         return problems[0] if problems else None
 
@@ -237,9 +293,12 @@ class SkillStore:
         return True
 
     def _problem(self, loaded: LoadedSkill, message: str, line: int | None = None) -> None:
-        self._problems.append(FileFormatError(loaded.path, message, line or loaded.line))
+        problem = FileFormatError(loaded.path, message, line or loaded.line)
+        self._problems.append(problem)
+        self._skipped.setdefault(loaded.skill.name, problem)
         if not self._is_shipped_path(loaded.path):
             self._bad_files.add(loaded.path)
+            self._skipped_files.setdefault(loaded.skill.name, loaded)
 
     def _load_overlay(self) -> None:
         path = self.user_dir / OVERLAY_NAME
@@ -356,7 +415,10 @@ class SkillStore:
         Refuses (SkillStoreError) to shadow a shipped skill, to overwrite a file that
         could not be read, or to store a tree that calls itself.
         """
-        self._check_savable(skill)
+        return self._save(skill, {})
+
+    def _save(self, skill: Skill, batch: Mapping[str, Skill]) -> Skill:
+        self._check_savable(skill, batch)
         with self._lock():
             path = self._learned_path(skill.name)
             on_disk = self._read_for_update(path, skill.name)
@@ -382,7 +444,7 @@ class SkillStore:
             path = self._learned_path(skill.name)
             if path.exists():
                 self._read_for_update(path, skill.name)
-        return [self.save(skill) for skill in skills]
+        return [self._save(skill, batch) for skill in skills]
 
     def add_synonym(self, name: str, phrase: str) -> Skill:
         """Record `phrase` as another way to say skill `name` (the novelty flow)."""
@@ -414,7 +476,7 @@ class SkillStore:
         """Delete a learned skill; SkillInUseError if others call it (unless `force`)."""
         if name in self._shipped:
             raise SkillStoreError(f"{name} is a shipped skill and cannot be removed")
-        loaded = self._skills.get(name)
+        loaded = self._skills.get(name) or self._skipped_files.get(name)
         if loaded is None:
             raise UnknownSkillError(name, self._unknown_message(name))
         users = self.users_of(name)
@@ -428,7 +490,8 @@ class SkillStore:
                         remove_file(loaded.path)
                     except OSError as err:
                         raise SkillStoreError(f"cannot remove {loaded.path}: {err}") from None
-        del self._skills[name]
+        self._skills.pop(name, None)
+        self._skipped_files.pop(name, None)
 
     # --- helpers -------------------------------------------------------------------------
     @contextlib.contextmanager
@@ -462,7 +525,7 @@ class SkillStore:
         cycle = self._cycle_through(skill, batch or {})
         if cycle:
             raise SkillStoreError(f"{skill.name} would call itself: {' -> '.join(cycle)}")
-        bad = self._tree_problem(skill)  # what loading it again would skip
+        bad = self._tree_problem(skill, batch or {})  # what loading it again would skip
         if bad is not None:
             raise SkillStoreError(f"{skill.name}: step {bad[0]}: {bad[1]}")
 
@@ -525,9 +588,11 @@ class SkillStore:
             return any(s is not None and path == s for s in self._sources)
 
     def _unknown_message(self, name: str) -> str:
-        bad = [p for p in self._bad_files if p.stem == name]
-        if bad:
-            return f"{name} is in a file that could not be read: {bad[0]}"
+        skipped = self._skipped.get(name)
+        if skipped is not None:
+            how = "is in a file that could not be read" if name in self._unreadable else (
+                "was skipped when the memory was read")
+            return f"{name} {how}: {skipped}"
         from difflib import get_close_matches
 
         close = get_close_matches(name, list(self._skills), n=3)
@@ -541,6 +606,14 @@ def _node_line(loaded: LoadedSkill, node_id: str) -> int | None:
         return id_line(loaded.path.read_text(encoding="utf-8"), node_id)
     except (OSError, UnicodeDecodeError):
         return None
+
+
+def _self_call(tree: Node, name: str) -> str | None:
+    """The id of the first step of `tree` that calls skill `name` as a subtree."""
+    for node_id, node in iter_nodes(tree):
+        if node.type is NodeType.SUBTREE and node.name == name:
+            return node_id
+    return None
 
 
 def called_names(skill: Skill) -> list[str]:

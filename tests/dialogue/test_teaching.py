@@ -210,10 +210,12 @@ def test_a_learned_skill_broken_by_hand_to_call_a_missing_step_names_its_file(
     path = memory / "find.yaml"
     path.write_text(path.read_text(encoding="utf-8").replace("look_for", "look_fr"),
                     encoding="utf-8")
-    again = open_session("apartment", 0, memory, encoder)
-    (reply,) = again.say("find the keys")
-    assert reply.kind == "error" and "unknown node(s): look_fr" in reply.text
-    assert f"called by find in {path}" in reply.text
+    before = path.read_bytes()
+    again = open_session("apartment", 0, memory, encoder)  # said at start, not when used
+    (reply,) = again.startup
+    assert reply.kind == "error" and "calls look_fr, which no primitive" in reply.text
+    assert f"{path}:" in reply.text and "find" not in again.store
+    assert path.read_bytes() == before
 
 
 def test_it_in_a_step_is_the_thing_the_step_before_named(session: Session) -> None:

@@ -282,6 +282,8 @@ def test_of_two_files_of_one_name_the_first_by_file_name_wins(
 
 @pytest.mark.parametrize("bad_call", [
     "{type: action, name: pick, args: {thing: cup}}",  # a primitive
+    "{type: subtree, name: stash, args: {thing: cup}}",  # a learned skill (read later)
+    "{type: subtree, name: vacuum}",  # nothing at all
 ])
 def test_a_first_file_that_is_skipped_leaves_the_name_to_the_next(
     shipped_dir: Path, user_dir: Path, bad_call: str
@@ -295,3 +297,84 @@ def test_a_first_file_that_is_skipped_leaves_the_name_to_the_next(
     (problem,) = store.problems
     assert str(problem).startswith(f"{user_dir / 'a_hide.yaml'}:6: skill 'hide': ")
     assert all((user_dir / n).read_bytes() == b for n, b in before.items())
+
+
+def test_a_call_of_a_skill_nobody_has_is_reported_at_start_with_its_line(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    tidy = ("name: tidy\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+            "    - {type: action, name: go_to, args: {target: kitchen}}\n"
+            "    - type: action\n      name: vacuum\n")
+    before = _files(user_dir, {"tidy.yaml": tidy})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    (problem,) = store.problems
+    assert str(problem) == (f"{user_dir / 'tidy.yaml'}:7: skill 'tidy': calls vacuum, which "
+                            "no primitive or learned skill provides")
+    assert "tidy" not in store and (user_dir / "tidy.yaml").read_bytes() == before["tidy.yaml"]
+    with pytest.raises(LookupError, match=r"tidy.yaml"):
+        store["tidy"]
+
+
+def test_a_call_of_a_skill_whose_file_was_skipped_reports_both(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    clean = ("name: clean\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+             "    - {type: action, name: go_to, args: {target: kitchen}}\n"
+             "    - {type: subtree, name: tidy}\n")
+    top = "name: top\nkind: skill\ntree: {type: subtree, name: clean}\n"
+    before = _files(user_dir, {"clean.yaml": clean, "tidy.yaml": "name: tidy\ntree: [\n",
+                               "top.yaml": top})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    found = {Path(p.path).name: str(p) for p in store.problems}
+    assert set(found) == {"clean.yaml", "tidy.yaml", "top.yaml"}
+    assert found["tidy.yaml"].startswith(f"{user_dir / 'tidy.yaml'}:3: not valid YAML")
+    assert found["clean.yaml"] == (f"{user_dir / 'clean.yaml'}:7: skill 'clean': calls tidy, "
+                                   f"which was skipped ({user_dir / 'tidy.yaml'}:3)")
+    assert found["top.yaml"] == (f"{user_dir / 'top.yaml'}:3: skill 'top': calls clean, "
+                                 f"which was skipped ({user_dir / 'clean.yaml'}:7)")
+    assert store.learned() == []
+    assert all((user_dir / n).read_bytes() == b for n, b in before.items())
+
+
+@pytest.mark.parametrize(("call", "words"), [
+    ("{type: subtree, name: go_to, args: {target: kitchen}}",
+     "go_to is a primitive action, not a skill: call it as {type: action, name: go_to}"),
+    ("{type: action, name: stash, args: {object: cup}}",
+     "stash is a learned skill: call it as {type: subtree, name: stash}"),
+])
+def test_a_call_of_the_wrong_kind_is_reported_at_start(
+    shipped_dir: Path, user_dir: Path, call: str, words: str
+) -> None:
+    _files(user_dir, {"hide.yaml": _hide(call), "stash.yaml": STASH})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    (problem,) = store.problems
+    assert str(problem) == f"{user_dir / 'hide.yaml'}:6: skill 'hide': {words}"
+
+
+def test_skills_that_call_each_other_in_a_ring_are_reported(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    _files(user_dir, {"ping.yaml": "name: ping\nkind: skill\ntree: {type: subtree, name: pong}\n",
+                      "pong.yaml": "name: pong\nkind: skill\ntree: {type: subtree, name: ping}\n",
+                      "stash.yaml": STASH})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    found = {Path(p.path).name: str(p) for p in store.problems}
+    assert found["pong.yaml"].endswith("skill 'pong': the tree calls itself: pong -> ping -> pong")
+    assert found["ping.yaml"].endswith(f"skill 'ping': calls pong, which was skipped "
+                                       f"({found['pong.yaml'].split(': ')[0]})")
+    assert set(found) == {"ping.yaml", "pong.yaml"}
+    assert [s.name for s in store.learned()] == ["stash"]
+
+
+@pytest.mark.parametrize("child", ["child:\n    ", "children:\n    - "])
+@pytest.mark.parametrize(("leaf", "words"), [
+    ("{type: action, name: pick, args: {object: '{b}'}}", "has no parameter 'b'"),  # read
+    ("{type: action, name: vacuum}", "calls vacuum, which no primitive"),  # at start
+])
+def test_a_step_under_a_decorator_is_reported_on_its_own_line(
+    shipped_dir: Path, user_dir: Path, child: str, leaf: str, words: str
+) -> None:
+    text = f"name: deco\nkind: skill\ntree:\n  type: retry\n  attempts: 2\n  {child}{leaf}\n"
+    _files(user_dir, {"deco.yaml": text})
+    (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
+    assert problem.line == 7 and words in problem.message, str(problem)

@@ -16,11 +16,11 @@ from diagbt_tui.memory.store import SkillStore
 def graph(store: SkillStore) -> KnowledgeGraph:
     store.save(find_skill())
     store.save(fetch_skill())
-    store.save(Skill("tidy", "skill", (Param("room", "room"),),
-                     tree=sequence(action("go_to", target="{room}"),
-                                   subtree("fetch", object="sock"),
-                                   action("vacuum", target="{room}"))))
-    return KnowledgeGraph.from_store(store)
+    tidy = Skill("tidy", "skill", (Param("room", "room"),), provenance={"source": "taught"},
+                 tree=sequence(action("go_to", target="{room}"), subtree("fetch", object="sock"),
+                               action("vacuum", target="{room}")))
+    # a store neither saves nor loads a call of what nobody has (vacuum): given directly
+    return KnowledgeGraph([*store.all(), tidy])
 
 
 def test_uses_and_used_by_direct_and_transitive(graph: KnowledgeGraph) -> None:

@@ -159,7 +159,8 @@ def test_expand_fills_the_parameters_in(store: SkillStore) -> None:
     assert outer.children[0] == subtree("find", object="phone")  # resolved later by the engine
 
 
-def test_expand_keeps_types_and_fills_text(store: SkillStore) -> None:
+def test_expand_keeps_types_and_fills_text(user_dir: Path) -> None:
+    store = SkillStore(None, user_dir)  # the primitives, with say and wait
     skill = Skill("tell", "skill", (Param("n", "number"), Param("what", "object")),
                   tree=sequence(action("say", text="I found the {what}"),
                                 action("wait", seconds="{n}")))
@@ -234,11 +235,11 @@ def test_any_text_and_values_survive_a_save_and_a_reload(
     values: list[object],
 ) -> None:
     folder = tmp_path_factory.mktemp("prop")
-    store = SkillStore([], folder)
+    store = SkillStore(None, folder)  # the primitives: a call of say must find say
     tree = sequence(*(action("say", text=v) for v in values))  # type: ignore[arg-type]
     skill = Skill("odd", "skill", description=description, synonyms=tuple(synonyms), tree=tree)
     saved = store.save(skill)
-    assert SkillStore([], folder).get("odd") == saved
+    assert SkillStore(None, folder).get("odd") == saved
     assert saved.tree == tree and saved.description == description
 
 

@@ -220,7 +220,7 @@ def test_a_corrupt_file_is_reported_and_left_alone(
     assert broken.read_bytes() == before
 
 
-def test_import_warns_about_calls_nobody_provides(
+def test_import_refuses_calls_nobody_provides(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     source = tmp_path / "fly.xml"
@@ -229,8 +229,11 @@ def test_import_warns_about_calls_nobody_provides(
                       '<TreeNodesModel><Action ID="fly"><input_port name="height"/></Action>'
                       "</TreeNodesModel></root>", encoding="utf-8")
     code, out, err = run(capsys, "import", str(source), "--skills", str(tmp_path / "m"))
-    assert code == 0 and "imported soar(h: any) v1" in out
-    assert "warning: soar calls fly, which no skill provides" in err
+    # saved, it was skipped at every start after: "calls fly, which no ... provides"
+    assert code == 2 and "imported" not in out
+    assert err == ("diagbt: soar: step 0.0: calls fly, which no primitive or learned skill "
+                   "provides\n")
+    assert not list((tmp_path / "m").glob("*.yaml"))
 
 
 def test_list_says_when_and_where_a_skill_was_taught(
@@ -276,3 +279,36 @@ def test_an_import_beside_an_unreadable_file_of_that_name_saves_nothing(
     code, _, err = run(capsys, "import", str(source), "--skills", str(memory))
     assert code == 2 and f"{broken}:2" in err
     assert sorted(p.name for p in memory.glob("*.yaml")) == ["pong.yaml"]
+
+
+def test_a_skill_calling_what_nobody_has_is_said_by_list_and_check(
+    capsys: pytest.CaptureFixture[str], memory: Path
+) -> None:
+    tidy = memory / "tidy.yaml"
+    tidy.write_text("name: tidy\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+                    "    - {type: subtree, name: fetch, args: {object: sock}}\n"
+                    "    - {type: action, name: vacuum}\n", encoding="utf-8")
+    before = tidy.read_bytes()
+    said = f"skipped {tidy}:7: skill 'tidy': calls vacuum, which no primitive or learned skill"
+    code, out, err = run(capsys, "list", "--skills", str(memory))
+    assert code == 0 and "fetch" in out and "tidy" not in out and said in err
+    code, out, err = run(capsys, "check", "--skills", str(memory))
+    assert code == 1 and err == ""
+    assert out.splitlines()[0].startswith(said)
+    assert out.splitlines()[-1] == f"2 learned skills in {memory}, 1 skipped"
+    code, _, err = run(capsys, "show", "tidy", "--skills", str(memory))
+    assert code == 2 and "tidy was skipped when the memory was read: " in err
+    assert tidy.read_bytes() == before
+    tidy.unlink()
+    code, out, _ = run(capsys, "check", "--skills", str(memory))
+    assert code == 0 and out == f"2 learned skills in {memory}, 0 skipped\n"
+
+
+def test_a_skill_left_calling_a_removed_one_can_still_be_removed(
+    capsys: pytest.CaptureFixture[str], memory: Path
+) -> None:
+    assert run(capsys, "rm", "find", "--yes", "--skills", str(memory))[0] == 0
+    code, out, err = run(capsys, "list", "--skills", str(memory))
+    assert "calls find, which no primitive or learned skill provides" in err
+    code, out, _ = run(capsys, "rm", "fetch", "--skills", str(memory))
+    assert code == 0 and "removed fetch" in out and not (memory / "fetch.yaml").exists()
