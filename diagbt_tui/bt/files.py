@@ -204,9 +204,19 @@ def node_line(text: str, where: str) -> int | None:
 def id_line(text: str, node_id: str) -> int | None:
     """The 1-based line of the node `node_id` ("0.1.0") in a YAML or JSON tree file."""
     try:
-        node = _unwrap(yaml.compose(text, Loader=yaml.SafeLoader))
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.YAMLError:
         return None
+    return tree_node_line(root, node_id)
+
+
+def tree_node_line(tree: yaml.Node | None, node_id: str) -> int | None:
+    """The 1-based line of node `node_id` in a composed tree (or below its `tree:` key).
+
+    It is the line of the node itself, the one a person should look at: a decorator's
+    child is found whether it is written `children: [...]` or `child:`.
+    """
+    node = _unwrap(tree)
     for part in node_id.split(".")[1:]:
         index = int(part)
         children = _mapping_value(node, "children")

@@ -16,7 +16,7 @@ from typing import Any
 
 import yaml
 
-from diagbt_tui.bt.files import read_text
+from diagbt_tui.bt.files import read_text, tree_node_line
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
@@ -163,7 +163,7 @@ def build_skill(
         raise FileFormatError(
             path,
             f"{label}the tree uses {{{missing}}} but the skill has no parameter {missing!r}",
-            line_of(root, [*where, "tree", *_id_to_path(node_id)]),
+            tree_node_line(node_at(root, [*where, "tree"]), node_id),
         )
     return LoadedSkill(skill, path, here)
 
@@ -269,15 +269,15 @@ def split_where(where: str) -> list[str | int]:
     return out
 
 
-def _id_to_path(node_id: str) -> list[str | int]:
-    out: list[str | int] = []
-    for part in node_id.split(".")[1:]:
-        out += ["children", int(part)]
-    return out
-
-
 def line_of(root: yaml.Node | None, where: list[str | int], key_line: bool = False) -> int | None:
     """1-based line of the deepest node along `where` (the key itself if `key_line`)."""
+    node = node_at(root, where, key_line)
+    return node.start_mark.line + 1 if node is not None else None
+
+
+def node_at(root: yaml.Node | None, where: list[str | int],
+            key_line: bool = False) -> yaml.Node | None:
+    """The deepest node along `where` (the key itself if `key_line`)."""
     if root is None:
         return None
     node: yaml.Node = root
@@ -286,7 +286,7 @@ def line_of(root: yaml.Node | None, where: list[str | int], key_line: bool = Fal
         if nxt is None:
             break
         node = nxt
-    return node.start_mark.line + 1
+    return node
 
 
 def _step(node: yaml.Node, step: str | int, want_key: bool) -> yaml.Node | None:
