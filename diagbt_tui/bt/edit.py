@@ -8,7 +8,8 @@ Decisions:
   `index` runs from 0 to the number of children (that last one appends).
 - `remove` of the only child of a composite or decorator removes that parent too,
   and so on upwards (a `retry` around the only step goes with it); `removed_id` says
-  which node actually goes. Removing the root (or all of it) is an error.
+  which node actually goes. Removing the root (or all of it) is an error; `prune`
+  (the dialogue's "drop the steps done") gives None there instead.
 - Removing a child of a parallel whose M would exceed the new N lowers M to N.
 """
 
@@ -50,22 +51,39 @@ def insert(root: Node, parent: str, index: int, new: Node) -> Node:
 
 def removed_id(root: Node, node_id: str) -> str:
     """The id `remove(root, node_id)` takes out: the node, or the ancestor it was alone in."""
+    gone = _removed(root, node_id)
+    if gone is None:
+        raise TreeSpecError("cannot remove the whole tree", node_id)
+    return gone
+
+
+def remove(root: Node, node_id: str) -> Node:
+    """`root` without the node at `node_id` (and without parents left empty)."""
+    return _drop(root, removed_id(root, node_id))
+
+
+def prune(root: Node, node_id: str) -> Node | None:
+    """`remove`, but None where it would take the whole tree (a plan with nothing left)."""
+    gone = _removed(root, node_id)
+    return _drop(root, gone) if gone is not None else None
+
+
+def _removed(root: Node, node_id: str) -> str | None:
+    """The id that removing `node_id` takes out; None for the whole tree."""
     get_node(root, node_id)
     current = node_id
     while True:
         up = parent_id(current)
         if up is None:
-            raise TreeSpecError("cannot remove the whole tree", node_id)
+            return None
         if len(get_node(root, up).children) > 1:
             return current
         current = up
 
 
-def remove(root: Node, node_id: str) -> Node:
-    """`root` without the node at `node_id` (and without parents left empty)."""
-    gone = removed_id(root, node_id)
+def _drop(root: Node, gone: str) -> Node:
     up = parent_id(gone)
-    assert up is not None  # removed_id never returns the root
+    assert up is not None  # _removed never returns the root
     index = int(gone.rsplit(".", 1)[1])
 
     def drop(node: Node) -> Node:

@@ -13,6 +13,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from diagbt_tui.bt.edit import prune
 from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, id_order, iter_nodes, sequence
@@ -587,23 +588,6 @@ def left_to_do(tree: Node, done: Sequence[str]) -> Node:
     for node_id in sorted(done, key=id_order, reverse=True):  # later ids first: earlier stay
         rest = prune(rest, node_id) if rest is not None else None
     return rest if rest is not None else tree
-
-
-def prune(tree: Node, node_id: str) -> Node | None:
-    """`tree` without the node at `node_id`; parents left empty go too (None: nothing left)."""
-    return _without(tree, "0", node_id)
-
-
-def _without(node: Node, here: str, gone: str) -> Node | None:
-    if here == gone:
-        return None
-    if not gone.startswith(here + "."):
-        return node
-    kids = [k for k in (_without(c, f"{here}.{i}", gone) for i, c in enumerate(node.children))
-            if k is not None]
-    if not kids or (node.is_decorator and len(kids) != 1):
-        return None
-    return node.with_children(kids)
 
 
 def _steps(node: Node) -> list[Node]:

@@ -79,6 +79,31 @@ def test_removing_from_a_parallel_lowers_m_to_the_new_n() -> None:
     assert edit.remove(one_of_three, "0.0").threshold == 1
 
 
+PRUNED = [
+    TREE,
+    s.inverter(s.action("a")),
+    s.parallel(s.action("a"), s.sequence(s.action("b")), s.action("c"), success_threshold=2),
+    s.parallel(s.action("a"), s.retry(s.action("b"), attempts=3), success_threshold=1),
+    s.sequence(s.action("a"), s.inverter(s.sequence(s.action("b"))), s.timeout(
+        s.fallback(s.action("c"), s.action("d")), seconds=5)),
+]
+
+
+@pytest.mark.parametrize("tree", PRUNED)
+def test_prune_is_remove_and_none_where_nothing_is_left(tree: s.Node) -> None:
+    """The dialogue drops finished or refused steps with prune: the same edit as remove
+    (parents left empty go too, a parallel keeps its M), None for the whole plan."""
+    for node_id, _ in s.iter_nodes(tree):
+        pruned = edit.prune(tree, node_id)
+        if _removable(tree, node_id):
+            assert pruned == edit.remove(tree, node_id), node_id
+        else:
+            assert pruned is None, node_id
+    two_of_three = PRUNED[2]
+    assert edit.prune(two_of_three, "0.1.0").threshold == 2  # M = N: the default
+    assert edit.prune(two_of_three, "0.1.0").success_threshold is None
+
+
 def test_wrap_puts_a_decorator_around_a_node() -> None:
     new = edit.wrap(TREE, "0.1", lambda node: s.timeout(node, seconds=30))
     assert s.get_node(new, "0.1") == s.timeout(s.action("go_to", target="kitchen"), seconds=30)
