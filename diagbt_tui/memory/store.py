@@ -15,9 +15,9 @@ import contextlib
 import dataclasses
 import datetime as _dt
 import logging
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Generator, Iterator, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from diagbt_tui import paths
 from diagbt_tui.atomic import atomic_write_text, folder_lock, remove_file
@@ -38,6 +38,11 @@ from diagbt_tui.memory.skillfile import (
 )
 
 log = logging.getLogger(__name__)
+
+_T = TypeVar("_T")
+#: A step of settling the learned skills: it yields (skill to settle first, the chain
+#: that led to it) and returns what it found.
+_Steps = Generator[tuple[str, list[str]], None, _T]
 
 #: The shipped pack the apartment uses when nothing else is asked for.
 DEFAULT_PACKS: tuple[str, ...] = ("primitives",)
@@ -198,7 +203,7 @@ class SkillStore:
         for loaded in candidates:
             self._pending.setdefault(loaded.skill.name, []).append(loaded)
         for name in sorted(self._pending):
-            self._settle(name, [])
+            self._settle(name)
 
     def _as_learned(self, loaded: LoadedSkill) -> LoadedSkill | None:
         """`loaded` as a learned skill, or None (reported) for what no call makes right."""
@@ -218,25 +223,41 @@ class SkillStore:
             skill = dataclasses.replace(skill, provenance={"source": "taught"})
         return dataclasses.replace(loaded, skill=skill)
 
-    def _settle(self, name: str, chain: list[str]) -> None:
+    def _settle(self, name: str) -> None:
+        """Settle skill `name` and, first, each learned skill its files call.
+
+        A stack of `_settling` steps, not recursion: a chain of a thousand skills, each
+        calling the next, is read like any other.
+        """
+        stack = [self._settling(name, [])]
+        while stack:
+            try:
+                callee, chain = next(stack[-1])
+            except StopIteration:
+                stack.pop()
+            else:
+                stack.append(self._settling(callee, chain))
+
+    def _settling(self, name: str, chain: list[str]) -> _Steps[None]:
         """Take the first file of skill `name` (by file name) whose calls all fit.
 
-        The skills it calls are settled first, so each tree's calls are checked once,
-        against the files that won; a call of a skill that was skipped skips it too.
-        `chain`: the skills being settled that led here (a ring of calls ends in it).
+        The skills it calls are settled first (it yields each one with the chain that led
+        to it, for `_settle`), so each tree's calls are checked once, against the files
+        that won; a call of a skill that was skipped skips it too. `chain`: the skills
+        being settled that led here (a ring of calls ends in it).
         """
         for loaded in self._pending.pop(name, []):
             if name in self._skills:  # an earlier file won: this one is reported
                 self._add(loaded)
                 continue
-            bad = self._call_problem(loaded.skill, [*chain, name])
+            bad = yield from self._call_problem(loaded.skill, [*chain, name])
             if bad is None:
                 self._add(loaded)
             else:
                 node_id, message = bad
                 self._problem(loaded, f"skill {name!r}: {message}", _node_line(loaded, node_id))
 
-    def _call_problem(self, skill: Skill, chain: list[str]) -> tuple[str, str] | None:
+    def _call_problem(self, skill: Skill, chain: list[str]) -> _Steps[tuple[str, str] | None]:
         """(node id, what is wrong) for the first step of `skill` that calls a skill
         nobody has, one that was skipped, one that leads back to it, or one with
         arguments that do not fit."""
@@ -244,7 +265,7 @@ class SkillStore:
         for node_id, node in iter_nodes(skill.tree):
             if node.type not in CALLS:
                 continue
-            why = self._callee_problem(node.name, chain)
+            why = yield from self._callee_problem(node.name, chain)
             callee = self.get(node.name)
             if why is None and callee is not None:
                 why = call_problem(node, callee, placeholders=True)
@@ -252,14 +273,14 @@ class SkillStore:
                 return node_id, why
         return None
 
-    def _callee_problem(self, name: str, chain: list[str]) -> str | None:
+    def _callee_problem(self, name: str, chain: list[str]) -> _Steps[str | None]:
         if name in self._skills:
             return None
         if name in chain:
             ring = chain[chain.index(name):]
             return f"the tree calls itself: {' -> '.join([chain[-1], *ring])}"
         if name in self._pending:
-            self._settle(name, chain)
+            yield name, chain  # settled by `_settle` before this goes on
             if name in self._skills:
                 return None
         skipped = self._skipped.get(name)

@@ -378,3 +378,18 @@ def test_a_step_under_a_decorator_is_reported_on_its_own_line(
     _files(user_dir, {"deco.yaml": text})
     (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
     assert problem.line == 7 and words in problem.message, str(problem)
+
+
+def test_a_chain_of_a_thousand_skills_each_calling_the_next_loads(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    count = 1200  # deeper than Python's recursion limit: it was an internal error
+    files = {f"s{i:04d}.yaml": f"name: s{i:04d}\nkind: skill\n"
+             f"tree: {{type: subtree, name: s{i + 1:04d}}}\n" for i in range(count - 1)}
+    files[f"s{count - 1:04d}.yaml"] = (f"name: s{count - 1:04d}\nkind: skill\n"
+                                       "tree: {type: subtree, name: gone}\n")
+    _files(user_dir, files)
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert store.learned() == [] and len(store.problems) == count
+    assert str(store.problems[-1]).endswith(
+        f"skill 's0000': calls s0001, which was skipped ({user_dir / 's0001.yaml'}:3)")
