@@ -27,3 +27,28 @@ def yaml_error(path: str | Path, err: yaml.YAMLError) -> FileFormatError:
     if err.context_mark is not None and line is not None and err.context_mark.line + 1 != line:
         what += f" (opened on line {err.context_mark.line + 1})"
     return FileFormatError(path, f"not valid YAML: {what}", line)
+
+
+def duplicate_key(root: yaml.Node | None) -> yaml.ScalarNode | None:
+    """The first key given twice in one mapping (YAML silently keeps the last), or None.
+
+    Each node is visited once, so an anchor used inside itself (`&a [*a]`) ends too.
+    """
+    stack = [root] if root is not None else []
+    seen: set[int] = set()
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            keys: set[str] = set()
+            for key, value in node.value:
+                if isinstance(key, yaml.ScalarNode):
+                    if key.value in keys:
+                        return key
+                    keys.add(key.value)
+                stack += [key, value]
+        elif isinstance(node, yaml.SequenceNode):
+            stack += node.value
+    return None

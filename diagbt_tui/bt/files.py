@@ -26,7 +26,7 @@ from diagbt_tui.bt.canonical import from_dict, to_dict
 from diagbt_tui.bt.render import render_text, to_dot, to_mermaid
 from diagbt_tui.bt.spec import DECORATORS, Node, NodeType
 from diagbt_tui.errors import FileFormatError, TreeSpecError, UnknownNodeError
-from diagbt_tui.yamlfile import yaml_error
+from diagbt_tui.yamlfile import duplicate_key, yaml_error
 
 #: Formats `dump_tree` writes, in the order `--help` lists them.
 FORMATS = ("yaml", "json", "btcpp", "dot", "mermaid", "text")
@@ -112,22 +112,11 @@ def _parse_yaml(text: str, path: str) -> Any:
 def _refuse_duplicate_keys(text: str, path: str) -> None:
     """safe_load keeps the last of two equal keys silently; a hand-written file means one."""
     try:
-        stack = [yaml.compose(text, Loader=yaml.SafeLoader)]
+        key = duplicate_key(yaml.compose(text, Loader=yaml.SafeLoader))
     except yaml.YAMLError:
         return
-    while stack:
-        node = stack.pop()
-        if isinstance(node, yaml.MappingNode):
-            seen: set[str] = set()
-            for key, value in node.value:
-                if isinstance(key, yaml.ScalarNode):
-                    if key.value in seen:
-                        raise FileFormatError(path, f"duplicate key {key.value!r}",
-                                              key.start_mark.line + 1)
-                    seen.add(key.value)
-                stack.append(value)
-        elif isinstance(node, yaml.SequenceNode):
-            stack.extend(node.value)
+    if key is not None:
+        raise FileFormatError(path, f"duplicate key {key.value!r}", key.start_mark.line + 1)
 
 
 def _parse_json(text: str, path: str) -> Any:

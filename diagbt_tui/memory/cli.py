@@ -178,14 +178,19 @@ def _confirm(question: str) -> bool:
 
 
 def do_import(store: SkillStore, args: argparse.Namespace) -> int:
+    from diagbt_tui.bt.files import read_text
+    from diagbt_tui.memory.skillfile import NAME_RE
+
     path = Path(args.file)
-    if not path.is_file():
-        raise FileFormatError(path, "no such file")
+    text = read_text(path)  # a folder, binary or non-UTF-8 file: one line, as for a tree
     if path.suffix.lower() == ".xml":
-        skills = skills_from_btcpp(path, store)
+        skills = skills_from_btcpp(path, text, store)
     else:
         skills = skills_from_yaml(path)
     for skill in skills:
+        if not NAME_RE.match(skill.name):
+            raise SkillStoreError(f"{path}: {skill.name!r} cannot be a skill name (letters, "
+                                  "digits, _ -); rename the tree")
         if store.is_shipped(skill.name):
             raise SkillStoreError(f"{path}: {skill.name} is a shipped skill; rename the tree")
         if skill.name in store and not args.replace:
@@ -220,12 +225,13 @@ def _imported(skill: Skill, path: Path) -> Skill:
                                version=1)
 
 
-def skills_from_btcpp(path: Path, store: SkillStore) -> list[Skill]:
-    """Each `<BehaviorTree ID=...>` becomes a learned skill; "{x}" ports become parameters."""
+def skills_from_btcpp(path: Path, text: str, store: SkillStore) -> list[Skill]:
+    """Each `<BehaviorTree ID=...>` of file `path` (holding `text`) becomes a learned
+    skill; "{x}" ports become parameters."""
     from diagbt_tui.bt.btcpp import read_btcpp
 
     known = {s.name: s.kind for s in store.all() if s.kind in ("action", "condition")}
-    trees = read_btcpp(path.read_text(encoding="utf-8"), str(path), known)
+    trees = read_btcpp(text, str(path), known)
     return [
         Skill(name=tree_id, kind="skill", params=infer_params(tree, store), tree=tree,
               provenance=imported_provenance(path.name))

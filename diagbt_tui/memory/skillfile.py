@@ -20,7 +20,7 @@ from diagbt_tui.bt.files import read_text, tree_node_line
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
-from diagbt_tui.yamlfile import yaml_error
+from diagbt_tui.yamlfile import duplicate_key, yaml_error
 
 #: A skill name: also its file name in the memory folder, so no slashes or spaces.
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
@@ -83,25 +83,9 @@ def parse_yaml(text: str, path: Path | str) -> tuple[Any, yaml.Node | None]:
 
 def _refuse_duplicate_keys(root: yaml.Node | None, path: Path | str) -> None:
     """A key given twice (YAML silently keeps the last) is a mistake worth its line."""
-    stack = [root] if root is not None else []
-    seen: set[int] = set()
-    while stack:
-        node = stack.pop()
-        if id(node) in seen:
-            continue
-        seen.add(id(node))
-        if isinstance(node, yaml.MappingNode):
-            keys: set[str] = set()
-            for key, value in node.value:
-                if isinstance(key, yaml.ScalarNode):
-                    if key.value in keys:
-                        raise FileFormatError(
-                            path, f"{key.value!r} is given twice", key.start_mark.line + 1
-                        )
-                    keys.add(key.value)
-                stack += [key, value]
-        elif isinstance(node, yaml.SequenceNode):
-            stack += node.value
+    key = duplicate_key(root)
+    if key is not None:
+        raise FileFormatError(path, f"{key.value!r} is given twice", key.start_mark.line + 1)
 
 
 def skills_from_document(
@@ -157,6 +141,9 @@ def build_skill(
         raise FileFormatError(path, f"{label}bad tree: {err.message}", line) from None
     except DiagbtError as err:
         raise FileFormatError(path, str(err), here) from None
+    except RecursionError:  # thousands of levels, or a YAML anchor inside itself
+        line = line_of(root, [*where, "tree"])
+        raise FileFormatError(path, f"{label}the tree is nested too deeply", line) from None
     unknown = unknown_placeholders(skill)
     if unknown:
         node_id, missing = unknown

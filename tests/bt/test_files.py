@@ -200,3 +200,8 @@ def test_absurdly_deep_trees_are_one_line_not_a_crash(tmp_path: Path, name: str)
         text = '{"type": "inverter", "children": [' * depth + '{"type": "action", "name": "a"}' \
                + "]}" * depth
     assert _error(_write(tmp_path, name, text)).message == "the tree is nested too deeply"
+
+
+def test_a_tree_that_holds_itself_through_an_anchor_is_one_line(tmp_path: Path) -> None:
+    text = "type: sequence\nchildren: &c [{type: sequence, children: *c}]\n"  # it hung
+    assert _error(_write(tmp_path, "self.yaml", text)).message == "the tree is nested too deeply"

@@ -393,3 +393,13 @@ def test_a_chain_of_a_thousand_skills_each_calling_the_next_loads(
     assert store.learned() == [] and len(store.problems) == count
     assert str(store.problems[-1]).endswith(
         f"skill 's0000': calls s0001, which was skipped ({user_dir / 's0001.yaml'}:3)")
+
+
+def test_a_skill_whose_tree_holds_itself_through_an_anchor_is_skipped(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    text = "name: y\nkind: skill\ntree: &t {type: sequence, children: [*t]}\n"
+    _files(user_dir, {"y.yaml": text})  # an internal error (RecursionError) at every start
+    (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
+    assert str(problem) == f"{user_dir / 'y.yaml'}:3: skill 'y': the tree is nested too deeply"
+    assert (user_dir / "y.yaml").read_text(encoding="utf-8") == text

@@ -312,3 +312,24 @@ def test_a_skill_left_calling_a_removed_one_can_still_be_removed(
     assert "calls find, which no primitive or learned skill provides" in err
     code, out, _ = run(capsys, "rm", "fetch", "--skills", str(memory))
     assert code == 0 and "removed fetch" in out and not (memory / "fetch.yaml").exists()
+
+
+@pytest.mark.parametrize(("name", "data", "words"), [
+    ("cafe.xml", b'<root><BehaviorTree ID="caf\xe9"><say text="x"/></BehaviorTree></root>',
+     ":1: is not UTF-8 text (byte 27)"),  # it was an internal error
+    ("two words.xml", b'<root><BehaviorTree ID="a b"><say text="x"/></BehaviorTree></root>',
+     ": 'a b' cannot be a skill name (letters, digits, _ -); rename the tree"),
+    ("folder.yaml", None, ": is a directory, not a file"),  # it said "no such file"
+])
+def test_an_import_of_an_unusable_file_is_one_line_and_saves_nothing(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, name: str, data: bytes | None,
+    words: str
+) -> None:
+    source = tmp_path / name
+    if data is None:
+        source.mkdir()
+    else:
+        source.write_bytes(data)
+    code, out, err = run(capsys, "import", str(source), "--skills", str(tmp_path / "m"))
+    assert code == 2 and out == "" and err == f"diagbt: {source}{words}\n"
+    assert not (tmp_path / "m").exists() or not list((tmp_path / "m").iterdir())
