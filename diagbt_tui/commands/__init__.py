@@ -1,6 +1,8 @@
 """The sub-commands of `diagbt`, one module each (see `diagbt_tui.cli`)."""
 
 import math
+import sys
+from typing import Any
 
 
 def check_positive(value: float, option: str) -> None:
@@ -10,3 +12,9 @@ def check_positive(value: float, option: str) -> None:
 
     if not (math.isfinite(value) and value > 0):
         raise DiagbtError(f"{option} must be a positive number, got {value:g}")
+
+
+def warn_skipped(store: Any) -> None:
+    """Say, on stderr, each skill file (or skill) the memory skipped, with path and line."""
+    for problem in store.problems:
+        print(f"diagbt: warning: skipped {problem}", file=sys.stderr)

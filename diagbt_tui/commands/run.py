@@ -31,7 +31,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from diagbt_tui.bt.files import load_tree, unknown_nodes_error
-    from diagbt_tui.commands import check_positive
+    from diagbt_tui.commands import check_positive, warn_skipped
     from diagbt_tui.errors import UnknownNodeError
     from diagbt_tui.memory.store import SkillStore
     from diagbt_tui.world.runner import run_tree
@@ -39,6 +39,7 @@ def run(args: argparse.Namespace) -> int:
 
     check_positive(args.max_sim_seconds, "--max-sim-seconds")
     store = SkillStore(user_dir=args.skills)
+    warn_skipped(store)
     spec = load_tree(args.tree_file, known=leaf_kinds(store))
     _check_calls(args.tree_file, spec, store)
     world = World.load(args.world, seed=args.seed)
@@ -69,9 +70,11 @@ def _check_calls(path: str, spec: Any, store: Any) -> None:
     unknown = sorted({leaf.name for leaf in spec.leaves() if leaf.name not in store})
     if unknown:
         error = unknown_nodes_error(path, unknown)
-        raise FileFormatError(path, f"{error.message}; no primitive or learned skill in "
-                                    f"{store.user_dir} has that name (--skills picks the "
-                                    "folder)", error.line)
+        skipped = [n for n in unknown if store.skipped(n) is not None]
+        why = (f"{skipped[0]} was skipped when the memory was read: {store.skipped(skipped[0])}"
+               if skipped else f"no primitive or learned skill in {store.user_dir} has that "
+               "name (--skills picks the folder)")
+        raise FileFormatError(path, f"{error.message}; {why}", error.line)
     problems = call_problems(spec, store.get)
     if not problems:
         return

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from typing import Any
 
 HELP = "turn an instruction into a behavior tree (and run it with --run)"
@@ -70,14 +69,14 @@ def _one_turn(args: argparse.Namespace) -> Any:
     """The world, memory and encoder, built once; each instruction is a one-turn session
     (dialogue/oneturn.py) over a fresh copy of the world: the same checks and repairs as a
     conversation (a closed door on the way gets opened), run only with --run."""
+    from diagbt_tui.commands import warn_skipped
     from diagbt_tui.dialogue.oneturn import OneTurn
     from diagbt_tui.language.encoder import shared_encoder
     from diagbt_tui.memory.store import SkillStore
     from diagbt_tui.world.world import World
 
     store = SkillStore(user_dir=args.skills)
-    for problem in store.problems:
-        print(f"warning: {problem}", file=sys.stderr)
+    warn_skipped(store)
     world = World.load(args.world, seed=args.seed)
     return OneTurn(world.copy, store, shared_encoder(), args.seed,
                    world_name=args.world)

@@ -10,7 +10,6 @@ from __future__ import annotations
 import argparse
 import json
 import re
-import sys
 from collections.abc import Callable
 from pathlib import Path
 
@@ -69,10 +68,12 @@ def run(args: argparse.Namespace) -> int:
 
 def open_store(args: argparse.Namespace, warn: bool = True) -> SkillStore:
     """The store the arguments ask for; its corrupt files are reported on stderr."""
+    from diagbt_tui.commands import warn_skipped
+
     folder = getattr(args, "skills", None)
     store = SkillStore(shipped=getattr(args, "pack", None) or None, user_dir=folder)
-    for problem in store.problems if warn else ():
-        print(f"diagbt: warning: skipped {problem}", file=sys.stderr)
+    if warn:
+        warn_skipped(store)
     return store
 
 

@@ -399,6 +399,10 @@ class SkillStore:
         loaded = self._skills.get(name)
         return loaded.path if loaded else None
 
+    def skipped(self, name: str) -> FileFormatError | None:
+        """Why skill `name` is not here, if a file of it (or named after it) was skipped."""
+        return None if name in self._skills else self._skipped.get(name)
+
     @property
     def problems(self) -> list[FileFormatError]:
         """Every file (or skill in a file) that could not be read, with path and line."""
@@ -609,7 +613,7 @@ class SkillStore:
             return any(s is not None and path == s for s in self._sources)
 
     def _unknown_message(self, name: str) -> str:
-        skipped = self._skipped.get(name)
+        skipped = self.skipped(name)
         if skipped is not None:
             how = "is in a file that could not be read" if name in self._unreadable else (
                 "was skipped when the memory was read")

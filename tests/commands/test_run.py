@@ -162,3 +162,20 @@ def test_skills_picks_the_folder_a_subtree_comes_from(
     tree = write(tmp_path, "{type: subtree, name: fetch_keys}\n")
     code, doc = run_json(capsys, str(tree), "--skills", str(skills))
     assert code == 0 and doc["world"]["holding"] == "keys"
+
+
+def test_a_subtree_whose_skill_file_was_skipped_says_why(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    skills = tmp_path / "skills"
+    skills.mkdir()
+    (skills / "tidy.yaml").write_text("name: tidy\nkind: skill\ntree:\n  type: sequence\n"
+                                      "  children:\n  - {type: action, name: vacuum}\n",
+                                      encoding="utf-8")
+    tree = write(tmp_path, "{type: subtree, name: tidy}\n")
+    code = main(["run", str(tree), "--skills", str(skills)])
+    err = capsys.readouterr().err
+    said = f"{skills / 'tidy.yaml'}:6: skill 'tidy': calls vacuum, which no primitive"
+    assert code == 2 and f"diagbt: warning: skipped {said}" in err
+    assert (f"diagbt: {tree}:1: unknown node(s): tidy (line 1); tidy was skipped when the "
+            f"memory was read: {said}") in err  # it said no skill in the folder had that name
