@@ -14,7 +14,7 @@ import contextlib
 import fcntl
 import os
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 LOCK_NAME = ".lock"
@@ -22,7 +22,30 @@ LOCK_NAME = ".lock"
 
 def atomic_write_text(path: Path, text: str) -> None:
     """Replace `path` with `text` atomically; on any error the old file is untouched."""
-    path = Path(path)
+    atomic_write_texts([(Path(path), text)])
+
+
+def atomic_write_texts(files: Sequence[tuple[Path, str]]) -> None:
+    """Replace each path with its text, all or none where it matters: every text is
+    written and fsynced to a temporary file first (a full disk stops it there, nothing
+    replaced), and only then is each renamed over its target."""
+    staged: list[tuple[Path, Path]] = []
+    try:
+        for path, text in files:
+            staged.append((_staged(Path(path), text), Path(path)))
+        for tmp, path in staged:
+            os.replace(tmp, path)
+    except BaseException:
+        for tmp, _ in staged:
+            with contextlib.suppress(OSError):
+                tmp.unlink()
+        raise
+    for folder in dict.fromkeys(path.parent for _, path in staged):
+        fsync_dir(folder)
+
+
+def _staged(path: Path, text: str) -> Path:
+    """A fsynced temporary file beside `path` holding `text`, with the mode `path` keeps."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     tmp = Path(tmp_name)
@@ -32,12 +55,11 @@ def atomic_write_text(path: Path, text: str) -> None:
             fh.flush()
             os.fsync(fh.fileno())
         os.chmod(tmp, _mode_for(path))
-        os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
             tmp.unlink()
         raise
-    fsync_dir(path.parent)
+    return tmp
 
 
 def _mode_for(path: Path) -> int:

@@ -269,12 +269,9 @@ def do_export(store: SkillStore, args: argparse.Namespace) -> int:
     writer: Callable[[SkillStore, list[Skill]], str] = _WRITERS[args.format]
     text = writer(store, learned)
     if args.out:
-        from diagbt_tui.atomic import atomic_write_text
+        from diagbt_tui.bt.files import write_text_atomic
 
-        try:
-            atomic_write_text(Path(args.out), text)
-        except OSError as err:
-            raise FileFormatError(args.out, f"cannot write: {err.strerror or err}") from None
+        write_text_atomic(args.out, text)
         print(f"wrote {len(learned)} skills to {args.out}")
     else:
         print(text, end="")

@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from diagbt_tui import paths
-from diagbt_tui.atomic import atomic_write_text, folder_lock, remove_file
+from diagbt_tui.atomic import atomic_write_texts, folder_lock, remove_file
 from diagbt_tui.bt.files import id_line
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, iter_nodes
 from diagbt_tui.errors import FileFormatError, SkillStoreError, UnreadableSkillFileError
@@ -300,7 +300,8 @@ class SkillStore:
         for node_id, node in iter_nodes(skill.tree):
             if node.type in CALLS and node.name not in self._skills and node.name not in batch:
                 return node_id, f"calls {node.name}, which no primitive or learned skill provides"
-        problems = call_problems(skill.tree, self.get, placeholders=True)
+        problems = call_problems(skill.tree, lambda n: batch.get(n) or self.get(n),
+                                 placeholders=True)
         return problems[0] if problems else None
 
     def _add(self, loaded: LoadedSkill) -> bool:
@@ -440,36 +441,39 @@ class SkillStore:
         Refuses (SkillStoreError) to shadow a shipped skill, to overwrite a file that
         could not be read, or to store a tree that calls itself.
         """
-        return self._save(skill, {})
-
-    def _save(self, skill: Skill, batch: Mapping[str, Skill]) -> Skill:
-        self._check_savable(skill, batch)
-        with self._lock():
-            path = self._learned_path(skill.name)
-            on_disk = self._read_for_update(path, skill.name)
-            version = on_disk.version + 1 if on_disk else max(1, skill.version)
-            provenance = dict(skill.provenance)
-            if provenance.get("source", "shipped") == "shipped":
-                provenance = taught_provenance()
-            stored = dataclasses.replace(skill, version=version, provenance=provenance)
-            text = dump_skill(stored)
-            _check_round_trip(text, stored, path)
-            _write(path, text)
-        self._skills[stored.name] = LoadedSkill(stored, path, 1)
-        log.info("saved skill %s v%d to %s", stored.name, stored.version, path)
-        return stored
+        return self.save_all([skill])[0]
 
     def save_all(self, skills: Sequence[Skill]) -> list[Skill]:
         """Save several skills, or none when one of them would be refused (a call cycle
-        through the others, a file of its name that cannot be used, ...): each is checked,
-        with the others in view, before any is written."""
+        through the others, a file of its name that cannot be used, a full disk...):
+        each is checked, with the others in view, and staged before any is written."""
         batch = {s.name: s for s in skills}
+        if len(batch) != len(skills):
+            twice = next(s.name for s in skills if [t.name for t in skills].count(s.name) > 1)
+            raise SkillStoreError(f"{twice} is given twice; nothing saved")
         for skill in skills:
             self._check_savable(skill, batch)
-            path = self._learned_path(skill.name)
-            if path.exists():
-                self._read_for_update(path, skill.name)
-        return [self._save(skill, batch) for skill in skills]
+        with self._lock():
+            staged = [self._staged(skill) for skill in skills]
+            _write([(loaded.path, text) for loaded, text in staged])
+        for loaded, _ in staged:
+            self._skills[loaded.skill.name] = loaded
+            log.info("saved skill %s v%d to %s", loaded.skill.name, loaded.skill.version,
+                     loaded.path)
+        return [loaded.skill for loaded, _ in staged]
+
+    def _staged(self, skill: Skill) -> tuple[LoadedSkill, str]:
+        """What saving `skill` writes, and where: the next version, re-read under the lock."""
+        path = self._learned_path(skill.name)
+        on_disk = self._read_for_update(path, skill.name)
+        version = on_disk.version + 1 if on_disk else max(1, skill.version)
+        provenance = dict(skill.provenance)
+        if provenance.get("source", "shipped") == "shipped":
+            provenance = taught_provenance()
+        stored = dataclasses.replace(skill, version=version, provenance=provenance)
+        text = dump_skill(stored)
+        _check_round_trip(text, stored, path)
+        return LoadedSkill(stored, path, 1), text
 
     def add_synonym(self, name: str, phrase: str) -> Skill:
         """Record `phrase` as another way to say skill `name` (the novelty flow)."""
@@ -491,7 +495,7 @@ class SkillStore:
                 ) from None
             self._bad_files.discard(path)
             table[name] = (*table.get(name, ()), phrase)
-            _write(path, _overlay_text(table))
+            _write([(path, _overlay_text(table))])
         self._overlay = table
         updated = _with_synonyms(skill, (phrase,))
         self._skills[name] = dataclasses.replace(self._skills[name], skill=updated)
@@ -673,11 +677,13 @@ def _check_round_trip(text: str, skill: Skill, path: Path) -> None:
         raise SkillStoreError(f"{skill.name}: could not be written faithfully; nothing saved")
 
 
-def _write(path: Path, text: str) -> None:
+def _write(files: Sequence[tuple[Path, str]]) -> None:
+    """Write every file or (a full disk, say) none, as one clear SkillStoreError."""
     try:
-        atomic_write_text(path, text)
+        atomic_write_texts(files)
     except OSError as err:
-        raise SkillStoreError(f"cannot write {path}: {err.strerror or err}") from None
+        where = ", ".join(str(p) for p, _ in files)
+        raise SkillStoreError(f"cannot write {where}: {err.strerror or err}") from None
 
 
 def _overlay_text(table: Mapping[str, Sequence[str]]) -> str:

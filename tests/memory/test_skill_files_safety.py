@@ -403,3 +403,32 @@ def test_a_skill_whose_tree_holds_itself_through_an_anchor_is_skipped(
     (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
     assert str(problem) == f"{user_dir / 'y.yaml'}:3: skill 'y': the tree is nested too deeply"
     assert (user_dir / "y.yaml").read_text(encoding="utf-8") == text
+
+
+def test_an_import_the_disk_fills_up_during_saves_none_of_it(
+    store: SkillStore, user_dir: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    store.save(find_skill())
+    before = (user_dir / "find.yaml").read_bytes()
+    synced = []
+
+    def second_fills_the_disk(fd: int) -> None:
+        synced.append(fd)
+        if len(synced) == 2:
+            raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(atomic.os, "fsync", second_fills_the_disk)
+    with pytest.raises(SkillStoreError, match="No space left on device"):
+        store.save_all([find_skill(), find_skill("other")])  # the first one was kept
+    monkeypatch.undo()
+    assert (user_dir / "find.yaml").read_bytes() == before
+    assert sorted(p.name for p in user_dir.iterdir()) == [".lock", "find.yaml"]
+    assert store.get("find") is not None and store.get("find").version == 1  # type: ignore[union-attr]
+    assert "other" not in store and "other" not in SkillStore(
+        shipped_dir=store.shipped_dir, user_dir=user_dir)
+
+
+def test_a_batch_naming_one_skill_twice_saves_nothing(store: SkillStore, user_dir: Path) -> None:
+    with pytest.raises(SkillStoreError, match="find is given twice; nothing saved"):
+        store.save_all([find_skill(), find_skill()])
+    assert not user_dir.exists() or not list(user_dir.glob("*.yaml"))
