@@ -287,7 +287,7 @@ class SkillStore:
         if skipped is not None:
             where = f"{skipped.path}:{skipped.line}" if skipped.line else skipped.path
             return f"calls {name}, which was skipped ({where})"
-        return f"calls {name}, which no primitive or learned skill provides"
+        return _nobody_has(name)
 
     def _tree_problem(self, skill: Skill, batch: Mapping[str, Skill]) -> tuple[str, str] | None:
         """(node id, what is wrong) for a tree that loading it again would skip: one that
@@ -299,7 +299,7 @@ class SkillStore:
             return itself, "the tree calls the skill itself"
         for node_id, node in iter_nodes(skill.tree):
             if node.type in CALLS and node.name not in self._skills and node.name not in batch:
-                return node_id, f"calls {node.name}, which no primitive or learned skill provides"
+                return node_id, _nobody_has(node.name)
         problems = call_problems(skill.tree, lambda n: batch.get(n) or self.get(n),
                                  placeholders=True)
         return problems[0] if problems else None
@@ -635,6 +635,10 @@ def _node_line(loaded: LoadedSkill, node_id: str) -> int | None:
         return id_line(loaded.path.read_text(encoding="utf-8"), node_id)
     except (OSError, UnicodeDecodeError):
         return None
+
+
+def _nobody_has(name: str) -> str:
+    return f"calls {name}, which no primitive or learned skill provides"
 
 
 def _self_call(tree: Node, name: str) -> str | None:
