@@ -13,7 +13,9 @@ with `json` and, since JSON is YAML, mapped to lines the same way.
 from __future__ import annotations
 
 import json
+import os
 import re
+import stat
 from collections.abc import Callable, Collection
 from pathlib import Path
 from typing import Any
@@ -50,11 +52,14 @@ def load_tree(path: str | Path, known: Collection[str] | None = None) -> Node:
     return loads_tree(text, fmt, str(path), known)
 
 
-def read_text(path: str | Path) -> str:
-    """A text file's contents; one clear FileFormatError if it is not readable text."""
-    p = Path(path)
+def read_text(path: str | Path, regular: bool = False) -> str:
+    """A text file's contents; one clear FileFormatError if it is not readable text.
+
+    `regular`: refuse a pipe or a device, for a file found in a folder rather than
+    named (one in the skill memory hung every start, or read /dev/zero for ever).
+    """
     try:
-        data = p.read_bytes()
+        data = _read_regular(Path(path), regular)
     except FileNotFoundError:
         raise FileFormatError(path, "no such file") from None
     except IsADirectoryError:
@@ -63,6 +68,8 @@ def read_text(path: str | Path) -> str:
         raise FileFormatError(path, "permission denied") from None
     except OSError as err:
         raise FileFormatError(path, f"cannot read: {err.strerror or err}") from None
+    if data is None:  # a pipe waited for a writer for ever, /dev/zero filled the memory
+        raise FileFormatError(path, "is not a regular file (a pipe or a device)")
     if b"\0" in data:
         raise FileFormatError(path, "is a binary file, not text")
     try:
@@ -70,6 +77,18 @@ def read_text(path: str | Path) -> str:
     except UnicodeDecodeError as err:
         line = data[: err.start].count(b"\n") + 1
         raise FileFormatError(path, f"is not UTF-8 text (byte {err.start})", line) from None
+
+
+def _read_regular(path: Path, regular: bool) -> bytes | None:
+    """The file's bytes; None for a pipe, socket or device if `regular` (never read)."""
+    if not regular:
+        return path.read_bytes()
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)  # a pipe opens without a writer
+    with os.fdopen(fd, "rb") as handle:
+        mode = os.fstat(handle.fileno()).st_mode
+        if stat.S_ISDIR(mode):
+            raise IsADirectoryError(path)
+        return handle.read() if stat.S_ISREG(mode) else None
 
 
 def loads_tree(

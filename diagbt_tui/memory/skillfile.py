@@ -60,7 +60,7 @@ def read_skill_file(path: Path, *, single: bool = False) -> FileResult:
     `is_skill_file=False` so a pack folder can hold other data beside its skills.
     """
     try:
-        text = read_text(path)  # one line for a binary or non-UTF-8 file, with its line
+        text = read_text(path, regular=True)  # a binary or non-UTF-8 file, a pipe: one line
         data, root = parse_yaml(text, path)
     except FileFormatError as err:
         return FileResult((), (err,))

@@ -4,6 +4,7 @@ atomic; two processes saving at once lose nothing."""
 from __future__ import annotations
 
 import multiprocessing
+import os
 from pathlib import Path
 
 import pytest
@@ -432,3 +433,16 @@ def test_a_batch_naming_one_skill_twice_saves_nothing(store: SkillStore, user_di
     with pytest.raises(SkillStoreError, match="find is given twice; nothing saved"):
         store.save_all([find_skill(), find_skill()])
     assert not user_dir.exists() or not list(user_dir.glob("*.yaml"))
+
+
+def test_a_pipe_or_a_device_in_the_memory_is_skipped_not_read(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    user_dir.mkdir(parents=True)
+    os.mkfifo(user_dir / "pipe.yaml")  # start-up waited for a writer for ever
+    (user_dir / "zero.yaml").symlink_to("/dev/zero")  # start-up read until memory ran out
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert sorted(str(p) for p in store.problems) == [
+        f"{user_dir / name}: is not a regular file (a pipe or a device)"
+        for name in ("pipe.yaml", "zero.yaml")]
+    assert (user_dir / "pipe.yaml").is_fifo()
