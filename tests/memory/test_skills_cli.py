@@ -333,3 +333,20 @@ def test_an_import_of_an_unusable_file_is_one_line_and_saves_nothing(
     code, out, err = run(capsys, "import", str(source), "--skills", str(tmp_path / "m"))
     assert code == 2 and out == "" and err == f"diagbt: {source}{words}\n"
     assert not (tmp_path / "m").exists() or not list((tmp_path / "m").iterdir())
+
+
+def test_an_import_whose_skill_calls_another_of_it_wrongly_saves_nothing(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    source = tmp_path / "two.yaml"
+    source.write_text(
+        "skills:\n"
+        "  - {name: hide, kind: skill, tree: {type: subtree, name: stash, args: {thing: a}}}\n"
+        "  - name: stash\n    kind: skill\n    params: [{name: object, type: object}]\n"
+        "    tree: {type: action, name: pick, args: {object: '{object}'}}\n", encoding="utf-8")
+    memory = tmp_path / "m"
+    code, out, err = run(capsys, "import", str(source), "--skills", str(memory))
+    # both were saved, and hide was skipped at every start after
+    assert code == 2 and out == "" and err == (
+        "diagbt: hide: step 0: stash has no argument 'thing' (it takes object)\n")
+    assert not memory.exists() or not list(memory.glob("*.yaml"))
