@@ -112,7 +112,8 @@ def skills_from_document(
         except FileFormatError as err:
             return FileResult((), (err,))
     if single:
-        return _fail(path, root, [], "expected a skill: a mapping with name, kind and tree")
+        empty = "the file is empty; " if data is None else ""
+        return _fail(path, root, [], f"{empty}expected a skill: a mapping with name, kind and tree")
     return FileResult((), (), is_skill_file=False)
 
 

@@ -446,3 +446,13 @@ def test_a_pipe_or_a_device_in_the_memory_is_skipped_not_read(
         f"{user_dir / name}: is not a regular file (a pipe or a device)"
         for name in ("pipe.yaml", "zero.yaml")]
     assert (user_dir / "pipe.yaml").is_fifo()
+
+
+@pytest.mark.parametrize("text", ["", "# tidy: to do\n", "---\n"])
+def test_an_empty_skill_file_says_it_is_empty(
+    shipped_dir: Path, user_dir: Path, text: str
+) -> None:
+    _files(user_dir, {"tidy.yaml": text})
+    (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
+    assert problem.message == ("the file is empty; expected a skill: a mapping with name, "
+                               "kind and tree")
