@@ -6,7 +6,9 @@ Learned skills live in the user's memory folder, one YAML file per skill, so two
 processes teaching different skills never touch the same file, and one never replaces
 a skill the other saved since it read the folder. Every write is atomic and done under a
 folder lock (see `atomic.py`). A file a person broke by hand is
-reported (path and line), skipped, and never overwritten, moved or deleted.
+reported (path and line), skipped, and never overwritten, moved or deleted; one that
+reads as a skill but calls what is not there (a skill or primitive nobody has, one
+skipped itself) is reported and skipped at start too, and `remove` may still delete it.
 """
 
 from __future__ import annotations
@@ -147,6 +149,8 @@ class SkillStore:
         self._skipped_files: dict[str, LoadedSkill] = {}
         #: stems of the learned files that could not be read as a skill at all
         self._unreadable: set[str] = set()
+        #: learned files read but not settled yet, by skill name, in file-name order
+        self._pending: dict[str, list[LoadedSkill]] = {}
         self._overlay: dict[str, tuple[str, ...]] = {}
         for source in self._sources:
             if source is not None:
@@ -199,7 +203,6 @@ class SkillStore:
                 self._unreadable.add(path.stem)
             self._problems += result.problems
             candidates += [c for c in map(self._as_learned, result.skills) if c is not None]
-        self._pending: dict[str, list[LoadedSkill]] = {}
         for loaded in candidates:
             self._pending.setdefault(loaded.skill.name, []).append(loaded)
         for name in sorted(self._pending):
