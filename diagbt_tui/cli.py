@@ -16,7 +16,7 @@ import sys
 from collections.abc import Sequence
 
 from diagbt_tui import __version__
-from diagbt_tui.errors import DiagbtError
+from diagbt_tui.errors import DiagbtError, printable
 
 #: Sub-command -> module under diagbt_tui.commands, in the order `--help` lists them.
 COMMANDS = {
@@ -62,7 +62,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args._run(args) or 0)
     except DiagbtError as err:
-        print(f"diagbt: {err}", file=sys.stderr)
+        print(f"diagbt: {printable(str(err))}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("diagbt: interrupted", file=sys.stderr)

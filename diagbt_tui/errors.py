@@ -10,6 +10,14 @@ from __future__ import annotations
 from pathlib import Path
 
 
+def printable(text: str) -> str:
+    """`text` with control characters escaped (a newline as \\n, ESC as \\x1b), so a
+    file name or a name read from a file stays one line and sends no terminal codes."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
+
 class DiagbtError(Exception):
     """Base of every error diagbt raises on purpose."""
 
@@ -38,7 +46,7 @@ class FileFormatError(DiagbtError):
         self.line = line
         self.message = message
         location = f"{self.path}:{line}" if line is not None else self.path
-        super().__init__(f"{location}: {message}")
+        super().__init__(printable(f"{location}: {message}"))
 
 
 class UnknownNodeError(DiagbtError):

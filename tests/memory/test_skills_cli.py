@@ -350,3 +350,19 @@ def test_an_import_whose_skill_calls_another_of_it_wrongly_saves_nothing(
     assert code == 2 and out == "" and err == (
         "diagbt: hide: step 0: stash has no argument 'thing' (it takes object)\n")
     assert not memory.exists() or not list(memory.glob("*.yaml"))
+
+
+def test_a_name_with_control_characters_is_said_on_one_line_without_terminal_codes(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    memory = tmp_path / "m"
+    memory.mkdir()
+    (memory / "a\nb.yaml").write_text("name: a\n", encoding="utf-8")
+    (memory / "c.yaml").write_text('name: c\nkind: skill\ntree: {type: action, name: "say'
+                                   '\\nhi\\u001b[31m"}\n', encoding="utf-8")
+    code, out, _ = run(capsys, "check", "--skills", str(memory))
+    assert code == 1 and "\x1b" not in out and out.splitlines() == [
+        f"skipped {memory}/a\\nb.yaml:1: learned skill 'a' has no tree (kind: skill)",
+        f"skipped {memory / 'c.yaml'}:3: skill 'c': calls say\\nhi\\x1b[31m, which no "
+        "primitive or learned skill provides",
+        f"0 learned skills in {memory}, 2 skipped"]
