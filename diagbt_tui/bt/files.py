@@ -13,7 +13,9 @@ with `json` and, since JSON is YAML, mapped to lines the same way.
 from __future__ import annotations
 
 import json
+import os
 import re
+import stat
 from collections.abc import Callable, Collection
 from pathlib import Path
 from typing import Any
@@ -26,7 +28,7 @@ from diagbt_tui.bt.canonical import from_dict, to_dict
 from diagbt_tui.bt.render import render_text, to_dot, to_mermaid
 from diagbt_tui.bt.spec import DECORATORS, Node, NodeType
 from diagbt_tui.errors import FileFormatError, TreeSpecError, UnknownNodeError
-from diagbt_tui.yamlfile import yaml_error
+from diagbt_tui.yamlfile import duplicate_key, yaml_error
 
 #: Formats `dump_tree` writes, in the order `--help` lists them.
 FORMATS = ("yaml", "json", "btcpp", "dot", "mermaid", "text")
@@ -50,11 +52,14 @@ def load_tree(path: str | Path, known: Collection[str] | None = None) -> Node:
     return loads_tree(text, fmt, str(path), known)
 
 
-def read_text(path: str | Path) -> str:
-    """A text file's contents; one clear FileFormatError if it is not readable text."""
-    p = Path(path)
+def read_text(path: str | Path, regular: bool = False) -> str:
+    """A text file's contents; one clear FileFormatError if it is not readable text.
+
+    `regular`: refuse a pipe or a device, for a file found in a folder rather than
+    named (one in the skill memory hung every start, or read /dev/zero for ever).
+    """
     try:
-        data = p.read_bytes()
+        data = _read_regular(Path(path), regular)
     except FileNotFoundError:
         raise FileFormatError(path, "no such file") from None
     except IsADirectoryError:
@@ -63,6 +68,8 @@ def read_text(path: str | Path) -> str:
         raise FileFormatError(path, "permission denied") from None
     except OSError as err:
         raise FileFormatError(path, f"cannot read: {err.strerror or err}") from None
+    if data is None:  # a pipe waited for a writer for ever, /dev/zero filled the memory
+        raise FileFormatError(path, "is not a regular file (a pipe or a device)")
     if b"\0" in data:
         raise FileFormatError(path, "is a binary file, not text")
     try:
@@ -70,6 +77,18 @@ def read_text(path: str | Path) -> str:
     except UnicodeDecodeError as err:
         line = data[: err.start].count(b"\n") + 1
         raise FileFormatError(path, f"is not UTF-8 text (byte {err.start})", line) from None
+
+
+def _read_regular(path: Path, regular: bool) -> bytes | None:
+    """The file's bytes; None for a pipe, socket or device if `regular` (never read)."""
+    if not regular:
+        return path.read_bytes()
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)  # a pipe opens without a writer
+    with os.fdopen(fd, "rb") as handle:
+        mode = os.fstat(handle.fileno()).st_mode
+        if stat.S_ISDIR(mode):
+            raise IsADirectoryError(path)
+        return handle.read() if stat.S_ISREG(mode) else None
 
 
 def loads_tree(
@@ -112,22 +131,11 @@ def _parse_yaml(text: str, path: str) -> Any:
 def _refuse_duplicate_keys(text: str, path: str) -> None:
     """safe_load keeps the last of two equal keys silently; a hand-written file means one."""
     try:
-        stack = [yaml.compose(text, Loader=yaml.SafeLoader)]
+        key = duplicate_key(yaml.compose(text, Loader=yaml.SafeLoader))
     except yaml.YAMLError:
         return
-    while stack:
-        node = stack.pop()
-        if isinstance(node, yaml.MappingNode):
-            seen: set[str] = set()
-            for key, value in node.value:
-                if isinstance(key, yaml.ScalarNode):
-                    if key.value in seen:
-                        raise FileFormatError(path, f"duplicate key {key.value!r}",
-                                              key.start_mark.line + 1)
-                    seen.add(key.value)
-                stack.append(value)
-        elif isinstance(node, yaml.SequenceNode):
-            stack.extend(node.value)
+    if key is not None:
+        raise FileFormatError(path, f"duplicate key {key.value!r}", key.start_mark.line + 1)
 
 
 def _parse_json(text: str, path: str) -> Any:
@@ -204,9 +212,19 @@ def node_line(text: str, where: str) -> int | None:
 def id_line(text: str, node_id: str) -> int | None:
     """The 1-based line of the node `node_id` ("0.1.0") in a YAML or JSON tree file."""
     try:
-        node = _unwrap(yaml.compose(text, Loader=yaml.SafeLoader))
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.YAMLError:
         return None
+    return tree_node_line(root, node_id)
+
+
+def tree_node_line(tree: yaml.Node | None, node_id: str) -> int | None:
+    """The 1-based line of node `node_id` in a composed tree (or below its `tree:` key).
+
+    It is the line of the node itself, the one a person should look at: a decorator's
+    child is found whether it is written `children: [...]` or `child:`.
+    """
+    node = _unwrap(tree)
     for part in node_id.split(".")[1:]:
         index = int(part)
         children = _mapping_value(node, "children")

@@ -1,4 +1,4 @@
-"""`diagbt skills list | show | rm | import | export | graph`: the skill memory from a shell.
+"""`diagbt skills list | show | check | rm | import | export | graph`: the skill memory.
 
 Every action takes `--skills DIR` (the learned-skill folder; the parent `diagbt
 skills --skills DIR` works too) and `--pack NAME` (shipped packs to load; default
@@ -10,7 +10,6 @@ from __future__ import annotations
 import argparse
 import json
 import re
-import sys
 from collections.abc import Callable
 from pathlib import Path
 
@@ -22,6 +21,7 @@ from diagbt_tui.memory.store import SkillInUseError, SkillStore, imported_proven
 HELPS = {
     "list": "list every skill: name, kind, parameters, source",
     "show": "show one skill: its YAML and its tree",
+    "check": "check every skill file: each one skipped, with its path and line (exit 1 if any)",
     "rm": "remove a learned skill (asks first if other skills use it)",
     "import": "import skills from a skill YAML file or a BT.CPP XML file",
     "export": "export the learned skills (btcpp for Groot2, yaml, dot, mermaid)",
@@ -62,16 +62,18 @@ def add_arguments(action: str, parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    store = open_store(args)
+    store = open_store(args, warn=args.action != "check")  # check says them itself
     return _ACTIONS[args.action](store, args)
 
 
-def open_store(args: argparse.Namespace) -> SkillStore:
+def open_store(args: argparse.Namespace, warn: bool = True) -> SkillStore:
     """The store the arguments ask for; its corrupt files are reported on stderr."""
+    from diagbt_tui.commands import warn_skipped
+
     folder = getattr(args, "skills", None)
     store = SkillStore(shipped=getattr(args, "pack", None) or None, user_dir=folder)
-    for problem in store.problems:
-        print(f"diagbt: warning: skipped {problem}", file=sys.stderr)
+    if warn:
+        warn_skipped(store)
     return store
 
 
@@ -129,6 +131,17 @@ def do_show(store: SkillStore, args: argparse.Namespace) -> int:
     return 0
 
 
+def do_check(store: SkillStore, args: argparse.Namespace) -> int:
+    """Each skipped file or skill on its own line (path:line: what is wrong), then a count."""
+    problems = store.problems
+    for problem in problems:
+        print(f"skipped {problem}")
+    learned = len(store.learned())
+    print(f"{learned} learned skill{'s' * (learned != 1)} in {store.user_dir}, "
+          f"{len(problems)} skipped")
+    return 1 if problems else 0
+
+
 def _text_tree(tree: Node) -> str:
     try:
         from diagbt_tui.bt.render import render_text
@@ -166,26 +179,25 @@ def _confirm(question: str) -> bool:
 
 
 def do_import(store: SkillStore, args: argparse.Namespace) -> int:
+    from diagbt_tui.bt.files import read_text
+    from diagbt_tui.memory.skillfile import NAME_RE
+
     path = Path(args.file)
-    if not path.is_file():
-        raise FileFormatError(path, "no such file")
+    text = read_text(path)  # a folder, binary or non-UTF-8 file: one line, as for a tree
     if path.suffix.lower() == ".xml":
-        skills = skills_from_btcpp(path, store)
+        skills = skills_from_btcpp(path, text, store)
     else:
         skills = skills_from_yaml(path)
     for skill in skills:
+        if not NAME_RE.match(skill.name):
+            raise SkillStoreError(f"{path}: {skill.name!r} cannot be a skill name (letters, "
+                                  "digits, _ -); rename the tree")
         if store.is_shipped(skill.name):
             raise SkillStoreError(f"{path}: {skill.name} is a shipped skill; rename the tree")
         if skill.name in store and not args.replace:
             raise SkillStoreError(f"{path}: {skill.name} already exists; use --replace")
-    for stored in store.save_all(skills):  # all or nothing
+    for stored in store.save_all(skills):  # all or nothing; no call of what nobody has
         print(f"imported {stored.name}({_params(stored)}) v{stored.version}")
-    from diagbt_tui.memory.graph import KnowledgeGraph
-
-    graph = KnowledgeGraph.from_store(store)
-    for name in graph.missing():
-        users = ", ".join(graph.used_by(name))
-        print(f"diagbt: warning: {users} calls {name}, which no skill provides", file=sys.stderr)
     return 0
 
 
@@ -214,12 +226,13 @@ def _imported(skill: Skill, path: Path) -> Skill:
                                version=1)
 
 
-def skills_from_btcpp(path: Path, store: SkillStore) -> list[Skill]:
-    """Each `<BehaviorTree ID=...>` becomes a learned skill; "{x}" ports become parameters."""
+def skills_from_btcpp(path: Path, text: str, store: SkillStore) -> list[Skill]:
+    """Each `<BehaviorTree ID=...>` of file `path` (holding `text`) becomes a learned
+    skill; "{x}" ports become parameters."""
     from diagbt_tui.bt.btcpp import read_btcpp
 
     known = {s.name: s.kind for s in store.all() if s.kind in ("action", "condition")}
-    trees = read_btcpp(path.read_text(encoding="utf-8"), str(path), known)
+    trees = read_btcpp(text, str(path), known)
     return [
         Skill(name=tree_id, kind="skill", params=infer_params(tree, store), tree=tree,
               provenance=imported_provenance(path.name))
@@ -256,12 +269,9 @@ def do_export(store: SkillStore, args: argparse.Namespace) -> int:
     writer: Callable[[SkillStore, list[Skill]], str] = _WRITERS[args.format]
     text = writer(store, learned)
     if args.out:
-        from diagbt_tui.atomic import atomic_write_text
+        from diagbt_tui.bt.files import write_text_atomic
 
-        try:
-            atomic_write_text(Path(args.out), text)
-        except OSError as err:
-            raise FileFormatError(args.out, f"cannot write: {err.strerror or err}") from None
+        write_text_atomic(args.out, text)
         print(f"wrote {len(learned)} skills to {args.out}")
     else:
         print(text, end="")
@@ -333,6 +343,6 @@ def do_graph(store: SkillStore, args: argparse.Namespace) -> int:
 
 
 _ACTIONS: dict[str, Callable[[SkillStore, argparse.Namespace], int]] = {
-    "list": do_list, "show": do_show, "rm": do_rm, "import": do_import,
+    "list": do_list, "show": do_show, "check": do_check, "rm": do_rm, "import": do_import,
     "export": do_export, "graph": do_graph,
 }

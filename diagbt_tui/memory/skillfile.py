@@ -16,11 +16,11 @@ from typing import Any
 
 import yaml
 
-from diagbt_tui.bt.files import read_text
+from diagbt_tui.bt.files import read_text, tree_node_line
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
-from diagbt_tui.yamlfile import yaml_error
+from diagbt_tui.yamlfile import duplicate_key, yaml_error
 
 #: A skill name: also its file name in the memory folder, so no slashes or spaces.
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
@@ -60,7 +60,7 @@ def read_skill_file(path: Path, *, single: bool = False) -> FileResult:
     `is_skill_file=False` so a pack folder can hold other data beside its skills.
     """
     try:
-        text = read_text(path)  # one line for a binary or non-UTF-8 file, with its line
+        text = read_text(path, regular=True)  # a binary or non-UTF-8 file, a pipe: one line
         data, root = parse_yaml(text, path)
     except FileFormatError as err:
         return FileResult((), (err,))
@@ -83,25 +83,9 @@ def parse_yaml(text: str, path: Path | str) -> tuple[Any, yaml.Node | None]:
 
 def _refuse_duplicate_keys(root: yaml.Node | None, path: Path | str) -> None:
     """A key given twice (YAML silently keeps the last) is a mistake worth its line."""
-    stack = [root] if root is not None else []
-    seen: set[int] = set()
-    while stack:
-        node = stack.pop()
-        if id(node) in seen:
-            continue
-        seen.add(id(node))
-        if isinstance(node, yaml.MappingNode):
-            keys: set[str] = set()
-            for key, value in node.value:
-                if isinstance(key, yaml.ScalarNode):
-                    if key.value in keys:
-                        raise FileFormatError(
-                            path, f"{key.value!r} is given twice", key.start_mark.line + 1
-                        )
-                    keys.add(key.value)
-                stack += [key, value]
-        elif isinstance(node, yaml.SequenceNode):
-            stack += node.value
+    key = duplicate_key(root)
+    if key is not None:
+        raise FileFormatError(path, f"{key.value!r} is given twice", key.start_mark.line + 1)
 
 
 def skills_from_document(
@@ -128,7 +112,8 @@ def skills_from_document(
         except FileFormatError as err:
             return FileResult((), (err,))
     if single:
-        return _fail(path, root, [], "expected a skill: a mapping with name, kind and tree")
+        empty = "the file is empty; " if data is None else ""
+        return _fail(path, root, [], f"{empty}expected a skill: a mapping with name, kind and tree")
     return FileResult((), (), is_skill_file=False)
 
 
@@ -157,13 +142,16 @@ def build_skill(
         raise FileFormatError(path, f"{label}bad tree: {err.message}", line) from None
     except DiagbtError as err:
         raise FileFormatError(path, str(err), here) from None
+    except RecursionError:  # thousands of levels, or a YAML anchor inside itself
+        line = line_of(root, [*where, "tree"])
+        raise FileFormatError(path, f"{label}the tree is nested too deeply", line) from None
     unknown = unknown_placeholders(skill)
     if unknown:
         node_id, missing = unknown
         raise FileFormatError(
             path,
             f"{label}the tree uses {{{missing}}} but the skill has no parameter {missing!r}",
-            line_of(root, [*where, "tree", *_id_to_path(node_id)]),
+            tree_node_line(node_at(root, [*where, "tree"]), node_id),
         )
     return LoadedSkill(skill, path, here)
 
@@ -269,15 +257,15 @@ def split_where(where: str) -> list[str | int]:
     return out
 
 
-def _id_to_path(node_id: str) -> list[str | int]:
-    out: list[str | int] = []
-    for part in node_id.split(".")[1:]:
-        out += ["children", int(part)]
-    return out
-
-
 def line_of(root: yaml.Node | None, where: list[str | int], key_line: bool = False) -> int | None:
     """1-based line of the deepest node along `where` (the key itself if `key_line`)."""
+    node = node_at(root, where, key_line)
+    return node.start_mark.line + 1 if node is not None else None
+
+
+def node_at(root: yaml.Node | None, where: list[str | int],
+            key_line: bool = False) -> yaml.Node | None:
+    """The deepest node along `where` (the key itself if `key_line`)."""
     if root is None:
         return None
     node: yaml.Node = root
@@ -286,7 +274,7 @@ def line_of(root: yaml.Node | None, where: list[str | int], key_line: bool = Fal
         if nxt is None:
             break
         node = nxt
-    return node.start_mark.line + 1
+    return node
 
 
 def _step(node: yaml.Node, step: str | int, want_key: bool) -> yaml.Node | None:

@@ -6,7 +6,9 @@ Learned skills live in the user's memory folder, one YAML file per skill, so two
 processes teaching different skills never touch the same file, and one never replaces
 a skill the other saved since it read the folder. Every write is atomic and done under a
 folder lock (see `atomic.py`). A file a person broke by hand is
-reported (path and line), skipped, and never overwritten, moved or deleted.
+reported (path and line), skipped, and never overwritten, moved or deleted; one that
+reads as a skill but calls what is not there (a skill or primitive nobody has, one
+skipped itself) is reported and skipped at start too, and `remove` may still delete it.
 """
 
 from __future__ import annotations
@@ -15,16 +17,16 @@ import contextlib
 import dataclasses
 import datetime as _dt
 import logging
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Generator, Iterator, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from diagbt_tui import paths
-from diagbt_tui.atomic import atomic_write_text, folder_lock, remove_file
+from diagbt_tui.atomic import atomic_write_texts, folder_lock, remove_file
 from diagbt_tui.bt.files import id_line
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, iter_nodes
 from diagbt_tui.errors import FileFormatError, SkillStoreError, UnreadableSkillFileError
-from diagbt_tui.memory.calls import call_problems
+from diagbt_tui.memory.calls import CALLS, call_problem, call_problems
 from diagbt_tui.memory.skill import Skill
 from diagbt_tui.memory.skillfile import (
     NAME_RE,
@@ -38,6 +40,11 @@ from diagbt_tui.memory.skillfile import (
 )
 
 log = logging.getLogger(__name__)
+
+_T = TypeVar("_T")
+#: A step of settling the learned skills: it yields (skill to settle first, the chain
+#: that led to it) and returns what it found.
+_Steps = Generator[tuple[str, list[str]], None, _T]
 
 #: The shipped pack the apartment uses when nothing else is asked for.
 DEFAULT_PACKS: tuple[str, ...] = ("primitives",)
@@ -135,6 +142,15 @@ class SkillStore:
         self._shipped: set[str] = set()
         self._problems: list[FileFormatError] = []
         self._bad_files: set[Path] = set()
+        #: the first problem of each skill (or learned file, by its stem) that was skipped
+        self._skipped: dict[str, FileFormatError] = {}
+        #: the file of each skill skipped although it reads cleanly (it calls a skill
+        #: that is gone, say): `remove` may still delete it
+        self._skipped_files: dict[str, LoadedSkill] = {}
+        #: stems of the learned files that could not be read as a skill at all
+        self._unreadable: set[str] = set()
+        #: learned files read but not settled yet, by skill name, in file-name order
+        self._pending: dict[str, list[LoadedSkill]] = {}
         self._overlay: dict[str, tuple[str, ...]] = {}
         for source in self._sources:
             if source is not None:
@@ -176,54 +192,119 @@ class SkillStore:
             self._problems.append(FileFormatError(self.user_dir, NOT_A_FOLDER))
         if not self.user_dir.is_dir():
             return
+        candidates: list[LoadedSkill] = []
         for path in sorted(self.user_dir.iterdir()):
             if path.suffix not in _SUFFIXES or path.name.startswith((".", "_")):
                 continue
             result = read_skill_file(path, single=True)
             if result.problems:
                 self._bad_files.add(path)
+                self._skipped.setdefault(path.stem, result.problems[0])
+                self._unreadable.add(path.stem)
             self._problems += result.problems
-            for loaded in result.skills:
-                self._add_learned(loaded)
-        self._check_learned_calls()
+            candidates += [c for c in map(self._as_learned, result.skills) if c is not None]
+        for loaded in candidates:
+            self._pending.setdefault(loaded.skill.name, []).append(loaded)
+        for name in sorted(self._pending):
+            self._settle(name)
 
-    def _check_learned_calls(self) -> None:
-        """Skip a learned skill that calls another learned one with arguments it does not
-        take (it failed at run time, "hide takes object; got thing", with no file)."""
-        for name, loaded in sorted(self._skills.items()):
-            if name in self._shipped or loaded.skill.tree is None:
-                continue
-            problems = call_problems(loaded.skill.tree, self.get, placeholders=True)
-            if problems:
-                node_id, message = problems[0]
-                del self._skills[name]
-                self._problem(loaded, f"skill {name!r}: {message}", _node_line(loaded, node_id))
-
-    def _add_learned(self, loaded: LoadedSkill) -> None:
+    def _as_learned(self, loaded: LoadedSkill) -> LoadedSkill | None:
+        """`loaded` as a learned skill, or None (reported) for what no call makes right."""
         skill = loaded.skill
         if skill.tree is None:
             self._problem(loaded, f"learned skill {skill.name!r} has no tree (kind: skill)")
-            return
+            return None
         if skill.name in self._shipped:
             self._problem(loaded, f"learned skill {skill.name!r} has the name of a shipped one")
-            return
-        bad = self._tree_problem(skill)
-        if bad is not None:  # a hand-edited tree the engine would run wrongly
-            node_id, message = bad
-            self._problem(loaded, f"skill {skill.name!r}: {message}", _node_line(loaded, node_id))
-            return
+            return None
+        itself = _self_call(skill.tree, skill.name)
+        if itself is not None:
+            self._problem(loaded, f"skill {skill.name!r}: the tree calls the skill itself",
+                          _node_line(loaded, itself))
+            return None
         if not skill.is_learned:  # a hand-written file with no provenance
             skill = dataclasses.replace(skill, provenance={"source": "taught"})
-        self._add(dataclasses.replace(loaded, skill=skill))
+        return dataclasses.replace(loaded, skill=skill)
 
-    def _tree_problem(self, skill: Skill) -> tuple[str, str] | None:
-        """(node id, what is wrong) for a tree that calls itself, or calls a skill known
-        so far with arguments that do not fit it (`go_to(destination=...)`)."""
+    def _settle(self, name: str) -> None:
+        """Settle skill `name` and, first, each learned skill its files call.
+
+        A stack of `_settling` steps, not recursion: a chain of a thousand skills, each
+        calling the next, is read like any other.
+        """
+        stack = [self._settling(name, [])]
+        while stack:
+            try:
+                callee, chain = next(stack[-1])
+            except StopIteration:
+                stack.pop()
+            else:
+                stack.append(self._settling(callee, chain))
+
+    def _settling(self, name: str, chain: list[str]) -> _Steps[None]:
+        """Take the first file of skill `name` (by file name) whose calls all fit.
+
+        The skills it calls are settled first (it yields each one with the chain that led
+        to it, for `_settle`), so each tree's calls are checked once, against the files
+        that won; a call of a skill that was skipped skips it too. `chain`: the skills
+        being settled that led here (a ring of calls ends in it).
+        """
+        for loaded in self._pending.pop(name, []):
+            if name in self._skills:  # an earlier file won: this one is reported
+                self._add(loaded)
+                continue
+            bad = yield from self._call_problem(loaded.skill, [*chain, name])
+            if bad is None:
+                self._add(loaded)
+            else:
+                node_id, message = bad
+                self._problem(loaded, f"skill {name!r}: {message}", _node_line(loaded, node_id))
+
+    def _call_problem(self, skill: Skill, chain: list[str]) -> _Steps[tuple[str, str] | None]:
+        """(node id, what is wrong) for the first step of `skill` that calls a skill
+        nobody has, one that was skipped, one that leads back to it, or one with
+        arguments that do not fit."""
         assert skill.tree is not None
         for node_id, node in iter_nodes(skill.tree):
-            if node.type is NodeType.SUBTREE and node.name == skill.name:
-                return node_id, "the tree calls the skill itself"
-        problems = call_problems(skill.tree, self.get, placeholders=True)
+            if node.type not in CALLS:
+                continue
+            why = yield from self._callee_problem(node.name, chain)
+            callee = self.get(node.name)
+            if why is None and callee is not None:
+                why = call_problem(node, callee, placeholders=True)
+            if why is not None:
+                return node_id, why
+        return None
+
+    def _callee_problem(self, name: str, chain: list[str]) -> _Steps[str | None]:
+        if name in self._skills:
+            return None
+        if name in chain:
+            ring = chain[chain.index(name):]
+            return f"the tree calls itself: {' -> '.join([chain[-1], *ring])}"
+        if name in self._pending:
+            yield name, chain  # settled by `_settle` before this goes on
+            if name in self._skills:
+                return None
+        skipped = self._skipped.get(name)
+        if skipped is not None:
+            where = f"{skipped.path}:{skipped.line}" if skipped.line else skipped.path
+            return f"calls {name}, which was skipped ({where})"
+        return _nobody_has(name)
+
+    def _tree_problem(self, skill: Skill, batch: Mapping[str, Skill]) -> tuple[str, str] | None:
+        """(node id, what is wrong) for a tree that loading it again would skip: one that
+        calls itself, calls what nobody provides (here or in `batch`, the skills saved
+        with it), or calls a skill with arguments that do not fit (`go_to(destination=...)`)."""
+        assert skill.tree is not None
+        itself = _self_call(skill.tree, skill.name)
+        if itself is not None:
+            return itself, "the tree calls the skill itself"
+        for node_id, node in iter_nodes(skill.tree):
+            if node.type in CALLS and node.name not in self._skills and node.name not in batch:
+                return node_id, _nobody_has(node.name)
+        problems = call_problems(skill.tree, lambda n: batch.get(n) or self.get(n),
+                                 placeholders=True)
         return problems[0] if problems else None
 
     def _add(self, loaded: LoadedSkill) -> bool:
@@ -237,9 +318,12 @@ class SkillStore:
         return True
 
     def _problem(self, loaded: LoadedSkill, message: str, line: int | None = None) -> None:
-        self._problems.append(FileFormatError(loaded.path, message, line or loaded.line))
+        problem = FileFormatError(loaded.path, message, line or loaded.line)
+        self._problems.append(problem)
+        self._skipped.setdefault(loaded.skill.name, problem)
         if not self._is_shipped_path(loaded.path):
             self._bad_files.add(loaded.path)
+            self._skipped_files.setdefault(loaded.skill.name, loaded)
 
     def _load_overlay(self) -> None:
         path = self.user_dir / OVERLAY_NAME
@@ -319,6 +403,10 @@ class SkillStore:
         loaded = self._skills.get(name)
         return loaded.path if loaded else None
 
+    def skipped(self, name: str) -> FileFormatError | None:
+        """Why skill `name` is not here, if a file of it (or named after it) was skipped."""
+        return None if name in self._skills else self._skipped.get(name)
+
     @property
     def problems(self) -> list[FileFormatError]:
         """Every file (or skill in a file) that could not be read, with path and line."""
@@ -356,33 +444,39 @@ class SkillStore:
         Refuses (SkillStoreError) to shadow a shipped skill, to overwrite a file that
         could not be read, or to store a tree that calls itself.
         """
-        self._check_savable(skill)
-        with self._lock():
-            path = self._learned_path(skill.name)
-            on_disk = self._read_for_update(path, skill.name)
-            version = on_disk.version + 1 if on_disk else max(1, skill.version)
-            provenance = dict(skill.provenance)
-            if provenance.get("source", "shipped") == "shipped":
-                provenance = taught_provenance()
-            stored = dataclasses.replace(skill, version=version, provenance=provenance)
-            text = dump_skill(stored)
-            _check_round_trip(text, stored, path)
-            _write(path, text)
-        self._skills[stored.name] = LoadedSkill(stored, path, 1)
-        log.info("saved skill %s v%d to %s", stored.name, stored.version, path)
-        return stored
+        return self.save_all([skill])[0]
 
     def save_all(self, skills: Sequence[Skill]) -> list[Skill]:
         """Save several skills, or none when one of them would be refused (a call cycle
-        through the others, a file of its name that cannot be used, ...): each is checked,
-        with the others in view, before any is written."""
+        through the others, a file of its name that cannot be used, a full disk...):
+        each is checked, with the others in view, and staged before any is written."""
         batch = {s.name: s for s in skills}
+        if len(batch) != len(skills):
+            twice = next(s.name for s in skills if [t.name for t in skills].count(s.name) > 1)
+            raise SkillStoreError(f"{twice} is given twice; nothing saved")
         for skill in skills:
             self._check_savable(skill, batch)
-            path = self._learned_path(skill.name)
-            if path.exists():
-                self._read_for_update(path, skill.name)
-        return [self.save(skill) for skill in skills]
+        with self._lock():
+            staged = [self._staged(skill) for skill in skills]
+            _write([(loaded.path, text) for loaded, text in staged])
+        for loaded, _ in staged:
+            self._skills[loaded.skill.name] = loaded
+            log.info("saved skill %s v%d to %s", loaded.skill.name, loaded.skill.version,
+                     loaded.path)
+        return [loaded.skill for loaded, _ in staged]
+
+    def _staged(self, skill: Skill) -> tuple[LoadedSkill, str]:
+        """What saving `skill` writes, and where: the next version, re-read under the lock."""
+        path = self._learned_path(skill.name)
+        on_disk = self._read_for_update(path, skill.name)
+        version = on_disk.version + 1 if on_disk else max(1, skill.version)
+        provenance = dict(skill.provenance)
+        if provenance.get("source", "shipped") == "shipped":
+            provenance = taught_provenance()
+        stored = dataclasses.replace(skill, version=version, provenance=provenance)
+        text = dump_skill(stored)
+        _check_round_trip(text, stored, path)
+        return LoadedSkill(stored, path, 1), text
 
     def add_synonym(self, name: str, phrase: str) -> Skill:
         """Record `phrase` as another way to say skill `name` (the novelty flow)."""
@@ -404,7 +498,7 @@ class SkillStore:
                 ) from None
             self._bad_files.discard(path)
             table[name] = (*table.get(name, ()), phrase)
-            _write(path, _overlay_text(table))
+            _write([(path, _overlay_text(table))])
         self._overlay = table
         updated = _with_synonyms(skill, (phrase,))
         self._skills[name] = dataclasses.replace(self._skills[name], skill=updated)
@@ -414,7 +508,7 @@ class SkillStore:
         """Delete a learned skill; SkillInUseError if others call it (unless `force`)."""
         if name in self._shipped:
             raise SkillStoreError(f"{name} is a shipped skill and cannot be removed")
-        loaded = self._skills.get(name)
+        loaded = self._skills.get(name) or self._skipped_files.get(name)
         if loaded is None:
             raise UnknownSkillError(name, self._unknown_message(name))
         users = self.users_of(name)
@@ -428,7 +522,8 @@ class SkillStore:
                         remove_file(loaded.path)
                     except OSError as err:
                         raise SkillStoreError(f"cannot remove {loaded.path}: {err}") from None
-        del self._skills[name]
+        self._skills.pop(name, None)
+        self._skipped_files.pop(name, None)
 
     # --- helpers -------------------------------------------------------------------------
     @contextlib.contextmanager
@@ -462,7 +557,7 @@ class SkillStore:
         cycle = self._cycle_through(skill, batch or {})
         if cycle:
             raise SkillStoreError(f"{skill.name} would call itself: {' -> '.join(cycle)}")
-        bad = self._tree_problem(skill)  # what loading it again would skip
+        bad = self._tree_problem(skill, batch or {})  # what loading it again would skip
         if bad is not None:
             raise SkillStoreError(f"{skill.name}: step {bad[0]}: {bad[1]}")
 
@@ -525,9 +620,11 @@ class SkillStore:
             return any(s is not None and path == s for s in self._sources)
 
     def _unknown_message(self, name: str) -> str:
-        bad = [p for p in self._bad_files if p.stem == name]
-        if bad:
-            return f"{name} is in a file that could not be read: {bad[0]}"
+        skipped = self.skipped(name)
+        if skipped is not None:
+            how = "is in a file that could not be read" if name in self._unreadable else (
+                "was skipped when the memory was read")
+            return f"{name} {how}: {skipped}"
         from difflib import get_close_matches
 
         close = get_close_matches(name, list(self._skills), n=3)
@@ -541,6 +638,18 @@ def _node_line(loaded: LoadedSkill, node_id: str) -> int | None:
         return id_line(loaded.path.read_text(encoding="utf-8"), node_id)
     except (OSError, UnicodeDecodeError):
         return None
+
+
+def _nobody_has(name: str) -> str:
+    return f"calls {name}, which no primitive or learned skill provides"
+
+
+def _self_call(tree: Node, name: str) -> str | None:
+    """The id of the first step of `tree` that calls skill `name` as a subtree."""
+    for node_id, node in iter_nodes(tree):
+        if node.type is NodeType.SUBTREE and node.name == name:
+            return node_id
+    return None
 
 
 def called_names(skill: Skill) -> list[str]:
@@ -575,11 +684,13 @@ def _check_round_trip(text: str, skill: Skill, path: Path) -> None:
         raise SkillStoreError(f"{skill.name}: could not be written faithfully; nothing saved")
 
 
-def _write(path: Path, text: str) -> None:
+def _write(files: Sequence[tuple[Path, str]]) -> None:
+    """Write every file or (a full disk, say) none, as one clear SkillStoreError."""
     try:
-        atomic_write_text(path, text)
+        atomic_write_texts(files)
     except OSError as err:
-        raise SkillStoreError(f"cannot write {path}: {err.strerror or err}") from None
+        where = ", ".join(str(p) for p, _ in files)
+        raise SkillStoreError(f"cannot write {where}: {err.strerror or err}") from None
 
 
 def _overlay_text(table: Mapping[str, Sequence[str]]) -> str:

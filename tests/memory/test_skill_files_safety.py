@@ -4,6 +4,7 @@ atomic; two processes saving at once lose nothing."""
 from __future__ import annotations
 
 import multiprocessing
+import os
 from pathlib import Path
 
 import pytest
@@ -249,3 +250,209 @@ def test_a_skill_another_process_saved_meanwhile_is_not_replaced(
     assert path.read_bytes() == before
     mine.reload()  # once read, a new version is a new version
     assert mine.save(find_skill()).version == 2
+
+
+# --- which of two files of one name wins; calls that nothing answers --------------------
+
+STASH = ("name: stash\nkind: skill\nparams: [{name: object, type: object}]\n"
+         "tree: {type: action, name: pick, args: {object: '{object}'}}\n")
+
+
+def _files(folder: Path, files: dict[str, str]) -> dict[str, bytes]:
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, text in files.items():
+        (folder / name).write_text(text, encoding="utf-8")
+    return {name: (folder / name).read_bytes() for name in files}
+
+
+def _hide(call: str) -> str:
+    return f"name: hide\nkind: skill\ntree:\n  type: sequence\n  children:\n    - {call}\n"
+
+
+def test_of_two_files_of_one_name_the_first_by_file_name_wins(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    _files(user_dir, {"a_hide.yaml": _hide("{type: action, name: pick, args: {object: cup}}"),
+                      "hide.yaml": _hide("{type: action, name: pick, args: {object: mug}}")})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert store.path_of("hide") == user_dir / "a_hide.yaml"
+    (problem,) = store.problems
+    assert str(problem) == (f"{user_dir / 'hide.yaml'}:1: skill 'hide' is already defined "
+                            f"in {user_dir / 'a_hide.yaml'}:1; skipped")
+
+
+@pytest.mark.parametrize("bad_call", [
+    "{type: action, name: pick, args: {thing: cup}}",  # a primitive
+    "{type: subtree, name: stash, args: {thing: cup}}",  # a learned skill (read later)
+    "{type: subtree, name: vacuum}",  # nothing at all
+])
+def test_a_first_file_that_is_skipped_leaves_the_name_to_the_next(
+    shipped_dir: Path, user_dir: Path, bad_call: str
+) -> None:
+    before = _files(user_dir, {"a_hide.yaml": _hide(bad_call), "stash.yaml": STASH,
+                               "hide.yaml": _hide("{type: subtree, name: stash, "
+                                                  "args: {object: cup}}")})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert sorted(s.name for s in store.learned()) == ["hide", "stash"]
+    assert store.path_of("hide") == user_dir / "hide.yaml"
+    (problem,) = store.problems
+    assert str(problem).startswith(f"{user_dir / 'a_hide.yaml'}:6: skill 'hide': ")
+    assert all((user_dir / n).read_bytes() == b for n, b in before.items())
+
+
+def test_a_call_of_a_skill_nobody_has_is_reported_at_start_with_its_line(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    tidy = ("name: tidy\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+            "    - {type: action, name: go_to, args: {target: kitchen}}\n"
+            "    - type: action\n      name: vacuum\n")
+    before = _files(user_dir, {"tidy.yaml": tidy})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    (problem,) = store.problems
+    assert str(problem) == (f"{user_dir / 'tidy.yaml'}:7: skill 'tidy': calls vacuum, which "
+                            "no primitive or learned skill provides")
+    assert "tidy" not in store and (user_dir / "tidy.yaml").read_bytes() == before["tidy.yaml"]
+    with pytest.raises(LookupError, match=r"tidy.yaml"):
+        store["tidy"]
+
+
+def test_a_call_of_a_skill_whose_file_was_skipped_reports_both(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    clean = ("name: clean\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+             "    - {type: action, name: go_to, args: {target: kitchen}}\n"
+             "    - {type: subtree, name: tidy}\n")
+    top = "name: top\nkind: skill\ntree: {type: subtree, name: clean}\n"
+    before = _files(user_dir, {"clean.yaml": clean, "tidy.yaml": "name: tidy\ntree: [\n",
+                               "top.yaml": top})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    found = {Path(p.path).name: str(p) for p in store.problems}
+    assert set(found) == {"clean.yaml", "tidy.yaml", "top.yaml"}
+    assert found["tidy.yaml"].startswith(f"{user_dir / 'tidy.yaml'}:3: not valid YAML")
+    assert found["clean.yaml"] == (f"{user_dir / 'clean.yaml'}:7: skill 'clean': calls tidy, "
+                                   f"which was skipped ({user_dir / 'tidy.yaml'}:3)")
+    assert found["top.yaml"] == (f"{user_dir / 'top.yaml'}:3: skill 'top': calls clean, "
+                                 f"which was skipped ({user_dir / 'clean.yaml'}:7)")
+    assert store.learned() == []
+    assert all((user_dir / n).read_bytes() == b for n, b in before.items())
+
+
+@pytest.mark.parametrize(("call", "words"), [
+    ("{type: subtree, name: go_to, args: {target: kitchen}}",
+     "go_to is a primitive action, not a skill: call it as {type: action, name: go_to}"),
+    ("{type: action, name: stash, args: {object: cup}}",
+     "stash is a learned skill: call it as {type: subtree, name: stash}"),
+])
+def test_a_call_of_the_wrong_kind_is_reported_at_start(
+    shipped_dir: Path, user_dir: Path, call: str, words: str
+) -> None:
+    _files(user_dir, {"hide.yaml": _hide(call), "stash.yaml": STASH})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    (problem,) = store.problems
+    assert str(problem) == f"{user_dir / 'hide.yaml'}:6: skill 'hide': {words}"
+
+
+def test_skills_that_call_each_other_in_a_ring_are_reported(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    _files(user_dir, {"ping.yaml": "name: ping\nkind: skill\ntree: {type: subtree, name: pong}\n",
+                      "pong.yaml": "name: pong\nkind: skill\ntree: {type: subtree, name: ping}\n",
+                      "stash.yaml": STASH})
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    found = {Path(p.path).name: str(p) for p in store.problems}
+    assert found["pong.yaml"].endswith("skill 'pong': the tree calls itself: pong -> ping -> pong")
+    assert found["ping.yaml"].endswith(f"skill 'ping': calls pong, which was skipped "
+                                       f"({found['pong.yaml'].split(': ')[0]})")
+    assert set(found) == {"ping.yaml", "pong.yaml"}
+    assert [s.name for s in store.learned()] == ["stash"]
+
+
+@pytest.mark.parametrize("child", ["child:\n    ", "children:\n    - "])
+@pytest.mark.parametrize(("leaf", "words"), [
+    ("{type: action, name: pick, args: {object: '{b}'}}", "has no parameter 'b'"),  # read
+    ("{type: action, name: vacuum}", "calls vacuum, which no primitive"),  # at start
+])
+def test_a_step_under_a_decorator_is_reported_on_its_own_line(
+    shipped_dir: Path, user_dir: Path, child: str, leaf: str, words: str
+) -> None:
+    text = f"name: deco\nkind: skill\ntree:\n  type: retry\n  attempts: 2\n  {child}{leaf}\n"
+    _files(user_dir, {"deco.yaml": text})
+    (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
+    assert problem.line == 7 and words in problem.message, str(problem)
+
+
+def test_a_chain_of_a_thousand_skills_each_calling_the_next_loads(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    count = 1200  # deeper than Python's recursion limit: it was an internal error
+    files = {f"s{i:04d}.yaml": f"name: s{i:04d}\nkind: skill\n"
+             f"tree: {{type: subtree, name: s{i + 1:04d}}}\n" for i in range(count - 1)}
+    files[f"s{count - 1:04d}.yaml"] = (f"name: s{count - 1:04d}\nkind: skill\n"
+                                       "tree: {type: subtree, name: gone}\n")
+    _files(user_dir, files)
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert store.learned() == [] and len(store.problems) == count
+    assert str(store.problems[-1]).endswith(
+        f"skill 's0000': calls s0001, which was skipped ({user_dir / 's0001.yaml'}:3)")
+
+
+def test_a_skill_whose_tree_holds_itself_through_an_anchor_is_skipped(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    text = "name: y\nkind: skill\ntree: &t {type: sequence, children: [*t]}\n"
+    _files(user_dir, {"y.yaml": text})  # an internal error (RecursionError) at every start
+    (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
+    assert str(problem) == f"{user_dir / 'y.yaml'}:3: skill 'y': the tree is nested too deeply"
+    assert (user_dir / "y.yaml").read_text(encoding="utf-8") == text
+
+
+def test_an_import_the_disk_fills_up_during_saves_none_of_it(
+    store: SkillStore, user_dir: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    store.save(find_skill())
+    before = (user_dir / "find.yaml").read_bytes()
+    synced = []
+
+    def second_fills_the_disk(fd: int) -> None:
+        synced.append(fd)
+        if len(synced) == 2:
+            raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(atomic.os, "fsync", second_fills_the_disk)
+    with pytest.raises(SkillStoreError, match="No space left on device"):
+        store.save_all([find_skill(), find_skill("other")])  # the first one was kept
+    monkeypatch.undo()
+    assert (user_dir / "find.yaml").read_bytes() == before
+    assert sorted(p.name for p in user_dir.iterdir()) == [".lock", "find.yaml"]
+    assert store.get("find") is not None and store.get("find").version == 1  # type: ignore[union-attr]
+    assert "other" not in store and "other" not in SkillStore(
+        shipped_dir=store.shipped_dir, user_dir=user_dir)
+
+
+def test_a_batch_naming_one_skill_twice_saves_nothing(store: SkillStore, user_dir: Path) -> None:
+    with pytest.raises(SkillStoreError, match="find is given twice; nothing saved"):
+        store.save_all([find_skill(), find_skill()])
+    assert not user_dir.exists() or not list(user_dir.glob("*.yaml"))
+
+
+def test_a_pipe_or_a_device_in_the_memory_is_skipped_not_read(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    user_dir.mkdir(parents=True)
+    os.mkfifo(user_dir / "pipe.yaml")  # start-up waited for a writer for ever
+    (user_dir / "zero.yaml").symlink_to("/dev/zero")  # start-up read until memory ran out
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    assert sorted(str(p) for p in store.problems) == [
+        f"{user_dir / name}: is not a regular file (a pipe or a device)"
+        for name in ("pipe.yaml", "zero.yaml")]
+    assert (user_dir / "pipe.yaml").is_fifo()
+
+
+@pytest.mark.parametrize("text", ["", "# tidy: to do\n", "---\n"])
+def test_an_empty_skill_file_says_it_is_empty(
+    shipped_dir: Path, user_dir: Path, text: str
+) -> None:
+    _files(user_dir, {"tidy.yaml": text})
+    (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
+    assert problem.message == ("the file is empty; expected a skill: a mapping with name, "
+                               "kind and tree")

@@ -220,7 +220,7 @@ def test_a_corrupt_file_is_reported_and_left_alone(
     assert broken.read_bytes() == before
 
 
-def test_import_warns_about_calls_nobody_provides(
+def test_import_refuses_calls_nobody_provides(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     source = tmp_path / "fly.xml"
@@ -229,8 +229,11 @@ def test_import_warns_about_calls_nobody_provides(
                       '<TreeNodesModel><Action ID="fly"><input_port name="height"/></Action>'
                       "</TreeNodesModel></root>", encoding="utf-8")
     code, out, err = run(capsys, "import", str(source), "--skills", str(tmp_path / "m"))
-    assert code == 0 and "imported soar(h: any) v1" in out
-    assert "warning: soar calls fly, which no skill provides" in err
+    # saved, it was skipped at every start after: "calls fly, which no ... provides"
+    assert code == 2 and "imported" not in out
+    assert err == ("diagbt: soar: step 0.0: calls fly, which no primitive or learned skill "
+                   "provides\n")
+    assert not list((tmp_path / "m").glob("*.yaml"))
 
 
 def test_list_says_when_and_where_a_skill_was_taught(
@@ -276,3 +279,90 @@ def test_an_import_beside_an_unreadable_file_of_that_name_saves_nothing(
     code, _, err = run(capsys, "import", str(source), "--skills", str(memory))
     assert code == 2 and f"{broken}:2" in err
     assert sorted(p.name for p in memory.glob("*.yaml")) == ["pong.yaml"]
+
+
+def test_a_skill_calling_what_nobody_has_is_said_by_list_and_check(
+    capsys: pytest.CaptureFixture[str], memory: Path
+) -> None:
+    tidy = memory / "tidy.yaml"
+    tidy.write_text("name: tidy\nkind: skill\ntree:\n  type: sequence\n  children:\n"
+                    "    - {type: subtree, name: fetch, args: {object: sock}}\n"
+                    "    - {type: action, name: vacuum}\n", encoding="utf-8")
+    before = tidy.read_bytes()
+    said = f"skipped {tidy}:7: skill 'tidy': calls vacuum, which no primitive or learned skill"
+    code, out, err = run(capsys, "list", "--skills", str(memory))
+    assert code == 0 and "fetch" in out and "tidy" not in out and said in err
+    code, out, err = run(capsys, "check", "--skills", str(memory))
+    assert code == 1 and err == ""
+    assert out.splitlines()[0].startswith(said)
+    assert out.splitlines()[-1] == f"2 learned skills in {memory}, 1 skipped"
+    code, _, err = run(capsys, "show", "tidy", "--skills", str(memory))
+    assert code == 2 and "tidy was skipped when the memory was read: " in err
+    assert tidy.read_bytes() == before
+    tidy.unlink()
+    code, out, _ = run(capsys, "check", "--skills", str(memory))
+    assert code == 0 and out == f"2 learned skills in {memory}, 0 skipped\n"
+
+
+def test_a_skill_left_calling_a_removed_one_can_still_be_removed(
+    capsys: pytest.CaptureFixture[str], memory: Path
+) -> None:
+    assert run(capsys, "rm", "find", "--yes", "--skills", str(memory))[0] == 0
+    code, out, err = run(capsys, "list", "--skills", str(memory))
+    assert "calls find, which no primitive or learned skill provides" in err
+    code, out, _ = run(capsys, "rm", "fetch", "--skills", str(memory))
+    assert code == 0 and "removed fetch" in out and not (memory / "fetch.yaml").exists()
+
+
+@pytest.mark.parametrize(("name", "data", "words"), [
+    ("cafe.xml", b'<root><BehaviorTree ID="caf\xe9"><say text="x"/></BehaviorTree></root>',
+     ":1: is not UTF-8 text (byte 27)"),  # it was an internal error
+    ("two words.xml", b'<root><BehaviorTree ID="a b"><say text="x"/></BehaviorTree></root>',
+     ": 'a b' cannot be a skill name (letters, digits, _ -); rename the tree"),
+    ("folder.yaml", None, ": is a directory, not a file"),  # it said "no such file"
+])
+def test_an_import_of_an_unusable_file_is_one_line_and_saves_nothing(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, name: str, data: bytes | None,
+    words: str
+) -> None:
+    source = tmp_path / name
+    if data is None:
+        source.mkdir()
+    else:
+        source.write_bytes(data)
+    code, out, err = run(capsys, "import", str(source), "--skills", str(tmp_path / "m"))
+    assert code == 2 and out == "" and err == f"diagbt: {source}{words}\n"
+    assert not (tmp_path / "m").exists() or not list((tmp_path / "m").iterdir())
+
+
+def test_an_import_whose_skill_calls_another_of_it_wrongly_saves_nothing(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    source = tmp_path / "two.yaml"
+    source.write_text(
+        "skills:\n"
+        "  - {name: hide, kind: skill, tree: {type: subtree, name: stash, args: {thing: a}}}\n"
+        "  - name: stash\n    kind: skill\n    params: [{name: object, type: object}]\n"
+        "    tree: {type: action, name: pick, args: {object: '{object}'}}\n", encoding="utf-8")
+    memory = tmp_path / "m"
+    code, out, err = run(capsys, "import", str(source), "--skills", str(memory))
+    # both were saved, and hide was skipped at every start after
+    assert code == 2 and out == "" and err == (
+        "diagbt: hide: step 0: stash has no argument 'thing' (it takes object)\n")
+    assert not memory.exists() or not list(memory.glob("*.yaml"))
+
+
+def test_a_name_with_control_characters_is_said_on_one_line_without_terminal_codes(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    memory = tmp_path / "m"
+    memory.mkdir()
+    (memory / "a\nb.yaml").write_text("name: a\n", encoding="utf-8")
+    (memory / "c.yaml").write_text('name: c\nkind: skill\ntree: {type: action, name: "say'
+                                   '\\nhi\\u001b[31m"}\n', encoding="utf-8")
+    code, out, _ = run(capsys, "check", "--skills", str(memory))
+    assert code == 1 and "\x1b" not in out and out.splitlines() == [
+        f"skipped {memory}/a\\nb.yaml:1: learned skill 'a' has no tree (kind: skill)",
+        f"skipped {memory / 'c.yaml'}:3: skill 'c': calls say\\nhi\\x1b[31m, which no "
+        "primitive or learned skill provides",
+        f"0 learned skills in {memory}, 2 skipped"]
