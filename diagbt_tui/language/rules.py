@@ -670,6 +670,7 @@ class RuleMemory:
         controllers: list[str] = []
         t = re.sub(r"\b(?!(?:the|a|an|this|that)\b)([a-z]+) bt\b", r"\1_bt", t)
         t = _REPEAT_RE.sub(lambda m: _repeated(m, vocab.initial), t)
+        t = _drop_under_leaves(t)
         listed = _listed_words(t)
         if len(re.findall(r"\w+_\w+", t)) > 1:  # "a selector node named cook_rice": a label
             t = re.sub(r"\b(?:named|called|with the name(?: of)?)\s+\w+", " ", t)
@@ -1074,6 +1075,33 @@ def _segments(tokens: list[str], n: int, c: int) -> Any:
 #: "three parts_detection nodes": one name said for several nodes of the same kind
 _REPEAT_RE = re.compile(r"\b(two|three|four) (\w+) nodes\b")
 _COUNTS = {"two": 2, "three": 3, "four": 4}
+
+
+#: A node said to go under a named action or condition ("add x_y as a child node of
+#: a_b", "child node x_y under a_b", "a_b(which has child node x_y)", "create an a_b node
+#: with x_y as the child node"): a leaf holds no children, so the truth keeps the leaf
+#: alone (the data's own reading drops a leaf's children; sep: 5 of 5 level-1 truths)
+_UNDER_LEAF_RES = (
+    re.compile(r"\b(?:child nodes?\s+)?(\w+_\w+)(?:\s+node)?\s+as\s+(?:a\s+|the\s+)?child"
+               r"(?:\s+node)?\s+(?:of|under)\s+(?:the\s+)?(?P<leaf>\w+_\w+)\b"),
+    re.compile(r"\bchild nodes?\s+(\w+_\w+)\s+under\s+(?:the\s+)?(?P<leaf>\w+_\w+)\b"),
+    re.compile(r"\b(?P<leaf>\w+_\w+)\s*\(which has child nodes?\s+(\w+(?:\s+and\s+\w+)*)\)"),
+    re.compile(r"^(?P<leaf>(?:create|generate|add|make)\s+an?\s+\w+_\w+\s+node)"
+               r"(?:\s+with\s+(\w+_\w+)\s+as\s+(?:the|its)\s+child node"
+               r"|,?\s+and\s+then\s+add\s+child\s+nodes?\s+(\w+_\w+))$"),
+)
+
+
+def _drop_under_leaves(t: str) -> str:
+    """`t` without the nodes it puts under a named leaf (see `_UNDER_LEAF_RES`)."""
+    for pattern in _UNDER_LEAF_RES:
+        m = pattern.search(t)
+        if m is not None and not _CONTROLLER_IN_RE.search(t[m.start():m.end()]):
+            return t[:m.start()] + m.group("leaf") + t[m.end():]
+    return t
+
+
+_CONTROLLER_IN_RE = re.compile(r"\b(?:sequence|selector|fallback|parallel)\b")
 
 
 def _repeated(m: re.Match[str], initial: frozenset[str]) -> str:

@@ -471,3 +471,16 @@ def test_an_imperative_no_rule_matches_is_read_clause_by_clause_before_the_parse
     assert not pipeline.memory.is_imperative(
         "Create a sequence node with child nodes grab_parts and assembly.", skills)
     assert not pipeline.memory.is_imperative("Perform the task: assemble a chair.", skills)
+
+
+def test_a_node_said_to_go_under_a_named_leaf_is_left_out(encoder):
+    memory = RuleMemory(encoder=encoder)
+    memory.learn("Create a selector node with child nodes a_a and b_b.",
+                 fallback(action("a_a"), action("b_b")))
+    under = ("Create a selector node with child nodes c_c and d_d, then add e_e as a child "
+             "node of d_d.")
+    assert memory.match(under, []) == fallback(action("c_c"), action("d_d"))
+    which = "Generate a selector node, with child nodes c_c and d_d(which has child node e_e)."
+    assert memory.fallback(which, []) == fallback(action("c_c"), action("d_d"))
+    alone = memory.fallback("Create an a_a node with b_b as the child node.", [])
+    assert alone is not None and [leaf.name for leaf in alone.leaves()] == ["a_a"]
