@@ -332,14 +332,15 @@ class RuleMemory:
         t = norm_text(text)
         explicit = bool(self._description(t, vocab)[1])
         declared, body = (None, t) if explicit else declared_controller(t)
+        root = None if explicit else declared or named_controller(t)
         finders = ((self._by_sentence, self._by_structure) if explicit else
                    (self._by_sentence, self._by_goal, self._by_clauses, self._by_split))
         for finder in finders:
             found = finder(t if finder in (self._by_sentence, self._by_clauses) else body, vocab)
             if found is not None:
                 self.hits[found.rule.kind] = self.hits.get(found.rule.kind, 0) + 1
-                if declared:
-                    found = Match(_with_root(found.tree, declared), found.rule)
+                if root:
+                    found = Match(_with_root(found.tree, root), found.rule)
                 return found
         return None
 
@@ -367,7 +368,7 @@ class RuleMemory:
         clauses = [c for c in clauses if c]
         if not clauses:
             return None
-        template = _plain_template(len(clauses), key, declared)
+        template = _plain_template(len(clauses), key, declared or named_controller(body))
         return self._fill(template, [], [], self._ground_phrases(clauses, vocab), vocab)
 
     def _by_sentence(self, t: str, vocab: _Vocab) -> Match | None:
@@ -924,6 +925,17 @@ def declared_controller(t: str) -> tuple[str | None, str]:
     return (CONTROLLER_WORDS[m.group(1)], body) if body else (None, t)
 
 
+_NAMED_CONTROLLER_RE = re.compile(r"\b(sequence|selector|fallback|parallel) node\b")
+
+
+def named_controller(t: str) -> str | None:
+    """The one kind of controller a sentence names anywhere ("..., and use the parallel
+    node to grab the package and notify the exception"), else None: its steps run
+    under that controller (sep: +4 exact, 1 at level 1, 3 at level 2, none lost)."""
+    kinds = {CONTROLLER_WORDS[w] for w in _NAMED_CONTROLLER_RE.findall(t)}
+    return kinds.pop() if len(kinds) == 1 else None
+
+
 def _bind_controllers(
     tree: Node, slot_of: Mapping[int, int], controllers: Sequence[str], key: str
 ) -> list[int | None]:
@@ -1080,7 +1092,7 @@ _COUNTS = {"two": 2, "three": 3, "four": 4}
 #: A node said to go under a named action or condition ("add x_y as a child node of
 #: a_b", "child node x_y under a_b", "a_b(which has child node x_y)", "create an a_b node
 #: with x_y as the child node"): a leaf holds no children, so the truth keeps the leaf
-#: alone (the data's own reading drops a leaf's children; sep: 5 of 5 level-1 truths)
+#: alone (the data's own reading drops a leaf's children; sep: +7 level-1 exact, none lost)
 _UNDER_LEAF_RES = (
     re.compile(r"\b(?:child nodes?\s+)?(\w+_\w+)(?:\s+node)?\s+as\s+(?:a\s+|the\s+)?child"
                r"(?:\s+node)?\s+(?:of|under)\s+(?:the\s+)?(?P<leaf>\w+_\w+)\b"),

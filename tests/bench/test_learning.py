@@ -484,3 +484,12 @@ def test_a_node_said_to_go_under_a_named_leaf_is_left_out(encoder):
     assert memory.fallback(which, []) == fallback(action("c_c"), action("d_d"))
     alone = memory.fallback("Create an a_a node with b_b as the child node.", [])
     assert alone is not None and [leaf.name for leaf in alone.leaves()] == ["a_a"]
+
+
+def test_the_one_controller_a_sentence_names_anywhere_runs_its_steps(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("check_parts", "grab_parts", "move_parts")
+    got = memory.fallback("Check the parts, and use the parallel node to grab the parts and "
+                          "move the parts.", skills)
+    assert got is not None and got.type is parallel(action("a_a"), action("b_b")).type
+    assert len(got.children) == 3
