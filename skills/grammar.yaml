@@ -199,6 +199,10 @@ words:
   # "say hello for 10 seconds" what to say (for_a_time leaves them as they are).
   timed_steps: [wait, pause, hold on, hang on, stand by, stay, sit tight, sleep, idle, remain,
                 say, tell, speak, announce, shout, report, notify, inform]
+  # Steps that end by themselves (a search): a time said after them is how long they may
+  # take, "look for the keys for 10 seconds" is timeout(look_for(keys), 10) (it looked,
+  # then waited 10 seconds)
+  bounded_steps: [look for, look around, search, scan, hunt for, seek, check for]
   # A step of a skill that acts where the robot is (`scope` room or here) naming a place
   # besides its arguments ("look for the keys in the kitchen", "wait on the couch for a
   # minute") goes there first with this skill and parameter: go_to(target: kitchen).
@@ -262,6 +266,12 @@ rules:
     match: '^(?!.*\b(?:fetch|get|grab|bring) (?:(?! (?:to|into|onto|and|then) |,).)+ for me$)(?P<a>.+?),? (?:please|pls|plz|now|for me|after that|then|right now|thanks|thank you|cheers|real quick|quickly|asap|as soon as possible|when you can|when you get a chance|if you can|if you could|if possible|if you do not mind)$'
     op: same
     roles: [do, check]
+  # "go to the couch and stay there" (or "sit there", "wait there"): with no time, staying
+  # where the plan ends is what the robot does once it is done; the last step is the plan
+  # ("stay there for 10 seconds" keeps its time; in the middle of a plan it asks how long)
+  - name: stay_there_at_end
+    match: '^(?P<a>.+?)(?:,|,? and)(?: then)? (?:stay|sit|sit down|wait|remain|rest|stay put|keep still|stand)(?: right)? (?:there|here)$'
+    op: same
   # A yes/no question about what the robot sees or knows is a check (the session answers
   # it once it ran): "can you see the keys?", "do you know where the phone is?"; before
   # the polite request below, which would read "can you" as "please".

@@ -21,6 +21,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
@@ -522,7 +523,8 @@ class Grounder:
             if param.type == "number":
                 value = self._number(toks, used)
                 if value is None:
-                    return Grounding(**base, problem=_missing(skill, param, clause))  # type: ignore[arg-type]
+                    stay = self._stay_at(skill, mentions, refs, base)
+                    return stay or Grounding(**base, problem=_missing(skill, param, clause))  # type: ignore[arg-type]
                 args[param.name] = value
                 continue
             got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
@@ -548,6 +550,25 @@ class Grounder:
                          each=each, group=group,
                          only=several.states if several is not None else ())
 
+    def _stay_at(self, skill: Skill, mentions: list[Mention], refs: References,
+                 base: Mapping[str, Any]) -> Grounding | None:
+        """"wait by the couch": a step of a skill that acts where the robot is (`scope:
+        here`) with no time said but a place is staying there: going there is all it asks
+        (the robot stays where a plan leaves it); the `room_step` to that place. None when
+        it names no place (then it asks how long); a question when the place is ambiguous."""
+        step = self.grammar.room_step()
+        goes = next((s for s in self.skills if step and s.name == step[0]), None)
+        if skill.scope != "here" or step is None or goes is None:
+            return None
+        place = self._place(skill, mentions, set(), refs)
+        if isinstance(place, Problem):
+            return Grounding(**base, problem=place)
+        if not place:
+            return None
+        return Grounding(**{**base, "skill": goes, "by": f"{base['by']}, no time said: "
+                            f"staying at a place is going there ({goes.name})"},
+                         args=((step[1], place),), mentioned=(place,))
+
     def _place(self, skill: Skill, mentions: list[Mention], taken: set[int],
                refs: References) -> str | Problem:
         """The one place a step of a skill that acts where the robot is names and no
@@ -563,6 +584,11 @@ class Grounder:
                      for k, m in enumerate(mentions) if k not in taken and not m.pronoun]
         fits_each = [(m, ids) for m, ids in fits_each if ids]
         places = {e for _, ids in fits_each for e in ids}
+        # "by the couch in the living room": the couch (a room around a place it names)
+        inner = {e for e in places if self.index.entities[e].room in places}
+        if inner and len(fits_each) > 1:
+            places -= {self.index.entities[e].room for e in inner}
+            fits_each = [(m, ids) for m, ids in fits_each if set(ids) & places]
         if len(places) == 1:
             return places.pop()
         if len(fits_each) != 1:

@@ -298,23 +298,29 @@ class Parser:
         `ensure_steps`); "go to the couch for 5 minutes", with nothing to undo: do it and
         wait there that long, when the robot can wait at all. None (the step keeps its
         words) for a step the time belongs to ("wait for 10 seconds", "say hello for 10
-        seconds": `timed_steps`)."""
+        seconds": `timed_steps`). A search ("look for the keys for 10 seconds",
+        `bounded_steps`) ends by itself: the time is its limit, timeout(step)."""
         step = groups.get("a")
         if step is None:
             state = self.grammar.ensure_steps.get(groups.get("state", ""))
             step = state.format(thing=groups["thing"]) if state else None
         if step is None:
             return None
+        if "a" in groups and self._starts_with(step, "bounded_steps"):  # a search: at most
+            count = self._count(groups["n"], groups.get("unit"))
+            return _make("timeout", [self._span(step, first, role, depth + 1)], rule, words,
+                         count=count)
         undo = self.grammar.undo_of(step)
-        if undo is None and (not self.waits or self._times_itself(step)):
+        if undo is None and (not self.waits or self._starts_with(step, "timed_steps")):
             return None
         wait = self._span(f"wait {groups['n']} {groups['unit']}", at, role, depth + 1)
         after = [] if undo is None else [self._span(undo, at, role, depth + 1)]
         return _make("sequence", [self._span(step, first, role, depth + 1), wait, *after],
                      rule, words)
 
-    def _times_itself(self, step: str) -> bool:
-        words = self.grammar.words.get("timed_steps", ())
+    def _starts_with(self, step: str, words_of: str) -> bool:
+        """Whether `step` starts with one of the grammar's `words_of` list."""
+        words = self.grammar.words.get(words_of, ())
         return bool(words) and re.match(
             rf"(?:{'|'.join(map(re.escape, words))})\b", step) is not None
 

@@ -741,3 +741,27 @@
   tree: sequence(inverter(is_on(target=tv)), inverter(is_on(target=stove)))
 - say: is the tv on and the fridge closed?
   tree: sequence(is_on(target=tv), inverter(is_open(target=fridge)))
+# --- staying where the plan went, waiting by a place, searching for a time -------------
+# "there" is the place just named; staying there once the plan is done is what the robot
+# does anyway ("sit there" too: it cannot sit, it stays); it asked how long to wait
+- say: go to the couch and stay there
+  tree: go_to(target=couch)
+- say: go to the couch and sit there
+  tree: go_to(target=couch)
+- say: go to the kitchen and wait there
+  tree: go_to(target=kitchen)
+- say: go to the couch and stay there for 10 seconds
+  tree: sequence(go_to(target=couch), wait(seconds=10))
+# a wait with no time by a place: go there and stay (it checked "near the couch")
+- say: wait by the couch
+  tree: go_to(target=couch)
+# the couch in the living room is the couch (it checked "in the living room")
+- say: wait by the couch in the living room
+  tree: go_to(target=couch)
+- say: wait by the couch in the living room for 10 seconds
+  tree: sequence(go_to(target=couch), wait(seconds=10))
+# a search ends by itself: a time bounds it (it searched, then waited 10 seconds)
+- say: look for the keys for 10 seconds
+  tree: timeout[10](look_for(object=keys))
+- say: look around for the remote for a minute
+  tree: timeout[60](look_for(object=remote))
