@@ -168,7 +168,7 @@ class Disambiguator:
         index = 0
         while index < len(kids):
             end = index
-            while end < len(kids) and self._closed_door(kids[end]):
+            while end < len(kids) and self._closed_door(kids[end], state):
                 end += 1
             if end - index < 2 and not (end > index and self._strands(kids, index, state)):
                 yield index, kids[index]
@@ -182,7 +182,7 @@ class Disambiguator:
         next step goes (then it is closed from the side that does not)."""
         goal = self._room_of(_first_target(kids[at + 1:])) if at + 1 < len(kids) else None
         return goal is not None and one_side_strands(
-            self._closed_door(kids[at]) or "", self._links(), self._opened(state), goal)
+            self._closed_door(kids[at], state) or "", self._links(), self._opened(state), goal)
 
     def _opened(self, state: _State) -> dict[str, bool]:
         """Each door: open now, or opened by the plan so far."""
@@ -191,7 +191,7 @@ class Disambiguator:
 
     def _closings(self, kids: Sequence[Node], start: int, end: int,
                   state: _State) -> list[tuple[int, Node]]:
-        doors = [self._closed_door(kid) or "" for kid in kids[start:end]]
+        doors = [self._closed_door(kid, state) or "" for kid in kids[start:end]]
         opened = self._opened(state)
         goal = self._room_of(_first_target(kids[end:])) if end < len(kids) else None
         plan = close_order(doors, self._links(), self._room_of(state.at), opened, goal)
@@ -200,13 +200,26 @@ class Disambiguator:
         out: list[tuple[int, Node]] = []
         for closing in plan:
             at = start + doors.index(closing.door)
+            drive = action("go_to", target=closing.side)
+            if closing.drive and kids[at].type is NodeType.FALLBACK:  # only if open: then
+                check, close = kids[at].children
+                out.append((at, kids[at].with_children([check, sequence(drive, close)])))
+                continue
             if closing.drive:
-                out.append((at, action("go_to", target=closing.side)))
+                out.append((at, drive))
             out.append((at, kids[at]))
         return out
 
-    def _closed_door(self, node: Node) -> str | None:
-        """The door a step closes, when the step is just that."""
+    def _closed_door(self, node: Node, state: _State) -> str | None:
+        """The door a step closes, when the step is just that, or that only if the door is
+        open ("close the open doors", "make sure the doors are closed") and it is open now
+        or by then (a closed one is skipped when it runs: it needs no side)."""
+        if node.type is NodeType.FALLBACK and len(node.children) == 2:
+            check, close = node.children
+            door = self._closed_door(close, state)
+            shut = (check.type is NodeType.INVERTER and check.children[0].name == "is_open"
+                    and check.children[0].arg_map.get("target") == door)
+            return door if door and shut and self._opened(state).get(door) else None
         target = str(node.arg_map.get("target", ""))
         entity = self.entities.get(target)
         if (node.type is NodeType.ACTION and node.name == "close" and entity is not None

@@ -80,6 +80,8 @@ class LiveEdits:
     _request: str
     _planned: Node | None
     _again_from: Node | None
+    _said: list[Node]
+    _way_doors: list[str]
     _understood: tuple[Node | None, list[Any]]
 
     @property
@@ -143,7 +145,7 @@ class LiveEdits:
         if not self.busy:  # nothing runs to go after, before or alongside: just do it
             if kind == "parallel" and self._understand(match.text).kind != "tree":
                 return self._new_task(match.rest)  # "say hello while you drive", done driving
-            return self._new_task(match.rest) if kind in ("append", "insert") else None
+            return self._idle_edit(match.rest) if kind in ("append", "insert") else None
         new = self._edit_piece(match)
         if isinstance(new, list):
             return new
@@ -178,12 +180,28 @@ class LiveEdits:
                 return self._ask_which(match.text, understood)
             return [Reply("error", self.phrases.say("not_understood", text=rest))]
         piece: Node = understood.tree
+        self._said += [n for _, n in iter_nodes(piece) if n.is_leaf]
         after = self.tree if match.kind == "append" else None
         checked = self.disambiguator.check(piece, ALL_ANSWERED, after=after)
         if checked.tree is not None and checked.conflict is None:
             piece = checked.tree
         self._remember_objects(piece)
         return self._guard_all(piece)
+
+    def _idle_edit(self, rest: str) -> list[Reply]:
+        """"first close the door" once the plan is done: a new task, and "the door" is the
+        one door the last plan's way passed or its steps named (it asked which of four)."""
+        understood = self._understand(rest)
+        about = str(getattr(understood, "about", "") or "")
+        if (understood.kind == "question" and about
+                and getattr(understood, "question_type", "") == "ambiguous"):
+            options = set(getattr(understood, "options", ()) or ())
+            fits = [d for d in dict.fromkeys(self._way_doors) if d in options]
+            if len(fits) == 1:
+                said = resolve.substitute(rest, about, self._name_of(fits[0]))
+                if said != rest:
+                    return self._new_task(said)
+        return self._new_task(rest)
 
     def _plan_clue(self, understood: Any, kind: str) -> str | None:
         """Which of the things an edit's words fit the running plan means ("first open
@@ -302,6 +320,7 @@ class LiveEdits:
         ops = []
         for op in edit.ops:
             if op.op == "replace" and op.node is not None and op.node.is_leaf:
+                self._said.append(op.node)
                 before = _leaves_before(edit.tree, op.node_id, set(done))
                 checked = self.disambiguator.check(op.node, ALL_ANSWERED, after=before)
                 if checked.tree is not None and checked.tree != op.node:
@@ -429,11 +448,13 @@ class LiveEdits:
 
     def _edited_plan(self) -> Node | None:
         """The last plan as edited since its request was planned (habit guards off: the
-        habits in force are put back when it is planned); None if it was not edited."""
+        habits in force are put back when it is planned); None if it was not edited. Only
+        the steps the user asked for: the repairs of its run (opening a door it opened
+        since) are planned anew for the world as it is now."""
         if self.tree is None or self._planned is None:
             return self._again_from
         now = self._unguarded(self.tree)
-        return now if now != self._planned else self._again_from
+        return only_said(now, self._said) if now != self._planned else self._again_from
 
     def _unguarded(self, tree: Node) -> Node:
         """`tree` with every habit's guard taken off its calls."""
@@ -587,6 +608,28 @@ def left_to_do(tree: Node, done: Sequence[str]) -> Node:
     for node_id in sorted(done, key=id_order, reverse=True):  # later ids first: earlier stay
         rest = prune(rest, node_id) if rest is not None else None
     return rest if rest is not None else tree
+
+
+def only_said(tree: Node, said: Sequence[Node]) -> Node:
+    """`tree` with only the leaves in `said` (each matched once, in order), composites
+    left empty dropped (a parallel keeps its branches); `tree` itself when that leaves
+    nothing."""
+    left = list(said)
+
+    def keep(node: Node) -> Node | None:
+        if node.is_leaf:
+            if node in left:
+                left.remove(node)
+                return node
+            return None
+        kids = [k for k in (keep(c) for c in node.children) if k is not None]
+        if not kids:
+            return None
+        if node.type in (NodeType.SEQUENCE, NodeType.FALLBACK) or len(kids) == len(node.children):
+            return node if kids == list(node.children) else node.with_children(kids)
+        return node  # a parallel that would lose a branch: as it was
+
+    return keep(tree) or tree
 
 
 def prune(tree: Node, node_id: str) -> Node | None:

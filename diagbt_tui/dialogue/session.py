@@ -30,6 +30,7 @@ from diagbt_tui.bt.spec import (
     Node,
     NodeType,
     action,
+    iter_nodes,
     parent_id,
     sequence,
 )
@@ -162,6 +163,8 @@ class Session(LiveEdits, PutRequests):
         self._request = ""
         self._planned: Node | None = None  # the plan `_request` became (habit guards off)
         self._again_from: Node | None = None  # the edited plan "try again" planned last
+        self._said: list[Node] = []  # the steps the user asked for (no repairs), edits too
+        self._way_doors: list[str] = []  # the doors the last plan passes or names
         self._heard = ""
         self._knowledge: Any = None
         self.last_edit_ids: tuple[str, ...] = ()
@@ -540,6 +543,8 @@ class Session(LiveEdits, PutRequests):
         self.explain = explain_tree(original, why, planned, self._is_guard)
         self._request = request
         self._planned, self._again_from = self._unguarded(result.tree), None
+        self._said = [n for _, n in iter_nodes(tree) if n.is_leaf]
+        self._way_doors = self._doors_of(planned)
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
@@ -1018,6 +1023,19 @@ class Session(LiveEdits, PutRequests):
         details = "; ".join(str(p) for p in problems)
         return [Reply("error", self.phrases.say("startup_problems", count=len(problems),
                                                 details=details))]
+
+    def _doors_of(self, plan: Node) -> list[str]:
+        """The doors `plan` names or drives through (from where the robot is now), in order:
+        what "the door" means once it is done."""
+        doors: list[str] = []
+        kinds = {e.id: e.kind for e in self.entities}
+        for _, node in iter_nodes(plan):
+            for value in node.arg_map.values():
+                if node.name == "go_to":
+                    doors += self._doors_on_way(str(value))
+                if kinds.get(str(value)) == "door":
+                    doors.append(str(value))
+        return list(dict.fromkeys(doors))
 
     def _doors_on_way(self, target: str) -> list[str]:
         return doors_on_way(self.world, target)

@@ -304,7 +304,7 @@ def test_yes_and_a_step_fix_while_teaching_are_not_steps_to_learn(session: Sessi
     ("wait", "How long should I wait? Say it again with a time, like 'wait 5 seconds'."),
     ("please pause", "How long should I wait?"),
     # it said "I can't wait there: that needs a number", as if the couch were the trouble
-    ("go to the couch and wait there", "How long should I wait?"),
+    ("go to the couch, wait there and come back", "How long should I wait?"),
     ("what can you do", "I can go to places"),
     ("thanks", "You're welcome."),
 ])

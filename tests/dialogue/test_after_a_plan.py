@@ -1,0 +1,73 @@
+"""What a user says about a plan once it ran, and plans over doors checked one by one:
+"first open the door" after it, "try again" after an edit, "close the open doors"."""
+
+from __future__ import annotations
+
+import pytest
+
+from diagbt_tui.bt.spec import iter_nodes
+from diagbt_tui.dialogue.session import Session
+
+
+def leaves(session: Session) -> list[str]:
+    assert session.tree is not None
+    return [f"{n.name}({','.join(str(v) for v in n.arg_map.values())})"
+            for _, n in iter_nodes(session.tree) if n.is_leaf]
+
+
+@pytest.mark.parametrize("room", ["living room", "kitchen", "bedroom"])
+def test_closing_the_open_doors_from_a_room_never_needs_a_closed_one_again(
+        session: Session, room: str) -> None:
+    """Each closing checked first ("only if it is open") was left in the order said: from
+    the living room it closed the kitchen door from the kitchen and was shut in."""
+    session.say("avoid obstacles")  # the hallway box is in the way of the bedroom
+    session.say("open all the doors")
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    session.say(f"go to the {room}")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    session.say("close the open doors")
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert set(session.facts()["doors"].values()) == {"closed"}
+
+
+def test_first_open_the_door_after_the_plan_means_the_door_of_its_way(
+        session: Session) -> None:
+    """It asked which of the four doors, though the plan had just passed one."""
+    session.say("go to the living room")  # from the hallway, through the living room door
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    replies = session.say("first close the door")
+    assert [r.kind for r in replies] == ["tree"], replies
+    assert "close(living_room_door)" in leaves(session)
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["doors"]["living_room_door"] == "closed"
+
+
+def test_first_open_the_door_after_a_plan_with_no_door_still_asks(session: Session) -> None:
+    session.say("wait 1 second")
+    assert session.run_until_idle()
+    replies = session.say("first open the door")
+    assert [r.kind for r in replies] == ["question"] and "Which door" in replies[0].text
+
+
+def test_try_again_after_an_edit_plans_the_users_steps_not_the_old_repairs(
+        session: Session) -> None:
+    """The retry replayed the first run's repairs: a drive to the bedroom door, opened
+    by then, and opening it again."""
+    session.say("avoid obstacles")
+    session.say("go to the bedroom")
+    assert "open(bedroom_door)" in leaves(session)
+    session.step(1.0)
+    session.say("then say hello")
+    for _ in range(400):  # until the repair has opened the door, then stop
+        session.step(0.5)
+        if session.facts()["doors"]["bedroom_door"] == "open":
+            break
+    assert session.facts()["doors"]["bedroom_door"] == "open"
+    session.say("stop")
+    replies = session.say("try again")
+    assert replies[-1].kind == "tree", replies
+    assert "bedroom door" not in replies[-1].text, replies[-1].text
+    assert "open(bedroom_door)" not in leaves(session)
+    assert {"go_to(bedroom)", "say(hello)"} <= set(leaves(session))
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_room"] == "bedroom"
