@@ -8,6 +8,8 @@ phrases:
   repaired: "I'll {plan}."
   done: "Done."
   failed: "I couldn't finish: {reason}."
+  # a step with a time limit ("look for the keys for 10 seconds") still running at the end
+  timed_out: "the time was up: I couldn't {step} within {duration}"
   habit_hint: "You can say '{habit}', then 'try again'."
   stopped: "Stopped."
   nothing_to_stop: "I'm not doing anything."

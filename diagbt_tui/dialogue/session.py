@@ -69,6 +69,7 @@ from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import EditOp, Merger
+from diagbt_tui.language.templates import duration
 from diagbt_tui.memory.skill import Skill
 
 log = logging.getLogger(__name__)
@@ -275,8 +276,17 @@ class Session(LiveEdits, PutRequests):
         """Why a failed tree failed: its failed step's (`_failed_step`) feedback, else the
         step itself, else the check that held."""
         if failed is None:
-            return _held_check(snap)
+            return self._timed_out(snap) or _held_check(snap)
         return failed.feedback or self.speaker.step(failed.node)
+
+    def _timed_out(self, snap: Snapshot) -> str | None:
+        """"look for the keys for 10 seconds" cut short: the step and its time limit."""
+        limit = next((s.node for s in reversed(snap.nodes) if s.status is Status.FAILURE
+                      and s.node.type is NodeType.TIMEOUT and s.node.children), None)
+        if limit is None:
+            return None
+        return self.phrases.say("timed_out", step=self.speaker.step(limit.children[0]),
+                                duration=duration(limit.seconds))
 
     def _failed_step(self, snap: Snapshot) -> Any:
         """The failed leaf, or the step a habit guards when the guard failed only because

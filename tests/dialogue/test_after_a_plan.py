@@ -71,3 +71,13 @@ def test_try_again_after_an_edit_plans_the_users_steps_not_the_old_repairs(
     assert {"go_to(bedroom)", "say(hello)"} <= set(leaves(session))
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["robot_room"] == "bedroom"
+
+
+def test_a_search_cut_short_by_its_time_says_so(session: Session) -> None:
+    """It said "I couldn't finish: something went wrong"."""
+    (reply,) = session.say("look for the keys for 1 second")
+    assert reply.text == "I'll look for the keys within 1 second."
+    assert session.run_until_idle() and session.status == "FAILURE"
+    (event,) = [r for r in session.pop_events() if r.kind == "error"]
+    assert event.text == ("I couldn't finish: the time was up: I couldn't look for the keys "
+                          "within 1 second.")
