@@ -270,7 +270,7 @@ rules:
   # where the plan ends is what the robot does once it is done; the last step is the plan
   # ("stay there for 10 seconds" keeps its time; in the middle of a plan it asks how long)
   - name: stay_there_at_end
-    match: '^(?P<a>.+?)(?:,|,? and)(?: then)? (?:stay|sit|sit down|wait|remain|rest|stay put|keep still|stand)(?: right)? (?:there|here)$'
+    match: '^(?P<a>.+?)(?:,|,? and)(?: then)? (?:stay|sit|sit down|wait|remain|rest|stay put|keep still|stand)(?: for (?:me|us))?(?: right)? (?:there|here)(?: for (?:me|us))?$'
     op: same
   # A yes/no question about what the robot sees or knows is a check (the session answers
   # it once it ran): "can you see the keys?", "do you know where the phone is?"; before
@@ -373,6 +373,9 @@ rules:
   - name: within_front
     match: '^(?:within|in at most|in under|in less than|in no more than) (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b,? (?P<a>.+)$'
     op: timeout
+  - name: after_a_time_front
+    match: '^in (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})(?: time| from now)?,? (?P<a>.+)$'
+    op: after_time
   - name: attempt_prefix
     match: '^(?:try to|try and|attempt to|do try to)[,]? (?P<a>.+)$'
     op: same
@@ -424,6 +427,10 @@ rules:
   # "make sure the fridge is closed", "ensure that the tv and the stove are off, then
   # ...": ensure_steps above (before the sequence rule, which would split at "and"); b is
   # the rest of the plan
+  # "leave the fridge open", "keep the tv on": make sure it is (it checked it was open)
+  - name: kept_in_a_state
+    match: '^(?:leave|keep)(?P<cond>(?P<thing> (?:{words:determiners}) (?:(?! (?:is|are) ).)+?) (?P<state>open|opened|closed|shut|on|off|switched on|switched off|turned on|turned off))$'
+    op: ensure
   - name: ensure
     match: '^(?:make sure|ensure|be sure|see to it)(?: that)? (?P<cond>(?P<thing>(?:(?! (?:is|are) ).)+?) (?:is|are)(?: still)? (?P<state>\w+(?: on| off)?))(?:(?:,? and then|,? then|,? and|,) (?P<b>.+))?$'
     op: ensure
@@ -529,6 +536,11 @@ rules:
   - name: for_a_time
     match: '^(?P<a>.+?),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: for_time
+  # "switch off the tv in 10 minutes", "in 5 minutes, turn off the stove": that long from
+  # now (it switched it off at once); "in at most 10 seconds" is a time limit (within)
+  - name: after_a_time
+    match: '^(?P<a>.+?),? in (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})(?: time| from now)?$'
+    op: after_time
   - name: within
     match: '^(?P<a>.+?),? (?:within|in at most|for at most|for up to|in under|in less than) (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: timeout

@@ -220,6 +220,12 @@ class Parser:
             step_at = start + m.start("a" if "a" in groups else "thing")
             return self._for_time(groups, step_at, start + m.start("n"), role, depth, rule.name,
                                   connective)
+        if op == "after_time":  # "switch off the tv in 10 minutes": wait, then do it
+            if not self.waits:
+                return None
+            wait = self._span(f"wait {groups['n']} {groups['unit']}", start + m.start("n"),
+                              role, depth + 1)
+            return _make("sequence", [wait, sub("a")], rule.name, connective)
         if op == "ensure":  # "make sure the fridge is closed": the check, else the step
             step = self.grammar.ensure_steps.get(groups["state"])
             if step is None:

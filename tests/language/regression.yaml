@@ -765,3 +765,19 @@
   tree: timeout[10](look_for(object=keys))
 - say: look around for the remote for a minute
   tree: timeout[60](look_for(object=remote))
+- say: go to the kitchen and wait for me there
+  tree: go_to(target=kitchen)
+# "in 10 minutes" is that long from now (it switched the tv off at once)
+- say: switch off the tv in 10 minutes
+  tree: sequence(wait(seconds=600), switch_off(target=tv))
+- say: in 5 seconds, turn on the stove
+  tree: sequence(wait(seconds=5), switch_on(target=stove))
+- say: go to the couch in at most 30 seconds
+  tree: timeout[30](go_to(target=couch))
+# "leave the fridge open" makes sure it is (it only checked it was)
+- say: leave the fridge open
+  tree: fallback(is_open(target=fridge), open(target=fridge))
+- say: keep the tv on
+  tree: fallback(is_on(target=tv), switch_on(target=tv))
+- say: leave the bedroom door closed
+  tree: fallback(inverter(is_open(target=bedroom_door)), close(target=bedroom_door))
