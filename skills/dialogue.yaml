@@ -12,6 +12,7 @@ phrases:
   timed_out: "the time was up: I couldn't {step} within {duration}"
   habit_hint: "You can say '{habit}', then 'try again'."
   stopped: "Stopped."
+  staying: "OK, I'll stay here."
   nothing_to_stop: "I'm not doing anything."
   nevermind: "OK, never mind."
   nothing_to_cancel: "There is nothing to cancel."

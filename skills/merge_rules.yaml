@@ -1,7 +1,7 @@
 # How a follow-up said while a tree runs edits it (the merger). Rules are tried in order;
 # the first whose pattern matches the whole (lower-cased, trimmed) sentence wins. A pattern's
 # named group `rest` is the new instruction the edit brings, parsed like any instruction.
-# Kinds: cancel, undo, resume (after a stop), again (the last request once more), habit_off,
+# Kinds: cancel, stay (cancel, said as staying), undo, resume (after a stop), again (the last request once more), habit_off,
 # habit, contrast, parallel, correct, instead (a correction, else a new task), drop (the
 # steps about a thing), insert, append.
 diagbt_merge_rules: 1
@@ -11,6 +11,13 @@ rules:
     kind: cancel
     patterns:
       - "^(?:stop|halt|freeze|stop it|stop moving|stop now|stop that|wait stop)$"
+  # "stay there" while driving stops where the robot is; with nothing running it is
+  # where it stays anyway (it asked how long to wait)
+  - name: stay
+    kind: stay
+    patterns:
+      - "^(?:ok,? |okay,? |now,? |just )?(?:stay|wait|sit|stop|remain|stand)(?: right)? (?:there|here|put|where you are)(?: please| for me| for now)?$"
+      - "^(?:don't|do not) move(?: please)?$"
   - name: undo
     kind: undo
     patterns:

@@ -120,6 +120,9 @@ class LiveEdits:
         kind = match.kind
         if kind == "cancel":
             return self._cancel()
+        if kind == "stay":  # "stay there": stopped where it is, or already staying
+            return self._cancel("staying") if self.busy else [
+                Reply("info", self.phrases.say("staying"))]
         if kind == "undo":
             return self._do_undo()
         if kind == "resume":
@@ -376,14 +379,14 @@ class LiveEdits:
                 out.append(kept[node_id])
         return out
 
-    def _cancel(self) -> list[Reply]:
+    def _cancel(self, said: str = "stopped") -> list[Reply]:
         if not self.busy or self.running is None:
             return [Reply("info", self.phrases.say("nothing_to_stop"))]
         done = self._done_steps()
         self.running.halt()
         self._reported = True
         self._snapshot = self.running.snapshot()
-        text = self.phrases.say("stopped")
+        text = self.phrases.say(said)
         self._undo.append(Undo(text, halted=self.running, done=done))
         return [Reply("confirm", text)]
 

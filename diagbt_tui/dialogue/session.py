@@ -69,6 +69,7 @@ from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import EditOp, Merger
+from diagbt_tui.language.references import tokens
 from diagbt_tui.language.templates import duration
 from diagbt_tui.memory.skill import Skill
 
@@ -632,11 +633,26 @@ class Session(LiveEdits, PutRequests):
             said = resolve.substitute(request, about, self._name_of(options[0]))
             if said != request:
                 return self._dispatch(said)
+        on_way = self._on_the_way(request, options)
+        if on_way is not None:  # "go to the bedroom and close the door behind you"
+            said = resolve.substitute(request, about, self._name_of(on_way))
+            if said != request:
+                return self._dispatch(said)
         self.pending = Pending("which", request, about, options)
         labels = tuple(self.speaker.the(o) for o in options)
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
+
+    def _on_the_way(self, request: str, options: Sequence[str]) -> str | None:
+        """The one door of `options` on the way to the places `request` names ("go to the
+        bedroom and close the door": the bedroom door); None when none or several are."""
+        index = self._understander.grounder.index
+        places = [m.ids[0] for m in index.mentions(tokens(normalise(request)), frozenset())
+                  if len(m.ids) == 1 and index.entities[m.ids[0]].kind != "door"]
+        doors = {d for place in places for d in self._doors_on_way(place)}
+        fits = [o for o in options if o in doors]
+        return fits[0] if len(fits) == 1 and len(options) > 1 else None
 
     def _wrong_thing(self, request: str, understood: Any) -> Reply:
         """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""

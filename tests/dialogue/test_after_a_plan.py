@@ -81,3 +81,34 @@ def test_a_search_cut_short_by_its_time_says_so(session: Session) -> None:
     (event,) = [r for r in session.pop_events() if r.kind == "error"]
     assert event.text == ("I couldn't finish: the time was up: I couldn't look for the keys "
                           "within 1 second.")
+
+
+def test_stay_there_stops_a_drive_and_is_a_plain_yes_when_idle(session: Session) -> None:
+    """"stay there" asked how long to wait, moving or not."""
+    session.say("go to the bedroom")
+    session.step(2.0)
+    (reply,) = session.say("stay there")
+    assert (reply.kind, reply.text) == ("confirm", "OK, I'll stay here.")
+    assert not session.busy
+    (reply,) = session.say("stay here")
+    assert (reply.kind, reply.text) == ("info", "OK, I'll stay here.")
+
+
+@pytest.mark.parametrize(("request_", "door"), [
+    ("go to the bedroom and close the door behind you", "bedroom_door"),
+    ("open the door and go to the bathroom", "bathroom_door"),
+])
+def test_the_door_of_a_request_is_the_one_on_the_way_to_the_place_it_names(
+        session: Session, request_: str, door: str) -> None:
+    """It asked which of the four doors."""
+    replies = session.say(request_)
+    assert [r.kind for r in replies] == ["tree"], replies
+    assert f"close({door})" in leaves(session) or f"open({door})" in leaves(session)
+
+
+def test_a_door_the_way_does_not_settle_is_still_asked_about(session: Session) -> None:
+    session.say("go to the bedroom")
+    session.say("yes")
+    assert session.run_until_idle() and session.status != "RUNNING"
+    replies = session.say("wait by the door for a minute")  # no place named: no clue
+    assert [r.kind for r in replies] == ["question"] and "Which door" in replies[0].text

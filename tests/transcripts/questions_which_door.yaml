@@ -2,7 +2,8 @@
 # new task ("the bedroom door" once read as "open the bedroom door", since a check's
 # synonym "the X is open" made "the" count as a verb). A plan that goes on only if a door
 # is open does not open it on the way (it said "I'll open the bedroom door and go to the
-# bedroom if the bedroom door is open").
+# bedroom if the bedroom door is open"). "The door" of a request that names a place is the
+# one door on the way there (it asked which of the four).
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -17,9 +18,6 @@ turns:
       tree: {has: ["go_to(target=bedroom_door)"], lacks: ["open(target=bedroom_door)"]}
   - user: stop
   - user: go to the bedroom but only if the door is open
-  - expect:
-      reply: {kind: question, contains: Which door}
-  - user: the bedroom door
   - expect:
       reply: {kind: tree, contains: "I'll go to the bedroom if the bedroom door is open"}
       tree: {has: ["is_open(target=bedroom_door)", "go_to(target=bedroom)"],
