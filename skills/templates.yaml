@@ -70,6 +70,8 @@ phrases:
   unknown_entity_near: "I don't know anything called '{word}'. Did you mean {options}?"
   missing_argument: "What should I use for '{words}'? I need a {type}."
   not_understood: "I don't know how to {clause} yet."
+  # a condition no check reads ("turn off the tv when you leave"): what it can check instead
+  unknown_check: "I can't check '{clause}'. I can check where I am, what I hold or see, whether a door or container is open, whether a device is on, and where things are."
   prohibition: "I can only do things, not leave them undone: '{clause}'. Tell me what to do instead."
   empty: "I can only follow instructions; that was empty."
   no_tree: "I could not make a plan out of that; please say it another way."

@@ -135,7 +135,8 @@ class LiveEdits:
             return self._habit_on(match.rule.habit, say=True)
         if kind == "habit_off" and match.rule.habit:
             return self._habit_off(match.rule.habit)
-        if kind == "contrast" and not self.busy and self._understand(match.text).kind == "unknown":
+        if kind == "contrast" and not self.busy and self._understand(match.text).kind in (
+                "unknown", "error"):
             # "if you can't find it, tell me" with no search running: nothing to change
             # (as a task of its own it would teach "you can not find it")
             return [Reply("info", self.phrases.say("edit_nothing_running"))]

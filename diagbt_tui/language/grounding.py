@@ -53,6 +53,7 @@ class Problem:
     """Why a clause cannot become a node yet: what to ask the user."""
 
     kind: str  # ambiguous | unknown_entity | missing_argument | not_understood | prohibition
+    #          | unknown_check (a condition no check skill reads: "when you leave")
     about: str  # the words concerned: "the mug", "find my phone"
     options: tuple[str, ...] = ()  # entity ids that fit (ambiguous) or come close
     skill: str = ""
@@ -183,6 +184,11 @@ class Grounder:
             if any(r.ok for r in similar) or not readings:
                 readings = similar
         readings = self._in_scope(clause, toks, readings)
+        if clause.role == "check" and readings and all(
+                (_only_missing(r) and r.skill is not None and r.skill.kind != "condition")
+                or (r.problem is not None and r.problem.kind == "not_understood")
+                for r in readings):  # "when you leave": no check, nor a step it lacks
+            readings = [Grounding(clause, None, problem=Problem("unknown_check", clause.text))]
         ok = [r for r in readings if r.ok]
         chosen = ok or _best_problems(readings)
         if following and chosen and _only_missing(chosen[0]):
@@ -315,10 +321,12 @@ class Grounder:
             tiers.setdefault(m.rank[:3], {}).setdefault(m.skill.name, m)
         first: list[Grounding] = []
         for per_skill in tiers.values():
-            if first and clause.role == "do" and all(
-                    m.skill.kind == "condition" for m in per_skill.values()):
+            if clause.role == "do" and all(
+                    m.skill.kind == "condition" for m in per_skill.values()) and (
+                    first or not any(m.rank[0] for m in per_skill.values())):
                 # "put them down in the kitchen" with no "them" yet: a step that starts
-                # as an action is asked about, not read as the check "in the kitchen"
+                # as an action is asked about, not read as the check "in the kitchen";
+                # nor is "look in the bedroom for the book" (by similarity: a search)
                 continue
             readings = [self._fill(clause, toks, m.skill, m.used, m.by, 1.0, refs, negated,
                                    negation) for m in per_skill.values()]

@@ -298,6 +298,9 @@ class Understander:
             said = t.phrase("prohibition", clause=t.user_view(p.about))
             return Understanding("unknown", said, clause=p.about, problem=p,
                                  question_type="prohibition")
+        if p.kind == "unknown_check":  # "turn off the tv when you leave": no such check
+            said = t.phrase("unknown_check", clause=t.user_view(p.about))
+            return Understanding("error", said, clause=p.about, problem=p)
         if p.kind == "not_understood":
             said = t.phrase("not_understood", clause=t.user_view(p.about))
             return Understanding("unknown", said, clause=p.about, problem=p)

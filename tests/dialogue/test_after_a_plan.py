@@ -112,3 +112,14 @@ def test_a_door_the_way_does_not_settle_is_still_asked_about(session: Session) -
     assert session.run_until_idle() and session.status != "RUNNING"
     replies = session.say("wait by the door for a minute")  # no place named: no clue
     assert [r.kind for r in replies] == ["question"] and "Which door" in replies[0].text
+
+
+@pytest.mark.parametrize(("request_", "check"), [
+    ("turn off the tv when you leave", "you leave"),
+    ("say hello if the moon is up", "the moon is up")])
+def test_a_condition_the_robot_cannot_check_is_named_with_what_it_can(
+        session: Session, request_: str, check: str) -> None:
+    """It said "I can't you leave: that needs an object" (a check read as "leave" = put)."""
+    (reply,) = session.say(request_)
+    assert reply.kind == "error" and reply.text.startswith(f"I can't check '{check}'. I can")
+    assert session.pending is None and not session.teacher.active

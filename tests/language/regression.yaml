@@ -781,3 +781,12 @@
   tree: fallback(is_on(target=tv), switch_on(target=tv))
 - say: leave the bedroom door closed
   tree: fallback(inverter(is_open(target=bedroom_door)), close(target=bedroom_door))
+# a step that starts with a verb is no check named in its middle (it checked "in the bedroom")
+- say: look in the bedroom for the book
+  tree: sequence(go_to(target=bedroom), look_for(object=book))
+# a condition no check reads is said so, with what it can check (it said "I can't you
+# leave: that needs an object", reading "leave" as put down)
+- say: turn off the tv when you leave
+  error: true
+- say: say hello if the moon is up
+  error: true
