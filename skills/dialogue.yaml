@@ -38,6 +38,7 @@ phrases:
   back_from_user: "You have {thing}: I can't take things from a person."
   holding_nothing: "Nothing: my gripper is empty."
   nothing_to_put_down: "I'm not holding anything to put down."
+  not_holding_it: "I'm not holding {thing}."
   # questions about the robot itself ("where are you?", "why did you stop?")
   where_robot: "I'm in {room}."
   where_robot_at: "I'm in {room}, at {place}."

@@ -125,6 +125,10 @@ state_checks:
   'on': [is_on, target, true]
   'off': [is_on, target, false]
 
+# The state a change ends in: "wait for the fridge to close" waits until it is closed.
+changes: {open: open, be opened: open, close: closed, be closed: closed, shut: closed,
+          be shut: closed}
+
 # "make sure the fridge is closed": closed already, or close it -- fallback(check, step).
 # The state after "is"/"are" picks the step ({thing}: the words before it); a state not
 # listed here stays a plain check ("make sure the battery is ok").
@@ -512,6 +516,11 @@ rules:
     op: wait_until
   - name: wait_for_state
     match: '^(?:wait|hold on|hang on|stand by|stay|pause),? for (?P<cond>.+? to be .+)$'
+    op: wait_until
+  # "wait for the tv to turn on", "wait for the fridge to close": the state it ends in
+  # (`words: changes`), waited for like "wait until the tv is on" (it went to the tv)
+  - name: wait_for_change
+    match: '^(?:wait|hold on|hang on|stand by|stay|pause),? for (?P<thing>.+?) to (?:(?:turn|come|switch|go|get|be turned|be switched) (?P<state>on|off)|(?P<change>open|close|shut|be opened|be closed|be shut))$'
     op: wait_until
   - name: until
     match: '^(?P<a>.+?) until (?P<cond>.+)$'

@@ -17,7 +17,7 @@ rules:
     kind: stay
     patterns:
       - "^(?:ok,? |okay,? |now,? |just )?(?:stay|wait|sit|stop|remain|stand)(?: right)? (?:there|here|put|where you are)(?: please| for me| for now)?$"
-      - "^(?:don't|do not) move(?: please)?$"
+      - "^(?:ok,? |okay,? |now,? |just |please )?(?:sit down|sit|stay|stay still|keep still|hold still|stand still|don't move|do not move)(?: please| for now)?$"
   - name: undo
     kind: undo
     patterns:

@@ -131,6 +131,10 @@ class PutRequests:
         if param != "target":
             return None
         objects = [e.id for e in found if e.kind == "object"]
+        if not before and len(named) == len(objects) == 1 and held != objects[0]:
+            # "put down the cup" with no cup in the gripper (it asked where to put it)
+            return [Reply("info", self.phrases.say("not_holding_it",
+                                                   thing=self.speaker.the(objects[0])))]
         if before and len(named) == len(objects) == 1:
             held = objects[0]
         if not held or (named and named != [held]):

@@ -65,6 +65,8 @@ class Grammar:
     state_words: Mapping[str, str] = field(default_factory=dict)
     #: a state -> the check that holds in it: "open" -> ("is_open", "target", True)
     state_checks: Mapping[str, tuple[str, str, bool]] = field(default_factory=dict)
+    #: "wait for the fridge to close": the state a change ends in ("close" -> "closed")
+    changes: Mapping[str, str] = field(default_factory=dict)
     #: "make sure X is <state>": the step that brings <state> about ({thing} is X)
     ensure_steps: Mapping[str, str] = field(default_factory=dict)
     #: "X for 10 seconds": (pattern, replacement) that turn a step into its undoing
@@ -195,6 +197,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
                       for k, v in (data.get("state_checks") or {}).items()
                       if isinstance(v, list) and len(v) == 3},
         ensure_steps={_yaml_words(k): str(v) for k, v in (data.get("ensure_steps") or {}).items()},
+        changes={_yaml_words(k): _yaml_words(v) for k, v in (data.get("changes") or {}).items()},
         undo_steps=tuple((re.compile(str(p)), str(r)) for p, r in data.get("undo_steps") or ()),
         list_split=re.compile(str(data.get("list_split", _LIST_SPLIT))),
     )

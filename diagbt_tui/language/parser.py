@@ -246,6 +246,13 @@ class Parser:
             return _make(op, [sub("cond", "check"), sub("a"), sub("b")], rule.name, connective)
         if op == "until":
             return _make(op, [sub("a"), sub("cond", "check")], rule.name, connective)
+        if op == "wait_until" and "thing" in groups:  # "wait for the fridge to close"
+            state = groups.get("state") or self.grammar.changes.get(groups.get("change", ""))
+            if not state:
+                return None
+            cond = self._span(f"{groups['thing']} is {state}", start + m.start("thing"),
+                              "check", depth + 1)
+            return _make(op, [cond], rule.name, connective)
         if op == "wait_until":
             return _make(op, [sub("cond", "check")], rule.name, connective)
         if op in ("repeat", "retry", "timeout"):

@@ -123,3 +123,21 @@ def test_a_condition_the_robot_cannot_check_is_named_with_what_it_can(
     (reply,) = session.say(request_)
     assert reply.kind == "error" and reply.text.startswith(f"I can't check '{check}'. I can")
     assert session.pending is None and not session.teacher.active
+
+
+def test_putting_down_a_thing_not_held_says_so(session: Session) -> None:
+    """It said "I can't put down the cup: that needs a room or furniture or object"."""
+    (reply,) = session.say("put down the cup")
+    assert (reply.kind, reply.text) == ("info", "I'm not holding the cup.")
+    session.say("pick up the keys")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("put down the cup")
+    assert (reply.kind, reply.text) == ("info", "I'm not holding the cup.")
+    (reply,) = session.say("put down the keys")
+    assert reply.kind == "tree"
+
+
+@pytest.mark.parametrize("text", ["sit down", "stay", "don't move", "stay where you are"])
+def test_sit_down_and_stay_are_staying(session: Session, text: str) -> None:
+    (reply,) = session.say(text)
+    assert (reply.kind, reply.text) == ("info", "OK, I'll stay here.")

@@ -790,3 +790,11 @@
   error: true
 - say: say hello if the moon is up
   error: true
+# "wait for the tv to turn on" waits for it (it went to the tv)
+- say: wait for the tv to turn on
+  tree: retry[10](sequence(wait(seconds=3), is_on(target=tv)))
+- say: wait for the fridge to close
+  tree: retry[10](sequence(wait(seconds=3), inverter(is_open(target=fridge))))
+# the robot's home is its dock
+- say: go home
+  tree: go_to(target=charging_dock)
