@@ -13,6 +13,7 @@ phrases:
   habit_hint: "You can say '{habit}', then 'try again'."
   stopped: "Stopped."
   staying: "OK, I'll stay here."
+  paused: "OK, I've stopped. Say 'continue' when I should go on."
   nothing_to_stop: "I'm not doing anything."
   nevermind: "OK, never mind."
   nothing_to_cancel: "There is nothing to cancel."

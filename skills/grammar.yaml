@@ -267,7 +267,7 @@ rules:
   # ("get the remote for me" too: with no place said, getting a thing for someone is
   # handing it over; "bring the book to the desk for me" still drops "for me")
   - name: trailing_words
-    match: '^(?!.*\b(?:fetch|get|grab|bring) (?:(?! (?:to|into|onto|and|then) |,).)+ for me$)(?P<a>.+?),? (?:please|pls|plz|now|for me|after that|then|right now|thanks|thank you|cheers|real quick|quickly|asap|as soon as possible|when you can|when you get a chance|if you can|if you could|if possible|if you do not mind)$'
+    match: '^(?!.*\b(?:fetch|get|grab|bring) (?:(?! (?:to|into|onto|and|then) |,).)+ for me$)(?P<a>.+?),? (?:please|pls|plz|now|for me|after that|then|right now|thanks|thank you|cheers|real quick|quickly|asap|as soon as possible|when you can|when you get a chance|if you can|if you could|if possible|if you do not mind|too|as well)$'
     op: same
     roles: [do, check]
   # "go to the couch and stay there" (or "sit there", "wait there"): with no time, staying

@@ -1,7 +1,7 @@
 # How a follow-up said while a tree runs edits it (the merger). Rules are tried in order;
 # the first whose pattern matches the whole (lower-cased, trimmed) sentence wins. A pattern's
 # named group `rest` is the new instruction the edit brings, parsed like any instruction.
-# Kinds: cancel, stay (cancel, said as staying), undo, resume (after a stop), again (the last request once more), habit_off,
+# Kinds: cancel, stay (cancel, said as staying), pause (a cancel while busy), undo, resume (after a stop), again (the last request once more), habit_off,
 # habit, contrast, parallel, correct, instead (a correction, else a new task), drop (the
 # steps about a thing), insert, append.
 diagbt_merge_rules: 1
@@ -18,6 +18,12 @@ rules:
     patterns:
       - "^(?:ok,? |okay,? |now,? |just )?(?:stay|wait|sit|stop|remain|stand)(?: right)? (?:there|here|put|where you are)(?: please| for me| for now)?$"
       - "^(?:ok,? |okay,? |now,? |just |please )?(?:sit down|sit|stay|stay still|keep still|hold still|stand still|don't move|do not move)(?: please| for now)?$"
+  # "wait!" while driving is a pause ("continue" carries on); with nothing running it is a
+  # wait that needs its time (it asked how long to wait while it drove on)
+  - name: pause
+    kind: pause
+    patterns:
+      - "^(?:wait|pause|hold on|hang on|hold it|one moment|just a moment|one sec|one second|wait a sec|wait a second|wait a moment|hang on a sec)(?: please)?[.!]*$"
   - name: undo
     kind: undo
     patterns:

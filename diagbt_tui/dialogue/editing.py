@@ -120,6 +120,8 @@ class LiveEdits:
         kind = match.kind
         if kind == "cancel":
             return self._cancel()
+        if kind == "pause":  # "wait!" while it drives; idle, a wait asked for
+            return self._cancel("paused") if self.busy else None
         if kind == "stay":  # "stay there": stopped where it is, or already staying
             return self._cancel("staying") if self.busy else [
                 Reply("info", self.phrases.say("staying"))]
@@ -175,7 +177,8 @@ class LiveEdits:
         if match.kind == "contrast" and normalise(rest) in ("tell me", "let me know", "tell me so"):
             thing = self.speaker.the(self._last_object) if self._last_object else "it"
             return action("say", text=self.phrases.say("tell_not_found", thing=thing))
-        understood = self._understand(rest)
+        again = self._the_same_for(rest) if match.kind == "append" else None
+        understood = self._understand(again or rest)  # "and the keys too": as asked before
         clue = self._plan_clue(understood, match.kind)
         if clue is not None:  # "first open the door": the door of the plan
             understood = self._understand(rest, {str(understood.about): clue})
@@ -195,6 +198,9 @@ class LiveEdits:
     def _idle_edit(self, rest: str) -> list[Reply]:
         """"first close the door" once the plan is done: a new task, and "the door" is the
         one door the last plan's way passed or its steps named (it asked which of four)."""
+        again = self._the_same_for(rest)
+        if again is not None:  # "and the keys too" once it brought the remote
+            return self._new_task(again)
         understood = self._understand(rest)
         about = str(getattr(understood, "about", "") or "")
         if (understood.kind == "question" and about
@@ -206,6 +212,25 @@ class LiveEdits:
                 if said != rest:
                     return self._new_task(said)
         return self._new_task(rest)
+
+    def _the_same_for(self, rest: str) -> str | None:
+        """"and the keys too" after "bring me the remote": the last request said of the
+        thing named instead of the one of its kind it named; None when `rest` is more than
+        a thing, or the request does not name one of that kind in words."""
+        from diagbt_tui.dialogue.teacher import mentions
+
+        if self.tree is None or not self._request:
+            return None
+        change = resolve.correction(rest, self.tree, (), self.entities)
+        if change is None:
+            return None
+        new = next(e for e in self.entities if e.id == change[1])
+        said = self._request
+        for start, end, entity in mentions(self._request, self.entities):
+            if entity.kind == new.kind and entity.id != new.id:
+                said = self._request[:start] + self.names[new.id] + self._request[end:]
+                break
+        return said if said != self._request else None
 
     def _plan_clue(self, understood: Any, kind: str) -> str | None:
         """Which of the things an edit's words fit the running plan means ("first open

@@ -25,7 +25,8 @@ from diagbt_tui.language.entities import Entity
 EACH_ROOM = "{each:room}"
 _ARTICLES = ("the ", "a ", "an ", "my ", "your ", "some ")
 _FILLER = frozenset({"the", "a", "an", "one", "ones", "i", "mean", "meant", "no", "please",
-                     "that", "this", "it", "is", "my", "want", "said", "oh", "sorry", "thing"})
+                     "that", "this", "it", "is", "my", "want", "said", "oh", "sorry", "thing",
+                     "too", "also", "as", "well"})
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "last": -1,
              "one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
 _IN_PHRASE = re.compile(r"\b(?:the|a|an|my|your)\s+(?:\w+[\s-]+){0,2}$", re.IGNORECASE)

@@ -24,7 +24,7 @@ from diagbt_tui.bt.spec import ArgValue, Node, NodeType, get_node, iter_nodes, s
 from diagbt_tui.errors import DiagbtError, FileFormatError
 
 EDIT_KINDS = frozenset(
-    {"cancel", "stay", "undo", "resume", "again", "drop", "habit_off", "habit", "contrast",
+    {"cancel", "stay", "pause", "undo", "resume", "again", "drop", "habit_off", "habit", "contrast",
      "parallel", "correct", "instead", "insert", "append"}
 )
 

@@ -141,3 +141,30 @@ def test_putting_down_a_thing_not_held_says_so(session: Session) -> None:
 def test_sit_down_and_stay_are_staying(session: Session, text: str) -> None:
     (reply,) = session.say(text)
     assert (reply.kind, reply.text) == ("info", "OK, I'll stay here.")
+
+
+def test_and_the_keys_too_is_the_last_request_for_the_keys(session: Session) -> None:
+    """It said "Sorry, I didn't understand 'the keys too'"."""
+    session.say("bring me the remote")
+    session.step(2.0)
+    (reply,) = session.say("and the keys too")
+    assert reply.kind == "confirm" and "give you the keys" in reply.text, reply.text
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["keys"] == "user"
+    (reply,) = session.say("and the book as well")  # once it is done: a new task
+    assert reply.kind == "tree" and "give you the book" in reply.text, reply.text
+    assert "pick up the book" in session.say("bring me the book too")[0].text
+
+
+@pytest.mark.parametrize("text", ["wait", "pause", "hold on"])
+def test_wait_while_it_drives_pauses_and_continue_goes_on(session: Session, text: str) -> None:
+    """It said "How long should I wait?" and drove on."""
+    session.say("go to the kitchen")
+    session.step(1.0)
+    (reply,) = session.say(text)
+    assert (reply.kind, reply.text) == ("confirm", "OK, I've stopped. Say 'continue' when I "
+                                                   "should go on.")
+    assert not session.busy
+    assert "carrying on" in session.say("continue")[0].text
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_room"] == "kitchen"

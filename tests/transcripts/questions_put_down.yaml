@@ -1,7 +1,8 @@
 # "put down the keys" names no place: the robot puts what it holds down where it is (or
 # where the steps before it take it), as it does before picking up something else (it
 # said "I can't put down the keys: that needs a room or furniture or object"). A thing it
-# does not hold is still asked about, unless steps before take the robot somewhere.
+# does not hold is said not held (it said "I can't put down the bowl: that needs a room
+# ..."), unless steps before take the robot somewhere.
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -13,7 +14,7 @@ turns:
       world: {holding: keys}
   - user: put down the bowl
   - expect:
-      reply: {kind: error}
+      reply: {kind: info, contains: "I'm not holding the bowl."}
   - user: put down the keys
   - expect:
       reply: {kind: tree, contains: put the keys on the shoe rack}
