@@ -89,6 +89,11 @@ rewrites:
   "switch of": "switch off"
   "shut of": "shut off"
   "power of": "power off"
+  # going next to a place is going there (it checked "I'm at the couch")
+  "go near": "go to"
+  "go close to": "go to"
+  "go next to": "go to"
+  "get close to": "go to"
   # a robot rests at its dock ("Go to sleep what?" before)
   "go to sleep": "charge"
   "go and rest": "charge"

@@ -172,6 +172,13 @@ class Grounder:
         if matches is None:
             matches = self._lexical(toks, clause)
         readings = self._by_tiers(clause, toks, matches, refs, negated, negation)
+        inside: list[Grounding] = []
+        if clause.role == "do" and readings and all(
+                r.skill is not None and r.skill.kind == "condition" for r in readings) and not any(
+                m.rank[0] for m in matches if m.skill.kind == "condition"):
+            # "look in the bedroom for the book": a step is no check named in its middle
+            # when its words read as a step by similarity (a search there)
+            inside, readings = readings, []
         # "switch the tv on and then off (again)": the step before, the other way
         bare = self._only_particles(toks) and refs.last_step is not None and any(
             t in self.particles for t in tokens(refs.last_step[1]))
@@ -183,6 +190,8 @@ class Grounder:
             similar = self._by_similarity(clause, toks, refs, negated, negation)
             if any(r.ok for r in similar) or not readings:
                 readings = similar
+        if inside and not any(r.ok for r in readings):
+            readings = inside  # "go near the window": no step by similarity either
         readings = self._in_scope(clause, toks, readings)
         if clause.role == "check" and readings and all(
                 (_only_missing(r) and r.skill is not None and r.skill.kind != "condition")
@@ -321,12 +330,10 @@ class Grounder:
             tiers.setdefault(m.rank[:3], {}).setdefault(m.skill.name, m)
         first: list[Grounding] = []
         for per_skill in tiers.values():
-            if clause.role == "do" and all(
-                    m.skill.kind == "condition" for m in per_skill.values()) and (
-                    first or not any(m.rank[0] for m in per_skill.values())):
+            if first and clause.role == "do" and all(
+                    m.skill.kind == "condition" for m in per_skill.values()):
                 # "put them down in the kitchen" with no "them" yet: a step that starts
-                # as an action is asked about, not read as the check "in the kitchen";
-                # nor is "look in the bedroom for the book" (by similarity: a search)
+                # as an action is asked about, not read as the check "in the kitchen"
                 continue
             readings = [self._fill(clause, toks, m.skill, m.used, m.by, 1.0, refs, negated,
                                    negation) for m in per_skill.values()]

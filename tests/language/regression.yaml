@@ -798,3 +798,7 @@
 # the robot's home is its dock
 - say: go home
   tree: go_to(target=charging_dock)
+- say: go near the couch
+  tree: go_to(target=couch)
+- say: go next to the fridge
+  tree: go_to(target=fridge)
