@@ -155,13 +155,16 @@ words:
               "what are you able to do", "what do you do"]
   # a question about where a thing is: answered from what the robot knows, not a task
   where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
-          "where did i leave", "where did i put"]
+          "where did i leave", "where did i put", "tell me where", "can you tell me where",
+          "could you tell me where", "do you know where", "any idea where", "have you seen"]
   # what the robot holds, and what lies on or in a place (answered, not tasks)
   holding_question: ["what are you holding", "what do you have", "what have you got",
                      "are you holding anything", "what's in your hand", "what is in your hand",
                      "what are you carrying", "what's in your gripper", "what is in your gripper"]
   what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
-               "what's inside", "what lies on", "what is there on", "what do you see on"]
+               "what's inside", "what lies on", "what is there on", "what do you see on",
+               "is anything on", "is there anything on", "is anything in",
+               "is there anything in", "anything on", "what do we have in"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening", "are you there",
              "you there", "anybody there", "anyone there"]

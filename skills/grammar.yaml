@@ -20,8 +20,8 @@
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
 #           until, wait_until, repeat, retry, timeout, check, explicit, ensure,
-#           shared_state, for_time, each_thing (see understand.py
-#           docstring).
+#           shared_state, for_time, after_time, each_thing, join (groups a and b read
+#           as one step) (see understand.py docstring).
 
 limits:
   max_chars: 2000          # longer input is refused with a message saying so
@@ -89,6 +89,13 @@ rewrites:
   "switch of": "switch off"
   "shut of": "shut off"
   "power of": "power off"
+  # "until you find them": until it sees them (it did not understand "you find them")
+  "until you find": "until you see"
+  "until you have found": "until you see"
+  "till you find": "until you see"
+  # stopping at a place on the way is going there (it checked "I'm at the couch")
+  "stop at": "go to"
+  "stop by": "go to"
   # going next to a place is going there (it checked "I'm at the couch")
   "go near": "go to"
   "go close to": "go to"
@@ -272,7 +279,7 @@ rules:
   # ("get the remote for me" too: with no place said, getting a thing for someone is
   # handing it over; "bring the book to the desk for me" still drops "for me")
   - name: trailing_words
-    match: '^(?!.*\b(?:fetch|get|grab|bring) (?:(?! (?:to|into|onto|and|then) |,).)+ for me$)(?P<a>.+?),? (?:please|pls|plz|now|for me|after that|then|right now|thanks|thank you|cheers|real quick|quickly|asap|as soon as possible|when you can|when you get a chance|if you can|if you could|if possible|if you do not mind|too|as well)$'
+    match: '^(?!.*\b(?:fetch|get|grab|bring) (?:(?! (?:to|into|onto|and|then) |,).)+ for me$)(?P<a>.+?),? (?:please|pls|plz|now|for me|after that|then|right now|thanks|thank you|cheers|real quick|quickly|asap|as soon as possible|when you can|when you get a chance|if you can|if you could|if possible|if you do not mind|too|as well|when you are done|once you are done|when you are finished|when you have finished)$'
     op: same
     roles: [do, check]
   # "go to the couch and stay there" (or "sit there", "wait there"): with no time, staying
@@ -478,6 +485,11 @@ rules:
     roles: [do, check]
   # "bring the remote from the couch", "take the apple out of the fridge": where a thing
   # is taken from is not where it goes (bring and take also put things somewhere)
+  # "take the cup from the counter to the sink": where it goes, not where it is (it put
+  # the cup on the counter); the words a and b are read as one step
+  - name: taken_from_to
+    match: '^(?P<a>(?:bring|take|get|fetch|grab|carry|move|put) (?:(?! (?:from|off|out of|to|into|onto|over to) ).)+?) (?:from|off|off of|out of) (?:(?! (?:to|into|onto|over to) ).)+? (?P<b>(?:to|into|onto|over to) .+)$'
+    op: join
   - name: taken_from
     match: '^(?P<a>(?:bring|take|get|fetch|grab|carry|collect) (?:(?! (?:to|into|onto|over to) ).)+?) (?:from|off|off of|out of) (?:(?! (?:to|into|onto|over to) ).)+$'
     op: same

@@ -100,6 +100,8 @@ rules:
       - "^and (?P<rest>.+)$"
       # "tell me when you're done": the grammar reads it as a step that says so, at the end
       - "^(?P<rest>(?:and )?(?:tell me|let me know) when you(?:'re| are| have) (?:done|finished))$"
+      # "come back when you're done": after the plan
+      - "^(?:and )?(?P<rest>.+?),? (?:when|once|after) you(?:'re| are| have) (?:done|finished)$"
 
 # Habits: conditions said once that stay in force for the session until revoked. `guards`
 # names the action every one of whose calls still to run gets wrapped in `tree`, where

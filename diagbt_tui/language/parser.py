@@ -203,6 +203,9 @@ class Parser:
         op = rule.op
         if op == "same":
             return sub("a")
+        if op == "join":  # "take the cup from the counter to the sink": a and b, one step
+            joined = " ".join(groups[p] for p in rule.parts if p in groups)
+            return self._span(joined, start + m.start(rule.parts[0]), role, depth + 1)
         if op == "explicit":
             return self._explicit(rule, groups, start + m.start("rest"), depth, text)
         if op == "check":

@@ -168,3 +168,21 @@ def test_wait_while_it_drives_pauses_and_continue_goes_on(session: Session, text
     assert "carrying on" in session.say("continue")[0].text
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["robot_room"] == "kitchen"
+
+
+@pytest.mark.parametrize(("text", "answer"), [
+    ("tell me where the keys are", "The keys are on the shoe rack."),
+    ("do you know where the remote is?", "The remote is on the couch."),
+    ("is anything on the couch?", "The remote and the pillow are on the couch.")])
+def test_a_question_put_as_a_request_is_answered(session: Session, text: str,
+                                                  answer: str) -> None:
+    """It said "'where the keys are'" out loud, or "I can't is anything on the couch"."""
+    (reply,) = session.say(text)
+    assert (reply.kind, reply.text) == ("info", answer)
+
+
+def test_come_back_when_you_are_done_comes_back_after_the_plan(session: Session) -> None:
+    session.say("go to the kitchen")
+    session.step(1.0)
+    (reply,) = session.say("come back when you're done")
+    assert reply.kind == "confirm" and reply.text == "OK, after that I'll go to you."

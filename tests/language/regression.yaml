@@ -802,3 +802,12 @@
   tree: go_to(target=couch)
 - say: go next to the fridge
   tree: go_to(target=fridge)
+# where a thing is taken from is not where it goes (it put the cup on the counter)
+- say: take the cup from the counter to the sink
+  tree: place(object=cup, target=sink)
+- say: look for the keys until you find them
+  tree: retry[10](sequence(look_for(object=keys), is_visible(object=keys)))
+- say: stop at the couch
+  tree: go_to(target=couch)
+- say: come back when you are done
+  tree: go_to(target=user)
