@@ -49,6 +49,9 @@ phrases:
   sees_nothing: "I can't see anything I know from here."
   why_done: "I didn't stop: I finished what you asked ({plan})."
   why_stopped: "You asked me to stop. Say 'undo' to carry on, or tell me what to do."
+  # "did you do it?", "are you done?" once a task ended
+  done_yes: "Yes, I finished what you asked ({plan})."
+  done_no: "No, I couldn't finish: {reason}."
   things_there: "{things} {be} {where} {place}."
   nothing_there: "I don't know of anything {where} {place}."
 
@@ -197,6 +200,11 @@ words:
   # raining?", "do you like music?")
   yes_no_question: [is, are, am, was, were, does, did, "do you", "do i", "do we", "do they",
                     "don't you", "have you", "has", "is there", "are there"]
+  # whether the last task got done (answered from how it ended)
+  done_question: ["did you do it", "did you do that", "did it work", "did that work",
+                  "are you done", "are you finished", "have you finished", "did you finish",
+                  "is it done", "is that done", "did you manage", "did you manage it",
+                  "have you done it", "are you done yet", "did it go well"]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 

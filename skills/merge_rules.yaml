@@ -71,6 +71,8 @@ rules:
       - "^(?:no,? |sorry,? |oops,? )?i (?:meant|mean) (?P<rest>.+)$"
       - "^(?:no,? |not that,? )(?:i want |i said )?(?P<rest>(?:the |my |a )?.+)$"
       - "^(?:make it|change it to) (?P<rest>.+)$"
+      # "actually, the bathroom": a thing alone after "actually" corrects the plan's
+      - "^actually,? (?P<rest>(?:the|my|a|an) [a-z ]+)$"
   # "actually, turn on the stove instead": a correction when the plan has a thing of the
   # same kind (the tv), else the new instruction instead of the plan
   - name: instead

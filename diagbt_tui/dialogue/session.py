@@ -426,6 +426,8 @@ class Session(LiveEdits, PutRequests):
             return self._doing()
         if self.phrases.is_word("why_question", said):
             return self._why()
+        if self.phrases.is_word("done_question", said):
+            return self._did_it()
         for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
                        self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
@@ -452,6 +454,22 @@ class Session(LiveEdits, PutRequests):
             return self.phrases.say("why_done", plan=self.speaker.plan(self.running.spec))
         if snap.status is Status.FAILURE:
             return self.phrases.say("failed",
+                                    reason=self._failure_reason(snap, self._failed_step(snap)))
+        return self.phrases.say("why_stopped")
+
+    def _did_it(self) -> str:
+        """"did you do it?": yes with the plan, or no with why; what runs, or that it
+        stopped, as for "why did you stop?"."""
+        if self.busy or self.running is None:
+            return self._doing()
+        snap = self._snapshot or self.running.snapshot()
+        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
+        if answer is not None:
+            return answer
+        if snap.status is Status.SUCCESS:
+            return self.phrases.say("done_yes", plan=self.speaker.plan(self.running.spec))
+        if snap.status is Status.FAILURE:
+            return self.phrases.say("done_no",
                                     reason=self._failure_reason(snap, self._failed_step(snap)))
         return self.phrases.say("why_stopped")
 

@@ -186,3 +186,24 @@ def test_come_back_when_you_are_done_comes_back_after_the_plan(session: Session)
     session.step(1.0)
     (reply,) = session.say("come back when you're done")
     assert reply.kind == "confirm" and reply.text == "OK, after that I'll go to you."
+
+
+def test_did_you_do_it_is_answered_from_how_the_task_ended(session: Session) -> None:
+    """It said "Sorry, I didn't understand 'did you do it?'"."""
+    session.say("switch off the tv")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("did you do it?")
+    assert reply.text == "Yes, I finished what you asked (switch off the tv)."
+    session.say("go to the bedroom")  # the box blocks the way
+    assert session.run_until_idle() and session.status == "FAILURE"
+    (reply,) = session.say("did it work?")
+    assert reply.text.startswith("No, I couldn't finish: blocked by box")
+
+
+def test_actually_and_a_place_corrects_the_running_plan(session: Session) -> None:
+    """It said "I can't the bathroom: that needs a door or container"."""
+    session.say("go to the kitchen")
+    session.step(1.0)
+    (reply,) = session.say("actually, the living room")
+    assert (reply.kind, reply.text) == ("confirm", "OK, the living room instead of the kitchen.")
+    assert session.run_until_idle() and session.facts()["robot_room"] == "living_room"
