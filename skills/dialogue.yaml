@@ -72,6 +72,7 @@ phrases:
   identity: "I'm the robot of this home: you teach me by talking to me. Ask 'what can you do', or tell me what to do."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
   needs_number: "How long should I {verb}? Say it again with a time, like '{verb} 5 seconds'."
+  what_to_do_with: "What should I do with {thing}? Say it again with what to do, like 'go to {thing}'."
   wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
   nothing_left: "OK. That leaves nothing to do."
   cant_do: "I can't {what}. I can {abilities}. Shall I learn it? (say yes and teach me, or no)"

@@ -686,6 +686,8 @@ class Session(LiveEdits, PutRequests):
                                                    kind=kind))
         need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"
         step = str(getattr(problem, "about", "") or request)  # the step, not the whole request
+        if set(normalise(step).split()[:1]) & NOT_A_VERB:  # "the bathroom": no verb
+            return Reply("error", self.phrases.say("what_to_do_with", thing=you_form(step)))
         return Reply("error", self.phrases.say("wrong_thing", what=you_form(step), need=need))
 
     def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],

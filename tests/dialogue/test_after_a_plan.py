@@ -207,3 +207,10 @@ def test_actually_and_a_place_corrects_the_running_plan(session: Session) -> Non
     (reply,) = session.say("actually, the living room")
     assert (reply.kind, reply.text) == ("confirm", "OK, the living room instead of the kitchen.")
     assert session.run_until_idle() and session.facts()["robot_room"] == "living_room"
+
+
+def test_a_thing_alone_is_asked_what_to_do_with(session: Session) -> None:
+    """It said "I can't the bathroom: that needs a door or container"."""
+    (reply,) = session.say("the bathroom")
+    assert reply.text == ("What should I do with the bathroom? Say it again with what to do, "
+                          "like 'go to the bathroom'.")
