@@ -188,7 +188,8 @@ words:
   battery_question: ["how is your battery", "how's your battery", "what is your battery",
                      "what's your battery", "how much battery", "battery level", "your battery",
                      "how much charge", "how charged are you", "is your battery low",
-                     "do you need charging", "do you need to charge"]
+                     "do you need charging", "do you need to charge", "check the battery",
+                     "check your battery"]
   see_question: ["what do you see", "what can you see", "what do you see now",
                  "what can you see now", "what is in sight", "what's in sight",
                  "what are you looking at", "do you see anything", "can you see anything"]

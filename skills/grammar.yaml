@@ -501,6 +501,10 @@ rules:
   # --- frames that end a step (a check prefix only takes one step) ---------------------
   # "is the fridge closed?", "are the keys on the shoe rack?": a question is a check (the
   # session answers it once it ran), so its state word keeps its meaning ("closed" = not open)
+  # "is the fridge open or closed?": the first state asked (it read "closed" as a step)
+  - name: question_either_state
+    match: '^(?P<cond>(?:is|are) (?:the|a|an|my|your|this|that|these|those|all|both|each|every) [^,]+? (?:open|closed|shut|on|off)) or (?:open|closed|shut|on|off|not)\s*\??$'
+    op: check
   - name: question_state
     match: '^(?P<cond>(?:is|are) (?:the|a|an|my|your|this|that|these|those|all|both|each|every) [^,]+?)\s*\??$'
     op: check

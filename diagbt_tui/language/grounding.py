@@ -44,8 +44,9 @@ __all__ = ["ENTITY_TYPES", "EntityIndex", "Grounder", "Grounding", "Mention", "P
            "References", "ground_clause", "tokens"]
 
 #: A skill's `scope` -> the kinds of place its step goes to first when it names one:
-#: `room` acts in the robot's room (look_for), `here` just where the robot is (wait).
-_GOES_FIRST = {"room": ("room",), "here": ("room", "furniture", "door")}
+#: `room` acts in the robot's room (look_for: "on the couch" goes to the couch first),
+#: `here` just where the robot is (wait).
+_GOES_FIRST = {"room": ("room", "furniture"), "here": ("room", "furniture", "door")}
 
 
 @dataclass(frozen=True)

@@ -173,7 +173,8 @@ def test_wait_while_it_drives_pauses_and_continue_goes_on(session: Session, text
 @pytest.mark.parametrize(("text", "answer"), [
     ("tell me where the keys are", "The keys are on the shoe rack."),
     ("do you know where the remote is?", "The remote is on the couch."),
-    ("is anything on the couch?", "The remote and the pillow are on the couch.")])
+    ("is anything on the couch?", "The remote and the pillow are on the couch."),
+    ("check the battery", "My battery is at 100%.")])
 def test_a_question_put_as_a_request_is_answered(session: Session, text: str,
                                                   answer: str) -> None:
     """It said "'where the keys are'" out loud, or "I can't is anything on the couch"."""

@@ -811,3 +811,8 @@
   tree: go_to(target=couch)
 - say: come back when you are done
   tree: go_to(target=user)
+- say: is the fridge open or closed?
+  tree: is_open(target=fridge)
+# a search on a piece of furniture goes there first (it searched where it was)
+- say: look for the remote on the couch
+  tree: sequence(go_to(target=couch), look_for(object=remote))
