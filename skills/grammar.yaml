@@ -294,6 +294,14 @@ rules:
   - name: question_see
     match: '^(?:can|could|do) (?P<cond>you (?:see|know where|remember where) [^,]+?)\s*\??$'
     op: check
+  # "announce that dinner is ready", "say hello to me": the words to say, without the
+  # "that" or the listener (it said 'that dinner is ready', 'hello to me')
+  - name: say_that
+    match: '^(?P<a>say|announce|shout|tell (?:me|us|everyone)) that (?P<b>[^,]+)$'
+    op: join
+  - name: say_to_me
+    match: '^(?P<a>say) (?P<b>(?:(?! (?:and|then|if|when|while|until) )[^,])+?) to (?:me|us)$'
+    op: join
   - name: polite_request
     match: '^(?:would you mind|do you mind|can you|could you|would you|will you|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
     op: same

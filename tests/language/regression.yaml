@@ -816,3 +816,7 @@
 # a search on a piece of furniture goes there first (it searched where it was)
 - say: look for the remote on the couch
   tree: sequence(go_to(target=couch), look_for(object=remote))
+- say: announce that dinner is ready
+  tree: say(text=dinner is ready)
+- say: say hello to me
+  tree: say(text=hello)
