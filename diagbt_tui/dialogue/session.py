@@ -681,6 +681,8 @@ class Session(LiveEdits, PutRequests):
             skill = str(getattr(problem, "skill", "") or you_form(request).strip())
             return Reply("error", self.phrases.say("needs_number", verb=skill.replace("_", " ")))
         if not mentions(request, self.entities):  # "switch on": nothing named at all
+            if not _has_verb(request):  # "it's dark in here": no step at all
+                return Reply("error", self.phrases.say("not_understood", text=request))
             verb = you_form(request).strip()
             return Reply("error", self.phrases.say("needs_thing", verb=capitalised(verb),
                                                    kind=kind))

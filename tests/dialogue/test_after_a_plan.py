@@ -215,3 +215,9 @@ def test_a_thing_alone_is_asked_what_to_do_with(session: Session) -> None:
     (reply,) = session.say("the bathroom")
     assert reply.text == ("What should I do with the bathroom? Say it again with what to do, "
                           "like 'go to the bathroom'.")
+
+
+def test_words_with_no_step_are_not_understood_not_asked_what(session: Session) -> None:
+    """It said "It's dark in here what? Say it again with the room you mean"."""
+    (reply,) = session.say("it's dark in here")
+    assert reply.text == "Sorry, I didn't understand 'it's dark in here'."
