@@ -8,8 +8,12 @@ phrases:
   repaired: "I'll {plan}."
   done: "Done."
   failed: "I couldn't finish: {reason}."
+  # a step with a time limit ("look for the keys for 10 seconds") still running at the end
+  timed_out: "the time was up: I couldn't {step} within {duration}"
   habit_hint: "You can say '{habit}', then 'try again'."
   stopped: "Stopped."
+  staying: "OK, I'll stay here."
+  paused: "OK, I've stopped. Say 'continue' when I should go on."
   nothing_to_stop: "I'm not doing anything."
   nevermind: "OK, never mind."
   nothing_to_cancel: "There is nothing to cancel."
@@ -35,6 +39,7 @@ phrases:
   back_from_user: "You have {thing}: I can't take things from a person."
   holding_nothing: "Nothing: my gripper is empty."
   nothing_to_put_down: "I'm not holding anything to put down."
+  not_holding_it: "I'm not holding {thing}."
   # questions about the robot itself ("where are you?", "why did you stop?")
   where_robot: "I'm in {room}."
   where_robot_at: "I'm in {room}, at {place}."
@@ -44,6 +49,9 @@ phrases:
   sees_nothing: "I can't see anything I know from here."
   why_done: "I didn't stop: I finished what you asked ({plan})."
   why_stopped: "You asked me to stop. Say 'undo' to carry on, or tell me what to do."
+  # "did you do it?", "are you done?" once a task ended
+  done_yes: "Yes, I finished what you asked ({plan})."
+  done_no: "No, I couldn't finish: {reason}."
   things_there: "{things} {be} {where} {place}."
   nothing_there: "I don't know of anything {where} {place}."
 
@@ -64,6 +72,7 @@ phrases:
   identity: "I'm the robot of this home: you teach me by talking to me. Ask 'what can you do', or tell me what to do."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
   needs_number: "How long should I {verb}? Say it again with a time, like '{verb} 5 seconds'."
+  what_to_do_with: "What should I do with {thing}? Say it again with what to do, like 'go to {thing}'."
   wrong_thing: "I can't {what}: that needs {need}. Say it again with the one you mean."
   nothing_left: "OK. That leaves nothing to do."
   cant_do: "I can't {what}. I can {abilities}. Shall I learn it? (say yes and teach me, or no)"
@@ -150,13 +159,16 @@ words:
               "what are you able to do", "what do you do"]
   # a question about where a thing is: answered from what the robot knows, not a task
   where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
-          "where did i leave", "where did i put"]
+          "where did i leave", "where did i put", "tell me where", "can you tell me where",
+          "could you tell me where", "do you know where", "any idea where", "have you seen"]
   # what the robot holds, and what lies on or in a place (answered, not tasks)
   holding_question: ["what are you holding", "what do you have", "what have you got",
                      "are you holding anything", "what's in your hand", "what is in your hand",
                      "what are you carrying", "what's in your gripper", "what is in your gripper"]
   what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
-               "what's inside", "what lies on", "what is there on", "what do you see on"]
+               "what's inside", "what lies on", "what is there on", "what do you see on",
+               "is anything on", "is there anything on", "is anything in",
+               "is there anything in", "anything on", "what do we have in"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening", "are you there",
              "you there", "anybody there", "anyone there"]
@@ -176,7 +188,8 @@ words:
   battery_question: ["how is your battery", "how's your battery", "what is your battery",
                      "what's your battery", "how much battery", "battery level", "your battery",
                      "how much charge", "how charged are you", "is your battery low",
-                     "do you need charging", "do you need to charge"]
+                     "do you need charging", "do you need to charge", "check the battery",
+                     "check your battery"]
   see_question: ["what do you see", "what can you see", "what do you see now",
                  "what can you see now", "what is in sight", "what's in sight",
                  "what are you looking at", "do you see anything", "can you see anything"]
@@ -189,6 +202,11 @@ words:
   # raining?", "do you like music?")
   yes_no_question: [is, are, am, was, were, does, did, "do you", "do i", "do we", "do they",
                     "don't you", "have you", "has", "is there", "are there"]
+  # whether the last task got done (answered from how it ended)
+  done_question: ["did you do it", "did you do that", "did it work", "did that work",
+                  "are you done", "are you finished", "have you finished", "did you finish",
+                  "is it done", "is that done", "did you manage", "did you manage it",
+                  "have you done it", "are you done yet", "did it go well"]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 

@@ -20,8 +20,8 @@
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
 #           until, wait_until, repeat, retry, timeout, check, explicit, ensure,
-#           shared_state, for_time, each_thing (see understand.py
-#           docstring).
+#           shared_state, for_time, after_time, each_thing, join (groups a and b read
+#           as one step) (see understand.py docstring).
 
 limits:
   max_chars: 2000          # longer input is refused with a message saying so
@@ -89,6 +89,18 @@ rewrites:
   "switch of": "switch off"
   "shut of": "shut off"
   "power of": "power off"
+  # "until you find them": until it sees them (it did not understand "you find them")
+  "until you find": "until you see"
+  "until you have found": "until you see"
+  "till you find": "until you see"
+  # stopping at a place on the way is going there (it checked "I'm at the couch")
+  "stop at": "go to"
+  "stop by": "go to"
+  # going next to a place is going there (it checked "I'm at the couch")
+  "go near": "go to"
+  "go close to": "go to"
+  "go next to": "go to"
+  "get close to": "go to"
   # a robot rests at its dock ("Go to sleep what?" before)
   "go to sleep": "charge"
   "go and rest": "charge"
@@ -124,6 +136,10 @@ state_checks:
   closed: [is_open, target, false]
   'on': [is_on, target, true]
   'off': [is_on, target, false]
+
+# The state a change ends in: "wait for the fridge to close" waits until it is closed.
+changes: {open: open, be opened: open, close: closed, be closed: closed, shut: closed,
+          be shut: closed}
 
 # "make sure the fridge is closed": closed already, or close it -- fallback(check, step).
 # The state after "is"/"are" picks the step ({thing}: the words before it); a state not
@@ -199,6 +215,10 @@ words:
   # "say hello for 10 seconds" what to say (for_a_time leaves them as they are).
   timed_steps: [wait, pause, hold on, hang on, stand by, stay, sit tight, sleep, idle, remain,
                 say, tell, speak, announce, shout, report, notify, inform]
+  # Steps that end by themselves (a search): a time said after them is how long they may
+  # take, "look for the keys for 10 seconds" is timeout(look_for(keys), 10) (it looked,
+  # then waited 10 seconds)
+  bounded_steps: [look for, look around, search, scan, hunt for, seek, check for]
   # A step of a skill that acts where the robot is (`scope` room or here) naming a place
   # besides its arguments ("look for the keys in the kitchen", "wait on the couch for a
   # minute") goes there first with this skill and parameter: go_to(target: kitchen).
@@ -259,15 +279,29 @@ rules:
   # ("get the remote for me" too: with no place said, getting a thing for someone is
   # handing it over; "bring the book to the desk for me" still drops "for me")
   - name: trailing_words
-    match: '^(?!.*\b(?:fetch|get|grab|bring) (?:(?! (?:to|into|onto|and|then) |,).)+ for me$)(?P<a>.+?),? (?:please|pls|plz|now|for me|after that|then|right now|thanks|thank you|cheers|real quick|quickly|asap|as soon as possible|when you can|when you get a chance|if you can|if you could|if possible|if you do not mind)$'
+    match: '^(?!.*\b(?:fetch|get|grab|bring) (?:(?! (?:to|into|onto|and|then) |,).)+ for me$)(?P<a>.+?),? (?:please|pls|plz|now|for me|after that|then|right now|thanks|thank you|cheers|real quick|quickly|asap|as soon as possible|when you can|when you get a chance|if you can|if you could|if possible|if you do not mind|too|as well|when you are done|once you are done|when you are finished|when you have finished)$'
     op: same
     roles: [do, check]
+  # "go to the couch and stay there" (or "sit there", "wait there"): with no time, staying
+  # where the plan ends is what the robot does once it is done; the last step is the plan
+  # ("stay there for 10 seconds" keeps its time; in the middle of a plan it asks how long)
+  - name: stay_there_at_end
+    match: '^(?P<a>.+?)(?:,|,? and)(?: then)? (?:stay|sit|sit down|wait|remain|rest|stay put|keep still|stand)(?: for (?:me|us))?(?: right)? (?:there|here)(?: for (?:me|us))?$'
+    op: same
   # A yes/no question about what the robot sees or knows is a check (the session answers
   # it once it ran): "can you see the keys?", "do you know where the phone is?"; before
   # the polite request below, which would read "can you" as "please".
   - name: question_see
     match: '^(?:can|could|do) (?P<cond>you (?:see|know where|remember where) [^,]+?)\s*\??$'
     op: check
+  # "announce that dinner is ready", "say hello to me": the words to say, without the
+  # "that" or the listener (it said 'that dinner is ready', 'hello to me')
+  - name: say_that
+    match: '^(?P<a>say|announce|shout|tell (?:me|us|everyone)) that (?P<b>[^,]+)$'
+    op: join
+  - name: say_to_me
+    match: '^(?P<a>say) (?P<b>(?:(?! (?:and|then|if|when|while|until) )[^,])+?) to (?:me|us)$'
+    op: join
   - name: polite_request
     match: '^(?:would you mind|do you mind|can you|could you|would you|will you|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
     op: same
@@ -363,6 +397,9 @@ rules:
   - name: within_front
     match: '^(?:within|in at most|in under|in less than|in no more than) (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b,? (?P<a>.+)$'
     op: timeout
+  - name: after_a_time_front
+    match: '^in (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})(?: time| from now)?,? (?P<a>.+)$'
+    op: after_time
   - name: attempt_prefix
     match: '^(?:try to|try and|attempt to|do try to)[,]? (?P<a>.+)$'
     op: same
@@ -414,6 +451,10 @@ rules:
   # "make sure the fridge is closed", "ensure that the tv and the stove are off, then
   # ...": ensure_steps above (before the sequence rule, which would split at "and"); b is
   # the rest of the plan
+  # "leave the fridge open", "keep the tv on": make sure it is (it checked it was open)
+  - name: kept_in_a_state
+    match: '^(?:leave|keep)(?P<cond>(?P<thing> (?:{words:determiners}) (?:(?! (?:is|are) ).)+?) (?P<state>open|opened|closed|shut|on|off|switched on|switched off|turned on|turned off))$'
+    op: ensure
   - name: ensure
     match: '^(?:make sure|ensure|be sure|see to it)(?: that)? (?P<cond>(?P<thing>(?:(?! (?:is|are) ).)+?) (?:is|are)(?: still)? (?P<state>\w+(?: on| off)?))(?:(?:,? and then|,? then|,? and|,) (?P<b>.+))?$'
     op: ensure
@@ -452,6 +493,11 @@ rules:
     roles: [do, check]
   # "bring the remote from the couch", "take the apple out of the fridge": where a thing
   # is taken from is not where it goes (bring and take also put things somewhere)
+  # "take the cup from the counter to the sink": where it goes, not where it is (it put
+  # the cup on the counter); the words a and b are read as one step
+  - name: taken_from_to
+    match: '^(?P<a>(?:bring|take|get|fetch|grab|carry|move|put) (?:(?! (?:from|off|out of|to|into|onto|over to) ).)+?) (?:from|off|off of|out of) (?:(?! (?:to|into|onto|over to) ).)+? (?P<b>(?:to|into|onto|over to) .+)$'
+    op: join
   - name: taken_from
     match: '^(?P<a>(?:bring|take|get|fetch|grab|carry|collect) (?:(?! (?:to|into|onto|over to) ).)+?) (?:from|off|off of|out of) (?:(?! (?:to|into|onto|over to) ).)+$'
     op: same
@@ -463,6 +509,10 @@ rules:
   # --- frames that end a step (a check prefix only takes one step) ---------------------
   # "is the fridge closed?", "are the keys on the shoe rack?": a question is a check (the
   # session answers it once it ran), so its state word keeps its meaning ("closed" = not open)
+  # "is the fridge open or closed?": the first state asked (it read "closed" as a step)
+  - name: question_either_state
+    match: '^(?P<cond>(?:is|are) (?:the|a|an|my|your|this|that|these|those|all|both|each|every) [^,]+? (?:open|closed|shut|on|off)) or (?:open|closed|shut|on|off|not)\s*\??$'
+    op: check
   - name: question_state
     match: '^(?P<cond>(?:is|are) (?:the|a|an|my|your|this|that|these|those|all|both|each|every) [^,]+?)\s*\??$'
     op: check
@@ -496,6 +546,11 @@ rules:
   - name: wait_for_state
     match: '^(?:wait|hold on|hang on|stand by|stay|pause),? for (?P<cond>.+? to be .+)$'
     op: wait_until
+  # "wait for the tv to turn on", "wait for the fridge to close": the state it ends in
+  # (`words: changes`), waited for like "wait until the tv is on" (it went to the tv)
+  - name: wait_for_change
+    match: '^(?:wait|hold on|hang on|stand by|stay|pause),? for (?P<thing>.+?) to (?:(?:turn|come|switch|go|get|be turned|be switched) (?P<state>on|off)|(?P<change>open|close|shut|be opened|be closed|be shut))$'
+    op: wait_until
   - name: until
     match: '^(?P<a>.+?) until (?P<cond>.+)$'
     op: until
@@ -519,6 +574,11 @@ rules:
   - name: for_a_time
     match: '^(?P<a>.+?),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: for_time
+  # "switch off the tv in 10 minutes", "in 5 minutes, turn off the stove": that long from
+  # now (it switched it off at once); "in at most 10 seconds" is a time limit (within)
+  - name: after_a_time
+    match: '^(?P<a>.+?),? in (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})(?: time| from now)?$'
+    op: after_time
   - name: within
     match: '^(?P<a>.+?),? (?:within|in at most|for at most|for up to|in under|in less than) (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: timeout

@@ -1,7 +1,7 @@
 # How a follow-up said while a tree runs edits it (the merger). Rules are tried in order;
 # the first whose pattern matches the whole (lower-cased, trimmed) sentence wins. A pattern's
 # named group `rest` is the new instruction the edit brings, parsed like any instruction.
-# Kinds: cancel, undo, resume (after a stop), again (the last request once more), habit_off,
+# Kinds: cancel, stay (cancel, said as staying), pause (a cancel while busy), undo, resume (after a stop), again (the last request once more), habit_off,
 # habit, contrast, parallel, correct, instead (a correction, else a new task), drop (the
 # steps about a thing), insert, append.
 diagbt_merge_rules: 1
@@ -11,6 +11,19 @@ rules:
     kind: cancel
     patterns:
       - "^(?:stop|halt|freeze|stop it|stop moving|stop now|stop that|wait stop)$"
+  # "stay there" while driving stops where the robot is; with nothing running it is
+  # where it stays anyway (it asked how long to wait)
+  - name: stay
+    kind: stay
+    patterns:
+      - "^(?:ok,? |okay,? |now,? |just )?(?:stay|wait|sit|stop|remain|stand)(?: right)? (?:there|here|put|where you are)(?: please| for me| for now)?$"
+      - "^(?:ok,? |okay,? |now,? |just |please )?(?:sit down|sit|stay|stay still|keep still|hold still|stand still|don't move|do not move)(?: please| for now)?$"
+  # "wait!" while driving is a pause ("continue" carries on); with nothing running it is a
+  # wait that needs its time (it asked how long to wait while it drove on)
+  - name: pause
+    kind: pause
+    patterns:
+      - "^(?:wait|pause|hold on|hang on|hold it|one moment|just a moment|one sec|one second|wait a sec|wait a second|wait a moment|hang on a sec)(?: please)?[.!]*$"
   - name: undo
     kind: undo
     patterns:
@@ -58,6 +71,8 @@ rules:
       - "^(?:no,? |sorry,? |oops,? )?i (?:meant|mean) (?P<rest>.+)$"
       - "^(?:no,? |not that,? )(?:i want |i said )?(?P<rest>(?:the |my |a )?.+)$"
       - "^(?:make it|change it to) (?P<rest>.+)$"
+      # "actually, the bathroom": a thing alone after "actually" corrects the plan's
+      - "^actually,? (?P<rest>(?:the|my|a|an) [a-z ]+)$"
   # "actually, turn on the stove instead": a correction when the plan has a thing of the
   # same kind (the tv), else the new instruction instead of the plan
   - name: instead
@@ -87,6 +102,8 @@ rules:
       - "^and (?P<rest>.+)$"
       # "tell me when you're done": the grammar reads it as a step that says so, at the end
       - "^(?P<rest>(?:and )?(?:tell me|let me know) when you(?:'re| are| have) (?:done|finished))$"
+      # "come back when you're done": after the plan
+      - "^(?:and )?(?P<rest>.+?),? (?:when|once|after) you(?:'re| are| have) (?:done|finished)$"
 
 # Habits: conditions said once that stay in force for the session until revoked. `guards`
 # names the action every one of whose calls still to run gets wrapped in `tree`, where

@@ -30,6 +30,7 @@ from diagbt_tui.bt.spec import (
     Node,
     NodeType,
     action,
+    iter_nodes,
     parent_id,
     sequence,
 )
@@ -68,6 +69,8 @@ from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import EditOp, Merger
+from diagbt_tui.language.references import tokens
+from diagbt_tui.language.templates import duration
 from diagbt_tui.memory.skill import Skill
 
 log = logging.getLogger(__name__)
@@ -162,6 +165,8 @@ class Session(LiveEdits, PutRequests):
         self._request = ""
         self._planned: Node | None = None  # the plan `_request` became (habit guards off)
         self._again_from: Node | None = None  # the edited plan "try again" planned last
+        self._said: list[Node] = []  # the steps the user asked for (no repairs), edits too
+        self._way_doors: list[str] = []  # the doors the last plan passes or names
         self._heard = ""
         self._knowledge: Any = None
         self.last_edit_ids: tuple[str, ...] = ()
@@ -272,8 +277,17 @@ class Session(LiveEdits, PutRequests):
         """Why a failed tree failed: its failed step's (`_failed_step`) feedback, else the
         step itself, else the check that held."""
         if failed is None:
-            return _held_check(snap)
+            return self._timed_out(snap) or _held_check(snap)
         return failed.feedback or self.speaker.step(failed.node)
+
+    def _timed_out(self, snap: Snapshot) -> str | None:
+        """"look for the keys for 10 seconds" cut short: the step and its time limit."""
+        limit = next((s.node for s in reversed(snap.nodes) if s.status is Status.FAILURE
+                      and s.node.type is NodeType.TIMEOUT and s.node.children), None)
+        if limit is None:
+            return None
+        return self.phrases.say("timed_out", step=self.speaker.step(limit.children[0]),
+                                duration=duration(limit.seconds))
 
     def _failed_step(self, snap: Snapshot) -> Any:
         """The failed leaf, or the step a habit guards when the guard failed only because
@@ -412,6 +426,8 @@ class Session(LiveEdits, PutRequests):
             return self._doing()
         if self.phrases.is_word("why_question", said):
             return self._why()
+        if self.phrases.is_word("done_question", said):
+            return self._did_it()
         for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
                        self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
@@ -438,6 +454,22 @@ class Session(LiveEdits, PutRequests):
             return self.phrases.say("why_done", plan=self.speaker.plan(self.running.spec))
         if snap.status is Status.FAILURE:
             return self.phrases.say("failed",
+                                    reason=self._failure_reason(snap, self._failed_step(snap)))
+        return self.phrases.say("why_stopped")
+
+    def _did_it(self) -> str:
+        """"did you do it?": yes with the plan, or no with why; what runs, or that it
+        stopped, as for "why did you stop?"."""
+        if self.busy or self.running is None:
+            return self._doing()
+        snap = self._snapshot or self.running.snapshot()
+        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
+        if answer is not None:
+            return answer
+        if snap.status is Status.SUCCESS:
+            return self.phrases.say("done_yes", plan=self.speaker.plan(self.running.spec))
+        if snap.status is Status.FAILURE:
+            return self.phrases.say("done_no",
                                     reason=self._failure_reason(snap, self._failed_step(snap)))
         return self.phrases.say("why_stopped")
 
@@ -540,6 +572,8 @@ class Session(LiveEdits, PutRequests):
         self.explain = explain_tree(original, why, planned, self._is_guard)
         self._request = request
         self._planned, self._again_from = self._unguarded(result.tree), None
+        self._said = [n for _, n in iter_nodes(tree) if n.is_leaf]
+        self._way_doors = self._doors_of(planned)
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
@@ -617,11 +651,26 @@ class Session(LiveEdits, PutRequests):
             said = resolve.substitute(request, about, self._name_of(options[0]))
             if said != request:
                 return self._dispatch(said)
+        on_way = self._on_the_way(request, options)
+        if on_way is not None:  # "go to the bedroom and close the door behind you"
+            said = resolve.substitute(request, about, self._name_of(on_way))
+            if said != request:
+                return self._dispatch(said)
         self.pending = Pending("which", request, about, options)
         labels = tuple(self.speaker.the(o) for o in options)
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
+
+    def _on_the_way(self, request: str, options: Sequence[str]) -> str | None:
+        """The one door of `options` on the way to the places `request` names ("go to the
+        bedroom and close the door": the bedroom door); None when none or several are."""
+        index = self._understander.grounder.index
+        places = [m.ids[0] for m in index.mentions(tokens(normalise(request)), frozenset())
+                  if len(m.ids) == 1 and index.entities[m.ids[0]].kind != "door"]
+        doors = {d for place in places for d in self._doors_on_way(place)}
+        fits = [o for o in options if o in doors]
+        return fits[0] if len(fits) == 1 and len(options) > 1 else None
 
     def _wrong_thing(self, request: str, understood: Any) -> Reply:
         """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""
@@ -632,11 +681,15 @@ class Session(LiveEdits, PutRequests):
             skill = str(getattr(problem, "skill", "") or you_form(request).strip())
             return Reply("error", self.phrases.say("needs_number", verb=skill.replace("_", " ")))
         if not mentions(request, self.entities):  # "switch on": nothing named at all
+            if not _has_verb(request):  # "it's dark in here": no step at all
+                return Reply("error", self.phrases.say("not_understood", text=request))
             verb = you_form(request).strip()
             return Reply("error", self.phrases.say("needs_thing", verb=capitalised(verb),
                                                    kind=kind))
         need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"
         step = str(getattr(problem, "about", "") or request)  # the step, not the whole request
+        if set(normalise(step).split()[:1]) & NOT_A_VERB:  # "the bathroom": no verb
+            return Reply("error", self.phrases.say("what_to_do_with", thing=you_form(step)))
         return Reply("error", self.phrases.say("wrong_thing", what=you_form(step), need=need))
 
     def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],
@@ -1018,6 +1071,19 @@ class Session(LiveEdits, PutRequests):
         details = "; ".join(str(p) for p in problems)
         return [Reply("error", self.phrases.say("startup_problems", count=len(problems),
                                                 details=details))]
+
+    def _doors_of(self, plan: Node) -> list[str]:
+        """The doors `plan` names or drives through (from where the robot is now), in order:
+        what "the door" means once it is done."""
+        doors: list[str] = []
+        kinds = {e.id: e.kind for e in self.entities}
+        for _, node in iter_nodes(plan):
+            for value in node.arg_map.values():
+                if node.name == "go_to":
+                    doors += self._doors_on_way(str(value))
+                if kinds.get(str(value)) == "door":
+                    doors.append(str(value))
+        return list(dict.fromkeys(doors))
 
     def _doors_on_way(self, target: str) -> list[str]:
         return doors_on_way(self.world, target)

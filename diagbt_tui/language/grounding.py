@@ -21,6 +21,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
@@ -43,8 +44,9 @@ __all__ = ["ENTITY_TYPES", "EntityIndex", "Grounder", "Grounding", "Mention", "P
            "References", "ground_clause", "tokens"]
 
 #: A skill's `scope` -> the kinds of place its step goes to first when it names one:
-#: `room` acts in the robot's room (look_for), `here` just where the robot is (wait).
-_GOES_FIRST = {"room": ("room",), "here": ("room", "furniture", "door")}
+#: `room` acts in the robot's room (look_for: "on the couch" goes to the couch first),
+#: `here` just where the robot is (wait).
+_GOES_FIRST = {"room": ("room", "furniture"), "here": ("room", "furniture", "door")}
 
 
 @dataclass(frozen=True)
@@ -52,6 +54,7 @@ class Problem:
     """Why a clause cannot become a node yet: what to ask the user."""
 
     kind: str  # ambiguous | unknown_entity | missing_argument | not_understood | prohibition
+    #          | unknown_check (a condition no check skill reads: "when you leave")
     about: str  # the words concerned: "the mug", "find my phone"
     options: tuple[str, ...] = ()  # entity ids that fit (ambiguous) or come close
     skill: str = ""
@@ -170,6 +173,13 @@ class Grounder:
         if matches is None:
             matches = self._lexical(toks, clause)
         readings = self._by_tiers(clause, toks, matches, refs, negated, negation)
+        inside: list[Grounding] = []
+        if clause.role == "do" and readings and all(
+                r.skill is not None and r.skill.kind == "condition" for r in readings) and not any(
+                m.rank[0] for m in matches if m.skill.kind == "condition"):
+            # "look in the bedroom for the book": a step is no check named in its middle
+            # when its words read as a step by similarity (a search there)
+            inside, readings = readings, []
         # "switch the tv on and then off (again)": the step before, the other way
         bare = self._only_particles(toks) and refs.last_step is not None and any(
             t in self.particles for t in tokens(refs.last_step[1]))
@@ -181,7 +191,14 @@ class Grounder:
             similar = self._by_similarity(clause, toks, refs, negated, negation)
             if any(r.ok for r in similar) or not readings:
                 readings = similar
+        if inside and not any(r.ok for r in readings):
+            readings = inside  # "go near the window": no step by similarity either
         readings = self._in_scope(clause, toks, readings)
+        if clause.role == "check" and readings and all(
+                (_only_missing(r) and r.skill is not None and r.skill.kind != "condition")
+                or (r.problem is not None and r.problem.kind == "not_understood")
+                for r in readings):  # "when you leave": no check, nor a step it lacks
+            readings = [Grounding(clause, None, problem=Problem("unknown_check", clause.text))]
         ok = [r for r in readings if r.ok]
         chosen = ok or _best_problems(readings)
         if following and chosen and _only_missing(chosen[0]):
@@ -522,7 +539,8 @@ class Grounder:
             if param.type == "number":
                 value = self._number(toks, used)
                 if value is None:
-                    return Grounding(**base, problem=_missing(skill, param, clause))  # type: ignore[arg-type]
+                    stay = self._stay_at(skill, mentions, refs, base)
+                    return stay or Grounding(**base, problem=_missing(skill, param, clause))  # type: ignore[arg-type]
                 args[param.name] = value
                 continue
             got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
@@ -548,6 +566,25 @@ class Grounder:
                          each=each, group=group,
                          only=several.states if several is not None else ())
 
+    def _stay_at(self, skill: Skill, mentions: list[Mention], refs: References,
+                 base: Mapping[str, Any]) -> Grounding | None:
+        """"wait by the couch": a step of a skill that acts where the robot is (`scope:
+        here`) with no time said but a place is staying there: going there is all it asks
+        (the robot stays where a plan leaves it); the `room_step` to that place. None when
+        it names no place (then it asks how long); a question when the place is ambiguous."""
+        step = self.grammar.room_step()
+        goes = next((s for s in self.skills if step and s.name == step[0]), None)
+        if skill.scope != "here" or step is None or goes is None:
+            return None
+        place = self._place(skill, mentions, set(), refs)
+        if isinstance(place, Problem):
+            return Grounding(**base, problem=place)
+        if not place:
+            return None
+        return Grounding(**{**base, "skill": goes, "by": f"{base['by']}, no time said: "
+                            f"staying at a place is going there ({goes.name})"},
+                         args=((step[1], place),), mentioned=(place,))
+
     def _place(self, skill: Skill, mentions: list[Mention], taken: set[int],
                refs: References) -> str | Problem:
         """The one place a step of a skill that acts where the robot is names and no
@@ -563,6 +600,11 @@ class Grounder:
                      for k, m in enumerate(mentions) if k not in taken and not m.pronoun]
         fits_each = [(m, ids) for m, ids in fits_each if ids]
         places = {e for _, ids in fits_each for e in ids}
+        # "by the couch in the living room": the couch (a room around a place it names)
+        inner = {e for e in places if self.index.entities[e].room in places}
+        if inner and len(fits_each) > 1:
+            places -= {self.index.entities[e].room for e in inner}
+            fits_each = [(m, ids) for m, ids in fits_each if set(ids) & places]
         if len(places) == 1:
             return places.pop()
         if len(fits_each) != 1:

@@ -203,6 +203,9 @@ class Parser:
         op = rule.op
         if op == "same":
             return sub("a")
+        if op == "join":  # "take the cup from the counter to the sink": a and b, one step
+            joined = " ".join(groups[p] for p in rule.parts if p in groups)
+            return self._span(joined, start + m.start(rule.parts[0]), role, depth + 1)
         if op == "explicit":
             return self._explicit(rule, groups, start + m.start("rest"), depth, text)
         if op == "check":
@@ -220,6 +223,12 @@ class Parser:
             step_at = start + m.start("a" if "a" in groups else "thing")
             return self._for_time(groups, step_at, start + m.start("n"), role, depth, rule.name,
                                   connective)
+        if op == "after_time":  # "switch off the tv in 10 minutes": wait, then do it
+            if not self.waits:
+                return None
+            wait = self._span(f"wait {groups['n']} {groups['unit']}", start + m.start("n"),
+                              role, depth + 1)
+            return _make("sequence", [wait, sub("a")], rule.name, connective)
         if op == "ensure":  # "make sure the fridge is closed": the check, else the step
             step = self.grammar.ensure_steps.get(groups["state"])
             if step is None:
@@ -240,6 +249,13 @@ class Parser:
             return _make(op, [sub("cond", "check"), sub("a"), sub("b")], rule.name, connective)
         if op == "until":
             return _make(op, [sub("a"), sub("cond", "check")], rule.name, connective)
+        if op == "wait_until" and "thing" in groups:  # "wait for the fridge to close"
+            state = groups.get("state") or self.grammar.changes.get(groups.get("change", ""))
+            if not state:
+                return None
+            cond = self._span(f"{groups['thing']} is {state}", start + m.start("thing"),
+                              "check", depth + 1)
+            return _make(op, [cond], rule.name, connective)
         if op == "wait_until":
             return _make(op, [sub("cond", "check")], rule.name, connective)
         if op in ("repeat", "retry", "timeout"):
@@ -298,23 +314,29 @@ class Parser:
         `ensure_steps`); "go to the couch for 5 minutes", with nothing to undo: do it and
         wait there that long, when the robot can wait at all. None (the step keeps its
         words) for a step the time belongs to ("wait for 10 seconds", "say hello for 10
-        seconds": `timed_steps`)."""
+        seconds": `timed_steps`). A search ("look for the keys for 10 seconds",
+        `bounded_steps`) ends by itself: the time is its limit, timeout(step)."""
         step = groups.get("a")
         if step is None:
             state = self.grammar.ensure_steps.get(groups.get("state", ""))
             step = state.format(thing=groups["thing"]) if state else None
         if step is None:
             return None
+        if "a" in groups and self._starts_with(step, "bounded_steps"):  # a search: at most
+            count = self._count(groups["n"], groups.get("unit"))
+            return _make("timeout", [self._span(step, first, role, depth + 1)], rule, words,
+                         count=count)
         undo = self.grammar.undo_of(step)
-        if undo is None and (not self.waits or self._times_itself(step)):
+        if undo is None and (not self.waits or self._starts_with(step, "timed_steps")):
             return None
         wait = self._span(f"wait {groups['n']} {groups['unit']}", at, role, depth + 1)
         after = [] if undo is None else [self._span(undo, at, role, depth + 1)]
         return _make("sequence", [self._span(step, first, role, depth + 1), wait, *after],
                      rule, words)
 
-    def _times_itself(self, step: str) -> bool:
-        words = self.grammar.words.get("timed_steps", ())
+    def _starts_with(self, step: str, words_of: str) -> bool:
+        """Whether `step` starts with one of the grammar's `words_of` list."""
+        words = self.grammar.words.get(words_of, ())
         return bool(words) and re.match(
             rf"(?:{'|'.join(map(re.escape, words))})\b", step) is not None
 

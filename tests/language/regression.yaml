@@ -741,3 +741,82 @@
   tree: sequence(inverter(is_on(target=tv)), inverter(is_on(target=stove)))
 - say: is the tv on and the fridge closed?
   tree: sequence(is_on(target=tv), inverter(is_open(target=fridge)))
+# --- staying where the plan went, waiting by a place, searching for a time -------------
+# "there" is the place just named; staying there once the plan is done is what the robot
+# does anyway ("sit there" too: it cannot sit, it stays); it asked how long to wait
+- say: go to the couch and stay there
+  tree: go_to(target=couch)
+- say: go to the couch and sit there
+  tree: go_to(target=couch)
+- say: go to the kitchen and wait there
+  tree: go_to(target=kitchen)
+- say: go to the couch and stay there for 10 seconds
+  tree: sequence(go_to(target=couch), wait(seconds=10))
+# a wait with no time by a place: go there and stay (it checked "near the couch")
+- say: wait by the couch
+  tree: go_to(target=couch)
+# the couch in the living room is the couch (it checked "in the living room")
+- say: wait by the couch in the living room
+  tree: go_to(target=couch)
+- say: wait by the couch in the living room for 10 seconds
+  tree: sequence(go_to(target=couch), wait(seconds=10))
+# a search ends by itself: a time bounds it (it searched, then waited 10 seconds)
+- say: look for the keys for 10 seconds
+  tree: timeout[10](look_for(object=keys))
+- say: look around for the remote for a minute
+  tree: timeout[60](look_for(object=remote))
+- say: go to the kitchen and wait for me there
+  tree: go_to(target=kitchen)
+# "in 10 minutes" is that long from now (it switched the tv off at once)
+- say: switch off the tv in 10 minutes
+  tree: sequence(wait(seconds=600), switch_off(target=tv))
+- say: in 5 seconds, turn on the stove
+  tree: sequence(wait(seconds=5), switch_on(target=stove))
+- say: go to the couch in at most 30 seconds
+  tree: timeout[30](go_to(target=couch))
+# "leave the fridge open" makes sure it is (it only checked it was)
+- say: leave the fridge open
+  tree: fallback(is_open(target=fridge), open(target=fridge))
+- say: keep the tv on
+  tree: fallback(is_on(target=tv), switch_on(target=tv))
+- say: leave the bedroom door closed
+  tree: fallback(inverter(is_open(target=bedroom_door)), close(target=bedroom_door))
+# a step that starts with a verb is no check named in its middle (it checked "in the bedroom")
+- say: look in the bedroom for the book
+  tree: sequence(go_to(target=bedroom), look_for(object=book))
+# a condition no check reads is said so, with what it can check (it said "I can't you
+# leave: that needs an object", reading "leave" as put down)
+- say: turn off the tv when you leave
+  error: true
+- say: say hello if the moon is up
+  error: true
+# "wait for the tv to turn on" waits for it (it went to the tv)
+- say: wait for the tv to turn on
+  tree: retry[10](sequence(wait(seconds=3), is_on(target=tv)))
+- say: wait for the fridge to close
+  tree: retry[10](sequence(wait(seconds=3), inverter(is_open(target=fridge))))
+# the robot's home is its dock
+- say: go home
+  tree: go_to(target=charging_dock)
+- say: go near the couch
+  tree: go_to(target=couch)
+- say: go next to the fridge
+  tree: go_to(target=fridge)
+# where a thing is taken from is not where it goes (it put the cup on the counter)
+- say: take the cup from the counter to the sink
+  tree: place(object=cup, target=sink)
+- say: look for the keys until you find them
+  tree: retry[10](sequence(look_for(object=keys), is_visible(object=keys)))
+- say: stop at the couch
+  tree: go_to(target=couch)
+- say: come back when you are done
+  tree: go_to(target=user)
+- say: is the fridge open or closed?
+  tree: is_open(target=fridge)
+# a search on a piece of furniture goes there first (it searched where it was)
+- say: look for the remote on the couch
+  tree: sequence(go_to(target=couch), look_for(object=remote))
+- say: announce that dinner is ready
+  tree: say(text=dinner is ready)
+- say: say hello to me
+  tree: say(text=hello)

@@ -1,0 +1,223 @@
+"""What a user says about a plan once it ran, and plans over doors checked one by one:
+"first open the door" after it, "try again" after an edit, "close the open doors"."""
+
+from __future__ import annotations
+
+import pytest
+
+from diagbt_tui.bt.spec import iter_nodes
+from diagbt_tui.dialogue.session import Session
+
+
+def leaves(session: Session) -> list[str]:
+    assert session.tree is not None
+    return [f"{n.name}({','.join(str(v) for v in n.arg_map.values())})"
+            for _, n in iter_nodes(session.tree) if n.is_leaf]
+
+
+@pytest.mark.parametrize("room", ["living room", "kitchen", "bedroom"])
+def test_closing_the_open_doors_from_a_room_never_needs_a_closed_one_again(
+        session: Session, room: str) -> None:
+    """Each closing checked first ("only if it is open") was left in the order said: from
+    the living room it closed the kitchen door from the kitchen and was shut in."""
+    session.say("avoid obstacles")  # the hallway box is in the way of the bedroom
+    session.say("open all the doors")
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    session.say(f"go to the {room}")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    session.say("close the open doors")
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert set(session.facts()["doors"].values()) == {"closed"}
+
+
+def test_first_open_the_door_after_the_plan_means_the_door_of_its_way(
+        session: Session) -> None:
+    """It asked which of the four doors, though the plan had just passed one."""
+    session.say("go to the living room")  # from the hallway, through the living room door
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    replies = session.say("first close the door")
+    assert [r.kind for r in replies] == ["tree"], replies
+    assert "close(living_room_door)" in leaves(session)
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["doors"]["living_room_door"] == "closed"
+
+
+def test_first_open_the_door_after_a_plan_with_no_door_still_asks(session: Session) -> None:
+    session.say("wait 1 second")
+    assert session.run_until_idle()
+    replies = session.say("first open the door")
+    assert [r.kind for r in replies] == ["question"] and "Which door" in replies[0].text
+
+
+def test_try_again_after_an_edit_plans_the_users_steps_not_the_old_repairs(
+        session: Session) -> None:
+    """The retry replayed the first run's repairs: a drive to the bedroom door, opened
+    by then, and opening it again."""
+    session.say("avoid obstacles")
+    session.say("go to the bedroom")
+    assert "open(bedroom_door)" in leaves(session)
+    session.step(1.0)
+    session.say("then say hello")
+    for _ in range(400):  # until the repair has opened the door, then stop
+        session.step(0.5)
+        if session.facts()["doors"]["bedroom_door"] == "open":
+            break
+    assert session.facts()["doors"]["bedroom_door"] == "open"
+    session.say("stop")
+    replies = session.say("try again")
+    assert replies[-1].kind == "tree", replies
+    assert "bedroom door" not in replies[-1].text, replies[-1].text
+    assert "open(bedroom_door)" not in leaves(session)
+    assert {"go_to(bedroom)", "say(hello)"} <= set(leaves(session))
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_room"] == "bedroom"
+
+
+def test_a_search_cut_short_by_its_time_says_so(session: Session) -> None:
+    """It said "I couldn't finish: something went wrong"."""
+    (reply,) = session.say("look for the keys for 1 second")
+    assert reply.text == "I'll look for the keys within 1 second."
+    assert session.run_until_idle() and session.status == "FAILURE"
+    (event,) = [r for r in session.pop_events() if r.kind == "error"]
+    assert event.text == ("I couldn't finish: the time was up: I couldn't look for the keys "
+                          "within 1 second.")
+
+
+def test_stay_there_stops_a_drive_and_is_a_plain_yes_when_idle(session: Session) -> None:
+    """"stay there" asked how long to wait, moving or not."""
+    session.say("go to the bedroom")
+    session.step(2.0)
+    (reply,) = session.say("stay there")
+    assert (reply.kind, reply.text) == ("confirm", "OK, I'll stay here.")
+    assert not session.busy
+    (reply,) = session.say("stay here")
+    assert (reply.kind, reply.text) == ("info", "OK, I'll stay here.")
+
+
+@pytest.mark.parametrize(("request_", "door"), [
+    ("go to the bedroom and close the door behind you", "bedroom_door"),
+    ("open the door and go to the bathroom", "bathroom_door"),
+])
+def test_the_door_of_a_request_is_the_one_on_the_way_to_the_place_it_names(
+        session: Session, request_: str, door: str) -> None:
+    """It asked which of the four doors."""
+    replies = session.say(request_)
+    assert [r.kind for r in replies] == ["tree"], replies
+    assert f"close({door})" in leaves(session) or f"open({door})" in leaves(session)
+
+
+def test_a_door_the_way_does_not_settle_is_still_asked_about(session: Session) -> None:
+    session.say("go to the bedroom")
+    session.say("yes")
+    assert session.run_until_idle() and session.status != "RUNNING"
+    replies = session.say("wait by the door for a minute")  # no place named: no clue
+    assert [r.kind for r in replies] == ["question"] and "Which door" in replies[0].text
+
+
+@pytest.mark.parametrize(("request_", "check"), [
+    ("turn off the tv when you leave", "you leave"),
+    ("say hello if the moon is up", "the moon is up")])
+def test_a_condition_the_robot_cannot_check_is_named_with_what_it_can(
+        session: Session, request_: str, check: str) -> None:
+    """It said "I can't you leave: that needs an object" (a check read as "leave" = put)."""
+    (reply,) = session.say(request_)
+    assert reply.kind == "error" and reply.text.startswith(f"I can't check '{check}'. I can")
+    assert session.pending is None and not session.teacher.active
+
+
+def test_putting_down_a_thing_not_held_says_so(session: Session) -> None:
+    """It said "I can't put down the cup: that needs a room or furniture or object"."""
+    (reply,) = session.say("put down the cup")
+    assert (reply.kind, reply.text) == ("info", "I'm not holding the cup.")
+    session.say("pick up the keys")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("put down the cup")
+    assert (reply.kind, reply.text) == ("info", "I'm not holding the cup.")
+    (reply,) = session.say("put down the keys")
+    assert reply.kind == "tree"
+
+
+@pytest.mark.parametrize("text", ["sit down", "stay", "don't move", "stay where you are"])
+def test_sit_down_and_stay_are_staying(session: Session, text: str) -> None:
+    (reply,) = session.say(text)
+    assert (reply.kind, reply.text) == ("info", "OK, I'll stay here.")
+
+
+def test_and_the_keys_too_is_the_last_request_for_the_keys(session: Session) -> None:
+    """It said "Sorry, I didn't understand 'the keys too'"."""
+    session.say("bring me the remote")
+    session.step(2.0)
+    (reply,) = session.say("and the keys too")
+    assert reply.kind == "confirm" and "give you the keys" in reply.text, reply.text
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["keys"] == "user"
+    (reply,) = session.say("and the book as well")  # once it is done: a new task
+    assert reply.kind == "tree" and "give you the book" in reply.text, reply.text
+    assert "pick up the book" in session.say("bring me the book too")[0].text
+
+
+@pytest.mark.parametrize("text", ["wait", "pause", "hold on"])
+def test_wait_while_it_drives_pauses_and_continue_goes_on(session: Session, text: str) -> None:
+    """It said "How long should I wait?" and drove on."""
+    session.say("go to the kitchen")
+    session.step(1.0)
+    (reply,) = session.say(text)
+    assert (reply.kind, reply.text) == ("confirm", "OK, I've stopped. Say 'continue' when I "
+                                                   "should go on.")
+    assert not session.busy
+    assert "carrying on" in session.say("continue")[0].text
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_room"] == "kitchen"
+
+
+@pytest.mark.parametrize(("text", "answer"), [
+    ("tell me where the keys are", "The keys are on the shoe rack."),
+    ("do you know where the remote is?", "The remote is on the couch."),
+    ("is anything on the couch?", "The remote and the pillow are on the couch."),
+    ("check the battery", "My battery is at 100%.")])
+def test_a_question_put_as_a_request_is_answered(session: Session, text: str,
+                                                  answer: str) -> None:
+    """It said "'where the keys are'" out loud, or "I can't is anything on the couch"."""
+    (reply,) = session.say(text)
+    assert (reply.kind, reply.text) == ("info", answer)
+
+
+def test_come_back_when_you_are_done_comes_back_after_the_plan(session: Session) -> None:
+    session.say("go to the kitchen")
+    session.step(1.0)
+    (reply,) = session.say("come back when you're done")
+    assert reply.kind == "confirm" and reply.text == "OK, after that I'll go to you."
+
+
+def test_did_you_do_it_is_answered_from_how_the_task_ended(session: Session) -> None:
+    """It said "Sorry, I didn't understand 'did you do it?'"."""
+    session.say("switch off the tv")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("did you do it?")
+    assert reply.text == "Yes, I finished what you asked (switch off the tv)."
+    session.say("go to the bedroom")  # the box blocks the way
+    assert session.run_until_idle() and session.status == "FAILURE"
+    (reply,) = session.say("did it work?")
+    assert reply.text.startswith("No, I couldn't finish: blocked by box")
+
+
+def test_actually_and_a_place_corrects_the_running_plan(session: Session) -> None:
+    """It said "I can't the bathroom: that needs a door or container"."""
+    session.say("go to the kitchen")
+    session.step(1.0)
+    (reply,) = session.say("actually, the living room")
+    assert (reply.kind, reply.text) == ("confirm", "OK, the living room instead of the kitchen.")
+    assert session.run_until_idle() and session.facts()["robot_room"] == "living_room"
+
+
+def test_a_thing_alone_is_asked_what_to_do_with(session: Session) -> None:
+    """It said "I can't the bathroom: that needs a door or container"."""
+    (reply,) = session.say("the bathroom")
+    assert reply.text == ("What should I do with the bathroom? Say it again with what to do, "
+                          "like 'go to the bathroom'.")
+
+
+def test_words_with_no_step_are_not_understood_not_asked_what(session: Session) -> None:
+    """It said "It's dark in here what? Say it again with the room you mean"."""
+    (reply,) = session.say("it's dark in here")
+    assert reply.text == "Sorry, I didn't understand 'it's dark in here'."
