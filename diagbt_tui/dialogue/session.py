@@ -444,22 +444,15 @@ class Session(LiveEdits, PutRequests):
 
     def _why(self) -> str:
         """"why did you stop?": how the last task ended (its failure said again)."""
-        if self.busy or self.running is None:
-            return self._doing()
-        snap = self._snapshot or self.running.snapshot()
-        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
-        if answer is not None:
-            return answer
-        if snap.status is Status.SUCCESS:
-            return self.phrases.say("why_done", plan=self.speaker.plan(self.running.spec))
-        if snap.status is Status.FAILURE:
-            return self.phrases.say("failed",
-                                    reason=self._failure_reason(snap, self._failed_step(snap)))
-        return self.phrases.say("why_stopped")
+        return self._how_it_ended("why_done", "failed")
 
     def _did_it(self) -> str:
-        """"did you do it?": yes with the plan, or no with why; what runs, or that it
-        stopped, as for "why did you stop?"."""
+        """"did you do it?": yes with the plan, or no with why."""
+        return self._how_it_ended("done_yes", "done_no")
+
+    def _how_it_ended(self, succeeded: str, failed: str) -> str:
+        """The last task's end in the phrases `succeeded` / `failed`; what runs, if it
+        still does, and that it was stopped, if it was."""
         if self.busy or self.running is None:
             return self._doing()
         snap = self._snapshot or self.running.snapshot()
@@ -467,9 +460,9 @@ class Session(LiveEdits, PutRequests):
         if answer is not None:
             return answer
         if snap.status is Status.SUCCESS:
-            return self.phrases.say("done_yes", plan=self.speaker.plan(self.running.spec))
+            return self.phrases.say(succeeded, plan=self.speaker.plan(self.running.spec))
         if snap.status is Status.FAILURE:
-            return self.phrases.say("done_no",
+            return self.phrases.say(failed,
                                     reason=self._failure_reason(snap, self._failed_step(snap)))
         return self.phrases.say("why_stopped")
 
