@@ -41,6 +41,7 @@ import numpy as np
 from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.clause_model import ClauseModel, training_set
+from diagbt_tui.language.dropped import DroppedClauses, without
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.memory.skill import Skill
 
@@ -216,6 +217,8 @@ class RuleMemory:
     hits: dict[str, int] = field(default_factory=dict)  # rule kind -> times it answered
     #: an untaught clause's leaf, by a model of all teachings (see clause_model.py)
     clause_model: ClauseModel = field(default_factory=ClauseModel, repr=False)
+    #: taught clauses the taught tree had no step for, left out of like sentences
+    dropped: DroppedClauses = field(default_factory=DroppedClauses, repr=False)
     memorise: bool = False  # keep `sentence` rules (they only ever match their own words)
     version: int = 0  # bumped by every learn(), so cached vocabularies are rebuilt
     _vocab: _Vocab | None = field(default=None, repr=False)
@@ -261,6 +264,7 @@ class RuleMemory:
             "spellings": {k: dict(v) for k, v in self.spellings.items()},
             "clause_votes": {k: dict(v) for k, v in self.clause_votes.items()},
             "leaf_counts": dict(self.leaf_counts),
+            "clauses_without_step": self.dropped.to_dict(),
         }
 
     def save(self, path: Path) -> None:
@@ -286,6 +290,7 @@ class RuleMemory:
                 clause_votes={str(k): {str(n): int(c) for n, c in v.items()}
                               for k, v in (data.get("clause_votes") or {}).items()},
                 leaf_counts={str(k): int(v) for k, v in (data.get("leaf_counts") or {}).items()},
+                dropped=DroppedClauses.from_dict(data.get("clauses_without_step")),
             )
         except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
             raise FileFormatError(path, f"not a rule memory: {err}") from None
@@ -364,7 +369,7 @@ class RuleMemory:
             return self._fill(_segments_template(key), grounded, controllers, [], vocab)
         declared, body = declared_controller(goal_of(text) or norm_text(text))
         clauses, key = _clauses(body)
-        clauses = [c for c in clauses if c]
+        clauses, key = self._kept(clauses, key)
         if not clauses:
             return None
         template = _plain_template(len(clauses), key, declared)
@@ -423,7 +428,22 @@ class RuleMemory:
     def _by_clauses(self, t: str, vocab: _Vocab) -> Match | None:
         declared, body = declared_controller(goal_of(t) or t)  # a goal: its words, as fallback
         clauses, key = _clauses(body)
-        key += " ~decl" if declared else ""
+        decl = " ~decl" if declared else ""
+        found = self._clause_reading(clauses, key + decl, vocab)
+        kept, kept_key = self._kept(clauses, key)
+        if found is not None and set(kept) >= {c for c, _ in found.grounded}:
+            return found  # its template already leaves them out
+        if len(kept) < len(clauses):  # read as the sentence without them, if that is known
+            return self._clause_reading(kept, kept_key + decl, vocab) or found
+        return found
+
+    def _kept(self, clauses: list[str], key: str) -> tuple[list[str], str]:
+        """The clauses (and key) without those like taught clauses that had no step."""
+        if self.encoder is None or len(clauses) < 2:
+            return clauses, key
+        return without(clauses, key, self.dropped.predict(clauses, self._encode))
+
+    def _clause_reading(self, clauses: list[str], key: str, vocab: _Vocab) -> Match | None:
         best = self._best(self.rules, "clauses", key)
         if best is None:
             return None
@@ -614,6 +634,7 @@ class RuleMemory:
             clause_of = {i: i for i in range(n)}  # steps are written in the order they run
         if len(clause_of) != len(leaves):
             return None
+        self.dropped.observe(clauses, set(clause_of.values()))
         # one step taught for several clauses ("interrupt the operation when encountering
         # obstacles"): the template keeps the clause nearest the step; the clause is no
         # synonym of it (the rest of the sentence said more than the step)

@@ -471,3 +471,32 @@ def test_an_imperative_no_rule_matches_is_read_clause_by_clause_before_the_parse
     assert not pipeline.memory.is_imperative(
         "Create a sequence node with child nodes grab_parts and assembly.", skills)
     assert not pipeline.memory.is_imperative("Perform the task: assemble a chair.", skills)
+
+
+# --- clauses taught without a step --------------------------------------------------------
+
+
+def test_a_clause_like_ones_taught_without_a_step_is_left_out(encoder, tmp_path):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("interrupt_assembly", "envs_safety", "request_help", "grab_parts")
+    memory.learn("Interrupt the assembly if there is any danger.",
+                 action("interrupt_assembly"), skills)
+    text = "Request help and grab the parts if there is danger."
+    got = memory.fallback(text, memory.extend_skills(skills))
+    assert got == sequence(action("request_help"), action("grab_parts"))
+    memory.save(tmp_path / "rules.yaml")  # what was learned survives a restart
+    again = RuleMemory.load(tmp_path / "rules.yaml", encoder)
+    assert again.fallback(text, again.extend_skills(skills)) == got
+
+
+def test_a_clause_like_ones_taught_with_a_step_is_kept(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("interrupt_assembly", "envs_safety", "request_help", "grab_parts")
+    memory.learn("Interrupt the assembly if there is any danger.",
+                 action("interrupt_assembly"), skills)
+    for _ in range(2):  # two teachings that kept a step for the danger outvote one
+        memory.learn("Interrupt the assembly if there is danger.",
+                     fallback(action("envs_safety"), action("interrupt_assembly")), skills)
+    got = memory.fallback("Request help and grab the parts if there is danger.",
+                          memory.extend_skills(skills))
+    assert got is not None and "envs_safety" in {leaf.name for leaf in got.leaves()}
