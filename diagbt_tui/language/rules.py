@@ -344,7 +344,7 @@ class RuleMemory:
             if found is not None:
                 self.hits[found.rule.kind] = self.hits.get(found.rule.kind, 0) + 1
                 if declared:
-                    found = Match(_with_root(found.tree, declared), found.rule)
+                    found = replace(found, tree=_with_root(found.tree, declared))
                 return found
         return None
 

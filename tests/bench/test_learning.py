@@ -192,6 +192,19 @@ def test_a_confirmed_answer_votes_for_the_leaves_its_clauses_got(encoder):
     assert memory.aliases["position them correctly"] == "positioning_parts"
 
 
+def test_a_confirmed_answer_under_a_declared_controller_votes_for_its_clauses_too(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "positioning_parts", "correct_positioning", "assembly")
+    text = "Create a sequence node to grab the parts and position them correctly."
+    right = sequence(action("grab_parts"), action("positioning_parts"))
+    memory.learn(text, right, skills)
+    found = memory.explain(text, memory.extend_skills(skills))
+    assert found is not None and found.tree == right
+    memory.confirm(found)  # nobody corrected it
+    memory.learn(text, sequence(action("grab_parts"), action("correct_positioning")), skills)
+    assert memory.aliases["position them correctly"] == "positioning_parts"
+
+
 def test_when_necessary_is_the_same_modifier_as_if_necessary(encoder):
     memory = RuleMemory(encoder=encoder)
     skills = _skills("grab_parts", "request_help", "assembly")
