@@ -17,8 +17,8 @@ from typing import Any
 
 import numpy as np
 
-DROP_NEAR = 0.8  # cosine from which a taught clause is a neighbour (sep: 0.7 +6, 0.85 +3)
-DROP_K = 5  # neighbours that vote
+DROP_NEAR = 0.8  # cosine from which a taught clause is a neighbour (sep, K 5: 0.7 +6, 0.85 +3)
+DROP_K = 3  # neighbours that vote (sep, at 0.8: 1 -11, 3 +10, 5 +7 over none)
 
 Encode = Callable[[Sequence[str]], np.ndarray]
 
