@@ -17,8 +17,10 @@ from typing import Any
 
 import numpy as np
 
-DROP_NEAR = 0.8  # cosine from which a taught clause is a neighbour (sep, K 5: 0.7 +6, 0.85 +3)
-DROP_K = 3  # neighbours that vote (sep, at 0.8: 1 -11, 3 +10, 5 +7 over none)
+#: sep exact of 4,521 (3,189 without): at K 5, near 0.7 3,195, 0.8 3,196, 0.85 3,192;
+#: at 0.8, K 1 3,186, K 3 3,199, K 5 3,197 (the last three with the declared-root fix)
+DROP_NEAR = 0.8  # cosine from which a taught clause is a neighbour
+DROP_K = 3  # nearest taught clauses that vote
 
 Encode = Callable[[Sequence[str]], np.ndarray]
 
