@@ -192,6 +192,19 @@ def test_a_confirmed_answer_votes_for_the_leaves_its_clauses_got(encoder):
     assert memory.aliases["position them correctly"] == "positioning_parts"
 
 
+def test_a_confirmed_answer_under_a_declared_controller_votes_for_its_clauses_too(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("grab_parts", "positioning_parts", "correct_positioning", "assembly")
+    text = "Create a sequence node to grab the parts and position them correctly."
+    right = sequence(action("grab_parts"), action("positioning_parts"))
+    memory.learn(text, right, skills)
+    found = memory.explain(text, memory.extend_skills(skills))
+    assert found is not None and found.tree == right
+    memory.confirm(found)  # nobody corrected it
+    memory.learn(text, sequence(action("grab_parts"), action("correct_positioning")), skills)
+    assert memory.aliases["position them correctly"] == "positioning_parts"
+
+
 def test_when_necessary_is_the_same_modifier_as_if_necessary(encoder):
     memory = RuleMemory(encoder=encoder)
     skills = _skills("grab_parts", "request_help", "assembly")
@@ -493,3 +506,32 @@ def test_the_one_controller_a_sentence_names_anywhere_runs_its_steps(encoder):
                           "move the parts.", skills)
     assert got is not None and got.type is parallel(action("a_a"), action("b_b")).type
     assert len(got.children) == 3
+
+
+# --- clauses taught without a step --------------------------------------------------------
+
+
+def test_a_clause_like_ones_taught_without_a_step_is_left_out(encoder, tmp_path):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("interrupt_assembly", "envs_safety", "request_help", "grab_parts")
+    memory.learn("Interrupt the assembly if there is any danger.",
+                 action("interrupt_assembly"), skills)
+    text = "Request help and grab the parts if there is danger."
+    got = memory.fallback(text, memory.extend_skills(skills))
+    assert got == sequence(action("request_help"), action("grab_parts"))
+    memory.save(tmp_path / "rules.yaml")  # what was learned survives a restart
+    again = RuleMemory.load(tmp_path / "rules.yaml", encoder)
+    assert again.fallback(text, again.extend_skills(skills)) == got
+
+
+def test_a_clause_like_ones_taught_with_a_step_is_kept(encoder):
+    memory = RuleMemory(encoder=encoder)
+    skills = _skills("interrupt_assembly", "envs_safety", "request_help", "grab_parts")
+    memory.learn("Interrupt the assembly if there is any danger.",
+                 action("interrupt_assembly"), skills)
+    for _ in range(2):  # two teachings that kept a step for the danger outvote one
+        memory.learn("Interrupt the assembly if there is danger.",
+                     fallback(action("envs_safety"), action("interrupt_assembly")), skills)
+    got = memory.fallback("Request help and grab the parts if there is danger.",
+                          memory.extend_skills(skills))
+    assert got is not None and "envs_safety" in {leaf.name for leaf in got.leaves()}
