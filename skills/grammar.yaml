@@ -108,7 +108,14 @@ rewrites:
   "a moment": "2 seconds"
   "a few seconds": "5 seconds"
   "a few minutes": "3 minutes"
-  "a bit": "5 seconds"
+  # "a bit" is a time only after a step that waits: "move a bit" is no wait of 5 seconds
+  "for a bit": "for 5 seconds"
+  "wait a bit": "wait 5 seconds"
+  "pause a bit": "pause 5 seconds"
+  "stay a bit": "stay 5 seconds"
+  "hold on a bit": "hold on 5 seconds"
+  "hang on a bit": "hang on 5 seconds"
+  "stand by a bit": "stand by 5 seconds"
   "a little while": "10 seconds"
   "a while": "30 seconds"
 
@@ -166,6 +173,9 @@ words:
   # Before a name these mean all that fit ("close all the doors", "every door"), as a
   # plural does ("the doors"): one step for each ("every room": each room of the world).
   quantifiers: [all, every, each, both]
+  # Words spelled as the plural of a name that name something else: "my glasses" are
+  # spectacles, not every drinking glass (the cup's alias); unknown unless a world names them.
+  not_plurals: [glasses, spectacles, clothes, pants, trousers, shorts, scissors, papers]
   # All the things a step can take: "switch everything off" is each device.
   everything: [everything]
   # A pronoun that takes all the things the step before was about ("close them").
@@ -206,6 +216,11 @@ words:
   # A word and the same word with one of these before it are opposites, however near
   # their meanings embed: "lock" never grounds to open by its synonym "unlock".
   negating_prefixes: [un, dis]
+  # Words before a thing that say near it, not on or in it: a parameter that takes the
+  # thing itself (place's target, not go_to's place) is never filled after them; "put the
+  # cup next to the plate" is not understood (it put the cup on the plate).
+  not_on: [next to, beside, near, close to, alongside, behind, under, underneath, beneath,
+           below, in front of, to the left of, to the right of, left of, right of]
   # Words a step starts with (rules use them as {words:verbs}).
   verbs: [go, come, head, drive, move, walk, return, pick, take, grab, get, fetch, bring,
           carry, put, place, set, leave, drop, give, hand, open, close, shut, switch, turn,

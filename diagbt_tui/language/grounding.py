@@ -124,6 +124,7 @@ class Grounder:
         self.alt_margin = float(grammar.grounding.get("alternative_margin", 0.04))
         self.particles = grammar.word_set("particles")
         self.stop = grammar.word_set("stop") | self.index.determiners
+        self.not_on = grammar.word_set("not_on")
         self._phrases = [(s, p, tokens(p)) for s in self.skills for p in _phrases(s)]
         # phrases by their first word, so a clause only tries the phrases it could hold
         self._by_first: dict[str, list[tuple[Skill, str, list[str]]]] = {}
@@ -143,6 +144,11 @@ class Grounder:
             for t in s.texts() or [s.name.replace("_", " ")]:
                 self._texts.append(t)
                 self._owners.append(i)
+        # the words each skill is said with: a known verb none of them uses is no call of it
+        self._said_with = [{w for t in (*s.synonyms, *s.examples) for w in tokens(t)}
+                           for s in self.skills]
+        said = set().union(*self._said_with) if self._said_with else set()
+        self.verbs = {v for v in grammar.word_set("verbs") if v in said}
         self._matrix: np.ndarray | None = None
         self._memo: dict[tuple[str, str], list[_Match]] = {}  # prefetch's lexical matches
         self.encoder_calls = 0
@@ -442,6 +448,8 @@ class Grounder:
                 continue
             if self.grammar.opposite(toks[0], self._texts[row].split(" ", 1)[0]):
                 continue  # "lock" is not "unlock", however near they embed
+            if self._other_verb(toks[0], owner):
+                continue  # "turn around" is not "steer around", "move" not "wait"
             if sims[row] > best.get(owner, (-2.0, 0))[0]:
                 best[owner] = (float(sims[row]), row)
         ranked = sorted(best.items(), key=lambda kv: -kv[1][0])
@@ -459,6 +467,13 @@ class Grounder:
             out.append(self._fill(clause, toks, skill, frozenset(), by, round(score, 3), refs,
                                   negated, negation))
         return out
+
+    def _other_verb(self, said: str, owner: int) -> bool:
+        """Whether `said` is a verb the grammar knows (`words: verbs`) that other skills
+        are said with and this one never is: "turn around" embeds near avoid_obstacle's
+        "steer around", but "turn" is switch_on's; such a reading is a guess."""
+        words = self._said_with[owner]
+        return bool(words) and said in self.verbs and not any(_verb_eq(said, w) for w in words)
 
     def prefetch(self, clauses: Sequence[Clause]) -> None:
         """Embed, in one batch, every clause that no pattern or synonym covers.
@@ -543,7 +558,10 @@ class Grounder:
                     return stay or Grounding(**base, problem=_missing(skill, param, clause))  # type: ignore[arg-type]
                 args[param.name] = value
                 continue
+            before = set(taken)
             got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
+            if self._beside(param, [mentions[k] for k in taken - before], toks):
+                return Grounding(**base, problem=Problem("not_understood", clause.text))  # type: ignore[arg-type]
             if (isinstance(got, Problem) and got.kind == "missing_argument" and defaults
                     and param.name in defaults and len(taken) == len(mentions)):
                 got = str(defaults[param.name])
@@ -565,6 +583,15 @@ class Grounder:
                          mentioned=tuple(named) + ((place,) if place else ()), place=place,
                          each=each, group=group,
                          only=several.states if several is not None else ())
+
+    def _beside(self, param: Param, took: list[Mention], toks: Sequence[str]) -> bool:
+        """Whether a parameter that takes a thing itself (not a place near it) got it from
+        words that say near it (`words: not_on`): "put the cup next to the plate" is no
+        placing on the plate; the robot says it does not know how rather than guess."""
+        if self._param_type(param) in ("place", "any") or not took:
+            return False
+        said = " ".join(toks[:took[0].start])
+        return any(said == w or said.endswith(" " + w) for w in self.not_on)
 
     def _stay_at(self, skill: Skill, mentions: list[Mention], refs: References,
                  base: Mapping[str, Any]) -> Grounding | None:

@@ -90,18 +90,19 @@ class EntityIndex:
             for kind in (e.kind, *e.categories):  # "all the devices" too
                 if kind not in ("user", "object"):
                     self.kinds.setdefault(kind, set()).add(e.id)
-        self.plural = self._plurals()
+        self.plural = self._plurals(grammar.word_set("not_plurals"))
         self.max_len = max((len(k) for k in self.full), default=1)
 
-    def _plurals(self) -> dict[str, set[str]]:
+    def _plurals(self, not_plurals: frozenset[str]) -> dict[str, set[str]]:
         """"doors" -> every door, "mugs" -> every mug: the plural of a head noun or of a
-        one-word name, unless that plural is itself a name ("keys")."""
+        one-word name, unless that plural is itself a name ("keys") or names something
+        else (`not_plurals`: "glasses" are no glass)."""
         out: dict[str, set[str]] = {}
         nouns = {**{k[0]: ids for k, ids in self.full.items() if len(k) == 1}, **self.head,
                  **self.kinds}
         for noun, ids in nouns.items():
             many = plural_of(noun)
-            if (many,) not in self.full and many not in self.head:
+            if (many,) not in self.full and many not in self.head and many not in not_plurals:
                 out.setdefault(many, set()).update(ids)
         return out
 

@@ -519,6 +519,14 @@
   question: [unknown_entity]
 - say: go to the garage
   question: [unknown_entity]
+# "glasses" are spectacles, not every drinking glass (the cup's alias "glass"): it looked
+# for the cup
+- say: look for my glasses
+  question: [unknown_entity]
+- say: bring me my glasses
+  question: [unknown_entity]
+- say: look for the glass
+  tree: look_for(object=cup)
 - say: pick it up
   question: [missing_argument]
 # "set" is a verb here, not the head noun of the tv's alias "tv set" (it put the cup on the tv)
@@ -605,6 +613,27 @@
   tree: open(target=bedroom_door)
 - say: don't go to the kitchen
   unknown: do not go to the kitchen
+# a known verb of another skill is no call of this one by similarity: "turn around" was
+# avoid_obstacle (near "steer around"), "move a bit" a wait of 5 seconds
+- say: turn around
+  unknown: turn around
+- say: move a bit
+  unknown: move a bit
+- say: wait a bit
+  tree: wait(seconds=5)
+- say: stay here for a bit
+  tree: wait(seconds=5)
+# "next to", "beside": place puts on or in a thing (it put the cup on the plate)
+- say: put the cup next to the plate
+  unknown: put the cup next to the plate
+- say: put the cup beside the plate
+  unknown: put the cup beside the plate
+- say: put the cup on the plate
+  tree: place(object=cup, target=plate)
+- say: pick up the cup next to the plate
+  tree: pick(object=cup)
+- say: sit next to the couch
+  tree: go_to(target=couch)
 
 # --- bad input ---------------------------------------------------------------------------
 - say: ""
