@@ -37,7 +37,7 @@ DOCK = "charging_dock"
 class Conflict:
     """Something that cannot hold: `kind`, the node (its id in the checked tree), the thing."""
 
-    kind: str  # holding_other | unknown_place
+    kind: str  # holding_other | unknown_place | with_user (said, never asked: see `_reach`)
     node_id: str
     subject: str  # the entity id the question is about
     held: str = ""  # holding_other: what the gripper holds
@@ -257,6 +257,7 @@ class Disambiguator:
                 return []
             if state.holding and ("holding_other", obj) not in self._answered:
                 raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
+            self._reach(obj, node_id)
             self._need_place(obj, node_id, state)
             before += self._open_container_of(obj, state)
             before += self._approach(obj, state)
@@ -335,6 +336,12 @@ class Disambiguator:
                 state.opened.add(str(values.get("target", "")))
 
     # --- the checks themselves ---------------------------------------------------------
+    def _reach(self, thing: str, node_id: str) -> None:
+        """A thing the user has is out of reach: "again" after "bring me the cup" planned
+        taking the cup back from them. No answer makes that possible, so it is said."""
+        if (self._facts_now.get("objects") or {}).get(thing) == "user":
+            raise _Stop(Conflict("with_user", node_id, thing))
+
     def _need_place(self, thing: str, node_id: str, state: _State) -> None:
         entity = self.entities.get(thing)
         if entity is None or entity.kind != "object":
@@ -348,6 +355,7 @@ class Disambiguator:
         """Go and pick up `obj` first (giving or placing needs it in the gripper)."""
         if state.holding and ("holding_other", obj) not in self._answered:
             raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
+        self._reach(obj, node_id)
         self._need_place(obj, node_id, state)
         steps = self._open_container_of(obj, state)
         steps += self._approach(obj, state)

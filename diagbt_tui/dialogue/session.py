@@ -547,6 +547,9 @@ class Session(LiveEdits, PutRequests):
         if tree.type is not NodeType.SEQUENCE:
             tree = sequence(tree)
         result = self.disambiguator.check(tree, answered)
+        if result.conflict is not None and result.conflict.kind == "with_user":
+            return [Reply("info", self.phrases.say(
+                "back_from_user", thing=self.speaker.the(result.conflict.subject)))]
         if result.conflict is not None:
             return self._ask_conflict(result.conflict, tree, request, answered)
         if result.tree is None:

@@ -221,3 +221,13 @@ def test_words_with_no_step_are_not_understood_not_asked_what(session: Session) 
     """It said "It's dark in here what? Say it again with the room you mean"."""
     (reply,) = session.say("it's dark in here")
     assert reply.text == "Sorry, I didn't understand 'it's dark in here'."
+
+
+def test_again_after_handing_a_thing_over_does_not_take_it_back(session: Session) -> None:
+    """"again" after "bring me the cup" planned picking the cup up from the user."""
+    session.say("bring me the cup")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["cup"] == "user"
+    (reply,) = session.say("again")
+    assert reply.text == "You have the cup: I can't take things from a person."
+    assert not session.busy and session.facts()["objects"]["cup"] == "user"
