@@ -217,8 +217,8 @@ words:
   # their meanings embed: "lock" never grounds to open by its synonym "unlock".
   negating_prefixes: [un, dis]
   # Words before a thing that say near it, not on or in it: a parameter that takes the
-  # thing itself (place's target, not go_to's place) is never filled after them; "put the
-  # cup next to the plate" is not understood (it put the cup on the plate).
+  # thing itself (place's target, not go_to's place) is never filled after them: "put the
+  # cup next to the plate" is said to be no placement (it put the cup on the plate).
   not_on: [next to, beside, near, close to, alongside, behind, under, underneath, beneath,
            below, in front of, to the left of, to the right of, left of, right of]
   # Words a step starts with (rules use them as {words:verbs}).

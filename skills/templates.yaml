@@ -72,6 +72,8 @@ phrases:
   not_understood: "I don't know how to {clause} yet."
   # a condition no check reads ("turn off the tv when you leave"): what it can check instead
   unknown_check: "I can't check '{clause}'. I can check where I am, what I hold or see, whether a door or container is open, whether a device is on, and where things are."
+  # a thing named after "next to", "under" (grammar words not_on): place puts on or in
+  not_on: "I can only put things on or in something, not {where}. Say where, like 'on the counter'."
   prohibition: "I can only do things, not leave them undone: '{clause}'. Tell me what to do instead."
   empty: "I can only follow instructions; that was empty."
   no_tree: "I could not make a plan out of that; please say it another way."

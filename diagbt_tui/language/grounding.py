@@ -54,6 +54,7 @@ class Problem:
     """Why a clause cannot become a node yet: what to ask the user."""
 
     kind: str  # ambiguous | unknown_entity | missing_argument | not_understood | prohibition
+    #          | not_on (a thing named after "next to": `about` is "next to the plate")
     #          | unknown_check (a condition no check skill reads: "when you leave")
     about: str  # the words concerned: "the mug", "find my phone"
     options: tuple[str, ...] = ()  # entity ids that fit (ambiguous) or come close
@@ -560,8 +561,10 @@ class Grounder:
                 continue
             before = set(taken)
             got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
-            if self._beside(param, [mentions[k] for k in taken - before], toks):
-                return Grounding(**base, problem=Problem("not_understood", clause.text))  # type: ignore[arg-type]
+            beside = self._beside(param, [mentions[k] for k in taken - before], toks)
+            if beside:
+                return Grounding(**base, problem=Problem("not_on", beside, skill=skill.name,  # type: ignore[arg-type]
+                                                         param=param.name))
             if (isinstance(got, Problem) and got.kind == "missing_argument" and defaults
                     and param.name in defaults and len(taken) == len(mentions)):
                 got = str(defaults[param.name])
@@ -584,14 +587,15 @@ class Grounder:
                          each=each, group=group,
                          only=several.states if several is not None else ())
 
-    def _beside(self, param: Param, took: list[Mention], toks: Sequence[str]) -> bool:
-        """Whether a parameter that takes a thing itself (not a place near it) got it from
-        words that say near it (`words: not_on`): "put the cup next to the plate" is no
-        placing on the plate; the robot says it does not know how rather than guess."""
+    def _beside(self, param: Param, took: list[Mention], toks: Sequence[str]) -> str:
+        """The words ("next to the plate") when a parameter that takes a thing itself (not
+        a place near it) got it after words that say near it (`words: not_on`), else "":
+        "put the cup next to the plate" is no placing on the plate; the robot says so."""
         if self._param_type(param) in ("place", "any") or not took:
-            return False
+            return ""
         said = " ".join(toks[:took[0].start])
-        return any(said == w or said.endswith(" " + w) for w in self.not_on)
+        near = next((w for w in self.not_on if said == w or said.endswith(" " + w)), "")
+        return " ".join([near, *toks[took[0].start:took[0].end]]) if near else ""
 
     def _stay_at(self, skill: Skill, mentions: list[Mention], refs: References,
                  base: Mapping[str, Any]) -> Grounding | None:
@@ -841,8 +845,8 @@ def _only_missing(g: Grounding) -> bool:
 
 def _best_problems(readings: list[Grounding]) -> list[Grounding]:
     """When no reading is clean, the most useful problem first (ask before giving up)."""
-    order = {"ambiguous": 0, "unknown_entity": 1, "missing_argument": 2, "not_understood": 3,
-             "prohibition": 4}
+    order = {"ambiguous": 0, "unknown_entity": 1, "missing_argument": 2, "not_on": 3,
+             "not_understood": 3, "prohibition": 4}
     return sorted(readings, key=lambda r: order.get(r.problem.kind if r.problem else "", 9))[:1]
 
 

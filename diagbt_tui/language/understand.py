@@ -301,6 +301,9 @@ class Understander:
         if p.kind == "unknown_check":  # "turn off the tv when you leave": no such check
             said = t.phrase("unknown_check", clause=t.user_view(p.about))
             return Understanding("error", said, clause=p.about, problem=p)
+        if p.kind == "not_on":  # "put the cup next to the plate": no such placement
+            said = t.phrase("not_on", where=t.user_view(p.about))
+            return Understanding("error", said, clause=g.clause.text, problem=p)
         if p.kind == "not_understood":
             said = t.phrase("not_understood", clause=t.user_view(p.about))
             return Understanding("unknown", said, clause=p.about, problem=p)

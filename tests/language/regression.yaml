@@ -625,9 +625,9 @@
   tree: wait(seconds=5)
 # "next to", "beside": place puts on or in a thing (it put the cup on the plate)
 - say: put the cup next to the plate
-  unknown: put the cup next to the plate
+  error: true
 - say: put the cup beside the plate
-  unknown: put the cup beside the plate
+  error: true
 - say: put the cup on the plate
   tree: place(object=cup, target=plate)
 - say: pick up the cup next to the plate

@@ -78,6 +78,15 @@ def test_a_step_no_skill_covers_is_unknown_with_its_words(understander: Understa
                    "clause": "fly to the moon"}
 
 
+def test_putting_next_to_a_thing_says_where_it_can_put_things(
+        understander: Understander) -> None:
+    """It put the cup on the plate: "next to" read as "on"."""
+    result = understander.understand("put the cup next to the plate")
+    assert (result.kind, result.text) == (
+        "error", "I can only put things on or in something, not next to the plate. "
+        "Say where, like 'on the counter'.")
+
+
 def test_it_refers_to_the_dialogue_s_last_object(understander: Understander) -> None:
     result = understander.understand("give it to me", Context(last_object="keys"))
     assert result.tree == action("give", object="keys")
