@@ -54,6 +54,7 @@ class Problem:
     """Why a clause cannot become a node yet: what to ask the user."""
 
     kind: str  # ambiguous | unknown_entity | missing_argument | not_understood | prohibition
+    #          | not_on (a thing named after "next to": `about` is "next to the plate")
     #          | unknown_check (a condition no check skill reads: "when you leave")
     about: str  # the words concerned: "the mug", "find my phone"
     options: tuple[str, ...] = ()  # entity ids that fit (ambiguous) or come close
@@ -124,6 +125,7 @@ class Grounder:
         self.alt_margin = float(grammar.grounding.get("alternative_margin", 0.04))
         self.particles = grammar.word_set("particles")
         self.stop = grammar.word_set("stop") | self.index.determiners
+        self.not_on = grammar.word_set("not_on")
         self._phrases = [(s, p, tokens(p)) for s in self.skills for p in _phrases(s)]
         # phrases by their first word, so a clause only tries the phrases it could hold
         self._by_first: dict[str, list[tuple[Skill, str, list[str]]]] = {}
@@ -143,6 +145,11 @@ class Grounder:
             for t in s.texts() or [s.name.replace("_", " ")]:
                 self._texts.append(t)
                 self._owners.append(i)
+        # the words each skill is said with: a known verb none of them uses is no call of it
+        self._said_with = [{w for t in (*s.synonyms, *s.examples) for w in tokens(t)}
+                           for s in self.skills]
+        said = set().union(*self._said_with) if self._said_with else set()
+        self.verbs = {v for v in grammar.word_set("verbs") if v in said}
         self._matrix: np.ndarray | None = None
         self._memo: dict[tuple[str, str], list[_Match]] = {}  # prefetch's lexical matches
         self.encoder_calls = 0
@@ -442,6 +449,8 @@ class Grounder:
                 continue
             if self.grammar.opposite(toks[0], self._texts[row].split(" ", 1)[0]):
                 continue  # "lock" is not "unlock", however near they embed
+            if self._other_verb(toks[0], owner):
+                continue  # "turn around" is not "steer around", "move" not "wait"
             if sims[row] > best.get(owner, (-2.0, 0))[0]:
                 best[owner] = (float(sims[row]), row)
         ranked = sorted(best.items(), key=lambda kv: -kv[1][0])
@@ -459,6 +468,13 @@ class Grounder:
             out.append(self._fill(clause, toks, skill, frozenset(), by, round(score, 3), refs,
                                   negated, negation))
         return out
+
+    def _other_verb(self, said: str, owner: int) -> bool:
+        """Whether `said` is a verb the grammar knows (`words: verbs`) that other skills
+        are said with and this one never is: "turn around" embeds near avoid_obstacle's
+        "steer around", but "turn" is switch_on's; such a reading is a guess."""
+        words = self._said_with[owner]
+        return bool(words) and said in self.verbs and not any(_verb_eq(said, w) for w in words)
 
     def prefetch(self, clauses: Sequence[Clause]) -> None:
         """Embed, in one batch, every clause that no pattern or synonym covers.
@@ -543,7 +559,12 @@ class Grounder:
                     return stay or Grounding(**base, problem=_missing(skill, param, clause))  # type: ignore[arg-type]
                 args[param.name] = value
                 continue
+            before = set(taken)
             got = self._entity_for(param, mentions, taken, refs, named, skill, clause)
+            beside = self._beside(param, [mentions[k] for k in taken - before], toks)
+            if beside:
+                return Grounding(**base, problem=Problem("not_on", beside, skill=skill.name,  # type: ignore[arg-type]
+                                                         param=param.name))
             if (isinstance(got, Problem) and got.kind == "missing_argument" and defaults
                     and param.name in defaults and len(taken) == len(mentions)):
                 got = str(defaults[param.name])
@@ -565,6 +586,16 @@ class Grounder:
                          mentioned=tuple(named) + ((place,) if place else ()), place=place,
                          each=each, group=group,
                          only=several.states if several is not None else ())
+
+    def _beside(self, param: Param, took: list[Mention], toks: Sequence[str]) -> str:
+        """The words ("next to the plate") when a parameter that takes a thing itself (not
+        a place near it) got it after words that say near it (`words: not_on`), else "":
+        "put the cup next to the plate" is no placing on the plate; the robot says so."""
+        if self._param_type(param) in ("place", "any") or not took:
+            return ""
+        said = " ".join(toks[:took[0].start])
+        near = next((w for w in self.not_on if said == w or said.endswith(" " + w)), "")
+        return " ".join([near, *toks[took[0].start:took[0].end]]) if near else ""
 
     def _stay_at(self, skill: Skill, mentions: list[Mention], refs: References,
                  base: Mapping[str, Any]) -> Grounding | None:
@@ -814,8 +845,8 @@ def _only_missing(g: Grounding) -> bool:
 
 def _best_problems(readings: list[Grounding]) -> list[Grounding]:
     """When no reading is clean, the most useful problem first (ask before giving up)."""
-    order = {"ambiguous": 0, "unknown_entity": 1, "missing_argument": 2, "not_understood": 3,
-             "prohibition": 4}
+    order = {"ambiguous": 0, "unknown_entity": 1, "missing_argument": 2, "not_on": 3,
+             "not_understood": 3, "prohibition": 4}
     return sorted(readings, key=lambda r: order.get(r.problem.kind if r.problem else "", 9))[:1]
 
 
