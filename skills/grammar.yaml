@@ -116,6 +116,9 @@ rewrites:
   "hold on a bit": "hold on 5 seconds"
   "hang on a bit": "hang on 5 seconds"
   "stand by a bit": "stand by 5 seconds"
+  "wait here a bit": "wait here 5 seconds"
+  "wait there a bit": "wait there 5 seconds"
+  "stay here a bit": "stay here 5 seconds"
   "a little while": "10 seconds"
   "a while": "30 seconds"
 

@@ -623,6 +623,10 @@
   tree: wait(seconds=5)
 - say: stay here for a bit
   tree: wait(seconds=5)
+- say: wait here a bit
+  tree: wait(seconds=5)
+- say: stay here a bit
+  tree: wait(seconds=5)
 # "next to", "beside": place puts on or in a thing (it put the cup on the plate)
 - say: put the cup next to the plate
   error: true
