@@ -255,13 +255,7 @@ class Disambiguator:
             if obj and obj == state.holding:
                 self._note("already_holding", obj)
                 return []
-            if state.holding and ("holding_other", obj) not in self._answered:
-                raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
-            self._reach(obj, node_id)
-            self._need_place(obj, node_id, state)
-            before += self._open_container_of(obj, state)
-            before += self._approach(obj, state)
-            state.holding = obj
+            before += self._take(obj, node_id, state)
         elif name in ("place", "give"):
             obj = str(args.get("object", ""))
             if obj and state.holding != obj:
@@ -353,6 +347,11 @@ class Disambiguator:
 
     def _fetch(self, obj: str, node_id: str, state: _State) -> list[Node]:
         """Go and pick up `obj` first (giving or placing needs it in the gripper)."""
+        return [*self._take(obj, node_id, state), action("pick", object=obj)]
+
+    def _take(self, obj: str, node_id: str, state: _State) -> list[Node]:
+        """The steps before picking up `obj` (it must be free to take, reachable and
+        placed); afterwards the plan holds it."""
         if state.holding and ("holding_other", obj) not in self._answered:
             raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
         self._reach(obj, node_id)
@@ -360,7 +359,7 @@ class Disambiguator:
         steps = self._open_container_of(obj, state)
         steps += self._approach(obj, state)
         state.holding = obj
-        return [*steps, action("pick", object=obj)]
+        return steps
 
     def _approach(self, target: str, state: _State) -> list[Node]:
         """`go_to(target)` (with its doors) unless the plan or the robot is there already."""
