@@ -294,12 +294,10 @@ class SkillStore:
 
     def _tree_problem(self, skill: Skill, batch: Mapping[str, Skill]) -> tuple[str, str] | None:
         """(node id, what is wrong) for a tree that loading it again would skip: one that
-        calls itself, calls what nobody provides (here or in `batch`, the skills saved
-        with it), or calls a skill with arguments that do not fit (`go_to(destination=...)`)."""
+        calls what nobody provides (here or in `batch`, the skills saved with it), or calls
+        a skill with arguments that do not fit (`go_to(destination=...)`). A call of
+        itself never gets here: `_cycle_through` refuses it first."""
         assert skill.tree is not None
-        itself = _self_call(skill.tree, skill.name)
-        if itself is not None:
-            return itself, "the tree calls the skill itself"
         for node_id, node in iter_nodes(skill.tree):
             if node.type in CALLS and node.name not in self._skills and node.name not in batch:
                 return node_id, _nobody_has(node.name)
