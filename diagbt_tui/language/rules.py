@@ -54,6 +54,8 @@ CONTROLLER_WORDS = {
     "fallback": "fallback",
     "parallel": "parallel",
 }
+#: The controller words as a regex alternation ("sequence|selector|...").
+_CONTROLLER_ALT = "|".join(CONTROLLER_WORDS)
 #: Modifiers that say how clauses combine; kept in a clause key as markers.
 MODIFIERS = (
     (r"\bat the same time( if necessary)?\b|\bsimultaneously\b|\bin parallel\b|\bconcurrently\b",
@@ -921,7 +923,7 @@ class RuleMemory:
 
 _DECLARED_RE = re.compile(
     r"^(?:please\s+)?(?:create|generate|build|add|use|execute|make|construct|insert)\s+"
-    r"(?:a|an|one)\s+(sequence|selector|fallback|parallel)(?:\s+controller)?\s+node\b"
+    rf"(?:a|an|one)\s+({_CONTROLLER_ALT})(?:\s+controller)?\s+node\b"
 )
 #: Words between a declared controller and the steps it runs ("with child nodes for").
 _FILLER = frozenset({"with", "coordinating", "multiple", "two", "three", "four", "child",
@@ -946,7 +948,7 @@ def declared_controller(t: str) -> tuple[str | None, str]:
     return (CONTROLLER_WORDS[m.group(1)], body) if body else (None, t)
 
 
-_NAMED_CONTROLLER_RE = re.compile(r"\b(sequence|selector|fallback|parallel) node\b")
+_NAMED_CONTROLLER_RE = re.compile(rf"\b({_CONTROLLER_ALT}) node\b")
 
 
 def named_controller(t: str) -> str | None:
@@ -1134,7 +1136,7 @@ def _drop_under_leaves(t: str) -> str:
     return t
 
 
-_CONTROLLER_IN_RE = re.compile(r"\b(?:sequence|selector|fallback|parallel)\b")
+_CONTROLLER_IN_RE = re.compile(rf"\b(?:{_CONTROLLER_ALT})\b")
 
 
 def _repeated(m: re.Match[str], initial: frozenset[str]) -> str:
