@@ -535,6 +535,9 @@ def mentions(text: str, entities: Sequence[Entity]) -> list[tuple[int, int, Enti
     return sorted(found, key=lambda t: t[0])
 
 
+NAME_CHARS = 60  # a learned skill's name is its file's name: far below a file system's 255 bytes
+
+
 def abstract(clause: str, entities: Sequence[Entity]) -> tuple[str, list[Param], dict[str, str]]:
     """Name, parameters and entity -> parameter binding of the skill `clause` teaches."""
     found = mentions(clause, entities)
@@ -550,7 +553,7 @@ def abstract(clause: str, entities: Sequence[Entity]) -> tuple[str, list[Param],
             binding[entity.id] = name
             params.append(Param(name, kind))
     words = [w for w in re.findall(r"[a-z]+", text) if w not in _STOP_WORDS]
-    return "_".join(words[:4]) or "task", params, binding
+    return "_".join(words[:4])[:NAME_CHARS].rstrip("_") or "task", params, binding
 
 
 def abstract_node(node: Node, binding: dict[str, str]) -> Node:

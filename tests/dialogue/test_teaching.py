@@ -337,3 +337,21 @@ def test_a_lesson_that_cannot_be_saved_is_kept_until_the_memory_can_be_written(
     memory.unlink()  # fixed
     assert [r.kind for r in session.say("yes")] == ["confirm", "tree"]
     assert learned(session) == {"find"} and (memory / "find.yaml").is_file()
+
+
+def test_a_lesson_named_by_very_long_words_is_saved_under_a_shorter_name(
+        tmp_path: Path, encoder) -> None:  # type: ignore[no-untyped-def]
+    """Its name was its words joined (270 characters): saving failed with "File name too
+    long" and the robot offered a retry that could never succeed."""
+    memory = tmp_path / "skills"
+    memory.mkdir()
+    session = open_session("apartment", 0, memory, encoder)
+    request = "wiggle" + "a" * 130 + " wobble" + "b" * 130
+    for text in (request, "yes", "say I am dancing", "done"):
+        session.say(text)
+    (reply, *_) = session.say("yes")
+    assert reply.kind == "confirm"
+    (name,) = learned(session)
+    assert name.startswith("wiggle") and len(name) <= 60
+    assert [p.stem for p in memory.glob("*.yaml")] == [name]
+    assert session.say(request)[0].kind == "tree"
