@@ -37,6 +37,7 @@ from diagbt_tui.bt.spec import (
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.answers import Answers, only_checks
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
+from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.editing import (
     ALL_ANSWERED,
     LiveEdits,
@@ -548,8 +549,7 @@ class Session(LiveEdits, PutRequests):
             tree = sequence(tree)
         result = self.disambiguator.check(tree, answered)
         if result.conflict is not None and result.conflict.kind == "with_user":
-            return [Reply("info", self.phrases.say(
-                "back_from_user", thing=self.speaker.the(result.conflict.subject)))]
+            return self._without_users(result.conflict.subject, tree, request, answered)
         if result.conflict is not None:
             return self._ask_conflict(result.conflict, tree, request, answered)
         if result.tree is None:
@@ -573,6 +573,16 @@ class Session(LiveEdits, PutRequests):
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
+
+    def _without_users(self, thing: str, tree: Node, request: str,
+                       answered: set[tuple[str, str]]) -> list[Reply]:
+        """A plan about a thing the user has: said, and the rest of the plan ("bring me
+        the cup and the keys" with the cup given) planned without the steps about it."""
+        said = Reply("info", self.phrases.say("back_from_user", thing=self.speaker.the(thing)))
+        rest = removal(tree, steps_about(tree, {thing}, ()))
+        if rest is None:
+            return [said]
+        return [said, *self._plan(rest.tree, request, answered)]
 
     def _answer_aside(self, tree: Node) -> str | None:
         """"is the tv on?" while a task runs: the checks ticked once in a tree of their

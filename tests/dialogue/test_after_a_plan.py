@@ -231,3 +231,14 @@ def test_again_after_handing_a_thing_over_does_not_take_it_back(session: Session
     (reply,) = session.say("again")
     assert reply.text == "You have the cup: I can't take things from a person."
     assert not session.busy and session.facts()["objects"]["cup"] == "user"
+
+
+def test_a_plan_about_a_thing_the_user_has_and_another_does_the_other(session: Session) -> None:
+    """It refused the whole plan: "bring me the cup and the keys" with the cup given."""
+    session.say("bring me the cup")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    said, planned = session.say("bring me the cup and the keys")
+    assert said.text == "You have the cup: I can't take things from a person."
+    assert planned.kind == "tree" and "keys" in planned.text and "cup" not in planned.text
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["keys"] == "user"
