@@ -579,7 +579,8 @@ class Session(LiveEdits, PutRequests):
         """A plan about a thing the user has: said, and the rest of the plan ("bring me
         the cup and the keys" with the cup given) planned without the steps about it."""
         said = Reply("info", self.phrases.say("back_from_user", thing=self.speaker.the(thing)))
-        rest = removal(tree, steps_about(tree, {thing}, ()))
+        ids = steps_about(tree, {thing}, ())
+        rest = removal(tree, ids) if ids else None  # no step names it: the same plan again
         if rest is None:
             return [said]
         return [said, *self._plan(rest.tree, request, answered)]
