@@ -180,7 +180,7 @@ def _confirm(question: str) -> bool:
 
 def do_import(store: SkillStore, args: argparse.Namespace) -> int:
     from diagbt_tui.bt.files import read_text
-    from diagbt_tui.memory.skillfile import NAME_RE
+    from diagbt_tui.memory.skillfile import NAME_RE, too_long
 
     path = Path(args.file)
     text = read_text(path)  # a folder, binary or non-UTF-8 file: one line, as for a tree
@@ -192,6 +192,9 @@ def do_import(store: SkillStore, args: argparse.Namespace) -> int:
         if not NAME_RE.match(skill.name):
             raise SkillStoreError(f"{path}: {skill.name!r} cannot be a skill name (letters, "
                                   "digits, _ -); rename the tree")
+        if too_long(skill.name):
+            raise SkillStoreError(f"{path}: {skill.name[:24]}...: {too_long(skill.name)}; "
+                                  "rename the tree")
         if store.is_shipped(skill.name):
             raise SkillStoreError(f"{path}: {skill.name} is a shipped skill; rename the tree")
         if skill.name in store and not args.replace:

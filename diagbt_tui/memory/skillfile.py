@@ -24,6 +24,9 @@ from diagbt_tui.yamlfile import duplicate_key, yaml_error
 
 #: A skill name: also its file name in the memory folder, so no slashes or spaces.
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
+#: The longest skill name: the file "<name>.yaml" stays far below a file system's 255
+#: bytes (a longer name would load, then fail to save with "File name too long").
+NAME_MAX = 100
 FIELDS = (
     "name", "kind", "params", "description", "synonyms", "examples", "patterns",
     "preconditions", "scope", "tree", "provenance", "version",
@@ -156,6 +159,13 @@ def build_skill(
     return LoadedSkill(skill, path, here)
 
 
+def too_long(name: str) -> str:
+    """What is wrong with `name`'s length, or "" when it is short enough."""
+    if len(name) <= NAME_MAX:
+        return ""
+    return f"the name has {len(name)} characters; at most {NAME_MAX}"
+
+
 def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
     """(key, message) for the first field a person got wrong, or None."""
     for key in data:
@@ -164,6 +174,8 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
     name = data.get("name")
     if not isinstance(name, str) or not NAME_RE.match(name):
         return "name", f"name must be a word of letters, digits, _ or -, got {name!r}"
+    if too_long(name):
+        return "name", too_long(name)
     kind = data.get("kind")
     if kind is not None and kind not in SKILL_KINDS:
         return "kind", f"kind must be one of {', '.join(sorted(SKILL_KINDS))}, got {kind!r}"

@@ -36,6 +36,7 @@ from diagbt_tui.memory.skillfile import (
     read_skill_file,
     skills_from_document,
     substitute,
+    too_long,
     unknown_placeholders,
 )
 
@@ -540,6 +541,8 @@ class SkillStore:
     def _check_savable(self, skill: Skill, batch: Mapping[str, Skill] | None = None) -> None:
         if not NAME_RE.match(skill.name):
             raise SkillStoreError(f"{skill.name!r} cannot be a skill name (letters, digits, _ -)")
+        if too_long(skill.name):
+            raise SkillStoreError(f"{skill.name[:24]}...: {too_long(skill.name)}")
         if skill.name in self._shipped:
             kind = self._skills[skill.name].skill.kind
             raise SkillStoreError(

@@ -295,3 +295,28 @@ def test_a_memory_folder_that_is_a_file_is_said_and_never_written(
     with pytest.raises(SkillStoreError, match=r"notes.yaml: is a file, not a folder"):
         store.save(find_skill())  # it said "File exists"
     assert notes.read_text(encoding="utf-8") == "my notes\n"
+
+
+def test_a_skill_name_too_long_for_a_file_is_refused_before_anything_is_written(
+    store: SkillStore, user_dir: Path
+) -> None:
+    long = "tidy_" + "x" * 300  # saving it failed with the system's "File name too long"
+    said = r"^tidy_x{19}\.\.\.: the name has 305 characters; at most 100$"
+    with pytest.raises(SkillStoreError, match=said):
+        store.save(dataclasses.replace(find_skill(), name=long))
+    assert not user_dir.exists() or not list(user_dir.iterdir())
+    assert store.save(dataclasses.replace(find_skill(), name="t" * 100)).name == "t" * 100
+
+
+def test_a_hand_written_skill_with_a_too_long_name_is_skipped_with_its_line(
+    shipped_dir: Path, user_dir: Path
+) -> None:
+    user_dir.mkdir(parents=True, exist_ok=True)
+    path = user_dir / "long.yaml"
+    text = f"kind: skill\nname: {'w' * 120}\ntree: {{type: action, name: say}}\n"
+    path.write_text(text, encoding="utf-8")
+    store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
+    (problem,) = store.problems
+    said = str(problem)
+    assert said.startswith(f"{path}:2: ") and "has 120 characters; at most 100" in said
+    assert "w" * 120 not in store and path.read_text(encoding="utf-8") == text

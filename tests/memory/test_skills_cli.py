@@ -320,6 +320,12 @@ def test_a_skill_left_calling_a_removed_one_can_still_be_removed(
     ("two words.xml", b'<root><BehaviorTree ID="a b"><say text="x"/></BehaviorTree></root>',
      ": 'a b' cannot be a skill name (letters, digits, _ -); rename the tree"),
     ("folder.yaml", None, ": is a directory, not a file"),  # it said "no such file"
+    ("long.yaml", ("skills:\n  - {name: " + "w" * 150 + ", kind: skill, tree: {type: action, "
+                   "name: say, args: {text: x}}}\n").encode(),
+     f":2: skill '{'w' * 150}': the name has 150 characters; at most 100"),
+    ("long.xml",
+     b'<root><BehaviorTree ID="' + b"w" * 150 + b'"><say text="x"/></BehaviorTree></root>',
+     f": {'w' * 24}...: the name has 150 characters; at most 100; rename the tree"),
 ])
 def test_an_import_of_an_unusable_file_is_one_line_and_saves_nothing(
     capsys: pytest.CaptureFixture[str], tmp_path: Path, name: str, data: bytes | None,
