@@ -42,6 +42,9 @@ def add_arguments(action: str, parser: argparse.ArgumentParser) -> None:
                         help="a shipped skill pack to load (repeatable; default: primitives)")
     if action == "list":
         parser.add_argument("--json", action="store_true", help="print JSON")
+    elif action == "check":
+        parser.add_argument("--json", action="store_true",
+                            help="print JSON: the folder, the learned count, each skipped file")
     elif action == "show":
         parser.add_argument("name", help="the skill's name")
         parser.add_argument("--json", action="store_true", help="print the skill as JSON")
@@ -134,9 +137,15 @@ def do_show(store: SkillStore, args: argparse.Namespace) -> int:
 def do_check(store: SkillStore, args: argparse.Namespace) -> int:
     """Each skipped file or skill on its own line (path:line: what is wrong), then a count."""
     problems = store.problems
+    learned = len(store.learned())
+    if args.json:
+        skipped = [{"path": p.path, "line": p.line, "message": p.message}
+                   for p in problems]
+        print(json.dumps({"folder": str(store.user_dir), "learned": learned,
+                          "skipped": skipped}, indent=2))
+        return 1 if problems else 0
     for problem in problems:
         print(f"skipped {problem}")
-    learned = len(store.learned())
     print(f"{learned} learned skill{'s' * (learned != 1)} in {store.user_dir}, "
           f"{len(problems)} skipped")
     return 1 if problems else 0

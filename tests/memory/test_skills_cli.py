@@ -304,6 +304,22 @@ def test_a_skill_calling_what_nobody_has_is_said_by_list_and_check(
     assert code == 0 and out == f"2 learned skills in {memory}, 0 skipped\n"
 
 
+def test_check_json_gives_each_skipped_file_for_tools(
+    capsys: pytest.CaptureFixture[str], memory: Path
+) -> None:
+    tidy = memory / "tidy.yaml"  # `list --json` says nothing of it: its shape is kept
+    tidy.write_text("name: tidy\nkind: skill\ntree: {type: action, name: vacuum}\n",
+                    encoding="utf-8")
+    code, out, _ = run(capsys, "check", "--json", "--skills", str(memory))
+    assert code == 1 and json.loads(out) == {
+        "folder": str(memory), "learned": 2,
+        "skipped": [{"path": str(tidy), "line": 3, "message": "skill 'tidy': calls vacuum, "
+                     "which no primitive or learned skill provides"}]}
+    tidy.unlink()
+    code, out, _ = run(capsys, "check", "--json", "--skills", str(memory))
+    assert code == 0 and json.loads(out)["skipped"] == []
+
+
 def test_a_skill_left_calling_a_removed_one_can_still_be_removed(
     capsys: pytest.CaptureFixture[str], memory: Path
 ) -> None:
