@@ -137,11 +137,12 @@ phrases:
 
 # How the robot lists what it can do (for "I can't fly. I can ...").
 abilities:
-  - go to places
+  - go to places and leave rooms
   - pick up and put down things
   - open and close doors
   - switch things on and off
   - look for things
+  - tell you what I see
   - say things
   - charge myself
 
@@ -168,7 +169,9 @@ words:
   what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
                "what's inside", "what lies on", "what is there on", "what do you see on",
                "is anything on", "is there anything on", "is anything in",
-               "is there anything in", "anything on", "what do we have in"]
+               "is there anything in", "anything on", "what do we have in",
+               "tell me what is on", "tell me what's on", "tell me what is in",
+               "tell me what's in", "can you tell me what is on", "can you tell me what is in"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening", "are you there",
              "you there", "anybody there", "anyone there"]
@@ -192,7 +195,8 @@ words:
                      "check your battery"]
   see_question: ["what do you see", "what can you see", "what do you see now",
                  "what can you see now", "what is in sight", "what's in sight",
-                 "what are you looking at", "do you see anything", "can you see anything"]
+                 "what are you looking at", "do you see anything", "can you see anything",
+                 "tell me what you see", "tell me what you can see", "describe what you see"]
   why_question: ["why did you stop", "why did you fail", "why did that fail", "why did it fail",
                  "what happened", "what went wrong", "why didn't you finish",
                  "why did you not finish", "why couldn't you finish", "why couldn't you do it",
@@ -214,6 +218,7 @@ words:
 # template per leaf; {arg} is the display name of the argument's entity (or its text).
 steps:
   go_to: "go to {target}"
+  leave_room: "leave {room}"
   pick: "pick up {object}"
   place: "put {object} on {target}"
   place_into: "put {object} in {target}"  # a container or a room (the fridge, the kitchen)
@@ -227,6 +232,7 @@ steps:
   wait: "wait {duration}"
   charge: "charge my battery"
   avoid_obstacle: "get round the obstacle"
+  report_seen: "tell you what I see"
   in_room: "check I'm in {room}"
   near: "check I'm at {target}"
   holding: "check I'm holding {object}"

@@ -31,6 +31,16 @@ skills:
     # the robot cannot carry a person: "take me to the kitchen" is going there
     patterns: ['^(?:take|lead|guide|walk|show|escort) (?:me|us)(?: the way)? (?:to|into|over to)\b']
     preconditions: ["known(target)", "reachable(target)", battery_ok]
+  - name: leave_room
+    kind: action
+    params: [{name: room, type: room}]
+    description: leave a room for the room next to it
+    synonyms: [get out of, go out of, step out of, walk out of, move out of, exit,
+               head out of]
+    # "leave the kitchen" (a room and nothing more); "leave the cup on the table" puts it
+    patterns: ['^(?:leave|exit)(?= (?:the |this |that )?(?!(?:it|them|that|this|everything|all)$)[a-z]+(?: room)?$)']
+    examples: [leave the kitchen, get out of the bedroom, leave the room]
+    preconditions: [battery_ok]
   - name: pick
     kind: action
     params: [{name: object, type: object}]
@@ -151,6 +161,23 @@ skills:
                avoid obstacles if you encounter them]
     examples: [avoid obstacles, go around the box, drive around it]
     preconditions: []
+  - name: report_seen
+    kind: action
+    params: []
+    # a step of a plan ("go to the kitchen and tell me what you see"); the question
+    # "what do you see?" is answered at once, without a plan
+    description: say what it can see from where it is
+    synonyms: [tell me what you see, say what you see, report what you see,
+               describe what you see, tell me what you can see, tell me what is there,
+               tell me what's there, let me know what you see, report back what you see]
+    # "look around the kitchen", "have a look in the bedroom": looking there (not "look
+    # around the kitchen for the keys", a search)
+    patterns: ['^(?:look|have a look|take a look|peek)(?: (?:a)?round| in| inside| into)\b(?!.* for )']
+    examples: [go to the kitchen and tell me what you see, look around the kitchen,
+               have a look in the bedroom]
+    preconditions: []
+    # "look around the kitchen" goes there first
+    scope: room
   # --- conditions ----------------------------------------------------------------
   - name: in_room
     kind: condition

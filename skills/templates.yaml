@@ -6,6 +6,7 @@
 
 leaves:
   go_to: "go to {target}"
+  leave_room: "leave {room}"
   pick: "pick up {object}"
   place: "put {object} on {target}"
   give: "give {object} to you"
@@ -18,6 +19,7 @@ leaves:
   wait: "wait {duration}"
   charge: "charge my battery"
   avoid_obstacle: "avoid the obstacle"
+  report_seen: "tell you what I see"
 
 # Conditions: [as it holds, as it does not hold]
 conditions:

@@ -97,5 +97,7 @@ def _print(doc: dict[str, Any]) -> None:
         failed = doc.get("failed")
         why = f": {failed['node']}: {failed['feedback']}" if failed else ""
         print(f"status: {doc['status']}{why}; holding {doc['world'].get('holding') or 'nothing'}")
+        for text in doc.get("spoken") or ():
+            print(f'robot (aloud): "{text}"')
         if doc.get("said"):
             print(f"robot: {doc['said']}")

@@ -20,7 +20,7 @@ from diagbt_tui.bt.spec import Node, iter_nodes
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, load_phrases
 from diagbt_tui.dialogue.session import Session
-from diagbt_tui.dialogue.worldview import WorldView
+from diagbt_tui.dialogue.worldview import WorldView, spoken_of
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.merger import Merger
 
@@ -116,8 +116,9 @@ def _subject(session: Session, conflict: Any) -> str:
 
 def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:
     """Run the session's task until it ends (or the limit): status, failure, what the robot
-    said when it ended ("Done.", "No, the tv is off."), world facts."""
-    started = session.sim_time
+    said when it ended ("Done.", "No, the tv is off."), what it said aloud on the way
+    (say, report_seen), world facts."""
+    started, before = session.sim_time, len(spoken_of(session.world))
     session.run_until_idle(max_sim_seconds)
     said = " ".join(r.text for r in session.pop_events())
     snapshot = session.snapshot()
@@ -129,5 +130,6 @@ def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:
         "sim_seconds": round(session.sim_time - started, 1),
         "failed": {"node": failed.id, "feedback": failed.feedback} if failed else None,
         "said": said,
+        "spoken": spoken_of(session.world)[before:],  # said aloud while it ran
         "world": session.facts(),
     }

@@ -96,6 +96,12 @@ def near_now(world: WorldView, target: str) -> bool:
         return False
 
 
+def spoken_of(world: WorldView) -> list[str]:
+    """What the robot said aloud so far, in order (empty if the world cannot say)."""
+    query = getattr(world, "spoken", None)
+    return [str(t) for t in query()] if query is not None else []
+
+
 def room_links(world: WorldView) -> list[tuple[str, str, str | None]]:
     """How the rooms join: (room, room, door or None for an opening); empty if the world
     cannot say (then the plan keeps the order the user gave)."""

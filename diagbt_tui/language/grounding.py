@@ -332,11 +332,14 @@ class Grounder:
 
         A tier whose readings only miss an argument (no entity of the right type at
         all) gives way to the next tier; an ambiguous or unknown reference does not.
+        When every reading misses one, the first that took the most of what was said
+        asks ("leave the cup": where to put it, not which room to leave).
         """
         tiers: dict[tuple[float, ...], dict[str, _Match]] = {}
         for m in sorted(matches, key=lambda m: m.rank, reverse=True):
             tiers.setdefault(m.rank[:3], {}).setdefault(m.skill.name, m)
         first: list[Grounding] = []
+        missing: list[tuple[int, Grounding]] = []  # how many named things fit, the reading
         for per_skill in tiers.values():
             if first and clause.role == "do" and all(
                     m.skill.kind == "condition" for m in per_skill.values()):
@@ -348,7 +351,18 @@ class Grounder:
             first = first or readings
             if not all(_only_missing(r) for r in readings):
                 return readings
+            missing += [(self._fitting(m.skill, toks, m.used), r)
+                        for m, r in zip(per_skill.values(), readings, strict=True)]
+        most = max((n for n, _ in missing), default=0)
+        if first and all(n < most for n, r in missing if r in first):
+            return [next(r for n, r in missing if n == most)]
         return first
+
+    def _fitting(self, skill: Skill, toks: list[str], used: frozenset[int]) -> int:
+        """How many of the things a clause names fit a parameter of `skill`."""
+        types = [self._param_type(p) for p in skill.params]
+        return sum(any(fits(self.index.entities[e], t) for e in m.ids for t in types)
+                   for m in self.index.mentions(toks, used) if not m.pronoun)
 
     # --- lexical evidence --------------------------------------------------------------
     def _lexical(self, toks: list[str], clause: Clause) -> list[_Match]:

@@ -106,6 +106,35 @@ class GoTo(WorldBehaviour):
         return self.done(Status.RUNNING, f"driving to {self._name} ({left:.1f} m left)")
 
 
+class LeaveRoom(GoTo):
+    """Leave a room for the room next to it that is nearest by an open way ("leave the
+    kitchen"); done at once when the robot is not in it."""
+
+    def initialise(self) -> None:
+        self._reason, self._motion, self._outside = None, None, ""
+        try:
+            room = self.entity("room")
+        except WorldError as err:
+            self._reason = str(err)
+            return
+        if self.world.robot_room != room:
+            self._outside = f"I am not in {self.world.name(room)}"
+            return
+        target, why = self.world.way_out(room)
+        if target is None:
+            self._reason = why
+            return
+        self._name = self.world.name(target)
+        self._reason = self.world.start_go_to(target)
+        self._motion = self.world.motion
+        self.feedback_message = f"leaving {self.world.name(room)} for {self._name}"
+
+    def update(self) -> Status:
+        if self._outside:
+            return self.done(Status.SUCCESS, self._outside)
+        return super().update()
+
+
 class Timed(WorldBehaviour):
     """An action that checks, takes `seconds` of sim time, then acts (checking again)."""
 
@@ -302,6 +331,29 @@ class Say(Timed):
 
     def act(self) -> str:
         return f'said "{self.args.get("text", "")}"'
+
+
+class ReportSeen(Timed):
+    """Say which things are in sight now (not counting what it holds): a plan's step
+    that lets the user see through the robot's eyes."""
+
+    def begin(self) -> None:
+        held = self.world.state.holding
+        seen = [self.world.name(o.id) for o in self.world.layout.objects
+                if o.id != held and self.world.is_visible(o.id)]
+        self._text = f"I can see {_listed(seen)}." if seen else \
+            "I can't see anything I know from here."
+        self.world.say(self._text)
+
+    def doing(self) -> str:
+        return "looking around"
+
+    def act(self) -> str:
+        return f'said "{self._text}"'
+
+
+def _listed(names: list[str]) -> str:
+    return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} and {names[-1]}"
 
 
 class Wait(Timed):
@@ -507,6 +559,7 @@ def _plain(world: World, eid: str | None) -> str:
 
 ACTIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {
     "go_to": (GoTo, ("target",)),
+    "leave_room": (LeaveRoom, ("room",)),
     "pick": (Pick, ("object",)),
     "place": (Place, ("object", "target")),
     "give": (Give, ("object",)),
@@ -516,6 +569,7 @@ ACTIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {
     "switch_off": (SwitchOff, ("target",)),
     "look_for": (LookFor, ("object",)),
     "say": (Say, ("text",)),
+    "report_seen": (ReportSeen, ()),
     "wait": (Wait, ("seconds",)),
     "charge": (Charge, ()),
     "avoid_obstacle": (AvoidObstacle, ()),

@@ -138,6 +138,19 @@ class Driving(WorldMembers):
             return f"I can't find a way to {name} around {names}"
         return f"I can't find a way to {name}"
 
+    def way_out(self, room: str) -> tuple[str | None, str]:
+        """The room next to `room` (through a door or an opening) nearest by an open way,
+        and "" -- or None and why no way out is open ("the bedroom door is closed")."""
+        links = [(a, b) for a, b, _ in self.room_links()]
+        rooms = sorted({b if a == room else a for a, b in links if room in (a, b)})
+        if not rooms:
+            return None, f"{self.name(room)} has no way out"
+        plans = [(self._plan_to(r), r) for r in rooms]
+        open_ways = [(p.length, r) for p, r in plans if not isinstance(p, str)]
+        if not open_ways:
+            return None, str(plans[0][0])
+        return min(open_ways)[1], ""
+
     def start_go_to(self, target: str) -> str | None:
         """Start driving to `target`; returns the reason when it cannot (nothing starts)."""
         try:

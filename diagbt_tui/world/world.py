@@ -395,6 +395,10 @@ class World(Driving, Handling):
             "known": dict(s.known),
         }
 
+    def spoken(self) -> list[str]:
+        """What the robot said aloud so far (say, report_seen), in order."""
+        return list(self.state.said)
+
     def view(self) -> WorldView:
         """A plain snapshot for drawing (see `view.WorldView`)."""
         return snapshot(self)

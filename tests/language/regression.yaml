@@ -853,3 +853,24 @@
   tree: say(text=dinner is ready)
 - say: say hello to me
   tree: say(text=hello)
+
+# --- looking and leaving (session 7: "tell me what you see" said the words 'what you
+# see'; "look around the kitchen" needed an object; "leave the kitchen" needed an object)
+- say: go to the kitchen and tell me what you see
+  tree: sequence(go_to(target=kitchen), report_seen())
+- say: describe what you see
+  tree: report_seen()
+- say: look around the kitchen
+  tree: sequence(go_to(target=kitchen), report_seen())
+- say: have a look in the bedroom
+  tree: sequence(go_to(target=bedroom), report_seen())
+- say: look around the kitchen for the keys
+  tree: sequence(go_to(target=kitchen), look_for(object=keys))
+- say: look in the bedroom for the book
+  tree: sequence(go_to(target=bedroom), look_for(object=book))
+- say: leave the kitchen
+  tree: leave_room(room=kitchen)
+- say: get out of the bedroom and go to the kitchen
+  tree: sequence(leave_room(room=bedroom), go_to(target=kitchen))
+- say: leave the cup on the coffee table
+  tree: place(object=cup, target=coffee_table)

@@ -222,3 +222,28 @@ def test_run_says_what_the_robot_answered_when_it_ended(
     assert doc["status"] == "FAILURE" and doc["said"] == "No, the tv is off."
     main(["say", "go to the kitchen", "--run", "--skills", str(tmp_path)])
     assert capsys.readouterr().out.splitlines()[-1] == "robot: Done."
+
+
+def test_run_reports_what_the_robot_said_aloud(capsys: pytest.CaptureFixture[str],
+                                               tmp_path: Path) -> None:
+    code = main(["say", "go to the kitchen and tell me what you see", "--run", "--json",
+                 "--skills", str(tmp_path)])  # it said the words 'what you see'
+    (doc,) = _lines(capsys)
+    assert code == 0 and doc["text"] == "I'll go to the kitchen and tell you what I see."
+    (seen,) = doc["spoken"]
+    assert seen.startswith("I can see ") and "the bowl" in seen
+    code = main(["say", "say hello", "--run", "--skills", str(tmp_path)])
+    assert code == 0 and 'robot (aloud): "hello"\n' in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(("said", "reply"), [
+    ("leave the cup", "I'm not holding the cup."),  # not "that needs a room"
+    ("tell me what is on the kitchen table",  # it said 'what is on the kitchen table'
+     "The blue mug, the spoon and the plate are on the kitchen table."),
+    ("tell me what you see", "I can't see anything I know from here."),
+])
+def test_everyday_replies(capsys: pytest.CaptureFixture[str], tmp_path: Path, said: str,
+                          reply: str) -> None:
+    main(["say", said, "--json", "--skills", str(tmp_path)])
+    (doc,) = _lines(capsys)
+    assert doc["text"] == reply

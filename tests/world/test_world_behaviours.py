@@ -357,3 +357,31 @@ def test_closing_a_door_the_robot_stands_beside_works_and_one_it_stands_in_is_re
     refused = run_tree(world, action("close", target="kitchen_door"), 10)
     assert refused.failed is not None
     assert refused.failed.feedback == "I am in the way of the kitchen door"
+
+
+def test_report_seen_says_what_is_in_sight_aloud(world: World) -> None:
+    assert run_tree(world, action("report_seen"), 5).status is Status.SUCCESS
+    assert world.spoken() == ["I can't see anything I know from here."]  # at the dock
+    run_tree(world, sequence(action("go_to", target="counter"), action("pick", object="bowl"),
+                             action("report_seen")), 60)
+    said = world.spoken()[-1]
+    assert said.startswith("I can see the ") and said.endswith(".")
+    assert "the cup" in said and "the bowl" not in said  # what it holds is not "seen"
+
+
+def test_leave_room_goes_to_the_next_room_by_an_open_way(world: World) -> None:
+    outside = run_tree(world, action("leave_room", room="kitchen"), 5)
+    assert outside.status is Status.SUCCESS and world.motion is None
+    assert outside.snapshot.nodes[0].feedback == "I am not in the kitchen"
+    run_tree(world, action("go_to", target="kitchen"), 60)
+    left = run_tree(world, action("leave_room", room="kitchen"), 60)
+    assert left.status is Status.SUCCESS
+    assert world.robot_room in ("hallway", "living_room")
+    door = "bedroom_door"
+    shut_in = sequence(action("go_to", target=door), action("open", target=door),
+                       action("go_to", target="bedroom"), action("go_to", target=door),
+                       action("close", target=door))
+    assert run_tree(world, shut_in, 120).status is Status.SUCCESS
+    assert world.robot_room == "bedroom"
+    stuck = run_tree(world, action("leave_room", room="bedroom"), 10)
+    assert stuck.failed is not None and stuck.failed.feedback == "the bedroom door is closed"
