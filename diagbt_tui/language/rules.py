@@ -8,10 +8,10 @@ into a rule that generalises, not a memorised sentence where that can be helped:
   names) and a tree template over the slots (`$c0($n0, $n1)`); any sentence with the
   same key gives the template filled with its own names.
 - `clauses`: an imperative ("grab the parts, position them, and then assemble them")
-  becomes its connectors with the clauses as slots (`P , P , and then P`) and a tree
-  template over the clauses; each clause is grounded to the nearest node, and the
-  taught clause texts become new synonyms of their nodes. A shape whose teachings all
-  disagree (no tree taught more often than another) reads its clauses in the order said.
+  becomes its clause key (`P & P & P`, see `clauses.py`) and a tree template over the
+  clauses; each clause is grounded to the nearest node, and the taught clause texts
+  become new synonyms of their nodes. A shape whose teachings all disagree (no tree
+  taught more often than another) reads its clauses in the order said.
 - `goal`: a task goal whose steps are not named ("perform the task: cook dinner")
   maps to its taught tree by nearest meaning (the paper's ambiguous rules); a goal
   taught again in other words is a vote, and the tree taught most often answers.
@@ -21,8 +21,8 @@ into a rule that generalises, not a memorised sentence where that can be helped:
 - `split` and `steps`: the initial rules of a DiaGBT pack (a regex with one group per
   clause; a goal with its step list).
 
-Learning adds at most one rule per correction, plus synonyms and new node names; a
-correction that an existing rule already covers only adds a vote. Nothing here runs
+Learning adds at most one rule per correction (a `rule.Rule`), plus synonyms and new
+node names; a correction that an existing rule already covers only adds a vote. Nothing here runs
 an instruction before it is scored: the caller calls `match` first, then `learn`.
 """
 
@@ -41,6 +41,14 @@ import numpy as np
 from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.clause_model import ClauseModel, training_set
+from diagbt_tui.language.clauses import (
+    clauses_of,
+    gist_of,
+    is_modifier,
+    phrase_slots,
+    plain_template,
+    split_template,
+)
 from diagbt_tui.language.dropped import DroppedClauses, without
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.rule import Rule
@@ -57,25 +65,6 @@ CONTROLLER_WORDS = {
 }
 #: The controller words as a regex alternation ("sequence|selector|...").
 _CONTROLLER_ALT = "|".join(CONTROLLER_WORDS)
-#: Modifiers that say how clauses combine; kept in a clause key as markers.
-MODIFIERS = (
-    (r"\bat the same time( if necessary)?\b|\bsimultaneously\b|\bin parallel\b|\bconcurrently\b",
-     "~par"),
-    (r"\b(?:if|when|as) (?:necessary|needed|required)\b", "~ifnec"),
-    (r"\bstep by step\b|\bone by one\b|\bin order\b|\bin sequence\b", "~seq"),
-)
-#: Clause connectors, longest first.
-CONNECTORS = (
-    r",?\s*and then\s+|,\s*then\s+|,\s*and\s+|,\s*or\s+|,\s*|;\s*|\.\s+|\s+then\s+|\s+and\s+"
-    r"|\s+before\s+|\s+after\s+|\s+while\s+|\s+if\s+|\s+when\s+|\s+otherwise\s+|\s+or\s+"
-    r"|\s+until\s+|\s+unless\s+"
-)
-_SPLIT_RE = re.compile(f"({CONNECTORS})")
-#: "check if X" asks a question, it sets no condition: one clause, as "check whether X"
-_EMBEDDED_IF_RE = re.compile(
-    r"\b(check|checks|checking|determine|determines|verify|verifies|confirm|confirms|see|"
-    r"detect|detects|inspect|inspects|test|tests|ask)\s+if\b"
-)
 _GOAL_RE = re.compile(
     r"^(?:(?:execution|execute|perform|performing)\s+(?:the\s+)?task(?:\s+of)?|"
     r"task\s+execution|execution\s+task)\s*:?\s*"
@@ -175,7 +164,7 @@ class RuleMemory:
 
     def add_initial(self, data: Mapping[str, Any]) -> None:
         for entry in data.get("unambiguous") or ():
-            tree = _split_template(str(entry.get("intent", "")), str(entry.get("demo", "")))
+            tree = split_template(str(entry.get("intent", "")), str(entry.get("demo", "")))
             self.rules.append(Rule("split", str(entry.get("pattern", "")), tree, "initial"))
         for entry in data.get("ambiguous") or ():
             steps = tuple(str(s) for s in entry.get("steps") or ())
@@ -241,8 +230,8 @@ class RuleMemory:
         t = norm_text(text)
         goal = goal_of(t)
         out = [goal] if goal else []
-        out += _clauses(goal or t)[0]
-        out += _clauses(declared_controller(goal or t)[1])[0]
+        out += clauses_of(goal or t)[0]
+        out += clauses_of(declared_controller(goal or t)[1])[0]
         out += [w.replace("_", " ") for w in _WORD_RE.findall(t) if "_" in w]
         return out
 
@@ -309,11 +298,11 @@ class RuleMemory:
             grounded = [self._ground_name(n, vocab) for n in names]
             return self._fill(_segments_template(key), grounded, controllers, [], vocab)
         declared, body = declared_controller(goal_of(text) or norm_text(text))
-        clauses, key = _clauses(body)
+        clauses, key = clauses_of(body)
         clauses, key = self._kept(clauses, key)
         if not clauses:
             return None
-        template = _plain_template(len(clauses), key, declared or named_controller(body))
+        template = plain_template(len(clauses), key, declared or named_controller(body))
         return self._fill(template, [], [], self._ground_phrases(clauses, vocab), vocab)
 
     def _by_sentence(self, t: str, vocab: _Vocab) -> Match | None:
@@ -368,7 +357,7 @@ class RuleMemory:
 
     def _by_clauses(self, t: str, vocab: _Vocab) -> Match | None:
         declared, body = declared_controller(goal_of(t) or t)  # a goal: its words, as fallback
-        clauses, key = _clauses(body)
+        clauses, key = clauses_of(body)
         decl = " ~decl" if declared else ""
         found = self._clause_reading(clauses, key + decl, vocab)
         kept, kept_key = self._kept(clauses, key)
@@ -390,14 +379,14 @@ class RuleMemory:
             return None
         grounded = self._ground_phrases(clauses, vocab)
         if not _decided(best):  # its teachings all disagree: the clauses as they are said
-            plain = Rule("clauses", key, _plain_template(len(clauses), key), "plain")
+            plain = Rule("clauses", key, plain_template(len(clauses), key), "plain")
             tree = self._fill(plain.tree, [], [], grounded, vocab)
             if tree is not None:
                 return Match(tree, plain, tuple(zip(clauses, grounded, strict=True)))
         for template in best.trees():
             tree = self._fill(template, [], [], grounded, vocab)
             if tree is not None:
-                used = sorted(_phrase_slots(template))
+                used = sorted(phrase_slots(template))
                 return Match(tree, best, tuple((clauses[i], grounded[i]) for i in used))
         return None
 
@@ -408,7 +397,7 @@ class RuleMemory:
             m = _search(rule.key, t)
             if m is None:
                 continue
-            groups = [norm_text(g) for g in m.groups() if g and not _is_modifier(g)]
+            groups = [norm_text(g) for g in m.groups() if g and not is_modifier(g)]
             tree = self._fill(rule.tree, [], [], self._ground_phrases(groups, vocab), vocab)
             if tree is not None:
                 return Match(tree, rule)
@@ -469,7 +458,7 @@ class RuleMemory:
                     coarse.shapes = (*coarse.shapes, fine)
                 return learned
         declared, body = declared_controller(t)
-        clauses, ckey = _clauses(body)
+        clauses, ckey = clauses_of(body)
         ckey += " ~decl" if declared else ""
         template = self._clause_template(tree, clauses, vocab)
         if template is not None:
@@ -592,10 +581,10 @@ class RuleMemory:
         return build(tree)
 
     def _gist_votes(self) -> dict[str, dict[str, int]]:
-        """The clause votes summed over clauses with the same gist (see `_gist`)."""
+        """The clause votes summed over clauses with the same gist (see `gist_of`)."""
         out: dict[str, dict[str, int]] = {}
         for clause, votes in self.clause_votes.items():
-            merged = out.setdefault(_gist(clause), {})
+            merged = out.setdefault(gist_of(clause), {})
             for leaf, n in votes.items():
                 merged[leaf] = merged.get(leaf, 0) + n
         return out
@@ -668,7 +657,7 @@ class RuleMemory:
         found = self._structure(t, vocab)
         if found[1] and not _NODE_WORD_RE.search(t):
             names = set(found[1])
-            clauses = _clauses(declared_controller(t)[1])[0]
+            clauses = clauses_of(declared_controller(t)[1])[0]
             if any(not names & set(_WORD_RE.findall(c)) for c in clauses):
                 return "", [], []
         return found
@@ -705,7 +694,7 @@ class RuleMemory:
             gist = self._gist_votes()
             for i, p in enumerate(phrases):
                 # a taught clause or an untaught one: the majority over its gist decides
-                votes = gist.get(_gist(p)) if p in self.clause_votes or out[i] is None else None
+                votes = gist.get(gist_of(p)) if p in self.clause_votes or out[i] is None else None
                 if votes:
                     out[i] = max(votes.items(), key=lambda nv: nv[1])[0]
         out = [n if n in vocab.kinds else None for n in out]
@@ -944,14 +933,6 @@ def _bind_controllers(
     return bound
 
 
-def _plain_template(n: int, key: str, declared: str | None = None) -> Any:
-    """The clauses in the order said: a sequence, or the declared controller, or a
-    parallel when they happen "at the same time" (sep: 68 of 70 level-2 truths)."""
-    slots = [f"$p{i}" for i in range(n)]
-    kind = declared or ("parallel" if "~par" in key.split() else "sequence")
-    return slots[0] if n == 1 else {"type": kind, "children": slots}
-
-
 def _decided(rule: Rule) -> bool:
     """The rule's most voted tree has more votes than any other taught for its key
     (and at least FINE_VOTES): a tie between teachings is no evidence."""
@@ -964,33 +945,6 @@ def _with_root(tree: Node, kind: str) -> Node:
     if tree.is_composite:
         return Node(NodeType(kind), children=tree.children)
     return tree
-
-
-def _clauses(t: str) -> tuple[list[str], str]:
-    """A sentence's clauses and its key (connectors and modifiers, clauses as P)."""
-    markers: list[str] = []
-    for pattern, marker in MODIFIERS:
-        if re.search(pattern, t):
-            markers.append(marker)
-            t = re.sub(pattern, " ", t)
-    t = _EMBEDDED_IF_RE.sub(r"\1 whether", t)
-    t = re.sub(r"\s+", " ", t).strip(" ,.")
-    parts = _SPLIT_RE.split(t)
-    clauses: list[str] = []
-    key: list[str] = []
-    for i, part in enumerate(parts):
-        if i % 2 == 0:
-            part = part.strip(" ,.")
-            if part:
-                clauses.append(part)
-                key.append("P")
-        else:
-            key.append(_connector_class(part))
-    while key and key[-1] != "P":
-        key.pop()
-    while key and key[0] != "P":
-        key.pop(0)
-    return clauses, " ".join(key + markers)
 
 
 _LIST_RE = re.compile(
@@ -1097,64 +1051,11 @@ def _listed_words(t: str) -> set[str]:
     return out
 
 
-#: Connectors that mean the same for a tree's shape, in one class each.
-_CONNECTOR_CLASSES = (
-    ("&", frozenset({",", ", and", ", and then", "and then", "then", ", then", "and", ";", "."})),
-    ("or", frozenset({"or", ", or", "otherwise"})),
-    ("if", frozenset({"if", "when", "unless", "until"})),
-)
-
-
-def _connector_class(part: str) -> str:
-    word = re.sub(r"\s+", " ", part.strip()) or ","
-    for name, members in _CONNECTOR_CLASSES:
-        if word in members:
-            return name
-    return word  # before, after, while: they change the order or the shape
-
-
-def _is_modifier(group: str) -> bool:
-    g = group.strip().lower()
-    return g.startswith(("if ", "when ", "at the same", "step by step", "assembly")) or not g
-
-
 def _search(pattern: str, text: str) -> re.Match[str] | None:
     try:
         return re.search(pattern, text)
     except re.error:
         return None
-
-
-def _split_template(intent: str, demo: str) -> Any:
-    """The tree template of an initial DiaGBT rule: its clause groups in a sequence
-    (a parallel when the rule says "at the same time")."""
-    groups = [g for g in re.findall(r"\(([^()]*)\)", intent) if not _is_modifier(g)]
-    if not groups:
-        return None
-    kind = "parallel" if "same time" in (intent + demo) else "sequence"
-    slots = [f"$p{i}" for i in range(len(groups))]
-    return slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
-
-
-#: Words a clause can lose without saying another step ("first grab the required parts").
-_GIST_DROP = frozenset({"the", "a", "an", "all", "any", "necessary", "required", "needed",
-                        "first", "finally", "then", "next", "also", "please", "each", "every",
-                        "them", "it", "they", "their", "its"})
-
-
-def _gist(clause: str) -> str:
-    """A clause without articles, quantifiers and sequence adverbs: the key under which
-    differently worded clauses share their taught leaves."""
-    return " ".join(w for w in clause.split() if w not in _GIST_DROP)
-
-
-def _phrase_slots(template: Any) -> set[int]:
-    """The clause slots (`$p<i>`) a tree template uses."""
-    if isinstance(template, str):
-        return {int(template[2:])} if template.startswith("$p") else set()
-    if isinstance(template, dict) and "children" in template:
-        return set().union(*(_phrase_slots(c) for c in template["children"]))
-    return set()
 
 
 def _literal(node: Node) -> Any:
