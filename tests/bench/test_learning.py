@@ -8,6 +8,7 @@ from diagbt_tui.bench.context import DialogueContext
 from diagbt_tui.bt.spec import action, fallback, parallel, sequence
 from diagbt_tui.language.encoder import shared_encoder
 from diagbt_tui.language.rules import RuleMemory
+from diagbt_tui.language.structure import description
 from diagbt_tui.memory.skill import Skill
 
 
@@ -432,8 +433,8 @@ def test_an_imperative_naming_one_node_among_its_steps_is_read_clause_by_clause(
                        memory.extend_skills(skills))
     assert got == sequence(action("grab_parts"), action("execution_steps"))
     # every clause naming its node, or the word "node": still an explicit description
-    assert memory._description("execute a sequence of actions: grab_parts and prepare_food",
-                               memory._vocabulary(skills))[1] == ["grab_parts", "prepare_food"]
+    assert description("execute a sequence of actions: grab_parts and prepare_food",
+                       memory._vocabulary(skills).initial)[1] == ["grab_parts", "prepare_food"]
 
 
 def test_the_fallback_runs_steps_said_to_happen_at_the_same_time_in_parallel(encoder):
