@@ -4,14 +4,14 @@ A teacher's correction (an instruction and the tree it should have given) is tur
 into a rule that generalises, not a memorised sentence where that can be helped:
 
 - `structure`: an explicit description ("create a selector node and add child nodes
-  a_b and c_d") becomes a key of slot kinds (`C N N`: a controller word, two node
-  names) and a tree template over the slots (`$c0($n0, $n1)`); any sentence with the
-  same key gives the template filled with its own names.
+  a_b and c_d") becomes its structure key (`C N N`, see `structure.py`) and a tree
+  template over the slots (`$c0($n0, $n1)`); any sentence with the same key gives the
+  template filled with its own names.
 - `clauses`: an imperative ("grab the parts, position them, and then assemble them")
-  becomes its connectors with the clauses as slots (`P , P , and then P`) and a tree
-  template over the clauses; each clause is grounded to the nearest node, and the
-  taught clause texts become new synonyms of their nodes. A shape whose teachings all
-  disagree (no tree taught more often than another) reads its clauses in the order said.
+  becomes its clause key (`P & P & P`, see `clauses.py`) and a tree template over the
+  clauses; each clause is grounded to the nearest node, and the taught clause texts
+  become new synonyms of their nodes. A shape whose teachings all disagree (no tree
+  taught more often than another) reads its clauses in the order said.
 - `goal`: a task goal whose steps are not named ("perform the task: cook dinner")
   maps to its taught tree by nearest meaning (the paper's ambiguous rules); a goal
   taught again in other words is a vote, and the tree taught most often answers.
@@ -21,14 +21,13 @@ into a rule that generalises, not a memorised sentence where that can be helped:
 - `split` and `steps`: the initial rules of a DiaGBT pack (a regex with one group per
   clause; a goal with its step list).
 
-Learning adds at most one rule per correction, plus synonyms and new node names; a
-correction that an existing rule already covers only adds a vote. Nothing here runs
+Learning adds at most one rule per correction (a `rule.Rule`), plus synonyms and new
+node names; a correction that an existing rule already covers only adds a vote. Nothing here runs
 an instruction before it is scored: the caller calls `match` first, then `learn`.
 """
 
 from __future__ import annotations
 
-import itertools
 import logging
 import re
 from collections.abc import Mapping, Sequence
@@ -41,54 +40,35 @@ import numpy as np
 from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.clause_model import ClauseModel, training_set
+from diagbt_tui.language.clauses import (
+    clauses_of,
+    gist_of,
+    is_modifier,
+    phrase_slots,
+    plain_template,
+    split_template,
+)
 from diagbt_tui.language.dropped import DroppedClauses, without
 from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.language.rule import Rule
+from diagbt_tui.language.structure import (
+    WORD_RE,
+    bind_controllers,
+    declared_controller,
+    description,
+    named_controller,
+    segments_template,
+    structure,
+)
 from diagbt_tui.memory.skill import Skill
 
 log = logging.getLogger(__name__)
 
-#: Words that name a controller, and the node type each stands for.
-CONTROLLER_WORDS = {
-    "sequence": "sequence",
-    "selector": "fallback",
-    "fallback": "fallback",
-    "parallel": "parallel",
-}
-#: The controller words as a regex alternation ("sequence|selector|...").
-_CONTROLLER_ALT = "|".join(CONTROLLER_WORDS)
-#: Modifiers that say how clauses combine; kept in a clause key as markers.
-MODIFIERS = (
-    (r"\bat the same time( if necessary)?\b|\bsimultaneously\b|\bin parallel\b|\bconcurrently\b",
-     "~par"),
-    (r"\b(?:if|when|as) (?:necessary|needed|required)\b", "~ifnec"),
-    (r"\bstep by step\b|\bone by one\b|\bin order\b|\bin sequence\b", "~seq"),
-)
-#: Clause connectors, longest first.
-CONNECTORS = (
-    r",?\s*and then\s+|,\s*then\s+|,\s*and\s+|,\s*or\s+|,\s*|;\s*|\.\s+|\s+then\s+|\s+and\s+"
-    r"|\s+before\s+|\s+after\s+|\s+while\s+|\s+if\s+|\s+when\s+|\s+otherwise\s+|\s+or\s+"
-    r"|\s+until\s+|\s+unless\s+"
-)
-_SPLIT_RE = re.compile(f"({CONNECTORS})")
-#: "check if X" asks a question, it sets no condition: one clause, as "check whether X"
-_EMBEDDED_IF_RE = re.compile(
-    r"\b(check|checks|checking|determine|determines|verify|verifies|confirm|confirms|see|"
-    r"detect|detects|inspect|inspects|test|tests|ask)\s+if\b"
-)
 _GOAL_RE = re.compile(
     r"^(?:(?:execution|execute|perform|performing)\s+(?:the\s+)?task(?:\s+of)?|"
     r"task\s+execution|execution\s+task)\s*:?\s*"
 )
-_WORD_RE = re.compile(r"[a-z0-9_]+")
-_NODE_WORD_RE = re.compile(r"\bnodes?\b|\bbt\b")
 NEAR_SPELLING = 90  # rapidfuzz ratio above which a named node is a misspelling of a known one
-#: Words that never name a node in an explicit description (they name node kinds).
-GENERIC_WORDS = frozenset({"node", "nodes", "controller", "condition", "action", "task", "child"})
-#: Words kept in a structure rule's fine key: they say where a node goes ("under the
-#: selector", "and a parallel node", "followed by"), which the slot kinds alone do not.
-RELATION_WORDS = frozenset({"under", "to", "into", "followed", "then", "previous", "and",
-                            "with", "containing", "contains", "as", "its", "of", "add", "in",
-                            "action", "condition", "actions", "conditions"})
 IN_ORDER_SLACK = 0.1  # mean cosine an in-order clause->leaf reading may lose to the best one
 FINE_VOTES = 1  # votes a fine structure rule needs to answer before its coarse one
 GOAL_MATCH = 0.85  # cosine above which a taught goal is reused
@@ -115,69 +95,6 @@ def goal_of(text: str) -> str | None:
     """The goal of a type-B instruction ("perform the task: X" -> "x"), else None."""
     m = _GOAL_RE.match(norm_text(text))
     return norm_text(text)[m.end():] if m else None
-
-
-@dataclass
-class Rule:
-    """One rule: its kind, its key (what it matches), its tree template and its votes."""
-
-    kind: str
-    key: str
-    tree: Any = None
-    source: str = "learned"
-    votes: int = 1
-    steps: tuple[str, ...] = ()
-    #: the fine keys (see `RuleMemory._refine`) this rule was taught under
-    shapes: tuple[str, ...] = ()
-    #: other trees taught for the same key, with their votes; the most voted is `tree`
-    others: list[tuple[Any, int]] = field(default_factory=list)
-
-    def vote(self, template: Any) -> None:
-        """One more teaching of `template` for this key; the majority becomes `tree`."""
-        if template == self.tree:
-            self.votes += 1
-            return
-        for i, (other, votes) in enumerate(self.others):
-            if other == template:
-                if votes + 1 > self.votes:
-                    self.others[i] = (self.tree, self.votes)
-                    self.tree, self.votes = template, votes + 1
-                else:
-                    self.others[i] = (other, votes + 1)
-                return
-        self.others.append((template, 1))
-
-    def trees(self) -> list[Any]:
-        """The taught trees for this key, most voted first."""
-        others = sorted(self.others, key=lambda tv: -tv[1])
-        return [self.tree, *(t for t, _ in others)]
-
-    def to_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {"kind": self.kind, "key": self.key, "source": self.source}
-        if self.tree is not None:
-            out["tree"] = self.tree
-        if self.votes != 1:
-            out["votes"] = self.votes
-        if self.steps:
-            out["steps"] = list(self.steps)
-        if self.shapes:
-            out["shapes"] = list(self.shapes)
-        if self.others:
-            out["others"] = [{"tree": t, "votes": v} for t, v in self.others]
-        return out
-
-    @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> Rule:
-        return cls(
-            kind=str(data["kind"]),
-            key=str(data["key"]),
-            tree=data.get("tree"),
-            source=str(data.get("source", "learned")),
-            votes=int(data.get("votes", 1)),
-            steps=tuple(str(s) for s in data.get("steps") or ()),
-            shapes=tuple(str(s) for s in data.get("shapes") or ()),
-            others=[(o["tree"], int(o.get("votes", 1))) for o in data.get("others") or ()],
-        )
 
 
 @dataclass
@@ -237,7 +154,7 @@ class RuleMemory:
 
     def add_initial(self, data: Mapping[str, Any]) -> None:
         for entry in data.get("unambiguous") or ():
-            tree = _split_template(str(entry.get("intent", "")), str(entry.get("demo", "")))
+            tree = split_template(str(entry.get("intent", "")), str(entry.get("demo", "")))
             self.rules.append(Rule("split", str(entry.get("pattern", "")), tree, "initial"))
         for entry in data.get("ambiguous") or ():
             steps = tuple(str(s) for s in entry.get("steps") or ())
@@ -303,9 +220,9 @@ class RuleMemory:
         t = norm_text(text)
         goal = goal_of(t)
         out = [goal] if goal else []
-        out += _clauses(goal or t)[0]
-        out += _clauses(declared_controller(goal or t)[1])[0]
-        out += [w.replace("_", " ") for w in _WORD_RE.findall(t) if "_" in w]
+        out += clauses_of(goal or t)[0]
+        out += clauses_of(declared_controller(goal or t)[1])[0]
+        out += [w.replace("_", " ") for w in WORD_RE.findall(t) if "_" in w]
         return out
 
     # --- the skills as the rest of diagbt sees them ------------------------------------
@@ -337,7 +254,7 @@ class RuleMemory:
     def explain(self, text: str, skills: Sequence[Skill]) -> Match | None:
         vocab = self._vocabulary(skills)
         t = norm_text(text)
-        explicit = bool(self._description(t, vocab)[1])
+        explicit = bool(description(t, vocab.initial)[1])
         declared, body = (None, t) if explicit else declared_controller(t)
         root = None if explicit else declared or named_controller(t)
         finders = ((self._by_sentence, self._by_structure) if explicit else
@@ -355,27 +272,27 @@ class RuleMemory:
         """The node names an explicit description spells, read as the rules read them
         (respelled where teachers or the pack say so); [] for any other sentence."""
         vocab = self._vocabulary(skills)
-        return [self._ground_name(n, vocab) for n in self._description(norm_text(text), vocab)[1]]
+        return [self._ground_name(n, vocab) for n in description(norm_text(text), vocab.initial)[1]]
 
     def is_imperative(self, text: str, skills: Sequence[Skill]) -> bool:
         """`text` names its steps (neither an explicit description nor a task goal)."""
         t = norm_text(text)
-        return goal_of(t) is None and not self._description(t, self._vocabulary(skills))[1]
+        return goal_of(t) is None and not description(t, self._vocabulary(skills).initial)[1]
 
     def fallback(self, text: str, skills: Sequence[Skill]) -> Node | None:
         """Last resort: every clause grounded to its nearest node, in a sequence (in a
         parallel when the sentence says they happen at the same time)."""
         vocab = self._vocabulary(skills)
-        key, names, controllers = self._description(norm_text(text), vocab)
+        key, names, controllers = description(norm_text(text), vocab.initial)
         if names:  # an explicit description: each controller over the nodes named after it
             grounded = [self._ground_name(n, vocab) for n in names]
-            return self._fill(_segments_template(key), grounded, controllers, [], vocab)
+            return self._fill(segments_template(key), grounded, controllers, [], vocab)
         declared, body = declared_controller(goal_of(text) or norm_text(text))
-        clauses, key = _clauses(body)
+        clauses, key = clauses_of(body)
         clauses, key = self._kept(clauses, key)
         if not clauses:
             return None
-        template = _plain_template(len(clauses), key, declared or named_controller(body))
+        template = plain_template(len(clauses), key, declared or named_controller(body))
         return self._fill(template, [], [], self._ground_phrases(clauses, vocab), vocab)
 
     def _by_sentence(self, t: str, vocab: _Vocab) -> Match | None:
@@ -387,12 +304,12 @@ class RuleMemory:
         return None
 
     def _by_structure(self, t: str, vocab: _Vocab) -> Match | None:
-        key, names, controllers = self._structure(t, vocab)
+        key, names, controllers = structure(t, vocab.initial)
         if not names:
             return None
         coarse = best = self._best(self.rules, "structure", key)
-        for finer in (self._structure(t, vocab, fine=True)[0],
-                      self._structure(t, vocab, mid=True)[0]):
+        for finer in (structure(t, vocab.initial, fine=True)[0],
+                      structure(t, vocab.initial, mid=True)[0]):
             rule = self._best(self.rules, "structure", finer)
             # a finer shape whose teachings disagree does not outvote the coarse one
             if rule is not None and (coarse is None or _decided(rule)):
@@ -430,7 +347,7 @@ class RuleMemory:
 
     def _by_clauses(self, t: str, vocab: _Vocab) -> Match | None:
         declared, body = declared_controller(goal_of(t) or t)  # a goal: its words, as fallback
-        clauses, key = _clauses(body)
+        clauses, key = clauses_of(body)
         decl = " ~decl" if declared else ""
         found = self._clause_reading(clauses, key + decl, vocab)
         kept, kept_key = self._kept(clauses, key)
@@ -452,14 +369,14 @@ class RuleMemory:
             return None
         grounded = self._ground_phrases(clauses, vocab)
         if not _decided(best):  # its teachings all disagree: the clauses as they are said
-            plain = Rule("clauses", key, _plain_template(len(clauses), key), "plain")
+            plain = Rule("clauses", key, plain_template(len(clauses), key), "plain")
             tree = self._fill(plain.tree, [], [], grounded, vocab)
             if tree is not None:
                 return Match(tree, plain, tuple(zip(clauses, grounded, strict=True)))
         for template in best.trees():
             tree = self._fill(template, [], [], grounded, vocab)
             if tree is not None:
-                used = sorted(_phrase_slots(template))
+                used = sorted(phrase_slots(template))
                 return Match(tree, best, tuple((clauses[i], grounded[i]) for i in used))
         return None
 
@@ -470,7 +387,7 @@ class RuleMemory:
             m = _search(rule.key, t)
             if m is None:
                 continue
-            groups = [norm_text(g) for g in m.groups() if g and not _is_modifier(g)]
+            groups = [norm_text(g) for g in m.groups() if g and not is_modifier(g)]
             tree = self._fill(rule.tree, [], [], self._ground_phrases(groups, vocab), vocab)
             if tree is not None:
                 return Match(tree, rule)
@@ -518,20 +435,20 @@ class RuleMemory:
         self.version += 1
         if goal is not None:
             return self._learn_goal(goal, tree)
-        key, names, controllers = self._description(t, vocab)
+        key, names, controllers = description(t, vocab.initial)
         if names:
             template = self._structure_template(tree, names, controllers, vocab, key)
             if template is not None:
-                fine = self._structure(t, vocab, fine=True)[0]
+                fine = structure(t, vocab.initial, fine=True)[0]
                 self._refine(key, fine, template)
-                self._refine_mid(key, self._structure(t, vocab, mid=True)[0], template)
+                self._refine_mid(key, structure(t, vocab.initial, mid=True)[0], template)
                 learned = self._add_vote("structure", key, template)
                 coarse = self._best(self.rules, "structure", key)
                 if coarse is not None and fine != key and fine not in coarse.shapes:
                     coarse.shapes = (*coarse.shapes, fine)
                 return learned
         declared, body = declared_controller(t)
-        clauses, ckey = _clauses(body)
+        clauses, ckey = clauses_of(body)
         ckey += " ~decl" if declared else ""
         template = self._clause_template(tree, clauses, vocab)
         if template is not None:
@@ -610,7 +527,7 @@ class RuleMemory:
             votes[leaves[li].name] = votes.get(leaves[li].name, 0) + 1
         if len(slot_of) != len(leaves):
             return None  # a node no name in the sentence stands for: memorise instead
-        bound = iter(_bind_controllers(tree, slot_of, controllers, key))
+        bound = iter(bind_controllers(tree, slot_of, controllers, key))
         counter = iter(range(len(leaves)))
 
         def build(node: Node) -> Any:
@@ -654,10 +571,10 @@ class RuleMemory:
         return build(tree)
 
     def _gist_votes(self) -> dict[str, dict[str, int]]:
-        """The clause votes summed over clauses with the same gist (see `_gist`)."""
+        """The clause votes summed over clauses with the same gist (see `gist_of`)."""
         out: dict[str, dict[str, int]] = {}
         for clause, votes in self.clause_votes.items():
-            merged = out.setdefault(_gist(clause), {})
+            merged = out.setdefault(gist_of(clause), {})
             for leaf, n in votes.items():
                 merged[leaf] = merged.get(leaf, 0) + n
         return out
@@ -681,63 +598,9 @@ class RuleMemory:
             self.aliases[clause] = leaf
 
     # --- grounding ------------------------------------------------------------------
-    def _structure(
-        self, t: str, vocab: _Vocab, fine: bool = False, mid: bool = False
-    ) -> tuple[str, list[str], list[str]]:
-        """The slot key of an explicit description, its node names and controllers
-        (with `fine`, the key keeps the relation words between the slots too; with `mid`,
-        the two words before each later controller: "and a C" / "and then add a C")."""
-        if not re.search(r"\bnodes?\b|_|\bbt\b", t):
-            return "", [], []
-        key: list[str] = []
-        names: list[str] = []
-        controllers: list[str] = []
-        t = re.sub(r"\b(?!(?:the|a|an|this|that)\b)([a-z]+) bt\b", r"\1_bt", t)
-        t = _REPEAT_RE.sub(lambda m: _repeated(m, vocab.initial), t)
-        t = _drop_under_leaves(t)
-        listed = _listed_words(t)
-        if len(re.findall(r"\w+_\w+", t)) > 1:  # "a selector node named cook_rice": a label
-            t = re.sub(r"\b(?:named|called|with the name(?: of)?)\s+\w+", " ", t)
-        previous = ""
-        recent: list[str] = []  # the words since the last slot
-        for word in _WORD_RE.findall(t):
-            if word in names and word != previous:  # "if x_y succeeds": the node named before
-                continue
-            previous = word
-            if word in listed or (("_" in word or word in vocab.initial)
-                                  and word not in GENERIC_WORDS and word not in CONTROLLER_WORDS):
-                key.append("N")
-                names.append(word)
-            elif word in CONTROLLER_WORDS:
-                if mid and key:
-                    key.append(f"[{' '.join(recent[-2:])}]")
-                key.append("C")
-                controllers.append(CONTROLLER_WORDS[word])
-            elif word == "it" and controllers:
-                key.append("it")
-            else:
-                recent.append(word)
-                if fine and word in RELATION_WORDS and key:
-                    key.append(word)
-                continue
-            recent = []
-        return " ".join(key), names, controllers
-
-    def _description(self, t: str, vocab: _Vocab) -> tuple[str, list[str], list[str]]:
-        """`_structure` of an explicit description; nothing for an imperative that names a
-        node among steps it only describes ("check part_status, grab the parts, and then
-        assemble them"): its clauses are its steps (the named one grounded to its name)."""
-        found = self._structure(t, vocab)
-        if found[1] and not _NODE_WORD_RE.search(t):
-            names = set(found[1])
-            clauses = _clauses(declared_controller(t)[1])[0]
-            if any(not names & set(_WORD_RE.findall(c)) for c in clauses):
-                return "", [], []
-        return found
-
     def _named_leaf(self, phrase: str, vocab: _Vocab) -> str | None:
         """The node a clause names by its name ("execute the execution_steps"), if one."""
-        named = [w for w in _WORD_RE.findall(phrase) if "_" in w]
+        named = [w for w in WORD_RE.findall(phrase) if "_" in w]
         return self._ground_name(named[0], vocab) if len(named) == 1 else None
 
     def _ground_name(self, token: str, vocab: _Vocab) -> str:
@@ -767,7 +630,7 @@ class RuleMemory:
             gist = self._gist_votes()
             for i, p in enumerate(phrases):
                 # a taught clause or an untaught one: the majority over its gist decides
-                votes = gist.get(_gist(p)) if p in self.clause_votes or out[i] is None else None
+                votes = gist.get(gist_of(p)) if p in self.clause_votes or out[i] is None else None
                 if votes:
                     out[i] = max(votes.items(), key=lambda nv: nv[1])[0]
         out = [n if n in vocab.kinds else None for n in out]
@@ -921,99 +784,6 @@ class RuleMemory:
 # --- helpers ---------------------------------------------------------------------------
 
 
-_DECLARED_RE = re.compile(
-    r"^(?:please\s+)?(?:create|generate|build|add|use|execute|make|construct|insert)\s+"
-    rf"(?:a|an|one)\s+({_CONTROLLER_ALT})(?:\s+controller)?\s+node\b"
-)
-#: Words between a declared controller and the steps it runs ("with child nodes for").
-_FILLER = frozenset({"with", "coordinating", "multiple", "two", "three", "four", "child",
-                     "nodes", "node", "for", "to", "that", "which", "includes", "include",
-                     "contains", "containing", "chooses", "choose", "between", "either",
-                     "the", "following", "of", "as", "its", "children"})
-
-
-def declared_controller(t: str) -> tuple[str | None, str]:
-    """A sentence that opens by naming its controller ("create a selector node with
-    child nodes for X and Y"): that controller, and the steps part of the sentence."""
-    m = _DECLARED_RE.match(t)
-    if m is None:
-        return None, t
-    rest = t[m.end():]
-    if ":" in rest:
-        rest = rest.split(":", 1)[1]
-    words = rest.replace(",", " , ").split()
-    while words and (words[0] in _FILLER or words[0] == ","):
-        words.pop(0)
-    body = " ".join(words).replace(" , ", ", ")
-    return (CONTROLLER_WORDS[m.group(1)], body) if body else (None, t)
-
-
-_NAMED_CONTROLLER_RE = re.compile(rf"\b({_CONTROLLER_ALT}) node\b")
-
-
-def named_controller(t: str) -> str | None:
-    """The one kind of controller a sentence names anywhere ("..., and use the parallel
-    node to grab the package and notify the exception"), else None: its steps run
-    under that controller (sep: +4 exact, 1 at level 1, 3 at level 2, none lost)."""
-    kinds = {CONTROLLER_WORDS[w] for w in _NAMED_CONTROLLER_RE.findall(t)}
-    return kinds.pop() if len(kinds) == 1 else None
-
-
-def _bind_controllers(
-    tree: Node, slot_of: Mapping[int, int], controllers: Sequence[str], key: str
-) -> list[int | None]:
-    """Per composite of `tree` (depth first), the controller word it stands for, or None.
-    A composite holding names said after a controller word of its kind is that word's
-    ("a selector node with a_b, then a parallel node with c_d" under an unsaid sequence);
-    the others take the first unused word of their kind, in reading order."""
-    said_after: dict[int, set[int]] = {}  # controller word -> the name slots after it
-    c = n = 0
-    for tok in key.split():
-        if tok == "C":
-            said_after[c] = set()
-            c += 1
-        elif tok == "N":
-            if c:
-                said_after[c - 1].add(n)
-            n += 1
-    composites: list[tuple[str, set[int]]] = []  # kind, the name slots of its leaf children
-    leaf_no = itertools.count()
-
-    def scan(node: Node) -> None:
-        held: set[int] = set()
-        composites.append((node.type.value, held))
-        for child in node.children:
-            if child.is_leaf:
-                li = next(leaf_no)
-                if li in slot_of:
-                    held.add(slot_of[li])
-            else:
-                scan(child)
-
-    if not tree.is_leaf:
-        scan(tree)
-    bound: list[int | None] = [None] * len(composites)
-    used: set[int] = set()
-    for greedy in (False, True):
-        for i, (kind, held) in enumerate(composites):
-            if bound[i] is not None:
-                continue
-            for j, word in enumerate(controllers):
-                if word == kind and j not in used and (greedy or held & said_after.get(j, set())):
-                    bound[i] = j
-                    used.add(j)
-                    break
-    return bound
-
-
-def _plain_template(n: int, key: str, declared: str | None = None) -> Any:
-    """The clauses in the order said: a sequence, or the declared controller, or a
-    parallel when they happen "at the same time" (sep: 68 of 70 level-2 truths)."""
-    slots = [f"$p{i}" for i in range(n)]
-    kind = declared or ("parallel" if "~par" in key.split() else "sequence")
-    return slots[0] if n == 1 else {"type": kind, "children": slots}
-
-
 def _decided(rule: Rule) -> bool:
     """The rule's most voted tree has more votes than any other taught for its key
     (and at least FINE_VOTES): a tie between teachings is no evidence."""
@@ -1028,195 +798,11 @@ def _with_root(tree: Node, kind: str) -> Node:
     return tree
 
 
-def _clauses(t: str) -> tuple[list[str], str]:
-    """A sentence's clauses and its key (connectors and modifiers, clauses as P)."""
-    markers: list[str] = []
-    for pattern, marker in MODIFIERS:
-        if re.search(pattern, t):
-            markers.append(marker)
-            t = re.sub(pattern, " ", t)
-    t = _EMBEDDED_IF_RE.sub(r"\1 whether", t)
-    t = re.sub(r"\s+", " ", t).strip(" ,.")
-    parts = _SPLIT_RE.split(t)
-    clauses: list[str] = []
-    key: list[str] = []
-    for i, part in enumerate(parts):
-        if i % 2 == 0:
-            part = part.strip(" ,.")
-            if part:
-                clauses.append(part)
-                key.append("P")
-        else:
-            key.append(_connector_class(part))
-    while key and key[-1] != "P":
-        key.pop()
-    while key and key[0] != "P":
-        key.pop(0)
-    return clauses, " ".join(key + markers)
-
-
-_LIST_RE = re.compile(
-    r"\b(?:child nodes?|nodes)[,:]?\s+(\w+(?:(?:,\s*|,?\s+and\s+|,?\s+or\s+)\w+)+)"
-    r"(?=\s+as\b|\s+to\b|\s*,|\s*$|\s+then\b|\s+and\s+(?:a|an|then)\b)"
-)
-_LIST_BEFORE_RE = re.compile(
-    r"\b(?:add|set|with|contains?|containing|include|includes)\s+"
-    r"(\w+(?:(?:,\s*|,?\s+and\s+|,?\s+or\s+)\w+)*)\s+as\s+(?:its\s+|the\s+)?(?:only\s+)?"
-    r"(?:child|children)\b"
-)
-_NOT_NAMES = frozenset({"and", "or", "then", "the", "a", "an", "to", "for", "that", "which",
-                        "of", "with", "two", "three", "as", "its", "their", "them", "it", "is",
-                        "are", "node", "nodes"})
-
-
-def _segments_template(key: str) -> Any:
-    """The fallback reading of an explicit description's slot key ("C N N C N N"): the
-    first controller over the nodes named after it, each later controller a child of it
-    over the nodes named after that one (a sequence when no controller comes first).
-    "..., and add it to a C node with N": what was built before "it" goes last under
-    the controller named after it ("it C N N" -> $c1($n2, $n3, <the part before>))."""
-    m = re.search(r"\bit (?=C\b)", key)
-    if m is None:
-        return _segments(key.split(), 0, 0)
-    before, after = key[:m.start()].split(), key[m.end():].split()
-    inner = _segments(before, 0, 0)
-    outer = _segments(after, before.count("N"), before.count("C"))
-    if inner is None or outer is None:
-        return inner or outer
-    return {**outer, "children": [*outer["children"], inner]}
-
-
-def _segments(tokens: list[str], n: int, c: int) -> Any:
-    """`_segments_template` over key tokens whose first name and controller slots are
-    `$n<n>` and `$c<c>`."""
-    groups: list[tuple[str, list[str]]] = []
-    for tok in tokens:
-        if tok == "C":
-            groups.append((f"$c{c}", []))
-            c += 1
-        elif tok == "N":
-            if not groups:
-                groups.append(("sequence", []))
-            groups[-1][1].append(f"$n{n}")
-            n += 1
-    if not groups:
-        return None
-    root_kind, root_kids = groups[0]
-    kids: list[Any] = list(root_kids)
-    kids += [{"type": kind, "children": slots} for kind, slots in groups[1:] if slots]
-    return {"type": root_kind, "children": kids} if kids else None
-
-
-#: "three parts_detection nodes": one name said for several nodes of the same kind
-_REPEAT_RE = re.compile(r"\b(two|three|four) (\w+) nodes\b")
-_COUNTS = {"two": 2, "three": 3, "four": 4}
-
-
-#: A node said to go under a named action or condition ("add x_y as a child node of
-#: a_b", "child node x_y under a_b", "a_b(which has child node x_y)", "create an a_b node
-#: with x_y as the child node"): a leaf holds no children, so the truth keeps the leaf
-#: alone (the data's own reading drops a leaf's children; sep: +7 level-1 exact, none lost)
-_UNDER_LEAF_RES = (
-    re.compile(r"\b(?:child nodes?\s+)?(\w+_\w+)(?:\s+node)?\s+as\s+(?:a\s+|the\s+)?child"
-               r"(?:\s+node)?\s+(?:of|under)\s+(?:the\s+)?(?P<leaf>\w+_\w+)\b"),
-    re.compile(r"\bchild nodes?\s+(\w+_\w+)\s+under\s+(?:the\s+)?(?P<leaf>\w+_\w+)\b"),
-    re.compile(r"\b(?P<leaf>\w+_\w+)\s*\(which has child nodes?\s+(\w+(?:\s+and\s+\w+)*)\)"),
-    re.compile(r"^(?P<leaf>(?:create|generate|add|make)\s+an?\s+\w+_\w+\s+node)"
-               r"(?:\s+with\s+(\w+_\w+)\s+as\s+(?:the|its)\s+child node"
-               r"|,?\s+and\s+then\s+add\s+child\s+nodes?\s+(\w+_\w+))$"),
-)
-
-
-def _drop_under_leaves(t: str) -> str:
-    """`t` without the nodes it puts under a named leaf (see `_UNDER_LEAF_RES`)."""
-    for pattern in _UNDER_LEAF_RES:
-        m = pattern.search(t)
-        if m is not None and not _CONTROLLER_IN_RE.search(t[m.start():m.end()]):
-            return t[:m.start()] + m.group("leaf") + t[m.end():]
-    return t
-
-
-_CONTROLLER_IN_RE = re.compile(rf"\b(?:{_CONTROLLER_ALT})\b")
-
-
-def _repeated(m: re.Match[str], initial: frozenset[str]) -> str:
-    """The name of a "two x_y nodes" written once per node (the numeral's count)."""
-    word = m.group(2)
-    if ("_" not in word and word not in initial) or word in GENERIC_WORDS:
-        return m.group(0)  # "two child nodes", "two action nodes"
-    return " ".join([word] * _COUNTS[m.group(1)]) + " nodes"
-
-
-def _listed_words(t: str) -> set[str]:
-    """Plain words listed as child nodes ("child nodes cutting and boiling", "condition
-    and execution_steps"): in an explicit description they are node names too."""
-    out: set[str] = set()
-    for m in [*_LIST_RE.finditer(t), *_LIST_BEFORE_RE.finditer(t)]:
-        items = re.split(r",\s*(?:and\s+|or\s+)?|\s+and\s+|\s+or\s+", m.group(1))
-        if all(i and i not in _NOT_NAMES and i not in CONTROLLER_WORDS
-               and ("_" in i or not i.endswith("ly")) for i in items):  # not "simultaneously"
-            out.update(i for i in items if "_" not in i)
-    return out
-
-
-#: Connectors that mean the same for a tree's shape, in one class each.
-_CONNECTOR_CLASSES = (
-    ("&", frozenset({",", ", and", ", and then", "and then", "then", ", then", "and", ";", "."})),
-    ("or", frozenset({"or", ", or", "otherwise"})),
-    ("if", frozenset({"if", "when", "unless", "until"})),
-)
-
-
-def _connector_class(part: str) -> str:
-    word = re.sub(r"\s+", " ", part.strip()) or ","
-    for name, members in _CONNECTOR_CLASSES:
-        if word in members:
-            return name
-    return word  # before, after, while: they change the order or the shape
-
-
-def _is_modifier(group: str) -> bool:
-    g = group.strip().lower()
-    return g.startswith(("if ", "when ", "at the same", "step by step", "assembly")) or not g
-
-
 def _search(pattern: str, text: str) -> re.Match[str] | None:
     try:
         return re.search(pattern, text)
     except re.error:
         return None
-
-
-def _split_template(intent: str, demo: str) -> Any:
-    """The tree template of an initial DiaGBT rule: its clause groups in a sequence
-    (a parallel when the rule says "at the same time")."""
-    groups = [g for g in re.findall(r"\(([^()]*)\)", intent) if not _is_modifier(g)]
-    if not groups:
-        return None
-    kind = "parallel" if "same time" in (intent + demo) else "sequence"
-    slots = [f"$p{i}" for i in range(len(groups))]
-    return slots[0] if len(slots) == 1 else {"type": kind, "children": slots}
-
-
-#: Words a clause can lose without saying another step ("first grab the required parts").
-_GIST_DROP = frozenset({"the", "a", "an", "all", "any", "necessary", "required", "needed",
-                        "first", "finally", "then", "next", "also", "please", "each", "every",
-                        "them", "it", "they", "their", "its"})
-
-
-def _gist(clause: str) -> str:
-    """A clause without articles, quantifiers and sequence adverbs: the key under which
-    differently worded clauses share their taught leaves."""
-    return " ".join(w for w in clause.split() if w not in _GIST_DROP)
-
-
-def _phrase_slots(template: Any) -> set[int]:
-    """The clause slots (`$p<i>`) a tree template uses."""
-    if isinstance(template, str):
-        return {int(template[2:])} if template.startswith("$p") else set()
-    if isinstance(template, dict) and "children" in template:
-        return set().union(*(_phrase_slots(c) for c in template["children"]))
-    return set()
 
 
 def _literal(node: Node) -> Any:
