@@ -72,14 +72,20 @@ class WorldBehaviour(py_trees.behaviour.Behaviour):
 class GoTo(WorldBehaviour):
     """Drive to a room, furniture, a known object, a door or the user."""
 
+    place_param = "target"
+
     def initialise(self) -> None:
         self._reason: str | None = None
         self._motion = None
         try:
-            target = self.entity("target")
+            place = self.entity(self.place_param)
         except WorldError as err:
             self._reason = str(err)
             return
+        self.start(place)
+
+    def start(self, target: str) -> None:
+        """Start driving to `target` (the reason it cannot is kept for `update`)."""
         self._name = self.world.name(target)
         self._reason = self.world.start_go_to(target)
         self._motion = self.world.motion
@@ -110,13 +116,13 @@ class LeaveRoom(GoTo):
     """Leave a room for the room next to it that is nearest by an open way ("leave the
     kitchen"); done at once when the robot is not in it."""
 
+    place_param = "room"
+
     def initialise(self) -> None:
-        self._reason, self._motion, self._outside = None, None, ""
-        try:
-            room = self.entity("room")
-        except WorldError as err:
-            self._reason = str(err)
-            return
+        self._outside = ""
+        super().initialise()
+
+    def start(self, room: str) -> None:
         if self.world.robot_room != room:
             self._outside = f"I am not in {self.world.name(room)}"
             return
@@ -124,9 +130,7 @@ class LeaveRoom(GoTo):
         if target is None:
             self._reason = why
             return
-        self._name = self.world.name(target)
-        self._reason = self.world.start_go_to(target)
-        self._motion = self.world.motion
+        super().start(target)
         self.feedback_message = f"leaving {self.world.name(room)} for {self._name}"
 
     def update(self) -> Status:
