@@ -50,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(res, indent=2))
     else:
-        print("\n".join(report.table_i(args.mode, res)))
+        print("\n".join(report.table_i(args.mode, res, report.details(runs))))
         print(report.LLM_NOTE)
     return 0
 

@@ -203,8 +203,9 @@ def pct(x: float) -> str:
     return f"{100 * x:.1f}"
 
 
-def table_i(mode: str, res: dict[str, Any]) -> list[str]:
-    """The paper's Table I layout: one column per scenario, the paper's row beside ours."""
+def table_i(mode: str, res: dict[str, Any], det: dict[str, Any] | None = None) -> list[str]:
+    """The paper's Table I layout: one column per scenario, the paper's row beside ours
+    (with `det`, also our parsed as the paper counted it, so the two rows compare)."""
     names = list(res["scenarios"])
     head = "| | " + " | ".join(f"{n} ({PAPER_NAMES[n]})" for n in names) + " |"
     lines = [head, "|---" * (len(names) + 1) + "|"]
@@ -214,8 +215,12 @@ def table_i(mode: str, res: dict[str, Any]) -> list[str]:
             pct(paper[n][0]) if n in paper else "-" for n in names) + " |")
         lines.append("| paper plausible (LLM on) | " + " | ".join(
             pct(paper[n][1]) if n in paper else "-" for n in names) + " |")
+    if det:
+        lines.append("| ours parsed as the paper counted (a tree came out) | " + " | ".join(
+            pct(det[n]["a_tree_at_all"]) for n in names) + " |")
     for key in ("parsed", "plausible", "exact", "tree_similarity"):
-        lines.append(f"| ours {key} | " + " | ".join(
+        label = "parsed (every leaf a capability)" if key == "parsed" else key
+        lines.append(f"| ours {label} | " + " | ".join(
             pct(res["scenarios"][n]["overall"][key]) for n in names) + " |")
     lines.append("| ours rules start -> end | " + " | ".join(
         f"{res['scenarios'][n]['rules_start']} -> {res['scenarios'][n]['rules_end']}"
@@ -269,7 +274,7 @@ def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence
              plots: Sequence[str], command: str, ceilings: dict[str, Any]) -> str:
     out = [f"# MDI-BT, mode `{mode}`", "", LLM_NOTE, "", f"Command: `{command}`  ",
            f"Wall time: {res['wall_seconds']:.0f} s.", "", "## Table I (the paper's layout)", ""]
-    out += table_i(mode, res)
+    out += table_i(mode, res, det)
     out += ["", "parsed as the paper counted it (a tree came out at all): " + ", ".join(
         f"{name} {pct(d['a_tree_at_all'])} %" for name, d in det.items()) + "."]
     out += ["", "## Per level", ""] + level_table(res)

@@ -256,6 +256,9 @@ def test_the_report_folder_holds_the_issues_json_and_the_plots(slice_root, encod
     assert "No LLM is used" in text and "| paper parsed (LLM on) | 98.0 |" in text
     assert "## What the data allows" in text and "## The issue's targets" in text
     assert "parsed as the paper counted it (a tree came out at all): cooking " in text
+    # the paper's parsed row has ours as the paper counted it beside it
+    assert "| ours parsed as the paper counted (a tree came out) | " in text
+    assert "| ours parsed (every leaf a capability) | " in text
     ceilings = json.loads((tmp_path / "details.json").read_text())["data_ceiling"]
     assert set(ceilings["cooking"]) == {"1", "2", "3", "all"}
     for png in ("rules_sep.png", "levels_sep.png"):
