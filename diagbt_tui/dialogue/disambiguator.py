@@ -128,6 +128,7 @@ class Disambiguator:
             return self._leaf(node, node_id, state)
         if node.type is NodeType.SUBTREE:
             self._subtree_grip(node, node_id, state)
+            self._subtree_reach(node, node_id, state.holding)
             self._subtree_effects(node, state)
             return [node]
         kids: list[Node] = []
@@ -284,6 +285,22 @@ class Disambiguator:
         if (obj and state.holding and state.holding != obj
                 and ("holding_other", obj) not in self._answered):
             raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
+
+    def _subtree_reach(self, node: Node, node_id: str, holding: str | None,
+                       depth: int = 0) -> str | None:
+        """A learned skill that takes a thing the user has ("serve tea" as "bring me the
+        cup", the cup handed over) is said before it runs, as a plan naming the thing is
+        (else it fails inside the skill, "I am not holding the cup"). Returns what the
+        gripper holds after the call."""
+        for leaf in self._called_leaves(node, depth):
+            obj = str(leaf.arg_map.get("object", ""))
+            if leaf.type is NodeType.SUBTREE:
+                holding = self._subtree_reach(leaf, node_id, holding, depth + 1)
+            elif leaf.name in ("pick", "place", "give"):
+                if obj and obj != holding:
+                    self._reach(obj, node_id)
+                holding = obj if leaf.name == "pick" else None
+        return holding
 
     def _called_leaves(self, node: Node, depth: int) -> list[Node]:
         """The leaves of the learned skill `node` calls, its arguments bound ("{object}"

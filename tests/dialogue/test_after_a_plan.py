@@ -242,3 +242,15 @@ def test_a_plan_about_a_thing_the_user_has_and_another_does_the_other(session: S
     assert planned.kind == "tree" and "keys" in planned.text and "cup" not in planned.text
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["keys"] == "user"
+
+
+def test_a_learned_skill_taking_a_thing_the_user_has_says_so_before_it_runs(
+        session: Session) -> None:
+    """It ran "serve tea" (taught as "bring me the cup") with the cup handed over, failed
+    inside it with "I am not holding the cup" and offered to learn another way."""
+    for text in ("serve tea", "yes", "bring me the cup", "done", "yes"):
+        session.say(text)
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("serve tea")
+    assert reply.text == "You have the cup: I can't take things from a person."
+    assert not session.busy and session.pending is None
