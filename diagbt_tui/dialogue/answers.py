@@ -30,6 +30,7 @@ class Answers:
 
     phrases: Phrases
     speaker: PlanSpeaker
+    not_plurals: frozenset[str] = frozenset()  # "where are my glasses?" asks for no glass
 
     def yes_or_no(self, tree: Node, snap: Snapshot) -> str | None:
         """The answer to a plan of checks only, from the statuses in `snap`; None for any
@@ -63,7 +64,8 @@ class Answers:
         words = text[found[0][0]:found[0][1]] if found else ""
         things = [e for e in entities
                   if (words in e.words() if found else
-                      any(plural_of(w) in said_words for w in e.words() if " " not in w))
+                      any(plural_of(w) in said_words - self.not_plurals
+                          for w in e.words() if " " not in w))
                   and (e.kind == "object" or (e.kind == "furniture" and e.room))]
         states = [self._where_one(e, facts) for e in things]
         if not states or not all(states):  # "where is the kitchen?", "where are they?"

@@ -11,7 +11,7 @@
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Collection, Iterable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -99,17 +99,20 @@ def _by_place(place: str, options: Sequence[str], by_id: Mapping[str, Entity],
 
 
 def nearest_entities(word: str, entities: Sequence[Entity], encoder: Encoder | None,
-                     limit: int = 2, arg_type: str = "") -> list[str]:
+                     limit: int = 2, arg_type: str = "",
+                     unlike: Collection[str] | None = None) -> list[str]:
     """Entity ids whose names are nearest `word`: one by spelling, one by meaning.
 
     With `arg_type` only the things that fit it are offered ("switch off the lamp" offers
-    devices, not the cup), unless none does.
+    devices, not the cup), unless none does. `unlike`: `word` is a word of its own, no
+    misspelling (the grammar's `not_plurals`), so only the meaning guess, and never one of
+    these ids ("glasses" are no plural of the cup's "glass").
     """
     from rapidfuzz import fuzz, process
 
     from diagbt_tui.language.entities import fits
 
-    pool = [e for e in entities if e.kind != "obstacle"]
+    pool = [e for e in entities if e.kind != "obstacle" and e.id not in (unlike or ())]
     if arg_type and arg_type != "any":
         pool = [e for e in pool if fits(e, arg_type)] or pool
     names = [(w, e.id) for e in pool for w in e.words()]
@@ -117,7 +120,7 @@ def nearest_entities(word: str, entities: Sequence[Entity], encoder: Encoder | N
         return []
     out: list[str] = []
     spelled = process.extractOne(word, [n for n, _ in names], scorer=fuzz.WRatio)
-    if spelled is not None and spelled[1] >= 60:
+    if spelled is not None and spelled[1] >= 60 and unlike is None:
         out.append(names[spelled[2]][1])
     if encoder is not None:
         vectors = np.asarray(encoder.encode([word] + [n for n, _ in names]))

@@ -69,6 +69,7 @@ from diagbt_tui.dialogue.worldview import (
 from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.language.grammar import load_grammar
 from diagbt_tui.language.merger import EditOp, Merger
 from diagbt_tui.language.references import tokens
 from diagbt_tui.language.templates import duration
@@ -146,7 +147,8 @@ class Session(LiveEdits, PutRequests):
                          if e.kind == "room" or "container" in e.categories)
         self.speaker = PlanSpeaker(self.phrases, self.names, self._is_guard, self._example_of,
                                    into)
-        self.answers = Answers(self.phrases, self.speaker)
+        self.answers = Answers(self.phrases, self.speaker,
+                               load_grammar().word_set("not_plurals"))
         self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time)
         self.disambiguator = Disambiguator(
             self.entities, self._skills, lambda: facts_of(self.world),
@@ -702,8 +704,13 @@ class Session(LiveEdits, PutRequests):
     def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],
                             arg_type: str = "") -> list[Reply]:
         word = resolve.strip_article(about) or about
+        index = self._understander.grounder.index
+        unlike = (index.not_plural_of.get(normalise(word), set())
+                  if normalise(word) in self._understander.grammar.word_set("not_plurals")
+                  else None)
         near = tuple(o for o in options if o in self.names) or tuple(
-            resolve.nearest_entities(word, self.entities, self.encoder, arg_type=arg_type))
+            resolve.nearest_entities(word, self.entities, self.encoder, arg_type=arg_type,
+                                     unlike=unlike))
         self.pending = Pending("unknown_entity", request, about, near)
         labels = tuple(self.speaker.the(o) for o in near)
         if near:

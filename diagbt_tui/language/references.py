@@ -91,18 +91,23 @@ class EntityIndex:
                 if kind not in ("user", "object"):
                     self.kinds.setdefault(kind, set()).add(e.id)
         self.plural = self._plurals(grammar.word_set("not_plurals"))
+        self.not_plural_of = self._plurals(grammar.word_set("not_plurals"), look_alike=True)
         self.max_len = max((len(k) for k in self.full), default=1)
 
-    def _plurals(self, not_plurals: frozenset[str]) -> dict[str, set[str]]:
+    def _plurals(self, not_plurals: frozenset[str],
+                 look_alike: bool = False) -> dict[str, set[str]]:
         """"doors" -> every door, "mugs" -> every mug: the plural of a head noun or of a
         one-word name, unless that plural is itself a name ("keys") or names something
-        else (`not_plurals`: "glasses" are no glass)."""
+        else (`not_plurals`: "glasses" are no glass). `look_alike`: only those others,
+        "glasses" -> the cup (called "glass"), which no guess offers for them."""
         out: dict[str, set[str]] = {}
         nouns = {**{k[0]: ids for k, ids in self.full.items() if len(k) == 1}, **self.head,
                  **self.kinds}
         for noun, ids in nouns.items():
             many = plural_of(noun)
-            if (many,) not in self.full and many not in self.head and many not in not_plurals:
+            if (many,) in self.full or many in self.head:
+                continue
+            if (many in not_plurals) == look_alike:
                 out.setdefault(many, set()).update(ids)
         return out
 
@@ -244,15 +249,17 @@ class EntityIndex:
         return tuple(sorted(ids, key=lambda e: self._order.get(e, 0)))
 
     def near_names(self, word: str, limit: int = 3) -> tuple[str, ...]:
-        """Entities whose names are spelled like `word` (for "did you mean ...?")."""
+        """Entities whose names are spelled like `word` (for "did you mean ...?"), but
+        never what `word` only looks like the plural of ("glasses": not the glass)."""
         from rapidfuzz import fuzz, process
 
         choices = {" ".join(k): ids for k, ids in self.full.items()}
         found = process.extract(word, list(choices), scorer=fuzz.ratio, limit=limit * 2)
+        unlike = self.not_plural_of.get(word, set())
         out: list[str] = []
         for name, score, _ in found:
             for eid in sorted(choices[name]):
-                if score >= 70 and eid not in out:
+                if score >= 70 and eid not in out and eid not in unlike:
                     out.append(eid)
         return tuple(out[:limit])
 

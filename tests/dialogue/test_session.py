@@ -278,6 +278,15 @@ def test_an_unknown_name_is_offered_only_things_that_fit_the_step(session: Sessi
     assert set(question.option_ids) <= devices
 
 
+def test_a_word_that_only_looks_like_a_plural_is_offered_no_look_alike(
+        session: Session) -> None:
+    """It said "I don't know anything called 'glasses'. Did you mean the cup?" (a spelling
+    guess from the cup's alias "glass"); a word of its own is no misspelling."""
+    (question,) = session.say("look for my glasses")
+    assert question.text.startswith("I don't know anything called 'glasses'.")
+    assert "cup" not in question.option_ids and "keys" not in question.option_ids
+
+
 def test_undo_says_what_it_took_back_in_one_plain_line(session: Session) -> None:
     session.say("go to the kitchen")
     session.step(1.0)
@@ -452,6 +461,9 @@ def test_a_yes_no_question_is_checked_and_answered(session: Session, text: str,
                               "the keys?'"),
     # "you" is the robot here, not the user (it used to count as a second thing named)
     ("where did you put the keys?", "The keys are on the shoe rack."),
+    # "glasses" only look like the plural of the cup's alias "glass" (it said the cup's place)
+    ("where are my glasses?", "I can tell you where a thing is: name one, like 'where are "
+                              "the keys?'"),
 ])
 def test_where_a_thing_is_is_answered_not_learned(session: Session, text: str,
                                                  answer: str) -> None:
