@@ -21,7 +21,8 @@
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
 #           until, wait_until, repeat, retry, timeout, check, explicit, ensure,
 #           shared_state, for_time, after_time, each_thing, join (groups a and b read
-#           as one step) (see understand.py docstring).
+#           as one step), go_first (go to the `thing` group, then a) (see understand.py
+#           docstring).
 
 limits:
   max_chars: 2000          # longer input is refused with a message saying so
@@ -80,6 +81,8 @@ rewrites:
   "tell me whether": "check whether"
   "let me know if": "check if"
   "let me know whether": "check whether"
+  # "check on the stove" is checking the stove (it read "on the stove" as a place)
+  "check on": "check"
   "tell me when the": "wait until the"
   "let me know when the": "wait until the"
   # common slips that are words themselves (a misspelled verb gets "Did you mean"):
@@ -281,6 +284,11 @@ explicit_types: {sequence: sequence, selector: fallback, fallback: fallback, par
 
 rules:
   # --- words around the instruction ---------------------------------------------------
+  # "go check the stove", "go and see if the tv is on": go to the thing, then check it
+  # (a check is made from where the robot is: it only checked, and "go and" is a lead word)
+  - name: go_and_check
+    match: '^(?:go|run|pop)(?: and)? (?P<a>(?:check|see|verify)(?: if| whether| that)? (?P<thing>(?:the|my|your) (?:(?! (?:is|are|and|or)\b)[^,])+?)(?: (?:is|are) (?:not )?(?:open|closed|shut|on|off|switched on|switched off|turned on|turned off))?)\s*\??$'
+    op: go_first
   - name: lead_words
     match: '^(?:please|ok|okay|alright|all right|actually|well|oh|um|uh|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|kindly|quickly|quick|carefully|gently|hurry up and|hurry and|do me a favou?r and|be a dear and|be so kind as to)[,:]? (?P<a>.+)$'
     op: same

@@ -1,7 +1,8 @@
 """Questions the robot answers from what it knows, with no task to run or learn.
 
 - `yes_or_no`: a plan made of checks only ("is the tv on?", "are the keys on the shoe
-  rack?") is answered with the state found ("No, the tv is off."), not "Done".
+  rack?"), or ending in them ("go check the stove"), is answered with the state found
+  ("No, the tv is off."), not "Done".
 - `where`: "where are the keys?" is answered from the world's facts.
 - `holding`, `on_place`: "what are you holding?", "what is on the kitchen table?".
 - `about_me`: "where are you?", "how is your battery?", "what do you see?".
@@ -33,9 +34,10 @@ class Answers:
     not_plurals: frozenset[str] = frozenset()  # "where are my glasses?" asks for no glass
 
     def yes_or_no(self, tree: Node, snap: Snapshot) -> str | None:
-        """The answer to a plan of checks only, from the statuses in `snap`; None for any
-        other plan (or one still running)."""
-        checks = _checks(tree, "0")
+        """The answer to a plan of checks only, or of steps that end in checks ("go check
+        the stove": "No, the stove is off.", not "I couldn't finish"), from the statuses in
+        `snap`; None for any other plan, one still running, or one whose steps failed."""
+        checks = _checks(tree, "0") or _last_checks(tree)
         if not checks or any(self.speaker.state(c) is None for c, _ in checks):
             return None
         by_id = snap.by_id()
@@ -142,6 +144,20 @@ class Answers:
 def only_checks(tree: Node) -> bool:
     """Whether `tree` only checks (reads the world, changes nothing)."""
     return bool(_checks(tree, "0"))
+
+
+def _last_checks(tree: Node) -> list[tuple[Node, str]]:
+    """The checks a plan's top sequence ends in, after the steps that do something (none
+    if it ends in a step)."""
+    if tree.type is not NodeType.SEQUENCE:
+        return []
+    out: list[tuple[Node, str]] = []
+    for index in range(len(tree.children) - 1, 0, -1):
+        found = _checks(tree.children[index], f"0.{index}")
+        if not found:
+            break
+        out = found + out
+    return out
 
 
 def _checks(node: Node, node_id: str) -> list[tuple[Node, str]]:

@@ -206,6 +206,10 @@ class Parser:
         if op == "join":  # "take the cup from the counter to the sink": a and b, one step
             joined = " ".join(groups[p] for p in rule.parts if p in groups)
             return self._span(joined, start + m.start(rule.parts[0]), role, depth + 1)
+        if op == "go_first":  # "go check the stove": a check is made from where the robot
+            go = self._span(f"go to {groups['thing']}", start + m.start("thing"), role,
+                            depth + 1)  # is, so going to the thing is a step of its own
+            return self._sequence([go, sub("a")], rule.name, connective)
         if op == "explicit":
             return self._explicit(rule, groups, start + m.start("rest"), depth, text)
         if op == "check":

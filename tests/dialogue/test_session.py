@@ -441,6 +441,10 @@ def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str
     ("is the fridge closed?", "Yes, the fridge is not open."),
     ("can you see the keys?", "No, I can't see the keys."),
     ("are all the doors closed?", "No, the kitchen door is open."),
+    # steps that end in a check are answered too (it said "I couldn't finish: the stove
+    # is off.", and first only checked from the hallway)
+    ("go check on the stove", "No, the stove is off."),
+    ("go to the stove and check if it is on", "No, the stove is off."),
 ])
 def test_a_yes_no_question_is_checked_and_answered(session: Session, text: str,
                                                    answer: str) -> None:
@@ -876,3 +880,11 @@ def test_things_picked_up_and_taken_there_each_end_up_there(session: Session) ->
     facts = session.facts()
     assert facts["objects"]["keys"] == facts["objects"]["book"] == "couch"
     assert facts["holding"] is None
+
+
+def test_go_check_on_a_device_goes_there_and_says_what_it_found(session: Session) -> None:
+    """It only checked the stove was on, from the hallway, and failed ("go check on")."""
+    (reply,) = session.say("go check on the stove")
+    assert reply.text == "I'll go to the stove and check the stove is on."
+    assert session.run_until_idle() and session.facts()["robot_room"] == "kitchen"
+    assert [(r.kind, r.text) for r in session.pop_events()] == [("info", "No, the stove is off.")]

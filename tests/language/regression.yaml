@@ -728,6 +728,14 @@
   tree: open(target=fridge)
 - say: go sit on the couch
   tree: go_to(target=couch)
+# "go check" goes there first: a check is made from where the robot is (it only checked
+# the stove was on, from the hallway); "check on" the stove is checking it
+- say: go check on the stove
+  tree: sequence(go_to(target=stove), is_on(target=stove))
+- say: go and see if the fridge is open
+  tree: sequence(go_to(target=fridge), is_open(target=fridge))
+- say: check on the fridge
+  tree: is_open(target=fridge)
 - say: go to the living room, turn on the tv and sit by the couch
   tree: sequence(go_to(target=living_room), switch_on(target=tv), go_to(target=couch))
 # "tell me if X" asks; "let me know when X" waits for it
