@@ -85,6 +85,11 @@ rewrites:
   "check on": "check"
   "tell me when the": "wait until the"
   "let me know when the": "wait until the"
+  # "switch on the stove and tell me when it is on" (it said "me" if the stove was on)
+  "tell me when it": "wait until it"
+  "let me know when it": "wait until it"
+  "tell me when they": "wait until they"
+  "let me know when they": "wait until they"
   # common slips that are words themselves (a misspelled verb gets "Did you mean"):
   # "turn of the tv" was not understood, "switch of the tv" switched it ON
   "goto": "go to"
@@ -149,6 +154,11 @@ state_checks:
   closed: [is_open, target, false]
   'on': [is_on, target, true]
   'off': [is_on, target, false]
+
+# What "check the stove" checks, by the kinds a thing has (the first listed that it has):
+# a state of `state_checks`. By meaning alone it was a guess ("check the microwave" was
+# not understood; "check the bedroom door and the fridge" checked "I'm at the fridge").
+thing_states: {device: 'on', door: open, container: open}
 
 # The state a change ends in: "wait for the fridge to close" waits until it is closed.
 changes: {open: open, be opened: open, close: closed, be closed: closed, shut: closed,
@@ -470,6 +480,11 @@ rules:
   - name: check_shared_state
     match: '^(?:check|see|verify|test)(?: if| whether| that)? (?P<cond>[^,]+?(?:,| and) [^,]+? are [^,]+)$'
     op: check
+  # "check the stove and the tv": each of them is checked (it read "the tv" as a step of
+  # its own: "switch on the tv if the stove is on")
+  - name: check_each_thing
+    match: '^(?P<steps>check|verify) (?P<things>{words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?)+)(?:(?:,? and then|,? then|,? after that|,) (?P<c>.+))?$'
+    op: each_thing
   - name: check_or
     match: '^(?P<a>.+?),? or (?P<b>.+)$'
     op: fallback

@@ -65,6 +65,9 @@ class Grammar:
     state_words: Mapping[str, str] = field(default_factory=dict)
     #: a state -> the check that holds in it: "open" -> ("is_open", "target", True)
     state_checks: Mapping[str, tuple[str, str, bool]] = field(default_factory=dict)
+    #: "check the stove": the state a check naming only a thing of a kind asks about
+    #: ("device" -> "on"), read by `state_checks`; the first kind the thing has
+    thing_states: Mapping[str, str] = field(default_factory=dict)
     #: "wait for the fridge to close": the state a change ends in ("close" -> "closed")
     changes: Mapping[str, str] = field(default_factory=dict)
     #: "make sure X is <state>": the step that brings <state> about ({thing} is X)
@@ -196,6 +199,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
         state_checks={_yaml_words(k): (str(v[0]), str(v[1]), bool(v[2]))
                       for k, v in (data.get("state_checks") or {}).items()
                       if isinstance(v, list) and len(v) == 3},
+        thing_states={str(k): _yaml_words(v) for k, v in (data.get("thing_states") or {}).items()},
         ensure_steps={_yaml_words(k): str(v) for k, v in (data.get("ensure_steps") or {}).items()},
         changes={_yaml_words(k): _yaml_words(v) for k, v in (data.get("changes") or {}).items()},
         undo_steps=tuple((re.compile(str(p)), str(r)) for p, r in data.get("undo_steps") or ()),

@@ -180,6 +180,8 @@ class Grounder:
         if matches is None:
             matches = self._lexical(toks, clause)
         readings = self._by_tiers(clause, toks, matches, refs, negated, negation)
+        if not readings and clause.role == "check":
+            readings = self._thing_state(clause, toks, refs, negated, negation)
         inside: list[Grounding] = []
         if clause.role == "do" and readings and all(
                 r.skill is not None and r.skill.kind == "condition" for r in readings) and not any(
@@ -219,6 +221,27 @@ class Grounder:
             words = refs.last_step[1] if elided and refs.last_step is not None else clause.text
             refs.last_step, refs.last_args = (chosen[0].skill, words), chosen[0].args
         return chosen
+
+    def _thing_state(self, clause: Clause, toks: list[str], refs: References, negated: bool,
+                     negation: str) -> list[Grounding]:
+        """"check the stove": a check that only names one thing asks for the state a thing
+        of its kind has (the grammar's `thing_states`: a device is on, a door open); none
+        for any other words, or a thing of no such kind."""
+        mentions = self.index.mentions(toks, frozenset())
+        covered = {i for m in mentions for i in range(m.start, m.end)}
+        if (len(mentions) != 1 or len(mentions[0].ids) != 1 or mentions[0].pronoun
+                or any(i not in covered and t not in self.stop for i, t in enumerate(toks))):
+            return []
+        entity = self.index.entities[mentions[0].ids[0]]
+        kinds = [k for k in self.grammar.thing_states if k in (entity.kind, *entity.categories)]
+        check = self.grammar.state_checks.get(self.grammar.thing_states[kinds[0]]) if kinds \
+            else None
+        skill = next((s for s in self.skills if check and s.name == check[0]), None)
+        if check is None or skill is None:
+            return []
+        reading = self._fill(clause, toks, skill, frozenset(), f"the state of a {kinds[0]}",
+                             1.0, refs, negated != (not check[2]), negation)
+        return [reading] if reading.ok else []
 
     def _ellipsis(self, clause: Clause, toks: list[str], refs: References) -> list[Grounding]:
         """A step that only names things takes the previous step's verb; with a particle

@@ -736,6 +736,18 @@
   tree: sequence(go_to(target=fridge), is_open(target=fridge))
 - say: check on the fridge
   tree: is_open(target=fridge)
+# a check that only names things checks each for the state its kind has (it read "the
+# tv" as a step: "switch on the tv if the stove is on"; "check the microwave" was not
+# understood)
+- say: check the stove and the tv
+  tree: sequence(is_on(target=stove), is_on(target=tv))
+- say: check the fridge and the bedroom door
+  tree: sequence(is_open(target=fridge), is_open(target=bedroom_door))
+- say: check the microwave
+  tree: is_on(target=microwave)
+# "tell me when it is on" waits for it (it said "me" if the stove was on)
+- say: switch on the stove and tell me when it is on
+  tree: sequence(switch_on(target=stove), retry[10](sequence(wait(seconds=3), is_on(target=stove))))
 - say: go to the living room, turn on the tv and sit by the couch
   tree: sequence(go_to(target=living_room), switch_on(target=tv), go_to(target=couch))
 # "tell me if X" asks; "let me know when X" waits for it
