@@ -29,6 +29,8 @@ _FILLER = frozenset({"the", "a", "an", "one", "ones", "i", "mean", "meant", "no"
                      "too", "also", "as", "well"})
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "last": -1,
              "one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
+#: "no, the other one": the thing of the plan's kind that shares a name with it
+_OTHER = "other"
 _IN_PHRASE = re.compile(r"\b(?:the|a|an|my|your)\s+(?:\w+[\s-]+){0,2}$", re.IGNORECASE)
 _WHERE = re.compile(r"\b(?:on|in|at|by|near|from|inside|under)\b\s+(?P<place>.+)$")
 
@@ -198,6 +200,8 @@ def correction(rest: str, tree: Node, done: Iterable[str], entities: Sequence[En
     tokens = [w for w in normalise(rest).split() if w not in _FILLER]
     if not tokens or not used:
         return None
+    if tokens[0] == _OTHER:
+        return _the_other(tokens[1:], used, by_id, entities)
     said = " ".join(tokens)
     best: tuple[int, str, str] | None = None
     for old in used:
@@ -216,6 +220,21 @@ def correction(rest: str, tree: Node, done: Iterable[str], entities: Sequence[En
             if best is None or score > best[0]:
                 best = (score, old, entity.id)
     return (best[1], best[2]) if best else None
+
+
+def _the_other(tokens: Sequence[str], used: Sequence[str], by_id: Mapping[str, Entity],
+               entities: Sequence[Entity]) -> tuple[ArgValue, str] | None:
+    """"the other one" (or "the other mug"): the first thing of the plan that shares a name
+    with exactly one other thing of its kind ("mug": the red mug and the blue mug) and
+    that one; None when no thing of the plan has just one such twin."""
+    for old in used:
+        names = set(by_id[old].words())
+        twins = [e.id for e in entities if e.id != old and e.kind == by_id[old].kind
+                 and names & set(e.words())
+                 and all(t in " ".join(e.words()).split() for t in tokens)]
+        if len(twins) == 1:
+            return old, twins[0]
+    return None
 
 
 def expand_each_room(tree: Node, rooms: Sequence[str]) -> Node:

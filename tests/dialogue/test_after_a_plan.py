@@ -254,3 +254,20 @@ def test_a_learned_skill_taking_a_thing_the_user_has_says_so_before_it_runs(
     (reply,) = session.say("serve tea")
     assert reply.text == "You have the cup: I can't take things from a person."
     assert not session.busy and session.pending is None
+
+
+def test_no_the_other_one_corrects_to_the_thing_of_the_same_name(session: Session) -> None:
+    """It said "Sorry, I didn't understand 'no, the other one'" after the red mug."""
+    session.say("pick up the mug")
+    session.say("the red one")
+    assert session.run_until_idle() and session.facts()["holding"] == "red_mug"
+    confirm, *_ = session.say("no, the other one")
+    assert (confirm.kind, confirm.text) == ("confirm", "OK, the blue mug instead of the red mug.")
+
+
+def test_the_other_one_while_it_runs_edits_the_running_plan(session: Session) -> None:
+    session.say("bring me the red mug")
+    (reply,) = session.say("no, the other one")
+    assert reply.text == "OK, the blue mug instead of the red mug."
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["blue_mug"] == "user"
