@@ -52,6 +52,8 @@ phrases:
   # "did you do it?", "are you done?" once a task ended
   done_yes: "Yes, I finished what you asked ({plan})."
   done_no: "No, I couldn't finish: {reason}."
+  # "what did you do?" once a task ended
+  what_done: "I did what you asked: {plan}."
   things_there: "{things} {be} {where} {place}."
   nothing_there: "I don't know of anything {where} {place}."
 
@@ -207,6 +209,11 @@ words:
                   "are you done", "are you finished", "have you finished", "did you finish",
                   "is it done", "is that done", "did you manage", "did you manage it",
                   "have you done it", "are you done yet", "did it go well"]
+  # "did you close them?": a question about the last task when the rest is one of its
+  # steps (it closed the bathroom door); answered as "did you do it?"
+  did_you: ["did you", "have you", "were you able to"]
+  what_done_question: ["what did you do", "what did you just do", "what have you done",
+                       "what did you do just now", "tell me what you did"]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 

@@ -431,13 +431,29 @@ class Session(LiveEdits, PutRequests):
             return self._why()
         if self.phrases.is_word("done_question", said):
             return self._did_it()
+        if self.phrases.is_word("what_done_question", said):
+            return self._how_it_ended("what_done", "failed")
         for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
                        self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts)):
             if answer is not None:
                 return answer
-        return None
+        return self._did_it() if self._asks_about_last_task(said) else None
+
+    def _asks_about_last_task(self, said: str) -> bool:
+        """"did you close them?" after "close all the doors": a question whose rest is made
+        of the last task's steps (it was done as "close them", the bathroom door)."""
+        if self.running is None or not self.phrases.starts_with_word("did_you", said):
+            return False
+        text = normalise(said)
+        start = next(w for w in self.phrases.words.get("did_you", ())
+                     if text == w or text.startswith(w + " "))
+        understood = self._understand(text[len(start):].strip(" ?"))
+        tree = understood.tree if understood.kind == "tree" else None
+        steps = {leaf.name for leaf in self.running.spec.leaves()}
+        asked = {leaf.name for leaf in tree.leaves()} if tree is not None else set()
+        return bool(asked) and asked <= steps
 
     def _doing(self) -> str:
         """"what are you doing?": the plan running, or that there is none."""

@@ -888,3 +888,20 @@ def test_go_check_on_a_device_goes_there_and_says_what_it_found(session: Session
     assert reply.text == "I'll go to the stove and check the stove is on."
     assert session.run_until_idle() and session.facts()["robot_room"] == "kitchen"
     assert [(r.kind, r.text) for r in session.pop_events()] == [("info", "No, the stove is off.")]
+
+
+def test_did_you_and_a_step_of_the_last_task_asks_how_it_ended(session: Session) -> None:
+    """"did you close them?" after "close all the doors" was done as "close them"."""
+    session.say("close all the doors")
+    assert session.run_until_idle() and session.status == "FAILURE"
+    session.pop_events()
+    (reply,) = session.say("did you close them?")
+    assert reply.kind == "info" and reply.text.startswith("No, I couldn't finish: ")
+    assert not session.busy
+
+
+def test_what_did_you_do_says_the_last_task(session: Session) -> None:
+    """It said "Sorry, I didn't understand 'what did you do?'"."""
+    session.say("go to the kitchen")
+    assert session.run_until_idle()
+    assert session.say("what did you do?")[0].text == "I did what you asked: go to the kitchen."
