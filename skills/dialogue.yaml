@@ -94,6 +94,7 @@ phrases:
   teach_start: "I don't know how to {what} yet. What should I do first? (tell me the steps; say 'done' when finished)"
   teach_nested: "I don't know how to {what} either. What are its steps? (say 'done' when finished)"
   teach_more: "OK. What next? (say 'done' when that's all)"
+  teach_known: "I already know how to {what}: just ask me."
   teach_need_step: "I need at least one step. Tell me what to do first, or say 'never mind'."
   teach_too_deep: "That's too many new things at once. Say that step another way, 'skip' it, or 'never mind'."
   teach_step_unclear: "I didn't understand the step '{text}'. Say it another way, or 'skip'."
@@ -209,6 +210,14 @@ words:
                   "are you done", "are you finished", "have you finished", "did you finish",
                   "is it done", "is that done", "did you manage", "did you manage it",
                   "have you done it", "are you done yet", "did it go well"]
+  # "let me teach you how to make tea": a lesson of what follows, begun at once (it was
+  # taught as "let you teach you how to make tea")
+  teach_intro: ["let me teach you how to", "let me teach you to", "let me show you how to",
+                "i want to teach you how to", "i want to teach you to", "i will teach you how to",
+                "i will teach you to", "i'll teach you how to", "i'll teach you to",
+                "i am going to teach you how to", "i'm going to teach you how to",
+                "teach you how to", "learn how to", "learn to", "here is how to",
+                "here's how to", "this is how to"]
   # "did you close them?": a question about the last task when the rest is one of its
   # steps (it closed the bathroom door); answered as "did you do it?"
   did_you: ["did you", "have you", "were you able to"]

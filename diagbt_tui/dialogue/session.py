@@ -544,6 +544,13 @@ class Session(LiveEdits, PutRequests):
         back = self._put_back(rest)
         if back is not None:
             return replies + back
+        taught = self._lesson_said(rest)
+        if taught is not None:  # "let me teach you how to make tea"
+            if self._understand(taught).kind == "tree":
+                return replies + [Reply("info", self.phrases.say("teach_known",
+                                                                 what=you_form(taught)))]
+            self.pending = Pending("teach", taught)
+            return replies + [Reply("question", self.teacher.start(taught, taught).text)]
         lesson = self._learn_first(rest)
         if lesson is not None:
             self.pending = Pending("teach", rest)
@@ -847,6 +854,15 @@ class Session(LiveEdits, PutRequests):
         """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
         match = self.merger.classify(text)
         return match.rest if match is not None and match.kind == "contrast" else None
+
+    def _lesson_said(self, text: str) -> str | None:
+        """What "let me teach you how to make tea" teaches ("make tea"; the phrase book's
+        `teach_intro`); None for any other words, or nothing after them."""
+        said = normalise(text)
+        for intro in sorted(self.phrases.words.get("teach_intro", ()), key=len, reverse=True):
+            if said.startswith(intro + " ") and _has_verb(said[len(intro):].strip()):
+                return said[len(intro):].strip()
+        return None
 
     def _learn_first(self, request: str) -> str | None:
         """The clause of `request` whose verb must be taught first (see dialogue.yaml).

@@ -355,3 +355,21 @@ def test_a_lesson_named_by_very_long_words_is_saved_under_a_shorter_name(
     assert name.startswith("wiggle") and len(name) <= 60
     assert [p.stem for p in memory.glob("*.yaml")] == [name]
     assert session.say(request)[0].kind == "tree"
+
+
+@pytest.mark.parametrize("text", ["let me teach you how to make tea", "learn to make tea",
+                                  "i want to teach you to make tea"])
+def test_saying_you_will_teach_a_skill_starts_that_lesson(session: Session, text: str) -> None:
+    """It learned "let you teach you how to make tea" (or did not understand the words)."""
+    (reply,) = session.say(text)
+    assert reply.text.startswith("I don't know how to make tea yet.")
+    session.say("switch on the stove")
+    session.say("done")
+    session.say("yes")
+    assert learned(session) == {"make_tea"}
+
+
+def test_saying_you_will_teach_a_known_step_says_it_is_known(session: Session) -> None:
+    (reply,) = session.say("let me teach you how to open the fridge")
+    assert reply.text == "I already know how to open the fridge: just ask me."
+    assert session.pending is None and learned(session) == set()
