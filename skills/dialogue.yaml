@@ -8,6 +8,8 @@ phrases:
   repaired: "I'll {plan}."
   done: "Done."
   failed: "I couldn't finish: {reason}."
+  # "if the tv is on, turn it off" with the tv off: done as asked, nothing failed
+  condition_unmet: "Nothing to do: {state}."
   # a step with a time limit ("look for the keys for 10 seconds") still running at the end
   timed_out: "the time was up: I couldn't {step} within {duration}"
   habit_hint: "You can say '{habit}', then 'try again'."

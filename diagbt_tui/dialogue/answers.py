@@ -141,6 +141,25 @@ class Answers:
         return self.speaker.state(condition("object_on", object=entity.id, target=str(place)))
 
 
+    def unmet_condition(self, tree: Node, snap: Snapshot) -> str | None:
+        """What was found when a plan's first checks, the condition of its steps ("if the
+        tv is on, turn it off"), did not hold: "the tv is off"; None when they held, or
+        the plan does not start with checks."""
+        if tree.type is not NodeType.SEQUENCE:
+            return None
+        by_id = snap.by_id()
+        for index, step in enumerate(tree.children):
+            found = _checks(step, f"0.{index}")
+            if not found:
+                return None
+            for check, node_id in found:
+                state = by_id.get(node_id)
+                if state is not None and state.status is Status.FAILURE:
+                    other = check.child if check.type is NodeType.INVERTER else inverter(check)
+                    return self.speaker.state(other)
+        return None
+
+
 def only_checks(tree: Node) -> bool:
     """Whether `tree` only checks (reads the world, changes nothing)."""
     return bool(_checks(tree, "0"))

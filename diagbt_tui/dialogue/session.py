@@ -264,6 +264,10 @@ class Session(LiveEdits, PutRequests):
         if snap.status is Status.SUCCESS:
             self.events.append(Reply("info", self.phrases.say("done")))
             return
+        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
+        if unmet is not None:  # "if the tv is on, turn it off" and it is off
+            self.events.append(Reply("info", self.phrases.say("condition_unmet", state=unmet)))
+            return
         failed = self._failed_step(snap)
         said = self.phrases.say("failed", reason=self._failure_reason(snap, failed))
         taught = self._taught_skill_around(snap, failed.id) if failed else None
@@ -480,6 +484,9 @@ class Session(LiveEdits, PutRequests):
             return answer
         if snap.status is Status.SUCCESS:
             return self.phrases.say(succeeded, plan=self.speaker.plan(self.running.spec))
+        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
+        if unmet is not None:
+            return self.phrases.say("condition_unmet", state=unmet)
         if snap.status is Status.FAILURE:
             return self.phrases.say(failed,
                                     reason=self._failure_reason(snap, self._failed_step(snap)))

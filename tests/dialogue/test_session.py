@@ -568,7 +568,18 @@ def test_a_negated_check_that_stops_a_plan_says_what_it_found(session: Session) 
     session.run_until_idle()
     (failed,) = session.pop_events()
     assert session.status == "FAILURE"
-    assert failed.text == "I couldn't finish: the living room door is open."
+    assert failed.text == "Nothing to do: the living room door is open."
+
+
+@pytest.mark.parametrize("text", ["if the tv is on, turn it off", "turn off the tv if it's on"])
+def test_a_condition_that_does_not_hold_is_nothing_to_do_not_a_failure(
+        session: Session, text: str) -> None:
+    """It said "I couldn't finish: the tv is off." for a step it was only to do if on."""
+    session.say(text)
+    assert session.run_until_idle()
+    assert [(r.kind, r.text) for r in session.pop_events()] == [
+        ("info", "Nothing to do: the tv is off.")]
+    assert session.say("did it work?")[0].text == "Nothing to do: the tv is off."
 
 
 @pytest.mark.parametrize(("answer", "said"), [
