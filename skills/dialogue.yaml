@@ -212,6 +212,8 @@ words:
                   "are you done", "are you finished", "have you finished", "did you finish",
                   "is it done", "is that done", "did you manage", "did you manage it",
                   "have you done it", "are you done yet", "did it go well"]
+  # "close the door behind you": the last door on the way there (it asked which of two)
+  behind: ["behind you", "behind yourself", "after you"]
   # "let me teach you how to make tea": a lesson of what follows, begun at once (it was
   # taught as "let you teach you how to make tea")
   teach_intro: ["let me teach you how to", "let me teach you to", "let me show you how to",

@@ -691,25 +691,31 @@ class Session(LiveEdits, PutRequests):
             if said != request:
                 return self._dispatch(said)
         on_way = self._on_the_way(request, options)
-        if on_way is not None:  # "go to the bedroom and close the door behind you"
-            said = resolve.substitute(request, about, self._name_of(on_way))
+        if len(on_way) == 1:  # "go to the bedroom and close the door behind you"
+            said = resolve.substitute(request, about, self._name_of(on_way[0]))
             if said != request:
                 return self._dispatch(said)
+        options = tuple(on_way) or options  # only the doors on the way are meant
         self.pending = Pending("which", request, about, options)
         labels = tuple(self.speaker.the(o) for o in options)
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
 
-    def _on_the_way(self, request: str, options: Sequence[str]) -> str | None:
-        """The one door of `options` on the way to the places `request` names ("go to the
-        bedroom and close the door": the bedroom door); None when none or several are."""
+    def _on_the_way(self, request: str, options: Sequence[str]) -> list[str]:
+        """The doors of `options` on the way to the places `request` names ("go to the
+        bedroom and close the door": the bedroom door), nearest first; only the last
+        when the door is the one "behind" the robot (the phrase book's `behind`), none
+        when no door or just one is an option."""
         index = self._understander.grounder.index
         places = [m.ids[0] for m in index.mentions(tokens(normalise(request)), frozenset())
                   if len(m.ids) == 1 and index.entities[m.ids[0]].kind != "door"]
-        doors = {d for place in places for d in self._doors_on_way(place)}
-        fits = [o for o in options if o in doors]
-        return fits[0] if len(fits) == 1 and len(options) > 1 else None
+        doors = dict.fromkeys(d for place in places for d in self._doors_on_way(place))
+        fits = [d for d in doors if d in options]
+        said = f" {normalise(request)} "
+        if fits and any(f" {w} " in said for w in self.phrases.words.get("behind", ())):
+            return fits[-1:]  # the last door passed is the one behind it
+        return fits if len(options) > 1 else []
 
     def _wrong_thing(self, request: str, understood: Any) -> Reply:
         """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""

@@ -271,3 +271,20 @@ def test_the_other_one_while_it_runs_edits_the_running_plan(session: Session) ->
     assert reply.text == "OK, the blue mug instead of the red mug."
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["blue_mug"] == "user"
+
+
+def test_the_door_behind_you_is_the_last_of_two_on_the_way(session: Session) -> None:
+    """From the bathroom the way to the bedroom passes two doors: it asked which of all
+    four; "behind you" is the last one passed."""
+    session.say("go to the bathroom")
+    assert session.run_until_idle() and session.facts()["robot_room"] == "bathroom"
+    (reply,) = session.say("go to the bedroom and close the door behind you")
+    assert reply.kind == "tree" and "close(bedroom_door)" in leaves(session)
+
+
+def test_a_door_of_two_on_the_way_is_asked_among_those_two(session: Session) -> None:
+    session.say("go to the bathroom")
+    assert session.run_until_idle()
+    (reply,) = session.say("go to the bedroom and close the door")
+    assert reply.kind == "question"
+    assert set(reply.option_ids) == {"bathroom_door", "bedroom_door"}
