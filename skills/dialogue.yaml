@@ -165,10 +165,13 @@ words:
   # a question about where a thing is: answered from what the robot knows, not a task
   where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
           "where did i leave", "where did i put", "tell me where", "can you tell me where",
-          "could you tell me where", "do you know where", "any idea where", "have you seen"]
+          "could you tell me where", "do you know where", "any idea where", "have you seen",
+          "where did you see", "where have you seen", "where did you last see"]
   # what the robot holds, and what lies on or in a place (answered, not tasks)
   holding_question: ["what are you holding", "what do you have", "what have you got",
                      "are you holding anything", "what's in your hand", "what is in your hand",
+                     "what are you holding now", "what are you holding right now",
+                     "what do you have now", "what have you got now",
                      "what are you carrying", "what's in your gripper", "what is in your gripper"]
   what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
                "what's inside", "what lies on", "what is there on", "what do you see on",
@@ -227,6 +230,8 @@ words:
   did_you: ["did you", "have you", "were you able to"]
   what_done_question: ["what did you do", "what did you just do", "what have you done",
                        "what did you do just now", "tell me what you did"]
+  # "are you charging?": these and a word in -ing ask what it is doing (it charged)
+  doing_asked: ["are you", "were you"]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 
@@ -255,6 +260,7 @@ steps:
   is_open: "check {target} is open"
   is_on: "check {target} is on"
   object_on: "check {object} is on {target}"
+  object_on_into: "check {object} is in {target}"  # it said "the apple is on the fridge"
   battery_low: "check the battery"
   obstacle_ahead: "check for an obstacle"
   _skill: "{name} {args}"

@@ -338,8 +338,9 @@ rules:
   - name: say_to_me
     match: '^(?P<a>say) (?P<b>(?:(?! (?:and|then|if|when|while|until) )[^,])+?) to (?:me|us)$'
     op: join
+  # ("are you able to open the fridge?" is a request too: it only checked it was open)
   - name: polite_request
-    match: '^(?:would you mind|do you mind|can you|could you|would you|will you|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
+    match: '^(?:would you mind|do you mind|can you|could you|would you|will you|are you able to|would you be able to|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
     op: same
   # --- explicit tree descriptions (the paper's level 1) --------------------------------
   - name: explicit_node

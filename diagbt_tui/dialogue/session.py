@@ -429,7 +429,7 @@ class Session(LiveEdits, PutRequests):
         for kind in small_talk:
             if self.phrases.is_word(kind, said):
                 return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
-        if self.phrases.is_word("doing", said):
+        if self.phrases.is_word("doing", said) or self._asks_doing(said):
             return self._doing()
         if self.phrases.is_word("why_question", said):
             return self._why()
@@ -458,6 +458,13 @@ class Session(LiveEdits, PutRequests):
         steps = {leaf.name for leaf in self.running.spec.leaves()}
         asked = {leaf.name for leaf in tree.leaves()} if tree is not None else set()
         return bool(asked) and asked <= steps
+
+    def _asks_doing(self, said: str) -> bool:
+        """"are you charging?", "are you going to the kitchen?": a question about what the
+        robot does now (the phrase book's `doing_asked` and a verb in -ing), not a task."""
+        text = normalise(said)
+        return any(text.startswith(w + " ") and text[len(w):].split()[0].endswith("ing")
+                   for w in self.phrases.words.get("doing_asked", ()))
 
     def _doing(self) -> str:
         """"what are you doing?": the plan running, or that there is none."""

@@ -416,6 +416,8 @@ def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Se
     ("if the keys are on the shoe rack pick them up",
      "I'll pick up the keys if the keys are on the shoe rack."),
     ("are the keys on the shoe rack?", "I'll check the keys are on the shoe rack."),
+    # a thing in a container is in it (it said "the apple is on the fridge")
+    ("is the apple in the fridge?", "I'll check the apple is in the fridge."),
     # checks joined by "and" are said joined, not one as the other's condition
     ("if the tv is on and the remote is on the couch, turn the tv off",
      "I'll switch off the tv if the tv is on and the remote is on the couch."),
@@ -465,6 +467,7 @@ def test_a_yes_no_question_is_checked_and_answered(session: Session, text: str,
                               "the keys?'"),
     # "you" is the robot here, not the user (it used to count as a second thing named)
     ("where did you put the keys?", "The keys are on the shoe rack."),
+    ("where did you see the keys?", "The keys are on the shoe rack."),  # not understood
     # "glasses" only look like the plural of the cup's alias "glass" (it said the cup's place)
     ("where are my glasses?", "I can tell you where a thing is: name one, like 'where are "
                               "the keys?'"),
@@ -916,3 +919,13 @@ def test_what_did_you_do_says_the_last_task(session: Session) -> None:
     session.say("go to the kitchen")
     assert session.run_until_idle()
     assert session.say("what did you do?")[0].text == "I did what you asked: go to the kitchen."
+
+
+@pytest.mark.parametrize(("text", "answer"), [
+    ("are you charging?", "Nothing: I'm waiting for you to tell me what to do."),  # it charged
+    ("what are you holding now?", "Nothing: my gripper is empty."),  # not understood
+])
+def test_a_question_about_the_robot_now_is_answered_not_done(session: Session, text: str,
+                                                             answer: str) -> None:
+    assert [(r.kind, r.text) for r in session.say(text)] == [("info", answer)]
+    assert not session.busy

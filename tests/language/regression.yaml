@@ -728,6 +728,9 @@
   tree: open(target=fridge)
 - say: go sit on the couch
   tree: go_to(target=couch)
+# "are you able to" asks for the step (it checked the fridge was open)
+- say: are you able to open the fridge?
+  tree: open(target=fridge)
 # "go check" goes there first: a check is made from where the robot is (it only checked
 # the stove was on, from the hallway); "check on" the stove is checking it
 - say: go check on the stove
