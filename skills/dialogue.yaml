@@ -57,6 +57,8 @@ phrases:
   # "what did you do?" once a task ended
   what_done: "I did what you asked: {plan}."
   things_there: "{things} {be} {where} {place}."
+  devices_on: "{things} {be} on."
+  nothing_on: "Nothing is on."
   nothing_there: "I don't know of anything {where} {place}."
 
   # --- questions (Q&A templates) ---------------------------------------------------------
@@ -177,6 +179,11 @@ words:
                "what's inside", "what lies on", "what is there on", "what do you see on",
                "is anything on", "is there anything on", "is anything in",
                "is there anything in", "anything on", "what do we have in"]
+  # whether any device is on (it asked "Is anything on what?")
+  anything_on: ["is anything on", "is anything still on", "is anything switched on",
+                "is something on", "is there anything on", "are any devices on",
+                "did i leave anything on", "is everything off", "is everything switched off",
+                "what is on", "what's on", "what is switched on", "which devices are on"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening", "are you there",
              "you there", "anybody there", "anyone there"]

@@ -5,6 +5,7 @@
   ("No, the tv is off."), not "Done".
 - `where`: "where are the keys?" is answered from the world's facts.
 - `holding`, `on_place`: "what are you holding?", "what is on the kitchen table?".
+- `devices_on`: "is anything on?" from the devices' states.
 - `about_me`: "where are you?", "how is your battery?", "what do you see?".
 
 Every word comes from the phrase book (skills/dialogue.yaml) through the plan speaker.
@@ -127,6 +128,17 @@ class Answers:
         return capitalised(self.phrases.say("things_there", things=things, where=where,
                                             place=self.speaker.the(place.id),
                                             be="is" if len(there) == 1 else "are"))
+
+    def devices_on(self, said: str, facts: Mapping[str, Any]) -> str | None:
+        """"is anything on?": the devices that are on, or that none is; None for any other
+        words."""
+        if not self.phrases.is_word("anything_on", said):
+            return None
+        on = [d for d, state in (facts.get("devices") or {}).items() if state == "on"]
+        if not on:
+            return self.phrases.say("nothing_on")
+        return capitalised(self.phrases.say("devices_on", things=join_words(
+            [self.speaker.the(d) for d in on]), be="is" if len(on) == 1 else "are"))
 
     def _where_one(self, entity: Entity, facts: Mapping[str, Any]) -> str | None:
         """"the keys are on the shoe rack", "I'm holding the keys", "I don't know where the

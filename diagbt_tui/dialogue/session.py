@@ -440,7 +440,8 @@ class Session(LiveEdits, PutRequests):
         for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
                        self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
-                       self.answers.on_place(said, self.entities, facts)):
+                       self.answers.on_place(said, self.entities, facts),
+                       self.answers.devices_on(said, facts)):
             if answer is not None:
                 return answer
         return self._did_it() if self._asks_about_last_task(said) else None

@@ -929,3 +929,11 @@ def test_a_question_about_the_robot_now_is_answered_not_done(session: Session, t
                                                              answer: str) -> None:
     assert [(r.kind, r.text) for r in session.say(text)] == [("info", answer)]
     assert not session.busy
+
+
+def test_is_anything_on_names_the_devices_that_are(session: Session) -> None:
+    """It asked "Is anything on what? Say it again with the device you mean"."""
+    assert session.say("is anything on?")[0].text == "Nothing is on."
+    session.say("turn on the tv")
+    assert session.run_until_idle()
+    assert session.say("did I leave anything on?")[0].text == "The tv is on."
