@@ -70,6 +70,7 @@ phrases:
   question_dropped: "OK, forget my question."
   abilities: "I can {abilities}. Tell me what to do, or teach me something new."
   thanks: "You're welcome."
+  joke: "I'm better at fetching things than at jokes. Tell me what to do."
   doing: "I'm working on this: {plan}."
   doing_nothing: "Nothing: I'm waiting for you to tell me what to do."
   greeting: "Hello! Tell me what to do, or ask 'what can you do'."
@@ -187,6 +188,9 @@ words:
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening", "are you there",
              "you there", "anybody there", "anyone there"]
+  # (it said "a joke" out loud: "tell me X" is a step that says X)
+  joke: ["tell me a joke", "tell a joke", "say something funny", "make me laugh",
+         "do you know any jokes", "know any jokes"]
   wellbeing: ["how are you", "how are you doing", "how's it going", "how is it going",
               "are you ok", "are you okay", "are you alright", "are you all right", "you ok",
               "how do you feel"]

@@ -94,7 +94,7 @@ NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
 #: The answer words of skills/dialogue.yaml: a clause that is one is never a skill's name.
 DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
 #: Word lists of skills/dialogue.yaml answered with the phrase of the same name
-SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farewell")
+SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farewell", "joke")
 #: The small talk answered while a question waits ("what can you do" in a lesson is
 #: the lesson's own answer, "ok" / "thanks" may answer the question)
 ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")

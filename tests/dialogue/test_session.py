@@ -316,6 +316,7 @@ def test_yes_and_a_step_fix_while_teaching_are_not_steps_to_learn(session: Sessi
     ("go to the couch, wait there and come back", "How long should I wait?"),
     ("what can you do", "I can go to places"),
     ("thanks", "You're welcome."),
+    ("tell me a joke", "I'm better at fetching things than at jokes."),  # it said "a joke"
 ])
 def test_small_talk_and_a_bare_verb_get_a_short_answer_and_no_lesson(
         session: Session, text: str, expected: str) -> None:
