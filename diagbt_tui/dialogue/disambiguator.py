@@ -98,6 +98,7 @@ class Disambiguator:
         self._near = near
         self._links = links
         self._notes: list[str] = []
+        self._repair_only = False  # a walk that only follows what a plan does (see `after`)
 
     # --- checking --------------------------------------------------------------------
     def check(self, tree: Node, answered: Iterable[tuple[str, str]] = (),
@@ -112,7 +113,7 @@ class Disambiguator:
         state = _State(facts.get("holding") or None, set(), set())
         self._answered: set[tuple[str, str]] = _EVERYTHING
         if after is not None:
-            self._walk(after, "0", state)
+            self._follow(after, "0", state)
         self._answered = answered if isinstance(answered, set) else set(answered)
         self._notes = []
         self._repairs = 0
@@ -122,6 +123,16 @@ class Disambiguator:
             return CheckResult(tree, self._notes, self._repairs, stop.conflict)
         new = _single(out, tree)
         return CheckResult(new, self._notes, self._repairs)
+
+    def _follow(self, node: Node, node_id: str, state: _State) -> None:
+        """The walk of a plan only to know the state it leaves: nothing stops it (a thing the
+        user has is said when the plan itself is checked; here it leaked out as an error,
+        "pick up the cup and put it down here" with the cup handed over)."""
+        self._repair_only = True
+        try:
+            self._walk(node, node_id, state)
+        finally:
+            self._repair_only = False
 
     def _walk(self, node: Node, node_id: str, state: _State) -> list[Node]:
         if node.type in (NodeType.ACTION, NodeType.CONDITION):
@@ -350,7 +361,7 @@ class Disambiguator:
     def _reach(self, thing: str, node_id: str) -> None:
         """A thing the user has is out of reach: "again" after "bring me the cup" planned
         taking the cup back from them. No answer makes that possible, so it is said."""
-        if (self._facts_now.get("objects") or {}).get(thing) == "user":
+        if not self._repair_only and (self._facts_now.get("objects") or {}).get(thing) == "user":
             raise _Stop(Conflict("with_user", node_id, thing))
 
     def _need_place(self, thing: str, node_id: str, state: _State) -> None:
@@ -457,7 +468,7 @@ class Disambiguator:
         state = _State(facts.get("holding") or None, set(), set())
         self._answered, self._notes, self._repairs = _EVERYTHING, [], 0
         for index, step in enumerate(steps):
-            self._walk(step, str(index), state)
+            self._follow(step, str(index), state)
         where = state.at or self.put_down_spot()
         return state.holding, str((facts.get("objects") or {}).get(where) or where)
 

@@ -191,6 +191,10 @@ class LiveEdits:
         self._said += [n for _, n in iter_nodes(piece) if n.is_leaf]
         after = self.tree if match.kind == "append" else None
         checked = self.disambiguator.check(piece, ALL_ANSWERED, after=after)
+        if checked.conflict is not None and checked.conflict.kind == "with_user":
+            # "then bring me the cup" with the cup handed over: said, not added to fail
+            return [Reply("info", self.phrases.say(
+                "back_from_user", thing=self.speaker.the(checked.conflict.subject)))]
         if checked.tree is not None and checked.conflict is None:
             piece = checked.tree
         self._remember_objects(piece)

@@ -288,3 +288,25 @@ def test_a_door_of_two_on_the_way_is_asked_among_those_two(session: Session) -> 
     (reply,) = session.say("go to the bedroom and close the door")
     assert reply.kind == "question"
     assert set(reply.option_ids) == {"bathroom_door", "bedroom_door"}
+
+
+def test_putting_down_a_thing_the_user_has_says_so_not_an_internal_error(
+        session: Session) -> None:
+    """It said "Something went wrong inside me (_Stop)": the walk that finds where the
+    robot puts things down stopped at the cup the user holds."""
+    session.say("bring me the cup")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("pick up the cup and put it down here")
+    assert reply.text == "You have the cup: I can't take things from a person."
+
+
+def test_then_a_thing_the_user_has_is_said_and_not_added_to_fail(session: Session) -> None:
+    """It added the step and failed with "I am not holding the cup"."""
+    session.say("bring me the cup")
+    assert session.run_until_idle()
+    session.say("bring me the keys")
+    before = session.tree
+    (reply,) = session.say("then bring me the cup")
+    assert reply.text == "You have the cup: I can't take things from a person."
+    assert session.tree == before
+    assert session.run_until_idle() and session.status == "SUCCESS"
