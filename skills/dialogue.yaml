@@ -8,6 +8,8 @@ phrases:
   repaired: "I'll {plan}."
   done: "Done."
   failed: "I couldn't finish: {reason}."
+  # "if the tv is on, turn it off" with the tv off: done as asked, nothing failed
+  condition_unmet: "Nothing to do: {state}."
   # a step with a time limit ("look for the keys for 10 seconds") still running at the end
   timed_out: "the time was up: I couldn't {step} within {duration}"
   habit_hint: "You can say '{habit}', then 'try again'."
@@ -52,7 +54,11 @@ phrases:
   # "did you do it?", "are you done?" once a task ended
   done_yes: "Yes, I finished what you asked ({plan})."
   done_no: "No, I couldn't finish: {reason}."
+  # "what did you do?" once a task ended
+  what_done: "I did what you asked: {plan}."
   things_there: "{things} {be} {where} {place}."
+  devices_on: "{things} {be} on."
+  nothing_on: "Nothing is on."
   nothing_there: "I don't know of anything {where} {place}."
 
   # --- questions (Q&A templates) ---------------------------------------------------------
@@ -64,6 +70,7 @@ phrases:
   question_dropped: "OK, forget my question."
   abilities: "I can {abilities}. Tell me what to do, or teach me something new."
   thanks: "You're welcome."
+  joke: "I'm better at fetching things than at jokes. Tell me what to do."
   doing: "I'm working on this: {plan}."
   doing_nothing: "Nothing: I'm waiting for you to tell me what to do."
   greeting: "Hello! Tell me what to do, or ask 'what can you do'."
@@ -92,6 +99,7 @@ phrases:
   teach_start: "I don't know how to {what} yet. What should I do first? (tell me the steps; say 'done' when finished)"
   teach_nested: "I don't know how to {what} either. What are its steps? (say 'done' when finished)"
   teach_more: "OK. What next? (say 'done' when that's all)"
+  teach_known: "I already know how to {what}: just ask me."
   teach_need_step: "I need at least one step. Tell me what to do first, or say 'never mind'."
   teach_too_deep: "That's too many new things at once. Say that step another way, 'skip' it, or 'never mind'."
   teach_step_unclear: "I didn't understand the step '{text}'. Say it another way, or 'skip'."
@@ -161,10 +169,13 @@ words:
   # a question about where a thing is: answered from what the robot knows, not a task
   where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
           "where did i leave", "where did i put", "tell me where", "can you tell me where",
-          "could you tell me where", "do you know where", "any idea where", "have you seen"]
+          "could you tell me where", "do you know where", "any idea where", "have you seen",
+          "where did you see", "where have you seen", "where did you last see"]
   # what the robot holds, and what lies on or in a place (answered, not tasks)
   holding_question: ["what are you holding", "what do you have", "what have you got",
                      "are you holding anything", "what's in your hand", "what is in your hand",
+                     "what are you holding now", "what are you holding right now",
+                     "what do you have now", "what have you got now",
                      "what are you carrying", "what's in your gripper", "what is in your gripper"]
   what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
                "what's inside", "what lies on", "what is there on", "what do you see on",
@@ -172,9 +183,17 @@ words:
                "is there anything in", "anything on", "what do we have in",
                "tell me what is on", "tell me what's on", "tell me what is in",
                "tell me what's in", "can you tell me what is on", "can you tell me what is in"]
+  # whether any device is on (it asked "Is anything on what?")
+  anything_on: ["is anything on", "is anything still on", "is anything switched on",
+                "is something on", "is there anything on", "are any devices on",
+                "did i leave anything on", "is everything off", "is everything switched off",
+                "what is on", "what's on", "what is switched on", "which devices are on"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening", "are you there",
              "you there", "anybody there", "anyone there"]
+  # (it said "a joke" out loud: "tell me X" is a step that says X)
+  joke: ["tell me a joke", "tell a joke", "say something funny", "make me laugh",
+         "do you know any jokes", "know any jokes"]
   wellbeing: ["how are you", "how are you doing", "how's it going", "how is it going",
               "are you ok", "are you okay", "are you alright", "are you all right", "you ok",
               "how do you feel"]
@@ -211,6 +230,23 @@ words:
                   "are you done", "are you finished", "have you finished", "did you finish",
                   "is it done", "is that done", "did you manage", "did you manage it",
                   "have you done it", "are you done yet", "did it go well"]
+  # "close the door behind you": the last door on the way there (it asked which of two)
+  behind: ["behind you", "behind yourself", "after you"]
+  # "let me teach you how to make tea": a lesson of what follows, begun at once (it was
+  # taught as "let you teach you how to make tea")
+  teach_intro: ["let me teach you how to", "let me teach you to", "let me show you how to",
+                "i want to teach you how to", "i want to teach you to", "i will teach you how to",
+                "i will teach you to", "i'll teach you how to", "i'll teach you to",
+                "i am going to teach you how to", "i'm going to teach you how to",
+                "teach you how to", "learn how to", "learn to", "here is how to",
+                "here's how to", "this is how to"]
+  # "did you close them?": a question about the last task when the rest is one of its
+  # steps (it closed the bathroom door); answered as "did you do it?"
+  did_you: ["did you", "have you", "were you able to"]
+  what_done_question: ["what did you do", "what did you just do", "what have you done",
+                       "what did you do just now", "tell me what you did"]
+  # "are you charging?": these and a word in -ing ask what it is doing (it charged)
+  doing_asked: ["are you", "were you"]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 
@@ -241,6 +277,7 @@ steps:
   is_open: "check {target} is open"
   is_on: "check {target} is on"
   object_on: "check {object} is on {target}"
+  object_on_into: "check {object} is in {target}"  # it said "the apple is on the fridge"
   battery_low: "check the battery"
   obstacle_ahead: "check for an obstacle"
   _skill: "{name} {args}"

@@ -21,7 +21,8 @@
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
 #           until, wait_until, repeat, retry, timeout, check, explicit, ensure,
 #           shared_state, for_time, after_time, each_thing, join (groups a and b read
-#           as one step) (see understand.py docstring).
+#           as one step), go_first (go to the `thing` group, then a) (see understand.py
+#           docstring).
 
 limits:
   max_chars: 2000          # longer input is refused with a message saying so
@@ -80,8 +81,15 @@ rewrites:
   "tell me whether": "check whether"
   "let me know if": "check if"
   "let me know whether": "check whether"
+  # "check on the stove" is checking the stove (it read "on the stove" as a place)
+  "check on": "check"
   "tell me when the": "wait until the"
   "let me know when the": "wait until the"
+  # "switch on the stove and tell me when it is on" (it said "me" if the stove was on)
+  "tell me when it": "wait until it"
+  "let me know when it": "wait until it"
+  "tell me when they": "wait until they"
+  "let me know when they": "wait until they"
   # common slips that are words themselves (a misspelled verb gets "Did you mean"):
   # "turn of the tv" was not understood, "switch of the tv" switched it ON
   "goto": "go to"
@@ -146,6 +154,11 @@ state_checks:
   closed: [is_open, target, false]
   'on': [is_on, target, true]
   'off': [is_on, target, false]
+
+# What "check the stove" checks, by the kinds a thing has (the first listed that it has):
+# a state of `state_checks`. By meaning alone it was a guess ("check the microwave" was
+# not understood; "check the bedroom door and the fridge" checked "I'm at the fridge").
+thing_states: {device: 'on', door: open, container: open}
 
 # The state a change ends in: "wait for the fridge to close" waits until it is closed.
 changes: {open: open, be opened: open, close: closed, be closed: closed, shut: closed,
@@ -281,6 +294,11 @@ explicit_types: {sequence: sequence, selector: fallback, fallback: fallback, par
 
 rules:
   # --- words around the instruction ---------------------------------------------------
+  # "go check the stove", "go and see if the tv is on": go to the thing, then check it
+  # (a check is made from where the robot is: it only checked, and "go and" is a lead word)
+  - name: go_and_check
+    match: '^(?:go|run|pop)(?: and)? (?P<a>(?:check|see|verify)(?: if| whether| that)? (?P<thing>(?:the|my|your) (?:(?! (?:is|are|and|or)\b)[^,])+?)(?: (?:is|are) (?:not )?(?:open|closed|shut|on|off|switched on|switched off|turned on|turned off))?)\s*\??$'
+    op: go_first
   - name: lead_words
     match: '^(?:please|ok|okay|alright|all right|actually|well|oh|um|uh|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|kindly|quickly|quick|carefully|gently|hurry up and|hurry and|do me a favou?r and|be a dear and|be so kind as to)[,:]? (?P<a>.+)$'
     op: same
@@ -320,8 +338,9 @@ rules:
   - name: say_to_me
     match: '^(?P<a>say) (?P<b>(?:(?! (?:and|then|if|when|while|until) )[^,])+?) to (?:me|us)$'
     op: join
+  # ("are you able to open the fridge?" is a request too: it only checked it was open)
   - name: polite_request
-    match: '^(?:would you mind|do you mind|can you|could you|would you|will you|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
+    match: '^(?:would you mind|do you mind|can you|could you|would you|will you|are you able to|would you be able to|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
     op: same
   # --- explicit tree descriptions (the paper's level 1) --------------------------------
   - name: explicit_node
@@ -462,6 +481,11 @@ rules:
   - name: check_shared_state
     match: '^(?:check|see|verify|test)(?: if| whether| that)? (?P<cond>[^,]+?(?:,| and) [^,]+? are [^,]+)$'
     op: check
+  # "check the stove and the tv": each of them is checked (it read "the tv" as a step of
+  # its own: "switch on the tv if the stove is on")
+  - name: check_each_thing
+    match: '^(?P<steps>check|verify) (?P<things>{words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?)+)(?:(?:,? and then|,? then|,? after that|,) (?P<c>.+))?$'
+    op: each_thing
   - name: check_or
     match: '^(?P<a>.+?),? or (?P<b>.+)$'
     op: fallback

@@ -1,9 +1,11 @@
 """Questions the robot answers from what it knows, with no task to run or learn.
 
 - `yes_or_no`: a plan made of checks only ("is the tv on?", "are the keys on the shoe
-  rack?") is answered with the state found ("No, the tv is off."), not "Done".
+  rack?"), or ending in them ("go check the stove"), is answered with the state found
+  ("No, the tv is off."), not "Done".
 - `where`: "where are the keys?" is answered from the world's facts.
 - `holding`, `on_place`: "what are you holding?", "what is on the kitchen table?".
+- `devices_on`: "is anything on?" from the devices' states.
 - `about_me`: "where are you?", "how is your battery?", "what do you see?".
 
 Every word comes from the phrase book (skills/dialogue.yaml) through the plan speaker.
@@ -30,11 +32,13 @@ class Answers:
 
     phrases: Phrases
     speaker: PlanSpeaker
+    not_plurals: frozenset[str] = frozenset()  # "where are my glasses?" asks for no glass
 
     def yes_or_no(self, tree: Node, snap: Snapshot) -> str | None:
-        """The answer to a plan of checks only, from the statuses in `snap`; None for any
-        other plan (or one still running)."""
-        checks = _checks(tree, "0")
+        """The answer to a plan of checks only, or of steps that end in checks ("go check
+        the stove": "No, the stove is off.", not "I couldn't finish"), from the statuses in
+        `snap`; None for any other plan, one still running, or one whose steps failed."""
+        checks = _checks(tree, "0") or _last_checks(tree)
         if not checks or any(self.speaker.state(c) is None for c, _ in checks):
             return None
         by_id = snap.by_id()
@@ -63,7 +67,8 @@ class Answers:
         words = text[found[0][0]:found[0][1]] if found else ""
         things = [e for e in entities
                   if (words in e.words() if found else
-                      any(plural_of(w) in said_words for w in e.words() if " " not in w))
+                      any(plural_of(w) in said_words - self.not_plurals
+                          for w in e.words() if " " not in w))
                   and (e.kind == "object" or (e.kind == "furniture" and e.room))]
         states = [self._where_one(e, facts) for e in things]
         if not states or not all(states):  # "where is the kitchen?", "where are they?"
@@ -124,6 +129,17 @@ class Answers:
                                             place=self.speaker.the(place.id),
                                             be="is" if len(there) == 1 else "are"))
 
+    def devices_on(self, said: str, facts: Mapping[str, Any]) -> str | None:
+        """"is anything on?": the devices that are on, or that none is; None for any other
+        words."""
+        if not self.phrases.is_word("anything_on", said):
+            return None
+        on = [d for d, state in (facts.get("devices") or {}).items() if state == "on"]
+        if not on:
+            return self.phrases.say("nothing_on")
+        return capitalised(self.phrases.say("devices_on", things=join_words(
+            [self.speaker.the(d) for d in on]), be="is" if len(on) == 1 else "are"))
+
     def _where_one(self, entity: Entity, facts: Mapping[str, Any]) -> str | None:
         """"the keys are on the shoe rack", "I'm holding the keys", "I don't know where the
         phone is"."""
@@ -137,9 +153,42 @@ class Answers:
         return self.speaker.state(condition("object_on", object=entity.id, target=str(place)))
 
 
+    def unmet_condition(self, tree: Node, snap: Snapshot) -> str | None:
+        """What was found when a plan's first checks, the condition of its steps ("if the
+        tv is on, turn it off"), did not hold: "the tv is off"; None when they held, or
+        the plan does not start with checks."""
+        if tree.type is not NodeType.SEQUENCE:
+            return None
+        by_id = snap.by_id()
+        for index, step in enumerate(tree.children):
+            found = _checks(step, f"0.{index}")
+            if not found:
+                return None
+            for check, node_id in found:
+                state = by_id.get(node_id)
+                if state is not None and state.status is Status.FAILURE:
+                    other = check.child if check.type is NodeType.INVERTER else inverter(check)
+                    return self.speaker.state(other)
+        return None
+
+
 def only_checks(tree: Node) -> bool:
     """Whether `tree` only checks (reads the world, changes nothing)."""
     return bool(_checks(tree, "0"))
+
+
+def _last_checks(tree: Node) -> list[tuple[Node, str]]:
+    """The checks a plan's top sequence ends in, after the steps that do something (none
+    if it ends in a step)."""
+    if tree.type is not NodeType.SEQUENCE:
+        return []
+    out: list[tuple[Node, str]] = []
+    for index in range(len(tree.children) - 1, 0, -1):
+        found = _checks(tree.children[index], f"0.{index}")
+        if not found:
+            break
+        out = found + out
+    return out
 
 
 def _checks(node: Node, node_id: str) -> list[tuple[Node, str]]:

@@ -69,6 +69,7 @@ from diagbt_tui.dialogue.worldview import (
 from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.language.grammar import load_grammar
 from diagbt_tui.language.merger import EditOp, Merger
 from diagbt_tui.language.references import tokens
 from diagbt_tui.language.templates import duration
@@ -93,7 +94,7 @@ NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
 #: The answer words of skills/dialogue.yaml: a clause that is one is never a skill's name.
 DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
 #: Word lists of skills/dialogue.yaml answered with the phrase of the same name
-SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farewell")
+SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farewell", "joke")
 #: The small talk answered while a question waits ("what can you do" in a lesson is
 #: the lesson's own answer, "ok" / "thanks" may answer the question)
 ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")
@@ -146,7 +147,8 @@ class Session(LiveEdits, PutRequests):
                          if e.kind == "room" or "container" in e.categories)
         self.speaker = PlanSpeaker(self.phrases, self.names, self._is_guard, self._example_of,
                                    into)
-        self.answers = Answers(self.phrases, self.speaker)
+        self.answers = Answers(self.phrases, self.speaker,
+                               load_grammar().word_set("not_plurals"))
         self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time)
         self.disambiguator = Disambiguator(
             self.entities, self._skills, lambda: facts_of(self.world),
@@ -261,6 +263,10 @@ class Session(LiveEdits, PutRequests):
             return
         if snap.status is Status.SUCCESS:
             self.events.append(Reply("info", self.phrases.say("done")))
+            return
+        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
+        if unmet is not None:  # "if the tv is on, turn it off" and it is off
+            self.events.append(Reply("info", self.phrases.say("condition_unmet", state=unmet)))
             return
         failed = self._failed_step(snap)
         said = self.phrases.say("failed", reason=self._failure_reason(snap, failed))
@@ -423,19 +429,43 @@ class Session(LiveEdits, PutRequests):
         for kind in small_talk:
             if self.phrases.is_word(kind, said):
                 return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
-        if self.phrases.is_word("doing", said):
+        if self.phrases.is_word("doing", said) or self._asks_doing(said):
             return self._doing()
         if self.phrases.is_word("why_question", said):
             return self._why()
         if self.phrases.is_word("done_question", said):
             return self._did_it()
+        if self.phrases.is_word("what_done_question", said):
+            return self._how_it_ended("what_done", "failed")
         for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
                        self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
-                       self.answers.on_place(said, self.entities, facts)):
+                       self.answers.on_place(said, self.entities, facts),
+                       self.answers.devices_on(said, facts)):
             if answer is not None:
                 return answer
-        return None
+        return self._did_it() if self._asks_about_last_task(said) else None
+
+    def _asks_about_last_task(self, said: str) -> bool:
+        """"did you close them?" after "close all the doors": a question whose rest is made
+        of the last task's steps (it was done as "close them", the bathroom door)."""
+        if self.running is None or not self.phrases.starts_with_word("did_you", said):
+            return False
+        text = normalise(said)
+        start = next(w for w in self.phrases.words.get("did_you", ())
+                     if text == w or text.startswith(w + " "))
+        understood = self._understand(text[len(start):].strip(" ?"))
+        tree = understood.tree if understood.kind == "tree" else None
+        steps = {leaf.name for leaf in self.running.spec.leaves()}
+        asked = {leaf.name for leaf in tree.leaves()} if tree is not None else set()
+        return bool(asked) and asked <= steps
+
+    def _asks_doing(self, said: str) -> bool:
+        """"are you charging?", "are you going to the kitchen?": a question about what the
+        robot does now (the phrase book's `doing_asked` and a verb in -ing), not a task."""
+        text = normalise(said)
+        return any(text.startswith(w + " ") and text[len(w):].split()[0].endswith("ing")
+                   for w in self.phrases.words.get("doing_asked", ()))
 
     def _doing(self) -> str:
         """"what are you doing?": the plan running, or that there is none."""
@@ -462,6 +492,9 @@ class Session(LiveEdits, PutRequests):
             return answer
         if snap.status is Status.SUCCESS:
             return self.phrases.say(succeeded, plan=self.speaker.plan(self.running.spec))
+        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
+        if unmet is not None:
+            return self.phrases.say("condition_unmet", state=unmet)
         if snap.status is Status.FAILURE:
             return self.phrases.say(failed,
                                     reason=self._failure_reason(snap, self._failed_step(snap)))
@@ -526,6 +559,13 @@ class Session(LiveEdits, PutRequests):
         back = self._put_back(rest)
         if back is not None:
             return replies + back
+        taught = self._lesson_said(rest)
+        if taught is not None:  # "let me teach you how to make tea"
+            if self._understand(taught).kind == "tree":
+                return replies + [Reply("info", self.phrases.say("teach_known",
+                                                                 what=you_form(taught)))]
+            self.pending = Pending("teach", taught)
+            return replies + [Reply("question", self.teacher.start(taught, taught).text)]
         lesson = self._learn_first(rest)
         if lesson is not None:
             self.pending = Pending("teach", rest)
@@ -659,25 +699,31 @@ class Session(LiveEdits, PutRequests):
             if said != request:
                 return self._dispatch(said)
         on_way = self._on_the_way(request, options)
-        if on_way is not None:  # "go to the bedroom and close the door behind you"
-            said = resolve.substitute(request, about, self._name_of(on_way))
+        if len(on_way) == 1:  # "go to the bedroom and close the door behind you"
+            said = resolve.substitute(request, about, self._name_of(on_way[0]))
             if said != request:
                 return self._dispatch(said)
+        options = tuple(on_way) or options  # only the doors on the way are meant
         self.pending = Pending("which", request, about, options)
         labels = tuple(self.speaker.the(o) for o in options)
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
 
-    def _on_the_way(self, request: str, options: Sequence[str]) -> str | None:
-        """The one door of `options` on the way to the places `request` names ("go to the
-        bedroom and close the door": the bedroom door); None when none or several are."""
+    def _on_the_way(self, request: str, options: Sequence[str]) -> list[str]:
+        """The doors of `options` on the way to the places `request` names ("go to the
+        bedroom and close the door": the bedroom door), nearest first; only the last
+        when the door is the one "behind" the robot (the phrase book's `behind`), none
+        when no door or just one is an option."""
         index = self._understander.grounder.index
         places = [m.ids[0] for m in index.mentions(tokens(normalise(request)), frozenset())
                   if len(m.ids) == 1 and index.entities[m.ids[0]].kind != "door"]
-        doors = {d for place in places for d in self._doors_on_way(place)}
-        fits = [o for o in options if o in doors]
-        return fits[0] if len(fits) == 1 and len(options) > 1 else None
+        doors = dict.fromkeys(d for place in places for d in self._doors_on_way(place))
+        fits = [d for d in doors if d in options]
+        said = f" {normalise(request)} "
+        if fits and any(f" {w} " in said for w in self.phrases.words.get("behind", ())):
+            return fits[-1:]  # the last door passed is the one behind it
+        return fits if len(options) > 1 else []
 
     def _wrong_thing(self, request: str, understood: Any) -> Reply:
         """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""
@@ -702,8 +748,13 @@ class Session(LiveEdits, PutRequests):
     def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],
                             arg_type: str = "") -> list[Reply]:
         word = resolve.strip_article(about) or about
+        index = self._understander.grounder.index
+        unlike = (index.not_plural_of.get(normalise(word), set())
+                  if normalise(word) in self._understander.grammar.word_set("not_plurals")
+                  else None)
         near = tuple(o for o in options if o in self.names) or tuple(
-            resolve.nearest_entities(word, self.entities, self.encoder, arg_type=arg_type))
+            resolve.nearest_entities(word, self.entities, self.encoder, arg_type=arg_type,
+                                     unlike=unlike))
         self.pending = Pending("unknown_entity", request, about, near)
         labels = tuple(self.speaker.the(o) for o in near)
         if near:
@@ -824,6 +875,15 @@ class Session(LiveEdits, PutRequests):
         """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
         match = self.merger.classify(text)
         return match.rest if match is not None and match.kind == "contrast" else None
+
+    def _lesson_said(self, text: str) -> str | None:
+        """What "let me teach you how to make tea" teaches ("make tea"; the phrase book's
+        `teach_intro`); None for any other words, or nothing after them."""
+        said = normalise(text)
+        for intro in sorted(self.phrases.words.get("teach_intro", ()), key=len, reverse=True):
+            if said.startswith(intro + " ") and _has_verb(said[len(intro):].strip()):
+                return said[len(intro):].strip()
+        return None
 
     def _learn_first(self, request: str) -> str | None:
         """The clause of `request` whose verb must be taught first (see dialogue.yaml).

@@ -242,3 +242,71 @@ def test_a_plan_about_a_thing_the_user_has_and_another_does_the_other(session: S
     assert planned.kind == "tree" and "keys" in planned.text and "cup" not in planned.text
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["keys"] == "user"
+
+
+def test_a_learned_skill_taking_a_thing_the_user_has_says_so_before_it_runs(
+        session: Session) -> None:
+    """It ran "serve tea" (taught as "bring me the cup") with the cup handed over, failed
+    inside it with "I am not holding the cup" and offered to learn another way."""
+    for text in ("serve tea", "yes", "bring me the cup", "done", "yes"):
+        session.say(text)
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("serve tea")
+    assert reply.text == "You have the cup: I can't take things from a person."
+    assert not session.busy and session.pending is None
+
+
+def test_no_the_other_one_corrects_to_the_thing_of_the_same_name(session: Session) -> None:
+    """It said "Sorry, I didn't understand 'no, the other one'" after the red mug."""
+    session.say("pick up the mug")
+    session.say("the red one")
+    assert session.run_until_idle() and session.facts()["holding"] == "red_mug"
+    confirm, *_ = session.say("no, the other one")
+    assert (confirm.kind, confirm.text) == ("confirm", "OK, the blue mug instead of the red mug.")
+
+
+def test_the_other_one_while_it_runs_edits_the_running_plan(session: Session) -> None:
+    session.say("bring me the red mug")
+    (reply,) = session.say("no, the other one")
+    assert reply.text == "OK, the blue mug instead of the red mug."
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["blue_mug"] == "user"
+
+
+def test_the_door_behind_you_is_the_last_of_two_on_the_way(session: Session) -> None:
+    """From the bathroom the way to the bedroom passes two doors: it asked which of all
+    four; "behind you" is the last one passed."""
+    session.say("go to the bathroom")
+    assert session.run_until_idle() and session.facts()["robot_room"] == "bathroom"
+    (reply,) = session.say("go to the bedroom and close the door behind you")
+    assert reply.kind == "tree" and "close(bedroom_door)" in leaves(session)
+
+
+def test_a_door_of_two_on_the_way_is_asked_among_those_two(session: Session) -> None:
+    session.say("go to the bathroom")
+    assert session.run_until_idle()
+    (reply,) = session.say("go to the bedroom and close the door")
+    assert reply.kind == "question"
+    assert set(reply.option_ids) == {"bathroom_door", "bedroom_door"}
+
+
+def test_putting_down_a_thing_the_user_has_says_so_not_an_internal_error(
+        session: Session) -> None:
+    """It said "Something went wrong inside me (_Stop)": the walk that finds where the
+    robot puts things down stopped at the cup the user holds."""
+    session.say("bring me the cup")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("pick up the cup and put it down here")
+    assert reply.text == "You have the cup: I can't take things from a person."
+
+
+def test_then_a_thing_the_user_has_is_said_and_not_added_to_fail(session: Session) -> None:
+    """It added the step and failed with "I am not holding the cup"."""
+    session.say("bring me the cup")
+    assert session.run_until_idle()
+    session.say("bring me the keys")
+    before = session.tree
+    (reply,) = session.say("then bring me the cup")
+    assert reply.text == "You have the cup: I can't take things from a person."
+    assert session.tree == before
+    assert session.run_until_idle() and session.status == "SUCCESS"

@@ -278,6 +278,15 @@ def test_an_unknown_name_is_offered_only_things_that_fit_the_step(session: Sessi
     assert set(question.option_ids) <= devices
 
 
+def test_a_word_that_only_looks_like_a_plural_is_offered_no_look_alike(
+        session: Session) -> None:
+    """It said "I don't know anything called 'glasses'. Did you mean the cup?" (a spelling
+    guess from the cup's alias "glass"); a word of its own is no misspelling."""
+    (question,) = session.say("look for my glasses")
+    assert question.text.startswith("I don't know anything called 'glasses'.")
+    assert "cup" not in question.option_ids and "keys" not in question.option_ids
+
+
 def test_undo_says_what_it_took_back_in_one_plain_line(session: Session) -> None:
     session.say("go to the kitchen")
     session.step(1.0)
@@ -307,6 +316,7 @@ def test_yes_and_a_step_fix_while_teaching_are_not_steps_to_learn(session: Sessi
     ("go to the couch, wait there and come back", "How long should I wait?"),
     ("what can you do", "I can go to places"),
     ("thanks", "You're welcome."),
+    ("tell me a joke", "I'm better at fetching things than at jokes."),  # it said "a joke"
 ])
 def test_small_talk_and_a_bare_verb_get_a_short_answer_and_no_lesson(
         session: Session, text: str, expected: str) -> None:
@@ -407,6 +417,8 @@ def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Se
     ("if the keys are on the shoe rack pick them up",
      "I'll pick up the keys if the keys are on the shoe rack."),
     ("are the keys on the shoe rack?", "I'll check the keys are on the shoe rack."),
+    # a thing in a container is in it (it said "the apple is on the fridge")
+    ("is the apple in the fridge?", "I'll check the apple is in the fridge."),
     # checks joined by "and" are said joined, not one as the other's condition
     ("if the tv is on and the remote is on the couch, turn the tv off",
      "I'll switch off the tv if the tv is on and the remote is on the couch."),
@@ -432,6 +444,10 @@ def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str
     ("is the fridge closed?", "Yes, the fridge is not open."),
     ("can you see the keys?", "No, I can't see the keys."),
     ("are all the doors closed?", "No, the kitchen door is open."),
+    # steps that end in a check are answered too (it said "I couldn't finish: the stove
+    # is off.", and first only checked from the hallway)
+    ("go check on the stove", "No, the stove is off."),
+    ("go to the stove and check if it is on", "No, the stove is off."),
 ])
 def test_a_yes_no_question_is_checked_and_answered(session: Session, text: str,
                                                    answer: str) -> None:
@@ -452,6 +468,10 @@ def test_a_yes_no_question_is_checked_and_answered(session: Session, text: str,
                               "the keys?'"),
     # "you" is the robot here, not the user (it used to count as a second thing named)
     ("where did you put the keys?", "The keys are on the shoe rack."),
+    ("where did you see the keys?", "The keys are on the shoe rack."),  # not understood
+    # "glasses" only look like the plural of the cup's alias "glass" (it said the cup's place)
+    ("where are my glasses?", "I can tell you where a thing is: name one, like 'where are "
+                              "the keys?'"),
 ])
 def test_where_a_thing_is_is_answered_not_learned(session: Session, text: str,
                                                  answer: str) -> None:
@@ -552,7 +572,18 @@ def test_a_negated_check_that_stops_a_plan_says_what_it_found(session: Session) 
     session.run_until_idle()
     (failed,) = session.pop_events()
     assert session.status == "FAILURE"
-    assert failed.text == "I couldn't finish: the living room door is open."
+    assert failed.text == "Nothing to do: the living room door is open."
+
+
+@pytest.mark.parametrize("text", ["if the tv is on, turn it off", "turn off the tv if it's on"])
+def test_a_condition_that_does_not_hold_is_nothing_to_do_not_a_failure(
+        session: Session, text: str) -> None:
+    """It said "I couldn't finish: the tv is off." for a step it was only to do if on."""
+    session.say(text)
+    assert session.run_until_idle()
+    assert [(r.kind, r.text) for r in session.pop_events()] == [
+        ("info", "Nothing to do: the tv is off.")]
+    assert session.say("did it work?")[0].text == "Nothing to do: the tv is off."
 
 
 @pytest.mark.parametrize(("answer", "said"), [
@@ -864,3 +895,46 @@ def test_things_picked_up_and_taken_there_each_end_up_there(session: Session) ->
     facts = session.facts()
     assert facts["objects"]["keys"] == facts["objects"]["book"] == "couch"
     assert facts["holding"] is None
+
+
+def test_go_check_on_a_device_goes_there_and_says_what_it_found(session: Session) -> None:
+    """It only checked the stove was on, from the hallway, and failed ("go check on")."""
+    (reply,) = session.say("go check on the stove")
+    assert reply.text == "I'll go to the stove and check the stove is on."
+    assert session.run_until_idle() and session.facts()["robot_room"] == "kitchen"
+    assert [(r.kind, r.text) for r in session.pop_events()] == [("info", "No, the stove is off.")]
+
+
+def test_did_you_and_a_step_of_the_last_task_asks_how_it_ended(session: Session) -> None:
+    """"did you close them?" after "close all the doors" was done as "close them"."""
+    session.say("close all the doors")
+    assert session.run_until_idle() and session.status == "FAILURE"
+    session.pop_events()
+    (reply,) = session.say("did you close them?")
+    assert reply.kind == "info" and reply.text.startswith("No, I couldn't finish: ")
+    assert not session.busy
+
+
+def test_what_did_you_do_says_the_last_task(session: Session) -> None:
+    """It said "Sorry, I didn't understand 'what did you do?'"."""
+    session.say("go to the kitchen")
+    assert session.run_until_idle()
+    assert session.say("what did you do?")[0].text == "I did what you asked: go to the kitchen."
+
+
+@pytest.mark.parametrize(("text", "answer"), [
+    ("are you charging?", "Nothing: I'm waiting for you to tell me what to do."),  # it charged
+    ("what are you holding now?", "Nothing: my gripper is empty."),  # not understood
+])
+def test_a_question_about_the_robot_now_is_answered_not_done(session: Session, text: str,
+                                                             answer: str) -> None:
+    assert [(r.kind, r.text) for r in session.say(text)] == [("info", answer)]
+    assert not session.busy
+
+
+def test_is_anything_on_names_the_devices_that_are(session: Session) -> None:
+    """It asked "Is anything on what? Say it again with the device you mean"."""
+    assert session.say("is anything on?")[0].text == "Nothing is on."
+    session.say("turn on the tv")
+    assert session.run_until_idle()
+    assert session.say("did I leave anything on?")[0].text == "The tv is on."
