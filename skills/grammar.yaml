@@ -324,6 +324,11 @@ rules:
   - name: stay_there_at_end
     match: '^(?P<a>.+?)(?:,|,? and)(?: then)? (?:stay|sit|sit down|wait|remain|rest|stay put|keep still|stand)(?: for (?:me|us))?(?: right)? (?:there|here)(?: for (?:me|us))?$'
     op: same
+  # "look in the bedroom and tell me what you see": looking somewhere is telling what it
+  # sees there (report_seen), once (it went there and said it twice)
+  - name: look_and_tell
+    match: '^(?P<a>(?:look|have a look|take a look)(?: around| round| in| inside| into) [^,]+?),?(?: and)?(?: then)? (?:tell me|describe|say|report|let me know)(?: back)? what you (?:can )?see$'
+    op: same
   # A yes/no question about what the robot sees or knows is a check (the session answers
   # it once it ran): "can you see the keys?", "do you know where the phone is?"; before
   # the polite request below, which would read "can you" as "please".

@@ -887,6 +887,8 @@
   tree: sequence(go_to(target=kitchen), report_seen())
 - say: have a look in the bedroom
   tree: sequence(go_to(target=bedroom), report_seen())
+- say: look around the kitchen and tell me what you see
+  tree: sequence(go_to(target=kitchen), report_seen())
 - say: look around the kitchen for the keys
   tree: sequence(go_to(target=kitchen), look_for(object=keys))
 - say: look in the bedroom for the book
