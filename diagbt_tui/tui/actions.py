@@ -94,6 +94,15 @@ class ActionsMixin(_AppBase):
         if not isinstance(self.screen, HelpScreen):
             self.push_screen(HelpScreen())
 
+    def action_help_quit(self) -> None:
+        """ctrl+c copies selected text; pressed with nothing selected, the user most
+        likely wanted to quit (Textual's own hint looks for an action named "quit")."""
+        self.note("ctrl+q quits (ctrl+c only copies selected text)")
+
+    def action_focus_prompt(self) -> None:
+        """escape: back to the input line from the plan or the chat history."""
+        self.chat.prompt.focus()
+
     def action_quit_app(self) -> None:
         """Quit; with an unsaved transcript ask once (ctrl+q again while asked quits)."""
         if not self.unsaved or isinstance(self.screen, QuitScreen):

@@ -20,7 +20,6 @@ from textual import events, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
-from textual.widgets import Static
 from textual.worker import get_current_worker
 
 from diagbt_tui.errors import DiagbtError
@@ -40,7 +39,7 @@ from diagbt_tui.tui.messages import (
 from diagbt_tui.tui.slash import parse_slash
 from diagbt_tui.tui.status_bar import StatusBar, StatusInfo
 from diagbt_tui.tui.tree_pane import TreePane
-from diagbt_tui.tui.world_map import SightLine, WorldMap, legend
+from diagbt_tui.tui.world_map import Legend, SightLine, WorldMap
 
 #: Terminal widths below which the map pane, then the plan pane, are hidden (the three
 #: panes' minimum widths add up to about 70 columns).
@@ -65,6 +64,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         Binding("ctrl+e", "export", "export", priority=True),
         Binding("ctrl+z", "undo", "undo", priority=True),
         Binding("f1", "help", "help", priority=True),
+        Binding("escape", "focus_prompt", "to the input line", show=False),
         Binding("ctrl+q", "quit_app", "quit", priority=True),
     ]
 
@@ -107,7 +107,7 @@ class DiagbtApp(ActionsMixin, App[int]):
             with Vertical(id="world"):
                 yield self.world_map
                 yield self.seen
-                yield Static(legend(), id="legend")
+                yield Legend(id="legend")
         yield self.status_bar
 
     def on_resize(self, event: events.Resize) -> None:

@@ -20,6 +20,9 @@ READY_HINT = "What should I do?"
 WELCOME = ('Type what the robot should do, e.g. "go to the kitchen and get a bowl". '
            'Not sure? Ask "what can you do", or press F1 for help.')
 ECHO_LIMIT = 300  # characters of a user turn shown in the chat
+#: A mark before a turn of these kinds, so an error or a question stands out without
+#: colour too (the same ✘ as a failed step in the plan).
+TURN_MARK = {"error": "✘ ", "question": "? "}
 
 
 class OptionLine(Static):
@@ -107,7 +110,7 @@ class ChatPane(Vertical):
     def add_robot(self, text: str, kind: str = "info", options: tuple[str, ...] = ()) -> None:
         """A robot turn; a question's options become a clickable numbered list."""
         css = f"turn robot {kind}"
-        body = Text.assemble(("robot › ", "bold"), text)
+        body = Text.assemble((TURN_MARK.get(kind, ""), "bold"), ("robot › ", "bold"), text)
         if options:
             box = Vertical(classes=css)
             self._add(box)
@@ -118,8 +121,10 @@ class ChatPane(Vertical):
             self._add(Static(body, classes=css))
 
     def add_note(self, text: str, kind: str = "note") -> None:
-        """A line from the app itself (saved to..., speed 2x): not a dialogue turn."""
-        self._add(Static(Text(text), classes=f"turn {kind}"))
+        """A line from the app itself (saved to..., speed 2x): not a dialogue turn.
+        An error note is a note too (`.turn.note.error`: red, marked ✘)."""
+        css = "turn note" if kind == "note" else f"turn note {kind}"
+        self._add(Static(Text(TURN_MARK.get(kind, "") + text), classes=css))
 
     def _add(self, widget: Static | Vertical) -> None:
         self.turns.mount(widget)

@@ -41,6 +41,15 @@ STATUS_MARK = {
 EDIT_MARK = " ✎"
 
 NodeKey = tuple[Status, str, bool]
+EMPTY = "no task yet"
+
+
+class PlanTree(Tree[str]):
+    """A `Tree` whose fold toggles cannot be read as a status: Textual's collapsed
+    toggle is `▶`, the very mark of a running step."""
+
+    ICON_NODE = "+ "
+    ICON_NODE_EXPANDED = "− "
 
 
 def node_title(node: Node) -> str:
@@ -79,7 +88,8 @@ class TreePane(Vertical):
         self.relabelled = 0  # how many labels the last update rewrote (tests read it)
         self._followed: str | None = None  # the running leaf the pane last scrolled to
         self._now = ""
-        self.bt_tree: Tree[str] = Tree(Text("no task yet", style="dim"), id="bt-tree")
+        self.bt_tree: Tree[str] = PlanTree(Text(EMPTY, style="dim"), id="bt-tree")
+        self.bt_tree.root.allow_expand = False  # nothing to fold: no toggle
         self.bt_tree.show_root = True
         self.bt_tree.guide_depth = 3
         self._now_line = Static(Text(""), id="now")
@@ -98,7 +108,8 @@ class TreePane(Vertical):
             if self._root_spec is not None:
                 self._root_spec = None
                 self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
-                self.bt_tree.reset(Text("no task yet", style="dim"))
+                self.bt_tree.reset(Text(EMPTY, style="dim"))
+                self.bt_tree.root.allow_expand = False
             self.relabelled = 0
             self._show_now(None)
             return
@@ -154,6 +165,7 @@ class TreePane(Vertical):
         self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
         tree = self.bt_tree
         tree.reset(node_label(spec, Status.INVALID, "", False), data="0")
+        tree.root.allow_expand = True
         self._tree_nodes["0"] = tree.root
         self._node_specs["0"] = spec
         for node_id, node in iter_nodes(spec):

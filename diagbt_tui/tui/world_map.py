@@ -80,16 +80,39 @@ class WorldMap(Widget):
         return self._painter.strip(y)
 
 
-def legend() -> Text:
-    """One line saying what each colour on the map is."""
-    items = [(ROBOT, "robot"), (PATH, "path"), (OBJECT, "object"), (OBJECT_SEEN, "in sight"),
-             (OBSTACLE, "obstacle"), (DOOR_OPEN, "open door"), (DOOR_CLOSED, "closed door"),
-             (USER, "you")]
-    text = Text()
-    for idx, name in items:
+LEGEND = ((ROBOT, "robot"), (PATH, "path"), (OBJECT, "object"), (OBJECT_SEEN, "in sight"),
+          (OBSTACLE, "obstacle"), (DOOR_OPEN, "open door"), (DOOR_CLOSED, "closed door"),
+          (USER, "you"))
+LEGEND_GAP = "  "
+
+
+def legend(width: int = 0) -> Text:
+    """What each colour on the map is, in lines of at most `width` cells (0: one line)
+    broken only between entries: wrapped as prose, "■" ended one line and "in sight"
+    began the next."""
+    text, column = Text(), 0
+    for idx, name in LEGEND:
+        cells = 2 + len(name)
+        if column and width and column + len(LEGEND_GAP) + cells > width:
+            text.append("\n")
+            column = 0
+        elif column:
+            text.append(LEGEND_GAP)
+            column += len(LEGEND_GAP)
         text.append("■", style=PALETTE[idx])
-        text.append(f" {name}  ")
+        text.append(f" {name}")
+        column += cells
     return text
+
+
+class Legend(Static):
+    """The map's legend, laid out again for each width."""
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(legend(), id=id)
+
+    def on_resize(self) -> None:
+        self.update(legend(self.content_size.width))
 
 
 class SightLine(Static):

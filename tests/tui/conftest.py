@@ -57,3 +57,9 @@ async def run_until_idle(pilot: Any, limit: float = 300.0, step: float = 0.5) ->
             break
     await pilot.pause()
     return waited
+
+
+def screen_text(app: Any) -> list[str]:
+    """The screen as a person reads it: one string per row, colours dropped (what a
+    user without colour, or a screen reader, gets)."""
+    return [strip.text for strip in app.screen._compositor.render_strips()]

@@ -1,0 +1,133 @@
+"""What a first-time user meets: help that matches the app, keys that do what a person
+expects, marks that read without colour, and an 80x24 screen with nothing cut off."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from diagbt_tui.tui.app import DiagbtApp
+from diagbt_tui.tui.chat import READY_HINT
+from diagbt_tui.tui.help_screen import HelpScreen
+from diagbt_tui.tui.slash import COMMANDS
+from tests.tui.conftest import run_until_idle, say, screen_text, settle
+
+GUIDE = Path(__file__).resolve().parents[2] / "docs" / "user-guide.md"
+SMALL = (80, 24)
+
+
+def _turns(app: DiagbtApp, kind: str) -> list[str]:
+    return [str(w.render()) for w in app.query(f".turn.{kind}").results()]
+
+
+def _robot_turns(app: DiagbtApp, kind: str) -> list[str]:
+    """The text of each robot turn of `kind` (a question's first line is its Static)."""
+    out = []
+    for turn in app.query(f".turn.robot.{kind}").results():
+        statics = [turn] if not turn.children else list(turn.children)
+        out.append(str(statics[0].render()))
+    return out
+
+
+async def test_the_help_screen_names_every_slash_command_the_app_has(app: DiagbtApp) -> None:
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        await pilot.press("f1")
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)
+        shown = "\n".join(screen_text(app))
+    missing = [name for name in COMMANDS if not re.search(rf"/{name}\b", shown)]
+    assert not missing, missing
+
+
+def test_the_user_guide_lists_every_slash_command() -> None:
+    guide = GUIDE.read_text(encoding="utf-8")
+    table = guide[guide.index("## Keys and commands"):]
+    missing = [name for name in COMMANDS if f"`/{name}" not in table]
+    assert not missing, missing
+
+
+async def test_at_80x24_the_help_screen_reads_to_its_end_with_no_line_broken(
+    app: DiagbtApp,
+) -> None:
+    """The help used to be cut off under "Keys" at 80x24 (the commands and the closing
+    hint unreachable) and wrapped two lines mid-phrase ("... running / tree)")."""
+    from diagbt_tui.tui.help_screen import help_text
+
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        await pilot.press("f1")
+        await pilot.pause()
+        seen = "\n".join(screen_text(app))
+        for _ in range(6):
+            await pilot.press("pagedown")
+            await pilot.pause()
+            seen += "\n".join(screen_text(app))
+        rows = seen.splitlines()
+    for line in help_text().plain.splitlines():
+        if line.strip():
+            assert any(line.rstrip() in row for row in rows), line
+    assert any("escape or F1 to close" in row for row in rows)
+
+
+async def test_ctrl_c_says_how_to_quit(app: DiagbtApp) -> None:
+    """Ctrl+C is copy in Textual; it used to do nothing at all here (Textual's own hint
+    looks for an action called "quit", and ours is "quit_app")."""
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        await pilot.press("ctrl+c")
+        await pilot.pause()
+        assert app.is_running
+        notes = _turns(app, "note")
+    assert any("ctrl+q" in note for note in notes), notes
+
+
+async def test_escape_brings_the_focus_back_to_the_prompt(app: DiagbtApp) -> None:
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "go to the kitchen")
+        await pilot.press("tab")
+        assert app.focused is app.tree_pane.bt_tree
+        await pilot.press("escape")
+        assert app.focused is app.chat.prompt
+
+
+async def test_errors_and_questions_are_marked_in_words_not_only_in_colour(
+    app: DiagbtApp,
+) -> None:
+    async with app.run_test(size=(120, 40)) as pilot:
+        await say(pilot, "/frobnicate")
+        await say(pilot, "find my phone")
+        await say(pilot, "stop")
+        await say(pilot, "go to the bedroom")  # the hallway box is in the way
+        await run_until_idle(pilot, limit=120.0)
+        await settle(pilot)
+        errors, questions = _robot_turns(app, "error"), _robot_turns(app, "question")
+        app_errors = [t for t in _turns(app, "note") if "frobnicate" in t]
+    assert errors and all(t.startswith("✘ ") for t in errors), errors
+    assert questions and all(t.startswith("? ") for t in questions), questions
+    assert app_errors and app_errors[0].startswith("✘ "), app_errors
+
+
+async def test_the_empty_plan_does_not_look_like_a_running_step(app: DiagbtApp) -> None:
+    """`▶` means running in the plan; the empty plan used to read "▶ no task yet"."""
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        rows = screen_text(app)
+        row = next(r for r in rows if "no task yet" in r)
+        assert "▶" not in row, row
+        await say(pilot, "go to the kitchen")
+        tree = app.tree_pane.bt_tree
+        tree.root.collapse()
+        await pilot.pause()
+        row = next(r for r in screen_text(app) if "sequence" in r)
+    assert row.count("▶") == 0, row  # collapsed, not running yet: no running mark
+
+
+async def test_at_80x24_the_prompt_hint_and_the_map_legend_are_whole(app: DiagbtApp) -> None:
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        rows = screen_text(app)
+    assert any(READY_HINT in row for row in rows), rows
+    for entry in ("robot", "path", "object", "in sight", "obstacle", "open door",
+                  "closed door", "you"):
+        assert any(f"■ {entry}" in row for row in rows), (entry, rows[-6:])
