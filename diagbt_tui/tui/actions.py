@@ -33,6 +33,7 @@ class ActionsMixin(_AppBase):
     tree_pane: Any
     transcript_path: Path | None
     unsaved: bool
+    model_state: str
 
     if TYPE_CHECKING:  # provided by DiagbtApp
 
@@ -76,7 +77,7 @@ class ActionsMixin(_AppBase):
 
     def action_export(self, path: str = "") -> None:
         if self.session is None:
-            self.note("the skills are still loading", "error")
+            self.note(self._not_ready(), "error")
             return
         target = Path(path) if path else port.default_export_path()
         try:
@@ -129,12 +130,20 @@ class ActionsMixin(_AppBase):
             self._slash_speed(argument)
         elif name == "reset":
             self.reset()
+        elif name in ("skills", "show") and self.session is None:
+            self.note(self._not_ready(), "error")
         elif name in ("skills", "show"):
             self.note(port.describe_skills(self.session, argument or None, name == "show"))
         elif name in COMMANDS:
             self.note(f"/{name} is not available here", "error")
         else:
             self.note(unknown_message(name), "error")
+
+    def _not_ready(self) -> str:
+        """Why there are no skills to show yet: loading, or never going to load."""
+        if self.model_state == "failed":
+            return "the skills did not load: the robot could not start (why is above)"
+        return "the skills are still loading"
 
     def _slash_speed(self, argument: str) -> None:
         try:

@@ -25,7 +25,7 @@ from textual.worker import get_current_worker
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
 from diagbt_tui.tui.actions import ActionsMixin
-from diagbt_tui.tui.chat import WELCOME, ChatPane
+from diagbt_tui.tui.chat import NOT_STARTED, WELCOME, ChatPane
 from diagbt_tui.tui.clock import MAP_FPS, SIM_HZ, TREE_HZ, SimClock
 from diagbt_tui.tui.messages import (
     ModelLoadCompleted,
@@ -129,6 +129,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         except (DiagbtError, ImportError) as err:
             chat.add_robot(f"could not load the world: {err}", "error")
             self.model_state = "failed"
+            chat.set_failed()
         if self.world is not None:
             self._load_session()
         if not self.clock.manual:
@@ -180,6 +181,7 @@ class DiagbtApp(ActionsMixin, App[int]):
     def on_model_load_failed(self, message: ModelLoadFailed) -> None:
         self.model_state = "failed"
         self.chat.add_robot(message.error, "error")
+        self.chat.set_failed()
         self.refresh_tree()
 
     # --- talking -----------------------------------------------------------------
@@ -209,6 +211,9 @@ class DiagbtApp(ActionsMixin, App[int]):
             self.run_slash(command.name, command.argument)
             return
         self.chat.add_user(text)
+        if self.session is None and self.model_state == "failed":
+            self.note(NOT_STARTED, "error")
+            return
         self._pending.append(text)
         if self.session is None and self.model_state == "loading":
             self.chat.add_note("(waiting for the language model...)")
@@ -337,13 +342,20 @@ class DiagbtApp(ActionsMixin, App[int]):
         )
 
     def reset(self) -> None:
-        """A fresh world and conversation (learned skills stay: they are saved)."""
+        """A fresh world and conversation (learned skills stay: they are saved). A world
+        file that no longer loads (edited since the start) is reported, and everything
+        stays as it was."""
+        try:
+            world = port.load_world(self.world_name, self.seed)
+        except (DiagbtError, ImportError) as err:
+            self.note(f"could not start again: {err}", "error")
+            return
         self.workers.cancel_group(self, "say")
         self._pending.clear()
         self._busy = False
         self.session, self.model_state = None, "loading"
         self.clock.sim_seconds = 0.0
-        self.world = port.load_world(self.world_name, self.seed)
+        self.world = world
         self.world_map.replan()
         self.tree_pane.show(None, None)
         self.chat.set_ready(False)

@@ -17,6 +17,9 @@ from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
 # Both fit the prompt of a 120-column terminal (23 cells).
 LOADING_HINT = "loading the model..."
 READY_HINT = "What should I do?"
+FAILED_HINT = "failed to start"
+#: Said when the user talks to a robot whose world or model did not load.
+NOT_STARTED = "the robot could not start (why is above, in red): ctrl+q quits"
 WELCOME = ('Type what the robot should do, e.g. "go to the kitchen and get a bowl". '
            'Not sure? Ask "what can you do", or press F1 for help.')
 ECHO_LIMIT = 300  # characters of a user turn shown in the chat
@@ -98,6 +101,10 @@ class ChatPane(Vertical):
 
     def set_ready(self, ready: bool) -> None:
         self.prompt.placeholder = READY_HINT if ready else LOADING_HINT
+
+    def set_failed(self) -> None:
+        """The model or the world did not load: the hint must stop saying "loading"."""
+        self.prompt.placeholder = FAILED_HINT
 
     def add_user(self, text: str) -> None:
         """The user's turn; a huge paste is shown cut short (the robot answers the whole)."""

@@ -131,3 +131,47 @@ async def test_at_80x24_the_prompt_hint_and_the_map_legend_are_whole(app: Diagbt
     for entry in ("robot", "path", "object", "in sight", "obstacle", "open door",
                   "closed door", "you"):
         assert any(f"■ {entry}" in row for row in rows), (entry, rows[-6:])
+
+
+async def test_reset_with_a_world_file_broken_since_the_start_says_so_and_keeps_going(
+    tmp_path: Path,
+) -> None:
+    """/reset reloads the world file; one edited into bad YAML meanwhile used to end the
+    app with a traceback."""
+    from diagbt_tui.tui.app import make_app
+
+    world_file = tmp_path / "flat.yaml"
+    world_file.write_text((GUIDE.parents[1] / "worlds" / "apartment.yaml").read_text())
+    app = make_app(world=str(world_file), skills_dir=tmp_path / "skills",
+                   transcript_path=tmp_path / "t.yaml")
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        world = app.world
+        world_file.write_text("rooms: [unclosed\n")
+        await say(pilot, "/reset")
+        assert app.is_running and app.world is world and app.model_state == "ready"
+        errors = [t for t in _turns(app, "error") if "could not start again" in t]
+        assert errors and str(world_file) in errors[0], _turns(app, "note")
+        await say(pilot, "go to the kitchen")
+        assert "go_to(kitchen)" in " ".join(screen_text(app))
+
+
+async def test_a_robot_that_could_not_start_says_so_instead_of_loading_for_ever(
+    tmp_path: Path,
+) -> None:
+    """With no world the model never loads: the prompt kept saying "loading the
+    model...", an instruction got no answer at all, and /skills said "still loading"."""
+    from diagbt_tui.tui.app import make_app
+    from diagbt_tui.tui.chat import LOADING_HINT
+
+    app = make_app(world=str(tmp_path / "missing.yaml"), skills_dir=tmp_path / "skills",
+                   transcript_path=tmp_path / "t.yaml")
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        assert app.model_state == "failed"
+        assert app.chat.prompt.placeholder != LOADING_HINT
+        await say(pilot, "go to the kitchen")
+        await say(pilot, "/skills")
+        errors = _turns(app, "error")
+    assert any("could not start" in t for t in errors), errors
+    assert not any("still loading" in t for t in errors), errors
