@@ -6,10 +6,12 @@ clicks (`OptionChosen`); it never talks to the session itself.
 
 from __future__ import annotations
 
+from rich.table import Table
 from rich.text import Text
 from textual import events
 from textual.app import ComposeResult
 from textual.containers import Vertical, VerticalScroll
+from textual.geometry import Size
 from textual.widgets import Input, Static
 
 from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
@@ -28,6 +30,15 @@ ECHO_LIMIT = 300  # characters of a user turn shown in the chat
 TURN_MARK = {"error": "✘ ", "question": "? "}
 
 
+def option_grid(number: int, text: str) -> Table:
+    """`  2. the blue mug`, a wrapped option going on under its text, not its number."""
+    grid = Table.grid(padding=(0, 1))
+    grid.add_column(no_wrap=True)
+    grid.add_column()
+    grid.add_row(Text(f"  {number}."), Text(text))
+    return grid
+
+
 class OptionLine(Static):
     """One numbered option of a question; clicking it answers with its number.
 
@@ -36,7 +47,7 @@ class OptionLine(Static):
     """
 
     def __init__(self, number: int, text: str) -> None:
-        super().__init__(Text(f"  {number}. {text}"), classes="option")
+        super().__init__(option_grid(number, text), classes="option")
         self.number = number
         self.option_text = text
 
@@ -85,12 +96,23 @@ class PromptInput(Input):
         await super()._on_key(event)
 
 
+class History(VerticalScroll):
+    """The conversation so far. Seen to its end, it stays at the end while a new turn
+    grows: a question's options are laid out frames after the turn is added, and a
+    single scroll to the end left the last of them below the fold."""
+
+    def watch_virtual_size(self, old: Size, new: Size) -> None:
+        shown = self.scrollable_content_region.height
+        if new.height > old.height and self.scroll_y >= old.height - shown:
+            self.scroll_end(animate=False)
+
+
 class ChatPane(Vertical):
     """The conversation above, the input line below (focused from the start)."""
 
     def __init__(self, *, id: str | None = None) -> None:
         super().__init__(id=id)
-        self.turns = VerticalScroll(id="turns")
+        self.turns = History(id="turns")
         # No select-all on focus: coming back to a half-typed line, a key must not erase it.
         self.prompt: Input = PromptInput(placeholder=LOADING_HINT, id="prompt",
                                          select_on_focus=False)
@@ -118,12 +140,9 @@ class ChatPane(Vertical):
         """A robot turn; a question's options become a clickable numbered list."""
         css = f"turn robot {kind}"
         body = Text.assemble((TURN_MARK.get(kind, ""), "bold"), ("robot › ", "bold"), text)
-        if options:
-            box = Vertical(classes=css)
-            self._add(box)
-            box.mount(Static(body))
-            for number, option in enumerate(options, start=1):
-                box.mount(OptionLine(number, option))
+        if options:  # built whole before it is added, so scrolling to the end sees all
+            lines = [OptionLine(number, option) for number, option in enumerate(options, 1)]
+            self._add(Vertical(Static(body), *lines, classes=css))
         else:
             self._add(Static(body, classes=css))
 

@@ -42,20 +42,27 @@ class StatusBar(Static):
             self.update(render_status(self._info, self.size.width))
 
 
+#: What a narrower bar leaves out, in turn, before the help key would go: the sim clock
+#: and a model that is not ready (loading, failed) always stay.
+DROPPED = ("model", "skills", "battery", "holding")
+
+
 def render_status(info: StatusInfo, width: int = 160) -> Text:
     """The bar's text. When the terminal is narrow the key hints shrink to the help and
-    quit keys, then to the help key, and "model ready" goes first: F1 always shows."""
+    quit keys, then to the help key, and the facts go one by one (`DROPPED`): F1 always
+    shows."""
     if width == 0:
-        return _facts(info, True).append(f"   {KEY_HINTS}", style="dim")
-    for with_model in (True, info.model != "ready"):
-        text = _facts(info, with_model)
+        return _facts(info, ()).append(f"   {KEY_HINTS}", style="dim")
+    text = Text()
+    for count in range(len(DROPPED) + 1):
+        text = _facts(info, DROPPED[:count])
         for hints in (KEY_HINTS, *SHORT_HINTS):
             if text.cell_len + 3 + len(hints) <= width:
                 return text.append(f"   {hints}", style="dim")
-    return text
+    return text.append(f"   {SHORT_HINTS[-1]}", style="dim")
 
 
-def _facts(info: StatusInfo, with_model: bool) -> Text:
+def _facts(info: StatusInfo, dropped: tuple[str, ...]) -> Text:
     minutes, seconds = divmod(info.sim_seconds, 60.0)
     clock = f"{int(minutes):02d}:{seconds:04.1f}"
     speed = "paused" if info.paused else f"{info.speed:g}x"
@@ -63,10 +70,13 @@ def _facts(info: StatusInfo, with_model: bool) -> Text:
     skills = "?" if info.skills is None else str(info.skills)
     text = Text()
     text.append(f" sim {clock} {speed}", style="bold")
-    text.append(f"  battery {battery}")
-    text.append(f"  holding {info.holding or 'nothing'}")
-    text.append(f"  skills {skills}")
-    if with_model:
+    if "battery" not in dropped:
+        text.append(f"  battery {battery}")
+    if "holding" not in dropped:
+        text.append(f"  holding {info.holding or 'nothing'}")
+    if "skills" not in dropped:
+        text.append(f"  skills {skills}")
+    if "model" not in dropped or info.model != "ready":
         model_style = "green" if info.model == "ready" else "yellow"
         if info.model.startswith("failed"):
             model_style = "bold red"

@@ -175,3 +175,32 @@ async def test_a_robot_that_could_not_start_says_so_instead_of_loading_for_ever(
         errors = _turns(app, "error")
     assert any("could not start" in t for t in errors), errors
     assert not any("still loading" in t for t in errors), errors
+
+
+async def test_a_narrow_status_bar_gives_up_facts_before_the_help_key(
+    app: DiagbtApp,
+) -> None:
+    """At 60 columns the bar used to end at "skills 23" with no key hint at all."""
+    async with app.run_test(size=(60, 20)) as pilot:
+        await settle(pilot)
+        bar = screen_text(app)[-1]
+        assert "F1 help" in bar and "sim 00:00.0" in bar and "holding nothing" in bar, bar
+        await pilot.resize_terminal(40, 12)
+        await pilot.pause()
+        bar = screen_text(app)[-1]
+    assert "F1 help" in bar and "sim 00:00.0" in bar, bar
+
+
+async def test_a_question_shows_its_last_option_and_a_wrapped_one_hangs_under_its_text(
+    app: DiagbtApp,
+) -> None:
+    """The chat scrolled to its end before a question's options were added, so the last
+    option ("2. the blue mug") was below the fold; and a wrapped option went on under
+    its number."""
+    async with app.run_test(size=(60, 20)) as pilot:
+        await say(pilot, "pick up the mug")
+        rows = screen_text(app)
+    first = next((i for i, row in enumerate(rows) if "2. the blue" in row), None)
+    assert first is not None, "\n".join(rows)
+    text_column = rows[first].index("the blue")
+    assert rows[first + 1][text_column:].startswith("mug"), rows[first:first + 2]
