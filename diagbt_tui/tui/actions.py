@@ -44,7 +44,8 @@ class ActionsMixin(_AppBase):
 
     def on_node_chosen(self, message: NodeChosen) -> None:
         if self.session is not None:
-            self.tree_pane.explain(port.explain(self.session, message.node_id))
+            self.tree_pane.explain(port.explain(self.session, message.node_id),
+                                   message.node_id)
 
     def on_speed_change(self, message: SpeedChange) -> None:
         self.action_faster() if message.direction > 0 else self.action_slower()

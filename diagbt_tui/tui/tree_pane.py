@@ -181,9 +181,16 @@ class TreePane(Vertical):
             self._node_specs[node_id] = node
         tree.root.expand_all()
 
-    def explain(self, text: str) -> None:
-        """Show why the selected node is there (the app asks the session)."""
-        self._why.update(Text(text))
+    def explain(self, text: str, node_id: str | None = None) -> None:
+        """Show why the selected node is there (the app asks the session), after the
+        node's whole title: a row narrower than `go_to(bedroom_door)` cuts it short."""
+        spec = self._node_specs.get(node_id) if node_id is not None else None
+        why = Text()
+        if spec is not None:
+            why.append(node_title(spec), style="bold")
+            why.append(": ")
+        why.append(text)
+        self._why.update(why)
 
     def on_tree_node_highlighted(self, event: Tree.NodeHighlighted[str]) -> None:
         event.stop()

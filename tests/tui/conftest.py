@@ -63,3 +63,10 @@ def screen_text(app: Any) -> list[str]:
     """The screen as a person reads it: one string per row, colours dropped (what a
     user without colour, or a screen reader, gets)."""
     return [strip.text for strip in app.screen._compositor.render_strips()]
+
+
+def region_text(app: Any, widget: Any) -> str:
+    """What `widget` shows on the screen, its rows joined by spaces."""
+    region = widget.region
+    rows = screen_text(app)[region.y:region.bottom]
+    return " ".join(row[region.x:region.right].strip() for row in rows)

@@ -10,7 +10,7 @@ from diagbt_tui.tui.app import DiagbtApp
 from diagbt_tui.tui.chat import READY_HINT
 from diagbt_tui.tui.help_screen import HelpScreen
 from diagbt_tui.tui.slash import COMMANDS
-from tests.tui.conftest import run_until_idle, say, screen_text, settle
+from tests.tui.conftest import region_text, run_until_idle, say, screen_text, settle
 
 GUIDE = Path(__file__).resolve().parents[2] / "docs" / "user-guide.md"
 SMALL = (80, 24)
@@ -204,3 +204,21 @@ async def test_a_question_shows_its_last_option_and_a_wrapped_one_hangs_under_it
     assert first is not None, "\n".join(rows)
     text_column = rows[first].index("the blue")
     assert rows[first + 1][text_column:].startswith("mug"), rows[first:first + 2]
+
+
+async def test_a_selected_step_cut_short_by_a_narrow_plan_is_named_in_full(
+    app: DiagbtApp,
+) -> None:
+    """At 80 columns the plan row reads "go_to(bedroo"; selecting it now names the
+    whole step above why it is there."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "go to the bedroom and avoid obstacles if you encounter them")
+        tree = app.tree_pane.bt_tree
+        node = next(n for n in app.tree_pane._tree_nodes.values()
+                    if n.label.plain.endswith("go_to(bedroom_door)"))
+        await pilot.press("tab")
+        tree.move_cursor(node)
+        await pilot.pause()
+        plan, why = region_text(app, tree), region_text(app, app.tree_pane._why)
+    assert "go_to(bedro" in plan and "go_to(bedroom_door)" not in plan, plan
+    assert "go_to(bedroom_door)" in why.replace(" ", ""), why
