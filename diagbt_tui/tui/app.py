@@ -45,6 +45,9 @@ from diagbt_tui.tui.world_map import Legend, SightLine, WorldMap
 #: panes' minimum widths add up to about 70 columns).
 NARROW = 72
 TINY = 48
+#: Below this width the chat is under 30 columns: its turns give up most of their
+#: side margins (at 80 columns a robot line held 14 characters).
+COMPACT = 120
 LOAD_POLL_SECONDS = 0.1  # how often the load worker looks whether the app is quitting
 
 log = logging.getLogger(__name__)
@@ -115,6 +118,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         the user types, always stays)."""
         self.screen.set_class(event.size.width < NARROW, "-narrow")
         self.screen.set_class(event.size.width < TINY, "-tiny")
+        self.screen.set_class(event.size.width < COMPACT, "-compact")
 
     def on_mount(self) -> None:
         chat = self.chat

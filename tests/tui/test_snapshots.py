@@ -66,3 +66,13 @@ def test_the_help_screen(snap_compare: Any, tmp_path: Path) -> None:
         await pilot.pause()
 
     assert snap_compare(_app(tmp_path), terminal_size=SIZE, run_before=helped)
+
+
+def test_a_question_at_80x24(snap_compare: Any, tmp_path: Path) -> None:
+    """The smallest usual terminal: three panes, the question marked `?` with both its
+    options in sight, the legend whole, the hint and the F1 key shown."""
+
+    async def asked(pilot: Any) -> None:
+        await say(pilot, "pick up the mug")
+
+    assert snap_compare(_app(tmp_path), terminal_size=(80, 24), run_before=asked)

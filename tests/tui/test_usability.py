@@ -191,19 +191,35 @@ async def test_a_narrow_status_bar_gives_up_facts_before_the_help_key(
     assert "F1 help" in bar and "sim 00:00.0" in bar, bar
 
 
-async def test_a_question_shows_its_last_option_and_a_wrapped_one_hangs_under_its_text(
-    app: DiagbtApp,
-) -> None:
-    """The chat scrolled to its end before a question's options were added, so the last
-    option ("2. the blue mug") was below the fold; and a wrapped option went on under
-    its number."""
-    async with app.run_test(size=(60, 20)) as pilot:
+async def test_a_question_shows_its_last_option(app: DiagbtApp) -> None:
+    """The chat scrolled to its end before a question's options were laid out, so the
+    last option ("2. the blue mug") was below the fold."""
+    async with app.run_test(size=(60, 18)) as pilot:  # the question just overflows
         await say(pilot, "pick up the mug")
         rows = screen_text(app)
-    first = next((i for i, row in enumerate(rows) if "2. the blue" in row), None)
-    assert first is not None, "\n".join(rows)
-    text_column = rows[first].index("the blue")
-    assert rows[first + 1][text_column:].startswith("mug"), rows[first:first + 2]
+    assert any("2. the blue mug" in row for row in rows), "\n".join(rows)
+
+
+async def test_a_wrapped_option_hangs_under_its_text_not_its_number() -> None:
+    from textual.app import App, ComposeResult
+
+    from diagbt_tui.tui.chat import ChatPane
+
+    class Host(App[None]):
+        def compose(self) -> ComposeResult:
+            yield ChatPane(id="chat")
+
+    host = Host()
+    async with host.run_test(size=(30, 16)) as pilot:
+        host.query_one(ChatPane).add_robot("Which one?", "question",
+                                           ("the red mug on the kitchen table", "no"))
+        await pilot.pause()
+        await pilot.pause()
+        rows = screen_text(host)
+    first = next(i for i, row in enumerate(rows) if "1. the red" in row)
+    text_column = rows[first].index("the red")
+    assert rows[first + 1][text_column - 1] == " ", rows[first:first + 2]
+    assert rows[first + 1][text_column:].strip(), rows[first:first + 2]
 
 
 async def test_a_selected_step_cut_short_by_a_narrow_plan_is_named_in_full(
@@ -222,3 +238,16 @@ async def test_a_selected_step_cut_short_by_a_narrow_plan_is_named_in_full(
         plan, why = region_text(app, tree), region_text(app, app.tree_pane._why)
     assert "go_to(bedro" in plan and "go_to(bedroom_door)" not in plan, plan
     assert "go_to(bedroom_door)" in why.replace(" ", ""), why
+
+
+async def test_at_80x24_a_robot_turn_uses_nearly_the_whole_chat_width(
+    app: DiagbtApp,
+) -> None:
+    """Its 4-column offset left a question 14 characters a line in the 24-column chat."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "pick up the mug")
+        shown = app.chat.turns.scrollable_content_region.width
+        question = app.query_one(".turn.robot.question")
+        user = app.query_one(".turn.user")
+    assert question.outer_size.width >= shown - 1, (question.outer_size, shown)
+    assert user.outer_size.width >= shown - 2, (user.outer_size, shown)
