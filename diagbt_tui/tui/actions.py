@@ -33,6 +33,7 @@ class ActionsMixin(_AppBase):
     tree_pane: Any
     transcript_path: Path | None
     unsaved: bool
+    model_state: str
 
     if TYPE_CHECKING:  # provided by DiagbtApp
 
@@ -43,7 +44,8 @@ class ActionsMixin(_AppBase):
 
     def on_node_chosen(self, message: NodeChosen) -> None:
         if self.session is not None:
-            self.tree_pane.explain(port.explain(self.session, message.node_id))
+            self.tree_pane.explain(port.explain(self.session, message.node_id),
+                                   message.node_id)
 
     def on_speed_change(self, message: SpeedChange) -> None:
         self.action_faster() if message.direction > 0 else self.action_slower()
@@ -76,7 +78,7 @@ class ActionsMixin(_AppBase):
 
     def action_export(self, path: str = "") -> None:
         if self.session is None:
-            self.note("the skills are still loading", "error")
+            self.note(self._not_ready(), "error")
             return
         target = Path(path) if path else port.default_export_path()
         try:
@@ -93,6 +95,15 @@ class ActionsMixin(_AppBase):
     def action_help(self) -> None:
         if not isinstance(self.screen, HelpScreen):
             self.push_screen(HelpScreen())
+
+    def action_help_quit(self) -> None:
+        """ctrl+c copies selected text; pressed with nothing selected, the user most
+        likely wanted to quit (Textual's own hint looks for an action named "quit")."""
+        self.note("ctrl+q quits (ctrl+c only copies selected text)")
+
+    def action_focus_prompt(self) -> None:
+        """escape: back to the input line from the plan or the chat history."""
+        self.chat.prompt.focus()
 
     def action_quit_app(self) -> None:
         """Quit; with an unsaved transcript ask once (ctrl+q again while asked quits)."""
@@ -120,12 +131,20 @@ class ActionsMixin(_AppBase):
             self._slash_speed(argument)
         elif name == "reset":
             self.reset()
+        elif name in ("skills", "show") and self.session is None:
+            self.note(self._not_ready(), "error")
         elif name in ("skills", "show"):
             self.note(port.describe_skills(self.session, argument or None, name == "show"))
         elif name in COMMANDS:
             self.note(f"/{name} is not available here", "error")
         else:
             self.note(unknown_message(name), "error")
+
+    def _not_ready(self) -> str:
+        """Why there are no skills to show yet: loading, or never going to load."""
+        if self.model_state == "failed":
+            return "the skills did not load: the robot could not start (why is above)"
+        return "the skills are still loading"
 
     def _slash_speed(self, argument: str) -> None:
         try:

@@ -20,13 +20,12 @@ from textual import events, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
-from textual.widgets import Static
 from textual.worker import get_current_worker
 
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
 from diagbt_tui.tui.actions import ActionsMixin
-from diagbt_tui.tui.chat import WELCOME, ChatPane
+from diagbt_tui.tui.chat import NOT_STARTED, WELCOME, ChatPane
 from diagbt_tui.tui.clock import MAP_FPS, SIM_HZ, TREE_HZ, SimClock
 from diagbt_tui.tui.messages import (
     ModelLoadCompleted,
@@ -40,12 +39,15 @@ from diagbt_tui.tui.messages import (
 from diagbt_tui.tui.slash import parse_slash
 from diagbt_tui.tui.status_bar import StatusBar, StatusInfo
 from diagbt_tui.tui.tree_pane import TreePane
-from diagbt_tui.tui.world_map import SightLine, WorldMap, legend
+from diagbt_tui.tui.world_map import Legend, SightLine, WorldMap
 
 #: Terminal widths below which the map pane, then the plan pane, are hidden (the three
 #: panes' minimum widths add up to about 70 columns).
 NARROW = 72
 TINY = 48
+#: Below this width the chat is under 30 columns: its turns give up most of their
+#: side margins (at 80 columns a robot line held 14 characters).
+COMPACT = 120
 LOAD_POLL_SECONDS = 0.1  # how often the load worker looks whether the app is quitting
 
 log = logging.getLogger(__name__)
@@ -65,6 +67,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         Binding("ctrl+e", "export", "export", priority=True),
         Binding("ctrl+z", "undo", "undo", priority=True),
         Binding("f1", "help", "help", priority=True),
+        Binding("escape", "focus_prompt", "to the input line", show=False),
         Binding("ctrl+q", "quit_app", "quit", priority=True),
     ]
 
@@ -107,7 +110,7 @@ class DiagbtApp(ActionsMixin, App[int]):
             with Vertical(id="world"):
                 yield self.world_map
                 yield self.seen
-                yield Static(legend(), id="legend")
+                yield Legend(id="legend")
         yield self.status_bar
 
     def on_resize(self, event: events.Resize) -> None:
@@ -115,6 +118,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         the user types, always stays)."""
         self.screen.set_class(event.size.width < NARROW, "-narrow")
         self.screen.set_class(event.size.width < TINY, "-tiny")
+        self.screen.set_class(event.size.width < COMPACT, "-compact")
 
     def on_mount(self) -> None:
         chat = self.chat
@@ -129,6 +133,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         except (DiagbtError, ImportError) as err:
             chat.add_robot(f"could not load the world: {err}", "error")
             self.model_state = "failed"
+            chat.set_failed()
         if self.world is not None:
             self._load_session()
         if not self.clock.manual:
@@ -180,6 +185,7 @@ class DiagbtApp(ActionsMixin, App[int]):
     def on_model_load_failed(self, message: ModelLoadFailed) -> None:
         self.model_state = "failed"
         self.chat.add_robot(message.error, "error")
+        self.chat.set_failed()
         self.refresh_tree()
 
     # --- talking -----------------------------------------------------------------
@@ -209,6 +215,9 @@ class DiagbtApp(ActionsMixin, App[int]):
             self.run_slash(command.name, command.argument)
             return
         self.chat.add_user(text)
+        if self.session is None and self.model_state == "failed":
+            self.note(NOT_STARTED, "error")
+            return
         self._pending.append(text)
         if self.session is None and self.model_state == "loading":
             self.chat.add_note("(waiting for the language model...)")
@@ -337,13 +346,20 @@ class DiagbtApp(ActionsMixin, App[int]):
         )
 
     def reset(self) -> None:
-        """A fresh world and conversation (learned skills stay: they are saved)."""
+        """A fresh world and conversation (learned skills stay: they are saved). A world
+        file that no longer loads (edited since the start) is reported, and everything
+        stays as it was."""
+        try:
+            world = port.load_world(self.world_name, self.seed)
+        except (DiagbtError, ImportError) as err:
+            self.note(f"could not start again: {err}", "error")
+            return
         self.workers.cancel_group(self, "say")
         self._pending.clear()
         self._busy = False
         self.session, self.model_state = None, "loading"
         self.clock.sim_seconds = 0.0
-        self.world = port.load_world(self.world_name, self.seed)
+        self.world = world
         self.world_map.replan()
         self.tree_pane.show(None, None)
         self.chat.set_ready(False)

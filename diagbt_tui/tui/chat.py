@@ -6,10 +6,12 @@ clicks (`OptionChosen`); it never talks to the session itself.
 
 from __future__ import annotations
 
+from rich.table import Table
 from rich.text import Text
 from textual import events
 from textual.app import ComposeResult
 from textual.containers import Vertical, VerticalScroll
+from textual.geometry import Size
 from textual.widgets import Input, Static
 
 from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
@@ -17,9 +19,24 @@ from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
 # Both fit the prompt of a 120-column terminal (23 cells).
 LOADING_HINT = "loading the model..."
 READY_HINT = "What should I do?"
+FAILED_HINT = "failed to start"
+#: Said when the user talks to a robot whose world or model did not load.
+NOT_STARTED = "the robot could not start (why is above, in red): ctrl+q quits"
 WELCOME = ('Type what the robot should do, e.g. "go to the kitchen and get a bowl". '
            'Not sure? Ask "what can you do", or press F1 for help.')
 ECHO_LIMIT = 300  # characters of a user turn shown in the chat
+#: A mark before a turn of these kinds, so an error or a question stands out without
+#: colour too (the same ✘ as a failed step in the plan).
+TURN_MARK = {"error": "✘ ", "question": "? "}
+
+
+def option_grid(number: int, text: str) -> Table:
+    """`  2. the blue mug`, a wrapped option going on under its text, not its number."""
+    grid = Table.grid(padding=(0, 1))
+    grid.add_column(no_wrap=True)
+    grid.add_column()
+    grid.add_row(Text(f"  {number}."), Text(text))
+    return grid
 
 
 class OptionLine(Static):
@@ -30,7 +47,7 @@ class OptionLine(Static):
     """
 
     def __init__(self, number: int, text: str) -> None:
-        super().__init__(Text(f"  {number}. {text}"), classes="option")
+        super().__init__(option_grid(number, text), classes="option")
         self.number = number
         self.option_text = text
 
@@ -79,12 +96,23 @@ class PromptInput(Input):
         await super()._on_key(event)
 
 
+class History(VerticalScroll):
+    """The conversation so far. Seen to its end, it stays at the end while a new turn
+    grows: a question's options are laid out frames after the turn is added, and a
+    single scroll to the end left the last of them below the fold."""
+
+    def watch_virtual_size(self, old: Size, new: Size) -> None:
+        shown = self.scrollable_content_region.height
+        if new.height > old.height and self.scroll_y >= old.height - shown:
+            self.scroll_end(animate=False)
+
+
 class ChatPane(Vertical):
     """The conversation above, the input line below (focused from the start)."""
 
     def __init__(self, *, id: str | None = None) -> None:
         super().__init__(id=id)
-        self.turns = VerticalScroll(id="turns")
+        self.turns = History(id="turns")
         # No select-all on focus: coming back to a half-typed line, a key must not erase it.
         self.prompt: Input = PromptInput(placeholder=LOADING_HINT, id="prompt",
                                          select_on_focus=False)
@@ -95,6 +123,10 @@ class ChatPane(Vertical):
 
     def set_ready(self, ready: bool) -> None:
         self.prompt.placeholder = READY_HINT if ready else LOADING_HINT
+
+    def set_failed(self) -> None:
+        """The model or the world did not load: the hint must stop saying "loading"."""
+        self.prompt.placeholder = FAILED_HINT
 
     def add_user(self, text: str) -> None:
         """The user's turn; a huge paste is shown cut short (the robot answers the whole)."""
@@ -107,19 +139,18 @@ class ChatPane(Vertical):
     def add_robot(self, text: str, kind: str = "info", options: tuple[str, ...] = ()) -> None:
         """A robot turn; a question's options become a clickable numbered list."""
         css = f"turn robot {kind}"
-        body = Text.assemble(("robot › ", "bold"), text)
-        if options:
-            box = Vertical(classes=css)
-            self._add(box)
-            box.mount(Static(body))
-            for number, option in enumerate(options, start=1):
-                box.mount(OptionLine(number, option))
+        body = Text.assemble((TURN_MARK.get(kind, ""), "bold"), ("robot › ", "bold"), text)
+        if options:  # built whole before it is added, so scrolling to the end sees all
+            lines = [OptionLine(number, option) for number, option in enumerate(options, 1)]
+            self._add(Vertical(Static(body), *lines, classes=css))
         else:
             self._add(Static(body, classes=css))
 
     def add_note(self, text: str, kind: str = "note") -> None:
-        """A line from the app itself (saved to..., speed 2x): not a dialogue turn."""
-        self._add(Static(Text(text), classes=f"turn {kind}"))
+        """A line from the app itself (saved to..., speed 2x): not a dialogue turn.
+        An error note is a note too (`.turn.note.error`: red, marked ✘)."""
+        css = "turn note" if kind == "note" else f"turn note {kind}"
+        self._add(Static(Text(TURN_MARK.get(kind, "") + text), classes=css))
 
     def _add(self, widget: Static | Vertical) -> None:
         self.turns.mount(widget)
