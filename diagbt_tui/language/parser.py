@@ -114,7 +114,7 @@ class Parser:
         if len(text) > g.limit("max_chars", 2000):
             return ParsedInstruction(text, "", problem="too_long")
         norm = normalise(text, g)
-        if not re.search(r"[a-z]", norm):
+        if not re.search(r"[a-z][a-z]|\b[ai]\b", norm):  # "x", or "é☃ 你好" read as "e"
             return ParsedInstruction(text, norm, problem="no_words")
         sentences = self._sentences(norm)
         parts = [_no_empty(p) for p in self._join_sentences(sentences)]

@@ -88,6 +88,7 @@ def test_the_steps_after_a_step_follow_it_in_the_sequence_and_in_the_words(
 
 
 @pytest.mark.parametrize("text,problem", [("", "empty"), ("  \n", "empty"), ("1234", "no_words"),
+                                          ("x", "no_words"), ("é☃ 你好", "no_words"),
                                           ("x" * 2001, "too_long"),
                                           ("a, " * 20, "too_many_clauses")])
 def test_bad_input_is_a_problem_not_an_exception(parser: Parser, text: str,
