@@ -23,6 +23,9 @@ from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 
 EACH_ROOM = "{each:room}"
+#: Cosine below which the nearest name by meaning is no guess worth offering ("glasses"
+#: is 0.45 from the mugs, "toaster" 0.48 from the stove; "kettle" is 0.60 from the pot)
+MEANING_FLOOR = 0.5
 _ARTICLES = ("the ", "a ", "an ", "my ", "your ", "some ")
 _FILLER = frozenset({"the", "a", "an", "one", "ones", "i", "mean", "meant", "no", "please",
                      "that", "this", "it", "is", "my", "want", "said", "oh", "sorry", "thing",
@@ -51,7 +54,9 @@ def choose(
     phrases: Phrases | None = None,
     strict: bool = False,
 ) -> str | None:
-    """The option `answer` picks, or None if it picks none (or several)."""
+    """The option `answer` picks, or None if it picks none (or several, or there are none)."""
+    if not options:  # "I don't know anything called 'unicorn'. Say another name": no list
+        return None
     said = normalise(answer)
     by_id = {e.id: e for e in entities}
     words = said.split()
@@ -103,7 +108,8 @@ def _by_place(place: str, options: Sequence[str], by_id: Mapping[str, Entity],
 def nearest_entities(word: str, entities: Sequence[Entity], encoder: Encoder | None,
                      limit: int = 2, arg_type: str = "",
                      unlike: Collection[str] | None = None) -> list[str]:
-    """Entity ids whose names are nearest `word`: one by spelling, one by meaning.
+    """Entity ids whose names are nearest `word`: one by spelling, one by meaning (when
+    it is at least MEANING_FLOOR).
 
     With `arg_type` only the things that fit it are offered ("switch off the lamp" offers
     devices, not the cup), unless none does. `unlike`: `word` is a word of its own, no
@@ -128,6 +134,8 @@ def nearest_entities(word: str, entities: Sequence[Entity], encoder: Encoder | N
         vectors = np.asarray(encoder.encode([word] + [n for n, _ in names]))
         scores = vectors[1:] @ vectors[0]
         for index in np.argsort(-scores):
+            if scores[index] < MEANING_FLOOR:
+                break
             entity_id = names[int(index)][1]
             if entity_id not in out:
                 out.append(entity_id)

@@ -272,10 +272,23 @@ def test_a_yes_no_question_is_answered_by_its_option_number(session: Session) ->
 
 
 def test_an_unknown_name_is_offered_only_things_that_fit_the_step(session: Session) -> None:
-    question = session.say("switch off the lamp")[-1]
+    question = session.say("switch off the radio")[-1]
     assert question.kind == "question" and question.option_ids
     devices = {e.id for e in session.entities if "device" in e.categories}
     assert set(question.option_ids) <= devices
+
+
+def test_a_name_like_nothing_gets_no_guess_and_a_name_answers_it(session: Session) -> None:
+    """"lamp" is no nearer than 0.5 to any name by meaning (it offered the tv; "glasses"
+    offered the mugs): no guess. Answering such a question crashed (no options)."""
+    question = session.say("switch off the lamp")[-1]
+    assert question.kind == "question" and question.option_ids == ()
+    assert "Say another name" in question.text
+    (reply,) = session.say("the tv")
+    assert (reply.kind, reply.text) == ("tree", "I'll switch off the tv.")
+    session.say("switch off the lamp")
+    (reply,) = session.say("bring me the mug")  # a new task instead: it was an internal error
+    assert reply.kind == "question" and "mug" in reply.text
 
 
 def test_a_word_that_only_looks_like_a_plural_is_offered_no_look_alike(
