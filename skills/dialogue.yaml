@@ -183,6 +183,12 @@ words:
                "is there anything in", "anything on", "what do we have in",
                "tell me what is on", "tell me what's on", "tell me what is in",
                "tell me what's in", "can you tell me what is on", "can you tell me what is in"]
+  # leaving the room the robot is in ("leave the room", "get out of here"): said with
+  # the room's name before it is understood (it asked which room, among those called rooms)
+  leave_here: ["leave the room", "leave this room", "leave here", "exit the room",
+               "exit this room", "get out of the room", "get out of this room",
+               "get out of here", "go out of the room", "go out of this room",
+               "step out of the room", "walk out of the room", "leave the room you are in"]
   # whether any device is on (it asked "Is anything on what?")
   anything_on: ["is anything on", "is anything still on", "is anything switched on",
                 "is something on", "is there anything on", "are any devices on",

@@ -547,6 +547,18 @@ class Session(LiveEdits, PutRequests):
         return [Reply("info", self.phrases.say("nevermind" if had else "nothing_to_cancel"))]
 
     # --- new tasks -------------------------------------------------------------------------
+    def _leaving_here(self, text: str) -> str:
+        """"leave the room", "get out of here" as the first step: said with the name of the
+        room the robot is in (the language layer does not know where the robot is; after
+        another step, "go to the kitchen and leave the room", it is asked which room)."""
+        room = self.facts().get("robot_room")
+        said = normalise(text)
+        said = said[len("please "):] if said.startswith("please ") else said
+        for phrase in sorted(self.phrases.words.get("leave_here", ()), key=len, reverse=True):
+            if room and (said == phrase or said.startswith(phrase + " ")):
+                return f"leave {self.speaker.the(room)}{said[len(phrase):]}"
+        return text
+
     def _new_task(self, text: str, answered: set[tuple[str, str]] | None = None) -> list[Reply]:
         replies: list[Reply] = []
         rest, habits = self.merger.split_habits(text)
@@ -570,6 +582,7 @@ class Session(LiveEdits, PutRequests):
         if lesson is not None:
             self.pending = Pending("teach", rest)
             return replies + [Reply("question", self.teacher.start(rest, lesson).text)]
+        rest = self._leaving_here(rest)
         understood = self._understand(rest)
         kind = understood.kind
         if kind == "tree" and understood.tree is not None:

@@ -951,3 +951,22 @@ def test_is_anything_on_names_the_devices_that_are(session: Session) -> None:
     session.say("turn on the tv")
     assert session.run_until_idle()
     assert session.say("did I leave anything on?")[0].text == "The tv is on."
+
+
+@pytest.mark.parametrize(("said", "reply"), [
+    # it asked "Which room do you mean: the living room, the bedroom or the bathroom?"
+    ("leave the room", "I'll leave the hallway."),
+    ("please get out of here", "I'll leave the hallway."),
+    ("leave this room and go to the kitchen", "I'll leave the hallway and go to the kitchen."),
+])
+def test_leaving_the_room_is_the_room_the_robot_is_in(session: Session, said: str,
+                                                      reply: str) -> None:
+    (answer,) = session.say(said)
+    assert (answer.kind, answer.text) == ("tree", reply)
+    session.run_until_idle()
+    assert session.facts()["robot_room"] != "hallway"
+
+
+def test_leaving_the_room_after_another_step_asks_which(session: Session) -> None:
+    (answer,) = session.say("go to the kitchen and then leave the room")
+    assert answer.kind == "question"  # not the hallway it is in now
