@@ -24,6 +24,9 @@ from diagbt_tui.memory.skill import Skill
 
 #: Actions whose target the robot drives to (a closed door on the way is a repair).
 DRIVES = frozenset({"go_to"})
+#: Actions that take the robot out of a room to a next one it picks when it runs (so the
+#: plan no longer knows where the robot is).
+LEAVES = frozenset({"leave_room"})
 #: Actions that need the object within reach and seen.
 HANDLES = frozenset({"pick"})
 #: Actions done at their target: the robot goes there first if the plan has not.
@@ -285,6 +288,8 @@ class Disambiguator:
             before += self._approach(DOCK, state)
         elif name == "look_for":
             state.seen.add(str(args.get("object", "")))
+        elif name in LEAVES:
+            before += self._way_out(str(args.get("room", "")), state)
         if before:
             self._repairs += 1
         return [*before, node]
@@ -356,6 +361,8 @@ class Disambiguator:
                 state.at = target if not target.startswith("{") else None
             elif leaf.name == "open":
                 state.opened.add(str(values.get("target", "")))
+            elif leaf.name in LEAVES:
+                state.at = UNKNOWN_PLACE
 
     # --- the checks themselves ---------------------------------------------------------
     def _reach(self, thing: str, node_id: str) -> None:
@@ -396,6 +403,19 @@ class Disambiguator:
         steps = self._open_doors(target, state)
         state.at = target
         return [*steps, action("go_to", target=target)]
+
+    def _way_out(self, room: str, state: _State) -> list[Node]:
+        """Leaving `room` the plan has the robot in: afterwards the robot is somewhere next
+        to it ("go to the stove, leave the kitchen and switch on the stove" goes back to the
+        stove): in the one room next to it, or where the run picks among several. Out of it
+        already, the step does nothing and the robot stays."""
+        inside = None if state.at == UNKNOWN_PLACE else self._room_of(state.at)
+        if inside is not None and inside != room:
+            return []
+        links = [(a, b) for a, b, _ in self._links() if room in (a, b)]
+        nexts = {b if a == room else a for a, b in links}
+        state.at = nexts.pop() if len(nexts) == 1 else UNKNOWN_PLACE
+        return []
 
     def _open_doors(self, target: str, state: _State) -> list[Node]:
         steps: list[Node] = []

@@ -310,3 +310,20 @@ def test_then_a_thing_the_user_has_is_said_and_not_added_to_fail(session: Sessio
     assert reply.text == "You have the cup: I can't take things from a person."
     assert session.tree == before
     assert session.run_until_idle() and session.status == "SUCCESS"
+
+
+def test_a_step_after_leaving_a_room_goes_back_to_its_thing(session: Session) -> None:
+    """After leave_room the plan still had the robot at the stove: it failed with "I am
+    not at the stove"."""
+    session.say("go to the stove, leave the kitchen and switch on the stove")
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert session.facts()["devices"]["stove"] == "on"
+
+
+def test_put_it_down_after_leaving_a_room_is_in_the_room_next_to_it(session: Session) -> None:
+    """It drove back and put the towel where it was before leaving."""
+    session.say("go to the bathroom")
+    assert session.run_until_idle()
+    session.say("pick up the towel, leave the bathroom and put it down")
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert session.facts()["objects"]["towel"] == "hallway"
