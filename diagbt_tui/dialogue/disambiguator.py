@@ -405,17 +405,26 @@ class Disambiguator:
         return [*steps, action("go_to", target=target)]
 
     def _way_out(self, room: str, state: _State) -> list[Node]:
-        """Leaving `room` the plan has the robot in: afterwards the robot is somewhere next
-        to it ("go to the stove, leave the kitchen and switch on the stove" goes back to the
-        stove): in the one room next to it, or where the run picks among several. Out of it
-        already, the step does nothing and the robot stays."""
+        """Leaving `room` the plan has the robot in: every way out shut opens its first
+        door (as a drive opens a closed door on its way; else it failed with "the bathroom
+        door is closed"), and afterwards the robot is somewhere next to it ("go to the stove,
+        leave the kitchen and switch on the stove" goes back to the stove): in the one room
+        next to it, or where the run picks among several. Out of it already, the step does
+        nothing and the robot stays."""
         inside = None if state.at == UNKNOWN_PLACE else self._room_of(state.at)
         if inside is not None and inside != room:
             return []
-        links = [(a, b) for a, b, _ in self._links() if room in (a, b)]
-        nexts = {b if a == room else a for a, b in links}
+        steps: list[Node] = []
+        opened = self._opened(state)
+        links = [(a, b, door) for a, b, door in self._links() if room in (a, b)]
+        doors = [door for _, _, door in links]
+        if inside == room and doors and all(d is not None and not opened.get(d) for d in doors):
+            door = str(doors[0])
+            state.opened.add(door)
+            steps = [action("go_to", target=door), action("open", target=door)]
+        nexts = {b if a == room else a for a, b, _ in links}
         state.at = nexts.pop() if len(nexts) == 1 else UNKNOWN_PLACE
-        return []
+        return steps
 
     def _open_doors(self, target: str, state: _State) -> list[Node]:
         steps: list[Node] = []

@@ -312,6 +312,19 @@ def test_then_a_thing_the_user_has_is_said_and_not_added_to_fail(session: Sessio
     assert session.run_until_idle() and session.status == "SUCCESS"
 
 
+def test_leaving_a_room_whose_door_is_closed_opens_it(session: Session) -> None:
+    """It failed with "the bathroom door is closed", where a drive opens it."""
+    session.say("go to the bathroom")
+    assert session.run_until_idle()
+    session.say("close the bathroom door")
+    assert session.run_until_idle() and session.facts()["doors"]["bathroom_door"] == "closed"
+    session.say("leave the bathroom")
+    assert leaves(session)[-3:] == ["go_to(bathroom_door)", "open(bathroom_door)",
+                                    "leave_room(bathroom)"]
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert session.facts()["robot_room"] == "hallway"
+
+
 def test_a_step_after_leaving_a_room_goes_back_to_its_thing(session: Session) -> None:
     """After leave_room the plan still had the robot at the stove: it failed with "I am
     not at the stove"."""
