@@ -232,6 +232,10 @@ words:
                   "have you done it", "are you done yet", "did it go well"]
   # "close the door behind you": the last door on the way there (it asked which of two)
   behind: ["behind you", "behind yourself", "after you"]
+  # "leave the room": among rooms, the one the plan has the robot in then (it asked which
+  # of the rooms whose names end in "room"); "go to the room" is still asked
+  this_room: ["the room", "this room", "the current room", "the room you are in",
+              "the room you're in"]
   # "let me teach you how to make tea": a lesson of what follows, begun at once (it was
   # taught as "let you teach you how to make tea")
   teach_intro: ["let me teach you how to", "let me teach you to", "let me show you how to",

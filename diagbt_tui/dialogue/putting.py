@@ -119,7 +119,7 @@ class PutRequests:
         param = getattr(problem, "param", "")
         if getattr(problem, "skill", "") != "place" or param not in ("target", "object"):
             return None
-        before = _steps_before(understood)
+        before = steps_before(understood)
         if before is None:
             return None
         held, spot = self.disambiguator.after(before)
@@ -154,7 +154,7 @@ class PutRequests:
         return None if said == request else self._new_task(said)
 
 
-def _steps_before(understood: Any) -> list[Node] | None:
+def steps_before(understood: Any) -> list[Node] | None:
     """The steps that run before the step `understood` stopped at, as leaves in the order
     they run (the structure's order; grounded, so said before it too); None when one of
     them was said after it ("put down the keys after going to the kitchen")."""

@@ -53,7 +53,7 @@ from diagbt_tui.dialogue.phrases import (
     load_phrases,
     normalise,
 )
-from diagbt_tui.dialogue.putting import PutRequests
+from diagbt_tui.dialogue.putting import PutRequests, steps_before
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
@@ -698,6 +698,11 @@ class Session(LiveEdits, PutRequests):
             said = resolve.substitute(request, about, self._name_of(options[0]))
             if said != request:
                 return self._dispatch(said)
+        here = self._room_meant(understood, about, options)
+        if here is not None:  # "leave the room": the one the robot is in then
+            said = resolve.substitute(request, about, self._name_of(here))
+            if said != request:
+                return self._dispatch(said)
         on_way = self._on_the_way(request, options)
         if len(on_way) == 1:  # "go to the bedroom and close the door behind you"
             said = resolve.substitute(request, about, self._name_of(on_way[0]))
@@ -709,6 +714,30 @@ class Session(LiveEdits, PutRequests):
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
+
+    def _room_meant(self, understood: Any, about: str, options: Sequence[str]) -> str | None:
+        """Among rooms, the phrase book's `this_room` ("leave the room", "get out of this
+        room") is the room the plan has the robot in at that step (it asked which of the
+        rooms whose names end in "room", never the hallway it was in); None for other
+        words, a drive to a room ("go to the room" is still asked), or a place the plan
+        cannot tell (after leaving a room for one of several)."""
+        by_id = {e.id: e for e in self.entities}
+        if (normalise(about) not in self.phrases.words.get("this_room", ()) or not options
+                or any(getattr(by_id.get(o), "kind", "") != "room" for o in options)):
+            return None
+        drive = self._understander.grammar.room_step()
+        skill = getattr(getattr(understood, "problem", None), "skill", "")
+        if drive is not None and skill == drive[0]:
+            return None
+        before = steps_before(understood)
+        if before is None:
+            return None
+        _, spot = self.disambiguator.after(before)
+        entity = by_id.get(spot)
+        room = (spot if entity.kind == "room" else entity.room) if entity is not None else None
+        if room is None and not before:
+            room = str(self.facts().get("robot_room") or "") or None
+        return room
 
     def _on_the_way(self, request: str, options: Sequence[str]) -> list[str]:
         """The doors of `options` on the way to the places `request` names ("go to the

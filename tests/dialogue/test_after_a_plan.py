@@ -340,3 +340,21 @@ def test_put_it_down_after_leaving_a_room_is_in_the_room_next_to_it(session: Ses
     session.say("pick up the towel, leave the bathroom and put it down")
     assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
     assert session.facts()["objects"]["towel"] == "hallway"
+
+
+@pytest.mark.parametrize(("said", "room"), [
+    ("leave the room", "hallway"),
+    ("get out of this room", "hallway"),
+    ("go to the kitchen and leave the room", "kitchen"),
+])
+def test_leave_the_room_is_the_room_the_robot_is_in_then(
+        session: Session, said: str, room: str) -> None:
+    """It asked which of the rooms whose names end in 'room' (never the hallway it was in)."""
+    (reply,) = session.say(said)
+    assert reply.kind == "tree", reply.text
+    assert leaves(session)[-1] == f"leave_room({room})"
+
+
+def test_go_to_the_room_is_still_asked(session: Session) -> None:
+    (reply,) = session.say("go to the room")
+    assert reply.kind == "question"
