@@ -27,6 +27,9 @@ DRIVES = frozenset({"go_to"})
 #: Actions that take the robot out of a room to a next one it picks when it runs (so the
 #: plan no longer knows where the robot is).
 LEAVES = frozenset({"leave_room"})
+#: Actions that say what is in sight: at a closed container they open it first ("look
+#: in the fridge" listed the kitchen, not what is in the fridge).
+REPORTS = frozenset({"report_seen"})
 #: Actions that need the object within reach and seen.
 HANDLES = frozenset({"pick"})
 #: Actions done at their target: the robot goes there first if the plan has not.
@@ -290,6 +293,8 @@ class Disambiguator:
             state.seen.add(str(args.get("object", "")))
         elif name in LEAVES:
             before += self._way_out(str(args.get("room", "")), state)
+        elif name in REPORTS and state.at:
+            before += self._open_to_put_in(state.at, state)
         if before:
             self._repairs += 1
         return [*before, node]
@@ -447,7 +452,7 @@ class Disambiguator:
         return []
 
     def _open_to_put_in(self, container: str, state: _State) -> list[Node]:
-        """`open(container)` before putting a thing into it while it is closed."""
+        """`open(container)` before putting a thing into it or looking in it, while closed."""
         closed = self._facts_now.get("containers", {}).get(container) == "closed"
         if not closed or container in state.opened:
             return []

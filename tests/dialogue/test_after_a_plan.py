@@ -358,3 +358,11 @@ def test_leave_the_room_is_the_room_the_robot_is_in_then(
 def test_go_to_the_room_is_still_asked(session: Session) -> None:
     (reply,) = session.say("go to the room")
     assert reply.kind == "question"
+
+
+def test_look_in_the_fridge_opens_it_and_says_what_is_inside(session: Session) -> None:
+    """It went to the closed fridge and listed the kitchen, not the apple in the fridge."""
+    session.say("look in the fridge")
+    assert leaves(session)[-2:] == ["open(fridge)", "report_seen()"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert "the apple" in session.world.spoken()[-1]
