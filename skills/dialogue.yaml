@@ -216,6 +216,9 @@ words:
                  "what can you see now", "what is in sight", "what's in sight",
                  "what are you looking at", "do you see anything", "can you see anything",
                  "tell me what you see", "tell me what you can see", "describe what you see"]
+  # of those, the ones that are a step (report_seen) when said in a lesson (they were
+  # answered at once and the lesson went on without them)
+  see_step: ["tell me what you see", "tell me what you can see", "describe what you see"]
   why_question: ["why did you stop", "why did you fail", "why did that fail", "why did it fail",
                  "what happened", "what went wrong", "why didn't you finish",
                  "why did you not finish", "why couldn't you finish", "why couldn't you do it",

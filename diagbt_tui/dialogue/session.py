@@ -415,12 +415,19 @@ class Session(LiveEdits, PutRequests):
             escaped = self._escape(said)
             if escaped is not None:
                 return escaped
-            aside = self._answer_question(said, facts, small_talk=ASIDE_TALK)
+            aside = None if self._a_step_told(said) else self._answer_question(
+                said, facts, small_talk=ASIDE_TALK)
             return [Reply("info", aside)] if aside is not None else self._answer(said)
         if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
             return [Reply("info", self.phrases.say("no_question"))]
         answer = self._answer_question(said, facts)
         return [Reply("info", answer)] if answer is not None else self._dispatch(said)
+
+    def _a_step_told(self, said: str) -> bool:
+        """Words a lesson takes as a step, not a question to answer aside ("tell me what
+        you see" is report_seen while teaching "patrol the kitchen")."""
+        return (self.pending is not None and self.pending.kind == "teach"
+                and self.phrases.is_word("see_step", said))
 
     def _answer_question(self, said: str, facts: Mapping[str, Any],
                          small_talk: Sequence[str] = SMALL_TALK) -> str | None:

@@ -373,3 +373,18 @@ def test_saying_you_will_teach_a_known_step_says_it_is_known(session: Session) -
     (reply,) = session.say("let me teach you how to open the fridge")
     assert reply.text == "I already know how to open the fridge: just ask me."
     assert session.pending is None and learned(session) == set()
+
+
+@pytest.mark.parametrize("step", ["tell me what you see", "describe what you see"])
+def test_tell_me_what_you_see_in_a_lesson_is_a_step(session: Session, step: str) -> None:
+    """It was answered as a question ("I can't see anything I know from here.") and the
+    lesson went on without it."""
+    session.say("patrol the kitchen")
+    session.say("go to the kitchen")
+    (reply,) = session.say(step)
+    assert reply.kind == "question" and reply.text.startswith("OK.")
+    session.say("done")
+    session.say("yes")
+    patrol = session.store.get("patrol")
+    assert patrol is not None and patrol.tree is not None
+    assert [leaf.name for leaf in patrol.tree.leaves()] == ["go_to", "report_seen"]
