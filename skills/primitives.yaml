@@ -37,8 +37,9 @@ skills:
     description: leave a room for the room next to it
     synonyms: [get out of, go out of, step out of, walk out of, move out of, exit,
                head out of]
-    # "leave the kitchen" (a room and nothing more); "leave the cup on the table" puts it
-    patterns: ['^(?:leave|exit)(?= (?:the |this |that )?(?!(?:it|them|that|this|everything|all)$)[a-z]+(?: room)?$)']
+    # "leave the kitchen", "leave my bedroom" (a name of up to three words and nothing
+    # more); "leave the cup on the table" puts it, "leave the tv on" keeps it on
+    patterns: ['^(?:leave|exit)(?= (?:the |this |that |my |your |our )?(?!(?:it|them|that|this|everything|all)$)[a-z]+(?: [a-z]+){0,2}$)(?!.* (?:on|off|open|opened|closed|shut|here|there|alone|behind|down|up|out|away|outside|inside|running|switched on|switched off)$)(?!.* (?:on|in|at|by|with|for|to|into|onto|near|next|under|beside|from|and|or|then)\b)']
     examples: [leave the kitchen, get out of the bedroom, leave the room]
     preconditions: [battery_ok]
   - name: pick

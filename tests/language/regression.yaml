@@ -899,3 +899,11 @@
   tree: sequence(leave_room(room=bedroom), go_to(target=kitchen))
 - say: leave the cup on the coffee table
   tree: place(object=cup, target=coffee_table)
+# a room name of two words that does not end in "room" (an alias here, "master bedroom"
+# in another world): it read "leave" as put down ("that needs an object")
+- say: leave my bedroom
+  tree: leave_room(room=bedroom)
+- say: get out of the hallway area
+  tree: leave_room(room=hallway)
+- say: leave the tv switched on
+  tree: fallback(is_on(target=tv), switch_on(target=tv))
