@@ -193,7 +193,11 @@ words:
              "you there", "anybody there", "anyone there"]
   # (it said "a joke" out loud: "tell me X" is a step that says X)
   joke: ["tell me a joke", "tell a joke", "say something funny", "make me laugh",
-         "do you know any jokes", "know any jokes"]
+         "do you know any jokes", "know any jokes", "can you tell me a joke",
+         "could you tell me a joke", "would you tell me a joke", "please tell me a joke",
+         "tell me a joke please", "tell me another joke", "tell me another one",
+         "tell us a joke", "tell me a funny joke", "tell me something funny",
+         "do you know a joke", "say a joke", "got any jokes", "another joke"]
   wellbeing: ["how are you", "how are you doing", "how's it going", "how is it going",
               "are you ok", "are you okay", "are you alright", "are you all right", "you ok",
               "how do you feel"]

@@ -317,6 +317,12 @@ def test_yes_and_a_step_fix_while_teaching_are_not_steps_to_learn(session: Sessi
     ("what can you do", "I can go to places"),
     ("thanks", "You're welcome."),
     ("tell me a joke", "I'm better at fetching things than at jokes."),  # it said "a joke"
+    # it said "a joke" (or "another joke") out loud for each of these
+    ("can you tell me a joke?", "I'm better at fetching things than at jokes."),
+    ("please tell me a joke", "I'm better at fetching things than at jokes."),
+    ("tell me a joke please", "I'm better at fetching things than at jokes."),
+    ("tell me another joke", "I'm better at fetching things than at jokes."),
+    ("tell us a joke", "I'm better at fetching things than at jokes."),
 ])
 def test_small_talk_and_a_bare_verb_get_a_short_answer_and_no_lesson(
         session: Session, text: str, expected: str) -> None:
