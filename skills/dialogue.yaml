@@ -54,6 +54,9 @@ phrases:
   # "did you do it?", "are you done?" once a task ended
   done_yes: "Yes, I finished what you asked ({plan})."
   done_no: "No, I couldn't finish: {reason}."
+  # "did you pick up the cup?" with no task yet, or about steps the last task did not have
+  did_nothing_yet: "No: I haven't done anything yet."
+  not_in_last_task: "No, I didn't {plan} in my last task."
   # "what did you do?" once a task ended
   what_done: "I did what you asked: {plan}."
   things_there: "{things} {be} {where} {place}."

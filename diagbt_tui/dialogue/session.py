@@ -451,21 +451,30 @@ class Session(LiveEdits, PutRequests):
                        self.answers.devices_on(said, facts)):
             if answer is not None:
                 return answer
-        return self._did_it() if self._asks_about_last_task(said) else None
+        return self._about_a_past_step(said)
 
-    def _asks_about_last_task(self, said: str) -> bool:
+    def _about_a_past_step(self, said: str) -> str | None:
         """"did you close them?" after "close all the doors": a question whose rest is made
-        of the last task's steps (it was done as "close them", the bathroom door)."""
-        if self.running is None or not self.phrases.starts_with_word("did_you", said):
-            return False
+        of the last task's steps is answered by how it ended (it was done as "close them",
+        the bathroom door); one about other steps is a no (it did them: "did you pick up
+        the cup?" picked it up; with no task yet it said "I can't did you close them").
+        None when the rest is no task."""
+        if not self.phrases.starts_with_word("did_you", said):
+            return None
         text = normalise(said)
         start = next(w for w in self.phrases.words.get("did_you", ())
                      if text == w or text.startswith(w + " "))
         understood = self._understand(text[len(start):].strip(" ?"))
         tree = understood.tree if understood.kind == "tree" else None
-        steps = {leaf.name for leaf in self.running.spec.leaves()}
         asked = {leaf.name for leaf in tree.leaves()} if tree is not None else set()
-        return bool(asked) and asked <= steps
+        a_step = getattr(getattr(understood, "problem", None), "skill", "")
+        if self.running is None and (asked or a_step):  # "close them": of nothing yet
+            return self.phrases.say("did_nothing_yet")
+        if not asked or self.running is None:
+            return None
+        if asked <= {leaf.name for leaf in self.running.spec.leaves()}:
+            return self._did_it()
+        return self.phrases.say("not_in_last_task", plan=self.speaker.plan(tree))
 
     def _asks_doing(self, said: str) -> bool:
         """"are you charging?", "are you going to the kitchen?": a question about what the

@@ -944,3 +944,16 @@ def test_is_anything_on_names_the_devices_that_are(session: Session) -> None:
     session.say("turn on the tv")
     assert session.run_until_idle()
     assert session.say("did I leave anything on?")[0].text == "The tv is on."
+
+
+def test_did_you_about_a_step_of_no_task_is_answered_not_done(session: Session) -> None:
+    """"did you pick up the cup?" after switching on the tv went and picked it up, and with
+    no task yet "did you close them?" said "I can't did you close them"."""
+    (reply,) = session.say("did you close them?")
+    assert (reply.kind, reply.text) == ("info", "No: I haven't done anything yet.")
+    session.say("switch on the tv")
+    assert session.run_until_idle()
+    (reply,) = session.say("did you pick up the cup?")
+    assert (reply.kind, reply.text) == ("info", "No, I didn't pick up the cup in my last task.")
+    assert not session.busy and session.facts()["holding"] is None
+    assert session.say("did you switch it on?")[0].text.startswith("Yes, I finished")
