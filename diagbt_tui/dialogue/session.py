@@ -470,7 +470,7 @@ class Session(LiveEdits, PutRequests):
         a_step = getattr(getattr(understood, "problem", None), "skill", "")
         if self.running is None and (asked or a_step):  # "close them": of nothing yet
             return self.phrases.say("did_nothing_yet")
-        if not asked or self.running is None:
+        if tree is None or not asked or self.running is None:
             return None
         if asked <= {leaf.name for leaf in self.running.spec.leaves()}:
             return self._did_it()
