@@ -62,6 +62,8 @@ phrases:
   things_there: "{things} {be} {where} {place}."
   devices_on: "{things} {be} on."
   nothing_on: "Nothing is on."
+  things_open: "{things} {be} open."
+  nothing_open: "Nothing is open."
   nothing_there: "I don't know of anything {where} {place}."
 
   # --- questions (Q&A templates) ---------------------------------------------------------
@@ -191,6 +193,11 @@ words:
                 "is something on", "is there anything on", "are any devices on",
                 "did i leave anything on", "is everything off", "is everything switched off",
                 "what is on", "what's on", "what is switched on", "which devices are on"]
+  # whether any door or container is open (it asked "Is anything open what?")
+  anything_open: ["is anything open", "is anything still open", "is something open",
+                  "is there anything open", "did i leave anything open", "is everything closed",
+                  "is everything shut", "what is open", "what's open", "which doors are open",
+                  "are any doors open", "is any door open"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening", "are you there",
              "you there", "anybody there", "anyone there"]

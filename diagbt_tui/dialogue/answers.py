@@ -140,6 +140,18 @@ class Answers:
         return capitalised(self.phrases.say("devices_on", things=join_words(
             [self.speaker.the(d) for d in on]), be="is" if len(on) == 1 else "are"))
 
+    def open_things(self, said: str, facts: Mapping[str, Any]) -> str | None:
+        """"is anything open?": the doors and containers that are open, or that none is;
+        None for any other words."""
+        if not self.phrases.is_word("anything_open", said):
+            return None
+        opened = [t for group in ("doors", "containers")
+                  for t, state in (facts.get(group) or {}).items() if state == "open"]
+        if not opened:
+            return self.phrases.say("nothing_open")
+        return capitalised(self.phrases.say("things_open", things=join_words(
+            [self.speaker.the(t) for t in opened]), be="is" if len(opened) == 1 else "are"))
+
     def _where_one(self, entity: Entity, facts: Mapping[str, Any]) -> str | None:
         """"the keys are on the shoe rack", "I'm holding the keys", "I don't know where the
         phone is"."""

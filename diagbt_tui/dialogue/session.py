@@ -448,7 +448,8 @@ class Session(LiveEdits, PutRequests):
                        self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts),
-                       self.answers.devices_on(said, facts)):
+                       self.answers.devices_on(said, facts),
+                       self.answers.open_things(said, facts)):
             if answer is not None:
                 return answer
         return self._about_a_past_step(said)

@@ -957,3 +957,12 @@ def test_did_you_about_a_step_of_no_task_is_answered_not_done(session: Session) 
     assert (reply.kind, reply.text) == ("info", "No, I didn't pick up the cup in my last task.")
     assert not session.busy and session.facts()["holding"] is None
     assert session.say("did you switch it on?")[0].text.startswith("Yes, I finished")
+
+
+def test_is_anything_open_names_the_open_doors_and_containers(session: Session) -> None:
+    """It asked "Is anything open what?", as "is anything on?" did before."""
+    (reply,) = session.say("is anything open?")
+    assert reply.text == "The kitchen door and the living room door are open."
+    session.say("close the kitchen door and the living room door")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.say("is anything open?")[0].text == "Nothing is open."
