@@ -123,6 +123,9 @@ class LeaveRoom(GoTo):
         super().initialise()
 
     def start(self, room: str) -> None:
+        if self.world.kind(room) != "room":
+            self._reason = f"{self.world.name(room)} is not a room"
+            return
         if self.world.robot_room != room:
             self._outside = f"I am not in {self.world.name(room)}"
             return

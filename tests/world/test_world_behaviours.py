@@ -385,3 +385,9 @@ def test_leave_room_goes_to_the_next_room_by_an_open_way(world: World) -> None:
     assert world.robot_room == "bedroom"
     stuck = run_tree(world, action("leave_room", room="bedroom"), 10)
     assert stuck.failed is not None and stuck.failed.feedback == "the bedroom door is closed"
+
+
+def test_leave_room_of_a_thing_that_is_no_room_fails(world: World) -> None:
+    """A hand-written or imported tree's leave_room(room=cup) said it was done."""
+    result = run_tree(world, action("leave_room", room="cup"), 5)
+    assert result.failed is not None and result.failed.feedback == "the cup is not a room"
