@@ -105,6 +105,7 @@ phrases:
   teach_nested: "I don't know how to {what} either. What are its steps? (say 'done' when finished)"
   teach_more: "OK. What next? (say 'done' when that's all)"
   teach_known: "I already know how to {what}: just ask me."
+  teach_what: "What should I learn? Say it with the task, like 'let me teach you how to make tea'."
   teach_need_step: "I need at least one step. Tell me what to do first, or say 'never mind'."
   teach_too_deep: "That's too many new things at once. Say that step another way, 'skip' it, or 'never mind'."
   teach_step_unclear: "I didn't understand the step '{text}'. Say it another way, or 'skip'."

@@ -576,6 +576,8 @@ class Session(LiveEdits, PutRequests):
         back = self._put_back(rest)
         if back is not None:
             return replies + back
+        if self.phrases.is_word("teach_intro", rest):  # "let me teach you how to", no more
+            return replies + [Reply("info", self.phrases.say("teach_what"))]
         taught = self._lesson_said(rest)
         if taught is not None:  # "let me teach you how to make tea"
             if self._understand(taught).kind == "tree":

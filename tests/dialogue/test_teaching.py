@@ -388,3 +388,12 @@ def test_tell_me_what_you_see_in_a_lesson_is_a_step(session: Session, step: str)
     patrol = session.store.get("patrol")
     assert patrol is not None and patrol.tree is not None
     assert [leaf.name for leaf in patrol.tree.leaves()] == ["go_to", "report_seen"]
+
+
+@pytest.mark.parametrize("said", ["let me teach you how to", "I want to teach you to"])
+def test_a_lesson_intro_with_nothing_after_it_asks_what_to_learn(
+        session: Session, said: str) -> None:
+    """It began a lesson of "let you teach you how to"."""
+    (reply,) = session.say(said)
+    assert reply.kind == "info" and "like 'let me teach you how to make tea'" in reply.text
+    assert session.pending is None and not session.teacher.active
