@@ -54,11 +54,16 @@ phrases:
   # "did you do it?", "are you done?" once a task ended
   done_yes: "Yes, I finished what you asked ({plan})."
   done_no: "No, I couldn't finish: {reason}."
+  # "did you pick up the cup?" with no task yet, or about steps the last task did not have
+  did_nothing_yet: "No: I haven't done anything yet."
+  not_in_last_task: "No, I didn't {plan} in my last task."
   # "what did you do?" once a task ended
   what_done: "I did what you asked: {plan}."
   things_there: "{things} {be} {where} {place}."
   devices_on: "{things} {be} on."
   nothing_on: "Nothing is on."
+  things_open: "{things} {be} open."
+  nothing_open: "Nothing is open."
   nothing_there: "I don't know of anything {where} {place}."
 
   # --- questions (Q&A templates) ---------------------------------------------------------
@@ -100,6 +105,7 @@ phrases:
   teach_nested: "I don't know how to {what} either. What are its steps? (say 'done' when finished)"
   teach_more: "OK. What next? (say 'done' when that's all)"
   teach_known: "I already know how to {what}: just ask me."
+  teach_what: "What should I learn? Say it with the task, like 'let me teach you how to make tea'."
   teach_need_step: "I need at least one step. Tell me what to do first, or say 'never mind'."
   teach_too_deep: "That's too many new things at once. Say that step another way, 'skip' it, or 'never mind'."
   teach_step_unclear: "I didn't understand the step '{text}'. Say it another way, or 'skip'."
@@ -183,23 +189,26 @@ words:
                "is there anything in", "anything on", "what do we have in",
                "tell me what is on", "tell me what's on", "tell me what is in",
                "tell me what's in", "can you tell me what is on", "can you tell me what is in"]
-  # leaving the room the robot is in ("leave the room", "get out of here"): said with
-  # the room's name before it is understood (it asked which room, among those called rooms)
-  leave_here: ["leave the room", "leave this room", "leave here", "exit the room",
-               "exit this room", "get out of the room", "get out of this room",
-               "get out of here", "go out of the room", "go out of this room",
-               "step out of the room", "walk out of the room", "leave the room you are in"]
   # whether any device is on (it asked "Is anything on what?")
   anything_on: ["is anything on", "is anything still on", "is anything switched on",
                 "is something on", "is there anything on", "are any devices on",
                 "did i leave anything on", "is everything off", "is everything switched off",
                 "what is on", "what's on", "what is switched on", "which devices are on"]
+  # whether any door or container is open (it asked "Is anything open what?")
+  anything_open: ["is anything open", "is anything still open", "is something open",
+                  "is there anything open", "did i leave anything open", "is everything closed",
+                  "is everything shut", "what is open", "what's open", "which doors are open",
+                  "are any doors open", "is any door open"]
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening", "are you there",
              "you there", "anybody there", "anyone there"]
   # (it said "a joke" out loud: "tell me X" is a step that says X)
   joke: ["tell me a joke", "tell a joke", "say something funny", "make me laugh",
-         "do you know any jokes", "know any jokes"]
+         "do you know any jokes", "know any jokes", "can you tell me a joke",
+         "could you tell me a joke", "would you tell me a joke", "please tell me a joke",
+         "tell me a joke please", "tell me another joke", "tell me another one",
+         "tell us a joke", "tell me a funny joke", "tell me something funny",
+         "do you know a joke", "say a joke", "got any jokes", "another joke"]
   wellbeing: ["how are you", "how are you doing", "how's it going", "how is it going",
               "are you ok", "are you okay", "are you alright", "are you all right", "you ok",
               "how do you feel"]
@@ -222,6 +231,9 @@ words:
                  "what can you see now", "what is in sight", "what's in sight",
                  "what are you looking at", "do you see anything", "can you see anything",
                  "tell me what you see", "tell me what you can see", "describe what you see"]
+  # of those, the ones that are a step (report_seen) when said in a lesson (they were
+  # answered at once and the lesson went on without them)
+  see_step: ["tell me what you see", "tell me what you can see", "describe what you see"]
   why_question: ["why did you stop", "why did you fail", "why did that fail", "why did it fail",
                  "what happened", "what went wrong", "why didn't you finish",
                  "why did you not finish", "why couldn't you finish", "why couldn't you do it",
@@ -238,6 +250,10 @@ words:
                   "have you done it", "are you done yet", "did it go well"]
   # "close the door behind you": the last door on the way there (it asked which of two)
   behind: ["behind you", "behind yourself", "after you"]
+  # "leave the room": among rooms, the one the plan has the robot in then (it asked which
+  # of the rooms whose names end in "room"); "go to the room" is still asked
+  this_room: ["the room", "this room", "the current room", "the room you are in",
+              "the room you're in"]
   # "let me teach you how to make tea": a lesson of what follows, begun at once (it was
   # taught as "let you teach you how to make tea")
   teach_intro: ["let me teach you how to", "let me teach you to", "let me show you how to",

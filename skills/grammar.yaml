@@ -104,6 +104,9 @@ rewrites:
   # stopping at a place on the way is going there (it checked "I'm at the couch")
   "stop at": "go to"
   "stop by": "go to"
+  # leaving "here" is leaving the room the robot is in (it asked "Get out of here what?")
+  "get out of here": "get out of this room"
+  "go out of here": "go out of this room"
   # going next to a place is going there (it checked "I'm at the couch")
   "go near": "go to"
   "go close to": "go to"

@@ -24,6 +24,12 @@ from diagbt_tui.memory.skill import Skill
 
 #: Actions whose target the robot drives to (a closed door on the way is a repair).
 DRIVES = frozenset({"go_to"})
+#: Actions that take the robot out of a room to a next one it picks when it runs (so the
+#: plan no longer knows where the robot is).
+LEAVES = frozenset({"leave_room"})
+#: Actions that say what is in sight: at a closed container they open it first ("look
+#: in the fridge" listed the kitchen, not what is in the fridge).
+REPORTS = frozenset({"report_seen"})
 #: Actions that need the object within reach and seen.
 HANDLES = frozenset({"pick"})
 #: Actions done at their target: the robot goes there first if the plan has not.
@@ -285,6 +291,10 @@ class Disambiguator:
             before += self._approach(DOCK, state)
         elif name == "look_for":
             state.seen.add(str(args.get("object", "")))
+        elif name in LEAVES:
+            before += self._way_out(str(args.get("room", "")), state)
+        elif name in REPORTS and state.at:
+            before += self._open_to_put_in(state.at, state)
         if before:
             self._repairs += 1
         return [*before, node]
@@ -356,6 +366,8 @@ class Disambiguator:
                 state.at = target if not target.startswith("{") else None
             elif leaf.name == "open":
                 state.opened.add(str(values.get("target", "")))
+            elif leaf.name in LEAVES:
+                state.at = UNKNOWN_PLACE
 
     # --- the checks themselves ---------------------------------------------------------
     def _reach(self, thing: str, node_id: str) -> None:
@@ -397,6 +409,28 @@ class Disambiguator:
         state.at = target
         return [*steps, action("go_to", target=target)]
 
+    def _way_out(self, room: str, state: _State) -> list[Node]:
+        """Leaving `room` the plan has the robot in: every way out shut opens its first
+        door (as a drive opens a closed door on its way; else it failed with "the bathroom
+        door is closed"), and afterwards the robot is somewhere next to it ("go to the stove,
+        leave the kitchen and switch on the stove" goes back to the stove): in the one room
+        next to it, or where the run picks among several. Out of it already, the step does
+        nothing and the robot stays."""
+        inside = None if state.at == UNKNOWN_PLACE else self._room_of(state.at)
+        if inside is not None and inside != room:
+            return []
+        steps: list[Node] = []
+        opened = self._opened(state)
+        links = [(a, b, door) for a, b, door in self._links() if room in (a, b)]
+        doors = [door for _, _, door in links]
+        if inside == room and doors and all(d is not None and not opened.get(d) for d in doors):
+            door = str(doors[0])
+            state.opened.add(door)
+            steps = [action("go_to", target=door), action("open", target=door)]
+        nexts = {b if a == room else a for a, b, _ in links}
+        state.at = nexts.pop() if len(nexts) == 1 else UNKNOWN_PLACE
+        return steps
+
     def _open_doors(self, target: str, state: _State) -> list[Node]:
         steps: list[Node] = []
         for door in self._doors(target):
@@ -418,7 +452,7 @@ class Disambiguator:
         return []
 
     def _open_to_put_in(self, container: str, state: _State) -> list[Node]:
-        """`open(container)` before putting a thing into it while it is closed."""
+        """`open(container)` before putting a thing into it or looking in it, while closed."""
         closed = self._facts_now.get("containers", {}).get(container) == "closed"
         if not closed or container in state.opened:
             return []

@@ -53,7 +53,7 @@ from diagbt_tui.dialogue.phrases import (
     load_phrases,
     normalise,
 )
-from diagbt_tui.dialogue.putting import PutRequests
+from diagbt_tui.dialogue.putting import PutRequests, steps_before
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
@@ -71,6 +71,7 @@ from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.grammar import load_grammar
 from diagbt_tui.language.merger import EditOp, Merger
+from diagbt_tui.language.parser import normalise as parser_normalise
 from diagbt_tui.language.references import tokens
 from diagbt_tui.language.templates import duration
 from diagbt_tui.memory.skill import Skill
@@ -415,12 +416,19 @@ class Session(LiveEdits, PutRequests):
             escaped = self._escape(said)
             if escaped is not None:
                 return escaped
-            aside = self._answer_question(said, facts, small_talk=ASIDE_TALK)
+            aside = None if self._a_step_told(said) else self._answer_question(
+                said, facts, small_talk=ASIDE_TALK)
             return [Reply("info", aside)] if aside is not None else self._answer(said)
         if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
             return [Reply("info", self.phrases.say("no_question"))]
         answer = self._answer_question(said, facts)
         return [Reply("info", answer)] if answer is not None else self._dispatch(said)
+
+    def _a_step_told(self, said: str) -> bool:
+        """Words a lesson takes as a step, not a question to answer aside ("tell me what
+        you see" is report_seen while teaching "patrol the kitchen")."""
+        return (self.pending is not None and self.pending.kind == "teach"
+                and self.phrases.is_word("see_step", said))
 
     def _answer_question(self, said: str, facts: Mapping[str, Any],
                          small_talk: Sequence[str] = SMALL_TALK) -> str | None:
@@ -441,24 +449,34 @@ class Session(LiveEdits, PutRequests):
                        self.answers.where(said, self.entities, facts),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts),
-                       self.answers.devices_on(said, facts)):
+                       self.answers.devices_on(said, facts),
+                       self.answers.open_things(said, facts)):
             if answer is not None:
                 return answer
-        return self._did_it() if self._asks_about_last_task(said) else None
+        return self._about_a_past_step(said)
 
-    def _asks_about_last_task(self, said: str) -> bool:
+    def _about_a_past_step(self, said: str) -> str | None:
         """"did you close them?" after "close all the doors": a question whose rest is made
-        of the last task's steps (it was done as "close them", the bathroom door)."""
-        if self.running is None or not self.phrases.starts_with_word("did_you", said):
-            return False
+        of the last task's steps is answered by how it ended (it was done as "close them",
+        the bathroom door); one about other steps is a no (it did them: "did you pick up
+        the cup?" picked it up; with no task yet it said "I can't did you close them").
+        None when the rest is no task."""
+        if not self.phrases.starts_with_word("did_you", said):
+            return None
         text = normalise(said)
         start = next(w for w in self.phrases.words.get("did_you", ())
                      if text == w or text.startswith(w + " "))
         understood = self._understand(text[len(start):].strip(" ?"))
         tree = understood.tree if understood.kind == "tree" else None
-        steps = {leaf.name for leaf in self.running.spec.leaves()}
         asked = {leaf.name for leaf in tree.leaves()} if tree is not None else set()
-        return bool(asked) and asked <= steps
+        a_step = getattr(getattr(understood, "problem", None), "skill", "")
+        if self.running is None and (asked or a_step):  # "close them": of nothing yet
+            return self.phrases.say("did_nothing_yet")
+        if tree is None or not asked or self.running is None:
+            return None
+        if asked <= {leaf.name for leaf in self.running.spec.leaves()}:
+            return self._did_it()
+        return self.phrases.say("not_in_last_task", plan=self.speaker.plan(tree))
 
     def _asks_doing(self, said: str) -> bool:
         """"are you charging?", "are you going to the kitchen?": a question about what the
@@ -547,18 +565,6 @@ class Session(LiveEdits, PutRequests):
         return [Reply("info", self.phrases.say("nevermind" if had else "nothing_to_cancel"))]
 
     # --- new tasks -------------------------------------------------------------------------
-    def _leaving_here(self, text: str) -> str:
-        """"leave the room", "get out of here" as the first step: said with the name of the
-        room the robot is in (the language layer does not know where the robot is; after
-        another step, "go to the kitchen and leave the room", it is asked which room)."""
-        room = self.facts().get("robot_room")
-        said = normalise(text)
-        said = said[len("please "):] if said.startswith("please ") else said
-        for phrase in sorted(self.phrases.words.get("leave_here", ()), key=len, reverse=True):
-            if room and (said == phrase or said.startswith(phrase + " ")):
-                return f"leave {self.speaker.the(room)}{said[len(phrase):]}"
-        return text
-
     def _new_task(self, text: str, answered: set[tuple[str, str]] | None = None) -> list[Reply]:
         replies: list[Reply] = []
         rest, habits = self.merger.split_habits(text)
@@ -571,6 +577,8 @@ class Session(LiveEdits, PutRequests):
         back = self._put_back(rest)
         if back is not None:
             return replies + back
+        if self.phrases.is_word("teach_intro", rest):  # "let me teach you how to", no more
+            return replies + [Reply("info", self.phrases.say("teach_what"))]
         taught = self._lesson_said(rest)
         if taught is not None:  # "let me teach you how to make tea"
             if self._understand(taught).kind == "tree":
@@ -582,7 +590,6 @@ class Session(LiveEdits, PutRequests):
         if lesson is not None:
             self.pending = Pending("teach", rest)
             return replies + [Reply("question", self.teacher.start(rest, lesson).text)]
-        rest = self._leaving_here(rest)
         understood = self._understand(rest)
         kind = understood.kind
         if kind == "tree" and understood.tree is not None:
@@ -711,6 +718,13 @@ class Session(LiveEdits, PutRequests):
             said = resolve.substitute(request, about, self._name_of(options[0]))
             if said != request:
                 return self._dispatch(said)
+        here = self._room_meant(understood, about, options)
+        if here is not None:  # "leave the room": the one the robot is in then
+            # "get out of here" says "this room" only once rewritten (skills/grammar.yaml)
+            for words in (request, parser_normalise(request, self._understander.grammar)):
+                said = resolve.substitute(words, about, self._name_of(here))
+                if said != words:
+                    return self._dispatch(said)
         on_way = self._on_the_way(request, options)
         if len(on_way) == 1:  # "go to the bedroom and close the door behind you"
             said = resolve.substitute(request, about, self._name_of(on_way[0]))
@@ -722,6 +736,30 @@ class Session(LiveEdits, PutRequests):
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply("question", text, labels, options)]
+
+    def _room_meant(self, understood: Any, about: str, options: Sequence[str]) -> str | None:
+        """Among rooms, the phrase book's `this_room` ("leave the room", "get out of this
+        room") is the room the plan has the robot in at that step (it asked which of the
+        rooms whose names end in "room", never the hallway it was in); None for other
+        words, a drive to a room ("go to the room" is still asked), or a place the plan
+        cannot tell (after leaving a room for one of several)."""
+        by_id = {e.id: e for e in self.entities}
+        if (normalise(about) not in self.phrases.words.get("this_room", ()) or not options
+                or any(getattr(by_id.get(o), "kind", "") != "room" for o in options)):
+            return None
+        drive = self._understander.grammar.room_step()
+        skill = getattr(getattr(understood, "problem", None), "skill", "")
+        if drive is not None and skill == drive[0]:
+            return None
+        before = steps_before(understood)
+        if before is None:
+            return None
+        _, spot = self.disambiguator.after(before)
+        entity = by_id.get(spot)
+        room = (spot if entity.kind == "room" else entity.room) if entity is not None else None
+        if room is None and not before:
+            room = str(self.facts().get("robot_room") or "") or None
+        return room
 
     def _on_the_way(self, request: str, options: Sequence[str]) -> list[str]:
         """The doors of `options` on the way to the places `request` names ("go to the

@@ -310,3 +310,59 @@ def test_then_a_thing_the_user_has_is_said_and_not_added_to_fail(session: Sessio
     assert reply.text == "You have the cup: I can't take things from a person."
     assert session.tree == before
     assert session.run_until_idle() and session.status == "SUCCESS"
+
+
+def test_leaving_a_room_whose_door_is_closed_opens_it(session: Session) -> None:
+    """It failed with "the bathroom door is closed", where a drive opens it."""
+    session.say("go to the bathroom")
+    assert session.run_until_idle()
+    session.say("close the bathroom door")
+    assert session.run_until_idle() and session.facts()["doors"]["bathroom_door"] == "closed"
+    session.say("leave the bathroom")
+    assert leaves(session)[-3:] == ["go_to(bathroom_door)", "open(bathroom_door)",
+                                    "leave_room(bathroom)"]
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert session.facts()["robot_room"] == "hallway"
+
+
+def test_a_step_after_leaving_a_room_goes_back_to_its_thing(session: Session) -> None:
+    """After leave_room the plan still had the robot at the stove: it failed with "I am
+    not at the stove"."""
+    session.say("go to the stove, leave the kitchen and switch on the stove")
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert session.facts()["devices"]["stove"] == "on"
+
+
+def test_put_it_down_after_leaving_a_room_is_in_the_room_next_to_it(session: Session) -> None:
+    """It drove back and put the towel where it was before leaving."""
+    session.say("go to the bathroom")
+    assert session.run_until_idle()
+    session.say("pick up the towel, leave the bathroom and put it down")
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert session.facts()["objects"]["towel"] == "hallway"
+
+
+@pytest.mark.parametrize(("said", "room"), [
+    ("leave the room", "hallway"),
+    ("get out of this room", "hallway"),
+    ("go to the kitchen and leave the room", "kitchen"),
+])
+def test_leave_the_room_is_the_room_the_robot_is_in_then(
+        session: Session, said: str, room: str) -> None:
+    """It asked which of the rooms whose names end in 'room' (never the hallway it was in)."""
+    (reply,) = session.say(said)
+    assert reply.kind == "tree", reply.text
+    assert leaves(session)[-1] == f"leave_room({room})"
+
+
+def test_go_to_the_room_is_still_asked(session: Session) -> None:
+    (reply,) = session.say("go to the room")
+    assert reply.kind == "question"
+
+
+def test_look_in_the_fridge_opens_it_and_says_what_is_inside(session: Session) -> None:
+    """It went to the closed fridge and listed the kitchen, not the apple in the fridge."""
+    session.say("look in the fridge")
+    assert leaves(session)[-2:] == ["open(fridge)", "report_seen()"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert "the apple" in session.world.spoken()[-1]

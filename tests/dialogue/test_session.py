@@ -330,6 +330,12 @@ def test_yes_and_a_step_fix_while_teaching_are_not_steps_to_learn(session: Sessi
     ("what can you do", "I can go to places"),
     ("thanks", "You're welcome."),
     ("tell me a joke", "I'm better at fetching things than at jokes."),  # it said "a joke"
+    # it said "a joke" (or "another joke") out loud for each of these
+    ("can you tell me a joke?", "I'm better at fetching things than at jokes."),
+    ("please tell me a joke", "I'm better at fetching things than at jokes."),
+    ("tell me a joke please", "I'm better at fetching things than at jokes."),
+    ("tell me another joke", "I'm better at fetching things than at jokes."),
+    ("tell us a joke", "I'm better at fetching things than at jokes."),
 ])
 def test_small_talk_and_a_bare_verb_get_a_short_answer_and_no_lesson(
         session: Session, text: str, expected: str) -> None:
@@ -967,6 +973,24 @@ def test_leaving_the_room_is_the_room_the_robot_is_in(session: Session, said: st
     assert session.facts()["robot_room"] != "hallway"
 
 
-def test_leaving_the_room_after_another_step_asks_which(session: Session) -> None:
-    (answer,) = session.say("go to the kitchen and then leave the room")
-    assert answer.kind == "question"  # not the hallway it is in now
+
+def test_did_you_about_a_step_of_no_task_is_answered_not_done(session: Session) -> None:
+    """"did you pick up the cup?" after switching on the tv went and picked it up, and with
+    no task yet "did you close them?" said "I can't did you close them"."""
+    (reply,) = session.say("did you close them?")
+    assert (reply.kind, reply.text) == ("info", "No: I haven't done anything yet.")
+    session.say("switch on the tv")
+    assert session.run_until_idle()
+    (reply,) = session.say("did you pick up the cup?")
+    assert (reply.kind, reply.text) == ("info", "No, I didn't pick up the cup in my last task.")
+    assert not session.busy and session.facts()["holding"] is None
+    assert session.say("did you switch it on?")[0].text.startswith("Yes, I finished")
+
+
+def test_is_anything_open_names_the_open_doors_and_containers(session: Session) -> None:
+    """It asked "Is anything open what?", as "is anything on?" did before."""
+    (reply,) = session.say("is anything open?")
+    assert reply.text == "The kitchen door and the living room door are open."
+    session.say("close the kitchen door and the living room door")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.say("is anything open?")[0].text == "Nothing is open."
