@@ -13,7 +13,7 @@ Every word comes from the phrase book (skills/dialogue.yaml) through the plan sp
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -34,19 +34,28 @@ class Answers:
     speaker: PlanSpeaker
     not_plurals: frozenset[str] = frozenset()  # "where are my glasses?" asks for no glass
 
-    def yes_or_no(self, tree: Node, snap: Snapshot) -> str | None:
+    def yes_or_no(self, tree: Node, snap: Snapshot,
+                  ask: Callable[[Node], Status] | None = None) -> str | None:
         """The answer to a plan of checks only, or of steps that end in checks ("go check
         the stove": "No, the stove is off.", not "I couldn't finish"), from the statuses in
-        `snap`; None for any other plan, one still running, or one whose steps failed."""
+        `snap`; None for any other plan, one still running, or one whose steps failed.
+        `ask` reads a check the plan never reached once one had failed ("check the stove
+        and the tv": "No, the stove is off and the tv is off.", not the stove alone)."""
         checks = _checks(tree, "0") or _last_checks(tree)
         if not checks or any(self.speaker.state(c) is None for c, _ in checks):
             return None
         by_id = snap.by_id()
+        found: list[str] = []
         for check, node_id in checks:
             state = by_id.get(node_id)
-            if state is not None and state.status is Status.FAILURE:
+            status = state.status if state is not None else Status.INVALID
+            if status is Status.INVALID and found and ask is not None:
+                status = ask(check)
+            if status is Status.FAILURE:
                 other = check.child if check.type is NodeType.INVERTER else inverter(check)
-                return self.phrases.say("answer_no", state=self.speaker.state(other))
+                found.append(self.speaker.state(other) or "")
+        if found:
+            return self.phrases.say("answer_no", state=join_words(found))
         if snap.status is not Status.SUCCESS:
             return None
         said = join_words([self.speaker.state(c) or "" for c, _ in checks])

@@ -258,7 +258,8 @@ class Session(LiveEdits, PutRequests):
         self._reported = True
         assert self.running is not None
         snap = self._snapshot or self.running.snapshot()
-        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
+        answer = None if self.tree is None else self.answers.yes_or_no(
+            self.tree, snap, self._check_now)
         if answer is not None:  # "is the tv on?": "No, the tv is off."
             self.events.append(Reply("info", answer))
             return
@@ -644,6 +645,13 @@ class Session(LiveEdits, PutRequests):
         if rest is None:
             return [said]
         return [said, *self._plan(rest.tree, request, answered)]
+
+    def _check_now(self, check: Node) -> Status:
+        """A check ticked once in a tree of its own (it only reads the world)."""
+        try:
+            return self.engine.load(check).tick().status
+        except DiagbtError:
+            return Status.INVALID
 
     def _answer_aside(self, tree: Node) -> str | None:
         """"is the tv on?" while a task runs: the checks ticked once in a tree of their

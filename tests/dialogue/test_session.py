@@ -994,3 +994,17 @@ def test_is_anything_open_names_the_open_doors_and_containers(session: Session) 
     session.say("close the kitchen door and the living room door")
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.say("is anything open?")[0].text == "Nothing is open."
+
+
+def test_checking_two_things_answers_for_each(session: Session) -> None:
+    """"check the stove and the tv" with both off said only "No, the stove is off." (the
+    sequence of checks stops at the first that fails; the tv was never looked at)."""
+    session.say("check the stove and the tv")
+    assert session.run_until_idle()
+    assert [r.text for r in session.pop_events()] == ["No, the stove is off and the tv is off."]
+    session.say("turn on the tv")
+    assert session.run_until_idle()
+    session.pop_events()
+    session.say("check the stove and the tv")
+    assert session.run_until_idle()
+    assert [r.text for r in session.pop_events()] == ["No, the stove is off."]
