@@ -462,7 +462,7 @@ def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str
     ("are the keys on the shoe rack?", "Yes, the keys are on the shoe rack."),
     ("is the fridge closed?", "Yes, the fridge is not open."),
     ("can you see the keys?", "No, I can't see the keys."),
-    ("are all the doors closed?", "No, the kitchen door is open."),
+    ("are all the doors closed?", "No, the kitchen door is open and the living room door is open."),
     # steps that end in a check are answered too (it said "I couldn't finish: the stove
     # is off.", and first only checked from the hallway)
     ("go check on the stove", "No, the stove is off."),
