@@ -93,7 +93,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         self._busy = False
         self._owed = 0.0  # sim seconds the 60 Hz timer still owes the world
         self._last_frame = time.perf_counter()
-        self._last_said: str | None = None  # the world's last utterance already shown
+        self._spoken = 0  # how many of the world's utterances the chat has shown
         self.player: Any = None  # a replay.TranscriptPlayer when replaying visibly
         self.mount_seconds: float | None = None
         self._welcomed = False
@@ -328,10 +328,10 @@ class DiagbtApp(ActionsMixin, App[int]):
         view = self.world.view()
         self.world_map.show(view)
         self.seen.show(view)
-        said = getattr(view, "said", None)
-        if said and said != self._last_said:
+        said, spoken = getattr(view, "said", None), getattr(view, "spoken", 0)
+        if said and spoken > self._spoken:  # "I can see the cup." twice is shown twice
             self.chat.add_robot(f'(says aloud) "{said}"', "speech")
-        self._last_said = said
+        self._spoken = spoken
 
     def _status(self) -> StatusInfo:
         facts = port.world_facts(self.world)

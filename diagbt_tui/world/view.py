@@ -38,6 +38,7 @@ class WorldView:
     path: tuple[Point, ...]
     visible: frozenset[str]
     said: str | None
+    spoken: int = 0  # how many times it has spoken: the same words said again are new
 
 
 def snapshot(world: World) -> WorldView:
@@ -74,4 +75,5 @@ def snapshot(world: World) -> WorldView:
         path=world.planned_path(),
         visible=s.visible,
         said=s.said[-1] if s.said else None,
+        spoken=len(s.said),
     )

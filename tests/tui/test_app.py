@@ -232,6 +232,10 @@ async def test_what_the_robot_says_aloud_appears_in_the_chat(app: DiagbtApp) -> 
         await say(pilot, "say hello")
         await run_until_idle(pilot, limit=30.0)
         assert '(says aloud) "hello"' in _chat_text(app), _chat_text(app)
+        await say(pilot, "say hello")  # the same words again were not shown
+        await run_until_idle(pilot, limit=30.0)
+        await settle(pilot)
+        assert _chat_text(app).count('(says aloud) "hello"') == 2, _chat_text(app)
 
 
 async def test_reset_starts_the_world_and_the_conversation_again(app: DiagbtApp) -> None:
