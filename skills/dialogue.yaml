@@ -89,6 +89,8 @@ phrases:
   nothing_left: "OK. That leaves nothing to do."
   cant_do: "I can't {what}. I can {abilities}. Shall I learn it? (say yes and teach me, or no)"
   holding_other: "I'm holding {held}. Shall I put {held:it} down first?"
+  # the plan's own earlier step will have it in the gripper ("get the keys and the remote")
+  holding_other_then: "I can hold one thing at a time, and I'll be holding {held} by then. Shall I put {held:it} down first?"
   unknown_place: "I don't know where {thing} is. Shall I look for {thing:it}?"
   yes_no: "Please say yes or no (or 'never mind')."
   wont_then: "OK, I won't {what}."

@@ -829,7 +829,9 @@ class Session(LiveEdits, PutRequests):
                                answered=set(answered))
         thing = self.speaker.the(conflict.subject)
         if conflict.kind == "holding_other":
-            text = self.phrases.say("holding_other", held=self.speaker.the(conflict.held))
+            now = self.facts().get("holding") == conflict.held  # or a step before picks it
+            text = self.phrases.say("holding_other" if now else "holding_other_then",
+                                    held=self.speaker.the(conflict.held))
         else:
             text = self.phrases.say("unknown_place", thing=thing)
         return [_yes_no(text)]

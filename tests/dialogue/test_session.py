@@ -1008,3 +1008,17 @@ def test_checking_two_things_answers_for_each(session: Session) -> None:
     session.say("check the stove and the tv")
     assert session.run_until_idle()
     assert [r.text for r in session.pop_events()] == ["No, the stove is off."]
+
+
+def test_a_second_thing_to_hold_is_asked_about_as_the_plan_will_be(session: Session) -> None:
+    """"get the keys and the remote" asked "I'm holding the keys." while its gripper was
+    empty: the plan's first step picks them up."""
+    (question,) = session.say("get the keys and the remote")
+    assert question.text == ("I can hold one thing at a time, and I'll be holding the keys by "
+                             "then. Shall I put them down first?")
+    session.say("no")
+    session.say("go to the counter and pick up the bowl")
+    session.run_until_idle()
+    session.pop_events()
+    (question,) = session.say("pick up the cup")
+    assert question.text == "I'm holding the bowl. Shall I put it down first?"
