@@ -1083,13 +1083,22 @@ class Session(LiveEdits, PutRequests):
                 return said
             return said + self._plan(new, pending.request, answered)
         if conflict.kind == "holding_other":
-            spot = self.disambiguator.put_down_spot()
+            spot = self._spot_at(tree, conflict.node_id)
             before = [action("place", object=conflict.held, target=spot)]
         else:
             before = [self.disambiguator.search_plan(
                 conflict.subject, self._rooms_in_order(said_in=pending.request))]
         new_tree = _replace(tree, conflict.node_id, sequence(*before, node))
         return self._plan(new_tree, pending.request, answered)
+
+    def _spot_at(self, tree: Node, node_id: str) -> str:
+        """Where the robot is when the plan reaches `node_id`: after the top steps before
+        it ("get the keys and the remote" puts the keys down where it picked them up; it
+        drove back to where it stood when asked)."""
+        top = node_id.split(".")[1:2]
+        if tree.type is NodeType.SEQUENCE and top and top[0].isdigit():
+            return self.disambiguator.after(tree.children[:int(top[0])])[1]
+        return self.disambiguator.put_down_spot()
 
     def _teach_answer(self, text: str) -> list[Reply]:
         pending = self.pending

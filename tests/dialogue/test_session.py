@@ -1016,7 +1016,14 @@ def test_a_second_thing_to_hold_is_asked_about_as_the_plan_will_be(session: Sess
     (question,) = session.say("get the keys and the remote")
     assert question.text == ("I can hold one thing at a time, and I'll be holding the keys by "
                              "then. Shall I put them down first?")
-    session.say("no")
+    (plan,) = session.say("yes")  # where it picked them up: it drove back to the dock
+    assert plan.text == ("I'll pick up the keys, put the keys on the shoe rack and pick up "
+                         "the remote.")
+    session.run_until_idle()
+    session.pop_events()
+    session.say("put down the remote")
+    session.run_until_idle()
+    session.pop_events()
     session.say("go to the counter and pick up the bowl")
     session.run_until_idle()
     session.pop_events()

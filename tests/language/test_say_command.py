@@ -123,7 +123,8 @@ def test_a_precondition_question_stops_it_from_running(capsys: pytest.CaptureFix
                  "--skills", str(tmp_path)])
     (doc,) = _lines(capsys)
     assert code == 1 and "status" not in doc
-    assert doc == {"kind": "question", "text": "I'm holding the bowl. Shall I put it down first?",
+    assert doc == {"kind": "question", "text": "I can hold one thing at a time, and I'll be "
+                   "holding the bowl by then. Shall I put it down first?",
                    "options": ["yes", "no"], "about": "the cup"}
 
 
