@@ -21,6 +21,7 @@ from diagbt_tui.dialogue.phrases import Phrases, normalise
 from diagbt_tui.dialogue.worldview import distance_to
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.language.references import SPELLING_FLOOR
 
 EACH_ROOM = "{each:room}"
 #: Cosine below which the nearest name by meaning is no guess worth offering ("glasses"
@@ -127,8 +128,8 @@ def nearest_entities(word: str, entities: Sequence[Entity], encoder: Encoder | N
     if not names or not word:
         return []
     out: list[str] = []
-    spelled = process.extractOne(word, [n for n, _ in names], scorer=fuzz.WRatio)
-    if spelled is not None and spelled[1] >= 60 and unlike is None:
+    spelled = process.extractOne(word, [n for n, _ in names], scorer=fuzz.ratio)
+    if spelled is not None and spelled[1] >= SPELLING_FLOOR and unlike is None:
         out.append(names[spelled[2]][1])
     if encoder is not None:
         vectors = np.asarray(encoder.encode([word] + [n for n, _ in names]))

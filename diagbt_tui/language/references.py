@@ -28,6 +28,11 @@ _TOKEN = re.compile(r"[a-z0-9]+")
 ENTITY_TYPES = frozenset({"room", "place", "furniture", "object", "device", "container", "door",
                           "any"})
 
+#: Edit similarity (rapidfuzz `ratio`, 0-100) from which a name is offered as a misspelling:
+#: a slip of the keys scores 85 or more ("keyz", "kitchn", "micowave"), a word of its own
+#: less ("garage" 73 from the stove's "range", "cellar" 55, "laptop" 55)
+SPELLING_FLOOR = 80
+
 
 def tokens(text: str) -> list[str]:
     return _TOKEN.findall(text.lower())
@@ -259,7 +264,7 @@ class EntityIndex:
         out: list[str] = []
         for name, score, _ in found:
             for eid in sorted(choices[name]):
-                if score >= 70 and eid not in out and eid not in unlike:
+                if score >= SPELLING_FLOOR and eid not in out and eid not in unlike:
                     out.append(eid)
         return tuple(out[:limit])
 

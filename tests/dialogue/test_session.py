@@ -1029,3 +1029,16 @@ def test_a_second_thing_to_hold_is_asked_about_as_the_plan_will_be(session: Sess
     session.pop_events()
     (question,) = session.say("pick up the cup")
     assert question.text == "I'm holding the bowl. Shall I put it down first?"
+
+
+@pytest.mark.parametrize(("said", "offered", "not_offered"), [
+    ("go to the garage", None, "stove"),  # it offered the stove, whose alias is "range"
+    ("bring me the keyz", "keys", None),  # slips of the keys are still offered
+    ("switch on the micowave", "microwave", None),
+])
+def test_a_misspelling_is_offered_and_a_word_of_its_own_is_not(
+        session: Session, said: str, offered: str | None, not_offered: str | None) -> None:
+    question = session.say(said)[-1]
+    assert question.kind == "question"
+    assert offered is None or offered in question.option_ids
+    assert not_offered is None or not_offered not in question.option_ids
