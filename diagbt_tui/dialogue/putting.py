@@ -25,14 +25,16 @@ from diagbt_tui.language.entities import Entity
 if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
 
-#: "put the keys back", "put it back where it was", "put the cup away", "return the keys":
-#: back where the thing was before it was last moved (things, not a plan that ends
-#: in "back": "take the keys to the couch and come back")
+#: "put the keys back", "put it back where it was", "put the cup away", "put away the
+#: cup", "return the keys": back where the thing was before it was last moved (things,
+#: not a plan that ends in "back": "take the keys to the couch and come back")
 PUT_BACK = re.compile(
     r"^(?:put|place|bring|take|set) (?P<thing>(?:(?! then | to | into | onto | on | in ).)+?)"
     r" (?:back|away)"
     r"(?: where (?:it|they) (?:was|were|belongs?)| where you found (?:it|them)| in its place)?$"
-    r"|^return (?!to )(?P<other>.+?)$")
+    r"|^return (?!to )(?P<other>.+?)$"
+    r"|^(?:put|place|set) (?:back|away) (?P<after>(?:the|my|your|this|that|these|those) "
+    r"(?:(?! then | to | into | onto | on | in ).)+?)$")
 #: where the things of "put the keys and the remote back" are cut apart
 _THINGS = re.compile(r",? and |, ")
 
@@ -81,7 +83,7 @@ class PutRequests:
         m = PUT_BACK.match(normalise(request))
         if m is None:
             return None
-        parts = _THINGS.split(m.group("thing") or m.group("other"))
+        parts = _THINGS.split(m.group("thing") or m.group("other") or m.group("after"))
         named = [[e.id for _, _, e in mentions(p, self.entities) if e.kind == "object"][:1]
                  for p in parts]
         if len(parts) > 1 and not all(named):

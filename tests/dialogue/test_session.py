@@ -809,6 +809,12 @@ def test_put_the_cup_away_puts_it_back_and_then_says_it_is_there(session: Sessio
     assert session.run_until_idle() and session.facts()["objects"]["cup"] == "counter"
     assert [(r.kind, r.text) for r in session.say("put it away")] == [
         ("info", "The cup is already on the counter.")]
+    # said with "away" first it read as a put-down: "I'm not holding the cup."
+    assert [(r.kind, r.text) for r in session.say("put away the cup")] == [
+        ("info", "The cup is already on the counter.")]
+    session.say("pick up the cup")
+    assert session.run_until_idle()
+    assert session.say("put back the cup")[-1].text == "I'll put the cup on the counter."
 
 
 def test_a_plan_that_ends_in_back_is_no_put_back(session: Session) -> None:
