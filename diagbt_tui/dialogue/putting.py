@@ -48,6 +48,7 @@ class PutRequests:
     entities: list[Entity]
     names: dict[str, str]
     _last_object: str | None
+    tree: Node | None
     _was_at: dict[str, str]
     _lies_at: dict[str, str]
 
@@ -75,6 +76,16 @@ class PutRequests:
                 self._was_at[obj] = before
             self._lies_at[obj] = where
 
+    def _them(self, parts: list[str]) -> list[str]:
+        """"put them back" after a plan that moved several things: each of them (it named
+        the last one only); [] for any other words, or a plan that moved one thing."""
+        if [p.strip() for p in parts] != ["them"] or self.tree is None:
+            return []
+        moved = [str(leaf.arg("object", "")) for leaf in self.tree.leaves()
+                 if leaf.name == "pick"]
+        moved = list(dict.fromkeys(m for m in moved if m))
+        return moved if len(moved) > 1 else []
+
     def _put_back(self, request: str) -> list[Reply] | None:
         """"put the keys (and the remote) back": each where it lay before it was last moved
         (said so when it is there already, or handed over); None when the request is no such thing
@@ -89,8 +100,8 @@ class PutRequests:
         if len(parts) > 1 and not all(named):
             return None
         facts = self.facts()
-        things = [n[0] for n in named if n] or [str(facts.get("holding") or self._last_object
-                                                    or "")]
+        things = [n[0] for n in named if n] or self._them(parts) or [
+            str(facts.get("holding") or self._last_object or "")]
         steps: list[str] = []
         there: list[Reply] = []
         for thing in things:

@@ -1048,3 +1048,15 @@ def test_a_misspelling_is_offered_and_a_word_of_its_own_is_not(
     assert question.kind == "question"
     assert offered is None or offered in question.option_ids
     assert not_offered is None or not_offered not in question.option_ids
+
+
+def test_put_them_back_after_a_plan_that_moved_two_things_is_each(session: Session) -> None:
+    """It named only the last thing ("The remote is already on the couch.")."""
+    session.say("take the keys and the remote to the couch")
+    assert session.run_until_idle() and session.facts()["objects"]["keys"] == "couch"
+    session.pop_events()
+    replies = session.say("put them back")
+    assert [(r.kind, r.text) for r in replies] == [
+        ("info", "The remote is already on the couch."),
+        ("tree", "I'll pick up the keys and put the keys on the shoe rack.")]
+    assert session.run_until_idle() and session.facts()["objects"]["keys"] == "shoe_rack"
