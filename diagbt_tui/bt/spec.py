@@ -275,6 +275,11 @@ def inverter(child: Node) -> Node:
     return Node(NodeType.INVERTER, children=(child,))
 
 
+def negated(check: Node) -> Node:
+    """The check that holds when `check` does not: not X, and X for not X (no double not)."""
+    return check.child if check.type is NodeType.INVERTER else inverter(check)
+
+
 def repeat(child: Node, times: int) -> Node:
     return Node(NodeType.REPEAT, children=(child,), times=times)
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from diagbt_tui.bt.snapshot import Snapshot, Status
-from diagbt_tui.bt.spec import Node, NodeType, condition, inverter
+from diagbt_tui.bt.spec import Node, NodeType, condition, inverter, negated
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
@@ -52,7 +52,7 @@ class Answers:
             if status is Status.INVALID and found and ask is not None:
                 status = ask(check)
             if status is Status.FAILURE:
-                other = check.child if check.type is NodeType.INVERTER else inverter(check)
+                other = negated(check)
                 found.append(self.speaker.state(other) or "")
         if found:
             return self.phrases.say("answer_no", state=join_words(found))
@@ -173,7 +173,6 @@ class Answers:
             return self.phrases.say("where_user", thing=self.speaker.the(entity.id))
         return self.speaker.state(condition("object_on", object=entity.id, target=str(place)))
 
-
     def unmet_condition(self, tree: Node, snap: Snapshot) -> str | None:
         """What was found when a plan's first checks, the condition of its steps ("if the
         tv is on, turn it off"), did not hold: "the tv is off"; None when they held, or
@@ -188,7 +187,7 @@ class Answers:
             for check, node_id in found:
                 state = by_id.get(node_id)
                 if state is not None and state.status is Status.FAILURE:
-                    other = check.child if check.type is NodeType.INVERTER else inverter(check)
+                    other = negated(check)
                     return self.speaker.state(other)
         return None
 

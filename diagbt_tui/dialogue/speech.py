@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from diagbt_tui.bt.spec import Node, NodeType, inverter
+from diagbt_tui.bt.spec import Node, NodeType, negated
 from diagbt_tui.dialogue.phrases import Phrases, join_words
 from diagbt_tui.language.templates import duration
 
@@ -124,7 +124,7 @@ class PlanSpeaker:
         check, *steps = node.children
         if len(steps) != 1 or self.state(check) is None or self.state(steps[0]) is not None:
             return None
-        holds = check.child if check.type is NodeType.INVERTER else inverter(check)
+        holds = negated(check)
         body = list(steps[0].children) if steps[0].type is NodeType.SEQUENCE else steps
         return self._sequence([holds, *body]) if self.state(holds) else None
 
