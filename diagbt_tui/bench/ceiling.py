@@ -29,10 +29,16 @@ protocols see it):
   those names and uses a name the instruction does not spell: the truth contradicts
   the words (e.g. "child nodes execute_steps and finish_cooking" with the truth
   `sequence(execution_steps, finish_cooking)`).
+- `truth_parsed_n` / `unparsed_reachable`: the counts behind `truth_parsed`, and how
+  many truths are not parsed yet reachable. They give `exact_if_parsed`, a bound and
+  not an estimate: an answer equal to a truth whose leaf is not a capability is itself
+  not parsed, so a system that keeps `parsed` at a goal may get right only as many of
+  those truths as it may leave unparsed.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
@@ -140,6 +146,16 @@ def _add_near(out: dict[str, dict[str, Any]], pairs: list[Pair], encoder: Encode
             near_bound=None if rate is None else round(float(np.sqrt(rate)), 4))
 
 
+def exact_if_parsed(levels: Mapping[str, Mapping[str, Any]], n: int, level: str,
+                    parsed_goal: float) -> int:
+    """The most instructions of `level` (or "all") any system gets exact in a scenario of
+    `n` instructions while it keeps `parsed` >= `parsed_goal` there: every truth that is
+    parsed, plus as many of the reachable unparsed ones as the goal leaves room for."""
+    m = levels[level]
+    room = math.floor(round((1.0 - parsed_goal) * n, 9))
+    return int(m["truth_parsed_n"]) + min(int(m["unparsed_reachable"]), room)
+
+
 def _renamed(words: set[str], leaves: set[str]) -> bool:
     named = {w for w in words if "_" in w}
     return bool(named) and bool(named - leaves) and bool({n for n in leaves if "_" in n} - words)
@@ -151,6 +167,8 @@ def _summary(rows: list[tuple[int, bool, bool, bool]], groups: list[list[Any]]) 
     return {
         "n": n,
         "truth_parsed": round(sum(r[1] for r in rows) / max(1, n), 4),
+        "truth_parsed_n": sum(r[1] for r in rows),
+        "unparsed_reachable": sum(r[2] and not r[1] for r in rows),
         "reachable": round(sum(r[2] for r in rows) / max(1, n), 4),
         "renamed": sum(r[3] for r in rows),
         "repeat_pairs": same,

@@ -12,7 +12,7 @@ import numpy as np
 
 from diagbt_tui.atomic import atomic_write_text
 from diagbt_tui.bench import metrics
-from diagbt_tui.bench.ceiling import NEAR
+from diagbt_tui.bench.ceiling import NEAR, exact_if_parsed
 from diagbt_tui.bench.mdibt_data import PAPER_NAMES
 from diagbt_tui.bench.protocols import ScenarioRun
 from diagbt_tui.bt.spec import Node
@@ -133,6 +133,21 @@ def estimated_best(ceilings: dict[str, Any], level: str) -> float | None:
                for b, r in zip(best, rows, strict=True)) / max(1, sum(r["n"] for r in rows))
 
 
+def exact_if_parsed_everywhere(res: dict[str, Any], ceilings: dict[str, Any],
+                               level: str, parsed_goal: float = 0.99) -> float | None:
+    """The best exact score on `level` (or "all") of a system that keeps `parsed` at
+    `parsed_goal` in every scenario (`ceiling.exact_if_parsed`, pooled): where it is
+    below an exact target, the two targets cannot both be met."""
+    sc = res["scenarios"]
+    if not sc or any("truth_parsed_n" not in ceilings.get(name, {}).get(level, {})
+                     for name in sc):
+        return None
+    right = sum(exact_if_parsed(ceilings[name], m["overall"]["n"], level, parsed_goal)
+                for name, m in sc.items())
+    n = sum((m["overall"] if level == "all" else m["levels"][level])["n"] for m in sc.values())
+    return right / max(1, n)
+
+
 def _pooled(rows: Sequence[dict[str, Any]], key: str) -> float:
     """A rate over several groups, weighted by their sizes."""
     n = sum(r["n"] for r in rows)
@@ -172,6 +187,10 @@ def targets_table(mode: str, res: dict[str, Any], ceilings: dict[str, Any]) -> l
             if sum(p["n"] for p in shapes):
                 said += (f"; same wording with names as slots, same shape: "
                          f"{pct(_pooled(shapes, 'a'))} % of {sum(p['n'] for p in shapes)} pairs")
+            joint = exact_if_parsed_everywhere(res, ceilings, level)
+            if joint is not None and level in ("1", "all"):
+                said += (f"; with parsed >= 99 % in every scenario, at most {pct(joint)} % "
+                         "(a bound, not an estimate)")
             best = estimated_best(ceilings, level)
             if best is not None:
                 said += (f"; best exact near-identical instructions allow (est."
@@ -192,6 +211,19 @@ def targets_table(mode: str, res: dict[str, Any], ceilings: dict[str, Any]) -> l
         row("full sep run within 10 minutes", f"{res['wall_seconds']:.0f} s",
             res["wall_seconds"] <= 600)
     return lines
+
+
+def conflicting_targets(mode: str, res: dict[str, Any], ceilings: dict[str, Any]) -> list[str]:
+    """A paragraph when the labels make two of the issue's sep targets exclusive."""
+    joint = exact_if_parsed_everywhere(res, ceilings, "1") if mode == "sep" else None
+    if joint is None or joint >= 0.98:
+        return []
+    return ["", f"parsed >= 99 % in every scenario and exact >= 98 % on level 1 cannot both "
+            f"be met: an answer equal to a truth that uses a node not yet taught (nor in the "
+            f"pack) is not parsed, and at most 1 % of a scenario may be unparsed, so a "
+            f"system that meets the parsed target gets at most {pct(joint)} % of level 1 "
+            f"exact. We keep the exact answer (the name the instruction spells, as the truth "
+            f"does) and miss the parsed target."]
 
 
 def _parsed_with_named(run: ScenarioRun) -> float:
@@ -279,6 +311,7 @@ def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence
         f"{name} {pct(d['a_tree_at_all'])} %" for name, d in det.items()) + "."]
     out += ["", "## Per level", ""] + level_table(res)
     out += ["", "## The issue's targets", ""] + targets_table(mode, res, ceilings)
+    out += conflicting_targets(mode, res, ceilings)
     out += ["", "## Rules", ""]
     for name, d in det.items():
         out.append(f"- {name}: by kind at the end {d['rules_by_kind_end']}; answers by source "
@@ -299,7 +332,9 @@ def markdown(mode: str, res: dict[str, Any], det: dict[str, Any], runs: Sequence
             "the same over pairs whose words match once each spelled node name is a slot "
             "with its kind, comparing the trees over those slots. "
             "`renames`: level-1 truths that drop a node name the instruction spells and "
-            "use one it does not.", ""]
+            "use one it does not. The bound `with parsed >= 99 % in every scenario` in the "
+            "targets table counts every parsed truth plus as many reachable unparsed ones "
+            "as 1 % of the scenario allows.", ""]
     out += ceiling_table(ceilings)
     out += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots]
     out += ["", "## What we get wrong (a sample, lowest tree similarity first)", ""]

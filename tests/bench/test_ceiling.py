@@ -56,10 +56,44 @@ def test_the_targets_table_says_met_or_not_and_what_the_labels_allow():
     assert "| plausible >= 95 % (cooking) | 96.0 | yes |  |" in rows
     assert "| exact >= 80 % overall | 85.0 | yes |" in rows
     assert "| exact >= 98 % on level 1 | 99.0 | yes | truth reachable (every node known or " \
-           "spelled): 50.0 %; identical instructions, same tree: 0.0 % of 1 pairs |" in rows
+           "spelled): 50.0 %; identical instructions, same tree: 0.0 % of 1 pairs; with " \
+           "parsed >= 99 % in every scenario, at most 0.0 % (a bound, not an estimate) |" in rows
     assert "| exact >= 60 % on level 2 | 50.0 | no |" in rows
     inc = "\n".join(targets_table("inc", res, ceilings))
     assert "| fewer than 512 rules at the end | 40 | yes |" in inc and "exact" not in inc
+
+
+def test_keeping_parsed_high_bounds_exact_where_truths_use_untaught_names():
+    from diagbt_tui.bench.ceiling import exact_if_parsed
+    from diagbt_tui.bench.report import exact_if_parsed_everywhere
+
+    c = scenario_ceiling(PAIRS, ["grab_it", "go"])
+    # level 1: pair 0's truth is reachable (it spells new_node) but not parsed; pair 1's
+    # is neither; the three level-2 truths are parsed
+    assert (c["1"]["truth_parsed_n"], c["1"]["unparsed_reachable"]) == (0, 1)
+    assert (c["all"]["truth_parsed_n"], c["all"]["unparsed_reachable"]) == (3, 1)
+    # parsed >= 99 % of 5 leaves no answer unparsed: pair 0 cannot be right as well
+    assert exact_if_parsed(c, 5, "1", 0.99) == 0 and exact_if_parsed(c, 5, "all", 0.99) == 3
+    # parsed >= 80 % of 5 leaves one unparsed answer, which may be pair 0's truth
+    assert exact_if_parsed(c, 5, "1", 0.8) == 1 and exact_if_parsed(c, 5, "all", 0.8) == 4
+    res = {"scenarios": {"cooking": {"overall": {"n": 5}, "levels": {"1": {"n": 2}}}}}
+    assert exact_if_parsed_everywhere(res, {"cooking": c}, "1", 0.8) == 0.5
+    assert exact_if_parsed_everywhere(res, {"cooking": c}, "all", 0.8) == 0.8
+    assert exact_if_parsed_everywhere(res, {}, "1") is None
+
+
+def test_the_report_says_when_two_targets_exclude_each_other():
+    from diagbt_tui.bench.report import conflicting_targets
+
+    c = {"cooking": scenario_ceiling(PAIRS, ["grab_it", "go"])}
+    res = {"scenarios": {"cooking": {"overall": {"n": 5}, "levels": {"1": {"n": 2}}}}}
+    said = "\n".join(conflicting_targets("sep", res, c))
+    assert "cannot both be met" in said and "at most 0.0 % of level 1" in said
+    assert conflicting_targets("inc", res, c) == []
+    # every level-1 truth parsed: nothing to say
+    fine = {"cooking": scenario_ceiling(PAIRS[2:], ["grab_it", "go"])}
+    fine["cooking"]["1"].update(truth_parsed_n=2, unparsed_reachable=0)
+    assert conflicting_targets("sep", res, fine) == []
 
 
 def test_near_identical_instructions_bound_what_any_answer_can_score():
