@@ -18,7 +18,6 @@ from __future__ import annotations
 import logging
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -46,6 +45,7 @@ from diagbt_tui.dialogue.editing import (
     prune,
 )
 from diagbt_tui.dialogue.explain import Why, explain_tree
+from diagbt_tui.dialogue.pending import Pending, option_word, yes_no
 from diagbt_tui.dialogue.phrases import (
     Phrases,
     capitalised,
@@ -99,20 +99,6 @@ SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farew
 #: The small talk answered while a question waits ("what can you do" in a lesson is
 #: the lesson's own answer, "ok" / "thanks" may answer the question)
 ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")
-
-
-@dataclass
-class Pending:
-    """The question waiting for an answer, and what it needs to go on."""
-
-    kind: str  # which | unknown_entity | conflict | offer_teach | teach | relearn | respell
-    request: str  # the instruction the question is about
-    about: str = ""
-    options: tuple[str, ...] = ()
-    conflict: Conflict | None = None
-    tree: Node | None = None
-    answered: set[tuple[str, str]] = field(default_factory=set)
-    done: tuple[str, ...] = ()  # relearn: the ids of the steps of `tree` that ran before it failed
 
 
 class Session(LiveEdits, PutRequests):
@@ -280,7 +266,7 @@ class Session(LiveEdits, PutRequests):
         self.pending = Pending("relearn", what, about=name, tree=self.tree,
                                done=self._done_steps())
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
-        self.events.append(_yes_no(f"{said} {offer}"))
+        self.events.append(yes_no(f"{said} {offer}"))
 
     def _failure_reason(self, snap: Snapshot, failed: Any) -> str:
         """Why a failed tree failed: its failed step's (`_failed_step`) feedback, else the
@@ -834,7 +820,7 @@ class Session(LiveEdits, PutRequests):
                                     held=self.speaker.the(conflict.held))
         else:
             text = self.phrases.say("unknown_place", thing=thing)
-        return [_yes_no(text)]
+        return [yes_no(text)]
 
     def _unknown(self, request: str, understood: Any) -> list[Reply]:
         clause = str(getattr(understood, "clause", "") or request)
@@ -844,7 +830,7 @@ class Session(LiveEdits, PutRequests):
         respelled = self._respelled(request, words[0])
         if respelled is not None:  # "swich on the tv": a known verb misspelled, not a lesson
             self.pending = Pending("respell", request, about=respelled, options=(clause,))
-            return [_yes_no(self.phrases.say("did_you_mean_verb", text=respelled))]
+            return [yes_no(self.phrases.say("did_you_mean_verb", text=respelled))]
         return self._offer_to_learn(request, clause)
 
     def _offer_to_learn(self, request: str, clause: str) -> list[Reply]:
@@ -856,7 +842,7 @@ class Session(LiveEdits, PutRequests):
         self.pending = Pending("offer_teach", request, about=clause)
         text = self.phrases.say("cant_do", what=you_form(clause),
                                 abilities=join_words(list(self.phrases.abilities)))
-        return [_yes_no(text)]
+        return [yes_no(text)]
 
     def _learnable(self, clause: str) -> bool:
         """Whether a clause no skill covers could be taught: it starts with a verb and is
@@ -912,7 +898,7 @@ class Session(LiveEdits, PutRequests):
             return self._offer_to_learn(pending.request, pending.options[0])
         if self._is_instruction(text):
             return self._take_as_new_task(text)
-        return [_yes_no(self.phrases.say("yes_no"))]
+        return [yes_no(self.phrases.say("yes_no"))]
 
     def _take_as_new_task(self, text: str) -> list[Reply]:
         """Not an answer but a new instruction: drop the question and do that instead."""
@@ -979,7 +965,7 @@ class Session(LiveEdits, PutRequests):
         pending = self.pending
         assert pending is not None
         if pending.kind in ("conflict", "offer_teach", "relearn", "respell"):  # 1. yes 2. no
-            text = _option_word(text)
+            text = option_word(text)
         if pending.kind == "respell":
             return self._respell_answer(pending, text)
         if pending.kind == "relearn":
@@ -1048,7 +1034,7 @@ class Session(LiveEdits, PutRequests):
             return said + self._new_task(rest) if rest else said
         if self._is_instruction(text):
             return self._take_as_new_task(text)
-        return [_yes_no(self.phrases.say("yes_no"))]
+        return [yes_no(self.phrases.say("yes_no"))]
 
     def _relearn_answer(self, pending: Pending, text: str) -> list[Reply]:
         """After a taught skill failed: "yes" teaches it anew (a new version of the same
@@ -1071,7 +1057,7 @@ class Session(LiveEdits, PutRequests):
         if not (yes or no) and self._is_instruction(text):
             return self._take_as_new_task(text)
         if not (yes or no):
-            return [_yes_no(self.phrases.say("yes_no"))]
+            return [yes_no(self.phrases.say("yes_no"))]
         self.pending = None
         answered = pending.answered | {(conflict.kind, conflict.subject)}
         node = _get(tree, conflict.node_id)
@@ -1103,10 +1089,10 @@ class Session(LiveEdits, PutRequests):
     def _teach_answer(self, text: str) -> list[Reply]:
         pending = self.pending
         if self._teach_asks_yes_no():  # "Is that right?" 1. yes 2. no
-            text = _option_word(text)
+            text = option_word(text)
         reply = self.teacher.answer(text)
         if reply.kind == "question":
-            return [_yes_no(reply.text) if self._teach_asks_yes_no()
+            return [yes_no(reply.text) if self._teach_asks_yes_no()
                     else Reply("question", reply.text)]
         self.pending = None
         if reply.kind == "cancelled" or reply.run is None:
@@ -1276,14 +1262,3 @@ def _replace(tree: Node, node_id: str, new: Node) -> Node:
     from diagbt_tui.language.merger import apply_op
 
     return apply_op(tree, EditOp("replace", node_id, new))
-
-
-def _yes_no(text: str) -> Reply:
-    """A question answered yes or no (the chat offers both; "1" and "2" are read too)."""
-    return Reply("question", text, ("yes", "no"), ("yes", "no"))
-
-
-def _option_word(text: str) -> str:
-    """The answer to a `_yes_no` question: "1" is yes and "2" is no, as the chat numbers
-    them; any other text as it is."""
-    return {"1": "yes", "2": "no"}.get(normalise(text), text)
