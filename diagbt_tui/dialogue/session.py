@@ -30,7 +30,6 @@ from diagbt_tui.bt.spec import (
     NodeType,
     action,
     iter_nodes,
-    parent_id,
     sequence,
 )
 from diagbt_tui.dialogue import resolve
@@ -45,6 +44,7 @@ from diagbt_tui.dialogue.editing import (
     prune,
 )
 from diagbt_tui.dialogue.explain import Why, explain_tree
+from diagbt_tui.dialogue.finishing import TaskEnding
 from diagbt_tui.dialogue.pending import Pending, option_word, yes_no
 from diagbt_tui.dialogue.phrases import (
     Phrases,
@@ -73,7 +73,6 @@ from diagbt_tui.language.grammar import load_grammar
 from diagbt_tui.language.merger import EditOp, Merger
 from diagbt_tui.language.parser import normalise as parser_normalise
 from diagbt_tui.language.references import tokens
-from diagbt_tui.language.templates import duration
 from diagbt_tui.memory.skill import Skill
 
 log = logging.getLogger(__name__)
@@ -101,7 +100,7 @@ SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farew
 ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")
 
 
-class Session(LiveEdits, PutRequests):
+class Session(TaskEnding, LiveEdits, PutRequests):
     """A conversation with the robot over one world and one skill memory."""
 
     def __init__(
@@ -239,102 +238,6 @@ class Session(LiveEdits, PutRequests):
                 self._finish()
         self.world.step(1.0 / WORLD_HZ)
         self.frames += 1
-
-    def _finish(self) -> None:
-        self._reported = True
-        assert self.running is not None
-        snap = self._snapshot or self.running.snapshot()
-        answer = None if self.tree is None else self.answers.yes_or_no(
-            self.tree, snap, self._check_now)
-        if answer is not None:  # "is the tv on?": "No, the tv is off."
-            self.events.append(Reply("info", answer))
-            return
-        if snap.status is Status.SUCCESS:
-            self.events.append(Reply("info", self.phrases.say("done")))
-            return
-        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
-        if unmet is not None:  # "if the tv is on, turn it off" and it is off
-            self.events.append(Reply("info", self.phrases.say("condition_unmet", state=unmet)))
-            return
-        failed = self._failed_step(snap)
-        said = self.phrases.say("failed", reason=self._failure_reason(snap, failed))
-        taught = self._taught_skill_around(snap, failed.id) if failed else None
-        if taught is None:
-            self.events.append(Reply("error", " ".join([said, *self._habit_hints(failed)])))
-            return
-        name, what = taught  # a skill the user taught failed: offer to learn it anew
-        self.pending = Pending("relearn", what, about=name, tree=self.tree,
-                               done=self._done_steps())
-        offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
-        self.events.append(yes_no(f"{said} {offer}"))
-
-    def _failure_reason(self, snap: Snapshot, failed: Any) -> str:
-        """Why a failed tree failed: its failed step's (`_failed_step`) feedback, else the
-        step itself, else the check that held."""
-        if failed is None:
-            return self._timed_out(snap) or _held_check(snap)
-        return failed.feedback or self.speaker.step(failed.node)
-
-    def _timed_out(self, snap: Snapshot) -> str | None:
-        """"look for the keys for 10 seconds" cut short: the step and its time limit."""
-        limit = next((s.node for s in reversed(snap.nodes) if s.status is Status.FAILURE
-                      and s.node.type is NodeType.TIMEOUT and s.node.children), None)
-        if limit is None:
-            return None
-        return self.phrases.say("timed_out", step=self.speaker.step(limit.children[0]),
-                                duration=duration(limit.seconds))
-
-    def _failed_step(self, snap: Snapshot) -> Any:
-        """The failed leaf, or the step a habit guards when the guard failed only because
-        its check did not hold: a closed door stopped the drive, not an obstacle ("nothing
-        is in my way")."""
-        failed = snap.failed_leaf()
-        if failed is None or failed.node.type is not NodeType.CONDITION:
-            return failed
-        by_id = snap.by_id()
-        node_id = parent_id(failed.id)
-        while node_id is not None:
-            state = by_id.get(node_id)
-            if state is not None and self._is_guard(state.node):
-                first = by_id.get(f"{node_id}.0")
-                return first if first is not None and first.status is Status.FAILURE else failed
-            node_id = parent_id(node_id)
-        return failed
-
-    def _habit_hints(self, failed: Any) -> list[str]:
-        """"blocked by box": the habits not on that would guard the failed step ("avoid
-        obstacles" guards every go_to), as something the user can say."""
-        if failed is None:
-            return []
-        return [self.phrases.say("habit_hint", habit=habit.says)
-                for name, habit in self.merger.habits.items()
-                if name not in self.habits and habit.guards == failed.node.name
-                and self._holds_now(habit.tree)]
-
-    def _holds_now(self, guard: Node) -> bool:
-        """Whether every check of a habit's guard holds now ("obstacle_ahead" after the box
-        blocked a drive; not after a closed door did), each ticked once on its own."""
-        for check in guard.leaves():
-            if check.type is not NodeType.CONDITION:
-                continue
-            try:
-                if self.engine.load(check).tick().status is not Status.SUCCESS:
-                    return False
-            except DiagbtError:
-                return False
-        return True
-
-    def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
-        """The innermost learned skill whose call holds `node_id`, and its call in words."""
-        by_id = snap.by_id()
-        while node_id:
-            state = by_id.get(node_id)
-            skill = self.store.get(state.node.name) if state is not None else None
-            if (state is not None and state.node.type is NodeType.SUBTREE
-                    and skill is not None and not self.store.is_shipped(skill.name)):
-                return skill.name, self.speaker.step(state.node)
-            node_id = parent_id(node_id) or ""
-        return None
 
     def undo(self) -> list[Reply]:
         """Revert the last edit of the plan (ctrl+z in the TUI, "undo" in words); while
@@ -1244,18 +1147,6 @@ def _get(tree: Node, node_id: str) -> Node:
     from diagbt_tui.bt.spec import get_node
 
     return get_node(tree, node_id)
-
-
-def _held_check(snap: Snapshot) -> str:
-    """Why a tree failed with no failed leaf: a check under an inverter held ("if the
-    door is closed open it" when it is open): what the check found, "the door is open"."""
-    by_id = snap.by_id()
-    for state in reversed(snap.nodes):
-        child = by_id.get(f"{state.id}.0")
-        if (state.status is Status.FAILURE and state.node.type is NodeType.INVERTER
-                and child is not None and child.feedback):
-            return child.feedback
-    return "something went wrong"
 
 
 def _replace(tree: Node, node_id: str, new: Node) -> Node:

@@ -1,0 +1,159 @@
+"""How a task ended, said by the robot on its own (the session's half for it).
+
+A plan that is done is said done; a check asked about is answered ("No, the tv is off");
+a failed one says why (its failed step, a time limit, the check that held) and which
+habit would have guarded it; a failed skill the user taught is offered to be taught anew.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from diagbt_tui.bt.engine import Engine, RunningTree
+from diagbt_tui.bt.snapshot import Snapshot, Status
+from diagbt_tui.bt.spec import Node, NodeType, parent_id
+from diagbt_tui.dialogue.answers import Answers
+from diagbt_tui.dialogue.pending import Pending, yes_no
+from diagbt_tui.dialogue.phrases import Phrases
+from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.speech import PlanSpeaker
+from diagbt_tui.errors import DiagbtError
+from diagbt_tui.language.merger import Merger
+from diagbt_tui.language.templates import duration
+
+
+class TaskEnding:
+    """The end of a task in words; `Session` provides the state and the helpers declared
+    here (declared for the type checker only, so no stand-in shadows the real one)."""
+
+    answers: Answers
+    engine: Engine
+    events: list[Reply]
+    habits: list[str]
+    merger: Merger
+    pending: Pending | None
+    phrases: Phrases
+    running: RunningTree | None
+    speaker: PlanSpeaker
+    store: Any
+    tree: Node | None
+    _reported: bool
+    _snapshot: Snapshot | None
+
+    if TYPE_CHECKING:
+        def _check_now(self, check: Node) -> Status:
+            raise NotImplementedError
+
+        def _done_steps(self) -> tuple[str, ...]:
+            raise NotImplementedError
+
+        def _is_guard(self, node: Node) -> bool:
+            raise NotImplementedError
+
+    def _finish(self) -> None:
+        self._reported = True
+        assert self.running is not None
+        snap = self._snapshot or self.running.snapshot()
+        answer = None if self.tree is None else self.answers.yes_or_no(
+            self.tree, snap, self._check_now)
+        if answer is not None:  # "is the tv on?": "No, the tv is off."
+            self.events.append(Reply("info", answer))
+            return
+        if snap.status is Status.SUCCESS:
+            self.events.append(Reply("info", self.phrases.say("done")))
+            return
+        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
+        if unmet is not None:  # "if the tv is on, turn it off" and it is off
+            self.events.append(Reply("info", self.phrases.say("condition_unmet", state=unmet)))
+            return
+        failed = self._failed_step(snap)
+        said = self.phrases.say("failed", reason=self._failure_reason(snap, failed))
+        taught = self._taught_skill_around(snap, failed.id) if failed else None
+        if taught is None:
+            self.events.append(Reply("error", " ".join([said, *self._habit_hints(failed)])))
+            return
+        name, what = taught  # a skill the user taught failed: offer to learn it anew
+        self.pending = Pending("relearn", what, about=name, tree=self.tree,
+                               done=self._done_steps())
+        offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
+        self.events.append(yes_no(f"{said} {offer}"))
+
+    def _failure_reason(self, snap: Snapshot, failed: Any) -> str:
+        """Why a failed tree failed: its failed step's (`_failed_step`) feedback, else the
+        step itself, else the check that held."""
+        if failed is None:
+            return self._timed_out(snap) or _held_check(snap)
+        return failed.feedback or self.speaker.step(failed.node)
+
+    def _timed_out(self, snap: Snapshot) -> str | None:
+        """"look for the keys for 10 seconds" cut short: the step and its time limit."""
+        limit = next((s.node for s in reversed(snap.nodes) if s.status is Status.FAILURE
+                      and s.node.type is NodeType.TIMEOUT and s.node.children), None)
+        if limit is None:
+            return None
+        return self.phrases.say("timed_out", step=self.speaker.step(limit.children[0]),
+                                duration=duration(limit.seconds))
+
+    def _failed_step(self, snap: Snapshot) -> Any:
+        """The failed leaf, or the step a habit guards when the guard failed only because
+        its check did not hold: a closed door stopped the drive, not an obstacle ("nothing
+        is in my way")."""
+        failed = snap.failed_leaf()
+        if failed is None or failed.node.type is not NodeType.CONDITION:
+            return failed
+        by_id = snap.by_id()
+        node_id = parent_id(failed.id)
+        while node_id is not None:
+            state = by_id.get(node_id)
+            if state is not None and self._is_guard(state.node):
+                first = by_id.get(f"{node_id}.0")
+                return first if first is not None and first.status is Status.FAILURE else failed
+            node_id = parent_id(node_id)
+        return failed
+
+    def _habit_hints(self, failed: Any) -> list[str]:
+        """"blocked by box": the habits not on that would guard the failed step ("avoid
+        obstacles" guards every go_to), as something the user can say."""
+        if failed is None:
+            return []
+        return [self.phrases.say("habit_hint", habit=habit.says)
+                for name, habit in self.merger.habits.items()
+                if name not in self.habits and habit.guards == failed.node.name
+                and self._holds_now(habit.tree)]
+
+    def _holds_now(self, guard: Node) -> bool:
+        """Whether every check of a habit's guard holds now ("obstacle_ahead" after the box
+        blocked a drive; not after a closed door did), each ticked once on its own."""
+        for check in guard.leaves():
+            if check.type is not NodeType.CONDITION:
+                continue
+            try:
+                if self.engine.load(check).tick().status is not Status.SUCCESS:
+                    return False
+            except DiagbtError:
+                return False
+        return True
+
+    def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
+        """The innermost learned skill whose call holds `node_id`, and its call in words."""
+        by_id = snap.by_id()
+        while node_id:
+            state = by_id.get(node_id)
+            skill = self.store.get(state.node.name) if state is not None else None
+            if (state is not None and state.node.type is NodeType.SUBTREE
+                    and skill is not None and not self.store.is_shipped(skill.name)):
+                return skill.name, self.speaker.step(state.node)
+            node_id = parent_id(node_id) or ""
+        return None
+
+
+def _held_check(snap: Snapshot) -> str:
+    """Why a tree failed with no failed leaf: a check under an inverter held ("if the
+    door is closed open it" when it is open): what the check found, "the door is open"."""
+    by_id = snap.by_id()
+    for state in reversed(snap.nodes):
+        child = by_id.get(f"{state.id}.0")
+        if (state.status is Status.FAILURE and state.node.type is NodeType.INVERTER
+                and child is not None and child.feedback):
+            return child.feedback
+    return "something went wrong"
