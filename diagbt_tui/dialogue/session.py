@@ -55,6 +55,7 @@ from diagbt_tui.dialogue.phrases import (
 )
 from diagbt_tui.dialogue.putting import PutRequests, steps_before
 from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.robot_questions import ASIDE_TALK, RobotQuestions
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
@@ -93,14 +94,9 @@ NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "yo
 NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
 #: The answer words of skills/dialogue.yaml: a clause that is one is never a skill's name.
 DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
-#: Word lists of skills/dialogue.yaml answered with the phrase of the same name
-SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farewell", "joke")
-#: The small talk answered while a question waits ("what can you do" in a lesson is
-#: the lesson's own answer, "ok" / "thanks" may answer the question)
-ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")
 
 
-class Session(TaskEnding, LiveEdits, PutRequests):
+class Session(TaskEnding, RobotQuestions, LiveEdits, PutRequests):
     """A conversation with the robot over one world and one skill memory."""
 
     def __init__(
@@ -313,108 +309,6 @@ class Session(TaskEnding, LiveEdits, PutRequests):
             return [Reply("info", self.phrases.say("no_question"))]
         answer = self._answer_question(said, facts)
         return [Reply("info", answer)] if answer is not None else self._dispatch(said)
-
-    def _a_step_told(self, said: str) -> bool:
-        """Words a lesson takes as a step, not a question to answer aside ("tell me what
-        you see" is report_seen while teaching "patrol the kitchen")."""
-        return (self.pending is not None and self.pending.kind == "teach"
-                and self.phrases.is_word("see_step", said))
-
-    def _answer_question(self, said: str, facts: Mapping[str, Any],
-                         small_talk: Sequence[str] = SMALL_TALK) -> str | None:
-        """The answer to small talk or a question about the robot or the home (they are
-        never tasks to learn); None for anything else."""
-        for kind in small_talk:
-            if self.phrases.is_word(kind, said):
-                return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
-        if self.phrases.is_word("doing", said) or self._asks_doing(said):
-            return self._doing()
-        if self.phrases.is_word("why_question", said):
-            return self._why()
-        if self.phrases.is_word("done_question", said):
-            return self._did_it()
-        if self.phrases.is_word("what_done_question", said):
-            return self._how_it_ended("what_done", "failed")
-        for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
-                       self.answers.where(said, self.entities, facts),
-                       self.answers.holding(said, facts),
-                       self.answers.on_place(said, self.entities, facts),
-                       self.answers.devices_on(said, facts),
-                       self.answers.open_things(said, facts)):
-            if answer is not None:
-                return answer
-        return self._about_a_past_step(said)
-
-    def _about_a_past_step(self, said: str) -> str | None:
-        """"did you close them?" after "close all the doors": a question whose rest is made
-        of the last task's steps is answered by how it ended (it was done as "close them",
-        the bathroom door); one about other steps is a no (it did them: "did you pick up
-        the cup?" picked it up; with no task yet it said "I can't did you close them").
-        None when the rest is no task."""
-        if not self.phrases.starts_with_word("did_you", said):
-            return None
-        text = normalise(said)
-        start = next(w for w in self.phrases.words.get("did_you", ())
-                     if text == w or text.startswith(w + " "))
-        understood = self._understand(text[len(start):].strip(" ?"))
-        tree = understood.tree if understood.kind == "tree" else None
-        asked = {leaf.name for leaf in tree.leaves()} if tree is not None else set()
-        a_step = getattr(getattr(understood, "problem", None), "skill", "")
-        if self.running is None and (asked or a_step):  # "close them": of nothing yet
-            return self.phrases.say("did_nothing_yet")
-        if tree is None or not asked or self.running is None:
-            return None
-        if asked <= {leaf.name for leaf in self.running.spec.leaves()}:
-            return self._did_it()
-        return self.phrases.say("not_in_last_task", plan=self.speaker.plan(tree))
-
-    def _asks_doing(self, said: str) -> bool:
-        """"are you charging?", "are you going to the kitchen?": a question about what the
-        robot does now (the phrase book's `doing_asked` and a verb in -ing), not a task."""
-        text = normalise(said)
-        return any(text.startswith(w + " ") and text[len(w):].split()[0].endswith("ing")
-                   for w in self.phrases.words.get("doing_asked", ()))
-
-    def _doing(self) -> str:
-        """"what are you doing?": the plan running, or that there is none."""
-        if self.busy and self.running is not None:
-            return self.phrases.say("doing", plan=self.speaker.plan(self.running.spec))
-        return self.phrases.say("doing_nothing")
-
-    def _why(self) -> str:
-        """"why did you stop?": how the last task ended (its failure said again)."""
-        return self._how_it_ended("why_done", "failed")
-
-    def _did_it(self) -> str:
-        """"did you do it?": yes with the plan, or no with why."""
-        return self._how_it_ended("done_yes", "done_no")
-
-    def _how_it_ended(self, succeeded: str, failed: str) -> str:
-        """The last task's end in the phrases `succeeded` / `failed`; what runs, if it
-        still does, and that it was stopped, if it was."""
-        if self.busy or self.running is None:
-            return self._doing()
-        snap = self._snapshot or self.running.snapshot()
-        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
-        if answer is not None:
-            return answer
-        if snap.status is Status.SUCCESS:
-            return self.phrases.say(succeeded, plan=self.speaker.plan(self.running.spec))
-        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
-        if unmet is not None:
-            return self.phrases.say("condition_unmet", state=unmet)
-        if snap.status is Status.FAILURE:
-            return self.phrases.say(failed,
-                                    reason=self._failure_reason(snap, self._failed_step(snap)))
-        return self.phrases.say("why_stopped")
-
-    def _in_sight(self, facts: Mapping[str, Any]) -> list[str]:
-        """The things the robot sees now, not counting what it holds."""
-        visible = getattr(self.world, "is_visible", None)
-        if visible is None:
-            return []
-        return [e.id for e in self.entities if e.kind == "object"
-                and e.id != facts.get("holding") and visible(e.id)]
 
     def _dispatch(self, said: str) -> list[Reply]:
         """An edit of the running tree if the merge rules say so, else a new task."""
