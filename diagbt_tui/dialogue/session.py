@@ -16,7 +16,6 @@ force, and run. Everything the robot says comes from skills/dialogue.yaml.
 from __future__ import annotations
 
 import logging
-import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -34,7 +33,14 @@ from diagbt_tui.bt.spec import (
 )
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.answers import Answers, only_checks
-from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
+from diagbt_tui.dialogue.asking import (
+    DIALOGUE_WORDS,
+    NOT_A_VERB,
+    QUESTION_WORDS,
+    AskingTheUser,
+    has_verb,
+)
+from diagbt_tui.dialogue.disambiguator import Disambiguator
 from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.editing import (
     ALL_ANSWERED,
@@ -48,12 +54,11 @@ from diagbt_tui.dialogue.finishing import TaskEnding
 from diagbt_tui.dialogue.pending import Pending, option_word, yes_no
 from diagbt_tui.dialogue.phrases import (
     Phrases,
-    capitalised,
     join_words,
     load_phrases,
     normalise,
 )
-from diagbt_tui.dialogue.putting import PutRequests, steps_before
+from diagbt_tui.dialogue.putting import PutRequests
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.robot_questions import ASIDE_TALK, RobotQuestions
 from diagbt_tui.dialogue.speech import PlanSpeaker
@@ -72,8 +77,6 @@ from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.grammar import load_grammar
 from diagbt_tui.language.merger import EditOp, Merger
-from diagbt_tui.language.parser import normalise as parser_normalise
-from diagbt_tui.language.references import tokens
 from diagbt_tui.memory.skill import Skill
 
 log = logging.getLogger(__name__)
@@ -81,22 +84,9 @@ log = logging.getLogger(__name__)
 WORLD_HZ = 60
 TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
 MAX_TEXT = 2000
-# An answer that starts with one of these is about the question, not a new instruction.
-#: A question to the robot ("what are you doing", "how do you open the fridge") is neither
-#: a task to run nor one to learn.
-QUESTION_WORDS = frozenset({"what", "where", "who", "why", "how"})
-#: rapidfuzz ratio above which an unknown first word is a misspelled verb ("swich", "opne")
-RESPELL_SCORE = 75
-NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
-                        "yes", "not", "which", "on", "in", "from", "with", "at"}) | QUESTION_WORDS
-#: First words of a clause no skill covers that is still nothing to learn ("I don't know",
-#: "maybe", "the green one"): no verb.
-NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
-#: The answer words of skills/dialogue.yaml: a clause that is one is never a skill's name.
-DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
 
 
-class Session(TaskEnding, RobotQuestions, LiveEdits, PutRequests):
+class Session(TaskEnding, RobotQuestions, AskingTheUser, LiveEdits, PutRequests):
     """A conversation with the robot over one world and one skill memory."""
 
     def __init__(
@@ -493,160 +483,6 @@ class Session(TaskEnding, RobotQuestions, LiveEdits, PutRequests):
         return self.phrases.say(key, thing=self.speaker.the(thing))
 
     # --- questions ---------------------------------------------------------------------------
-    def _ask_which(self, request: str, understood: Any) -> list[Reply]:
-        options = tuple(getattr(understood, "options", ()) or ())
-        about = str(getattr(understood, "about", "") or "")
-        if getattr(understood, "question_type", "") == "missing_argument":
-            return [self._wrong_thing(request, understood)]
-        if not options or getattr(understood, "question_type", "") == "unknown_entity" or (
-                not any(o in self.names for o in options)):
-            problem = getattr(understood, "problem", None)
-            return self._ask_unknown_entity(request, about, options,
-                                            str(getattr(problem, "param_type", "") or ""))
-        states = tuple(getattr(getattr(understood, "problem", None), "states", ()) or ())
-        options = resolve.in_states(options, states, self.facts())
-        if states and len(options) == 1:  # "close the open door" and one door is open
-            said = resolve.substitute(request, about, self._name_of(options[0]))
-            if said != request:
-                return self._dispatch(said)
-        here = self._room_meant(understood, about, options)
-        if here is not None:  # "leave the room": the one the robot is in then
-            # "get out of here" says "this room" only once rewritten (skills/grammar.yaml)
-            for words in (request, parser_normalise(request, self._understander.grammar)):
-                said = resolve.substitute(words, about, self._name_of(here))
-                if said != words:
-                    return self._dispatch(said)
-        on_way = self._on_the_way(request, options)
-        if len(on_way) == 1:  # "go to the bedroom and close the door behind you"
-            said = resolve.substitute(request, about, self._name_of(on_way[0]))
-            if said != request:
-                return self._dispatch(said)
-        options = tuple(on_way) or options  # only the doors on the way are meant
-        self.pending = Pending("which", request, about, options)
-        labels = tuple(self.speaker.the(o) for o in options)
-        noun = normalise(about).split()[-1] if about else "one"
-        text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
-        return [Reply("question", text, labels, options)]
-
-    def _room_meant(self, understood: Any, about: str, options: Sequence[str]) -> str | None:
-        """Among rooms, the phrase book's `this_room` ("leave the room", "get out of this
-        room") is the room the plan has the robot in at that step (it asked which of the
-        rooms whose names end in "room", never the hallway it was in); None for other
-        words, a drive to a room ("go to the room" is still asked), or a place the plan
-        cannot tell (after leaving a room for one of several)."""
-        by_id = {e.id: e for e in self.entities}
-        if (normalise(about) not in self.phrases.words.get("this_room", ()) or not options
-                or any(getattr(by_id.get(o), "kind", "") != "room" for o in options)):
-            return None
-        drive = self._understander.grammar.room_step()
-        skill = getattr(getattr(understood, "problem", None), "skill", "")
-        if drive is not None and skill == drive[0]:
-            return None
-        before = steps_before(understood)
-        if before is None:
-            return None
-        _, spot = self.disambiguator.after(before)
-        entity = by_id.get(spot)
-        room = (spot if entity.kind == "room" else entity.room) if entity is not None else None
-        if room is None and not before:
-            room = str(self.facts().get("robot_room") or "") or None
-        return room
-
-    def _on_the_way(self, request: str, options: Sequence[str]) -> list[str]:
-        """The doors of `options` on the way to the places `request` names ("go to the
-        bedroom and close the door": the bedroom door), nearest first; only the last
-        when the door is the one "behind" the robot (the phrase book's `behind`), none
-        when no door or just one is an option."""
-        index = self._understander.grounder.index
-        places = [m.ids[0] for m in index.mentions(tokens(normalise(request)), frozenset())
-                  if len(m.ids) == 1 and index.entities[m.ids[0]].kind != "door"]
-        doors = dict.fromkeys(d for place in places for d in self._doors_on_way(place))
-        fits = [d for d in doors if d in options]
-        said = f" {normalise(request)} "
-        if fits and any(f" {w} " in said for w in self.phrases.words.get("behind", ())):
-            return fits[-1:]  # the last door passed is the one behind it
-        return fits if len(options) > 1 else []
-
-    def _wrong_thing(self, request: str, understood: Any) -> Reply:
-        """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""
-        problem = getattr(understood, "problem", None)
-        kind = str(getattr(problem, "param_type", "") or "")
-        kind = "thing or place" if kind in ("", "any", "place") else kind
-        if kind == "number":  # "wait", "go to the couch and wait there": a time is missing
-            skill = str(getattr(problem, "skill", "") or you_form(request).strip())
-            return Reply("error", self.phrases.say("needs_number", verb=skill.replace("_", " ")))
-        if not mentions(request, self.entities):  # "switch on": nothing named at all
-            if not _has_verb(request):  # "it's dark in here": no step at all
-                return Reply("error", self.phrases.say("not_understood", text=request))
-            verb = you_form(request).strip()
-            return Reply("error", self.phrases.say("needs_thing", verb=capitalised(verb),
-                                                   kind=kind))
-        need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"
-        step = str(getattr(problem, "about", "") or request)  # the step, not the whole request
-        if set(normalise(step).split()[:1]) & NOT_A_VERB:  # "the bathroom": no verb
-            return Reply("error", self.phrases.say("what_to_do_with", thing=you_form(step)))
-        return Reply("error", self.phrases.say("wrong_thing", what=you_form(step), need=need))
-
-    def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],
-                            arg_type: str = "") -> list[Reply]:
-        word = resolve.strip_article(about) or about
-        index = self._understander.grounder.index
-        unlike = (index.not_plural_of.get(normalise(word), set())
-                  if normalise(word) in self._understander.grammar.word_set("not_plurals")
-                  else None)
-        near = tuple(o for o in options if o in self.names) or tuple(
-            resolve.nearest_entities(word, self.entities, self.encoder, arg_type=arg_type,
-                                     unlike=unlike))
-        self.pending = Pending("unknown_entity", request, about, near)
-        labels = tuple(self.speaker.the(o) for o in near)
-        if near:
-            text = self.phrases.say("unknown_entity", word=word,
-                                    choices=join_words(list(labels), "or"))
-        else:
-            text = self.phrases.say("unknown_entity_none", word=word)
-        return [Reply("question", text, labels, near)]
-
-    def _ask_conflict(self, conflict: Conflict, tree: Node, request: str,
-                      answered: set[tuple[str, str]]) -> list[Reply]:
-        self.pending = Pending("conflict", request, conflict=conflict, tree=tree,
-                               answered=set(answered))
-        thing = self.speaker.the(conflict.subject)
-        if conflict.kind == "holding_other":
-            now = self.facts().get("holding") == conflict.held  # or a step before picks it
-            text = self.phrases.say("holding_other" if now else "holding_other_then",
-                                    held=self.speaker.the(conflict.held))
-        else:
-            text = self.phrases.say("unknown_place", thing=thing)
-        return [yes_no(text)]
-
-    def _unknown(self, request: str, understood: Any) -> list[Reply]:
-        clause = str(getattr(understood, "clause", "") or request)
-        words = normalise(clause).split()
-        if not self._learnable(clause):  # "the green one", "{a: [1]}", "done": no verb
-            return [Reply("error", self.phrases.say("not_understood", text=request))]
-        respelled = self._respelled(request, words[0])
-        if respelled is not None:  # "swich on the tv": a known verb misspelled, not a lesson
-            self.pending = Pending("respell", request, about=respelled, options=(clause,))
-            return [yes_no(self.phrases.say("did_you_mean_verb", text=respelled))]
-        return self._offer_to_learn(request, clause)
-
-    def _offer_to_learn(self, request: str, clause: str) -> list[Reply]:
-        """A clause no skill covers: teach it at once when it names things, else ask."""
-        if mentions(clause, self.entities):
-            self.pending = Pending("teach", request)
-            reply = self.teacher.start(request, clause)
-            return [Reply("question", reply.text)]
-        self.pending = Pending("offer_teach", request, about=clause)
-        text = self.phrases.say("cant_do", what=you_form(clause),
-                                abilities=join_words(list(self.phrases.abilities)))
-        return [yes_no(text)]
-
-    def _learnable(self, clause: str) -> bool:
-        """Whether a clause no skill covers could be taught: it starts with a verb and is
-        no word of the dialogue itself ("done", "skip", "never mind")."""
-        return (_has_verb(clause) and not self.phrases.starts_with_word("yes_no_question", clause)
-                and not any(self.phrases.is_word(kind, clause) for kind in DIALOGUE_WORDS))
-
     def _is_instruction(self, text: str) -> bool:
         """Whether an answer is rather a new instruction (it reads as a whole tree)."""
         words = normalise(text).split()
@@ -662,29 +498,6 @@ class Session(TaskEnding, RobotQuestions, LiveEdits, PutRequests):
         words = normalise(text).split()
         return (len(words) >= 3 and words[0] in self._verbs()
                 and self._understand(text).kind == "tree")
-
-    def _respelled(self, request: str, first: str) -> str | None:
-        """`request` with its unknown first verb respelled as the nearest known one, if
-        that reads as a plan ("swich on the tv" -> "switch on the tv"); else None."""
-        from rapidfuzz import fuzz, process
-
-        verbs = self._verbs()
-        if first in verbs or len(first) < 3:
-            return None
-        grammar = self._understander.grammar
-        verbs = {v for v in verbs if not grammar.opposite(first, v)}  # "lock" is no "unlock"
-        best = process.extractOne(first, sorted(verbs), scorer=fuzz.ratio,
-                                  score_cutoff=RESPELL_SCORE)
-        if best is None:
-            return None
-        fixed = re.sub(rf"\b{re.escape(first)}\b", str(best[0]), request, count=1,
-                       flags=re.IGNORECASE)
-        understood = self._understand(fixed)
-        if understood.kind != "tree" or understood.tree is None:
-            return None
-        used = {str(v) for leaf in understood.tree.leaves() for v in leaf.arg_map.values()}
-        named = {e.id for _, _, e in mentions(fixed, self.entities)}
-        return fixed if named <= used else None  # "dock the bedroom door" drops the door
 
     def _respell_answer(self, pending: Pending, text: str) -> list[Reply]:
         """"Did you mean 'switch on the tv'?": yes does that, no offers to learn the words
@@ -702,19 +515,6 @@ class Session(TaskEnding, RobotQuestions, LiveEdits, PutRequests):
         self.pending = None
         return self._dispatch(text)
 
-    def _verbs(self) -> set[str]:
-        """The first words of every action's and skill's name and synonyms ("go", "pick",
-        "charge"). A check's words are states ("the X is open"), not verbs: with them
-        "the bedroom door", an answer, would read as a task of its own."""
-        verbs = set()
-        for skill in self._skills():
-            if skill.kind == "condition":
-                continue
-            for phrase in (skill.name.replace("_", " "), *skill.synonyms):
-                first = normalise(phrase).split()[:1]
-                verbs.update(first)
-        return verbs - NOT_A_VERB
-
     def _contrast_rest(self, text: str) -> str | None:
         """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
         match = self.merger.classify(text)
@@ -725,7 +525,7 @@ class Session(TaskEnding, RobotQuestions, LiveEdits, PutRequests):
         `teach_intro`); None for any other words, or nothing after them."""
         said = normalise(text)
         for intro in sorted(self.phrases.words.get("teach_intro", ()), key=len, reverse=True):
-            if said.startswith(intro + " ") and _has_verb(said[len(intro):].strip()):
+            if said.startswith(intro + " ") and has_verb(said[len(intro):].strip()):
                 return said[len(intro):].strip()
         return None
 
@@ -1028,13 +828,6 @@ class Session(TaskEnding, RobotQuestions, LiveEdits, PutRequests):
         ordered = resolve.rooms_in_order(rooms, self.facts().get("robot_room"), self.world)
         named = [e.id for _, _, e in mentions(said_in, self.entities) if e.kind == "room"]
         return [r for r in ordered if r in named] + [r for r in ordered if r not in named]
-
-
-def _has_verb(clause: str) -> bool:
-    """Whether an unknown clause starts like an action one could teach ("dance", not
-    "the green one" or "I don't know")."""
-    words = normalise(clause).split()
-    return bool(words) and words[0] not in NOT_TO_LEARN and words[0].isalpha()
 
 
 def _get(tree: Node, node_id: str) -> Node:
