@@ -1,0 +1,156 @@
+"""Reading words against the skill memory (the session's half for it).
+
+The understander is built over the skills and rebuilt whenever the memory changes (a
+lesson saved, a synonym added); each reading gets the turn's context ("it" is the last
+object a plan handled, "the door" one of the things named before). A lesson asked for
+("let me teach you how to make tea") or needed first (dialogue.yaml's `learn_first`) is
+found here too.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
+
+from diagbt_tui.bt.spec import Node
+from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.asking import has_verb
+from diagbt_tui.dialogue.phrases import Phrases, normalise
+from diagbt_tui.dialogue.teacher import Parsed
+from diagbt_tui.errors import DiagbtError
+from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.language.entities import Entity
+from diagbt_tui.language.merger import Merger
+from diagbt_tui.memory.skill import Skill
+
+
+class Understanding:
+    """The session's reading of words; `Session` provides the state and the helpers
+    declared here (declared for the type checker only, so no stand-in shadows the real one)."""
+
+    encoder: Encoder
+    entities: list[Entity]
+    last_understanding: Any
+    merger: Merger
+    phrases: Phrases
+    store: Any
+    transcript_name: str | None
+    _earlier: list[str]
+    _knowledge: Any
+    _last_object: str | None
+    _understander: Any
+
+    if TYPE_CHECKING:
+        def _learnable(self, clause: str) -> bool:
+            raise NotImplementedError
+
+    def _contrast_rest(self, text: str) -> str | None:
+        """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
+        match = self.merger.classify(text)
+        return match.rest if match is not None and match.kind == "contrast" else None
+
+    def _lesson_said(self, text: str) -> str | None:
+        """What "let me teach you how to make tea" teaches ("make tea"; the phrase book's
+        `teach_intro`); None for any other words, or nothing after them."""
+        said = normalise(text)
+        for intro in sorted(self.phrases.words.get("teach_intro", ()), key=len, reverse=True):
+            if said.startswith(intro + " ") and has_verb(said[len(intro):].strip()):
+                return said[len(intro):].strip()
+        return None
+
+    def _learn_first(self, request: str) -> str | None:
+        """The clause of `request` whose verb must be taught first (see dialogue.yaml).
+
+        The type-B decision asks the knowledge graph: a verb that names a learned skill
+        is known; one that only names a primitive by synonym is still to be taught.
+        """
+        if not self.phrases.learn_first:
+            return None
+        graph = self._graph()
+        for clause in resolve.clauses(request):
+            words = normalise(clause)
+            for verb in self.phrases.learn_first:
+                if not (words == verb or words.startswith(verb + " ")):
+                    continue
+                learned = [n for n in graph.lookup(verb)
+                           if (s := self.store.get(n)) is not None and s.kind == "skill"]
+                if not learned:
+                    return clause
+        return None
+
+    def _graph(self) -> Any:
+        """The knowledge graph of the skill memory (rebuilt after the memory changes)."""
+        from diagbt_tui.memory.graph import KnowledgeGraph
+
+        if self._knowledge is None:
+            self._knowledge = KnowledgeGraph.from_store(self.store)
+        return self._knowledge
+
+    def _skills(self) -> list[Skill]:
+        return list(self.store.all())
+
+    def _build_understander(self) -> None:
+        from diagbt_tui.language.understand import Understander
+
+        self._knowledge = None  # the memory changed: the graph is rebuilt on next use
+        self._understander = Understander(self._skills(), self.entities, self.encoder)
+
+    def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+        from diagbt_tui.language.understand import Context
+
+        context = Context(last_object=self._last_object, resolved=dict(resolved or {}),
+                          earlier=tuple(self._earlier))
+        try:
+            understood = self._understander.understand(text, context)
+        except DiagbtError as err:
+            return Parsed("error", None, str(err))
+        self.last_understanding = understood
+        return understood
+
+    def _parse_step(self, text: str, it: str | None) -> Parsed:
+        saved, earlier = self._last_object, self._earlier
+        self._last_object = it or saved
+        self._earlier = []  # a lesson's "it" is its own thing, never the tv of a turn before
+        try:
+            understood = self._understand(text)
+        finally:
+            self._last_object, self._earlier = saved, earlier
+        kind = understood.kind
+        if kind == "tree":
+            return Parsed("tree", understood.tree, understood.text)
+        if kind == "unknown":
+            clause = str(getattr(understood, "clause", "") or text)
+            if not self._learnable(clause):  # "maybe", "the red one": no step to teach
+                return Parsed("error", None, text)
+            return Parsed("unknown", None, clause)
+        return Parsed(kind, None, understood.text)
+
+    def _remember_objects(self, tree: Node) -> None:
+        """Who "it" is next turn: the last object the plan handles, and every thing it
+        names (a device, door or container fits "turn it off", "close it")."""
+        for leaf in tree.leaves():
+            for value in leaf.arg_map.values():
+                entity = next((e for e in self.entities if e.id == value), None)
+                if entity is None or entity.kind in ("room", "user"):
+                    continue
+                if entity.kind == "object":
+                    self._last_object = entity.id
+                self._earlier = [entity.id] + [e for e in self._earlier if e != entity.id][:7]
+
+    def _save_skill(self, skill: Skill) -> Skill:
+        saved: Skill = self.store.save(skill)
+        self._build_understander()
+        return saved
+
+    def _add_synonym(self, name: str, phrase: str) -> Skill:
+        added: Skill = self.store.add_synonym(name, phrase)
+        self._build_understander()
+        return added
+
+    def _provenance(self) -> dict[str, str]:
+        try:
+            from diagbt_tui.memory.store import taught_provenance
+
+            return dict(taught_provenance(self.transcript_name))
+        except ImportError:
+            return {"source": "taught"}
