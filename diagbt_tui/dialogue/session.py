@@ -46,7 +46,6 @@ from diagbt_tui.dialogue.editing import (
     Undo,
 )
 from diagbt_tui.dialogue.explain import Why, explain_tree
-from diagbt_tui.dialogue.finishing import TaskEnding
 from diagbt_tui.dialogue.pending import Pending
 from diagbt_tui.dialogue.phrases import (
     Phrases,
@@ -57,9 +56,10 @@ from diagbt_tui.dialogue.phrases import (
 from diagbt_tui.dialogue.putting import PutRequests
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.robot_questions import ASIDE_TALK, RobotQuestions
+from diagbt_tui.dialogue.running import PlanRunning
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Teacher, mentions, you_form
-from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
+from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn
 from diagbt_tui.dialogue.understanding import Understanding
 from diagbt_tui.dialogue.worldview import (
     WorldView,
@@ -77,12 +77,10 @@ from diagbt_tui.language.merger import Merger
 
 log = logging.getLogger(__name__)
 
-WORLD_HZ = 60
-TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
 MAX_TEXT = 2000
 
 
-class Session(TaskEnding, RobotQuestions, AskingTheUser, PendingAnswers, Understanding,
+class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Understanding,
               LiveEdits, PutRequests):
     """A conversation with the robot over one world and one skill memory."""
 
@@ -185,42 +183,6 @@ class Session(TaskEnding, RobotQuestions, AskingTheUser, PendingAnswers, Underst
             registry = make() if callable(make) else make
         store = SkillStore(user_dir=skills_dir)
         return cls(world, registry, store, encoder, seed, **options)
-
-    # --- time ---------------------------------------------------------------------------
-    @property
-    def sim_time(self) -> float:
-        return self.frames / WORLD_HZ
-
-    @property
-    def busy(self) -> bool:
-        """True while a tree runs (not finished, not halted)."""
-        return self.running is not None and not self._reported
-
-    @property
-    def idle(self) -> bool:
-        """Nothing to run: no task in progress, or a question waits for the user."""
-        return not self.busy or self.pending is not None
-
-    def step(self, sim_seconds: float) -> None:
-        """Advance the world by `sim_seconds` (60 Hz), ticking the tree at 10 Hz."""
-        for _ in range(max(0, round(sim_seconds * WORLD_HZ))):
-            self._frame()
-
-    def run_until_idle(self, max_sim_seconds: float = 300.0) -> bool:
-        """Step until the task ends or the robot asks; False if the limit came first."""
-        limit = self.frames + round(max_sim_seconds * WORLD_HZ)
-        while not self.idle and self.frames < limit:
-            self._frame()
-        self.transcript.append(WaitTurn(None))
-        return self.idle
-
-    def _frame(self) -> None:
-        if self.frames % TICKS_PER_FRAME == 0 and self.busy and self.running is not None:
-            self._snapshot = self.running.tick()
-            if self.running.done:
-                self._finish()
-        self.world.step(1.0 / WORLD_HZ)
-        self.frames += 1
 
     def undo(self) -> list[Reply]:
         """Revert the last edit of the plan (ctrl+z in the TUI, "undo" in words); while

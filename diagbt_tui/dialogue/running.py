@@ -1,8 +1,10 @@
-"""How a task ended, said by the robot on its own (the session's half for it).
+"""Running a plan in the world, and how it ended said by the robot on its own (the
+session's half for them).
 
-A plan that is done is said done; a check asked about is answered ("No, the tv is off");
-a failed one says why (its failed step, a time limit, the check that held) and which
-habit would have guarded it; a failed skill the user taught is offered to be taught anew.
+The world steps at 60 Hz and the tree ticks at 10 Hz. When the tree is done, a plan that
+is done is said done; a check asked about is answered ("No, the tv is off"); a failed one
+says why (its failed step, a time limit, the check that held) and which habit would have
+guarded it; a failed skill the user taught is offered to be taught anew.
 """
 
 from __future__ import annotations
@@ -17,18 +19,25 @@ from diagbt_tui.dialogue.pending import Pending, yes_no
 from diagbt_tui.dialogue.phrases import Phrases
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
+from diagbt_tui.dialogue.transcript import Turn, WaitTurn
+from diagbt_tui.dialogue.worldview import WorldView
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.merger import Merger
 from diagbt_tui.language.templates import duration
 
+WORLD_HZ = 60
+TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
 
-class TaskEnding:
-    """The end of a task in words; `Session` provides the state and the helpers declared
-    here (declared for the type checker only, so no stand-in shadows the real one)."""
+
+class PlanRunning:
+    """The world's clock and the end of a task in words; `Session` provides the state and
+    the helpers declared here (declared for the type checker only, so no stand-in shadows
+    the real one)."""
 
     answers: Answers
     engine: Engine
     events: list[Reply]
+    frames: int
     habits: list[str]
     merger: Merger
     pending: Pending | None
@@ -37,6 +46,8 @@ class TaskEnding:
     speaker: PlanSpeaker
     store: Any
     tree: Node | None
+    transcript: list[Turn]
+    world: WorldView
     _reported: bool
     _snapshot: Snapshot | None
 
@@ -49,6 +60,41 @@ class TaskEnding:
 
         def _is_guard(self, node: Node) -> bool:
             raise NotImplementedError
+
+    @property
+    def sim_time(self) -> float:
+        return self.frames / WORLD_HZ
+
+    @property
+    def busy(self) -> bool:
+        """True while a tree runs (not finished, not halted)."""
+        return self.running is not None and not self._reported
+
+    @property
+    def idle(self) -> bool:
+        """Nothing to run: no task in progress, or a question waits for the user."""
+        return not self.busy or self.pending is not None
+
+    def step(self, sim_seconds: float) -> None:
+        """Advance the world by `sim_seconds` (60 Hz), ticking the tree at 10 Hz."""
+        for _ in range(max(0, round(sim_seconds * WORLD_HZ))):
+            self._frame()
+
+    def run_until_idle(self, max_sim_seconds: float = 300.0) -> bool:
+        """Step until the task ends or the robot asks; False if the limit came first."""
+        limit = self.frames + round(max_sim_seconds * WORLD_HZ)
+        while not self.idle and self.frames < limit:
+            self._frame()
+        self.transcript.append(WaitTurn(None))
+        return self.idle
+
+    def _frame(self) -> None:
+        if self.frames % TICKS_PER_FRAME == 0 and self.busy and self.running is not None:
+            self._snapshot = self.running.tick()
+            if self.running.done:
+                self._finish()
+        self.world.step(1.0 / WORLD_HZ)
+        self.frames += 1
 
     def _finish(self) -> None:
         self._reported = True
