@@ -11,6 +11,13 @@ What the user says is, in order: "never mind" (drop the question and the task), 
 answer to a pending question, an edit of the running tree (merge rules), or a new task.
 A new task is understood, checked and repaired (disambiguator), guarded by the habits in
 force, and run. Everything the robot says comes from skills/dialogue.yaml.
+
+This module holds the turn loop and new tasks; the rest are mixins in their own modules:
+running (the clock, how a task ended), robot_questions, asking (the robot's questions),
+answering (the user's answers), understanding (words against the skill memory), editing
+(edits of the running plan) and putting (put down, put back). A mixin declares what it
+uses of the others for the type checker; the bases come before LiveEdits and PutRequests,
+whose stand-ins raise NotImplementedError (tests/dialogue/test_session_parts.py).
 """
 
 from __future__ import annotations
