@@ -11,14 +11,19 @@ What the user says is, in order: "never mind" (drop the question and the task), 
 answer to a pending question, an edit of the running tree (merge rules), or a new task.
 A new task is understood, checked and repaired (disambiguator), guarded by the habits in
 force, and run. Everything the robot says comes from skills/dialogue.yaml.
+
+This module holds the turn loop and new tasks; the rest are mixins in their own modules:
+running (the clock, how a task ended), robot_questions, asking (the robot's questions),
+answering (the user's answers), understanding (words against the skill memory), editing
+(edits of the running plan) and putting (put down, put back). A mixin declares what it
+uses of the others for the type checker; the bases come before LiveEdits and PutRequests,
+whose stand-ins raise NotImplementedError (tests/dialogue/test_session_parts.py).
 """
 
 from __future__ import annotations
 
 import logging
-import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -29,35 +34,40 @@ from diagbt_tui.bt.spec import (
     ArgValue,
     Node,
     NodeType,
-    action,
     iter_nodes,
-    parent_id,
     sequence,
 )
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.answering import PendingAnswers
 from diagbt_tui.dialogue.answers import Answers, only_checks
-from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
+from diagbt_tui.dialogue.asking import (
+    DIALOGUE_WORDS,
+    QUESTION_WORDS,
+    AskingTheUser,
+)
+from diagbt_tui.dialogue.disambiguator import Disambiguator
 from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.editing import (
     ALL_ANSWERED,
     LiveEdits,
     Undo,
-    left_to_do,
-    prune,
 )
 from diagbt_tui.dialogue.explain import Why, explain_tree
+from diagbt_tui.dialogue.pending import Pending
 from diagbt_tui.dialogue.phrases import (
     Phrases,
-    capitalised,
     join_words,
     load_phrases,
     normalise,
 )
-from diagbt_tui.dialogue.putting import PutRequests, steps_before
+from diagbt_tui.dialogue.putting import PutRequests
 from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.robot_questions import ASIDE_TALK, RobotQuestions
+from diagbt_tui.dialogue.running import PlanRunning
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.teacher import Parsed, Teacher, mentions, you_form
-from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn, WaitTurn
+from diagbt_tui.dialogue.teacher import Teacher, mentions, you_form
+from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn
+from diagbt_tui.dialogue.understanding import Understanding
 from diagbt_tui.dialogue.worldview import (
     WorldView,
     closed_doors_on_way,
@@ -70,52 +80,15 @@ from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.grammar import load_grammar
-from diagbt_tui.language.merger import EditOp, Merger
-from diagbt_tui.language.parser import normalise as parser_normalise
-from diagbt_tui.language.references import tokens
-from diagbt_tui.language.templates import duration
-from diagbt_tui.memory.skill import Skill
+from diagbt_tui.language.merger import Merger
 
 log = logging.getLogger(__name__)
 
-WORLD_HZ = 60
-TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
 MAX_TEXT = 2000
-# An answer that starts with one of these is about the question, not a new instruction.
-#: A question to the robot ("what are you doing", "how do you open the fridge") is neither
-#: a task to run nor one to learn.
-QUESTION_WORDS = frozenset({"what", "where", "who", "why", "how"})
-#: rapidfuzz ratio above which an unknown first word is a misspelled verb ("swich", "opne")
-RESPELL_SCORE = 75
-NOT_A_VERB = frozenset({"the", "a", "an", "that", "this", "it", "one", "my", "your", "no",
-                        "yes", "not", "which", "on", "in", "from", "with", "at"}) | QUESTION_WORDS
-#: First words of a clause no skill covers that is still nothing to learn ("I don't know",
-#: "maybe", "the green one"): no verb.
-NOT_TO_LEARN = NOT_A_VERB | {"i", "we", "you", "maybe", "perhaps"}
-#: The answer words of skills/dialogue.yaml: a clause that is one is never a skill's name.
-DIALOGUE_WORDS = ("yes", "no", "done", "skip", "nevermind", "dont_know")
-#: Word lists of skills/dialogue.yaml answered with the phrase of the same name
-SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farewell", "joke")
-#: The small talk answered while a question waits ("what can you do" in a lesson is
-#: the lesson's own answer, "ok" / "thanks" may answer the question)
-ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")
 
 
-@dataclass
-class Pending:
-    """The question waiting for an answer, and what it needs to go on."""
-
-    kind: str  # which | unknown_entity | conflict | offer_teach | teach | relearn | respell
-    request: str  # the instruction the question is about
-    about: str = ""
-    options: tuple[str, ...] = ()
-    conflict: Conflict | None = None
-    tree: Node | None = None
-    answered: set[tuple[str, str]] = field(default_factory=set)
-    done: tuple[str, ...] = ()  # relearn: the ids of the steps of `tree` that ran before it failed
-
-
-class Session(LiveEdits, PutRequests):
+class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Understanding,
+              LiveEdits, PutRequests):
     """A conversation with the robot over one world and one skill memory."""
 
     def __init__(
@@ -218,138 +191,6 @@ class Session(LiveEdits, PutRequests):
         store = SkillStore(user_dir=skills_dir)
         return cls(world, registry, store, encoder, seed, **options)
 
-    # --- time ---------------------------------------------------------------------------
-    @property
-    def sim_time(self) -> float:
-        return self.frames / WORLD_HZ
-
-    @property
-    def busy(self) -> bool:
-        """True while a tree runs (not finished, not halted)."""
-        return self.running is not None and not self._reported
-
-    @property
-    def idle(self) -> bool:
-        """Nothing to run: no task in progress, or a question waits for the user."""
-        return not self.busy or self.pending is not None
-
-    def step(self, sim_seconds: float) -> None:
-        """Advance the world by `sim_seconds` (60 Hz), ticking the tree at 10 Hz."""
-        for _ in range(max(0, round(sim_seconds * WORLD_HZ))):
-            self._frame()
-
-    def run_until_idle(self, max_sim_seconds: float = 300.0) -> bool:
-        """Step until the task ends or the robot asks; False if the limit came first."""
-        limit = self.frames + round(max_sim_seconds * WORLD_HZ)
-        while not self.idle and self.frames < limit:
-            self._frame()
-        self.transcript.append(WaitTurn(None))
-        return self.idle
-
-    def _frame(self) -> None:
-        if self.frames % TICKS_PER_FRAME == 0 and self.busy and self.running is not None:
-            self._snapshot = self.running.tick()
-            if self.running.done:
-                self._finish()
-        self.world.step(1.0 / WORLD_HZ)
-        self.frames += 1
-
-    def _finish(self) -> None:
-        self._reported = True
-        assert self.running is not None
-        snap = self._snapshot or self.running.snapshot()
-        answer = None if self.tree is None else self.answers.yes_or_no(
-            self.tree, snap, self._check_now)
-        if answer is not None:  # "is the tv on?": "No, the tv is off."
-            self.events.append(Reply("info", answer))
-            return
-        if snap.status is Status.SUCCESS:
-            self.events.append(Reply("info", self.phrases.say("done")))
-            return
-        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
-        if unmet is not None:  # "if the tv is on, turn it off" and it is off
-            self.events.append(Reply("info", self.phrases.say("condition_unmet", state=unmet)))
-            return
-        failed = self._failed_step(snap)
-        said = self.phrases.say("failed", reason=self._failure_reason(snap, failed))
-        taught = self._taught_skill_around(snap, failed.id) if failed else None
-        if taught is None:
-            self.events.append(Reply("error", " ".join([said, *self._habit_hints(failed)])))
-            return
-        name, what = taught  # a skill the user taught failed: offer to learn it anew
-        self.pending = Pending("relearn", what, about=name, tree=self.tree,
-                               done=self._done_steps())
-        offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
-        self.events.append(_yes_no(f"{said} {offer}"))
-
-    def _failure_reason(self, snap: Snapshot, failed: Any) -> str:
-        """Why a failed tree failed: its failed step's (`_failed_step`) feedback, else the
-        step itself, else the check that held."""
-        if failed is None:
-            return self._timed_out(snap) or _held_check(snap)
-        return failed.feedback or self.speaker.step(failed.node)
-
-    def _timed_out(self, snap: Snapshot) -> str | None:
-        """"look for the keys for 10 seconds" cut short: the step and its time limit."""
-        limit = next((s.node for s in reversed(snap.nodes) if s.status is Status.FAILURE
-                      and s.node.type is NodeType.TIMEOUT and s.node.children), None)
-        if limit is None:
-            return None
-        return self.phrases.say("timed_out", step=self.speaker.step(limit.children[0]),
-                                duration=duration(limit.seconds))
-
-    def _failed_step(self, snap: Snapshot) -> Any:
-        """The failed leaf, or the step a habit guards when the guard failed only because
-        its check did not hold: a closed door stopped the drive, not an obstacle ("nothing
-        is in my way")."""
-        failed = snap.failed_leaf()
-        if failed is None or failed.node.type is not NodeType.CONDITION:
-            return failed
-        by_id = snap.by_id()
-        node_id = parent_id(failed.id)
-        while node_id is not None:
-            state = by_id.get(node_id)
-            if state is not None and self._is_guard(state.node):
-                first = by_id.get(f"{node_id}.0")
-                return first if first is not None and first.status is Status.FAILURE else failed
-            node_id = parent_id(node_id)
-        return failed
-
-    def _habit_hints(self, failed: Any) -> list[str]:
-        """"blocked by box": the habits not on that would guard the failed step ("avoid
-        obstacles" guards every go_to), as something the user can say."""
-        if failed is None:
-            return []
-        return [self.phrases.say("habit_hint", habit=habit.says)
-                for name, habit in self.merger.habits.items()
-                if name not in self.habits and habit.guards == failed.node.name
-                and self._holds_now(habit.tree)]
-
-    def _holds_now(self, guard: Node) -> bool:
-        """Whether every check of a habit's guard holds now ("obstacle_ahead" after the box
-        blocked a drive; not after a closed door did), each ticked once on its own."""
-        for check in guard.leaves():
-            if check.type is not NodeType.CONDITION:
-                continue
-            try:
-                if self.engine.load(check).tick().status is not Status.SUCCESS:
-                    return False
-            except DiagbtError:
-                return False
-        return True
-
-    def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
-        """The innermost learned skill whose call holds `node_id`, and its call in words."""
-        by_id = snap.by_id()
-        while node_id:
-            state = by_id.get(node_id)
-            skill = self.store.get(state.node.name) if state is not None else None
-            if (state is not None and state.node.type is NodeType.SUBTREE
-                    and skill is not None and not self.store.is_shipped(skill.name)):
-                return skill.name, self.speaker.step(state.node)
-            node_id = parent_id(node_id) or ""
-        return None
-
     def undo(self) -> list[Reply]:
         """Revert the last edit of the plan (ctrl+z in the TUI, "undo" in words); while
         a question waits, take back the last step taught or drop the question."""
@@ -424,108 +265,6 @@ class Session(LiveEdits, PutRequests):
             return [Reply("info", self.phrases.say("no_question"))]
         answer = self._answer_question(said, facts)
         return [Reply("info", answer)] if answer is not None else self._dispatch(said)
-
-    def _a_step_told(self, said: str) -> bool:
-        """Words a lesson takes as a step, not a question to answer aside ("tell me what
-        you see" is report_seen while teaching "patrol the kitchen")."""
-        return (self.pending is not None and self.pending.kind == "teach"
-                and self.phrases.is_word("see_step", said))
-
-    def _answer_question(self, said: str, facts: Mapping[str, Any],
-                         small_talk: Sequence[str] = SMALL_TALK) -> str | None:
-        """The answer to small talk or a question about the robot or the home (they are
-        never tasks to learn); None for anything else."""
-        for kind in small_talk:
-            if self.phrases.is_word(kind, said):
-                return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
-        if self.phrases.is_word("doing", said) or self._asks_doing(said):
-            return self._doing()
-        if self.phrases.is_word("why_question", said):
-            return self._why()
-        if self.phrases.is_word("done_question", said):
-            return self._did_it()
-        if self.phrases.is_word("what_done_question", said):
-            return self._how_it_ended("what_done", "failed")
-        for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
-                       self.answers.where(said, self.entities, facts),
-                       self.answers.holding(said, facts),
-                       self.answers.on_place(said, self.entities, facts),
-                       self.answers.devices_on(said, facts),
-                       self.answers.open_things(said, facts)):
-            if answer is not None:
-                return answer
-        return self._about_a_past_step(said)
-
-    def _about_a_past_step(self, said: str) -> str | None:
-        """"did you close them?" after "close all the doors": a question whose rest is made
-        of the last task's steps is answered by how it ended (it was done as "close them",
-        the bathroom door); one about other steps is a no (it did them: "did you pick up
-        the cup?" picked it up; with no task yet it said "I can't did you close them").
-        None when the rest is no task."""
-        if not self.phrases.starts_with_word("did_you", said):
-            return None
-        text = normalise(said)
-        start = next(w for w in self.phrases.words.get("did_you", ())
-                     if text == w or text.startswith(w + " "))
-        understood = self._understand(text[len(start):].strip(" ?"))
-        tree = understood.tree if understood.kind == "tree" else None
-        asked = {leaf.name for leaf in tree.leaves()} if tree is not None else set()
-        a_step = getattr(getattr(understood, "problem", None), "skill", "")
-        if self.running is None and (asked or a_step):  # "close them": of nothing yet
-            return self.phrases.say("did_nothing_yet")
-        if tree is None or not asked or self.running is None:
-            return None
-        if asked <= {leaf.name for leaf in self.running.spec.leaves()}:
-            return self._did_it()
-        return self.phrases.say("not_in_last_task", plan=self.speaker.plan(tree))
-
-    def _asks_doing(self, said: str) -> bool:
-        """"are you charging?", "are you going to the kitchen?": a question about what the
-        robot does now (the phrase book's `doing_asked` and a verb in -ing), not a task."""
-        text = normalise(said)
-        return any(text.startswith(w + " ") and text[len(w):].split()[0].endswith("ing")
-                   for w in self.phrases.words.get("doing_asked", ()))
-
-    def _doing(self) -> str:
-        """"what are you doing?": the plan running, or that there is none."""
-        if self.busy and self.running is not None:
-            return self.phrases.say("doing", plan=self.speaker.plan(self.running.spec))
-        return self.phrases.say("doing_nothing")
-
-    def _why(self) -> str:
-        """"why did you stop?": how the last task ended (its failure said again)."""
-        return self._how_it_ended("why_done", "failed")
-
-    def _did_it(self) -> str:
-        """"did you do it?": yes with the plan, or no with why."""
-        return self._how_it_ended("done_yes", "done_no")
-
-    def _how_it_ended(self, succeeded: str, failed: str) -> str:
-        """The last task's end in the phrases `succeeded` / `failed`; what runs, if it
-        still does, and that it was stopped, if it was."""
-        if self.busy or self.running is None:
-            return self._doing()
-        snap = self._snapshot or self.running.snapshot()
-        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
-        if answer is not None:
-            return answer
-        if snap.status is Status.SUCCESS:
-            return self.phrases.say(succeeded, plan=self.speaker.plan(self.running.spec))
-        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
-        if unmet is not None:
-            return self.phrases.say("condition_unmet", state=unmet)
-        if snap.status is Status.FAILURE:
-            return self.phrases.say(failed,
-                                    reason=self._failure_reason(snap, self._failed_step(snap)))
-        return self.phrases.say("why_stopped")
-
-    def _in_sight(self, facts: Mapping[str, Any]) -> list[str]:
-        """The things the robot sees now, not counting what it holds."""
-        visible = getattr(self.world, "is_visible", None)
-        if visible is None:
-            return []
-        return [e.id for e in self.entities if e.kind == "object"
-                and e.id != facts.get("holding") and visible(e.id)]
 
     def _dispatch(self, said: str) -> list[Reply]:
         """An edit of the running tree if the merge rules say so, else a new task."""
@@ -709,498 +448,7 @@ class Session(LiveEdits, PutRequests):
         key, _, thing = note.partition(":")
         return self.phrases.say(key, thing=self.speaker.the(thing))
 
-    # --- questions ---------------------------------------------------------------------------
-    def _ask_which(self, request: str, understood: Any) -> list[Reply]:
-        options = tuple(getattr(understood, "options", ()) or ())
-        about = str(getattr(understood, "about", "") or "")
-        if getattr(understood, "question_type", "") == "missing_argument":
-            return [self._wrong_thing(request, understood)]
-        if not options or getattr(understood, "question_type", "") == "unknown_entity" or (
-                not any(o in self.names for o in options)):
-            problem = getattr(understood, "problem", None)
-            return self._ask_unknown_entity(request, about, options,
-                                            str(getattr(problem, "param_type", "") or ""))
-        states = tuple(getattr(getattr(understood, "problem", None), "states", ()) or ())
-        options = resolve.in_states(options, states, self.facts())
-        if states and len(options) == 1:  # "close the open door" and one door is open
-            said = resolve.substitute(request, about, self._name_of(options[0]))
-            if said != request:
-                return self._dispatch(said)
-        here = self._room_meant(understood, about, options)
-        if here is not None:  # "leave the room": the one the robot is in then
-            # "get out of here" says "this room" only once rewritten (skills/grammar.yaml)
-            for words in (request, parser_normalise(request, self._understander.grammar)):
-                said = resolve.substitute(words, about, self._name_of(here))
-                if said != words:
-                    return self._dispatch(said)
-        on_way = self._on_the_way(request, options)
-        if len(on_way) == 1:  # "go to the bedroom and close the door behind you"
-            said = resolve.substitute(request, about, self._name_of(on_way[0]))
-            if said != request:
-                return self._dispatch(said)
-        options = tuple(on_way) or options  # only the doors on the way are meant
-        self.pending = Pending("which", request, about, options)
-        labels = tuple(self.speaker.the(o) for o in options)
-        noun = normalise(about).split()[-1] if about else "one"
-        text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
-        return [Reply("question", text, labels, options)]
-
-    def _room_meant(self, understood: Any, about: str, options: Sequence[str]) -> str | None:
-        """Among rooms, the phrase book's `this_room` ("leave the room", "get out of this
-        room") is the room the plan has the robot in at that step (it asked which of the
-        rooms whose names end in "room", never the hallway it was in); None for other
-        words, a drive to a room ("go to the room" is still asked), or a place the plan
-        cannot tell (after leaving a room for one of several)."""
-        by_id = {e.id: e for e in self.entities}
-        if (normalise(about) not in self.phrases.words.get("this_room", ()) or not options
-                or any(getattr(by_id.get(o), "kind", "") != "room" for o in options)):
-            return None
-        drive = self._understander.grammar.room_step()
-        skill = getattr(getattr(understood, "problem", None), "skill", "")
-        if drive is not None and skill == drive[0]:
-            return None
-        before = steps_before(understood)
-        if before is None:
-            return None
-        _, spot = self.disambiguator.after(before)
-        entity = by_id.get(spot)
-        room = (spot if entity.kind == "room" else entity.room) if entity is not None else None
-        if room is None and not before:
-            room = str(self.facts().get("robot_room") or "") or None
-        return room
-
-    def _on_the_way(self, request: str, options: Sequence[str]) -> list[str]:
-        """The doors of `options` on the way to the places `request` names ("go to the
-        bedroom and close the door": the bedroom door), nearest first; only the last
-        when the door is the one "behind" the robot (the phrase book's `behind`), none
-        when no door or just one is an option."""
-        index = self._understander.grounder.index
-        places = [m.ids[0] for m in index.mentions(tokens(normalise(request)), frozenset())
-                  if len(m.ids) == 1 and index.entities[m.ids[0]].kind != "door"]
-        doors = dict.fromkeys(d for place in places for d in self._doors_on_way(place))
-        fits = [d for d in doors if d in options]
-        said = f" {normalise(request)} "
-        if fits and any(f" {w} " in said for w in self.phrases.words.get("behind", ())):
-            return fits[-1:]  # the last door passed is the one behind it
-        return fits if len(options) > 1 else []
-
-    def _wrong_thing(self, request: str, understood: Any) -> Reply:
-        """A step whose thing is of the wrong kind ("switch on the bed"): say so, ask nothing."""
-        problem = getattr(understood, "problem", None)
-        kind = str(getattr(problem, "param_type", "") or "")
-        kind = "thing or place" if kind in ("", "any", "place") else kind
-        if kind == "number":  # "wait", "go to the couch and wait there": a time is missing
-            skill = str(getattr(problem, "skill", "") or you_form(request).strip())
-            return Reply("error", self.phrases.say("needs_number", verb=skill.replace("_", " ")))
-        if not mentions(request, self.entities):  # "switch on": nothing named at all
-            if not _has_verb(request):  # "it's dark in here": no step at all
-                return Reply("error", self.phrases.say("not_understood", text=request))
-            verb = you_form(request).strip()
-            return Reply("error", self.phrases.say("needs_thing", verb=capitalised(verb),
-                                                   kind=kind))
-        need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"
-        step = str(getattr(problem, "about", "") or request)  # the step, not the whole request
-        if set(normalise(step).split()[:1]) & NOT_A_VERB:  # "the bathroom": no verb
-            return Reply("error", self.phrases.say("what_to_do_with", thing=you_form(step)))
-        return Reply("error", self.phrases.say("wrong_thing", what=you_form(step), need=need))
-
-    def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],
-                            arg_type: str = "") -> list[Reply]:
-        word = resolve.strip_article(about) or about
-        index = self._understander.grounder.index
-        unlike = (index.not_plural_of.get(normalise(word), set())
-                  if normalise(word) in self._understander.grammar.word_set("not_plurals")
-                  else None)
-        near = tuple(o for o in options if o in self.names) or tuple(
-            resolve.nearest_entities(word, self.entities, self.encoder, arg_type=arg_type,
-                                     unlike=unlike))
-        self.pending = Pending("unknown_entity", request, about, near)
-        labels = tuple(self.speaker.the(o) for o in near)
-        if near:
-            text = self.phrases.say("unknown_entity", word=word,
-                                    choices=join_words(list(labels), "or"))
-        else:
-            text = self.phrases.say("unknown_entity_none", word=word)
-        return [Reply("question", text, labels, near)]
-
-    def _ask_conflict(self, conflict: Conflict, tree: Node, request: str,
-                      answered: set[tuple[str, str]]) -> list[Reply]:
-        self.pending = Pending("conflict", request, conflict=conflict, tree=tree,
-                               answered=set(answered))
-        thing = self.speaker.the(conflict.subject)
-        if conflict.kind == "holding_other":
-            now = self.facts().get("holding") == conflict.held  # or a step before picks it
-            text = self.phrases.say("holding_other" if now else "holding_other_then",
-                                    held=self.speaker.the(conflict.held))
-        else:
-            text = self.phrases.say("unknown_place", thing=thing)
-        return [_yes_no(text)]
-
-    def _unknown(self, request: str, understood: Any) -> list[Reply]:
-        clause = str(getattr(understood, "clause", "") or request)
-        words = normalise(clause).split()
-        if not self._learnable(clause):  # "the green one", "{a: [1]}", "done": no verb
-            return [Reply("error", self.phrases.say("not_understood", text=request))]
-        respelled = self._respelled(request, words[0])
-        if respelled is not None:  # "swich on the tv": a known verb misspelled, not a lesson
-            self.pending = Pending("respell", request, about=respelled, options=(clause,))
-            return [_yes_no(self.phrases.say("did_you_mean_verb", text=respelled))]
-        return self._offer_to_learn(request, clause)
-
-    def _offer_to_learn(self, request: str, clause: str) -> list[Reply]:
-        """A clause no skill covers: teach it at once when it names things, else ask."""
-        if mentions(clause, self.entities):
-            self.pending = Pending("teach", request)
-            reply = self.teacher.start(request, clause)
-            return [Reply("question", reply.text)]
-        self.pending = Pending("offer_teach", request, about=clause)
-        text = self.phrases.say("cant_do", what=you_form(clause),
-                                abilities=join_words(list(self.phrases.abilities)))
-        return [_yes_no(text)]
-
-    def _learnable(self, clause: str) -> bool:
-        """Whether a clause no skill covers could be taught: it starts with a verb and is
-        no word of the dialogue itself ("done", "skip", "never mind")."""
-        return (_has_verb(clause) and not self.phrases.starts_with_word("yes_no_question", clause)
-                and not any(self.phrases.is_word(kind, clause) for kind in DIALOGUE_WORDS))
-
-    def _is_instruction(self, text: str) -> bool:
-        """Whether an answer is rather a new instruction (it reads as a whole tree)."""
-        words = normalise(text).split()
-        if not words or words[0] in NOT_A_VERB:
-            return False
-        if len(words) < 3:  # "charge", "say hello": only if it starts with a skill's verb
-            return words[0] in self._verbs() and self._understand(text).kind == "tree"
-        return bool(self._understand(text).kind in ("tree", "question", "unknown"))
-
-    def _is_whole_task(self, text: str) -> bool:
-        """An answer that starts with a verb and is understood on its own as a task: the
-        user moved on ("pick the red one" still answers: alone it asks which one)."""
-        words = normalise(text).split()
-        return (len(words) >= 3 and words[0] in self._verbs()
-                and self._understand(text).kind == "tree")
-
-    def _respelled(self, request: str, first: str) -> str | None:
-        """`request` with its unknown first verb respelled as the nearest known one, if
-        that reads as a plan ("swich on the tv" -> "switch on the tv"); else None."""
-        from rapidfuzz import fuzz, process
-
-        verbs = self._verbs()
-        if first in verbs or len(first) < 3:
-            return None
-        grammar = self._understander.grammar
-        verbs = {v for v in verbs if not grammar.opposite(first, v)}  # "lock" is no "unlock"
-        best = process.extractOne(first, sorted(verbs), scorer=fuzz.ratio,
-                                  score_cutoff=RESPELL_SCORE)
-        if best is None:
-            return None
-        fixed = re.sub(rf"\b{re.escape(first)}\b", str(best[0]), request, count=1,
-                       flags=re.IGNORECASE)
-        understood = self._understand(fixed)
-        if understood.kind != "tree" or understood.tree is None:
-            return None
-        used = {str(v) for leaf in understood.tree.leaves() for v in leaf.arg_map.values()}
-        named = {e.id for _, _, e in mentions(fixed, self.entities)}
-        return fixed if named <= used else None  # "dock the bedroom door" drops the door
-
-    def _respell_answer(self, pending: Pending, text: str) -> list[Reply]:
-        """"Did you mean 'switch on the tv'?": yes does that, no offers to learn the words
-        as said, a new instruction is done instead."""
-        if self.phrases.starts_with_word("yes", text):
-            return self._take_as_new_task(pending.about)
-        if self.phrases.starts_with_word("no", text):
-            return self._offer_to_learn(pending.request, pending.options[0])
-        if self._is_instruction(text):
-            return self._take_as_new_task(text)
-        return [_yes_no(self.phrases.say("yes_no"))]
-
-    def _take_as_new_task(self, text: str) -> list[Reply]:
-        """Not an answer but a new instruction: drop the question and do that instead."""
-        self.pending = None
-        return self._dispatch(text)
-
-    def _verbs(self) -> set[str]:
-        """The first words of every action's and skill's name and synonyms ("go", "pick",
-        "charge"). A check's words are states ("the X is open"), not verbs: with them
-        "the bedroom door", an answer, would read as a task of its own."""
-        verbs = set()
-        for skill in self._skills():
-            if skill.kind == "condition":
-                continue
-            for phrase in (skill.name.replace("_", " "), *skill.synonyms):
-                first = normalise(phrase).split()[:1]
-                verbs.update(first)
-        return verbs - NOT_A_VERB
-
-    def _contrast_rest(self, text: str) -> str | None:
-        """What to do otherwise, if `text` is a contrast ("if you don't see it, tell me")."""
-        match = self.merger.classify(text)
-        return match.rest if match is not None and match.kind == "contrast" else None
-
-    def _lesson_said(self, text: str) -> str | None:
-        """What "let me teach you how to make tea" teaches ("make tea"; the phrase book's
-        `teach_intro`); None for any other words, or nothing after them."""
-        said = normalise(text)
-        for intro in sorted(self.phrases.words.get("teach_intro", ()), key=len, reverse=True):
-            if said.startswith(intro + " ") and _has_verb(said[len(intro):].strip()):
-                return said[len(intro):].strip()
-        return None
-
-    def _learn_first(self, request: str) -> str | None:
-        """The clause of `request` whose verb must be taught first (see dialogue.yaml).
-
-        The type-B decision asks the knowledge graph: a verb that names a learned skill
-        is known; one that only names a primitive by synonym is still to be taught.
-        """
-        if not self.phrases.learn_first:
-            return None
-        graph = self._graph()
-        for clause in resolve.clauses(request):
-            words = normalise(clause)
-            for verb in self.phrases.learn_first:
-                if not (words == verb or words.startswith(verb + " ")):
-                    continue
-                learned = [n for n in graph.lookup(verb)
-                           if (s := self.store.get(n)) is not None and s.kind == "skill"]
-                if not learned:
-                    return clause
-        return None
-
-    def _graph(self) -> Any:
-        """The knowledge graph of the skill memory (rebuilt after the memory changes)."""
-        from diagbt_tui.memory.graph import KnowledgeGraph
-
-        if self._knowledge is None:
-            self._knowledge = KnowledgeGraph.from_store(self.store)
-        return self._knowledge
-
-    # --- answers -------------------------------------------------------------------------------
-    def _answer(self, text: str) -> list[Reply]:
-        pending = self.pending
-        assert pending is not None
-        if pending.kind in ("conflict", "offer_teach", "relearn", "respell"):  # 1. yes 2. no
-            text = _option_word(text)
-        if pending.kind == "respell":
-            return self._respell_answer(pending, text)
-        if pending.kind == "relearn":
-            return self._relearn_answer(pending, text)
-        if pending.kind == "teach":
-            return self._teach_answer(text)
-        if pending.kind == "which":
-            return self._which_answer(pending, text)
-        if pending.kind == "unknown_entity":
-            return self._unknown_entity_answer(pending, text)
-        if pending.kind == "offer_teach":
-            return self._offer_answer(pending, text)
-        return self._conflict_answer(pending, text)
-
-    def _which_answer(self, pending: Pending, text: str) -> list[Reply]:
-        if self._is_whole_task(text):  # "go to the kitchen", not "the kitchen one"
-            return self._take_as_new_task(text)
-        choice = resolve.choose(text, pending.options, self.entities, self.facts(),
-                                self.phrases)
-        if choice is None and self._is_instruction(text):
-            return self._take_as_new_task(text)
-        if choice is None:
-            labels = [self.speaker.the(o) for o in pending.options]
-            return [Reply("question", self.phrases.say("which_again", choices=join_words(
-                labels, "or")), tuple(labels), pending.options)]
-        self.pending = None
-        return self._dispatch(resolve.substitute(pending.request, pending.about,
-                                                 self._name_of(choice)))
-
-    def _unknown_entity_answer(self, pending: Pending, text: str) -> list[Reply]:
-        if self.phrases.starts_with_word("no", text) and not resolve.choose(
-                text, pending.options, self.entities, self.facts(), self.phrases, strict=True):
-            self.pending = None
-            rest = resolve.drop_clause(pending.request, pending.about)
-            if not rest:
-                return [Reply("info", self.phrases.say("nothing_left"))]
-            return [Reply("info", self.phrases.say("dropped_step"))] + self._new_task(rest)
-        if self.phrases.is_word("yes", text) and pending.options:
-            choice: str | None = pending.options[0]
-        else:
-            choice = resolve.choose(text, pending.options, self.entities, self.facts(),
-                                    self.phrases)
-            if choice is None and self._is_instruction(text):
-                return self._take_as_new_task(text)
-            if choice is None:
-                found = mentions(text, self.entities)
-                choice = found[0][2].id if found else None
-        if choice is None:
-            return self._ask_unknown_entity(pending.request, pending.about, pending.options)
-        self.pending = None
-        return self._dispatch(resolve.substitute(pending.request, pending.about,
-                                                 self._name_of(choice)))
-
-    def _offer_answer(self, pending: Pending, text: str) -> list[Reply]:
-        """"Shall I learn it?": yes teaches, no leaves that step out (the rest of the request
-        is done), a new instruction is done instead;
-        anything else ("maybe") asks again rather than being a thing to learn."""
-        if self.phrases.starts_with_word("yes", text):
-            self.pending = Pending("teach", pending.request)
-            reply = self.teacher.start(pending.request, pending.about)
-            return [Reply("question", reply.text)]
-        if self.phrases.starts_with_word("no", text):  # the rest of the request is done
-            self.pending = None
-            said = [Reply("info", self.phrases.say("wont_then", what=you_form(pending.about)))]
-            rest = resolve.drop_clause(pending.request, pending.about)
-            return said + self._new_task(rest) if rest else said
-        if self._is_instruction(text):
-            return self._take_as_new_task(text)
-        return [_yes_no(self.phrases.say("yes_no"))]
-
-    def _relearn_answer(self, pending: Pending, text: str) -> list[Reply]:
-        """After a taught skill failed: "yes" teaches it anew (a new version of the same
-        skill), "no" leaves it, anything else is the next instruction."""
-        if self.phrases.starts_with_word("yes", text):
-            self.pending = Pending("teach", pending.request, tree=pending.tree,
-                                   done=pending.done)
-            reply = self.teacher.start(pending.request, pending.request, replace=pending.about)
-            return [Reply("question", reply.text)]
-        self.pending = None
-        if self.phrases.starts_with_word("no", text):
-            return [Reply("info", self.phrases.say("relearn_declined"))]
-        return self._say(text)
-
-    def _conflict_answer(self, pending: Pending, text: str) -> list[Reply]:
-        conflict, tree = pending.conflict, pending.tree
-        assert conflict is not None and tree is not None
-        yes = self.phrases.starts_with_word("yes", text)
-        no = self.phrases.starts_with_word("no", text)
-        if not (yes or no) and self._is_instruction(text):
-            return self._take_as_new_task(text)
-        if not (yes or no):
-            return [_yes_no(self.phrases.say("yes_no"))]
-        self.pending = None
-        answered = pending.answered | {(conflict.kind, conflict.subject)}
-        node = _get(tree, conflict.node_id)
-        if no:
-            what = self.speaker.step(node)
-            new = prune(tree, conflict.node_id)
-            said = [Reply("info", self.phrases.say("wont_then", what=what))]
-            if new is None:
-                return said
-            return said + self._plan(new, pending.request, answered)
-        if conflict.kind == "holding_other":
-            spot = self._spot_at(tree, conflict.node_id)
-            before = [action("place", object=conflict.held, target=spot)]
-        else:
-            before = [self.disambiguator.search_plan(
-                conflict.subject, self._rooms_in_order(said_in=pending.request))]
-        new_tree = _replace(tree, conflict.node_id, sequence(*before, node))
-        return self._plan(new_tree, pending.request, answered)
-
-    def _spot_at(self, tree: Node, node_id: str) -> str:
-        """Where the robot is when the plan reaches `node_id`: after the top steps before
-        it ("get the keys and the remote" puts the keys down where it picked them up; it
-        drove back to where it stood when asked)."""
-        top = node_id.split(".")[1:2]
-        if tree.type is NodeType.SEQUENCE and top and top[0].isdigit():
-            return self.disambiguator.after(tree.children[:int(top[0])])[1]
-        return self.disambiguator.put_down_spot()
-
-    def _teach_answer(self, text: str) -> list[Reply]:
-        pending = self.pending
-        if self._teach_asks_yes_no():  # "Is that right?" 1. yes 2. no
-            text = _option_word(text)
-        reply = self.teacher.answer(text)
-        if reply.kind == "question":
-            return [_yes_no(reply.text) if self._teach_asks_yes_no()
-                    else Reply("question", reply.text)]
-        self.pending = None
-        if reply.kind == "cancelled" or reply.run is None:
-            return [Reply("info", reply.text)]
-        self._build_understander()
-        if pending is not None and pending.tree is not None:  # taught anew after it failed
-            return [Reply("confirm", reply.text)] + self._carry_on(
-                pending.tree, pending.done, reply.run)
-        return [Reply("confirm", reply.text)] + self._new_task(reply.run)
-
-    def _teach_asks_yes_no(self) -> bool:
-        """Whether the lesson waits for a yes or no (the read-back, "sounds like ...")."""
-        return self.teacher.active and self.teacher.lesson.state in ("confirm", "similar")
-
-    def _carry_on(self, tree: Node, done: tuple[str, ...], request: str) -> list[Reply]:
-        """Run the plan a relearned skill failed in again, from that skill's step (the
-        steps before it stay done; the skill is expanded anew, so its new version runs);
-        if that plan no longer loads, the relearned `request` alone."""
-        if self._start(tree, done) is not None:
-            return self._new_task(request)
-        rest = left_to_do(tree, done)
-        return [Reply("tree", self.phrases.say("will_do", plan=self.speaker.plan(rest)),
-                      tree=tree)]
-
-    # --- skills and language -------------------------------------------------------------------
-    def _skills(self) -> list[Skill]:
-        return list(self.store.all())
-
-    def _build_understander(self) -> None:
-        from diagbt_tui.language.understand import Understander
-
-        self._knowledge = None  # the memory changed: the graph is rebuilt on next use
-        self._understander = Understander(self._skills(), self.entities, self.encoder)
-
-    def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
-        from diagbt_tui.language.understand import Context
-
-        context = Context(last_object=self._last_object, resolved=dict(resolved or {}),
-                          earlier=tuple(self._earlier))
-        try:
-            understood = self._understander.understand(text, context)
-        except DiagbtError as err:
-            return Parsed("error", None, str(err))
-        self.last_understanding = understood
-        return understood
-
-    def _parse_step(self, text: str, it: str | None) -> Parsed:
-        saved, earlier = self._last_object, self._earlier
-        self._last_object = it or saved
-        self._earlier = []  # a lesson's "it" is its own thing, never the tv of a turn before
-        try:
-            understood = self._understand(text)
-        finally:
-            self._last_object, self._earlier = saved, earlier
-        kind = understood.kind
-        if kind == "tree":
-            return Parsed("tree", understood.tree, understood.text)
-        if kind == "unknown":
-            clause = str(getattr(understood, "clause", "") or text)
-            if not self._learnable(clause):  # "maybe", "the red one": no step to teach
-                return Parsed("error", None, text)
-            return Parsed("unknown", None, clause)
-        return Parsed(kind, None, understood.text)
-
-    def _remember_objects(self, tree: Node) -> None:
-        """Who "it" is next turn: the last object the plan handles, and every thing it
-        names (a device, door or container fits "turn it off", "close it")."""
-        for leaf in tree.leaves():
-            for value in leaf.arg_map.values():
-                entity = next((e for e in self.entities if e.id == value), None)
-                if entity is None or entity.kind in ("room", "user"):
-                    continue
-                if entity.kind == "object":
-                    self._last_object = entity.id
-                self._earlier = [entity.id] + [e for e in self._earlier if e != entity.id][:7]
-
-    def _save_skill(self, skill: Skill) -> Skill:
-        saved: Skill = self.store.save(skill)
-        self._build_understander()
-        return saved
-
-    def _add_synonym(self, name: str, phrase: str) -> Skill:
-        added: Skill = self.store.add_synonym(name, phrase)
-        self._build_understander()
-        return added
-
-    def _provenance(self) -> dict[str, str]:
-        try:
-            from diagbt_tui.memory.store import taught_provenance
-
-            return dict(taught_provenance(self.transcript_name))
-        except ImportError:
-            return {"source": "taught"}
-
+    # --- the memory and the world ---------------------------------------------------------------
     def _startup_report(self) -> list[Reply]:
         problems = list(getattr(self.store, "problems", []) or [])
         if not problems:
@@ -1245,45 +493,3 @@ class Session(LiveEdits, PutRequests):
         ordered = resolve.rooms_in_order(rooms, self.facts().get("robot_room"), self.world)
         named = [e.id for _, _, e in mentions(said_in, self.entities) if e.kind == "room"]
         return [r for r in ordered if r in named] + [r for r in ordered if r not in named]
-
-
-def _has_verb(clause: str) -> bool:
-    """Whether an unknown clause starts like an action one could teach ("dance", not
-    "the green one" or "I don't know")."""
-    words = normalise(clause).split()
-    return bool(words) and words[0] not in NOT_TO_LEARN and words[0].isalpha()
-
-
-def _get(tree: Node, node_id: str) -> Node:
-    from diagbt_tui.bt.spec import get_node
-
-    return get_node(tree, node_id)
-
-
-def _held_check(snap: Snapshot) -> str:
-    """Why a tree failed with no failed leaf: a check under an inverter held ("if the
-    door is closed open it" when it is open): what the check found, "the door is open"."""
-    by_id = snap.by_id()
-    for state in reversed(snap.nodes):
-        child = by_id.get(f"{state.id}.0")
-        if (state.status is Status.FAILURE and state.node.type is NodeType.INVERTER
-                and child is not None and child.feedback):
-            return child.feedback
-    return "something went wrong"
-
-
-def _replace(tree: Node, node_id: str, new: Node) -> Node:
-    from diagbt_tui.language.merger import apply_op
-
-    return apply_op(tree, EditOp("replace", node_id, new))
-
-
-def _yes_no(text: str) -> Reply:
-    """A question answered yes or no (the chat offers both; "1" and "2" are read too)."""
-    return Reply("question", text, ("yes", "no"), ("yes", "no"))
-
-
-def _option_word(text: str) -> str:
-    """The answer to a `_yes_no` question: "1" is yes and "2" is no, as the chat numbers
-    them; any other text as it is."""
-    return {"1": "yes", "2": "no"}.get(normalise(text), text)
