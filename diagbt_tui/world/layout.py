@@ -8,6 +8,7 @@ checks the file and raises FileFormatError naming the path and line of what is w
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,10 +17,11 @@ from typing import Any
 import yaml
 
 from diagbt_tui import paths
+from diagbt_tui.bt.files import read_text
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.paths import world_file
-from diagbt_tui.yamlfile import yaml_error
+from diagbt_tui.yamlfile import duplicate_key, yaml_error
 
 SIDES = ("north", "south", "east", "west")
 #: How far in front of a piece of furniture the robot stops (centre to edge, metres).
@@ -222,6 +224,12 @@ def front_point(rect: Rect, side: str, along: float | None, gap: float = APPROAC
 # --- reading -------------------------------------------------------------------
 
 
+def _finite(value: Any) -> bool:
+    """A number YAML read (not a bool, not .nan or .inf)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) \
+        and math.isfinite(value)
+
+
 class _Lined(dict):  # type: ignore[type-arg]
     """A YAML mapping that remembers the line it started on."""
 
@@ -267,10 +275,31 @@ class _Reader:
         if (
             not isinstance(value, list)
             or len(value) != count
-            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+            or not all(_finite(v) for v in value)
         ):
             raise self.fail(data, f"{what}: {key!r} must be a list of {count} numbers")
         return tuple(float(v) for v in value)
+
+    def number(self, data: Mapping[str, Any], key: str, what: str, default: float,
+               low: float, high: float = math.inf, zero: bool = False) -> float:
+        """A finite number above `low` (or equal to it, if `zero`) and at most `high`, or
+        `default` when not given: a speed of -1 or a radius of "big" is the file's mistake,
+        not the simulator's."""
+        value = data.get(key)
+        value = default if value is None else value
+        if not _finite(value) or not (low <= value if zero else low < value) or value > high:
+            bounds = f"{'at least' if zero else 'more than'} {low:g}"
+            if high != math.inf:
+                bounds = f"from {low:g} to {high:g}" if zero else f"{bounds}, at most {high:g}"
+            raise self.fail(data, f"{what}: {key!r} must be a number {bounds}")
+        return float(value)
+
+    def flag(self, data: Mapping[str, Any], key: str, what: str, default: bool) -> bool:
+        """true or false (`default` when not given): "open: maybe" is no state."""
+        value = data.get(key, default)
+        if not isinstance(value, bool):
+            raise self.fail(data, f"{what}: {key!r} must be true or false")
+        return value
 
     def words(self, data: Mapping[str, Any], key: str, what: str) -> tuple[str, ...]:
         value = data.get(key) or []
@@ -294,17 +323,17 @@ class _Reader:
 def load_layout(name_or_path: str | Path = "apartment") -> Layout:
     """Read and check a world file by name ("apartment") or path."""
     path = world_file(str(name_or_path))
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
+    if not path.exists():
         known = ", ".join(sorted(p.stem for p in paths.worlds_dir().glob("*.yaml"))) or "none"
-        raise FileFormatError(path, f"no such world file (the worlds: {known})") from None
-    except OSError as err:
-        raise FileFormatError(path, f"cannot read the world file ({err.strerror})") from None
+        raise FileFormatError(path, f"no such world file (the worlds: {known})")
+    text = read_text(path, regular=True)  # binary, not UTF-8, a directory: one clear error
     try:
         doc = yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
+        key = duplicate_key(yaml.compose(text, Loader=yaml.SafeLoader))
     except yaml.YAMLError as err:
         raise yaml_error(path, err) from None
+    if key is not None:  # YAML keeps the last of two equal keys silently
+        raise FileFormatError(path, f"{key.value!r} is given twice", key.start_mark.line + 1)
     if not isinstance(doc, Mapping):
         raise FileFormatError(path, "a world file must be a mapping (rooms, walls, doors, ...)")
     return _parse(_Reader(path), doc)
@@ -315,6 +344,7 @@ def _parse(r: _Reader, doc: Mapping[str, Any]) -> Layout:
     rooms = tuple(_room(r, d) for d in r.items(doc, "rooms"))
     if not rooms:
         raise r.fail(doc, "a world needs at least one room")
+    _check_unique(r, doc, rooms)  # before anything names a room
     room_ids = {room.id for room in rooms}
     walls = _walls(r, doc)
     doors = tuple(_door(r, d, room_ids) for d in r.items(doc, "doors"))
@@ -346,7 +376,7 @@ def _parse(r: _Reader, doc: Mapping[str, Any]) -> Layout:
         obstacles=obstacles,
         user=user,
     )
-    _check_unique(r, doc, layout)
+    _check_unique(r, doc, (*rooms, *doors, *openings, *furniture, *objects, *obstacles, user))
     _check_placement(r, doc, layout)
     return layout
 
@@ -358,6 +388,7 @@ def _check_placement(r: _Reader, doc: Mapping[str, Any], layout: Layout) -> None
         if room.rect.x0 < 0 or room.rect.y0 < 0 or room.rect.x1 > w or room.rect.y1 > h:
             raise r.fail(_item(doc, "rooms", room.id), f"room {room.id!r} lies outside the size")
     rooms = {room.id: room for room in layout.rooms}
+    furniture = layout.furniture_by_id()
     for f in layout.furniture:
         if not all(rooms[f.room].rect.contains(x, y) for x, y in f.rect.corners()):
             raise r.fail(_item(doc, "furniture", f.id),
@@ -366,10 +397,37 @@ def _check_placement(r: _Reader, doc: Mapping[str, Any], layout: Layout) -> None
         if not rooms[o.room].rect.contains(*o.pos):
             raise r.fail(_item(doc, "objects", o.id),
                          f"object {o.id!r} does not lie inside room {o.room!r}")
+        host = furniture.get(o.on or "")
+        solid = [f.id for f in layout.furniture if f.rect.contains(*o.pos)]
+        if host is not None and not host.rect.contains(*o.pos):
+            raise r.fail(_item(doc, "objects", o.id),
+                         f"object {o.id!r}: its 'pos' lies off {host.id!r}")
+        if host is None and solid:  # on the floor under a bathtub: out of every reach
+            raise r.fail(_item(doc, "objects", o.id), f"object {o.id!r} lies inside "
+                         f"furniture {solid[0]!r} (say it is 'on' it)")
     for ob in layout.obstacles:
-        if not rooms[ob.room].rect.contains(*ob.centre):
+        (cx, cy), (sx, sy) = ob.centre, ob.size
+        corners = [(cx + dx * sx / 2, cy + dy * sy / 2) for dx in (-1, 1) for dy in (-1, 1)]
+        if not all(rooms[ob.room].rect.contains(x, y) for x, y in corners):
             raise r.fail(_item(doc, "obstacles", ob.id),
                          f"obstacle {ob.id!r} does not lie inside room {ob.room!r}")
+    user_room = furniture[layout.user.on].room
+    if not rooms[user_room].rect.contains(*layout.user.pos):
+        raise r.fail(doc.get("user"), f"the user does not lie inside room {user_room!r}")
+    _check_gaps(r, doc, layout)
+
+
+def _check_gaps(r: _Reader, doc: Mapping[str, Any], layout: Layout) -> None:
+    """A door or an opening lies where its two rooms meet: one elsewhere (in the middle
+    of a room) would leave the real gap in the wall open and block nothing."""
+    rooms = {room.id: room for room in layout.rooms}
+    gaps = [("doors", "door", g.id, g.between, g.centre) for g in layout.doors]
+    gaps += [("openings", "opening", g.id, g.between, g.centre) for g in layout.openings]
+    for key, what, gid, between, centre in gaps:
+        if between[0] == between[1] or not all(
+                rooms[room].rect.contains(*centre) for room in between):
+            raise r.fail(_item(doc, key, gid), f"{what} {gid!r} does not lie where rooms "
+                         f"{between[0]!r} and {between[1]!r} meet")
 
 
 def _item(doc: Mapping[str, Any], key: str, item_id: str) -> Any:
@@ -416,7 +474,7 @@ def _door(r: _Reader, d: Mapping[str, Any], rooms: set[str]) -> Door:
         r.words(d, "aliases", did),
         _between(r, d, f"door {did!r}", rooms),
         (seg[0], seg[1], seg[2], seg[3]),
-        bool(d.get("open", False)),
+        r.flag(d, "open", f"door {did!r}", False),
     )
 
 
@@ -440,8 +498,8 @@ def _furniture(r: _Reader, d: Mapping[str, Any], rooms: set[str]) -> Furniture:
         room,
         r.rect(d, "rect", what),
         front,
-        open=bool(d.get("open", False)) if is_container else None,
-        on=bool(d.get("on", False)) if is_device else None,
+        open=r.flag(d, "open", what, False) if is_container else None,
+        on=r.flag(d, "on", what, False) if is_device else None,
     )
 
 
@@ -495,7 +553,7 @@ def _object(
         pos,
         on=None if host_id is None else str(host_id),
         inside=inside,
-        known=bool(d.get("known", True)),
+        known=r.flag(d, "known", what, True),
         colour=str(d["colour"]) if d.get("colour") else None,
     )
 
@@ -522,8 +580,10 @@ def _obstacle(r: _Reader, d: Mapping[str, Any], rooms: set[str]) -> Obstacle:
         raise r.fail(d, f"{what}: unknown room {room!r}")
     cx, cy = r.numbers(d, "centre", what, 2)
     sx, sy = r.numbers(d, "size", what, 2)
+    if sx <= 0 or sy <= 0:
+        raise r.fail(d, f"{what}: 'size' must be two numbers more than 0")
     return Obstacle(oid, str(d.get("name") or oid), r.words(d, "aliases", what), room,
-                    (cx, cy), (sx, sy), float(d.get("mass", 50)))
+                    (cx, cy), (sx, sy), r.number(d, "mass", what, 50, 0))
 
 
 def _user(r: _Reader, d: Any, furniture: dict[str, Furniture]) -> UserSpec:
@@ -542,18 +602,22 @@ def _robot(r: _Reader, d: Any, furniture: dict[str, Furniture]) -> RobotSpec:
     start = str(d.get("start", "charging_dock"))
     if start not in furniture:
         raise r.fail(d, f"the robot: start {start!r} is not a piece of furniture")
-    return RobotSpec(start, float(d.get("radius", 0.25)), float(d.get("battery", 100)),
-                     float(d.get("speed", 1.0)))
+    return RobotSpec(start, r.number(d, "radius", "the robot", 0.25, 0),
+                     r.number(d, "battery", "the robot", 100, 0, 100, zero=True),
+                     r.number(d, "speed", "the robot", 1.0, 0))
 
 
-def _check_unique(r: _Reader, doc: Mapping[str, Any], layout: Layout) -> None:
+def _check_unique(r: _Reader, doc: Mapping[str, Any], things: tuple[Any, ...]) -> None:
+    """No id twice: the second one is reported, at its own line."""
     seen: set[str] = set()
-    ids = [x.id for group in (layout.rooms, layout.doors, layout.furniture,
-                              layout.objects, layout.obstacles) for x in group]
-    for eid in [*ids, layout.user.id]:
-        if eid in seen:
-            raise r.fail(doc, f"the id {eid!r} is used twice")
-        seen.add(eid)
+    for thing in things:
+        if thing.id in seen:
+            twice = [d for key in ("rooms", "doors", "openings", "furniture", "objects",
+                                   "obstacles") for d in doc.get(key) or []
+                     if isinstance(d, Mapping) and d.get("id") == thing.id]
+            where = twice[1] if len(twice) > 1 else doc.get("user", doc)  # the user's id
+            raise r.fail(where, f"the id {thing.id!r} is used twice")
+        seen.add(thing.id)
 
 
 # --- for the language layer ------------------------------------------------------

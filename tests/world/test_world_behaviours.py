@@ -293,7 +293,7 @@ def test_diagbt_run_reports_the_failed_node_and_exits_1(
     assert main(["run", str(tree), "--world", str(tmp_path / "none.yaml")]) == 2
     assert "none.yaml: no such world file (the worlds: apartment)" in capsys.readouterr().err
     assert main(["run", str(tree), "--world", str(tmp_path)]) == 2  # a folder
-    assert "cannot read the world file" in capsys.readouterr().err
+    assert "is a directory, not a file" in capsys.readouterr().err
 
 
 def test_every_behaviour_can_be_stopped_before_it_ever_ran(world: World) -> None:

@@ -102,3 +102,66 @@ def test_a_bad_world_file_is_one_error_with_path_and_line(
 def test_a_missing_world_names_the_file(tmp_path: Path) -> None:
     with pytest.raises(FileFormatError, match="no such world file"):
         load_layout(tmp_path / "nope.yaml")
+
+
+APARTMENT = Path(__file__).resolve().parents[2] / "worlds" / "apartment.yaml"
+ROBOT = "  start: charging_dock"  # the first line of the robot's mapping
+
+
+def _line_of(text: str, words: str) -> int:
+    return text[: text.index(words)].count("\n") + 1
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "at", "words"),
+    [
+        # a door away from where its rooms meet: the real gap stayed open, nothing said
+        ("segment: [10.9, 4, 12.1, 4]", "segment: [1, 1, 2, 1]", "  - id: bathroom_door",
+         "door 'bathroom_door' does not lie where rooms 'hallway' and 'bathroom' meet"),
+        ("between: [kitchen, living_room]", "between: [kitchen, kitchen]", "  - id: archway",
+         "opening 'archway' does not lie where rooms"),
+        # a number or a state that is not one: a traceback, or `bool("maybe")` = open
+        ("mass: 60", "mass: heavy", "  - id: box", "'mass' must be a number more than 0"),
+        ("radius: 0.25", "radius: big", ROBOT, "'radius' must be a number more than 0"),
+        ("speed: 1.0", "speed: -1", ROBOT, "'speed' must be a number more than 0"),
+        ("speed: 1.0", "speed: .nan", ROBOT, "'speed' must be a number more than 0"),
+        ("battery: 100", "battery: 120", ROBOT, "'battery' must be a number from 0 to 100"),
+        ("    open: true\n", "    open: maybe\n", "  - id: kitchen_door",
+         "door 'kitchen_door': 'open' must be true or false"),
+        ("    known: false", "    known: nah", "  - id: phone", "'known' must be true or false"),
+        # where things are: half through a wall, under a bathtub, the user outside
+        ("centre: [6.7, 4.6]", "centre: [6.7, 4.0]", "  - id: box",
+         "obstacle 'box' does not lie inside room 'hallway'"),
+        ("pos: [10.4, 1.8]", "pos: [13, 0.5]", "  - id: towel",
+         "object 'towel' lies inside furniture 'bathtub'"),
+        ("pos: [10.75, 9.45]", "pos: [30, 9.45]", "  id: user",
+         "the user does not lie inside room 'living_room'"),
+        # the second of two equal ids, at its own line (not "'between' must name two rooms")
+        ("  - id: bathroom\n    name: bathroom", "  - id: bedroom\n    name: bathroom",
+         "  - id: bedroom\n    name: bathroom", "the id 'bedroom' is used twice"),
+        ("  - id: phone\n", "  - id: phone\n    known: true\n", "    known: false",
+         "'known' is given twice"),
+    ],
+)
+def test_a_wrong_value_in_the_apartment_is_reported_at_its_line(
+    tmp_path: Path, old: str, new: str, at: str, words: str
+) -> None:
+    text = APARTMENT.read_text(encoding="utf-8")
+    assert old in text
+    changed = text.replace(old, new, 1)
+    path = tmp_path / "apartment.yaml"
+    path.write_text(changed, encoding="utf-8")
+    with pytest.raises(FileFormatError) as info:
+        load_layout(path)
+    assert words in info.value.message
+    assert info.value.line == _line_of(changed, at)
+
+
+def test_a_world_file_that_is_not_text_is_one_error(tmp_path: Path) -> None:
+    path = tmp_path / "garbled.yaml"
+    path.write_bytes(b"\xff\xfe\x00garbage")
+    with pytest.raises(FileFormatError, match="is a binary file, not text"):
+        load_layout(path)
+    path.write_bytes(b"name: caf\xe9\n")
+    with pytest.raises(FileFormatError, match="is not UTF-8 text"):
+        load_layout(path)
