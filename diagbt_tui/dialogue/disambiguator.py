@@ -34,6 +34,9 @@ REPORTS = frozenset({"report_seen"})
 HANDLES = frozenset({"pick"})
 #: Actions done at their target: the robot goes there first if the plan has not.
 NEEDS_NEAR = frozenset({"open", "close", "switch_on", "switch_off"})
+#: The state each of them leaves its target in, as the world's facts say it: one in that
+#: state already is done at once, where the robot is ("the tv was already off").
+LEAVES_STATE = {"open": "open", "close": "closed", "switch_on": "on", "switch_off": "off"}
 #: Actions done at the charging dock (precondition `at_dock`), and the dock's fixed id.
 AT_DOCK = frozenset({"charge"})
 DOCK = "charging_dock"
@@ -65,6 +68,7 @@ class _State:
     opened: set[str]
     seen: set[str]
     at: str | None = None  # where the plan has brought the robot so far
+    changed: set[str] = field(default_factory=set)  # opened, closed or switched by the plan
 
 
 #: `_State.at` after branches that end in different places: every later step goes there.
@@ -72,12 +76,13 @@ UNKNOWN_PLACE = "?"
 
 
 def _copy(state: _State) -> _State:
-    return _State(state.holding, set(state.opened), set(state.seen), state.at)
+    return _State(state.holding, set(state.opened), set(state.seen), state.at,
+                  set(state.changed))
 
 
 def _restore(state: _State, saved: _State) -> None:
-    state.holding, state.opened, state.seen, state.at = (
-        saved.holding, set(saved.opened), set(saved.seen), saved.at)
+    state.holding, state.opened, state.seen, state.at, state.changed = (
+        saved.holding, set(saved.opened), set(saved.seen), saved.at, set(saved.changed))
 
 
 class _Stop(Exception):
@@ -284,9 +289,12 @@ class Disambiguator:
                 before += self._open_to_put_in(target, state)
             state.holding = None
         elif name in NEEDS_NEAR:
-            before += self._approach(str(args.get("target", "")), state)
+            target = str(args.get("target", ""))
+            if not self._already(name, target, state):
+                before += self._approach(target, state)
+            state.changed.add(target)
             if name == "open":
-                state.opened.add(str(args.get("target", "")))
+                state.opened.add(target)
         elif name in AT_DOCK and DOCK in self.entities:
             before += self._approach(DOCK, state)
         elif name == "look_for":
@@ -408,6 +416,17 @@ class Disambiguator:
         steps = self._open_doors(target, state)
         state.at = target
         return [*steps, action("go_to", target=target)]
+
+    def _already(self, step: str, target: str, state: _State) -> bool:
+        """Whether `target` is in the state `step` leaves it in, now and untouched by the
+        plan so far: the step is done where the robot is ("close the bedroom door", shut
+        already, drove to it and was blocked by the box on the way)."""
+        if target in state.changed or target in state.opened:
+            return False
+        groups = ("devices",) if step.startswith("switch") else ("doors", "containers")
+        now = next((states[target] for states in (self._facts_now.get(g) or {} for g in groups)
+                    if target in states), None)  # the microwave opens and switches on
+        return now is not None and now == LEAVES_STATE[step]
 
     def _way_out(self, room: str, state: _State) -> list[Node]:
         """Leaving `room` the plan has the robot in: every way out shut opens its first

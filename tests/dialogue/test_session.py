@@ -765,8 +765,9 @@ def test_a_thing_already_in_the_state_asked_for_is_done_not_failed(session: Sess
     assert set(session.facts()["devices"].values()) == {"off"}
     session.say("close the fridge")  # closed from the start
     assert session.run_until_idle() and session.status == "SUCCESS"
-    leaf = session.snapshot().by_id()["0.1"]  # type: ignore[union-attr]
-    assert leaf.feedback == "the fridge was already closed"
+    leaves = [s for s in session.snapshot().nodes if s.node.is_leaf]  # type: ignore[union-attr]
+    assert [s.node.name for s in leaves] == ["close"]  # no drive to it
+    assert leaves[0].feedback == "the fridge was already closed"
 
 
 @pytest.mark.parametrize(("said", "answer"), [
@@ -931,11 +932,12 @@ def test_go_check_on_a_device_goes_there_and_says_what_it_found(session: Session
 
 
 def test_did_you_and_a_step_of_the_last_task_asks_how_it_ended(session: Session) -> None:
-    """"did you close them?" after "close all the doors" was done as "close them"."""
-    session.say("close all the doors")
+    """"did you open them?" after "open all the doors" was done as "open them" (the box
+    blocks the way to the bedroom door)."""
+    session.say("open all the doors")
     assert session.run_until_idle() and session.status == "FAILURE"
     session.pop_events()
-    (reply,) = session.say("did you close them?")
+    (reply,) = session.say("did you open them?")
     assert reply.kind == "info" and reply.text.startswith("No, I couldn't finish: ")
     assert not session.busy
 

@@ -44,10 +44,10 @@ turns:
       world: {robot_room: bedroom}
   - user: go to the kitchen
   - wait: 2
-  - user: instead, switch on the tv
+  - user: instead, switch off the tv
   - expect:
-      reply: {kind: tree, contains: "I stopped what I was doing. I'll switch on the tv."}
+      reply: {kind: tree, contains: "I stopped what I was doing. I'll switch off the tv."}
   - wait: idle
   - expect:
       status: SUCCESS
-      world: {robot_room: living_room}
+      world: {robot_room: living_room, devices: {tv: "off"}}

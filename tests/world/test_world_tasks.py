@@ -1,0 +1,77 @@
+"""Tasks a user asks, run in the apartment as `diagbt say --run` runs them: what the robot
+did in the world, how long it took, and what it said (the real encoder, parser, dialogue,
+py_trees and pymunk)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from diagbt_tui.commands.replay import open_session
+from diagbt_tui.dialogue.oneturn import one_turn
+from diagbt_tui.language.encoder import shared_encoder
+
+
+@pytest.fixture(scope="module")
+def encoder():  # type: ignore[no-untyped-def]
+    return shared_encoder()
+
+
+def run(tmp_path: Path, encoder: Any, text: str) -> dict[str, Any]:
+    """One instruction in a fresh apartment, run to its end."""
+    return one_turn(open_session("apartment", 0, tmp_path / "skills", encoder), text, run=True)
+
+
+def _leaves(tree: dict[str, Any]) -> list[str]:
+    if "children" in tree:
+        return [leaf for child in tree["children"] for leaf in _leaves(child)]
+    if "child" in tree:
+        return _leaves(tree["child"])
+    target = next(iter(tree.get("args", {}).values()), "")
+    return [f"{tree['name']}({target})"]
+
+
+def test_closing_a_door_that_is_shut_already_does_not_drive_there(
+    tmp_path: Path, encoder: Any
+) -> None:
+    """The bedroom door is closed and the box stands on the way to it: the robot drove
+    there, was blocked and said "I couldn't finish: blocked by box"."""
+    out = run(tmp_path, encoder, "close the bedroom door")
+    assert _leaves(out["tree"]) == ["close(bedroom_door)"]
+    assert (out["status"], out["sim_seconds"], out["said"]) == ("SUCCESS", 0.0, "Done.")
+    assert out["world"]["doors"]["bedroom_door"] == "closed"
+
+
+def test_switching_off_what_is_off_already_takes_no_drive(tmp_path: Path, encoder: Any) -> None:
+    """Every device is off at the start: it drove 28.8 s to the stove, the microwave (a
+    container too, closed: it read that state) and the tv to find each off."""
+    out = run(tmp_path, encoder, "switch off everything")
+    assert not [leaf for leaf in _leaves(out["tree"]) if leaf.startswith("go_to")]
+    assert (out["status"], out["sim_seconds"]) == ("SUCCESS", 0.0)
+
+
+@pytest.mark.parametrize(
+    ("text", "steps", "ends"),
+    [
+        # the plan itself changes it first: the second step is not done already
+        ("turn on the tv and turn off the tv",
+         ["go_to(tv)", "switch_on(tv)", "switch_off(tv)"], ("devices", "tv", "off")),
+        ("turn off the tv and turn on the tv",
+         ["switch_off(tv)", "go_to(tv)", "switch_on(tv)"], ("devices", "tv", "on")),
+        ("close the kitchen door and open the kitchen door",
+         ["go_to(kitchen_door)", "close(kitchen_door)", "open(kitchen_door)"],
+         ("doors", "kitchen_door", "open")),
+        ("open the microwave and switch on the microwave",
+         ["go_to(microwave)", "open(microwave)", "switch_on(microwave)"],
+         ("devices", "microwave", "on")),
+    ],
+)
+def test_a_step_the_plan_undoes_first_still_goes_there(
+    tmp_path: Path, encoder: Any, text: str, steps: list[str], ends: tuple[str, str, str]
+) -> None:
+    out = run(tmp_path, encoder, text)
+    assert _leaves(out["tree"]) == steps
+    group, thing, state = ends
+    assert out["status"] == "SUCCESS" and out["world"][group][thing] == state
