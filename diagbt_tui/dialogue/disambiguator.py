@@ -507,9 +507,14 @@ class Disambiguator:
                           for r in rooms])
 
     def put_down_spot(self) -> str:
-        """Where to put the held thing down: what the robot is at, else its room."""
+        """Where to put the held thing down: what the robot is at, else its room. A door
+        is no spot: it stands between two rooms ("leave the room" at the bathroom door,
+        inside the bathroom, left the hallway -- a door's room is its first one)."""
         facts = self._facts()
-        return str(facts.get("robot_near") or facts.get("robot_room") or "")
+        near = facts.get("robot_near")
+        if near and getattr(self.entities.get(str(near)), "kind", "") == "door":
+            near = None
+        return str(near or facts.get("robot_room") or "")
 
     def after(self, steps: Sequence[Node]) -> tuple[str | None, str]:
         """What the gripper holds and where the robot is once `steps` have run, by the walk

@@ -75,3 +75,20 @@ def test_a_step_the_plan_undoes_first_still_goes_there(
     assert _leaves(out["tree"]) == steps
     group, thing, state = ends
     assert out["status"] == "SUCCESS" and out["world"][group][thing] == state
+
+
+def test_leave_the_room_at_a_door_leaves_the_room_the_robot_is_in(
+    tmp_path: Path, encoder: Any
+) -> None:
+    """Inside the bathroom, at its door just closed: "the room" was the door's first room,
+    the hallway; it said "I'll leave the hallway", did nothing and said "Done."."""
+    session = open_session("apartment", 0, tmp_path / "skills", encoder)
+    for said in ("go to the bathroom", "close the bathroom door"):
+        session.say(said)
+        assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_near"] == "bathroom_door"
+    assert session.facts()["robot_room"] == "bathroom"
+    (reply,) = session.say("leave the room")
+    assert reply.text == "I'll open the bathroom door and leave the bathroom."
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["robot_room"] == "hallway"
