@@ -129,11 +129,9 @@ class LeaveRoom(GoTo):
         if self.world.robot_room != room:
             self._outside = f"I am not in {self.world.name(room)}"
             return
-        target, why = self.world.way_out(room)
-        if target is None:
-            self._reason = why
-            return
-        super().start(target)
+        self._reason = self.world.start_leave(room)
+        self._motion = self.world.motion
+        self._name = self.world.motion.goal if self.world.motion and not self._reason else ""
         self.feedback_message = f"leaving {self.world.name(room)} for {self._name}"
 
     def update(self) -> Status:

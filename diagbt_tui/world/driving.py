@@ -145,11 +145,36 @@ class Driving(WorldMembers):
         rooms = sorted({b if a == room else a for a, b in links if room in (a, b)})
         if not rooms:
             return None, f"{self.name(room)} has no way out"
-        plans = [(self._plan_to(r), r) for r in rooms]
-        open_ways = [(p.length, r) for p, r in plans if not isinstance(p, str)]
-        if not open_ways:
-            return None, str(plans[0][0])
-        return min(open_ways)[1], ""
+        ways = [(plan.length, r) for r in rooms for point in self.exit_points(room, r)
+                if (plan := self.nav.plan(self.robot_position, point, self._closed,
+                                          allow_closed=False)) is not None]
+        if not ways:
+            return None, str(self._plan_to(rooms[0]))
+        return min(ways)[1], ""
+
+    def exit_points(self, room: str, next_room: str) -> list[Point]:
+        """Just past each doorway from `room` into `next_room`: its waypoint on that side.
+        Leaving a room is through its door, not across the next room to its centre
+        (leaving the bathroom drove 7 m on to the hallway's centre, 10 s)."""
+        gaps = [d.id for d in self.layout.doors if set(d.between) == {room, next_room}]
+        gaps += [o.id for o in self.layout.openings if set(o.between) == {room, next_room}]
+        sides = [side for gap in gaps for side in self.nav.door_nodes[gap][::2]]
+        return [p for p in sides if self.layout.room_at(*p) == next_room]
+
+    def start_leave(self, room: str) -> str | None:
+        """Start driving out of `room`, just through the doorway nearest by an open way
+        into the room next to it; the reason when it cannot (nothing starts)."""
+        target, why = self.way_out(room)
+        if target is None:
+            return why
+        here = self.robot_position
+        plans = [plan for point in self.exit_points(room, target)
+                 if (plan := self.nav.plan(here, point, self._closed, False)) is not None]
+        plan = min(plans, key=lambda p: p.length)
+        self.state.blocked_by = None
+        points = list(plan.points) if len(plan.points) > 1 else [here, plan.points[-1]]
+        self.motion = Motion(self.name(target), points, last_progress=self.time)
+        return None
 
     def start_go_to(self, target: str) -> str | None:
         """Start driving to `target`; returns the reason when it cannot (nothing starts)."""

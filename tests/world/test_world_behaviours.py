@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import py_trees
@@ -391,3 +392,17 @@ def test_leave_room_of_a_thing_that_is_no_room_fails(world: World) -> None:
     """A hand-written or imported tree's leave_room(room=cup) said it was done."""
     result = run_tree(world, action("leave_room", room="cup"), 5)
     assert result.failed is not None and result.failed.feedback == "the cup is not a room"
+
+
+def test_leave_room_stops_just_through_the_doorway(world: World) -> None:
+    """Leaving the bathroom drove on across the hallway to its centre, 7 m past the door
+    (10.1 s where 2.5 s do): out of a room is through its door."""
+    world.force_door("bathroom_door", True)
+    world.teleport(world.layout.room("bathroom").centre)
+    door = next(d for d in world.layout.doors if d.id == "bathroom_door")
+    left = run_tree(world, action("leave_room", room="bathroom"), 60)
+    assert left.status is Status.SUCCESS and world.robot_room == "hallway"
+    assert math.dist(world.robot_position, door.centre) < 0.6
+    way = math.dist(world.layout.room("bathroom").centre, door.centre) + 0.5
+    assert left.sim_seconds < way / world.layout.robot.speed + 1.5
+    assert left.snapshot.nodes[0].feedback == "arrived at the hallway"
