@@ -302,6 +302,11 @@ rules:
   - name: go_and_check
     match: '^(?:go|run|pop)(?: and)? (?P<a>(?:check|see|verify)(?: if| whether| that)? (?P<thing>(?:the|my|your) (?:(?! (?:is|are|and|or)\b)[^,])+?)(?: (?:is|are) (?:not )?(?:open|closed|shut|on|off|switched on|switched off|turned on|turned off))?)\s*\??$'
     op: go_first
+  # "go check on the stove and the tv": to each of them, checking it there, whatever the
+  # one before was found to be (it checked both from where it stood, by check_each_thing)
+  - name: go_check_each_thing
+    match: '^(?:go|run|pop)(?: and)? (?P<steps>check|verify) (?P<things>{words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?)+)(?:(?:,? and then|,? then|,? after that|,) (?P<c>.+))?\s*\??$'
+    op: go_check_each
   - name: lead_words
     match: '^(?:please|ok|okay|alright|all right|actually|well|oh|um|uh|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|kindly|quickly|quick|carefully|gently|hurry up and|hurry and|do me a favou?r and|be a dear and|be so kind as to)[,:]? (?P<a>.+)$'
     op: same

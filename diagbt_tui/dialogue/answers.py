@@ -42,7 +42,9 @@ class Answers:
         `ask` reads a check the plan never reached once one had failed ("check the stove
         and the tv": "No, the stove is off and the tv is off.", not the stove alone)."""
         checks = _checks(tree, "0") or _last_checks(tree)
-        if not checks or any(self.speaker.state(c) is None for c, _ in checks):
+        if not checks:
+            return self._found_on_the_way(tree, snap)
+        if any(self.speaker.state(c) is None for c, _ in checks):
             return None
         by_id = snap.by_id()
         found: list[str] = []
@@ -60,6 +62,22 @@ class Answers:
             return None
         said = join_words([self.speaker.state(c) or "" for c, _ in checks])
         return self.phrases.say("answer_yes", state=said)
+
+    def _found_on_the_way(self, tree: Node, snap: Snapshot) -> str | None:
+        """"go check the stove and the tv", checked at each (`_checks_on_the_way`): what
+        it found of each, once the plan ran to its end ("No, the stove is off and the tv is
+        on."); None for any other plan, or one a step of stopped (a drive blocked)."""
+        checks = _checks_on_the_way(tree)
+        if not checks or snap.status is not Status.SUCCESS or any(
+                self.speaker.state(c) is None for c, _ in checks):
+            return None
+        by_id = snap.by_id()
+        held = [getattr(by_id.get(node_id), "status", None) is Status.SUCCESS
+                for _, node_id in checks]
+        found = [self.speaker.state(check if ok else negated(check)) or ""
+                 for (check, _), ok in zip(checks, held, strict=True)]
+        return self.phrases.say("answer_yes" if all(held) else "answer_no",
+                                state=join_words(found))
 
     def where(self, said: str, entities: Sequence[Entity],
               facts: Mapping[str, Any]) -> str | None:
@@ -208,6 +226,22 @@ def _last_checks(tree: Node) -> list[tuple[Node, str]]:
         if not found:
             break
         out = found + out
+    return out
+
+
+def _checks_on_the_way(tree: Node) -> list[tuple[Node, str]]:
+    """The checks a plan makes between its steps, each a step of its top sequence under
+    force_success (what it found does not stop the plan: "go check the stove and the
+    tv"); none if it has no such step, or one that does more than check."""
+    if tree.type is not NodeType.SEQUENCE:
+        return []
+    out: list[tuple[Node, str]] = []
+    for index, step in enumerate(tree.children):
+        if step.type is NodeType.FORCE_SUCCESS:
+            found = _checks(step.child, f"0.{index}.0")
+            if not found:
+                return []
+            out += found
     return out
 
 

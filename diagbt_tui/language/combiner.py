@@ -223,6 +223,8 @@ class Combiner:
             return self._wait_until(s, kids[0], note, prior)
         if op == "ensure":  # holds already, or the step brings it about
             return _ensure(kids[0], kids[1], note, prior)
+        if op == "go_on":  # a check along the way: what it found, the plan goes on
+            return _decorate(spec.force_success(kids[0].tree), kids[0], note, prior)
         if op in ("repeat", "retry", "timeout"):
             n = s.count or 1
             child = kids[0]
@@ -255,7 +257,7 @@ def _slots(op: str, children: Sequence[Struct]) -> list[str]:
         return ["check"] + ["do"] * (n - 1)
     if op == "until":
         return ["do", "check"]
-    if op == "wait_until":
+    if op in ("wait_until", "go_on"):
         return ["check"]
     if op == "sequence" and n > 1:
         return ["step" if c.op in ("if", "unless") else "same" for c in children]

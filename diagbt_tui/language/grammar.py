@@ -22,7 +22,8 @@ from diagbt_tui.yamlfile import yaml_error
 OPS = frozenset(
     {"same", "sequence", "fallback", "parallel", "if", "unless", "if_else", "until",
      "wait_until", "repeat", "retry", "timeout", "check", "explicit", "ensure",
-     "shared_state", "for_time", "after_time", "each_thing", "join", "go_first"}
+     "shared_state", "for_time", "after_time", "each_thing", "join", "go_first",
+     "go_check_each"}
 )
 
 _LIST_SPLIT = r"\s*(?:,\s*and|\band\b|,)\s*"

@@ -210,6 +210,9 @@ class Parser:
             go = self._span(f"go to {groups['thing']}", start + m.start("thing"), role,
                             depth + 1)  # is, so going to the thing is a step of its own
             return self._sequence([go, sub("a")], rule.name, connective)
+        if op == "go_check_each":
+            return self._go_check_each(groups, start + m.start("things"), role, depth,
+                                       rule.name, connective, sub)
         if op == "explicit":
             return self._explicit(rule, groups, start + m.start("rest"), depth, text)
         if op == "check":
@@ -295,6 +298,21 @@ class Parser:
                 said.append(re.sub(r"\bthem\b", thing, groups["them"]))
             # in the order said, before the next thing's words: index k of `at + offset + k`
             parts += [self._span(t, at + offset + k, role, depth + 1) for k, t in enumerate(said)]
+        if "c" in groups:
+            parts.append(sub("c"))
+        return self._sequence(parts, rule, words)
+
+    def _go_check_each(self, groups: dict[str, str], at: int, role: str, depth: int,
+                       rule: str, words: str, sub: Callable[[str], Struct]) -> Struct:
+        """"go check the stove and the tv": to each thing in turn, and check it there; a
+        check that does not hold is what it found, not a failure that ends the plan
+        (`go_on`): it checked both from the dock, or stopped at the stove when it was off.
+        The plan goes on with `c`."""
+        parts: list[Struct] = []
+        for thing, offset in _pieces(groups["things"], self.grammar.list_split):
+            go = self._span(f"go to {thing}", at + offset, role, depth + 1)
+            check = self._span(f"{groups['steps']} {thing}", at + offset + 1, role, depth + 1)
+            parts += [go, _make("go_on", [check], rule, words)]
         if "c" in groups:
             parts.append(sub("c"))
         return self._sequence(parts, rule, words)

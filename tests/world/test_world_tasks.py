@@ -92,3 +92,29 @@ def test_leave_the_room_at_a_door_leaves_the_room_the_robot_is_in(
     assert reply.text == "I'll open the bathroom door and leave the bathroom."
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["robot_room"] == "hallway"
+
+
+def test_go_check_on_two_things_goes_to_each_and_answers_for_each(
+    tmp_path: Path, encoder: Any
+) -> None:
+    """It checked both from the dock ("check the stove is on and the tv is on", 0 s);
+    and as two go-and-checks the first one off ended the plan at the stove."""
+    session = open_session("apartment", 0, tmp_path / "skills", encoder)
+    session.say("turn on the stove")
+    assert session.run_until_idle() and session.facts()["devices"]["stove"] == "on"
+    session.pop_events()
+    session.say("go check on the stove and the tv")
+    assert session.tree is not None
+    steps = [f"{n.name}({next(iter(n.arg_map.values()))})" for n in session.tree.leaves()]
+    assert steps == ["go_to(stove)", "is_on(stove)", "go_to(tv)", "is_on(tv)"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert [r.text for r in session.pop_events()] == ["No, the stove is on and the tv is off."]
+    assert session.facts()["robot_near"] == "tv"
+
+
+def test_go_check_answers_for_each_only_if_it_got_to_each(tmp_path: Path, encoder: Any) -> None:
+    """The box blocks the way to the bedroom door: the drive's failure is said, not what
+    the door would be found to be from the tv."""
+    out = run(tmp_path, encoder, "go check on the tv and the bedroom door")
+    assert out["status"] == "FAILURE" and out["failed"]["feedback"] == "blocked by box"
+    assert out["said"].startswith("I couldn't finish: blocked by box.")
