@@ -39,7 +39,8 @@ grounding:
 # Sentences are split here; each sentence is a step of the top sequence.
 sentence_split: '(?<=[.!?;])\s+'
 # A sentence starting with one of these continues the previous one (". Otherwise, ...").
-sentence_joiners: ['otherwise', 'or else', 'else', 'if not', 'if that fails', 'if it fails']
+sentence_joiners: ['otherwise', 'or else', 'else', 'if not', 'if that fails', 'if it fails',
+                    'repeat this', 'repeat that', 'repeat it', 'repeat all that', 'repeat these steps']
 # A sentence starting with one of these that is only a check waits for its step: the next
 # sentence continues it ("If the door is closed. Open it." reads "if the door is closed, open it").
 sentence_conditions: ['if', 'when', 'whenever', 'in case', 'as soon as', 'unless', 'only if']
@@ -424,6 +425,22 @@ rules:
     op: sequence
   - name: repeat_times
     match: '^repeat (?P<a>.+?) (?P<n>\w+) times$'
+    op: repeat
+  # "repeat 3 times: go to the kitchen and come back", "do this twice: ...": the count
+  # first (it asked to be taught "repeat 3 times go to the kitchen")
+  - name: repeat_times_first
+    match: '^(?:repeat|do (?:this|that|it|the following))(?: (?:this|that|it))? (?P<n>\w+) times[:,]? (?P<a>.+)$'
+    op: repeat
+  - name: repeat_twice_first
+    match: '^(?:repeat|do (?:this|that|it|the following))(?: (?:this|that|it))? (?P<n>once|twice|thrice)[:,]? (?P<a>.+)$'
+    op: repeat
+  # "go to the kitchen and come back, repeat 3 times" (or a sentence of its own after it,
+  # "... Repeat this 3 times.": `sentence_joiners`): the steps before it, that often
+  - name: repeat_times_after
+    match: '^(?P<a>.+?),? (?:and )?(?:then )?repeat(?: (?:this|that|it|them|all that|everything|these steps))? (?P<n>\w+) times$'
+    op: repeat
+  - name: repeat_twice_after
+    match: '^(?P<a>.+?),? (?:and )?(?:then )?repeat(?: (?:this|that|it|them|all that|everything|these steps))? (?P<n>once|twice|thrice)$'
     op: repeat
   - name: repeat_twice
     match: '^repeat (?P<a>.+?) (?P<n>once|twice|thrice)$'

@@ -118,3 +118,23 @@ def test_go_check_answers_for_each_only_if_it_got_to_each(tmp_path: Path, encode
     out = run(tmp_path, encoder, "go check on the tv and the bedroom door")
     assert out["status"] == "FAILURE" and out["failed"]["feedback"] == "blocked by box"
     assert out["said"].startswith("I couldn't finish: blocked by box.")
+
+
+@pytest.mark.parametrize("text", [
+    "repeat 3 times: go to the kitchen and come back to the dock",
+    "do this 3 times: go to the kitchen and come back to the dock",
+    "go to the kitchen and come back to the dock, repeat 3 times",
+    "go to the kitchen and come back to the dock. Repeat this 3 times.",
+])
+def test_repeat_said_before_or_after_the_steps_repeats_them(
+    tmp_path: Path, encoder: Any, text: str
+) -> None:
+    """Each asked to be taught ("I don't know how to repeat 3 times go to the kitchen")."""
+    once = run(tmp_path, encoder, "go to the kitchen and come back to the dock")
+    out = run(tmp_path, encoder, text)
+    assert out["kind"] == "tree", out["text"]
+    (repeat,) = out["tree"]["children"]  # the plan's one step
+    assert repeat["type"] == "repeat" and repeat["times"] == 3
+    assert _leaves(out["tree"]) == ["go_to(kitchen)", "go_to(charging_dock)"]
+    assert out["status"] == "SUCCESS" and out["world"]["robot_near"] == "charging_dock"
+    assert abs(out["sim_seconds"] - 3 * once["sim_seconds"]) < 1.0
