@@ -15,6 +15,8 @@ from diagbt_tui.world.navigation import Plan
 from diagbt_tui.world.physics import DT
 from diagbt_tui.world.state import Motion
 
+#: Battery percent used per metre driven.
+DRAIN_PER_METRE = 0.2
 #: Seconds without progress before a drive counts as blocked.
 BLOCKED_AFTER = 1.5
 ARRIVED = 0.08
@@ -127,7 +129,7 @@ class Driving(WorldMembers):
         start = self.robot_position
         plan = self.nav.plan(start, point, self._closed, allow_closed=False)
         if plan is not None:
-            return plan
+            return self._battery_for(plan, name) or plan
         blocked = self.nav.plan(start, point, self._closed, allow_closed=True)
         if blocked is not None:
             closed = [d for d in blocked.doors if not self.state.doors[d]]
@@ -137,6 +139,15 @@ class Driving(WorldMembers):
             names = " or ".join(self.name(o) for o in self.nav.known_obstacles)
             return f"I can't find a way to {name} around {names}"
         return f"I can't find a way to {name}"
+
+    def _battery_for(self, plan: Plan, name: str) -> str | None:
+        """Why the battery cannot take the robot along `plan`, or None: a drive it cannot
+        finish is not started (it stopped flat half-way, "my battery is empty")."""
+        need = plan.length * DRAIN_PER_METRE
+        if need <= self.state.battery:
+            return None
+        return (f"my battery is too low to get to {name}: the way needs {need:.1f} %, "
+                f"I have {self.state.battery:.1f} %")
 
     def way_out(self, room: str) -> tuple[str | None, str]:
         """The room next to `room` (through a door or an opening) nearest by an open way,

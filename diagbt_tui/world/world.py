@@ -24,7 +24,7 @@ from typing import Any
 from diagbt_tui.errors import WorldError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.world import physics
-from diagbt_tui.world.driving import Driving
+from diagbt_tui.world.driving import DRAIN_PER_METRE, Driving
 from diagbt_tui.world.handling import REACH, Handling
 from diagbt_tui.world.layout import Layout, Point, Thing, entities, load_layout
 
@@ -39,8 +39,7 @@ from diagbt_tui.world.view import RobotView, WorldView, snapshot
 NEAR_FURNITURE = 0.62
 NEAR_DOOR = 1.0
 SIGHT_RANGE = 8.0
-#: Battery percent used per metre driven; below LOW the battery is low.
-DRAIN_PER_METRE = 0.2
+#: Below this battery percent the battery is low (the drain per metre is driving's).
 BATTERY_LOW = 20.0
 PERCEIVE_EVERY = 0.1
 USER_WORDS = ("user", "me", "to me", "you")

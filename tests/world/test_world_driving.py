@@ -165,6 +165,20 @@ def test_driving_drains_the_battery_and_charging_restores_it(world: World) -> No
     assert charged.status is Status.SUCCESS and world.battery == 100.0
 
 
+def test_a_drive_the_battery_cannot_finish_is_not_started(world: World) -> None:
+    """With 1.5 % the robot drove 7.6 s towards the kitchen (11.5 m, 2.3 %) and stopped
+    flat in the hallway: "my battery is empty", stranded half-way."""
+    world.state.battery = 1.5
+    start = world.robot_position
+    result = run_tree(world, go("kitchen"), 60)
+    assert result.failed is not None and result.failed.feedback == (
+        "my battery is too low to get to the kitchen: the way needs 2.3 %, I have 1.5 %")
+    assert world.robot_position == start and world.battery == 1.5
+    assert run_tree(world, go("charging_dock"), 5).status is Status.SUCCESS  # 0 m: it can
+    world.state.battery = 2.5
+    assert run_tree(world, go("kitchen"), 60).status is Status.SUCCESS
+
+
 def test_runs_are_deterministic(apartment: World) -> None:
     ends = []
     for _ in range(2):
