@@ -246,7 +246,20 @@ def _construct_mapping(loader: _Loader, node: yaml.MappingNode) -> _Lined:
     return mapping
 
 
+class _LinedList(list):  # type: ignore[type-arg]
+    """A YAML sequence that remembers the line it started on (a wall has no mapping)."""
+
+    line: int | None = None
+
+
+def _construct_sequence(loader: _Loader, node: yaml.SequenceNode) -> _LinedList:
+    items = _LinedList(loader.construct_sequence(node, deep=True))
+    items.line = node.start_mark.line + 1
+    return items
+
+
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
 
 
 class _Reader:
@@ -451,9 +464,9 @@ def _walls(r: _Reader, doc: Mapping[str, Any]) -> tuple[Segment, ...]:
         raise r.fail(doc, "'walls' must be a list of [x0, y0, x1, y1]")
     out: list[Segment] = []
     for i, seg in enumerate(raw):
-        if not (isinstance(seg, list) and len(seg) == 4
-                and all(isinstance(v, (int, float)) for v in seg)):
-            raise r.fail(doc, f"walls[{i}] must be [x0, y0, x1, y1]")
+        if not (isinstance(seg, list) and len(seg) == 4 and all(_finite(v) for v in seg)):
+            raise r.fail(seg if isinstance(seg, list) else raw, f"walls[{i}] must be "
+                         "[x0, y0, x1, y1]")
         out.append((float(seg[0]), float(seg[1]), float(seg[2]), float(seg[3])))
     return tuple(out)
 
