@@ -254,6 +254,9 @@ words:
   behind: ["behind you", "behind yourself", "after you"]
   # "leave the room": among rooms, the one the plan has the robot in then (it asked which
   # of the rooms whose names end in "room"); "go to the room" is still asked
+  # A place no world names that is the floor of a room: "put the cup on the floor" puts it
+  # down in the room (it read "the floor" as the cup: "I'll put the cup on the cup")
+  floor: ["the floor", "floor", "the ground", "ground", "the carpet", "the rug"]
   this_room: ["the room", "this room", "the current room", "the room you are in",
               "the room you're in"]
   # "let me teach you how to make tea": a lesson of what follows, begun at once (it was

@@ -250,6 +250,17 @@ class Disambiguator:
             return target
         return None
 
+    def _room_now(self, place: str | None) -> str | None:
+        """The room of a place the plan has brought the robot to, an object where it lies
+        now (the entities' rooms are those of the start); None if it cannot say."""
+        if place in (None, UNKNOWN_PLACE):
+            return None
+        entity = self.entities.get(str(place))
+        if entity is not None and entity.kind == "object":
+            lies = (self._facts_now.get("objects") or {}).get(str(place))
+            return None if lies in (None, "robot", "user") else self._room_of(str(lies))
+        return self._room_of(place)
+
     def _room_of(self, place: str | None) -> str | None:
         """The room the plan has the robot in at `place` (None: where it is now); None when
         it cannot say (at a door: which side?)."""
@@ -413,6 +424,9 @@ class Disambiguator:
         """`go_to(target)` (with its doors) unless the plan or the robot is there already."""
         if not target or state.at == target or (state.at is None and self._near(target)):
             return []
+        entity = self.entities.get(target)
+        if entity is not None and entity.kind == "room" and self._room_now(state.at) == target:
+            return []  # in it already ("put the cup on the floor"): not on to its centre
         steps = self._open_doors(target, state)
         state.at = target
         return [*steps, action("go_to", target=target)]

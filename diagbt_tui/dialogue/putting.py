@@ -137,6 +137,8 @@ class PutRequests:
             return None
         held, spot = self.disambiguator.after(before)
         about = str(getattr(problem, "about", ""))
+        if param == "target" and self.phrases.is_word("floor", about):
+            return self._on_the_floor(request, about, held, spot)
         found = [e for _, _, e in mentions(about, self.entities)]
         named = [e.id for e in found]
         if not held and not named:  # "put it down" with the gripper empty
@@ -165,6 +167,37 @@ class PutRequests:
         where = "in" if entity.kind == "room" else "on"
         said = resolve.substitute(request, about, f"put {thing} {where} {self._name_of(entity.id)}")
         return None if said == request else self._new_task(said)
+
+
+    def _on_the_floor(self, request: str, about: str, held: str | None,
+                      spot: str) -> list[Reply] | None:
+        """"put the cup on the floor" (`floor` words): down in a room -- the one the robot
+        is in then (`spot`'s) for the thing it holds, else the one the thing named is in
+        ("I'm not holding anything to put down"; holding it: "I'll put the cup on the
+        cup"); None when no room is known."""
+        named = [e for _, _, e in mentions(request, self.entities) if e.kind == "object"]
+        thing = named[0] if len(named) == 1 else None
+        at = next((e for e in self.entities if e.id == spot), None)
+        room = (at.id if at.kind == "room" else at.room) if at is not None else None
+        if thing is not None and thing.id != held:
+            room = self._room_it_lies_in(thing.id)
+        if room is None:
+            return None
+        place = f"in {self._name_of(room)}"
+        said, count = re.subn(rf"\b(?:on|onto|on to|to|in|into|down on) {re.escape(about)}\b",
+                              place, request, count=1)
+        return self._new_task(said) if count else None
+
+
+    def _room_it_lies_in(self, thing: str) -> str | None:
+        """The room an object lies in now (the entities' rooms are those of the start);
+        None when the robot does not know, holds it or handed it over."""
+        facts = self.facts()
+        lies = (facts.get("objects") or {}).get(thing)
+        if not facts.get("known", {}).get(thing, True) or lies in (None, "robot", "user"):
+            return None
+        at = next((e for e in self.entities if e.id == lies), None)
+        return None if at is None else at.id if at.kind == "room" else at.room
 
 
 def steps_before(understood: Any) -> list[Node] | None:

@@ -138,3 +138,40 @@ def test_repeat_said_before_or_after_the_steps_repeats_them(
     assert _leaves(out["tree"]) == ["go_to(kitchen)", "go_to(charging_dock)"]
     assert out["status"] == "SUCCESS" and out["world"]["robot_near"] == "charging_dock"
     assert abs(out["sim_seconds"] - 3 * once["sim_seconds"]) < 1.0
+
+
+def _session(tmp_path: Path, encoder: Any, *said: str) -> Any:
+    """A session on the apartment with `said` run, each to its end."""
+    session = open_session("apartment", 0, tmp_path / "skills", encoder)
+    for text in said:
+        session.say(text)
+        assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    session.pop_events()
+    return session
+
+
+def test_put_it_on_the_floor_puts_it_down_where_the_robot_is(
+    tmp_path: Path, encoder: Any
+) -> None:
+    """Holding the cup at the counter: "I'll put the cup on the cup", which failed."""
+    session = _session(tmp_path, encoder, "pick up the cup")
+    (reply,) = session.say("put it on the floor")
+    assert reply.text == "I'll put the cup in the kitchen."
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["cup"] == "kitchen" and session.facts()["holding"] is None
+
+
+def test_put_a_thing_on_the_floor_puts_it_down_in_its_room_now(
+    tmp_path: Path, encoder: Any
+) -> None:
+    """Not held: "I'm not holding anything to put down"; the cup moved to the living room
+    is put down there, not in the kitchen it started in. Picked up in the room it is to
+    be put down in, it is put down there: no drive on to the room's centre (4.5 m)."""
+    session = _session(tmp_path, encoder, "put the cup in the living room")
+    start = session.sim_time
+    (reply,) = session.say("put the cup on the floor")
+    assert reply.text == "I'll pick up the cup and put the cup in the living room."
+    assert [n.name for n in session.tree.leaves()] == ["pick", "place"]  # type: ignore[union-attr]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["cup"] == "living_room"
+    assert session.sim_time - start < 3.0  # it stands by the cup: pick and place, 2 s
