@@ -81,8 +81,9 @@ def _copy(state: _State) -> _State:
 
 
 def _restore(state: _State, saved: _State) -> None:
-    state.holding, state.opened, state.seen, state.at, state.changed = (
-        saved.holding, set(saved.opened), set(saved.seen), saved.at, set(saved.changed))
+    state.holding, state.opened, state.seen, state.at = (
+        saved.holding, set(saved.opened), set(saved.seen), saved.at)
+    state.changed |= saved.changed  # a branch that ran may have changed it all the same
 
 
 class _Stop(Exception):

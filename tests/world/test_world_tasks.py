@@ -175,3 +175,15 @@ def test_put_a_thing_on_the_floor_puts_it_down_in_its_room_now(
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["cup"] == "living_room"
     assert session.sim_time - start < 3.0  # it stands by the cup: pick and place, 2 s
+
+
+def test_a_branch_after_one_that_changed_a_thing_still_goes_to_it(
+    tmp_path: Path, encoder: Any
+) -> None:
+    """The first branch switches the tv on and is blocked by the box on the way to the
+    bedroom; the second found the tv "off already" by the plan's start and did not drive
+    back to it: "I am not at the tv"."""
+    out = run(tmp_path, encoder,
+              "switch on the tv and go to the bedroom, otherwise switch off the tv")
+    assert out["status"] == "SUCCESS", out["said"]
+    assert out["world"]["devices"]["tv"] == "off" and out["world"]["robot_near"] == "tv"
