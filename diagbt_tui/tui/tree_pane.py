@@ -9,9 +9,11 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from rich.segment import Segment
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.containers import Vertical
+from textual.strip import Strip
 from textual.widgets import Static, Tree
 from textual.widgets.tree import TreeNode
 
@@ -39,6 +41,7 @@ STATUS_MARK = {
     Status.FAILURE: ("✘", "bold red"),
 }
 EDIT_MARK = " ✎"
+ELLIPSIS = "…"
 
 NodeKey = tuple[Status, str, bool]
 EMPTY = "no task yet"
@@ -50,6 +53,41 @@ class PlanTree(Tree[str]):
 
     ICON_NODE = "+ "
     ICON_NODE_EXPANDED = "− "
+
+    def render_line(self, y: int) -> Strip:
+        """A row that goes on past the pane's right edge ends in `…`: cut at
+        "open(bedroom_do" it read as a whole name. Scrolling sideways shows the rest."""
+        strip = super().render_line(y)
+        scroll_x, scroll_y = self.scroll_offset
+        shown = self.scrollable_content_region.width  # the strip runs under the scrollbar
+        node = self.get_node_at_line(y + scroll_y)
+        if node is None or shown < 1 or self._row_width(node) <= scroll_x + shown:
+            return strip
+        return ellipsis_at(strip, shown - 1)
+
+    def watch_show_vertical_scrollbar(self) -> None:
+        """The `…` moves by a column when the scrollbar comes or goes: draw again."""
+        self.refresh()
+
+    def _row_width(self, node: TreeNode[str]) -> int:
+        """Cells from the tree's left edge to the end of `node`'s label."""
+        depth, parent = 0, node.parent
+        while parent is not None:
+            depth, parent = depth + 1, parent.parent
+        if not self.show_root:
+            depth -= 1
+        return max(0, depth) * self.guide_depth + self.get_label_width(node)
+
+
+def ellipsis_at(strip: Strip, cell: int) -> Strip:
+    """`strip` with the cell at `cell` replaced by `…` in that cell's style."""
+    width = strip.cell_length
+    if not 0 <= cell < width:
+        return strip
+    here = list(strip.crop(cell, cell + 1))
+    style = here[-1].style if here else None
+    mark = Strip([Segment(ELLIPSIS, style)], 1)
+    return Strip.join([strip.crop(0, cell), mark, strip.crop(cell + 1, width)])
 
 
 def node_title(node: Node) -> str:

@@ -3,6 +3,7 @@ nodes are relabelled."""
 
 from __future__ import annotations
 
+import pytest
 from textual.app import App, ComposeResult
 
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
@@ -65,3 +66,38 @@ async def test_the_last_edit_is_marked_and_no_tree_says_so() -> None:
         pane.show(None, None)
         assert "no task" in pane.bt_tree.root.label.plain
         await pilot.pause()
+
+
+LONG = sequence(action("open", target="bedroom_door_on_the_far_side"),
+                action("go_to", target="kitchen"), action("go_to", target="hallway"))
+
+
+def _plan_rows(host: App[None]) -> list[str]:
+    """The plan pane's rows as shown, its scrollbars left out."""
+    from tests.tui.conftest import screen_text
+
+    tree = host.query_one(TreePane).bt_tree
+    region = tree.scrollable_content_region
+    return [row[region.x:region.right] for row in screen_text(host)[region.y:region.bottom]]
+
+
+@pytest.mark.parametrize("height", [10, 7])
+async def test_a_row_cut_short_by_a_narrow_pane_ends_in_an_ellipsis(height: int) -> None:
+    """At 80 columns "open(bedroom_do" read as if it were the whole name (at height 7
+    the plan has a vertical scrollbar, which covered the first `…` tried)."""
+    host = Host()
+    async with host.run_test(size=(24, height)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        pane.show(LONG, None)
+        await pilot.pause()
+        assert pane.bt_tree.show_vertical_scrollbar == (height == 7)
+        rows = _plan_rows(host)
+        cut = next(row for row in rows if "open(" in row)
+        whole = next(row for row in rows if "go_to(" in row)
+        assert cut.endswith("…"), rows
+        assert "go_to(kitchen)" in whole and "…" not in whole, rows
+        tree = pane.bt_tree
+        tree.scroll_to(x=tree.max_scroll_x, animate=False)  # the pane still scrolls sideways
+        await pilot.pause()
+        rows = _plan_rows(host)
+    assert any(row.rstrip().endswith("_far_side)") for row in rows), rows

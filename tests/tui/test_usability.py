@@ -225,8 +225,9 @@ async def test_a_wrapped_option_hangs_under_its_text_not_its_number() -> None:
 async def test_a_selected_step_cut_short_by_a_narrow_plan_is_named_in_full(
     app: DiagbtApp,
 ) -> None:
-    """At 80 columns the plan row reads "go_to(bedroo"; selecting it now names the
-    whole step above why it is there."""
+    """At 80 columns the plan row reads "go_to(bedr…"; selecting it now names the
+    whole step above why it is there. The `…` stays the row's last shown cell when
+    the plan's scrollbar comes (it was left under it, a letter showing after it)."""
     async with app.run_test(size=SMALL) as pilot:
         await say(pilot, "go to the bedroom and avoid obstacles if you encounter them")
         tree = app.tree_pane.bt_tree
@@ -236,7 +237,8 @@ async def test_a_selected_step_cut_short_by_a_narrow_plan_is_named_in_full(
         tree.move_cursor(node)
         await pilot.pause()
         plan, why = region_text(app, tree), region_text(app, app.tree_pane._why)
-    assert "go_to(bedro" in plan and "go_to(bedroom_door)" not in plan, plan
+    assert re.search(r"go_to\(bedr\w*…(\s|$)", plan), plan
+    assert "go_to(bedroom_door)" not in plan, plan
     assert "go_to(bedroom_door)" in why.replace(" ", ""), why
 
 
