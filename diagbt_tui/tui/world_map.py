@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from rich.console import Console
 from rich.text import Text
 from textual.geometry import Region, Size
 from textual.strip import Strip
@@ -115,6 +116,25 @@ class Legend(Static):
         self.update(legend(self.content_size.width))
 
 
+#: The sight line's rows (app.tcss: #seen max-height).
+SIGHT_ROWS = 2
+
+
+def sight_text(names: tuple[str, ...], width: int = 0, console: Console | None = None) -> Text:
+    """`in sight: cup, pot and 2 more`: as many names as `SIGHT_ROWS` rows of `width`
+    cells hold, the rest counted (cut by the pane, "pot, red mug," hid the spoon)."""
+    label = ("in sight: ", "bold")
+    if not names:
+        return Text.assemble(label, "nothing")
+    for count in range(len(names), 0, -1):
+        rest = len(names) - count
+        text = Text.assemble(label, ", ".join(names[:count]),
+                             f" and {rest} more" if rest else "")
+        if not width or console is None or len(text.wrap(console, width)) <= SIGHT_ROWS:
+            return text
+    return Text.assemble(label, f"{len(names)} things")
+
+
 class SightLine(Static):
     """What the robot sees right now, by name (the map marks it too, but names read)."""
 
@@ -129,6 +149,11 @@ class SightLine(Static):
         if names == self._names:
             return
         self._names = names
-        text = Text("in sight: ", style="bold")
-        text.append(", ".join(names) if names else "nothing")
-        self.update(text)
+        self._draw()
+
+    def on_resize(self) -> None:
+        if self._names is not None:
+            self._draw()
+
+    def _draw(self) -> None:
+        self.update(sight_text(self._names or (), self.content_size.width, self.app.console))

@@ -253,3 +253,20 @@ async def test_at_80x24_a_robot_turn_uses_nearly_the_whole_chat_width(
         user = app.query_one(".turn.user")
     assert question.outer_size.width >= shown - 1, (question.outer_size, shown)
     assert user.outer_size.width >= shown - 2, (user.outer_size, shown)
+
+
+async def test_at_80x24_what_the_robot_sees_is_never_cut_mid_list(app: DiagbtApp) -> None:
+    """In the kitchen the two-line sight line stopped at "pot, red mug," and the spoon
+    was never named: now what does not fit is counted ("and 1 more")."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "go to the kitchen")
+        await run_until_idle(pilot)
+        view = app.world.view()
+        visible = set(view.visible)
+        names = [name for oid, name, _, _ in view.objects if oid in visible]
+        seen = region_text(app, app.seen)
+    assert len(names) >= 6, names  # enough to overflow two lines of 28 cells
+    more = re.search(r"and (\d+) more$", seen)
+    shown = [name for name in names if name in seen]
+    assert len(shown) + (int(more.group(1)) if more else 0) == len(names), seen
+    assert not seen.endswith(","), seen
