@@ -11,7 +11,6 @@ from rich.text import Text
 from textual import events
 from textual.app import ComposeResult
 from textual.containers import Vertical, VerticalScroll
-from textual.geometry import Size
 from textual.widgets import Input, Static
 
 from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
@@ -97,14 +96,13 @@ class PromptInput(Input):
 
 
 class History(VerticalScroll):
-    """The conversation so far. Seen to its end, it stays at the end while a new turn
-    grows: a question's options are laid out frames after the turn is added, and a
-    single scroll to the end left the last of them below the fold."""
+    """The conversation so far, anchored to its end (Textual's `anchor`) until the user
+    scrolls up: it stays there while a new turn grows (a question's options are laid
+    out frames after the turn is added; one scroll to the end left the last of them
+    below the fold) and when the terminal gets smaller (at 40x15 it did not)."""
 
-    def watch_virtual_size(self, old: Size, new: Size) -> None:
-        shown = self.scrollable_content_region.height
-        if new.height > old.height and self.scroll_y >= old.height - shown:
-            self.scroll_end(animate=False)
+    def on_mount(self) -> None:
+        self.anchor()
 
 
 class ChatPane(Vertical):

@@ -270,3 +270,18 @@ async def test_at_80x24_what_the_robot_sees_is_never_cut_mid_list(app: DiagbtApp
     shown = [name for name in names if name in seen]
     assert len(shown) + (int(more.group(1)) if more else 0) == len(names), seen
     assert not seen.endswith(","), seen
+
+
+async def test_a_question_stays_in_sight_when_the_terminal_gets_smaller(
+    app: DiagbtApp,
+) -> None:
+    """Read to its end, the chat stayed at the same line when the window shrank: at
+    40x15 the last option ("2. the blue mug") went below the fold."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "pick up the mug")
+        assert any("2. the blue mug" in row for row in screen_text(app))
+        await pilot.resize_terminal(40, 15)
+        await pilot.pause()
+        await pilot.pause()
+        rows = screen_text(app)
+    assert any("2. the blue mug" in row for row in rows), "\n".join(rows)
