@@ -12,9 +12,10 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
+from diagbt_tui.tui.clock import SPEEDS
 from diagbt_tui.tui.help_screen import HelpScreen, QuitScreen
 from diagbt_tui.tui.messages import NodeChosen, SpeedChange
-from diagbt_tui.tui.slash import COMMANDS, unknown_message
+from diagbt_tui.tui.slash import COMMANDS, command_list, unknown_message
 
 if TYPE_CHECKING:
     from textual.app import App
@@ -121,7 +122,9 @@ class ActionsMixin(_AppBase):
         """The slash commands: the same actions as the keys, plus a few look-ups."""
         simple = {"help": self.action_help, "pause": self.action_pause,
                   "undo": self.action_undo, "quit": self.action_quit_app}
-        if name in simple:
+        if not name:
+            self.note(command_list())
+        elif name in simple:
             simple[name]()
         elif name == "save":
             self.action_save(argument)
@@ -147,6 +150,10 @@ class ActionsMixin(_AppBase):
         return "the skills are still loading"
 
     def _slash_speed(self, argument: str) -> None:
+        if not argument:  # a question, not a mistake
+            self.note(f"speed {self.clock.speed:g}x: /speed 2 sets it "
+                      f"({SPEEDS[0]:g} to {SPEEDS[-1]:g})")
+            return
         try:
             speed = float(argument)
         except ValueError:

@@ -33,6 +33,12 @@ def parse_slash(text: str) -> SlashCommand | None:
     return SlashCommand(name.lower(), argument.strip())
 
 
+def command_list() -> str:
+    """What a bare `/` answers: every command with its argument, in /help's order."""
+    listed = ", ".join(f"/{name} {hint}".rstrip() for name, (hint, _) in COMMANDS.items())
+    return f"commands: {listed} (F1 says what each does)"
+
+
 def unknown_message(name: str) -> str:
     known = ", ".join(f"/{c}" for c in COMMANDS)
     return f"unknown command /{name} (known: {known})"

@@ -285,3 +285,18 @@ async def test_a_question_stays_in_sight_when_the_terminal_gets_smaller(
         await pilot.pause()
         rows = screen_text(app)
     assert any("2. the blue mug" in row for row in rows), "\n".join(rows)
+
+
+async def test_a_bare_slash_lists_the_commands_and_a_bare_speed_says_the_speed(
+    app: DiagbtApp,
+) -> None:
+    """"/" answered "✘ unknown command / (known: ...)" and "/speed" alone "needs a
+    positive number": a person trying what there is got told off twice."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "/")
+        await say(pilot, "/speed")
+        notes = _turns(app, "note")
+        errors = _turns(app, "error")
+    assert not errors, errors
+    assert any(all(f"/{name}" in note for name in COMMANDS) for note in notes), notes
+    assert any("speed 1x" in note and "/speed 2" in note for note in notes), notes
