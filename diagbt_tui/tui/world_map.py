@@ -123,16 +123,18 @@ SIGHT_ROWS = 2
 def sight_text(names: tuple[str, ...], width: int = 0, console: Console | None = None) -> Text:
     """`in sight: cup, pot and 2 more`: as many names as `SIGHT_ROWS` rows of `width`
     cells hold, the rest counted (cut by the pane, "pot, red mug," hid the spoon)."""
-    label = ("in sight: ", "bold")
     if not names:
-        return Text.assemble(label, "nothing")
+        return _sight("nothing")
     for count in range(len(names), 0, -1):
         rest = len(names) - count
-        text = Text.assemble(label, ", ".join(names[:count]),
-                             f" and {rest} more" if rest else "")
+        text = _sight(", ".join(names[:count]) + (f" and {rest} more" if rest else ""))
         if not width or console is None or len(text.wrap(console, width)) <= SIGHT_ROWS:
             return text
-    return Text.assemble(label, f"{len(names)} things")
+    return _sight(f"{len(names)} things")
+
+
+def _sight(body: str) -> Text:
+    return Text("in sight: ", style="bold").append(body)
 
 
 class SightLine(Static):
