@@ -11,6 +11,7 @@ from rich.text import Text
 from textual import events
 from textual.app import ComposeResult
 from textual.containers import Vertical, VerticalScroll
+from textual.geometry import Size
 from textual.widgets import Input, Static
 
 from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
@@ -96,13 +97,28 @@ class PromptInput(Input):
 
 
 class History(VerticalScroll):
-    """The conversation so far, anchored to its end (Textual's `anchor`) until the user
-    scrolls up: it stays there while a new turn grows (a question's options are laid
-    out frames after the turn is added; one scroll to the end left the last of them
-    below the fold) and when the terminal gets smaller (at 40x15 it did not)."""
+    """The conversation so far. Seen to its end, it stays at the end while a new turn
+    grows (a question's options are laid out frames after the turn is added, and a
+    single scroll to the end left the last of them below the fold) and when the
+    terminal gets smaller (at 40x15 the last option went below the fold). Textual's
+    `anchor()` does both but lays a short conversation out at the bottom."""
 
-    def on_mount(self) -> None:
-        self.anchor()
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self._at_end = True  # where the last scroll left it
+
+    def watch_virtual_size(self, old: Size, new: Size) -> None:
+        shown = self.scrollable_content_region.height
+        if new.height > old.height and self.scroll_y >= old.height - shown:
+            self.scroll_end(animate=False)
+
+    def watch_scroll_y(self, old: float, new: float) -> None:
+        super().watch_scroll_y(old, new)
+        self._at_end = new >= self.max_scroll_y
+
+    def on_resize(self) -> None:
+        if self._at_end:
+            self.scroll_end(animate=False)
 
 
 class ChatPane(Vertical):
