@@ -9,10 +9,12 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from rich.cells import cell_len
 from rich.segment import Segment
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.containers import Vertical
+from textual.geometry import Size
 from textual.strip import Strip
 from textual.widgets import Static, Tree
 from textual.widgets.tree import TreeNode
@@ -64,6 +66,26 @@ class PlanTree(Tree[str]):
         if node is None or shown < 1 or self._row_width(node) <= scroll_x + shown:
             return strip
         return ellipsis_at(strip, shown - 1)
+
+    def get_label_width(self, node: TreeNode[str]) -> int:
+        """`render_label`'s width without rendering it: asked for each row drawn."""
+        icon = ""
+        if node.allow_expand:
+            icon = self.ICON_NODE_EXPANDED if node.is_expanded else self.ICON_NODE
+        return cell_len(icon) + node.label.cell_len
+
+    def fit_width(self) -> None:
+        """Set the scrollable width to the widest row shown. Tree measures rows only
+        when it is rebuilt: feedback that grew since could not be scrolled to, and
+        one that shrank left a scrollbar behind."""
+        widest, stack = 0, [(self.root, 0)]
+        while stack:
+            node, depth = stack.pop()
+            widest = max(widest, depth * self.guide_depth + self.get_label_width(node))
+            if node.is_expanded:
+                stack.extend((child, depth + 1) for child in node.children)
+        if widest != self.virtual_size.width:
+            self.virtual_size = Size(widest, self.virtual_size.height)
 
     def watch_show_vertical_scrollbar(self) -> None:
         """The `…` moves by a column when the scrollbar comes or goes: draw again."""
@@ -126,7 +148,7 @@ class TreePane(Vertical):
         self.relabelled = 0  # how many labels the last update rewrote (tests read it)
         self._followed: str | None = None  # the running leaf the pane last scrolled to
         self._now = ""
-        self.bt_tree: Tree[str] = PlanTree(Text(EMPTY, style="dim"), id="bt-tree")
+        self.bt_tree = PlanTree(Text(EMPTY, style="dim"), id="bt-tree")
         self.bt_tree.root.allow_expand = False  # nothing to fold: no toggle
         self.bt_tree.show_root = True
         self.bt_tree.guide_depth = 3
@@ -154,7 +176,7 @@ class TreePane(Vertical):
         if spec != self._root_spec:
             self._rebuild(spec)
         states = snapshot.by_id() if snapshot is not None else {}
-        count = 0
+        relabelled: list[TreeNode[str]] = []
         for node_id, tnode in self._tree_nodes.items():
             state = states.get(node_id)
             status = state.status if state is not None else Status.INVALID
@@ -164,8 +186,10 @@ class TreePane(Vertical):
                 continue
             self._node_keys[node_id] = key
             tnode.set_label(node_label(self._node_specs[node_id], *key))
-            count += 1
-        self.relabelled = count
+            relabelled.append(tnode)
+        if relabelled:
+            self.bt_tree.fit_width()
+        self.relabelled = len(relabelled)
         self._follow(snapshot)
         self._show_now(snapshot)
 

@@ -101,3 +101,43 @@ async def test_a_row_cut_short_by_a_narrow_pane_ends_in_an_ellipsis(height: int)
         await pilot.pause()
         rows = _plan_rows(host)
     assert any(row.rstrip().endswith("_far_side)") for row in rows), rows
+
+
+async def test_the_plan_scrolls_sideways_as_far_as_its_widest_row_now() -> None:
+    """Tree measures its rows only when it is rebuilt: a running step's feedback that
+    grew later ("blocked by box" after "1 m") was cut with no way to scroll to its
+    end, and one that shrank again left a scrollbar for nothing."""
+    running = {"0": Status.RUNNING, "0.0": Status.RUNNING, "0.0.1": Status.RUNNING}
+    host = Host()
+    async with host.run_test(size=(30, 10)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        tree = pane.bt_tree
+        pane.show(SPEC, _snapshot(running, {"0.0.1": "1 m"}))  # the widest row: 29 cells
+        await pilot.pause()
+        assert tree.max_scroll_x == 0
+        pane.show(SPEC, _snapshot(running, {"0.0.1": "blocked by box"}))  # #now: 1 row still
+        await pilot.pause()
+        tree.scroll_to(x=tree.max_scroll_x, animate=False)
+        await pilot.pause()
+        rows = _plan_rows(host)
+        assert any(row.rstrip().endswith("blocked by box") for row in rows), rows
+        pane.show(SPEC, _snapshot(running, {"0.0.1": "2 m"}))
+        await pilot.pause()
+        assert tree.max_scroll_x == 0, tree.virtual_size
+
+
+async def test_a_row_is_measured_as_tree_renders_it() -> None:
+    """`PlanTree.get_label_width` skips rendering; it must agree with it."""
+    from rich.style import Style
+    from textual.widgets import Tree
+
+    async with Host().run_test(size=(80, 24)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        pane.show(SPEC, _snapshot({"0.0.1": Status.RUNNING}, {"0.0.1": "reaching"}))
+        tree = pane.bt_tree
+        tree.root.children[0].collapse()
+        await pilot.pause()
+        for node in pane._tree_nodes.values():
+            rendered = Tree.get_label_width(tree, node)
+            assert tree.get_label_width(node) == rendered, node.label
+            assert rendered == tree.render_label(node, Style(), Style()).cell_len

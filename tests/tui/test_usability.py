@@ -235,7 +235,8 @@ async def test_a_selected_step_cut_short_by_a_narrow_plan_is_named_in_full(
                     if n.label.plain.endswith("go_to(bedroom_door)"))
         await pilot.press("tab")
         tree.move_cursor(node)
-        await pilot.pause()
+        for _ in range(3):  # the why text grows, then the plan's scrollbar comes
+            await pilot.pause()
         plan, why = region_text(app, tree), region_text(app, app.tree_pane._why)
     assert re.search(r"go_to\(bedr\w*…(\s|$)", plan), plan
     assert "go_to(bedroom_door)" not in plan, plan
