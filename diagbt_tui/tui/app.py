@@ -119,6 +119,15 @@ class DiagbtApp(ActionsMixin, App[int]):
         self.screen.set_class(event.size.width < NARROW, "-narrow")
         self.screen.set_class(event.size.width < TINY, "-tiny")
         self.screen.set_class(event.size.width < COMPACT, "-compact")
+        self.call_after_refresh(self._refocus)
+
+    def _refocus(self) -> None:
+        """A hidden pane loses the focus to nothing (enter and arrows then went
+        nowhere): the input line takes it."""
+        screen = self.screen
+        if screen is self.screen_stack[0] and (
+                self.focused is None or self.focused not in screen.focus_chain):
+            self.chat.prompt.focus()
 
     def on_mount(self) -> None:
         chat = self.chat

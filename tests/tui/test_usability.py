@@ -301,3 +301,18 @@ async def test_a_bare_slash_lists_the_commands_and_a_bare_speed_says_the_speed(
     assert not errors, errors
     assert any(all(f"/{name}" in note for name in COMMANDS) for note in notes), notes
     assert any("speed 1x" in note and "/speed 2" in note for note in notes), notes
+
+
+async def test_the_prompt_takes_the_focus_when_the_focused_plan_is_hidden(
+    app: DiagbtApp,
+) -> None:
+    """Below 48 columns the plan goes; with the focus on it nothing had the focus any
+    more: enter and the arrows did nothing and no cursor showed."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "go to the kitchen")
+        await pilot.press("tab")
+        assert app.focused is app.tree_pane.bt_tree
+        await pilot.resize_terminal(40, 15)
+        await pilot.pause()
+        await pilot.pause()
+        assert app.focused is app.chat.prompt, app.focused
