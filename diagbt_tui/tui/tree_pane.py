@@ -49,6 +49,10 @@ NodeKey = tuple[Status, str, bool]
 EMPTY = "no task yet"
 
 
+#: The fold toggle's width (`PlanTree.ICON_NODE`, `ICON_NODE_EXPANDED`).
+TOGGLE_CELLS = 2
+
+
 class PlanTree(Tree[str]):
     """A `Tree` whose fold toggles cannot be read as a status: Textual's collapsed
     toggle is `▶`, the very mark of a running step."""
@@ -74,18 +78,14 @@ class PlanTree(Tree[str]):
             icon = self.ICON_NODE_EXPANDED if node.is_expanded else self.ICON_NODE
         return cell_len(icon) + node.label.cell_len
 
-    def fit_width(self) -> None:
-        """Set the scrollable width to the widest row shown. Tree measures rows only
-        when it is rebuilt: feedback that grew since could not be scrolled to, and
-        one that shrank left a scrollbar behind."""
-        widest, stack = 0, [(self.root, 0)]
-        while stack:
-            node, depth = stack.pop()
-            widest = max(widest, depth * self.guide_depth + self.get_label_width(node))
-            if node.is_expanded:
-                stack.extend((child, depth + 1) for child in node.children)
-        if widest != self.virtual_size.width:
-            self.virtual_size = Size(widest, self.virtual_size.height)
+    def fit_width(self, width: int) -> None:
+        """Scroll sideways as far as `width`, the widest row now. Tree measures rows
+        only when it is rebuilt: feedback that grew since could not be scrolled to,
+        and one that shrank left a scrollbar behind."""
+        now, shown = self.virtual_size, self.scrollable_content_region.width
+        if width == now.width or (width <= shown and now.width <= shown):
+            return  # nothing to scroll before or after: no layout pass
+        self.virtual_size = Size(width, now.height)
 
     def watch_show_vertical_scrollbar(self) -> None:
         """The `…` moves by a column when the scrollbar comes or goes: draw again."""
@@ -145,6 +145,8 @@ class TreePane(Vertical):
         self._node_keys: dict[str, NodeKey] = {}
         self._tree_nodes: dict[str, TreeNode[str]] = {}
         self._node_specs: dict[str, Node] = {}
+        self._row_cells: dict[str, int] = {}  # each row's width, guides included
+        self._row_offset: dict[str, int] = {}  # a row's guides and fold toggle
         self.relabelled = 0  # how many labels the last update rewrote (tests read it)
         self._followed: str | None = None  # the running leaf the pane last scrolled to
         self._now = ""
@@ -176,7 +178,7 @@ class TreePane(Vertical):
         if spec != self._root_spec:
             self._rebuild(spec)
         states = snapshot.by_id() if snapshot is not None else {}
-        relabelled: list[TreeNode[str]] = []
+        count, widened = 0, False
         for node_id, tnode in self._tree_nodes.items():
             state = states.get(node_id)
             status = state.status if state is not None else Status.INVALID
@@ -185,11 +187,15 @@ class TreePane(Vertical):
             if self._node_keys.get(node_id) == key:
                 continue
             self._node_keys[node_id] = key
-            tnode.set_label(node_label(self._node_specs[node_id], *key))
-            relabelled.append(tnode)
-        if relabelled:
-            self.bt_tree.fit_width()
-        self.relabelled = len(relabelled)
+            label = node_label(self._node_specs[node_id], *key)
+            tnode.set_label(label)
+            count += 1
+            cells = self._row_offset[node_id] + label.cell_len
+            if cells != self._row_cells.get(node_id):  # feedback or ✎ came or went
+                self._row_cells[node_id], widened = cells, True
+        if widened:  # a folded node's row counts too: a little more room, no harm
+            self.bt_tree.fit_width(max(self._row_cells.values()))
+        self.relabelled = count
         self._follow(snapshot)
         self._show_now(snapshot)
 
@@ -225,6 +231,7 @@ class TreePane(Vertical):
         self._root_spec = spec
         self._followed = None
         self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
+        self._row_cells, self._row_offset = {}, {"0": TOGGLE_CELLS}
         tree = self.bt_tree
         tree.reset(node_label(spec, Status.INVALID, "", False), data="0")
         tree.root.allow_expand = True
@@ -241,6 +248,8 @@ class TreePane(Vertical):
                 child = parent.add_leaf(label, data=node_id)
             self._tree_nodes[node_id] = child
             self._node_specs[node_id] = node
+            toggle = TOGGLE_CELLS if node.children else 0
+            self._row_offset[node_id] = node_id.count(".") * tree.guide_depth + toggle
         tree.root.expand_all()
 
     def explain(self, text: str, node_id: str | None = None) -> None:
