@@ -44,9 +44,14 @@ class ActionsMixin(_AppBase):
         def reset(self) -> None: ...
 
     def on_node_chosen(self, message: NodeChosen) -> None:
-        if self.session is not None:
-            self.tree_pane.explain(port.explain(self.session, message.node_id),
-                                   message.node_id)
+        if self.session is None:
+            return
+        skill = self.tree_pane.skill_of(message.node_id)
+        if skill is not None:  # the session records why for the plan's own nodes only
+            why = f"a step of the skill {skill.name} (/show {skill.name} shows it whole)"
+        else:
+            why = port.explain(self.session, message.node_id)
+        self.tree_pane.explain(why, message.node_id)
 
     def on_speed_change(self, message: SpeedChange) -> None:
         self.action_faster() if message.direction > 0 else self.action_slower()

@@ -19,7 +19,7 @@ from textual.strip import Strip
 from textual.widgets import Static, Tree
 from textual.widgets.tree import TreeNode
 
-from diagbt_tui.bt.snapshot import Snapshot, Status
+from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
 from diagbt_tui.tui.messages import NodeChosen
 
@@ -147,6 +147,8 @@ class TreePane(Vertical):
         self._node_specs: dict[str, Node] = {}
         self._row_cells: dict[str, int] = {}  # each row's width, guides included
         self._row_offset: dict[str, int] = {}  # a row's guides and fold toggle
+        self._spec_ids: frozenset[str] = frozenset()  # the rows of the spec itself
+        self._skills: dict[str, Node] = {}  # a learned skill's step -> the skill's leaf
         self.relabelled = 0  # how many labels the last update rewrote (tests read it)
         self._followed: str | None = None  # the running leaf the pane last scrolled to
         self._now = ""
@@ -178,6 +180,8 @@ class TreePane(Vertical):
         if spec != self._root_spec:
             self._rebuild(spec)
         states = snapshot.by_id() if snapshot is not None else {}
+        if snapshot is not None and len(states) != len(self._tree_nodes):
+            self._graft(spec, snapshot, states)
         count, widened = 0, False
         for node_id, tnode in self._tree_nodes.items():
             state = states.get(node_id)
@@ -232,6 +236,7 @@ class TreePane(Vertical):
         self._followed = None
         self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
         self._row_cells, self._row_offset = {}, {"0": TOGGLE_CELLS}
+        self._skills = {}
         tree = self.bt_tree
         tree.reset(node_label(spec, Status.INVALID, "", False), data="0")
         tree.root.allow_expand = True
@@ -250,7 +255,44 @@ class TreePane(Vertical):
             self._node_specs[node_id] = node
             toggle = TOGGLE_CELLS if node.children else 0
             self._row_offset[node_id] = node_id.count(".") * tree.guide_depth + toggle
+        self._spec_ids = frozenset(self._tree_nodes)
         tree.root.expand_all()
+
+    def _graft(self, spec: Node, snapshot: Snapshot, states: dict[str, NodeState]) -> None:
+        """Add the steps of the learned skills the snapshot runs under their skill's row
+        (the spec names a skill by one leaf): which step runs, and what comes next,
+        can be seen. Steps no longer run (the skill changed) go with a rebuild."""
+        if any(node_id not in self._spec_ids for node_id in self._tree_nodes.keys() - states):
+            self._rebuild(spec)
+        shown, tree = self._tree_nodes, self.bt_tree
+        for state in snapshot.nodes:  # parents before children
+            node_id, parent_id = state.id, state.id.rpartition(".")[0]
+            parent = shown.get(parent_id)
+            if node_id in shown or parent is None or not self._in_skill(parent_id):
+                continue  # a row of another tree (a snapshot older than `spec`)
+            label = node_label(state.node, Status.INVALID, "", False)
+            if state.node.children:
+                child = parent.add(label, data=node_id, expand=True)
+            else:
+                child = parent.add_leaf(label, data=node_id)
+            if not parent.allow_expand:  # the skill's row: a leaf of the spec
+                parent.allow_expand = True
+                parent.expand()
+                self._row_offset[parent_id] += TOGGLE_CELLS
+                self._node_keys.pop(parent_id, None)  # measure it again
+            shown[node_id] = child
+            self._node_specs[node_id] = state.node
+            self._skills[node_id] = self._skills.get(parent_id) or self._node_specs[parent_id]
+            toggle = TOGGLE_CELLS if state.node.children else 0
+            self._row_offset[node_id] = node_id.count(".") * tree.guide_depth + toggle
+
+    def _in_skill(self, node_id: str) -> bool:
+        """`node_id` is a skill's row or one of its steps."""
+        return node_id in self._skills or self._node_specs[node_id].type is NodeType.SUBTREE
+
+    def skill_of(self, node_id: str) -> Node | None:
+        """The learned skill whose step `node_id` is; None for a step of the plan."""
+        return self._skills.get(node_id)
 
     def explain(self, text: str, node_id: str | None = None) -> None:
         """Show why the selected node is there (the app asks the session), after the

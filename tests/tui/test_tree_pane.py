@@ -141,3 +141,33 @@ async def test_a_row_is_measured_as_tree_renders_it() -> None:
             rendered = Tree.get_label_width(tree, node)
             assert tree.get_label_width(node) == rendered, node.label
             assert rendered == tree.render_label(node, Style(), Style()).cell_len
+
+
+async def test_a_learned_skill_shows_its_steps_lit_as_they_run() -> None:
+    """A taught skill ran as one row, "find(phone)  driving to the hallway": which of
+    its steps ran, and what came next, could not be seen."""
+    from diagbt_tui.bt.spec import subtree
+
+    skill = sequence(action("go_to", target="hallway"), action("look_for", object="phone"))
+    plan = sequence(subtree("find", object="phone"), action("give", object="phone"))
+    inside = {"0.0.0": skill, **{f"0.0.0.{i}": c for i, c in enumerate(skill.children)}}
+    nodes = {"0": plan, "0.0": plan.children[0], **inside, "0.1": plan.children[1]}
+    running = {"0", "0.0", "0.0.0", "0.0.0.0"}
+    snap = Snapshot(1, Status.RUNNING, tuple(
+        NodeState(i, n, Status.RUNNING if i in running else Status.INVALID,
+                  "driving to the hallway" if i in ("0.0", "0.0.0.0") else "")
+        for i, n in nodes.items()))
+    host = Host()
+    async with host.run_test(size=(80, 24)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        pane.show(plan, snap)
+        await pilot.pause()
+        rows = [row.rstrip() for row in _plan_rows(host)]
+        assert pane.skill_of("0.0.0.1") == plan.children[0]
+        assert pane.skill_of("0.1") is None
+    find = next(i for i, row in enumerate(rows) if "find(phone)" in row)
+    go_to = next(i for i, row in enumerate(rows) if "go_to(hallway)" in row)
+    look = next(i for i, row in enumerate(rows) if "look_for(phone)" in row)
+    give = next(i for i, row in enumerate(rows) if "give(phone)" in row)
+    assert find < go_to < look < give, rows
+    assert "▶ ● go_to(hallway)" in rows[go_to] and "· ● look_for(phone)" in rows[look]

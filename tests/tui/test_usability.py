@@ -316,3 +316,22 @@ async def test_the_prompt_takes_the_focus_when_the_focused_plan_is_hidden(
         await pilot.pause()
         await pilot.pause()
         assert app.focused is app.chat.prompt, app.focused
+
+
+async def test_a_taught_skill_runs_step_by_step_in_the_plan(app: DiagbtApp) -> None:
+    """The plan showed one row, "find(phone)", for the whole skill; its steps are now
+    rows, and selecting one says it is a step of the skill (it said "the robot added
+    it (a repair, a habit or an edit)")."""
+    async with app.run_test(size=(120, 40)) as pilot:
+        for words in ("find my phone", "go to each room and look for it", "done", "yes"):
+            await say(pilot, words)
+        app.advance(2.0)
+        await pilot.pause()
+        pane, tree = app.tree_pane, app.tree_pane.bt_tree
+        running = [n for n in pane._tree_nodes.values() if n.label.plain.startswith("▶ ● go_to")]
+        assert running and pane.skill_of(running[0].data) is not None
+        await pilot.press("tab")
+        tree.move_cursor(running[0])
+        await pilot.pause()
+        why = region_text(app, pane._why)
+    assert "a step of the skill find" in why, why
