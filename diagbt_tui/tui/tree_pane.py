@@ -8,13 +8,14 @@ a new label. Labels are `rich.text.Text` (a name like `pick[cup]` must stay lite
 from __future__ import annotations
 
 from collections.abc import Iterable
+from typing import Any
 
 from rich.cells import cell_len
 from rich.segment import Segment
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.containers import Vertical
-from textual.geometry import Size
+from textual.geometry import Region, Size
 from textual.strip import Strip
 from textual.widgets import Static, Tree
 from textual.widgets.tree import TreeNode
@@ -60,14 +61,31 @@ class PlanTree(Tree[str]):
     ICON_NODE = "+ "
     ICON_NODE_EXPANDED = "− "
 
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        #: Each row's width by node data, kept by the pane as it relabels (measuring
+        #: a row for each line drawn cost a third of the drawing).
+        self.row_cells: dict[str, int] = {}
+        self._view = (0, 0, 0)  # scroll x, scroll y, shown width: set by render_lines
+
+    def render_lines(self, crop: Region) -> list[Strip]:
+        """Measure the view once for the lines drawn now (a third of `render_line`'s
+        time went to asking for each line)."""
+        self._view = (*self.scroll_offset, self.scrollable_content_region.width)
+        return super().render_lines(crop)
+
     def render_line(self, y: int) -> Strip:
         """A row that goes on past the pane's right edge ends in `…`: cut at
         "open(bedroom_do" it read as a whole name. Scrolling sideways shows the rest."""
         strip = super().render_line(y)
-        scroll_x, scroll_y = self.scroll_offset
-        shown = self.scrollable_content_region.width  # the strip runs under the scrollbar
+        scroll_x, scroll_y, shown = self._view  # shown: the strip runs under the scrollbar
         node = self.get_node_at_line(y + scroll_y)
-        if node is None or shown < 1 or self._row_width(node) <= scroll_x + shown:
+        if node is None or shown < 1:
+            return strip
+        cells = self.row_cells.get(node.data) if node.data is not None else None
+        if cells is None:
+            cells = self._row_width(node)
+        if cells <= scroll_x + shown:
             return strip
         return ellipsis_at(strip, shown - 1)
 
@@ -153,6 +171,7 @@ class TreePane(Vertical):
         self._followed: str | None = None  # the running leaf the pane last scrolled to
         self._now = ""
         self.bt_tree = PlanTree(Text(EMPTY, style="dim"), id="bt-tree")
+        self.bt_tree.row_cells = self._row_cells  # one dict: the pane fills it
         self.bt_tree.root.allow_expand = False  # nothing to fold: no toggle
         self.bt_tree.show_root = True
         self.bt_tree.guide_depth = 3
@@ -235,7 +254,8 @@ class TreePane(Vertical):
         self._root_spec = spec
         self._followed = None
         self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
-        self._row_cells, self._row_offset = {}, {"0": TOGGLE_CELLS}
+        self._row_cells.clear()
+        self._row_offset = {"0": TOGGLE_CELLS}
         self._skills = {}
         tree = self.bt_tree
         tree.reset(node_label(spec, Status.INVALID, "", False), data="0")
