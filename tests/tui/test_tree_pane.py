@@ -3,6 +3,7 @@ nodes are relabelled."""
 
 from __future__ import annotations
 
+import pytest
 from textual.app import App, ComposeResult
 
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
@@ -65,3 +66,108 @@ async def test_the_last_edit_is_marked_and_no_tree_says_so() -> None:
         pane.show(None, None)
         assert "no task" in pane.bt_tree.root.label.plain
         await pilot.pause()
+
+
+LONG = sequence(action("open", target="bedroom_door_on_the_far_side"),
+                action("go_to", target="kitchen"), action("go_to", target="hallway"))
+
+
+def _plan_rows(host: App[None]) -> list[str]:
+    """The plan pane's rows as shown, its scrollbars left out."""
+    from tests.tui.conftest import screen_text
+
+    tree = host.query_one(TreePane).bt_tree
+    region = tree.scrollable_content_region
+    return [row[region.x:region.right] for row in screen_text(host)[region.y:region.bottom]]
+
+
+@pytest.mark.parametrize("height", [10, 7])
+async def test_a_row_cut_short_by_a_narrow_pane_ends_in_an_ellipsis(height: int) -> None:
+    """At 80 columns "open(bedroom_do" read as if it were the whole name (at height 7
+    the plan has a vertical scrollbar, which covered the first `…` tried)."""
+    host = Host()
+    async with host.run_test(size=(24, height)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        pane.show(LONG, None)
+        await pilot.pause()
+        assert pane.bt_tree.show_vertical_scrollbar == (height == 7)
+        rows = _plan_rows(host)
+        cut = next(row for row in rows if "open(" in row)
+        whole = next(row for row in rows if "go_to(" in row)
+        assert cut.endswith("…"), rows
+        assert "go_to(kitchen)" in whole and "…" not in whole, rows
+        tree = pane.bt_tree
+        tree.scroll_to(x=tree.max_scroll_x, animate=False)  # the pane still scrolls sideways
+        await pilot.pause()
+        rows = _plan_rows(host)
+    assert any(row.rstrip().endswith("_far_side)") for row in rows), rows
+
+
+async def test_the_plan_scrolls_sideways_as_far_as_its_widest_row_now() -> None:
+    """Tree measures its rows only when it is rebuilt: a running step's feedback that
+    grew later ("blocked by box" after "1 m") was cut with no way to scroll to its
+    end, and one that shrank again left a scrollbar for nothing."""
+    running = {"0": Status.RUNNING, "0.0": Status.RUNNING, "0.0.1": Status.RUNNING}
+    host = Host()
+    async with host.run_test(size=(30, 10)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        tree = pane.bt_tree
+        pane.show(SPEC, _snapshot(running, {"0.0.1": "1 m"}))  # the widest row: 29 cells
+        await pilot.pause()
+        assert tree.max_scroll_x == 0
+        pane.show(SPEC, _snapshot(running, {"0.0.1": "blocked by box"}))  # #now: 1 row still
+        await pilot.pause()
+        tree.scroll_to(x=tree.max_scroll_x, animate=False)
+        await pilot.pause()
+        rows = _plan_rows(host)
+        assert any(row.rstrip().endswith("blocked by box") for row in rows), rows
+        pane.show(SPEC, _snapshot(running, {"0.0.1": "2 m"}))
+        await pilot.pause()
+        assert tree.max_scroll_x == 0, tree.virtual_size
+
+
+async def test_a_row_is_measured_as_tree_renders_it() -> None:
+    """`PlanTree.get_label_width` skips rendering; it must agree with it."""
+    from rich.style import Style
+    from textual.widgets import Tree
+
+    async with Host().run_test(size=(80, 24)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        pane.show(SPEC, _snapshot({"0.0.1": Status.RUNNING}, {"0.0.1": "reaching"}))
+        tree = pane.bt_tree
+        tree.root.children[0].collapse()
+        await pilot.pause()
+        for node in pane._tree_nodes.values():
+            rendered = Tree.get_label_width(tree, node)
+            assert tree.get_label_width(node) == rendered, node.label
+            assert rendered == tree.render_label(node, Style(), Style()).cell_len
+
+
+async def test_a_learned_skill_shows_its_steps_lit_as_they_run() -> None:
+    """A taught skill ran as one row, "find(phone)  driving to the hallway": which of
+    its steps ran, and what came next, could not be seen."""
+    from diagbt_tui.bt.spec import subtree
+
+    skill = sequence(action("go_to", target="hallway"), action("look_for", object="phone"))
+    plan = sequence(subtree("find", object="phone"), action("give", object="phone"))
+    inside = {"0.0.0": skill, **{f"0.0.0.{i}": c for i, c in enumerate(skill.children)}}
+    nodes = {"0": plan, "0.0": plan.children[0], **inside, "0.1": plan.children[1]}
+    running = {"0", "0.0", "0.0.0", "0.0.0.0"}
+    snap = Snapshot(1, Status.RUNNING, tuple(
+        NodeState(i, n, Status.RUNNING if i in running else Status.INVALID,
+                  "driving to the hallway" if i in ("0.0", "0.0.0.0") else "")
+        for i, n in nodes.items()))
+    host = Host()
+    async with host.run_test(size=(80, 24)) as pilot:
+        pane = pilot.app.query_one(TreePane)
+        pane.show(plan, snap)
+        await pilot.pause()
+        rows = [row.rstrip() for row in _plan_rows(host)]
+        assert pane.skill_of("0.0.0.1") == plan.children[0]
+        assert pane.skill_of("0.1") is None
+    find = next(i for i, row in enumerate(rows) if "find(phone)" in row)
+    go_to = next(i for i, row in enumerate(rows) if "go_to(hallway)" in row)
+    look = next(i for i, row in enumerate(rows) if "look_for(phone)" in row)
+    give = next(i for i, row in enumerate(rows) if "give(phone)" in row)
+    assert find < go_to < look < give, rows
+    assert "▶ ● go_to(hallway)" in rows[go_to] and "· ● look_for(phone)" in rows[look]
