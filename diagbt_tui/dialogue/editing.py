@@ -286,8 +286,10 @@ class LiveEdits:
         return self._correct_idle(rest, change) or self._new_task(rest)
 
     def _same_step_change(self, rest: str, done: Sequence[str]) -> tuple[ArgValue, str] | None:
-        """(old, new) when `rest` is one step the plan has with one other argument:
-        "turn on the stove" against switch_on(tv) gives (tv, stove); the last such step."""
+        """(old, new) when `rest` is one step the plan has with one other argument of the
+        same kind: "turn on the stove" against switch_on(tv) gives (tv, stove); the last
+        such step. "go to the bedroom" is not a change of go_to(fridge): a room is no
+        fridge."""
         assert self.tree is not None
         understood = self._understand(rest)
         if understood.kind != "tree" or understood.tree is None:
@@ -296,6 +298,7 @@ class LiveEdits:
         if len(said) != 1:
             return None
         new = said[0]
+        kinds = {e.id: e.kind for e in self.entities}
         for node_id, node in reversed(list(iter_nodes(self.tree))):
             if node_id in done or node.name != new.name or not node.is_leaf:
                 continue
@@ -303,7 +306,8 @@ class LiveEdits:
             changed = [k for k in new_args if old_args.get(k) != new_args[k]]
             if set(old_args) == set(new_args) and len(changed) == 1:
                 old, value = old_args[changed[0]], new_args[changed[0]]
-                return (old, value) if isinstance(value, str) else None
+                if isinstance(value, str) and kinds.get(value) == kinds.get(str(old)):
+                    return old, value
         return None
 
     def _correct(self, rest: str, change: tuple[ArgValue, str] | None = None) -> list[Reply]:
