@@ -445,6 +445,16 @@ rules:
   - name: repeat_twice
     match: '^repeat (?P<a>.+?) (?P<n>once|twice|thrice)$'
     op: repeat
+  # "open and close the fridge 3 times", "switch the tv on and off twice": steps that share
+  # one thing are repeated together (the count went with the last step alone, and "open"
+  # with no thing of its own was asked about); "go to the kitchen and knock 3 times" still
+  # repeats only the knock
+  - name: shared_thing_times
+    match: '^(?P<a>(?:{words:verbs})(?: {words:particles})?(?:(?:,? and then|,? then|,? and|,) (?:(?:{words:verbs})(?: {words:particles})?|{words:particles}))+ (?:{words:determiners}) (?:(?!,| and (?!(?:{words:determiners}) )| then ).)+?) (?P<n>\w+(?= times$)|twice|thrice)(?: times)?$'
+    op: repeat
+  - name: shared_thing_particles_times
+    match: '^(?P<a>(?:{words:verbs}) (?:{words:determiners}) (?:(?!,| and | then ).)+? (?:{words:particles})(?:(?:,? and then|,? then|,? and|,) (?:{words:particles}))+) (?P<n>\w+(?= times$)|twice|thrice)(?: times)?$'
+    op: repeat
   # "keep waiting until the tv is on" is "wait until ..." (below), not a wait step
   # with no seconds kept until
   - name: keep_waiting_until

@@ -422,6 +422,15 @@
 # gerunds are the steps they name, coordinated like any others
 - say: repeat opening and closing the fridge 2 times
   tree: repeat[2](sequence(open(target=fridge), close(target=fridge)))
+# steps that share one thing repeat together ("3 times" went with the last step alone)
+- say: open and close the fridge 3 times
+  tree: repeat[3](sequence(open(target=fridge), close(target=fridge)))
+- say: switch the tv on and off twice
+  tree: repeat[2](sequence(switch_on(target=tv), switch_off(target=tv)))
+- say: switch on and off the tv 2 times
+  tree: repeat[2](sequence(switch_on(target=tv), switch_off(target=tv)))
+- say: go to the kitchen and open the fridge 2 times
+  tree: sequence(go_to(target=kitchen), repeat[2](open(target=fridge)))
 - say: keep switching on and off the tv until the battery is low
   tree: retry[10](sequence(switch_on(target=tv), switch_off(target=tv), battery_low()))
 - say: try to open the fridge up to 3 times
