@@ -236,6 +236,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         if self._busy or self.session is None or not self._pending:
             return
         self._busy = True
+        self.status_bar.show(self._status())
         self._say(self._pending.popleft())
 
     @work(thread=True, exclusive=True, group="say")
@@ -352,6 +353,7 @@ class DiagbtApp(ActionsMixin, App[int]):
             holding=port.holding_name(self.world, facts),
             skills=port.skill_count(self.session),
             model=self.model_state,
+            thinking=self._busy,
         )
 
     def reset(self) -> None:

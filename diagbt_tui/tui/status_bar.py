@@ -22,6 +22,7 @@ class StatusInfo:
     holding: str | None = None
     skills: int | None = None
     model: str = "loading"
+    thinking: bool = False  # an instruction is being understood (the world waits)
 
 
 class StatusBar(Static):
@@ -70,6 +71,8 @@ def _facts(info: StatusInfo, dropped: tuple[str, ...]) -> Text:
     skills = "?" if info.skills is None else str(info.skills)
     text = Text()
     text.append(f" sim {clock} {speed}", style="bold")
+    if info.thinking:  # parsing can take a second: say so, or the app looks stuck
+        text.append("  thinking…", style="bold yellow")
     if "battery" not in dropped:
         text.append(f"  battery {battery}")
     if "holding" not in dropped:

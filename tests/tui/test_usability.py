@@ -335,3 +335,18 @@ async def test_a_taught_skill_runs_step_by_step_in_the_plan(app: DiagbtApp) -> N
         await pilot.pause()
         why = region_text(app, pane._why)
     assert "a step of the skill find" in why, why
+
+
+async def test_the_status_bar_says_thinking_while_an_instruction_is_understood(
+    app: DiagbtApp,
+) -> None:
+    """"find my phone" took 0.7 s to understand with nothing on screen: the app looked
+    stuck. The bar says "thinking…" from the moment the words go to the robot."""
+    async with app.run_test(size=(80, 24)) as pilot:
+        await settle(pilot)
+        assert "thinking" not in str(app.status_bar.render())
+        app.submit("find my phone")
+        assert "thinking…" in str(app.status_bar.render())
+        await settle(pilot)
+        bar = str(app.status_bar.render())
+    assert "thinking" not in bar and "F1 help" in bar, bar
