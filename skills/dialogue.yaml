@@ -257,6 +257,11 @@ words:
   # A place no world names that is the floor of a room: "put the cup on the floor" puts it
   # down in the room (it read "the floor" as the cup: "I'll put the cup on the cup")
   floor: ["the floor", "floor", "the ground", "ground", "the carpet", "the rug"]
+  # "bring me everything on the kitchen table": these words and a place are the things
+  # the robot knows to be there (it read "everything" as each thing in the home)
+  everything_at: ["everything", "all the things", "all things", "all of the things",
+                  "every thing", "all the stuff", "the stuff", "all the objects",
+                  "the things", "whatever is", "whatever's"]
   this_room: ["the room", "this room", "the current room", "the room you are in",
               "the room you're in"]
   # "let me teach you how to make tea": a lesson of what follows, begun at once (it was

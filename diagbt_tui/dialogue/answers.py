@@ -19,6 +19,7 @@ from typing import Any
 
 from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, condition, inverter, negated
+from diagbt_tui.dialogue.gathering import PLACE_KINDS, things_at
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
@@ -139,19 +140,15 @@ class Answers:
         if not self.phrases.starts_with_word("what_is_on", said):
             return None
         places = [e for _, _, e in mentions(normalise(said), entities)
-                  if e.kind in ("furniture", "room")]
+                  if e.kind in PLACE_KINDS]
         if len(places) != 1:
             return None
         place = places[0]
-        there = [e for e in entities if e.kind == "object"
-                 and facts["known"].get(e.id, True)
-                 and (facts["objects"].get(e.id) == place.id
-                      or (place.kind == "room" and e.room == place.id
-                          and facts["objects"].get(e.id) not in ("robot", "user")))]
+        there = things_at(place, entities, facts)
         where = self.speaker.preposition(place.id)
         if not there:
             return self.phrases.say("nothing_there", where=where, place=self.speaker.the(place.id))
-        things = join_words([self.speaker.the(e.id) for e in there])
+        things = join_words([self.speaker.the(e) for e in there])
         return capitalised(self.phrases.say("things_there", things=things, where=where,
                                             place=self.speaker.the(place.id),
                                             be="is" if len(there) == 1 else "are"))

@@ -53,9 +53,11 @@ from diagbt_tui.dialogue.editing import (
     Undo,
 )
 from diagbt_tui.dialogue.explain import Why, explain_tree
+from diagbt_tui.dialogue.gathering import everything_at
 from diagbt_tui.dialogue.pending import Pending
 from diagbt_tui.dialogue.phrases import (
     Phrases,
+    capitalised,
     join_words,
     load_phrases,
     normalise,
@@ -317,6 +319,14 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         back = self._put_back(rest)
         if back is not None:
             return replies + back
+        gathered = everything_at(normalise(rest), sorted(self.phrases.words.get(
+            "everything_at", ())), self.entities, self.facts(), self.speaker)
+        if gathered is not None and gathered[1] is not None:  # nothing there
+            place = gathered[1]
+            return replies + [Reply("info", capitalised(self.phrases.say(
+                "nothing_there", where=self.speaker.preposition(place.id),
+                place=self.speaker.the(place.id))))]
+        rest = gathered[0] if gathered is not None else rest
         if self.phrases.is_word("teach_intro", rest):  # "let me teach you how to", no more
             return replies + [Reply("info", self.phrases.say("teach_what"))]
         taught = self._lesson_said(rest)

@@ -1,0 +1,53 @@
+"""The things at a place, and "everything on the kitchen table" said as those things.
+
+The grounder knows names, not where things lie, so "bring me everything on the kitchen
+table" read "everything" as each thing in the home (it asked where the phone was). The
+session, which has the world's facts, first says the request with the things there
+named: "bring me the red mug and the cup".
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from diagbt_tui.dialogue.phrases import join_words
+from diagbt_tui.dialogue.speech import PlanSpeaker
+from diagbt_tui.dialogue.teacher import mentions
+from diagbt_tui.language.entities import Entity
+
+PLACE_KINDS = ("furniture", "room")
+
+
+def things_at(place: Entity, entities: Sequence[Entity], facts: Mapping[str, Any]) -> list[str]:
+    """The objects the robot knows to be on or in `place` (a room: anywhere in it, not
+    held by the robot or the user), in the world's order."""
+    where = facts["objects"]
+    return [e.id for e in entities if e.kind == "object"
+            and facts["known"].get(e.id, True)
+            and (where.get(e.id) == place.id
+                 or (place.kind == "room" and e.room == place.id
+                     and where.get(e.id) not in ("robot", "user")))]
+
+
+def everything_at(request: str, quantifiers: Sequence[str], entities: Sequence[Entity],
+                  facts: Mapping[str, Any], speaker: PlanSpeaker,
+                  ) -> tuple[str, Entity | None] | None:
+    """`request` with "everything on <place>" replaced by the things there ("the red mug
+    and the cup"), and None for the place; ("", place) when nothing is there; None when
+    the request says no such thing or names no place right after it."""
+    words = "|".join(re.escape(q) for q in sorted(quantifiers, key=len, reverse=True))
+    m = re.search(rf"\b(?:{words}) (?:that is |that's |which is )?(?:on|in|inside|at|from|off) ",
+                  request)
+    if not words or m is None:
+        return None
+    after = [(s, e, ent) for s, e, ent in mentions(request[m.end():], entities)]
+    if not after or after[0][0] > len("the ") or after[0][2].kind not in PLACE_KINDS:
+        return None
+    _, end, place = after[0]
+    there = things_at(place, entities, facts)
+    if not there:
+        return "", place
+    named = join_words([speaker.the(t) for t in there])
+    return request[:m.start()] + named + request[m.end() + end:], None
