@@ -81,6 +81,8 @@ phrases:
   greeting: "Hello! Tell me what to do, or ask 'what can you do'."
   wellbeing: "I'm fine, thank you, and ready to help. Tell me what to do."
   farewell: "Goodbye! To close the app, press ctrl+q (or type /quit)."
+  # "what time is it?": the robot lives in the simulation, whose clock starts at 00:00
+  time_now: "I only have the simulation's clock: {clock} since it started."
   identity: "I'm the robot of this home: you teach me by talking to me. Ask 'what can you do', or tell me what to do."
   needs_thing: "{verb} what? Say it again with the {kind} you mean."
   needs_number: "How long should I {verb}? Say it again with a time, like '{verb} 5 seconds'."
@@ -217,6 +219,9 @@ words:
   farewell: [bye, goodbye, "good bye", "bye bye", "see you", "see you later", "see ya",
              "good night", "goodnight", "that's all for now", "that is all for now", quit,
              exit, "i'm leaving", "i am leaving"]
+  time_question: ["what time is it", "what's the time", "what is the time", "whats the time",
+                  "do you know the time", "do you know what time it is", "have you got the time",
+                  "what's the time now", "what time is it now", "how late is it"]
   identity: ["who are you", "what are you", "what is your name", "what's your name",
              "whats your name", "do you have a name", "what should i call you"]
   thanks: [thanks, "thank you", "thanks a lot", "thank you very much", great, "good job",

@@ -46,6 +46,10 @@ class RobotQuestions:
         def busy(self) -> bool:
             raise NotImplementedError
 
+        @property
+        def sim_time(self) -> float:
+            raise NotImplementedError
+
         def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
             raise NotImplementedError
 
@@ -68,6 +72,9 @@ class RobotQuestions:
         for kind in small_talk:
             if self.phrases.is_word(kind, said):
                 return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
+        if self.phrases.is_word("time_question", said):
+            minutes, seconds = divmod(int(self.sim_time), 60)
+            return self.phrases.say("time_now", clock=f"{minutes:02d}:{seconds:02d}")
         if self.phrases.is_word("doing", said) or self._asks_doing(said):
             return self._doing()
         if self.phrases.is_word("why_question", said):
