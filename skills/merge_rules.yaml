@@ -42,6 +42,8 @@ rules:
     kind: drop
     patterns:
       - "^(?:oh,? |ok,? |actually,? )?(?:never mind|forget(?: about)?|skip|no need for|don't bother with|do not bother with) (?P<rest>(?:the |my |your |a |an )?[a-z].*?)(?: then| after all| please)?$"
+      # "but not the stove": the contrast said as a thing left out of the plan
+      - "^(?:oh,? |ok,? |no,? |actually,? )?(?:but |and )?not (?P<rest>(?:the |my |your |that |this )[a-z].*?)(?: though| then| after all| please)?$"
   - name: revoke_avoid_obstacles
     kind: habit_off
     habit: avoid_obstacles

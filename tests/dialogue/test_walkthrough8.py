@@ -1,0 +1,31 @@
+"""Replies found wrong in a walkthrough of the conversation (dialog8), one test each."""
+
+from __future__ import annotations
+
+import pytest
+
+from diagbt_tui.bt.spec import iter_nodes
+from diagbt_tui.dialogue.session import Session
+
+
+def leaves(session: Session) -> list[str]:
+    assert session.tree is not None
+    return [f"{n.name}({','.join(str(v) for v in n.arg_map.values())})"
+            for _, n in iter_nodes(session.tree) if n.is_leaf]
+
+
+@pytest.mark.parametrize("said", ["but not the stove", "not the stove",
+                                  "no, not the stove please"])
+def test_but_not_a_thing_while_running_leaves_its_steps_out(session: Session,
+                                                            said: str) -> None:
+    """'but not the stove' was taken for a task to learn ("I don't know how to but not
+    the stove yet")."""
+    session.say("switch on the tv and the stove")
+    session.step(1.0)
+    replies = session.say(said)
+    assert [r.kind for r in replies] == ["confirm"], replies
+    assert "won't switch on the stove" in replies[0].text
+    assert "switch_on(stove)" not in leaves(session)
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["devices"] == {**session.facts()["devices"], "tv": "on",
+                                          "stove": "off"}
