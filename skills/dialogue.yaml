@@ -184,7 +184,11 @@ words:
                      "are you holding anything", "what's in your hand", "what is in your hand",
                      "what are you holding now", "what are you holding right now",
                      "what do you have now", "what have you got now",
-                     "what are you carrying", "what's in your gripper", "what is in your gripper"]
+                     "what are you carrying", "what's in your gripper", "what is in your gripper",
+                     "are you carrying anything", "are you holding something",
+                     "are you carrying something", "do you have anything",
+                     "do you have something", "have you got anything", "is your gripper empty",
+                     "what are you carrying now", "is your hand empty"]
   what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
                "what's inside", "what lies on", "what is there on", "what do you see on",
                "is anything on", "is there anything on", "is anything in",
@@ -271,6 +275,9 @@ words:
                        "what did you do just now", "tell me what you did"]
   # "are you charging?": these and a word in -ing ask what it is doing (it charged)
   doing_asked: ["are you", "were you"]
+  # -ing words after `doing_asked` that are states, not what the robot is doing: "are you
+  # holding the cup?" is a yes/no question about the gripper
+  doing_states: [holding, carrying, having]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 

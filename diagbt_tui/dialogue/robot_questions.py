@@ -113,7 +113,9 @@ class RobotQuestions:
         """"are you charging?", "are you going to the kitchen?": a question about what the
         robot does now (the phrase book's `doing_asked` and a verb in -ing), not a task."""
         text = normalise(said)
+        states = set(self.phrases.words.get("doing_states", ()))
         return any(text.startswith(w + " ") and text[len(w):].split()[0].endswith("ing")
+                   and text[len(w):].split()[0] not in states
                    for w in self.phrases.words.get("doing_asked", ()))
 
     def _doing(self) -> str:

@@ -29,3 +29,22 @@ def test_but_not_a_thing_while_running_leaves_its_steps_out(session: Session,
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["devices"] == {**session.facts()["devices"], "tv": "on",
                                           "stove": "off"}
+
+
+@pytest.mark.parametrize("asked", ["are you holding anything?", "are you carrying anything?",
+                                   "do you have anything?"])
+def test_are_you_holding_anything_is_about_the_gripper(session: Session, asked: str) -> None:
+    """"are you holding anything?" was answered as "what are you doing?" (an -ing word
+    after "are you"), "are you carrying anything?" was a task needing an object."""
+    session.say("pick up the cup")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    replies = session.say(asked)
+    assert [(r.kind, r.text) for r in replies] == [("info", "I'm holding the cup.")]
+
+
+def test_are_you_holding_the_cup_while_busy_is_a_yes_or_no(session: Session) -> None:
+    session.say("go to the kitchen")
+    session.step(1.0)
+    replies = session.say("are you holding the cup?")
+    assert [(r.kind, r.text) for r in replies] == [("info", "No, I'm not holding the cup.")]
+    assert session.busy
