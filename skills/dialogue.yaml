@@ -36,6 +36,10 @@ phrases:
   # "where are the keys?" ({state} from `states`: "the keys are on the shoe rack")
   where: "{state}."
   where_user: "you have {thing}"
+  # "where is the kitchen?": the rooms it joins ({rooms}: where_room_door or a room)
+  where_room: "{room} is next to {rooms}"
+  where_room_door: "{room} (through {door})"
+  where_door: "{door} is between {rooms}"
   where_what: "I can tell you where a thing is: name one, like 'where are the keys?'"
   already_back: "{thing} is already {where} {place}."
   back_from_user: "You have {thing}: I can't take things from a person."

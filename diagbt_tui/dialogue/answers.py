@@ -33,6 +33,8 @@ class Answers:
     phrases: Phrases
     speaker: PlanSpeaker
     not_plurals: frozenset[str] = frozenset()  # "where are my glasses?" asks for no glass
+    #: how the rooms join, (room, room, door or None), for "where is the kitchen?"
+    links: Callable[[], Sequence[tuple[str, str, str | None]]] = tuple
 
     def yes_or_no(self, tree: Node, snap: Snapshot,
                   ask: Callable[[Node], Status] | None = None) -> str | None:
@@ -78,7 +80,8 @@ class Answers:
                   if (words in e.words() if found else
                       any(plural_of(w) in said_words - self.not_plurals
                           for w in e.words() if " " not in w))
-                  and (e.kind == "object" or (e.kind == "furniture" and e.room))]
+                  and (e.kind in ("object", "room", "door")
+                       or (e.kind in ("furniture", "obstacle") and e.room))]
         states = [self._where_one(e, facts) for e in things]
         if not states or not all(states):  # "where is the kitchen?", "where are they?"
             return self.phrases.say("where_what")
@@ -164,6 +167,8 @@ class Answers:
     def _where_one(self, entity: Entity, facts: Mapping[str, Any]) -> str | None:
         """"the keys are on the shoe rack", "I'm holding the keys", "I don't know where the
         phone is"."""
+        if entity.kind in ("room", "door"):
+            return self._where_room(entity.id)
         place = facts["objects"].get(entity.id) if entity.kind == "object" else entity.room
         if not facts["known"].get(entity.id, True) or place is None:
             return self.speaker.state(inverter(condition("knows_location", object=entity.id)))
@@ -172,6 +177,24 @@ class Answers:
         if place == "user":
             return self.phrases.say("where_user", thing=self.speaker.the(entity.id))
         return self.speaker.state(condition("object_on", object=entity.id, target=str(place)))
+
+    def _where_room(self, room: str) -> str | None:  # a room or a door
+        """"the kitchen is next to the hallway (through the kitchen door) and the living
+        room": the rooms it joins; a door, the rooms it is between; None when the world
+        cannot say."""
+        nexts = []
+        for a, b, door in self.links():
+            if door == room:
+                return self.phrases.say("where_door", door=self.speaker.the(door),
+                                        rooms=join_words([self.speaker.the(a),
+                                                          self.speaker.the(b)]))
+            if room in (a, b):
+                other = self.speaker.the(b if a == room else a)
+                nexts.append(other if door is None else self.phrases.say(
+                    "where_room_door", room=other, door=self.speaker.the(door)))
+        if not nexts:
+            return None
+        return self.phrases.say("where_room", room=self.speaker.the(room), rooms=join_words(nexts))
 
     def unmet_condition(self, tree: Node, snap: Snapshot) -> str | None:
         """What was found when a plan's first checks, the condition of its steps ("if the

@@ -122,7 +122,8 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self.speaker = PlanSpeaker(self.phrases, self.names, self._is_guard, self._example_of,
                                    into)
         self.answers = Answers(self.phrases, self.speaker,
-                               load_grammar().word_set("not_plurals"))
+                               load_grammar().word_set("not_plurals"),
+                               links=lambda: room_links(self.world))
         self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time)
         self.disambiguator = Disambiguator(
             self.entities, self._skills, lambda: facts_of(self.world),

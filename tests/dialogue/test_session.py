@@ -483,8 +483,8 @@ def test_a_yes_no_question_is_checked_and_answered(session: Session, text: str,
                           "table."),
     ("where are the mugs?", "The red mug is on the counter and the blue mug is on the kitchen "
                             "table."),
-    ("where is the kitchen?", "I can tell you where a thing is: name one, like 'where are "
-                              "the keys?'"),
+    ("where is the kitchen?", "The kitchen is next to the hallway (through the kitchen door) "
+                              "and the living room."),
     # "you" is the robot here, not the user (it used to count as a second thing named)
     ("where did you put the keys?", "The keys are on the shoe rack."),
     ("where did you see the keys?", "The keys are on the shoe rack."),  # not understood

@@ -48,3 +48,18 @@ def test_are_you_holding_the_cup_while_busy_is_a_yes_or_no(session: Session) -> 
     replies = session.say("are you holding the cup?")
     assert [(r.kind, r.text) for r in replies] == [("info", "No, I'm not holding the cup.")]
     assert session.busy
+
+
+@pytest.mark.parametrize(("text", "answer"), [
+    ("where is the box?", "The box is in the hallway."),
+    ("where's the chair?", "The chair is in the living room."),
+    ("where is the bedroom door?", "The bedroom door is between the hallway and the bedroom."),
+    ("where is the bathroom?", "The bathroom is next to the hallway (through the bathroom "
+                               "door)."),
+])
+def test_where_an_obstacle_a_door_or_a_room_is_is_answered(session: Session, text: str,
+                                                           answer: str) -> None:
+    """They were all "I can tell you where a thing is: name one", though the robot knows."""
+    replies = session.say(text)
+    assert [(r.kind, r.text) for r in replies] == [("info", answer)]
+    assert session.pending is None and not session.busy
