@@ -97,6 +97,15 @@ phrases:
   holding_other_then: "I can hold one thing at a time, and I'll be holding {held} by then. Shall I put {held:it} down first?"
   unknown_place: "I don't know where {thing} is. Shall I look for {thing:it}?"
   yes_no: "Please say yes or no (or 'never mind')."
+  # the skills taught, and forgetting one ({skill}: its description, "tidy up an object")
+  skills_taught: "You taught me to {skills}. Say 'forget how to ...' and I'll forget one."
+  skills_none: "You haven't taught me anything yet: ask me to do something I can't, and I'll ask you how."
+  forget_ask: "Shall I forget how to {skill}? (yes or no)"
+  forgot: "OK, I've forgotten how to {skill}."
+  forget_kept: "OK, I still know how to {skill}."
+  forget_unknown: "Nobody taught me to {what}, so there is nothing to forget."
+  forget_in_use: "I can't forget how to {skill}: I need it to {users}. Make me forget that first."
+  forget_failed: "I couldn't forget how to {skill}: {reason}"
   wont_then: "OK, I won't {what}."
   did_you_mean_verb: "Did you mean '{text}'? (yes or no)"
 
@@ -278,6 +287,20 @@ words:
   what_done_question: ["what did you do", "what did you just do", "what have you done",
                        "what did you do just now", "tell me what you did"]
   # "are you charging?": these and a word in -ing ask what it is doing (it charged)
+  # what the robot was taught (answered, not a task), and forgetting a taught skill
+  skills_question: ["what have you learned", "what have you learnt", "what did i teach you",
+                    "what have i taught you", "what skills do you know", "what skills do you have",
+                    "which skills do you know", "which skills do you have", "list your skills",
+                    "list the skills", "list skills", "show me your skills", "show your skills",
+                    "what are your skills", "what skills have you learned",
+                    "what have you learned so far", "what did you learn", "what do you know",
+                    "what do you know how to do", "what did i teach you so far"]
+  # "forget how to make coffee" is always about a skill; "forget make coffee" only when
+  # the rest is a taught skill (else "forget the cup" drops the cup from the plan)
+  forget_skill: ["forget how to", "unlearn", "unlearn how to", "forget the skill",
+                 "forget your skill", "delete the skill", "remove the skill",
+                 "please forget how to", "you can forget how to", "stop knowing how to"]
+  forget: [forget, "forget about", "please forget"]
   doing_asked: ["are you", "were you"]
   # -ing words after `doing_asked` that are states, not what the robot is doing: "are you
   # holding the cup?" is a yes/no question about the gripper

@@ -66,6 +66,9 @@ class PendingAnswers:
         def _build_understander(self) -> None:
             raise NotImplementedError
 
+        def _forget_answer(self, pending: Pending, text: str) -> list[Reply]:
+            raise NotImplementedError
+
         def _verbs(self) -> set[str]:
             raise NotImplementedError
 
@@ -114,8 +117,11 @@ class PendingAnswers:
     def _answer(self, text: str) -> list[Reply]:
         pending = self.pending
         assert pending is not None
-        if pending.kind in ("conflict", "offer_teach", "relearn", "respell"):  # 1. yes 2. no
+        if pending.kind in ("conflict", "offer_teach", "relearn", "respell",
+                            "forget"):  # 1. yes 2. no
             text = option_word(text)
+        if pending.kind == "forget":
+            return self._forget_answer(pending, text)
         if pending.kind == "respell":
             return self._respell_answer(pending, text)
         if pending.kind == "relearn":

@@ -18,7 +18,8 @@ from diagbt_tui.dialogue.reply import Reply
 class Pending:
     """The question waiting for an answer, and what it needs to go on."""
 
-    kind: str  # which | unknown_entity | conflict | offer_teach | teach | relearn | respell
+    # which | unknown_entity | conflict | offer_teach | teach | relearn | respell | forget
+    kind: str
     request: str  # the instruction the question is about
     about: str = ""
     options: tuple[str, ...] = ()

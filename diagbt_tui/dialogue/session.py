@@ -14,7 +14,8 @@ force, and run. Everything the robot says comes from skills/dialogue.yaml.
 
 This module holds the turn loop and new tasks; the rest are mixins in their own modules:
 running (the clock, how a task ended), robot_questions, asking (the robot's questions),
-answering (the user's answers), understanding (words against the skill memory), editing
+answering (the user's answers), understanding (words against the skill memory),
+forgetting (the skills taught, listed and forgotten), editing
 (edits of the running plan) and putting (put down, put back). A mixin declares what it
 uses of the others for the type checker; the bases come before LiveEdits and PutRequests,
 whose stand-ins raise NotImplementedError (tests/dialogue/test_session_parts.py).
@@ -53,6 +54,7 @@ from diagbt_tui.dialogue.editing import (
     Undo,
 )
 from diagbt_tui.dialogue.explain import Why, explain_tree
+from diagbt_tui.dialogue.forgetting import SkillTalk
 from diagbt_tui.dialogue.pending import Pending
 from diagbt_tui.dialogue.phrases import (
     Phrases,
@@ -88,7 +90,7 @@ MAX_TEXT = 2000
 
 
 class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Understanding,
-              LiveEdits, PutRequests):
+              SkillTalk, LiveEdits, PutRequests):
     """A conversation with the robot over one world and one skill memory."""
 
     def __init__(
@@ -265,7 +267,10 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
             return [Reply("info", self.phrases.say("no_question"))]
         answer = self._answer_question(said, facts)
-        return [Reply("info", answer)] if answer is not None else self._dispatch(said)
+        if answer is not None:
+            return [Reply("info", answer)]
+        talk = self._skill_talk(said)
+        return talk if talk is not None else self._dispatch(said)
 
     def _dispatch(self, said: str) -> list[Reply]:
         """An edit of the running tree if the merge rules say so, else a new task."""

@@ -63,3 +63,54 @@ def test_where_an_obstacle_a_door_or_a_room_is_is_answered(session: Session, tex
     replies = session.say(text)
     assert [(r.kind, r.text) for r in replies] == [("info", answer)]
     assert session.pending is None and not session.busy
+
+
+def teach_make_coffee(session: Session) -> None:
+    for text in ("make coffee", "yes", "go to the kitchen", "switch on the microwave", "done"):
+        session.say(text)
+    assert [r.kind for r in session.say("yes")] == ["confirm", "tree"]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+
+
+def test_what_have_you_learned_lists_the_skills_taught(session: Session) -> None:
+    """"what skills do you know?" was not understood, "list your skills" a task to learn."""
+    (reply,) = session.say("what have you learned?")
+    assert reply.kind == "info" and "haven't taught me anything" in reply.text
+    teach_make_coffee(session)
+    for asked in ("what skills do you know?", "list your skills"):
+        (reply,) = session.say(asked)
+        assert (reply.kind, reply.text.split(".")[0]) == ("info", "You taught me to make coffee")
+    assert session.pending is None
+
+
+@pytest.mark.parametrize("said", ["forget how to make coffee", "forget make coffee",
+                                  "unlearn make coffee"])
+def test_forget_how_to_a_taught_skill_asks_then_deletes_it(session: Session, said: str) -> None:
+    """"forget make coffee" said "I'm not doing anything, so there is nothing to leave out"
+    and the skill stayed."""
+    teach_make_coffee(session)
+    path = session.store.path_of("make_coffee")
+    assert path is not None and path.is_file()
+    (reply,) = session.say(said)
+    assert (reply.kind, reply.text) == ("question", "Shall I forget how to make coffee? "
+                                                    "(yes or no)")
+    (reply,) = session.say("yes")
+    assert (reply.kind, reply.text) == ("confirm", "OK, I've forgotten how to make coffee.")
+    assert "make_coffee" not in session.store and not path.exists()
+    (reply,) = session.say("make coffee")  # not known any more: offered to learn
+    assert reply.kind == "question" and "Shall I learn it?" in reply.text
+
+
+def test_no_keeps_the_skill_and_forget_a_thing_still_drops_it_from_the_plan(
+        session: Session) -> None:
+    teach_make_coffee(session)
+    session.say("forget how to make coffee")
+    (reply,) = session.say("no")
+    assert (reply.kind, reply.text) == ("info", "OK, I still know how to make coffee.")
+    assert "make_coffee" in session.store
+    (reply,) = session.say("forget how to go to the kitchen")  # built in: nothing to forget
+    assert reply.kind == "info" and "nothing to forget" in reply.text
+    session.say("go to the kitchen and pick up the cup")
+    session.step(1.0)
+    (reply,) = session.say("forget the cup")
+    assert reply.kind == "confirm" and "won't pick up the cup" in reply.text

@@ -1,0 +1,103 @@
+"""What the robot was taught, said back and forgotten in words (the session's half for it).
+
+"what have you learned?" lists the skills taught (not the shipped ones). "forget how to
+make coffee" asks first, as a skill file is deleted; "forget make coffee" is the same
+when the words are a taught skill, else the merge rules' drop ("forget the cup" while a
+plan runs). The CLI's `diagbt skills rm` is the same removal.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
+
+from diagbt_tui.bt.spec import NodeType
+from diagbt_tui.dialogue.pending import Pending, yes_no
+from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
+from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.teacher import you_form
+from diagbt_tui.errors import DiagbtError
+
+
+class SkillTalk:
+    """Listing and forgetting taught skills; `Session` provides the state and the helpers
+    declared here (for the type checker only)."""
+
+    pending: Pending | None
+    phrases: Phrases
+    store: Any
+
+    if TYPE_CHECKING:
+        def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+            raise NotImplementedError
+
+        def _build_understander(self) -> None:
+            raise NotImplementedError
+
+    def _skill_talk(self, said: str) -> list[Reply] | None:
+        """The reply to "what have you learned?" or "forget how to ..."; None for other
+        words (a "forget the cup" that names no taught skill is left to the merge rules)."""
+        if self.phrases.is_word("skills_question", said):
+            return [Reply("info", self._skills_taught())]
+        text = normalise(said).rstrip(" ?!.")
+        for start in sorted(self.phrases.words.get("forget_skill", ()), key=len, reverse=True):
+            if text.startswith(start + " "):
+                return self._ask_forget(text[len(start):].strip(), said_how=True)
+        for start in self.phrases.words.get("forget", ()):
+            if text.startswith(start + " "):
+                return self._ask_forget(text[len(start):].strip(), said_how=False)
+        return None
+
+    def _skills_taught(self) -> str:
+        taught = sorted((s for s in self.store.learned() if not self.store.is_shipped(s.name)),
+                       key=lambda s: s.name)
+        if not taught:
+            return self.phrases.say("skills_none")
+        return self.phrases.say("skills_taught", skills=join_words(
+            [s.description or s.name.replace("_", " ") for s in taught]))
+
+    def _taught_skill(self, what: str) -> str | None:
+        """The name of the taught skill `what` calls ("make coffee", "tidy up", "tidy up
+        the cup"), None when it is no taught skill."""
+        understood = self._understand(what)
+        tree = getattr(understood, "tree", None)
+        name = tree.name if tree is not None and tree.type is NodeType.SUBTREE else getattr(
+            getattr(understood, "problem", None), "skill", "")
+        if name and name in self.store and not self.store.is_shipped(name):
+            return str(name)
+        return None
+
+    def _ask_forget(self, what: str, said_how: bool) -> list[Reply] | None:
+        name = self._taught_skill(what) if what else None
+        if name is None:
+            if not said_how:
+                return None
+            return [Reply("info", self.phrases.say("forget_unknown", what=you_form(what)))]
+        self.pending = Pending("forget", what, about=name)
+        return [yes_no(self.phrases.say("forget_ask", skill=self._said_skill(name)))]
+
+    def _said_skill(self, name: str) -> str:
+        skill = self.store.get(name)
+        return str(getattr(skill, "description", "") or name.replace("_", " "))
+
+    def _forget_answer(self, pending: Pending, text: str) -> list[Reply]:
+        """"Shall I forget how to make coffee?": yes deletes the skill, no keeps it."""
+        skill = self._said_skill(pending.about)
+        if self.phrases.starts_with_word("yes", text):
+            self.pending = None
+            try:
+                self.store.remove(pending.about)
+            except DiagbtError as err:
+                users = getattr(err, "users", None)
+                if users:
+                    return [Reply("error", self.phrases.say(
+                        "forget_in_use", skill=skill, users=join_words(
+                            [self._said_skill(u) for u in users])))]
+                return [Reply("error", self.phrases.say("forget_failed", skill=skill,
+                                                        reason=str(err)))]
+            self._build_understander()
+            return [Reply("confirm", self.phrases.say("forgot", skill=skill))]
+        if self.phrases.starts_with_word("no", text):
+            self.pending = None
+            return [Reply("info", self.phrases.say("forget_kept", skill=skill))]
+        return [yes_no(self.phrases.say("yes_no"))]
