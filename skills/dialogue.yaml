@@ -40,6 +40,8 @@ phrases:
   where_room: "{room} is next to {rooms}"
   where_room_door: "{room} (through {door})"
   where_door: "{door} is between {rooms}"
+  # the room a taught "leave the room" leaves: the robot's room when the step runs
+  here_room: "the room I'm in"
   where_what: "I can tell you where a thing is: name one, like 'where are the keys?'"
   already_back: "{thing} is already {where} {place}."
   back_from_user: "You have {thing}: I can't take things from a person."
@@ -269,6 +271,9 @@ words:
                   "have you done it", "are you done yet", "did it go well"]
   # "close the door behind you": the last door on the way there (it asked which of two)
   behind: ["behind you", "behind yourself", "after you"]
+  # steps whose "the room" in a lesson is the room the robot is in when the step runs
+  # (their world behaviour reads the argument "{here:room}"), not a question
+  here_room_steps: [leave_room]
   # "leave the room": among rooms, the one the plan has the robot in then (it asked which
   # of the rooms whose names end in "room"); "go to the room" is still asked
   this_room: ["the room", "this room", "the current room", "the room you are in",

@@ -247,6 +247,11 @@ def _check_params(node: Node) -> None:
 # --- building ------------------------------------------------------------------
 
 
+#: A room argument filled when the step runs: the room the robot is in then ("leave the
+#: room" as a step of a lesson; the world's leave_room reads it).
+HERE_ROOM = "{here:room}"
+
+
 def action(name: str, **args: ArgValue) -> Node:
     return Node(NodeType.ACTION, name=name, args=tuple(args.items()))
 

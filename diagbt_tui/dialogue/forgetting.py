@@ -54,7 +54,7 @@ class SkillTalk:
         if not taught:
             return self.phrases.say("skills_none")
         return self.phrases.say("skills_taught", skills=join_words(
-            [s.description or s.name.replace("_", " ") for s in taught]))
+            [self._said_skill(s.name) for s in taught]))
 
     def _taught_skill(self, what: str) -> str | None:
         """The name of the taught skill `what` calls ("make coffee", "tidy up", "tidy up
@@ -77,8 +77,14 @@ class SkillTalk:
         return [yes_no(self.phrases.say("forget_ask", skill=self._said_skill(name)))]
 
     def _said_skill(self, name: str) -> str:
+        """How it was said when taught ("tidy the room"; the description keeps no "the"),
+        or with parameters its description ("tidy up an object")."""
         skill = self.store.get(name)
-        return str(getattr(skill, "description", "") or name.replace("_", " "))
+        if skill is None:
+            return name.replace("_", " ")
+        if not skill.params and skill.examples:
+            return str(skill.examples[0])
+        return str(skill.description or name.replace("_", " "))
 
     def _forget_answer(self, pending: Pending, text: str) -> list[Reply]:
         """"Shall I forget how to make coffee?": yes deletes the skill, no keeps it."""

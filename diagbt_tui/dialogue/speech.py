@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from diagbt_tui.bt.spec import Node, NodeType, negated
+from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, negated
 from diagbt_tui.dialogue.phrases import Phrases, join_words
 from diagbt_tui.language.templates import duration
 
@@ -44,6 +44,8 @@ class PlanSpeaker:
             return "you"
         if text == EACH_ROOM:
             return "each room"
+        if text == HERE_ROOM:
+            return self.phrases.say("here_room")
         name = self.names.get(text)
         if name is None:
             return text.replace("_", " ")

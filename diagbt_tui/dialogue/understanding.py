@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
-from diagbt_tui.bt.spec import Node
+from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.asking import has_verb
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -116,6 +116,9 @@ class Understanding:
         finally:
             self._last_object, self._earlier = saved, earlier
         kind = understood.kind
+        here = self._here_room_step(understood) if kind == "question" else None
+        if here is not None:  # "leave the room": the robot's room when the step runs
+            return Parsed("tree", here, text)
         if kind == "tree":
             return Parsed("tree", understood.tree, understood.text)
         if kind == "unknown":
@@ -124,6 +127,19 @@ class Understanding:
                 return Parsed("error", None, text)
             return Parsed("unknown", None, clause)
         return Parsed(kind, None, understood.text)
+
+    def _here_room_step(self, understood: Any) -> Node | None:
+        """A lesson's "leave the room" (the phrase book's `this_room` for a skill of its
+        `here_room_steps`): the step with the room it is in when it runs, which no
+        question can tell; None for any other question."""
+        problem = getattr(understood, "problem", None)
+        skill = self.store.get(str(getattr(problem, "skill", "") or ""))
+        if (problem is None or problem.kind != "ambiguous" or skill is None
+                or skill.name not in self.phrases.words.get("here_room_steps", ())
+                or normalise(problem.about) not in self.phrases.words.get("this_room", ())):
+            return None
+        return Node(skill.node_type if skill.node_type is not NodeType.SUBTREE
+                    else NodeType.ACTION, name=skill.name, args=((problem.param, HERE_ROOM),))
 
     def _remember_objects(self, tree: Node) -> None:
         """Who "it" is next turn: the last object the plan handles, and every thing it

@@ -18,7 +18,7 @@ import py_trees
 from py_trees.common import Status
 
 from diagbt_tui.bt.registry import Registry
-from diagbt_tui.bt.spec import ArgValue
+from diagbt_tui.bt.spec import HERE_ROOM, ArgValue
 from diagbt_tui.errors import WorldError
 from diagbt_tui.world.world import World
 
@@ -46,8 +46,14 @@ class WorldBehaviour(py_trees.behaviour.Behaviour):
         self.args = args
 
     def entity(self, key: str) -> str:
-        """The argument `key` as an entity id ("me" -> user); WorldError if unknown."""
-        return self.world.resolve(str(self.args[key]))
+        """The argument `key` as an entity id ("me" -> user, "{here:room}" -> the robot's
+        room now); WorldError if unknown."""
+        value = str(self.args[key])
+        if value == HERE_ROOM:
+            if self.world.robot_room is None:
+                raise WorldError("I'm between rooms")
+            return self.world.robot_room
+        return self.world.resolve(value)
 
     def done(self, status: Status, message: str) -> Status:
         self.feedback_message = message

@@ -114,3 +114,31 @@ def test_no_keeps_the_skill_and_forget_a_thing_still_drops_it_from_the_plan(
     session.step(1.0)
     (reply,) = session.say("forget the cup")
     assert reply.kind == "confirm" and "won't pick up the cup" in reply.text
+
+
+def test_a_taught_skill_is_listed_as_it_was_said(session: Session) -> None:
+    for text in ("tidy the room", "yes", "switch off the tv", "done", "yes"):
+        session.say(text)
+    (reply,) = session.say("what have you learned?")
+    assert reply.text.startswith("You taught me to tidy the room."), reply.text  # not "tidy room"
+
+
+def test_leave_the_room_in_a_lesson_is_the_room_the_robot_is_in_when_it_runs(
+        session: Session) -> None:
+    """It asked "Which room do you mean: the living room, the bedroom or the bathroom?"
+    (and taking none, the lesson had no step)."""
+    for text in ("tidy the room", "yes", "switch off the tv"):
+        session.say(text)
+    (reply,) = session.say("leave the room")
+    assert (reply.kind, reply.text) == ("question", "OK. What next? (say 'done' when that's all)")
+    (reply,) = session.say("done")
+    assert "1. switch off the tv 2. leave the room" in reply.text
+    session.say("yes")
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert session.facts()["robot_room"] != "living_room"  # the tv's room, left
+    session.say("go to the bathroom and tidy the room")  # the tv first, then out of its room
+    assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
+    assert session.facts()["robot_room"] != "living_room"
+    (reply,) = session.say("leave the room")  # outside a lesson: the room it is in now
+    assert reply.kind == "tree" and "leave_room(here)" not in leaves(session)
+    assert "{" not in reply.text
