@@ -59,6 +59,7 @@ class Parsed:
     kind: str  # tree | question | unknown | error
     tree: Node | None = None
     text: str = ""
+    said: str = ""  # the step to read back when not the words said ("3" -> "open the ...")
 
 
 #: Parses one instruction; the second argument is the entity "it" refers to.
@@ -127,6 +128,7 @@ class Teacher:
         self.max_depth = max_depth
         self.provenance = provenance or (lambda: {"source": "taught"})
         self.contrast = contrast or (lambda text: None)
+        self._said_as = ""  # the last step parsed, as to read back (Parsed.said)
         self.stack: list[Lesson] = []
 
     @property
@@ -289,6 +291,7 @@ class Teacher:
         node, problem = self._parse_step(text)
         if node is None:
             return problem
+        text = self._said_as or text  # "the bedroom one" after "which door?": the step
         if at is None:
             lesson.steps.append(node)
             lesson.texts.append(text)
@@ -317,6 +320,7 @@ class Teacher:
         it = lesson.it or next(iter(lesson.binding), None)
         body_text, quantified = quantifier(text)
         parsed = self.parse(body_text, it) if body_text else Parsed("tree", None)
+        self._said_as = parsed.said if parsed.said and not quantified else ""
         if parsed.kind == "unknown" and self._is_own(parsed.text or body_text, None):
             return None, TeachReply(self.phrases.say("teach_self_step", text=text))
         if parsed.kind == "unknown" and self.phrases.starts_with_word("yes_no_question", text):

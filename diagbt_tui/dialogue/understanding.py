@@ -40,8 +40,16 @@ class Understanding:
     _last_object: str | None
     _understander: Any
 
+    _step_asked: tuple[str, str, tuple[str, ...]] | None = None  # a lesson's "which door?"
+
     if TYPE_CHECKING:
         def _learnable(self, clause: str) -> bool:
+            raise NotImplementedError
+
+        def facts(self) -> dict[str, Any]:
+            raise NotImplementedError
+
+        def _name_of(self, entity_id: str) -> str:
             raise NotImplementedError
 
     def _contrast_rest(self, text: str) -> str | None:
@@ -108,6 +116,10 @@ class Understanding:
         return understood
 
     def _parse_step(self, text: str, it: str | None) -> Parsed:
+        asked, self._step_asked = self._step_asked, None
+        chosen = self._step_chosen(text, asked) if asked is not None else None
+        said = chosen or ""
+        text = chosen or text
         saved, earlier = self._last_object, self._earlier
         self._last_object = it or saved
         self._earlier = []  # a lesson's "it" is its own thing, never the tv of a turn before
@@ -118,15 +130,30 @@ class Understanding:
         kind = understood.kind
         here = self._here_room_step(understood) if kind == "question" else None
         if here is not None:  # "leave the room": the robot's room when the step runs
-            return Parsed("tree", here, text)
+            return Parsed("tree", here, text, said)
+        problem: Any = getattr(understood, "problem", None)
+        if kind == "question" and getattr(problem, "kind", "") == "ambiguous" and problem.options:
+            self._step_asked = (text, str(problem.about), tuple(problem.options))
         if kind == "tree":
-            return Parsed("tree", understood.tree, understood.text)
+            return Parsed("tree", understood.tree, understood.text, said)
         if kind == "unknown":
             clause = str(getattr(understood, "clause", "") or text)
             if not self._learnable(clause):  # "maybe", "the red one": no step to teach
                 return Parsed("error", None, text)
             return Parsed("unknown", None, clause)
         return Parsed(kind, None, understood.text)
+
+    def _step_chosen(self, text: str, asked: tuple[str, str, tuple[str, ...]]) -> str | None:
+        """"3", "the bedroom one" or "the bedroom door" right after a lesson asked which
+        door a step meant: that step with the one chosen ("open the bedroom door"; it was
+        "I didn't understand the step '3'", or a drive to the door); None for a step."""
+        step, about, options = asked
+        if has_verb(text):
+            return None
+        choice = resolve.choose(text, options, self.entities, self.facts(), self.phrases)
+        if choice is None:
+            return None
+        return resolve.substitute(step, about, self._name_of(choice))
 
     def _here_room_step(self, understood: Any) -> Node | None:
         """A lesson's "leave the room" (the phrase book's `this_room` for a skill of its

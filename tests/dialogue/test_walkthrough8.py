@@ -142,3 +142,31 @@ def test_leave_the_room_in_a_lesson_is_the_room_the_robot_is_in_when_it_runs(
     (reply,) = session.say("leave the room")  # outside a lesson: the room it is in now
     assert reply.kind == "tree" and "leave_room(here)" not in leaves(session)
     assert "{" not in reply.text
+
+
+@pytest.mark.parametrize("answer", ["3", "the bedroom one", "the bedroom door"])
+def test_the_answer_to_which_door_in_a_lesson_completes_that_step(session: Session,
+                                                                  answer: str) -> None:
+    """"3" and "the bedroom one" were steps not understood; "the bedroom door" was taught
+    as a drive to the door, read back "1. the bedroom door"."""
+    for text in ("air the room", "yes"):
+        session.say(text)
+    (reply,) = session.say("open the door")
+    assert reply.kind == "question" and "Which door" in reply.text
+    (reply,) = session.say(answer)
+    assert reply.text == "OK. What next? (say 'done' when that's all)"
+    (reply,) = session.say("done")
+    assert "I'll: 1. open the bedroom door. Is that right?" in reply.text
+    session.say("yes")
+    skill = session.store.get("air_room")
+    assert skill is not None and skill.tree is not None
+    assert [(n.name, dict(n.arg_map)) for n in skill.tree.leaves()] == [
+        ("open", {"target": "bedroom_door"})]
+
+
+def test_a_step_with_a_verb_after_which_door_is_a_step_of_its_own(session: Session) -> None:
+    for text in ("air the room", "yes", "open the door"):
+        session.say(text)
+    session.say("switch on the tv")
+    (reply,) = session.say("done")
+    assert "I'll: 1. switch on the tv. Is that right?" in reply.text
