@@ -193,7 +193,10 @@ words:
   where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
           "where did i leave", "where did i put", "tell me where", "can you tell me where",
           "could you tell me where", "do you know where", "any idea where", "have you seen",
-          "where did you see", "where have you seen", "where did you last see"]
+          "where did you see", "where have you seen", "where did you last see",
+          # slips of the keys in the question word (it was a task to learn)
+          "hwere is", "hwere are", "wehre is", "wehre are", "whre is", "whre are", "wher is",
+          "wher are", "whee is", "whers", "where si", "wheres is"]
   # what the robot holds, and what lies on or in a place (answered, not tasks)
   holding_question: ["what are you holding", "what do you have", "what have you got",
                      "are you holding anything", "what's in your hand", "what is in your hand",

@@ -34,6 +34,18 @@ ENTITY_TYPES = frozenset({"room", "place", "furniture", "object", "device", "con
 SPELLING_FLOOR = 80
 
 
+def _slip_score(word: str, name: str, **_: object) -> float:
+    """rapidfuzz `ratio`, but two neighbouring letters swapped is a slip of the keys
+    however short the word ("bwol" is 75 from "bowl" by ratio, under the floor)."""
+    from rapidfuzz import fuzz
+    from rapidfuzz.distance import OSA
+
+    score = fuzz.ratio(word, name)
+    if score < SPELLING_FLOOR and sorted(word) == sorted(name) and OSA.distance(word, name) == 1:
+        return float(SPELLING_FLOOR)
+    return float(score)
+
+
 def tokens(text: str) -> list[str]:
     return _TOKEN.findall(text.lower())
 
@@ -256,10 +268,10 @@ class EntityIndex:
     def near_names(self, word: str, limit: int = 3) -> tuple[str, ...]:
         """Entities whose names are spelled like `word` (for "did you mean ...?"), but
         never what `word` only looks like the plural of ("glasses": not the glass)."""
-        from rapidfuzz import fuzz, process
+        from rapidfuzz import process
 
         choices = {" ".join(k): ids for k, ids in self.full.items()}
-        found = process.extract(word, list(choices), scorer=fuzz.ratio, limit=limit * 2)
+        found = process.extract(word, list(choices), scorer=_slip_score, limit=limit * 2)
         unlike = self.not_plural_of.get(word, set())
         out: list[str] = []
         for name, score, _ in found:

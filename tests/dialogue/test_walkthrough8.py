@@ -170,3 +170,19 @@ def test_a_step_with_a_verb_after_which_door_is_a_step_of_its_own(session: Sessi
     session.say("switch on the tv")
     (reply,) = session.say("done")
     assert "I'll: 1. switch on the tv. Is that right?" in reply.text
+
+
+@pytest.mark.parametrize(("said", "meant"), [("pick up the bwol", "the bowl"),
+                                             ("pick up the kyes", "the keys")])
+def test_two_letters_swapped_in_a_short_name_is_offered_as_a_slip(session: Session, said: str,
+                                                                  meant: str) -> None:
+    """"bwol" got "Say another name, or 'no' to skip that step" (ratio 75, floor 80)."""
+    (reply,) = session.say(said)
+    assert reply.kind == "question" and reply.text.endswith(f"Did you mean {meant}?")
+    assert [r.kind for r in session.say("yes")] == ["tree"]
+
+
+def test_a_slip_in_where_is_still_a_question(session: Session) -> None:
+    """"hwere is the red mug?" was a task to learn ("I don't know how to hwere is ...")."""
+    replies = session.say("hwere is the red mug?")
+    assert [(r.kind, r.text) for r in replies] == [("info", "The red mug is on the counter.")]
