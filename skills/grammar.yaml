@@ -43,6 +43,10 @@ sentence_joiners: ['otherwise', 'or else', 'else', 'if not', 'if that fails', 'i
 # A sentence starting with one of these that is only a check waits for its step: the next
 # sentence continues it ("If the door is closed. Open it." reads "if the door is closed, open it").
 sentence_conditions: ['if', 'when', 'whenever', 'in case', 'as soon as', 'unless', 'only if']
+# A sentence that is only one of these is no step ("Go to the kitchen. Thanks!"; it
+# was a task to learn, "I can't thanks")
+sentence_fillers: [thanks, thank you, thanks a lot, thank you very much, many thanks, cheers,
+                   please, thx, ty, ta, thanks robot, thank you robot, ok, okay, great]
 
 # Words replaced before parsing (whole words, in order).
 rewrites:

@@ -59,6 +59,7 @@ class Grammar:
     explicit_tail: re.Pattern[str] | None = None
     words: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     sentence_conditions: tuple[str, ...] = ()
+    sentence_fillers: frozenset[str] = frozenset()  # "Thanks!" after a task: no sentence
     limits: Mapping[str, int] = field(default_factory=dict)
     grounding: Mapping[str, float] = field(default_factory=dict)
     #: "open", "switched on" before a name -> the state asked for ("open", "on")
@@ -178,6 +179,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
         sentence_split=re.compile(str(data.get("sentence_split", r"(?<=[.!?;])\s+"))),
         sentence_joiners=tuple(data.get("sentence_joiners") or ()),
         sentence_conditions=tuple(data.get("sentence_conditions") or ()),
+        sentence_fillers=frozenset(str(w) for w in data.get("sentence_fillers") or ()),
         rewrites=rewrites,
         numbers={str(k): int(v) for k, v in (data.get("numbers") or {}).items()},
         negations=tuple(data.get("negations") or ()),

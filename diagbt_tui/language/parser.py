@@ -135,7 +135,7 @@ class Parser:
             start = norm.find(piece, pos)
             pos = start + len(piece)
             body = piece.strip().rstrip(".!?;: ").strip()
-            if not body:
+            if not body or body in self.grammar.sentence_fillers:
                 continue
             joiners = self.grammar.sentence_joiners
             if out and any(re.match(rf"{re.escape(j)}\b", body) for j in joiners):

@@ -186,3 +186,11 @@ def test_a_slip_in_where_is_still_a_question(session: Session) -> None:
     """"hwere is the red mug?" was a task to learn ("I don't know how to hwere is ...")."""
     replies = session.say("hwere is the red mug?")
     assert [(r.kind, r.text) for r in replies] == [("info", "The red mug is on the counter.")]
+
+
+@pytest.mark.parametrize("said", ["Go to the kitchen. Thanks!", "go to the kitchen? thank you",
+                                  "Thank you. Go to the kitchen."])
+def test_a_sentence_of_thanks_beside_a_task_is_no_step(session: Session, said: str) -> None:
+    """"Go to the kitchen. Thanks!" offered to learn "thanks" ("I can't thanks")."""
+    replies = session.say(said)
+    assert [(r.kind, r.text) for r in replies] == [("tree", "I'll go to the kitchen.")]
