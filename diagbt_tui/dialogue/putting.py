@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
-from diagbt_tui.dialogue.phrases import Phrases, capitalised, normalise
+from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
@@ -104,14 +104,14 @@ class PutRequests:
             str(facts.get("holding") or self._last_object or "")]
         steps: list[str] = []
         there: list[Reply] = []
+        handed: list[str] = []  # "take them back" after giving two: one line for both
         for thing in things:
             place = self._was_at.get(thing)
             if not thing or not place:
                 return None
             where = self.speaker.preposition(place)
             if facts["objects"].get(thing) == "user":  # handed over: out of the robot's reach
-                there.append(Reply("info", self.phrases.say("back_from_user",
-                                                            thing=self._name_of(thing))))
+                handed.append(self._name_of(thing))
             elif facts["objects"].get(thing) == place:  # "put it away" once it is back
                 there.append(Reply("info", capitalised(self.phrases.say(
                     "already_back", thing=self._name_of(thing), where=where,
@@ -119,6 +119,9 @@ class PutRequests:
             else:
                 steps.append(f"put the {self.names.get(thing, thing)} {where} "
                              f"{self._name_of(place)}")
+        if handed:
+            there.insert(0, Reply("info", self.phrases.say("back_from_user",
+                                                           thing=join_words(handed))))
         return there + (self._new_task(" and ".join(steps)) if steps else [])
 
     def _put_down_here(self, request: str, understood: Any) -> list[Reply] | None:

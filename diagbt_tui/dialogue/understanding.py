@@ -41,6 +41,7 @@ class Understanding:
     _understander: Any
 
     _step_asked: tuple[str, str, tuple[str, ...]] | None = None  # a lesson's "which door?"
+    _group: tuple[str, ...] = ()  # the things the last plan named ("them" next turn)
 
     if TYPE_CHECKING:
         def _learnable(self, clause: str) -> bool:
@@ -107,7 +108,7 @@ class Understanding:
         from diagbt_tui.language.understand import Context
 
         context = Context(last_object=self._last_object, resolved=dict(resolved or {}),
-                          earlier=tuple(self._earlier))
+                          earlier=tuple(self._earlier), group=self._group)
         try:
             understood = self._understander.understand(text, context)
         except DiagbtError as err:
@@ -170,7 +171,11 @@ class Understanding:
 
     def _remember_objects(self, tree: Node) -> None:
         """Who "it" is next turn: the last object the plan handles, and every thing it
-        names (a device, door or container fits "turn it off", "close it")."""
+        names (a device, door or container fits "turn it off", "close it"); "them" is
+        all it names, when several."""
+        named = [v for leaf in tree.leaves() for v in leaf.arg_map.values()
+                 if any(e.id == v and e.kind not in ("room", "user") for e in self.entities)]
+        self._group = tuple(dict.fromkeys(str(v) for v in named))
         for leaf in tree.leaves():
             for value in leaf.arg_map.values():
                 entity = next((e for e in self.entities if e.id == value), None)

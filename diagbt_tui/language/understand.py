@@ -132,6 +132,9 @@ class Context:
     # things of earlier turns, most recent first: "it" when last_object does not fit the
     # step ("turn it off" after "turn the tv on", the last object being the apple)
     earlier: tuple[str, ...] = ()
+    # the things the last plan named, when several: "them" in "open them" after "close the
+    # kitchen door and the living room door" (it opened the last door alone)
+    group: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -250,7 +253,8 @@ class Understander:
                 parsed.problem, limit=limit.get(parsed.problem, 0)), parsed=parsed)
         assert parsed.structure is not None
         refs = References(last_object=context.last_object, earlier=context.earlier,
-                          resolved={k.lower(): v for k, v in context.resolved.items()})
+                          resolved={k.lower(): v for k, v in context.resolved.items()},
+                          group=tuple(context.group))
         forwards = self._forwards()
         self.grounder.prefetch(parsed.clauses)
         groundings: list[list[Grounding]] = []

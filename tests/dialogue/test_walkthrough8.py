@@ -194,3 +194,26 @@ def test_a_sentence_of_thanks_beside_a_task_is_no_step(session: Session, said: s
     """"Go to the kitchen. Thanks!" offered to learn "thanks" ("I can't thanks")."""
     replies = session.say(said)
     assert [(r.kind, r.text) for r in replies] == [("tree", "I'll go to the kitchen.")]
+
+
+def test_them_next_turn_is_every_thing_the_last_plan_named(session: Session) -> None:
+    """"open them" after closing two doors opened the last door alone."""
+    session.say("close the kitchen door and the living room door")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    (reply,) = session.say("open them")
+    assert reply.text == "I'll open the kitchen door and open the living room door."
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert {d: session.facts()["doors"][d] for d in ("kitchen_door", "living_room_door")} == {
+        "kitchen_door": "open", "living_room_door": "open"}
+    (reply,) = session.say("close it")  # one thing still means the last one
+    assert reply.text == "I'll close the living room door."
+
+
+def test_take_them_back_after_handing_over_two_says_so_once(session: Session) -> None:
+    """It said "You have the remote: I can't take things from a person." and the same
+    again for the book."""
+    session.say("bring me the remote and the book")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    replies = session.say("take them back")
+    assert [(r.kind, r.text) for r in replies] == [
+        ("info", "You have the remote and the book: I can't take things from a person.")]
