@@ -45,8 +45,12 @@ sentence_joiners: ['otherwise', 'or else', 'else', 'if not', 'if that fails', 'i
 sentence_conditions: ['if', 'when', 'whenever', 'in case', 'as soon as', 'unless', 'only if']
 # A sentence that is only one of these is no step ("Go to the kitchen. Thanks!"; it
 # was a task to learn, "I can't thanks")
+# ("Hello robot! Bring me the remote." read "hello robot" as a check, "if something is in
+# my way")
 sentence_fillers: [thanks, thank you, thanks a lot, thank you very much, many thanks, cheers,
-                   please, thx, ty, ta, thanks robot, thank you robot, ok, okay, great]
+                   please, thx, ty, ta, thanks robot, thank you robot, ok, okay, great,
+                   hello, hi, hey, hello robot, hi robot, hey robot, hello there, hi there,
+                   hey there, good morning, good evening, good afternoon, robot]
 
 # Words replaced before parsing (whole words, in order).
 rewrites:
@@ -307,7 +311,7 @@ rules:
     match: '^(?:go|run|pop)(?: and)? (?P<a>(?:check|see|verify)(?: if| whether| that)? (?P<thing>(?:the|my|your) (?:(?! (?:is|are|and|or)\b)[^,])+?)(?: (?:is|are) (?:not )?(?:open|closed|shut|on|off|switched on|switched off|turned on|turned off))?)\s*\??$'
     op: go_first
   - name: lead_words
-    match: '^(?:please|ok|okay|alright|all right|actually|well|oh|um|uh|now|robot|hey robot|hey|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|kindly|quickly|quick|carefully|gently|hurry up and|hurry and|do me a favou?r and|be a dear and|be so kind as to)[,:]? (?P<a>.+)$'
+    match: '^(?:please|ok|okay|alright|all right|actually|well|oh|um|uh|now|robot|hey robot|hey|hi robot|hi there|hi|hello robot|hello there|hello|good morning|good evening|so|also|and|just|then|next|finally|after that|and then|first of all|to start|go and|come and|go ahead and|kindly|quickly|quick|carefully|gently|hurry up and|hurry and|do me a favou?r and|be a dear and|be so kind as to)[,:]? (?P<a>.+)$'
     op: same
     roles: [do, check]
   # "go open the fridge", "come get the cup", "run and fetch the keys": going there is

@@ -217,3 +217,16 @@ def test_take_them_back_after_handing_over_two_says_so_once(session: Session) ->
     replies = session.say("take them back")
     assert [(r.kind, r.text) for r in replies] == [
         ("info", "You have the remote and the book: I can't take things from a person.")]
+
+
+@pytest.mark.parametrize(("said", "plan"), [
+    ("hi, can you switch on the tv?", "I'll switch on the tv."),
+    ("Hello robot! Could you bring me the remote?",
+     "I'll pick up the remote and give you the remote."),
+    ("Good morning. Go to the kitchen, please.", "I'll go to the kitchen."),
+])
+def test_a_greeting_before_a_task_is_no_step(session: Session, said: str, plan: str) -> None:
+    """"hi, ..." offered to learn "hi"; "Hello robot! ..." read the greeting as a check
+    ("... if something is in my way")."""
+    replies = session.say(said)
+    assert [(r.kind, r.text) for r in replies] == [("tree", plan)]
