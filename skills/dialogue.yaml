@@ -188,7 +188,7 @@ words:
               "i dunno", "no clue", "i have no clue"]
   nevermind: ["never mind", nevermind, cancel, "forget it", "forget about it", abort, "cancel that"]
   abilities: ["what can you do", "what do you know", "what can you do for me", help, "help me",
-              "what are you able to do", "what do you do"]
+              "what are you able to do", "what do you do", "what do you know how to do"]
   # a question about where a thing is: answered from what the robot knows, not a task
   where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
           "where did i leave", "where did i put", "tell me where", "can you tell me where",
@@ -301,8 +301,8 @@ words:
                     "which skills do you know", "which skills do you have", "list your skills",
                     "list the skills", "list skills", "show me your skills", "show your skills",
                     "what are your skills", "what skills have you learned",
-                    "what have you learned so far", "what did you learn", "what do you know",
-                    "what do you know how to do", "what did i teach you so far"]
+                    "what have you learned so far", "what did you learn",
+                    "what did i teach you so far"]
   # "forget how to make coffee" is always about a skill; "forget make coffee" only when
   # the rest is a taught skill (else "forget the cup" drops the cup from the plan)
   forget_skill: ["forget how to", "unlearn", "unlearn how to", "forget the skill",

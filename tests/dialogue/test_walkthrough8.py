@@ -230,3 +230,9 @@ def test_a_greeting_before_a_task_is_no_step(session: Session, said: str, plan: 
     ("... if something is in my way")."""
     replies = session.say(said)
     assert [(r.kind, r.text) for r in replies] == [("tree", plan)]
+
+
+def test_what_do_you_know_how_to_do_is_what_the_robot_can_do(session: Session) -> None:
+    """It was "Sorry, I didn't understand 'what do you know how to do?'"."""
+    (reply,) = session.say("what do you know how to do?")
+    assert reply.kind == "info" and reply.text.startswith("I can go to places")
