@@ -487,10 +487,28 @@ class Teacher:
             return self._finish(saved, said)
         return self._save_failed(reason)
 
+    def _as_taught(self, lesson: Lesson) -> str:
+        """The request to run once taught, with a thing its words share with others named
+        as the steps used it: "set the table" after "put the plate on the kitchen table"
+        runs "set the kitchen table" (it asked "Which table do you mean?" right after)."""
+        used = {str(v) for step in lesson.steps for leaf in step.leaves()
+                for v in leaf.arg_map.values()}
+        text = lesson.request
+        for start, end, entity in reversed(mentions(text, self.entities)):
+            words = text[start:end].lower()
+            sharing = [e for e in self.entities if words in e.words()]
+            param = lesson.binding.get(entity.id)
+            meant = [e for e in sharing if e.id in used
+                     or (e.id == entity.id and param is not None and "{" + param + "}" in used)]
+            if len(sharing) > 1 and len(meant) == 1 and words != meant[0].name:
+                text = text[:start] + meant[0].name + text[end:]
+        return text
+
     def _finish(self, skill: Skill | None, said: str, synonym_of: str | None = None) -> TeachReply:
         done = self.stack.pop()
         if not self.stack:
-            return TeachReply(said, "saved", skill, run=done.request, synonym_of=synonym_of)
+            return TeachReply(said, "saved", skill, run=self._as_taught(done),
+                              synonym_of=synonym_of)
         parent = self.lesson
         step = done.waiting_step or done.clause
         problem = self._add_steps([step, *done.after])

@@ -236,3 +236,17 @@ def test_what_do_you_know_how_to_do_is_what_the_robot_can_do(session: Session) -
     """It was "Sorry, I didn't understand 'what do you know how to do?'"."""
     (reply,) = session.say("what do you know how to do?")
     assert reply.kind == "info" and reply.text.startswith("I can go to places")
+
+
+def test_a_task_just_taught_runs_with_the_thing_its_steps_used(session: Session) -> None:
+    """"set the table" taught with the kitchen table asked "Which table do you mean: the
+    kitchen table or the coffee table?" right after "Thanks, now I know how to ...\""""
+    for text in ("let me teach you how to set the table", "put the plate on the kitchen table",
+                 "done"):
+        session.say(text)
+    replies = session.say("yes")
+    assert [(r.kind, r.text) for r in replies] == [
+        ("confirm", "Thanks, now I know how to set the table."),
+        ("tree", "I'll set the kitchen table.")]
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["objects"]["plate"] == "kitchen_table"
