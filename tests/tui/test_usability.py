@@ -225,8 +225,9 @@ async def test_a_wrapped_option_hangs_under_its_text_not_its_number() -> None:
 async def test_a_selected_step_cut_short_by_a_narrow_plan_is_named_in_full(
     app: DiagbtApp,
 ) -> None:
-    """At 80 columns the plan row reads "go_to(bedroo"; selecting it now names the
-    whole step above why it is there."""
+    """At 80 columns the plan row reads "go_to(bedr…"; selecting it now names the
+    whole step above why it is there. The `…` stays the row's last shown cell when
+    the plan's scrollbar comes (it was left under it, a letter showing after it)."""
     async with app.run_test(size=SMALL) as pilot:
         await say(pilot, "go to the bedroom and avoid obstacles if you encounter them")
         tree = app.tree_pane.bt_tree
@@ -234,9 +235,11 @@ async def test_a_selected_step_cut_short_by_a_narrow_plan_is_named_in_full(
                     if n.label.plain.endswith("go_to(bedroom_door)"))
         await pilot.press("tab")
         tree.move_cursor(node)
-        await pilot.pause()
+        for _ in range(3):  # the why text grows, then the plan's scrollbar comes
+            await pilot.pause()
         plan, why = region_text(app, tree), region_text(app, app.tree_pane._why)
-    assert "go_to(bedro" in plan and "go_to(bedroom_door)" not in plan, plan
+    assert re.search(r"go_to\(bedr\w*…(\s|$)", plan), plan
+    assert "go_to(bedroom_door)" not in plan, plan
     assert "go_to(bedroom_door)" in why.replace(" ", ""), why
 
 
@@ -251,3 +254,84 @@ async def test_at_80x24_a_robot_turn_uses_nearly_the_whole_chat_width(
         user = app.query_one(".turn.user")
     assert question.outer_size.width >= shown - 1, (question.outer_size, shown)
     assert user.outer_size.width >= shown - 2, (user.outer_size, shown)
+
+
+async def test_at_80x24_what_the_robot_sees_is_never_cut_mid_list(app: DiagbtApp) -> None:
+    """In the kitchen the two-line sight line stopped at "pot, red mug," and the spoon
+    was never named: now what does not fit is counted ("and 1 more")."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "go to the kitchen")
+        await run_until_idle(pilot)
+        view = app.world.view()
+        visible = set(view.visible)
+        names = [name for oid, name, _, _ in view.objects if oid in visible]
+        seen = region_text(app, app.seen)
+    assert len(names) >= 6, names  # enough to overflow two lines of 28 cells
+    more = re.search(r"and (\d+) more$", seen)
+    shown = [name for name in names if name in seen]
+    assert len(shown) + (int(more.group(1)) if more else 0) == len(names), seen
+    assert not seen.endswith(","), seen
+
+
+async def test_a_question_stays_in_sight_when_the_terminal_gets_smaller(
+    app: DiagbtApp,
+) -> None:
+    """Read to its end, the chat stayed at the same line when the window shrank: at
+    40x15 the last option ("2. the blue mug") went below the fold."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "pick up the mug")
+        assert any("2. the blue mug" in row for row in screen_text(app))
+        await pilot.resize_terminal(40, 15)
+        await pilot.pause()
+        await pilot.pause()
+        rows = screen_text(app)
+    assert any("2. the blue mug" in row for row in rows), "\n".join(rows)
+
+
+async def test_a_bare_slash_lists_the_commands_and_a_bare_speed_says_the_speed(
+    app: DiagbtApp,
+) -> None:
+    """"/" answered "✘ unknown command / (known: ...)" and "/speed" alone "needs a
+    positive number": a person trying what there is got told off twice."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "/")
+        await say(pilot, "/speed")
+        notes = _turns(app, "note")
+        errors = _turns(app, "error")
+    assert not errors, errors
+    assert any(all(f"/{name}" in note for name in COMMANDS) for note in notes), notes
+    assert any("speed 1x" in note and "/speed 2" in note for note in notes), notes
+
+
+async def test_the_prompt_takes_the_focus_when_the_focused_plan_is_hidden(
+    app: DiagbtApp,
+) -> None:
+    """Below 48 columns the plan goes; with the focus on it nothing had the focus any
+    more: enter and the arrows did nothing and no cursor showed."""
+    async with app.run_test(size=SMALL) as pilot:
+        await say(pilot, "go to the kitchen")
+        await pilot.press("tab")
+        assert app.focused is app.tree_pane.bt_tree
+        await pilot.resize_terminal(40, 15)
+        await pilot.pause()
+        await pilot.pause()
+        assert app.focused is app.chat.prompt, app.focused
+
+
+async def test_a_taught_skill_runs_step_by_step_in_the_plan(app: DiagbtApp) -> None:
+    """The plan showed one row, "find(phone)", for the whole skill; its steps are now
+    rows, and selecting one says it is a step of the skill (it said "the robot added
+    it (a repair, a habit or an edit)")."""
+    async with app.run_test(size=(120, 40)) as pilot:
+        for words in ("find my phone", "go to each room and look for it", "done", "yes"):
+            await say(pilot, words)
+        app.advance(2.0)
+        await pilot.pause()
+        pane, tree = app.tree_pane, app.tree_pane.bt_tree
+        running = [n for n in pane._tree_nodes.values() if n.label.plain.startswith("▶ ● go_to")]
+        assert running and pane.skill_of(running[0].data) is not None
+        await pilot.press("tab")
+        tree.move_cursor(running[0])
+        await pilot.pause()
+        why = region_text(app, pane._why)
+    assert "a step of the skill find" in why, why
