@@ -127,18 +127,19 @@ def test_leave_the_room_in_a_lesson_is_the_room_the_robot_is_in_when_it_runs(
         session: Session) -> None:
     """It asked "Which room do you mean: the living room, the bedroom or the bathroom?"
     (and taking none, the lesson had no step)."""
-    for text in ("tidy the room", "yes", "switch off the tv"):
+    for text in ("tidy the room", "yes", "switch on the tv"):
         session.say(text)
     (reply,) = session.say("leave the room")
     assert (reply.kind, reply.text) == ("question", "OK. What next? (say 'done' when that's all)")
     (reply,) = session.say("done")
-    assert "1. switch off the tv 2. leave the room" in reply.text
+    assert "1. switch on the tv 2. leave the room" in reply.text
     session.say("yes")
     assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
     assert session.facts()["robot_room"] != "living_room"  # the tv's room, left
-    session.say("go to the bathroom and tidy the room")  # the tv first, then out of its room
+    session.say("avoid obstacles")
+    session.say("go to the bathroom and tidy the room")  # the tv is on: out of the bathroom
     assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
-    assert session.facts()["robot_room"] != "living_room"
+    assert session.facts()["robot_room"] == "hallway"
     (reply,) = session.say("leave the room")  # outside a lesson: the room it is in now
     assert reply.kind == "tree" and "leave_room(here)" not in leaves(session)
     assert "{" not in reply.text
