@@ -36,6 +36,12 @@ phrases:
   # "where are the keys?" ({state} from `states`: "the keys are on the shoe rack")
   where: "{state}."
   where_user: "you have {thing}"
+  # "where is the kitchen?": the rooms it joins ({rooms}: where_room_door or a room)
+  where_room: "{room} is next to {rooms}"
+  where_room_door: "{room} (through {door})"
+  where_door: "{door} is between {rooms}"
+  # the room a taught "leave the room" leaves: the robot's room when the step runs
+  here_room: "the room I'm in"
   where_what: "I can tell you where a thing is: name one, like 'where are the keys?'"
   already_back: "{thing} is already {where} {place}."
   back_from_user: "You have {thing}: I can't take things from a person."
@@ -95,6 +101,15 @@ phrases:
   holding_other_then: "I can hold one thing at a time, and I'll be holding {held} by then. Shall I put {held:it} down first?"
   unknown_place: "I don't know where {thing} is. Shall I look for {thing:it}?"
   yes_no: "Please say yes or no (or 'never mind')."
+  # the skills taught, and forgetting one ({skill}: its description, "tidy up an object")
+  skills_taught: "You taught me to {skills}. Say 'forget how to ...' and I'll forget one."
+  skills_none: "You haven't taught me anything yet: ask me to do something I can't, and I'll ask you how."
+  forget_ask: "Shall I forget how to {skill}? (yes or no)"
+  forgot: "OK, I've forgotten how to {skill}."
+  forget_kept: "OK, I still know how to {skill}."
+  forget_unknown: "Nobody taught me to {what}, so there is nothing to forget."
+  forget_in_use: "I can't forget how to {skill}: I need it to {users}. Make me forget that first."
+  forget_failed: "I couldn't forget how to {skill}: {reason}"
   wont_then: "OK, I won't {what}."
   did_you_mean_verb: "Did you mean '{text}'? (yes or no)"
 
@@ -175,18 +190,25 @@ words:
               "i dunno", "no clue", "i have no clue"]
   nevermind: ["never mind", nevermind, cancel, "forget it", "forget about it", abort, "cancel that"]
   abilities: ["what can you do", "what do you know", "what can you do for me", help, "help me",
-              "what are you able to do", "what do you do"]
+              "what are you able to do", "what do you do", "what do you know how to do"]
   # a question about where a thing is: answered from what the robot knows, not a task
   where: ["where is", "where are", "where's", "wheres", "where did you put", "where can i find",
           "where did i leave", "where did i put", "tell me where", "can you tell me where",
           "could you tell me where", "do you know where", "any idea where", "have you seen",
-          "where did you see", "where have you seen", "where did you last see"]
+          "where did you see", "where have you seen", "where did you last see",
+          # slips of the keys in the question word (it was a task to learn)
+          "hwere is", "hwere are", "wehre is", "wehre are", "whre is", "whre are", "wher is",
+          "wher are", "whee is", "whers", "where si", "wheres is"]
   # what the robot holds, and what lies on or in a place (answered, not tasks)
   holding_question: ["what are you holding", "what do you have", "what have you got",
                      "are you holding anything", "what's in your hand", "what is in your hand",
                      "what are you holding now", "what are you holding right now",
                      "what do you have now", "what have you got now",
-                     "what are you carrying", "what's in your gripper", "what is in your gripper"]
+                     "what are you carrying", "what's in your gripper", "what is in your gripper",
+                     "are you carrying anything", "are you holding something",
+                     "are you carrying something", "do you have anything",
+                     "do you have something", "have you got anything", "is your gripper empty",
+                     "what are you carrying now", "is your hand empty"]
   what_is_on: ["what is on", "what's on", "what is in", "what's in", "what is inside",
                "what's inside", "what lies on", "what is there on", "what do you see on",
                "is anything on", "is there anything on", "is anything in",
@@ -257,6 +279,9 @@ words:
                   "have you done it", "are you done yet", "did it go well"]
   # "close the door behind you": the last door on the way there (it asked which of two)
   behind: ["behind you", "behind yourself", "after you"]
+  # steps whose "the room" in a lesson is the room the robot is in when the step runs
+  # (their world behaviour reads the argument "{here:room}"), not a question
+  here_room_steps: [leave_room]
   # "leave the room": among rooms, the one the plan has the robot in then (it asked which
   # of the rooms whose names end in "room"); "go to the room" is still asked
   # A place no world names that is the floor of a room: "put the cup on the floor" puts it
@@ -283,7 +308,24 @@ words:
   what_done_question: ["what did you do", "what did you just do", "what have you done",
                        "what did you do just now", "tell me what you did"]
   # "are you charging?": these and a word in -ing ask what it is doing (it charged)
+  # what the robot was taught (answered, not a task), and forgetting a taught skill
+  skills_question: ["what have you learned", "what have you learnt", "what did i teach you",
+                    "what have i taught you", "what skills do you know", "what skills do you have",
+                    "which skills do you know", "which skills do you have", "list your skills",
+                    "list the skills", "list skills", "show me your skills", "show your skills",
+                    "what are your skills", "what skills have you learned",
+                    "what have you learned so far", "what did you learn",
+                    "what did i teach you so far"]
+  # "forget how to make coffee" is always about a skill; "forget make coffee" only when
+  # the rest is a taught skill (else "forget the cup" drops the cup from the plan)
+  forget_skill: ["forget how to", "unlearn", "unlearn how to", "forget the skill",
+                 "forget your skill", "delete the skill", "remove the skill",
+                 "please forget how to", "you can forget how to", "stop knowing how to"]
+  forget: [forget, "forget about", "please forget"]
   doing_asked: ["are you", "were you"]
+  # -ing words after `doing_asked` that are states, not what the robot is doing: "are you
+  # holding the cup?" is a yes/no question about the gripper
+  doing_states: [holding, carrying, having]
   doing: ["what are you doing", "what are you up to", "what are you working on",
           "what's going on", "what is going on", "status", "are you busy", "what's happening"]
 

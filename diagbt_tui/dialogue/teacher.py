@@ -59,6 +59,7 @@ class Parsed:
     kind: str  # tree | question | unknown | error
     tree: Node | None = None
     text: str = ""
+    said: str = ""  # the step to read back when not the words said ("3" -> "open the ...")
 
 
 #: Parses one instruction; the second argument is the entity "it" refers to.
@@ -127,6 +128,7 @@ class Teacher:
         self.max_depth = max_depth
         self.provenance = provenance or (lambda: {"source": "taught"})
         self.contrast = contrast or (lambda text: None)
+        self._said_as = ""  # the last step parsed, as to read back (Parsed.said)
         self.stack: list[Lesson] = []
 
     @property
@@ -289,6 +291,7 @@ class Teacher:
         node, problem = self._parse_step(text)
         if node is None:
             return problem
+        text = self._said_as or text  # "the bedroom one" after "which door?": the step
         if at is None:
             lesson.steps.append(node)
             lesson.texts.append(text)
@@ -317,6 +320,7 @@ class Teacher:
         it = lesson.it or next(iter(lesson.binding), None)
         body_text, quantified = quantifier(text)
         parsed = self.parse(body_text, it) if body_text else Parsed("tree", None)
+        self._said_as = parsed.said if parsed.said and not quantified else ""
         if parsed.kind == "unknown" and self._is_own(parsed.text or body_text, None):
             return None, TeachReply(self.phrases.say("teach_self_step", text=text))
         if parsed.kind == "unknown" and self.phrases.starts_with_word("yes_no_question", text):
@@ -483,10 +487,28 @@ class Teacher:
             return self._finish(saved, said)
         return self._save_failed(reason)
 
+    def _as_taught(self, lesson: Lesson) -> str:
+        """The request to run once taught, with a thing its words share with others named
+        as the steps used it: "set the table" after "put the plate on the kitchen table"
+        runs "set the kitchen table" (it asked "Which table do you mean?" right after)."""
+        used = {str(v) for step in lesson.steps for leaf in step.leaves()
+                for v in leaf.arg_map.values()}
+        text = lesson.request
+        for start, end, entity in reversed(mentions(text, self.entities)):
+            words = text[start:end].lower()
+            sharing = [e for e in self.entities if words in e.words()]
+            param = lesson.binding.get(entity.id)
+            meant = [e for e in sharing if e.id in used
+                     or (e.id == entity.id and param is not None and "{" + param + "}" in used)]
+            if len(sharing) > 1 and len(meant) == 1 and words != meant[0].name:
+                text = text[:start] + meant[0].name + text[end:]
+        return text
+
     def _finish(self, skill: Skill | None, said: str, synonym_of: str | None = None) -> TeachReply:
         done = self.stack.pop()
         if not self.stack:
-            return TeachReply(said, "saved", skill, run=done.request, synonym_of=synonym_of)
+            return TeachReply(said, "saved", skill, run=self._as_taught(done),
+                              synonym_of=synonym_of)
         parent = self.lesson
         step = done.waiting_step or done.clause
         problem = self._add_steps([step, *done.after])

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
-from diagbt_tui.bt.spec import Node
+from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.asking import has_verb
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -40,8 +40,17 @@ class Understanding:
     _last_object: str | None
     _understander: Any
 
+    _step_asked: tuple[str, str, tuple[str, ...]] | None = None  # a lesson's "which door?"
+    _group: tuple[str, ...] = ()  # the things the last plan named ("them" next turn)
+
     if TYPE_CHECKING:
         def _learnable(self, clause: str) -> bool:
+            raise NotImplementedError
+
+        def facts(self) -> dict[str, Any]:
+            raise NotImplementedError
+
+        def _name_of(self, entity_id: str) -> str:
             raise NotImplementedError
 
     def _contrast_rest(self, text: str) -> str | None:
@@ -99,7 +108,7 @@ class Understanding:
         from diagbt_tui.language.understand import Context
 
         context = Context(last_object=self._last_object, resolved=dict(resolved or {}),
-                          earlier=tuple(self._earlier))
+                          earlier=tuple(self._earlier), group=self._group)
         try:
             understood = self._understander.understand(text, context)
         except DiagbtError as err:
@@ -108,6 +117,10 @@ class Understanding:
         return understood
 
     def _parse_step(self, text: str, it: str | None) -> Parsed:
+        asked, self._step_asked = self._step_asked, None
+        chosen = self._step_chosen(text, asked) if asked is not None else None
+        said = chosen or ""
+        text = chosen or text
         saved, earlier = self._last_object, self._earlier
         self._last_object = it or saved
         self._earlier = []  # a lesson's "it" is its own thing, never the tv of a turn before
@@ -116,8 +129,14 @@ class Understanding:
         finally:
             self._last_object, self._earlier = saved, earlier
         kind = understood.kind
+        here = self._here_room_step(understood) if kind == "question" else None
+        if here is not None:  # "leave the room": the robot's room when the step runs
+            return Parsed("tree", here, text, said)
+        problem: Any = getattr(understood, "problem", None)
+        if kind == "question" and getattr(problem, "kind", "") == "ambiguous" and problem.options:
+            self._step_asked = (text, str(problem.about), tuple(problem.options))
         if kind == "tree":
-            return Parsed("tree", understood.tree, understood.text)
+            return Parsed("tree", understood.tree, understood.text, said)
         if kind == "unknown":
             clause = str(getattr(understood, "clause", "") or text)
             if not self._learnable(clause):  # "maybe", "the red one": no step to teach
@@ -125,9 +144,38 @@ class Understanding:
             return Parsed("unknown", None, clause)
         return Parsed(kind, None, understood.text)
 
+    def _step_chosen(self, text: str, asked: tuple[str, str, tuple[str, ...]]) -> str | None:
+        """"3", "the bedroom one" or "the bedroom door" right after a lesson asked which
+        door a step meant: that step with the one chosen ("open the bedroom door"; it was
+        "I didn't understand the step '3'", or a drive to the door); None for a step."""
+        step, about, options = asked
+        if has_verb(text):
+            return None
+        choice = resolve.choose(text, options, self.entities, self.facts(), self.phrases)
+        if choice is None:
+            return None
+        return resolve.substitute(step, about, self._name_of(choice))
+
+    def _here_room_step(self, understood: Any) -> Node | None:
+        """A lesson's "leave the room" (the phrase book's `this_room` for a skill of its
+        `here_room_steps`): the step with the room it is in when it runs, which no
+        question can tell; None for any other question."""
+        problem = getattr(understood, "problem", None)
+        skill = self.store.get(str(getattr(problem, "skill", "") or ""))
+        if (problem is None or problem.kind != "ambiguous" or skill is None
+                or skill.name not in self.phrases.words.get("here_room_steps", ())
+                or normalise(problem.about) not in self.phrases.words.get("this_room", ())):
+            return None
+        return Node(skill.node_type if skill.node_type is not NodeType.SUBTREE
+                    else NodeType.ACTION, name=skill.name, args=((problem.param, HERE_ROOM),))
+
     def _remember_objects(self, tree: Node) -> None:
         """Who "it" is next turn: the last object the plan handles, and every thing it
-        names (a device, door or container fits "turn it off", "close it")."""
+        names (a device, door or container fits "turn it off", "close it"); "them" is
+        all it names, when several."""
+        named = [v for leaf in tree.leaves() for v in leaf.arg_map.values()
+                 if any(e.id == v and e.kind not in ("room", "user") for e in self.entities)]
+        self._group = tuple(dict.fromkeys(str(v) for v in named))
         for leaf in tree.leaves():
             for value in leaf.arg_map.values():
                 entity = next((e for e in self.entities if e.id == value), None)
