@@ -279,6 +279,10 @@ words:
                   "have you done it", "are you done yet", "did it go well"]
   # "close the door behind you": the last door on the way there (it asked which of two)
   behind: ["behind you", "behind yourself", "after you"]
+  # a thing named this way that nobody knows ("get some air", "take a nap") is no thing
+  # to ask about: with no near name the step is offered to be learned ("get the unicorn"
+  # still asks what the unicorn is)
+  indefinite: [a, an, some, any]
   # steps whose "the room" in a lesson is the room the robot is in when the step runs
   # (their world behaviour reads the argument "{here:room}"), not a question
   here_room_steps: [leave_room]

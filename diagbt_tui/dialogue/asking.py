@@ -223,6 +223,45 @@ class AskingTheUser:
                                 abilities=join_words(list(self.phrases.abilities)))
         return [yes_no(text)]
 
+    def _poorly_read(self, request: str, understood: Any) -> str | None:
+        """The step of `request` to offer to learn when the question about it only comes
+        from a verb the step merely starts with: the step has words no skill or thing
+        explains ("get ready for bed": pick, with "ready" left over), its skill was only
+        guessed by similarity ("set the table" is no "set down"), or it names a thing
+        nobody knows indefinitely and like no known name ("get some air"). None for a
+        question worth asking: "switch on the bed", "put the table", "get the unicorn"."""
+        problem = getattr(understood, "problem", None)
+        skill = next((s for s in self._skills()
+                      if s.name == str(getattr(problem, "skill", "") or "")), None)
+        if problem is None or skill is None or skill.kind == "condition":
+            return None
+        about = normalise(str(problem.about))
+        if problem.kind == "unknown_entity":
+            indefinite = set(self.phrases.words.get("indefinite", ()))
+            step = next((c for c in resolve.clauses(request) if about in normalise(c)), "")
+            return step if (step and not problem.options and about.split()[:1]
+                            and about.split()[0] in indefinite) else None
+        if problem.kind != "missing_argument" or getattr(problem, "param_type", "") in (
+                "number", "text") or not self._learnable(about):
+            return None
+        return about if self._words_left(about, skill) else None
+
+    def _words_left(self, step: str, skill: Skill) -> bool:
+        """Whether `step` says more than `skill`'s verb at its start, things, determiners,
+        particles and stop words; True when it starts with none of the skill's verbs."""
+        words = step.split()
+        verb = max((n for p in (skill.name.replace("_", " "), *skill.synonyms)
+                    if words[:(n := len(p.split()))] == normalise(p).split()), default=0)
+        if not verb:
+            return True
+        grammar = self._understander.grammar
+        known = (grammar.word_set("stop") | grammar.word_set("particles")
+                 | self._understander.grounder.index.determiners)
+        rest = " ".join(words[verb:])
+        for start, end, _ in reversed(mentions(rest, self.entities)):
+            rest = rest[:start] + " " + rest[end:]
+        return any(w not in known for w in rest.split())
+
     def _learnable(self, clause: str) -> bool:
         """Whether a clause no skill covers could be taught: it starts with a verb and is
         no word of the dialogue itself ("done", "skip", "never mind")."""

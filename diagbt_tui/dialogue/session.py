@@ -351,6 +351,9 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         if kind == "tree" and understood.tree is not None:
             self._understood = (understood.tree, list(getattr(understood, "explain", []) or []))
             return replies + self._plan(understood.tree, rest, answered or set())
+        step = self._poorly_read(rest, understood) if kind == "question" else None
+        if step is not None:  # "get ready for bed": a task to learn, not a thing to ask
+            return replies + self._offer_to_learn(rest, step)
         if kind == "question":
             here = self._put_down_here(rest, understood)
             return replies + (here if here is not None else self._ask_which(rest, understood))

@@ -1,0 +1,36 @@
+"""Replies of the conversation found wrong (teach8), one test each."""
+
+from __future__ import annotations
+
+import pytest
+
+from diagbt_tui.dialogue.session import Session
+
+
+@pytest.mark.parametrize(("said", "offer"), [
+    ("get ready for bed", "I don't know how to get ready for bed yet."),
+    ("set the table", "I don't know how to set the table yet."),
+    ("get some air", "I can't get some air."),
+    ("get dressed", "I can't get dressed."),
+    ("go to the kitchen and take a nap", "I can't take a nap."),
+])
+def test_a_task_that_starts_with_a_known_verb_is_offered_to_be_learned(
+        session: Session, said: str, offer: str) -> None:
+    """"get ready for bed", "set the table" said "that needs an object"; "get some air"
+    "I don't know anything called 'air'": read by pick or place, the words were no step."""
+    replies = session.say(said)
+    assert [r.kind for r in replies] == ["question"], replies
+    assert replies[0].text.startswith(offer), replies
+    assert session.pending is not None and session.pending.kind in ("teach", "offer_teach")
+
+
+@pytest.mark.parametrize(("said", "reply"), [
+    ("get the cup", "I'll pick up the cup."),
+    ("switch on the bed", "I can't switch on the bed: that needs a device."),
+    ("get the bed", "I can't get the bed: that needs an object."),
+    ("get the unicorn", "I don't know anything called 'unicorn'."),
+])
+def test_a_step_read_as_a_whole_is_still_done_or_asked_about(session: Session, said: str,
+                                                             reply: str) -> None:
+    replies = session.say(said)
+    assert replies and replies[-1].text.startswith(reply), replies
