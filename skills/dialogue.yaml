@@ -283,6 +283,10 @@ words:
   # to ask about: with no near name the step is offered to be learned ("get the unicorn"
   # still asks what the unicorn is)
   indefinite: [a, an, some, any]
+  # after a drive, the room the robot came from (without one: "go to you", like "come back")
+  go_back: ["go back", "go back there", "head back", "drive back", "go back where you were",
+            "go back to where you were", "go back where you came from",
+            "go back to where you came from"]
   # steps whose "the room" in a lesson is the room the robot is in when the step runs
   # (their world behaviour reads the argument "{here:room}"), not a question
   here_room_steps: [leave_room]

@@ -149,6 +149,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._again_from: Node | None = None  # the edited plan "try again" planned last
         self._said: list[Node] = []  # the steps the user asked for (no repairs), edits too
         self._way_doors: list[str] = []  # the doors the last plan passes or names
+        self._came_from: str | None = None  # the room the robot left by the last drive
         self._heard = ""
         self._knowledge: Any = None
         self.last_edit_ids: tuple[str, ...] = ()
@@ -342,6 +343,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
                                                                  what=you_form(taught)))]
             self.pending = Pending("teach", taught)
             return replies + [Reply("question", self.teacher.start(taught, taught).text)]
+        rest = self._go_back(rest)
         lesson = self._learn_first(rest)
         if lesson is not None:
             self.pending = Pending("teach", rest)
@@ -389,9 +391,29 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._planned, self._again_from = self._unguarded(result.tree), None
         self._said = [n for _, n in iter_nodes(tree) if n.is_leaf]
         self._way_doors = self._doors_of(planned)
+        self._came_from = self._left_room(planned, was_busy) or self._came_from
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
+
+    def _left_room(self, tree: Node, busy: bool) -> str | None:
+        """The room the robot is in as a plan with a drive starts (where "go back" then
+        takes it); None for a plan with no drive, or while another plan still moves it."""
+        drive = self._understander.grammar.room_step()
+        room = self.facts().get("robot_room")
+        if busy or drive is None or not room or not any(
+                leaf.name == drive[0] for leaf in tree.leaves()):
+            return None
+        return str(room)
+
+    def _go_back(self, request: str) -> str:
+        """"go back" (the phrase book's `go_back`) after a drive: a drive to the room the
+        robot came from; `request` itself with no such room (then it is "go to you")."""
+        back = self._came_from
+        if (not self.phrases.is_word("go_back", request) or back is None
+                or back == self.facts().get("robot_room")):
+            return request
+        return f"go to {self.speaker.the(back)}"
 
     def _without_users(self, thing: str, tree: Node, request: str,
                        answered: set[tuple[str, str]]) -> list[Reply]:

@@ -34,3 +34,20 @@ def test_a_step_read_as_a_whole_is_still_done_or_asked_about(session: Session, s
                                                              reply: str) -> None:
     replies = session.say(said)
     assert replies and replies[-1].text.startswith(reply), replies
+
+
+def test_go_back_after_a_drive_is_to_the_room_the_robot_came_from(session: Session) -> None:
+    """"go back" was always "go to you"; after "go to the kitchen" it is where it came from."""
+    start = session.facts()["robot_room"]
+    session.say("go to the kitchen")
+    assert session.run_until_idle() and session.facts()["robot_room"] == "kitchen"
+    replies = session.say("go back")
+    assert [r.kind for r in replies] == ["tree"], replies
+    assert [leaf.arg_map.get("target") for leaf in session.tree.leaves()
+            if leaf.name == "go_to"][-1:] == [start]
+    assert session.run_until_idle() and session.facts()["robot_room"] == start
+
+
+def test_go_back_with_no_drive_before_is_still_to_the_user(session: Session) -> None:
+    replies = session.say("go back")
+    assert [(r.kind, r.text) for r in replies] == [("tree", "I'll go to you.")]
