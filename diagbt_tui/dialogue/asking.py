@@ -254,9 +254,9 @@ class AskingTheUser:
                     if words[:(n := len(p.split()))] == normalise(p).split()), default=0)
         if not verb:
             return True
-        grammar = self._understander.grammar
-        known = (grammar.word_set("stop") | grammar.word_set("particles")
-                 | self._understander.grounder.index.determiners)
+        grammar, index = self._understander.grammar, self._understander.grounder.index
+        known = (grammar.word_set("stop") | grammar.word_set("particles") | index.determiners
+                 | {w for pronoun in index.pronouns for w in pronoun})  # "drop them"
         rest = " ".join(words[verb:])
         for start, end, _ in reversed(mentions(rest, self.entities)):
             rest = rest[:start] + " " + rest[end:]
