@@ -283,6 +283,8 @@ words:
   # to ask about: with no near name the step is offered to be learned ("get the unicorn"
   # still asks what the unicorn is)
   indefinite: [a, an, some, any]
+  # "where is it?": the last thing talked about (a plan's, or one a question was about)
+  it: [it]
   # after a drive, the room the robot came from (without one: "go to you", like "come back")
   go_back: ["go back", "go back there", "head back", "drive back", "go back where you were",
             "go back to where you were", "go back where you came from",

@@ -83,14 +83,19 @@ class Answers:
                                 state=join_words(found))
 
     def where(self, said: str, entities: Sequence[Entity],
-              facts: Mapping[str, Any]) -> str | None:
-        """Where the robot knows the thing named to be ("the mug": each mug); None if
-        `said` is no "where" question."""
+              facts: Mapping[str, Any], it: str | None = None) -> str | None:
+        """Where the robot knows the thing named to be ("the mug": each mug; "it": `it`,
+        the last thing talked about); None if `said` is no "where" question."""
         if not self.phrases.starts_with_word("where", said):
             return None
         text = normalise(said)
         # "where did you put the keys?": "you" is the robot here, not the user
         found = [m for m in mentions(text, entities) if m[2].kind != "user"]
+        thing = next((e for e in entities if e.id == it), None)
+        if not found and thing is not None and set(text.split()) & set(
+                self.phrases.words.get("it", ())):
+            text = f"{text} {thing.name.lower()}"  # "where is it?": where the phone is
+            found = [m for m in mentions(text, entities) if m[2] is thing]
         if len(found) > 1:
             return self.phrases.say("where_what")
         said_words = set(text.split())  # "where are the mugs?": each mug

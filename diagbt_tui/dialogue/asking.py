@@ -55,6 +55,8 @@ class AskingTheUser:
     speaker: PlanSpeaker
     teacher: Teacher
     _understander: Any
+    _earlier: list[str]
+    _last_object: str | None
 
     if TYPE_CHECKING:
         def facts(self) -> dict[str, Any]:
@@ -192,6 +194,7 @@ class AskingTheUser:
                       answered: set[tuple[str, str]]) -> list[Reply]:
         self.pending = Pending("conflict", request, conflict=conflict, tree=tree,
                                answered=set(answered))
+        self._remember_asked(conflict.subject)  # "no", then "find it": the thing asked about
         thing = self.speaker.the(conflict.subject)
         if conflict.kind == "holding_other":
             now = self.facts().get("holding") == conflict.held  # or a step before picks it
@@ -200,6 +203,22 @@ class AskingTheUser:
         else:
             text = self.phrases.say("unknown_place", thing=thing)
         return [yes_no(text)]
+
+    def _it_named(self, clause: str) -> str:
+        """`clause` with its "it" (the phrase book's `it`) said as the last thing talked
+        about, when it names nothing else; else `clause` as it is."""
+        it = self._last_object
+        words = "|".join(re.escape(w) for w in self.phrases.words.get("it", ()))
+        if it is None or not words or mentions(clause, self.entities):
+            return clause
+        return re.sub(rf"\b(?:{words})\b", self.speaker.the(it), clause, count=1,
+                      flags=re.IGNORECASE)
+
+    def _remember_asked(self, thing: str) -> None:
+        """Who "it" is after a question about `thing`, answered or dropped."""
+        if any(e.id == thing and e.kind == "object" for e in self.entities):
+            self._last_object = thing
+            self._earlier = [thing] + [e for e in self._earlier if e != thing][:7]
 
     def _unknown(self, request: str, understood: Any) -> list[Reply]:
         clause = str(getattr(understood, "clause", "") or request)
@@ -214,6 +233,9 @@ class AskingTheUser:
 
     def _offer_to_learn(self, request: str, clause: str) -> list[Reply]:
         """A clause no skill covers: teach it at once when it names things, else ask."""
+        named = self._it_named(clause)
+        if named != clause:  # "find it" after "Shall I look for the phone?": find the phone
+            request, clause = resolve.substitute(request, clause, named), named
         if mentions(clause, self.entities):
             self.pending = Pending("teach", request)
             reply = self.teacher.start(request, clause)

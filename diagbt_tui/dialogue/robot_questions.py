@@ -40,6 +40,7 @@ class RobotQuestions:
     tree: Node | None
     world: WorldView
     _snapshot: Snapshot | None
+    _last_object: str | None
 
     if TYPE_CHECKING:
         @property
@@ -84,7 +85,7 @@ class RobotQuestions:
         if self.phrases.is_word("what_done_question", said):
             return self._how_it_ended("what_done", "failed")
         for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
-                       self.answers.where(said, self.entities, facts),
+                       self.answers.where(said, self.entities, facts, self._last_object),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts),
                        self.answers.devices_on(said, facts),

@@ -43,6 +43,7 @@ def test_go_back_after_a_drive_is_to_the_room_the_robot_came_from(session: Sessi
     assert session.run_until_idle() and session.facts()["robot_room"] == "kitchen"
     replies = session.say("go back")
     assert [r.kind for r in replies] == ["tree"], replies
+    assert session.tree is not None
     assert [leaf.arg_map.get("target") for leaf in session.tree.leaves()
             if leaf.name == "go_to"][-1:] == [start]
     assert session.run_until_idle() and session.facts()["robot_room"] == start
@@ -51,3 +52,31 @@ def test_go_back_after_a_drive_is_to_the_room_the_robot_came_from(session: Sessi
 def test_go_back_with_no_drive_before_is_still_to_the_user(session: Session) -> None:
     replies = session.say("go back")
     assert [(r.kind, r.text) for r in replies] == [("tree", "I'll go to you.")]
+
+
+def dropped_search(session: Session) -> None:
+    (asked,) = session.say("bring me the phone")
+    assert asked.text == "I don't know where the phone is. Shall I look for it?"
+    session.say("no")
+
+
+def test_it_after_a_dropped_search_question_is_the_thing_asked_about(session: Session) -> None:
+    """"ok, look for it" after "no" said "look for it what?": "it" was lost."""
+    dropped_search(session)
+    replies = session.say("ok, look for it")
+    assert [r.kind for r in replies] == ["tree"], replies
+    assert session.tree is not None
+    assert [(leaf.name, dict(leaf.arg_map)) for leaf in session.tree.leaves()][-1:] == [
+        ("look_for", {"object": "phone"})]
+
+
+def test_where_is_it_after_a_dropped_question_is_about_that_thing(session: Session) -> None:
+    dropped_search(session)
+    assert [r.text for r in session.say("where is it?")] == ["I don't know where the phone is."]
+
+
+def test_a_task_to_learn_about_it_names_the_thing_asked_about(session: Session) -> None:
+    dropped_search(session)
+    replies = session.say("ok, find it")
+    assert [r.kind for r in replies] == ["question"], replies
+    assert replies[0].text.startswith("I don't know how to find the phone yet.")
