@@ -346,6 +346,7 @@ class Teacher:
             searching = any(leaf.name == "look_for" for s in steps for leaf in s.leaves())
             visit = sequence(action("go_to", target=EACH_ROOM), *steps)
             steps = [fallback(visit) if searching else sequence(visit)]
+        _keep_chosen(lesson, named, self.entities)
         abstracted = [abstract_node(s, lesson.binding) for s in steps]
         node = abstracted[0] if len(abstracted) == 1 else sequence(*abstracted)
         return node, None
@@ -494,12 +495,11 @@ class Teacher:
         used = {str(v) for step in lesson.steps for leaf in step.leaves()
                 for v in leaf.arg_map.values()}
         text = lesson.request
-        for start, end, entity in reversed(mentions(text, self.entities)):
+        for start, end, _ in reversed(mentions(text, self.entities)):
             words = text[start:end].lower()
             sharing = [e for e in self.entities if words in e.words()]
-            param = lesson.binding.get(entity.id)
             meant = [e for e in sharing if e.id in used
-                     or (e.id == entity.id and param is not None and "{" + param + "}" in used)]
+                     or "{" + lesson.binding.get(e.id, "") + "}" in used]
             if len(sharing) > 1 and len(meant) == 1 and words != meant[0].name:
                 text = text[:start] + meant[0].name + text[end:]
         return text
@@ -576,6 +576,26 @@ def abstract(clause: str, entities: Sequence[Entity]) -> tuple[str, list[Param],
             params.append(Param(name, kind))
     words = [w for w in re.findall(r"[a-z]+", text) if w not in _STOP_WORDS]
     return "_".join(words[:4])[:NAME_CHARS].rstrip("_") or "task", params, binding
+
+
+def _keep_chosen(lesson: Lesson, named: Sequence[str], entities: Sequence[Entity]) -> None:
+    """Bind a parameter to the thing a step chose among those the lesson's words fit:
+    "clean the mug" (the red mug or the blue one), then "pick up the blue mug" makes the
+    blue mug the parameter's example, so "clean the red mug" later picks up the red one.
+    Only while no step has used the parameter yet ("pick it up" took the first one)."""
+    used = {str(v) for step in lesson.steps for leaf in step.leaves()
+            for v in leaf.arg_map.values()}
+    for start, end, entity in mentions(lesson.clause, entities):
+        param = lesson.binding.get(entity.id)
+        if param is None or "{" + param + "}" in used:
+            continue
+        words = lesson.clause[start:end].lower()
+        chosen = next((e for e in named if e != entity.id and e not in lesson.binding
+                       and any(x.id == e and words in x.words() for x in entities)), None)
+        if chosen is not None:
+            del lesson.binding[entity.id]
+            lesson.binding[chosen] = param
+            lesson.it = chosen if lesson.it in (None, entity.id) else lesson.it
 
 
 def abstract_node(node: Node, binding: dict[str, str]) -> Node:

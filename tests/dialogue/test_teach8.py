@@ -80,3 +80,23 @@ def test_a_task_to_learn_about_it_names_the_thing_asked_about(session: Session) 
     replies = session.say("ok, find it")
     assert [r.kind for r in replies] == ["question"], replies
     assert replies[0].text.startswith("I don't know how to find the phone yet.")
+
+
+def test_a_lesson_keeps_the_thing_chosen_as_its_parameter(session: Session) -> None:
+    """Taught "clean the mug" with the blue mug picked, the skill bound the red mug (the
+    first mug) and kept pick(blue_mug): "clean the red mug" picked up the blue one."""
+    session.say("clean the mug")
+    session.say("pick up the blue mug")
+    session.say("done")
+    replies = session.say("yes")
+    assert [r.kind for r in replies] == ["confirm", "tree"], replies
+    assert replies[-1].text == "I'll clean the blue mug."
+    skill = session.store.get("clean")
+    assert skill is not None and skill.tree is not None
+    assert [dict(leaf.arg_map) for leaf in skill.tree.leaves()] == [{"object": "{object}"}]
+    assert session.run_until_idle() and session.facts()["holding"] == "blue_mug"
+    session.say("put it on the kitchen table")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    session.say("clean the red mug")
+    assert session.run_until_idle() and session.status == "SUCCESS"
+    assert session.facts()["holding"] == "red_mug"
