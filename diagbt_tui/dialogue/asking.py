@@ -55,6 +55,8 @@ class AskingTheUser:
     speaker: PlanSpeaker
     teacher: Teacher
     _understander: Any
+    _earlier: list[str]
+    _last_object: str | None
 
     if TYPE_CHECKING:
         def facts(self) -> dict[str, Any]:
@@ -192,6 +194,7 @@ class AskingTheUser:
                       answered: set[tuple[str, str]]) -> list[Reply]:
         self.pending = Pending("conflict", request, conflict=conflict, tree=tree,
                                answered=set(answered))
+        self._remember_asked(conflict.subject)  # "no", then "find it": the thing asked about
         thing = self.speaker.the(conflict.subject)
         if conflict.kind == "holding_other":
             now = self.facts().get("holding") == conflict.held  # or a step before picks it
@@ -200,6 +203,22 @@ class AskingTheUser:
         else:
             text = self.phrases.say("unknown_place", thing=thing)
         return [yes_no(text)]
+
+    def _it_named(self, clause: str) -> str:
+        """`clause` with its "it" (the phrase book's `it`) said as the last thing talked
+        about, when it names nothing else; else `clause` as it is."""
+        it = self._last_object
+        words = "|".join(re.escape(w) for w in self.phrases.words.get("it", ()))
+        if it is None or not words or mentions(clause, self.entities):
+            return clause
+        return re.sub(rf"\b(?:{words})\b", self.speaker.the(it), clause, count=1,
+                      flags=re.IGNORECASE)
+
+    def _remember_asked(self, thing: str) -> None:
+        """Who "it" is after a question about `thing`, answered or dropped."""
+        if any(e.id == thing and e.kind == "object" for e in self.entities):
+            self._last_object = thing
+            self._earlier = [thing] + [e for e in self._earlier if e != thing][:7]
 
     def _unknown(self, request: str, understood: Any) -> list[Reply]:
         clause = str(getattr(understood, "clause", "") or request)
@@ -214,6 +233,9 @@ class AskingTheUser:
 
     def _offer_to_learn(self, request: str, clause: str) -> list[Reply]:
         """A clause no skill covers: teach it at once when it names things, else ask."""
+        named = self._it_named(clause)
+        if named != clause:  # "find it" after "Shall I look for the phone?": find the phone
+            request, clause = resolve.substitute(request, clause, named), named
         if mentions(clause, self.entities):
             self.pending = Pending("teach", request)
             reply = self.teacher.start(request, clause)
@@ -222,6 +244,45 @@ class AskingTheUser:
         text = self.phrases.say("cant_do", what=you_form(clause),
                                 abilities=join_words(list(self.phrases.abilities)))
         return [yes_no(text)]
+
+    def _poorly_read(self, request: str, understood: Any) -> str | None:
+        """The step of `request` to offer to learn when the question about it only comes
+        from a verb the step merely starts with: the step has words no skill or thing
+        explains ("get ready for bed": pick, with "ready" left over), its skill was only
+        guessed by similarity ("set the table" is no "set down"), or it names a thing
+        nobody knows indefinitely and like no known name ("get some air"). None for a
+        question worth asking: "switch on the bed", "put the table", "get the unicorn"."""
+        problem = getattr(understood, "problem", None)
+        skill = next((s for s in self._skills()
+                      if s.name == str(getattr(problem, "skill", "") or "")), None)
+        if problem is None or skill is None or skill.kind == "condition":
+            return None
+        about = normalise(str(problem.about))
+        if problem.kind == "unknown_entity":
+            indefinite = set(self.phrases.words.get("indefinite", ()))
+            step = next((c for c in resolve.clauses(request) if about in normalise(c)), "")
+            return step if (step and not problem.options and about.split()[:1]
+                            and about.split()[0] in indefinite) else None
+        if problem.kind != "missing_argument" or getattr(problem, "param_type", "") in (
+                "number", "text") or not self._learnable(about):
+            return None
+        return about if self._words_left(about, skill) else None
+
+    def _words_left(self, step: str, skill: Skill) -> bool:
+        """Whether `step` says more than `skill`'s verb at its start, things, determiners,
+        particles and stop words; True when it starts with none of the skill's verbs."""
+        words = step.split()
+        verb = max((n for p in (skill.name.replace("_", " "), *skill.synonyms)
+                    if words[:(n := len(p.split()))] == normalise(p).split()), default=0)
+        if not verb:
+            return True
+        grammar, index = self._understander.grammar, self._understander.grounder.index
+        known = (grammar.word_set("stop") | grammar.word_set("particles") | index.determiners
+                 | {w for pronoun in index.pronouns for w in pronoun})  # "drop them"
+        rest = " ".join(words[verb:])
+        for start, end, _ in reversed(mentions(rest, self.entities)):
+            rest = rest[:start] + " " + rest[end:]
+        return any(w not in known for w in rest.split())
 
     def _learnable(self, clause: str) -> bool:
         """Whether a clause no skill covers could be taught: it starts with a verb and is
