@@ -620,13 +620,18 @@ def _robot(r: _Reader, d: Any, furniture: dict[str, Furniture]) -> RobotSpec:
                      r.number(d, "speed", "the robot", 1.0, 0))
 
 
+def _listed(value: Any) -> list[Any]:
+    """`value` if it is a list: rooms are checked before "doors: 5" is read."""
+    return value if isinstance(value, list) else []
+
+
 def _check_unique(r: _Reader, doc: Mapping[str, Any], things: tuple[Any, ...]) -> None:
     """No id twice: the second one is reported, at its own line."""
     seen: set[str] = set()
     for thing in things:
         if thing.id in seen:
             twice = [d for key in ("rooms", "doors", "openings", "furniture", "objects",
-                                   "obstacles") for d in doc.get(key) or []
+                                   "obstacles") for d in _listed(doc.get(key))
                      if isinstance(d, Mapping) and d.get("id") == thing.id]
             where = twice[1] if len(twice) > 1 else doc.get("user", doc)  # the user's id
             raise r.fail(where, f"the id {thing.id!r} is used twice")

@@ -167,3 +167,17 @@ def test_a_world_file_that_is_not_text_is_one_error(tmp_path: Path) -> None:
     path.write_bytes(b"name: caf\xe9\n")
     with pytest.raises(FileFormatError, match="is not UTF-8 text"):
         load_layout(path)
+
+
+def test_a_room_id_twice_beside_a_section_that_is_no_list_is_one_error(tmp_path: Path) -> None:
+    """Rooms are checked for equal ids before the other sections are read: a "doors: 5"
+    there was a TypeError (a traceback), not the file's mistake at its line."""
+    text = APARTMENT.read_text(encoding="utf-8")
+    changed = text.replace("  - id: bathroom\n    name: bathroom",
+                           "  - id: bedroom\n    name: bathroom", 1)
+    changed = changed.replace("\ndoors:\n", "\ndoors: 5\nold_doors:\n", 1)
+    assert changed.count("doors: 5") == 1
+    path = tmp_path / "apartment.yaml"
+    path.write_text(changed, encoding="utf-8")
+    with pytest.raises(FileFormatError, match="the id 'bedroom' is used twice"):
+        load_layout(path)
