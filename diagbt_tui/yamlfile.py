@@ -52,3 +52,10 @@ def duplicate_key(root: yaml.Node | None) -> yaml.ScalarNode | None:
         elif isinstance(node, yaml.SequenceNode):
             stack += node.value
     return None
+
+
+def refuse_duplicate_keys(root: yaml.Node | None, path: str | Path) -> None:
+    """A key given twice (YAML silently keeps the last) is a mistake worth its line."""
+    key = duplicate_key(root)
+    if key is not None:
+        raise FileFormatError(path, f"{key.value!r} is given twice", key.start_mark.line + 1)

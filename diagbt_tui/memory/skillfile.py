@@ -20,7 +20,7 @@ from diagbt_tui.bt.files import read_text, tree_node_line
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
-from diagbt_tui.yamlfile import duplicate_key, yaml_error
+from diagbt_tui.yamlfile import refuse_duplicate_keys, yaml_error
 
 #: A skill name: also its file name in the memory folder, so no slashes or spaces.
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
@@ -80,15 +80,8 @@ def parse_yaml(text: str, path: Path | str) -> tuple[Any, yaml.Node | None]:
         raise yaml_error(path, err) from None
     finally:
         loader.dispose()
-    _refuse_duplicate_keys(node, path)
+    refuse_duplicate_keys(node, path)
     return data, node
-
-
-def _refuse_duplicate_keys(root: yaml.Node | None, path: Path | str) -> None:
-    """A key given twice (YAML silently keeps the last) is a mistake worth its line."""
-    key = duplicate_key(root)
-    if key is not None:
-        raise FileFormatError(path, f"{key.value!r} is given twice", key.start_mark.line + 1)
 
 
 def skills_from_document(

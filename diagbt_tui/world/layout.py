@@ -21,7 +21,7 @@ from diagbt_tui.bt.files import read_text
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.paths import world_file
-from diagbt_tui.yamlfile import duplicate_key, yaml_error
+from diagbt_tui.yamlfile import refuse_duplicate_keys, yaml_error
 
 SIDES = ("north", "south", "east", "west")
 #: How far in front of a piece of furniture the robot stops (centre to edge, metres).
@@ -342,11 +342,10 @@ def load_layout(name_or_path: str | Path = "apartment") -> Layout:
     text = read_text(path, regular=True)  # binary, not UTF-8, a directory: one clear error
     try:
         doc = yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
-        key = duplicate_key(yaml.compose(text, Loader=yaml.SafeLoader))
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.YAMLError as err:
         raise yaml_error(path, err) from None
-    if key is not None:  # YAML keeps the last of two equal keys silently
-        raise FileFormatError(path, f"{key.value!r} is given twice", key.start_mark.line + 1)
+    refuse_duplicate_keys(root, path)
     if not isinstance(doc, Mapping):
         raise FileFormatError(path, "a world file must be a mapping (rooms, walls, doors, ...)")
     return _parse(_Reader(path), doc)
