@@ -149,19 +149,22 @@ class Driving(WorldMembers):
         return (f"my battery is too low to get to {name}: the way needs {need:.1f} %, "
                 f"I have {self.state.battery:.1f} %")
 
-    def way_out(self, room: str) -> tuple[str | None, str]:
+    def way_out(self, room: str) -> tuple[str, Plan] | str:
         """The room next to `room` (through a door or an opening) nearest by an open way,
-        and "" -- or None and why no way out is open ("the bedroom door is closed")."""
+        with the way to just past its doorway -- or why no way out is open ("the bedroom
+        door is closed")."""
         links = [(a, b) for a, b, _ in self.room_links()]
         rooms = sorted({b if a == room else a for a, b in links if room in (a, b)})
         if not rooms:
-            return None, f"{self.name(room)} has no way out"
-        ways = [(plan.length, r) for r in rooms for point in self.exit_points(room, r)
+            return f"{self.name(room)} has no way out"
+        ways = [(plan.length, r, plan) for r in rooms for point in self.exit_points(room, r)
                 if (plan := self.nav.plan(self.robot_position, point, self._closed,
                                           allow_closed=False)) is not None]
         if not ways:
-            return None, str(self._plan_to(rooms[0]))
-        return min(ways)[1], ""
+            why = self._plan_to(rooms[0])
+            return why if isinstance(why, str) else f"I can't find a way out of {self.name(room)}"
+        _, target, plan = min(ways, key=lambda way: (way[0], way[1]))
+        return target, plan
 
     def exit_points(self, room: str, next_room: str) -> list[Point]:
         """Just past each doorway from `room` into `next_room`: its waypoint on that side.
@@ -174,14 +177,18 @@ class Driving(WorldMembers):
 
     def start_leave(self, room: str) -> str | None:
         """Start driving out of `room`, just through the doorway nearest by an open way
-        into the room next to it; the reason when it cannot (nothing starts)."""
-        target, why = self.way_out(room)
-        if target is None:
-            return why
+        into the room next to it; the reason when it cannot (nothing starts: a battery
+        that cannot take it there, as for any drive)."""
+        way = self.way_out(room)
+        if isinstance(way, str):
+            return way
+        target, plan = way
+        if self.state.battery <= 0:
+            return "my battery is empty"
+        low = self._battery_for(plan, self.name(target))
+        if low is not None:
+            return low
         here = self.robot_position
-        plans = [plan for point in self.exit_points(room, target)
-                 if (plan := self.nav.plan(here, point, self._closed, False)) is not None]
-        plan = min(plans, key=lambda p: p.length)
         self.state.blocked_by = None
         points = list(plan.points) if len(plan.points) > 1 else [here, plan.points[-1]]
         self.motion = Motion(self.name(target), points, last_progress=self.time)

@@ -199,3 +199,14 @@ def test_a_copy_is_independent_of_the_original(apartment: World) -> None:
     run_tree(a, go("kitchen"), 60)
     assert a.robot_room == "kitchen" and b.robot_room == "hallway"
     assert b.time == 0 and b.robot_near() == "charging_dock"
+
+
+def test_leaving_a_room_the_battery_cannot_finish_is_not_started(world: World) -> None:
+    """leave_room drove on with 0.3 % (0.9 % needed) and stopped flat, "my battery is
+    empty": the check every other drive makes held for it too."""
+    world.state.battery = 0.3
+    start = world.robot_position
+    result = run_tree(world, action("leave_room", room="hallway"), 60)
+    assert result.failed is not None
+    assert result.failed.feedback.startswith("my battery is too low to get to the living room")
+    assert world.robot_position == start and world.battery == 0.3
