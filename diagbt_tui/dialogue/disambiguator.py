@@ -81,9 +81,10 @@ def _copy(state: _State) -> _State:
 
 
 def _restore(state: _State, saved: _State) -> None:
+    """Back to `saved`, but `changed` stays as it is: a branch that ran may have changed
+    a thing all the same (it only grows, so `saved`'s is part of it)."""
     state.holding, state.opened, state.seen, state.at = (
         saved.holding, set(saved.opened), set(saved.seen), saved.at)
-    state.changed |= saved.changed  # a branch that ran may have changed it all the same
 
 
 class _Stop(Exception):
