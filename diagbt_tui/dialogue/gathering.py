@@ -20,15 +20,25 @@ from diagbt_tui.language.entities import Entity
 PLACE_KINDS = ("furniture", "room")
 
 
+def room_now(thing: str, entities: Sequence[Entity], facts: Mapping[str, Any]) -> str | None:
+    """The room an object lies in now, by the place it lies on or in (an object's room in
+    `entities` may be the one it started in); None when the robot does not know, holds it
+    or handed it over."""
+    lies = (facts.get("objects") or {}).get(thing)
+    if not facts.get("known", {}).get(thing, True) or lies in (None, "robot", "user"):
+        return None
+    at = next((e for e in entities if e.id == lies), None)
+    return None if at is None else at.id if at.kind == "room" else at.room
+
+
 def things_at(place: Entity, entities: Sequence[Entity], facts: Mapping[str, Any]) -> list[str]:
-    """The objects the robot knows to be on or in `place` (a room: anywhere in it, not
+    """The objects the robot knows to be on or in `place` (a room: anywhere in it now, not
     held by the robot or the user), in the world's order."""
     where = facts["objects"]
     return [e.id for e in entities if e.kind == "object"
             and facts["known"].get(e.id, True)
             and (where.get(e.id) == place.id
-                 or (place.kind == "room" and e.room == place.id
-                     and where.get(e.id) not in ("robot", "user")))]
+                 or (place.kind == "room" and room_now(e.id, entities, facts) == place.id))]
 
 
 def everything_at(request: str, quantifiers: Sequence[str], entities: Sequence[Entity],

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.gathering import room_now
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
@@ -193,14 +194,8 @@ class PutRequests:
 
 
     def _room_it_lies_in(self, thing: str) -> str | None:
-        """The room an object lies in now (the entities' rooms are those of the start);
-        None when the robot does not know, holds it or handed it over."""
-        facts = self.facts()
-        lies = (facts.get("objects") or {}).get(thing)
-        if not facts.get("known", {}).get(thing, True) or lies in (None, "robot", "user"):
-            return None
-        at = next((e for e in self.entities if e.id == lies), None)
-        return None if at is None else at.id if at.kind == "room" else at.room
+        """`gathering.room_now` over the session's entities and the world's facts now."""
+        return room_now(thing, self.entities, self.facts())
 
 
 def steps_before(understood: Any) -> list[Node] | None:

@@ -42,3 +42,17 @@ def test_nothing_known_there_is_said_not_asked(session: Session) -> None:
 def test_everything_without_a_place_is_still_each_thing(session: Session) -> None:
     (reply,) = session.say("switch everything off")
     assert reply.kind == "tree", reply.text
+
+
+def test_a_room_holds_what_lies_in_it_now_not_what_started_there(session: Session) -> None:
+    """Put on the couch, the cup was still said to be in the kitchen (its room at the
+    start), and "bring me everything in the kitchen" fetched it from the living room."""
+    session.say("put the cup on the couch")
+    assert session.run_until_idle() and session.facts()["objects"]["cup"] == "couch"
+    (kitchen,) = session.say("what is in the kitchen?")
+    (living,) = session.say("what is in the living room?")
+    said = kitchen.text.lower(), living.text.lower()
+    assert "the cup" not in said[0] and "the cup" in said[1], said
+    (reply,) = session.say("bring me everything in the kitchen")
+    assert reply.kind == "tree", reply.text
+    assert "cup" not in _steps(session, "give") and "red_mug" in _steps(session, "give")
