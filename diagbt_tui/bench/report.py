@@ -187,8 +187,9 @@ def targets_table(mode: str, res: dict[str, Any], ceilings: dict[str, Any]) -> l
             if sum(p["n"] for p in shapes):
                 said += (f"; same wording with names as slots, same shape: "
                          f"{pct(_pooled(shapes, 'a'))} % of {sum(p['n'] for p in shapes)} pairs")
-            joint = exact_if_parsed_everywhere(res, ceilings, level)
-            if joint is not None and level in ("1", "all"):
+            joint = exact_if_parsed_everywhere(res, ceilings, level) \
+                if level in ("1", "all") else None
+            if joint is not None:
                 said += (f"; with parsed >= 99 % in every scenario, at most {pct(joint)} % "
                          "(a bound, not an estimate)")
             best = estimated_best(ceilings, level)
