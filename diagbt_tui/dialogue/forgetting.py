@@ -40,12 +40,11 @@ class SkillTalk:
         if self.phrases.is_word("skills_question", said):
             return [Reply("info", self._skills_taught())]
         text = normalise(said).rstrip(" ?!.")
-        for start in sorted(self.phrases.words.get("forget_skill", ()), key=len, reverse=True):
-            if text.startswith(start + " "):
-                return self._ask_forget(text[len(start):].strip(), said_how=True)
-        for start in self.phrases.words.get("forget", ()):
-            if text.startswith(start + " "):
-                return self._ask_forget(text[len(start):].strip(), said_how=False)
+        for kind in ("forget_skill", "forget"):  # the longest start first: "forget about"
+            for start in sorted(self.phrases.words.get(kind, ()), key=lambda w: (-len(w), w)):
+                if text.startswith(start + " "):
+                    return self._ask_forget(text[len(start):].strip(),
+                                            said_how=kind == "forget_skill")
         return None
 
     def _skills_taught(self) -> str:

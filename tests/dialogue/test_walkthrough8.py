@@ -84,7 +84,7 @@ def test_what_have_you_learned_lists_the_skills_taught(session: Session) -> None
 
 
 @pytest.mark.parametrize("said", ["forget how to make coffee", "forget make coffee",
-                                  "unlearn make coffee"])
+                                  "unlearn make coffee", "forget about make coffee"])
 def test_forget_how_to_a_taught_skill_asks_then_deletes_it(session: Session, said: str) -> None:
     """"forget make coffee" said "I'm not doing anything, so there is nothing to leave out"
     and the skill stayed."""
