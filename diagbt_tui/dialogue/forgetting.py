@@ -34,6 +34,12 @@ class SkillTalk:
         def _build_understander(self) -> None:
             raise NotImplementedError
 
+        def _is_instruction(self, text: str) -> bool:
+            raise NotImplementedError
+
+        def _take_as_new_task(self, text: str) -> list[Reply]:
+            raise NotImplementedError
+
     def _skill_talk(self, said: str) -> list[Reply] | None:
         """The reply to "what have you learned?" or "forget how to ..."; None for other
         words (a "forget the cup" that names no taught skill is left to the merge rules)."""
@@ -86,7 +92,8 @@ class SkillTalk:
         return str(skill.description or name.replace("_", " "))
 
     def _forget_answer(self, pending: Pending, text: str) -> list[Reply]:
-        """"Shall I forget how to make coffee?": yes deletes the skill, no keeps it."""
+        """"Shall I forget how to make coffee?": yes deletes the skill, no keeps it, a new
+        instruction keeps it and is done."""
         skill = self._said_skill(pending.about)
         if self.phrases.starts_with_word("yes", text):
             self.pending = None
@@ -105,4 +112,6 @@ class SkillTalk:
         if self.phrases.starts_with_word("no", text):
             self.pending = None
             return [Reply("info", self.phrases.say("forget_kept", skill=skill))]
+        if self._is_instruction(text):  # moved on, as from any yes-or-no question
+            return self._take_as_new_task(text)
         return [yes_no(self.phrases.say("yes_no"))]
