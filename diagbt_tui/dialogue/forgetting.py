@@ -34,18 +34,23 @@ class SkillTalk:
         def _build_understander(self) -> None:
             raise NotImplementedError
 
+        def _is_instruction(self, text: str) -> bool:
+            raise NotImplementedError
+
+        def _take_as_new_task(self, text: str) -> list[Reply]:
+            raise NotImplementedError
+
     def _skill_talk(self, said: str) -> list[Reply] | None:
         """The reply to "what have you learned?" or "forget how to ..."; None for other
         words (a "forget the cup" that names no taught skill is left to the merge rules)."""
         if self.phrases.is_word("skills_question", said):
             return [Reply("info", self._skills_taught())]
         text = normalise(said).rstrip(" ?!.")
-        for start in sorted(self.phrases.words.get("forget_skill", ()), key=len, reverse=True):
-            if text.startswith(start + " "):
-                return self._ask_forget(text[len(start):].strip(), said_how=True)
-        for start in self.phrases.words.get("forget", ()):
-            if text.startswith(start + " "):
-                return self._ask_forget(text[len(start):].strip(), said_how=False)
+        for kind in ("forget_skill", "forget"):  # the longest start first: "forget about"
+            for start in sorted(self.phrases.words.get(kind, ()), key=lambda w: (-len(w), w)):
+                if text.startswith(start + " "):
+                    return self._ask_forget(text[len(start):].strip(),
+                                            said_how=kind == "forget_skill")
         return None
 
     def _skills_taught(self) -> str:
@@ -87,7 +92,8 @@ class SkillTalk:
         return str(skill.description or name.replace("_", " "))
 
     def _forget_answer(self, pending: Pending, text: str) -> list[Reply]:
-        """"Shall I forget how to make coffee?": yes deletes the skill, no keeps it."""
+        """"Shall I forget how to make coffee?": yes deletes the skill, no keeps it, a new
+        instruction keeps it and is done."""
         skill = self._said_skill(pending.about)
         if self.phrases.starts_with_word("yes", text):
             self.pending = None
@@ -106,4 +112,6 @@ class SkillTalk:
         if self.phrases.starts_with_word("no", text):
             self.pending = None
             return [Reply("info", self.phrases.say("forget_kept", skill=skill))]
+        if self._is_instruction(text):  # moved on, as from any yes-or-no question
+            return self._take_as_new_task(text)
         return [yes_no(self.phrases.say("yes_no"))]
