@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
+from diagbt_tui.dialogue.gathering import room_of
 from diagbt_tui.dialogue.pending import Pending, yes_no
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.putting import steps_before
@@ -130,8 +131,7 @@ class AskingTheUser:
         if before is None:
             return None
         _, spot = self.disambiguator.after(before)
-        entity = by_id.get(spot)
-        room = (spot if entity.kind == "room" else entity.room) if entity is not None else None
+        room = room_of(spot, self.entities)
         if room is None and not before:
             room = str(self.facts().get("robot_room") or "") or None
         return room

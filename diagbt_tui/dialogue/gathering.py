@@ -20,6 +20,12 @@ from diagbt_tui.language.entities import Entity
 PLACE_KINDS = ("furniture", "room")
 
 
+def room_of(place: str | None, entities: Sequence[Entity]) -> str | None:
+    """The room a place is in (a room is its own); None for no place or one in no room."""
+    at = next((e for e in entities if e.id == place), None)
+    return None if at is None else at.id if at.kind == "room" else at.room
+
+
 def room_now(thing: str, entities: Sequence[Entity], facts: Mapping[str, Any]) -> str | None:
     """The room an object lies in now, by the place it lies on or in (an object's room in
     `entities` may be the one it started in); None when the robot does not know, holds it
@@ -27,8 +33,7 @@ def room_now(thing: str, entities: Sequence[Entity], facts: Mapping[str, Any]) -
     lies = (facts.get("objects") or {}).get(thing)
     if not facts.get("known", {}).get(thing, True) or lies in (None, "robot", "user"):
         return None
-    at = next((e for e in entities if e.id == lies), None)
-    return None if at is None else at.id if at.kind == "room" else at.room
+    return room_of(lies, entities)
 
 
 def things_at(place: Entity, entities: Sequence[Entity], facts: Mapping[str, Any]) -> list[str]:
@@ -47,12 +52,14 @@ def everything_at(request: str, quantifiers: Sequence[str], entities: Sequence[E
     """`request` with "everything on <place>" replaced by the things there ("the red mug
     and the cup"), and None for the place; ("", place) when nothing is there; None when
     the request says no such thing or names no place right after it."""
+    if not quantifiers:
+        return None
     words = "|".join(re.escape(q) for q in sorted(quantifiers, key=len, reverse=True))
     m = re.search(rf"\b(?:{words}) (?:that is |that's |which is )?(?:on|in|inside|at|from|off) ",
                   request)
-    if not words or m is None:
+    if m is None:
         return None
-    after = [(s, e, ent) for s, e, ent in mentions(request[m.end():], entities)]
+    after = mentions(request[m.end():], entities)
     if not after or after[0][0] > len("the ") or after[0][2].kind not in PLACE_KINDS:
         return None
     _, end, place = after[0]

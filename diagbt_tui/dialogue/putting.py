@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
-from diagbt_tui.dialogue.gathering import room_now
+from diagbt_tui.dialogue.gathering import room_now, room_of
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
@@ -172,7 +172,6 @@ class PutRequests:
         said = resolve.substitute(request, about, f"put {thing} {where} {self._name_of(entity.id)}")
         return None if said == request else self._new_task(said)
 
-
     def _on_the_floor(self, request: str, about: str, held: str | None,
                       spot: str) -> list[Reply] | None:
         """"put the cup on the floor" (`floor` words): down in a room -- the one the robot
@@ -181,21 +180,15 @@ class PutRequests:
         cup"); None when no room is known."""
         named = [e for _, _, e in mentions(request, self.entities) if e.kind == "object"]
         thing = named[0] if len(named) == 1 else None
-        at = next((e for e in self.entities if e.id == spot), None)
-        room = (at.id if at.kind == "room" else at.room) if at is not None else None
+        room = room_of(spot, self.entities)
         if thing is not None and thing.id != held:
-            room = self._room_it_lies_in(thing.id)
+            room = room_now(thing.id, self.entities, self.facts())
         if room is None:
             return None
         place = f"in {self._name_of(room)}"
         said, count = re.subn(rf"\b(?:on|onto|on to|to|in|into|down on) {re.escape(about)}\b",
                               place, request, count=1)
         return self._new_task(said) if count else None
-
-
-    def _room_it_lies_in(self, thing: str) -> str | None:
-        """`gathering.room_now` over the session's entities and the world's facts now."""
-        return room_now(thing, self.entities, self.facts())
 
 
 def steps_before(understood: Any) -> list[Node] | None:
