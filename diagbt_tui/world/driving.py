@@ -188,10 +188,7 @@ class Driving(WorldMembers):
         low = self._battery_for(plan, self.name(target))
         if low is not None:
             return low
-        here = self.robot_position
-        self.state.blocked_by = None
-        points = list(plan.points) if len(plan.points) > 1 else [here, plan.points[-1]]
-        self.motion = Motion(self.name(target), points, last_progress=self.time)
+        self._drive_along(plan, self.name(target))
         return None
 
     def start_go_to(self, target: str) -> str | None:
@@ -203,12 +200,17 @@ class Driving(WorldMembers):
         if isinstance(plan, str):
             return plan
         _, face, name = self.goal_point(self.resolve(target))
+        self._drive_along(plan, name, face)
+        return None
+
+    def _drive_along(self, plan: Plan, name: str, face: Point | None = None) -> None:
+        """Start the motion along `plan` to the place called `name` (at least two points:
+        a plan of one means the robot is there already)."""
         self.state.blocked_by = None
         points = list(plan.points)
         if len(points) < 2:  # already there
             points = [self.robot_position, points[-1] if points else self.robot_position]
         self.motion = Motion(name, points, face=face, last_progress=self.time)
-        return None
 
     def start_spin(self, radians: float = 2 * math.pi) -> None:
         """Turn on the spot (look around)."""
