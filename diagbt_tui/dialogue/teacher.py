@@ -492,8 +492,7 @@ class Teacher:
         """The request to run once taught, with a thing its words share with others named
         as the steps used it: "set the table" after "put the plate on the kitchen table"
         runs "set the kitchen table" (it asked "Which table do you mean?" right after)."""
-        used = {str(v) for step in lesson.steps for leaf in step.leaves()
-                for v in leaf.arg_map.values()}
+        used = _used_values(lesson)
         text = lesson.request
         for start, end, _ in reversed(mentions(text, self.entities)):
             words = text[start:end].lower()
@@ -578,13 +577,18 @@ def abstract(clause: str, entities: Sequence[Entity]) -> tuple[str, list[Param],
     return "_".join(words[:4])[:NAME_CHARS].rstrip("_") or "task", params, binding
 
 
+def _used_values(lesson: Lesson) -> set[str]:
+    """Every argument the lesson's steps so far give, as text ("{object}" for a parameter)."""
+    return {str(v) for step in lesson.steps for leaf in step.leaves()
+            for v in leaf.arg_map.values()}
+
+
 def _keep_chosen(lesson: Lesson, named: Sequence[str], entities: Sequence[Entity]) -> None:
     """Bind a parameter to the thing a step chose among those the lesson's words fit:
     "clean the mug" (the red mug or the blue one), then "pick up the blue mug" makes the
     blue mug the parameter's example, so "clean the red mug" later picks up the red one.
     Only while no step has used the parameter yet ("pick it up" took the first one)."""
-    used = {str(v) for step in lesson.steps for leaf in step.leaves()
-            for v in leaf.arg_map.values()}
+    used = _used_values(lesson)
     for start, end, entity in mentions(lesson.clause, entities):
         param = lesson.binding.get(entity.id)
         if param is None or "{" + param + "}" in used:
