@@ -340,11 +340,14 @@ def load_layout(name_or_path: str | Path = "apartment") -> Layout:
         known = ", ".join(sorted(p.stem for p in paths.worlds_dir().glob("*.yaml"))) or "none"
         raise FileFormatError(path, f"no such world file (the worlds: {known})")
     text = read_text(path, regular=True)  # binary, not UTF-8, a directory: one clear error
+    loader = _Loader(text)  # composed once: the data, and the nodes the key check reads
     try:
-        doc = yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = loader.get_single_node()
+        doc = loader.construct_document(root) if root is not None else None
     except yaml.YAMLError as err:
         raise yaml_error(path, err) from None
+    finally:
+        loader.dispose()
     refuse_duplicate_keys(root, path)
     if not isinstance(doc, Mapping):
         raise FileFormatError(path, "a world file must be a mapping (rooms, walls, doors, ...)")
