@@ -30,7 +30,7 @@ from diagbt_tui.bench.context import DialogueContext
 from diagbt_tui.bench.mdibt_data import SCENARIOS, Pair, Scenario, load_scenario
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.errors import DiagbtError
-from diagbt_tui.language.rules import Match, RuleMemory
+from diagbt_tui.learning.rules import Match, RuleMemory
 from diagbt_tui.memory.skill import Skill
 
 log = logging.getLogger(__name__)

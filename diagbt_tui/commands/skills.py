@@ -10,13 +10,13 @@ HELP = "the skill memory: list, show, check, rm, import, export, graph, import-d
 
 #: action -> module (under diagbt_tui) that implements it
 ACTIONS = {
-    "list": "memory.cli",
-    "show": "memory.cli",
-    "check": "memory.cli",
-    "rm": "memory.cli",
-    "import": "memory.cli",
-    "export": "memory.cli",
-    "graph": "memory.cli",
+    "list": "commands.skill_actions",
+    "show": "commands.skill_actions",
+    "check": "commands.skill_actions",
+    "rm": "commands.skill_actions",
+    "import": "commands.skill_actions",
+    "export": "commands.skill_actions",
+    "graph": "commands.skill_actions",
     "import-diagbt": "bench.diagbt_import",
 }
 

@@ -186,8 +186,8 @@ def save_transcript(session: Any, path: Path) -> None:
 def export_skills(session: Any, path: Path) -> int:
     """Write every learned skill as one BT.CPP XML file; return how many."""
     from diagbt_tui.atomic import atomic_write_text
+    from diagbt_tui.commands.skill_actions import export_btcpp
     from diagbt_tui.errors import DiagbtError
-    from diagbt_tui.memory.cli import export_btcpp
 
     learned = list(session.store.learned())
     if not learned:

@@ -7,8 +7,8 @@ import pytest
 from diagbt_tui.bench.context import DialogueContext
 from diagbt_tui.bt.spec import action, fallback, parallel, sequence
 from diagbt_tui.language.encoder import shared_encoder
-from diagbt_tui.language.rules import RuleMemory
-from diagbt_tui.language.structure import description
+from diagbt_tui.learning.rules import RuleMemory
+from diagbt_tui.learning.structure import description
 from diagbt_tui.memory.skill import Skill
 
 

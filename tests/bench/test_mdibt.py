@@ -21,7 +21,7 @@ from diagbt_tui.bench.protocols import run_protocol
 from diagbt_tui.bt.spec import NodeType, action, condition, fallback, parallel, sequence
 from diagbt_tui.cli import main
 from diagbt_tui.language.encoder import shared_encoder
-from diagbt_tui.language.rules import RuleMemory
+from diagbt_tui.learning.rules import RuleMemory
 from diagbt_tui.memory.store import SkillStore
 
 CAPS = Capabilities(actions=frozenset({"prepare_food", "assembly"}),

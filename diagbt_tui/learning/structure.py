@@ -19,7 +19,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from diagbt_tui.bt.spec import Node
-from diagbt_tui.language.clauses import clauses_of
+from diagbt_tui.learning.clauses import clauses_of
 
 #: Words that name a controller, and the node type each stands for.
 CONTROLLER_WORDS = {

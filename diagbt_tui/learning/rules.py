@@ -39,8 +39,9 @@ import numpy as np
 
 from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.errors import FileFormatError
-from diagbt_tui.language.clause_model import ClauseModel, training_set
-from diagbt_tui.language.clauses import (
+from diagbt_tui.language.encoder import Encoder
+from diagbt_tui.learning.clause_model import ClauseModel, training_set
+from diagbt_tui.learning.clauses import (
     clauses_of,
     gist_of,
     is_modifier,
@@ -48,10 +49,9 @@ from diagbt_tui.language.clauses import (
     plain_template,
     split_template,
 )
-from diagbt_tui.language.dropped import DroppedClauses, without
-from diagbt_tui.language.encoder import Encoder
-from diagbt_tui.language.rule import Rule
-from diagbt_tui.language.structure import (
+from diagbt_tui.learning.dropped import DroppedClauses, without
+from diagbt_tui.learning.rule import Rule
+from diagbt_tui.learning.structure import (
     WORD_RE,
     bind_controllers,
     declared_controller,

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from diagbt_tui.errors import FileFormatError
-from diagbt_tui.language.dropped import without
-from diagbt_tui.language.rules import RuleMemory
+from diagbt_tui.learning.dropped import without
+from diagbt_tui.learning.rules import RuleMemory
 
 
 def test_a_left_out_clause_takes_the_connector_said_before_it_along():
