@@ -164,6 +164,17 @@ def _check_skills(session: Session, want: Any) -> list[str]:
         count = len(session.store.problems)
         if count != int(want["problems"]):
             out.append(f"{count} unreadable skill file(s), expected {want['problems']}")
+    for name, params in (want.get("params") or {}).items():
+        skill = session.store.get(name)
+        have_params = [p.name for p in skill.params] if skill else None
+        if have_params != list(params or []):
+            out.append(f"skill {name!r} has parameters {have_params}, expected {params}")
+    for name, leaves in (want.get("leaves") or {}).items():
+        skill = session.store.get(name)
+        have_leaves = ([leaf.describe() for leaf in skill.tree.leaves()]
+                       if skill is not None and skill.tree is not None else None)
+        if have_leaves != list(leaves or []):
+            out.append(f"skill {name!r} has steps {have_leaves}, expected {leaves}")
     for name, phrases in (want.get("synonyms") or {}).items():
         skill = session.store.get(name)
         have = {s.lower() for s in (skill.synonyms if skill else ())}

@@ -78,7 +78,8 @@ class Lesson:
     depth: int = 0
     steps: list[Node] = field(default_factory=list)
     texts: list[str] = field(default_factory=list)
-    state: str = "steps"  # steps | confirm | similar
+    state: str = "steps"  # steps | confirm | which_step | similar
+    fixing: int | None = None  # "which step is wrong?" "2": the step to say again
     similar_to: str | None = None
     waiting_step: str | None = None  # the parent step a nested lesson is for
     after: list[str] = field(default_factory=list)  # the parent's steps said after that one
@@ -89,6 +90,12 @@ class Lesson:
     @property
     def what(self) -> str:
         return you_form(self.clause)
+
+    @property
+    def used_params(self) -> list[Param]:
+        """The parameters the steps use: only these are the saved skill's."""
+        used = _used_values(self)
+        return [p for p in self.params if "{" + p.name + "}" in used]
 
 
 @dataclass(frozen=True)
@@ -168,6 +175,8 @@ class Teacher:
             return self._confirm(text)
         if lesson.state == "similar":
             return self._similar(text)
+        if lesson.state == "which_step":
+            return self._which_step(text)
         return self._steps(text)
 
     def _steps(self, text: str) -> TeachReply:
@@ -229,6 +238,7 @@ class Teacher:
         else:
             return None
         self.lesson.state, self.lesson.refused = "steps", False
+        self.lesson.it = _it_after(self.lesson, len(self.lesson.steps), self.entities)
         return TeachReply(self.phrases.say("teach_took_back", step=you_form(step)))
 
     def _dont_know(self) -> TeachReply:
@@ -244,14 +254,41 @@ class Teacher:
         return TeachReply(self.phrases.say("teach_cancelled"), "cancelled")
 
     def _fix_step(self, number: int, text: str, read_back: bool) -> TeachReply:
-        """Replace step `number` (1-based) with `text`; then read the list back or ask for more."""
-        count = len(self.lesson.steps)
+        """Replace step `number` (1-based) with `text`, read again every later step that
+        says "it" (it may now be another thing), and say the changed steps; then read the
+        list back or ask for more: "pick up the book", "put it on the shelf", "step 1 is
+        pick up the remote" -> step 2 puts the remote on the shelf."""
+        lesson = self.lesson
+        count = len(lesson.steps)
         if not 1 <= number <= count:
             return TeachReply(self.phrases.say("teach_no_such_step", number=number, count=count))
+        lesson.it = _it_after(lesson, number - 1, self.entities)
         problem = self._add_step(text, at=number - 1)
         if problem is not None:
             return problem
-        return TeachReply(self._readback() if read_back else self.phrases.say("teach_more"))
+        changed = [(number, self._with_it(lesson.texts[number - 1], lesson))]
+        for index in range(number, count):
+            said = lesson.texts[index]
+            if _IT.search(said.lower()) and ";" not in said:
+                before = lesson.steps[index]
+                problem = self._add_step(said, at=index)
+                if problem is not None:
+                    return problem
+                if lesson.steps[index] != before:
+                    changed.append((index + 1, self._with_it(said, lesson)))
+            else:
+                lesson.it = _it_after(lesson, index + 1, self.entities)
+        lesson.state = "confirm" if read_back else "steps"
+        fixed = " ".join(self.phrases.say("teach_step_now", number=n, step=you_form(t))
+                         for n, t in changed)
+        rest = self._readback() if read_back else self.phrases.say("teach_more")
+        return TeachReply(f"{fixed} {rest}")
+
+    def _with_it(self, said: str, lesson: Lesson) -> str:
+        """A step's words with "it" named: "put it on the shelf" -> "put the remote on
+        the shelf" (when the remote is what "it" is now)."""
+        thing = next((e for e in self.entities if e.id == lesson.it), None)
+        return said if thing is None else _IT.sub(f"the {thing.name}", said, count=1)
 
     def _add_steps(self, steps: list[str]) -> TeachReply | None:
         """Add steps in order; stop at the first that needs a question (a nested lesson
@@ -387,9 +424,12 @@ class Teacher:
 
     # --- confirming ----------------------------------------------------------------------
     def _readback(self) -> str:
+        """The steps numbered, under the skill's settled name and parameters."""
         lesson = self.lesson
+        settle(lesson, self.entities, {s.name for s in self.skills()})
         said = [you_form(t) for t in lesson.texts]
-        return self.phrases.say("teach_readback", what=lesson.what, steps=numbered(said))
+        return self.phrases.say("teach_readback", what=in_words(lesson, self.entities),
+                                steps=numbered(said))
 
     def _confirm(self, text: str) -> TeachReply:
         fix = _FIX.match(text.strip().lower().rstrip(".!")) or _FIX.match(normalise(text))
@@ -398,8 +438,34 @@ class Teacher:
         if self.phrases.is_word("yes", text):
             return self._check_novelty()
         if self.phrases.starts_with_word("no", text):
+            self.lesson.state = "which_step"
             return TeachReply(self.phrases.say("teach_which_step"))
         return TeachReply(self.phrases.say("yes_no"))
+
+    def _which_step(self, text: str) -> TeachReply:
+        """After "no" at the read-back: "step 2 is ..." fixes that step; "2" asks what
+        step 2 should be, and the next answer is that step; "yes" (it was right after all)
+        saves, as at the read-back."""
+        lesson = self.lesson
+        said = normalise(text)
+        fix = _FIX.match(text.strip().lower().rstrip(".!")) or _FIX.match(said)
+        if fix:
+            return self._fix_step(int(fix.group("n")), fix.group("text").strip(), True)
+        number = re.fullmatch(r"(?:step\s+)?(?:number\s+)?(\d+)", said)
+        if number and lesson.fixing is None:
+            count = len(lesson.steps)
+            if not 1 <= int(number.group(1)) <= count:
+                return TeachReply(self.phrases.say("teach_no_such_step",
+                                                   number=int(number.group(1)), count=count))
+            lesson.fixing = int(number.group(1))
+            return TeachReply(self.phrases.say("teach_step_again", number=lesson.fixing))
+        if lesson.fixing is not None:
+            at, lesson.fixing = lesson.fixing, None
+            return self._fix_step(at, text.strip(), True)
+        if self.phrases.is_word("yes", text):
+            lesson.state = "confirm"
+            return self._check_novelty()
+        return TeachReply(self.phrases.say("teach_which_step"))
 
     def _check_novelty(self) -> TeachReply:
         lesson = self.lesson
@@ -451,7 +517,7 @@ class Teacher:
         skill = Skill(
             name=lesson.name,
             kind="skill",
-            params=tuple(lesson.params),
+            params=tuple(lesson.used_params),
             description=describe_lesson(lesson),
             synonyms=(verb,),
             examples=(lesson.clause,),
@@ -489,16 +555,16 @@ class Teacher:
         return self._save_failed(reason)
 
     def _as_taught(self, lesson: Lesson) -> str:
-        """The request to run once taught, with a thing its words share with others named
-        as the steps used it: "set the table" after "put the plate on the kitchen table"
-        runs "set the kitchen table" (it asked "Which table do you mean?" right after)."""
-        used = _used_values(lesson)
+        """The request to run once taught, with a parameter's thing named as the steps
+        chose it among those its words fit: "clean the mug" taught with the blue mug runs
+        "clean the blue mug". A thing that is no parameter stays as said ("set the
+        table")."""
+        kept = {p.name for p in lesson.used_params}
         text = lesson.request
         for start, end, _ in reversed(mentions(text, self.entities)):
             words = text[start:end].lower()
             sharing = [e for e in self.entities if words in e.words()]
-            meant = [e for e in sharing if e.id in used
-                     or "{" + lesson.binding.get(e.id, "") + "}" in used]
+            meant = [e for e in sharing if lesson.binding.get(e.id) in kept]
             if len(sharing) > 1 and len(meant) == 1 and words != meant[0].name:
                 text = text[:start] + meant[0].name + text[end:]
         return text
@@ -560,21 +626,105 @@ NAME_CHARS = 60  # a learned skill's name is its file's name: far below a file s
 
 
 def abstract(clause: str, entities: Sequence[Entity]) -> tuple[str, list[Param], dict[str, str]]:
-    """Name, parameters and entity -> parameter binding of the skill `clause` teaches."""
-    found = mentions(clause, entities)
+    """Name, parameters and entity -> parameter binding of the skill `clause` teaches,
+    before its steps are known: "find my phone" -> `find`, `object`, {phone: object}.
+
+    A parameter may come from a thing, room or door the clause names, or a piece of
+    furniture it names so that only one fits ("set the kitchen table"); the person
+    ("make me a coffee") and furniture named by a word several share ("set the table")
+    are no parameter. `settle` later keeps only the parameters the steps use."""
     params: list[Param] = []
     binding: dict[str, str] = {}
-    text = clause.lower()
-    for start, end, _entity in reversed(found):
-        text = text[:start] + " " + text[end:]
-    for _, _, entity in found:
+    for start, end, entity in mentions(clause, entities):
+        if not _may_be_param(clause[start:end], entity, entities) or entity.id in binding:
+            continue
         kind = entity.kind if entity.kind in ("room", "object", "door") else "place"
         name = kind if kind not in {p.name for p in params} else f"{kind}{len(params) + 1}"
-        if entity.id not in binding:
-            binding[entity.id] = name
-            params.append(Param(name, kind))
-    words = [w for w in re.findall(r"[a-z]+", text) if w not in _STOP_WORDS]
-    return "_".join(words[:4])[:NAME_CHARS].rstrip("_") or "task", params, binding
+        binding[entity.id] = name
+        params.append(Param(name, kind))
+    return skill_name(clause, entities, set(binding)), params, binding
+
+
+def _may_be_param(said: str, entity: Entity, entities: Sequence[Entity]) -> bool:
+    """Whether `entity`, named by the words `said`, can become a parameter (see `abstract`)."""
+    if entity.kind == "user":
+        return False
+    if entity.kind in ("room", "object", "door"):
+        return True
+    words = said.lower()
+    return not any(other.id != entity.id and words in other.words() for other in entities)
+
+
+def skill_name(clause: str, entities: Sequence[Entity], params: set[str]) -> str:
+    """The skill's name: the clause's verb phrase without the things that are its
+    parameters (`params`, entity ids, or words one of them is called by) or the person; another thing it names stays, with
+    its "the": "find my phone" -> find, "set the table" -> set_the_table, "make me a
+    coffee" -> make_coffee."""
+    text = clause.lower()
+    words: list[str] = []
+    at = 0
+    bound = [e for e in entities if e.id in params]
+    for start, end, entity in mentions(clause, entities):
+        plain = re.findall(r"[a-z]+", text[at:start])
+        is_param = entity.id in params or any(text[start:end] in e.words() for e in bound)
+        if not is_param and entity.kind != "user":
+            ends_in_the = bool(plain) and plain[-1] == "the"
+            words += [w for w in plain if w not in _STOP_WORDS] + (["the"] if ends_in_the else [])
+            words += [w for w in re.findall(r"[a-z]+", text[start:end])
+                      if w == "the" or w not in _STOP_WORDS]
+        else:
+            words += [w for w in plain if w not in _STOP_WORDS]
+        at = end
+    words += [w for w in re.findall(r"[a-z]+", text[at:]) if w not in _STOP_WORDS]
+    words = [w for w in words if w not in _PRONOUN_WORDS]  # "it" is the parameter
+    return "_".join(words)[:NAME_CHARS].rstrip("_") or "task"
+
+
+def settle(lesson: Lesson, entities: Sequence[Entity], taken: set[str]) -> None:
+    """Name the skill by the parameters its steps use (`Lesson.used_params`): "make me a
+    coffee" whose steps name nobody is `make_coffee`, "get ready for bed" whose steps do
+    not use the bed is `get_ready_for_bed`. A new version of a learned skill keeps its
+    name."""
+    if lesson.replaces:
+        return
+    kept = {p.name for p in lesson.used_params}
+    params = {e for e, n in lesson.binding.items() if n in kept}
+    name = skill_name(lesson.clause, entities, params)
+    lesson.name = name if name not in taken else next(_free_names(name, taken))
+
+
+_PARAM_WORDS = {"object": "something", "place": "somewhere", "room": "a room",
+                "door": "a door"}
+_DETERMINER = re.compile(r"\b(?:the|my|a|an|your|this|that|our)\s+$")
+
+
+def in_words(lesson: Lesson, entities: Sequence[Entity]) -> str:
+    """The skill as the read-back says it: the request with each parameter in words,
+    "find my phone" -> "find something", "search the whole house for it" (it being the
+    parameter) -> "search the whole house for something"; what is no parameter stays
+    as said ("set the table", "make you a coffee")."""
+    kept = {p.name: p.type for p in lesson.used_params}
+    text = lesson.clause.strip().rstrip(".!?")
+    found = mentions(text, entities)
+    for start, end, entity in reversed(found):
+        param = _param_of(text[start:end].lower(), entity, lesson, entities)
+        if param in kept:
+            head = _DETERMINER.sub("", text[:start])
+            text = head + _PARAM_WORDS.get(kept.pop(param), "something") + text[end:]
+    for kind in kept.values():  # a parameter said as "it": the parent's thing
+        text = _IT.sub(_PARAM_WORDS.get(kind, "something"), text, count=1)
+    return you_form(text)
+
+
+def _param_of(said: str, entity: Entity, lesson: Lesson,
+              entities: Sequence[Entity]) -> str | None:
+    """The parameter a mention of `entity` (by the words `said`) stands for, if any:
+    its own, or that of the bound thing the same words name ("the mug": the blue mug
+    the steps chose)."""
+    if entity.id in lesson.binding:
+        return lesson.binding[entity.id]
+    return next((name for e in entities if e.id in lesson.binding and said in e.words()
+                 for name in (lesson.binding[e.id],)), None)
 
 
 def _used_values(lesson: Lesson) -> set[str]:
@@ -622,6 +772,21 @@ def _free_names(base: str, taken: set[str]) -> Iterator[str]:
         n += 1
 
 
+def _it_after(lesson: Lesson, count: int, entities: Sequence[Entity]) -> str | None:
+    """What "it" is after the lesson's first `count` steps: the last thing they name
+    (a parameter stands for its bound thing); None when they name none."""
+    things = {e.id for e in entities if e.kind == "object"}
+    bound = {"{" + name + "}": entity for entity, name in lesson.binding.items()}
+    it: str | None = None
+    for step in lesson.steps[:count]:
+        for leaf in step.leaves():
+            for value in leaf.arg_map.values():
+                value = bound.get(str(value), value)
+                if isinstance(value, str) and value in things:
+                    it = value
+    return it
+
+
 def _inherit_it(child: Lesson, parent: Lesson) -> None:
     """A nested lesson whose step says "it" ("search the whole house for it") and names
     nothing is about the parent's thing: it takes the parent's parameter, so its own
@@ -637,13 +802,15 @@ def _inherit_it(child: Lesson, parent: Lesson) -> None:
 def describe_lesson(lesson: Lesson) -> str:
     """One line saying what the skill does: "find an object"."""
     verb = lesson.name.replace("_", " ")
-    nouns = " ".join(f"a {p.type}" if p.type != "object" else "an object" for p in lesson.params)
+    nouns = " ".join(f"a {p.type}" if p.type != "object" else "an object"
+                     for p in lesson.used_params)
     return f"{verb} {nouns}".strip()
 
 
 def _synonym_phrase(lesson: Lesson) -> str:
     """The words to record for an existing skill: the whole clause when it names nothing."""
-    return lesson.clause.strip().lower() if not lesson.params else lesson.name.replace("_", " ")
+    return (lesson.clause.strip().lower() if not lesson.used_params
+            else lesson.name.replace("_", " "))
 
 
 def skill_text(skill: Skill) -> str:

@@ -488,6 +488,8 @@ class Grounder:
                 continue  # "lock" is not "unlock", however near they embed
             if self._other_verb(toks[0], owner):
                 continue  # "turn around" is not "steer around", "move" not "wait"
+            if skill.is_learned and not self._says_learned(toks, skill):
+                continue  # "clean the mug" is no reading of a taught "tidy up"
             if sims[row] > best.get(owner, (-2.0, 0))[0]:
                 best[owner] = (float(sims[row]), row)
         ranked = sorted(best.items(), key=lambda kv: -kv[1][0])
@@ -505,6 +507,26 @@ class Grounder:
             out.append(self._fill(clause, toks, skill, frozenset(), by, round(score, 3), refs,
                                   negated, negation))
         return out
+
+    def _says_learned(self, toks: Sequence[str], skill: Skill) -> bool:
+        """Whether a clause says a learned skill by its own words: the verb phrase of
+        one of its texts (name, synonyms, examples; without the things they name and
+        stop words) starts the clause's, and each of its other words is in the clause:
+        "make a coffee" says `make_coffee`, "clean the mug" does not say `tidy_up`."""
+        said = self._verb_words(toks)
+        if not said:
+            return False
+        for text in (skill.name.replace("_", " "), *skill.synonyms, *skill.examples):
+            own = self._verb_words(tokens(text))
+            if own and _verb_eq(said[0], own[0]) and set(own[1:]) <= set(said[1:]):
+                return True
+        return False
+
+    def _verb_words(self, toks: Sequence[str]) -> list[str]:
+        """A clause's words without the things it names and stop words."""
+        covered = {i for m in self.index.mentions(list(toks), frozenset())
+                   for i in range(m.start, m.end)}
+        return [t for i, t in enumerate(toks) if i not in covered and t not in self.stop]
 
     def _other_verb(self, said: str, owner: int) -> bool:
         """Whether `said` is a verb the grammar knows (`words: verbs`) that other skills

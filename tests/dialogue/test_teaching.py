@@ -19,7 +19,7 @@ def learned(session: Session) -> set[str]:
 def test_done_at_the_end_of_a_list_of_steps_ends_the_list(session: Session) -> None:
     session.say("find my phone")
     (reply,) = session.say("go to each room and look for it, then pick it up, done")
-    assert reply.text == ("To find your phone, I'll: 1. go to each room and look for it "
+    assert reply.text == ("To find something, I'll: 1. go to each room and look for it "
                           "2. pick it up. Is that right?")
     assert [r.kind for r in session.say("yes")] == ["confirm", "tree"]
     assert learned(session) == {"find"}
@@ -222,8 +222,8 @@ def test_it_in_a_step_is_the_thing_the_step_before_named(session: Session) -> No
     for text in ("hide my phone", "go to the bedroom", "pick up the pillow",
                  "put it on the bed", "done", "yes"):
         session.say(text)
-    hide = session.store.get("hide")
-    assert hide is not None and hide.tree is not None
+    hide = session.store.get("hide_phone")  # the steps never use the phone: no parameter
+    assert hide is not None and hide.tree is not None and hide.params == ()
     places = [leaf.arg_map for leaf in hide.tree.leaves() if leaf.name == "place"]
     assert places == [{"object": "pillow", "target": "bed"}]
 

@@ -248,6 +248,6 @@ def test_a_task_just_taught_runs_with_the_thing_its_steps_used(session: Session)
     replies = session.say("yes")
     assert [(r.kind, r.text) for r in replies] == [
         ("confirm", "Thanks, now I know how to set the table."),
-        ("tree", "I'll set the kitchen table.")]
+        ("tree", "I'll set the table.")]
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["plate"] == "kitchen_table"

@@ -39,4 +39,4 @@ turns:
       reply: {kind: question, contains: "1. put the pillow on the couch. Is that right?"}
   - user: "yes"
   - expect:
-      skills: {has: [tidy_up]}
+      skills: {has: [tidy_up_the_living_room]}

@@ -18,7 +18,7 @@ turns:
       reply: {kind: question, contains: "What next"}
   - user: done
   - expect:
-      reply: {kind: question, contains: ["search the whole house for it", "1. go to each room and look for it"]}
+      reply: {kind: question, contains: ["search the whole house for something", "1. go to each room and look for it"]}
   - user: yes
   - expect:
       reply: {kind: question, contains: "Back to find your phone"}
