@@ -16,11 +16,15 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from diagbt_tui.bt.spec import Node, NodeType, node_type
+from diagbt_tui.bt.spec import LEAVES, Node, NodeType, StopOn, node_type
 from diagbt_tui.errors import TreeSpecError
 
 _PARAMS = ("success_threshold", "times", "attempts", "seconds")
-_KNOWN_KEYS = frozenset({"type", "name", "args", "children", "child", *_PARAMS})
+#: Text fields, written when not empty: a loop's set and switch's variable, a repair's reason.
+_TEXTS = ("over", "variable", "repair")
+_KNOWN_KEYS = frozenset(
+    {"type", "name", "args", "children", "child", "var", "stop_on", "cases", *_PARAMS, *_TEXTS}
+)
 
 
 def to_dict(node: Node) -> dict[str, Any]:
@@ -34,6 +38,16 @@ def to_dict(node: Node) -> dict[str, Any]:
         value = getattr(node, param)
         if value is not None:
             out[param] = value
+    for text in _TEXTS:
+        if getattr(node, text):
+            out[text] = getattr(node, text)
+    if node.type is NodeType.FOR_EACH:
+        if node.var != "item":
+            out["var"] = node.var
+        if node.stop_on is not StopOn.FAILURE:
+            out["stop_on"] = node.stop_on.value if node.stop_on else None
+    if node.cases:
+        out["cases"] = list(node.cases)
     if node.children:
         out["children"] = [to_dict(c) for c in node.children]
     return out
@@ -69,14 +83,39 @@ def from_dict(data: Any, where: str = "tree") -> Node:
     try:
         return Node(
             kind,
-            name="" if name is None else str(name) if kind in (
-                NodeType.ACTION, NodeType.CONDITION, NodeType.SUBTREE) else "",
+            name="" if name is None else str(name) if kind in LEAVES else "",
             args=tuple((str(k), v) for k, v in args.items()),
             children=tuple(children),
             **params,
+            **_texts(data, where),
         )
     except TreeSpecError as err:
         raise TreeSpecError(err.message, where) from None
+
+
+def _texts(data: Mapping[str, Any], where: str) -> dict[str, Any]:
+    """The loop, switch and repair fields, checked for their kinds (the Node checks the rest)."""
+    out: dict[str, Any] = {}
+    for key in (*_TEXTS, "var"):
+        value = data.get(key)
+        if value is None:
+            continue
+        if not isinstance(value, (str, int, float)) or isinstance(value, bool):
+            raise TreeSpecError(f"{key} must be text, got {_kind(value)}", where)
+        out[key] = str(value)
+    if data.get("stop_on") is not None:
+        try:
+            out["stop_on"] = StopOn(str(data["stop_on"]).strip().lower())
+        except ValueError:
+            known = ", ".join(s.value for s in StopOn)
+            raise TreeSpecError(f"stop_on must be one of {known}, got {data['stop_on']!r}",
+                                where) from None
+    cases = data.get("cases")
+    if cases is not None:
+        if not isinstance(cases, list):
+            raise TreeSpecError(f"cases must be a list, got {_kind(cases)}", where)
+        out["cases"] = tuple(str(c) for c in cases)
+    return out
 
 
 def _children(data: Mapping[str, Any], where: str) -> list[Node]:

@@ -46,13 +46,70 @@ class NodeType(str, Enum):
     """A leaf that checks something and never changes the world."""
     SUBTREE = "subtree"
     """A call of a stored skill, with its arguments."""
+    REACTIVE_SEQUENCE = "reactive_sequence"
+    """BT.CPP ReactiveSequence: every tick starts again at the first child, so earlier
+    conditions are re-checked; a running child is halted when an earlier one fails."""
+    REACTIVE_FALLBACK = "reactive_fallback"
+    """BT.CPP ReactiveFallback: every tick starts again at the first child; a running
+    child is halted when an earlier one succeeds."""
+    IF_THEN_ELSE = "if_then_else"
+    """BT.CPP IfThenElse: 2 or 3 children (condition, then, else). The condition is ticked
+    until it finishes, then only the chosen branch runs; with no else, a failed condition
+    is FAILURE. `when(C, X)` is if_then_else(C, X, always_success): nothing to do if not C."""
+    WHILE_DO_ELSE = "while_do_else"
+    """BT.CPP WhileDoElse: 2 or 3 children (condition, do, else), reactive: the condition
+    is re-checked every tick and the running branch halted when its outcome changes."""
+    SWITCH = "switch"
+    """BT.CPP Switch2..Switch6: `variable` (a literal or `{item}`) compared with `cases`;
+    the matching case's child runs, the last child is the default."""
+    DELAY = "delay"
+    """BT.CPP Delay: waits `seconds` of simulation time, then runs its child."""
+    KEEP_RUNNING_UNTIL_FAILURE = "keep_running_until_failure"
+    """BT.CPP KeepRunningUntilFailure: a succeeding child is run again (RUNNING); FAILURE
+    when the child fails."""
+    RUN_ONCE = "run_once"
+    """BT.CPP RunOnce: runs its child to the end once; later runs of the node return
+    that first result without ticking the child."""
+    FOR_EACH = "for_each"
+    """Runs its child once per member of the set `over` (a named set such as `rooms`,
+    `things_at:<place>`, or a literal `a;b;c`), the member readable as `{var}` in the
+    child's arguments. `stop_on` failure: FAILURE at the first failing item, SUCCESS
+    after the last (BT.CPP LoopString); success: SUCCESS at the first succeeding item,
+    FAILURE if none (Inverter(LoopString(Inverter(child))))."""
+    ALWAYS_SUCCESS = "always_success"
+    """A leaf that returns SUCCESS at once (BT.CPP AlwaysSuccess)."""
+    ALWAYS_FAILURE = "always_failure"
+    """A leaf that returns FAILURE at once (BT.CPP AlwaysFailure)."""
+    SLEEP = "sleep"
+    """A leaf that is RUNNING for `seconds` of simulation time, then SUCCESS (BT.CPP Sleep)."""
 
 
-COMPOSITES = frozenset({NodeType.SEQUENCE, NodeType.FALLBACK, NodeType.PARALLEL})
-DECORATORS = frozenset(
-    {NodeType.INVERTER, NodeType.REPEAT, NodeType.RETRY, NodeType.TIMEOUT, NodeType.FORCE_SUCCESS}
-)
+class StopOn(str, Enum):
+    """When a for_each stops before its last item."""
+
+    FAILURE = "failure"
+    """At the first item whose child fails (FAILURE); SUCCESS after the last item."""
+    SUCCESS = "success"
+    """At the first item whose child succeeds (SUCCESS); FAILURE if no item succeeds."""
+
+
+COMPOSITES = frozenset({
+    NodeType.SEQUENCE, NodeType.FALLBACK, NodeType.PARALLEL, NodeType.REACTIVE_SEQUENCE,
+    NodeType.REACTIVE_FALLBACK, NodeType.IF_THEN_ELSE, NodeType.WHILE_DO_ELSE, NodeType.SWITCH,
+})
+DECORATORS = frozenset({
+    NodeType.INVERTER, NodeType.REPEAT, NodeType.RETRY, NodeType.TIMEOUT,
+    NodeType.FORCE_SUCCESS, NodeType.DELAY, NodeType.KEEP_RUNNING_UNTIL_FAILURE,
+    NodeType.RUN_ONCE, NodeType.FOR_EACH,
+})
+#: Named calls: what the registry binds (primitives, conditions, learned skills).
 LEAVES = frozenset({NodeType.ACTION, NodeType.CONDITION, NodeType.SUBTREE})
+#: Built-in leaves: no name, no arguments, nothing to bind.
+BUILTIN_LEAVES = frozenset({NodeType.ALWAYS_SUCCESS, NodeType.ALWAYS_FAILURE, NodeType.SLEEP})
+#: Composites whose children play fixed roles (condition, then, else).
+BRANCHING = frozenset({NodeType.IF_THEN_ELSE, NodeType.WHILE_DO_ELSE})
+#: How many cases a switch may have (BT.CPP has Switch2 .. Switch6).
+SWITCH_CASES = range(2, 7)
 
 #: Names accepted on reading for a node type (sugar); output always uses the value.
 TYPE_ALIASES: Mapping[str, NodeType] = {
@@ -63,6 +120,12 @@ TYPE_ALIASES: Mapping[str, NodeType] = {
     "loop": NodeType.REPEAT,
     "forcesuccess": NodeType.FORCE_SUCCESS,
     "force-success": NodeType.FORCE_SUCCESS,
+    "foreach": NodeType.FOR_EACH,
+    "for-each": NodeType.FOR_EACH,
+    "ifthenelse": NodeType.IF_THEN_ELSE,
+    "whiledoelse": NodeType.WHILE_DO_ELSE,
+    "reactivesequence": NodeType.REACTIVE_SEQUENCE,
+    "reactivefallback": NodeType.REACTIVE_FALLBACK,
 }
 
 
@@ -92,11 +155,22 @@ class Node:
     times: int | None = None
     attempts: int | None = None
     seconds: float | None = None
+    over: str = ""
+    var: str = ""
+    stop_on: StopOn | None = None
+    variable: str = ""
+    cases: tuple[str, ...] = ()
+    repair: str = ""
+    """Empty for a step the user asked for; else why it was added ("to reach the cup")."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "type", NodeType(self.type))
         object.__setattr__(self, "args", tuple(sorted(dict(self.args).items())))
         object.__setattr__(self, "children", tuple(self.children))
+        object.__setattr__(self, "cases", tuple(self.cases))
+        if self.type is NodeType.FOR_EACH:
+            object.__setattr__(self, "var", self.var or "item")
+            object.__setattr__(self, "stop_on", StopOn(self.stop_on or StopOn.FAILURE))
         if self.type is NodeType.PARALLEL and self.success_threshold == len(self.children):
             object.__setattr__(self, "success_threshold", None)  # M = N is the default
         _check(self)
@@ -124,6 +198,18 @@ class Node:
         return self.type in DECORATORS
 
     @property
+    def is_builtin_leaf(self) -> bool:
+        """always_success, always_failure, sleep: leaves with nothing to bind."""
+        return self.type in BUILTIN_LEAVES
+
+    @property
+    def members(self) -> tuple[str, ...] | None:
+        """A for_each's literal items (`over: a;b;c`), None for a named set (`rooms`)."""
+        if ";" not in self.over:
+            return None
+        return tuple(part.strip() for part in self.over.split(";") if part.strip())
+
+    @property
     def child(self) -> Node:
         """A decorator's only child."""
         if not self.is_decorator:
@@ -135,6 +221,11 @@ class Node:
         if self.is_leaf:
             inner = ", ".join(f"{k}={v}" for k, v in self.args)
             return f"{self.name}({inner})"
+        if self.type is NodeType.FOR_EACH:
+            until = " until success" if self.stop_on is StopOn.SUCCESS else ""
+            return f"for_each {self.var} in {self.over}{until}"
+        if self.type is NodeType.SWITCH:
+            return f"switch {self.variable}: {' | '.join(self.cases)} | default"
         count = self.count_text()
         return f"{self.type.value} {count}" if count else self.type.value
 
@@ -147,7 +238,7 @@ class Node:
             return f"x{self.times}"
         if self.type is NodeType.RETRY:
             return f"x{self.attempts}"
-        if self.type is NodeType.TIMEOUT:
+        if self.type in (NodeType.TIMEOUT, NodeType.DELAY, NodeType.SLEEP):
             return f"{self.seconds:g}s"
         return ""
 
@@ -174,6 +265,10 @@ class Node:
         merged = {**self.arg_map, **changes}
         return _replace(self, args=tuple(merged.items()))
 
+    def with_repair(self, reason: str) -> Node:
+        """This node marked as added by the robot, `reason` saying why ("to reach the cup")."""
+        return _replace(self, repair=reason)
+
 
 def _replace(node: Node, **changes: Any) -> Node:
     return dataclasses.replace(node, **changes)
@@ -197,6 +292,17 @@ def _check(node: Node) -> None:
                 )
     elif node.args:
         raise TreeSpecError(f"{_a(t)} takes no arguments", label)
+    if t in BUILTIN_LEAVES and node.name:
+        raise TreeSpecError(f"{_a(t)} has no name", label)
+    if t in BUILTIN_LEAVES and node.children:
+        raise TreeSpecError(f"{_a(t)} is a leaf and cannot have children", label)
+    if not isinstance(node.repair, str):
+        raise TreeSpecError(f"a repair is a reason in words, got {node.repair!r}", label)
+    if t in BRANCHING and len(node.children) not in (2, 3):
+        raise TreeSpecError(
+            f"{_a(t)} has 2 or 3 children (condition, then, else), it has {len(node.children)}",
+            label,
+        )
     if t in COMPOSITES and not node.children:
         raise TreeSpecError(f"{_a(t)} needs at least one child", label)
     if t in DECORATORS and len(node.children) != 1:
@@ -204,6 +310,42 @@ def _check(node: Node) -> None:
             f"{_a(t)} decorates exactly one child, it has {len(node.children)}", label
         )
     _check_params(node)
+    _check_loop(node)
+    _check_switch(node)
+
+
+def _check_loop(node: Node) -> None:
+    t = node.type
+    if t is not NodeType.FOR_EACH:
+        if node.over or node.var or node.stop_on is not None:
+            raise TreeSpecError(f"{_a(t)} has no over, var or stop_on", node.name or t.value)
+        return
+    if not isinstance(node.over, str) or not node.over.strip():
+        raise TreeSpecError("a for_each needs a set to go over (over: rooms)", t.value)
+    if node.members == ():
+        raise TreeSpecError(f"a for_each over {node.over!r} has no items", t.value)
+    if not isinstance(node.var, str) or not node.var.isidentifier():
+        raise TreeSpecError(f"a for_each's var must be a plain name, got {node.var!r}", t.value)
+
+
+def _check_switch(node: Node) -> None:
+    t = node.type
+    if t is not NodeType.SWITCH:
+        if node.variable or node.cases:
+            raise TreeSpecError(f"{_a(t)} has no variable or cases", node.name or t.value)
+        return
+    if not isinstance(node.variable, str) or not node.variable:
+        raise TreeSpecError("a switch needs a variable (a value or {item})", t.value)
+    if len(node.cases) not in SWITCH_CASES:
+        raise TreeSpecError(
+            f"a switch has {SWITCH_CASES.start} to {SWITCH_CASES.stop - 1} cases, "
+            f"it has {len(node.cases)}", t.value)
+    if not all(isinstance(c, str) and c for c in node.cases):
+        raise TreeSpecError("a switch's cases are non-empty text", t.value)
+    if len(node.children) != len(node.cases) + 1:
+        raise TreeSpecError(
+            f"a switch with {len(node.cases)} cases has {len(node.cases) + 1} children "
+            f"(one per case, then the default), it has {len(node.children)}", t.value)
 
 
 def _a(t: NodeType) -> str:
@@ -218,6 +360,8 @@ def _check_params(node: Node) -> None:
         NodeType.REPEAT: "times",
         NodeType.RETRY: "attempts",
         NodeType.TIMEOUT: "seconds",
+        NodeType.DELAY: "seconds",
+        NodeType.SLEEP: "seconds",
     }.get(t)
     for param in ("success_threshold", "times", "attempts", "seconds"):
         value = getattr(node, param)
@@ -242,6 +386,8 @@ def _check_params(node: Node) -> None:
             raise TreeSpecError(f"{_a(t)} needs a count of at least 1", t.value)
     if t is NodeType.TIMEOUT and (node.seconds is None or node.seconds <= 0):
         raise TreeSpecError("a timeout needs a positive number of seconds", t.value)
+    if t in (NodeType.DELAY, NodeType.SLEEP) and (node.seconds is None or node.seconds < 0):
+        raise TreeSpecError(f"{_a(t)} needs a number of seconds (0 or more)", t.value)
 
 
 # --- building ------------------------------------------------------------------
@@ -299,6 +445,77 @@ def timeout(child: Node, seconds: float) -> Node:
 
 def force_success(child: Node) -> Node:
     return Node(NodeType.FORCE_SUCCESS, children=(child,))
+
+
+def reactive_sequence(*children: Node) -> Node:
+    return Node(NodeType.REACTIVE_SEQUENCE, children=children)
+
+
+def reactive_fallback(*children: Node) -> Node:
+    return Node(NodeType.REACTIVE_FALLBACK, children=children)
+
+
+def always_success() -> Node:
+    return Node(NodeType.ALWAYS_SUCCESS)
+
+
+def always_failure() -> Node:
+    return Node(NodeType.ALWAYS_FAILURE)
+
+
+def if_then_else(cond: Node, then: Node, otherwise: Node | None = None) -> Node:
+    """If `cond` succeeds run `then`, else `otherwise` (none: FAILURE when `cond` fails)."""
+    kids = (cond, then) if otherwise is None else (cond, then, otherwise)
+    return Node(NodeType.IF_THEN_ELSE, children=kids)
+
+
+def when(cond: Node, then: Node) -> Node:
+    """"X if C": `then` when `cond` holds, otherwise nothing to do (SUCCESS).
+
+    >>> when(condition("is_open", object="fridge"), action("close", object="fridge")).describe()
+    'if_then_else'
+    """
+    return if_then_else(cond, then, always_success())
+
+
+def while_do_else(cond: Node, do: Node, otherwise: Node | None = None) -> Node:
+    kids = (cond, do) if otherwise is None else (cond, do, otherwise)
+    return Node(NodeType.WHILE_DO_ELSE, children=kids)
+
+
+def switch(variable: str, cases: Mapping[str, Node], default: Node) -> Node:
+    """Runs the child of the case equal to `variable` (a literal or `{item}`), else `default`."""
+    return Node(NodeType.SWITCH, variable=variable, cases=tuple(cases),
+                children=(*cases.values(), default))
+
+
+def delay(child: Node, seconds: float) -> Node:
+    return Node(NodeType.DELAY, children=(child,), seconds=seconds)
+
+
+def sleep(seconds: float) -> Node:
+    return Node(NodeType.SLEEP, seconds=seconds)
+
+
+def keep_running_until_failure(child: Node) -> Node:
+    return Node(NodeType.KEEP_RUNNING_UNTIL_FAILURE, children=(child,))
+
+
+def run_once(child: Node) -> Node:
+    return Node(NodeType.RUN_ONCE, children=(child,))
+
+
+def for_each(
+    child: Node, over: str, var: str = "item", stop_on: StopOn = StopOn.FAILURE
+) -> Node:
+    """`child` once per member of `over`, e.g. for_each(action("go_to", target="{item}"),
+    "rooms"); stop_on SUCCESS stops at the first item that succeeds ("look for it")."""
+    return Node(NodeType.FOR_EACH, children=(child,), over=over, var=var, stop_on=stop_on)
+
+
+def placeholder(var: str) -> str:
+    """How a child's argument names a loop's current item: `{item}` (BT.CPP's syntax)."""
+    return "{" + var + "}"
 
 
 # --- walking -------------------------------------------------------------------
