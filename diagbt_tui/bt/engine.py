@@ -54,7 +54,7 @@ import py_trees
 from py_trees.behaviour import Behaviour
 from py_trees.common import Status as PtStatus
 
-from diagbt_tui.bt import edit
+from diagbt_tui.bt import edit, loops
 from diagbt_tui.bt.behaviours import (
     ClockTimeout,
     Fallback,
@@ -64,9 +64,22 @@ from diagbt_tui.bt.behaviours import (
     Sequence,
     SubtreeCall,
 )
+from diagbt_tui.bt.control import (
+    Constant,
+    Delay,
+    ForEach,
+    IfThenElse,
+    KeepRunningUntilFailure,
+    Reactive,
+    RunOnce,
+    Sleep,
+    Switch,
+    WhileDoElse,
+)
+from diagbt_tui.bt.loops import SetResolver
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
-from diagbt_tui.bt.spec import ROOT_ID, ArgValue, Node, NodeType, parent_id
+from diagbt_tui.bt.spec import ROOT_ID, ArgValue, Node, NodeType, StopOn, parent_id
 from diagbt_tui.errors import TreeSpecError, UnknownNodeError
 
 #: Expands a learned skill's call: (skill name, call arguments) -> its tree with the
@@ -162,11 +175,13 @@ class Engine:
         resolve_subtree: SubtreeResolver | None = None,
         clock: Callable[[], float] = time.monotonic,
         max_depth: int = 8,
+        sets: SetResolver | None = None,
     ) -> None:
         self.registry = registry
         self.resolve_subtree = resolve_subtree
         self.clock = clock
         self.max_depth = max_depth
+        self.sets = sets
 
     def unbound(self, spec: Node) -> list[str]:
         """Names in `spec` (and the skills it calls) that nothing binds, sorted."""
@@ -248,11 +263,32 @@ class Engine:
         if plan.reused is not None:
             return plan.reused
         kids = [self._build(c) for c in plan.children]
+        if plan.node.type is NodeType.FOR_EACH:
+            return self._loop(plan.node, kids[0])
         return _Part(plan.node, self._behaviour(plan.node, [k.behaviour for k in kids]), kids)
+
+    def _loop(self, node: Node, child: _Part) -> _Part:
+        """A for_each part: its child is rebuilt, bound to each item, as the item starts."""
+        part = _Part(node, py_trees.behaviours.Success("for_each"), [child])
+
+        def start_item(item: str) -> Behaviour:
+            bound = loops.bind_item(node.child, node.var, item)
+            fresh = self._build(self._checked_plan(bound, "for_each"))
+            part.children[0] = fresh
+            _set_child(part.behaviour, 0, fresh.behaviour)
+            return fresh.behaviour
+
+        stop_on = PtStatus.SUCCESS if node.stop_on is StopOn.SUCCESS else PtStatus.FAILURE
+        part.behaviour = ForEach(node.describe(), child.behaviour,
+                                 lambda: loops.items(node, self.sets), start_item, stop_on)
+        return part
 
     def _behaviour(self, node: Node, kids: list[Behaviour]) -> Behaviour:
         label = node.describe()
         t = node.type
+        builtin = self._builtin(node, label, kids)
+        if builtin is not None:
+            return builtin
         if t in (NodeType.ACTION, NodeType.CONDITION):
             binding = self.registry.get(node.name)
             assert binding is not None  # checked by _plan
@@ -266,6 +302,33 @@ class Engine:
         if t is NodeType.PARALLEL:
             return ParallelMofN(label, node.success_threshold, kids)
         return self._decorator(node, label, kids[0])
+
+    def _builtin(self, node: Node, label: str, kids: list[Behaviour]) -> Behaviour | None:
+        """The BT.CPP control nodes (see control.py); None for the others."""
+        t = node.type
+        if t is NodeType.ALWAYS_SUCCESS:
+            return Constant(label, PtStatus.SUCCESS)
+        if t is NodeType.ALWAYS_FAILURE:
+            return Constant(label, PtStatus.FAILURE)
+        if t is NodeType.SLEEP:
+            return Sleep(label, float(node.seconds or 0.0), self.clock)
+        if t is NodeType.REACTIVE_SEQUENCE:
+            return Reactive(label, PtStatus.FAILURE, kids)
+        if t is NodeType.REACTIVE_FALLBACK:
+            return Reactive(label, PtStatus.SUCCESS, kids)
+        if t is NodeType.IF_THEN_ELSE:
+            return IfThenElse(label, kids)
+        if t is NodeType.WHILE_DO_ELSE:
+            return WhileDoElse(label, kids)
+        if t is NodeType.SWITCH:
+            return Switch(label, node.variable, node.cases, kids)
+        if t is NodeType.DELAY:
+            return Delay(label, kids[0], float(node.seconds or 0.0), self.clock)
+        if t is NodeType.KEEP_RUNNING_UNTIL_FAILURE:
+            return KeepRunningUntilFailure(label, kids[0])
+        if t is NodeType.RUN_ONCE:
+            return RunOnce(label, kids[0])
+        return None
 
     def _decorator(self, node: Node, label: str, child: Behaviour) -> Behaviour:
         t = node.type
@@ -321,7 +384,8 @@ class RunningTree:
             b = part.behaviour
             status = _STATUS[b.status]
             feedback = b.feedback_message if status is not Status.INVALID else ""
-            states.append(NodeState(node_id, part.node, status, feedback))
+            item = b.current_item if isinstance(b, ForEach) and status is Status.RUNNING else ""
+            states.append(NodeState(node_id, part.node, status, feedback, item))
             for index in range(len(part.children) - 1, -1, -1):
                 stack.append((f"{node_id}.{index}", part.children[index]))
         return Snapshot(self.tick_count, self.status, tuple(states))
@@ -504,8 +568,8 @@ def _resync(part: _Part, node: Node) -> None:
     part.node = node
     if isinstance(part.behaviour, ParallelMofN):
         part.behaviour.success_threshold = node.success_threshold
-    if node.type is NodeType.SUBTREE:
-        return  # its parts are the inlined skill, not spec children
+    if node.type in (NodeType.SUBTREE, NodeType.FOR_EACH):
+        return  # its parts are the inlined skill / the child bound to the current item
     assert len(part.children) == len(node.children)
     for child_part, child_node in zip(part.children, node.children, strict=True):
         _resync(child_part, child_node)

@@ -29,6 +29,8 @@ class NodeState:
     node: Node
     status: Status
     feedback: str = ""
+    item: str = ""
+    """A running for_each's current item ("kitchen"); "" for every other node."""
 
 
 @dataclass(frozen=True)
