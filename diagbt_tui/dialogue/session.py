@@ -128,7 +128,8 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self.answers = Answers(self.phrases, self.speaker,
                                load_grammar().word_set("not_plurals"),
                                links=lambda: room_links(self.world))
-        self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time)
+        self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time,
+                             sets=world)
         self.disambiguator = Disambiguator(
             self.entities, self._skills, lambda: facts_of(self.world),
             lambda target: closed_doors_on_way(self.world, target),

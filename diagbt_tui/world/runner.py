@@ -58,7 +58,7 @@ def run_tree(
 ) -> RunResult:
     """Tick `spec` in `world` until it finishes or `max_sim_seconds` pass."""
     engine = Engine(primitives_registry(world), resolve_subtree=resolve_subtree,
-                    clock=world.clock)
+                    clock=world.clock, sets=world)
     run = engine.load(spec)
     start = world.time
     snap = run.snapshot()

@@ -23,7 +23,7 @@ from typing import Any
 
 from diagbt_tui.errors import WorldError
 from diagbt_tui.language.entities import Entity
-from diagbt_tui.world import physics
+from diagbt_tui.world import physics, sets
 from diagbt_tui.world.driving import DRAIN_PER_METRE, Driving
 from diagbt_tui.world.handling import REACH, Handling
 from diagbt_tui.world.layout import Layout, Point, Thing, entities, load_layout
@@ -189,6 +189,11 @@ class World(Driving, Handling):
         if len(matches) == 1:
             return matches[0]
         raise WorldError(f"there is no {word!r} in this world")
+
+    def members(self, set_name: str) -> tuple[str, ...]:
+        """A named set's ids for a for_each (`rooms`, `things_at:kitchen_table`, ...), in
+        the order world/sets.py documents; LookupError for an unknown set."""
+        return sets.members(self.layout, self.location, set_name)
 
     def _all_ids(self) -> set[str]:
         return {*self._rooms, *self._doors, *self._furniture, *self._objects,
