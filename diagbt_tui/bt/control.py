@@ -11,7 +11,8 @@ when it is ticked again, as BT.CPP restarts an IDLE node.
 - `IfThenElse`: the condition ticked until it finishes, then only the chosen branch.
 - `WhileDoElse`: the condition every tick; the branch not chosen is halted.
 - `Switch`: the child of the case equal to the variable, else the last (default).
-- `Delay`: RUNNING on the first tick, the child ticked once `seconds` have passed.
+- `Delay`: RUNNING on the first tick, the child ticked once `seconds` have passed
+  (0 s: the child at once).
 - `Sleep`: RUNNING until `seconds` have passed, then SUCCESS (0 s: SUCCESS at once).
 - `KeepRunningUntilFailure`: a succeeding child is run again (RUNNING).
 - `RunOnce`: the child's first result, kept for every later run (then_skip="false").
@@ -187,14 +188,13 @@ class Delay(py_trees.decorators.Decorator):
         self.started_at: float | None = None
 
     def tick(self) -> Iterator[Behaviour]:
-        if self.status != Status.RUNNING:
+        if self.status != Status.RUNNING and self.seconds > 0:
             self.started_at = self.clock()
             self.status = Status.RUNNING
             self.feedback_message = f"waiting {self.seconds:g} s"
             yield self
             return
-        assert self.started_at is not None
-        left = self.started_at + self.seconds - self.clock()
+        left = (self.started_at or 0.0) + self.seconds - self.clock()
         if left > 0:
             self.feedback_message = f"{left:.1f} s to wait"
             yield self

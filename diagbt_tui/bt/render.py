@@ -22,6 +22,18 @@ SYMBOLS: Mapping[NodeType, str] = {
     NodeType.RETRY: "⟲",
     NodeType.TIMEOUT: "⏱",
     NodeType.FORCE_SUCCESS: "✓",
+    NodeType.REACTIVE_SEQUENCE: "⇢",
+    NodeType.REACTIVE_FALLBACK: "⁇",
+    NodeType.IF_THEN_ELSE: "⋔",
+    NodeType.WHILE_DO_ELSE: "⟳",
+    NodeType.SWITCH: "⑂",
+    NodeType.DELAY: "⌛",
+    NodeType.KEEP_RUNNING_UNTIL_FAILURE: "∞",
+    NodeType.RUN_ONCE: "①",
+    NodeType.FOR_EACH: "∀",
+    NodeType.ALWAYS_SUCCESS: "⊤",
+    NodeType.ALWAYS_FAILURE: "⊥",
+    NodeType.SLEEP: "⏾",
 }
 
 #: The mark a status puts in front of a line of the text tree.
@@ -52,6 +64,8 @@ def label(node: Node) -> str:
     if node.is_leaf:
         return f"{one_line(node.name)}({', '.join(_value(v) for _, v in node.args)})"
     symbol = SYMBOLS[node.type]
+    if node.type in (NodeType.FOR_EACH, NodeType.SWITCH):
+        return f"{symbol} {one_line(node.describe())}"
     count = node.count_text()
     return f"{symbol} {count}" if count else symbol
 
@@ -64,7 +78,7 @@ def long_label(node: Node) -> str:
         return f"⤷ {label(node)}"
     if node.is_leaf:
         return label(node)
-    return f"{SYMBOLS[node.type]} {node.describe()}"
+    return f"{SYMBOLS[node.type]} {one_line(node.describe())}"
 
 
 # --- text ------------------------------------------------------------------------

@@ -11,7 +11,7 @@ child "0.1", that child's first child "0.1.0". `iter_nodes` yields them.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from enum import Enum
 from typing import Any, Union
@@ -169,6 +169,8 @@ class Node:
         object.__setattr__(self, "children", tuple(self.children))
         object.__setattr__(self, "cases", tuple(self.cases))
         if self.type is NodeType.FOR_EACH:
+            if isinstance(self.over, str) and ";" in self.over:
+                object.__setattr__(self, "over", literal_set(self.over.split(";")))
             object.__setattr__(self, "var", self.var or "item")
             object.__setattr__(self, "stop_on", StopOn(self.stop_on or StopOn.FAILURE))
         if self.type is NodeType.PARALLEL and self.success_threshold == len(self.children):
@@ -511,6 +513,13 @@ def for_each(
     """`child` once per member of `over`, e.g. for_each(action("go_to", target="{item}"),
     "rooms"); stop_on SUCCESS stops at the first item that succeeds ("look for it")."""
     return Node(NodeType.FOR_EACH, children=(child,), over=over, var=var, stop_on=stop_on)
+
+
+def literal_set(items: Iterable[str]) -> str:
+    """A for_each's `over` for a literal list: "kitchen;bedroom"; one item is "kitchen;"
+    (without the ";" it would name a set)."""
+    parts = [i.strip() for i in items if i.strip()]
+    return ";".join(parts) + (";" if len(parts) == 1 else "") if parts else ";"
 
 
 def placeholder(var: str) -> str:

@@ -75,7 +75,7 @@ def test_for_each_until_success_over_a_literal_list_round_trips() -> None:
     assert tree.members == ("kitchen", "bedroom")
     data = to_dict(tree)
     assert (data["var"], data["stop_on"]) == ("room", "success")
-    assert tree.describe() == "for_each room in kitchen; bedroom until success"
+    assert tree.describe() == "for_each room in kitchen;bedroom until success"
     _round_trip(tree)
 
 

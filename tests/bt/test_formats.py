@@ -52,10 +52,39 @@ arg_values = st.one_of(
 args = st.dictionaries(arg_names, arg_values, max_size=3)
 
 
+_MSEC = st.integers(0, 10**6).map(lambda ms: ms / 1000)
+# A repair is a reason in words, on one line.
+repairs = st.text(st.characters(categories=("L", "N", "Zs", "P")), max_size=20).map(str.strip)
+items = st.from_regex(r"[a-z_][a-z0-9_]{0,8}", fullmatch=True)
+
+
 @st.composite
 def leaves(draw: st.DrawFn) -> s.Node:
-    kind = draw(st.sampled_from([s.NodeType.ACTION, s.NodeType.CONDITION, s.NodeType.SUBTREE]))
+    kind = draw(st.sampled_from([s.NodeType.ACTION, s.NodeType.CONDITION, s.NodeType.SUBTREE,
+                                 s.NodeType.ALWAYS_SUCCESS, s.NodeType.ALWAYS_FAILURE,
+                                 s.NodeType.SLEEP]))
+    if kind is s.NodeType.SLEEP:
+        return s.sleep(draw(_MSEC))
+    if kind in s.BUILTIN_LEAVES:
+        return s.Node(kind)
     return s.Node(kind, name=draw(names), args=tuple(draw(args).items()))
+
+
+def _switch(children: st.SearchStrategy[s.Node]) -> st.SearchStrategy[s.Node]:
+    return st.integers(2, 6).flatmap(lambda n: st.builds(
+        lambda var, cases, kids: s.Node(s.NodeType.SWITCH, variable=var, cases=tuple(cases),
+                                        children=tuple(kids)),
+        st.one_of(items, st.just("{item}")),
+        st.lists(items, min_size=n, max_size=n),
+        st.lists(children, min_size=n + 1, max_size=n + 1)))
+
+
+def _loop(child: st.SearchStrategy[s.Node]) -> st.SearchStrategy[s.Node]:
+    return st.builds(
+        lambda c, over, var, stop: s.for_each(c, s.literal_set(over), var, stop),
+        child, st.lists(items, min_size=1, max_size=4),
+        st.from_regex(r"[a-z][a-z0-9_]{0,5}", fullmatch=True),
+        st.sampled_from(list(s.StopOn)))
 
 
 def _composite(children: st.SearchStrategy[s.Node]) -> st.SearchStrategy[s.Node]:
@@ -65,6 +94,13 @@ def _composite(children: st.SearchStrategy[s.Node]) -> st.SearchStrategy[s.Node]
         kids.map(lambda cs: s.fallback(*cs)),
         kids.flatmap(lambda cs: st.integers(1, len(cs)).map(
             lambda m: s.parallel(*cs, success_threshold=m))),
+        kids.map(lambda cs: s.reactive_sequence(*cs)),
+        kids.map(lambda cs: s.reactive_fallback(*cs)),
+        st.lists(children, min_size=2, max_size=3).map(
+            lambda cs: s.Node(s.NodeType.IF_THEN_ELSE, children=tuple(cs))),
+        st.lists(children, min_size=2, max_size=3).map(
+            lambda cs: s.Node(s.NodeType.WHILE_DO_ELSE, children=tuple(cs))),
+        _switch(children),
     )
 
 
@@ -78,15 +114,25 @@ def _decorator(child: st.SearchStrategy[s.Node]) -> st.SearchStrategy[s.Node]:
         st.builds(s.repeat, child, counts),
         st.builds(s.retry, child, counts),
         st.builds(s.timeout, child, seconds),
+        st.builds(s.delay, child, _MSEC),
+        child.map(s.keep_running_until_failure),
+        child.map(s.run_once),
+        _loop(child),
     )
+
+
+def _repaired(nodes: st.SearchStrategy[s.Node]) -> st.SearchStrategy[s.Node]:
+    """Some nodes marked as repairs, with a reason."""
+    return st.tuples(nodes, repairs).map(lambda nr: nr[0].with_repair(nr[1]))
 
 
 def trees(depth: int = 4) -> st.SearchStrategy[s.Node]:
     """Random valid trees up to `depth` levels below the root, every node type."""
     if depth == 0:
-        return leaves()
+        return st.one_of(leaves(), _repaired(leaves()))
     below = trees(depth - 1)
-    return st.one_of(leaves(), _composite(below), _decorator(below))
+    return st.one_of(leaves(), _composite(below), _decorator(below),
+                     _repaired(_composite(below)))
 
 
 def assert_identical(got: s.Node, want: s.Node) -> None:
@@ -197,10 +243,11 @@ GROOT = """<?xml version="1.0"?>
 """
 
 
-def test_groot_style_files_read_with_reactive_and_memory_variants() -> None:
+def test_groot_style_files_keep_reactive_nodes_and_read_memory_variants() -> None:
     tree = read_main_tree(GROOT)
-    assert tree == s.sequence(
-        s.fallback(s.condition("is_open", target="door"), s.action("open", target="door")),
+    assert tree == s.reactive_sequence(
+        s.reactive_fallback(s.condition("is_open", target="door"),
+                            s.action("open", target="door")),
         s.sequence(s.action("go_to", target="kitchen"), s.inverter(s.force_success(
             s.action("beep")))),
         s.parallel(s.subtree("Find", object="cup"), s.action("beep", times=2)),

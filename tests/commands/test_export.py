@@ -79,7 +79,10 @@ def test_a_malformed_file_is_one_line_with_path_and_line(
     assert captured.out == ""
     assert captured.err == f"diagbt: {bad}:7: tree.children[1].children[0]: unknown node type " \
                            "'x' (known: sequence, fallback, parallel, inverter, repeat, retry, " \
-                           "timeout, force_success, action, condition, subtree)\n"
+                           "timeout, force_success, action, condition, subtree, " \
+                           "reactive_sequence, reactive_fallback, if_then_else, " \
+                           "while_do_else, switch, delay, keep_running_until_failure, " \
+                           "run_once, for_each, always_success, always_failure, sleep)\n"
 
 
 def test_a_tree_btcpp_cannot_hold_is_one_line(
