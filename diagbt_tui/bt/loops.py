@@ -13,7 +13,7 @@ from __future__ import annotations
 import dataclasses
 from typing import Protocol
 
-from diagbt_tui.bt.spec import Node, NodeType, placeholder
+from diagbt_tui.bt.spec import ROOT_ID, Node, NodeType, placeholder
 
 
 class SetResolver(Protocol):
@@ -51,3 +51,17 @@ def bind_item(node: Node, var: str, value: str) -> Node:
         if kids != node.children:
             changes["children"] = kids
     return dataclasses.replace(node, **changes) if changes else node
+
+
+def loop_scopes(tree: Node, root_id: str = ROOT_ID) -> dict[str, frozenset[str]]:
+    """For every node id, the vars of the for_each loops around it (their `{var}` is
+    filled by the loop, not by a skill's caller): {"0.0": {"item"}, ...}."""
+    scopes: dict[str, frozenset[str]] = {}
+    stack: list[tuple[str, Node, frozenset[str]]] = [(root_id, tree, frozenset())]
+    while stack:
+        node_id, node, outer = stack.pop()
+        scopes[node_id] = outer
+        inner = outer | {node.var} if node.type is NodeType.FOR_EACH else outer
+        for index, child in enumerate(node.children):
+            stack.append((f"{node_id}.{index}", child, inner))
+    return scopes

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Any
 
 HELP = "run a tree file in the simulated world headless and report how it went"
 
@@ -30,8 +29,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from diagbt_tui.bt.files import load_tree, unknown_nodes_error
+    from diagbt_tui.bt.files import unknown_nodes_error
     from diagbt_tui.commands import check_positive, warn_skipped
+    from diagbt_tui.commands.tree_files import check_calls, read_tree_file
     from diagbt_tui.errors import UnknownNodeError
     from diagbt_tui.memory.store import SkillStore
     from diagbt_tui.world.runner import run_tree
@@ -40,11 +40,12 @@ def run(args: argparse.Namespace) -> int:
     check_positive(args.max_sim_seconds, "--max-sim-seconds")
     store = SkillStore(user_dir=args.skills)
     warn_skipped(store)
-    spec = load_tree(args.tree_file, known=leaf_kinds(store))
-    _check_calls(args.tree_file, spec, store)
+    tree_file = read_tree_file(args.tree_file, store)
+    check_calls(tree_file, store)
     world = World.load(args.world, seed=args.seed)
     try:
-        result = run_tree(world, spec, args.max_sim_seconds, resolve_subtree=store.expand)
+        result = run_tree(world, tree_file.tree, args.max_sim_seconds,
+                          resolve_subtree=lambda name, call: tree_file.expand(store, name, call))
     except UnknownNodeError as err:  # say where in the file, as for any other mistake in it
         raise unknown_nodes_error(args.tree_file, err.names) from None
     if args.json:
@@ -52,39 +53,6 @@ def run(args: argparse.Namespace) -> int:
     else:
         _print_report(result.to_json(world))
     return {"SUCCESS": 0, "FAILURE": 1}.get(result.status.value, 3)
-
-
-def leaf_kinds(store: Any) -> dict[str, str]:
-    """The primitives a BT.CPP file may use without declaring them, by kind."""
-    return {s.name: s.kind for s in store.all() if s.kind in ("action", "condition")}
-
-
-def _check_calls(path: str, spec: Any, store: Any) -> None:
-    """Refuse, with the file's line, a step no skill provides or one whose arguments do
-    not fit the skill it calls (they used to run and fail, or go somewhere, later)."""
-    from diagbt_tui.bt.files import id_line, name_lines, read_text, unknown_nodes_error
-    from diagbt_tui.bt.spec import get_node
-    from diagbt_tui.errors import FileFormatError
-    from diagbt_tui.memory.calls import call_problems
-
-    unknown = sorted({leaf.name for leaf in spec.leaves() if leaf.name not in store})
-    if unknown:
-        error = unknown_nodes_error(path, unknown)
-        skipped = [n for n in unknown if store.skipped(n) is not None]
-        why = (f"{skipped[0]} was skipped when the memory was read: {store.skipped(skipped[0])}"
-               if skipped else f"no primitive or learned skill in {store.user_dir} has that "
-               "name (--skills picks the folder)")
-        raise FileFormatError(path, f"{error.message}; {why}", error.line)
-    problems = call_problems(spec, store.get)
-    if not problems:
-        return
-    node_id, message = problems[0]
-    text = read_text(path)
-    name = str(get_node(spec, node_id).name)
-    line = (name_lines(text, [name]).get(name) if path.lower().endswith(".xml")
-            else id_line(text, node_id))
-    more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
-    raise FileFormatError(path, message + more, line)
 
 
 def _print_report(doc: dict) -> None:  # type: ignore[type-arg]

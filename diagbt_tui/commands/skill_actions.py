@@ -9,13 +9,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import re
 from collections.abc import Callable
 from pathlib import Path
 
-from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
-from diagbt_tui.errors import FileFormatError, SkillStoreError
-from diagbt_tui.memory.skill import Param, Skill
+from diagbt_tui.bt.spec import Node
+from diagbt_tui.errors import FileFormatError, SkillStoreError, TreeSpecError
+from diagbt_tui.memory.skill import Skill
 from diagbt_tui.memory.store import SkillInUseError, SkillStore, imported_provenance
 
 HELPS = {
@@ -59,6 +58,9 @@ def add_arguments(action: str, parser: argparse.ArgumentParser) -> None:
     elif action == "export":
         parser.add_argument("--format", choices=EXPORT_FORMATS, default="btcpp")
         parser.add_argument("--out", metavar="FILE", help="write here instead of printing")
+        parser.add_argument("--world", default="apartment",
+                            help="the world btcpp loops list their items for (default: "
+                                 "apartment)")
     elif action == "graph":
         parser.add_argument("--format", choices=("text", "dot", "mermaid", "json"),
                             default="text")
@@ -240,35 +242,11 @@ def _imported(skill: Skill, path: Path) -> Skill:
 
 def skills_from_btcpp(path: Path, text: str, store: SkillStore) -> list[Skill]:
     """Each `<BehaviorTree ID=...>` of file `path` (holding `text`) becomes a learned
-    skill; "{x}" ports become parameters."""
-    from diagbt_tui.bt.btcpp import read_btcpp
+    skill; its parameters are its SubTree ports in the TreeNodesModel (else its "{x}"s)."""
+    from diagbt_tui.bt.btcpp import read_document
+    from diagbt_tui.commands.tree_files import leaf_kinds, skills_from_document
 
-    known = {s.name: s.kind for s in store.all() if s.kind in ("action", "condition")}
-    trees = read_btcpp(text, str(path), known)
-    return [
-        Skill(name=tree_id, kind="skill", params=infer_params(tree, store), tree=tree,
-              provenance=imported_provenance(path.name))
-        for tree_id, tree in trees.items()
-    ]
-
-
-_PLACEHOLDER = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)\}")
-
-
-def infer_params(tree: Node, store: SkillStore) -> tuple[Param, ...]:
-    """The "{name}" placeholders of a tree, in order, typed by the ports they fill."""
-    types: dict[str, str] = {}
-    for _, node in iter_nodes(tree):
-        callee = store.get(node.name) if node.is_leaf else None
-        port_types = {p.name: p.type for p in callee.params} if callee else {}
-        for key, value in node.args:
-            if not isinstance(value, str):
-                continue
-            for name in _PLACEHOLDER.findall(value):
-                found = port_types.get(key, "any") if _PLACEHOLDER.fullmatch(value) else "text"
-                if types.get(name, "any") == "any":
-                    types[name] = found
-    return tuple(Param(name, kind) for name, kind in types.items())
+    return skills_from_document(read_document(text, str(path), leaf_kinds(store)), path, store)
 
 
 # --- export ----------------------------------------------------------------------------
@@ -278,8 +256,13 @@ def do_export(store: SkillStore, args: argparse.Namespace) -> int:
     learned = store.learned()
     if not learned:
         raise SkillStoreError(f"no learned skills to export in {store.user_dir}")
-    writer: Callable[[SkillStore, list[Skill]], str] = _WRITERS[args.format]
-    text = writer(store, learned)
+    if args.format == "btcpp":
+        try:
+            text = export_btcpp(store, learned, args.world)
+        except TreeSpecError as err:
+            raise SkillStoreError(f"cannot write as btcpp: {err}") from None
+    else:
+        text = _WRITERS[args.format](store, learned)
     if args.out:
         from diagbt_tui.bt.files import write_text_atomic
 
@@ -290,14 +273,14 @@ def do_export(store: SkillStore, args: argparse.Namespace) -> int:
     return 0
 
 
-def export_btcpp(store: SkillStore, learned: list[Skill]) -> str:
-    """One Groot2-ready file: a BehaviorTree per learned skill, every node in the model."""
-    from diagbt_tui.bt.btcpp import NodeModel, write_btcpp
+def export_btcpp(store: SkillStore, learned: list[Skill], world: str = "apartment") -> str:
+    """One Groot2-ready file: a BehaviorTree per learned skill (and per skill they call),
+    SubTree ports typed in the model, loops' queues listed for `world`."""
+    from diagbt_tui.commands.tree_files import write_self_contained
+    from diagbt_tui.world.world import World
 
-    kinds = {"action": NodeType.ACTION, "condition": NodeType.CONDITION, "skill": NodeType.SUBTREE}
-    models = [NodeModel(kinds[s.kind], s.name, s.param_names) for s in store.all()]
-    trees = {s.name: s.tree for s in learned if s.tree is not None}
-    return write_btcpp(trees, learned[0].name, models)
+    return write_self_contained({s.name: s for s in learned}, learned[0].name, store.get,
+                                World.load(world), catalogue=store.all())
 
 
 def export_yaml(store: SkillStore, learned: list[Skill]) -> str:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
+from diagbt_tui.bt.loops import loop_scopes
 from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
 from diagbt_tui.memory.skill import Skill
 
@@ -25,16 +26,20 @@ def call_problems(tree: Node, skill: Callable[[str], Skill | None],
     it: a missing or unknown argument, a number that is no number, and (unless
     `placeholders`, as in a skill's own tree) a "{param}" that nothing fills."""
     problems = []
+    scopes = loop_scopes(tree)
     for node_id, node in iter_nodes(tree):
         known = skill(node.name) if node.type in CALLS else None
-        problem = call_problem(node, known, placeholders) if known is not None else None
+        problem = (call_problem(node, known, placeholders, scopes[node_id])
+                   if known is not None else None)
         if problem is not None:
             problems.append((node_id, problem))
     return problems
 
 
-def call_problem(node: Node, skill: Skill, placeholders: bool = False) -> str | None:
-    """What is wrong with `node`'s call of `skill` (see `call_problems`), or None."""
+def call_problem(node: Node, skill: Skill, placeholders: bool = False,
+                 loop_vars: frozenset[str] = frozenset()) -> str | None:
+    """What is wrong with `node`'s call of `skill` (see `call_problems`), or None.
+    A "{var}" of a for_each around the node (`loop_vars`) is filled by the loop."""
     wrong_kind = _kind_problem(node, skill)
     if wrong_kind:
         return wrong_kind
@@ -49,8 +54,9 @@ def call_problem(node: Node, skill: Skill, placeholders: bool = False) -> str | 
         return f"{node.name} needs {missing[0]!r} (it takes {takes})"
     for param in skill.params:
         value = given.get(param.name)
-        if isinstance(value, str) and _PLACEHOLDER.match(value):
-            if not placeholders:
+        found = _PLACEHOLDER.match(value) if isinstance(value, str) else None
+        if found is not None:
+            if not placeholders and found.group(1) not in loop_vars:
                 return (f"{node.name}: {value} is a skill's parameter, not a value here "
                         "(call the skill with its arguments instead)")
         elif param.type == "number" and (isinstance(value, bool)

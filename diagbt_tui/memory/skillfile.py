@@ -17,6 +17,7 @@ from typing import Any
 import yaml
 
 from diagbt_tui.bt.files import read_text, tree_node_line
+from diagbt_tui.bt.loops import loop_scopes
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
@@ -225,11 +226,12 @@ def unknown_placeholders(skill: Skill) -> tuple[str, str] | None:
     if skill.tree is None:
         return None
     params = set(skill.param_names)
+    scopes = loop_scopes(skill.tree)
     for node_id, node in iter_nodes(skill.tree):
         for _, value in node.args:
             if isinstance(value, str):
                 for found in _PLACEHOLDER.findall(value):
-                    if found not in params:
+                    if found not in params and found not in scopes[node_id]:
                         return node_id, found
     return None
 
@@ -245,8 +247,8 @@ def substitute(value: Any, args: Mapping[str, Any]) -> Any:
         return value
     whole = _PLACEHOLDER.fullmatch(value)
     if whole:
-        return args[whole.group(1)]
-    return _PLACEHOLDER.sub(lambda m: str(args[m.group(1)]), value)
+        return args.get(whole.group(1), value)  # not a parameter: a loop's {item}
+    return _PLACEHOLDER.sub(lambda m: str(args.get(m.group(1), m.group(0))), value)
 
 
 # --- lines ---------------------------------------------------------------------------

@@ -434,7 +434,7 @@ class SkillStore:
             wanted = ", ".join(skill.param_names) or "no arguments"
             got = ", ".join(sorted(given)) or "none"
             raise SkillStoreError(f"{name} takes {wanted}; got {got}")
-        return _substitute_tree(skill.tree, given)
+        return substitute_tree(skill.tree, given)
 
     # --- writing -------------------------------------------------------------------------
     def save(self, skill: Skill) -> Skill:
@@ -664,11 +664,21 @@ def called_names(skill: Skill) -> list[str]:
     return out
 
 
-def _substitute_tree(node: Node, args: Mapping[str, ArgValue]) -> Node:
+def substitute_tree(node: Node, args: Mapping[str, ArgValue]) -> Node:
+    """`node` with the call's arguments in place of its "{param}"s: in leaf arguments, a
+    switch's variable and a for_each's set; a loop's own var is left to the loop."""
     if node.is_leaf:
         new_args = {k: substitute(v, args) for k, v in node.args}
         return node.with_args(**new_args) if new_args != node.arg_map else node
-    return node.with_children([_substitute_tree(c, args) for c in node.children])
+    changes: dict[str, Any] = {}
+    if node.variable:
+        changes["variable"] = str(substitute(node.variable, args))
+    inner = args
+    if node.type is NodeType.FOR_EACH:
+        changes["over"] = str(substitute(node.over, args))
+        inner = {k: v for k, v in args.items() if k != node.var}
+    changes["children"] = tuple(substitute_tree(c, inner) for c in node.children)
+    return dataclasses.replace(node, **changes)
 
 
 def _with_synonyms(skill: Skill, extra: Sequence[str]) -> Skill:

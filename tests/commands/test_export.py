@@ -10,9 +10,12 @@ from pathlib import Path
 
 import pytest
 
-from diagbt_tui.bt.btcpp import read_main_tree
+from diagbt_tui.bt import spec as s
+from diagbt_tui.bt.btcpp import read_btcpp, read_main_tree
 from diagbt_tui.bt.files import load_tree
 from diagbt_tui.cli import main
+from diagbt_tui.memory.skill import Param, Skill
+from diagbt_tui.memory.store import SkillStore
 
 #: The tree of issue 2, exactly as the issue writes it (one copy, shared by the tests).
 ISSUE_EXAMPLE = (Path(__file__).parents[1] / "bt" / "issue_tree.yaml").read_text(encoding="utf-8")
@@ -21,7 +24,13 @@ DIAGBT = Path(sys.executable).with_name("diagbt")
 
 
 @pytest.fixture
-def tree_file(tmp_path: Path) -> Path:
+def tree_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """The issue's tree, with the `find` skill it calls in the learned-skill folder."""
+    memory = tmp_path / "skills"
+    SkillStore(user_dir=memory).save(Skill(
+        "find", "skill", params=(Param("object", "object"),), description="find a thing",
+        tree=s.action("look_for", object="{object}"), provenance={"source": "taught"}))
+    monkeypatch.setenv("DIAGBT_SKILLS", str(memory))
     path = tmp_path / "tree.yaml"
     path.write_text(ISSUE_EXAMPLE, encoding="utf-8")
     return path
@@ -41,6 +50,9 @@ def test_the_issue_example_exports_to_btcpp_that_reads_back_equal(
     assert listed == {("Action", "go_to"), ("Action", "open"), ("Action", "look_for"),
                       ("Action", "say"), ("Condition", "is_open"), ("SubTree", "find")}
     assert read_main_tree(xml) == load_tree(tree_file)
+    assert read_btcpp(xml)["find"] == s.action("look_for", object="{object}")
+    port = model.find("SubTree/input_port")
+    assert port is not None and port.attrib == {"name": "object", "type": "object"}
 
 
 def test_out_writes_the_file_and_its_suffix_picks_the_format(
@@ -53,7 +65,8 @@ def test_out_writes_the_file_and_its_suffix_picks_the_format(
     back = tmp_path / "back.yaml"
     assert main(["export", str(out), "-o", str(back)]) == 0
     assert back.read_text(encoding="utf-8") == ISSUE_EXAMPLE
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["back.yaml", "tree.xml", "tree.yaml"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "back.yaml", "skills", "tree.xml", "tree.yaml"]
 
 
 @pytest.mark.parametrize(("fmt", "start"), [
@@ -86,13 +99,30 @@ def test_a_malformed_file_is_one_line_with_path_and_line(
 
 
 def test_a_tree_btcpp_cannot_hold_is_one_line(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    memory = tmp_path / "skills"
+    SkillStore(user_dir=memory).save(Skill(
+        "tag", "skill", params=(Param("name", "text"),), tree=s.action("say", text="{name}"),
+        provenance={"source": "taught"}))
     path = tmp_path / "t.json"
-    path.write_text('{"type": "action", "name": "go", "args": {"name": "kitchen"}}')
-    assert main(["export", str(path), "-f", "btcpp"]) == 2
+    path.write_text('{"type": "subtree", "name": "tag", "args": {"name": "kitchen"}}')
+    assert main(["export", str(path), "-f", "btcpp", "--skills", str(memory)]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "cannot write as btcpp" in err and "'name'" in err
+
+
+def test_export_refuses_an_unknown_argument_with_the_message_run_gives(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "t.yaml"
+    path.write_text("{type: action, name: go_to, args: {destination: kitchen}}\n")
+    assert main(["run", str(path)]) == 2
+    refused_by_run = capsys.readouterr().err
+    assert main(["export", str(path), "-f", "btcpp"]) == 2
+    refused_by_export = capsys.readouterr().err
+    assert "go_to has no argument 'destination'" in refused_by_run
+    assert refused_by_export == refused_by_run
 
 
 @pytest.mark.skipif(not DIAGBT.exists(), reason="the console script is not installed")
