@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from py_trees.behaviour import Behaviour
 from py_trees.common import Status
 
+from diagbt_tui.bt.btcpp import format_port_value
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.spec import ArgValue
 
@@ -68,21 +69,12 @@ class ScriptedCall(Behaviour):
             self.script.log.append(("halt", self.call))
 
 
-def btcpp_text(value: ArgValue) -> str:
-    """An argument value as BT.CPP's port text would carry it."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float) and value.is_integer():
-        return repr(value)
-    return str(value)
-
-
 def scripted_registry(names: list[str], script: Script) -> Registry:
     """Every name bound to a ScriptedCall on `script`."""
     registry = Registry()
     for name in names:
         def build(label: str, args: Mapping[str, ArgValue], name: str = name) -> Behaviour:
-            call = call_text(name, {k: btcpp_text(v) for k, v in args.items()})
+            call = call_text(name, {k: format_port_value(v) for k, v in args.items()})
             return ScriptedCall(label, call, script)
 
         registry.action(name, build)

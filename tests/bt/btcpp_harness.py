@@ -1,0 +1,133 @@
+"""Runs a BT.CPP XML document in the real BehaviorTree.CPP (behaviortreepy), its leaves
+played from a Script, so the same tree can be compared with diagbt's engine.
+
+The binding registers leaves without ports (`register_simple_stateful_action(name,
+on_start, on_running, on_halted)`), and BT.CPP refuses a port its node does not declare.
+So before loading, every leaf element (a primitive or a condition; not a SubTree) is
+replaced by `<ScriptedLeaf name="leafN"/>`, and the harness keeps, by that name, the
+leaf's own name and its ports as the XML wrote them. When BT.CPP starts the node, each
+port is read: a literal as written, a `{key}` from the node's blackboard (so a LoopString's
+`{item}` and a SubTree's remapped ports are BT.CPP's own values, not ours). SubTree
+elements, their ports and the TreeNodesModel's SubTree entries stay as they are: BT.CPP
+remaps them itself.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+
+import behaviortreepy as bt
+
+from tests.bt.scripting import LETTERS, Script, call_text
+
+#: BT.CPP's own nodes that may appear in our exports and the hand-written corpus.
+BUILTIN_TAGS = frozenset({
+    "Sequence", "SequenceWithMemory", "Fallback", "Parallel", "ReactiveSequence",
+    "ReactiveFallback", "IfThenElse", "WhileDoElse", "Inverter", "Repeat",
+    "RetryUntilSuccessful", "Timeout", "ForceSuccess", "ForceFailure", "Delay", "Sleep",
+    "AlwaysSuccess", "AlwaysFailure", "KeepRunningUntilFailure", "RunOnce", "LoopString",
+    "SubTree", *(f"Switch{n}" for n in range(2, 7)),
+})
+_KEY = re.compile(r"^\{([A-Za-z_][A-Za-z0-9_]*)\}$")
+_STATUS = {"R": bt.NodeStatus.RUNNING, "S": bt.NodeStatus.SUCCESS, "F": bt.NodeStatus.FAILURE}
+_NAMES = {bt.NodeStatus.SUCCESS: "SUCCESS", bt.NodeStatus.FAILURE: "FAILURE",
+          bt.NodeStatus.RUNNING: "RUNNING", bt.NodeStatus.IDLE: "IDLE"}
+assert set(_STATUS) == set(LETTERS)
+
+
+@dataclass
+class Leaves:
+    """The leaves taken out of the XML: harness name -> (leaf name, ports as written)."""
+
+    table: dict[str, tuple[str, dict[str, str]]] = field(default_factory=dict)
+
+    def take(self, element: ET.Element) -> None:
+        if element.tag in ("Action", "Condition"):
+            name = element.attrib.pop("ID")
+        else:
+            name = element.tag
+        ports = {k: v for k, v in element.attrib.items() if k not in ("name", "_description")}
+        key = f"leaf{len(self.table)}"
+        self.table[key] = (name, ports)
+        element.tag = "ScriptedLeaf"
+        element.attrib.clear()
+        element.set("name", key)
+
+
+def port_free(xml: str) -> tuple[str, Leaves]:
+    """The document with every leaf as a port-free ScriptedLeaf, and the leaves taken."""
+    root = ET.fromstring(xml)
+    leaves = Leaves()
+    for tree in root.findall("BehaviorTree"):
+        for element in tree.iter():
+            if element.tag not in BUILTIN_TAGS and element is not tree:
+                leaves.take(element)
+    model = root.find("TreeNodesModel")
+    if model is not None:
+        for entry in list(model):
+            if entry.tag != "SubTree":
+                model.remove(entry)
+    return ET.tostring(root, encoding="unicode"), leaves
+
+
+def _value(node: bt.TreeNode, text: str) -> str:
+    found = _KEY.match(text)
+    if found is None:
+        return text
+    try:
+        return str(node.config().blackboard.get_string(found.group(1)))
+    except RuntimeError:
+        return text  # nothing set it: the leaf sees the text, as our engine would
+
+
+class ScriptedLeaves:
+    """The stateful action every leaf is, playing `script` by call."""
+
+    def __init__(self, leaves: Leaves, script: Script) -> None:
+        self.leaves = leaves
+        self.script = script
+        self.runs: dict[int, tuple[str, str, int]] = {}  # uid -> (call, run, ticks played)
+
+    def call(self, node: bt.TreeNode) -> str:
+        name, ports = self.leaves.table[node.name()]
+        return call_text(name, {k: _value(node, v) for k, v in ports.items()})
+
+    def on_start(self, node: bt.TreeNode) -> bt.NodeStatus:
+        call = self.call(node)
+        run = self.script.start(call)
+        self.runs[node.uid()] = (call, run, 1)
+        return _STATUS[run[0]]
+
+    def on_running(self, node: bt.TreeNode) -> bt.NodeStatus:
+        call, run, played = self.runs[node.uid()]
+        self.runs[node.uid()] = (call, run, played + 1)
+        return _STATUS[run[min(played, len(run) - 1)]]
+
+    def on_halted(self, node: bt.TreeNode) -> None:
+        call, _, _ = self.runs[node.uid()]
+        self.script.log.append(("halt", call))
+
+
+def run_in_btcpp(xml: str, script: Script, max_ticks: int = 2000,
+                 max_seconds: float = 5.0) -> str:
+    """Tick the document's main tree in BT.CPP until it finishes (or `max_ticks`);
+    its final status. Delay and Sleep wait in real time, so a RUNNING tick may sleep."""
+    text, leaves = port_free(xml)
+    factory = bt.BehaviorTreeFactory()
+    scripted = ScriptedLeaves(leaves, script)
+    factory.register_simple_stateful_action("ScriptedLeaf", scripted.on_start,
+                                            scripted.on_running, scripted.on_halted)
+    tree = factory.create_tree_from_text(text, bt.Blackboard.create())
+    deadline = time.monotonic() + max_seconds
+    status = bt.NodeStatus.RUNNING
+    for _ in range(max_ticks):
+        status = tree.tick_once()
+        if status != bt.NodeStatus.RUNNING or time.monotonic() > deadline:
+            break
+        time.sleep(0.0005)
+    if status == bt.NodeStatus.RUNNING:
+        tree.halt_tree()
+    return _NAMES[status]
