@@ -7,10 +7,12 @@
   a newly inserted (or replaced) child runs when its turn comes, and finished children
   keep their status (py_trees' Selector clears its failed children each tick).
 - `ParallelMofN`: the paper's parallel: SUCCESS when M children succeed, FAILURE when
-  more than N - M fail. Finished children are not ticked again in this run; when the
-  parallel finishes, children still running are stopped (their terminate() cancels).
+  more than N - M fail, decided after each child as BT.CPP's Parallel does (the later
+  children are not ticked then). Finished children are not ticked again in this run;
+  when the parallel finishes, children still running are stopped (terminate() cancels).
 - `ClockTimeout`: py_trees' Timeout measured with an injected clock (simulation time).
-- `Repeat`: py_trees' Repeat, but finishes at `>= times` so a re-opened repeat ends.
+- `Repeat`: py_trees' Repeat, but finishes at `>= times` so a re-opened repeat ends;
+  `Repeat` and `Retry` tick as BT.CPP's do (`tick_cycles`).
 - `SubtreeCall`: the node a learned skill call compiles to; mirrors its inlined tree.
 
 `reopen()` is called by the engine when an edit re-opens a finished node (see engine).
@@ -120,9 +122,11 @@ class ParallelMofN(py_trees.composites.Composite):
     def tick(self) -> Iterator[Behaviour]:
         if self.status != Status.RUNNING:
             start_new_run(self)
-        for child in self.children:
+        for child in self.children:  # decided as soon as it can be, as BT.CPP's Parallel
             if child.status not in (Status.SUCCESS, Status.FAILURE):
                 yield from child.tick()
+            if self.verdict() != Status.RUNNING:
+                break
         new_status = self.verdict()
         self.feedback_message = self._progress()
         self.current_child = self.children[-1] if self.children else None
@@ -187,8 +191,31 @@ class ClockTimeout(py_trees.decorators.Timeout):
         return self.decorated.status
 
 
+def tick_cycles(decorator: py_trees.decorators.Decorator) -> Iterator[Behaviour]:
+    """The tick of BT.CPP's Repeat and RetryUntilSuccessful: a child that finishes after
+    running starts its next cycle in the same tick; one that finished at once waits for
+    the next tick (so a loop of instant children stays interruptible)."""
+    if decorator.status != Status.RUNNING:
+        decorator.initialise()
+    for _ in range(2):
+        was_running = decorator.decorated.status == Status.RUNNING
+        yield from decorator.decorated.tick()
+        new_status = decorator.update()
+        if new_status != Status.RUNNING:
+            decorator.stop(new_status)
+            yield decorator
+            return
+        if decorator.decorated.status == Status.RUNNING or not was_running:
+            break
+    decorator.status = Status.RUNNING
+    yield decorator
+
+
 class Repeat(py_trees.decorators.Repeat):
     """Runs the child `times` times in a row; FAILURE as soon as it fails."""
+
+    def tick(self) -> Iterator[Behaviour]:
+        yield from tick_cycles(self)
 
     def update(self) -> Status:
         child = self.decorated.status
@@ -199,6 +226,13 @@ class Repeat(py_trees.decorators.Repeat):
             self.success += 1
         self.feedback_message = f"{self.success}/{self.num_success} done"
         return Status.SUCCESS if self.success >= self.num_success else Status.RUNNING
+
+
+class Retry(py_trees.decorators.Retry):
+    """Re-runs a failing child, `num_failures` tries in all (BT.CPP's cycle tick)."""
+
+    def tick(self) -> Iterator[Behaviour]:
+        yield from tick_cycles(self)
 
 
 class SubtreeCall(py_trees.decorators.Decorator):

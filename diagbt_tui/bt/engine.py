@@ -61,6 +61,7 @@ from diagbt_tui.bt.behaviours import (
     ParallelMofN,
     Repeat,
     ResumingComposite,
+    Retry,
     Sequence,
     SubtreeCall,
 )
@@ -337,7 +338,7 @@ class Engine:
         if t is NodeType.REPEAT:
             return Repeat(label, child, num_success=int(node.times or 1))
         if t is NodeType.RETRY:
-            return py_trees.decorators.Retry(label, child, num_failures=int(node.attempts or 1))
+            return Retry(label, child, num_failures=int(node.attempts or 1))
         if t is NodeType.TIMEOUT:
             return ClockTimeout(label, child, float(node.seconds or 0.0), self.clock)
         if t is NodeType.FORCE_SUCCESS:

@@ -4,7 +4,9 @@ played from a Script, so the same tree can be compared with diagbt's engine.
 The binding registers leaves without ports (`register_simple_stateful_action(name,
 on_start, on_running, on_halted)`), and BT.CPP refuses a port its node does not declare.
 So before loading, every leaf element (a primitive or a condition; not a SubTree) is
-replaced by `<ScriptedLeaf name="leafN"/>`, and the harness keeps, by that name, the
+replaced by `<ScriptedLeaf name="leafN"/>` (a stateful action: RUNNING for some ticks)
+or, for a condition, `<ScriptedCondition name="leafN"/>` (a condition node, called on
+every tick, as BT.CPP conditions are), and the harness keeps, by that name, the
 leaf's own name and its ports as the XML wrote them. When BT.CPP starts the node, each
 port is read: a literal as written, a `{key}` from the node's blackboard (so a LoopString's
 `{item}` and a SubTree's remapped ports are BT.CPP's own values, not ours). SubTree
@@ -43,8 +45,10 @@ class Leaves:
     """The leaves taken out of the XML: harness name -> (leaf name, ports as written)."""
 
     table: dict[str, tuple[str, dict[str, str]]] = field(default_factory=dict)
+    conditions: set[str] = field(default_factory=set)
 
     def take(self, element: ET.Element) -> None:
+        is_condition = element.tag == "Condition" or element.tag in self.conditions
         if element.tag in ("Action", "Condition"):
             name = element.attrib.pop("ID")
         else:
@@ -52,7 +56,7 @@ class Leaves:
         ports = {k: v for k, v in element.attrib.items() if k not in ("name", "_description")}
         key = f"leaf{len(self.table)}"
         self.table[key] = (name, ports)
-        element.tag = "ScriptedLeaf"
+        element.tag = "ScriptedCondition" if is_condition else "ScriptedLeaf"
         element.attrib.clear()
         element.set("name", key)
 
@@ -60,7 +64,7 @@ class Leaves:
 def port_free(xml: str) -> tuple[str, Leaves]:
     """The document with every leaf as a port-free ScriptedLeaf, and the leaves taken."""
     root = ET.fromstring(xml)
-    leaves = Leaves()
+    leaves = Leaves(conditions={e.get("ID", "") for e in root.iterfind("TreeNodesModel/Condition")})
     for tree in root.findall("BehaviorTree"):
         for element in tree.iter():
             if element.tag not in BUILTIN_TAGS and element is not tree:
@@ -106,28 +110,39 @@ class ScriptedLeaves:
         self.runs[node.uid()] = (call, run, played + 1)
         return _STATUS[run[min(played, len(run) - 1)]]
 
+    def condition(self, node: bt.TreeNode) -> bt.NodeStatus:
+        run = self.script.start(self.call(node))
+        return _STATUS[run[0]]
+
     def on_halted(self, node: bt.TreeNode) -> None:
         call, _, _ = self.runs[node.uid()]
         self.script.log.append(("halt", call))
 
 
+#: Real time between two ticks of a tree with a Delay or Sleep: BT.CPP waits on the
+#: wall clock, our engine on a clock that moves 10 ms a tick; the corpus waits a few ms.
+TICK_SECONDS = 0.025
+
+
 def run_in_btcpp(xml: str, script: Script, max_ticks: int = 2000,
-                 max_seconds: float = 5.0) -> str:
-    """Tick the document's main tree in BT.CPP until it finishes (or `max_ticks`);
-    its final status. Delay and Sleep wait in real time, so a RUNNING tick may sleep."""
+                 max_seconds: float = 10.0) -> str:
+    """Tick the document's main tree in BT.CPP (one tick each, `tick_exactly_once`) until
+    it finishes (or `max_ticks`); its final status."""
     text, leaves = port_free(xml)
     factory = bt.BehaviorTreeFactory()
     scripted = ScriptedLeaves(leaves, script)
     factory.register_simple_stateful_action("ScriptedLeaf", scripted.on_start,
                                             scripted.on_running, scripted.on_halted)
+    factory.register_simple_condition("ScriptedCondition", scripted.condition)
     tree = factory.create_tree_from_text(text, bt.Blackboard.create())
     deadline = time.monotonic() + max_seconds
     status = bt.NodeStatus.RUNNING
+    pause = TICK_SECONDS if ("<Delay" in xml or "<Sleep" in xml) else 0.0
     for _ in range(max_ticks):
-        status = tree.tick_once()
+        status = tree.tick_exactly_once()
         if status != bt.NodeStatus.RUNNING or time.monotonic() > deadline:
             break
-        time.sleep(0.0005)
+        time.sleep(pause)
     if status == bt.NodeStatus.RUNNING:
         tree.halt_tree()
     return _NAMES[status]

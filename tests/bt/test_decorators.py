@@ -57,7 +57,8 @@ def test_repeat_fails_as_soon_as_its_child_fails() -> None:
 
 def test_repeat_waits_for_a_running_child() -> None:
     run, (leaf,) = load(s.repeat(s.action("a", script="RSRS"), times=2))
-    assert statuses(run, 4) == ["R", "R", "R", "S"]
+    # as BT.CPP's Repeat: a child that finishes after running starts again in that tick
+    assert statuses(run, 3) == ["R", "R", "S"]
     assert leaf.initialised == 2
 
 

@@ -43,11 +43,24 @@ def test_parallel_m_of_3(mix: str, m: int) -> None:
     children = [snap.by_id()[f"0.{i}"].status.value[0] for i in range(3)]
     if want is Status.RUNNING:
         assert children == list(mix)
-    else:  # finished: running children were stopped, finished ones keep their result
-        assert children == [("I" if letter == "R" else letter) for letter in mix]
-        for letter, leaf in zip(mix, made["a"], strict=True):
+    else:  # finished: running children were stopped, finished ones keep their result,
+        # the ones after the child that decided were not ticked (BT.CPP's Parallel)
+        ticked = deciding_child(mix, m) + 1
+        assert children == [("I" if letter == "R" else letter) for letter in mix[:ticked]] + \
+            ["I"] * (3 - ticked)
+        for letter, leaf in zip(mix[:ticked], made["a"][:ticked], strict=True):
             if letter == "R":
                 assert leaf.terminated == [Pt.INVALID]
+
+
+def deciding_child(mix: str, m: int) -> int:
+    """The index of the child after whose tick the outcome is known."""
+    for index in range(len(mix)):
+        ticked = mix[: index + 1]
+        rest = len(mix) - index - 1
+        if ticked.count("S") >= m or ticked.count("S") + ticked.count("R") + rest < m:
+            return index
+    return len(mix) - 1
 
 
 def test_default_threshold_is_all_children() -> None:
