@@ -146,3 +146,27 @@ def run_in_btcpp(xml: str, script: Script, max_ticks: int = 2000,
     if status == bt.NodeStatus.RUNNING:
         tree.halt_tree()
     return _NAMES[status]
+
+
+def tick_statuses(xml: str, script: Script, ticks: int, again: int = 0) -> list[str]:
+    """The root's status after each of up to `ticks` single ticks (stops when done);
+    then, if `again`, the tree halted and ticked up to `again` more times."""
+    text, leaves = port_free(xml)
+    factory = bt.BehaviorTreeFactory()
+    scripted = ScriptedLeaves(leaves, script)
+    factory.register_simple_stateful_action("ScriptedLeaf", scripted.on_start,
+                                            scripted.on_running, scripted.on_halted)
+    factory.register_simple_condition("ScriptedCondition", scripted.condition)
+    tree = factory.create_tree_from_text(text, bt.Blackboard.create())
+    out = []
+    for count in (ticks, again):
+        if count and out:
+            tree.halt_tree()
+        for _ in range(count):
+            status = tree.tick_exactly_once()
+            out.append(_NAMES[status])
+            if status != bt.NodeStatus.RUNNING:
+                break
+            if "<Delay" in xml or "<Sleep" in xml:
+                time.sleep(TICK_SECONDS)
+    return out

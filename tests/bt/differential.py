@@ -95,7 +95,9 @@ def _document_case(case: Case) -> tuple[Node, dict[str, Skill]]:
 
 def run_ours(tree: Node, skills: Mapping[str, Skill], script: Script,
              max_ticks: int = 2000) -> str:
-    names = sorted({leaf.name for leaf in _all_leaves(tree, skills)} | {"_"})
+    leaves = _all_leaves(tree, skills)
+    names = sorted({leaf.name for leaf in leaves} | {"_"})
+    conditions = frozenset(leaf.name for leaf in leaves if leaf.type is NodeType.CONDITION)
 
     def expand(name: str, args: Mapping[str, ArgValue]) -> Node | None:
         skill = skills.get(name)
@@ -105,7 +107,8 @@ def run_ours(tree: Node, skills: Mapping[str, Skill], script: Script,
         return substitute_tree(skill.tree, full)
 
     clock = Clock()
-    engine = Engine(scripted_registry(names, script), resolve_subtree=expand, clock=clock,
+    engine = Engine(scripted_registry(names, script, conditions), resolve_subtree=expand,
+                    clock=clock,
                     sets=world())
     run = engine.load(tree)
 

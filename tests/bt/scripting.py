@@ -69,12 +69,29 @@ class ScriptedCall(Behaviour):
             self.script.log.append(("halt", self.call))
 
 
-def scripted_registry(names: list[str], script: Script) -> Registry:
-    """Every name bound to a ScriptedCall on `script`."""
+class ScriptedCondition(Behaviour):
+    """A condition: every tick is a new start of its call (as BT.CPP calls a condition
+    on every tick), its status the first letter of that start's run."""
+
+    def __init__(self, label: str, call: Call, script: Script) -> None:
+        super().__init__(label)
+        self.call = call
+        self.script = script
+
+    def update(self) -> Status:
+        return LETTERS[self.script.start(self.call)[0]]
+
+
+def scripted_registry(names: list[str], script: Script,
+                      conditions: frozenset[str] = frozenset()) -> Registry:
+    """Every name bound to a ScriptedCall on `script` (a ScriptedCondition if in
+    `conditions`)."""
     registry = Registry()
     for name in names:
         def build(label: str, args: Mapping[str, ArgValue], name: str = name) -> Behaviour:
             call = call_text(name, {k: format_port_value(v) for k, v in args.items()})
+            if name in conditions:
+                return ScriptedCondition(label, call, script)
             return ScriptedCall(label, call, script)
 
         registry.action(name, build)
