@@ -20,8 +20,9 @@ from textual.strip import Strip
 from textual.widgets import Static, Tree
 from textual.widgets.tree import TreeNode
 
+from diagbt_tui.bt.render import SYMBOLS
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
-from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
+from diagbt_tui.bt.spec import Node, NodeType, StopOn, iter_nodes
 from diagbt_tui.tui.messages import NodeChosen
 
 KIND_MARK = {
@@ -36,6 +37,9 @@ KIND_MARK = {
     NodeType.ACTION: "●",
     NodeType.CONDITION: "◇",
     NodeType.SUBTREE: "◈",
+    **{t: mark for t, mark in SYMBOLS.items() if t not in (
+        NodeType.SEQUENCE, NodeType.FALLBACK, NodeType.PARALLEL, NodeType.INVERTER,
+        NodeType.REPEAT, NodeType.RETRY, NodeType.TIMEOUT, NodeType.FORCE_SUCCESS)},
 }
 STATUS_MARK = {
     Status.INVALID: ("·", "grey50"),
@@ -46,7 +50,7 @@ STATUS_MARK = {
 EDIT_MARK = " ✎"
 ELLIPSIS = "…"
 
-NodeKey = tuple[Status, str, bool]
+NodeKey = tuple[Status, str, bool, str]  # status, feedback, edited, a loop's current item
 EMPTY = "no task yet"
 
 
@@ -134,11 +138,16 @@ def node_title(node: Node) -> str:
     """`go_to(kitchen)`: a leaf's name and argument values; a composite's kind."""
     if node.is_leaf:
         return f"{node.name}({', '.join(str(v) for _, v in node.args)})"
+    if node.type is NodeType.FOR_EACH:
+        until = ", until one succeeds" if node.stop_on is StopOn.SUCCESS else ""
+        return f"for each {node.var} in {node.over}{until}"
     return node.describe()
 
 
-def node_label(node: Node, status: Status, feedback: str, edited: bool) -> Text:
-    """One tree row: status mark, kind mark, title, feedback when it says something."""
+def node_label(node: Node, status: Status, feedback: str, edited: bool,
+               item: str = "") -> Text:
+    """One tree row: status mark, kind mark, title, a loop's current item, feedback when
+    it says something, and why the robot added the step (a repair)."""
     mark, style = STATUS_MARK.get(status, STATUS_MARK[Status.INVALID])
     label = Text()
     label.append(f"{mark} ", style=style)
@@ -147,6 +156,10 @@ def node_label(node: Node, status: Status, feedback: str, edited: bool) -> Text:
     if node.type is NodeType.CONDITION:
         title_style += " italic"
     label.append(node_title(node), style=title_style.strip())
+    if item:
+        label.append(f" (now: {item})", style="bold")
+    if node.repair:
+        label.append(f"  + {node.repair}", style="dim italic")
     if edited:
         label.append(EDIT_MARK, style="bold magenta")
     if feedback and node.is_leaf and status in (Status.RUNNING, Status.FAILURE):
@@ -206,7 +219,8 @@ class TreePane(Vertical):
             state = states.get(node_id)
             status = state.status if state is not None else Status.INVALID
             feedback = state.feedback if state is not None else ""
-            key = (status, feedback, node_id in edited_ids)
+            item = state.item if state is not None else ""
+            key = (status, feedback, node_id in edited_ids, item)
             if self._node_keys.get(node_id) == key:
                 continue
             self._node_keys[node_id] = key

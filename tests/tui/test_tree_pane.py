@@ -171,3 +171,14 @@ async def test_a_learned_skill_shows_its_steps_lit_as_they_run() -> None:
     give = next(i for i, row in enumerate(rows) if "give(phone)" in row)
     assert find < go_to < look < give, rows
     assert "▶ ● go_to(hallway)" in rows[go_to] and "· ● look_for(phone)" in rows[look]
+
+
+def test_a_loop_row_says_its_current_item_and_a_repair_says_why() -> None:
+    from diagbt_tui.bt.spec import for_each
+
+    loop = for_each(action("go_to", target="{item}"), "rooms")
+    assert node_title(loop) == "for each item in rooms"
+    label = node_label(loop, Status.RUNNING, "now: kitchen (1/5)", False, "kitchen")
+    assert "for each item in rooms (now: kitchen)" in label.plain
+    drive = action("go_to", target="kitchen").with_repair("to reach the cup")
+    assert node_label(drive, Status.INVALID, "", False).plain.endswith("+ to reach the cup")
