@@ -15,6 +15,12 @@ Semantics (the paper's, section II-A; behaviours.py holds the composites):
 - Decorators: inverter; repeat(times) fails as soon as its child fails; retry(attempts)
   fails on the attempts-th failure; timeout(seconds) on the injected `clock`;
   force_success turns FAILURE into SUCCESS (RUNNING stays RUNNING).
+- BT.CPP's nodes (bt/control.py): reactive_sequence / reactive_fallback re-tick from
+  the first child and halt the running one; if_then_else, while_do_else, switch,
+  delay and sleep (on `clock`), keep_running_until_failure, run_once, always_*.
+- for_each resolves its set through `sets` (a SetResolver, the world) when it starts,
+  and rebuilds its child bound to each item as the item starts (ids "<loop id>.0...");
+  the snapshot's NodeState.item is the current item.
 - A subtree node calls a learned skill: `resolve_subtree(name, args)` returns its
   expanded tree, inlined under the subtree node (ids "<subtree id>.0..."), nested at
   most `max_depth` deep.
@@ -272,8 +278,8 @@ class Engine:
         """A for_each part: its child is rebuilt, bound to each item, as the item starts."""
         part = _Part(node, py_trees.behaviours.Success("for_each"), [child])
 
-        def start_item(item: str) -> Behaviour:
-            bound = loops.bind_item(node.child, node.var, item)
+        def start_item(item: str) -> Behaviour:  # the spec as edited by now: part.node
+            bound = loops.bind_item(part.node.child, part.node.var, item)
             fresh = self._build(self._checked_plan(bound, "for_each"))
             part.children[0] = fresh
             _set_child(part.behaviour, 0, fresh.behaviour)
@@ -281,7 +287,7 @@ class Engine:
 
         stop_on = PtStatus.SUCCESS if node.stop_on is StopOn.SUCCESS else PtStatus.FAILURE
         part.behaviour = ForEach(node.describe(), child.behaviour,
-                                 lambda: loops.items(node, self.sets), start_item, stop_on)
+                                 lambda: loops.items(part.node, self.sets), start_item, stop_on)
         return part
 
     def _behaviour(self, node: Node, kids: list[Behaviour]) -> Behaviour:
@@ -404,6 +410,7 @@ class RunningTree:
         """
         new_spec = edit.replace(self._spec, node_id, new)
         chain = _chain(self._root, node_id)
+        new = _bound_in_loops(chain[:-1], new)
         reuse = _Reuse(chain[-1])
         plan = self._engine._checked_plan(new, node_id, reuse)  # nothing changed before this
         parents = [taken.behaviour.parent for taken in reuse.taken]
@@ -432,8 +439,8 @@ class RunningTree:
     def insert(self, parent: str, index: int, new: Node) -> Node:
         """Insert `new` as child `index` of the composite `parent`; returns the new spec."""
         new_spec = edit.insert(self._spec, parent, index, new)
-        part = self._engine.compile(new, f"{parent}.{index}")
         chain = _chain(self._root, parent)
+        part = self._engine.compile(_bound_in_loops(chain, new), f"{parent}.{index}")
         chain[-1].children.insert(index, part)
         owner = chain[-1].behaviour
         owner.children.insert(index, part.behaviour)
@@ -496,6 +503,15 @@ def _chain(root: _Part, node_id: str) -> list[_Part]:
     for part in node_id.split(".")[1:]:
         chain.append(chain[-1].children[int(part)])
     return chain
+
+
+def _bound_in_loops(ancestors: list[_Part], new: Node) -> Node:
+    """`new` as it runs under `ancestors`: bound to each running loop's current item
+    (the spec keeps `{item}`, so the later items get their own binding)."""
+    for part in ancestors:
+        if isinstance(part.behaviour, ForEach) and part.behaviour.current_item:
+            new = loops.bind_item(new, part.node.var, part.behaviour.current_item)
+    return new
 
 
 def _last_index(node_id: str) -> int:

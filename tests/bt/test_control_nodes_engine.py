@@ -178,3 +178,14 @@ def test_nested_loops_bind_their_own_vars() -> None:
     assert [c for _, c in script.log] == [
         "look_for(object=keys, place=kitchen)", "look_for(object=phone, place=kitchen)",
         "look_for(object=keys, place=bedroom)", "look_for(object=phone, place=bedroom)"]
+
+
+def test_an_edit_inside_a_running_loop_applies_to_the_next_items() -> None:
+    run, script = load(s.for_each(s.action("go_to", target="{item}"), "kitchen;bedroom"),
+                       {"go_to(target=kitchen)": ["RRS"]})
+    run.tick()
+    run.replace("0.0", s.action("look_for", place="{item}"))
+    assert tick_until(run).status is Status.SUCCESS
+    assert script.log == [("start", "go_to(target=kitchen)"), ("halt", "go_to(target=kitchen)"),
+                          ("start", "look_for(place=kitchen)"),
+                          ("start", "look_for(place=bedroom)")]
