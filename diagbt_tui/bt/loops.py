@@ -11,7 +11,7 @@ loop's var in braces (`{item}`, BT.CPP's blackboard syntax) is the current item:
 from __future__ import annotations
 
 import dataclasses
-from typing import Protocol
+from typing import Any, Protocol
 
 from diagbt_tui.bt.spec import ROOT_ID, Node, NodeType, placeholder
 
@@ -41,7 +41,7 @@ def bind_item(node: Node, var: str, value: str) -> Node:
     ref = placeholder(var)
     if node.type is NodeType.FOR_EACH and node.var == var:
         return node
-    changes: dict[str, object] = {}
+    changes: dict[str, Any] = {}
     if any(v == ref for _, v in node.args):
         changes["args"] = tuple((k, value if v == ref else v) for k, v in node.args)
     if node.variable == ref:
