@@ -192,7 +192,7 @@ def export_skills(session: Any, path: Path) -> int:
     learned = list(session.store.learned())
     if not learned:
         raise DiagbtError("no learned skills yet: teach the robot one first")
-    atomic_write_text(path, export_btcpp(session.store, learned))
+    atomic_write_text(path, export_btcpp(session.store, learned, session.world_name))
     return len(learned)
 
 
