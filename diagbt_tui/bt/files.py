@@ -247,13 +247,15 @@ def _mapping_value(node: yaml.Node | None, key: str) -> yaml.Node | None:
     if isinstance(node, yaml.MappingNode):
         for k, v in node.value:
             if isinstance(k, yaml.ScalarNode) and k.value == key:
-                return v
+                value: yaml.Node = v
+                return value
     return None
 
 
 def _sequence_item(node: yaml.Node | None, index: int) -> yaml.Node | None:
     if isinstance(node, yaml.SequenceNode) and index < len(node.value):
-        return node.value[index]
+        item: yaml.Node = node.value[index]
+        return item
     return None
 
 
