@@ -284,13 +284,15 @@ def node_at(root: yaml.Node | None, where: list[str | int],
 
 def _step(node: yaml.Node, step: str | int, want_key: bool) -> yaml.Node | None:
     if isinstance(node, yaml.MappingNode):
-        for key, value in node.value:
+        pairs: list[tuple[yaml.Node, yaml.Node]] = node.value
+        for key, value in pairs:
             if isinstance(step, str) and getattr(key, "value", None) == step:
                 return key if want_key else value
             if step == "child" and getattr(key, "value", None) == "children":
                 return value  # sugar mismatch: close enough
     if isinstance(node, yaml.SequenceNode) and isinstance(step, int) and step < len(node.value):
-        return node.value[step]
+        item: yaml.Node = node.value[step]
+        return item
     if isinstance(node, yaml.MappingNode) and step == "tree":
         return node  # a tree with no `tree:` wrapper
     return None
