@@ -689,7 +689,8 @@ class RuleMemory:
         """`weight` times the log share of each leaf among the taught trees' leaves."""
         total = sum(self.leaf_counts.get(n, 0) for n in vocab.kinds) + len(vocab.kinds)
         shares = np.array([(self.leaf_counts.get(n, 0) + 1) / total for n in names])
-        return (weight * np.log(shares)).astype(np.float32)
+        prior: np.ndarray = (weight * np.log(shares)).astype(np.float32)
+        return prior
 
     def _leaf_matrix(self, names: list[str], vocab: _Vocab) -> np.ndarray:
         """One row per node name: the best-matching of its texts is what counts, so we
