@@ -8,7 +8,7 @@ a new label. Labels are `rich.text.Text` (a name like `pick[cup]` must stay lite
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import Any
+from typing import Any, cast
 
 from rich.cells import cell_len
 from rich.segment import Segment
@@ -94,7 +94,7 @@ class PlanTree(Tree[str]):
         icon = ""
         if node.allow_expand:
             icon = self.ICON_NODE_EXPANDED if node.is_expanded else self.ICON_NODE
-        return cell_len(icon) + node.label.cell_len
+        return cell_len(icon) + cast(Text, node.label).cell_len  # Tree keeps labels as Text
 
     def fit_width(self, width: int) -> None:
         """Scroll sideways as far as `width`, the widest row now. Tree measures rows
