@@ -135,9 +135,9 @@ def _add_near(out: dict[str, dict[str, Any]], pairs: list[Pair], encoder: Encode
     """`near_pairs`, `near_agreement` and `near_bound` for levels 2 and 3. At level 1 two
     near-identical texts often name other nodes, so their trees rightly differ."""
     for level in NEAR_LEVELS:
-        picked = [p for p in pairs if p.level == level]
+        picked = [p for p in pairs if p.level == level and p.tree is not None]
         vectors = encoder.encode([p.text for p in picked])
-        trees = [repr(metrics.normalise(p.tree)) for p in picked]
+        trees = [repr(metrics.normalise(p.tree)) for p in picked if p.tree is not None]
         first, second = np.nonzero(np.triu(vectors @ vectors.T >= NEAR, k=1))
         n, agree = len(first), sum(trees[a] == trees[b] for a, b in zip(first, second, strict=True))
         rate = agree / n if n else None

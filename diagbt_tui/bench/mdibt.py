@@ -10,8 +10,12 @@ import json
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from diagbt_tui.errors import DiagbtError
+
+if TYPE_CHECKING:
+    from diagbt_tui.bench.protocols import ScenarioRun
 
 HELP = "MDI-BT (the DiaGBT paper's data): parsed, plausible, exact, tree similarity, rules"
 
@@ -64,7 +68,8 @@ def _command(args: argparse.Namespace) -> str:
     return " ".join(parts)
 
 
-def _with_progress(args: argparse.Namespace, names: list[str], total: int, protocols: object):
+def _with_progress(args: argparse.Namespace, names: list[str], total: int,
+                   protocols: object) -> list[ScenarioRun]:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
 

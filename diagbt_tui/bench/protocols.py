@@ -126,9 +126,9 @@ class Pipeline:
             return tree, "understander"
         # a parse that leaves out a node the description spells: the fallback keeps them all
         # (sep: the parser was right for 1 of 14 such level-1 instructions)
-        found = self.memory.fallback(text, skills)
-        if found is not None:
-            return found, "fallback"
+        spelled = self.memory.fallback(text, skills)
+        if spelled is not None:
+            return spelled, "fallback"
         return (tree, "understander") if tree is not None else (None, "none")
 
     def _keeps_names(self, text: str, tree: Node, skills: list[Skill]) -> bool:
