@@ -8,7 +8,7 @@ export HF_HUB_OFFLINE := 1
 export TRANSFORMERS_OFFLINE := 1
 export TOKENIZERS_PARALLELISM := false
 
-.PHONY: run test lint setup clean
+.PHONY: run test check lint setup clean
 
 $(PY):
 	python3 -m venv $(VENV)
@@ -28,6 +28,11 @@ run: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2 -q
+
+# The fast loop while working: ruff, mypy and the tests not marked slow (the whole app
+# driven through Pilot, property tests, second processes); `make test` runs them all.
+check: lint
+	$(PY) -m pytest -n 2 -q -m "not slow"
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

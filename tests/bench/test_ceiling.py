@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from diagbt_tui.bench.ceiling import scenario_ceiling
 from diagbt_tui.bench.mdibt_data import Pair
 from diagbt_tui.bt.spec import action, fallback, sequence
@@ -96,6 +98,7 @@ def test_the_report_says_when_two_targets_exclude_each_other():
     assert conflicting_targets("sep", res, fine) == []
 
 
+@pytest.mark.slow
 def test_near_identical_instructions_bound_what_any_answer_can_score():
     from diagbt_tui.language.encoder import shared_encoder
 

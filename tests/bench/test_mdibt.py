@@ -204,6 +204,7 @@ def slice_root(tmp_path_factory) -> Path:
     return root
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mode", ["zero", "sep", "inc"])
 def test_each_protocol_scores_a_slice(mode, slice_root, encoder):
     runs = run_protocol(mode, ["cooking", "logistics"], encoder=encoder, data_root=slice_root)
@@ -241,6 +242,7 @@ def test_one_rule_per_shape_and_the_majority_tree_wins(encoder):
     assert memory.match(text.format("e_e", "f_f"), []) == sequence(action("e_e"), action("f_f"))
 
 
+@pytest.mark.slow
 def test_the_report_folder_holds_the_issues_json_and_the_plots(slice_root, encoder, tmp_path):
     import json
 

@@ -437,6 +437,7 @@ def _assert_consistent(rig: Rig) -> None:
     assert running_made == running_leaves, "a behaviour outside the tree was left running"
 
 
+@pytest.mark.slow
 @settings(max_examples=120, deadline=None)
 @given(st.data())
 def test_any_edits_between_ticks_keep_the_running_tree_consistent(data: st.DataObject) -> None:

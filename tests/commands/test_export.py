@@ -92,6 +92,7 @@ def test_a_tree_btcpp_cannot_hold_is_one_line(
     assert err.count("\n") == 1 and "cannot write as btcpp" in err and "'name'" in err
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not DIAGBT.exists(), reason="the console script is not installed")
 def test_the_installed_command_reports_a_missing_file_without_a_traceback(tmp_path: Path) -> None:
     missing = tmp_path / "nope.yaml"

@@ -119,6 +119,7 @@ def test_bad_input_is_one_line_and_exit_2(
     assert len(captured.err.strip().splitlines()) == 1 and "Traceback" not in captured.err
 
 
+@pytest.mark.slow
 def test_the_same_seed_gives_byte_identical_facts_in_two_processes(tmp_path: Path) -> None:
     tree = write(tmp_path, SERVE)
     env = {**os.environ, "PYTHONHASHSEED": "random"}

@@ -146,6 +146,7 @@ def test_then_after_the_task_ended_is_a_new_task(session: Session) -> None:
     assert session.facts()["devices"]["tv"] == "on"
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.text(max_size=80))

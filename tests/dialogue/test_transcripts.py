@@ -43,6 +43,7 @@ def test_a_corrupt_skill_file_is_reported_and_left_byte_identical(
     assert broken.read_bytes() == before
 
 
+@pytest.mark.slow
 def test_the_fig6_story_is_learned_once_and_used_in_a_new_process(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     memory = tmp_path / "skills"

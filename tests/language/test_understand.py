@@ -212,6 +212,7 @@ def test_too_long_input_says_so(understander: Understander) -> None:
     assert result.kind == "error" and "2000 characters" in result.text
 
 
+@pytest.mark.slow
 @settings(max_examples=1000, deadline=None, suppress_health_check=list(HealthCheck),
           database=None, derandomize=True)
 @given(st.text(max_size=200))

@@ -195,6 +195,7 @@ def _save_many(shipped_dir: str, user_dir: str, prefix: str, count: int) -> None
         store.add_synonym("go_to", f"{prefix} way {index}")
 
 
+@pytest.mark.slow
 def test_two_processes_saving_at_once_lose_nothing(shipped_dir: Path, user_dir: Path) -> None:
     ctx = multiprocessing.get_context("fork")
     workers = [
@@ -381,6 +382,7 @@ def test_a_step_under_a_decorator_is_reported_on_its_own_line(
     assert problem.line == 7 and words in problem.message, str(problem)
 
 
+@pytest.mark.slow
 def test_a_chain_of_a_thousand_skills_each_calling_the_next_loads(
     shipped_dir: Path, user_dir: Path
 ) -> None:

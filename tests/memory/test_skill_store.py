@@ -226,6 +226,7 @@ _values = st.one_of(_texts, st.integers(-10**6, 10**6), st.booleans(),
                     st.floats(allow_nan=False, allow_infinity=False, width=32))
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(description=_texts, synonyms=st.lists(_texts, max_size=3),

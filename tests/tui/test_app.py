@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 import yaml
 
 from diagbt_tui.bt.snapshot import Status
@@ -13,6 +14,9 @@ from diagbt_tui.tui.chat import ChatPane, OptionLine
 from diagbt_tui.tui.tree_pane import TreePane
 from diagbt_tui.tui.world_map import WorldMap
 from tests.tui.conftest import SIZE, run_until_idle, say, settle
+
+# each test drives the whole app through Pilot: run by `make test`, not `make check`
+pytestmark = pytest.mark.slow
 
 
 def _chat_text(app: DiagbtApp) -> str:

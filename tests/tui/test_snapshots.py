@@ -7,8 +7,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import pytest
+
 from diagbt_tui.tui.app import make_app
 from tests.tui.conftest import SIZE, run_until_idle, say, settle
+
+# each test renders the whole app to an SVG snapshot: run by `make test`, not `make check`
+pytestmark = pytest.mark.slow
 
 
 def _app(tmp_path: Path) -> Any:

@@ -6,11 +6,16 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import pytest
+
 from diagbt_tui.tui.app import DiagbtApp
 from diagbt_tui.tui.chat import READY_HINT
 from diagbt_tui.tui.help_screen import HelpScreen
 from diagbt_tui.tui.slash import COMMANDS
 from tests.tui.conftest import region_text, run_until_idle, say, screen_text, settle
+
+# each test drives the whole app through Pilot: run by `make test`, not `make check`
+pytestmark = pytest.mark.slow
 
 GUIDE = Path(__file__).resolve().parents[2] / "docs" / "user-guide.md"
 SMALL = (80, 24)

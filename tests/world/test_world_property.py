@@ -3,6 +3,7 @@ door or a piece of furniture (checked with a shape query after every physics ste
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -47,6 +48,7 @@ def drive_checked(world: World, target: str, limit: float = 30.0) -> str:
     return "timeout"
 
 
+@pytest.mark.slow
 @settings(max_examples=EXAMPLES, derandomize=True, deadline=None, database=None,
           suppress_health_check=[HealthCheck.too_slow])
 @given(
