@@ -196,7 +196,7 @@ words:
           "where did i leave", "where did i put", "tell me where", "can you tell me where",
           "could you tell me where", "do you know where", "any idea where", "have you seen",
           "where did you see", "where have you seen", "where did you last see",
-          # slips of the keys in the question word (it was a task to learn)
+          # slips of the keys in the question word: "hwere is my phone" asks where, teaches nothing
           "hwere is", "hwere are", "wehre is", "wehre are", "whre is", "whre are", "wher is",
           "wher are", "whee is", "whers", "where si", "wheres is"]
   # what the robot holds, and what lies on or in a place (answered, not tasks)
@@ -215,12 +215,12 @@ words:
                "is there anything in", "anything on", "what do we have in",
                "tell me what is on", "tell me what's on", "tell me what is in",
                "tell me what's in", "can you tell me what is on", "can you tell me what is in"]
-  # whether any device is on (it asked "Is anything on what?")
+  # whether any device is on: "is anything on?" is answered from the devices
   anything_on: ["is anything on", "is anything still on", "is anything switched on",
                 "is something on", "is there anything on", "are any devices on",
                 "did i leave anything on", "is everything off", "is everything switched off",
                 "what is on", "what's on", "what is switched on", "which devices are on"]
-  # whether any door or container is open (it asked "Is anything open what?")
+  # whether any door or container is open: "is anything open?" is answered from them
   anything_open: ["is anything open", "is anything still open", "is something open",
                   "is there anything open", "did i leave anything open", "is everything closed",
                   "is everything shut", "what is open", "what's open", "which doors are open",
@@ -228,7 +228,7 @@ words:
   greeting: [hi, hello, hey, "hi there", "hello there", "hey there", "hi robot", "hello robot",
              "hey robot", "good morning", "good afternoon", "good evening", "are you there",
              "you there", "anybody there", "anyone there"]
-  # (it said "a joke" out loud: "tell me X" is a step that says X)
+  # a joke is told ("tell me a joke"), not said as words: elsewhere "tell me X" says X
   joke: ["tell me a joke", "tell a joke", "say something funny", "make me laugh",
          "do you know any jokes", "know any jokes", "can you tell me a joke",
          "could you tell me a joke", "would you tell me a joke", "please tell me a joke",
@@ -260,8 +260,8 @@ words:
                  "what can you see now", "what is in sight", "what's in sight",
                  "what are you looking at", "do you see anything", "can you see anything",
                  "tell me what you see", "tell me what you can see", "describe what you see"]
-  # of those, the ones that are a step (report_seen) when said in a lesson (they were
-  # answered at once and the lesson went on without them)
+  # of those, the ones that are a step (report_seen) when said in a lesson: a step of
+  # the lesson, not a question answered at once
   see_step: ["tell me what you see", "tell me what you can see", "describe what you see"]
   why_question: ["why did you stop", "why did you fail", "why did that fail", "why did it fail",
                  "what happened", "what went wrong", "why didn't you finish",
@@ -277,7 +277,7 @@ words:
                   "are you done", "are you finished", "have you finished", "did you finish",
                   "is it done", "is that done", "did you manage", "did you manage it",
                   "have you done it", "are you done yet", "did it go well"]
-  # "close the door behind you": the last door on the way there (it asked which of two)
+  # "close the door behind you": the last door on the way there, never a question
   behind: ["behind you", "behind yourself", "after you"]
   # a thing named this way that nobody knows ("get some air", "take a nap") is no thing
   # to ask about: with no near name the step is offered to be learned ("get the unicorn"
@@ -292,20 +292,20 @@ words:
   # steps whose "the room" in a lesson is the room the robot is in when the step runs
   # (their world behaviour reads the argument "{here:room}"), not a question
   here_room_steps: [leave_room]
-  # "leave the room": among rooms, the one the plan has the robot in then (it asked which
-  # of the rooms whose names end in "room"); "go to the room" is still asked
+  # "leave the room": among rooms, the one the plan has the robot in then, not a choice
+  # among the rooms whose names end in "room"; "go to the room" is still asked
   # A place no world names that is the floor of a room: "put the cup on the floor" puts it
-  # down in the room (it read "the floor" as the cup: "I'll put the cup on the cup")
+  # down in the room ("I'll put the cup down in the kitchen"), never on a thing
   floor: ["the floor", "floor", "the ground", "ground", "the carpet", "the rug"]
   # "bring me everything on the kitchen table": these words and a place are the things
-  # the robot knows to be there (it read "everything" as each thing in the home)
+  # the robot knows to be there, not every thing in the home
   everything_at: ["everything", "all the things", "all things", "all of the things",
                   "every thing", "all the stuff", "the stuff", "all the objects",
                   "the things", "whatever is", "whatever's"]
   this_room: ["the room", "this room", "the current room", "the room you are in",
               "the room you're in"]
-  # "let me teach you how to make tea": a lesson of what follows, begun at once (it was
-  # taught as "let you teach you how to make tea")
+  # "let me teach you how to make tea": a lesson of what follows ("make tea"), begun at
+  # once
   teach_intro: ["let me teach you how to", "let me teach you to", "let me show you how to",
                 "i want to teach you how to", "i want to teach you to", "i will teach you how to",
                 "i will teach you to", "i'll teach you how to", "i'll teach you to",
@@ -313,11 +313,12 @@ words:
                 "teach you how to", "learn how to", "learn to", "here is how to",
                 "here's how to", "this is how to"]
   # "did you close them?": a question about the last task when the rest is one of its
-  # steps (it closed the bathroom door); answered as "did you do it?"
+  # steps, never that step done again; answered as "did you do it?"
   did_you: ["did you", "have you", "were you able to"]
   what_done_question: ["what did you do", "what did you just do", "what have you done",
                        "what did you do just now", "tell me what you did"]
-  # "are you charging?": these and a word in -ing ask what it is doing (it charged)
+  # "are you charging?": these and a word in -ing ask what it is doing (a question,
+  # never the task "charge")
   # what the robot was taught (answered, not a task), and forgetting a taught skill
   skills_question: ["what have you learned", "what have you learnt", "what did i teach you",
                     "what have i taught you", "what skills do you know", "what skills do you have",
@@ -366,7 +367,7 @@ steps:
   is_open: "check {target} is open"
   is_on: "check {target} is on"
   object_on: "check {object} is on {target}"
-  object_on_into: "check {object} is in {target}"  # it said "the apple is on the fridge"
+  object_on_into: "check {object} is in {target}"  # "check the apple is in the fridge"
   battery_low: "check the battery"
   obstacle_ahead: "check for an obstacle"
   _skill: "{name} {args}"
@@ -399,7 +400,7 @@ states:
   obstacle_ahead: ["something is in my way", "nothing is in my way"]
 
 # Verbs the robot must be taught before it acts on them, even when a primitive's texts
-# are near them in meaning (e.g. [find]). None today: "find" is no longer a synonym of
+# are near them in meaning (e.g. [find]). None today: "find" is not a synonym of
 # `look_for` (skills/primitives.yaml), so the language layer already calls it type B.
 learn_first: []
 

@@ -44,10 +44,8 @@ sentence_joiners: ['otherwise', 'or else', 'else', 'if not', 'if that fails', 'i
 # A sentence starting with one of these that is only a check waits for its step: the next
 # sentence continues it ("If the door is closed. Open it." reads "if the door is closed, open it").
 sentence_conditions: ['if', 'when', 'whenever', 'in case', 'as soon as', 'unless', 'only if']
-# A sentence that is only one of these is no step ("Go to the kitchen. Thanks!"; it
-# was a task to learn, "I can't thanks")
-# ("Hello robot! Bring me the remote." read "hello robot" as a check, "if something is in
-# my way")
+# A sentence that is only one of these is no step: "Go to the kitchen. Thanks!" is
+# go_to(kitchen), and "Hello robot! Bring me the remote." only brings the remote
 sentence_fillers: [thanks, thank you, thanks a lot, thank you very much, many thanks, cheers,
                    please, thx, ty, ta, thanks robot, thank you robot, ok, okay, great,
                    hello, hi, hey, hello robot, hi robot, hey robot, hello there, hi there,
@@ -90,38 +88,38 @@ rewrites:
   "tell me whether": "check whether"
   "let me know if": "check if"
   "let me know whether": "check whether"
-  # "check on the stove" is checking the stove (it read "on the stove" as a place)
+  # "check on the stove" is checking the stove, not a check at a place
   "check on": "check"
   "tell me when the": "wait until the"
   "let me know when the": "wait until the"
-  # "switch on the stove and tell me when it is on" (it said "me" if the stove was on)
+  # "switch on the stove and tell me when it is on" waits for the stove, then says so
   "tell me when it": "wait until it"
   "let me know when it": "wait until it"
   "tell me when they": "wait until they"
   "let me know when they": "wait until they"
   # common slips that are words themselves (a misspelled verb gets "Did you mean"):
-  # "turn of the tv" was not understood, "switch of the tv" switched it ON
+  # "turn of the tv" and "switch of the tv" switch it off
   "goto": "go to"
   "turn of": "turn off"
   "switch of": "switch off"
   "shut of": "shut off"
   "power of": "power off"
-  # "until you find them": until it sees them (it did not understand "you find them")
+  # "until you find them": until it sees them
   "until you find": "until you see"
   "until you have found": "until you see"
   "till you find": "until you see"
-  # stopping at a place on the way is going there (it checked "I'm at the couch")
+  # stopping at a place on the way is going there ("stop at the couch" = go_to(couch))
   "stop at": "go to"
   "stop by": "go to"
-  # leaving "here" is leaving the room the robot is in (it asked "Get out of here what?")
+  # leaving "here" is leaving the room the robot is in ("get out of here")
   "get out of here": "get out of this room"
   "go out of here": "go out of this room"
-  # going next to a place is going there (it checked "I'm at the couch")
+  # going next to a place is going there ("go near the couch" = go_to(couch))
   "go near": "go to"
   "go close to": "go to"
   "go next to": "go to"
   "get close to": "go to"
-  # a robot rests at its dock ("Go to sleep what?" before)
+  # a robot rests at its dock ("go to sleep" = charge)
   "go to sleep": "charge"
   "go and rest": "charge"
   # a length of time said without a number ("pause for a moment", "wait a bit")
@@ -168,8 +166,8 @@ state_checks:
   'off': [is_on, target, false]
 
 # What "check the stove" checks, by the kinds a thing has (the first listed that it has):
-# a state of `state_checks`. By meaning alone it was a guess ("check the microwave" was
-# not understood; "check the bedroom door and the fridge" checked "I'm at the fridge").
+# a state of `state_checks`, never a guess by meaning: "check the bedroom door and the
+# fridge" checks that each is closed.
 thing_states: {device: 'on', door: open, container: open}
 
 # The state a change ends in: "wait for the fridge to close" waits until it is closed.
@@ -246,7 +244,7 @@ words:
   negating_prefixes: [un, dis]
   # Words before a thing that say near it, not on or in it: a parameter that takes the
   # thing itself (place's target, not go_to's place) is never filled after them: "put the
-  # cup next to the plate" is said to be no placement (it put the cup on the plate).
+  # cup next to the plate" is said to be no placement, and the cup stays where it is.
   not_on: [next to, beside, near, close to, alongside, behind, under, underneath, beneath,
            below, in front of, to the left of, to the right of, left of, right of]
   # Words a step starts with (rules use them as {words:verbs}).
@@ -259,8 +257,8 @@ words:
   timed_steps: [wait, pause, hold on, hang on, stand by, stay, sit tight, sleep, idle, remain,
                 say, tell, speak, announce, shout, report, notify, inform]
   # Steps that end by themselves (a search): a time said after them is how long they may
-  # take, "look for the keys for 10 seconds" is timeout(look_for(keys), 10) (it looked,
-  # then waited 10 seconds)
+  # take, "look for the keys for 10 seconds" is timeout(look_for(keys), 10), not a look
+  # followed by a wait
   bounded_steps: [look for, look around, search, scan, hunt for, seek, check for]
   # A step of a skill that acts where the robot is (`scope` room or here) naming a place
   # besides its arguments ("look for the keys in the kitchen", "wait on the couch for a
@@ -312,7 +310,7 @@ rules:
     match: '^(?:go|run|pop)(?: and)? (?P<a>(?:check|see|verify)(?: if| whether| that)? (?P<thing>(?:the|my|your) (?:(?! (?:is|are|and|or)\b)[^,])+?)(?: (?:is|are) (?:not )?(?:open|closed|shut|on|off|switched on|switched off|turned on|turned off))?)\s*\??$'
     op: go_first
   # "go check on the stove and the tv": to each of them, checking it there, whatever the
-  # one before was found to be (it checked both from where it stood, by check_each_thing)
+  # one before was found to be (check_each_thing checks from where the robot stands)
   - name: go_check_each_thing
     match: '^(?:go|run|pop)(?: and)? (?P<steps>check|verify) (?P<things>{words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?)+)(?:(?:,? and then|,? then|,? after that|,) (?P<c>.+))?\s*\??$'
     op: go_check_each
@@ -342,7 +340,7 @@ rules:
     match: '^(?P<a>.+?)(?:,|,? and)(?: then)? (?:stay|sit|sit down|wait|remain|rest|stay put|keep still|stand)(?: for (?:me|us))?(?: right)? (?:there|here)(?: for (?:me|us))?$'
     op: same
   # "look in the bedroom and tell me what you see": looking somewhere is telling what it
-  # sees there (report_seen), once (it went there and said it twice)
+  # sees there (report_seen), said once
   - name: look_and_tell
     match: '^(?P<a>(?:look|have a look|take a look)(?: around| round| in| inside| into) [^,]+?),?(?: and)?(?: then)? (?:tell me|describe|say|report|let me know)(?: back)? what you (?:can )?see$'
     op: same
@@ -353,14 +351,14 @@ rules:
     match: '^(?:can|could|do) (?P<cond>you (?:see|know where|remember where) [^,]+?)\s*\??$'
     op: check
   # "announce that dinner is ready", "say hello to me": the words to say, without the
-  # "that" or the listener (it said 'that dinner is ready', 'hello to me')
+  # "that" or the listener: say("dinner is ready"), say("hello")
   - name: say_that
     match: '^(?P<a>say|announce|shout|tell (?:me|us|everyone)) that (?P<b>[^,]+)$'
     op: join
   - name: say_to_me
     match: '^(?P<a>say) (?P<b>(?:(?! (?:and|then|if|when|while|until) )[^,])+?) to (?:me|us)$'
     op: join
-  # ("are you able to open the fridge?" is a request too: it only checked it was open)
+  # ("are you able to open the fridge?" is a request too: it opens the fridge)
   - name: polite_request
     match: '^(?:would you mind|do you mind|can you|could you|would you|will you|are you able to|would you be able to|i want you to|i would like you to|i need you to|you should|you must|go ahead and|make sure to|remember to)[,]? (?P<a>.+)$'
     op: same
@@ -435,7 +433,7 @@ rules:
     match: '^repeat (?P<a>.+?) (?P<n>\w+) times$'
     op: repeat
   # "repeat 3 times: go to the kitchen and come back", "do this twice: ...": the count
-  # first (it asked to be taught "repeat 3 times go to the kitchen")
+  # first, then the steps it repeats
   - name: repeat_times_first
     match: '^(?:repeat|do (?:this|that|it|the following))(?: (?:this|that|it))? (?P<n>\w+) times[:,]? (?P<a>.+)$'
     op: repeat
@@ -454,9 +452,8 @@ rules:
     match: '^repeat (?P<a>.+?) (?P<n>once|twice|thrice)$'
     op: repeat
   # "open and close the fridge 3 times", "switch the tv on and off twice": steps that share
-  # one thing are repeated together (the count went with the last step alone, and "open"
-  # with no thing of its own was asked about); "go to the kitchen and knock 3 times" still
-  # repeats only the knock
+  # one thing are repeated together, each step with that thing; "go to the kitchen and
+  # knock 3 times" repeats only the knock
   - name: shared_thing_times
     match: '^(?P<a>(?:{words:verbs})(?: {words:particles})?(?:(?:,? and then|,? then|,? and|,) (?:(?:{words:verbs})(?: {words:particles})?|{words:particles}))+ (?:{words:determiners}) (?:(?!,| and (?!(?:{words:determiners}) )| then ).)+?) (?P<n>\w+(?= times$)|twice|thrice)(?: times)?$'
     op: repeat
@@ -529,8 +526,8 @@ rules:
   - name: check_shared_state
     match: '^(?:check|see|verify|test)(?: if| whether| that)? (?P<cond>[^,]+?(?:,| and) [^,]+? are [^,]+)$'
     op: check
-  # "check the stove and the tv": each of them is checked (it read "the tv" as a step of
-  # its own: "switch on the tv if the stove is on")
+  # "check the stove and the tv": each of them is checked, and "the tv" is no step of
+  # its own
   - name: check_each_thing
     match: '^(?P<steps>check|verify) (?P<things>{words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | or | as well as | is | are ).)+?)+)(?:(?:,? and then|,? then|,? after that|,) (?P<c>.+))?$'
     op: each_thing
@@ -541,7 +538,7 @@ rules:
   # "make sure the fridge is closed", "ensure that the tv and the stove are off, then
   # ...": ensure_steps above (before the sequence rule, which would split at "and"); b is
   # the rest of the plan
-  # "leave the fridge open", "keep the tv on": make sure it is (it checked it was open)
+  # "leave the fridge open", "keep the tv on": make sure it is (opened if it is not)
   - name: kept_in_a_state
     match: '^(?:leave|keep)(?P<cond>(?P<thing> (?:{words:determiners}) (?:(?! (?:is|are) ).)+?) (?P<state>open|opened|closed|shut|on|off|switched on|switched off|turned on|turned off))$'
     op: ensure
@@ -562,7 +559,7 @@ rules:
   - name: verbs_for_each_thing
     match: '^(?P<steps>{words:verbs}(?: (?:{words:particles}|me|us))*(?:(?:,? and then|,? then|,? and|,) (?:{words:verbs}|{words:particles})(?: (?:{words:particles}|me|us))*)+) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} ).)+?)+)(?: (?P<tail>{words:destinations} (?:(?!,| (?:and|then|before|after|while|when|whenever|if|unless|until|otherwise|else|or|but|within) ).)+?))?(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
     op: each_thing
-  # "turn the tv and the stove off" (it switched the tv on), "switch the tv and the stove
+  # "turn the tv and the stove off" (both off), "switch the tv and the stove
   # on and off": the particles after the things, each with the verb before them
   - name: things_then_particles
     match: '^(?P<steps>{words:verbs}) (?:both )?(?P<things>{words:determiners} (?:(?!,| and | as well as | {words:destinations} | {words:particles}\b).)+?(?:(?:,? and(?: also)?|,? as well as|,) {words:determiners} (?:(?!,| and | as well as | {words:destinations} | {words:particles}\b).)+?)+) (?P<particles>{words:particles}(?:(?:,? and then|,? then|,? and|,) {words:particles})*)(?:(?:,? and then|,? then|,? after that|,? and|,) (?P<c>.+))?$'
@@ -583,8 +580,8 @@ rules:
     roles: [do, check]
   # "bring the remote from the couch", "take the apple out of the fridge": where a thing
   # is taken from is not where it goes (bring and take also put things somewhere)
-  # "take the cup from the counter to the sink": where it goes, not where it is (it put
-  # the cup on the counter); the words a and b are read as one step
+  # "take the cup from the counter to the sink": where it goes (the sink), not where it
+  # is; the words a and b are read as one step
   - name: taken_from_to
     match: '^(?P<a>(?:bring|take|get|fetch|grab|carry|move|put) (?:(?! (?:from|off|out of|to|into|onto|over to) ).)+?) (?:from|off|off of|out of) (?:(?! (?:to|into|onto|over to) ).)+? (?P<b>(?:to|into|onto|over to) .+)$'
     op: join
@@ -599,7 +596,7 @@ rules:
   # --- frames that end a step (a check prefix only takes one step) ---------------------
   # "is the fridge closed?", "are the keys on the shoe rack?": a question is a check (the
   # session answers it once it ran), so its state word keeps its meaning ("closed" = not open)
-  # "is the fridge open or closed?": the first state asked (it read "closed" as a step)
+  # "is the fridge open or closed?": the first state asked; "closed" is no step
   - name: question_either_state
     match: '^(?P<cond>(?:is|are) (?:the|a|an|my|your|this|that|these|those|all|both|each|every) [^,]+? (?:open|closed|shut|on|off)) or (?:open|closed|shut|on|off|not)\s*\??$'
     op: check
@@ -637,7 +634,7 @@ rules:
     match: '^(?:wait|hold on|hang on|stand by|stay|pause),? for (?P<cond>.+? to be .+)$'
     op: wait_until
   # "wait for the tv to turn on", "wait for the fridge to close": the state it ends in
-  # (`words: changes`), waited for like "wait until the tv is on" (it went to the tv)
+  # (`words: changes`), waited for like "wait until the tv is on", where the robot is
   - name: wait_for_change
     match: '^(?:wait|hold on|hang on|stand by|stay|pause),? for (?P<thing>.+?) to (?:(?:turn|come|switch|go|get|be turned|be switched) (?P<state>on|off)|(?P<change>open|close|shut|be opened|be closed|be shut))$'
     op: wait_until
@@ -665,7 +662,7 @@ rules:
     match: '^(?P<a>.+?),? for (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})\b$'
     op: for_time
   # "switch off the tv in 10 minutes", "in 5 minutes, turn off the stove": that long from
-  # now (it switched it off at once); "in at most 10 seconds" is a time limit (within)
+  # now, not at once; "in at most 10 seconds" is a time limit (within)
   - name: after_a_time
     match: '^(?P<a>.+?),? in (?P<n>\d+|\w+) ?(?P<unit>s|{words:seconds}|{words:minutes}|{words:hours})(?: time| from now)?$'
     op: after_time

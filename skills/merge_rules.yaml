@@ -12,14 +12,14 @@ rules:
     patterns:
       - "^(?:stop|halt|freeze|stop it|stop moving|stop now|stop that|wait stop)$"
   # "stay there" while driving stops where the robot is; with nothing running it is
-  # where it stays anyway (it asked how long to wait)
+  # where it stays anyway: no question of how long
   - name: stay
     kind: stay
     patterns:
       - "^(?:ok,? |okay,? |now,? |just )?(?:stay|wait|sit|stop|remain|stand)(?: right)? (?:there|here|put|where you are)(?: please| for me| for now)?$"
       - "^(?:ok,? |okay,? |now,? |just |please )?(?:sit down|sit|stay|stay still|keep still|hold still|stand still|don't move|do not move)(?: please| for now)?$"
   # "wait!" while driving is a pause ("continue" carries on); with nothing running it is a
-  # wait that needs its time (it asked how long to wait while it drove on)
+  # wait that needs its time ("wait!" never asks how long while the robot drives)
   - name: pause
     kind: pause
     patterns:

@@ -61,7 +61,8 @@ def leaf_kinds(store: Any) -> dict[str, str]:
 
 def _check_calls(path: str, spec: Any, store: Any) -> None:
     """Refuse, with the file's line, a step no skill provides or one whose arguments do
-    not fit the skill it calls (they used to run and fail, or go somewhere, later)."""
+    not fit the skill it calls, before anything runs: `go_to(destination=kitchen)` is
+    "go_to has no argument 'destination' (it takes target)"."""
     from diagbt_tui.bt.files import id_line, name_lines, read_text, unknown_nodes_error
     from diagbt_tui.bt.spec import get_node
     from diagbt_tui.errors import FileFormatError

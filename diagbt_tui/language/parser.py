@@ -306,7 +306,7 @@ class Parser:
                        rule: str, words: str, sub: Callable[[str], Struct]) -> Struct:
         """"go check the stove and the tv": to each thing in turn, and check it there; a
         check that does not hold is what it found, not a failure that ends the plan
-        (`go_on`): it checked both from the dock, or stopped at the stove when it was off.
+        (`go_on`): with the stove off the robot still goes on to check the tv.
         The plan goes on with `c`."""
         parts: list[Struct] = []
         for thing, offset in _pieces(groups["things"], self.grammar.list_split):

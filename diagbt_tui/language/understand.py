@@ -133,7 +133,7 @@ class Context:
     # step ("turn it off" after "turn the tv on", the last object being the apple)
     earlier: tuple[str, ...] = ()
     # the things the last plan named, when several: "them" in "open them" after "close the
-    # kitchen door and the living room door" (it opened the last door alone)
+    # kitchen door and the living room door" opens both doors
     group: tuple[str, ...] = ()
 
 

@@ -1,9 +1,10 @@
 """Whether a tree's steps call the skills they name the way those skills are declared.
 
 The engine binds a leaf by name only, so a tree file with `go_to(destination=kitchen)`,
-`pick` with no object or `wait(seconds=soon)` used to run and go wrong later (or, by
-luck, right). `call_problems` finds these before anything runs, each with the node's
-id, so the caller can point at the line of the file.
+`pick` with no object or `wait(seconds=soon)` would start and go wrong later.
+`call_problems` finds these before anything runs, each with the node's id, so the
+caller can point at the line of the file: `go_to(destination=kitchen)` gives
+"go_to has no argument 'destination' (it takes target)".
 """
 
 from __future__ import annotations

@@ -75,8 +75,8 @@ class PlanTree(Tree[str]):
         return super().render_lines(crop)
 
     def render_line(self, y: int) -> Strip:
-        """A row that goes on past the pane's right edge ends in `…`: cut at
-        "open(bedroom_do" it read as a whole name. Scrolling sideways shows the rest."""
+        """A row that goes on past the pane's right edge ends in `…` ("open(bedroom_do…"),
+        so a cut name never reads as a whole one. Scrolling sideways shows the rest."""
         strip = super().render_line(y)
         scroll_x, scroll_y, shown = self._view  # shown: the strip runs under the scrollbar
         node = self.get_node_at_line(y + scroll_y)

@@ -142,7 +142,7 @@ class Driving(WorldMembers):
 
     def _battery_for(self, plan: Plan, name: str) -> str | None:
         """Why the battery cannot take the robot along `plan`, or None: a drive it cannot
-        finish is not started (it stopped flat half-way, "my battery is empty")."""
+        finish is never started, so the robot does not stop flat half-way."""
         need = plan.length * DRAIN_PER_METRE
         if need <= self.state.battery:
             return None
