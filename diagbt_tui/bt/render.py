@@ -143,11 +143,14 @@ def dot_body(node: Node, prefix: str = "", indent: str = "  ") -> list[str]:
         shape = _DOT_SHAPES.get(item.type, "shape=diamond")
         lines.append(f"{indent}{dot_id(node_id, prefix)} [label={dot_quote(label(item))}, "
                      f"{shape}];")
-    for node_id, item in iter_nodes(node):
-        for index in range(len(item.children)):
-            lines.append(f"{indent}{dot_id(node_id, prefix)} -> "
-                         f"{dot_id(f'{node_id}.{index}', prefix)};")
+    lines += [f"{indent}{parent} -> {child};" for parent, child in _edges(node, prefix)]
     return lines
+
+
+def _edges(node: Node, prefix: str) -> list[tuple[str, str]]:
+    """(parent id, child id) of every edge, parents in `iter_nodes` order: ("n0", "n0_0")."""
+    return [(dot_id(node_id, prefix), dot_id(f"{node_id}.{index}", prefix))
+            for node_id, item in iter_nodes(node) for index in range(len(item.children))]
 
 
 # --- Mermaid -------------------------------------------------------------------------
@@ -181,8 +184,5 @@ def mermaid_body(node: Node, prefix: str = "", indent: str = "  ") -> list[str]:
         opening, closing = _MERMAID_SHAPES.get(item.type, ("{", "}"))
         lines.append(f"{indent}{dot_id(node_id, prefix)}{opening}"
                      f"{mermaid_label(label(item))}{closing}")
-    for node_id, item in iter_nodes(node):
-        for index in range(len(item.children)):
-            lines.append(f"{indent}{dot_id(node_id, prefix)} --> "
-                         f"{dot_id(f'{node_id}.{index}', prefix)}")
+    lines += [f"{indent}{parent} --> {child}" for parent, child in _edges(node, prefix)]
     return lines

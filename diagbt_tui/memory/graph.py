@@ -100,18 +100,19 @@ class KnowledgeGraph:
 
     def uses(self, name: str, transitive: bool = False) -> list[str]:
         """What `name`'s tree calls (all the way down if `transitive`)."""
-        node = SKILL + name
-        if node not in self._calls:
-            return []
-        found = nx.descendants(self._calls, node) if transitive else self._calls.successors(node)
-        return sorted(n[len(SKILL):] for n in set(found) - {node})
+        return self._reached(self._calls, name, transitive)
 
     def used_by(self, name: str, transitive: bool = False) -> list[str]:
         """Which skills call `name` (and who calls those, if `transitive`)."""
+        return self._reached(self._calls.reverse(copy=False), name, transitive)
+
+    @staticmethod
+    def _reached(calls: nx.DiGraph, name: str, transitive: bool) -> list[str]:
+        """The skills `calls` leads to from `name` (one edge, or any number), sorted."""
         node = SKILL + name
-        if node not in self._calls:
+        if node not in calls:
             return []
-        found = nx.ancestors(self._calls, node) if transitive else self._calls.predecessors(node)
+        found = nx.descendants(calls, node) if transitive else calls.successors(node)
         return sorted(n[len(SKILL):] for n in set(found) - {node})
 
     def params(self, name: str) -> list[tuple[str, str]]:
