@@ -95,8 +95,8 @@ def test_the_time_limit_stops_a_running_tree_and_exits_3(
     ("{type: action, name: wait}\n", ["--max-sim-seconds", "0"], "must be a positive number"),
     ("{type: action, name: wait}\n", ["--max-sim-seconds", "nan"], "must be a positive number"),
     ("{type: action, name: wait}\n", ["--max-sim-seconds", "inf"], "must be a positive number"),
-    # a step whose arguments do not fit its skill is refused before it runs (it ran:
-    # go_to(destination=kitchen) drove to the kitchen, wait(seconds=soon) failed later)
+    # a step whose arguments do not fit its skill is refused before anything runs, with
+    # its line: go_to(destination=kitchen) does not drive, wait(seconds=soon) does not wait
     ("type: sequence\nchildren:\n  - {type: action, name: go_to, args: {target: kitchen}}\n"
      "  - {type: action, name: pick}\n", [], "tree.yaml:4: pick needs 'object' (it takes object)"),
     ("{type: action, name: go_to, args: {destination: kitchen}}\n", [],
@@ -147,7 +147,7 @@ def test_a_btcpp_file_may_use_the_primitives_without_declaring_them(
 ) -> None:
     tree = write(tmp_path, '<root BTCPP_format="4"><BehaviorTree ID="MainTree">'
                  '<go_to target="kitchen"/></BehaviorTree></root>', "tree.xml")
-    code, doc = run_json(capsys, str(tree))  # it said "unknown node(s): go_to"
+    code, doc = run_json(capsys, str(tree))  # go_to is a primitive, known undeclared
     assert code == 0 and doc["world"]["robot_room"] == "kitchen"
 
 
@@ -179,4 +179,4 @@ def test_a_subtree_whose_skill_file_was_skipped_says_why(
     said = f"{skills / 'tidy.yaml'}:6: skill 'tidy': calls vacuum, which no primitive"
     assert code == 2 and f"diagbt: warning: skipped {said}" in err
     assert (f"diagbt: {tree}:1: unknown node(s): tidy (line 1); tidy was skipped when the "
-            f"memory was read: {said}") in err  # it said no skill in the folder had that name
+            f"memory was read: {said}") in err  # why it is unknown, not "no such skill"

@@ -228,7 +228,7 @@ def test_run_says_what_the_robot_answered_when_it_ended(
 def test_run_reports_what_the_robot_said_aloud(capsys: pytest.CaptureFixture[str],
                                                tmp_path: Path) -> None:
     code = main(["say", "go to the kitchen and tell me what you see", "--run", "--json",
-                 "--skills", str(tmp_path)])  # it said the words 'what you see'
+                 "--skills", str(tmp_path)])  # what it sees, not the words
     (doc,) = _lines(capsys)
     assert code == 0 and doc["text"] == "I'll go to the kitchen and tell you what I see."
     (seen,) = doc["spoken"]
@@ -239,7 +239,7 @@ def test_run_reports_what_the_robot_said_aloud(capsys: pytest.CaptureFixture[str
 
 @pytest.mark.parametrize(("said", "reply"), [
     ("leave the cup", "I'm not holding the cup."),  # not "that needs a room"
-    ("tell me what is on the kitchen table",  # it said 'what is on the kitchen table'
+    ("tell me what is on the kitchen table",  # the things, not the words
      "The blue mug, the spoon and the plate are on the kitchen table."),
     ("tell me what you see", "I can't see anything I know from here."),
 ])

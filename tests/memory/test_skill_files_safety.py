@@ -386,7 +386,7 @@ def test_a_step_under_a_decorator_is_reported_on_its_own_line(
 def test_a_chain_of_a_thousand_skills_each_calling_the_next_loads(
     shipped_dir: Path, user_dir: Path
 ) -> None:
-    count = 1200  # deeper than Python's recursion limit: it was an internal error
+    count = 1200  # deeper than Python's recursion limit: still loads, no internal error
     files = {f"s{i:04d}.yaml": f"name: s{i:04d}\nkind: skill\n"
              f"tree: {{type: subtree, name: s{i + 1:04d}}}\n" for i in range(count - 1)}
     files[f"s{count - 1:04d}.yaml"] = (f"name: s{count - 1:04d}\nkind: skill\n"

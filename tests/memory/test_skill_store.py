@@ -290,11 +290,11 @@ def test_a_memory_folder_that_is_a_file_is_said_and_never_written(
     notes = tmp_path / "notes.yaml"
     notes.write_text("my notes\n", encoding="utf-8")
     store = SkillStore(shipped_dir=shipped_dir, user_dir=notes)
-    (problem,) = store.problems  # it read as an empty memory, said nothing
+    (problem,) = store.problems  # reported, not read as an empty memory
     assert str(problem) == f"{notes}: is a file, not a folder: the learned skills need a " \
                            "folder (--skills DIR)"
     with pytest.raises(SkillStoreError, match=r"notes.yaml: is a file, not a folder"):
-        store.save(find_skill())  # it said "File exists"
+        store.save(find_skill())  # what to do, not "File exists"
     assert notes.read_text(encoding="utf-8") == "my notes\n"
 
 

@@ -229,7 +229,7 @@ def test_import_refuses_calls_nobody_provides(
                       '<TreeNodesModel><Action ID="fly"><input_port name="height"/></Action>'
                       "</TreeNodesModel></root>", encoding="utf-8")
     code, out, err = run(capsys, "import", str(source), "--skills", str(tmp_path / "m"))
-    # saved, it was skipped at every start after: "calls fly, which no ... provides"
+    # refused, not saved to be skipped at every start: "calls fly, which no ... provides"
     assert code == 2 and "imported" not in out
     assert err == ("diagbt: soar: step 0.0: calls fly, which no primitive or learned skill "
                    "provides\n")
@@ -332,10 +332,10 @@ def test_a_skill_left_calling_a_removed_one_can_still_be_removed(
 
 @pytest.mark.parametrize(("name", "data", "words"), [
     ("cafe.xml", b'<root><BehaviorTree ID="caf\xe9"><say text="x"/></BehaviorTree></root>',
-     ":1: is not UTF-8 text (byte 27)"),  # it was an internal error
+     ":1: is not UTF-8 text (byte 27)"),  # a message, no internal error
     ("two words.xml", b'<root><BehaviorTree ID="a b"><say text="x"/></BehaviorTree></root>',
      ": 'a b' cannot be a skill name (letters, digits, _ -); rename the tree"),
-    ("folder.yaml", None, ": is a directory, not a file"),  # it said "no such file"
+    ("folder.yaml", None, ": is a directory, not a file"),  # not "no such file"
     ("long.yaml", ("skills:\n  - {name: " + "w" * 150 + ", kind: skill, tree: {type: action, "
                    "name: say, args: {text: x}}}\n").encode(),
      f":2: skill '{'w' * 150}': the name has 150 characters; at most 100"),

@@ -107,7 +107,7 @@ async def test_slash_commands_and_keys_change_the_clock(app: DiagbtApp) -> None:
         assert app.clock.paused
         await say(pilot, "/speed zero")
         assert "positive number" in _chat_text(app)
-        await say(pilot, "/speed nan")  # it said "speed nanx" and the clock stalled
+        await say(pilot, "/speed nan")  # refused: the speed stays a number
         assert app.clock.speed == 2 and "speed nanx" not in _chat_text(app)
         await say(pilot, "/speed 100")
         assert app.clock.speed == 16 and "speed 16x (the fastest)" in _chat_text(app)
@@ -497,8 +497,8 @@ async def test_a_narrow_terminal_hides_the_map_then_the_plan_never_the_chat(
 
 def test_the_session_loads_in_a_daemon_thread_so_quitting_need_not_wait(
         tmp_path: Path) -> None:
-    """A thread pool's threads are joined at exit: quitting while the model loaded used to
-    wait the whole load (11 s measured). A daemon thread is not waited for."""
+    """Quitting while the model loads does not wait for the load: the session is built in
+    a daemon thread, which exit does not join (a thread pool's threads would be)."""
     from diagbt_tui.tui import session_port as port
 
     world = port.load_world("apartment", 0)

@@ -55,8 +55,8 @@ def test_the_user_guide_lists_every_slash_command() -> None:
 async def test_at_80x24_the_help_screen_reads_to_its_end_with_no_line_broken(
     app: DiagbtApp,
 ) -> None:
-    """The help used to be cut off under "Keys" at 80x24 (the commands and the closing
-    hint unreachable) and wrapped two lines mid-phrase ("... running / tree)")."""
+    """At 80x24 the help scrolls to its end (the commands and the closing hint) and no
+    line wraps mid-phrase: every line of the help is a whole row."""
     from diagbt_tui.tui.help_screen import help_text
 
     async with app.run_test(size=SMALL) as pilot:
@@ -76,8 +76,8 @@ async def test_at_80x24_the_help_screen_reads_to_its_end_with_no_line_broken(
 
 
 async def test_ctrl_c_says_how_to_quit(app: DiagbtApp) -> None:
-    """Ctrl+C is copy in Textual; it used to do nothing at all here (Textual's own hint
-    looks for an action called "quit", and ours is "quit_app")."""
+    """Ctrl+C (copy in Textual) says how to quit: Textual's own hint looks for an action
+    called "quit", and ours is "quit_app", so the app gives the hint itself."""
     async with app.run_test(size=SMALL) as pilot:
         await settle(pilot)
         await pilot.press("ctrl+c")
@@ -114,7 +114,7 @@ async def test_errors_and_questions_are_marked_in_words_not_only_in_colour(
 
 
 async def test_the_empty_plan_does_not_look_like_a_running_step(app: DiagbtApp) -> None:
-    """`▶` means running in the plan; the empty plan used to read "▶ no task yet"."""
+    """`▶` means running in the plan, so the empty plan reads without it."""
     async with app.run_test(size=SMALL) as pilot:
         await settle(pilot)
         rows = screen_text(app)
@@ -141,8 +141,8 @@ async def test_at_80x24_the_prompt_hint_and_the_map_legend_are_whole(app: Diagbt
 async def test_reset_with_a_world_file_broken_since_the_start_says_so_and_keeps_going(
     tmp_path: Path,
 ) -> None:
-    """/reset reloads the world file; one edited into bad YAML meanwhile used to end the
-    app with a traceback."""
+    """/reset reloads the world file; one edited into bad YAML meanwhile is reported in
+    words and the app goes on, with no traceback."""
     from diagbt_tui.tui.app import make_app
 
     world_file = tmp_path / "flat.yaml"
@@ -185,7 +185,7 @@ async def test_a_robot_that_could_not_start_says_so_instead_of_loading_for_ever(
 async def test_a_narrow_status_bar_gives_up_facts_before_the_help_key(
     app: DiagbtApp,
 ) -> None:
-    """At 60 columns the bar used to end at "skills 23" with no key hint at all."""
+    """At 60 columns the bar keeps the help key hint and gives up facts ("skills 23")."""
     async with app.run_test(size=(60, 20)) as pilot:
         await settle(pilot)
         bar = screen_text(app)[-1]
@@ -232,7 +232,7 @@ async def test_a_selected_step_cut_short_by_a_narrow_plan_is_named_in_full(
 ) -> None:
     """At 80 columns the plan row reads "go_to(bedr…"; selecting it now names the
     whole step above why it is there. The `…` stays the row's last shown cell when
-    the plan's scrollbar comes (it was left under it, a letter showing after it)."""
+    the plan's scrollbar comes, never hidden under it with a letter after it."""
     async with app.run_test(size=SMALL) as pilot:
         await say(pilot, "go to the bedroom and avoid obstacles if you encounter them")
         tree = app.tree_pane.bt_tree
@@ -324,9 +324,8 @@ async def test_the_prompt_takes_the_focus_when_the_focused_plan_is_hidden(
 
 
 async def test_a_taught_skill_runs_step_by_step_in_the_plan(app: DiagbtApp) -> None:
-    """The plan showed one row, "find(phone)", for the whole skill; its steps are now
-    rows, and selecting one says it is a step of the skill (it said "the robot added
-    it (a repair, a habit or an edit)")."""
+    """A taught skill, "find(phone)", shows its steps as rows of the plan, and selecting
+    one says it is a step of the skill, not something the robot added."""
     async with app.run_test(size=(120, 40)) as pilot:
         for words in ("find my phone", "go to each room and look for it", "done", "yes"):
             await say(pilot, words)

@@ -389,14 +389,14 @@ def test_leave_room_goes_to_the_next_room_by_an_open_way(world: World) -> None:
 
 
 def test_leave_room_of_a_thing_that_is_no_room_fails(world: World) -> None:
-    """A hand-written or imported tree's leave_room(room=cup) said it was done."""
+    """A hand-written or imported tree's leave_room(room=cup) fails: a cup is no room."""
     result = run_tree(world, action("leave_room", room="cup"), 5)
     assert result.failed is not None and result.failed.feedback == "the cup is not a room"
 
 
 def test_leave_room_stops_just_through_the_doorway(world: World) -> None:
-    """Leaving the bathroom drove on across the hallway to its centre, 7 m past the door
-    (10.1 s where 2.5 s do): out of a room is through its door."""
+    """Out of a room is just through its door: leaving the bathroom stops in the doorway's
+    hallway side (about 2.5 s), not at the hallway's centre 7 m on."""
     world.force_door("bathroom_door", True)
     world.teleport(world.layout.room("bathroom").centre)
     door = next(d for d in world.layout.doors if d.id == "bathroom_door")

@@ -136,7 +136,7 @@ def _line_of(text: str, words: str) -> int:
          "object 'towel' lies inside furniture 'bathtub'"),
         ("pos: [10.75, 9.45]", "pos: [30, 9.45]", "  id: user",
          "the user does not lie inside room 'living_room'"),
-        # a wall at its own line (it was the line of the first key of the file)
+        # a wall at its own line, not the line of the file's first key
         ("  - [0, 0, 14, 0]", "  - [0, 0, 14]", "  - [0, 0, 14]", "walls[0] must be"),
         # the second of two equal ids, at its own line (not "'between' must name two rooms")
         ("  - id: bathroom\n    name: bathroom", "  - id: bedroom\n    name: bathroom",

@@ -45,8 +45,8 @@ def test_closing_a_door_that_is_shut_already_does_not_drive_there(
 
 
 def test_switching_off_what_is_off_already_takes_no_drive(tmp_path: Path, encoder: Any) -> None:
-    """Every device is off at the start: it drove 28.8 s to the stove, the microwave (a
-    container too, closed: it read that state) and the tv to find each off."""
+    """Every device is off at the start, so "switch off everything" needs no drive to the
+    stove, the microwave (a device as well as a container) or the tv."""
     out = run(tmp_path, encoder, "switch off everything")
     assert not [leaf for leaf in _leaves(out["tree"]) if leaf.startswith("go_to")]
     assert (out["status"], out["sim_seconds"]) == ("SUCCESS", 0.0)
@@ -80,8 +80,8 @@ def test_a_step_the_plan_undoes_first_still_goes_there(
 def test_leave_the_room_at_a_door_leaves_the_room_the_robot_is_in(
     tmp_path: Path, encoder: Any
 ) -> None:
-    """Inside the bathroom, at its door just closed: "the room" was the door's first room,
-    the hallway; it said "I'll leave the hallway", did nothing and said "Done."."""
+    """Inside the bathroom, at its door just closed: "the room" is the bathroom, where the
+    robot is, not the door's first room (the hallway)."""
     session = open_session("apartment", 0, tmp_path / "skills", encoder)
     for said in ("go to the bathroom", "close the bathroom door"):
         session.say(said)
