@@ -61,8 +61,7 @@
   tree: wait(seconds=10)
 - say: wait a minute
   tree: wait(seconds=60)
-# a place to wait at that fits several is asked about (the door was dropped: it waited
-# wherever it was)
+# a place to wait at that fits several is asked about, never dropped
 - say: wait by the door for a minute
   question: [ambiguous, kitchen_door, living_room_door, bedroom_door, bathroom_door]
 - say: wait by the bedroom door for 5 seconds
@@ -159,7 +158,7 @@
   tree: sequence(pick(object=keys), give(object=keys), pick(object=remote), give(object=remote))
 - say: pick up and take the keys and the remote to the couch
   tree: sequence(pick(object=keys), place(object=keys, target=couch), pick(object=remote), place(object=remote, target=couch))
-# a particle after several things goes with the verb for each (it switched the tv ON)
+# a particle after several things goes with the verb for each
 - say: turn the tv and the stove off
   tree: sequence(switch_off(target=tv), switch_off(target=stove))
 - say: switch the tv and the stove on and off
@@ -538,7 +537,7 @@
   tree: look_for(object=cup)
 - say: pick it up
   question: [missing_argument]
-# "set" is a verb here, not the head noun of the tv's alias "tv set" (it put the cup on the tv)
+# "set" is a verb here, not the head noun of the tv's alias "tv set"
 - say: set down the cup
   question: [missing_argument]
 - say: set the cup on the desk
@@ -613,7 +612,7 @@
   unknown: cook dinner
 - say: do a backflip
   unknown: do a backflip
-# "lock" embeds next to open's synonym "unlock": it was read as open
+# "lock" embeds next to open's synonym "unlock", yet is not read as open
 - say: lock the bedroom door
   unknown: lock the bedroom door
 - say: close the doors and lock them
@@ -636,7 +635,7 @@
   tree: wait(seconds=5)
 - say: stay here a bit
   tree: wait(seconds=5)
-# "next to", "beside": place puts on or in a thing (it put the cup on the plate)
+# "next to", "beside": place puts on or in a thing, so "next to" is refused
 - say: put the cup next to the plate
   error: true
 - say: put the cup beside the plate
@@ -737,27 +736,26 @@
   tree: open(target=fridge)
 - say: go sit on the couch
   tree: go_to(target=couch)
-# "are you able to" asks for the step (it checked the fridge was open)
+# "are you able to" asks for the step
 - say: are you able to open the fridge?
   tree: open(target=fridge)
-# "go check" goes there first: a check is made from where the robot is (it only checked
-# the stove was on, from the hallway); "check on" the stove is checking it
+# "go check" goes there first: a check is made from where the robot is; "check on" the
+# stove is checking it
 - say: go check on the stove
   tree: sequence(go_to(target=stove), is_on(target=stove))
 - say: go and see if the fridge is open
   tree: sequence(go_to(target=fridge), is_open(target=fridge))
 - say: check on the fridge
   tree: is_open(target=fridge)
-# a check that only names things checks each for the state its kind has (it read "the
-# tv" as a step: "switch on the tv if the stove is on"; "check the microwave" was not
-# understood)
+# a check that only names things checks each for the state its kind has ("the tv" is
+# no step of its own; "check the microwave" checks it)
 - say: check the stove and the tv
   tree: sequence(is_on(target=stove), is_on(target=tv))
 - say: check the fridge and the bedroom door
   tree: sequence(is_open(target=fridge), is_open(target=bedroom_door))
 - say: check the microwave
   tree: is_on(target=microwave)
-# "tell me when it is on" waits for it (it said "me" if the stove was on)
+# "tell me when it is on" waits for it
 - say: switch on the stove and tell me when it is on
   tree: sequence(switch_on(target=stove), retry[10](sequence(wait(seconds=3), is_on(target=stove))))
 - say: go to the living room, turn on the tv and sit by the couch
@@ -808,7 +806,7 @@
   tree: sequence(is_on(target=tv), inverter(is_open(target=fridge)))
 # --- staying where the plan went, waiting by a place, searching for a time -------------
 # "there" is the place just named; staying there once the plan is done is what the robot
-# does anyway ("sit there" too: it cannot sit, it stays); it asked how long to wait
+# does anyway ("sit there" too: it cannot sit, it stays), with no question how long
 - say: go to the couch and stay there
   tree: go_to(target=couch)
 - say: go to the couch and sit there
@@ -817,45 +815,45 @@
   tree: go_to(target=kitchen)
 - say: go to the couch and stay there for 10 seconds
   tree: sequence(go_to(target=couch), wait(seconds=10))
-# a wait with no time by a place: go there and stay (it checked "near the couch")
+# a wait with no time by a place: go there and stay
 - say: wait by the couch
   tree: go_to(target=couch)
-# the couch in the living room is the couch (it checked "in the living room")
+# the couch in the living room is the couch
 - say: wait by the couch in the living room
   tree: go_to(target=couch)
 - say: wait by the couch in the living room for 10 seconds
   tree: sequence(go_to(target=couch), wait(seconds=10))
-# a search ends by itself: a time bounds it (it searched, then waited 10 seconds)
+# a search ends by itself: a time bounds it, not a wait after it
 - say: look for the keys for 10 seconds
   tree: timeout[10](look_for(object=keys))
 - say: look around for the remote for a minute
   tree: timeout[60](look_for(object=remote))
 - say: go to the kitchen and wait for me there
   tree: go_to(target=kitchen)
-# "in 10 minutes" is that long from now (it switched the tv off at once)
+# "in 10 minutes" is that long from now
 - say: switch off the tv in 10 minutes
   tree: sequence(wait(seconds=600), switch_off(target=tv))
 - say: in 5 seconds, turn on the stove
   tree: sequence(wait(seconds=5), switch_on(target=stove))
 - say: go to the couch in at most 30 seconds
   tree: timeout[30](go_to(target=couch))
-# "leave the fridge open" makes sure it is (it only checked it was)
+# "leave the fridge open" makes sure it is, opening it if not
 - say: leave the fridge open
   tree: fallback(is_open(target=fridge), open(target=fridge))
 - say: keep the tv on
   tree: fallback(is_on(target=tv), switch_on(target=tv))
 - say: leave the bedroom door closed
   tree: fallback(inverter(is_open(target=bedroom_door)), close(target=bedroom_door))
-# a step that starts with a verb is no check named in its middle (it checked "in the bedroom")
+# a step that starts with a verb is no check named in its middle
 - say: look in the bedroom for the book
   tree: sequence(go_to(target=bedroom), look_for(object=book))
-# a condition no check reads is said so, with what it can check (it said "I can't you
-# leave: that needs an object", reading "leave" as put down)
+# a condition no check reads is said so, with what it can check ("leave" is not read as
+# putting something down)
 - say: turn off the tv when you leave
   error: true
 - say: say hello if the moon is up
   error: true
-# "wait for the tv to turn on" waits for it (it went to the tv)
+# "wait for the tv to turn on" waits for it where the robot is
 - say: wait for the tv to turn on
   tree: retry[10](sequence(wait(seconds=3), is_on(target=tv)))
 - say: wait for the fridge to close
@@ -867,7 +865,7 @@
   tree: go_to(target=couch)
 - say: go next to the fridge
   tree: go_to(target=fridge)
-# where a thing is taken from is not where it goes (it put the cup on the counter)
+# where a thing is taken from is not where it goes
 - say: take the cup from the counter to the sink
   tree: place(object=cup, target=sink)
 - say: look for the keys until you find them
@@ -878,7 +876,7 @@
   tree: go_to(target=user)
 - say: is the fridge open or closed?
   tree: is_open(target=fridge)
-# a search on a piece of furniture goes there first (it searched where it was)
+# a search on a piece of furniture goes there first
 - say: look for the remote on the couch
   tree: sequence(go_to(target=couch), look_for(object=remote))
 - say: announce that dinner is ready
@@ -886,8 +884,8 @@
 - say: say hello to me
   tree: say(text=hello)
 
-# --- looking and leaving (session 7: "tell me what you see" said the words 'what you
-# see'; "look around the kitchen" needed an object; "leave the kitchen" needed an object)
+# --- looking and leaving ("tell me what you see" tells what it sees, "look around the
+# kitchen" and "leave the kitchen" need no object)
 - say: go to the kitchen and tell me what you see
   tree: sequence(go_to(target=kitchen), report_seen())
 - say: describe what you see
@@ -909,7 +907,7 @@
 - say: leave the cup on the coffee table
   tree: place(object=cup, target=coffee_table)
 # a room name of two words that does not end in "room" (an alias here, "master bedroom"
-# in another world): it read "leave" as put down ("that needs an object")
+# in another world): "leave" is leaving it, not putting something down
 - say: leave my bedroom
   tree: leave_room(room=bedroom)
 - say: get out of the hallway area
