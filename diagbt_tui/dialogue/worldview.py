@@ -22,6 +22,10 @@ class WorldView(Protocol):
 
     def entities(self) -> Sequence[Entity]: ...
 
+    def members(self, set_name: str) -> tuple[str, ...]:
+        """The ids of a named set, for `for_each` loops (`bt.loops.SetResolver`)."""
+        ...
+
 
 def facts_of(world: WorldView) -> dict[str, Any]:
     """The world facts as a plain dict (empty sections when the world lacks one)."""

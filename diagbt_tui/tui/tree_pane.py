@@ -8,7 +8,7 @@ a new label. Labels are `rich.text.Text` (a name like `pick[cup]` must stay lite
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import Any
+from typing import Any, cast
 
 from rich.cells import cell_len
 from rich.segment import Segment
@@ -25,7 +25,7 @@ from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, StopOn, iter_nodes
 from diagbt_tui.tui.messages import NodeChosen
 
-KIND_MARK = {
+KIND_MARK: dict[NodeType, str] = {
     NodeType.SEQUENCE: "→",
     NodeType.FALLBACK: "?",
     NodeType.PARALLEL: "⇉",
@@ -79,8 +79,8 @@ class PlanTree(Tree[str]):
         return super().render_lines(crop)
 
     def render_line(self, y: int) -> Strip:
-        """A row that goes on past the pane's right edge ends in `…`: cut at
-        "open(bedroom_do" it read as a whole name. Scrolling sideways shows the rest."""
+        """A row that goes on past the pane's right edge ends in `…` ("open(bedroom_do…"),
+        so a cut name never reads as a whole one. Scrolling sideways shows the rest."""
         strip = super().render_line(y)
         scroll_x, scroll_y, shown = self._view  # shown: the strip runs under the scrollbar
         node = self.get_node_at_line(y + scroll_y)
@@ -98,7 +98,7 @@ class PlanTree(Tree[str]):
         icon = ""
         if node.allow_expand:
             icon = self.ICON_NODE_EXPANDED if node.is_expanded else self.ICON_NODE
-        return cell_len(icon) + node.label.cell_len
+        return cell_len(icon) + cast(Text, node.label).cell_len  # Tree keeps labels as Text
 
     def fit_width(self, width: int) -> None:
         """Scroll sideways as far as `width`, the widest row now. Tree measures rows

@@ -125,6 +125,7 @@ def test_export_refuses_an_unknown_argument_with_the_message_run_gives(
     assert refused_by_export == refused_by_run
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not DIAGBT.exists(), reason="the console script is not installed")
 def test_the_installed_command_reports_a_missing_file_without_a_traceback(tmp_path: Path) -> None:
     missing = tmp_path / "nope.yaml"
