@@ -14,6 +14,12 @@
 #   device(x)           x can be switched on and off
 #   at_dock             the robot is at the charging dock
 #   battery_ok          the battery is not empty
+#
+# `means:` says what a primitive needs and what it changes, in words the dialogue reads
+# (its repairs, answers and speech name no primitive): the format is documented in
+# diagbt_tui/memory/semantics.py and docs/architecture.md ("Primitive semantics").
+# A value names a parameter, or `{role: CATEGORY}`: the world's thing with that category
+# (`categories: [dock]` in the world file), never an id.
 skills:
   # --- actions -------------------------------------------------------------------
   - name: go_to
@@ -31,6 +37,7 @@ skills:
     # the robot cannot carry a person: "take me to the kitchen" is going there
     patterns: ['^(?:take|lead|guide|walk|show|escort) (?:me|us)(?: the way)? (?:to|into|over to)\b']
     preconditions: ["known(target)", "reachable(target)", battery_ok]
+    means: {needs: {found: target}, at: target}
   - name: leave_room
     kind: action
     params: [{name: room, type: room}]
@@ -42,6 +49,7 @@ skills:
     patterns: ['^(?:leave|exit)(?= (?:the |this |that |my |your |our )?(?!(?:it|them|that|this|everything|all)$)[a-z]+(?: [a-z]+){0,2}$)(?!.* (?:on|off|open|opened|closed|shut|here|there|alone|behind|down|up|out|away|outside|inside|running|switched on|switched off)$)(?!.* (?:on|in|at|by|with|for|to|into|onto|near|next|under|beside|from|and|or|then)\b)']
     examples: [leave the kitchen, get out of the bedroom, leave the room]
     preconditions: [battery_ok]
+    means: {leaves: room}
   - name: pick
     kind: action
     params: [{name: object, type: object}]
@@ -50,6 +58,7 @@ skills:
                pick it up, take hold of, snatch]
     examples: [pick up the red mug, grab the keys, take the book, get the apple]
     preconditions: [gripper_empty, "visible(object)", "near(object)"]
+    means: {needs: {free_hand: true, found: object, near: object}, holds: object}
   - name: place
     kind: action
     # a thing is put on furniture, in a room or on another thing; never "on you" (that
@@ -68,6 +77,7 @@ skills:
     patterns: ['^take(?! (?:me|us)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))',
                '^move(?! (?:to|into|onto|over|towards|back|forward|away|on|along)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))']
     preconditions: ["holding(object)", "near(target)"]
+    means: {needs: {holding: object, near: target}, puts: {object: target}}
   - name: give
     kind: action
     params: [{name: object, type: object}]
@@ -84,6 +94,7 @@ skills:
                '^(?:get|fetch|grab|bring)(?= (?:(?! (?:to|into|onto) ).)+ for (?:me|us)$)',
                '^(?:i want|i need|i would like|i would love|can i have|could i have|may i have|can i get|could i get|may i get|can i please have|could i please have|may i please have)\b(?! (?:you|to)\b)']
     preconditions: ["holding(object)", "near(user)"]
+    means: {needs: {holding: object, near: {role: user}}, puts: {object: {role: user}}}
   - name: open
     kind: action
     params: [{name: target, type: door|container}]
@@ -91,6 +102,7 @@ skills:
     synonyms: [open, open up, unlock, pull open, swing open]
     examples: [open the fridge, open the bedroom door, open the wardrobe]
     preconditions: ["openable(target)", "near(target)"]  # one open already: done at once
+    means: {needs: {near: target}, sets: {target: open}}
   - name: close
     kind: action
     params: [{name: target, type: door|container}]
@@ -98,6 +110,7 @@ skills:
     synonyms: [close, shut, close up, push shut, slam]
     examples: [close the fridge, shut the bathroom door, close the microwave]
     preconditions: ["openable(target)", "near(target)"]  # one closed already: done at once
+    means: {needs: {near: target}, sets: {target: closed}}
   - name: switch_on
     kind: action
     params: [{name: target, type: device}]
@@ -106,6 +119,7 @@ skills:
                light, enable]
     examples: [turn on the tv, switch on the stove, start the microwave]
     preconditions: ["device(target)", "near(target)"]
+    means: {needs: {near: target, category: {target: device}}, sets: {target: "on"}}
   - name: switch_off
     kind: action
     params: [{name: target, type: device}]
@@ -114,6 +128,7 @@ skills:
                kill, disable]
     examples: [turn off the tv, switch off the stove, shut off the microwave]
     preconditions: ["device(target)", "near(target)"]
+    means: {needs: {near: target, category: {target: device}}, sets: {target: "off"}}
   - name: look_for
     kind: action
     params: [{name: object, type: object}]
@@ -128,6 +143,7 @@ skills:
     examples: [look for the phone, look around the room for the remote,
                look for my keys here]
     preconditions: []
+    means: {sees: object}
     scope: room
   - name: say
     kind: action
@@ -153,6 +169,7 @@ skills:
                plug in, dock]
     examples: [charge your battery, go and recharge, charge up at the dock]
     preconditions: [at_dock]
+    means: {needs: {near: {role: dock}}}
   - name: avoid_obstacle
     kind: action
     params: []
@@ -177,6 +194,7 @@ skills:
     examples: [go to the kitchen and tell me what you see, look around the kitchen,
                have a look in the bedroom]
     preconditions: []
+    means: {looks: true}
     # "look around the kitchen" goes there first
     scope: room
   # --- conditions ----------------------------------------------------------------
@@ -188,6 +206,7 @@ skills:
                when in, is in the room]
     examples: [if you are in the kitchen, when you are in the bedroom]
     preconditions: []
+    means: {checks: {in_room: room}}
   - name: near
     kind: condition
     params: [{name: target, type: place}]
@@ -196,6 +215,7 @@ skills:
                in front of]
     examples: [if you are near the fridge, when you are next to me, if you are at the couch]
     preconditions: []
+    means: {checks: {at: target}}
   - name: holding
     kind: condition
     params: [{name: object, type: object}]
@@ -204,6 +224,7 @@ skills:
                in your gripper]
     examples: [if you are holding the cup, when you have the keys]
     preconditions: []
+    means: {checks: {holds: object}}
   - name: is_visible
     kind: condition
     params: [{name: object, type: object}]
@@ -211,6 +232,7 @@ skills:
     synonyms: [see, can see, visible, is visible, in sight, spot, you see, you can see]
     examples: [if you can see the phone, when the remote is in sight]
     preconditions: []
+    means: {checks: {sees: object}}
   - name: knows_location
     kind: condition
     params: [{name: object, type: object}]
@@ -219,6 +241,7 @@ skills:
                remember where, you know the location of]
     examples: [if you know where the phone is, unless you know where the keys are]
     preconditions: []
+    means: {checks: {knows: object}}
   - name: is_open
     kind: condition
     params: [{name: target, type: door|container}]
@@ -226,6 +249,7 @@ skills:
     synonyms: [is open, are open, open, the X is open, opened, is not closed, left open]
     examples: [if the fridge is open, when the bedroom door is open]
     preconditions: ["openable(target)"]
+    means: {checks: {state: {target: open}}}
   - name: is_on
     kind: condition
     params: [{name: target, type: device}]
@@ -234,6 +258,7 @@ skills:
                be on]
     examples: [if the tv is on, when the stove is on]
     preconditions: ["device(target)"]
+    means: {checks: {state: {target: "on"}}}
   - name: object_on
     kind: condition
     params: [{name: object, type: object}, {name: target, type: place}]
@@ -242,6 +267,7 @@ skills:
                are on, lie on, are in, sit on, are inside, are at, are lying on, be on, be in]
     examples: [if the book is on the shelf, when the apple is in the fridge]
     preconditions: []
+    means: {checks: {lies: {object: target}}}
   - name: battery_low
     kind: condition
     params: []
@@ -250,6 +276,7 @@ skills:
                need charging, low on power, battery is weak]
     examples: [if your battery is low, when the battery runs low]
     preconditions: []
+    means: {checks: {battery: low}}
   - name: obstacle_ahead
     kind: condition
     params: []
@@ -259,3 +286,4 @@ skills:
                you encounter them, stuck]
     examples: [if something is in the way, when you encounter an obstacle, if you are blocked]
     preconditions: []
+    means: {checks: {blocked: true}}

@@ -14,6 +14,8 @@ YAML form of one skill (the same in `skills/*.yaml` lists and in one-skill files
     examples: [go to the kitchen]
     patterns: []            # optional regular expressions over a clause
     preconditions: []       # checks for the disambiguator, e.g. "door_open_on_path(target)"
+    means: {needs: {near: target}, sets: {target: open}}   # primitives: what it needs
+                            # and changes (the format: memory/semantics.py)
     scope: room             # optional: acts in the robot's current room only (room), or
                             # just where it is (here); a place the step names is gone to first
     tree: ...               # kind: skill only, canonical tree; "{object}" = a parameter
@@ -29,6 +31,7 @@ from typing import Any
 
 from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.errors import DiagbtError
+from diagbt_tui.memory.semantics import Semantics, parse_semantics
 
 #: The argument types a parameter can have.
 ARG_TYPES = frozenset(
@@ -67,6 +70,7 @@ class Skill:
     provenance: Mapping[str, str] = field(default_factory=lambda: {"source": "shipped"})
     version: int = 1
     scope: str = ""  # "room": in the current room only, never "everywhere"; "here": where it is
+    means: Semantics = field(default_factory=Semantics)  # what it needs and changes
 
     def __post_init__(self) -> None:
         if self.kind not in SKILL_KINDS:
@@ -111,6 +115,9 @@ class Skill:
         for key in ("synonyms", "examples", "patterns", "preconditions"):
             if getattr(self, key):
                 out[key] = list(getattr(self, key))
+        means = self.means.to_dict()
+        if means:
+            out["means"] = means
         if self.tree is not None:
             out["tree"] = tree_to_dict(self.tree)
         out["provenance"] = dict(self.provenance)
@@ -149,6 +156,7 @@ class Skill:
             examples=_strings(data, "examples"),
             patterns=_strings(data, "patterns"),
             preconditions=_strings(data, "preconditions"),
+            means=parse_semantics(data.get("means"), (p.name for p in parsed), name),
             tree=tree_from_dict(tree) if tree is not None else None,
             provenance={str(k): str(v) for k, v in (data.get("provenance") or {}).items()}
             or {"source": "shipped"},

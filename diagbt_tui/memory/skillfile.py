@@ -29,7 +29,7 @@ NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
 NAME_MAX = 100
 FIELDS = (
     "name", "kind", "params", "description", "synonyms", "examples", "patterns",
-    "preconditions", "scope", "tree", "provenance", "version",
+    "preconditions", "scope", "means", "tree", "provenance", "version",
 )
 _TEXT_LISTS = ("synonyms", "examples", "patterns", "preconditions")
 #: libyaml's loader when PyYAML has it (several times faster; it keeps line marks too)
@@ -137,6 +137,8 @@ def build_skill(
         line = line_of(root, node_path)
         raise FileFormatError(path, f"{label}bad tree: {err.message}", line) from None
     except DiagbtError as err:
+        if ": means:" in str(err):  # the semantics: their own key's line
+            here = line_of(root, [*where, "means"], key_line=True) or here
         raise FileFormatError(path, str(err), here) from None
     except RecursionError:  # thousands of levels, or a YAML anchor inside itself
         line = line_of(root, [*where, "tree"])
