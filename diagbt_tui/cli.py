@@ -26,6 +26,7 @@ COMMANDS = {
     "replay": "replay",
     "export": "export",
     "skills": "skills",
+    "world": "world",
     "bench": "bench",
 }
 DEFAULT_COMMAND = "tui"

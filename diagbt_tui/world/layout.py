@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -194,12 +194,20 @@ class Layout:
     objects: tuple[Thing, ...]
     obstacles: tuple[Obstacle, ...]
     user: UserSpec
+    #: (section, id) -> the line of the file its entry starts on: ("furniture", "stove")
+    lines: Mapping[tuple[str, str], int] = field(default_factory=dict, compare=False)
 
     def room(self, room_id: str) -> Room:
         return next(r for r in self.rooms if r.id == room_id)
 
     def furniture_by_id(self) -> dict[str, Furniture]:
         return {f.id: f for f in self.furniture}
+
+    def with_category(self, category: str) -> tuple[str, ...]:
+        """The ids of the furniture and objects of a category, in file order:
+        with_category("dock") -> ("charging_dock",) in the apartment."""
+        return tuple(t.id for t in (*self.furniture, *self.objects)
+                     if category in t.categories)
 
     def room_at(self, x: float, y: float) -> str | None:
         """The room containing a point (the first one when on a shared wall)."""
@@ -390,10 +398,30 @@ def _parse(r: _Reader, doc: Mapping[str, Any]) -> Layout:
         objects=objects,
         obstacles=obstacles,
         user=user,
+        lines=_lines(doc),
     )
     _check_unique(r, doc, (*rooms, *doors, *openings, *furniture, *objects, *obstacles, user))
     _check_placement(r, doc, layout)
     return layout
+
+
+#: The sections of a world file whose entries have ids.
+SECTIONS = ("rooms", "doors", "openings", "furniture", "objects", "obstacles")
+
+
+def _lines(doc: Mapping[str, Any]) -> dict[tuple[str, str], int]:
+    out: dict[tuple[str, str], int] = {}
+    for key in SECTIONS:
+        for d in _listed(doc.get(key)):
+            line = getattr(d, "line", None)
+            if isinstance(d, Mapping) and isinstance(d.get("id"), str) and line:
+                out.setdefault((key, d["id"]), line)
+    return out
+
+
+def source_line(layout: Layout, section: str, item_id: str) -> int | None:
+    """The line the entry `item_id` of `section` starts on in the layout's file."""
+    return layout.lines.get((section, item_id))
 
 
 def _check_placement(r: _Reader, doc: Mapping[str, Any], layout: Layout) -> None:
@@ -614,7 +642,11 @@ def _user(r: _Reader, d: Any, furniture: dict[str, Furniture]) -> UserSpec:
 def _robot(r: _Reader, d: Any, furniture: dict[str, Furniture]) -> RobotSpec:
     if not isinstance(d, Mapping):
         raise r.fail(d, "'robot' must be a mapping")
-    start = str(d.get("start", "charging_dock"))
+    docks = [f.id for f in furniture.values() if "dock" in f.categories]
+    start = str(d.get("start") or (docks[0] if docks else ""))
+    if not start:
+        raise r.fail(d, "the robot needs a 'start' (a piece of furniture), or a dock "
+                     "(categories: [dock]) to start at")
     if start not in furniture:
         raise r.fail(d, f"the robot: start {start!r} is not a piece of furniture")
     return RobotSpec(start, r.number(d, "radius", "the robot", 0.25, 0),
