@@ -119,7 +119,7 @@ skills:
                light, enable]
     examples: [turn on the tv, switch on the stove, start the microwave]
     preconditions: ["device(target)", "near(target)"]
-    means: {needs: {near: target, category: {target: device}}, sets: {target: "on"}}
+    means: {needs: {near: target}, sets: {target: "on"}}
   - name: switch_off
     kind: action
     params: [{name: target, type: device}]
@@ -128,7 +128,7 @@ skills:
                kill, disable]
     examples: [turn off the tv, switch off the stove, shut off the microwave]
     preconditions: ["device(target)", "near(target)"]
-    means: {needs: {near: target, category: {target: device}}, sets: {target: "off"}}
+    means: {needs: {near: target}, sets: {target: "off"}}
   - name: look_for
     kind: action
     params: [{name: object, type: object}]
@@ -152,6 +152,7 @@ skills:
     synonyms: [say, tell, speak, announce, report, tell me, let me know, notify, inform, shout]
     examples: [say hello, tell me when you are done, announce dinner is ready]
     preconditions: []
+    means: {says: text}
   - name: wait
     kind: action
     params: [{name: seconds, type: number}]
@@ -159,6 +160,7 @@ skills:
     synonyms: [wait, pause, hold on, stay, sleep, wait for, hang on, stand by, idle]
     examples: [wait 5 seconds, pause for a moment, wait for ten seconds]
     preconditions: []
+    means: {waits: seconds}
     # it waits where it is: "stay in the kitchen for 10 seconds" goes there first
     scope: here
   - name: charge

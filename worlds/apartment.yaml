@@ -230,6 +230,7 @@ furniture:
     front: east
   - id: charging_dock
     name: charging dock
+    categories: [dock]
     aliases: [dock, charger, charging station, base, home base, home, your dock, your base]
     room: hallway
     rect: [12.9, 4.05, 13.7, 4.3]

@@ -1,4 +1,4 @@
-"""`diagbt replay FILE [--check] [--strict] [--json] [--skills DIR] [--tui]`.
+"""`diagbt replay FILE [--check] [--strict] [--json] [--skills DIR] [--world W] [--tui]`.
 
 Plays a transcript headless on a real world and session, printing each turn. Learned
 skills go to a temporary memory (a copy of the transcript's `skills:` folder, if it
@@ -25,6 +25,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--strict", action="store_true",
                         help="also compare what the robot says with the recorded lines")
     parser.add_argument("--json", action="store_true", help="one JSON object per turn")
+    parser.add_argument("--world", metavar="WORLD",
+                        help="play it in this world (a name or a world file) instead of the "
+                             "transcript's own")
     parser.add_argument("--skills", metavar="DIR",
                         help="the learned-skill folder to use (default: a temporary one)")
     parser.add_argument("--tui", action="store_true", help="play it visibly in the app")
@@ -61,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
 
         skills_dir = Path(args.skills) if args.skills else seed_memory(transcript, tmp,
                                                                          Path(args.file))
-        session = open_session(transcript.world, transcript.seed, skills_dir,
+        session = open_session(args.world or transcript.world, transcript.seed, skills_dir,
                                transcript_name=Path(args.file).name,
                                skills_source=transcript.skills)
         return _play(session, transcript, args)
@@ -128,4 +131,4 @@ def _tui(args: argparse.Namespace) -> int:
               file=sys.stderr)
         return 2
     skills = Path(args.skills) if args.skills else None
-    return int(runner(Path(args.file), speed=args.speed, skills=skills) or 0)
+    return int(runner(Path(args.file), speed=args.speed, skills=skills, world=args.world) or 0)

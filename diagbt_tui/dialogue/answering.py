@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
-from diagbt_tui.bt.spec import Node, NodeType, action, sequence
+from diagbt_tui.bt.spec import Node, NodeType, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.asking import NOT_A_VERB
 from diagbt_tui.dialogue.disambiguator import Disambiguator
@@ -23,6 +23,7 @@ from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Teacher, mentions, you_form
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import EditOp
+from diagbt_tui.memory.semantics import Meanings
 
 
 class PendingAnswers:
@@ -32,6 +33,7 @@ class PendingAnswers:
     disambiguator: Disambiguator
     entities: list[Entity]
     pending: Pending | None
+    meanings: Meanings
     phrases: Phrases
     speaker: PlanSpeaker
     teacher: Teacher
@@ -226,7 +228,7 @@ class PendingAnswers:
             return said + self._plan(new, pending.request, answered)
         if conflict.kind == "holding_other":
             spot = self._spot_at(tree, conflict.node_id)
-            before = [action("place", object=conflict.held, target=spot)]
+            before = [self.meanings.putting(conflict.held, spot)]
         else:
             before = [self.disambiguator.search_plan(
                 conflict.subject, self._rooms_in_order(said_in=pending.request))]

@@ -14,17 +14,18 @@ Every word comes from the phrase book (skills/dialogue.yaml) through the plan sp
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from diagbt_tui.bt.snapshot import Snapshot, Status
-from diagbt_tui.bt.spec import Node, NodeType, condition, inverter, negated
+from diagbt_tui.bt.spec import Node, NodeType, inverter, negated
 from diagbt_tui.dialogue.gathering import PLACE_KINDS, things_at
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.references import plural_of
+from diagbt_tui.memory.semantics import Check, Meanings
 
 
 @dataclass
@@ -36,6 +37,8 @@ class Answers:
     not_plurals: frozenset[str] = frozenset()  # "where are my glasses?" asks for no glass
     #: how the rooms join, (room, room, door or None), for "where is the kitchen?"
     links: Callable[[], Sequence[tuple[str, str, str | None]]] = tuple
+    #: what the primitives mean: which check says a thing is held, where it lies
+    meanings: Meanings = field(default_factory=lambda: Meanings({}, {}))
 
     def yes_or_no(self, tree: Node, snap: Snapshot,
                   ask: Callable[[Node], Status] | None = None) -> str | None:
@@ -118,7 +121,8 @@ class Answers:
         held = facts.get("holding")
         if not held:
             return self.phrases.say("holding_nothing")
-        return capitalised(str(self.speaker.state(condition("holding", object=str(held))))) + "."
+        held_check = self.meanings.condition(Check.HOLDS, str(held))
+        return capitalised(str(self.speaker.state(held_check))) + "."
 
     def about_me(self, said: str, facts: Mapping[str, Any],
                  seen: Sequence[str]) -> str | None:
@@ -191,12 +195,12 @@ class Answers:
             return self._where_room(entity.id)
         place = facts["objects"].get(entity.id) if entity.kind == "object" else entity.room
         if not facts["known"].get(entity.id, True) or place is None:
-            return self.speaker.state(inverter(condition("knows_location", object=entity.id)))
+            return self.speaker.state(inverter(self.meanings.condition(Check.KNOWS, entity.id)))
         if place == "robot":
-            return self.speaker.state(condition("holding", object=entity.id))
+            return self.speaker.state(self.meanings.condition(Check.HOLDS, entity.id))
         if place == "user":
             return self.phrases.say("where_user", thing=self.speaker.the(entity.id))
-        return self.speaker.state(condition("object_on", object=entity.id, target=str(place)))
+        return self.speaker.state(self.meanings.condition(Check.LIES, entity.id, str(place)))
 
     def _where_room(self, room: str) -> str | None:  # a room or a door
         """"the kitchen is next to the hallway (through the kitchen door) and the living

@@ -17,29 +17,22 @@ from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from diagbt_tui.bt.spec import Node, NodeType, action, fallback, sequence
+from diagbt_tui.bt.spec import Node, NodeType, fallback, sequence
 from diagbt_tui.dialogue.closing import Link, close_order, one_side_strands
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.memory.semantics import CLOSED, OPEN, Check, Meanings, Semantics, roles_of
 from diagbt_tui.memory.skill import Skill
 
-#: Actions whose target the robot drives to (a closed door on the way is a repair).
-DRIVES = frozenset({"go_to"})
-#: Actions that take the robot out of a room to a next one it picks when it runs (so the
-#: plan no longer knows where the robot is).
-LEAVES = frozenset({"leave_room"})
-#: Actions that say what is in sight: at a closed container they open it first ("look
-#: in the fridge" listed the kitchen, not what is in the fridge).
-REPORTS = frozenset({"report_seen"})
-#: Actions that need the object within reach and seen.
-HANDLES = frozenset({"pick"})
-#: Actions done at their target: the robot goes there first if the plan has not.
-NEEDS_NEAR = frozenset({"open", "close", "switch_on", "switch_off"})
-#: The state each of them leaves its target in, as the world's facts say it: one in that
-#: state already is done at once, where the robot is ("the tv was already off").
-LEAVES_STATE = {"open": "open", "close": "closed", "switch_on": "on", "switch_off": "off"}
-#: Actions done at the charging dock (precondition `at_dock`), and the dock's fixed id.
-AT_DOCK = frozenset({"charge"})
-DOCK = "charging_dock"
+# What each step needs and changes is read from the primitives' `means:` declarations
+# (skills/primitives.yaml, memory/semantics.py), never from their names: a step with
+# `at:` drives (a closed door on the way is a repair), `holds:` picks (the object within
+# reach and seen), `puts:` puts the held thing down, `needs: {near: ...}` is done at its
+# target or at the world's thing of a role (the robot goes there first), `sets:` leaves
+# a thing in a state (one in it already is done at once: "the tv was already off"),
+# `leaves:` takes the robot out of a room to one it picks when it runs, `looks:` says
+# what is in sight (at a closed container it opens it first), `sees:` finds a thing.
+#: The world's facts that are no thing's state (the rest map ids to states).
+_NOT_STATES = frozenset({"objects", "known"})
 
 
 @dataclass(frozen=True)
@@ -105,6 +98,7 @@ class Disambiguator:
         links: Callable[[], Sequence[Link]] = lambda: (),
     ) -> None:
         self.entities = {e.id: e for e in entities}
+        self.roles = roles_of(self.entities.values())
         self._skills = skills
         self._facts = facts
         self._doors = closed_doors_on_way
@@ -123,6 +117,7 @@ class Disambiguator:
         """
         facts = self._facts()
         self._facts_now = facts
+        self._means = Meanings.of(self._skills())
         state = _State(facts.get("holding") or None, set(), set())
         self._answered: set[tuple[str, str]] = _EVERYTHING
         if after is not None:
@@ -168,7 +163,7 @@ class Disambiguator:
             ends.append(_copy(state))
             if node.type is NodeType.SEQUENCE:
                 kids += out
-                _holds_after(child, state)
+                _holds_after(child, state, self._means)
             elif out:
                 kids.append(_single(out, child) or child)
             else:
@@ -211,7 +206,7 @@ class Disambiguator:
 
     def _opened(self, state: _State) -> dict[str, bool]:
         """Each door: open now, or opened by the plan so far."""
-        return {d: v == "open" or d in state.opened
+        return {d: v == OPEN or d in state.opened
                 for d, v in (self._facts_now.get("doors") or {}).items()}
 
     def _closings(self, kids: Sequence[Node], start: int, end: int,
@@ -225,7 +220,7 @@ class Disambiguator:
         out: list[tuple[int, Node]] = []
         for closing in plan:
             at = start + doors.index(closing.door)
-            drive = action("go_to", target=closing.side)
+            drive = self._means.drive_to(closing.side)
             if closing.drive and kids[at].type is NodeType.FALLBACK:  # only if open: then
                 check, close = kids[at].children
                 out.append((at, kids[at].with_children([check, sequence(drive, close)])))
@@ -242,13 +237,17 @@ class Disambiguator:
         if node.type is NodeType.FALLBACK and len(node.children) == 2:
             check, close = node.children
             door = self._closed_door(close, state)
-            shut = (check.type is NodeType.INVERTER and check.children[0].name == "is_open"
-                    and check.children[0].arg_map.get("target") == door)
+            shut = (check.type is NodeType.INVERTER
+                    and _tests_open(self._means.of_step(check.children[0].name))
+                    and door in check.children[0].arg_map.values())
             return door if door and shut and self._opened(state).get(door) else None
-        target = str(node.arg_map.get("target", ""))
+        sets = self._means.of_step(node.name).sets
+        if node.type is not NodeType.ACTION or len(sets) != 1:
+            return None
+        param, value = next(iter(sets.items()))
+        target = str(node.arg_map.get(param, ""))
         entity = self.entities.get(target)
-        if (node.type is NodeType.ACTION and node.name == "close" and entity is not None
-                and entity.kind == "door"):
+        if value == CLOSED and entity is not None and entity.kind == "door":
             return target
         return None
 
@@ -275,10 +274,10 @@ class Disambiguator:
 
     def _leaf(self, node: Node, node_id: str, state: _State) -> list[Node]:
         args = node.arg_map
-        name = node.name
+        means = self._means.of_step(node.name)
         before: list[Node] = []
-        if name in DRIVES:
-            target = str(args.get("target", ""))
+        if means.at is not None:
+            target = means.at.resolve(args, self.roles)
             if target and target == state.holding:
                 self._note("already_holding", target)
                 return []
@@ -286,35 +285,34 @@ class Disambiguator:
             before += self._open_doors(target, state)
             before += self._open_container_of(target, state)
             state.at = target
-        elif name in HANDLES:
-            obj = str(args.get("object", ""))
+        elif means.holds:
+            obj = str(args.get(means.holds, ""))
             if obj and obj == state.holding:
                 self._note("already_holding", obj)
                 return []
             before += self._take(obj, node_id, state)
-        elif name in ("place", "give"):
-            obj = str(args.get("object", ""))
+        elif means.puts is not None:
+            obj = str(args.get(means.puts[0], ""))
             if obj and state.holding != obj:
                 before += self._fetch(obj, node_id, state)
-            target = str(args.get("target", "user"))
+            target = means.puts[1].resolve(args, self.roles)
             before += self._approach(target, state)
-            if name == "place":
+            if means.puts[1].param:  # into a container (a role, the user, is no container)
                 before += self._open_to_put_in(target, state)
             state.holding = None
-        elif name in NEEDS_NEAR:
-            target = str(args.get("target", ""))
-            if not self._already(name, target, state):
+        elif means.near is not None:
+            target = means.near.resolve(args, self.roles)
+            if target and not self._already(means, args, state):
                 before += self._approach(target, state)
-            state.changed.add(target)
-            if name == "open":
-                state.opened.add(target)
-        elif name in AT_DOCK and DOCK in self.entities:
-            before += self._approach(DOCK, state)
-        elif name == "look_for":
-            state.seen.add(str(args.get("object", "")))
-        elif name in LEAVES:
-            before += self._way_out(str(args.get("room", "")), state)
-        elif name in REPORTS and state.at:
+            for param, value in means.sets.items():
+                state.changed.add(str(args.get(param, "")))
+                if value == OPEN:
+                    state.opened.add(str(args.get(param, "")))
+        elif means.sees:
+            state.seen.add(str(args.get(means.sees, "")))
+        elif means.leaves:
+            before += self._way_out(str(args.get(means.leaves, "")), state)
+        elif means.looks and state.at:
             before += self._open_to_put_in(state.at, state)
         if before:
             self._repairs += 1
@@ -335,13 +333,13 @@ class Disambiguator:
         (else it fails inside the skill, "I am not holding the cup"). Returns what the
         gripper holds after the call."""
         for leaf in self._called_leaves(node, depth):
-            obj = str(leaf.arg_map.get("object", ""))
             if leaf.type is NodeType.SUBTREE:
                 holding = self._subtree_reach(leaf, node_id, holding, depth + 1)
-            elif leaf.name in ("pick", "place", "give"):
+            elif (means := self._means.of_step(leaf.name)).holds or means.puts:
+                obj = str(leaf.arg_map.get(means.holds or (means.puts or ("",))[0], ""))
                 if obj and obj != holding:
                     self._reach(obj, node_id)
-                holding = obj if leaf.name == "pick" else None
+                holding = obj if means.holds else None
         return holding
 
     def _called_leaves(self, node: Node, depth: int) -> list[Node]:
@@ -364,30 +362,32 @@ class Disambiguator:
                 found = self._first_pick(leaf, depth + 1)
                 if found:
                     return found
-            elif leaf.name in ("place", "give"):
+            elif self._means.of_step(leaf.name).puts is not None:
                 return None  # it puts something down first: the gripper may well be free
-            elif leaf.name == "pick":
-                return str(values.get("object", "")) or None
+            elif self._means.of_step(leaf.name).holds:
+                return str(values.get(self._means.of_step(leaf.name).holds, "")) or None
         return None
 
     def _subtree_effects(self, node: Node, state: _State, depth: int = 0) -> None:
         """What a learned skill's call leaves behind: held thing, place, things seen."""
         for leaf in self._called_leaves(node, depth):
             values = leaf.arg_map
+            means = self._means.of_step(leaf.name)
             if leaf.type is NodeType.SUBTREE:
                 self._subtree_effects(leaf, state, depth + 1)
-            elif leaf.name == "pick":
-                state.holding = str(values.get("object", ""))
-            elif leaf.name in ("place", "give"):
+            elif means.holds:
+                state.holding = str(values.get(means.holds, ""))
+            elif means.puts is not None:
                 state.holding = None
-            elif leaf.name == "look_for":
-                state.seen.add(str(values.get("object", "")))
-            elif leaf.name == "go_to":
-                target = str(values.get("target", ""))
+            elif means.sees:
+                state.seen.add(str(values.get(means.sees, "")))
+            elif means.at is not None:
+                target = means.at.resolve(values, self.roles)
                 state.at = target if not target.startswith("{") else None
-            elif leaf.name == "open":
-                state.opened.add(str(values.get("target", "")))
-            elif leaf.name in LEAVES:
+            elif means.sets:
+                state.opened |= {str(values.get(p, "")) for p, v in means.sets.items()
+                                 if v == OPEN}
+            elif means.leaves:
                 state.at = UNKNOWN_PLACE
 
     # --- the checks themselves ---------------------------------------------------------
@@ -408,7 +408,7 @@ class Disambiguator:
 
     def _fetch(self, obj: str, node_id: str, state: _State) -> list[Node]:
         """Go and pick up `obj` first (giving or placing needs it in the gripper)."""
-        return [*self._take(obj, node_id, state), action("pick", object=obj)]
+        return [*self._take(obj, node_id, state), self._means.take(obj)]
 
     def _take(self, obj: str, node_id: str, state: _State) -> list[Node]:
         """The steps before picking up `obj` (it must be free to take, reachable and
@@ -431,18 +431,23 @@ class Disambiguator:
             return []  # in it already ("put the cup on the floor"): not on to its centre
         steps = self._open_doors(target, state)
         state.at = target
-        return [*steps, action("go_to", target=target)]
+        return [*steps, self._means.drive_to(target)]
 
-    def _already(self, step: str, target: str, state: _State) -> bool:
-        """Whether `target` is in the state `step` leaves it in, now and untouched by the
-        plan so far: the step is done where the robot is ("close the bedroom door", shut
-        already, drove to it and was blocked by the box on the way)."""
-        if target in state.changed or target in state.opened:
+    def _already(self, means: Semantics, args: Mapping[str, Any], state: _State) -> bool:
+        """Whether every thing the step sets is in that state now, untouched by the plan
+        so far: the step is done where the robot is ("close the bedroom door", shut
+        already, drove to it and was blocked by the box on the way). A step that sets
+        nothing is never done already."""
+        if not means.sets:
             return False
-        groups = ("devices",) if step.startswith("switch") else ("doors", "containers")
-        now = next((states[target] for states in (self._facts_now.get(g) or {} for g in groups)
-                    if target in states), None)  # the microwave opens and switches on
-        return now is not None and now == LEAVES_STATE[step]
+        for param, wanted in means.sets.items():
+            target = str(args.get(param, ""))
+            if target in state.changed or target in state.opened:
+                return False
+            if not any(isinstance(states, Mapping) and states.get(target) == wanted
+                       for key, states in self._facts_now.items() if key not in _NOT_STATES):
+                return False  # the microwave opens and switches on: either fact may say
+        return True
 
     def _way_out(self, room: str, state: _State) -> list[Node]:
         """Leaving `room` the plan has the robot in: every way out shut opens its first
@@ -461,7 +466,7 @@ class Disambiguator:
         if inside == room and doors and all(d is not None and not opened.get(d) for d in doors):
             door = str(doors[0])
             state.opened.add(door)
-            steps = [action("go_to", target=door), action("open", target=door)]
+            steps = [self._means.drive_to(door), self._means.setting(OPEN, door)]
         nexts = {b if a == room else a for a, b, _ in links}
         state.at = nexts.pop() if len(nexts) == 1 else UNKNOWN_PLACE
         return steps
@@ -472,7 +477,7 @@ class Disambiguator:
             if door in state.opened:
                 continue
             state.opened.add(door)
-            steps += [action("go_to", target=door), action("open", target=door)]
+            steps += [self._means.drive_to(door), self._means.setting(OPEN, door)]
             state.at = door
         return steps
 
@@ -481,7 +486,8 @@ class Disambiguator:
         closed = self._facts_now.get("containers", {}).get(container)
         if container and closed == "closed" and container not in state.opened:
             state.opened.add(container)
-            steps = [*self._approach(str(container), state), action("open", target=container)]
+            steps = [*self._approach(str(container), state),
+                     self._means.setting(OPEN, str(container))]
             state.at = thing  # at the container is at what is in it
             return steps
         return []
@@ -492,7 +498,7 @@ class Disambiguator:
         if not closed or container in state.opened:
             return []
         state.opened.add(container)
-        return [action("open", target=container)]
+        return [self._means.setting(OPEN, container)]
 
     def _known(self, thing: str) -> bool:
         return bool(self._facts_now.get("known", {}).get(thing, True))
@@ -507,7 +513,8 @@ class Disambiguator:
             if skill.tree is None or len(skill.params) != 1 or skill.params[0].type != "object":
                 continue
             placeholder = "{" + skill.params[0].name + "}"
-            if any(leaf.name == "look_for" and placeholder in leaf.arg_map.values()
+            means = Meanings.of(self._skills())
+            if any(means.of_step(leaf.name).sees and placeholder in leaf.arg_map.values()
                    for leaf in skill.tree.leaves()):
                 return skill
         return None
@@ -519,7 +526,8 @@ class Disambiguator:
             from diagbt_tui.bt.spec import subtree
 
             return subtree(locator.name, **{locator.params[0].name: obj})
-        return fallback(*[sequence(action("go_to", target=r), action("look_for", object=obj))
+        means = Meanings.of(self._skills())
+        return fallback(*[sequence(means.drive_to(r), means.step(lambda s: bool(s.sees), obj))
                           for r in rooms])
 
     def put_down_spot(self) -> str:
@@ -539,6 +547,7 @@ class Disambiguator:
         with no step that moves it the robot is where it is now (`put_down_spot`)."""
         facts = self._facts()
         self._facts_now = facts
+        self._means = Meanings.of(self._skills())
         state = _State(facts.get("holding") or None, set(), set())
         self._answered, self._notes, self._repairs = _EVERYTHING, [], 0
         for index, step in enumerate(steps):
@@ -547,11 +556,19 @@ class Disambiguator:
         return state.holding, str((facts.get("objects") or {}).get(where) or where)
 
 
-def _holds_after(step: Node, state: _State) -> None:
+def _holds_after(step: Node, state: _State, means: Meanings) -> None:
     """A check that is a step of a sequence holds for the steps after it (they run only
     if it does): after "if the bedroom door is open" no repair opens that door."""
-    if step.type is NodeType.CONDITION and step.name == "is_open":
-        state.opened.add(str(step.arg_map.get("target", "")))
+    checks = means.of_step(step.name).checks
+    if step.type is NodeType.CONDITION and checks is not None and _tests_open(
+            means.of_step(step.name)):
+        state.opened.add(str(step.arg_map.get(checks.param, "")))
+
+
+def _tests_open(means: Semantics) -> bool:
+    """Whether a condition tests that a thing is open (`checks: {state: {P: open}}`)."""
+    return (means.checks is not None and means.checks.kind is Check.STATE
+            and means.checks.value == OPEN)
 
 
 class _Everything(set):  # type: ignore[type-arg]

@@ -14,20 +14,19 @@ from diagbt_tui.bt.spec import Node, get_node, id_order, iter_nodes, parent_id
 from diagbt_tui.errors import TreeSpecError
 from diagbt_tui.language.merger import Edit, EditOp
 
-#: The drive that leads to the step after it.
-DRIVE = "go_to"
 
-
-def steps_about(tree: Node, things: Collection[str], done: Collection[str]) -> list[str]:
-    """The ids of the leaves still to run that name one of `things`, with the drives right
-    before them, in tree order."""
+def steps_about(tree: Node, things: Collection[str], done: Collection[str],
+                drives: Collection[str]) -> list[str]:
+    """The ids of the leaves still to run that name one of `things`, with the drives (the
+    steps named in `drives`, which lead to the step after them) right before them, in
+    tree order."""
     leaves = [(i, n) for i, n in iter_nodes(tree) if n.is_leaf and i not in done]
     about = {i for i, n in leaves if any(v in things for v in n.arg_map.values())}
-    acts = {i for i, n in leaves if i in about and n.name != DRIVE}
+    acts = {i for i, n in leaves if i in about and n.name not in drives}
     led = set()
     for node_id, node in leaves:
         parent, _, index = node_id.rpartition(".")
-        if node.name == DRIVE and parent and f"{parent}.{int(index) + 1}" in acts:
+        if node.name in drives and parent and f"{parent}.{int(index) + 1}" in acts:
             led.add(node_id)
     return [i for i, _ in leaves if i in about | led]
 

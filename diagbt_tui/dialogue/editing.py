@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 from diagbt_tui.bt.edit import prune
 from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, id_order, iter_nodes, sequence
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, id_order, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -25,6 +25,7 @@ from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import Edit, EditOp, MergeMatch, Merger
+from diagbt_tui.memory.semantics import Meanings
 
 if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
@@ -66,6 +67,7 @@ class LiveEdits:
     phrases: Phrases
     speaker: PlanSpeaker
     disambiguator: Disambiguator
+    meanings: Meanings
     entities: list[Entity]
     names: dict[str, str]
     tree: Node | None
@@ -177,7 +179,7 @@ class LiveEdits:
         rest = match.rest
         if match.kind == "contrast" and normalise(rest) in ("tell me", "let me know", "tell me so"):
             thing = self.speaker.the(self._last_object) if self._last_object else "it"
-            return action("say", text=self.phrases.say("tell_not_found", thing=thing))
+            return self.meanings.says(self.phrases.say("tell_not_found", thing=thing))
         again = self._the_same_for(rest) if match.kind == "append" else None
         understood = self._understand(again or rest)  # "and the keys too": as asked before
         clue = self._plan_clue(understood, match.kind)
@@ -509,7 +511,7 @@ class LiveEdits:
         if not self.busy or self.tree is None:
             return [Reply("info", self.phrases.say("drop_idle"))]
         things = {e.id for _, _, e in mentions(rest, self.entities)}
-        ids = steps_about(self.tree, things, set(self._done_ids()))
+        ids = steps_about(self.tree, things, set(self._done_ids()), self.meanings.drives())
         if not ids:
             return [Reply("info", self.phrases.say("drop_none", thing=rest))]
         plan = self.speaker.plan(sequence(*[_get(self.tree, i) for i in ids]))
@@ -593,7 +595,7 @@ class LiveEdits:
         start = int(current.rpartition(".")[2]) if "." in current else 0
         for index in range(start, len(self.tree.children)):
             step = self.tree.children[index]
-            if any(leaf.name == "look_for" or leaf.type is NodeType.SUBTREE
+            if any(self.meanings.of_step(leaf.name).sees or leaf.type is NodeType.SUBTREE
                    for leaf in step.leaves()):
                 return f"0.{index}"
         return current

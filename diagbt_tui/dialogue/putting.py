@@ -22,6 +22,7 @@ from diagbt_tui.dialogue.reply import Reply
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.memory.semantics import Meanings
 
 if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
@@ -46,6 +47,7 @@ class PutRequests:
     disambiguator: Disambiguator
     phrases: Phrases
     speaker: PlanSpeaker
+    meanings: Meanings
     entities: list[Entity]
     names: dict[str, str]
     _last_object: str | None
@@ -82,8 +84,8 @@ class PutRequests:
         the last one only); [] for any other words, or a plan that moved one thing."""
         if [p.strip() for p in parts] != ["them"] or self.tree is None:
             return []
-        moved = [str(leaf.arg("object", "")) for leaf in self.tree.leaves()
-                 if leaf.name == "pick"]
+        moved = [str(leaf.arg(self.meanings.of_step(leaf.name).holds, "")) for leaf
+                 in self.tree.leaves() if self.meanings.of_step(leaf.name).holds]
         moved = list(dict.fromkeys(m for m in moved if m))
         return moved if len(moved) > 1 else []
 
@@ -134,8 +136,9 @@ class PutRequests:
         it ("... after going to the kitchen": not grounded yet)."""
         problem = getattr(understood, "problem", None)
         param = getattr(problem, "param", "")
-        if getattr(problem, "skill", "") != "place" or param not in ("target", "object"):
-            return None
+        puts = self.meanings.of_step(getattr(problem, "skill", "")).puts
+        if puts is None or not puts[1].param or param not in (puts[0], puts[1].param):
+            return None  # only a put onto a place the words name
         before = steps_before(understood)
         if before is None:
             return None

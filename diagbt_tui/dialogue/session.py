@@ -85,6 +85,7 @@ from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.grammar import load_grammar
 from diagbt_tui.language.merger import Merger
+from diagbt_tui.memory.semantics import Meanings, roles_of
 
 log = logging.getLogger(__name__)
 
@@ -121,13 +122,15 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self.skills_source = skills_source
         self.entities: list[Entity] = list(world.entities())
         self.names = {e.id: e.name for e in self.entities}
+        #: what the primitives need and change, their `{role: R}` resolved in this world
+        self.meanings = Meanings.of(store.all(), roles_of(self.entities))
         into = frozenset(e.id for e in self.entities
                          if e.kind == "room" or "container" in e.categories)
         self.speaker = PlanSpeaker(self.phrases, self.names, self._is_guard, self._example_of,
-                                   into)
+                                   into, self.meanings)
         self.answers = Answers(self.phrases, self.speaker,
                                load_grammar().word_set("not_plurals"),
-                               links=lambda: room_links(self.world))
+                               links=lambda: room_links(self.world), meanings=self.meanings)
         self.engine = Engine(registry, self._resolve_subtree, clock=lambda: self.sim_time)
         self.disambiguator = Disambiguator(
             self.entities, self._skills, lambda: facts_of(self.world),
@@ -420,7 +423,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         """A plan about a thing the user has: said, and the rest of the plan ("bring me
         the cup and the keys" with the cup given) planned without the steps about it."""
         said = Reply("info", self.phrases.say("back_from_user", thing=self.speaker.the(thing)))
-        ids = steps_about(tree, {thing}, ())
+        ids = steps_about(tree, {thing}, (), self.meanings.drives())
         rest = removal(tree, ids) if ids else None  # no step names it: the same plan again
         if rest is None:
             return [said]
@@ -505,7 +508,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         kinds = {e.id: e.kind for e in self.entities}
         for _, node in iter_nodes(plan):
             for value in node.arg_map.values():
-                if node.name == "go_to":
+                if self.meanings.of_step(node.name).at is not None:
                     doors += self._doors_on_way(str(value))
                 if kinds.get(str(value)) == "door":
                     doors.append(str(value))

@@ -12,6 +12,7 @@ from collections.abc import Callable, Mapping
 from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, negated
 from diagbt_tui.dialogue.phrases import Phrases, join_words
 from diagbt_tui.language.templates import duration
+from diagbt_tui.memory.semantics import OPEN, Meanings, Semantics
 
 EACH_ROOM = "{each:room}"
 
@@ -26,9 +27,11 @@ class PlanSpeaker:
         is_guard: Callable[[Node], bool] = lambda node: False,
         example_of: Callable[[str], str | None] = lambda name: None,
         into: frozenset[str] = frozenset(),
+        meanings: Meanings | None = None,
     ) -> None:
         self.phrases = phrases
         self.names = names
+        self.meanings = meanings or Meanings({}, {})
         self.into = into  # what one puts things *in*: containers and rooms
         self.is_guard = is_guard
         self.example_of = example_of
@@ -70,7 +73,7 @@ class PlanSpeaker:
         if node.type is NodeType.SEQUENCE:
             return self._sequence(list(node.children))
         if node.type is NodeType.FALLBACK:
-            searched = _room_search(node)
+            searched = _room_search(node, self.meanings)
             if searched is not None:
                 return [self._fmt("_search", "look for {object} in every room",
                                   object=self.the(searched))]
@@ -102,7 +105,7 @@ class PlanSpeaker:
         if node.type is NodeType.RETRY:
             kids = list(node.child.children) if node.child.type is NodeType.SEQUENCE else []
             state = self.state(kids[-1]) if len(kids) > 1 else None
-            if state and len(kids) == 2 and kids[0].name == "wait":  # "wait until Y"
+            if state and len(kids) == 2 and self.meanings.is_wait(kids[0]):  # "wait until Y"
                 return [self._fmt("_wait_until", "wait until {state}", state=state,
                                   attempts=node.attempts, seconds=kids[0].arg("seconds"))]
             if state:  # "keep X until Y": retry(sequence(X, Y))
@@ -167,7 +170,9 @@ class PlanSpeaker:
         out: list[str] = []
         for index, kid in enumerate(kids):
             after = kids[index + 1] if index + 1 < len(kids) else None
-            if kid.name == "go_to" and after is not None and _acts_on(after, kid.arg("target")):
+            drive = self.meanings.of_step(kid.name).at
+            if (drive is not None and after is not None and drive.param
+                    and self.meanings.acts_at(after) == kid.arg(drive.param)):
                 continue  # "go to the door, open the door" is said "open the door"
             out += self._parts(kid)
         return out
@@ -206,30 +211,24 @@ def _join(parts: list[str]) -> str:
     return join_words(parts)
 
 
-def _acts_on(node: Node, target: object) -> bool:
-    """Whether `node` is done at `target` (so going there first need not be said)."""
-    if node.name in ("open", "close", "switch_on", "switch_off"):
-        return node.arg("target") == target
-    if node.name == "pick":
-        return node.arg("object") == target
-    if node.name == "give":
-        return target == "user"
-    if node.name == "place":
-        return node.arg("target") == target
-    return False
-
-
-def _room_search(node: Node) -> object | None:
-    """The object a fallback of "go to a room, look for X" branches searches for."""
+def _room_search(node: Node, meanings: Meanings) -> object | None:
+    """The object a fallback of "go to a room, look for X" branches searches for (each
+    branch drives, opens what is on the way and ends in a search)."""
     found: set[object] = set()
     for branch in node.children:
         leaves = list(branch.leaves())
-        if not leaves or leaves[-1].name != "look_for" or len(node.children) < 2:
+        if not leaves or len(node.children) < 2:
             return None
-        if any(leaf.name not in ("go_to", "open", "look_for") for leaf in leaves):
+        last = meanings.of_step(leaves[-1].name)
+        if not last.sees or any(not _searches(meanings.of_step(leaf.name)) for leaf in leaves):
             return None
-        found.add(leaves[-1].arg("object"))
+        found.add(leaves[-1].arg(last.sees))
     return found.pop() if len(found) == 1 else None
+
+
+def _searches(means: Semantics) -> bool:
+    """A step of a room search: a drive, an opening, the search itself."""
+    return means.at is not None or bool(means.sees) or OPEN in means.sets.values()
 
 
 def _is_each_room(node: Node) -> bool:

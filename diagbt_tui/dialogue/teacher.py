@@ -20,11 +20,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, fallback, sequence
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, fallback, sequence
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise, numbered
 from diagbt_tui.errors import UnreadableSkillFileError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.memory.semantics import Meanings
 from diagbt_tui.memory.skill import Param, Skill
 
 #: The quantifier placeholder: one copy of its branch per room, expanded at run time.
@@ -304,8 +305,8 @@ class Teacher:
         """"if you don't see it, tell me": a fallback round the step before."""
         lesson = self.lesson
         if normalise(rest) in ("tell me", "let me know", "tell me so"):
-            node: Node | None = action("say", text=self.phrases.say("tell_not_found",
-                                                                    thing="it"))
+            node: Node | None = Meanings.of(self.skills()).says(
+                self.phrases.say("tell_not_found", thing="it"))
         else:
             node, problem = self._parse_step(rest)
             if node is None:
@@ -343,8 +344,9 @@ class Teacher:
         if quantified:
             # "look for it in each room" searches (stops at the room where it is found);
             # "say hello in each room" visits every room.
-            searching = any(leaf.name == "look_for" for s in steps for leaf in s.leaves())
-            visit = sequence(action("go_to", target=EACH_ROOM), *steps)
+            means = Meanings.of(self.skills())
+            searching = any(means.of_step(leaf.name).sees for s in steps for leaf in s.leaves())
+            visit = sequence(means.drive_to(EACH_ROOM), *steps)
             steps = [fallback(visit) if searching else sequence(visit)]
         _keep_chosen(lesson, named, self.entities)
         abstracted = [abstract_node(s, lesson.binding) for s in steps]

@@ -53,6 +53,4 @@ def _fits_one(entity: Entity, arg_type: str) -> bool:
         return arg_type == "any" or entity.kind in ("room", "furniture", "object", "user", "door")
     if arg_type in ("room", "object", "door", "furniture"):
         return entity.kind == arg_type
-    if arg_type in ("device", "container"):
-        return arg_type in entity.categories
-    return False
+    return arg_type in entity.categories  # a category: "device", "container", "plant"

@@ -38,7 +38,7 @@ from diagbt_tui.language.references import (
     References,
     tokens,
 )
-from diagbt_tui.memory.skill import Param, Skill
+from diagbt_tui.memory.skill import Param, Skill, is_category_type
 
 __all__ = ["ENTITY_TYPES", "EntityIndex", "Grounder", "Grounding", "Mention", "Problem",
            "References", "ground_clause", "tokens"]
@@ -750,7 +750,8 @@ class Grounder:
     def _param_type(param: Param) -> str:
         """The kinds a parameter takes: its type, or a union ("door|container")."""
         kinds = kinds_of(param.type)
-        return param.type if kinds and all(k in ENTITY_TYPES for k in kinds) else "any"
+        return param.type if kinds and all(k in ENTITY_TYPES or is_category_type(k)
+                                           for k in kinds) else "any"
 
     def _antecedent(self, ptype: str, refs: References, named: list[str]) -> str | None:
         """Who "it" is: the last thing named that fits, but never a thing the same step

@@ -6,9 +6,9 @@ skill's parameters ("target") or a thing of the world by category (`{role: dock}
 world file's thing with `categories: [dock]`).
 
     - name: switch_on
-      params: [{name: target, type: device}]
+      params: [{name: target, type: device}]   # a primitive's type may be a category
       means:
-        needs: {near: target, category: {target: device}}
+        needs: {near: target}
         sets: {target: "on"}
 
 Keys of `means` (all optional):
@@ -18,7 +18,6 @@ Keys of `means` (all optional):
       holding:   a parameter: the gripper must hold it (fetched first)
       free_hand: true: the gripper must be empty (else: "shall I put X down?")
       found:     a parameter: where it is must be known (else asked, or searched)
-      category:  {param: category}: the argument must be a thing of that category
     at:        a parameter or {role: R}: the robot drives there (doors on the way opened)
     holds:     a parameter: the gripper holds it afterwards (a pick)
     puts:      {param: place}: the held thing leaves the gripper for that place
@@ -28,6 +27,8 @@ Keys of `means` (all optional):
     leaves:    a parameter: the robot leaves that room for one next to it
     looks:     true: it reports what is in sight where it is (a closed container there
                is opened first)
+    says:      a parameter: the step says that text aloud
+    waits:     a parameter: the step waits that many seconds where it is
     checks:    conditions only, what they test: {at: P}, {in_room: P}, {holds: P},
                {sees: P}, {knows: P}, {state: {P: S}}, {lies: {P: Q}}, {battery: low},
                {blocked: true}
@@ -41,13 +42,39 @@ from __future__ import annotations
 import enum
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 from diagbt_tui.errors import DiagbtError
 
 if TYPE_CHECKING:
     from diagbt_tui.bt.spec import Node
     from diagbt_tui.memory.skill import Skill
+
+
+#: The states of what opens, as the world's facts say them (a door, a container).
+OPEN = "open"
+CLOSED = "closed"
+
+
+class _Categorised(Protocol):
+    """An entity as the roles need it (language/entities.py's Entity is one)."""
+
+    @property
+    def id(self) -> str: ...
+    @property
+    def kind(self) -> str: ...
+    @property
+    def categories(self) -> tuple[str, ...]: ...
+
+
+def roles_of(entities: Iterable[_Categorised]) -> dict[str, str]:
+    """Each category (and the kind `user`) to the id of the first thing that has it:
+    the world's dock, its user. roles_of(apartment) -> {"dock": "charging_dock", ...}."""
+    out: dict[str, str] = {}
+    for entity in entities:
+        for role in (*entity.categories, *(("user",) if entity.kind == "user" else ())):
+            out.setdefault(role, entity.id)
+    return out
 
 
 @dataclass(frozen=True)
@@ -99,7 +126,6 @@ class Semantics:
     holding: str = ""
     free_hand: bool = False
     found: str = ""
-    category: Mapping[str, str] = field(default_factory=dict)
     at: Ref | None = None
     holds: str = ""
     puts: tuple[str, Ref] | None = None
@@ -107,6 +133,8 @@ class Semantics:
     sees: str = ""
     leaves: str = ""
     looks: bool = False
+    says: str = ""
+    waits: str = ""
     checks: Checks | None = None
 
     def to_dict(self) -> dict[str, Any]:
@@ -119,12 +147,10 @@ class Semantics:
                 needs[key] = getattr(self, key)
         if self.free_hand:
             needs["free_hand"] = True
-        if self.category:
-            needs["category"] = dict(self.category)
         out: dict[str, Any] = {"needs": needs} if needs else {}
         if self.at is not None:
             out["at"] = _ref_dict(self.at)
-        for key in ("holds", "sees", "leaves"):
+        for key in ("holds", "sees", "leaves", "says", "waits"):
             if getattr(self, key):
                 out[key] = getattr(self, key)
         if self.puts is not None:
@@ -155,8 +181,9 @@ def _checks_dict(checks: Checks) -> dict[str, Any]:
 
 # --- reading ---------------------------------------------------------------------
 
-_NEEDS = ("near", "holding", "free_hand", "found", "category")
-_KEYS = ("needs", "at", "holds", "puts", "sets", "sees", "leaves", "looks", "checks")
+_NEEDS = ("near", "holding", "free_hand", "found")
+_KEYS = ("needs", "at", "holds", "puts", "sets", "sees", "leaves", "looks", "says", "waits",
+         "checks")
 
 
 def parse_semantics(data: Any, params: Iterable[str], skill: str) -> Semantics:
@@ -198,7 +225,7 @@ def parse_semantics(data: Any, params: Iterable[str], skill: str) -> Semantics:
             raise fail(f"unknown key {key!r} (known: {', '.join(_KEYS)})")
     needs = data.get("needs") or {}
     if not isinstance(needs, Mapping):
-        raise fail("'needs' must be a mapping (near, holding, free_hand, found, category)")
+        raise fail("'needs' must be a mapping (near, holding, free_hand, found)")
     for key in needs:
         if key not in _NEEDS:
             raise fail(f"unknown need {key!r} (known: {', '.join(_NEEDS)})")
@@ -214,7 +241,6 @@ def parse_semantics(data: Any, params: Iterable[str], skill: str) -> Semantics:
         holding=param(needs["holding"], "holding") if "holding" in needs else "",
         free_hand=bool(needs.get("free_hand", False)),
         found=param(needs["found"], "found") if "found" in needs else "",
-        category=pairs(needs["category"], "category") if "category" in needs else {},
         at=ref(data["at"], "at") if "at" in data else None,
         holds=param(data["holds"], "holds") if "holds" in data else "",
         puts=(None if puts is None else
@@ -223,6 +249,8 @@ def parse_semantics(data: Any, params: Iterable[str], skill: str) -> Semantics:
         sees=param(data["sees"], "sees") if "sees" in data else "",
         leaves=param(data["leaves"], "leaves") if "leaves" in data else "",
         looks=bool(data.get("looks", False)),
+        says=param(data["says"], "says") if "says" in data else "",
+        waits=param(data["waits"], "waits") if "waits" in data else "",
         checks=_parse_checks(data["checks"], param, fail) if "checks" in data else None,
     )
 
@@ -267,16 +295,44 @@ class Meanings:
 
     by_name: Mapping[str, Semantics]
     params: Mapping[str, tuple[str, ...]]
+    roles: Mapping[str, str] = field(default_factory=dict)  # category -> the world's id
 
     @classmethod
-    def of(cls, skills: Iterable[Skill]) -> Meanings:
+    def of(cls, skills: Iterable[Skill], roles: Mapping[str, str] | None = None) -> Meanings:
+        """The primitives of `skills` (learned skills declare nothing); `roles` (from
+        `roles_of(entities)`) resolves `{role: R}` to the world's thing."""
         by_name: dict[str, Semantics] = {}
         params: dict[str, tuple[str, ...]] = {}
         for skill in skills:
             if skill.kind != "skill":
                 by_name[skill.name] = skill.means
                 params[skill.name] = skill.param_names
-        return cls(by_name, params)
+        return cls(by_name, params, dict(roles or {}))
+
+    def acts_at(self, node: Node) -> str:
+        """The thing a step is done at (`needs: {near: ...}`), "" if none: open(fridge)
+        -> "fridge", give(cup) -> "user". A step done at the world's thing of another role
+        (charge, at the dock) is done where the step does not say: "" then."""
+        near = self.of_step(node.name).near
+        if near is None or (near.role and near.role != "user"):
+            return ""
+        return near.resolve(node.arg_map, self.roles)
+
+    def putting(self, obj: str, place: str) -> Node:
+        """The step that puts the held `obj` at `place` (a place the step names)."""
+        return self.step(lambda s: s.puts is not None and bool(s.puts[1].param), obj, place)
+
+    def drives(self) -> frozenset[str]:
+        """The primitives that drive to a thing (`at:`)."""
+        return self.named(lambda s: s.at is not None)
+
+    def says(self, text: str) -> Node:
+        """The step that says `text` aloud."""
+        return self.step(lambda s: bool(s.says), text)
+
+    def is_wait(self, node: Node) -> bool:
+        """Whether `node` only waits (`waits:`)."""
+        return bool(self.of_step(node.name).waits)
 
     def of_step(self, name: str) -> Semantics:
         """The declaration of `name` (an empty one for a learned skill or an unknown name)."""
@@ -319,6 +375,16 @@ class Meanings:
         found = self.first(lambda s: s.checks is not None and s.checks.kind is kind
                            and (not value or s.checks.value == value))
         return found[0] if found else None
+
+    def condition(self, kind: Check, *values: str, state: str = "") -> Node:
+        """The check of `kind` (a state: the one testing `state`) on `values`, its
+        parameters in order: condition(Check.HOLDS, "cup") -> holding(object=cup)."""
+        from diagbt_tui.bt.spec import condition
+
+        name = self.checking(kind, state)
+        if name is None:
+            raise DiagbtError(f"no condition declares `checks: {{{kind.value}: ...}}`")
+        return condition(name, **dict(zip(self.params[name], values, strict=False)))
 
     def state_of(self, name: str) -> str:
         """The one state a step sets ("" if it sets none or several): open -> "open"."""

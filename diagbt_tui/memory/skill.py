@@ -25,6 +25,7 @@ YAML form of one skill (the same in `skills/*.yaml` lists and in one-skill files
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -41,9 +42,22 @@ ARG_TYPES = frozenset(
 SKILL_KINDS = frozenset({"action", "condition", "skill"})
 
 
-def is_arg_type(text: str) -> bool:
-    """A type, or a union of types written "door|container" (either one fits)."""
-    return all(part.strip() in ARG_TYPES for part in text.split("|"))
+#: A category a world file gives its things (`categories: [plant]`), usable as a type.
+CATEGORY_RE = re.compile(r"[a-z][a-z0-9_]*")
+
+
+def is_arg_type(text: str, categories: bool = False) -> bool:
+    """A type, or a union of types written "door|container" (either one fits). With
+    `categories` (a primitive's parameter) a type may also be a category word ("plant":
+    what a world file gives `categories: [plant]`); a learned skill's types are ARG_TYPES."""
+    return all(part.strip() in ARG_TYPES
+               or (categories and CATEGORY_RE.fullmatch(part.strip()) is not None)
+               for part in text.split("|"))
+
+
+def is_category_type(kind: str) -> bool:
+    """A type that is a world's category ("device", "plant"), not a kind or a value."""
+    return kind not in ARG_TYPES - {"device", "container"} and bool(CATEGORY_RE.fullmatch(kind))
 
 
 @dataclass(frozen=True)
@@ -78,7 +92,7 @@ class Skill:
         if self.kind == "skill" and self.tree is None:
             raise DiagbtError(f"skill {self.name!r}: a learned skill needs a tree")
         for p in self.params:
-            if not is_arg_type(p.type):
+            if not is_arg_type(p.type, categories=self.kind != "skill"):
                 raise DiagbtError(f"skill {self.name!r}: unknown parameter type {p.type!r}")
 
     @property

@@ -176,7 +176,7 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
         return "kind", f"kind must be one of {', '.join(sorted(SKILL_KINDS))}, got {kind!r}"
     if kind == "skill" and data.get("tree") is None:
         return "kind", "a skill of kind 'skill' needs a tree"
-    message = _check_params(data.get("params"))
+    message = _check_params(data.get("params"), categories=kind in ("action", "condition"))
     if message:
         return "params", message
     for key in ("description", "scope"):
@@ -197,7 +197,7 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
     return None
 
 
-def _check_params(params: Any) -> str | None:
+def _check_params(params: Any, categories: bool = False) -> str | None:
     if params is None:
         return None
     if isinstance(params, Mapping):
@@ -213,8 +213,10 @@ def _check_params(params: Any) -> str | None:
         if set(p) - {"name", "type"}:
             return f"parameter {p['name']!r}: unknown field(s) {sorted(set(p) - {'name', 'type'})}"
         ptype = p.get("type", "any")
-        if not isinstance(ptype, str) or not is_arg_type(ptype):
-            return (f"parameter {p['name']!r}: type must be one of {', '.join(sorted(ARG_TYPES))}"
+        if not isinstance(ptype, str) or not is_arg_type(ptype, categories):
+            also = "a category word or " if categories else ""
+            return (f"parameter {p['name']!r}: type must be {also}one of "
+                    f"{', '.join(sorted(ARG_TYPES))}"
                     " (or a union such as door|container)")
         if p["name"] in seen:
             return f"parameter {p['name']!r} appears twice"

@@ -41,7 +41,7 @@ class ActionsMixin(_AppBase):
         def note(self, text: str, kind: str = "note") -> None: ...
         def refresh_tree(self) -> None: ...
         def submit(self, text: str) -> None: ...
-        def reset(self) -> None: ...
+        def reset(self, world: str | None = None) -> None: ...
 
     def on_node_chosen(self, message: NodeChosen) -> None:
         if self.session is None:
@@ -139,6 +139,8 @@ class ActionsMixin(_AppBase):
             self._slash_speed(argument)
         elif name == "reset":
             self.reset()
+        elif name == "world":
+            self._slash_world(argument)
         elif name in ("skills", "show") and self.session is None:
             self.note(self._not_ready(), "error")
         elif name in ("skills", "show"):
@@ -147,6 +149,17 @@ class ActionsMixin(_AppBase):
             self.note(f"/{name} is not available here", "error")
         else:
             self.note(unknown_message(name), "error")
+
+    def _slash_world(self, argument: str) -> None:
+        """`/world office`: start again there; `/world` alone: which world, which others."""
+        if not argument:
+            from diagbt_tui.paths import worlds_dir
+
+            shipped = ", ".join(sorted(p.stem for p in worlds_dir().glob("*.yaml")))
+            self.note(f"world {self.world_name}: /world NAME starts again in another "
+                      f"(shipped: {shipped})")
+            return
+        self.reset(world=argument)
 
     def _not_ready(self) -> str:
         """Why there are no skills to show yet: loading, or never going to load."""

@@ -356,21 +356,25 @@ class DiagbtApp(ActionsMixin, App[int]):
             thinking=self._busy,
         )
 
-    def reset(self) -> None:
-        """A fresh world and conversation (learned skills stay: they are saved). A world
-        file that no longer loads (edited since the start) is reported, and everything
-        stays as it was."""
+    def reset(self, world: str | None = None) -> None:
+        """A fresh world and conversation (learned skills stay: they are saved), in the
+        world named `world` if given (`/world office`). A world file that does not load
+        (edited since the start, or no such world) is reported, and everything stays as
+        it was."""
+        name = world or self.world_name
         try:
-            world = port.load_world(self.world_name, self.seed)
+            loaded = port.load_world(name, self.seed)
         except (DiagbtError, ImportError) as err:
             self.note(f"could not start again: {err}", "error")
             return
+        world_view, self.world_name = loaded, name
+        self.query_one("#world").border_title = name
         self.workers.cancel_group(self, "say")
         self._pending.clear()
         self._busy = False
         self.session, self.model_state = None, "loading"
         self.clock.sim_seconds = 0.0
-        self.world = world
+        self.world = world_view
         self.world_map.replan()
         self.tree_pane.show(None, None)
         self.chat.set_ready(False)
@@ -389,8 +393,8 @@ def make_app(**kwargs: Any) -> DiagbtApp:
 
 
 def run_replay(path: Path, speed: float = 4.0, skills_dir: Path | None = None, *,
-               skills: Path | None = None) -> int:
+               skills: Path | None = None, world: str | None = None) -> int:
     """`diagbt replay FILE --tui`: play a transcript visibly at `speed`x; exit status."""
     from diagbt_tui.tui.replay import run_replay as play
 
-    return play(Path(path), speed, skills_dir or skills)
+    return play(Path(path), speed, skills_dir or skills, world)

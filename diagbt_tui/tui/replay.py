@@ -87,11 +87,17 @@ def _skills_folder(transcript: Transcript, skills_dir: Path | None,
     return seed_memory(transcript, temp.name, path or Path.cwd() / "transcript.yaml"), temp
 
 
-def run_replay(path: Path, speed: float = 1.0, skills_dir: Path | None = None) -> int:
-    """Play transcript `path` visibly in the app at `speed`x; the exit status."""
+def run_replay(path: Path, speed: float = 1.0, skills_dir: Path | None = None,
+               world: str | None = None) -> int:
+    """Play transcript `path` visibly in the app at `speed`x (in `world`, if given,
+    instead of the transcript's own); the exit status."""
+    import dataclasses
+
     from diagbt_tui.tui.app import DiagbtApp
 
     transcript = load_transcript(path)
+    if world:
+        transcript = dataclasses.replace(transcript, world=world)
     folder, temp = _skills_folder(transcript, skills_dir, path)
     try:
         app = DiagbtApp(world=transcript.world, skills_dir=folder, seed=transcript.seed)

@@ -435,7 +435,7 @@ class Charge(WorldBehaviour):
 
     def update(self) -> Status:
         if not self.world.at_dock():
-            return self.fail("I am not at the charging dock")
+            return self.fail(self.world.not_at_dock())
         now = self.world.time
         self.world.charge(now - self._last)
         self._last = now

@@ -140,8 +140,18 @@ class Handling(WorldMembers):
         _refuse_if(self.can_switch(target, want_on))
         self.state.devices[target] = want_on
 
+    def dock(self) -> str | None:
+        """The id of the world's dock (its thing with `categories: [dock]`), or None."""
+        return next(iter(self.layout.with_category("dock")), None)
+
     def at_dock(self) -> bool:
-        return self.near("charging_dock") if "charging_dock" in self._furniture else False
+        dock = self.dock()
+        return dock is not None and self.near(dock)
+
+    def not_at_dock(self) -> str:
+        """Why the robot cannot charge where it is: "I am not at the charging dock"."""
+        dock = self.dock()
+        return f"I am not at {self.name(dock)}" if dock else "this world has no dock"
 
     def charge(self, seconds: float) -> None:
         self.state.battery = min(100.0, self.state.battery + CHARGE_RATE * seconds)

@@ -27,7 +27,7 @@ def evaluate(world: World, name: str, target: str | None) -> tuple[bool, str]:
     if name == "battery_ok":
         return world.battery > 0, "" if world.battery > 0 else "my battery is empty"
     if name == "at_dock":
-        return world.at_dock(), "" if world.at_dock() else "I am not at the charging dock"
+        return world.at_dock(), "" if world.at_dock() else world.not_at_dock()
     t = need()
     if name == "known":
         ok = world.knows(t)

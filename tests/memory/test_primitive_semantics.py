@@ -23,8 +23,8 @@ def test_every_shipped_primitive_with_a_place_declares_what_it_means(tmp_path: P
 
 
 def test_a_declaration_round_trips_through_its_yaml_form() -> None:
-    data = {"needs": {"near": "target", "category": {"target": "plant"}},
-            "sets": {"target": "watered"}}
+    data = {"needs": {"near": "target", "free_hand": True}, "sets": {"target": "watered"},
+            "says": "target"}
     means = parse_semantics(data, ["target"], "water")
     assert means.to_dict() == data
     assert parse_semantics(means.to_dict(), ["target"], "water") == means

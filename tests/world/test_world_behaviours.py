@@ -292,7 +292,8 @@ def test_diagbt_run_reports_the_failed_node_and_exits_1(
     out = capsys.readouterr().out
     assert "status: FAILURE" in out and "I don't know where the phone is" in out
     assert main(["run", str(tree), "--world", str(tmp_path / "none.yaml")]) == 2
-    assert "none.yaml: no such world file (the worlds: apartment)" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "none.yaml: no such world file (the worlds: apartment, office)" in err
     assert main(["run", str(tree), "--world", str(tmp_path)]) == 2  # a folder
     assert "is a directory, not a file" in capsys.readouterr().err
 
