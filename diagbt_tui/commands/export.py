@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import Any
 
 from diagbt_tui.bt.files import FORMATS, WRITE_SUFFIXES, dump_tree, load_tree, write_text_atomic
 from diagbt_tui.errors import FileFormatError, TreeSpecError
@@ -24,6 +25,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="output format (default: from --out's suffix, else yaml)")
     parser.add_argument("--out", "-o", metavar="FILE", default=None,
                         help="write here (atomically) instead of to standard output")
+    parser.add_argument("--world", metavar="WORLD", default=None,
+                        help="also check that every thing the tree names is in this world "
+                             "(a name or a world file)")
 
 
 def output_format(fmt: str | None, out: str | None) -> str:
@@ -35,11 +39,35 @@ def output_format(fmt: str | None, out: str | None) -> str:
     return "yaml"
 
 
+def _check_things(path: str, tree: Any, store: Any, world: str) -> None:
+    """FileFormatError, with the node's line, for the first argument naming a thing
+    `world` has not: a tree made for the apartment exported for the office."""
+    from diagbt_tui.bt.files import id_line, read_text
+    from diagbt_tui.bt.spec import iter_nodes
+    from diagbt_tui.world.layout import entities, load_layout
+
+    layout = load_layout(world)
+    ids = {e.id for e in entities(layout)}
+    for node_id, node in iter_nodes(tree):
+        skill = store.get(node.name)
+        types = {p.name: p.type for p in skill.params} if skill is not None else {}
+        for key, value in node.args:
+            if types.get(key, "text") in ("text", "number") or not isinstance(value, str):
+                continue
+            if value not in ids and not value.startswith("{"):
+                raise FileFormatError(path, f"node {node_id} ({node.name}): {key}={value!r} "
+                                      f"is nothing of world {layout.name!r}",
+                                      id_line(read_text(Path(path)), node_id))
+
+
 def run(args: argparse.Namespace) -> int:
     from diagbt_tui.commands.run import leaf_kinds
     from diagbt_tui.memory.store import SkillStore
 
-    tree = load_tree(args.tree_file, known=leaf_kinds(SkillStore()))
+    store = SkillStore()
+    tree = load_tree(args.tree_file, known=leaf_kinds(store))
+    if args.world:
+        _check_things(args.tree_file, tree, store, args.world)
     fmt = output_format(args.format, args.out)
     try:
         text = dump_tree(tree, fmt)

@@ -25,7 +25,7 @@ from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.references import plural_of
-from diagbt_tui.memory.semantics import Check, Meanings
+from diagbt_tui.memory.semantics import OPEN, Check, Meanings
 
 
 @dataclass
@@ -182,7 +182,7 @@ class Answers:
         if not self.phrases.is_word("anything_open", said):
             return None
         opened = [t for group in ("doors", "containers")
-                  for t, state in (facts.get(group) or {}).items() if state == "open"]
+                  for t, state in (facts.get(group) or {}).items() if state == OPEN]
         if not opened:
             return self.phrases.say("nothing_open")
         return capitalised(self.phrases.say("things_open", things=join_words(

@@ -184,7 +184,7 @@ class _Say:
         if t is NodeType.RETRY and child.type is NodeType.SEQUENCE and len(child.children) > 1 \
                 and _is_check(child.children[-1]):
             cond = self.cond(child.children[-1])
-            if len(child.children) == 2 and child.children[0].name == "wait":
+            if len(child.children) == 2 and _only_waits(child.children[0]):
                 return _format(self.s("wait_until", "wait until {cond}"), {"cond": cond})
             body = self.node(child.with_children(child.children[:-1])) \
                 if len(child.children) > 2 else self.node(child.children[0])
@@ -291,3 +291,9 @@ def back_translate(node: Node, names: Names | None = None,
                    templates: Templates | None = None) -> str:
     """`node` in plain English with the shipped templates: "open the bedroom door and ..."."""
     return (templates or load_templates()).back_translate(node, names)
+
+
+def _only_waits(node: Node) -> bool:
+    """A step that takes nothing but a time (`wait(seconds)`): "wait until X" is said
+    of a retry of it and a check."""
+    return node.is_leaf and bool(node.args) and {k for k, _ in node.args} == {"seconds"}

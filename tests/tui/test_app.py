@@ -501,3 +501,17 @@ def test_the_session_loads_in_a_daemon_thread_so_quitting_need_not_wait(
     loading = port.build_session_in_background(world, tmp_path / "skills", 0)
     assert loading.thread.daemon
     assert loading.future.result(timeout=120).world is world
+
+
+async def test_slash_world_starts_again_in_another_world(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "/world office")
+        await settle(pilot)
+        assert app.world_name == "office" and app.session is not None
+        assert app.session.facts()["robot_near"] == "power_station"
+        assert app.query_one("#world").border_title == "office"
+        await say(pilot, "/world nowhere")  # no such world: said, and the office stays
+        assert "could not start again" in _chat_text(app)
+        assert app.world_name == "office"
+        await say(pilot, "/world")
+        assert "world office" in _chat_text(app) and "apartment" in _chat_text(app)
