@@ -21,6 +21,7 @@ phrases:
   nothing_to_cancel: "There is nothing to cancel."
   busy_new_task: "I stopped what I was doing. I'll {plan}."
   startup_problems: "I skipped {count} skill file(s) I could not use: {details}"
+  world_problem: "I can't get everywhere in this world: {details} (diagbt world check FILE shows its plan)"
   empty: "I can only follow instructions; that was empty."
   not_understood: "Sorry, I didn't understand '{text}'."
   no_question: "I haven't asked anything. Tell me what to do."

@@ -495,11 +495,15 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
     # --- the memory and the world ---------------------------------------------------------------
     def _startup_report(self) -> list[Reply]:
         problems = list(getattr(self.store, "problems", []) or [])
+        reach = getattr(self.world, "reach_problem", None)  # a place out of the robot's reach
+        unreachable = reach() if callable(reach) else None
+        out = [Reply("error", self.phrases.say("world_problem", details=unreachable))
+               ] if unreachable else []
         if not problems:
-            return []
+            return out
         details = "; ".join(str(p) for p in problems)
-        return [Reply("error", self.phrases.say("startup_problems", count=len(problems),
-                                                details=details))]
+        return out + [Reply("error", self.phrases.say("startup_problems", count=len(problems),
+                                                      details=details))]
 
     def _doors_of(self, plan: Node) -> list[str]:
         """The doors `plan` names or drives through (from where the robot is now), in order:

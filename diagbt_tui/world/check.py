@@ -67,6 +67,13 @@ def check_world(name_or_path: str | Path) -> WorldCheck:
     start = layout.furniture_by_id()[layout.robot.start]
     bodies = physics.build_space(opened, start.approach)
     nav = Navigator(opened, bodies.space, layout.robot.radius).build()
+    return check_layout(layout, nav, bodies)
+
+
+def check_layout(layout: Layout, nav: Navigator, bodies: physics.Bodies) -> WorldCheck:
+    """The check on a world already built: its navigator's graph ignores doors (they
+    change costs, not the graph), so it is the graph with every door open."""
+    start = layout.furniture_by_id()[layout.robot.start]
     places = tuple(_places(layout, nav))
     if not nav.fits(start.approach):
         here = Place(f"the robot's start in front of {start.id}", start.approach,

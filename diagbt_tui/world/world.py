@@ -21,12 +21,12 @@ import random
 from pathlib import Path
 from typing import Any
 
-from diagbt_tui.errors import WorldError
+from diagbt_tui.errors import FileFormatError, WorldError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.world import physics
 from diagbt_tui.world.driving import DRAIN_PER_METRE, Driving
 from diagbt_tui.world.handling import REACH, Handling
-from diagbt_tui.world.layout import Layout, Point, Thing, entities, load_layout
+from diagbt_tui.world.layout import Layout, Point, Thing, entities, load_layout, source_line
 
 __all__ = ["World", "WorldView", "RobotView", "Motion", "State"]
 from diagbt_tui.world.navigation import Navigator
@@ -73,12 +73,25 @@ class World(Driving, Handling):
     # --- construction -----------------------------------------------------------
     def _check_fit(self) -> None:
         """Every room centre and furniture approach must have room for the robot."""
-        places = [(f"the centre of room {r.id!r}", r.centre) for r in self.layout.rooms]
-        places += [(f"the front of {f.id!r}", f.approach) for f in self.layout.furniture]
-        for what, point in places:
+        lay = self.layout
+        places = [(f"the centre of room {r.id!r}", r.centre, source_line(lay, "rooms", r.id))
+                  for r in lay.rooms]
+        places += [(f"the front of {f.id!r}", f.approach, source_line(lay, "furniture", f.id))
+                   for f in lay.furniture]
+        for what, point, line in places:
             if not self.nav.fits(point):
-                raise WorldError(f"{self.layout.path}: the robot does not fit at {what} "
-                                 f"({point[0]:g}, {point[1]:g})")
+                raise FileFormatError(lay.path, f"the robot does not fit at {what} "
+                                      f"({point[0]:g}, {point[1]:g}); diagbt world check "
+                                      "FILE says what is in the way", line)
+
+    def reach_problem(self) -> str | None:
+        """The first place the robot cannot reach with the doors open ("the oven blocks
+        the kitchen side of kitchen_door", with the file and line), or None: what
+        `diagbt world check` reports, said when a session starts (`world/check.py`)."""
+        from diagbt_tui.world.check import check_layout
+
+        error = check_layout(self.layout, self.nav, self.bodies).error
+        return None if error is None else str(error)
 
     @classmethod
     def load(cls, name_or_path: str | Path = "apartment", seed: int = 0) -> World:
