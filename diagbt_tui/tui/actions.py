@@ -35,6 +35,7 @@ class ActionsMixin(_AppBase):
     transcript_path: Path | None
     unsaved: bool
     model_state: str
+    world_name: str
 
     if TYPE_CHECKING:  # provided by DiagbtApp
 

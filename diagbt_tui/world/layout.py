@@ -206,8 +206,8 @@ class Layout:
     def with_category(self, category: str) -> tuple[str, ...]:
         """The ids of the furniture and objects of a category, in file order:
         with_category("dock") -> ("charging_dock",) in the apartment."""
-        return tuple(t.id for t in (*self.furniture, *self.objects)
-                     if category in t.categories)
+        things: tuple[Furniture | Thing, ...] = (*self.furniture, *self.objects)
+        return tuple(t.id for t in things if category in t.categories)
 
     def room_at(self, x: float, y: float) -> str | None:
         """The room containing a point (the first one when on a shared wall)."""
