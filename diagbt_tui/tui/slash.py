@@ -12,7 +12,7 @@ COMMANDS = {
     "export": ("[FILE]", "learned skills as BT.CPP XML (Groot2)"),
     "save": ("[FILE]", "save the transcript"),
     "reset": ("", "start the world and the conversation again"),
-    "world": ("[NAME]", "start again in another world (a shipped name or a file)"),
+    "world": ("[NAME]", "start again in another world"),
     "speed": ("N", "simulation speed (0.25 to 16)"),
     "pause": ("", "pause or resume the simulation"),
     "undo": ("", "undo the last edit"),
