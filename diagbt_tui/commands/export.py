@@ -31,9 +31,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="output format (default: from --out's suffix, else yaml)")
     parser.add_argument("--out", "-o", metavar="FILE", default=None,
                         help="write here (atomically) instead of to standard output")
-    parser.add_argument("--world", default="apartment",
-                        help="the world a BT.CPP export's loops list their items for "
-                             "(default: apartment)")
+    parser.add_argument("--world", metavar="WORLD", default=None,
+                        help="the world (a name or a world file): every thing the tree names "
+                             "must be in it, and a BT.CPP export's loops list its items "
+                             "(default: no check, loops listed for the apartment)")
     parser.add_argument("--skills", metavar="DIR", default=None,
                         help="the learned-skill folder the tree's subtrees come from")
 
@@ -47,6 +48,27 @@ def output_format(fmt: str | None, out: str | None) -> str:
     return "yaml"
 
 
+def _check_things(path: str, tree: Any, store: Any, world: str) -> None:
+    """FileFormatError, with the node's line, for the first argument naming a thing
+    `world` has not: a tree made for the apartment exported for the office."""
+    from diagbt_tui.bt.files import id_line, read_text
+    from diagbt_tui.bt.spec import iter_nodes
+    from diagbt_tui.world.layout import entities, load_layout
+
+    layout = load_layout(world)
+    ids = {e.id for e in entities(layout)}
+    for node_id, node in iter_nodes(tree):
+        skill = store.get(node.name)
+        types = {p.name: p.type for p in skill.params} if skill is not None else {}
+        for key, value in node.args:
+            if types.get(key, "text") in ("text", "number") or not isinstance(value, str):
+                continue
+            if value not in ids and not value.startswith("{"):
+                raise FileFormatError(path, f"node {node_id} ({node.name}): {key}={value!r} "
+                                      f"is nothing of world {layout.name!r}",
+                                      id_line(read_text(Path(path)), node_id))
+
+
 def run(args: argparse.Namespace) -> int:
     from diagbt_tui.commands import warn_skipped
     from diagbt_tui.commands.tree_files import check_calls, read_tree_file
@@ -56,9 +78,11 @@ def run(args: argparse.Namespace) -> int:
     warn_skipped(store)
     tree_file = read_tree_file(args.tree_file, store)
     check_calls(tree_file, store, placeholders=True)
+    if args.world:
+        _check_things(args.tree_file, tree_file.tree, store, args.world)
     fmt = output_format(args.format, args.out)
     try:
-        text = _write(tree_file, store, fmt, args.world)
+        text = _write(tree_file, store, fmt, args.world or "apartment")
     except TreeSpecError as err:  # e.g. an argument name BT.CPP cannot hold as a port
         raise FileFormatError(args.tree_file, f"cannot write as {fmt}: {err}") from None
     if args.out:

@@ -14,6 +14,8 @@ YAML form of one skill (the same in `skills/*.yaml` lists and in one-skill files
     examples: [go to the kitchen]
     patterns: []            # optional regular expressions over a clause
     preconditions: []       # checks for the disambiguator, e.g. "door_open_on_path(target)"
+    means: {needs: {near: target}, sets: {target: open}}   # primitives: what it needs
+                            # and changes (the format: memory/semantics.py)
     scope: room             # optional: acts in the robot's current room only (room), or
                             # just where it is (here); a place the step names is gone to first
     tree: ...               # kind: skill only, canonical tree; "{object}" = a parameter
@@ -23,12 +25,14 @@ YAML form of one skill (the same in `skills/*.yaml` lists and in one-skill files
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 from diagbt_tui.bt.spec import Node, NodeType
 from diagbt_tui.errors import DiagbtError
+from diagbt_tui.memory.semantics import Semantics, parse_semantics
 
 #: The argument types a parameter can have.
 ARG_TYPES = frozenset(
@@ -38,9 +42,22 @@ ARG_TYPES = frozenset(
 SKILL_KINDS = frozenset({"action", "condition", "skill"})
 
 
-def is_arg_type(text: str) -> bool:
-    """A type, or a union of types written "door|container" (either one fits)."""
-    return all(part.strip() in ARG_TYPES for part in text.split("|"))
+#: A category a world file gives its things (`categories: [plant]`), usable as a type.
+CATEGORY_RE = re.compile(r"[a-z][a-z0-9_]*")
+
+
+def is_arg_type(text: str, categories: bool = False) -> bool:
+    """A type, or a union of types written "door|container" (either one fits). With
+    `categories` (a primitive's parameter) a type may also be a category word ("plant":
+    what a world file gives `categories: [plant]`); a learned skill's types are ARG_TYPES."""
+    return all(part.strip() in ARG_TYPES
+               or (categories and CATEGORY_RE.fullmatch(part.strip()) is not None)
+               for part in text.split("|"))
+
+
+def is_category_type(kind: str) -> bool:
+    """A type that is a world's category ("device", "plant"), not a kind or a value."""
+    return kind not in ARG_TYPES - {"device", "container"} and bool(CATEGORY_RE.fullmatch(kind))
 
 
 @dataclass(frozen=True)
@@ -67,6 +84,7 @@ class Skill:
     provenance: Mapping[str, str] = field(default_factory=lambda: {"source": "shipped"})
     version: int = 1
     scope: str = ""  # "room": in the current room only, never "everywhere"; "here": where it is
+    means: Semantics = field(default_factory=Semantics)  # what it needs and changes
 
     def __post_init__(self) -> None:
         if self.kind not in SKILL_KINDS:
@@ -74,7 +92,7 @@ class Skill:
         if self.kind == "skill" and self.tree is None:
             raise DiagbtError(f"skill {self.name!r}: a learned skill needs a tree")
         for p in self.params:
-            if not is_arg_type(p.type):
+            if not is_arg_type(p.type, categories=self.kind != "skill"):
                 raise DiagbtError(f"skill {self.name!r}: unknown parameter type {p.type!r}")
 
     @property
@@ -111,6 +129,9 @@ class Skill:
         for key in ("synonyms", "examples", "patterns", "preconditions"):
             if getattr(self, key):
                 out[key] = list(getattr(self, key))
+        means = self.means.to_dict()
+        if means:
+            out["means"] = means
         if self.tree is not None:
             out["tree"] = tree_to_dict(self.tree)
         out["provenance"] = dict(self.provenance)
@@ -149,6 +170,7 @@ class Skill:
             examples=_strings(data, "examples"),
             patterns=_strings(data, "patterns"),
             preconditions=_strings(data, "preconditions"),
+            means=parse_semantics(data.get("means"), (p.name for p in parsed), name),
             tree=tree_from_dict(tree) if tree is not None else None,
             provenance={str(k): str(v) for k, v in (data.get("provenance") or {}).items()}
             or {"source": "shipped"},

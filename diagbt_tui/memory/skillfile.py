@@ -30,7 +30,7 @@ NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
 NAME_MAX = 100
 FIELDS = (
     "name", "kind", "params", "description", "synonyms", "examples", "patterns",
-    "preconditions", "scope", "tree", "provenance", "version",
+    "preconditions", "scope", "means", "tree", "provenance", "version",
 )
 _TEXT_LISTS = ("synonyms", "examples", "patterns", "preconditions")
 #: libyaml's loader when PyYAML has it (several times faster; it keeps line marks too)
@@ -138,6 +138,8 @@ def build_skill(
         line = line_of(root, node_path)
         raise FileFormatError(path, f"{label}bad tree: {err.message}", line) from None
     except DiagbtError as err:
+        if ": means:" in str(err):  # the semantics: their own key's line
+            here = line_of(root, [*where, "means"], key_line=True) or here
         raise FileFormatError(path, str(err), here) from None
     except RecursionError:  # thousands of levels, or a YAML anchor inside itself
         line = line_of(root, [*where, "tree"])
@@ -175,7 +177,7 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
         return "kind", f"kind must be one of {', '.join(sorted(SKILL_KINDS))}, got {kind!r}"
     if kind == "skill" and data.get("tree") is None:
         return "kind", "a skill of kind 'skill' needs a tree"
-    message = _check_params(data.get("params"))
+    message = _check_params(data.get("params"), categories=kind in ("action", "condition"))
     if message:
         return "params", message
     for key in ("description", "scope"):
@@ -196,7 +198,7 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
     return None
 
 
-def _check_params(params: Any) -> str | None:
+def _check_params(params: Any, categories: bool = False) -> str | None:
     if params is None:
         return None
     if isinstance(params, Mapping):
@@ -212,8 +214,10 @@ def _check_params(params: Any) -> str | None:
         if set(p) - {"name", "type"}:
             return f"parameter {p['name']!r}: unknown field(s) {sorted(set(p) - {'name', 'type'})}"
         ptype = p.get("type", "any")
-        if not isinstance(ptype, str) or not is_arg_type(ptype):
-            return (f"parameter {p['name']!r}: type must be one of {', '.join(sorted(ARG_TYPES))}"
+        if not isinstance(ptype, str) or not is_arg_type(ptype, categories):
+            also = "a category word or " if categories else ""
+            return (f"parameter {p['name']!r}: type must be {also}one of "
+                    f"{', '.join(sorted(ARG_TYPES))}"
                     " (or a union such as door|container)")
         if p["name"] in seen:
             return f"parameter {p['name']!r} appears twice"
