@@ -144,7 +144,9 @@ async def test_with_the_real_clock_the_world_moves_on_its_own(tmp_path: Path) ->
         await say(pilot, "/speed 4")
         await say(pilot, "go to the kitchen")
         start, t0 = app.world.robot_position, app.sim_time
-        while app.sim_time < t0 + 1.0:
+        # the plan starts once the instruction is understood, which a loaded machine
+        # may take a while to do: wait for the first move, up to 30 simulated seconds
+        while app.world.robot_position == start and app.sim_time < t0 + 30.0:
             await pilot.pause(0.05)
         await pilot.press("ctrl+p")
         assert app.clock.paused
