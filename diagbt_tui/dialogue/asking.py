@@ -15,12 +15,21 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
-from diagbt_tui.dialogue.disambiguator import Conflict, Disambiguator
+from diagbt_tui.dialogue.disambiguator import Conflict, ConflictKind, Disambiguator
 from diagbt_tui.dialogue.gathering import room_of
-from diagbt_tui.dialogue.pending import Pending, yes_no
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.putting import steps_before
-from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.questions import (
+    ConflictQuestion,
+    LessonUnderWay,
+    OfferToTeach,
+    Question,
+    Respell,
+    UnknownName,
+    WhichOne,
+    yes_no,
+)
+from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Teacher, mentions, you_form
 from diagbt_tui.language.encoder import Encoder
@@ -51,7 +60,7 @@ class AskingTheUser:
     encoder: Encoder
     entities: list[Entity]
     names: dict[str, str]
-    pending: Pending | None
+    pending: Question | None
     phrases: Phrases
     speaker: PlanSpeaker
     teacher: Teacher
@@ -60,6 +69,10 @@ class AskingTheUser:
     _last_object: str | None
 
     if TYPE_CHECKING:
+        def start_lesson(self, lesson: LessonUnderWay, clause: str,
+                         replace: str | None = None) -> list[Reply]:
+            raise NotImplementedError
+
         def facts(self) -> dict[str, Any]:
             raise NotImplementedError
 
@@ -107,11 +120,11 @@ class AskingTheUser:
             if said != request:
                 return self._dispatch(said)
         options = tuple(on_way) or options  # only the doors on the way are meant
-        self.pending = Pending("which", request, about, options)
+        self.pending = WhichOne(request, about, options)
         labels = tuple(self.speaker.the(o) for o in options)
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
-        return [Reply("question", text, labels, options)]
+        return [Reply(ReplyKind.QUESTION, text, labels, options)]
 
     def _room_meant(self, understood: Any, about: str, options: Sequence[str]) -> str | None:
         """Among rooms, the phrase book's `this_room` ("leave the room", "get out of this
@@ -158,18 +171,21 @@ class AskingTheUser:
         kind = "thing or place" if kind in ("", "any", "place") else kind
         if kind == "number":  # "wait", "go to the couch and wait there": a time is missing
             skill = str(getattr(problem, "skill", "") or you_form(request).strip())
-            return Reply("error", self.phrases.say("needs_number", verb=skill.replace("_", " ")))
+            return Reply(ReplyKind.ERROR,
+                         self.phrases.say("needs_number", verb=skill.replace("_", " ")))
         if not mentions(request, self.entities):  # "switch on": nothing named at all
             if not has_verb(request):  # "it's dark in here": no step at all
-                return Reply("error", self.phrases.say("not_understood", text=request))
+                return Reply(ReplyKind.ERROR, self.phrases.say("not_understood", text=request))
             verb = you_form(request).strip()
-            return Reply("error", self.phrases.say("needs_thing", verb=capitalised(verb),
+            return Reply(ReplyKind.ERROR, self.phrases.say("needs_thing", verb=capitalised(verb),
                                                    kind=kind))
         need = f"an {kind}" if kind[:1] in "aeiou" else f"a {kind}"
         step = str(getattr(problem, "about", "") or request)  # the step, not the whole request
         if set(normalise(step).split()[:1]) & NOT_A_VERB:  # "the bathroom": no verb
-            return Reply("error", self.phrases.say("what_to_do_with", thing=you_form(step)))
-        return Reply("error", self.phrases.say("wrong_thing", what=you_form(step), need=need))
+            return Reply(ReplyKind.ERROR,
+                         self.phrases.say("what_to_do_with", thing=you_form(step)))
+        return Reply(ReplyKind.ERROR,
+                     self.phrases.say("wrong_thing", what=you_form(step), need=need))
 
     def _ask_unknown_entity(self, request: str, about: str, options: Sequence[str],
                             arg_type: str = "") -> list[Reply]:
@@ -181,22 +197,22 @@ class AskingTheUser:
         near = tuple(o for o in options if o in self.names) or tuple(
             resolve.nearest_entities(word, self.entities, self.encoder, arg_type=arg_type,
                                      unlike=unlike))
-        self.pending = Pending("unknown_entity", request, about, near)
+        self.pending = UnknownName(request, about, near)
         labels = tuple(self.speaker.the(o) for o in near)
         if near:
             text = self.phrases.say("unknown_entity", word=word,
                                     choices=join_words(list(labels), "or"))
         else:
             text = self.phrases.say("unknown_entity_none", word=word)
-        return [Reply("question", text, labels, near)]
+        return [Reply(ReplyKind.QUESTION, text, labels, near)]
 
     def _ask_conflict(self, conflict: Conflict, tree: Node, request: str,
                       answered: set[tuple[str, str]]) -> list[Reply]:
-        self.pending = Pending("conflict", request, conflict=conflict, tree=tree,
+        self.pending = ConflictQuestion(request, conflict=conflict, tree=tree,
                                answered=set(answered))
         self._remember_asked(conflict.subject)  # "no", then "find it": the thing asked about
         thing = self.speaker.the(conflict.subject)
-        if conflict.kind == "holding_other":
+        if conflict.kind is ConflictKind.HOLDING_OTHER:
             now = self.facts().get("holding") == conflict.held  # or a step before picks it
             text = self.phrases.say("holding_other" if now else "holding_other_then",
                                     held=self.speaker.the(conflict.held))
@@ -224,10 +240,10 @@ class AskingTheUser:
         clause = str(getattr(understood, "clause", "") or request)
         words = normalise(clause).split()
         if not self._learnable(clause):  # "the green one", "{a: [1]}", "done": no verb
-            return [Reply("error", self.phrases.say("not_understood", text=request))]
+            return [Reply(ReplyKind.ERROR, self.phrases.say("not_understood", text=request))]
         respelled = self._respelled(request, words[0])
         if respelled is not None:  # "swich on the tv": a known verb misspelled, not a lesson
-            self.pending = Pending("respell", request, about=respelled, options=(clause,))
+            self.pending = Respell(request, about=respelled, options=(clause,))
             return [yes_no(self.phrases.say("did_you_mean_verb", text=respelled))]
         return self._offer_to_learn(request, clause)
 
@@ -237,10 +253,8 @@ class AskingTheUser:
         if named != clause:  # "find it" after "Shall I look for the phone?": find the phone
             request, clause = resolve.substitute(request, clause, named), named
         if mentions(clause, self.entities):
-            self.pending = Pending("teach", request)
-            reply = self.teacher.start(request, clause)
-            return [Reply("question", reply.text)]
-        self.pending = Pending("offer_teach", request, about=clause)
+            return self.start_lesson(LessonUnderWay(request), clause)
+        self.pending = OfferToTeach(request, about=clause)
         text = self.phrases.say("cant_do", what=you_form(clause),
                                 abilities=join_words(list(self.phrases.abilities)))
         return [yes_no(text)]

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Any
 
 from diagbt_tui.bt.spec import Node, NodeType, action, fallback, sequence
@@ -42,11 +43,19 @@ AT_DOCK = frozenset({"charge"})
 DOCK = "charging_dock"
 
 
+class ConflictKind(StrEnum):
+    """Why a step cannot run as planned."""
+
+    HOLDING_OTHER = "holding_other"  #: the gripper holds something else ("put the cup down?")
+    UNKNOWN_PLACE = "unknown_place"  #: nobody knows where the thing is ("shall I look for it?")
+    WITH_USER = "with_user"  #: the user has the thing: said, never asked
+
+
 @dataclass(frozen=True)
 class Conflict:
     """Something that cannot hold: `kind`, the node (its id in the checked tree), the thing."""
 
-    kind: str  # holding_other | unknown_place | with_user (said, never asked: see `_reach`)
+    kind: ConflictKind
     node_id: str
     subject: str  # the entity id the question is about
     held: str = ""  # holding_other: what the gripper holds
@@ -325,8 +334,8 @@ class Disambiguator:
         ask to put down what is held (else it fails inside the skill, "gripper is full")."""
         obj = self._first_pick(node)
         if (obj and state.holding and state.holding != obj
-                and ("holding_other", obj) not in self._answered):
-            raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
+                and (ConflictKind.HOLDING_OTHER, obj) not in self._answered):
+            raise _Stop(Conflict(ConflictKind.HOLDING_OTHER, node_id, obj, state.holding))
 
     def _subtree_reach(self, node: Node, node_id: str, holding: str | None,
                        depth: int = 0) -> str | None:
@@ -395,7 +404,7 @@ class Disambiguator:
         """A thing the user has is out of reach: "again" after "bring me the cup" planned
         taking the cup back from them. No answer makes that possible, so it is said."""
         if not self._repair_only and (self._facts_now.get("objects") or {}).get(thing) == "user":
-            raise _Stop(Conflict("with_user", node_id, thing))
+            raise _Stop(Conflict(ConflictKind.WITH_USER, node_id, thing))
 
     def _need_place(self, thing: str, node_id: str, state: _State) -> None:
         entity = self.entities.get(thing)
@@ -403,8 +412,8 @@ class Disambiguator:
             return
         if self._known(thing) or thing in state.seen:
             return
-        if ("unknown_place", thing) not in self._answered:
-            raise _Stop(Conflict("unknown_place", node_id, thing))
+        if (ConflictKind.UNKNOWN_PLACE, thing) not in self._answered:
+            raise _Stop(Conflict(ConflictKind.UNKNOWN_PLACE, node_id, thing))
 
     def _fetch(self, obj: str, node_id: str, state: _State) -> list[Node]:
         """Go and pick up `obj` first (giving or placing needs it in the gripper)."""
@@ -413,8 +422,8 @@ class Disambiguator:
     def _take(self, obj: str, node_id: str, state: _State) -> list[Node]:
         """The steps before picking up `obj` (it must be free to take, reachable and
         placed); afterwards the plan holds it."""
-        if state.holding and ("holding_other", obj) not in self._answered:
-            raise _Stop(Conflict("holding_other", node_id, obj, state.holding))
+        if state.holding and (ConflictKind.HOLDING_OTHER, obj) not in self._answered:
+            raise _Stop(Conflict(ConflictKind.HOLDING_OTHER, node_id, obj, state.holding))
         self._reach(obj, node_id)
         self._need_place(obj, node_id, state)
         steps = self._open_container_of(obj, state)

@@ -18,9 +18,10 @@ from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, id_order, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.disambiguator import ConflictKind
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, normalise
-from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.entities import Entity
@@ -125,7 +126,7 @@ class LiveEdits:
             return self._cancel("paused") if self.busy else None
         if kind == "stay":  # "stay there": stopped where it is, or already staying
             return self._cancel("staying") if self.busy else [
-                Reply("info", self.phrases.say("staying"))]
+                Reply(ReplyKind.INFO, self.phrases.say("staying"))]
         if kind == "undo":
             return self._do_undo()
         if kind == "resume":
@@ -142,7 +143,7 @@ class LiveEdits:
                 "unknown", "error"):
             # "if you can't find it, tell me" with no search running: nothing to change
             # (as a task of its own it would teach "you can not find it")
-            return [Reply("info", self.phrases.say("edit_nothing_running"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("edit_nothing_running"))]
         if kind not in EDIT_KINDS or self.running is None or self.tree is None:
             return None
         if kind == "instead":
@@ -186,14 +187,14 @@ class LiveEdits:
         if understood.kind != "tree" or understood.tree is None:
             if understood.kind == "question":
                 return self._ask_which(match.text, understood)
-            return [Reply("error", self.phrases.say("not_understood", text=rest))]
+            return [Reply(ReplyKind.ERROR, self.phrases.say("not_understood", text=rest))]
         piece: Node = understood.tree
         self._said += [n for _, n in iter_nodes(piece) if n.is_leaf]
         after = self.tree if match.kind == "append" else None
         checked = self.disambiguator.check(piece, ALL_ANSWERED, after=after)
-        if checked.conflict is not None and checked.conflict.kind == "with_user":
+        if checked.conflict is not None and checked.conflict.kind is ConflictKind.WITH_USER:
             # "then bring me the cup" with the cup handed over: said, not added to fail
-            return [Reply("info", self.phrases.say(
+            return [Reply(ReplyKind.INFO, self.phrases.say(
                 "back_from_user", thing=self.speaker.the(checked.conflict.subject)))]
         if checked.tree is not None and checked.conflict is None:
             piece = checked.tree
@@ -315,11 +316,11 @@ class LiveEdits:
         done = self._done_ids()
         change = change or resolve.correction(rest, self.tree, done, self.entities)
         if change is None:
-            return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
+            return [Reply(ReplyKind.ERROR, self.phrases.say("edit_correct_none", new=rest))]
         old, new = change
         edit = self._repaired(self.merger.correct(self.tree, old, new, done), done)
         if edit.empty:
-            return [Reply("error", self.phrases.say("edit_correct_none", new=rest))]
+            return [Reply(ReplyKind.ERROR, self.phrases.say("edit_correct_none", new=rest))]
         text = self.phrases.say("edit_correct", new=self.speaker.the(new),
                                 old=self.speaker.the(old))
         return self._apply(edit, text)
@@ -342,8 +343,8 @@ class LiveEdits:
         said = self.phrases.say("edit_correct", new=self.speaker.the(new),
                                 old=self.speaker.the(old))
         if fixed is not None:  # the plan as edited while it ran, corrected
-            return [Reply("confirm", said)] + self._plan_again(fixed, text)
-        return [Reply("confirm", said)] + self._new_task(text)
+            return [Reply(ReplyKind.CONFIRM, said)] + self._plan_again(fixed, text)
+        return [Reply(ReplyKind.CONFIRM, said)] + self._new_task(text)
 
     def _repaired(self, edit: Edit, done: Sequence[str] = ()) -> Edit:
         """The edit with standard repairs on each node it puts in (a closed door on the way).
@@ -372,13 +373,13 @@ class LiveEdits:
         try:
             self._apply_ops(edit.ops)
         except DiagbtError as err:
-            return [Reply("error", self.phrases.say("cant_edit", reason=err))]
+            return [Reply(ReplyKind.ERROR, self.phrases.say("cant_edit", reason=err))]
         self.last_edit_ids = edit.changed
         if self.tree is not None:
             self.explain = self._explain_after_edit(edit, self._heard.strip() or text)
         if record:
             self._undo.append(Undo(text, edit.inverse))
-        return [Reply("confirm", text, tree=self.tree)]
+        return [Reply(ReplyKind.CONFIRM, text, tree=self.tree)]
 
     def _apply_ops(self, ops: Sequence[EditOp]) -> None:
         from diagbt_tui.language.merger import apply_ops
@@ -416,14 +417,14 @@ class LiveEdits:
 
     def _cancel(self, said: str = "stopped") -> list[Reply]:
         if not self.busy or self.running is None:
-            return [Reply("info", self.phrases.say("nothing_to_stop"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("nothing_to_stop"))]
         done = self._done_steps()
         self.running.halt()
         self._reported = True
         self._snapshot = self.running.snapshot()
         text = self.phrases.say(said)
         self._undo.append(Undo(text, halted=self.running, done=done))
-        return [Reply("confirm", text)]
+        return [Reply(ReplyKind.CONFIRM, text)]
 
     def _done_steps(self) -> tuple[str, ...]:
         """The ids of the steps of the running plan that have succeeded (`finished_ids`)."""
@@ -435,31 +436,31 @@ class LiveEdits:
     def _resume(self, entry: Undo) -> list[Reply]:
         """Undo a stop: run what was left, from the step it halted (done steps stay done)."""
         if entry.halted is not self.running or self.busy or self.tree is None:
-            return [Reply("info", self.phrases.say("nothing_to_undo"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("nothing_to_undo"))]
         rest = left_to_do(self.tree, entry.done)
         tree = self._guard_all(self.tree, entry.done)  # habits said since the stop guard it too
         try:
             running = self.engine.load(tree, done=entry.done)  # the whole plan, finished steps ✔
         except DiagbtError as err:
-            return [Reply("error", self.phrases.say("cant_undo", reason=err))]
+            return [Reply(ReplyKind.ERROR, self.phrases.say("cant_undo", reason=err))]
         self.running, self.tree = running, tree
         self._snapshot = running.snapshot()
         self._reported = False
         self.last_edit_ids = ()
         self._undo.clear()  # what earlier edits undo was before the world moved on
         text = self.phrases.say("resumed", plan=self.speaker.plan(rest))
-        return [Reply("confirm", text, tree=tree)]
+        return [Reply(ReplyKind.CONFIRM, text, tree=tree)]
 
     def _carry_on_after_stop(self) -> list[Reply]:
         """"carry on" after "stop" (other words said since, "avoid obstacles", say): the
         halted plan runs on from its step, as "undo" right after the stop does."""
         if self.busy and self.running is not None:
-            return [Reply("info", self.phrases.say(
+            return [Reply(ReplyKind.INFO, self.phrases.say(
                 "still_going", plan=self.speaker.plan(self.running.spec)))]
         stop = next((e for e in reversed(self._undo)
                      if e.halted is not None and e.halted is self.running), None)
         if stop is None:
-            return [Reply("info", self.phrases.say("nothing_to_resume"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("nothing_to_resume"))]
         self._undo.remove(stop)
         return self._resume(stop)
 
@@ -468,7 +469,7 @@ class LiveEdits:
         habits said since, "avoid obstacles"); a plan edited while it ran ("also bring me
         the keys") is planned as edited, not as first asked."""
         if not self._request:
-            return [Reply("info", self.phrases.say("nothing_to_repeat"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("nothing_to_repeat"))]
         edited = self._edited_plan()
         if edited is None:
             return self._new_task(self._request)
@@ -507,21 +508,21 @@ class LiveEdits:
         from diagbt_tui.dialogue.teacher import mentions
 
         if not self.busy or self.tree is None:
-            return [Reply("info", self.phrases.say("drop_idle"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("drop_idle"))]
         things = {e.id for _, _, e in mentions(rest, self.entities)}
         ids = steps_about(self.tree, things, set(self._done_ids()))
         if not ids:
-            return [Reply("info", self.phrases.say("drop_none", thing=rest))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("drop_none", thing=rest))]
         plan = self.speaker.plan(sequence(*[_get(self.tree, i) for i in ids]))
         edit = removal(self.tree, ids)
         if edit is None:  # the whole plan was about it: stop ("undo" carries on)
             self._cancel()
-            return [Reply("confirm", self.phrases.say("drop_all", plan=plan))]
+            return [Reply(ReplyKind.CONFIRM, self.phrases.say("drop_all", plan=plan))]
         return self._apply(edit, self.phrases.say("edit_drop", plan=plan))
 
     def _do_undo(self) -> list[Reply]:
         if not self._undo:
-            return [Reply("info", self.phrases.say("nothing_to_undo"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("nothing_to_undo"))]
         entry = self._undo.pop()
         if entry.halted is not None:
             return self._resume(entry)
@@ -533,13 +534,13 @@ class LiveEdits:
         try:
             self._apply_ops(entry.inverse)
         except DiagbtError as err:
-            return [Reply("error", self.phrases.say("cant_undo", reason=err))]
+            return [Reply(ReplyKind.ERROR, self.phrases.say("cant_undo", reason=err))]
         from diagbt_tui.language.merger import _changed_ids
 
         self.last_edit_ids = tuple(_changed_ids(entry.inverse))  # an insert's node is its own
         what = entry.what.rstrip(".")
         what = what[4:] if what.startswith("OK, ") else what
-        return [Reply("confirm", self.phrases.say("undo", what=what),
+        return [Reply(ReplyKind.CONFIRM, self.phrases.say("undo", what=what),
                       tree=self.tree)]
 
     def _habit_on(self, name: str, say: bool) -> list[Reply]:
@@ -554,12 +555,13 @@ class LiveEdits:
             return replies
         text = self.phrases.say("habit_on", habit=habit.says)
         self._undo.append(Undo(text, (), habit=name, habit_was_on=False))
-        return [Reply("confirm", text)] if say else [Reply("info", text)]
+        return [Reply(ReplyKind.CONFIRM, text)] if say else [Reply(ReplyKind.INFO, text)]
 
     def _habit_off(self, name: str) -> list[Reply]:
         habit = self.merger.habits[name]
         if name not in self.habits:
-            return [Reply("info", self.phrases.say("habit_not_on", habit_ing=habit.says_ing))]
+            return [Reply(ReplyKind.INFO,
+                          self.phrases.say("habit_not_on", habit_ing=habit.says_ing))]
         self.habits.remove(name)
         text = self.phrases.say("habit_off", habit_ing=habit.says_ing)
         if self.tree is not None and self.busy:
@@ -568,7 +570,7 @@ class LiveEdits:
             self._undo.append(Undo(text, edit.inverse, habit=name, habit_was_on=True))
             return replies
         self._undo.append(Undo(text, (), habit=name, habit_was_on=True))
-        return [Reply("confirm", text)]
+        return [Reply(ReplyKind.CONFIRM, text)]
 
     def _current_step(self) -> str:
         """The top-level step running now (else the next to run, else the last)."""

@@ -12,18 +12,17 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import NodeType
-from diagbt_tui.dialogue.pending import Pending, yes_no
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
-from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.questions import Forget, Question, yes_no
+from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.teacher import you_form
-from diagbt_tui.errors import DiagbtError
 
 
 class SkillTalk:
     """Listing and forgetting taught skills; `Session` provides the state and the helpers
     declared here (for the type checker only)."""
 
-    pending: Pending | None
+    pending: Question | None
     phrases: Phrases
     store: Any
 
@@ -34,17 +33,12 @@ class SkillTalk:
         def _build_understander(self) -> None:
             raise NotImplementedError
 
-        def _is_instruction(self, text: str) -> bool:
-            raise NotImplementedError
-
-        def _take_as_new_task(self, text: str) -> list[Reply]:
-            raise NotImplementedError
 
     def _skill_talk(self, said: str) -> list[Reply] | None:
         """The reply to "what have you learned?" or "forget how to ..."; None for other
         words (a "forget the cup" that names no taught skill is left to the merge rules)."""
         if self.phrases.is_word("skills_question", said):
-            return [Reply("info", self._skills_taught())]
+            return [Reply(ReplyKind.INFO, self._skills_taught())]
         text = normalise(said).rstrip(" ?!.")
         for kind in ("forget_skill", "forget"):  # the longest start first: "forget about"
             for start in sorted(self.phrases.words.get(kind, ()), key=lambda w: (-len(w), w)):
@@ -77,8 +71,8 @@ class SkillTalk:
         if name is None:
             if not said_how:
                 return None
-            return [Reply("info", self.phrases.say("forget_unknown", what=you_form(what)))]
-        self.pending = Pending("forget", what, about=name)
+            return [Reply(ReplyKind.INFO, self.phrases.say("forget_unknown", what=you_form(what)))]
+        self.pending = Forget(what, about=name)
         return [yes_no(self.phrases.say("forget_ask", skill=self._said_skill(name)))]
 
     def _said_skill(self, name: str) -> str:
@@ -90,28 +84,3 @@ class SkillTalk:
         if not skill.params and skill.examples:
             return str(skill.examples[0])
         return str(skill.description or name.replace("_", " "))
-
-    def _forget_answer(self, pending: Pending, text: str) -> list[Reply]:
-        """"Shall I forget how to make coffee?": yes deletes the skill, no keeps it, a new
-        instruction keeps it and is done."""
-        skill = self._said_skill(pending.about)
-        if self.phrases.starts_with_word("yes", text):
-            self.pending = None
-            try:
-                self.store.remove(pending.about)
-            except DiagbtError as err:
-                users = getattr(err, "users", None)
-                if users:
-                    return [Reply("error", self.phrases.say(
-                        "forget_in_use", skill=skill, users=join_words(
-                            [self._said_skill(u) for u in users])))]
-                return [Reply("error", self.phrases.say("forget_failed", skill=skill,
-                                                        reason=str(err)))]
-            self._build_understander()
-            return [Reply("confirm", self.phrases.say("forgot", skill=skill))]
-        if self.phrases.starts_with_word("no", text):
-            self.pending = None
-            return [Reply("info", self.phrases.say("forget_kept", skill=skill))]
-        if self._is_instruction(text):  # moved on, as from any yes-or-no question
-            return self._take_as_new_task(text)
-        return [yes_no(self.phrases.say("yes_no"))]

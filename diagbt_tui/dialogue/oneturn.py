@@ -19,6 +19,12 @@ from diagbt_tui.bt.canonical import to_dict
 from diagbt_tui.bt.spec import Node, iter_nodes
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, load_phrases
+from diagbt_tui.dialogue.questions import (
+    ConflictQuestion,
+    LessonUnderWay,
+    OfferToTeach,
+    Question,
+)
 from diagbt_tui.dialogue.session import Session
 from diagbt_tui.dialogue.worldview import WorldView, spoken_of
 from diagbt_tui.language.encoder import Encoder
@@ -72,7 +78,7 @@ def one_turn(session: Session, text: str, run: bool = False,
     pending = session.pending
     doc: dict[str, Any]
     understood = session.last_understanding
-    if pending is not None and pending.kind in ("teach", "offer_teach"):
+    if isinstance(pending, (LessonUnderWay, OfferToTeach)):
         # One turn has no second: not the teaching prompt, just what the robot cannot do.
         known = getattr(understood, "kind", "") == "unknown"
         doc = {"kind": "unknown", "text": str(getattr(understood, "text", said)) if known else said,
@@ -80,7 +86,7 @@ def one_turn(session: Session, text: str, run: bool = False,
     elif pending is not None:
         last = replies[-1]
         doc = {"kind": "question", "text": said, "options": list(last.option_ids),
-               "about": pending.about or _subject(session, pending.conflict)}
+               "about": pending.about or _subject(session, pending)}
     elif replies and replies[-1].kind == "tree" and session.tree is not None:
         doc = {"kind": "tree", "text": said, "tree": to_dict(session.tree),
                "parse_ms": round(getattr(understood, "parse_ms", elapsed_ms), 2),
@@ -108,10 +114,12 @@ def _explain(tree: Node, explain: Sequence[Why]) -> list[dict[str, Any]]:
     return out
 
 
-def _subject(session: Session, conflict: Any) -> str:
+def _subject(session: Session, question: Question) -> str:
     """What a yes/no question about a conflict is about ("the cup"), in the user's words."""
-    subject = getattr(conflict, "subject", "")
-    return str(session.speaker.the(subject)) if subject else ""
+    if not isinstance(question, ConflictQuestion) or question.conflict is None:
+        return ""
+    subject = question.conflict.subject
+    return session.speaker.the(subject) if subject else ""
 
 
 def run_to_end(session: Session, max_sim_seconds: float) -> dict[str, Any]:

@@ -18,7 +18,7 @@ from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.gathering import room_now, room_of
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
-from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.language.entities import Entity
@@ -114,14 +114,14 @@ class PutRequests:
             if facts["objects"].get(thing) == "user":  # handed over: out of the robot's reach
                 handed.append(self._name_of(thing))
             elif facts["objects"].get(thing) == place:  # "put it away" once it is back
-                there.append(Reply("info", capitalised(self.phrases.say(
+                there.append(Reply(ReplyKind.INFO, capitalised(self.phrases.say(
                     "already_back", thing=self._name_of(thing), where=where,
                     place=self._name_of(place)))))
             else:
                 steps.append(f"put the {self.names.get(thing, thing)} {where} "
                              f"{self._name_of(place)}")
         if handed:
-            there.insert(0, Reply("info", self.phrases.say("back_from_user",
+            there.insert(0, Reply(ReplyKind.INFO, self.phrases.say("back_from_user",
                                                            thing=join_words(handed))))
         return there + (self._new_task(" and ".join(steps)) if steps else [])
 
@@ -146,13 +146,13 @@ class PutRequests:
         found = [e for _, _, e in mentions(about, self.entities)]
         named = [e.id for e in found]
         if not held and not named:  # "put it down" with the gripper empty
-            return [Reply("info", self.phrases.say("nothing_to_put_down"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("nothing_to_put_down"))]
         if param != "target":
             return None
         objects = [e.id for e in found if e.kind == "object"]
         if not before and len(named) == len(objects) == 1 and held != objects[0]:
             # "put down the cup" with no cup in the gripper (it asked where to put it)
-            return [Reply("info", self.phrases.say("not_holding_it",
+            return [Reply(ReplyKind.INFO, self.phrases.say("not_holding_it",
                                                    thing=self.speaker.the(objects[0])))]
         if before and len(named) == len(objects) == 1:
             held = objects[0]

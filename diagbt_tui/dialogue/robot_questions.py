@@ -14,8 +14,8 @@ from diagbt_tui.bt.engine import RunningTree
 from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue.answers import Answers
-from diagbt_tui.dialogue.pending import Pending
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
+from diagbt_tui.dialogue.questions import LessonUnderWay, Question
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.worldview import WorldView
 from diagbt_tui.language.entities import Entity
@@ -33,7 +33,7 @@ class RobotQuestions:
 
     answers: Answers
     entities: list[Entity]
-    pending: Pending | None
+    pending: Question | None
     phrases: Phrases
     running: RunningTree | None
     speaker: PlanSpeaker
@@ -63,7 +63,7 @@ class RobotQuestions:
     def _a_step_told(self, said: str) -> bool:
         """Words a lesson takes as a step, not a question to answer aside ("tell me what
         you see" is report_seen while teaching "patrol the kitchen")."""
-        return (self.pending is not None and self.pending.kind == "teach"
+        return (isinstance(self.pending, LessonUnderWay)
                 and self.phrases.is_word("see_step", said))
 
     def _answer_question(self, said: str, facts: Mapping[str, Any],

@@ -15,9 +15,9 @@ from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, parent_id
 from diagbt_tui.dialogue.answers import Answers
-from diagbt_tui.dialogue.pending import Pending, yes_no
 from diagbt_tui.dialogue.phrases import Phrases
-from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.questions import Question, Relearn, yes_no
+from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.transcript import Turn, WaitTurn
 from diagbt_tui.dialogue.worldview import WorldView
@@ -40,7 +40,7 @@ class PlanRunning:
     frames: int
     habits: list[str]
     merger: Merger
-    pending: Pending | None
+    pending: Question | None
     phrases: Phrases
     running: RunningTree | None
     speaker: PlanSpeaker
@@ -103,24 +103,24 @@ class PlanRunning:
         answer = None if self.tree is None else self.answers.yes_or_no(
             self.tree, snap, self._check_now)
         if answer is not None:  # "is the tv on?": "No, the tv is off."
-            self.events.append(Reply("info", answer))
+            self.events.append(Reply(ReplyKind.INFO, answer))
             return
         if snap.status is Status.SUCCESS:
-            self.events.append(Reply("info", self.phrases.say("done")))
+            self.events.append(Reply(ReplyKind.INFO, self.phrases.say("done")))
             return
         unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
         if unmet is not None:  # "if the tv is on, turn it off" and it is off
-            self.events.append(Reply("info", self.phrases.say("condition_unmet", state=unmet)))
+            self.events.append(Reply(ReplyKind.INFO,
+                                     self.phrases.say("condition_unmet", state=unmet)))
             return
         failed = self._failed_step(snap)
         said = self.phrases.say("failed", reason=self._failure_reason(snap, failed))
         taught = self._taught_skill_around(snap, failed.id) if failed else None
         if taught is None:
-            self.events.append(Reply("error", " ".join([said, *self._habit_hints(failed)])))
+            self.events.append(Reply(ReplyKind.ERROR, " ".join([said, *self._habit_hints(failed)])))
             return
         name, what = taught  # a skill the user taught failed: offer to learn it anew
-        self.pending = Pending("relearn", what, about=name, tree=self.tree,
-                               done=self._done_steps())
+        self.pending = Relearn(what, about=name, tree=self.tree, done=self._done_steps())
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
         self.events.append(yes_no(f"{said} {offer}"))
 

@@ -46,7 +46,7 @@ from diagbt_tui.dialogue.asking import (
     QUESTION_WORDS,
     AskingTheUser,
 )
-from diagbt_tui.dialogue.disambiguator import Disambiguator
+from diagbt_tui.dialogue.disambiguator import ConflictKind, Disambiguator
 from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.editing import (
     ALL_ANSWERED,
@@ -56,7 +56,6 @@ from diagbt_tui.dialogue.editing import (
 from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.forgetting import SkillTalk
 from diagbt_tui.dialogue.gathering import everything_at
-from diagbt_tui.dialogue.pending import Pending
 from diagbt_tui.dialogue.phrases import (
     Phrases,
     capitalised,
@@ -65,7 +64,8 @@ from diagbt_tui.dialogue.phrases import (
     normalise,
 )
 from diagbt_tui.dialogue.putting import PutRequests
-from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.questions import LessonUnderWay, Question
+from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.robot_questions import ASIDE_TALK, RobotQuestions
 from diagbt_tui.dialogue.running import PlanRunning
 from diagbt_tui.dialogue.speech import PlanSpeaker
@@ -153,7 +153,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._heard = ""
         self._knowledge: Any = None
         self.last_edit_ids: tuple[str, ...] = ()
-        self.pending: Pending | None = None
+        self.pending: Question | None = None
         self.habits: list[str] = []
         self.transcript: list[Turn] = []
         self.events: list[Reply] = []
@@ -240,12 +240,13 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         try:
             replies = self._say(text if isinstance(text, str) else str(text))
         except DiagbtError as err:
-            replies = [Reply("error", str(err))]
+            replies = [Reply(ReplyKind.ERROR, str(err))]
         except Exception as err:  # a bug: say so in one line, keep the session usable
             log.exception("session.say(%r) failed", text)
             self.pending = None
             self.teacher.cancel()
-            replies = [Reply("error", self.phrases.say("internal", what=type(err).__name__))]
+            replies = [Reply(ReplyKind.ERROR,
+                             self.phrases.say("internal", what=type(err).__name__))]
         self.last_replies = replies
         self.transcript.append(UserTurn(text, round(at, 3), " ".join(r.text for r in replies)))
         return replies
@@ -253,11 +254,12 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
     def _say(self, text: str) -> list[Reply]:
         said = text.strip()
         if not said:
-            return [Reply("error", self.phrases.say("empty"))]
+            return [Reply(ReplyKind.ERROR, self.phrases.say("empty"))]
         facts = self.facts()
         self._note_places(facts)
         if len(said) > MAX_TEXT:
-            return [Reply("error", self.phrases.say("too_long", count=len(said), limit=MAX_TEXT))]
+            return [Reply(ReplyKind.ERROR,
+                          self.phrases.say("too_long", count=len(said), limit=MAX_TEXT))]
         if self.phrases.is_word("nevermind", said):
             return self._never_mind()
         if self.pending is not None:  # a question to the robot is answered; its own waits
@@ -266,12 +268,12 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
                 return escaped
             aside = None if self._a_step_told(said) else self._answer_question(
                 said, facts, small_talk=ASIDE_TALK)
-            return [Reply("info", aside)] if aside is not None else self._answer(said)
+            return [Reply(ReplyKind.INFO, aside)] if aside is not None else self._answer(said)
         if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
-            return [Reply("info", self.phrases.say("no_question"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("no_question"))]
         answer = self._answer_question(said, facts)
         if answer is not None:
-            return [Reply("info", answer)]
+            return [Reply(ReplyKind.INFO, answer)]
         talk = self._skill_talk(said)
         return talk if talk is not None else self._dispatch(said)
 
@@ -296,13 +298,13 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
     def _undo_answer(self) -> list[Reply]:
         """"undo" while a question waits: in a lesson the last step told is taken back;
         otherwise (or with no step yet) the question is dropped."""
-        if self.pending is not None and self.pending.kind == "teach" and self.teacher.active:
+        if isinstance(self.pending, LessonUnderWay) and self.teacher.active:
             took = self.teacher.take_back()
             if took is not None:
-                return [Reply("question", took.text)]
+                return [Reply(ReplyKind.QUESTION, took.text)]
         self.pending = None
         self.teacher.cancel()
-        return [Reply("info", self.phrases.say("question_dropped"))]
+        return [Reply(ReplyKind.INFO, self.phrases.say("question_dropped"))]
 
     def _never_mind(self) -> list[Reply]:
         had = self.pending is not None or self.busy
@@ -311,7 +313,8 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         if self.busy and self.running is not None:
             self.running.halt()
             self._reported = True
-        return [Reply("info", self.phrases.say("nevermind" if had else "nothing_to_cancel"))]
+        return [Reply(ReplyKind.INFO,
+                      self.phrases.say("nevermind" if had else "nothing_to_cancel"))]
 
     # --- new tasks -------------------------------------------------------------------------
     def _new_task(self, text: str, answered: set[tuple[str, str]] | None = None) -> list[Reply]:
@@ -322,7 +325,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         if not rest:
             return replies
         if set(normalise(rest).split()[:1]) & QUESTION_WORDS:
-            return replies + [Reply("error", self.phrases.say("not_understood", text=rest))]
+            return replies + [Reply(ReplyKind.ERROR, self.phrases.say("not_understood", text=rest))]
         back = self._put_back(rest)
         if back is not None:
             return replies + back
@@ -330,24 +333,22 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
             "everything_at", ())), self.entities, self.facts(), self.speaker)
         if gathered is not None and gathered[1] is not None:  # nothing there
             place = gathered[1]
-            return replies + [Reply("info", capitalised(self.phrases.say(
+            return replies + [Reply(ReplyKind.INFO, capitalised(self.phrases.say(
                 "nothing_there", where=self.speaker.preposition(place.id),
                 place=self.speaker.the(place.id))))]
         rest = gathered[0] if gathered is not None else rest
         if self.phrases.is_word("teach_intro", rest):  # "let me teach you how to", no more
-            return replies + [Reply("info", self.phrases.say("teach_what"))]
+            return replies + [Reply(ReplyKind.INFO, self.phrases.say("teach_what"))]
         taught = self._lesson_said(rest)
         if taught is not None:  # "let me teach you how to make tea"
             if self._understand(taught).kind == "tree":
-                return replies + [Reply("info", self.phrases.say("teach_known",
+                return replies + [Reply(ReplyKind.INFO, self.phrases.say("teach_known",
                                                                  what=you_form(taught)))]
-            self.pending = Pending("teach", taught)
-            return replies + [Reply("question", self.teacher.start(taught, taught).text)]
+            return replies + self.start_lesson(LessonUnderWay(taught), taught)
         rest = self._go_back(rest)
         lesson = self._learn_first(rest)
         if lesson is not None:
-            self.pending = Pending("teach", rest)
-            return replies + [Reply("question", self.teacher.start(rest, lesson).text)]
+            return replies + self.start_lesson(LessonUnderWay(rest), lesson)
         understood = self._understand(rest)
         kind = understood.kind
         if kind == "tree" and understood.tree is not None:
@@ -361,7 +362,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
             return replies + (here if here is not None else self._ask_which(rest, understood))
         if kind == "unknown":
             return replies + self._unknown(rest, understood)
-        return replies + [Reply("error", understood.text or self.phrases.say(
+        return replies + [Reply(ReplyKind.ERROR, understood.text or self.phrases.say(
             "not_understood", text=rest))]
 
     def _plan(self, tree: Node, request: str, answered: set[tuple[str, str]]) -> list[Reply]:
@@ -369,19 +370,19 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         if tree.type is not NodeType.SEQUENCE:
             tree = sequence(tree)
         result = self.disambiguator.check(tree, answered)
-        if result.conflict is not None and result.conflict.kind == "with_user":
+        if result.conflict is not None and result.conflict.kind is ConflictKind.WITH_USER:
             return self._without_users(result.conflict.subject, tree, request, answered)
         if result.conflict is not None:
             return self._ask_conflict(result.conflict, tree, request, answered)
         if result.tree is None:
-            return [Reply("info", self.phrases.say("nothing_left"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("nothing_left"))]
         notes = [self._note_text(n) for n in result.notes]
         planned = self._guard_all(result.tree)
         self._remember_objects(planned)
         was_busy = self.busy
         aside = self._answer_aside(planned) if was_busy else None
         if aside is not None:
-            return [Reply("info", aside)]
+            return [Reply(ReplyKind.INFO, aside)]
         started = self._start(planned)
         if started is not None:
             return [started]
@@ -394,7 +395,8 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._came_from = self._left_room(planned, was_busy) or self._came_from
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
-        return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
+        return ([Reply(ReplyKind.INFO, n) for n in notes]
+                + [Reply(ReplyKind.TREE, text, tree=planned)])
 
     def _left_room(self, tree: Node, busy: bool) -> str | None:
         """The room the robot is in as a plan with a drive starts (where "go back" then
@@ -419,7 +421,8 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
                        answered: set[tuple[str, str]]) -> list[Reply]:
         """A plan about a thing the user has: said, and the rest of the plan ("bring me
         the cup and the keys" with the cup given) planned without the steps about it."""
-        said = Reply("info", self.phrases.say("back_from_user", thing=self.speaker.the(thing)))
+        said = Reply(ReplyKind.INFO,
+                     self.phrases.say("back_from_user", thing=self.speaker.the(thing)))
         ids = steps_about(tree, {thing}, ())
         rest = removal(tree, ids) if ids else None  # no step names it: the same plan again
         if rest is None:
@@ -451,7 +454,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         try:
             running = self.engine.load(tree, done=done)
         except DiagbtError as err:
-            return Reply("error", self.phrases.say("cant_run", reason=self._callers(err)))
+            return Reply(ReplyKind.ERROR, self.phrases.say("cant_run", reason=self._callers(err)))
         if self.running is not None and self.busy:
             self.running.halt()
         self.running, self.tree = running, tree
@@ -495,7 +498,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         if not problems:
             return []
         details = "; ".join(str(p) for p in problems)
-        return [Reply("error", self.phrases.say("startup_problems", count=len(problems),
+        return [Reply(ReplyKind.ERROR, self.phrases.say("startup_problems", count=len(problems),
                                                 details=details))]
 
     def _doors_of(self, plan: Node) -> list[str]:

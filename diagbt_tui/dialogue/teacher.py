@@ -17,6 +17,7 @@ import itertools
 import re
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 import numpy as np
 
@@ -66,6 +67,22 @@ class Parsed:
 ParseFn = Callable[[str, "str | None"], Parsed]
 
 
+class LessonState(StrEnum):
+    """What a lesson waits for."""
+
+    STEPS = "steps"  #: the next step, or "that's it"
+    CONFIRM = "confirm"  #: yes or no to the read-back of the steps
+    SIMILAR = "similar"  #: yes or no to "that sounds like <a known skill>"
+
+
+class TeachStep(StrEnum):
+    """Where a lesson is after the user's words."""
+
+    QUESTION = "question"  #: it asks for more (the next step, or "is that right?")
+    SAVED = "saved"  #: the skill is saved
+    CANCELLED = "cancelled"  #: the lesson was given up
+
+
 @dataclass
 class Lesson:
     """One skill being taught (a stack of them when a step needs its own lesson)."""
@@ -78,7 +95,7 @@ class Lesson:
     depth: int = 0
     steps: list[Node] = field(default_factory=list)
     texts: list[str] = field(default_factory=list)
-    state: str = "steps"  # steps | confirm | similar
+    state: LessonState = LessonState.STEPS
     similar_to: str | None = None
     waiting_step: str | None = None  # the parent step a nested lesson is for
     after: list[str] = field(default_factory=list)  # the parent's steps said after that one
@@ -96,7 +113,7 @@ class TeachReply:
     """What the teacher says, and what the session should do next."""
 
     text: str
-    kind: str = "question"  # question | saved | cancelled
+    kind: TeachStep = TeachStep.QUESTION
     skill: Skill | None = None
     run: str | None = None  # the request to run now that the skill exists
     synonym_of: str | None = None
@@ -164,9 +181,9 @@ class Teacher:
     def answer(self, text: str) -> TeachReply:
         """Move the lesson on with the user's answer."""
         lesson = self.lesson
-        if lesson.state == "confirm":
+        if lesson.state is LessonState.CONFIRM:
             return self._confirm(text)
-        if lesson.state == "similar":
+        if lesson.state is LessonState.SIMILAR:
             return self._similar(text)
         return self._steps(text)
 
@@ -197,7 +214,7 @@ class Teacher:
         lesson = self.lesson
         if not lesson.steps:
             return TeachReply(self.phrases.say("teach_need_step"))
-        lesson.state = "confirm"
+        lesson.state = LessonState.CONFIRM
         return TeachReply(self._readback())
 
     def _skip(self) -> TeachReply:
@@ -228,7 +245,7 @@ class Teacher:
             step = lesson.waiting_step or lesson.clause
         else:
             return None
-        self.lesson.state, self.lesson.refused = "steps", False
+        self.lesson.state, self.lesson.refused = LessonState.STEPS, False
         return TeachReply(self.phrases.say("teach_took_back", step=you_form(step)))
 
     def _dont_know(self) -> TeachReply:
@@ -241,7 +258,7 @@ class Teacher:
             lesson.refused = False
             return self._skip()
         self.stack.clear()
-        return TeachReply(self.phrases.say("teach_cancelled"), "cancelled")
+        return TeachReply(self.phrases.say("teach_cancelled"), TeachStep.CANCELLED)
 
     def _fix_step(self, number: int, text: str, read_back: bool) -> TeachReply:
         """Replace step `number` (1-based) with `text`; then read the list back or ask for more."""
@@ -407,7 +424,7 @@ class Teacher:
             return self._save()
         other = self._nearest(lesson)
         if other is not None:
-            lesson.state, lesson.similar_to = "similar", other
+            lesson.state, lesson.similar_to = LessonState.SIMILAR, other
             return TeachReply(self.phrases.say("teach_similar", other=other.replace("_", " "),
                                                phrase=_synonym_phrase(lesson)))
         return self._save()
@@ -469,7 +486,7 @@ class Teacher:
     def _save_failed(self, reason: str) -> TeachReply:
         """The memory could not be written (a full disk, a folder that is a file): the
         lesson stays read back, so "yes" once that is fixed saves it; nothing is lost."""
-        self.lesson.state = "confirm"
+        self.lesson.state = LessonState.CONFIRM
         return TeachReply(self.phrases.say("teach_save_failed", reason=reason))
 
     def _save_as_other(self, skill: Skill, reason: str) -> TeachReply:
@@ -506,7 +523,7 @@ class Teacher:
     def _finish(self, skill: Skill | None, said: str, synonym_of: str | None = None) -> TeachReply:
         done = self.stack.pop()
         if not self.stack:
-            return TeachReply(said, "saved", skill, run=self._as_taught(done),
+            return TeachReply(said, TeachStep.SAVED, skill, run=self._as_taught(done),
                               synonym_of=synonym_of)
         parent = self.lesson
         step = done.waiting_step or done.clause

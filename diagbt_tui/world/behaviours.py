@@ -20,6 +20,7 @@ from py_trees.common import Status
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.spec import HERE_ROOM, ArgValue
 from diagbt_tui.errors import WorldError
+from diagbt_tui.world.state import MotionState
 from diagbt_tui.world.world import World
 
 #: Seconds a blocked drive keeps RUNNING (obstacle_ahead true) before it fails.
@@ -103,11 +104,11 @@ class GoTo(WorldBehaviour):
         m = self.world.motion
         if m is None or m is not self._motion:
             return self.fail("my drive was stopped")
-        if m.state == "arrived":
+        if m.state is MotionState.ARRIVED:
             return self.done(Status.SUCCESS, f"arrived at {self._name}")
-        if m.state == "flat":
+        if m.state is MotionState.FLAT:
             return self.fail("my battery is empty")
-        if m.state == "blocked" and m.blocked_since is not None:
+        if m.state is MotionState.BLOCKED and m.blocked_since is not None:
             blocker = _plain(self.world, m.blocker)
             waited = self.world.time - m.blocked_since
             if waited >= BLOCKED_GIVE_UP:
@@ -411,7 +412,7 @@ class LookFor(WorldBehaviour):
             self.stop_own_motion()
             return self.done(Status.SUCCESS, f"I see {name} {self._where()}")
         m = self.world.motion
-        if m is None or m is not self._motion or m.state == "arrived":
+        if m is None or m is not self._motion or m.state is MotionState.ARRIVED:
             room = self.world.robot_room
             here = self.world.name(room) if room else "here"
             return self.fail(f"I looked around {here} but can't see {name}")
@@ -465,7 +466,8 @@ class AvoidObstacle(WorldBehaviour):
             return self.done(Status.SUCCESS, "nothing is in my way")
         name = _plain(self.world, self._blocker)
         m = self.world.motion
-        finished = m is None or m is not self._motion or m.state in ("arrived", "blocked")
+        finished = (m is None or m is not self._motion
+                    or m.state in (MotionState.ARRIVED, MotionState.BLOCKED))
         if finished or self.world.time - self._start >= BACK_OFF_SECONDS:
             self.stop_own_motion()
             return self.done(Status.SUCCESS, f"I will drive around {name}")

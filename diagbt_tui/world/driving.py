@@ -13,7 +13,7 @@ from diagbt_tui.world.layout import Point, front_point
 from diagbt_tui.world.members import WorldMembers
 from diagbt_tui.world.navigation import Plan
 from diagbt_tui.world.physics import DT
-from diagbt_tui.world.state import Motion
+from diagbt_tui.world.state import Motion, MotionState
 
 #: Battery percent used per metre driven.
 DRAIN_PER_METRE = 0.2
@@ -235,7 +235,7 @@ class Driving(WorldMembers):
     def remaining(self) -> float:
         """Metres left on the current drive (0 without one)."""
         m = self.motion
-        if m is None or m.state == "arrived":
+        if m is None or m.state is MotionState.ARRIVED:
             return 0.0
         pts = m.points
         total = math.dist(self.robot_position, pts[m.index]) if m.index < len(pts) else 0.0
@@ -245,7 +245,7 @@ class Driving(WorldMembers):
 
     def planned_path(self) -> tuple[Point, ...]:
         m = self.motion
-        if m is None or m.state == "arrived":
+        if m is None or m.state is MotionState.ARRIVED:
             return ()
         return (self.robot_position, *m.points[m.index:])
 
@@ -259,11 +259,11 @@ class Driving(WorldMembers):
         m = self.motion
         body, control = self.bodies.robot, self.bodies.control
         control.position = body.position
-        if m is None or m.state in ("arrived", "flat"):
+        if m is None or m.state in (MotionState.ARRIVED, MotionState.FLAT):
             control.velocity = (0, 0)
             return
         if self.state.battery <= 0:
-            m.state = "flat"
+            m.state = MotionState.FLAT
             control.velocity = (0, 0)
             return
         if m.spin > 0:
@@ -278,7 +278,7 @@ class Driving(WorldMembers):
         m.spin -= turn
         control.angle = self.bodies.robot.angle + turn * 1.5
         if m.spin <= 0:
-            m.state = "arrived"
+            m.state = MotionState.ARRIVED
 
     def _follow(self, m: Motion) -> None:
         """Head for the next point of the path at cruising speed, slowing at the last."""
@@ -290,7 +290,7 @@ class Driving(WorldMembers):
         dist = math.dist(here, target)
         last = m.index == len(m.points) - 1
         if last and dist < ARRIVED:
-            m.state = "arrived"
+            m.state = MotionState.ARRIVED
             control.velocity = (0, 0)
             if m.face is not None:
                 self._face(m.face)
@@ -310,12 +310,12 @@ class Driving(WorldMembers):
         if left < m.best - 0.05:
             m.best = left
             m.last_progress = self.time
-            if m.state == "blocked":
-                m.state, m.blocked_since, m.blocker = "driving", None, None
+            if m.state is MotionState.BLOCKED:
+                m.state, m.blocked_since, m.blocker = MotionState.DRIVING, None, None
                 self.state.blocked_by = None
             return
-        if m.state == "driving" and self.time - m.last_progress > BLOCKED_AFTER:
-            m.state = "blocked"
+        if m.state is MotionState.DRIVING and self.time - m.last_progress > BLOCKED_AFTER:
+            m.state = MotionState.BLOCKED
             m.blocked_since = self.time
             m.blocker = self._blocker()
             self.state.blocked_by = m.blocker

@@ -7,8 +7,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 from diagbt_tui.world.layout import Layout, Point
+
+
+class MotionState(StrEnum):
+    """Where the robot's drive is."""
+
+    DRIVING = "driving"  #: following its points (or turning on the spot)
+    ARRIVED = "arrived"  #: at the last point, facing where it should
+    BLOCKED = "blocked"  #: no progress for a while (a closed door, a person in the way)
+    FLAT = "flat"  #: the battery ran out on the way
 
 
 @dataclass
@@ -20,7 +30,7 @@ class Motion:
     face: Point | None = None
     spin: float = 0.0  # radians still to turn on the spot (look_for)
     index: int = 1
-    state: str = "driving"  # driving | arrived | blocked | flat
+    state: MotionState = MotionState.DRIVING
     best: float = math.inf
     last_progress: float = 0.0
     blocked_since: float | None = None

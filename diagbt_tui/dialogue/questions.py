@@ -1,0 +1,305 @@
+"""The questions the robot asks the user, one class each, with how each reads its answer.
+
+The session keeps at most one question (`Session.pending`). The user's next words go to
+its `answer(text, session)`, which returns the replies and leaves the next question (or
+none) on the session. Any question may instead be moved past by a new instruction:
+
+    session.say("close the door")  # Which door: the bedroom door or the front door?
+    session.pending                # WhichOne(request="close the door", about="the door", ...)
+    session.say("the bedroom one") # WhichOne.answer -> "close the bedroom door" is planned
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from enum import StrEnum
+from typing import TYPE_CHECKING, ClassVar
+
+from diagbt_tui.bt.spec import Node, NodeType, action, get_node, sequence
+from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.disambiguator import Conflict, ConflictKind
+from diagbt_tui.dialogue.editing import prune
+from diagbt_tui.dialogue.phrases import join_words, normalise
+from diagbt_tui.dialogue.reply import Reply, ReplyKind
+from diagbt_tui.dialogue.teacher import LessonState, TeachStep, mentions, you_form
+from diagbt_tui.errors import DiagbtError
+from diagbt_tui.language.merger import EditOp, apply_op
+
+if TYPE_CHECKING:
+    from diagbt_tui.dialogue.session import Session
+
+
+class QuestionKind(StrEnum):
+    """Which question waits for an answer (the value is what tests and tools read)."""
+
+    WHICH = "which"  #: which of several things is meant
+    UNKNOWN_NAME = "unknown_entity"  #: what an unknown word names
+    CONFLICT = "conflict"  #: put down what the gripper holds, or search for a thing
+    OFFER_TO_TEACH = "offer_teach"  #: shall I learn a step no skill covers?
+    LESSON = "teach"  #: a lesson is under way: its next step
+    RELEARN = "relearn"  #: a taught skill failed: teach it anew?
+    RESPELL = "respell"  #: did you mean the known verb spelled like that?
+    FORGET = "forget"  #: shall I forget a taught skill?
+
+
+def yes_no(text: str) -> Reply:
+    """A question answered yes or no (the chat offers both; "1" and "2" are read too)."""
+    return Reply(ReplyKind.QUESTION, text, ("yes", "no"), ("yes", "no"))
+
+
+def option_word(text: str) -> str:
+    """The answer to a `yes_no` question: "1" is yes and "2" is no, as the chat numbers
+    them; any other text as it is."""
+    return {"1": "yes", "2": "no"}.get(normalise(text), text)
+
+
+@dataclass
+class Question(ABC):
+    """A question waiting for an answer about `request`, the instruction it came from."""
+
+    kind: ClassVar[QuestionKind]
+    yes_or_no: ClassVar[bool] = False  # "1" and "2" read as yes and no
+
+    request: str
+    about: str = ""  # the words (or skill) the question is about: "the door"
+
+    @abstractmethod
+    def answer(self, text: str, session: Session) -> list[Reply]:
+        """The replies to the user's `text`; the session's next question is left set."""
+
+
+@dataclass
+class WhichOne(Question):
+    """"Which door: the bedroom door or the front door?": an option, or a new task."""
+
+    kind = QuestionKind.WHICH
+    options: tuple[str, ...] = ()
+
+    def answer(self, text: str, session: Session) -> list[Reply]:
+        if session.is_whole_task(text):  # "go to the kitchen", not "the kitchen one"
+            return session.take_as_new_task(text)
+        choice = resolve.choose(text, self.options, session.entities, session.facts(),
+                                session.phrases)
+        if choice is None and session.is_instruction(text):
+            return session.take_as_new_task(text)
+        if choice is None:
+            labels = [session.speaker.the(o) for o in self.options]
+            return [Reply(ReplyKind.QUESTION, session.phrases.say(
+                "which_again", choices=join_words(labels, "or")), tuple(labels), self.options)]
+        session.pending = None
+        return session._dispatch(resolve.substitute(self.request, self.about,
+                                                    session._name_of(choice)))
+
+
+@dataclass
+class UnknownName(Question):
+    """"I don't know 'the mug thing': the red mug or the blue mug?": a thing, "no" (the
+    step is left out), or a new task."""
+
+    kind = QuestionKind.UNKNOWN_NAME
+    options: tuple[str, ...] = ()
+
+    def answer(self, text: str, session: Session) -> list[Reply]:
+        phrases = session.phrases
+        if phrases.starts_with_word("no", text) and not resolve.choose(
+                text, self.options, session.entities, session.facts(), phrases, strict=True):
+            session.pending = None
+            rest = resolve.drop_clause(self.request, self.about)
+            if not rest:
+                return [Reply(ReplyKind.INFO, phrases.say("nothing_left"))]
+            return [Reply(ReplyKind.INFO, phrases.say("dropped_step"))] + session._new_task(rest)
+        if phrases.is_word("yes", text) and self.options:
+            choice: str | None = self.options[0]
+        else:
+            choice = resolve.choose(text, self.options, session.entities, session.facts(),
+                                    phrases)
+            if choice is None and session.is_instruction(text):
+                return session.take_as_new_task(text)
+            if choice is None:
+                found = mentions(text, session.entities)
+                choice = found[0][2].id if found else None
+        if choice is None:
+            return session._ask_unknown_entity(self.request, self.about, self.options)
+        session.pending = None
+        return session._dispatch(resolve.substitute(self.request, self.about,
+                                                    session._name_of(choice)))
+
+
+@dataclass
+class ConflictQuestion(Question):
+    """"Shall I put the cup down first?" or "Shall I look for the keys?": yes repairs the
+    plan, no leaves the step out, a new instruction is done instead."""
+
+    kind = QuestionKind.CONFLICT
+    yes_or_no = True
+    conflict: Conflict | None = None
+    tree: Node | None = None
+    answered: set[tuple[str, str]] = field(default_factory=set)
+
+    def answer(self, text: str, session: Session) -> list[Reply]:
+        conflict, tree = self.conflict, self.tree
+        assert conflict is not None and tree is not None
+        yes = session.phrases.starts_with_word("yes", text)
+        no = session.phrases.starts_with_word("no", text)
+        if not (yes or no) and session.is_instruction(text):
+            return session.take_as_new_task(text)
+        if not (yes or no):
+            return [yes_no(session.phrases.say("yes_no"))]
+        session.pending = None
+        answered = self.answered | {(conflict.kind, conflict.subject)}
+        node = get_node(tree, conflict.node_id)
+        if no:
+            what = session.speaker.step(node)
+            new = prune(tree, conflict.node_id)
+            said = [Reply(ReplyKind.INFO, session.phrases.say("wont_then", what=what))]
+            if new is None:
+                return said
+            return said + session._plan(new, self.request, answered)
+        if conflict.kind is ConflictKind.HOLDING_OTHER:
+            spot = _spot_at(session, tree, conflict.node_id)
+            before = [action("place", object=conflict.held, target=spot)]
+        else:
+            before = [session.disambiguator.search_plan(
+                conflict.subject, session._rooms_in_order(said_in=self.request))]
+        new_tree = apply_op(tree, EditOp("replace", conflict.node_id, sequence(*before, node)))
+        return session._plan(new_tree, self.request, answered)
+
+
+def _spot_at(session: Session, tree: Node, node_id: str) -> str:
+    """Where the robot is when the plan reaches `node_id`: after the top steps before it
+    ("get the keys and the remote" puts the keys down where it picked them up)."""
+    top = node_id.split(".")[1:2]
+    if tree.type is NodeType.SEQUENCE and top and top[0].isdigit():
+        return session.disambiguator.after(tree.children[:int(top[0])])[1]
+    return session.disambiguator.put_down_spot()
+
+
+@dataclass
+class OfferToTeach(Question):
+    """"I can't dance yet. Shall I learn it?": yes starts a lesson, no leaves that step
+    out (the rest of the request is done), a new instruction is done instead; anything
+    else ("maybe") asks again."""
+
+    kind = QuestionKind.OFFER_TO_TEACH
+    yes_or_no = True
+
+    def answer(self, text: str, session: Session) -> list[Reply]:
+        if session.phrases.starts_with_word("yes", text):
+            return session.start_lesson(LessonUnderWay(self.request), self.about)
+        if session.phrases.starts_with_word("no", text):
+            session.pending = None
+            said = [Reply(ReplyKind.INFO,
+                          session.phrases.say("wont_then", what=you_form(self.about)))]
+            rest = resolve.drop_clause(self.request, self.about)
+            return said + session._new_task(rest) if rest else said
+        if session.is_instruction(text):
+            return session.take_as_new_task(text)
+        return [yes_no(session.phrases.say("yes_no"))]
+
+
+@dataclass
+class LessonUnderWay(Question):
+    """A lesson under way (the session's `Teacher` holds its steps): the next step, "that's
+    it", or yes or no to the read-back. `tree` and `done`: a plan a failed taught skill
+    stopped, carried on once the skill is taught anew."""
+
+    kind = QuestionKind.LESSON
+    tree: Node | None = None
+    done: tuple[str, ...] = ()
+
+    def answer(self, text: str, session: Session) -> list[Reply]:
+        teacher = session.teacher
+        if _asks_yes_no(session):  # "Is that right?" 1. yes 2. no
+            text = option_word(text)
+        reply = teacher.answer(text)
+        if reply.kind is TeachStep.QUESTION:
+            return [yes_no(reply.text) if _asks_yes_no(session)
+                    else Reply(ReplyKind.QUESTION, reply.text)]
+        session.pending = None
+        if reply.kind is TeachStep.CANCELLED or reply.run is None:
+            return [Reply(ReplyKind.INFO, reply.text)]
+        session._build_understander()
+        if self.tree is not None:  # taught anew after it failed
+            return [Reply(ReplyKind.CONFIRM, reply.text)] + session.carry_on(
+                self.tree, self.done, reply.run)
+        return [Reply(ReplyKind.CONFIRM, reply.text)] + session._new_task(reply.run)
+
+
+def _asks_yes_no(session: Session) -> bool:
+    """Whether the lesson waits for a yes or no (the read-back, "sounds like ...")."""
+    teacher = session.teacher
+    return teacher.active and teacher.lesson.state in (LessonState.CONFIRM,
+                                                        LessonState.SIMILAR)
+
+
+@dataclass
+class Relearn(Question):
+    """"find failed. Shall I learn find anew?": yes teaches a new version of the skill
+    `about`, no leaves it, anything else is the next instruction."""
+
+    kind = QuestionKind.RELEARN
+    yes_or_no = True
+    tree: Node | None = None
+    done: tuple[str, ...] = ()  # the ids of the steps of `tree` that ran before it failed
+
+    def answer(self, text: str, session: Session) -> list[Reply]:
+        if session.phrases.starts_with_word("yes", text):
+            lesson = LessonUnderWay(self.request, tree=self.tree, done=self.done)
+            return session.start_lesson(lesson, self.request, replace=self.about)
+        session.pending = None
+        if session.phrases.starts_with_word("no", text):
+            return [Reply(ReplyKind.INFO, session.phrases.say("relearn_declined"))]
+        return session._say(text)
+
+
+@dataclass
+class Respell(Question):
+    """"Did you mean 'switch on the tv'?" (`about`): yes does that, no offers to learn
+    the words as said (`options[0]`), a new instruction is done instead."""
+
+    kind = QuestionKind.RESPELL
+    yes_or_no = True
+    options: tuple[str, ...] = ()
+
+    def answer(self, text: str, session: Session) -> list[Reply]:
+        if session.phrases.starts_with_word("yes", text):
+            return session.take_as_new_task(self.about)
+        if session.phrases.starts_with_word("no", text):
+            return session._offer_to_learn(self.request, self.options[0])
+        if session.is_instruction(text):
+            return session.take_as_new_task(text)
+        return [yes_no(session.phrases.say("yes_no"))]
+
+
+@dataclass
+class Forget(Question):
+    """"Shall I forget how to make coffee?" (`about` is the skill): yes deletes it, no
+    keeps it, a new instruction keeps it and is done."""
+
+    kind = QuestionKind.FORGET
+    yes_or_no = True
+
+    def answer(self, text: str, session: Session) -> list[Reply]:
+        phrases = session.phrases
+        skill = session._said_skill(self.about)
+        if phrases.starts_with_word("yes", text):
+            session.pending = None
+            try:
+                session.store.remove(self.about)
+            except DiagbtError as err:
+                users = getattr(err, "users", None)
+                if users:
+                    return [Reply(ReplyKind.ERROR, phrases.say(
+                        "forget_in_use", skill=skill, users=join_words(
+                            [session._said_skill(u) for u in users])))]
+                return [Reply(ReplyKind.ERROR, phrases.say("forget_failed", skill=skill,
+                                                           reason=str(err)))]
+            session._build_understander()
+            return [Reply(ReplyKind.CONFIRM, phrases.say("forgot", skill=skill))]
+        if phrases.starts_with_word("no", text):
+            session.pending = None
+            return [Reply(ReplyKind.INFO, phrases.say("forget_kept", skill=skill))]
+        if session.is_instruction(text):  # moved on, as from any yes-or-no question
+            return session.take_as_new_task(text)
+        return [yes_no(phrases.say("yes_no"))]
