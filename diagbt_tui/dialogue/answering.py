@@ -57,7 +57,8 @@ class PendingAnswers:
         def _name_of(self, entity_id: str) -> str:
             raise NotImplementedError
 
-        def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+        def _understand(self, text: str, resolved: Mapping[str, str] | None = None,
+                        context: Any = None) -> Any:
             raise NotImplementedError
 
         def _build_understander(self) -> None:

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.disambiguator import Conflict, ConflictKind, Disambiguator
 from diagbt_tui.dialogue.gathering import room_of
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
@@ -65,8 +66,8 @@ class AskingTheUser:
     speaker: PlanSpeaker
     teacher: Teacher
     _understander: Any
-    _earlier: list[str]
-    _last_object: str | None
+
+    conversation: Conversation
 
     if TYPE_CHECKING:
         def start_lesson(self, lesson: LessonUnderWay, clause: str,
@@ -88,7 +89,8 @@ class AskingTheUser:
         def _skills(self) -> list[Skill]:
             raise NotImplementedError
 
-        def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+        def _understand(self, text: str, resolved: Mapping[str, str] | None = None,
+                        context: Any = None) -> Any:
             raise NotImplementedError
 
     def _ask_which(self, request: str, understood: Any) -> list[Reply]:
@@ -223,7 +225,7 @@ class AskingTheUser:
     def _it_named(self, clause: str) -> str:
         """`clause` with its "it" (the phrase book's `it`) said as the last thing talked
         about, when it names nothing else; else `clause` as it is."""
-        it = self._last_object
+        it = self.conversation.last_object
         words = "|".join(re.escape(w) for w in self.phrases.words.get("it", ()))
         if it is None or not words or mentions(clause, self.entities):
             return clause
@@ -233,8 +235,7 @@ class AskingTheUser:
     def _remember_asked(self, thing: str) -> None:
         """Who "it" is after a question about `thing`, answered or dropped."""
         if any(e.id == thing and e.kind == "object" for e in self.entities):
-            self._last_object = thing
-            self._earlier = [thing] + [e for e in self._earlier if e != thing][:7]
+            self.conversation.mention(thing, is_object=True)
 
     def _unknown(self, request: str, understood: Any) -> list[Reply]:
         clause = str(getattr(understood, "clause", "") or request)

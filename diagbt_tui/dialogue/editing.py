@@ -18,6 +18,7 @@ from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, id_order, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.disambiguator import ConflictKind
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -62,6 +63,7 @@ ALL_ANSWERED = _Everything()
 class LiveEdits:
     """The session's edits; `Session` provides the state and the helpers declared here."""
 
+    conversation: Conversation
     merger: Merger
     engine: Engine
     phrases: Phrases
@@ -77,13 +79,11 @@ class LiveEdits:
     _undo: list[Undo]
     _snapshot: Snapshot | None
     _reported: bool
-    _last_object: str | None
     _heard: str
     _request: str
     _planned: Node | None
     _again_from: Node | None
     _said: list[Node]
-    _way_doors: list[str]
     _understood: tuple[Node | None, list[Any]]
 
     @property
@@ -93,7 +93,8 @@ class LiveEdits:
     def snapshot(self) -> Snapshot | None:
         raise NotImplementedError
 
-    def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+    def _understand(self, text: str, resolved: Mapping[str, str] | None = None,
+                    context: Any = None) -> Any:
         raise NotImplementedError
 
     def _ask_which(self, request: str, understood: Any) -> list[Reply]:
@@ -177,7 +178,8 @@ class LiveEdits:
         """The tree an edit brings ("tell me" in a contrast says that it failed)."""
         rest = match.rest
         if match.kind == "contrast" and normalise(rest) in ("tell me", "let me know", "tell me so"):
-            thing = self.speaker.the(self._last_object) if self._last_object else "it"
+            last = self.conversation.last_object
+            thing = self.speaker.the(last) if last else "it"
             return action("say", text=self.phrases.say("tell_not_found", thing=thing))
         again = self._the_same_for(rest) if match.kind == "append" else None
         understood = self._understand(again or rest)  # "and the keys too": as asked before
@@ -212,7 +214,7 @@ class LiveEdits:
         if (understood.kind == "question" and about
                 and getattr(understood, "question_type", "") == "ambiguous"):
             options = set(getattr(understood, "options", ()) or ())
-            fits = [d for d in dict.fromkeys(self._way_doors) if d in options]
+            fits = [d for d in dict.fromkeys(self.conversation.way_doors) if d in options]
             if len(fits) == 1:
                 said = resolve.substitute(rest, about, self._name_of(fits[0]))
                 if said != rest:

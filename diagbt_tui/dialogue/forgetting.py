@@ -27,7 +27,8 @@ class SkillTalk:
     store: Any
 
     if TYPE_CHECKING:
-        def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+        def _understand(self, text: str, resolved: Mapping[str, str] | None = None,
+                        context: Any = None) -> Any:
             raise NotImplementedError
 
         def _build_understander(self) -> None:

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.gathering import room_now, room_of
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
@@ -43,15 +44,13 @@ _THINGS = re.compile(r",? and |, ")
 class PutRequests:
     """Put-down and put-back requests; `Session` provides the state declared here."""
 
+    conversation: Conversation
     disambiguator: Disambiguator
     phrases: Phrases
     speaker: PlanSpeaker
     entities: list[Entity]
     names: dict[str, str]
-    _last_object: str | None
     tree: Node | None
-    _was_at: dict[str, str]
-    _lies_at: dict[str, str]
 
     def facts(self) -> dict[str, Any]:
         raise NotImplementedError
@@ -70,12 +69,12 @@ class PutRequests:
             obj, where = str(obj), str(where or "")
             if not where or where == "robot":
                 continue
-            before = self._lies_at.get(obj)
+            before = self.conversation.lies_at.get(obj)
             if before is None:
-                self._was_at[obj] = where
-            elif where != before and where != self._was_at.get(obj):
-                self._was_at[obj] = before
-            self._lies_at[obj] = where
+                self.conversation.was_at[obj] = where
+            elif where != before and where != self.conversation.was_at.get(obj):
+                self.conversation.was_at[obj] = before
+            self.conversation.lies_at[obj] = where
 
     def _them(self, parts: list[str]) -> list[str]:
         """"put them back" after a plan that moved several things: each of them (it named
@@ -102,12 +101,12 @@ class PutRequests:
             return None
         facts = self.facts()
         things = [n[0] for n in named if n] or self._them(parts) or [
-            str(facts.get("holding") or self._last_object or "")]
+            str(facts.get("holding") or self.conversation.last_object or "")]
         steps: list[str] = []
         there: list[Reply] = []
         handed: list[str] = []  # "take them back" after giving two: one line for both
         for thing in things:
-            place = self._was_at.get(thing)
+            place = self.conversation.was_at.get(thing)
             if not thing or not place:
                 return None
             where = self.speaker.preposition(place)

@@ -14,6 +14,7 @@ from diagbt_tui.bt.engine import RunningTree
 from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue.answers import Answers
+from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
 from diagbt_tui.dialogue.questions import LessonUnderWay, Question
 from diagbt_tui.dialogue.speech import PlanSpeaker
@@ -40,7 +41,8 @@ class RobotQuestions:
     tree: Node | None
     world: WorldView
     _snapshot: Snapshot | None
-    _last_object: str | None
+
+    conversation: Conversation
 
     if TYPE_CHECKING:
         @property
@@ -51,7 +53,8 @@ class RobotQuestions:
         def sim_time(self) -> float:
             raise NotImplementedError
 
-        def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+        def _understand(self, text: str, resolved: Mapping[str, str] | None = None,
+                        context: Any = None) -> Any:
             raise NotImplementedError
 
         def _failure_reason(self, snap: Snapshot, failed: Any) -> str:
@@ -85,7 +88,8 @@ class RobotQuestions:
         if self.phrases.is_word("what_done_question", said):
             return self._how_it_ended("what_done", "failed")
         for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
-                       self.answers.where(said, self.entities, facts, self._last_object),
+                       self.answers.where(said, self.entities, facts,
+                                          self.conversation.last_object),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts),
                        self.answers.devices_on(said, facts),

@@ -7,10 +7,12 @@ The TUI, `diagbt replay` and the tests all drive this one object:
     session.run_until_idle()                      # world at 60 Hz, tree at 10 Hz
     session.snapshot()                            # statuses for the tree pane
 
-What the user says is, in order: "never mind" (drop the question and the task), the
-answer to a pending question, an edit of the running tree (merge rules), or a new task.
-A new task is understood, checked and repaired (disambiguator), guarded by the habits in
-force, and run. Everything the robot says comes from skills/dialogue.yaml.
+Where the words of a message go is the table `routing.TURN` ("never mind", the answer to
+the question waiting, a question to the robot, skill talk, an edit of the running tree,
+or a new task, in that order); a new task walks `routing.NEW_TASK`. A new task is
+understood, checked and repaired (disambiguator), guarded by the habits in force, and
+run. The question waiting is one of the classes of dialogue/questions.py. Everything the
+robot says comes from skills/dialogue.yaml.
 
 This module holds the turn loop and new tasks; the rest are mixins in their own modules:
 running (the clock, how a task ended), robot_questions, asking (the robot's questions),
@@ -38,14 +40,13 @@ from diagbt_tui.bt.spec import (
     iter_nodes,
     sequence,
 )
-from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue import resolve, routing
 from diagbt_tui.dialogue.answering import PendingAnswers
 from diagbt_tui.dialogue.answers import Answers, only_checks
 from diagbt_tui.dialogue.asking import (
-    DIALOGUE_WORDS,
-    QUESTION_WORDS,
     AskingTheUser,
 )
+from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.disambiguator import ConflictKind, Disambiguator
 from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.editing import (
@@ -55,18 +56,16 @@ from diagbt_tui.dialogue.editing import (
 )
 from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.forgetting import SkillTalk
-from diagbt_tui.dialogue.gathering import everything_at
 from diagbt_tui.dialogue.phrases import (
     Phrases,
-    capitalised,
     join_words,
     load_phrases,
-    normalise,
 )
 from diagbt_tui.dialogue.putting import PutRequests
 from diagbt_tui.dialogue.questions import LessonUnderWay, Question
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
-from diagbt_tui.dialogue.robot_questions import ASIDE_TALK, RobotQuestions
+from diagbt_tui.dialogue.robot_questions import RobotQuestions
+from diagbt_tui.dialogue.routing import TaskContext, TurnContext
 from diagbt_tui.dialogue.running import PlanRunning
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Teacher, mentions, you_form
@@ -87,8 +86,6 @@ from diagbt_tui.language.grammar import load_grammar
 from diagbt_tui.language.merger import Merger
 
 log = logging.getLogger(__name__)
-
-MAX_TEXT = 2000
 
 
 class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Understanding,
@@ -148,12 +145,11 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._planned: Node | None = None  # the plan `_request` became (habit guards off)
         self._again_from: Node | None = None  # the edited plan "try again" planned last
         self._said: list[Node] = []  # the steps the user asked for (no repairs), edits too
-        self._way_doors: list[str] = []  # the doors the last plan passes or names
-        self._came_from: str | None = None  # the room the robot left by the last drive
         self._heard = ""
         self._knowledge: Any = None
         self.last_edit_ids: tuple[str, ...] = ()
         self.pending: Question | None = None
+        self.conversation = Conversation()
         self.habits: list[str] = []
         self.transcript: list[Turn] = []
         self.events: list[Reply] = []
@@ -162,10 +158,6 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._undo: list[Undo] = []
         self._snapshot: Snapshot | None = None
         self._reported = True
-        self._last_object: str | None = None
-        self._earlier: list[str] = []  # things the plans named, most recent first
-        self._was_at: dict[str, str] = {}  # where each object lay before it was last moved
-        self._lies_at: dict[str, str] = {}  # where each object lay when last seen put down
         self._understander: Any = None
         self.last_understanding: Any = None  # the last parse (parse_ms, runner-up margin)
         self._build_understander()
@@ -252,39 +244,13 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         return replies
 
     def _say(self, text: str) -> list[Reply]:
+        """The replies of the first entry of `routing.TURN` that takes `text`."""
         said = text.strip()
-        if not said:
-            return [Reply(ReplyKind.ERROR, self.phrases.say("empty"))]
-        facts = self.facts()
-        self._note_places(facts)
-        if len(said) > MAX_TEXT:
-            return [Reply(ReplyKind.ERROR,
-                          self.phrases.say("too_long", count=len(said), limit=MAX_TEXT))]
-        if self.phrases.is_word("nevermind", said):
-            return self._never_mind()
-        if self.pending is not None:  # a question to the robot is answered; its own waits
-            escaped = self._escape(said)
-            if escaped is not None:
-                return escaped
-            aside = None if self._a_step_told(said) else self._answer_question(
-                said, facts, small_talk=ASIDE_TALK)
-            return [Reply(ReplyKind.INFO, aside)] if aside is not None else self._answer(said)
-        if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
-            return [Reply(ReplyKind.INFO, self.phrases.say("no_question"))]
-        answer = self._answer_question(said, facts)
-        if answer is not None:
-            return [Reply(ReplyKind.INFO, answer)]
-        talk = self._skill_talk(said)
-        return talk if talk is not None else self._dispatch(said)
+        return routing.walk(routing.TURN, said, self, TurnContext(said, self.facts()))
 
     def _dispatch(self, said: str) -> list[Reply]:
         """An edit of the running tree if the merge rules say so, else a new task."""
-        match = self.merger.classify(said)
-        if match is not None:
-            edited = self._edit(match)
-            if edited is not None:
-                return edited
-        return self._new_task(said)
+        return routing.walk(routing.EDIT_OR_TASK, said, self, TurnContext(said, self.facts()))
 
     def _escape(self, said: str) -> list[Reply] | None:
         """"stop" or "undo" while a question waits: drop the question (stop also halts)."""
@@ -318,51 +284,31 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
 
     # --- new tasks -------------------------------------------------------------------------
     def _new_task(self, text: str, answered: set[tuple[str, str]] | None = None) -> list[Reply]:
+        """The habits `text` switches on, then the replies of `routing.NEW_TASK` to the rest."""
         replies: list[Reply] = []
         rest, habits = self.merger.split_habits(text)
         for name in habits:
             replies += self._habit_on(name, say=not rest)
         if not rest:
             return replies
-        if set(normalise(rest).split()[:1]) & QUESTION_WORDS:
-            return replies + [Reply(ReplyKind.ERROR, self.phrases.say("not_understood", text=rest))]
-        back = self._put_back(rest)
-        if back is not None:
-            return replies + back
-        gathered = everything_at(normalise(rest), sorted(self.phrases.words.get(
-            "everything_at", ())), self.entities, self.facts(), self.speaker)
-        if gathered is not None and gathered[1] is not None:  # nothing there
-            place = gathered[1]
-            return replies + [Reply(ReplyKind.INFO, capitalised(self.phrases.say(
-                "nothing_there", where=self.speaker.preposition(place.id),
-                place=self.speaker.the(place.id))))]
-        rest = gathered[0] if gathered is not None else rest
-        if self.phrases.is_word("teach_intro", rest):  # "let me teach you how to", no more
-            return replies + [Reply(ReplyKind.INFO, self.phrases.say("teach_what"))]
-        taught = self._lesson_said(rest)
-        if taught is not None:  # "let me teach you how to make tea"
-            if self._understand(taught).kind == "tree":
-                return replies + [Reply(ReplyKind.INFO, self.phrases.say("teach_known",
-                                                                 what=you_form(taught)))]
-            return replies + self.start_lesson(LessonUnderWay(taught), taught)
-        rest = self._go_back(rest)
-        lesson = self._learn_first(rest)
-        if lesson is not None:
-            return replies + self.start_lesson(LessonUnderWay(rest), lesson)
+        return replies + routing.walk_task(rest, self, TaskContext(answered or set()))
+
+    def _understood_task(self, rest: str, answered: set[tuple[str, str]]) -> list[Reply]:
+        """What the language layer makes of `rest`: planned, asked about, or offered to learn."""
         understood = self._understand(rest)
         kind = understood.kind
         if kind == "tree" and understood.tree is not None:
             self._understood = (understood.tree, list(getattr(understood, "explain", []) or []))
-            return replies + self._plan(understood.tree, rest, answered or set())
+            return self._plan(understood.tree, rest, answered)
         step = self._poorly_read(rest, understood) if kind == "question" else None
         if step is not None:  # "get ready for bed": a task to learn, not a thing to ask
-            return replies + self._offer_to_learn(rest, step)
+            return self._offer_to_learn(rest, step)
         if kind == "question":
             here = self._put_down_here(rest, understood)
-            return replies + (here if here is not None else self._ask_which(rest, understood))
+            return here if here is not None else self._ask_which(rest, understood)
         if kind == "unknown":
-            return replies + self._unknown(rest, understood)
-        return replies + [Reply(ReplyKind.ERROR, understood.text or self.phrases.say(
+            return self._unknown(rest, understood)
+        return [Reply(ReplyKind.ERROR, understood.text or self.phrases.say(
             "not_understood", text=rest))]
 
     def _plan(self, tree: Node, request: str, answered: set[tuple[str, str]]) -> list[Reply]:
@@ -391,8 +337,9 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._request = request
         self._planned, self._again_from = self._unguarded(result.tree), None
         self._said = [n for _, n in iter_nodes(tree) if n.is_leaf]
-        self._way_doors = self._doors_of(planned)
-        self._came_from = self._left_room(planned, was_busy) or self._came_from
+        self.conversation.way_doors = self._doors_of(planned)
+        left = self._left_room(planned, was_busy)
+        self.conversation.came_from = left or self.conversation.came_from
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
         return ([Reply(ReplyKind.INFO, n) for n in notes]
@@ -411,7 +358,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
     def _go_back(self, request: str) -> str:
         """"go back" (the phrase book's `go_back`) after a drive: a drive to the room the
         robot came from; `request` itself with no such room (then it is "go to you")."""
-        back = self._came_from
+        back = self.conversation.came_from
         if (not self.phrases.is_word("go_back", request) or back is None
                 or back == self.facts().get("robot_room")):
             return request

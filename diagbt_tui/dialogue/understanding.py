@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.asking import has_verb
+from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, normalise
 from diagbt_tui.dialogue.teacher import Parsed
 from diagbt_tui.errors import DiagbtError
@@ -22,6 +23,9 @@ from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import Merger
 from diagbt_tui.memory.skill import Skill
+
+if TYPE_CHECKING:
+    from diagbt_tui.language.understand import Context
 
 
 class Understanding:
@@ -35,13 +39,12 @@ class Understanding:
     phrases: Phrases
     store: Any
     transcript_name: str | None
-    _earlier: list[str]
     _knowledge: Any
-    _last_object: str | None
     _understander: Any
 
     _step_asked: tuple[str, str, tuple[str, ...]] | None = None  # a lesson's "which door?"
-    _group: tuple[str, ...] = ()  # the things the last plan named ("them" next turn)
+
+    conversation: Conversation
 
     if TYPE_CHECKING:
         def _learnable(self, clause: str) -> bool:
@@ -104,11 +107,16 @@ class Understanding:
         self._knowledge = None  # the memory changed: the graph is rebuilt on next use
         self._understander = Understander(self._skills(), self.entities, self.encoder)
 
-    def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+    def _understand(self, text: str, resolved: Mapping[str, str] | None = None,
+                    context: Context | None = None) -> Any:
+        """What the language layer makes of `text`, read against the conversation (or
+        `context`, for a lesson's step)."""
         from diagbt_tui.language.understand import Context
 
-        context = Context(last_object=self._last_object, resolved=dict(resolved or {}),
-                          earlier=tuple(self._earlier), group=self._group)
+        if context is None:
+            talk = self.conversation
+            context = Context(last_object=talk.last_object, resolved=dict(resolved or {}),
+                              earlier=tuple(talk.earlier), group=talk.group)
         try:
             understood = self._understander.understand(text, context)
         except DiagbtError as err:
@@ -121,13 +129,12 @@ class Understanding:
         chosen = self._step_chosen(text, asked) if asked is not None else None
         said = chosen or ""
         text = chosen or text
-        saved, earlier = self._last_object, self._earlier
-        self._last_object = it or saved
-        self._earlier = []  # a lesson's "it" is its own thing, never the tv of a turn before
-        try:
-            understood = self._understand(text)
-        finally:
-            self._last_object, self._earlier = saved, earlier
+        from diagbt_tui.language.understand import Context
+
+        # a lesson's "it" is its own thing (`it`), never the tv of a turn before
+        lesson = Context(last_object=it or self.conversation.last_object, resolved={},
+                         earlier=(), group=self.conversation.group)
+        understood = self._understand(text, context=lesson)
         kind = understood.kind
         here = self._here_room_step(understood) if kind == "question" else None
         if here is not None:  # "leave the room": the robot's room when the step runs
@@ -175,15 +182,13 @@ class Understanding:
         all it names, when several."""
         named = [v for leaf in tree.leaves() for v in leaf.arg_map.values()
                  if any(e.id == v and e.kind not in ("room", "user") for e in self.entities)]
-        self._group = tuple(dict.fromkeys(str(v) for v in named))
+        self.conversation.group = tuple(dict.fromkeys(str(v) for v in named))
         for leaf in tree.leaves():
             for value in leaf.arg_map.values():
                 entity = next((e for e in self.entities if e.id == value), None)
                 if entity is None or entity.kind in ("room", "user"):
                     continue
-                if entity.kind == "object":
-                    self._last_object = entity.id
-                self._earlier = [entity.id] + [e for e in self._earlier if e != entity.id][:7]
+                self.conversation.mention(entity.id, entity.kind == "object")
 
     def _save_skill(self, skill: Skill) -> Skill:
         saved: Skill = self.store.save(skill)
