@@ -26,7 +26,7 @@ from diagbt_tui.dialogue.questions import (
     Question,
 )
 from diagbt_tui.dialogue.session import Session
-from diagbt_tui.dialogue.worldview import WorldView, spoken_of
+from diagbt_tui.dialogue.world_access import DialogueWorld, spoken_of
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.merger import Merger
 
@@ -36,7 +36,7 @@ class OneTurn:
 
     def __init__(
         self,
-        fresh_world: Callable[[], WorldView],
+        fresh_world: Callable[[], DialogueWorld],
         store: Any,
         encoder: Encoder,
         seed: int = 0,

@@ -18,7 +18,7 @@ import numpy as np
 
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType
 from diagbt_tui.dialogue.phrases import Phrases, normalise
-from diagbt_tui.dialogue.worldview import distance_to
+from diagbt_tui.dialogue.world_access import distance_to
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.references import SPELLING_FLOOR

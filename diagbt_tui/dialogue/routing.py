@@ -20,8 +20,8 @@ from typing import TYPE_CHECKING, Any, Protocol
 from diagbt_tui.dialogue.gathering import everything_at
 from diagbt_tui.dialogue.phrases import capitalised, normalise
 from diagbt_tui.dialogue.questions import LessonUnderWay
+from diagbt_tui.dialogue.questions_to_robot import ASIDE_TALK
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
-from diagbt_tui.dialogue.robot_questions import ASIDE_TALK
 from diagbt_tui.dialogue.teacher import you_form
 
 if TYPE_CHECKING:
@@ -115,7 +115,7 @@ class NoQuestionAsked:
     """"yes", "skip", "that's it" with no question waiting."""
 
     def handle(self, text: str, session: Session, context: TurnContext) -> list[Reply] | None:
-        from diagbt_tui.dialogue.asking import DIALOGUE_WORDS
+        from diagbt_tui.dialogue.asking_the_user import DIALOGUE_WORDS
 
         if any(session.phrases.is_word(k, text) for k in DIALOGUE_WORDS):
             return [Reply(ReplyKind.INFO, session.phrases.say("no_question"))]
@@ -167,7 +167,7 @@ class QuestionWords:
     """"what about the cup": starts like a question no answer covered."""
 
     def handle(self, text: str, session: Session, context: TaskContext) -> list[Reply] | None:
-        from diagbt_tui.dialogue.asking import QUESTION_WORDS
+        from diagbt_tui.dialogue.asking_the_user import QUESTION_WORDS
 
         if set(normalise(text).split()[:1]) & QUESTION_WORDS:
             return [Reply(ReplyKind.ERROR, session.phrases.say("not_understood", text=text))]

@@ -14,13 +14,13 @@ from typing import TYPE_CHECKING, Any
 from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, parent_id
-from diagbt_tui.dialogue.answers import Answers
 from diagbt_tui.dialogue.phrases import Phrases
 from diagbt_tui.dialogue.questions import Question, Relearn, yes_no
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.transcript import Turn, WaitTurn
-from diagbt_tui.dialogue.worldview import WorldView
+from diagbt_tui.dialogue.world_access import DialogueWorld
+from diagbt_tui.dialogue.world_answers import Answers
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.merger import Merger
 from diagbt_tui.language.templates import duration
@@ -47,7 +47,7 @@ class PlanRunning:
     store: Any
     tree: Node | None
     transcript: list[Turn]
-    world: WorldView
+    world: DialogueWorld
     _reported: bool
     _snapshot: Snapshot | None
 

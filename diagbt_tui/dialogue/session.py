@@ -15,8 +15,8 @@ run. The question waiting is one of the classes of dialogue/questions.py. Everyt
 robot says comes from skills/dialogue.yaml.
 
 This module holds the turn loop and new tasks; the rest are mixins in their own modules:
-running (the clock, how a task ended), robot_questions, asking (the robot's questions),
-answering (the user's answers), understanding (words against the skill memory),
+running (the clock, how a task ended), questions_to_robot, asking_the_user (the robot's questions),
+user_answers (the user's answers), skill_words (words against the skill memory),
 forgetting (the skills taught, listed and forgotten), editing
 (edits of the running plan) and putting (put down, put back). A mixin declares what it
 uses of the others for the type checker; the bases come before LiveEdits and PutRequests,
@@ -41,9 +41,7 @@ from diagbt_tui.bt.spec import (
     sequence,
 )
 from diagbt_tui.dialogue import resolve, routing
-from diagbt_tui.dialogue.answering import PendingAnswers
-from diagbt_tui.dialogue.answers import Answers, only_checks
-from diagbt_tui.dialogue.asking import (
+from diagbt_tui.dialogue.asking_the_user import (
     AskingTheUser,
 )
 from diagbt_tui.dialogue.conversation import Conversation
@@ -63,22 +61,24 @@ from diagbt_tui.dialogue.phrases import (
 )
 from diagbt_tui.dialogue.putting import PutRequests
 from diagbt_tui.dialogue.questions import LessonUnderWay, Question
+from diagbt_tui.dialogue.questions_to_robot import QuestionsToRobot
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
-from diagbt_tui.dialogue.robot_questions import RobotQuestions
 from diagbt_tui.dialogue.routing import TaskContext, TurnContext
 from diagbt_tui.dialogue.running import PlanRunning
+from diagbt_tui.dialogue.skill_words import SkillWords
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Teacher, mentions, you_form
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn
-from diagbt_tui.dialogue.understanding import Understanding
-from diagbt_tui.dialogue.worldview import (
-    WorldView,
+from diagbt_tui.dialogue.user_answers import UserAnswers
+from diagbt_tui.dialogue.world_access import (
+    DialogueWorld,
     closed_doors_on_way,
     doors_on_way,
     facts_of,
     near_now,
     room_links,
 )
+from diagbt_tui.dialogue.world_answers import Answers, only_checks
 from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
@@ -88,13 +88,13 @@ from diagbt_tui.language.merger import Merger
 log = logging.getLogger(__name__)
 
 
-class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Understanding,
+class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWords,
               SkillTalk, LiveEdits, PutRequests):
     """A conversation with the robot over one world and one skill memory."""
 
     def __init__(
         self,
-        world: WorldView,
+        world: DialogueWorld,
         registry: Registry,
         store: Any,
         encoder: Encoder,
@@ -167,7 +167,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
     @classmethod
     def create(
         cls,
-        world: WorldView,
+        world: DialogueWorld,
         skills_dir: str | Path | None,
         encoder: Encoder,
         seed: int = 0,

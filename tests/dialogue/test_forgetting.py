@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from diagbt_tui.dialogue.session import Session
 from tests.dialogue.test_walkthrough8 import teach_make_coffee
+
+from diagbt_tui.dialogue.session import Session
 
 
 def test_a_new_instruction_at_shall_i_forget_keeps_the_skill_and_is_done(

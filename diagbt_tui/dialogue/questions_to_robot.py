@@ -13,12 +13,12 @@ from typing import TYPE_CHECKING, Any
 from diagbt_tui.bt.engine import RunningTree
 from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node
-from diagbt_tui.dialogue.answers import Answers
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
 from diagbt_tui.dialogue.questions import LessonUnderWay, Question
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.worldview import WorldView
+from diagbt_tui.dialogue.world_access import DialogueWorld
+from diagbt_tui.dialogue.world_answers import Answers
 from diagbt_tui.language.entities import Entity
 
 #: Word lists of skills/dialogue.yaml answered with the phrase of the same name
@@ -28,7 +28,7 @@ SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farew
 ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")
 
 
-class RobotQuestions:
+class QuestionsToRobot:
     """Answers to questions about the robot; `Session` provides the state and the helpers
     declared here (declared for the type checker only, so no stand-in shadows the real one)."""
 
@@ -39,7 +39,7 @@ class RobotQuestions:
     running: RunningTree | None
     speaker: PlanSpeaker
     tree: Node | None
-    world: WorldView
+    world: DialogueWorld
     _snapshot: Snapshot | None
 
     conversation: Conversation

@@ -1,4 +1,4 @@
-"""Replies of the conversation found wrong (teach8), one test each."""
+"""Tasks starting with a known verb, "go back", "it" after a dropped question: one test each."""
 
 from __future__ import annotations
 

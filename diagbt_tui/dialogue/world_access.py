@@ -13,7 +13,7 @@ from typing import Any, Protocol
 from diagbt_tui.language.entities import Entity
 
 
-class WorldView(Protocol):
+class DialogueWorld(Protocol):
     """The part of `diagbt_tui.world.World` the dialogue uses."""
 
     def step(self, dt: float) -> None: ...
@@ -23,7 +23,7 @@ class WorldView(Protocol):
     def entities(self) -> Sequence[Entity]: ...
 
 
-def facts_of(world: WorldView) -> dict[str, Any]:
+def facts_of(world: DialogueWorld) -> dict[str, Any]:
     """The world facts as a plain dict (empty sections when the world lacks one)."""
     facts = dict(world.facts())
     for key in ("objects", "doors", "devices", "containers", "known"):
@@ -31,7 +31,7 @@ def facts_of(world: WorldView) -> dict[str, Any]:
     return facts
 
 
-def closed_doors_on_way(world: WorldView, target: str) -> list[str]:
+def closed_doors_on_way(world: DialogueWorld, target: str) -> list[str]:
     """Closed doors on the way to `target`, nearest first (empty if the world cannot say)."""
     query = getattr(world, "path_doors", None)
     if query is None:
@@ -44,7 +44,7 @@ def closed_doors_on_way(world: WorldView, target: str) -> list[str]:
     return [d for d in doors if state.get(d) == "closed"]
 
 
-def doors_on_way(world: WorldView, target: str) -> list[str]:
+def doors_on_way(world: DialogueWorld, target: str) -> list[str]:
     """Every door on the way to `target`, open or closed, nearest first (the closed ones
     when the world cannot say more)."""
     query = getattr(world, "doors_on_way", None)
@@ -56,7 +56,7 @@ def doors_on_way(world: WorldView, target: str) -> list[str]:
         return []
 
 
-def distance_to(world: WorldView, target: str) -> float | None:
+def distance_to(world: DialogueWorld, target: str) -> float | None:
     """Path length from the robot to `target`, when the world offers a way to ask."""
     for name in ("path_length", "distance_to", "distance"):
         query = getattr(world, name, None)
@@ -71,7 +71,7 @@ def distance_to(world: WorldView, target: str) -> float | None:
     return _straight_line(world, target)
 
 
-def _straight_line(world: WorldView, target: str) -> float | None:
+def _straight_line(world: DialogueWorld, target: str) -> float | None:
     """Distance as the crow flies, from the robot to where it would go for `target`."""
     here = getattr(world, "robot_position", None)
     goal = getattr(world, "goal_point", None)
@@ -85,7 +85,7 @@ def _straight_line(world: WorldView, target: str) -> float | None:
         return None
 
 
-def near_now(world: WorldView, target: str) -> bool:
+def near_now(world: DialogueWorld, target: str) -> bool:
     """Whether the robot is at `target` now (False when the world cannot say)."""
     query = getattr(world, "near", None)
     if query is None:
@@ -96,13 +96,13 @@ def near_now(world: WorldView, target: str) -> bool:
         return False
 
 
-def spoken_of(world: WorldView) -> list[str]:
+def spoken_of(world: DialogueWorld) -> list[str]:
     """What the robot said aloud so far, in order (empty if the world cannot say)."""
     query = getattr(world, "spoken", None)
     return [str(t) for t in query()] if query is not None else []
 
 
-def room_links(world: WorldView) -> list[tuple[str, str, str | None]]:
+def room_links(world: DialogueWorld) -> list[tuple[str, str, str | None]]:
     """How the rooms join: (room, room, door or None for an opening); empty if the world
     cannot say (then the plan keeps the order the user gave)."""
     query = getattr(world, "room_links", None)

@@ -1,4 +1,4 @@
-"""Replies found wrong in a walkthrough of the conversation (dialog8), one test each."""
+"""Replies about the robot, its taught skills, slips of spelling, and "them", one test each."""
 
 from __future__ import annotations
 

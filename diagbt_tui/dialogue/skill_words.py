@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType
 from diagbt_tui.dialogue import resolve
-from diagbt_tui.dialogue.asking import has_verb
+from diagbt_tui.dialogue.asking_the_user import has_verb
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, normalise
 from diagbt_tui.dialogue.teacher import Parsed
@@ -28,7 +28,7 @@ if TYPE_CHECKING:
     from diagbt_tui.language.understand import Context
 
 
-class Understanding:
+class SkillWords:
     """The session's reading of words; `Session` provides the state and the helpers
     declared here (declared for the type checker only, so no stand-in shadows the real one)."""
 

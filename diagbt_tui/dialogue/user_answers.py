@@ -11,7 +11,7 @@ from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
-from diagbt_tui.dialogue.asking import NOT_A_VERB
+from diagbt_tui.dialogue.asking_the_user import NOT_A_VERB
 from diagbt_tui.dialogue.disambiguator import Disambiguator
 from diagbt_tui.dialogue.editing import left_to_do
 from diagbt_tui.dialogue.phrases import Phrases, normalise
@@ -22,7 +22,7 @@ from diagbt_tui.dialogue.teacher import Teacher
 from diagbt_tui.language.entities import Entity
 
 
-class PendingAnswers:
+class UserAnswers:
     """Answers to the robot's questions; `Session` provides the state and the helpers
     declared here (declared for the type checker only, so no stand-in shadows the real one)."""
 
