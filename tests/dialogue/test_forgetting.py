@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-from tests.dialogue.test_walkthrough8 import teach_make_coffee
-
 from diagbt_tui.dialogue.session import Session
+from tests.dialogue.test_replies_about_the_robot_skills_and_slips import teach_make_coffee
 
 
 def test_a_new_instruction_at_shall_i_forget_keeps_the_skill_and_is_done(
