@@ -7,14 +7,16 @@ The TUI, `diagbt replay` and the tests all drive this one object:
     session.run_until_idle()                      # world at 60 Hz, tree at 10 Hz
     session.snapshot()                            # statuses for the tree pane
 
-What the user says is, in order: "never mind" (drop the question and the task), the
-answer to a pending question, an edit of the running tree (merge rules), or a new task.
-A new task is understood, checked and repaired (disambiguator), guarded by the habits in
-force, and run. Everything the robot says comes from skills/dialogue.yaml.
+Where the words of a message go is the table `routing.TURN` ("never mind", the answer to
+the question waiting, a question to the robot, skill talk, an edit of the running tree,
+or a new task, in that order); a new task walks `routing.NEW_TASK`. A new task is
+understood, checked and repaired (disambiguator), guarded by the habits in force, and
+run. The question waiting is one of the classes of dialogue/questions.py. Everything the
+robot says comes from skills/dialogue.yaml.
 
 This module holds the turn loop and new tasks; the rest are mixins in their own modules:
-running (the clock, how a task ended), robot_questions, asking (the robot's questions),
-answering (the user's answers), understanding (words against the skill memory),
+running (the clock, how a task ended), questions_to_robot, asking_the_user (the robot's questions),
+user_answers (the user's answers), skill_words (words against the skill memory),
 forgetting (the skills taught, listed and forgotten), editing
 (edits of the running plan) and putting (put down, put back). A mixin declares what it
 uses of the others for the type checker; the bases come before LiveEdits and PutRequests,
@@ -38,15 +40,12 @@ from diagbt_tui.bt.spec import (
     iter_nodes,
     sequence,
 )
-from diagbt_tui.dialogue import resolve
-from diagbt_tui.dialogue.answering import PendingAnswers
-from diagbt_tui.dialogue.answers import Answers, only_checks
-from diagbt_tui.dialogue.asking import (
-    DIALOGUE_WORDS,
-    QUESTION_WORDS,
+from diagbt_tui.dialogue import resolve, routing
+from diagbt_tui.dialogue.asking_the_user import (
     AskingTheUser,
 )
-from diagbt_tui.dialogue.disambiguator import Disambiguator
+from diagbt_tui.dialogue.conversation import Conversation
+from diagbt_tui.dialogue.disambiguator import ConflictKind, Disambiguator
 from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.editing import (
     ALL_ANSWERED,
@@ -55,31 +54,31 @@ from diagbt_tui.dialogue.editing import (
 )
 from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.forgetting import SkillTalk
-from diagbt_tui.dialogue.gathering import everything_at
-from diagbt_tui.dialogue.pending import Pending
 from diagbt_tui.dialogue.phrases import (
     Phrases,
-    capitalised,
     join_words,
     load_phrases,
-    normalise,
 )
 from diagbt_tui.dialogue.putting import PutRequests
-from diagbt_tui.dialogue.reply import Reply
-from diagbt_tui.dialogue.robot_questions import ASIDE_TALK, RobotQuestions
+from diagbt_tui.dialogue.questions import LessonUnderWay, Question
+from diagbt_tui.dialogue.questions_to_robot import QuestionsToRobot
+from diagbt_tui.dialogue.reply import Reply, ReplyKind
+from diagbt_tui.dialogue.routing import TaskContext, TurnContext
 from diagbt_tui.dialogue.running import PlanRunning
+from diagbt_tui.dialogue.skill_words import SkillWords
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Teacher, mentions, you_form
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn
-from diagbt_tui.dialogue.understanding import Understanding
-from diagbt_tui.dialogue.worldview import (
-    WorldView,
+from diagbt_tui.dialogue.user_answers import UserAnswers
+from diagbt_tui.dialogue.world_access import (
+    DialogueWorld,
     closed_doors_on_way,
     doors_on_way,
     facts_of,
     near_now,
     room_links,
 )
+from diagbt_tui.dialogue.world_answers import Answers, only_checks
 from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
@@ -89,16 +88,14 @@ from diagbt_tui.memory.semantics import Meanings, roles_of
 
 log = logging.getLogger(__name__)
 
-MAX_TEXT = 2000
 
-
-class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Understanding,
+class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWords,
               SkillTalk, LiveEdits, PutRequests):
     """A conversation with the robot over one world and one skill memory."""
 
     def __init__(
         self,
-        world: WorldView,
+        world: DialogueWorld,
         registry: Registry,
         store: Any,
         encoder: Encoder,
@@ -152,12 +149,11 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._planned: Node | None = None  # the plan `_request` became (habit guards off)
         self._again_from: Node | None = None  # the edited plan "try again" planned last
         self._said: list[Node] = []  # the steps the user asked for (no repairs), edits too
-        self._way_doors: list[str] = []  # the doors the last plan passes or names
-        self._came_from: str | None = None  # the room the robot left by the last drive
         self._heard = ""
         self._knowledge: Any = None
         self.last_edit_ids: tuple[str, ...] = ()
-        self.pending: Pending | None = None
+        self.pending: Question | None = None
+        self.conversation = Conversation()
         self.habits: list[str] = []
         self.transcript: list[Turn] = []
         self.events: list[Reply] = []
@@ -166,10 +162,6 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._undo: list[Undo] = []
         self._snapshot: Snapshot | None = None
         self._reported = True
-        self._last_object: str | None = None
-        self._earlier: list[str] = []  # things the plans named, most recent first
-        self._was_at: dict[str, str] = {}  # where each object lay before it was last moved
-        self._lies_at: dict[str, str] = {}  # where each object lay when last seen put down
         self._understander: Any = None
         self.last_understanding: Any = None  # the last parse (parse_ms, runner-up margin)
         self._build_understander()
@@ -179,7 +171,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
     @classmethod
     def create(
         cls,
-        world: WorldView,
+        world: DialogueWorld,
         skills_dir: str | Path | None,
         encoder: Encoder,
         seed: int = 0,
@@ -244,49 +236,25 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         try:
             replies = self._say(text if isinstance(text, str) else str(text))
         except DiagbtError as err:
-            replies = [Reply("error", str(err))]
+            replies = [Reply(ReplyKind.ERROR, str(err))]
         except Exception as err:  # a bug: say so in one line, keep the session usable
             log.exception("session.say(%r) failed", text)
             self.pending = None
             self.teacher.cancel()
-            replies = [Reply("error", self.phrases.say("internal", what=type(err).__name__))]
+            replies = [Reply(ReplyKind.ERROR,
+                             self.phrases.say("internal", what=type(err).__name__))]
         self.last_replies = replies
         self.transcript.append(UserTurn(text, round(at, 3), " ".join(r.text for r in replies)))
         return replies
 
     def _say(self, text: str) -> list[Reply]:
+        """The replies of the first entry of `routing.TURN` that takes `text`."""
         said = text.strip()
-        if not said:
-            return [Reply("error", self.phrases.say("empty"))]
-        facts = self.facts()
-        self._note_places(facts)
-        if len(said) > MAX_TEXT:
-            return [Reply("error", self.phrases.say("too_long", count=len(said), limit=MAX_TEXT))]
-        if self.phrases.is_word("nevermind", said):
-            return self._never_mind()
-        if self.pending is not None:  # a question to the robot is answered; its own waits
-            escaped = self._escape(said)
-            if escaped is not None:
-                return escaped
-            aside = None if self._a_step_told(said) else self._answer_question(
-                said, facts, small_talk=ASIDE_TALK)
-            return [Reply("info", aside)] if aside is not None else self._answer(said)
-        if any(self.phrases.is_word(k, said) for k in DIALOGUE_WORDS):
-            return [Reply("info", self.phrases.say("no_question"))]
-        answer = self._answer_question(said, facts)
-        if answer is not None:
-            return [Reply("info", answer)]
-        talk = self._skill_talk(said)
-        return talk if talk is not None else self._dispatch(said)
+        return routing.walk(routing.TURN, said, self, TurnContext(said, self.facts()))
 
     def _dispatch(self, said: str) -> list[Reply]:
         """An edit of the running tree if the merge rules say so, else a new task."""
-        match = self.merger.classify(said)
-        if match is not None:
-            edited = self._edit(match)
-            if edited is not None:
-                return edited
-        return self._new_task(said)
+        return routing.walk(routing.EDIT_OR_TASK, said, self, TurnContext(said, self.facts()))
 
     def _escape(self, said: str) -> list[Reply] | None:
         """"stop" or "undo" while a question waits: drop the question (stop also halts)."""
@@ -300,13 +268,13 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
     def _undo_answer(self) -> list[Reply]:
         """"undo" while a question waits: in a lesson the last step told is taken back;
         otherwise (or with no step yet) the question is dropped."""
-        if self.pending is not None and self.pending.kind == "teach" and self.teacher.active:
+        if isinstance(self.pending, LessonUnderWay) and self.teacher.active:
             took = self.teacher.take_back()
             if took is not None:
-                return [Reply("question", took.text)]
+                return [Reply(ReplyKind.QUESTION, took.text)]
         self.pending = None
         self.teacher.cancel()
-        return [Reply("info", self.phrases.say("question_dropped"))]
+        return [Reply(ReplyKind.INFO, self.phrases.say("question_dropped"))]
 
     def _never_mind(self) -> list[Reply]:
         had = self.pending is not None or self.busy
@@ -315,57 +283,36 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         if self.busy and self.running is not None:
             self.running.halt()
             self._reported = True
-        return [Reply("info", self.phrases.say("nevermind" if had else "nothing_to_cancel"))]
+        return [Reply(ReplyKind.INFO,
+                      self.phrases.say("nevermind" if had else "nothing_to_cancel"))]
 
     # --- new tasks -------------------------------------------------------------------------
     def _new_task(self, text: str, answered: set[tuple[str, str]] | None = None) -> list[Reply]:
+        """The habits `text` switches on, then the replies of `routing.NEW_TASK` to the rest."""
         replies: list[Reply] = []
         rest, habits = self.merger.split_habits(text)
         for name in habits:
             replies += self._habit_on(name, say=not rest)
         if not rest:
             return replies
-        if set(normalise(rest).split()[:1]) & QUESTION_WORDS:
-            return replies + [Reply("error", self.phrases.say("not_understood", text=rest))]
-        back = self._put_back(rest)
-        if back is not None:
-            return replies + back
-        gathered = everything_at(normalise(rest), sorted(self.phrases.words.get(
-            "everything_at", ())), self.entities, self.facts(), self.speaker)
-        if gathered is not None and gathered[1] is not None:  # nothing there
-            place = gathered[1]
-            return replies + [Reply("info", capitalised(self.phrases.say(
-                "nothing_there", where=self.speaker.preposition(place.id),
-                place=self.speaker.the(place.id))))]
-        rest = gathered[0] if gathered is not None else rest
-        if self.phrases.is_word("teach_intro", rest):  # "let me teach you how to", no more
-            return replies + [Reply("info", self.phrases.say("teach_what"))]
-        taught = self._lesson_said(rest)
-        if taught is not None:  # "let me teach you how to make tea"
-            if self._understand(taught).kind == "tree":
-                return replies + [Reply("info", self.phrases.say("teach_known",
-                                                                 what=you_form(taught)))]
-            self.pending = Pending("teach", taught)
-            return replies + [Reply("question", self.teacher.start(taught, taught).text)]
-        rest = self._go_back(rest)
-        lesson = self._learn_first(rest)
-        if lesson is not None:
-            self.pending = Pending("teach", rest)
-            return replies + [Reply("question", self.teacher.start(rest, lesson).text)]
+        return replies + routing.walk_task(rest, self, TaskContext(answered or set()))
+
+    def _understood_task(self, rest: str, answered: set[tuple[str, str]]) -> list[Reply]:
+        """What the language layer makes of `rest`: planned, asked about, or offered to learn."""
         understood = self._understand(rest)
         kind = understood.kind
         if kind == "tree" and understood.tree is not None:
             self._understood = (understood.tree, list(getattr(understood, "explain", []) or []))
-            return replies + self._plan(understood.tree, rest, answered or set())
+            return self._plan(understood.tree, rest, answered)
         step = self._poorly_read(rest, understood) if kind == "question" else None
         if step is not None:  # "get ready for bed": a task to learn, not a thing to ask
-            return replies + self._offer_to_learn(rest, step)
+            return self._offer_to_learn(rest, step)
         if kind == "question":
             here = self._put_down_here(rest, understood)
-            return replies + (here if here is not None else self._ask_which(rest, understood))
+            return here if here is not None else self._ask_which(rest, understood)
         if kind == "unknown":
-            return replies + self._unknown(rest, understood)
-        return replies + [Reply("error", understood.text or self.phrases.say(
+            return self._unknown(rest, understood)
+        return [Reply(ReplyKind.ERROR, understood.text or self.phrases.say(
             "not_understood", text=rest))]
 
     def _plan(self, tree: Node, request: str, answered: set[tuple[str, str]]) -> list[Reply]:
@@ -373,19 +320,19 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         if tree.type is not NodeType.SEQUENCE:
             tree = sequence(tree)
         result = self.disambiguator.check(tree, answered)
-        if result.conflict is not None and result.conflict.kind == "with_user":
+        if result.conflict is not None and result.conflict.kind is ConflictKind.WITH_USER:
             return self._without_users(result.conflict.subject, tree, request, answered)
         if result.conflict is not None:
             return self._ask_conflict(result.conflict, tree, request, answered)
         if result.tree is None:
-            return [Reply("info", self.phrases.say("nothing_left"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("nothing_left"))]
         notes = [self._note_text(n) for n in result.notes]
         planned = self._guard_all(result.tree)
         self._remember_objects(planned)
         was_busy = self.busy
         aside = self._answer_aside(planned) if was_busy else None
         if aside is not None:
-            return [Reply("info", aside)]
+            return [Reply(ReplyKind.INFO, aside)]
         started = self._start(planned)
         if started is not None:
             return [started]
@@ -394,11 +341,13 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._request = request
         self._planned, self._again_from = self._unguarded(result.tree), None
         self._said = [n for _, n in iter_nodes(tree) if n.is_leaf]
-        self._way_doors = self._doors_of(planned)
-        self._came_from = self._left_room(planned, was_busy) or self._came_from
+        self.conversation.way_doors = self._doors_of(planned)
+        left = self._left_room(planned, was_busy)
+        self.conversation.came_from = left or self.conversation.came_from
         key = "busy_new_task" if was_busy else "will_do"
         text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
-        return [Reply("info", n) for n in notes] + [Reply("tree", text, tree=planned)]
+        return ([Reply(ReplyKind.INFO, n) for n in notes]
+                + [Reply(ReplyKind.TREE, text, tree=planned)])
 
     def _left_room(self, tree: Node, busy: bool) -> str | None:
         """The room the robot is in as a plan with a drive starts (where "go back" then
@@ -413,7 +362,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
     def _go_back(self, request: str) -> str:
         """"go back" (the phrase book's `go_back`) after a drive: a drive to the room the
         robot came from; `request` itself with no such room (then it is "go to you")."""
-        back = self._came_from
+        back = self.conversation.came_from
         if (not self.phrases.is_word("go_back", request) or back is None
                 or back == self.facts().get("robot_room")):
             return request
@@ -423,7 +372,8 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
                        answered: set[tuple[str, str]]) -> list[Reply]:
         """A plan about a thing the user has: said, and the rest of the plan ("bring me
         the cup and the keys" with the cup given) planned without the steps about it."""
-        said = Reply("info", self.phrases.say("back_from_user", thing=self.speaker.the(thing)))
+        said = Reply(ReplyKind.INFO,
+                     self.phrases.say("back_from_user", thing=self.speaker.the(thing)))
         ids = steps_about(tree, {thing}, (), self.meanings.drives())
         rest = removal(tree, ids) if ids else None  # no step names it: the same plan again
         if rest is None:
@@ -455,7 +405,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         try:
             running = self.engine.load(tree, done=done)
         except DiagbtError as err:
-            return Reply("error", self.phrases.say("cant_run", reason=self._callers(err)))
+            return Reply(ReplyKind.ERROR, self.phrases.say("cant_run", reason=self._callers(err)))
         if self.running is not None and self.busy:
             self.running.halt()
         self.running, self.tree = running, tree
@@ -498,13 +448,13 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         problems = list(getattr(self.store, "problems", []) or [])
         reach = getattr(self.world, "reach_problem", None)  # a place out of the robot's reach
         unreachable = reach() if callable(reach) else None
-        out = [Reply("error", self.phrases.say("world_problem", details=unreachable))
+        out = [Reply(ReplyKind.ERROR, self.phrases.say("world_problem", details=unreachable))
                ] if unreachable else []
         if not problems:
             return out
         details = "; ".join(str(p) for p in problems)
-        return out + [Reply("error", self.phrases.say("startup_problems", count=len(problems),
-                                                      details=details))]
+        return out + [Reply(ReplyKind.ERROR, self.phrases.say(
+            "startup_problems", count=len(problems), details=details))]
 
     def _doors_of(self, plan: Node) -> list[str]:
         """The doors `plan` names or drives through (from where the robot is now), in order:
