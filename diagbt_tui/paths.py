@@ -35,3 +35,14 @@ def world_file(name_or_path: str) -> Path:
     if candidate.suffix in (".yaml", ".yml") or candidate.exists():
         return candidate
     return worlds_dir() / f"{name_or_path}.yaml"
+
+
+def user_cache_dir() -> Path:
+    """Files rebuilt when missing (the ONNX encoder): DIAGBT_CACHE, else the platform's
+    user cache folder (`~/.cache/diagbt` on Linux)."""
+    env = os.environ.get("DIAGBT_CACHE")
+    if env:
+        return Path(env)
+    from platformdirs import user_cache_dir as platform_cache_dir
+
+    return Path(platform_cache_dir("diagbt", appauthor=False))

@@ -78,8 +78,34 @@ def _one_turn(args: argparse.Namespace) -> Any:
     store = SkillStore(user_dir=args.skills)
     warn_skipped(store)
     world = World.load(args.world, seed=args.seed)
-    return OneTurn(world.copy, store, shared_encoder(), args.seed,
-                   world_name=args.world)
+    fresh = world.copy if args.run else StartingWorld(world)
+    return OneTurn(fresh, store, shared_encoder(), args.seed, world_name=args.world)
+
+
+class StartingWorld:
+    """The world at its start, for one instruction after another: the copy lent to the
+    last instruction again while that instruction left it as it was (nothing ran), a
+    new copy otherwise. Copying the world takes 10-25 ms; checking it, microseconds.
+
+        fresh = StartingWorld(World.load("apartment"))
+        fresh() is fresh()   # True while no turn moved the robot or changed a thing
+    """
+
+    def __init__(self, start: Any) -> None:
+        self.start = start
+        self._lent: Any = None
+
+    def __call__(self) -> Any:
+        if self._lent is None or not self._as_at_start(self._lent):
+            self._lent = self.start.copy()
+        return self._lent
+
+    def _as_at_start(self, world: Any) -> bool:
+        start = self.start
+        return (world.time == start.time and world.motion is None
+                and world.state == start.state
+                and world.robot_position == start.robot_position
+                and world.robot_heading == start.robot_heading)
 
 
 def _print(doc: dict[str, Any]) -> None:

@@ -120,7 +120,7 @@ class Grounder:
         self.grammar = grammar
         self.encoder = encoder
         self.naive = naive
-        self.index = EntityIndex(entities, grammar)
+        self.index = EntityIndex.shared(entities, grammar)
         self.threshold = float(grammar.grounding.get("similarity_threshold", 0.62))
         self.alt_margin = float(grammar.grounding.get("alternative_margin", 0.04))
         self.particles = grammar.word_set("particles")

@@ -12,6 +12,7 @@ dialogue's last object and the answers to earlier questions. Pure data over
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -47,7 +48,17 @@ def _slip_score(word: str, name: str, **_: object) -> float:
 
 
 def tokens(text: str) -> list[str]:
-    return _TOKEN.findall(text.lower())
+    """The lower-cased word tokens: tokens("Go to the TV") == ["go", "to", "the", "tv"]."""
+    return list(_tokens(text))
+
+
+@functools.lru_cache(maxsize=8192)
+def _tokens(text: str) -> tuple[str, ...]:
+    return tuple(_TOKEN.findall(text.lower()))
+
+
+#: EntityIndex.shared's indexes: (entities, id(grammar)) -> (grammar, index)
+_SHARED: dict[tuple[tuple[Entity, ...], int], tuple[Grammar, EntityIndex]] = {}
 
 
 @dataclass
@@ -75,7 +86,25 @@ class Mention:
 
 
 class EntityIndex:
-    """Every way the world's entities can be named, as token sequences."""
+    """Every way the world's entities can be named, as token sequences.
+
+    Read-only once built; `EntityIndex.shared(entities, grammar)` gives one index per
+    (entities, grammar), so each one-turn session of `diagbt say --file` does not build
+    it again.
+    """
+
+    @classmethod
+    def shared(cls, entities: Sequence[Entity], grammar: Grammar) -> EntityIndex:
+        """The index of these entities under this grammar, built once (a few kept)."""
+        key = (tuple(entities), id(grammar))
+        found = _SHARED.get(key)
+        if found is not None and found[0] is grammar:
+            return found[1]
+        index = cls(entities, grammar)
+        if len(_SHARED) >= 8:
+            _SHARED.pop(next(iter(_SHARED)))
+        _SHARED[key] = (grammar, index)
+        return index
 
     def __init__(self, entities: Sequence[Entity], grammar: Grammar) -> None:
         self.entities = {e.id: e for e in entities}

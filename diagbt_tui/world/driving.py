@@ -6,6 +6,7 @@ A mixin of `World` (see `members.py` for what it uses of it)."""
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from diagbt_tui.errors import WorldError
 from diagbt_tui.world import physics
@@ -31,9 +32,17 @@ class Driving(WorldMembers):
 
     def doors_on_way(self, target: str) -> list[str]:
         """Every door, open or closed, the robot's way to `target` passes, in order."""
-        goal = self.goal_point(self.resolve(target))
-        plan = self.nav.plan(self.robot_position, goal[0], self._closed, allow_closed=True)
-        return [] if plan is None else list(plan.doors)
+        goal = self.goal_point(self.resolve(target))[0]
+        key = (self.robot_position, goal, tuple(self.state.doors.items()),
+               tuple((k, tuple(shape.body.position), shape.body.angle)
+                     for k, shape in self.nav.known_obstacles.items() if shape.body))
+        ways: dict[Any, list[str]] = self.__dict__.setdefault("_doors_on_ways", {})
+        if key not in ways:  # asked twice per instruction (its checks, then its plan)
+            if len(ways) > 64:
+                ways.clear()
+            plan = self.nav.plan(self.robot_position, goal, self._closed, allow_closed=True)
+            ways[key] = [] if plan is None else list(plan.doors)
+        return list(ways[key])
 
     def path_length(self, target: str) -> float:
         """Metres of the way to `target` (through closed doors if there is no other way)."""
