@@ -46,3 +46,29 @@ def user_cache_dir() -> Path:
     from platformdirs import user_cache_dir as platform_cache_dir
 
     return Path(platform_cache_dir("diagbt", appauthor=False))
+
+
+def user_data_dir() -> Path:
+    """The user's diagbt data folder: DIAGBT_DATA, else the platform's
+    (`~/.local/share/diagbt` on Linux; XDG_DATA_HOME moves it)."""
+    env = os.environ.get("DIAGBT_DATA")
+    if env:
+        return Path(env)
+    from platformdirs import user_data_dir as platform_data_dir
+
+    return Path(platform_data_dir("diagbt", appauthor=False))
+
+
+def input_history_file() -> Path:
+    """What the user typed in the app, one message a line, kept across runs."""
+    return user_data_dir() / "history.txt"
+
+
+def transcripts_dir() -> Path:
+    """Where /save and ctrl+s put a transcript when no path is given."""
+    return user_data_dir() / "transcripts"
+
+
+def exports_dir() -> Path:
+    """Where /export and ctrl+e put the BT.CPP XML when no path is given."""
+    return user_data_dir() / "exports"

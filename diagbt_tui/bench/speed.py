@@ -122,7 +122,7 @@ def _learned_find() -> Any:
 
 def measure(world: str = "apartment", naive: bool = True) -> dict[str, Any]:
     """Run the set optimised (and naive) and return every figure."""
-    from diagbt_tui.language.encoder import UncachedEncoder, shared_encoder
+    from diagbt_tui.language.encoder import MiniLMEncoder, UncachedEncoder
     from diagbt_tui.language.understand import Understander
     from diagbt_tui.memory.store import SkillStore
     from diagbt_tui.world.layout import entities, load_layout
@@ -130,7 +130,7 @@ def measure(world: str = "apartment", naive: bool = True) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as empty:
         skills = [*SkillStore(None, user_dir=empty).all(), _learned_find()]
     things = entities(load_layout(world))
-    encoder = shared_encoder()
+    encoder = MiniLMEncoder(vectors_on_disk=False)  # each instruction seen the first time
     fast = Understander(skills, things, encoder)
     fast.warm()
     for text in WARM_UP:

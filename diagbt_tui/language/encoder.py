@@ -237,11 +237,13 @@ _shared_lock = threading.Lock()
 
 
 def shared_encoder() -> MiniLMEncoder:
-    """One encoder per process: the model is 90 MB and takes seconds to load."""
+    """One encoder per process: the model is 90 MB and takes seconds to load.
+
+    DIAGBT_VECTORS=0 keeps its vectors in memory only (benchmarks that count passes)."""
     global _shared
     with _shared_lock:
         if _shared is None:
-            _shared = MiniLMEncoder()
+            _shared = MiniLMEncoder(vectors_on_disk=os.environ.get("DIAGBT_VECTORS") != "0")
         return _shared
 
 

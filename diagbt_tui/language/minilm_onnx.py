@@ -90,6 +90,7 @@ def export_onnx(model_dir: Path, target: Path) -> None:
             torch.onnx.export(_last_hidden_state(model), (sample, sample, torch.zeros_like(sample)),
                               tmp_name, input_names=list(_INPUTS), output_names=["hidden"],
                               dynamic_axes=axes, opset_version=OPSET, dynamo=False)
+        os.chmod(tmp_name, 0o644)
         os.replace(tmp_name, target)
     except BaseException as err:
         with contextlib.suppress(OSError):

@@ -73,8 +73,10 @@ class ActionsMixin(_AppBase):
         if self.session is None:
             self.note("nothing to save yet", "error")
             return
-        target = Path(path) if path else self.transcript_path or port.default_transcript_path()
+        default = port.default_transcript_path()
+        target = _full(Path(path) if path else self.transcript_path or default)
         try:
+            port.check_folder(target, default)
             port.save_transcript(self.session, target)
         except (DiagbtError, OSError) as err:
             self.note(f"could not save the transcript to {target}: {_reason(err)}", "error")
@@ -86,8 +88,10 @@ class ActionsMixin(_AppBase):
         if self.session is None:
             self.note(self._not_ready(), "error")
             return
-        target = Path(path) if path else port.default_export_path()
+        default = port.default_export_path()
+        target = _full(Path(path) if path else default)
         try:
+            port.check_folder(target, default)
             count = port.export_skills(self.session, target)
         except (DiagbtError, OSError) as err:
             self.note(f"could not export to {target}: {_reason(err)}", "error")
@@ -170,6 +174,11 @@ class ActionsMixin(_AppBase):
         bound = " (the fastest)" if got < speed else " (the slowest)" if got > speed else ""
         self.note(f"speed {got:g}x{bound}")
         self.refresh_tree()
+
+
+def _full(path: Path) -> Path:
+    """`path` as the user can find it again: absolute, `~` expanded."""
+    return path.expanduser().absolute()
 
 
 def _reason(err: Exception) -> str:

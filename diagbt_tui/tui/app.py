@@ -22,11 +22,13 @@ from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.worker import get_current_worker
 
+from diagbt_tui import paths
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
 from diagbt_tui.tui.actions import ActionsMixin
 from diagbt_tui.tui.chat import NOT_STARTED, WELCOME, ChatPane
 from diagbt_tui.tui.clock import MAP_FPS, SIM_HZ, TREE_HZ, SimClock
+from diagbt_tui.tui.input_history import InputHistory
 from diagbt_tui.tui.messages import (
     ModelLoadCompleted,
     ModelLoadFailed,
@@ -97,11 +99,13 @@ class DiagbtApp(ActionsMixin, App[int]):
         self.player: Any = None  # a replay.TranscriptPlayer when replaying visibly
         self.mount_seconds: float | None = None
         self._welcomed = False
+        self._asked: tuple[str, ...] = ()  # the options of the last question shown
         self._started = time.perf_counter()
+        self.history = InputHistory.load(paths.input_history_file())
 
     # --- layout ------------------------------------------------------------------
     def compose(self) -> ComposeResult:
-        self.chat, self.tree_pane = ChatPane(id="chat"), TreePane(id="tree")
+        self.chat, self.tree_pane = ChatPane(self.history, id="chat"), TreePane(id="tree")
         self.world_map, self.status_bar = WorldMap(id="map"), StatusBar(id="status")
         self.seen = SightLine(id="seen")
         with Horizontal(id="panes"):
@@ -184,9 +188,9 @@ class DiagbtApp(ActionsMixin, App[int]):
         self.session = message.session
         self.model_state = "ready"
         self.chat.set_ready(True)
-        if not self._welcomed:
+        if not self._welcomed:  # above anything typed while the model loaded
             self._welcomed = True
-            self.note(WELCOME)
+            self.chat.add_note(WELCOME, first=True)
         self.show_replies(port.startup_replies(self.session))
         self.refresh_tree()
         self._next_instruction()
@@ -223,7 +227,10 @@ class DiagbtApp(ActionsMixin, App[int]):
         if command is not None:
             self.run_slash(command.name, command.argument)
             return
+        if self.session is not None and not self._busy:
+            self.show_replies(port.pop_events(self.session))  # what it said came first
         self.chat.add_user(text)
+        self.history.add(text)
         if self.session is None and self.model_state == "failed":
             self.note(NOT_STARTED, "error")
             return
@@ -271,6 +278,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         for reply in replies or ():
             view = port.read_reply(reply)
             chat.add_robot(view.text, view.kind, view.options)
+            self._asked = view.options if view.kind == "question" else ()
 
     @property
     def busy(self) -> bool:
@@ -316,11 +324,14 @@ class DiagbtApp(ActionsMixin, App[int]):
         return port.sim_seconds(self.session, self.clock.sim_seconds)
 
     def _tree_tick(self) -> None:
+        """10 Hz: what the robot said since the last tick is shown before a replayed
+        transcript's next turn is typed, so each "Done." stays under its own task."""
+        self.refresh_tree()
         if self.player is not None and not self.player.done:
             self.player.tick(self)
             if self.player.done:
+                self.refresh_tree()
                 self.note("the transcript is over: keep talking, or ctrl+q to quit")
-        self.refresh_tree()
 
     def refresh_tree(self) -> None:
         session = self.session
@@ -331,6 +342,8 @@ class DiagbtApp(ActionsMixin, App[int]):
                 session.tree, session.snapshot(), port.last_edit_ids(session)
             )
         self.status_bar.show(self._status())
+        if self.model_state == "ready":
+            self.chat.expect(port.expected_input(session, self._asked))
 
     def refresh_map(self) -> None:
         if self.world is None:

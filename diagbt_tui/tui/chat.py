@@ -6,6 +6,8 @@ clicks (`OptionChosen`); it never talks to the session itself.
 
 from __future__ import annotations
 
+from typing import Any
+
 from rich.table import Table
 from rich.text import Text
 from textual import events
@@ -14,12 +16,22 @@ from textual.containers import Vertical, VerticalScroll
 from textual.geometry import Size
 from textual.widgets import Input, Static
 
+from diagbt_tui.tui.input_history import InputHistory
 from diagbt_tui.tui.messages import OptionChosen, SpeedChange, Submitted
+from diagbt_tui.tui.session_port import Expected
 
 # Both fit the prompt of a 120-column terminal (23 cells).
 LOADING_HINT = "loading the model..."
 READY_HINT = "What should I do?"
 FAILED_HINT = "failed to start"
+#: The empty input line's hint for what the robot waits for (each fits 23 cells).
+EXPECTED_HINTS = {
+    Expected.INSTRUCTION: READY_HINT,
+    Expected.LESSON_STEP: "the next step, or done",
+    Expected.YES_NO: "yes or no",
+    Expected.CHOICE: "a number, or the name",
+    Expected.ANSWER: "your answer",
+}
 #: Said when the user talks to a robot whose world or model did not load.
 NOT_STARTED = "the robot could not start (why is above, in red): ctrl+q quits"
 WELCOME = ('Type what the robot should do, e.g. "go to the kitchen and get a bowl". '
@@ -74,7 +86,25 @@ def join_pasted(text: str) -> str:
 
 class PromptInput(Input):
     """The input line; on an empty line `+` and `-` change the sim speed instead.
-    A multi-line paste is kept whole (Input alone keeps only its first line)."""
+    A multi-line paste is kept whole (Input alone keeps only its first line). Up and
+    Down show earlier messages (`InputHistory`)."""
+
+    def __init__(self, history: InputHistory, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        self.history = history
+
+    def key_up(self, event: events.Key) -> None:
+        self._recall(self.history.back(self.value), event)
+
+    def key_down(self, event: events.Key) -> None:
+        self._recall(self.history.forward(), event)
+
+    def _recall(self, text: str | None, event: events.Key) -> None:
+        event.stop()
+        event.prevent_default()
+        if text is not None:
+            self.value = text
+            self.cursor_position = len(text)
 
     def _on_paste(self, event: events.Paste) -> None:
         event.stop()
@@ -124,12 +154,12 @@ class History(VerticalScroll):
 class ChatPane(Vertical):
     """The conversation above, the input line below (focused from the start)."""
 
-    def __init__(self, *, id: str | None = None) -> None:
+    def __init__(self, history: InputHistory | None = None, *, id: str | None = None) -> None:
         super().__init__(id=id)
         self.turns = History(id="turns")
         # No select-all on focus: coming back to a half-typed line, a key must not erase it.
-        self.prompt: Input = PromptInput(placeholder=LOADING_HINT, id="prompt",
-                                         select_on_focus=False)
+        self.prompt: Input = PromptInput(history or InputHistory(), placeholder=LOADING_HINT,
+                                         id="prompt", select_on_focus=False)
 
     def compose(self) -> ComposeResult:
         yield self.turns
@@ -137,6 +167,13 @@ class ChatPane(Vertical):
 
     def set_ready(self, ready: bool) -> None:
         self.prompt.placeholder = READY_HINT if ready else LOADING_HINT
+
+    def expect(self, expected: Expected) -> None:
+        """Say in the empty input line what the robot waits for (an instruction, the
+        next step of a lesson, an answer)."""
+        hint = EXPECTED_HINTS[expected]
+        if self.prompt.placeholder != hint:
+            self.prompt.placeholder = hint
 
     def set_failed(self) -> None:
         """The model or the world did not load: the hint must stop saying "loading"."""
@@ -160,14 +197,18 @@ class ChatPane(Vertical):
         else:
             self._add(Static(body, classes=css))
 
-    def add_note(self, text: str, kind: str = "note") -> None:
+    def add_note(self, text: str, kind: str = "note", *, first: bool = False) -> None:
         """A line from the app itself (saved to..., speed 2x): not a dialogue turn.
-        An error note is a note too (`.turn.note.error`: red, marked ✘)."""
+        An error note is a note too (`.turn.note.error`: red, marked ✘). `first` puts
+        it above every turn so far (the welcome, when the model is ready)."""
         css = "turn note" if kind == "note" else f"turn note {kind}"
-        self._add(Static(Text(TURN_MARK.get(kind, "") + text), classes=css))
+        self._add(Static(Text(TURN_MARK.get(kind, "") + text), classes=css), first=first)
 
-    def _add(self, widget: Static | Vertical) -> None:
-        self.turns.mount(widget)
+    def _add(self, widget: Static | Vertical, first: bool = False) -> None:
+        if first and self.turns.children:
+            self.turns.mount(widget, before=0)
+        else:
+            self.turns.mount(widget)
         self.turns.scroll_end(animate=False)
 
     def on_input_submitted(self, event: Input.Submitted) -> None:

@@ -6,6 +6,7 @@ it and reads the fields of its replies. Nothing here decides anything.
 
 from __future__ import annotations
 
+import enum
 import logging
 import threading
 from concurrent.futures import Future
@@ -157,14 +158,60 @@ def explain(session: Any, node_id: str) -> str:
     return "not from your words: the robot added it (a repair, a habit or an edit)"
 
 
+class Expected(enum.Enum):
+    """What the robot waits for from the user, as the input line hints it."""
+
+    INSTRUCTION = "instruction"  # nothing asked: a new instruction
+    LESSON_STEP = "lesson_step"  # teaching: the next step, or "done"
+    YES_NO = "yes_no"  # an offer or a conflict: yes or no
+    CHOICE = "choice"  # which one: a number of the options, or a name
+    ANSWER = "answer"  # an unknown name, a spelling: words
+
+
+#: Pending.kind -> what its answer is (dialogue/pending.py lists the kinds)
+_EXPECTED = {"teach": Expected.LESSON_STEP, "offer_teach": Expected.YES_NO,
+             "conflict": Expected.YES_NO, "relearn": Expected.YES_NO,
+             "forget": Expected.YES_NO, "which": Expected.CHOICE}
+
+
+def expected_input(session: Any, asked: tuple[str, ...] = ()) -> Expected:
+    """What the session waits for: nothing pending, an instruction; else the options
+    of the last question (`asked`: yes and no, or a choice), else its pending kind."""
+    pending = getattr(session, "pending", None)
+    if pending is None:
+        return Expected.INSTRUCTION
+    if asked:
+        return Expected.YES_NO if tuple(asked) == ("yes", "no") else Expected.CHOICE
+    return _EXPECTED.get(getattr(pending, "kind", ""), Expected.ANSWER)
+
+
 def default_transcript_path() -> Path:
+    """A new transcript file in the user's data folder (`transcripts/`), by time."""
     import time
 
-    return Path.cwd() / f"diagbt-transcript-{time.strftime('%Y%m%d-%H%M%S')}.yaml"
+    from diagbt_tui import paths
+
+    name = f"diagbt-transcript-{time.strftime('%Y%m%d-%H%M%S')}.yaml"
+    return paths.transcripts_dir() / name
 
 
 def default_export_path() -> Path:
-    return Path.cwd() / "diagbt-skills.xml"
+    """The BT.CPP export in the user's data folder (`exports/`)."""
+    from diagbt_tui import paths
+
+    return paths.exports_dir() / "diagbt-skills.xml"
+
+
+def check_folder(path: Path, default: Path) -> None:
+    """Refuse to write `path` into a folder that does not exist (a typo must not
+    create folders); the default folder (`default`'s) is made when missing."""
+    from diagbt_tui.errors import DiagbtError
+
+    folder = path.expanduser().parent
+    if folder == default.parent:
+        folder.mkdir(parents=True, exist_ok=True)
+    elif not folder.is_dir():
+        raise DiagbtError(f"there is no folder {folder}")
 
 
 def save_transcript(session: Any, path: Path) -> None:

@@ -8,7 +8,7 @@ from rich.text import Text
 from textual.widgets import Static
 
 KEY_HINTS = "^p pause  +/- speed  ^s save  ^e export  ^z undo  F1 help  ^q quit"
-SHORT_HINTS = ("F1 help  ^q quit", "F1 help")
+SHORT_HINTS = ("F1 help  ^q quit",)
 
 
 @dataclass(frozen=True)
@@ -50,16 +50,16 @@ DROPPED = ("model", "skills", "battery", "holding")
 
 def render_status(info: StatusInfo, width: int = 160) -> Text:
     """The bar's text. When the terminal is narrow the key hints shrink to the help and
-    quit keys, then to the help key, and the facts go one by one (`DROPPED`): F1 always
-    shows."""
+    quit keys, and then the facts go one by one (`DROPPED`): F1 and ^q always show."""
     if width == 0:
         return _facts(info, ()).append(f"   {KEY_HINTS}", style="dim")
-    text = Text()
+    text = _facts(info, ())
+    if text.cell_len + 3 + len(KEY_HINTS) <= width:
+        return text.append(f"   {KEY_HINTS}", style="dim")
     for count in range(len(DROPPED) + 1):
         text = _facts(info, DROPPED[:count])
-        for hints in (KEY_HINTS, *SHORT_HINTS):
-            if text.cell_len + 3 + len(hints) <= width:
-                return text.append(f"   {hints}", style="dim")
+        if text.cell_len + 3 + len(SHORT_HINTS[-1]) <= width:
+            break
     return text.append(f"   {SHORT_HINTS[-1]}", style="dim")
 
 

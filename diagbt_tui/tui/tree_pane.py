@@ -154,6 +154,10 @@ def node_label(node: Node, status: Status, feedback: str, edited: bool) -> Text:
     return label
 
 
+#: The box under the plan before a node is chosen (and after the plan it explained went).
+WHY_HINT = "Select a node to see why it is there."
+
+
 class TreePane(Vertical):
     """A `Tree` of the current plan and, below it, why the selected node is there."""
 
@@ -176,7 +180,8 @@ class TreePane(Vertical):
         self.bt_tree.show_root = True
         self.bt_tree.guide_depth = 3
         self._now_line = Static(Text(""), id="now")
-        self._why = Static(Text("Select a node to see why it is there.", style="dim"), id="why")
+        self._why = Static(Text(WHY_HINT, style="dim"), id="why")
+        self._why_about: tuple[str, Node] | None = None  # the node the box explains
 
     def compose(self) -> ComposeResult:
         yield self.bt_tree
@@ -193,6 +198,7 @@ class TreePane(Vertical):
                 self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
                 self.bt_tree.reset(Text(EMPTY, style="dim"))
                 self.bt_tree.root.allow_expand = False
+                self._clear_why()
             self.relabelled = 0
             self._show_now(None)
             return
@@ -251,6 +257,9 @@ class TreePane(Vertical):
             self._now_line.update(Text(now, style="italic"))
 
     def _rebuild(self, spec: Node) -> None:
+        if self._why_about is not None and \
+                dict(iter_nodes(spec)).get(self._why_about[0]) != self._why_about[1]:
+            self._clear_why()  # the node it explained is gone (a new plan)
         self._root_spec = spec
         self._followed = None
         self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
@@ -324,6 +333,11 @@ class TreePane(Vertical):
             why.append(": ")
         why.append(text)
         self._why.update(why)
+        self._why_about = (node_id, spec) if node_id is not None and spec is not None else None
+
+    def _clear_why(self) -> None:
+        self._why_about = None
+        self._why.update(Text(WHY_HINT, style="dim"))
 
     def on_tree_node_highlighted(self, event: Tree.NodeHighlighted[str]) -> None:
         event.stop()

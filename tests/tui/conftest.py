@@ -70,3 +70,12 @@ def region_text(app: Any, widget: Any) -> str:
     region = widget.region
     rows = screen_text(app)[region.y:region.bottom]
     return " ".join(row[region.x:region.right].strip() for row in rows)
+
+
+@pytest.fixture(autouse=True)
+def user_data_home(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """The user's data folder (history, saved transcripts) in the test's own folder."""
+    home = tmp_path / "xdg-data"
+    monkeypatch.setenv("XDG_DATA_HOME", str(home))
+    monkeypatch.delenv("DIAGBT_DATA", raising=False)
+    return home / "diagbt"

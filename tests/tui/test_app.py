@@ -315,7 +315,7 @@ async def test_saving_where_one_cannot_says_why_in_words(app: DiagbtApp) -> None
         await say(pilot, "/export /proc/x/skills.xml")
         text = _chat_text(app)
     assert "could not save the transcript to /proc/x: No such file" in text
-    assert "could not export to /proc/x/skills.xml: no learned skills yet" in text
+    assert "could not export to /proc/x/skills.xml: there is no folder /proc/x" in text
     assert "Errno" not in text and ".tmp" not in text and app.unsaved
 
 
