@@ -30,6 +30,7 @@ from diagbt_tui.tui.chat import NOT_STARTED, WELCOME, ChatPane
 from diagbt_tui.tui.clock import MAP_FPS, SIM_HZ, TREE_HZ, SimClock
 from diagbt_tui.tui.input_history import InputHistory
 from diagbt_tui.tui.messages import (
+    MapShortForms,
     ModelLoadCompleted,
     ModelLoadFailed,
     ModelLoadStarted,
@@ -107,14 +108,14 @@ class DiagbtApp(ActionsMixin, App[int]):
     def compose(self) -> ComposeResult:
         self.chat, self.tree_pane = ChatPane(self.history, id="chat"), TreePane(id="tree")
         self.world_map, self.status_bar = WorldMap(id="map"), StatusBar(id="status")
-        self.seen = SightLine(id="seen")
+        self.seen, self.legend = SightLine(id="seen"), Legend(id="legend")
         with Horizontal(id="panes"):
             yield self.chat
             yield self.tree_pane
             with Vertical(id="world"):
                 yield self.world_map
                 yield self.seen
-                yield Legend(id="legend")
+                yield self.legend
         yield self.status_bar
 
     def on_resize(self, event: events.Resize) -> None:
@@ -355,6 +356,9 @@ class DiagbtApp(ActionsMixin, App[int]):
         if said and spoken > self._spoken:  # "I can see the cup." twice is shown twice
             self.chat.add_robot(f'(says aloud) "{said}"', "speech")
         self._spoken = spoken
+
+    def on_map_short_forms(self, message: MapShortForms) -> None:
+        self.legend.show(message.short_forms)
 
     def _status(self) -> StatusInfo:
         facts = port.world_facts(self.world)

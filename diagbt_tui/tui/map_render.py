@@ -37,6 +37,9 @@ PALETTE = (
 OUTSIDE, FLOOR, WALL, FURNITURE, CONTAINER = 0, 1, 2, 3, 4
 DOOR_OPEN, DOOR_CLOSED, OBJECT, OBJECT_SEEN, OBSTACLE, PATH, ROBOT, SIGHT, USER = range(5, 14)
 LABEL_FG = "#f0f0f0"
+ROOM_FG = "#8a93a3"  # a room's name, on its floor
+#: At most this much taller than wide a world metre is drawn, to fill a tall pane.
+MAX_STRETCH = 1.5
 LABEL_ON = "#ffd54f"  # a device that is switched on
 ARROWS = "→↗↑↖←↙↓↘"
 
@@ -84,7 +87,7 @@ def plain_view(view: Any) -> dict[str, Any]:
     robot = view.robot
     return {
         "bounds": (0.0, 0.0, float(width), float(height)),
-        "rooms": [{"id": rid, "rect": rect} for rid, _, rect in view.rooms],
+        "rooms": [{"id": rid, "name": name, "rect": rect} for rid, name, rect in view.rooms],
         "walls": list(view.walls),
         "doors": [{"id": did, "segment": seg, "open": is_open}
                   for did, seg, is_open in view.doors],
@@ -106,6 +109,49 @@ def plain_view(view: Any) -> dict[str, Any]:
 def static_key(view: Mapping[str, Any]) -> tuple[Any, ...]:
     """What the cached floor plan depends on besides size (devices on, containers open)."""
     return tuple(_get(f, "state", "") for f in view.get("furniture", ()) or ())
+
+
+@dataclass(frozen=True)
+class LabelBox:
+    """Where one name is written: cells `col` to `col + len(text) - 1` of cell `row`.
+
+    `of` is the furniture or room id; `short` marks a short form the legend explains."""
+
+    row: int
+    col: int
+    text: str
+    of: str
+    kind: str  # "furniture" | "room"
+    short: bool = False
+
+    @property
+    def end(self) -> int:
+        """The last column the text covers."""
+        return self.col + len(self.text) - 1
+
+    def clashes(self, other: LabelBox) -> bool:
+        """On one row, overlapping or touching (no blank cell between them, so
+        "fridge" and "stove" would read as one word)."""
+        return self.row == other.row and self.col <= other.end + 1 and other.col <= self.end + 1
+
+
+def short_forms(labels: Iterable[str]) -> dict[str, str]:
+    """A short form for each label, unique among them: the initials of a name of
+    several words ("k.table" -> "kt"), else its first two letters, else the first
+    letter and a later one: {"fridge": "fr", "k.table": "kt", "kettle": "ke"}."""
+    out: dict[str, str] = {}
+    taken: set[str] = set()
+    for label in labels:
+        if label in out:
+            continue
+        words = [w for w in "".join(c if c.isalnum() else " " for c in label).split() if w]
+        letters = "".join(words) or label
+        tries = ["".join(w[0] for w in words)] if len(words) > 1 else []
+        tries += [letters[0] + c for c in letters[1:]] + [letters[:3], letters]
+        short = next((t for t in tries if len(t) >= 2 and t not in taken), letters)
+        out[label] = short
+        taken.add(short)
+    return out
 
 
 @dataclass
@@ -146,6 +192,9 @@ class MapPainter:
         self._fit(_rect(_get(view, "bounds")) or (0.0, 0.0, 1.0, 1.0))
         self._static = [[OUTSIDE] * self.cols for _ in range(self.rows * 2)]
         self._labels: dict[int, dict[int, Cell]] = {}
+        self.label_boxes: list[LabelBox] = []  # every name written, none clashing
+        self._blocked: set[tuple[int, int]] = set()
+        self.short_forms: dict[str, str] = {}  # short form written -> the full label
         self._paint_static(view)
         self._static_strips = [self._build_row(r, Frame()) for r in range(self.rows)]
         self._frame_keys: list[tuple[Any, ...] | None] = [None] * self.rows
@@ -156,21 +205,27 @@ class MapPainter:
         x0, y0, x1, y1 = (float(v) for v in bounds)
         width, height = max(x1 - x0, 1e-6), max(y1 - y0, 1e-6)
         # one pixel to spare, so a wall on the far edge stays on the map
-        self.scale = max(min((self.cols - 1) / width, (self.rows * 2 - 1) / height), 1e-6)
+        # one pixel to spare, so a wall on the far edge stays on the map; a pane taller
+        # than the world's shape is filled by stretching it up to MAX_STRETCH
+        # vertically (a half-block pixel is already a little taller than wide)
+        fit_x, fit_y = (self.cols - 1) / width, (self.rows * 2 - 1) / height
+        self.scale = max(min(fit_x, fit_y), 1e-6)
+        self.sx = self.scale
+        self.sy = max(min(fit_y, self.scale * MAX_STRETCH), 1e-6)
         self.x0, self.y1 = x0, y1
-        self.ox = (self.cols - width * self.scale) / 2
-        self.oy = (self.rows * 2 - height * self.scale) / 2
+        self.ox = (self.cols - width * self.sx) / 2
+        self.oy = (self.rows * 2 - height * self.sy) / 2
 
     def px(self, x: float, y: float) -> tuple[int, int]:
         """Pixel (col, pixel row) of world point (x, y); y grows up in the world."""
         return (
-            int(math.floor(self.ox + (x - self.x0) * self.scale)),
-            int(math.floor(self.oy + (self.y1 - y) * self.scale)),
+            int(math.floor(self.ox + (x - self.x0) * self.sx)),
+            int(math.floor(self.oy + (self.y1 - y) * self.sy)),
         )
 
     def px_f(self, x: float, y: float) -> tuple[float, float]:
         """Pixel coordinates of a world point, unrounded."""
-        return (self.ox + (x - self.x0) * self.scale, self.oy + (self.y1 - y) * self.scale)
+        return (self.ox + (x - self.x0) * self.sx, self.oy + (self.y1 - y) * self.sy)
 
     def _inside(self, col: int, prow: int) -> bool:
         return 0 <= col < self.cols and 0 <= prow < self.rows * 2
@@ -183,25 +238,107 @@ class MapPainter:
             self._fill_rect(self._static, _get(view, "bounds"), FLOOR)
         for wall in _get(view, "walls", ()) or ():
             self._line(self._static, wall, WALL)
-        for item in _get(view, "furniture", ()) or ():
+        self._blocked = self._obstacle_cells(view)
+        furniture = list(_get(view, "furniture", ()) or ())
+        for item in furniture:
             colour = CONTAINER if _get(item, "container") else FURNITURE
             self._fill_rect(self._static, _get(item, "rect"), colour)
-            self._label(item, colour, LABEL_ON if _get(item, "state") == "on" else LABEL_FG)
+        shorts = short_forms(str(_get(i, "label", "") or "") for i in furniture)
+        for item in furniture:
+            colour = CONTAINER if _get(item, "container") else FURNITURE
+            self._label(item, colour, shorts, LABEL_ON if _get(item, "state") == "on" else LABEL_FG)
+        for room in _get(view, "rooms", ()) or ():
+            self._room_name(room)
 
-    def _label(self, item: Any, colour: int, fg: str = LABEL_FG) -> None:
-        rect, text = _rect(_get(item, "rect")), str(_get(item, "label", "") or "")
-        if not rect or not text:
+    def _cells_of(self, rect: Any) -> tuple[int, int, int, int] | None:
+        """The cells wholly inside a world rectangle: (first col, last col, first row,
+        last row), or None when it covers no whole cell."""
+        cells = list(self._rect_pixels(rect))
+        if not cells:
+            return None
+        cols = [c for _, c in cells]
+        prows = [r for r, _ in cells]
+        r0, r1 = (min(prows) + 1) // 2, (max(prows) + 1) // 2 - 1  # both pixels inside
+        if r1 < r0:
+            r0 = r1 = (min(prows) + max(prows)) // 4
+        return min(cols), max(cols), r0, r1
+
+    def _obstacle_cells(self, view: Any) -> set[tuple[int, int]]:
+        """The (row, col) cells a door or an obstacle covers now: a name written there
+        would be hidden under it."""
+        frame = Frame()
+        for door in _get(view, "doors", ()) or ():
+            self._line(None, _get(door, "segment"), DOOR_OPEN, frame)
+        for obstacle in _get(view, "obstacles", ()) or ():
+            if _get(obstacle, "polygon"):
+                self._fill_polygon(frame, _get(obstacle, "polygon"), OBSTACLE)
+            else:
+                self._fill_frame_rect(frame, _get(obstacle, "rect"), OBSTACLE)
+        return {(prow // 2, col) for prow, cols in frame.pixels.items() for col in cols}
+
+    def _place(self, box: LabelBox) -> bool:
+        if not (0 <= box.row < self.rows and box.col >= 0 and box.end < self.cols):
+            return False
+        if any((box.row, c) in self._blocked for c in range(box.col, box.end + 1)):
+            return False
+        if any(box.clashes(other) for other in self.label_boxes):
+            return False
+        self.label_boxes.append(box)
+        return True
+
+    def _label(self, item: Any, colour: int, shorts: Mapping[str, str],
+               fg: str = LABEL_FG) -> None:
+        """The furniture's name inside it, on the free row nearest its middle; its
+        short form (in the legend) where the name does not fit; nothing where neither
+        does. A name is never cut, and never touches another."""
+        text, span = str(_get(item, "label", "") or ""), self._cells_of(_get(item, "rect"))
+        if not text or span is None:
             return
-        x0, y0, x1, y1 = rect
-        c0, _ = self.px(x0, (y0 + y1) / 2)
-        c1, prow = self.px(x1, (y0 + y1) / 2)
-        room = max(c1 - c0, 1)
-        text = text[:room]
-        start = c0 + max((room - len(text)) // 2, 0)
-        row = prow // 2
-        for i, char in enumerate(text):
-            if self._inside(start + i, prow):
-                self._labels.setdefault(row, {})[start + i] = Cell(char, fg, PALETTE[colour])
+        c0, c1, r0, r1 = span
+        middle = (r0 + r1) // 2
+        rows = sorted(range(r0, r1 + 1), key=lambda r: (abs(r - middle), r))
+        for word, short in ((text, False), (shorts.get(text, text), True)):
+            if len(word) > c1 - c0 + 1:
+                continue
+            start = c0 + (c1 - c0 + 1 - len(word)) // 2
+            for row in rows:
+                box = LabelBox(row, start, word, str(_get(item, "id", text)), "furniture", short)
+                if self._place(box):
+                    self._write(box, fg, PALETTE[colour])
+                    if short and word != text:
+                        self.short_forms[word] = text
+                    return
+
+    def _room_name(self, room: Any) -> None:
+        """The room's name on its floor, as high in the room as it fits clear of the
+        furniture and of every other name (rooms too small for it go unnamed)."""
+        name = str(_get(room, "name", "") or _get(room, "id", "")).replace("_", " ")
+        span = self._cells_of(_get(room, "rect"))
+        if not name or span is None:
+            return
+        c0, c1, r0, r1 = span
+        width = c1 - c0 + 1
+        if len(name) > width - 2:
+            return
+        centre = c0 + (width - len(name)) // 2
+        starts = sorted(range(c0 + 1, c1 - len(name) + 1), key=lambda c: (abs(c - centre), c))
+        for row in range(r0, r1 + 1):
+            for col in starts:
+                if not self._floor(row, col, len(name)):
+                    continue
+                box = LabelBox(row, col, name, str(_get(room, "id", name)), "room")
+                if self._place(box):
+                    self._write(box, ROOM_FG, PALETTE[FLOOR])
+                    return
+
+    def _floor(self, row: int, col: int, length: int) -> bool:
+        """Both pixels of each of the cells are bare floor."""
+        return all(self._static[2 * row + half][c] == FLOOR
+                   for c in range(col, col + length) for half in (0, 1))
+
+    def _write(self, box: LabelBox, fg: str, bg: str) -> None:
+        for i, char in enumerate(box.text):
+            self._labels.setdefault(box.row, {})[box.col + i] = Cell(char, fg, bg)
 
     def _rect_pixels(self, rect: Any) -> Iterator[tuple[int, int]]:
         """The (pixel row, column) pairs a world rectangle covers, clipped to the map."""
@@ -261,7 +398,7 @@ class MapPainter:
             self._object(frame, obj, visible)
         user = _get(view, "user")
         if user is not None:
-            self._dot(frame, _get(user, "position", user), USER)
+            self._you(frame, self._dot(frame, _get(user, "position", user), USER))
         if robot is not None:
             self._robot(frame, robot)
         return frame
@@ -274,6 +411,23 @@ class MapPainter:
             frame.pixels.setdefault(prow, {})[col] = idx
             return col, prow
         return None
+
+    def _you(self, frame: Frame, at: tuple[int, int] | None) -> None:
+        """The user's dot, with "you" written beside it (right, else left)."""
+        if at is None:
+            return
+        col, prow = at
+        row = prow // 2
+        for r, start in ((row, col + 1), (row, col - 3), (row - 1, col - 1), (row + 1, col - 1)):
+            cells = range(start, start + 3)
+            if not (0 <= r < self.rows and 0 <= start and start + 2 < self.cols):
+                continue
+            if any(c in self._labels.get(r, {}) for c in cells):
+                continue  # never over a name
+            glyphs = frame.glyphs.setdefault(r, {})
+            for c, char in zip(cells, "you", strict=True):
+                glyphs[c] = Cell(char, PALETTE[USER], PALETTE[self._static[2 * r][c]])
+            return
 
     def _object(self, frame: Frame, obj: Any, visible: set[str]) -> None:
         pos = _get(obj, "position")
@@ -323,12 +477,13 @@ class MapPainter:
     def _robot(self, frame: Frame, robot: Any) -> None:
         x, y = _get(robot, "position")
         radius = float(_get(robot, "radius", 0.25) or 0.25)
-        r_px = max(radius * self.scale, 0.8)
+        r_px = max(radius * self.sx, 0.8)
+        r_py = max(radius * self.sy, 0.8)
         col, prow = self.px(x, y)
-        span = int(math.ceil(r_px))
+        span = int(math.ceil(max(r_px, r_py)))
         for dr in range(-span, span + 1):
             for dc in range(-span, span + 1):
-                if dc * dc + dr * dr <= r_px * r_px + 0.5:
+                if (dc / r_px) ** 2 + (dr / r_py) ** 2 <= 1.0 + 0.5 / (r_px * r_py):
                     c, r = col + dc, prow + dr
                     if self._inside(c, r):
                         frame.pixels.setdefault(r, {})[c] = ROBOT

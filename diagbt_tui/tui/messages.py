@@ -84,3 +84,11 @@ class SpeedChange(Message):
     """`+` (faster, +1) or `-` (slower, -1) pressed on an empty prompt."""
 
     direction: int
+
+
+@dataclass
+class MapShortForms(Message):
+    """The map now writes these short forms where a name does not fit: the legend
+    says what they stand for ({"fr": "fridge"})."""
+
+    short_forms: dict[str, str]

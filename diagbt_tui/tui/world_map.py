@@ -25,10 +25,12 @@ from diagbt_tui.tui.map_render import (
     plain_view,
     static_key,
 )
+from diagbt_tui.tui.messages import MapShortForms
 
 
 class WorldMap(Widget):
-    """Draws the world's `view()`; the app sets `view` (attributes down)."""
+    """Draws the world's `view()`; the app sets `view` (attributes down) and hears of
+    new short forms (`MapShortForms`, messages up) for the legend."""
 
     can_focus = False
 
@@ -38,6 +40,7 @@ class WorldMap(Widget):
         self._painter: MapPainter | None = None
         self._painted_size = Size(0, 0)
         self._static_key: tuple[object, ...] | None = None
+        self._told: dict[str, str] = {}  # the short forms the app has been told
 
     def show(self, view: Any) -> None:
         """Take a new world view; refresh only the rows that changed."""
@@ -53,6 +56,11 @@ class WorldMap(Widget):
         for row in self._painter.update(view):
             self.refresh(Region(0, row, self.size.width, 1))
 
+    @property
+    def short_forms(self) -> dict[str, str]:
+        """The short forms the map writes where a name does not fit ("fr" -> "fridge")."""
+        return dict(self._painter.short_forms) if self._painter is not None else {}
+
     def replan(self) -> None:
         """The world was rebuilt: paint the static plan again."""
         self._painter = None
@@ -67,7 +75,16 @@ class WorldMap(Widget):
             self._painter = MapPainter(self._view, width, height)
             self._painted_size = self.size
             self._static_key = static_key(self._view)
+        if self.short_forms != self._told:  # from this widget's own turn: a message made
+            self.call_later(self._tell_short_forms)  # while painting has another sender
         self._painter.update(self._view)
+
+    def _tell_short_forms(self) -> None:
+        """Post the short forms when they changed (a message posted before this widget
+        runs is dropped: it is posted again on the next paint)."""
+        shorts = self.short_forms
+        if shorts != self._told and self.post_message(MapShortForms(shorts)):
+            self._told = shorts
 
     def on_resize(self) -> None:
         self._ensure_painter()
@@ -87,33 +104,43 @@ LEGEND = ((ROBOT, "robot"), (PATH, "path"), (OBJECT, "object"), (OBJECT_SEEN, "i
 LEGEND_GAP = "  "
 
 
-def legend(width: int = 0) -> Text:
-    """What each colour on the map is, in lines of at most `width` cells (0: one line)
-    broken only between entries: wrapped as prose, "■" ended one line and "in sight"
-    began the next."""
+def legend(width: int = 0, shorts: dict[str, str] | None = None) -> Text:
+    """What each colour on the map is, then what each short form written on the map
+    stands for (`fr fridge`), in lines of at most `width` cells (0: one line) broken
+    only between entries: wrapped as prose, "■" ended one line and "in sight" began
+    the next."""
+    entries = [(Text("■", style=PALETTE[idx]), name) for idx, name in LEGEND]
+    entries += [(Text(short, style="bold"), full) for short, full in (shorts or {}).items()]
     text, column = Text(), 0
-    for idx, name in LEGEND:
-        cells = 2 + len(name)
+    for mark, name in entries:
+        cells = mark.cell_len + 1 + len(name)
         if column and width and column + len(LEGEND_GAP) + cells > width:
             text.append("\n")
             column = 0
         elif column:
             text.append(LEGEND_GAP)
             column += len(LEGEND_GAP)
-        text.append("■", style=PALETTE[idx])
+        text.append_text(mark)
         text.append(f" {name}")
         column += cells
     return text
 
 
 class Legend(Static):
-    """The map's legend, laid out again for each width."""
+    """The map's legend, laid out again for each width and set of short forms."""
 
     def __init__(self, *, id: str | None = None) -> None:
         super().__init__(legend(), id=id)
+        self._shorts: dict[str, str] = {}
+
+    def show(self, shorts: dict[str, str]) -> None:
+        """The short forms the map writes now (the app passes WorldMap.short_forms)."""
+        if shorts != self._shorts:
+            self._shorts = dict(shorts)
+            self.update(legend(self.content_size.width, self._shorts))
 
     def on_resize(self) -> None:
-        self.update(legend(self.content_size.width))
+        self.update(legend(self.content_size.width, self._shorts))
 
 
 #: The sight line's rows (app.tcss: #seen max-height).

@@ -76,3 +76,21 @@ def test_a_question_at_80x24(snap_compare: Any, tmp_path: Path) -> None:
         await say(pilot, "pick up the mug")
 
     assert snap_compare(_app(tmp_path), terminal_size=(80, 24), run_before=asked)
+
+
+def test_the_map_names_its_rooms_at_160x45(snap_compare: Any, tmp_path: Path) -> None:
+    """Room names in the rooms, furniture names or short forms, the legend below."""
+
+    async def ready(pilot: Any) -> None:
+        await settle(pilot)
+
+    assert snap_compare(_app(tmp_path), terminal_size=(160, 45), run_before=ready)
+
+
+def test_the_map_names_its_rooms_at_100x30(snap_compare: Any, tmp_path: Path) -> None:
+    """The same at 100x30: more short forms, no name cut or run into another."""
+
+    async def ready(pilot: Any) -> None:
+        await settle(pilot)
+
+    assert snap_compare(_app(tmp_path), terminal_size=(100, 30), run_before=ready)
