@@ -36,6 +36,10 @@ grounding:
   similarity_threshold: 0.62   # below this a clause is "not understood" (type B)
   alternative_margin: 0.04     # embedding runners-up within this margin become candidates
 
+# A first step that only names a thing of one of these kinds means this skill:
+# "kitchen" alone is "go to the kitchen" (a name has no verb to compare by similarity).
+bare_names: {room: go_to}
+
 # Sentences are split here; each sentence is a step of the top sequence.
 sentence_split: '(?<=[.!?;])\s+'
 # A sentence starting with one of these continues the previous one (". Otherwise, ...").

@@ -63,6 +63,8 @@ class Grammar:
     sentence_fillers: frozenset[str] = frozenset()  # "Thanks!" after a task: no sentence
     limits: Mapping[str, int] = field(default_factory=dict)
     grounding: Mapping[str, float] = field(default_factory=dict)
+    #: "kitchen" alone: a thing of this kind named as a whole first step -> its skill
+    bare_names: Mapping[str, str] = field(default_factory=dict)
     #: "open", "switched on" before a name -> the state asked for ("open", "on")
     state_words: Mapping[str, str] = field(default_factory=dict)
     #: a state -> the check that holds in it: "open" -> ("is_open", "target", True)
@@ -197,6 +199,7 @@ def _compile(data: Mapping[str, Any], where: Path) -> Grammar:
                for k, v in (data.get("words") or {}).items()},
         limits={str(k): int(v) for k, v in (data.get("limits") or {}).items()},
         grounding={str(k): float(v) for k, v in (data.get("grounding") or {}).items()},
+        bare_names={str(k): str(v) for k, v in (data.get("bare_names") or {}).items()},
         state_words={_yaml_words(k): _yaml_words(v)
                      for k, v in (data.get("state_words") or {}).items()},
         state_checks={_yaml_words(k): (str(v[0]), str(v[1]), bool(v[2]))

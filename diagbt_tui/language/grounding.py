@@ -196,6 +196,8 @@ class Grounder:
             bare or self._bare_reference(toks, clause))
         if elided:  # ellipsis: "open the bathroom door and the bedroom door"
             readings = self._ellipsis(clause, toks, refs)
+        elif not readings and refs.last_step is None and self._bare_reference(toks, clause):
+            readings = self._bare_name(clause, toks, refs)  # "kitchen": go there
         if not readings or all(_only_missing(r) for r in readings):
             similar = self._by_similarity(clause, toks, refs, negated, negation)
             if any(r.ok for r in similar) or not readings:
@@ -221,6 +223,27 @@ class Grounder:
             words = refs.last_step[1] if elided and refs.last_step is not None else clause.text
             refs.last_step, refs.last_args = (chosen[0].skill, words), chosen[0].args
         return chosen
+
+    def _bare_name(self, clause: Clause, toks: list[str], refs: References) -> list[Grounding]:
+        """A first step that only names one thing of a kind the grammar's
+        `bare_names` lists ("kitchen" alone: a room) is that kind's skill
+        (go_to): the name alone has no verb to compare by similarity ("kitchen" scored
+        0.73 with leave_room's "leave the kitchen"). [] for any other thing."""
+        mentions = self.index.mentions(toks, frozenset())
+        if len(mentions) != 1 or mentions[0].pronoun:
+            return []
+        kinds = {self.index.entities[i].kind for i in mentions[0].ids}
+        names = self.grammar.bare_names
+        wanted = {names[k] for k in kinds if k in names}
+        if len(kinds) != 1 or len(wanted) != 1:
+            return []
+        skill = next((s for s in self.skills if s.name in wanted), None)
+        if skill is None:
+            return []
+        kind = next(iter(kinds))
+        reading = self._fill(clause, toks, skill, frozenset(), f"a {kind} named alone",
+                             1.0, refs, False, "")
+        return [reading] if reading.ok or reading.problem is not None else []
 
     def _thing_state(self, clause: Clause, toks: list[str], refs: References, negated: bool,
                      negation: str) -> list[Grounding]:

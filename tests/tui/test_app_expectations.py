@@ -178,3 +178,4 @@ async def test_the_input_line_says_what_is_expected_during_a_lesson_and_a_questi
     assert learned == "What should I do?", learned
     assert which == "a number, or the name", which
     assert max(len(lesson), len(which)) <= 23  # fits the prompt at 120 columns
+
