@@ -210,11 +210,11 @@ def test_actually_and_a_place_corrects_the_running_plan(session: Session) -> Non
     assert session.run_until_idle() and session.facts()["robot_room"] == "living_room"
 
 
-def test_a_thing_alone_is_asked_what_to_do_with(session: Session) -> None:
-    """It said "I can't the bathroom: that needs a door or container"."""
-    (reply,) = session.say("the bathroom")
-    assert reply.text == ("What should I do with the bathroom? Say it again with what to do, "
-                          "like 'go to the bathroom'.")
+def test_a_room_alone_means_going_there(session: Session) -> None:
+    """It said "I can't the bathroom: that needs a door or container", then asked what
+    to do with it; a room named alone is now the grammar's `bare_names` skill."""
+    replies = session.say("the bathroom")
+    assert replies[-1].text == "I'll open the bathroom door and go to the bathroom."
 
 
 def test_words_with_no_step_are_not_understood_not_asked_what(session: Session) -> None:
