@@ -76,14 +76,17 @@ def export_onnx(model_dir: Path, target: Path) -> None:
         from transformers import AutoModel
     except ImportError as err:
         raise OnnxUnavailable(f"cannot build the ONNX encoder: {err}") from None
-    model = AutoModel.from_pretrained(str(model_dir))
-    model.eval()
+    try:  # a model that does not load, or a cache folder that cannot be written
+        model = AutoModel.from_pretrained(str(model_dir))
+        model.eval()
+        target.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp_name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.",
+                                        suffix=".tmp")
+        os.close(fd)
+    except Exception as err:
+        raise OnnxUnavailable(f"cannot build the ONNX encoder: {err}") from err
     sample = torch.ones((2, 8), dtype=torch.long)
     axes = {name: {0: "batch", 1: "tokens"} for name in (*_INPUTS, "hidden")}
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.",
-                                    suffix=".tmp")
-    os.close(fd)
     try:
         with torch.no_grad(), warnings.catch_warnings():
             warnings.simplefilter("ignore")  # torch.onnx's notes on its own operators
