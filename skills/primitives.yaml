@@ -14,6 +14,12 @@
 #   device(x)           x can be switched on and off
 #   at_dock             the robot is at the charging dock
 #   battery_ok          the battery is not empty
+#   vessel(x)           x holds liquids (a cup, the kettle, a bottle)
+#   has_liquid(x)       x holds a liquid now
+#   at_a(CATEGORY)      the robot is at a thing of that category of the world file
+#                       (tap, bin): at_a(tap) is "at a tap"
+#   plant(x) / cleanable(x)   x is a plant / a dish or surface that gets dirty
+#   water_in_hand       the robot holds a vessel of water
 skills:
   # --- actions -------------------------------------------------------------------
   - name: go_to
@@ -179,6 +185,70 @@ skills:
     preconditions: []
     # "look around the kitchen" goes there first
     scope: room
+  # --- household: liquids, heat, rubbish, plants, cleaning (world/chores.py) ---------
+  # A composite chore ("make tea") is taught from these, never built in.
+  - name: fill
+    kind: action
+    params: [{name: object, type: object}]
+    description: fill the held vessel with water at the tap
+    synonyms: [fill, fill up, refill, top up, fill with water, fill up with water,
+               put water in, get water in]
+    examples: [fill the kettle, fill the jug with water, refill my glass]
+    preconditions: ["holding(object)", "vessel(object)", "at_a(tap)"]
+  - name: pour
+    kind: action
+    params: [{name: object, type: object}, {name: target, type: object|furniture}]
+    description: pour what the held vessel holds into another vessel (or a plant)
+    synonyms: [pour, pour into, pour out into, pour it into, tip into, decant into,
+               serve into]
+    examples: [pour the kettle into the red mug, pour the juice into the cup]
+    preconditions: ["holding(object)", "has_liquid(object)", "near(target)"]
+  - name: empty
+    kind: action
+    params: [{name: object, type: object}]
+    description: pour what the held vessel holds down the sink
+    synonyms: [empty, empty out, pour out, tip out, drain, pour away, tip away]
+    examples: [empty the cup, pour out the jug, empty the kettle]
+    preconditions: ["holding(object)", "vessel(object)", "at_a(tap)"]
+  - name: boil
+    kind: action
+    params: [{name: object, type: object}]
+    description: boil the water in the kettle (it clicks off when it has boiled)
+    synonyms: [boil, bring to the boil, boil up, put on to boil, heat the water in,
+               boil the water in, boil some water in, boil water in]
+    examples: [boil the kettle, put the kettle on, boil some water in the kettle]
+    preconditions: ["has_liquid(object)", "near(object)"]
+  - name: throw_away
+    kind: action
+    params: [{name: object, type: object}]
+    description: put the held thing in the bin
+    synonyms: [throw away, throw out, bin, dispose of, get rid of, chuck out, toss out,
+               discard, trash, throw in the bin, put in the bin, put in the trash,
+               chuck away, toss away, throw it away]
+    examples: [throw away the newspaper, bin the can, get rid of the old newspaper]
+    preconditions: ["holding(object)", "at_a(bin)"]
+  - name: water
+    kind: action
+    params: [{name: target, type: furniture}]
+    description: water a plant from the held vessel of water
+    synonyms: [water, give water to, give some water to, sprinkle]
+    examples: [water the plant, water the flowers, give the plant some water]
+    preconditions: ["plant(target)", water_in_hand, "near(target)"]
+  - name: wipe
+    kind: action
+    params: [{name: target, type: furniture|object}]
+    description: wipe a surface or a dish clean
+    synonyms: [wipe, wipe down, wipe clean, clean, clean up, clean off, scrub, polish,
+               dust]
+    examples: [wipe the kitchen table, clean the counter, wipe down the coffee table]
+    preconditions: ["cleanable(target)", "near(target)"]
+  - name: wash
+    kind: action
+    params: [{name: object, type: object}]
+    description: wash the held dish at the sink
+    synonyms: [wash, wash up, rinse, rinse out, do the dishes, scrub clean, wash out]
+    examples: [wash the plate, rinse the cup, wash up the bowl]
+    preconditions: ["holding(object)", "cleanable(object)", "at_a(tap)"]
   # --- conditions ----------------------------------------------------------------
   - name: in_room
     kind: condition
@@ -259,3 +329,24 @@ skills:
                you encounter them, stuck]
     examples: [if something is in the way, when you encounter an obstacle, if you are blocked]
     preconditions: []
+  - name: is_full
+    kind: condition
+    params: [{name: object, type: object}]
+    description: whether a vessel holds a liquid
+    synonyms: [is full, has water in it, holds water, is filled, has something in it]
+    examples: [if the kettle is full, unless the jug has water in it]
+    preconditions: ["vessel(object)"]
+  - name: is_hot
+    kind: condition
+    params: [{name: object, type: object}]
+    description: whether a thing is hot
+    synonyms: [is hot, has boiled, is warm, is heated, is boiling]
+    examples: [if the kettle has boiled, when the pot is hot]
+    preconditions: []
+  - name: is_clean
+    kind: condition
+    params: [{name: target, type: furniture|object}]
+    description: whether a dish or a surface is clean
+    synonyms: [is clean, are clean, is washed, is spotless]
+    examples: [if the plate is clean, unless the table is clean]
+    preconditions: ["cleanable(target)"]

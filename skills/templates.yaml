@@ -20,6 +20,14 @@ leaves:
   charge: "charge my battery"
   avoid_obstacle: "avoid the obstacle"
   report_seen: "tell you what I see"
+  fill: "fill {object} with water"
+  pour: "pour {object} into {target}"
+  empty: "empty {object}"
+  boil: "boil {object}"
+  throw_away: "throw {object} away"
+  water: "water {target}"
+  wipe: "wipe {target}"
+  wash: "wash {object}"
 
 # Conditions: [as it holds, as it does not hold]
 conditions:
@@ -33,6 +41,9 @@ conditions:
   object_on: ["{object} is on {target}", "{object} is not on {target}"]
   battery_low: ["my battery is low", "my battery is not low"]
   obstacle_ahead: ["something is in my way", "nothing is in my way"]
+  is_full: ["{object} holds something", "{object} is empty"]
+  is_hot: ["{object} is hot", "{object} is not hot"]
+  is_clean: ["{target} is clean", "{target} is dirty"]
 
 defaults:
   action: "{words} {args}"

@@ -114,38 +114,59 @@ furniture:
   - id: stove
     name: stove
     aliases: [cooker, hob, oven, cooktop, range]
-    categories: [device]
+    categories: [device, heater]     # heats what is on it while it is on
     room: kitchen
     rect: [1.2, 9.3, 2.0, 9.9]
     front: south
     "on": false
   - id: sink
     name: sink
-    aliases: [kitchen sink, basin]
+    aliases: [kitchen sink, basin, tap, faucet, kitchen tap, water tap]
+    categories: [tap]                # fill, empty and wash happen here
     room: kitchen
     rect: [2.2, 9.3, 3.0, 9.9]
     front: south
   - id: counter
     name: counter
     aliases: [kitchen counter, countertop, worktop, bench]
+    categories: [surface]
     room: kitchen
     rect: [3.2, 9.3, 4.9, 9.9]
     front: south
   - id: kitchen_table
     name: kitchen table
     aliases: [table, dining table, kitchen desk]
+    categories: [surface]
+    dirty: true
     room: kitchen
     rect: [2.0, 7.6, 3.4, 8.4]
     front: east
   - id: microwave
     name: microwave
     aliases: [microwave oven, micro]
-    categories: [container, device]
+    categories: [container, device, heater]   # heats what is in it while it is on
     room: kitchen
     rect: [0.1, 7.0, 0.7, 7.8]
     front: east
     open: false
     "on": false
+  - id: pantry
+    name: pantry
+    aliases: [larder, kitchen pantry, food pantry, snack pantry]
+    categories: [container]
+    room: kitchen
+    rect: [0.1, 7.9, 0.55, 8.3]
+    front: east
+    open: false
+  - id: bin
+    name: bin
+    aliases: [rubbish bin, waste bin, dustbin, garbage bin, kitchen bin, wastebasket,
+              trash can, garbage can, bin bag]
+    categories: [container, bin]     # throw_away puts things in it; no lid
+    room: kitchen
+    rect: [3.6, 6.6, 4.1, 7.0]
+    front: north
+    open: true
   # living room
   - id: couch
     name: couch
@@ -156,6 +177,7 @@ furniture:
   - id: coffee_table
     name: coffee table
     aliases: [table, low table, living room table]
+    categories: [surface]
     room: living_room
     rect: [10.0, 7.5, 11.5, 8.1]
     front: west
@@ -179,6 +201,39 @@ furniture:
     room: living_room
     rect: [6.0, 6.6, 7.4, 7.2]
     front: north
+  - id: lamp
+    name: lamp
+    aliases: [light, floor lamp, reading lamp, standing lamp, living room light]
+    categories: [device]
+    room: living_room
+    rect: [12.4, 9.4, 12.8, 9.8]
+    front: south
+    "on": false
+  - id: console
+    name: game console
+    aliases: [console, games console, video game console, playstation, ps5, nintendo,
+              gaming console]
+    categories: [device]
+    room: living_room
+    rect: [13.5, 8.9, 13.9, 9.3]
+    front: west
+    "on": false
+  - id: drawer
+    name: drawer
+    aliases: [games drawer, tv drawer, media drawer]
+    categories: [container]
+    room: living_room
+    rect: [13.5, 6.7, 13.9, 7.2]
+    front: west
+    open: false
+  - id: plant
+    name: plant
+    aliases: [houseplant, potted plant, house plant, fern, flowers, the plant, plants]
+    categories: [plant]
+    watered: false
+    room: living_room
+    rect: [8.8, 9.4, 9.2, 9.9]
+    front: south
   # bedroom
   - id: bed
     name: bed
@@ -236,22 +291,33 @@ furniture:
     front: north
 
 objects:
+  # vessels hold a liquid (`holds: water`, none when not given); dishes are clean unless
+  # `dirty: true`; things are cold unless `hot: true`
   - id: red_mug
     name: red mug
     aliases: [mug, red cup, coffee mug, the red one]
+    categories: [graspable, vessel, dish]
     colour: red
     "on": counter
   - id: cup
     name: cup
     aliases: [teacup, glass, white cup, drinking cup]
+    categories: [graspable, vessel, dish]
     "on": counter
   - id: bowl
     name: bowl
     aliases: [dish, cereal bowl, soup bowl]
+    categories: [graspable, vessel, dish]
+    "on": counter
+  - id: kettle
+    name: kettle
+    aliases: [electric kettle, tea kettle, water kettle]
+    categories: [graspable, vessel, device, heater]   # boils the water in it, then clicks off
     "on": counter
   - id: blue_mug
     name: blue mug
     aliases: [mug, blue cup, the blue one, tea mug]
+    categories: [graspable, vessel, dish]
     colour: blue
     "on": kitchen_table
   - id: spoon
@@ -261,15 +327,78 @@ objects:
   - id: plate
     name: plate
     aliases: [dish, dinner plate, saucer]
+    categories: [graspable, dish]
+    dirty: true
+    "on": kitchen_table
+  - id: jug
+    name: jug
+    aliases: [water jug, pitcher, watering can]
+    categories: [graspable, vessel, watering]   # water(plant) fills and uses it
+    "on": kitchen_table
+  - id: banana
+    name: banana
+    aliases: [bananas, ripe banana]
+    categories: [graspable, food]
     "on": kitchen_table
   - id: pot
     name: pot
     aliases: [saucepan, pan, cooking pot]
+    categories: [graspable, vessel, dish]
     "on": stove
   - id: apple
     name: apple
     aliases: [fruit, red apple, green apple, snack]
+    categories: [graspable, food]
     "in": fridge
+  - id: water_bottle
+    name: bottle of water
+    aliases: [water bottle, water, bottle, bottled water, some water]
+    categories: [graspable, vessel]
+    holds: water
+    "in": fridge
+  - id: soda_can
+    name: can of soda
+    aliases: [soda can, soda, coke, cola, can of coke, fizzy drink, soft drink, can of cola]
+    categories: [graspable, vessel]
+    holds: soda
+    "in": fridge
+  - id: juice
+    name: orange juice
+    aliases: [juice, juice bottle, bottle of juice, oj]
+    categories: [graspable, vessel]
+    holds: juice
+    "in": fridge
+  - id: milk
+    name: milk
+    aliases: [milk bottle, bottle of milk, some milk]
+    categories: [graspable, vessel]
+    holds: milk
+    "in": fridge
+  - id: ice_cream
+    name: ice cream
+    aliases: [icecream, ice-cream, tub of ice cream, gelato, ice cream tub]
+    categories: [graspable, food]
+    "in": fridge
+  - id: chips
+    name: chips
+    aliases: [crisps, bag of chips, packet of crisps, potato chips, bag of crisps]
+    categories: [graspable, food]
+    "in": pantry
+  - id: noodles
+    name: instant noodles
+    aliases: [noodles, cup noodles, ramen, pot noodle, cup of noodles, noodle cup]
+    categories: [graspable, food]
+    "in": pantry
+  - id: popcorn
+    name: popcorn
+    aliases: [bag of popcorn, microwave popcorn, popcorn bag]
+    categories: [graspable, food]
+    "in": pantry
+  - id: syrup
+    name: syrup
+    aliases: [maple syrup, bottle of syrup, golden syrup]
+    categories: [graspable, food]
+    "in": pantry
   - id: book
     name: book
     aliases: [novel, my book, paperback, reading book]
@@ -278,6 +407,10 @@ objects:
     name: remote
     aliases: [remote control, tv remote, controller, clicker, zapper]
     "on": couch
+  - id: game
+    name: video game
+    aliases: [game, games, game disc, video games, computer game]
+    "in": drawer
   - id: pillow
     name: pillow
     aliases: [cushion, throw pillow]
@@ -286,6 +419,14 @@ objects:
     name: keys
     aliases: [key, my keys, house keys, keyring, car keys]
     "on": shoe_rack
+  - id: sponge
+    name: sponge
+    aliases: [dish sponge, scrubber, dishcloth, cloth, rag]
+    "on": sink
+  - id: newspaper
+    name: newspaper
+    aliases: [old newspaper, paper, the paper, magazine]
+    "on": nightstand
   - id: towel
     name: towel
     aliases: [bath towel, hand towel]

@@ -327,6 +327,100 @@ class SwitchOff(Switch):
     want, doing_word, done_word, state_word = False, "switching off", "switched off", "off"
 
 
+class Chore(Timed):
+    """A chore of `world/chores.py` on the arguments `params`: `can_<verb>` says why it
+    cannot, `<verb>` does it; `doing` and `did` are said with the arguments' names
+    ("filling the kettle", "filled the kettle")."""
+
+    verb = ""
+    params: tuple[str, ...] = ()
+    doing_words = ""
+    did_words = ""
+
+    def ids(self) -> list[str]:
+        return [self.entity(p) for p in self.params]
+
+    def words(self, template: str) -> str:
+        names = {p: self.world.name(i) for p, i in zip(self.params, self.ids(), strict=True)}
+        return template.format(**names)
+
+    def check(self) -> str | None:
+        refusal: str | None = getattr(self.world, f"can_{self.verb}")(*self.ids())
+        return refusal
+
+    def doing(self) -> str:
+        return self.words(self.doing_words)
+
+    def act(self) -> str:
+        getattr(self.world, self.verb)(*self.ids())
+        return self.words(self.did_words)
+
+
+class Fill(Chore):
+    seconds = 2.0
+    verb, params = "fill", ("object",)
+    doing_words, did_words = "filling {object} with water", "filled {object} with water"
+
+
+class Pour(Chore):
+    seconds = 1.5
+    verb, params = "pour", ("object", "target")
+    doing_words, did_words = "pouring {object} into {target}", "poured {object} into {target}"
+
+
+class Empty(Chore):
+    seconds = 1.0
+    verb, params = "empty", ("object",)
+    doing_words, did_words = "emptying {object} into the sink", "emptied {object}"
+
+
+class ThrowAway(Chore):
+    seconds = PLACE_SECONDS
+    verb, params = "throw_away", ("object",)
+    doing_words, did_words = "throwing {object} in the bin", "threw {object} away"
+
+
+class WaterPlant(Chore):
+    seconds = 2.0
+    verb, params = "water", ("target",)
+    doing_words, did_words = "watering {target}", "watered {target}"
+
+
+class Wipe(Chore):
+    seconds = 3.0
+    verb, params = "wipe", ("target",)
+    doing_words, did_words = "wiping {target}", "wiped {target} clean"
+
+
+class Wash(Chore):
+    seconds = 3.0
+    verb, params = "wash", ("object",)
+    doing_words, did_words = "washing {object}", "washed {object}"
+
+
+class Boil(WorldBehaviour):
+    """Switch a kettle on and wait until its water is hot (it then clicks off)."""
+
+    def initialise(self) -> None:
+        self._reason = None
+        try:
+            self._obj = self.entity("object")
+            if not self.world.state.hot.get(self._obj):
+                self.world.start_boil(self._obj)
+        except WorldError as err:
+            self._reason = str(err)
+
+    def update(self) -> Status:
+        if self._reason:
+            return self.fail(self._reason)
+        name = self.world.name(self._obj)
+        if self.world.state.hot.get(self._obj):
+            return self.done(Status.SUCCESS, f"{name} has boiled")
+        if not self.world.state.devices.get(self._obj):
+            return self.fail(f"{name} was switched off before it boiled")
+        return self.done(Status.RUNNING, f"boiling {name}")
+
+
 class Say(Timed):
     """Say a text; takes about a second (longer texts a little longer)."""
 
@@ -545,6 +639,25 @@ def _object_on(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
     return ok, f"{w.name(obj)} is {'' if ok else 'not '}on {w.name(target)}"
 
 
+def _is_full(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    held = w.contents(a["object"])
+    name = w.name(a["object"])
+    return held is not None, f"{name} holds {held}" if held else f"{name} is empty"
+
+
+def _is_hot(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    ok = w.state.hot.get(a["object"], False)
+    return ok, f"{w.name(a['object'])} is {'hot' if ok else 'cold'}"
+
+
+def _is_clean(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
+    target = a["target"]
+    if target not in w.state.dirty:
+        return False, f"{w.name(target)} is neither clean nor dirty"
+    ok = not w.state.dirty[target]
+    return ok, f"{w.name(target)} is {'clean' if ok else 'dirty'}"
+
+
 def _battery_low(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
     from diagbt_tui.world.world import BATTERY_LOW
 
@@ -584,6 +697,14 @@ ACTIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {
     "wait": (Wait, ("seconds",)),
     "charge": (Charge, ()),
     "avoid_obstacle": (AvoidObstacle, ()),
+    "fill": (Fill, ("object",)),
+    "pour": (Pour, ("object", "target")),
+    "empty": (Empty, ("object",)),
+    "boil": (Boil, ("object",)),
+    "throw_away": (ThrowAway, ("object",)),
+    "water": (WaterPlant, ("target",)),
+    "wipe": (Wipe, ("target",)),
+    "wash": (Wash, ("object",)),
 }
 
 CONDITIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {
@@ -596,6 +717,9 @@ CONDITIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {
     "is_on": (_condition(_is_on, ("target",)), ("target",)),
     "object_on": (_condition(_object_on, ("object", "target")), ("object", "target")),
     "battery_low": (_condition(_battery_low, ()), ()),
+    "is_full": (_condition(_is_full, ("object",)), ("object",)),
+    "is_hot": (_condition(_is_hot, ("object",)), ("object",)),
+    "is_clean": (_condition(_is_clean, ("target",)), ("target",)),
     "obstacle_ahead": (_condition(_obstacle_ahead, ()), ()),
 }
 

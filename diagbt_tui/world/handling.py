@@ -125,6 +125,8 @@ class Handling(WorldMembers):
     def can_switch(self, target: str, want_on: bool) -> str | None:
         if target not in self.state.devices:
             return f"{self.name(target)} is not something I can switch {'on' if want_on else 'off'}"
+        if want_on and target in self.state.contents and self.state.contents[target] is None:
+            return f"{self.name(target)} is empty"  # a kettle boils water, not air
         return self._already_or_far(target, self.state.devices[target] == want_on,
                                     "on" if want_on else "off")
 

@@ -119,6 +119,8 @@ class Furniture:
     front: str
     open: bool | None = None  # containers: open or closed
     on: bool | None = None  # devices: on or off
+    dirty: bool = False  # surfaces: wiped clean or not
+    watered: bool | None = None  # plants: watered or dry
 
     @property
     def approach(self) -> Point:
@@ -148,6 +150,9 @@ class Thing:
     inside: bool = False  # in (a container) rather than on
     known: bool = True
     colour: str | None = None
+    holds: str | None = None  # vessels: the liquid in it ("water"), None when empty
+    dirty: bool = False
+    hot: bool = False
 
 
 @dataclass(frozen=True)
@@ -515,6 +520,8 @@ def _furniture(r: _Reader, d: Mapping[str, Any], rooms: set[str]) -> Furniture:
         front,
         open=r.flag(d, "open", what, False) if is_container else None,
         on=r.flag(d, "on", what, False) if is_device else None,
+        dirty=r.flag(d, "dirty", what, False),
+        watered=r.flag(d, "watered", what, False) if "plant" in categories else None,
     )
 
 
@@ -559,17 +566,24 @@ def _object(
             raise r.fail(d, f"{what}: unknown room {room!r}")
         px, py = r.numbers(d, "pos", what, 2)
         pos = (px, py)
+    categories = r.words(d, "categories", what) or ("graspable",)
+    holds = d.get("holds")
+    if holds is not None and (not isinstance(holds, str) or "vessel" not in categories):
+        raise r.fail(d, f"{what}: 'holds' names a liquid, and only a vessel holds one")
     return Thing(
         oid,
         str(d.get("name") or oid.replace("_", " ")),
         r.words(d, "aliases", what),
-        r.words(d, "categories", what) or ("graspable",),
+        categories,
         room,
         pos,
         on=None if host_id is None else str(host_id),
         inside=inside,
         known=r.flag(d, "known", what, True),
         colour=str(d["colour"]) if d.get("colour") else None,
+        holds=holds.strip() if holds else None,
+        dirty=r.flag(d, "dirty", what, False),
+        hot=r.flag(d, "hot", what, False),
     )
 
 

@@ -26,6 +26,10 @@ def evaluate(world: World, name: str, target: str | None) -> tuple[bool, str]:
         return held is None, "" if held is None else f"I am holding {world.name(held)}"
     if name == "battery_ok":
         return world.battery > 0, "" if world.battery > 0 else "my battery is empty"
+    if name == "water_in_hand":
+        held = world.holding
+        ok = held is not None and world.contents(held) == "water"
+        return ok, "" if ok else "I am not holding any water"
     if name == "at_dock":
         return world.at_dock(), "" if world.at_dock() else "I am not at the charging dock"
     t = need()
@@ -54,4 +58,25 @@ def evaluate(world: World, name: str, target: str | None) -> tuple[bool, str]:
     if name == "device":
         ok = t in world.state.devices
         return ok, "" if ok else f"{world.name(t)} does not switch on or off"
+    if name == "vessel":
+        ok = "vessel" in world.categories(t)
+        return ok, "" if ok else f"{world.name(t)} does not hold liquids"
+    if name == "has_liquid":
+        ok = world.contents(t) is not None
+        return ok, "" if ok else f"{world.name(t)} is empty"
+    if name == "plant":
+        ok = "plant" in world.categories(t)
+        return ok, "" if ok else f"{world.name(t)} is not a plant"
+    if name == "cleanable":
+        ok = t in world.state.dirty
+        return ok, "" if ok else f"{world.name(t)} is not something I can clean"
     raise WorldError(f"unknown precondition {name!r}")
+
+
+def evaluate_category(world: World, name: str, category: str) -> tuple[bool, str]:
+    """A precondition on the world's things of a category: `at_a(tap)`."""
+    if name != "at_a":
+        raise WorldError(f"unknown precondition {name!r}")
+    places = world.with_category(category)
+    ok = any(world.near(p) for p in places)
+    return ok, "" if ok else f"I am not at a {category}"

@@ -44,16 +44,31 @@ class State:
     visible: frozenset[str] = frozenset()
     said: list[str] = field(default_factory=list)
     blocked_by: str | None = None
+    contents: dict[str, str | None] = field(default_factory=dict)  # vessel -> liquid or None
+    hot: dict[str, bool] = field(default_factory=dict)  # object -> hot (else cold)
+    dirty: dict[str, bool] = field(default_factory=dict)  # dish or surface -> dirty
+    watered: dict[str, bool] = field(default_factory=dict)  # plant -> watered
+    warming: dict[str, float] = field(default_factory=dict)  # object -> seconds heated so far
 
 
 def _initial_state(layout: Layout) -> State:
     return State(
         doors={d.id: d.open for d in layout.doors},
         containers={f.id: bool(f.open) for f in layout.furniture if "container" in f.categories},
-        devices={f.id: bool(f.on) for f in layout.furniture if "device" in f.categories},
+        devices={**{f.id: bool(f.on) for f in layout.furniture if "device" in f.categories},
+                 **{o.id: False for o in layout.objects if "device" in o.categories}},
         location={o.id: o.on if o.on is not None else o.room for o in layout.objects},
         inside={o.id: o.inside for o in layout.objects},
         positions={o.id: o.pos for o in layout.objects},
         known={o.id: o.known for o in layout.objects},
         battery=layout.robot.battery,
+        contents={o.id: o.holds for o in layout.objects if "vessel" in o.categories},
+        hot={o.id: o.hot for o in layout.objects},
+        dirty={**{o.id: o.dirty for o in layout.objects if _cleanable(o.categories)},
+               **{f.id: f.dirty for f in layout.furniture if "surface" in f.categories}},
+        watered={f.id: bool(f.watered) for f in layout.furniture if "plant" in f.categories},
     )
+
+
+def _cleanable(categories: tuple[str, ...]) -> bool:
+    return "dish" in categories

@@ -24,6 +24,7 @@ from typing import Any
 from diagbt_tui.errors import WorldError
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.world import physics
+from diagbt_tui.world.chores import Chores
 from diagbt_tui.world.driving import DRAIN_PER_METRE, Driving
 from diagbt_tui.world.handling import REACH, Handling
 from diagbt_tui.world.layout import Layout, Point, Thing, entities, load_layout
@@ -31,7 +32,7 @@ from diagbt_tui.world.layout import Layout, Point, Thing, entities, load_layout
 __all__ = ["World", "WorldView", "RobotView", "Motion", "State"]
 from diagbt_tui.world.navigation import Navigator
 from diagbt_tui.world.physics import DT, SUBSTEPS, Bodies
-from diagbt_tui.world.preconditions import evaluate
+from diagbt_tui.world.preconditions import evaluate, evaluate_category
 from diagbt_tui.world.state import Motion, State, _initial_state
 from diagbt_tui.world.view import RobotView, WorldView, snapshot
 
@@ -45,7 +46,7 @@ PERCEIVE_EVERY = 0.1
 USER_WORDS = ("user", "me", "to me", "you")
 
 
-class World(Driving, Handling):
+class World(Driving, Handling, Chores):
     """The apartment, the robot in it, and what the robot knows."""
 
     def __init__(self, layout: Layout, seed: int = 0) -> None:
@@ -121,6 +122,7 @@ class World(Driving, Handling):
         if self.time >= self._next_perceive:
             self._next_perceive = self.time + PERCEIVE_EVERY
             self._perceive()
+            self.warm(PERCEIVE_EVERY)
 
     # --- the robot --------------------------------------------------------------
     @property
@@ -371,6 +373,8 @@ class World(Driving, Handling):
         name, _, rest = expression.partition("(")
         name = name.strip()
         param = rest.rstrip(")").strip()
+        if name == "at_a":
+            return evaluate_category(self, name, param)
         value = args.get(param) if param else None
         try:
             target = self.resolve(str(value)) if value is not None else None
@@ -392,6 +396,10 @@ class World(Driving, Handling):
             "devices": {d: "on" if v else "off" for d, v in s.devices.items()},
             "containers": {c: "open" if v else "closed" for c, v in s.containers.items()},
             "known": dict(s.known),
+            "contents": {v: liquid or "empty" for v, liquid in s.contents.items()},
+            "temperature": {o: self.temperature(o) for o in s.hot},
+            "clean": {t: "dirty" if v else "clean" for t, v in s.dirty.items()},
+            "plants": {p: "watered" if v else "dry" for p, v in s.watered.items()},
         }
 
     def spoken(self) -> list[str]:
