@@ -20,6 +20,12 @@
 #                       (tap, bin): at_a(tap) is "at a tap"
 #   plant(x) / cleanable(x)   x is a plant / a dish or surface that gets dirty
 #   water_in_hand       the robot holds a vessel of water
+#
+# `means:` says what a primitive needs and what it changes, in words the dialogue reads
+# (its repairs, answers and speech name no primitive): the format is documented in
+# diagbt_tui/memory/semantics.py and docs/architecture.md ("Primitive semantics").
+# A value names a parameter, or `{role: CATEGORY}`: the world's thing with that category
+# (`categories: [dock]` in the world file), never an id.
 skills:
   # --- actions -------------------------------------------------------------------
   - name: go_to
@@ -37,6 +43,7 @@ skills:
     # the robot cannot carry a person: "take me to the kitchen" is going there
     patterns: ['^(?:take|lead|guide|walk|show|escort) (?:me|us)(?: the way)? (?:to|into|over to)\b']
     preconditions: ["known(target)", "reachable(target)", battery_ok]
+    means: {needs: {found: target}, at: target}
   - name: leave_room
     kind: action
     params: [{name: room, type: room}]
@@ -48,6 +55,7 @@ skills:
     patterns: ['^(?:leave|exit)(?= (?:the |this |that |my |your |our )?(?!(?:it|them|that|this|everything|all)$)[a-z]+(?: [a-z]+){0,2}$)(?!.* (?:on|off|open|opened|closed|shut|here|there|alone|behind|down|up|out|away|outside|inside|running|switched on|switched off)$)(?!.* (?:on|in|at|by|with|for|to|into|onto|near|next|under|beside|from|and|or|then)\b)']
     examples: [leave the kitchen, get out of the bedroom, leave the room]
     preconditions: [battery_ok]
+    means: {leaves: room}
   - name: pick
     kind: action
     params: [{name: object, type: object}]
@@ -56,6 +64,7 @@ skills:
                pick it up, take hold of, snatch]
     examples: [pick up the red mug, grab the keys, take the book, get the apple]
     preconditions: [gripper_empty, "visible(object)", "near(object)"]
+    means: {needs: {free_hand: true, found: object, near: object}, holds: object}
   - name: place
     kind: action
     # a thing is put on furniture, in a room or on another thing; never "on you" (that
@@ -74,6 +83,7 @@ skills:
     patterns: ['^take(?! (?:me|us)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))',
                '^move(?! (?:to|into|onto|over|towards|back|forward|away|on|along)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))']
     preconditions: ["holding(object)", "near(target)"]
+    means: {needs: {holding: object, near: target}, puts: {object: target}}
   - name: give
     kind: action
     params: [{name: object, type: object}]
@@ -90,6 +100,7 @@ skills:
                '^(?:get|fetch|grab|bring)(?= (?:(?! (?:to|into|onto) ).)+ for (?:me|us)$)',
                '^(?:i want|i need|i would like|i would love|can i have|could i have|may i have|can i get|could i get|may i get|can i please have|could i please have|may i please have)\b(?! (?:you|to)\b)']
     preconditions: ["holding(object)", "near(user)"]
+    means: {needs: {holding: object, near: {role: user}}, puts: {object: {role: user}}}
   - name: open
     kind: action
     params: [{name: target, type: door|container}]
@@ -97,6 +108,7 @@ skills:
     synonyms: [open, open up, unlock, pull open, swing open]
     examples: [open the fridge, open the bedroom door, open the wardrobe]
     preconditions: ["openable(target)", "near(target)"]  # one open already: done at once
+    means: {needs: {near: target}, sets: {target: open}}
   - name: close
     kind: action
     params: [{name: target, type: door|container}]
@@ -104,6 +116,7 @@ skills:
     synonyms: [close, shut, close up, push shut, slam]
     examples: [close the fridge, shut the bathroom door, close the microwave]
     preconditions: ["openable(target)", "near(target)"]  # one closed already: done at once
+    means: {needs: {near: target}, sets: {target: closed}}
   - name: switch_on
     kind: action
     params: [{name: target, type: device}]
@@ -112,6 +125,7 @@ skills:
                light, enable]
     examples: [turn on the tv, switch on the stove, start the microwave]
     preconditions: ["device(target)", "near(target)"]
+    means: {needs: {near: target, category: {target: device}}, sets: {target: "on"}}
   - name: switch_off
     kind: action
     params: [{name: target, type: device}]
@@ -120,6 +134,7 @@ skills:
                kill, disable]
     examples: [turn off the tv, switch off the stove, shut off the microwave]
     preconditions: ["device(target)", "near(target)"]
+    means: {needs: {near: target, category: {target: device}}, sets: {target: "off"}}
   - name: look_for
     kind: action
     params: [{name: object, type: object}]
@@ -134,6 +149,7 @@ skills:
     examples: [look for the phone, look around the room for the remote,
                look for my keys here]
     preconditions: []
+    means: {sees: object}
     scope: room
   - name: say
     kind: action
@@ -159,6 +175,7 @@ skills:
                plug in, dock]
     examples: [charge your battery, go and recharge, charge up at the dock]
     preconditions: [at_dock]
+    means: {needs: {near: {role: dock}}}
   - name: avoid_obstacle
     kind: action
     params: []
@@ -183,6 +200,7 @@ skills:
     examples: [go to the kitchen and tell me what you see, look around the kitchen,
                have a look in the bedroom]
     preconditions: []
+    means: {looks: true}
     # "look around the kitchen" goes there first
     scope: room
   # --- household: liquids, heat, rubbish, plants, cleaning (world/chores.py) ---------
@@ -258,6 +276,7 @@ skills:
                when in, is in the room]
     examples: [if you are in the kitchen, when you are in the bedroom]
     preconditions: []
+    means: {checks: {in_room: room}}
   - name: near
     kind: condition
     params: [{name: target, type: place}]
@@ -266,6 +285,7 @@ skills:
                in front of]
     examples: [if you are near the fridge, when you are next to me, if you are at the couch]
     preconditions: []
+    means: {checks: {at: target}}
   - name: holding
     kind: condition
     params: [{name: object, type: object}]
@@ -274,6 +294,7 @@ skills:
                in your gripper]
     examples: [if you are holding the cup, when you have the keys]
     preconditions: []
+    means: {checks: {holds: object}}
   - name: is_visible
     kind: condition
     params: [{name: object, type: object}]
@@ -281,6 +302,7 @@ skills:
     synonyms: [see, can see, visible, is visible, in sight, spot, you see, you can see]
     examples: [if you can see the phone, when the remote is in sight]
     preconditions: []
+    means: {checks: {sees: object}}
   - name: knows_location
     kind: condition
     params: [{name: object, type: object}]
@@ -289,6 +311,7 @@ skills:
                remember where, you know the location of]
     examples: [if you know where the phone is, unless you know where the keys are]
     preconditions: []
+    means: {checks: {knows: object}}
   - name: is_open
     kind: condition
     params: [{name: target, type: door|container}]
@@ -296,6 +319,7 @@ skills:
     synonyms: [is open, are open, open, the X is open, opened, is not closed, left open]
     examples: [if the fridge is open, when the bedroom door is open]
     preconditions: ["openable(target)"]
+    means: {checks: {state: {target: open}}}
   - name: is_on
     kind: condition
     params: [{name: target, type: device}]
@@ -304,6 +328,7 @@ skills:
                be on]
     examples: [if the tv is on, when the stove is on]
     preconditions: ["device(target)"]
+    means: {checks: {state: {target: "on"}}}
   - name: object_on
     kind: condition
     params: [{name: object, type: object}, {name: target, type: place}]
@@ -312,6 +337,7 @@ skills:
                are on, lie on, are in, sit on, are inside, are at, are lying on, be on, be in]
     examples: [if the book is on the shelf, when the apple is in the fridge]
     preconditions: []
+    means: {checks: {lies: {object: target}}}
   - name: battery_low
     kind: condition
     params: []
@@ -320,6 +346,7 @@ skills:
                need charging, low on power, battery is weak]
     examples: [if your battery is low, when the battery runs low]
     preconditions: []
+    means: {checks: {battery: low}}
   - name: obstacle_ahead
     kind: condition
     params: []
@@ -350,3 +377,4 @@ skills:
     synonyms: [is clean, are clean, is washed, is spotless]
     examples: [if the plate is clean, unless the table is clean]
     preconditions: ["cleanable(target)"]
+    means: {checks: {blocked: true}}
