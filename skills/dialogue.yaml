@@ -100,6 +100,7 @@ phrases:
   # the plan's own earlier step will have it in the gripper ("get the keys and the remote")
   holding_other_then: "I can hold one thing at a time, and I'll be holding {held} by then. Shall I put {held:it} down first?"
   unknown_place: "I don't know where {thing} is. Shall I look for {thing:it}?"
+  empty_vessel: "I see {thing} is empty: shall I fill {thing:it} first?"
   yes_no: "Please say yes or no (or 'never mind')."
   # the skills taught, and forgetting one ({skill}: its description, "tidy up an object")
   skills_taught: "You taught me to {skills}. Say 'forget how to ...' and I'll forget one."
@@ -358,6 +359,17 @@ steps:
   charge: "charge my battery"
   avoid_obstacle: "get round the obstacle"
   report_seen: "tell you what I see"
+  fill: "fill {object} with water"
+  pour: "pour {object} into {target}"
+  empty: "empty {object}"
+  boil: "boil {object}"
+  throw_away: "throw away {object}"
+  water: "water {target}"
+  wipe: "wipe {target}"
+  wash: "wash {object}"
+  is_full: "check {object} holds something"
+  is_hot: "check {object} is hot"
+  is_clean: "check {target} is clean"
   in_room: "check I'm in {room}"
   near: "check I'm at {target}"
   holding: "check I'm holding {object}"
@@ -397,6 +409,9 @@ states:
   object_on_into: ["{object} is in {target}", "{object} is not in {target}"]
   battery_low: ["my battery is low", "my battery is not low"]
   obstacle_ahead: ["something is in my way", "nothing is in my way"]
+  is_full: ["{object} holds something", "{object} is empty"]
+  is_hot: ["{object} is hot", "{object} is not hot"]
+  is_clean: ["{target} is clean", "{target} is dirty"]
 
 # Verbs the robot must be taught before it acts on them, even when a primitive's texts
 # are near them in meaning (e.g. [find]). None today: "find" is no longer a synonym of

@@ -213,6 +213,7 @@ skills:
                put water in, get water in]
     examples: [fill the kettle, fill the jug with water, refill my glass]
     preconditions: ["holding(object)", "vessel(object)", "at_a(tap)"]
+    means: {needs: {holding: object, near: {role: tap}, category: {object: vessel}}, sets: {object: water}}
   - name: pour
     kind: action
     params: [{name: object, type: object}, {name: target, type: object|furniture}]
@@ -221,6 +222,7 @@ skills:
                serve into]
     examples: [pour the kettle into the red mug, pour the juice into the cup]
     preconditions: ["holding(object)", "has_liquid(object)", "near(target)"]
+    means: {needs: {holding: object, near: target, category: {object: vessel}}}
   - name: empty
     kind: action
     params: [{name: object, type: object}]
@@ -228,6 +230,7 @@ skills:
     synonyms: [empty, empty out, pour out, tip out, drain, pour away, tip away]
     examples: [empty the cup, pour out the jug, empty the kettle]
     preconditions: ["holding(object)", "vessel(object)", "at_a(tap)"]
+    means: {needs: {holding: object, near: {role: tap}, category: {object: vessel}}, sets: {object: empty}}
   - name: boil
     kind: action
     params: [{name: object, type: object}]
@@ -236,6 +239,7 @@ skills:
                boil the water in, boil some water in, boil water in]
     examples: [boil the kettle, put the kettle on, boil some water in the kettle]
     preconditions: ["has_liquid(object)", "near(object)"]
+    means: {needs: {near: object, category: {object: heater}}, sets: {object: hot}}
   - name: throw_away
     kind: action
     params: [{name: object, type: object}]
@@ -245,6 +249,7 @@ skills:
                chuck away, toss away, throw it away]
     examples: [throw away the newspaper, bin the can, get rid of the old newspaper]
     preconditions: ["holding(object)", "at_a(bin)"]
+    means: {needs: {holding: object, near: {role: bin}}, puts: {object: {role: bin}}}
   - name: water
     kind: action
     params: [{name: target, type: furniture}]
@@ -252,6 +257,7 @@ skills:
     synonyms: [water, give water to, give some water to, sprinkle]
     examples: [water the plant, water the flowers, give the plant some water]
     preconditions: ["plant(target)", water_in_hand, "near(target)"]
+    means: {needs: {near: target, category: {target: plant}}, sets: {target: watered}}
   - name: wipe
     kind: action
     params: [{name: target, type: furniture|object}]
@@ -260,6 +266,7 @@ skills:
                dust]
     examples: [wipe the kitchen table, clean the counter, wipe down the coffee table]
     preconditions: ["cleanable(target)", "near(target)"]
+    means: {needs: {near: target}, sets: {target: clean}}
   - name: wash
     kind: action
     params: [{name: object, type: object}]
@@ -267,6 +274,7 @@ skills:
     synonyms: [wash, wash up, rinse, rinse out, do the dishes, scrub clean, wash out]
     examples: [wash the plate, rinse the cup, wash up the bowl]
     preconditions: ["holding(object)", "cleanable(object)", "at_a(tap)"]
+    means: {needs: {holding: object, near: {role: tap}}, sets: {object: clean}}
   # --- conditions ----------------------------------------------------------------
   - name: in_room
     kind: condition
@@ -356,6 +364,7 @@ skills:
                you encounter them, stuck]
     examples: [if something is in the way, when you encounter an obstacle, if you are blocked]
     preconditions: []
+    means: {checks: {blocked: true}}
   - name: is_full
     kind: condition
     params: [{name: object, type: object}]
@@ -363,6 +372,7 @@ skills:
     synonyms: [is full, has water in it, holds water, is filled, has something in it]
     examples: [if the kettle is full, unless the jug has water in it]
     preconditions: ["vessel(object)"]
+    means: {checks: {state: {object: full}}}
   - name: is_hot
     kind: condition
     params: [{name: object, type: object}]
@@ -370,6 +380,7 @@ skills:
     synonyms: [is hot, has boiled, is warm, is heated, is boiling]
     examples: [if the kettle has boiled, when the pot is hot]
     preconditions: []
+    means: {checks: {state: {object: hot}}}
   - name: is_clean
     kind: condition
     params: [{name: target, type: furniture|object}]
@@ -377,4 +388,4 @@ skills:
     synonyms: [is clean, are clean, is washed, is spotless]
     examples: [if the plate is clean, unless the table is clean]
     preconditions: ["cleanable(target)"]
-    means: {checks: {blocked: true}}
+    means: {checks: {state: {target: clean}}}

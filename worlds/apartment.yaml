@@ -426,7 +426,7 @@ objects:
   - id: newspaper
     name: newspaper
     aliases: [old newspaper, paper, the paper, magazine]
-    "on": nightstand
+    "on": shoe_rack
   - id: towel
     name: towel
     aliases: [bath towel, hand towel]

@@ -224,9 +224,13 @@ class PendingAnswers:
             if new is None:
                 return said
             return said + self._plan(new, pending.request, answered)
+        fill = (self.disambiguator.fill_step(conflict.subject)
+                if conflict.kind == "empty_vessel" else None)
         if conflict.kind == "holding_other":
             spot = self._spot_at(tree, conflict.node_id)
             before = [action("place", object=conflict.held, target=spot)]
+        elif fill is not None:
+            before = [fill]
         else:
             before = [self.disambiguator.search_plan(
                 conflict.subject, self._rooms_in_order(said_in=pending.request))]

@@ -200,6 +200,8 @@ class AskingTheUser:
             now = self.facts().get("holding") == conflict.held  # or a step before picks it
             text = self.phrases.say("holding_other" if now else "holding_other_then",
                                     held=self.speaker.the(conflict.held))
+        elif conflict.kind == "empty_vessel":
+            text = self.phrases.say("empty_vessel", thing=thing)
         else:
             text = self.phrases.say("unknown_place", thing=thing)
         return [yes_no(text)]

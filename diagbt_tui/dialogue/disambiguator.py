@@ -69,6 +69,7 @@ class _State:
     seen: set[str]
     at: str | None = None  # where the plan has brought the robot so far
     changed: set[str] = field(default_factory=set)  # opened, closed or switched by the plan
+    liquid: dict[str, bool] = field(default_factory=dict)  # vessel -> holds a liquid, by then
 
 
 #: `_State.at` after branches that end in different places: every later step goes there.
@@ -77,7 +78,7 @@ UNKNOWN_PLACE = "?"
 
 def _copy(state: _State) -> _State:
     return _State(state.holding, set(state.opened), set(state.seen), state.at,
-                  set(state.changed))
+                  set(state.changed), dict(state.liquid))
 
 
 def _restore(state: _State, saved: _State) -> None:
@@ -316,6 +317,10 @@ class Disambiguator:
             before += self._way_out(str(args.get("room", "")), state)
         elif name in REPORTS and state.at:
             before += self._open_to_put_in(state.at, state)
+        else:
+            before += self._by_meaning(node, node_id, state)
+        if name in NEEDS_NEAR:
+            self._need_liquid(str(args.get("target", "")), node_id, state, heats=True)
         if before:
             self._repairs += 1
         return [*before, node]
@@ -389,6 +394,93 @@ class Disambiguator:
                 state.opened.add(str(values.get("target", "")))
             elif leaf.name in LEAVES:
                 state.at = UNKNOWN_PLACE
+
+    # --- steps known by their declaration (skills/primitives.yaml `means:`) -------------
+    def _by_meaning(self, node: Node, node_id: str, state: _State) -> list[Node]:
+        """The repairs a primitive's declaration asks for: what it needs held is fetched,
+        the place it needs (a parameter, or the world's thing of a role: the tap) is
+        driven to; a vessel it pours or boils must hold a liquid by then (else asked:
+        "the kettle is empty: shall I fill it first?"), and water it needs in hand is
+        fetched and filled at the tap (`water_in_hand`)."""
+        skill = next((s for s in self._skills() if s.name == node.name), None)
+        if skill is None or skill.kind == "skill":
+            return []
+        means, args = skill.means, node.arg_map
+        steps: list[Node] = []
+        if "water_in_hand" in skill.preconditions and not self._liquid(state.holding, state):
+            steps += self._fetch_water(node_id, state)
+        if means.holding:
+            obj = str(args.get(means.holding, ""))
+            if obj and state.holding != obj:
+                steps += self._fetch(obj, node_id, state)
+        for pre in skill.preconditions:
+            if pre.startswith("has_liquid("):
+                self._need_liquid(str(args.get(pre[11:-1], "")), node_id, state)
+        if means.near is not None:
+            target = (str(args.get(means.near.param, "")) if means.near.param
+                      else self._role(means.near.role))
+            if target != state.holding:
+                steps += self._approach(target, state)
+        for param, value in means.sets.items():
+            thing = str(args.get(param, ""))
+            state.changed.add(thing)
+            if value in ("water", "empty"):
+                state.liquid[thing] = value == "water"
+        if means.puts is not None:
+            state.holding = None
+        elif means.holding and any(p.startswith("has_liquid(") for p in skill.preconditions):
+            # pouring: the liquid goes from the held vessel into the place it needs
+            state.liquid[str(args.get(means.near.param, "")) if means.near else ""] = True
+            state.liquid[str(state.holding)] = False
+        if "water_in_hand" in skill.preconditions and state.holding:
+            state.liquid[state.holding] = False
+        return steps
+
+    def _role(self, role: str) -> str:
+        """The world's thing of a category (the first in file order), "" if none."""
+        return next((e.id for e in self.entities.values() if role in e.categories), "")
+
+    def _liquid(self, vessel: str | None, state: _State) -> bool:
+        """Whether `vessel` holds a liquid when the plan gets there."""
+        if not vessel:
+            return False
+        if vessel in state.liquid:
+            return state.liquid[vessel]
+        return (self._facts_now.get("contents") or {}).get(vessel, "empty") != "empty"
+
+    def _need_liquid(self, vessel: str, node_id: str, state: _State, heats: bool = False) -> None:
+        """A vessel poured or boiled (or a vessel that heats, switched on) holds a liquid by
+        then, or the user is asked whether to fill it first."""
+        entity = self.entities.get(vessel)
+        if entity is None or "vessel" not in entity.categories:
+            return
+        if heats and "heater" not in entity.categories:
+            return
+        if self._liquid(vessel, state) or self._repair_only:
+            return
+        if ("empty_vessel", vessel) not in self._answered:
+            raise _Stop(Conflict("empty_vessel", node_id, vessel))
+
+    def _fetch_water(self, node_id: str, state: _State) -> list[Node]:
+        """Water in hand: the held vessel of water, else the world's watering vessel
+        (`categories: [watering]`) fetched and filled at the tap."""
+        vessel, tap = self._role("watering"), self._role("tap")
+        if not vessel or not tap:
+            return []
+        steps = [] if state.holding == vessel else self._fetch(vessel, node_id, state)
+        if self._liquid(vessel, state):
+            return steps
+        steps += self._approach(tap, state)
+        state.liquid[vessel] = True
+        fill = self.fill_step(vessel)
+        return [*steps, fill] if fill is not None else steps
+
+    def fill_step(self, vessel: str) -> Node | None:
+        """The step that fills `vessel` with water (the primitive that sets what it holds
+        to water), None when no primitive declares one."""
+        fill = next((s for s in self._skills() if s.kind != "skill"
+                     and s.means.holding and s.means.sets.get(s.means.holding) == "water"), None)
+        return None if fill is None else action(fill.name, **{fill.means.holding: vessel})
 
     # --- the checks themselves ---------------------------------------------------------
     def _reach(self, thing: str, node_id: str) -> None:

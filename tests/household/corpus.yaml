@@ -207,7 +207,7 @@
 - {say: "toss the paper in the trash", kind: tree, state: {objects.newspaper: bin}}
 - {say: "drink's finished, throw away the soda can", kind: tree, state: {objects.soda_can: bin}}
 - {say: "throw away the apple", kind: tree, state: {objects.apple: bin}}
-- {say: "go to the bedroom, pick up the newspaper and throw it away", kind: tree, state: {objects.newspaper: bin}}
+- {say: "go to the hallway, pick up the newspaper and throw it away", kind: tree, state: {objects.newspaper: bin}}
 - {say: "throw the newspaper away please", kind: tree, state: {objects.newspaper: bin}}
 - {say: "take the newspaper to the bin", kind: tree, state: {objects.newspaper: bin}}
 - {say: "throw the couch away", kind: info, contains: "couch"}
@@ -415,7 +415,7 @@
 - {say: "get the milk from the fridge and put it on the counter", kind: tree, state: {objects.milk: counter}}
 - {say: "bring the orange juice and the cup to the kitchen table", kind: tree, state: {objects.juice: kitchen_table, objects.cup: kitchen_table}}
 - {say: "take the plate to the sink and wash it", kind: tree, state: {clean.plate: clean}}
-- {say: "pick up the newspaper from the nightstand and put it in the bin", kind: tree, state: {objects.newspaper: bin}}
+- {say: "pick up the newspaper from the shoe rack and put it in the bin", kind: tree, state: {objects.newspaper: bin}}
 - {say: "grab a coke and put it on the coffee table", kind: tree, state: {objects.soda_can: coffee_table}}
 - {say: "bring me the chips and the remote", kind: tree, state: {objects.chips: user, objects.remote: user}}
 - {say: "fetch the juice", kind: tree, state: {holding: juice}}
