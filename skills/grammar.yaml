@@ -35,6 +35,11 @@ limits:
 grounding:
   similarity_threshold: 0.62   # below this a clause is "not understood" (type B)
   alternative_margin: 0.04     # embedding runners-up within this margin become candidates
+  # a reading by similarity below `sure_similarity` must beat the best other skill by
+  # `lookalike_margin`, else the verb is unknown ("clean the plate" is 0.799 like is_clean
+  # and 0.796 like wash: a lookalike); measured in docs/benchmarks.md
+  lookalike_margin: 0.03
+  sure_similarity: 0.8
 
 # Sentences are split here; each sentence is a step of the top sequence.
 sentence_split: '(?<=[.!?;])\s+'

@@ -262,8 +262,7 @@ skills:
     kind: action
     params: [{name: target, type: furniture|object}]
     description: wipe a surface or a dish clean
-    synonyms: [wipe, wipe down, wipe clean, clean, clean up, clean off, scrub, polish,
-               dust]
+    synonyms: [wipe, wipe down, wipe clean, wipe off, scrub, dust, give a wipe]
     examples: [wipe the kitchen table, clean the counter, wipe down the coffee table]
     preconditions: ["cleanable(target)", "near(target)"]
     means: {needs: {near: target}, sets: {target: clean}}

@@ -150,23 +150,14 @@ furniture:
     front: east
     open: false
     "on": false
-  - id: pantry
-    name: pantry
-    aliases: [larder, kitchen pantry, food pantry, snack pantry]
-    categories: [container]
-    room: kitchen
-    rect: [0.1, 7.9, 0.55, 8.3]
-    front: east
-    open: false
   - id: bin
     name: bin
     aliases: [rubbish bin, waste bin, dustbin, garbage bin, kitchen bin, wastebasket,
               trash can, garbage can, bin bag]
-    categories: [container, bin]     # throw_away puts things in it; no lid
+    categories: [bin]                # throw_away puts things in it (a pedal bin)
     room: kitchen
     rect: [3.6, 6.6, 4.1, 7.0]
     front: north
-    open: true
   # living room
   - id: couch
     name: couch
@@ -232,8 +223,8 @@ furniture:
     categories: [plant]
     watered: false
     room: living_room
-    rect: [8.8, 9.4, 9.2, 9.9]
-    front: south
+    rect: [7.8, 6.6, 8.2, 7.0]
+    front: north
   # bedroom
   - id: bed
     name: bed
@@ -283,6 +274,22 @@ furniture:
     room: hallway
     rect: [0.1, 5.6, 0.5, 6.4]
     front: east
+  - id: pantry
+    name: pantry
+    aliases: [larder, food pantry, snack pantry, hall pantry]
+    categories: [container]
+    room: hallway
+    rect: [0.1, 4.95, 0.55, 5.4]
+    front: east
+    open: false
+  - id: freezer
+    name: freezer
+    aliases: [chest freezer, deep freezer, the freezer]
+    categories: [container]
+    room: hallway
+    rect: [0.1, 4.1, 0.7, 4.8]
+    front: east
+    open: false
   - id: charging_dock
     name: charging dock
     aliases: [dock, charger, charging station, base, home base, home, your dock, your base]
@@ -313,7 +320,7 @@ objects:
     name: kettle
     aliases: [electric kettle, tea kettle, water kettle]
     categories: [graspable, vessel, device, heater]   # boils the water in it, then clicks off
-    "on": counter
+    "on": sink
   - id: blue_mug
     name: blue mug
     aliases: [mug, blue cup, the blue one, tea mug]
@@ -334,12 +341,12 @@ objects:
     name: jug
     aliases: [water jug, pitcher, watering can]
     categories: [graspable, vessel, watering]   # water(plant) fills and uses it
-    "on": kitchen_table
+    "on": sink
   - id: banana
     name: banana
     aliases: [bananas, ripe banana]
     categories: [graspable, food]
-    "on": kitchen_table
+    "in": pantry
   - id: pot
     name: pot
     aliases: [saucepan, pan, cooking pot]
@@ -355,30 +362,30 @@ objects:
     aliases: [water bottle, water, bottle, bottled water, some water]
     categories: [graspable, vessel]
     holds: water
-    "in": fridge
+    "in": pantry
   - id: soda_can
     name: can of soda
     aliases: [soda can, soda, coke, cola, can of coke, fizzy drink, soft drink, can of cola]
     categories: [graspable, vessel]
     holds: soda
-    "in": fridge
+    "in": pantry
   - id: juice
     name: orange juice
     aliases: [juice, juice bottle, bottle of juice, oj]
     categories: [graspable, vessel]
     holds: juice
-    "in": fridge
+    "in": pantry
   - id: milk
     name: milk
     aliases: [milk bottle, bottle of milk, some milk]
     categories: [graspable, vessel]
     holds: milk
-    "in": fridge
+    "in": pantry
   - id: ice_cream
     name: ice cream
     aliases: [icecream, ice-cream, tub of ice cream, gelato, ice cream tub]
     categories: [graspable, food]
-    "in": fridge
+    "in": freezer
   - id: chips
     name: chips
     aliases: [crisps, bag of chips, packet of crisps, potato chips, bag of crisps]

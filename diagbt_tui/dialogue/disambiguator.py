@@ -319,7 +319,7 @@ class Disambiguator:
             before += self._open_to_put_in(state.at, state)
         else:
             before += self._by_meaning(node, node_id, state)
-        if name in NEEDS_NEAR:
+        if LEAVES_STATE.get(name) == "on":
             self._need_liquid(str(args.get("target", "")), node_id, state, heats=True)
         if before:
             self._repairs += 1

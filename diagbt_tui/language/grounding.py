@@ -123,6 +123,13 @@ class Grounder:
         self.index = EntityIndex(entities, grammar)
         self.threshold = float(grammar.grounding.get("similarity_threshold", 0.62))
         self.alt_margin = float(grammar.grounding.get("alternative_margin", 0.04))
+        #: a reading by similarity must beat the best other skill by this much, unless
+        #: its score reaches `sure_similarity` (docs/benchmarks.md: how it was measured)
+        self.lookalike_margin = float(grammar.grounding.get("lookalike_margin", 0.0))
+        self.sure = float(grammar.grounding.get("sure_similarity", 1.0))
+        #: (clause words, best skill, its score, the next other skill's score), each time
+        #: similarity decides: what `diagbt bench household` measures the margin on
+        self.similarity_seen: list[tuple[str, str, float, float]] = []
         self.particles = grammar.word_set("particles")
         self.stop = grammar.word_set("stop") | self.index.determiners
         self.not_on = grammar.word_set("not_on")
@@ -491,6 +498,14 @@ class Grounder:
             if sims[row] > best.get(owner, (-2.0, 0))[0]:
                 best[owner] = (float(sims[row]), row)
         ranked = sorted(best.items(), key=lambda kv: -kv[1][0])
+        if ranked:
+            second = ranked[1][1][0] if len(ranked) > 1 else 0.0
+            self.similarity_seen.append((" ".join(toks), self.skills[ranked[0][0]].name,
+                                         ranked[0][1][0], second))
+        if ranked and self._lookalike(ranked[0][1][0],
+                                      ranked[1][1][0] if len(ranked) > 1 else 0.0):
+            return [Grounding(clause, None, score=ranked[0][1][0],
+                              problem=Problem("not_understood", clause.text))]
         if not ranked or ranked[0][1][0] < self.threshold:
             score = ranked[0][1][0] if ranked else 0.0
             return [Grounding(clause, None, score=score,
@@ -505,6 +520,11 @@ class Grounder:
             out.append(self._fill(clause, toks, skill, frozenset(), by, round(score, 3), refs,
                                   negated, negation))
         return out
+
+    def _lookalike(self, top: float, second: float) -> bool:
+        """Whether the best reading by similarity only looks like the clause: over the
+        threshold but not clearly above the next skill (and short of sure)."""
+        return self.threshold <= top < self.sure and top - second < self.lookalike_margin
 
     def _other_verb(self, said: str, owner: int) -> bool:
         """Whether `said` is a verb the grammar knows (`words: verbs`) that other skills

@@ -279,14 +279,14 @@ def test_an_unknown_name_is_offered_only_things_that_fit_the_step(session: Sessi
 
 
 def test_a_name_like_nothing_gets_no_guess_and_a_name_answers_it(session: Session) -> None:
-    """"lamp" is no nearer than 0.5 to any name by meaning (it offered the tv; "glasses"
+    """"fan" is no nearer than 0.5 to any name by meaning (it offered the tv; "glasses"
     offered the mugs): no guess. Answering such a question crashed (no options)."""
-    question = session.say("switch off the lamp")[-1]
+    question = session.say("switch off the fan")[-1]
     assert question.kind == "question" and question.option_ids == ()
     assert "Say another name" in question.text
     (reply,) = session.say("the tv")
     assert (reply.kind, reply.text) == ("tree", "I'll switch off the tv.")
-    session.say("switch off the lamp")
+    session.say("switch off the fan")
     (reply,) = session.say("bring me the mug")  # a new task instead: it was an internal error
     assert reply.kind == "question" and "mug" in reply.text
 
@@ -449,7 +449,9 @@ def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Se
     ("switch off the tv and the stove", "I'll switch off the tv and switch off the stove."),
     ("switch off the switched-on tv", "I'll switch off the tv."),
     ("switch off the switched-on devices", "I'll switch off the stove if the stove is on, "
-     "switch off the microwave if the microwave is on, and switch off the tv if the tv is on."),
+     "switch off the microwave if the microwave is on, switch off the tv if the tv is on, "
+     "switch off the lamp if the lamp is on, switch off the game console if the game "
+     "console is on, and switch off the kettle if the kettle is on."),
 ])
 def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str,
                                                      said: str) -> None:

@@ -571,7 +571,7 @@
 - say: open the doors
   tree: sequence(open(target=kitchen_door), open(target=living_room_door), open(target=bedroom_door), open(target=bathroom_door))
 - say: turn off all the devices
-  tree: sequence(switch_off(target=stove), switch_off(target=microwave), switch_off(target=tv))
+  tree: sequence(switch_off(target=stove), switch_off(target=microwave), switch_off(target=tv), switch_off(target=lamp), switch_off(target=console), switch_off(target=kettle))
 - say: go to every room
   tree: sequence(go_to(target=kitchen), go_to(target=living_room), go_to(target=hallway), go_to(target=bedroom), go_to(target=bathroom))
 - say: switch off the tv and the stove
@@ -584,7 +584,7 @@
 - say: close the open doors
   tree: sequence(fallback(inverter(is_open(target=kitchen_door)), close(target=kitchen_door)), fallback(inverter(is_open(target=living_room_door)), close(target=living_room_door)), fallback(inverter(is_open(target=bedroom_door)), close(target=bedroom_door)), fallback(inverter(is_open(target=bathroom_door)), close(target=bathroom_door)))
 - say: switch off the switched-on devices
-  tree: sequence(fallback(inverter(is_on(target=stove)), switch_off(target=stove)), fallback(inverter(is_on(target=microwave)), switch_off(target=microwave)), fallback(inverter(is_on(target=tv)), switch_off(target=tv)))
+  tree: sequence(fallback(inverter(is_on(target=stove)), switch_off(target=stove)), fallback(inverter(is_on(target=microwave)), switch_off(target=microwave)), fallback(inverter(is_on(target=tv)), switch_off(target=tv)), fallback(inverter(is_on(target=lamp)), switch_off(target=lamp)), fallback(inverter(is_on(target=console)), switch_off(target=console)), fallback(inverter(is_on(target=kettle)), switch_off(target=kettle)))
 - say: if the doors are open close them
   tree: sequence(sequence(is_open(target=kitchen_door), is_open(target=living_room_door), is_open(target=bedroom_door), is_open(target=bathroom_door)), sequence(close(target=kitchen_door), close(target=living_room_door), close(target=bedroom_door), close(target=bathroom_door)))
 - say: open the doors, take the keys and put them on the coffee table
@@ -676,7 +676,7 @@
   tree: sequence(sequence(inverter(is_on(target=tv)), inverter(is_on(target=stove))), go_to(target=couch))
 # "everything" is each thing the step can take
 - say: switch everything off
-  tree: sequence(switch_off(target=stove), switch_off(target=microwave), switch_off(target=tv))
+  tree: sequence(switch_off(target=stove), switch_off(target=microwave), switch_off(target=tv), switch_off(target=lamp), switch_off(target=console), switch_off(target=kettle))
 # "tell me when you are done" is a last step that says so
 - say: go to the couch and let me know when you're finished
   tree: sequence(go_to(target=couch), say(text=i am done))

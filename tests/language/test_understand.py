@@ -236,7 +236,7 @@ PARAPHRASES = {"stroll over to the bathroom": "go_to", "power down the stove": "
                "snatch up the towel": "pick", "power up the telly": "switch_on",
                "grab hold of the remote": "pick", "shout hello": "say"}
 NOT_SKILLS = ["clean the kitchen", "eat the apple", "paint the bedroom", "cook dinner",
-              "break the cup", "fold the towel", "wash the dishes", "fly to the moon"]
+              "break the cup", "fold the towel", "dry the dishes", "fly to the moon"]
 
 
 @pytest.mark.parametrize("text", list(PARAPHRASES))

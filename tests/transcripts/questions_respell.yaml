@@ -32,9 +32,9 @@ turns:
   - expect:
       reply: {kind: question, contains: "I don't know how to opne the fridge yet"}
   - user: never mind
-  - user: wash the dishes
+  - user: dry the dishes
   - expect:
-      reply: {kind: question, contains: "I can't wash the dishes"}
+      reply: {kind: question, contains: "I can't dry the dishes"}
   - user: never mind
   - user: lock the bedroom door
   - expect:

@@ -12,9 +12,9 @@ turns:
   - user: clean the counter
   - expect:
       reply: {kind: question, contains: "how to clean the counter either"}
-  - user: wipe the counter
+  - user: buff the counter
   - expect:
-      reply: {kind: question, contains: "how to wipe the counter either"}
+      reply: {kind: question, contains: "how to buff the counter either"}
   - user: polish the shine
   - expect:
       reply: {kind: question, contains: "too many new things"}
@@ -23,7 +23,7 @@ turns:
       reply: {kind: question, contains: "What next"}
   - user: skip
   - expect:
-      reply: {kind: question, contains: ["leave out 'wipe the counter'", "Back to clean the counter"]}
+      reply: {kind: question, contains: ["leave out 'buff the counter'", "Back to clean the counter"]}
   - user: skip
   - expect:
       reply: {kind: question, contains: ["leave out 'clean the counter'", "Back to tidy up the kitchen"]}
@@ -33,7 +33,7 @@ turns:
       reply: {kind: question, contains: ["1. go to the kitchen", "2. switch on the stove. Is that right?"]}
   - user: yes
   - expect:
-      skills: {has: [tidy_up], lacks: [clean, wipe]}
+      skills: {has: [tidy_up], lacks: [clean, buff]}
       reply: {kind: tree}
   - wait: idle
   - expect:

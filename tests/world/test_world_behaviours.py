@@ -245,11 +245,16 @@ def test_preconditions_are_checked_against_the_world(world: World) -> None:
 def test_facts_have_the_shape_of_diagbt_run_json(world: World) -> None:
     facts = world.facts()
     assert set(facts) == {"robot_room", "robot_near", "holding", "battery", "objects",
-                          "doors", "devices", "containers", "known"}
+                          "doors", "devices", "containers", "known", "contents",
+                          "temperature", "clean", "plants"}
     assert facts["robot_room"] == "hallway" and facts["robot_near"] == "charging_dock"
     assert facts["holding"] is None and facts["battery"] == 100.0
     assert facts["objects"]["phone"] == "bed" and facts["objects"]["towel"] == "bathroom"
-    assert facts["devices"] == {"stove": "off", "microwave": "off", "tv": "off"}
+    assert facts["devices"] == {"stove": "off", "microwave": "off", "tv": "off", "lamp": "off",
+                                "console": "off", "kettle": "off"}
+    assert facts["contents"]["kettle"] == "empty" and facts["contents"]["juice"] == "juice"
+    assert facts["temperature"]["pot"] == "cold" and facts["clean"]["plate"] == "dirty"
+    assert facts["plants"] == {"plant": "dry"}
     assert facts["known"]["phone"] is False and facts["known"]["cup"] is True
 
 

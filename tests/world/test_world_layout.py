@@ -25,15 +25,19 @@ OBJECTS = {"red_mug": "counter", "cup": "counter", "bowl": "counter", "blue_mug"
            "spoon": "kitchen_table", "plate": "kitchen_table", "pot": "stove", "apple": "fridge",
            "book": "shelf", "remote": "couch", "pillow": "couch", "keys": "shoe_rack",
            "towel": None, "phone": "bed"}
+HOUSEHOLD = {"kettle", "jug", "water_bottle", "soda_can", "juice", "milk", "chips", "noodles",
+             "ice_cream", "syrup", "banana", "popcorn", "game", "sponge", "newspaper"}
 
 
 def test_the_apartment_has_every_room_door_furniture_and_object_of_the_issue() -> None:
+    """Issue 3's ids stay where they were (the household things of issue 20 are added)."""
     lay = load_layout("apartment")
     assert {r.id for r in lay.rooms} == ROOMS
     assert {d.id: d.open for d in lay.doors} == DOORS
     for room, ids in FURNITURE.items():
-        assert {f.id for f in lay.furniture if f.room == room} == ids
-    assert {o.id: o.on for o in lay.objects} == OBJECTS
+        assert {f.id for f in lay.furniture if f.room == room} >= ids
+    assert {o.id: o.on for o in lay.objects if o.id in OBJECTS} == OBJECTS
+    assert {o.id for o in lay.objects} >= HOUSEHOLD
     assert next(o for o in lay.objects if o.id == "apple").inside
     assert next(o for o in lay.objects if o.id == "towel").room == "bathroom"
     assert {o.id for o in lay.obstacles} == {"box", "chair"}
@@ -45,13 +49,14 @@ def test_categories_say_which_furniture_opens_and_which_switches_on() -> None:
     lay = load_layout("apartment")
     containers = {f.id for f in lay.furniture if "container" in f.categories}
     devices = {f.id for f in lay.furniture if "device" in f.categories}
-    assert containers == {"fridge", "microwave", "wardrobe", "bathroom_cabinet"}
-    assert devices == {"stove", "microwave", "tv"}
+    assert containers == {"fridge", "microwave", "wardrobe", "bathroom_cabinet", "pantry",
+                          "drawer", "freezer"}
+    assert devices == {"stove", "microwave", "tv", "lamp", "console"}
 
 
 def test_entities_carry_names_aliases_kinds_for_grounding() -> None:
     ents = {e.id: e for e in entities(load_layout("apartment"))}
-    assert len(ents) == 45 and all(e.id and e.name and e.aliases for e in ents.values())
+    assert len(ents) == 67 and all(e.id and e.name and e.aliases for e in ents.values())
     assert ents["red_mug"].name == "red mug" and "mug" in ents["red_mug"].aliases
     assert {"television", "telly"} <= set(ents["tv"].aliases)
     assert {"cell phone", "my phone"} <= set(ents["phone"].aliases)
