@@ -100,6 +100,8 @@ phrases:
   # the plan's own earlier step will have it in the gripper ("get the keys and the remote")
   holding_other_then: "I can hold one thing at a time, and I'll be holding {held} by then. Shall I put {held:it} down first?"
   unknown_place: "I don't know where {thing} is. Shall I look for {thing:it}?"
+  statement_noted: "Thanks, I'll keep that in mind. I only act on a request, though: tell me what to do when you want something done."
+  cannot_move_furniture: "I can't move {thing}: furniture is too heavy for me. I can go to it, or carry smaller things to and from it."
   empty_vessel: "I see {thing} is empty: shall I fill {thing:it} first?"
   yes_no: "Please say yes or no (or 'never mind')."
   # the skills taught, and forgetting one ({skill}: its description, "tidy up an object")
@@ -427,3 +429,23 @@ agreement:
   pronouns: {it: them}
   plural_endings: [s]
   singular_endings: [ss, us, is]
+
+# Regular expressions over a message (lower case, punctuation dropped), by what they find.
+patterns:
+  # something told, not asked for: acknowledged, never planned
+  statement:
+    - '^(?:i|we) (?:like|love|prefer|enjoy|hate|usually|always|never|often|sometimes)\b'
+    - '^(?:my|our) (?:favou?rite|usual)\b'
+    - '^[a-z ]+ (?:is|are) (?:preferred|my favou?rite|our favou?rite|the best|great|nice|lovely|delicious)\b'
+    - '^(?:the|a|an|my|our) [a-z ]+ (?:needs|need|gets|get|likes|like) [a-z ]+ (?:every|on|each|twice|once|at)\b'
+    - '^(?:the|a|an|my|our) [a-z]+ is in the [a-z ]+$'
+    - '^(?:thanks|thank you|cheers)\b(?!.* (?:please|can you|could you|now)\b)'
+    - '^(?:good (?:morning|afternoon|evening|night)|hello|hi|hey)(?: robot| there)?$'
+    - '^i love (?:this|you|my)\b'
+  # a request even so ("i like it when you ..." is told; "can you" asks)
+  request:
+    - '\b(?:can|could|would|will) you\b'
+    - '\bplease\b'
+  # verbs that would carry their object: furniture named right after is refused
+  moves_furniture:
+    - '^(?:move|push|pull|drag|shift|carry|lift|pick up|throw|throw out|toss|bring me|bring|put|place|slide) (?:the |my |that |this |your |our )?'

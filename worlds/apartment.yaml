@@ -279,16 +279,16 @@ furniture:
     aliases: [larder, food pantry, snack pantry, hall pantry]
     categories: [container]
     room: hallway
-    rect: [0.1, 4.95, 0.55, 5.4]
-    front: east
+    rect: [3.3, 6.0, 3.9, 6.45]
+    front: south
     open: false
   - id: freezer
     name: freezer
     aliases: [chest freezer, deep freezer, the freezer]
     categories: [container]
     room: hallway
-    rect: [0.1, 4.1, 0.7, 4.8]
-    front: east
+    rect: [4.05, 6.0, 4.65, 6.45]
+    front: south
     open: false
   - id: charging_dock
     name: charging dock
@@ -359,13 +359,14 @@ objects:
     "in": fridge
   - id: water_bottle
     name: bottle of water
-    aliases: [water bottle, water, bottle, bottled water, some water]
+    aliases: [water bottle, bottle, bottled water, bottle of mineral water]
     categories: [graspable, vessel]
     holds: water
     "in": pantry
   - id: soda_can
     name: can of soda
-    aliases: [soda can, soda, coke, cola, can of coke, fizzy drink, soft drink, can of cola]
+    aliases: [soda can, soda, coke, cola, can of coke, fizzy drink, soft drink, can of cola,
+              coke can, cola can, drink can]
     categories: [graspable, vessel]
     holds: soda
     "in": pantry

@@ -32,6 +32,8 @@ HELP = "the household corpus: reply kinds, expected end states, p50/p95 time"
 #: The put-down message that once answered "put X in Y" for an unknown X or Y.
 PUT_DOWN = "not holding anything to put down"
 KINDS = ("tree", "question", "unknown", "info", "error")
+#: Simulated seconds the world runs on after a plan ends, before its facts are read.
+SETTLE_SECONDS = 10.0
 
 
 @dataclass(frozen=True)
@@ -130,7 +132,8 @@ def run_entry(turns: Any, entry: Entry, max_sim_seconds: float = 400.0) -> Outco
         if session.tree is None or session.pending is not None:
             return Outcome(entry, doc["kind"], doc["text"], ms, ("no tree ran",))
         end = run_to_end(session, max_sim_seconds)
-        missed = misses(end["world"], end["spoken"], entry.state)
+        session.world.advance(SETTLE_SECONDS)  # a heater on heats on after the plan ends
+        missed = misses(session.facts(), end["spoken"], entry.state)
         return Outcome(entry, doc["kind"], doc["text"], ms, missed)
     except Exception as err:  # noqa: BLE001 - a crash is what the bench counts
         ms = (time.perf_counter() - started) * 1000

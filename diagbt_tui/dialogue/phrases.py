@@ -53,6 +53,8 @@ class Phrases:
     states: Mapping[str, tuple[str, str]] = field(default_factory=dict)
     #: "the keys are", not "the keys is" (the `agreement` section)
     agreement: Agreement = field(default_factory=lambda: Agreement({"is": "are"}))
+    #: regular expressions over a normalised message, by what they find (`patterns`)
+    patterns: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
 
     def say(self, key: str, **values: Any) -> str:
         """The phrase `key` with its placeholders filled, in number with what they name
@@ -105,6 +107,8 @@ def load_phrases(path: Path | None = None) -> Phrases:
         states={str(k): (str(v[0]), str(v[1])) for k, v in (data.get("states") or {}).items()
                 if isinstance(v, list) and len(v) == 2},
         agreement=Agreement.from_data(data.get("agreement")),
+        patterns={str(k): tuple(str(p) for p in v)
+                  for k, v in (data.get("patterns") or {}).items() if isinstance(v, list)},
     )
 
 

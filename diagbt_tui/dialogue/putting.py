@@ -143,8 +143,13 @@ class PutRequests:
         about = str(getattr(problem, "about", ""))
         if param == "target" and self.phrases.is_word("floor", about):
             return self._on_the_floor(request, about, held, spot)
+        if getattr(problem, "kind", "") == "unknown_entity":
+            return None  # "put the movie into the xbox": the thing unknown is named
         found = [e for _, _, e in mentions(about, self.entities)]
         named = [e.id for e in found]
+        unnamed = _unnamed(about, self.phrases)
+        if not held and not named and unnamed:  # "toss the paper in the trash"
+            return [Reply("question", self.phrases.say("unknown_entity_none", word=unnamed))]
         if not held and not named:  # "put it down" with the gripper empty
             return [Reply("info", self.phrases.say("nothing_to_put_down"))]
         if param != "target":
@@ -189,6 +194,16 @@ class PutRequests:
         said, count = re.subn(rf"\b(?:on|onto|on to|to|in|into|down on) {re.escape(about)}\b",
                               place, request, count=1)
         return self._new_task(said) if count else None
+
+
+def _unnamed(about: str, phrases: Phrases) -> str:
+    """The words of `about` that name something the world does not know ("trash" in
+    "in the trash"), "" when it only points ("it", "them", "down")."""
+    pointing = phrases.words.get("it", frozenset()) | {
+        "it", "them", "that", "this", "these", "those", "down", "the", "a", "an", "my", "your",
+        "some", "in", "on", "into", "onto", "put", "place", "set", "drop", "here", "there"}
+    words = [w for w in normalise(about).split() if w not in pointing]
+    return " ".join(words[-2:])
 
 
 def steps_before(understood: Any) -> list[Node] | None:

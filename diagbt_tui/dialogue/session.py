@@ -70,6 +70,7 @@ from diagbt_tui.dialogue.robot_questions import ASIDE_TALK, RobotQuestions
 from diagbt_tui.dialogue.running import PlanRunning
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Teacher, mentions, you_form
+from diagbt_tui.dialogue.telling import told
 from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn
 from diagbt_tui.dialogue.understanding import Understanding
 from diagbt_tui.dialogue.worldview import (
@@ -272,6 +273,9 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         answer = self._answer_question(said, facts)
         if answer is not None:
             return [Reply("info", answer)]
+        told_back = told(said, self.phrases, self.entities)
+        if told_back is not None:
+            return [Reply("info", told_back)]
         talk = self._skill_talk(said)
         return talk if talk is not None else self._dispatch(said)
 

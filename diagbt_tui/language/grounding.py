@@ -635,6 +635,9 @@ class Grounder:
         place = self._place(skill, mentions, taken, refs)
         if isinstance(place, Problem):
             return Grounding(**base, problem=place)  # type: ignore[arg-type]
+        itself = _onto_itself(skill, args)
+        if itself is not None:  # "put it under the faucet": never place(pot, pot)
+            return Grounding(**base, problem=_missing(skill, itself, clause))  # type: ignore[arg-type]
         group = several.ids if several is not None else ()
         each = () if several is None else tuple(
             tuple((k, one if k == several.param else v) for k, v in args.items())
@@ -894,6 +897,19 @@ def _missing(skill: Skill, param: Param, clause: Clause, ptype: str = "") -> Pro
     """A parameter no named thing can fill; its type is said in words ("door or container")."""
     return Problem("missing_argument", clause.text, (), skill.name, param.name,
                    " or ".join(kinds_of(ptype or param.type)))
+
+
+def _onto_itself(skill: Skill, args: Mapping[str, Any]) -> Param | None:
+    """The later of two parameters given the same thing (a thing put on itself, poured
+    into itself), None when every argument is its own."""
+    seen: set[str] = set()
+    for param in skill.params:
+        value = args.get(param.name)
+        if isinstance(value, str) and value in seen:
+            return param
+        if isinstance(value, str):
+            seen.add(value)
+    return None
 
 
 def _only_missing(g: Grounding) -> bool:
