@@ -652,8 +652,10 @@ rules:
   - name: up_to_times
     match: '^(?P<a>.+?),? (?:and )?(?:try|retry|attempt)?(?: again)? up to (?P<n>\w+) times$'
     op: retry
+  # not the count of a message ("tell me the website has been visited 5000 times": a
+  # sentence with its own verb is what is said, count and all)
   - name: times
-    match: '^(?P<a>.+?) (?P<n>\w+) times$'
+    match: '^(?!(?:tell (?:me|us)|say|announce|let (?:me|us) know|report)(?: that)? .*\b(?:has|have|had|is|are|was|were|been|will|did)\b)(?P<a>.+?) (?P<n>\w+) times$'
     op: repeat
   - name: twice
     match: '^(?P<a>.+?) (?P<n>twice|thrice)$'

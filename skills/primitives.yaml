@@ -80,7 +80,8 @@ skills:
     # or to us it is give)
     # "move the remote to the coffee table" moves the thing there ("move to the table",
     # "move over to it" are go_to)
-    patterns: ['^take(?! (?:me|us)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))',
+    # "bring all books to the table" puts them there, as take does
+    patterns: ['^(?:take|bring)(?! (?:me|us)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))',
                '^move(?! (?:to|into|onto|over|towards|back|forward|away|on|along)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))']
     preconditions: ["holding(object)", "near(target)"]
     means: {needs: {holding: object, near: target}, puts: {object: target}}

@@ -112,11 +112,26 @@ def _loads_tree(text: str, fmt: str, path: str, known: Collection[str] | None) -
     data = _parse_json(text, path) if fmt == "json" else _parse_yaml(text, path)
     if data is None:
         raise FileFormatError(path, "the file is empty; expected a tree (a mapping with a type)")
+    _refuse_answer_without_tree(data, path)
     try:
         return from_dict(data)
     except TreeSpecError as err:
         line = node_line(text, err.where) if err.where else None
         raise FileFormatError(path, str(err), line) from None
+
+
+#: The reply kinds of `diagbt say --json` that hold no tree.
+ANSWERS_WITHOUT_TREE = ("question", "unknown", "info", "error")
+
+
+def _refuse_answer_without_tree(data: Any, path: str) -> None:
+    """A `diagbt say --json` answer of a kind without a tree is said to be one, with its
+    text: {"kind": "info", "text": "..."} is not "tree: a node needs a type"."""
+    if (isinstance(data, dict) and "type" not in data and "tree" not in data
+            and data.get("kind") in ANSWERS_WITHOUT_TREE):
+        said = str(data.get("text") or "")[:120]
+        raise FileFormatError(path, f"this `diagbt say` answer holds no tree: its kind is "
+                              f"{data['kind']} ({said!r}); only a `tree` answer has one")
 
 
 def _parse_yaml(text: str, path: str) -> Any:

@@ -6,6 +6,15 @@ runs it in the world.
 
 Exit status 0 when every instruction gave a tree (and, with --run, it succeeded),
 1 otherwise, 2 for a bad argument or file (one line on stderr).
+
+The JSON object's `kind` is one of (REPLY_KINDS, also in `--help`):
+    tree      {kind, text, tree, parse_ms, explain, runner_up_margin} (+ the run with --run)
+    question  {kind, text, options, about}: the robot asks before it can plan
+    unknown   {kind, text, clause}: a verb it cannot do (yet: it can be taught)
+    info      {kind, text}: an answer in words, no plan (a question answered, a statement
+              acknowledged, furniture it cannot move)
+    error     {kind, text}: it could not read the instruction
+Only a `tree` answer holds a tree (`diagbt export` and `diagbt run` say so of the others).
 """
 
 from __future__ import annotations
@@ -15,9 +24,20 @@ import json
 from typing import Any
 
 HELP = "turn an instruction into a behavior tree (and run it with --run)"
+#: The kinds of a `say --json` answer and their fields (README and docs/user-guide.md too).
+REPLY_KINDS = (
+    "--json prints one object per instruction; its kind is one of: "
+    "tree {text, tree, parse_ms, explain, runner_up_margin; with --run also status, "
+    "sim_seconds, failed, said, spoken, world}; "
+    "question {text, options, about}: it asks first; "
+    "unknown {text, clause}: a verb it cannot do yet; "
+    "info {text}: an answer in words, no plan (a question answered, a statement "
+    "acknowledged, furniture it cannot move); "
+    "error {text}: it could not read it. Only a tree answer holds a tree.")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.epilog = REPLY_KINDS
     parser.add_argument("instruction", nargs="?", metavar="INSTRUCTION",
                         help="the instruction, in quotes")
     parser.add_argument("--file", metavar="FILE", help="read one instruction per line")
@@ -25,7 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="a world name or world file (default: apartment)")
     parser.add_argument("--skills", metavar="DIR",
                         help="the learned-skill folder (default: DIAGBT_SKILLS or user data)")
-    parser.add_argument("--json", action="store_true", help="one JSON object per instruction")
+    parser.add_argument("--json", action="store_true", help="one JSON object per instruction (its kinds: below)")
     parser.add_argument("--run", action="store_true",
                         help="run it in the world as one turn of a conversation (checks and "
                              "repairs included) and report the status and the world")

@@ -42,8 +42,8 @@ def _moved_furniture(said: str, phrases: Phrases,
         m = re.match(pattern, said)
         if m is None:
             continue
-        found = [(s, e) for s, _, e in mentions(said, entities) if e.kind != "user"]
+        found = [(s, end, e) for s, end, e in mentions(said, entities) if e.kind != "user"]
         first = found[0] if found else None
-        if first is not None and first[0] == m.end() and first[1].kind == "furniture":
-            return first[1]
+        if first is not None and first[0] <= m.end() < first[1] and first[2].kind == "furniture":
+            return first[2]
     return None

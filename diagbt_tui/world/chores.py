@@ -137,7 +137,7 @@ class Chores(WorldMembers):
         bin_id = next(b for b in self.with_category("bin") if self.near(b))
         self.state.holding = None
         self.state.location[obj] = bin_id
-        self.state.inside[obj] = True
+        self.state.inside[obj] = bin_id in self.state.containers  # a bin with a lid opens
         self.state.positions[obj] = self._furniture[bin_id].rect.centre
 
     def can_water(self, target: str) -> str | None:
