@@ -45,7 +45,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="a world name or world file (default: apartment)")
     parser.add_argument("--skills", metavar="DIR",
                         help="the learned-skill folder (default: DIAGBT_SKILLS or user data)")
-    parser.add_argument("--json", action="store_true", help="one JSON object per instruction (its kinds: below)")
+    parser.add_argument("--json", action="store_true",
+                        help="one JSON object per instruction (its kinds: below)")
     parser.add_argument("--run", action="store_true",
                         help="run it in the world as one turn of a conversation (checks and "
                              "repairs included) and report the status and the world")
