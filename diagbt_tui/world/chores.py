@@ -31,8 +31,8 @@ class Chores(WorldMembers):
 
     def with_category(self, category: str) -> list[str]:
         """The ids of the furniture and objects of a category, in file order."""
-        return [t.id for t in (*self.layout.furniture, *self.layout.objects)
-                if category in t.categories]
+        furniture = [f.id for f in self.layout.furniture if category in f.categories]
+        return furniture + [o.id for o in self.layout.objects if category in o.categories]
 
     def contents(self, obj: str) -> str | None:
         """The liquid a vessel holds, None when it is empty (or no vessel)."""
