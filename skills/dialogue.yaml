@@ -439,7 +439,6 @@ patterns:
     - '^[a-z ]+ (?:is|are) (?:preferred|my favou?rite|our favou?rite|the best|great|nice|lovely|delicious)\b'
     - '^(?:the|a|an|my|our) [a-z ]+ (?:needs|need|gets|get|likes|like) [a-z ]+ (?:every|on|each|twice|once|at)\b'
     - '^(?:the|a|an|my|our) [a-z]+ is in the [a-z ]+$'
-    - '^(?:thanks|thank you|cheers)\b(?!.* (?:please|can you|could you|now)\b)'
     - '^(?:good (?:morning|afternoon|evening|night)|hello|hi|hey)(?: robot| there)?$'
     - '^i love (?:this|you|my)\b'
   # a request even so ("i like it when you ..." is told; "can you" asks)

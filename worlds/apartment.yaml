@@ -279,7 +279,7 @@ furniture:
     aliases: [larder, food pantry, snack pantry, hall pantry]
     categories: [container]
     room: hallway
-    rect: [3.3, 6.0, 3.9, 6.45]
+    rect: [12.2, 6.0, 12.8, 6.45]
     front: south
     open: false
   - id: freezer
@@ -287,7 +287,7 @@ furniture:
     aliases: [chest freezer, deep freezer, the freezer]
     categories: [container]
     room: hallway
-    rect: [4.05, 6.0, 4.65, 6.45]
+    rect: [13.0, 6.0, 13.6, 6.45]
     front: south
     open: false
   - id: charging_dock
@@ -434,7 +434,7 @@ objects:
   - id: newspaper
     name: newspaper
     aliases: [old newspaper, paper, the paper, magazine]
-    "on": shoe_rack
+    "on": bathtub
   - id: towel
     name: towel
     aliases: [bath towel, hand towel]

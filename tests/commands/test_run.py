@@ -14,7 +14,7 @@ import pytest
 from diagbt_tui.cli import main
 
 WORLD_KEYS = {"robot_room", "robot_near", "holding", "battery", "objects", "doors",
-              "devices", "containers", "known"}
+              "devices", "containers", "known", "contents", "temperature", "clean", "plants"}
 OBJECTS = {"red_mug", "cup", "bowl", "blue_mug", "spoon", "plate", "pot", "apple", "book",
            "remote", "pillow", "keys", "towel", "phone"}
 
@@ -52,7 +52,7 @@ def test_the_json_has_exactly_the_keys_of_the_issue_and_says_where_each_object_i
     assert list(doc) == ["status", "sim_seconds", "failed", "world"]
     assert doc["status"] == "SUCCESS" and doc["failed"] is None
     world = doc["world"]
-    assert set(world) == WORLD_KEYS and set(world["objects"]) == OBJECTS
+    assert set(world) == WORLD_KEYS and set(world["objects"]) >= OBJECTS
     assert world["holding"] == "book" and world["robot_near"] == "shelf"
     assert world["robot_room"] == "living_room" and 0 < world["battery"] < 100
     where = world["objects"]

@@ -57,14 +57,14 @@ def test_furniture_in_front_of_furniture_is_named_with_its_line(tmp_path: Path) 
 
 def test_a_room_no_doorway_leads_to_is_named_with_its_line(tmp_path: Path) -> None:
     text = APARTMENT.replace("size: [14, 10]", "size: [16, 10]").replace(
-        "rooms:\n", "rooms:\n  - id: pantry\n    name: pantry\n    rect: [14, 0, 16, 4]\n", 1
+        "rooms:\n", "rooms:\n  - id: cellar\n    name: cellar\n    rect: [14, 0, 16, 4]\n", 1
     ).replace("walls:\n", "walls:\n  - [14, 0, 16, 0]\n  - [16, 0, 16, 4]\n  - [14, 4, 16, 4]\n")
     path = _world(tmp_path, text)
     result = check_world(path)
     assert result.error is not None
-    assert result.error.message == ("no way leads to the centre of room pantry from the "
+    assert result.error.message == ("no way leads to the centre of room cellar from the "
                                     "robot's start: walls close it off")
-    assert result.error.line == _line_of(path, "- id: pantry")
+    assert result.error.line == _line_of(path, "- id: cellar")
     assert "!" in plan_text(result)
 
 
@@ -80,7 +80,7 @@ def test_the_command_prints_the_plan_and_the_error(tmp_path: Path,
 
 def test_the_command_says_ok_for_a_good_world(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["world", "check", "apartment"]) == 0
-    assert "ok: 34 places reachable" in capsys.readouterr().out
+    assert "ok: 41 places reachable" in capsys.readouterr().out  # 26 pieces of furniture
 
 
 def test_a_malformed_world_is_one_line_with_its_line(tmp_path: Path,
