@@ -62,9 +62,11 @@ def test_the_json_has_exactly_the_keys_of_the_issue_and_says_where_each_object_i
     assert where["apple"] == "fridge" and where["phone"] == "bed" and where["cup"] == "counter"
     assert world["doors"] == {"kitchen_door": "open", "living_room_door": "open",
                               "bedroom_door": "closed", "bathroom_door": "closed"}
-    assert world["devices"] == {"stove": "off", "microwave": "off", "tv": "off"}
+    assert world["devices"] == {"stove": "off", "microwave": "off", "tv": "off", "lamp": "off",
+                                "console": "off", "kettle": "off"}
     assert world["containers"] == {"fridge": "closed", "microwave": "closed",
-                                   "wardrobe": "closed", "bathroom_cabinet": "closed"}
+                                   "wardrobe": "closed", "bathroom_cabinet": "closed",
+                                   "pantry": "closed", "drawer": "closed", "freezer": "closed"}
     assert world["known"]["phone"] is False
     assert all(world["known"][o] for o in OBJECTS - {"phone"})
 

@@ -60,10 +60,10 @@ def test_watering_with_nothing_in_hand_is_refused(world: World) -> None:
 
 
 def test_thrown_away_a_thing_lies_in_the_bin(world: World) -> None:
-    tree = sequence(*fetch("newspaper"), action("go_to", target="bin"),
-                    action("throw_away", object="newspaper"))
+    tree = sequence(*fetch("sponge"), action("go_to", target="bin"),
+                    action("throw_away", object="sponge"))
     assert run_tree(world, tree, 300).status.value == "SUCCESS"
-    assert world.facts()["objects"]["newspaper"] == "bin" and world.holding is None
+    assert world.facts()["objects"]["sponge"] == "bin" and world.holding is None
 
 
 def test_wiping_and_washing_make_clean_what_was_dirty(world: World) -> None:
