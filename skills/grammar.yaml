@@ -35,6 +35,11 @@ limits:
 grounding:
   similarity_threshold: 0.62   # below this a clause is "not understood" (type B)
   alternative_margin: 0.04     # embedding runners-up within this margin become candidates
+  # a reading by similarity below `sure_similarity` must beat the best other skill by
+  # `lookalike_margin`, else the verb is unknown ("clean the plate" is 0.799 like is_clean
+  # and 0.796 like wash: a lookalike); measured in docs/benchmarks.md
+  lookalike_margin: 0.03
+  sure_similarity: 0.8
 
 # A first step that only names a thing of one of these kinds means this skill:
 # "kitchen" alone is "go to the kitchen" (a name has no verb to compare by similarity).
@@ -648,8 +653,10 @@ rules:
   - name: up_to_times
     match: '^(?P<a>.+?),? (?:and )?(?:try|retry|attempt)?(?: again)? up to (?P<n>\w+) times$'
     op: retry
+  # not the count of a message ("tell me the website has been visited 5000 times": a
+  # sentence with its own verb is what is said, count and all)
   - name: times
-    match: '^(?P<a>.+?) (?P<n>\w+) times$'
+    match: '^(?!(?:tell (?:me|us)|say|announce|let (?:me|us) know|report)(?: that)? .*\b(?:has|have|had|is|are|was|were|been|will|did)\b)(?P<a>.+?) (?P<n>\w+) times$'
     op: repeat
   - name: twice
     match: '^(?P<a>.+?) (?P<n>twice|thrice)$'

@@ -14,6 +14,12 @@
 #   device(x)           x can be switched on and off
 #   at_dock             the robot is at the charging dock
 #   battery_ok          the battery is not empty
+#   vessel(x)           x holds liquids (a cup, the kettle, a bottle)
+#   has_liquid(x)       x holds a liquid now
+#   at_a(CATEGORY)      the robot is at a thing of that category of the world file
+#                       (tap, bin): at_a(tap) is "at a tap"
+#   plant(x) / cleanable(x)   x is a plant / a dish or surface that gets dirty
+#   water_in_hand       the robot holds a vessel of water
 #
 # `means:` says what a primitive needs and what it changes, in words the dialogue reads
 # (its repairs, answers and speech name no primitive): the format is documented in
@@ -74,7 +80,8 @@ skills:
     # or to us it is give)
     # "move the remote to the coffee table" moves the thing there ("move to the table",
     # "move over to it" are go_to)
-    patterns: ['^take(?! (?:me|us)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))',
+    # "bring all books to the table" puts them there, as take does
+    patterns: ['^(?:take|bring)(?! (?:me|us)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))',
                '^move(?! (?:to|into|onto|over|towards|back|forward|away|on|along)\b)(?= .+ (?:to|into|onto|over to) (?!(?:me|us)$))']
     preconditions: ["holding(object)", "near(target)"]
     means: {needs: {holding: object, near: target}, puts: {object: target}}
@@ -199,6 +206,77 @@ skills:
     means: {looks: true}
     # "look around the kitchen" goes there first
     scope: room
+  # --- household: liquids, heat, rubbish, plants, cleaning (world/chores.py) ---------
+  # A composite chore ("make tea") is taught from these, never built in.
+  - name: fill
+    kind: action
+    params: [{name: object, type: object}]
+    description: fill the held vessel with water at the tap
+    synonyms: [fill, fill up, refill, top up, fill with water, fill up with water,
+               put water in, get water in]
+    examples: [fill the kettle, fill the jug with water, refill my glass]
+    preconditions: ["holding(object)", "vessel(object)", "at_a(tap)"]
+    means: {needs: {holding: object, near: {role: tap}, category: {object: vessel}}, sets: {object: water}}
+  - name: pour
+    kind: action
+    params: [{name: object, type: object}, {name: target, type: object|furniture}]
+    description: pour what the held vessel holds into another vessel (or a plant)
+    synonyms: [pour, pour into, pour out into, pour it into, tip into, decant into,
+               serve into]
+    examples: [pour the kettle into the red mug, pour the juice into the cup]
+    preconditions: ["holding(object)", "has_liquid(object)", "near(target)"]
+    means: {needs: {holding: object, near: target, category: {object: vessel}}}
+  - name: empty
+    kind: action
+    params: [{name: object, type: object}]
+    description: pour what the held vessel holds down the sink
+    synonyms: [empty, empty out, pour out, tip out, drain, pour away, tip away]
+    examples: [empty the cup, pour out the jug, empty the kettle]
+    preconditions: ["holding(object)", "vessel(object)", "at_a(tap)"]
+    means: {needs: {holding: object, near: {role: tap}, category: {object: vessel}}, sets: {object: empty}}
+  - name: boil
+    kind: action
+    params: [{name: object, type: object}]
+    description: boil the water in the kettle (it clicks off when it has boiled)
+    synonyms: [boil, bring to the boil, boil up, put on to boil, heat the water in,
+               boil the water in, boil some water in, boil water in]
+    examples: [boil the kettle, put the kettle on, boil some water in the kettle]
+    preconditions: ["has_liquid(object)", "near(object)"]
+    means: {needs: {near: object, category: {object: heater}}, sets: {object: hot}}
+  - name: throw_away
+    kind: action
+    params: [{name: object, type: object}]
+    description: put the held thing in the bin
+    synonyms: [throw away, throw out, bin, dispose of, get rid of, chuck out, toss out,
+               discard, trash, throw in the bin, put in the bin, put in the trash,
+               chuck away, toss away, throw it away]
+    examples: [throw away the newspaper, bin the can, get rid of the old newspaper]
+    preconditions: ["holding(object)", "at_a(bin)"]
+    means: {needs: {holding: object, near: {role: bin}}, puts: {object: {role: bin}}}
+  - name: water
+    kind: action
+    params: [{name: target, type: furniture}]
+    description: water a plant from the held vessel of water
+    synonyms: [water, give water to, give some water to, sprinkle]
+    examples: [water the plant, water the flowers, give the plant some water]
+    preconditions: ["plant(target)", water_in_hand, "near(target)"]
+    means: {needs: {near: target, category: {target: plant}}, sets: {target: watered}}
+  - name: wipe
+    kind: action
+    params: [{name: target, type: furniture|object}]
+    description: wipe a surface or a dish clean
+    synonyms: [wipe, wipe down, wipe clean, wipe off, scrub, dust, give a wipe]
+    examples: [wipe the kitchen table, clean the counter, wipe down the coffee table]
+    preconditions: ["cleanable(target)", "near(target)"]
+    means: {needs: {near: target}, sets: {target: clean}}
+  - name: wash
+    kind: action
+    params: [{name: object, type: object}]
+    description: wash the held dish at the sink
+    synonyms: [wash, wash up, rinse, rinse out, do the dishes, scrub clean, wash out]
+    examples: [wash the plate, rinse the cup, wash up the bowl]
+    preconditions: ["holding(object)", "cleanable(object)", "at_a(tap)"]
+    means: {needs: {holding: object, near: {role: tap}}, sets: {object: clean}}
   # --- conditions ----------------------------------------------------------------
   - name: in_room
     kind: condition
@@ -289,3 +367,27 @@ skills:
     examples: [if something is in the way, when you encounter an obstacle, if you are blocked]
     preconditions: []
     means: {checks: {blocked: true}}
+  - name: is_full
+    kind: condition
+    params: [{name: object, type: object}]
+    description: whether a vessel holds a liquid
+    synonyms: [is full, has water in it, holds water, is filled, has something in it]
+    examples: [if the kettle is full, unless the jug has water in it]
+    preconditions: ["vessel(object)"]
+    means: {checks: {state: {object: full}}}
+  - name: is_hot
+    kind: condition
+    params: [{name: object, type: object}]
+    description: whether a thing is hot
+    synonyms: [is hot, has boiled, is warm, is heated, is boiling]
+    examples: [if the kettle has boiled, when the pot is hot]
+    preconditions: []
+    means: {checks: {state: {object: hot}}}
+  - name: is_clean
+    kind: condition
+    params: [{name: target, type: furniture|object}]
+    description: whether a dish or a surface is clean
+    synonyms: [is clean, are clean, is washed, is spotless]
+    examples: [if the plate is clean, unless the table is clean]
+    preconditions: ["cleanable(target)"]
+    means: {checks: {state: {target: clean}}}

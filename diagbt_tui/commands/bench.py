@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import importlib
 
-HELP = "run a benchmark: speed, mdi-bt, world, tui, start"
+HELP = "run a benchmark: speed, mdi-bt, world, tui, start, household"
 
 #: benchmark name -> module under diagbt_tui.bench
 BENCHMARKS = {
@@ -15,6 +15,7 @@ BENCHMARKS = {
     "world": "world_rtf",
     "tui": "tui_perf",
     "start": "start",
+    "household": "household",
 }
 
 

@@ -156,9 +156,13 @@ class ConflictQuestion(Question):
             if new is None:
                 return said
             return said + session._plan(new, self.request, answered)
+        fill = (session.disambiguator.fill_step(conflict.subject)
+                if conflict.kind is ConflictKind.EMPTY_VESSEL else None)
         if conflict.kind is ConflictKind.HOLDING_OTHER:
             spot = _spot_at(session, tree, conflict.node_id)
             before = [session.meanings.putting(conflict.held, spot)]
+        elif fill is not None:
+            before = [fill]
         else:
             before = [session.disambiguator.search_plan(
                 conflict.subject, session._rooms_in_order(said_in=self.request))]

@@ -128,6 +128,16 @@ class QuestionToRobot:
         return [Reply(ReplyKind.INFO, answer)] if answer is not None else None
 
 
+class Statement:
+    """"popcorn is preferred when watching movies": acknowledged, never taken for a task."""
+
+    def handle(self, text: str, session: Session, context: TurnContext) -> list[Reply] | None:
+        from diagbt_tui.dialogue.telling import told
+
+        told_back = told(text, session.phrases, session.entities)
+        return [Reply(ReplyKind.INFO, told_back)] if told_back is not None else None
+
+
 class SkillTalk:
     def handle(self, text: str, session: Session, context: TurnContext) -> list[Reply] | None:
         return session._skill_talk(text)
@@ -152,6 +162,7 @@ TURN: tuple[Handler, ...] = (
     AnswerToQuestion(),  # a waiting question takes the words before anything else
     NoQuestionAsked(),  # "yes" or "skip" with nothing asked is no task to learn
     QuestionToRobot(),  # "where is the cup?" asks, it does not instruct
+    Statement(),  # "popcorn is preferred ...": a statement, not a task to learn
     SkillTalk(),  # "what have you learned?", "forget how to dance"
     LiveEdit(),  # the merge rules: an edit of the running plan ("then ...", "instead ...")
     NewTask(),  # anything else is a request: NEW_TASK below

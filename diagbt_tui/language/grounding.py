@@ -123,6 +123,13 @@ class Grounder:
         self.index = EntityIndex.shared(entities, grammar)
         self.threshold = float(grammar.grounding.get("similarity_threshold", 0.62))
         self.alt_margin = float(grammar.grounding.get("alternative_margin", 0.04))
+        #: a reading by similarity must beat the best other skill by this much, unless
+        #: its score reaches `sure_similarity` (docs/benchmarks.md: how it was measured)
+        self.lookalike_margin = float(grammar.grounding.get("lookalike_margin", 0.0))
+        self.sure = float(grammar.grounding.get("sure_similarity", 1.0))
+        #: (clause words, best skill, its score, the next other skill's score), each time
+        #: similarity decides: what `diagbt bench household` measures the margin on
+        self.similarity_seen: list[tuple[str, str, float, float]] = []
         self.particles = grammar.word_set("particles")
         self.stop = grammar.word_set("stop") | self.index.determiners
         self.not_on = grammar.word_set("not_on")
@@ -516,6 +523,14 @@ class Grounder:
             if sims[row] > best.get(owner, (-2.0, 0))[0]:
                 best[owner] = (float(sims[row]), row)
         ranked = sorted(best.items(), key=lambda kv: -kv[1][0])
+        if ranked:
+            second = ranked[1][1][0] if len(ranked) > 1 else 0.0
+            self.similarity_seen.append((" ".join(toks), self.skills[ranked[0][0]].name,
+                                         ranked[0][1][0], second))
+        if ranked and self._lookalike(ranked[0][1][0],
+                                      ranked[1][1][0] if len(ranked) > 1 else 0.0):
+            return [Grounding(clause, None, score=ranked[0][1][0],
+                              problem=Problem("not_understood", clause.text))]
         if not ranked or ranked[0][1][0] < self.threshold:
             score = ranked[0][1][0] if ranked else 0.0
             return [Grounding(clause, None, score=score,
@@ -530,6 +545,11 @@ class Grounder:
             out.append(self._fill(clause, toks, skill, frozenset(), by, round(score, 3), refs,
                                   negated, negation))
         return out
+
+    def _lookalike(self, top: float, second: float) -> bool:
+        """Whether the best reading by similarity only looks like the clause: over the
+        threshold but not clearly above the next skill (and short of sure)."""
+        return self.threshold <= top < self.sure and top - second < self.lookalike_margin
 
     def _says_learned(self, toks: Sequence[str], skill: Skill) -> bool:
         """Whether a clause says a learned skill by its own words: the verb phrase of
@@ -660,6 +680,9 @@ class Grounder:
         place = self._place(skill, mentions, taken, refs)
         if isinstance(place, Problem):
             return Grounding(**base, problem=place)  # type: ignore[arg-type]
+        itself = _onto_itself(skill, args)
+        if itself is not None:  # "put it under the faucet": never place(pot, pot)
+            return Grounding(**base, problem=_missing(skill, itself, clause))  # type: ignore[arg-type]
         group = several.ids if several is not None else ()
         each = () if several is None else tuple(
             tuple((k, one if k == several.param else v) for k, v in args.items())
@@ -920,6 +943,19 @@ def _missing(skill: Skill, param: Param, clause: Clause, ptype: str = "") -> Pro
     """A parameter no named thing can fill; its type is said in words ("door or container")."""
     return Problem("missing_argument", clause.text, (), skill.name, param.name,
                    " or ".join(kinds_of(ptype or param.type)))
+
+
+def _onto_itself(skill: Skill, args: Mapping[str, Any]) -> Param | None:
+    """The later of two parameters given the same thing (a thing put on itself, poured
+    into itself), None when every argument is its own."""
+    seen: set[str] = set()
+    for param in skill.params:
+        value = args.get(param.name)
+        if isinstance(value, str) and value in seen:
+            return param
+        if isinstance(value, str):
+            seen.add(value)
+    return None
 
 
 def _only_missing(g: Grounding) -> bool:
