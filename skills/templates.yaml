@@ -39,13 +39,17 @@ defaults:
   condition: ["{words} {args}", "not {words} {args}"]
   args_join: " and "
   entity: "the {name}"
+  item: "it"   # a for_each's current item ({item}) in a step of its loop
 
 shapes:
   sequence_join: ", "
   sequence_last: " and "
   sequence_last_long: ", and then "
-  guard: "if {cond}, {then}"
+  guard: "if {cond}, {then}"   # also when(C, X): if_then_else(C, X, always_success)
   guard_else: "if {cond}, {then}, otherwise {else}"
+  nothing: "nothing"   # always_success
+  for_each: "for each of {set}: {child}"   # for_each, stop_on failure: every item
+  for_each_until: "{child}, trying each of {set} until one succeeds"   # stop_on success
   fallback_join: ", otherwise "
   unless: "{then} unless {cond}"
   if_step: "{then} if {cond}"   # fallback(not X, Y): Y is done only if X, else skipped

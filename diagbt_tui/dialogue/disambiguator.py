@@ -17,7 +17,7 @@ from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from diagbt_tui.bt.spec import Node, NodeType, action, fallback, sequence
+from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, action, fallback, sequence
 from diagbt_tui.dialogue.closing import Link, close_order, one_side_strands
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.skill import Skill
@@ -164,8 +164,14 @@ class Disambiguator:
             walked.append(child)
             if node.type is NodeType.FALLBACK and index:
                 _restore(state, entry)  # a later branch runs only when the ones before failed
+            if node.type is NodeType.IF_THEN_ELSE and index == 1:
+                entry = _copy(state)  # the else branch runs after the check, as the then
+                _holds_after(node.children[0], state)
+            if node.type is NodeType.IF_THEN_ELSE and index == 2:
+                _restore(state, entry)
             out = self._walk(child, f"{node_id}.{index}", state)
-            ends.append(_copy(state))
+            if index or node.type is not NodeType.IF_THEN_ELSE:
+                ends.append(_copy(state))
             if node.type is NodeType.SEQUENCE:
                 kids += out
                 _holds_after(child, state)
@@ -173,12 +179,14 @@ class Disambiguator:
                 kids.append(_single(out, child) or child)
             else:
                 kids.append(child)
-        if node.type is NodeType.FALLBACK and len(ends) > 1:
+        if node.type in (NodeType.FALLBACK, NodeType.IF_THEN_ELSE) and len(ends) > 1:
             # the plan goes on as the first branch leaves it; where the robot is depends
             # on which branch ran
             _restore(state, ends[0])
             if len({end.at for end in ends}) > 1:
                 state.at = UNKNOWN_PLACE
+        if node.type is NodeType.FOR_EACH:
+            state.at = UNKNOWN_PLACE  # in the last item's room, or where one stopped
         if kids == list(node.children) and walked == kids:
             return [node]
         if not kids:
@@ -225,10 +233,12 @@ class Disambiguator:
         out: list[tuple[int, Node]] = []
         for closing in plan:
             at = start + doors.index(closing.door)
-            drive = action("go_to", target=closing.side)
-            if closing.drive and kids[at].type is NodeType.FALLBACK:  # only if open: then
-                check, close = kids[at].children
-                out.append((at, kids[at].with_children([check, sequence(drive, close)])))
+            drive = action("go_to", target=closing.side).with_repair(
+                f"to close {self._the(closing.door)} from the side that leaves the way open")
+            if closing.drive and _is_when(kids[at]):  # only if open: then
+                check, close, nothing = kids[at].children
+                out.append((at, kids[at].with_children([check, sequence(drive, close),
+                                                         nothing])))
                 continue
             if closing.drive:
                 out.append((at, drive))
@@ -239,11 +249,11 @@ class Disambiguator:
         """The door a step closes, when the step is just that, or that only if the door is
         open ("close the open doors", "make sure the doors are closed") and it is open now
         or by then (a closed one is skipped when it runs: it needs no side)."""
-        if node.type is NodeType.FALLBACK and len(node.children) == 2:
-            check, close = node.children
+        if _is_when(node):
+            check, close = node.children[0], node.children[1]
             door = self._closed_door(close, state)
-            shut = (check.type is NodeType.INVERTER and check.children[0].name == "is_open"
-                    and check.children[0].arg_map.get("target") == door)
+            shut = (check.type is NodeType.CONDITION and check.name == "is_open"
+                    and check.arg_map.get("target") == door)
             return door if door and shut and self._opened(state).get(door) else None
         target = str(node.arg_map.get("target", ""))
         entity = self.entities.get(target)
@@ -277,6 +287,11 @@ class Disambiguator:
         args = node.arg_map
         name = node.name
         before: list[Node] = []
+        if any(_is_placeholder(v) for v in args.values()):
+            # a loop's item ("{item}"), known only as it runs: nothing to repair ahead
+            if name in DRIVES or name in LEAVES:
+                state.at = UNKNOWN_PLACE
+            return [node]
         if name in DRIVES:
             target = str(args.get("target", ""))
             if target and target == state.holding:
@@ -408,7 +423,8 @@ class Disambiguator:
 
     def _fetch(self, obj: str, node_id: str, state: _State) -> list[Node]:
         """Go and pick up `obj` first (giving or placing needs it in the gripper)."""
-        return [*self._take(obj, node_id, state), action("pick", object=obj)]
+        pick = action("pick", object=obj).with_repair(f"to have {self._the(obj)} in hand")
+        return [*self._take(obj, node_id, state), pick]
 
     def _take(self, obj: str, node_id: str, state: _State) -> list[Node]:
         """The steps before picking up `obj` (it must be free to take, reachable and
@@ -431,7 +447,7 @@ class Disambiguator:
             return []  # in it already ("put the cup on the floor"): not on to its centre
         steps = self._open_doors(target, state)
         state.at = target
-        return [*steps, action("go_to", target=target)]
+        return [*steps, action("go_to", target=target).with_repair(f"to reach {self._the(target)}")]
 
     def _already(self, step: str, target: str, state: _State) -> bool:
         """Whether `target` is in the state `step` leaves it in, now and untouched by the
@@ -461,7 +477,9 @@ class Disambiguator:
         if inside == room and doors and all(d is not None and not opened.get(d) for d in doors):
             door = str(doors[0])
             state.opened.add(door)
-            steps = [action("go_to", target=door), action("open", target=door)]
+            why = f"{self._the(door)} is closed and is the way out"
+            steps = [action("go_to", target=door).with_repair(why),
+                     action("open", target=door).with_repair(why)]
         nexts = {b if a == room else a for a, b, _ in links}
         state.at = nexts.pop() if len(nexts) == 1 else UNKNOWN_PLACE
         return steps
@@ -472,7 +490,9 @@ class Disambiguator:
             if door in state.opened:
                 continue
             state.opened.add(door)
-            steps += [action("go_to", target=door), action("open", target=door)]
+            why = f"{self._the(door)} is closed on the way"
+            steps += [action("go_to", target=door).with_repair(why),
+                      action("open", target=door).with_repair(why)]
             state.at = door
         return steps
 
@@ -481,7 +501,9 @@ class Disambiguator:
         closed = self._facts_now.get("containers", {}).get(container)
         if container and closed == "closed" and container not in state.opened:
             state.opened.add(container)
-            steps = [*self._approach(str(container), state), action("open", target=container)]
+            why = f"{self._the(thing)} is in {self._the(str(container))}, which is closed"
+            steps = [*self._approach(str(container), state),
+                     action("open", target=container).with_repair(why)]
             state.at = thing  # at the container is at what is in it
             return steps
         return []
@@ -492,7 +514,15 @@ class Disambiguator:
         if not closed or container in state.opened:
             return []
         state.opened.add(container)
-        return [action("open", target=container)]
+        return [action("open", target=container).with_repair(
+            f"{self._the(container)} is closed")]
+
+    def _the(self, entity_id: str) -> str:
+        """"the cup" for cup, "you" for the user: a thing named in a repair's reason."""
+        if entity_id == "user":
+            return "you"
+        entity = self.entities.get(entity_id)
+        return f"the {entity.name}" if entity is not None else entity_id.replace("_", " ")
 
     def _known(self, thing: str) -> bool:
         return bool(self._facts_now.get("known", {}).get(thing, True))
@@ -545,6 +575,19 @@ class Disambiguator:
             self._follow(step, str(index), state)
         where = state.at or self.put_down_spot()
         return state.holding, str((facts.get("objects") or {}).get(where) or where)
+
+
+def _is_when(node: Node) -> bool:
+    """when(C, X): an if_then_else whose else is nothing to do."""
+    return (node.type is NodeType.IF_THEN_ELSE and len(node.children) == 3
+            and node.children[2].type is NodeType.ALWAYS_SUCCESS)
+
+
+def _is_placeholder(value: object) -> bool:
+    """"{item}": a loop's item, filled in as the tree runs (not "{here:room}", the room the
+    robot is in, which a way out is opened for)."""
+    return (isinstance(value, str) and value.startswith("{") and value.endswith("}")
+            and value != HERE_ROOM)
 
 
 def _holds_after(step: Node, state: _State) -> None:

@@ -139,7 +139,7 @@ class Combiner:
                      for c, sl in zip(s.children, slots, strict=True)]
         out = []
         for combo in itertools.islice(itertools.product(*per_child), self.max_candidates * 4):
-            built = self._build(s, list(combo), slot)
+            built = self._build(s, list(combo))
             if built is not None:
                 out.append(built)
         return out
@@ -179,21 +179,22 @@ class Combiner:
     def _only_if(self, g: Grounding, thing: str, node: Node,
                  notes: list[Note]) -> tuple[Node, list[Note]]:
         """A step for one of several things asked for in a state ("close the open doors"),
-        done only if that thing is in it: fallback(not is_open(door), close(door))."""
+        done only if that thing is in it: when(is_open(door), close(door))."""
         checks = [self.grammar.state_checks[s] for s in g.only if s in self.grammar.state_checks]
         if not checks or g.skill is None or g.skill.kind == "condition":
             return node, notes
         for name, param, holds in checks:
             check = Node(NodeType.CONDITION, name=name, args=((param, thing),))
-            skip = spec.inverter(check) if holds else check
+            cond = check if holds else spec.inverter(check)
             why = f"only if it is {' and '.join(g.only)} ('{g.clause.text}')"
             checked = [Note(path, g.clause.text, why, 1.0)
-                       for path in ((0,), (0, 0))[:2 if holds else 1]]
-            notes = [Note((), g.clause.text, why, 1.0), *checked, *_shift(notes, (1,))]
-            node = Node(NodeType.FALLBACK, children=(skip, node))
+                       for path in ((0,), (0, 0))[:1 if holds else 2]]
+            notes = [Note((), g.clause.text, why, 1.0), *checked, *_shift(notes, (1,)),
+                     _NOTHING]
+            node = spec.when(cond, node)
         return node, notes
 
-    def _build(self, s: Struct, kids: list[Candidate], slot: str = "do") -> Candidate | None:
+    def _build(self, s: Struct, kids: list[Candidate]) -> Candidate | None:
         if not kids:
             return None
         prior = sum(k.prior for k in kids)
@@ -202,19 +203,19 @@ class Combiner:
         if op == "sequence":  # "make sure the doors are closed, then ...": one step list
             kids = [k for kid, part in zip(kids, s.children, strict=True)
                     for k in (_spread(kid, part) if part.op == "ensure" else [kid])]
+        if op == "fallback" and len(kids) == 2 and _is_when(kids[0].tree):
+            # "if C X, otherwise Y" split at "otherwise" first: if_then_else(C, X, Y)
+            cond, then = _part(kids[0], 0), _part(kids[0], 1)
+            return _compose(NodeType.IF_THEN_ELSE, [cond, then, kids[1]], note, prior)
         if op in ("sequence", "fallback", "parallel", "explicit"):
             kind = NodeType(s.node_type) if op == "explicit" else NodeType(op)
             return _compose(kind, kids, note, prior)
         if op in ("if", "unless"):
             cond = kids[0] if op == "if" else _negate(kids[0])
-            steps = _spread(kids[1], s.children[1])
-            if slot == "step":
-                return _skippable(s, cond, steps, prior)
-            return _compose(NodeType.SEQUENCE, [cond, *steps], note, prior)
+            return _when(s, cond, _spread(kids[1], s.children[1]), prior)
         if op == "if_else":
-            guard = _compose(NodeType.SEQUENCE, [kids[0], *_spread(kids[1], s.children[1])],
-                             Note((), s.words, f"rule '{s.rule}' (if)", 1.0), 0.0)
-            return _compose(NodeType.FALLBACK, [guard, kids[2]], note, prior)
+            then = _body(s, _spread(kids[1], s.children[1]))
+            return _compose(NodeType.IF_THEN_ELSE, [kids[0], then, kids[2]], note, prior)
         if op == "until":
             body = _compose(NodeType.SEQUENCE, [*_spread(kids[0], s.children[0]), kids[1]],
                             Note((), s.words, f"rule '{s.rule}' (until)", 1.0), 0.0)
@@ -250,8 +251,7 @@ class Combiner:
 
 
 def _slots(op: str, children: Sequence[Struct]) -> list[str]:
-    """Which children of an op are checks (an if's first part, an until's last), and which
-    are conditional steps of a longer plan (an if among a sequence's steps)."""
+    """Which children of an op are checks (an if's first part, an until's last)."""
     n = len(children)
     if op in ("if", "unless", "if_else", "ensure"):
         return ["check"] + ["do"] * (n - 1)
@@ -259,8 +259,6 @@ def _slots(op: str, children: Sequence[Struct]) -> list[str]:
         return ["do", "check"]
     if op in ("wait_until", "go_on"):
         return ["check"]
-    if op == "sequence" and n > 1:
-        return ["step" if c.op in ("if", "unless") else "same" for c in children]
     return ["same"] * n
 
 
@@ -275,16 +273,24 @@ def _spread(kid: Candidate, struct: Struct) -> list[Candidate]:
 
 
 def _ensure(check: Candidate, step: Candidate, note: Note, prior: float) -> Candidate:
-    """fallback(X, Y) for "make sure X"; with a plural ("make sure the doors are closed")
-    the check and the step are one per thing, and each thing is seen to on its own."""
+    """"make sure X" is "if not X, the step that brings X about": when(not X, Y), nothing
+    to do when X holds already ("make sure the tv is off" = "if the tv is on, switch it
+    off"); with a plural ("make sure the doors are closed") the check and the step are one
+    per thing, and each thing is seen to on its own."""
     checks, steps = check.tree.children, step.tree.children
     paired = (check.tree.type is step.tree.type is NodeType.SEQUENCE
               and len(checks) == len(steps) > 1)
     if not paired:
-        return _compose(NodeType.FALLBACK, [check, step], note, prior)
-    each = [_compose(NodeType.FALLBACK, [_part(check, i), _part(step, i)], note, 0.0)
-            for i in range(len(checks))]
+        return _if_not(check, step, note, prior)
+    each = [_if_not(_part(check, i), _part(step, i), note, 0.0) for i in range(len(checks))]
     return _compose(NodeType.SEQUENCE, each, note, prior)
+
+
+def _if_not(check: Candidate, step: Candidate, note: Note, prior: float) -> Candidate:
+    """when(not X, Y): Y only when X does not hold yet."""
+    return _compose(NodeType.IF_THEN_ELSE,
+                    [_negate(check, Note((), note.words, "make sure: only if not yet", 1.0)),
+                     step, _always()], note, prior)
 
 
 def _part(whole: Candidate, i: int) -> Candidate:
@@ -294,17 +300,36 @@ def _part(whole: Candidate, i: int) -> Candidate:
     return Candidate(whole.tree.children[i], 0.0, notes)
 
 
-def _skippable(s: Struct, cond: Candidate, steps: list[Candidate], prior: float) -> Candidate:
-    """fallback(not X, Y): a conditional step of a longer plan. When X does not hold the
-    step is skipped (it succeeds) and the plan goes on; a failure of Y still fails it.
-    A lone "if X, Y" stays sequence(X, Y), whose failed check is the plan's answer."""
-    why = f"rule '{s.rule}' ({s.op}: skipped when the check fails)"
-    body = steps[0] if len(steps) == 1 else _compose(
-        NodeType.SEQUENCE, steps, Note((), s.words, f"rule '{s.rule}' (the guarded steps)", 1.0),
-        0.0)
-    skip = Note((), s.words, "skip: the check does not hold", 1.0)
-    return _compose(NodeType.FALLBACK, [_negate(cond, skip), body], Note((), s.words, why, 1.0),
-                    prior)
+#: The note of a conditional's third child: what it does when its check does not hold.
+_NOTHING = Note((2,), "", "nothing to do when the check does not hold", 1.0)
+
+
+def _is_when(node: Node) -> bool:
+    """when(C, X): an if_then_else whose else is nothing to do."""
+    return (node.type is NodeType.IF_THEN_ELSE and len(node.children) == 3
+            and node.children[2].type is NodeType.ALWAYS_SUCCESS)
+
+
+def _always() -> Candidate:
+    """The else branch of "X if C": always_success, nothing to do."""
+    return Candidate(spec.always_success(), 0.0, (Note((), "", _NOTHING.by, 1.0),))
+
+
+def _body(s: Struct, steps: list[Candidate]) -> Candidate:
+    """The guarded steps as one child: the step itself, or a sequence of them."""
+    if len(steps) == 1:
+        return steps[0]
+    return _compose(NodeType.SEQUENCE, steps,
+                    Note((), s.words, f"rule '{s.rule}' (the guarded steps)", 1.0), 0.0)
+
+
+def _when(s: Struct, cond: Candidate, steps: list[Candidate], prior: float) -> Candidate:
+    """when(C, X) = if_then_else(C, X, always_success): "X if C", "if C, X", "unless C, X".
+    When C does not hold there is nothing to do (SUCCESS), alone or as a step of a longer
+    plan; a failure of X still fails it."""
+    why = Note((), s.words, f"rule '{s.rule}' ({s.op}: nothing to do when the check fails)",
+               1.0)
+    return _compose(NodeType.IF_THEN_ELSE, [cond, _body(s, steps), _always()], why, prior)
 
 
 def _compose(kind: NodeType, kids: list[Candidate], note: Note, prior: float) -> Candidate:

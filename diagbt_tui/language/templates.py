@@ -17,7 +17,7 @@ from typing import Any
 import yaml
 
 from diagbt_tui import paths
-from diagbt_tui.bt.spec import Node, NodeType
+from diagbt_tui.bt.spec import Node, NodeType, StopOn
 from diagbt_tui.errors import FileFormatError
 
 Names = Mapping[str, str]
@@ -114,6 +114,8 @@ class _Say:
         text = str(value)
         if text in self.names:
             return self.names[text]
+        if text.startswith("{") and text.endswith("}"):  # a loop's item: "go to it"
+            return str(self.t.defaults.get("item", "it"))
         if isinstance(value, str) and ("_" in text or (text.isidentifier() and text.islower())):
             return _format(self.t.defaults.get("entity", "the {name}"),
                            {"name": text.replace("_", " ")})
@@ -161,6 +163,12 @@ class _Say:
         t = node.type
         if node.is_leaf:
             return self.leaf(node)
+        if t is NodeType.ALWAYS_SUCCESS:
+            return self.s("nothing", "nothing")
+        if t is NodeType.IF_THEN_ELSE:
+            return self.conditional(node)
+        if t is NodeType.FOR_EACH:
+            return self.loop(node)
         if t is NodeType.INVERTER:
             if node.child.type is NodeType.CONDITION:
                 return self.leaf(node.child, negated=True)
@@ -177,6 +185,25 @@ class _Say:
             return _format(self.s("parallel_long", "at the same time {all}"),
                            {"all": self.join(parts)})
         return self.decorator(node)
+
+    def conditional(self, node: Node) -> str:
+        """if_then_else in words: "if C, X" (no else, or nothing to do otherwise), "if C, X,
+        otherwise Y"; a 2-child one is a guard that fails, said the same way."""
+        cond, then = node.children[0], node.children[1]
+        values = {"cond": self.cond(cond), "then": self.node(then)}
+        if len(node.children) == 2 or node.children[2].type is NodeType.ALWAYS_SUCCESS:
+            return _format(self.s("guard", "if {cond}, {then}"), values)
+        values["else"] = self.node(node.children[2])
+        return _format(self.s("guard_else", "if {cond}, {then}, otherwise {else}"), values)
+
+    def loop(self, node: Node) -> str:
+        """for_each in words: "for each room: go to it and look for the phone"."""
+        values = {"set": set_words(node.over), "child": self.node(node.child),
+                  "var": node.var}
+        key = "for_each_until" if node.stop_on is StopOn.SUCCESS else "for_each"
+        default = ("{child}, trying each of {set} until one succeeds"
+                   if key == "for_each_until" else "for each of {set}: {child}")
+        return _format(self.s(key, default), values)
 
     def decorator(self, node: Node) -> str:
         t = node.type
@@ -230,6 +257,16 @@ class _Say:
         last = self.s("sequence_last", " and ") if len(parts) == 2 else self.s(
             "sequence_last_long", ", and then ")
         return self.s("sequence_join", ", ").join(parts[:-1]) + last + parts[-1]
+
+
+def set_words(over: str) -> str:
+    """A for_each's set as words: "rooms" -> "the rooms", "things_at:kitchen_table" -> "the
+    things at the kitchen table", "a;b" -> "a, b"."""
+    if ";" in over:
+        return ", ".join(part.strip().replace("_", " ") for part in over.split(";") if part)
+    head, _, place = over.partition(":")
+    words = head.replace("_", " ")
+    return f"the {words} {place.replace('_', ' ')}".strip() if place else f"the {words}"
 
 
 def _is_check(node: Node) -> bool:

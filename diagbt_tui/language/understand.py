@@ -15,22 +15,24 @@ no skill covers: type B, the dialogue's teaching flow).
 Tree conventions (the regression table in tests/language/ follows them):
 - "X and Y", "X, then Y", "X. Y.", "first X then Y", "X before Y", "after X, Y",
   "Y after X": sequence(X, Y); nested step lists are flattened.
-- "if/when X, Y", "Y if X", "Y only if X": sequence(X, Y) -- the check guards the
-  steps; "if X, Y and Z" is sequence(X, Y, Z); "Y and Z but only if X" guards both
-  (sequence(X, Y, Z)); "only if X" alone is a check. A negated check ("is not open", "is
-  closed", "you don't see") is inverter(condition).
-- "Y unless X" / "unless X, Y": sequence(inverter(X), Y), the same as "if not X, Y".
+- "if/when X, Y", "Y if X", "Y only if X": when(X, Y) = if_then_else(X, Y,
+  always_success): Y when X holds, otherwise nothing to do (SUCCESS); "if X, Y and Z" is
+  when(X, sequence(Y, Z)); "Y and Z but only if X" guards both; "only if X" alone is a
+  check. A negated check ("is not open", "is closed", "you don't see") is
+  inverter(condition).
+- "Y unless X" / "unless X, Y": when(inverter(X), Y), the same as "if not X, Y".
 - "X, otherwise Y" / "X, if that fails Y": fallback(X, Y);
-  "if X then Y else Z": fallback(sequence(X, Y), Z).
+  "if X then Y else Z", "if X Y, otherwise Z": if_then_else(X, Y, Z).
 - "X while Y", "X and Y at the same time": parallel(X, Y) (all must succeed);
   "while Y, X": parallel(X, Y) too (the main step first).
 - A conditional step of a longer plan is skipped when its check fails, and the plan
-  goes on: "go to X and pick Y if Z" is sequence(go_to X, fallback(not Z, pick Y)) (a
-  lone "if Z, Y" stays sequence(Z, Y): its failed check is the answer). Without a comma
+  goes on: "go to X and pick Y if Z" is sequence(go_to X, when(Z, pick Y)), as a lone
+  "if Z, Y" is when(Z, Y) (the dialogue says what it found: "Nothing to do: the tv is
+  not on"). Without a comma
   ("if X Y, then Z", "if X Y and if W V") the guarded step ends at a comma or before the
   next "and if"; "If X. Y." reads "if X, Y"; a condition with no step is a check. A
   step after the guarded one that says "it" of what it handled is guarded with it: "if
-  you see the remote pick it up, then give it to me" is sequence(X, pick, give) (the
+  you see the remote pick it up, then give it to me" is when(X, sequence(pick, give)) (the
   grammar's `back_references`); the plan goes on from the first step that does not.
 - "repeat X 3 times", "X twice": repeat(X, times=3); "try X up to 3 times":
   retry(X, attempts=3); "keep X until Y": retry(sequence(X, Y), attempts=10);
@@ -57,10 +59,10 @@ Tree conventions (the regression table in tests/language/ follows them):
   once: "take the keys and remote to the couch" is "... the keys and the remote ..." (not
   before a word a step starts with: "go to the kitchen and dock" docks). A question
   about two things is one question: "are the tv and the stove off?".
-- "make sure X is <state>" is fallback(X, the step that brings it about): "make sure the
-  fridge is closed" is fallback(not is_open(fridge), close(fridge)), one such fallback per
-  thing for "make sure the doors are closed" (the grammar's `ensure_steps`); a state with
-  no step there stays a check.
+- "make sure X is <state>" is when(not X, the step that brings it about): "make sure the
+  tv is off" is "if the tv is on, switch it off", when(is_on(tv), switch_off(tv)), one
+  such step per thing for "make sure the doors are closed" (the grammar's
+  `ensure_steps`); a state with no step there stays a check.
 - Explicit descriptions ("create a selector with A and B"): that node with those
   children, each child grounded like any clause (snake_case names are names).
 - "X but first Y": sequence(Y, X); "either X or Y": fallback(X, Y).
@@ -85,8 +87,8 @@ Tree conventions (the regression table in tests/language/ follows them):
   when it holds for each; "them" after it is each of them too. A state before a name is
   no name: "the open door" is a door (when several fit, the question carries the state
   and the dialogue asks among those the world shows open); with a plural the state is
-  checked at run time: "close the open doors" is sequence(fallback(not is_open(d),
-  close(d)) for each door) (the grammar's `state_checks`).
+  checked at run time: "close the open doors" is sequence(when(is_open(d), close(d)) for
+  each door) (the grammar's `state_checks`).
 - A yes/no question is a check: "is the fridge closed?" is inverter(is_open(fridge)),
   "can you see the keys?" is_visible(keys) (the session answers once it ran).
 - "it"/"them"/"that" refer to the last entity named (in this instruction, else the

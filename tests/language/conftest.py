@@ -11,6 +11,7 @@ import pytest
 import yaml
 
 from diagbt_tui import paths
+from diagbt_tui.bt import spec
 from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
 from diagbt_tui.language.encoder import MiniLMEncoder, shared_encoder
 from diagbt_tui.language.entities import Entity
@@ -57,10 +58,14 @@ def parse_tree(text: str, kinds: dict[str, str]) -> Node:
 
 
 def _node(text: str, kinds: dict[str, str]) -> tuple[Node, str]:
-    m = re.match(r"\s*(\w+)(?:\[(\d+)\])?\(", text)
+    m = re.match(r"\s*(\w+)(?:\[([^\]]+)\])?\(", text)
     assert m, f"bad tree text {text!r}"
     name, count, rest = m.group(1), m.group(2), text[m.end():]
-    composite = {"sequence", "fallback", "parallel", "inverter", "repeat", "retry", "timeout"}
+    composite = {"sequence", "fallback", "parallel", "inverter", "repeat", "retry", "timeout",
+                 "if_then_else", "when", "for_each"}
+    if name in ("always_success", "always_failure"):
+        close = rest.index(")")
+        return Node(NodeType(name)), rest[close + 1:]
     if name in composite:
         children: list[Node] = []
         while not rest.lstrip().startswith(")"):
@@ -77,6 +82,12 @@ def _node(text: str, kinds: dict[str, str]) -> tuple[Node, str]:
             extra["attempts"] = int(count)
         elif name == "timeout":
             extra["seconds"] = float(count)
+        elif name == "when":  # when(C, X) = if_then_else(C, X, always_success())
+            return spec.when(*children), rest
+        elif name == "for_each":  # for_each[rooms](x), for_each[rooms until success](x)
+            over, _, until = str(count).partition(" until ")
+            stop = spec.StopOn.SUCCESS if until == "success" else spec.StopOn.FAILURE
+            return spec.for_each(children[0], over, stop_on=stop), rest
         return Node(NodeType(name), children=tuple(children), **extra), rest
     close = rest.index(")")
     inner, rest = rest[:close], rest[close + 1:]

@@ -12,9 +12,9 @@
 - say: pick up the cushion and put it on the sofa
   tree: sequence(pick(object=pillow), place(object=pillow, target=couch))
 - say: if the refrigerator is open, shut it
-  tree: sequence(is_open(target=fridge), close(target=fridge))
+  tree: when(is_open(target=fridge), close(target=fridge))
 - say: open the closet unless it is open already
-  tree: sequence(inverter(is_open(target=wardrobe)), open(target=wardrobe))
+  tree: when(inverter(is_open(target=wardrobe)), open(target=wardrobe))
 - say: turn the television on while you say hello
   tree: parallel(switch_on(target=tv), say(text=hello))
 - say: say ready three times
@@ -28,11 +28,11 @@
 - say: Head to the hall. Take the house keys. Bring them to me.
   tree: sequence(go_to(target=hallway), pick(object=keys), give(object=keys))
 - say: if your battery is low, recharge, otherwise go to the couch
-  tree: fallback(sequence(battery_low(), charge()), go_to(target=couch))
+  tree: if_then_else(battery_low(), charge(), go_to(target=couch))
 - say: open the medicine cabinet, otherwise say it is locked
   tree: fallback(open(target=bathroom_cabinet), say(text=it is locked))
 - say: when you are in the bedroom, look for my phone
-  tree: sequence(in_room(room=bedroom), look_for(object=phone))
+  tree: when(in_room(room=bedroom), look_for(object=phone))
 - say: after picking up the plate, go to the dining table
   tree: sequence(pick(object=plate), go_to(target=kitchen_table))
 - say: close the microwave before you switch it on
@@ -54,7 +54,7 @@
 - say: go to the bathroom and brush your teeth
   unknown: brush your teeth
 - say: if the cup is on the counter, pick it up
-  tree: sequence(object_on(object=cup, target=counter), pick(object=cup))
+  tree: when(object_on(object=cup, target=counter), pick(object=cup))
 - say: open the fridge and the microwave
   tree: sequence(open(target=fridge), open(target=microwave))
 - say: stop the telly
@@ -65,13 +65,13 @@
 - say: please make your way to the bathroom and then grab the bath towel
   tree: sequence(go_to(target=bathroom), pick(object=towel))
 - say: if the oven is on, turn it off and tell me it was on
-  tree: sequence(is_on(target=stove), switch_off(target=stove), say(text=it was on))
+  tree: when(is_on(target=stove), sequence(switch_off(target=stove), say(text=it was on)))
 - say: return to the charging station and charge up
   tree: sequence(go_to(target=charging_dock), charge())
 - say: set the saucepan down on the hob
   tree: place(object=pot, target=stove)
 - say: unless the lounge door is open, open it
-  tree: sequence(inverter(is_open(target=living_room_door)), open(target=living_room_door))
+  tree: when(inverter(is_open(target=living_room_door)), open(target=living_room_door))
 - say: look for the cellphone, and if that fails say I lost it
   tree: fallback(look_for(object=phone), say(text=i lost it))
 - say: while saying on my way, go to the bedroom
@@ -87,7 +87,7 @@
 - say: move to the bookcase, take the novel, and put it on the nightstand
   tree: sequence(go_to(target=shelf), pick(object=book), place(object=book, target=nightstand))
 - say: if you are holding the pillow, put it on the bed, otherwise pick it up
-  tree: fallback(sequence(holding(object=pillow), place(object=pillow, target=bed)), pick(object=pillow))
+  tree: if_then_else(holding(object=pillow), place(object=pillow, target=bed), pick(object=pillow))
 - say: create a selector node with children is_open fridge and open fridge
   tree: fallback(is_open(target=fridge), open(target=fridge))
 - say: go to the cupboard

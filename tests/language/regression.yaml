@@ -2,8 +2,13 @@
 # diagbt_tui/language/understand.py). Shipped primitives, worlds/apartment.yaml entities.
 #
 # Tree notation: composites `sequence(...)`, `fallback(...)`, `parallel(...)`,
-# `inverter(x)`, `repeat[3](x)`, `retry[3](x)`, `timeout[30](x)`; a leaf is
+# `inverter(x)`, `repeat[3](x)`, `retry[3](x)`, `timeout[30](x)`, `if_then_else(c, x, y)`,
+# `when(c, x)` (= if_then_else(c, x, always_success()): nothing to do unless c),
+# `for_each[rooms](x)`, `for_each[rooms until success](x)`; a leaf is
 # `name(param=value, ...)` (action, condition or subtree by the skill's kind).
+# `runs:` (optional) runs the tree in the apartment from each start state given
+# (`start: {containers: {fridge: open}}`, doors, devices) and checks the end (`status`,
+# `world` facts): a conditional is run with its check holding and not holding.
 # `question: [type, option, ...]`; `unknown: clause words`; `error: true`.
 
 # --- single steps, synonyms, aliases, articles, possessives, colours -------------------
@@ -262,118 +267,118 @@
 
 # --- conditions, negation ---------------------------------------------------------------
 - say: if the tv is on, switch it off
-  tree: sequence(is_on(target=tv), switch_off(target=tv))
+  tree: when(is_on(target=tv), switch_off(target=tv))
 - say: when the fridge is open, close it
-  tree: sequence(is_open(target=fridge), close(target=fridge))
+  tree: when(is_open(target=fridge), close(target=fridge))
 - say: if the bedroom door is not open, open it
-  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+  tree: when(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
 - say: if the bathroom door is closed then open it
-  tree: sequence(inverter(is_open(target=bathroom_door)), open(target=bathroom_door))
+  tree: when(inverter(is_open(target=bathroom_door)), open(target=bathroom_door))
 - say: switch off the stove if it is on
-  tree: sequence(is_on(target=stove), switch_off(target=stove))
+  tree: when(is_on(target=stove), switch_off(target=stove))
 - say: charge yourself if your battery is low
-  tree: sequence(battery_low(), charge())
+  tree: when(battery_low(), charge())
 - say: pick up the remote only if you can see it
-  tree: sequence(is_visible(object=remote), pick(object=remote))
+  tree: when(is_visible(object=remote), pick(object=remote))
 - say: pick up the remote but only if you can see it
-  tree: sequence(is_visible(object=remote), pick(object=remote))
+  tree: when(is_visible(object=remote), pick(object=remote))
 - say: switch on the tv, but only if the stove is off
-  tree: sequence(inverter(is_on(target=stove)), switch_on(target=tv))
+  tree: when(inverter(is_on(target=stove)), switch_on(target=tv))
 - say: go to the kitchen and pick up the cup but only if the tv is on
-  tree: sequence(is_on(target=tv), go_to(target=kitchen), pick(object=cup))
+  tree: when(is_on(target=tv), sequence(go_to(target=kitchen), pick(object=cup)))
 - say: go to the bedroom unless the bedroom door is closed
-  tree: sequence(is_open(target=bedroom_door), go_to(target=bedroom))
+  tree: when(is_open(target=bedroom_door), go_to(target=bedroom))
 - say: open the fridge unless it is open
-  tree: sequence(inverter(is_open(target=fridge)), open(target=fridge))
+  tree: when(inverter(is_open(target=fridge)), open(target=fridge))
 - say: unless you are holding the cup, pick it up
-  tree: sequence(inverter(holding(object=cup)), pick(object=cup))
+  tree: when(inverter(holding(object=cup)), pick(object=cup))
 - say: if you don't see the phone, say I can't find it
-  tree: sequence(inverter(is_visible(object=phone)), say(text=i can not find it))
+  tree: when(inverter(is_visible(object=phone)), say(text=i can not find it))
 - say: if you are in the kitchen, open the fridge and take the apple
-  tree: sequence(in_room(room=kitchen), open(target=fridge), pick(object=apple))
+  tree: when(in_room(room=kitchen), sequence(open(target=fridge), pick(object=apple)))
 - say: if the book is on the shelf, go to the shelf and pick it up
-  tree: sequence(object_on(object=book, target=shelf), go_to(target=shelf), pick(object=book))
+  tree: when(object_on(object=book, target=shelf), sequence(go_to(target=shelf), pick(object=book)))
 - say: if the tv is on and the remote is on the couch, turn the tv off
-  tree: sequence(sequence(is_on(target=tv), object_on(object=remote, target=couch)), switch_off(target=tv))
+  tree: when(sequence(is_on(target=tv), object_on(object=remote, target=couch)), switch_off(target=tv))
 - say: if you are holding the bowl or you are near the counter, say ready
-  tree: sequence(fallback(holding(object=bowl), near(target=counter)), say(text=ready))
-# a conditional step of a longer plan is skipped when its check fails: fallback(not X, Y)
+  tree: when(fallback(holding(object=bowl), near(target=counter)), say(text=ready))
+# a conditional step of a longer plan is skipped when its check fails, as a lone one is
 - say: go to the kitchen, then if the fridge is open, close it
-  tree: sequence(go_to(target=kitchen), fallback(inverter(is_open(target=fridge)), close(target=fridge)))
+  tree: sequence(go_to(target=kitchen), when(is_open(target=fridge), close(target=fridge)))
 - say: go to the bedroom and avoid obstacles if you encounter them
-  tree: sequence(go_to(target=bedroom), fallback(inverter(obstacle_ahead()), avoid_obstacle()))
+  tree: sequence(go_to(target=bedroom), when(obstacle_ahead(), avoid_obstacle()))
 - say: when something is in the way, avoid the obstacle
-  tree: sequence(obstacle_ahead(), avoid_obstacle())
+  tree: when(obstacle_ahead(), avoid_obstacle())
 
 - say: if the tv is off, turn it on
-  tree: sequence(inverter(is_on(target=tv)), switch_on(target=tv))
+  tree: when(inverter(is_on(target=tv)), switch_on(target=tv))
 - say: turn off the stove unless it is off
-  tree: sequence(is_on(target=stove), switch_off(target=stove))
+  tree: when(is_on(target=stove), switch_off(target=stove))
 - say: check whether the wardrobe is shut
   tree: inverter(is_open(target=wardrobe))
 - say: if you know where the phone is, go to it
-  tree: sequence(knows_location(object=phone), go_to(target=phone))
+  tree: when(knows_location(object=phone), go_to(target=phone))
 
 # without a comma: the check ends at its state word when a step follows
 - say: if the bedroom door is closed open it
-  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+  tree: when(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
 - say: go to the kitchen and if the fridge is closed open it
-  tree: sequence(go_to(target=kitchen), fallback(is_open(target=fridge), open(target=fridge)))
+  tree: sequence(go_to(target=kitchen), when(inverter(is_open(target=fridge)), open(target=fridge)))
 - say: if the tv is on switch it off and then go to the bedroom
-  tree: sequence(is_on(target=tv), switch_off(target=tv), go_to(target=bedroom))
+  tree: when(is_on(target=tv), sequence(switch_off(target=tv), go_to(target=bedroom)))
 - say: when the battery is low charge yourself
-  tree: sequence(battery_low(), charge())
+  tree: when(battery_low(), charge())
 - say: unless the fridge is open open it
-  tree: sequence(inverter(is_open(target=fridge)), open(target=fridge))
+  tree: when(inverter(is_open(target=fridge)), open(target=fridge))
 - say: while the battery is not low look for the keys
   tree: parallel(look_for(object=keys), inverter(battery_low()))
 - say: if the tv is on then switch it off
-  tree: sequence(is_on(target=tv), switch_off(target=tv))
+  tree: when(is_on(target=tv), switch_off(target=tv))
 - say: if the bedroom door's closed open it
-  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+  tree: when(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
 - say: when the battery's low charge yourself
-  tree: sequence(battery_low(), charge())
+  tree: when(battery_low(), charge())
 - say: while the battery is not low, look for the keys
   tree: parallel(look_for(object=keys), inverter(battery_low()))
 - say: if you see the remote pick it up
-  tree: sequence(is_visible(object=remote), pick(object=remote))
+  tree: when(is_visible(object=remote), pick(object=remote))
 - say: if you are in the kitchen open the fridge
-  tree: sequence(in_room(room=kitchen), open(target=fridge))
+  tree: when(in_room(room=kitchen), open(target=fridge))
 - say: if the keys are on the shoe rack bring them to me
-  tree: sequence(object_on(object=keys, target=shoe_rack), give(object=keys))
+  tree: when(object_on(object=keys, target=shoe_rack), give(object=keys))
 - say: if the red mug is on the kitchen table pick it up and then go to the couch
-  tree: sequence(object_on(object=red_mug, target=kitchen_table), pick(object=red_mug), go_to(target=couch))
+  tree: when(object_on(object=red_mug, target=kitchen_table), sequence(pick(object=red_mug), go_to(target=couch)))
 # a comma ends the step of a comma-less conditional: the plan goes on after it
 - say: if the tv is on turn it off, then go to the kitchen
-  tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
+  tree: sequence(when(is_on(target=tv), switch_off(target=tv)), go_to(target=kitchen))
 - say: if the tv is on, turn it off, then go to the kitchen
-  tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
+  tree: sequence(when(is_on(target=tv), switch_off(target=tv)), go_to(target=kitchen))
 # ... unless the step after it is about what the guarded step handled: it is guarded too
 - say: if you see the remote pick it up, then give it to me
-  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+  tree: when(is_visible(object=remote), sequence(pick(object=remote), give(object=remote)))
 - say: if you see the remote, pick it up, then give it to me
-  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+  tree: when(is_visible(object=remote), sequence(pick(object=remote), give(object=remote)))
 - say: If you see the remote, pick it up. Then give it to me.
-  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+  tree: when(is_visible(object=remote), sequence(pick(object=remote), give(object=remote)))
 - say: pick up the remote if you see it, then give it to me
-  tree: sequence(is_visible(object=remote), pick(object=remote), give(object=remote))
+  tree: when(is_visible(object=remote), sequence(pick(object=remote), give(object=remote)))
 - say: if you see the remote pick it up, then give it to me and go to the kitchen
-  tree: sequence(fallback(inverter(is_visible(object=remote)), sequence(pick(object=remote), give(object=remote))), go_to(target=kitchen))
+  tree: sequence(when(is_visible(object=remote), sequence(pick(object=remote), give(object=remote))), go_to(target=kitchen))
 - say: if the bedroom door is closed open it and if the kitchen door is closed open it
-  tree: sequence(fallback(is_open(target=bedroom_door), open(target=bedroom_door)), fallback(is_open(target=kitchen_door), open(target=kitchen_door)))
+  tree: sequence(when(inverter(is_open(target=bedroom_door)), open(target=bedroom_door)), when(inverter(is_open(target=kitchen_door)), open(target=kitchen_door)))
 - say: if the bedroom door is closed open it, and if the kitchen door is closed, open it
-  tree: sequence(fallback(is_open(target=bedroom_door), open(target=bedroom_door)), fallback(is_open(target=kitchen_door), open(target=kitchen_door)))
+  tree: sequence(when(inverter(is_open(target=bedroom_door)), open(target=bedroom_door)), when(inverter(is_open(target=kitchen_door)), open(target=kitchen_door)))
 - say: open the fridge and if the apple is in the fridge pick it up
-  tree: sequence(open(target=fridge), fallback(inverter(object_on(object=apple, target=fridge)), pick(object=apple)))
+  tree: sequence(open(target=fridge), when(object_on(object=apple, target=fridge), pick(object=apple)))
 - say: go to the kitchen and open the fridge unless it is open
-  tree: sequence(go_to(target=kitchen), fallback(is_open(target=fridge), open(target=fridge)))
+  tree: sequence(go_to(target=kitchen), when(inverter(is_open(target=fridge)), open(target=fridge)))
 # a sentence that is only a condition waits for its step: "if X. Y" reads "if X, Y"
 - say: if the bedroom door is closed. open it
-  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+  tree: when(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
 - say: If the bedroom door is closed; open it.
-  tree: sequence(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
+  tree: when(inverter(is_open(target=bedroom_door)), open(target=bedroom_door))
 - say: When the tv is on. Turn it off. Then go to the kitchen.
-  tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), go_to(target=kitchen))
+  tree: sequence(when(is_on(target=tv), switch_off(target=tv)), go_to(target=kitchen))
 - say: if the bedroom door is closed
   tree: inverter(is_open(target=bedroom_door))
 - say: only if the bedroom door is closed
@@ -385,17 +390,17 @@
 - say: open the bathroom door, if that fails say help
   tree: fallback(open(target=bathroom_door), say(text=help))
 - say: if the fridge is open then take the apple else open the fridge
-  tree: fallback(sequence(is_open(target=fridge), pick(object=apple)), open(target=fridge))
+  tree: if_then_else(is_open(target=fridge), pick(object=apple), open(target=fridge))
 - say: if the tv is on, turn it off, otherwise turn it on
-  tree: fallback(sequence(is_on(target=tv), switch_off(target=tv)), switch_on(target=tv))
+  tree: if_then_else(is_on(target=tv), switch_off(target=tv), switch_on(target=tv))
 - say: Go to the bedroom. Otherwise, say the way is blocked.
   tree: fallback(go_to(target=bedroom), say(text=the way is blocked))
 - say: if the fridge is closed open it otherwise close it
-  tree: fallback(sequence(inverter(is_open(target=fridge)), open(target=fridge)), close(target=fridge))
+  tree: if_then_else(inverter(is_open(target=fridge)), open(target=fridge), close(target=fridge))
 - say: if the fridge is closed open it, otherwise close it
-  tree: fallback(sequence(inverter(is_open(target=fridge)), open(target=fridge)), close(target=fridge))
+  tree: if_then_else(inverter(is_open(target=fridge)), open(target=fridge), close(target=fridge))
 - say: if you see the remote pick it up otherwise say not found
-  tree: fallback(sequence(is_visible(object=remote), pick(object=remote)), say(text=not found))
+  tree: if_then_else(is_visible(object=remote), pick(object=remote), say(text=not found))
 
 - say: either open the fridge or say it is stuck
   tree: fallback(open(target=fridge), say(text=it is stuck))
@@ -579,14 +584,14 @@
 - say: open the fridge and the wardrobe
   tree: sequence(open(target=fridge), open(target=wardrobe))
 - say: if all the doors are closed say hello
-  tree: sequence(sequence(inverter(is_open(target=kitchen_door)), inverter(is_open(target=living_room_door)), inverter(is_open(target=bedroom_door)), inverter(is_open(target=bathroom_door))), say(text=hello))
+  tree: when(sequence(inverter(is_open(target=kitchen_door)), inverter(is_open(target=living_room_door)), inverter(is_open(target=bedroom_door)), inverter(is_open(target=bathroom_door))), say(text=hello))
 # a state picks among several at run time: each step only for a thing in that state
 - say: close the open doors
-  tree: sequence(fallback(inverter(is_open(target=kitchen_door)), close(target=kitchen_door)), fallback(inverter(is_open(target=living_room_door)), close(target=living_room_door)), fallback(inverter(is_open(target=bedroom_door)), close(target=bedroom_door)), fallback(inverter(is_open(target=bathroom_door)), close(target=bathroom_door)))
+  tree: sequence(when(is_open(target=kitchen_door), close(target=kitchen_door)), when(is_open(target=living_room_door), close(target=living_room_door)), when(is_open(target=bedroom_door), close(target=bedroom_door)), when(is_open(target=bathroom_door), close(target=bathroom_door)))
 - say: switch off the switched-on devices
-  tree: sequence(fallback(inverter(is_on(target=stove)), switch_off(target=stove)), fallback(inverter(is_on(target=microwave)), switch_off(target=microwave)), fallback(inverter(is_on(target=tv)), switch_off(target=tv)))
+  tree: sequence(when(is_on(target=stove), switch_off(target=stove)), when(is_on(target=microwave), switch_off(target=microwave)), when(is_on(target=tv), switch_off(target=tv)))
 - say: if the doors are open close them
-  tree: sequence(sequence(is_open(target=kitchen_door), is_open(target=living_room_door), is_open(target=bedroom_door), is_open(target=bathroom_door)), sequence(close(target=kitchen_door), close(target=living_room_door), close(target=bedroom_door), close(target=bathroom_door)))
+  tree: when(sequence(is_open(target=kitchen_door), is_open(target=living_room_door), is_open(target=bedroom_door), is_open(target=bathroom_door)), sequence(close(target=kitchen_door), close(target=living_room_door), close(target=bedroom_door), close(target=bathroom_door)))
 - say: open the doors, take the keys and put them on the coffee table
   tree: sequence(sequence(open(target=kitchen_door), open(target=living_room_door), open(target=bedroom_door), open(target=bathroom_door)), pick(object=keys), place(object=keys, target=coffee_table))
 - say: pick up the keys and put them on the coffee table
@@ -662,18 +667,18 @@
 
 # --- "make sure X is <state>": the check, else the step that brings it about ------------
 - say: make sure the fridge is closed
-  tree: fallback(inverter(is_open(target=fridge)), close(target=fridge))
+  tree: when(is_open(target=fridge), close(target=fridge))
 - say: ensure that the kitchen door is open
-  tree: fallback(is_open(target=kitchen_door), open(target=kitchen_door))
+  tree: when(inverter(is_open(target=kitchen_door)), open(target=kitchen_door))
 - say: make sure the tv and the stove are off, then go to the couch
-  tree: sequence(fallback(inverter(is_on(target=tv)), switch_off(target=tv)), fallback(inverter(is_on(target=stove)), switch_off(target=stove)), go_to(target=couch))
+  tree: sequence(when(is_on(target=tv), switch_off(target=tv)), when(is_on(target=stove), switch_off(target=stove)), go_to(target=couch))
 - say: make sure to close the fridge
   tree: close(target=fridge)
 # a state said once for several things holds for each of them
 - say: check that the tv and the stove are off
   tree: sequence(inverter(is_on(target=tv)), inverter(is_on(target=stove)))
 - say: if the tv and the stove are off, go to the couch
-  tree: sequence(sequence(inverter(is_on(target=tv)), inverter(is_on(target=stove))), go_to(target=couch))
+  tree: when(sequence(inverter(is_on(target=tv)), inverter(is_on(target=stove))), go_to(target=couch))
 # "everything" is each thing the step can take
 - say: switch everything off
   tree: sequence(switch_off(target=stove), switch_off(target=microwave), switch_off(target=tv))
@@ -841,11 +846,11 @@
   tree: timeout[30](go_to(target=couch))
 # "leave the fridge open" makes sure it is (it only checked it was)
 - say: leave the fridge open
-  tree: fallback(is_open(target=fridge), open(target=fridge))
+  tree: when(inverter(is_open(target=fridge)), open(target=fridge))
 - say: keep the tv on
-  tree: fallback(is_on(target=tv), switch_on(target=tv))
+  tree: when(inverter(is_on(target=tv)), switch_on(target=tv))
 - say: leave the bedroom door closed
-  tree: fallback(inverter(is_open(target=bedroom_door)), close(target=bedroom_door))
+  tree: when(is_open(target=bedroom_door), close(target=bedroom_door))
 # a step that starts with a verb is no check named in its middle (it checked "in the bedroom")
 - say: look in the bedroom for the book
   tree: sequence(go_to(target=bedroom), look_for(object=book))
@@ -915,4 +920,4 @@
 - say: get out of the hallway area
   tree: leave_room(room=hallway)
 - say: leave the tv switched on
-  tree: fallback(is_on(target=tv), switch_on(target=tv))
+  tree: when(inverter(is_on(target=tv)), switch_on(target=tv))
