@@ -376,6 +376,11 @@ steps:
   _while: "{first} while {rest}"
   _each_room: "go to each room"
   _search: "look for {object} in every room"
+  _for_each: "{step}, for each of {set}"   # a for_each over another set
+  _item: "it"   # a loop's current item ({room}) in a step of its loop
+  _when: "{then} if {state}"   # when(C, X): X if C holds, otherwise nothing to do
+  _if_else: "{then} if {state}, otherwise {otherwise}"   # if_then_else(C, X, Y)
+  _check_step: "I {step}"   # a condition with no state phrase, in "X if I ..."
   _repeat: "{step} {times} times"
   _retry: "{step} (up to {attempts} tries)"
   _until: "{step} until {state} (up to {attempts} tries)"

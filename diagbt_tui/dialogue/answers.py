@@ -235,6 +235,32 @@ class Answers:
         return None
 
 
+    def nothing_to_do(self, tree: Node, snap: Snapshot) -> str | None:
+        """What was found when every step of a plan is a conditional whose check did not
+        hold ("close the fridge if it is open", the fridge closed): "the fridge is not
+        open"; None when a step did something (or was no conditional)."""
+        steps = tree.children if tree.type is NodeType.SEQUENCE else (tree,)
+        prefix = "0." if tree.type is NodeType.SEQUENCE else ""
+        by_id = snap.by_id()
+        found: list[str] = []
+        for index, step in enumerate(steps):
+            node_id = f"{prefix}{index}" if prefix else "0"
+            if not is_when(step):
+                return None
+            check = by_id.get(f"{node_id}.0")
+            said = self.speaker.state(negated(step.children[0]))
+            if check is None or check.status is not Status.FAILURE or said is None:
+                return None
+            found.append(said)
+        return join_words(found) if found else None
+
+
+def is_when(node: Node) -> bool:
+    """when(C, X): an if_then_else whose else is nothing to do."""
+    return (node.type is NodeType.IF_THEN_ELSE and len(node.children) == 3
+            and node.children[2].type is NodeType.ALWAYS_SUCCESS)
+
+
 def only_checks(tree: Node) -> bool:
     """Whether `tree` only checks (reads the world, changes nothing)."""
     return bool(_checks(tree, "0"))

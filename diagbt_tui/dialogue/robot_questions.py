@@ -149,6 +149,9 @@ class RobotQuestions:
         answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
         if answer is not None:
             return answer
+        idle = None if self.tree is None else self.answers.nothing_to_do(self.tree, snap)
+        if snap.status is Status.SUCCESS and idle is not None:
+            return self.phrases.say("condition_unmet", state=idle)
         if snap.status is Status.SUCCESS:
             return self.phrases.say(succeeded, plan=self.speaker.plan(self.running.spec))
         unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)

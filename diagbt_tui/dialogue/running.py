@@ -106,7 +106,9 @@ class PlanRunning:
             self.events.append(Reply("info", answer))
             return
         if snap.status is Status.SUCCESS:
-            self.events.append(Reply("info", self.phrases.say("done")))
+            idle = None if self.tree is None else self.answers.nothing_to_do(self.tree, snap)
+            key = "done" if idle is None else "condition_unmet"  # "Nothing to do: ..."
+            self.events.append(Reply("info", self.phrases.say(key, state=idle or "")))
             return
         unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
         if unmet is not None:  # "if the tv is on, turn it off" and it is off

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, negated
+from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, StopOn, negated, placeholder
 from diagbt_tui.dialogue.phrases import Phrases, join_words
-from diagbt_tui.language.templates import duration
+from diagbt_tui.language.templates import duration, set_words
 
 EACH_ROOM = "{each:room}"
 
@@ -44,6 +44,8 @@ class PlanSpeaker:
             return "you"
         if text == EACH_ROOM:
             return "each room"
+        if text.startswith("{") and text.endswith("}") and text != HERE_ROOM:
+            return self.phrases.steps.get("_item", "it")  # a loop's current item
         if text == HERE_ROOM:
             return self.phrases.say("here_room")
         name = self.names.get(text)
@@ -61,6 +63,12 @@ class PlanSpeaker:
     def _parts(self, node: Node) -> list[str]:
         if node.is_leaf:
             return [self._leaf(node)]
+        if node.type is NodeType.ALWAYS_SUCCESS:
+            return []  # nothing to do
+        if node.type is NodeType.IF_THEN_ELSE:
+            return [self._conditional(node)]
+        if node.type is NodeType.FOR_EACH:
+            return [self._loop(node)]
         if self.is_guard(node):
             return self._parts(node.children[0])
         if node.type is NodeType.SEQUENCE and _is_each_room(node):
@@ -119,6 +127,34 @@ class PlanSpeaker:
             state = self.state(node)
             return [f"check {state}" if state else f"unless I {self.step(node.child)}"]
         return self._parts(node.children[0])
+
+    def _conditional(self, node: Node) -> str:
+        """"close the fridge if the fridge is open", "..., otherwise switch on the tv"."""
+        cond, then, *rest = node.children
+        state = self.state(cond) or self._fmt("_check_step", "I {step}", step=self.step(cond))
+        body = self._sequence(list(then.children)) if then.type is NodeType.SEQUENCE \
+            else self._parts(then)
+        said = self._fmt("_when", "{then} if {state}", then=join_words(body), state=state)
+        if rest and rest[0].type is not NodeType.ALWAYS_SUCCESS:
+            said = self._fmt("_if_else", "{then} if {state}, otherwise {otherwise}",
+                             then=join_words(body), state=state, otherwise=self.step(rest[0]))
+        return said
+
+    def _loop(self, node: Node) -> str:
+        """A for_each: "look for the phone in every room", "go to each room and say all
+        clear", "switch off each of the devices"."""
+        kids = list(node.child.children) if node.child.type is NodeType.SEQUENCE else [node.child]
+        item = placeholder(node.var)
+        goes = bool(kids) and kids[0].name == "go_to" and kids[0].arg("target") == item
+        looks = [k for k in kids if k.name == "look_for"]
+        if node.over == "rooms" and goes and looks and node.stop_on is StopOn.SUCCESS:
+            return self._fmt("_search", "look for {object} in every room",
+                             object=self.the(looks[0].arg("object")))
+        if node.over == "rooms" and goes:
+            head = self.phrases.steps.get("_each_room", "go to each room")
+            return join_words([head, *self._sequence(kids[1:])])
+        return self._fmt("_for_each", "{step}, for each of {set}", step=self.step(node.child),
+                         set=set_words(node.over))
 
     def _skippable(self, node: Node) -> list[str] | None:
         """fallback(not X, Y), a step done only if X, said the way sequence(X, Y) is:

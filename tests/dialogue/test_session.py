@@ -585,13 +585,13 @@ def test_a_check_that_holds_is_not_said_as_why_a_parallel_failed(session: Sessio
     assert "can't see the red mug" in failed.text and "battery" not in failed.text
 
 
-def test_a_negated_check_that_stops_a_plan_says_what_it_found(session: Session) -> None:
-    # the living room door is open already: "is closed" does not hold, and that is why
+def test_a_negated_check_that_does_not_hold_says_what_it_found(session: Session) -> None:
+    # the living room door is open already: "is closed" does not hold, nothing to do
     session.say("if the living room door is closed open it")
     session.run_until_idle()
-    (failed,) = session.pop_events()
-    assert session.status == "FAILURE"
-    assert failed.text == "Nothing to do: the living room door is open."
+    (said,) = session.pop_events()
+    assert session.status == "SUCCESS"
+    assert said.text == "Nothing to do: the living room door is open."
 
 
 @pytest.mark.parametrize("text", ["if the tv is on, turn it off", "turn off the tv if it's on"])

@@ -268,6 +268,9 @@
 # --- conditions, negation ---------------------------------------------------------------
 - say: if the tv is on, switch it off
   tree: when(is_on(target=tv), switch_off(target=tv))
+  runs:
+    - {start: {devices: {tv: on}}, status: SUCCESS, world: {devices: {tv: off}}}
+    - {start: {devices: {tv: off}}, status: SUCCESS, world: {devices: {tv: off}}}
 - say: when the fridge is open, close it
   tree: when(is_open(target=fridge), close(target=fridge))
 - say: if the bedroom door is not open, open it
@@ -276,6 +279,9 @@
   tree: when(inverter(is_open(target=bathroom_door)), open(target=bathroom_door))
 - say: switch off the stove if it is on
   tree: when(is_on(target=stove), switch_off(target=stove))
+  runs:
+    - {start: {devices: {stove: on}}, status: SUCCESS, world: {devices: {stove: off}}}
+    - {start: {devices: {stove: off}}, status: SUCCESS, world: {devices: {stove: off}}}
 - say: charge yourself if your battery is low
   tree: when(battery_low(), charge())
 - say: pick up the remote only if you can see it
@@ -284,12 +290,18 @@
   tree: when(is_visible(object=remote), pick(object=remote))
 - say: switch on the tv, but only if the stove is off
   tree: when(inverter(is_on(target=stove)), switch_on(target=tv))
+  runs:
+    - {start: {devices: {stove: off, tv: off}}, status: SUCCESS, world: {devices: {tv: on}}}
+    - {start: {devices: {stove: on, tv: off}}, status: SUCCESS, world: {devices: {tv: off}}}
 - say: go to the kitchen and pick up the cup but only if the tv is on
   tree: when(is_on(target=tv), sequence(go_to(target=kitchen), pick(object=cup)))
 - say: go to the bedroom unless the bedroom door is closed
   tree: when(is_open(target=bedroom_door), go_to(target=bedroom))
 - say: open the fridge unless it is open
   tree: when(inverter(is_open(target=fridge)), open(target=fridge))
+  runs:
+    - {start: {containers: {fridge: open}}, status: SUCCESS, world: {containers: {fridge: open}}}
+    - {start: {containers: {fridge: closed}}, status: SUCCESS, world: {containers: {fridge: open}}}
 - say: unless you are holding the cup, pick it up
   tree: when(inverter(holding(object=cup)), pick(object=cup))
 - say: if you don't see the phone, say I can't find it
@@ -305,6 +317,9 @@
 # a conditional step of a longer plan is skipped when its check fails, as a lone one is
 - say: go to the kitchen, then if the fridge is open, close it
   tree: sequence(go_to(target=kitchen), when(is_open(target=fridge), close(target=fridge)))
+  runs:
+    - {start: {containers: {fridge: open}}, status: SUCCESS, world: {containers: {fridge: closed}, robot_room: kitchen}}
+    - {start: {containers: {fridge: closed}}, status: SUCCESS, world: {containers: {fridge: closed}, robot_room: kitchen}}
 - say: go to the bedroom and avoid obstacles if you encounter them
   tree: sequence(go_to(target=bedroom), when(obstacle_ahead(), avoid_obstacle()))
 - say: when something is in the way, avoid the obstacle
@@ -330,6 +345,9 @@
   tree: when(battery_low(), charge())
 - say: unless the fridge is open open it
   tree: when(inverter(is_open(target=fridge)), open(target=fridge))
+  runs:
+    - {start: {containers: {fridge: open}}, status: SUCCESS, world: {containers: {fridge: open}}}
+    - {start: {containers: {fridge: closed}}, status: SUCCESS, world: {containers: {fridge: open}}}
 - say: while the battery is not low look for the keys
   tree: parallel(look_for(object=keys), inverter(battery_low()))
 - say: if the tv is on then switch it off
@@ -393,12 +411,18 @@
   tree: if_then_else(is_open(target=fridge), pick(object=apple), open(target=fridge))
 - say: if the tv is on, turn it off, otherwise turn it on
   tree: if_then_else(is_on(target=tv), switch_off(target=tv), switch_on(target=tv))
+  runs:
+    - {start: {devices: {tv: on}}, status: SUCCESS, world: {devices: {tv: off}}}
+    - {start: {devices: {tv: off}}, status: SUCCESS, world: {devices: {tv: on}}}
 - say: Go to the bedroom. Otherwise, say the way is blocked.
   tree: fallback(go_to(target=bedroom), say(text=the way is blocked))
 - say: if the fridge is closed open it otherwise close it
   tree: if_then_else(inverter(is_open(target=fridge)), open(target=fridge), close(target=fridge))
 - say: if the fridge is closed open it, otherwise close it
   tree: if_then_else(inverter(is_open(target=fridge)), open(target=fridge), close(target=fridge))
+  runs:
+    - {start: {containers: {fridge: open}}, status: SUCCESS, world: {containers: {fridge: closed}}}
+    - {start: {containers: {fridge: closed}}, status: SUCCESS, world: {containers: {fridge: open}}}
 - say: if you see the remote pick it up otherwise say not found
   tree: if_then_else(is_visible(object=remote), pick(object=remote), say(text=not found))
 
@@ -588,6 +612,9 @@
 # a state picks among several at run time: each step only for a thing in that state
 - say: close the open doors
   tree: sequence(when(is_open(target=kitchen_door), close(target=kitchen_door)), when(is_open(target=living_room_door), close(target=living_room_door)), when(is_open(target=bedroom_door), close(target=bedroom_door)), when(is_open(target=bathroom_door), close(target=bathroom_door)))
+  runs:
+    - {start: {doors: {bedroom_door: open}}, status: SUCCESS, world: {doors: {kitchen_door: closed, living_room_door: closed, bedroom_door: closed, bathroom_door: closed}}}
+    - {start: {doors: {kitchen_door: closed, living_room_door: closed}}, status: SUCCESS, world: {doors: {kitchen_door: closed, living_room_door: closed, bedroom_door: closed, bathroom_door: closed}}}
 - say: switch off the switched-on devices
   tree: sequence(when(is_on(target=stove), switch_off(target=stove)), when(is_on(target=microwave), switch_off(target=microwave)), when(is_on(target=tv), switch_off(target=tv)))
 - say: if the doors are open close them
@@ -668,10 +695,16 @@
 # --- "make sure X is <state>": the check, else the step that brings it about ------------
 - say: make sure the fridge is closed
   tree: when(is_open(target=fridge), close(target=fridge))
+  runs:
+    - {start: {containers: {fridge: open}}, status: SUCCESS, world: {containers: {fridge: closed}}}
+    - {start: {containers: {fridge: closed}}, status: SUCCESS, world: {containers: {fridge: closed}}}
 - say: ensure that the kitchen door is open
   tree: when(inverter(is_open(target=kitchen_door)), open(target=kitchen_door))
 - say: make sure the tv and the stove are off, then go to the couch
   tree: sequence(when(is_on(target=tv), switch_off(target=tv)), when(is_on(target=stove), switch_off(target=stove)), go_to(target=couch))
+  runs:
+    - {start: {devices: {tv: on, stove: off}}, status: SUCCESS, world: {devices: {tv: off, stove: off}, robot_near: couch}}
+    - {start: {devices: {tv: off, stove: off}}, status: SUCCESS, world: {devices: {tv: off, stove: off}, robot_near: couch}}
 - say: make sure to close the fridge
   tree: close(target=fridge)
 # a state said once for several things holds for each of them
@@ -849,6 +882,9 @@
   tree: when(inverter(is_open(target=fridge)), open(target=fridge))
 - say: keep the tv on
   tree: when(inverter(is_on(target=tv)), switch_on(target=tv))
+  runs:
+    - {start: {devices: {tv: on}}, status: SUCCESS, world: {devices: {tv: on}}}
+    - {start: {devices: {tv: off}}, status: SUCCESS, world: {devices: {tv: on}}}
 - say: leave the bedroom door closed
   tree: when(is_open(target=bedroom_door), close(target=bedroom_door))
 # a step that starts with a verb is no check named in its middle (it checked "in the bedroom")

@@ -35,8 +35,10 @@ def test_a_file_gives_one_json_object_a_line(capsys: pytest.CaptureFixture[str],
     assert docs[1] == {"kind": "unknown", "text": "I don't know how to fly to the moon yet.",
                        "clause": "fly to the moon"}
     # the session's checks: switching the tv on is done at the tv, so the robot goes there
+    # (a step it adds says why: the tree that is printed is the one that runs)
     assert docs[3]["tree"] == {"type": "sequence", "children": [
-        {"type": "action", "name": "go_to", "args": {"target": "tv"}},
+        {"type": "action", "name": "go_to", "args": {"target": "tv"},
+         "repair": "to reach the tv"},
         {"type": "action", "name": "switch_on", "args": {"target": "tv"}}]}
     assert "status" not in docs[3]
 
@@ -77,7 +79,8 @@ def test_each_line_of_a_file_starts_from_the_same_world(capsys: pytest.CaptureFi
     assert first["world"]["holding"] == "bowl" and second["world"]["holding"] == "bowl"
     # the robot was not left in the kitchen by the first line: it drives to the bowl again
     assert second["tree"]["children"][0] == {"type": "action", "name": "go_to",
-                                             "args": {"target": "bowl"}}
+                                             "args": {"target": "bowl"},
+                                             "repair": "to reach the bowl"}
 
 
 def test_run_gets_the_bowl(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
@@ -205,14 +208,17 @@ def test_a_condition_said_as_its_own_sentence_keeps_its_meaning(
     assert doc["world"]["doors"]["bathroom_door"] == "open"
 
 
-def test_a_lone_conditional_whose_check_fails_still_says_so(
+def test_a_lone_conditional_whose_check_fails_is_nothing_to_do_and_says_so(
         capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     code = main(["say", "if the kitchen door is closed open it", "--run", "--json",
                  "--skills", str(tmp_path)])
     (doc,) = _lines(capsys)
-    assert code == 1 and doc["status"] == "FAILURE"
+    assert code == 0 and doc["status"] == "SUCCESS"
     assert doc["text"] == "I'll open the kitchen door if the kitchen door is not open."
-    assert doc["tree"]["type"] == "sequence" and doc["tree"]["children"][0]["type"] == "inverter"
+    assert doc["said"] == "Nothing to do: the kitchen door is open."
+    (step,) = doc["tree"]["children"]
+    assert step["type"] == "if_then_else" and step["children"][0]["type"] == "inverter"
+    assert step["children"][2] == {"type": "always_success"}
 
 
 def test_run_says_what_the_robot_answered_when_it_ended(

@@ -24,5 +24,6 @@ turns:
              count: {name: open, is: 0}}
   - wait: idle
   - expect:
-      status: FAILURE
+      status: SUCCESS
+      reply: {contains: "Nothing to do: the bedroom door is not open"}
       world: {robot_room: {not: bedroom}}
