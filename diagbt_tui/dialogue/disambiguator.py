@@ -17,7 +17,17 @@ from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, action, fallback, sequence
+from diagbt_tui.bt.loops import bind_item
+from diagbt_tui.bt.spec import (
+    SWITCH_CASES,
+    Node,
+    NodeType,
+    action,
+    fallback,
+    placeholder,
+    sequence,
+    switch,
+)
 from diagbt_tui.dialogue.closing import Link, close_order, one_side_strands
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.skill import Skill
@@ -103,6 +113,7 @@ class Disambiguator:
         closed_doors_on_way: Callable[[str], list[str]],
         near: Callable[[str], bool] = lambda target: False,
         links: Callable[[], Sequence[Link]] = lambda: (),
+        members: Callable[[str], Sequence[str]] = lambda set_name: (),
     ) -> None:
         self.entities = {e.id: e for e in entities}
         self._skills = skills
@@ -110,6 +121,7 @@ class Disambiguator:
         self._doors = closed_doors_on_way
         self._near = near
         self._links = links
+        self._members = members
         self._notes: list[str] = []
         self._repair_only = False  # a walk that only follows what a plan does (see `after`)
 
@@ -150,6 +162,8 @@ class Disambiguator:
     def _walk(self, node: Node, node_id: str, state: _State) -> list[Node]:
         if node.type in (NodeType.ACTION, NodeType.CONDITION):
             return self._leaf(node, node_id, state)
+        if node.type is NodeType.FOR_EACH:
+            return [self._loop(node, node_id, state)]
         if node.type is NodeType.SUBTREE:
             self._subtree_grip(node, node_id, state)
             self._subtree_reach(node, node_id, state.holding)
@@ -185,13 +199,41 @@ class Disambiguator:
             _restore(state, ends[0])
             if len({end.at for end in ends}) > 1:
                 state.at = UNKNOWN_PLACE
-        if node.type is NodeType.FOR_EACH:
-            state.at = UNKNOWN_PLACE  # in the last item's room, or where one stopped
         if kids == list(node.children) and walked == kids:
             return [node]
         if not kids:
             return []
         return [node.with_children(kids)]
+
+    def _loop(self, node: Node, node_id: str, state: _State) -> Node:
+        """A for_each with the repairs each item needs, in the tree: its child becomes a
+        switch on the item, one case per item that needs steps added ("go to each room":
+        case bedroom opens the closed bedroom door first), the child as it was the
+        default. Items are walked in the loop's order, so a door opened for one is open
+        for the next. A loop over a set the world cannot list now, or with more items to
+        repair than a switch holds, is left as it is; a switch on the item from an
+        earlier check is made anew from its default."""
+        base = node.child
+        ref = placeholder(node.var)
+        if base.type is NodeType.SWITCH and base.variable == ref:
+            base = base.children[-1]
+        items = node.members if node.members is not None else tuple(self._members(node.over))
+        cases: dict[str, Node] = {}
+        for item in items:
+            bound = bind_item(base, node.var, item)
+            repairs = self._repairs
+            out = _single(self._walk(bound, f"{node_id}.0", state), bound)
+            if out is not None and self._repairs > repairs:
+                cases[item] = _unbound(out, node.var, item)
+        state.at = UNKNOWN_PLACE  # in the last item's place, or where one stopped it
+        if not cases or len(cases) > max(SWITCH_CASES):
+            return node if base is node.child else node.with_children([base])
+        for item in items:  # a switch has 2 cases at least: the next item as it is
+            if len(cases) >= min(SWITCH_CASES):
+                break
+            cases.setdefault(item, base)
+        ordered = {item: cases[item] for item in items if item in cases}
+        return node.with_children([switch(ref, ordered, base)])
 
     def _in_order(self, kids: Sequence[Node], state: _State) -> Iterator[tuple[int, Node]]:
         """A sequence's steps with their indices, but a run of door closings ("close all the
@@ -287,11 +329,6 @@ class Disambiguator:
         args = node.arg_map
         name = node.name
         before: list[Node] = []
-        if any(_is_placeholder(v) for v in args.values()):
-            # a loop's item ("{item}"), known only as it runs: nothing to repair ahead
-            if name in DRIVES or name in LEAVES:
-                state.at = UNKNOWN_PLACE
-            return [node]
         if name in DRIVES:
             target = str(args.get("target", ""))
             if target and target == state.holding:
@@ -577,17 +614,19 @@ class Disambiguator:
         return state.holding, str((facts.get("objects") or {}).get(where) or where)
 
 
+def _unbound(node: Node, var: str, item: str) -> Node:
+    """A case of a loop's switch: the item's repaired steps with the item itself said as
+    the loop's var again (`go_to(target={room})`), so the case reads as the loop's child."""
+    ref = placeholder(var)
+    if node.is_leaf:
+        return node.with_args(**{k: ref for k, v in node.args if v == item})
+    return node.with_children([_unbound(c, var, item) for c in node.children])
+
+
 def _is_when(node: Node) -> bool:
     """when(C, X): an if_then_else whose else is nothing to do."""
     return (node.type is NodeType.IF_THEN_ELSE and len(node.children) == 3
             and node.children[2].type is NodeType.ALWAYS_SUCCESS)
-
-
-def _is_placeholder(value: object) -> bool:
-    """"{item}": a loop's item, filled in as the tree runs (not "{here:room}", the room the
-    robot is in, which a way out is opened for)."""
-    return (isinstance(value, str) and value.startswith("{") and value.endswith("}")
-            and value != HERE_ROOM)
 
 
 def _holds_after(step: Node, state: _State) -> None:
@@ -605,6 +644,8 @@ class _Everything(set):  # type: ignore[type-arg]
 
 
 _EVERYTHING = _Everything()
+#: For `check`: every question counts as answered, so the walk only repairs.
+EVERYTHING_ANSWERED: set[tuple[str, str]] = _EVERYTHING
 
 
 def _single(out: list[Node], original: Node) -> Node | None:

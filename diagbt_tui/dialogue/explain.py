@@ -59,6 +59,8 @@ def explain_tree(
 
 
 def _leaf_reason(node_id: str, node: Node, originals: list[tuple[Node, Any]]) -> Why:
+    if node.repair:  # a step the robot added, and why ("the bedroom door is closed on the way")
+        return Why(node_id, "", f"repair: {node.repair}")
     for index, (original, why) in enumerate(originals):
         if original == node:
             del originals[index]

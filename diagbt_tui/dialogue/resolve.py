@@ -5,7 +5,7 @@
 - `nearest_entities`: names close to an unknown word, by spelling (rapidfuzz) and meaning.
 - `substitute` / `drop_clause`: rewrite the instruction with the answer, or without a step.
 - `correction`: which argument "no, the blue one" / "I meant the bedroom" replaces.
-- `expand_each_room` / `rooms_in_order`: "each room" at run time, current room first.
+- `rooms_in_order`: the rooms to search for a thing, current room first.
 """
 
 from __future__ import annotations
@@ -16,14 +16,13 @@ from typing import Any
 
 import numpy as np
 
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType
+from diagbt_tui.bt.spec import ArgValue, Node
 from diagbt_tui.dialogue.phrases import Phrases, normalise
 from diagbt_tui.dialogue.worldview import distance_to
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.references import SPELLING_FLOOR
 
-EACH_ROOM = "{each:room}"
 #: Cosine below which the nearest name by meaning is no guess worth offering ("glasses"
 #: is 0.45 from the mugs, "toaster" 0.48 from the stove; "kettle" is 0.60 from the pot)
 MEANING_FLOOR = 0.5
@@ -244,23 +243,6 @@ def _the_other(tokens: Sequence[str], used: Sequence[str], by_id: Mapping[str, E
         if len(twins) == 1:
             return old, twins[0]
     return None
-
-
-def expand_each_room(tree: Node, rooms: Sequence[str]) -> Node:
-    """Every one-branch fallback over "{each:room}" becomes one branch per room."""
-    if tree.is_leaf:
-        return tree
-    if (tree.type in (NodeType.FALLBACK, NodeType.SEQUENCE) and len(tree.children) == 1
-            and any(EACH_ROOM in leaf.arg_map.values() for leaf in tree.children[0].leaves())):
-        branch = tree.children[0]
-        return tree.with_children([_fill_room(branch, room) for room in rooms] or [branch])
-    return tree.with_children([expand_each_room(c, rooms) for c in tree.children])
-
-
-def _fill_room(node: Node, room: str) -> Node:
-    if node.is_leaf:
-        return node.with_args(**{k: (room if v == EACH_ROOM else v) for k, v in node.args})
-    return node.with_children([_fill_room(c, room) for c in node.children])
 
 
 def rooms_in_order(rooms: Sequence[str], current: str | None, world: Any) -> list[str]:

@@ -77,6 +77,7 @@ from diagbt_tui.dialogue.worldview import (
     closed_doors_on_way,
     doors_on_way,
     facts_of,
+    members_of,
     near_now,
     room_links,
 )
@@ -135,6 +136,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
             lambda target: closed_doors_on_way(self.world, target),
             near=lambda target: near_now(self.world, target),
             links=lambda: room_links(self.world),
+            members=lambda set_name: members_of(self.world, set_name),
         )
         self.teacher = Teacher(
             self.phrases, self.entities, self._parse_step, self._skills, encoder,
@@ -520,9 +522,8 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
 
     # --- learned skills at run time -----------------------------------------------------------
     def _resolve_subtree(self, name: str, args: Mapping[str, ArgValue]) -> Node:
-        """Expand a learned skill now: its tree, "each room" over the rooms, repairs, habits."""
+        """Expand a learned skill now: its tree, repairs for the world as it is, habits."""
         tree = self.store.expand(name, args)
-        tree = resolve.expand_each_room(tree, self._rooms_in_order())
         checked = self.disambiguator.check(tree, ALL_ANSWERED)
         if checked.tree is not None and checked.conflict is None:
             tree = checked.tree

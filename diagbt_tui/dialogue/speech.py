@@ -13,8 +13,6 @@ from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, StopOn, negated, place
 from diagbt_tui.dialogue.phrases import Phrases, join_words
 from diagbt_tui.language.templates import duration, set_words
 
-EACH_ROOM = "{each:room}"
-
 
 class PlanSpeaker:
     """Turns trees into short English using the phrase book and the entities' names."""
@@ -42,8 +40,6 @@ class PlanSpeaker:
         text = str(value)
         if text in ("user", "me"):
             return "you"
-        if text == EACH_ROOM:
-            return "each room"
         if text.startswith("{") and text.endswith("}") and text != HERE_ROOM:
             return self.phrases.steps.get("_item", "it")  # a loop's current item
         if text == HERE_ROOM:
@@ -71,10 +67,6 @@ class PlanSpeaker:
             return [self._loop(node)]
         if self.is_guard(node):
             return self._parts(node.children[0])
-        if node.type is NodeType.SEQUENCE and _is_each_room(node):
-            body = self._sequence(list(node.children[0].children)[1:])
-            head = self.phrases.steps.get("_each_room", "go to each room")
-            return [join_words([head, *body])]
         if node.type is NodeType.SEQUENCE:
             return self._sequence(list(node.children))
         if node.type is NodeType.FALLBACK:
@@ -82,11 +74,6 @@ class PlanSpeaker:
             if searched is not None:
                 return [self._fmt("_search", "look for {object} in every room",
                                   object=self.the(searched))]
-            if _is_each_room(node):
-                body = self._sequence(list(node.children[0].children)[1:]) if \
-                    node.children[0].type is NodeType.SEQUENCE else []
-                head = self.phrases.steps.get("_each_room", "go to each room")
-                return [join_words([head, *body])]
             skipped = self._skippable(node)
             if skipped is not None:
                 return skipped
@@ -266,8 +253,3 @@ def _room_search(node: Node) -> object | None:
             return None
         found.add(leaves[-1].arg("object"))
     return found.pop() if len(found) == 1 else None
-
-
-def _is_each_room(node: Node) -> bool:
-    return len(node.children) == 1 and any(
-        EACH_ROOM in leaf.arg_map.values() for leaf in node.children[0].leaves())

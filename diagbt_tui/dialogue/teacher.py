@@ -7,7 +7,9 @@ ordinary instruction. A step that is itself unknown starts a nested lesson (up t
 and the user confirms or fixes one ("no, step 2 is go to the bedroom"). Before saving,
 the new skill is compared by meaning with the learned ones: a near-duplicate is offered
 as a synonym instead. The things the instruction named become parameters ("my phone"
--> `{object}`), and "each room" becomes a quantifier the session expands at run time.
+-> `{object}`), and "each room" becomes a for_each over the rooms that the engine runs
+("go to each room and look for it": for_each(sequence(go_to({room}), look_for(...)),
+over rooms, stop_on success), stored in the skill file as it is.
 """
 
 from __future__ import annotations
@@ -20,7 +22,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, fallback, sequence
+from diagbt_tui.bt.spec import (
+    ArgValue,
+    Node,
+    NodeType,
+    StopOn,
+    action,
+    fallback,
+    for_each,
+    placeholder,
+    sequence,
+)
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise, numbered
 from diagbt_tui.errors import UnreadableSkillFileError
 from diagbt_tui.language.encoder import Encoder
@@ -28,7 +40,9 @@ from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.skill import Param, Skill
 
 #: The quantifier placeholder: one copy of its branch per room, expanded at run time.
-EACH_ROOM = "{each:room}"
+#: "each room" in a lesson: a for_each over the world's rooms, the room named {room}.
+ROOMS = "rooms"
+ROOM_VAR = "room"
 SIMILAR = 0.86
 _STOP_WORDS = frozenset({"the", "my", "a", "an", "your", "our", "this", "that", "please", "some"})
 _QUANTIFIED = [
@@ -344,8 +358,9 @@ class Teacher:
             # "look for it in each room" searches (stops at the room where it is found);
             # "say hello in each room" visits every room.
             searching = any(leaf.name == "look_for" for s in steps for leaf in s.leaves())
-            visit = sequence(action("go_to", target=EACH_ROOM), *steps)
-            steps = [fallback(visit) if searching else sequence(visit)]
+            visit = sequence(action("go_to", target=placeholder(ROOM_VAR)), *steps)
+            stop = StopOn.SUCCESS if searching else StopOn.FAILURE
+            steps = [for_each(visit, ROOMS, var=ROOM_VAR, stop_on=stop)]
         _keep_chosen(lesson, named, self.entities)
         abstracted = [abstract_node(s, lesson.binding) for s in steps]
         node = abstracted[0] if len(abstracted) == 1 else sequence(*abstracted)

@@ -9,12 +9,14 @@ found here too.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.asking import has_verb
+from diagbt_tui.dialogue.disambiguator import EVERYTHING_ANSWERED, Disambiguator
 from diagbt_tui.dialogue.phrases import Phrases, normalise
 from diagbt_tui.dialogue.teacher import Parsed
 from diagbt_tui.errors import DiagbtError
@@ -28,6 +30,7 @@ class Understanding:
     """The session's reading of words; `Session` provides the state and the helpers
     declared here (declared for the type checker only, so no stand-in shadows the real one)."""
 
+    disambiguator: Disambiguator
     encoder: Encoder
     entities: list[Entity]
     last_understanding: Any
@@ -186,6 +189,12 @@ class Understanding:
                 self._earlier = [entity.id] + [e for e in self._earlier if e != entity.id][:7]
 
     def _save_skill(self, skill: Skill) -> Skill:
+        """Store a taught skill with the steps its run needs in the tree, each marked as a
+        repair (a give's pick and drive, a door on the way): the file holds what runs."""
+        if skill.tree is not None:
+            checked = self.disambiguator.check(skill.tree, EVERYTHING_ANSWERED)
+            if checked.tree is not None and checked.conflict is None:
+                skill = dataclasses.replace(skill, tree=checked.tree)
         saved: Skill = self.store.save(skill)
         self._build_understander()
         return saved

@@ -44,6 +44,18 @@ def closed_doors_on_way(world: WorldView, target: str) -> list[str]:
     return [d for d in doors if state.get(d) == "closed"]
 
 
+def members_of(world: WorldView, set_name: str) -> tuple[str, ...]:
+    """A named set's ids as the world lists them for a for_each ("rooms"); none when the
+    world cannot list it."""
+    query = getattr(world, "members", None)
+    if query is None:
+        return ()
+    try:
+        return tuple(query(set_name))
+    except LookupError:
+        return ()
+
+
 def doors_on_way(world: WorldView, target: str) -> list[str]:
     """Every door on the way to `target`, open or closed, nearest first (the closed ones
     when the world cannot say more)."""

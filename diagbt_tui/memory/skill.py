@@ -149,11 +149,41 @@ class Skill:
             examples=_strings(data, "examples"),
             patterns=_strings(data, "patterns"),
             preconditions=_strings(data, "preconditions"),
-            tree=tree_from_dict(tree) if tree is not None else None,
+            tree=room_loops(tree_from_dict(tree)) if tree is not None else None,
             provenance={str(k): str(v) for k, v in (data.get("provenance") or {}).items()}
             or {"source": "shipped"},
             version=int(data.get("version", 1)),
         )
+
+
+#: How skill files before for_each said "each room": a go_to(target="{each:room}") as the
+#: first step of the one branch of a fallback (a search) or a sequence (a visit).
+OLD_EACH_ROOM = "{each:room}"
+
+
+def room_loops(tree: Node) -> Node:
+    """`tree` with each old "{each:room}" branch read as the for_each it meant: a one-child
+    fallback over it is for_each(..., over rooms, stop_on success) (look in each room until
+    found), a one-child sequence for_each(..., over rooms) (visit every room); the branch's
+    "{each:room}" becomes "{room}". A tree without one is returned as it is."""
+    from diagbt_tui.bt import spec
+
+    if not tree.children:
+        return tree
+    branch = tree.children[0]
+    if (tree.type in (NodeType.FALLBACK, NodeType.SEQUENCE) and len(tree.children) == 1
+            and any(OLD_EACH_ROOM in leaf.arg_map.values() for leaf in branch.leaves())):
+        stop = spec.StopOn.SUCCESS if tree.type is NodeType.FALLBACK else spec.StopOn.FAILURE
+        return spec.for_each(_each_room_as(branch, "{room}"), "rooms", var="room",
+                             stop_on=stop)
+    kids = tuple(room_loops(c) for c in tree.children)
+    return tree if kids == tree.children else tree.with_children(kids)
+
+
+def _each_room_as(node: Node, value: str) -> Node:
+    if not node.children:
+        return node.with_args(**{k: value for k, v in node.args if v == OLD_EACH_ROOM})
+    return node.with_children([_each_room_as(c, value) for c in node.children])
 
 
 def _strings(data: Mapping[str, Any], key: str) -> tuple[str, ...]:

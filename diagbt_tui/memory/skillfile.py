@@ -17,7 +17,7 @@ from typing import Any
 import yaml
 
 from diagbt_tui.bt.files import read_text, tree_node_line
-from diagbt_tui.bt.spec import iter_nodes
+from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
 from diagbt_tui.yamlfile import refuse_duplicate_keys, yaml_error
@@ -221,17 +221,30 @@ def _check_params(params: Any) -> str | None:
 
 
 def unknown_placeholders(skill: Skill) -> tuple[str, str] | None:
-    """(node id, name) of the first "{name}" in the tree that is not a parameter."""
+    """(node id, name) of the first "{name}" in the tree that is not a parameter, nor the
+    item of a for_each around it (`{room}` in for_each(go_to({room}), over rooms, var room))."""
     if skill.tree is None:
         return None
     params = set(skill.param_names)
     for node_id, node in iter_nodes(skill.tree):
+        names = params | loop_vars_around(skill.tree, node_id)
         for _, value in node.args:
             if isinstance(value, str):
                 for found in _PLACEHOLDER.findall(value):
-                    if found not in params:
+                    if found not in names:
                         return node_id, found
     return None
+
+
+def loop_vars_around(tree: Node, node_id: str) -> set[str]:
+    """The vars of the for_each nodes above `node_id` (the node itself included)."""
+    out: set[str] = set()
+    node = tree
+    for part in node_id.split(".")[1:]:
+        if node.type is NodeType.FOR_EACH:
+            out.add(node.var)
+        node = node.children[int(part)]
+    return out
 
 
 def placeholders_in(value: str) -> list[str]:

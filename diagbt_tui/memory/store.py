@@ -665,9 +665,13 @@ def called_names(skill: Skill) -> list[str]:
 
 
 def _substitute_tree(node: Node, args: Mapping[str, ArgValue]) -> Node:
+    """The call's arguments in place of "{param}"; a for_each's own "{var}" stays for the
+    loop to fill (a parameter of the same name is hidden inside it)."""
     if node.is_leaf:
         new_args = {k: substitute(v, args) for k, v in node.args}
         return node.with_args(**new_args) if new_args != node.arg_map else node
+    if node.type is NodeType.FOR_EACH:
+        args = {**args, node.var: "{" + node.var + "}"}
     return node.with_children([_substitute_tree(c, args) for c in node.children])
 
 
