@@ -155,29 +155,24 @@ def test_any_text_gets_an_answer_and_never_an_exception(session: Session, text: 
     session.say("never mind")
 
 
-def test_each_room_expands_when_the_skill_runs_current_room_first_then_nearest(
+def test_an_old_each_room_skill_file_is_read_as_a_loop_over_the_rooms(
         session: Session) -> None:
-    from diagbt_tui.bt.spec import action, fallback, sequence
-    from diagbt_tui.memory.skill import Param, Skill
+    from diagbt_tui.bt.spec import NodeType
+    from diagbt_tui.memory.skill import Skill
 
-    body = sequence(action("go_to", target="{each:room}"), action("look_for", object="{object}"))
-    session.store.save(Skill("search", "skill", (Param("object", "object"),), "search a thing",
-                             ("search",), ("search my keys",), (), (), fallback(body),
-                             {"source": "taught"}))
-
-    def rooms() -> list[str]:
-        tree = session._resolve_subtree("search", {"object": "keys"})
-        return [leaf.arg("target") for leaf in tree.leaves()
-                if leaf.name == "go_to" and leaf.arg("target") in session.names
-                and not str(leaf.arg("target")).endswith("door")]
-
-    assert rooms()[0] == "hallway"  # the robot starts at the dock, in the hallway
-    assert sorted(rooms()) == ["bathroom", "bedroom", "hallway", "kitchen", "living_room"]
-    session.say("go to the kitchen")
-    session.run_until_idle()
-    order = rooms()
-    assert order[:2] == ["kitchen", "hallway"]  # where it is, then the nearest
-    assert order[-1] == "bathroom"  # the far corner last
+    visit = {"type": "sequence", "children": [
+        {"type": "action", "name": "go_to", "args": {"target": "{each:room}"}},
+        {"type": "action", "name": "look_for", "args": {"object": "{object}"}}]}
+    old = Skill.from_dict({"name": "search", "kind": "skill",
+                           "params": [{"name": "object", "type": "object"}],
+                           "tree": {"type": "fallback", "children": [visit]}})
+    assert old.tree is not None and old.tree.type is NodeType.FOR_EACH
+    assert old.tree.over == "rooms" and old.tree.stop_on.value == "success"
+    assert [leaf.arg_map for leaf in old.tree.leaves()] == [
+        {"target": "{room}"}, {"object": "{object}"}]
+    session.store.save(old)
+    tree = session._resolve_subtree("search", {"object": "keys"})
+    assert tree.type is NodeType.FOR_EACH  # the engine runs the loop, room by room
 
 
 def test_a_habit_said_while_idle_guards_later_tasks_until_undone(session: Session) -> None:

@@ -291,9 +291,13 @@ def test_searching_every_room_for_it_is_the_each_room_search(session: Session,
     session.say("yes")
     find = session.store.get("find")
     assert find is not None and find.tree is not None
-    assert [(leaf.name, leaf.arg_map) for leaf in find.tree.leaves()] == [
-        ("go_to", {"target": "{each:room}"}), ("look_for", {"object": "{object}"}),
-        ("pick", {"object": "{object}"})]
+    loop, *rest = find.tree.children
+    assert loop.over == "rooms" and loop.var == "room"
+    as_taught = loop.child.children[-1] if loop.child.type.value == "switch" else loop.child
+    assert [(leaf.name, leaf.arg_map) for leaf in as_taught.leaves()] == [
+        ("go_to", {"target": "{room}"}), ("look_for", {"object": "{object}"})]
+    assert [(leaf.name, leaf.arg_map) for n in rest for leaf in n.leaves()][-1] == (
+        "pick", {"object": "{object}"})
 
 
 @pytest.mark.parametrize("text", ["switch on the stove, done", "go to the kitchen and skip"])
