@@ -17,7 +17,8 @@ from typing import Any
 import yaml
 
 from diagbt_tui.bt.files import read_text, tree_node_line
-from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
+from diagbt_tui.bt.loops import loop_scopes
+from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
 from diagbt_tui.yamlfile import refuse_duplicate_keys, yaml_error
@@ -221,30 +222,18 @@ def _check_params(params: Any) -> str | None:
 
 
 def unknown_placeholders(skill: Skill) -> tuple[str, str] | None:
-    """(node id, name) of the first "{name}" in the tree that is not a parameter, nor the
-    item of a for_each around it (`{room}` in for_each(go_to({room}), over rooms, var room))."""
+    """(node id, name) of the first "{name}" in the tree that is not a parameter."""
     if skill.tree is None:
         return None
     params = set(skill.param_names)
+    scopes = loop_scopes(skill.tree)
     for node_id, node in iter_nodes(skill.tree):
-        names = params | loop_vars_around(skill.tree, node_id)
         for _, value in node.args:
             if isinstance(value, str):
                 for found in _PLACEHOLDER.findall(value):
-                    if found not in names:
+                    if found not in params and found not in scopes[node_id]:
                         return node_id, found
     return None
-
-
-def loop_vars_around(tree: Node, node_id: str) -> set[str]:
-    """The vars of the for_each nodes above `node_id` (the node itself included)."""
-    out: set[str] = set()
-    node = tree
-    for part in node_id.split(".")[1:]:
-        if node.type is NodeType.FOR_EACH:
-            out.add(node.var)
-        node = node.children[int(part)]
-    return out
 
 
 def placeholders_in(value: str) -> list[str]:
@@ -258,8 +247,8 @@ def substitute(value: Any, args: Mapping[str, Any]) -> Any:
         return value
     whole = _PLACEHOLDER.fullmatch(value)
     if whole:
-        return args[whole.group(1)]
-    return _PLACEHOLDER.sub(lambda m: str(args[m.group(1)]), value)
+        return args.get(whole.group(1), value)  # not a parameter: a loop's {item}
+    return _PLACEHOLDER.sub(lambda m: str(args.get(m.group(1), m.group(0))), value)
 
 
 # --- lines ---------------------------------------------------------------------------
