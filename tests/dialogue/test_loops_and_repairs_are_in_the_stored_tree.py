@@ -10,9 +10,17 @@ from pathlib import Path
 import pytest
 import yaml
 
+from diagbt_tui.bt.canonical import from_dict as tree_from_dict
+from diagbt_tui.bt.spec import Node
 from diagbt_tui.cli import main
 from diagbt_tui.commands.replay import open_session
+from diagbt_tui.commands.tree_files import write_self_contained
 from diagbt_tui.language.encoder import MiniLMEncoder
+from diagbt_tui.memory.store import SkillStore
+from diagbt_tui.world.world import World
+from tests.bt.btcpp_harness import run_in_btcpp
+from tests.bt.differential import run_ours
+from tests.bt.scripting import Script
 
 
 def _teach(skills: Path, encoder: MiniLMEncoder, *said: str) -> None:
@@ -44,6 +52,25 @@ def test_the_printed_find_tree_runs_to_the_end_say_run_reaches(
     assert said["status"] == ran["status"] == "SUCCESS", (said["said"], ran.get("failed"))
     assert ran["world"] == said["world"]
     assert said["world"]["holding"] == "phone"
+    _visits_the_rooms_alike_in_btcpp(tree_from_dict(json.loads(printed.read_text())), skills)
+
+
+def _visits_the_rooms_alike_in_btcpp(tree: Node, skills: Path) -> None:
+    """The printed tree exported to BT.CPP XML drives to the rooms in the order our engine
+    does, the phone found in the bedroom (every look before it fails)."""
+    store = SkillStore(user_dir=skills)
+    find = store.get("find")
+    assert find is not None
+    rooms = list(World.load("apartment").members("rooms"))
+    looks = ["F"] * rooms.index("bedroom") + ["S"]
+    xml = write_self_contained({"Main": tree}, "Main", {"find": find}.get, World.load("apartment"))
+    ours, theirs = (Script(runs={"look_for(object=phone)": list(looks)}) for _ in "ab")
+    assert run_ours(tree, {"find": find}, ours) == run_in_btcpp(xml, theirs) == "SUCCESS"
+    drives = [[c for k, c in log if k == "start" and c.startswith("go_to")]
+              for log in (ours.log, theirs.log)]
+    assert drives[0] == drives[1]
+    visited = [c for c in drives[0] if c[len("go_to(target="):-1] in rooms]
+    assert visited == [f"go_to(target={r})" for r in rooms[: rooms.index("bedroom") + 1]]
 
 
 def test_a_taught_skills_file_holds_the_steps_the_robot_adds(
