@@ -48,6 +48,8 @@ shapes:
   guard: "if {cond}, {then}"   # also when(C, X): if_then_else(C, X, always_success)
   guard_else: "if {cond}, {then}, otherwise {else}"
   nothing: "nothing"   # always_success
+  fail: "fail"   # the missing else of a 2-child if_then_else (a guard)
+  branch_label: "if {cond}: {then}; otherwise {else}"   # an if_then_else in the plan pane
   for_each: "for each of {set}: {child}"   # for_each, stop_on failure: every item
   for_each_until: "{child}, trying each of {set} until one succeeds"   # stop_on success
   fallback_join: ", otherwise "

@@ -104,6 +104,11 @@ class Templates:
         """`node` in plain English, entities by their display names."""
         return _Say(self, names or {}).node(node)
 
+    def branch_label(self, node: Node, names: Names | None = None) -> str:
+        """An if_then_else's label: "if the fridge is open: close the fridge; otherwise
+        nothing"."""
+        return _Say(self, names or {}).branch_label(node)
+
 
 class _Say:
     def __init__(self, t: Templates, names: Names) -> None:
@@ -195,6 +200,14 @@ class _Say:
             return _format(self.s("guard", "if {cond}, {then}"), values)
         values["else"] = self.node(node.children[2])
         return _format(self.s("guard_else", "if {cond}, {then}, otherwise {else}"), values)
+
+    def branch_label(self, node: Node) -> str:
+        """An if_then_else as the plan pane labels it: "if the fridge is open: close the
+        fridge; otherwise nothing" (a 2-child one: "...; otherwise fail")."""
+        cond, then, *rest = node.children
+        otherwise = self.node(rest[0]) if rest else self.s("fail", "fail")
+        return _format(self.s("branch_label", "if {cond}: {then}; otherwise {else}"),
+                       {"cond": self.cond(cond), "then": self.node(then), "else": otherwise})
 
     def loop(self, node: Node) -> str:
         """for_each in words: "for each room: go to it and look for the phone"."""

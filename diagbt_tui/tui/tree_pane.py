@@ -23,6 +23,7 @@ from textual.widgets.tree import TreeNode
 from diagbt_tui.bt.render import SYMBOLS
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, StopOn, iter_nodes
+from diagbt_tui.language.templates import load_templates
 from diagbt_tui.tui.messages import NodeChosen
 
 KIND_MARK = {
@@ -141,6 +142,8 @@ def node_title(node: Node) -> str:
     if node.type is NodeType.FOR_EACH:
         until = ", until one succeeds" if node.stop_on is StopOn.SUCCESS else ""
         return f"for each {node.var} in {node.over}{until}"
+    if node.type is NodeType.IF_THEN_ELSE:  # "if the fridge is open: ...; otherwise nothing"
+        return load_templates().branch_label(node)
     return node.describe()
 
 
