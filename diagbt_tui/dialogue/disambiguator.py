@@ -614,6 +614,22 @@ class Disambiguator:
         return state.holding, str((facts.get("objects") or {}).get(where) or where)
 
 
+def unrepaired(tree: Node) -> Node:
+    """`tree` as it was before `check` repaired it: the steps marked as repairs left out,
+    a loop's switch on its item back to its default (the steps as taught), a sequence the
+    repairs made around one step back to that step. Two lessons are the same skill when
+    their trees are the same unrepaired."""
+    if tree.type is NodeType.FOR_EACH and tree.child.type is NodeType.SWITCH \
+            and tree.child.variable == placeholder(tree.var):
+        return tree.with_children([unrepaired(tree.child.children[-1])])
+    if not tree.children:
+        return tree
+    kids = [unrepaired(c) for c in tree.children if not c.repair]
+    if tree.type is NodeType.SEQUENCE and len(kids) == 1 and len(tree.children) > 1:
+        return kids[0]
+    return tree.with_children(kids) if kids != list(tree.children) else tree
+
+
 def _unbound(node: Node, var: str, item: str) -> Node:
     """A case of a loop's switch: the item's repaired steps with the item itself said as
     the loop's var again (`go_to(target={room})`), so the case reads as the loop's child."""

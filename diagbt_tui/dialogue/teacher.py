@@ -33,6 +33,7 @@ from diagbt_tui.bt.spec import (
     placeholder,
     sequence,
 )
+from diagbt_tui.dialogue.disambiguator import unrepaired
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise, numbered
 from diagbt_tui.errors import UnreadableSkillFileError
 from diagbt_tui.language.encoder import Encoder
@@ -432,7 +433,7 @@ class Teacher:
         tree = self._tree(lesson)
         learned = [s for s in self.skills() if s.kind == "skill" and s.tree is not None]
         for skill in learned:
-            if skill.tree == tree:
+            if unrepaired(skill.tree) == tree:  # the steps taught, not those added to them
                 return skill.name
         if not learned:
             return None

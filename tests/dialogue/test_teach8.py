@@ -93,7 +93,9 @@ def test_a_lesson_keeps_the_thing_chosen_as_its_parameter(session: Session) -> N
     assert replies[-1].text == "I'll clean the blue mug."
     skill = session.store.get("clean")
     assert skill is not None and skill.tree is not None
-    assert [dict(leaf.arg_map) for leaf in skill.tree.leaves()] == [{"object": "{object}"}]
+    # the drive to it is stored too, as a repair (the file holds what runs)
+    assert [(dict(leaf.arg_map), bool(leaf.repair)) for leaf in skill.tree.leaves()] == [
+        ({"target": "{object}"}, True), ({"object": "{object}"}, False)]
     assert session.run_until_idle() and session.facts()["holding"] == "blue_mug"
     session.say("put it on the kitchen table")
     assert session.run_until_idle() and session.status == "SUCCESS"

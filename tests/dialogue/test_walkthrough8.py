@@ -161,8 +161,8 @@ def test_the_answer_to_which_door_in_a_lesson_completes_that_step(session: Sessi
     session.say("yes")
     skill = session.store.get("air_room")
     assert skill is not None and skill.tree is not None
-    assert [(n.name, dict(n.arg_map)) for n in skill.tree.leaves()] == [
-        ("open", {"target": "bedroom_door"})]
+    assert [(n.name, dict(n.arg_map), bool(n.repair)) for n in skill.tree.leaves()] == [
+        ("go_to", {"target": "bedroom_door"}, True), ("open", {"target": "bedroom_door"}, False)]
 
 
 def test_a_step_with_a_verb_after_which_door_is_a_step_of_its_own(session: Session) -> None:

@@ -39,7 +39,9 @@ turns:
   - user: yes
   - expect:
       skills: {has: [patrol_apartment]}
-      tree: {count: {name: say, is: 5}}
+      # one loop over the rooms: its say, and one in each case that first opens a closed
+      # door (the bedroom's, the bathroom's)
+      tree: {count: {name: say, is: 3}}
   - wait: idle
   - expect:
       status: SUCCESS
