@@ -161,12 +161,12 @@ def node_label(node: Node, status: Status, feedback: str, edited: bool,
     label.append(node_title(node), style=title_style.strip())
     if item:
         label.append(f" (now: {item})", style="bold")
-    if node.repair:
-        label.append(f"  + {node.repair}", style="dim italic")
     if edited:
         label.append(EDIT_MARK, style="bold magenta")
     if feedback and node.is_leaf and status in (Status.RUNNING, Status.FAILURE):
-        label.append(f"  {feedback}", style="italic grey70")
+        label.append(f"  {feedback}", style="italic grey70")  # first: what happens now
+    if node.repair:
+        label.append(f"  + {node.repair}", style="dim italic")
     return label
 
 
