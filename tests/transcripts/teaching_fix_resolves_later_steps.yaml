@@ -18,7 +18,8 @@ turns:
   - user: "yes"
   - expect:
       skills: {has: [tidy_up],
-               leaves: {tidy_up: ["pick(object=remote)", "place(object=remote, target=shelf)"]}}
+               leaves: {tidy_up: ["go_to(target=remote)", "pick(object=remote)", "go_to(target=shelf)",
+                                 "place(object=remote, target=shelf)"]}}
   - wait: idle
   - expect:
       status: SUCCESS
