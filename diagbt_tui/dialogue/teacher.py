@@ -673,9 +673,9 @@ def _may_be_param(said: str, entity: Entity, entities: Sequence[Entity]) -> bool
 
 def skill_name(clause: str, entities: Sequence[Entity], params: set[str]) -> str:
     """The skill's name: the clause's verb phrase without the things that are its
-    parameters (`params`, entity ids, or words one of them is called by) or the person; another thing it names stays, with
-    its "the": "find my phone" -> find, "set the table" -> set_the_table, "make me a
-    coffee" -> make_coffee."""
+    parameters (`params`, entity ids, or words one of them is called by) or the person;
+    another thing it names stays, with its "the": "find my phone" -> find, "set the
+    table" -> set_the_table, "make me a coffee" -> make_coffee."""
     text = clause.lower()
     words: list[str] = []
     at = 0
