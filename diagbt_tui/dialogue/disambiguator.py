@@ -18,7 +18,17 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
 
-from diagbt_tui.bt.spec import Node, NodeType, action, fallback, sequence
+from diagbt_tui.bt.loops import bind_item
+from diagbt_tui.bt.spec import (
+    SWITCH_CASES,
+    Node,
+    NodeType,
+    action,
+    fallback,
+    placeholder,
+    sequence,
+    switch,
+)
 from diagbt_tui.dialogue.closing import Link, close_order, one_side_strands
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.semantics import CLOSED, OPEN, Check, Meanings, Semantics, roles_of
@@ -107,6 +117,7 @@ class Disambiguator:
         closed_doors_on_way: Callable[[str], list[str]],
         near: Callable[[str], bool] = lambda target: False,
         links: Callable[[], Sequence[Link]] = lambda: (),
+        members: Callable[[str], Sequence[str]] = lambda set_name: (),
     ) -> None:
         self.entities = {e.id: e for e in entities}
         self.roles = roles_of(self.entities.values())
@@ -115,6 +126,7 @@ class Disambiguator:
         self._doors = closed_doors_on_way
         self._near = near
         self._links = links
+        self._members = members
         self._notes: list[str] = []
         self._repair_only = False  # a walk that only follows what a plan does (see `after`)
 
@@ -156,6 +168,8 @@ class Disambiguator:
     def _walk(self, node: Node, node_id: str, state: _State) -> list[Node]:
         if node.type in (NodeType.ACTION, NodeType.CONDITION):
             return self._leaf(node, node_id, state)
+        if node.type is NodeType.FOR_EACH:
+            return [self._loop(node, node_id, state)]
         if node.type is NodeType.SUBTREE:
             self._subtree_grip(node, node_id, state)
             self._subtree_reach(node, node_id, state.holding)
@@ -170,8 +184,14 @@ class Disambiguator:
             walked.append(child)
             if node.type is NodeType.FALLBACK and index:
                 _restore(state, entry)  # a later branch runs only when the ones before failed
+            if node.type is NodeType.IF_THEN_ELSE and index == 1:
+                entry = _copy(state)  # the else branch runs after the check, as the then
+                _holds_after(node.children[0], state, self._means)
+            if node.type is NodeType.IF_THEN_ELSE and index == 2:
+                _restore(state, entry)
             out = self._walk(child, f"{node_id}.{index}", state)
-            ends.append(_copy(state))
+            if index or node.type is not NodeType.IF_THEN_ELSE:
+                ends.append(_copy(state))
             if node.type is NodeType.SEQUENCE:
                 kids += out
                 _holds_after(child, state, self._means)
@@ -179,7 +199,7 @@ class Disambiguator:
                 kids.append(_single(out, child) or child)
             else:
                 kids.append(child)
-        if node.type is NodeType.FALLBACK and len(ends) > 1:
+        if node.type in (NodeType.FALLBACK, NodeType.IF_THEN_ELSE) and len(ends) > 1:
             # the plan goes on as the first branch leaves it; where the robot is depends
             # on which branch ran
             _restore(state, ends[0])
@@ -190,6 +210,36 @@ class Disambiguator:
         if not kids:
             return []
         return [node.with_children(kids)]
+
+    def _loop(self, node: Node, node_id: str, state: _State) -> Node:
+        """A for_each with the repairs each item needs, in the tree: its child becomes a
+        switch on the item, one case per item that needs steps added ("go to each room":
+        case bedroom opens the closed bedroom door first), the child as it was the
+        default. Items are walked in the loop's order, so a door opened for one is open
+        for the next. A loop over a set the world cannot list now, or with more items to
+        repair than a switch holds, is left as it is; a switch on the item from an
+        earlier check is made anew from its default."""
+        base = node.child
+        ref = placeholder(node.var)
+        if base.type is NodeType.SWITCH and base.variable == ref:
+            base = base.children[-1]
+        items = node.members if node.members is not None else tuple(self._members(node.over))
+        cases: dict[str, Node] = {}
+        for item in items:
+            bound = bind_item(base, node.var, item)
+            repairs = self._repairs
+            out = _single(self._walk(bound, f"{node_id}.0", state), bound)
+            if out is not None and self._repairs > repairs:
+                cases[item] = _unbound(out, node.var, item)
+        state.at = UNKNOWN_PLACE  # in the last item's place, or where one stopped it
+        if not cases or len(cases) > max(SWITCH_CASES):
+            return node if base is node.child else node.with_children([base])
+        for item in items:  # a switch has 2 cases at least: the next item as it is
+            if len(cases) >= min(SWITCH_CASES):
+                break
+            cases.setdefault(item, base)
+        ordered = {item: cases[item] for item in items if item in cases}
+        return node.with_children([switch(ref, ordered, base)])
 
     def _in_order(self, kids: Sequence[Node], state: _State) -> Iterator[tuple[int, Node]]:
         """A sequence's steps with their indices, but a run of door closings ("close all the
@@ -231,10 +281,12 @@ class Disambiguator:
         out: list[tuple[int, Node]] = []
         for closing in plan:
             at = start + doors.index(closing.door)
-            drive = self._means.drive_to(closing.side)
-            if closing.drive and kids[at].type is NodeType.FALLBACK:  # only if open: then
-                check, close = kids[at].children
-                out.append((at, kids[at].with_children([check, sequence(drive, close)])))
+            drive = self._means.drive_to(closing.side).with_repair(
+                f"to close {self._the(closing.door)} from the side that leaves the way open")
+            if closing.drive and _is_when(kids[at]):  # only if open: then
+                check, close, nothing = kids[at].children
+                out.append((at, kids[at].with_children([check, sequence(drive, close),
+                                                         nothing])))
                 continue
             if closing.drive:
                 out.append((at, drive))
@@ -245,12 +297,12 @@ class Disambiguator:
         """The door a step closes, when the step is just that, or that only if the door is
         open ("close the open doors", "make sure the doors are closed") and it is open now
         or by then (a closed one is skipped when it runs: it needs no side)."""
-        if node.type is NodeType.FALLBACK and len(node.children) == 2:
-            check, close = node.children
+        if _is_when(node):
+            check, close = node.children[0], node.children[1]
             door = self._closed_door(close, state)
-            shut = (check.type is NodeType.INVERTER
-                    and _tests_open(self._means.of_step(check.children[0].name))
-                    and door in check.children[0].arg_map.values())
+            shut = (check.type is NodeType.CONDITION
+                    and _tests_open(self._means.of_step(check.name))
+                    and door in check.arg_map.values())
             return door if door and shut and self._opened(state).get(door) else None
         sets = self._means.of_step(node.name).sets
         if node.type is not NodeType.ACTION or len(sets) != 1:
@@ -511,7 +563,8 @@ class Disambiguator:
 
     def _fetch(self, obj: str, node_id: str, state: _State) -> list[Node]:
         """Go and pick up `obj` first (giving or placing needs it in the gripper)."""
-        return [*self._take(obj, node_id, state), self._means.take(obj)]
+        pick = self._means.take(obj).with_repair(f"to have {self._the(obj)} in hand")
+        return [*self._take(obj, node_id, state), pick]
 
     def _take(self, obj: str, node_id: str, state: _State) -> list[Node]:
         """The steps before picking up `obj` (it must be free to take, reachable and
@@ -534,7 +587,7 @@ class Disambiguator:
             return []  # in it already ("put the cup on the floor"): not on to its centre
         steps = self._open_doors(target, state)
         state.at = target
-        return [*steps, self._means.drive_to(target)]
+        return [*steps, self._means.drive_to(target).with_repair(f"to reach {self._the(target)}")]
 
     def _already(self, means: Semantics, args: Mapping[str, Any], state: _State) -> bool:
         """Whether every thing the step sets is in that state now, untouched by the plan
@@ -569,7 +622,9 @@ class Disambiguator:
         if inside == room and doors and all(d is not None and not opened.get(d) for d in doors):
             door = str(doors[0])
             state.opened.add(door)
-            steps = [self._means.drive_to(door), self._means.setting(OPEN, door)]
+            why = f"{self._the(door)} is closed and is the way out"
+            steps = [self._means.drive_to(door).with_repair(why),
+                     self._means.setting(OPEN, door).with_repair(why)]
         nexts = {b if a == room else a for a, b, _ in links}
         state.at = nexts.pop() if len(nexts) == 1 else UNKNOWN_PLACE
         return steps
@@ -580,7 +635,9 @@ class Disambiguator:
             if door in state.opened:
                 continue
             state.opened.add(door)
-            steps += [self._means.drive_to(door), self._means.setting(OPEN, door)]
+            why = f"{self._the(door)} is closed on the way"
+            steps += [self._means.drive_to(door).with_repair(why),
+                      self._means.setting(OPEN, door).with_repair(why)]
             state.at = door
         return steps
 
@@ -589,8 +646,9 @@ class Disambiguator:
         closed = self._facts_now.get("containers", {}).get(container)
         if container and closed == "closed" and container not in state.opened:
             state.opened.add(container)
+            why = f"{self._the(thing)} is in {self._the(str(container))}, which is closed"
             steps = [*self._approach(str(container), state),
-                     self._means.setting(OPEN, str(container))]
+                     self._means.setting(OPEN, str(container)).with_repair(why)]
             state.at = thing  # at the container is at what is in it
             return steps
         return []
@@ -601,7 +659,15 @@ class Disambiguator:
         if not closed or container in state.opened:
             return []
         state.opened.add(container)
-        return [self._means.setting(OPEN, container)]
+        return [self._means.setting(OPEN, container).with_repair(
+            f"{self._the(container)} is closed")]
+
+    def _the(self, entity_id: str) -> str:
+        """"the cup" for cup, "you" for the user: a thing named in a repair's reason."""
+        if entity_id == "user":
+            return "you"
+        entity = self.entities.get(entity_id)
+        return f"the {entity.name}" if entity is not None else entity_id.replace("_", " ")
 
     def _known(self, thing: str) -> bool:
         return bool(self._facts_now.get("known", {}).get(thing, True))
@@ -659,6 +725,37 @@ class Disambiguator:
         return state.holding, str((facts.get("objects") or {}).get(where) or where)
 
 
+def unrepaired(tree: Node) -> Node:
+    """`tree` as it was before `check` repaired it: the steps marked as repairs left out,
+    a loop's switch on its item back to its default (the steps as taught), a sequence the
+    repairs made around one step back to that step. Two lessons are the same skill when
+    their trees are the same unrepaired."""
+    if tree.type is NodeType.FOR_EACH and tree.child.type is NodeType.SWITCH \
+            and tree.child.variable == placeholder(tree.var):
+        return tree.with_children([unrepaired(tree.child.children[-1])])
+    if not tree.children:
+        return tree
+    kids = [unrepaired(c) for c in tree.children if not c.repair]
+    if tree.type is NodeType.SEQUENCE and len(kids) == 1 and len(tree.children) > 1:
+        return kids[0]
+    return tree.with_children(kids) if kids != list(tree.children) else tree
+
+
+def _unbound(node: Node, var: str, item: str) -> Node:
+    """A case of a loop's switch: the item's repaired steps with the item itself said as
+    the loop's var again (`go_to(target={room})`), so the case reads as the loop's child."""
+    ref = placeholder(var)
+    if node.is_leaf:
+        return node.with_args(**{k: ref for k, v in node.args if v == item})
+    return node.with_children([_unbound(c, var, item) for c in node.children])
+
+
+def _is_when(node: Node) -> bool:
+    """when(C, X): an if_then_else whose else is nothing to do."""
+    return (node.type is NodeType.IF_THEN_ELSE and len(node.children) == 3
+            and node.children[2].type is NodeType.ALWAYS_SUCCESS)
+
+
 def _holds_after(step: Node, state: _State, means: Meanings) -> None:
     """A check that is a step of a sequence holds for the steps after it (they run only
     if it does): after "if the bedroom door is open" no repair opens that door."""
@@ -682,6 +779,8 @@ class _Everything(set):  # type: ignore[type-arg]
 
 
 _EVERYTHING = _Everything()
+#: For `check`: every question counts as answered, so the walk only repairs.
+EVERYTHING_ANSWERED: set[tuple[str, str]] = _EVERYTHING
 
 
 def _single(out: list[Node], original: Node) -> Node | None:

@@ -9,12 +9,10 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, negated
+from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, StopOn, negated, placeholder
 from diagbt_tui.dialogue.phrases import Phrases, join_words
-from diagbt_tui.language.templates import duration
+from diagbt_tui.language.templates import duration, set_words
 from diagbt_tui.memory.semantics import OPEN, Meanings, Semantics
-
-EACH_ROOM = "{each:room}"
 
 
 class PlanSpeaker:
@@ -45,8 +43,8 @@ class PlanSpeaker:
         text = str(value)
         if text in ("user", "me"):
             return "you"
-        if text == EACH_ROOM:
-            return "each room"
+        if text.startswith("{") and text.endswith("}") and text != HERE_ROOM:
+            return self.phrases.steps.get("_item", "it")  # a loop's current item
         if text == HERE_ROOM:
             return self.phrases.say("here_room")
         name = self.names.get(text)
@@ -64,12 +62,14 @@ class PlanSpeaker:
     def _parts(self, node: Node) -> list[str]:
         if node.is_leaf:
             return [self._leaf(node)]
+        if node.type is NodeType.ALWAYS_SUCCESS:
+            return []  # nothing to do
+        if node.type is NodeType.IF_THEN_ELSE:
+            return [self._conditional(node)]
+        if node.type is NodeType.FOR_EACH:
+            return [self._loop(node)]
         if self.is_guard(node):
             return self._parts(node.children[0])
-        if node.type is NodeType.SEQUENCE and _is_each_room(node):
-            body = self._sequence(list(node.children[0].children)[1:])
-            head = self.phrases.steps.get("_each_room", "go to each room")
-            return [join_words([head, *body])]
         if node.type is NodeType.SEQUENCE:
             return self._sequence(list(node.children))
         if node.type is NodeType.FALLBACK:
@@ -77,11 +77,6 @@ class PlanSpeaker:
             if searched is not None:
                 return [self._fmt("_search", "look for {object} in every room",
                                   object=self.the(searched))]
-            if _is_each_room(node):
-                body = self._sequence(list(node.children[0].children)[1:]) if \
-                    node.children[0].type is NodeType.SEQUENCE else []
-                head = self.phrases.steps.get("_each_room", "go to each room")
-                return [join_words([head, *body])]
             skipped = self._skippable(node)
             if skipped is not None:
                 return skipped
@@ -122,6 +117,34 @@ class PlanSpeaker:
             state = self.state(node)
             return [f"check {state}" if state else f"unless I {self.step(node.child)}"]
         return self._parts(node.children[0])
+
+    def _conditional(self, node: Node) -> str:
+        """"close the fridge if the fridge is open", "..., otherwise switch on the tv"."""
+        cond, then, *rest = node.children
+        state = self.state(cond) or self._fmt("_check_step", "I {step}", step=self.step(cond))
+        body = self._sequence(list(then.children)) if then.type is NodeType.SEQUENCE \
+            else self._parts(then)
+        said = self._fmt("_when", "{then} if {state}", then=join_words(body), state=state)
+        if rest and rest[0].type is not NodeType.ALWAYS_SUCCESS:
+            said = self._fmt("_if_else", "{then} if {state}, otherwise {otherwise}",
+                             then=join_words(body), state=state, otherwise=self.step(rest[0]))
+        return said
+
+    def _loop(self, node: Node) -> str:
+        """A for_each: "look for the phone in every room", "go to each room and say all
+        clear", "switch off each of the devices"."""
+        kids = list(node.child.children) if node.child.type is NodeType.SEQUENCE else [node.child]
+        item = placeholder(node.var)
+        goes = bool(kids) and kids[0].name == "go_to" and kids[0].arg("target") == item
+        looks = [k for k in kids if k.name == "look_for"]
+        if node.over == "rooms" and goes and looks and node.stop_on is StopOn.SUCCESS:
+            return self._fmt("_search", "look for {object} in every room",
+                             object=self.the(looks[0].arg("object")))
+        if node.over == "rooms" and goes:
+            head = self.phrases.steps.get("_each_room", "go to each room")
+            return join_words([head, *self._sequence(kids[1:])])
+        return self._fmt("_for_each", "{step}, for each of {set}", step=self.step(node.child),
+                         set=set_words(node.over))
 
     def _skippable(self, node: Node) -> list[str] | None:
         """fallback(not X, Y), a step done only if X, said the way sequence(X, Y) is:
@@ -229,8 +252,3 @@ def _room_search(node: Node, meanings: Meanings) -> object | None:
 def _searches(means: Semantics) -> bool:
     """A step of a room search: a drive, an opening, the search itself."""
     return means.at is not None or bool(means.sees) or OPEN in means.sets.values()
-
-
-def _is_each_room(node: Node) -> bool:
-    return len(node.children) == 1 and any(
-        EACH_ROOM in leaf.arg_map.values() for leaf in node.children[0].leaves())

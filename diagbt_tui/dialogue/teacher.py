@@ -7,7 +7,9 @@ ordinary instruction. A step that is itself unknown starts a nested lesson (up t
 and the user confirms or fixes one ("no, step 2 is go to the bedroom"). Before saving,
 the new skill is compared by meaning with the learned ones: a near-duplicate is offered
 as a synonym instead. The things the instruction named become parameters ("my phone"
--> `{object}`), and "each room" becomes a quantifier the session expands at run time.
+-> `{object}`), and "each room" becomes a for_each over the rooms that the engine runs
+("go to each room and look for it": for_each(sequence(go_to({room}), look_for(...)),
+over rooms, stop_on success), stored in the skill file as it is.
 """
 
 from __future__ import annotations
@@ -21,7 +23,17 @@ from enum import StrEnum
 
 import numpy as np
 
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType, fallback, sequence
+from diagbt_tui.bt.spec import (
+    ArgValue,
+    Node,
+    NodeType,
+    StopOn,
+    fallback,
+    for_each,
+    placeholder,
+    sequence,
+)
+from diagbt_tui.dialogue.disambiguator import unrepaired
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise, numbered
 from diagbt_tui.errors import UnreadableSkillFileError
 from diagbt_tui.language.encoder import Encoder
@@ -30,7 +42,9 @@ from diagbt_tui.memory.semantics import Meanings
 from diagbt_tui.memory.skill import Param, Skill
 
 #: The quantifier placeholder: one copy of its branch per room, expanded at run time.
-EACH_ROOM = "{each:room}"
+#: "each room" in a lesson: a for_each over the world's rooms, the room named {room}.
+ROOMS = "rooms"
+ROOM_VAR = "room"
 SIMILAR = 0.86
 _STOP_WORDS = frozenset({"the", "my", "a", "an", "your", "our", "this", "that", "please", "some"})
 _QUANTIFIED = [
@@ -401,8 +415,9 @@ class Teacher:
             # "say hello in each room" visits every room.
             means = Meanings.of(self.skills())
             searching = any(means.of_step(leaf.name).sees for s in steps for leaf in s.leaves())
-            visit = sequence(means.drive_to(EACH_ROOM), *steps)
-            steps = [fallback(visit) if searching else sequence(visit)]
+            visit = sequence(means.drive_to(placeholder(ROOM_VAR)), *steps)
+            stop = StopOn.SUCCESS if searching else StopOn.FAILURE
+            steps = [for_each(visit, ROOMS, var=ROOM_VAR, stop_on=stop)]
         _keep_chosen(lesson, named, self.entities)
         abstracted = [abstract_node(s, lesson.binding) for s in steps]
         node = abstracted[0] if len(abstracted) == 1 else sequence(*abstracted)
@@ -503,7 +518,7 @@ class Teacher:
         tree = self._tree(lesson)
         learned = [s for s in self.skills() if s.kind == "skill" and s.tree is not None]
         for skill in learned:
-            if skill.tree == tree:
+            if skill.tree is not None and unrepaired(skill.tree) == tree:  # as taught
                 return skill.name
         if not learned:
             return None

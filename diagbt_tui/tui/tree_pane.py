@@ -23,6 +23,7 @@ from textual.widgets.tree import TreeNode
 from diagbt_tui.bt.render import SYMBOLS
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, StopOn, iter_nodes
+from diagbt_tui.language.templates import load_templates
 from diagbt_tui.tui.messages import NodeChosen
 
 KIND_MARK: dict[NodeType, str] = {
@@ -141,6 +142,8 @@ def node_title(node: Node) -> str:
     if node.type is NodeType.FOR_EACH:
         until = ", until one succeeds" if node.stop_on is StopOn.SUCCESS else ""
         return f"for each {node.var} in {node.over}{until}"
+    if node.type is NodeType.IF_THEN_ELSE:  # "if the fridge is open: ...; otherwise nothing"
+        return load_templates().branch_label(node)
     return node.describe()
 
 
@@ -158,12 +161,12 @@ def node_label(node: Node, status: Status, feedback: str, edited: bool,
     label.append(node_title(node), style=title_style.strip())
     if item:
         label.append(f" (now: {item})", style="bold")
-    if node.repair:
-        label.append(f"  + {node.repair}", style="dim italic")
     if edited:
         label.append(EDIT_MARK, style="bold magenta")
     if feedback and node.is_leaf and status in (Status.RUNNING, Status.FAILURE):
-        label.append(f"  {feedback}", style="italic grey70")
+        label.append(f"  {feedback}", style="italic grey70")  # first: what happens now
+    if node.repair:
+        label.append(f"  + {node.repair}", style="dim italic")
     return label
 
 
