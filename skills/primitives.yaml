@@ -216,7 +216,7 @@ skills:
                put water in, get water in]
     examples: [fill the kettle, fill the jug with water, refill my glass]
     preconditions: ["holding(object)", "vessel(object)", "at_a(tap)"]
-    means: {needs: {holding: object, near: {role: tap}, category: {object: vessel}}, sets: {object: water}}
+    means: {needs: {holding: object, near: {role: tap}}, sets: {object: water}}
   - name: pour
     kind: action
     params: [{name: object, type: object}, {name: target, type: object|furniture}]
@@ -225,7 +225,7 @@ skills:
                serve into]
     examples: [pour the kettle into the red mug, pour the juice into the cup]
     preconditions: ["holding(object)", "has_liquid(object)", "near(target)"]
-    means: {needs: {holding: object, near: target, category: {object: vessel}}}
+    means: {needs: {holding: object, near: target}}
   - name: empty
     kind: action
     params: [{name: object, type: object}]
@@ -233,7 +233,7 @@ skills:
     synonyms: [empty, empty out, pour out, tip out, drain, pour away, tip away]
     examples: [empty the cup, pour out the jug, empty the kettle]
     preconditions: ["holding(object)", "vessel(object)", "at_a(tap)"]
-    means: {needs: {holding: object, near: {role: tap}, category: {object: vessel}}, sets: {object: empty}}
+    means: {needs: {holding: object, near: {role: tap}}, sets: {object: empty}}
   - name: boil
     kind: action
     params: [{name: object, type: object}]
@@ -242,7 +242,7 @@ skills:
                boil the water in, boil some water in, boil water in]
     examples: [boil the kettle, put the kettle on, boil some water in the kettle]
     preconditions: ["has_liquid(object)", "near(object)"]
-    means: {needs: {near: object, category: {object: heater}}, sets: {object: hot}}
+    means: {needs: {near: object}, sets: {object: hot}}
   - name: throw_away
     kind: action
     params: [{name: object, type: object}]
@@ -260,7 +260,7 @@ skills:
     synonyms: [water, give water to, give some water to, sprinkle]
     examples: [water the plant, water the flowers, give the plant some water]
     preconditions: ["plant(target)", water_in_hand, "near(target)"]
-    means: {needs: {near: target, category: {target: plant}}, sets: {target: watered}}
+    means: {needs: {near: target}, sets: {target: watered}}
   - name: wipe
     kind: action
     params: [{name: target, type: furniture|object}]
