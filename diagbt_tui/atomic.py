@@ -11,13 +11,37 @@ Core and edge packages alike import this one module; it depends on nothing of ou
 from __future__ import annotations
 
 import contextlib
+import errno
 import fcntl
 import os
+import stat
 import tempfile
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 LOCK_NAME = ".lock"
+#: A staged file is `.<target name>.<random>.tmp` beside its target.
+TMP_SUFFIX = ".tmp"
+
+
+class NotRegularFileError(OSError):
+    """The target exists and is not a regular file (a device, a pipe, a folder): writing
+    "over" it would replace the node itself (`--out /dev/full`, as root)."""
+
+
+def refuse_non_regular(path: Path) -> None:
+    """NotRegularFileError unless `path` is missing or (a link to) a regular file."""
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        if os.path.islink(path):  # a dangling link: the rename would replace the link
+            raise NotRegularFileError(errno.EINVAL, "is a link to nothing", str(path)) from None
+        return
+    except OSError:
+        return  # unreadable: the write itself will say why
+    if not stat.S_ISREG(mode):
+        raise NotRegularFileError(errno.EINVAL, "is not a regular file (a device, pipe or "
+                                  "folder)", str(path))
 
 
 def atomic_write_text(path: Path, text: str) -> None:
@@ -46,8 +70,9 @@ def atomic_write_texts(files: Sequence[tuple[Path, str]]) -> None:
 
 def _staged(path: Path, text: str) -> Path:
     """A fsynced temporary file beside `path` holding `text`, with the mode `path` keeps."""
+    refuse_non_regular(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=TMP_SUFFIX)
     tmp = Path(tmp_name)
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
@@ -101,3 +126,39 @@ def folder_lock(folder: Path) -> Iterator[None]:
             yield
         finally:
             fcntl.flock(fh.fileno(), fcntl.LOCK_UN)
+
+
+def sweep_stale(folder: Path, suffixes: Sequence[str] = (".yaml", ".yml")) -> list[Path]:
+    """Delete the staged files a killed writer left in `folder` (`.x.yaml.ab12.tmp`),
+    under the folder's lock so no write in progress loses its file; the ones removed.
+
+    >>> sweep_stale(Path("~/.local/share/diagbt/skills"))
+    [PosixPath('.../.tidy.yaml.k2j1.tmp')]
+    """
+    folder = Path(folder)
+    stale = [p for p in _staged_files(folder, suffixes)]
+    if not stale:
+        return []
+    removed = []
+    try:
+        with folder_lock(folder):
+            for path in _staged_files(folder, suffixes):
+                with contextlib.suppress(OSError):
+                    path.unlink()
+                    removed.append(path)
+    except OSError:  # a read-only folder: leave them
+        return removed
+    if removed:
+        fsync_dir(folder)
+    return removed
+
+
+def _staged_files(folder: Path, suffixes: Sequence[str]) -> list[Path]:
+    try:
+        names = os.listdir(folder)
+    except OSError:
+        return []
+    return [folder / name for name in sorted(names)
+            if name.startswith(".") and name.endswith(TMP_SUFFIX)
+            and any(f"{suffix}." in name for suffix in suffixes)
+            and os.path.isfile(folder / name) and not os.path.islink(folder / name)]

@@ -38,11 +38,11 @@ import math
 import re
 import xml.etree.ElementTree as ET
 from collections.abc import Collection, Iterator, Mapping, Sequence
-from dataclasses import dataclass, field
-from xml.parsers import expat
+from dataclasses import dataclass
 
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, iter_nodes
 from diagbt_tui.errors import FileFormatError, TreeSpecError, UnknownNodeError
+from diagbt_tui.loading import XmlElement, parse_xml
 
 BTCPP_FORMAT = "4"
 MAIN_TREE = "MainTree"
@@ -237,39 +237,11 @@ def _models_element(models: list[NodeModel]) -> ET.Element:
 # --- reading -------------------------------------------------------------------
 
 
-@dataclass
-class _El:
-    """An XML element with the line it starts on (ElementTree forgets lines)."""
-
-    tag: str
-    attrs: dict[str, str]
-    line: int
-    children: list[_El] = field(default_factory=list)
+_El = XmlElement  # an XML element with the line it starts on (ElementTree forgets lines)
 
 
 def _parse_xml(text: str, path: str) -> _El:
-    parser = expat.ParserCreate()
-    stack: list[_El] = []
-    roots: list[_El] = []
-
-    def start(tag: str, attrs: dict[str, str]) -> None:
-        element = _El(tag, attrs, parser.CurrentLineNumber)
-        (stack[-1].children if stack else roots).append(element)
-        stack.append(element)
-
-    def refuse_entities(*_: object) -> None:
-        raise FileFormatError(path, "entity declarations are not allowed",
-                              parser.CurrentLineNumber)
-
-    parser.StartElementHandler = start
-    parser.EndElementHandler = lambda _tag: stack.pop()
-    parser.EntityDeclHandler = refuse_entities
-    try:
-        parser.Parse(text, True)
-    except expat.ExpatError as err:
-        raise FileFormatError(path, f"XML syntax error: {expat.ErrorString(err.code)}",
-                              err.lineno) from None
-    return roots[0]
+    return parse_xml(text, path)  # no entity declarations, bounded depth
 
 
 def read_btcpp(

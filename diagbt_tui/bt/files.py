@@ -13,9 +13,7 @@ with `json` and, since JSON is YAML, mapped to lines the same way.
 from __future__ import annotations
 
 import json
-import os
 import re
-import stat
 from collections.abc import Callable, Collection
 from pathlib import Path
 from typing import Any
@@ -28,7 +26,7 @@ from diagbt_tui.bt.canonical import from_dict, to_dict
 from diagbt_tui.bt.render import render_text, to_dot, to_mermaid
 from diagbt_tui.bt.spec import DECORATORS, Node, NodeType
 from diagbt_tui.errors import FileFormatError, TreeSpecError, UnknownNodeError
-from diagbt_tui.yamlfile import duplicate_key, yaml_error
+from diagbt_tui.loading import compose_yaml, parse_json, parse_yaml, read_text
 
 #: Formats `dump_tree` writes, in the order `--help` lists them.
 FORMATS = ("yaml", "json", "btcpp", "dot", "mermaid", "text")
@@ -52,45 +50,6 @@ def load_tree(path: str | Path, known: Collection[str] | None = None) -> Node:
     return loads_tree(text, fmt, str(path), known)
 
 
-def read_text(path: str | Path, regular: bool = False) -> str:
-    """A text file's contents; one clear FileFormatError if it is not readable text.
-
-    `regular`: refuse a pipe or a device, for a file found in a folder rather than
-    named (one in the skill memory hung every start, or read /dev/zero for ever).
-    """
-    try:
-        data = _read_regular(Path(path), regular)
-    except FileNotFoundError:
-        raise FileFormatError(path, "no such file") from None
-    except IsADirectoryError:
-        raise FileFormatError(path, "is a directory, not a file") from None
-    except PermissionError:
-        raise FileFormatError(path, "permission denied") from None
-    except OSError as err:
-        raise FileFormatError(path, f"cannot read: {err.strerror or err}") from None
-    if data is None:  # a pipe waited for a writer for ever, /dev/zero filled the memory
-        raise FileFormatError(path, "is not a regular file (a pipe or a device)")
-    if b"\0" in data:
-        raise FileFormatError(path, "is a binary file, not text")
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as err:
-        line = data[: err.start].count(b"\n") + 1
-        raise FileFormatError(path, f"is not UTF-8 text (byte {err.start})", line) from None
-
-
-def _read_regular(path: Path, regular: bool) -> bytes | None:
-    """The file's bytes; None for a pipe, socket or device if `regular` (never read)."""
-    if not regular:
-        return path.read_bytes()
-    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)  # a pipe opens without a writer
-    with os.fdopen(fd, "rb") as handle:
-        mode = os.fstat(handle.fileno()).st_mode
-        if stat.S_ISDIR(mode):
-            raise IsADirectoryError(path)
-        return handle.read() if stat.S_ISREG(mode) else None
-
-
 def loads_tree(
     text: str, fmt: str = "yaml", path: str = "<string>", known: Collection[str] | None = None
 ) -> Node:
@@ -109,7 +68,7 @@ def _loads_tree(text: str, fmt: str, path: str, known: Collection[str] | None) -
             return read_main_tree(text, path, known)
         except UnknownNodeError as err:  # with the line of each, as for a YAML tree
             raise _unknown_in(path, text, err.names) from None
-    data = _parse_json(text, path) if fmt == "json" else _parse_yaml(text, path)
+    data = parse_json(text, path) if fmt == "json" else _parse_yaml(text, path)
     if data is None:
         raise FileFormatError(path, "the file is empty; expected a tree (a mapping with a type)")
     try:
@@ -120,45 +79,7 @@ def _loads_tree(text: str, fmt: str, path: str, known: Collection[str] | None) -
 
 
 def _parse_yaml(text: str, path: str) -> Any:
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as err:
-        raise yaml_error(path, err) from None
-    _refuse_duplicate_keys(text, path)
-    return data
-
-
-def _refuse_duplicate_keys(text: str, path: str) -> None:
-    """safe_load keeps the last of two equal keys silently; a hand-written file means one."""
-    try:
-        key = duplicate_key(yaml.compose(text, Loader=yaml.SafeLoader))
-    except yaml.YAMLError:
-        return
-    if key is not None:
-        raise FileFormatError(path, f"duplicate key {key.value!r}", key.start_mark.line + 1)
-
-
-def _parse_json(text: str, path: str) -> Any:
-    if not text.strip():
-        return None
-    try:
-        return json.loads(text, object_pairs_hook=_no_duplicates)
-    except _DuplicateKey:
-        _refuse_duplicate_keys(text, path)  # finds the line (JSON is YAML)
-        raise FileFormatError(path, "duplicate key") from None
-    except json.JSONDecodeError as err:
-        raise FileFormatError(path, f"JSON syntax error: {err.msg}", err.lineno) from None
-
-
-class _DuplicateKey(Exception):
-    pass
-
-
-def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    keys = [key for key, _ in pairs]
-    if len(set(keys)) != len(keys):
-        raise _DuplicateKey()
-    return dict(pairs)
+    return parse_yaml(text, path)[0]
 
 
 _STEP = re.compile(r"\.(\w+)|\[(\d+)\]")
@@ -196,11 +117,7 @@ def node_line(text: str, where: str) -> int | None:
     head, _, rest = where.partition(".")
     if head != "tree" and not head.startswith("tree["):
         return None
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError:
-        return None
-    node = _unwrap(node)
+    node = _unwrap(compose_yaml(text))
     for match in _STEP.finditer(where[len("tree"):]):
         key, index = match.groups()
         node = _mapping_value(node, key) if key else _sequence_item(node, int(index))
@@ -211,11 +128,7 @@ def node_line(text: str, where: str) -> int | None:
 
 def id_line(text: str, node_id: str) -> int | None:
     """The 1-based line of the node `node_id` ("0.1.0") in a YAML or JSON tree file."""
-    try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError:
-        return None
-    return tree_node_line(root, node_id)
+    return tree_node_line(compose_yaml(text), node_id)
 
 
 def tree_node_line(tree: yaml.Node | None, node_id: str) -> int | None:

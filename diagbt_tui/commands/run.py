@@ -62,9 +62,10 @@ def leaf_kinds(store: Any) -> dict[str, str]:
 def _check_calls(path: str, spec: Any, store: Any) -> None:
     """Refuse, with the file's line, a step no skill provides or one whose arguments do
     not fit the skill it calls (they used to run and fail, or go somewhere, later)."""
-    from diagbt_tui.bt.files import id_line, name_lines, read_text, unknown_nodes_error
+    from diagbt_tui.bt.files import id_line, name_lines, unknown_nodes_error
     from diagbt_tui.bt.spec import get_node
     from diagbt_tui.errors import FileFormatError
+    from diagbt_tui.loading import read_text
     from diagbt_tui.memory.calls import call_problems
 
     unknown = sorted({leaf.name for leaf in spec.leaves() if leaf.name not in store})

@@ -188,7 +188,7 @@ def _confirm(question: str) -> bool:
 
 
 def do_import(store: SkillStore, args: argparse.Namespace) -> int:
-    from diagbt_tui.bt.files import read_text
+    from diagbt_tui.loading import read_text
     from diagbt_tui.memory.skillfile import NAME_RE, too_long
 
     path = Path(args.file)
@@ -198,7 +198,7 @@ def do_import(store: SkillStore, args: argparse.Namespace) -> int:
     else:
         skills = skills_from_yaml(path)
     for skill in skills:
-        if not NAME_RE.match(skill.name):
+        if not NAME_RE.fullmatch(skill.name):
             raise SkillStoreError(f"{path}: {skill.name!r} cannot be a skill name (letters, "
                                   "digits, _ -); rename the tree")
         if too_long(skill.name):

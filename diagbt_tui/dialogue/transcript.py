@@ -9,7 +9,7 @@
         at: 0.0               # sim seconds (optional: right after the previous turn)
         robot: I'll open the bedroom door and go to the bedroom.
       - wait: idle            # until the tree ends or the robot asks (<= 300 sim s)
-      - wait: 5               # or this many sim seconds
+      - wait: 5               # or this many sim seconds (at most 3600)
       - expect:
           reply: {kind: question, contains: which}
           status: SUCCESS
@@ -23,6 +23,7 @@ line); dumping writes the same form back, so a recorded session replays as it wa
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,7 +33,7 @@ import yaml
 
 from diagbt_tui.dialogue.phrases import WordsLoader
 from diagbt_tui.errors import FileFormatError
-from diagbt_tui.yamlfile import yaml_error
+from diagbt_tui.loading import FastLoader, parse_yaml, read_text, unknown_key
 
 FORMAT_VERSION = 1
 EXPECT_KEYS = frozenset({"reply", "status", "world", "skills", "tree", "asked", "startup"})
@@ -87,13 +88,25 @@ class Transcript:
 
 # --- reading ------------------------------------------------------------------------
 
+#: The top-level fields of a transcript; anything else is refused with its line.
+FIELDS = frozenset({"diagbt_transcript", "world", "seed", "skills", "turns",
+                    "learned_at_start", "skills_at_start", "world_sha256"})
+#: The longest `wait:` or gap between two `at:` a transcript may ask for, in sim
+#: seconds (a longer one is refused: `wait: 1000000000` ran for ever).
+MAX_WAIT_SECONDS = 3600.0
+_LIST_CHECKS = ("has", "lacks", "edited", "succeeded", "failed")
 
-class _LineLoader(WordsLoader):
-    """A SafeLoader that remembers the line of every mapping (for error messages)."""
+
+class _LineLoader(FastLoader):  # type: ignore[misc, valid-type]
+    """A safe loader that remembers the line of every mapping (for error messages), and
+    reads "yes", "no", "on", "off" as words, as the phrase book does."""
+
+
+_LineLoader.yaml_implicit_resolvers = WordsLoader.yaml_implicit_resolvers
 
 
 def _construct_mapping(loader: _LineLoader, node: yaml.MappingNode) -> dict[str, Any]:
-    mapping: dict[str, Any] = dict(yaml.SafeLoader.construct_mapping(loader, node, deep=True))  # type: ignore[arg-type]
+    mapping: dict[str, Any] = dict(loader.construct_mapping(node, deep=True))
     mapping["__line__"] = node.start_mark.line + 1
     return mapping
 
@@ -110,23 +123,19 @@ def _strip_lines(value: Any) -> Any:
 
 
 def load_transcript(path: str | Path) -> Transcript:
-    """Read and validate a transcript file."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise FileFormatError(path, f"cannot read: {err.strerror or err}") from None
-    return parse_transcript(text, path)
+    """Read and validate a transcript file (through `diagbt_tui.loading`: a regular,
+    UTF-8 file of bounded size, depth and numbers, no aliases, no duplicate keys)."""
+    return parse_transcript(read_text(path), Path(path))
 
 
 def parse_transcript(text: str, path: str | Path = "<transcript>") -> Transcript:
     """Validate the YAML text of a transcript."""
-    try:
-        data = yaml.load(text, Loader=_LineLoader)  # noqa: S506 - a SafeLoader subclass
-    except yaml.YAMLError as err:
-        raise yaml_error(path, err) from None
+    data, root = parse_yaml(text, path, _LineLoader)
     if not isinstance(data, dict):
         raise FileFormatError(path, "a transcript is a mapping with diagbt_transcript, turns", 1)
+    unknown = unknown_key(path, root, FIELDS, "a transcript")
+    if unknown is not None:
+        raise unknown
     version = data.get("diagbt_transcript")
     if version != FORMAT_VERSION:
         raise FileFormatError(
@@ -134,13 +143,20 @@ def parse_transcript(text: str, path: str | Path = "<transcript>") -> Transcript
         )
     raw_turns = data.get("turns") or []
     if not isinstance(raw_turns, list):
-        raise FileFormatError(path, "turns must be a list", data.get("__line__"))
+        raise FileFormatError(path, "turns must be a list", _key_line(root, "turns"))
     seed = data.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int):
-        raise FileFormatError(path, f"seed must be a whole number, got {seed!r}", 1)
+        raise FileFormatError(path, f"seed must be a whole number, got {seed!r}",
+                              _key_line(root, "seed"))
+    for key in ("world", "skills"):
+        if key in data and not isinstance(data[key], str):
+            raise FileFormatError(path, f"{key} must be a name, got {data[key]!r}",
+                                  _key_line(root, key))
     turns = tuple(_turn(t, path, i) for i, t in enumerate(raw_turns))
+    _check_gaps(turns, path)
     meta = {k: _strip_lines(v) for k, v in data.items()
             if k not in ("diagbt_transcript", "world", "seed", "skills", "turns", "__line__")}
+    _check_meta(meta, path, root)
     return Transcript(
         world=str(data.get("world", "apartment")),
         seed=seed,
@@ -149,6 +165,41 @@ def parse_transcript(text: str, path: str | Path = "<transcript>") -> Transcript
         path=str(path),
         meta=meta,
     )
+
+
+def _key_line(root: yaml.Node | None, key: str) -> int | None:
+    if isinstance(root, yaml.MappingNode):
+        for k, _ in root.value:
+            if isinstance(k, yaml.ScalarNode) and k.value == key:
+                return k.start_mark.line + 1
+    return None
+
+
+def _check_meta(meta: Mapping[str, Any], path: str | Path, root: yaml.Node | None) -> None:
+    """`learned_at_start` is a list of skill names; `skills_at_start` maps each to its
+    skill; `world_sha256` is a hex digest."""
+    from diagbt_tui.memory.skillfile import NAME_RE
+
+    names = meta.get("learned_at_start", [])
+    if not isinstance(names, list) or not all(
+            isinstance(n, str) and NAME_RE.fullmatch(n) for n in names):
+        raise FileFormatError(path, f"learned_at_start must be a list of skill names, got "
+                              f"{names!r}", _key_line(root, "learned_at_start"))
+    embedded = meta.get("skills_at_start", {})
+    if not isinstance(embedded, Mapping) or not all(
+            isinstance(n, str) and NAME_RE.fullmatch(n) and isinstance(s, Mapping)
+            for n, s in embedded.items()):
+        raise FileFormatError(path, "skills_at_start must map skill names to skills",
+                              _key_line(root, "skills_at_start"))
+    digest = meta.get("world_sha256")
+    if digest is not None and not (isinstance(digest, str) and len(digest) == 64):
+        raise FileFormatError(path, "world_sha256 must be a SHA-256 hex digest",
+                              _key_line(root, "world_sha256"))
+
+
+def _seconds(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and \
+        math.isfinite(value) and value >= 0
 
 
 def _turn(raw: Any, path: str | Path, index: int) -> Turn:
@@ -162,19 +213,26 @@ def _turn(raw: Any, path: str | Path, index: int) -> Turn:
         if extra:
             listed = ", ".join(sorted(extra))
             raise FileFormatError(path, f"{where}: unknown field(s) {listed}", line)
-        at = raw.get("at")
-        if at is not None and (isinstance(at, bool) or not isinstance(at, (int, float)) or at < 0):
+        text, robot, at = raw["user"], raw.get("robot"), raw.get("at")
+        if text is not None and not isinstance(text, (str, int, float)) or isinstance(
+                text, bool):
+            raise FileFormatError(path, f"{where}: 'user' must be text, got {text!r}", line)
+        if robot is not None and not isinstance(robot, str):
+            raise FileFormatError(path, f"{where}: 'robot' must be text, got {robot!r}", line)
+        if at is not None and not _seconds(at):
             raise FileFormatError(path, f"{where}: 'at' must be sim seconds >= 0, got {at!r}", line)
-        robot = raw.get("robot")
-        return UserTurn(str(raw["user"] if raw["user"] is not None else ""),
-                        None if at is None else float(at),
-                        None if robot is None else str(robot), line)
+        return UserTurn(str(text if text is not None else ""),
+                        None if at is None else float(at), robot, line)
     if keys == {"wait"}:
         wait = raw["wait"]
         if wait == "idle":
             return WaitTurn(None, line)
-        if isinstance(wait, bool) or not isinstance(wait, (int, float)) or wait < 0:
+        if not _seconds(wait):
             raise FileFormatError(path, f"{where}: wait is 'idle' or seconds, got {wait!r}", line)
+        if wait > MAX_WAIT_SECONDS:
+            raise FileFormatError(path, f"{where}: wait {wait:g} is longer than "
+                                  f"{MAX_WAIT_SECONDS:g} sim seconds, the most a turn may wait",
+                                  line)
         return WaitTurn(float(wait), line)
     if keys == {"expect"}:
         checks = raw["expect"]
@@ -188,8 +246,88 @@ def _turn(raw: Any, path: str | Path, index: int) -> Turn:
         status = checks.get("status")
         if status is not None and str(status).upper() not in STATUSES:
             raise FileFormatError(path, f"{where}: unknown status {status!r}", line)
+        problem = _check_shapes(_strip_lines(checks))
+        if problem:
+            raise FileFormatError(path, f"{where}: expect: {problem}", line)
         return ExpectTurn(_strip_lines(checks), line)
     raise FileFormatError(path, f"{where}: expected one of user, wait, expect", line)
+
+
+def _texts(value: Any) -> bool:
+    return isinstance(value, list) and all(isinstance(v, str) for v in value)
+
+
+def _check_shapes(checks: Mapping[str, Any]) -> str:
+    """What is wrong with the shape of an expect turn's checks, or ""."""
+    for key in ("reply", "startup"):
+        want = checks.get(key)
+        if key in checks and not isinstance(want, (str, Mapping)) and not _texts(want):
+            return f"{key} must be text or {{kind, contains}}, got {want!r}"
+        if isinstance(want, Mapping):
+            if set(want) - {"kind", "contains"}:
+                return f"{key} has only kind and contains, got {sorted(want)}"
+            contains = want.get("contains")
+            if "kind" in want and not isinstance(want["kind"], str):
+                return f"{key}.kind must be a word, got {want['kind']!r}"
+            if contains is not None and not isinstance(contains, str) and not _texts(contains):
+                return f"{key}.contains must be text or a list of text, got {contains!r}"
+    if "status" in checks and not isinstance(checks["status"], str):
+        return f"status must be a word, got {checks['status']!r}"
+    if "asked" in checks and not isinstance(checks["asked"], bool):
+        return f"asked must be true or false, got {checks['asked']!r}"
+    if "world" in checks and not isinstance(checks["world"], Mapping):
+        return f"world must be a mapping, got {checks['world']!r}"
+    return _check_skills_shape(checks.get("skills")) or _check_tree_shape(checks.get("tree"))
+
+
+def _check_skills_shape(want: Any) -> str:
+    if want is None:
+        return ""
+    if not isinstance(want, Mapping):
+        return f"skills must be a mapping (has, lacks, problems, synonyms), got {want!r}"
+    for key in ("has", "lacks"):
+        if key in want and not _texts(want[key]):
+            return f"skills.{key} must be a list of names, got {want[key]!r}"
+    problems = want.get("problems", 0)
+    if isinstance(problems, bool) or not isinstance(problems, int):
+        return f"skills.problems must be a whole number, got {problems!r}"
+    synonyms = want.get("synonyms", {})
+    if not isinstance(synonyms, Mapping) or not all(_texts(v) for v in synonyms.values()):
+        return "skills.synonyms must map skill names to lists of phrases"
+    unknown = set(want) - {"has", "lacks", "problems", "synonyms"}
+    return f"skills has no check {sorted(unknown)[0]!r}" if unknown else ""
+
+
+def _check_tree_shape(want: Any) -> str:
+    if want is None:
+        return ""
+    if not isinstance(want, Mapping):
+        return f"tree must be a mapping (has, lacks, edited, ...), got {want!r}"
+    for key in _LIST_CHECKS:
+        if key in want and not _texts(want[key]):
+            return f"tree.{key} must be a list of node labels, got {want[key]!r}"
+    count = want.get("count")
+    if count is not None and not (isinstance(count, Mapping) and isinstance(
+            count.get("name"), str) and isinstance(count.get("is", 0), int)
+            and not isinstance(count.get("is", 0), bool)):
+        return f"tree.count must be {{name: NAME, is: N}}, got {count!r}"
+    unknown = set(want) - {*_LIST_CHECKS, "count"}
+    return f"tree has no check {sorted(unknown)[0]!r}" if unknown else ""
+
+
+def _check_gaps(turns: tuple[Turn, ...], path: str | Path) -> None:
+    """An `at:` may not lie more than MAX_WAIT_SECONDS past what the turns before it
+    waited (stepping the world there would take for ever)."""
+    allowed = MAX_WAIT_SECONDS
+    for index, turn in enumerate(turns):
+        if isinstance(turn, WaitTurn):
+            allowed += MAX_IDLE_SECONDS if turn.idle else float(turn.seconds or 0.0)
+        elif isinstance(turn, UserTurn) and turn.at is not None:
+            if turn.at > allowed:
+                raise FileFormatError(path, f"turn {index + 1}: 'at' {turn.at:g} lies more "
+                                      f"than {MAX_WAIT_SECONDS:g} sim seconds after the turn "
+                                      "before", turn.line)
+            allowed = turn.at + MAX_WAIT_SECONDS
 
 
 # --- writing ------------------------------------------------------------------------

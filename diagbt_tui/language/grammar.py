@@ -17,7 +17,7 @@ import yaml
 
 from diagbt_tui import paths
 from diagbt_tui.errors import FileFormatError
-from diagbt_tui.yamlfile import yaml_error
+from diagbt_tui.loading import yaml_error
 
 OPS = frozenset(
     {"same", "sequence", "fallback", "parallel", "if", "unless", "if_else", "until",

@@ -16,14 +16,14 @@ from typing import Any
 
 import yaml
 
-from diagbt_tui.bt.files import read_text, tree_node_line
+from diagbt_tui.bt.files import tree_node_line
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
+from diagbt_tui.loading import parse_yaml, read_text
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
-from diagbt_tui.yamlfile import refuse_duplicate_keys, yaml_error
 
 #: A skill name: also its file name in the memory folder, so no slashes or spaces.
-NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
+NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*")  # whole names only: use fullmatch
 #: The longest skill name: the file "<name>.yaml" stays far below a file system's 255
 #: bytes (a longer name would load, then fail to save with "File name too long").
 NAME_MAX = 100
@@ -32,8 +32,6 @@ FIELDS = (
     "preconditions", "scope", "tree", "provenance", "version",
 )
 _TEXT_LISTS = ("synonyms", "examples", "patterns", "preconditions")
-#: libyaml's loader when PyYAML has it (several times faster; it keeps line marks too)
-_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _PLACEHOLDER = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)\}")
 
 
@@ -63,25 +61,11 @@ def read_skill_file(path: Path, *, single: bool = False) -> FileResult:
     `is_skill_file=False` so a pack folder can hold other data beside its skills.
     """
     try:
-        text = read_text(path, regular=True)  # a binary or non-UTF-8 file, a pipe: one line
+        text = read_text(path)  # a binary or non-UTF-8 file, a pipe, too large: one line
         data, root = parse_yaml(text, path)
     except FileFormatError as err:
         return FileResult((), (err,))
     return skills_from_document(data, root, path, single=single)
-
-
-def parse_yaml(text: str, path: Path | str) -> tuple[Any, yaml.Node | None]:
-    """The data and the node graph (which keeps line marks) of one YAML document."""
-    loader = _Loader(text)
-    try:
-        node = loader.get_single_node()
-        data = loader.construct_document(node) if node is not None else None
-    except yaml.YAMLError as err:
-        raise yaml_error(path, err) from None
-    finally:
-        loader.dispose()
-    refuse_duplicate_keys(node, path)
-    return data, node
 
 
 def skills_from_document(
@@ -165,7 +149,7 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
         if key not in FIELDS:
             return str(key), f"unknown field {key!r} (known: {', '.join(FIELDS)})"
     name = data.get("name")
-    if not isinstance(name, str) or not NAME_RE.match(name):
+    if not isinstance(name, str) or not NAME_RE.fullmatch(name):
         return "name", f"name must be a word of letters, digits, _ or -, got {name!r}"
     if too_long(name):
         return "name", too_long(name)

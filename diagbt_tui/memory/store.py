@@ -22,10 +22,11 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from diagbt_tui import paths
-from diagbt_tui.atomic import atomic_write_texts, folder_lock, remove_file
+from diagbt_tui.atomic import atomic_write_texts, folder_lock, remove_file, sweep_stale
 from diagbt_tui.bt.files import id_line
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, iter_nodes
 from diagbt_tui.errors import FileFormatError, SkillStoreError, UnreadableSkillFileError
+from diagbt_tui.loading import read_text
 from diagbt_tui.memory.calls import CALLS, call_problem, call_problems
 from diagbt_tui.memory.skill import Skill
 from diagbt_tui.memory.skillfile import (
@@ -134,6 +135,7 @@ class SkillStore:
             self._shipped_specs = (shipped,) if isinstance(shipped, str | Path) else tuple(shipped)
             self._explicit = True
         self._sources = [self._resolve_pack(spec) for spec in self._shipped_specs]
+        sweep_stale(self.user_dir, _SUFFIXES)  # what a save killed half-way left behind
         self.reload()
 
     # --- loading -----------------------------------------------------------------------
@@ -344,8 +346,8 @@ class SkillStore:
     @staticmethod
     def _read_overlay(path: Path) -> dict[str, tuple[str, ...]]:
         try:
-            data, _ = parse_yaml(path.read_text(encoding="utf-8"), path)
-        except OSError as err:
+            data, _ = parse_yaml(read_text(path), path)
+        except OSError as err:  # a folder vanished under us
             raise FileFormatError(path, f"cannot read: {err}") from None
         data = data or {}
         table = data.get("synonyms") if isinstance(data, Mapping) else None
@@ -539,7 +541,7 @@ class SkillStore:
         return self.user_dir.exists() and not self.user_dir.is_dir()
 
     def _check_savable(self, skill: Skill, batch: Mapping[str, Skill] | None = None) -> None:
-        if not NAME_RE.match(skill.name):
+        if not NAME_RE.fullmatch(skill.name):
             raise SkillStoreError(f"{skill.name!r} cannot be a skill name (letters, digits, _ -)")
         if too_long(skill.name):
             raise SkillStoreError(f"{skill.name[:24]}...: {too_long(skill.name)}")
@@ -636,8 +638,8 @@ class SkillStore:
 def _node_line(loaded: LoadedSkill, node_id: str) -> int | None:
     """The line of node `node_id` of a learned skill's tree in its file."""
     try:
-        return id_line(loaded.path.read_text(encoding="utf-8"), node_id)
-    except (OSError, UnicodeDecodeError):
+        return id_line(read_text(loaded.path), node_id)
+    except FileFormatError:
         return None
 
 

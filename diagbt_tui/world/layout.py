@@ -17,11 +17,10 @@ from typing import Any
 import yaml
 
 from diagbt_tui import paths
-from diagbt_tui.bt.files import read_text
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.loading import FastLoader, load_yaml
 from diagbt_tui.paths import world_file
-from diagbt_tui.yamlfile import refuse_duplicate_keys, yaml_error
 
 SIDES = ("north", "south", "east", "west")
 #: How far in front of a piece of furniture the robot stops (centre to edge, metres).
@@ -236,7 +235,7 @@ class _Lined(dict):  # type: ignore[type-arg]
     line: int | None = None
 
 
-class _Loader(yaml.SafeLoader):
+class _Loader(FastLoader):  # type: ignore[misc, valid-type]
     pass
 
 
@@ -339,16 +338,8 @@ def load_layout(name_or_path: str | Path = "apartment") -> Layout:
     if not path.exists():
         known = ", ".join(sorted(p.stem for p in paths.worlds_dir().glob("*.yaml"))) or "none"
         raise FileFormatError(path, f"no such world file (the worlds: {known})")
-    text = read_text(path, regular=True)  # binary, not UTF-8, a directory: one clear error
-    loader = _Loader(text)  # composed once: the data, and the nodes the key check reads
-    try:
-        root = loader.get_single_node()
-        doc = loader.construct_document(root) if root is not None else None
-    except yaml.YAMLError as err:
-        raise yaml_error(path, err) from None
-    finally:
-        loader.dispose()
-    refuse_duplicate_keys(root, path)
+    document = load_yaml(path, _Loader)  # a pipe, binary, too big, an alias: one clear line
+    doc = document.data
     if not isinstance(doc, Mapping):
         raise FileFormatError(path, "a world file must be a mapping (rooms, walls, doors, ...)")
     return _parse(_Reader(path), doc)

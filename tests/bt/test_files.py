@@ -111,7 +111,7 @@ def test_json_spec_errors_get_a_line_too(tmp_path: Path) -> None:
     ("list.yaml", "- type: action\n", "expected a node (a mapping with a type), got a list", 1),
     ("field.yaml", "type: action\nname: a\nargz: {}\n", "unknown field(s): argz", 1),
     ("arg.yaml", "type: action\nname: a\nargs: {at: [1, 2]}\n", "argument 'at' must be", 1),
-    ("binary.yaml", b"type: \x00\x01\x02", "is a binary file", None),
+    ("binary.yaml", b"type: \x00\x01\x02", "is a binary file", 1),
     ("latin1.yaml", "type: action\nname: caf\xe9\n".encode("latin-1"), "not UTF-8", 2),
 ])
 def test_malformed_files_give_one_line(
@@ -181,7 +181,7 @@ def test_duplicate_keys_are_refused_not_silently_dropped(
     tmp_path: Path, name: str, content: str, line: int
 ) -> None:
     err = _error(_write(tmp_path, name, content))
-    assert err.line == line and err.message.startswith("duplicate key")
+    assert err.line == line and err.message.endswith("is given twice")
 
 
 def test_a_btcpp_file_may_lean_on_known_leaves(tmp_path: Path) -> None:
@@ -199,9 +199,11 @@ def test_absurdly_deep_trees_are_one_line_not_a_crash(tmp_path: Path, name: str)
     else:
         text = '{"type": "inverter", "children": [' * depth + '{"type": "action", "name": "a"}' \
                + "]}" * depth
-    assert _error(_write(tmp_path, name, text)).message == "the tree is nested too deeply"
+    assert _error(_write(tmp_path, name, text)).message == \
+        "nested too deeply (more than 100 levels)"
 
 
 def test_a_tree_that_holds_itself_through_an_anchor_is_one_line(tmp_path: Path) -> None:
     text = "type: sequence\nchildren: &c [{type: sequence, children: *c}]\n"  # it hung
-    assert _error(_write(tmp_path, "self.yaml", text)).message == "the tree is nested too deeply"
+    assert _error(_write(tmp_path, "self.yaml", text)).message == \
+        "YAML aliases are not allowed (*c)"

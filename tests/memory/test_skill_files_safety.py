@@ -402,7 +402,7 @@ def test_a_skill_whose_tree_holds_itself_through_an_anchor_is_skipped(
     text = "name: y\nkind: skill\ntree: &t {type: sequence, children: [*t]}\n"
     _files(user_dir, {"y.yaml": text})  # an internal error (RecursionError) at every start
     (problem,) = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir).problems
-    assert str(problem) == f"{user_dir / 'y.yaml'}:3: skill 'y': the tree is nested too deeply"
+    assert str(problem) == f"{user_dir / 'y.yaml'}:3: YAML aliases are not allowed (*t)"
     assert (user_dir / "y.yaml").read_text(encoding="utf-8") == text
 
 
@@ -443,7 +443,7 @@ def test_a_pipe_or_a_device_in_the_memory_is_skipped_not_read(
     (user_dir / "zero.yaml").symlink_to("/dev/zero")  # start-up read until memory ran out
     store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
     assert sorted(str(p) for p in store.problems) == [
-        f"{user_dir / name}: is not a regular file (a pipe or a device)"
+        f"{user_dir / name}: is not a regular file (a pipe, socket or device)"
         for name in ("pipe.yaml", "zero.yaml")]
     assert (user_dir / "pipe.yaml").is_fifo()
 

@@ -124,7 +124,7 @@ def _line_of(text: str, words: str) -> int:
         ("mass: 60", "mass: heavy", "  - id: box", "'mass' must be a number more than 0"),
         ("radius: 0.25", "radius: big", ROBOT, "'radius' must be a number more than 0"),
         ("speed: 1.0", "speed: -1", ROBOT, "'speed' must be a number more than 0"),
-        ("speed: 1.0", "speed: .nan", ROBOT, "'speed' must be a number more than 0"),
+        ("speed: 1.0", "speed: .nan", "speed: .nan", "'.nan' is not a finite number"),
         ("battery: 100", "battery: 120", ROBOT, "'battery' must be a number from 0 to 100"),
         ("    open: true\n", "    open: maybe\n", "  - id: kitchen_door",
          "door 'kitchen_door': 'open' must be true or false"),
