@@ -39,6 +39,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="Teach a robot by talking to it: instructions become behavior trees.",
     )
     parser.add_argument("--version", action="version", version=f"diagbt {__version__}")
+    parser.add_argument("--max-file-mb", type=float, metavar="MB", default=None,
+                        help="the largest file diagbt reads, in MB (default 8; also "
+                             "DIAGBT_MAX_FILE_MB)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, module_name in COMMANDS.items():
         module = importlib.import_module(f"diagbt_tui.commands.{module_name}")
@@ -49,10 +52,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _with_default_command(argv: list[str]) -> list[str]:
-    """`diagbt` and `diagbt --world W` mean `diagbt tui ...`."""
+    """`diagbt` and `diagbt --world W` mean `diagbt tui ...` (after `--max-file-mb N`)."""
+    head: list[str] = []
+    while argv and argv[0].startswith("--max-file-mb"):
+        take = 1 if "=" in argv[0] else 2
+        head, argv = head + argv[:take], argv[take:]
     if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
-        return [DEFAULT_COMMAND, *argv]
-    return argv
+        return [*head, DEFAULT_COMMAND, *argv]
+    return [*head, *argv]
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -60,6 +67,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(args_list)
     try:
+        _set_limits(args.max_file_mb)
         return int(args._run(args) or 0)
     except DiagbtError as err:
         print(f"diagbt: {printable(str(err))}", file=sys.stderr)
@@ -73,6 +81,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         path = _log_crash()
         print(f"diagbt: internal error: {err!r} (details in {path})", file=sys.stderr)
         return 1
+
+
+def _set_limits(max_file_mb: float | None) -> None:
+    """`--max-file-mb` raises (or lowers) the size cap of every file read (loading.py)."""
+    import math
+    import os
+
+    from diagbt_tui.loading import MAX_MB_ENV
+
+    if max_file_mb is None:
+        return
+    if not (math.isfinite(max_file_mb) and max_file_mb > 0):
+        raise DiagbtError(f"--max-file-mb must be a positive number, got {max_file_mb:g}")
+    os.environ[MAX_MB_ENV] = repr(max_file_mb)
 
 
 def _log_crash() -> str:

@@ -16,7 +16,6 @@ steps). The pack written to `--out` is plain data our loaders read:
 from __future__ import annotations
 
 import argparse
-import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +23,7 @@ import yaml
 
 from diagbt_tui.atomic import atomic_write_text
 from diagbt_tui.errors import DiagbtError, FileFormatError
+from diagbt_tui.loading import XmlElement, load_xml
 from diagbt_tui.memory.skill import Skill
 
 HELP = "turn a DiaGBT memory folder (actions/, conditions/, rules) into a skill pack"
@@ -96,22 +96,19 @@ def write_pack(pack: dict[str, Any], out: Path) -> list[Path]:
     return written
 
 
-def _parse(path: Path) -> ET.Element:
-    try:
-        return ET.parse(path).getroot()
-    except (OSError, ET.ParseError) as err:
-        raise FileFormatError(path, f"not a readable DiaGBT XML file: {err}") from None
+def _parse(path: Path) -> XmlElement:
+    return load_xml(path)  # a pipe, too large, an entity, too deep: one line with the path
 
 
 def _node_entry(path: Path) -> dict[str, Any]:
     root = _parse(path)
-    element = root if root.get("name") else next(iter(root), None)
+    element = root if root.attrs.get("name") else next(iter(root.children), None)
     if element is None:
         raise FileFormatError(path, "expected one <action>, <condition> or <controller> element")
-    texts = {k: [(e.text or "").strip() for e in element.iter(k) if (e.text or "").strip()]
+    texts = {k: [e.text.strip() for e in element.iter(k) if e.text.strip()]
              for k in ("explanation", "synonyms", "pattern")}
     return {
-        "name": element.get("name") or path.stem,
+        "name": element.attrs.get("name") or path.stem,
         "explanation": " ".join(texts["explanation"]),
         "synonyms": _unique(texts["synonyms"]),
         "patterns": _unique(texts["pattern"]),
@@ -120,6 +117,10 @@ def _node_entry(path: Path) -> dict[str, Any]:
 
 def _skill(path: Path, kind: str) -> Skill:
     entry = _node_entry(path)
+    problem = _name_problem(path.stem)
+    if problem:
+        raise FileFormatError(path, f"{path.stem[:40]!r} cannot be a skill name: {problem}; "
+                              "rename the file")
     if entry["name"] != path.stem:
         entry["name"] = path.stem  # the file name is what the trees use
     return Skill(
@@ -132,20 +133,33 @@ def _skill(path: Path, kind: str) -> Skill:
     )
 
 
-def _rules(path: Path) -> list[ET.Element]:
+def _name_problem(name: str) -> str:
+    """Why the store's loader would reject `name` as a skill name, or ""."""
+    from diagbt_tui.memory.skillfile import NAME_RE, too_long
+
+    if not NAME_RE.fullmatch(name):
+        return "a name is letters, digits, _ or -, starting with a letter"
+    return too_long(name)
+
+
+def _rules(path: Path) -> list[XmlElement]:
     if not path.exists():
         return []
     return list(_parse(path).iter("rule"))
 
 
-def _unambiguous(rule: ET.Element) -> dict[str, str]:
-    return {k: (rule.findtext(k) or "").strip() for k in ("demo", "intent", "pattern")}
+def _findtext(element: XmlElement, tag: str) -> str:
+    return next((c.text for c in element.children if c.tag == tag), "").strip()
 
 
-def _ambiguous(rule: ET.Element) -> dict[str, Any]:
+def _unambiguous(rule: XmlElement) -> dict[str, str]:
+    return {k: _findtext(rule, k) for k in ("demo", "intent", "pattern")}
+
+
+def _ambiguous(rule: XmlElement) -> dict[str, Any]:
     return {
-        "instruction": (rule.findtext("instruction") or "").strip(),
-        "steps": [(s.text or "").strip() for s in rule.iter("step") if (s.text or "").strip()],
+        "instruction": _findtext(rule, "instruction"),
+        "steps": [s.text.strip() for s in rule.iter("step") if s.text.strip()],
     }
 
 

@@ -57,13 +57,17 @@ def run(args: argparse.Namespace) -> int:
     if args.tui:
         return _tui(args)
     with tempfile.TemporaryDirectory(prefix="diagbt-replay-") as tmp:
-        from diagbt_tui.dialogue.replay import seed_memory
+        from diagbt_tui.dialogue.replay import different_world, missing_skill, seed_memory
+        from diagbt_tui.errors import FileFormatError
 
         skills_dir = Path(args.skills) if args.skills else seed_memory(transcript, tmp,
                                                                          Path(args.file))
         session = open_session(transcript.world, transcript.seed, skills_dir,
                                transcript_name=Path(args.file).name,
                                skills_source=transcript.skills)
+        problem = different_world(transcript) or missing_skill(transcript, session.store)
+        if problem:  # never green while replaying something else
+            raise FileFormatError(args.file, problem)
         return _play(session, transcript, args)
 
 

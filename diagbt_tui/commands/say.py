@@ -35,14 +35,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _instructions(args: argparse.Namespace) -> list[str]:
-    from diagbt_tui.errors import DiagbtError, FileFormatError
+    from diagbt_tui.errors import DiagbtError
 
     if args.file:
-        try:
-            with open(args.file, encoding="utf-8", errors="replace") as handle:
-                return [line.rstrip("\n") for line in handle if line.strip()]
-        except OSError as err:
-            raise FileFormatError(args.file, f"cannot read: {err.strerror}") from None
+        from diagbt_tui.loading import read_text
+
+        return [line for line in read_text(args.file).splitlines() if line.strip()]
     if args.instruction is None:
         raise DiagbtError('say what? e.g. diagbt say "go to the kitchen"')
     return [args.instruction]

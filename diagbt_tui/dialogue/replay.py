@@ -7,20 +7,23 @@ the command can print as it goes; `check_expect` is the whole meaning of `expect
 
 from __future__ import annotations
 
-import shutil
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from diagbt_tui.dialogue.session import Reply, Session
 from diagbt_tui.dialogue.transcript import (
     MAX_IDLE_SECONDS,
+    SKILLS_FOLDER_RE,
     ExpectTurn,
     Transcript,
     Turn,
     UserTurn,
     WaitTurn,
+    world_digest,
 )
 from diagbt_tui.errors import FileFormatError
 
@@ -218,26 +221,77 @@ def _check_tree(session: Session, want: Any) -> list[str]:
     return out
 
 
-def seed_memory(transcript: Any, tmp: str, path: Path) -> Path:
-    """A fresh memory folder, seeded from the transcript's `skills:` folder if it has one."""
+def seed_memory(transcript: Transcript, tmp: str, path: Path) -> Path:
+    """A fresh memory folder holding the skills the transcript starts with.
+
+    They come only from what the transcript carries: its `skills_at_start` (each skill
+    embedded whole), and its `skills:` folder, which must be the plain name of a folder
+    beside the transcript (`skills: memory_corrupt`), never a path. From that folder
+    only regular `*.yaml` / `*.yml` files directly in it are copied, and of those only
+    the ones `learned_at_start` names (if it is given): a name is never a path.
+    """
+    from diagbt_tui.loading import read_bytes, regular_files
+
     target = Path(tmp) / "skills"
+    target.mkdir()
+    embedded = transcript.meta.get("skills_at_start") or {}
+    for name, data in embedded.items():
+        if data.get("name") != name:
+            raise FileFormatError(path, f"skills_at_start: the skill under {name!r} is "
+                                  f"called {data.get('name')!r}")
+        (target / f"{name}.yaml").write_text(
+            yaml.safe_dump(dict(data), sort_keys=False, allow_unicode=True), encoding="utf-8")
     source = transcript.skills
-    if source and source != "shipped":
-        folder = Path(source)
-        if not folder.is_absolute():
-            folder = path.parent / folder
-        if not folder.is_dir():
-            raise FileFormatError(path, f"skills: {source} is not a folder")
-        keep = transcript.meta.get("learned_at_start")
-        if isinstance(keep, list):
-            # a recorded session: start from the skills it had, not those it learned since
-            target.mkdir()
-            for name in keep:
-                for suffix in (".yaml", ".yml"):
-                    if (folder / f"{name}{suffix}").is_file():
-                        shutil.copy2(folder / f"{name}{suffix}", target / f"{name}{suffix}")
-        else:
-            shutil.copytree(folder, target)
-    else:
-        target.mkdir()
+    if source in ("", "shipped"):
+        return target
+    if not SKILLS_FOLDER_RE.fullmatch(source):
+        raise FileFormatError(path, f"skills: {source!r} must be 'shipped' or the name of a "
+                              "folder beside the transcript (not a path)")
+    folder = path.parent / source
+    if folder.is_symlink() or not folder.is_dir():
+        raise FileFormatError(path, f"skills: {source} is not a folder beside the transcript")
+    keep = transcript.meta.get("learned_at_start")
+    for file in [*regular_files(folder, "*.yaml"), *regular_files(folder, "*.yml")]:
+        if file.is_symlink() or file.stem in embedded:
+            continue
+        if isinstance(keep, list) and file.stem not in keep:
+            continue  # a recorded session: the skills it had, not those it learned since
+        (target / file.name).write_bytes(read_bytes(file))
     return target
+
+
+def missing_skill(transcript: Transcript, store: Any) -> str:
+    """What keeps the memory from being the one the transcript started with, or "".
+
+    >>> missing_skill(transcript, store)
+    "the transcript starts with skill 'find', which is not in the memory"
+    """
+    embedded = transcript.meta.get("skills_at_start") or {}
+    for name in transcript.meta.get("learned_at_start") or ():
+        have = store.get(name)
+        if have is None:
+            return f"the transcript starts with skill {name!r}, which is not in the memory"
+        if name in embedded and _differs(have, embedded[name]):
+            return (f"skill {name!r} in the memory is not the one the transcript started "
+                    "with (its tree or parameters differ)")
+    return ""
+
+
+def _differs(have: Any, recorded: Mapping[str, Any]) -> bool:
+    from diagbt_tui.errors import DiagbtError
+    from diagbt_tui.memory.skill import Skill
+
+    try:
+        want = Skill.from_dict(recorded)
+    except DiagbtError:
+        return True
+    return (want.tree, want.params) != (have.tree, have.params)
+
+
+def different_world(transcript: Transcript) -> str:
+    """Why the world the transcript names is not the one it was recorded in, or ""."""
+    recorded = transcript.meta.get("world_sha256")
+    if recorded is None or world_digest(transcript.world) == recorded:
+        return ""
+    return (f"the world file of {transcript.world!r} is not the one the transcript was "
+            "recorded in (its content changed)")

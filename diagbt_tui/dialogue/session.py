@@ -70,7 +70,13 @@ from diagbt_tui.dialogue.robot_questions import ASIDE_TALK, RobotQuestions
 from diagbt_tui.dialogue.running import PlanRunning
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import Teacher, mentions, you_form
-from diagbt_tui.dialogue.transcript import Transcript, Turn, UserTurn
+from diagbt_tui.dialogue.transcript import (
+    Transcript,
+    Turn,
+    UserTurn,
+    portable_source,
+    world_digest,
+)
 from diagbt_tui.dialogue.understanding import Understanding
 from diagbt_tui.dialogue.worldview import (
     WorldView,
@@ -171,6 +177,7 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
         self._build_understander()
         self.startup: list[Reply] = self._startup_report()
         self._learned_at_start = sorted(s.name for s in self._skills() if s.is_learned)
+        self._skills_at_start = {s.name: s.to_dict() for s in self._skills() if s.is_learned}
 
     @classmethod
     def create(
@@ -228,9 +235,13 @@ class Session(PlanRunning, RobotQuestions, AskingTheUser, PendingAnswers, Unders
 
     def transcript_document(self) -> Transcript:
         """The conversation so far in the transcript format (ctrl+s in the TUI)."""
-        meta = {"learned_at_start": list(self._learned_at_start)}
-        return Transcript(self.world_name, self.seed, self.skills_source, tuple(self.transcript),
-                          meta=meta)
+        meta: dict[str, Any] = {"learned_at_start": list(self._learned_at_start),
+                                "skills_at_start": dict(sorted(self._skills_at_start.items()))}
+        digest = world_digest(self.world_name)
+        if digest is not None:
+            meta["world_sha256"] = digest
+        return Transcript(self.world_name, self.seed, portable_source(self.skills_source),
+                          tuple(self.transcript), meta=meta)
 
     # --- the turn loop ---------------------------------------------------------------------
     def say(self, text: str) -> list[Reply]:

@@ -23,7 +23,9 @@ line); dumping writes the same form back, so a recorded session replays as it wa
 
 from __future__ import annotations
 
+import hashlib
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,7 +35,7 @@ import yaml
 
 from diagbt_tui.dialogue.phrases import WordsLoader
 from diagbt_tui.errors import FileFormatError
-from diagbt_tui.loading import FastLoader, parse_yaml, read_text, unknown_key
+from diagbt_tui.loading import FastLoader, parse_yaml, read_bytes, read_text, unknown_key
 
 FORMAT_VERSION = 1
 EXPECT_KEYS = frozenset({"reply", "status", "world", "skills", "tree", "asked", "startup"})
@@ -95,6 +97,8 @@ FIELDS = frozenset({"diagbt_transcript", "world", "seed", "skills", "turns",
 #: seconds (a longer one is refused: `wait: 1000000000` ran for ever).
 MAX_WAIT_SECONDS = 3600.0
 _LIST_CHECKS = ("has", "lacks", "edited", "succeeded", "failed")
+#: A `skills:` folder: a plain name of a folder beside the transcript, no slash, no `..`.
+SKILLS_FOLDER_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*")
 
 
 class _LineLoader(FastLoader):  # type: ignore[misc, valid-type]
@@ -328,6 +332,23 @@ def _check_gaps(turns: tuple[Turn, ...], path: str | Path) -> None:
                                       f"than {MAX_WAIT_SECONDS:g} sim seconds after the turn "
                                       "before", turn.line)
             allowed = turn.at + MAX_WAIT_SECONDS
+
+
+def portable_source(skills: str) -> str:
+    """What a saved transcript's `skills:` says: a plain folder name stays, a path (the
+    TUI's own memory folder) becomes "shipped", since `skills_at_start` carries those."""
+    return skills if SKILLS_FOLDER_RE.fullmatch(skills) else "shipped"
+
+
+def world_digest(world: str) -> str | None:
+    """The SHA-256 of the world file `world` names, or None if it cannot be read."""
+    from diagbt_tui.paths import world_file
+
+    try:
+        return hashlib.sha256(read_bytes(world_file(world))).hexdigest()
+    except FileFormatError:
+        return None
+
 
 
 # --- writing ------------------------------------------------------------------------
