@@ -82,6 +82,8 @@ phrases:
   too_long: "That is too long for me: I read at most {limit} characters at a time."
   no_words: "I can only follow instructions in English words; I found none in that."
   too_many_clauses: "That has too many steps for one instruction (at most {limit}); please split it."
+  negative_number: "I can't use a negative number: a count or a time is 0 or more."
+  too_large_number: "That number is too large for me: counts and times go up to {limit}."
   options_or: " or "
   options_join: ", "
 

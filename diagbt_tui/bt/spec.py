@@ -11,6 +11,7 @@ child "0.1", that child's first child "0.1.0". `iter_nodes` yields them.
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from enum import Enum
@@ -227,6 +228,8 @@ def _check_params(node: Node) -> None:
             raise TreeSpecError(f"{_a(t)} has no {param}", node.name or t.value)
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise TreeSpecError(f"{param} must be a number, got {value!r}", t.value)
+        if not math.isfinite(value):  # .nan ran, and crashed the BT.CPP export
+            raise TreeSpecError(f"{param} must be a finite number, got {value!r}", t.value)
         if param != "seconds" and int(value) != value:
             raise TreeSpecError(f"{param} must be a whole number, got {value!r}", t.value)
     if t is NodeType.PARALLEL and node.success_threshold is not None:

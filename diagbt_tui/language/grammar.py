@@ -120,10 +120,31 @@ class Grammar:
         return None
 
     def number(self, word: str) -> int | None:
-        """A count from a digit string or a number word, None if it is neither."""
+        """A count from a digit string or a number word, None if it is neither (or
+        larger than the `max_number` limit: `number_problem` has refused it already)."""
         if word.isdigit():
-            return int(word)
+            value = int(word) if len(word) <= 18 else None
+            return value if value is not None and value <= self.max_number else None
         return self.numbers.get(word)
+
+    @property
+    def max_number(self) -> int:
+        """The largest count or number of seconds an instruction may say (1,000,000)."""
+        return self.limit("max_number", 1_000_000)
+
+    def number_problem(self, text: str) -> str:
+        """"negative_number" or "too_large_number" for a number no count or time can be
+        ("repeat -5 times", "wait 1 followed by 309 zeros seconds"), else ""."""
+        if _NEGATIVE.search(text):
+            return "negative_number"
+        for digits in _DIGITS.findall(text):
+            if len(digits) > 18 or int(digits) > self.max_number:
+                return "too_large_number"
+        return ""
+
+
+_NEGATIVE = re.compile(r"(?:^|[\s(,;:])[-\u2212]\s*\d")
+_DIGITS = re.compile(r"\d+")
 
 
 def default_grammar_path() -> Path:

@@ -77,7 +77,8 @@ class ParsedInstruction:
     normalised: str
     clauses: list[Clause] = field(default_factory=list)
     structure: Struct | None = None
-    problem: str = ""  # "", "empty", "no_words", "too_long", "too_many_clauses"
+    problem: str = ""  # "", "empty", "no_words", "too_long", "too_many_clauses",
+    # "negative_number", "too_large_number"
 
 
 def normalise(text: str, grammar: Grammar) -> str:
@@ -113,6 +114,9 @@ class Parser:
             return ParsedInstruction(text, "", problem="empty")
         if len(text) > g.limit("max_chars", 2000):
             return ParsedInstruction(text, "", problem="too_long")
+        number = g.number_problem(text)
+        if number:  # "repeat -5 times" ran 5 times, "wait 1e309 s" waited for ever
+            return ParsedInstruction(text, "", problem=number)
         norm = normalise(text, g)
         if not re.search(r"[a-z][a-z]|\b[ai]\b", norm):  # "x", or "é☃ 你好" read as "e"
             return ParsedInstruction(text, norm, problem="no_words")

@@ -248,7 +248,8 @@ class Understander:
         parsed = self.parser.parse(self.grounder.distribute(text))
         if parsed.problem:
             limit = {"too_long": self.grammar.limit("max_chars", 2000),
-                     "too_many_clauses": self.grammar.limit("max_clauses", 12)}
+                     "too_many_clauses": self.grammar.limit("max_clauses", 12),
+                     "too_large_number": self.grammar.max_number}
             return Understanding("error", self.templates.phrase(
                 parsed.problem, limit=limit.get(parsed.problem, 0)), parsed=parsed)
         assert parsed.structure is not None

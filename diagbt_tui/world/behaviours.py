@@ -371,7 +371,7 @@ class Wait(Timed):
     def initialise(self) -> None:
         try:
             self.seconds = float(self.args.get("seconds", 1.0))
-            bad = self.seconds < 0 or math.isnan(self.seconds)
+            bad = not (math.isfinite(self.seconds) and self.seconds >= 0)  # 1e400 is inf
         except (TypeError, ValueError):
             bad = True
         super().initialise()
