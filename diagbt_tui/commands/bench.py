@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import importlib
 
-HELP = "run a benchmark: speed, mdi-bt, world, tui"
+HELP = "run a benchmark: speed, mdi-bt, world, tui, synonyms"
 
 #: benchmark name -> module under diagbt_tui.bench
 BENCHMARKS = {
@@ -14,6 +14,7 @@ BENCHMARKS = {
     "mdi-bt": "mdibt",
     "world": "world_rtf",
     "tui": "tui_perf",
+    "synonyms": "synonyms",
 }
 
 

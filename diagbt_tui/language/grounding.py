@@ -111,11 +111,20 @@ class _Match:
     by: str
 
 
+#: The texts of one skill the similarity matrix embeds (its description, then synonyms,
+#: then examples): a skill with 100,000 synonyms costs what one with 64 does to embed.
+EMBEDDED_PER_SKILL = 64
+
+
 class Grounder:
     """Maps clauses to skills over one skill list and one entity list."""
 
     def __init__(self, skills: Sequence[Skill], entities: Sequence[Entity], grammar: Grammar,
-                 encoder: Encoder | None = None, naive: bool = False) -> None:
+                 encoder: Encoder | None = None, naive: bool = False,
+                 embedded_per_skill: int | None = EMBEDDED_PER_SKILL) -> None:
+        """`embedded_per_skill`: how many of a skill's texts the similarity matrix holds
+        (None: all, the old cost that grew with every synonym); the lexical match uses
+        every synonym, through the index by first word, whatever this is."""
         self.skills = list(skills)
         self.grammar = grammar
         self.encoder = encoder
@@ -133,6 +142,7 @@ class Grounder:
             if entry[2]:
                 self._by_first.setdefault(entry[2][0], []).append(entry)
         self._order = {id(e): i for i, e in enumerate(self._phrases)}
+        self._first_words = frozenset(self._by_first)
         self._by_name: dict[str, list[Skill]] = {}
         for s in self.skills:
             if "_" in s.name:  # a snake_case id written as such is the strongest evidence
@@ -142,7 +152,7 @@ class Grounder:
         self._texts: list[str] = []
         self._owners: list[int] = []
         for i, s in enumerate(self.skills):
-            for t in s.texts() or [s.name.replace("_", " ")]:
+            for t in (s.texts() or [s.name.replace("_", " ")])[:embedded_per_skill]:
                 self._texts.append(t)
                 self._owners.append(i)
         # the words each skill is said with: a known verb none of them uses is no call of it
@@ -157,7 +167,7 @@ class Grounder:
     def distribute(self, text: str) -> str:
         """`EntityIndex.distribute`, a word a skill's phrase starts with never read as a name
         ("go to the kitchen and dock": dock is charge)."""
-        return self.index.distribute(text, frozenset(self._by_first) | self.grammar.word_set(
+        return self.index.distribute(text, self._first_words | self.grammar.word_set(
             "verbs"))
 
     # --- the entry point ---------------------------------------------------------------

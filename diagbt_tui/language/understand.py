@@ -114,7 +114,13 @@ from diagbt_tui.language.combiner import Combination, Combiner
 from diagbt_tui.language.encoder import Encoder, shared_encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.grammar import Grammar, load_grammar
-from diagbt_tui.language.grounding import Grounder, Grounding, Problem, References
+from diagbt_tui.language.grounding import (
+    EMBEDDED_PER_SKILL,
+    Grounder,
+    Grounding,
+    Problem,
+    References,
+)
 from diagbt_tui.language.parser import ParsedInstruction, Parser
 from diagbt_tui.language.templates import Templates, load_templates
 from diagbt_tui.memory.skill import Skill
@@ -194,15 +200,18 @@ class Understander:
 
     def __init__(self, skills: Sequence[Skill], entities: Sequence[Entity],
                  encoder: Encoder | None = None, grammar: Grammar | None = None,
-                 templates: Templates | None = None, naive: bool = False) -> None:
-        """`naive`: the benchmark's baseline (no skill-text cache, one call per text)."""
+                 templates: Templates | None = None, naive: bool = False,
+                 embedded_per_skill: int | None = EMBEDDED_PER_SKILL) -> None:
+        """`naive`: the benchmark's baseline (no skill-text cache, one call per text);
+        `embedded_per_skill`: see Grounder (None: the old, unbounded way)."""
         self.grammar = grammar or load_grammar()
         self.templates = templates or load_templates()
         self._encoder = encoder
         wait = self.grammar.wait_step()
         self.parser = Parser(self.grammar, waits=wait is not None and any(
             s.name == wait[0] for s in skills))
-        self.grounder = Grounder(skills, entities, self.grammar, None, naive=naive)
+        self.grounder = Grounder(skills, entities, self.grammar, None, naive=naive,
+                                 embedded_per_skill=embedded_per_skill)
         self.grounder.encoder = _Lazy(self)
         names = {eid: self.grounder.index.display(eid) for eid in self.grounder.index.entities}
         self.names = names
