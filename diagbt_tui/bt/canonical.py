@@ -66,6 +66,8 @@ def from_dict(data: Any, where: str = "tree") -> Node:
     if kind is NodeType.REPEAT and "times" not in params:
         params["times"] = 1
     name = data.get("name", "")
+    if not isinstance(name, str | None):  # `name: [go_to]` was exported as "['go_to']"
+        raise TreeSpecError(f"name must be text, got {_kind(name)}", where)
     try:
         return Node(
             kind,

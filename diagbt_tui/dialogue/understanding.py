@@ -9,6 +9,7 @@ found here too.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
@@ -22,6 +23,9 @@ from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import Merger
 from diagbt_tui.memory.skill import Skill
+
+#: What a lesson may teach without a verb: one word that can only be the skill's name.
+_ONE_NAME = re.compile(r"[a-z][a-z0-9_\-]*[0-9_\-][a-z0-9_\-]*|[a-z][a-z0-9]*")
 
 
 class Understanding:
@@ -63,8 +67,11 @@ class Understanding:
         `teach_intro`); None for any other words, or nothing after them."""
         said = normalise(text)
         for intro in sorted(self.phrases.words.get("teach_intro", ()), key=len, reverse=True):
-            if said.startswith(intro + " ") and has_verb(said[len(intro):].strip()):
-                return said[len(intro):].strip()
+            rest = said[len(intro):].strip()
+            # a task with a verb, or one word that can only be the name ("chore1": it
+            # was taught as let_teach_how_to, which then caught every later lesson)
+            if said.startswith(intro + " ") and (has_verb(rest) or _ONE_NAME.fullmatch(rest)):
+                return rest
         return None
 
     def _learn_first(self, request: str) -> str | None:

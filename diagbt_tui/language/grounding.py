@@ -18,7 +18,6 @@ asked for, "the open door", so the dialogue can pick by what the world shows).
 
 from __future__ import annotations
 
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
@@ -38,6 +37,7 @@ from diagbt_tui.language.references import (
     References,
     tokens,
 )
+from diagbt_tui.memory.patterns import SkillPattern, pattern_problem
 from diagbt_tui.memory.skill import Param, Skill
 
 __all__ = ["ENTITY_TYPES", "EntityIndex", "Grounder", "Grounding", "Mention", "Problem",
@@ -147,8 +147,9 @@ class Grounder:
         for s in self.skills:
             if "_" in s.name:  # a snake_case id written as such is the strongest evidence
                 self._by_name.setdefault(s.name.lower(), []).append(s)
-        self._patterns = [(s, re.compile(p, re.I)) for s in self.skills for p in s.patterns
-                          if _compiles(p)]
+        # bounded searches; a file's broken or backtracking pattern was reported on reading
+        self._patterns = [(s, SkillPattern.compile(p)) for s in self.skills for p in s.patterns
+                          if not pattern_problem(p)]
         self._texts: list[str] = []
         self._owners: list[int] = []
         for i, s in enumerate(self.skills):
@@ -816,14 +817,6 @@ def _embed_text(toks: Sequence[str], limit: int = 32) -> str:
 
 def _lower(words: Sequence[str]) -> set[str]:
     return {w.lower() for w in words}
-
-
-def _compiles(pattern: str) -> bool:
-    try:
-        re.compile(pattern)
-    except re.error:
-        return False
-    return True
 
 
 def _bases(token: str) -> set[str]:

@@ -20,6 +20,7 @@ from diagbt_tui.bt.files import tree_node_line
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.loading import parse_yaml, read_text
+from diagbt_tui.memory.patterns import pattern_problem
 from diagbt_tui.memory.skill import ARG_TYPES, SKILL_KINDS, Skill, is_arg_type
 
 #: A skill name: also its file name in the memory folder, so no slashes or spaces.
@@ -170,6 +171,11 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
             isinstance(value, list) and all(isinstance(v, str | int | float) for v in value)
         ):
             return key, f"{key} must be a list of text"
+    patterns = data.get("patterns") or ()
+    for pattern in [patterns] if isinstance(patterns, str) else patterns:
+        problem = pattern_problem(str(pattern))
+        if problem:  # it was dropped silently, or hung every instruction
+            return "patterns", problem
     provenance = data.get("provenance")
     if provenance is not None and not isinstance(provenance, Mapping):
         return "provenance", "provenance must be a mapping such as {source: taught, date: ...}"

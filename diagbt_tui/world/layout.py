@@ -19,7 +19,7 @@ import yaml
 from diagbt_tui import paths
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.entities import Entity
-from diagbt_tui.loading import FastLoader, load_yaml
+from diagbt_tui.loading import FastLoader, load_yaml, unknown_key
 from diagbt_tui.paths import world_file
 
 SIDES = ("north", "south", "east", "west")
@@ -332,6 +332,11 @@ class _Reader:
         return value
 
 
+#: The top-level fields of a world file.
+WORLD_FIELDS = ("name", "size", "robot", "rooms", "walls", "doors", "openings", "furniture",
+                "objects", "obstacles", "user")
+
+
 def load_layout(name_or_path: str | Path = "apartment") -> Layout:
     """Read and check a world file by name ("apartment") or path."""
     path = world_file(str(name_or_path))
@@ -342,6 +347,9 @@ def load_layout(name_or_path: str | Path = "apartment") -> Layout:
     doc = document.data
     if not isinstance(doc, Mapping):
         raise FileFormatError(path, "a world file must be a mapping (rooms, walls, doors, ...)")
+    unknown = unknown_key(path, document.root, WORLD_FIELDS, "a world file")
+    if unknown is not None:  # a typo ("furnitures") left the world silently without it
+        raise unknown
     return _parse(_Reader(path), doc)
 
 
@@ -460,6 +468,8 @@ def _walls(r: _Reader, doc: Mapping[str, Any]) -> tuple[Segment, ...]:
         if not (isinstance(seg, list) and len(seg) == 4 and all(_finite(v) for v in seg)):
             raise r.fail(seg if isinstance(seg, list) else raw, f"walls[{i}] must be "
                          "[x0, y0, x1, y1]")
+        if seg[0] == seg[2] and seg[1] == seg[3]:
+            raise r.fail(seg, f"walls[{i}] has zero length (both ends at {seg[:2]})")
         out.append((float(seg[0]), float(seg[1]), float(seg[2]), float(seg[3])))
     return tuple(out)
 
