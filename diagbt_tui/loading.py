@@ -13,8 +13,11 @@ FileFormatError with the path and, where there is one, the line:
   (100) nested mappings and lists, counted while composing, so the pure-Python
   parts never recurse deeply; no key given twice in one mapping; no `.nan`, `.inf` or
   float that overflows; no whole number of more than `Limits.max_digits` (20) digits;
-- JSON: the same depth, duplicate-key and number rules;
-- XML: no entity declarations (no "billion laughs"), the same depth.
+- at most `Limits.max_values` (200,000) values (scalars, lists, mappings, or XML
+  elements) in one file: a tree of 20,000 nodes reads in about a second, one of
+  100,000 nodes is refused at once rather than read for a minute;
+- JSON: the same depth, duplicate-key, size and number rules;
+- XML: no entity declarations (no "billion laughs"), the same depth and size.
 
     >>> load_yaml("tree.yaml").data
     {'type': 'action', 'name': 'go_to', 'args': {'target': 'kitchen'}}
@@ -55,6 +58,7 @@ class Limits:
     max_bytes: int = int(DEFAULT_MAX_MB * 1024 * 1024)
     max_depth: int = 100
     max_digits: int = 20
+    max_values: int = 200_000
 
     @staticmethod
     def current() -> Limits:
@@ -224,8 +228,12 @@ class _Composer:
     def _node(self) -> yaml.Node:
         stack: list[_Frame] = []
         root: yaml.Node | None = None
+        budget = 2 * self.limits.max_values  # a collection has a start and an end event
         while True:
             event = self.loader.get_event()
+            budget -= 1
+            if budget < 0:
+                raise _too_many(self.path, self.limits, event.start_mark.line + 1)
             if isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
                 frame = stack.pop()
                 frame.node.end_mark = event.end_mark
@@ -288,6 +296,11 @@ class _Composer:
             value = self.loader.construct_yaml_float(node)
             if not math.isfinite(value):
                 raise FileFormatError(self.path, f"{node.value!r} is not a finite number", line)
+
+
+def _too_many(path: str | Path, limits: Limits, line: int | None = None) -> FileFormatError:
+    return FileFormatError(path, f"holds more than {limits.max_values:,} values, the most "
+                           "diagbt reads from one file", line)
 
 
 def yaml_error(path: str | Path, err: yaml.YAMLError) -> FileFormatError:
@@ -372,8 +385,11 @@ def parse_json(text: str, path: str | Path = "<string>",
     except RecursionError:
         raise FileFormatError(path, f"nested too deeply (more than {limits.max_depth} "
                               "levels)") from None
-    if _depth(data) > limits.max_depth:
+    depth, values = _shape(data)
+    if depth > limits.max_depth:
         raise FileFormatError(path, f"nested too deeply (more than {limits.max_depth} levels)")
+    if values > limits.max_values:
+        raise _too_many(path, limits)
     return data
 
 
@@ -389,15 +405,17 @@ def _line_of_token(text: str, token: str) -> int | None:
     return None
 
 
-def _depth(data: Any) -> int:
-    deepest, stack = 0, [(data, 0)]
+def _shape(data: Any) -> tuple[int, int]:
+    """(how deep, how many values) `data` is."""
+    deepest, count, stack = 0, 0, [(data, 0)]
     while stack:
         value, depth = stack.pop()
+        count += 1
         if isinstance(value, (dict, list)):
             deepest = max(deepest, depth + 1)
             stack += [(v, depth + 1) for v in (value.values() if isinstance(value, dict)
                                                else value)]
-    return deepest
+    return deepest, count
 
 
 # --- XML -----------------------------------------------------------------------
@@ -431,7 +449,12 @@ def parse_xml(text: str | bytes, path: str | Path = "<string>",
     stack: list[XmlElement] = []
     roots: list[XmlElement] = []
 
+    count = [0]
+
     def start(tag: str, attrs: dict[str, str]) -> None:
+        count[0] += 1
+        if count[0] > limits.max_values:
+            raise _too_many(path, limits, parser.CurrentLineNumber)
         if len(stack) >= limits.max_depth:
             raise FileFormatError(path, f"nested too deeply (more than {limits.max_depth} "
                                   "levels)", parser.CurrentLineNumber)

@@ -232,24 +232,28 @@ def seed_memory(transcript: Transcript, tmp: str, path: Path) -> Path:
     """
     from diagbt_tui.loading import read_bytes, regular_files
 
-    target = Path(tmp) / "skills"
-    target.mkdir()
+    source = transcript.skills
+    folder = None
+    if source not in ("", "shipped"):  # checked before anything is written
+        if not SKILLS_FOLDER_RE.fullmatch(source):
+            raise FileFormatError(path, f"skills: {source!r} must be 'shipped' or the name of "
+                                  "a folder beside the transcript (not a path)")
+        folder = path.parent / source
+        if folder.is_symlink() or not folder.is_dir():
+            raise FileFormatError(path, f"skills: {source} is not a folder beside the "
+                                  "transcript")
     embedded = transcript.meta.get("skills_at_start") or {}
     for name, data in embedded.items():
         if data.get("name") != name:
             raise FileFormatError(path, f"skills_at_start: the skill under {name!r} is "
                                   f"called {data.get('name')!r}")
+    target = Path(tmp) / "skills"
+    target.mkdir()
+    for name, data in embedded.items():
         (target / f"{name}.yaml").write_text(
             yaml.safe_dump(dict(data), sort_keys=False, allow_unicode=True), encoding="utf-8")
-    source = transcript.skills
-    if source in ("", "shipped"):
+    if folder is None:
         return target
-    if not SKILLS_FOLDER_RE.fullmatch(source):
-        raise FileFormatError(path, f"skills: {source!r} must be 'shipped' or the name of a "
-                              "folder beside the transcript (not a path)")
-    folder = path.parent / source
-    if folder.is_symlink() or not folder.is_dir():
-        raise FileFormatError(path, f"skills: {source} is not a folder beside the transcript")
     keep = transcript.meta.get("learned_at_start")
     for file in [*regular_files(folder, "*.yaml"), *regular_files(folder, "*.yml")]:
         if file.is_symlink() or file.stem in embedded:
