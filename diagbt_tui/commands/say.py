@@ -38,9 +38,12 @@ def _instructions(args: argparse.Namespace) -> list[str]:
     from diagbt_tui.errors import DiagbtError
 
     if args.file:
-        from diagbt_tui.loading import read_text
+        from diagbt_tui.loading import read_bytes
 
-        return [line for line in read_text(args.file).splitlines() if line.strip()]
+        # a regular file under the size cap; each line is an instruction of its own, so a
+        # bad byte is one bad instruction (an error reply), not a refused file
+        text = read_bytes(args.file).decode("utf-8", errors="replace")
+        return [line for line in text.split("\n") if line.strip()]
     if args.instruction is None:
         raise DiagbtError('say what? e.g. diagbt say "go to the kitchen"')
     return [args.instruction]

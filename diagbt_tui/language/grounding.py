@@ -111,6 +111,9 @@ class _Match:
     by: str
 
 
+#: A phrase a skill is said with: the skill, the phrase, its words.
+_Phrase = tuple[Skill, str, list[str]]
+
 #: The texts of one skill the similarity matrix embeds (its description, then synonyms,
 #: then examples): a skill with 100,000 synonyms costs what one with 64 does to embed.
 EMBEDDED_PER_SKILL = 64
@@ -137,10 +140,22 @@ class Grounder:
         self.not_on = grammar.word_set("not_on")
         self._phrases = [(s, p, tokens(p)) for s in self.skills for p in _phrases(s)]
         # phrases by their first word, so a clause only tries the phrases it could hold
-        self._by_first: dict[str, list[tuple[Skill, str, list[str]]]] = {}
+        # phrases by their first word, then by the words after it: a clause looks up the
+        # words that follow each of its words, so its cost does not grow with the number
+        # of synonyms (50,000 starting with "tidy" are one look-up, not 50,000 tries)
+        self._by_first: dict[str, dict[tuple[str, ...], list[_Phrase]]] = {}
+        # phrases ending in a particle, by first word and the words between: "turn X on"
+        self._split: dict[str, dict[tuple[str, ...], list[_Phrase]]] = {}
         for entry in self._phrases:
-            if entry[2]:
-                self._by_first.setdefault(entry[2][0], []).append(entry)
+            ptoks = entry[2]
+            if ptoks:
+                self._by_first.setdefault(ptoks[0], {}).setdefault(
+                    tuple(ptoks[1:]), []).append(entry)
+            if len(ptoks) >= 2 and ptoks[-1] in self.particles:
+                self._split.setdefault(ptoks[0], {}).setdefault(
+                    tuple(ptoks[1:-1]), []).append(entry)
+        self._rest_lengths = sorted({len(e[2]) - 1 for e in self._phrases if e[2]})
+        self._split_lengths = sorted({len(e[2]) - 2 for e in self._phrases if len(e[2]) >= 2})
         self._order = {id(e): i for i, e in enumerate(self._phrases)}
         self._first_words = frozenset(self._by_first)
         self._by_name: dict[str, list[Skill]] = {}
@@ -432,16 +447,28 @@ class Grounder:
             out = conditions or out
         return out
 
-    def _candidates(self, toks: Sequence[str]) -> list[tuple[Skill, str, list[str]]]:
-        """The phrases whose first word (or its base form) occurs in the clause."""
+    def _candidates(self, toks: Sequence[str]) -> list[_Phrase]:
+        """The phrases that occur in the clause from one of its words (the first word in
+        its base form, the rest as said), and the particle phrases split around their
+        object at its start; `_find` decides which of them hold where they must."""
         seen: set[int] = set()
-        out = []
-        for tok in dict.fromkeys(toks):
+        out: list[_Phrase] = []
+
+        def add(entries: Sequence[_Phrase]) -> None:
+            for entry in entries:
+                if id(entry) not in seen:
+                    seen.add(id(entry))
+                    out.append(entry)
+
+        for i, tok in enumerate(toks):
             for base in _bases(tok):
-                for entry in self._by_first.get(base, ()):
-                    if id(entry) not in seen:
-                        seen.add(id(entry))
-                        out.append(entry)
+                rests = self._by_first.get(base)
+                for n in self._rest_lengths if rests else ():
+                    if i + 1 + n <= len(toks):
+                        add(rests.get(tuple(toks[i + 1:i + 1 + n]), ()))  # type: ignore[union-attr]
+                splits = self._split.get(base) if i == 0 else None
+                for n in self._split_lengths if splits else ():
+                    add(splits.get(tuple(toks[1:1 + n]), ()))  # type: ignore[union-attr]
         out.sort(key=lambda e: self._order[id(e)])
         return out
 
