@@ -51,7 +51,8 @@ def pattern_problem(pattern: str) -> str:
         compiled = _compile(pattern)
     except (regex.error, ValueError, OverflowError, RecursionError) as err:
         return f"pattern {pattern!r} is not a valid regular expression: {err}"
-    for probe in PROBES:
+    own = dict.fromkeys(c for c in pattern.lower() if c.isalnum())  # runs of its own letters
+    for probe in (*PROBES, *(c * 200 + "!" for c in list(own)[:8])):
         try:
             compiled.search(probe, timeout=PROBE_SECONDS)
         except TimeoutError:
