@@ -157,7 +157,10 @@ class Grounder:
         self._rest_lengths = sorted({len(e[2]) - 1 for e in self._phrases if e[2]})
         self._split_lengths = sorted({len(e[2]) - 2 for e in self._phrases if len(e[2]) >= 2})
         self._order = {id(e): i for i, e in enumerate(self._phrases)}
-        self._first_words = frozenset(self._by_first)
+        # words a phrase starts with, and verbs: never read as a name (built once, not
+        # per instruction: with 100,000 synonyms that union alone took 35 ms)
+        self._first_words = frozenset(self._by_first) | grammar.word_set("verbs")
+        self._synonyms = {id(s): _lower(s.synonyms) for s in self.skills}
         self._by_name: dict[str, list[Skill]] = {}
         for s in self.skills:
             if "_" in s.name:  # a snake_case id written as such is the strongest evidence
@@ -183,8 +186,7 @@ class Grounder:
     def distribute(self, text: str) -> str:
         """`EntityIndex.distribute`, a word a skill's phrase starts with never read as a name
         ("go to the kitchen and dock": dock is charge)."""
-        return self.index.distribute(text, self._first_words | self.grammar.word_set(
-            "verbs"))
+        return self.index.distribute(text, self._first_words)
 
     # --- the entry point ---------------------------------------------------------------
     def ground_clause(self, clause: Clause, refs: References | None = None,
@@ -440,7 +442,7 @@ class Grounder:
             fit = _kind_fit(skill, clause.role)
             rank = ((float(len(ptoks)), start, fit, _learned(skill)) if clause.role == "check"
                     else (start, float(len(ptoks)), fit, _learned(skill)))
-            what = "synonym" if phrase in _lower(skill.synonyms) else "name"
+            what = "synonym" if phrase in self._synonyms.get(id(skill), ()) else "name"
             out.append(_Match(skill, phrase, used, rank, f"{what} '{phrase}' of {skill.name}"))
         if clause.role == "check":
             conditions = [m for m in out if m.skill.kind == "condition"]
