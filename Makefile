@@ -31,7 +31,7 @@ test: $(STAMP)
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
-	$(VENV)/bin/mypy diagbt_tui/atomic.py diagbt_tui/yamlfile.py diagbt_tui/bt diagbt_tui/language diagbt_tui/memory diagbt_tui/dialogue
+	$(VENV)/bin/mypy diagbt_tui/atomic.py diagbt_tui/loading.py diagbt_tui/bt diagbt_tui/language diagbt_tui/memory diagbt_tui/dialogue
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache

@@ -270,8 +270,8 @@ class _Composer:
                 if tag is None:
                     tag = self._tags[key] = self.loader.resolve(yaml.ScalarNode, event.value,
                                                                 event.implicit)
-            node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark,
-                                   style=event.style)
+            marks: tuple[Any, Any] = (event.start_mark, event.end_mark)  # libyaml's Marks
+            node = yaml.ScalarNode(tag, event.value, *marks, style=event.style)
             self._check_number(node, line)
             return node
         if depth >= self.limits.max_depth:
