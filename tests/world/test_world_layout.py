@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -175,7 +176,10 @@ def test_a_room_id_twice_beside_a_section_that_is_no_list_is_one_error(tmp_path:
     text = APARTMENT.read_text(encoding="utf-8")
     changed = text.replace("  - id: bathroom\n    name: bathroom",
                            "  - id: bedroom\n    name: bathroom", 1)
-    changed = changed.replace("\ndoors:\n", "\ndoors: 5\nold_doors:\n", 1)
+    changed = re.sub(r"\ndoors:\n((?:[ -].*\n|\n)*)",  # the door list commented out
+                     lambda m: "\ndoors: 5\n" + "".join(f"#{line}" for line in
+                                                      m.group(1).splitlines(True)),
+                     changed, count=1)
     assert changed.count("doors: 5") == 1
     path = tmp_path / "apartment.yaml"
     path.write_text(changed, encoding="utf-8")
