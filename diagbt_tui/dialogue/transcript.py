@@ -268,8 +268,10 @@ def _check_shapes(checks: Mapping[str, Any]) -> str:
         if key in checks and not isinstance(want, (str, Mapping)) and not _texts(want):
             return f"{key} must be text or {{kind, contains}}, got {want!r}"
         if isinstance(want, Mapping):
-            if set(want) - {"kind", "contains"}:
-                return f"{key} has only kind and contains, got {sorted(want)}"
+            if set(want) - {"kind", "contains", "options"}:
+                return f"{key} has only kind, contains and options, got {sorted(want)}"
+            if "options" in want and not _texts(want["options"]):
+                return f"{key}.options must be a list of text, got {want['options']!r}"
             contains = want.get("contains")
             if "kind" in want and not isinstance(want["kind"], str):
                 return f"{key}.kind must be a word, got {want['kind']!r}"
@@ -288,17 +290,20 @@ def _check_skills_shape(want: Any) -> str:
     if want is None:
         return ""
     if not isinstance(want, Mapping):
-        return f"skills must be a mapping (has, lacks, problems, synonyms), got {want!r}"
+        return f"skills must be a mapping (has, lacks, problems, synonyms, ...), got {want!r}"
     for key in ("has", "lacks"):
         if key in want and not _texts(want[key]):
             return f"skills.{key} must be a list of names, got {want[key]!r}"
     problems = want.get("problems", 0)
     if isinstance(problems, bool) or not isinstance(problems, int):
         return f"skills.problems must be a whole number, got {problems!r}"
-    synonyms = want.get("synonyms", {})
-    if not isinstance(synonyms, Mapping) or not all(_texts(v) for v in synonyms.values()):
-        return "skills.synonyms must map skill names to lists of phrases"
-    unknown = set(want) - {"has", "lacks", "problems", "synonyms"}
+    for key, what in (("synonyms", "phrases"), ("params", "parameter names"),
+                      ("leaves", "step labels")):
+        value = want.get(key, {})
+        if not isinstance(value, Mapping) or not all(
+                v is None or _texts(v) for v in value.values()):
+            return f"skills.{key} must map skill names to lists of {what}"
+    unknown = set(want) - {"has", "lacks", "problems", "synonyms", "params", "leaves"}
     return f"skills has no check {sorted(unknown)[0]!r}" if unknown else ""
 
 
