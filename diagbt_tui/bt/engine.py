@@ -15,6 +15,12 @@ Semantics (the paper's, section II-A; behaviours.py holds the composites):
 - Decorators: inverter; repeat(times) fails as soon as its child fails; retry(attempts)
   fails on the attempts-th failure; timeout(seconds) on the injected `clock`;
   force_success turns FAILURE into SUCCESS (RUNNING stays RUNNING).
+- BT.CPP's nodes (bt/control.py): reactive_sequence / reactive_fallback re-tick from
+  the first child and halt the running one; if_then_else, while_do_else, switch,
+  delay and sleep (on `clock`), keep_running_until_failure, run_once, always_*.
+- for_each resolves its set through `sets` (a SetResolver, the world) when it starts,
+  and rebuilds its child bound to each item as the item starts (ids "<loop id>.0...");
+  the snapshot's NodeState.item is the current item.
 - A subtree node calls a learned skill: `resolve_subtree(name, args)` returns its
   expanded tree, inlined under the subtree node (ids "<subtree id>.0..."), nested at
   most `max_depth` deep.
@@ -54,19 +60,33 @@ import py_trees
 from py_trees.behaviour import Behaviour
 from py_trees.common import Status as PtStatus
 
-from diagbt_tui.bt import edit
+from diagbt_tui.bt import edit, loops
 from diagbt_tui.bt.behaviours import (
     ClockTimeout,
     Fallback,
     ParallelMofN,
     Repeat,
     ResumingComposite,
+    Retry,
     Sequence,
     SubtreeCall,
 )
+from diagbt_tui.bt.control import (
+    Constant,
+    Delay,
+    ForEach,
+    IfThenElse,
+    KeepRunningUntilFailure,
+    Reactive,
+    RunOnce,
+    Sleep,
+    Switch,
+    WhileDoElse,
+)
+from diagbt_tui.bt.loops import SetResolver
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
-from diagbt_tui.bt.spec import ROOT_ID, ArgValue, Node, NodeType, parent_id
+from diagbt_tui.bt.spec import ROOT_ID, ArgValue, Node, NodeType, StopOn, parent_id
 from diagbt_tui.errors import TreeSpecError, UnknownNodeError
 
 #: Expands a learned skill's call: (skill name, call arguments) -> its tree with the
@@ -162,11 +182,13 @@ class Engine:
         resolve_subtree: SubtreeResolver | None = None,
         clock: Callable[[], float] = time.monotonic,
         max_depth: int = 8,
+        sets: SetResolver | None = None,
     ) -> None:
         self.registry = registry
         self.resolve_subtree = resolve_subtree
         self.clock = clock
         self.max_depth = max_depth
+        self.sets = sets
 
     def unbound(self, spec: Node) -> list[str]:
         """Names in `spec` (and the skills it calls) that nothing binds, sorted."""
@@ -248,11 +270,32 @@ class Engine:
         if plan.reused is not None:
             return plan.reused
         kids = [self._build(c) for c in plan.children]
+        if plan.node.type is NodeType.FOR_EACH:
+            return self._loop(plan.node, kids[0])
         return _Part(plan.node, self._behaviour(plan.node, [k.behaviour for k in kids]), kids)
+
+    def _loop(self, node: Node, child: _Part) -> _Part:
+        """A for_each part: its child is rebuilt, bound to each item, as the item starts."""
+        part = _Part(node, py_trees.behaviours.Success("for_each"), [child])
+
+        def start_item(item: str) -> Behaviour:  # the spec as edited by now: part.node
+            bound = loops.bind_item(part.node.child, part.node.var, item)
+            fresh = self._build(self._checked_plan(bound, "for_each"))
+            part.children[0] = fresh
+            _set_child(part.behaviour, 0, fresh.behaviour)
+            return fresh.behaviour
+
+        stop_on = PtStatus.SUCCESS if node.stop_on is StopOn.SUCCESS else PtStatus.FAILURE
+        part.behaviour = ForEach(node.describe(), child.behaviour,
+                                 lambda: loops.items(part.node, self.sets), start_item, stop_on)
+        return part
 
     def _behaviour(self, node: Node, kids: list[Behaviour]) -> Behaviour:
         label = node.describe()
         t = node.type
+        builtin = self._builtin(node, label, kids)
+        if builtin is not None:
+            return builtin
         if t in (NodeType.ACTION, NodeType.CONDITION):
             binding = self.registry.get(node.name)
             assert binding is not None  # checked by _plan
@@ -267,6 +310,33 @@ class Engine:
             return ParallelMofN(label, node.success_threshold, kids)
         return self._decorator(node, label, kids[0])
 
+    def _builtin(self, node: Node, label: str, kids: list[Behaviour]) -> Behaviour | None:
+        """The BT.CPP control nodes (see control.py); None for the others."""
+        t = node.type
+        if t is NodeType.ALWAYS_SUCCESS:
+            return Constant(label, PtStatus.SUCCESS)
+        if t is NodeType.ALWAYS_FAILURE:
+            return Constant(label, PtStatus.FAILURE)
+        if t is NodeType.SLEEP:
+            return Sleep(label, float(node.seconds or 0.0), self.clock)
+        if t is NodeType.REACTIVE_SEQUENCE:
+            return Reactive(label, PtStatus.FAILURE, kids)
+        if t is NodeType.REACTIVE_FALLBACK:
+            return Reactive(label, PtStatus.SUCCESS, kids)
+        if t is NodeType.IF_THEN_ELSE:
+            return IfThenElse(label, kids)
+        if t is NodeType.WHILE_DO_ELSE:
+            return WhileDoElse(label, kids)
+        if t is NodeType.SWITCH:
+            return Switch(label, node.variable, node.cases, kids)
+        if t is NodeType.DELAY:
+            return Delay(label, kids[0], float(node.seconds or 0.0), self.clock)
+        if t is NodeType.KEEP_RUNNING_UNTIL_FAILURE:
+            return KeepRunningUntilFailure(label, kids[0])
+        if t is NodeType.RUN_ONCE:
+            return RunOnce(label, kids[0])
+        return None
+
     def _decorator(self, node: Node, label: str, child: Behaviour) -> Behaviour:
         t = node.type
         if t is NodeType.INVERTER:
@@ -274,7 +344,7 @@ class Engine:
         if t is NodeType.REPEAT:
             return Repeat(label, child, num_success=int(node.times or 1))
         if t is NodeType.RETRY:
-            return py_trees.decorators.Retry(label, child, num_failures=int(node.attempts or 1))
+            return Retry(label, child, num_failures=int(node.attempts or 1))
         if t is NodeType.TIMEOUT:
             return ClockTimeout(label, child, float(node.seconds or 0.0), self.clock)
         if t is NodeType.FORCE_SUCCESS:
@@ -321,7 +391,8 @@ class RunningTree:
             b = part.behaviour
             status = _STATUS[b.status]
             feedback = b.feedback_message if status is not Status.INVALID else ""
-            states.append(NodeState(node_id, part.node, status, feedback))
+            item = b.current_item if isinstance(b, ForEach) and status is Status.RUNNING else ""
+            states.append(NodeState(node_id, part.node, status, feedback, item))
             for index in range(len(part.children) - 1, -1, -1):
                 stack.append((f"{node_id}.{index}", part.children[index]))
         return Snapshot(self.tick_count, self.status, tuple(states))
@@ -339,6 +410,7 @@ class RunningTree:
         """
         new_spec = edit.replace(self._spec, node_id, new)
         chain = _chain(self._root, node_id)
+        new = _bound_in_loops(chain[:-1], new)
         reuse = _Reuse(chain[-1])
         plan = self._engine._checked_plan(new, node_id, reuse)  # nothing changed before this
         parents = [taken.behaviour.parent for taken in reuse.taken]
@@ -367,8 +439,8 @@ class RunningTree:
     def insert(self, parent: str, index: int, new: Node) -> Node:
         """Insert `new` as child `index` of the composite `parent`; returns the new spec."""
         new_spec = edit.insert(self._spec, parent, index, new)
-        part = self._engine.compile(new, f"{parent}.{index}")
         chain = _chain(self._root, parent)
+        part = self._engine.compile(_bound_in_loops(chain, new), f"{parent}.{index}")
         chain[-1].children.insert(index, part)
         owner = chain[-1].behaviour
         owner.children.insert(index, part.behaviour)
@@ -431,6 +503,15 @@ def _chain(root: _Part, node_id: str) -> list[_Part]:
     for part in node_id.split(".")[1:]:
         chain.append(chain[-1].children[int(part)])
     return chain
+
+
+def _bound_in_loops(ancestors: list[_Part], new: Node) -> Node:
+    """`new` as it runs under `ancestors`: bound to each running loop's current item
+    (the spec keeps `{item}`, so the later items get their own binding)."""
+    for part in ancestors:
+        if isinstance(part.behaviour, ForEach) and part.behaviour.current_item:
+            new = loops.bind_item(new, part.node.var, part.behaviour.current_item)
+    return new
 
 
 def _last_index(node_id: str) -> int:
@@ -504,8 +585,8 @@ def _resync(part: _Part, node: Node) -> None:
     part.node = node
     if isinstance(part.behaviour, ParallelMofN):
         part.behaviour.success_threshold = node.success_threshold
-    if node.type is NodeType.SUBTREE:
-        return  # its parts are the inlined skill, not spec children
+    if node.type in (NodeType.SUBTREE, NodeType.FOR_EACH):
+        return  # its parts are the inlined skill / the child bound to the current item
     assert len(part.children) == len(node.children)
     for child_part, child_node in zip(part.children, node.children, strict=True):
         _resync(child_part, child_node)

@@ -16,12 +16,14 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.gathering import room_now, room_of
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
-from diagbt_tui.dialogue.reply import Reply
+from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.memory.semantics import Meanings
 
 if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
@@ -43,15 +45,14 @@ _THINGS = re.compile(r",? and |, ")
 class PutRequests:
     """Put-down and put-back requests; `Session` provides the state declared here."""
 
+    conversation: Conversation
     disambiguator: Disambiguator
     phrases: Phrases
     speaker: PlanSpeaker
+    meanings: Meanings
     entities: list[Entity]
     names: dict[str, str]
-    _last_object: str | None
     tree: Node | None
-    _was_at: dict[str, str]
-    _lies_at: dict[str, str]
 
     def facts(self) -> dict[str, Any]:
         raise NotImplementedError
@@ -70,20 +71,20 @@ class PutRequests:
             obj, where = str(obj), str(where or "")
             if not where or where == "robot":
                 continue
-            before = self._lies_at.get(obj)
+            before = self.conversation.lies_at.get(obj)
             if before is None:
-                self._was_at[obj] = where
-            elif where != before and where != self._was_at.get(obj):
-                self._was_at[obj] = before
-            self._lies_at[obj] = where
+                self.conversation.was_at[obj] = where
+            elif where != before and where != self.conversation.was_at.get(obj):
+                self.conversation.was_at[obj] = before
+            self.conversation.lies_at[obj] = where
 
     def _them(self, parts: list[str]) -> list[str]:
         """"put them back" after a plan that moved several things: each of them (it named
         the last one only); [] for any other words, or a plan that moved one thing."""
         if [p.strip() for p in parts] != ["them"] or self.tree is None:
             return []
-        moved = [str(leaf.arg("object", "")) for leaf in self.tree.leaves()
-                 if leaf.name == "pick"]
+        moved = [str(leaf.arg(self.meanings.of_step(leaf.name).holds, "")) for leaf
+                 in self.tree.leaves() if self.meanings.of_step(leaf.name).holds]
         moved = list(dict.fromkeys(m for m in moved if m))
         return moved if len(moved) > 1 else []
 
@@ -102,26 +103,26 @@ class PutRequests:
             return None
         facts = self.facts()
         things = [n[0] for n in named if n] or self._them(parts) or [
-            str(facts.get("holding") or self._last_object or "")]
+            str(facts.get("holding") or self.conversation.last_object or "")]
         steps: list[str] = []
         there: list[Reply] = []
         handed: list[str] = []  # "take them back" after giving two: one line for both
         for thing in things:
-            place = self._was_at.get(thing)
+            place = self.conversation.was_at.get(thing)
             if not thing or not place:
                 return None
             where = self.speaker.preposition(place)
             if facts["objects"].get(thing) == "user":  # handed over: out of the robot's reach
                 handed.append(self._name_of(thing))
             elif facts["objects"].get(thing) == place:  # "put it away" once it is back
-                there.append(Reply("info", capitalised(self.phrases.say(
+                there.append(Reply(ReplyKind.INFO, capitalised(self.phrases.say(
                     "already_back", thing=self._name_of(thing), where=where,
                     place=self._name_of(place)))))
             else:
                 steps.append(f"put the {self.names.get(thing, thing)} {where} "
                              f"{self._name_of(place)}")
         if handed:
-            there.insert(0, Reply("info", self.phrases.say("back_from_user",
+            there.insert(0, Reply(ReplyKind.INFO, self.phrases.say("back_from_user",
                                                            thing=join_words(handed))))
         return there + (self._new_task(" and ".join(steps)) if steps else [])
 
@@ -134,8 +135,9 @@ class PutRequests:
         it ("... after going to the kitchen": not grounded yet)."""
         problem = getattr(understood, "problem", None)
         param = getattr(problem, "param", "")
-        if getattr(problem, "skill", "") != "place" or param not in ("target", "object"):
-            return None
+        puts = self.meanings.of_step(getattr(problem, "skill", "")).puts
+        if puts is None or not puts[1].param or param not in (puts[0], puts[1].param):
+            return None  # only a put onto a place the words name
         before = steps_before(understood)
         if before is None:
             return None
@@ -146,13 +148,13 @@ class PutRequests:
         found = [e for _, _, e in mentions(about, self.entities)]
         named = [e.id for e in found]
         if not held and not named:  # "put it down" with the gripper empty
-            return [Reply("info", self.phrases.say("nothing_to_put_down"))]
+            return [Reply(ReplyKind.INFO, self.phrases.say("nothing_to_put_down"))]
         if param != "target":
             return None
         objects = [e.id for e in found if e.kind == "object"]
         if not before and len(named) == len(objects) == 1 and held != objects[0]:
             # "put down the cup" with no cup in the gripper (it asked where to put it)
-            return [Reply("info", self.phrases.say("not_holding_it",
+            return [Reply(ReplyKind.INFO, self.phrases.say("not_holding_it",
                                                    thing=self.speaker.the(objects[0])))]
         if before and len(named) == len(objects) == 1:
             held = objects[0]

@@ -17,14 +17,16 @@ import itertools
 import re
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 import numpy as np
 
-from diagbt_tui.bt.spec import ArgValue, Node, NodeType, action, fallback, sequence
+from diagbt_tui.bt.spec import ArgValue, Node, NodeType, fallback, sequence
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise, numbered
 from diagbt_tui.errors import UnreadableSkillFileError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.memory.semantics import Meanings
 from diagbt_tui.memory.skill import Param, Skill
 
 #: The quantifier placeholder: one copy of its branch per room, expanded at run time.
@@ -66,6 +68,23 @@ class Parsed:
 ParseFn = Callable[[str, "str | None"], Parsed]
 
 
+class LessonState(StrEnum):
+    """What a lesson waits for."""
+
+    STEPS = "steps"  #: the next step, or "that's it"
+    CONFIRM = "confirm"  #: yes or no to the read-back of the steps
+    WHICH_STEP = "which_step"  #: which step of the read-back is wrong ("2")
+    SIMILAR = "similar"  #: yes or no to "that sounds like <a known skill>"
+
+
+class TeachStep(StrEnum):
+    """Where a lesson is after the user's words."""
+
+    QUESTION = "question"  #: it asks for more (the next step, or "is that right?")
+    SAVED = "saved"  #: the skill is saved
+    CANCELLED = "cancelled"  #: the lesson was given up
+
+
 @dataclass
 class Lesson:
     """One skill being taught (a stack of them when a step needs its own lesson)."""
@@ -78,7 +97,7 @@ class Lesson:
     depth: int = 0
     steps: list[Node] = field(default_factory=list)
     texts: list[str] = field(default_factory=list)
-    state: str = "steps"  # steps | confirm | which_step | similar
+    state: LessonState = LessonState.STEPS
     fixing: int | None = None  # "which step is wrong?" "2": the step to say again
     similar_to: str | None = None
     waiting_step: str | None = None  # the parent step a nested lesson is for
@@ -103,7 +122,7 @@ class TeachReply:
     """What the teacher says, and what the session should do next."""
 
     text: str
-    kind: str = "question"  # question | saved | cancelled
+    kind: TeachStep = TeachStep.QUESTION
     skill: Skill | None = None
     run: str | None = None  # the request to run now that the skill exists
     synonym_of: str | None = None
@@ -171,11 +190,11 @@ class Teacher:
     def answer(self, text: str) -> TeachReply:
         """Move the lesson on with the user's answer."""
         lesson = self.lesson
-        if lesson.state == "confirm":
+        if lesson.state is LessonState.CONFIRM:
             return self._confirm(text)
-        if lesson.state == "similar":
+        if lesson.state is LessonState.SIMILAR:
             return self._similar(text)
-        if lesson.state == "which_step":
+        if lesson.state is LessonState.WHICH_STEP:
             return self._which_step(text)
         return self._steps(text)
 
@@ -206,7 +225,7 @@ class Teacher:
         lesson = self.lesson
         if not lesson.steps:
             return TeachReply(self.phrases.say("teach_need_step"))
-        lesson.state = "confirm"
+        lesson.state = LessonState.CONFIRM
         return TeachReply(self._readback())
 
     def _skip(self) -> TeachReply:
@@ -237,7 +256,7 @@ class Teacher:
             step = lesson.waiting_step or lesson.clause
         else:
             return None
-        self.lesson.state, self.lesson.refused = "steps", False
+        self.lesson.state, self.lesson.refused = LessonState.STEPS, False
         self.lesson.it = _it_after(self.lesson, len(self.lesson.steps), self.entities)
         return TeachReply(self.phrases.say("teach_took_back", step=you_form(step)))
 
@@ -251,7 +270,7 @@ class Teacher:
             lesson.refused = False
             return self._skip()
         self.stack.clear()
-        return TeachReply(self.phrases.say("teach_cancelled"), "cancelled")
+        return TeachReply(self.phrases.say("teach_cancelled"), TeachStep.CANCELLED)
 
     def _fix_step(self, number: int, text: str, read_back: bool) -> TeachReply:
         """Replace step `number` (1-based) with `text`, read again every later step that
@@ -278,7 +297,7 @@ class Teacher:
                     changed.append((index + 1, self._with_it(said, lesson)))
             else:
                 lesson.it = _it_after(lesson, index + 1, self.entities)
-        lesson.state = "confirm" if read_back else "steps"
+        lesson.state = LessonState.CONFIRM if read_back else LessonState.STEPS
         fixed = " ".join(self.phrases.say("teach_step_now", number=n, step=you_form(t))
                          for n, t in changed)
         rest = self._readback() if read_back else self.phrases.say("teach_more")
@@ -341,8 +360,8 @@ class Teacher:
         """"if you don't see it, tell me": a fallback round the step before."""
         lesson = self.lesson
         if normalise(rest) in ("tell me", "let me know", "tell me so"):
-            node: Node | None = action("say", text=self.phrases.say("tell_not_found",
-                                                                    thing="it"))
+            node: Node | None = Meanings.of(self.skills()).says(
+                self.phrases.say("tell_not_found", thing="it"))
         else:
             node, problem = self._parse_step(rest)
             if node is None:
@@ -380,8 +399,9 @@ class Teacher:
         if quantified:
             # "look for it in each room" searches (stops at the room where it is found);
             # "say hello in each room" visits every room.
-            searching = any(leaf.name == "look_for" for s in steps for leaf in s.leaves())
-            visit = sequence(action("go_to", target=EACH_ROOM), *steps)
+            means = Meanings.of(self.skills())
+            searching = any(means.of_step(leaf.name).sees for s in steps for leaf in s.leaves())
+            visit = sequence(means.drive_to(EACH_ROOM), *steps)
             steps = [fallback(visit) if searching else sequence(visit)]
         _keep_chosen(lesson, named, self.entities)
         abstracted = [abstract_node(s, lesson.binding) for s in steps]
@@ -438,7 +458,7 @@ class Teacher:
         if self.phrases.is_word("yes", text):
             return self._check_novelty()
         if self.phrases.starts_with_word("no", text):
-            self.lesson.state = "which_step"
+            self.lesson.state = LessonState.WHICH_STEP
             return TeachReply(self.phrases.say("teach_which_step"))
         return TeachReply(self.phrases.say("yes_no"))
 
@@ -463,7 +483,7 @@ class Teacher:
             at, lesson.fixing = lesson.fixing, None
             return self._fix_step(at, text.strip(), True)
         if self.phrases.is_word("yes", text):
-            lesson.state = "confirm"
+            lesson.state = LessonState.CONFIRM
             return self._check_novelty()
         return TeachReply(self.phrases.say("teach_which_step"))
 
@@ -473,7 +493,7 @@ class Teacher:
             return self._save()
         other = self._nearest(lesson)
         if other is not None:
-            lesson.state, lesson.similar_to = "similar", other
+            lesson.state, lesson.similar_to = LessonState.SIMILAR, other
             return TeachReply(self.phrases.say("teach_similar", other=other.replace("_", " "),
                                                phrase=_synonym_phrase(lesson)))
         return self._save()
@@ -535,7 +555,7 @@ class Teacher:
     def _save_failed(self, reason: str) -> TeachReply:
         """The memory could not be written (a full disk, a folder that is a file): the
         lesson stays read back, so "yes" once that is fixed saves it; nothing is lost."""
-        self.lesson.state = "confirm"
+        self.lesson.state = LessonState.CONFIRM
         return TeachReply(self.phrases.say("teach_save_failed", reason=reason))
 
     def _save_as_other(self, skill: Skill, reason: str) -> TeachReply:
@@ -572,7 +592,7 @@ class Teacher:
     def _finish(self, skill: Skill | None, said: str, synonym_of: str | None = None) -> TeachReply:
         done = self.stack.pop()
         if not self.stack:
-            return TeachReply(said, "saved", skill, run=self._as_taught(done),
+            return TeachReply(said, TeachStep.SAVED, skill, run=self._as_taught(done),
                               synonym_of=synonym_of)
         parent = self.lesson
         step = done.waiting_step or done.clause
@@ -657,9 +677,9 @@ def _may_be_param(said: str, entity: Entity, entities: Sequence[Entity]) -> bool
 
 def skill_name(clause: str, entities: Sequence[Entity], params: set[str]) -> str:
     """The skill's name: the clause's verb phrase without the things that are its
-    parameters (`params`, entity ids, or words one of them is called by) or the person; another thing it names stays, with
-    its "the": "find my phone" -> find, "set the table" -> set_the_table, "make me a
-    coffee" -> make_coffee."""
+    parameters (`params`, entity ids, or words one of them is called by) or the person;
+    another thing it names stays, with its "the": "find my phone" -> find, "set the
+    table" -> set_the_table, "make me a coffee" -> make_coffee."""
     text = clause.lower()
     words: list[str] = []
     at = 0

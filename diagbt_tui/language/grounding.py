@@ -38,7 +38,7 @@ from diagbt_tui.language.references import (
     tokens,
 )
 from diagbt_tui.memory.patterns import SkillPattern, pattern_problem
-from diagbt_tui.memory.skill import Param, Skill
+from diagbt_tui.memory.skill import Param, Skill, is_category_type
 
 __all__ = ["ENTITY_TYPES", "EntityIndex", "Grounder", "Grounding", "Mention", "Problem",
            "References", "ground_clause", "tokens"]
@@ -132,7 +132,7 @@ class Grounder:
         self.grammar = grammar
         self.encoder = encoder
         self.naive = naive
-        self.index = EntityIndex(entities, grammar)
+        self.index = EntityIndex.shared(entities, grammar)
         self.threshold = float(grammar.grounding.get("similarity_threshold", 0.62))
         self.alt_margin = float(grammar.grounding.get("alternative_margin", 0.04))
         self.particles = grammar.word_set("particles")
@@ -224,6 +224,8 @@ class Grounder:
             bare or self._bare_reference(toks, clause))
         if elided:  # ellipsis: "open the bathroom door and the bedroom door"
             readings = self._ellipsis(clause, toks, refs)
+        elif not readings and refs.last_step is None and self._bare_reference(toks, clause):
+            readings = self._bare_name(clause, toks, refs)  # "kitchen": go there
         if not readings or all(_only_missing(r) for r in readings):
             similar = self._by_similarity(clause, toks, refs, negated, negation)
             if any(r.ok for r in similar) or not readings:
@@ -249,6 +251,27 @@ class Grounder:
             words = refs.last_step[1] if elided and refs.last_step is not None else clause.text
             refs.last_step, refs.last_args = (chosen[0].skill, words), chosen[0].args
         return chosen
+
+    def _bare_name(self, clause: Clause, toks: list[str], refs: References) -> list[Grounding]:
+        """A first step that only names one thing of a kind the grammar's
+        `bare_names` lists ("kitchen" alone: a room) is that kind's skill
+        (go_to): the name alone has no verb to compare by similarity ("kitchen" scored
+        0.73 with leave_room's "leave the kitchen"). [] for any other thing."""
+        mentions = self.index.mentions(toks, frozenset())
+        if len(mentions) != 1 or mentions[0].pronoun:
+            return []
+        kinds = {self.index.entities[i].kind for i in mentions[0].ids}
+        names = self.grammar.bare_names
+        wanted = {names[k] for k in kinds if k in names}
+        if len(kinds) != 1 or len(wanted) != 1:
+            return []
+        skill = next((s for s in self.skills if s.name in wanted), None)
+        if skill is None:
+            return []
+        kind = next(iter(kinds))
+        reading = self._fill(clause, toks, skill, frozenset(), f"a {kind} named alone",
+                             1.0, refs, False, "")
+        return [reading] if reading.ok or reading.problem is not None else []
 
     def _thing_state(self, clause: Clause, toks: list[str], refs: References, negated: bool,
                      negation: str) -> list[Grounding]:
@@ -812,7 +835,8 @@ class Grounder:
     def _param_type(param: Param) -> str:
         """The kinds a parameter takes: its type, or a union ("door|container")."""
         kinds = kinds_of(param.type)
-        return param.type if kinds and all(k in ENTITY_TYPES for k in kinds) else "any"
+        return param.type if kinds and all(k in ENTITY_TYPES or is_category_type(k)
+                                           for k in kinds) else "any"
 
     def _antecedent(self, ptype: str, refs: References, named: list[str]) -> str | None:
         """Who "it" is: the last thing named that fits, but never a thing the same step

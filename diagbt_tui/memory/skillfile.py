@@ -17,6 +17,7 @@ from typing import Any
 import yaml
 
 from diagbt_tui.bt.files import tree_node_line
+from diagbt_tui.bt.loops import loop_scopes
 from diagbt_tui.bt.spec import iter_nodes
 from diagbt_tui.errors import DiagbtError, FileFormatError, TreeSpecError
 from diagbt_tui.loading import parse_yaml, read_text
@@ -30,7 +31,7 @@ NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*")  # whole names only: use fullma
 NAME_MAX = 100
 FIELDS = (
     "name", "kind", "params", "description", "synonyms", "examples", "patterns",
-    "preconditions", "scope", "tree", "provenance", "version",
+    "preconditions", "scope", "means", "tree", "provenance", "version",
 )
 _TEXT_LISTS = ("synonyms", "examples", "patterns", "preconditions")
 _PLACEHOLDER = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)\}")
@@ -122,6 +123,8 @@ def build_skill(
         line = line_of(root, node_path)
         raise FileFormatError(path, f"{label}bad tree: {err.message}", line) from None
     except DiagbtError as err:
+        if ": means:" in str(err):  # the semantics: their own key's line
+            here = line_of(root, [*where, "means"], key_line=True) or here
         raise FileFormatError(path, str(err), here) from None
     except RecursionError:  # thousands of levels, or a YAML anchor inside itself
         line = line_of(root, [*where, "tree"])
@@ -159,7 +162,7 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
         return "kind", f"kind must be one of {', '.join(sorted(SKILL_KINDS))}, got {kind!r}"
     if kind == "skill" and data.get("tree") is None:
         return "kind", "a skill of kind 'skill' needs a tree"
-    message = _check_params(data.get("params"))
+    message = _check_params(data.get("params"), categories=kind in ("action", "condition"))
     if message:
         return "params", message
     for key in ("description", "scope"):
@@ -185,7 +188,7 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
     return None
 
 
-def _check_params(params: Any) -> str | None:
+def _check_params(params: Any, categories: bool = False) -> str | None:
     if params is None:
         return None
     if isinstance(params, Mapping):
@@ -201,8 +204,10 @@ def _check_params(params: Any) -> str | None:
         if set(p) - {"name", "type"}:
             return f"parameter {p['name']!r}: unknown field(s) {sorted(set(p) - {'name', 'type'})}"
         ptype = p.get("type", "any")
-        if not isinstance(ptype, str) or not is_arg_type(ptype):
-            return (f"parameter {p['name']!r}: type must be one of {', '.join(sorted(ARG_TYPES))}"
+        if not isinstance(ptype, str) or not is_arg_type(ptype, categories):
+            also = "a category word or " if categories else ""
+            return (f"parameter {p['name']!r}: type must be {also}one of "
+                    f"{', '.join(sorted(ARG_TYPES))}"
                     " (or a union such as door|container)")
         if p["name"] in seen:
             return f"parameter {p['name']!r} appears twice"
@@ -215,11 +220,12 @@ def unknown_placeholders(skill: Skill) -> tuple[str, str] | None:
     if skill.tree is None:
         return None
     params = set(skill.param_names)
+    scopes = loop_scopes(skill.tree)
     for node_id, node in iter_nodes(skill.tree):
         for _, value in node.args:
             if isinstance(value, str):
                 for found in _PLACEHOLDER.findall(value):
-                    if found not in params:
+                    if found not in params and found not in scopes[node_id]:
                         return node_id, found
     return None
 
@@ -235,8 +241,8 @@ def substitute(value: Any, args: Mapping[str, Any]) -> Any:
         return value
     whole = _PLACEHOLDER.fullmatch(value)
     if whole:
-        return args[whole.group(1)]
-    return _PLACEHOLDER.sub(lambda m: str(args[m.group(1)]), value)
+        return args.get(whole.group(1), value)  # not a parameter: a loop's {item}
+    return _PLACEHOLDER.sub(lambda m: str(args.get(m.group(1), m.group(0))), value)
 
 
 # --- lines ---------------------------------------------------------------------------
@@ -274,13 +280,15 @@ def node_at(root: yaml.Node | None, where: list[str | int],
 
 def _step(node: yaml.Node, step: str | int, want_key: bool) -> yaml.Node | None:
     if isinstance(node, yaml.MappingNode):
-        for key, value in node.value:
+        pairs: list[tuple[yaml.Node, yaml.Node]] = node.value
+        for key, value in pairs:
             if isinstance(step, str) and getattr(key, "value", None) == step:
                 return key if want_key else value
             if step == "child" and getattr(key, "value", None) == "children":
                 return value  # sugar mismatch: close enough
     if isinstance(node, yaml.SequenceNode) and isinstance(step, int) and step < len(node.value):
-        return node.value[step]
+        item: yaml.Node = node.value[step]
+        return item
     if isinstance(node, yaml.MappingNode) and step == "tree":
         return node  # a tree with no `tree:` wrapper
     return None

@@ -8,7 +8,7 @@ a new label. Labels are `rich.text.Text` (a name like `pick[cup]` must stay lite
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import Any
+from typing import Any, cast
 
 from rich.cells import cell_len
 from rich.segment import Segment
@@ -20,11 +20,12 @@ from textual.strip import Strip
 from textual.widgets import Static, Tree
 from textual.widgets.tree import TreeNode
 
+from diagbt_tui.bt.render import SYMBOLS
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
-from diagbt_tui.bt.spec import Node, NodeType, iter_nodes
+from diagbt_tui.bt.spec import Node, NodeType, StopOn, iter_nodes
 from diagbt_tui.tui.messages import NodeChosen
 
-KIND_MARK = {
+KIND_MARK: dict[NodeType, str] = {
     NodeType.SEQUENCE: "→",
     NodeType.FALLBACK: "?",
     NodeType.PARALLEL: "⇉",
@@ -36,6 +37,9 @@ KIND_MARK = {
     NodeType.ACTION: "●",
     NodeType.CONDITION: "◇",
     NodeType.SUBTREE: "◈",
+    **{t: mark for t, mark in SYMBOLS.items() if t not in (
+        NodeType.SEQUENCE, NodeType.FALLBACK, NodeType.PARALLEL, NodeType.INVERTER,
+        NodeType.REPEAT, NodeType.RETRY, NodeType.TIMEOUT, NodeType.FORCE_SUCCESS)},
 }
 STATUS_MARK = {
     Status.INVALID: ("·", "grey50"),
@@ -46,7 +50,7 @@ STATUS_MARK = {
 EDIT_MARK = " ✎"
 ELLIPSIS = "…"
 
-NodeKey = tuple[Status, str, bool]
+NodeKey = tuple[Status, str, bool, str]  # status, feedback, edited, a loop's current item
 EMPTY = "no task yet"
 
 
@@ -75,8 +79,8 @@ class PlanTree(Tree[str]):
         return super().render_lines(crop)
 
     def render_line(self, y: int) -> Strip:
-        """A row that goes on past the pane's right edge ends in `…`: cut at
-        "open(bedroom_do" it read as a whole name. Scrolling sideways shows the rest."""
+        """A row that goes on past the pane's right edge ends in `…` ("open(bedroom_do…"),
+        so a cut name never reads as a whole one. Scrolling sideways shows the rest."""
         strip = super().render_line(y)
         scroll_x, scroll_y, shown = self._view  # shown: the strip runs under the scrollbar
         node = self.get_node_at_line(y + scroll_y)
@@ -94,7 +98,7 @@ class PlanTree(Tree[str]):
         icon = ""
         if node.allow_expand:
             icon = self.ICON_NODE_EXPANDED if node.is_expanded else self.ICON_NODE
-        return cell_len(icon) + node.label.cell_len
+        return cell_len(icon) + cast(Text, node.label).cell_len  # Tree keeps labels as Text
 
     def fit_width(self, width: int) -> None:
         """Scroll sideways as far as `width`, the widest row now. Tree measures rows
@@ -134,11 +138,16 @@ def node_title(node: Node) -> str:
     """`go_to(kitchen)`: a leaf's name and argument values; a composite's kind."""
     if node.is_leaf:
         return f"{node.name}({', '.join(str(v) for _, v in node.args)})"
+    if node.type is NodeType.FOR_EACH:
+        until = ", until one succeeds" if node.stop_on is StopOn.SUCCESS else ""
+        return f"for each {node.var} in {node.over}{until}"
     return node.describe()
 
 
-def node_label(node: Node, status: Status, feedback: str, edited: bool) -> Text:
-    """One tree row: status mark, kind mark, title, feedback when it says something."""
+def node_label(node: Node, status: Status, feedback: str, edited: bool,
+               item: str = "") -> Text:
+    """One tree row: status mark, kind mark, title, a loop's current item, feedback when
+    it says something, and why the robot added the step (a repair)."""
     mark, style = STATUS_MARK.get(status, STATUS_MARK[Status.INVALID])
     label = Text()
     label.append(f"{mark} ", style=style)
@@ -147,11 +156,19 @@ def node_label(node: Node, status: Status, feedback: str, edited: bool) -> Text:
     if node.type is NodeType.CONDITION:
         title_style += " italic"
     label.append(node_title(node), style=title_style.strip())
+    if item:
+        label.append(f" (now: {item})", style="bold")
+    if node.repair:
+        label.append(f"  + {node.repair}", style="dim italic")
     if edited:
         label.append(EDIT_MARK, style="bold magenta")
     if feedback and node.is_leaf and status in (Status.RUNNING, Status.FAILURE):
         label.append(f"  {feedback}", style="italic grey70")
     return label
+
+
+#: The box under the plan before a node is chosen (and after the plan it explained went).
+WHY_HINT = "Select a node to see why it is there."
 
 
 class TreePane(Vertical):
@@ -176,7 +193,8 @@ class TreePane(Vertical):
         self.bt_tree.show_root = True
         self.bt_tree.guide_depth = 3
         self._now_line = Static(Text(""), id="now")
-        self._why = Static(Text("Select a node to see why it is there.", style="dim"), id="why")
+        self._why = Static(Text(WHY_HINT, style="dim"), id="why")
+        self._why_about: tuple[str, Node] | None = None  # the node the box explains
 
     def compose(self) -> ComposeResult:
         yield self.bt_tree
@@ -193,6 +211,7 @@ class TreePane(Vertical):
                 self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
                 self.bt_tree.reset(Text(EMPTY, style="dim"))
                 self.bt_tree.root.allow_expand = False
+                self._clear_why()
             self.relabelled = 0
             self._show_now(None)
             return
@@ -206,7 +225,8 @@ class TreePane(Vertical):
             state = states.get(node_id)
             status = state.status if state is not None else Status.INVALID
             feedback = state.feedback if state is not None else ""
-            key = (status, feedback, node_id in edited_ids)
+            item = state.item if state is not None else ""
+            key = (status, feedback, node_id in edited_ids, item)
             if self._node_keys.get(node_id) == key:
                 continue
             self._node_keys[node_id] = key
@@ -251,6 +271,9 @@ class TreePane(Vertical):
             self._now_line.update(Text(now, style="italic"))
 
     def _rebuild(self, spec: Node) -> None:
+        if self._why_about is not None and \
+                dict(iter_nodes(spec)).get(self._why_about[0]) != self._why_about[1]:
+            self._clear_why()  # the node it explained is gone (a new plan)
         self._root_spec = spec
         self._followed = None
         self._node_keys, self._tree_nodes, self._node_specs = {}, {}, {}
@@ -324,6 +347,11 @@ class TreePane(Vertical):
             why.append(": ")
         why.append(text)
         self._why.update(why)
+        self._why_about = (node_id, spec) if node_id is not None and spec is not None else None
+
+    def _clear_why(self) -> None:
+        self._why_about = None
+        self._why.update(Text(WHY_HINT, style="dim"))
 
     def on_tree_node_highlighted(self, event: Tree.NodeHighlighted[str]) -> None:
         event.stop()

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 import yaml
 
 from diagbt_tui.bt.snapshot import Status
@@ -13,6 +14,9 @@ from diagbt_tui.tui.chat import ChatPane, OptionLine
 from diagbt_tui.tui.tree_pane import TreePane
 from diagbt_tui.tui.world_map import WorldMap
 from tests.tui.conftest import SIZE, run_until_idle, say, settle
+
+# each test drives the whole app through Pilot: run by `make test`, not `make check`
+pytestmark = pytest.mark.slow
 
 
 def _chat_text(app: DiagbtApp) -> str:
@@ -103,7 +107,7 @@ async def test_slash_commands_and_keys_change_the_clock(app: DiagbtApp) -> None:
         assert app.clock.paused
         await say(pilot, "/speed zero")
         assert "positive number" in _chat_text(app)
-        await say(pilot, "/speed nan")  # it said "speed nanx" and the clock stalled
+        await say(pilot, "/speed nan")  # refused: the speed stays a number
         assert app.clock.speed == 2 and "speed nanx" not in _chat_text(app)
         await say(pilot, "/speed 100")
         assert app.clock.speed == 16 and "speed 16x (the fastest)" in _chat_text(app)
@@ -140,7 +144,9 @@ async def test_with_the_real_clock_the_world_moves_on_its_own(tmp_path: Path) ->
         await say(pilot, "/speed 4")
         await say(pilot, "go to the kitchen")
         start, t0 = app.world.robot_position, app.sim_time
-        while app.sim_time < t0 + 1.0:
+        # the plan starts once the instruction is understood, which a loaded machine
+        # may take a while to do: wait for the first move, up to 30 simulated seconds
+        while app.world.robot_position == start and app.sim_time < t0 + 30.0:
             await pilot.pause(0.05)
         await pilot.press("ctrl+p")
         assert app.clock.paused
@@ -315,7 +321,7 @@ async def test_saving_where_one_cannot_says_why_in_words(app: DiagbtApp) -> None
         await say(pilot, "/export /proc/x/skills.xml")
         text = _chat_text(app)
     assert "could not save the transcript to /proc/x: No such file" in text
-    assert "could not export to /proc/x/skills.xml: no learned skills yet" in text
+    assert "could not export to /proc/x/skills.xml: there is no folder /proc/x" in text
     assert "Errno" not in text and ".tmp" not in text and app.unsaved
 
 
@@ -493,11 +499,25 @@ async def test_a_narrow_terminal_hides_the_map_then_the_plan_never_the_chat(
 
 def test_the_session_loads_in_a_daemon_thread_so_quitting_need_not_wait(
         tmp_path: Path) -> None:
-    """A thread pool's threads are joined at exit: quitting while the model loaded used to
-    wait the whole load (11 s measured). A daemon thread is not waited for."""
+    """Quitting while the model loads does not wait for the load: the session is built in
+    a daemon thread, which exit does not join (a thread pool's threads would be)."""
     from diagbt_tui.tui import session_port as port
 
     world = port.load_world("apartment", 0)
     loading = port.build_session_in_background(world, tmp_path / "skills", 0)
     assert loading.thread.daemon
     assert loading.future.result(timeout=120).world is world
+
+
+async def test_slash_world_starts_again_in_another_world(app: DiagbtApp) -> None:
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "/world office")
+        await settle(pilot)
+        assert app.world_name == "office" and app.session is not None
+        assert app.session.facts()["robot_near"] == "power_station"
+        assert app.query_one("#world").border_title == "office"
+        await say(pilot, "/world nowhere")  # no such world: said, and the office stays
+        assert "could not start again" in _chat_text(app)
+        assert app.world_name == "office"
+        await say(pilot, "/world")
+        assert "world office" in _chat_text(app) and "apartment" in _chat_text(app)

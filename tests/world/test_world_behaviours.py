@@ -292,7 +292,8 @@ def test_diagbt_run_reports_the_failed_node_and_exits_1(
     out = capsys.readouterr().out
     assert "status: FAILURE" in out and "I don't know where the phone is" in out
     assert main(["run", str(tree), "--world", str(tmp_path / "none.yaml")]) == 2
-    assert "none.yaml: no such world file (the worlds: apartment)" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "none.yaml: no such world file (the worlds: apartment, office)" in err
     assert main(["run", str(tree), "--world", str(tmp_path)]) == 2  # a folder
     assert "is a directory, not a file" in capsys.readouterr().err
 
@@ -389,14 +390,14 @@ def test_leave_room_goes_to_the_next_room_by_an_open_way(world: World) -> None:
 
 
 def test_leave_room_of_a_thing_that_is_no_room_fails(world: World) -> None:
-    """A hand-written or imported tree's leave_room(room=cup) said it was done."""
+    """A hand-written or imported tree's leave_room(room=cup) fails: a cup is no room."""
     result = run_tree(world, action("leave_room", room="cup"), 5)
     assert result.failed is not None and result.failed.feedback == "the cup is not a room"
 
 
 def test_leave_room_stops_just_through_the_doorway(world: World) -> None:
-    """Leaving the bathroom drove on across the hallway to its centre, 7 m past the door
-    (10.1 s where 2.5 s do): out of a room is through its door."""
+    """Out of a room is just through its door: leaving the bathroom stops in the doorway's
+    hallway side (about 2.5 s), not at the hallway's centre 7 m on."""
     world.force_door("bathroom_door", True)
     world.teleport(world.layout.room("bathroom").centre)
     door = next(d for d in world.layout.doors if d.id == "bathroom_door")

@@ -13,11 +13,12 @@ from typing import TYPE_CHECKING, Any
 from diagbt_tui.bt.engine import RunningTree
 from diagbt_tui.bt.snapshot import Snapshot, Status
 from diagbt_tui.bt.spec import Node
-from diagbt_tui.dialogue.answers import Answers
-from diagbt_tui.dialogue.pending import Pending
+from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
+from diagbt_tui.dialogue.questions import LessonUnderWay, Question
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.worldview import WorldView
+from diagbt_tui.dialogue.world_access import DialogueWorld
+from diagbt_tui.dialogue.world_answers import Answers
 from diagbt_tui.language.entities import Entity
 
 #: Word lists of skills/dialogue.yaml answered with the phrase of the same name
@@ -27,20 +28,21 @@ SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farew
 ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")
 
 
-class RobotQuestions:
+class QuestionsToRobot:
     """Answers to questions about the robot; `Session` provides the state and the helpers
     declared here (declared for the type checker only, so no stand-in shadows the real one)."""
 
     answers: Answers
     entities: list[Entity]
-    pending: Pending | None
+    pending: Question | None
     phrases: Phrases
     running: RunningTree | None
     speaker: PlanSpeaker
     tree: Node | None
-    world: WorldView
+    world: DialogueWorld
     _snapshot: Snapshot | None
-    _last_object: str | None
+
+    conversation: Conversation
 
     if TYPE_CHECKING:
         @property
@@ -51,7 +53,8 @@ class RobotQuestions:
         def sim_time(self) -> float:
             raise NotImplementedError
 
-        def _understand(self, text: str, resolved: Mapping[str, str] | None = None) -> Any:
+        def _understand(self, text: str, resolved: Mapping[str, str] | None = None,
+                        context: Any = None) -> Any:
             raise NotImplementedError
 
         def _failure_reason(self, snap: Snapshot, failed: Any) -> str:
@@ -63,7 +66,7 @@ class RobotQuestions:
     def _a_step_told(self, said: str) -> bool:
         """Words a lesson takes as a step, not a question to answer aside ("tell me what
         you see" is report_seen while teaching "patrol the kitchen")."""
-        return (self.pending is not None and self.pending.kind == "teach"
+        return (isinstance(self.pending, LessonUnderWay)
                 and self.phrases.is_word("see_step", said))
 
     def _answer_question(self, said: str, facts: Mapping[str, Any],
@@ -85,7 +88,8 @@ class RobotQuestions:
         if self.phrases.is_word("what_done_question", said):
             return self._how_it_ended("what_done", "failed")
         for answer in (self.answers.about_me(said, facts, self._in_sight(facts)),
-                       self.answers.where(said, self.entities, facts, self._last_object),
+                       self.answers.where(said, self.entities, facts,
+                                          self.conversation.last_object),
                        self.answers.holding(said, facts),
                        self.answers.on_place(said, self.entities, facts),
                        self.answers.devices_on(said, facts),
