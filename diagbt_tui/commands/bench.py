@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import importlib
 
-HELP = "run a benchmark: speed, mdi-bt, world, tui, start, household"
+HELP = "run a benchmark: speed, mdi-bt, world, tui, start, household, synonyms"
 
 #: benchmark name -> module under diagbt_tui.bench
 BENCHMARKS = {
@@ -16,6 +16,7 @@ BENCHMARKS = {
     "tui": "tui_perf",
     "start": "start",
     "household": "household",
+    "synonyms": "synonyms",
 }
 
 

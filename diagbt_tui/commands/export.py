@@ -51,8 +51,9 @@ def output_format(fmt: str | None, out: str | None) -> str:
 def _check_things(path: str, tree: Any, store: Any, world: str) -> None:
     """FileFormatError, with the node's line, for the first argument naming a thing
     `world` has not: a tree made for the apartment exported for the office."""
-    from diagbt_tui.bt.files import id_line, read_text
+    from diagbt_tui.bt.files import id_line
     from diagbt_tui.bt.spec import iter_nodes
+    from diagbt_tui.loading import read_text
     from diagbt_tui.world.layout import entities, load_layout
 
     layout = load_layout(world)

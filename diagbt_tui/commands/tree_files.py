@@ -61,7 +61,8 @@ def leaf_kinds(store: Any) -> dict[str, str]:
 
 def read_tree_file(path: str, store: SkillStore) -> TreeFile:
     """The tree in `path` and, for BT.CPP XML, the other trees as skills."""
-    from diagbt_tui.bt.files import load_tree, read_text
+    from diagbt_tui.bt.files import load_tree
+    from diagbt_tui.loading import read_text
 
     tree = load_tree(path, known=leaf_kinds(store))  # every error, with its line
     if not path.lower().endswith(".xml"):
@@ -121,7 +122,8 @@ def check_calls(tree_file: TreeFile, store: SkillStore, placeholders: bool = Fal
     not fit the skill it calls (`go_to(destination=kitchen)`): before running it, and
     before exporting it. `placeholders`: a "{param}" nobody fills is fine (an export
     of a skill's own tree: in BT.CPP the caller's blackboard fills it)."""
-    from diagbt_tui.bt.files import id_line, name_lines, read_text, unknown_nodes_error
+    from diagbt_tui.bt.files import id_line, name_lines, unknown_nodes_error
+    from diagbt_tui.loading import read_text
     from diagbt_tui.memory.calls import call_problems
 
     path, spec = tree_file.path, tree_file.tree

@@ -18,7 +18,6 @@ asked for, "the open door", so the dialogue can pick by what the world shows).
 
 from __future__ import annotations
 
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
@@ -38,6 +37,7 @@ from diagbt_tui.language.references import (
     References,
     tokens,
 )
+from diagbt_tui.memory.patterns import SkillPattern, pattern_problem
 from diagbt_tui.memory.skill import Param, Skill, is_category_type
 
 __all__ = ["ENTITY_TYPES", "EntityIndex", "Grounder", "Grounding", "Mention", "Problem",
@@ -111,11 +111,23 @@ class _Match:
     by: str
 
 
+#: A phrase a skill is said with: the skill, the phrase, its words.
+_Phrase = tuple[Skill, str, list[str]]
+
+#: The texts of one skill the similarity matrix embeds (its description, then synonyms,
+#: then examples): a skill with 100,000 synonyms costs what one with 64 does to embed.
+EMBEDDED_PER_SKILL = 64
+
+
 class Grounder:
     """Maps clauses to skills over one skill list and one entity list."""
 
     def __init__(self, skills: Sequence[Skill], entities: Sequence[Entity], grammar: Grammar,
-                 encoder: Encoder | None = None, naive: bool = False) -> None:
+                 encoder: Encoder | None = None, naive: bool = False,
+                 embedded_per_skill: int | None = EMBEDDED_PER_SKILL) -> None:
+        """`embedded_per_skill`: how many of a skill's texts the similarity matrix holds
+        (None: all, the old cost that grew with every synonym); the lexical match uses
+        every synonym, through the index by first word, whatever this is."""
         self.skills = list(skills)
         self.grammar = grammar
         self.encoder = encoder
@@ -135,21 +147,38 @@ class Grounder:
         self.not_on = grammar.word_set("not_on")
         self._phrases = [(s, p, tokens(p)) for s in self.skills for p in _phrases(s)]
         # phrases by their first word, so a clause only tries the phrases it could hold
-        self._by_first: dict[str, list[tuple[Skill, str, list[str]]]] = {}
+        # phrases by their first word, then by the words after it: a clause looks up the
+        # words that follow each of its words, so its cost does not grow with the number
+        # of synonyms (50,000 starting with "tidy" are one look-up, not 50,000 tries)
+        self._by_first: dict[str, dict[tuple[str, ...], list[_Phrase]]] = {}
+        # phrases ending in a particle, by first word and the words between: "turn X on"
+        self._split: dict[str, dict[tuple[str, ...], list[_Phrase]]] = {}
         for entry in self._phrases:
-            if entry[2]:
-                self._by_first.setdefault(entry[2][0], []).append(entry)
+            ptoks = entry[2]
+            if ptoks:
+                self._by_first.setdefault(ptoks[0], {}).setdefault(
+                    tuple(ptoks[1:]), []).append(entry)
+            if len(ptoks) >= 2 and ptoks[-1] in self.particles:
+                self._split.setdefault(ptoks[0], {}).setdefault(
+                    tuple(ptoks[1:-1]), []).append(entry)
+        self._rest_lengths = sorted({len(e[2]) - 1 for e in self._phrases if e[2]})
+        self._split_lengths = sorted({len(e[2]) - 2 for e in self._phrases if len(e[2]) >= 2})
         self._order = {id(e): i for i, e in enumerate(self._phrases)}
+        # words a phrase starts with, and verbs: never read as a name (built once, not
+        # per instruction: with 100,000 synonyms that union alone took 35 ms)
+        self._first_words = frozenset(self._by_first) | grammar.word_set("verbs")
+        self._synonyms = {id(s): _lower(s.synonyms) for s in self.skills}
         self._by_name: dict[str, list[Skill]] = {}
         for s in self.skills:
             if "_" in s.name:  # a snake_case id written as such is the strongest evidence
                 self._by_name.setdefault(s.name.lower(), []).append(s)
-        self._patterns = [(s, re.compile(p, re.I)) for s in self.skills for p in s.patterns
-                          if _compiles(p)]
+        # bounded searches; a file's broken or backtracking pattern was reported on reading
+        self._patterns = [(s, SkillPattern.compile(p)) for s in self.skills for p in s.patterns
+                          if not pattern_problem(p)]
         self._texts: list[str] = []
         self._owners: list[int] = []
         for i, s in enumerate(self.skills):
-            for t in s.texts() or [s.name.replace("_", " ")]:
+            for t in (s.texts() or [s.name.replace("_", " ")])[:embedded_per_skill]:
                 self._texts.append(t)
                 self._owners.append(i)
         # the words each skill is said with: a known verb none of them uses is no call of it
@@ -164,8 +193,7 @@ class Grounder:
     def distribute(self, text: str) -> str:
         """`EntityIndex.distribute`, a word a skill's phrase starts with never read as a name
         ("go to the kitchen and dock": dock is charge)."""
-        return self.index.distribute(text, frozenset(self._by_first) | self.grammar.word_set(
-            "verbs"))
+        return self.index.distribute(text, self._first_words)
 
     # --- the entry point ---------------------------------------------------------------
     def ground_clause(self, clause: Clause, refs: References | None = None,
@@ -444,23 +472,35 @@ class Grounder:
             fit = _kind_fit(skill, clause.role)
             rank = ((float(len(ptoks)), start, fit, _learned(skill)) if clause.role == "check"
                     else (start, float(len(ptoks)), fit, _learned(skill)))
-            what = "synonym" if phrase in _lower(skill.synonyms) else "name"
+            what = "synonym" if phrase in self._synonyms.get(id(skill), ()) else "name"
             out.append(_Match(skill, phrase, used, rank, f"{what} '{phrase}' of {skill.name}"))
         if clause.role == "check":
             conditions = [m for m in out if m.skill.kind == "condition"]
             out = conditions or out
         return out
 
-    def _candidates(self, toks: Sequence[str]) -> list[tuple[Skill, str, list[str]]]:
-        """The phrases whose first word (or its base form) occurs in the clause."""
+    def _candidates(self, toks: Sequence[str]) -> list[_Phrase]:
+        """The phrases that occur in the clause from one of its words (the first word in
+        its base form, the rest as said), and the particle phrases split around their
+        object at its start; `_find` decides which of them hold where they must."""
         seen: set[int] = set()
-        out = []
-        for tok in dict.fromkeys(toks):
+        out: list[_Phrase] = []
+
+        def add(entries: Sequence[_Phrase]) -> None:
+            for entry in entries:
+                if id(entry) not in seen:
+                    seen.add(id(entry))
+                    out.append(entry)
+
+        for i, tok in enumerate(toks):
             for base in _bases(tok):
-                for entry in self._by_first.get(base, ()):
-                    if id(entry) not in seen:
-                        seen.add(id(entry))
-                        out.append(entry)
+                rests = self._by_first.get(base)
+                for n in self._rest_lengths if rests else ():
+                    if i + 1 + n <= len(toks):
+                        add(rests.get(tuple(toks[i + 1:i + 1 + n]), ()))  # type: ignore[union-attr]
+                splits = self._split.get(base) if i == 0 else None
+                for n in self._split_lengths if splits else ():
+                    add(splits.get(tuple(toks[1:1 + n]), ()))  # type: ignore[union-attr]
         out.sort(key=lambda e: self._order[id(e)])
         return out
 
@@ -875,14 +915,6 @@ def _embed_text(toks: Sequence[str], limit: int = 32) -> str:
 
 def _lower(words: Sequence[str]) -> set[str]:
     return {w.lower() for w in words}
-
-
-def _compiles(pattern: str) -> bool:
-    try:
-        re.compile(pattern)
-    except re.error:
-        return False
-    return True
 
 
 def _bases(token: str) -> set[str]:

@@ -17,11 +17,10 @@ from typing import Any
 import yaml
 
 from diagbt_tui import paths
-from diagbt_tui.bt.files import read_text
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.loading import FastLoader, load_yaml, unknown_key
 from diagbt_tui.paths import world_file
-from diagbt_tui.yamlfile import refuse_duplicate_keys, yaml_error
 
 SIDES = ("north", "south", "east", "west")
 #: How far in front of a piece of furniture the robot stops (centre to edge, metres).
@@ -249,7 +248,7 @@ class _Lined(dict):  # type: ignore[type-arg]
     line: int | None = None
 
 
-class _Loader(yaml.SafeLoader):
+class _Loader(FastLoader):  # type: ignore[misc, valid-type]
     pass
 
 
@@ -346,24 +345,24 @@ class _Reader:
         return value
 
 
+#: The top-level fields of a world file.
+WORLD_FIELDS = ("name", "size", "robot", "rooms", "walls", "doors", "openings", "furniture",
+                "objects", "obstacles", "user")
+
+
 def load_layout(name_or_path: str | Path = "apartment") -> Layout:
     """Read and check a world file by name ("apartment") or path."""
     path = world_file(str(name_or_path))
     if not path.exists():
         known = ", ".join(sorted(p.stem for p in paths.worlds_dir().glob("*.yaml"))) or "none"
         raise FileFormatError(path, f"no such world file (the worlds: {known})")
-    text = read_text(path, regular=True)  # binary, not UTF-8, a directory: one clear error
-    loader = _Loader(text)  # composed once: the data, and the nodes the key check reads
-    try:
-        root = loader.get_single_node()
-        doc = loader.construct_document(root) if root is not None else None
-    except yaml.YAMLError as err:
-        raise yaml_error(path, err) from None
-    finally:
-        loader.dispose()
-    refuse_duplicate_keys(root, path)
+    document = load_yaml(path, _Loader)  # a pipe, binary, too big, an alias: one clear line
+    doc = document.data
     if not isinstance(doc, Mapping):
         raise FileFormatError(path, "a world file must be a mapping (rooms, walls, doors, ...)")
+    unknown = unknown_key(path, document.root, WORLD_FIELDS, "a world file")
+    if unknown is not None:  # a typo ("furnitures") left the world silently without it
+        raise unknown
     return _parse(_Reader(path), doc)
 
 
@@ -502,6 +501,8 @@ def _walls(r: _Reader, doc: Mapping[str, Any]) -> tuple[Segment, ...]:
         if not (isinstance(seg, list) and len(seg) == 4 and all(_finite(v) for v in seg)):
             raise r.fail(seg if isinstance(seg, list) else raw, f"walls[{i}] must be "
                          "[x0, y0, x1, y1]")
+        if seg[0] == seg[2] and seg[1] == seg[3]:
+            raise r.fail(seg, f"walls[{i}] has zero length (both ends at {seg[:2]})")
         out.append((float(seg[0]), float(seg[1]), float(seg[2]), float(seg[3])))
     return tuple(out)
 
