@@ -363,6 +363,8 @@ class Disambiguator:
             if means.puts[1].param:  # into a container (a role, the user, is no container)
                 before += self._open_to_put_in(target, state)
             state.holding = None
+        elif self._beyond_nearness(node.name):
+            before += self._by_meaning(node, node_id, state)
         elif means.near is not None:
             target = means.near.resolve(args, self.roles)
             if target and not self._already(means, args, state):
@@ -459,6 +461,17 @@ class Disambiguator:
                 state.at = UNKNOWN_PLACE
 
     # --- steps known by their declaration (skills/primitives.yaml `means:`) -------------
+    def _beyond_nearness(self, name: str) -> bool:
+        """Whether a primitive needs more than being near a thing: a thing held where it
+        needs a place (wash the plate at the tap), or a liquid (`has_liquid`,
+        `water_in_hand`); its repairs are `_by_meaning`'s."""
+        skill = next((s for s in self._skills() if s.name == name), None)
+        if skill is None or skill.kind == "skill" or skill.means.puts is not None:
+            return False
+        liquid = any(p.startswith("has_liquid(") or p == "water_in_hand"
+                     for p in skill.preconditions)
+        return liquid or (bool(skill.means.holding) and skill.means.near is not None)
+
     def _by_meaning(self, node: Node, node_id: str, state: _State) -> list[Node]:
         """The repairs a primitive's declaration asks for: what it needs held is fetched,
         the place it needs (a parameter, or the world's thing of a role: the tap) is
