@@ -15,6 +15,9 @@ import pytest
 
 from tests.hostile.conftest import diagbt, one_line
 
+# each case starts a second process: run by `make test`, not `make check`
+pytestmark = pytest.mark.slow
+
 TREE = "{type: action, name: say, args: {text: hi}}\n"
 
 

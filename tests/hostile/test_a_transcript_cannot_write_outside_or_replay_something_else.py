@@ -18,6 +18,9 @@ from diagbt_tui.errors import FileFormatError
 from diagbt_tui.memory.store import SkillStore
 from tests.hostile.conftest import diagbt, one_line
 
+# each case starts a second process: run by `make test`, not `make check`
+pytestmark = pytest.mark.slow
+
 SKILL = "name: {n}\nkind: skill\ntree: {{type: action, name: say, args: {{text: hi}}}}\n"
 
 

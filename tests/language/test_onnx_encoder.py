@@ -65,6 +65,7 @@ def test_onnx_file_is_built_once_and_reused(onnx_backend: OnnxMiniLM, cache_dir:
                        second.embed(["open the fridge"]))
 
 
+@pytest.mark.slow
 def test_a_changed_model_gets_a_new_onnx_file(tmp_path: Path) -> None:
     model = tmp_path / "model"
     model.mkdir()

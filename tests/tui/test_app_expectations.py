@@ -12,6 +12,9 @@ from diagbt_tui.tui.chat import WELCOME, ChatPane
 from diagbt_tui.tui.tree_pane import WHY_HINT, TreePane
 from tests.tui.conftest import SIZE, run_until_idle, say, settle
 
+# drives the whole app through Pilot: run by `make test`, not `make check`
+pytestmark = pytest.mark.slow
+
 
 def _turns(app: DiagbtApp) -> list[str]:
     return [str(w.render()) for w in app.query(".turn").results()]
