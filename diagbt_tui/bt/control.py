@@ -39,7 +39,25 @@ def _halt_running(children: Seq[Behaviour], keep: Behaviour | None = None) -> No
             child.stop(Status.INVALID)
 
 
-class Reactive(py_trees.composites.Composite):
+class _Halting(py_trees.composites.Composite):
+    """A BT.CPP control node: stopping it halts its running children."""
+
+    def stop(self, new_status: Status = Status.INVALID) -> None:
+        _halt_running(self.children)
+        super().stop(new_status)
+
+    def _run_branch(self, chosen: Behaviour) -> Iterator[Behaviour]:
+        """Tick `chosen` as this node's branch: RUNNING while it runs, then its end."""
+        yield from chosen.tick()
+        self.current_child = chosen
+        if chosen.status == Status.RUNNING:
+            self.status = Status.RUNNING
+        else:
+            self.stop(chosen.status)
+        yield self
+
+
+class Reactive(_Halting):
     """ReactiveSequence (`ends_on` FAILURE) or ReactiveFallback (`ends_on` SUCCESS)."""
 
     def __init__(self, name: str, ends_on: Status, children: Seq[Behaviour]) -> None:
@@ -64,12 +82,8 @@ class Reactive(py_trees.composites.Composite):
         self.stop(Status.SUCCESS if self.ends_on == Status.FAILURE else Status.FAILURE)
         yield self
 
-    def stop(self, new_status: Status = Status.INVALID) -> None:
-        _halt_running(self.children)
-        super().stop(new_status)
 
-
-class IfThenElse(py_trees.composites.Composite):
+class IfThenElse(_Halting):
     """Condition (ticked until it finishes), then child 1 or child 2 (none: FAILURE)."""
 
     def __init__(self, name: str, children: Seq[Behaviour]) -> None:
@@ -102,20 +116,10 @@ class IfThenElse(py_trees.composites.Composite):
                 yield self
                 return
         chosen = self.children[self.branch]
-        yield from chosen.tick()
-        self.current_child = chosen
-        if chosen.status == Status.RUNNING:
-            self.status = Status.RUNNING
-        else:
-            self.stop(chosen.status)
-        yield self
-
-    def stop(self, new_status: Status = Status.INVALID) -> None:
-        _halt_running(self.children)
-        super().stop(new_status)
+        yield from self._run_branch(chosen)
 
 
-class WhileDoElse(py_trees.composites.Composite):
+class WhileDoElse(_Halting):
     """Condition every tick; child 1 while it holds, child 2 (none: FAILURE) while not."""
 
     def tick(self) -> Iterator[Behaviour]:
@@ -134,20 +138,10 @@ class WhileDoElse(py_trees.composites.Composite):
             yield self
             return
         chosen = self.children[index]
-        yield from chosen.tick()
-        self.current_child = chosen
-        if chosen.status == Status.RUNNING:
-            self.status = Status.RUNNING
-        else:
-            self.stop(chosen.status)
-        yield self
-
-    def stop(self, new_status: Status = Status.INVALID) -> None:
-        _halt_running(self.children)
-        super().stop(new_status)
+        yield from self._run_branch(chosen)
 
 
-class Switch(py_trees.composites.Composite):
+class Switch(_Halting):
     """The child of the first case equal to `variable`; the last child when none is."""
 
     def __init__(self, name: str, variable: str, cases: Seq[str],
@@ -164,17 +158,7 @@ class Switch(py_trees.composites.Composite):
     def tick(self) -> Iterator[Behaviour]:
         chosen = self.chosen()
         _halt_running(self.children, keep=chosen)
-        yield from chosen.tick()
-        self.current_child = chosen
-        if chosen.status == Status.RUNNING:
-            self.status = Status.RUNNING
-        else:
-            self.stop(chosen.status)
-        yield self
-
-    def stop(self, new_status: Status = Status.INVALID) -> None:
-        _halt_running(self.children)
-        super().stop(new_status)
+        yield from self._run_branch(chosen)
 
 
 class Delay(py_trees.decorators.Decorator):
