@@ -18,6 +18,7 @@ from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, id_order, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.answered import ALL_ANSWERED
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.disambiguator import ConflictKind
 from diagbt_tui.dialogue.explain import Why
@@ -49,16 +50,6 @@ class Undo:
     habit_was_on: bool = False
     halted: RunningTree | None = None
     done: tuple[str, ...] = ()
-
-
-class _Everything(set):  # type: ignore[type-arg]
-    """An `answered` set that holds every question: checks only repair, never ask."""
-
-    def __contains__(self, item: object) -> bool:
-        return True
-
-
-ALL_ANSWERED = _Everything()
 
 
 class LiveEdits:
