@@ -9,6 +9,10 @@ Measured in this process, headless (no terminal), at 160x45:
 - one map frame: `MapPainter.update` + the rows it rebuilds, robot moving each frame
   (and, for comparison, a full repaint: static plan and every row, as after a resize);
 - relabel: a 40-node tree whose every status changes, `TreePane.show`.
+
+In a 160x45 pseudo-terminal, from the process's start: first frame, model ready, CPU
+while driving, the quit question's delay after ctrl+q, and the seconds from the `y`
+that answers it to the process's end.
 """
 
 from __future__ import annotations
@@ -77,7 +81,7 @@ def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
                 return
             seen.extend(chunk[-4096:] if len(seen) > 1 << 20 else chunk)
             for key, needle in (("frame", b"plan"), ("ready", b"model ready"),
-                                ("driving", b"driving")):
+                                ("driving", b"driving"), ("asked", b"Quit (y)")):
                 if key not in marks and needle in seen:
                     marks[key] = time.perf_counter() - started
 
@@ -90,10 +94,14 @@ def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
         cpu0, wall0 = _cpu_seconds(pid), time.perf_counter()
         time.sleep(seconds)
         cpu, wall = _cpu_seconds(pid) - cpu0, time.perf_counter() - wall0
-        os.write(fd, b"\x11")  # ctrl+q, then "y": quit without saving
-        time.sleep(0.5)
+        asked = time.perf_counter()
+        os.write(fd, b"\x11")  # ctrl+q, then "y" once asked: quit without saving
+        _wait_for(lambda: "asked" in marks, 10.0)
+        question = time.perf_counter() - asked
+        said_y = time.perf_counter()
         os.write(fd, b"y")
-        _wait_for(lambda: os.waitpid(pid, os.WNOHANG)[0] != 0, 10.0)
+        _wait_for(lambda: os.waitpid(pid, os.WNOHANG)[0] != 0, 30.0)
+        quit_s = time.perf_counter() - said_y
     finally:
         try:
             os.kill(pid, signal.SIGTERM)
@@ -106,6 +114,8 @@ def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
         "terminal_model_ready_s": round(marks.get("ready", float("nan")), 2),
         "terminal_cpu_percent_one_core": round(100 * cpu / wall, 1),
         "terminal_robot_was_driving": "driving" in marks,
+        "terminal_quit_question_s": round(question, 3),
+        "terminal_quit_after_y_s": round(quit_s, 3),
     }
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import NoReturn
 
 HELP = "the app: chat with the robot, watch its behavior tree and the apartment"
 
@@ -41,7 +42,28 @@ def run(args: argparse.Namespace) -> int:
 
     _log_to_file()
     app = DiagbtApp(world=args.world, skills_dir=args.skills, seed=args.seed)
-    return int(app.run() or 0)
+    leave_now(int(app.run() or 0))
+
+
+def leave_now(code: int) -> NoReturn:
+    """End the process with `code` once the app has closed the terminal: the exit
+    handlers run (the log file is flushed) and so are stdout and stderr, but the
+    interpreter does not take every module apart (the encoder's, numpy's, Textual's)
+    the way a normal exit does: the user said quit, and nothing is left to save.
+
+        leave_now(0)   # like `raise SystemExit(0)`, minus the teardown
+    """
+    import atexit
+    import os
+    import sys
+
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe: nothing more can be said there
+            pass
+    os._exit(code)
 
 
 def _size(text: str) -> tuple[int, int]:

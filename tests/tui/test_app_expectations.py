@@ -182,3 +182,22 @@ async def test_the_input_line_says_what_is_expected_during_a_lesson_and_a_questi
     assert which == "a number, or the name", which
     assert max(len(lesson), len(which)) <= 23  # fits the prompt at 120 columns
 
+
+
+async def test_a_y_typed_before_the_quit_question_shows_still_quits(app: DiagbtApp) -> None:
+    """ctrl+q and y queued together, as a quick typist on a busy machine sends them:
+    the y answers the question even though the app had not drawn it yet."""
+    from textual import events
+
+    async with app.run_test(size=SIZE) as pilot:
+        await say(pilot, "go to the kitchen")
+        assert app.unsaved  # so ctrl+q asks
+        app.post_message(events.Key("ctrl+q", None))
+        app.post_message(events.Key("y", "y"))
+        for _ in range(40):
+            if app.return_value is not None:
+                break
+            await pilot.pause(0.05)
+        typed = app.chat.prompt.value
+    assert app.return_value == 0, typed
+    assert typed == ""  # the y was not typed into the input line instead
