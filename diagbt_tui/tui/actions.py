@@ -71,8 +71,8 @@ class ActionsMixin(_AppBase):
         self.refresh_tree()
 
     def action_save(self, path: str = "") -> None:
-        if self.session is None:
-            self.note("nothing to save yet", "error")
+        if self.session is None:  # nothing to do, not a failure
+            self.note("nothing to save yet")
             return
         default = port.default_transcript_path()
         target = _full(Path(path) if path else self.transcript_path or default)
@@ -87,7 +87,10 @@ class ActionsMixin(_AppBase):
 
     def action_export(self, path: str = "") -> None:
         if self.session is None:
-            self.note(self._not_ready(), "error")
+            self._say_not_ready()
+            return
+        if not port.learned_count(self.session):  # nothing to do, not a failure
+            self.note("no learned skills yet to export: teach the robot one first")
             return
         default = port.default_export_path()
         target = _full(Path(path) if path else default)
@@ -147,7 +150,7 @@ class ActionsMixin(_AppBase):
         elif name == "world":
             self._slash_world(argument)
         elif name in ("skills", "show") and self.session is None:
-            self.note(self._not_ready(), "error")
+            self._say_not_ready()
         elif name in ("skills", "show"):
             self.note(port.describe_skills(self.session, argument or None, name == "show"))
         elif name in COMMANDS:
@@ -166,11 +169,14 @@ class ActionsMixin(_AppBase):
             return
         self.reset(world=argument)
 
-    def _not_ready(self) -> str:
-        """Why there are no skills to show yet: loading, or never going to load."""
+    def _say_not_ready(self) -> None:
+        """Why there are no skills to show yet: still loading (news), or never going to
+        load (a failure, marked so)."""
         if self.model_state == "failed":
-            return "the skills did not load: the robot could not start (why is above)"
-        return "the skills are still loading"
+            self.note("the skills did not load: the robot could not start (why is above)",
+                      "error")
+        else:
+            self.note("the skills are still loading")
 
     def _slash_speed(self, argument: str) -> None:
         if not argument:  # a question, not a mistake

@@ -230,6 +230,12 @@ def save_transcript(session: Any, path: Path) -> None:
     save(dataclasses.replace(document, turns=tuple(turns)), path)
 
 
+def learned_count(session: Any) -> int:
+    """How many skills the user has taught (0 while the session is loading)."""
+    store = getattr(session, "store", None)
+    return 0 if store is None else len(list(store.learned()))
+
+
 def export_skills(session: Any, path: Path) -> int:
     """Write every learned skill as one BT.CPP XML file; return how many."""
     from diagbt_tui.atomic import atomic_write_text

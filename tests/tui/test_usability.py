@@ -113,6 +113,36 @@ async def test_errors_and_questions_are_marked_in_words_not_only_in_colour(
     assert app_errors and app_errors[0].startswith("✘ "), app_errors
 
 
+async def test_only_failures_are_marked_failed_not_a_no_or_nothing_to_do(
+    app: DiagbtApp,
+) -> None:
+    """The mark follows the reply's kind: "no" to nothing asked, a condition that
+    leaves nothing to do, nothing to save or export are news, not failures (no ✘);
+    a task that could not finish is one."""
+    async with app.run_test(size=(120, 40)) as pilot:
+        await say(pilot, "no")  # nothing was asked
+        await say(pilot, "if the tv is on turn it off")  # it is off: nothing to do
+        await run_until_idle(pilot, limit=60.0)
+        await settle(pilot)
+        await say(pilot, "tidy up the kitchen")  # offered a lesson ...
+        await say(pilot, "no")  # ... and declined
+        await pilot.press("ctrl+e")  # no learned skills to export
+        await pilot.pause()
+        news = _robot_turns(app, "info") + _turns(app, "note")
+        before = _robot_turns(app, "error") + [t for t in _turns(app, "note") if "✘" in t]
+        await say(pilot, "go to the bedroom")  # the hallway box is in the way
+        await run_until_idle(pilot, limit=120.0)
+        await settle(pilot)
+        failed = _robot_turns(app, "error")
+    said = " | ".join(news)
+    for words in ("haven't asked anything", "Nothing to do: the tv is off",
+                  "won't learn that now", "no learned skills yet"):
+        assert words in said, (words, said)
+    assert not before, before
+    assert not any("✘" in t for t in news), news
+    assert len(failed) == 1 and failed[0].startswith("✘ ") and "couldn't finish" in failed[0]
+
+
 async def test_the_empty_plan_does_not_look_like_a_running_step(app: DiagbtApp) -> None:
     """`▶` means running in the plan, so the empty plan reads without it."""
     async with app.run_test(size=SMALL) as pilot:
