@@ -8,7 +8,8 @@
   from a warm-up run, as on any start after the first. A run whose vector file did not
   grow did not use the encoder and is reported as such.
 - `say --file` of 200 instructions that need no encoder: wall seconds, per instruction
-  ((200 lines - 1 line) / 199, and the whole run / 200).
+  ((200 lines - 1 line) / 199, and the whole run / 200), and the same in CPU seconds
+  of the child (user + system), which a busy machine inflates far less than wall.
 - a cold `import torch`, for scale.
 
 The app's "model ready" is `diagbt bench tui`.
@@ -82,20 +83,28 @@ def run(args: argparse.Namespace) -> int:
             results[f"say_encoder_{name}_s"] = _median(say[name])
             results[f"say_encoder_{name}_runs_s"] = [round(x, 2) for x in say[name]]
             results[f"say_encoder_{name}_grew_vectors"] = sum(used[name])
-        for name, tree in trees.items():
-            many = _median([_say_file(tree, caches[name], work, lines)
-                            for _ in range(args.repeat)])
-            few = _median([_say_file(tree, caches[name], work, one)
-                           for _ in range(args.repeat)])
-            results[f"say_file_{name}_200_lines_s"] = many
-            results[f"say_file_{name}_ms_per_line"] = round((many - few) / 199 * 1000, 2)
-            results[f"say_file_{name}_ms_per_line_whole"] = round(many / 200 * 1000, 2)
+        runs: dict[str, dict[str, list[tuple[float, float]]]] = {
+            name: {"many": [], "few": []} for name in trees}
+        for _ in range(args.repeat):  # alternating, as the say runs
+            for name, tree in trees.items():
+                runs[name]["many"].append(_say_file(tree, caches[name], work, lines))
+                runs[name]["few"].append(_say_file(tree, caches[name], work, one))
+        for name in trees:
+            for unit, at in (("", 0), ("cpu_", 1)):
+                many = _median([r[at] for r in runs[name]["many"]])
+                few = _median([r[at] for r in runs[name]["few"]])
+                results[f"say_file_{name}_200_lines_{unit}s"] = many
+                results[f"say_file_{name}_{unit}ms_per_line"] = round(
+                    (many - few) / 199 * 1000, 2)
+                results[f"say_file_{name}_{unit}ms_per_line_whole"] = round(
+                    many / 200 * 1000, 2)
         if "against" in trees:
             results["say_encoder_ratio"] = round(
                 results["say_encoder_against_s"] / results["say_encoder_this_s"], 2)
-            results["say_file_ratio"] = round(results["say_file_against_ms_per_line"]
-                                              / max(results["say_file_this_ms_per_line"],
-                                                    1e-9), 2)
+            for unit in ("", "cpu_"):
+                results[f"say_file_{unit}ratio"] = round(
+                    results[f"say_file_against_{unit}ms_per_line"]
+                    / max(results[f"say_file_this_{unit}ms_per_line"], 1e-9), 2)
     results["load_after"] = os.getloadavg()[0]
     if args.json:
         print(json.dumps(results, indent=2))
@@ -132,13 +141,13 @@ def _env(tree: str, cache: Path, work: Path) -> dict[str, str]:
 
 
 def _say(tree: str, cache: Path, work: Path, sentence: str) -> float:
-    return _wall([sys.executable, "-m", "diagbt_tui", "say", sentence, "--json"],
-                 _env(tree, cache, work))
+    return _timed([sys.executable, "-m", "diagbt_tui", "say", sentence, "--json"],
+                  _env(tree, cache, work))[0]
 
 
-def _say_file(tree: str, cache: Path, work: Path, lines: Path) -> float:
-    return _wall([sys.executable, "-m", "diagbt_tui", "say", "--file", str(lines), "--json"],
-                 _env(tree, cache, work))
+def _say_file(tree: str, cache: Path, work: Path, lines: Path) -> tuple[float, float]:
+    return _timed([sys.executable, "-m", "diagbt_tui", "say", "--file", str(lines), "--json"],
+                  _env(tree, cache, work))
 
 
 #: the children's working folder: not a tree's (`-m` puts the working folder first on
@@ -147,13 +156,23 @@ _NEUTRAL = tempfile.gettempdir()
 
 
 def _wall(command: list[str], env: dict[str, str]) -> float:
+    return _timed(command, env)[0]
+
+
+def _timed(command: list[str], env: dict[str, str]) -> tuple[float, float]:
+    """Wall seconds of `command` from outside, and the CPU seconds it used."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     started = time.perf_counter()
     done = subprocess.run(command, env=env or None, stdout=subprocess.DEVNULL, cwd=_NEUTRAL,
                           stderr=subprocess.PIPE, text=True, check=False)
     elapsed = time.perf_counter() - started
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if done.returncode not in (0, 1):
         raise RuntimeError(f"{' '.join(command[:5])}: exit {done.returncode}: {done.stderr}")
-    return elapsed
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return elapsed, cpu
 
 
 def _median(values: list[float]) -> float:

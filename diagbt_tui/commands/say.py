@@ -76,6 +76,7 @@ def run(args: argparse.Namespace) -> int:
     check_positive(args.max_sim_seconds, "--max-sim-seconds")
     texts = _instructions(args)
     turns = _one_turn(args)
+    _settle_heap()
     ok = True
     for text in texts:
         doc = turns.answer(text, run=args.run, max_sim_seconds=args.max_sim_seconds)
@@ -85,6 +86,16 @@ def run(args: argparse.Namespace) -> int:
         else:
             _print(doc)
     return 0 if ok else 1
+
+
+def _settle_heap() -> None:
+    """What was built once (world, skills, grammar, encoder: some 60,000 objects) lives
+    until the command ends: the garbage collector stops scanning it again every few
+    instructions (gc.freeze), while each instruction's own garbage is still collected."""
+    import gc
+
+    gc.collect()
+    gc.freeze()
 
 
 def _one_turn(args: argparse.Namespace) -> Any:
