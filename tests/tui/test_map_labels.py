@@ -8,12 +8,15 @@ from itertools import combinations
 
 import pytest
 
-from diagbt_tui.tui.map_render import MapPainter, _rect, short_forms
+from diagbt_tui.tui.map_render import OUTSIDE, MapPainter, _rect, short_forms
 from diagbt_tui.tui.world_map import legend
 from diagbt_tui.world.world import World
 
-#: map pane sizes (cells): the app at 160x45, 120x36, 100x30 and 80x24, and odd ones
-SIZES = [(52, 35), (38, 26), (31, 20), (24, 14), (70, 20), (20, 40), (12, 8), (90, 50)]
+#: the map pane (cells) of the app at 160x45, 120x36, 100x30 and 80x24, legend below it
+APP_SIZES = [(64, 36), (48, 25), (40, 19), (30, 13)]
+#: and odd ones: wide and flat, tall and thin, tiny, large
+SIZES = [*APP_SIZES, (52, 35), (38, 26), (31, 20), (24, 14), (70, 20), (20, 40), (12, 8),
+         (90, 50)]
 
 
 @pytest.fixture(scope="module")
@@ -73,7 +76,21 @@ def test_short_forms_are_unique_and_say_initials_first() -> None:
     assert len(set(shorts.values())) == len(shorts)
 
 
-def test_you_are_drawn_as_a_word_beside_your_dot(view: object) -> None:
-    painter = MapPainter(view, 52, 35)
+@pytest.mark.parametrize("size", APP_SIZES)
+def test_you_are_drawn_as_a_word_beside_your_dot(view: object, size: tuple[int, int]) -> None:
+    painter = MapPainter(view, *size)
     painter.update(view)
     assert any("you" in row for row in _text(painter))
+
+
+@pytest.mark.parametrize("size", APP_SIZES)
+def test_the_map_uses_the_panes_height_as_well_as_its_width(view: object,
+                                                           size: tuple[int, int]) -> None:
+    """The apartment is wider than tall: scaled by the width alone it filled half of a
+    tall pane; stretched (at most MAX_STRETCH) it fills nine tenths of it or more."""
+    painter = MapPainter(view, *size)
+    plan = painter._static
+    rows = [r for r, line in enumerate(plan) if any(p != OUTSIDE for p in line)]
+    cols = {c for line in plan for c, p in enumerate(line) if p != OUTSIDE}
+    assert len(cols) == painter.cols
+    assert len(rows) >= 0.9 * 2 * painter.rows, (len(rows), 2 * painter.rows)
