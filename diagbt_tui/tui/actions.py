@@ -89,13 +89,13 @@ class ActionsMixin(_AppBase):
         if self.session is None:
             self._say_not_ready()
             return
-        if not port.learned_count(self.session):  # nothing to do, not a failure
-            self.note("no learned skills yet to export: teach the robot one first")
-            return
         default = port.default_export_path()
         target = _full(Path(path) if path else default)
         try:
             port.check_folder(target, default)
+            if not port.learned_count(self.session):  # nothing to do, not a failure
+                self.note("no learned skills yet to export: teach the robot one first")
+                return
             count = port.export_skills(self.session, target)
         except (DiagbtError, OSError) as err:
             self.note(f"could not export to {target}: {_reason(err)}", "error")
