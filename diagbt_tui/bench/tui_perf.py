@@ -32,11 +32,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="wall seconds of running for the CPU measure")
     parser.add_argument("--instruction", default="go to the bedroom",
                         help="what the robot is told to do while CPU is measured")
+    parser.add_argument("--also-encoder", choices=("torch", "onnx"), default=None,
+                        help="time the app in the terminal a second time with "
+                             "DIAGBT_ENCODER set to this, in the same run, for the ratio")
     parser.add_argument("--json", action="store_true")
 
 
 def run(args: argparse.Namespace) -> int:
     results = _measure_in_terminal(args.seconds, args.instruction)
+    if args.also_encoder:
+        other = _measure_in_terminal(args.seconds, args.instruction, args.also_encoder)
+        results.update({k.replace("terminal_", f"terminal_{args.also_encoder}_"): v
+                        for k, v in other.items()})
+        results[f"terminal_model_ready_ratio_{args.also_encoder}"] = round(
+            other["terminal_model_ready_s"] / max(results["terminal_model_ready_s"], 1e-9), 2)
     results.update(asyncio.run(_measure(args.seconds, args.instruction)))
     results.update(_map_frame())
     results.update(asyncio.run(_relabel()))
@@ -48,9 +57,10 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
+def _measure_in_terminal(seconds: float, instruction: str,
+                         encoder: str | None = None) -> dict[str, Any]:
     """The real thing: `diagbt` in a 160x45 pseudo-terminal, its output drained, its
-    CPU time read from /proc while the robot drives."""
+    CPU time read from /proc while the robot drives (`encoder`: DIAGBT_ENCODER for it)."""
     import os
     import pty
     import signal
@@ -66,6 +76,8 @@ def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
     pid, fd = pty.fork()
     if pid == 0:  # the child: the app, as `make run` starts it
         os.environ["TERM"] = "xterm-256color"
+        if encoder:
+            os.environ["DIAGBT_ENCODER"] = encoder
         os.execv(sys.executable, [sys.executable, "-m", "diagbt_tui", "tui", "--skills", skills])
     ioctl(fd, termios.TIOCSWINSZ, struct.pack("HHHH", 45, 160, 0, 0))
     seen = bytearray()
@@ -97,7 +109,7 @@ def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
         asked = time.perf_counter()
         os.write(fd, b"\x11")  # ctrl+q, then "y" once asked: quit without saving
         _wait_for(lambda: "asked" in marks, 10.0)
-        question = time.perf_counter() - asked
+        question = time.perf_counter() - asked if "asked" in marks else float("nan")
         said_y = time.perf_counter()
         os.write(fd, b"y")
         _wait_for(lambda: os.waitpid(pid, os.WNOHANG)[0] != 0, 30.0)
