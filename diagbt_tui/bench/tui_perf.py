@@ -22,6 +22,7 @@ import asyncio
 import json
 import statistics
 import time
+from pathlib import Path
 from typing import Any
 
 HELP = "the app: first frame, model ready, CPU at 30 fps, map frame, tree relabel"
@@ -35,11 +36,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--also-encoder", choices=("torch", "onnx"), default=None,
                         help="time the app in the terminal a second time with "
                              "DIAGBT_ENCODER set to this, in the same run, for the ratio")
+    parser.add_argument("--against", metavar="DIR",
+                        help="a checkout of older code whose app is timed in the terminal "
+                             "too, in the same run (figures named terminal_against_...)")
     parser.add_argument("--json", action="store_true")
 
 
 def run(args: argparse.Namespace) -> int:
     results = _measure_in_terminal(args.seconds, args.instruction)
+    if args.against:
+        older = _measure_in_terminal(args.seconds, args.instruction, tree=args.against)
+        results.update({k.replace("terminal_", "terminal_against_"): v
+                        for k, v in older.items()})
     if args.also_encoder:
         other = _measure_in_terminal(args.seconds, args.instruction, args.also_encoder)
         results.update({k.replace("terminal_", f"terminal_{args.also_encoder}_"): v
@@ -57,10 +65,11 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _measure_in_terminal(seconds: float, instruction: str,
-                         encoder: str | None = None) -> dict[str, Any]:
+def _measure_in_terminal(seconds: float, instruction: str, encoder: str | None = None,
+                         tree: str | None = None) -> dict[str, Any]:
     """The real thing: `diagbt` in a 160x45 pseudo-terminal, its output drained, its
-    CPU time read from /proc while the robot drives (`encoder`: DIAGBT_ENCODER for it)."""
+    CPU time read from /proc while the robot drives (`encoder`: DIAGBT_ENCODER for it;
+    `tree`: the checkout whose code runs, else this one)."""
     import os
     import pty
     import signal
@@ -78,6 +87,9 @@ def _measure_in_terminal(seconds: float, instruction: str,
         os.environ["TERM"] = "xterm-256color"
         if encoder:
             os.environ["DIAGBT_ENCODER"] = encoder
+        if tree:  # `-m` puts the working folder first on sys.path
+            os.environ["PYTHONPATH"] = str(Path(tree).resolve())
+            os.chdir(tree)
         os.execv(sys.executable, [sys.executable, "-m", "diagbt_tui", "tui", "--skills", skills])
     ioctl(fd, termios.TIOCSWINSZ, struct.pack("HHHH", 45, 160, 0, 0))
     seen = bytearray()
