@@ -3,7 +3,10 @@
 Plays a transcript headless on a real world and session, printing each turn. Learned
 skills go to a temporary memory (a copy of the transcript's `skills:` folder, if it
 names one) unless `--skills DIR` says where. With `--check` the exit status is 0 only
-if every `expect:` held; `--strict` also compares the robot's lines with the recorded ones.
+if every `expect:` held; `--strict` also compares the robot's lines with the recorded ones
+(which `--check` does on its own for a saved session, one with no `expect:` turns). A
+transcript the app saved is refused, in one line, when a skill it started with is
+missing or different, or when `--world` is not the world it was recorded in.
 """
 
 from __future__ import annotations
@@ -21,7 +24,8 @@ HELP = "play a recorded conversation (transcript) headless, and check its expect
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("file", metavar="FILE", help="the transcript (YAML)")
     parser.add_argument("--check", action="store_true",
-                        help="exit 1 unless every expect: holds")
+                        help="exit 1 unless every expect: holds (with none, unless the "
+                             "robot says what was recorded)")
     parser.add_argument("--strict", action="store_true",
                         help="also compare what the robot says with the recorded lines")
     parser.add_argument("--json", action="store_true", help="one JSON object per turn")
@@ -59,24 +63,31 @@ def run(args: argparse.Namespace) -> int:
     transcript = load_transcript(args.file)
     if args.tui:
         return _tui(args)
-    with tempfile.TemporaryDirectory(prefix="diagbt-replay-") as tmp:
-        from diagbt_tui.dialogue.replay import different_world, missing_skill, seed_memory
-        from diagbt_tui.errors import FileFormatError
+    from diagbt_tui.dialogue.replay import different_world, missing_skill, seed_memory
+    from diagbt_tui.errors import FileFormatError
 
+    other_world = different_world(transcript, args.world)
+    if other_world:  # never green while replaying something else
+        raise FileFormatError(args.file, other_world)
+    with tempfile.TemporaryDirectory(prefix="diagbt-replay-") as tmp:
         skills_dir = Path(args.skills) if args.skills else seed_memory(transcript, tmp,
                                                                          Path(args.file))
         session = open_session(args.world or transcript.world, transcript.seed, skills_dir,
                                transcript_name=Path(args.file).name,
                                skills_source=transcript.skills)
-        problem = different_world(transcript) or missing_skill(transcript, session.store)
-        if problem:  # never green while replaying something else
-            raise FileFormatError(args.file, problem)
+        other_skill = missing_skill(transcript, session.store)
+        if other_skill:
+            raise FileFormatError(args.file, other_skill)
         return _play(session, transcript, args)
 
 
 def _play(session: Any, transcript: Any, args: argparse.Namespace) -> int:
     from diagbt_tui.dialogue.replay import play
+    from diagbt_tui.dialogue.transcript import ExpectTurn, UserTurn
 
+    expects = any(isinstance(t, ExpectTurn) for t in transcript.turns)
+    recorded = any(isinstance(t, UserTurn) and t.robot is not None for t in transcript.turns)
+    strict = args.strict or (args.check and not expects)  # a saved session: its own lines
     failed = 0
     out = sys.stdout
     if args.json and session.startup:
@@ -84,18 +95,21 @@ def _play(session: Any, transcript: Any, args: argparse.Namespace) -> int:
     elif session.startup:
         for reply in session.startup:
             print(f"robot: {reply.text}", file=out)
-    for result in play(session, transcript, strict=args.strict):
+    for result in play(session, transcript, strict=strict):
         failed += len(result.failures)
         if args.json:
             print(json.dumps(result.to_dict()), file=out)
         else:
             _print(result, out)
         out.flush()
+    nothing = args.check and not expects and not recorded
     if not args.json:
-        verdict = "all expectations hold" if not failed else f"{failed} expectation(s) failed"
+        verdict = ("nothing to check (no expect: turns and no recorded robot lines)" if nothing
+                   else "all expectations hold" if not failed
+                   else f"{failed} expectation(s) failed")
         print(f"-- {len(transcript.turns)} turns, {session.sim_time:.1f} sim s, "
               f"status {session.status}: {verdict}", file=out)
-    return 1 if (args.check or args.strict) and failed else 0
+    return 1 if (args.check or args.strict) and (failed or nothing) else 0
 
 
 def _print(result: Any, out: Any) -> None:

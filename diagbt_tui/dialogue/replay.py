@@ -23,6 +23,7 @@ from diagbt_tui.dialogue.transcript import (
     Turn,
     UserTurn,
     WaitTurn,
+    skill_digest,
     world_digest,
 )
 from diagbt_tui.errors import FileFormatError
@@ -278,17 +279,26 @@ def seed_memory(transcript: Transcript, tmp: str, path: Path) -> Path:
 def missing_skill(transcript: Transcript, store: Any) -> str:
     """What keeps the memory from being the one the transcript started with, or "".
 
+    Every skill `learned_at_start` or `skills_sha256` names must be in `store`, the same
+    as the one embedded, and of the recorded digest (an embedded copy edited by hand
+    differs from its digest):
+
     >>> missing_skill(transcript, store)
     "the transcript starts with skill 'find', which is not in the memory"
     """
     embedded = transcript.meta.get("skills_at_start") or {}
-    for name in transcript.meta.get("learned_at_start") or ():
+    digests = transcript.meta.get("skills_sha256") or {}
+    names = dict.fromkeys([*(transcript.meta.get("learned_at_start") or ()), *digests])
+    for name in names:
         have = store.get(name)
         if have is None:
             return f"the transcript starts with skill {name!r}, which is not in the memory"
         if name in embedded and _differs(have, embedded[name]):
             return (f"skill {name!r} in the memory is not the one the transcript started "
                     "with (its tree or parameters differ)")
+        if name in digests and skill_digest(have.to_dict()) != digests[name]:
+            return (f"skill {name!r} is not the one the transcript started with (its "
+                    "content differs from the digest recorded in skills_sha256)")
     return ""
 
 
@@ -303,10 +313,19 @@ def _differs(have: Any, recorded: Mapping[str, Any]) -> bool:
     return (want.tree, want.params) != (have.tree, have.params)
 
 
-def different_world(transcript: Transcript) -> str:
-    """Why the world the transcript names is not the one it was recorded in, or ""."""
+def different_world(transcript: Transcript, world: str | None = None) -> str:
+    """Why `world` (default: the one the transcript names) is not the world file the
+    transcript was recorded in, or "". A transcript without `world_sha256` (one written
+    by hand) plays in any world.
+
+    >>> different_world(saved_in_the_apartment, "office")
+    "the transcript was recorded in world 'apartment'; 'office' is another world file"
+    """
     recorded = transcript.meta.get("world_sha256")
-    if recorded is None or world_digest(transcript.world) == recorded:
+    if recorded is None or world_digest(world or transcript.world) == recorded:
         return ""
+    if world and world != transcript.world:
+        return (f"the transcript was recorded in world {transcript.world!r}; {world!r} is "
+                "another world file (play it without --world)")
     return (f"the world file of {transcript.world!r} is not the one the transcript was "
             "recorded in (its content changed)")

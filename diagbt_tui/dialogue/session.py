@@ -73,7 +73,7 @@ from diagbt_tui.dialogue.transcript import (
     Turn,
     UserTurn,
     portable_source,
-    world_digest,
+    start_meta,
 )
 from diagbt_tui.dialogue.user_answers import UserAnswers
 from diagbt_tui.dialogue.world_access import (
@@ -174,7 +174,6 @@ class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWo
         self.last_understanding: Any = None  # the last parse (parse_ms, runner-up margin)
         self._build_understander()
         self.startup: list[Reply] = self._startup_report()
-        self._learned_at_start = sorted(s.name for s in self._skills() if s.is_learned)
         self._skills_at_start = {s.name: s.to_dict() for s in self._skills() if s.is_learned}
 
     @classmethod
@@ -233,13 +232,9 @@ class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWo
 
     def transcript_document(self) -> Transcript:
         """The conversation so far in the transcript format (ctrl+s in the TUI)."""
-        meta: dict[str, Any] = {"learned_at_start": list(self._learned_at_start),
-                                "skills_at_start": dict(sorted(self._skills_at_start.items()))}
-        digest = world_digest(self.world_name)
-        if digest is not None:
-            meta["world_sha256"] = digest
         return Transcript(self.world_name, self.seed, portable_source(self.skills_source),
-                          tuple(self.transcript), meta=meta)
+                          tuple(self.transcript),
+                          meta=start_meta(self._skills_at_start, self.world_name))
 
     # --- the turn loop ---------------------------------------------------------------------
     def say(self, text: str) -> list[Reply]:

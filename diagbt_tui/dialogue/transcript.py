@@ -92,7 +92,7 @@ class Transcript:
 
 #: The top-level fields of a transcript; anything else is refused with its line.
 FIELDS = frozenset({"diagbt_transcript", "world", "seed", "skills", "turns",
-                    "learned_at_start", "skills_at_start", "world_sha256"})
+                    "learned_at_start", "skills_at_start", "skills_sha256", "world_sha256"})
 #: The longest `wait:` or gap between two `at:` a transcript may ask for, in sim
 #: seconds (a longer one is refused: `wait: 1000000000` ran for ever).
 MAX_WAIT_SECONDS = 3600.0
@@ -196,9 +196,19 @@ def _check_meta(meta: Mapping[str, Any], path: str | Path, root: yaml.Node | Non
         raise FileFormatError(path, "skills_at_start must map skill names to skills",
                               _key_line(root, "skills_at_start"))
     digest = meta.get("world_sha256")
-    if digest is not None and not (isinstance(digest, str) and len(digest) == 64):
+    if digest is not None and not _is_digest(digest):
         raise FileFormatError(path, "world_sha256 must be a SHA-256 hex digest",
                               _key_line(root, "world_sha256"))
+    digests = meta.get("skills_sha256", {})
+    if not isinstance(digests, Mapping) or not all(
+            isinstance(n, str) and NAME_RE.fullmatch(n) and _is_digest(d)
+            for n, d in digests.items()):
+        raise FileFormatError(path, "skills_sha256 must map skill names to SHA-256 hex digests",
+                              _key_line(root, "skills_sha256"))
+
+
+def _is_digest(value: Any) -> bool:
+    return isinstance(value, str) and re.fullmatch(r"[0-9a-f]{64}", value) is not None
 
 
 def _seconds(value: Any) -> bool:
@@ -343,6 +353,39 @@ def portable_source(skills: str) -> str:
     """What a saved transcript's `skills:` says: a plain folder name stays, a path (the
     TUI's own memory folder) becomes "shipped", since `skills_at_start` carries those."""
     return skills if SKILLS_FOLDER_RE.fullmatch(skills) else "shipped"
+
+
+def start_meta(skills: Mapping[str, Mapping[str, Any]], world: str) -> dict[str, Any]:
+    """What a saved transcript's header says of the session's start, so that a replay
+    on another machine starts alike: the learned skills' names, each skill whole, the
+    digest of each (an edited copy is refused), and the world file's digest.
+
+    >>> start_meta({"find": find.to_dict()}, "apartment")["learned_at_start"]
+    ['find']
+    """
+    meta: dict[str, Any] = {
+        "learned_at_start": sorted(skills),
+        "skills_at_start": {name: dict(skills[name]) for name in sorted(skills)},
+        "skills_sha256": {name: skill_digest(skills[name]) for name in sorted(skills)},
+    }
+    digest = world_digest(world)
+    if digest is not None:
+        meta["world_sha256"] = digest
+    return meta
+
+
+def skill_digest(skill: Mapping[str, Any]) -> str:
+    """The SHA-256 of what makes a skill behave as it does: its YAML form (read and
+    written back, so spelling does not count) without its provenance and version, so
+    the same skill saved on another day has the same digest. DiagbtError if `skill` is
+    no skill."""
+    import json
+
+    from diagbt_tui.memory.skill import Skill
+
+    kept = {k: v for k, v in Skill.from_dict(skill).to_dict().items()
+            if k not in ("provenance", "version")}
+    return hashlib.sha256(json.dumps(kept, sort_keys=True).encode("utf-8")).hexdigest()
 
 
 def world_digest(world: str) -> str | None:

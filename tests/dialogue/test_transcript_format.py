@@ -8,10 +8,14 @@ import pytest
 
 from diagbt_tui.dialogue.transcript import (
     ExpectTurn,
+    Transcript,
     UserTurn,
     WaitTurn,
     dump_transcript,
     parse_transcript,
+    skill_digest,
+    start_meta,
+    world_digest,
 )
 from diagbt_tui.errors import FileFormatError
 
@@ -77,3 +81,37 @@ def test_a_bad_transcript_is_one_clear_error_with_its_line(text: str, message: s
     assert message in str(caught.value)
     if line is not None:
         assert caught.value.line == line
+
+
+FIND = {"name": "find", "kind": "skill", "params": [{"name": "object", "type": "object"}],
+        "tree": {"type": "action", "name": "look_for", "args": {"object": "{object}"}},
+        "provenance": {"source": "taught", "date": "2026-12-24"}, "version": 1}
+
+
+def test_a_saved_header_names_embeds_and_digests_each_skill_and_the_world() -> None:
+    meta = start_meta({"find": FIND}, "apartment")
+    assert meta["learned_at_start"] == ["find"]
+    assert meta["skills_at_start"] == {"find": FIND}
+    assert meta["skills_sha256"] == {"find": skill_digest(FIND)}
+    assert meta["world_sha256"] == world_digest("apartment")
+    text = dump_transcript(Transcript(meta=meta))
+    assert parse_transcript(text).meta == meta  # it loads as it was written
+
+
+def test_a_skills_digest_is_of_what_the_skill_does_not_when_it_was_saved() -> None:
+    later = {**FIND, "provenance": {"source": "taught", "date": "2027-01-01"}, "version": 2}
+    assert skill_digest(later) == skill_digest(FIND)
+    respelled = {**FIND, "params": {"object": "object"}}  # the same skill, written otherwise
+    assert skill_digest(respelled) == skill_digest(FIND)
+    other = {**FIND, "tree": {"type": "action", "name": "say", "args": {"text": "hi"}}}
+    assert skill_digest(other) != skill_digest(FIND)
+
+
+@pytest.mark.parametrize("value", ["{find: abc}", "[find]", "{'../x': " + "a" * 64 + "}",
+                                   "{find: " + "G" * 64 + "}"])
+def test_a_skills_sha256_that_is_no_map_of_digests_is_refused_at_its_line(value: str) -> None:
+    text = f"diagbt_transcript: 1\nskills_sha256: {value}\nturns: []\n"
+    with pytest.raises(FileFormatError) as caught:
+        parse_transcript(text, "t.yaml")
+    assert "skills_sha256 must map skill names to SHA-256 hex digests" in caught.value.message
+    assert caught.value.line == 2
