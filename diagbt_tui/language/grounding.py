@@ -145,6 +145,7 @@ class Grounder:
         self.particles = grammar.word_set("particles")
         self.stop = grammar.word_set("stop") | self.index.determiners
         self.not_on = grammar.word_set("not_on")
+        self.prepositions = grammar.word_set("prepositions")
         self._phrases = [(s, p, tokens(p)) for s in self.skills for p in _phrases(s)]
         # phrases by their first word, so a clause only tries the phrases it could hold
         # phrases by their first word, then by the words after it: a clause looks up the
@@ -182,9 +183,12 @@ class Grounder:
                 self._texts.append(t)
                 self._owners.append(i)
         # the words each skill is said with: a known verb none of them uses is no call of it
+        # (known from the shipped skills: a taught "search whole house for" leaves "search
+        # for the remote" to look_for)
         self._said_with = [{w for t in (*s.synonyms, *s.examples) for w in tokens(t)}
                            for s in self.skills]
-        said = set().union(*self._said_with) if self._said_with else set()
+        said = set().union(*(w for w, s in zip(self._said_with, self.skills, strict=True)
+                             if not s.is_learned))
         self.verbs = {v for v in grammar.word_set("verbs") if v in said}
         self._matrix: np.ndarray | None = None
         self._memo: dict[tuple[str, str], list[_Match]] = {}  # prefetch's lexical matches
@@ -723,6 +727,8 @@ class Grounder:
         itself = _onto_itself(skill, args)
         if itself is not None:  # "put it under the faucet": never place(pot, pot)
             return Grounding(**base, problem=_missing(skill, itself, clause))  # type: ignore[arg-type]
+        if self._stray_object(skill, toks, mentions, taken):  # "tidy up the kitchen"
+            return Grounding(**base, problem=Problem("not_understood", clause.text))  # type: ignore[arg-type]
         group = several.ids if several is not None else ()
         each = () if several is None else tuple(
             tuple((k, one if k == several.param else v) for k, v in args.items())
@@ -731,6 +737,24 @@ class Grounder:
                          mentioned=tuple(named) + ((place,) if place else ()), place=place,
                          each=each, group=group,
                          only=several.states if several is not None else ())
+
+    def _stray_object(self, skill: Skill, toks: Sequence[str], mentions: list[Mention],
+                      taken: set[int]) -> str:
+        """The words of a thing a clause names as the object of a learned skill that the
+        skill neither takes nor is named with, or "": "tidy up the kitchen" is no call of
+        a taught `tidy_up()`, nor of `tidy_up_the_living_room()`. A thing after a
+        preposition says where or for whom ("make coffee in the kitchen") and may stay."""
+        if not skill.is_learned:
+            return ""
+        own = {e for text in (skill.name.replace("_", " "), *skill.synonyms, *skill.examples)
+               for m in self.index.mentions(tokens(text), frozenset()) for e in m.ids}
+        for k, mention in enumerate(mentions):
+            after = toks[mention.start - 1] if mention.start > 0 else ""
+            if k in taken or mention.pronoun or set(mention.ids) & own or (
+                    after in self.prepositions):
+                continue
+            return mention.words
+        return ""
 
     def _beside(self, param: Param, took: list[Mention], toks: Sequence[str]) -> str:
         """The words ("next to the plate") when a parameter that takes a thing itself (not
