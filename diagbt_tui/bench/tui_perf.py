@@ -9,6 +9,10 @@ Measured in this process, headless (no terminal), at 160x45:
 - one map frame: `MapPainter.update` + the rows it rebuilds, robot moving each frame
   (and, for comparison, a full repaint: static plan and every row, as after a resize);
 - relabel: a 40-node tree whose every status changes, `TreePane.show`.
+
+In a 160x45 pseudo-terminal, from the process's start: first frame, model ready, CPU
+while driving, the quit question's delay after ctrl+q, and the seconds from the `y`
+that answers it to the process's end.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ import asyncio
 import json
 import statistics
 import time
+from pathlib import Path
 from typing import Any
 
 HELP = "the app: first frame, model ready, CPU at 30 fps, map frame, tree relabel"
@@ -28,11 +33,27 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="wall seconds of running for the CPU measure")
     parser.add_argument("--instruction", default="go to the bedroom",
                         help="what the robot is told to do while CPU is measured")
+    parser.add_argument("--also-encoder", choices=("torch", "onnx"), default=None,
+                        help="time the app in the terminal a second time with "
+                             "DIAGBT_ENCODER set to this, in the same run, for the ratio")
+    parser.add_argument("--against", metavar="DIR",
+                        help="a checkout of older code whose app is timed in the terminal "
+                             "too, in the same run (figures named terminal_against_...)")
     parser.add_argument("--json", action="store_true")
 
 
 def run(args: argparse.Namespace) -> int:
     results = _measure_in_terminal(args.seconds, args.instruction)
+    if args.against:
+        older = _measure_in_terminal(args.seconds, args.instruction, tree=args.against)
+        results.update({k.replace("terminal_", "terminal_against_"): v
+                        for k, v in older.items()})
+    if args.also_encoder:
+        other = _measure_in_terminal(args.seconds, args.instruction, args.also_encoder)
+        results.update({k.replace("terminal_", f"terminal_{args.also_encoder}_"): v
+                        for k, v in other.items()})
+        results[f"terminal_model_ready_ratio_{args.also_encoder}"] = round(
+            other["terminal_model_ready_s"] / max(results["terminal_model_ready_s"], 1e-9), 2)
     results.update(asyncio.run(_measure(args.seconds, args.instruction)))
     results.update(_map_frame())
     results.update(asyncio.run(_relabel()))
@@ -44,9 +65,11 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
+def _measure_in_terminal(seconds: float, instruction: str, encoder: str | None = None,
+                         tree: str | None = None) -> dict[str, Any]:
     """The real thing: `diagbt` in a 160x45 pseudo-terminal, its output drained, its
-    CPU time read from /proc while the robot drives."""
+    CPU time read from /proc while the robot drives (`encoder`: DIAGBT_ENCODER for it;
+    `tree`: the checkout whose code runs, else this one)."""
     import os
     import pty
     import signal
@@ -62,6 +85,11 @@ def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
     pid, fd = pty.fork()
     if pid == 0:  # the child: the app, as `make run` starts it
         os.environ["TERM"] = "xterm-256color"
+        if encoder:
+            os.environ["DIAGBT_ENCODER"] = encoder
+        if tree:  # `-m` puts the working folder first on sys.path
+            os.environ["PYTHONPATH"] = str(Path(tree).resolve())
+            os.chdir(tree)
         os.execv(sys.executable, [sys.executable, "-m", "diagbt_tui", "tui", "--skills", skills])
     ioctl(fd, termios.TIOCSWINSZ, struct.pack("HHHH", 45, 160, 0, 0))
     seen = bytearray()
@@ -77,7 +105,7 @@ def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
                 return
             seen.extend(chunk[-4096:] if len(seen) > 1 << 20 else chunk)
             for key, needle in (("frame", b"plan"), ("ready", b"model ready"),
-                                ("driving", b"driving")):
+                                ("driving", b"driving"), ("asked", b"Quit (y)")):
                 if key not in marks and needle in seen:
                     marks[key] = time.perf_counter() - started
 
@@ -90,10 +118,14 @@ def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
         cpu0, wall0 = _cpu_seconds(pid), time.perf_counter()
         time.sleep(seconds)
         cpu, wall = _cpu_seconds(pid) - cpu0, time.perf_counter() - wall0
-        os.write(fd, b"\x11")  # ctrl+q, then "y": quit without saving
-        time.sleep(0.5)
+        asked = time.perf_counter()
+        os.write(fd, b"\x11")  # ctrl+q, then "y" once asked: quit without saving
+        _wait_for(lambda: "asked" in marks, 10.0)
+        question = time.perf_counter() - asked if "asked" in marks else float("nan")
+        said_y = time.perf_counter()
         os.write(fd, b"y")
-        _wait_for(lambda: os.waitpid(pid, os.WNOHANG)[0] != 0, 10.0)
+        _wait_for(lambda: os.waitpid(pid, os.WNOHANG)[0] != 0, 30.0)
+        quit_s = time.perf_counter() - said_y
     finally:
         try:
             os.kill(pid, signal.SIGTERM)
@@ -106,6 +138,8 @@ def _measure_in_terminal(seconds: float, instruction: str) -> dict[str, Any]:
         "terminal_model_ready_s": round(marks.get("ready", float("nan")), 2),
         "terminal_cpu_percent_one_core": round(100 * cpu / wall, 1),
         "terminal_robot_was_driving": "driving" in marks,
+        "terminal_quit_question_s": round(question, 3),
+        "terminal_quit_after_y_s": round(quit_s, 3),
     }
 
 
