@@ -23,7 +23,7 @@ when it is ticked again, as BT.CPP restarts an IDLE node.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Generator, Iterator
 from collections.abc import Sequence as Seq
 
 import py_trees
@@ -46,15 +46,22 @@ class _Halting(py_trees.composites.Composite):
         _halt_running(self.children)
         super().stop(new_status)
 
+    def _tick_child(self, child: Behaviour) -> Generator[Behaviour, None, bool]:
+        """Tick `child` as this node's current child; while it runs, this node is RUNNING
+        and the tick ends here (True). False: the child finished, the caller goes on."""
+        yield from child.tick()
+        self.current_child = child
+        if child.status != Status.RUNNING:
+            return False
+        self.status = Status.RUNNING
+        yield self
+        return True
+
     def _run_branch(self, chosen: Behaviour) -> Iterator[Behaviour]:
         """Tick `chosen` as this node's branch: RUNNING while it runs, then its end."""
-        yield from chosen.tick()
-        self.current_child = chosen
-        if chosen.status == Status.RUNNING:
-            self.status = Status.RUNNING
-        else:
+        if not (yield from self._tick_child(chosen)):
             self.stop(chosen.status)
-        yield self
+            yield self
 
 
 class Reactive(_Halting):
@@ -101,11 +108,7 @@ class IfThenElse(_Halting):
                     child.stop(Status.INVALID)
         if self.branch == 0:
             cond = self.children[0]
-            yield from cond.tick()
-            self.current_child = cond
-            if cond.status == Status.RUNNING:
-                self.status = Status.RUNNING
-                yield self
+            if (yield from self._tick_child(cond)):
                 return
             if cond.status == Status.SUCCESS:
                 self.branch = 1
@@ -124,11 +127,7 @@ class WhileDoElse(_Halting):
 
     def tick(self) -> Iterator[Behaviour]:
         cond = self.children[0]
-        yield from cond.tick()
-        self.current_child = cond
-        if cond.status == Status.RUNNING:
-            self.status = Status.RUNNING
-            yield self
+        if (yield from self._tick_child(cond)):
             return
         index = 1 if cond.status == Status.SUCCESS else 2
         _halt_running(self.children[1:], keep=self.children[index] if index < len(
