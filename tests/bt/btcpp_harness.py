@@ -124,20 +124,31 @@ class ScriptedLeaves:
 TICK_SECONDS = 0.025
 
 
-def run_in_btcpp(xml: str, script: Script, max_ticks: int = 2000,
-                 max_seconds: float = 10.0) -> str:
-    """Tick the document's main tree in BT.CPP (one tick each, `tick_exactly_once`) until
-    it finishes (or `max_ticks`); its final status."""
+def tick_pause(xml: str) -> float:
+    """Seconds to wait between two ticks: TICK_SECONDS for a tree that waits, else none."""
+    return TICK_SECONDS if ("<Delay" in xml or "<Sleep" in xml) else 0.0
+
+
+def scripted_tree(xml: str, script: Script) -> tuple[bt.BehaviorTreeFactory, bt.Tree]:
+    """The document's main tree in BT.CPP with every leaf played by `script`; the factory
+    comes with it, as it holds the leaves' callbacks while the tree runs."""
     text, leaves = port_free(xml)
     factory = bt.BehaviorTreeFactory()
     scripted = ScriptedLeaves(leaves, script)
     factory.register_simple_stateful_action("ScriptedLeaf", scripted.on_start,
                                             scripted.on_running, scripted.on_halted)
     factory.register_simple_condition("ScriptedCondition", scripted.condition)
-    tree = factory.create_tree_from_text(text, bt.Blackboard.create())
+    return factory, factory.create_tree_from_text(text, bt.Blackboard.create())
+
+
+def run_in_btcpp(xml: str, script: Script, max_ticks: int = 2000,
+                 max_seconds: float = 10.0) -> str:
+    """Tick the document's main tree in BT.CPP (one tick each, `tick_exactly_once`) until
+    it finishes (or `max_ticks`); its final status."""
+    _factory, tree = scripted_tree(xml, script)  # the factory lives as long as the tree
     deadline = time.monotonic() + max_seconds
     status = bt.NodeStatus.RUNNING
-    pause = TICK_SECONDS if ("<Delay" in xml or "<Sleep" in xml) else 0.0
+    pause = tick_pause(xml)
     for _ in range(max_ticks):
         status = tree.tick_exactly_once()
         if status != bt.NodeStatus.RUNNING or time.monotonic() > deadline:
@@ -151,14 +162,8 @@ def run_in_btcpp(xml: str, script: Script, max_ticks: int = 2000,
 def tick_statuses(xml: str, script: Script, ticks: int, again: int = 0) -> list[str]:
     """The root's status after each of up to `ticks` single ticks (stops when done);
     then, if `again`, the tree halted and ticked up to `again` more times."""
-    text, leaves = port_free(xml)
-    factory = bt.BehaviorTreeFactory()
-    scripted = ScriptedLeaves(leaves, script)
-    factory.register_simple_stateful_action("ScriptedLeaf", scripted.on_start,
-                                            scripted.on_running, scripted.on_halted)
-    factory.register_simple_condition("ScriptedCondition", scripted.condition)
-    tree = factory.create_tree_from_text(text, bt.Blackboard.create())
-    out = []
+    _factory, tree = scripted_tree(xml, script)  # the factory lives as long as the tree
+    pause, out = tick_pause(xml), []
     for count in (ticks, again):
         if count and out:
             tree.halt_tree()
@@ -167,6 +172,5 @@ def tick_statuses(xml: str, script: Script, ticks: int, again: int = 0) -> list[
             out.append(_NAMES[status])
             if status != bt.NodeStatus.RUNNING:
                 break
-            if "<Delay" in xml or "<Sleep" in xml:
-                time.sleep(TICK_SECONDS)
+            time.sleep(pause)
     return out
