@@ -7,12 +7,17 @@ says in plain words what is happening or why it failed. Actions take simulated t
 (the world's clock), so a tree shows them RUNNING for a while.
 
 `register_primitives(world, registry)` binds every name of skills/primitives.yaml.
+
+    registry = register_primitives(world, Registry())
+    # a pick leaf: RUNNING "picking up the cup" for a second, then SUCCESS "picked up
+    # the cup", or FAILURE at once with why: "the cup is out of reach (2.9 m away)"
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 
 import py_trees
 from py_trees.common import Status
@@ -21,7 +26,7 @@ from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.spec import HERE_ROOM, ArgValue
 from diagbt_tui.errors import WorldError
 from diagbt_tui.world.state import MotionState
-from diagbt_tui.world.world import World
+from diagbt_tui.world.world import BATTERY_LOW, World
 
 #: Seconds a blocked drive keeps RUNNING (obstacle_ahead true) before it fails.
 BLOCKED_GIVE_UP = 3.0
@@ -65,8 +70,8 @@ class WorldBehaviour(py_trees.behaviour.Behaviour):
 
     def stop_own_motion(self) -> None:
         """Stop the motion this behaviour started, if it is still the world's motion."""
-        if self._motion is not None and self.world.motion is self._motion:
-            self.world.stop()
+        if self._motion is not None and self.world.driving.motion is self._motion:
+            self.world.driving.stop()
 
     def terminate(self, new_status: Status) -> None:
         """Cancel what `initialise` started (a drive, a spin, a back-off)."""
@@ -94,14 +99,14 @@ class GoTo(WorldBehaviour):
     def start(self, target: str) -> None:
         """Start driving to `target` (the reason it cannot is kept for `update`)."""
         self._name = self.world.name(target)
-        self._reason = self.world.start_go_to(target)
-        self._motion = self.world.motion
+        self._reason = self.world.driving.start_go_to(target)
+        self._motion = self.world.driving.motion
         self.feedback_message = f"driving to {self._name}"
 
     def update(self) -> Status:
         if self._reason:
             return self.fail(self._reason)
-        m = self.world.motion
+        m = self.world.driving.motion
         if m is None or m is not self._motion:
             return self.fail("my drive was stopped")
         if m.state is MotionState.ARRIVED:
@@ -112,10 +117,10 @@ class GoTo(WorldBehaviour):
             blocker = _plain(self.world, m.blocker)
             waited = self.world.time - m.blocked_since
             if waited >= BLOCKED_GIVE_UP:
-                self.world.stop()
+                self.world.driving.stop()
                 return self.fail(f"blocked by {blocker}")
             return self.done(Status.RUNNING, f"blocked by {blocker}, waiting ({waited:.0f} s)")
-        left = self.world.remaining()
+        left = self.world.driving.remaining()
         return self.done(Status.RUNNING, f"driving to {self._name} ({left:.1f} m left)")
 
 
@@ -136,9 +141,9 @@ class LeaveRoom(GoTo):
         if self.world.robot_room != room:
             self._outside = f"I am not in {self.world.name(room)}"
             return
-        self._reason = self.world.start_leave(room)
-        self._motion = self.world.motion
-        self._name = self.world.motion.goal if self.world.motion and not self._reason else ""
+        self._reason = self.world.driving.start_leave(room)
+        self._motion = motion = self.world.driving.motion
+        self._name = motion.goal if motion and not self._reason else ""
         self.feedback_message = f"leaving {self.world.name(room)} for {self._name}"
 
     def update(self) -> Status:
@@ -187,26 +192,14 @@ class Timed(WorldBehaviour):
             return self.fail(str(err))
 
 
-class Pick(Timed):
-    seconds = PICK_SECONDS
-
-    def check(self) -> str | None:
-        return self.world.can_pick(self.entity("object"))
-
-    def doing(self) -> str:
-        return f"picking up {self.world.name(self.entity('object'))}"
-
-    def act(self) -> str:
-        obj = self.entity("object")
-        self.world.pick(obj)
-        return f"picked up {self.world.name(obj)}"
-
-
 class Place(Timed):
+    """Put the held object on or in a target ("put the cup on the counter"), give it to the
+    user when the target is the user, or put it down in a room."""
+
     seconds = PLACE_SECONDS
 
     def check(self) -> str | None:
-        return self.world.can_place(self.entity("object"), self.entity("target"))
+        return self.world.handling.can_place(self.entity("object"), self.entity("target"))
 
     def doing(self) -> str:
         return f"putting {self.world.name(self.entity('object'))} on {self._target()}"
@@ -216,28 +209,13 @@ class Place(Timed):
 
     def act(self) -> str:
         obj, target = self.entity("object"), self.entity("target")
-        self.world.place(obj, target)
+        self.world.handling.place(obj, target)
         where = "in" if self.world.container_of(obj) else "on"
         if self.world.kind(target) == "user":
             return f"gave {self.world.name(obj)} to you"
         if self.world.kind(target) == "room":
             where = "down in"
         return f"put {self.world.name(obj)} {where} {self._target()}"
-
-
-class Give(Timed):
-    seconds = PLACE_SECONDS
-
-    def check(self) -> str | None:
-        return self.world.can_give(self.entity("object"))
-
-    def doing(self) -> str:
-        return f"handing {self.world.name(self.entity('object'))} to you"
-
-    def act(self) -> str:
-        obj = self.entity("object")
-        self.world.give(obj)
-        return f"gave {self.world.name(obj)} to you"
 
 
 class ChangeState(Timed):
@@ -286,13 +264,15 @@ class ChangeState(Timed):
 
 
 class OpenClose(ChangeState):
+    """Open (`want` True) or close a door or a container the robot is at."""
+
     seconds = OPEN_SECONDS
 
     def refusal(self, target: str) -> str | None:
-        return self.world.can_open(target, self.want)
+        return self.world.handling.can_open(target, self.want)
 
     def apply(self, target: str) -> None:
-        self.world.set_open(target, self.want)
+        self.world.handling.set_open(target, self.want)
 
     def holds(self, target: str) -> bool:
         known = target in self.world.state.doors or target in self.world.state.containers
@@ -300,103 +280,117 @@ class OpenClose(ChangeState):
 
 
 class Open(OpenClose):
+    """Says "opening the fridge", then "opened the fridge"."""
+
     want, doing_word, done_word, state_word = True, "opening", "opened", "open"
 
 
 class Close(OpenClose):
+    """Says "closing the fridge", then "closed the fridge"."""
+
     want, doing_word, done_word, state_word = False, "closing", "closed", "closed"
 
 
 class Switch(ChangeState):
+    """Switch a device the robot is at on (`want` True) or off."""
+
     seconds = SWITCH_SECONDS
 
     def refusal(self, target: str) -> str | None:
-        return self.world.can_switch(target, self.want)
+        return self.world.handling.can_switch(target, self.want)
 
     def apply(self, target: str) -> None:
-        self.world.switch(target, self.want)
+        self.world.handling.switch(target, self.want)
 
     def holds(self, target: str) -> bool:
         return self.world.state.devices.get(target) == self.want
 
 
 class SwitchOn(Switch):
+    """Says "switching on the tv", then "switched on the tv"."""
+
     want, doing_word, done_word, state_word = True, "switching on", "switched on", "on"
 
 
 class SwitchOff(Switch):
+    """Says "switching off the tv", then "switched off the tv"."""
+
     want, doing_word, done_word, state_word = False, "switching off", "switched off", "off"
 
 
-class Chore(Timed):
-    """A chore of `world/chores.py` on the arguments `params`: `can_<verb>` says why it
-    cannot, `<verb>` does it; `doing` and `did` are said with the arguments' names
-    ("filling the kettle", "filled the kettle")."""
+@dataclass(frozen=True)
+class Errand:
+    """A timed action on the arguments `params`: `refusal(world)` is the `can_...` check
+    that says why it cannot, `act(world)` does it; `doing` and `did` are said with the
+    arguments' names: Errand(2.0, ("object",), ..., "filling {object} with water", ...)
+    says "filling the kettle with water"."""
 
-    verb = ""
-    params: tuple[str, ...] = ()
-    doing_words = ""
-    did_words = ""
+    seconds: float
+    params: tuple[str, ...]
+    refusal: Callable[[World], Callable[..., str | None]]
+    act: Callable[[World], Callable[..., None]]
+    doing: str
+    did: str
+
+
+class ErrandBehaviour(Timed):
+    """The behaviour of an `Errand` (`errand` is set by `_errand` for each leaf)."""
+
+    errand: Errand
 
     def ids(self) -> list[str]:
-        return [self.entity(p) for p in self.params]
+        return [self.entity(p) for p in self.errand.params]
 
     def words(self, template: str) -> str:
-        names = {p: self.world.name(i) for p, i in zip(self.params, self.ids(), strict=True)}
+        names = {p: self.world.name(i) for p, i in zip(self.errand.params, self.ids(),
+                                                         strict=True)}
         return template.format(**names)
 
     def check(self) -> str | None:
-        refusal: str | None = getattr(self.world, f"can_{self.verb}")(*self.ids())
-        return refusal
+        return self.errand.refusal(self.world)(*self.ids())
 
     def doing(self) -> str:
-        return self.words(self.doing_words)
+        return self.words(self.errand.doing)
 
     def act(self) -> str:
-        getattr(self.world, self.verb)(*self.ids())
-        return self.words(self.did_words)
+        self.errand.act(self.world)(*self.ids())
+        return self.words(self.errand.did)
 
 
-class Fill(Chore):
-    seconds = 2.0
-    verb, params = "fill", ("object",)
-    doing_words, did_words = "filling {object} with water", "filled {object} with water"
+#: The errands of `world/handling.py` and `world/chores.py`, by leaf name.
+ERRANDS: dict[str, Errand] = {
+    "pick": Errand(PICK_SECONDS, ("object",), lambda w: w.handling.can_pick,
+                   lambda w: w.handling.pick, "picking up {object}", "picked up {object}"),
+    "give": Errand(PLACE_SECONDS, ("object",), lambda w: w.handling.can_give,
+                   lambda w: w.handling.give, "handing {object} to you", "gave {object} to you"),
+    "fill": Errand(2.0, ("object",), lambda w: w.chores.can_fill, lambda w: w.chores.fill,
+                   "filling {object} with water", "filled {object} with water"),
+    "pour": Errand(1.5, ("object", "target"), lambda w: w.chores.can_pour,
+                   lambda w: w.chores.pour, "pouring {object} into {target}",
+                   "poured {object} into {target}"),
+    "empty": Errand(1.0, ("object",), lambda w: w.chores.can_empty, lambda w: w.chores.empty,
+                    "emptying {object} into the sink", "emptied {object}"),
+    "throw_away": Errand(PLACE_SECONDS, ("object",), lambda w: w.chores.can_throw_away,
+                         lambda w: w.chores.throw_away, "throwing {object} in the bin",
+                         "threw {object} away"),
+    "water": Errand(2.0, ("target",), lambda w: w.chores.can_water, lambda w: w.chores.water,
+                    "watering {target}", "watered {target}"),
+    "wipe": Errand(3.0, ("target",), lambda w: w.chores.can_wipe, lambda w: w.chores.wipe,
+                   "wiping {target}", "wiped {target} clean"),
+    "wash": Errand(3.0, ("object",), lambda w: w.chores.can_wash, lambda w: w.chores.wash,
+                   "washing {object}", "washed {object}"),
+}
 
 
-class Pour(Chore):
-    seconds = 1.5
-    verb, params = "pour", ("object", "target")
-    doing_words, did_words = "pouring {object} into {target}", "poured {object} into {target}"
+def _errand(leaf: str) -> tuple[type[ErrandBehaviour], tuple[str, ...]]:
+    """The behaviour class of the errand `leaf` and its parameters, for `ACTIONS`."""
+    errand = ERRANDS[leaf]
 
+    class _Errand(ErrandBehaviour):
+        seconds = errand.seconds
 
-class Empty(Chore):
-    seconds = 1.0
-    verb, params = "empty", ("object",)
-    doing_words, did_words = "emptying {object} into the sink", "emptied {object}"
-
-
-class ThrowAway(Chore):
-    seconds = PLACE_SECONDS
-    verb, params = "throw_away", ("object",)
-    doing_words, did_words = "throwing {object} in the bin", "threw {object} away"
-
-
-class WaterPlant(Chore):
-    seconds = 2.0
-    verb, params = "water", ("target",)
-    doing_words, did_words = "watering {target}", "watered {target}"
-
-
-class Wipe(Chore):
-    seconds = 3.0
-    verb, params = "wipe", ("target",)
-    doing_words, did_words = "wiping {target}", "wiped {target} clean"
-
-
-class Wash(Chore):
-    seconds = 3.0
-    verb, params = "wash", ("object",)
-    doing_words, did_words = "washing {object}", "washed {object}"
+    _Errand.errand = errand
+    return _Errand, errand.params
 
 
 class Boil(WorldBehaviour):
@@ -407,7 +401,7 @@ class Boil(WorldBehaviour):
         try:
             self._obj = self.entity("object")
             if not self.world.state.hot.get(self._obj):
-                self.world.start_boil(self._obj)
+                self.world.chores.start_boil(self._obj)
         except WorldError as err:
             self._reason = str(err)
 
@@ -430,7 +424,7 @@ class Say(Timed):
         super().initialise()
 
     def begin(self) -> None:
-        self.world.say(str(self.args.get("text", "")))
+        self.world.handling.say(str(self.args.get("text", "")))
 
     def doing(self) -> str:
         return f'saying "{self.args.get("text", "")}"'
@@ -449,7 +443,7 @@ class ReportSeen(Timed):
                 if o.id != held and self.world.is_visible(o.id)]
         self._text = f"I can see {_listed(seen)}." if seen else \
             "I can't see anything I know from here."
-        self.world.say(self._text)
+        self.world.handling.say(self._text)
 
     def doing(self) -> str:
         return "looking around"
@@ -463,6 +457,9 @@ def _listed(names: list[str]) -> str:
 
 
 class Wait(Timed):
+    """Wait `seconds` of sim time ("waiting (2.0 s left)"); a number that is not a finite,
+    non-negative count of seconds fails at once and says so."""
+
     def initialise(self) -> None:
         try:
             self.seconds = float(self.args.get("seconds", 1.0))
@@ -495,8 +492,8 @@ class LookFor(WorldBehaviour):
             self._reason = str(err)
             return
         if not self._reason and not self.world.is_visible(self._obj):
-            self.world.start_spin()
-            self._motion = self.world.motion
+            self.world.driving.start_spin()
+            self._motion = self.world.driving.motion
 
     def update(self) -> Status:
         if self._reason:
@@ -505,7 +502,7 @@ class LookFor(WorldBehaviour):
         if self.world.is_visible(self._obj):
             self.stop_own_motion()
             return self.done(Status.SUCCESS, f"I see {name} {self._where()}")
-        m = self.world.motion
+        m = self.world.driving.motion
         if m is None or m is not self._motion or m.state is MotionState.ARRIVED:
             room = self.world.robot_room
             here = self.world.name(room) if room else "here"
@@ -529,10 +526,10 @@ class Charge(WorldBehaviour):
         self._last = self.world.time
 
     def update(self) -> Status:
-        if not self.world.at_dock():
-            return self.fail(self.world.not_at_dock())
+        if not self.world.handling.at_dock():
+            return self.fail(self.world.handling.not_at_dock())
         now = self.world.time
-        self.world.charge(now - self._last)
+        self.world.handling.charge(now - self._last)
         self._last = now
         if self.world.battery >= 100.0:
             return self.done(Status.SUCCESS, "the battery is full")
@@ -549,17 +546,17 @@ class AvoidObstacle(WorldBehaviour):
         if self._blocker is None:
             return
         if self._blocker in self.world.bodies.obstacles:
-            self.world.learn_obstacle(self._blocker)
+            self.world.driving.learn_obstacle(self._blocker)
         else:
             self.world.state.blocked_by = None
-        self.world.start_back_off(BACK_OFF)
-        self._motion = self.world.motion
+        self.world.driving.start_back_off(BACK_OFF)
+        self._motion = self.world.driving.motion
 
     def update(self) -> Status:
         if self._blocker is None:
             return self.done(Status.SUCCESS, "nothing is in my way")
         name = _plain(self.world, self._blocker)
-        m = self.world.motion
+        m = self.world.driving.motion
         finished = (m is None or m is not self._motion
                     or m.state in (MotionState.ARRIVED, MotionState.BLOCKED))
         if finished or self.world.time - self._start >= BACK_OFF_SECONDS:
@@ -642,7 +639,7 @@ def _object_on(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
 
 
 def _is_full(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
-    held = w.contents(a["object"])
+    held = w.chores.contents(a["object"])
     name = w.name(a["object"])
     return held is not None, f"{name} holds {held}" if held else f"{name} is empty"
 
@@ -661,8 +658,6 @@ def _is_clean(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
 
 
 def _battery_low(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
-    from diagbt_tui.world.world import BATTERY_LOW
-
     ok = w.battery < BATTERY_LOW
     return ok, f"the battery is {'low' if ok else 'fine'} ({w.battery:.0f} %)"
 
@@ -686,9 +681,9 @@ def _plain(world: World, eid: str | None) -> str:
 ACTIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {
     "go_to": (GoTo, ("target",)),
     "leave_room": (LeaveRoom, ("room",)),
-    "pick": (Pick, ("object",)),
+    "pick": _errand("pick"),
     "place": (Place, ("object", "target")),
-    "give": (Give, ("object",)),
+    "give": _errand("give"),
     "open": (Open, ("target",)),
     "close": (Close, ("target",)),
     "switch_on": (SwitchOn, ("target",)),
@@ -699,14 +694,14 @@ ACTIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {
     "wait": (Wait, ("seconds",)),
     "charge": (Charge, ()),
     "avoid_obstacle": (AvoidObstacle, ()),
-    "fill": (Fill, ("object",)),
-    "pour": (Pour, ("object", "target")),
-    "empty": (Empty, ("object",)),
+    "fill": _errand("fill"),
+    "pour": _errand("pour"),
+    "empty": _errand("empty"),
     "boil": (Boil, ("object",)),
-    "throw_away": (ThrowAway, ("object",)),
-    "water": (WaterPlant, ("target",)),
-    "wipe": (Wipe, ("target",)),
-    "wash": (Wash, ("object",)),
+    "throw_away": _errand("throw_away"),
+    "water": _errand("water"),
+    "wipe": _errand("wipe"),
+    "wash": _errand("wash"),
 }
 
 CONDITIONS: dict[str, tuple[type[WorldBehaviour], tuple[str, ...]]] = {

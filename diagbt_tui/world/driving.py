@@ -1,7 +1,14 @@
 """How the robot drives: plans to a goal, the motions it starts (drive, spin, back off),
 and the controller that follows them each physics step and notices when it is blocked.
 
-A mixin of `World` (see `members.py` for what it uses of it)."""
+`Driving` owns the robot's current `Motion`; `World` calls `control()` before each
+physics step and reads the motion's state, as the behaviours do. A drive that cannot be
+done is never started: the `start_...` methods return the reason instead.
+
+    driving = Driving(layout, places, state, nav, bodies)
+    driving.start_go_to("kitchen")      # None, or "the kitchen door is closed"
+    driving.motion.state                # MotionState.DRIVING, ARRIVED once there
+"""
 
 from __future__ import annotations
 
@@ -10,21 +17,33 @@ from typing import Any
 
 from diagbt_tui.errors import WorldError
 from diagbt_tui.world import physics
-from diagbt_tui.world.layout import Point, front_point
-from diagbt_tui.world.members import WorldMembers
-from diagbt_tui.world.navigation import Plan
-from diagbt_tui.world.physics import DT
-from diagbt_tui.world.state import Motion, MotionState
+from diagbt_tui.world.layout import Layout, Point, front_point
+from diagbt_tui.world.navigation import Navigator, Plan
+from diagbt_tui.world.physics import DT, Bodies
+from diagbt_tui.world.places import Places
+from diagbt_tui.world.state import Motion, MotionState, State
 
 #: Battery percent used per metre driven.
 DRAIN_PER_METRE = 0.2
 #: Seconds without progress before a drive counts as blocked.
 BLOCKED_AFTER = 1.5
 ARRIVED = 0.08
+#: How many ways `doors_on_way` remembers before it forgets them all.
+WAYS_KEPT = 64
 
 
-class Driving(WorldMembers):
+class Driving:
     """The robot's motions: where to go, the way there, and driving it."""
+
+    def __init__(self, layout: Layout, places: Places, state: State, nav: Navigator,
+                 bodies: Bodies) -> None:
+        self.layout = layout
+        self.places = places
+        self.state = state
+        self.nav = nav
+        self.bodies = bodies
+        self.motion: Motion | None = None
+        self._ways: dict[Any, list[str]] = {}  # doors_on_way's answers, by where and how
 
     def path_doors(self, target: str) -> list[str]:
         """The closed doors on the robot's way to `target` ([] when the way is open)."""
@@ -32,15 +51,15 @@ class Driving(WorldMembers):
 
     def doors_on_way(self, target: str) -> list[str]:
         """Every door, open or closed, the robot's way to `target` passes, in order."""
-        goal = self.goal_point(self.resolve(target))[0]
-        key = (self.robot_position, goal, tuple(self.state.doors.items()),
+        goal = self.goal_point(self.places.resolve(target))[0]
+        key = (self.places.robot_position, goal, tuple(self.state.doors.items()),
                tuple((k, tuple(shape.body.position), shape.body.angle)
                      for k, shape in self.nav.known_obstacles.items() if shape.body))
-        ways: dict[Any, list[str]] = self.__dict__.setdefault("_doors_on_ways", {})
+        ways = self._ways
         if key not in ways:  # asked twice per instruction (its checks, then its plan)
-            if len(ways) > 64:
+            if len(ways) > WAYS_KEPT:
                 ways.clear()
-            plan = self.nav.plan(self.robot_position, goal, self._closed, allow_closed=True)
+            plan = self.nav.plan(self.places.robot_position, goal, self._closed, allow_closed=True)
             ways[key] = [] if plan is None else list(plan.doors)
         return list(ways[key])
 
@@ -48,10 +67,10 @@ class Driving(WorldMembers):
         """Metres of the way to `target` (through closed doors if there is no other way)."""
         goal = self.goal_point(target)[0]
         for allow_closed in (False, True):
-            plan = self.nav.plan(self.robot_position, goal, self._closed, allow_closed)
+            plan = self.nav.plan(self.places.robot_position, goal, self._closed, allow_closed)
             if plan is not None:
                 return plan.length
-        raise WorldError(f"I can't find a way to {self.name(self.resolve(target))}")
+        raise WorldError(f"I can't find a way to {self.places.name(self.places.resolve(target))}")
 
     def _closed(self, door: str) -> bool:
         return not self.state.doors[door]
@@ -60,58 +79,54 @@ class Driving(WorldMembers):
         """Whether something blocks the robot's way now."""
         return self.state.blocked_by is not None
 
-    @property
-    def blocked_by(self) -> str | None:
-        return self.state.blocked_by
-
     # --- motion -----------------------------------------------------------------
     def goal_point(self, eid: str) -> tuple[Point, Point | None, str]:
         """Where to drive for `eid`: (point, what to face, its name); WorldError if none."""
-        eid = self.resolve(eid)
-        kind = self.kind(eid)
+        eid = self.places.resolve(eid)
+        kind = self.places.kind(eid)
         if kind == "room":
-            return self._rooms[eid].centre, None, self.name(eid)
+            return self.places.rooms[eid].centre, None, self.places.name(eid)
         if kind == "furniture":
-            f = self._furniture[eid]
-            return f.approach, f.rect.centre, self.name(eid)
+            f = self.places.furniture[eid]
+            return f.approach, f.rect.centre, self.places.name(eid)
         if kind == "user":
-            f = self._furniture[self.layout.user.on]
+            f = self.places.furniture[self.layout.user.on]
             return f.approach, self.layout.user.pos, "you"
         if kind == "door":
-            return self._door_side(eid), self._doors[eid].centre, self.name(eid)
+            return self._door_side(eid), self.places.doors[eid].centre, self.places.name(eid)
         if kind == "obstacle":
-            raise WorldError(f"{self.name(eid)} is an obstacle, not a place to go to")
-        if not self.knows(eid):
-            raise WorldError(f"I don't know where {self.name(eid)} is")
+            raise WorldError(f"{self.places.name(eid)} is an obstacle, not a place to go to")
+        if not self.places.knows(eid):
+            raise WorldError(f"I don't know where {self.places.name(eid)} is")
         return self._object_goal(eid)
 
     def _object_goal(self, obj: str) -> tuple[Point, Point | None, str]:
         where = self.state.location[obj]
         pos = self.state.positions[obj]
         if where == "robot":
-            return self.robot_position, None, self.name(obj)
+            return self.places.robot_position, None, self.places.name(obj)
         if where == "user":
             return self.goal_point(self.layout.user.id)[0], None, "you"
-        if where in self._furniture:
-            f = self._furniture[where]
+        if where in self.places.furniture:
+            f = self.places.furniture[where]
             along = pos[0] if f.front in ("north", "south") else pos[1]
             point = front_point(f.rect, f.front, along)
             if not self.nav.fits(point):
                 point = f.approach
-            return point, pos, self.name(obj)
+            return point, pos, self.places.name(obj)
         point = pos
-        centre = self._rooms[where].centre
+        centre = self.places.rooms[where].centre
         for _ in range(10):
             if self.nav.fits(point):
                 break
             point = (point[0] + (centre[0] - point[0]) * 0.2,
                      point[1] + (centre[1] - point[1]) * 0.2)
-        return point, pos, self.name(obj)
+        return point, pos, self.places.name(obj)
 
     def _door_side(self, door: str) -> Point:
         """The side of a doorway the robot can reach soonest (through open doors if it can)."""
         side_a, _, side_b = self.nav.door_nodes[door]
-        here = self.robot_position
+        here = self.places.robot_position
         best: tuple[float, Point] | None = None
         for allow_closed in (False, True):
             for side in (side_a, side_b):
@@ -131,11 +146,11 @@ class Driving(WorldMembers):
         return None if isinstance(plan, Plan) else plan
 
     def _plan_to(self, target: str) -> Plan | str:
-        eid = self.resolve(target)
+        eid = self.places.resolve(target)
         point, _, name = self.goal_point(eid)
         if self.state.battery <= 0:
             return "my battery is empty"
-        start = self.robot_position
+        start = self.places.robot_position
         plan = self.nav.plan(start, point, self._closed, allow_closed=False)
         if plan is not None:
             return self._battery_for(plan, name) or plan
@@ -143,9 +158,9 @@ class Driving(WorldMembers):
         if blocked is not None:
             closed = [d for d in blocked.doors if not self.state.doors[d]]
             if closed:
-                return f"{self.name(closed[0])} is closed"
+                return f"{self.places.name(closed[0])} is closed"
         if self.nav.known_obstacles:
-            names = " or ".join(self.name(o) for o in self.nav.known_obstacles)
+            names = " or ".join(self.places.name(o) for o in self.nav.known_obstacles)
             return f"I can't find a way to {name} around {names}"
         return f"I can't find a way to {name}"
 
@@ -162,23 +177,24 @@ class Driving(WorldMembers):
         """The room next to `room` (through a door or an opening) nearest by an open way,
         with the way to just past its doorway -- or why no way out is open ("the bedroom
         door is closed")."""
-        links = [(a, b) for a, b, _ in self.room_links()]
+        links = [(a, b) for a, b, _ in self.places.room_links()]
         rooms = sorted({b if a == room else a for a, b in links if room in (a, b)})
         if not rooms:
-            return f"{self.name(room)} has no way out"
+            return f"{self.places.name(room)} has no way out"
         ways = [(plan.length, r, plan) for r in rooms for point in self.exit_points(room, r)
-                if (plan := self.nav.plan(self.robot_position, point, self._closed,
+                if (plan := self.nav.plan(self.places.robot_position, point, self._closed,
                                           allow_closed=False)) is not None]
         if not ways:
             why = self._plan_to(rooms[0])
-            return why if isinstance(why, str) else f"I can't find a way out of {self.name(room)}"
+            name = self.places.name(room)
+            return why if isinstance(why, str) else f"I can't find a way out of {name}"
         _, target, plan = min(ways, key=lambda way: (way[0], way[1]))
         return target, plan
 
     def exit_points(self, room: str, next_room: str) -> list[Point]:
         """Just past each doorway from `room` into `next_room`: its waypoint on that side.
-        Leaving a room is through its door, not across the next room to its centre
-        (leaving the bathroom drove 7 m on to the hallway's centre, 10 s)."""
+        Leaving a room ends there, not at the next room's centre: leaving the bathroom
+        ends just inside the hallway."""
         gaps = [d.id for d in self.layout.doors if set(d.between) == {room, next_room}]
         gaps += [o.id for o in self.layout.openings if set(o.between) == {room, next_room}]
         sides = [side for gap in gaps for side in self.nav.door_nodes[gap][::2]]
@@ -194,10 +210,10 @@ class Driving(WorldMembers):
         target, plan = way
         if self.state.battery <= 0:
             return "my battery is empty"
-        low = self._battery_for(plan, self.name(target))
+        low = self._battery_for(plan, self.places.name(target))
         if low is not None:
             return low
-        self._drive_along(plan, self.name(target))
+        self._drive_along(plan, self.places.name(target))
         return None
 
     def start_go_to(self, target: str) -> str | None:
@@ -208,7 +224,7 @@ class Driving(WorldMembers):
             return str(err)
         if isinstance(plan, str):
             return plan
-        _, face, name = self.goal_point(self.resolve(target))
+        _, face, name = self.goal_point(self.places.resolve(target))
         self._drive_along(plan, name, face)
         return None
 
@@ -218,22 +234,23 @@ class Driving(WorldMembers):
         self.state.blocked_by = None
         points = list(plan.points)
         if len(points) < 2:  # already there
-            points = [self.robot_position, points[-1] if points else self.robot_position]
-        self.motion = Motion(name, points, face=face, last_progress=self.time)
+            here = self.places.robot_position
+            points = [here, points[-1] if points else here]
+        self.motion = Motion(name, points, face=face, last_progress=self.state.time)
 
     def start_spin(self, radians: float = 2 * math.pi) -> None:
         """Turn on the spot (look around)."""
-        here = self.robot_position
-        self.motion = Motion("around", [here, here], spin=radians, last_progress=self.time)
+        here = self.places.robot_position
+        self.motion = Motion("around", [here, here], spin=radians, last_progress=self.state.time)
 
     def start_back_off(self, distance: float = 0.4) -> None:
         """Back away from whatever blocks the way, along the way it came."""
-        here = self.robot_position
-        h = self.robot_heading
+        here = self.places.robot_position
+        h = self.places.robot_heading
         target = (here[0] - math.cos(h) * distance, here[1] - math.sin(h) * distance)
         if not self.nav.clear(here, target, obstacles=False):
             target = here
-        self.motion = Motion("back", [here, target], last_progress=self.time, speed_scale=0.5)
+        self.motion = Motion("back", [here, target], last_progress=self.state.time, speed_scale=0.5)
 
     def stop(self) -> None:
         """Cancel any motion; the robot brakes."""
@@ -247,7 +264,7 @@ class Driving(WorldMembers):
         if m is None or m.state is MotionState.ARRIVED:
             return 0.0
         pts = m.points
-        total = math.dist(self.robot_position, pts[m.index]) if m.index < len(pts) else 0.0
+        total = math.dist(self.places.robot_position, pts[m.index]) if m.index < len(pts) else 0.0
         for a, b in zip(pts[m.index:], pts[m.index + 1:], strict=False):
             total += math.dist(a, b)
         return total
@@ -256,14 +273,14 @@ class Driving(WorldMembers):
         m = self.motion
         if m is None or m.state is MotionState.ARRIVED:
             return ()
-        return (self.robot_position, *m.points[m.index:])
+        return (self.places.robot_position, *m.points[m.index:])
 
     def learn_obstacle(self, oid: str) -> None:
         """Remember an obstacle on the map, so that plans go around it."""
         self.nav.known_obstacles[oid] = self.bodies.obstacles[oid]
         self.state.blocked_by = None
 
-    def _control(self) -> None:
+    def control(self) -> None:
         """Before each physics step: set the control body the robot's joints follow."""
         m = self.motion
         body, control = self.bodies.robot, self.bodies.control
@@ -292,7 +309,7 @@ class Driving(WorldMembers):
     def _follow(self, m: Motion) -> None:
         """Head for the next point of the path at cruising speed, slowing at the last."""
         control = self.bodies.control
-        here = self.robot_position
+        here = self.places.robot_position
         while m.index < len(m.points) - 1 and math.dist(here, m.points[m.index]) < 0.15:
             m.index += 1
         target = m.points[m.index]
@@ -302,7 +319,7 @@ class Driving(WorldMembers):
             m.state = MotionState.ARRIVED
             control.velocity = (0, 0)
             if m.face is not None:
-                self._face(m.face)
+                self.face(m.face)
             self.state.blocked_by = None
             return
         speed = self.layout.robot.speed * m.speed_scale
@@ -311,26 +328,26 @@ class Driving(WorldMembers):
         dx, dy = (target[0] - here[0]) / dist, (target[1] - here[1]) / dist
         control.velocity = (dx * speed, dy * speed)
         if m.speed_scale >= 1.0:
-            self._face((here[0] + dx, here[1] + dy))
+            self.face((here[0] + dx, here[1] + dy))
         self._track_progress(m)
 
     def _track_progress(self, m: Motion) -> None:
         left = self.remaining()
         if left < m.best - 0.05:
             m.best = left
-            m.last_progress = self.time
+            m.last_progress = self.state.time
             if m.state is MotionState.BLOCKED:
                 m.state, m.blocked_since, m.blocker = MotionState.DRIVING, None, None
                 self.state.blocked_by = None
             return
-        if m.state is MotionState.DRIVING and self.time - m.last_progress > BLOCKED_AFTER:
+        if m.state is MotionState.DRIVING and self.state.time - m.last_progress > BLOCKED_AFTER:
             m.state = MotionState.BLOCKED
-            m.blocked_since = self.time
+            m.blocked_since = self.state.time
             m.blocker = self._blocker()
             self.state.blocked_by = m.blocker
 
     def _blocker(self) -> str:
-        here = self.robot_position
+        here = self.places.robot_position
         hits = self.bodies.space.point_query(
             here, self.layout.robot.radius + 0.2, physics.OBSTACLE_FILTER
         )
@@ -339,8 +356,8 @@ class Driving(WorldMembers):
                 return oid
         return "something"
 
-    def _face(self, point: Point, instant: bool = False) -> None:
-        here = self.robot_position
+    def face(self, point: Point, instant: bool = False) -> None:
+        here = self.places.robot_position
         if math.dist(here, point) < 1e-6:
             return
         want = math.atan2(point[1] - here[1], point[0] - here[0])

@@ -4,6 +4,9 @@ The language layer needs the names of things ("the red mug" -> `red_mug`) and th
 dialogue needs the map; neither should pay for (or depend on) pymunk. `load_layout`
 checks the file and raises FileFormatError naming the path and line of what is wrong;
 `entities` turns a layout into the language layer's `Entity` records.
+
+    layout = load_layout("apartment")   # or a path; worlds/apartment.yaml
+    layout.with_category("dock")        # ("charging_dock",)
 """
 
 from __future__ import annotations
@@ -73,6 +76,8 @@ def segment_centre(segment: Segment) -> Point:
 
 @dataclass(frozen=True)
 class Room:
+    """A room: its rectangle and the centre the robot drives to for "go to the kitchen"."""
+
     id: str
     name: str
     aliases: tuple[str, ...]
@@ -82,6 +87,8 @@ class Room:
 
 @dataclass(frozen=True)
 class Door:
+    """A door between two rooms: the segment it closes and whether it starts open."""
+
     id: str
     name: str
     aliases: tuple[str, ...]
@@ -109,6 +116,9 @@ class Opening:
 
 @dataclass(frozen=True)
 class Furniture:
+    """A piece of furniture: where it stands, the side the robot uses (`front`), its
+    categories (`container`, `device`, `dock`, ...) and the state it starts in."""
+
     id: str
     name: str
     aliases: tuple[str, ...]
@@ -156,6 +166,9 @@ class Thing:
 
 @dataclass(frozen=True)
 class Obstacle:
+    """A heavy movable thing in the way (a box): the robot drives round it, never
+    through it."""
+
     id: str
     name: str
     aliases: tuple[str, ...]
@@ -167,6 +180,8 @@ class Obstacle:
 
 @dataclass(frozen=True)
 class UserSpec:
+    """The person: which furniture they are at (`on`) and where they are."""
+
     id: str
     name: str
     aliases: tuple[str, ...]
@@ -176,6 +191,8 @@ class UserSpec:
 
 @dataclass(frozen=True)
 class RobotSpec:
+    """The robot: the furniture it starts at, its size, battery (%) and speed (m/s)."""
+
     start: str
     radius: float = 0.25
     battery: float = 100.0

@@ -6,6 +6,10 @@ centre. An edge joins two waypoints up to `MAX_EDGE` apart when the robot, swept
 it, touches no wall or furniture; it remembers the doors it crosses, so opening or
 closing a door changes a cost, not the graph. Obstacles the robot has bumped into
 (`known_obstacles`) hide the edges they lie across.
+
+    nav = Navigator(layout, bodies.space, layout.robot.radius).build()
+    plan = nav.plan(start, goal, closed=lambda door: False, allow_closed=False)
+    plan.length, plan.doors             # (11.7, ("kitchen_door",)); None: no way
 """
 
 from __future__ import annotations

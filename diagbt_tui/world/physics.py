@@ -5,6 +5,9 @@ pivot + gear joint to a body with a bounded force (pymunk's tank example). The r
 is driven only through its kinematic control body, never by setting its velocity, so
 it cannot pass through walls; its bounded drive force is smaller than the obstacles'
 floor friction, so it cannot bulldoze the box either.
+
+    bodies = build_space(layout, start)
+    set_door(bodies, "kitchen_door", is_open=False)    # its segment now blocks the way
 """
 
 from __future__ import annotations

@@ -1,7 +1,10 @@
 """The preconditions of skills/primitives.yaml, evaluated against a world.
 
 The disambiguator asks `World.check("near(object)", {"object": "cup"})`; this module
-holds what each name means (see the list at the top of skills/primitives.yaml).
+holds what each name means (see the list at the top of skills/primitives.yaml): a
+precondition holds, or it does not with the words that say why.
+
+    evaluate(world, "holding", "cup")   # (False, "I am not holding the cup")
 """
 
 from __future__ import annotations
@@ -28,26 +31,24 @@ def evaluate(world: World, name: str, target: str | None) -> tuple[bool, str]:
         return world.battery > 0, "" if world.battery > 0 else "my battery is empty"
     if name == "water_in_hand":
         held = world.holding
-        ok = held is not None and world.contents(held) == "water"
+        ok = held is not None and world.chores.contents(held) == "water"
         return ok, "" if ok else "I am not holding any water"
     if name == "at_dock":
-        return world.at_dock(), "" if world.at_dock() else world.not_at_dock()
+        ok = world.handling.at_dock()
+        return ok, "" if ok else world.handling.not_at_dock()
     t = need()
     if name == "known":
         ok = world.knows(t)
         return ok, "" if ok else f"I don't know where {world.name(t)} is"
     if name == "reachable":
-        reason = world.can_go_to(t)
-        return reason is None, reason or ""
+        return _unless(world.driving.can_go_to(t))
     if name == "near":
-        ok = world.near(t)
-        return ok, "" if ok else f"I am not at {world.name(t)}"
+        return _unless(world.places.why_not_at(t))
     if name == "visible":
         ok = world.is_visible(t)
         return ok, "" if ok else f"I can't see {world.name(t)}"
     if name == "holding":
-        ok = world.holding == t
-        return ok, "" if ok else f"I am not holding {world.name(t)}"
+        return _unless(world.places.why_not_holding(t))
     if name == "openable":
         ok = t in world.state.doors or t in world.state.containers
         return ok, "" if ok else f"{world.name(t)} does not open"
@@ -59,13 +60,13 @@ def evaluate(world: World, name: str, target: str | None) -> tuple[bool, str]:
         ok = t in world.state.devices
         return ok, "" if ok else f"{world.name(t)} does not switch on or off"
     if name == "vessel":
-        ok = "vessel" in world.categories(t)
+        ok = "vessel" in world.places.categories(t)
         return ok, "" if ok else f"{world.name(t)} does not hold liquids"
     if name == "has_liquid":
-        ok = world.contents(t) is not None
+        ok = world.chores.contents(t) is not None
         return ok, "" if ok else f"{world.name(t)} is empty"
     if name == "plant":
-        ok = "plant" in world.categories(t)
+        ok = "plant" in world.places.categories(t)
         return ok, "" if ok else f"{world.name(t)} is not a plant"
     if name == "cleanable":
         ok = t in world.state.dirty
@@ -73,10 +74,15 @@ def evaluate(world: World, name: str, target: str | None) -> tuple[bool, str]:
     raise WorldError(f"unknown precondition {name!r}")
 
 
+def _unless(reason: str | None) -> tuple[bool, str]:
+    """A precondition that holds unless the world gives a reason against it."""
+    return reason is None, reason or ""
+
+
 def evaluate_category(world: World, name: str, category: str) -> tuple[bool, str]:
     """A precondition on the world's things of a category: `at_a(tap)`."""
     if name != "at_a":
         raise WorldError(f"unknown precondition {name!r}")
-    places = world.with_category(category)
+    places = world.places.with_category(category)
     ok = any(world.near(p) for p in places)
     return ok, "" if ok else f"I am not at a {category}"

@@ -2,6 +2,10 @@
 
 Used by `diagbt run`, `diagbt bench world` and the world tests; the TUI drives the same
 two clocks from its own timers instead.
+
+    result = run_tree(world, spec.sequence(spec.action("go_to", target="kitchen"),
+                                           spec.action("pick", object="cup")))
+    result.failed.feedback              # "the cup is out of reach (2.9 m away)"
 """
 
 from __future__ import annotations

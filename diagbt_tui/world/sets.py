@@ -37,8 +37,7 @@ def members(layout: Layout, location: Callable[[str], str], set_name: str) -> tu
         return PLAIN[name](layout)
     kind, _, arg = name.partition(":")
     if kind == "category" and arg:
-        return (*(f.id for f in layout.furniture if arg in f.categories),
-                *(t.id for t in layout.objects if arg in t.categories))
+        return layout.with_category(arg)
     if kind == "things_at" and arg:
         return _things_at(layout, location, arg)
     known = ", ".join([*PLAIN, "category:<name>", "things_at:<place>"])

@@ -1,7 +1,12 @@
 """What changes in the world apart from the physics: the `State` of doors, devices,
-containers and objects, and the `Motion` the robot's drive is following.
+containers and objects (and the clock), and the `Motion` the robot's drive is following.
 
-Plain dataclasses, out of `world.py` so that its mixins can import them."""
+Plain dataclasses, shared by `World` and the parts it holds; `initial_state(layout)` is
+the state a world file describes, at time 0.
+
+    state = initial_state(layout)
+    state.doors["bedroom_door"]         # False: closed
+"""
 
 from __future__ import annotations
 
@@ -59,9 +64,11 @@ class State:
     dirty: dict[str, bool] = field(default_factory=dict)  # dish or surface -> dirty
     watered: dict[str, bool] = field(default_factory=dict)  # plant -> watered
     warming: dict[str, float] = field(default_factory=dict)  # object -> seconds heated so far
+    time: float = 0.0  # simulated seconds since the world was made
 
 
-def _initial_state(layout: Layout) -> State:
+def initial_state(layout: Layout) -> State:
+    """The state the world file describes, at time 0."""
     return State(
         doors={d.id: d.open for d in layout.doors},
         containers={f.id: bool(f.open) for f in layout.furniture if "container" in f.categories},

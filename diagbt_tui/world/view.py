@@ -1,4 +1,8 @@
-"""What the TUI draws: a plain, immutable snapshot of the world (no pymunk inside)."""
+"""What the TUI draws: a plain, immutable snapshot of the world (no pymunk inside).
+
+    view = snapshot(world)              # what world.view() returns
+    view.robot.x, view.robot.y          # where the robot is, in metres
+"""
 
 from __future__ import annotations
 
@@ -72,7 +76,7 @@ def snapshot(world: World) -> WorldView:
         user=world.layout.user.pos,
         robot=RobotView(x, y, world.robot_heading, world.layout.robot.radius,
                         s.holding, s.battery),
-        path=world.planned_path(),
+        path=world.driving.planned_path(),
         visible=s.visible,
         said=s.said[-1] if s.said else None,
         spoken=len(s.said),

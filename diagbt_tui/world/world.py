@@ -1,16 +1,24 @@
-"""The World: one facade over the apartment's physics, state, perception and queries.
+"""The World: the apartment's physics, state and parts, behind one object.
 
-Everyone else talks to this class only: the behaviours start and watch motions and
-actions through it, the dialogue checks preconditions with `check`, the TUI draws
-`view()`, `diagbt run` prints `facts()`. Time advances only through `step`/`advance`
-(fixed 1/60 s physics steps with substeps), so a run is deterministic. Driving lives in
-`driving.py` and actions on things in `handling.py` (mixins of `World`); the state it
-keeps is in `state.py`.
+Everyone else talks to a `World`: the behaviours start and watch motions and actions
+through it, the dialogue checks preconditions with `check`, the TUI draws `view()`,
+`diagbt run` prints `facts()`. Time advances only through `step`/`advance` (fixed 1/60 s
+physics steps with substeps), so the same seed and the same calls give the same run.
+
+A world holds its parts, each built with what it reads and changes:
+
+- `places` (`places.py`): what each thing is and where it is, nearness, the robot's pose;
+- `driving` (`driving.py`): the way to a goal and the motion the robot follows;
+- `handling` (`handling.py`): pick, place, give, open, switch, charge, say;
+- `chores` (`chores.py`): liquids, heat, rubbish, plants and cleaning.
+
+They share the one `State` (`state.py`), the pymunk `Bodies` and the `Navigator`; World
+advances time, perceives (`sight.py`), and keeps the questions its callers ask.
 
     world = World.load("apartment", seed=0)
-    world.start_go_to("kitchen")      # or None + a reason via can_go_to
-    world.advance(5.0)
-    world.facts()["robot_room"]
+    world.start_go_to("kitchen")        # None, or the reason it cannot
+    world.advance(20.0)
+    world.facts()["robot_room"]         # "kitchen"
 """
 
 from __future__ import annotations
@@ -23,53 +31,47 @@ from typing import Any
 
 from diagbt_tui.errors import FileFormatError, WorldError
 from diagbt_tui.language.entities import Entity
-from diagbt_tui.world import physics, sets
+from diagbt_tui.world import physics
 from diagbt_tui.world.chores import Chores
 from diagbt_tui.world.driving import DRAIN_PER_METRE, Driving
-from diagbt_tui.world.handling import REACH, Handling
-from diagbt_tui.world.layout import Layout, Point, Thing, entities, load_layout, source_line
-
-__all__ = ["World", "WorldView", "RobotView", "Motion", "State"]
+from diagbt_tui.world.handling import Handling
+from diagbt_tui.world.layout import Layout, Point, load_layout, source_line
 from diagbt_tui.world.navigation import Navigator
 from diagbt_tui.world.physics import DT, SUBSTEPS, Bodies
+from diagbt_tui.world.places import Places
 from diagbt_tui.world.preconditions import evaluate, evaluate_category
-from diagbt_tui.world.state import Motion, State, _initial_state
+from diagbt_tui.world.sight import look
+from diagbt_tui.world.state import Motion, State, initial_state
 from diagbt_tui.world.view import RobotView, WorldView, snapshot
 
-#: Metres from a piece of furniture's edge (or a door's middle) that count as "near".
-NEAR_FURNITURE = 0.62
-NEAR_DOOR = 1.0
-SIGHT_RANGE = 8.0
+__all__ = ["World", "WorldView", "RobotView", "Motion", "State"]
+
 #: Below this battery percent the battery is low (the drain per metre is driving's).
 BATTERY_LOW = 20.0
 PERCEIVE_EVERY = 0.1
-USER_WORDS = ("user", "me", "to me", "you")
 
 
-class World(Driving, Handling, Chores):
+class World:
     """The apartment, the robot in it, and what the robot knows."""
 
     def __init__(self, layout: Layout, seed: int = 0) -> None:
         self.layout = layout
         self.seed = seed
         self.rng = random.Random(seed)  # for callers that need a seeded choice (random goals)
-        self.time = 0.0
-        self._furniture = layout.furniture_by_id()
-        self._objects: dict[str, Thing] = {o.id: o for o in layout.objects}
-        self._doors = {d.id: d for d in layout.doors}
-        self._rooms = {r.id: r for r in layout.rooms}
-        self._obstacles = {o.id: o for o in layout.obstacles}
-        start = self._furniture[layout.robot.start].approach
-        self.bodies: Bodies = physics.build_space(layout, start)
+        start = layout.furniture_by_id()[layout.robot.start]
+        self.bodies: Bodies = physics.build_space(layout, start.approach)
         self.nav = Navigator(layout, self.bodies.space, layout.robot.radius).build()
         self._check_fit()
-        self.state = _initial_state(layout)
-        self.motion: Motion | None = None
-        self._last_pos: Point = start
+        self.state = initial_state(layout)
+        self.places = Places(layout, self.state, self.bodies)
+        self.driving = Driving(layout, self.places, self.state, self.nav, self.bodies)
+        self.handling = Handling(layout, self.places, self.state, self.bodies)
+        self.chores = Chores(self.places, self.state)
+        self._last_pos: Point = start.approach
         self._next_perceive = 0.0
         self._accumulator = 0.0
-        self._face(self._furniture[layout.robot.start].rect.centre, instant=True)
-        self._perceive()
+        self.driving.face(start.rect.centre, instant=True)
+        self._look()
 
     # --- construction -----------------------------------------------------------
     def _check_fit(self) -> None:
@@ -100,12 +102,16 @@ class World(Driving, Handling, Chores):
         return cls(load_layout(name_or_path), seed)
 
     def copy(self) -> World:
-        """An independent copy (physics included) for resets and test fixtures."""
+        """An independent copy (physics and parts included) for resets and test fixtures."""
         memo: dict[int, Any] = {id(self.layout): self.layout, id(self.nav.graph): self.nav.graph}
-        clone = copy.deepcopy(self, memo)
-        return clone
+        return copy.deepcopy(self, memo)
 
     # --- time -------------------------------------------------------------------
+    @property
+    def time(self) -> float:
+        """Simulated seconds since the world was made."""
+        return self.state.time
+
     def step(self, dt: float = DT) -> None:
         """Advance by `dt` seconds in fixed physics steps (remainders carry over)."""
         self._accumulator += dt
@@ -115,277 +121,51 @@ class World(Driving, Handling, Chores):
 
     def clock(self) -> float:
         """The simulated time in seconds: the engine's clock for timeouts."""
-        return self.time
+        return self.state.time
 
     def advance(self, sim_seconds: float) -> None:
         """Advance the simulation by `sim_seconds`."""
         self.step(sim_seconds)
 
     def _physics_step(self) -> None:
-        self._control()
+        self.driving.control()
         for _ in range(SUBSTEPS):
             self.bodies.space.step(DT / SUBSTEPS)
-        self.time += DT
-        pos = self.robot_position
+        self.state.time += DT
+        pos = self.places.robot_position
         moved = math.dist(pos, self._last_pos)
         self._last_pos = pos
         self.state.battery = max(0.0, self.state.battery - moved * DRAIN_PER_METRE)
         if self.state.holding:
             self.state.positions[self.state.holding] = pos
-        if self.time >= self._next_perceive:
-            self._next_perceive = self.time + PERCEIVE_EVERY
-            self._perceive()
-            self.warm(PERCEIVE_EVERY)
+        if self.state.time >= self._next_perceive:
+            self._next_perceive = self.state.time + PERCEIVE_EVERY
+            self._look()
+            self.chores.warm(PERCEIVE_EVERY)
 
-    # --- the robot --------------------------------------------------------------
-    @property
-    def robot_position(self) -> Point:
-        p = self.bodies.robot.position
-        return (float(p.x), float(p.y))
+    def _look(self) -> None:
+        look(self.places, self.state, self.bodies)
 
-    @property
-    def robot_heading(self) -> float:
-        return float(self.bodies.robot.angle)
-
-    @property
-    def robot_room(self) -> str | None:
-        return self.layout.room_at(*self.robot_position)
-
-    @property
-    def battery(self) -> float:
-        return self.state.battery
-
-    @property
-    def holding(self) -> str | None:
-        return self.state.holding
-
+    # --- scenario set-up (tests and scenarios only) -----------------------------
     def teleport(self, point: Point) -> None:
         """Put the robot somewhere (tests and scenario set-up only)."""
-        self.stop()
+        self.driving.stop()
         self.bodies.robot.position = point
         self.bodies.robot.velocity = (0, 0)
         self.bodies.control.position = point
         self._last_pos = point
         self.bodies.space.reindex_shapes_for_body(self.bodies.robot)
-        self._perceive()
+        self._look()
 
     def force_door(self, door: str, is_open: bool) -> None:
         """Open or close a door without the robot (scenario set-up and tests only)."""
         if door not in self.state.doors:
-            raise WorldError(f"{self.name(door)} is not a door")
+            raise WorldError(f"{self.places.name(door)} is not a door")
         self.state.doors[door] = is_open
         physics.set_door(self.bodies, door, is_open)
-        self._perceive()
+        self._look()
 
-    # --- entities and names -----------------------------------------------------
-    def entities(self) -> list[Entity]:
-        """Every nameable thing, as the language layer grounds words against."""
-        known = self.state.known
-        out = []
-        for e in entities(self.layout):
-            if e.kind == "object":
-                room = self.room_of(e.id) if known.get(e.id, True) else None
-                e = Entity(e.id, e.name, e.kind, e.aliases, e.categories, room)
-            out.append(e)
-        return out
-
-    def resolve(self, word: str) -> str:
-        """The entity id a tree argument names: an id, "me", or a unique display name."""
-        w = str(word).strip().lower()
-        if w in USER_WORDS:
-            return self.layout.user.id
-        ids = self._all_ids()
-        if w in ids:
-            return w
-        under = w.replace(" ", "_")
-        if under in ids:
-            return under
-        matches = [e.id for e in entities(self.layout) if e.name.lower() == w]
-        if len(matches) == 1:
-            return matches[0]
-        raise WorldError(f"there is no {word!r} in this world")
-
-    def members(self, set_name: str) -> tuple[str, ...]:
-        """A named set's ids for a for_each (`rooms`, `things_at:kitchen_table`, ...), in
-        the order world/sets.py documents; LookupError for an unknown set."""
-        return sets.members(self.layout, self.location, set_name)
-
-    def _all_ids(self) -> set[str]:
-        return {*self._rooms, *self._doors, *self._furniture, *self._objects,
-                *self._obstacles, self.layout.user.id}
-
-    def kind(self, eid: str) -> str:
-        """room, door, furniture, object, obstacle or user."""
-        for kind, group in (("room", self._rooms), ("door", self._doors),
-                            ("furniture", self._furniture), ("object", self._objects),
-                            ("obstacle", self._obstacles)):
-            if eid in group:
-                return kind
-        if eid == self.layout.user.id:
-            return "user"
-        raise WorldError(f"there is no {eid!r} in this world")
-
-    def name(self, eid: str) -> str:
-        """How a person calls it: "the red mug", "you"."""
-        if eid == self.layout.user.id:
-            return "you"
-        for group in (self._rooms, self._doors, self._furniture, self._objects, self._obstacles):
-            if eid in group:
-                return f"the {group[eid].name}"  # type: ignore[attr-defined]
-        return eid
-
-    # --- queries ----------------------------------------------------------------
-    def room_of(self, eid: str) -> str | None:
-        """The room a thing is in (an object held: the robot's room; given: the user's)."""
-        kind = self.kind(eid)
-        if kind == "room":
-            return eid
-        if kind == "door":
-            return self._doors[eid].between[0]
-        if kind == "furniture":
-            return self._furniture[eid].room
-        if kind == "user":
-            return self._furniture[self.layout.user.on].room
-        if kind == "obstacle":
-            return self.layout.room_at(*self.obstacle_position(eid))
-        where = self.state.location[eid]
-        if where == "robot":
-            return self.robot_room
-        if where == "user":
-            return self.room_of(self.layout.user.id)
-        if where in self._rooms:
-            return where
-        return self._furniture[where].room
-
-    def room_links(self) -> list[tuple[str, str, str | None]]:
-        """How rooms join: (room, room, door id), the door None for a doorless opening; the
-        dialogue orders "close all the doors" by it (no closed door to pass again)."""
-        links: list[tuple[str, str, str | None]] = [
-            (*d.between, d.id) for d in self.layout.doors]
-        return links + [(*o.between, None) for o in self.layout.openings]
-
-    def knows(self, obj: str) -> bool:
-        """Whether the robot knows where `obj` is (everything but objects it has not seen)."""
-        return self.kind(obj) != "object" or self.state.known[obj]
-
-    def is_open(self, eid: str) -> bool:
-        if eid in self.state.doors:
-            return self.state.doors[eid]
-        if eid in self.state.containers:
-            return self.state.containers[eid]
-        raise WorldError(f"{self.name(eid)} is not a door or a container")
-
-    def is_on(self, eid: str) -> bool:
-        if eid in self.state.devices:
-            return self.state.devices[eid]
-        raise WorldError(f"{self.name(eid)} is not something that switches on")
-
-    def is_visible(self, obj: str) -> bool:
-        return obj in self.state.visible
-
-    def container_of(self, obj: str) -> str | None:
-        """The container an object is in, if it is inside one."""
-        if self.state.inside.get(obj):
-            return self.state.location[obj]
-        return None
-
-    def location(self, obj: str) -> str:
-        """Where an object is: furniture id, room id, "robot" or "user"."""
-        return self.state.location[obj]
-
-    def obstacle_position(self, oid: str) -> Point:
-        body = self.bodies.obstacles[oid].body
-        assert body is not None
-        p = body.position
-        return (float(p.x), float(p.y))
-
-    def object_position(self, obj: str) -> Point:
-        return self.state.positions[obj]
-
-
-    def near(self, eid: str) -> bool:
-        """Whether the robot is at `eid`: in the room, next to furniture, within reach..."""
-        x, y = self.robot_position
-        kind = self.kind(eid)
-        if kind == "room":
-            return self.robot_room == eid
-        if kind == "furniture":
-            return self._furniture[eid].rect.distance(x, y) <= NEAR_FURNITURE
-        if kind == "door":
-            return math.dist((x, y), self._doors[eid].centre) <= NEAR_DOOR
-        if kind == "user":
-            return self.near(self.layout.user.on)
-        if kind == "obstacle":
-            return self.bodies.obstacles[eid].point_query((x, y)).distance <= 0.6
-        where = self.state.location[eid]
-        if where == "robot":
-            return True
-        if where == "user":
-            return self.near(self.layout.user.id)
-        return math.dist((x, y), self.state.positions[eid]) <= REACH
-
-    def robot_near(self) -> str | None:
-        """The furniture (else door) the robot is at: the one whose approach point is nearest."""
-        x, y = self.robot_position
-        best: tuple[float, str] | None = None
-        for f in self.layout.furniture:
-            if f.rect.distance(x, y) <= NEAR_FURNITURE:
-                d = math.dist((x, y), f.approach)
-                if best is None or d < best[0]:
-                    best = (d, f.id)
-        if best is not None:
-            return best[1]
-        for door in self.layout.doors:
-            d = math.dist((x, y), door.centre)
-            if d <= NEAR_DOOR and (best is None or d < best[0]):
-                best = (d, door.id)
-        return best[1] if best else None
-
-    def object_on(self, obj: str, target: str) -> bool:
-        """Whether `obj` is on or in `target` (furniture), in a room, held, or with the user."""
-        target = self.resolve(target)
-        where = self.state.location[obj]
-        kind = self.kind(target)
-        if kind == "room":
-            return self.room_of(obj) == target
-        if kind == "user":
-            return where == "user"
-        if kind == "object":
-            return where == self.state.location[target] and where not in ("robot", "user")
-        return where == target
-
-    def registry(self) -> Any:
-        """A fresh `diagbt_tui.bt.registry.Registry` with every primitive bound to this world."""
-        from diagbt_tui.bt.registry import Registry
-        from diagbt_tui.world.behaviours import register_primitives
-
-        return register_primitives(self, Registry())
-
-
-    # --- perception -------------------------------------------------------------
-    def _perceive(self) -> None:
-        room = self.robot_room
-        here = self.robot_position
-        seen = set()
-        for oid, where in self.state.location.items():
-            if where == "robot":
-                seen.add(oid)
-                continue
-            if where == "user" or room is None or self.room_of(oid) != room:
-                continue
-            container = self.container_of(oid)
-            if container is not None and not self.state.containers[container]:
-                continue
-            pos = self.state.positions[oid]
-            if math.dist(here, pos) > SIGHT_RANGE:
-                continue
-            if self.bodies.space.segment_query_first(here, pos, 0, physics.SIGHT_FILTER) is None:
-                seen.add(oid)
-        self.state.visible = frozenset(seen)
-        for oid in seen:
-            self.state.known[oid] = True
-
-    # --- preconditions (for the dialogue) ---------------------------------------
+    # --- what callers ask -------------------------------------------------------
     def check(self, expression: str, args: dict[str, Any]) -> tuple[bool, str]:
         """Evaluate a precondition of skills/primitives.yaml: (holds, why not)."""
         name, _, rest = expression.partition("(")
@@ -395,18 +175,17 @@ class World(Driving, Handling, Chores):
             return evaluate_category(self, name, param)
         value = args.get(param) if param else None
         try:
-            target = self.resolve(str(value)) if value is not None else None
+            target = self.places.resolve(str(value)) if value is not None else None
             return evaluate(self, name, target)
         except WorldError as err:
             return False, str(err)
 
-    # --- reports ----------------------------------------------------------------
     def facts(self) -> dict[str, Any]:
         """The world as `diagbt run --json` reports it."""
         s = self.state
         return {
-            "robot_room": self.robot_room,
-            "robot_near": self.robot_near(),
+            "robot_room": self.places.robot_room,
+            "robot_near": self.places.robot_near(),
             "holding": s.holding,
             "battery": round(s.battery, 1),
             "objects": dict(s.location),
@@ -415,7 +194,7 @@ class World(Driving, Handling, Chores):
             "containers": {c: "open" if v else "closed" for c, v in s.containers.items()},
             "known": dict(s.known),
             "contents": {v: liquid or "empty" for v, liquid in s.contents.items()},
-            "temperature": {o: self.temperature(o) for o in s.hot},
+            "temperature": {o: self.chores.temperature(o) for o in s.hot},
             "clean": {t: "dirty" if v else "clean" for t, v in s.dirty.items()},
             "plants": {p: "watered" if v else "dry" for p, v in s.watered.items()},
         }
@@ -428,11 +207,18 @@ class World(Driving, Handling, Chores):
         """A plain snapshot for drawing (see `view.WorldView`)."""
         return snapshot(self)
 
+    def registry(self) -> Any:
+        """A fresh `diagbt_tui.bt.registry.Registry` with every primitive bound to this world."""
+        from diagbt_tui.bt.registry import Registry
+        from diagbt_tui.world.behaviours import register_primitives
+
+        return register_primitives(self, Registry())
+
     def overlaps_solid(self, tolerance: float = 0.02) -> list[str]:
         """What the robot's body overlaps, deeper than `tolerance` metres, among walls,
         closed doors and furniture: ids ("wall" for a wall). Empty when it is clear."""
         shape = self.bodies.robot_shape
-        here = self.robot_position
+        here = self.places.robot_position
         names = {id(s): fid for fid, s in self.bodies.furniture.items()}
         names.update({id(s): did for did, s in self.bodies.doors.items()})
         out = []
@@ -440,3 +226,105 @@ class World(Driving, Handling, Chores):
             if hit.point_query(here).distance < shape.radius - tolerance:
                 out.append(names.get(id(hit), "wall"))
         return out
+
+    # --- the parts' answers, for callers that hold only the world ---------------
+    @property
+    def motion(self) -> Motion | None:
+        """The motion the robot follows now (driving's), None when it stands."""
+        return self.driving.motion
+
+    @property
+    def robot_position(self) -> Point:
+        return self.places.robot_position
+
+    @property
+    def robot_heading(self) -> float:
+        return self.places.robot_heading
+
+    @property
+    def robot_room(self) -> str | None:
+        return self.places.robot_room
+
+    @property
+    def battery(self) -> float:
+        return self.state.battery
+
+    @property
+    def holding(self) -> str | None:
+        return self.state.holding
+
+    @property
+    def blocked_by(self) -> str | None:
+        return self.state.blocked_by
+
+    def entities(self) -> list[Entity]:
+        return self.places.entities()
+
+    def resolve(self, word: str) -> str:
+        return self.places.resolve(word)
+
+    def members(self, set_name: str) -> tuple[str, ...]:
+        return self.places.members(set_name)
+
+    def kind(self, eid: str) -> str:
+        return self.places.kind(eid)
+
+    def name(self, eid: str) -> str:
+        return self.places.name(eid)
+
+    def room_links(self) -> list[tuple[str, str, str | None]]:
+        return self.places.room_links()
+
+    def knows(self, obj: str) -> bool:
+        return self.places.knows(obj)
+
+    def is_open(self, eid: str) -> bool:
+        return self.places.is_open(eid)
+
+    def is_on(self, eid: str) -> bool:
+        return self.places.is_on(eid)
+
+    def is_visible(self, obj: str) -> bool:
+        return self.places.is_visible(obj)
+
+    def container_of(self, obj: str) -> str | None:
+        return self.places.container_of(obj)
+
+    def location(self, obj: str) -> str:
+        return self.places.location(obj)
+
+    def obstacle_position(self, oid: str) -> Point:
+        return self.places.obstacle_position(oid)
+
+    def object_on(self, obj: str, target: str) -> bool:
+        return self.places.object_on(obj, target)
+
+    def near(self, eid: str) -> bool:
+        return self.places.near(eid)
+
+    def robot_near(self) -> str | None:
+        return self.places.robot_near()
+
+    def goal_point(self, eid: str) -> tuple[Point, Point | None, str]:
+        return self.driving.goal_point(eid)
+
+    def path_doors(self, target: str) -> list[str]:
+        return self.driving.path_doors(target)
+
+    def doors_on_way(self, target: str) -> list[str]:
+        return self.driving.doors_on_way(target)
+
+    def path_length(self, target: str) -> float:
+        return self.driving.path_length(target)
+
+    def can_go_to(self, target: str) -> str | None:
+        return self.driving.can_go_to(target)
+
+    def start_go_to(self, target: str) -> str | None:
+        return self.driving.start_go_to(target)
+
+    def obstacle_ahead(self) -> bool:
+        return self.driving.obstacle_ahead()
+
+    def stop(self) -> None:
+        self.driving.stop()

@@ -28,13 +28,13 @@ def test_a_kettle_filled_at_the_tap_and_boiled_pours_hot_water_into_a_mug(world:
 def test_an_empty_kettle_is_not_boiled_and_says_why(world: World) -> None:
     result = run_tree(world, sequence(*fetch("kettle"), action("boil", object="kettle")), 120)
     assert result.failed is not None and result.failed.feedback == "the kettle is empty"
-    assert world.can_switch("kettle", True) == "the kettle is empty"
+    assert world.handling.can_switch("kettle", True) == "the kettle is empty"
 
 
 def test_filling_needs_the_tap(world: World) -> None:
     run_tree(world, sequence(*fetch("cup")), 120)
-    assert world.can_fill("cup") == "I am not at the sink"
-    assert world.can_fill("sink") == "I am not holding the sink"
+    assert world.chores.can_fill("cup") == "I am not at the sink"
+    assert world.chores.can_fill("sink") == "I am not holding the sink"
 
 
 def test_a_stove_that_is_on_heats_what_is_on_it(world: World) -> None:
@@ -81,5 +81,5 @@ def test_pouring_into_itself_or_into_furniture_is_refused(world: World) -> None:
     run_tree(world, sequence(action("go_to", target="pantry"), action("open", target="pantry"),
                              action("pick", object="juice")), 300)
     assert world.holding == "juice"
-    assert world.can_pour("juice", "juice") == "I can't pour the orange juice into itself"
-    assert world.can_pour("juice", "couch") == "I can't pour anything into the couch"
+    assert world.chores.can_pour("juice", "juice") == "I can't pour the orange juice into itself"
+    assert world.chores.can_pour("juice", "couch") == "I can't pour anything into the couch"

@@ -16,7 +16,7 @@ def test_rooms_doors_and_devices_come_in_file_order() -> None:
     assert world.members("rooms") == tuple(r.id for r in layout.rooms)
     assert world.members("doors") == tuple(d.id for d in layout.doors)
     devices = world.members("devices")
-    assert devices and all("device" in world._furniture[d].categories for d in devices)
+    assert devices and all("device" in world.places.furniture[d].categories for d in devices)
 
 
 def test_things_at_a_place_are_the_objects_there_now() -> None:

@@ -40,8 +40,8 @@ def drive_checked(world: World, target: str, limit: float = 30.0) -> str:
                 world.time - m.blocked_since > 3.0:
             blocker = world.blocked_by
             if blocker in world.bodies.obstacles:  # what avoid_obstacle does
-                world.learn_obstacle(blocker)
-            world.start_back_off(0.5)
+                world.driving.learn_obstacle(blocker)
+            world.driving.start_back_off(0.5)
             world.advance(1.0)
             return "blocked"
     world.stop()
