@@ -7,7 +7,7 @@ the spec; the session applies the edit to the running tree.
 
 from __future__ import annotations
 
-from collections.abc import Collection
+from collections.abc import Callable, Collection
 
 from diagbt_tui.bt import edit
 from diagbt_tui.bt.spec import Node, get_node, id_order, iter_nodes, parent_id
@@ -16,11 +16,14 @@ from diagbt_tui.language.merger import Edit, EditOp
 
 
 def steps_about(tree: Node, things: Collection[str], done: Collection[str],
-                drives: Collection[str]) -> list[str]:
-    """The ids of the leaves still to run that name one of `things`, with the drives (the
+                drives: Collection[str],
+                is_guard: Callable[[Node], bool] = lambda _: False) -> list[str]:
+    """The ids of the steps still to run that name one of `things`, with the drives (the
     steps named in `drives`, which lead to the step after them) right before them, in
-    tree order."""
-    leaves = [(i, n) for i, n in iter_nodes(tree) if n.is_leaf and i not in done]
+    tree order. A call wrapped in a habit's guard (`is_guard`) is its guard: "never mind
+    the cup" under "avoid obstacles" takes the whole guard of `go_to(cup)`."""
+    leaves = [(_step(tree, i, is_guard), n) for i, n in iter_nodes(tree)
+              if n.is_leaf and i not in done]
     about = {i for i, n in leaves if any(v in things for v in n.arg_map.values())}
     acts = {i for i, n in leaves if i in about and n.name not in drives}
     led = set()
@@ -29,6 +32,14 @@ def steps_about(tree: Node, things: Collection[str], done: Collection[str],
         if node.name in drives and parent and f"{parent}.{int(index) + 1}" in acts:
             led.add(node_id)
     return [i for i, _ in leaves if i in about | led]
+
+
+def _step(tree: Node, node_id: str, is_guard: Callable[[Node], bool]) -> str:
+    """The guard whose call `node_id` is, else `node_id` itself."""
+    parent = parent_id(node_id)
+    if parent is not None and node_id.endswith(".0") and is_guard(get_node(tree, parent)):
+        return parent
+    return node_id
 
 
 def removal(tree: Node, ids: list[str]) -> Edit | None:

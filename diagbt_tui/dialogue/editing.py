@@ -114,6 +114,9 @@ class LiveEdits:
     def _guard_all(self, tree: Node, done: Sequence[str] = ()) -> Node:
         raise NotImplementedError
 
+    def _is_guard(self, node: Node) -> bool:
+        raise NotImplementedError
+
     def _name_of(self, entity_id: str) -> str:
         raise NotImplementedError
 
@@ -514,7 +517,8 @@ class LiveEdits:
         if not self.busy or self.tree is None:
             return [Reply(ReplyKind.INFO, self.phrases.say("drop_idle"))]
         things = {e.id for _, _, e in mentions(rest, self.entities)}
-        ids = steps_about(self.tree, things, set(self._done_ids()), self.meanings.drives())
+        ids = steps_about(self.tree, things, set(self._done_ids()), self.meanings.drives(),
+                          self._is_guard)
         if not ids:
             return [Reply(ReplyKind.INFO, self.phrases.say("drop_none", thing=rest))]
         plan = self.speaker.plan(sequence(*[_get(self.tree, i) for i in ids]))
