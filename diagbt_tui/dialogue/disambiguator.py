@@ -720,7 +720,18 @@ class Disambiguator:
         near = facts.get("robot_near")
         if near and getattr(self.entities.get(str(near)), "kind", "") == "door":
             near = None
-        return str(near or facts.get("robot_room") or "")
+        return self._not_inside(str(near or facts.get("robot_room") or ""))
+
+    def _not_inside(self, spot: str) -> str:
+        """Where putting down at `spot` puts the thing: a container's room's first surface
+        (the world's order), else that room; any other spot is itself. Holding the remote
+        at the fridge, it goes on the counter, never into the fridge."""
+        entity = self.entities.get(spot)
+        if entity is None or "container" not in entity.categories:
+            return spot
+        surfaces = [e.id for e in self.entities.values()
+                    if "surface" in e.categories and e.room == entity.room]
+        return surfaces[0] if surfaces else entity.room or spot
 
     def after(self, steps: Sequence[Node]) -> tuple[str | None, str]:
         """What the gripper holds and where the robot is once `steps` have run, by the walk
@@ -735,7 +746,8 @@ class Disambiguator:
         for index, step in enumerate(steps):
             self._follow(step, str(index), state)
         where = state.at or self.put_down_spot()
-        return state.holding, str((facts.get("objects") or {}).get(where) or where)
+        return state.holding, self._not_inside(str((facts.get("objects") or {}).get(where)
+                                                   or where))
 
 
 def unrepaired(tree: Node) -> Node:
