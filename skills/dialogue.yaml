@@ -119,6 +119,9 @@ phrases:
 
   # --- repairs said with no question ----------------------------------------------------
   already_holding: "I already have {thing}."
+  # a step that sets a state (`sets:` in skills/primitives.yaml) the thing shows already
+  already_state: "{thing} is already {state}."
+  already_states: "{thing} are already {state}."
 
   # --- teaching (Algorithm 2) -------------------------------------------------------------
   teach_again: "OK. How should I {what}? Tell me the steps; say 'done' when finished."

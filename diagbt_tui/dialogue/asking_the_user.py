@@ -37,6 +37,7 @@ from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.parser import normalise as parser_normalise
 from diagbt_tui.language.references import tokens
+from diagbt_tui.memory.semantics import Meanings
 from diagbt_tui.memory.skill import Skill
 
 #: A question to the robot ("what are you doing", "how do you open the fridge") is neither
@@ -59,6 +60,7 @@ class AskingTheUser:
 
     disambiguator: Disambiguator
     encoder: Encoder
+    meanings: Meanings
     entities: list[Entity]
     names: dict[str, str]
     pending: Question | None
@@ -103,7 +105,8 @@ class AskingTheUser:
             problem = getattr(understood, "problem", None)
             return self._ask_unknown_entity(request, about, options,
                                             str(getattr(problem, "param_type", "") or ""))
-        states = tuple(getattr(getattr(understood, "problem", None), "states", ()) or ())
+        problem = getattr(understood, "problem", None)
+        states = tuple(getattr(problem, "states", ()) or ())
         options = resolve.in_states(options, states, self.facts())
         if states and len(options) == 1:  # "close the open door" and one door is open
             said = resolve.substitute(request, about, self._name_of(options[0]))
@@ -122,11 +125,37 @@ class AskingTheUser:
             if said != request:
                 return self._dispatch(said)
         options = tuple(on_way) or options  # only the doors on the way are meant
+        means = self.meanings.of_step(str(getattr(problem, "skill", "")))
+        why = {o: None if on_way else  # the drive changes them: not as they are now
+               resolve.not_meant(o, means, str(getattr(problem, "param", "")), self.facts())
+               for o in options}
+        meant = tuple(o for o in options if why[o] is None)
+        if not meant:  # "pick up the mug" with both mugs handed over: said, not asked
+            return self._none_meant(why)
+        if len(meant) == 1 and len(options) > 1:  # "open the door" and one door is shut
+            said = resolve.substitute(request, about, self._name_of(meant[0]))
+            if said != request:
+                return self._dispatch(said)
+        options = meant
         self.pending = WhichOne(request, about, options)
         labels = tuple(self.speaker.the(o) for o in options)
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply(ReplyKind.QUESTION, text, labels, options)]
+
+    def _none_meant(self, why: Mapping[str, tuple[str, str] | None]) -> list[Reply]:
+        """What rules out every option, one line per reason: "You have the red mug and
+        the blue mug: I can't take things from a person.", "The fridge is already closed."."""
+        by_reason: dict[tuple[str, str], list[str]] = {}
+        for option, reason in why.items():
+            if reason is not None:
+                by_reason.setdefault(reason, []).append(self.speaker.the(option))
+        replies = []
+        for (key, state), things in by_reason.items():
+            key = "already_states" if key == "already_state" and len(things) > 1 else key
+            text = self.phrases.say(key, thing=join_words(things), state=state)
+            replies.append(Reply(ReplyKind.INFO, capitalised(text)))
+        return replies
 
     def _room_meant(self, understood: Any, about: str, options: Sequence[str]) -> str | None:
         """Among rooms, the phrase book's `this_room` ("leave the room", "get out of this

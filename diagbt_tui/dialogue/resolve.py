@@ -22,6 +22,7 @@ from diagbt_tui.dialogue.world_access import distance_to
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.references import SPELLING_FLOOR
+from diagbt_tui.memory.semantics import Semantics
 
 #: Cosine below which the nearest name by meaning is no guess worth offering ("glasses"
 #: is 0.45 from the mugs, "toaster" 0.48 from the stove; "kettle" is 0.60 from the pot)
@@ -147,12 +148,31 @@ def in_states(options: Sequence[str], states: Sequence[str],
               facts: Mapping[str, Any]) -> tuple[str, ...]:
     """The options the world shows in every state asked for ("the open door": the doors
     open now); all of them when none is, or when nothing was asked for."""
-    def shows(option: str, state: str) -> bool:
-        return any((facts.get(section) or {}).get(option) == state
-                   for section in ("doors", "containers", "devices"))
-
-    fitting = tuple(o for o in options if all(shows(o, s) for s in states))
+    fitting = tuple(o for o in options if all(_shows(o, s, facts) for s in states))
     return fitting if states and fitting else tuple(options)
+
+
+def _shows(option: str, state: str, facts: Mapping[str, Any]) -> bool:
+    return any((facts.get(section) or {}).get(option) == state
+               for section in ("doors", "containers", "devices"))
+
+
+def not_meant(option: str, means: Semantics, param: str,
+              facts: Mapping[str, Any]) -> tuple[str, str] | None:
+    """Why `option` cannot be meant as the `param` of a step declared `means`, as a phrase
+    key and the state it is in; None when it can. A pick (`holds:`) of a thing the user
+    has -> ("back_from_user", ""), of one the gripper holds -> ("already_holding", ""); a
+    step that `sets:` a state the thing shows now -> ("already_state", "open")."""
+    if means.holds == param:
+        lies = (facts.get("objects") or {}).get(option)
+        if lies == "user":
+            return "back_from_user", ""
+        if lies == "robot" or facts.get("holding") == option:
+            return "already_holding", ""
+    state = means.sets.get(param)
+    if state is not None and _shows(option, state, facts):
+        return "already_state", state
+    return None
 
 
 def substitute(request: str, about: str, replacement: str) -> str:

@@ -605,7 +605,7 @@ def test_a_condition_that_does_not_hold_is_nothing_to_do_not_a_failure(
 
 @pytest.mark.parametrize(("answer", "said"), [
     ("go to the kitchen", "I'll go to the kitchen."),  # the user moved on
-    ("the kitchen one", "I'll open the kitchen door."),
+    ("the bathroom one", "I'll open the bathroom door."),
     ("open the kitchen door", "I'll open the kitchen door."),
 ])
 def test_a_whole_new_task_as_the_answer_to_which_is_done_instead(

@@ -1,5 +1,5 @@
-# An ambiguous reference, answered every way: "the red one", "the one on the table", "2",
-# "blue", "red".
+# An ambiguous reference, answered every way: "the red one", "the one on the table",
+# "blue", "red"; "pick up the mug" with the red mug handed to you picks up the blue one.
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -27,10 +27,8 @@ turns:
       world: {robot_near: kitchen_table}
   - user: pick up the mug
   - expect:
-      reply: {kind: question, contains: which mug}
-  - user: "2"
-  - expect:
       tree: {has: ["pick(object=blue_mug)"]}
+      asked: false
   - wait: idle
   - expect:
       status: SUCCESS
