@@ -367,7 +367,11 @@ class Disambiguator:
             before += self._by_meaning(node, node_id, state)
         elif means.near is not None:
             target = means.near.resolve(args, self.roles)
-            if target and not self._already(means, args, state):
+            if target and self._already(means, args, state):
+                if node_id.count(".") == 1:  # a step of the plan, under no condition
+                    param, value = next(iter(means.sets.items()))  # "The fridge is already closed."
+                    self._note("already_state", f"{args.get(param, '')}:{value}")
+            elif target:
                 before += self._approach(target, state)
             for param, value in means.sets.items():
                 state.changed.add(str(args.get(param, "")))

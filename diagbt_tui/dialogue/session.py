@@ -56,6 +56,7 @@ from diagbt_tui.dialogue.explain import Why, explain_tree
 from diagbt_tui.dialogue.forgetting import SkillTalk
 from diagbt_tui.dialogue.phrases import (
     Phrases,
+    capitalised,
     join_words,
     load_phrases,
 )
@@ -339,7 +340,9 @@ class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWo
             return self._ask_conflict(result.conflict, tree, request, answered)
         if result.tree is None:
             return [Reply(ReplyKind.INFO, self.phrases.say("nothing_left"))]
-        notes = [self._note_text(n) for n in result.notes]
+        notes = self._notes_said(result.notes)
+        if notes and self._done_already(result.tree):  # "close the fridge", closed
+            return [Reply(ReplyKind.INFO, n) for n in notes]
         planned = self._guard_all(result.tree)
         self._remember_objects(planned)
         was_busy = self.busy
@@ -392,6 +395,20 @@ class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWo
         if rest is None:
             return [said]
         return [said, *self._plan(rest.tree, request, answered)]
+
+    def _done_already(self, tree: Node) -> bool:
+        """Whether every step of `tree` sets (`sets:`) a state its thing is in now: the
+        plan has nothing to do ("close the fridge" with the fridge closed)."""
+        facts = self.facts()
+        for _, leaf in iter_nodes(tree):
+            if not leaf.is_leaf:
+                continue
+            means = self.meanings.of_step(leaf.name)
+            if not means.sets or any(
+                    resolve.not_meant(str(leaf.arg_map.get(p, "")), means, p, facts) is None
+                    for p in means.sets):
+                return False
+        return True
 
     def _check_now(self, check: Node) -> Status:
         """A check ticked once in a tree of its own (it only reads the world)."""
@@ -452,9 +469,20 @@ class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWo
     def _is_guard(self, node: Node) -> bool:
         return any(h.is_guard(node) for h in self.merger.habits.values())
 
-    def _note_text(self, note: str) -> str:
-        key, _, thing = note.partition(":")
-        return self.phrases.say(key, thing=self.speaker.the(thing))
+    def _notes_said(self, notes: Sequence[str]) -> list[str]:
+        """The check's notes said, one line per kind: "already_state:tv:off" and
+        "already_state:lamp:off" -> "The tv and the lamp are already off."."""
+        grouped: dict[tuple[str, str], dict[str, None]] = {}
+        for note in notes:
+            key, _, rest = note.partition(":")
+            thing, _, state = rest.partition(":")
+            grouped.setdefault((key, state), {})[self.speaker.the(thing)] = None
+        said = []
+        for (key, state), things in grouped.items():
+            key = "already_states" if key == "already_state" and len(things) > 1 else key
+            said.append(capitalised(self.phrases.say(key, thing=join_words(list(things)),
+                                                     state=state)))
+        return said
 
     # --- the memory and the world ---------------------------------------------------------------
     def _startup_report(self) -> list[Reply]:

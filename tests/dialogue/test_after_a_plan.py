@@ -191,10 +191,10 @@ def test_come_back_when_you_are_done_comes_back_after_the_plan(session: Session)
 
 def test_did_you_do_it_is_answered_from_how_the_task_ended(session: Session) -> None:
     """It said "Sorry, I didn't understand 'did you do it?'"."""
-    session.say("switch off the tv")
+    session.say("switch on the tv")
     assert session.run_until_idle() and session.status == "SUCCESS"
     (reply,) = session.say("did you do it?")
-    assert reply.text == "Yes, I finished what you asked (switch off the tv)."
+    assert reply.text == "Yes, I finished what you asked (switch on the tv)."
     session.say("go to the bedroom")  # the box blocks the way
     assert session.run_until_idle() and session.status == "FAILURE"
     (reply,) = session.say("did it work?")

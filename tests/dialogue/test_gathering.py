@@ -40,8 +40,10 @@ def test_nothing_known_there_is_said_not_asked(session: Session) -> None:
 
 
 def test_everything_without_a_place_is_still_each_thing(session: Session) -> None:
-    (reply,) = session.say("switch everything off")
-    assert reply.kind == "tree", reply.text
+    session.say("switch on the tv")  # the others are off already: said, and left as they are
+    assert session.run_until_idle()
+    replies = session.say("switch everything off")
+    assert replies[-1].kind == "tree", replies
 
 
 def test_a_room_holds_what_lies_in_it_now_not_what_started_there(session: Session) -> None:

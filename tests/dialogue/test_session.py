@@ -281,7 +281,7 @@ def test_a_name_like_nothing_gets_no_guess_and_a_name_answers_it(session: Sessio
     assert question.kind == "question" and question.option_ids == ()
     assert "Say another name" in question.text
     (reply,) = session.say("the tv")
-    assert (reply.kind, reply.text) == ("tree", "I'll switch off the tv.")
+    assert (reply.kind, reply.text) == ("info", "The tv is already off.")
     session.say("switch off the fan")
     (reply,) = session.say("bring me the mug")  # a new task instead: it was an internal error
     assert reply.kind == "question" and "mug" in reply.text
@@ -442,8 +442,8 @@ def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Se
      "the bedroom door is not open and the bathroom door is not open."),
     ("close all the doors", "I'll close the kitchen door, close the living room door, "
      "close the bedroom door and close the bathroom door."),
-    ("switch off the tv and the stove", "I'll switch off the tv and switch off the stove."),
-    ("switch off the switched-on tv", "I'll switch off the tv."),
+    ("switch off the tv and the stove", "The tv and the stove are already off."),
+    ("switch off the switched-on tv", "The tv is already off."),
     ("switch off the switched-on devices", "I'll switch off the stove if the stove is on, "
      "switch off the microwave if the microwave is on, switch off the tv if the tv is on, "
      "switch off the lamp if the lamp is on, switch off the game console if the game "
@@ -452,7 +452,7 @@ def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Se
 def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str,
                                                      said: str) -> None:
     replies = session.say(text)
-    assert replies[0].text == said
+    assert replies[-1].text == said
 
 
 @pytest.mark.parametrize(("text", "answer"), [
@@ -606,7 +606,7 @@ def test_a_condition_that_does_not_hold_is_nothing_to_do_not_a_failure(
 @pytest.mark.parametrize(("answer", "said"), [
     ("go to the kitchen", "I'll go to the kitchen."),  # the user moved on
     ("the bathroom one", "I'll open the bathroom door."),
-    ("open the kitchen door", "I'll open the kitchen door."),
+    ("open the bathroom door", "I'll open the bathroom door."),
 ])
 def test_a_whole_new_task_as_the_answer_to_which_is_done_instead(
         session: Session, answer: str, said: str) -> None:
@@ -755,16 +755,20 @@ def test_a_casual_put_moves_the_thing_there(session: Session) -> None:
 
 def test_a_thing_already_in_the_state_asked_for_is_done_not_failed(session: Session) -> None:
     """"switch off everything" with only the tv on: the stove and the microwave are off
-    already, which is the step's goal; the plan goes on and switches off the tv."""
+    already, which is the step's goal; the plan goes on and switches off the tv. A plan
+    with only such steps is said done already and runs nothing."""
     session.say("switch on the tv")
     assert session.run_until_idle() and session.facts()["devices"]["tv"] == "on"
     session.say("switch off everything")
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert set(session.facts()["devices"].values()) == {"off"}
-    session.say("close the fridge")  # closed from the start
+    (reply,) = session.say("close the fridge")  # closed from the start: nothing to run
+    assert (reply.kind, reply.text) == ("info", "The fridge is already closed.")
+    assert not session.busy
+    session.say("close the fridge and switch on the tv")
     assert session.run_until_idle() and session.status == "SUCCESS"
     leaves = [s for s in session.snapshot().nodes if s.node.is_leaf]  # type: ignore[union-attr]
-    assert [s.node.name for s in leaves] == ["close"]  # no drive to it
+    assert leaves[0].node.name == "close"  # no drive to it
     assert leaves[0].feedback == "the fridge was already closed"
 
 

@@ -45,7 +45,7 @@ def test_opening_the_tv_is_refused_like_switching_on_the_bed(
 
 @pytest.mark.parametrize(("text", "target"), [("open the fridge", "fridge"),
                                               ("open the bedroom door", "bedroom_door"),
-                                              ("close the microwave", "microwave")])
+                                              ("open the microwave", "microwave")])
 def test_doors_and_containers_still_open_and_close(
         text: str, target: str, capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     doc = _say(text, capsys, tmp_path)

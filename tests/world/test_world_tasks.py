@@ -37,19 +37,25 @@ def test_closing_a_door_that_is_shut_already_does_not_drive_there(
     tmp_path: Path, encoder: Any
 ) -> None:
     """The bedroom door is closed and the box stands on the way to it: the robot drove
-    there, was blocked and said "I couldn't finish: blocked by box"."""
-    out = run(tmp_path, encoder, "close the bedroom door")
-    assert _leaves(out["tree"]) == ["close(bedroom_door)"]
-    assert (out["status"], out["sim_seconds"], out["said"]) == ("SUCCESS", 0.0, "Done.")
+    there, was blocked and said "I couldn't finish: blocked by box". Alone, the step is
+    said done already and nothing runs."""
+    out = run(tmp_path, encoder, "close the bedroom door and say hello")
+    assert _leaves(out["tree"]) == ["close(bedroom_door)", "say(hello)"]
+    assert (out["status"], out["said"]) == ("SUCCESS", "Done.")
     assert out["world"]["doors"]["bedroom_door"] == "closed"
+    alone = run(tmp_path, encoder, "close the bedroom door")
+    assert (alone["kind"], alone["text"]) == ("info", "The bedroom door is already closed.")
+    assert "tree" not in alone
 
 
 def test_switching_off_what_is_off_already_takes_no_drive(tmp_path: Path, encoder: Any) -> None:
     """Every device is off at the start, so "switch off everything" needs no drive to the
     stove, the microwave (a device as well as a container) or the tv."""
-    out = run(tmp_path, encoder, "switch off everything")
+    out = run(tmp_path, encoder, "switch off everything and say hello")
     assert not [leaf for leaf in _leaves(out["tree"]) if leaf.startswith("go_to")]
-    assert (out["status"], out["sim_seconds"]) == ("SUCCESS", 0.0)
+    assert out["status"] == "SUCCESS"
+    alone = run(tmp_path, encoder, "switch off everything")
+    assert alone["kind"] == "info" and alone["text"].endswith("are already off.")
 
 
 @pytest.mark.parametrize(
