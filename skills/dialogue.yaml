@@ -81,6 +81,8 @@ phrases:
   dropped_step: "OK, I'll leave that step out."
   question_dropped: "OK, forget my question."
   abilities: "I can {abilities}. Tell me what to do, or teach me something new."
+  # after `abilities`, the skills taught so far (their first example, as the robot says it)
+  abilities_taught: "You taught me to {skills}."
   thanks: "You're welcome."
   joke: "I'm better at fetching things than at jokes. Tell me what to do."
   doing: "I'm working on this: {plan}."

@@ -17,9 +17,11 @@ from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
 from diagbt_tui.dialogue.questions import LessonUnderWay, Question
 from diagbt_tui.dialogue.speech import PlanSpeaker
+from diagbt_tui.dialogue.teacher import you_form
 from diagbt_tui.dialogue.world_access import DialogueWorld
 from diagbt_tui.dialogue.world_answers import Answers
 from diagbt_tui.language.entities import Entity
+from diagbt_tui.memory.store import SkillStore
 
 #: Word lists of skills/dialogue.yaml answered with the phrase of the same name
 SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farewell", "joke")
@@ -38,6 +40,7 @@ class QuestionsToRobot:
     phrases: Phrases
     running: RunningTree | None
     speaker: PlanSpeaker
+    store: SkillStore
     tree: Node | None
     world: DialogueWorld
     _snapshot: Snapshot | None
@@ -63,6 +66,15 @@ class QuestionsToRobot:
         def _failed_step(self, snap: Snapshot) -> Any:
             raise NotImplementedError
 
+    def _taught(self) -> str:
+        """The skills taught to it, said after what it can do: " You taught me to dance
+        and find the keys."; "" before any lesson."""
+        taught = [you_form(s.examples[0]) if s.examples else s.name.replace("_", " ")
+                  for s in self.store.learned()]
+        if not taught:
+            return ""
+        return " " + self.phrases.say("abilities_taught", skills=join_words(taught))
+
     def _a_step_told(self, said: str) -> bool:
         """Words a lesson takes as a step, not a question to answer aside ("tell me what
         you see" is report_seen while teaching "patrol the kitchen")."""
@@ -75,7 +87,9 @@ class QuestionsToRobot:
         never tasks to learn); None for anything else."""
         for kind in small_talk:
             if self.phrases.is_word(kind, said):
-                return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
+                said_back = self.phrases.say(kind,
+                                             abilities=join_words(list(self.phrases.abilities)))
+                return said_back + self._taught() if kind == "abilities" else said_back
         if self.phrases.is_word("time_question", said):
             minutes, seconds = divmod(int(self.sim_time), 60)
             return self.phrases.say("time_now", clock=f"{minutes:02d}:{seconds:02d}")
