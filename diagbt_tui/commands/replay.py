@@ -58,17 +58,16 @@ def open_session(world_name: str, seed: int, skills_dir: Path, encoder: Any = No
 
 
 def run(args: argparse.Namespace) -> int:
-    from diagbt_tui.dialogue.transcript import load_transcript
-
-    transcript = load_transcript(args.file)
-    if args.tui:
-        return _tui(args)
     from diagbt_tui.dialogue.replay import different_world, missing_skill, seed_memory
+    from diagbt_tui.dialogue.transcript import load_transcript
     from diagbt_tui.errors import FileFormatError
 
+    transcript = load_transcript(args.file)
     other_world = different_world(transcript, args.world)
-    if other_world:  # never green while replaying something else
+    if other_world:  # never green while replaying something else, in the app or not
         raise FileFormatError(args.file, other_world)
+    if args.tui:
+        return _tui(args)
     with tempfile.TemporaryDirectory(prefix="diagbt-replay-") as tmp:
         skills_dir = Path(args.skills) if args.skills else seed_memory(transcript, tmp,
                                                                          Path(args.file))
@@ -138,15 +137,7 @@ def _tui(args: argparse.Namespace) -> int:
     from diagbt_tui.commands import check_positive
 
     check_positive(args.speed, "--speed")
-    try:
-        from diagbt_tui.tui import app
-    except ImportError:
-        print("diagbt replay --tui: the app is not available in this build", file=sys.stderr)
-        return 2
-    runner = getattr(app, "run_replay", None)
-    if runner is None:
-        print("diagbt replay --tui: this build's app cannot play transcripts yet",
-              file=sys.stderr)
-        return 2
+    from diagbt_tui.tui.replay import run_replay
+
     skills = Path(args.skills) if args.skills else None
-    return int(runner(Path(args.file), speed=args.speed, skills=skills, world=args.world) or 0)
+    return run_replay(Path(args.file), speed=args.speed, skills_dir=skills, world=args.world)

@@ -408,10 +408,3 @@ def make_app(**kwargs: Any) -> DiagbtApp:
     kwargs.setdefault("manual_clock", True)
     return DiagbtApp(**kwargs)
 
-
-def run_replay(path: Path, speed: float = 4.0, skills_dir: Path | None = None, *,
-               skills: Path | None = None, world: str | None = None) -> int:
-    """`diagbt replay FILE --tui`: play a transcript visibly at `speed`x; exit status."""
-    from diagbt_tui.tui.replay import run_replay as play
-
-    return play(Path(path), speed, skills_dir or skills, world)

@@ -87,6 +87,18 @@ def _skills_folder(transcript: Transcript, skills_dir: Path | None,
     return seed_memory(transcript, temp.name, path or Path.cwd() / "transcript.yaml"), temp
 
 
+def _refuse_other_skills(transcript: Transcript, folder: Path, path: Path) -> None:
+    """Raise FileFormatError, as `diagbt replay` does, if the memory in `folder` lacks a
+    skill the transcript started with or holds a different one."""
+    from diagbt_tui.dialogue.replay import missing_skill
+    from diagbt_tui.errors import FileFormatError
+    from diagbt_tui.memory.store import SkillStore
+
+    other_skill = missing_skill(transcript, SkillStore(user_dir=folder))
+    if other_skill:
+        raise FileFormatError(path, other_skill)
+
+
 def run_replay(path: Path, speed: float = 1.0, skills_dir: Path | None = None,
                world: str | None = None) -> int:
     """Play transcript `path` visibly in the app at `speed`x (in `world`, if given,
@@ -100,6 +112,7 @@ def run_replay(path: Path, speed: float = 1.0, skills_dir: Path | None = None,
         transcript = dataclasses.replace(transcript, world=world)
     folder, temp = _skills_folder(transcript, skills_dir, path)
     try:
+        _refuse_other_skills(transcript, folder, path)
         app = DiagbtApp(world=transcript.world, skills_dir=folder, seed=transcript.seed)
         app.clock.set_speed(speed)
         app.player = TranscriptPlayer(transcript)

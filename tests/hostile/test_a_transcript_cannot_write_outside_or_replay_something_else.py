@@ -124,3 +124,21 @@ def test_replay_refuses_a_world_that_changed(tmp_path: Path) -> None:
     line = one_line(diagbt("replay", str(path), "--check", timeout=170))
     assert line.endswith("the world file of 'apartment' is not the one the transcript was "
                          "recorded in (its content changed)")
+
+
+@pytest.mark.budget(180)
+def test_replay_in_the_app_refuses_a_missing_skill_before_the_app_starts(
+        tmp_path: Path) -> None:
+    path, _ = _transcript(tmp_path, "learned_at_start: [find]\n")
+    line = one_line(diagbt("replay", str(path), "--tui", "--skills",
+                           str(tmp_path / "empty"), timeout=170))
+    assert line == (f"diagbt: {path}: the transcript starts with skill 'find', which is not "
+                    "in the memory")
+
+
+@pytest.mark.budget(180)
+def test_replay_in_the_app_refuses_another_world(tmp_path: Path) -> None:
+    path, _ = _transcript(tmp_path, f"world_sha256: {'ab' * 32}\n")
+    line = one_line(diagbt("replay", str(path), "--tui", timeout=170))
+    assert line.endswith("the world file of 'apartment' is not the one the transcript was "
+                         "recorded in (its content changed)")
