@@ -39,6 +39,7 @@ CASES = [
     ("household_make_tea", "make_tea"),
     ("questions_holding_skill", "find"),
     ("questions_unsupported", "dance"),
+    ("questions_what_can_you_do_lists_taught_skills", "dance"),
     ("teaching_again", "find"),
     ("teaching_again_after_a_repair", "find"),
     ("teaching_asides", "tidy_up_the_living_room"),
