@@ -37,7 +37,7 @@ from diagbt_tui.language.references import (
     References,
     tokens,
 )
-from diagbt_tui.memory.patterns import SkillPattern, pattern_problem
+from diagbt_tui.language.skill_index import Phrase, SkillIndex
 from diagbt_tui.memory.skill import Param, Skill, is_category_type
 
 __all__ = ["ENTITY_TYPES", "EntityIndex", "Grounder", "Grounding", "Mention", "Problem",
@@ -111,9 +111,6 @@ class _Match:
     by: str
 
 
-#: A phrase a skill is said with: the skill, the phrase, its words.
-_Phrase = tuple[Skill, str, list[str]]
-
 #: The texts of one skill the similarity matrix embeds (its description, then synonyms,
 #: then examples): a skill with 100,000 synonyms costs what one with 64 does to embed.
 EMBEDDED_PER_SKILL = 64
@@ -146,50 +143,22 @@ class Grounder:
         self.stop = grammar.word_set("stop") | self.index.determiners
         self.not_on = grammar.word_set("not_on")
         self.prepositions = grammar.word_set("prepositions")
-        self._phrases = [(s, p, tokens(p)) for s in self.skills for p in _phrases(s)]
-        # phrases by their first word, so a clause only tries the phrases it could hold
-        # phrases by their first word, then by the words after it: a clause looks up the
-        # words that follow each of its words, so its cost does not grow with the number
-        # of synonyms (50,000 starting with "tidy" are one look-up, not 50,000 tries)
-        self._by_first: dict[str, dict[tuple[str, ...], list[_Phrase]]] = {}
-        # phrases ending in a particle, by first word and the words between: "turn X on"
-        self._split: dict[str, dict[tuple[str, ...], list[_Phrase]]] = {}
-        for entry in self._phrases:
-            ptoks = entry[2]
-            if ptoks:
-                self._by_first.setdefault(ptoks[0], {}).setdefault(
-                    tuple(ptoks[1:]), []).append(entry)
-            if len(ptoks) >= 2 and ptoks[-1] in self.particles:
-                self._split.setdefault(ptoks[0], {}).setdefault(
-                    tuple(ptoks[1:-1]), []).append(entry)
-        self._rest_lengths = sorted({len(e[2]) - 1 for e in self._phrases if e[2]})
-        self._split_lengths = sorted({len(e[2]) - 2 for e in self._phrases if len(e[2]) >= 2})
-        self._order = {id(e): i for i, e in enumerate(self._phrases)}
-        # words a phrase starts with, and verbs: never read as a name (built once, not
-        # per instruction: with 100,000 synonyms that union alone took 35 ms)
-        self._first_words = frozenset(self._by_first) | grammar.word_set("verbs")
-        self._synonyms = {id(s): _lower(s.synonyms) for s in self.skills}
-        self._by_name: dict[str, list[Skill]] = {}
-        for s in self.skills:
-            if "_" in s.name:  # a snake_case id written as such is the strongest evidence
-                self._by_name.setdefault(s.name.lower(), []).append(s)
-        # bounded searches; a file's broken or backtracking pattern was reported on reading
-        self._patterns = [(s, SkillPattern.compile(p)) for s in self.skills for p in s.patterns
-                          if not pattern_problem(p)]
-        self._texts: list[str] = []
-        self._owners: list[int] = []
-        for i, s in enumerate(self.skills):
-            for t in (s.texts() or [s.name.replace("_", " ")])[:embedded_per_skill]:
-                self._texts.append(t)
-                self._owners.append(i)
-        # the words each skill is said with: a known verb none of them uses is no call of it
-        # (known from the shipped skills: a taught "search whole house for" leaves "search
-        # for the remote" to look_for)
-        self._said_with = [{w for t in (*s.synonyms, *s.examples) for w in tokens(t)}
-                           for s in self.skills]
-        said = set().union(*(w for w, s in zip(self._said_with, self.skills, strict=True)
-                             if not s.is_learned))
-        self.verbs = {v for v in grammar.word_set("verbs") if v in said}
+        # the look-ups over the skills, built once for the same skills (skill_index.py)
+        shared = SkillIndex.shared(self.skills, grammar, embedded_per_skill)
+        self._phrases = shared.phrases
+        self._by_first = shared.by_first
+        self._split = shared.split
+        self._rest_lengths = shared.rest_lengths
+        self._split_lengths = shared.split_lengths
+        self._order = shared.order
+        self._first_words = shared.first_words
+        self._synonyms = shared.synonyms
+        self._by_name = shared.by_name
+        self._patterns = shared.fresh_patterns()
+        self._texts = shared.texts
+        self._owners = shared.owners
+        self._said_with = shared.said_with
+        self.verbs = shared.verbs
         self._matrix: np.ndarray | None = None
         self._memo: dict[tuple[str, str], list[_Match]] = {}  # prefetch's lexical matches
         self.encoder_calls = 0
@@ -483,14 +452,14 @@ class Grounder:
             out = conditions or out
         return out
 
-    def _candidates(self, toks: Sequence[str]) -> list[_Phrase]:
+    def _candidates(self, toks: Sequence[str]) -> list[Phrase]:
         """The phrases that occur in the clause from one of its words (the first word in
         its base form, the rest as said), and the particle phrases split around their
         object at its start; `_find` decides which of them hold where they must."""
         seen: set[int] = set()
-        out: list[_Phrase] = []
+        out: list[Phrase] = []
 
-        def add(entries: Sequence[_Phrase]) -> None:
+        def add(entries: Sequence[Phrase]) -> None:
             for entry in entries:
                 if id(entry) not in seen:
                     seen.add(id(entry))
@@ -927,18 +896,9 @@ class Grounder:
         return None
 
 
-def _phrases(skill: Skill) -> list[str]:
-    out = dict.fromkeys([*skill.synonyms, skill.name.replace("_", " "), skill.name])
-    return [p.lower() for p in out if p and "X" not in p.split()]
-
-
 def _embed_text(toks: Sequence[str], limit: int = 32) -> str:
     """What a clause is embedded as: its words, at most `limit` of them."""
     return " ".join(toks[:limit])
-
-
-def _lower(words: Sequence[str]) -> set[str]:
-    return {w.lower() for w in words}
 
 
 def _bases(token: str) -> set[str]:
