@@ -70,6 +70,7 @@ class World:
         self._last_pos: Point = start.approach
         self._next_perceive = 0.0
         self._accumulator = 0.0
+        self._reach: tuple[str | None] | None = None  # reach_problem's answer, once asked
         self.driving.face(start.rect.centre, instant=True)
         self._look()
 
@@ -90,11 +91,15 @@ class World:
     def reach_problem(self) -> str | None:
         """The first place the robot cannot reach with the doors open ("the oven blocks
         the kitchen side of kitchen_door", with the file and line), or None: what
-        `diagbt world check` reports, said when a session starts (`world/check.py`)."""
+        `diagbt world check` reports, said when a session starts (`world/check.py`).
+        It reads only the walls, the furniture and the waypoint graph, which never change
+        in a world's life, so it is worked out once (and a copy keeps the answer)."""
         from diagbt_tui.world.check import check_layout
 
-        error = check_layout(self.layout, self.nav, self.bodies).error
-        return None if error is None else str(error)
+        if self._reach is None:
+            error = check_layout(self.layout, self.nav, self.bodies).error
+            self._reach = (None if error is None else str(error),)
+        return self._reach[0]
 
     @classmethod
     def load(cls, name_or_path: str | Path = "apartment", seed: int = 0) -> World:
