@@ -7,6 +7,9 @@ The result is the `diagbt say --json` contract (kind tree | question | unknown |
 `OneTurn` builds the slow parts once per command (skill memory, phrases, merge rules,
 encoder, the world at its start) and gives every instruction a fresh session over a copy
 of that world, so a file of instructions is answered independently and deterministically.
+What the sessions share never changes once built: the language layer's index of the
+skills and of the entities (`SkillIndex.shared`, `EntityIndex.shared`) and the
+primitives bound to a world lent again unchanged.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from diagbt_tui.bt.canonical import to_dict
+from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.spec import Node, iter_nodes
 from diagbt_tui.dialogue.explain import Why
 from diagbt_tui.dialogue.phrases import Phrases, load_phrases
@@ -53,13 +57,22 @@ class OneTurn:
         self.world_name = world_name
         self.phrases = phrases or load_phrases()
         self.merger = merger or Merger.load()
+        self._bound: tuple[DialogueWorld, Registry] | None = None
 
     def session(self) -> Session:
-        """A new session over a fresh copy of the starting world (about 10 ms)."""
+        """A new session over a fresh copy of the starting world (about 1 ms when the
+        world is the one lent to the instruction before, unchanged)."""
         world = self.fresh_world()
-        make = getattr(world, "registry")  # noqa: B009 - the core never imports the world
-        return Session(world, make(), self.store, self.encoder, self.seed,
+        return Session(world, self._registry(world), self.store, self.encoder, self.seed,
                        phrases=self.phrases, merger=self.merger, world_name=self.world_name)
+
+    def _registry(self, world: DialogueWorld) -> Registry:
+        """The world's primitives bound to `world`: made again only for another world
+        object (a registry is never changed once made; its behaviours act on `world`)."""
+        if self._bound is None or self._bound[0] is not world:
+            make = getattr(world, "registry")  # noqa: B009 - the core never imports the world
+            self._bound = (world, make())
+        return self._bound[1]
 
     def answer(self, text: str, run: bool = False,
                max_sim_seconds: float = 600.0) -> dict[str, Any]:

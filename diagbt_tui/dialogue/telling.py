@@ -38,6 +38,9 @@ def _moved_furniture(said: str, phrases: Phrases,
                      entities: Sequence[Entity]) -> Entity | None:
     """The piece of furniture a moving verb takes as its object ("push the table"), if any:
     the first thing named right after the verb (and a determiner)."""
+    low = said.lower()  # as `mentions` reads it
+    if not any(w in low for e in entities if e.kind == "furniture" for w in e.words()):
+        return None  # no furniture named: no need to find every name in the text
     for pattern in phrases.patterns.get("moves_furniture", ()):
         m = re.match(pattern, said)
         if m is None:
