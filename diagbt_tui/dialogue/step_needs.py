@@ -64,7 +64,7 @@ class StepNeeds:
         if self._beyond_nearness(node.name):
             return self._by_meaning(node, node_id, state)
         if means.near is not None:
-            return self._near(means, args, state)
+            return self._near(means, args, node_id, state)
         if means.sees:
             state.seen.add(str(args.get(means.sees, "")))
             return []
@@ -102,11 +102,16 @@ class StepNeeds:
         state.holding = None
         return before
 
-    def _near(self, means: Semantics, args: Mapping[str, Any], state: PlanState) -> list[Node]:
+    def _near(self, means: Semantics, args: Mapping[str, Any], node_id: str,
+              state: PlanState) -> list[Node]:
         assert means.near is not None
         target = means.near.resolve(args, self.world.roles)
         before: list[Node] = []
-        if target and not self.world.already(means, args, state):
+        if target and self.world.already(means, args, state):
+            if node_id.count(".") == 1:  # a step of the plan, under no condition
+                param, value = next(iter(means.sets.items()))  # "The fridge is already closed."
+                self.record.note("already_state", f"{args.get(param, '')}:{value}")
+        elif target:
             before = self.repairs.approach(target, state)
         for param, value in means.sets.items():
             state.changed.add(str(args.get(param, "")))
