@@ -72,6 +72,18 @@ def doors_on_way(world: DialogueWorld, target: str) -> list[str]:
         return []
 
 
+def doors_between(world: DialogueWorld, start: str | None, target: str) -> list[str]:
+    """Every door, open or closed, on the way from `start` (None: where the robot is) to
+    `target` with every door open; none when the world cannot say or either is no place."""
+    query = getattr(world, "doors_between", None)
+    if query is None:
+        return []
+    try:
+        return list(query(start, target))
+    except Exception:  # noqa: BLE001 - "{room}", an unknown place: no doors
+        return []
+
+
 def distance_to(world: DialogueWorld, target: str) -> float | None:
     """Path length from the robot to `target`, when the world offers a way to ask."""
     for name in ("path_length", "distance_to", "distance"):

@@ -63,6 +63,16 @@ class Driving:
             ways[key] = [] if plan is None else list(plan.doors)
         return list(ways[key])
 
+    def doors_between(self, start: str | None, target: str) -> list[str]:
+        """Every door on the shortest way from `start` (a place; None: where the robot is)
+        to `target` with every door open, in order: the doors a drive there may find
+        closed, whatever they are now. doors_between("bedroom", "kitchen") ->
+        [bedroom_door, kitchen_door]."""
+        begin = self.places.robot_position if start is None else self.goal_point(start)[0]
+        goal = self.goal_point(self.places.resolve(target))[0]
+        plan = self.nav.plan(begin, goal, lambda door: False, allow_closed=True)
+        return [] if plan is None else list(plan.doors)
+
     def path_length(self, target: str) -> float:
         """Metres of the way to `target` (through closed doors if there is no other way)."""
         goal = self.goal_point(target)[0]

@@ -319,6 +319,9 @@ class World:
     def doors_on_way(self, target: str) -> list[str]:
         return self.driving.doors_on_way(target)
 
+    def doors_between(self, start: str | None, target: str) -> list[str]:
+        return self.driving.doors_between(start, target)
+
     def path_length(self, target: str) -> float:
         return self.driving.path_length(target)
 
