@@ -38,6 +38,8 @@ class CheckWorld:
     near: Callable[[str], bool]
     links: Callable[[], Sequence[Link]]
     members: Callable[[str], Sequence[str]]
+    #: every door, open or closed, on the way from a place (None: the robot) to another
+    doors_between: Callable[[str | None, str], list[str]] = lambda start, target: []
 
     def the(self, entity_id: str) -> str:
         """"the cup" for cup, "you" for the user: a thing named in a repair's reason."""

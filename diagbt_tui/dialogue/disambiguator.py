@@ -34,15 +34,18 @@ from diagbt_tui.dialogue.conflicts import (
     ConflictFound,
     ConflictKind,
 )
-from diagbt_tui.dialogue.plan_state import PlanState, WalkRecord
+from diagbt_tui.dialogue.plan_state import DoorGuards, PlanState, WalkRecord
 from diagbt_tui.dialogue.plan_walk import PlanWalk, single
 from diagbt_tui.dialogue.repairs import fill_step, unrepaired
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.semantics import Meanings, roles_of
-from diagbt_tui.memory.skill import Skill
+from diagbt_tui.memory.skill import Param, Skill
 
 __all__ = ["EVERYTHING_ANSWERED", "CheckResult", "Conflict", "ConflictKind", "Disambiguator",
-           "unrepaired"]
+           "DoorGuards", "unrepaired"]
+
+#: The kinds of things that never move: a drive to one has the same doors on its way.
+_FIXED = frozenset({"room", "door"})
 
 #: For `check`: every question counts as answered, so the walk only repairs.
 EVERYTHING_ANSWERED = ALL_ANSWERED
@@ -60,6 +63,7 @@ class Disambiguator:
         near: Callable[[str], bool] = lambda target: False,
         links: Callable[[], Sequence[Link]] = lambda: (),
         members: Callable[[str], Sequence[str]] = lambda set_name: (),
+        doors_between: Callable[[str | None, str], list[str]] = lambda start, target: [],
     ) -> None:
         self.entities = {e.id: e for e in entities}
         self.roles = roles_of(self.entities.values())
@@ -69,13 +73,15 @@ class Disambiguator:
         self._near = near
         self._links = links
         self._members = members
+        self._doors_between = doors_between
 
     def check(self, tree: Node, answered: Iterable[tuple[str, str]] = (),
-              after: Node | None = None) -> CheckResult:
+              after: Node | None = None, guards: DoorGuards | None = None) -> CheckResult:
         """Repair what a standard step fixes; stop at the first conflict not yet answered.
 
         `after`: a plan that runs first (an appended step is checked against the state
-        that plan leaves, not the world as it is now).
+        that plan leaves, not the world as it is now). `guards`: the tree may run at any
+        time (a skill): each door on a drive's way gets a guard, open or closed now.
         """
         world = self._world()
         state = PlanState(world.facts.get("holding") or None)
@@ -84,10 +90,19 @@ class Disambiguator:
         checks = ConflictChecks(world, answered if isinstance(answered, set) else set(answered))
         record = WalkRecord()
         try:
-            out = PlanWalk(world, checks, record).walk(tree, "0", state)
+            out = PlanWalk(world, checks, record, guards).walk(tree, "0", state)
         except ConflictFound as found:
             return CheckResult(tree, record.notes, record.repairs, found.conflict)
         return CheckResult(single(out), record.notes, record.repairs)
+
+    def guards_for(self, params: Sequence[Param]) -> DoorGuards:
+        """The guards of a skill with `params`, which starts wherever it is called: a
+        parameter that takes a room or a door, which stay where they are, may be each of
+        the world's (in the world's order), so a drive to it gets the doors on the way to
+        each; things that move do not."""
+        kinds = {p.name: p.type for p in params if p.type in _FIXED}
+        return DoorGuards({name: tuple(e.id for e in self.entities.values() if e.kind == kind)
+                           for name, kind in kinds.items()}, starts_anywhere=True)
 
     def after(self, steps: Sequence[Node]) -> tuple[str | None, str]:
         """What the gripper holds and where the robot is once `steps` have run, by the walk
@@ -106,7 +121,8 @@ class Disambiguator:
     def _world(self) -> CheckWorld:
         """The world as a check reads it, its facts as they are now."""
         return CheckWorld(self.entities, self.roles, self._facts(), Meanings.of(self._skills()),
-                          self._skills, self._doors, self._near, self._links, self._members)
+                          self._skills, self._doors, self._near, self._links, self._members,
+                          self._doors_between)
 
     # --- repairs from answers -------------------------------------------------------------
     def fill_step(self, vessel: str) -> Node | None:

@@ -10,6 +10,7 @@ will have seen, where it has brought the robot:
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from diagbt_tui.bt.spec import Node, NodeType
@@ -41,6 +42,24 @@ class PlanState:
             saved.holding, set(saved.opened), set(saved.seen), saved.at)
 
 
+@dataclass(frozen=True)
+class DoorGuards:
+    """A check for a tree that may run at any time, in any door state (a skill saved, or
+    called): each door on a drive's way, open or closed now, gets a guard, "open it if
+    it is closed" (`fallback(is_open(door), sequence(go_to(door), open(door)))`), in
+    place of the repairs for the doors closed now. `values` says what a parameter may
+    be, so a drive to it gets the guards of each value as a switch on it:
+
+        DoorGuards({"room": ("kitchen", "bedroom", ...)}, starts_anywhere=True)  # go_to({room}):
+        # switch({room}, bedroom: sequence(guard(bedroom_door), go_to({room})), ...)
+    """
+
+    values: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    #: the tree starts wherever its caller has the robot then (a skill saved): its first
+    #: drive is guarded by the doors on the way there from every other room
+    starts_anywhere: bool = False
+
+
 @dataclass
 class WalkRecord:
     """What a walk did besides its tree: notes to say ("already_holding:cup"), repairs."""
@@ -60,7 +79,10 @@ def is_when(node: Node) -> bool:
 
 def holds_after(step: Node, state: PlanState, means: Meanings) -> None:
     """A check that is a step of a sequence holds for the steps after it (they run only
-    if it does): after "if the bedroom door is open" no repair opens that door."""
+    if it does): after "if the bedroom door is open" no repair opens that door; so does
+    a guard's ("the bedroom door is open, or go and open it")."""
+    if step.type is NodeType.FALLBACK and ensures_open(step, means):
+        step = step.children[0]
     checks = means.of_step(step.name).checks
     if step.type is NodeType.CONDITION and checks is not None and tests_open(
             means.of_step(step.name)):
@@ -71,3 +93,19 @@ def tests_open(means: Semantics) -> bool:
     """Whether a condition tests that a thing is open (`checks: {state: {P: open}}`)."""
     return (means.checks is not None and means.checks.kind is Check.STATE
             and means.checks.value == OPEN)
+
+
+def ensures_open(node: Node, means: Meanings) -> bool:
+    """Whether `node` is a guard: a fallback that checks a thing is open, else ends by
+    opening it (`fallback(is_open(door), sequence(go_to(door), open(door)))`)."""
+    if node.type is not NodeType.FALLBACK or len(node.children) < 2:
+        return False
+    check, ends = node.children[0], list(node.children[-1].leaves())
+    checked = means.of_step(check.name).checks
+    if check.type is not NodeType.CONDITION or checked is None or not ends or not tests_open(
+            means.of_step(check.name)):
+        return False
+    last = ends[-1]
+    thing = check.arg_map.get(checked.param)
+    return any(v == OPEN and last.arg_map.get(p) == thing
+               for p, v in means.of_step(last.name).sets.items())

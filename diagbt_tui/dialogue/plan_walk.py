@@ -10,6 +10,15 @@ switch on the item:
     # for_each(switch({room}, bedroom: sequence(go_to(bedroom_door), open(bedroom_door),
     #                                           go_to({room})),
     #                         ...,    default: go_to({room})))
+
+With `DoorGuards` (a skill saved or called) each door on a drive's way is guarded
+instead, and a drive to a parameter whose values are known becomes a switch on it:
+
+    walk.walk(go_to({room}), "0", state)   # DoorGuards({"room": rooms})
+    # switch({room}, bedroom: sequence(fallback(is_open(bedroom_door),
+    #                                            sequence(go_to(bedroom_door),
+    #                                                     open(bedroom_door))),
+    #                                   go_to({room})), ..., default: go_to({room}))
 """
 
 from __future__ import annotations
@@ -21,7 +30,13 @@ from diagbt_tui.bt.spec import SWITCH_CASES, Node, NodeType, placeholder, sequen
 from diagbt_tui.dialogue.check_world import CheckWorld
 from diagbt_tui.dialogue.conflicts import ConflictChecks
 from diagbt_tui.dialogue.door_closings import DoorClosings
-from diagbt_tui.dialogue.plan_state import UNKNOWN_PLACE, PlanState, WalkRecord, holds_after
+from diagbt_tui.dialogue.plan_state import (
+    UNKNOWN_PLACE,
+    DoorGuards,
+    PlanState,
+    WalkRecord,
+    holds_after,
+)
 from diagbt_tui.dialogue.skill_calls import SkillCalls
 from diagbt_tui.dialogue.step_needs import StepNeeds
 
@@ -29,10 +44,12 @@ from diagbt_tui.dialogue.step_needs import StepNeeds
 class PlanWalk:
     """One walk of a check: the tree with its repairs; stops at a conflict (raised)."""
 
-    def __init__(self, world: CheckWorld, checks: ConflictChecks, record: WalkRecord) -> None:
+    def __init__(self, world: CheckWorld, checks: ConflictChecks, record: WalkRecord,
+                 guards: DoorGuards | None = None) -> None:
         self.world = world
         self.record = record
-        self.steps = StepNeeds(world, checks, record)
+        self.guards = guards
+        self.steps = StepNeeds(world, checks, record, guards)
         self.calls = SkillCalls(world, checks)
         self.closings = DoorClosings(world)
 
@@ -40,9 +57,14 @@ class PlanWalk:
         """`node` as it should run from `state` (none, one, or several nodes in its place);
         `state` is left as the plan leaves it."""
         if node.type in (NodeType.ACTION, NodeType.CONDITION):
+            param = self._drives_to_param(node)
+            if param is not None:
+                return [self._per_value(node, param, node_id, state)]
             return self.steps.leaf(node, node_id, state)
         if node.type is NodeType.FOR_EACH:
             return [self._loop(node, node_id, state)]
+        if node.type is NodeType.SWITCH and not _is_placeholder(node.variable):
+            return [self._chosen(node, node_id, state)]
         if node.type is NodeType.SUBTREE:
             self.calls.check(node, node_id, state)
             return [node]
@@ -94,6 +116,47 @@ class PlanWalk:
             state.restore(entry)
         return entry
 
+    def _chosen(self, node: Node, node_id: str, state: PlanState) -> Node:
+        """A switch on a known value (a skill's call, its argument given): only the case
+        that runs is walked; the others stay as they are."""
+        index = node.cases.index(node.variable) if node.variable in node.cases \
+            else len(node.children) - 1
+        out = single(self.walk(node.children[index], f"{node_id}.{index}", state))
+        if out is None or out == node.children[index]:
+            return node
+        kids = list(node.children)
+        kids[index] = out
+        return node.with_children(kids)
+
+    def _drives_to_param(self, node: Node) -> str | None:
+        """With `DoorGuards`, the parameter a drive goes to ("{room}"), when its values
+        are known: the doors on its way depend on the value."""
+        if self.guards is None:
+            return None
+        means = self.world.means.of_step(node.name)
+        if means.at is None or not means.at.param:
+            return None
+        target = str(node.arg_map.get(means.at.param, ""))
+        name = target[1:-1] if _is_placeholder(target) else ""
+        return name if self.guards.values.get(name) else None
+
+    def _per_value(self, node: Node, param: str, node_id: str, state: PlanState) -> Node:
+        """A drive to a parameter ("go_to({room})") as a switch on it, with the guards of
+        the doors on the way to each value (each from where the plan has the robot); the
+        drive as it was the default. Afterwards the walk cannot say where the robot is."""
+        assert self.guards is not None
+        values = self.guards.values[param]
+        cases: dict[str, Node] = {}
+        for value in values:
+            repairs = self.record.repairs
+            out = single(self.steps.leaf(bind_item(node, param, value), node_id, state.copy()))
+            if out is not None and self.record.repairs > repairs:
+                cases[value] = _unbound(out, param, value)
+        state.at = UNKNOWN_PLACE
+        made = _switch_of(placeholder(param), values, cases, node)
+        return node if made is None else made.with_repair(
+            f"the doors on the way depend on the {param}")
+
     def _loop(self, node: Node, node_id: str, state: PlanState) -> Node:
         """A for_each with the repairs each item needs, in the tree: its child becomes a
         switch on the item, one case per item that needs steps added ("go to each room":
@@ -109,14 +172,10 @@ class PlanWalk:
         items = node.members if node.members is not None else tuple(self.world.members(node.over))
         cases = self._cases(base, node.var, items, f"{node_id}.0", state)
         state.at = UNKNOWN_PLACE  # in the last item's place, or where one stopped it
-        if not cases or len(cases) > max(SWITCH_CASES):
+        made = _switch_of(ref, items, cases, base)
+        if made is None:
             return node if base is node.child else node.with_children([base])
-        for item in items:  # a switch has 2 cases at least: the next item as it is
-            if len(cases) >= min(SWITCH_CASES):
-                break
-            cases.setdefault(item, base)
-        ordered = {item: cases[item] for item in items if item in cases}
-        return node.with_children([switch(ref, ordered, base)])
+        return node.with_children([made])
 
     def _cases(self, base: Node, var: str, items: Sequence[str], child_id: str,
                state: PlanState) -> dict[str, Node]:
@@ -138,6 +197,24 @@ def single(out: list[Node]) -> Node | None:
     if len(out) == 1:
         return out[0]
     return sequence(*out)
+
+
+def _switch_of(ref: str, items: Sequence[str], cases: dict[str, Node],
+               default: Node) -> Node | None:
+    """A switch on `ref` with `cases` in the items' order, `default` last; None with no
+    case or more than a switch holds. A switch has 2 cases at least: the next item is
+    added as it is."""
+    if not cases or len(cases) > max(SWITCH_CASES):
+        return None
+    for item in items:
+        if len(cases) >= min(SWITCH_CASES):
+            break
+        cases.setdefault(item, default)
+    return switch(ref, {item: cases[item] for item in items if item in cases}, default)
+
+
+def _is_placeholder(value: str) -> bool:
+    return value.startswith("{") and value.endswith("}")
 
 
 def _unbound(node: Node, var: str, item: str) -> Node:

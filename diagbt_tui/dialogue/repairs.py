@@ -1,6 +1,8 @@
 """The standard repairs: steps a check adds before a step, with no question asked.
 
-A closed door on the way gets `go_to(door), open(door)` before the drive; a closed
+A closed door on the way gets `go_to(door), open(door)` before the drive (a check with
+`DoorGuards`, for a tree that runs at any time: each door on the way gets a guard,
+`fallback(is_open(door), sequence(go_to(door), open(door)))`); a closed
 container holding the target, or one a thing is put into, gets `open(container)`; a
 thing to give or place is fetched first; water needed in hand is fetched in the
 world's watering vessel and filled at the tap. Each added step says why:
@@ -16,20 +18,23 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from diagbt_tui.bt.spec import Node, NodeType, action, placeholder
+from diagbt_tui.bt.spec import Node, NodeType, action, fallback, placeholder, sequence
 from diagbt_tui.dialogue.check_world import CheckWorld
 from diagbt_tui.dialogue.conflicts import ConflictChecks
-from diagbt_tui.dialogue.plan_state import UNKNOWN_PLACE, PlanState
-from diagbt_tui.memory.semantics import OPEN
+from diagbt_tui.dialogue.plan_state import UNKNOWN_PLACE, DoorGuards, PlanState
+from diagbt_tui.errors import DiagbtError
+from diagbt_tui.memory.semantics import OPEN, Check
 from diagbt_tui.memory.skill import Skill
 
 
 class Repairs:
     """Makes the steps that let a step run; keeps `PlanState` up to date as they would."""
 
-    def __init__(self, world: CheckWorld, checks: ConflictChecks) -> None:
+    def __init__(self, world: CheckWorld, checks: ConflictChecks,
+                 guards: DoorGuards | None = None) -> None:
         self.world = world
         self.checks = checks
+        self.guards = guards
 
     def approach(self, target: str, state: PlanState) -> list[Node]:
         """`go_to(target)` (with its doors) unless the plan or the robot is there already."""
@@ -44,7 +49,13 @@ class Repairs:
         return [*steps, world.means.drive_to(target).with_repair(f"to reach {world.the(target)}")]
 
     def open_doors(self, target: str, state: PlanState) -> list[Node]:
-        """Each closed door on the way to `target` the plan has not opened: driven to, opened."""
+        """Each closed door on the way to `target` the plan has not opened: driven to, opened
+        (with `DoorGuards`: each door on the way, guarded)."""
+        if self.guards is not None:
+            return self.guard_doors(target, state)
+        return self._closed_doors(target, state)
+
+    def _closed_doors(self, target: str, state: PlanState) -> list[Node]:
         steps: list[Node] = []
         for door in self.world.doors_on_way(target):
             if door in state.opened:
@@ -53,6 +64,48 @@ class Repairs:
             steps += self._open_door(door, f"{self.world.the(door)} is closed on the way")
             state.at = door
         return steps
+
+    def guard_doors(self, target: str, state: PlanState) -> list[Node]:
+        """A guard for each door on the way to `target` from where the plan has the robot
+        (from where it is now when the plan cannot say), open or closed now, that the plan
+        has not opened or guarded yet: the drive passes whatever state the doors are in."""
+        start = None if state.at in (None, UNKNOWN_PLACE) else state.at
+        if start is None and self.guards is not None and self.guards.starts_anywhere:
+            doors = self._on_every_way(target)
+        else:
+            doors = self.world.doors_between(start, target)
+        steps: list[Node] = []
+        for door in doors:
+            if door in state.opened or door == target:
+                continue
+            guard = self.guard(door, f"{self.world.the(door)} is on the way")
+            if guard is None:  # no condition tests a door open: the doors closed now
+                return steps + self._closed_doors(target, state)
+            state.opened.add(door)
+            steps.append(guard)
+        return steps
+
+    def _on_every_way(self, target: str) -> list[str]:
+        """The doors on the way to `target` from every other room, in the way's order:
+        where a skill's caller has the robot is not known, and a door some way there
+        does not pass has a way around it (the bathroom door for the bathroom sink; none
+        for the kitchen, reached through the hallway or the living room)."""
+        room = self.world.room_of(target)
+        rooms = [e.id for e in self.world.entities.values() if e.kind == "room" and e.id != room]
+        ways = [self.world.doors_between(r, target) for r in rooms]
+        if not ways:
+            return []
+        return [d for d in ways[0] if all(d in way for way in ways[1:])]
+
+    def guard(self, door: str, why: str) -> Node | None:
+        """`fallback(is_open(door), sequence(go_to(door), open(door)))`, each node marked
+        as a repair; None when no condition declares that it tests a thing open."""
+        try:
+            check = self.world.means.condition(Check.STATE, door, state=OPEN)
+        except DiagbtError:
+            return None
+        return fallback(check.with_repair(why),
+                        sequence(*self._open_door(door, why)).with_repair(why)).with_repair(why)
 
     def _open_door(self, door: str, why: str) -> list[Node]:
         means = self.world.means
@@ -141,15 +194,22 @@ def fill_step(skills: Sequence[Skill], vessel: str) -> Node | None:
 
 def unrepaired(tree: Node) -> Node:
     """`tree` as it was before `check` repaired it: the steps marked as repairs left out,
-    a loop's switch on its item back to its default (the steps as taught), a sequence the
-    repairs made around one step back to that step. Two lessons are the same skill when
-    their trees are the same unrepaired."""
+    a loop's switch on its item (or a drive's on a parameter) back to its default (the
+    steps as taught), a habit's guard back to the step it guards, a sequence the repairs
+    made around one step back to that step.
+    Two lessons are the same skill when their trees are the same unrepaired."""
     if tree.type is NodeType.FOR_EACH and tree.child.type is NodeType.SWITCH \
             and tree.child.variable == placeholder(tree.var):
         return tree.with_children([unrepaired(tree.child.children[-1])])
+    if tree.type is NodeType.SWITCH and tree.repair:  # a switch on a parameter's value
+        return unrepaired(tree.children[-1])
+    if tree.repair and tree.children and not tree.children[0].repair:
+        return unrepaired(tree.children[0])  # a habit's guard around a step told
     if not tree.children:
         return tree
-    kids = [unrepaired(c) for c in tree.children if not c.repair]
+    kids = [unrepaired(c) for c in tree.children
+            if not c.repair or c.type is NodeType.SWITCH
+            or (c.children and not c.children[0].repair)]
     if tree.type is NodeType.SEQUENCE and len(kids) == 1 and len(tree.children) > 1:
         return kids[0]
     return tree.with_children(kids) if kids != list(tree.children) else tree

@@ -22,7 +22,7 @@ from typing import Any
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue.check_world import CheckWorld
 from diagbt_tui.dialogue.conflicts import ConflictChecks
-from diagbt_tui.dialogue.plan_state import PlanState, WalkRecord
+from diagbt_tui.dialogue.plan_state import DoorGuards, PlanState, WalkRecord
 from diagbt_tui.dialogue.repairs import Repairs
 from diagbt_tui.memory.semantics import OPEN, Semantics
 
@@ -30,11 +30,12 @@ from diagbt_tui.memory.semantics import OPEN, Semantics
 class StepNeeds:
     """A leaf of the plan with the repairs it needs before it, the state after it."""
 
-    def __init__(self, world: CheckWorld, checks: ConflictChecks, record: WalkRecord) -> None:
+    def __init__(self, world: CheckWorld, checks: ConflictChecks, record: WalkRecord,
+                 guards: DoorGuards | None = None) -> None:
         self.world = world
         self.checks = checks
         self.record = record
-        self.repairs = Repairs(world, checks)
+        self.repairs = Repairs(world, checks, guards)
 
     def leaf(self, node: Node, node_id: str, state: PlanState) -> list[Node]:
         """The steps to run for `node`: its repairs, then it (none: it is done already)."""
