@@ -170,6 +170,7 @@ phrases:
   habit_on: "OK, I'll {habit} from now on."
   habit_on_running: "OK, I'll {habit} from now on, starting with this trip."
   habit_off: "OK, I'll stop {habit_ing}."
+  habit_in_skill: "I {habit} from now on"
   habit_not_on: "I wasn't {habit_ing}."
   undo: "Undone (it was: {what})."
   edit_nothing_running: "There's nothing running for that to change. Tell me the whole task, like 'look for the keys; if you can't find them, tell me'."

@@ -45,7 +45,7 @@ from diagbt_tui.dialogue.asking_the_user import (
     AskingTheUser,
 )
 from diagbt_tui.dialogue.conversation import Conversation
-from diagbt_tui.dialogue.disambiguator import ConflictKind, Disambiguator
+from diagbt_tui.dialogue.disambiguator import ConflictKind, Disambiguator, DoorGuards
 from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.editing import (
     ALL_ANSWERED,
@@ -80,6 +80,7 @@ from diagbt_tui.dialogue.user_answers import UserAnswers
 from diagbt_tui.dialogue.world_access import (
     DialogueWorld,
     closed_doors_on_way,
+    doors_between,
     doors_on_way,
     facts_of,
     members_of,
@@ -144,6 +145,7 @@ class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWo
             near=lambda target: near_now(self.world, target),
             links=lambda: room_links(self.world),
             members=lambda set_name: members_of(self.world, set_name),
+            doors_between=lambda start, target: doors_between(self.world, start, target),
         )
         self.teacher = Teacher(
             self.phrases, self.entities, self._parse_step, self._skills, encoder,
@@ -513,9 +515,10 @@ class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWo
 
     # --- learned skills at run time -----------------------------------------------------------
     def _resolve_subtree(self, name: str, args: Mapping[str, ArgValue]) -> Node:
-        """Expand a learned skill now: its tree, repairs for the world as it is, habits."""
+        """Expand a learned skill now: its tree, repairs for the world as it is (each door
+        on the way guarded, as the skill's file has it), habits."""
         tree = self.store.expand(name, args)
-        checked = self.disambiguator.check(tree, ALL_ANSWERED)
+        checked = self.disambiguator.check(tree, ALL_ANSWERED, guards=DoorGuards())
         if checked.tree is not None and checked.conflict is None:
             tree = checked.tree
         return self._guard_all(tree)

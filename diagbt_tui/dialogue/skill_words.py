@@ -46,6 +46,7 @@ class SkillWords:
     phrases: Phrases
     store: Any
     transcript_name: str | None
+    habits: list[str]
     _knowledge: Any
     _understander: Any
 
@@ -202,14 +203,25 @@ class SkillWords:
 
     def _save_skill(self, skill: Skill) -> Skill:
         """Store a taught skill with the steps its run needs in the tree, each marked as a
-        repair (a give's pick and drive, a door on the way): the file holds what runs."""
+        repair (a give's pick and drive, a guard for each door on the way, open or closed
+        now): the file holds what runs, in whatever state the doors are when it does."""
         if skill.tree is not None:
-            checked = self.disambiguator.check(skill.tree, EVERYTHING_ANSWERED)
+            guards = self.disambiguator.guards_for(skill.params)
+            checked = self.disambiguator.check(skill.tree, EVERYTHING_ANSWERED, guards=guards)
             if checked.tree is not None and checked.conflict is None:
-                skill = dataclasses.replace(skill, tree=checked.tree)
+                skill = dataclasses.replace(skill, tree=self._with_habits(checked.tree))
         saved: Skill = self.store.save(skill)
         self._build_understander()
         return saved
+
+    def _with_habits(self, tree: Node) -> Node:
+        """`tree` with the guards of each habit on now, marked as repairs: a skill taught
+        while the robot avoids obstacles avoids them wherever it runs."""
+        for name in self.habits:
+            habit = self.merger.habits[name]
+            why = self.phrases.say("habit_in_skill", habit=habit.says)
+            tree = self.merger.guard(tree, habit, why=why).tree
+        return tree
 
     def _add_synonym(self, name: str, phrase: str) -> Skill:
         added: Skill = self.store.add_synonym(name, phrase)

@@ -56,13 +56,14 @@ class Habit:
         return _fill(self.tree, values)
 
     def is_guard(self, node: Node) -> bool:
-        """Whether `node` is this habit's guard around some call."""
+        """Whether `node` is this habit's guard around some call (marked as a repair or
+        not: a skill taught with the habit on keeps it so)."""
         first = node.children[0] if node.children else None
         return (
             node.type is NodeType.FALLBACK
             and first is not None
             and first.name == self.guards
-            and node == self.wrap(first)
+            and node.with_repair("") == self.wrap(first)
         )
 
 
@@ -173,8 +174,9 @@ class Merger:
         return rest, found
 
     # --- edits -----------------------------------------------------------------------
-    def guard(self, tree: Node, habit: Habit, done: Iterable[str] = ()) -> Edit:
-        """Wrap every `habit.guards` call not yet finished in the habit's guard."""
+    def guard(self, tree: Node, habit: Habit, done: Iterable[str] = (), why: str = "") -> Edit:
+        """Wrap every `habit.guards` call not yet finished in the habit's guard (marked as
+        a repair, `why`, when one is given)."""
         finished = set(done)
         ops = []
         inverse = []
@@ -183,7 +185,8 @@ class Merger:
                 continue
             if _inside_guard(tree, node_id, habit):
                 continue
-            ops.append(EditOp("replace", node_id, habit.wrap(node)))
+            wrapped = habit.wrap(node)
+            ops.append(EditOp("replace", node_id, wrapped.with_repair(why) if why else wrapped))
             inverse.append(EditOp("replace", node_id, node))
         return _edit(tree, ops, inverse, "habit")
 

@@ -63,18 +63,6 @@ INSIDE = {
     ("teaching_nested", "make_toast"): "serve_breakfast",
     ("teaching_nested_it", "search_whole_house_for"): "find",
 }
-#: Not yet as taught: a taught skill's file holds the door repairs for the world as it
-#: was when it was saved (fig6's find and the patrol: a door the robot had opened
-#: before stood open; inspect's `{room}`: no door, the room not known), while the
-#: session expands a call with repairs for the world as it is when it runs, so the
-#: stored skill run by `diagbt run` in a new world stops at a closed door.
-SAVED_FOR_THE_WORLD_THEN = pytest.mark.xfail(
-    strict=True, reason="a taught skill's door repairs are those of the world at saving")
-EXPECTED_TO_DIFFER = {("fig6_part1", "find"), ("teaching_nested_it", "find"),
-                      ("teaching_one_message", "inspect"),
-                      ("teaching_one_message", "patrol_apartment")}
-
-
 @dataclass(frozen=True)
 class Run:
     """One run of a skill's call: the world when it started and ended, how it ended."""
@@ -134,10 +122,7 @@ def _transcripts_run(stem: str, skill: str, folder: Path, encoder: MiniLMEncoder
 
 
 def _cases() -> list[Any]:
-    return [pytest.param(stem, skill, id=f"{stem}-{skill}",
-                         marks=[SAVED_FOR_THE_WORLD_THEN] if (stem, skill) in
-                         EXPECTED_TO_DIFFER else [])
-            for stem, skill in CASES]
+    return [pytest.param(stem, skill, id=f"{stem}-{skill}") for stem, skill in CASES]
 
 
 @pytest.mark.parametrize(("stem", "skill"), _cases())

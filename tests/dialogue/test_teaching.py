@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 from diagbt_tui.commands.replay import open_session
+from diagbt_tui.dialogue.repairs import unrepaired
 from diagbt_tui.dialogue.session import Session
 
 
@@ -391,7 +392,7 @@ def test_tell_me_what_you_see_in_a_lesson_is_a_step(session: Session, step: str)
     session.say("yes")
     patrol = session.store.get("patrol")
     assert patrol is not None and patrol.tree is not None
-    assert [leaf.name for leaf in patrol.tree.leaves()] == ["go_to", "report_seen"]
+    assert [leaf.name for leaf in unrepaired(patrol.tree).leaves()] == ["go_to", "report_seen"]
 
 
 @pytest.mark.parametrize("said", ["let me teach you how to", "I want to teach you to"])

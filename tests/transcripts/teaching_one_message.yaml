@@ -39,9 +39,9 @@ turns:
   - user: yes
   - expect:
       skills: {has: [patrol_apartment]}
-      # one loop over the rooms: its say, and one in each case that first opens a closed
-      # door (the bedroom's, the bathroom's)
-      tree: {count: {name: say, is: 3}}
+      # one loop over the rooms: its say, and one in each case that first opens a door on
+      # the way if it is closed (the hallway's, the bedroom's, the bathroom's)
+      tree: {count: {name: say, is: 4}}
   - wait: idle
   - expect:
       status: SUCCESS
