@@ -358,7 +358,7 @@ class Session(PlanRunning, QuestionsToRobot, AskingTheUser, UserAnswers, SkillWo
         left = self._left_room(planned, was_busy)
         self.conversation.came_from = left or self.conversation.came_from
         key = "busy_new_task" if was_busy else "will_do"
-        text = self.phrases.say(key, plan=self.speaker.plan(result.tree))
+        text = self.phrases.say(key, plan=self.speaker.plan(result.tree, result.notes))
         return ([Reply(ReplyKind.INFO, n) for n in notes]
                 + [Reply(ReplyKind.TREE, text, tree=planned)])
 

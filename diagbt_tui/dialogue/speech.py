@@ -7,12 +7,15 @@ habit's guard is said as its call, so the line stays short.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 
 from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, StopOn, negated, placeholder
 from diagbt_tui.dialogue.phrases import Phrases, join_words
 from diagbt_tui.language.templates import duration, set_words
 from diagbt_tui.memory.semantics import OPEN, Meanings, Semantics
+
+#: The check's note of a step whose thing is in that state already.
+_ALREADY = "already_state:"
 
 
 class PlanSpeaker:
@@ -52,9 +55,12 @@ class PlanSpeaker:
             return text.replace("_", " ")
         return f"the {name}"
 
-    def plan(self, node: Node) -> str:
-        """The whole plan as one clause list."""
-        return _join(self._parts(node))
+    def plan(self, node: Node, notes: Sequence[str] = ()) -> str:
+        """The whole plan as one clause list. A step of the plan whose thing a check's
+        `notes` say is in that state already ("already_state:bedroom_door:closed") is
+        left out, the notice says it: "close all the doors" with the bedroom door shut ->
+        "close the kitchen door, close the living room door and ..." without it."""
+        return _join(self._parts(_without_done(node, notes, self.meanings)))
 
     def step(self, node: Node) -> str:
         return _join(self._parts(node))
@@ -252,3 +258,14 @@ def _room_search(node: Node, meanings: Meanings) -> object | None:
 def _searches(means: Semantics) -> bool:
     """A step of a room search: a drive, an opening, the search itself."""
     return means.at is not None or bool(means.sees) or OPEN in means.sets.values()
+
+
+def _without_done(node: Node, notes: Sequence[str], meanings: Meanings) -> Node:
+    """`node` without its top steps that set a thing to the state `notes` say it is in
+    already; `node` itself when that would leave nothing."""
+    done = {tuple(n.split(":")[1:3]) for n in notes if n.startswith(_ALREADY)}
+    if not done or node.type is not NodeType.SEQUENCE:
+        return node
+    kids = [c for c in node.children if not (c.is_leaf and any(
+        (str(c.arg_map.get(p, "")), v) in done for p, v in meanings.of_step(c.name).sets.items()))]
+    return node.with_children(kids) if kids and len(kids) < len(node.children) else node

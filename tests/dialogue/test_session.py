@@ -440,8 +440,8 @@ def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Se
     ("if all the doors are closed say hello",
      "I'll say 'hello' if the kitchen door is not open, the living room door is not open, "
      "the bedroom door is not open and the bathroom door is not open."),
-    ("close all the doors", "I'll close the kitchen door, close the living room door, "
-     "close the bedroom door and close the bathroom door."),
+    # the doors shut already are said so ("... are already closed."), not listed again
+    ("close all the doors", "I'll close the kitchen door and close the living room door."),
     ("switch off the tv and the stove", "The tv and the stove are already off."),
     ("switch off the switched-on tv", "The tv is already off."),
     ("switch off the switched-on devices", "I'll switch off the stove if the stove is on, "

@@ -1,7 +1,7 @@
 # A step whose thing is already as asked is said so ("The fridge is already closed."),
 # not "I'll close the fridge." then "Done.": a plan with nothing else to do starts
 # nothing; "switch off everything" says the ones already off in one line; "close all the
-# doors" says the shut ones and closes the rest.
+# doors" says the shut ones and closes the rest, naming only those in its plan.
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -28,7 +28,7 @@ turns:
       reply: {kind: info, contains: "The tv is already on."}
   - user: close all the doors
   - expect:
-      reply: {kind: tree, contains: "close the kitchen door"}
+      reply: {kind: tree, contains: "close the kitchen door and close the living room door."}
   - wait: idle
   - expect:
       status: SUCCESS

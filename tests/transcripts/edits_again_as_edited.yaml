@@ -3,7 +3,8 @@
 # the keys". A plan that fails after an edit ("then switch on the tv" on a way the box
 # blocks) is tried again with both steps, and the habit said since guards the drive.
 # "I meant the living room" once the edited plan is done corrects that plan, not the
-# first request alone (it went to the living room and left out the tv).
+# first request alone (it went to the living room and left out the tv); the tv is off
+# by then, which is said instead of listing the step.
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -53,5 +54,5 @@ turns:
       world: {devices: {tv: "off"}}
   - user: no, I meant the living room
   - expect:
-      reply: {kind: tree, contains: "go to the living room and switch off the tv"}
+      reply: {kind: info, contains: "The tv is already off."}
       tree: {has: ["go_to(target=living_room)", "switch_off(target=tv)"]}
