@@ -38,19 +38,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def open_session(world_name: str, seed: int, skills_dir: Path, encoder: Any = None,
                  transcript_name: str | None = None, skills_source: str = "shipped") -> Any:
     """A real world, its primitives, the skill memory in `skills_dir`, and a Session."""
-    from diagbt_tui.bt.registry import Registry
     from diagbt_tui.dialogue.session import Session
     from diagbt_tui.language.encoder import shared_encoder
-    from diagbt_tui.memory.store import SkillStore
-    from diagbt_tui.world.behaviours import register_primitives
     from diagbt_tui.world.world import World
 
-    world = World.load(world_name, seed)
-    registry = register_primitives(world, Registry())
-    store = SkillStore(user_dir=skills_dir)
-    return Session(world, registry, store, encoder or shared_encoder(), seed,
-                   transcript_name=transcript_name, world_name=world_name,
-                   skills_source=skills_source)
+    return Session.create(World.load(world_name, seed), skills_dir,
+                          encoder or shared_encoder(), seed, transcript_name=transcript_name,
+                          world_name=world_name, skills_source=skills_source)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -1,41 +1,36 @@
-"""What the robot was taught, said back and forgotten in words (the session's half for it).
+"""What the robot was taught, said back and forgotten in words: `TaughtSkills`.
 
 "what have you learned?" lists the skills taught (not the shipped ones). "forget how to
 make coffee" asks first, as a skill file is deleted; "forget make coffee" is the same
 when the words are a taught skill, else the merge rules' drop ("forget the cup" while a
-plan runs). The CLI's `diagbt skills rm` is the same removal.
+plan runs). The CLI's `diagbt skills rm` is the same removal:
+
+    taught.reply("forget how to make coffee")   # "Shall I forget how to make coffee?"
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any
-
 from diagbt_tui.bt.spec import NodeType
+from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
-from diagbt_tui.dialogue.questions import Forget, Question, yes_no
+from diagbt_tui.dialogue.questions import Forget, yes_no
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
+from diagbt_tui.dialogue.skill_memory import SkillMemory
+from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.teacher import you_form
 
 
-class SkillTalk:
-    """Listing and forgetting taught skills; `Session` provides the state and the helpers
-    declared here (for the type checker only)."""
+class TaughtSkills:
+    """Listing and forgetting the skills taught, in the words of `phrases`."""
 
-    pending: Question | None
-    phrases: Phrases
-    store: Any
+    def __init__(self, conversation: Conversation, store: SkillMemory, reader: SkillReader,
+                 phrases: Phrases) -> None:
+        self.conversation = conversation
+        self.store = store
+        self.reader = reader
+        self.phrases = phrases
 
-    if TYPE_CHECKING:
-        def _understand(self, text: str, resolved: Mapping[str, str] | None = None,
-                        context: Any = None) -> Any:
-            raise NotImplementedError
-
-        def _build_understander(self) -> None:
-            raise NotImplementedError
-
-
-    def _skill_talk(self, said: str) -> list[Reply] | None:
+    def reply(self, said: str) -> list[Reply] | None:
         """The reply to "what have you learned?" or "forget how to ..."; None for other
         words (a "forget the cup" that names no taught skill is left to the merge rules)."""
         if self.phrases.is_word("skills_question", said):
@@ -54,15 +49,15 @@ class SkillTalk:
         if not taught:
             return self.phrases.say("skills_none")
         return self.phrases.say("skills_taught", skills=join_words(
-            [self._said_skill(s.name) for s in taught]))
+            [self.said_skill(s.name) for s in taught]))
 
     def _taught_skill(self, what: str) -> str | None:
         """The name of the taught skill `what` calls ("make coffee", "tidy up", "tidy up
         the cup"), None when it is no taught skill."""
-        understood = self._understand(what)
-        tree = getattr(understood, "tree", None)
-        name = tree.name if tree is not None and tree.type is NodeType.SUBTREE else getattr(
-            getattr(understood, "problem", None), "skill", "")
+        understood = self.reader.understand(what)
+        tree, problem = understood.tree, understood.problem
+        name = tree.name if tree is not None and tree.type is NodeType.SUBTREE else (
+            problem.skill if problem is not None else "")
         if name and name in self.store and not self.store.is_shipped(name):
             return str(name)
         return None
@@ -73,10 +68,10 @@ class SkillTalk:
             if not said_how:
                 return None
             return [Reply(ReplyKind.INFO, self.phrases.say("forget_unknown", what=you_form(what)))]
-        self.pending = Forget(what, about=name)
-        return [yes_no(self.phrases.say("forget_ask", skill=self._said_skill(name)))]
+        self.conversation.question = Forget(what, about=name)
+        return [yes_no(self.phrases.say("forget_ask", skill=self.said_skill(name)))]
 
-    def _said_skill(self, name: str) -> str:
+    def said_skill(self, name: str) -> str:
         """How it was said when taught ("tidy the room"; the description keeps no "the"),
         or with parameters its description ("tidy up an object")."""
         skill = self.store.get(name)

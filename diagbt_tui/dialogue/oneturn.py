@@ -56,10 +56,9 @@ class OneTurn:
 
     def session(self) -> Session:
         """A new session over a fresh copy of the starting world (about 10 ms)."""
-        world = self.fresh_world()
-        make = getattr(world, "registry")  # noqa: B009 - the core never imports the world
-        return Session(world, make(), self.store, self.encoder, self.seed,
-                       phrases=self.phrases, merger=self.merger, world_name=self.world_name)
+        return Session.create(self.fresh_world(), self.store, self.encoder, self.seed,
+                              phrases=self.phrases, merger=self.merger,
+                              world_name=self.world_name)
 
     def answer(self, text: str, run: bool = False,
                max_sim_seconds: float = 600.0) -> dict[str, Any]:

@@ -40,6 +40,12 @@ def normalise(text: str) -> str:
     return " ".join(_PUNCT.sub(" ", text.lower().replace("’", "'")).split())
 
 
+def name_of(names: Mapping[str, str], entity_id: str) -> str:
+    """An entity as words put back into a request: "the red mug" for red_mug (its id
+    when `names` lacks it)."""
+    return f"the {names.get(entity_id, entity_id)}"
+
+
 @dataclass(frozen=True)
 class Phrases:
     """The robot's phrase book: templates, ability list, and answer words."""

@@ -1,32 +1,36 @@
-"""Requests to put a thing somewhere the words leave unsaid (the session's half for them).
+"""Requests to put a thing somewhere the words leave unsaid: `PutRequests`.
 
 - "put down the keys", "go to the kitchen and put it down": where the robot is when that
   step runs (the spot a full gripper is emptied at, or where the steps before take it).
 - "put the keys back", "put it back where it was": where the thing lay before it was
   last moved (the session notes where each object lies at every turn).
 
-Each becomes the plain request ("put the keys in the kitchen") and is read as a new task.
+Each becomes the plain request ("put the keys in the kitchen") and is read as a new task:
+
+    putting.put_back("put the keys back")   # "put the keys on the shoe rack", planned
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.gathering import room_now, room_of
-from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
+from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, name_of, normalise
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.teacher import mentions
+from diagbt_tui.dialogue.turns import Turns
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.semantics import Meanings
 
 if TYPE_CHECKING:
     from diagbt_tui.dialogue.disambiguator import Disambiguator
+    from diagbt_tui.language.understand import Understanding
 
 #: "put the keys back", "put it back where it was", "put the cup away", "put away the
 #: cup", "return the keys": back where the thing was before it was last moved (things,
@@ -43,27 +47,22 @@ _THINGS = re.compile(r",? and |, ")
 
 
 class PutRequests:
-    """Put-down and put-back requests; `Session` provides the state declared here."""
+    """Put-down and put-back requests said as the plain request they stand for."""
 
-    conversation: Conversation
-    disambiguator: Disambiguator
-    phrases: Phrases
-    speaker: PlanSpeaker
-    meanings: Meanings
-    entities: list[Entity]
-    names: dict[str, str]
-    tree: Node | None
+    def __init__(self, conversation: Conversation, entities: Sequence[Entity], *,
+                 disambiguator: Disambiguator, phrases: Phrases, speaker: PlanSpeaker,
+                 meanings: Meanings, facts: Callable[[], dict[str, Any]],
+                 turns: Turns) -> None:
+        self.conversation = conversation
+        self.entities = list(entities)
+        self.names = {e.id: e.name for e in self.entities}
+        self.disambiguator, self.phrases, self.speaker = disambiguator, phrases, speaker
+        self.meanings, self.facts, self.turns = meanings, facts, turns
 
-    def facts(self) -> dict[str, Any]:
-        raise NotImplementedError
+    def _the(self, entity_id: str) -> str:
+        return name_of(self.names, entity_id)
 
-    def _new_task(self, text: str, answered: set[tuple[str, str]] | None = None) -> list[Reply]:
-        raise NotImplementedError
-
-    def _name_of(self, entity_id: str) -> str:
-        raise NotImplementedError
-
-    def _note_places(self, facts: Mapping[str, Any]) -> None:
+    def note_places(self, facts: Mapping[str, Any]) -> None:
         """Where each object lies now and where it lay before it was last moved, for "put
         it back": after "take the keys to the kitchen", back is the shoe rack. A thing
         moved back where it was keeps that place, so "put it away" again says it is there."""
@@ -81,14 +80,15 @@ class PutRequests:
     def _them(self, parts: list[str]) -> list[str]:
         """"put them back" after a plan that moved several things: each of them (it named
         the last one only); [] for any other words, or a plan that moved one thing."""
-        if [p.strip() for p in parts] != ["them"] or self.tree is None:
+        tree = self.conversation.plan.tree
+        if [p.strip() for p in parts] != ["them"] or tree is None:
             return []
         moved = [str(leaf.arg(self.meanings.of_step(leaf.name).holds, "")) for leaf
-                 in self.tree.leaves() if self.meanings.of_step(leaf.name).holds]
+                 in tree.leaves() if self.meanings.of_step(leaf.name).holds]
         moved = list(dict.fromkeys(m for m in moved if m))
         return moved if len(moved) > 1 else []
 
-    def _put_back(self, request: str) -> list[Reply] | None:
+    def put_back(self, request: str) -> list[Reply] | None:
         """"put the keys (and the remote) back": each where it lay before it was last moved
         (said so when it is there already, or handed over); None when the request is no such thing
         ("bring me the cup and come right back": not each part names a thing), or a thing
@@ -113,39 +113,41 @@ class PutRequests:
                 return None
             where = self.speaker.preposition(place)
             if facts["objects"].get(thing) == "user":  # handed over: out of the robot's reach
-                handed.append(self._name_of(thing))
+                handed.append(self._the(thing))
             elif facts["objects"].get(thing) == place:  # "put it away" once it is back
                 there.append(Reply(ReplyKind.INFO, capitalised(self.phrases.say(
-                    "already_back", thing=self._name_of(thing), where=where,
-                    place=self._name_of(place)))))
+                    "already_back", thing=self._the(thing), where=where,
+                    place=self._the(place)))))
             else:
                 steps.append(f"put the {self.names.get(thing, thing)} {where} "
-                             f"{self._name_of(place)}")
+                             f"{self._the(place)}")
         if handed:
             there.insert(0, Reply(ReplyKind.INFO, self.phrases.say("back_from_user",
                                                            thing=join_words(handed))))
-        return there + (self._new_task(" and ".join(steps)) if steps else [])
+        return there + (self.turns.new_task(" and ".join(steps)) if steps else [])
 
-    def _put_down_here(self, request: str, understood: Any) -> list[Reply] | None:
+    def put_down_here(self, request: str, understood: Understanding) -> list[Reply] | None:
         """"put down the keys", "put it down": a step that names no place, for the thing
         the robot holds then, puts it down where the robot is then (the spot a full
         gripper is emptied at, or where the steps before it take the robot: "go to the
         kitchen and put down the keys"; after such steps a thing it does not hold is
         fetched first); None for anything else, and when a step said after it runs before
         it ("... after going to the kitchen": not grounded yet)."""
-        problem = getattr(understood, "problem", None)
-        param = getattr(problem, "param", "")
-        puts = self.meanings.of_step(getattr(problem, "skill", "")).puts
+        problem = understood.problem
+        if problem is None:
+            return None
+        param = problem.param
+        puts = self.meanings.of_step(problem.skill).puts
         if puts is None or not puts[1].param or param not in (puts[0], puts[1].param):
             return None  # only a put onto a place the words name
         before = steps_before(understood)
         if before is None:
             return None
         held, spot = self.disambiguator.after(before)
-        about = str(getattr(problem, "about", ""))
+        about = problem.about
         if param == "target" and self.phrases.is_word("floor", about):
             return self._on_the_floor(request, about, held, spot)
-        if getattr(problem, "kind", "") == "unknown_entity":
+        if problem.kind == "unknown_entity":
             return None  # "put the movie into the xbox": the thing unknown is named
         found = [e for _, _, e in mentions(about, self.entities)]
         named = [e.id for e in found]
@@ -174,11 +176,11 @@ class PutRequests:
             return None
         # in plain words ("drop the keys in the kitchen" would read as the check "in the
         # kitchen"), with the user's "it" (a step after an if that says it is guarded too)
-        thing = self._name_of(held) if named else next(
-            (w for w in ("them", "it") if re.search(rf"\b{w}\b", about)), self._name_of(held))
+        thing = self._the(held) if named else next(
+            (w for w in ("them", "it") if re.search(rf"\b{w}\b", about)), self._the(held))
         where = "in" if entity.kind == "room" else "on"
-        said = resolve.substitute(request, about, f"put {thing} {where} {self._name_of(entity.id)}")
-        return None if said == request else self._new_task(said)
+        said = resolve.substitute(request, about, f"put {thing} {where} {self._the(entity.id)}")
+        return None if said == request else self.turns.new_task(said)
 
     def _on_the_floor(self, request: str, about: str, held: str | None,
                       spot: str) -> list[Reply] | None:
@@ -193,10 +195,10 @@ class PutRequests:
             room = room_now(thing.id, self.entities, self.facts())
         if room is None:
             return None
-        place = f"in {self._name_of(room)}"
+        place = f"in {self._the(room)}"
         said, count = re.subn(rf"\b(?:on|onto|on to|to|in|into|down on) {re.escape(about)}\b",
                               place, request, count=1)
-        return self._new_task(said) if count else None
+        return self.turns.new_task(said) if count else None
 
 
 def _unnamed(about: str, phrases: Phrases) -> str:
@@ -209,11 +211,11 @@ def _unnamed(about: str, phrases: Phrases) -> str:
     return " ".join(words[-2:])
 
 
-def steps_before(understood: Any) -> list[Node] | None:
+def steps_before(understood: Understanding) -> list[Node] | None:
     """The steps that run before the step `understood` stopped at, as leaves in the order
     they run (the structure's order; grounded, so said before it too); None when one of
     them was said after it ("put down the keys after going to the kitchen")."""
-    parsed, groundings = getattr(understood, "parsed", None), getattr(understood, "groundings", [])
+    parsed, groundings = understood.parsed, understood.groundings
     if parsed is None or parsed.structure is None or not groundings:
         return None
     stopped = len(groundings) - 1  # the clause index of the step with the problem

@@ -1,8 +1,9 @@
 """The questions the robot asks the user, one class each, with how each reads its answer.
 
-The session keeps at most one question (`Session.pending`). The user's next words go to
-its `answer(text, session)`, which returns the replies and leaves the next question (or
-none) on the session. Any question may instead be moved past by a new instruction:
+The conversation keeps at most one question (`Conversation.question`). The user's next
+words go to its `answer(text, conversation, context)`, which returns the replies and
+leaves the next question (or none) on the conversation. Any question may instead be
+moved past by a new instruction:
 
     session.say("close the door")  # Which door: the bedroom door or the front door?
     session.pending                # WhichOne(request="close the door", about="the door", ...)
@@ -16,18 +17,20 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import TYPE_CHECKING, ClassVar
 
+from diagbt_tui.bt.edit import prune
 from diagbt_tui.bt.spec import Node, NodeType, get_node, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.disambiguator import Conflict, ConflictKind
-from diagbt_tui.dialogue.editing import prune
-from diagbt_tui.dialogue.phrases import join_words, normalise
+from diagbt_tui.dialogue.phrases import join_words, name_of, normalise
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.teacher import LessonState, TeachStep, mentions, you_form
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.merger import EditOp, apply_op
 
 if TYPE_CHECKING:
-    from diagbt_tui.dialogue.session import Session
+    from diagbt_tui.dialogue.conversation import Conversation
+    from diagbt_tui.dialogue.parts import Parts
+    from diagbt_tui.dialogue.routing import TurnContext
 
 
 class QuestionKind(StrEnum):
@@ -65,8 +68,9 @@ class Question(ABC):
     about: str = ""  # the words (or skill) the question is about: "the door"
 
     @abstractmethod
-    def answer(self, text: str, session: Session) -> list[Reply]:
-        """The replies to the user's `text`; the session's next question is left set."""
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        """The replies to the user's `text`; the conversation's next question is left set."""
 
 
 @dataclass
@@ -76,20 +80,22 @@ class WhichOne(Question):
     kind = QuestionKind.WHICH
     options: tuple[str, ...] = ()
 
-    def answer(self, text: str, session: Session) -> list[Reply]:
-        if session.is_whole_task(text):  # "go to the kitchen", not "the kitchen one"
-            return session.take_as_new_task(text)
-        choice = resolve.choose(text, self.options, session.entities, session.facts(),
-                                session.phrases)
-        if choice is None and session.is_instruction(text):
-            return session.take_as_new_task(text)
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        parts = context.parts
+        if parts.answering.is_whole_task(text):  # "go to the kitchen", not "the kitchen one"
+            return parts.answering.take_as_new_task(text)
+        choice = resolve.choose(text, self.options, parts.entities, parts.facts(),
+                                parts.phrases)
+        if choice is None and parts.answering.is_instruction(text):
+            return parts.answering.take_as_new_task(text)
         if choice is None:
-            labels = [session.speaker.the(o) for o in self.options]
-            return [Reply(ReplyKind.QUESTION, session.phrases.say(
+            labels = [parts.speaker.the(o) for o in self.options]
+            return [Reply(ReplyKind.QUESTION, parts.phrases.say(
                 "which_again", choices=join_words(labels, "or")), tuple(labels), self.options)]
-        session.pending = None
-        return session._dispatch(resolve.substitute(self.request, self.about,
-                                                    session._name_of(choice)))
+        conversation.question = None
+        return parts.turns.dispatch(resolve.substitute(self.request, self.about,
+                                                    name_of(parts.names, choice)))
 
 
 @dataclass
@@ -100,30 +106,32 @@ class UnknownName(Question):
     kind = QuestionKind.UNKNOWN_NAME
     options: tuple[str, ...] = ()
 
-    def answer(self, text: str, session: Session) -> list[Reply]:
-        phrases = session.phrases
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        parts = context.parts
+        phrases = parts.phrases
         if phrases.starts_with_word("no", text) and not resolve.choose(
-                text, self.options, session.entities, session.facts(), phrases, strict=True):
-            session.pending = None
+                text, self.options, parts.entities, parts.facts(), phrases, strict=True):
+            conversation.question = None
             rest = resolve.drop_clause(self.request, self.about)
             if not rest:
                 return [Reply(ReplyKind.INFO, phrases.say("nothing_left"))]
-            return [Reply(ReplyKind.INFO, phrases.say("dropped_step"))] + session._new_task(rest)
+            return [Reply(ReplyKind.INFO, phrases.say("dropped_step"))] + parts.turns.new_task(rest)
         if phrases.is_word("yes", text) and self.options:
             choice: str | None = self.options[0]
         else:
-            choice = resolve.choose(text, self.options, session.entities, session.facts(),
+            choice = resolve.choose(text, self.options, parts.entities, parts.facts(),
                                     phrases)
-            if choice is None and session.is_instruction(text):
-                return session.take_as_new_task(text)
+            if choice is None and parts.answering.is_instruction(text):
+                return parts.answering.take_as_new_task(text)
             if choice is None:
-                found = mentions(text, session.entities)
+                found = mentions(text, parts.entities)
                 choice = found[0][2].id if found else None
         if choice is None:
-            return session._ask_unknown_entity(self.request, self.about, self.options)
-        session.pending = None
-        return session._dispatch(resolve.substitute(self.request, self.about,
-                                                    session._name_of(choice)))
+            return parts.asker.ask_unknown_entity(self.request, self.about, self.options)
+        conversation.question = None
+        return parts.turns.dispatch(resolve.substitute(self.request, self.about,
+                                                    name_of(parts.names, choice)))
 
 
 @dataclass
@@ -137,46 +145,48 @@ class ConflictQuestion(Question):
     tree: Node | None = None
     answered: set[tuple[str, str]] = field(default_factory=set)
 
-    def answer(self, text: str, session: Session) -> list[Reply]:
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        parts = context.parts
         conflict, tree = self.conflict, self.tree
         assert conflict is not None and tree is not None
-        yes = session.phrases.starts_with_word("yes", text)
-        no = session.phrases.starts_with_word("no", text)
-        if not (yes or no) and session.is_instruction(text):
-            return session.take_as_new_task(text)
+        yes = parts.phrases.starts_with_word("yes", text)
+        no = parts.phrases.starts_with_word("no", text)
+        if not (yes or no) and parts.answering.is_instruction(text):
+            return parts.answering.take_as_new_task(text)
         if not (yes or no):
-            return [yes_no(session.phrases.say("yes_no"))]
-        session.pending = None
+            return [yes_no(parts.phrases.say("yes_no"))]
+        conversation.question = None
         answered = self.answered | {(conflict.kind, conflict.subject)}
         node = get_node(tree, conflict.node_id)
         if no:
-            what = session.speaker.step(node)
+            what = parts.speaker.step(node)
             new = prune(tree, conflict.node_id)
-            said = [Reply(ReplyKind.INFO, session.phrases.say("wont_then", what=what))]
+            said = [Reply(ReplyKind.INFO, parts.phrases.say("wont_then", what=what))]
             if new is None:
                 return said
-            return said + session._plan(new, self.request, answered)
-        fill = (session.disambiguator.fill_step(conflict.subject)
+            return said + parts.turns.plan(new, self.request, answered)
+        fill = (parts.disambiguator.fill_step(conflict.subject)
                 if conflict.kind is ConflictKind.EMPTY_VESSEL else None)
         if conflict.kind is ConflictKind.HOLDING_OTHER:
-            spot = _spot_at(session, tree, conflict.node_id)
-            before = [session.meanings.putting(conflict.held, spot)]
+            spot = _spot_at(parts, tree, conflict.node_id)
+            before = [parts.meanings.putting(conflict.held, spot)]
         elif fill is not None:
             before = [fill]
         else:
-            before = [session.disambiguator.search_plan(
-                conflict.subject, session._rooms_in_order(said_in=self.request))]
+            before = [parts.disambiguator.search_plan(
+                conflict.subject, parts.planner.rooms_in_order(said_in=self.request))]
         new_tree = apply_op(tree, EditOp("replace", conflict.node_id, sequence(*before, node)))
-        return session._plan(new_tree, self.request, answered)
+        return parts.turns.plan(new_tree, self.request, answered)
 
 
-def _spot_at(session: Session, tree: Node, node_id: str) -> str:
+def _spot_at(parts: Parts, tree: Node, node_id: str) -> str:
     """Where the robot is when the plan reaches `node_id`: after the top steps before it
     ("get the keys and the remote" puts the keys down where it picked them up)."""
     top = node_id.split(".")[1:2]
     if tree.type is NodeType.SEQUENCE and top and top[0].isdigit():
-        return session.disambiguator.after(tree.children[:int(top[0])])[1]
-    return session.disambiguator.put_down_spot()
+        return parts.disambiguator.after(tree.children[:int(top[0])])[1]
+    return parts.disambiguator.put_down_spot()
 
 
 @dataclass
@@ -188,18 +198,20 @@ class OfferToTeach(Question):
     kind = QuestionKind.OFFER_TO_TEACH
     yes_or_no = True
 
-    def answer(self, text: str, session: Session) -> list[Reply]:
-        if session.phrases.starts_with_word("yes", text):
-            return session.start_lesson(LessonUnderWay(self.request), self.about)
-        if session.phrases.starts_with_word("no", text):
-            session.pending = None
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        parts = context.parts
+        if parts.phrases.starts_with_word("yes", text):
+            return parts.answering.start_lesson(LessonUnderWay(self.request), self.about)
+        if parts.phrases.starts_with_word("no", text):
+            conversation.question = None
             said = [Reply(ReplyKind.INFO,
-                          session.phrases.say("wont_then", what=you_form(self.about)))]
+                          parts.phrases.say("wont_then", what=you_form(self.about)))]
             rest = resolve.drop_clause(self.request, self.about)
-            return said + session._new_task(rest) if rest else said
-        if session.is_instruction(text):
-            return session.take_as_new_task(text)
-        return [yes_no(session.phrases.say("yes_no"))]
+            return said + parts.turns.new_task(rest) if rest else said
+        if parts.answering.is_instruction(text):
+            return parts.answering.take_as_new_task(text)
+        return [yes_no(parts.phrases.say("yes_no"))]
 
 
 @dataclass
@@ -212,27 +224,29 @@ class LessonUnderWay(Question):
     tree: Node | None = None
     done: tuple[str, ...] = ()
 
-    def answer(self, text: str, session: Session) -> list[Reply]:
-        teacher = session.teacher
-        if _asks_yes_no(session):  # "Is that right?" 1. yes 2. no
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        parts = context.parts
+        teacher = parts.teacher
+        if _asks_yes_no(parts):  # "Is that right?" 1. yes 2. no
             text = option_word(text)
         reply = teacher.answer(text)
         if reply.kind is TeachStep.QUESTION:
-            return [yes_no(reply.text) if _asks_yes_no(session)
+            return [yes_no(reply.text) if _asks_yes_no(parts)
                     else Reply(ReplyKind.QUESTION, reply.text)]
-        session.pending = None
+        conversation.question = None
         if reply.kind is TeachStep.CANCELLED or reply.run is None:
             return [Reply(ReplyKind.INFO, reply.text)]
-        session._build_understander()
+        parts.reader.rebuild()
         if self.tree is not None:  # taught anew after it failed
-            return [Reply(ReplyKind.CONFIRM, reply.text)] + session.carry_on(
+            return [Reply(ReplyKind.CONFIRM, reply.text)] + parts.answering.carry_on(
                 self.tree, self.done, reply.run)
-        return [Reply(ReplyKind.CONFIRM, reply.text)] + session._new_task(reply.run)
+        return [Reply(ReplyKind.CONFIRM, reply.text)] + parts.turns.new_task(reply.run)
 
 
-def _asks_yes_no(session: Session) -> bool:
+def _asks_yes_no(parts: Parts) -> bool:
     """Whether the lesson waits for a yes or no (the read-back, "sounds like ...")."""
-    teacher = session.teacher
+    teacher = parts.teacher
     return teacher.active and teacher.lesson.state in (LessonState.CONFIRM,
                                                         LessonState.SIMILAR)
 
@@ -247,14 +261,16 @@ class Relearn(Question):
     tree: Node | None = None
     done: tuple[str, ...] = ()  # the ids of the steps of `tree` that ran before it failed
 
-    def answer(self, text: str, session: Session) -> list[Reply]:
-        if session.phrases.starts_with_word("yes", text):
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        parts = context.parts
+        if parts.phrases.starts_with_word("yes", text):
             lesson = LessonUnderWay(self.request, tree=self.tree, done=self.done)
-            return session.start_lesson(lesson, self.request, replace=self.about)
-        session.pending = None
-        if session.phrases.starts_with_word("no", text):
-            return [Reply(ReplyKind.INFO, session.phrases.say("relearn_declined"))]
-        return session._say(text)
+            return parts.answering.start_lesson(lesson, self.request, replace=self.about)
+        conversation.question = None
+        if parts.phrases.starts_with_word("no", text):
+            return [Reply(ReplyKind.INFO, parts.phrases.say("relearn_declined"))]
+        return parts.turns.reread(text)
 
 
 @dataclass
@@ -266,14 +282,16 @@ class Respell(Question):
     yes_or_no = True
     options: tuple[str, ...] = ()
 
-    def answer(self, text: str, session: Session) -> list[Reply]:
-        if session.phrases.starts_with_word("yes", text):
-            return session.take_as_new_task(self.about)
-        if session.phrases.starts_with_word("no", text):
-            return session._offer_to_learn(self.request, self.options[0])
-        if session.is_instruction(text):
-            return session.take_as_new_task(text)
-        return [yes_no(session.phrases.say("yes_no"))]
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        parts = context.parts
+        if parts.phrases.starts_with_word("yes", text):
+            return parts.answering.take_as_new_task(self.about)
+        if parts.phrases.starts_with_word("no", text):
+            return parts.asker.offer_to_learn(self.request, self.options[0])
+        if parts.answering.is_instruction(text):
+            return parts.answering.take_as_new_task(text)
+        return [yes_no(parts.phrases.say("yes_no"))]
 
 
 @dataclass
@@ -284,26 +302,30 @@ class Forget(Question):
     kind = QuestionKind.FORGET
     yes_or_no = True
 
-    def answer(self, text: str, session: Session) -> list[Reply]:
-        phrases = session.phrases
-        skill = session._said_skill(self.about)
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        parts = context.parts
+        phrases = parts.phrases
+        skill = parts.taught.said_skill(self.about)
         if phrases.starts_with_word("yes", text):
-            session.pending = None
+            conversation.question = None
             try:
-                session.store.remove(self.about)
+                parts.store.remove(self.about)
             except DiagbtError as err:
-                users = getattr(err, "users", None)
+                from diagbt_tui.memory.store import SkillInUseError
+
+                users = err.users if isinstance(err, SkillInUseError) else ()
                 if users:
                     return [Reply(ReplyKind.ERROR, phrases.say(
                         "forget_in_use", skill=skill, users=join_words(
-                            [session._said_skill(u) for u in users])))]
+                            [parts.taught.said_skill(u) for u in users])))]
                 return [Reply(ReplyKind.ERROR, phrases.say("forget_failed", skill=skill,
                                                            reason=str(err)))]
-            session._build_understander()
+            parts.reader.rebuild()
             return [Reply(ReplyKind.CONFIRM, phrases.say("forgot", skill=skill))]
         if phrases.starts_with_word("no", text):
-            session.pending = None
+            conversation.question = None
             return [Reply(ReplyKind.INFO, phrases.say("forget_kept", skill=skill))]
-        if session.is_instruction(text):  # moved on, as from any yes-or-no question
-            return session.take_as_new_task(text)
+        if parts.answering.is_instruction(text):  # moved on, as from any yes-or-no question
+            return parts.answering.take_as_new_task(text)
         return [yes_no(phrases.say("yes_no"))]

@@ -1,21 +1,23 @@
-"""Questions to the robot, answered and never run or learned (the session's half for them).
+"""Questions to the robot, answered and never run or learned: `RobotAnswers`.
 
 Small talk ("hi", "what can you do"), what it does now ("what are you doing", "are you
 charging?"), how the last task ended ("did you do it?", "why did you stop?", "did you
-close them?") and what it knows of the home (where a thing is, what it holds or sees).
+close them?") and what it knows of the home (where a thing is, what it holds or sees):
+
+    robot.answer("where is the cup?", facts)    # "The cup is on the kitchen table."
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-from diagbt_tui.bt.engine import RunningTree
-from diagbt_tui.bt.snapshot import Snapshot, Status
-from diagbt_tui.bt.spec import Node
+from diagbt_tui.bt.snapshot import Status
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
-from diagbt_tui.dialogue.questions import LessonUnderWay, Question
+from diagbt_tui.dialogue.questions import LessonUnderWay
+from diagbt_tui.dialogue.running import PlanRunner
+from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.world_access import DialogueWorld
 from diagbt_tui.dialogue.world_answers import Answers
@@ -28,48 +30,25 @@ SMALL_TALK = ("abilities", "thanks", "greeting", "wellbeing", "identity", "farew
 ASIDE_TALK = ("greeting", "wellbeing", "identity", "farewell")
 
 
-class QuestionsToRobot:
-    """Answers to questions about the robot; `Session` provides the state and the helpers
-    declared here (declared for the type checker only, so no stand-in shadows the real one)."""
+class RobotAnswers:
+    """Answers to questions about the robot, its last task and the home."""
 
-    answers: Answers
-    entities: list[Entity]
-    pending: Question | None
-    phrases: Phrases
-    running: RunningTree | None
-    speaker: PlanSpeaker
-    tree: Node | None
-    world: DialogueWorld
-    _snapshot: Snapshot | None
+    def __init__(self, conversation: Conversation, world: DialogueWorld,
+                 entities: Sequence[Entity], *, runner: PlanRunner, reader: SkillReader,
+                 phrases: Phrases, speaker: PlanSpeaker, answers: Answers) -> None:
+        self.conversation = conversation
+        self.world = world
+        self.entities = list(entities)
+        self.runner, self.reader = runner, reader
+        self.phrases, self.speaker, self.answers = phrases, speaker, answers
 
-    conversation: Conversation
-
-    if TYPE_CHECKING:
-        @property
-        def busy(self) -> bool:
-            raise NotImplementedError
-
-        @property
-        def sim_time(self) -> float:
-            raise NotImplementedError
-
-        def _understand(self, text: str, resolved: Mapping[str, str] | None = None,
-                        context: Any = None) -> Any:
-            raise NotImplementedError
-
-        def _failure_reason(self, snap: Snapshot, failed: Any) -> str:
-            raise NotImplementedError
-
-        def _failed_step(self, snap: Snapshot) -> Any:
-            raise NotImplementedError
-
-    def _a_step_told(self, said: str) -> bool:
+    def a_step_told(self, said: str) -> bool:
         """Words a lesson takes as a step, not a question to answer aside ("tell me what
         you see" is report_seen while teaching "patrol the kitchen")."""
-        return (isinstance(self.pending, LessonUnderWay)
+        return (isinstance(self.conversation.question, LessonUnderWay)
                 and self.phrases.is_word("see_step", said))
 
-    def _answer_question(self, said: str, facts: Mapping[str, Any],
+    def answer(self, said: str, facts: Mapping[str, Any],
                          small_talk: Sequence[str] = SMALL_TALK) -> str | None:
         """The answer to small talk or a question about the robot or the home (they are
         never tasks to learn); None for anything else."""
@@ -77,7 +56,7 @@ class QuestionsToRobot:
             if self.phrases.is_word(kind, said):
                 return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
         if self.phrases.is_word("time_question", said):
-            minutes, seconds = divmod(int(self.sim_time), 60)
+            minutes, seconds = divmod(int(self.runner.sim_time), 60)
             return self.phrases.say("time_now", clock=f"{minutes:02d}:{seconds:02d}")
         if self.phrases.is_word("doing", said) or self._asks_doing(said):
             return self._doing()
@@ -109,15 +88,15 @@ class QuestionsToRobot:
         text = normalise(said)
         start = next(w for w in self.phrases.words.get("did_you", ())
                      if text == w or text.startswith(w + " "))
-        understood = self._understand(text[len(start):].strip(" ?"))
+        understood = self.reader.understand(text[len(start):].strip(" ?"))
         tree = understood.tree if understood.kind == "tree" else None
         asked = {leaf.name for leaf in tree.leaves()} if tree is not None else set()
-        a_step = getattr(getattr(understood, "problem", None), "skill", "")
-        if self.running is None and (asked or a_step):  # "close them": of nothing yet
+        a_step = understood.problem.skill if understood.problem is not None else ""
+        if self.runner.running is None and (asked or a_step):  # "close them": of nothing yet
             return self.phrases.say("did_nothing_yet")
-        if tree is None or not asked or self.running is None:
+        if tree is None or not asked or self.runner.running is None:
             return None
-        if asked <= {leaf.name for leaf in self.running.spec.leaves()}:
+        if asked <= {leaf.name for leaf in self.runner.running.spec.leaves()}:
             return self._did_it()
         return self.phrases.say("not_in_last_task", plan=self.speaker.plan(tree))
 
@@ -132,8 +111,8 @@ class QuestionsToRobot:
 
     def _doing(self) -> str:
         """"what are you doing?": the plan running, or that there is none."""
-        if self.busy and self.running is not None:
-            return self.phrases.say("doing", plan=self.speaker.plan(self.running.spec))
+        if self.runner.busy and self.runner.running is not None:
+            return self.phrases.say("doing", plan=self.speaker.plan(self.runner.running.spec))
         return self.phrases.say("doing_nothing")
 
     def _why(self) -> str:
@@ -147,29 +126,28 @@ class QuestionsToRobot:
     def _how_it_ended(self, succeeded: str, failed: str) -> str:
         """The last task's end in the phrases `succeeded` / `failed`; what runs, if it
         still does, and that it was stopped, if it was."""
-        if self.busy or self.running is None:
+        runner = self.runner
+        if runner.busy or runner.running is None:
             return self._doing()
-        snap = self._snapshot or self.running.snapshot()
-        answer = None if self.tree is None else self.answers.yes_or_no(self.tree, snap)
+        snap = runner.last_snapshot or runner.running.snapshot()
+        tree = runner.tree
+        answer = None if tree is None else self.answers.yes_or_no(tree, snap)
         if answer is not None:
             return answer
-        idle = None if self.tree is None else self.answers.nothing_to_do(self.tree, snap)
+        idle = None if tree is None else self.answers.nothing_to_do(tree, snap)
         if snap.status is Status.SUCCESS and idle is not None:
             return self.phrases.say("condition_unmet", state=idle)
         if snap.status is Status.SUCCESS:
-            return self.phrases.say(succeeded, plan=self.speaker.plan(self.running.spec))
-        unmet = None if self.tree is None else self.answers.unmet_condition(self.tree, snap)
+            return self.phrases.say(succeeded, plan=self.speaker.plan(runner.running.spec))
+        unmet = None if tree is None else self.answers.unmet_condition(tree, snap)
         if unmet is not None:
             return self.phrases.say("condition_unmet", state=unmet)
         if snap.status is Status.FAILURE:
             return self.phrases.say(failed,
-                                    reason=self._failure_reason(snap, self._failed_step(snap)))
+                                    reason=runner.failure_reason(snap, runner.failed_step(snap)))
         return self.phrases.say("why_stopped")
 
     def _in_sight(self, facts: Mapping[str, Any]) -> list[str]:
         """The things the robot sees now, not counting what it holds."""
-        visible = getattr(self.world, "is_visible", None)
-        if visible is None:
-            return []
         return [e.id for e in self.entities if e.kind == "object"
-                and e.id != facts.get("holding") and visible(e.id)]
+                and e.id != facts.get("holding") and self.world.is_visible(e.id)]

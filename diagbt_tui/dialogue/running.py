@@ -1,27 +1,33 @@
-"""Running a plan in the world, and how it ended said by the robot on its own (the
-session's half for them).
+"""Running a plan in the world, and how it ended said by the robot on its own.
 
 The world steps at 60 Hz and the tree ticks at 10 Hz. When the tree is done, a plan that
 is done is said done; a check asked about is answered ("No, the tv is off"); a failed one
 says why (its failed step, a time limit, the check that held) and which habit would have
-guarded it; a failed skill the user taught is offered to be taught anew.
+guarded it; a failed skill the user taught is offered to be taught anew:
+
+    runner.start(plan)          # None, or the error reply when it cannot load
+    runner.step(1.0)            # 60 world steps, 10 ticks; runner.events gets "Done."
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from collections.abc import Sequence
 
-from diagbt_tui.bt.engine import Engine, RunningTree
-from diagbt_tui.bt.snapshot import Snapshot, Status
+from diagbt_tui.bt.engine import Engine, RunningTree, SubtreeResolver
+from diagbt_tui.bt.registry import Registry
+from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import Node, NodeType, parent_id
-from diagbt_tui.dialogue.phrases import Phrases
-from diagbt_tui.dialogue.questions import Question, Relearn, yes_no
+from diagbt_tui.dialogue.conversation import Conversation
+from diagbt_tui.dialogue.habits import is_guard
+from diagbt_tui.dialogue.phrases import Phrases, join_words
+from diagbt_tui.dialogue.plan_steps import finished_ids
+from diagbt_tui.dialogue.questions import Relearn, yes_no
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
+from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.transcript import Turn, WaitTurn
 from diagbt_tui.dialogue.world_access import DialogueWorld
 from diagbt_tui.dialogue.world_answers import Answers
-from diagbt_tui.errors import DiagbtError
+from diagbt_tui.errors import DiagbtError, UnknownNodeError
 from diagbt_tui.language.merger import Merger
 from diagbt_tui.language.templates import duration
 
@@ -29,37 +35,78 @@ WORLD_HZ = 60
 TICKS_PER_FRAME = 6  # the tree ticks at 10 Hz: every 6th world step
 
 
-class PlanRunning:
-    """The world's clock and the end of a task in words; `Session` provides the state and
-    the helpers declared here (declared for the type checker only, so no stand-in shadows
-    the real one)."""
+class PlanRunner:
+    """The world's clock, the running tree, and the end of a task in words."""
 
-    answers: Answers
-    engine: Engine
-    events: list[Reply]
-    frames: int
-    habits: list[str]
-    merger: Merger
-    pending: Question | None
-    phrases: Phrases
-    running: RunningTree | None
-    speaker: PlanSpeaker
-    store: Any
-    tree: Node | None
-    transcript: list[Turn]
-    world: DialogueWorld
-    _reported: bool
-    _snapshot: Snapshot | None
+    def __init__(self, world: DialogueWorld, registry: Registry, expand: SubtreeResolver,
+                 conversation: Conversation, phrases: Phrases, speaker: PlanSpeaker,
+                 answers: Answers, merger: Merger, store: SkillMemory) -> None:
+        self.world = world
+        self.engine = Engine(registry, expand, clock=lambda: self.sim_time, sets=world)
+        self.conversation = conversation
+        self.phrases = phrases
+        self.speaker = speaker
+        self.answers = answers
+        self.merger = merger
+        self.store = store
+        self.frames = 0
+        self.running: RunningTree | None = None
+        self.last_snapshot: Snapshot | None = None  # the statuses at the last tick
+        self.reported = True  # the end of the running tree was said (or it was halted)
+        self.events: list[Reply] = []  # what the robot said on its own, not yet taken
 
-    if TYPE_CHECKING:
-        def _check_now(self, check: Node) -> Status:
-            raise NotImplementedError
+    @property
+    def tree(self) -> Node | None:
+        return self.conversation.plan.tree
 
-        def _done_steps(self) -> tuple[str, ...]:
-            raise NotImplementedError
+    def snapshot(self) -> Snapshot | None:
+        """The running tree's statuses (None before any tree)."""
+        if self.running is None:
+            return None
+        return self.running.snapshot()
 
-        def _is_guard(self, node: Node) -> bool:
-            raise NotImplementedError
+    def done_steps(self) -> tuple[str, ...]:
+        """The ids of the steps of the running plan that have succeeded (`finished_ids`)."""
+        states = self.snapshot()
+        if states is None or self.tree is None:
+            return ()
+        return finished_ids(self.tree, states.by_id())
+
+    def start(self, tree: Node, done: Sequence[str] = ()) -> Reply | None:
+        """Load and start `tree` (stopping any task in progress); an error reply if it fails.
+        `done`: ids of steps that already succeeded (they show done and do not run)."""
+        try:
+            running = self.engine.load(tree, done=done)
+        except DiagbtError as err:
+            return Reply(ReplyKind.ERROR, self.phrases.say("cant_run", reason=self._callers(err)))
+        if self.running is not None and self.busy:
+            self.running.halt()
+        plan = self.conversation.plan
+        self.running, plan.tree = running, tree
+        self.last_snapshot = running.snapshot()
+        self.reported = False
+        plan.last_edit_ids = ()
+        plan.undo.clear()
+        return None
+
+    def _callers(self, err: DiagbtError) -> str:
+        """`err`, and for a step nothing provides, the learned skills (and their files)
+        that call it: a file edited by hand is found without a search."""
+        if not isinstance(err, UnknownNodeError):
+            return str(err)
+        callers = sorted({user for name in err.names for user in self.store.users_of(name)
+                          if not self.store.is_shipped(user)})
+        if not callers:
+            return str(err)
+        where = join_words([f"{c} in {self.store.path_of(c)}" for c in callers])
+        return f"{err} (called by {where})"
+
+    def check_now(self, check: Node) -> Status:
+        """A check ticked once in a tree of its own (it only reads the world)."""
+        try:
+            return self.engine.load(check).tick().status
+        except DiagbtError:
+            return Status.INVALID
 
     @property
     def sim_time(self) -> float:
@@ -68,12 +115,12 @@ class PlanRunning:
     @property
     def busy(self) -> bool:
         """True while a tree runs (not finished, not halted)."""
-        return self.running is not None and not self._reported
+        return self.running is not None and not self.reported
 
     @property
     def idle(self) -> bool:
         """Nothing to run: no task in progress, or a question waits for the user."""
-        return not self.busy or self.pending is not None
+        return not self.busy or self.conversation.question is not None
 
     def step(self, sim_seconds: float) -> None:
         """Advance the world by `sim_seconds` (60 Hz), ticking the tree at 10 Hz."""
@@ -85,23 +132,22 @@ class PlanRunning:
         limit = self.frames + round(max_sim_seconds * WORLD_HZ)
         while not self.idle and self.frames < limit:
             self._frame()
-        self.transcript.append(WaitTurn(None))
         return self.idle
 
     def _frame(self) -> None:
         if self.frames % TICKS_PER_FRAME == 0 and self.busy and self.running is not None:
-            self._snapshot = self.running.tick()
+            self.last_snapshot = self.running.tick()
             if self.running.done:
                 self._finish()
         self.world.step(1.0 / WORLD_HZ)
         self.frames += 1
 
     def _finish(self) -> None:
-        self._reported = True
+        self.reported = True
         assert self.running is not None
-        snap = self._snapshot or self.running.snapshot()
+        snap = self.last_snapshot or self.running.snapshot()
         answer = None if self.tree is None else self.answers.yes_or_no(
-            self.tree, snap, self._check_now)
+            self.tree, snap, self.check_now)
         if answer is not None:  # "is the tv on?": "No, the tv is off."
             self.events.append(Reply(ReplyKind.INFO, answer))
             return
@@ -115,18 +161,19 @@ class PlanRunning:
             self.events.append(Reply(ReplyKind.INFO,
                                      self.phrases.say("condition_unmet", state=unmet)))
             return
-        failed = self._failed_step(snap)
-        said = self.phrases.say("failed", reason=self._failure_reason(snap, failed))
+        failed = self.failed_step(snap)
+        said = self.phrases.say("failed", reason=self.failure_reason(snap, failed))
         taught = self._taught_skill_around(snap, failed.id) if failed else None
         if taught is None:
             self.events.append(Reply(ReplyKind.ERROR, " ".join([said, *self._habit_hints(failed)])))
             return
         name, what = taught  # a skill the user taught failed: offer to learn it anew
-        self.pending = Relearn(what, about=name, tree=self.tree, done=self._done_steps())
+        self.conversation.question = Relearn(what, about=name, tree=self.tree,
+                                             done=self.done_steps())
         offer = self.phrases.say("relearn_offer", skill=name.replace("_", " "), what=what)
         self.events.append(yes_no(f"{said} {offer}"))
 
-    def _failure_reason(self, snap: Snapshot, failed: Any) -> str:
+    def failure_reason(self, snap: Snapshot, failed: NodeState | None) -> str:
         """Why a failed tree failed: its failed step's (`_failed_step`) feedback, else the
         step itself, else the check that held."""
         if failed is None:
@@ -142,7 +189,7 @@ class PlanRunning:
         return self.phrases.say("timed_out", step=self.speaker.step(limit.children[0]),
                                 duration=duration(limit.seconds))
 
-    def _failed_step(self, snap: Snapshot) -> Any:
+    def failed_step(self, snap: Snapshot) -> NodeState | None:
         """The failed leaf, or the step a habit guards when the guard failed only because
         its check did not hold: a closed door stopped the drive, not an obstacle ("nothing
         is in my way")."""
@@ -153,20 +200,20 @@ class PlanRunning:
         node_id = parent_id(failed.id)
         while node_id is not None:
             state = by_id.get(node_id)
-            if state is not None and self._is_guard(state.node):
+            if state is not None and is_guard(self.merger, state.node):
                 first = by_id.get(f"{node_id}.0")
                 return first if first is not None and first.status is Status.FAILURE else failed
             node_id = parent_id(node_id)
         return failed
 
-    def _habit_hints(self, failed: Any) -> list[str]:
+    def _habit_hints(self, failed: NodeState | None) -> list[str]:
         """"blocked by box": the habits not on that would guard the failed step ("avoid
         obstacles" guards every go_to), as something the user can say."""
         if failed is None:
             return []
         return [self.phrases.say("habit_hint", habit=habit.says)
                 for name, habit in self.merger.habits.items()
-                if name not in self.habits and habit.guards == failed.node.name
+                if name not in self.conversation.habits and habit.guards == failed.node.name
                 and self._holds_now(habit.tree)]
 
     def _holds_now(self, guard: Node) -> bool:

@@ -51,18 +51,15 @@ def load_world(name: str, seed: int) -> Any:
 def build_session(world: Any, skills_dir: Path | None, seed: int,
                   world_name: str = "apartment") -> Any:
     """Load the encoder and build the dialogue session (slow: call from a worker)."""
-    from diagbt_tui.bt.registry import Registry
     from diagbt_tui.dialogue.session import Session
     from diagbt_tui.language.encoder import shared_encoder
-    from diagbt_tui.world.behaviours import register_primitives
 
     encoder = shared_encoder()
     load = getattr(encoder, "load", None)
     if load is not None:
         load()
-    registry = register_primitives(world, Registry())
-    return Session.create(world, skills_dir, encoder, seed, registry=registry,
-                          world_name=world_name, skills_source=_skills_source(skills_dir))
+    return Session.create(world, skills_dir, encoder, seed, world_name=world_name,
+                          skills_source=_skills_source(skills_dir))
 
 
 @dataclass(frozen=True)

@@ -64,7 +64,7 @@ def garden(tmp_path: Path, encoder) -> Session:  # type: ignore[no-untyped-def]
     registry.action("mist", lambda name, args: Mist(name, world, **args))
     store = SkillStore([shipped_skills_dir() / "primitives.yaml", pack],
                        user_dir=tmp_path / "skills")
-    return Session(world, registry, store, encoder, 0, world_name=str(world_file))
+    return Session.create(world, store, encoder, 0, registry=registry, world_name=str(world_file))
 
 
 def test_a_new_primitive_is_planned_repaired_and_said(garden: Session) -> None:

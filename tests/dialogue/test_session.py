@@ -172,7 +172,7 @@ def test_an_old_each_room_skill_file_is_read_as_a_loop_over_the_rooms(
     assert [leaf.arg_map for leaf in old.tree.leaves()] == [
         {"target": "{room}"}, {"object": "{object}"}]
     session.store.save(old)
-    tree = session._resolve_subtree("search", {"object": "keys"})
+    tree = session.parts.guards.expand("search", {"object": "keys"})
     assert tree.type is NodeType.FOR_EACH  # the engine runs the loop, room by room
 
 
