@@ -24,7 +24,6 @@ from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, name_o
 from diagbt_tui.dialogue.putting import steps_before
 from diagbt_tui.dialogue.questions import (
     ConflictQuestion,
-    LessonUnderWay,
     OfferToTeach,
     Respell,
     UnknownName,
@@ -239,7 +238,7 @@ class Asker:
         if named != clause:  # "find it" after "Shall I look for the phone?": find the phone
             request, clause = resolve.substitute(request, clause, named), named
         if mentions(clause, self.entities):
-            return self.answering.start_lesson(LessonUnderWay(request), clause)
+            return self.answering.start_lesson(request, clause)
         self.conversation.question = OfferToTeach(request, about=clause)
         text = self.phrases.say("cant_do", what=you_form(clause),
                                 abilities=join_words(list(self.phrases.abilities)))

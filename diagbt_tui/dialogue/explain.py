@@ -10,9 +10,12 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import Node, get_node, iter_nodes
+
+if TYPE_CHECKING:
+    from diagbt_tui.language.understand import Explanation
 
 
 @dataclass(frozen=True)
@@ -31,13 +34,13 @@ class Why:
 
 def explain_tree(
     understood: Node | None,
-    explanations: Sequence[Any],
+    explanations: Sequence[Explanation],
     final: Node,
     is_guard: Callable[[Node], bool],
 ) -> list[Why]:
     """Explanations for every node of `final`, from those of `understood` where they match."""
-    given: dict[str, Any] = {str(getattr(e, "node_id", "")): e for e in explanations}
-    originals: list[tuple[Node, Any]] = []
+    given = {e.node_id: e for e in explanations}
+    originals: list[tuple[Node, Explanation | None]] = []
     if understood is not None:
         originals = [(n, given.get(i)) for i, n in iter_nodes(understood) if n.is_leaf]
     out: list[Why] = []
@@ -58,7 +61,8 @@ def explain_tree(
     return out
 
 
-def _leaf_reason(node_id: str, node: Node, originals: list[tuple[Node, Any]]) -> Why:
+def _leaf_reason(node_id: str, node: Node,
+                 originals: list[tuple[Node, Explanation | None]]) -> Why:
     if node.repair:  # a step the robot added, and why ("the bedroom door is closed on the way")
         return Why(node_id, "", f"repair: {node.repair}")
     for index, (original, why) in enumerate(originals):
@@ -70,9 +74,8 @@ def _leaf_reason(node_id: str, node: Node, originals: list[tuple[Node, Any]]) ->
     return Why(node_id, "", "repair: a standard step the next one needs")
 
 
-def _copy(why: Any, node_id: str) -> Why:
-    return Why(node_id, str(getattr(why, "words", "")), str(getattr(why, "by", "")),
-               float(getattr(why, "score", 1.0) or 0.0))
+def _copy(why: Explanation, node_id: str) -> Why:
+    return Why(node_id, why.words, why.by, float(why.score or 0.0))
 
 
 def reason_for(explain: Sequence[Why], final: Node, node_id: str) -> Why | None:

@@ -26,6 +26,7 @@ from diagbt_tui.dialogue.questions import (
     Question,
 )
 from diagbt_tui.dialogue.session import Session
+from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.world_access import DialogueWorld, spoken_of
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.merger import Merger
@@ -37,7 +38,7 @@ class OneTurn:
     def __init__(
         self,
         fresh_world: Callable[[], DialogueWorld],
-        store: Any,
+        store: SkillMemory,
         encoder: Encoder,
         seed: int = 0,
         world_name: str = "apartment",
@@ -79,8 +80,8 @@ def one_turn(session: Session, text: str, run: bool = False,
     understood = session.last_understanding
     if isinstance(pending, (LessonUnderWay, OfferToTeach)):
         # One turn has no second: not the teaching prompt, just what the robot cannot do.
-        known = getattr(understood, "kind", "") == "unknown"
-        doc = {"kind": "unknown", "text": str(getattr(understood, "text", said)) if known else said,
+        known = understood is not None and understood.kind == "unknown"
+        doc = {"kind": "unknown", "text": understood.text if known and understood else said,
                "clause": pending.about or pending.request}
     elif pending is not None:
         last = replies[-1]
@@ -88,9 +89,9 @@ def one_turn(session: Session, text: str, run: bool = False,
                "about": pending.about or _subject(session, pending)}
     elif replies and replies[-1].kind == "tree" and session.tree is not None:
         doc = {"kind": "tree", "text": said, "tree": to_dict(session.tree),
-               "parse_ms": round(getattr(understood, "parse_ms", elapsed_ms), 2),
+               "parse_ms": round(elapsed_ms if understood is None else understood.parse_ms, 2),
                "explain": _explain(session.tree, session.explain),
-               "runner_up_margin": getattr(understood, "runner_up_margin", None)}
+               "runner_up_margin": None if understood is None else understood.runner_up_margin}
     else:
         kind = "error" if not replies or replies[-1].kind == "error" else replies[-1].kind
         doc = {"kind": kind, "text": said}

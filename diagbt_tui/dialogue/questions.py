@@ -23,7 +23,7 @@ from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.disambiguator import Conflict, ConflictKind
 from diagbt_tui.dialogue.phrases import join_words, name_of, normalise
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
-from diagbt_tui.dialogue.teacher import LessonState, TeachStep, mentions, you_form
+from diagbt_tui.dialogue.teacher import LessonState, Teacher, TeachStep, mentions, you_form
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.merger import EditOp, apply_op
 
@@ -202,7 +202,7 @@ class OfferToTeach(Question):
                context: TurnContext) -> list[Reply]:
         parts = context.parts
         if parts.phrases.starts_with_word("yes", text):
-            return parts.answering.start_lesson(LessonUnderWay(self.request), self.about)
+            return parts.answering.start_lesson(self.request, self.about)
         if parts.phrases.starts_with_word("no", text):
             conversation.question = None
             said = [Reply(ReplyKind.INFO,
@@ -216,23 +216,23 @@ class OfferToTeach(Question):
 
 @dataclass
 class LessonUnderWay(Question):
-    """A lesson under way (the session's `Teacher` holds its steps): the next step, "that's
-    it", or yes or no to the read-back. `tree` and `done`: a plan a failed taught skill
-    stopped, carried on once the skill is taught anew."""
+    """A lesson under way, its steps held by `teacher`: the next step, "that's it", or
+    yes or no to the read-back. `tree` and `done`: a plan a failed taught skill stopped,
+    carried on once the skill is taught anew."""
 
     kind = QuestionKind.LESSON
     tree: Node | None = None
     done: tuple[str, ...] = ()
+    teacher: Teacher = field(kw_only=True, repr=False, compare=False)
 
     def answer(self, text: str, conversation: Conversation,
                context: TurnContext) -> list[Reply]:
-        parts = context.parts
-        teacher = parts.teacher
-        if _asks_yes_no(parts):  # "Is that right?" 1. yes 2. no
+        parts, teacher = context.parts, self.teacher
+        if self.asks_yes_no:  # "Is that right?" 1. yes 2. no
             text = option_word(text)
         reply = teacher.answer(text)
         if reply.kind is TeachStep.QUESTION:
-            return [yes_no(reply.text) if _asks_yes_no(parts)
+            return [yes_no(reply.text) if self.asks_yes_no
                     else Reply(ReplyKind.QUESTION, reply.text)]
         conversation.question = None
         if reply.kind is TeachStep.CANCELLED or reply.run is None:
@@ -244,11 +244,12 @@ class LessonUnderWay(Question):
         return [Reply(ReplyKind.CONFIRM, reply.text)] + parts.turns.new_task(reply.run)
 
 
-def _asks_yes_no(parts: Parts) -> bool:
-    """Whether the lesson waits for a yes or no (the read-back, "sounds like ...")."""
-    teacher = parts.teacher
-    return teacher.active and teacher.lesson.state in (LessonState.CONFIRM,
-                                                        LessonState.SIMILAR)
+    @property
+    def asks_yes_no(self) -> bool:
+        """Whether the lesson waits for a yes or no (the read-back, "sounds like ...")."""
+        teacher = self.teacher
+        return teacher.active and teacher.lesson.state in (LessonState.CONFIRM,
+                                                            LessonState.SIMILAR)
 
 
 @dataclass
@@ -265,8 +266,8 @@ class Relearn(Question):
                context: TurnContext) -> list[Reply]:
         parts = context.parts
         if parts.phrases.starts_with_word("yes", text):
-            lesson = LessonUnderWay(self.request, tree=self.tree, done=self.done)
-            return parts.answering.start_lesson(lesson, self.request, replace=self.about)
+            return parts.answering.start_lesson(self.request, self.request, replace=self.about,
+                                                tree=self.tree, done=self.done)
         conversation.question = None
         if parts.phrases.starts_with_word("no", text):
             return [Reply(ReplyKind.INFO, parts.phrases.say("relearn_declined"))]

@@ -15,6 +15,7 @@ from typing import Any
 import yaml
 
 from diagbt_tui.dialogue.session import Reply, Session
+from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.transcript import (
     MAX_IDLE_SECONDS,
     SKILLS_FOLDER_RE,
@@ -275,7 +276,7 @@ def seed_memory(transcript: Transcript, tmp: str, path: Path) -> Path:
     return target
 
 
-def missing_skill(transcript: Transcript, store: Any) -> str:
+def missing_skill(transcript: Transcript, store: SkillMemory) -> str:
     """What keeps the memory from being the one the transcript started with, or "".
 
     >>> missing_skill(transcript, store)

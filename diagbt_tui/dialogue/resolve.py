@@ -18,7 +18,7 @@ import numpy as np
 
 from diagbt_tui.bt.spec import ArgValue, Node
 from diagbt_tui.dialogue.phrases import Phrases, normalise
-from diagbt_tui.dialogue.world_access import distance_to
+from diagbt_tui.dialogue.world_access import DialogueWorld, distance_to
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.references import SPELLING_FLOOR
@@ -245,7 +245,8 @@ def _the_other(tokens: Sequence[str], used: Sequence[str], by_id: Mapping[str, E
     return None
 
 
-def rooms_in_order(rooms: Sequence[str], current: str | None, world: Any) -> list[str]:
+def rooms_in_order(rooms: Sequence[str], current: str | None,
+                   world: DialogueWorld) -> list[str]:
     """The robot's room first, then the others nearest first (by path when the world can say)."""
     rest = [r for r in rooms if r != current]
     far = float("inf")

@@ -21,7 +21,6 @@ from typing import TYPE_CHECKING, Any, Protocol
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.gathering import everything_at
 from diagbt_tui.dialogue.phrases import capitalised, normalise
-from diagbt_tui.dialogue.questions import LessonUnderWay
 from diagbt_tui.dialogue.questions_to_robot import ASIDE_TALK
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.teacher import you_form
@@ -263,7 +262,7 @@ class LessonRequest:
         if parts.reader.understand(taught).kind == "tree":
             return [Reply(ReplyKind.INFO,
                           parts.phrases.say("teach_known", what=you_form(taught)))]
-        return parts.answering.start_lesson(LessonUnderWay(taught), taught)
+        return parts.answering.start_lesson(taught, taught)
 
 
 class GoBack(Rewrite):
@@ -279,7 +278,7 @@ class LearnFirst:
         lesson = context.parts.reader.learn_first(text)
         if lesson is None:
             return None
-        return context.parts.answering.start_lesson(LessonUnderWay(text), lesson)
+        return context.parts.answering.start_lesson(text, lesson)
 
 
 class Understood:

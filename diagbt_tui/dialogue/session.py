@@ -20,8 +20,9 @@ from __future__ import annotations
 
 import logging
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
+from diagbt_tui.bt.engine import RunningTree
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.snapshot import Snapshot
 from diagbt_tui.bt.spec import Node
@@ -46,6 +47,9 @@ from diagbt_tui.dialogue.world_access import DialogueWorld
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.merger import Merger
+
+if TYPE_CHECKING:
+    from diagbt_tui.language.understand import Understanding
 
 log = logging.getLogger(__name__)
 
@@ -78,7 +82,8 @@ class Session:
     def create(cls, world: DialogueWorld, memory: SkillMemory | str | Path | None,
                encoder: Encoder, seed: int = 0, *, registry: Registry | None = None,
                phrases: Phrases | None = None, merger: Merger | None = None,
-               **options: Any) -> Session:
+               transcript_name: str | None = None, world_name: str = "apartment",
+               skills_source: str = "shipped") -> Session:
         """A session over `world` with the shipped skills and `memory` (a skill memory,
         or the folder of learned skills; None: the user's own); `registry` binds the
         world's primitives (by default the world's own `registry()`)."""
@@ -87,7 +92,8 @@ class Session:
 
             memory = SkillStore(user_dir=memory)
         return cls(world, registry or world.registry(), memory, encoder, seed,
-                   words=Words.load(phrases, merger), **options)
+                   words=Words.load(phrases, merger), transcript_name=transcript_name,
+                   world_name=world_name, skills_source=skills_source)
 
     # --- the state, as the app and the tests read it ---------------------------------------
     @property
@@ -113,16 +119,16 @@ class Session:
         return self.conversation.habits
 
     @property
-    def last_understanding(self) -> Any:
+    def last_understanding(self) -> Understanding | None:
         """The last parse (parse_ms, runner-up margin), None before any."""
         return self.parts.reader.last_understanding
 
     @last_understanding.setter
-    def last_understanding(self, value: Any) -> None:
+    def last_understanding(self, value: Understanding | None) -> None:
         self.parts.reader.last_understanding = value
 
     @property
-    def running(self) -> Any:
+    def running(self) -> RunningTree | None:
         return self.parts.runner.running
 
     @property

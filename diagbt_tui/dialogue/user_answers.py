@@ -69,13 +69,15 @@ class UserAnswers:
             text = option_word(text)
         return question.answer(text, self.conversation, context)
 
-    def start_lesson(self, lesson: LessonUnderWay, clause: str,
-                     replace: str | None = None) -> list[Reply]:
-        """Ask for the first step of `lesson` (how to `clause`; `replace`: the learned
-        skill it is a new version of)."""
-        self.conversation.question = lesson
+    def start_lesson(self, request: str, clause: str, replace: str | None = None,
+                     tree: Node | None = None, done: tuple[str, ...] = ()) -> list[Reply]:
+        """Ask for the first step of a lesson for `request` (how to `clause`; `replace`:
+        the learned skill it is a new version of; `tree` and `done`: the plan that skill
+        failed in, carried on once it is taught)."""
+        self.conversation.question = LessonUnderWay(request, tree=tree, done=done,
+                                                    teacher=self.teacher)
         return [Reply(ReplyKind.QUESTION,
-                      self.teacher.start(lesson.request, clause, replace=replace).text)]
+                      self.teacher.start(request, clause, replace=replace).text)]
 
     def carry_on(self, tree: Node, done: tuple[str, ...], request: str) -> list[Reply]:
         """Run the plan a relearned skill failed in again, from that skill's step (the
@@ -99,8 +101,9 @@ class UserAnswers:
     def undo_answer(self) -> list[Reply]:
         """"undo" while a question waits: in a lesson the last step told is taken back;
         otherwise (or with no step yet) the question is dropped."""
-        if isinstance(self.conversation.question, LessonUnderWay) and self.teacher.active:
-            took = self.teacher.take_back()
+        lesson = self.conversation.question
+        if isinstance(lesson, LessonUnderWay) and lesson.teacher.active:
+            took = lesson.teacher.take_back()
             if took is not None:
                 return [Reply(ReplyKind.QUESTION, took.text)]
         self.drop_question()

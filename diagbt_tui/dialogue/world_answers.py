@@ -78,7 +78,7 @@ class Answers:
                 self.speaker.state(c) is None for c, _ in checks):
             return None
         by_id = snap.by_id()
-        held = [getattr(by_id.get(node_id), "status", None) is Status.SUCCESS
+        held = [node_id in by_id and by_id[node_id].status is Status.SUCCESS
                 for _, node_id in checks]
         found = [self.speaker.state(check if ok else negated(check)) or ""
                  for (check, _), ok in zip(checks, held, strict=True)]
