@@ -33,10 +33,10 @@ from diagbt_tui.dialogue.questions import (
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.speech import PlanSpeaker
+from diagbt_tui.dialogue.task_words import NOT_A_VERB, has_verb, learnable
 from diagbt_tui.dialogue.teacher import mentions, you_form
 from diagbt_tui.dialogue.turns import Turns
 from diagbt_tui.dialogue.user_answers import UserAnswers
-from diagbt_tui.dialogue.wording import NOT_A_VERB, has_verb, learnable
 from diagbt_tui.dialogue.world_access import DialogueWorld, doors_on_way
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity
@@ -112,9 +112,8 @@ class Asker:
     def _room_meant(self, understood: Understanding, about: str,
                     options: Sequence[str]) -> str | None:
         """Among rooms, the phrase book's `this_room` ("leave the room", "get out of this
-        room") is the room the plan has the robot in at that step (it asked which of the
-        rooms whose names end in "room", never the hallway it was in); None for other
-        words, a drive to a room ("go to the room" is still asked), or a place the plan
+        room") is the room the plan has the robot in at that step, the hallway too; None
+        for other words, a drive to a room ("go to the room" is still asked), or a place the plan
         cannot tell (after leaving a room for one of several)."""
         by_id = {e.id: e for e in self.entities}
         if (normalise(about) not in self.phrases.words.get("this_room", ()) or not options

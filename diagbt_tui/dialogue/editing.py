@@ -151,7 +151,7 @@ class LiveEdits:
 
     def _idle_edit(self, rest: str) -> list[Reply]:
         """"first close the door" once the plan is done: a new task, and "the door" is the
-        one door the last plan's way passed or its steps named (it asked which of four)."""
+        one door the last plan's way passed or its steps named, when there is one."""
         again = self._the_same_for(rest)
         if again is not None:  # "and the keys too" once it brought the remote
             return self.turns.new_task(again)

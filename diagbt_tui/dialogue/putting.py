@@ -78,8 +78,8 @@ class PutRequests:
             self.conversation.lies_at[obj] = where
 
     def _them(self, parts: list[str]) -> list[str]:
-        """"put them back" after a plan that moved several things: each of them (it named
-        the last one only); [] for any other words, or a plan that moved one thing."""
+        """"put them back" after a plan that moved several things: each of them; [] for
+        any other words, or a plan that moved one thing."""
         tree = self.conversation.plan.tree
         if [p.strip() for p in parts] != ["them"] or tree is None:
             return []
@@ -161,7 +161,7 @@ class PutRequests:
             return None
         objects = [e.id for e in found if e.kind == "object"]
         if not before and len(named) == len(objects) == 1 and held != objects[0]:
-            # "put down the cup" with no cup in the gripper (it asked where to put it)
+            # "put down the cup" with no cup in the gripper: said, nothing asked
             return [Reply(ReplyKind.INFO, self.phrases.say("not_holding_it",
                                                    thing=self.speaker.the(objects[0])))]
         if before and len(named) == len(objects) == 1:

@@ -79,10 +79,9 @@ class RobotAnswers:
 
     def _about_a_past_step(self, said: str) -> str | None:
         """"did you close them?" after "close all the doors": a question whose rest is made
-        of the last task's steps is answered by how it ended (it was done as "close them",
-        the bathroom door); one about other steps is a no (it did them: "did you pick up
-        the cup?" picked it up; with no task yet it said "I can't did you close them").
-        None when the rest is no task."""
+        of the last task's steps is answered by how it ended; one about other steps is
+        "not in the last task", and with no task yet "nothing yet". None when the rest is
+        no task."""
         if not self.phrases.starts_with_word("did_you", said):
             return None
         text = normalise(said)

@@ -21,9 +21,9 @@ from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.running import PlanRunner
 from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.speech import PlanSpeaker
+from diagbt_tui.dialogue.task_words import NOT_A_VERB
 from diagbt_tui.dialogue.teacher import Teacher
 from diagbt_tui.dialogue.turns import Turns
-from diagbt_tui.dialogue.wording import NOT_A_VERB
 from diagbt_tui.language.merger import Merger
 
 if TYPE_CHECKING:
