@@ -61,7 +61,7 @@ class Session:
                  encoder: Encoder, seed: int = 0, *, words: Words | None = None,
                  transcript_name: str | None = None, world_name: str = "apartment",
                  skills_source: str = "shipped") -> None:
-        """Use `Session.create`; this is the part of it that needs the memory open."""
+        """A session over an open skill memory; `Session.create` is the builder to call."""
         self.world, self.store, self.seed = world, store, seed
         self.world_name, self.skills_source = world_name, skills_source
         self.conversation = Conversation()
@@ -91,7 +91,8 @@ class Session:
             from diagbt_tui.memory.store import SkillStore
 
             memory = SkillStore(user_dir=memory)
-        return cls(world, registry or world.registry(), memory, encoder, seed,
+        registry = registry if registry is not None else world.registry()
+        return cls(world, registry, memory, encoder, seed,
                    words=Words.load(phrases, merger), transcript_name=transcript_name,
                    world_name=world_name, skills_source=skills_source)
 
