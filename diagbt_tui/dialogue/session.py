@@ -41,7 +41,7 @@ from diagbt_tui.dialogue.transcript import (
     UserTurn,
     WaitTurn,
     portable_source,
-    world_digest,
+    start_meta,
 )
 from diagbt_tui.dialogue.world_access import DialogueWorld
 from diagbt_tui.errors import DiagbtError
@@ -74,9 +74,7 @@ class Session:
         self.transcript: list[Turn] = []
         self.last_replies: list[Reply] = []
         self.startup: list[Reply] = startup_report(world, store, self.phrases)
-        learned = [s for s in store.all() if s.is_learned]
-        self._learned_at_start = sorted(s.name for s in learned)
-        self._skills_at_start = {s.name: s.to_dict() for s in learned}
+        self._skills_at_start = {s.name: s.to_dict() for s in store.all() if s.is_learned}
 
     @classmethod
     def create(cls, world: DialogueWorld, memory: SkillMemory | str | Path | None,
@@ -161,13 +159,9 @@ class Session:
 
     def transcript_document(self) -> Transcript:
         """The conversation so far in the transcript format (ctrl+s in the TUI)."""
-        meta: dict[str, Any] = {"learned_at_start": list(self._learned_at_start),
-                                "skills_at_start": dict(sorted(self._skills_at_start.items()))}
-        digest = world_digest(self.world_name)
-        if digest is not None:
-            meta["world_sha256"] = digest
         return Transcript(self.world_name, self.seed, portable_source(self.skills_source),
-                          tuple(self.transcript), meta=meta)
+                          tuple(self.transcript),
+                          meta=start_meta(self._skills_at_start, self.world_name))
 
     # --- the clock ---------------------------------------------------------------------------
     def step(self, sim_seconds: float) -> None:
