@@ -81,6 +81,8 @@ phrases:
   dropped_step: "OK, I'll leave that step out."
   question_dropped: "OK, forget my question."
   abilities: "I can {abilities}. Tell me what to do, or teach me something new."
+  # after `abilities`, the skills taught so far (their first example, as the robot says it)
+  abilities_taught: "You taught me to {skills}."
   thanks: "You're welcome."
   joke: "I'm better at fetching things than at jokes. Tell me what to do."
   doing: "I'm working on this: {plan}."
@@ -119,6 +121,9 @@ phrases:
 
   # --- repairs said with no question ----------------------------------------------------
   already_holding: "I already have {thing}."
+  # a step that sets a state (`sets:` in skills/primitives.yaml) the thing shows already
+  already_state: "{thing} is already {state}."
+  already_states: "{thing} are already {state}."
 
   # --- teaching (Algorithm 2) -------------------------------------------------------------
   teach_again: "OK. How should I {what}? Tell me the steps; say 'done' when finished."

@@ -12,7 +12,7 @@ misspelled verb ("swich on the tv": "Did you mean ...?"), and words no skill cov
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 from diagbt_tui.bt.spec import Node
@@ -43,6 +43,7 @@ from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.parser import normalise as parser_normalise
 from diagbt_tui.language.references import tokens
 from diagbt_tui.language.understand import Understanding
+from diagbt_tui.memory.semantics import Meanings
 from diagbt_tui.memory.skill import Skill
 
 #: rapidfuzz ratio above which an unknown first word is a misspelled verb ("swich", "opne")
@@ -55,15 +56,15 @@ class Asker:
     def __init__(self, conversation: Conversation, world: DialogueWorld,
                  entities: Sequence[Entity], *, reader: SkillReader, answering: UserAnswers,
                  disambiguator: Disambiguator, encoder: Encoder, phrases: Phrases,
-                 speaker: PlanSpeaker, facts: Callable[[], dict[str, Any]],
-                 turns: Turns) -> None:
+                 speaker: PlanSpeaker, meanings: Meanings,
+                 facts: Callable[[], dict[str, Any]], turns: Turns) -> None:
         self.conversation = conversation
         self.world = world
         self.entities = list(entities)
         self.names = {e.id: e.name for e in self.entities}
         self.reader, self.answering, self.disambiguator = reader, answering, disambiguator
         self.encoder, self.phrases, self.speaker = encoder, phrases, speaker
-        self.facts, self.turns = facts, turns
+        self.meanings, self.facts, self.turns = meanings, facts, turns
 
     def _the(self, entity_id: str) -> str:
         return name_of(self.names, entity_id)
@@ -103,11 +104,38 @@ class Asker:
             if said != request:
                 return self.turns.dispatch(said)
         options = tuple(on_way) or options  # only the doors on the way are meant
+        means = self.meanings.of_step(problem.skill if problem is not None else "")
+        param = problem.param if problem is not None else ""
+        why = {o: None if on_way else  # the drive changes them: not as they are now
+               resolve.not_meant(o, means, param, self.facts())
+               for o in options}
+        meant = tuple(o for o in options if why[o] is None)
+        if not meant:  # "pick up the mug" with both mugs handed over: said, not asked
+            return self._none_meant(why)
+        if len(meant) == 1 and len(options) > 1:  # "open the door" and one door is shut
+            said = resolve.substitute(request, about, self._the(meant[0]))
+            if said != request:
+                return self.turns.dispatch(said)
+        options = meant
         self.conversation.question = WhichOne(request, about, options)
         labels = tuple(self.speaker.the(o) for o in options)
         noun = normalise(about).split()[-1] if about else "one"
         text = self.phrases.say("which", about=noun, choices=join_words(list(labels), "or"))
         return [Reply(ReplyKind.QUESTION, text, labels, options)]
+
+    def _none_meant(self, why: Mapping[str, tuple[str, str] | None]) -> list[Reply]:
+        """What rules out every option, one line per reason: "You have the red mug and
+        the blue mug: I can't take things from a person.", "The fridge is already closed."."""
+        by_reason: dict[tuple[str, str], list[str]] = {}
+        for option, reason in why.items():
+            if reason is not None:
+                by_reason.setdefault(reason, []).append(self.speaker.the(option))
+        replies = []
+        for (key, state), things in by_reason.items():
+            key = "already_states" if key == "already_state" and len(things) > 1 else key
+            text = self.phrases.say(key, thing=join_words(things), state=state)
+            replies.append(Reply(ReplyKind.INFO, capitalised(text)))
+        return replies
 
     def _room_meant(self, understood: Understanding, about: str,
                     options: Sequence[str]) -> str | None:

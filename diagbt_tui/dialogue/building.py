@@ -99,7 +99,7 @@ def build_parts(world: DialogueWorld, registry: Registry, store: SkillMemory,
                             merger=merger, phrases=phrases, speaker=speaker, turns=turns)
     asker = Asker(conversation, world, entities, reader=reader, answering=answering,
                   disambiguator=disambiguator, encoder=encoder, phrases=phrases,
-                  speaker=speaker, facts=facts, turns=turns)
+                  speaker=speaker, meanings=meanings, facts=facts, turns=turns)
     putting = PutRequests(conversation, entities, disambiguator=disambiguator,
                           phrases=phrases, speaker=speaker, meanings=meanings, facts=facts,
                           turns=turns)
@@ -113,7 +113,7 @@ def build_parts(world: DialogueWorld, registry: Registry, store: SkillMemory,
                       runner=runner, answers=answers, phrases=phrases, speaker=speaker,
                       meanings=meanings, facts=facts)
     robot = RobotAnswers(conversation, world, entities, runner=runner, reader=reader,
-                         phrases=phrases, speaker=speaker, answers=answers)
+                         store=store, phrases=phrases, speaker=speaker, answers=answers)
     return Parts(world=world, store=store, phrases=phrases, merger=merger, entities=entities,
                  names=names, meanings=meanings, speaker=speaker, disambiguator=disambiguator,
                  teacher=teacher, reader=reader, runner=runner, robot=robot, asker=asker,

@@ -317,7 +317,7 @@ class LiveEdits:
             return [Reply(ReplyKind.INFO, self.phrases.say("drop_idle"))]
         things = {e.id for _, _, e in mentions(rest, self.entities)}
         ids = steps_about(self.plan.tree, things, set(self.changes.done_ids()),
-                          self.meanings.drives())
+                          self.meanings.drives(), self.guards.is_guard)
         if not ids:
             return [Reply(ReplyKind.INFO, self.phrases.say("drop_none", thing=rest))]
         plan = self.speaker.plan(sequence(*[get_node(self.plan.tree, i) for i in ids]))

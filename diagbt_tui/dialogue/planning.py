@@ -21,7 +21,7 @@ from diagbt_tui.dialogue.disambiguator import ConflictKind, Disambiguator
 from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.explain import explain_tree
 from diagbt_tui.dialogue.habits import Guards
-from diagbt_tui.dialogue.phrases import Phrases
+from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words
 from diagbt_tui.dialogue.putting import PutRequests
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.running import PlanRunner
@@ -81,7 +81,9 @@ class Planner:
             return self.asker.ask_conflict(result.conflict, tree, request, answered)
         if result.tree is None:
             return [Reply(ReplyKind.INFO, self.phrases.say("nothing_left"))]
-        notes = [self._note_text(n) for n in result.notes]
+        notes = self._notes_said(result.notes)
+        if notes and self._done_already(result.tree):  # "close the fridge", closed
+            return [Reply(ReplyKind.INFO, n) for n in notes]
         planned = self.guards.guard_all(result.tree)
         self.reader.remember_objects(planned)
         was_busy = self.runner.busy
@@ -148,9 +150,34 @@ class Planner:
             return None
         return self.answers.yes_or_no(tree, snap) if snap.status is not Status.RUNNING else None
 
-    def _note_text(self, note: str) -> str:
-        key, _, thing = note.partition(":")
-        return self.phrases.say(key, thing=self.speaker.the(thing))
+    def _done_already(self, tree: Node) -> bool:
+        """Whether every step of `tree` sets (`sets:`) a state its thing is in now: the
+        plan has nothing to do ("close the fridge" with the fridge closed)."""
+        facts = self.facts()
+        for _, leaf in iter_nodes(tree):
+            if not leaf.is_leaf:
+                continue
+            means = self.meanings.of_step(leaf.name)
+            if not means.sets or any(
+                    resolve.not_meant(str(leaf.arg_map.get(p, "")), means, p, facts) is None
+                    for p in means.sets):
+                return False
+        return True
+
+    def _notes_said(self, notes: Sequence[str]) -> list[str]:
+        """The check's notes said, one line per kind: "already_state:tv:off" and
+        "already_state:lamp:off" -> "The tv and the lamp are already off."."""
+        grouped: dict[tuple[str, str], dict[str, None]] = {}
+        for note in notes:
+            key, _, rest = note.partition(":")
+            thing, _, state = rest.partition(":")
+            grouped.setdefault((key, state), {})[self.speaker.the(thing)] = None
+        said = []
+        for (key, state), things in grouped.items():
+            key = "already_states" if key == "already_state" and len(things) > 1 else key
+            said.append(capitalised(self.phrases.say(key, thing=join_words(list(things)),
+                                                     state=state)))
+        return said
 
     def _doors_of(self, plan: Node) -> list[str]:
         """The doors `plan` names or drives through (from where the robot is now), in order:

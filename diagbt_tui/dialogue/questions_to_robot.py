@@ -17,8 +17,10 @@ from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
 from diagbt_tui.dialogue.questions import LessonUnderWay
 from diagbt_tui.dialogue.running import PlanRunner
+from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.speech import PlanSpeaker
+from diagbt_tui.dialogue.teacher import you_form
 from diagbt_tui.dialogue.world_access import DialogueWorld
 from diagbt_tui.dialogue.world_answers import Answers
 from diagbt_tui.language.entities import Entity
@@ -35,12 +37,22 @@ class RobotAnswers:
 
     def __init__(self, conversation: Conversation, world: DialogueWorld,
                  entities: Sequence[Entity], *, runner: PlanRunner, reader: SkillReader,
-                 phrases: Phrases, speaker: PlanSpeaker, answers: Answers) -> None:
+                 store: SkillMemory, phrases: Phrases, speaker: PlanSpeaker,
+                 answers: Answers) -> None:
         self.conversation = conversation
         self.world = world
         self.entities = list(entities)
-        self.runner, self.reader = runner, reader
+        self.runner, self.reader, self.store = runner, reader, store
         self.phrases, self.speaker, self.answers = phrases, speaker, answers
+
+    def _taught(self) -> str:
+        """The skills taught to it, said after what it can do: " You taught me to dance
+        and find the keys."; "" before any lesson."""
+        taught = [you_form(s.examples[0]) if s.examples else s.name.replace("_", " ")
+                  for s in self.store.learned()]
+        if not taught:
+            return ""
+        return " " + self.phrases.say("abilities_taught", skills=join_words(taught))
 
     def a_step_told(self, said: str) -> bool:
         """Words a lesson takes as a step, not a question to answer aside ("tell me what
@@ -54,7 +66,9 @@ class RobotAnswers:
         never tasks to learn); None for anything else."""
         for kind in small_talk:
             if self.phrases.is_word(kind, said):
-                return self.phrases.say(kind, abilities=join_words(list(self.phrases.abilities)))
+                said_back = self.phrases.say(kind,
+                                             abilities=join_words(list(self.phrases.abilities)))
+                return said_back + self._taught() if kind == "abilities" else said_back
         if self.phrases.is_word("time_question", said):
             minutes, seconds = divmod(int(self.runner.sim_time), 60)
             return self.phrases.say("time_now", clock=f"{minutes:02d}:{seconds:02d}")
