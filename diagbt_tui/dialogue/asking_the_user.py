@@ -126,16 +126,9 @@ class Asker:
     def _none_meant(self, why: Mapping[str, tuple[str, str] | None]) -> list[Reply]:
         """What rules out every option, one line per reason: "You have the red mug and
         the blue mug: I can't take things from a person.", "The fridge is already closed."."""
-        by_reason: dict[tuple[str, str], list[str]] = {}
-        for option, reason in why.items():
-            if reason is not None:
-                by_reason.setdefault(reason, []).append(self.speaker.the(option))
-        replies = []
-        for (key, state), things in by_reason.items():
-            key = "already_states" if key == "already_state" and len(things) > 1 else key
-            text = self.phrases.say(key, thing=join_words(things), state=state)
-            replies.append(Reply(ReplyKind.INFO, capitalised(text)))
-        return replies
+        notes = [(reason[0], option, reason[1]) for option, reason in why.items()
+                 if reason is not None]
+        return [Reply(ReplyKind.INFO, text) for text in self.speaker.notes(notes)]
 
     def _room_meant(self, understood: Understanding, about: str,
                     options: Sequence[str]) -> str | None:

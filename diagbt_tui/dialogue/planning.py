@@ -21,7 +21,7 @@ from diagbt_tui.dialogue.disambiguator import ConflictKind, Disambiguator
 from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.explain import explain_tree
 from diagbt_tui.dialogue.habits import Guards
-from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words
+from diagbt_tui.dialogue.phrases import Phrases
 from diagbt_tui.dialogue.putting import PutRequests
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.running import PlanRunner
@@ -167,17 +167,12 @@ class Planner:
     def _notes_said(self, notes: Sequence[str]) -> list[str]:
         """The check's notes said, one line per kind: "already_state:tv:off" and
         "already_state:lamp:off" -> "The tv and the lamp are already off."."""
-        grouped: dict[tuple[str, str], dict[str, None]] = {}
+        split = []
         for note in notes:
             key, _, rest = note.partition(":")
             thing, _, state = rest.partition(":")
-            grouped.setdefault((key, state), {})[self.speaker.the(thing)] = None
-        said = []
-        for (key, state), things in grouped.items():
-            key = "already_states" if key == "already_state" and len(things) > 1 else key
-            said.append(capitalised(self.phrases.say(key, thing=join_words(list(things)),
-                                                     state=state)))
-        return said
+            split.append((key, thing, state))
+        return self.speaker.notes(split)
 
     def _doors_of(self, plan: Node) -> list[str]:
         """The doors `plan` names or drives through (from where the robot is now), in order:

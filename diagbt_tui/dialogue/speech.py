@@ -7,10 +7,10 @@ habit's guard is said as its call, so the line stays short.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 
 from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, StopOn, negated, placeholder
-from diagbt_tui.dialogue.phrases import Phrases, join_words
+from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words
 from diagbt_tui.language.templates import duration, set_words
 from diagbt_tui.memory.semantics import OPEN, Meanings, Semantics
 
@@ -51,6 +51,21 @@ class PlanSpeaker:
         if name is None:
             return text.replace("_", " ")
         return f"the {name}"
+
+    def notes(self, notes: Iterable[tuple[str, str, str]]) -> list[str]:
+        """Notes of (phrase key, thing, state) said one line per key and state, the things
+        joined: ("already_state", "tv", "off") and ("already_state", "lamp", "off") ->
+        ["The tv and the lamp are already off."] (`already_states` for more than one).
+        """
+        grouped: dict[tuple[str, str], dict[str, None]] = {}
+        for key, thing, state in notes:
+            grouped.setdefault((key, state), {})[self.the(thing)] = None
+        said = []
+        for (key, state), things in grouped.items():
+            key = "already_states" if key == "already_state" and len(things) > 1 else key
+            said.append(capitalised(self.phrases.say(key, thing=join_words(list(things)),
+                                                     state=state)))
+        return said
 
     def plan(self, node: Node) -> str:
         """The whole plan as one clause list."""
