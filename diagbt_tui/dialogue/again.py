@@ -8,6 +8,8 @@ asked; the habits said since ("avoid obstacles") guard it:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from diagbt_tui.bt.spec import Node
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.habits import Guards
@@ -18,16 +20,15 @@ from diagbt_tui.dialogue.running import PlanRunner
 from diagbt_tui.dialogue.turns import Turns
 
 
+@dataclass(eq=False)
 class Again:
     """The last plan of `conversation`, as edited, planned once more."""
 
-    def __init__(self, conversation: Conversation, runner: PlanRunner, guards: Guards,
-                 phrases: Phrases, turns: Turns) -> None:
-        self.conversation = conversation
-        self.runner = runner
-        self.guards = guards
-        self.phrases = phrases
-        self.turns = turns
+    conversation: Conversation
+    runner: PlanRunner
+    guards: Guards
+    phrases: Phrases
+    turns: Turns
 
     def again(self) -> list[Reply]:
         """"try again": the last request planned anew for the world as it is now (with the

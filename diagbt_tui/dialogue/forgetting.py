@@ -10,6 +10,8 @@ plan runs). The CLI's `diagbt skills rm` is the same removal:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from diagbt_tui.bt.spec import NodeType
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.phrases import Phrases, join_words, normalise
@@ -20,15 +22,14 @@ from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.teacher import you_form
 
 
+@dataclass(eq=False)
 class TaughtSkills:
     """Listing and forgetting the skills taught, in the words of `phrases`."""
 
-    def __init__(self, conversation: Conversation, store: SkillMemory, reader: SkillReader,
-                 phrases: Phrases) -> None:
-        self.conversation = conversation
-        self.store = store
-        self.reader = reader
-        self.phrases = phrases
+    conversation: Conversation
+    store: SkillMemory
+    reader: SkillReader
+    phrases: Phrases
 
     def reply(self, said: str) -> list[Reply] | None:
         """The reply to "what have you learned?" or "forget how to ..."; None for other

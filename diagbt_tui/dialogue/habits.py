@@ -9,6 +9,7 @@ at run time; `HabitTalk` switches a habit on or off, on the running plan too:
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from diagbt_tui.bt.spec import ArgValue, Node
@@ -30,15 +31,14 @@ def is_guard(merger: Merger, node: Node) -> bool:
     return any(h.is_guard(node) for h in merger.habits.values())
 
 
+@dataclass(eq=False)
 class Guards:
     """Plans with the habits of `conversation` in force."""
 
-    def __init__(self, merger: Merger, conversation: Conversation, store: SkillMemory,
-                 disambiguator: Disambiguator) -> None:
-        self.merger = merger
-        self.conversation = conversation
-        self.store = store
-        self.disambiguator = disambiguator
+    merger: Merger
+    conversation: Conversation
+    store: SkillMemory
+    disambiguator: Disambiguator
 
     def guard_all(self, tree: Node, done: Sequence[str] = ()) -> Node:
         for name in self.conversation.habits:
@@ -63,16 +63,15 @@ class Guards:
         return self.guard_all(tree)
 
 
+@dataclass(eq=False)
 class HabitTalk:
     """"always avoid obstacles" and "stop avoiding obstacles", on the running plan too."""
 
-    def __init__(self, merger: Merger, phrases: Phrases, conversation: Conversation,
-                 runner: PlanRunner, changes: PlanChanges) -> None:
-        self.merger = merger
-        self.phrases = phrases
-        self.conversation = conversation
-        self.runner = runner
-        self.changes = changes
+    merger: Merger
+    phrases: Phrases
+    conversation: Conversation
+    runner: PlanRunner
+    changes: PlanChanges
 
     def switch_on(self, name: str, say: bool) -> list[Reply]:
         habit = self.merger.habits[name]

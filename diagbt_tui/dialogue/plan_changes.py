@@ -8,6 +8,7 @@ step keeps its state, with the reasons of each node kept and the inverse kept fo
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 from diagbt_tui.bt.snapshot import Status
 from diagbt_tui.bt.spec import NodeType, iter_nodes
@@ -21,15 +22,14 @@ from diagbt_tui.language.merger import Edit, EditOp, apply_ops
 from diagbt_tui.memory.semantics import Meanings
 
 
+@dataclass(eq=False)
 class PlanChanges:
     """Edits of the plan of `conversation`, on the tree `runner` runs (or the idle plan)."""
 
-    def __init__(self, conversation: Conversation, runner: PlanRunner, phrases: Phrases,
-                 meanings: Meanings) -> None:
-        self.conversation = conversation
-        self.runner = runner
-        self.phrases = phrases
-        self.meanings = meanings
+    conversation: Conversation
+    runner: PlanRunner
+    phrases: Phrases
+    meanings: Meanings
 
     def apply(self, edit: Edit, text: str, record: bool = True) -> list[Reply]:
         """Apply an edit to the running tree (or the idle spec) and remember its inverse."""

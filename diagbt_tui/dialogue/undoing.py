@@ -6,6 +6,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from diagbt_tui.dialogue.conversation import Conversation, Undo
 from diagbt_tui.dialogue.habits import Guards
 from diagbt_tui.dialogue.phrases import Phrases
@@ -18,17 +20,16 @@ from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.merger import _changed_ids
 
 
+@dataclass(eq=False)
 class Stops:
     """"stop", "carry on" and "undo" over the plan of `conversation`."""
 
-    def __init__(self, conversation: Conversation, runner: PlanRunner, changes: PlanChanges,
-                 guards: Guards, phrases: Phrases, speaker: PlanSpeaker) -> None:
-        self.conversation = conversation
-        self.runner = runner
-        self.changes = changes
-        self.guards = guards
-        self.phrases = phrases
-        self.speaker = speaker
+    conversation: Conversation
+    runner: PlanRunner
+    changes: PlanChanges
+    guards: Guards
+    phrases: Phrases
+    speaker: PlanSpeaker
 
     def cancel(self, said: str = "stopped") -> list[Reply]:
         runner = self.runner
