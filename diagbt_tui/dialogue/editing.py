@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, get_node, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.again import Again
+from diagbt_tui.dialogue.answered import ALL_ANSWERED
 from diagbt_tui.dialogue.asking_the_user import Asker
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.disambiguator import ConflictKind, Disambiguator
@@ -22,7 +23,7 @@ from diagbt_tui.dialogue.dropping import removal, steps_about
 from diagbt_tui.dialogue.habits import Guards, HabitTalk
 from diagbt_tui.dialogue.phrases import Phrases, name_of, normalise
 from diagbt_tui.dialogue.plan_changes import PlanChanges
-from diagbt_tui.dialogue.plan_steps import ALL_ANSWERED, leaves_before, steps_of
+from diagbt_tui.dialogue.plan_steps import leaves_before, steps_of
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.running import PlanRunner
 from diagbt_tui.dialogue.skill_words import SkillReader

@@ -13,10 +13,10 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from diagbt_tui.bt.spec import ArgValue, Node
+from diagbt_tui.dialogue.answered import ALL_ANSWERED
 from diagbt_tui.dialogue.conversation import Conversation, Undo
 from diagbt_tui.dialogue.disambiguator import Disambiguator
 from diagbt_tui.dialogue.phrases import Phrases
-from diagbt_tui.dialogue.plan_steps import ALL_ANSWERED
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.language.merger import Merger

@@ -13,16 +13,6 @@ from diagbt_tui.bt.snapshot import NodeState, Status
 from diagbt_tui.bt.spec import Node, NodeType, id_order, iter_nodes, sequence
 
 
-class _Everything(set):  # type: ignore[type-arg]
-    """An `answered` set that holds every question: checks only repair, never ask."""
-
-    def __contains__(self, item: object) -> bool:
-        return True
-
-
-ALL_ANSWERED = _Everything()
-
-
 def leaves_before(tree: Node, node_id: str, done: set[str]) -> Node | None:
     """The leaves still to run before `node_id`, in execution order, as one sequence (the
     plan whose effects that node is checked after); None when there are none."""

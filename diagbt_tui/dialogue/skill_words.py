@@ -18,8 +18,9 @@ from typing import TYPE_CHECKING, Any
 
 from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.answered import ALL_ANSWERED
 from diagbt_tui.dialogue.conversation import Conversation
-from diagbt_tui.dialogue.disambiguator import EVERYTHING_ANSWERED, Disambiguator
+from diagbt_tui.dialogue.disambiguator import Disambiguator
 from diagbt_tui.dialogue.phrases import Phrases, name_of, normalise
 from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.task_words import NOT_A_VERB, has_verb, learnable
@@ -219,7 +220,7 @@ class SkillReader:
         """Store a taught skill with the steps its run needs in the tree, each marked as a
         repair (a give's pick and drive, a door on the way): the file holds what runs."""
         if skill.tree is not None:
-            checked = self.disambiguator.check(skill.tree, EVERYTHING_ANSWERED)
+            checked = self.disambiguator.check(skill.tree, ALL_ANSWERED)
             if checked.tree is not None and checked.conflict is None:
                 skill = dataclasses.replace(skill, tree=checked.tree)
         saved = self.store.save(skill)
