@@ -14,6 +14,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from diagbt_tui.bt.spec import ArgValue
 from diagbt_tui.dialogue.closing import Link
 from diagbt_tui.dialogue.plan_state import UNKNOWN_PLACE, PlanState
 from diagbt_tui.language.entities import Entity
@@ -54,11 +55,11 @@ class CheckWorld:
         """Whether anybody knows where `thing` is."""
         return bool(self.facts.get("known", {}).get(thing, True))
 
-    def lies_in(self, thing: str) -> Any:
+    def lies_in(self, thing: str) -> object:
         """What `thing` lies in or on now (a place, a container, "robot", "user")."""
         return (self.facts.get("objects") or {}).get(thing)
 
-    def closed(self, container: Any) -> bool:
+    def closed(self, container: str) -> bool:
         """Whether `container` is a closed container now."""
         return bool(self.facts.get("containers", {}).get(container) == "closed")
 
@@ -100,7 +101,7 @@ class CheckWorld:
             return state.liquid[vessel]
         return bool((self.facts.get("contents") or {}).get(vessel, "empty") != "empty")
 
-    def already(self, means: Semantics, args: Mapping[str, Any], state: PlanState) -> bool:
+    def already(self, means: Semantics, args: Mapping[str, ArgValue], state: PlanState) -> bool:
         """Whether every thing the step sets is in that state now, untouched by the plan
         so far: the step is done where the robot is ("close the bedroom door", shut
         already). A step that sets nothing is never done already."""

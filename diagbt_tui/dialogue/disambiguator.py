@@ -24,7 +24,6 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
 from diagbt_tui.bt.spec import Node, fallback, sequence, subtree
-from diagbt_tui.dialogue.answered import ALL_ANSWERED
 from diagbt_tui.dialogue.check_world import CheckWorld
 from diagbt_tui.dialogue.closing import Link
 from diagbt_tui.dialogue.conflicts import (
@@ -41,11 +40,7 @@ from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.semantics import Meanings, roles_of
 from diagbt_tui.memory.skill import Skill
 
-__all__ = ["EVERYTHING_ANSWERED", "CheckResult", "Conflict", "ConflictKind", "Disambiguator",
-           "unrepaired"]
-
-#: For `check`: every question counts as answered, so the walk only repairs.
-EVERYTHING_ANSWERED = ALL_ANSWERED
+__all__ = ["CheckResult", "Conflict", "ConflictKind", "Disambiguator", "unrepaired"]
 
 
 class Disambiguator:
@@ -140,7 +135,8 @@ class Disambiguator:
         is no spot: it stands between two rooms (a door's room is its first one)."""
         facts = self._facts()
         near = facts.get("robot_near")
-        if near and getattr(self.entities.get(str(near)), "kind", "") == "door":
+        entity = self.entities.get(str(near)) if near else None
+        if entity is not None and entity.kind == "door":
             near = None
         return self._not_inside(str(near or facts.get("robot_room") or ""))
 

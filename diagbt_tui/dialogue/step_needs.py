@@ -17,9 +17,8 @@ place, a liquid) gets the repairs its declaration asks for:
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
 
-from diagbt_tui.bt.spec import Node
+from diagbt_tui.bt.spec import ArgValue, Node
 from diagbt_tui.dialogue.check_world import CheckWorld
 from diagbt_tui.dialogue.conflicts import ConflictChecks
 from diagbt_tui.dialogue.plan_state import PlanState, WalkRecord
@@ -90,7 +89,7 @@ class StepNeeds:
             return None
         return self.repairs.take(obj, node_id, state)
 
-    def _put(self, means: Semantics, args: Mapping[str, Any], node_id: str,
+    def _put(self, means: Semantics, args: Mapping[str, ArgValue], node_id: str,
              state: PlanState) -> list[Node]:
         assert means.puts is not None
         obj = str(args.get(means.puts[0], ""))
@@ -102,7 +101,7 @@ class StepNeeds:
         state.holding = None
         return before
 
-    def _near(self, means: Semantics, args: Mapping[str, Any], node_id: str,
+    def _near(self, means: Semantics, args: Mapping[str, ArgValue], node_id: str,
               state: PlanState) -> list[Node]:
         assert means.near is not None
         target = means.near.resolve(args, self.world.roles)
@@ -160,7 +159,7 @@ class StepNeeds:
         return steps
 
     def _liquids_after(self, preconditions: tuple[str, ...], means: Semantics,
-                       args: Mapping[str, Any], state: PlanState) -> None:
+                       args: Mapping[str, ArgValue], state: PlanState) -> None:
         """What the step leaves full or empty: what it sets to water or empty, the place
         a held vessel is poured into (and the vessel), the water in hand used."""
         for param, value in means.sets.items():
