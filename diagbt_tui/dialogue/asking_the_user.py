@@ -34,9 +34,9 @@ from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.task_words import NOT_A_VERB, has_verb, learnable
-from diagbt_tui.dialogue.teacher import mentions, you_form
 from diagbt_tui.dialogue.turns import Turns
 from diagbt_tui.dialogue.user_answers import UserAnswers
+from diagbt_tui.dialogue.wording import mentions, you_form
 from diagbt_tui.dialogue.world_access import DialogueWorld, doors_on_way
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity

@@ -30,10 +30,11 @@ from diagbt_tui.dialogue.running import PlanRunner
 from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.teacher import Teacher, you_form
+from diagbt_tui.dialogue.teacher import Teacher
 from diagbt_tui.dialogue.turns import Turns
 from diagbt_tui.dialogue.undoing import Stops
 from diagbt_tui.dialogue.user_answers import UserAnswers
+from diagbt_tui.dialogue.wording import you_form
 from diagbt_tui.dialogue.world_access import (
     DialogueWorld,
     closed_doors_on_way,

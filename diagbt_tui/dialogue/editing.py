@@ -28,9 +28,9 @@ from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.running import PlanRunner
 from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.dialogue.turns import Turns
 from diagbt_tui.dialogue.undoing import Stops
+from diagbt_tui.dialogue.wording import mentions
 from diagbt_tui.dialogue.world_access import DialogueWorld, doors_on_way
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.merger import Edit, EditOp, MergeMatch, Merger, _changed_ids, apply_ops

@@ -19,7 +19,7 @@ from diagbt_tui.dialogue.questions import Forget, yes_no
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.skill_words import SkillReader
-from diagbt_tui.dialogue.teacher import you_form
+from diagbt_tui.dialogue.wording import you_form
 
 
 @dataclass(eq=False)

@@ -14,7 +14,7 @@ from typing import Any
 
 from diagbt_tui.dialogue.phrases import join_words
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.teacher import mentions
+from diagbt_tui.dialogue.wording import mentions
 from diagbt_tui.language.entities import Entity
 
 PLACE_KINDS = ("furniture", "room")

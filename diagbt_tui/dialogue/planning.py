@@ -27,7 +27,7 @@ from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.running import PlanRunner
 from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.teacher import mentions
+from diagbt_tui.dialogue.wording import mentions
 from diagbt_tui.dialogue.world_access import DialogueWorld, doors_on_way
 from diagbt_tui.dialogue.world_answers import Answers, only_checks
 from diagbt_tui.errors import DiagbtError

@@ -23,8 +23,8 @@ from diagbt_tui.dialogue.gathering import room_now, room_of
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, name_of, normalise
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.teacher import mentions
 from diagbt_tui.dialogue.turns import Turns
+from diagbt_tui.dialogue.wording import mentions
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.semantics import Meanings
 

@@ -21,9 +21,11 @@ from diagbt_tui.bt.edit import prune
 from diagbt_tui.bt.spec import Node, NodeType, get_node, sequence
 from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.disambiguator import Conflict, ConflictKind
+from diagbt_tui.dialogue.lesson import LessonState, TeachStep
 from diagbt_tui.dialogue.phrases import join_words, name_of, normalise
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
-from diagbt_tui.dialogue.teacher import LessonState, Teacher, TeachStep, mentions, you_form
+from diagbt_tui.dialogue.teacher import Teacher
+from diagbt_tui.dialogue.wording import mentions, you_form
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.merger import EditOp, apply_op
 

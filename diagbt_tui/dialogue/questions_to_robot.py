@@ -20,7 +20,7 @@ from diagbt_tui.dialogue.running import PlanRunner
 from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.skill_words import SkillReader
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.teacher import you_form
+from diagbt_tui.dialogue.wording import you_form
 from diagbt_tui.dialogue.world_access import DialogueWorld
 from diagbt_tui.dialogue.world_answers import Answers
 from diagbt_tui.language.entities import Entity

@@ -24,8 +24,8 @@ from diagbt_tui.dialogue.phrases import capitalised, normalise
 from diagbt_tui.dialogue.questions_to_robot import ASIDE_TALK
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.task_words import DIALOGUE_WORDS, QUESTION_WORDS
-from diagbt_tui.dialogue.teacher import you_form
 from diagbt_tui.dialogue.telling import told
+from diagbt_tui.dialogue.wording import you_form
 
 if TYPE_CHECKING:
     from diagbt_tui.dialogue.parts import Parts

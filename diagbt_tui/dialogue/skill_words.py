@@ -21,10 +21,10 @@ from diagbt_tui.dialogue import resolve
 from diagbt_tui.dialogue.answered import ALL_ANSWERED
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.disambiguator import Disambiguator
+from diagbt_tui.dialogue.lesson import Parsed
 from diagbt_tui.dialogue.phrases import Phrases, name_of, normalise
 from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.task_words import NOT_A_VERB, has_verb, learnable
-from diagbt_tui.dialogue.teacher import Parsed
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.entities import Entity

@@ -17,7 +17,7 @@ import re
 from collections.abc import Sequence
 
 from diagbt_tui.dialogue.phrases import Phrases, normalise
-from diagbt_tui.dialogue.teacher import mentions
+from diagbt_tui.dialogue.wording import mentions
 from diagbt_tui.language.entities import Entity
 
 

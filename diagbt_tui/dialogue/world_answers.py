@@ -22,7 +22,7 @@ from diagbt_tui.bt.spec import Node, NodeType, inverter, negated
 from diagbt_tui.dialogue.gathering import PLACE_KINDS, things_at
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.teacher import mentions
+from diagbt_tui.dialogue.wording import mentions
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.references import plural_of
 from diagbt_tui.memory.semantics import OPEN, Check, Meanings
