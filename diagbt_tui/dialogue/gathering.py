@@ -1,9 +1,9 @@
 """The things at a place, and "everything on the kitchen table" said as those things.
 
-The grounder knows names, not where things lie, so "bring me everything on the kitchen
-table" read "everything" as each thing in the home (it asked where the phone was). The
-session, which has the world's facts, first says the request with the things there
-named: "bring me the red mug and the cup".
+The grounder knows names, not where things lie; the session, which has the world's
+facts, first says the request with the things there now named, so "everything" means
+only what lies at that place: "bring me everything on the kitchen table" is read as
+"bring me the red mug and the cup".
 """
 
 from __future__ import annotations
