@@ -13,7 +13,7 @@ from typing import Any
 
 
 @dataclass
-class Rule:
+class LearnedRule:
     """One rule: its kind, its key (what it matches), its tree template and its votes."""
 
     kind: str
@@ -62,7 +62,7 @@ class Rule:
         return out
 
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> Rule:
+    def from_dict(cls, data: Mapping[str, Any]) -> LearnedRule:
         return cls(
             kind=str(data["kind"]),
             key=str(data["key"]),

@@ -21,7 +21,7 @@ into a rule that generalises, not a memorised sentence where that can be helped:
 - `split` and `steps`: the initial rules of a DiaGBT pack (a regex with one group per
   clause; a goal with its step list).
 
-Learning adds at most one rule per correction (a `rule.Rule`), plus synonyms and new
+Learning adds at most one rule per correction (a `rule.LearnedRule`), plus synonyms and new
 node names; a correction that an existing rule already covers only adds a vote. Nothing here runs
 an instruction before it is scored: the caller calls `match` first, then `learn`.
 """
@@ -50,7 +50,7 @@ from diagbt_tui.learning.clauses import (
     split_template,
 )
 from diagbt_tui.learning.dropped import DroppedClauses, without
-from diagbt_tui.learning.rule import Rule
+from diagbt_tui.learning.rule import LearnedRule
 from diagbt_tui.learning.structure import (
     WORD_RE,
     bind_controllers,
@@ -102,7 +102,7 @@ class Match:
     """What `RuleMemory.explain` found: the tree and the rule that gave it."""
 
     tree: Node
-    rule: Rule
+    rule: LearnedRule
     #: the clauses the tree's leaves were grounded from, with their leaves (clause rules)
     grounded: tuple[tuple[str, str], ...] = ()
 
@@ -123,7 +123,7 @@ class RuleMemory:
     """The learned-rule memory: `match` before the parser, `learn` after scoring."""
 
     encoder: Encoder | None = None
-    rules: list[Rule] = field(default_factory=list)
+    rules: list[LearnedRule] = field(default_factory=list)
     aliases: dict[str, str] = field(default_factory=dict)  # phrase or token -> node name
     taught: dict[str, str] = field(default_factory=dict)  # new node name -> action|condition
     #: a named token -> the leaf names teachers wrote for it, with counts (misspellings)
@@ -155,13 +155,13 @@ class RuleMemory:
     def add_initial(self, data: Mapping[str, Any]) -> None:
         for entry in data.get("unambiguous") or ():
             tree = split_template(str(entry.get("intent", "")), str(entry.get("demo", "")))
-            self.rules.append(Rule("split", str(entry.get("pattern", "")), tree, "initial"))
+            self.rules.append(LearnedRule("split", str(entry.get("pattern", "")), tree, "initial"))
         for entry in data.get("ambiguous") or ():
             steps = tuple(str(s) for s in entry.get("steps") or ())
             goal = goal_of(str(entry.get("instruction", ""))) or norm_text(
                 str(entry.get("instruction", ""))
             )
-            self.rules.append(Rule("steps", goal, None, "initial", steps=steps))
+            self.rules.append(LearnedRule("steps", goal, None, "initial", steps=steps))
         self._goals = None
 
     def count(self) -> int:
@@ -201,7 +201,7 @@ class RuleMemory:
             data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
             return cls(
                 encoder=encoder,
-                rules=[Rule.from_dict(r) for r in data.get("rules") or ()],
+                rules=[LearnedRule.from_dict(r) for r in data.get("rules") or ()],
                 aliases={str(k): str(v) for k, v in (data.get("aliases") or {}).items()},
                 taught={str(k): str(v) for k, v in (data.get("taught") or {}).items()},
                 spellings={str(k): {str(n): int(c) for n, c in v.items()}
@@ -369,7 +369,7 @@ class RuleMemory:
             return None
         grounded = self._ground_phrases(clauses, vocab)
         if not _decided(best):  # its teachings all disagree: the clauses as they are said
-            plain = Rule("clauses", key, plain_template(len(clauses), key), "plain")
+            plain = LearnedRule("clauses", key, plain_template(len(clauses), key), "plain")
             tree = self._fill(plain.tree, [], [], grounded, vocab)
             if tree is not None:
                 return Match(tree, plain, tuple(zip(clauses, grounded, strict=True)))
@@ -394,8 +394,8 @@ class RuleMemory:
         return None
 
     @staticmethod
-    def _best(rules: Sequence[Rule], kind: str, key: str) -> Rule | None:
-        best: Rule | None = None
+    def _best(rules: Sequence[LearnedRule], kind: str, key: str) -> LearnedRule | None:
+        best: LearnedRule | None = None
         for rule in rules:
             if rule.kind == kind and rule.key == key and (best is None or rule.votes > best.votes):
                 best = rule
@@ -454,7 +454,7 @@ class RuleMemory:
         if template is not None:
             return self._add_vote("clauses", ckey, template)
         if self.memorise:
-            self.rules.append(Rule("sentence", t, _literal(tree)))
+            self.rules.append(LearnedRule("sentence", t, _literal(tree)))
             return "sentence"
         return "no rule (nothing in the sentence names its nodes)"
 
@@ -485,7 +485,7 @@ class RuleMemory:
             if rule.kind == kind and rule.key == key:
                 rule.vote(template)
                 return f"{kind} vote"
-        self.rules.append(Rule(kind, key, template))
+        self.rules.append(LearnedRule(kind, key, template))
         return kind
 
     def _learn_goal(self, goal: str, tree: Node) -> str:
@@ -498,7 +498,7 @@ class RuleMemory:
                 if rule.kind == "goal" and sims[i] >= GOAL_SAME:
                     rule.vote(_literal(tree))
                     return "goal vote"
-        self.rules.append(Rule("goal", goal, _literal(tree)))
+        self.rules.append(LearnedRule("goal", goal, _literal(tree)))
         self._goals = None
         return "goal"
 
@@ -785,7 +785,7 @@ class RuleMemory:
 # --- helpers ---------------------------------------------------------------------------
 
 
-def _decided(rule: Rule) -> bool:
+def _decided(rule: LearnedRule) -> bool:
     """The rule's most voted tree has more votes than any other taught for its key
     (and at least FINE_VOTES): a tie between teachings is no evidence."""
     runner_up = max((v for _, v in rule.others), default=0)
