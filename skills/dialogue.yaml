@@ -402,6 +402,8 @@ steps:
   _repeat: "{step} {times} times"
   _retry: "{step} (up to {attempts} tries)"
   _until: "{step} until {state} (up to {attempts} tries)"
+  _while_loop: "{step}, again and again while {state}"   # while_do_else: a loop
+  _wait_while: "wait while {state}"   # a while loop of a wait only
   _wait_until: "wait until {state}"  # retry(sequence(wait, check)): {seconds}, {attempts}
   _timeout: "{step} within {duration}"  # {seconds}: the number alone
 

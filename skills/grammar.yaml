@@ -19,7 +19,8 @@
 #   parts:  the order of the steps in the tree (default: a, b).
 #   roles:  the roles a rule applies in ("do" = a step, "check" = inside a condition).
 #   ops:    same (strip words), sequence, fallback, parallel, if, unless, if_else,
-#           until, wait_until, repeat, retry, timeout, check, explicit, ensure,
+#           until, wait_until, while (a, then cond: a loop when cond is a check, else
+#           parallel), wait_while, repeat, retry, timeout, check, explicit, ensure,
 #           shared_state, for_time, after_time, each_thing, join (groups a and b read
 #           as one step), go_first (go to the `thing` group, then a) (see understand.py
 #           docstring).
@@ -31,6 +32,9 @@ limits:
   max_candidates: 24       # cap on the trees the combiner compares
   until_attempts: 10       # "keep X until Y" = retry(sequence(X, Y), attempts=10)
   until_wait_seconds: 3    # "wait until Y" = retry(sequence(wait 3 s, Y), attempts=10)
+  # "while Y, X" = while_do_else(Y, keep_running_until_failure(sequence(X, wait 2 s)),
+  # always_success): X again and again, a pause between (one "hello" per 2 s, not per tick)
+  while_pause_seconds: 2
 
 grounding:
   similarity_threshold: 0.62   # below this a clause is "not understood" (type B)
@@ -397,9 +401,19 @@ rules:
   - name: unless_state
     match: '^(?!.*\b(?:otherwise|else)\b)unless (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,]+?)(?:(?:,|(?= (?:and|then|and then) (?:if|when|whenever|unless|in case|as soon as) )) (?P<b>.+))?$'
     op: unless
+  # "while the tv is off, wait", "wait while the tv is off": wait until it no longer holds
+  # (no time of its own: the loop ends when the check fails)
+  - name: wait_while_front
+    match: '^while (?P<cond>[^,]+?),? (?:just )?(?:wait|keep waiting|stand by|stay|stay here|wait here|sit tight)$'
+    op: wait_while
+  - name: wait_while
+    match: '^(?:wait|keep waiting|stand by|stay|stay here|wait here|sit tight),? (?:for as long as|as long as|while) (?P<cond>.+)$'
+    op: wait_while
+  # "while the fridge is open say hello": a check makes a loop (the step again and again
+  # while it holds, done when it stops); "while you drive, say hello" (a step) is parallel
   - name: while_state
     match: '^(?!.*\b(?:otherwise|else)\b)while (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))(?! (?:the|a|an|my|your|this|that|of|in|on|at|to|and|or|then|top|and then)\b) (?P<a>[^,].*)$'
-    op: parallel
+    op: while
     parts: [a, cond]
   # Still no comma ("if you see the phone pick it up", "if the mug is on the table take
   # it"): the check is what comes before the first step, and a step starts with a verb.
@@ -427,7 +441,7 @@ rules:
     op: sequence
   - name: while_front
     match: '^while (?P<cond>[^,]+), (?P<a>.+)$'
-    op: parallel
+    op: while
     parts: [a, cond]
   - name: either_or
     match: '^either (?P<a>.+?),? or (?P<b>.+)$'
@@ -630,6 +644,11 @@ rules:
   - name: after
     match: '^(?P<b>.+?),? after (?P<a>.+)$'
     op: sequence
+  # "say hello while the fridge is open": a loop, as "while the fridge is open, say hello"
+  - name: while_after_state
+    match: '^(?P<a>.+?),? (?:while|as long as|for as long as) (?P<cond>[^,]+? (?:is|are)(?: not| no longer)? (?:open|closed|shut|on|off|low|full|empty|charged|visible|invisible|known|unknown|blocked|dirty|clean|ready|free|running))$'
+    op: while
+    parts: [a, cond]
   - name: while
     match: '^(?P<a>.+?),? while (?P<b>.+)$'
     op: parallel

@@ -73,6 +73,12 @@ shapes:
   retry: "try to {child} up to {attempts} times"
   until: "keep trying to {child} until {cond}"
   wait_until: "wait until {cond}"
+  # while_do_else(C, keep_running_until_failure(X), always_success): X again and again
+  # while C holds; with X only the loop's pause (a wait): "wait while the tv is off"
+  while_loop: "while {cond}, {child} again and again"
+  wait_while: "wait while {cond}"
+  while_else: "while {cond}, {then}, otherwise {else}"   # any other while_do_else
+  keep_running: "{child} again and again"   # keep_running_until_failure
   timeout: "{child} within {duration}"
   force_success: "try to {child}"
   inverter: "make sure not to {child}"

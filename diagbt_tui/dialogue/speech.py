@@ -68,6 +68,8 @@ class PlanSpeaker:
             return [self._conditional(node)]
         if node.type is NodeType.FOR_EACH:
             return [self._loop(node)]
+        if node.type is NodeType.WHILE_DO_ELSE:
+            return [self._while(node)]
         if self.is_guard(node):
             return self._parts(node.children[0])
         if node.type is NodeType.SEQUENCE:
@@ -129,6 +131,17 @@ class PlanSpeaker:
             said = self._fmt("_if_else", "{then} if {state}, otherwise {otherwise}",
                              then=join_words(body), state=state, otherwise=self.step(rest[0]))
         return said
+
+    def _while(self, node: Node) -> str:
+        """A while loop: "say 'hello' and wait 2 seconds, again and again while the fridge
+        is open", "wait while the tv is off" (a loop of a wait only)."""
+        cond, do = node.children[:2]
+        state = self.state(cond) or self._fmt("_check_step", "I {step}", step=self.step(cond))
+        body = do.child if do.type is NodeType.KEEP_RUNNING_UNTIL_FAILURE else do
+        if self.meanings.is_wait(body):
+            return self._fmt("_wait_while", "wait while {state}", state=state)
+        return self._fmt("_while_loop", "{step}, again and again while {state}",
+                         step=self.step(body), state=state)
 
     def _loop(self, node: Node) -> str:
         """A for_each: "look for the phone in every room", "go to each room and say all

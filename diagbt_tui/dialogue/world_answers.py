@@ -242,14 +242,16 @@ class Answers:
     def nothing_to_do(self, tree: Node, snap: Snapshot) -> str | None:
         """What was found when every step of a plan is a conditional whose check did not
         hold ("close the fridge if it is open", the fridge closed): "the fridge is not
-        open"; None when a step did something (or was no conditional)."""
+        open"; None when a step did something (or was no conditional). A while loop
+        counts when it ended on the plan's first tick, its check false from the start
+        ("while the tv is off, wait", the tv on: "the tv is on")."""
         steps = tree.children if tree.type is NodeType.SEQUENCE else (tree,)
         prefix = "0." if tree.type is NodeType.SEQUENCE else ""
         by_id = snap.by_id()
         found: list[str] = []
         for index, step in enumerate(steps):
             node_id = f"{prefix}{index}" if prefix else "0"
-            if not is_when(step):
+            if not (is_when(step) or (is_while_loop(step) and snap.tick <= 1)):
                 return None
             check = by_id.get(f"{node_id}.0")
             said = self.speaker.state(negated(step.children[0]))
@@ -262,6 +264,12 @@ class Answers:
 def is_when(node: Node) -> bool:
     """when(C, X): an if_then_else whose else is nothing to do."""
     return (node.type is NodeType.IF_THEN_ELSE and len(node.children) == 3
+            and node.children[2].type is NodeType.ALWAYS_SUCCESS)
+
+
+def is_while_loop(node: Node) -> bool:
+    """while_do_else(C, X, always_success): X again and again while C holds."""
+    return (node.type is NodeType.WHILE_DO_ELSE and len(node.children) == 3
             and node.children[2].type is NodeType.ALWAYS_SUCCESS)
 
 

@@ -84,6 +84,7 @@ class Combiner:
         self.max_elements = grammar.limit("max_elements", 8)
         self.until_attempts = grammar.limit("until_attempts", 10)
         self.until_wait = grammar.limit("until_wait_seconds", 3)
+        self.while_pause = grammar.limit("while_pause_seconds", 2)
         self.encoder_calls = 0  # encode() calls made, for encoders that count nothing
 
     def combine(self, instruction: str, structure: Struct,
@@ -222,6 +223,14 @@ class Combiner:
             return _decorate(spec.retry(body.tree, self.until_attempts), body, note, prior)
         if op == "wait_until":
             return self._wait_until(s, kids[0], note, prior)
+        if op == "while":
+            step, cond = kids
+            if not _is_check(cond.tree):  # "say hello while you drive": at the same time
+                note = Note((), s.words, f"rule '{s.rule}' (parallel)", 1.0)
+                return _compose(NodeType.PARALLEL, kids, note, prior)
+            return self._while(s, cond, [*_spread(step, s.children[0]), self._pause(s)], prior)
+        if op == "wait_while":
+            return self._while(s, kids[0], [self._pause(s)], prior)
         if op == "ensure":  # holds already, or the step brings it about
             return _ensure(kids[0], kids[1], note, prior)
         if op == "go_on":  # a check along the way: what it found, the plan goes on
@@ -234,6 +243,30 @@ class Combiner:
                     "timeout": lambda: spec.timeout(child.tree, float(n))}[op]()
             return _decorate(node, child, note, prior)
         return None
+
+    def _pause(self, s: Struct) -> Candidate:
+        """The wait between two rounds of a while loop (`while_pause_seconds`)."""
+        step = self.grammar.wait_step()
+        if step is None:
+            raise ValueError("the grammar has no wait_step for 'while'")
+        name, param = step
+        why = f"rule '{s.rule}' (wait {self.while_pause} s before the next round)"
+        return Candidate(Node(NodeType.ACTION, name=name, args=((param, self.while_pause),)),
+                         0.0, (Note((), s.words, why, 1.0),))
+
+    def _while(self, s: Struct, cond: Candidate, steps: list[Candidate],
+               prior: float) -> Candidate:
+        """"while C, X" = while_do_else(C, keep_running_until_failure(sequence(X, pause)),
+        always_success): X again and again while C holds, C checked every tick (a running
+        X is halted when C stops holding); SUCCESS once C does not hold, FAILURE if X
+        fails. "while the tv is off, wait" is the same loop with only the pause."""
+        why = Note((), s.words, f"rule '{s.rule}' (while: again and again while the check "
+                   "holds, done when it does not)", 1.0)
+        body = _body(s, steps)
+        again = _decorate(spec.keep_running_until_failure(body.tree), body,
+                          Note((), s.words, f"rule '{s.rule}' (again while it holds)", 1.0),
+                          0.0)
+        return _compose(NodeType.WHILE_DO_ELSE, [cond, again, _always()], why, prior)
 
     def _wait_until(self, s: Struct, cond: Candidate, note: Note, prior: float) -> Candidate:
         """"wait until Y": "keep waiting a few seconds until Y", as bounded as the other
@@ -257,7 +290,9 @@ def _slots(op: str, children: Sequence[Struct]) -> list[str]:
         return ["check"] + ["do"] * (n - 1)
     if op == "until":
         return ["do", "check"]
-    if op in ("wait_until", "go_on"):
+    if op == "while":
+        return ["same", "check"]
+    if op in ("wait_until", "wait_while", "go_on"):
         return ["check"]
     return ["same"] * n
 

@@ -21,8 +21,8 @@ from diagbt_tui.loading import yaml_error
 
 OPS = frozenset(
     {"same", "sequence", "fallback", "parallel", "if", "unless", "if_else", "until",
-     "wait_until", "repeat", "retry", "timeout", "check", "explicit", "ensure",
-     "shared_state", "for_time", "after_time", "each_thing", "join", "go_first",
+     "wait_until", "while", "wait_while", "repeat", "retry", "timeout", "check", "explicit",
+     "ensure", "shared_state", "for_time", "after_time", "each_thing", "join", "go_first",
      "go_check_each"}
 )
 

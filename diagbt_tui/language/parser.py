@@ -267,7 +267,7 @@ class Parser:
             cond = self._span(f"{groups['thing']} is {state}", start + m.start("thing"),
                               "check", depth + 1)
             return _make(op, [cond], rule.name, connective)
-        if op == "wait_until":
+        if op in ("wait_until", "wait_while"):
             return _make(op, [sub("cond", "check")], rule.name, connective)
         if op in ("repeat", "retry", "timeout"):
             return _make(op, [sub("a")], rule.name, connective, count=count)

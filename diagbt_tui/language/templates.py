@@ -174,6 +174,8 @@ class _Say:
             return self.conditional(node)
         if t is NodeType.FOR_EACH:
             return self.loop(node)
+        if t is NodeType.WHILE_DO_ELSE:
+            return self.while_loop(node)
         if t is NodeType.INVERTER:
             if node.child.type is NodeType.CONDITION:
                 return self.leaf(node.child, negated=True)
@@ -200,6 +202,22 @@ class _Say:
             return _format(self.s("guard", "if {cond}, {then}"), values)
         values["else"] = self.node(node.children[2])
         return _format(self.s("guard_else", "if {cond}, {then}, otherwise {else}"), values)
+
+    def while_loop(self, node: Node) -> str:
+        """while_do_else in words: "while the fridge is open, say 'hello' and wait 2
+        seconds again and again", "wait while the tv is off" (the loop of a pause only);
+        any other one "while C, X, otherwise Y" (no else: "otherwise fail")."""
+        cond, do, *rest = node.children
+        values = {"cond": self.cond(cond), "then": self.node(do),
+                  "else": self.node(rest[0]) if rest else self.s("fail", "fail")}
+        if rest and rest[0].type is NodeType.ALWAYS_SUCCESS \
+                and do.type is NodeType.KEEP_RUNNING_UNTIL_FAILURE:
+            if _only_waits(do.child):
+                return _format(self.s("wait_while", "wait while {cond}"), values)
+            values["child"] = self.node(do.child)
+            return _format(self.s("while_loop", "while {cond}, {child} again and again"),
+                           values)
+        return _format(self.s("while_else", "while {cond}, {then}, otherwise {else}"), values)
 
     def branch_label(self, node: Node) -> str:
         """An if_then_else as the plan pane labels it: "if the fridge is open: close the
@@ -234,7 +252,10 @@ class _Say:
                   "seconds": f"{node.seconds:g}" if node.seconds is not None else "",
                   "duration": duration(node.seconds) if node.seconds is not None else ""}
         key = {NodeType.REPEAT: "repeat", NodeType.RETRY: "retry", NodeType.TIMEOUT: "timeout",
-               NodeType.FORCE_SUCCESS: "force_success"}[t]
+               NodeType.FORCE_SUCCESS: "force_success",
+               NodeType.KEEP_RUNNING_UNTIL_FAILURE: "keep_running"}.get(t, "")
+        if not key:
+            return self.node(child)
         if t is NodeType.REPEAT and node.times == 1:
             key = "repeat_once"
         return _format(self.s(key, "{child}"), values)

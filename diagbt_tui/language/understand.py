@@ -24,7 +24,10 @@ Tree conventions (the regression table in tests/language/ follows them):
 - "X, otherwise Y" / "X, if that fails Y": fallback(X, Y);
   "if X then Y else Z", "if X Y, otherwise Z": if_then_else(X, Y, Z).
 - "X while Y", "X and Y at the same time": parallel(X, Y) (all must succeed);
-  "while Y, X": parallel(X, Y) too (the main step first).
+  "while Y, X": parallel(X, Y) too (the main step first), when Y is a step.
+- "while C, X", "X while C" with C a check: while_do_else(C, keep_running_until_failure(
+  sequence(X, wait(while_pause_seconds))), always_success): X again and again while C
+  holds, SUCCESS when it stops; "while the tv is off, wait" loops the pause alone.
 - A conditional step of a longer plan is skipped when its check fails, and the plan
   goes on: "go to X and pick Y if Z" is sequence(go_to X, when(Z, pick Y)), as a lone
   "if Z, Y" is when(Z, Y) (the dialogue says what it found: "Nothing to do: the tv is

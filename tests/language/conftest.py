@@ -62,7 +62,8 @@ def _node(text: str, kinds: dict[str, str]) -> tuple[Node, str]:
     assert m, f"bad tree text {text!r}"
     name, count, rest = m.group(1), m.group(2), text[m.end():]
     composite = {"sequence", "fallback", "parallel", "inverter", "repeat", "retry", "timeout",
-                 "if_then_else", "when", "for_each"}
+                 "if_then_else", "when", "for_each", "while_do_else",
+                 "keep_running_until_failure"}
     if name in ("always_success", "always_failure"):
         close = rest.index(")")
         return Node(NodeType(name)), rest[close + 1:]

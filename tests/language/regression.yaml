@@ -348,7 +348,7 @@
     - {start: {containers: {fridge: open}}, status: SUCCESS, world: {containers: {fridge: open}}}
     - {start: {containers: {fridge: closed}}, status: SUCCESS, world: {containers: {fridge: open}}}
 - say: while the battery is not low look for the keys
-  tree: parallel(look_for(object=keys), inverter(battery_low()))
+  tree: while_do_else(inverter(battery_low()), keep_running_until_failure(sequence(look_for(object=keys), wait(seconds=2))), always_success())
 - say: if the tv is on then switch it off
   tree: when(is_on(target=tv), switch_off(target=tv))
 - say: if the bedroom door's closed open it
@@ -356,7 +356,7 @@
 - say: when the battery's low charge yourself
   tree: when(battery_low(), charge())
 - say: while the battery is not low, look for the keys
-  tree: parallel(look_for(object=keys), inverter(battery_low()))
+  tree: while_do_else(inverter(battery_low()), keep_running_until_failure(sequence(look_for(object=keys), wait(seconds=2))), always_success())
 - say: if you see the remote pick it up
   tree: when(is_visible(object=remote), pick(object=remote))
 - say: if you are in the kitchen open the fridge
@@ -955,3 +955,30 @@
   tree: leave_room(room=hallway)
 - say: leave the tv switched on
   tree: when(inverter(is_on(target=tv)), switch_on(target=tv))
+
+# "while" and a check: a loop, the step again and again (a pause between) while it holds
+- say: while the fridge is open, say hello
+  tree: while_do_else(is_open(target=fridge), keep_running_until_failure(sequence(say(text=hello), wait(seconds=2))), always_success())
+- say: while the tv is on, wait
+  tree: while_do_else(is_on(target=tv), keep_running_until_failure(wait(seconds=2)), always_success())
+- say: while the tv is off, wait
+  tree: while_do_else(inverter(is_on(target=tv)), keep_running_until_failure(wait(seconds=2)), always_success())
+- say: wait while the tv is off
+  tree: while_do_else(inverter(is_on(target=tv)), keep_running_until_failure(wait(seconds=2)), always_success())
+- say: say hello while the fridge is open
+  tree: while_do_else(is_open(target=fridge), keep_running_until_failure(sequence(say(text=hello), wait(seconds=2))), always_success())
+- say: while the fridge is open say hello
+  tree: while_do_else(is_open(target=fridge), keep_running_until_failure(sequence(say(text=hello), wait(seconds=2))), always_success())
+- say: keep waiting while the tv is off
+  tree: while_do_else(inverter(is_on(target=tv)), keep_running_until_failure(wait(seconds=2)), always_success())
+- say: say hello as long as the fridge is open
+  tree: while_do_else(is_open(target=fridge), keep_running_until_failure(sequence(say(text=hello), wait(seconds=2))), always_success())
+- say: while the stove is on, say it is hot
+  tree: while_do_else(is_on(target=stove), keep_running_until_failure(sequence(say(text=it is hot), wait(seconds=2))), always_success())
+# "while" and a step: both at the same time, as before (no loop)
+- say: say hello while you drive to the kitchen
+  tree: parallel(say(text=hello), go_to(target=kitchen))
+- say: while you drive to the kitchen, say hello
+  tree: parallel(say(text=hello), go_to(target=kitchen))
+- say: say hello while going to the kitchen
+  tree: parallel(say(text=hello), go_to(target=kitchen))

@@ -46,6 +46,14 @@ CASES = {
         ("fallback", ("do", "look"), ("do", "say no")),
     "look while saying yes":
         ("parallel", ("do", "look"), ("do", "saying yes")),
+    "while the fridge is open say hello":
+        ("while", ("do", "say hello"), ("check", "the fridge is open")),
+    "say hello while the fridge is open":
+        ("while", ("do", "say hello"), ("check", "the fridge is open")),
+    "while the tv is off, wait": ("wait_while", ("check", "the tv is off")),
+    "wait while the tv is off": ("wait_while", ("check", "the tv is off")),
+    "say hello while you drive to the kitchen":
+        ("parallel", ("do", "say hello"), ("do", "drive to the kitchen")),
     "repeat say hi 3 times": ("repeat3", ("do", "say hi")),
     "try to open it up to 4 times": ("retry4", ("do", "open it")),
     "keep looking until you see it":

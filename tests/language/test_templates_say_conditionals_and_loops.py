@@ -29,3 +29,15 @@ def test_a_search_loop_is_said_with_its_set() -> None:
     loop = spec.for_each(look, "rooms", var="room", stop_on=spec.StopOn.SUCCESS)
     assert load_templates().back_translate(loop) == (
         "go to it and look for the phone, trying each of the rooms until one succeeds")
+
+
+def test_a_while_loop_is_said_as_a_loop_and_a_wait_while_as_a_wait() -> None:
+    hello = spec.sequence(spec.action("say", text="hello"), spec.action("wait", seconds=2))
+    loop = spec.while_do_else(FRIDGE_OPEN, spec.keep_running_until_failure(hello),
+                              spec.always_success())
+    assert load_templates().back_translate(loop) == (
+        'while the fridge is open, say "hello" and wait 2 seconds again and again')
+    tv_off = spec.inverter(spec.condition("is_on", target="tv"))
+    waiting = spec.while_do_else(tv_off, spec.keep_running_until_failure(
+        spec.action("wait", seconds=2)), spec.always_success())
+    assert load_templates().back_translate(waiting) == "wait while the tv is off"
