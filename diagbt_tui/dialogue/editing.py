@@ -18,6 +18,7 @@ from diagbt_tui.bt.engine import Engine, RunningTree
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
 from diagbt_tui.bt.spec import ArgValue, Node, NodeType, id_order, iter_nodes, sequence
 from diagbt_tui.dialogue import resolve
+from diagbt_tui.dialogue.answered import ALL_ANSWERED
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.disambiguator import ConflictKind
 from diagbt_tui.dialogue.explain import Why
@@ -49,16 +50,6 @@ class Undo:
     habit_was_on: bool = False
     halted: RunningTree | None = None
     done: tuple[str, ...] = ()
-
-
-class _Everything(set):  # type: ignore[type-arg]
-    """An `answered` set that holds every question: checks only repair, never ask."""
-
-    def __contains__(self, item: object) -> bool:
-        return True
-
-
-ALL_ANSWERED = _Everything()
 
 
 class LiveEdits:
@@ -112,6 +103,9 @@ class LiveEdits:
         raise NotImplementedError
 
     def _guard_all(self, tree: Node, done: Sequence[str] = ()) -> Node:
+        raise NotImplementedError
+
+    def _is_guard(self, node: Node) -> bool:
         raise NotImplementedError
 
     def _name_of(self, entity_id: str) -> str:
@@ -514,7 +508,8 @@ class LiveEdits:
         if not self.busy or self.tree is None:
             return [Reply(ReplyKind.INFO, self.phrases.say("drop_idle"))]
         things = {e.id for _, _, e in mentions(rest, self.entities)}
-        ids = steps_about(self.tree, things, set(self._done_ids()), self.meanings.drives())
+        ids = steps_about(self.tree, things, set(self._done_ids()), self.meanings.drives(),
+                          self._is_guard)
         if not ids:
             return [Reply(ReplyKind.INFO, self.phrases.say("drop_none", thing=rest))]
         plan = self.speaker.plan(sequence(*[_get(self.tree, i) for i in ids]))
