@@ -407,7 +407,7 @@ def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Se
      "I'll open the bedroom door if the bedroom door is not open."),
     ("when the battery is low charge yourself", "I'll charge my battery if my battery is low."),
     ("while the battery is not low, look for the keys",
-     "I'll look for the keys while my battery is not low."),
+     "I'll look for the keys and wait 2 seconds, again and again while my battery is not low."),
     ("check whether the wardrobe is shut", "I'll check the wardrobe is not open."),
     ("keep saying hello until the battery is low",
      "I'll say 'hello' until my battery is low (up to 10 tries)."),
