@@ -136,7 +136,8 @@ def ellipsis_at(strip: Strip, cell: int) -> Strip:
 
 
 def node_title(node: Node) -> str:
-    """`go_to(kitchen)`: a leaf's name and argument values; a composite's kind."""
+    """`go_to(kitchen)`: a leaf's name and argument values; a conditional or a while loop
+    in words ("wait while the tv is off"); any other composite's kind."""
     if node.is_leaf:
         return f"{node.name}({', '.join(str(v) for _, v in node.args)})"
     if node.type is NodeType.FOR_EACH:
@@ -144,6 +145,8 @@ def node_title(node: Node) -> str:
         return f"for each {node.var} in {node.over}{until}"
     if node.type is NodeType.IF_THEN_ELSE:  # "if the fridge is open: ...; otherwise nothing"
         return load_templates().branch_label(node)
+    if node.type is NodeType.WHILE_DO_ELSE:  # "wait while the tv is off"
+        return load_templates().back_translate(node)
     return node.describe()
 
 

@@ -41,3 +41,4 @@ def test_a_while_loop_is_said_as_a_loop_and_a_wait_while_as_a_wait() -> None:
     waiting = spec.while_do_else(tv_off, spec.keep_running_until_failure(
         spec.action("wait", seconds=2)), spec.always_success())
     assert load_templates().back_translate(waiting) == "wait while the tv is off"
+    assert node_title(waiting) == "wait while the tv is off"  # the plan pane's row
