@@ -12,12 +12,26 @@ port is read: a literal as written, a `{key}` from the node's blackboard (so a L
 `{item}` and a SubTree's remapped ports are BT.CPP's own values, not ours). SubTree
 elements, their ports and the TreeNodesModel's SubTree entries stay as they are: BT.CPP
 remaps them itself.
+
+Time: BT.CPP's Delay and Sleep wait on a timer thread of their own, on the wall clock;
+our engine runs on a clock that moves 10 ms a tick. The harness's model is that every
+timer a tick starts (the corpus waits a few ms) has fired before the next tick, so a
+delay takes one RUNNING tick on both sides. It does not pause for a fixed time (a timer
+thread can be late by tens of ms on a loaded machine): every Delay and Sleep is watched
+by a `TimerProbe` (`<Parallel success_count="1" failure_count="1">` around the node
+and a probe that stays RUNNING, so the pair returns the node's status), which tells the
+harness which timers the tick started and did not halt; the harness then waits for
+BT.CPP's wake-up signal, which Delay and Sleep emit when their timer fires. What still
+depends on the wall clock: two timers started by one tick (a Parallel over two delays)
+are both waited for only by `SETTLE_MS` after the first wake-up (BT.CPP merges
+wake-ups); a Delay whose timer fires before its own first tick has looked (the ticking
+thread stalled for the whole delay) ticks its child at once; a Timeout fires if a run
+outlasts it (the corpus's shortest is 1 s, a run takes milliseconds).
 """
 
 from __future__ import annotations
 
 import re
-import time
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 
@@ -61,14 +75,28 @@ class Leaves:
         element.set("name", key)
 
 
+def _watch_timers(tree: ET.Element) -> None:
+    """Put every Delay and Sleep of `tree` in a Parallel with a TimerProbe."""
+    for parent in list(tree.iter()):
+        for index, child in enumerate(list(parent)):
+            if child.tag in TIMER_TAGS:
+                watch = ET.Element("Parallel", success_count="1", failure_count="1")
+                parent.remove(child)
+                parent.insert(index, watch)
+                watch.append(child)
+                ET.SubElement(watch, "TimerProbe")
+
+
 def port_free(xml: str) -> tuple[str, Leaves]:
-    """The document with every leaf as a port-free ScriptedLeaf, and the leaves taken."""
+    """The document with every leaf as a port-free ScriptedLeaf and every timer watched
+    by a TimerProbe, and the leaves taken."""
     root = ET.fromstring(xml)
     leaves = Leaves(conditions={e.get("ID", "") for e in root.iterfind("TreeNodesModel/Condition")})
     for tree in root.findall("BehaviorTree"):
         for element in tree.iter():
             if element.tag not in BUILTIN_TAGS and element is not tree:
                 leaves.take(element)
+        _watch_timers(tree)
     model = root.find("TreeNodesModel")
     if model is not None:
         for entry in list(model):
@@ -119,58 +147,106 @@ class ScriptedLeaves:
         self.script.log.append(("halt", call))
 
 
-#: Real time between two ticks of a tree with a Delay or Sleep: BT.CPP waits on the
-#: wall clock, our engine on a clock that moves 10 ms a tick; the corpus waits a few ms.
-TICK_SECONDS = 0.025
+#: BT.CPP's nodes that wait on a timer thread (and emit a wake-up when it fires).
+TIMER_TAGS = frozenset({"Delay", "Sleep"})
+#: How long a started timer may take to fire before the run is given up.
+TIMER_LIMIT_MS = 10_000
+#: How long the harness waits for each further timer started by the same tick.
+SETTLE_MS = 250
 
 
-def tick_pause(xml: str) -> float:
-    """Seconds to wait between two ticks: TICK_SECONDS for a tree that waits, else none."""
-    return TICK_SECONDS if ("<Delay" in xml or "<Sleep" in xml) else 0.0
+class TimerProbes:
+    """The TimerProbe beside every Delay and Sleep: it starts in the tick its node starts
+    its timer (and is halted with it), so `started()` after a tick counts the timers that
+    tick started and left running; e.g. 1 after the first tick of `<Delay>`."""
+
+    def __init__(self) -> None:
+        self._started: set[int] = set()
+
+    def on_start(self, node: bt.TreeNode) -> bt.NodeStatus:
+        self._started.add(node.uid())
+        return bt.NodeStatus.RUNNING
+
+    def on_running(self, node: bt.TreeNode) -> bt.NodeStatus:
+        return bt.NodeStatus.RUNNING
+
+    def on_halted(self, node: bt.TreeNode) -> None:
+        self._started.discard(node.uid())
+
+    def started(self) -> int:
+        """How many timers the tick since the last call started and did not halt."""
+        count = len(self._started)
+        self._started.clear()
+        return count
 
 
-def scripted_tree(xml: str, script: Script) -> tuple[bt.BehaviorTreeFactory, bt.Tree]:
-    """The document's main tree in BT.CPP with every leaf played by `script`; the factory
-    comes with it, as it holds the leaves' callbacks while the tree runs."""
+@dataclass
+class ScriptedTree:
+    """A BT.CPP tree whose leaves play a Script, ticked one tick at a time; the factory
+    is kept, as it holds the leaves' callbacks while the tree runs."""
+
+    factory: bt.BehaviorTreeFactory
+    tree: bt.Tree
+    probes: TimerProbes
+
+    def tick(self) -> bt.NodeStatus:
+        """One tick (`tick_exactly_once`); if the tree still runs, return only once every
+        timer the tick started has fired."""
+        self.tree.sleep(0)  # a wake-up left from an earlier tick is no news of this one
+        status = self.tree.tick_exactly_once()
+        timers = self.probes.started()
+        if status == bt.NodeStatus.RUNNING and timers:
+            if not self.tree.sleep(TIMER_LIMIT_MS):
+                raise RuntimeError(f"BT.CPP's timer did not fire in {TIMER_LIMIT_MS} ms")
+            for _ in range(timers - 1):
+                self.tree.sleep(SETTLE_MS)
+        return status
+
+    def halt(self) -> None:
+        self.tree.halt_tree()
+        self.probes.started()
+
+
+def scripted_tree(xml: str, script: Script) -> ScriptedTree:
+    """The document's main tree in BT.CPP with every leaf played by `script`."""
     text, leaves = port_free(xml)
     factory = bt.BehaviorTreeFactory()
     scripted = ScriptedLeaves(leaves, script)
+    probes = TimerProbes()
     factory.register_simple_stateful_action("ScriptedLeaf", scripted.on_start,
                                             scripted.on_running, scripted.on_halted)
     factory.register_simple_condition("ScriptedCondition", scripted.condition)
-    return factory, factory.create_tree_from_text(text, bt.Blackboard.create())
+    factory.register_simple_stateful_action("TimerProbe", probes.on_start,
+                                            probes.on_running, probes.on_halted)
+    tree = factory.create_tree_from_text(text, bt.Blackboard.create())
+    return ScriptedTree(factory, tree, probes)
 
 
-def run_in_btcpp(xml: str, script: Script, max_ticks: int = 2000,
-                 max_seconds: float = 10.0) -> str:
-    """Tick the document's main tree in BT.CPP (one tick each, `tick_exactly_once`) until
-    it finishes (or `max_ticks`); its final status."""
-    _factory, tree = scripted_tree(xml, script)  # the factory lives as long as the tree
-    deadline = time.monotonic() + max_seconds
+def run_in_btcpp(xml: str, script: Script, max_ticks: int = 2000) -> str:
+    """Tick the document's main tree in BT.CPP (one tick each) until it finishes (or
+    `max_ticks`); its final status."""
+    tree = scripted_tree(xml, script)
     status = bt.NodeStatus.RUNNING
-    pause = tick_pause(xml)
     for _ in range(max_ticks):
-        status = tree.tick_exactly_once()
-        if status != bt.NodeStatus.RUNNING or time.monotonic() > deadline:
+        status = tree.tick()
+        if status != bt.NodeStatus.RUNNING:
             break
-        time.sleep(pause)
     if status == bt.NodeStatus.RUNNING:
-        tree.halt_tree()
+        tree.halt()
     return _NAMES[status]
 
 
 def tick_statuses(xml: str, script: Script, ticks: int, again: int = 0) -> list[str]:
     """The root's status after each of up to `ticks` single ticks (stops when done);
     then, if `again`, the tree halted and ticked up to `again` more times."""
-    _factory, tree = scripted_tree(xml, script)  # the factory lives as long as the tree
-    pause, out = tick_pause(xml), []
+    tree = scripted_tree(xml, script)
+    out: list[str] = []
     for count in (ticks, again):
         if count and out:
-            tree.halt_tree()
+            tree.halt()
         for _ in range(count):
-            status = tree.tick_exactly_once()
+            status = tree.tick()
             out.append(_NAMES[status])
             if status != bt.NodeStatus.RUNNING:
                 break
-            time.sleep(pause)
     return out

@@ -33,8 +33,14 @@ def world() -> World:
     return World.load("apartment")
 
 
+#: Our engine's time per tick: longer than every Delay and Sleep of the corpus (a few
+#: ms), so each takes one RUNNING tick, as in BT.CPP, whose harness ticks again only once
+#: the timers have fired (tests/bt/btcpp_harness.py); far shorter than every Timeout.
+TICK_SECONDS = 0.01
+
+
 class Clock:
-    """Simulation time for our engine: 10 ms a tick (the corpus delays are a few ms)."""
+    """Simulation time for our engine, moved on by the caller after each tick."""
 
     def __init__(self) -> None:
         self.now = 0.0
@@ -52,6 +58,7 @@ class Case:
     skills: Mapping[str, Skill] = field(default_factory=dict)
     xml: str = ""
     seed: int = 0
+    tick_seconds: float = TICK_SECONDS
 
 
 @dataclass
@@ -94,7 +101,7 @@ def _document_case(case: Case) -> tuple[Node, dict[str, Skill]]:
 
 
 def run_ours(tree: Node, skills: Mapping[str, Skill], script: Script,
-             max_ticks: int = 2000) -> str:
+             max_ticks: int = 2000, tick_seconds: float = TICK_SECONDS) -> str:
     leaves = _all_leaves(tree, skills)
     names = sorted({leaf.name for leaf in leaves} | {"_"})
     conditions = frozenset(leaf.name for leaf in leaves if leaf.type is NodeType.CONDITION)
@@ -113,7 +120,7 @@ def run_ours(tree: Node, skills: Mapping[str, Skill], script: Script,
     run = engine.load(tree)
 
     def step(_: object) -> None:
-        clock.now += 0.01
+        clock.now += tick_seconds
 
     snap = tick_until(run, max_ticks=max_ticks, on_tick=step)
     return snap.status.value
@@ -130,7 +137,7 @@ def compare(case: Case) -> tuple[Outcome, Outcome, str]:
         xml = write_self_contained({"Main": tree}, "Main", skills.get, world())
     runs = scripts_for(_all_leaves(tree, skills), case.seed)
     ours, theirs = Script(runs=dict(runs)), Script(runs=dict(runs))
-    status_ours = run_ours(tree, skills, ours)
+    status_ours = run_ours(tree, skills, ours, tick_seconds=case.tick_seconds)
     status_theirs = run_in_btcpp(xml, theirs)
     return Outcome(status_ours, ours.log), Outcome(status_theirs, theirs.log), xml
 

@@ -129,6 +129,20 @@ def test_btcpp_calls_the_same_leaves_as_our_engine(case: Case) -> None:
     _check(case)
 
 
+def test_btcpp_waits_for_timers_that_fire_long_after_their_tick() -> None:
+    """A Delay or Sleep whose timer fires long after the tick that started it (100 ms
+    here, as a 1 ms timer can on a loaded machine) still takes one RUNNING tick in BT.CPP,
+    as in our engine, whose ticks are longer than the delay; two at once included."""
+    tree = s.sequence(
+        s.reactive_sequence(s.action("b", n=1), s.delay(s.action("a", n=1), 0.1)),
+        s.reactive_fallback(s.condition("is_on", target="x"),
+                            s.sequence(s.sleep(0.1), s.action("c", n=1))),
+        s.parallel(s.delay(s.action("a", n=2), 0.1), s.delay(s.action("b", n=2), 0.1),
+                   success_threshold=2),
+    )
+    _check(Case("slow timers", tree, tick_seconds=1.0))
+
+
 def test_the_corpus_covers_every_source_and_node_type() -> None:
     from tests.bt.differential import node_types
 
