@@ -21,17 +21,21 @@ thread can be late by tens of ms on a loaded machine): every Delay and Sleep is 
 by a `TimerProbe` (`<Parallel success_count="1" failure_count="1">` around the node
 and a probe that stays RUNNING, so the pair returns the node's status), which tells the
 harness which timers the tick started and did not halt; the harness then waits for
-BT.CPP's wake-up signal, which Delay and Sleep emit when their timer fires. What still
-depends on the wall clock: two timers started by one tick (a Parallel over two delays)
-are both waited for only by `SETTLE_MS` after the first wake-up (BT.CPP merges
-wake-ups); a Delay whose timer fires before its own first tick has looked (the ticking
-thread stalled for the whole delay) ticks its child at once; a Timeout fires if a run
-outlasts it (the corpus's shortest is 1 s, a run takes milliseconds).
+BT.CPP's wake-up signal, which Delay and Sleep emit when their timer fires. A Delay sets
+its flag before the wake-up, under the lock its tick takes, so one wake-up is the whole
+story. What still depends on the wall clock, each with a margin far above what a busy
+machine was seen to need (56 ms): two timers started by one tick (a Parallel over two
+delays) merge their wake-ups, and a Sleep emits its wake-up before it stops waiting, so
+after such a wake-up the harness waits `SETTLE_MS` more; a Delay whose timer fires
+before its own first tick has looked (the ticking thread stalled for the whole delay)
+ticks its child at once; a Timeout fires if a run outlasts it (the corpus's shortest is
+1 s, a run takes milliseconds).
 """
 
 from __future__ import annotations
 
 import re
+import time
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 
@@ -84,7 +88,7 @@ def _watch_timers(tree: ET.Element) -> None:
                 parent.remove(child)
                 parent.insert(index, watch)
                 watch.append(child)
-                ET.SubElement(watch, "TimerProbe")
+                ET.SubElement(watch, "TimerProbe", name=child.tag)
 
 
 def port_free(xml: str) -> tuple[str, Leaves]:
@@ -151,33 +155,34 @@ class ScriptedLeaves:
 TIMER_TAGS = frozenset({"Delay", "Sleep"})
 #: How long a started timer may take to fire before the run is given up.
 TIMER_LIMIT_MS = 10_000
-#: How long the harness waits for each further timer started by the same tick.
-SETTLE_MS = 250
+#: How long the harness waits after a wake-up that may not tell all (see above).
+SETTLE_MS = 100
 
 
 class TimerProbes:
-    """The TimerProbe beside every Delay and Sleep: it starts in the tick its node starts
-    its timer (and is halted with it), so `started()` after a tick counts the timers that
-    tick started and left running; e.g. 1 after the first tick of `<Delay>`."""
+    """The TimerProbe beside every Delay and Sleep (named for it): it starts in the tick
+    its node starts its timer (and is halted with it), so `started()` after a tick lists
+    the timers that tick started and left running; e.g. ["Delay"] after the first tick
+    of `<Delay>`."""
 
     def __init__(self) -> None:
-        self._started: set[int] = set()
+        self._started: dict[int, str] = {}
 
     def on_start(self, node: bt.TreeNode) -> bt.NodeStatus:
-        self._started.add(node.uid())
+        self._started[node.uid()] = node.name()
         return bt.NodeStatus.RUNNING
 
     def on_running(self, node: bt.TreeNode) -> bt.NodeStatus:
         return bt.NodeStatus.RUNNING
 
     def on_halted(self, node: bt.TreeNode) -> None:
-        self._started.discard(node.uid())
+        self._started.pop(node.uid(), None)
 
-    def started(self) -> int:
-        """How many timers the tick since the last call started and did not halt."""
-        count = len(self._started)
+    def started(self) -> list[str]:
+        """The tags of the timers the tick since the last call started and did not halt."""
+        tags = list(self._started.values())
         self._started.clear()
-        return count
+        return tags
 
 
 @dataclass
@@ -198,8 +203,8 @@ class ScriptedTree:
         if status == bt.NodeStatus.RUNNING and timers:
             if not self.tree.sleep(TIMER_LIMIT_MS):
                 raise RuntimeError(f"BT.CPP's timer did not fire in {TIMER_LIMIT_MS} ms")
-            for _ in range(timers - 1):
-                self.tree.sleep(SETTLE_MS)
+            if timers != ["Delay"]:
+                time.sleep(SETTLE_MS / 1000)
         return status
 
     def halt(self) -> None:
