@@ -21,12 +21,16 @@ import yaml
 from diagbt_tui import paths
 from diagbt_tui.bt import spec as s
 from diagbt_tui.memory.skill import Skill
-from tests.bt.differential import Case, compare
+from tests.bt.differential import TICK_SECONDS, Case, compare
 from tests.language.conftest import parse_tree
 
 SEEDS = (0, 1, 2)
 CORPUS_DIR = Path(__file__).with_name("btcpp_corpus")
 REGRESSION = Path(__file__).parents[1] / "language" / "regression.yaml"
+#: The generated trees' Delay and Sleep: just under one tick of ours, so one RUNNING tick
+#: on both sides; the longer it is, the longer BT.CPP's ticking thread would have to
+#: stall inside a Delay's first tick for the timer to fire before the Delay looks.
+WAIT_SECONDS = TICK_SECONDS * 0.9
 
 
 def regression_cases() -> list[Case]:
@@ -98,9 +102,9 @@ def generated(rng: random.Random, depth: int, var: str | None = None) -> s.Node:
     if kind == "retry":
         return s.retry(kid(), rng.randint(1, 3))
     if kind == "delay":
-        return s.delay(kid(), 0.001)
+        return s.delay(kid(), WAIT_SECONDS)
     if kind == "sleep":
-        return s.sequence(s.sleep(0.001), kid())
+        return s.sequence(s.sleep(WAIT_SECONDS), kid())
     if kind == "always":
         return s.sequence(rng.choice([s.always_success(), s.always_failure()]), kid())
     if kind == "parallel":
