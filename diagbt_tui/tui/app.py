@@ -25,7 +25,7 @@ from textual.worker import get_current_worker
 from diagbt_tui import paths
 from diagbt_tui.errors import DiagbtError
 from diagbt_tui.tui import session_port as port
-from diagbt_tui.tui.actions import ActionsMixin
+from diagbt_tui.tui.actions import Actions
 from diagbt_tui.tui.chat import NOT_STARTED, WELCOME, ChatPane
 from diagbt_tui.tui.clock import MAP_FPS, SIM_HZ, TREE_HZ, SimClock
 from diagbt_tui.tui.input_history import InputHistory
@@ -34,9 +34,11 @@ from diagbt_tui.tui.messages import (
     ModelLoadCompleted,
     ModelLoadFailed,
     ModelLoadStarted,
+    NodeChosen,
     OptionChosen,
     SayCompleted,
     SayFailed,
+    SpeedChange,
     Submitted,
 )
 from diagbt_tui.tui.slash import parse_slash
@@ -56,7 +58,7 @@ LOAD_POLL_SECONDS = 0.1  # how often the load worker looks whether the app is qu
 log = logging.getLogger(__name__)
 
 
-class DiagbtApp(ActionsMixin, App[int]):
+class DiagbtApp(App[int]):
     """The product: a person talks, the tree shows the plan, the map shows it happen."""
 
     CSS_PATH = "app.tcss"
@@ -103,6 +105,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         self._asked: tuple[str, ...] = ()  # the options of the last question shown
         self._started = time.perf_counter()
         self.history = InputHistory.load(paths.input_history_file())
+        self.actions = Actions(self)
 
     # --- layout ------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -226,7 +229,7 @@ class DiagbtApp(ActionsMixin, App[int]):
         """What the user typed: a slash command, or words for the robot."""
         command = parse_slash(text)
         if command is not None:
-            self.run_slash(command.name, command.argument)
+            self.actions.run_slash(command.name, command.argument)
             return
         if self.session is not None and not self._busy:
             self.show_replies(port.pop_events(self.session))  # what it said came first
@@ -285,6 +288,43 @@ class DiagbtApp(ActionsMixin, App[int]):
     def busy(self) -> bool:
         """An instruction is being parsed or waits for the model."""
         return self._busy or bool(self._pending)
+
+    # --- keys and choices: Textual looks for these names here; `actions` acts -----
+    def on_node_chosen(self, message: NodeChosen) -> None:
+        self.actions.node_chosen(message.node_id)
+
+    def on_speed_change(self, message: SpeedChange) -> None:
+        self.actions.speed_change(message.direction)
+
+    def action_pause(self) -> None:
+        self.actions.pause()
+
+    def action_faster(self) -> None:
+        self.actions.faster()
+
+    def action_slower(self) -> None:
+        self.actions.slower()
+
+    def action_save(self, path: str = "") -> None:
+        self.actions.save(path)
+
+    def action_export(self, path: str = "") -> None:
+        self.actions.export(path)
+
+    def action_undo(self) -> None:
+        self.actions.undo()
+
+    def action_help(self) -> None:
+        self.actions.help()
+
+    def action_help_quit(self) -> None:
+        self.actions.help_quit()
+
+    def action_focus_prompt(self) -> None:
+        self.actions.focus_prompt()
+
+    def action_quit_app(self) -> None:
+        self.actions.quit_app()
 
     # --- the clock ---------------------------------------------------------------
     def _sim_frame(self) -> None:
