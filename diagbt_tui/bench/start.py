@@ -18,7 +18,6 @@ The app's "model ready" is `diagbt bench tui`.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import shutil
 import statistics
@@ -28,6 +27,8 @@ import tempfile
 import time
 from pathlib import Path
 from typing import Any
+
+from diagbt_tui.bench.printing import print_results
 
 HELP = "start-up: say needing the encoder, say --file per line, against older code"
 
@@ -106,11 +107,7 @@ def run(args: argparse.Namespace) -> int:
                     results[f"say_file_against_{unit}ms_per_line"]
                     / max(results[f"say_file_this_{unit}ms_per_line"], 1e-9), 2)
     results["load_after"] = os.getloadavg()[0]
-    if args.json:
-        print(json.dumps(results, indent=2))
-    else:
-        for key, value in results.items():
-            print(f"{key:36s} {value}")
+    print_results(results, args.json, width=36)
     return 0
 
 

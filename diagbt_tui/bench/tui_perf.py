@@ -19,11 +19,12 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import json
 import statistics
 import time
 from pathlib import Path
 from typing import Any
+
+from diagbt_tui.bench.printing import print_results
 
 HELP = "the app: first frame, model ready, CPU at 30 fps, map frame, tree relabel"
 
@@ -57,11 +58,7 @@ def run(args: argparse.Namespace) -> int:
     results.update(asyncio.run(_measure(args.seconds, args.instruction)))
     results.update(_map_frame())
     results.update(asyncio.run(_relabel()))
-    if args.json:
-        print(json.dumps(results, indent=2))
-    else:
-        for key, value in results.items():
-            print(f"{key:28s} {value}")
+    print_results(results, args.json, width=28)
     return 0
 
 
