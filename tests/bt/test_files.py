@@ -19,6 +19,7 @@ from diagbt_tui.bt.files import (
     write_text_atomic,
 )
 from diagbt_tui.errors import FileFormatError, TreeSpecError
+from tests.files import write_file
 
 #: The tree of issue 2, exactly as the issue writes it (one copy, shared by the tests).
 ISSUE_EXAMPLE = Path(__file__).with_name("issue_tree.yaml").read_text(encoding="utf-8")
@@ -33,15 +34,6 @@ EXAMPLE_TREE = s.sequence(
 )
 
 
-def _write(tmp_path: Path, name: str, text: str | bytes) -> Path:
-    path = tmp_path / name
-    if isinstance(text, bytes):
-        path.write_bytes(text)
-    else:
-        path.write_text(text, encoding="utf-8")
-    return path
-
-
 def _error(path: Path) -> FileFormatError:
     with pytest.raises(FileFormatError) as caught:
         load_tree(path)
@@ -50,16 +42,18 @@ def _error(path: Path) -> FileFormatError:
 
 
 def test_the_issue_example_loads_and_writes_back_exactly(tmp_path: Path) -> None:
-    tree = load_tree(_write(tmp_path, "tree.yaml", ISSUE_EXAMPLE))
+    tree = load_tree(write_file(tmp_path, "tree.yaml", ISSUE_EXAMPLE))
     assert tree == EXAMPLE_TREE
     assert dump_tree(tree, "yaml") == ISSUE_EXAMPLE
 
 
 def test_a_tree_wrapper_and_json_and_xml_load_by_suffix(tmp_path: Path) -> None:
     wrapped = "tree:\n" + "".join(f"  {line}\n" for line in ISSUE_EXAMPLE.splitlines())
-    assert load_tree(_write(tmp_path, "a.yml", wrapped)) == EXAMPLE_TREE
-    assert load_tree(_write(tmp_path, "a.json", dump_tree(EXAMPLE_TREE, "json"))) == EXAMPLE_TREE
-    assert load_tree(_write(tmp_path, "a.xml", dump_tree(EXAMPLE_TREE, "btcpp"))) == EXAMPLE_TREE
+    assert load_tree(write_file(tmp_path, "a.yml", wrapped)) == EXAMPLE_TREE
+    written = write_file(tmp_path, "a.json", dump_tree(EXAMPLE_TREE, "json"))
+    assert load_tree(written) == EXAMPLE_TREE
+    written = write_file(tmp_path, "a.xml", dump_tree(EXAMPLE_TREE, "btcpp"))
+    assert load_tree(written) == EXAMPLE_TREE
     assert json.loads(dump_tree(EXAMPLE_TREE, "json"))["children"][2]["success_threshold"] == 1
 
 
@@ -73,7 +67,7 @@ children:
     children:
       - {type: action, name: open}
 """
-    err = _error(_write(tmp_path, "tree.yaml", text))
+    err = _error(write_file(tmp_path, "tree.yaml", text))
     assert str(err) == (f"{tmp_path / 'tree.yaml'}:4: tree.children[1]: "
                         "a condition is a leaf and cannot have children")
     assert err.line == 4
@@ -89,14 +83,14 @@ tree:
     attempts: 0
     children: [{type: action, name: x}]
 """
-    err = _error(_write(tmp_path, "t.yaml", text))
+    err = _error(write_file(tmp_path, "t.yaml", text))
     assert err.line == 5 and "tree.child: a retry needs a count of at least 1" in str(err)
 
 
 def test_json_spec_errors_get_a_line_too(tmp_path: Path) -> None:
     text = '{"type": "sequence",\n "children": [\n  {"type": "action", "name": "a"},\n' \
            '  {"type": "blender"}\n ]}\n'
-    err = _error(_write(tmp_path, "t.json", text))
+    err = _error(write_file(tmp_path, "t.json", text))
     assert err.line == 4 and "unknown node type 'blender'" in str(err)
 
 
@@ -117,7 +111,7 @@ def test_json_spec_errors_get_a_line_too(tmp_path: Path) -> None:
 def test_malformed_files_give_one_line(
     tmp_path: Path, name: str, content: str | bytes, message: str, line: int | None
 ) -> None:
-    err = _error(_write(tmp_path, name, content))
+    err = _error(write_file(tmp_path, name, content))
     assert message in err.message and err.line == line
     assert str(err).startswith(f"{tmp_path / name}:{line}:" if line else f"{tmp_path / name}:")
 
@@ -128,7 +122,7 @@ def test_missing_files_and_folders_are_one_line(tmp_path: Path) -> None:
 
 
 def test_unknown_btcpp_nodes_name_the_file(tmp_path: Path) -> None:
-    path = _write(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
+    path = write_file(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
                   "<Sequence><wave/><jump/></Sequence></BehaviorTree></root>")
     with pytest.raises(FileFormatError,
                        match=r"t.xml:1: unknown node\(s\): jump \(line 1\), wave \(line 1\)"):
@@ -136,7 +130,7 @@ def test_unknown_btcpp_nodes_name_the_file(tmp_path: Path) -> None:
 
 
 def test_a_btcpp_file_may_use_the_known_primitives_undeclared(tmp_path: Path) -> None:
-    path = _write(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
+    path = write_file(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
                   '<Sequence><go_to target="kitchen"/><fly/></Sequence></BehaviorTree></root>')
     with pytest.raises(FileFormatError, match=r"unknown node\(s\): fly \(line 1\)$"):
         load_tree(path, known={"go_to": "action"})
@@ -150,7 +144,7 @@ def test_node_line_follows_document_paths() -> None:
 
 
 def test_utf8_with_a_byte_order_mark_reads(tmp_path: Path) -> None:
-    path = _write(tmp_path, "bom.yaml", "\ufefftype: action\nname: café\n".encode())
+    path = write_file(tmp_path, "bom.yaml", "\ufefftype: action\nname: café\n".encode())
     assert read_text(path).startswith("type") and load_tree(path) == s.action("café")
 
 
@@ -180,12 +174,12 @@ def test_atomic_writes_replace_whole_files_and_leave_no_temporaries(tmp_path: Pa
 def test_duplicate_keys_are_refused_not_silently_dropped(
     tmp_path: Path, name: str, content: str, line: int
 ) -> None:
-    err = _error(_write(tmp_path, name, content))
+    err = _error(write_file(tmp_path, name, content))
     assert err.line == line and err.message.endswith("is given twice")
 
 
 def test_a_btcpp_file_may_lean_on_known_leaves(tmp_path: Path) -> None:
-    path = _write(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
+    path = write_file(tmp_path, "t.xml", '<root BTCPP_format="4"><BehaviorTree ID="T">'
                   '<is_on device="tv"/></BehaviorTree></root>')
     assert load_tree(path, known={"is_on": "condition"}) == s.condition("is_on", device="tv")
 
@@ -199,11 +193,11 @@ def test_absurdly_deep_trees_are_one_line_not_a_crash(tmp_path: Path, name: str)
     else:
         text = '{"type": "inverter", "children": [' * depth + '{"type": "action", "name": "a"}' \
                + "]}" * depth
-    assert _error(_write(tmp_path, name, text)).message == \
+    assert _error(write_file(tmp_path, name, text)).message == \
         "nested too deeply (more than 100 levels)"
 
 
 def test_a_tree_that_holds_itself_through_an_anchor_is_one_line(tmp_path: Path) -> None:
     text = "type: sequence\nchildren: &c [{type: sequence, children: *c}]\n"  # it hung
-    assert _error(_write(tmp_path, "self.yaml", text)).message == \
+    assert _error(write_file(tmp_path, "self.yaml", text)).message == \
         "YAML aliases are not allowed (*c)"

@@ -14,6 +14,7 @@ import pytest
 from diagbt_tui.bt.files import load_tree
 from diagbt_tui.errors import FileFormatError
 from diagbt_tui.loading import Limits, load_yaml, parse_json, parse_xml, read_text
+from tests.files import write_file
 
 ALIAS_BOMB = "a: &a [x, x, x, x, x, x, x, x, x]\n" + "".join(
     f"{chr(98 + i)}: &{chr(98 + i)} [{', '.join([f'*{chr(97 + i)}'] * 9)}]\n" for i in range(9))
@@ -24,15 +25,6 @@ def _refused(path: Path) -> FileFormatError:
         load_yaml(path)
     assert str(caught.value).startswith(str(path)), str(caught.value)
     return caught.value
-
-
-def _write(tmp_path: Path, name: str, content: str | bytes) -> Path:
-    path = tmp_path / name
-    if isinstance(content, bytes):
-        path.write_bytes(content)
-    else:
-        path.write_text(content, encoding="utf-8")
-    return path
 
 
 def test_a_pipe_is_refused_before_a_byte_is_read(tmp_path: Path) -> None:
@@ -55,7 +47,7 @@ def test_a_file_over_the_size_cap_is_refused_unread_and_the_cap_can_be_raised(
     with big.open("wb") as fh:  # 50 MB, sparse: the size is all that is read
         fh.truncate(50 * 1024 * 1024)
     assert "is larger than 8 MB" in _refused(big).message
-    small = _write(tmp_path, "t.yaml", "type: action\nname: go_to\n" + "#" * 2_000_000)
+    small = write_file(tmp_path, "t.yaml", "type: action\nname: go_to\n" + "#" * 2_000_000)
     monkeypatch.setenv("DIAGBT_MAX_FILE_MB", "1")
     assert "is larger than 1 MB" in _refused(small).message
     monkeypatch.setenv("DIAGBT_MAX_FILE_MB", "3")
@@ -69,18 +61,18 @@ def test_a_file_over_the_size_cap_is_refused_unread_and_the_cap_can_be_raised(
 ])
 def test_text_that_is_not_utf8_is_named_with_its_line(tmp_path: Path, content: bytes,
                                                       message: str, line: int) -> None:
-    err = _refused(_write(tmp_path, "t.yaml", content))
+    err = _refused(write_file(tmp_path, "t.yaml", content))
     assert message in err.message and err.line == line
 
 
 def test_an_alias_bomb_is_refused_at_its_first_alias(tmp_path: Path) -> None:
     assert len(ALIAS_BOMB) < 1000
-    err = _refused(_write(tmp_path, "bomb.yaml", ALIAS_BOMB))
+    err = _refused(write_file(tmp_path, "bomb.yaml", ALIAS_BOMB))
     assert err.message == "YAML aliases are not allowed (*a)" and err.line == 2
 
 
 def test_an_alias_to_itself_is_refused(tmp_path: Path) -> None:
-    err = _refused(_write(tmp_path, "t.yaml", "type: sequence\nchildren: &c [*c]\n"))
+    err = _refused(write_file(tmp_path, "t.yaml", "type: sequence\nchildren: &c [*c]\n"))
     assert err.message == "YAML aliases are not allowed (*c)"
 
 
@@ -89,7 +81,7 @@ def test_an_alias_to_itself_is_refused(tmp_path: Path) -> None:
                                   "- " * 5000 + "x\n"], ids=["flow", "block", "dashes"])
 def test_nesting_deeper_than_the_limit_is_refused_without_recursing(tmp_path: Path,
                                                                     text: str) -> None:
-    err = _refused(_write(tmp_path, "deep.yaml", text))
+    err = _refused(write_file(tmp_path, "deep.yaml", text))
     assert "nest" in err.message and err.line is not None  # libyaml's or ours
 
 
@@ -103,7 +95,7 @@ def test_nesting_deeper_than_the_limit_is_refused_without_recursing(tmp_path: Pa
 ], ids=["duplicate", "nan", "inf", "overflow", "digits", "two-documents"])
 def test_duplicate_keys_non_finite_and_huge_numbers_are_refused_at_their_line(
         tmp_path: Path, text: str, message: str, line: int) -> None:
-    err = _refused(_write(tmp_path, "t.yaml", text))
+    err = _refused(write_file(tmp_path, "t.yaml", text))
     assert message in err.message and err.line == line, str(err)
 
 
@@ -132,7 +124,7 @@ def test_xml_entities_and_depth_are_refused() -> None:
 @pytest.mark.budget(90)
 def test_a_tree_of_100000_nodes_is_refused_at_once(tmp_path: Path) -> None:
     leaves = "".join("  - {type: action, name: say, args: {text: hi}}\n" for _ in range(100_000))
-    path = _write(tmp_path, "big.yaml", "type: sequence\nchildren:\n" + leaves)
+    path = write_file(tmp_path, "big.yaml", "type: sequence\nchildren:\n" + leaves)
     with pytest.raises(FileFormatError, match="holds more than 200,000 values"):
         load_tree(path)
 
