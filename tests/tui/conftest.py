@@ -28,6 +28,30 @@ def app(tmp_path: Path) -> DiagbtApp:
     return make_app(skills_dir=tmp_path / "skills", transcript_path=tmp_path / "t.yaml")
 
 
+def playing_app(tmp_path: Path, turns: str) -> DiagbtApp:
+    """An app on the real clock at 16x that plays, visibly, a transcript in the apartment
+    with the shipped skills; `turns` is its `turns:` list, e.g. "  - user: go home\n"."""
+    from diagbt_tui.dialogue.transcript import parse_transcript
+    from diagbt_tui.tui.replay import TranscriptPlayer
+
+    transcript = parse_transcript(
+        "diagbt_transcript: 1\nworld: apartment\nseed: 0\nskills: shipped\nturns:\n" + turns)
+    app = DiagbtApp(skills_dir=tmp_path / "skills")
+    app.clock.set_speed(16)
+    app.player = TranscriptPlayer(transcript)
+    return app
+
+
+async def play_out(pilot: Any, polls: int) -> None:
+    """Wait, polling every 0.05 s at most `polls` times, until the app's player has typed
+    every turn and the app has nothing left to do."""
+    app = pilot.app
+    for _ in range(polls):
+        if app.player.done and not app.busy:
+            break
+        await pilot.pause(0.05)
+
+
 async def settle(pilot: Any) -> None:
     """Wait until every worker (model load, parsing) is done and its messages shown."""
     await pilot.app.workers.wait_for_complete()

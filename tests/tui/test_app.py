@@ -13,7 +13,7 @@ from diagbt_tui.tui.app import DiagbtApp
 from diagbt_tui.tui.chat import ChatPane, OptionLine
 from diagbt_tui.tui.tree_pane import TreePane
 from diagbt_tui.tui.world_map import WorldMap
-from tests.tui.conftest import SIZE, run_until_idle, say, settle
+from tests.tui.conftest import SIZE, play_out, playing_app, run_until_idle, say, settle
 
 # each test drives the whole app through Pilot: run by `make test`, not `make check`
 pytestmark = pytest.mark.slow
@@ -282,21 +282,10 @@ async def test_text_typed_while_the_model_loads_is_answered_when_it_is_ready(
 
 
 async def test_a_transcript_plays_visibly_on_the_real_clock(tmp_path: Path) -> None:
-    from diagbt_tui.dialogue.transcript import parse_transcript
-    from diagbt_tui.tui.replay import TranscriptPlayer
-
-    transcript = parse_transcript(
-        "diagbt_transcript: 1\nworld: apartment\nseed: 0\nskills: shipped\nturns:\n"
-        "  - user: go to the kitchen\n  - wait: idle\n  - user: say done\n"
-    )
-    app = DiagbtApp(skills_dir=tmp_path / "skills")
-    app.clock.set_speed(16)
-    app.player = TranscriptPlayer(transcript)
+    app = playing_app(tmp_path, "  - user: go to the kitchen\n  - wait: idle\n"
+                                "  - user: say done\n")
     async with app.run_test(size=SIZE) as pilot:
-        for _ in range(400):
-            if app.player.done and not app.busy:
-                break
-            await pilot.pause(0.05)
+        await play_out(pilot, 400)
         await settle(pilot)
         assert app.player.done
         assert app.world.facts()["robot_room"] == "kitchen"

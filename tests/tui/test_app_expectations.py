@@ -10,7 +10,7 @@ import pytest
 from diagbt_tui.tui.app import DiagbtApp, make_app
 from diagbt_tui.tui.chat import WELCOME, ChatPane
 from diagbt_tui.tui.tree_pane import WHY_HINT, TreePane
-from tests.tui.conftest import SIZE, run_until_idle, say, settle
+from tests.tui.conftest import SIZE, play_out, playing_app, run_until_idle, say, settle
 
 # drives the whole app through Pilot: run by `make test`, not `make check`
 pytestmark = pytest.mark.slow
@@ -51,22 +51,10 @@ async def test_the_why_box_is_cleared_by_a_new_plan_and_by_reset(app: DiagbtApp)
 
 async def test_a_replayed_task_says_done_before_the_next_turn_not_after_it(
         tmp_path: Path) -> None:
-    from diagbt_tui.dialogue.transcript import parse_transcript
-    from diagbt_tui.tui.replay import TranscriptPlayer
-
-    transcript = parse_transcript(
-        "diagbt_transcript: 1\nworld: apartment\nseed: 0\nskills: shipped\nturns:\n"
-        "  - user: go to the kitchen\n  - wait: idle\n"
-        "  - user: go to the bedroom\n  - wait: idle\n"
-    )
-    app = DiagbtApp(skills_dir=tmp_path / "skills")
-    app.clock.set_speed(16)
-    app.player = TranscriptPlayer(transcript)
+    app = playing_app(tmp_path, "  - user: go to the kitchen\n  - wait: idle\n"
+                                "  - user: go to the bedroom\n  - wait: idle\n")
     async with app.run_test(size=SIZE) as pilot:
-        for _ in range(600):
-            if app.player.done and not app.busy:
-                break
-            await pilot.pause(0.05)
+        await play_out(pilot, 600)
         for _ in range(10):  # a few more tree ticks: a late "Done." would come now
             await pilot.pause(0.1)
         turns = [t for t in _turns(app) if "›" in t or "transcript is over" in t]
