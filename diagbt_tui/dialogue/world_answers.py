@@ -22,7 +22,7 @@ from diagbt_tui.bt.spec import Node, NodeType, inverter, negated
 from diagbt_tui.dialogue.gathering import PLACE_KINDS, things_at
 from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words, normalise
 from diagbt_tui.dialogue.speech import PlanSpeaker
-from diagbt_tui.dialogue.teacher import mentions
+from diagbt_tui.dialogue.wording import mentions
 from diagbt_tui.language.entities import Entity
 from diagbt_tui.language.references import plural_of
 from diagbt_tui.memory.semantics import OPEN, Check, Meanings
@@ -78,7 +78,7 @@ class Answers:
                 self.speaker.state(c) is None for c, _ in checks):
             return None
         by_id = snap.by_id()
-        held = [getattr(by_id.get(node_id), "status", None) is Status.SUCCESS
+        held = [node_id in by_id and by_id[node_id].status is Status.SUCCESS
                 for _, node_id in checks]
         found = [self.speaker.state(check if ok else negated(check)) or ""
                  for (check, _), ok in zip(checks, held, strict=True)]
