@@ -109,36 +109,25 @@ def test_a_missing_or_different_skill_is_named_not_replayed_around(tmp_path: Pat
         transcript, SkillStore(user_dir=other))
 
 
+#: Headless with --check, and in the app with --tui (refused before the app starts).
+MODES = ["--check", "--tui"]
+
+
 @pytest.mark.budget(180)
-def test_replay_check_in_an_empty_folder_fails_in_one_line(tmp_path: Path) -> None:
+@pytest.mark.parametrize("mode", MODES)
+def test_replay_refuses_a_skill_missing_from_the_folder_in_one_line(
+        tmp_path: Path, mode: str) -> None:
     path, _ = _transcript(tmp_path, "learned_at_start: [find]\n")
-    line = one_line(diagbt("replay", str(path), "--check", "--skills",
+    line = one_line(diagbt("replay", str(path), mode, "--skills",
                            str(tmp_path / "empty"), timeout=170))
     assert line == (f"diagbt: {path}: the transcript starts with skill 'find', which is not "
                     "in the memory")
 
 
 @pytest.mark.budget(180)
-def test_replay_refuses_a_world_that_changed(tmp_path: Path) -> None:
+@pytest.mark.parametrize("mode", MODES)
+def test_replay_refuses_a_world_that_changed(tmp_path: Path, mode: str) -> None:
     path, _ = _transcript(tmp_path, f"world_sha256: {'ab' * 32}\n")
-    line = one_line(diagbt("replay", str(path), "--check", timeout=170))
-    assert line.endswith("the world file of 'apartment' is not the one the transcript was "
-                         "recorded in (its content changed)")
-
-
-@pytest.mark.budget(180)
-def test_replay_in_the_app_refuses_a_missing_skill_before_the_app_starts(
-        tmp_path: Path) -> None:
-    path, _ = _transcript(tmp_path, "learned_at_start: [find]\n")
-    line = one_line(diagbt("replay", str(path), "--tui", "--skills",
-                           str(tmp_path / "empty"), timeout=170))
-    assert line == (f"diagbt: {path}: the transcript starts with skill 'find', which is not "
-                    "in the memory")
-
-
-@pytest.mark.budget(180)
-def test_replay_in_the_app_refuses_another_world(tmp_path: Path) -> None:
-    path, _ = _transcript(tmp_path, f"world_sha256: {'ab' * 32}\n")
-    line = one_line(diagbt("replay", str(path), "--tui", timeout=170))
+    line = one_line(diagbt("replay", str(path), mode, timeout=170))
     assert line.endswith("the world file of 'apartment' is not the one the transcript was "
                          "recorded in (its content changed)")
