@@ -30,6 +30,7 @@ from diagbt_tui.dialogue.questions import (
     Question,
 )
 from diagbt_tui.dialogue.session import Session
+from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.world_access import DialogueWorld, spoken_of
 from diagbt_tui.language.encoder import Encoder
 from diagbt_tui.language.merger import Merger
@@ -41,7 +42,7 @@ class OneTurn:
     def __init__(
         self,
         fresh_world: Callable[[], DialogueWorld],
-        store: Any,
+        store: SkillMemory,
         encoder: Encoder,
         seed: int = 0,
         world_name: str = "apartment",
@@ -63,15 +64,15 @@ class OneTurn:
         """A new session over a fresh copy of the starting world (about 1 ms when the
         world is the one lent to the instruction before, unchanged)."""
         world = self.fresh_world()
-        return Session(world, self._registry(world), self.store, self.encoder, self.seed,
-                       phrases=self.phrases, merger=self.merger, world_name=self.world_name)
+        return Session.create(world, self.store, self.encoder, self.seed,
+                              registry=self._registry(world), phrases=self.phrases,
+                              merger=self.merger, world_name=self.world_name)
 
     def _registry(self, world: DialogueWorld) -> Registry:
         """The world's primitives bound to `world`: made again only for another world
         object (a registry is never changed once made; its behaviours act on `world`)."""
         if self._bound is None or self._bound[0] is not world:
-            make = getattr(world, "registry")  # noqa: B009 - the core never imports the world
-            self._bound = (world, make())
+            self._bound = (world, world.registry())
         return self._bound[1]
 
     def answer(self, text: str, run: bool = False,
@@ -93,8 +94,8 @@ def one_turn(session: Session, text: str, run: bool = False,
     understood = session.last_understanding
     if isinstance(pending, (LessonUnderWay, OfferToTeach)):
         # One turn has no second: not the teaching prompt, just what the robot cannot do.
-        known = getattr(understood, "kind", "") == "unknown"
-        doc = {"kind": "unknown", "text": str(getattr(understood, "text", said)) if known else said,
+        known = understood is not None and understood.kind == "unknown"
+        doc = {"kind": "unknown", "text": understood.text if known and understood else said,
                "clause": pending.about or pending.request}
     elif pending is not None:
         last = replies[-1]
@@ -102,9 +103,9 @@ def one_turn(session: Session, text: str, run: bool = False,
                "about": pending.about or _subject(session, pending)}
     elif replies and replies[-1].kind == "tree" and session.tree is not None:
         doc = {"kind": "tree", "text": said, "tree": to_dict(session.tree),
-               "parse_ms": round(getattr(understood, "parse_ms", elapsed_ms), 2),
+               "parse_ms": round(elapsed_ms if understood is None else understood.parse_ms, 2),
                "explain": _explain(session.tree, session.explain),
-               "runner_up_margin": getattr(understood, "runner_up_margin", None)}
+               "runner_up_margin": None if understood is None else understood.runner_up_margin}
     else:
         kind = "error" if not replies or replies[-1].kind == "error" else replies[-1].kind
         doc = {"kind": kind, "text": said}

@@ -7,10 +7,10 @@ habit's guard is said as its call, so the line stays short.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 
 from diagbt_tui.bt.spec import HERE_ROOM, Node, NodeType, StopOn, negated, placeholder
-from diagbt_tui.dialogue.phrases import Phrases, join_words
+from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words
 from diagbt_tui.language.templates import duration, set_words
 from diagbt_tui.memory.semantics import OPEN, Meanings, Semantics
 
@@ -55,6 +55,21 @@ class PlanSpeaker:
             return text.replace("_", " ")
         return f"the {name}"
 
+    def notes(self, notes: Iterable[tuple[str, str, str]]) -> list[str]:
+        """Notes of (phrase key, thing, state) said one line per key and state, the things
+        joined: ("already_state", "tv", "off") and ("already_state", "lamp", "off") ->
+        ["The tv and the lamp are already off."] (`already_states` for more than one).
+        """
+        grouped: dict[tuple[str, str], dict[str, None]] = {}
+        for key, thing, state in notes:
+            grouped.setdefault((key, state), {})[self.the(thing)] = None
+        said = []
+        for (key, state), things in grouped.items():
+            key = "already_states" if key == "already_state" and len(things) > 1 else key
+            said.append(capitalised(self.phrases.say(key, thing=join_words(list(things)),
+                                                     state=state)))
+        return said
+
     def plan(self, node: Node, notes: Sequence[str] = ()) -> str:
         """The whole plan as one clause list. A step of the plan whose thing a check's
         `notes` say is in that state already ("already_state:bedroom_door:closed") is
@@ -74,6 +89,8 @@ class PlanSpeaker:
             return [self._conditional(node)]
         if node.type is NodeType.FOR_EACH:
             return [self._loop(node)]
+        if node.type is NodeType.WHILE_DO_ELSE:
+            return [self._while(node)]
         if self.is_guard(node):
             return self._parts(node.children[0])
         if node.type is NodeType.SEQUENCE:
@@ -135,6 +152,17 @@ class PlanSpeaker:
             said = self._fmt("_if_else", "{then} if {state}, otherwise {otherwise}",
                              then=join_words(body), state=state, otherwise=self.step(rest[0]))
         return said
+
+    def _while(self, node: Node) -> str:
+        """A while loop: "say 'hello' and wait 2 seconds, again and again while the fridge
+        is open", "wait while the tv is off" (a loop of a wait only)."""
+        cond, do = node.children[:2]
+        state = self.state(cond) or self._fmt("_check_step", "I {step}", step=self.step(cond))
+        body = do.child if do.type is NodeType.KEEP_RUNNING_UNTIL_FAILURE else do
+        if self.meanings.is_wait(body):
+            return self._fmt("_wait_while", "wait while {state}", state=state)
+        return self._fmt("_while_loop", "{step}, again and again while {state}",
+                         step=self.step(body), state=state)
 
     def _loop(self, node: Node) -> str:
         """A for_each: "look for the phone in every room", "go to each room and say all

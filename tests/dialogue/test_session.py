@@ -172,7 +172,7 @@ def test_an_old_each_room_skill_file_is_read_as_a_loop_over_the_rooms(
     assert [leaf.arg_map for leaf in old.tree.leaves()] == [
         {"target": "{room}"}, {"object": "{object}"}]
     session.store.save(old)
-    tree = session._resolve_subtree("search", {"object": "keys"})
+    tree = session.parts.guards.expand("search", {"object": "keys"})
     assert tree.type is NodeType.FOR_EACH  # the engine runs the loop, room by room
 
 
@@ -407,7 +407,7 @@ def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Se
      "I'll open the bedroom door if the bedroom door is not open."),
     ("when the battery is low charge yourself", "I'll charge my battery if my battery is low."),
     ("while the battery is not low, look for the keys",
-     "I'll look for the keys while my battery is not low."),
+     "I'll look for the keys and wait 2 seconds, again and again while my battery is not low."),
     ("check whether the wardrobe is shut", "I'll check the wardrobe is not open."),
     ("keep saying hello until the battery is low",
      "I'll say 'hello' until my battery is low (up to 10 tries)."),
