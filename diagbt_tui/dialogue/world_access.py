@@ -50,6 +50,11 @@ class DialogueWorld(Protocol):
         """Every door, open or closed, on the robot's way to `target`, in order."""
         ...
 
+    def doors_between(self, start: str | None, target: str) -> list[str]:
+        """Every door on the way from `start` (None: the robot) to `target` with every
+        door open, in order; an error for an unknown place."""
+        ...
+
     def path_length(self, target: str) -> float:
         """Metres of the way to `target`; an error when there is no way."""
         ...
@@ -112,12 +117,9 @@ def doors_on_way(world: DialogueWorld, target: str) -> list[str]:
 
 def doors_between(world: DialogueWorld, start: str | None, target: str) -> list[str]:
     """Every door, open or closed, on the way from `start` (None: where the robot is) to
-    `target` with every door open; none when the world cannot say or either is no place."""
-    query = getattr(world, "doors_between", None)
-    if query is None:
-        return []
+    `target` with every door open; none when either is no place."""
     try:
-        return list(query(start, target))
+        return list(world.doors_between(start, target))
     except Exception:  # noqa: BLE001 - "{room}", an unknown place: no doors
         return []
 
