@@ -666,7 +666,16 @@ def _obstacle_ahead(w: World, a: Mapping[str, str]) -> tuple[bool, str]:
     blocker = w.blocked_by
     if blocker is None:
         return False, "nothing is in my way"
-    return True, f"{_plain(w, blocker)} is in my way"
+    return True, f"{_one(w, blocker)} is in my way"
+
+
+def _one(world: World, eid: str | None) -> str:
+    """An obstacle as one of its kind, as in "a box is in my way" ("something" for what
+    is no obstacle)."""
+    name = _plain(world, eid)
+    if eid is None or eid not in world.bodies.obstacles:
+        return name
+    return f"{'an' if name[:1] in 'aeiou' else 'a'} {name}"
 
 
 def _plain(world: World, eid: str | None) -> str:

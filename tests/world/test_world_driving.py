@@ -100,6 +100,7 @@ def test_the_box_blocks_the_way_to_the_bedroom_until_avoid_obstacle(world: World
                if feedback.startswith("blocked by box,"))
     ahead = run_tree(world, condition("obstacle_ahead"), 1)
     assert ahead.status is Status.SUCCESS
+    assert ahead.snapshot.nodes[0].feedback == "a box is in my way"  # what it says it saw
     # the robot cannot simply bulldoze the heavy box
     assert math.dist(world.obstacle_position("box"), box_at) < 0.05
     again = run_tree(world, sequence(action("avoid_obstacle"),
