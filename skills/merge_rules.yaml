@@ -110,12 +110,18 @@ rules:
 # Habits: conditions said once that stay in force for the session until revoked. `guards`
 # names the action every one of whose calls still to run gets wrapped in `tree`, where
 # "{target}" stands for that call's argument. `within` finds the habit inside a longer
-# instruction ("go to the bedroom and avoid obstacles if you encounter them").
+# instruction ("go to the bedroom and avoid obstacles if you encounter them"). `offer` is
+# what the guard does for one call: when a call it would have guarded fails while the
+# habit is off and its check holds, the robot asks "Shall I go round it? (and from now
+# on?)"; `offer_words` are other ways to say yes to it.
 habits:
   avoid_obstacles:
     says: avoid obstacles
     says_ing: avoiding obstacles
     guards: go_to
+    offer: go round it
+    offer_words: [go around it, get round it, get around it, drive round it,
+                  drive around it, go round, go around, avoid it]
     within:
       - ",? ?(?:and |but |also )?(?:please )?avoid (?:the |any )?obstacles?(?: if you (?:encounter|meet|see|hit|find) (?:them|any|one))?"
     tree:

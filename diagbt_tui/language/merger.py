@@ -49,6 +49,11 @@ class Habit:
     guards: str
     tree: Node
     within: tuple[re.Pattern[str], ...] = ()
+    #: what the guard does for one call, offered when a call it would have guarded failed
+    #: ("go round it"); "" offers nothing
+    offer: str = ""
+    #: answers that take the offer for that call, the offer itself first
+    offer_words: tuple[str, ...] = ()
 
     def wrap(self, call: Node) -> Node:
         """The guard tree for one call, "{target}" filled with the call's argument."""
@@ -142,6 +147,9 @@ class Merger:
                 name=str(name), says=str(raw["says"]), says_ing=str(raw["says_ing"]),
                 guards=str(raw["guards"]), tree=from_dict(raw["tree"]),
                 within=tuple(re.compile(p) for p in raw.get("within") or ()),
+                offer=str(raw.get("offer") or ""),
+                offer_words=tuple(str(w) for w in [raw.get("offer"),
+                                                   *(raw.get("offer_words") or ())] if w),
             )
         return cls(rules, habits)
 
@@ -186,6 +194,11 @@ class Merger:
             ops.append(EditOp("replace", node_id, habit.wrap(node)))
             inverse.append(EditOp("replace", node_id, node))
         return _edit(tree, ops, inverse, "habit")
+
+    def guard_step(self, tree: Node, habit: Habit, node_id: str) -> Edit:
+        """Wrap the one `habit.guards` call at `node_id` in the habit's guard ("yes, go
+        round it" guards the drive the box stopped, not the later ones)."""
+        return self._replace(tree, node_id, habit.wrap(get_node(tree, node_id)), "habit")
 
     def unguard(self, tree: Node, habit: Habit, done: Iterable[str] = ()) -> Edit:
         """Undo `guard`: every guard of this habit not finished becomes its call again."""
