@@ -13,6 +13,12 @@ phrases:
   # a step with a time limit ("look for the keys for 10 seconds") still running at the end
   timed_out: "the time was up: I couldn't {step} within {duration}"
   habit_hint: "You can say '{habit}', then 'try again'."
+  # a step a habit that is off would have guarded failed, and the habit's check holds now
+  # ({seen}: what the check says, "a box is in my way"; {offer}: the habit's, "go round it")
+  habit_offer: "{seen}. Shall I {offer}? (and from now on?)"
+  habit_offer_again: "Please say yes, 'from now on' or no (or 'never mind')."
+  habit_once: "OK, I'll {offer}."
+  habit_offer_declined: "OK, I'll stop here."
   stopped: "Stopped."
   staying: "OK, I'll stay here."
   paused: "OK, I've stopped. Say 'continue' when I should go on."
@@ -195,6 +201,12 @@ words:
   no: [no, n, nope, "no thanks", "don't", wrong, "not that"]
   done: [done, "that's it", "thats it", "that is it", "that's all", "that is all", no, nothing, "no more", finished, "i'm done", end, "nothing else", "no, that's it"]
   skip: [skip, skip it, skip that, leave it out]
+  # in an answer to "Shall I go round it? (and from now on?)": the habit too, or this once
+  # ("yes, from now on", "always"; "just this once"), found anywhere in the answer
+  from_now_on: ["from now on", always, "every time", "each time", "all the time",
+                "in future", "in the future", "from now"]
+  just_once: [once, "this once", "just this once", "only this time", "just this time",
+              "this time", "not from now on", "not always", "only now", "just now"]
   # while teaching: no step, and no skill to learn either
   dont_know: ["i don't know", "i do not know", "don't know", "dont know", "i dont know", "no idea",
               "i have no idea", "not sure", "i'm not sure", "im not sure", "i am not sure", dunno,

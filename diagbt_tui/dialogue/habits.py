@@ -1,7 +1,8 @@
 """The habits in force (standing conditions such as "always avoid obstacles") over plans.
 
 `Guards` puts every habit in force on a plan, and on a learned skill as it is expanded
-at run time; `HabitTalk` switches a habit on or off, on the running plan too:
+at run time; `HabitTalk` switches a habit on or off, on the running plan too, and
+answers the robot's offer of a habit after a step it would have guarded failed:
 
     talk.switch_on("avoid_obstacles", say=True)   # every go_to now checks the way first
 """
@@ -79,14 +80,37 @@ class HabitTalk:
         if name not in habits:
             habits.append(name)
         if self.runner.busy and plan.tree is not None:
-            edit = self.merger.guard(plan.tree, habit, self.changes.done_ids())
-            text = self.phrases.say("habit_on_running", habit=habit.says)
-            replies = self.changes.apply(edit, text, record=False)
-            plan.undo.append(Undo(text, edit.inverse, habit=name, habit_was_on=False))
-            return replies
+            return self._guard_plan(name, self.changes.done_ids())
         text = self.phrases.say("habit_on", habit=habit.says)
         plan.undo.append(Undo(text, (), habit=name, habit_was_on=False))
         return [Reply(ReplyKind.CONFIRM, text)] if say else [Reply(ReplyKind.INFO, text)]
+
+    def take_up(self, name: str, step: str) -> list[Reply]:
+        """"yes, from now on" to the offer of habit `name`: the habit on, and the plan that
+        failed at `step` goes on from there with every call still to run guarded, that
+        one included ("OK, I'll avoid obstacles from now on, starting with this trip.")."""
+        if name not in self.conversation.habits:
+            self.conversation.habits.append(name)
+        return self._guard_plan(name, [i for i in self.changes.done_ids() if i != step])
+
+    def guard_once(self, name: str, step: str) -> list[Reply]:
+        """"yes" to the offer of habit `name`: the plan that failed at `step` goes on from
+        there with that one call guarded as the habit guards it, the habit left off ("OK,
+        I'll go round it."); "undo" takes the guard out again."""
+        habit, plan = self.merger.habits[name], self.conversation.plan
+        assert plan.tree is not None
+        edit = self.merger.guard_step(plan.tree, habit, step)
+        return self.changes.apply(edit, self.phrases.say("habit_once", offer=habit.offer))
+
+    def _guard_plan(self, name: str, done: Sequence[str]) -> list[Reply]:
+        """Habit `name`'s guard on every call of the plan not in `done`, the plan going on."""
+        habit, plan = self.merger.habits[name], self.conversation.plan
+        assert plan.tree is not None
+        edit = self.merger.guard(plan.tree, habit, done)
+        text = self.phrases.say("habit_on_running", habit=habit.says)
+        replies = self.changes.apply(edit, text, record=False)
+        plan.undo.append(Undo(text, edit.inverse, habit=name, habit_was_on=False))
+        return replies
 
     def switch_off(self, name: str) -> list[Reply]:
         habit = self.merger.habits[name]

@@ -81,6 +81,13 @@ class Phrases:
         return any(said == w or said.startswith(w + " ") for w in self.words.get(kind, ()))
 
 
+    def has_word(self, kind: str, text: str) -> bool:
+        """Whether an answer word of `kind` is in `text`, as whole words ("yes, from now
+        on" has "from now on")."""
+        said = f" {normalise(text)} "
+        return any(f" {w} " in said for w in self.words.get(kind, ()))
+
+
 class _Agreeing(string.Formatter):
     """`{held:it}` is the pronoun for the thing `held` names; other fields as `format`."""
 

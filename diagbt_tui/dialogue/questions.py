@@ -46,6 +46,7 @@ class QuestionKind(StrEnum):
     RELEARN = "relearn"  #: a taught skill failed: teach it anew?
     RESPELL = "respell"  #: did you mean the known verb spelled like that?
     FORGET = "forget"  #: shall I forget a taught skill?
+    HABIT_OFFER = "habit_offer"  #: shall I go round it (and from now on)?
 
 
 def yes_no(text: str) -> Reply:
@@ -53,10 +54,21 @@ def yes_no(text: str) -> Reply:
     return Reply(ReplyKind.QUESTION, text, ("yes", "no"), ("yes", "no"))
 
 
-def option_word(text: str) -> str:
-    """The answer to a `yes_no` question: "1" is yes and "2" is no, as the chat numbers
-    them; any other text as it is."""
-    return {"1": "yes", "2": "no"}.get(normalise(text), text)
+#: The answers "Shall I go round it? (and from now on?)" offers, as the chat numbers them.
+ONCE_OR_FROM_NOW_ON = ("yes", "yes, from now on", "no")
+
+
+def once_or_from_now_on(text: str) -> Reply:
+    """A habit offered for one step: yes, yes from now on, or no (the chat offers all
+    three; "1", "2" and "3" are read too)."""
+    return Reply(ReplyKind.QUESTION, text, ONCE_OR_FROM_NOW_ON, ONCE_OR_FROM_NOW_ON)
+
+
+def option_word(text: str, options: tuple[str, ...] = ("yes", "no")) -> str:
+    """The answer to a question of `options`, as the chat numbers them: for a `yes_no`
+    question "1" is yes and "2" is no; any other text as it is."""
+    numbered = {str(n): option for n, option in enumerate(options, 1)}
+    return numbered.get(normalise(text), text)
 
 
 @dataclass
@@ -332,3 +344,46 @@ class Forget(Question):
         if parts.answering.is_instruction(text):  # moved on, as from any yes-or-no question
             return parts.answering.take_as_new_task(text)
         return [yes_no(phrases.say("yes_no"))]
+
+
+@dataclass
+class HabitOffer(Question):
+    """"A box is in my way. Shall I go round it? (and from now on?)": the plan failed at
+    `step` (a node id of the plan), a call the habit `about` would have guarded. Yes (or
+    the habit's offer, "go round it") guards that call and the plan goes on from it, the
+    habit left off; "from now on" (or "always") switches the habit on and the plan goes
+    on guarded; no leaves the plan failed; a new instruction is done instead; anything
+    else asks again.
+
+        session.say("go to the bedroom"); session.run_until_idle()  # the box: asked
+        session.say("yes")   # "OK, I'll go round it.": the drive guarded, going on
+    """
+
+    kind = QuestionKind.HABIT_OFFER
+    step: str = ""
+
+    def answer(self, text: str, conversation: Conversation,
+               context: TurnContext) -> list[Reply]:
+        parts = context.parts
+        phrases = parts.phrases
+        said = option_word(text, ONCE_OR_FROM_NOW_ON)
+        if phrases.starts_with_word("no", said):
+            conversation.question = None
+            return [Reply(ReplyKind.INFO, phrases.say("habit_offer_declined"))]
+        once = phrases.has_word("just_once", said)
+        if phrases.has_word("from_now_on", said) and not once:
+            conversation.question = None
+            return parts.habit_talk.take_up(self.about, self.step)
+        if once or phrases.starts_with_word("yes", said) or self._takes_offer(said, parts):
+            conversation.question = None
+            return parts.habit_talk.guard_once(self.about, self.step)
+        if parts.answering.is_instruction(said) or parts.merger.classify(said) is not None:
+            return parts.answering.take_as_new_task(said)
+        return [once_or_from_now_on(phrases.say("habit_offer_again"))]
+
+    def _takes_offer(self, said: str, parts: Parts) -> bool:
+        """Whether `said` starts with the habit's offer or another way to say it ("go
+        round it", "go around it please")."""
+        words = normalise(said)
+        return any(words == w or words.startswith(w + " ")
+                   for w in map(normalise, parts.merger.habits[self.about].offer_words))

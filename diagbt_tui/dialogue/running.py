@@ -3,7 +3,9 @@
 The world steps at 60 Hz and the tree ticks at 10 Hz. When the tree is done, a plan that
 is done is said done; a check asked about is answered ("No, the tv is off"); a failed one
 says why (its failed step, a time limit, the check that held) and which habit would have
-guarded it; a failed skill the user taught is offered to be taught anew:
+guarded it, or asks whether to go on as that habit would ("A box is in my way. Shall I go
+round it? (and from now on?)"); a failed skill the user taught is offered to be taught
+anew:
 
     runner.start(plan)          # None, or the error reply when it cannot load
     runner.step(1.0)            # 60 world steps, 10 ticks; runner.events gets "Done."
@@ -16,19 +18,19 @@ from collections.abc import Sequence
 from diagbt_tui.bt.engine import Engine, RunningTree, SubtreeResolver
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.bt.snapshot import NodeState, Snapshot, Status
-from diagbt_tui.bt.spec import Node, NodeType, parent_id
+from diagbt_tui.bt.spec import Node, NodeType, get_node, parent_id
 from diagbt_tui.dialogue.conversation import Conversation
 from diagbt_tui.dialogue.habits import is_guard
-from diagbt_tui.dialogue.phrases import Phrases, join_words
+from diagbt_tui.dialogue.phrases import Phrases, capitalised, join_words
 from diagbt_tui.dialogue.plan_steps import finished_ids
-from diagbt_tui.dialogue.questions import Relearn, yes_no
+from diagbt_tui.dialogue.questions import HabitOffer, Relearn, once_or_from_now_on, yes_no
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.skill_memory import SkillMemory
 from diagbt_tui.dialogue.speech import PlanSpeaker
 from diagbt_tui.dialogue.world_access import DialogueWorld
 from diagbt_tui.dialogue.world_answers import Answers
-from diagbt_tui.errors import DiagbtError, UnknownNodeError
-from diagbt_tui.language.merger import Merger
+from diagbt_tui.errors import DiagbtError, TreeSpecError, UnknownNodeError
+from diagbt_tui.language.merger import Habit, Merger
 from diagbt_tui.language.templates import duration
 
 WORLD_HZ = 60
@@ -165,7 +167,9 @@ class PlanRunner:
         said = self.phrases.say("failed", reason=self.failure_reason(snap, failed))
         taught = self._taught_skill_around(snap, failed.id) if failed else None
         if taught is None:
-            self.events.append(Reply(ReplyKind.ERROR, " ".join([said, *self._habit_hints(failed)])))
+            asked = self._habit_offer(failed)  # "Shall I go round it?", else the hints
+            self.events.append(asked or Reply(ReplyKind.ERROR,
+                                              " ".join([said, *self._habit_hints(failed)])))
             return
         name, what = taught  # a skill the user taught failed: offer to learn it anew
         self.conversation.question = Relearn(what, about=name, tree=self.tree,
@@ -206,28 +210,57 @@ class PlanRunner:
             node_id = parent_id(node_id)
         return failed
 
+    def _habit_offer(self, failed: NodeState | None) -> Reply | None:
+        """"blocked by box": "A box is in my way. Shall I go round it? (and from now
+        on?)", the first habit of `_would_guard` with an offer asked about (`HabitOffer`)
+        when the failed step is a step of the plan; None when there is none to ask."""
+        tree = self.tree
+        if failed is None or tree is None or not _is_step_of(tree, failed):
+            return None
+        for name, habit, seen in self._would_guard(failed):
+            if habit.offer and seen:
+                self.conversation.question = HabitOffer(self.conversation.plan.request,
+                                                        about=name, step=failed.id)
+                return once_or_from_now_on(self.phrases.say(
+                    "habit_offer", seen=capitalised(seen), offer=habit.offer))
+        return None
+
     def _habit_hints(self, failed: NodeState | None) -> list[str]:
-        """"blocked by box": the habits not on that would guard the failed step ("avoid
-        obstacles" guards every go_to), as something the user can say."""
+        """"blocked by box": the habits of `_would_guard`, as something the user can say."""
+        return [self.phrases.say("habit_hint", habit=habit.says)
+                for _, habit, _ in self._would_guard(failed)]
+
+    def _would_guard(self, failed: NodeState | None) -> list[tuple[str, Habit, str]]:
+        """The habits not on that would have guarded the failed step ("avoid obstacles"
+        guards every go_to) and whose checks hold now, each with what its checks say
+        ("a box is in my way")."""
         if failed is None:
             return []
-        return [self.phrases.say("habit_hint", habit=habit.says)
-                for name, habit in self.merger.habits.items()
-                if name not in self.conversation.habits and habit.guards == failed.node.name
-                and self._holds_now(habit.tree)]
+        out = []
+        for name, habit in self.merger.habits.items():
+            seen = None
+            if name not in self.conversation.habits and habit.guards == failed.node.name:
+                seen = self._seen_now(habit.tree)
+            if seen is not None:
+                out.append((name, habit, seen))
+        return out
 
-    def _holds_now(self, guard: Node) -> bool:
-        """Whether every check of a habit's guard holds now ("obstacle_ahead" after the box
-        blocked a drive; not after a closed door did), each ticked once on its own."""
+    def _seen_now(self, guard: Node) -> str | None:
+        """What the checks of a habit's guard say when every one holds now ("a box is in
+        my way" after the box blocked a drive; None after a closed door did), each ticked
+        once on its own."""
+        seen = []
         for check in guard.leaves():
             if check.type is not NodeType.CONDITION:
                 continue
             try:
-                if self.engine.load(check).tick().status is not Status.SUCCESS:
-                    return False
+                state = self.engine.load(check).tick().nodes[0]
             except DiagbtError:
-                return False
-        return True
+                return None
+            if state.status is not Status.SUCCESS:
+                return None
+            seen.append(state.feedback)
+        return join_words([s for s in seen if s])
 
     def _taught_skill_around(self, snap: Snapshot, node_id: str) -> tuple[str, str] | None:
         """The innermost learned skill whose call holds `node_id`, and its call in words."""
@@ -240,6 +273,14 @@ class PlanRunner:
                 return skill.name, self.speaker.step(state.node)
             node_id = parent_id(node_id) or ""
         return None
+
+
+def _is_step_of(tree: Node, state: NodeState) -> bool:
+    """Whether `state` is of a step of `tree` itself (not of a skill expanded as it ran)."""
+    try:
+        return get_node(tree, state.id) == state.node
+    except TreeSpecError:
+        return False
 
 
 def _held_check(snap: Snapshot) -> str:

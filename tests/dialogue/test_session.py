@@ -205,7 +205,7 @@ def test_without_the_habit_the_box_stops_the_robot_on_the_way_to_the_bedroom(
     session.say("go to the bedroom")
     session.run_until_idle()
     assert session.status == "FAILURE"
-    assert any("blocked by box" in r.text for r in session.pop_events())
+    assert any("A box is in my way" in r.text for r in session.pop_events())
 
 
 def test_a_recording_that_taught_a_skill_replays_from_the_memory_it_started_with(
@@ -706,12 +706,12 @@ def test_tell_me_when_you_are_done_is_added_to_the_running_task(session: Session
     assert session.facts()["robot_near"] == "fridge"
 
 
-def test_a_blocked_drive_says_how_to_get_round_it(session: Session) -> None:
+def test_avoid_obstacles_then_try_again_still_gets_round_the_box_when_asked(
+        session: Session) -> None:
     session.say("go to the bedroom")  # the hallway box is in the way
     assert session.run_until_idle() and session.status == "FAILURE"
     (event,) = session.pop_events()
-    assert event.text == ("I couldn't finish: blocked by box. "
-                          "You can say 'avoid obstacles', then 'try again'.")
+    assert event.text == "A box is in my way. Shall I go round it? (and from now on?)"
     session.say("avoid obstacles")
     session.say("try again")
     assert session.run_until_idle() and session.status == "SUCCESS"

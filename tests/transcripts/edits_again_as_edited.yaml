@@ -34,7 +34,7 @@ turns:
   - wait: idle
   - expect:
       status: FAILURE
-      reply: {contains: "blocked by box"}
+      reply: {kind: question, contains: "A box is in my way"}
   - user: avoid obstacles
   - user: retry
   - expect:

@@ -29,7 +29,7 @@ turns:
   - wait: idle
   - expect:
       status: FAILURE
-      reply: {kind: error, contains: "You can say 'avoid obstacles'"}
+      reply: {kind: question, contains: "A box is in my way. Shall I go round it?"}
   - user: what happened?
   - expect:
       reply: {kind: info, contains: "I couldn't finish: blocked by box."}

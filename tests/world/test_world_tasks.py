@@ -119,11 +119,11 @@ def test_go_check_on_two_things_goes_to_each_and_answers_for_each(
 
 
 def test_go_check_answers_for_each_only_if_it_got_to_each(tmp_path: Path, encoder: Any) -> None:
-    """The box blocks the way to the bedroom door: the drive's failure is said, not what
-    the door would be found to be from the tv."""
+    """The box blocks the way to the bedroom door: the drive's failure is asked about
+    (shall I go round the box?), not what the door would be found to be from the tv."""
     out = run(tmp_path, encoder, "go check on the tv and the bedroom door")
     assert out["status"] == "FAILURE" and out["failed"]["feedback"] == "blocked by box"
-    assert out["said"].startswith("I couldn't finish: blocked by box.")
+    assert out["said"] == "A box is in my way. Shall I go round it? (and from now on?)"
 
 
 @pytest.mark.parametrize("text", [
