@@ -29,6 +29,7 @@ EXPECTED_HINTS = {
     Expected.INSTRUCTION: READY_HINT,
     Expected.LESSON_STEP: "the next step, or done",
     Expected.YES_NO: "yes or no",
+    Expected.ONCE_OR_ALWAYS: "yes, from now on, or no",
     Expected.CHOICE: "a number, or the name",
     Expected.ANSWER: "your answer",
 }

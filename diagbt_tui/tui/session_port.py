@@ -161,6 +161,7 @@ class Expected(enum.Enum):
     INSTRUCTION = "instruction"  # nothing asked: a new instruction
     LESSON_STEP = "lesson_step"  # teaching: the next step, or "done"
     YES_NO = "yes_no"  # an offer or a conflict: yes or no
+    ONCE_OR_ALWAYS = "once_or_always"  # a habit offered: yes, yes from now on, or no
     CHOICE = "choice"  # which one: a number of the options, or a name
     ANSWER = "answer"  # an unknown name, a spelling: words
 
@@ -168,15 +169,19 @@ class Expected(enum.Enum):
 #: Pending.kind -> what its answer is (dialogue/pending.py lists the kinds)
 _EXPECTED = {"teach": Expected.LESSON_STEP, "offer_teach": Expected.YES_NO,
              "conflict": Expected.YES_NO, "relearn": Expected.YES_NO,
-             "forget": Expected.YES_NO, "which": Expected.CHOICE}
+             "forget": Expected.YES_NO, "which": Expected.CHOICE,
+             "habit_offer": Expected.ONCE_OR_ALWAYS}
 
 
 def expected_input(session: Any, asked: tuple[str, ...] = ()) -> Expected:
-    """What the session waits for: nothing pending, an instruction; else the options
-    of the last question (`asked`: yes and no, or a choice), else its pending kind."""
+    """What the session waits for: nothing pending, an instruction; a habit offered,
+    its three answers; else the options of the last question (`asked`: yes and no, or a
+    choice), else its pending kind."""
     pending = getattr(session, "pending", None)
     if pending is None:
         return Expected.INSTRUCTION
+    if _EXPECTED.get(getattr(pending, "kind", "")) is Expected.ONCE_OR_ALWAYS:
+        return Expected.ONCE_OR_ALWAYS
     if asked:
         return Expected.YES_NO if tuple(asked) == ("yes", "no") else Expected.CHOICE
     return _EXPECTED.get(getattr(pending, "kind", ""), Expected.ANSWER)

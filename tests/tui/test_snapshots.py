@@ -55,7 +55,7 @@ def test_an_error_message(snap_compare: Any, tmp_path: Path) -> None:
     """A task that fails says why, in red, and the failed node is marked."""
 
     async def failing(pilot: Any) -> None:
-        await say(pilot, "go to the bedroom")  # the hallway box is in the way
+        await say(pilot, "look for the phone")  # not in sight from the dock: it fails
         await run_until_idle(pilot, limit=120.0)
         await settle(pilot)
 

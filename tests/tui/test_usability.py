@@ -103,7 +103,7 @@ async def test_errors_and_questions_are_marked_in_words_not_only_in_colour(
         await say(pilot, "/frobnicate")
         await say(pilot, "find my phone")
         await say(pilot, "stop")
-        await say(pilot, "go to the bedroom")  # the hallway box is in the way
+        await say(pilot, "look for the phone")  # not in sight from the dock: it fails
         await run_until_idle(pilot, limit=120.0)
         await settle(pilot)
         errors, questions = _robot_turns(app, "error"), _robot_turns(app, "question")
@@ -130,7 +130,7 @@ async def test_only_failures_are_marked_failed_not_a_no_or_nothing_to_do(
         await pilot.pause()
         news = _robot_turns(app, "info") + _turns(app, "note")
         before = _robot_turns(app, "error") + [t for t in _turns(app, "note") if "✘" in t]
-        await say(pilot, "go to the bedroom")  # the hallway box is in the way
+        await say(pilot, "look for the phone")  # not in sight from the dock: it fails
         await run_until_idle(pilot, limit=120.0)
         await settle(pilot)
         failed = _robot_turns(app, "error")
