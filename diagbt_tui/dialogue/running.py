@@ -213,9 +213,11 @@ class PlanRunner:
     def _habit_offer(self, failed: NodeState | None) -> Reply | None:
         """"blocked by box": "A box is in my way. Shall I go round it? (and from now
         on?)", the first habit of `_would_guard` with an offer asked about (`HabitOffer`)
-        when the failed step is a step of the plan; None when there is none to ask."""
+        when the failed step is a step of the plan; None when there is none to ask, or
+        another question already waits ("which mug?" asked while it drove)."""
         tree = self.tree
-        if failed is None or tree is None or not _is_step_of(tree, failed):
+        if (failed is None or tree is None or self.conversation.question is not None
+                or not _is_step_of(tree, failed)):
             return None
         for name, habit, seen in self._would_guard(failed):
             if habit.offer and seen:

@@ -121,3 +121,18 @@ def test_the_plan_as_answered_is_what_the_tree_pane_reads(session: Session) -> N
     snapshot = session.snapshot()
     assert snapshot is not None and session.tree is not None
     assert to_dict(snapshot.nodes[0].node) == to_dict(session.tree)
+
+
+def test_a_question_already_waiting_is_kept_and_the_failure_said(session: Session) -> None:
+    """"Which mug?" asked while the robot drives into the box: that question stays, the
+    failure is said with the hint."""
+    session.say("go to the bedroom")
+    session.step(1.0)
+    (which,) = session.say("pick up the mug")
+    assert which.kind == "question"
+    waiting = session.pending
+    session.step(30.0)  # the app's clock runs on while the user reads the question
+    assert session.status == "FAILURE"
+    (event,) = session.pop_events()
+    assert event.kind == "error" and "You can say 'avoid obstacles'" in event.text
+    assert session.pending is waiting
