@@ -106,7 +106,7 @@ def _play(session: Any, transcript: Any, args: argparse.Namespace) -> int:
 
 
 def _print(result: Any, out: Any) -> None:
-    from diagbt_tui.dialogue.transcript import ExpectTurn, UserTurn
+    from diagbt_tui.dialogue.transcript import ExpectTurn, MoveTurn, UserTurn
 
     turn = result.turn
     if isinstance(turn, UserTurn):
@@ -118,6 +118,8 @@ def _print(result: Any, out: Any) -> None:
         print(f"{'':11}expect {mark}", file=out)
         for failure in result.failures:
             print(f"{'':13}- {failure}", file=out)
+    elif isinstance(turn, MoveTurn):
+        print(f"[{result.sim_time:7.1f}s] (moved {turn.thing} to {turn.to})", file=out)
     else:
         what = "until idle" if turn.idle else f"{turn.seconds:g} s"
         print(f"[{result.sim_time:7.1f}s] (waited {what}; status {result.status})", file=out)

@@ -22,7 +22,7 @@ from diagbt_tui.memory.semantics import OPEN, Meanings, Semantics
 from diagbt_tui.memory.skill import Skill
 
 #: The world's facts that are no thing's state (the rest map ids to states).
-_NOT_STATES = frozenset({"objects", "known"})
+_NOT_STATES = frozenset({"objects", "known", "last_seen"})
 
 
 @dataclass(frozen=True)

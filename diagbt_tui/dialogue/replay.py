@@ -20,6 +20,7 @@ from diagbt_tui.dialogue.transcript import (
     MAX_IDLE_SECONDS,
     SKILLS_FOLDER_RE,
     ExpectTurn,
+    MoveTurn,
     Transcript,
     Turn,
     UserTurn,
@@ -27,7 +28,8 @@ from diagbt_tui.dialogue.transcript import (
     skill_digest,
     world_digest,
 )
-from diagbt_tui.errors import FileFormatError
+from diagbt_tui.dialogue.world_access import DialogueWorld
+from diagbt_tui.errors import DiagbtError, FileFormatError
 
 
 @dataclass
@@ -53,6 +55,8 @@ class TurnResult:
             out["user"] = turn.text
         elif isinstance(turn, WaitTurn):
             out["wait"] = "idle" if turn.idle else turn.seconds
+        elif isinstance(turn, MoveTurn):
+            out["move"] = {"thing": turn.thing, "to": turn.to}
         else:
             out["expect"] = dict(turn.checks)
             out["ok"] = self.ok
@@ -86,11 +90,22 @@ def play(session: Session, transcript: Transcript, strict: bool = False) -> Iter
                 session.step(turn.seconds or 0.0)
             result.replies = session.pop_events()
             heard += result.replies
+        elif isinstance(turn, MoveTurn):
+            result.failures = move_thing(session.world, turn)
         else:
             result.failures = check_expect(session, turn, heard)
         result.sim_time = session.sim_time
         result.status = session.status
         yield result
+
+
+def move_thing(world: DialogueWorld, turn: MoveTurn) -> list[str]:
+    """Move the thing as the turn says; the reason as a failure when the world refuses."""
+    try:
+        world.move_thing(turn.thing, turn.to)
+    except DiagbtError as err:
+        return [f"move: {err}"]
+    return []
 
 
 def check_expect(session: Session, turn: ExpectTurn, heard: Sequence[Reply]) -> list[str]:

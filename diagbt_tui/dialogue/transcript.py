@@ -10,6 +10,7 @@
         robot: I'll open the bedroom door and go to the bedroom.
       - wait: idle            # until the tree ends or the robot asks (<= 300 sim s)
       - wait: 5               # or this many sim seconds (at most 3600)
+      - move: {thing: remote, to: coffee_table}   # someone else moves a thing
       - expect:
           reply: {kind: question, contains: which}
           status: SUCCESS
@@ -73,7 +74,16 @@ class ExpectTurn:
     line: int | None = None
 
 
-Turn = Union[UserTurn, WaitTurn, ExpectTurn]
+@dataclass(frozen=True)
+class MoveTurn:
+    """Someone else moves object `thing` to place `to` (the robot does not see it done)."""
+
+    thing: str
+    to: str
+    line: int | None = None
+
+
+Turn = Union[UserTurn, WaitTurn, ExpectTurn, MoveTurn]
 
 
 @dataclass(frozen=True)
@@ -248,6 +258,8 @@ def _turn(raw: Any, path: str | Path, index: int) -> Turn:
                                   f"{MAX_WAIT_SECONDS:g} sim seconds, the most a turn may wait",
                                   line)
         return WaitTurn(float(wait), line)
+    if keys == {"move"}:
+        return _move_turn(raw["move"], path, where, line)
     if keys == {"expect"}:
         checks = raw["expect"]
         if not isinstance(checks, dict):
@@ -264,7 +276,17 @@ def _turn(raw: Any, path: str | Path, index: int) -> Turn:
         if problem:
             raise FileFormatError(path, f"{where}: expect: {problem}", line)
         return ExpectTurn(_strip_lines(checks), line)
-    raise FileFormatError(path, f"{where}: expected one of user, wait, expect", line)
+    raise FileFormatError(path, f"{where}: expected one of user, wait, move, expect", line)
+
+
+def _move_turn(move: Any, path: str | Path, where: str, line: int | None) -> MoveTurn:
+    """`move: {thing: ID, to: ID}`, both names of the world's ids."""
+    fields = _strip_lines(move) if isinstance(move, dict) else None
+    if not isinstance(fields, dict) or set(fields) != {"thing", "to"} or not all(
+            isinstance(v, str) for v in fields.values()):
+        raise FileFormatError(path, f"{where}: move is {{thing: ID, to: ID}}, got {move!r}",
+                              line)
+    return MoveTurn(fields["thing"], fields["to"], line)
 
 
 def _texts(value: Any) -> bool:
@@ -415,6 +437,8 @@ def transcript_to_dict(transcript: Transcript) -> dict[str, Any]:
             turns.append(entry)
         elif isinstance(turn, WaitTurn):
             turns.append({"wait": "idle" if turn.idle else turn.seconds})
+        elif isinstance(turn, MoveTurn):
+            turns.append({"move": {"thing": turn.thing, "to": turn.to}})
         else:
             turns.append({"expect": dict(turn.checks)})
     return {

@@ -27,7 +27,9 @@ class DialogueWorld(Protocol):
         ...
 
     def facts(self) -> Mapping[str, Any]:
-        """What holds now: objects, doors, devices, containers, robot_room, holding..."""
+        """What holds now: objects, doors, devices, containers, robot_room, holding,
+        known (whether the robot knows where a thing is), last_seen (object -> {place,
+        room} where the robot last saw it)..."""
         ...
 
     def entities(self) -> Sequence[Entity]:
@@ -75,6 +77,11 @@ class DialogueWorld(Protocol):
         """What the robot said aloud so far, in order."""
         ...
 
+    def move_thing(self, obj: str, to: str) -> None:
+        """Someone else moves `obj` to the place `to` (a transcript's `move:` turn); a
+        WorldError for what is no thing or no place."""
+        ...
+
     def reach_problem(self) -> str | None:
         """The first place the robot cannot reach, or None."""
         ...
@@ -83,7 +90,7 @@ class DialogueWorld(Protocol):
 def facts_of(world: DialogueWorld) -> dict[str, Any]:
     """The world facts as a plain dict (empty sections when the world lacks one)."""
     facts = dict(world.facts())
-    for key in ("objects", "doors", "devices", "containers", "known"):
+    for key in ("objects", "doors", "devices", "containers", "known", "last_seen"):
         facts.setdefault(key, {})
     return facts
 

@@ -13,9 +13,11 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from diagbt_tui.dialogue.replay import move_thing
 from diagbt_tui.dialogue.transcript import (
     MAX_IDLE_SECONDS,
     ExpectTurn,
+    MoveTurn,
     Transcript,
     UserTurn,
     WaitTurn,
@@ -58,6 +60,9 @@ class TranscriptPlayer:
                 if waited + 1e-9 < limit and not (turn.idle and port.is_idle(app.session)):
                     return True
                 self._wait_started = None
+            elif isinstance(turn, MoveTurn):
+                failed = move_thing(app.session.world, turn)
+                app.note("; ".join(failed) or f"move: {turn.thing} to {turn.to}")
             elif isinstance(turn, ExpectTurn):
                 app.note(f"expect: {describe_checks(turn.checks)}")
             self.index += 1

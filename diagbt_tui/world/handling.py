@@ -93,14 +93,16 @@ class Handling:
             inside = "container" in f.categories
             self.state.location[obj] = target
             self.state.inside[obj] = inside
-            self.state.positions[obj] = f.rect.centre if inside else _edge_point(
+            self.state.positions[obj] = f.rect.centre if inside else edge_point(
                 f.rect, self.places.robot_position)
+            self.state.last_seen[obj] = (target, f.room)  # it saw where it put it
             return
         room = target if kind == "room" else (
             self.places.robot_room or self.places.room_of(target) or "")
         self.state.location[obj] = room
         self.state.inside[obj] = False
         self.state.positions[obj] = self.places.robot_position
+        self.state.last_seen[obj] = (room, room)
 
     def can_give(self, obj: str) -> str | None:
         return self.can_place(obj, self.layout.user.id)
@@ -173,7 +175,7 @@ class Handling:
         self.state.said.append(text)
 
 
-def _edge_point(rect: Rect, near: Point) -> Point:
+def edge_point(rect: Rect, near: Point) -> Point:
     """A spot on `rect`, 0.15 m inside the edge nearest to `near`."""
     x = min(max(near[0], rect.x0 + 0.15), rect.x1 - 0.15)
     y = min(max(near[1], rect.y0 + 0.15), rect.y1 - 0.15)

@@ -1,12 +1,14 @@
 """What the robot sees: the objects in its room, in range and in a clear line of sight.
 
-`look` sets `State.visible` to what is in sight now and marks each of those things as
-known (the robot knows where it last saw a thing). A thing in a closed container, with
-the user, or behind a wall, a closed door or an obstacle is not in sight; what the robot
-holds always is.
+`look` sets `State.visible` to what is in sight now, marks each of those things as
+known (the robot knows where it is) and keeps where it lay, and in which room
+(`State.last_seen`): a thing moved out of sight since is looked for there first. A
+thing in a closed container, with the user, or behind a wall, a closed door or an
+obstacle is not in sight; what the robot holds always is.
 
     look(places, state, bodies)
-    state.visible                       # frozenset({"keys"}) at the apartment's start
+    state.visible                       # frozenset({"remote"}) at the coffee table
+    state.last_seen["remote"]           # ("coffee_table", "living_room")
 """
 
 from __future__ import annotations
@@ -44,3 +46,6 @@ def look(places: Places, state: State, bodies: Bodies) -> None:
     state.visible = frozenset(seen)
     for oid in seen:
         state.known[oid] = True
+        where = state.location[oid]
+        if where not in ("robot", "user"):
+            state.last_seen[oid] = (where, places.room_of(oid) or where)

@@ -54,6 +54,9 @@ class State:
     inside: dict[str, bool]  # object -> in (a container) rather than on
     positions: dict[str, Point]
     known: dict[str, bool]
+    #: object -> (the place it lay at or in, its room) when the robot last saw it there
+    #: (at time 0: where the world file says a known thing lies)
+    last_seen: dict[str, tuple[str, str]] = field(default_factory=dict)
     holding: str | None = None
     battery: float = 100.0
     visible: frozenset[str] = frozenset()
@@ -78,6 +81,8 @@ def initial_state(layout: Layout) -> State:
         inside={o.id: o.inside for o in layout.objects},
         positions={o.id: o.pos for o in layout.objects},
         known={o.id: o.known for o in layout.objects},
+        last_seen={o.id: (o.on if o.on is not None else o.room, o.room)
+                   for o in layout.objects if o.known},
         battery=layout.robot.battery,
         contents={o.id: o.holds for o in layout.objects if "vessel" in o.categories},
         hot={o.id: o.hot for o in layout.objects},

@@ -34,7 +34,7 @@ from diagbt_tui.language.entities import Entity
 from diagbt_tui.world import physics
 from diagbt_tui.world.chores import Chores
 from diagbt_tui.world.driving import DRAIN_PER_METRE, Driving
-from diagbt_tui.world.handling import Handling
+from diagbt_tui.world.handling import Handling, edge_point
 from diagbt_tui.world.layout import Layout, Point, load_layout, source_line
 from diagbt_tui.world.navigation import Navigator
 from diagbt_tui.world.physics import DT, SUBSTEPS, Bodies
@@ -170,6 +170,29 @@ class World:
         physics.set_door(self.bodies, door, is_open)
         self._look()
 
+    def move_thing(self, obj: str, to: str) -> None:
+        """Someone else moves object `obj` to `to` (a furniture id, in or on it as
+        `place` puts it, or a room id, on its floor): the robot no longer knows where it
+        is unless it sees it there (scenario set-up and tests only); where it last saw
+        it stays. `move_thing("keys", "bed")`."""
+        if self.places.kind(obj) != "object" or obj == self.state.holding:
+            raise WorldError(f"{self.places.name(obj)} is no thing lying about to move")
+        kind = self.places.kind(to)
+        if kind == "furniture":
+            f = self.places.furniture[to]
+            inside = "container" in f.categories
+            self.state.inside[obj] = inside
+            self.state.positions[obj] = f.rect.centre if inside else edge_point(
+                f.rect, f.approach)
+        elif kind == "room":
+            self.state.inside[obj] = False
+            self.state.positions[obj] = self.places.rooms[to].centre
+        else:
+            raise WorldError(f"{self.places.name(to)} is no place to put a thing")
+        self.state.location[obj] = to
+        self.state.known[obj] = False
+        self._look()
+
     # --- what callers ask -------------------------------------------------------
     def check(self, expression: str, args: dict[str, Any]) -> tuple[bool, str]:
         """Evaluate a precondition of skills/primitives.yaml: (holds, why not)."""
@@ -198,6 +221,7 @@ class World:
             "devices": {d: "on" if v else "off" for d, v in s.devices.items()},
             "containers": {c: "open" if v else "closed" for c, v in s.containers.items()},
             "known": dict(s.known),
+            "last_seen": {o: {"place": p, "room": r} for o, (p, r) in s.last_seen.items()},
             "contents": {v: liquid or "empty" for v, liquid in s.contents.items()},
             "temperature": {o: self.chores.temperature(o) for o in s.hot},
             "clean": {t: "dirty" if v else "clean" for t, v in s.dirty.items()},

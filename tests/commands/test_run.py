@@ -14,7 +14,8 @@ import pytest
 from diagbt_tui.cli import main
 
 WORLD_KEYS = {"robot_room", "robot_near", "holding", "battery", "objects", "doors",
-              "devices", "containers", "known", "contents", "temperature", "clean", "plants"}
+              "devices", "containers", "known", "last_seen", "contents", "temperature", "clean",
+              "plants"}
 OBJECTS = {"red_mug", "cup", "bowl", "blue_mug", "spoon", "plate", "pot", "apple", "book",
            "remote", "pillow", "keys", "towel", "phone"}
 

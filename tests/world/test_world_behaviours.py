@@ -245,8 +245,8 @@ def test_preconditions_are_checked_against_the_world(world: World) -> None:
 def test_facts_have_the_shape_of_diagbt_run_json(world: World) -> None:
     facts = world.facts()
     assert set(facts) == {"robot_room", "robot_near", "holding", "battery", "objects",
-                          "doors", "devices", "containers", "known", "contents",
-                          "temperature", "clean", "plants"}
+                          "doors", "devices", "containers", "known", "last_seen",
+                          "contents", "temperature", "clean", "plants"}
     assert facts["robot_room"] == "hallway" and facts["robot_near"] == "charging_dock"
     assert facts["holding"] is None and facts["battery"] == 100.0
     assert facts["objects"]["phone"] == "bed" and facts["objects"]["towel"] == "bathroom"
@@ -256,6 +256,8 @@ def test_facts_have_the_shape_of_diagbt_run_json(world: World) -> None:
     assert facts["temperature"]["pot"] == "cold" and facts["clean"]["plate"] == "dirty"
     assert facts["plants"] == {"plant": "dry"}
     assert facts["known"]["phone"] is False and facts["known"]["cup"] is True
+    assert "phone" not in facts["last_seen"]
+    assert facts["last_seen"]["keys"] == {"place": "shoe_rack", "room": "hallway"}
 
 
 def test_the_view_is_plain_data_for_drawing(world: World) -> None:
