@@ -412,6 +412,10 @@ steps:
   _while: "{first} while {rest}"
   _each_room: "go to each room"
   _search: "look for {object} in every room"
+  # a search that looks first where the robot last saw the thing ({where}: "on the
+  # coffee table"), {then}: the rest of the rooms (`_other_rooms`) or a learned search
+  _last_seen_first: "look first where I last saw {object}, {where}, then {then}"
+  _other_rooms: "in every other room"
   _for_each: "{step}, for each of {set}"   # a for_each over another set
   _item: "it"   # a loop's current item ({room}) in a step of its loop
   _when: "{then} if {state}"   # when(C, X): X if C holds, otherwise nothing to do

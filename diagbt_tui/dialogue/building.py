@@ -85,7 +85,7 @@ def build_parts(world: DialogueWorld, registry: Registry, store: SkillMemory,
     guards = Guards(merger, conversation, store, disambiguator)
     into = frozenset(e.id for e in entities if e.kind == "room" or "container" in e.categories)
     speaker = PlanSpeaker(phrases, names, guards.is_guard, lambda name: _example_of(store, name),
-                          into, meanings)
+                          into, meanings, lambda obj: _last_seen_at(facts(), obj))
     answers = Answers(phrases, speaker, load_grammar().word_set("not_plurals"),
                       links=lambda: room_links(world), meanings=meanings)
     runner = PlanRunner(world, registry, guards.expand, conversation, phrases, speaker,
@@ -128,6 +128,13 @@ def build_parts(world: DialogueWorld, registry: Registry, store: SkillMemory,
 def _example_of(store: SkillMemory, name: str) -> str | None:
     skill = store.get(name)
     return you_form(skill.examples[0]) if skill is not None and skill.examples else None
+
+
+def _last_seen_at(facts: dict[str, object], obj: str) -> str | None:
+    """The place the robot last saw `obj` at (the facts' `last_seen`), None if never."""
+    seen = facts.get("last_seen")
+    entry = seen.get(obj) if isinstance(seen, dict) else None
+    return str(entry["place"]) if isinstance(entry, dict) and "place" in entry else None
 
 
 def startup_report(world: DialogueWorld, store: SkillMemory, phrases: Phrases) -> list[Reply]:

@@ -127,13 +127,28 @@ class Disambiguator:
         return fill_step(self._skills(), vessel)
 
     def search_plan(self, obj: str, rooms: Sequence[str]) -> Node:
-        """How to find `obj`: the learned skill that finds things, or each room in turn."""
+        """How to find `obj`: first where the robot last saw it, when it did (`last_seen`
+        in the facts), then the learned skill that finds things, or each room in turn (the
+        room it was seen in left out: looking there was the first branch).
+
+            search_plan("remote", ["kitchen", "living_room"])
+            # fallback(sequence(go_to(coffee_table), look_for(remote)),
+            #          sequence(go_to(kitchen), look_for(remote)))
+        """
+        means = Meanings.of(self._skills())
+        seen = (self._facts().get("last_seen") or {}).get(obj)
+        place, room = (str(seen["place"]), str(seen["room"])) if seen else (None, None)
+        first = [] if place is None else [self._look_at(means, place, obj)]
         locator = self._locator()
         if locator is not None:
-            return subtree(locator.name, **{locator.params[0].name: obj})
-        means = Meanings.of(self._skills())
-        return fallback(*[sequence(means.drive_to(r), means.step(lambda s: bool(s.sees), obj))
-                          for r in rooms])
+            found = subtree(locator.name, **{locator.params[0].name: obj})
+            return fallback(*first, found) if first else found
+        return fallback(*first, *[self._look_at(means, r, obj) for r in rooms if r != room])
+
+    @staticmethod
+    def _look_at(means: Meanings, place: str, obj: str) -> Node:
+        """Drive to `place` and look for `obj` there."""
+        return sequence(means.drive_to(place), means.step(lambda s: bool(s.sees), obj))
 
     def _locator(self) -> Skill | None:
         """A learned skill that finds an object (its tree looks for "{param}")."""

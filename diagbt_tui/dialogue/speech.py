@@ -29,8 +29,10 @@ class PlanSpeaker:
         example_of: Callable[[str], str | None] = lambda name: None,
         into: frozenset[str] = frozenset(),
         meanings: Meanings | None = None,
+        last_seen: Callable[[str], str | None] = lambda obj: None,
     ) -> None:
         self.phrases = phrases
+        self.last_seen = last_seen  # object -> the place the robot last saw it at
         self.names = names
         self.meanings = meanings or Meanings({}, {})
         self.into = into  # what one puts things *in*: containers and rooms
@@ -96,6 +98,9 @@ class PlanSpeaker:
         if node.type is NodeType.SEQUENCE:
             return self._sequence(list(node.children))
         if node.type is NodeType.FALLBACK:
+            first_look = self._last_seen_first(node)
+            if first_look is not None:
+                return [first_look]
             searched = _room_search(node, self.meanings)
             if searched is not None:
                 return [self._fmt("_search", "look for {object} in every room",
@@ -140,6 +145,27 @@ class PlanSpeaker:
             state = self.state(node)
             return [f"check {state}" if state else f"unless I {self.step(node.child)}"]
         return self._parts(node.children[0])
+
+    def _last_seen_first(self, node: Node) -> str | None:
+        """A search that first drives to where the robot last saw the thing and looks:
+        "look first where I last saw the remote, on the coffee table, then in every other
+        room" (or "then find the remote", a learned search); None for any other fallback."""
+        first, *rest = node.children
+        kids = list(first.children) if first.type is NodeType.SEQUENCE else []
+        if not rest or len(kids) != 2 or not kids[0].is_leaf or not kids[1].is_leaf:
+            return None
+        drive, look = (self.meanings.of_step(k.name) for k in kids)
+        if drive.at is None or not drive.at.param or not look.sees:
+            return None
+        place, obj = str(kids[0].arg(drive.at.param)), str(kids[1].arg(look.sees))
+        if self.last_seen(obj) != place:
+            return None
+        rooms = all(_branch_search(b, self.meanings) == obj for b in rest)
+        then = (self.phrases.steps.get("_other_rooms", "in every other room") if rooms
+                else join_words([self.step(c) for c in rest], "or"))
+        return self._fmt("_last_seen_first", "look first where I last saw {object}, {where}, "
+                         "then {then}", object=self.the(obj), then=then,
+                         where=f"{self.preposition(place)} {self.the(place)}")
 
     def _conditional(self, node: Node) -> str:
         """"close the fridge if the fridge is open", "..., otherwise switch on the tv"."""
@@ -271,16 +297,22 @@ def _join(parts: list[str]) -> str:
 def _room_search(node: Node, meanings: Meanings) -> object | None:
     """The object a fallback of "go to a room, look for X" branches searches for (each
     branch drives, opens what is on the way and ends in a search)."""
-    found: set[object] = set()
-    for branch in node.children:
-        leaves = list(branch.leaves())
-        if not leaves or len(node.children) < 2:
-            return None
-        last = meanings.of_step(leaves[-1].name)
-        if not last.sees or any(not _searches(meanings.of_step(leaf.name)) for leaf in leaves):
-            return None
-        found.add(leaves[-1].arg(last.sees))
+    if len(node.children) < 2:
+        return None
+    found = {_branch_search(branch, meanings) for branch in node.children}
     return found.pop() if len(found) == 1 else None
+
+
+def _branch_search(branch: Node, meanings: Meanings) -> object | None:
+    """The object one branch of a room search looks for (it drives, opens what is on the
+    way and ends in a search), None for any other branch."""
+    leaves = list(branch.leaves())
+    if not leaves:
+        return None
+    last = meanings.of_step(leaves[-1].name)
+    if not last.sees or any(not _searches(meanings.of_step(leaf.name)) for leaf in leaves):
+        return None
+    return leaves[-1].arg(last.sees)
 
 
 def _searches(means: Semantics) -> bool:
