@@ -23,7 +23,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
-from diagbt_tui.bt.spec import Node, fallback, sequence, subtree
+from diagbt_tui.bt.spec import Node, NodeType, fallback, sequence, subtree
 from diagbt_tui.dialogue.check_world import CheckWorld
 from diagbt_tui.dialogue.closing import Link
 from diagbt_tui.dialogue.conflicts import (
@@ -79,6 +79,8 @@ class Disambiguator:
         that plan leaves, not the world as it is now). `guards`: the tree may run at any
         time (a skill): each door on a drive's way gets a guard, open or closed now.
         """
+        if guards is None:
+            tree = self.looks_first(tree)
         world = self._world()
         state = PlanState(world.facts.get("holding") or None)
         if after is not None:
@@ -144,6 +146,32 @@ class Disambiguator:
             found = subtree(locator.name, **{locator.params[0].name: obj})
             return fallback(*first, found) if first else found
         return fallback(*first, *[self._look_at(means, r, obj) for r in rooms if r != room])
+
+    def looks_first(self, tree: Node) -> Node:
+        """`tree` with each call of the learned locator for a thing whose place the robot
+        does not know but where it last saw it (`last_seen`) tried after a look there:
+        find(remote) -> fallback(sequence(go_to(couch), look_for(remote)), find(remote)).
+        A locator call that is already a search's last branch stays as it is."""
+        locator = self._locator()
+        if locator is None:
+            return tree
+        return self._look_before(tree, locator, Meanings.of(self._skills()), self._facts())
+
+    def _look_before(self, node: Node, locator: Skill, means: Meanings,
+                     facts: Mapping[str, Any]) -> Node:
+        def calls(child: Node) -> bool:
+            return child.type is NodeType.SUBTREE and child.name == locator.name
+
+        if calls(node):
+            obj = str(node.arg(locator.params[0].name))
+            seen = (facts.get("last_seen") or {}).get(obj)
+            if seen is None or (facts.get("known") or {}).get(obj, True):
+                return node
+            return fallback(self._look_at(means, str(seen["place"]), obj), node)
+        if not node.children or (node.type is NodeType.FALLBACK and calls(node.children[-1])):
+            return node
+        return node.with_children([self._look_before(c, locator, means, facts)
+                                   for c in node.children])
 
     @staticmethod
     def _look_at(means: Meanings, place: str, obj: str) -> Node:

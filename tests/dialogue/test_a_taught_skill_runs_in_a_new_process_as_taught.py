@@ -36,6 +36,7 @@ pytestmark = pytest.mark.slow
 CASES = [
     ("corrupt_memory", "dance"),
     ("fig6_part1", "find"),
+    ("find_taught_looks_where_last_seen", "find"),
     ("household_make_tea", "make_tea"),
     ("questions_holding_skill", "find"),
     ("questions_unsupported", "dance"),
