@@ -18,8 +18,8 @@ def leaves(session: Session) -> list[str]:
 @pytest.mark.parametrize("room", ["living room", "kitchen", "bedroom"])
 def test_closing_the_open_doors_from_a_room_never_needs_a_closed_one_again(
         session: Session, room: str) -> None:
-    """Each closing checked first ("only if it is open") was left in the order said: from
-    the living room it closed the kitchen door from the kitchen and was shut in."""
+    """Closings checked first ("only if it is open") are ordered so no closed door is
+    needed again: from the living room every door ends closed, the robot not shut in."""
     session.say("avoid obstacles")  # the hallway box is in the way of the bedroom
     session.say("open all the doors")
     assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
@@ -32,7 +32,7 @@ def test_closing_the_open_doors_from_a_room_never_needs_a_closed_one_again(
 
 def test_first_open_the_door_after_the_plan_means_the_door_of_its_way(
         session: Session) -> None:
-    """It asked which of the four doors, though the plan had just passed one."""
+    """After "go to the living room", "first close the door" is the living room door."""
     session.say("go to the living room")  # from the hallway, through the living room door
     assert session.run_until_idle() and session.status == "SUCCESS"
     replies = session.say("first close the door")
@@ -51,8 +51,8 @@ def test_first_open_the_door_after_a_plan_with_no_door_still_asks(session: Sessi
 
 def test_try_again_after_an_edit_plans_the_users_steps_not_the_old_repairs(
         session: Session) -> None:
-    """The retry replayed the first run's repairs: a drive to the bedroom door, opened
-    by then, and opening it again."""
+    """"try again" plans the steps the user asked for, not the repairs of the first run:
+    with the bedroom door opened by then, no "open(bedroom_door)" is planned."""
     session.say("avoid obstacles")
     session.say("go to the bedroom")
     assert "open(bedroom_door)" in leaves(session)
@@ -74,7 +74,7 @@ def test_try_again_after_an_edit_plans_the_users_steps_not_the_old_repairs(
 
 
 def test_a_search_cut_short_by_its_time_says_so(session: Session) -> None:
-    """It said "I couldn't finish: something went wrong"."""
+    """A search out of time says the time was up: "I couldn't finish: the time was up"."""
     (reply,) = session.say("look for the keys for 1 second")
     assert reply.text == "I'll look for the keys within 1 second."
     assert session.run_until_idle() and session.status == "FAILURE"
@@ -84,7 +84,7 @@ def test_a_search_cut_short_by_its_time_says_so(session: Session) -> None:
 
 
 def test_stay_there_stops_a_drive_and_is_a_plain_yes_when_idle(session: Session) -> None:
-    """"stay there" asked how long to wait, moving or not."""
+    """"stay there" stops a drive ("OK, I'll stay here.") and, idle, is only an answer."""
     session.say("go to the bedroom")
     session.step(2.0)
     (reply,) = session.say("stay there")
@@ -100,7 +100,7 @@ def test_stay_there_stops_a_drive_and_is_a_plain_yes_when_idle(session: Session)
 ])
 def test_the_door_of_a_request_is_the_one_on_the_way_to_the_place_it_names(
         session: Session, request_: str, door: str) -> None:
-    """It asked which of the four doors."""
+    """"open the door and go to the bathroom" opens the bathroom door, without asking."""
     replies = session.say(request_)
     assert [r.kind for r in replies] == ["tree"], replies
     assert f"close({door})" in leaves(session) or f"open({door})" in leaves(session)
@@ -119,14 +119,15 @@ def test_a_door_the_way_does_not_settle_is_still_asked_about(session: Session) -
     ("say hello if the moon is up", "the moon is up")])
 def test_a_condition_the_robot_cannot_check_is_named_with_what_it_can(
         session: Session, request_: str, check: str) -> None:
-    """It said "I can't you leave: that needs an object" (a check read as "leave" = put)."""
+    """"say hello if the moon is up" is refused with "I can't check 'the moon is up'. I
+    can ..." and the checks the robot has."""
     (reply,) = session.say(request_)
     assert reply.kind == "error" and reply.text.startswith(f"I can't check '{check}'. I can")
     assert session.pending is None and not session.teacher.active
 
 
 def test_putting_down_a_thing_not_held_says_so(session: Session) -> None:
-    """It said "I can't put down the cup: that needs a room or furniture or object"."""
+    """"put down the cup" with the cup not held is "I'm not holding the cup."."""
     (reply,) = session.say("put down the cup")
     assert (reply.kind, reply.text) == ("info", "I'm not holding the cup.")
     session.say("pick up the keys")
@@ -144,7 +145,7 @@ def test_sit_down_and_stay_are_staying(session: Session, text: str) -> None:
 
 
 def test_and_the_keys_too_is_the_last_request_for_the_keys(session: Session) -> None:
-    """It said "Sorry, I didn't understand 'the keys too'"."""
+    """"and the keys too" during "bring me the remote" adds giving the user the keys."""
     session.say("bring me the remote")
     session.step(2.0)
     (reply,) = session.say("and the keys too")
@@ -158,7 +159,7 @@ def test_and_the_keys_too_is_the_last_request_for_the_keys(session: Session) -> 
 
 @pytest.mark.parametrize("text", ["wait", "pause", "hold on"])
 def test_wait_while_it_drives_pauses_and_continue_goes_on(session: Session, text: str) -> None:
-    """It said "How long should I wait?" and drove on."""
+    """"wait" during a drive stops it until "continue": "OK, I've stopped. ..."."""
     session.say("go to the kitchen")
     session.step(1.0)
     (reply,) = session.say(text)
@@ -177,7 +178,7 @@ def test_wait_while_it_drives_pauses_and_continue_goes_on(session: Session, text
     ("check the battery", "My battery is at 100%.")])
 def test_a_question_put_as_a_request_is_answered(session: Session, text: str,
                                                   answer: str) -> None:
-    """It said "'where the keys are'" out loud, or "I can't is anything on the couch"."""
+    """"tell me where the keys are" is answered: "The keys are on the shoe rack."."""
     (reply,) = session.say(text)
     assert (reply.kind, reply.text) == ("info", answer)
 
@@ -190,7 +191,7 @@ def test_come_back_when_you_are_done_comes_back_after_the_plan(session: Session)
 
 
 def test_did_you_do_it_is_answered_from_how_the_task_ended(session: Session) -> None:
-    """It said "Sorry, I didn't understand 'did you do it?'"."""
+    """"did you do it?" says how the last task ended: "Yes, I finished what you asked"."""
     session.say("switch on the tv")
     assert session.run_until_idle() and session.status == "SUCCESS"
     (reply,) = session.say("did you do it?")
@@ -202,7 +203,7 @@ def test_did_you_do_it_is_answered_from_how_the_task_ended(session: Session) -> 
 
 
 def test_actually_and_a_place_corrects_the_running_plan(session: Session) -> None:
-    """It said "I can't the bathroom: that needs a door or container"."""
+    """"actually, the living room" during "go to the kitchen" drives to the living room."""
     session.say("go to the kitchen")
     session.step(1.0)
     (reply,) = session.say("actually, the living room")
@@ -211,20 +212,20 @@ def test_actually_and_a_place_corrects_the_running_plan(session: Session) -> Non
 
 
 def test_a_room_alone_means_going_there(session: Session) -> None:
-    """It said "I can't the bathroom: that needs a door or container", then asked what
-    to do with it; a room named alone is now the grammar's `bare_names` skill."""
+    """"the bathroom" alone is a drive there (the grammar's `bare_names` skill): "I'll
+    open the bathroom door and go to the bathroom."."""
     replies = session.say("the bathroom")
     assert replies[-1].text == "I'll open the bathroom door and go to the bathroom."
 
 
 def test_words_with_no_step_are_not_understood_not_asked_what(session: Session) -> None:
-    """It said "It's dark in here what? Say it again with the room you mean"."""
+    """"it's dark in here" names no step: "Sorry, I didn't understand ...", no question."""
     (reply,) = session.say("it's dark in here")
     assert reply.text == "Sorry, I didn't understand 'it's dark in here'."
 
 
 def test_again_after_handing_a_thing_over_does_not_take_it_back(session: Session) -> None:
-    """"again" after "bring me the cup" planned picking the cup up from the user."""
+    """"again" after "bring me the cup" says the user has the cup and plans nothing."""
     session.say("bring me the cup")
     assert session.run_until_idle() and session.status == "SUCCESS"
     assert session.facts()["objects"]["cup"] == "user"
@@ -234,7 +235,7 @@ def test_again_after_handing_a_thing_over_does_not_take_it_back(session: Session
 
 
 def test_a_plan_about_a_thing_the_user_has_and_another_does_the_other(session: Session) -> None:
-    """It refused the whole plan: "bring me the cup and the keys" with the cup given."""
+    """"bring me the cup and the keys" with the cup given says so and brings the keys."""
     session.say("bring me the cup")
     assert session.run_until_idle() and session.status == "SUCCESS"
     said, planned = session.say("bring me the cup and the keys")
@@ -246,8 +247,8 @@ def test_a_plan_about_a_thing_the_user_has_and_another_does_the_other(session: S
 
 def test_a_learned_skill_taking_a_thing_the_user_has_says_so_before_it_runs(
         session: Session) -> None:
-    """It ran "serve tea" (taught as "bring me the cup") with the cup handed over, failed
-    inside it with "I am not holding the cup" and offered to learn another way."""
+    """"serve tea" (taught as "bring me the cup") with the cup handed over says "You have
+    the cup: ..." and does not run, nor offer to learn another way."""
     for text in ("serve tea", "yes", "bring me the cup", "done", "yes"):
         session.say(text)
     assert session.run_until_idle() and session.status == "SUCCESS"
@@ -257,7 +258,8 @@ def test_a_learned_skill_taking_a_thing_the_user_has_says_so_before_it_runs(
 
 
 def test_no_the_other_one_corrects_to_the_thing_of_the_same_name(session: Session) -> None:
-    """It said "Sorry, I didn't understand 'no, the other one'" after the red mug."""
+    """"no, the other one" after the red mug is the blue mug: "OK, the blue mug instead of
+    the red mug."."""
     session.say("pick up the mug")
     session.say("the red one")
     assert session.run_until_idle() and session.facts()["holding"] == "red_mug"
@@ -274,8 +276,8 @@ def test_the_other_one_while_it_runs_edits_the_running_plan(session: Session) ->
 
 
 def test_the_door_behind_you_is_the_last_of_two_on_the_way(session: Session) -> None:
-    """From the bathroom the way to the bedroom passes two doors: it asked which of all
-    four; "behind you" is the last one passed."""
+    """From the bathroom the way to the bedroom passes two doors; "the door behind you"
+    is the last one passed, the bedroom door."""
     session.say("go to the bathroom")
     assert session.run_until_idle() and session.facts()["robot_room"] == "bathroom"
     (reply,) = session.say("go to the bedroom and close the door behind you")
@@ -292,8 +294,8 @@ def test_a_door_of_two_on_the_way_is_asked_among_those_two(session: Session) -> 
 
 def test_putting_down_a_thing_the_user_has_says_so_not_an_internal_error(
         session: Session) -> None:
-    """It said "Something went wrong inside me (_Stop)": the walk that finds where the
-    robot puts things down stopped at the cup the user holds."""
+    """"pick up the cup and put it down here" with the cup given says "You have the cup:
+    I can't take things from a person."."""
     session.say("bring me the cup")
     assert session.run_until_idle() and session.status == "SUCCESS"
     (reply,) = session.say("pick up the cup and put it down here")
@@ -301,7 +303,7 @@ def test_putting_down_a_thing_the_user_has_says_so_not_an_internal_error(
 
 
 def test_then_a_thing_the_user_has_is_said_and_not_added_to_fail(session: Session) -> None:
-    """It added the step and failed with "I am not holding the cup"."""
+    """"then bring me the cup" with the cup given says so and leaves the plan as it is."""
     session.say("bring me the cup")
     assert session.run_until_idle()
     session.say("bring me the keys")
@@ -313,7 +315,7 @@ def test_then_a_thing_the_user_has_is_said_and_not_added_to_fail(session: Sessio
 
 
 def test_leaving_a_room_whose_door_is_closed_opens_it(session: Session) -> None:
-    """It failed with "the bathroom door is closed", where a drive opens it."""
+    """"leave the bathroom" behind its closed door plans going to the door and opening it."""
     session.say("go to the bathroom")
     assert session.run_until_idle()
     session.say("close the bathroom door")
@@ -326,15 +328,15 @@ def test_leaving_a_room_whose_door_is_closed_opens_it(session: Session) -> None:
 
 
 def test_a_step_after_leaving_a_room_goes_back_to_its_thing(session: Session) -> None:
-    """After leave_room the plan still had the robot at the stove: it failed with "I am
-    not at the stove"."""
+    """After leave_room the plan drives back to the thing of the next step: "go to the
+    stove, leave the kitchen and switch on the stove" switches the stove on."""
     session.say("go to the stove, leave the kitchen and switch on the stove")
     assert session.run_until_idle() and session.status == "SUCCESS", session.pop_events()
     assert session.facts()["devices"]["stove"] == "on"
 
 
 def test_put_it_down_after_leaving_a_room_is_in_the_room_next_to_it(session: Session) -> None:
-    """It drove back and put the towel where it was before leaving."""
+    """"pick up the towel, leave the bathroom and put it down" leaves it in the hallway."""
     session.say("go to the bathroom")
     assert session.run_until_idle()
     session.say("pick up the towel, leave the bathroom and put it down")
@@ -349,7 +351,7 @@ def test_put_it_down_after_leaving_a_room_is_in_the_room_next_to_it(session: Ses
 ])
 def test_leave_the_room_is_the_room_the_robot_is_in_then(
         session: Session, said: str, room: str) -> None:
-    """It asked which of the rooms whose names end in 'room' (never the hallway it was in)."""
+    """"leave the room" is the room the robot is in then: from the hallway, the hallway."""
     (reply,) = session.say(said)
     assert reply.kind == "tree", reply.text
     assert leaves(session)[-1] == f"leave_room({room})"
@@ -361,7 +363,7 @@ def test_go_to_the_room_is_still_asked(session: Session) -> None:
 
 
 def test_look_in_the_fridge_opens_it_and_says_what_is_inside(session: Session) -> None:
-    """It went to the closed fridge and listed the kitchen, not the apple in the fridge."""
+    """"look in the fridge" opens it and says what is inside: the apple."""
     session.say("look in the fridge")
     assert leaves(session)[-2:] == ["open(fridge)", "report_seen()"]
     assert session.run_until_idle() and session.status == "SUCCESS"
