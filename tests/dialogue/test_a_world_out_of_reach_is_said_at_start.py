@@ -1,5 +1,5 @@
-"""A world whose furniture cuts a place off loads, but the robot says so as the
-session starts (it used to fail every trip there with "I can't find a way")."""
+"""A world whose furniture cuts a place off loads, and the robot says so as the session
+starts: "the laundry basket blocks the bathroom side of bathroom_door", with the file."""
 
 from __future__ import annotations
 

@@ -55,7 +55,8 @@ def test_every_door_is_reached_through_open_doors_from_every_room(
 
 
 def test_from_the_living_room_it_goes_out_to_the_hallway_before_the_first_door() -> None:
-    """It closed the kitchen door from the kitchen side, then had no way to the bedroom."""
+    """From the living room, with every door open, the first closing is done from the
+    hallway side, so the rest stay within reach."""
     plan = close_order(DOORS, LINKS, "living_room", {d: True for d in DOORS})
     assert plan is not None and plan[0] == Closing(plan[0].door, "hallway", True)
 

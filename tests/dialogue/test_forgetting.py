@@ -8,8 +8,9 @@ from tests.dialogue.test_replies_about_the_robot_skills_and_slips import teach_m
 
 def test_a_new_instruction_at_shall_i_forget_keeps_the_skill_and_is_done(
         session: Session) -> None:
-    """It said "Please say yes or no" to "go to the kitchen" again and again, where every
-    other yes-or-no question drops itself and does the instruction."""
+    """A new instruction answering "Shall I forget how to make coffee?" drops the
+    question, as any yes-or-no question does: "go to the bedroom" is planned, the skill
+    kept."""
     teach_make_coffee(session)
     (asked,) = session.say("forget make coffee")
     assert asked.kind == "question" and "forget how to make coffee" in asked.text

@@ -13,7 +13,8 @@ def _steps(session: Session, name: str) -> list[str]:
 
 
 def test_bring_me_everything_on_a_table_brings_each_thing_there(session: Session) -> None:
-    """It read "everything" as each thing in the home and asked where the phone was."""
+    """"everything on the kitchen table" is the things the robot knows to lie there now:
+    the blue mug, the spoon and the plate, each given."""
     (reply,) = session.say("bring me everything on the kitchen table")
     assert reply.kind == "tree", reply.text
     # worlds/apartment.yaml: the blue mug, the spoon and the plate are on the kitchen table

@@ -16,8 +16,8 @@ from diagbt_tui.dialogue.session import Session
 ])
 def test_a_task_that_starts_with_a_known_verb_is_offered_to_be_learned(
         session: Session, said: str, offer: str) -> None:
-    """"get ready for bed", "set the table" said "that needs an object"; "get some air"
-    "I don't know anything called 'air'": read by pick or place, the words were no step."""
+    """A task that starts with a known verb but is no step of it is offered to be learned:
+    "set the table" gets "I don't know how to set the table yet."."""
     replies = session.say(said)
     assert [r.kind for r in replies] == ["question"], replies
     assert replies[0].text.startswith(offer), replies
@@ -37,7 +37,7 @@ def test_a_step_read_as_a_whole_is_still_done_or_asked_about(session: Session, s
 
 
 def test_go_back_after_a_drive_is_to_the_room_the_robot_came_from(session: Session) -> None:
-    """"go back" was always "go to you"; after "go to the kitchen" it is where it came from."""
+    """"go back" after "go to the kitchen" drives to the room the robot came from."""
     start = session.facts()["robot_room"]
     session.say("go to the kitchen")
     assert session.run_until_idle() and session.facts()["robot_room"] == "kitchen"
@@ -61,7 +61,7 @@ def dropped_search(session: Session) -> None:
 
 
 def test_it_after_a_dropped_search_question_is_the_thing_asked_about(session: Session) -> None:
-    """"ok, look for it" after "no" said "look for it what?": "it" was lost."""
+    """"ok, look for it" after "no" to "Shall I look for it?" looks for the phone."""
     dropped_search(session)
     replies = session.say("ok, look for it")
     assert [r.kind for r in replies] == ["tree"], replies

@@ -7,8 +7,8 @@ from diagbt_tui.dialogue.session import Session
 
 
 def test_a_drive_instead_changes_the_room_not_the_fridge(session: Session) -> None:
-    """It said "OK, the bedroom instead of the fridge." and then failed: "the bedroom is
-    not something I can open" (the last go_to step was the fridge's)."""
+    """"actually go to the living room instead" changes the room of the drive, never the
+    fridge: "OK, the living room instead of the kitchen.", open(fridge) kept."""
     session.say("go to the kitchen, open the fridge, then close it")
     session.step(1.0)
     (reply,) = session.say("actually go to the living room instead")

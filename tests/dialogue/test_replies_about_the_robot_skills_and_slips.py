@@ -18,8 +18,8 @@ def leaves(session: Session) -> list[str]:
                                   "no, not the stove please"])
 def test_but_not_a_thing_while_running_leaves_its_steps_out(session: Session,
                                                             said: str) -> None:
-    """'but not the stove' was taken for a task to learn ("I don't know how to but not
-    the stove yet")."""
+    """"but not the stove" while "switch on the tv and the stove" runs leaves the stove's
+    step out: "OK, I won't switch on the stove."."""
     session.say("switch on the tv and the stove")
     session.step(1.0)
     replies = session.say(said)
@@ -34,8 +34,8 @@ def test_but_not_a_thing_while_running_leaves_its_steps_out(session: Session,
 @pytest.mark.parametrize("asked", ["are you holding anything?", "are you carrying anything?",
                                    "do you have anything?"])
 def test_are_you_holding_anything_is_about_the_gripper(session: Session, asked: str) -> None:
-    """"are you holding anything?" was answered as "what are you doing?" (an -ing word
-    after "are you"), "are you carrying anything?" was a task needing an object."""
+    """"are you holding anything?", "are you carrying anything?" and "do you have
+    anything?" say what the gripper holds: "I'm holding the cup."."""
     session.say("pick up the cup")
     assert session.run_until_idle() and session.status == "SUCCESS"
     replies = session.say(asked)
@@ -59,7 +59,8 @@ def test_are_you_holding_the_cup_while_busy_is_a_yes_or_no(session: Session) -> 
 ])
 def test_where_an_obstacle_a_door_or_a_room_is_is_answered(session: Session, text: str,
                                                            answer: str) -> None:
-    """They were all "I can tell you where a thing is: name one", though the robot knows."""
+    """"where is the bathroom?" is answered from the map: "The bathroom is next to the
+    hallway (through the bathroom door).", and so for an obstacle or a door."""
     replies = session.say(text)
     assert [(r.kind, r.text) for r in replies] == [("info", answer)]
     assert session.pending is None and not session.busy
@@ -73,7 +74,8 @@ def teach_make_coffee(session: Session) -> None:
 
 
 def test_what_have_you_learned_lists_the_skills_taught(session: Session) -> None:
-    """"what skills do you know?" was not understood, "list your skills" a task to learn."""
+    """"what have you learned?", "what skills do you know?" and "list your skills" list
+    the taught skills: "You taught me to make coffee."."""
     (reply,) = session.say("what have you learned?")
     assert reply.kind == "info" and "haven't taught me anything" in reply.text
     teach_make_coffee(session)
@@ -86,8 +88,8 @@ def test_what_have_you_learned_lists_the_skills_taught(session: Session) -> None
 @pytest.mark.parametrize("said", ["forget how to make coffee", "forget make coffee",
                                   "unlearn make coffee", "forget about make coffee"])
 def test_forget_how_to_a_taught_skill_asks_then_deletes_it(session: Session, said: str) -> None:
-    """"forget make coffee" said "I'm not doing anything, so there is nothing to leave out"
-    and the skill stayed."""
+    """"forget make coffee" asks "Shall I forget how to make coffee?" and "yes" deletes
+    the skill and its file."""
     teach_make_coffee(session)
     path = session.store.path_of("make_coffee")
     assert path is not None and path.is_file()
@@ -125,8 +127,8 @@ def test_a_taught_skill_is_listed_as_it_was_said(session: Session) -> None:
 
 def test_leave_the_room_in_a_lesson_is_the_room_the_robot_is_in_when_it_runs(
         session: Session) -> None:
-    """It asked "Which room do you mean: the living room, the bedroom or the bathroom?"
-    (and taking none, the lesson had no step)."""
+    """"leave the room" taught in a lesson is kept as a step on the room the robot is in
+    when the skill runs, not asked about: run from the bathroom, it leaves the bathroom."""
     for text in ("tidy the room", "yes", "switch on the tv"):
         session.say(text)
     (reply,) = session.say("leave the room")
@@ -148,8 +150,8 @@ def test_leave_the_room_in_a_lesson_is_the_room_the_robot_is_in_when_it_runs(
 @pytest.mark.parametrize("answer", ["3", "the bedroom one", "the bedroom door"])
 def test_the_answer_to_which_door_in_a_lesson_completes_that_step(session: Session,
                                                                   answer: str) -> None:
-    """"3" and "the bedroom one" were steps not understood; "the bedroom door" was taught
-    as a drive to the door, read back "1. the bedroom door"."""
+    """"3", "the bedroom one" or "the bedroom door" after "Which door" in a lesson makes
+    the step "open the bedroom door", read back "1. open the bedroom door"."""
     for text in ("air the room", "yes"):
         session.say(text)
     (reply,) = session.say("open the door")
@@ -177,14 +179,15 @@ def test_a_step_with_a_verb_after_which_door_is_a_step_of_its_own(session: Sessi
                                              ("pick up the kyes", "the keys")])
 def test_two_letters_swapped_in_a_short_name_is_offered_as_a_slip(session: Session, said: str,
                                                                   meant: str) -> None:
-    """"bwol" got "Say another name, or 'no' to skip that step" (ratio 75, floor 80)."""
+    """"pick up the bwol" asks "Did you mean the bowl?" (two letters swapped in a name of
+    four score below the slip floor, yet are a slip)."""
     (reply,) = session.say(said)
     assert reply.kind == "question" and reply.text.endswith(f"Did you mean {meant}?")
     assert [r.kind for r in session.say("yes")] == ["tree"]
 
 
 def test_a_slip_in_where_is_still_a_question(session: Session) -> None:
-    """"hwere is the red mug?" was a task to learn ("I don't know how to hwere is ...")."""
+    """"hwere is the red mug?" is answered as "where is": "The red mug is on the counter."."""
     replies = session.say("hwere is the red mug?")
     assert [(r.kind, r.text) for r in replies] == [("info", "The red mug is on the counter.")]
 
@@ -192,13 +195,14 @@ def test_a_slip_in_where_is_still_a_question(session: Session) -> None:
 @pytest.mark.parametrize("said", ["Go to the kitchen. Thanks!", "go to the kitchen? thank you",
                                   "Thank you. Go to the kitchen."])
 def test_a_sentence_of_thanks_beside_a_task_is_no_step(session: Session, said: str) -> None:
-    """"Go to the kitchen. Thanks!" offered to learn "thanks" ("I can't thanks")."""
+    """"Go to the kitchen. Thanks!" plans the drive alone: "I'll go to the kitchen."."""
     replies = session.say(said)
     assert [(r.kind, r.text) for r in replies] == [("tree", "I'll go to the kitchen.")]
 
 
 def test_them_next_turn_is_every_thing_the_last_plan_named(session: Session) -> None:
-    """"open them" after closing two doors opened the last door alone."""
+    """"open them" after closing two doors opens both: "I'll open the kitchen door and
+    open the living room door."."""
     session.say("close the kitchen door and the living room door")
     assert session.run_until_idle() and session.status == "SUCCESS"
     (reply,) = session.say("open them")
@@ -211,8 +215,8 @@ def test_them_next_turn_is_every_thing_the_last_plan_named(session: Session) -> 
 
 
 def test_take_them_back_after_handing_over_two_says_so_once(session: Session) -> None:
-    """It said "You have the remote: I can't take things from a person." and the same
-    again for the book."""
+    """"take them back" after handing over two things says so once, naming both: "You
+    have the remote and the book: I can't take things from a person."."""
     session.say("bring me the remote and the book")
     assert session.run_until_idle() and session.status == "SUCCESS"
     replies = session.say("take them back")
@@ -227,21 +231,21 @@ def test_take_them_back_after_handing_over_two_says_so_once(session: Session) ->
     ("Good morning. Go to the kitchen, please.", "I'll go to the kitchen."),
 ])
 def test_a_greeting_before_a_task_is_no_step(session: Session, said: str, plan: str) -> None:
-    """"hi, ..." offered to learn "hi"; "Hello robot! ..." read the greeting as a check
-    ("... if something is in my way")."""
+    """"Hello robot! Could you bring me the remote?" plans the task alone: "I'll pick up
+    the remote and give you the remote."."""
     replies = session.say(said)
     assert [(r.kind, r.text) for r in replies] == [("tree", plan)]
 
 
 def test_what_do_you_know_how_to_do_is_what_the_robot_can_do(session: Session) -> None:
-    """It was "Sorry, I didn't understand 'what do you know how to do?'"."""
+    """"what do you know how to do?" lists what the robot can do: "I can go to places"..."""
     (reply,) = session.say("what do you know how to do?")
     assert reply.kind == "info" and reply.text.startswith("I can go to places")
 
 
 def test_a_task_just_taught_runs_with_the_thing_its_steps_used(session: Session) -> None:
-    """"set the table" taught with the kitchen table asked "Which table do you mean: the
-    kitchen table or the coffee table?" right after "Thanks, now I know how to ...\""""
+    """"set the table" taught with the kitchen table runs right after "Thanks, now I know
+    how to set the table." with the kitchen table, without asking which table."""
     for text in ("let me teach you how to set the table", "put the plate on the kitchen table",
                  "done"):
         session.say(text)

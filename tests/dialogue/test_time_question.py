@@ -6,7 +6,8 @@ from diagbt_tui.dialogue.session import Session
 
 
 def test_what_time_is_it_says_the_simulation_clock(session: Session) -> None:
-    """It said "Sorry, I didn't understand 'what time is it?'"."""
+    """"What's the time?" after 75 s says "I only have the simulation's clock: 01:15
+    since it started." and leaves the plan as it is."""
     session.say("go to the kitchen")
     assert session.run_until_idle()
     tree = session.tree
