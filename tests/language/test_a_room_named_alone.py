@@ -1,5 +1,5 @@
-"""A room named alone ("kitchen") means going there: the name has no verb to compare,
-and by similarity it came out as leaving the room (0.73 with "leave the kitchen")."""
+"""A room named alone means going there: "kitchen" is go_to(kitchen), never leave_room.
+A name has no verb to compare by similarity, so the grammar reads it as a drive."""
 
 from __future__ import annotations
 

@@ -1,9 +1,9 @@
 """Searching beyond the current room is not look_for, and "try to X" is X.
 
 look_for turns around in the room the robot is in (skills/primitives.yaml); "find X"
-(searching the home) is unknown until taught. "try to find the phone" read as look_for
-by similarity, and "look everywhere for the keys" too: the robot would silently do less
-than asked. The attempt prefix and the scope words are data in skills/grammar.yaml.
+(searching the home) is unknown until taught. So "try to find the phone" and "look
+everywhere for the keys" are not understood, never grounded as look_for, which would do
+less than asked. The attempt prefix and the scope words are data in skills/grammar.yaml.
 """
 
 from __future__ import annotations

@@ -80,7 +80,8 @@ def test_a_step_no_skill_covers_is_unknown_with_its_words(understander: Understa
 
 def test_putting_next_to_a_thing_says_where_it_can_put_things(
         understander: Understander) -> None:
-    """It put the cup on the plate: "next to" read as "on"."""
+    """"put the cup next to the plate" is refused with where things can go ("on or in
+    something"), never read as "on the plate"."""
     result = understander.understand("put the cup next to the plate")
     assert (result.kind, result.text) == (
         "error", "I can only put things on or in something, not next to the plate. "

@@ -83,8 +83,8 @@ def _plan_rows(host: App[None]) -> list[str]:
 
 @pytest.mark.parametrize("height", [10, 7])
 async def test_a_row_cut_short_by_a_narrow_pane_ends_in_an_ellipsis(height: int) -> None:
-    """At 80 columns "open(bedroom_do" read as if it were the whole name (at height 7
-    the plan has a vertical scrollbar, which covered the first `…` tried)."""
+    """A row cut short ends in "…", so "open(bedroom_do…" is not taken for a whole name;
+    at height 7 the plan has a vertical scrollbar and the "…" stays left of it."""
     host = Host()
     async with host.run_test(size=(24, height)) as pilot:
         pane = pilot.app.query_one(TreePane)
