@@ -1,6 +1,6 @@
 # A condition said as a follow-up while the task runs ("but only if the tv is on"): the
-# check goes in before the step running now, like "first check if the tv is on" (it was
-# read as a new task, "I can't but. Shall I learn it?"). The tv is off: the robot stops.
+# check goes in before the step running now, like "first check if the tv is on", never a
+# new task to learn. The tv is off: the robot stops.
 diagbt_transcript: 1
 world: apartment
 seed: 0

@@ -1,6 +1,6 @@
 # "if you can't find it, tell me" with nothing running has nothing to change: the robot
-# says so (it started a lesson, "I don't know how to you can not find it yet"). Said
-# while a search runs it is an edit; a whole conditional instruction is still one task.
+# says so and starts no lesson. Said while a search runs it is an edit; a whole
+# conditional instruction is still one task.
 diagbt_transcript: 1
 world: apartment
 seed: 0

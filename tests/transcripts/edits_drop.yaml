@@ -1,6 +1,6 @@
 # "never mind the cup" while the plan runs: the steps still to run about the cup go, with
-# the drive to you that only led to giving it (it started a lesson "to never mind the
-# cup"); undo brings them back (marked as changed); a plan that was only about it stops.
+# the drive to you that only led to giving it, and no lesson starts; undo brings them
+# back (marked as changed); a plan that was only about it stops.
 diagbt_transcript: 1
 world: apartment
 seed: 0

@@ -1,8 +1,8 @@
 # "first open the door" (or "open that door first", "first close the door", "then close
 # the door") while a plan runs means the door of the plan: the one a step still to run
-# names, else the one the way passes (it asked which of all four doors). With no clue in
-# the plan it still asks, about the doors still shut. "wait by the door" asks which door
-# and goes there before it waits (it dropped the door and waited where it was).
+# names, else the one the way passes, not any of the four. With no clue in the plan it
+# still asks, about the doors still shut. "wait by the door" asks which door and drives
+# to it, then waits there.
 diagbt_transcript: 1
 world: apartment
 seed: 0

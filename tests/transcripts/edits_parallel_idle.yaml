@@ -1,6 +1,6 @@
 # "say hello while you drive" when the drive is over: there is nothing to do it alongside,
-# so the robot just says hello (it read "drive" as a step and answered "I can't drive:
-# that needs a thing or place"); a whole instruction said in parallel is still one.
+# so the robot just says hello ("drive" is no step of its own here); a whole instruction
+# said in parallel is still one.
 diagbt_transcript: 1
 world: apartment
 seed: 0

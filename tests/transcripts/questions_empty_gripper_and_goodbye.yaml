@@ -1,6 +1,5 @@
-# "put it down" with nothing in the gripper says so (it said "Put it down what? Say it
-# again with the object you mean."); "bye" and "quit" say how to close the app (they
-# read as steps: "Bye what?", "Quit what? ... the device you mean").
+# "put it down" with nothing in the gripper says so ("I'm not holding anything", never
+# "Put it down what?"); "bye" and "quit" say how to close the app, never read as steps.
 diagbt_transcript: 1
 world: apartment
 seed: 0

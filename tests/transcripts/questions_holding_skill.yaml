@@ -1,6 +1,5 @@
 # A learned skill that picks something up, called with the gripper full: the robot asks
-# to put down what it holds first, as it does for a plain pick (it ran the skill and
-# failed inside it, "my gripper is full", then offered to learn the skill anew).
+# to put down what it holds first, as it does for a plain pick, before the skill runs.
 diagbt_transcript: 1
 world: apartment
 seed: 0

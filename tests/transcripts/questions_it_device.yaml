@@ -1,6 +1,6 @@
 # "it" in the next turn is the last thing named that fits the step, not only an object:
-# "turn the tv on", then "turn it off" (it was "Turn it off what?"); "open the fridge",
-# then "close it". An object named before still is "it" for a step that needs an object.
+# "turn the tv on", then "turn it off" turns the tv off; "open the fridge", then "close
+# it". An object named before still is "it" for a step that needs an object.
 diagbt_transcript: 1
 world: apartment
 seed: 0

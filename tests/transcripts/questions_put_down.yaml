@@ -1,8 +1,7 @@
 # "put down the keys" names no place: the robot puts what it holds down where it is (or
-# where the steps before it take it), as it does before picking up something else (it
-# said "I can't put down the keys: that needs a room or furniture or object"). A thing it
-# does not hold is said not held (it said "I can't put down the bowl: that needs a room
-# ..."), unless steps before take the robot somewhere.
+# where the steps before it take it), as it does before picking up something else. A
+# thing it does not hold is said not held ("I'm not holding the bowl."), unless steps
+# before take the robot somewhere.
 diagbt_transcript: 1
 world: apartment
 seed: 0
@@ -32,8 +31,8 @@ turns:
       status: SUCCESS
       world: {holding: null, objects: {remote: couch}}
   # a step that names no place after steps that take the robot somewhere puts the thing
-  # down there (it asked "What should I use for 'put down the keys'?"), what the robot
-  # holds then included (the cup it picks up first)
+  # down there, without asking where, what the robot holds then included (the cup it
+  # picks up first)
   - user: pick up the keys
   - wait: idle
   - user: go to the kitchen and put down the keys
@@ -51,8 +50,7 @@ turns:
       status: SUCCESS
       world: {holding: null, robot_room: living_room, objects: {cup: living_room}}
   # a thing the robot does not hold, after steps that take it somewhere, is put down
-  # there too: it is fetched first (it said "I can't put down the book: that needs a room
-  # or furniture or object"); holding something else, it asks about that first
+  # there too: it is fetched first; holding something else, it asks about that first
   - user: go to the bedroom and put down the book
   - expect:
       reply: {kind: tree, contains: put the book in the bedroom}

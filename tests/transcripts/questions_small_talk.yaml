@@ -1,7 +1,7 @@
-# Small talk is answered, never taught: a greeting gets a greeting (it was "I can't hi.
-# Shall I learn it?"), and a question to the robot is not a skill to learn ("what are you
-# doing?" started a lesson, and the instructions after it became its steps; "how do you
-# open the fridge" ran a check).
+# Small talk is answered, never taught: a greeting gets a greeting ("hi" is no task to
+# learn), and a question to the robot is not a skill to learn: "what are you doing?"
+# starts no lesson, so the instructions after it are tasks, and "how do you open the
+# fridge" runs no check.
 diagbt_transcript: 1
 world: apartment
 seed: 0

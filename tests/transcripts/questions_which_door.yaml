@@ -1,9 +1,8 @@
 # Answering "which door?" with a door's name: the answer fills the question, it is not a
-# new task ("the bedroom door" once read as "open the bedroom door", since a check's
-# synonym "the X is open" made "the" count as a verb). A plan that goes on only if a door
-# is open does not open it on the way (it said "I'll open the bedroom door and go to the
-# bedroom if the bedroom door is open"). "The door" of a request that names a place is the
-# one door on the way there (it asked which of the four).
+# new task ("the bedroom door" is the door, though a check's synonym "the X is open"
+# starts with "the"). A plan that goes on only if a door is open does not open it on the
+# way: "go to the bedroom if the bedroom door is open" plans no "open the bedroom door".
+# "The door" of a request that names a place is the one door on the way there.
 diagbt_transcript: 1
 world: apartment
 seed: 0

@@ -1,7 +1,7 @@
 # "which one?" is asked only about the things that can be meant. "pick up the mug": a mug
 # handed to you is no choice (the other is picked up, not asked about); with both handed
-# over it says so instead of asking which and then refusing either answer. "open the
-# door": doors already open are no choice; with every door open it says so.
+# over it says so, and asks nothing. "open the door": doors already open are no choice;
+# with every door open it says so.
 diagbt_transcript: 1
 world: apartment
 seed: 0

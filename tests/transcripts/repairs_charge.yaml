@@ -1,5 +1,5 @@
-# Charging needs the dock: asked to charge anywhere else, the robot drives there first
-# (it failed where it stood: "I am not at the charging dock").
+# Charging needs the dock: asked to charge anywhere else, the robot drives there first,
+# then charges.
 diagbt_transcript: 1
 world: apartment
 seed: 0

@@ -1,7 +1,6 @@
 # A taught skill fails inside a plan the robot repaired first (it put the phone down
 # before looking for the apple). Taught anew, the plan carries on from the skill: the
-# phone, already put down, is not put down again (that failed: "I am not holding the
-# phone").
+# phone, already put down, is not put down again.
 diagbt_transcript: 1
 world: apartment
 seed: 0

@@ -1,8 +1,8 @@
-# What is said in a lesson that is no step: "no" before any step ends the lesson (it
-# asked for a step, and every message after became one); a question to the robot is
-# answered and the lesson goes on; "thanks" and a yes/no question are no skills to learn
-# (they started lessons "to thanks", "to is it raining"). A yes/no question the robot
-# does not understand is not offered as a lesson either.
+# What is said in a lesson that is no step: "no" before any step ends the lesson, so the
+# messages after it are tasks again; a question to the robot is answered and the lesson
+# goes on; "thanks" and a yes/no question ("is it raining?") are no skills to learn and
+# start no lesson. A yes/no question the robot does not understand is not offered as a
+# lesson either.
 diagbt_transcript: 1
 world: apartment
 seed: 0

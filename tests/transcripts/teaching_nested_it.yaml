@@ -1,7 +1,7 @@
 # A nested lesson for a step that says "it" ("find my phone": "search the whole house
 # for it"): its "it" is the thing the outer lesson is about, so the nested skill takes it
-# as a parameter and its own steps can say "it" too ("look for it" once asked "What
-# should I use for 'look for it'?"). Both skills are then reused for the keys.
+# as a parameter and its own steps can say "it" too ("look for it" is a step on that
+# parameter, not asked about). Both skills are then reused for the keys.
 diagbt_transcript: 1
 world: apartment
 seed: 0

@@ -1,7 +1,7 @@
 # "skip" is a way out of a nested lesson: said in one that has no steps yet, the step it
-# was for is left out and the lesson above goes on (it only said "OK. What next?" and
-# kept the robot in the nested lesson, where "done" got "I need at least one step").
-# After "too many new things at once", "skip" leaves out just that step.
+# was for is left out and the lesson above goes on ("... leave out 'buff the counter'
+# ... Back to clean the counter"). After "too many new things at once", "skip" leaves out
+# just that step.
 diagbt_transcript: 1
 world: apartment
 seed: 0
