@@ -178,7 +178,7 @@
   tree: go_to(target=kitchen)
 - say: lead me to the bathroom
   tree: go_to(target=bathroom)
-# a word that only leads in ("actually", "well", "alright") was read as the step itself
+# a word that only leads in ("actually", "well", "alright") is no step: the step after it
 - say: go to sleep
   tree: charge()
 - say: actually, go to the bathroom
@@ -653,8 +653,8 @@
   tree: open(target=bedroom_door)
 - say: don't go to the kitchen
   unknown: do not go to the kitchen
-# a known verb of another skill is no call of this one by similarity: "turn around" was
-# avoid_obstacle (near "steer around"), "move a bit" a wait of 5 seconds
+# a known verb of another skill is no call of this one by similarity: "turn around" is
+# not avoid_obstacle (though near "steer around"), "move a bit" no wait of 5 seconds
 - say: turn around
   unknown: turn around
 - say: move a bit
