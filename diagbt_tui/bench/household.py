@@ -29,7 +29,8 @@ from diagbt_tui import paths
 
 HELP = "the household corpus: reply kinds, expected end states, p50/p95 time"
 
-#: The put-down message that once answered "put X in Y" for an unknown X or Y.
+#: The put-down reply ("I'm not holding anything to put down."), counted by the
+#: report: it is no answer to "put X in Y" for an unknown X or Y.
 PUT_DOWN = "not holding anything to put down"
 KINDS = ("tree", "question", "unknown", "info", "error")
 #: Simulated seconds the world runs on after a plan ends, before its facts are read.

@@ -374,7 +374,7 @@ def _check_params(node: Node) -> None:
             raise TreeSpecError(f"{_a(t)} has no {param}", node.name or t.value)
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise TreeSpecError(f"{param} must be a number, got {value!r}", t.value)
-        if not math.isfinite(value):  # .nan ran, and crashed the BT.CPP export
+        if not math.isfinite(value):  # .nan, .inf: no number to run or to export to BT.CPP
             raise TreeSpecError(f"{param} must be a finite number, got {value!r}", t.value)
         if param != "seconds" and int(value) != value:
             raise TreeSpecError(f"{param} must be a whole number, got {value!r}", t.value)

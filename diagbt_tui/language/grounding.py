@@ -123,7 +123,7 @@ class Grounder:
                  encoder: Encoder | None = None, naive: bool = False,
                  embedded_per_skill: int | None = EMBEDDED_PER_SKILL) -> None:
         """`embedded_per_skill`: how many of a skill's texts the similarity matrix holds
-        (None: all, the old cost that grew with every synonym); the lexical match uses
+        (None: all, at a cost that grows with every synonym); the lexical match uses
         every synonym, through the index by first word, whatever this is."""
         self.skills = list(skills)
         self.grammar = grammar

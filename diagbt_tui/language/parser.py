@@ -85,7 +85,7 @@ def normalise(text: str, grammar: Grammar) -> str:
     """Lower case, ASCII words and sentence punctuation only, contractions expanded.
 
     Accents are taken off, not the letters they sit on: "say héllo to José" says "hello
-    to jose" (dropping the letter said "h llo to jos").
+    to jose", never "h llo to jos".
     """
     text = unicodedata.normalize("NFKC", text).replace("\u2019", "'").replace("\u2018", "'")
     text = "".join(ch for ch in unicodedata.normalize("NFKD", text)

@@ -67,8 +67,9 @@ def call_problem(node: Node, skill: Skill, placeholders: bool = False,
 
 
 def _kind_problem(node: Node, skill: Skill) -> str | None:
-    """A skill with a tree is called as a subtree, a primitive as a leaf (the engine
-    said "unknown node" for the one and "not a skill with a tree" for the other)."""
+    """A skill with a tree is called as a subtree, a primitive as a leaf, and a call of
+    the wrong type says how to call it: "go_to is a primitive action, not a skill: call
+    it as {type: action, name: go_to}"."""
     if node.type is NodeType.SUBTREE and skill.tree is None:
         return (f"{node.name} is a primitive {skill.kind}, not a skill: call it as "
                 f"{{type: {skill.kind}, name: {node.name}}}")

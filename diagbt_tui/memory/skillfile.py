@@ -177,7 +177,7 @@ def check_fields(data: Mapping[str, Any]) -> tuple[str, str] | None:
     patterns = data.get("patterns") or ()
     for pattern in [patterns] if isinstance(patterns, str) else patterns:
         problem = pattern_problem(str(pattern))
-        if problem:  # it was dropped silently, or hung every instruction
+        if problem:  # an invalid or slow pattern is the file's problem, said at load
             return "patterns", problem
     provenance = data.get("provenance")
     if provenance is not None and not isinstance(provenance, Mapping):
