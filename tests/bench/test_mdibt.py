@@ -243,7 +243,7 @@ def test_one_rule_per_shape_and_the_majority_tree_wins(encoder):
 
 
 @pytest.mark.slow
-def test_the_report_folder_holds_the_issues_json_and_the_plots(slice_root, encoder, tmp_path):
+def test_the_report_folder_holds_the_results_json_and_the_plots(slice_root, encoder, tmp_path):
     import json
 
     runs = run_protocol("sep", ["cooking"], encoder=encoder, data_root=slice_root)

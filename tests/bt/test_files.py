@@ -22,7 +22,7 @@ from diagbt_tui.errors import FileFormatError, TreeSpecError
 from tests.files import write_file
 
 #: The tree of issue 2, exactly as the issue writes it (one copy, shared by the tests).
-ISSUE_EXAMPLE = Path(__file__).with_name("issue_tree.yaml").read_text(encoding="utf-8")
+EXAMPLE_TEXT = Path(__file__).with_name("example_tree.yaml").read_text(encoding="utf-8")
 
 EXAMPLE_TREE = s.sequence(
     s.fallback(s.condition("is_open", target="bedroom_door"),
@@ -41,14 +41,14 @@ def _error(path: Path) -> FileFormatError:
     return caught.value
 
 
-def test_the_issue_example_loads_and_writes_back_exactly(tmp_path: Path) -> None:
-    tree = load_tree(write_file(tmp_path, "tree.yaml", ISSUE_EXAMPLE))
+def test_a_yaml_tree_loads_and_writes_back_exactly(tmp_path: Path) -> None:
+    tree = load_tree(write_file(tmp_path, "tree.yaml", EXAMPLE_TEXT))
     assert tree == EXAMPLE_TREE
-    assert dump_tree(tree, "yaml") == ISSUE_EXAMPLE
+    assert dump_tree(tree, "yaml") == EXAMPLE_TEXT
 
 
 def test_a_tree_wrapper_and_json_and_xml_load_by_suffix(tmp_path: Path) -> None:
-    wrapped = "tree:\n" + "".join(f"  {line}\n" for line in ISSUE_EXAMPLE.splitlines())
+    wrapped = "tree:\n" + "".join(f"  {line}\n" for line in EXAMPLE_TEXT.splitlines())
     assert load_tree(write_file(tmp_path, "a.yml", wrapped)) == EXAMPLE_TREE
     written = write_file(tmp_path, "a.json", dump_tree(EXAMPLE_TREE, "json"))
     assert load_tree(written) == EXAMPLE_TREE
@@ -137,10 +137,10 @@ def test_a_btcpp_file_may_use_the_known_primitives_undeclared(tmp_path: Path) ->
 
 
 def test_node_line_follows_document_paths() -> None:
-    assert node_line(ISSUE_EXAMPLE, "tree") == 1
-    assert node_line(ISSUE_EXAMPLE, "tree.children[0].children[1]") == 6
-    assert node_line(ISSUE_EXAMPLE, "tree.children[3].children[0]") == 15
-    assert node_line(ISSUE_EXAMPLE, "tree.children[9]") is None
+    assert node_line(EXAMPLE_TEXT, "tree") == 1
+    assert node_line(EXAMPLE_TEXT, "tree.children[0].children[1]") == 6
+    assert node_line(EXAMPLE_TEXT, "tree.children[3].children[0]") == 15
+    assert node_line(EXAMPLE_TEXT, "tree.children[9]") is None
 
 
 def test_utf8_with_a_byte_order_mark_reads(tmp_path: Path) -> None:

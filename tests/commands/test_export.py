@@ -18,7 +18,7 @@ from diagbt_tui.memory.skill import Param, Skill
 from diagbt_tui.memory.store import SkillStore
 
 #: The tree of issue 2, exactly as the issue writes it (one copy, shared by the tests).
-ISSUE_EXAMPLE = (Path(__file__).parents[1] / "bt" / "issue_tree.yaml").read_text(encoding="utf-8")
+EXAMPLE_TEXT = (Path(__file__).parents[1] / "bt" / "example_tree.yaml").read_text(encoding="utf-8")
 
 DIAGBT = Path(sys.executable).with_name("diagbt")
 
@@ -32,11 +32,11 @@ def tree_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
         tree=s.action("look_for", object="{object}"), provenance={"source": "taught"}))
     monkeypatch.setenv("DIAGBT_SKILLS", str(memory))
     path = tmp_path / "tree.yaml"
-    path.write_text(ISSUE_EXAMPLE, encoding="utf-8")
+    path.write_text(EXAMPLE_TEXT, encoding="utf-8")
     return path
 
 
-def test_the_issue_example_exports_to_btcpp_that_reads_back_equal(
+def test_a_tree_exports_to_btcpp_that_reads_back_equal(
     tree_file: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     assert main(["export", str(tree_file), "--format", "btcpp"]) == 0
@@ -64,7 +64,7 @@ def test_out_writes_the_file_and_its_suffix_picks_the_format(
     assert load_tree(out) == load_tree(tree_file)
     back = tmp_path / "back.yaml"
     assert main(["export", str(out), "-o", str(back)]) == 0
-    assert back.read_text(encoding="utf-8") == ISSUE_EXAMPLE
+    assert back.read_text(encoding="utf-8") == EXAMPLE_TEXT
     assert sorted(p.name for p in tmp_path.iterdir()) == [
         "back.yaml", "skills", "tree.xml", "tree.yaml"]
 
@@ -85,7 +85,7 @@ def test_a_malformed_file_is_one_line_with_path_and_line(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     bad = tmp_path / "bad.yaml"
-    bad.write_text(ISSUE_EXAMPLE.replace("{type: action, name: go_to, args: {target: bedroom}}",
+    bad.write_text(EXAMPLE_TEXT.replace("{type: action, name: go_to, args: {target: bedroom}}",
                                          "{type: action, name: go_to, children: [{type: x}]}"))
     assert main(["export", str(bad), "--format", "btcpp"]) == 2
     captured = capsys.readouterr()

@@ -44,7 +44,7 @@ def run_json(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, dict]
     return code, json.loads(capsys.readouterr().out)
 
 
-def test_the_json_has_exactly_the_keys_of_the_issue_and_says_where_each_object_is(
+def test_the_json_has_exactly_four_keys_and_says_where_each_object_is(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     code, doc = run_json(capsys, str(write(tmp_path, SERVE)))

@@ -44,7 +44,7 @@ def test_a_corrupt_skill_file_is_reported_and_left_byte_identical(
 
 
 @pytest.mark.slow
-def test_the_fig6_story_is_learned_once_and_used_in_a_new_process(
+def test_a_skill_taught_in_one_replay_is_used_by_a_new_process(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     memory = tmp_path / "skills"
     code = main(["replay", str(TRANSCRIPTS / "fig6_part1.yaml"), "--check",

@@ -271,7 +271,7 @@ def test_the_view_is_plain_data_for_drawing(world: World) -> None:
     assert all(len(poly) == 4 for _, poly in view.obstacles)
 
 
-def test_diagbt_run_prints_the_json_of_the_issue(
+def test_diagbt_run_json_says_the_status_and_where_things_are(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     tree = tmp_path / "fetch.yaml"

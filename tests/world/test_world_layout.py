@@ -30,8 +30,9 @@ HOUSEHOLD = {"kettle", "jug", "water_bottle", "soda_can", "juice", "milk", "chip
              "ice_cream", "syrup", "banana", "popcorn", "game", "sponge", "newspaper"}
 
 
-def test_the_apartment_has_every_room_door_furniture_and_object_of_the_issue() -> None:
-    """Issue 3's ids stay where they were (the household things of issue 20 are added)."""
+def test_the_apartment_keeps_the_ids_of_its_rooms_doors_furniture_and_objects() -> None:
+    """The ids instructions, tests and transcripts name stay where they are ("the keys"
+    on the shoe rack); the household things (kettle, sponge, ...) come on top."""
     lay = load_layout("apartment")
     assert {r.id for r in lay.rooms} == ROOMS
     assert {d.id: d.open for d in lay.doors} == DOORS
