@@ -198,6 +198,6 @@ def test_absurdly_deep_trees_are_one_line_not_a_crash(tmp_path: Path, name: str)
 
 
 def test_a_tree_that_holds_itself_through_an_anchor_is_one_line(tmp_path: Path) -> None:
-    text = "type: sequence\nchildren: &c [{type: sequence, children: *c}]\n"  # it hung
+    text = "type: sequence\nchildren: &c [{type: sequence, children: *c}]\n"  # endless
     assert _error(write_file(tmp_path, "self.yaml", text)).message == \
         "YAML aliases are not allowed (*c)"

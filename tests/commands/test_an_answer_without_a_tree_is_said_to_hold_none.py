@@ -1,5 +1,5 @@
-"""`diagbt export` and `diagbt run` of a `say --json` answer that holds no tree say so
-(it was "tree: a node needs a type")."""
+"""`diagbt export` and `diagbt run` of a `say --json` answer that holds no tree say so,
+with its kind: "... holds no tree: its kind is info", never "a node needs a type"."""
 
 from __future__ import annotations
 

@@ -48,8 +48,8 @@ def test_everything_without_a_place_is_still_each_thing(session: Session) -> Non
 
 
 def test_a_room_holds_what_lies_in_it_now_not_what_started_there(session: Session) -> None:
-    """Put on the couch, the cup was still said to be in the kitchen (its room at the
-    start), and "bring me everything in the kitchen" fetched it from the living room."""
+    """A room holds what lies in it now: the cup put on the couch is in the living room,
+    not in the kitchen it started in, and "bring me everything in the kitchen" leaves it."""
     session.say("put the cup on the couch")
     assert session.run_until_idle() and session.facts()["objects"]["cup"] == "couch"
     (kitchen,) = session.say("what is in the kitchen?")

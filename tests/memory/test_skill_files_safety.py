@@ -34,7 +34,7 @@ BROKEN = {
                          8, "has no parameter 'b'"),
     "find.yaml": ("name: find\nkind: skill\ntree: [oops\n", 4, "(opened on line 3)"),
     # a tree the engine would run wrongly: an argument a primitive does not take, a call
-    # of the skill itself (both were loaded; the first drove without its target)
+    # of the skill itself (loaded, the first would drive without its target)
     "args.yaml": ("name: args\nkind: skill\ntree:\n  type: sequence\n  children:\n"
                   "    - {type: action, name: look_for, args: {object: keys}}\n"
                   "    - {type: action, name: go_to, args: {destination: kitchen}}\n",
@@ -83,7 +83,7 @@ def test_a_call_of_a_learned_skill_with_arguments_it_does_not_take_is_skipped(
               "    - {type: subtree, name: stash, args: {thing: keys}}\n")
     (user_dir / "a_caller.yaml").write_text(caller, encoding="utf-8")  # read before stash
     store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
-    (problem,) = store.problems  # it ran and failed: "stash takes object; got thing"
+    (problem,) = store.problems  # found when the memory is read, not when it runs
     assert str(problem) == (f"{user_dir / 'a_caller.yaml'}:7: skill 'a_caller': stash has no "
                             "argument 'thing' (it takes object)")
     assert [s.name for s in store.learned()] == ["stash"]
@@ -441,8 +441,8 @@ def test_a_pipe_or_a_device_in_the_memory_is_skipped_not_read(
     shipped_dir: Path, user_dir: Path
 ) -> None:
     user_dir.mkdir(parents=True)
-    os.mkfifo(user_dir / "pipe.yaml")  # start-up waited for a writer for ever
-    (user_dir / "zero.yaml").symlink_to("/dev/zero")  # start-up read until memory ran out
+    os.mkfifo(user_dir / "pipe.yaml")  # reading it would wait for a writer for ever
+    (user_dir / "zero.yaml").symlink_to("/dev/zero")  # reading it would never end
     store = SkillStore(shipped_dir=shipped_dir, user_dir=user_dir)
     assert sorted(str(p) for p in store.problems) == [
         f"{user_dir / name}: is not a regular file (a pipe, socket or device)"

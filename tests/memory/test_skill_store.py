@@ -301,7 +301,7 @@ def test_a_memory_folder_that_is_a_file_is_said_and_never_written(
 def test_a_skill_name_too_long_for_a_file_is_refused_before_anything_is_written(
     store: SkillStore, user_dir: Path
 ) -> None:
-    long = "tidy_" + "x" * 300  # saving it failed with the system's "File name too long"
+    long = "tidy_" + "x" * 300  # too long for a file name ("File name too long")
     said = r"^tidy_x{19}\.\.\.: the name has 305 characters; at most 100$"
     with pytest.raises(SkillStoreError, match=said):
         store.save(dataclasses.replace(find_skill(), name=long))

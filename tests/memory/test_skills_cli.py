@@ -368,7 +368,7 @@ def test_an_import_whose_skill_calls_another_of_it_wrongly_saves_nothing(
         "    tree: {type: action, name: pick, args: {object: '{object}'}}\n", encoding="utf-8")
     memory = tmp_path / "m"
     code, out, err = run(capsys, "import", str(source), "--skills", str(memory))
-    # both were saved, and hide was skipped at every start after
+    # nothing saved: saved, hide would be skipped at every start
     assert code == 2 and out == "" and err == (
         "diagbt: hide: step 0: stash has no argument 'thing' (it takes object)\n")
     assert not memory.exists() or not list(memory.glob("*.yaml"))

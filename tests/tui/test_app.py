@@ -238,7 +238,7 @@ async def test_what_the_robot_says_aloud_appears_in_the_chat(app: DiagbtApp) -> 
         await say(pilot, "say hello")
         await run_until_idle(pilot, limit=30.0)
         assert '(says aloud) "hello"' in _chat_text(app), _chat_text(app)
-        await say(pilot, "say hello")  # the same words again were not shown
+        await say(pilot, "say hello")  # the same words again are shown again
         await run_until_idle(pilot, limit=30.0)
         await settle(pilot)
         assert _chat_text(app).count('(says aloud) "hello"') == 2, _chat_text(app)

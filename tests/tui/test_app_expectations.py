@@ -188,4 +188,4 @@ async def test_a_y_typed_before_the_quit_question_shows_still_quits(app: DiagbtA
             await pilot.pause(0.05)
         typed = app.chat.prompt.value
     assert app.return_value == 0, typed
-    assert typed == ""  # the y was not typed into the input line instead
+    assert typed == ""  # the y answers the question, it is not typed into the input line

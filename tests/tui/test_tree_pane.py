@@ -144,8 +144,8 @@ async def test_a_row_is_measured_as_tree_renders_it() -> None:
 
 
 async def test_a_learned_skill_shows_its_steps_lit_as_they_run() -> None:
-    """A taught skill ran as one row, "find(phone)  driving to the hallway": which of
-    its steps ran, and what came next, could not be seen."""
+    """A taught skill shows its steps under its row, the running one lit: under
+    "find(phone)", "▶ ● go_to(hallway)" then "· ● look_for(phone)", then "give(phone)"."""
     from diagbt_tui.bt.spec import subtree
 
     skill = sequence(action("go_to", target="hallway"), action("look_for", object="phone"))

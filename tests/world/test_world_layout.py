@@ -122,7 +122,7 @@ def _line_of(text: str, words: str) -> int:
 @pytest.mark.parametrize(
     ("old", "new", "at", "words"),
     [
-        # a door away from where its rooms meet: the real gap stayed open, nothing said
+        # a door away from where its rooms meet, which would leave the real gap open
         ("segment: [10.9, 4, 12.1, 4]", "segment: [1, 1, 2, 1]", "  - id: bathroom_door",
          "door 'bathroom_door' does not lie where rooms 'hallway' and 'bathroom' meet"),
         ("between: [kitchen, living_room]", "between: [kitchen, kitchen]", "  - id: archway",
