@@ -1,5 +1,5 @@
 """Leaving the app: exit handlers and output flushed, the interpreter not taken apart
-(its teardown was most of the seconds between the user's `y` and the process ending)."""
+(its teardown would be most of the seconds between the user's `y` and the process ending)."""
 
 from __future__ import annotations
 

@@ -83,8 +83,9 @@ def test_a_task_to_learn_about_it_names_the_thing_asked_about(session: Session) 
 
 
 def test_a_lesson_keeps_the_thing_chosen_as_its_parameter(session: Session) -> None:
-    """Taught "clean the mug" with the blue mug picked, the skill bound the red mug (the
-    first mug) and kept pick(blue_mug): "clean the red mug" picked up the blue one."""
+    """Taught "clean the mug" with the blue mug picked, the skill's parameter is the mug
+    chosen: its steps take "{object}" (never pick(blue_mug)), so "clean the red mug"
+    picks up the red one."""
     session.say("clean the mug")
     session.say("pick up the blue mug")
     session.say("done")

@@ -1,7 +1,7 @@
 """Numbers from a person or a file are bounded; a negative one is refused, not flipped.
 
-"within 1 followed by 309 zeros seconds" raised OverflowError in the combiner, "wait
-<309 digits> seconds" waited inf seconds, "repeat -5 times" ran 5 times.
+"within 1 followed by 309 zeros seconds" and "wait 1000001 seconds" are too large,
+"repeat -5 times" is negative: each is refused with its problem, never run.
 """
 
 from __future__ import annotations

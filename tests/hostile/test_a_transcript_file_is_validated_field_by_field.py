@@ -1,7 +1,7 @@
 """Transcripts from someone else: each wrong field is one line with the file's line.
 
-They crashed (TypeError, OverflowError, UnicodeDecodeError, RecursionError) or were
-replayed as something else (`user: [a, b]` as the text "['a', 'b']").
+No wrong field raises (TypeError, OverflowError, UnicodeDecodeError, RecursionError) or
+is replayed as something else: `user: [a, b]` is refused, never the text "['a', 'b']".
 """
 
 from __future__ import annotations

@@ -104,9 +104,9 @@ async def test_a_row_cut_short_by_a_narrow_pane_ends_in_an_ellipsis(height: int)
 
 
 async def test_the_plan_scrolls_sideways_as_far_as_its_widest_row_now() -> None:
-    """Tree measures its rows only when it is rebuilt: a running step's feedback that
-    grew later ("blocked by box" after "1 m") was cut with no way to scroll to its
-    end, and one that shrank again left a scrollbar for nothing."""
+    """The plan scrolls sideways as far as its widest row now, though Tree measures its
+    rows only when it is rebuilt: feedback that grows ("1 m", then "blocked by box")
+    can be scrolled to its end, and once it shrinks the scrollbar goes."""
     running = {"0": Status.RUNNING, "0.0": Status.RUNNING, "0.0.1": Status.RUNNING}
     host = Host()
     async with host.run_test(size=(30, 10)) as pilot:

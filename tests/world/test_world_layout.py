@@ -177,8 +177,8 @@ def test_a_world_file_that_is_not_text_is_one_error(tmp_path: Path) -> None:
 
 
 def test_a_room_id_twice_beside_a_section_that_is_no_list_is_one_error(tmp_path: Path) -> None:
-    """Rooms are checked for equal ids before the other sections are read: a "doors: 5"
-    there was a TypeError (a traceback), not the file's mistake at its line."""
+    """Rooms are checked for equal ids before the other sections are read, and a
+    "doors: 5" beside them is the file's mistake at its line, never a traceback."""
     text = APARTMENT.read_text(encoding="utf-8")
     changed = text.replace("  - id: bathroom\n    name: bathroom",
                            "  - id: bedroom\n    name: bathroom", 1)
