@@ -1,8 +1,8 @@
 """The order in which to close several doors, so that none must be passed once closed.
 
-"close all the doors" from the living room closed the kitchen door from the kitchen, the
-living room door from the living room, and then had no way to the bedroom door. Here the
-rooms are a graph (doors and doorless openings join them) and a small search picks, for
+"close all the doors" from the living room must not close the kitchen door from the
+kitchen and the living room door from the living room, leaving no way to the bedroom door.
+The rooms are a graph (doors and doorless openings join them) and a small search picks, for
 each door, when to close it and from which of its two rooms: every door still to close
 stays reachable, the robot ends where the next step can go if it can, the order given
 ("close the kitchen door and the living room door") is kept when it can be, and the robot

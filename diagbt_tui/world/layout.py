@@ -378,7 +378,7 @@ def load_layout(name_or_path: str | Path = "apartment") -> Layout:
     if not isinstance(doc, Mapping):
         raise FileFormatError(path, "a world file must be a mapping (rooms, walls, doors, ...)")
     unknown = unknown_key(path, document.root, WORLD_FIELDS, "a world file")
-    if unknown is not None:  # a typo ("furnitures") left the world silently without it
+    if unknown is not None:  # a typo ("furnitures") is named, not skipped
         raise unknown
     return _parse(_Reader(path), doc)
 
