@@ -94,7 +94,7 @@ class Transcript:
 FIELDS = frozenset({"diagbt_transcript", "world", "seed", "skills", "turns",
                     "learned_at_start", "skills_at_start", "skills_sha256", "world_sha256"})
 #: The longest `wait:` or gap between two `at:` a transcript may ask for, in sim
-#: seconds (a longer one is refused: `wait: 1000000000` ran for ever).
+#: seconds (a longer one is refused: `wait: 1000000000` would run for ever).
 MAX_WAIT_SECONDS = 3600.0
 _LIST_CHECKS = ("has", "lacks", "edited", "succeeded", "failed")
 #: A `skills:` folder: a plain name of a folder beside the transcript, no slash, no `..`.

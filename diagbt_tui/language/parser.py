@@ -115,7 +115,7 @@ class Parser:
         if len(text) > g.limit("max_chars", 2000):
             return ParsedInstruction(text, "", problem="too_long")
         number = g.number_problem(text)
-        if number:  # "repeat -5 times" ran 5 times, "wait 1e309 s" waited for ever
+        if number:  # "repeat -5 times", "wait 1e309 s": refused, never run
             return ParsedInstruction(text, "", problem=number)
         norm = normalise(text, g)
         if not re.search(r"[a-z][a-z]|\b[ai]\b", norm):  # "x", or "é☃ 你好" read as "e"
