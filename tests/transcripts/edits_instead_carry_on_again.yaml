@@ -1,7 +1,7 @@
-# Follow-ups a person says to a running plan: "X instead" corrects the step of that kind
-# (it said "I can't actually"), "don't do that" takes the edit back, "carry on" after a
-# stop runs on from the halted step with a habit said meanwhile ("Continue what?"), and
-# "try again" plans the last request anew ("I can't try again. Shall I learn it?").
+# Follow-ups a person says to a running plan: "actually, X instead" corrects the step of
+# that kind ("OK, the stove instead of the tv."), "don't do that" takes the edit back,
+# "carry on" after a stop runs on from the halted step with a habit said meanwhile, and
+# "try again" plans the last request anew, never a task to learn.
 diagbt_transcript: 1
 world: apartment
 seed: 0
