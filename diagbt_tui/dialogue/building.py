@@ -38,6 +38,7 @@ from diagbt_tui.dialogue.wording import you_form
 from diagbt_tui.dialogue.world_access import (
     DialogueWorld,
     closed_doors_on_way,
+    doors_between,
     facts_of,
     members_of,
     near_now,
@@ -79,7 +80,8 @@ def build_parts(world: DialogueWorld, registry: Registry, store: SkillMemory,
         entities, lambda: list(store.all()), facts,
         lambda target: closed_doors_on_way(world, target),
         near=lambda target: near_now(world, target), links=lambda: room_links(world),
-        members=lambda set_name: members_of(world, set_name))
+        members=lambda set_name: members_of(world, set_name),
+        doors_between=lambda start, target: doors_between(world, start, target))
     guards = Guards(merger, conversation, store, disambiguator)
     into = frozenset(e.id for e in entities if e.kind == "room" or "container" in e.categories)
     speaker = PlanSpeaker(phrases, names, guards.is_guard, lambda name: _example_of(store, name),

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 from diagbt_tui.bt.spec import ArgValue, Node
 from diagbt_tui.dialogue.answered import ALL_ANSWERED
 from diagbt_tui.dialogue.conversation import Conversation, Undo
-from diagbt_tui.dialogue.disambiguator import Disambiguator
+from diagbt_tui.dialogue.disambiguator import Disambiguator, DoorGuards
 from diagbt_tui.dialogue.phrases import Phrases
 from diagbt_tui.dialogue.reply import Reply, ReplyKind
 from diagbt_tui.dialogue.skill_memory import SkillMemory
@@ -56,9 +56,10 @@ class Guards:
         return tree
 
     def expand(self, name: str, args: Mapping[str, ArgValue]) -> Node:
-        """Expand a learned skill now: its tree, repairs for the world as it is, habits."""
+        """Expand a learned skill now: its tree, repairs for the world as it is (each door
+        on the way guarded, as the skill's file has it), habits."""
         tree = self.store.expand(name, args)
-        checked = self.disambiguator.check(tree, ALL_ANSWERED)
+        checked = self.disambiguator.check(tree, ALL_ANSWERED, guards=DoorGuards())
         if checked.tree is not None and checked.conflict is None:
             tree = checked.tree
         return self.guard_all(tree)

@@ -50,6 +50,11 @@ class DialogueWorld(Protocol):
         """Every door, open or closed, on the robot's way to `target`, in order."""
         ...
 
+    def doors_between(self, start: str | None, target: str) -> list[str]:
+        """Every door on the way from `start` (None: the robot) to `target` with every
+        door open, in order; an error for an unknown place."""
+        ...
+
     def path_length(self, target: str) -> float:
         """Metres of the way to `target`; an error when there is no way."""
         ...
@@ -107,6 +112,15 @@ def doors_on_way(world: DialogueWorld, target: str) -> list[str]:
     try:
         return list(world.doors_on_way(target))
     except Exception:  # noqa: BLE001 - an unknown target: no doors
+        return []
+
+
+def doors_between(world: DialogueWorld, start: str | None, target: str) -> list[str]:
+    """Every door, open or closed, on the way from `start` (None: where the robot is) to
+    `target` with every door open; none when either is no place."""
+    try:
+        return list(world.doors_between(start, target))
+    except Exception:  # noqa: BLE001 - "{room}", an unknown place: no doors
         return []
 
 
