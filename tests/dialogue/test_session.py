@@ -275,22 +275,22 @@ def test_an_unknown_name_is_offered_only_things_that_fit_the_step(session: Sessi
 
 
 def test_a_name_like_nothing_gets_no_guess_and_a_name_answers_it(session: Session) -> None:
-    """"fan" is no nearer than 0.5 to any name by meaning (it offered the tv; "glasses"
-    offered the mugs): no guess. Answering such a question crashed (no options)."""
+    """"fan" is no nearer than 0.5 to any name by meaning: no guess is offered ("Say
+    another name"), and a name given as the answer ("the tv") answers it."""
     question = session.say("switch off the fan")[-1]
     assert question.kind == "question" and question.option_ids == ()
     assert "Say another name" in question.text
     (reply,) = session.say("the tv")
     assert (reply.kind, reply.text) == ("info", "The tv is already off.")
     session.say("switch off the fan")
-    (reply,) = session.say("bring me the mug")  # a new task instead: it was an internal error
+    (reply,) = session.say("bring me the mug")  # a new task instead: planned as one
     assert reply.kind == "question" and "mug" in reply.text
 
 
 def test_a_word_that_only_looks_like_a_plural_is_offered_no_look_alike(
         session: Session) -> None:
-    """It said "I don't know anything called 'glasses'. Did you mean the cup?" (a spelling
-    guess from the cup's alias "glass"); a word of its own is no misspelling."""
+    """"look for my glasses": a word of its own is no misspelling, so the cup (alias
+    "glass") is not offered: "I don't know anything called 'glasses'."."""
     (question,) = session.say("look for my glasses")
     assert question.text.startswith("I don't know anything called 'glasses'.")
     assert "cup" not in question.option_ids and "keys" not in question.option_ids
@@ -321,12 +321,12 @@ def test_yes_and_a_step_fix_while_teaching_are_not_steps_to_learn(session: Sessi
     ("switch on", "Switch on what? Say it again with the device you mean."),
     ("wait", "How long should I wait? Say it again with a time, like 'wait 5 seconds'."),
     ("please pause", "How long should I wait?"),
-    # it said "I can't wait there: that needs a number", as if the couch were the trouble
+    # a wait with no time is asked about, though the steps around it name a place
     ("go to the couch, wait there and come back", "How long should I wait?"),
     ("what can you do", "I can go to places"),
     ("thanks", "You're welcome."),
-    ("tell me a joke", "I'm better at fetching things than at jokes."),  # it said "a joke"
-    # it said "a joke" (or "another joke") out loud for each of these
+    ("tell me a joke", "I'm better at fetching things than at jokes."),  # not said aloud
+    # asked for in any words, a joke is declined, never "a joke" said out loud
     ("can you tell me a joke?", "I'm better at fetching things than at jokes."),
     ("please tell me a joke", "I'm better at fetching things than at jokes."),
     ("tell me a joke please", "I'm better at fetching things than at jokes."),
@@ -432,7 +432,7 @@ def test_undo_after_stop_in_a_repaired_plan_does_not_redo_the_repair(session: Se
     ("if the keys are on the shoe rack pick them up",
      "I'll pick up the keys if the keys are on the shoe rack."),
     ("are the keys on the shoe rack?", "I'll check the keys are on the shoe rack."),
-    # a thing in a container is in it (it said "the apple is on the fridge")
+    # a thing in a container is in it: "the apple is in the fridge", not "on"
     ("is the apple in the fridge?", "I'll check the apple is in the fridge."),
     # checks joined by "and" are said joined, not one as the other's condition
     ("if the tv is on and the remote is on the couch, turn the tv off",
@@ -461,8 +461,8 @@ def test_a_plan_with_checks_is_said_as_plain_english(session: Session, text: str
     ("is the fridge closed?", "Yes, the fridge is not open."),
     ("can you see the keys?", "No, I can't see the keys."),
     ("are all the doors closed?", "No, the kitchen door is open and the living room door is open."),
-    # steps that end in a check are answered too (it said "I couldn't finish: the stove
-    # is off.", and first only checked from the hallway)
+    # steps that end in a check are answered too, checked by the thing: "No, the stove
+    # is off."
     ("go check on the stove", "No, the stove is off."),
     ("go to the stove and check if it is on", "No, the stove is off."),
 ])
@@ -483,10 +483,10 @@ def test_a_yes_no_question_is_checked_and_answered(session: Session, text: str,
                             "table."),
     ("where is the kitchen?", "The kitchen is next to the hallway (through the kitchen door) "
                               "and the living room."),
-    # "you" is the robot here, not the user (it used to count as a second thing named)
+    # "you" is the robot here, not the user, and no second thing named
     ("where did you put the keys?", "The keys are on the shoe rack."),
     ("where did you see the keys?", "The keys are on the shoe rack."),  # not understood
-    # "glasses" only look like the plural of the cup's alias "glass" (it said the cup's place)
+    # "glasses" only look like the plural of the cup's alias "glass": not the cup's place
     ("where are my glasses?", "I can tell you where a thing is: name one, like 'where are "
                               "the keys?'"),
 ])
@@ -574,8 +574,9 @@ def test_a_skill_taught_anew_carries_on_with_the_plan_it_failed_in(session: Sess
     assert facts["holding"] == "apple" and facts["robot_room"] == "living_room"
 
 
-def test_a_check_that_holds_is_not_said_as_why_a_parallel_failed(session: Session) -> None:
-    # the battery check fails under its inverter (the battery is fine): the search failed
+def test_a_check_that_holds_is_not_said_as_why_a_while_loop_failed(session: Session) -> None:
+    # the battery check fails under its inverter (the battery is fine): the search is what
+    # failed, and only the search is said
     session.say("while the battery is not low look for the red mug")
     session.run_until_idle()
     (failed,) = session.pop_events()
@@ -595,7 +596,8 @@ def test_a_negated_check_that_does_not_hold_says_what_it_found(session: Session)
 @pytest.mark.parametrize("text", ["if the tv is on, turn it off", "turn off the tv if it's on"])
 def test_a_condition_that_does_not_hold_is_nothing_to_do_not_a_failure(
         session: Session, text: str) -> None:
-    """It said "I couldn't finish: the tv is off." for a step it was only to do if on."""
+    """A step to do only if the tv is on, with the tv off, is "Nothing to do: the tv is
+    off.", not a failure."""
     session.say(text)
     assert session.run_until_idle()
     assert [(r.kind, r.text) for r in session.pop_events()] == [
@@ -621,8 +623,8 @@ def test_pick_the_red_one_still_answers_which_mug(session: Session) -> None:
 
 
 def test_an_otherwise_branch_gets_its_own_way_to_the_thing(session: Session) -> None:
-    """The else step runs only when the if branch failed before it moved: it needs its
-    own go_to (it used to fail with "I am not at the tv")."""
+    """The else step runs only when the if branch failed before it moved, so it gets its
+    own go_to to its thing (the tv), never counting on the if branch's drive."""
     session.say("switch on the tv")
     assert session.run_until_idle() and session.status == "SUCCESS"
     session.say("go to the fridge")
@@ -722,7 +724,7 @@ def test_a_drive_stopped_by_a_closed_door_says_the_door_and_no_obstacle_hint(
         session: Session, habit: str | None) -> None:
     """Shut in the living room (both its doors closed once the plan was made): the drive
     fails on the door, no obstacle is ahead, so no "avoid obstacles" hint. With the habit
-    on it said "nothing is in my way" (the guard's check), not the door."""
+    on too: "I couldn't finish: the living room door is closed.", not the guard's check."""
     if habit:
         session.say(habit)
     session.say("go to the living room")
@@ -812,7 +814,7 @@ def test_put_the_cup_away_puts_it_back_and_then_says_it_is_there(session: Sessio
     assert session.run_until_idle() and session.facts()["objects"]["cup"] == "counter"
     assert [(r.kind, r.text) for r in session.say("put it away")] == [
         ("info", "The cup is already on the counter.")]
-    # said with "away" first it read as a put-down: "I'm not holding the cup."
+    # said with "away" first it is the same put-away, not a put-down
     assert [(r.kind, r.text) for r in session.say("put away the cup")] == [
         ("info", "The cup is already on the counter.")]
     session.say("pick up the cup")
@@ -821,9 +823,9 @@ def test_put_the_cup_away_puts_it_back_and_then_says_it_is_there(session: Sessio
 
 
 def test_a_plan_that_ends_in_back_is_no_put_back(session: Session) -> None:
-    """"take the keys to the couch and come back" was read as "put the keys back" ("The
-    keys is already on the shoe rack.", nothing done); "put the keys back" then takes them
-    back to the shoe rack, where they lay before."""
+    """"take the keys to the couch and come back" is a drive back to the user, not "put
+    the keys back"; "put the keys back" then takes them back to the shoe rack, where they
+    lay before."""
     (reply,) = session.say("take the keys and the remote to the couch, then come back")
     assert reply.kind == "tree" and reply.text.endswith("and go to you.")
     assert session.run_until_idle() and session.status == "SUCCESS"
@@ -845,7 +847,8 @@ def test_back_is_where_a_thing_lay_before_it_was_last_moved(session: Session) ->
 
 
 def test_a_thing_handed_over_is_not_put_back(session: Session) -> None:
-    """It planned to pick the cup up from the person and failed ("you have the cup")."""
+    """"put it back" with the cup handed over says "You have the cup: I can't take things
+    from a person." and plans nothing."""
     session.say("bring me the cup")
     assert session.run_until_idle() and session.facts()["objects"]["cup"] == "user"
     assert [(r.kind, r.text) for r in session.say("put it back")] == [
@@ -915,8 +918,8 @@ def test_a_door_closed_before_a_drive_is_closed_from_the_side_the_drive_starts(
 
 
 def test_things_picked_up_and_taken_there_each_end_up_there(session: Session) -> None:
-    """"pick up A and B and take them to Z": one at a time (it picked up both, asked to put
-    the first down, and took only the last one there)."""
+    """"pick up A and B and take them to Z": one at a time, each taken there: the keys
+    and the book both end on the couch."""
     said = session.say("pick up the keys and the book and take them to the couch")
     assert kinds(said) == ["tree"]
     assert session.run_until_idle() and session.status == "SUCCESS"
@@ -934,8 +937,8 @@ def test_go_check_on_a_device_goes_there_and_says_what_it_found(session: Session
 
 
 def test_did_you_and_a_step_of_the_last_task_asks_how_it_ended(session: Session) -> None:
-    """"did you open them?" after "open all the doors" was done as "open them" (the box
-    blocks the way to the bedroom door)."""
+    """"did you open them?" after "open all the doors" says how it ended ("No, I couldn't
+    finish: ..."; the box blocks the way to the bedroom door), never opens them again."""
     session.say("open all the doors")
     assert session.run_until_idle() and session.status == "FAILURE"
     session.pop_events()
@@ -945,7 +948,7 @@ def test_did_you_and_a_step_of_the_last_task_asks_how_it_ended(session: Session)
 
 
 def test_what_did_you_do_says_the_last_task(session: Session) -> None:
-    """It said "Sorry, I didn't understand 'what did you do?'"."""
+    """"what did you do?" says the last task: "I did what you asked: go to the kitchen."."""
     session.say("go to the kitchen")
     assert session.run_until_idle()
     assert session.say("what did you do?")[0].text == "I did what you asked: go to the kitchen."
@@ -962,7 +965,7 @@ def test_a_question_about_the_robot_now_is_answered_not_done(session: Session, t
 
 
 def test_is_anything_on_names_the_devices_that_are(session: Session) -> None:
-    """It asked "Is anything on what? Say it again with the device you mean"."""
+    """"is anything on?" names the devices that are on, or says "Nothing is on."."""
     assert session.say("is anything on?")[0].text == "Nothing is on."
     session.say("turn on the tv")
     assert session.run_until_idle()
@@ -970,7 +973,7 @@ def test_is_anything_on_names_the_devices_that_are(session: Session) -> None:
 
 
 @pytest.mark.parametrize(("said", "reply"), [
-    # it asked "Which room do you mean: the living room, the bedroom or the bathroom?"
+    # the room the robot is in, never a question about which room
     ("leave the room", "I'll leave the hallway."),
     ("please get out of here", "I'll leave the hallway."),
     ("leave this room and go to the kitchen", "I'll leave the hallway and go to the kitchen."),
@@ -985,8 +988,8 @@ def test_leaving_the_room_is_the_room_the_robot_is_in(session: Session, said: st
 
 
 def test_did_you_about_a_step_of_no_task_is_answered_not_done(session: Session) -> None:
-    """"did you pick up the cup?" after switching on the tv went and picked it up, and with
-    no task yet "did you close them?" said "I can't did you close them"."""
+    """"did you pick up the cup?" after switching on the tv is answered, never done, and
+    with no task yet "did you close them?" is "No: I haven't done anything yet."."""
     (reply,) = session.say("did you close them?")
     assert (reply.kind, reply.text) == ("info", "No: I haven't done anything yet.")
     session.say("switch on the tv")
@@ -998,7 +1001,7 @@ def test_did_you_about_a_step_of_no_task_is_answered_not_done(session: Session) 
 
 
 def test_is_anything_open_names_the_open_doors_and_containers(session: Session) -> None:
-    """It asked "Is anything open what?", as "is anything on?" did before."""
+    """"is anything open?" names the open doors and containers, or "Nothing is open."."""
     (reply,) = session.say("is anything open?")
     assert reply.text == "The kitchen door and the living room door are open."
     session.say("close the kitchen door and the living room door")
@@ -1021,12 +1024,12 @@ def test_checking_two_things_answers_for_each(session: Session) -> None:
 
 
 def test_a_second_thing_to_hold_is_asked_about_as_the_plan_will_be(session: Session) -> None:
-    """"get the keys and the remote" asked "I'm holding the keys." while its gripper was
-    empty: the plan's first step picks them up."""
+    """"get the keys and the remote" with an empty gripper asks as the plan will be: "I'll
+    be holding the keys by then. Shall I put them down first?"."""
     (question,) = session.say("get the keys and the remote")
     assert question.text == ("I can hold one thing at a time, and I'll be holding the keys by "
                              "then. Shall I put them down first?")
-    (plan,) = session.say("yes")  # where it picked them up: it drove back to the dock
+    (plan,) = session.say("yes")  # where it picked them up, not back at the dock
     assert plan.text == ("I'll pick up the keys, put the keys on the shoe rack and pick up "
                          "the remote.")
     session.run_until_idle()
@@ -1042,7 +1045,7 @@ def test_a_second_thing_to_hold_is_asked_about_as_the_plan_will_be(session: Sess
 
 
 @pytest.mark.parametrize(("said", "offered", "not_offered"), [
-    ("go to the garage", None, "stove"),  # it offered the stove, whose alias is "range"
+    ("go to the garage", None, "stove"),  # not the stove, though its alias is "range"
     ("bring me the keyz", "keys", None),  # slips of the keys are still offered
     ("switch on the micowave", "microwave", None),
 ])
