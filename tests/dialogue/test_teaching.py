@@ -382,8 +382,8 @@ def test_saying_you_will_teach_a_known_step_says_it_is_known(session: Session) -
 
 @pytest.mark.parametrize("step", ["tell me what you see", "describe what you see"])
 def test_tell_me_what_you_see_in_a_lesson_is_a_step(session: Session, step: str) -> None:
-    """It was answered as a question ("I can't see anything I know from here.") and the
-    lesson went on without it."""
+    """"tell me what you see" in a lesson is a step of it ("OK. ..."), never answered as
+    a question then and there."""
     session.say("patrol the kitchen")
     session.say("go to the kitchen")
     (reply,) = session.say(step)

@@ -1,10 +1,10 @@
 # "try again" (and "do it again", "retry") after the plan was edited while it ran plans
-# the last plan as edited: it planned the first request alone and lost "also bring me
-# the keys". A plan that fails after an edit ("then switch on the tv" on a way the box
+# the last plan as edited, "also bring me the keys" included, not the first request
+# alone. A plan that fails after an edit ("then switch on the tv" on a way the box
 # blocks) is tried again with both steps, and the habit said since guards the drive.
 # "I meant the living room" once the edited plan is done corrects that plan, not the
-# first request alone (it went to the living room and left out the tv); the tv is off
-# by then, which is said instead of listing the step.
+# first request alone, so the tv step is kept; the tv is off by then, which is said
+# instead of listing the step.
 diagbt_transcript: 1
 world: apartment
 seed: 0
