@@ -85,7 +85,7 @@ def normalise(text: str, grammar: Grammar) -> str:
     """Lower case, ASCII words and sentence punctuation only, contractions expanded.
 
     Accents are taken off, not the letters they sit on: "say héllo to José" says "hello
-    to jose" (dropping the letter said "h llo to jos").
+    to jose", never "h llo to jos".
     """
     text = unicodedata.normalize("NFKC", text).replace("\u2019", "'").replace("\u2018", "'")
     text = "".join(ch for ch in unicodedata.normalize("NFKD", text)
@@ -115,7 +115,7 @@ class Parser:
         if len(text) > g.limit("max_chars", 2000):
             return ParsedInstruction(text, "", problem="too_long")
         number = g.number_problem(text)
-        if number:  # "repeat -5 times" ran 5 times, "wait 1e309 s" waited for ever
+        if number:  # "repeat -5 times", "wait 1e309 s": refused, never run
             return ParsedInstruction(text, "", problem=number)
         norm = normalise(text, g)
         if not re.search(r"[a-z][a-z]|\b[ai]\b", norm):  # "x", or "é☃ 你好" read as "e"

@@ -13,7 +13,8 @@ def _steps(session: Session, name: str) -> list[str]:
 
 
 def test_bring_me_everything_on_a_table_brings_each_thing_there(session: Session) -> None:
-    """It read "everything" as each thing in the home and asked where the phone was."""
+    """"everything on the kitchen table" is the things the robot knows to lie there now:
+    the blue mug, the spoon and the plate, each given."""
     (reply,) = session.say("bring me everything on the kitchen table")
     assert reply.kind == "tree", reply.text
     # worlds/apartment.yaml: the blue mug, the spoon and the plate are on the kitchen table
@@ -47,8 +48,8 @@ def test_everything_without_a_place_is_still_each_thing(session: Session) -> Non
 
 
 def test_a_room_holds_what_lies_in_it_now_not_what_started_there(session: Session) -> None:
-    """Put on the couch, the cup was still said to be in the kitchen (its room at the
-    start), and "bring me everything in the kitchen" fetched it from the living room."""
+    """A room holds what lies in it now: the cup put on the couch is in the living room,
+    not in the kitchen it started in, and "bring me everything in the kitchen" leaves it."""
     session.say("put the cup on the couch")
     assert session.run_until_idle() and session.facts()["objects"]["cup"] == "couch"
     (kitchen,) = session.say("what is in the kitchen?")

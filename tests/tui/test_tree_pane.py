@@ -83,8 +83,8 @@ def _plan_rows(host: App[None]) -> list[str]:
 
 @pytest.mark.parametrize("height", [10, 7])
 async def test_a_row_cut_short_by_a_narrow_pane_ends_in_an_ellipsis(height: int) -> None:
-    """At 80 columns "open(bedroom_do" read as if it were the whole name (at height 7
-    the plan has a vertical scrollbar, which covered the first `…` tried)."""
+    """A row cut short ends in "…", so "open(bedroom_do…" is not taken for a whole name;
+    at height 7 the plan has a vertical scrollbar and the "…" stays left of it."""
     host = Host()
     async with host.run_test(size=(24, height)) as pilot:
         pane = pilot.app.query_one(TreePane)
@@ -104,9 +104,9 @@ async def test_a_row_cut_short_by_a_narrow_pane_ends_in_an_ellipsis(height: int)
 
 
 async def test_the_plan_scrolls_sideways_as_far_as_its_widest_row_now() -> None:
-    """Tree measures its rows only when it is rebuilt: a running step's feedback that
-    grew later ("blocked by box" after "1 m") was cut with no way to scroll to its
-    end, and one that shrank again left a scrollbar for nothing."""
+    """The plan scrolls sideways as far as its widest row now, though Tree measures its
+    rows only when it is rebuilt: feedback that grows ("1 m", then "blocked by box")
+    can be scrolled to its end, and once it shrinks the scrollbar goes."""
     running = {"0": Status.RUNNING, "0.0": Status.RUNNING, "0.0.1": Status.RUNNING}
     host = Host()
     async with host.run_test(size=(30, 10)) as pilot:
@@ -144,8 +144,8 @@ async def test_a_row_is_measured_as_tree_renders_it() -> None:
 
 
 async def test_a_learned_skill_shows_its_steps_lit_as_they_run() -> None:
-    """A taught skill ran as one row, "find(phone)  driving to the hallway": which of
-    its steps ran, and what came next, could not be seen."""
+    """A taught skill shows its steps under its row, the running one lit: under
+    "find(phone)", "▶ ● go_to(hallway)" then "· ● look_for(phone)", then "give(phone)"."""
     from diagbt_tui.bt.spec import subtree
 
     skill = sequence(action("go_to", target="hallway"), action("look_for", object="phone"))

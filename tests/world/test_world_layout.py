@@ -30,8 +30,9 @@ HOUSEHOLD = {"kettle", "jug", "water_bottle", "soda_can", "juice", "milk", "chip
              "ice_cream", "syrup", "banana", "popcorn", "game", "sponge", "newspaper"}
 
 
-def test_the_apartment_has_every_room_door_furniture_and_object_of_the_issue() -> None:
-    """Issue 3's ids stay where they were (the household things of issue 20 are added)."""
+def test_the_apartment_keeps_the_ids_of_its_rooms_doors_furniture_and_objects() -> None:
+    """The ids instructions, tests and transcripts name stay where they are ("the keys"
+    on the shoe rack); the household things (kettle, sponge, ...) come on top."""
     lay = load_layout("apartment")
     assert {r.id for r in lay.rooms} == ROOMS
     assert {d.id: d.open for d in lay.doors} == DOORS
@@ -121,7 +122,7 @@ def _line_of(text: str, words: str) -> int:
 @pytest.mark.parametrize(
     ("old", "new", "at", "words"),
     [
-        # a door away from where its rooms meet: the real gap stayed open, nothing said
+        # a door away from where its rooms meet, which would leave the real gap open
         ("segment: [10.9, 4, 12.1, 4]", "segment: [1, 1, 2, 1]", "  - id: bathroom_door",
          "door 'bathroom_door' does not lie where rooms 'hallway' and 'bathroom' meet"),
         ("between: [kitchen, living_room]", "between: [kitchen, kitchen]", "  - id: archway",
@@ -176,8 +177,8 @@ def test_a_world_file_that_is_not_text_is_one_error(tmp_path: Path) -> None:
 
 
 def test_a_room_id_twice_beside_a_section_that_is_no_list_is_one_error(tmp_path: Path) -> None:
-    """Rooms are checked for equal ids before the other sections are read: a "doors: 5"
-    there was a TypeError (a traceback), not the file's mistake at its line."""
+    """Rooms are checked for equal ids before the other sections are read, and a
+    "doors: 5" beside them is the file's mistake at its line, never a traceback."""
     text = APARTMENT.read_text(encoding="utf-8")
     changed = text.replace("  - id: bathroom\n    name: bathroom",
                            "  - id: bedroom\n    name: bathroom", 1)
