@@ -152,10 +152,14 @@ class Disambiguator:
         does not know but where it last saw it (`last_seen`) tried after a look there:
         find(remote) -> fallback(sequence(go_to(couch), look_for(remote)), find(remote)).
         A locator call that is already a search's last branch stays as it is."""
+        facts = self._facts()
+        known = facts.get("known") or {}
+        if all(known.get(obj, True) for obj in facts.get("last_seen") or {}):
+            return tree  # nothing seen has been moved out of sight since
         locator = self._locator()
         if locator is None:
             return tree
-        return self._look_before(tree, locator, Meanings.of(self._skills()), self._facts())
+        return self._look_before(tree, locator, Meanings.of(self._skills()), facts)
 
     def _look_before(self, node: Node, locator: Skill, means: Meanings,
                      facts: Mapping[str, Any]) -> Node:
