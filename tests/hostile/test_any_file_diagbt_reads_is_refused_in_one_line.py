@@ -121,6 +121,7 @@ def test_xml_entities_and_depth_are_refused() -> None:
         parse_xml(deep, "t.xml")
 
 
+@pytest.mark.slow
 @pytest.mark.budget(90)
 def test_a_tree_of_100000_nodes_is_refused_at_once(tmp_path: Path) -> None:
     leaves = "".join("  - {type: action, name: say, args: {text: hi}}\n" for _ in range(100_000))

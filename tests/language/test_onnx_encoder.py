@@ -55,6 +55,7 @@ def test_onnx_embeddings_equal_sentence_transformers_on_1000_sentences(
     assert cosines.min() >= 0.9999, sentences[int(np.argmin(cosines))]
 
 
+@pytest.mark.slow
 def test_onnx_file_is_built_once_and_reused(onnx_backend: OnnxMiniLM, cache_dir: Path) -> None:
     built = onnx_file(_model_dir(), cache_dir)
     stamp = built.stat().st_mtime_ns
@@ -84,6 +85,7 @@ def test_a_truncated_onnx_file_is_rebuilt(tmp_path: Path) -> None:
     assert backend.embed(["close the door"]).shape == (1, 384)
 
 
+@pytest.mark.slow
 def test_vectors_kept_on_disk_are_read_back_without_loading_the_model(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("DIAGBT_CACHE", str(tmp_path))
