@@ -100,9 +100,28 @@ class _Agreeing(string.Formatter):
         return str(super().format_field(value, format_spec))
 
 
+#: Phrase books read so far, by (path, modification time in ns, size): a book is read
+#: again only when its file changed.
+_READ: dict[tuple[str, int, int], Phrases] = {}
+
+
 def load_phrases(path: Path | None = None) -> Phrases:
-    """Read the phrase book; FileFormatError with the path if it is broken."""
+    """Read the phrase book; FileFormatError with the path if it is broken. A book
+    already read, its file unchanged, is given again (Phrases is frozen and never
+    changed): `load_phrases() is load_phrases()` until dialogue.yaml is edited."""
     path = path or paths.shipped_skills_dir() / "dialogue.yaml"
+    try:
+        stat = path.stat()
+    except OSError as err:
+        raise FileFormatError(path, f"cannot read the phrase book: {err}") from None
+    key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+    if key not in _READ:
+        _READ.clear()  # one book in use at a time; an edited one replaces it
+        _READ[key] = _read_phrases(path)
+    return _READ[key]
+
+
+def _read_phrases(path: Path) -> Phrases:
     try:
         data = yaml.load(path.read_text(encoding="utf-8"), Loader=WordsLoader)  # noqa: S506
     except (OSError, yaml.YAMLError) as err:
