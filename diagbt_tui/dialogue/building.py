@@ -9,13 +9,15 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from diagbt_tui.bt.registry import Registry
 from diagbt_tui.dialogue.again import Again
 from diagbt_tui.dialogue.asking_the_user import Asker
 from diagbt_tui.dialogue.conversation import Conversation
-from diagbt_tui.dialogue.disambiguator import Disambiguator
+from diagbt_tui.dialogue.disambiguator import Disambiguator, last_seen
 from diagbt_tui.dialogue.editing import LiveEdits
 from diagbt_tui.dialogue.forgetting import TaughtSkills
 from diagbt_tui.dialogue.habits import Guards, HabitTalk
@@ -130,11 +132,10 @@ def _example_of(store: SkillMemory, name: str) -> str | None:
     return you_form(skill.examples[0]) if skill is not None and skill.examples else None
 
 
-def _last_seen_at(facts: dict[str, object], obj: str) -> str | None:
+def _last_seen_at(facts: Mapping[str, Any], obj: str) -> str | None:
     """The place the robot last saw `obj` at (the facts' `last_seen`), None if never."""
-    seen = facts.get("last_seen")
-    entry = seen.get(obj) if isinstance(seen, dict) else None
-    return str(entry["place"]) if isinstance(entry, dict) and "place" in entry else None
+    seen = last_seen(facts, obj)
+    return seen[0] if seen else None
 
 
 def startup_report(world: DialogueWorld, store: SkillMemory, phrases: Phrases) -> list[Reply]:

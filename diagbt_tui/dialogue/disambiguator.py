@@ -40,7 +40,7 @@ from diagbt_tui.language.entities import Entity
 from diagbt_tui.memory.semantics import Meanings, roles_of
 from diagbt_tui.memory.skill import Param, Skill
 
-__all__ = ["CheckResult", "Conflict", "ConflictKind", "Disambiguator", "DoorGuards",
+__all__ = ["CheckResult", "Conflict", "ConflictKind", "Disambiguator", "DoorGuards", "last_seen",
            "unrepaired"]
 
 #: The kinds of things that never move: a drive to one has the same doors on its way.
@@ -79,9 +79,9 @@ class Disambiguator:
         that plan leaves, not the world as it is now). `guards`: the tree may run at any
         time (a skill): each door on a drive's way gets a guard, open or closed now.
         """
-        if guards is None:
-            tree = self.looks_first(tree)
         world = self._world()
+        if guards is None:
+            tree = self._looks_first(tree, world.facts)
         state = PlanState(world.facts.get("holding") or None)
         if after is not None:
             PlanWalk(world, ConflictChecks.none(world), WalkRecord()).walk(after, "0", state)
@@ -138,8 +138,7 @@ class Disambiguator:
             #          sequence(go_to(kitchen), look_for(remote)))
         """
         means = Meanings.of(self._skills())
-        seen = (self._facts().get("last_seen") or {}).get(obj)
-        place, room = (str(seen["place"]), str(seen["room"])) if seen else (None, None)
+        place, room = last_seen(self._facts(), obj) or (None, None)
         first = [] if place is None else [self._look_at(means, place, obj)]
         locator = self._locator()
         if locator is not None:
@@ -147,15 +146,13 @@ class Disambiguator:
             return fallback(*first, found) if first else found
         return fallback(*first, *[self._look_at(means, r, obj) for r in rooms if r != room])
 
-    def looks_first(self, tree: Node) -> Node:
+    def _looks_first(self, tree: Node, facts: Mapping[str, Any]) -> Node:
         """`tree` with each call of the learned locator for a thing whose place the robot
         does not know but where it last saw it (`last_seen`) tried after a look there:
         find(remote) -> fallback(sequence(go_to(couch), look_for(remote)), find(remote)).
         A locator call that is already a search's last branch stays as it is."""
-        facts = self._facts()
-        known = facts.get("known") or {}
-        if all(known.get(obj, True) for obj in facts.get("last_seen") or {}):
-            return tree  # nothing seen has been moved out of sight since
+        if not any(_moved_since_seen(facts, obj) for obj in facts.get("last_seen") or {}):
+            return tree
         locator = self._locator()
         if locator is None:
             return tree
@@ -168,10 +165,10 @@ class Disambiguator:
 
         if calls(node):
             obj = str(node.arg(locator.params[0].name))
-            seen = (facts.get("last_seen") or {}).get(obj)
-            if seen is None or (facts.get("known") or {}).get(obj, True):
+            seen = last_seen(facts, obj)
+            if seen is None or not _moved_since_seen(facts, obj):
                 return node
-            return fallback(self._look_at(means, str(seen["place"]), obj), node)
+            return fallback(self._look_at(means, seen[0], obj), node)
         if not node.children or (node.type is NodeType.FALLBACK and calls(node.children[-1])):
             return node
         return node.with_children([self._look_before(c, locator, means, facts)
@@ -214,3 +211,15 @@ class Disambiguator:
         surfaces = [e.id for e in self.entities.values()
                     if "surface" in e.categories and e.room == entity.room]
         return surfaces[0] if surfaces else entity.room or spot
+
+
+def last_seen(facts: Mapping[str, Any], obj: str) -> tuple[str, str] | None:
+    """Where the robot last saw `obj`, by the facts' `last_seen`: (place, room), None if
+    it never did. last_seen(facts, "remote")  # ("couch", "living_room")"""
+    entry = (facts.get("last_seen") or {}).get(obj)
+    return (str(entry["place"]), str(entry["room"])) if entry else None
+
+
+def _moved_since_seen(facts: Mapping[str, Any], obj: str) -> bool:
+    """Whether the robot saw `obj` once but does not know where it is now."""
+    return last_seen(facts, obj) is not None and not (facts.get("known") or {}).get(obj, True)
